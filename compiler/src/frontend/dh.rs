@@ -1,0 +1,536 @@
+//! The DH YAML front end (`../shared/spec/model-format.md`): decode, validate, lower.
+//!
+//! Lowering, with `Cᵢ = Tx(aᵢ)·Rx(αᵢ)`:
+//! - standard DH, `ᵢ₋₁Aᵢ = Rz(θᵢ+q)·Tz(dᵢ)·Cᵢ`: joint `i` has origin `Cᵢ₋₁·Tz(dᵢ)` (revolute) or
+//!   `Cᵢ₋₁·Rz(θᵢ)` (prismatic), motion about/along z; the body frame is the DH frame before
+//!   `Cᵢ`, so the link's inertials are moved through `Cᵢ`, and `Cₙ` joins the tool transform;
+//! - modified DH, `ᵢ₋₁Aᵢ = Rx(αᵢ₋₁)·Tx(aᵢ₋₁)·Rz(θᵢ+q)·Tz(dᵢ)` (row `i` holds `aᵢ₋₁`, `αᵢ₋₁`):
+//!   origin `Rx(α)·Tx(a)·Tz(d)` (revolute) or `Rx(α)·Tx(a)·Rz(θ)` (prismatic); the body frame
+//!   is the MDH frame, inertials unchanged.
+
+use std::path::Path;
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::pose::{rx, rz, tx, tz, xyz_rpy};
+use crate::error::ModelError;
+use crate::model::{
+    Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Motor,
+    Pose, Robot,
+};
+use crate::yaml::{self, Cursor, NodeKind};
+
+type Reader = fn(&Cursor<'_>) -> Result<f64, ModelError>;
+
+/// Most links a model may have.
+pub(crate) const MAX_LINKS: usize = 32;
+
+const TOP: &[&str] = &[
+    "name",
+    "description",
+    "convention",
+    "gravity",
+    "base",
+    "tool",
+    "links",
+    "coupling",
+    "cull",
+    "payload",
+];
+const LINK: &[&str] = &[
+    "name", "joint", "a", "alpha", "d", "theta", "mass", "com", "inertia", "motor", "friction",
+    "limits",
+];
+const MOTOR: &[&str] = &["Jm", "G", "Km", "Rm", "Lm", "Ki", "imax", "vmax", "encoder"];
+const FRICTION: &[&str] = &["viscous", "coulomb", "stiction", "B", "Tc"];
+const LIMITS: &[&str] = &["q", "qd", "qdd", "torque"];
+
+/// One link as written, before lowering.
+struct DhLink {
+    name: String,
+    kind: JointKind,
+    a: f64,
+    alpha: f64,
+    d: f64,
+    theta: f64,
+    body: Inertial,
+    motor: Option<Motor>,
+    friction: Option<Friction>,
+    limits: Limits,
+}
+
+pub(crate) fn load(text: &str, file: &Path) -> Result<Robot, ModelError> {
+    let root = yaml::parse(text).map_err(|e| {
+        ModelError::new(
+            file,
+            "",
+            "valid YAML",
+            format!("a syntax error: {}", e.message),
+        )
+        .at(e.span)
+    })?;
+    let Some(root) = root else {
+        return Err(ModelError::new(
+            file,
+            "",
+            "a robot model (a mapping)",
+            "an empty document",
+        ));
+    };
+    let top = Cursor::root(&root, file);
+    let f = top.fields(TOP)?;
+
+    let name_at = f.require("name")?;
+    let name = name_at.text()?.to_string();
+    if !valid_name(&name) {
+        return Err(name_at.error("a name matching [a-z][a-z0-9_]*", format!("{name:?}")));
+    }
+    let description = f
+        .get("description")
+        .map(|c| c.text().map(str::to_string))
+        .transpose()?;
+    let conv_at = f.require("convention")?;
+    let convention = match conv_at.text()? {
+        "standard" => Convention::Standard,
+        "modified" => Convention::Modified,
+        other => {
+            return Err(conv_at.error("`standard` or `modified`", format!("{other:?}")));
+        }
+    };
+    let gravity = match f.get("gravity") {
+        Some(c) => c.vec3()?,
+        None => Vector3::new(0.0, 0.0, -9.81),
+    };
+    let base = f
+        .get("base")
+        .map(|c| pose(&c))
+        .transpose()?
+        .unwrap_or_else(Pose::identity);
+    let tool = f
+        .get("tool")
+        .map(|c| pose(&c))
+        .transpose()?
+        .unwrap_or_else(Pose::identity);
+
+    let links_at = f.require("links")?;
+    let items = links_at.items()?;
+    if items.is_empty() || items.len() > MAX_LINKS {
+        return Err(links_at.error(
+            format!("between 1 and {MAX_LINKS} links"),
+            format!("{} links", items.len()),
+        ));
+    }
+    let mut links = Vec::with_capacity(items.len());
+    for (i, item) in items.iter().enumerate() {
+        links.push(link(&links_at.item(item, i), i)?);
+    }
+    let n = links.len();
+
+    let payload = f.get("payload").map(|c| inertial_block(&c)).transpose()?;
+    let coupling = f
+        .get("coupling")
+        .map(|c| coupling(&c, &links))
+        .transpose()?;
+    let cull = f.get("cull").map(|c| cull(&c, n)).transpose()?;
+
+    let (joints, tool) = lower(convention, links, payload, tool);
+    Ok(Robot {
+        name,
+        description,
+        convention,
+        gravity,
+        base,
+        tool,
+        joints,
+        coupling,
+        cull,
+    })
+}
+
+fn lower(
+    convention: Convention,
+    links: Vec<DhLink>,
+    payload: Option<Inertial>,
+    tool: Pose,
+) -> (Vec<Joint>, Pose) {
+    let n = links.len();
+    let mut joints = Vec::with_capacity(n);
+    let mut previous = Pose::identity(); // C_{i-1} for standard DH
+    for (i, l) in links.into_iter().enumerate() {
+        let mut body = l.body;
+        if i + 1 == n
+            && let Some(p) = &payload
+        {
+            body = body.combined(p);
+        }
+        let (origin, offset, body, next) = match convention {
+            Convention::Standard => {
+                let c = tx(l.a) * rx(l.alpha);
+                let origin = match l.kind {
+                    JointKind::Revolute => previous * tz(l.d),
+                    JointKind::Prismatic => previous * rz(l.theta),
+                };
+                (origin, offset(&l), body.transformed(&c), c)
+            }
+            _ => {
+                let origin = match l.kind {
+                    JointKind::Revolute => rx(l.alpha) * tx(l.a) * tz(l.d),
+                    JointKind::Prismatic => rx(l.alpha) * tx(l.a) * rz(l.theta),
+                };
+                (origin, offset(&l), body, Pose::identity())
+            }
+        };
+        previous = next;
+        joints.push(Joint {
+            name: l.name,
+            kind: l.kind,
+            origin,
+            axis: Vector3::z_axis(),
+            offset,
+            body,
+            motor: l.motor,
+            friction: l.friction,
+            limits: l.limits,
+        });
+    }
+    (joints, previous * tool)
+}
+
+fn offset(l: &DhLink) -> f64 {
+    match l.kind {
+        JointKind::Revolute => l.theta,
+        JointKind::Prismatic => l.d,
+    }
+}
+
+fn valid_name(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars.next().is_some_and(|c| c.is_ascii_lowercase())
+        && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+}
+
+fn pose(c: &Cursor<'_>) -> Result<Pose, ModelError> {
+    let f = c.fields(&["xyz", "rpy"])?;
+    let xyz = f
+        .get("xyz")
+        .map(|c| c.vec3())
+        .transpose()?
+        .unwrap_or_else(Vector3::zeros);
+    let rpy = f
+        .get("rpy")
+        .map(|c| c.vec3_angles())
+        .transpose()?
+        .unwrap_or_else(Vector3::zeros);
+    Ok(xyz_rpy(xyz, rpy))
+}
+
+fn link(c: &Cursor<'_>, i: usize) -> Result<DhLink, ModelError> {
+    let f = c.fields(LINK)?;
+    let name = match f.get("name") {
+        Some(n) => n.text()?.to_string(),
+        None => format!("link{}", i + 1),
+    };
+    let joint_at = f.require("joint")?;
+    let kind = match joint_at.text()? {
+        "revolute" => JointKind::Revolute,
+        "prismatic" => JointKind::Prismatic,
+        other => return Err(joint_at.error("`revolute` or `prismatic`", format!("{other:?}"))),
+    };
+    let num = |key: &str| {
+        f.get(key)
+            .map(|c| c.number())
+            .transpose()
+            .map(|v| v.unwrap_or(0.0))
+    };
+    let ang = |key: &str| {
+        f.get(key)
+            .map(|c| c.angle())
+            .transpose()
+            .map(|v| v.unwrap_or(0.0))
+    };
+    let a = num("a")?;
+    let alpha = ang("alpha")?;
+    let d = num("d")?;
+    let theta = ang("theta")?;
+    let body = inertial(&f)?;
+    let motor = f.get("motor").map(|c| motor(&c)).transpose()?;
+    let friction = f.get("friction").map(|c| friction(&c)).transpose()?;
+    let limits = f
+        .get("limits")
+        .map(|c| limits(&c, kind))
+        .transpose()?
+        .unwrap_or_default();
+    Ok(DhLink {
+        name,
+        kind,
+        a,
+        alpha,
+        d,
+        theta,
+        body,
+        motor,
+        friction,
+        limits,
+    })
+}
+
+/// `mass`, `com`, `inertia` of a link or payload mapping.
+fn inertial(f: &yaml::Fields<'_>) -> Result<Inertial, ModelError> {
+    let mass = f
+        .get("mass")
+        .map(|c| c.non_negative())
+        .transpose()?
+        .unwrap_or(0.0);
+    let com = f
+        .get("com")
+        .map(|c| c.vec3())
+        .transpose()?
+        .unwrap_or_else(Vector3::zeros);
+    let inertia = f
+        .get("inertia")
+        .map(|c| inertia(&c))
+        .transpose()?
+        .unwrap_or_else(Matrix3::zeros);
+    Ok(Inertial { mass, com, inertia })
+}
+
+fn inertial_block(c: &Cursor<'_>) -> Result<Inertial, ModelError> {
+    inertial(&c.fields(&["mass", "com", "inertia"])?)
+}
+
+/// `[Ixx, Iyy, Izz, Ixy, Iyz, Ixz]` or a 3×3 matrix; symmetric positive semi-definite.
+fn inertia(c: &Cursor<'_>) -> Result<Matrix3<f64>, ModelError> {
+    let items = c.items()?;
+    let m = match items.len() {
+        6 => {
+            let mut v = [0.0; 6];
+            for (k, item) in items.iter().enumerate() {
+                v[k] = c.item(item, k).number()?;
+            }
+            let [xx, yy, zz, xy, yz, xz] = v;
+            Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+        }
+        3 if items.iter().all(|r| matches!(r.kind, NodeKind::Seq(_))) => {
+            let mut m = Matrix3::zeros();
+            for (r, row) in items.iter().enumerate() {
+                let row = c.item(row, r);
+                for (k, item) in row.items_exact(3)?.iter().enumerate() {
+                    m[(r, k)] = row.item(item, k).number()?;
+                }
+            }
+            let scale = m.abs().max().max(f64::MIN_POSITIVE);
+            if (m - m.transpose()).abs().max() > 1e-12 * scale {
+                return Err(c.error("a symmetric inertia matrix", "a non-symmetric matrix"));
+            }
+            m
+        }
+        _ => {
+            return Err(c.error(
+                "six numbers [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] or a 3x3 matrix",
+                c.describe(),
+            ));
+        }
+    };
+    let min = Inertial::min_eigenvalue(&m);
+    if min < -1e-12 * m.trace().abs().max(1e-300) {
+        return Err(c.error(
+            "a positive semi-definite inertia (all principal moments >= 0)",
+            format!("a principal moment of {min:e} kg·m²"),
+        ));
+    }
+    Ok(m)
+}
+
+fn motor(c: &Cursor<'_>) -> Result<Motor, ModelError> {
+    let f = c.fields(MOTOR)?;
+    let opt = |key: &str, read: fn(&Cursor<'_>) -> Result<f64, ModelError>| {
+        f.get(key).map(|c| read(&c)).transpose()
+    };
+    let (positive, non_negative, number): (Reader, Reader, Reader) =
+        (|c| c.positive(), |c| c.non_negative(), |c| c.number());
+    let gear_at = f.require("G")?;
+    let gear = gear_at.number()?;
+    if gear == 0.0 {
+        return Err(gear_at.error("a non-zero gear ratio", "0"));
+    }
+    let encoder = match f.get("encoder") {
+        Some(e) => {
+            let n = e.count()?;
+            if n == 0 {
+                return Err(e.error("a positive count", "0"));
+            }
+            Some(n)
+        }
+        None => None,
+    };
+    Ok(Motor {
+        jm: f.require("Jm")?.non_negative()?,
+        gear,
+        km: opt("Km", positive)?,
+        rm: opt("Rm", non_negative)?,
+        lm: opt("Lm", non_negative)?,
+        ki: opt("Ki", number)?,
+        imax: opt("imax", positive)?,
+        vmax: opt("vmax", positive)?,
+        encoder,
+    })
+}
+
+fn friction(c: &Cursor<'_>) -> Result<Friction, ModelError> {
+    let f = c.fields(FRICTION)?;
+    let long = ["viscous", "coulomb", "stiction"].iter().any(|k| f.has(k));
+    let short = ["B", "Tc"].iter().any(|k| f.has(k));
+    if long && short {
+        return Err(c.error(
+            "either the long form (viscous, coulomb, stiction) or the short form (B, Tc)",
+            "keys of both forms",
+        ));
+    }
+    let zero = Directional { pos: 0.0, neg: 0.0 };
+    let (viscous, coulomb, stiction) = if short {
+        let b = f
+            .get("B")
+            .map(|c| c.non_negative())
+            .transpose()?
+            .unwrap_or(0.0);
+        let tc = match f.get("Tc") {
+            Some(t) => {
+                let items = t.items_exact(2)?;
+                signed_pair(
+                    &t,
+                    t.item(&items[0], 0).number()?,
+                    t.item(&items[1], 1).number()?,
+                )?
+            }
+            None => zero,
+        };
+        (Directional { pos: b, neg: b }, tc, None)
+    } else {
+        let viscous = match f.get("viscous") {
+            Some(v) => {
+                let vf = v.fields(&["pos", "neg"])?;
+                Directional {
+                    pos: vf.require("pos")?.non_negative()?,
+                    neg: vf.require("neg")?.non_negative()?,
+                }
+            }
+            None => zero,
+        };
+        let coulomb = f
+            .get("coulomb")
+            .map(|c| directional(&c))
+            .transpose()?
+            .unwrap_or(zero);
+        let stiction = f.get("stiction").map(|c| directional(&c)).transpose()?;
+        (viscous, coulomb, stiction)
+    };
+    Ok(Friction {
+        viscous,
+        coulomb,
+        stiction: stiction.unwrap_or(coulomb),
+    })
+}
+
+/// `{pos, neg}` signed as measured: `pos >= 0`, `neg <= 0`.
+fn directional(c: &Cursor<'_>) -> Result<Directional, ModelError> {
+    let f = c.fields(&["pos", "neg"])?;
+    signed_pair(c, f.require("pos")?.number()?, f.require("neg")?.number()?)
+}
+
+fn signed_pair(c: &Cursor<'_>, pos: f64, neg: f64) -> Result<Directional, ModelError> {
+    if pos < 0.0 || neg > 0.0 {
+        return Err(c.error(
+            "friction torques signed as measured (pos >= 0, neg <= 0)",
+            format!("pos = {pos}, neg = {neg}"),
+        ));
+    }
+    Ok(Directional { pos, neg })
+}
+
+fn limits(c: &Cursor<'_>, kind: JointKind) -> Result<Limits, ModelError> {
+    let f = c.fields(LIMITS)?;
+    let q = match f.get("q") {
+        Some(qc) => {
+            let items = qc.items_exact(2)?;
+            let read = |k: usize| {
+                let item = qc.item(&items[k], k);
+                match kind {
+                    JointKind::Revolute => item.angle(),
+                    JointKind::Prismatic => item.number(),
+                }
+            };
+            let (lo, hi) = (read(0)?, read(1)?);
+            if lo > hi {
+                return Err(qc.error("limits [min, max] with min <= max", format!("[{lo}, {hi}]")));
+            }
+            Some((lo, hi))
+        }
+        None => None,
+    };
+    let pos = |key: &str| f.get(key).map(|c| c.positive()).transpose();
+    Ok(Limits {
+        q,
+        qd: pos("qd")?,
+        qdd: pos("qdd")?,
+        torque: pos("torque")?,
+    })
+}
+
+fn coupling(c: &Cursor<'_>, links: &[DhLink]) -> Result<Coupling, ModelError> {
+    let f = c.fields(&["G45", "G46", "G56"])?;
+    if links.len() < 6 {
+        return Err(c.error(
+            "a robot with at least 6 joints (coupling relates joints 4, 5 and 6)",
+            format!("{} joints", links.len()),
+        ));
+    }
+    if let Some(j) = (3..6).find(|&j| links[j].motor.is_none()) {
+        return Err(c.error(
+            "motors on joints 4, 5 and 6 (coupling multiplies their gear ratios)",
+            format!("no motor on joint {}", j + 1),
+        ));
+    }
+    let num = |key: &str| {
+        f.get(key)
+            .map(|c| c.number())
+            .transpose()
+            .map(|v| v.unwrap_or(0.0))
+    };
+    Ok(Coupling {
+        g45: num("G45")?,
+        g46: num("G46")?,
+        g56: num("G56")?,
+    })
+}
+
+fn cull(c: &Cursor<'_>, n: usize) -> Result<Cull, ModelError> {
+    let f = c.fields(&["default", "joints"])?;
+    let fraction = |c: &Cursor<'_>| {
+        let v = c.number()?;
+        if !(0.0..=1.0).contains(&v) {
+            return Err(c.error("a fraction between 0 and 1", format!("{v}")));
+        }
+        Ok(v)
+    };
+    let default = f
+        .get("default")
+        .map(|c| fraction(&c))
+        .transpose()?
+        .unwrap_or(0.05);
+    let mut joints = std::collections::BTreeMap::new();
+    if let Some(jc) = f.get("joints") {
+        let NodeKind::Map(entries) = &jc.node.kind else {
+            return Err(jc.error("a mapping of joint number to threshold", jc.describe()));
+        };
+        for (key, value) in entries {
+            let kc = jc.with(key, jc.path().to_string());
+            let j = kc.count()?;
+            if j == 0 || j as usize > n {
+                return Err(kc.error(format!("a joint number from 1 to {n}"), kc.describe()));
+            }
+            let vc = jc.with(value, format!("{}.{j}", jc.path()));
+            joints.insert(j as usize, fraction(&vc)?);
+        }
+    }
+    Ok(Cull { default, joints })
+}

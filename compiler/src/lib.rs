@@ -1,0 +1,36 @@
+//! # symdyn-compiler
+//!
+//! Robot models in, dynamics out. This crate reads a serial-chain robot from a
+//! Denavit–Hartenberg YAML file (standard or modified) or from URDF, lowers it into one
+//! internal chain ([`Robot`]), and computes its dynamics.
+//!
+//! ```
+//! use symdyn_compiler::{NumericEngine, load_str};
+//!
+//! let robot = load_str(
+//!     "name: pendulum\nconvention: standard\nlinks:\n  - {joint: revolute, a: 1.0, mass: 2.0, com: [0, 0, 0]}\n",
+//!     "pendulum.yaml",
+//! )?;
+//! let engine = NumericEngine::new(&robot);
+//! // Gravity along -z, joint axis along z: a horizontal pendulum feels no gravity torque.
+//! let g = engine.gravity(&[0.3])?;
+//! assert!(g[0].abs() < 1e-12);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+#![deny(missing_docs)]
+
+mod angle;
+pub use angle::parse as parse_angle;
+mod error;
+mod frontend;
+mod model;
+mod numeric;
+mod yaml;
+
+pub use error::{ModelError, Span};
+pub use frontend::{ChainSelection, load, load_str, load_urdf_str};
+pub use model::{
+    Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Motor,
+    Pose, Robot,
+};
+pub use numeric::{Evaluation, NumericEngine, StateError};

@@ -1,0 +1,148 @@
+//! The one internal representation of a serial chain that every front end lowers into.
+//!
+//! A joint is "a constant transform, then a motion about (revolute) or along (prismatic) a
+//! unit axis". The body that moves with joint `i` is described in the frame reached after
+//! that motion. Standard DH, modified DH and URDF all become this; see `ARCHITECTURE.md`
+//! for how each lowers.
+
+mod drive;
+mod inertial;
+
+use nalgebra::{DMatrix, IsometryMatrix3, Rotation3, Translation3, Unit, Vector3};
+
+pub use drive::{Coupling, Cull, Directional, Friction, Limits, Motor};
+pub use inertial::Inertial;
+
+/// A rigid transform (rotation matrix + translation): `a_T_b` maps frame-`b` coordinates to `a`.
+pub type Pose = IsometryMatrix3<f64>;
+
+/// How a joint moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about the joint axis by `q + offset` radians.
+    Revolute,
+    /// Translation along the joint axis by `q + offset` metres.
+    Prismatic,
+}
+
+/// The notation a model was written in (kept for messages and generated docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Convention {
+    /// Standard Denavit–Hartenberg (Paul; Corke's Robotics Toolbox `RevoluteDH`).
+    Standard,
+    /// Modified Denavit–Hartenberg (Craig; Khalil), the Toolbox's `RevoluteMDH`.
+    Modified,
+    /// A chain extracted from a URDF file.
+    Urdf,
+}
+
+/// One joint of the chain and the rigid body it carries.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Joint {
+    /// The joint's (or link's) name.
+    pub name: String,
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// The constant transform from the previous body's frame (frame 0 for the first joint)
+    /// to the joint frame, in which `axis` is given.
+    pub origin: Pose,
+    /// Unit axis of the motion, in the joint frame.
+    pub axis: Unit<Vector3<f64>>,
+    /// Added to the joint coordinate before the motion (DH `theta` or `d` offsets).
+    pub offset: f64,
+    /// The moving body, in the frame after the joint motion.
+    pub body: Inertial,
+    /// The joint's motor, if the model has one (motor-referenced values).
+    pub motor: Option<Motor>,
+    /// Friction (motor-referenced), if given.
+    pub friction: Option<Friction>,
+    /// Joint limits (link-referenced).
+    pub limits: Limits,
+}
+
+impl Joint {
+    /// The transform from the previous body's frame to this body's frame at coordinate `q`.
+    pub fn transform(&self, q: f64) -> Pose {
+        let s = q + self.offset;
+        let motion = match self.kind {
+            JointKind::Revolute => Pose::from_parts(
+                Translation3::identity(),
+                Rotation3::from_axis_angle(&self.axis, s),
+            ),
+            JointKind::Prismatic => Pose::from_parts(
+                Translation3::from(self.axis.into_inner() * s),
+                Rotation3::identity(),
+            ),
+        };
+        self.origin * motion
+    }
+}
+
+/// A serial-chain robot: the model every analysis and emitter works from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Robot {
+    /// `[a-z][a-z0-9_]*`; becomes the generated crate's name.
+    pub name: String,
+    /// Free text, copied into generated docs.
+    pub description: Option<String>,
+    /// What the model was written in.
+    pub convention: Convention,
+    /// Gravitational acceleration in the world frame (m/s²).
+    pub gravity: Vector3<f64>,
+    /// World → frame 0.
+    pub base: Pose,
+    /// Last body's frame → tool frame.
+    pub tool: Pose,
+    /// The joints, base to tip.
+    pub joints: Vec<Joint>,
+    /// Wrist gear cross-coupling (book eq. 2.39), if any.
+    pub coupling: Option<Coupling>,
+    /// Significance thresholds for term culling, if given.
+    pub cull: Option<Cull>,
+}
+
+impl Robot {
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The gear matrix `G` (motor angles = `G` · link angles), n×n: the gear ratios on the
+    /// diagonal (zero for a joint without a motor) and the wrist coupling of eq. 2.39.
+    pub fn gear_matrix(&self) -> DMatrix<f64> {
+        let n = self.dof();
+        let ratio = |i: usize| self.joints[i].motor.as_ref().map_or(0.0, |m| m.gear);
+        let mut g = DMatrix::from_fn(n, n, |i, j| if i == j { ratio(i) } else { 0.0 });
+        if let Some(c) = &self.coupling
+            && n >= 6
+        {
+            g[(4, 3)] = c.g45 * ratio(4);
+            g[(5, 3)] = c.g46 * ratio(5);
+            g[(5, 4)] = c.g56 * ratio(5);
+        }
+        g
+    }
+
+    /// The armature inertia reflected to the links, `Gᵀ diag(Jm) G` (book eq. 2.41).
+    pub fn armature(&self) -> DMatrix<f64> {
+        let g = self.gear_matrix();
+        let jm = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+            self.dof(),
+            self.joints
+                .iter()
+                .map(|j| j.motor.as_ref().map_or(0.0, |m| m.jm)),
+        ));
+        g.transpose() * jm * g
+    }
+
+    /// The same robot without motors (rigid-body dynamics only), as the Robotics Toolbox
+    /// or Pinocchio would see a model with no armature data.
+    pub fn without_motors(&self) -> Robot {
+        let mut r = self.clone();
+        for j in &mut r.joints {
+            j.motor = None;
+        }
+        r.coupling = None;
+        r
+    }
+}

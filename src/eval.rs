@@ -1,0 +1,229 @@
+//! `symdyn eval`: every dynamic quantity at given states, as a table or JSON.
+
+use std::io::{BufWriter, Write};
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+use symdyn_compiler::{ChainSelection, Evaluation, NumericEngine, Robot};
+
+use crate::Error;
+use crate::format::{num, row};
+
+/// Arguments of `symdyn eval`.
+#[derive(Debug, clap::Args)]
+pub(crate) struct Args {
+    /// The robot: a DH YAML model or a URDF file.
+    model: PathBuf,
+    /// URDF only: the link the chain starts from (default: the root link).
+    #[arg(long)]
+    base: Option<String>,
+    /// URDF only: the link the chain ends at (default: the deepest leaf).
+    #[arg(long)]
+    tip: Option<String>,
+    /// Joint coordinates, comma-separated (rad or m; "90 deg" and "pi/2" forms allowed).
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        conflicts_with = "states",
+        required_unless_present = "states"
+    )]
+    q: Option<String>,
+    /// Joint rates, comma-separated (default zeros).
+    #[arg(long, allow_hyphen_values = true, requires = "q")]
+    qd: Option<String>,
+    /// Joint accelerations, comma-separated (default zeros).
+    #[arg(long, allow_hyphen_values = true, requires = "q")]
+    qdd: Option<String>,
+    /// A JSON file: an array of {"q": [...], "qd": [...], "qdd": [...]}.
+    #[arg(long)]
+    states: Option<PathBuf>,
+    /// Which engine computes the values.
+    #[arg(long, value_enum, default_value_t = Engine::Numeric)]
+    engine: Engine,
+    /// Print a JSON array, one object per state.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Engine {
+    /// The plain numeric recursive Newton–Euler reference.
+    Numeric,
+}
+
+/// One state as the states file writes it.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct State {
+    q: Vec<f64>,
+    #[serde(default)]
+    qd: Option<Vec<f64>>,
+    #[serde(default)]
+    qdd: Option<Vec<f64>>,
+}
+
+/// One state's results, as `--json` prints them.
+#[derive(Debug, Serialize)]
+struct Output {
+    torque: Vec<f64>,
+    gravity: Vec<f64>,
+    inertia: Vec<Vec<f64>>,
+    coriolis: Vec<f64>,
+    jacobian0: Vec<Vec<f64>>,
+    fkine: Vec<Vec<f64>>,
+}
+
+pub(crate) fn run(args: &Args) -> Result<(), Error> {
+    let selection = ChainSelection {
+        base: args.base.clone(),
+        tip: args.tip.clone(),
+    };
+    let robot = symdyn_compiler::load(&args.model, &selection)?;
+    let n = robot.dof();
+    let states = match (&args.q, &args.states) {
+        (Some(q), _) => vec![State {
+            q: csv("--q", q)?,
+            qd: args.qd.as_deref().map(|s| csv("--qd", s)).transpose()?,
+            qdd: args.qdd.as_deref().map(|s| csv("--qdd", s)).transpose()?,
+        }],
+        (None, Some(file)) => read_states(file)?,
+        (None, None) => return Err(Error::msg("give the state with --q or --states FILE")),
+    };
+    let engine = NumericEngine::new(&robot);
+    let single = args.q.is_some();
+    let mut results = Vec::with_capacity(states.len());
+    for (i, s) in states.iter().enumerate() {
+        let zeros = vec![0.0; n];
+        let qd = s.qd.as_deref().unwrap_or(&zeros);
+        let qdd = s.qdd.as_deref().unwrap_or(&zeros);
+        let e = engine.evaluate(&s.q, qd, qdd).map_err(|e| {
+            let which = if single {
+                "the state".to_string()
+            } else {
+                format!("state {i} (0-based)")
+            };
+            Error::msg(format!("{which}: {e} of `{}`", robot.name))
+        })?;
+        results.push(e);
+    }
+    let stdout = std::io::stdout();
+    let mut out = BufWriter::new(stdout.lock());
+    if args.json {
+        let json: Vec<Output> = results.iter().map(output).collect();
+        serde_json::to_writer(&mut out, &json).map_err(std::io::Error::from)?;
+        writeln!(out)?;
+    } else {
+        for (s, e) in states.iter().zip(&results) {
+            table(&mut out, &robot, s, e)?;
+        }
+    }
+    out.flush()?;
+    Ok(())
+}
+
+fn csv(flag: &str, text: &str) -> Result<Vec<f64>, Error> {
+    text.split(',')
+        .map(|item| {
+            let t = item.trim();
+            t.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .or_else(|| symdyn_compiler::parse_angle(t))
+                .ok_or_else(|| {
+                    Error::msg(format!(
+                        "{flag}: expected comma-separated finite numbers (or angles like \"90 deg\", \"pi/2\"), found {t:?}"
+                    ))
+                })
+        })
+        .collect()
+}
+
+fn read_states(file: &PathBuf) -> Result<Vec<State>, Error> {
+    let text = std::fs::read_to_string(file).map_err(|e| {
+        Error::msg(format!(
+            "{}: cannot read the states file: {e}",
+            file.display()
+        ))
+    })?;
+    serde_json::from_str(&text).map_err(|e| {
+        Error::msg(format!(
+            "{}:{}:{}: expected a JSON array of {{\"q\": [...], \"qd\": [...], \"qdd\": [...]}}: {e}",
+            file.display(),
+            e.line(),
+            e.column()
+        ))
+    })
+}
+
+fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
+    m.row_iter().map(|r| r.iter().copied().collect()).collect()
+}
+
+fn output(e: &Evaluation) -> Output {
+    Output {
+        torque: e.torque.iter().copied().collect(),
+        gravity: e.gravity.iter().copied().collect(),
+        inertia: rows(&e.inertia),
+        coriolis: e.coriolis.iter().copied().collect(),
+        jacobian0: rows(&e.jacobian0),
+        fkine: e
+            .fkine
+            .row_iter()
+            .map(|r| r.iter().copied().collect())
+            .collect(),
+    }
+}
+
+fn table(out: &mut impl Write, robot: &Robot, s: &State, e: &Evaluation) -> std::io::Result<()> {
+    const W: usize = 12;
+    let n = robot.dof();
+    let unit = |j: usize| match robot.joints[j].kind {
+        symdyn_compiler::JointKind::Revolute => "N·m",
+        symdyn_compiler::JointKind::Prismatic => "N",
+    };
+    let zeros = vec![0.0; n];
+    writeln!(out, "{} ({} joints, numeric RNE)", robot.name, n)?;
+    writeln!(
+        out,
+        "{:>4} {:<14} {}",
+        "j",
+        "joint",
+        row(
+            ["q", "qd", "qdd", "torque", "gravity", "coriolis", ""].map(String::from),
+            W
+        )
+    )?;
+    for j in 0..n {
+        let cells = [
+            s.q[j],
+            s.qd.as_deref().unwrap_or(&zeros)[j],
+            s.qdd.as_deref().unwrap_or(&zeros)[j],
+            e.torque[j],
+            e.gravity[j],
+            e.coriolis[j],
+        ];
+        let mut cells: Vec<String> = cells.iter().map(|&v| num(v)).collect();
+        cells.push(unit(j).to_string());
+        writeln!(
+            out,
+            "{:>4} {:<14} {}",
+            j + 1,
+            robot.joints[j].name,
+            row(cells, W)
+        )?;
+    }
+    writeln!(out, "\ninertia M(q):")?;
+    for r in e.inertia.row_iter() {
+        writeln!(out, "  {}", row(r.iter().map(|&v| num(v)), W))?;
+    }
+    writeln!(out, "\njacobian0 (rows vx vy vz wx wy wz):")?;
+    for r in e.jacobian0.row_iter() {
+        writeln!(out, "  {}", row(r.iter().map(|&v| num(v)), W))?;
+    }
+    writeln!(out, "\nfkine (world -> tool):")?;
+    for r in e.fkine.row_iter() {
+        writeln!(out, "  {}", row(r.iter().map(|&v| num(v)), W))?;
+    }
+    writeln!(out)?;
+    Ok(())
+}

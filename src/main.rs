@@ -1,0 +1,84 @@
+//! `symdyn`: robot model files in, dynamics out.
+
+mod eval;
+mod format;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Symbolic-to-code robot dynamics compiler.
+#[derive(Debug, Parser)]
+#[command(name = "symdyn", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Evaluate torque, gravity, inertia, Coriolis, Jacobian and forward kinematics.
+    Eval(eval::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Eval(args) => eval::run(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("error: {err}");
+            let mut source = err.source();
+            while let Some(cause) = source {
+                eprintln!("  caused by: {cause}");
+                source = cause.source();
+            }
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// A CLI failure: a message, and perhaps the error behind it.
+#[derive(Debug)]
+pub(crate) struct Error {
+    message: String,
+    source: Option<Box<dyn std::error::Error + Send + Sync>>,
+}
+
+impl Error {
+    pub(crate) fn msg(message: impl Into<String>) -> Error {
+        Error {
+            message: message.into(),
+            source: None,
+        }
+    }
+
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.source
+            .as_deref()
+            .map(|e| e as &(dyn std::error::Error + 'static))
+    }
+}
+
+impl std::fmt::Display for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl From<symdyn_compiler::ModelError> for Error {
+    fn from(e: symdyn_compiler::ModelError) -> Error {
+        Error::msg(e.to_string())
+    }
+}
+
+impl From<std::io::Error> for Error {
+    fn from(e: std::io::Error) -> Error {
+        Error {
+            message: "cannot write the output".into(),
+            source: Some(Box::new(e)),
+        }
+    }
+}
