@@ -102,7 +102,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
             } else {
                 format!("state {i} (0-based)")
             };
-            Error::msg(format!("{which}: {e} of `{}`", robot.name))
+            Error::msg(format!("{which}: {e} for `{}`", robot.name))
         })?;
         results.push(e);
     }

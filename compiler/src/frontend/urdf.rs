@@ -3,8 +3,9 @@
 //! Fixed joints are merged away: a body reached through fixed joints becomes part of the
 //! moving body before it (or of the ground, before the first moving joint), and its
 //! transform joins the next joint's origin (or the tool transform, after the last).
-//! Links hanging off the chain through fixed joints are merged the same way; subtrees
-//! hanging off through moving joints are not part of the chain and are left out.
+//! Everything else hanging off the chain (a gripper finger, the links past a chosen tip) is
+//! locked at its joints' zero position and merged into the chain body it hangs from, as
+//! Pinocchio's reduced models lock joints at the reference configuration: no mass is lost.
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
@@ -334,8 +335,8 @@ impl<'a> Tree<'a> {
         Ok(deepest[0])
     }
 
-    /// The inertial of `link` with everything attached to it by fixed joints off `path`,
-    /// in `link`'s frame.
+    /// The inertial of `link` with everything attached to it off `path` (moving joints locked
+    /// at zero), in `link`'s frame.
     fn subtree_inertial(
         &self,
         link: usize,
@@ -345,7 +346,7 @@ impl<'a> Tree<'a> {
         let mut total = self.link_inertial(link, file)?;
         for &j in &self.child_joints[link] {
             let uj = &self.robot.joints[j];
-            if path.contains(&j) || uj.joint_type != urdf_rs::JointType::Fixed {
+            if path.contains(&j) {
                 continue;
             }
             let origin = xyz_rpy(

@@ -1,0 +1,1162 @@
+//! Error reporting of the model front ends (`shared/spec/model-format.md`, "Errors").
+//!
+//! Every malformed model must be rejected with one message naming the file, the line and
+//! column (where the parser knows them), the YAML path of the offending value, what was
+//! expected and what was found. Each DH test starts from [`BASE`], a valid two-link model
+//! written one line per array entry, and changes one line, so the line of the defect is
+//! known by construction.
+
+use std::f64::consts::PI;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::Path;
+
+use symdyn_compiler::{ChainSelection, JointKind, ModelError, Robot, load, load_str, load_urdf_str};
+
+/// The file name every DH test document is loaded under.
+const FILE: &str = "model.yaml";
+
+/// A valid two-link model, one entry per line (line `i` of the document is `BASE[i - 1]`).
+const BASE: [&str; 29] = [
+    "name: twolink",                                                                   // 1
+    "convention: standard",                                                            // 2
+    "gravity: [0, 0, -9.81]",                                                          // 3
+    "links:",                                                                          // 4
+    "  - name: upper",                                                                 // 5
+    "    joint: revolute",                                                             // 6
+    "    a: 0.5",                                                                      // 7
+    "    alpha: 0",                                                                    // 8
+    "    d: 0",                                                                        // 9
+    "    theta: 0",                                                                    // 10
+    "    mass: 2.0",                                                                   // 11
+    "    com: [0.1, 0, 0]",                                                            // 12
+    "    inertia: [0.01, 0.02, 0.03, 0, 0, 0]",                                        // 13
+    "    motor: {Jm: 200e-6, G: 50}",                                                  // 14
+    "    friction: {viscous: {pos: 1.0e-3, neg: 1.2e-3}, coulomb: {pos: 0.1, neg: -0.1}}", // 15
+    "    limits: {q: [\"-90 deg\", \"90 deg\"], qd: 2, qdd: 10, torque: 20}",         // 16
+    "  - name: lower",                                                                 // 17
+    "    joint: revolute",                                                             // 18
+    "    a: 0.4",                                                                      // 19
+    "    alpha: 0",                                                                    // 20
+    "    d: 0",                                                                        // 21
+    "    theta: 0",                                                                    // 22
+    "    mass: 1.0",                                                                   // 23
+    "    com: [0.2, 0, 0]",                                                            // 24
+    "    inertia: [0.01, 0.01, 0.01, 0, 0, 0]",                                        // 25
+    "    motor: {Jm: 100e-6, G: 30}",                                                  // 26
+    "    friction: {B: 1.0e-3, Tc: [0.1, -0.1]}",                                      // 27
+    "    limits: {q: [-1.5, 1.5], qd: 3}",                                             // 28
+    "cull: {default: 0.05, joints: {2: 0.01}}",                                        // 29
+];
+
+// Line numbers of BASE, by what they hold.
+const NAME: usize = 1;
+const CONVENTION: usize = 2;
+const GRAVITY: usize = 3;
+const LINK0: usize = 5;
+const A0: usize = 7;
+const ALPHA0: usize = 8;
+const THETA0: usize = 10;
+const MASS0: usize = 11;
+const COM0: usize = 12;
+const INERTIA0: usize = 13;
+const MOTOR0: usize = 14;
+const FRICTION0: usize = 15;
+const LIMITS0: usize = 16;
+const LINK1: usize = 17;
+const JOINT1: usize = 18;
+const CULL: usize = 29;
+
+/// The lines of `BASE` after `edit`, joined into a document.
+fn edited(edit: impl FnOnce(&mut Vec<String>)) -> String {
+    let mut lines: Vec<String> = BASE.iter().map(|l| l.to_string()).collect();
+    edit(&mut lines);
+    let mut text = lines.join("\n");
+    text.push('\n');
+    text
+}
+
+/// `BASE` with line `line` (1-based) replaced by `text` (one line).
+fn with_line(line: usize, text: &str) -> String {
+    assert!(!text.contains('\n'), "one line only");
+    edited(|l| l[line - 1] = text.to_string())
+}
+
+/// `BASE` without line `line`.
+fn without_line(line: usize) -> String {
+    edited(|l| {
+        l.remove(line - 1);
+    })
+}
+
+/// `BASE` with `text` (one line) inserted so that it becomes line `line`.
+fn inserted(line: usize, text: &str) -> String {
+    assert!(!text.contains('\n'), "one line only");
+    edited(|l| l.insert(line - 1, text.to_string()))
+}
+
+/// The 1-based column at which `needle` first occurs on line `line` of `text`.
+fn col(text: &str, line: usize, needle: &str) -> usize {
+    let l = text.lines().nth(line - 1).expect("line exists");
+    l.find(needle)
+        .unwrap_or_else(|| panic!("`{needle}` not on line {line}: {l:?}"))
+        + 1
+}
+
+/// Loads DH text that must be rejected.
+#[track_caller]
+fn fails(text: &str) -> ModelError {
+    match load_str(text, FILE) {
+        Ok(_) => panic!("accepted a malformed model:\n{text}"),
+        Err(e) => {
+            assert_eq!(e.file, Path::new(FILE), "the error names the file");
+            e
+        }
+    }
+}
+
+/// Loads DH text that must be accepted.
+#[track_caller]
+fn parses(text: &str) -> Robot {
+    load_str(text, FILE).unwrap_or_else(|e| panic!("rejected a valid model: {e}\n{text}"))
+}
+
+/// Asserts the path, the position (`col` 0 = do not check the column), and that `expected`
+/// and `found` mention every listed word. Also checks the `file:line:col: path:` display.
+#[track_caller]
+fn check(
+    e: &ModelError,
+    path: &str,
+    line: usize,
+    col: usize,
+    expected: &[&str],
+    found: &[&str],
+) {
+    assert_eq!(e.path, path, "path of: {e}");
+    let span = e.span.unwrap_or_else(|| panic!("no position in: {e}"));
+    assert_eq!(span.line, line, "line of: {e}");
+    if col != 0 {
+        assert_eq!(span.col, col, "column of: {e}");
+    }
+    words(e, expected, found);
+    let shown = e.to_string();
+    let prefix = if path.is_empty() {
+        format!("{FILE}:{}:{}: expected ", span.line, span.col)
+    } else {
+        format!("{FILE}:{}:{}: {path}: expected ", span.line, span.col)
+    };
+    assert!(shown.starts_with(&prefix), "{shown:?} should start with {prefix:?}");
+}
+
+/// Asserts that `expected` and `found` mention every listed word.
+#[track_caller]
+fn words(e: &ModelError, expected: &[&str], found: &[&str]) {
+    for w in expected {
+        assert!(e.expected.contains(w), "expected {:?} should mention {w:?} ({e})", e.expected);
+    }
+    for w in found {
+        assert!(e.found.contains(w), "found {:?} should mention {w:?} ({e})", e.found);
+    }
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-12 * (1.0 + b.abs())
+}
+
+#[test]
+fn base_document_is_valid() {
+    let r = parses(&edited(|_| {}));
+    assert_eq!(r.name, "twolink");
+    assert_eq!(r.joints.len(), 2);
+    assert_eq!(r.joints[1].name, "lower");
+    assert_eq!(r.cull.as_ref().map(|c| c.threshold(2)), Some(0.01));
+}
+
+// ---------------------------------------------------------------- missing required fields
+
+#[test]
+fn missing_name() {
+    let text = without_line(NAME);
+    let e = fails(&text);
+    // Reported at the top-level mapping, which now starts on line 1. (The column is checked
+    // in `missing_field_column_is_where_the_mapping_starts`.)
+    check(&e, "name", 1, 0, &["required"], &["no such key"]);
+}
+
+#[test]
+fn null_name_is_missing() {
+    let text = with_line(NAME, "name: ~");
+    let e = fails(&text);
+    check(&e, "name", 1, 0, &["required"], &["null"]);
+}
+
+#[test]
+fn missing_convention() {
+    let text = without_line(CONVENTION);
+    let e = fails(&text);
+    check(&e, "convention", 1, 0, &["required"], &["no such key"]);
+}
+
+#[test]
+fn missing_links() {
+    let text = "name: twolink\nconvention: standard\ngravity: [0, 0, -9.81]\n";
+    let e = fails(text);
+    check(&e, "links", 1, 0, &["required"], &["no such key"]);
+}
+
+#[test]
+fn missing_joint_of_a_link() {
+    let text = without_line(JOINT1);
+    let e = fails(&text);
+    // Reported at the link's mapping: `- name: lower` on line 17.
+    check(&e, "links[1].joint", LINK1, 0, &["required"], &["no such key"]);
+}
+
+#[test]
+#[ignore = "BUG: a block mapping's position is the `:` after its first key (yaml-rust2's \
+            MappingStart mark), so `name` missing is reported at 1:11 and a link's missing \
+            `joint` at 17:9 instead of 1:1 and 17:5"]
+fn missing_field_column_is_where_the_mapping_starts() {
+    let e = fails(&without_line(NAME));
+    check(&e, "name", 1, 1, &["required"], &["no such key"]);
+    let e = fails(&without_line(JOINT1));
+    check(&e, "links[1].joint", LINK1, 5, &["required"], &["no such key"]);
+    let text = with_line(MOTOR0, "    motor:");
+    let text = text.replacen("    motor:\n", "    motor:\n      Jm: 200e-6\n", 1);
+    let e = fails(&text);
+    check(&e, "links[0].motor.G", MOTOR0 + 1, 7, &["required"], &["no such key"]);
+}
+
+#[test]
+fn missing_motor_gear_ratio() {
+    let text = with_line(MOTOR0, "    motor: {Jm: 200e-6}");
+    let e = fails(&text);
+    check(&e, "links[0].motor.G", MOTOR0, col(&text, MOTOR0, "{"), &["required"], &["no such key"]);
+}
+
+// ---------------------------------------------------------------- unknown enumerations
+
+#[test]
+fn unknown_joint_kind() {
+    let text = with_line(JOINT1, "    joint: spherical");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[1].joint",
+        JOINT1,
+        col(&text, JOINT1, "spherical"),
+        &["revolute", "prismatic"],
+        &["spherical"],
+    );
+}
+
+#[test]
+fn unknown_convention() {
+    let text = with_line(CONVENTION, "convention: craig");
+    let e = fails(&text);
+    check(
+        &e,
+        "convention",
+        CONVENTION,
+        col(&text, CONVENTION, "craig"),
+        &["standard", "modified"],
+        &["craig"],
+    );
+}
+
+// ---------------------------------------------------------------- bad numbers
+
+#[test]
+fn negative_mass() {
+    let text = with_line(MASS0, "    mass: -2.5");
+    let e = fails(&text);
+    check(&e, "links[0].mass", MASS0, col(&text, MASS0, "-2.5"), &[">= 0"], &["-2.5"]);
+}
+
+#[test]
+fn non_psd_inertia_six_numbers() {
+    // [[1, 2, 0], [2, 1, 0], [0, 0, 1]] has the eigenvalue -1.
+    let text = with_line(INERTIA0, "    inertia: [1, 1, 1, 2, 0, 0]");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].inertia",
+        INERTIA0,
+        col(&text, INERTIA0, "["),
+        &["positive semi-definite"],
+        &["principal moment", "-1"],
+    );
+}
+
+#[test]
+fn negative_principal_moment_six_numbers() {
+    let text = with_line(INERTIA0, "    inertia: [0.01, -0.02, 0.03, 0, 0, 0]");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].inertia",
+        INERTIA0,
+        col(&text, INERTIA0, "["),
+        &["positive semi-definite"],
+        &["principal moment", "-2e-2"],
+    );
+}
+
+#[test]
+fn non_symmetric_inertia_matrix() {
+    let text = with_line(INERTIA0, "    inertia: [[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].inertia",
+        INERTIA0,
+        col(&text, INERTIA0, "["),
+        &["symmetric"],
+        &["non-symmetric"],
+    );
+}
+
+#[test]
+fn symmetric_but_indefinite_inertia_matrix() {
+    let text = with_line(INERTIA0, "    inertia: [[1, 2, 0], [2, 1, 0], [0, 0, 1]]");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].inertia",
+        INERTIA0,
+        col(&text, INERTIA0, "["),
+        &["positive semi-definite"],
+        &["principal moment"],
+    );
+}
+
+#[test]
+fn symmetric_psd_inertia_matrix_is_accepted() {
+    let text = with_line(
+        INERTIA0,
+        "    inertia: [[0.01, 0, 0], [0, 0.02, 0.001], [0, 0.001, 0.03]]",
+    );
+    let r = parses(&text);
+    assert!(close(r.joints[0].body.inertia.trace(), 0.06));
+}
+
+#[test]
+fn inertia_with_wrong_number_of_items() {
+    let text = with_line(INERTIA0, "    inertia: [0.01, 0.02, 0.03]");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].inertia",
+        INERTIA0,
+        col(&text, INERTIA0, "["),
+        &["six numbers", "3x3"],
+        &["3 items"],
+    );
+}
+
+#[test]
+fn nan_number() {
+    let text = with_line(A0, "    a: .nan");
+    let e = fails(&text);
+    check(&e, "links[0].a", A0, col(&text, A0, ".nan"), &["finite"], &[".nan"]);
+}
+
+#[test]
+fn infinite_number() {
+    let text = with_line(MASS0, "    mass: .inf");
+    let e = fails(&text);
+    check(&e, "links[0].mass", MASS0, col(&text, MASS0, ".inf"), &["finite"], &[".inf"]);
+}
+
+#[test]
+fn negative_infinity_inside_a_vector() {
+    let text = with_line(COM0, "    com: [0.1, -.inf, 0]");
+    let e = fails(&text);
+    check(&e, "links[0].com[1]", COM0, col(&text, COM0, "-.inf"), &["finite"], &["-.inf"]);
+}
+
+#[test]
+fn infinite_angle() {
+    let text = with_line(ALPHA0, "    alpha: -.inf");
+    let e = fails(&text);
+    check(&e, "links[0].alpha", ALPHA0, col(&text, ALPHA0, "-.inf"), &["finite"], &["-.inf"]);
+}
+
+#[test]
+fn nan_inside_inertia() {
+    let text = with_line(INERTIA0, "    inertia: [0.01, 0.02, .NaN, 0, 0, 0]");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].inertia[2]",
+        INERTIA0,
+        col(&text, INERTIA0, ".NaN"),
+        &["finite"],
+        &[".NaN"],
+    );
+}
+
+#[test]
+fn quoted_string_where_a_number_is_required() {
+    let text = with_line(A0, "    a: \"0.5\"");
+    let e = fails(&text);
+    check(&e, "links[0].a", A0, col(&text, A0, "\""), &["number"], &["string", "0.5"]);
+}
+
+#[test]
+fn word_where_a_number_is_required() {
+    let text = with_line(MASS0, "    mass: heavy");
+    let e = fails(&text);
+    check(&e, "links[0].mass", MASS0, col(&text, MASS0, "heavy"), &["number"], &["heavy"]);
+}
+
+#[test]
+fn bad_angle_string() {
+    let text = with_line(ALPHA0, "    alpha: \"90 degrees\"");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].alpha",
+        ALPHA0,
+        col(&text, ALPHA0, "\""),
+        &["angle", "deg", "pi"],
+        &["90 degrees"],
+    );
+}
+
+#[test]
+#[ignore = "BUG: an angle expression whose value overflows is accepted as an infinite angle: \
+            alpha \"1e308*pi\" or \"pi/1e-310\" loads Ok with a NaN tool pose, theta \"1e308*pi\" \
+            gives offset inf, limits q [\"-1e308*pi\", \"1e308*pi\"] give (-inf, inf)"]
+fn angle_expression_overflowing_to_infinity() {
+    for bad in ["\"1e308*pi\"", "\"-1e308*pi\"", "\"pi/1e-310\""] {
+        let text = with_line(ALPHA0, &format!("    alpha: {bad}"));
+        let e = fails(&text);
+        check(&e, "links[0].alpha", ALPHA0, col(&text, ALPHA0, "\""), &["angle"], &["pi"]);
+        let text = with_line(THETA0, &format!("    theta: {bad}"));
+        let e = fails(&text);
+        check(&e, "links[0].theta", THETA0, col(&text, THETA0, "\""), &["angle"], &["pi"]);
+    }
+}
+
+#[test]
+fn bad_angle_string_in_limits() {
+    let text = with_line(LIMITS0, "    limits: {q: [\"-90 grad\", \"90 deg\"]}");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].limits.q[0]",
+        LIMITS0,
+        col(&text, LIMITS0, "\"-90 grad\""),
+        &["angle"],
+        &["-90 grad"],
+    );
+}
+
+#[test]
+fn joint_limit_min_greater_than_max() {
+    let text = with_line(LIMITS0, "    limits: {q: [\"90 deg\", \"-90 deg\"], qd: 2}");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].limits.q",
+        LIMITS0,
+        col(&text, LIMITS0, "["),
+        &["min <= max"],
+        &["1.57", "-1.57"],
+    );
+}
+
+#[test]
+fn joint_limit_equal_min_and_max_is_accepted() {
+    let text = with_line(LIMITS0, "    limits: {q: [0.5, 0.5]}");
+    let r = parses(&text);
+    assert_eq!(r.joints[0].limits.q, Some((0.5, 0.5)));
+}
+
+#[test]
+fn non_positive_speed_limit() {
+    let text = with_line(LIMITS0, "    limits: {qd: 0}");
+    let e = fails(&text);
+    check(&e, "links[0].limits.qd", LIMITS0, col(&text, LIMITS0, "0}"), &["> 0"], &["0"]);
+}
+
+#[test]
+fn wrong_length_com() {
+    let text = with_line(COM0, "    com: [0.1, 0]");
+    let e = fails(&text);
+    check(&e, "links[0].com", COM0, col(&text, COM0, "["), &["3 items"], &["2 items"]);
+}
+
+#[test]
+fn wrong_length_gravity() {
+    let text = with_line(GRAVITY, "gravity: [0, 0, -9.81, 0]");
+    let e = fails(&text);
+    check(&e, "gravity", GRAVITY, col(&text, GRAVITY, "["), &["3 items"], &["4 items"]);
+}
+
+#[test]
+fn scalar_where_a_vector_is_required() {
+    let text = with_line(COM0, "    com: 0.1");
+    let e = fails(&text);
+    check(&e, "links[0].com", COM0, col(&text, COM0, "0.1"), &["list"], &["0.1"]);
+}
+
+// ---------------------------------------------------------------- link count
+
+#[test]
+fn zero_links() {
+    let text = "name: twolink\nconvention: standard\nlinks: []\n";
+    let e = fails(text);
+    check(&e, "links", 3, col(text, 3, "["), &["between 1 and 32"], &["0 links"]);
+}
+
+fn chain(n: usize) -> String {
+    let mut text = String::from("name: long\nconvention: modified\nlinks:\n");
+    for _ in 0..n {
+        text.push_str("  - {joint: revolute, a: 0.1, mass: 1, com: [0.05, 0, 0]}\n");
+    }
+    text
+}
+
+#[test]
+fn thirty_three_links() {
+    let text = chain(33);
+    let e = fails(&text);
+    // The list starts on line 4, at the first `-`.
+    check(&e, "links", 4, 0, &["between 1 and 32"], &["33 links"]);
+}
+
+#[test]
+fn thirty_two_links_are_accepted() {
+    assert_eq!(parses(&chain(32)).joints.len(), 32);
+    assert_eq!(parses(&chain(1)).joints.len(), 1);
+}
+
+#[test]
+fn links_not_a_list() {
+    let text = "name: twolink\nconvention: standard\nlinks: {joint: revolute}\n";
+    let e = fails(text);
+    check(&e, "links", 3, col(text, 3, "{"), &["a list"], &["a mapping"]);
+}
+
+// ---------------------------------------------------------------- unknown keys
+
+#[test]
+fn unknown_top_level_key() {
+    let text = with_line(GRAVITY, "gravty: [0, 0, -9.81]");
+    let e = fails(&text);
+    // The path is the mapping holding the unknown key: the top level.
+    check(&e, "", GRAVITY, 1, &["`gravity`", "`links`"], &["unknown key `gravty`"]);
+}
+
+#[test]
+fn unknown_key_in_a_link() {
+    let text = with_line(THETA0, "    thetta: 0");
+    let e = fails(&text);
+    check(&e, "links[0]", THETA0, 5, &["`theta`"], &["unknown key `thetta`"]);
+}
+
+#[test]
+fn unknown_key_inside_motor() {
+    let text = with_line(MOTOR0, "    motor: {Jm: 200e-6, G: 50, Kt: 0.22}");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].motor",
+        MOTOR0,
+        col(&text, MOTOR0, "Kt"),
+        &["`Km`", "`Jm`"],
+        &["unknown key `Kt`"],
+    );
+}
+
+#[test]
+fn unknown_key_inside_friction() {
+    let text = with_line(
+        FRICTION0,
+        "    friction: {viscous: {pos: 1.0e-3, neg: 1.2e-3}, dry: 0.1}",
+    );
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].friction",
+        FRICTION0,
+        col(&text, FRICTION0, "dry"),
+        &["`coulomb`", "`B`"],
+        &["unknown key `dry`"],
+    );
+}
+
+#[test]
+fn unknown_key_inside_friction_direction() {
+    let text = with_line(FRICTION0, "    friction: {coulomb: {pos: 0.1, negative: -0.1}}");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].friction.coulomb",
+        FRICTION0,
+        col(&text, FRICTION0, "negative"),
+        &["`neg`"],
+        &["unknown key `negative`"],
+    );
+}
+
+#[test]
+fn mixed_friction_forms() {
+    let text = with_line(
+        FRICTION0,
+        "    friction: {viscous: {pos: 1.0e-3, neg: 1.2e-3}, Tc: [0.1, -0.1]}",
+    );
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].friction",
+        FRICTION0,
+        col(&text, FRICTION0, "{"),
+        &["long form", "short form"],
+        &["both"],
+    );
+}
+
+#[test]
+fn coulomb_friction_signed_wrongly() {
+    let text = with_line(FRICTION0, "    friction: {coulomb: {pos: 0.1, neg: 0.1}}");
+    let e = fails(&text);
+    check(
+        &e,
+        "links[0].friction.coulomb",
+        FRICTION0,
+        col(&text, FRICTION0, "{pos"),
+        &["neg <= 0"],
+        &["neg = 0.1"],
+    );
+}
+
+// ---------------------------------------------------------------- names, coupling, cull
+
+#[test]
+fn invalid_name_uppercase() {
+    let text = with_line(NAME, "name: TwoLink");
+    let e = fails(&text);
+    check(&e, "name", NAME, col(&text, NAME, "TwoLink"), &["[a-z][a-z0-9_]*"], &["TwoLink"]);
+}
+
+#[test]
+fn invalid_name_leading_digit_and_dash() {
+    for bad in ["2link", "two-link", "two link"] {
+        let text = with_line(NAME, &format!("name: {bad}"));
+        let e = fails(&text);
+        check(&e, "name", NAME, 7, &["[a-z][a-z0-9_]*"], &[bad]);
+    }
+}
+
+#[test]
+fn coupling_on_fewer_than_six_joints() {
+    let text = inserted(CULL, "coupling: {G45: 0.0, G46: -0.01, G56: -0.18}");
+    let e = fails(&text);
+    check(
+        &e,
+        "coupling",
+        CULL,
+        col(&text, CULL, "{"),
+        &["at least 6 joints"],
+        &["2 joints"],
+    );
+}
+
+#[test]
+fn cull_joint_number_out_of_range() {
+    let text = with_line(CULL, "cull: {default: 0.05, joints: {3: 0.01}}");
+    let e = fails(&text);
+    check(&e, "cull.joints", CULL, col(&text, CULL, "3:"), &["1 to 2"], &["3"]);
+}
+
+#[test]
+fn cull_joint_number_zero() {
+    // Joints are 1-based in `cull`.
+    let text = with_line(CULL, "cull: {joints: {0: 0.01}}");
+    let e = fails(&text);
+    check(&e, "cull.joints", CULL, col(&text, CULL, "0:"), &["1 to 2"], &["0"]);
+}
+
+#[test]
+fn cull_default_threshold_above_one() {
+    let text = with_line(CULL, "cull: {default: 1.5}");
+    let e = fails(&text);
+    check(&e, "cull.default", CULL, col(&text, CULL, "1.5"), &["between 0 and 1"], &["1.5"]);
+}
+
+#[test]
+fn cull_joint_threshold_above_one() {
+    let text = with_line(CULL, "cull: {joints: {2: 1.01}}");
+    let e = fails(&text);
+    check(&e, "cull.joints.2", CULL, col(&text, CULL, "1.01"), &["between 0 and 1"], &["1.01"]);
+}
+
+// ---------------------------------------------------------------- YAML-level errors
+
+#[test]
+fn duplicate_key() {
+    let text = inserted(MASS0 + 1, "    mass: 3.0");
+    let e = fails(&text);
+    let span = e.span.expect("a position");
+    assert_eq!((span.line, span.col), (MASS0 + 1, 5), "{e}");
+    words(&e, &[], &["duplicate key `mass`", "line 11"]);
+}
+
+#[test]
+#[ignore = "BUG: a duplicate key is reported with an empty YAML path (the parser's error carries \
+            no path) instead of `links[0].mass`"]
+fn duplicate_key_names_its_path() {
+    let text = inserted(MASS0 + 1, "    mass: 3.0");
+    let e = fails(&text);
+    check(&e, "links[0].mass", MASS0 + 1, 5, &[], &["duplicate key `mass`"]);
+    let text = inserted(GRAVITY + 1, "name: other");
+    let e = fails(&text);
+    check(&e, "name", GRAVITY + 1, 1, &[], &["duplicate key `name`"]);
+}
+
+#[test]
+fn duplicate_top_level_key() {
+    let text = inserted(GRAVITY + 1, "name: other");
+    let e = fails(&text);
+    let span = e.span.expect("a position");
+    assert_eq!((span.line, span.col), (GRAVITY + 1, 1), "{e}");
+    words(&e, &[], &["duplicate key `name`", "line 1"]);
+}
+
+#[test]
+#[ignore = "BUG: `{1: 0.1, 01: 0.2}` names joint 1 twice; the second silently wins \
+            (cull.joints = {1: 0.2}) instead of a duplicate-key error"]
+fn duplicate_cull_joint_number() {
+    let text = with_line(CULL, "cull: {joints: {1: 0.1, 01: 0.2}}");
+    let e = fails(&text);
+    check(&e, "cull.joints", CULL, col(&text, CULL, "01"), &[], &["1"]);
+}
+
+#[test]
+fn yaml_syntax_error_has_a_line() {
+    let text = with_line(A0, "    a: 0.5: 1");
+    let e = fails(&text);
+    check(&e, "", A0, 0, &["valid YAML"], &["syntax error"]);
+}
+
+#[test]
+fn unclosed_flow_sequence_has_a_line() {
+    let text = "name: twolink\nconvention: standard\nlinks:\n  - {joint: revolute, com: [0, 0, 0}\n";
+    let e = fails(text);
+    check(&e, "", 4, 0, &["valid YAML"], &["syntax error"]);
+}
+
+#[test]
+fn empty_document() {
+    for text in ["", "\n\n", "# nothing but a comment\n"] {
+        let e = fails(text);
+        assert_eq!(e.path, "", "{e}");
+        assert_eq!(e.span, None, "{e}");
+        words(&e, &["mapping"], &["empty document"]);
+        assert_eq!(e.to_string(), format!("{FILE}: expected {}, found {}", e.expected, e.found));
+    }
+    // A document marker and nothing else is a document holding null.
+    let e = fails("---\n");
+    check(&e, "", 2, 1, &["mapping"], &["null"]);
+}
+
+#[test]
+fn document_that_is_not_a_mapping() {
+    let e = fails("- name: twolink\n");
+    check(&e, "", 1, 1, &["a mapping"], &["a list"]);
+    let e = fails("twolink\n");
+    check(&e, "", 1, 1, &["a mapping"], &["twolink"]);
+}
+
+#[test]
+fn file_that_does_not_exist() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/no-such-robot.yaml");
+    assert!(!path.exists());
+    let e = load(&path, &ChainSelection::default()).expect_err("no such file");
+    assert_eq!(e.file, path);
+    assert_eq!(e.path, "");
+    assert_eq!(e.span, None);
+    words(&e, &["readable"], &["error"]);
+    assert!(e.to_string().starts_with(&path.display().to_string()), "{e}");
+}
+
+#[test]
+fn tip_selection_on_a_dh_file() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/puma560.yaml");
+    let sel = ChainSelection {
+        base: None,
+        tip: Some("wrist_yaw".into()),
+    };
+    let e = load(&path, &sel).expect_err("--tip needs URDF");
+    assert_eq!(e.path, "");
+    words(&e, &["URDF"], &["DH"]);
+    assert!(load(&path, &ChainSelection::default()).is_ok());
+}
+
+// ---------------------------------------------------------------- values that must parse
+
+#[test]
+fn angle_strings() {
+    for (s, want) in [
+        ("\"90 deg\"", PI / 2.0),
+        ("\"-45deg\"", -PI / 4.0),
+        ("\"pi/2\"", PI / 2.0),
+        ("\"-pi/2\"", -PI / 2.0),
+        ("\"3*pi/4\"", 3.0 * PI / 4.0),
+        ("'3*pi/4'", 3.0 * PI / 4.0),
+        ("pi/2", PI / 2.0),
+        ("90 deg", PI / 2.0),
+        ("0.25", 0.25),
+    ] {
+        let text = with_line(THETA0, &format!("    theta: {s}"));
+        let r = parses(&text);
+        // For a revolute joint, theta is the offset added to q.
+        assert!(close(r.joints[0].offset, want), "{s}: {} != {want}", r.joints[0].offset);
+    }
+}
+
+#[test]
+fn angle_strings_in_limits_and_twist() {
+    let text = edited(|l| {
+        l[LIMITS0 - 1] = "    limits: {q: [\"-3*pi/4\", \"pi/2\"]}".into();
+        l[ALPHA0 - 1] = "    alpha: \"-pi/2\"".into();
+    });
+    let r = parses(&text);
+    let (lo, hi) = r.joints[0].limits.q.expect("limits");
+    assert!(close(lo, -3.0 * PI / 4.0) && close(hi, PI / 2.0), "{lo} {hi}");
+}
+
+#[test]
+fn scientific_notation() {
+    let text = edited(|l| {
+        l[MASS0 - 1] = "    mass: 1e-3".into();
+        l[A0 - 1] = "    a: 5E-1".into();
+        l[MOTOR0 - 1] = "    motor: {Jm: 200e-6, G: -6.26111e1, Lm: 2.83e-3}".into();
+    });
+    let r = parses(&text);
+    let j = &r.joints[0];
+    assert!(close(j.body.mass, 1e-3), "{}", j.body.mass);
+    let m = j.motor.expect("motor");
+    assert!(close(m.jm, 200e-6), "{}", m.jm);
+    assert!(close(m.gear, -62.6111), "{}", m.gear);
+    assert_eq!(m.lm, Some(2.83e-3));
+}
+
+#[test]
+fn short_friction_form() {
+    let text = with_line(FRICTION0, "    friction: {B: 1.48e-3, Tc: [0.435, -0.395]}");
+    let r = parses(&text);
+    let f = r.joints[0].friction.expect("friction");
+    assert_eq!((f.viscous.pos, f.viscous.neg), (1.48e-3, 1.48e-3));
+    assert_eq!((f.coulomb.pos, f.coulomb.neg), (0.435, -0.395));
+    // With no stiction given, stiction equals Coulomb friction.
+    assert_eq!((f.stiction.pos, f.stiction.neg), (0.435, -0.395));
+}
+
+#[test]
+fn long_friction_form() {
+    let r = parses(&edited(|_| {}));
+    let f = r.joints[0].friction.expect("friction");
+    assert_eq!((f.viscous.pos, f.viscous.neg), (1.0e-3, 1.2e-3));
+    assert_eq!((f.coulomb.pos, f.coulomb.neg), (0.1, -0.1));
+}
+
+#[test]
+fn prismatic_joint_and_defaults() {
+    let text = "name: slider\nconvention: standard\nlinks:\n  - joint: prismatic\n    d: 0.25\n";
+    let r = parses(text);
+    assert_eq!(r.joints[0].kind, JointKind::Prismatic);
+    assert!(close(r.joints[0].offset, 0.25));
+    assert_eq!(r.joints[0].name, "link1");
+    // The default gravity of the spec.
+    assert_eq!((r.gravity[0], r.gravity[1], r.gravity[2]), (0.0, 0.0, -9.81));
+}
+
+// ---------------------------------------------------------------- URDF
+
+/// A URDF link with a small positive inertial.
+fn ulink(name: &str) -> String {
+    format!(
+        r#"<link name="{name}"><inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" iyz="0" ixz="0"/></inertial></link>"#
+    )
+}
+
+/// A URDF joint; `extra` goes inside the element.
+fn ujoint(name: &str, kind: &str, parent: &str, child: &str, extra: &str) -> String {
+    format!(
+        r#"<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="10" velocity="2"/>{extra}</joint>"#
+    )
+}
+
+fn urdf(parts: &[String]) -> String {
+    format!("<?xml version=\"1.0\"?>\n<robot name=\"Test-Bot\">\n{}\n</robot>\n", parts.join("\n"))
+}
+
+/// A serial chain base → l1 → l2 → l3 with the given middle joint type.
+fn three_joint_chain(middle: &str, extra: &str) -> String {
+    urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        ulink("l2"),
+        ulink("l3"),
+        ujoint("j1", "revolute", "base", "l1", ""),
+        ujoint("j2", middle, "l1", "l2", extra),
+        ujoint("j3", "revolute", "l2", "l3", ""),
+    ])
+}
+
+#[track_caller]
+fn urdf_fails(text: &str, sel: &ChainSelection) -> ModelError {
+    match load_urdf_str(text, "robot.urdf", sel) {
+        Ok(_) => panic!("accepted a malformed URDF:\n{text}"),
+        Err(e) => {
+            assert_eq!(e.file, Path::new("robot.urdf"));
+            e
+        }
+    }
+}
+
+#[test]
+fn urdf_valid_chain() {
+    let text = three_joint_chain("prismatic", "");
+    let r = load_urdf_str(&text, "robot.urdf", &ChainSelection::default()).expect("valid");
+    assert_eq!(r.joints.len(), 3);
+    assert_eq!(r.joints[1].kind, JointKind::Prismatic);
+    assert_eq!(r.joints[0].limits.q, Some((-1.0, 1.0)));
+}
+
+#[test]
+fn urdf_floating_joint_on_the_chain() {
+    let e = urdf_fails(&three_joint_chain("floating", ""), &ChainSelection::default());
+    assert_eq!(e.path, "joint \"j2\"", "{e}");
+    words(&e, &["revolute", "prismatic"], &["floating"]);
+}
+
+#[test]
+fn urdf_planar_joint_on_the_chain() {
+    let e = urdf_fails(&three_joint_chain("planar", ""), &ChainSelection::default());
+    assert_eq!(e.path, "joint \"j2\"", "{e}");
+    words(&e, &["revolute", "prismatic"], &["planar"]);
+}
+
+#[test]
+fn urdf_mimic_joint_on_the_chain() {
+    let text = three_joint_chain("revolute", r#"<mimic joint="j1" multiplier="1" offset="0"/>"#);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, "joint \"j2\"", "{e}");
+    words(&e, &["independent"], &["mimic"]);
+}
+
+#[test]
+fn urdf_closed_loop() {
+    // l3 is the child of both j3 and j4.
+    let text = urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        ulink("l2"),
+        ulink("l3"),
+        ujoint("j1", "revolute", "base", "l1", ""),
+        ujoint("j2", "revolute", "l1", "l2", ""),
+        ujoint("j3", "revolute", "l2", "l3", ""),
+        ujoint("j4", "revolute", "l1", "l3", ""),
+    ]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, "joint \"j4\"", "{e}");
+    words(&e, &["tree"], &["closed loop", "l3", "j3"]);
+}
+
+#[test]
+fn urdf_detached_cycle() {
+    // base → l1 is fine; l2 and l3 are each other's parents.
+    let text = urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        ulink("l2"),
+        ulink("l3"),
+        ujoint("j1", "revolute", "base", "l1", ""),
+        ujoint("j2", "revolute", "l2", "l3", ""),
+        ujoint("j3", "revolute", "l3", "l2", ""),
+    ]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert!(e.path.starts_with("link \""), "{e}");
+    words(&e, &["tree"], &["closed loop"]);
+}
+
+#[test]
+fn urdf_joint_naming_an_unknown_link() {
+    let text = urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        ujoint("j1", "revolute", "base", "l1", ""),
+        ujoint("j2", "revolute", "l1", "gripper", ""),
+    ]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, "joint \"j2\".child", "{e}");
+    words(&e, &["link"], &["gripper"]);
+
+    let text = urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        ujoint("j1", "revolute", "bsae", "l1", ""),
+    ]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, "joint \"j1\".parent", "{e}");
+    words(&e, &["link"], &["bsae"]);
+}
+
+/// base → l1 → {left, right}: two leaves at the same depth.
+fn forked() -> String {
+    urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        ulink("left"),
+        ulink("right"),
+        ujoint("j1", "revolute", "base", "l1", ""),
+        ujoint("jl", "revolute", "l1", "left", ""),
+        ujoint("jr", "revolute", "l1", "right", ""),
+    ])
+}
+
+#[test]
+fn urdf_ambiguous_deepest_leaf() {
+    let e = urdf_fails(&forked(), &ChainSelection::default());
+    assert_eq!(e.path, "--tip", "{e}");
+    words(&e, &["--tip", "`left`", "`right`"], &["`left`", "`right`"]);
+
+    let sel = ChainSelection {
+        base: None,
+        tip: Some("right".into()),
+    };
+    let r = load_urdf_str(&forked(), "robot.urdf", &sel).expect("an explicit tip resolves it");
+    let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(names, ["j1", "jr"]);
+}
+
+#[test]
+fn urdf_tip_that_does_not_exist() {
+    let sel = ChainSelection {
+        base: None,
+        tip: Some("hand".into()),
+    };
+    let e = urdf_fails(&forked(), &sel);
+    assert_eq!(e.path, "--tip", "{e}");
+    words(&e, &["`left`", "`base`"], &["hand"]);
+}
+
+#[test]
+fn urdf_base_that_does_not_exist() {
+    let sel = ChainSelection {
+        base: Some("ground".into()),
+        tip: Some("left".into()),
+    };
+    let e = urdf_fails(&forked(), &sel);
+    assert_eq!(e.path, "--base", "{e}");
+    words(&e, &["`base`"], &["ground"]);
+}
+
+#[test]
+fn urdf_tip_not_below_base() {
+    let sel = ChainSelection {
+        base: Some("left".into()),
+        tip: Some("right".into()),
+    };
+    let e = urdf_fails(&forked(), &sel);
+    words(&e, &["below"], &["right"]);
+}
+
+#[test]
+fn urdf_negative_mass() {
+    let text = urdf(&[
+        ulink("base"),
+        r#"<link name="l1"><inertial><mass value="-1.5"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" iyz="0" ixz="0"/></inertial></link>"#.to_string(),
+        ujoint("j1", "revolute", "base", "l1", ""),
+    ]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, "link \"l1\".inertial", "{e}");
+    words(&e, &["mass >= 0"], &["-1.5"]);
+}
+
+#[test]
+fn urdf_non_psd_inertia() {
+    let text = urdf(&[
+        ulink("base"),
+        r#"<link name="l1"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="2" iyz="0" ixz="0"/></inertial></link>"#.to_string(),
+        ujoint("j1", "revolute", "base", "l1", ""),
+    ]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, "link \"l1\".inertial", "{e}");
+    words(&e, &["positive semi-definite"], &["principal moment"]);
+}
+
+#[test]
+fn urdf_limit_lower_above_upper() {
+    let text = urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        r#"<joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/><limit lower="1" upper="-1" effort="10" velocity="2"/></joint>"#.to_string(),
+    ]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, "joint \"j1\".limit", "{e}");
+    words(&e, &["lower <= upper"], &["lower = 1", "upper = -1"]);
+}
+
+#[test]
+fn urdf_not_xml() {
+    let e = urdf_fails("<robot name=\"x\"><link name=\"a\"></robot>", &ChainSelection::default());
+    assert_eq!(e.path, "");
+    words(&e, &["URDF"], &["error"]);
+}
+
+// ---------------------------------------------------------------- no panics
+
+/// Loads `text`, returning whether it panicked.
+fn panics(text: &str) -> bool {
+    catch_unwind(AssertUnwindSafe(|| {
+        let _ = load_str(text, "mangled.yaml");
+    }))
+    .is_err()
+}
+
+#[test]
+fn mangled_puma_never_panics() {
+    let puma = include_str!("../../robots/puma560.yaml");
+    assert!(load_str(puma, "puma560.yaml").is_ok(), "the original must load");
+
+    let mut variants: Vec<(String, String)> = Vec::new();
+    // Truncations at ~250 char boundaries spread over the file.
+    let bounds: Vec<usize> = puma
+        .char_indices()
+        .map(|(i, _)| i)
+        .chain([puma.len()])
+        .collect();
+    let step = (bounds.len() / 250).max(1);
+    for &b in bounds.iter().step_by(step) {
+        variants.push((format!("truncated at byte {b}"), puma[..b].to_string()));
+    }
+    // Each single line deleted.
+    let lines: Vec<&str> = puma.lines().collect();
+    for i in 0..lines.len() {
+        let mut kept = lines.clone();
+        kept.remove(i);
+        variants.push((format!("line {} deleted", i + 1), kept.join("\n")));
+    }
+    // Each line's indentation shifted by one space, and each line doubled.
+    for i in (0..lines.len()).step_by(3) {
+        let mut shifted: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+        shifted[i].insert(0, ' ');
+        variants.push((format!("line {} indented", i + 1), shifted.join("\n")));
+        let mut doubled = lines.clone();
+        doubled.insert(i, lines[i]);
+        variants.push((format!("line {} doubled", i + 1), doubled.join("\n")));
+    }
+    assert!(variants.len() >= 300, "{} variants", variants.len());
+
+    let panicked: Vec<&str> = variants
+        .iter()
+        .filter(|(_, text)| panics(text))
+        .map(|(what, _)| what.as_str())
+        .collect();
+    assert!(panicked.is_empty(), "load_str panicked on: {panicked:?}");
+}

@@ -1,0 +1,487 @@
+//! An independent Lagrangian (energy) formulation of the chain dynamics, written here from
+//! the robot data alone (joint transforms, inertial data, armature), checked against the
+//! numeric recursive Newton–Euler engine (`shared/spec/dynamics.md`, "How to know it is
+//! right": "an independent Lagrangian (energy) formulation gives the same M and G").
+//!
+//! For every robot file in `robots/` (every `*.yaml` and `*.urdf`, found at test time):
+//! - `M(q) = Σ m_i J_viᵀ J_vi + J_ωiᵀ R_i I_i R_iᵀ J_ωi + armature`, with the COM Jacobians
+//!   built here by geometric cross products;
+//! - `G(q) = ∂V/∂q` with `V(q) = −Σ m_i gᵀ p_ci(q)`, analytically from the COM Jacobians and
+//!   by finite differences of `V`;
+//! - `C(q, qd) qd = Ṁ qd − ½ ∂(qdᵀ M qd)/∂q`, by finite differences of the `M` built here;
+//! - the kinetic energy `½ qdᵀ M qd` against `Σ ½ m v_c² + ½ ωᵀ I ω + ½ qdᵀ armature qd`
+//!   with the body velocities taken straight from time derivatives of the body poses.
+//!
+//! Each robot is checked as loaded and again with a random base, tool and gravity vector.
+//! All finite differences are the fourth-order five-point central stencil.
+
+use std::f64::consts::PI;
+use std::ops::{Add, Mul, Sub};
+use std::path::{Path, PathBuf};
+
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Point3, Rotation3, Translation3, Unit, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use symdyn_compiler::{ChainSelection, JointKind, NumericEngine, Pose, Robot, load};
+
+/// Random states per robot as loaded.
+const STATES: usize = 200;
+/// Further random states per robot with a random base, tool and gravity.
+const MOVED_STATES: usize = 50;
+/// Step of the five-point finite differences (rad, m or s).
+const H: f64 = 1e-3;
+/// Absolute floor for comparisons of quantities that may vanish.
+const FLOOR: f64 = 1e-12;
+
+// ---------------------------------------------------------------------------------------
+// Robots and random states.
+
+fn robot_files() -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("cannot list {}: {e}", dir.display()))
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| {
+            p.extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| e.eq_ignore_ascii_case("yaml") || e.eq_ignore_ascii_case("urdf"))
+        })
+        .collect();
+    files.sort();
+    assert!(!files.is_empty(), "no robot files in {}", dir.display());
+    files
+}
+
+/// Every robot file, loaded: (file name, robot).
+fn robots() -> Vec<(String, Robot)> {
+    robot_files()
+        .into_iter()
+        .map(|path| {
+            let name = path
+                .file_name()
+                .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+            let robot = load(&path, &ChainSelection::default())
+                .unwrap_or_else(|e| panic!("{name} does not load: {e}"));
+            assert!(robot.dof() > 0, "{name} has no joints");
+            (name, robot)
+        })
+        .collect()
+}
+
+/// Joint coordinates uniform in the joint range (or ±π rad, ±0.5 m without one).
+fn random_q(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    robot
+        .joints
+        .iter()
+        .map(|j| {
+            let default = match j.kind {
+                JointKind::Revolute => (-PI, PI),
+                JointKind::Prismatic => (-0.5, 0.5),
+            };
+            let (lo, hi) = match j.limits.q {
+                Some((lo, hi)) if lo.is_finite() && hi.is_finite() && hi > lo => (lo, hi),
+                _ => default,
+            };
+            lo + (hi - lo) * rng.random::<f64>()
+        })
+        .collect()
+}
+
+/// A standard normal deviate (Box–Muller), clamped to ±2.
+fn normalish(rng: &mut ChaCha8Rng) -> f64 {
+    let u1 = 1.0 - rng.random::<f64>();
+    let u2 = rng.random::<f64>();
+    ((-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()).clamp(-2.0, 2.0)
+}
+
+fn random_rates(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    (0..robot.dof()).map(|_| normalish(rng)).collect()
+}
+
+fn random_pose(rng: &mut ChaCha8Rng) -> Pose {
+    let axis = Unit::new_normalize(Vector3::new(
+        rng.random_range(-1.0..1.0),
+        rng.random_range(-1.0..1.0),
+        rng.random_range(0.1..1.0),
+    ));
+    let angle = rng.random_range(-PI..PI);
+    let t = Vector3::from_fn(|_, _| rng.random_range(-0.5..0.5));
+    Pose::from_parts(
+        Translation3::from(t),
+        Rotation3::from_axis_angle(&axis, angle),
+    )
+}
+
+/// The same robot on a random base, with a random tool and a random gravity vector.
+fn moved(robot: &Robot, rng: &mut ChaCha8Rng) -> Robot {
+    let mut r = robot.clone();
+    r.base = random_pose(rng) * robot.base;
+    r.tool = robot.tool * random_pose(rng);
+    let g = Vector3::from_fn(|_, _| normalish(rng));
+    r.gravity = g * (9.81 / g.norm().max(1e-3));
+    r
+}
+
+/// The robot as loaded (`STATES` states) and moved (`MOVED_STATES` states), with a seed each.
+fn cases(seed: u64) -> Vec<(String, Robot, usize, ChaCha8Rng)> {
+    let mut out = Vec::new();
+    for (k, (name, robot)) in robots().into_iter().enumerate() {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_add(1000 * k as u64));
+        let m = moved(&robot, &mut rng);
+        out.push((name.clone(), robot, STATES, rng.clone()));
+        out.push((format!("{name} (moved base/tool/gravity)"), m, MOVED_STATES, rng));
+    }
+    out
+}
+
+// ---------------------------------------------------------------------------------------
+// The Lagrangian formulation, from the joint transforms only.
+
+/// One body at one configuration, in world coordinates.
+#[derive(Debug, Clone)]
+struct Body {
+    mass: f64,
+    /// World pose of the body frame.
+    pose: Pose,
+    /// COM in the world frame.
+    com: Vector3<f64>,
+    /// Inertia about the COM in world axes, `R I Rᵀ`.
+    inertia: Matrix3<f64>,
+    /// COM linear velocity Jacobian, 3×n.
+    jv: Matrix3xX<f64>,
+    /// Angular velocity Jacobian, 3×n.
+    jw: Matrix3xX<f64>,
+}
+
+/// Each body's world pose, COM and COM Jacobians.
+fn bodies(robot: &Robot, q: &[f64]) -> Vec<Body> {
+    let n = robot.dof();
+    assert_eq!(q.len(), n);
+    // (kind, axis direction in world, a point on the axis in world).
+    let mut axes: Vec<(JointKind, Vector3<f64>, Vector3<f64>)> = Vec::with_capacity(n);
+    let mut out = Vec::with_capacity(n);
+    let mut prev = robot.base;
+    for (joint, &qi) in robot.joints.iter().zip(q) {
+        // The joint frame (before the motion), in which the axis is given; a revolute
+        // motion turns about the axis through this frame's origin.
+        let joint_frame = prev * joint.origin;
+        axes.push((
+            joint.kind,
+            joint_frame.rotation * joint.axis.into_inner(),
+            joint_frame.translation.vector,
+        ));
+        let pose = prev * joint.transform(qi);
+        let r = *pose.rotation.matrix();
+        let com = pose.transform_point(&Point3::from(joint.body.com)).coords;
+        let mut jv = Matrix3xX::zeros(n);
+        let mut jw = Matrix3xX::zeros(n);
+        for (j, (kind, z, o)) in axes.iter().enumerate() {
+            match kind {
+                JointKind::Revolute => {
+                    jv.set_column(j, &z.cross(&(com - o)));
+                    jw.set_column(j, z);
+                }
+                JointKind::Prismatic => jv.set_column(j, z),
+            }
+        }
+        out.push(Body {
+            mass: joint.body.mass,
+            pose,
+            com,
+            inertia: r * joint.body.inertia * r.transpose(),
+            jv,
+            jw,
+        });
+        prev = pose;
+    }
+    out
+}
+
+/// `M(q) = Σ m Jvᵀ Jv + Jωᵀ (R I Rᵀ) Jω + armature`.
+fn mass_matrix(robot: &Robot, q: &[f64]) -> DMatrix<f64> {
+    let mut m = robot.armature();
+    for b in bodies(robot, q) {
+        let jvt = b.jv.transpose();
+        let jwt = b.jw.transpose();
+        m += (&jvt * &b.jv) * b.mass + jwt * b.inertia * &b.jw;
+    }
+    m
+}
+
+/// `V(q) = −Σ m gᵀ p_c`.
+fn potential(robot: &Robot, q: &[f64]) -> f64 {
+    bodies(robot, q)
+        .iter()
+        .map(|b| -b.mass * robot.gravity.dot(&b.com))
+        .sum()
+}
+
+/// `G(q) = ∂V/∂q = −Σ m Jvᵀ g`, and a scale for it: `Σ m |g| ‖Jv‖`.
+fn gravity_analytic(robot: &Robot, q: &[f64]) -> (DVector<f64>, f64) {
+    let mut g = DVector::zeros(robot.dof());
+    let mut scale = 0.0;
+    for b in bodies(robot, q) {
+        g -= b.jv.transpose() * robot.gravity * b.mass;
+        scale += b.mass * robot.gravity.norm() * b.jv.norm();
+    }
+    (g, scale)
+}
+
+/// Five-point central difference from the samples at −2h, −h, +h, +2h.
+fn stencil<T>(samples: [T; 4], h: f64) -> T
+where
+    T: Add<Output = T> + Sub<Output = T> + Mul<f64, Output = T>,
+{
+    let [m2, m1, p1, p2] = samples;
+    ((m2 - p2) + (p1 - m1) * 8.0) * (1.0 / (12.0 * h))
+}
+
+/// `d/ds f(s)` at `s = 0`.
+fn derivative<T>(f: impl Fn(f64) -> T, h: f64) -> T
+where
+    T: Add<Output = T> + Sub<Output = T> + Mul<f64, Output = T>,
+{
+    stencil([f(-2.0 * h), f(-h), f(h), f(2.0 * h)], h)
+}
+
+fn shifted(q: &[f64], k: usize, s: f64) -> Vec<f64> {
+    let mut v = q.to_vec();
+    v[k] += s;
+    v
+}
+
+fn along(q: &[f64], dir: &[f64], t: f64) -> Vec<f64> {
+    q.iter().zip(dir).map(|(a, b)| a + b * t).collect()
+}
+
+/// `G(q)` by central differences of the potential.
+fn gravity_fd(robot: &Robot, q: &[f64]) -> DVector<f64> {
+    DVector::from_iterator(
+        robot.dof(),
+        (0..robot.dof()).map(|k| derivative(|s| potential(robot, &shifted(q, k, s)), H)),
+    )
+}
+
+/// `C(q, qd) qd = Ṁ qd − ½ ∂(qdᵀ M qd)/∂q`, with `∂M/∂q_k` by central differences, and a
+/// scale for it: `max_k ‖∂M/∂q_k‖ ‖qd‖²`.
+fn coriolis_lagrange(robot: &Robot, q: &[f64], qd: &[f64]) -> (DVector<f64>, f64) {
+    let n = robot.dof();
+    let dm: Vec<DMatrix<f64>> = (0..n)
+        .map(|k| derivative(|s| mass_matrix(robot, &shifted(q, k, s)), H))
+        .collect();
+    let v = DVector::from_column_slice(qd);
+    let mdot = dm
+        .iter()
+        .zip(qd)
+        .fold(DMatrix::zeros(n, n), |acc, (d, &w)| acc + d * w);
+    let half_grad = DVector::from_iterator(n, dm.iter().map(|d| 0.5 * v.dot(&(d * &v))));
+    let scale = dm.iter().map(DMatrix::norm).fold(0.0, f64::max) * v.norm_squared();
+    (mdot * &v - half_grad, scale)
+}
+
+/// `Σ ½ m v_c² + ½ ωᵀ I ω + ½ qdᵀ armature qd`, with `v_c` and `ω` from time derivatives
+/// of the body poses along `q + t qd` (`ω` from the skew part of `Ṙ Rᵀ`).
+fn kinetic_direct(robot: &Robot, q: &[f64], qd: &[f64]) -> f64 {
+    let at = |t: f64| bodies(robot, &along(q, qd, t));
+    let samples = [at(-2.0 * H), at(-H), at(H), at(2.0 * H)];
+    let now = bodies(robot, q);
+    let mut t = 0.0;
+    for (i, b) in now.iter().enumerate() {
+        let v = stencil(std::array::from_fn(|k| samples[k][i].com), H);
+        let rdot = stencil(
+            std::array::from_fn(|k| *samples[k][i].pose.rotation.matrix()),
+            H,
+        );
+        let omega_hat = rdot * b.pose.rotation.matrix().transpose();
+        let w = Vector3::new(
+            omega_hat[(2, 1)] - omega_hat[(1, 2)],
+            omega_hat[(0, 2)] - omega_hat[(2, 0)],
+            omega_hat[(1, 0)] - omega_hat[(0, 1)],
+        ) * 0.5;
+        t += 0.5 * b.mass * v.norm_squared() + 0.5 * w.dot(&(b.inertia * w));
+    }
+    let v = DVector::from_column_slice(qd);
+    t + 0.5 * v.dot(&(robot.armature() * &v))
+}
+
+// ---------------------------------------------------------------------------------------
+// Bookkeeping of the worst relative error seen.
+
+#[derive(Debug, Default)]
+struct Worst {
+    ratio: f64,
+}
+
+impl Worst {
+    /// Asserts `err ≤ tol·scale + FLOOR` (`context` describes the state on failure) and
+    /// keeps the largest `err / scale` seen.
+    fn check(&mut self, what: &str, err: f64, scale: f64, tol: f64, context: impl Fn() -> String) {
+        let ratio = if scale > 0.0 { err / scale } else { err };
+        assert!(
+            err <= tol * scale + FLOOR,
+            "{what}: error {err:e} exceeds {tol:e} × scale {scale:e} (ratio {ratio:e}) at {}",
+            context()
+        );
+        self.ratio = self.ratio.max(ratio);
+    }
+}
+
+fn state_text(q: &[f64], qd: &[f64]) -> String {
+    format!("q = {q:?}, qd = {qd:?}")
+}
+
+// ---------------------------------------------------------------------------------------
+// The tests.
+
+#[test]
+fn joint_transform_is_origin_then_motion_about_the_axis() {
+    // The Lagrangian below is built on this reading of `Joint::transform`.
+    for (name, robot, states, mut rng) in cases(1) {
+        for _ in 0..states {
+            let q = random_q(&robot, &mut rng);
+            for (joint, &qi) in robot.joints.iter().zip(&q) {
+                let s = qi + joint.offset;
+                let motion = match joint.kind {
+                    JointKind::Revolute => Pose::from_parts(
+                        Translation3::identity(),
+                        Rotation3::new(joint.axis.into_inner() * s),
+                    ),
+                    JointKind::Prismatic => Pose::from_parts(
+                        Translation3::from(joint.axis.into_inner() * s),
+                        Rotation3::identity(),
+                    ),
+                };
+                let want = (joint.origin * motion).to_homogeneous();
+                let got = joint.transform(qi).to_homogeneous();
+                assert!(
+                    (got - want).norm() <= 1e-12 * want.norm(),
+                    "{name}, joint {}: transform({qi}) = {got} but origin·motion = {want}",
+                    joint.name
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn forward_kinematics_matches_the_chain_composed_here() {
+    for (name, robot, states, mut rng) in cases(2) {
+        let engine = NumericEngine::new(&robot);
+        let mut worst = Worst::default();
+        for _ in 0..states {
+            let q = random_q(&robot, &mut rng);
+            let last = bodies(&robot, &q).last().map_or(robot.base, |b| b.pose);
+            let want = (last * robot.tool).to_homogeneous();
+            let got = engine.fkine(&q).expect("fkine");
+            worst.check("fkine", (got - want).norm(), want.norm(), 1e-12, || {
+                format!("q = {q:?}")
+            });
+        }
+        println!("{name}: fkine worst relative error {:.2e}", worst.ratio);
+    }
+}
+
+#[test]
+fn inertia_matrix_matches_the_lagrangian() {
+    for (name, robot, states, mut rng) in cases(3) {
+        let engine = NumericEngine::new(&robot);
+        let mut worst = Worst::default();
+        for _ in 0..states {
+            let q = random_q(&robot, &mut rng);
+            let want = mass_matrix(&robot, &q);
+            let got = engine.inertia(&q).expect("inertia");
+            worst.check("M(q)", (&got - &want).norm(), want.norm(), 1e-10, || {
+                format!("q = {q:?}\nengine {got}Lagrangian {want}")
+            });
+        }
+        println!("{name}: M worst ‖ΔM‖/‖M‖ = {:.2e}", worst.ratio);
+    }
+}
+
+#[test]
+fn gravity_matches_the_gradient_of_the_potential() {
+    for (name, robot, states, mut rng) in cases(4) {
+        let engine = NumericEngine::new(&robot);
+        let mut analytic_vs_engine = Worst::default();
+        let mut analytic_vs_fd = Worst::default();
+        for _ in 0..states {
+            let q = random_q(&robot, &mut rng);
+            let (want, scale) = gravity_analytic(&robot, &q);
+            let got = engine.gravity(&q).expect("gravity");
+            analytic_vs_engine.check("G(q)", (&got - &want).norm(), scale, 1e-10, || {
+                format!("q = {q:?}\nengine {got}Lagrangian {want}")
+            });
+            let fd = gravity_fd(&robot, &q);
+            analytic_vs_fd.check("∂V/∂q", (&fd - &want).norm(), scale, 1e-8, || {
+                format!("q = {q:?}\nfinite differences {fd}analytic {want}")
+            });
+        }
+        println!(
+            "{name}: G worst ‖ΔG‖/scale engine vs analytic {:.2e}, analytic vs FD of V {:.2e}",
+            analytic_vs_engine.ratio, analytic_vs_fd.ratio
+        );
+    }
+}
+
+#[test]
+fn coriolis_matches_the_lagrangian() {
+    for (name, robot, states, mut rng) in cases(5) {
+        let engine = NumericEngine::new(&robot);
+        let mut worst = Worst::default();
+        let mut worst_plain = 0.0_f64;
+        for _ in 0..states {
+            let q = random_q(&robot, &mut rng);
+            let qd = random_rates(&robot, &mut rng);
+            let (want, scale) = coriolis_lagrange(&robot, &q, &qd);
+            let got = engine.coriolis(&q, &qd).expect("coriolis");
+            let err = (&got - &want).norm();
+            worst.check("C(q, qd) qd", err, scale, 1e-8, || {
+                format!("{}\nengine {got}Lagrangian {want}", state_text(&q, &qd))
+            });
+            if got.norm() > 1e-3 * scale {
+                worst_plain = worst_plain.max(err / got.norm());
+            }
+        }
+        println!(
+            "{name}: C qd worst ‖ΔC‖/(max‖∂M/∂q_k‖·‖qd‖²) = {:.2e}, ‖ΔC‖/‖C‖ = {:.2e}",
+            worst.ratio, worst_plain
+        );
+    }
+}
+
+#[test]
+fn kinetic_energy_matches_the_body_velocities() {
+    for (name, robot, states, mut rng) in cases(6) {
+        let engine = NumericEngine::new(&robot);
+        let mut mine = Worst::default();
+        let mut theirs = Worst::default();
+        for _ in 0..states {
+            let q = random_q(&robot, &mut rng);
+            let qd = random_rates(&robot, &mut rng);
+            let v = DVector::from_column_slice(&qd);
+            let direct = kinetic_direct(&robot, &q, &qd);
+            let lagrangian = 0.5 * v.dot(&(mass_matrix(&robot, &q) * &v));
+            let engine_ke = 0.5 * v.dot(&(engine.inertia(&q).expect("inertia") * &v));
+            let at = || state_text(&q, &qd);
+            mine.check(
+                "½ qdᵀ M_lagrangian qd",
+                (lagrangian - direct).abs(),
+                direct,
+                1e-9,
+                at,
+            );
+            theirs.check(
+                "½ qdᵀ M_engine qd",
+                (engine_ke - direct).abs(),
+                direct,
+                1e-9,
+                at,
+            );
+        }
+        println!(
+            "{name}: kinetic energy worst relative error, Lagrangian M {:.2e}, engine M {:.2e}",
+            mine.ratio, theirs.ratio
+        );
+    }
+}

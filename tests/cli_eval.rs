@@ -1,0 +1,145 @@
+//! `symdyn eval` from the outside: the JSON contract, the states file, the errors.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn symdyn(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_symdyn")).args(args).current_dir(root()).output().unwrap()
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = symdyn(args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+#[test]
+fn json_has_every_key_with_the_right_shape() {
+    let v = json(&["eval", "robots/puma560.yaml", "--q", "0,45deg,-180deg,0,pi/4,0", "--json"]);
+    let states = v.as_array().unwrap();
+    assert_eq!(states.len(), 1);
+    let s = &states[0];
+    for (key, rows, cols) in
+        [("torque", 6, 0), ("gravity", 6, 0), ("coriolis", 6, 0), ("inertia", 6, 6), ("jacobian0", 6, 6), ("fkine", 4, 4)]
+    {
+        let a = s[key].as_array().unwrap_or_else(|| panic!("{key} missing"));
+        assert_eq!(a.len(), rows, "{key}");
+        if cols > 0 {
+            assert!(a.iter().all(|r| r.as_array().unwrap().len() == cols), "{key}");
+        }
+    }
+    // The spec's reference: gravity at qn.
+    let g = floats(&s["gravity"]);
+    for (got, want) in g.iter().zip([0.0, 31.6399, 6.0351, 0.0, 0.028253, 0.0]) {
+        assert!((got - want).abs() < 6e-5, "{got} vs {want}");
+    }
+    // fkine's last row is [0 0 0 1].
+    assert_eq!(floats(&s["fkine"][3]), [0.0, 0.0, 0.0, 1.0]);
+}
+
+#[test]
+fn a_states_file_gives_one_object_per_state_and_zeros_by_default() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("states.json");
+    let q = [0.1, -0.4, 0.7, 0.2, -0.3, 1.1];
+    let (zeros, halves) = (vec![0.0; 6], vec![0.5; 6]);
+    let states = serde_json::json!([
+        {"q": q},
+        {"q": q, "qd": zeros, "qdd": zeros},
+        {"q": q, "qd": [1.0, -1.0, 0.5, 0.2, 0.0, 0.3], "qdd": halves},
+    ]);
+    std::fs::write(&file, states.to_string()).unwrap();
+    let v = json(&["eval", "robots/puma560.yaml", "--states", file.to_str().unwrap(), "--json"]);
+    let out = v.as_array().unwrap();
+    assert_eq!(out.len(), 3);
+    assert_eq!(out[0], out[1], "missing qd/qdd mean zeros");
+    assert_eq!(out[0]["torque"], out[0]["gravity"]);
+    // torque = M qdd + C qd + G, recomputed from the reported pieces.
+    let m: Vec<Vec<f64>> = out[2]["inertia"].as_array().unwrap().iter().map(floats).collect();
+    let (c, g, tau) = (floats(&out[2]["coriolis"]), floats(&out[2]["gravity"]), floats(&out[2]["torque"]));
+    for i in 0..6 {
+        let want = m[i].iter().map(|mij| mij * 0.5).sum::<f64>() + c[i] + g[i];
+        assert!((tau[i] - want).abs() < 1e-10 * (1.0 + want.abs()));
+    }
+}
+
+#[test]
+fn the_command_line_state_matches_the_states_file() {
+    let a = json(&["eval", "robots/stanford.yaml", "--q", "0.1,0.2,0.5,0.4,0.5,0.6", "--qd", "1,2,0.3,4,5,6", "--qdd", "-1,0,1,0,1,0", "--json"]);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("s.json");
+    std::fs::write(&file, r#"[{"q": [0.1,0.2,0.5,0.4,0.5,0.6], "qd": [1,2,0.3,4,5,6], "qdd": [-1,0,1,0,1,0]}]"#).unwrap();
+    let b = json(&["eval", "robots/stanford.yaml", "--states", file.to_str().unwrap(), "--json"]);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn ten_thousand_states_evaluate() {
+    // The contract says under a second in a release build; tests check correctness only.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("many.json");
+    let states: Vec<serde_json::Value> = (0..10_000)
+        .map(|k| {
+            let x = k as f64 * 1e-4;
+            serde_json::json!({"q": [x, -x, 2.0 * x, 0.1, 0.2, 0.3], "qd": vec![x; 6]})
+        })
+        .collect();
+    std::fs::write(&file, serde_json::Value::from(states).to_string()).unwrap();
+    let v = json(&["eval", "robots/puma560.yaml", "--states", file.to_str().unwrap(), "--json"]);
+    assert_eq!(v.as_array().unwrap().len(), 10_000);
+}
+
+#[test]
+fn urdf_chains_take_base_and_tip() {
+    let v = json(&["eval", "robots/arm7.urdf", "--base", "link3", "--tip", "link6", "--q", "0.1,0.2,0.3", "--json"]);
+    assert_eq!(v[0]["torque"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn the_table_is_readable() {
+    let out = symdyn(&["eval", "robots/puma560.yaml", "--q", "0,45deg,-180deg,0,45deg,0"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("shoulder") && text.contains("31.6399"), "{text}");
+    assert!(text.contains("inertia M(q)") && text.contains("jacobian0") && text.contains("fkine"));
+}
+
+fn fails_with(args: &[&str], needles: &[&str]) {
+    let out = symdyn(args);
+    assert!(!out.status.success(), "should fail: {args:?}");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(!err.contains("panicked") && !err.contains("RUST_BACKTRACE"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "{n:?} not in {err:?}");
+    }
+}
+
+#[test]
+fn a_state_of_the_wrong_length_names_the_state_and_the_length() {
+    fails_with(&["eval", "robots/puma560.yaml", "--q", "0,0,0"], &["q has 3 values, expected 6"]);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("bad.json");
+    std::fs::write(&file, r#"[{"q": [0,0,0,0,0,0]}, {"q": [0,0,0,0,0,0], "qd": [1, 2]}]"#).unwrap();
+    fails_with(&["eval", "robots/puma560.yaml", "--states", file.to_str().unwrap()], &["state 1", "qd has 2 values, expected 6"]);
+}
+
+#[test]
+fn bad_inputs_are_clear_errors() {
+    fails_with(&["eval", "robots/nope.yaml", "--q", "0"], &["robots/nope.yaml", "readable"]);
+    fails_with(&["eval", "robots/puma560.yaml", "--q", "0,x,0,0,0,0"], &["--q", "\"x\""]);
+    fails_with(&["eval", "robots/puma560.yaml", "--q", "0,0,0,0,0,0", "--tip", "link3"], &["URDF"]);
+    fails_with(&["eval", "robots/arm7.urdf", "--q", "0", "--tip", "nope"], &["--tip", "\"nope\""]);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("broken.json");
+    std::fs::write(&file, "[{\"q\": [0,0,0,0,0,0]},\n {\"q\": oops}]").unwrap();
+    fails_with(&["eval", "robots/puma560.yaml", "--states", file.to_str().unwrap()], &["broken.json:2:"]);
+    fails_with(&["eval", "robots/puma560.yaml"], &["--q"]);
+}
