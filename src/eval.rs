@@ -74,10 +74,7 @@ struct Output {
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
-    let selection = ChainSelection {
-        base: args.base.clone(),
-        tip: args.tip.clone(),
-    };
+    let selection = ChainSelection { base: args.base.clone(), tip: args.tip.clone() };
     let robot = symdyn_compiler::load(&args.model, &selection)?;
     let n = robot.dof();
     let states = match (&args.q, &args.states) {
@@ -97,11 +94,8 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         let qd = s.qd.as_deref().unwrap_or(&zeros);
         let qdd = s.qdd.as_deref().unwrap_or(&zeros);
         let e = engine.evaluate(&s.q, qd, qdd).map_err(|e| {
-            let which = if single {
-                "the state".to_string()
-            } else {
-                format!("state {i} (0-based)")
-            };
+            let which =
+                if single { "the state".to_string() } else { format!("state {i} (0-based)") };
             Error::msg(format!("{which}: {e} for `{}`", robot.name))
         })?;
         results.push(e);
@@ -139,12 +133,8 @@ fn csv(flag: &str, text: &str) -> Result<Vec<f64>, Error> {
 }
 
 fn read_states(file: &PathBuf) -> Result<Vec<State>, Error> {
-    let text = std::fs::read_to_string(file).map_err(|e| {
-        Error::msg(format!(
-            "{}: cannot read the states file: {e}",
-            file.display()
-        ))
-    })?;
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| Error::msg(format!("{}: cannot read the states file: {e}", file.display())))?;
     serde_json::from_str(&text).map_err(|e| {
         Error::msg(format!(
             "{}:{}:{}: expected a JSON array of {{\"q\": [...], \"qd\": [...], \"qdd\": [...]}}: {e}",
@@ -166,11 +156,7 @@ fn output(e: &Evaluation) -> Output {
         inertia: rows(&e.inertia),
         coriolis: e.coriolis.iter().copied().collect(),
         jacobian0: rows(&e.jacobian0),
-        fkine: e
-            .fkine
-            .row_iter()
-            .map(|r| r.iter().copied().collect())
-            .collect(),
+        fkine: e.fkine.row_iter().map(|r| r.iter().copied().collect()).collect(),
     }
 }
 
@@ -188,10 +174,7 @@ fn table(out: &mut impl Write, robot: &Robot, s: &State, e: &Evaluation) -> std:
         "{:>4} {:<14} {}",
         "j",
         "joint",
-        row(
-            ["q", "qd", "qdd", "torque", "gravity", "coriolis", ""].map(String::from),
-            W
-        )
+        row(["q", "qd", "qdd", "torque", "gravity", "coriolis", ""].map(String::from), W)
     )?;
     for j in 0..n {
         let cells = [
@@ -204,13 +187,7 @@ fn table(out: &mut impl Write, robot: &Robot, s: &State, e: &Evaluation) -> std:
         ];
         let mut cells: Vec<String> = cells.iter().map(|&v| num(v)).collect();
         cells.push(unit(j).to_string());
-        writeln!(
-            out,
-            "{:>4} {:<14} {}",
-            j + 1,
-            robot.joints[j].name,
-            row(cells, W)
-        )?;
+        writeln!(out, "{:>4} {:<14} {}", j + 1, robot.joints[j].name, row(cells, W))?;
     }
     writeln!(out, "\ninertia M(q):")?;
     for r in e.inertia.row_iter() {

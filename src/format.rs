@@ -9,11 +9,7 @@ pub(crate) fn num(x: f64) -> String {
     if (1e-4..1e6).contains(&a) {
         let digits = (5 - a.log10().floor() as i32).clamp(0, 10) as usize;
         let s = format!("{x:.digits$}");
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
-        }
+        if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
     } else {
         format!("{x:.5e}")
     }
@@ -21,11 +17,7 @@ pub(crate) fn num(x: f64) -> String {
 
 /// A row of right-aligned cells.
 pub(crate) fn row(cells: impl IntoIterator<Item = String>, width: usize) -> String {
-    cells
-        .into_iter()
-        .map(|c| format!("{c:>width$}"))
-        .collect::<Vec<_>>()
-        .join(" ")
+    cells.into_iter().map(|c| format!("{c:>width$}")).collect::<Vec<_>>().join(" ")
 }
 
 #[cfg(test)]

@@ -49,16 +49,11 @@ pub(crate) struct Error {
 
 impl Error {
     pub(crate) fn msg(message: impl Into<String>) -> Error {
-        Error {
-            message: message.into(),
-            source: None,
-        }
+        Error { message: message.into(), source: None }
     }
 
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        self.source
-            .as_deref()
-            .map(|e| e as &(dyn std::error::Error + 'static))
+        self.source.as_deref().map(|e| e as &(dyn std::error::Error + 'static))
     }
 }
 
@@ -76,9 +71,6 @@ impl From<symdyn_compiler::ModelError> for Error {
 
 impl From<std::io::Error> for Error {
     fn from(e: std::io::Error) -> Error {
-        Error {
-            message: "cannot write the output".into(),
-            source: Some(Box::new(e)),
-        }
+        Error { message: "cannot write the output".into(), source: Some(Box::new(e)) }
     }
 }

@@ -27,9 +27,14 @@ fn json_has_every_key_with_the_right_shape() {
     let states = v.as_array().unwrap();
     assert_eq!(states.len(), 1);
     let s = &states[0];
-    for (key, rows, cols) in
-        [("torque", 6, 0), ("gravity", 6, 0), ("coriolis", 6, 0), ("inertia", 6, 6), ("jacobian0", 6, 6), ("fkine", 4, 4)]
-    {
+    for (key, rows, cols) in [
+        ("torque", 6, 0),
+        ("gravity", 6, 0),
+        ("coriolis", 6, 0),
+        ("inertia", 6, 6),
+        ("jacobian0", 6, 6),
+        ("fkine", 4, 4),
+    ] {
         let a = s[key].as_array().unwrap_or_else(|| panic!("{key} missing"));
         assert_eq!(a.len(), rows, "{key}");
         if cols > 0 {
@@ -64,7 +69,8 @@ fn a_states_file_gives_one_object_per_state_and_zeros_by_default() {
     assert_eq!(out[0]["torque"], out[0]["gravity"]);
     // torque = M qdd + C qd + G, recomputed from the reported pieces.
     let m: Vec<Vec<f64>> = out[2]["inertia"].as_array().unwrap().iter().map(floats).collect();
-    let (c, g, tau) = (floats(&out[2]["coriolis"]), floats(&out[2]["gravity"]), floats(&out[2]["torque"]));
+    let (c, g, tau) =
+        (floats(&out[2]["coriolis"]), floats(&out[2]["gravity"]), floats(&out[2]["torque"]));
     for i in 0..6 {
         let want = m[i].iter().map(|mij| mij * 0.5).sum::<f64>() + c[i] + g[i];
         assert!((tau[i] - want).abs() < 1e-10 * (1.0 + want.abs()));
@@ -73,10 +79,24 @@ fn a_states_file_gives_one_object_per_state_and_zeros_by_default() {
 
 #[test]
 fn the_command_line_state_matches_the_states_file() {
-    let a = json(&["eval", "robots/stanford.yaml", "--q", "0.1,0.2,0.5,0.4,0.5,0.6", "--qd", "1,2,0.3,4,5,6", "--qdd", "-1,0,1,0,1,0", "--json"]);
+    let a = json(&[
+        "eval",
+        "robots/stanford.yaml",
+        "--q",
+        "0.1,0.2,0.5,0.4,0.5,0.6",
+        "--qd",
+        "1,2,0.3,4,5,6",
+        "--qdd",
+        "-1,0,1,0,1,0",
+        "--json",
+    ]);
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("s.json");
-    std::fs::write(&file, r#"[{"q": [0.1,0.2,0.5,0.4,0.5,0.6], "qd": [1,2,0.3,4,5,6], "qdd": [-1,0,1,0,1,0]}]"#).unwrap();
+    std::fs::write(
+        &file,
+        r#"[{"q": [0.1,0.2,0.5,0.4,0.5,0.6], "qd": [1,2,0.3,4,5,6], "qdd": [-1,0,1,0,1,0]}]"#,
+    )
+    .unwrap();
     let b = json(&["eval", "robots/stanford.yaml", "--states", file.to_str().unwrap(), "--json"]);
     assert_eq!(a, b);
 }
@@ -99,7 +119,17 @@ fn ten_thousand_states_evaluate() {
 
 #[test]
 fn urdf_chains_take_base_and_tip() {
-    let v = json(&["eval", "robots/arm7.urdf", "--base", "link3", "--tip", "link6", "--q", "0.1,0.2,0.3", "--json"]);
+    let v = json(&[
+        "eval",
+        "robots/arm7.urdf",
+        "--base",
+        "link3",
+        "--tip",
+        "link6",
+        "--q",
+        "0.1,0.2,0.3",
+        "--json",
+    ]);
     assert_eq!(v[0]["torque"].as_array().unwrap().len(), 3);
 }
 
@@ -128,7 +158,10 @@ fn a_state_of_the_wrong_length_names_the_state_and_the_length() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("bad.json");
     std::fs::write(&file, r#"[{"q": [0,0,0,0,0,0]}, {"q": [0,0,0,0,0,0], "qd": [1, 2]}]"#).unwrap();
-    fails_with(&["eval", "robots/puma560.yaml", "--states", file.to_str().unwrap()], &["state 1", "qd has 2 values, expected 6"]);
+    fails_with(
+        &["eval", "robots/puma560.yaml", "--states", file.to_str().unwrap()],
+        &["state 1", "qd has 2 values, expected 6"],
+    );
 }
 
 #[test]
@@ -140,6 +173,9 @@ fn bad_inputs_are_clear_errors() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("broken.json");
     std::fs::write(&file, "[{\"q\": [0,0,0,0,0,0]},\n {\"q\": oops}]").unwrap();
-    fails_with(&["eval", "robots/puma560.yaml", "--states", file.to_str().unwrap()], &["broken.json:2:"]);
+    fails_with(
+        &["eval", "robots/puma560.yaml", "--states", file.to_str().unwrap()],
+        &["broken.json:2:"],
+    );
     fails_with(&["eval", "robots/puma560.yaml"], &["--q"]);
 }

@@ -9,7 +9,7 @@ pub fn parse(text: &str) -> Option<f64> {
     let t = text.trim();
     if let Some(deg) = t.strip_suffix("deg") {
         let v: f64 = number(deg.trim_end())?;
-        return Some(v.to_radians());
+        return Some(v.to_radians()).filter(|v| v.is_finite());
     }
     pi_expression(t)
 }
@@ -27,15 +27,11 @@ fn pi_expression(t: &str) -> Option<f64> {
     } else {
         number(before.strip_suffix('*').unwrap_or(before).trim_end())?
     };
-    let m = if after.is_empty() {
-        1.0
-    } else {
-        number(after.strip_prefix('/')?.trim_start())?
-    };
+    let m = if after.is_empty() { 1.0 } else { number(after.strip_prefix('/')?.trim_start())? };
     if m == 0.0 {
         return None;
     }
-    Some(sign * k * PI / m)
+    Some(sign * k * PI / m).filter(|v| v.is_finite())
 }
 
 fn number(s: &str) -> Option<f64> {
@@ -71,6 +67,8 @@ mod tests {
             ("x*pi", None),
             ("nan deg", None),
             ("inf deg", None),
+            ("1e308*pi", None),
+            ("pi/1e-310", None),
         ];
         for (text, want) in cases {
             let got = parse(text);

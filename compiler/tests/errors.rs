@@ -10,49 +10,50 @@ use std::f64::consts::PI;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 
-use symdyn_compiler::{ChainSelection, JointKind, ModelError, Robot, load, load_str, load_urdf_str};
+use symdyn_compiler::{
+    ChainSelection, JointKind, ModelError, Robot, load, load_str, load_urdf_str,
+};
 
 /// The file name every DH test document is loaded under.
 const FILE: &str = "model.yaml";
 
 /// A valid two-link model, one entry per line (line `i` of the document is `BASE[i - 1]`).
 const BASE: [&str; 29] = [
-    "name: twolink",                                                                   // 1
-    "convention: standard",                                                            // 2
-    "gravity: [0, 0, -9.81]",                                                          // 3
-    "links:",                                                                          // 4
-    "  - name: upper",                                                                 // 5
-    "    joint: revolute",                                                             // 6
-    "    a: 0.5",                                                                      // 7
-    "    alpha: 0",                                                                    // 8
-    "    d: 0",                                                                        // 9
-    "    theta: 0",                                                                    // 10
-    "    mass: 2.0",                                                                   // 11
-    "    com: [0.1, 0, 0]",                                                            // 12
-    "    inertia: [0.01, 0.02, 0.03, 0, 0, 0]",                                        // 13
-    "    motor: {Jm: 200e-6, G: 50}",                                                  // 14
+    "name: twolink",                            // 1
+    "convention: standard",                     // 2
+    "gravity: [0, 0, -9.81]",                   // 3
+    "links:",                                   // 4
+    "  - name: upper",                          // 5
+    "    joint: revolute",                      // 6
+    "    a: 0.5",                               // 7
+    "    alpha: 0",                             // 8
+    "    d: 0",                                 // 9
+    "    theta: 0",                             // 10
+    "    mass: 2.0",                            // 11
+    "    com: [0.1, 0, 0]",                     // 12
+    "    inertia: [0.01, 0.02, 0.03, 0, 0, 0]", // 13
+    "    motor: {Jm: 200e-6, G: 50}",           // 14
     "    friction: {viscous: {pos: 1.0e-3, neg: 1.2e-3}, coulomb: {pos: 0.1, neg: -0.1}}", // 15
-    "    limits: {q: [\"-90 deg\", \"90 deg\"], qd: 2, qdd: 10, torque: 20}",         // 16
-    "  - name: lower",                                                                 // 17
-    "    joint: revolute",                                                             // 18
-    "    a: 0.4",                                                                      // 19
-    "    alpha: 0",                                                                    // 20
-    "    d: 0",                                                                        // 21
-    "    theta: 0",                                                                    // 22
-    "    mass: 1.0",                                                                   // 23
-    "    com: [0.2, 0, 0]",                                                            // 24
-    "    inertia: [0.01, 0.01, 0.01, 0, 0, 0]",                                        // 25
-    "    motor: {Jm: 100e-6, G: 30}",                                                  // 26
-    "    friction: {B: 1.0e-3, Tc: [0.1, -0.1]}",                                      // 27
-    "    limits: {q: [-1.5, 1.5], qd: 3}",                                             // 28
-    "cull: {default: 0.05, joints: {2: 0.01}}",                                        // 29
+    "    limits: {q: [\"-90 deg\", \"90 deg\"], qd: 2, qdd: 10, torque: 20}", // 16
+    "  - name: lower",                          // 17
+    "    joint: revolute",                      // 18
+    "    a: 0.4",                               // 19
+    "    alpha: 0",                             // 20
+    "    d: 0",                                 // 21
+    "    theta: 0",                             // 22
+    "    mass: 1.0",                            // 23
+    "    com: [0.2, 0, 0]",                     // 24
+    "    inertia: [0.01, 0.01, 0.01, 0, 0, 0]", // 25
+    "    motor: {Jm: 100e-6, G: 30}",           // 26
+    "    friction: {B: 1.0e-3, Tc: [0.1, -0.1]}", // 27
+    "    limits: {q: [-1.5, 1.5], qd: 3}",      // 28
+    "cull: {default: 0.05, joints: {2: 0.01}}", // 29
 ];
 
 // Line numbers of BASE, by what they hold.
 const NAME: usize = 1;
 const CONVENTION: usize = 2;
 const GRAVITY: usize = 3;
-const LINK0: usize = 5;
 const A0: usize = 7;
 const ALPHA0: usize = 8;
 const THETA0: usize = 10;
@@ -97,9 +98,7 @@ fn inserted(line: usize, text: &str) -> String {
 /// The 1-based column at which `needle` first occurs on line `line` of `text`.
 fn col(text: &str, line: usize, needle: &str) -> usize {
     let l = text.lines().nth(line - 1).expect("line exists");
-    l.find(needle)
-        .unwrap_or_else(|| panic!("`{needle}` not on line {line}: {l:?}"))
-        + 1
+    l.find(needle).unwrap_or_else(|| panic!("`{needle}` not on line {line}: {l:?}")) + 1
 }
 
 /// Loads DH text that must be rejected.
@@ -123,14 +122,7 @@ fn parses(text: &str) -> Robot {
 /// Asserts the path, the position (`col` 0 = do not check the column), and that `expected`
 /// and `found` mention every listed word. Also checks the `file:line:col: path:` display.
 #[track_caller]
-fn check(
-    e: &ModelError,
-    path: &str,
-    line: usize,
-    col: usize,
-    expected: &[&str],
-    found: &[&str],
-) {
+fn check(e: &ModelError, path: &str, line: usize, col: usize, expected: &[&str], found: &[&str]) {
     assert_eq!(e.path, path, "path of: {e}");
     let span = e.span.unwrap_or_else(|| panic!("no position in: {e}"));
     assert_eq!(span.line, line, "line of: {e}");
@@ -212,9 +204,6 @@ fn missing_joint_of_a_link() {
 }
 
 #[test]
-#[ignore = "BUG: a block mapping's position is the `:` after its first key (yaml-rust2's \
-            MappingStart mark), so `name` missing is reported at 1:11 and a link's missing \
-            `joint` at 17:9 instead of 1:1 and 17:5"]
 fn missing_field_column_is_where_the_mapping_starts() {
     let e = fails(&without_line(NAME));
     check(&e, "name", 1, 1, &["required"], &["no such key"]);
@@ -331,10 +320,8 @@ fn symmetric_but_indefinite_inertia_matrix() {
 
 #[test]
 fn symmetric_psd_inertia_matrix_is_accepted() {
-    let text = with_line(
-        INERTIA0,
-        "    inertia: [[0.01, 0, 0], [0, 0.02, 0.001], [0, 0.001, 0.03]]",
-    );
+    let text =
+        with_line(INERTIA0, "    inertia: [[0.01, 0, 0], [0, 0.02, 0.001], [0, 0.001, 0.03]]");
     let r = parses(&text);
     assert!(close(r.joints[0].body.inertia.trace(), 0.06));
 }
@@ -424,9 +411,6 @@ fn bad_angle_string() {
 }
 
 #[test]
-#[ignore = "BUG: an angle expression whose value overflows is accepted as an infinite angle: \
-            alpha \"1e308*pi\" or \"pi/1e-310\" loads Ok with a NaN tool pose, theta \"1e308*pi\" \
-            gives offset inf, limits q [\"-1e308*pi\", \"1e308*pi\"] give (-inf, inf)"]
 fn angle_expression_overflowing_to_infinity() {
     for bad in ["\"1e308*pi\"", "\"-1e308*pi\"", "\"pi/1e-310\""] {
         let text = with_line(ALPHA0, &format!("    alpha: {bad}"));
@@ -572,10 +556,8 @@ fn unknown_key_inside_motor() {
 
 #[test]
 fn unknown_key_inside_friction() {
-    let text = with_line(
-        FRICTION0,
-        "    friction: {viscous: {pos: 1.0e-3, neg: 1.2e-3}, dry: 0.1}",
-    );
+    let text =
+        with_line(FRICTION0, "    friction: {viscous: {pos: 1.0e-3, neg: 1.2e-3}, dry: 0.1}");
     let e = fails(&text);
     check(
         &e,
@@ -654,14 +636,7 @@ fn invalid_name_leading_digit_and_dash() {
 fn coupling_on_fewer_than_six_joints() {
     let text = inserted(CULL, "coupling: {G45: 0.0, G46: -0.01, G56: -0.18}");
     let e = fails(&text);
-    check(
-        &e,
-        "coupling",
-        CULL,
-        col(&text, CULL, "{"),
-        &["at least 6 joints"],
-        &["2 joints"],
-    );
+    check(&e, "coupling", CULL, col(&text, CULL, "{"), &["at least 6 joints"], &["2 joints"]);
 }
 
 #[test]
@@ -705,8 +680,6 @@ fn duplicate_key() {
 }
 
 #[test]
-#[ignore = "BUG: a duplicate key is reported with an empty YAML path (the parser's error carries \
-            no path) instead of `links[0].mass`"]
 fn duplicate_key_names_its_path() {
     let text = inserted(MASS0 + 1, "    mass: 3.0");
     let e = fails(&text);
@@ -726,8 +699,6 @@ fn duplicate_top_level_key() {
 }
 
 #[test]
-#[ignore = "BUG: `{1: 0.1, 01: 0.2}` names joint 1 twice; the second silently wins \
-            (cull.joints = {1: 0.2}) instead of a duplicate-key error"]
 fn duplicate_cull_joint_number() {
     let text = with_line(CULL, "cull: {joints: {1: 0.1, 01: 0.2}}");
     let e = fails(&text);
@@ -743,7 +714,8 @@ fn yaml_syntax_error_has_a_line() {
 
 #[test]
 fn unclosed_flow_sequence_has_a_line() {
-    let text = "name: twolink\nconvention: standard\nlinks:\n  - {joint: revolute, com: [0, 0, 0}\n";
+    let text =
+        "name: twolink\nconvention: standard\nlinks:\n  - {joint: revolute, com: [0, 0, 0}\n";
     let e = fails(text);
     check(&e, "", 4, 0, &["valid YAML"], &["syntax error"]);
 }
@@ -785,10 +757,7 @@ fn file_that_does_not_exist() {
 #[test]
 fn tip_selection_on_a_dh_file() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/puma560.yaml");
-    let sel = ChainSelection {
-        base: None,
-        tip: Some("wrist_yaw".into()),
-    };
+    let sel = ChainSelection { base: None, tip: Some("wrist_yaw".into()) };
     let e = load(&path, &sel).expect_err("--tip needs URDF");
     assert_eq!(e.path, "");
     words(&e, &["URDF"], &["DH"]);
@@ -996,11 +965,7 @@ fn urdf_joint_naming_an_unknown_link() {
     assert_eq!(e.path, "joint \"j2\".child", "{e}");
     words(&e, &["link"], &["gripper"]);
 
-    let text = urdf(&[
-        ulink("base"),
-        ulink("l1"),
-        ujoint("j1", "revolute", "bsae", "l1", ""),
-    ]);
+    let text = urdf(&[ulink("base"), ulink("l1"), ujoint("j1", "revolute", "bsae", "l1", "")]);
     let e = urdf_fails(&text, &ChainSelection::default());
     assert_eq!(e.path, "joint \"j1\".parent", "{e}");
     words(&e, &["link"], &["bsae"]);
@@ -1025,10 +990,7 @@ fn urdf_ambiguous_deepest_leaf() {
     assert_eq!(e.path, "--tip", "{e}");
     words(&e, &["--tip", "`left`", "`right`"], &["`left`", "`right`"]);
 
-    let sel = ChainSelection {
-        base: None,
-        tip: Some("right".into()),
-    };
+    let sel = ChainSelection { base: None, tip: Some("right".into()) };
     let r = load_urdf_str(&forked(), "robot.urdf", &sel).expect("an explicit tip resolves it");
     let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
     assert_eq!(names, ["j1", "jr"]);
@@ -1036,10 +998,7 @@ fn urdf_ambiguous_deepest_leaf() {
 
 #[test]
 fn urdf_tip_that_does_not_exist() {
-    let sel = ChainSelection {
-        base: None,
-        tip: Some("hand".into()),
-    };
+    let sel = ChainSelection { base: None, tip: Some("hand".into()) };
     let e = urdf_fails(&forked(), &sel);
     assert_eq!(e.path, "--tip", "{e}");
     words(&e, &["`left`", "`base`"], &["hand"]);
@@ -1047,10 +1006,7 @@ fn urdf_tip_that_does_not_exist() {
 
 #[test]
 fn urdf_base_that_does_not_exist() {
-    let sel = ChainSelection {
-        base: Some("ground".into()),
-        tip: Some("left".into()),
-    };
+    let sel = ChainSelection { base: Some("ground".into()), tip: Some("left".into()) };
     let e = urdf_fails(&forked(), &sel);
     assert_eq!(e.path, "--base", "{e}");
     words(&e, &["`base`"], &["ground"]);
@@ -1058,10 +1014,7 @@ fn urdf_base_that_does_not_exist() {
 
 #[test]
 fn urdf_tip_not_below_base() {
-    let sel = ChainSelection {
-        base: Some("left".into()),
-        tip: Some("right".into()),
-    };
+    let sel = ChainSelection { base: Some("left".into()), tip: Some("right".into()) };
     let e = urdf_fails(&forked(), &sel);
     words(&e, &["below"], &["right"]);
 }
@@ -1126,11 +1079,7 @@ fn mangled_puma_never_panics() {
 
     let mut variants: Vec<(String, String)> = Vec::new();
     // Truncations at ~250 char boundaries spread over the file.
-    let bounds: Vec<usize> = puma
-        .char_indices()
-        .map(|(i, _)| i)
-        .chain([puma.len()])
-        .collect();
+    let bounds: Vec<usize> = puma.char_indices().map(|(i, _)| i).chain([puma.len()]).collect();
     let step = (bounds.len() / 250).max(1);
     for &b in bounds.iter().step_by(step) {
         variants.push((format!("truncated at byte {b}"), puma[..b].to_string()));
@@ -1153,10 +1102,29 @@ fn mangled_puma_never_panics() {
     }
     assert!(variants.len() >= 300, "{} variants", variants.len());
 
-    let panicked: Vec<&str> = variants
-        .iter()
-        .filter(|(_, text)| panics(text))
-        .map(|(what, _)| what.as_str())
-        .collect();
+    let panicked: Vec<&str> =
+        variants.iter().filter(|(_, text)| panics(text)).map(|(what, _)| what.as_str()).collect();
     assert!(panicked.is_empty(), "load_str panicked on: {panicked:?}");
+}
+
+#[test]
+fn a_second_yaml_document_is_rejected() {
+    let text = format!("{}---\nname: other\n", BASE.join("\n") + "\n");
+    let e = fails(&text);
+    words(&e, &[], &["second document"]);
+}
+
+#[test]
+fn two_links_with_the_same_name_are_rejected() {
+    let text = "name: r\nconvention: standard\nlinks:\n  - {name: a, joint: revolute}\n  - {name: a, joint: revolute}\n";
+    let e = fails(text);
+    assert_eq!(e.path, "links[1]");
+    assert!(e.expected.contains("unique link name"), "{e}");
+}
+
+#[test]
+fn values_that_overflow_when_combined_are_rejected() {
+    let text = "name: r\nconvention: standard\nlinks:\n  - {joint: revolute, mass: 1.0e308}\npayload: {mass: 1.0e308, com: [1.0e300, 0, 0]}\n";
+    let e = fails(text);
+    assert!(e.found.contains("overflow"), "{e}");
 }

@@ -58,7 +58,11 @@ fn puma_at_rest_feels_no_armature() {
 }
 
 /// Fu, Gonzalez & Lee's two-link arm: equal lengths l, uniform rods, gravity along −y.
-fn two_link_closed_form(q: &[f64], qd: &[f64], qdd: &[f64]) -> ([f64; 2], [[f64; 2]; 2], [f64; 2], [f64; 2]) {
+fn two_link_closed_form(
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+) -> ([f64; 2], [[f64; 2]; 2], [f64; 2], [f64; 2]) {
     let (l, m1, m2, g) = (1.0, 2.0, 1.0, 9.81);
     let (c1, c2, s2, c12) = (q[0].cos(), q[1].cos(), q[1].sin(), (q[0] + q[1]).cos());
     let m11 = m1 * l * l / 3.0 + 4.0 * m2 * l * l / 3.0 + m2 * c2 * l * l;
@@ -108,7 +112,12 @@ fn assert_same_dynamics(a: &Robot, b: &Robot, states: usize, seed: u64) {
             ("fkine", x.fkine.as_slice(), y.fkine.as_slice()),
         ];
         for (what, u, v) in pairs {
-            assert!(close(u, v, 1e-12), "{} vs {}: {what} at q = {q:?}\n{u:?}\n{v:?}", a.name, b.name);
+            assert!(
+                close(u, v, 1e-12),
+                "{} vs {}: {what} at q = {q:?}\n{u:?}\n{v:?}",
+                a.name,
+                b.name
+            );
         }
     }
 }
@@ -159,7 +168,8 @@ fn wrist_coupling_adds_exactly_the_coupled_armature_term() {
 fn a_unit_link_six_torque_needs_the_motor_torques_of_eq_2_58() {
     // tau_m = G⁻ᵀ tau_l (power balance); the spec's coupling was fitted to these numbers.
     let g = robot("puma560.yaml").gear_matrix();
-    let tm = g.transpose().try_inverse().unwrap() * DVector::from_row_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+    let tm = g.transpose().try_inverse().unwrap()
+        * DVector::from_row_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
     let want = [0.0, 0.0, 0.0, 0.000138, 0.002510, 0.013040];
     for (got, want) in tm.iter().zip(want) {
         assert!((got - want).abs() < 1e-6, "{got} vs {want}");
@@ -167,7 +177,10 @@ fn a_unit_link_six_torque_needs_the_motor_torques_of_eq_2_58() {
 }
 
 /// Standard DH text → the same robot in modified DH text, moving the inertials.
-fn dh_to_mdh(rows: &[(bool, f64, f64, f64, f64, f64, [f64; 3], [f64; 3])]) -> (String, String) {
+/// (prismatic, a, alpha, d, theta, mass, com, principal inertia) of one standard-DH row.
+type Row = (bool, f64, f64, f64, f64, f64, [f64; 3], [f64; 3]);
+
+fn dh_to_mdh(rows: &[Row]) -> (String, String) {
     let mut sdh = String::from("name: r\nconvention: standard\nlinks:\n");
     let mut mdh = String::from("name: r\nconvention: modified\nlinks:\n");
     let mut prev = (0.0, 0.0);
@@ -205,7 +218,11 @@ fn random_chains_agree_in_standard_and_modified_dh() {
         let n = rng.random_range(1..=8);
         let rows: Vec<_> = (0..n)
             .map(|_| {
-                let inertia = [rng.random_range(0.0..0.2), rng.random_range(0.0..0.2), rng.random_range(0.0..0.2)];
+                let inertia = [
+                    rng.random_range(0.0..0.2),
+                    rng.random_range(0.0..0.2),
+                    rng.random_range(0.0..0.2),
+                ];
                 (
                     rng.random_bool(0.3),
                     rng.random_range(-0.5..0.5),
@@ -213,14 +230,20 @@ fn random_chains_agree_in_standard_and_modified_dh() {
                     rng.random_range(-0.5..0.5),
                     rng.random_range(-PI..PI),
                     rng.random_range(0.0..5.0),
-                    [rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3)],
+                    [
+                        rng.random_range(-0.3..0.3),
+                        rng.random_range(-0.3..0.3),
+                        rng.random_range(-0.3..0.3),
+                    ],
                     inertia,
                 )
             })
             .collect();
         let (sdh, mdh) = dh_to_mdh(&rows);
-        let a = symdyn_compiler::load_str(&sdh, "standard.yaml").unwrap_or_else(|e| panic!("{e}\n{sdh}"));
-        let b = symdyn_compiler::load_str(&mdh, "modified.yaml").unwrap_or_else(|e| panic!("{e}\n{mdh}"));
+        let a = symdyn_compiler::load_str(&sdh, "standard.yaml")
+            .unwrap_or_else(|e| panic!("{e}\n{sdh}"));
+        let b = symdyn_compiler::load_str(&mdh, "modified.yaml")
+            .unwrap_or_else(|e| panic!("{e}\n{mdh}"));
         assert_same_dynamics(&a, &b, 20, rng.random());
     }
 }

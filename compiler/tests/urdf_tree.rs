@@ -11,6 +11,9 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use symdyn_compiler::{ChainSelection, NumericEngine, load};
 
+/// One joint on the way from the root: its origin, and for a chain joint (axis, index, prismatic).
+type Step = (Isometry3<f64>, Option<(Vector3<f64>, usize, bool)>);
+
 struct Body {
     mass: f64,
     /// COM and inertia (about the COM) in the link frame.
@@ -21,8 +24,8 @@ struct Body {
 /// The links of the chain (and what hangs off it by fixed joints), each with the joints
 /// from the root to it: (origin, Some((axis, chain index, prismatic)) for moving joints).
 struct Tree {
-    links: Vec<(Body, Vec<(Isometry3<f64>, Option<(Vector3<f64>, usize, bool)>)>)>,
-    tip_path: Vec<(Isometry3<f64>, Option<(Vector3<f64>, usize, bool)>)>,
+    links: Vec<(Body, Vec<Step>)>,
+    tip_path: Vec<Step>,
     dof: usize,
 }
 
@@ -36,7 +39,8 @@ fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
 fn tree(file: &str, chain: &[&str], tip: &str) -> Tree {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
     let r = urdf_rs::read_file(path).unwrap();
-    let parent_of: HashMap<&str, &urdf_rs::Joint> = r.joints.iter().map(|j| (j.child.link.as_str(), j)).collect();
+    let parent_of: HashMap<&str, &urdf_rs::Joint> =
+        r.joints.iter().map(|j| (j.child.link.as_str(), j)).collect();
     let mut links = Vec::new();
     let mut tip_path = Vec::new();
     for l in &r.links {
@@ -48,7 +52,8 @@ fn tree(file: &str, chain: &[&str], tip: &str) -> Tree {
                 urdf_rs::JointType::Fixed => None,
                 _ => match chain.iter().position(|c| *c == j.name) {
                     Some(k) => {
-                        let a = Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]).normalize();
+                        let a =
+                            Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]).normalize();
                         Some((a, k, j.joint_type == urdf_rs::JointType::Prismatic))
                     }
                     None => None,
@@ -67,7 +72,11 @@ fn tree(file: &str, chain: &[&str], tip: &str) -> Tree {
             let local = Matrix3::new(i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz);
             let rm = rot.rotation.to_rotation_matrix().into_inner();
             links.push((
-                Body { mass: l.inertial.mass.value, com: rot.translation.vector, inertia: rm * local * rm.transpose() },
+                Body {
+                    mass: l.inertial.mass.value,
+                    com: rot.translation.vector,
+                    inertia: rm * local * rm.transpose(),
+                },
                 joints,
             ));
         }
@@ -75,7 +84,7 @@ fn tree(file: &str, chain: &[&str], tip: &str) -> Tree {
     Tree { links, tip_path, dof: chain.len() }
 }
 
-fn pose(path: &[(Isometry3<f64>, Option<(Vector3<f64>, usize, bool)>)], q: &[f64]) -> Isometry3<f64> {
+fn pose(path: &[Step], q: &[f64]) -> Isometry3<f64> {
     let mut t = Isometry3::identity();
     for (origin, motion) in path {
         t *= origin;
@@ -83,7 +92,10 @@ fn pose(path: &[(Isometry3<f64>, Option<(Vector3<f64>, usize, bool)>)], q: &[f64
             t *= if *prismatic {
                 Isometry3::from_parts(Translation3::from(axis * q[*k]), UnitQuaternion::identity())
             } else {
-                Isometry3::from_parts(Translation3::identity(), UnitQuaternion::from_axis_angle(&Unit::new_unchecked(*axis), q[*k]))
+                Isometry3::from_parts(
+                    Translation3::identity(),
+                    UnitQuaternion::from_axis_angle(&Unit::new_unchecked(*axis), q[*k]),
+                )
             };
         }
     }
@@ -105,14 +117,18 @@ fn energy_m_g(t: &Tree, q: &[f64], g: Vector3<f64>) -> (DMatrix<f64>, DVector<f6
             qp[k] += h;
             qm[k] -= h;
             let (xp, xm) = (pose(path, &qp), pose(path, &qm));
-            let v = (xp * nalgebra::Point3::from(body.com) - xm * nalgebra::Point3::from(body.com)) / (2.0 * h);
-            let dr = (xp.rotation.to_rotation_matrix().into_inner() - xm.rotation.to_rotation_matrix().into_inner()) / (2.0 * h);
+            let v = (xp * nalgebra::Point3::from(body.com) - xm * nalgebra::Point3::from(body.com))
+                / (2.0 * h);
+            let dr = (xp.rotation.to_rotation_matrix().into_inner()
+                - xm.rotation.to_rotation_matrix().into_inner())
+                / (2.0 * h);
             let w = dr * x0.rotation.to_rotation_matrix().into_inner().transpose();
             jv.set_column(k, &v);
             jw.set_column(k, &Vector3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]));
         }
         let r = x0.rotation.to_rotation_matrix().into_inner();
-        m += jv.transpose() * &jv * body.mass + jw.transpose() * (r * body.inertia * r.transpose()) * &jw;
+        m += jv.transpose() * &jv * body.mass
+            + jw.transpose() * (r * body.inertia * r.transpose()) * &jw;
         grav -= jv.transpose() * g * body.mass;
     }
     (m, grav)
@@ -153,7 +169,12 @@ fn arm7_to_the_camera_matches_the_unmerged_tree() {
 
 #[test]
 fn puma_urdf_matches_the_unmerged_tree() {
-    check("puma560.urdf", &["j1", "j2", "j3", "j4", "j5", "j6"], "tool0", ChainSelection::default());
+    check(
+        "puma560.urdf",
+        &["j1", "j2", "j3", "j4", "j5", "j6"],
+        "tool0",
+        ChainSelection::default(),
+    );
 }
 
 #[test]

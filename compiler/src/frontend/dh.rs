@@ -61,21 +61,11 @@ struct DhLink {
 
 pub(crate) fn load(text: &str, file: &Path) -> Result<Robot, ModelError> {
     let root = yaml::parse(text).map_err(|e| {
-        ModelError::new(
-            file,
-            "",
-            "valid YAML",
-            format!("a syntax error: {}", e.message),
-        )
-        .at(e.span)
+        ModelError::new(file, e.path, "valid YAML", format!("a syntax error: {}", e.message))
+            .at(e.span)
     })?;
     let Some(root) = root else {
-        return Err(ModelError::new(
-            file,
-            "",
-            "a robot model (a mapping)",
-            "an empty document",
-        ));
+        return Err(ModelError::new(file, "", "a robot model (a mapping)", "an empty document"));
     };
     let top = Cursor::root(&root, file);
     let f = top.fields(TOP)?;
@@ -85,10 +75,7 @@ pub(crate) fn load(text: &str, file: &Path) -> Result<Robot, ModelError> {
     if !valid_name(&name) {
         return Err(name_at.error("a name matching [a-z][a-z0-9_]*", format!("{name:?}")));
     }
-    let description = f
-        .get("description")
-        .map(|c| c.text().map(str::to_string))
-        .transpose()?;
+    let description = f.get("description").map(|c| c.text().map(str::to_string)).transpose()?;
     let conv_at = f.require("convention")?;
     let convention = match conv_at.text()? {
         "standard" => Convention::Standard,
@@ -101,50 +88,37 @@ pub(crate) fn load(text: &str, file: &Path) -> Result<Robot, ModelError> {
         Some(c) => c.vec3()?,
         None => Vector3::new(0.0, 0.0, -9.81),
     };
-    let base = f
-        .get("base")
-        .map(|c| pose(&c))
-        .transpose()?
-        .unwrap_or_else(Pose::identity);
-    let tool = f
-        .get("tool")
-        .map(|c| pose(&c))
-        .transpose()?
-        .unwrap_or_else(Pose::identity);
+    let base = f.get("base").map(|c| pose(&c)).transpose()?.unwrap_or_else(Pose::identity);
+    let tool = f.get("tool").map(|c| pose(&c)).transpose()?.unwrap_or_else(Pose::identity);
 
     let links_at = f.require("links")?;
     let items = links_at.items()?;
     if items.is_empty() || items.len() > MAX_LINKS {
-        return Err(links_at.error(
-            format!("between 1 and {MAX_LINKS} links"),
-            format!("{} links", items.len()),
-        ));
+        return Err(links_at
+            .error(format!("between 1 and {MAX_LINKS} links"), format!("{} links", items.len())));
     }
-    let mut links = Vec::with_capacity(items.len());
+    let mut links: Vec<DhLink> = Vec::with_capacity(items.len());
     for (i, item) in items.iter().enumerate() {
-        links.push(link(&links_at.item(item, i), i)?);
+        let at = links_at.item(item, i);
+        let l = link(&at, i)?;
+        if let Some(j) = links.iter().position(|o| o.name == l.name) {
+            return Err(
+                at.error("a unique link name", format!("{:?}, the name of links[{j}] too", l.name))
+            );
+        }
+        links.push(l);
     }
     let n = links.len();
 
     let payload = f.get("payload").map(|c| inertial_block(&c)).transpose()?;
-    let coupling = f
-        .get("coupling")
-        .map(|c| coupling(&c, &links))
-        .transpose()?;
+    let coupling = f.get("coupling").map(|c| coupling(&c, &links)).transpose()?;
     let cull = f.get("cull").map(|c| cull(&c, n)).transpose()?;
 
     let (joints, tool) = lower(convention, links, payload, tool);
-    Ok(Robot {
-        name,
-        description,
-        convention,
-        gravity,
-        base,
-        tool,
-        joints,
-        coupling,
-        cull,
-    })
+    let robot =
+        Robot { name, description, convention, gravity, base, tool, joints, coupling, cull };
+    super::check_finite(&robot, file)?;
+    Ok(robot)
 }
 
 fn lower(
@@ -211,16 +185,8 @@ fn valid_name(name: &str) -> bool {
 
 fn pose(c: &Cursor<'_>) -> Result<Pose, ModelError> {
     let f = c.fields(&["xyz", "rpy"])?;
-    let xyz = f
-        .get("xyz")
-        .map(|c| c.vec3())
-        .transpose()?
-        .unwrap_or_else(Vector3::zeros);
-    let rpy = f
-        .get("rpy")
-        .map(|c| c.vec3_angles())
-        .transpose()?
-        .unwrap_or_else(Vector3::zeros);
+    let xyz = f.get("xyz").map(|c| c.vec3()).transpose()?.unwrap_or_else(Vector3::zeros);
+    let rpy = f.get("rpy").map(|c| c.vec3_angles()).transpose()?.unwrap_or_else(Vector3::zeros);
     Ok(xyz_rpy(xyz, rpy))
 }
 
@@ -236,18 +202,8 @@ fn link(c: &Cursor<'_>, i: usize) -> Result<DhLink, ModelError> {
         "prismatic" => JointKind::Prismatic,
         other => return Err(joint_at.error("`revolute` or `prismatic`", format!("{other:?}"))),
     };
-    let num = |key: &str| {
-        f.get(key)
-            .map(|c| c.number())
-            .transpose()
-            .map(|v| v.unwrap_or(0.0))
-    };
-    let ang = |key: &str| {
-        f.get(key)
-            .map(|c| c.angle())
-            .transpose()
-            .map(|v| v.unwrap_or(0.0))
-    };
+    let num = |key: &str| f.get(key).map(|c| c.number()).transpose().map(|v| v.unwrap_or(0.0));
+    let ang = |key: &str| f.get(key).map(|c| c.angle()).transpose().map(|v| v.unwrap_or(0.0));
     let a = num("a")?;
     let alpha = ang("alpha")?;
     let d = num("d")?;
@@ -255,42 +211,15 @@ fn link(c: &Cursor<'_>, i: usize) -> Result<DhLink, ModelError> {
     let body = inertial(&f)?;
     let motor = f.get("motor").map(|c| motor(&c)).transpose()?;
     let friction = f.get("friction").map(|c| friction(&c)).transpose()?;
-    let limits = f
-        .get("limits")
-        .map(|c| limits(&c, kind))
-        .transpose()?
-        .unwrap_or_default();
-    Ok(DhLink {
-        name,
-        kind,
-        a,
-        alpha,
-        d,
-        theta,
-        body,
-        motor,
-        friction,
-        limits,
-    })
+    let limits = f.get("limits").map(|c| limits(&c, kind)).transpose()?.unwrap_or_default();
+    Ok(DhLink { name, kind, a, alpha, d, theta, body, motor, friction, limits })
 }
 
 /// `mass`, `com`, `inertia` of a link or payload mapping.
 fn inertial(f: &yaml::Fields<'_>) -> Result<Inertial, ModelError> {
-    let mass = f
-        .get("mass")
-        .map(|c| c.non_negative())
-        .transpose()?
-        .unwrap_or(0.0);
-    let com = f
-        .get("com")
-        .map(|c| c.vec3())
-        .transpose()?
-        .unwrap_or_else(Vector3::zeros);
-    let inertia = f
-        .get("inertia")
-        .map(|c| inertia(&c))
-        .transpose()?
-        .unwrap_or_else(Matrix3::zeros);
+    let mass = f.get("mass").map(|c| c.non_negative()).transpose()?.unwrap_or(0.0);
+    let com = f.get("com").map(|c| c.vec3()).transpose()?.unwrap_or_else(Vector3::zeros);
+    let inertia = f.get("inertia").map(|c| inertia(&c)).transpose()?.unwrap_or_else(Matrix3::zeros);
     Ok(Inertial { mass, com, inertia })
 }
 
@@ -388,19 +317,11 @@ fn friction(c: &Cursor<'_>) -> Result<Friction, ModelError> {
     }
     let zero = Directional { pos: 0.0, neg: 0.0 };
     let (viscous, coulomb, stiction) = if short {
-        let b = f
-            .get("B")
-            .map(|c| c.non_negative())
-            .transpose()?
-            .unwrap_or(0.0);
+        let b = f.get("B").map(|c| c.non_negative()).transpose()?.unwrap_or(0.0);
         let tc = match f.get("Tc") {
             Some(t) => {
                 let items = t.items_exact(2)?;
-                signed_pair(
-                    &t,
-                    t.item(&items[0], 0).number()?,
-                    t.item(&items[1], 1).number()?,
-                )?
+                signed_pair(&t, t.item(&items[0], 0).number()?, t.item(&items[1], 1).number()?)?
             }
             None => zero,
         };
@@ -416,19 +337,11 @@ fn friction(c: &Cursor<'_>) -> Result<Friction, ModelError> {
             }
             None => zero,
         };
-        let coulomb = f
-            .get("coulomb")
-            .map(|c| directional(&c))
-            .transpose()?
-            .unwrap_or(zero);
+        let coulomb = f.get("coulomb").map(|c| directional(&c)).transpose()?.unwrap_or(zero);
         let stiction = f.get("stiction").map(|c| directional(&c)).transpose()?;
         (viscous, coulomb, stiction)
     };
-    Ok(Friction {
-        viscous,
-        coulomb,
-        stiction: stiction.unwrap_or(coulomb),
-    })
+    Ok(Friction { viscous, coulomb, stiction: stiction.unwrap_or(coulomb) })
 }
 
 /// `{pos, neg}` signed as measured: `pos >= 0`, `neg <= 0`.
@@ -468,12 +381,7 @@ fn limits(c: &Cursor<'_>, kind: JointKind) -> Result<Limits, ModelError> {
         None => None,
     };
     let pos = |key: &str| f.get(key).map(|c| c.positive()).transpose();
-    Ok(Limits {
-        q,
-        qd: pos("qd")?,
-        qdd: pos("qdd")?,
-        torque: pos("torque")?,
-    })
+    Ok(Limits { q, qd: pos("qd")?, qdd: pos("qdd")?, torque: pos("torque")? })
 }
 
 fn coupling(c: &Cursor<'_>, links: &[DhLink]) -> Result<Coupling, ModelError> {
@@ -490,17 +398,8 @@ fn coupling(c: &Cursor<'_>, links: &[DhLink]) -> Result<Coupling, ModelError> {
             format!("no motor on joint {}", j + 1),
         ));
     }
-    let num = |key: &str| {
-        f.get(key)
-            .map(|c| c.number())
-            .transpose()
-            .map(|v| v.unwrap_or(0.0))
-    };
-    Ok(Coupling {
-        g45: num("G45")?,
-        g46: num("G46")?,
-        g56: num("G56")?,
-    })
+    let num = |key: &str| f.get(key).map(|c| c.number()).transpose().map(|v| v.unwrap_or(0.0));
+    Ok(Coupling { g45: num("G45")?, g46: num("G46")?, g56: num("G56")? })
 }
 
 fn cull(c: &Cursor<'_>, n: usize) -> Result<Cull, ModelError> {
@@ -512,11 +411,7 @@ fn cull(c: &Cursor<'_>, n: usize) -> Result<Cull, ModelError> {
         }
         Ok(v)
     };
-    let default = f
-        .get("default")
-        .map(|c| fraction(&c))
-        .transpose()?
-        .unwrap_or(0.05);
+    let default = f.get("default").map(|c| fraction(&c)).transpose()?.unwrap_or(0.05);
     let mut joints = std::collections::BTreeMap::new();
     if let Some(jc) = f.get("joints") {
         let NodeKind::Map(entries) = &jc.node.kind else {
@@ -529,7 +424,9 @@ fn cull(c: &Cursor<'_>, n: usize) -> Result<Cull, ModelError> {
                 return Err(kc.error(format!("a joint number from 1 to {n}"), kc.describe()));
             }
             let vc = jc.with(value, format!("{}.{j}", jc.path()));
-            joints.insert(j as usize, fraction(&vc)?);
+            if joints.insert(j as usize, fraction(&vc)?).is_some() {
+                return Err(kc.error("each joint number once", format!("joint {j} again")));
+            }
         }
     }
     Ok(Cull { default, joints })

@@ -25,9 +25,7 @@ pub fn load(path: &Path, selection: &ChainSelection) -> Result<Robot, ModelError
     let text = std::fs::read_to_string(path).map_err(|e| {
         ModelError::new(path, "", "a readable model file", format!("an error: {e}"))
     })?;
-    let is_urdf = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
+    let is_urdf = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
         || text.trim_start().starts_with('<');
     if is_urdf {
         return urdf::load(&text, path, selection);
@@ -55,4 +53,31 @@ pub fn load_urdf_str(
     selection: &ChainSelection,
 ) -> Result<Robot, ModelError> {
     urdf::load(text, file.as_ref(), selection)
+}
+
+/// Rejects a model whose values overflowed while lowering (e.g. `mass: 1e308` combined
+/// with a far-away COM): every later stage assumes finite numbers.
+fn check_finite(robot: &Robot, file: &Path) -> Result<(), ModelError> {
+    let pose_ok = |p: &crate::model::Pose| {
+        p.translation.vector.iter().chain(p.rotation.matrix().iter()).all(|v| v.is_finite())
+    };
+    let ok = pose_ok(&robot.base)
+        && pose_ok(&robot.tool)
+        && robot.gravity.iter().all(|v| v.is_finite())
+        && robot.joints.iter().all(|j| {
+            pose_ok(&j.origin)
+                && j.offset.is_finite()
+                && j.body.mass.is_finite()
+                && j.body.com.iter().chain(j.body.inertia.iter()).all(|v| v.is_finite())
+        });
+    if ok {
+        Ok(())
+    } else {
+        Err(ModelError::new(
+            file,
+            "",
+            "values whose transforms and inertials stay finite",
+            "an overflow to infinity or NaN (values far too large)",
+        ))
+    }
 }

@@ -25,10 +25,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
 }
 
 fn rot(m: Matrix3<f64>) -> Pose {
-    Pose::from_parts(
-        Translation3::identity(),
-        Rotation3::from_matrix_unchecked(m),
-    )
+    Pose::from_parts(Translation3::identity(), Rotation3::from_matrix_unchecked(m))
 }
 
 /// Translation along x.
@@ -84,9 +81,7 @@ mod tests {
     #[test]
     fn rpy_matches_nalgebra_euler_angles() {
         let (r, p, y) = (0.3, -0.7, 1.1);
-        let ours = xyz_rpy(Vector3::zeros(), Vector3::new(r, p, y))
-            .rotation
-            .into_inner();
+        let ours = xyz_rpy(Vector3::zeros(), Vector3::new(r, p, y)).rotation.into_inner();
         let theirs = Rotation3::from_euler_angles(r, p, y).into_inner();
         assert!((ours - theirs).norm() < 1e-15);
     }

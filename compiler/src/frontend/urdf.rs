@@ -40,9 +40,8 @@ pub(crate) fn load(
     let base = match &sel.base {
         Some(b) => tree.find(b, file, "--base")?,
         None => {
-            let roots: Vec<usize> = (0..robot.links.len())
-                .filter(|&l| tree.parent_joint[l].is_none())
-                .collect();
+            let roots: Vec<usize> =
+                (0..robot.links.len()).filter(|&l| tree.parent_joint[l].is_none()).collect();
             match roots.as_slice() {
                 [r] => *r,
                 [] => {
@@ -89,16 +88,9 @@ pub(crate) fn load(
         let uj = &robot.joints[j];
         let jpath = format!("joint {:?}", uj.name);
         let child = tree.link[uj.child.link.as_str()];
-        let origin = xyz_rpy(
-            Vector3::from(uj.origin.xyz.0),
-            Vector3::from(uj.origin.rpy.0),
-        );
+        let origin = xyz_rpy(Vector3::from(uj.origin.xyz.0), Vector3::from(uj.origin.rpy.0));
         if uj.mimic.is_some() {
-            return Err(err(
-                jpath,
-                "an independent joint",
-                "a mimic joint (not supported)".into(),
-            ));
+            return Err(err(jpath, "an independent joint", "a mimic joint (not supported)".into()));
         }
         let kind = match uj.joint_type {
             urdf_rs::JointType::Fixed => {
@@ -141,10 +133,7 @@ pub(crate) fn load(
         return Err(err(
             String::new(),
             "at least one revolute, continuous or prismatic joint between base and tip",
-            format!(
-                "none between `{}` and `{}`",
-                robot.links[base].name, robot.links[tip].name
-            ),
+            format!("none between `{}` and `{}`", robot.links[base].name, robot.links[tip].name),
         ));
     }
     if joints.len() > super::dh::MAX_LINKS {
@@ -154,7 +143,7 @@ pub(crate) fn load(
             format!("{}", joints.len()),
         ));
     }
-    Ok(Robot {
+    let robot = Robot {
         name: crate_name(&robot.name),
         description: None,
         convention: Convention::Urdf,
@@ -164,7 +153,9 @@ pub(crate) fn load(
         joints,
         coupling: None,
         cull: None,
-    })
+    };
+    super::check_finite(&robot, file)?;
+    Ok(robot)
 }
 
 fn limits(uj: &urdf_rs::Joint, kind: JointKind, file: &Path) -> Result<Limits, ModelError> {
@@ -186,25 +177,14 @@ fn limits(uj: &urdf_rs::Joint, kind: JointKind, file: &Path) -> Result<Limits, M
         }
     }
     let _ = kind;
-    Ok(Limits {
-        q,
-        qd: finite_pos(l.velocity),
-        qdd: None,
-        torque: finite_pos(l.effort),
-    })
+    Ok(Limits { q, qd: finite_pos(l.velocity), qdd: None, torque: finite_pos(l.effort) })
 }
 
 /// A URDF robot name as a crate name: lower case, `[a-z0-9_]`, starting with a letter.
 fn crate_name(name: &str) -> String {
     let mut s: String = name
         .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '_'
-            }
-        })
+        .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' })
         .collect();
     if !s.starts_with(|c: char| c.is_ascii_lowercase()) {
         s.insert_str(0, "robot_");
@@ -247,19 +227,14 @@ impl<'a> Tree<'a> {
                     "a tree (each link the child of one joint)",
                     format!(
                         "a closed loop: link {:?} is also the child of joint {:?}",
-                        uj.child.link, robot.joints[other as usize].name
+                        uj.child.link, robot.joints[other].name
                     ),
                 ));
             }
             parent_joint[c] = Some(j);
             child_joints[p].push(j);
         }
-        let tree = Tree {
-            robot,
-            link,
-            parent_joint,
-            child_joints,
-        };
+        let tree = Tree { robot, link, parent_joint, child_joints };
         // A cycle with a way in would have been caught above (a link with two parents);
         // a detached cycle has no root: find it by walking up from every link.
         for start in 0..robot.links.len() {
@@ -349,16 +324,9 @@ impl<'a> Tree<'a> {
             if path.contains(&j) {
                 continue;
             }
-            let origin = xyz_rpy(
-                Vector3::from(uj.origin.xyz.0),
-                Vector3::from(uj.origin.rpy.0),
-            );
+            let origin = xyz_rpy(Vector3::from(uj.origin.xyz.0), Vector3::from(uj.origin.rpy.0));
             let child = self.link[uj.child.link.as_str()];
-            total = total.combined(
-                &self
-                    .subtree_inertial(child, path, file)?
-                    .transformed(&origin),
-            );
+            total = total.combined(&self.subtree_inertial(child, path, file)?.transformed(&origin));
         }
         Ok(total)
     }
@@ -370,24 +338,12 @@ impl<'a> Tree<'a> {
         let i = &ui.inertia;
         let values = [ui.mass.value, i.ixx, i.iyy, i.izz, i.ixy, i.iyz, i.ixz];
         if values.iter().any(|v| !v.is_finite()) {
-            return Err(ModelError::new(
-                file,
-                path,
-                "finite numbers",
-                "a NaN or infinite value",
-            ));
+            return Err(ModelError::new(file, path, "finite numbers", "a NaN or infinite value"));
         }
         if ui.mass.value < 0.0 {
-            return Err(ModelError::new(
-                file,
-                path,
-                "a mass >= 0",
-                format!("{}", ui.mass.value),
-            ));
+            return Err(ModelError::new(file, path, "a mass >= 0", format!("{}", ui.mass.value)));
         }
-        let m = Matrix3::new(
-            i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
-        );
+        let m = Matrix3::new(i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz);
         let min = Inertial::min_eigenvalue(&m);
         if min < -1e-12 * m.trace().abs().max(1e-300) {
             return Err(ModelError::new(
@@ -397,15 +353,8 @@ impl<'a> Tree<'a> {
                 format!("a principal moment of {min:e} kg·m²"),
             ));
         }
-        let origin = xyz_rpy(
-            Vector3::from(ui.origin.xyz.0),
-            Vector3::from(ui.origin.rpy.0),
-        );
-        let local = Inertial {
-            mass: ui.mass.value,
-            com: Vector3::zeros(),
-            inertia: m,
-        };
+        let origin = xyz_rpy(Vector3::from(ui.origin.xyz.0), Vector3::from(ui.origin.rpy.0));
+        let local = Inertial { mass: ui.mass.value, com: Vector3::zeros(), inertia: m };
         Ok(local.transformed(&origin))
     }
 }

@@ -18,11 +18,7 @@ pub struct Inertial {
 impl Inertial {
     /// No mass at all.
     pub fn zero() -> Inertial {
-        Inertial {
-            mass: 0.0,
-            com: Vector3::zeros(),
-            inertia: Matrix3::zeros(),
-        }
+        Inertial { mass: 0.0, com: Vector3::zeros(), inertia: Matrix3::zeros() }
     }
 
     /// The same body described in frame `P`, given `pose` = the placement of `F` in `P`.
@@ -50,11 +46,7 @@ impl Inertial {
             let d = b.com - com;
             (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * b.mass
         };
-        Inertial {
-            mass,
-            com,
-            inertia: self.inertia + shift(self) + other.inertia + shift(other),
-        }
+        Inertial { mass, com, inertia: self.inertia + shift(self) + other.inertia + shift(other) }
     }
 
     /// The smallest eigenvalue of the inertia (negative means not positive semi-definite).
@@ -70,15 +62,8 @@ mod tests {
     #[test]
     fn combining_two_point_masses_gives_the_rod_formula() {
         // Two 1 kg points at x = ±1: COM at 0, Iyy = Izz = 2, Ixx = 0.
-        let a = Inertial {
-            mass: 1.0,
-            com: Vector3::new(1.0, 0.0, 0.0),
-            inertia: Matrix3::zeros(),
-        };
-        let b = Inertial {
-            com: Vector3::new(-1.0, 0.0, 0.0),
-            ..a
-        };
+        let a = Inertial { mass: 1.0, com: Vector3::new(1.0, 0.0, 0.0), inertia: Matrix3::zeros() };
+        let b = Inertial { com: Vector3::new(-1.0, 0.0, 0.0), ..a };
         let c = a.combined(&b);
         assert_eq!(c.mass, 2.0);
         assert!(c.com.norm() < 1e-15);

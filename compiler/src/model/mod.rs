@@ -128,9 +128,7 @@ impl Robot {
         let g = self.gear_matrix();
         let jm = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
             self.dof(),
-            self.joints
-                .iter()
-                .map(|j| j.motor.as_ref().map_or(0.0, |m| m.jm)),
+            self.joints.iter().map(|j| j.motor.as_ref().map_or(0.0, |m| m.jm)),
         ));
         g.transpose() * jm * g
     }

@@ -47,10 +47,7 @@ pub struct NumericEngine<'r> {
 impl<'r> NumericEngine<'r> {
     /// Prepares the engine (the armature matrix is computed once).
     pub fn new(robot: &'r Robot) -> NumericEngine<'r> {
-        NumericEngine {
-            robot,
-            armature: robot.armature(),
-        }
+        NumericEngine { robot, armature: robot.armature() }
     }
 
     /// The robot this engine evaluates.
@@ -63,11 +60,7 @@ impl<'r> NumericEngine<'r> {
         if v.len() == expected {
             Ok(())
         } else {
-            Err(StateError {
-                what,
-                found: v.len(),
-                expected,
-            })
+            Err(StateError { what, found: v.len(), expected })
         }
     }
 

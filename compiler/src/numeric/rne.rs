@@ -25,11 +25,8 @@ pub(super) fn rne(
     // Base: at rest, accelerating upwards against gravity (−R_baseᵀ g, in frame 0).
     let mut w = Vector3::zeros();
     let mut wd = Vector3::zeros();
-    let mut vd = if gravity {
-        -(robot.base.rotation.inverse() * robot.gravity)
-    } else {
-        Vector3::zeros()
-    };
+    let mut vd =
+        if gravity { -(robot.base.rotation.inverse() * robot.gravity) } else { Vector3::zeros() };
 
     for (i, joint) in robot.joints.iter().enumerate() {
         let t = joint.transform(q[i]);

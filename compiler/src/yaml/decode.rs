@@ -24,29 +24,17 @@ pub(crate) struct Fields<'a> {
 
 impl<'a> Cursor<'a> {
     pub fn root(node: &'a Node, file: &'a Path) -> Cursor<'a> {
-        Cursor {
-            node,
-            path: String::new(),
-            file,
-        }
+        Cursor { node, path: String::new(), file }
     }
 
     /// The `i`-th item of this list node, with its path.
     pub fn item(&self, node: &'a Node, i: usize) -> Cursor<'a> {
-        Cursor {
-            node,
-            path: index(&self.path, i),
-            file: self.file,
-        }
+        Cursor { node, path: index(&self.path, i), file: self.file }
     }
 
     /// A cursor on another node of the same document with a path of its own.
     pub fn with(&self, node: &'a Node, path: String) -> Cursor<'a> {
-        Cursor {
-            node,
-            path,
-            file: self.file,
-        }
+        Cursor { node, path, file: self.file }
     }
 
     pub fn path(&self) -> &str {
@@ -90,10 +78,7 @@ impl<'a> Cursor<'a> {
             }
             out.push((name, value));
         }
-        Ok(Fields {
-            map: self.clone(),
-            entries: out,
-        })
+        Ok(Fields { map: self.clone(), entries: out })
     }
 
     /// The node as a list.
@@ -124,10 +109,7 @@ impl<'a> Cursor<'a> {
     /// The node as a finite number. Quoted strings are not numbers.
     pub fn number(&self) -> Result<f64, ModelError> {
         match &self.node.kind {
-            NodeKind::Scalar {
-                text,
-                quoted: false,
-            } => match parse_number(text) {
+            NodeKind::Scalar { text, quoted: false } => match parse_number(text) {
                 Some(v) if v.is_finite() => Ok(v),
                 Some(_) => Err(self.error("a finite number", format!("`{text}`"))),
                 None => Err(self.error("a number", self.describe())),
@@ -179,10 +161,7 @@ impl<'a> Cursor<'a> {
     /// A non-negative integer.
     pub fn count(&self) -> Result<u64, ModelError> {
         match &self.node.kind {
-            NodeKind::Scalar {
-                text,
-                quoted: false,
-            } => text
+            NodeKind::Scalar { text, quoted: false } => text
                 .trim()
                 .parse::<u64>()
                 .map_err(|_| self.error("a whole number >= 0", self.describe())),
@@ -225,18 +204,9 @@ impl<'a> Fields<'a> {
     pub fn require(&self, key: &str) -> Result<Cursor<'a>, ModelError> {
         self.get(key).ok_or_else(|| {
             let present = self.entries.iter().any(|(k, _)| *k == key);
-            let found = if present {
-                "null".to_string()
-            } else {
-                "no such key".to_string()
-            };
-            ModelError::new(
-                self.map.file,
-                join(&self.map.path, key),
-                "a value (required)",
-                found,
-            )
-            .at(self.map.node.span)
+            let found = if present { "null".to_string() } else { "no such key".to_string() };
+            ModelError::new(self.map.file, join(&self.map.path, key), "a value (required)", found)
+                .at(self.map.node.span)
         })
     }
 
@@ -248,11 +218,7 @@ impl<'a> Fields<'a> {
 
 /// `base` + `.key` (or just `key` at the top).
 pub(crate) fn join(base: &str, key: &str) -> String {
-    if base.is_empty() {
-        key.to_string()
-    } else {
-        format!("{base}.{key}")
-    }
+    if base.is_empty() { key.to_string() } else { format!("{base}.{key}") }
 }
 
 /// `base[i]`.
@@ -261,10 +227,7 @@ pub(crate) fn index(base: &str, i: usize) -> String {
 }
 
 fn list(keys: &[&str]) -> String {
-    keys.iter()
-        .map(|k| format!("`{k}`"))
-        .collect::<Vec<_>>()
-        .join(", ")
+    keys.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ")
 }
 
 fn is_null(text: &str) -> bool {
@@ -310,12 +273,7 @@ mod tests {
 
     #[test]
     fn numbers_parse_as_yaml_writes_them() {
-        for (text, value) in [
-            ("1e-3", 1e-3),
-            ("200e-6", 200e-6),
-            ("-1.5", -1.5),
-            ("+2", 2.0),
-        ] {
+        for (text, value) in [("1e-3", 1e-3), ("200e-6", 200e-6), ("-1.5", -1.5), ("+2", 2.0)] {
             assert_eq!(parse_number(text), Some(value), "{text}");
         }
         assert!(parse_number(".nan").is_some_and(f64::is_nan));

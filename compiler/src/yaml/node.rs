@@ -30,6 +30,8 @@ pub(crate) enum NodeKind {
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct SyntaxError {
     pub span: Span,
+    /// The YAML path where the problem is, when known (e.g. a duplicate key's).
+    pub path: String,
     pub message: String,
 }
 
@@ -37,8 +39,9 @@ pub(crate) struct SyntaxError {
 pub(crate) fn parse(text: &str) -> Result<Option<Node>, SyntaxError> {
     let mut builder = Builder::default();
     let mut parser = Parser::new_from_str(text);
-    parser.load(&mut builder, false).map_err(|e| SyntaxError {
+    parser.load(&mut builder, true).map_err(|e| SyntaxError {
         span: span(*e.marker()),
+        path: String::new(),
         message: e.info().to_string(),
     })?;
     if let Some(err) = builder.error {
@@ -49,10 +52,7 @@ pub(crate) fn parse(text: &str) -> Result<Option<Node>, SyntaxError> {
 
 fn span(mark: Marker) -> Span {
     // yaml-rust2 reports lines from 1 and columns from 0.
-    Span {
-        line: mark.line(),
-        col: mark.col() + 1,
-    }
+    Span { line: mark.line(), col: mark.col() + 1 }
 }
 
 enum Open {
@@ -60,12 +60,14 @@ enum Open {
         items: Vec<Node>,
         span: Span,
         anchor: usize,
+        path: String,
     },
     Map {
         entries: Vec<(Node, Node)>,
         pending: Option<Node>,
         span: Span,
         anchor: usize,
+        path: String,
     },
 }
 
@@ -74,13 +76,33 @@ struct Builder {
     stack: Vec<Open>,
     anchors: HashMap<usize, Node>,
     root: Option<Node>,
+    documents: usize,
     error: Option<SyntaxError>,
 }
 
 impl Builder {
     fn fail(&mut self, span: Span, message: String) {
+        self.fail_at(span, String::new(), message);
+    }
+
+    fn fail_at(&mut self, span: Span, path: String, message: String) {
         if self.error.is_none() {
-            self.error = Some(SyntaxError { span, message });
+            self.error = Some(SyntaxError { span, path, message });
+        }
+    }
+
+    /// The YAML path of the node about to be finished or opened.
+    fn next_path(&self) -> String {
+        match self.stack.last() {
+            None => String::new(),
+            Some(Open::Seq { items, path, .. }) => format!("{path}[{}]", items.len()),
+            Some(Open::Map { pending, path, .. }) => match pending {
+                Some(Node { kind: NodeKind::Scalar { text, .. }, .. }) if path.is_empty() => {
+                    text.clone()
+                }
+                Some(Node { kind: NodeKind::Scalar { text, .. }, .. }) => format!("{path}.{text}"),
+                _ => path.clone(),
+            },
         }
     }
 
@@ -95,9 +117,7 @@ impl Builder {
                 }
             }
             Some(Open::Seq { items, .. }) => items.push(node),
-            Some(Open::Map {
-                entries, pending, ..
-            }) => match pending.take() {
+            Some(Open::Map { entries, pending, path, .. }) => match pending.take() {
                 None => *pending = Some(node),
                 Some(key) => {
                     let duplicate = match &key.kind {
@@ -110,13 +130,16 @@ impl Builder {
                     match duplicate {
                         Some((text, first)) => {
                             let at = key.span;
-                            self.fail(
-                                at,
-                                format!(
-                                    "duplicate key `{text}` (first given at line {})",
-                                    first.line
-                                ),
+                            let path = if path.is_empty() {
+                                text.clone()
+                            } else {
+                                format!("{path}.{text}")
+                            };
+                            let message = format!(
+                                "duplicate key `{text}` (first given at line {})",
+                                first.line
                             );
+                            self.fail_at(at, path, message);
                         }
                         None => entries.push((key, node)),
                     }
@@ -135,72 +158,47 @@ impl MarkedEventReceiver for Builder {
         match ev {
             Event::Scalar(text, style, anchor, _tag) => {
                 let quoted = !matches!(style, TScalarStyle::Plain);
-                let node = Node {
-                    kind: NodeKind::Scalar { text, quoted },
-                    span: at,
-                };
+                let node = Node { kind: NodeKind::Scalar { text, quoted }, span: at };
                 self.finish(node, anchor);
             }
             Event::SequenceStart(anchor, _) => {
-                self.stack.push(Open::Seq {
-                    items: Vec::new(),
-                    span: at,
-                    anchor,
-                });
+                let path = self.next_path();
+                self.stack.push(Open::Seq { items: Vec::new(), span: at, anchor, path });
             }
             Event::MappingStart(anchor, _) => {
-                self.stack.push(Open::Map {
-                    entries: Vec::new(),
-                    pending: None,
-                    span: at,
-                    anchor,
-                });
+                let path = self.next_path();
+                let entries = Vec::new();
+                self.stack.push(Open::Map { entries, pending: None, span: at, anchor, path });
             }
             Event::SequenceEnd | Event::MappingEnd => match self.stack.pop() {
-                Some(Open::Seq {
-                    items,
-                    span,
-                    anchor,
-                }) => {
-                    self.finish(
-                        Node {
-                            kind: NodeKind::Seq(items),
-                            span,
-                        },
-                        anchor,
-                    );
+                Some(Open::Seq { items, span, anchor, .. }) => {
+                    self.finish(Node { kind: NodeKind::Seq(items), span }, anchor);
                 }
-                Some(Open::Map {
-                    entries,
-                    span,
-                    anchor,
-                    ..
-                }) => {
-                    self.finish(
-                        Node {
-                            kind: NodeKind::Map(entries),
-                            span,
-                        },
-                        anchor,
-                    );
+                Some(Open::Map { entries, span, anchor, .. }) => {
+                    // A block mapping's start event sits at the colon after its first key:
+                    // the mapping starts where that key does.
+                    let span = match entries.first() {
+                        Some((k, _)) if (k.span.line, k.span.col) < (span.line, span.col) => k.span,
+                        _ => span,
+                    };
+                    self.finish(Node { kind: NodeKind::Map(entries), span }, anchor);
                 }
                 None => self.fail(at, "unbalanced end of collection".to_string()),
             },
             Event::Alias(id) => match self.anchors.get(&id) {
                 Some(node) => {
-                    let node = Node {
-                        kind: node.kind.clone(),
-                        span: at,
-                    };
+                    let node = Node { kind: node.kind.clone(), span: at };
                     self.finish(node, 0);
                 }
                 None => self.fail(at, "alias to an unknown anchor".to_string()),
             },
-            Event::Nothing
-            | Event::StreamStart
-            | Event::StreamEnd
-            | Event::DocumentStart
-            | Event::DocumentEnd => {}
+            Event::DocumentStart => {
+                self.documents += 1;
+                if self.documents > 1 {
+                    self.fail(at, "a second document (a model file holds one)".to_string());
+                }
+            }
+            Event::Nothing | Event::StreamStart | Event::StreamEnd | Event::DocumentEnd => {}
         }
     }
 }
@@ -212,13 +210,9 @@ mod tests {
     #[test]
     fn positions_are_one_based() {
         let root = parse("a: 1\nb:\n  - x\n").unwrap().unwrap();
-        let NodeKind::Map(entries) = root.kind else {
-            panic!("map expected")
-        };
+        let NodeKind::Map(entries) = root.kind else { panic!("map expected") };
         assert_eq!(entries[0].1.span, Span { line: 1, col: 4 });
-        let NodeKind::Seq(items) = &entries[1].1.kind else {
-            panic!("seq expected")
-        };
+        let NodeKind::Seq(items) = &entries[1].1.kind else { panic!("seq expected") };
         assert_eq!(items[0].span, Span { line: 3, col: 5 });
     }
 
@@ -226,15 +220,16 @@ mod tests {
     fn duplicate_keys_are_rejected() {
         let err = parse("a: 1\na: 2\n").unwrap_err();
         assert_eq!(err.span.line, 2);
+        assert_eq!(err.path, "a");
         assert!(err.message.contains("duplicate key `a`"), "{}", err.message);
+        let err = parse("l:\n  - {x: 1, x: 2}\n").unwrap_err();
+        assert_eq!(err.path, "l[0].x");
     }
 
     #[test]
     fn aliases_resolve() {
         let root = parse("a: &x [1, 2]\nb: *x\n").unwrap().unwrap();
-        let NodeKind::Map(entries) = root.kind else {
-            panic!("map expected")
-        };
+        let NodeKind::Map(entries) = root.kind else { panic!("map expected") };
         assert_eq!(
             std::mem::discriminant(&entries[1].1.kind),
             std::mem::discriminant(&entries[0].1.kind)
@@ -245,6 +240,18 @@ mod tests {
     fn syntax_errors_have_positions() {
         let err = parse("a: [1, 2\nb: 3\n").unwrap_err();
         assert!(err.span.line >= 1);
+    }
+
+    #[test]
+    fn a_second_document_is_rejected() {
+        let err = parse("a: 1\n---\nb: 2\n").unwrap_err();
+        assert!(err.message.contains("second document"), "{}", err.message);
+    }
+
+    #[test]
+    fn block_mappings_start_at_their_first_key() {
+        let root = parse("\nname: x\nconvention: y\n").unwrap().unwrap();
+        assert_eq!(root.span, Span { line: 2, col: 1 });
     }
 
     #[test]
