@@ -4,7 +4,7 @@ use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
-use symdyn_compiler::{ChainSelection, Evaluation, NumericEngine, Robot};
+use symdyn_compiler::{ChainSelection, Evaluation, NumericEngine, Robot, SymbolicEngine};
 
 use crate::Error;
 use crate::format::{num, row};
@@ -49,6 +49,8 @@ pub(crate) struct Args {
 enum Engine {
     /// The plain numeric recursive Newton–Euler reference.
     Numeric,
+    /// The compiler's symbolic expressions, run by an interpreter.
+    Symbolic,
 }
 
 /// One state as the states file writes it.
@@ -86,14 +88,25 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         (None, Some(file)) => read_states(file)?,
         (None, None) => return Err(Error::msg("give the state with --q or --states FILE")),
     };
-    let engine = NumericEngine::new(&robot);
+    let numeric = NumericEngine::new(&robot);
+    let symbolic = match args.engine {
+        Engine::Numeric => None,
+        Engine::Symbolic => Some(
+            SymbolicEngine::new(&robot)
+                .map_err(|e| Error::msg(format!("{}: {e}", args.model.display())))?,
+        ),
+    };
+    let evaluate = |q: &[f64], qd: &[f64], qdd: &[f64]| match &symbolic {
+        Some(s) => s.evaluate(q, qd, qdd),
+        None => numeric.evaluate(q, qd, qdd),
+    };
     let single = args.q.is_some();
     let mut results = Vec::with_capacity(states.len());
     for (i, s) in states.iter().enumerate() {
         let zeros = vec![0.0; n];
         let qd = s.qd.as_deref().unwrap_or(&zeros);
         let qdd = s.qdd.as_deref().unwrap_or(&zeros);
-        let e = engine.evaluate(&s.q, qd, qdd).map_err(|e| {
+        let e = evaluate(&s.q, qd, qdd).map_err(|e| {
             let which =
                 if single { "the state".to_string() } else { format!("state {i} (0-based)") };
             Error::msg(format!("{which}: {e} for `{}`", robot.name))
@@ -108,7 +121,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         writeln!(out)?;
     } else {
         for (s, e) in states.iter().zip(&results) {
-            table(&mut out, &robot, s, e)?;
+            table(&mut out, &robot, s, e, args.engine)?;
         }
     }
     out.flush()?;
@@ -160,7 +173,13 @@ fn output(e: &Evaluation) -> Output {
     }
 }
 
-fn table(out: &mut impl Write, robot: &Robot, s: &State, e: &Evaluation) -> std::io::Result<()> {
+fn table(
+    out: &mut impl Write,
+    robot: &Robot,
+    s: &State,
+    e: &Evaluation,
+    engine: Engine,
+) -> std::io::Result<()> {
     const W: usize = 12;
     let n = robot.dof();
     let unit = |j: usize| match robot.joints[j].kind {
@@ -168,7 +187,11 @@ fn table(out: &mut impl Write, robot: &Robot, s: &State, e: &Evaluation) -> std:
         symdyn_compiler::JointKind::Prismatic => "N",
     };
     let zeros = vec![0.0; n];
-    writeln!(out, "{} ({} joints, numeric RNE)", robot.name, n)?;
+    let how = match engine {
+        Engine::Numeric => "numeric RNE",
+        Engine::Symbolic => "symbolic",
+    };
+    writeln!(out, "{} ({} joints, {how})", robot.name, n)?;
     writeln!(
         out,
         "{:>4} {:<14} {}",

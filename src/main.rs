@@ -2,6 +2,7 @@
 
 mod eval;
 mod format;
+mod ops;
 
 use std::process::ExitCode;
 
@@ -19,15 +20,20 @@ struct Cli {
 enum Command {
     /// Evaluate torque, gravity, inertia, Coriolis, Jacobian and forward kinematics.
     Eval(eval::Args),
+    /// Count the multiplications, additions and sin/cos of every generated function.
+    Ops(ops::Args),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Eval(args) => eval::run(&args),
+        Command::Ops(args) => ops::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader went away (`symdyn ops … | head`): not an error of ours.
+        Err(err) if err.broken_pipe => ExitCode::SUCCESS,
         Err(err) => {
             eprintln!("error: {err}");
             let mut source = err.source();
@@ -45,11 +51,12 @@ fn main() -> ExitCode {
 pub(crate) struct Error {
     message: String,
     source: Option<Box<dyn std::error::Error + Send + Sync>>,
+    broken_pipe: bool,
 }
 
 impl Error {
     pub(crate) fn msg(message: impl Into<String>) -> Error {
-        Error { message: message.into(), source: None }
+        Error { message: message.into(), source: None, broken_pipe: false }
     }
 
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
@@ -71,6 +78,7 @@ impl From<symdyn_compiler::ModelError> for Error {
 
 impl From<std::io::Error> for Error {
     fn from(e: std::io::Error) -> Error {
-        Error { message: "cannot write the output".into(), source: Some(Box::new(e)) }
+        let broken_pipe = e.kind() == std::io::ErrorKind::BrokenPipe;
+        Error { message: "cannot write the output".into(), source: Some(Box::new(e)), broken_pipe }
     }
 }

@@ -22,15 +22,21 @@
 mod angle;
 pub use angle::parse as parse_angle;
 mod error;
+mod expr;
 mod frontend;
 mod model;
 mod numeric;
+mod sop;
+mod symbolic;
 mod yaml;
 
 pub use error::{ModelError, Span};
+pub use expr::{Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops};
 pub use frontend::{ChainSelection, load, load_str, load_urdf_str};
 pub use model::{
     Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Motor,
     Pose, Robot,
 };
 pub use numeric::{Evaluation, NumericEngine, StateError};
+pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
+pub use symbolic::{FUNCTIONS, SymbolicDynamics, SymbolicEngine};

@@ -1,0 +1,100 @@
+//! DAG → sum of products: each node's polynomial from its children's, bottom-up over the
+//! reachable part of the arena, each intermediate dropped once its last parent is done.
+
+use super::poly::{MAX_JOINTS, Overflow, Poly};
+use crate::expr::{Arena, ExprId, Node};
+
+/// Why an expression could not be expanded.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ExpandError {
+    /// More joints than the monomial key holds.
+    #[error("the sum-of-products form handles at most {MAX_JOINTS} joints, the model has {0}")]
+    TooManyJoints(usize),
+    /// An exponent ran past 255.
+    #[error("a monomial's exponent overflowed while expanding")]
+    Overflow,
+    /// The expansion ran past the term limit.
+    #[error("the expansion grew past {0} terms in one expression")]
+    TooLarge(usize),
+}
+
+impl From<Overflow> for ExpandError {
+    fn from(_: Overflow) -> ExpandError {
+        ExpandError::Overflow
+    }
+}
+
+/// Most terms one intermediate polynomial may reach.
+const TERM_LIMIT: usize = 2_000_000;
+
+/// Expands every root into its sum of products.
+pub fn expand(arena: &Arena, roots: &[ExprId], dof: usize) -> Result<Vec<Poly>, ExpandError> {
+    if dof > MAX_JOINTS {
+        return Err(ExpandError::TooManyJoints(dof));
+    }
+    let n = arena.len();
+    // Uses of each node by reachable parents (roots count as a use that never ends).
+    let mut uses = vec![0u32; n];
+    let mut reach = vec![false; n];
+    for r in roots {
+        reach[r.index()] = true;
+        uses[r.index()] += 1;
+    }
+    for i in (0..n).rev() {
+        if !reach[i] {
+            continue;
+        }
+        for c in children(arena.nodes()[i]) {
+            reach[c.index()] = true;
+            uses[c.index()] += 1;
+        }
+    }
+    let mut polys: Vec<Option<Poly>> = vec![None; n];
+    for i in 0..n {
+        if !reach[i] {
+            continue;
+        }
+        let get =
+            |polys: &[Option<Poly>], id: ExprId| polys[id.index()].clone().unwrap_or_default();
+        let p = match arena.nodes()[i] {
+            Node::Const(bits) => Poly::constant(f64::from_bits(bits)),
+            Node::Var(v) => Poly::var(v),
+            Node::Add(a, b) => {
+                let (pa, pb) = (&polys[a.index()], &polys[b.index()]);
+                Poly::add(
+                    pa.as_ref().unwrap_or(&Poly::default()),
+                    pb.as_ref().unwrap_or(&Poly::default()),
+                )
+            }
+            Node::Mul(a, b) => {
+                let (pa, pb) = (&polys[a.index()], &polys[b.index()]);
+                Poly::mul(
+                    pa.as_ref().unwrap_or(&Poly::default()),
+                    pb.as_ref().unwrap_or(&Poly::default()),
+                )?
+            }
+            Node::Neg(a) => Poly::neg(&get(&polys, a)),
+        };
+        if p.len() > TERM_LIMIT {
+            return Err(ExpandError::TooLarge(TERM_LIMIT));
+        }
+        for c in children(arena.nodes()[i]) {
+            let u = &mut uses[c.index()];
+            *u -= 1;
+            if *u == 0 {
+                polys[c.index()] = None;
+            }
+        }
+        polys[i] = Some(p);
+    }
+    Ok(roots.iter().map(|r| polys[r.index()].clone().unwrap_or_default()).collect())
+}
+
+fn children(node: Node) -> impl Iterator<Item = ExprId> {
+    let (a, b) = match node {
+        Node::Add(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
+        Node::Neg(a) => (Some(a), None),
+        _ => (None, None),
+    };
+    a.into_iter().chain(b)
+}

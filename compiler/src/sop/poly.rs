@@ -1,0 +1,245 @@
+//! Polynomials in the joint variables with `f64` coefficients, kept canonical modulo
+//! `S_i² + C_i² = 1`: no monomial holds `S_i` to a power above one (`S_i² → 1 − C_i²`).
+
+use std::collections::HashMap;
+
+use crate::expr::Var;
+
+/// Most joints the expansion handles (five variables each fit the monomial key).
+pub const MAX_JOINTS: usize = 12;
+const SLOTS: usize = 5 * MAX_JOINTS;
+
+/// A product of variables: one exponent per variable slot (`5 j + kind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Monomial([u8; SLOTS]);
+
+fn slot(v: Var) -> usize {
+    let kind = match v {
+        Var::Sin(_) => 0,
+        Var::Cos(_) => 1,
+        Var::Q(_) => 2,
+        Var::Qd(_) => 3,
+        Var::Qdd(_) => 4,
+    };
+    5 * v.joint() + kind
+}
+
+fn var_of(slot: usize) -> Var {
+    let j = (slot / 5) as u8;
+    match slot % 5 {
+        0 => Var::Sin(j),
+        1 => Var::Cos(j),
+        2 => Var::Q(j),
+        3 => Var::Qd(j),
+        _ => Var::Qdd(j),
+    }
+}
+
+impl Monomial {
+    /// The empty product, 1.
+    pub const ONE: Monomial = Monomial([0; SLOTS]);
+
+    /// A single variable.
+    pub fn var(v: Var) -> Monomial {
+        let mut m = Monomial::ONE;
+        m.0[slot(v)] = 1;
+        m
+    }
+
+    /// The exponent of `v`.
+    pub fn exponent(&self, v: Var) -> u8 {
+        self.0[slot(v)]
+    }
+
+    /// The variables with their exponents, joint by joint (S, C, q, qd, qdd).
+    pub fn factors(&self) -> impl Iterator<Item = (Var, u8)> + '_ {
+        self.0.iter().enumerate().filter(|(_, e)| **e > 0).map(|(s, e)| (var_of(s), *e))
+    }
+
+    /// The same monomial with `v`'s exponent changed by `delta`.
+    pub fn with(mut self, v: Var, exponent: u8) -> Monomial {
+        self.0[slot(v)] = exponent;
+        self
+    }
+
+    fn times(&self, other: &Monomial) -> Option<Monomial> {
+        let mut out = [0u8; SLOTS];
+        for (o, (a, b)) in out.iter_mut().zip(self.0.iter().zip(&other.0)) {
+            *o = a.checked_add(*b)?;
+        }
+        Some(Monomial(out))
+    }
+
+    /// Total degree in the rates `qd`.
+    pub fn qd_degree(&self) -> u32 {
+        (0..MAX_JOINTS).map(|j| self.0[5 * j + 3] as u32).sum()
+    }
+
+    /// Total degree in the accelerations `qdd`.
+    pub fn qdd_degree(&self) -> u32 {
+        (0..MAX_JOINTS).map(|j| self.0[5 * j + 4] as u32).sum()
+    }
+
+    /// The value at a state.
+    pub fn eval(&self, vars: &dyn Fn(Var) -> f64) -> f64 {
+        self.factors().map(|(v, e)| vars(v).powi(e as i32)).product()
+    }
+}
+
+impl std::fmt::Display for Monomial {
+    /// `C2^2*qdd1`; the empty product prints as `1`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mut first = true;
+        for (v, e) in self.factors() {
+            if !first {
+                f.write_str("*")?;
+            }
+            first = false;
+            if e == 1 { write!(f, "{v}")? } else { write!(f, "{v}^{e}")? }
+        }
+        if first {
+            f.write_str("1")?;
+        }
+        Ok(())
+    }
+}
+
+/// A sum of coefficient × monomial terms, each monomial once, in canonical form.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Poly {
+    /// The terms, sorted by monomial.
+    pub terms: Vec<(Monomial, f64)>,
+}
+
+/// A coefficient that a sum has cancelled down to rounding noise (relative to the sizes
+/// of what was summed) is an exact zero.
+const CANCELLED: f64 = 1e-11;
+
+/// Accumulates terms, reducing `S² → 1 − C²` and dropping cancelled coefficients.
+#[derive(Debug, Default)]
+pub(crate) struct Accumulator {
+    map: HashMap<Monomial, (f64, f64)>,
+}
+
+impl Accumulator {
+    pub fn push(&mut self, m: Monomial, c: f64) {
+        if c == 0.0 {
+            return;
+        }
+        // Reduce the first S_j² found; the parts are canonical after at most one step per
+        // joint because the factors were.
+        for j in 0..MAX_JOINTS {
+            let s = Var::Sin(j as u8);
+            let e = m.exponent(s);
+            if e >= 2 {
+                let base = m.with(s, e - 2);
+                self.push(base, c);
+                let cos = Var::Cos(j as u8);
+                let ce = base.exponent(cos);
+                self.push(base.with(cos, ce + 2), -c);
+                return;
+            }
+        }
+        let e = self.map.entry(m).or_insert((0.0, 0.0));
+        e.0 += c;
+        e.1 += c.abs();
+    }
+
+    pub fn finish(self) -> Poly {
+        let mut terms: Vec<(Monomial, f64)> = self
+            .map
+            .into_iter()
+            .filter(|(_, (sum, size))| sum.abs() > CANCELLED * size)
+            .map(|(m, (sum, _))| (m, sum))
+            .collect();
+        terms.sort_unstable_by_key(|a| a.0);
+        Poly { terms }
+    }
+}
+
+/// A product's exponent overflowed (a pathological model).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Overflow;
+
+impl Poly {
+    /// The constant `c`.
+    pub fn constant(c: f64) -> Poly {
+        if c == 0.0 { Poly::default() } else { Poly { terms: vec![(Monomial::ONE, c)] } }
+    }
+
+    /// The variable `v`.
+    pub fn var(v: Var) -> Poly {
+        Poly { terms: vec![(Monomial::var(v), 1.0)] }
+    }
+
+    /// `a + b`.
+    pub fn add(a: &Poly, b: &Poly) -> Poly {
+        let mut acc = Accumulator::default();
+        for (m, c) in a.terms.iter().chain(&b.terms) {
+            acc.push(*m, *c);
+        }
+        acc.finish()
+    }
+
+    /// `-a`.
+    pub fn neg(a: &Poly) -> Poly {
+        Poly { terms: a.terms.iter().map(|(m, c)| (*m, -c)).collect() }
+    }
+
+    /// `a · b`.
+    pub fn mul(a: &Poly, b: &Poly) -> Result<Poly, Overflow> {
+        let mut acc = Accumulator::default();
+        for (ma, ca) in &a.terms {
+            for (mb, cb) in &b.terms {
+                acc.push(ma.times(mb).ok_or(Overflow)?, ca * cb);
+            }
+        }
+        Ok(acc.finish())
+    }
+
+    /// The value at a state.
+    pub fn eval(&self, vars: &dyn Fn(Var) -> f64) -> f64 {
+        self.terms.iter().map(|(m, c)| c * m.eval(vars)).sum()
+    }
+
+    /// Number of terms.
+    pub fn len(&self) -> usize {
+        self.terms.len()
+    }
+
+    /// True for the zero polynomial.
+    pub fn is_empty(&self) -> bool {
+        self.terms.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sine_squared_reduces_to_one_minus_cosine_squared() {
+        let s = Poly::var(Var::Sin(1));
+        let c = Poly::var(Var::Cos(1));
+        let s2 = Poly::mul(&s, &s).unwrap();
+        let c2 = Poly::mul(&c, &c).unwrap();
+        // S² + C² = 1, exactly.
+        assert_eq!(Poly::add(&s2, &c2), Poly::constant(1.0));
+        let printed: Vec<String> = s2.terms.iter().map(|(m, c)| format!("{c}*{m}")).collect();
+        assert_eq!(printed, ["1*1", "-1*C2^2"]);
+    }
+
+    #[test]
+    fn the_printer_writes_book_style_terms() {
+        let m = Monomial::var(Var::Cos(1)).with(Var::Cos(1), 2).with(Var::Qdd(0), 1);
+        assert_eq!(m.to_string(), "C2^2*qdd1");
+        assert_eq!(Monomial::ONE.to_string(), "1");
+    }
+
+    #[test]
+    fn cancellation_to_rounding_noise_is_zero() {
+        let a = Poly::constant(0.1 + 0.2);
+        let b = Poly::constant(-0.3);
+        assert!(Poly::add(&a, &b).is_empty());
+    }
+}

@@ -1,0 +1,134 @@
+//! The joint-space inertia matrix built directly by the composite-rigid-body method:
+//! composite mass, first moment and rotational inertia accumulated from the tip, then
+//! each column as the force a unit acceleration of joint `j` needs, carried down the chain.
+//! Symmetric by construction (the lower triangle mirrors the upper).
+
+use nalgebra::Matrix3;
+
+use super::chain::{self, SymJoint};
+use super::vector::{self, M3, V3};
+use crate::expr::{Arena, ExprId};
+use crate::model::{JointKind, Robot};
+
+/// A composite body in some frame: mass, first moment `h = m c` and inertia about the origin.
+struct Composite {
+    mass: f64,
+    h: V3,
+    io: M3,
+}
+
+#[allow(clippy::needless_range_loop)] // fills both triangles at once
+fn sym_entries(ar: &mut Arena, f: impl Fn(&mut Arena, usize, usize) -> ExprId) -> M3 {
+    let mut out = [[ar.zero(); 3]; 3];
+    for i in 0..3 {
+        for j in i..3 {
+            let v = f(ar, i, j);
+            out[i][j] = v;
+            out[j][i] = v;
+        }
+    }
+    out
+}
+
+/// `r a rᵀ` for a symmetric `a`.
+fn rotate_sym(ar: &mut Arena, r: &M3, a: &M3) -> M3 {
+    let ra = vector::mat_mat(ar, r, a);
+    sym_entries(ar, |ar, i, j| {
+        let t = [ar.mul(ra[i][0], r[j][0]), ar.mul(ra[i][1], r[j][1]), ar.mul(ra[i][2], r[j][2])];
+        ar.sum(t)
+    })
+}
+
+/// The body alone, in its own frame.
+fn body(ar: &mut Arena, robot: &Robot, i: usize) -> Composite {
+    let b = &robot.joints[i].body;
+    let c = b.com;
+    let io: Matrix3<f64> =
+        b.inertia + (Matrix3::identity() * c.dot(&c) - c * c.transpose()) * b.mass;
+    Composite { mass: b.mass, h: vector::constant(ar, &(c * b.mass)), io: vector::cmat(ar, &io) }
+}
+
+/// The composite `x` of body `child`'s frame, seen from the parent body's frame.
+fn to_parent(ar: &mut Arena, child: &SymJoint, x: &Composite) -> Composite {
+    // Through the motion.
+    let h1 = vector::mat_vec(ar, &child.rm, x.h);
+    let io1 = rotate_sym(ar, &child.rm, &x.io);
+    // Shift the reference point by p: I + m(|p|² − ppᵀ) + 2(p·h)I − p hᵀ − h pᵀ.
+    let p = child.p;
+    let pp = vector::dot(ar, p, p);
+    let ph = vector::dot(ar, p, h1);
+    let m = ar.constant(x.mass);
+    let io2 = sym_entries(ar, |ar, i, j| {
+        let mut acc = io1[i][j];
+        let ppij = ar.mul(p[i], p[j]);
+        let phij = ar.mul(p[i], h1[j]);
+        let hpij = ar.mul(h1[i], p[j]);
+        if i == j {
+            let d = ar.sub(pp, ppij);
+            let md = ar.mul(m, d);
+            acc = ar.add(acc, md);
+            let two = ar.constant(2.0);
+            let t = ar.mul(two, ph);
+            let t = ar.sub(t, phij);
+            let t = ar.sub(t, hpij);
+            ar.add(acc, t)
+        } else {
+            let mp = ar.mul(m, ppij);
+            acc = ar.sub(acc, mp);
+            let t = ar.add(phij, hpij);
+            ar.sub(acc, t)
+        }
+    });
+    let mp = vector::scale(ar, m, p);
+    let h2 = vector::add(ar, h1, mp);
+    // Through the constant rotation.
+    let rf = vector::cmat(ar, &child.rf);
+    Composite {
+        mass: x.mass,
+        h: vector::cmat_vec(ar, &child.rf, h2),
+        io: rotate_sym(ar, &rf, &io2),
+    }
+}
+
+/// `M(q)` without armature, row-major.
+pub(crate) fn inertia(ar: &mut Arena, robot: &Robot, joints: &[SymJoint]) -> Vec<Vec<ExprId>> {
+    let n = joints.len();
+    let mut composites: Vec<Option<Composite>> = (0..n).map(|_| None).collect();
+    for i in (0..n).rev() {
+        let mut c = body(ar, robot, i);
+        if let Some(child) = composites.get(i + 1).and_then(|c| c.as_ref()) {
+            let x = to_parent(ar, &joints[i + 1], child);
+            c.mass += x.mass;
+            c.h = vector::add(ar, c.h, x.h);
+            for r in 0..3 {
+                for s in 0..3 {
+                    c.io[r][s] = ar.add(c.io[r][s], x.io[r][s]);
+                }
+            }
+        }
+        composites[i] = Some(c);
+    }
+
+    let mut m = vec![vec![ar.zero(); n]; n];
+    for j in 0..n {
+        let Some(c) = composites[j].as_ref() else { continue };
+        let joint = &joints[j];
+        let (mut f, mut nn) = match joint.kind {
+            JointKind::Revolute => {
+                (vector::cross(ar, joint.k, c.h), vector::mat_vec(ar, &c.io, joint.k))
+            }
+            JointKind::Prismatic => {
+                let mass = ar.constant(c.mass);
+                (vector::scale(ar, mass, joint.k), vector::cross(ar, c.h, joint.k))
+            }
+        };
+        m[j][j] = chain::project(ar, joint, f, nn);
+        for i in (0..j).rev() {
+            (f, nn) = chain::to_parent(ar, &joints[i + 1], f, nn);
+            let v = chain::project(ar, &joints[i], f, nn);
+            m[i][j] = v;
+            m[j][i] = v;
+        }
+    }
+    m
+}

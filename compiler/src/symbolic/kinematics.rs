@@ -1,0 +1,58 @@
+//! Forward kinematics and the world-frame Jacobian in symbols.
+
+use super::chain::SymJoint;
+use super::vector::{self, M3, V3};
+use crate::expr::{Arena, ExprId};
+use crate::model::{JointKind, Robot};
+
+/// World → tool as a 4×4 homogeneous matrix (row-major), and the 6×n Jacobian of the tool
+/// origin in world axes (rows vx vy vz wx wy wz).
+pub(crate) fn kinematics(
+    ar: &mut Arena,
+    robot: &Robot,
+    joints: &[SymJoint],
+) -> (Vec<Vec<ExprId>>, Vec<Vec<ExprId>>) {
+    let mut r: M3 = vector::cmat(ar, robot.base.rotation.matrix());
+    let mut p: V3 = vector::constant(ar, &robot.base.translation.vector);
+    let mut axes = Vec::with_capacity(joints.len());
+    for j in joints {
+        let rf = vector::cmat(ar, &j.rf);
+        let a = vector::mat_mat(ar, &r, &rf); // world ← joint frame
+        let offset = vector::mat_vec(ar, &a, j.p);
+        p = vector::add(ar, p, offset);
+        // The axis is the same in the joint and body frames.
+        let z = vector::mat_vec(ar, &a, j.k);
+        axes.push((z, p, j.kind));
+        r = vector::mat_mat(ar, &a, &j.rm);
+    }
+    let rt = vector::cmat(ar, robot.tool.rotation.matrix());
+    let r_tool = vector::mat_mat(ar, &r, &rt);
+    let pt = vector::constant(ar, &robot.tool.translation.vector);
+    let off = vector::mat_vec(ar, &r, pt);
+    let p_tool = vector::add(ar, p, off);
+
+    let mut fkine = vec![vec![ar.zero(); 4]; 4];
+    for i in 0..3 {
+        fkine[i][..3].copy_from_slice(&r_tool[i]);
+        fkine[i][3] = p_tool[i];
+    }
+    fkine[3][3] = ar.one();
+
+    let n = joints.len();
+    let mut jac = vec![vec![ar.zero(); n]; 6];
+    for (col, (z, o, kind)) in axes.into_iter().enumerate() {
+        let (v, w) = match kind {
+            JointKind::Revolute => {
+                let no = [ar.neg(o[0]), ar.neg(o[1]), ar.neg(o[2])];
+                let d = vector::add(ar, p_tool, no);
+                (vector::cross(ar, z, d), z)
+            }
+            JointKind::Prismatic => (z, vector::zero(ar)),
+        };
+        for row in 0..3 {
+            jac[row][col] = v[row];
+            jac[row + 3][col] = w[row];
+        }
+    }
+    (fkine, jac)
+}

@@ -1,0 +1,123 @@
+//! The symbolic dynamics of a robot: expression DAGs for every function the generated code
+//! provides, in one hash-consed arena so that they share what they can.
+
+mod chain;
+mod crba;
+mod engine;
+mod kinematics;
+mod rne;
+mod vector;
+
+use std::time::Instant;
+
+pub use engine::SymbolicEngine;
+
+use crate::expr::{Arena, ExprId, NodeLimit, OpCount, count_ops};
+use crate::model::Robot;
+
+/// The six functions, as expression DAGs.
+#[derive(Debug, Clone)]
+pub struct SymbolicDynamics {
+    /// Every node of every function.
+    pub arena: Arena,
+    /// `tau_i = (M qdd + C qd + G)_i`, armature included.
+    pub torque: Vec<ExprId>,
+    /// `G_i(q)`.
+    pub gravity: Vec<ExprId>,
+    /// `(C(q, qd) qd)_i`.
+    pub coriolis: Vec<ExprId>,
+    /// `M(q)`, row-major n×n, armature included; `inertia[i][j]` and `[j][i]` are one node.
+    pub inertia: Vec<Vec<ExprId>>,
+    /// 6×n, rows vx vy vz wx wy wz.
+    pub jacobian0: Vec<Vec<ExprId>>,
+    /// 4×4 world → tool.
+    pub fkine: Vec<Vec<ExprId>>,
+    /// Each revolute joint's angle offset (`S_i = sin(q_i + offset_i)`).
+    pub offsets: Vec<f64>,
+    /// How long building took, seconds.
+    pub build_seconds: f64,
+}
+
+/// The functions the compiler produces, in the order they are reported.
+pub const FUNCTIONS: [&str; 6] = ["torque", "gravity", "inertia", "coriolis", "jacobian0", "fkine"];
+
+impl SymbolicDynamics {
+    /// Builds every function's DAG with the default node limit.
+    pub fn new(robot: &Robot) -> Result<SymbolicDynamics, NodeLimit> {
+        SymbolicDynamics::with_arena(robot, Arena::default())
+    }
+
+    /// Builds into the given (empty) arena, whose node limit applies.
+    pub fn with_arena(robot: &Robot, mut ar: Arena) -> Result<SymbolicDynamics, NodeLimit> {
+        let start = Instant::now();
+        let joints = chain::chain(&mut ar, robot);
+        let all = rne::Inputs { qd: true, qdd: true, gravity: true };
+        let mut torque = rne::rne(&mut ar, robot, &joints, all);
+        let armature = robot.armature();
+        for (i, t) in torque.iter_mut().enumerate() {
+            for (j, joint) in joints.iter().enumerate() {
+                let a = ar.constant(armature[(i, j)]);
+                let term = ar.mul(a, joint.qdd);
+                *t = ar.add(*t, term);
+            }
+        }
+        let gravity =
+            rne::rne(&mut ar, robot, &joints, rne::Inputs { qd: false, qdd: false, gravity: true });
+        let coriolis =
+            rne::rne(&mut ar, robot, &joints, rne::Inputs { qd: true, qdd: false, gravity: false });
+        let mut inertia = crba::inertia(&mut ar, robot, &joints);
+        let n = joints.len();
+        for i in 0..n {
+            for j in i..n {
+                let a = ar.constant(armature[(i, j)]);
+                let v = ar.add(inertia[i][j], a);
+                inertia[i][j] = v;
+                inertia[j][i] = v;
+            }
+        }
+        let (fkine, jacobian0) = kinematics::kinematics(&mut ar, robot, &joints);
+        ar.check()?;
+        Ok(SymbolicDynamics {
+            arena: ar,
+            torque,
+            gravity,
+            coriolis,
+            inertia,
+            jacobian0,
+            fkine,
+            offsets: robot.joints.iter().map(|j| j.offset).collect(),
+            build_seconds: start.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.torque.len()
+    }
+
+    /// The roots of one function by name (one of [`FUNCTIONS`]); for `inertia` the upper
+    /// triangle only, since the lower one is the same nodes.
+    pub fn roots(&self, function: &str) -> Vec<ExprId> {
+        let flat = |m: &Vec<Vec<ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
+        match function {
+            "torque" => self.torque.clone(),
+            "gravity" => self.gravity.clone(),
+            "coriolis" => self.coriolis.clone(),
+            "inertia" => {
+                let n = self.dof();
+                (0..n)
+                    .flat_map(|i| (i..n).map(move |j| (i, j)))
+                    .map(|(i, j)| self.inertia[i][j])
+                    .collect()
+            }
+            "jacobian0" => flat(&self.jacobian0),
+            "fkine" => flat(&self.fkine),
+            _ => Vec::new(),
+        }
+    }
+
+    /// The operation count of one function evaluated on its own.
+    pub fn ops(&self, function: &str) -> OpCount {
+        count_ops(&self.arena, &self.roots(function))
+    }
+}

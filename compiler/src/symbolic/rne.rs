@@ -1,0 +1,104 @@
+//! Symbolic recursive Newton–Euler (book eqs. 2.12–2.25) on the general chain, in body
+//! frames, with every product taken through the constant/motion split of each joint.
+
+use nalgebra::Vector3;
+
+use super::chain::{self, SymJoint};
+use super::vector::{self, V3};
+use crate::expr::{Arena, ExprId};
+use crate::model::{JointKind, Robot};
+
+/// Which inputs the pass sees: zero rates, zero accelerations or no gravity give the
+/// gravity and Coriolis functions from the same recursion.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Inputs {
+    pub qd: bool,
+    pub qdd: bool,
+    pub gravity: bool,
+}
+
+/// Rigid-body joint torques (no armature).
+pub(crate) fn rne(
+    ar: &mut Arena,
+    robot: &Robot,
+    joints: &[SymJoint],
+    inputs: Inputs,
+) -> Vec<ExprId> {
+    let n = joints.len();
+    let base_acc: Vector3<f64> = if inputs.gravity {
+        -(robot.base.rotation.inverse() * robot.gravity)
+    } else {
+        Vector3::zeros()
+    };
+    let mut w = vector::zero(ar);
+    let mut wd = vector::zero(ar);
+    let mut vd = vector::constant(ar, &base_acc);
+    let mut force = Vec::with_capacity(n);
+    let mut moment = Vec::with_capacity(n);
+
+    for (joint, link) in joints.iter().zip(&robot.joints) {
+        let qd = if inputs.qd { joint.qd } else { ar.zero() };
+        let qdd = if inputs.qdd { joint.qdd } else { ar.zero() };
+        // Into the joint frame (constant rotation), then the origin's acceleration.
+        let rft = joint.rf.transpose();
+        let wj = vector::cmat_vec(ar, &rft, w);
+        let wdj = vector::cmat_vec(ar, &rft, wd);
+        let vdj = vector::cmat_vec(ar, &rft, vd);
+        let wdp = vector::cross(ar, wdj, joint.p);
+        let wp = vector::cross(ar, wj, joint.p);
+        let wwp = vector::cross(ar, wj, wp);
+        let t = vector::add(ar, vdj, wdp);
+        let aj = vector::add(ar, t, wwp);
+        // Through the motion into the body frame.
+        let kqd = vector::scale(ar, qd, joint.k);
+        let kqdd = vector::scale(ar, qdd, joint.k);
+        match joint.kind {
+            JointKind::Revolute => {
+                let wb = vector::mat_t_vec(ar, &joint.rm, wj);
+                let wdb = vector::mat_t_vec(ar, &joint.rm, wdj);
+                let coriolis = vector::cross(ar, wb, kqd);
+                w = vector::add(ar, wb, kqd);
+                let t = vector::add(ar, wdb, kqdd);
+                wd = vector::add(ar, t, coriolis);
+                vd = vector::mat_t_vec(ar, &joint.rm, aj);
+            }
+            JointKind::Prismatic => {
+                w = wj;
+                wd = wdj;
+                let c = vector::cross(ar, w, kqd);
+                let c2 = vector::scale_const(ar, 2.0, c);
+                let t = vector::add(ar, aj, c2);
+                vd = vector::add(ar, t, kqdd);
+            }
+        }
+        let body = &link.body;
+        let c = vector::constant(ar, &body.com);
+        let wdc = vector::cross(ar, wd, c);
+        let wc = vector::cross(ar, w, c);
+        let wwc = vector::cross(ar, w, wc);
+        let t = vector::add(ar, vd, wdc);
+        let ac = vector::add(ar, t, wwc);
+        force.push(vector::scale_const(ar, body.mass, ac));
+        let iw = vector::cmat_vec(ar, &body.inertia, w);
+        let iwd = vector::cmat_vec(ar, &body.inertia, wd);
+        let gyro = vector::cross(ar, w, iw);
+        moment.push(vector::add(ar, iwd, gyro));
+    }
+
+    let mut tau = vec![ar.zero(); n];
+    let mut carried: Option<(V3, V3)> = None; // (f, n) of body i+1 in body i+1's frame
+    for i in (0..n).rev() {
+        let (fc, nc) = match carried {
+            Some((f, m)) => chain::to_parent(ar, &joints[i + 1], f, m),
+            None => (vector::zero(ar), vector::zero(ar)),
+        };
+        let c = vector::constant(ar, &robot.joints[i].body.com);
+        let f = vector::add(ar, fc, force[i]);
+        let cf = vector::cross(ar, c, force[i]);
+        let t = vector::add(ar, moment[i], nc);
+        let m = vector::add(ar, t, cf);
+        tau[i] = chain::project(ar, &joints[i], f, m);
+        carried = Some((f, m));
+    }
+    tau
+}

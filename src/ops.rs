@@ -1,0 +1,91 @@
+//! `symdyn ops`: operation counts of every generated function (book Table 2.23).
+
+use std::path::PathBuf;
+
+use serde_json::json;
+use symdyn_compiler::{ChainSelection, FUNCTIONS, OpCount, SymbolicDynamics};
+
+use std::io::Write;
+
+use crate::Error;
+
+macro_rules! outln {
+    ($out:expr) => { writeln!($out)? };
+    ($out:expr, $($arg:tt)*) => { writeln!($out, $($arg)*)? };
+}
+
+/// Arguments of `symdyn ops`.
+#[derive(Debug, clap::Args)]
+pub(crate) struct Args {
+    /// The robot: a DH YAML model or a URDF file.
+    model: PathBuf,
+    /// URDF only: the link the chain starts from.
+    #[arg(long)]
+    base: Option<String>,
+    /// URDF only: the link the chain ends at.
+    #[arg(long)]
+    tip: Option<String>,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+pub(crate) fn run(args: &Args) -> Result<(), Error> {
+    let selection = ChainSelection { base: args.base.clone(), tip: args.tip.clone() };
+    let robot = symdyn_compiler::load(&args.model, &selection)?;
+    let dynamics = SymbolicDynamics::new(&robot).map_err(|e| Error::msg(e.to_string()))?;
+    let n = robot.dof() as i64;
+    let counts: Vec<(&str, OpCount)> = FUNCTIONS.iter().map(|f| (*f, dynamics.ops(f))).collect();
+    let start = std::time::Instant::now();
+    let expansion = symdyn_compiler::expand(&dynamics.arena, &dynamics.torque, robot.dof())
+        .map_err(|e| Error::msg(format!("{}: {e}", args.model.display())))?;
+    let expand_seconds = start.elapsed().as_secs_f64();
+    let terms: Vec<usize> = expansion.iter().map(|p| p.len()).collect();
+    let reference = (150 * n - 48, 131 * n - 48);
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    if args.json {
+        let functions: serde_json::Map<String, serde_json::Value> = counts
+            .iter()
+            .map(|(f, c)| (f.to_string(), json!({"mul": c.mul, "add": c.add, "trig": c.trig})))
+            .collect();
+        let v = json!({
+            "functions": functions,
+            "terms": terms,
+            "reference": {"rne_general": {"mul": reference.0, "add": reference.1}},
+        });
+        outln!(out, "{v}");
+        out.flush()?;
+        return Ok(());
+    }
+    outln!(
+        out,
+        "{}: {} joints, symbolic model built in {:.1} ms",
+        robot.name,
+        n,
+        dynamics.build_seconds * 1e3
+    );
+    outln!(out);
+    outln!(out, "{:<12} {:>8} {:>8} {:>8} {:>8}", "function", "mul", "add", "mul+add", "sin/cos");
+    for (f, c) in &counts {
+        outln!(out, "{:<12} {:>8} {:>8} {:>8} {:>8}", f, c.mul, c.add, c.mul + c.add, c.trig);
+    }
+    outln!(
+        out,
+        "{:<12} {:>8} {:>8} {:>8} {:>8}   (general RNE, Luh-Walker-Paul: 150n-48, 131n-48)",
+        "ref. RNE",
+        reference.0,
+        reference.1,
+        reference.0 + reference.1,
+        ""
+    );
+    outln!(out);
+    outln!(
+        out,
+        "sum-of-products terms per joint: {} (expanded in {:.1} ms)",
+        terms.iter().map(|t| t.to_string()).collect::<Vec<_>>().join(", "),
+        expand_seconds * 1e3
+    );
+    out.flush()?;
+    Ok(())
+}
