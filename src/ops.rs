@@ -37,10 +37,16 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let n = robot.dof() as i64;
     let counts: Vec<(&str, OpCount)> = FUNCTIONS.iter().map(|f| (*f, dynamics.ops(f))).collect();
     let start = std::time::Instant::now();
-    let expansion = symdyn_compiler::expand(&dynamics.arena, &dynamics.torque, robot.dof())
-        .map_err(|e| Error::msg(format!("{}: {e}", args.model.display())))?;
+    // The expansion is combinatorial: a long chain may not fit. The counts of the factored
+    // functions stand without it, so that is a note, not a failure.
+    let terms: Result<Vec<usize>, String> =
+        symdyn_compiler::expand(&dynamics.arena, &dynamics.torque, robot.dof())
+            .map(|e| e.iter().map(|p| p.len()).collect())
+            .map_err(|e| e.to_string());
     let expand_seconds = start.elapsed().as_secs_f64();
-    let terms: Vec<usize> = expansion.iter().map(|p| p.len()).collect();
+    if let Err(e) = &terms {
+        eprintln!("note: {}: no sum-of-products term counts: {e}", args.model.display());
+    }
     let reference = (150 * n - 48, 131 * n - 48);
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
@@ -51,7 +57,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
             .collect();
         let v = json!({
             "functions": functions,
-            "terms": terms,
+            "terms": terms.as_ref().ok(),
             "reference": {"rne_general": {"mul": reference.0, "add": reference.1}},
         });
         outln!(out, "{v}");
@@ -80,12 +86,15 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         ""
     );
     outln!(out);
-    outln!(
-        out,
-        "sum-of-products terms per joint: {} (expanded in {:.1} ms)",
-        terms.iter().map(|t| t.to_string()).collect::<Vec<_>>().join(", "),
-        expand_seconds * 1e3
-    );
+    match &terms {
+        Ok(terms) => outln!(
+            out,
+            "sum-of-products terms per joint: {} (expanded in {:.1} ms)",
+            terms.iter().map(|t| t.to_string()).collect::<Vec<_>>().join(", "),
+            expand_seconds * 1e3
+        ),
+        Err(e) => outln!(out, "sum-of-products terms: not expanded ({e})"),
+    }
     out.flush()?;
     Ok(())
 }

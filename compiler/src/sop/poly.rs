@@ -51,9 +51,13 @@ impl Monomial {
         self.0[slot(v)]
     }
 
-    /// The variables with their exponents, joint by joint (S, C, q, qd, qdd).
+    /// The variables with their exponents in the book's order: sines, cosines, prismatic
+    /// coordinates, rates, accelerations, each by joint (`S2*C2^2*qd1*qdd3`).
     pub fn factors(&self) -> impl Iterator<Item = (Var, u8)> + '_ {
-        self.0.iter().enumerate().filter(|(_, e)| **e > 0).map(|(s, e)| (var_of(s), *e))
+        (0..5)
+            .flat_map(|kind| (0..MAX_JOINTS).map(move |j| 5 * j + kind))
+            .filter(|&s| self.0[s] > 0)
+            .map(|s| (var_of(s), self.0[s]))
     }
 
     /// The same monomial with `v`'s exponent changed by `delta`.

@@ -1,0 +1,127 @@
+//! The sum-of-products form against the factored DAGs it was expanded from, and its split
+//! into M, C qd and G against the separately built inertia, Coriolis and gravity DAGs.
+
+use std::f64::consts::PI;
+use std::path::PathBuf;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use symdyn_compiler::{
+    ChainSelection, JointKind, NumericEngine, Robot, SymbolicDynamics, Var, expand, load, split,
+};
+
+fn robots() -> Vec<(String, Robot)> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots");
+    let mut entries: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+    entries.sort();
+    entries
+        .into_iter()
+        .filter(|p| matches!(p.extension().and_then(|e| e.to_str()), Some("yaml" | "urdf")))
+        .map(|p| {
+            let r = load(&p, &ChainSelection::default()).unwrap_or_else(|e| panic!("{e}"));
+            (p.file_name().unwrap().to_string_lossy().into_owned(), r)
+        })
+        .collect()
+}
+
+fn random_state(robot: &Robot, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let q = robot
+        .joints
+        .iter()
+        .map(|j| {
+            let (lo, hi) = j.limits.q.unwrap_or(match j.kind {
+                JointKind::Revolute => (-PI, PI),
+                JointKind::Prismatic => (-0.5, 0.5),
+            });
+            rng.random_range(lo..=hi)
+        })
+        .collect();
+    let qd = (0..robot.dof()).map(|_| rng.random_range(-3.0..3.0)).collect();
+    let qdd = (0..robot.dof()).map(|_| rng.random_range(-10.0..10.0)).collect();
+    (q, qd, qdd)
+}
+
+/// The value of every variable at a state.
+fn vars<'a>(
+    robot: &'a Robot,
+    q: &'a [f64],
+    qd: &'a [f64],
+    qdd: &'a [f64],
+) -> impl Fn(Var) -> f64 + 'a {
+    move |v| match v {
+        Var::Sin(j) => (q[j as usize] + robot.joints[j as usize].offset).sin(),
+        Var::Cos(j) => (q[j as usize] + robot.joints[j as usize].offset).cos(),
+        Var::Q(j) => q[j as usize],
+        Var::Qd(j) => qd[j as usize],
+        Var::Qdd(j) => qdd[j as usize],
+    }
+}
+
+fn close(a: f64, b: f64, scale: f64) -> bool {
+    (a - b).abs() <= 1e-10 * scale.max(1.0)
+}
+
+#[test]
+fn the_expansion_equals_the_factored_form_and_splits_into_m_c_g() {
+    for (name, robot) in robots() {
+        let n = robot.dof();
+        let dynamics = SymbolicDynamics::new(&robot).unwrap();
+        let torque = expand(&dynamics.arena, &dynamics.torque, n).unwrap();
+        let parts: Vec<_> = torque
+            .iter()
+            .map(|p| {
+                split(p, n).unwrap_or_else(|| panic!("{name}: a term fits neither M, C nor G"))
+            })
+            .collect();
+        let engine = NumericEngine::new(&robot);
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        for _ in 0..500 {
+            let (q, qd, qdd) = random_state(&robot, &mut rng);
+            let at = vars(&robot, &q, &qd, &qdd);
+            let e = engine.evaluate(&q, &qd, &qdd).unwrap();
+            // Size of what the terms add up to, for a relative tolerance.
+            for i in 0..n {
+                let scale: f64 = torque[i].terms.iter().map(|(m, c)| (c * m.eval(&at)).abs()).sum();
+                assert!(close(torque[i].eval(&at), e.torque[i], scale), "{name} torque {i}");
+                assert!(close(parts[i].gravity.eval(&at), e.gravity[i], scale), "{name} G {i}");
+                assert!(
+                    close(parts[i].coriolis.eval(&at), e.coriolis[i], scale),
+                    "{name} C qd {i}"
+                );
+                for j in 0..n {
+                    assert!(
+                        close(parts[i].inertia[j].eval(&at), e.inertia[(i, j)], scale),
+                        "{name} M {i},{j}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_two_link_arm_expands_to_its_textbook_terms() {
+    // Fu, Gonzalez & Lee: tau2 = (m2 l²/3 + m2 l² C2/2) qdd1 + m2 l²/3 qdd2 + m2 l² S2 qd1²/2
+    //                            + m2 g l C12 / 2, with C12 = C1 C2 − S1 S2; m2 = l = 1.
+    let robot = robots().into_iter().find(|(n, _)| n == "planar2.yaml").unwrap().1;
+    let dynamics = SymbolicDynamics::new(&robot).unwrap();
+    let torque = expand(&dynamics.arena, &dynamics.torque, 2).unwrap();
+    let mut got: Vec<(String, f64)> =
+        torque[1].terms.iter().map(|(m, c)| (m.to_string(), *c)).collect();
+    got.sort_by(|a, b| a.0.cmp(&b.0));
+    let g = 9.81;
+    let mut want = vec![
+        ("qdd1".to_string(), 1.0 / 3.0),
+        ("C2*qdd1".to_string(), 0.5),
+        ("qdd2".to_string(), 1.0 / 3.0),
+        ("S2*qd1^2".to_string(), 0.5),
+        ("C1*C2".to_string(), g / 2.0),
+        ("S1*S2".to_string(), -g / 2.0),
+    ];
+    want.sort_by(|a, b| a.0.cmp(&b.0));
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    for ((gm, gc), (wm, wc)) in got.iter().zip(&want) {
+        assert_eq!(gm, wm);
+        assert!((gc - wc).abs() < 1e-12, "{gm}: {gc} vs {wc}");
+    }
+}

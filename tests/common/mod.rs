@@ -1,0 +1,45 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The workspace root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Runs the `symdyn` binary in the workspace root.
+pub fn symdyn(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_symdyn")).args(args).current_dir(root()).output().unwrap()
+}
+
+/// Compares `actual` with the golden file at `path` (relative to the root); with
+/// `SYMDYN_BLESS=1` rewrites the file instead. Fails with a line diff.
+pub fn assert_golden(path: &str, actual: &str) {
+    let file = root().join(path);
+    if std::env::var_os("SYMDYN_BLESS").is_some_and(|v| v == "1") {
+        std::fs::create_dir_all(file.parent().unwrap_or(Path::new("."))).unwrap();
+        std::fs::write(&file, actual).unwrap();
+        return;
+    }
+    let expected = std::fs::read_to_string(&file).unwrap_or_default();
+    if expected != actual {
+        let mut diff = String::new();
+        let (e, a): (Vec<&str>, Vec<&str>) = (expected.lines().collect(), actual.lines().collect());
+        for i in 0..e.len().max(a.len()) {
+            match (e.get(i), a.get(i)) {
+                (Some(x), Some(y)) if x == y => {}
+                (x, y) => {
+                    if let Some(x) = x {
+                        diff += &format!("{:>5} - {x}\n", i + 1);
+                    }
+                    if let Some(y) = y {
+                        diff += &format!("{:>5} + {y}\n", i + 1);
+                    }
+                }
+            }
+        }
+        panic!("{path} is stale (rerun with SYMDYN_BLESS=1 to accept):\n{diff}");
+    }
+}
