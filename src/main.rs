@@ -1,5 +1,6 @@
 //! `symdyn`: robot model files in, dynamics out.
 
+mod build;
 mod eval;
 mod format;
 mod ops;
@@ -18,6 +19,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Generate a standalone no_std Rust crate of the robot's dynamics.
+    Build(build::Args),
     /// Evaluate torque, gravity, inertia, Coriolis, Jacobian and forward kinematics.
     Eval(eval::Args),
     /// Count the multiplications, additions and sin/cos of every generated function.
@@ -27,6 +30,7 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Build(args) => build::run(&args),
         Command::Eval(args) => eval::run(&args),
         Command::Ops(args) => ops::run(&args),
     };

@@ -20,6 +20,7 @@
 #![deny(missing_docs)]
 
 mod angle;
+mod emit;
 pub use angle::parse as parse_angle;
 mod error;
 mod expr;
@@ -30,6 +31,7 @@ mod sop;
 mod symbolic;
 mod yaml;
 
+pub use emit::{GeneratedCrate, MARKER, PackageOptions, Style, format_source, functions, package};
 pub use error::{ModelError, Span};
 pub use expr::{Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops};
 pub use frontend::{ChainSelection, load, load_str, load_urdf_str};

@@ -23,6 +23,11 @@ impl ExprId {
     pub fn index(self) -> usize {
         self.0 as usize
     }
+
+    /// The id of the node at `index` (which must exist in the arena it is used with).
+    pub(crate) fn from_index(index: usize) -> ExprId {
+        ExprId(index as u32)
+    }
 }
 
 /// A variable of the dynamics: the joint state, with each joint's trigonometry as its own

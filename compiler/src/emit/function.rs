@@ -1,0 +1,274 @@
+//! One function's body: joint variables unpacked, each `sin`/`cos` once, every shared node
+//! bound to a local, single-use nodes inlined with minimal parentheses.
+
+use std::collections::BTreeSet;
+use std::fmt::Write;
+
+use crate::expr::{Arena, ExprId, Node, Var};
+
+/// The shape of a function's result (matrices row-major in the roots).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Shape {
+    /// `[f64; DOF]`.
+    Vector,
+    /// `[[f64; DOF]; DOF]`.
+    Square,
+    /// `[[f64; DOF]; 6]`.
+    Jacobian,
+    /// `[[f64; 4]; 4]`.
+    Homogeneous,
+}
+
+impl Shape {
+    fn rows_cols(self, dof: usize) -> (usize, usize) {
+        match self {
+            Shape::Vector => (dof, 1),
+            Shape::Square => (dof, dof),
+            Shape::Jacobian => (6, dof),
+            Shape::Homogeneous => (4, 4),
+        }
+    }
+}
+
+/// Which inputs a function takes, in order.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Inputs {
+    pub qd: bool,
+    pub qdd: bool,
+}
+
+/// How the emitted code spells the things around it.
+#[derive(Debug, Clone)]
+pub struct Style {
+    /// The array length in signatures (`DOF`, or `Self::DOF` inside an impl).
+    pub dof: String,
+    /// The function computing `(sin x, cos x)`.
+    pub sin_cos: String,
+    /// Visibility and qualifiers before `fn`.
+    pub vis: String,
+}
+
+pub(crate) struct Function<'a> {
+    pub name: &'a str,
+    pub doc: String,
+    pub inputs: Inputs,
+    pub roots: Vec<ExprId>,
+    pub shape: Shape,
+}
+
+const PREC_ADD: u8 = 1;
+const PREC_MUL: u8 = 2;
+const PREC_NEG: u8 = 3;
+const PREC_ATOM: u8 = 4;
+
+struct Printer<'a> {
+    arena: &'a Arena,
+    names: Vec<Option<String>>,
+}
+
+impl Printer<'_> {
+    /// The expression with the precedence of its top operator.
+    fn expr(&self, id: ExprId) -> (String, u8) {
+        if let Some(name) = &self.names[id.index()] {
+            return (name.clone(), PREC_ATOM);
+        }
+        self.node(id)
+    }
+
+    fn node(&self, id: ExprId) -> (String, u8) {
+        match self.arena.node(id) {
+            Node::Const(bits) => literal(f64::from_bits(bits)),
+            Node::Var(v) => (var_name(v), PREC_ATOM),
+            Node::Neg(a) => (format!("-{}", self.operand(a, PREC_NEG)), PREC_NEG),
+            Node::Mul(a, b) => {
+                (format!("{} * {}", self.operand(a, PREC_MUL), self.operand(b, PREC_NEG)), PREC_MUL)
+            }
+            Node::Add(a, b) => {
+                // a + -b is a subtraction; -a + b is b - a.
+                let (na, nb) = (self.negated(a), self.negated(b));
+                match (na, nb) {
+                    (_, Some(y)) => (
+                        format!("{} - {}", self.operand(a, PREC_ADD), self.operand(y, PREC_MUL)),
+                        PREC_ADD,
+                    ),
+                    (Some(x), None) => (
+                        format!("{} - {}", self.operand(b, PREC_ADD), self.operand(x, PREC_MUL)),
+                        PREC_ADD,
+                    ),
+                    (None, None) => (
+                        format!("{} + {}", self.operand(a, PREC_ADD), self.operand(b, PREC_ADD)),
+                        PREC_ADD,
+                    ),
+                }
+            }
+        }
+    }
+
+    /// `x` when `id` is an unnamed `-x`.
+    fn negated(&self, id: ExprId) -> Option<ExprId> {
+        if self.names[id.index()].is_some() {
+            return None;
+        }
+        match self.arena.node(id) {
+            Node::Neg(x) => Some(x),
+            _ => None,
+        }
+    }
+
+    /// The expression, parenthesised unless its precedence is at least `min`.
+    fn operand(&self, id: ExprId, min: u8) -> String {
+        let (s, p) = self.expr(id);
+        if p >= min { s } else { format!("({s})") }
+    }
+}
+
+fn literal(v: f64) -> (String, u8) {
+    let mut s = format!("{:?}", v.abs());
+    if !s.contains(['.', 'e']) {
+        s.push_str(".0");
+    }
+    if v < 0.0 { (format!("-{s}"), PREC_NEG) } else { (s, PREC_ATOM) }
+}
+
+fn var_name(v: Var) -> String {
+    match v {
+        Var::Sin(j) => format!("s{}", j + 1),
+        Var::Cos(j) => format!("c{}", j + 1),
+        Var::Q(j) => format!("q{}", j + 1),
+        Var::Qd(j) => format!("qd{}", j + 1),
+        Var::Qdd(j) => format!("qdd{}", j + 1),
+    }
+}
+
+/// The Rust source of one function.
+pub(crate) fn emit(
+    arena: &Arena,
+    f: &Function<'_>,
+    dof: usize,
+    offsets: &[f64],
+    style: &Style,
+) -> String {
+    let n = arena.len();
+    let mut uses = vec![0u32; n];
+    let mut reach = vec![false; n];
+    for r in &f.roots {
+        reach[r.index()] = true;
+        uses[r.index()] += 1;
+    }
+    for i in (0..n).rev() {
+        if !reach[i] {
+            continue;
+        }
+        let kids: &[ExprId] = &match arena.nodes()[i] {
+            Node::Add(a, b) | Node::Mul(a, b) => vec![a, b],
+            Node::Neg(a) => vec![a],
+            _ => vec![],
+        };
+        for k in kids {
+            reach[k.index()] = true;
+            uses[k.index()] += 1;
+        }
+    }
+    let vars: BTreeSet<Var> = (0..n)
+        .filter(|&i| reach[i])
+        .filter_map(|i| match arena.nodes()[i] {
+            Node::Var(v) => Some(v),
+            _ => None,
+        })
+        .collect();
+
+    let mut body = String::new();
+    // Unpack the inputs (no indexing, nothing that can panic).
+    let unpack = |body: &mut String,
+                  array: &str,
+                  used: &dyn Fn(usize) -> bool,
+                  name: &dyn Fn(usize) -> String| {
+        let items: Vec<String> =
+            (0..dof).map(|j| if used(j) { name(j) } else { "_".to_string() }).collect();
+        let _ = writeln!(body, "let [{}] = *{array};", items.join(", "));
+    };
+    let has = |v: Var| vars.contains(&v);
+    unpack(
+        &mut body,
+        "q",
+        &|j| has(Var::Sin(j as u8)) || has(Var::Cos(j as u8)) || has(Var::Q(j as u8)),
+        &|j| format!("q{}", j + 1),
+    );
+    if f.inputs.qd {
+        unpack(&mut body, "qd", &|j| has(Var::Qd(j as u8)), &|j| format!("qd{}", j + 1));
+    }
+    if f.inputs.qdd {
+        unpack(&mut body, "qdd", &|j| has(Var::Qdd(j as u8)), &|j| format!("qdd{}", j + 1));
+    }
+    for (j, &offset) in offsets.iter().enumerate().take(dof) {
+        let (s, c) = (has(Var::Sin(j as u8)), has(Var::Cos(j as u8)));
+        if s || c {
+            let angle = if offset == 0.0 {
+                format!("q{}", j + 1)
+            } else {
+                let (lit, _) = literal(offset.abs());
+                format!("q{} {} {lit}", j + 1, if offset < 0.0 { "-" } else { "+" })
+            };
+            let sn = if s { format!("s{}", j + 1) } else { "_".into() };
+            let cn = if c { format!("c{}", j + 1) } else { "_".into() };
+            let _ = writeln!(body, "let ({sn}, {cn}) = {}({angle});", style.sin_cos);
+        }
+    }
+
+    // Shared interior nodes become locals, in arena (dependency) order.
+    let mut printer = Printer { arena, names: vec![None; n] };
+    let mut next = 0usize;
+    for i in 0..n {
+        if !reach[i] || uses[i] < 2 {
+            continue;
+        }
+        if matches!(arena.nodes()[i], Node::Const(_) | Node::Var(_)) {
+            continue;
+        }
+        let (text, _) = printer.node(ExprId::from_index(i));
+        let name = format!("x{next}");
+        next += 1;
+        let _ = writeln!(body, "let {name} = {text};");
+        printer.names[i] = Some(name);
+    }
+
+    let root = |id: ExprId| printer.expr(id).0;
+    let result = match f.shape {
+        Shape::Vector => {
+            format!("[{}]", f.roots.iter().map(|&r| root(r)).collect::<Vec<_>>().join(", "))
+        }
+        shape => {
+            let (rows, cols) = shape.rows_cols(dof);
+            let rows: Vec<String> = (0..rows)
+                .map(|r| {
+                    let row: Vec<String> = (0..cols).map(|c| root(f.roots[r * cols + c])).collect();
+                    format!("[{}]", row.join(", "))
+                })
+                .collect();
+            format!("[{}]", rows.join(", "))
+        }
+    };
+    let _ = writeln!(body, "{result}");
+
+    let d = &style.dof;
+    let mut params = vec![format!("q: &[f64; {d}]")];
+    if f.inputs.qd {
+        params.push(format!("qd: &[f64; {d}]"));
+    }
+    if f.inputs.qdd {
+        params.push(format!("qdd: &[f64; {d}]"));
+    }
+    let ret = match f.shape {
+        Shape::Vector => format!("[f64; {d}]"),
+        Shape::Square => format!("[[f64; {d}]; {d}]"),
+        Shape::Jacobian => format!("[[f64; {d}]; 6]"),
+        Shape::Homogeneous => "[[f64; 4]; 4]".to_string(),
+    };
+    let doc: String = f.doc.lines().map(|l| format!("/// {l}\n")).collect();
+    format!(
+        "{doc}#[must_use]\n{} fn {}({}) -> {ret} {{\n{body}}}\n",
+        style.vis,
+        f.name,
+        params.join(", ")
+    )
+}

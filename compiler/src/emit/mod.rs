@@ -1,0 +1,116 @@
+//! Emitters: the factored DAGs as Rust source — free functions of a standalone `no_std`
+//! crate (`symdyn build`), or associated functions inside an `impl` (the derive macro).
+//!
+//! Emission is deterministic: it walks the arena in index order and formats with
+//! `prettyplease`, so the same model gives byte-identical source.
+
+mod function;
+mod package;
+
+pub use function::Style;
+pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
+
+use function::{Function, Inputs, Shape};
+
+use crate::symbolic::SymbolicDynamics;
+
+/// Formats Rust source with `prettyplease`; an `Err` means the emitter produced invalid
+/// Rust (a bug), reported with syn's message.
+pub fn format_source(source: &str) -> Result<String, String> {
+    let file = syn::parse_file(source).map_err(|e| format!("emitted Rust does not parse: {e}"))?;
+    Ok(space_items(&prettyplease::unparse(&file)))
+}
+
+/// A blank line between top-level items (prettyplease leaves none).
+fn space_items(text: &str) -> String {
+    let mut out = String::with_capacity(text.len() + 256);
+    let mut previous = "";
+    for line in text.lines() {
+        let item_start = !line.starts_with([' ', '}', ')', ']']) && !line.is_empty();
+        let previous_ended =
+            previous == "}" || (previous.ends_with(';') && !previous.starts_with(' '));
+        let after_inner_attr = previous.starts_with("#![") || previous == ")]";
+        if item_start
+            && (previous_ended || after_inner_attr)
+            && !line.starts_with("//!")
+            && !line.starts_with("#![")
+        {
+            out.push('\n');
+        }
+        out.push_str(line);
+        out.push('\n');
+        previous = line;
+    }
+    out
+}
+
+/// The six functions' items in `style` (unformatted source).
+pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
+    let n = dynamics.dof();
+    let ops = |f: &str| {
+        let c = dynamics.ops(f);
+        format!("\n\nCost: {} multiplications, {} additions, {} sin/cos.", c.mul, c.add, c.trig)
+    };
+    let flat = |m: &Vec<Vec<crate::expr::ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
+    let all = |qd, qdd| Inputs { qd, qdd };
+    let list = [
+        Function {
+            name: "torque",
+            doc: format!(
+                "Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the\nreflected motor armature included, friction not.{}",
+                ops("torque")
+            ),
+            inputs: all(true, true),
+            roots: dynamics.torque.clone(),
+            shape: Shape::Vector,
+        },
+        Function {
+            name: "gravity",
+            doc: format!("Gravity torques `G(q)`.{}", ops("gravity")),
+            inputs: all(false, false),
+            roots: dynamics.gravity.clone(),
+            shape: Shape::Vector,
+        },
+        Function {
+            name: "inertia",
+            doc: format!(
+                "The joint-space inertia matrix `M(q)`, armature included (symmetric).{}",
+                ops("inertia")
+            ),
+            inputs: all(false, false),
+            roots: flat(&dynamics.inertia),
+            shape: Shape::Square,
+        },
+        Function {
+            name: "coriolis",
+            doc: format!("Coriolis and centripetal torques `C(q, qd) qd`.{}", ops("coriolis")),
+            inputs: all(true, false),
+            roots: dynamics.coriolis.clone(),
+            shape: Shape::Vector,
+        },
+        Function {
+            name: "jacobian0",
+            doc: format!(
+                "The manipulator Jacobian of the tool-frame origin in world axes, rows\n`vx vy vz wx wy wz`.{}",
+                ops("jacobian0")
+            ),
+            inputs: all(false, false),
+            roots: flat(&dynamics.jacobian0),
+            shape: Shape::Jacobian,
+        },
+        Function {
+            name: "fkine",
+            doc: format!(
+                "Forward kinematics: the world → tool transform, homogeneous.{}",
+                ops("fkine")
+            ),
+            inputs: all(false, false),
+            roots: flat(&dynamics.fkine),
+            shape: Shape::Homogeneous,
+        },
+    ];
+    list.iter()
+        .map(|f| function::emit(&dynamics.arena, f, n, &dynamics.offsets, style))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
