@@ -20,6 +20,7 @@
 #![deny(missing_docs)]
 
 mod angle;
+mod derive;
 mod emit;
 pub use angle::parse as parse_angle;
 mod error;
@@ -31,6 +32,7 @@ mod sop;
 mod symbolic;
 mod yaml;
 
+pub use derive::expand_derive;
 pub use emit::{GeneratedCrate, MARKER, PackageOptions, Style, format_source, functions, package};
 pub use error::{ModelError, Span};
 pub use expr::{Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops};

@@ -1,0 +1,29 @@
+//! The generated Puma 560 (`generated/puma560`) against the numeric reference engine:
+//! torque (RNE + armature), gravity and the inertia matrix at a fixed state.
+
+use std::hint::black_box;
+use std::path::PathBuf;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use symdyn_compiler::{ChainSelection, NumericEngine, load};
+
+fn bench(c: &mut Criterion) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robots/puma560.yaml");
+    let robot = load(&path, &ChainSelection::default()).expect("the Puma loads");
+    let engine = NumericEngine::new(&robot);
+    let q = [0.1, 0.7, -2.2, 0.4, 0.9, -1.3];
+    let qd = [0.8, -0.5, 1.1, 2.0, -1.7, 3.0];
+    let qdd = [1.5, -2.0, 3.0, -4.0, 5.0, -6.0];
+
+    let mut g = c.benchmark_group("puma560");
+    g.bench_function("torque/generated", |b| b.iter(|| puma560::torque(black_box(&q), black_box(&qd), black_box(&qdd))));
+    g.bench_function("torque/numeric", |b| b.iter(|| engine.torque(black_box(&q), black_box(&qd), black_box(&qdd))));
+    g.bench_function("gravity/generated", |b| b.iter(|| puma560::gravity(black_box(&q))));
+    g.bench_function("gravity/numeric", |b| b.iter(|| engine.gravity(black_box(&q))));
+    g.bench_function("inertia/generated", |b| b.iter(|| puma560::inertia(black_box(&q))));
+    g.bench_function("inertia/numeric", |b| b.iter(|| engine.inertia(black_box(&q))));
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

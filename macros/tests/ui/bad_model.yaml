@@ -1,0 +1,5 @@
+name: bad
+convention: standard
+links:
+  - joint: revolute
+    mass: -1.0

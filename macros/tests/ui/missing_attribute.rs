@@ -1,0 +1,6 @@
+use symdyn_macros::Dynamics;
+
+#[derive(Dynamics)]
+struct Arm;
+
+fn main() {}

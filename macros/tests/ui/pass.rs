@@ -1,0 +1,16 @@
+#![deny(warnings)]
+
+use symdyn_macros::Dynamics;
+
+#[derive(Dynamics)]
+#[dynamics(model = "../../../../robots/planar2.yaml")]
+struct Arm;
+
+fn main() {
+    let q = [0.1, 0.2];
+    let g = Arm::gravity(&q);
+    let t = <Arm as symdyn_runtime::Dynamics<2>>::torque(&q, &[0.0; 2], &[0.0; 2]);
+    assert_eq!(Arm::DOF, 2);
+    assert!((g[0] - t[0]).abs() < 1e-12);
+    let _ = (Arm::inertia(&q), Arm::coriolis(&q, &q), Arm::jacobian0(&q), Arm::fkine(&q));
+}

@@ -1,0 +1,7 @@
+use symdyn_macros::Dynamics;
+
+#[derive(Dynamics)]
+#[dynamics(modle = "robot.yaml")]
+struct Arm;
+
+fn main() {}

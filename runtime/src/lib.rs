@@ -1,0 +1,84 @@
+//! # symdyn-runtime
+//!
+//! The `no_std`, allocation-free side of symdyn: what code generated for a robot links
+//! into. For now that is the [`Dynamics`] trait, implemented by the derive macro of
+//! `symdyn-macros` or, for a crate written by `symdyn build`, by [`impl_dynamics!`].
+//!
+//! ```
+//! use symdyn_runtime::Dynamics;
+//!
+//! /// A pendulum of unit mass and length, by hand: what generated code provides.
+//! struct Pendulum;
+//! impl Dynamics<1> for Pendulum {
+//!     fn torque(q: &[f64; 1], _qd: &[f64; 1], qdd: &[f64; 1]) -> [f64; 1] {
+//!         [qdd[0] + 9.81 * symdyn_runtime::__private::sin_cos(q[0]).0]
+//!     }
+//!     fn gravity(q: &[f64; 1]) -> [f64; 1] { Self::torque(q, &[0.0], &[0.0]) }
+//!     fn inertia(_q: &[f64; 1]) -> [[f64; 1]; 1] { [[1.0]] }
+//!     fn coriolis(_q: &[f64; 1], _qd: &[f64; 1]) -> [f64; 1] { [0.0] }
+//!     fn jacobian0(q: &[f64; 1]) -> [[f64; 1]; 6] {
+//!         let (s, c) = symdyn_runtime::__private::sin_cos(q[0]);
+//!         [[c], [0.0], [s], [0.0], [-1.0], [0.0]]
+//!     }
+//!     fn fkine(q: &[f64; 1]) -> [[f64; 4]; 4] {
+//!         let (s, c) = symdyn_runtime::__private::sin_cos(q[0]);
+//!         [[c, 0.0, s, s], [0.0, 1.0, 0.0, 0.0], [-s, 0.0, c, -c], [0.0, 0.0, 0.0, 1.0]]
+//!     }
+//! }
+//! assert_eq!(<Pendulum as Dynamics<1>>::DOF, 1);
+//! let tau = Pendulum::inverse_dynamics(&[0.0], &[0.0], &[2.0]);
+//! assert_eq!(tau, [2.0]);
+//! ```
+#![no_std]
+#![deny(missing_docs)]
+
+mod dynamics;
+
+pub use dynamics::Dynamics;
+
+/// Not public API: what generated code calls.
+#[doc(hidden)]
+pub mod __private {
+    /// `(sin x, cos x)` without `std`.
+    #[inline(always)]
+    pub fn sin_cos(x: f64) -> (f64, f64) {
+        (libm::sin(x), libm::cos(x))
+    }
+}
+
+/// Implements [`Dynamics`] for `$ty` by calling the free functions of a crate written by
+/// `symdyn build` (named `$krate`), so the generated crate needs no dependency on this one.
+///
+/// ```ignore
+/// struct Puma;
+/// symdyn_runtime::impl_dynamics!(Puma, puma560);
+/// ```
+#[macro_export]
+macro_rules! impl_dynamics {
+    ($ty:ty, $krate:ident) => {
+        impl $crate::Dynamics<{ $krate::DOF }> for $ty {
+            fn torque(
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                qdd: &[f64; $krate::DOF],
+            ) -> [f64; $krate::DOF] {
+                $krate::torque(q, qd, qdd)
+            }
+            fn gravity(q: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
+                $krate::gravity(q)
+            }
+            fn inertia(q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; $krate::DOF] {
+                $krate::inertia(q)
+            }
+            fn coriolis(q: &[f64; $krate::DOF], qd: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
+                $krate::coriolis(q, qd)
+            }
+            fn jacobian0(q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; 6] {
+                $krate::jacobian0(q)
+            }
+            fn fkine(q: &[f64; $krate::DOF]) -> [[f64; 4]; 4] {
+                $krate::fkine(q)
+            }
+        }
+    };
+}

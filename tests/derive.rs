@@ -1,0 +1,131 @@
+//! The emitted code, compiled here through `#[derive(Dynamics)]` for every robot in
+//! `robots/`, against the numeric reference engine at 10⁴ random states each.
+
+mod common;
+
+use std::f64::consts::PI;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use symdyn_compiler::{ChainSelection, JointKind, NumericEngine, load};
+use symdyn_macros::Dynamics;
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/puma560.yaml")]
+struct Puma;
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/puma560_mdh.yaml")]
+struct PumaMdh;
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/puma560.urdf")]
+struct PumaUrdf;
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/planar2.yaml")]
+struct Planar2;
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/stanford.yaml")]
+struct Stanford;
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/cylindrical3.yaml")]
+struct Cylindrical3;
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/arm7.urdf")]
+struct Arm7;
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/arm7.urdf", base = "link3", tip = "camera")]
+struct Arm7Wrist;
+
+const COVERED: [&str; 7] = [
+    "arm7.urdf",
+    "cylindrical3.yaml",
+    "planar2.yaml",
+    "puma560.urdf",
+    "puma560.yaml",
+    "puma560_mdh.yaml",
+    "stanford.yaml",
+];
+
+fn close(what: &str, got: &[f64], want: &[f64]) {
+    for (g, w) in got.iter().zip(want) {
+        assert!((g - w).abs() <= 1e-12 * w.abs().max(1.0), "{what}: {g} vs {w}");
+    }
+}
+
+fn check<const N: usize, D: symdyn_runtime::Dynamics<N>>(file: &str, selection: ChainSelection) {
+    let robot = load(&common::root().join("robots").join(file), &selection).unwrap();
+    assert_eq!(robot.dof(), N);
+    assert_eq!(D::DOF, N);
+    let engine = NumericEngine::new(&robot);
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for _ in 0..10_000 {
+        let mut q = [0.0; N];
+        for (qi, j) in q.iter_mut().zip(&robot.joints) {
+            let (lo, hi) = j.limits.q.unwrap_or(match j.kind {
+                JointKind::Revolute => (-PI, PI),
+                JointKind::Prismatic => (-0.5, 0.5),
+            });
+            *qi = rng.random_range(lo..=hi);
+        }
+        let qd: [f64; N] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let qdd: [f64; N] = std::array::from_fn(|_| rng.random_range(-10.0..10.0));
+        let e = engine.evaluate(&q, &qd, &qdd).unwrap();
+        let flat = |m: &[[f64; N]]| m.iter().flatten().copied().collect::<Vec<_>>();
+        let row_major = |m: &nalgebra::DMatrix<f64>| m.transpose().as_slice().to_vec();
+        close(&format!("{file} torque"), &D::torque(&q, &qd, &qdd), e.torque.as_slice());
+        close(&format!("{file} gravity"), &D::gravity(&q), e.gravity.as_slice());
+        close(&format!("{file} coriolis"), &D::coriolis(&q, &qd), e.coriolis.as_slice());
+        close(&format!("{file} inertia"), &flat(&D::inertia(&q)), &row_major(&e.inertia));
+        close(&format!("{file} jacobian0"), &flat(&D::jacobian0(&q)), &row_major(&e.jacobian0));
+        let fk: Vec<f64> = D::fkine(&q).iter().flatten().copied().collect();
+        close(&format!("{file} fkine"), &fk, e.fkine.transpose().as_slice());
+    }
+}
+
+#[test]
+fn every_robot_file_is_derived_here() {
+    let mut files: Vec<String> = std::fs::read_dir(common::root().join("robots"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".yaml") || n.ends_with(".urdf"))
+        .collect();
+    files.sort();
+    assert_eq!(files, COVERED, "add a #[derive(Dynamics)] for each new robot file");
+}
+
+#[test]
+fn derived_code_equals_the_numeric_engine() {
+    let all = ChainSelection::default;
+    check::<6, Puma>("puma560.yaml", all());
+    check::<6, PumaMdh>("puma560_mdh.yaml", all());
+    check::<6, PumaUrdf>("puma560.urdf", all());
+    check::<2, Planar2>("planar2.yaml", all());
+    check::<6, Stanford>("stanford.yaml", all());
+    check::<3, Cylindrical3>("cylindrical3.yaml", all());
+    check::<7, Arm7>("arm7.urdf", all());
+    let wrist = ChainSelection { base: Some("link3".into()), tip: Some("camera".into()) };
+    check::<2, Arm7Wrist>("arm7.urdf", wrist);
+}
+
+#[test]
+fn the_associated_functions_read_as_the_contract_says() {
+    let q = [0.0, std::f64::consts::FRAC_PI_4, -PI, 0.0, std::f64::consts::FRAC_PI_4, 0.0];
+    let g = Puma::gravity(&q);
+    assert!((g[1] - 31.6399).abs() < 6e-5);
+    assert_eq!(Puma::DOF, 6);
+    // The generated crate and the derived type are the same code (the derive's sin/cos are
+    // libm's, the crate's with `std` the platform's: equal to the last bits or so).
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    for _ in 0..100 {
+        let q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let qd: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        close("torque", &Puma::torque(&q, &qd, &qd), &puma560::torque(&q, &qd, &qd));
+        close("inertia", Puma::inertia(&q).as_flattened(), puma560::inertia(&q).as_flattened());
+    }
+}

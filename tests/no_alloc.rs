@@ -1,0 +1,78 @@
+//! A counting global allocator: the generated functions and the runtime trait calls
+//! allocate nothing. Counts are per thread, so the test harness's own allocations on other
+//! threads do not enter.
+#![allow(unsafe_code)] // a global allocator is an unsafe trait
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use symdyn_macros::Dynamics;
+use symdyn_runtime::Dynamics as _;
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+// SAFETY: defers to the system allocator; only counts.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/arm7.urdf")]
+struct Arm7;
+
+struct Puma;
+symdyn_runtime::impl_dynamics!(Puma, puma560);
+
+#[test]
+fn generated_code_and_runtime_calls_never_allocate() {
+    // The counter works: a Vec allocates.
+    let before = allocations();
+    let v = std::hint::black_box(vec![1u8; 16]);
+    assert!(allocations() > before);
+    drop(v);
+
+    let q = std::hint::black_box([0.1, -0.4, 0.9, 0.3, -1.2, 2.0]);
+    let qd = std::hint::black_box([0.5; 6]);
+    let before = allocations();
+    let mut sink = 0.0;
+    for _ in 0..100 {
+        sink += puma560::torque(&q, &qd, &qd)[0];
+        sink += puma560::gravity(&q)[1];
+        sink += puma560::inertia(&q)[2][2];
+        sink += puma560::coriolis(&q, &qd)[3];
+        sink += puma560::jacobian0(&q)[4][4];
+        sink += puma560::fkine(&q)[0][3];
+        sink += Puma::torque(&q, &qd, &qd)[0] + Puma::inverse_dynamics(&q, &qd, &qd)[1];
+        sink += Puma::kinetic_energy(&q, &qd) + Puma::inertia_times(&q, &qd)[0];
+        let q7 = [0.2; 7];
+        sink += Arm7::torque(&q7, &q7, &q7)[6] + Arm7::fkine(&q7)[2][3];
+        sink += <Arm7 as symdyn_runtime::Dynamics<7>>::gravity(&q7)[1];
+        sink += <Arm7 as symdyn_runtime::Dynamics<7>>::jacobian0(&q7)[0][0];
+    }
+    std::hint::black_box(sink);
+    assert_eq!(allocations(), before, "a generated function or runtime call allocated");
+}
