@@ -16,8 +16,12 @@ fn bench(c: &mut Criterion) {
     let qdd = [1.5, -2.0, 3.0, -4.0, 5.0, -6.0];
 
     let mut g = c.benchmark_group("puma560");
-    g.bench_function("torque/generated", |b| b.iter(|| puma560::torque(black_box(&q), black_box(&qd), black_box(&qdd))));
-    g.bench_function("torque/numeric", |b| b.iter(|| engine.torque(black_box(&q), black_box(&qd), black_box(&qdd))));
+    g.bench_function("torque/generated", |b| {
+        b.iter(|| puma560::torque(black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    g.bench_function("torque/numeric", |b| {
+        b.iter(|| engine.torque(black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
     g.bench_function("gravity/generated", |b| b.iter(|| puma560::gravity(black_box(&q))));
     g.bench_function("gravity/numeric", |b| b.iter(|| engine.gravity(black_box(&q))));
     g.bench_function("inertia/generated", |b| b.iter(|| puma560::inertia(black_box(&q))));

@@ -45,7 +45,10 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
             Ok(())
         })?;
         let model = model.ok_or_else(|| {
-            syn::Error::new_spanned(attr, "expected `model = \"path/to/robot.yaml\"` (relative to the crate's Cargo.toml)")
+            syn::Error::new_spanned(
+                attr,
+                "expected `model = \"path/to/robot.yaml\"` (relative to the crate's Cargo.toml)",
+            )
         })?;
         found = Some(Attr { model, base, tip });
     }
@@ -65,7 +68,9 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     if !path.is_file() {
         return Err(syn::Error::new(
             attr.model.span(),
-            format!("model file `{relative}` not found (paths are relative to the directory of the crate's Cargo.toml)"),
+            format!(
+                "model file `{relative}` not found (paths are relative to the directory of the crate's Cargo.toml)"
+            ),
         ));
     }
     let selection = ChainSelection { base: attr.base.clone(), tip: attr.tip.clone() };
@@ -74,15 +79,16 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         let shown = crate::ModelError { file: PathBuf::from(&relative), ..e };
         syn::Error::new(attr.model.span(), shown.to_string())
     })?;
-    let dynamics = SymbolicDynamics::new(&robot).map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
+    let dynamics = SymbolicDynamics::new(&robot)
+        .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
     let style = Style {
         dof: "Self::DOF".into(),
         sin_cos: "::symdyn_runtime::__private::sin_cos".into(),
         vis: "pub".into(),
     };
-    let items: TokenStream = functions(&dynamics, &style)
-        .parse()
-        .map_err(|e| syn::Error::new(attr.model.span(), format!("symdyn emitted invalid Rust (a bug): {e}")))?;
+    let items: TokenStream = functions(&dynamics, &style).parse().map_err(|e| {
+        syn::Error::new(attr.model.span(), format!("symdyn emitted invalid Rust (a bug): {e}"))
+    })?;
     let n = robot.dof();
     let ident = &input.ident;
     let (impl_generics, ty_generics, where_clause) = input.generics.split_for_impl();
@@ -152,7 +158,10 @@ mod tests {
             (syn::parse_quote! { struct A; }, "needs #[dynamics"),
             (syn::parse_quote! { #[dynamics(modle = "x.yaml")] struct A; }, "expected `model`"),
             (syn::parse_quote! { #[dynamics(model = "robots/none.yaml")] struct A; }, "not found"),
-            (syn::parse_quote! { #[dynamics(model = "robots/puma560.urdf", tip = "nope")] struct A; }, "--tip"),
+            (
+                syn::parse_quote! { #[dynamics(model = "robots/puma560.urdf", tip = "nope")] struct A; },
+                "--tip",
+            ),
         ];
         for (input, want) in cases {
             let err = expand_derive(&input, &root()).unwrap_err().to_string();

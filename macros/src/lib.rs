@@ -24,6 +24,9 @@ use proc_macro::TokenStream;
 #[proc_macro_derive(Dynamics, attributes(dynamics))]
 pub fn derive_dynamics(input: TokenStream) -> TokenStream {
     let input = syn::parse_macro_input!(input as syn::DeriveInput);
-    let dir = std::env::var_os("CARGO_MANIFEST_DIR").map(std::path::PathBuf::from).unwrap_or_default();
-    symdyn_compiler::expand_derive(&input, &dir).unwrap_or_else(syn::Error::into_compile_error).into()
+    let dir =
+        std::env::var_os("CARGO_MANIFEST_DIR").map(std::path::PathBuf::from).unwrap_or_default();
+    symdyn_compiler::expand_derive(&input, &dir)
+        .unwrap_or_else(syn::Error::into_compile_error)
+        .into()
 }
