@@ -4,6 +4,7 @@ mod build;
 mod eval;
 mod format;
 mod ops;
+mod significance;
 
 use std::process::ExitCode;
 
@@ -25,6 +26,8 @@ enum Command {
     Eval(eval::Args),
     /// Count the multiplications, additions and sin/cos of every generated function.
     Ops(ops::Args),
+    /// Rank the torque terms, and report what culling the insignificant ones costs.
+    Significance(significance::Args),
 }
 
 fn main() -> ExitCode {
@@ -33,6 +36,7 @@ fn main() -> ExitCode {
         Command::Build(args) => build::run(&args),
         Command::Eval(args) => eval::run(&args),
         Command::Ops(args) => ops::run(&args),
+        Command::Significance(args) => significance::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

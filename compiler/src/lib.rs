@@ -28,6 +28,7 @@ mod expr;
 mod frontend;
 mod model;
 mod numeric;
+mod significance;
 mod sop;
 mod symbolic;
 mod yaml;
@@ -42,5 +43,9 @@ pub use model::{
     Pose, Robot,
 };
 pub use numeric::{Evaluation, NumericEngine, StateError};
+pub use significance::{
+    CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, culled, horner, kept, monte_carlo,
+    rank,
+};
 pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
 pub use symbolic::{FUNCTIONS, SymbolicDynamics, SymbolicEngine};

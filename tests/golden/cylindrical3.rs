@@ -23,6 +23,7 @@ extern crate std;
 pub const DOF: usize = 3;
 
 #[inline(always)]
+#[rustfmt::skip]
 fn sin_cos(x: f64) -> (f64, f64) {
     #[cfg(feature = "std")] { x.sin_cos() }
     #[cfg(not(feature = "std"))] { (libm::sin(x), libm::cos(x)) }
@@ -33,6 +34,7 @@ fn sin_cos(x: f64) -> (f64, f64) {
 ///
 /// Cost: 23 multiplications, 18 additions, 2 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
@@ -55,6 +57,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
 ///
 /// Cost: 9 multiplications, 4 additions, 2 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let [q1, _, q3] = *q;
     let (s1, c1) = sin_cos(q1);
@@ -70,6 +73,7 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
 ///
 /// Cost: 2 multiplications, 5 additions, 0 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, _, q3] = *q;
     [
@@ -88,6 +92,7 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 ///
 /// Cost: 8 multiplications, 2 additions, 0 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let [_, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
@@ -100,6 +105,7 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
 ///
 /// Cost: 21 multiplications, 19 additions, 2 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let [q1, q2, q3] = *q;
     let (s1, c1) = sin_cos(q1);
@@ -131,6 +137,7 @@ pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 ///
 /// Cost: 21 multiplications, 16 additions, 2 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     let [q1, q2, q3] = *q;
     let (s1, c1) = sin_cos(q1);

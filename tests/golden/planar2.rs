@@ -23,6 +23,7 @@ extern crate std;
 pub const DOF: usize = 2;
 
 #[inline(always)]
+#[rustfmt::skip]
 fn sin_cos(x: f64) -> (f64, f64) {
     #[cfg(feature = "std")] { x.sin_cos() }
     #[cfg(not(feature = "std"))] { (libm::sin(x), libm::cos(x)) }
@@ -33,6 +34,7 @@ fn sin_cos(x: f64) -> (f64, f64) {
 ///
 /// Cost: 16 multiplications, 14 additions, 4 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
@@ -57,6 +59,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
 ///
 /// Cost: 9 multiplications, 5 additions, 4 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let [q1, q2] = *q;
     let (s1, c1) = sin_cos(q1);
@@ -72,6 +75,7 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
 ///
 /// Cost: 1 multiplications, 3 additions, 1 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, q2] = *q;
     let (_, c2) = sin_cos(q2);
@@ -83,6 +87,7 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 ///
 /// Cost: 8 multiplications, 4 additions, 2 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let [_, q2] = *q;
     let [qd1, qd2] = *qd;
@@ -99,6 +104,7 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
 ///
 /// Cost: 4 multiplications, 6 additions, 4 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let [q1, q2] = *q;
     let (s1, c1) = sin_cos(q1);
@@ -112,6 +118,7 @@ pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 ///
 /// Cost: 4 multiplications, 4 additions, 4 sin/cos.
 #[must_use]
+#[rustfmt::skip]
 pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     let [q1, q2] = *q;
     let (s1, c1) = sin_cos(q1);

@@ -266,7 +266,7 @@ pub(crate) fn emit(
     };
     let doc: String = f.doc.lines().map(|l| format!("/// {l}\n")).collect();
     format!(
-        "{doc}#[must_use]\n{} fn {}({}) -> {ret} {{\n{body}}}\n",
+        "{doc}#[must_use]\n#[rustfmt::skip]\n{} fn {}({}) -> {ret} {{\n{body}}}\n",
         style.vis,
         f.name,
         params.join(", ")

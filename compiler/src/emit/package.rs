@@ -129,6 +129,7 @@ pub const DOF: usize = "#,
     s.push_str(
         r#"
 #[inline(always)]
+#[rustfmt::skip]
 fn sin_cos(x: f64) -> (f64, f64) {
     #[cfg(feature = "std")]
     {
@@ -201,6 +202,8 @@ fn tests_rs(robot: &Robot, opts: &PackageOptions, header: &str) -> String {
         s,
         "//! recursive Newton–Euler in `f64`) at {STATES} states when this crate was generated."
     );
+    let _ =
+        writeln!(s, "//! (Generated code is kept as emitted: `#[rustfmt::skip]` on every item.)");
     let _ = writeln!(s, "#![allow(clippy::excessive_precision, clippy::unreadable_literal)]");
     let _ = writeln!(s, "use {}::*;", opts.name);
     let mut states = Vec::new();
@@ -235,44 +238,56 @@ fn tests_rs(robot: &Robot, opts: &PackageOptions, header: &str) -> String {
         })
         .collect();
     let list = |f: &dyn Fn(usize) -> String| (0..STATES).map(f).collect::<Vec<_>>().join(",\n");
-    let _ = writeln!(s, "const Q: [[f64; DOF]; {STATES}] = [{}];", list(&|k| array(&states[k].0)));
-    let _ = writeln!(s, "const QD: [[f64; DOF]; {STATES}] = [{}];", list(&|k| array(&states[k].1)));
-    let _ =
-        writeln!(s, "const QDD: [[f64; DOF]; {STATES}] = [{}];", list(&|k| array(&states[k].2)));
     let _ = writeln!(
         s,
-        "const TORQUE: [[f64; DOF]; {STATES}] = [{}];",
+        "#[rustfmt::skip]\nconst Q: [[f64; DOF]; {STATES}] = [{}];",
+        list(&|k| array(&states[k].0))
+    );
+    let _ = writeln!(
+        s,
+        "#[rustfmt::skip]\nconst QD: [[f64; DOF]; {STATES}] = [{}];",
+        list(&|k| array(&states[k].1))
+    );
+    let _ = writeln!(
+        s,
+        "#[rustfmt::skip]\nconst QDD: [[f64; DOF]; {STATES}] = [{}];",
+        list(&|k| array(&states[k].2))
+    );
+    let _ = writeln!(
+        s,
+        "#[rustfmt::skip]\nconst TORQUE: [[f64; DOF]; {STATES}] = [{}];",
         list(&|k| array(evals[k].torque.as_slice()))
     );
     let _ = writeln!(
         s,
-        "const GRAVITY: [[f64; DOF]; {STATES}] = [{}];",
+        "#[rustfmt::skip]\nconst GRAVITY: [[f64; DOF]; {STATES}] = [{}];",
         list(&|k| array(evals[k].gravity.as_slice()))
     );
     let _ = writeln!(
         s,
-        "const CORIOLIS: [[f64; DOF]; {STATES}] = [{}];",
+        "#[rustfmt::skip]\nconst CORIOLIS: [[f64; DOF]; {STATES}] = [{}];",
         list(&|k| array(evals[k].coriolis.as_slice()))
     );
     let _ = writeln!(
         s,
-        "const INERTIA: [[[f64; DOF]; DOF]; {STATES}] = [{}];",
+        "#[rustfmt::skip]\nconst INERTIA: [[[f64; DOF]; DOF]; {STATES}] = [{}];",
         list(&|k| matrix(evals[k].inertia.row_iter().map(|r| r.iter().copied().collect())))
     );
     let _ = writeln!(
         s,
-        "const JACOBIAN0: [[[f64; DOF]; 6]; {STATES}] = [{}];",
+        "#[rustfmt::skip]\nconst JACOBIAN0: [[[f64; DOF]; 6]; {STATES}] = [{}];",
         list(&|k| matrix(evals[k].jacobian0.row_iter().map(|r| r.iter().copied().collect())))
     );
     let _ = writeln!(
         s,
-        "const FKINE: [[[f64; 4]; 4]; {STATES}] = [{}];",
+        "#[rustfmt::skip]\nconst FKINE: [[[f64; 4]; 4]; {STATES}] = [{}];",
         list(&|k| matrix(evals[k].fkine.row_iter().map(|r| r.iter().copied().collect())))
     );
     let _ = n;
     s.push_str(
         r#"
 /// Relative to the value's size, absolute near zero.
+#[rustfmt::skip]
 fn assert_close(what: &str, k: usize, got: &[f64], want: &[f64]) {
     for (i, (g, w)) in got.iter().zip(want).enumerate() {
         assert!((g - w).abs() <= 1e-9 * w.abs().max(1.0), "{what}, state {k}, entry {i}: {g} vs {w}");
@@ -280,6 +295,7 @@ fn assert_close(what: &str, k: usize, got: &[f64], want: &[f64]) {
 }
 
 #[test]
+#[rustfmt::skip]
 fn torque_matches_the_reference() {
     for k in 0..Q.len() {
         assert_close("torque", k, &torque(&Q[k], &QD[k], &QDD[k]), &TORQUE[k]);
@@ -287,6 +303,7 @@ fn torque_matches_the_reference() {
 }
 
 #[test]
+#[rustfmt::skip]
 fn gravity_matches_the_reference() {
     for k in 0..Q.len() {
         assert_close("gravity", k, &gravity(&Q[k]), &GRAVITY[k]);
@@ -294,6 +311,7 @@ fn gravity_matches_the_reference() {
 }
 
 #[test]
+#[rustfmt::skip]
 fn coriolis_matches_the_reference() {
     for k in 0..Q.len() {
         assert_close("coriolis", k, &coriolis(&Q[k], &QD[k]), &CORIOLIS[k]);
@@ -301,6 +319,7 @@ fn coriolis_matches_the_reference() {
 }
 
 #[test]
+#[rustfmt::skip]
 fn inertia_matches_the_reference() {
     for k in 0..Q.len() {
         assert_close("inertia", k, inertia(&Q[k]).as_flattened(), INERTIA[k].as_flattened());
@@ -308,6 +327,7 @@ fn inertia_matches_the_reference() {
 }
 
 #[test]
+#[rustfmt::skip]
 fn jacobian0_matches_the_reference() {
     for k in 0..Q.len() {
         assert_close("jacobian0", k, jacobian0(&Q[k]).as_flattened(), JACOBIAN0[k].as_flattened());
@@ -315,6 +335,7 @@ fn jacobian0_matches_the_reference() {
 }
 
 #[test]
+#[rustfmt::skip]
 fn fkine_matches_the_reference() {
     for k in 0..Q.len() {
         assert_close("fkine", k, fkine(&Q[k]).as_flattened(), FKINE[k].as_flattened());

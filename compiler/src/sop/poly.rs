@@ -74,6 +74,27 @@ impl Monomial {
         Some(Monomial(out))
     }
 
+    /// The non-zero exponents by variable slot (`5 j + kind`, kind 0..5 = S, C, q, qd, qdd).
+    pub(crate) fn slots(&self) -> impl Iterator<Item = (usize, u8)> + '_ {
+        self.0.iter().enumerate().filter(|(_, e)| **e > 0).map(|(s, e)| (s, *e))
+    }
+
+    /// The variable of a slot.
+    pub(crate) fn slot_var(slot: usize) -> Var {
+        var_of(slot)
+    }
+
+    /// The same monomial with one factor `v` taken out (`None` if it has none).
+    pub(crate) fn divide(&self, v: Var) -> Option<Monomial> {
+        let e = self.exponent(v);
+        (e > 0).then(|| self.with(v, e - 1))
+    }
+
+    /// True for the empty product.
+    pub fn is_one(&self) -> bool {
+        self.0.iter().all(|e| *e == 0)
+    }
+
     /// Total degree in the rates `qd`.
     pub fn qd_degree(&self) -> u32 {
         (0..MAX_JOINTS).map(|j| self.0[5 * j + 3] as u32).sum()

@@ -1,0 +1,205 @@
+//! The Monte-Carlo error of culling (book §2.6.3, Table 2.24): random states, joint angles
+//! uniform over their range, rates and accelerations normal with 2σ at the peaks.
+//!
+//! Deterministic for a seed whatever the number of threads: samples come in fixed chunks,
+//! each with its own generator seeded from (seed, chunk), and chunk results are combined
+//! in chunk order.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::{Peaks, RankedTerm, kept};
+use crate::model::{JointKind, Robot};
+
+const CHUNK: usize = 250;
+
+/// One joint at one threshold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CullStats {
+    /// The threshold (fraction of the joint's largest term).
+    pub threshold: f64,
+    /// Terms kept.
+    pub kept: usize,
+    /// Terms in all.
+    pub total: usize,
+    /// Mean of `full − culled`.
+    pub err_mean: f64,
+    /// Standard deviation of `full − culled`.
+    pub err_std: f64,
+    /// Largest `|full − culled|`.
+    pub err_max: f64,
+    /// RMS of the full torque.
+    pub tau_rms: f64,
+}
+
+/// The report: `joints[i][t]` for joint `i` and threshold `t`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MonteCarlo {
+    /// Number of random states.
+    pub samples: usize,
+    /// Per joint, per threshold.
+    pub joints: Vec<Vec<CullStats>>,
+}
+
+#[derive(Clone, Default)]
+struct Sums {
+    err: Vec<Vec<f64>>,
+    err2: Vec<Vec<f64>>,
+    max: Vec<Vec<f64>>,
+    tau2: Vec<f64>,
+}
+
+/// A term compiled for evaluation: coefficient and (variable slot, exponent) factors.
+struct Term {
+    coeff: f64,
+    factors: Vec<(usize, i32)>,
+}
+
+/// One standard normal number (Box–Muller).
+fn normal(rng: &mut ChaCha8Rng) -> f64 {
+    let u1: f64 = 1.0 - rng.random::<f64>(); // (0, 1]
+    let u2: f64 = rng.random();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// Runs `samples` random states; `progress(done)` is called from worker threads after
+/// each chunk.
+pub fn monte_carlo(
+    robot: &Robot,
+    ranked: &[Vec<RankedTerm>],
+    peaks: &Peaks,
+    thresholds: &[f64],
+    samples: usize,
+    seed: u64,
+    progress: &(dyn Fn(usize) + Sync),
+) -> MonteCarlo {
+    let n = robot.dof();
+    let terms: Vec<Vec<Term>> = ranked
+        .iter()
+        .map(|joint| {
+            joint
+                .iter()
+                .map(|t| Term {
+                    coeff: t.coeff,
+                    factors: t.monomial.slots().map(|(s, e)| (s, e as i32)).collect(),
+                })
+                .collect()
+        })
+        .collect();
+    let keep: Vec<Vec<usize>> =
+        ranked.iter().map(|r| thresholds.iter().map(|&t| kept(r, t)).collect()).collect();
+    let chunks = samples.div_ceil(CHUNK);
+    let threads = std::thread::available_parallelism().map_or(1, |p| p.get()).min(chunks.max(1));
+    let done = std::sync::atomic::AtomicUsize::new(0);
+
+    let run_chunk = |c: usize| -> Sums {
+        let mut rng =
+            ChaCha8Rng::seed_from_u64(seed ^ (c as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15));
+        let nt = thresholds.len();
+        let mut s = Sums {
+            err: vec![vec![0.0; nt]; n],
+            err2: vec![vec![0.0; nt]; n],
+            max: vec![vec![0.0; nt]; n],
+            tau2: vec![0.0; n],
+        };
+        let mut vars = vec![0.0; 5 * n];
+        let mut prefix = Vec::new();
+        let count = CHUNK.min(samples - c * CHUNK);
+        for _ in 0..count {
+            for (j, joint) in robot.joints.iter().enumerate() {
+                let (lo, hi) = joint.limits.q.unwrap_or(match joint.kind {
+                    JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
+                    JointKind::Prismatic => (-0.5, 0.5),
+                });
+                let q = lo + (hi - lo) * rng.random::<f64>();
+                let (sn, cs) = (q + joint.offset).sin_cos();
+                vars[5 * j] = sn;
+                vars[5 * j + 1] = cs;
+                vars[5 * j + 2] = q;
+                vars[5 * j + 3] = normal(&mut rng) * peaks.qd[j] / 2.0;
+                vars[5 * j + 4] = normal(&mut rng) * peaks.qdd[j] / 2.0;
+            }
+            for i in 0..n {
+                // Terms in ranking order: the culled torque is a prefix, the error the rest.
+                prefix.clear();
+                let mut acc = 0.0;
+                prefix.push(0.0);
+                for t in &terms[i] {
+                    acc += t.coeff
+                        * t.factors.iter().map(|&(slot, e)| vars[slot].powi(e)).product::<f64>();
+                    prefix.push(acc);
+                }
+                let full = acc;
+                s.tau2[i] += full * full;
+                for (k, &kept) in keep[i].iter().enumerate() {
+                    let err = full - prefix[kept];
+                    s.err[i][k] += err;
+                    s.err2[i][k] += err * err;
+                    s.max[i][k] = s.max[i][k].max(err.abs());
+                }
+            }
+        }
+        let d = done.fetch_add(count, std::sync::atomic::Ordering::Relaxed) + count;
+        progress(d);
+        s
+    };
+
+    let mut results: Vec<Option<Sums>> = vec![None; chunks];
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|w| {
+                let run = &run_chunk;
+                scope.spawn(move || {
+                    (w..chunks).step_by(threads).map(|c| (c, run(c))).collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for h in handles {
+            // A worker cannot panic on valid data; if it did, its chunks stay empty.
+            if let Ok(list) = h.join() {
+                for (c, s) in list {
+                    results[c] = Some(s);
+                }
+            }
+        }
+    });
+
+    let nt = thresholds.len();
+    let mut total = Sums {
+        err: vec![vec![0.0; nt]; n],
+        err2: vec![vec![0.0; nt]; n],
+        max: vec![vec![0.0; nt]; n],
+        tau2: vec![0.0; n],
+    };
+    for s in results.into_iter().flatten() {
+        for i in 0..n {
+            total.tau2[i] += s.tau2[i];
+            for k in 0..nt {
+                total.err[i][k] += s.err[i][k];
+                total.err2[i][k] += s.err2[i][k];
+                total.max[i][k] = total.max[i][k].max(s.max[i][k]);
+            }
+        }
+    }
+    let m = samples.max(1) as f64;
+    let joints = (0..n)
+        .map(|i| {
+            (0..nt)
+                .map(|k| {
+                    let mean = total.err[i][k] / m;
+                    let var = (total.err2[i][k] / m - mean * mean).max(0.0);
+                    CullStats {
+                        threshold: thresholds[k],
+                        kept: keep[i][k],
+                        total: ranked[i].len(),
+                        err_mean: mean,
+                        err_std: var.sqrt(),
+                        err_max: total.max[i][k],
+                        tau_rms: (total.tau2[i] / m).sqrt(),
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    MonteCarlo { samples, joints }
+}

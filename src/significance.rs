@@ -1,0 +1,341 @@
+//! `symdyn significance`: which torque terms matter (book Table 2.22), what culling the
+//! rest costs (Table 2.24), and the spread of the coefficients (Fig. 2.32).
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use serde_json::json;
+use symdyn_compiler::{ChainSelection, MonteCarlo, Peaks, RankedTerm, Robot, SymbolicDynamics};
+
+use crate::Error;
+use crate::format::num;
+
+/// Arguments of `symdyn significance`.
+#[derive(Debug, clap::Args)]
+pub(crate) struct Args {
+    /// The robot: a DH YAML model or a URDF file.
+    model: PathBuf,
+    /// URDF only: the link the chain starts from.
+    #[arg(long)]
+    base: Option<String>,
+    /// URDF only: the link the chain ends at.
+    #[arg(long)]
+    tip: Option<String>,
+    /// Random states for the Monte-Carlo error.
+    #[arg(long, default_value_t = 10_000)]
+    samples: usize,
+    /// Seed of the random states (the same seed gives the same report).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Thresholds to report, comma-separated fractions (0.05 and 0.01 are always there).
+    #[arg(long, value_delimiter = ',')]
+    thresholds: Vec<f64>,
+    /// How many of each joint's most significant terms to list.
+    #[arg(long, default_value_t = 5)]
+    top: usize,
+    #[command(flatten)]
+    culling: Culling,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+    /// Write the histogram of log10 |coefficient| (Fig. 2.32) as SVG.
+    #[arg(long)]
+    histogram: Option<PathBuf>,
+}
+
+/// The nominal state and the cull thresholds, shared with `symdyn build`.
+#[derive(Debug, Clone, clap::Args)]
+pub(crate) struct Culling {
+    /// Nominal joint rates (instead of 80 % of the model's `limits.qd`), comma-separated.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    nominal_qd: Vec<f64>,
+    /// Nominal joint accelerations (instead of 20 % of `limits.qdd`), comma-separated.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    nominal_qdd: Vec<f64>,
+    /// Cull threshold for every joint (instead of the model's `cull.default`).
+    #[arg(long)]
+    cull: Option<f64>,
+    /// Cull threshold of one joint, `J=F` with J 1-based; repeatable.
+    #[arg(long, value_parser = parse_joint_threshold)]
+    cull_joint: Vec<(usize, f64)>,
+}
+
+fn parse_joint_threshold(s: &str) -> Result<(usize, f64), String> {
+    let (j, f) = s.split_once('=').ok_or_else(|| format!("expected J=F, found {s:?}"))?;
+    let j: usize =
+        j.trim().parse().map_err(|_| format!("expected a joint number before '=', found {j:?}"))?;
+    let f: f64 =
+        f.trim().parse().map_err(|_| format!("expected a fraction after '=', found {f:?}"))?;
+    Ok((j, f))
+}
+
+impl Culling {
+    /// The peaks: the model's limits unless nominal values are given.
+    pub(crate) fn peaks(&self, robot: &Robot) -> Result<Peaks, Error> {
+        let n = robot.dof();
+        match (self.nominal_qd.is_empty(), self.nominal_qdd.is_empty()) {
+            (true, true) => Peaks::from_limits(robot).map_err(|e| Error::msg(e.to_string())),
+            (false, false) => {
+                for (flag, v) in
+                    [("--nominal-qd", &self.nominal_qd), ("--nominal-qdd", &self.nominal_qdd)]
+                {
+                    if v.len() != n {
+                        return Err(Error::msg(format!(
+                            "{flag}: expected {n} values (one per joint), found {}",
+                            v.len()
+                        )));
+                    }
+                    if v.iter().any(|x| !x.is_finite() || *x < 0.0) {
+                        return Err(Error::msg(format!("{flag}: expected finite values >= 0")));
+                    }
+                }
+                Ok(Peaks::from_nominal(&self.nominal_qd, &self.nominal_qdd))
+            }
+            _ => Err(Error::msg("give both --nominal-qd and --nominal-qdd, or neither")),
+        }
+    }
+
+    /// Each joint's threshold: command line, else the model's `cull`, else 5 %.
+    pub(crate) fn thresholds(&self, robot: &Robot) -> Result<Vec<f64>, Error> {
+        let n = robot.dof();
+        let check = |what: &str, f: f64| {
+            if (0.0..=1.0).contains(&f) {
+                Ok(f)
+            } else {
+                Err(Error::msg(format!("{what}: expected a fraction between 0 and 1, found {f}")))
+            }
+        };
+        let default = match self.cull {
+            Some(f) => check("--cull", f)?,
+            None => robot.cull.as_ref().map_or(0.05, |c| c.default),
+        };
+        let mut t: Vec<f64> = (1..=n)
+            .map(|j| match (&self.cull, &robot.cull) {
+                (None, Some(c)) => c.threshold(j),
+                _ => default,
+            })
+            .collect();
+        for &(j, f) in &self.cull_joint {
+            if j == 0 || j > n {
+                return Err(Error::msg(format!(
+                    "--cull-joint: expected a joint from 1 to {n}, found {j}"
+                )));
+            }
+            t[j - 1] = check("--cull-joint", f)?;
+        }
+        Ok(t)
+    }
+}
+
+pub(crate) fn run(args: &Args) -> Result<(), Error> {
+    let selection = ChainSelection { base: args.base.clone(), tip: args.tip.clone() };
+    let robot = symdyn_compiler::load(&args.model, &selection)?;
+    let n = robot.dof();
+    let peaks = args.culling.peaks(&robot)?;
+    let chosen = args.culling.thresholds(&robot)?;
+    for &t in &args.thresholds {
+        if !(0.0..=1.0).contains(&t) {
+            return Err(Error::msg(format!(
+                "--thresholds: expected fractions between 0 and 1, found {t}"
+            )));
+        }
+    }
+    let mut thresholds: Vec<f64> = [0.05, 0.01]
+        .into_iter()
+        .chain(args.thresholds.iter().copied())
+        .chain(chosen.iter().copied())
+        .collect();
+    thresholds.sort_by(|a, b| b.total_cmp(a));
+    thresholds.dedup();
+
+    let dynamics = SymbolicDynamics::new(&robot).map_err(|e| Error::msg(e.to_string()))?;
+    let expansion = symdyn_compiler::expand(&dynamics.arena, &dynamics.torque, n)
+        .map_err(|e| Error::msg(format!("{}: {e}", args.model.display())))?;
+    let ranked: Vec<Vec<RankedTerm>> =
+        expansion.iter().map(|p| symdyn_compiler::rank(&robot, p, &peaks)).collect();
+
+    let bar = (args.samples >= 20_000).then(|| {
+        let b = indicatif::ProgressBar::new(args.samples as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} states ({eta})")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b.set_message("Monte-Carlo");
+        b
+    });
+    let progress = |done: usize| {
+        if let Some(b) = &bar {
+            b.set_position(done as u64);
+        }
+    };
+    let mc = symdyn_compiler::monte_carlo(
+        &robot,
+        &ranked,
+        &peaks,
+        &thresholds,
+        args.samples,
+        args.seed,
+        &progress,
+    );
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+
+    if let Some(file) = &args.histogram {
+        histogram(file, &robot, &ranked)?;
+    }
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    if args.json {
+        writeln!(out, "{}", report_json(&ranked, &mc, &chosen, args.top))?;
+    } else {
+        report_text(&mut out, &robot, &ranked, &mc, &chosen, args.top)?;
+    }
+    out.flush()?;
+    Ok(())
+}
+
+fn report_json(
+    ranked: &[Vec<RankedTerm>],
+    mc: &MonteCarlo,
+    chosen: &[f64],
+    top: usize,
+) -> serde_json::Value {
+    let joints: Vec<serde_json::Value> = ranked
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let top: Vec<serde_json::Value> = r
+                .iter()
+                .take(top)
+                .map(|t| json!({"term": t.monomial.to_string(), "coeff": t.coeff, "nominal": t.nominal}))
+                .collect();
+            let cull: Vec<serde_json::Value> = mc.joints[i]
+                .iter()
+                .map(|s| {
+                    json!({"threshold": s.threshold, "kept": s.kept, "err_mean": s.err_mean,
+                           "err_std": s.err_std, "err_max": s.err_max, "tau_rms": s.tau_rms})
+                })
+                .collect();
+            json!({"joint": i + 1, "terms": r.len(), "threshold": chosen[i], "top": top, "cull": cull})
+        })
+        .collect();
+    json!({"samples": mc.samples, "joints": joints})
+}
+
+fn report_text(
+    out: &mut impl Write,
+    robot: &Robot,
+    ranked: &[Vec<RankedTerm>],
+    mc: &MonteCarlo,
+    chosen: &[f64],
+    top: usize,
+) -> std::io::Result<()> {
+    let total: usize = ranked.iter().map(Vec::len).sum();
+    writeln!(
+        out,
+        "{}: {} torque terms; nominal state: rates at 80 %, accelerations at 20 % of peak; {} random states",
+        robot.name, total, mc.samples
+    )?;
+    writeln!(
+        out,
+        "left: most significant terms (Table 2.22); right: culling error, full - culled (Table 2.24)"
+    )?;
+    writeln!(out)?;
+    let left_w = 44;
+    writeln!(
+        out,
+        "{:<5}{:<left_w$}  {:>9} {:>11} {:>10} {:>10} {:>10} {:>10}",
+        "joint",
+        "   coeff       term                nominal",
+        "threshold",
+        "kept/total",
+        "mean",
+        "std",
+        "max",
+        "rms tau"
+    )?;
+    for (i, r) in ranked.iter().enumerate() {
+        let left: Vec<String> = r
+            .iter()
+            .take(top)
+            .map(|t| {
+                format!(
+                    "{:>10}  {:<18} {:>10}",
+                    num(t.coeff),
+                    t.monomial.to_string(),
+                    num(t.nominal)
+                )
+            })
+            .collect();
+        let right: Vec<String> = mc.joints[i]
+            .iter()
+            .map(|s| {
+                let mark = if s.threshold == chosen[i] { "*" } else { " " };
+                format!(
+                    "{:>8}{mark} {:>11} {:>10} {:>10} {:>10} {:>10}",
+                    format!("{}%", num(s.threshold * 100.0)),
+                    format!("{}/{}", s.kept, s.total),
+                    num(s.err_mean),
+                    num(s.err_std),
+                    num(s.err_max),
+                    num(s.tau_rms)
+                )
+            })
+            .collect();
+        for k in 0..left.len().max(right.len()) {
+            let label = if k == 0 { format!("{}", i + 1) } else { String::new() };
+            writeln!(
+                out,
+                "{label:<5}{:<left_w$}  {}",
+                left.get(k).map_or("", String::as_str),
+                right.get(k).map_or("", String::as_str)
+            )?;
+        }
+        writeln!(out)?;
+    }
+    writeln!(
+        out,
+        "* the model's threshold for that joint (cull); errors in N·m (N for prismatic joints)"
+    )?;
+    Ok(())
+}
+
+fn histogram(file: &PathBuf, robot: &Robot, ranked: &[Vec<RankedTerm>]) -> Result<(), Error> {
+    use plotters::prelude::*;
+    let logs: Vec<f64> =
+        ranked.iter().flatten().map(|t| t.coeff.abs().log10()).filter(|v| v.is_finite()).collect();
+    let lo = logs.iter().copied().fold(f64::INFINITY, f64::min).floor() as i32;
+    let hi = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max).ceil() as i32;
+    let (lo, hi) = if lo < hi { (lo, hi) } else { (-1, 1) };
+    let bins_per_decade = 4;
+    let nbins = ((hi - lo) * bins_per_decade) as usize;
+    let mut counts = vec![0u32; nbins.max(1)];
+    for v in &logs {
+        let b = (((v - lo as f64) * bins_per_decade as f64) as usize).min(counts.len() - 1);
+        counts[b] += 1;
+    }
+    let ymax = counts.iter().copied().max().unwrap_or(1).max(1);
+    let plot = || -> Result<(), Box<dyn std::error::Error>> {
+        let root = SVGBackend::new(file, (800, 480)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("{}: log10 |coefficient| of the torque terms", robot.name),
+                ("sans-serif", 20),
+            )
+            .margin(16)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(lo as f64..hi as f64, 0u32..ymax + ymax / 10 + 1)?;
+        chart.configure_mesh().x_desc("log10 |coefficient|").y_desc("terms").draw()?;
+        chart.draw_series(counts.iter().enumerate().map(|(b, &c)| {
+            let x0 = lo as f64 + b as f64 / bins_per_decade as f64;
+            let x1 = x0 + 1.0 / bins_per_decade as f64;
+            Rectangle::new([(x0, 0), (x1, c)], BLUE.mix(0.6).filled())
+        }))?;
+        root.present()?;
+        Ok(())
+    };
+    plot().map_err(|e| Error::msg(format!("{}: cannot write the histogram: {e}", file.display())))
+}
