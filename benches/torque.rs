@@ -1,5 +1,7 @@
 //! The generated Puma 560 (`generated/puma560`) against the numeric reference engine:
-//! torque (RNE + armature), gravity and the inertia matrix at a fixed state.
+//! torque (RNE + armature), gravity and the inertia matrix at a fixed state; and the
+//! speed/accuracy trade of culling: the full torque, the culled torque (model thresholds:
+//! 5 %, joint 2 at 1 %), the split form with precomputed coefficients, and the numeric RNE.
 
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -26,6 +28,14 @@ fn bench(c: &mut Criterion) {
     g.bench_function("gravity/numeric", |b| b.iter(|| engine.gravity(black_box(&q))));
     g.bench_function("inertia/generated", |b| b.iter(|| puma560::inertia(black_box(&q))));
     g.bench_function("inertia/numeric", |b| b.iter(|| engine.inertia(black_box(&q))));
+    g.bench_function("torque_culled/generated", |b| {
+        b.iter(|| puma560::torque_culled(black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    let c = puma560::coefficients(&q);
+    g.bench_function("torque_from/precomputed", |b| {
+        b.iter(|| puma560::torque_from(black_box(&c), black_box(&qd), black_box(&qdd)))
+    });
+    g.bench_function("coefficients/generated", |b| b.iter(|| puma560::coefficients(black_box(&q))));
     g.finish();
 }
 

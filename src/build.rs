@@ -28,6 +28,8 @@ pub(crate) struct Args {
     /// Overwrite a directory that symdyn did not generate.
     #[arg(long)]
     force: bool,
+    #[command(flatten)]
+    culling: crate::significance::Culling,
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
@@ -56,7 +58,16 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if let Some(t) = &args.tip {
         command += &format!(" --tip {t}");
     }
-    let opts = PackageOptions { source, name: name.clone(), command };
+    // torque_culled needs peaks to rank terms by; without limits (or --nominal-*) it is left out.
+    let culling = match args.culling.peaks(&robot) {
+        Ok(peaks) => Some((peaks, args.culling.thresholds(&robot)?)),
+        Err(e) => {
+            eprintln!("note: no torque_culled: {e}");
+            None
+        }
+    };
+    command += &args.culling.flags();
+    let opts = PackageOptions { source, name: name.clone(), command, culling };
     let krate = symdyn_compiler::package(&robot, &dynamics, &opts).map_err(Error::msg)?;
     for (path, contents) in &krate.files {
         let file = out.join(path);

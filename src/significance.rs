@@ -70,6 +70,25 @@ fn parse_joint_threshold(s: &str) -> Result<(usize, f64), String> {
 }
 
 impl Culling {
+    /// The flags as given, for the generated crate's header.
+    pub(crate) fn flags(&self) -> String {
+        let list = |v: &[f64]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",");
+        let mut s = String::new();
+        if !self.nominal_qd.is_empty() {
+            s += &format!(" --nominal-qd {}", list(&self.nominal_qd));
+        }
+        if !self.nominal_qdd.is_empty() {
+            s += &format!(" --nominal-qdd {}", list(&self.nominal_qdd));
+        }
+        if let Some(c) = self.cull {
+            s += &format!(" --cull {c}");
+        }
+        for (j, f) in &self.cull_joint {
+            s += &format!(" --cull-joint {j}={f}");
+        }
+        s
+    }
+
     /// The peaks: the model's limits unless nominal values are given.
     pub(crate) fn peaks(&self, robot: &Robot) -> Result<Peaks, Error> {
         let n = robot.dof();

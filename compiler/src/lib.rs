@@ -34,7 +34,9 @@ mod symbolic;
 mod yaml;
 
 pub use derive::expand_derive;
-pub use emit::{GeneratedCrate, MARKER, PackageOptions, Style, format_source, functions, package};
+pub use emit::{
+    Culled, GeneratedCrate, MARKER, PackageOptions, Style, format_source, functions, package,
+};
 pub use error::{ModelError, Span};
 pub use expr::{Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops};
 pub use frontend::{ChainSelection, load, load_str, load_urdf_str};
@@ -45,7 +47,7 @@ pub use model::{
 pub use numeric::{Evaluation, NumericEngine, StateError};
 pub use significance::{
     CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, culled, horner, kept, monte_carlo,
-    rank,
+    rank, states,
 };
 pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
 pub use symbolic::{FUNCTIONS, SymbolicDynamics, SymbolicEngine};

@@ -167,3 +167,165 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
         [0.0, 0.0, 0.0, 1.0],
     ]
 }
+
+/// The torque of [`torque`] with the insignificant terms of its sum-of-products form
+/// dropped (book §2.6.3) and the rest re-factored (multivariate Horner). A term is kept
+/// when its size at the nominal state (rates at 80 %, accelerations at 20 % of their
+/// peaks, trig factors at 1) is at least the threshold times the joint's largest.
+///
+/// Monte-Carlo error `torque − torque_culled` over 2000 random states (angles uniform in
+/// range, rates and accelerations normal with 2σ at the peaks):
+///
+/// | joint | threshold | terms kept | error std | error max | torque rms |
+/// |---|---|---|---|---|---|
+/// | 1 | 5 % | 9 / 9 | 0.000e0 | 0.000e0 | 4.678e0 |
+/// | 2 | 5 % | 2 / 2 | 0.000e0 | 0.000e0 | 8.995e1 |
+/// | 3 | 5 % | 5 / 5 | 0.000e0 | 0.000e0 | 2.424e1 |
+///
+/// Cost: 17 multiplications, 13 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let [qdd1, qdd2, qdd3] = *qdd;
+    let (s1, c1) = sin_cos(q1);
+    let x0 = 2.0 * q3;
+    [
+        q3
+            * (qdd1 * (-1.0 + x0) + 0.9756924290206541 * c1 + qd1 * (4.0 * qd3)
+                - 1.9587316346107686 * s1) + 0.8814292355748459 * s1
+            + 1.2449999999999999 * qdd1 - qd1 * qd3 - 0.4390615930592944 * c1,
+        58.49275298708159 + 34.8 * qdd2,
+        qd1 * (qd1 * (0.5 - x0)) + 0.9756924290206541 * s1 + 1.9587316346107686 * c1
+            + 8.4 * qdd3,
+    ]
+}
+
+/// Number of velocity pairs `(j, k)`, `j <= k`: `DOF (DOF + 1) / 2`.
+pub const PAIRS: usize = 6;
+
+/// The q-dependent factors of the torque (book §2.5): `tau_i = Σ_j inertia[i][j] qdd_j +
+/// Σ_p velocity[i][p] qd_j qd_k + gravity[i]`, with the pairs `p = (j, k)` in the order
+/// (1, 1), (1, 2), (1, 3), (2, 2), (2, 3), (3, 3) (1-based joints).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coefficients {
+    /// `M(q)`, armature included.
+    pub inertia: [[f64; DOF]; DOF],
+    /// `G(q)`.
+    pub gravity: [f64; DOF],
+    /// The Coriolis and centripetal coefficients of each velocity pair.
+    pub velocity: [[f64; PAIRS]; DOF],
+}
+
+/// The coefficients, flat: M's upper triangle, G, then the velocity pairs per joint.
+#[must_use]
+#[rustfmt::skip]
+fn coefficients_flat(q: &[f64; DOF]) -> [f64; 27] {
+    let [q1, _, q3] = *q;
+    let (s1, c1) = sin_cos(q1);
+    let x0 = 0.48784621451032706 * c1 - 0.9793658173053843 * s1;
+    [
+        0.9599999999999999 + 0.04 + 0.08000000000000002 + 0.165 + 2.0 * (q3 * q3) - q3,
+        0.0,
+        0.0,
+        34.8,
+        0.0,
+        8.4,
+        q3 * (2.0 * x0) - 0.5 * x0 - 0.4 * x0,
+        58.49275298708159,
+        2.0 * (0.9793658173053843 * c1 + 0.48784621451032706 * s1),
+        0.0,
+        0.0,
+        -1.0 + 4.0 * q3,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.5 - 2.0 * q3,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ]
+}
+
+/// The q-dependent coefficients at `q`: refresh at a lower rate than [`torque_from`] runs.
+#[must_use]
+#[rustfmt::skip]
+pub fn coefficients(q: &[f64; DOF]) -> Coefficients {
+    let [k0, k1, k2, k3, k4, k5, k6, k7, k8, k9, k10, k11, k12, k13, k14, k15, k16, k17,
+    k18, k19, k20, k21, k22, k23, k24, k25, k26] = coefficients_flat(q);
+    Coefficients {
+        inertia: [[k0, k1, k2], [k1, k3, k4], [k2, k4, k5]],
+        gravity: [k6, k7, k8],
+        velocity: [
+            [k9, k10, k11, k12, k13, k14],
+            [k15, k16, k17, k18, k19, k20],
+            [k21, k22, k23, k24, k25, k26],
+        ],
+    }
+}
+
+/// The torque from precomputed [`Coefficients`]: equals [`torque`] at the `q` they were
+/// computed for (to rounding). Cost: 13 multiplications.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
+    let [qd1, _, qd3] = *qd;
+    let [qdd1, qdd2, qdd3] = *qdd;
+    let v0 = qd1 * qd1;
+    let v2 = qd1 * qd3;
+    let Coefficients {
+        inertia: [[m1_1,
+        m1_2,
+        m1_3,
+        ],
+        [m2_1,
+        m2_2,
+        m2_3,
+        ],
+        [m3_1,
+        m3_2,
+        m3_3,
+        ],
+        ],
+        gravity: [g1,
+        g2,
+        g3,
+        ],
+        velocity: [[_,
+        _,
+        c1_2,
+        _,
+        _,
+        _,
+        ],
+        [_,
+        _,
+        _,
+        _,
+        _,
+        _,
+        ],
+        [c3_0,
+        _,
+        _,
+        _,
+        _,
+        _,
+        ],
+        ],
+    } = *c;
+    [
+        m1_1 * qdd1 + m1_2 * qdd2 + m1_3 * qdd3 + c1_2 * v2 + g1,
+        m2_1 * qdd1 + m2_2 * qdd2 + m2_3 * qdd3 + g2,
+        m3_1 * qdd1 + m3_2 * qdd2 + m3_3 * qdd3 + c3_0 * v0 + g3,
+    ]
+}

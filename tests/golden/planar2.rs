@@ -132,3 +132,127 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
         [0.0, 0.0, 0.0, 1.0],
     ]
 }
+
+/// The torque of [`torque`] with the insignificant terms of its sum-of-products form
+/// dropped (book §2.6.3) and the rest re-factored (multivariate Horner). A term is kept
+/// when its size at the nominal state (rates at 80 %, accelerations at 20 % of their
+/// peaks, trig factors at 1) is at least the threshold times the joint's largest.
+///
+/// Monte-Carlo error `torque − torque_culled` over 2000 random states (angles uniform in
+/// range, rates and accelerations normal with 2σ at the peaks):
+///
+/// | joint | threshold | terms kept | error std | error max | torque rms |
+/// |---|---|---|---|---|---|
+/// | 1 | 5 % | 9 / 9 | 0.000e0 | 0.000e0 | 2.591e1 |
+/// | 2 | 5 % | 6 / 6 | 0.000e0 | 0.000e0 | 6.967e0 |
+///
+/// Cost: 17 multiplications, 13 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let [qdd1, qdd2] = *qdd;
+    let (s1, c1) = sin_cos(q1);
+    let (s2, c2) = sin_cos(q2);
+    let x0 = 4.905 * s1;
+    let x1 = 0.3333333333333333 * qdd2;
+    [
+        c2 * (4.905 * c1 + qdd1 + 0.5 * qdd2) + 19.62 * c1 + 2.0 * qdd1 + x1
+            - s2 * (qd2 * (qd1 + 0.5 * qd2) + x0),
+        qdd1 * (0.3333333333333333 + 0.5 * c2) + s2 * (qd1 * (0.5 * qd1) - x0) + x1
+            + c1 * (4.905 * c2),
+    ]
+}
+
+/// Number of velocity pairs `(j, k)`, `j <= k`: `DOF (DOF + 1) / 2`.
+pub const PAIRS: usize = 3;
+
+/// The q-dependent factors of the torque (book §2.5): `tau_i = Σ_j inertia[i][j] qdd_j +
+/// Σ_p velocity[i][p] qd_j qd_k + gravity[i]`, with the pairs `p = (j, k)` in the order
+/// (1, 1), (1, 2), (2, 2) (1-based joints).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coefficients {
+    /// `M(q)`, armature included.
+    pub inertia: [[f64; DOF]; DOF],
+    /// `G(q)`.
+    pub gravity: [f64; DOF],
+    /// The Coriolis and centripetal coefficients of each velocity pair.
+    pub velocity: [[f64; PAIRS]; DOF],
+}
+
+/// The coefficients, flat: M's upper triangle, G, then the velocity pairs per joint.
+#[must_use]
+#[rustfmt::skip]
+fn coefficients_flat(q: &[f64; DOF]) -> [f64; 11] {
+    let [q1, q2] = *q;
+    let (s1, c1) = sin_cos(q1);
+    let (s2, c2) = sin_cos(q2);
+    let x0 = 9.81 * s1;
+    let x1 = 9.81 * c1;
+    let x2 = c2 * x1 - s2 * x0;
+    let x3 = 0.5 * x2;
+    let x4 = 0.5 * s2;
+    [
+        0.6666666666666666 + 1.3333333333333333 + c2,
+        0.3333333333333333 + 0.5 * c2,
+        0.3333333333333333,
+        x1 + x3 + s2 * (c2 * x0 + s2 * x1) + c2 * x2,
+        x3,
+        0.0,
+        -s2,
+        -x4,
+        x4,
+        0.0,
+        0.0,
+    ]
+}
+
+/// The q-dependent coefficients at `q`: refresh at a lower rate than [`torque_from`] runs.
+#[must_use]
+#[rustfmt::skip]
+pub fn coefficients(q: &[f64; DOF]) -> Coefficients {
+    let [k0, k1, k2, k3, k4, k5, k6, k7, k8, k9, k10] = coefficients_flat(q);
+    Coefficients {
+        inertia: [[k0, k1], [k1, k2]],
+        gravity: [k3, k4],
+        velocity: [[k5, k6, k7], [k8, k9, k10]],
+    }
+}
+
+/// The torque from precomputed [`Coefficients`]: equals [`torque`] at the `q` they were
+/// computed for (to rounding). Cost: 10 multiplications.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
+    let [qd1, qd2] = *qd;
+    let [qdd1, qdd2] = *qdd;
+    let v0 = qd1 * qd1;
+    let v1 = qd1 * qd2;
+    let v2 = qd2 * qd2;
+    let Coefficients {
+        inertia: [[m1_1,
+        m1_2,
+        ],
+        [m2_1,
+        m2_2,
+        ],
+        ],
+        gravity: [g1,
+        g2,
+        ],
+        velocity: [[_,
+        c1_1,
+        c1_2,
+        ],
+        [c2_0,
+        _,
+        _,
+        ],
+        ],
+    } = *c;
+    [
+        m1_1 * qdd1 + m1_2 * qdd2 + c1_1 * v1 + c1_2 * v2 + g1,
+        m2_1 * qdd1 + m2_2 * qdd2 + c2_0 * v0 + g2,
+    ]
+}

@@ -17,6 +17,8 @@ pub(crate) enum Shape {
     Jacobian,
     /// `[[f64; 4]; 4]`.
     Homogeneous,
+    /// `[f64; len]`, a flat list.
+    Flat(usize),
 }
 
 impl Shape {
@@ -26,6 +28,7 @@ impl Shape {
             Shape::Square => (dof, dof),
             Shape::Jacobian => (6, dof),
             Shape::Homogeneous => (4, 4),
+            Shape::Flat(len) => (len, 1),
         }
     }
 }
@@ -234,7 +237,7 @@ pub(crate) fn emit(
 
     let root = |id: ExprId| printer.expr(id).0;
     let result = match f.shape {
-        Shape::Vector => {
+        Shape::Vector | Shape::Flat(_) => {
             format!("[{}]", f.roots.iter().map(|&r| root(r)).collect::<Vec<_>>().join(", "))
         }
         shape => {
@@ -263,11 +266,12 @@ pub(crate) fn emit(
         Shape::Square => format!("[[f64; {d}]; {d}]"),
         Shape::Jacobian => format!("[[f64; {d}]; 6]"),
         Shape::Homogeneous => "[[f64; 4]; 4]".to_string(),
+        Shape::Flat(len) => format!("[f64; {len}]"),
     };
     let doc: String = f.doc.lines().map(|l| format!("/// {l}\n")).collect();
+    let vis = if matches!(f.shape, Shape::Flat(_)) { "" } else { style.vis.as_str() };
     format!(
-        "{doc}#[must_use]\n#[rustfmt::skip]\n{} fn {}({}) -> {ret} {{\n{body}}}\n",
-        style.vis,
+        "{doc}#[must_use]\n#[rustfmt::skip]\n{vis} fn {}({}) -> {ret} {{\n{body}}}\n",
         f.name,
         params.join(", ")
     )

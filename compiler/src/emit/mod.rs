@@ -4,9 +4,11 @@
 //! Emission is deterministic: it walks the arena in index order and formats with
 //! `prettyplease`, so the same model gives byte-identical source.
 
+mod extras;
 mod function;
 mod package;
 
+pub use extras::Culled;
 pub use function::Style;
 pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
 

@@ -8,7 +8,7 @@
 mod monte_carlo;
 mod refactor;
 
-pub use monte_carlo::{CullStats, MonteCarlo, monte_carlo};
+pub use monte_carlo::{CullStats, MonteCarlo, monte_carlo, states};
 pub use refactor::horner;
 
 use crate::expr::Var;

@@ -62,6 +62,45 @@ fn normal(rng: &mut ChaCha8Rng) -> f64 {
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
+/// One random state: angles uniform over the joint range (±π, or ±0.5 m for a prismatic
+/// joint, without one), rates and accelerations normal with 2σ at the peaks.
+fn sample(robot: &Robot, peaks: &Peaks, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let n = robot.dof();
+    let (mut q, mut qd, mut qdd) =
+        (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+    for (j, joint) in robot.joints.iter().enumerate() {
+        let (lo, hi) = joint.limits.q.unwrap_or(match joint.kind {
+            JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
+            JointKind::Prismatic => (-0.5, 0.5),
+        });
+        q.push(lo + (hi - lo) * rng.random::<f64>());
+        qd.push(normal(rng) * peaks.qd[j] / 2.0);
+        qdd.push(normal(rng) * peaks.qdd[j] / 2.0);
+    }
+    (q, qd, qdd)
+}
+
+fn chunk_rng(seed: u64, c: usize) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(seed ^ (c as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15))
+}
+
+/// The states [`monte_carlo`] draws for `samples` and `seed`, in order: for checking its
+/// statistics against a direct recomputation.
+pub fn states(
+    robot: &Robot,
+    peaks: &Peaks,
+    samples: usize,
+    seed: u64,
+) -> Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+    (0..samples.div_ceil(CHUNK))
+        .flat_map(|c| {
+            let mut rng = chunk_rng(seed, c);
+            let count = CHUNK.min(samples - c * CHUNK);
+            (0..count).map(move |_| sample(robot, peaks, &mut rng)).collect::<Vec<_>>()
+        })
+        .collect()
+}
+
 /// Runs `samples` random states; `progress(done)` is called from worker threads after
 /// each chunk.
 pub fn monte_carlo(
@@ -93,8 +132,7 @@ pub fn monte_carlo(
     let done = std::sync::atomic::AtomicUsize::new(0);
 
     let run_chunk = |c: usize| -> Sums {
-        let mut rng =
-            ChaCha8Rng::seed_from_u64(seed ^ (c as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15));
+        let mut rng = chunk_rng(seed, c);
         let nt = thresholds.len();
         let mut s = Sums {
             err: vec![vec![0.0; nt]; n],
@@ -106,18 +144,14 @@ pub fn monte_carlo(
         let mut prefix = Vec::new();
         let count = CHUNK.min(samples - c * CHUNK);
         for _ in 0..count {
+            let (q, qd, qdd) = sample(robot, peaks, &mut rng);
             for (j, joint) in robot.joints.iter().enumerate() {
-                let (lo, hi) = joint.limits.q.unwrap_or(match joint.kind {
-                    JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
-                    JointKind::Prismatic => (-0.5, 0.5),
-                });
-                let q = lo + (hi - lo) * rng.random::<f64>();
-                let (sn, cs) = (q + joint.offset).sin_cos();
+                let (sn, cs) = (q[j] + joint.offset).sin_cos();
                 vars[5 * j] = sn;
                 vars[5 * j + 1] = cs;
-                vars[5 * j + 2] = q;
-                vars[5 * j + 3] = normal(&mut rng) * peaks.qd[j] / 2.0;
-                vars[5 * j + 4] = normal(&mut rng) * peaks.qdd[j] / 2.0;
+                vars[5 * j + 2] = q[j];
+                vars[5 * j + 3] = qd[j];
+                vars[5 * j + 4] = qdd[j];
             }
             for i in 0..n {
                 // Terms in ranking order: the culled torque is a prefix, the error the rest.

@@ -1168,6 +1168,105 @@ const FKINE: [[[f64; 4]; 4]; 8] = [
     ],
 ];
 
+#[rustfmt::skip]
+const CULLED: [[f64; DOF]; 8] = [
+    [
+        -32.55699394962752,
+        -44.56297562944214,
+        13.560761349575225,
+        2.152877298804473,
+        10.447182549899711,
+        -9.749894972352394,
+    ],
+    [
+        16.637350208265374,
+        63.434912123789076,
+        8.435965273142655,
+        -7.784011370283332,
+        -5.790239373650612,
+        -0.7234246497270949,
+    ],
+    [
+        -37.447406584340776,
+        -5.416777612335256,
+        -37.57441965906609,
+        -0.49158546285509125,
+        -4.913595240100753,
+        5.225819561152507,
+    ],
+    [
+        9.88897316516088,
+        39.63697867708516,
+        22.544911704673794,
+        -9.372657498012195,
+        -4.38580370456009,
+        -4.7539563495438495,
+    ],
+    [
+        -36.41084217955348,
+        35.371574975850805,
+        -44.37850565800269,
+        0.818060096820748,
+        -6.1181065338141005,
+        8.19252576390599,
+    ],
+    [
+        47.52530821112831,
+        151.05363687722212,
+        24.784238223493237,
+        2.176578874327159,
+        0.8584826070285614,
+        -8.591706036575044,
+    ],
+    [
+        40.45894411464745,
+        1.0489048985709897,
+        -36.347373474564016,
+        -6.921684972764863,
+        8.690670885019555,
+        -1.6354443886693761,
+    ],
+    [
+        46.68501951429639,
+        -10.915386768077237,
+        26.971075348888295,
+        1.0487162249415716,
+        11.154136073006928,
+        -10.01670820582249,
+    ],
+];
+
+/// `torque_culled` is the culled sum of products, re-factored.
+#[test]
+#[rustfmt::skip]
+fn torque_culled_matches_the_culled_sum_of_products() {
+    for k in 0..Q.len() {
+        assert_close(
+            "torque_culled",
+            k,
+            &torque_culled(&Q[k], &QD[k], &QDD[k]),
+            &CULLED[k],
+        );
+    }
+}
+
+/// The split form gives the full torque back.
+#[test]
+#[rustfmt::skip]
+fn torque_from_coefficients_is_the_torque() {
+    for k in 0..Q.len() {
+        let c = coefficients(&Q[k]);
+        assert_close("torque_from", k, &torque_from(&c, &QD[k], &QDD[k]), &TORQUE[k]);
+        assert_close(
+            "coefficients.inertia",
+            k,
+            c.inertia.as_flattened(),
+            INERTIA[k].as_flattened(),
+        );
+        assert_close("coefficients.gravity", k, &c.gravity, &GRAVITY[k]);
+    }
+}
+
 /// Relative to the value's size, absolute near zero.
 #[rustfmt::skip]
 fn assert_close(what: &str, k: usize, got: &[f64], want: &[f64]) {
