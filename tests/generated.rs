@@ -106,3 +106,13 @@ fn the_two_link_emitter_output_is_golden() {
         &std::fs::read_to_string(out.join("src/lib.rs")).unwrap(),
     );
 }
+
+#[test]
+fn a_keyword_cannot_name_the_crate() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x");
+    let run =
+        symdyn(&["build", "robots/planar2.yaml", "--out", out.to_str().unwrap(), "--name", "type"]);
+    assert!(!run.status.success());
+    assert!(String::from_utf8_lossy(&run.stderr).contains("--name"));
+}
