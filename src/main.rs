@@ -4,6 +4,7 @@ mod build;
 mod eval;
 mod format;
 mod ops;
+mod reproduce;
 mod significance;
 
 use std::process::ExitCode;
@@ -28,6 +29,8 @@ enum Command {
     Ops(ops::Args),
     /// Rank the torque terms, and report what culling the insignificant ones costs.
     Significance(significance::Args),
+    /// The book's numbers beside what the models compute.
+    Reproduce(reproduce::Args),
 }
 
 fn main() -> ExitCode {
@@ -37,6 +40,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => eval::run(&args),
         Command::Ops(args) => ops::run(&args),
         Command::Significance(args) => significance::run(&args),
+        Command::Reproduce(args) => reproduce::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

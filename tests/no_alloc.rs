@@ -76,3 +76,41 @@ fn generated_code_and_runtime_calls_never_allocate() {
     std::hint::black_box(sink);
     assert_eq!(allocations(), before, "a generated function or runtime call allocated");
 }
+
+#[test]
+fn the_runtime_models_never_allocate() {
+    use symdyn_runtime::{Arm, Axis, DigitalVelocityLoop, Drive, Friction, Quintic, VelocityLoop};
+    let drive = Drive {
+        jm: 200e-6,
+        gear: -62.6111,
+        km: 0.22,
+        rm: 4.5,
+        ki: -0.883,
+        imax: 8.83,
+        vmax: 38.9,
+        encoder: 1000.0,
+        friction: Friction {
+            b_pos: 1.46e-3,
+            b_neg: 1.49e-3,
+            tc_pos: 0.435,
+            tc_neg: -0.395,
+            ts_pos: 0.569,
+            ts_neg: -0.588,
+        },
+    };
+    let before = allocations();
+    let mut axis = Axis::new(5e-4, drive);
+    let mut dvl = DigitalVelocityLoop::new(0.02, 0.02, 0.85);
+    let q = Quintic { start: 0.0, end: 0.5, duration: 0.5 };
+    let mut arm: Arm<6, Puma> = Arm::new([0.1; 6], [(1.0, Friction::NONE); 6]);
+    let mut sink = 0.0;
+    for k in 0..1000 {
+        let i = VelocityLoop::PUMA.current_demand(&axis, 1.0) + dvl.update(axis.theta, 1.0);
+        axis.step(1e-4, drive.current(i, axis.omega), 0.0);
+        sink += q.at(k as f64 * 1e-3).0;
+        arm.step(1e-4, &[0.0; 6]);
+        sink += symdyn_runtime::dvl_poles(0.4)[0].re;
+    }
+    std::hint::black_box(sink);
+    assert_eq!(allocations(), before, "a runtime model allocated");
+}

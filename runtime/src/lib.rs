@@ -1,8 +1,12 @@
 //! # symdyn-runtime
 //!
 //! The `no_std`, allocation-free side of symdyn: what code generated for a robot links
-//! into. For now that is the [`Dynamics`] trait, implemented by the derive macro of
-//! `symdyn-macros` or, for a crate written by `symdyn build`, by [`impl_dynamics!`].
+//! into. The [`Dynamics`] trait is implemented by the derive macro of `symdyn-macros` or,
+//! for a crate written by `symdyn build`, by [`impl_dynamics!`]. The models of the Puma's
+//! drive and servo system (book chapter 2, §7.5.1, §8.1) build on it: [`Friction`],
+//! [`Drive`], a stick–slip [`Axis`], the rigid-body [`Arm`] plant, the [`VelocityLoop`] and
+//! [`DigitalVelocityLoop`] servos and the [`Quintic`] trajectory. Nothing allocates and
+//! nothing panics: bad numbers are clamped or reported.
 //!
 //! ```
 //! use symdyn_runtime::Dynamics;
@@ -32,9 +36,36 @@
 #![no_std]
 #![deny(missing_docs)]
 
+mod arm;
+mod axis;
+mod drive;
 mod dynamics;
+mod friction;
+mod roots;
+mod servo;
+mod trajectory;
 
+pub use arm::{Arm, ArmState, solve_spd};
+pub use axis::Axis;
+pub use drive::Drive;
 pub use dynamics::Dynamics;
+pub use friction::Friction;
+pub use roots::{Complex, roots};
+pub use servo::{DigitalVelocityLoop, VelocityLoop, dvl_gain_for_real_pole, dvl_poles};
+pub use trajectory::Quintic;
+
+/// `x` limited to `[lo, hi]`; NaN becomes 0 (so a bad value never propagates).
+pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    if x.is_nan() {
+        0.0
+    } else if x < lo {
+        lo
+    } else if x > hi {
+        hi
+    } else {
+        x
+    }
+}
 
 /// Not public API: what generated code calls.
 #[doc(hidden)]

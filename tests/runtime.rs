@@ -1,0 +1,194 @@
+//! The runtime's drive and servo models against their analytic behaviour.
+
+use symdyn_runtime::{Arm, Axis, DigitalVelocityLoop, Drive, Dynamics, Friction, VelocityLoop};
+
+struct Puma;
+symdyn_runtime::impl_dynamics!(Puma, puma560);
+
+/// Joint 1's drive (puma560.yaml / Table 2.12).
+fn j1() -> Drive {
+    Drive {
+        jm: 200e-6,
+        gear: -62.6111,
+        km: 0.22,
+        rm: 4.5,
+        ki: -0.883,
+        imax: 8.83,
+        vmax: 38.9,
+        encoder: 1000.0,
+        friction: Friction {
+            b_pos: 1.46e-3,
+            b_neg: 1.49e-3,
+            tc_pos: 0.435,
+            tc_neg: -0.395,
+            ts_pos: 0.569,
+            ts_neg: -0.588,
+        },
+    }
+}
+
+#[test]
+fn stiction_holds_a_loaded_joint_and_lets_go_above_breakaway() {
+    let mut axis = Axis::new(200e-6 + 3.0 / (62.6111f64 * 62.6111), j1());
+    // A load of 0.3 N·m and a motor torque of 0.8 N·m: 0.5 N·m net, below the 0.569 stiction.
+    for _ in 0..100_000 {
+        axis.step(1e-5, 0.8 / 0.22, 0.3);
+    }
+    assert_eq!(axis.omega, 0.0);
+    assert_eq!(axis.theta, 0.0);
+    assert!(axis.stuck);
+    // The other way: −0.55 N·m net is inside −0.588 too.
+    for _ in 0..10_000 {
+        axis.step(1e-5, -0.25 / 0.22, 0.3);
+    }
+    assert_eq!(axis.omega, 0.0);
+    // 0.6 N·m net breaks away and accelerates against Coulomb + viscous friction.
+    for _ in 0..10_000 {
+        axis.step(1e-5, 0.9 / 0.22, 0.3);
+    }
+    assert!(axis.omega > 0.0 && !axis.stuck);
+    let w_inf = (0.6 - 0.435) / 1.46e-3;
+    assert!(axis.omega < w_inf);
+}
+
+#[test]
+fn a_coasting_joint_stops_and_stays_stopped() {
+    let mut axis = Axis::new(5e-4, j1());
+    axis.omega = 20.0;
+    axis.stuck = false;
+    let mut stops = 0;
+    let mut was_moving = true;
+    for _ in 0..200_000 {
+        axis.step(1e-5, 0.0, 0.0);
+        if was_moving && axis.omega == 0.0 {
+            stops += 1;
+        }
+        was_moving = axis.omega != 0.0;
+        assert!(axis.omega >= 0.0, "no reversal: friction cannot push");
+    }
+    assert_eq!(stops, 1, "it stops once, without chatter");
+    assert!(axis.stuck);
+    // The distance matches the analytic coast: J ω̇ = −(B ω + Tc).
+    let (j, b, tc, w0): (f64, f64, f64, f64) = (5e-4, 1.46e-3, 0.435, 20.0);
+    let t_stop = (j / b) * ((w0 + tc / b) / (tc / b)).ln();
+    let dist = (j / b) * (w0 + tc / b) * (1.0 - (-b * t_stop / j).exp()) - tc / b * t_stop;
+    assert!((axis.theta - dist).abs() < 1e-9 * dist, "{} vs {dist}", axis.theta);
+}
+
+#[test]
+fn the_velocity_loop_dc_gain_and_pole_equal_their_analytic_values() {
+    // Joint 6, the linearised motor of eqs. 2.64–2.67: J = 33e-6, B = 1.04e-3.
+    let drive = Drive {
+        jm: 33e-6,
+        gear: 76.686,
+        km: 0.0534,
+        rm: 5.1,
+        ki: -0.449,
+        imax: 1e9,
+        vmax: 1e9,
+        encoder: 500.0,
+        friction: Friction::viscous(1.04e-3),
+    };
+    let mut axis = Axis::new(33e-6, drive);
+    let vl = VelocityLoop::PUMA;
+    let (gain, pole) = vl.linear(drive.ki, drive.km, 33e-6, 1.04e-3);
+    let dt = 1e-6;
+    let mut t = 0.0;
+    let mut t63 = None;
+    while t < 0.2 {
+        let i = vl.current_demand(&axis, 1.0);
+        axis.step(dt, i, 0.0);
+        t += dt;
+        if t63.is_none() && axis.omega >= 0.632_120_558_8 * gain {
+            t63 = Some(t);
+        }
+    }
+    assert!((axis.omega - gain).abs() < 1e-4 * gain, "DC gain {} vs {gain}", axis.omega);
+    let t63 = t63.unwrap();
+    // The control is evaluated once per 1 µs step (a zero-order hold): the first-order
+    // lag is within a few steps of 1/pole.
+    assert!((t63 - 1.0 / pole).abs() < 5.0 * dt, "time constant {t63} vs {}", 1.0 / pole);
+}
+
+#[test]
+fn the_digital_velocity_loop_tracks_a_constant_demand() {
+    // PI with an integrator: no steady-state error on a velocity step.
+    let drive = Drive {
+        jm: 33e-6,
+        gear: 76.686,
+        km: 0.0534,
+        rm: 5.1,
+        ki: -0.449,
+        imax: 4.49,
+        vmax: 1e9,
+        encoder: 500.0,
+        friction: Friction::viscous(1.04e-3),
+    };
+    let mut axis = Axis::new(33e-6, drive);
+    let mut dvl = DigitalVelocityLoop::new(0.02, 0.02, 0.85);
+    let mut current = 0.0;
+    let dt = 1e-4;
+    let count = drive.count();
+    let mut theta3 = 0.0;
+    for k in 0..40_000 {
+        if k == 30_000 {
+            theta3 = axis.theta;
+        }
+        if k % 200 == 0 {
+            let measured = (axis.theta / count).floor() * count; // encoder quantisation
+            current = dvl.update(measured, 10.0);
+        }
+        axis.step(dt, current, 0.0);
+    }
+    // The mean velocity over the last second (the estimate is quantised: the instantaneous
+    // velocity ripples by a count per field).
+    let mean = (axis.theta - theta3) / 1.0;
+    assert!((mean - 10.0).abs() < 0.01, "steady velocity {mean}");
+}
+
+#[test]
+fn without_friction_or_control_the_arm_conserves_energy() {
+    let mut arm: Arm<6, Puma> =
+        Arm::new([0.1, 0.7, -2.2, 0.4, 0.9, -1.3], [(1.0, Friction::NONE); 6]);
+    arm.state.qd = [0.5, -0.4, 0.8, 1.0, -1.2, 2.0];
+    let potential = |q: &[f64; 6]| {
+        // V(q) with ∇V = G, by integrating G·q along the straight line from 0 (Simpson).
+        let steps = 2000;
+        let f = |s: f64| {
+            let qs: [f64; 6] = core::array::from_fn(|i| q[i] * s);
+            let g = Puma::gravity(&qs);
+            (0..6).map(|i| g[i] * q[i]).sum::<f64>()
+        };
+        let h = 1.0 / steps as f64;
+        let mut v = f(0.0) + f(1.0);
+        for k in 1..steps {
+            v += f(k as f64 * h) * if k % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        v * h / 3.0
+    };
+    let e0 = arm.kinetic_energy() + potential(&arm.state.q);
+    let mut worst: f64 = 0.0;
+    for k in 0..2000 {
+        arm.step(2.5e-4, &[0.0; 6]);
+        if k % 100 == 99 {
+            let e = arm.kinetic_energy() + potential(&arm.state.q);
+            worst = worst.max((e - e0).abs());
+        }
+    }
+    assert!(!arm.fault);
+    assert!(worst < 1e-6 * e0.abs().max(1.0), "energy drift {worst} of {e0}");
+}
+
+#[test]
+fn bad_inputs_never_panic() {
+    let mut axis = Axis::new(33e-6, j1());
+    axis.step(1e-4, f64::NAN, 0.0);
+    axis.step(f64::INFINITY, 1.0, 0.0);
+    axis.step(-1.0, 1.0, f64::NAN);
+    assert!(axis.omega.is_finite() && axis.theta.is_finite());
+    let mut arm: Arm<6, Puma> = Arm::new([0.0; 6], [(1.0, Friction::NONE); 6]);
+    arm.step(1e-3, &[f64::NAN; 6]);
+    assert!(arm.fault);
+    assert!(arm.state.q.iter().all(|v| v.is_finite()));
+    assert_eq!(j1().current(f64::NAN, 0.0), 0.0);
+}
