@@ -192,3 +192,121 @@ fn bad_inputs_never_panic() {
     assert!(arm.state.q.iter().all(|v| v.is_finite()));
     assert_eq!(j1().current(f64::NAN, 0.0), 0.0);
 }
+
+fn puma_friction() -> [(f64, Friction); 6] {
+    // Table 2.12, motor-referenced, with each joint's gear ratio.
+    [
+        (
+            -62.6111,
+            Friction {
+                b_pos: 1.46e-3,
+                b_neg: 1.49e-3,
+                tc_pos: 0.435,
+                tc_neg: -0.395,
+                ts_pos: 0.569,
+                ts_neg: -0.588,
+            },
+        ),
+        (
+            107.815,
+            Friction {
+                b_pos: 0.928e-3,
+                b_neg: 0.705e-3,
+                tc_pos: 0.126,
+                tc_neg: -70.9e-3,
+                ts_pos: 0.141,
+                ts_neg: -95.1e-3,
+            },
+        ),
+        (
+            -53.7063,
+            Friction {
+                b_pos: 1.78e-3,
+                b_neg: 0.972e-3,
+                tc_pos: 0.105,
+                tc_neg: -0.132,
+                ts_pos: 0.164,
+                ts_neg: -0.158,
+            },
+        ),
+        (
+            76.0364,
+            Friction {
+                b_pos: 64.4e-6,
+                b_neg: 77.9e-6,
+                tc_pos: 11.2e-3,
+                tc_neg: -16.9e-3,
+                ts_pos: 14.7e-3,
+                ts_neg: -21.8e-3,
+            },
+        ),
+        (
+            71.923,
+            Friction {
+                b_pos: 93.4e-6,
+                b_neg: 71.8e-6,
+                tc_pos: 9.26e-3,
+                tc_neg: -14.5e-3,
+                ts_pos: 5.72e-3,
+                ts_neg: -13.1e-3,
+            },
+        ),
+        (
+            76.686,
+            Friction {
+                b_pos: 40.3e-6,
+                b_neg: 33.1e-6,
+                tc_pos: 3.96e-3,
+                tc_neg: -10.5e-3,
+                ts_pos: 5.44e-3,
+                ts_neg: -9.21e-3,
+            },
+        ),
+    ]
+}
+
+#[test]
+fn the_computed_torque_loop_tracks_the_quintic_swing() {
+    use symdyn_runtime::{ComputedTorque, Quintic, run};
+    // §8.1.5: joint 1 swings 30° in 0.5 s; the others hold. Control every 2 ms on encoder
+    // angles (1000 counts per motor revolution), plant integrated at 0.2 ms with friction.
+    let q0 = [
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        -std::f64::consts::PI,
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        0.0,
+    ];
+    let friction = puma_friction();
+    let mut arm: Arm<6, Puma> = Arm::new(q0, friction);
+    let trajectory: [Quintic; 6] = core::array::from_fn(|i| Quintic {
+        start: q0[i],
+        end: q0[i] + if i == 0 { 30f64.to_radians() } else { 0.0 },
+        duration: 0.5,
+    });
+    let resolution: [f64; 6] =
+        core::array::from_fn(|i| std::f64::consts::TAU / 1000.0 / friction[i].0.abs());
+    // Torque limits from the current limits: Km · imax · |G| (Table 2.16, puma560.yaml).
+    let km_imax =
+        [0.22 * 8.83, 0.22 * 8.77, 0.22 * 8.74, 0.0534 * 4.42, 0.0534 * 4.42, 0.0534 * 4.49];
+    let limit: [f64; 6] = core::array::from_fn(|i| km_imax[i] * friction[i].0.abs());
+    let mut ct = ComputedTorque::new(trajectory, friction, resolution, limit);
+    let mut tau = [0.0; 6];
+    let mut worst: f64 = 0.0;
+    let report = run(&mut arm, &mut [&mut ct], &mut tau, 2e-4, 0.8, &mut |t, plant, _| {
+        let e = (plant.state.q[0] - trajectory[0].at(t).0).abs();
+        worst = worst.max(e);
+    });
+    assert!(!report.fault);
+    assert_eq!(report.updates, 400);
+    let final_error = (arm.state.q[0] - trajectory[0].end).abs();
+    // Measured here: a 2.9 mrad peak; at rest stiction holds joint 1 about 1.6 mrad off (the
+    // PD term, 2e3 · 1.6e-3 · M11 ≈ 12 N·m, is below the 36 N·m link breakaway torque and
+    // there is no integral action), the steady-state error the book attributes to friction.
+    assert!(worst < 5e-3, "joint 1 tracking error peaks at {worst} rad");
+    assert!(final_error < 3e-3, "joint 1 ends {final_error} rad off");
+    for (i, (q, start)) in arm.state.q.iter().zip(&q0).enumerate().skip(1) {
+        assert!((q - start).abs() < 5e-3, "joint {} drifted", i + 1);
+    }
+}

@@ -125,3 +125,15 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
         D::kinetic_energy(&self.state.q, &self.state.qd)
     }
 }
+
+impl<const N: usize, D: Dynamics<N>> crate::sim::Plant for Arm<N, D> {
+    type Input = [f64; N];
+
+    fn step(&mut self, dt: f64, input: &[f64; N]) {
+        Arm::step(self, dt, input);
+    }
+
+    fn fault(&self) -> bool {
+        self.fault
+    }
+}

@@ -38,20 +38,24 @@
 
 mod arm;
 mod axis;
+mod computed_torque;
 mod drive;
 mod dynamics;
 mod friction;
 mod roots;
 mod servo;
+mod sim;
 mod trajectory;
 
 pub use arm::{Arm, ArmState, solve_spd};
 pub use axis::Axis;
+pub use computed_torque::ComputedTorque;
 pub use drive::Drive;
 pub use dynamics::Dynamics;
 pub use friction::Friction;
 pub use roots::{Complex, roots};
 pub use servo::{DigitalVelocityLoop, VelocityLoop, dvl_gain_for_real_pole, dvl_poles};
+pub use sim::{Block, Plant, Report, run};
 pub use trajectory::Quintic;
 
 /// `x` limited to `[lo, hi]`; NaN becomes 0 (so a bad value never propagates).

@@ -1,0 +1,124 @@
+//! The computed-torque controller (book §2.5, eqs. 2.84–2.87; §8.1.5, eqs. 8.35–8.37):
+//! `tau = M(q)(qdd_d + Kp e + Kv ė) + C(q, q̇̂) q̇̂ + G(q) + F(q̇̂)`, run at its own period on
+//! measured (encoder-quantised) angles, with a filtered velocity estimate and friction
+//! feed-forward scaled down.
+
+use crate::Dynamics;
+use crate::arm::Arm;
+use crate::friction::Friction;
+use crate::sim::Block;
+use crate::trajectory::Quintic;
+
+/// The controller for an `N`-joint arm following one quintic per joint.
+#[derive(Debug, Clone, Copy)]
+pub struct ComputedTorque<const N: usize> {
+    /// Sample period, s (2 ms in §8.1.5).
+    pub period: f64,
+    /// Position gain per joint, 1/s² (Fig. 8.10: 2e3).
+    pub kp: [f64; N],
+    /// Velocity gain per joint, 1/s (Fig. 8.10: 30).
+    pub kv: [f64; N],
+    /// Velocity filter pole λ (eq. 8.37: 0.85): `v̂ ← λ v̂ + (1 − λ) Δq/T`.
+    pub lambda: f64,
+    /// Fraction of the friction fed forward (0.8 in §8.1.5).
+    pub friction_scale: f64,
+    /// Below this speed (rad/s), the demanded rather than the estimated velocity drives the
+    /// friction feed-forward (θ̇min = 2Δω, eq. 8.36).
+    pub min_speed: [f64; N],
+    /// Encoder resolution per joint (link radians per count; 0 for none).
+    pub resolution: [f64; N],
+    /// The trajectory per joint.
+    pub trajectory: [Quintic; N],
+    /// Per joint: gear ratio and motor friction for the feed-forward.
+    pub friction: [(f64, Friction); N],
+    /// Torque limit per joint (the output is clamped to ±limit).
+    pub limit: [f64; N],
+    last: Option<[f64; N]>,
+    velocity: [f64; N],
+}
+
+impl<const N: usize> ComputedTorque<N> {
+    /// A controller with the book's gains (Kp 2e3, Kv 30, λ 0.85, 80 % friction) for the
+    /// given trajectories, friction, resolution and limits.
+    pub fn new(
+        trajectory: [Quintic; N],
+        friction: [(f64, Friction); N],
+        resolution: [f64; N],
+        limit: [f64; N],
+    ) -> ComputedTorque<N> {
+        let min_speed = core::array::from_fn(|i| 2.0 * resolution[i] / 0.002);
+        ComputedTorque {
+            period: 0.002,
+            kp: [2e3; N],
+            kv: [30.0; N],
+            lambda: 0.85,
+            friction_scale: 0.8,
+            min_speed,
+            resolution,
+            trajectory,
+            friction,
+            limit,
+            last: None,
+            velocity: [0.0; N],
+        }
+    }
+
+    /// The filtered velocity estimate.
+    pub fn velocity(&self) -> [f64; N] {
+        self.velocity
+    }
+
+    /// One control sample at time `t` from measured angles.
+    pub fn control<D: Dynamics<N>>(&mut self, t: f64, measured: &[f64; N]) -> [f64; N] {
+        match self.last {
+            Some(last) => {
+                for i in 0..N {
+                    let raw = (measured[i] - last[i]) / self.period;
+                    self.velocity[i] = self.lambda * self.velocity[i] + (1.0 - self.lambda) * raw;
+                }
+            }
+            None => self.velocity = [0.0; N],
+        }
+        self.last = Some(*measured);
+        let mut acc = [0.0; N];
+        let mut demand_v = [0.0; N];
+        for i in 0..N {
+            let (qd, vd, ad) = self.trajectory[i].at(t);
+            demand_v[i] = vd;
+            acc[i] = ad + self.kp[i] * (qd - measured[i]) + self.kv[i] * (vd - self.velocity[i]);
+        }
+        let m = D::inertia(measured);
+        let h = D::torque(measured, &self.velocity, &[0.0; N]);
+        let mut tau = [0.0; N];
+        for i in 0..N {
+            let mut s = h[i];
+            for j in 0..N {
+                s += m[i][j] * acc[j];
+            }
+            let v = if libm::fabs(self.velocity[i]) < self.min_speed[i] {
+                demand_v[i]
+            } else {
+                self.velocity[i]
+            };
+            let (g, f) = self.friction[i];
+            s += self.friction_scale * g * f.moving(g * v);
+            tau[i] = crate::clamp(s, -self.limit[i], self.limit[i]);
+        }
+        tau
+    }
+}
+
+impl<const N: usize, D: Dynamics<N>> Block<Arm<N, D>> for ComputedTorque<N> {
+    fn period(&self) -> f64 {
+        self.period
+    }
+
+    fn update(&mut self, t: f64, plant: &Arm<N, D>, input: &mut [f64; N]) {
+        let measured: [f64; N] = core::array::from_fn(|i| {
+            let r = self.resolution[i];
+            let q = plant.state.q[i];
+            if r > 0.0 { libm::floor(q / r) * r } else { q }
+        });
+        *input = self.control::<D>(t, &measured);
+    }
+}
