@@ -5,6 +5,7 @@ mod eval;
 mod format;
 mod ops;
 mod reproduce;
+mod servo;
 mod significance;
 
 use std::process::ExitCode;
@@ -31,6 +32,8 @@ enum Command {
     Significance(significance::Args),
     /// The book's numbers beside what the models compute.
     Reproduce(reproduce::Args),
+    /// Simulate a joint's servo loop: step and frequency responses, the joint-1 swing.
+    Servo(servo::Args),
 }
 
 fn main() -> ExitCode {
@@ -41,6 +44,7 @@ fn main() -> ExitCode {
         Command::Ops(args) => ops::run(&args),
         Command::Significance(args) => significance::run(&args),
         Command::Reproduce(args) => reproduce::run(&args),
+        Command::Servo(args) => servo::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

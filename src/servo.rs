@@ -1,0 +1,510 @@
+//! `symdyn servo`: step and frequency responses of a joint's servo loop, and the 30° joint-1
+//! swing under computed torque, simulated with the runtime's models.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use serde_json::json;
+use symdyn_compiler::{ChainSelection, Robot};
+use symdyn_runtime::{
+    Arm, Axis, ComputedTorque, DigitalVelocityLoop, Drive, Friction, Quintic, VelocityLoop,
+};
+
+use crate::Error;
+
+/// Which loop to simulate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Loop {
+    /// The analog velocity loop (§2.3.5, eq. 2.77).
+    Velocity,
+    /// The Unimate digital position loop (§2.3.6): not modelled yet.
+    Position,
+    /// The 50 Hz digital axis-velocity loop (§7.5.1).
+    DigitalVelocity,
+    /// The 2 ms computed-torque controller (§8.1.5) on the whole arm.
+    ComputedTorque,
+}
+
+/// What to excite it with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Response {
+    /// A step of the demand.
+    Step,
+    /// Sinusoidal demands over a frequency sweep (gain and phase by correlation).
+    Frequency,
+    /// The 30° joint swing in 0.5 s (quintic), for computed torque.
+    Swing,
+}
+
+/// Arguments of `symdyn servo`.
+#[derive(Debug, clap::Args)]
+pub(crate) struct Args {
+    /// The robot (default: the Puma 560 of robots/puma560.yaml, compiled in).
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// The joint, 1-based.
+    #[arg(long, default_value_t = 6)]
+    joint: usize,
+    /// The loop.
+    #[arg(long = "loop", value_enum, default_value_t = Loop::Velocity)]
+    servo: Loop,
+    /// The excitation.
+    #[arg(long, value_enum, default_value_t = Response::Step)]
+    response: Response,
+    /// Demand amplitude: volts for the velocity loop, motor rad/s for the digital velocity
+    /// loop, degrees of swing for computed torque.
+    #[arg(long)]
+    amplitude: Option<f64>,
+    /// Simulated time, s.
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Write the time series as CSV.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Write a plot as SVG.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Print JSON (summary and series) instead of the summary table.
+    #[arg(long)]
+    json: bool,
+}
+
+struct Puma;
+symdyn_runtime::impl_dynamics!(Puma, puma560);
+
+const PUMA: &str = include_str!("../robots/puma560.yaml");
+
+/// A named result: columns of samples and a few summary numbers.
+struct Series {
+    title: String,
+    x: &'static str,
+    columns: Vec<&'static str>,
+    rows: Vec<Vec<f64>>,
+    summary: Vec<(&'static str, f64, &'static str)>,
+}
+
+fn drive(robot: &Robot, j: usize) -> Result<Drive, Error> {
+    let joint = &robot.joints[j];
+    let m = joint
+        .motor
+        .ok_or_else(|| Error::msg(format!("joint {} has no motor in the model", j + 1)))?;
+    let need = |v: Option<f64>, what: &str| {
+        v.ok_or_else(|| {
+            Error::msg(format!(
+                "joint {}'s motor gives no {what}, which the servo models need",
+                j + 1
+            ))
+        })
+    };
+    let friction = joint.friction.map_or(Friction::NONE, |f| Friction {
+        b_pos: f.viscous.pos,
+        b_neg: f.viscous.neg,
+        tc_pos: f.coulomb.pos,
+        tc_neg: f.coulomb.neg,
+        ts_pos: f.stiction.pos,
+        ts_neg: f.stiction.neg,
+    });
+    Ok(Drive {
+        jm: m.jm,
+        gear: m.gear,
+        km: need(m.km, "Km")?,
+        rm: need(m.rm, "Rm")?,
+        ki: need(m.ki, "Ki")?,
+        imax: need(m.imax, "imax")?,
+        vmax: need(m.vmax, "vmax")?,
+        encoder: m.encoder.unwrap_or(0) as f64,
+        friction,
+    })
+}
+
+/// The inertia joint `j`'s motor sees: armature plus the link's `M_jj` at `q`, reflected.
+fn motor_inertia(robot: &Robot, j: usize, q: &[f64]) -> Result<f64, Error> {
+    let m = symdyn_compiler::NumericEngine::new(robot)
+        .inertia(q)
+        .map_err(|e| Error::msg(e.to_string()))?;
+    let g = robot.joints[j].motor.map_or(1.0, |m| m.gear);
+    // M includes the armature G² Jm already.
+    Ok(m[(j, j)] / (g * g))
+}
+
+pub(crate) fn run(args: &Args) -> Result<(), Error> {
+    let robot = match &args.model {
+        Some(p) => symdyn_compiler::load(p, &ChainSelection::default())?,
+        None => symdyn_compiler::load_str(PUMA, "robots/puma560.yaml")?,
+    };
+    let n = robot.dof();
+    if args.joint == 0 || args.joint > n {
+        return Err(Error::msg(format!("--joint: expected 1 to {n}, found {}", args.joint)));
+    }
+    let j = args.joint - 1;
+    let q0: Vec<f64> = robot
+        .joints
+        .iter()
+        .map(|jt| {
+            jt.limits
+                .q
+                .map_or(0.0, |(lo, hi)| if lo <= 0.0 && hi >= 0.0 { 0.0 } else { 0.5 * (lo + hi) })
+        })
+        .collect();
+    let series = match (args.servo, args.response) {
+        (Loop::Position, _) => {
+            return Err(Error::msg(
+                "the Unimate digital position loop is not modelled yet (issue 6 is open): use --loop velocity, digital-velocity or computed-torque",
+            ));
+        }
+        (Loop::Velocity, Response::Step) => velocity_step(
+            &robot,
+            j,
+            &q0,
+            args.amplitude.unwrap_or(1.0),
+            args.duration.unwrap_or(0.1),
+        )?,
+        (Loop::Velocity, Response::Frequency) => {
+            velocity_frequency(&robot, j, &q0, args.amplitude.unwrap_or(0.1))?
+        }
+        (Loop::DigitalVelocity, Response::Step) => digital_velocity_step(
+            &robot,
+            j,
+            &q0,
+            args.amplitude.unwrap_or(10.0),
+            args.duration.unwrap_or(1.0),
+        )?,
+        (Loop::ComputedTorque, Response::Swing | Response::Step) => {
+            if robot.name != "puma560" || args.model.is_some() && n != 6 {
+                return Err(Error::msg(
+                    "computed torque runs on the generated Puma 560 (the default model)",
+                ));
+            }
+            swing(&robot, j, args.amplitude.unwrap_or(30.0), args.duration.unwrap_or(0.8))?
+        }
+        (l, r) => {
+            return Err(Error::msg(
+                format!("--response {r:?} is not available for --loop {l:?}").to_lowercase(),
+            ));
+        }
+    };
+    if let Some(file) = &args.csv {
+        let mut text = format!("{},{}\n", series.x, series.columns.join(","));
+        for r in &series.rows {
+            text += &r.iter().map(|v| format!("{v}")).collect::<Vec<_>>().join(",");
+            text.push('\n');
+        }
+        std::fs::write(file, text)
+            .map_err(|e| Error::msg(format!("{}: cannot write: {e}", file.display())))?;
+    }
+    if let Some(file) = &args.plot {
+        plot(file, &series)?;
+    }
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    if args.json {
+        let summary: serde_json::Map<String, serde_json::Value> =
+            series.summary.iter().map(|(k, v, _)| (k.to_string(), json!(v))).collect();
+        let columns: Vec<&str> =
+            std::iter::once(series.x).chain(series.columns.iter().copied()).collect();
+        let v = json!({"title": series.title, "summary": summary, "columns": columns, "rows": series.rows});
+        writeln!(out, "{v}")?;
+    } else {
+        writeln!(out, "{}", series.title)?;
+        for (k, v, unit) in &series.summary {
+            writeln!(out, "  {k:<24} {:>12} {unit}", crate::format::num(*v))?;
+        }
+    }
+    out.flush()?;
+    Ok(())
+}
+
+fn velocity_step(
+    robot: &Robot,
+    j: usize,
+    q0: &[f64],
+    volts: f64,
+    duration: f64,
+) -> Result<Series, Error> {
+    let d = drive(robot, j)?;
+    let mut axis = Axis::new(motor_inertia(robot, j, q0)?, d);
+    let vl = VelocityLoop::PUMA;
+    let dt = 1e-5;
+    let mut rows = Vec::new();
+    let steps = (duration / dt).round() as usize;
+    let mut last = 0.0;
+    for k in 0..steps {
+        let i = d.current(vl.current_demand(&axis, volts), axis.omega);
+        axis.step(dt, i, 0.0);
+        let t = (k + 1) as f64 * dt;
+        if k % 10 == 9 {
+            rows.push(vec![t, volts, axis.omega, i]);
+        }
+        last = axis.omega;
+    }
+    // Rise time to 63 % of the final value.
+    let target = 0.632_120_558_8 * last;
+    let rise = rows
+        .iter()
+        .find(|r| if last >= 0.0 { r[2] >= target } else { r[2] <= target })
+        .map_or(f64::NAN, |r| r[0]);
+    Ok(Series {
+        title: format!(
+            "joint {} analog velocity loop, {volts} V step (motor inertia incl. link at q0, Table 2.12 friction)",
+            j + 1
+        ),
+        x: "t_s",
+        columns: vec!["demand_V", "motor_speed_radm_s", "current_A"],
+        rows,
+        summary: vec![
+            ("final_speed", last, "radm/s"),
+            ("gain", last / volts, "radm/s per V"),
+            ("time_constant", rise, "s"),
+            ("pole", 1.0 / rise, "rad/s"),
+        ],
+    })
+}
+
+fn velocity_frequency(robot: &Robot, j: usize, q0: &[f64], volts: f64) -> Result<Series, Error> {
+    let d = drive(robot, j)?;
+    let inertia = motor_inertia(robot, j, q0)?;
+    let vl = VelocityLoop::PUMA;
+    let mut rows = Vec::new();
+    for k in 0..25 {
+        let f = 10f64.powf(-0.5 + 3.0 * k as f64 / 24.0); // 0.3 Hz .. 300 Hz
+        let w = std::f64::consts::TAU * f;
+        let mut axis = Axis::new(inertia, d);
+        // A bias keeps the motor moving one way, so the small-signal response is measured
+        // away from stiction (the book's effective-B linearisation).
+        let bias = 2.0;
+        let periods = 20.0;
+        let duration = periods / f;
+        let dt = (1.0 / (f * 400.0)).min(1e-4);
+        let steps = (duration / dt).round() as usize;
+        let (mut sc, mut cc, mut count) = (0.0, 0.0, 0.0);
+        for s in 0..steps {
+            let t = s as f64 * dt;
+            let v = bias + volts * (w * t).sin();
+            let i = d.current(vl.current_demand(&axis, v), axis.omega);
+            axis.step(dt, i, 0.0);
+            if t >= duration / 2.0 {
+                sc += axis.omega * (w * (t + dt)).sin();
+                cc += axis.omega * (w * (t + dt)).cos();
+                count += 1.0;
+            }
+        }
+        // Over whole periods the bias's mean drops out of the correlations.
+        let (a, b) = (2.0 * sc / count, 2.0 * cc / count);
+        let gain = (a * a + b * b).sqrt() / volts;
+        let phase = b.atan2(a).to_degrees();
+        rows.push(vec![f, 20.0 * gain.log10(), phase]);
+    }
+    let dc = rows.first().map_or(f64::NAN, |r| r[1]);
+    let corner = rows.iter().find(|r| r[1] < dc - 3.0).map_or(f64::NAN, |r| r[0]);
+    Ok(Series {
+        title: format!(
+            "joint {} analog velocity loop, frequency response ({volts} V sine on a 2 V bias)",
+            j + 1
+        ),
+        x: "f_Hz",
+        columns: vec!["gain_dB", "phase_deg"],
+        rows,
+        summary: vec![("low_frequency_gain", dc, "dB"), ("minus_3dB", corner, "Hz")],
+    })
+}
+
+fn digital_velocity_step(
+    robot: &Robot,
+    j: usize,
+    q0: &[f64],
+    speed: f64,
+    duration: f64,
+) -> Result<Series, Error> {
+    let d = drive(robot, j)?;
+    let inertia = motor_inertia(robot, j, q0)?;
+    let b = d.friction.b_pos.max(1e-9);
+    let period = 0.02;
+    // Kv from the book's closed-loop real pole (eq. 7.41, K = 0.4833 puts it at 0.384),
+    // mapped to this motor: the ZOH-discretised Km/(s(Js + B)) times the 3-point
+    // estimator's 3/(2T) (the book's 6.02e-4 scale is for its own units).
+    let p = b / inertia;
+    let a = (-p * period).exp();
+    let lead = d.km / b * (period - (1.0 - a) / p);
+    let k = symdyn_runtime::dvl_gain_for_real_pole(0.384, 0.1, 1.0).unwrap_or(0.4833);
+    let kv = k / (lead * 3.0 / (2.0 * period));
+    let mut axis = Axis::new(inertia, d);
+    let mut dvl = DigitalVelocityLoop::new(period, kv, 0.85);
+    let dt = 1e-4;
+    let count = d.count();
+    let mut current = 0.0;
+    let mut rows = Vec::new();
+    let steps = (duration / dt).round() as usize;
+    let every = (period / dt).round() as usize;
+    for s in 0..steps {
+        if s % every == 0 {
+            let measured =
+                if count > 0.0 { (axis.theta / count).floor() * count } else { axis.theta };
+            current = d.current(dvl.update(measured, speed), axis.omega);
+        }
+        axis.step(dt, current, 0.0);
+        if s % 10 == 9 {
+            rows.push(vec![(s + 1) as f64 * dt, speed, axis.omega, current]);
+        }
+    }
+    let tail: Vec<f64> = rows.iter().filter(|r| r[0] > 0.75 * duration).map(|r| r[2]).collect();
+    let mean = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
+    let peak = rows.iter().map(|r| r[2]).fold(f64::NEG_INFINITY, f64::max);
+    Ok(Series {
+        title: format!(
+            "joint {} digital axis-velocity loop (50 Hz, 3-point estimator, PI Kv (z-0.85)/(z-1)), {speed} radm/s step",
+            j + 1
+        ),
+        x: "t_s",
+        columns: vec!["demand_radm_s", "motor_speed_radm_s", "current_A"],
+        rows,
+        summary: vec![
+            ("kv", kv, "A per radm/s"),
+            ("mean_final_speed", mean, "radm/s"),
+            ("overshoot", (peak - speed) / speed * 100.0, "%"),
+        ],
+    })
+}
+
+fn swing(robot: &Robot, j: usize, degrees: f64, duration: f64) -> Result<Series, Error> {
+    let q0 = [
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        -std::f64::consts::PI,
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        0.0,
+    ];
+    let mut friction = [(1.0, Friction::NONE); 6];
+    let mut limit = [0.0; 6];
+    let mut resolution = [0.0; 6];
+    for i in 0..6 {
+        let d = drive(robot, i)?;
+        friction[i] = (d.gear, d.friction);
+        limit[i] = d.km * d.imax * d.gear.abs();
+        resolution[i] = d.count() / d.gear.abs();
+    }
+    let trajectory: [Quintic; 6] = core::array::from_fn(|i| Quintic {
+        start: q0[i],
+        end: q0[i] + if i == j { degrees.to_radians() } else { 0.0 },
+        duration: 0.5,
+    });
+    let mut arm: Arm<6, Puma> = Arm::new(q0, friction);
+    let mut ct = ComputedTorque::new(trajectory, friction, resolution, limit);
+    let mut tau = [0.0; 6];
+    let mut rows = Vec::new();
+    let mut k = 0;
+    let report = symdyn_runtime::run(
+        &mut arm,
+        &mut [&mut ct],
+        &mut tau,
+        2e-4,
+        duration,
+        &mut |t, plant, input| {
+            k += 1;
+            if k % 5 == 0 {
+                let (qd, vd, _) = trajectory[j].at(t);
+                rows.push(vec![
+                    t,
+                    qd,
+                    plant.state.q[j],
+                    vd,
+                    plant.state.qd[j],
+                    plant.state.q[j] - qd,
+                    input[j],
+                ]);
+            }
+        },
+    );
+    if report.fault {
+        return Err(Error::msg(
+            "the simulation met a non-positive-definite M or a non-finite value",
+        ));
+    }
+    let worst = rows.iter().map(|r| r[5].abs()).fold(0.0, f64::max);
+    let last = rows.last().map_or(f64::NAN, |r| r[5]);
+    let peak_v = rows.iter().map(|r| r[4].abs()).fold(0.0, f64::max);
+    Ok(Series {
+        title: format!(
+            "joint {} {degrees}° quintic swing in 0.5 s under computed torque (2 ms, Kp 2e3, Kv 30, λ 0.85, 80 % friction)",
+            j + 1
+        ),
+        x: "t_s",
+        columns: vec![
+            "q_demand_rad",
+            "q_rad",
+            "qd_demand_rad_s",
+            "qd_rad_s",
+            "error_rad",
+            "torque_Nm",
+        ],
+        rows,
+        summary: vec![
+            ("peak_error", worst, "rad"),
+            ("final_error", last, "rad"),
+            ("peak_speed", peak_v, "rad/s"),
+        ],
+    })
+}
+
+fn plot(file: &PathBuf, s: &Series) -> Result<(), Error> {
+    use plotters::prelude::*;
+    let draw = || -> Result<(), Box<dyn std::error::Error>> {
+        let root =
+            SVGBackend::new(file, (900, 300 * s.columns.len().min(3) as u32)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let parts = root.titled(&s.title, ("sans-serif", 16))?;
+        let shown: Vec<usize> = (0..s.columns.len()).collect();
+        let panels = parts.split_evenly((shown.len().div_ceil(2).min(3), 1));
+        let xs: Vec<f64> = s.rows.iter().map(|r| r[0]).collect();
+        let (x0, x1) = (xs.first().copied().unwrap_or(0.0), xs.last().copied().unwrap_or(1.0));
+        let log_x = s.x == "f_Hz";
+        for (p, panel) in panels.iter().enumerate() {
+            let cols: Vec<usize> = shown.iter().copied().skip(2 * p).take(2).collect();
+            let ys: Vec<f64> = s
+                .rows
+                .iter()
+                .flat_map(|r| cols.iter().map(move |&c| r[c + 1]))
+                .filter(|v| v.is_finite())
+                .collect();
+            let (mut lo, mut hi) = (
+                ys.iter().copied().fold(f64::INFINITY, f64::min),
+                ys.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            );
+            if lo.is_nan() || hi.is_nan() || lo >= hi {
+                lo -= 1.0;
+                hi += 1.0;
+            }
+            let pad = 0.05 * (hi - lo);
+            let mut chart = ChartBuilder::on(panel)
+                .margin(10)
+                .x_label_area_size(30)
+                .y_label_area_size(60)
+                .build_cartesian_2d(
+                    if log_x { x0.log10()..x1.log10() } else { x0..x1 },
+                    (lo - pad)..(hi + pad),
+                )?;
+            chart
+                .configure_mesh()
+                .x_desc(if log_x { "log10 frequency (Hz)" } else { "time (s)" })
+                .draw()?;
+            for (k, &c) in cols.iter().enumerate() {
+                let color = if k == 0 { BLUE } else { RED };
+                chart
+                    .draw_series(LineSeries::new(
+                        s.rows.iter().map(|r| (if log_x { r[0].log10() } else { r[0] }, r[c + 1])),
+                        color,
+                    ))?
+                    .label(s.columns[c])
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .draw()?;
+        }
+        root.present()?;
+        Ok(())
+    };
+    draw().map_err(|e| Error::msg(format!("{}: cannot write the plot: {e}", file.display())))
+}

@@ -1,0 +1,63 @@
+//! `symdyn servo` from the outside: every loop it models runs and writes CSV, JSON and SVG.
+
+mod common;
+
+use common::symdyn;
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = symdyn(args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn the_velocity_loop_step_and_frequency_responses() {
+    let v = json(&["servo", "--loop", "velocity", "--joint", "6", "--json"]);
+    let gain = v["summary"]["gain"].as_f64().unwrap();
+    // The nonlinear plant (Table 2.12 friction, link inertia) sits near the book's 12.8.
+    assert!(gain > 10.0 && gain < 20.0, "{gain}");
+    assert_eq!(v["columns"][0], "t_s");
+    let f = json(&["servo", "--loop", "velocity", "--response", "frequency", "--json"]);
+    let rows = f["rows"].as_array().unwrap();
+    let db: Vec<f64> = rows.iter().map(|r| r[1].as_f64().unwrap()).collect();
+    assert!(db.first().unwrap() - db.last().unwrap() > 15.0, "the loop rolls off: {db:?}");
+}
+
+#[test]
+fn the_digital_velocity_loop_settles_on_its_demand() {
+    let v = json(&["servo", "--loop", "digital-velocity", "--amplitude", "10", "--json"]);
+    let mean = v["summary"]["mean_final_speed"].as_f64().unwrap();
+    assert!((mean - 10.0).abs() < 0.1, "{mean}");
+}
+
+#[test]
+fn the_computed_torque_swing_writes_csv_and_svg() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, svg) = (dir.path().join("s.csv"), dir.path().join("s.svg"));
+    let v = json(&[
+        "servo",
+        "--loop",
+        "computed-torque",
+        "--joint",
+        "1",
+        "--response",
+        "swing",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(v["summary"]["peak_error"].as_f64().unwrap() < 5e-3);
+    let text = std::fs::read_to_string(csv).unwrap();
+    assert!(text.starts_with("t_s,q_demand_rad,q_rad"), "{}", &text[..60]);
+    assert!(text.lines().count() > 100);
+    assert!(std::fs::read_to_string(svg).unwrap().starts_with("<svg"));
+}
+
+#[test]
+fn the_position_loop_says_it_is_not_modelled_yet() {
+    let out = symdyn(&["servo", "--loop", "position"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not modelled yet"));
+}
