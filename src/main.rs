@@ -4,6 +4,7 @@ mod build;
 mod eval;
 mod format;
 mod ops;
+mod plant;
 mod reproduce;
 mod servo;
 mod significance;

@@ -3,13 +3,14 @@
 use std::io::Write;
 
 use serde::Serialize;
-use symdyn_compiler::{Robot, load_str};
+use symdyn_compiler::load_str;
 use symdyn_runtime::{
     Axis, Drive, Dynamics, Friction, VelocityLoop, dvl_gain_for_real_pole, dvl_poles,
 };
 
 use crate::Error;
 use crate::format::num;
+use crate::plant::{PUMA_MODEL, Puma, drive};
 
 /// Arguments of `symdyn reproduce`.
 #[derive(Debug, clap::Args)]
@@ -33,42 +34,8 @@ struct Row {
     note: String,
 }
 
-struct Puma;
-symdyn_runtime::impl_dynamics!(Puma, puma560);
-
-const MODEL: &str = include_str!("../robots/puma560.yaml");
-
-fn drive(robot: &Robot, j: usize) -> Result<Drive, Error> {
-    let joint = &robot.joints[j];
-    let m = joint
-        .motor
-        .ok_or_else(|| Error::msg(format!("puma560.yaml: joint {} has no motor", j + 1)))?;
-    let need = |v: Option<f64>, what: &str| {
-        v.ok_or_else(|| Error::msg(format!("puma560.yaml: joint {} motor lacks {what}", j + 1)))
-    };
-    let f = joint.friction.map_or(Friction::NONE, |f| Friction {
-        b_pos: f.viscous.pos,
-        b_neg: f.viscous.neg,
-        tc_pos: f.coulomb.pos,
-        tc_neg: f.coulomb.neg,
-        ts_pos: f.stiction.pos,
-        ts_neg: f.stiction.neg,
-    });
-    Ok(Drive {
-        jm: m.jm,
-        gear: m.gear,
-        km: need(m.km, "Km")?,
-        rm: need(m.rm, "Rm")?,
-        ki: need(m.ki, "Ki")?,
-        imax: need(m.imax, "imax")?,
-        vmax: need(m.vmax, "vmax")?,
-        encoder: m.encoder.unwrap_or(0) as f64,
-        friction: f,
-    })
-}
-
 fn rows() -> Result<Vec<Row>, Error> {
-    let robot = load_str(MODEL, "robots/puma560.yaml")?;
+    let robot = load_str(PUMA_MODEL, "robots/puma560.yaml")?;
     let mut rows = Vec::new();
     let mut row =
         |id: &str, book: f64, ours: f64, unit: &'static str, source: &'static str, note: String| {

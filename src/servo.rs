@@ -7,10 +7,11 @@ use std::path::PathBuf;
 use serde_json::json;
 use symdyn_compiler::{ChainSelection, Robot};
 use symdyn_runtime::{
-    Arm, Axis, ComputedTorque, DigitalVelocityLoop, Drive, Friction, Quintic, VelocityLoop,
+    Arm, Axis, ComputedTorque, DigitalVelocityLoop, Friction, Quintic, VelocityLoop,
 };
 
 use crate::Error;
+use crate::plant::{PUMA_MODEL, Puma, drive};
 
 /// Which loop to simulate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -69,11 +70,6 @@ pub(crate) struct Args {
     json: bool,
 }
 
-struct Puma;
-symdyn_runtime::impl_dynamics!(Puma, puma560);
-
-const PUMA: &str = include_str!("../robots/puma560.yaml");
-
 /// A named result: columns of samples and a few summary numbers.
 struct Series {
     title: String,
@@ -81,40 +77,6 @@ struct Series {
     columns: Vec<&'static str>,
     rows: Vec<Vec<f64>>,
     summary: Vec<(&'static str, f64, &'static str)>,
-}
-
-fn drive(robot: &Robot, j: usize) -> Result<Drive, Error> {
-    let joint = &robot.joints[j];
-    let m = joint
-        .motor
-        .ok_or_else(|| Error::msg(format!("joint {} has no motor in the model", j + 1)))?;
-    let need = |v: Option<f64>, what: &str| {
-        v.ok_or_else(|| {
-            Error::msg(format!(
-                "joint {}'s motor gives no {what}, which the servo models need",
-                j + 1
-            ))
-        })
-    };
-    let friction = joint.friction.map_or(Friction::NONE, |f| Friction {
-        b_pos: f.viscous.pos,
-        b_neg: f.viscous.neg,
-        tc_pos: f.coulomb.pos,
-        tc_neg: f.coulomb.neg,
-        ts_pos: f.stiction.pos,
-        ts_neg: f.stiction.neg,
-    });
-    Ok(Drive {
-        jm: m.jm,
-        gear: m.gear,
-        km: need(m.km, "Km")?,
-        rm: need(m.rm, "Rm")?,
-        ki: need(m.ki, "Ki")?,
-        imax: need(m.imax, "imax")?,
-        vmax: need(m.vmax, "vmax")?,
-        encoder: m.encoder.unwrap_or(0) as f64,
-        friction,
-    })
 }
 
 /// The inertia joint `j`'s motor sees: armature plus the link's `M_jj` at `q`, reflected.
@@ -130,7 +92,7 @@ fn motor_inertia(robot: &Robot, j: usize, q: &[f64]) -> Result<f64, Error> {
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let robot = match &args.model {
         Some(p) => symdyn_compiler::load(p, &ChainSelection::default())?,
-        None => symdyn_compiler::load_str(PUMA, "robots/puma560.yaml")?,
+        None => symdyn_compiler::load_str(PUMA_MODEL, "robots/puma560.yaml")?,
     };
     let n = robot.dof();
     if args.joint == 0 || args.joint > n {

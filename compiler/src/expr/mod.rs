@@ -11,6 +11,7 @@ mod eval;
 
 use std::collections::HashMap;
 
+pub(crate) use build::exact_sin_cos;
 pub use count::{OpCount, count_ops};
 pub use eval::{Tape, TapeState};
 

@@ -9,20 +9,7 @@ use nalgebra::{Matrix3, Rotation3, Translation3, Vector3};
 use crate::model::Pose;
 
 /// `(sin x, cos x)`, exact when `x` is a multiple of 90° to within 1e-12 rad.
-pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    let k = x / std::f64::consts::FRAC_PI_2;
-    let r = k.round();
-    if (k - r).abs() < 1e-12 / std::f64::consts::FRAC_PI_2 {
-        match (r as i64).rem_euclid(4) {
-            0 => (0.0, 1.0),
-            1 => (1.0, 0.0),
-            2 => (0.0, -1.0),
-            _ => (-1.0, 0.0),
-        }
-    } else {
-        x.sin_cos()
-    }
-}
+pub(crate) use crate::expr::exact_sin_cos as sin_cos;
 
 fn rot(m: Matrix3<f64>) -> Pose {
     Pose::from_parts(Translation3::identity(), Rotation3::from_matrix_unchecked(m))
