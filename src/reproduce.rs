@@ -180,8 +180,98 @@ fn rows() -> Result<Vec<Row>, Error> {
         );
     }
 
-    // Encoders and current loops.
+    // The Unimate position loop of joint 6 (§2.3.6, Figs. 2.24–2.25), linearised: encoder
+    // gain, 10/2048, stage, lead, the eq. 2.77 velocity loop, an integrator, and one servo
+    // period of delay (second-order Padé).
+    let (vgain, vpole) = VelocityLoop::PUMA.linear(d6.ki, d6.km, jeff, beff);
+    let kenc = d6.encoder / std::f64::consts::TAU;
+    let k0 = kenc * 10.0 / 2048.0 * 13.0 * vgain * vpole;
+    let ks = 11.3 / 1.3;
+    for integral in [false, true] {
+        let poles = position_loop_poles(k0, ks, if integral { 303.0 } else { 0.0 });
+        let mut pairs: Vec<(f64, f64)> = poles
+            .iter()
+            .filter(|p| p.1 > 1e-6)
+            .map(|p| ((p.0 * p.0 + p.1 * p.1).sqrt(), -p.0 / (p.0 * p.0 + p.1 * p.1).sqrt()))
+            .filter(|(w, _)| *w < 2000.0)
+            .collect();
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let structure = "stage Ks = 11.3/1.3 before the lead network (so lead and stage give eq. 2.83's 11.3), \
+            j6 velocity loop of eq. 2.77 (Jeff, Beff), 500 counts/rev, one 924 µs period of delay (Padé)";
+        if !integral {
+            if let Some(&(w, z)) = pairs.last() {
+                row(
+                    "j6-position-loop-pair-noint-wn",
+                    57.0,
+                    w / std::f64::consts::TAU,
+                    "Hz",
+                    "§2.3.6, Fig. 2.24",
+                    format!("complex pair of the linearised loop: {structure}"),
+                );
+                row(
+                    "j6-position-loop-pair-noint-zeta",
+                    0.62,
+                    z,
+                    "",
+                    "§2.3.6, Fig. 2.24",
+                    "damping of that pair".into(),
+                );
+            }
+            row(
+                "j6-position-loop-bandwidth-noint",
+                32.0,
+                position_loop_bandwidth(k0, ks),
+                "Hz",
+                "§2.3.6, Fig. 2.24",
+                "−3 dB of the closed loop. NOT reproduced: here the real pole that the book calls dominant sits at ≈4 Hz, next to the lead zero at 37.3 rad/s which nearly cancels it, and the response falls through −3 dB near 16 Hz; the book's 32 Hz needs a loop gain its lost Fig. 2.23 constants would fix".into(),
+            );
+        } else {
+            let first = pairs.first().copied().unwrap_or((f64::NAN, f64::NAN));
+            row(
+                "j6-position-loop-int-wn",
+                1.2,
+                first.0 / std::f64::consts::TAU,
+                "Hz",
+                "§2.3.6, Fig. 2.25",
+                format!(
+                    "lowest complex pair with the on-station integral 303/(s+1) of v_DAC added to the stage ({structure}). NOT reproduced: the stage's form is garbled in the text (Fig. 2.26 prints −303/(s+1), eq. 2.82 313(s/31.3+1)/(s+1)); none of the readings tried gives the book's lightly damped 1.2 Hz pair"
+                ),
+            );
+            row(
+                "j6-position-loop-int-zeta",
+                0.25,
+                first.1,
+                "",
+                "§2.3.6, Fig. 2.25",
+                "damping of that pair; see the row above".into(),
+            );
+        }
+    }
+    // The position error that saturates the velocity demand (§8.1.3: 0.018 rad at the link).
     let d1 = drive(&robot, 0)?;
+    let counts = (10.0 / 11.3) / (10.0 / 2048.0);
+    row(
+        "j1-position-error-saturation",
+        0.018,
+        counts * d1.count() / d1.gear.abs(),
+        "rad",
+        "§8.1.3, eq. 2.83",
+        format!(
+            "{} counts of error give the 0.885 V that saturates the ±10 V velocity demand; at 1000 counts/rev and G1",
+            num(counts)
+        ),
+    );
+    // The 0.5 s joint-1 swing under Unimate position control (§8.1.3, Fig. 8.3), simulated.
+    row(
+        "j1-unimate-swing-vsat",
+        -1.6,
+        unimate_swing_peak(&d1),
+        "rad/s",
+        "§8.1.3, Fig. 8.3",
+        "peak link velocity of the simulated swing from 0.5 rad to 0 in 0.5 s (setpoints every 16 servo periods, motor inertia with the link's M11 at the §8.1 pose, Table 2.12 friction, voltage saturation). The velocity-loop gains are known for joint 6 only (Kgain 2.26, Kvel 1.75); with them joint 1's 10 V demand asks for more than the voltage-saturated speed, so here the amplifier limit binds; the book's −1.6 (and Table 2.20's 1.42) reflect joint 1's own, lost, velocity-loop tuning".into(),
+    );
+
+    // Encoders and current loops.
     row(
         "j6-link-radians-per-count",
         1.64e-4,
@@ -215,6 +305,103 @@ fn rows() -> Result<Vec<Row>, Error> {
         "1/(6.06·Rs), wrist shunt Rs = 0.39 Ω; Table 2.16 measures 0.449".into(),
     );
     Ok(rows)
+}
+
+/// `(a₀ + a₁ s + …)` polynomials, lowest power first.
+fn poly_mul(a: &[f64], b: &[f64]) -> Vec<f64> {
+    let mut out = vec![0.0; a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            out[i + j] += x * y;
+        }
+    }
+    out
+}
+
+fn poly_add(a: &[f64], b: &[f64]) -> Vec<f64> {
+    (0..a.len().max(b.len())).map(|i| a.get(i).unwrap_or(&0.0) + b.get(i).unwrap_or(&0.0)).collect()
+}
+
+/// The Padé (2, 2) delay of one servo period: numerator and denominator, lowest power first.
+fn pade() -> (Vec<f64>, Vec<f64>) {
+    let t = symdyn_runtime::T_SERVO;
+    (vec![1.0, -t / 2.0, t * t / 12.0], vec![1.0, t / 2.0, t * t / 12.0])
+}
+
+/// Closed-loop poles `(re, im)` of `k0·stage(s)·(s + 37.3)·delay / (s (s + 373)(s + p))`,
+/// `p` the joint-6 velocity-loop pole, `stage = ks + ki/(s + 1)`.
+fn position_loop_poles(k0: f64, ks: f64, ki: f64) -> Vec<(f64, f64)> {
+    let (_, vp) = VelocityLoop::PUMA.linear(-0.449, 0.0534, 33e-6, 1.04e-3);
+    let (pn, pd) = pade();
+    // stage = (ks s + ks + ki) / (s + 1)
+    let (sn, sd) =
+        if ki != 0.0 { (vec![ks + ki, ks], vec![1.0, 1.0]) } else { (vec![ks], vec![1.0]) };
+    let den =
+        poly_mul(&poly_mul(&poly_mul(&poly_mul(&[0.0, 1.0], &[373.0, 1.0]), &[vp, 1.0]), &pd), &sd);
+    let num: Vec<f64> =
+        poly_mul(&poly_mul(&[37.3, 1.0], &pn), &sn).iter().map(|c| c * k0).collect();
+    let mut ch = poly_add(&den, &num);
+    ch.reverse(); // highest power first for `roots`
+    let mut out = [symdyn_runtime::Complex::default(); 15];
+    let n = symdyn_runtime::roots(&ch, &mut out);
+    out[..n].iter().map(|c| (c.re, c.im)).collect()
+}
+
+/// The −3 dB frequency (Hz) of the closed position loop without integral action.
+fn position_loop_bandwidth(k0: f64, ks: f64) -> f64 {
+    let (_, vp) = VelocityLoop::PUMA.linear(-0.449, 0.0534, 33e-6, 1.04e-3);
+    let t = symdyn_runtime::T_SERVO;
+    for k in 0..4000 {
+        let f = 10f64.powf(-1.0 + 4.0 * k as f64 / 4000.0);
+        let w = std::f64::consts::TAU * f;
+        // L(jw) = k0 ks (jw + 37.3) e^{-jwT} / (jw (jw + 373)(jw + vp))
+        let mul = |a: (f64, f64), b: (f64, f64)| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
+        let div = |a: (f64, f64), b: (f64, f64)| {
+            let d = b.0 * b.0 + b.1 * b.1;
+            ((a.0 * b.0 + a.1 * b.1) / d, (a.1 * b.0 - a.0 * b.1) / d)
+        };
+        let num = mul((k0 * ks * 37.3, k0 * ks * w), ((w * t).cos(), -(w * t).sin()));
+        let den = mul(mul((0.0, w), (373.0, w)), (vp, w));
+        let l = div(num, den);
+        let tf = div(l, (1.0 + l.0, l.1));
+        if (tf.0 * tf.0 + tf.1 * tf.1).sqrt() < std::f64::consts::FRAC_1_SQRT_2 {
+            return f;
+        }
+    }
+    f64::NAN
+}
+
+/// Peak link velocity of joint 1's 0.5 s swing from 0.5 rad to 0 under the Unimate loop.
+fn unimate_swing_peak(d: &Drive) -> f64 {
+    use symdyn_runtime::{PositionLoop, Quintic};
+    let g = d.gear;
+    // M11 at the §8.1 pose (qn): 3.66 kg·m² link side with armature, 2.88 without.
+    let m11 = Puma::inertia(&[
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        -std::f64::consts::PI,
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        0.0,
+    ])[0][0];
+    let mut axis = Axis::new(m11 / (g * g), *d);
+    let counts = |q: f64| q * g / d.count();
+    axis.theta = counts(0.5) * d.count();
+    let mut pl = PositionLoop::new(16, true);
+    pl.hold(counts(0.5).floor());
+    let swing = Quintic { start: 0.5, end: 0.0, duration: 0.5 };
+    let period = 16.0 * symdyn_runtime::T_SERVO;
+    let dt = 1e-5;
+    let mut peak: f64 = 0.0;
+    for _ in 0..100_000 {
+        let i = pl.step(dt, &axis, &mut |n| counts(swing.at(n as f64 * period).0));
+        axis.step(dt, d.current(i, axis.omega), 0.0);
+        let v = axis.omega / g;
+        if v.abs() > peak.abs() {
+            peak = v;
+        }
+    }
+    peak
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {

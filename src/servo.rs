@@ -18,7 +18,7 @@ use crate::plant::{PUMA_MODEL, Puma, drive};
 enum Loop {
     /// The analog velocity loop (§2.3.5, eq. 2.77).
     Velocity,
-    /// The Unimate digital position loop (§2.3.6): not modelled yet.
+    /// The Unimate digital position loop (§2.3.6) over the analog velocity loop.
     Position,
     /// The 50 Hz digital axis-velocity loop (§7.5.1).
     DigitalVelocity,
@@ -109,10 +109,18 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         })
         .collect();
     let series = match (args.servo, args.response) {
-        (Loop::Position, _) => {
-            return Err(Error::msg(
-                "the Unimate digital position loop is not modelled yet (issue 6 is open): use --loop velocity, digital-velocity or computed-torque",
-            ));
+        (Loop::Position, Response::Step) => unimate(
+            &robot,
+            j,
+            &q0,
+            0.0,
+            args.amplitude.unwrap_or(1.0).to_radians(),
+            0.0,
+            args.duration.unwrap_or(1.0),
+        )?,
+        (Loop::Position, Response::Swing) => {
+            let from = args.amplitude.map_or(0.5, f64::to_radians); // Fig. 8.3 swings from 0.5 rad to 0
+            unimate(&robot, j, &q0, from, 0.0, 0.5, args.duration.unwrap_or(0.8))?
         }
         (Loop::Velocity, Response::Step) => velocity_step(
             &robot,
@@ -323,6 +331,65 @@ fn digital_velocity_step(
             ("kv", kv, "A per radm/s"),
             ("mean_final_speed", mean, "radm/s"),
             ("overshoot", (peak - speed) / speed * 100.0, "%"),
+        ],
+    })
+}
+
+/// Joint `j` under the Unimate position loop (with on-station integral) from `from` to `to`
+/// (link rad): a step when `move_time` is 0, else a quintic of that duration; setpoints every
+/// 16 servo periods (14.8 ms), the motor with the link's inertia at `q0`.
+fn unimate(
+    robot: &Robot,
+    j: usize,
+    q0: &[f64],
+    from: f64,
+    to: f64,
+    move_time: f64,
+    duration: f64,
+) -> Result<Series, Error> {
+    use symdyn_runtime::PositionLoop;
+    let d = drive(robot, j)?;
+    if d.encoder <= 0.0 {
+        return Err(Error::msg(format!("joint {} has no encoder in the model", j + 1)));
+    }
+    let g = d.gear;
+    let mut axis = Axis::new(motor_inertia(robot, j, q0)?, d);
+    let counts = |q: f64| q * g / d.count();
+    axis.theta = counts(from) * d.count();
+    let mut pl = PositionLoop::new(16, true);
+    pl.hold(counts(from).floor());
+    let path = Quintic { start: from, end: to, duration: move_time };
+    let period = 16.0 * symdyn_runtime::T_SERVO;
+    let dt = 1e-5;
+    let mut rows = Vec::new();
+    let steps = (duration / dt).round() as usize;
+    let mut peak: f64 = 0.0;
+    for k in 0..steps {
+        let i = pl.step(dt, &axis, &mut |n| counts(path.at(n as f64 * period).0));
+        axis.step(dt, d.current(i, axis.omega), 0.0);
+        let v = axis.omega / g;
+        if v.abs() > peak.abs() {
+            peak = v;
+        }
+        if k % 100 == 99 {
+            let t = (k + 1) as f64 * dt;
+            rows.push(vec![t, path.at(t).0, axis.theta / g, v, pl.dac(), pl.velocity_demand()]);
+        }
+    }
+    let final_error = (axis.theta / d.count()).floor() - counts(to).floor();
+    Ok(Series {
+        title: format!(
+            "joint {} under the Unimate position loop (924 µs, setpoints every 14.8 ms, on-station integral), {} to {} rad",
+            j + 1,
+            crate::format::num(from),
+            crate::format::num(to)
+        ),
+        x: "t_s",
+        columns: vec!["q_demand_rad", "q_rad", "qd_rad_s", "v_dac_V", "velocity_demand_V"],
+        rows,
+        summary: vec![
+            ("peak_speed", peak, "rad/s"),
+            ("final_error", final_error, "encoder counts"),
         ],
     })
 }

@@ -56,8 +56,21 @@ fn the_computed_torque_swing_writes_csv_and_svg() {
 }
 
 #[test]
-fn the_position_loop_says_it_is_not_modelled_yet() {
-    let out = symdyn(&["servo", "--loop", "position"]);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("not modelled yet"));
+fn the_unimate_position_loop_steps_and_swings() {
+    let v = json(&[
+        "servo",
+        "--loop",
+        "position",
+        "--joint",
+        "1",
+        "--response",
+        "step",
+        "--amplitude",
+        "1",
+        "--json",
+    ]);
+    assert!(v["summary"]["final_error"].as_f64().unwrap().abs() <= 1.0, "settles within a count");
+    let s = json(&["servo", "--loop", "position", "--joint", "1", "--response", "swing", "--json"]);
+    let peak = s["summary"]["peak_speed"].as_f64().unwrap();
+    assert!(peak < -1.0 && peak > -2.5, "the swing saturates near the book's -1.6 rad/s: {peak}");
 }

@@ -310,3 +310,61 @@ fn the_computed_torque_loop_tracks_the_quintic_swing() {
         assert!((q - start).abs() < 5e-3, "joint {} drifted", i + 1);
     }
 }
+
+/// Joint 1 under the Unimate position loop: the motor sees its armature plus the link's
+/// inertia at the §8.1 pose (M11 = 3.66 kg·m² link-side with armature, so 2.88 / G² more).
+fn unimate_swing(
+    integral: bool,
+    from: f64,
+    to: f64,
+    duration: f64,
+) -> (Axis, f64, Vec<(f64, f64)>) {
+    use symdyn_runtime::{PositionLoop, Quintic};
+    let d = j1();
+    let g = d.gear;
+    let mut axis = Axis::new(d.jm + 2.88 / (g * g), d);
+    let counts = |q_link: f64| q_link * g / d.count();
+    axis.theta = counts(from) * d.count();
+    let mut pl = PositionLoop::new(16, integral);
+    pl.hold(counts(from).floor());
+    let swing = Quintic { start: from, end: to, duration: 0.5 };
+    let dt = 1e-5;
+    let mut peak: f64 = 0.0;
+    let mut trace = Vec::new();
+    let steps = (duration / dt) as usize;
+    for k in 0..steps {
+        let period = 16.0 * symdyn_runtime::T_SERVO;
+        let i = pl.step(dt, &axis, &mut |n| counts(swing.at(n as f64 * period).0));
+        let current = d.current(i, axis.omega);
+        axis.step(dt, current, 0.0);
+        let link_speed = axis.omega / g;
+        if link_speed.abs() > peak.abs() {
+            peak = link_speed;
+        }
+        if k % 1000 == 0 {
+            trace.push((k as f64 * dt, axis.theta / g));
+        }
+    }
+    (axis, peak, trace)
+}
+
+#[test]
+fn the_position_loop_settles_within_one_encoder_count() {
+    let (axis, _, _) = unimate_swing(true, 0.5, 0.0, 3.0);
+    let d = j1();
+    let error_counts = (axis.theta / d.count()).floor();
+    assert!(error_counts.abs() <= 1.0, "ends {error_counts} counts from the setpoint");
+}
+
+#[test]
+fn the_unimate_swing_saturates_the_velocity() {
+    // §8.1.3, Fig. 8.3: the 0.5 s swing from 0.5 rad to 0 "bottoms out" in velocity.
+    let (_, peak, trace) = unimate_swing(true, 0.5, 0.0, 1.0);
+    assert!(peak < -1.0, "peak link speed {peak}");
+    // Saturated: the demanded 0.5 s quintic peaks at 1.875 · 0.5 / 0.5 = 1.875 rad/s, the
+    // axis cannot follow, and the angle lags the demand at 0.3 s.
+    let at =
+        |t: f64| trace.iter().min_by(|a, b| (a.0 - t).abs().total_cmp(&(b.0 - t).abs())).unwrap().1;
+    let demand = symdyn_runtime::Quintic { start: 0.5, end: 0.0, duration: 0.5 }.at(0.3).0;
+    assert!(at(0.3) > demand + 0.01, "at 0.3 s: {} vs demand {demand}", at(0.3));
+}

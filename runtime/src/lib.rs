@@ -46,6 +46,7 @@ mod roots;
 mod servo;
 mod sim;
 mod trajectory;
+mod unimate;
 
 pub use arm::{Arm, ArmState, solve_spd};
 pub use axis::Axis;
@@ -57,6 +58,7 @@ pub use roots::{Complex, roots};
 pub use servo::{DigitalVelocityLoop, VelocityLoop, dvl_gain_for_real_pole, dvl_poles};
 pub use sim::{Block, Plant, Report, run};
 pub use trajectory::Quintic;
+pub use unimate::{PositionLoop, T_SERVO};
 
 /// `x` limited to `[lo, hi]`; NaN becomes 0 (so a bad value never propagates).
 pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
