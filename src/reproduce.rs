@@ -271,6 +271,39 @@ fn rows() -> Result<Vec<Row>, Error> {
         "peak link velocity of the simulated swing from 0.5 rad to 0 in 0.5 s (setpoints every 16 servo periods, motor inertia with the link's M11 at the §8.1 pose, Table 2.12 friction, voltage saturation). The velocity-loop gains are known for joint 6 only (Kgain 2.26, Kvel 1.75); with them joint 1's 10 V demand asks for more than the voltage-saturated speed, so here the amplifier limit binds; the book's −1.6 (and Table 2.20's 1.42) reflect joint 1's own, lost, velocity-loop tuning".into(),
     );
 
+    // The joint-1 structural mode (§8.1.4), simulated: the motor held still (a stiff
+    // position loop), the load released from a twist, the ringing's period measured.
+    let mut mode = symdyn_runtime::TwoInertia::JOINT1;
+    mode.jm = 1e6; // the motor held
+    mode.state = [0.0, 0.0, 1e-3, 0.0];
+    let dt = 1e-5;
+    let (mut crossings, mut first, mut last, mut prev) = (0, 0.0, 0.0, mode.state[2]);
+    for k in 0..100_000 {
+        mode.step(dt, 0.0);
+        let x = mode.state[2];
+        if prev > 0.0 && x <= 0.0 {
+            let t = k as f64 * dt;
+            if crossings == 0 {
+                first = t;
+            }
+            last = t;
+            crossings += 1;
+        }
+        prev = x;
+    }
+    let period = if crossings > 1 { (last - first) / (crossings - 1) as f64 } else { f64::NAN };
+    row(
+        "j1-structural-mode",
+        19.0,
+        1.0 / period,
+        "Hz",
+        "§8.1.4, Fig. 8.9",
+        format!(
+            "ringing of the load with the motor held, simulated (damped frequency; ω0 = √(K/Jl) = 120 rad/s). Transmission damping B = 2ζ0ω0Jl = {} so that ζ0 = 0.029 as stated: the printed B = 9.05e-3 gives ζ0 = 0.0029",
+            num(symdyn_runtime::TwoInertia::JOINT1.b)
+        ),
+    );
+
     // Encoders and current loops.
     row(
         "j6-link-radians-per-count",

@@ -110,6 +110,11 @@ fn the_runtime_models_never_allocate() {
         sink += q.at(k as f64 * 1e-3).0;
         arm.step(1e-4, &[0.0; 6]);
         sink += symdyn_runtime::dvl_poles(0.4)[0].re;
+        let mut mode = symdyn_runtime::TwoInertia::JOINT1;
+        mode.step(1e-5, 0.1);
+        sink += mode.state[1];
+        let mut pl = symdyn_runtime::PositionLoop::new(16, true);
+        sink += pl.step(1e-5, &axis, &mut |n| n as f64);
     }
     std::hint::black_box(sink);
     assert_eq!(allocations(), before, "a runtime model allocated");

@@ -267,6 +267,12 @@ fn puma_friction() -> [(f64, Friction); 6] {
 
 #[test]
 fn the_computed_torque_loop_tracks_the_quintic_swing() {
+    for model_at_demand in [false, true] {
+        computed_torque_swing(model_at_demand);
+    }
+}
+
+fn computed_torque_swing(model_at_demand: bool) {
     use symdyn_runtime::{ComputedTorque, Quintic, run};
     // §8.1.5: joint 1 swings 30° in 0.5 s; the others hold. Control every 2 ms on encoder
     // angles (1000 counts per motor revolution), plant integrated at 0.2 ms with friction.
@@ -292,6 +298,7 @@ fn the_computed_torque_loop_tracks_the_quintic_swing() {
         [0.22 * 8.83, 0.22 * 8.77, 0.22 * 8.74, 0.0534 * 4.42, 0.0534 * 4.42, 0.0534 * 4.49];
     let limit: [f64; 6] = core::array::from_fn(|i| km_imax[i] * friction[i].0.abs());
     let mut ct = ComputedTorque::new(trajectory, friction, resolution, limit);
+    ct.model_at_demand = model_at_demand;
     let mut tau = [0.0; 6];
     let mut worst: f64 = 0.0;
     let report = run(&mut arm, &mut [&mut ct], &mut tau, 2e-4, 0.8, &mut |t, plant, _| {
@@ -367,4 +374,85 @@ fn the_unimate_swing_saturates_the_velocity() {
         |t: f64| trace.iter().min_by(|a, b| (a.0 - t).abs().total_cmp(&(b.0 - t).abs())).unwrap().1;
     let demand = symdyn_runtime::Quintic { start: 0.5, end: 0.0, duration: 0.5 }.at(0.3).0;
     assert!(at(0.3) > demand + 0.01, "at 0.3 s: {} vs demand {demand}", at(0.3));
+}
+
+#[test]
+fn stiction_holds_the_arm_joints_below_breakaway_and_releases_one_above() {
+    let q0 = [
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        -std::f64::consts::PI,
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        0.0,
+    ];
+    let friction = puma_friction();
+    let g = Puma::gravity(&q0);
+    // Gravity compensated, plus 90 % of the breakaway torque in the direction a positive
+    // link torque turns each motor (motor torque = link torque / G: negative when G < 0).
+    let breakaway = |i: usize| {
+        let (gear, f) = friction[i];
+        (if gear > 0.0 { f.ts_pos } else { -f.ts_neg }) * gear.abs()
+    };
+    let mut tau: [f64; 6] = core::array::from_fn(|i| g[i] + 0.9 * breakaway(i));
+    let mut arm: Arm<6, Puma> = Arm::new(q0, friction);
+    for _ in 0..2000 {
+        arm.step(1e-4, &tau);
+    }
+    assert!(!arm.fault);
+    assert_eq!(arm.state.q, q0, "every joint held by stiction");
+    assert!(arm.stuck.iter().all(|s| *s));
+    // Now joint 3 gets twice its breakaway torque: it moves, the others stay held.
+    tau[2] = g[2] + 2.0 * breakaway(2);
+    for _ in 0..2000 {
+        arm.step(1e-4, &tau);
+    }
+    assert!(!arm.stuck[2] && arm.state.q[2] != q0[2], "joint 3 broke away");
+    for i in [0, 1, 3, 4, 5] {
+        assert_eq!(arm.state.q[i], q0[i], "joint {} still held", i + 1);
+    }
+}
+
+#[test]
+fn coupled_wrist_friction_balances_power() {
+    // With the Puma's gear matrix (wrist coupling, eq. 2.39) the links feel Gᵀ tau_f(G qd):
+    // the power the motors lose to friction is the power the links lose.
+    let robot =
+        symdyn_compiler::load(&common_root().join("robots/puma560.yaml"), &Default::default())
+            .unwrap();
+    let gm = robot.gear_matrix();
+    let mut arm: Arm<6, Puma> = Arm::new([0.0; 6], puma_friction());
+    arm.gear = core::array::from_fn(|i| core::array::from_fn(|j| gm[(i, j)]));
+    assert!(arm.gear[5][4] != 0.0, "coupled");
+    let qd = [0.3, -0.2, 0.5, 1.1, -0.7, 2.0];
+    let link = arm.friction_torque(&qd);
+    let link_power: f64 = link.iter().zip(&qd).map(|(t, v)| t * v).sum();
+    let motor_power: f64 = (0..6)
+        .map(|m| {
+            let w: f64 = (0..6).map(|j| arm.gear[m][j] * qd[j]).sum();
+            arm.motors[m].moving(w) * w
+        })
+        .sum();
+    assert!((link_power - motor_power).abs() < 1e-12 * motor_power.abs());
+    assert!(motor_power > 0.0, "friction dissipates");
+}
+
+fn common_root() -> std::path::PathBuf {
+    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn the_structural_mode_rings_at_its_natural_frequency() {
+    use symdyn_runtime::TwoInertia;
+    let (w0, zeta) = TwoInertia::JOINT1.load_mode();
+    assert!((w0 - 120.0).abs() < 1e-9 && (zeta - 0.029).abs() < 1e-12);
+    // A free (unforced) two-inertia system conserves momentum: Jm θ̇m + Jl θ̇l is constant
+    // when no motor friction acts.
+    let mut free = TwoInertia { bm: 0.0, state: [0.0, 10.0, 0.0, 0.0], ..TwoInertia::JOINT1 };
+    let p0 = free.jm * free.state[1] + free.jl * free.state[3];
+    for _ in 0..10_000 {
+        free.step(1e-5, 0.0);
+    }
+    let p1 = free.jm * free.state[1] + free.jl * free.state[3];
+    assert!((p1 - p0).abs() < 1e-12 * p0.abs());
 }

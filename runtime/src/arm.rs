@@ -53,47 +53,113 @@ pub struct ArmState<const N: usize> {
     pub qd: [f64; N],
 }
 
-/// A rigid-body arm driven by joint torques, with link-referenced friction from each
-/// motor's (`G_i · tau_f(G_i qd_i)`, book Table 2.8).
+/// A rigid-body arm driven by joint torques, with motor friction reflected through the gear
+/// matrix `G` (motor angles = `G` · link angles, book eq. 2.39): at motor velocities
+/// `w = G qd` the motors need `tau_f(w)`, which the links feel as `Gᵀ tau_f` (power balance).
+///
+/// Stick–slip per joint (Hill's method): a joint at rest stays at rest while the torque
+/// needed to hold it, reflected to its motor, is inside the stiction band; the others move
+/// with it held. A moving joint whose velocity would change sign within a step stops.
 #[derive(Debug, Clone, Copy)]
 pub struct Arm<const N: usize, D> {
     /// The state.
     pub state: ArmState<N>,
-    /// Per joint: gear ratio and motor friction (use [`Friction::NONE`] for none).
-    pub friction: [(f64, Friction); N],
+    /// The gear matrix `G` (diagonal ratios, plus any wrist coupling).
+    pub gear: [[f64; N]; N],
+    /// Each motor's friction (use [`Friction::NONE`] for none).
+    pub motors: [Friction; N],
+    /// Which joints are held by stiction.
+    pub stuck: [bool; N],
     /// Set when a step produced a non-positive-definite `M` or a non-finite value; the
     /// state is then left as it was.
     pub fault: bool,
     _model: core::marker::PhantomData<D>,
 }
 
+#[allow(clippy::needless_range_loop)] // matrix index arithmetic reads best as loops
 impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
-    /// An arm at `q`, at rest.
+    /// An arm at `q`, at rest, each joint with its gear ratio and motor friction (no coupling).
     pub fn new(q: [f64; N], friction: [(f64, Friction); N]) -> Arm<N, D> {
+        let mut gear = [[0.0; N]; N];
+        for (i, row) in gear.iter_mut().enumerate() {
+            row[i] = friction[i].0;
+        }
         Arm {
             state: ArmState { q, qd: [0.0; N] },
-            friction,
+            gear,
+            motors: core::array::from_fn(|i| friction[i].1),
+            // At rest, every joint whose motor has stiction starts held.
+            stuck: core::array::from_fn(|i| {
+                friction[i].1.ts_pos != 0.0 || friction[i].1.ts_neg != 0.0
+            }),
             fault: false,
             _model: core::marker::PhantomData,
         }
     }
 
-    /// Joint accelerations for joint torques `tau` at a state.
-    pub fn acceleration(&self, s: &ArmState<N>, tau: &[f64; N]) -> Option<[f64; N]> {
+    /// Joint-side friction torques `Gᵀ tau_f(G qd)` of the moving motors.
+    pub fn friction_torque(&self, qd: &[f64; N]) -> [f64; N] {
+        let mut tf = [0.0; N];
+        for m in 0..N {
+            let w: f64 = (0..N).map(|j| self.gear[m][j] * qd[j]).sum();
+            tf[m] = self.motors[m].moving(w);
+        }
+        core::array::from_fn(|j| (0..N).map(|m| self.gear[m][j] * tf[m]).sum())
+    }
+
+    /// Joint accelerations for joint torques `tau` at a state, with the joints in `held`
+    /// kept at zero acceleration (their constraint torques are what stiction must supply).
+    pub fn acceleration(
+        &self,
+        s: &ArmState<N>,
+        tau: &[f64; N],
+        held: &[bool; N],
+    ) -> Option<([f64; N], [f64; N])> {
         let m = D::inertia(&s.q);
         let h = D::torque(&s.q, &s.qd, &[0.0; N]); // C qd + G
-        let mut b = [0.0; N];
+        let tf = self.friction_torque(&s.qd);
+        let b: [f64; N] = core::array::from_fn(|i| tau[i] - h[i] - tf[i]);
+        // Free joints: M_ff qdd_f = b_f (held joints' accelerations are zero).
+        let mut mf = [[0.0; N]; N];
+        let mut bf = [0.0; N];
         for i in 0..N {
-            let (g, f) = self.friction[i];
-            b[i] = tau[i] - h[i] - g * f.moving(g * s.qd[i]);
+            for j in 0..N {
+                mf[i][j] =
+                    if held[i] || held[j] { if i == j { 1.0 } else { 0.0 } } else { m[i][j] };
+            }
+            bf[i] = if held[i] { 0.0 } else { b[i] };
         }
-        solve_spd(&m, &b)
+        let qdd = solve_spd(&mf, &bf)?;
+        // The torque each held joint needs: b − M qdd on its row.
+        let hold: [f64; N] = core::array::from_fn(|i| {
+            if held[i] { b[i] - (0..N).map(|j| m[i][j] * qdd[j]).sum::<f64>() } else { 0.0 }
+        });
+        Some((qdd, hold))
     }
 
     /// One RK4 step of `dt` with joint torques held.
     pub fn step(&mut self, dt: f64, tau: &[f64; N]) {
+        if !(tau.iter().all(|t| t.is_finite()) && dt.is_finite() && dt > 0.0) {
+            self.fault = true;
+            return;
+        }
+        // Release the held joints whose holding torque, on their motors, exceeds stiction.
         let s0 = self.state;
-        let deriv = |s: &ArmState<N>| self.acceleration(s, tau).map(|a| (s.qd, a));
+        let Some((_, hold)) = self.acceleration(&s0, tau, &self.stuck) else {
+            self.fault = true;
+            return;
+        };
+        for i in 0..N {
+            if self.stuck[i] {
+                let g = self.gear[i][i];
+                let motor = if g != 0.0 { hold[i] / g } else { hold[i] };
+                if !self.motors[i].holds(motor) {
+                    self.stuck[i] = false;
+                }
+            }
+        }
+        let held = self.stuck;
+        let deriv = |s: &ArmState<N>| self.acceleration(s, tau, &held).map(|(a, _)| (s.qd, a));
         let shift = |s: &ArmState<N>, k: &([f64; N], [f64; N]), h: f64| {
             let mut out = *s;
             for i in 0..N {
@@ -115,7 +181,22 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
             s.q.iter().chain(&s.qd).all(|v| v.is_finite()).then_some(s)
         })();
         match result {
-            Some(s) => self.state = s,
+            Some(mut s) => {
+                for i in 0..N {
+                    let has_stiction = self.motors[i].ts_pos != 0.0 || self.motors[i].ts_neg != 0.0;
+                    if held[i] {
+                        s.qd[i] = 0.0;
+                        s.q[i] = s0.q[i];
+                    } else if has_stiction && s0.qd[i] * s.qd[i] < 0.0 {
+                        // Velocity crossed zero within the step: stop there and stick.
+                        s.qd[i] = 0.0;
+                        self.stuck[i] = true;
+                    } else if has_stiction && s0.qd[i] == 0.0 && s.qd[i] == 0.0 {
+                        self.stuck[i] = true;
+                    }
+                }
+                self.state = s;
+            }
             None => self.fault = true,
         }
     }

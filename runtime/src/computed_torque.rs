@@ -33,6 +33,9 @@ pub struct ComputedTorque<const N: usize> {
     pub friction: [(f64, Friction); N],
     /// Torque limit per joint (the output is clamped to ±limit).
     pub limit: [f64; N],
+    /// The feed-forward form (Fig. 2.30): the model evaluated along the demanded trajectory
+    /// (so it can be computed ahead) instead of at the measured state (Fig. 2.29).
+    pub model_at_demand: bool,
     last: Option<[f64; N]>,
     velocity: [f64; N],
 }
@@ -58,6 +61,7 @@ impl<const N: usize> ComputedTorque<N> {
             trajectory,
             friction,
             limit,
+            model_at_demand: false,
             last: None,
             velocity: [0.0; N],
         }
@@ -82,13 +86,17 @@ impl<const N: usize> ComputedTorque<N> {
         self.last = Some(*measured);
         let mut acc = [0.0; N];
         let mut demand_v = [0.0; N];
+        let mut demand_q = [0.0; N];
         for i in 0..N {
             let (qd, vd, ad) = self.trajectory[i].at(t);
+            demand_q[i] = qd;
             demand_v[i] = vd;
             acc[i] = ad + self.kp[i] * (qd - measured[i]) + self.kv[i] * (vd - self.velocity[i]);
         }
-        let m = D::inertia(measured);
-        let h = D::torque(measured, &self.velocity, &[0.0; N]);
+        let (mq, mv) =
+            if self.model_at_demand { (&demand_q, &demand_v) } else { (measured, &self.velocity) };
+        let m = D::inertia(mq);
+        let h = D::torque(mq, mv, &[0.0; N]);
         let mut tau = [0.0; N];
         for i in 0..N {
             let mut s = h[i];

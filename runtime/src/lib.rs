@@ -46,6 +46,7 @@ mod roots;
 mod servo;
 mod sim;
 mod trajectory;
+mod two_inertia;
 mod unimate;
 
 pub use arm::{Arm, ArmState, solve_spd};
@@ -58,6 +59,7 @@ pub use roots::{Complex, roots};
 pub use servo::{DigitalVelocityLoop, VelocityLoop, dvl_gain_for_real_pole, dvl_poles};
 pub use sim::{Block, Plant, Report, run};
 pub use trajectory::Quintic;
+pub use two_inertia::TwoInertia;
 pub use unimate::{PositionLoop, T_SERVO};
 
 /// `x` limited to `[lo, hi]`; NaN becomes 0 (so a bad value never propagates).
