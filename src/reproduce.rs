@@ -223,7 +223,7 @@ fn rows() -> Result<Vec<Row>, Error> {
                 position_loop_bandwidth(k0, ks),
                 "Hz",
                 "§2.3.6, Fig. 2.24",
-                "−3 dB of the closed loop. NOT reproduced: here the real pole that the book calls dominant sits at ≈4 Hz, next to the lead zero at 37.3 rad/s which nearly cancels it, and the response falls through −3 dB near 16 Hz; the book's 32 Hz needs a loop gain its lost Fig. 2.23 constants would fix".into(),
+                "−3 dB of the closed loop. NOT reproduced, and the printed numbers cannot all hold in this structure: the real pole the book calls dominant sits next to the lead zero (37.3 rad/s) that nearly cancels it; searching velocity-loop poles 100–200 rad/s and loop gains ×0.3–×5, every setting that puts the pair at 57 Hz, ζ 0.62 has its −3 dB point below 10 Hz, not at 32 Hz".into(),
             );
         } else {
             let first = pairs.first().copied().unwrap_or((f64::NAN, f64::NAN));
@@ -234,7 +234,7 @@ fn rows() -> Result<Vec<Row>, Error> {
                 "Hz",
                 "§2.3.6, Fig. 2.25",
                 format!(
-                    "lowest complex pair with the on-station integral 303/(s+1) of v_DAC added to the stage ({structure}). NOT reproduced: the stage's form is garbled in the text (Fig. 2.26 prints −303/(s+1), eq. 2.82 313(s/31.3+1)/(s+1)); none of the readings tried gives the book's lightly damped 1.2 Hz pair"
+                    "lowest complex pair with the on-station integral 303/(s+1) of v_DAC added to the stage ({structure}). NOT reproduced: the stage's form is garbled in the text (Fig. 2.26 prints −303/(s+1), eq. 2.82 313(s/31.3+1)/(s+1)); none of the readings tried gives the book's lightly damped 1.2 Hz pair: with the integral in parallel with or in series with the stage, over integral gains 1–1e5, the lowest pair keeps ζ > 0.79"
                 ),
             );
             row(

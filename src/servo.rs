@@ -20,6 +20,8 @@ enum Loop {
     Velocity,
     /// The Unimate digital position loop (§2.3.6) over the analog velocity loop.
     Position,
+    /// Current mode (Fig. 2.27): the host sets the motor current directly.
+    Current,
     /// The 50 Hz digital axis-velocity loop (§7.5.1).
     DigitalVelocity,
     /// The 2 ms computed-torque controller (§8.1.5) on the whole arm.
@@ -275,6 +277,41 @@ fn velocity_frequency(robot: &Robot, j: usize, q0: &[f64], volts: f64) -> Result
         columns: vec!["gain_dB", "phase_deg"],
         rows,
         summary: vec![("low_frequency_gain", dc, "dB"), ("minus_3dB", corner, "Hz")],
+    })
+}
+
+fn current_step(
+    robot: &Robot,
+    j: usize,
+    q0: &[f64],
+    amps: f64,
+    duration: f64,
+) -> Result<Series, Error> {
+    let d = drive(robot, j)?;
+    let mut axis = Axis::new(motor_inertia(robot, j, q0)?, d);
+    let dt = 1e-4;
+    let mut rows = Vec::new();
+    let steps = (duration / dt).round() as usize;
+    for k in 0..steps {
+        let i = d.current(amps, axis.omega);
+        axis.step(dt, i, 0.0);
+        if k % 10 == 9 {
+            rows.push(vec![(k + 1) as f64 * dt, amps, i, axis.omega]);
+        }
+    }
+    let last = rows.last().cloned().unwrap_or_default();
+    Ok(Series {
+        title: format!(
+            "joint {} in current mode, {amps} A demand (current limit, back EMF and voltage saturation, Table 2.12 friction)",
+            j + 1
+        ),
+        x: "t_s",
+        columns: vec!["demand_A", "current_A", "motor_speed_radm_s"],
+        rows,
+        summary: vec![
+            ("final_speed", last.get(3).copied().unwrap_or(f64::NAN), "radm/s"),
+            ("final_current", last.get(2).copied().unwrap_or(f64::NAN), "A"),
+        ],
     })
 }
 

@@ -74,3 +74,25 @@ fn the_unimate_position_loop_steps_and_swings() {
     let peak = s["summary"]["peak_speed"].as_f64().unwrap();
     assert!(peak < -1.0 && peak > -2.5, "the swing saturates near the book's -1.6 rad/s: {peak}");
 }
+
+#[test]
+fn current_mode_runs_into_voltage_saturation() {
+    // At the current limit the motor speeds up until the amplifier's voltage runs out and the
+    // current falls: the final speed is the voltage-saturated one (Table 2.21: 120 radm/s).
+    let v = json(&[
+        "servo",
+        "--loop",
+        "current",
+        "--joint",
+        "1",
+        "--amplitude",
+        "8.83",
+        "--duration",
+        "3",
+        "--json",
+    ]);
+    let speed = v["summary"]["final_speed"].as_f64().unwrap();
+    let current = v["summary"]["final_current"].as_f64().unwrap();
+    assert!(speed > 100.0 && speed < 125.0, "{speed}");
+    assert!(current < 8.83, "the current has fallen from its limit: {current}");
+}

@@ -247,3 +247,34 @@ fn random_chains_agree_in_standard_and_modified_dh() {
         assert_same_dynamics(&a, &b, 20, rng.random());
     }
 }
+
+#[test]
+fn a_payload_adds_its_weight_through_the_tool_jacobian() {
+    // The camera of Table 2.11 (0.425 kg) at the wrist centre, which is the Puma's tool
+    // origin: its gravity torque is m Jvᵀ(−g) with the tool Jacobian.
+    let base = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/puma560.yaml"),
+    )
+    .unwrap();
+    let with = format!(
+        "{base}payload: {{mass: 0.425, com: [0, 0, 0], inertia: [6.2e-3, 6.2e-3, 1.0e-3, 0, 0, 0]}}\n"
+    );
+    let (a, b) = (
+        symdyn_compiler::load_str(&base, "puma560.yaml").unwrap(),
+        symdyn_compiler::load_str(&with, "puma560_camera.yaml").unwrap(),
+    );
+    let (ea, eb) = (NumericEngine::new(&a), NumericEngine::new(&b));
+    let mut rng = ChaCha8Rng::seed_from_u64(12);
+    for _ in 0..200 {
+        let (q, _, _) = random_state(&a, &mut rng);
+        let dg = eb.gravity(&q).unwrap() - ea.gravity(&q).unwrap();
+        let j = ea.jacobian0(&q).unwrap();
+        let want = j.rows(0, 3).transpose() * (-a.gravity) * 0.425;
+        assert!((&dg - &want).norm() < 1e-12, "{dg} vs {want}");
+        // And its inertia adds to M: positive semi-definite, at least m Jvᵀ Jv.
+        let dm = eb.inertia(&q).unwrap() - ea.inertia(&q).unwrap();
+        let jv = j.rows(0, 3).into_owned();
+        let rest = &dm - jv.transpose() * &jv * 0.425;
+        assert!(rest.symmetric_eigenvalues().min() > -1e-12);
+    }
+}
