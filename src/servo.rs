@@ -134,6 +134,13 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         (Loop::Velocity, Response::Frequency) => {
             velocity_frequency(&robot, j, &q0, args.amplitude.unwrap_or(0.1))?
         }
+        (Loop::Current, Response::Step) => current_step(
+            &robot,
+            j,
+            &q0,
+            args.amplitude.unwrap_or(1.0),
+            args.duration.unwrap_or(1.0),
+        )?,
         (Loop::DigitalVelocity, Response::Step) => digital_velocity_step(
             &robot,
             j,
