@@ -21,6 +21,10 @@ pub(crate) struct Args {
     /// Only the rows whose id starts with this.
     #[arg(long)]
     only: Option<String>,
+    /// A Puma model to compute from instead of the compiled-in robots/puma560.yaml (to see
+    /// how the numbers move with the parameters); it must keep the Puma's six joints.
+    #[arg(long)]
+    model: Option<std::path::PathBuf>,
 }
 
 /// One reproduced number.
@@ -34,8 +38,32 @@ struct Row {
     note: String,
 }
 
-fn rows() -> Result<Vec<Row>, Error> {
-    let robot = load_str(PUMA_MODEL, "robots/puma560.yaml")?;
+fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
+    let robot = match model {
+        Some(p) => symdyn_compiler::load(p, &Default::default())?,
+        None => load_str(PUMA_MODEL, "robots/puma560.yaml")?,
+    };
+    if robot.dof() != 6 {
+        return Err(Error::msg(format!(
+            "reproduce needs the Puma's six joints, the model has {}",
+            robot.dof()
+        )));
+    }
+    // The compiled-in model runs through the generated code; another model through the
+    // numeric engine (the generated crate is the committed Puma's).
+    let engine = symdyn_compiler::NumericEngine::new(&robot);
+    let gravity = |q: &[f64; 6]| -> [f64; 6] {
+        match model {
+            None => Puma::gravity(q),
+            Some(_) => engine.gravity(q).map_or([f64::NAN; 6], |g| core::array::from_fn(|i| g[i])),
+        }
+    };
+    let m11_at = |q: &[f64; 6]| -> f64 {
+        match model {
+            None => Puma::inertia(q)[0][0],
+            Some(_) => engine.inertia(q).map_or(f64::NAN, |m| m[(0, 0)]),
+        }
+    };
     let mut rows = Vec::new();
     let mut row =
         |id: &str, book: f64, ours: f64, unit: &'static str, source: &'static str, note: String| {
@@ -51,7 +79,7 @@ fn rows() -> Result<Vec<Row>, Error> {
         std::f64::consts::FRAC_PI_4,
         0.0,
     ];
-    let g = Puma::gravity(&qn);
+    let g = gravity(&qn);
     for (j, book) in [(1, 31.6399), (2, 6.0351), (4, 0.028253)] {
         row(
             &format!("gravity-qn-j{}", j + 1),
@@ -59,7 +87,11 @@ fn rows() -> Result<Vec<Row>, Error> {
             g[j],
             "N·m",
             "puma560.md reference; §2.2.2",
-            "generated torque code (generated/puma560), consensus parameters".into(),
+            if model.is_none() {
+                "generated torque code (generated/puma560), consensus parameters".into()
+            } else {
+                "the numeric engine on the given model".into()
+            },
         );
     }
 
@@ -265,7 +297,7 @@ fn rows() -> Result<Vec<Row>, Error> {
     row(
         "j1-unimate-swing-vsat",
         -1.6,
-        unimate_swing_peak(&d1),
+        unimate_swing_peak(&d1, m11_at(&qn)),
         "rad/s",
         "§8.1.3, Fig. 8.3",
         "peak link velocity of the simulated swing from 0.5 rad to 0 in 0.5 s (setpoints every 16 servo periods, motor inertia with the link's M11 at the §8.1 pose, Table 2.12 friction, voltage saturation). The velocity-loop gains are known for joint 6 only (Kgain 2.26, Kvel 1.75); with them joint 1's 10 V demand asks for more than the voltage-saturated speed, so here the amplifier limit binds; the book's −1.6 (and Table 2.20's 1.42) reflect joint 1's own, lost, velocity-loop tuning".into(),
@@ -405,18 +437,11 @@ fn position_loop_bandwidth(k0: f64, ks: f64) -> f64 {
 }
 
 /// Peak link velocity of joint 1's 0.5 s swing from 0.5 rad to 0 under the Unimate loop.
-fn unimate_swing_peak(d: &Drive) -> f64 {
+fn unimate_swing_peak(d: &Drive, m11: f64) -> f64 {
     use symdyn_runtime::{PositionLoop, Quintic};
     let g = d.gear;
     // M11 at the §8.1 pose (qn): 3.66 kg·m² link side with armature, 2.88 without.
-    let m11 = Puma::inertia(&[
-        0.0,
-        std::f64::consts::FRAC_PI_4,
-        -std::f64::consts::PI,
-        0.0,
-        std::f64::consts::FRAC_PI_4,
-        0.0,
-    ])[0][0];
+
     let mut axis = Axis::new(m11 / (g * g), *d);
     let counts = |q: f64| q * g / d.count();
     axis.theta = counts(0.5) * d.count();
@@ -438,7 +463,7 @@ fn unimate_swing_peak(d: &Drive) -> f64 {
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
-    let mut rows = rows()?;
+    let mut rows = rows(args.model.as_deref())?;
     if let Some(p) = &args.only {
         rows.retain(|r| r.id.starts_with(p.as_str()));
     }

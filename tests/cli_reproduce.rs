@@ -53,3 +53,30 @@ fn only_filters_by_prefix_and_the_table_reads() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("book") && text.contains("ours") && text.contains("gravity-qn-j2"));
 }
+
+#[test]
+fn the_rows_move_with_the_model_parameters() {
+    // A larger joint-6 torque constant raises the velocity loop's gain and pole (eq. 2.77).
+    let text = std::fs::read_to_string(common::root().join("robots/puma560.yaml")).unwrap();
+    let changed = text.replace(
+        "Km: 0.0534, Rm: 5.1, Lm: 0.83e-3, Ki: -0.449",
+        "Km: 0.060, Rm: 5.1, Lm: 0.83e-3, Ki: -0.449",
+    );
+    assert_ne!(text, changed);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("puma.yaml");
+    std::fs::write(&file, changed).unwrap();
+    let pole = |args: &[&str]| {
+        let all = rows(args);
+        all.iter().find(|r| r["id"] == "j6-velocity-loop-pole").unwrap()["ours"].as_f64().unwrap()
+    };
+    let (a, b) = (
+        pole(&["reproduce", "--json"]),
+        pole(&["reproduce", "--json", "--model", file.to_str().unwrap()]),
+    );
+    assert!(b > a * 1.05, "{a} -> {b}");
+    // The gravity row is the same physics through the numeric engine.
+    let g =
+        rows(&["reproduce", "--json", "--model", "robots/puma560.yaml", "--only", "gravity-qn-j2"]);
+    assert!((g[0]["ours"].as_f64().unwrap() - 31.6399).abs() < 1e-4);
+}
