@@ -41,6 +41,7 @@ mod axis;
 mod computed_torque;
 mod drive;
 mod dynamics;
+mod fixation;
 mod friction;
 mod roots;
 mod servo;
@@ -48,12 +49,14 @@ mod sim;
 mod trajectory;
 mod two_inertia;
 mod unimate;
+mod vision;
 
 pub use arm::{Arm, ArmState, solve_spd};
 pub use axis::Axis;
 pub use computed_torque::ComputedTorque;
 pub use drive::Drive;
 pub use dynamics::Dynamics;
+pub use fixation::SingleRate;
 pub use friction::Friction;
 pub use roots::{Complex, roots};
 pub use servo::{DigitalVelocityLoop, VelocityLoop, dvl_gain_for_real_pole, dvl_poles};
@@ -61,6 +64,7 @@ pub use sim::{Block, Plant, Report, run};
 pub use trajectory::Quintic;
 pub use two_inertia::TwoInertia;
 pub use unimate::{PositionLoop, T_SERVO};
+pub use vision::{Camera, Moments, SENSOR, disc};
 
 /// `x` limited to `[lo, hi]`; NaN becomes 0 (so a bad value never propagates).
 pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
