@@ -2,6 +2,7 @@
 
 mod build;
 mod eval;
+mod fixate;
 mod format;
 mod ops;
 mod plant;
@@ -35,6 +36,8 @@ enum Command {
     Reproduce(reproduce::Args),
     /// Simulate a joint's servo loop: step and frequency responses, the joint-1 swing.
     Servo(servo::Args),
+    /// Simulate the fixation visual loop on a moving target.
+    Fixate(fixate::Args),
 }
 
 fn main() -> ExitCode {
@@ -46,6 +49,7 @@ fn main() -> ExitCode {
         Command::Significance(args) => significance::run(&args),
         Command::Reproduce(args) => reproduce::run(&args),
         Command::Servo(args) => servo::run(&args),
+        Command::Fixate(args) => fixate::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

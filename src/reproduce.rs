@@ -336,6 +336,33 @@ fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
         ),
     );
 
+    // The fixation loop's single-rate model (§6.4, eqs. 6.39–6.45), simulated on the
+    // rasterised centroid measurement: Kp = 1.3e-4, Klens = 708, Tv/Tr = 20/14 ms.
+    let camera = symdyn_runtime::Camera::BOOK;
+    let lp = symdyn_runtime::SingleRate::new(camera, 1.3e-4 * 0.02 / 0.014);
+    row(
+        "fix-p-dominant-pole-hz",
+        1.9,
+        lp.dominant_pole_hz(),
+        "Hz",
+        "§6.4, Fig. 6.27",
+        format!("largest root of z³ − z² + K, K = Kp·Klens·Tv/Tr = {}", num(lp.gain())),
+    );
+    let mut probe = lp;
+    let mut fields = 0;
+    while probe.xr == 0.0 && fields < 100 {
+        probe.field(1e-3);
+        fields += 1;
+    }
+    row(
+        "fix-p-latency-ms",
+        60.0,
+        (fields - 1) as f64 * 20.0,
+        "ms",
+        "§6.4, Fig. 6.20",
+        "fields from a target step to the first camera motion in the simulated loop: the centroid a field late and the robot's one-step integration delay (the book measured 58 ms)".into(),
+    );
+
     // Encoders and current loops.
     row(
         "j6-link-radians-per-count",
