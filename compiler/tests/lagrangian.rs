@@ -15,16 +15,15 @@
 //! Each robot is checked as loaded and again with a random base, tool and gravity vector.
 //! All finite differences are the fourth-order five-point central stencil.
 
-use std::f64::consts::PI;
 use std::ops::{Add, Mul, Sub};
-use std::path::{Path, PathBuf};
 
-use nalgebra::{
-    DMatrix, DVector, Matrix3, Matrix3xX, Point3, Rotation3, Translation3, Unit, Vector3,
-};
-use rand::{Rng, SeedableRng};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Point3, Rotation3, Translation3, Vector3};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{ChainSelection, JointKind, NumericEngine, Pose, Robot, load};
+use symdyn_compiler::{JointKind, NumericEngine, Pose, Robot};
+
+mod common;
+use common::*;
 
 /// Random states per robot as loaded.
 const STATES: usize = 200;
@@ -37,89 +36,6 @@ const FLOOR: f64 = 1e-12;
 
 // ---------------------------------------------------------------------------------------
 // Robots and random states.
-
-fn robot_files() -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap_or_else(|e| panic!("cannot list {}: {e}", dir.display()))
-        .filter_map(Result::ok)
-        .map(|e| e.path())
-        .filter(|p| {
-            p.extension()
-                .and_then(|e| e.to_str())
-                .is_some_and(|e| e.eq_ignore_ascii_case("yaml") || e.eq_ignore_ascii_case("urdf"))
-        })
-        .collect();
-    files.sort();
-    assert!(!files.is_empty(), "no robot files in {}", dir.display());
-    files
-}
-
-/// Every robot file, loaded: (file name, robot).
-fn robots() -> Vec<(String, Robot)> {
-    robot_files()
-        .into_iter()
-        .map(|path| {
-            let name =
-                path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-            let robot = load(&path, &ChainSelection::default())
-                .unwrap_or_else(|e| panic!("{name} does not load: {e}"));
-            assert!(robot.dof() > 0, "{name} has no joints");
-            (name, robot)
-        })
-        .collect()
-}
-
-/// Joint coordinates uniform in the joint range (or ±π rad, ±0.5 m without one).
-fn random_q(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
-    robot
-        .joints
-        .iter()
-        .map(|j| {
-            let default = match j.kind {
-                JointKind::Revolute => (-PI, PI),
-                JointKind::Prismatic => (-0.5, 0.5),
-            };
-            let (lo, hi) = match j.limits.q {
-                Some((lo, hi)) if lo.is_finite() && hi.is_finite() && hi > lo => (lo, hi),
-                _ => default,
-            };
-            lo + (hi - lo) * rng.random::<f64>()
-        })
-        .collect()
-}
-
-/// A standard normal deviate (Box–Muller), clamped to ±2.
-fn normalish(rng: &mut ChaCha8Rng) -> f64 {
-    let u1 = 1.0 - rng.random::<f64>();
-    let u2 = rng.random::<f64>();
-    ((-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()).clamp(-2.0, 2.0)
-}
-
-fn random_rates(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
-    (0..robot.dof()).map(|_| normalish(rng)).collect()
-}
-
-fn random_pose(rng: &mut ChaCha8Rng) -> Pose {
-    let axis = Unit::new_normalize(Vector3::new(
-        rng.random_range(-1.0..1.0),
-        rng.random_range(-1.0..1.0),
-        rng.random_range(0.1..1.0),
-    ));
-    let angle = rng.random_range(-PI..PI);
-    let t = Vector3::from_fn(|_, _| rng.random_range(-0.5..0.5));
-    Pose::from_parts(Translation3::from(t), Rotation3::from_axis_angle(&axis, angle))
-}
-
-/// The same robot on a random base, with a random tool and a random gravity vector.
-fn moved(robot: &Robot, rng: &mut ChaCha8Rng) -> Robot {
-    let mut r = robot.clone();
-    r.base = random_pose(rng) * robot.base;
-    r.tool = robot.tool * random_pose(rng);
-    let g = Vector3::from_fn(|_, _| normalish(rng));
-    r.gravity = g * (9.81 / g.norm().max(1e-3));
-    r
-}
 
 /// The robot as loaded (`STATES` states) and moved (`MOVED_STATES` states), with a seed each.
 fn cases(seed: u64) -> Vec<(String, Robot, usize, ChaCha8Rng)> {

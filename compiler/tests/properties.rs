@@ -8,15 +8,16 @@
 //! - a proptest of the decomposition and of the symmetry of `M` for the Puma;
 //! - a frictionless forward-dynamics simulation conserves total energy.
 
-use std::f64::consts::PI;
-use std::path::{Path, PathBuf};
 use std::sync::LazyLock;
 
-use nalgebra::{DMatrix, DVector, Matrix3, Point3, Rotation3, Translation3, Unit, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3, Point3, Vector3};
 use proptest::prelude::*;
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{ChainSelection, JointKind, NumericEngine, Pose, Robot, load};
+use symdyn_compiler::{NumericEngine, Robot};
+
+mod common;
+use common::*;
 
 /// Absolute floor for comparisons of quantities that may vanish.
 const FLOOR: f64 = 1e-12;
@@ -24,102 +25,7 @@ const FLOOR: f64 = 1e-12;
 // ---------------------------------------------------------------------------------------
 // Robots and random states.
 
-fn robots_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots")
-}
-
-fn robot_files() -> Vec<PathBuf> {
-    let dir = robots_dir();
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap_or_else(|e| panic!("cannot list {}: {e}", dir.display()))
-        .filter_map(Result::ok)
-        .map(|e| e.path())
-        .filter(|p| {
-            p.extension()
-                .and_then(|e| e.to_str())
-                .is_some_and(|e| e.eq_ignore_ascii_case("yaml") || e.eq_ignore_ascii_case("urdf"))
-        })
-        .collect();
-    files.sort();
-    assert!(!files.is_empty(), "no robot files in {}", dir.display());
-    files
-}
-
-fn load_file(path: &Path) -> Robot {
-    let robot = load(path, &ChainSelection::default())
-        .unwrap_or_else(|e| panic!("{} does not load: {e}", path.display()));
-    assert!(robot.dof() > 0, "{} has no joints", path.display());
-    robot
-}
-
-/// Every robot file, loaded: (file name, robot).
-fn robots() -> Vec<(String, Robot)> {
-    robot_files()
-        .into_iter()
-        .map(|path| {
-            let name =
-                path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-            (name, load_file(&path))
-        })
-        .collect()
-}
-
 static PUMA: LazyLock<Robot> = LazyLock::new(|| load_file(&robots_dir().join("puma560.yaml")));
-
-/// The joint range (or ±π rad, ±0.5 m without one).
-fn range(robot: &Robot, i: usize) -> (f64, f64) {
-    let j = &robot.joints[i];
-    let default = match j.kind {
-        JointKind::Revolute => (-PI, PI),
-        JointKind::Prismatic => (-0.5, 0.5),
-    };
-    match j.limits.q {
-        Some((lo, hi)) if lo.is_finite() && hi.is_finite() && hi > lo => (lo, hi),
-        _ => default,
-    }
-}
-
-/// Joint coordinates uniform in the joint range.
-fn random_q(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
-    (0..robot.dof())
-        .map(|i| {
-            let (lo, hi) = range(robot, i);
-            lo + (hi - lo) * rng.random::<f64>()
-        })
-        .collect()
-}
-
-/// A standard normal deviate (Box–Muller), clamped to ±2.
-fn normalish(rng: &mut ChaCha8Rng) -> f64 {
-    let u1 = 1.0 - rng.random::<f64>();
-    let u2 = rng.random::<f64>();
-    ((-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()).clamp(-2.0, 2.0)
-}
-
-fn random_rates(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
-    (0..robot.dof()).map(|_| normalish(rng)).collect()
-}
-
-fn random_pose(rng: &mut ChaCha8Rng) -> Pose {
-    let axis = Unit::new_normalize(Vector3::new(
-        rng.random_range(-1.0..1.0),
-        rng.random_range(-1.0..1.0),
-        rng.random_range(0.1..1.0),
-    ));
-    let angle = rng.random_range(-PI..PI);
-    let t = Vector3::from_fn(|_, _| rng.random_range(-0.5..0.5));
-    Pose::from_parts(Translation3::from(t), Rotation3::from_axis_angle(&axis, angle))
-}
-
-/// The same robot on a random base, with a random tool and a random gravity vector.
-fn moved(robot: &Robot, rng: &mut ChaCha8Rng) -> Robot {
-    let mut r = robot.clone();
-    r.base = random_pose(rng) * robot.base;
-    r.tool = robot.tool * random_pose(rng);
-    let g = Vector3::from_fn(|_, _| normalish(rng));
-    r.gravity = g * (9.81 / g.norm().max(1e-3));
-    r
-}
 
 /// Every robot as loaded (`states` states) and moved (`moved_states` states), each with
 /// its own seeded generator.

@@ -2,27 +2,13 @@
 //! into M, C qd and G against the separately built inertia, Coriolis and gravity DAGs.
 
 use std::f64::consts::PI;
-use std::path::PathBuf;
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{
-    ChainSelection, JointKind, NumericEngine, Robot, SymbolicDynamics, Var, expand, load, split,
-};
+use symdyn_compiler::{JointKind, NumericEngine, Robot, SymbolicDynamics, Var, expand, split};
 
-fn robots() -> Vec<(String, Robot)> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots");
-    let mut entries: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
-    entries.sort();
-    entries
-        .into_iter()
-        .filter(|p| matches!(p.extension().and_then(|e| e.to_str()), Some("yaml" | "urdf")))
-        .map(|p| {
-            let r = load(&p, &ChainSelection::default()).unwrap_or_else(|e| panic!("{e}"));
-            (p.file_name().unwrap().to_string_lossy().into_owned(), r)
-        })
-        .collect()
-}
+mod common;
+use common::robots;
 
 fn random_state(robot: &Robot, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let q = robot

@@ -1,27 +1,13 @@
 //! The symbolic DAGs against the numeric reference engine, every robot in `robots/`.
 
 use std::f64::consts::PI;
-use std::path::PathBuf;
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{ChainSelection, JointKind, NumericEngine, Robot, SymbolicEngine, load};
+use symdyn_compiler::{JointKind, NumericEngine, SymbolicEngine};
 
-fn robots() -> Vec<(String, Robot)> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots");
-    let mut out = Vec::new();
-    let mut entries: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
-    entries.sort();
-    for path in entries {
-        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-        if ext == "yaml" || ext == "urdf" {
-            let r = load(&path, &ChainSelection::default()).unwrap_or_else(|e| panic!("{e}"));
-            out.push((path.file_name().unwrap().to_string_lossy().into_owned(), r));
-        }
-    }
-    assert!(out.len() >= 6);
-    out
-}
+mod common;
+use common::robots;
 
 /// `|a − b| <= tol · max(1, |b|)` elementwise: relative, or absolute near zero.
 fn assert_close(what: &str, a: &[f64], b: &[f64], tol: f64) {
