@@ -1,7 +1,7 @@
 //! `symdyn fixate`: the fixation visual loop (book chapters 6–7) on a moving target.
 //!
-//! Implemented so far: the proportional controller on the single-rate model, with the
-//! measurement really computed (the target rasterised on the sensor, its centroid from
+//! Implemented so far: the proportional and PID controllers on the single-rate model, with
+//! the measurement really computed (the target rasterised on the sensor, its centroid from
 //! moments). The other controllers, models, axes and filters of the contract are refused
 //! with a clear message until they land (issue 7).
 
@@ -105,13 +105,11 @@ const TR: f64 = 0.014;
 const WINDOW_START: f64 = 1.0;
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
-    if args.controller != Controller::Proportional
-        || args.model != Model::SingleRate
-        || args.axis.is_some()
-        || args.filter.is_some()
+    let supported = matches!(args.controller, Controller::Proportional | Controller::Pid);
+    if !supported || args.model != Model::SingleRate || args.axis.is_some() || args.filter.is_some()
     {
         return Err(Error::msg(
-            "not implemented yet: symdyn fixate runs the proportional controller on the single-rate model so far (issue 7 is open)",
+            "not implemented yet: symdyn fixate runs the proportional and PID controllers on the single-rate model so far (issue 7 is open)",
         ));
     }
     if !(args.klens.is_finite()
@@ -130,6 +128,10 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     }
     let camera = Camera { klens: args.klens, ..Camera::BOOK };
     let mut lp = SingleRate::new(camera, args.kp * TV / TR);
+    if args.controller == Controller::Pid {
+        lp.compensator = pid(camera)?;
+    }
+    let design = lp.compensator;
     let m = args.peak_velocity / 4.2;
     let target = |t: f64| match args.target {
         Target::Sine => m * (4.2 * t).sin(),
@@ -152,6 +154,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     // Latency: fields from a target step to the first camera motion (measured on a step).
     let latency = {
         let mut probe = SingleRate::new(camera, args.kp * TV / TR);
+        probe.compensator = design;
         let mut k = 0;
         while probe.xr == 0.0 && k < 100 {
             probe.field(1e-3);
@@ -173,24 +176,31 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     let summary = json!({
-        "controller": "proportional",
+        "controller": if args.controller == Controller::Pid { "pid" } else { "proportional" },
         "model": "single-rate",
         "rms_px": rms,
         "pkpk_px": hi - lo,
         "latency_ms": latency,
         "dominant_pole_hz": lp.dominant_pole_hz(),
-        "loop_gain_K": lp.gain(),
+        "loop_gain_K": (args.controller == Controller::Proportional).then(|| lp.gain()),
         "window_s": [WINDOW_START, args.duration],
         "seed": args.seed,
     });
     if args.json {
         writeln!(out, "{summary}")?;
     } else {
-        writeln!(
-            out,
-            "fixation: proportional controller, single-rate model (K = Kp·Klens·Tv/Tr = {:.4})",
-            lp.gain()
-        )?;
+        if args.controller == Controller::Pid {
+            writeln!(
+                out,
+                "fixation: PID controller (zeros at 0.3 and 0.9, dominant pair at real part 0.85), single-rate model"
+            )?;
+        } else {
+            writeln!(
+                out,
+                "fixation: proportional controller, single-rate model (K = Kp·Klens·Tv/Tr = {:.4})",
+                lp.gain()
+            )?;
+        }
         writeln!(
             out,
             "  rms error        {:>10.2} px  (eq. 7.9, t in [{WINDOW_START}, {}] s)",
@@ -248,4 +258,37 @@ fn plot(file: &PathBuf, rows: &[[f64; 4]], args: &Args) -> Result<(), Error> {
         Ok(())
     };
     draw().map_err(|e| Error::msg(format!("{}: cannot write the plot: {e}", file.display())))
+}
+
+/// The PID of §7.3 (eqs. 7.12–7.14): zeros at z = 0.3 and 0.9, its gain chosen so that the
+/// dominant closed-loop pair sits at real part 0.85 (the book's 0.85 ± 0.20j; the printed
+/// P, I, D gains are lost).
+pub(crate) fn pid(camera: Camera) -> Result<symdyn_runtime::Compensator, Error> {
+    let real_of = |k: f64| {
+        let mut lp = SingleRate::new(camera, 0.0);
+        lp.compensator = symdyn_runtime::Compensator::pid(k / camera.klens, 0.3, 0.9);
+        let (p, n) = lp.poles();
+        p[..n]
+            .iter()
+            .filter(|z| z.im > 1e-9)
+            .map(|z| (z.abs(), z.re))
+            .fold((0.0, f64::NAN), |a, b| if b.0 > a.0 { b } else { a })
+            .1
+    };
+    // The pair's real part falls from 1 as the gain rises (K ≈ 0.3 to 0.35 for 0.85).
+    let (mut lo, mut hi) = (0.05, 0.38);
+    if !(real_of(lo) > 0.85 && real_of(hi) < 0.85) {
+        return Err(Error::msg(
+            "the PID design found no gain for the dominant pair at 0.85 (a bug)",
+        ));
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if real_of(mid) > 0.85 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(symdyn_runtime::Compensator::pid(0.5 * (lo + hi) / camera.klens, 0.3, 0.9))
 }

@@ -363,6 +363,35 @@ fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
         "fields from a target step to the first camera motion in the simulated loop: the centroid a field late and the robot's one-step integration delay (the book measured 58 ms)".into(),
     );
 
+    // The PID of §7.3 on the standard motion of Fig. 7.5 (M = 0.2 rad, 4.2 rad/s).
+    if let Ok(pid) = crate::fixate::pid(camera) {
+        let mut lp = symdyn_runtime::SingleRate::new(camera, 0.0);
+        lp.compensator = pid;
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..250 {
+            let t = k as f64 * 0.02;
+            if let Some(e) = lp.field(0.2 * (4.2 * t).sin())
+                && t >= 1.0
+            {
+                lo = lo.min(e);
+                hi = hi.max(e);
+            }
+        }
+        let pair = lp.dominant_pole();
+        row(
+            "fix-pid-pkpk-px",
+            90.0,
+            hi - lo,
+            "pixel",
+            "§7.3, eqs. 7.12–7.14, Fig. 7.5",
+            format!(
+                "peak-to-peak image error from 1 s to 5 s of 0.2 sin(4.2 t), simulated on the rasterised centroid; zeros at 0.3 and 0.9 as printed, the gain (lost) set for the dominant pair at real part 0.85: {} ± {}j",
+                num(pair.re),
+                num(pair.im.abs())
+            ),
+        );
+    }
+
     // Encoders and current loops.
     row(
         "j6-link-radians-per-count",

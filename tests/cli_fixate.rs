@@ -41,6 +41,12 @@ fn results_move_as_the_model_predicts() {
 
 #[test]
 fn what_is_not_built_yet_says_so_and_files_are_written() {
+    let pid = json(&["fixate", "--controller", "pid", "--peak-velocity", "0.84", "--json"]);
+    let pkpk = pid["pkpk_px"].as_f64().unwrap();
+    assert!(
+        (pkpk - 90.0).abs() < 10.0,
+        "PID on the standard motion: {pkpk} px (the book: about 90)"
+    );
     let out = symdyn(&["fixate", "--controller", "lqg"]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("not implemented yet"));

@@ -47,7 +47,9 @@ fn a_target_off_the_sensor_is_not_seen() {
 fn the_single_rate_poles_are_the_roots_of_its_characteristic_polynomial() {
     let lp = SingleRate::new(Camera::BOOK, 0.132 / 708.0);
     assert!((lp.gain() - 0.132).abs() < 1e-15);
-    for p in lp.poles() {
+    let (poles, n) = lp.poles();
+    assert_eq!(n, 3);
+    for p in &poles[..n] {
         // z³ − z² + K at the root.
         let (re, im) = (p.re, p.im);
         let z2 = (re * re - im * im, 2.0 * re * im);
@@ -93,4 +95,42 @@ fn the_simulation_follows_the_transfer_function() {
         worst = worst.max((lp.xr - ideal[n]).abs());
     }
     assert!(worst * 708.0 < 1.0, "within a pixel of the transfer function: {} px", worst * 708.0);
+}
+
+#[test]
+fn the_pid_loop_poles_are_those_of_its_characteristic_polynomial() {
+    use symdyn_runtime::Compensator;
+    // D(z) = g (z − 0.3)(z − 0.9)/(z (z − 1)) over Klens/(z²(z − 1)):
+    // z³(z − 1)² + K (z − 0.3)(z − 0.9) with K = Klens g.
+    let k = 0.33;
+    let mut lp = SingleRate::new(Camera::BOOK, 0.0);
+    lp.compensator = Compensator::pid(k / 708.0, 0.3, 0.9);
+    let (poles, n) = lp.poles();
+    assert_eq!(n, 5);
+    for p in &poles[..n] {
+        let z = num_complex(p.re, p.im);
+        let val = add(
+            mul(pow(z, 3), pow(add(z, (-1.0, 0.0)), 2)),
+            scale(mul(add(z, (-0.3, 0.0)), add(z, (-0.9, 0.0))), k),
+        );
+        assert!(val.0.abs() < 1e-12 && val.1.abs() < 1e-12, "{val:?}");
+    }
+    assert!(lp.dominant_pole().abs() < 1.0, "stable");
+}
+
+type C = (f64, f64);
+fn num_complex(re: f64, im: f64) -> C {
+    (re, im)
+}
+fn add(a: C, b: C) -> C {
+    (a.0 + b.0, a.1 + b.1)
+}
+fn mul(a: C, b: C) -> C {
+    (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
+}
+fn scale(a: C, k: f64) -> C {
+    (a.0 * k, a.1 * k)
+}
+fn pow(a: C, n: u32) -> C {
+    (0..n).fold((1.0, 0.0), |acc, _| mul(acc, a))
 }
