@@ -28,11 +28,21 @@ pub struct Peaks {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error(
     "significance analysis needs each joint's peak rate and acceleration; missing: {} (add them to the model, or give --nominal-qd and --nominal-qdd)",
-    .missing.join(", ")
+    list(&.missing)
 )]
 pub struct MissingLimits {
     /// The missing fields, as YAML paths (`links[0].limits.qd`).
     pub missing: Vec<String>,
+}
+
+/// The first few names, and how many more.
+fn list(names: &[String]) -> String {
+    const SHOWN: usize = 6;
+    let mut s = names.iter().take(SHOWN).cloned().collect::<Vec<_>>().join(", ");
+    if names.len() > SHOWN {
+        s += &format!(" and {} more", names.len() - SHOWN);
+    }
+    s
 }
 
 impl Peaks {
