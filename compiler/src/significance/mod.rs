@@ -28,7 +28,7 @@ pub struct Peaks {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error(
     "significance analysis needs each joint's peak rate and acceleration; missing: {} (add them to the model, or give --nominal-qd and --nominal-qdd)",
-    list(&.missing)
+    list(.missing)
 )]
 pub struct MissingLimits {
     /// The missing fields, as YAML paths (`links[0].limits.qd`).
