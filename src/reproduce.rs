@@ -6,6 +6,7 @@ use serde::Serialize;
 use symdyn_compiler::load_str;
 use symdyn_runtime::{
     Axis, Drive, Dynamics, Friction, VelocityLoop, dvl_gain_for_real_pole, dvl_poles,
+    multirate_mean_delay,
 };
 
 use crate::Error;
@@ -361,6 +362,25 @@ fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
         "ms",
         "§6.4, Fig. 6.20",
         "fields from a target step to the first camera motion in the simulated loop: the centroid a field late and the robot's one-step integration delay (the book measured 58 ms)".into(),
+    );
+
+    // The multi-rate sampler delay (§6.4, eqs. 6.35–6.38): vision 20 ms, setpoints 14 ms.
+    let phases: Vec<f64> =
+        (0..1400).map(|k| multirate_mean_delay(0.020, 0.014, k as f64 * 1e-5)).collect();
+    let overall = phases.iter().sum::<f64>() / phases.len() as f64;
+    let (lo, hi) =
+        phases.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| (a.min(d), b.max(d)));
+    row(
+        "fix-multirate-mean-delay21-ms",
+        7.0,
+        overall * 1e3,
+        "ms",
+        "§6.4, eqs. 6.35–6.38, Figs. 6.24–6.25",
+        format!(
+            "mean wait from a vision result to the next robot setpoint over the 140 ms pattern, averaged over the clocks' relative phase; per phase between {} and {} ms (the book: 6 to 8)",
+            num(lo * 1e3),
+            num(hi * 1e3)
+        ),
     );
 
     // The PID of §7.3 on the standard motion of Fig. 7.5 (M = 0.2 rad, 4.2 rad/s).

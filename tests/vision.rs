@@ -134,3 +134,15 @@ fn scale(a: C, k: f64) -> C {
 fn pow(a: C, n: u32) -> C {
     (0..n).fold((1.0, 0.0), |acc, _| mul(acc, a))
 }
+
+#[test]
+fn the_multirate_delay_pattern_repeats_every_140_ms_with_a_6_to_8_ms_mean() {
+    use symdyn_runtime::multirate_mean_delay;
+    // In phase: vision results at 0, 20, 40 … ms wait 0, 8, 2, 10, 4, 12, 6 ms for the next
+    // 14 ms setpoint: mean 6 ms, by hand.
+    assert!((multirate_mean_delay(0.020, 0.014, 0.0) - 0.006).abs() < 1e-12);
+    // Over all phases the mean is half a setpoint period.
+    let n = 1400;
+    let mean: f64 = (0..n).map(|k| multirate_mean_delay(0.020, 0.014, k as f64 * 1e-5)).sum::<f64>() / n as f64;
+    assert!((mean - 0.007).abs() < 1e-4, "{mean}");
+}

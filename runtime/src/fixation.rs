@@ -156,3 +156,36 @@ impl SingleRate {
         libm::sqrt(libm::log(m) * libm::log(m) + arg * arg) / (core::f64::consts::TAU * self.period)
     }
 }
+
+/// The sampler delay of the original multi-rate loop (§6.4, eqs. 6.35–6.38): vision results
+/// every `tv`, robot setpoints every `tr`, the two clocks unsynchronised with the robot's
+/// offset `phase` (s). Returns the mean time from a vision result to the next robot
+/// setpoint (Δ21) over the pattern's repeat period, found by stepping the two clocks in
+/// 1 µs ticks (both periods must be whole microseconds; at most 10 s of pattern).
+pub fn multirate_mean_delay(tv: f64, tr: f64, phase: f64) -> f64 {
+    let (v, r) = (libm::round(tv * 1e6) as u64, libm::round(tr * 1e6) as u64);
+    if v == 0 || r == 0 || !phase.is_finite() {
+        return f64::NAN;
+    }
+    let p = (libm::round(phase * 1e6) as i64).rem_euclid(r as i64) as u64;
+    let period = lcm(v, r).min(10_000_000);
+    let (mut sum, mut count) = (0u64, 0u64);
+    let mut t = 0;
+    while t < period {
+        // The next setpoint at or after t: times p + k r.
+        let since = (t + r - p % r) % r; // how far past the last setpoint t is
+        let wait = if since == 0 { 0 } else { r - since };
+        sum += wait;
+        count += 1;
+        t += v;
+    }
+    sum as f64 / count as f64 * 1e-6
+}
+
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 { a } else { gcd(b, a % b) }
+}
+
+fn lcm(a: u64, b: u64) -> u64 {
+    a / gcd(a, b) * b
+}

@@ -56,7 +56,7 @@ pub use axis::Axis;
 pub use computed_torque::ComputedTorque;
 pub use drive::Drive;
 pub use dynamics::Dynamics;
-pub use fixation::{Compensator, SingleRate};
+pub use fixation::{Compensator, SingleRate, multirate_mean_delay};
 pub use friction::Friction;
 pub use roots::{Complex, roots};
 pub use servo::{DigitalVelocityLoop, VelocityLoop, dvl_gain_for_real_pole, dvl_poles};
