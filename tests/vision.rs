@@ -143,6 +143,7 @@ fn the_multirate_delay_pattern_repeats_every_140_ms_with_a_6_to_8_ms_mean() {
     assert!((multirate_mean_delay(0.020, 0.014, 0.0) - 0.006).abs() < 1e-12);
     // Over all phases the mean is half a setpoint period.
     let n = 1400;
-    let mean: f64 = (0..n).map(|k| multirate_mean_delay(0.020, 0.014, k as f64 * 1e-5)).sum::<f64>() / n as f64;
+    let mean: f64 =
+        (0..n).map(|k| multirate_mean_delay(0.020, 0.014, k as f64 * 1e-5)).sum::<f64>() / n as f64;
     assert!((mean - 0.007).abs() < 1e-4, "{mean}");
 }
