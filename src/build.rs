@@ -161,10 +161,7 @@ const RESERVED: &[&str] = &[
 ];
 
 fn valid_name(name: &str) -> bool {
-    let mut chars = name.chars();
-    chars.next().is_some_and(|c| c.is_ascii_lowercase())
-        && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
-        && !RESERVED.contains(&name)
+    symdyn_compiler::valid_name(name) && !RESERVED.contains(&name)
 }
 
 /// Refuses to write into an existing directory that holds anything but a crate symdyn

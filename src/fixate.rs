@@ -131,7 +131,6 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if args.controller == Controller::Pid {
         lp.compensator = pid(camera)?;
     }
-    let design = lp.compensator;
     let m = args.peak_velocity / 4.2;
     let target = |t: f64| match args.target {
         Target::Sine => m * (4.2 * t).sin(),
@@ -151,17 +150,8 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let rms = (window.iter().map(|e| e * e).sum::<f64>() / window.len().max(1) as f64).sqrt();
     let (lo, hi) =
         window.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &e| (a.min(e), b.max(e)));
-    // Latency: fields from a target step to the first camera motion (measured on a step).
-    let latency = {
-        let mut probe = SingleRate::new(camera, args.kp * TV / TR);
-        probe.compensator = design;
-        let mut k = 0;
-        while probe.xr == 0.0 && k < 100 {
-            probe.field(1e-3);
-            k += 1;
-        }
-        (k - 1) as f64 * TV * 1e3
-    };
+    // Latency: fields from a target step to the first camera motion.
+    let latency = lp.latency_fields().map_or(f64::NAN, |k| k as f64 * TV * 1e3);
     if let Some(file) = &args.csv {
         let mut text = String::from("t_s,target_rad,camera_rad,error_px\n");
         for r in &rows {

@@ -2,7 +2,7 @@
 //! Puma model compiled in, and a model joint's drive in the runtime's terms.
 
 use symdyn_compiler::Robot;
-use symdyn_runtime::{Drive, Friction};
+use symdyn_runtime::{Axis, Drive, Friction, PositionLoop, Quintic};
 
 use crate::Error;
 
@@ -46,4 +46,51 @@ pub(crate) fn drive(robot: &Robot, j: usize) -> Result<Drive, Error> {
         encoder: m.encoder.unwrap_or(0) as f64,
         friction,
     })
+}
+
+/// What one Unimate position-loop move ended with.
+pub(crate) struct UnimateMove {
+    /// The largest link speed reached (signed), rad/s.
+    pub peak_speed: f64,
+    /// The final error, encoder counts.
+    pub final_error: f64,
+}
+
+/// One joint (motor `d`, motor-side `inertia`) moved from `from` to `to` (link rad) under the
+/// Unimate position loop with on-station integral: a quintic of `move_time` (a step when 0),
+/// host setpoints every 16 servo periods (14.8 ms), simulated at 10 µs for `duration`;
+/// `log(t, demand, axis, loop)` sees every 100th step.
+pub(crate) fn unimate_move(
+    d: &Drive,
+    inertia: f64,
+    (from, to, move_time): (f64, f64, f64),
+    duration: f64,
+    log: &mut dyn FnMut(f64, f64, &Axis, &PositionLoop),
+) -> UnimateMove {
+    let g = d.gear;
+    let mut axis = Axis::new(inertia, *d);
+    let counts = |q: f64| q * g / d.count();
+    axis.theta = counts(from) * d.count();
+    let mut pl = PositionLoop::new(16, true);
+    pl.hold(counts(from).floor());
+    let path = Quintic { start: from, end: to, duration: move_time };
+    let period = 16.0 * symdyn_runtime::T_SERVO;
+    let dt = 1e-5;
+    let mut peak: f64 = 0.0;
+    for k in 0..(duration / dt).round() as usize {
+        let i = pl.step(dt, &axis, &mut |n| counts(path.at(n as f64 * period).0));
+        axis.step(dt, d.current(i, axis.omega), 0.0);
+        let v = axis.omega / g;
+        if v.abs() > peak.abs() {
+            peak = v;
+        }
+        if k % 100 == 99 {
+            let t = (k + 1) as f64 * dt;
+            log(t, path.at(t).0, &axis, &pl);
+        }
+    }
+    UnimateMove {
+        peak_speed: peak,
+        final_error: (axis.theta / d.count()).floor() - counts(to).floor(),
+    }
 }

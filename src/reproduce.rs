@@ -221,7 +221,7 @@ fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
     let k0 = kenc * 10.0 / 2048.0 * 13.0 * vgain * vpole;
     let ks = 11.3 / 1.3;
     for integral in [false, true] {
-        let poles = position_loop_poles(k0, ks, if integral { 303.0 } else { 0.0 });
+        let poles = position_loop_poles(k0, vpole, ks, if integral { 303.0 } else { 0.0 });
         let mut pairs: Vec<(f64, f64)> = poles
             .iter()
             .filter(|p| p.1 > 1e-6)
@@ -253,7 +253,7 @@ fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
             row(
                 "j6-position-loop-bandwidth-noint",
                 32.0,
-                position_loop_bandwidth(k0, ks),
+                position_loop_bandwidth(k0, vpole, ks),
                 "Hz",
                 "§2.3.6, Fig. 2.24",
                 "−3 dB of the closed loop. NOT reproduced, and the printed numbers cannot all hold in this structure: the real pole the book calls dominant sits next to the lead zero (37.3 rad/s) that nearly cancels it; searching velocity-loop poles 100–200 rad/s and loop gains ×0.3–×5, every setting that puts the pair at 57 Hz, ζ 0.62 has its −3 dB point below 10 Hz, not at 32 Hz".into(),
@@ -298,7 +298,7 @@ fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
     row(
         "j1-unimate-swing-vsat",
         -1.6,
-        unimate_swing_peak(&d1, m11_at(&qn)),
+        crate::plant::unimate_move(&d1, m11_at(&qn) / (d1.gear * d1.gear), (0.5, 0.0, 0.5), 1.0, &mut |_, _, _, _| {}).peak_speed,
         "rad/s",
         "§8.1.3, Fig. 8.3",
         "peak link velocity of the simulated swing from 0.5 rad to 0 in 0.5 s (setpoints every 16 servo periods, motor inertia with the link's M11 at the §8.1 pose, Table 2.12 friction, voltage saturation). The velocity-loop gains are known for joint 6 only (Kgain 2.26, Kvel 1.75); with them joint 1's 10 V demand asks for more than the voltage-saturated speed, so here the amplifier limit binds; the book's −1.6 (and Table 2.20's 1.42) reflect joint 1's own, lost, velocity-loop tuning".into(),
@@ -349,16 +349,10 @@ fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
         "§6.4, Fig. 6.27",
         format!("largest root of z³ − z² + K, K = Kp·Klens·Tv/Tr = {}", num(lp.gain())),
     );
-    let mut probe = lp;
-    let mut fields = 0;
-    while probe.xr == 0.0 && fields < 100 {
-        probe.field(1e-3);
-        fields += 1;
-    }
     row(
         "fix-p-latency-ms",
         60.0,
-        (fields - 1) as f64 * 20.0,
+        lp.latency_fields().map_or(f64::NAN, |k| k as f64 * 20.0),
         "ms",
         "§6.4, Fig. 6.20",
         "fields from a target step to the first camera motion in the simulated loop: the centroid a field late and the robot's one-step integration delay (the book measured 58 ms)".into(),
@@ -471,8 +465,7 @@ fn pade() -> (Vec<f64>, Vec<f64>) {
 
 /// Closed-loop poles `(re, im)` of `k0·stage(s)·(s + 37.3)·delay / (s (s + 373)(s + p))`,
 /// `p` the joint-6 velocity-loop pole, `stage = ks + ki/(s + 1)`.
-fn position_loop_poles(k0: f64, ks: f64, ki: f64) -> Vec<(f64, f64)> {
-    let (_, vp) = VelocityLoop::PUMA.linear(-0.449, 0.0534, 33e-6, 1.04e-3);
+fn position_loop_poles(k0: f64, vp: f64, ks: f64, ki: f64) -> Vec<(f64, f64)> {
     let (pn, pd) = pade();
     // stage = (ks s + ks + ki) / (s + 1)
     let (sn, sd) =
@@ -489,8 +482,7 @@ fn position_loop_poles(k0: f64, ks: f64, ki: f64) -> Vec<(f64, f64)> {
 }
 
 /// The −3 dB frequency (Hz) of the closed position loop without integral action.
-fn position_loop_bandwidth(k0: f64, ks: f64) -> f64 {
-    let (_, vp) = VelocityLoop::PUMA.linear(-0.449, 0.0534, 33e-6, 1.04e-3);
+fn position_loop_bandwidth(k0: f64, vp: f64, ks: f64) -> f64 {
     let t = symdyn_runtime::T_SERVO;
     for k in 0..4000 {
         let f = 10f64.powf(-1.0 + 4.0 * k as f64 / 4000.0);
@@ -510,32 +502,6 @@ fn position_loop_bandwidth(k0: f64, ks: f64) -> f64 {
         }
     }
     f64::NAN
-}
-
-/// Peak link velocity of joint 1's 0.5 s swing from 0.5 rad to 0 under the Unimate loop.
-fn unimate_swing_peak(d: &Drive, m11: f64) -> f64 {
-    use symdyn_runtime::{PositionLoop, Quintic};
-    let g = d.gear;
-    // M11 at the §8.1 pose (qn): 3.66 kg·m² link side with armature, 2.88 without.
-
-    let mut axis = Axis::new(m11 / (g * g), *d);
-    let counts = |q: f64| q * g / d.count();
-    axis.theta = counts(0.5) * d.count();
-    let mut pl = PositionLoop::new(16, true);
-    pl.hold(counts(0.5).floor());
-    let swing = Quintic { start: 0.5, end: 0.0, duration: 0.5 };
-    let period = 16.0 * symdyn_runtime::T_SERVO;
-    let dt = 1e-5;
-    let mut peak: f64 = 0.0;
-    for _ in 0..100_000 {
-        let i = pl.step(dt, &axis, &mut |n| counts(swing.at(n as f64 * period).0));
-        axis.step(dt, d.current(i, axis.omega), 0.0);
-        let v = axis.omega / g;
-        if v.abs() > peak.abs() {
-            peak = v;
-        }
-    }
-    peak
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {

@@ -149,9 +149,11 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
             args.duration.unwrap_or(1.0),
         )?,
         (Loop::ComputedTorque, Response::Swing | Response::Step) => {
-            if robot.name != "puma560" || args.model.is_some() && n != 6 {
+            // The arm plant runs the committed generated Puma: another model's drives would
+            // be paired with dynamics that are not its own.
+            if args.model.is_some() {
                 return Err(Error::msg(
-                    "computed torque runs on the generated Puma 560 (the default model)",
+                    "--loop computed-torque runs the committed generated Puma 560; leave out --model",
                 ));
             }
             swing(&robot, j, args.amplitude.unwrap_or(30.0), args.duration.unwrap_or(0.8))?
@@ -391,36 +393,29 @@ fn unimate(
     move_time: f64,
     duration: f64,
 ) -> Result<Series, Error> {
-    use symdyn_runtime::PositionLoop;
     let d = drive(robot, j)?;
     if d.encoder <= 0.0 {
         return Err(Error::msg(format!("joint {} has no encoder in the model", j + 1)));
     }
     let g = d.gear;
-    let mut axis = Axis::new(motor_inertia(robot, j, q0)?, d);
-    let counts = |q: f64| q * g / d.count();
-    axis.theta = counts(from) * d.count();
-    let mut pl = PositionLoop::new(16, true);
-    pl.hold(counts(from).floor());
-    let path = Quintic { start: from, end: to, duration: move_time };
-    let period = 16.0 * symdyn_runtime::T_SERVO;
-    let dt = 1e-5;
     let mut rows = Vec::new();
-    let steps = (duration / dt).round() as usize;
-    let mut peak: f64 = 0.0;
-    for k in 0..steps {
-        let i = pl.step(dt, &axis, &mut |n| counts(path.at(n as f64 * period).0));
-        axis.step(dt, d.current(i, axis.omega), 0.0);
-        let v = axis.omega / g;
-        if v.abs() > peak.abs() {
-            peak = v;
-        }
-        if k % 100 == 99 {
-            let t = (k + 1) as f64 * dt;
-            rows.push(vec![t, path.at(t).0, axis.theta / g, v, pl.dac(), pl.velocity_demand()]);
-        }
-    }
-    let final_error = (axis.theta / d.count()).floor() - counts(to).floor();
+    let result = crate::plant::unimate_move(
+        &d,
+        motor_inertia(robot, j, q0)?,
+        (from, to, move_time),
+        duration,
+        &mut |t, demand, axis, pl| {
+            rows.push(vec![
+                t,
+                demand,
+                axis.theta / g,
+                axis.omega / g,
+                pl.dac(),
+                pl.velocity_demand(),
+            ]);
+        },
+    );
+    let (peak, final_error) = (result.peak_speed, result.final_error);
     Ok(Series {
         title: format!(
             "joint {} under the Unimate position loop (924 µs, setpoints every 14.8 ms, on-station integral), {} to {} rad",

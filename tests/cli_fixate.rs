@@ -3,13 +3,7 @@
 
 mod common;
 
-use common::symdyn;
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = symdyn(args);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap()
-}
+use common::{json, symdyn};
 
 #[test]
 fn the_json_has_the_contract_keys_and_the_book_values() {

@@ -2,13 +2,7 @@
 
 mod common;
 
-use common::symdyn;
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = symdyn(args);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap()
-}
+use common::{json, symdyn};
 
 #[test]
 fn the_velocity_loop_step_and_frequency_responses() {
@@ -95,4 +89,19 @@ fn current_mode_runs_into_voltage_saturation() {
     let current = v["summary"]["final_current"].as_f64().unwrap();
     assert!(speed > 100.0 && speed < 125.0, "{speed}");
     assert!(current < 8.83, "the current has fallen from its limit: {current}");
+}
+
+#[test]
+fn computed_torque_refuses_a_model_it_would_not_simulate() {
+    let out = symdyn(&[
+        "servo",
+        "--loop",
+        "computed-torque",
+        "--model",
+        "robots/stanford.yaml",
+        "--joint",
+        "1",
+    ]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("leave out --model"));
 }

@@ -116,3 +116,29 @@ fn a_keyword_cannot_name_the_crate() {
     assert!(!run.status.success());
     assert!(String::from_utf8_lossy(&run.stderr).contains("--name"));
 }
+
+#[test]
+fn build_takes_the_culling_options() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("arm");
+    let lib = |args: &[&str]| {
+        let mut a = vec!["build", "robots/arm7.urdf", "--out", out.to_str().unwrap(), "--force"];
+        a.extend_from_slice(args);
+        let run = symdyn(&a);
+        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        (
+            std::fs::read_to_string(out.join("src/lib.rs")).unwrap(),
+            String::from_utf8_lossy(&run.stderr).into_owned(),
+        )
+    };
+    // arm7.urdf has no acceleration limits: no culled torque, and a note that says why.
+    let (text, note) = lib(&[]);
+    assert!(!text.contains("fn torque_culled") && note.contains("--nominal-qd"), "{note}");
+    // Nominal values on the command line supply them; --cull sets the threshold.
+    let nominal =
+        ["--nominal-qd", "1,1,1,1,1,1,1", "--nominal-qdd", "2,2,2,2,2,2,2", "--cull", "0.2"];
+    let (text, _) = lib(&nominal);
+    assert!(text.contains("pub fn torque_culled"));
+    assert!(text.contains("| 1 | 20 % |"), "the doc table names the threshold");
+    assert!(text.contains("--cull 0.2"), "the header's regeneration command keeps the options");
+}

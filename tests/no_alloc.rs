@@ -6,6 +6,8 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
+mod common;
+
 use symdyn_macros::Dynamics;
 use symdyn_runtime::Dynamics as _;
 
@@ -79,25 +81,8 @@ fn generated_code_and_runtime_calls_never_allocate() {
 
 #[test]
 fn the_runtime_models_never_allocate() {
-    use symdyn_runtime::{Arm, Axis, DigitalVelocityLoop, Drive, Friction, Quintic, VelocityLoop};
-    let drive = Drive {
-        jm: 200e-6,
-        gear: -62.6111,
-        km: 0.22,
-        rm: 4.5,
-        ki: -0.883,
-        imax: 8.83,
-        vmax: 38.9,
-        encoder: 1000.0,
-        friction: Friction {
-            b_pos: 1.46e-3,
-            b_neg: 1.49e-3,
-            tc_pos: 0.435,
-            tc_neg: -0.395,
-            ts_pos: 0.569,
-            ts_neg: -0.588,
-        },
-    };
+    use symdyn_runtime::{Arm, Axis, DigitalVelocityLoop, Friction, Quintic, VelocityLoop};
+    let drive = common::j1_drive();
     let before = allocations();
     let mut axis = Axis::new(5e-4, drive);
     let mut dvl = DigitalVelocityLoop::new(0.02, 0.02, 0.85);

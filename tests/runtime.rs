@@ -1,31 +1,12 @@
 //! The runtime's drive and servo models against their analytic behaviour.
 
+mod common;
+
+use common::j1_drive as j1;
 use symdyn_runtime::{Arm, Axis, DigitalVelocityLoop, Drive, Dynamics, Friction, VelocityLoop};
 
 struct Puma;
 symdyn_runtime::impl_dynamics!(Puma, puma560);
-
-/// Joint 1's drive (puma560.yaml / Table 2.12).
-fn j1() -> Drive {
-    Drive {
-        jm: 200e-6,
-        gear: -62.6111,
-        km: 0.22,
-        rm: 4.5,
-        ki: -0.883,
-        imax: 8.83,
-        vmax: 38.9,
-        encoder: 1000.0,
-        friction: Friction {
-            b_pos: 1.46e-3,
-            b_neg: 1.49e-3,
-            tc_pos: 0.435,
-            tc_neg: -0.395,
-            ts_pos: 0.569,
-            ts_neg: -0.588,
-        },
-    }
-}
 
 #[test]
 fn stiction_holds_a_loaded_joint_and_lets_go_above_breakaway() {
@@ -418,7 +399,7 @@ fn coupled_wrist_friction_balances_power() {
     // With the Puma's gear matrix (wrist coupling, eq. 2.39) the links feel Gᵀ tau_f(G qd):
     // the power the motors lose to friction is the power the links lose.
     let robot =
-        symdyn_compiler::load(&common_root().join("robots/puma560.yaml"), &Default::default())
+        symdyn_compiler::load(&common::root().join("robots/puma560.yaml"), &Default::default())
             .unwrap();
     let gm = robot.gear_matrix();
     let mut arm: Arm<6, Puma> = Arm::new([0.0; 6], puma_friction());
@@ -435,10 +416,6 @@ fn coupled_wrist_friction_balances_power() {
         .sum();
     assert!((link_power - motor_power).abs() < 1e-12 * motor_power.abs());
     assert!(motor_power > 0.0, "friction dissipates");
-}
-
-fn common_root() -> std::path::PathBuf {
-    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 #[test]

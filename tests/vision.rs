@@ -64,6 +64,7 @@ fn the_single_rate_poles_are_the_roots_of_its_characteristic_polynomial() {
 #[test]
 fn the_loop_answers_a_step_three_fields_late_and_settles_on_it() {
     let mut lp = SingleRate::new(Camera::BOOK, 0.132 / 708.0);
+    assert_eq!(lp.latency_fields(), Some(3));
     let mut first = None;
     for k in 0..200 {
         lp.field(0.02);

@@ -143,18 +143,21 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
             self.fault = true;
             return;
         }
-        // Release the held joints whose holding torque, on their motors, exceeds stiction.
+        // Release the held joints whose holding torque, on their motors, exceeds stiction
+        // (one more evaluation of the model, only while some joint is held).
         let s0 = self.state;
-        let Some((_, hold)) = self.acceleration(&s0, tau, &self.stuck) else {
-            self.fault = true;
-            return;
-        };
-        for i in 0..N {
-            if self.stuck[i] {
-                let g = self.gear[i][i];
-                let motor = if g != 0.0 { hold[i] / g } else { hold[i] };
-                if !self.motors[i].holds(motor) {
-                    self.stuck[i] = false;
+        if self.stuck.iter().any(|s| *s) {
+            let Some((_, hold)) = self.acceleration(&s0, tau, &self.stuck) else {
+                self.fault = true;
+                return;
+            };
+            for i in 0..N {
+                if self.stuck[i] {
+                    let g = self.gear[i][i];
+                    let motor = if g != 0.0 { hold[i] / g } else { hold[i] };
+                    if !self.motors[i].holds(motor) {
+                        self.stuck[i] = false;
+                    }
                 }
             }
         }

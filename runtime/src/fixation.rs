@@ -34,6 +34,11 @@ impl Compensator {
         }
     }
 
+    /// The same compensator with its history cleared.
+    pub fn reset(&self) -> Compensator {
+        Compensator { e: [0.0; 3], u: [0.0; 3], ..*self }
+    }
+
     /// One sample.
     pub fn update(&mut self, e: f64) -> f64 {
         let u =
@@ -81,6 +86,18 @@ impl SingleRate {
             moving: 0.0,
             seen: false,
         }
+    }
+
+    /// Fields from a target step to the first camera motion, for this loop started at rest
+    /// (its own state is not touched); `None` if it never moves within 100 fields.
+    pub fn latency_fields(&self) -> Option<usize> {
+        let mut probe = SingleRate::new(self.camera, self.kp);
+        probe.compensator = self.compensator.reset();
+        probe.period = self.period;
+        (0..100).find(|_| {
+            probe.field(1e-3);
+            probe.xr != 0.0
+        })
     }
 
     /// `K = kp·Klens`, the loop gain of `K/(z³ − z² + K)`.

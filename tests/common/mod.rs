@@ -14,6 +14,13 @@ pub fn symdyn(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_symdyn")).args(args).current_dir(root()).output().unwrap()
 }
 
+/// Runs `symdyn`, expects success, and parses its standard output as JSON.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    let out = symdyn(args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 /// Compares `actual` with the golden file at `path` (relative to the root); with
 /// `SYMDYN_BLESS=1` rewrites the file instead. Fails with a line diff.
 pub fn assert_golden(path: &str, actual: &str) {
@@ -41,5 +48,27 @@ pub fn assert_golden(path: &str, actual: &str) {
             }
         }
         panic!("{path} is stale (rerun with SYMDYN_BLESS=1 to accept):\n{diff}");
+    }
+}
+
+/// Joint 1's drive (puma560.yaml / Table 2.12).
+pub fn j1_drive() -> symdyn_runtime::Drive {
+    symdyn_runtime::Drive {
+        jm: 200e-6,
+        gear: -62.6111,
+        km: 0.22,
+        rm: 4.5,
+        ki: -0.883,
+        imax: 8.83,
+        vmax: 38.9,
+        encoder: 1000.0,
+        friction: symdyn_runtime::Friction {
+            b_pos: 1.46e-3,
+            b_neg: 1.49e-3,
+            tc_pos: 0.435,
+            tc_neg: -0.395,
+            ts_pos: 0.569,
+            ts_neg: -0.588,
+        },
     }
 }

@@ -177,7 +177,8 @@ fn offset(l: &DhLink) -> f64 {
     }
 }
 
-fn valid_name(name: &str) -> bool {
+/// `[a-z][a-z0-9_]*`: the names a model (and a generated crate) may take.
+pub fn valid_name(name: &str) -> bool {
     let mut chars = name.chars();
     chars.next().is_some_and(|c| c.is_ascii_lowercase())
         && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')

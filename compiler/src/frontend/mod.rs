@@ -1,6 +1,7 @@
 //! Front ends: model files → [`Robot`]. DH/MDH YAML in `dh.rs`, URDF in `urdf.rs`.
 
 mod dh;
+pub use dh::valid_name;
 mod pose;
 mod urdf;
 
