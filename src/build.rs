@@ -4,27 +4,21 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use symdyn_compiler::{ChainSelection, FUNCTIONS, MARKER, PackageOptions, SymbolicDynamics};
+use symdyn_compiler::{FUNCTIONS, MARKER, PackageOptions, SymbolicDynamics};
 
 use crate::Error;
 
 /// Arguments of `symdyn build`.
 #[derive(Debug, clap::Args)]
 pub(crate) struct Args {
-    /// The robot: a DH YAML model or a URDF file.
-    model: PathBuf,
+    #[command(flatten)]
+    file: crate::model_file::ModelFile,
     /// Where to write the crate (default: `./<name>`).
     #[arg(long)]
     out: Option<PathBuf>,
     /// The package name (default: the model's `name`).
     #[arg(long)]
     name: Option<String>,
-    /// URDF only: the link the chain starts from.
-    #[arg(long)]
-    base: Option<String>,
-    /// URDF only: the link the chain ends at.
-    #[arg(long)]
-    tip: Option<String>,
     /// Overwrite a directory that symdyn did not generate.
     #[arg(long)]
     force: bool,
@@ -34,8 +28,7 @@ pub(crate) struct Args {
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let start = Instant::now();
-    let selection = ChainSelection { base: args.base.clone(), tip: args.tip.clone() };
-    let robot = symdyn_compiler::load(&args.model, &selection)?;
+    let robot = args.file.load()?;
     let name = args.name.clone().unwrap_or_else(|| robot.name.clone());
     if !valid_name(&name) {
         return Err(Error::msg(format!(
@@ -46,17 +39,20 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     check_target(&out, args.force)?;
 
     let dynamics = SymbolicDynamics::new(&robot)
-        .map_err(|e| Error::msg(format!("{}: {e}", args.model.display())))?;
-    let source = args.model.display().to_string().replace('\\', "/");
+        .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
+    let source = args.file.model.display().to_string().replace('\\', "/");
     let mut command = format!("symdyn build {source}");
     if args.name.is_some() {
         command += &format!(" --name {name}");
     }
-    if let Some(b) = &args.base {
+    if let Some(b) = &args.file.base {
         command += &format!(" --base {b}");
     }
-    if let Some(t) = &args.tip {
+    if let Some(t) = &args.file.tip {
         command += &format!(" --tip {t}");
+    }
+    if args.file.allow_nonphysical {
+        command += " --allow-nonphysical";
     }
     // torque_culled needs peaks to rank terms by; without limits (or --nominal-*) it is left out.
     let culling = match args.culling.peaks(&robot) {
@@ -82,7 +78,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
 
     let stdout = std::io::stdout();
     let mut o = std::io::BufWriter::new(stdout.lock());
-    writeln!(o, "{name}: {} joints, from {}", robot.dof(), args.model.display())?;
+    writeln!(o, "{name}: {} joints, from {}", robot.dof(), args.file.model.display())?;
     writeln!(o, "{:<12} {:>8} {:>8} {:>8}", "function", "mul", "add", "sin/cos")?;
     for f in FUNCTIONS {
         let c = dynamics.ops(f);

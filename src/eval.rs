@@ -4,7 +4,7 @@ use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
-use symdyn_compiler::{ChainSelection, Evaluation, NumericEngine, Robot, SymbolicEngine};
+use symdyn_compiler::{Evaluation, NumericEngine, Robot, SymbolicEngine};
 
 use crate::Error;
 use crate::format::{num, row};
@@ -12,14 +12,8 @@ use crate::format::{num, row};
 /// Arguments of `symdyn eval`.
 #[derive(Debug, clap::Args)]
 pub(crate) struct Args {
-    /// The robot: a DH YAML model or a URDF file.
-    model: PathBuf,
-    /// URDF only: the link the chain starts from (default: the root link).
-    #[arg(long)]
-    base: Option<String>,
-    /// URDF only: the link the chain ends at (default: the deepest leaf).
-    #[arg(long)]
-    tip: Option<String>,
+    #[command(flatten)]
+    file: crate::model_file::ModelFile,
     /// Joint coordinates, comma-separated (rad or m; "90 deg" and "pi/2" forms allowed).
     #[arg(
         long,
@@ -76,8 +70,7 @@ struct Output {
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
-    let selection = ChainSelection { base: args.base.clone(), tip: args.tip.clone() };
-    let robot = symdyn_compiler::load(&args.model, &selection)?;
+    let robot = args.file.load()?;
     let n = robot.dof();
     let states = match (&args.q, &args.states) {
         (Some(q), _) => vec![State {
@@ -93,7 +86,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         Engine::Numeric => None,
         Engine::Symbolic => Some(
             SymbolicEngine::new(&robot)
-                .map_err(|e| Error::msg(format!("{}: {e}", args.model.display())))?,
+                .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?,
         ),
     };
     let evaluate = |q: &[f64], qd: &[f64], qdd: &[f64]| match &symbolic {

@@ -5,6 +5,7 @@ mod eval;
 mod figure;
 mod fixate;
 mod format;
+mod model_file;
 mod ops;
 mod plant;
 mod reproduce;

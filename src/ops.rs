@@ -1,9 +1,7 @@
 //! `symdyn ops`: operation counts of every generated function (book Table 2.23).
 
-use std::path::PathBuf;
-
 use serde_json::json;
-use symdyn_compiler::{ChainSelection, FUNCTIONS, OpCount, SymbolicDynamics};
+use symdyn_compiler::{FUNCTIONS, OpCount, SymbolicDynamics};
 
 use std::io::Write;
 
@@ -17,22 +15,15 @@ macro_rules! outln {
 /// Arguments of `symdyn ops`.
 #[derive(Debug, clap::Args)]
 pub(crate) struct Args {
-    /// The robot: a DH YAML model or a URDF file.
-    model: PathBuf,
-    /// URDF only: the link the chain starts from.
-    #[arg(long)]
-    base: Option<String>,
-    /// URDF only: the link the chain ends at.
-    #[arg(long)]
-    tip: Option<String>,
+    #[command(flatten)]
+    file: crate::model_file::ModelFile,
     /// Print JSON.
     #[arg(long)]
     json: bool,
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
-    let selection = ChainSelection { base: args.base.clone(), tip: args.tip.clone() };
-    let robot = symdyn_compiler::load(&args.model, &selection)?;
+    let robot = args.file.load()?;
     let dynamics = SymbolicDynamics::new(&robot).map_err(|e| Error::msg(e.to_string()))?;
     let n = robot.dof() as i64;
     let counts: Vec<(&str, OpCount)> = FUNCTIONS.iter().map(|f| (*f, dynamics.ops(f))).collect();
@@ -45,7 +36,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
             .map_err(|e| e.to_string());
     let expand_seconds = start.elapsed().as_secs_f64();
     if let Err(e) = &terms {
-        eprintln!("note: {}: no sum-of-products term counts: {e}", args.model.display());
+        eprintln!("note: {}: no sum-of-products term counts: {e}", args.file.model.display());
     }
     let reference = (150 * n - 48, 131 * n - 48);
     let stdout = std::io::stdout();

@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use serde_json::json;
-use symdyn_compiler::{ChainSelection, MonteCarlo, Peaks, RankedTerm, Robot, SymbolicDynamics};
+use symdyn_compiler::{MonteCarlo, Peaks, RankedTerm, Robot, SymbolicDynamics};
 
 use crate::Error;
 use crate::format::num;
@@ -13,14 +13,8 @@ use crate::format::num;
 /// Arguments of `symdyn significance`.
 #[derive(Debug, clap::Args)]
 pub(crate) struct Args {
-    /// The robot: a DH YAML model or a URDF file.
-    model: PathBuf,
-    /// URDF only: the link the chain starts from.
-    #[arg(long)]
-    base: Option<String>,
-    /// URDF only: the link the chain ends at.
-    #[arg(long)]
-    tip: Option<String>,
+    #[command(flatten)]
+    file: crate::model_file::ModelFile,
     /// Random states for the Monte-Carlo error.
     #[arg(long, default_value_t = 10_000)]
     samples: usize,
@@ -147,8 +141,7 @@ impl Culling {
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
-    let selection = ChainSelection { base: args.base.clone(), tip: args.tip.clone() };
-    let robot = symdyn_compiler::load(&args.model, &selection)?;
+    let robot = args.file.load()?;
     let n = robot.dof();
     let peaks = args.culling.peaks(&robot)?;
     let chosen = args.culling.thresholds(&robot)?;
@@ -169,7 +162,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
 
     let dynamics = SymbolicDynamics::new(&robot).map_err(|e| Error::msg(e.to_string()))?;
     let expansion = symdyn_compiler::expand(&dynamics.arena, &dynamics.torque, n)
-        .map_err(|e| Error::msg(format!("{}: {e}", args.model.display())))?;
+        .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
     let ranked: Vec<Vec<RankedTerm>> =
         expansion.iter().map(|p| symdyn_compiler::rank(&robot, p, &peaks)).collect();
 

@@ -109,7 +109,11 @@ fn derived_code_equals_the_numeric_engine() {
     check::<6, Stanford>("stanford.yaml", all());
     check::<3, Cylindrical3>("cylindrical3.yaml", all());
     check::<7, Arm7>("arm7.urdf", all());
-    let wrist = ChainSelection { base: Some("link3".into()), tip: Some("camera".into()) };
+    let wrist = ChainSelection {
+        base: Some("link3".into()),
+        tip: Some("camera".into()),
+        ..Default::default()
+    };
     check::<2, Arm7Wrist>("arm7.urdf", wrist);
 }
 

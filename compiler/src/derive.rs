@@ -73,7 +73,8 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
             ),
         ));
     }
-    let selection = ChainSelection { base: attr.base.clone(), tip: attr.tip.clone() };
+    let selection =
+        ChainSelection { base: attr.base.clone(), tip: attr.tip.clone(), ..Default::default() };
     let robot = load(&path, &selection).map_err(|e| {
         // Name the file as the user wrote it, not by its absolute path.
         let shown = crate::ModelError { file: PathBuf::from(&relative), ..e };

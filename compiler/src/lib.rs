@@ -39,7 +39,7 @@ pub use emit::{
 };
 pub use error::{ModelError, Span};
 pub use expr::{Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops};
-pub use frontend::{ChainSelection, load, load_str, load_urdf_str, valid_name};
+pub use frontend::{ChainSelection, load, load_str, load_urdf_str, load_with_warnings, valid_name};
 pub use model::{
     Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Motor,
     Pose, Robot,

@@ -757,7 +757,7 @@ fn file_that_does_not_exist() {
 #[test]
 fn tip_selection_on_a_dh_file() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/puma560.yaml");
-    let sel = ChainSelection { base: None, tip: Some("wrist_yaw".into()) };
+    let sel = ChainSelection { base: None, tip: Some("wrist_yaw".into()), ..Default::default() };
     let e = load(&path, &sel).expect_err("--tip needs URDF");
     assert_eq!(e.path, "");
     words(&e, &["URDF"], &["DH"]);
@@ -990,7 +990,7 @@ fn urdf_ambiguous_deepest_leaf() {
     assert_eq!(e.path, "--tip", "{e}");
     words(&e, &["--tip", "`left`", "`right`"], &["`left`", "`right`"]);
 
-    let sel = ChainSelection { base: None, tip: Some("right".into()) };
+    let sel = ChainSelection { base: None, tip: Some("right".into()), ..Default::default() };
     let r = load_urdf_str(&forked(), "robot.urdf", &sel).expect("an explicit tip resolves it");
     let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
     assert_eq!(names, ["j1", "jr"]);
@@ -998,7 +998,7 @@ fn urdf_ambiguous_deepest_leaf() {
 
 #[test]
 fn urdf_tip_that_does_not_exist() {
-    let sel = ChainSelection { base: None, tip: Some("hand".into()) };
+    let sel = ChainSelection { base: None, tip: Some("hand".into()), ..Default::default() };
     let e = urdf_fails(&forked(), &sel);
     assert_eq!(e.path, "--tip", "{e}");
     words(&e, &["`left`", "`base`"], &["hand"]);
@@ -1006,7 +1006,11 @@ fn urdf_tip_that_does_not_exist() {
 
 #[test]
 fn urdf_base_that_does_not_exist() {
-    let sel = ChainSelection { base: Some("ground".into()), tip: Some("left".into()) };
+    let sel = ChainSelection {
+        base: Some("ground".into()),
+        tip: Some("left".into()),
+        ..Default::default()
+    };
     let e = urdf_fails(&forked(), &sel);
     assert_eq!(e.path, "--base", "{e}");
     words(&e, &["`base`"], &["ground"]);
@@ -1014,7 +1018,11 @@ fn urdf_base_that_does_not_exist() {
 
 #[test]
 fn urdf_tip_not_below_base() {
-    let sel = ChainSelection { base: Some("left".into()), tip: Some("right".into()) };
+    let sel = ChainSelection {
+        base: Some("left".into()),
+        tip: Some("right".into()),
+        ..Default::default()
+    };
     let e = urdf_fails(&forked(), &sel);
     words(&e, &["below"], &["right"]);
 }

@@ -162,7 +162,7 @@ fn arm7_matches_the_unmerged_tree() {
 #[test]
 fn arm7_to_the_camera_matches_the_unmerged_tree() {
     let chain = ["a1", "a2", "a3", "a4", "a5"];
-    let sel = ChainSelection { base: None, tip: Some("camera".into()) };
+    let sel = ChainSelection { base: None, tip: Some("camera".into()), ..Default::default() };
     // With the tip at the camera, link6 onwards hangs off the chain: locked at zero, kept.
     check("arm7.urdf", &chain, "camera", sel);
 }
@@ -180,7 +180,11 @@ fn puma_urdf_matches_the_unmerged_tree() {
 #[test]
 fn a_chain_from_a_middle_base_starts_there() {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/arm7.urdf");
-    let sel = ChainSelection { base: Some("link3".into()), tip: Some("link6".into()) };
+    let sel = ChainSelection {
+        base: Some("link3".into()),
+        tip: Some("link6".into()),
+        ..Default::default()
+    };
     let r = load(&path, &sel).unwrap();
     let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
     assert_eq!(names, ["a4", "a5", "a6"]);

@@ -59,7 +59,12 @@ struct DhLink {
     limits: Limits,
 }
 
-pub(crate) fn load(text: &str, file: &Path) -> Result<Robot, ModelError> {
+pub(crate) fn load(
+    text: &str,
+    file: &Path,
+    warnings: &mut Vec<ModelError>,
+) -> Result<Robot, ModelError> {
+    let _ = &warnings;
     let root = yaml::parse(text).map_err(|e| {
         ModelError::new(file, e.path, "valid YAML", format!("a syntax error: {}", e.message))
             .at(e.span)

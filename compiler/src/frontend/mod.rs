@@ -18,18 +18,30 @@ pub struct ChainSelection {
     pub base: Option<String>,
     /// The tip link.
     pub tip: Option<String>,
+    /// Accept URDF inertias that break the triangle inequality of the principal moments
+    /// (`--allow-nonphysical`); every other check still applies.
+    pub allow_nonphysical: bool,
 }
 
 /// Reads a robot from a file: URDF when the name ends in `.urdf` (or the text starts with
-/// `<`), the DH YAML format otherwise.
+/// `<`), the DH YAML format otherwise. Warnings are dropped: see [`load_with_warnings`].
 pub fn load(path: &Path, selection: &ChainSelection) -> Result<Robot, ModelError> {
+    load_with_warnings(path, selection).map(|(robot, _)| robot)
+}
+
+/// [`load`], and the warnings of a model that loads but deserves a look (a DH inertia that
+/// no rigid body has, say), each placed as an error would be.
+pub fn load_with_warnings(
+    path: &Path,
+    selection: &ChainSelection,
+) -> Result<(Robot, Vec<ModelError>), ModelError> {
     let text = std::fs::read_to_string(path).map_err(|e| {
         ModelError::new(path, "", "a readable model file", format!("an error: {e}"))
     })?;
     let is_urdf = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
         || text.trim_start().starts_with('<');
     if is_urdf {
-        return urdf::load(&text, path, selection);
+        return urdf::load(&text, path, selection).map(|r| (r, Vec::new()));
     }
     if selection.base.is_some() || selection.tip.is_some() {
         return Err(ModelError::new(
@@ -39,12 +51,14 @@ pub fn load(path: &Path, selection: &ChainSelection) -> Result<Robot, ModelError
             "a DH YAML model",
         ));
     }
-    dh::load(&text, path)
+    let mut warnings = Vec::new();
+    let robot = dh::load(&text, path, &mut warnings)?;
+    Ok((robot, warnings))
 }
 
 /// Reads a robot from DH YAML text; `file` names it in error messages.
 pub fn load_str(text: &str, file: impl AsRef<Path>) -> Result<Robot, ModelError> {
-    dh::load(text, file.as_ref())
+    dh::load(text, file.as_ref(), &mut Vec::new())
 }
 
 /// Reads a robot from URDF text; `file` names it in error messages.

@@ -1,0 +1,46 @@
+//! The model-file arguments every command that reads a robot shares, and the one place the
+//! CLI loads a model (printing the front end's warnings on stderr).
+
+use std::path::PathBuf;
+
+use symdyn_compiler::{ChainSelection, Robot};
+
+use crate::Error;
+
+/// A model file and, for URDF, which chain to take out of it.
+#[derive(Debug, clap::Args)]
+pub(crate) struct ModelFile {
+    /// The robot: a DH YAML model or a URDF file.
+    pub(crate) model: PathBuf,
+    /// URDF only: the link the chain starts from (default: the root link). Poses and
+    /// gravity stay in the root link's frame.
+    #[arg(long)]
+    pub(crate) base: Option<String>,
+    /// URDF only: the link the chain ends at (default: the deepest leaf).
+    #[arg(long)]
+    pub(crate) tip: Option<String>,
+    /// URDF only: accept inertias that break the triangle inequality of principal moments.
+    #[arg(long)]
+    pub(crate) allow_nonphysical: bool,
+}
+
+impl ModelFile {
+    /// The chain selection these arguments describe.
+    pub(crate) fn selection(&self) -> ChainSelection {
+        ChainSelection {
+            base: self.base.clone(),
+            tip: self.tip.clone(),
+            allow_nonphysical: self.allow_nonphysical,
+        }
+    }
+
+    /// Loads the model; warnings go to stderr as `warning: file:line:col: …` lines.
+    pub(crate) fn load(&self) -> Result<Robot, Error> {
+        let (robot, warnings) =
+            symdyn_compiler::load_with_warnings(&self.model, &self.selection())?;
+        for w in warnings {
+            eprintln!("warning: {w}");
+        }
+        Ok(robot)
+    }
+}
