@@ -3,8 +3,10 @@
 use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
-use serde::{Deserialize, Serialize};
-use symdyn_compiler::{Evaluation, NumericEngine, Robot, SymbolicEngine};
+use serde::Serialize;
+use symdyn_compiler::{
+    Evaluation, JointState as State, NumericEngine, Robot, SymbolicEngine, parse_csv, read_states,
+};
 
 use crate::Error;
 use crate::format::{num, row};
@@ -47,17 +49,6 @@ enum Engine {
     Symbolic,
 }
 
-/// One state as the states file writes it.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct State {
-    q: Vec<f64>,
-    #[serde(default)]
-    qd: Option<Vec<f64>>,
-    #[serde(default)]
-    qdd: Option<Vec<f64>>,
-}
-
 /// One state's results, as `--json` prints them.
 #[derive(Debug, Serialize)]
 struct Output {
@@ -74,9 +65,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let n = robot.dof();
     let states = match (&args.q, &args.states) {
         (Some(q), _) => vec![State {
-            q: csv("--q", q)?,
-            qd: args.qd.as_deref().map(|s| csv("--qd", s)).transpose()?,
-            qdd: args.qdd.as_deref().map(|s| csv("--qdd", s)).transpose()?,
+            q: parse_csv("--q", q)?,
+            qd: args.qd.as_deref().map(|s| parse_csv("--qd", s)).transpose()?,
+            qdd: args.qdd.as_deref().map(|s| parse_csv("--qdd", s)).transpose()?,
         }],
         (None, Some(file)) => read_states(file)?,
         (None, None) => return Err(Error::msg("give the state with --q or --states FILE")),
@@ -121,36 +112,6 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     Ok(())
 }
 
-fn csv(flag: &str, text: &str) -> Result<Vec<f64>, Error> {
-    text.split(',')
-        .map(|item| {
-            let t = item.trim();
-            t.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .or_else(|| symdyn_compiler::parse_angle(t))
-                .ok_or_else(|| {
-                    Error::msg(format!(
-                        "{flag}: expected comma-separated finite numbers (or angles like \"90 deg\", \"pi/2\"), found {t:?}"
-                    ))
-                })
-        })
-        .collect()
-}
-
-fn read_states(file: &PathBuf) -> Result<Vec<State>, Error> {
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| Error::msg(format!("{}: cannot read the states file: {e}", file.display())))?;
-    serde_json::from_str(&text).map_err(|e| {
-        Error::msg(format!(
-            "{}:{}:{}: expected a JSON array of {{\"q\": [...], \"qd\": [...], \"qdd\": [...]}}: {e}",
-            file.display(),
-            e.line(),
-            e.column()
-        ))
-    })
-}
-
 fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
     m.row_iter().map(|r| r.iter().copied().collect()).collect()
 }
@@ -175,7 +136,7 @@ fn table(
 ) -> std::io::Result<()> {
     const W: usize = 12;
     let n = robot.dof();
-    let unit = |j: usize| match robot.joints[j].kind {
+    let unit = |j: usize| match robot.independent()[j].kind {
         symdyn_compiler::JointKind::Revolute => "N·m",
         symdyn_compiler::JointKind::Prismatic => "N",
     };
@@ -203,7 +164,7 @@ fn table(
         ];
         let mut cells: Vec<String> = cells.iter().map(|&v| num(v)).collect();
         cells.push(unit(j).to_string());
-        writeln!(out, "{:>4} {:<14} {}", j + 1, robot.joints[j].name, row(cells, W))?;
+        writeln!(out, "{:>4} {:<14} {}", j + 1, robot.independent()[j].name, row(cells, W))?;
     }
     writeln!(out, "\ninertia M(q):")?;
     for r in e.inertia.row_iter() {

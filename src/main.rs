@@ -99,6 +99,12 @@ impl From<symdyn_compiler::ModelError> for Error {
     }
 }
 
+impl From<symdyn_compiler::InputError> for Error {
+    fn from(e: symdyn_compiler::InputError) -> Error {
+        Error::msg(e.message)
+    }
+}
+
 impl From<std::io::Error> for Error {
     fn from(e: std::io::Error) -> Error {
         let broken_pipe = e.kind() == std::io::ErrorKind::BrokenPipe;

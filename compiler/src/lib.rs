@@ -26,6 +26,7 @@ pub use angle::parse as parse_angle;
 mod error;
 mod expr;
 mod frontend;
+mod input;
 mod model;
 mod numeric;
 mod significance;
@@ -40,9 +41,10 @@ pub use emit::{
 pub use error::{ModelError, Span};
 pub use expr::{Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops};
 pub use frontend::{ChainSelection, load, load_str, load_urdf_str, load_with_warnings, valid_name};
+pub use input::{InputError, JointState, parse_csv, parse_states, read_states};
 pub use model::{
-    Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Motor,
-    Pose, Robot,
+    Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Mimic,
+    Motor, Pose, Robot,
 };
 pub use numeric::{Evaluation, NumericEngine, StateError};
 pub use significance::{

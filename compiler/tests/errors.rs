@@ -11,7 +11,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 
 use symdyn_compiler::{
-    ChainSelection, JointKind, ModelError, Robot, load, load_str, load_urdf_str,
+    ChainSelection, JointKind, ModelError, Robot, Span, load, load_str, load_urdf_str,
 };
 
 /// The file name every DH test document is loaded under.
@@ -899,23 +899,65 @@ fn urdf_valid_chain() {
 #[test]
 fn urdf_floating_joint_on_the_chain() {
     let e = urdf_fails(&three_joint_chain("floating", ""), &ChainSelection::default());
-    assert_eq!(e.path, "joint \"j2\"", "{e}");
+    assert_eq!(e.path, r#"robot/joint[@name="j2"]"#, "{e}");
+    assert_eq!(e.span, Some(Span { line: 8, col: 1 }), "{e}");
     words(&e, &["revolute", "prismatic"], &["floating"]);
 }
 
 #[test]
 fn urdf_planar_joint_on_the_chain() {
     let e = urdf_fails(&three_joint_chain("planar", ""), &ChainSelection::default());
-    assert_eq!(e.path, "joint \"j2\"", "{e}");
+    assert_eq!(e.path, r#"robot/joint[@name="j2"]"#, "{e}");
     words(&e, &["revolute", "prismatic"], &["planar"]);
 }
 
 #[test]
-fn urdf_mimic_joint_on_the_chain() {
-    let text = three_joint_chain("revolute", r#"<mimic joint="j1" multiplier="1" offset="0"/>"#);
+fn urdf_mimic_joint_whose_leader_is_off_the_chain_or_a_mimic() {
+    // j2 follows j1: fine.
+    let text = three_joint_chain("revolute", r#"<mimic joint="j1" multiplier="-1" offset="0.2"/>"#);
+    let r = load_urdf_str(&text, "robot.urdf", &ChainSelection::default())
+        .expect("a mimic on the chain");
+    assert_eq!(r.dof(), 2);
+    // A leader that does not exist, and one off the chain.
+    for (leader, what) in [("nope", "not a joint"), ("jl", "off the chain")] {
+        let mut parts = vec![
+            ulink("base"),
+            ulink("l1"),
+            ulink("l2"),
+            ulink("side"),
+            ujoint("j1", "revolute", "base", "l1", ""),
+            ujoint("j2", "revolute", "l1", "l2", &format!(r#"<mimic joint="{leader}"/>"#)),
+            ujoint("jl", "revolute", "base", "side", ""),
+        ];
+        parts.push(String::new());
+        let sel = ChainSelection { tip: Some("l2".into()), ..Default::default() };
+        let e = urdf_fails(&urdf(&parts), &sel);
+        assert_eq!(e.path, r#"robot/joint[@name="j2"]/mimic"#, "{e}");
+        words(&e, &["mimic"], &[what]);
+    }
+    // A chain of mimics, and a joint mimicking itself.
+    let text = urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        ulink("l2"),
+        ulink("l3"),
+        ujoint("j1", "revolute", "base", "l1", ""),
+        ujoint("j2", "revolute", "l1", "l2", r#"<mimic joint="j1"/>"#),
+        ujoint("j3", "revolute", "l2", "l3", r#"<mimic joint="j2"/>"#),
+    ]);
     let e = urdf_fails(&text, &ChainSelection::default());
-    assert_eq!(e.path, "joint \"j2\"", "{e}");
-    words(&e, &["independent"], &["mimic"]);
+    words(&e, &["not itself a mimic"], &["chain or cycle"]);
+    let e = urdf_fails(
+        &three_joint_chain("revolute", r#"<mimic joint="j2"/>"#),
+        &ChainSelection::default(),
+    );
+    words(&e, &["other than itself"], &["cycle"]);
+    // A revolute follower with a multiplier the angle-sum identities cannot carry.
+    let e = urdf_fails(
+        &three_joint_chain("revolute", r#"<mimic joint="j1" multiplier="0.5"/>"#),
+        &ChainSelection::default(),
+    );
+    words(&e, &["multiplier 1 or -1"], &["0.5"]);
 }
 
 #[test]
@@ -932,7 +974,8 @@ fn urdf_closed_loop() {
         ujoint("j4", "revolute", "l1", "l3", ""),
     ]);
     let e = urdf_fails(&text, &ChainSelection::default());
-    assert_eq!(e.path, "joint \"j4\"", "{e}");
+    assert_eq!(e.path, r#"robot/joint[@name="j4"]"#, "{e}");
+    assert_eq!(e.span, Some(Span { line: 10, col: 1 }), "{e}");
     words(&e, &["tree"], &["closed loop", "l3", "j3"]);
 }
 
@@ -949,7 +992,7 @@ fn urdf_detached_cycle() {
         ujoint("j3", "revolute", "l3", "l2", ""),
     ]);
     let e = urdf_fails(&text, &ChainSelection::default());
-    assert!(e.path.starts_with("link \""), "{e}");
+    assert!(e.path.starts_with("robot/link[@name="), "{e}");
     words(&e, &["tree"], &["closed loop"]);
 }
 
@@ -962,12 +1005,13 @@ fn urdf_joint_naming_an_unknown_link() {
         ujoint("j2", "revolute", "l1", "gripper", ""),
     ]);
     let e = urdf_fails(&text, &ChainSelection::default());
-    assert_eq!(e.path, "joint \"j2\".child", "{e}");
+    assert_eq!(e.path, r#"robot/joint[@name="j2"]/child/@link"#, "{e}");
+    assert_eq!(e.span, Some(Span { line: 6, col: 66 }), "{e}");
     words(&e, &["link"], &["gripper"]);
 
     let text = urdf(&[ulink("base"), ulink("l1"), ujoint("j1", "revolute", "bsae", "l1", "")]);
     let e = urdf_fails(&text, &ChainSelection::default());
-    assert_eq!(e.path, "joint \"j1\".parent", "{e}");
+    assert_eq!(e.path, r#"robot/joint[@name="j1"]/parent/@link"#, "{e}");
     words(&e, &["link"], &["bsae"]);
 }
 
@@ -1018,13 +1062,34 @@ fn urdf_base_that_does_not_exist() {
 
 #[test]
 fn urdf_tip_not_below_base() {
+    let text = urdf(&[
+        ulink("base"),
+        ulink("mount"),
+        ulink("l1"),
+        ulink("other"),
+        ujoint("jm", "fixed", "base", "mount", ""),
+        ujoint("j1", "revolute", "mount", "l1", ""),
+        ujoint("j2", "revolute", "base", "other", ""),
+    ]);
+    let sel = ChainSelection {
+        base: Some("mount".into()),
+        tip: Some("other".into()),
+        ..Default::default()
+    };
+    let e = urdf_fails(&text, &sel);
+    words(&e, &["below"], &["other"]);
+}
+
+#[test]
+fn urdf_base_below_a_moving_joint() {
     let sel = ChainSelection {
         base: Some("left".into()),
-        tip: Some("right".into()),
+        tip: Some("left".into()),
         ..Default::default()
     };
     let e = urdf_fails(&forked(), &sel);
-    words(&e, &["below"], &["right"]);
+    assert_eq!(e.path, "--base", "{e}");
+    words(&e, &["fixed joints only"], &["`left`", "revolute", "\"jl\""]);
 }
 
 #[test]
@@ -1035,7 +1100,8 @@ fn urdf_negative_mass() {
         ujoint("j1", "revolute", "base", "l1", ""),
     ]);
     let e = urdf_fails(&text, &ChainSelection::default());
-    assert_eq!(e.path, "link \"l1\".inertial", "{e}");
+    assert_eq!(e.path, r#"robot/link[@name="l1"]/inertial/mass"#, "{e}");
+    assert_eq!(e.span, Some(Span { line: 4, col: 27 }), "{e}");
     words(&e, &["mass >= 0"], &["-1.5"]);
 }
 
@@ -1047,7 +1113,8 @@ fn urdf_non_psd_inertia() {
         ujoint("j1", "revolute", "base", "l1", ""),
     ]);
     let e = urdf_fails(&text, &ChainSelection::default());
-    assert_eq!(e.path, "link \"l1\".inertial", "{e}");
+    assert_eq!(e.path, r#"robot/link[@name="l1"]/inertial/inertia"#, "{e}");
+    assert!(e.span.is_some(), "{e}");
     words(&e, &["positive semi-definite"], &["principal moment"]);
 }
 
@@ -1059,7 +1126,8 @@ fn urdf_limit_lower_above_upper() {
         r#"<joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/><limit lower="1" upper="-1" effort="10" velocity="2"/></joint>"#.to_string(),
     ]);
     let e = urdf_fails(&text, &ChainSelection::default());
-    assert_eq!(e.path, "joint \"j1\".limit", "{e}");
+    assert_eq!(e.path, r#"robot/joint[@name="j1"]/limit"#, "{e}");
+    assert!(e.span.is_some(), "{e}");
     words(&e, &["lower <= upper"], &["lower = 1", "upper = -1"]);
 }
 

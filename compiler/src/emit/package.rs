@@ -220,8 +220,8 @@ fn per_joint_report(
 
 fn kinds(robot: &Robot) -> String {
     robot
-        .joints
-        .iter()
+        .independent()
+        .into_iter()
         .map(|j| match j.kind {
             JointKind::Revolute => 'R',
             JointKind::Prismatic => 'P',
@@ -285,8 +285,8 @@ fn tests_rs(
     let mut states = Vec::new();
     for _ in 0..STATES {
         let q: Vec<f64> = robot
-            .joints
-            .iter()
+            .independent()
+            .into_iter()
             .map(|j| {
                 let (lo, hi) = j.limits.q.unwrap_or(match j.kind {
                     JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
@@ -296,13 +296,13 @@ fn tests_rs(
             })
             .collect();
         let qd: Vec<f64> = robot
-            .joints
-            .iter()
+            .independent()
+            .into_iter()
             .map(|j| rng.range(-1.0, 1.0) * j.limits.qd.unwrap_or(1.0))
             .collect();
         let qdd: Vec<f64> = robot
-            .joints
-            .iter()
+            .independent()
+            .into_iter()
             .map(|j| rng.range(-1.0, 1.0) * j.limits.qdd.unwrap_or(1.0))
             .collect();
         states.push((q, qd, qdd));
@@ -368,10 +368,10 @@ fn tests_rs(
             .map(|(q, qd, qdd)| {
                 let at = |v: crate::expr::Var| match v {
                     crate::expr::Var::Sin(j) => {
-                        (q[j as usize] + robot.joints[j as usize].offset).sin()
+                        (q[j as usize] + robot.independent()[j as usize].offset).sin()
                     }
                     crate::expr::Var::Cos(j) => {
-                        (q[j as usize] + robot.joints[j as usize].offset).cos()
+                        (q[j as usize] + robot.independent()[j as usize].offset).cos()
                     }
                     crate::expr::Var::Q(j) => q[j as usize],
                     crate::expr::Var::Qd(j) => qd[j as usize],

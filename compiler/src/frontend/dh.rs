@@ -170,6 +170,7 @@ fn lower(
             motor: l.motor,
             friction: l.friction,
             limits: l.limits,
+            mimic: None,
         });
     }
     (joints, previous * tool)

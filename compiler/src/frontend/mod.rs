@@ -96,3 +96,25 @@ fn check_finite(robot: &Robot, file: &Path) -> Result<(), ModelError> {
         ))
     }
 }
+
+/// The principal moments `(a, b, c)` with `a + b < c` beyond rounding, if any: no rigid
+/// body has them (each moment is `∫ (r² − x_k²) dm`, so any two add to at least the third).
+fn triangle_violation(moments: &nalgebra::Vector3<f64>) -> Option<(f64, f64, f64)> {
+    let mut m = [moments[0], moments[1], moments[2]];
+    m.sort_by(f64::total_cmp);
+    let [a, b, c] = m;
+    let tolerance = 1e-6 * (a.abs() + b.abs() + c.abs());
+    (a + b < c - tolerance).then_some((a, b, c))
+}
+
+/// The first independent joint beyond which the chain carries no mass, no rotational
+/// inertia and no motor armature: its row of the inertia matrix is zero.
+fn unmoved_joint(robot: &Robot) -> Option<usize> {
+    let carries = |j: &crate::model::Joint| {
+        j.body.mass > 0.0
+            || j.body.inertia.iter().any(|v| *v != 0.0)
+            || j.motor.as_ref().is_some_and(|m| m.jm != 0.0 && m.gear != 0.0)
+    };
+    let n = robot.joints.len();
+    (0..n).find(|&i| robot.joints[i].mimic.is_none() && !robot.joints[i..].iter().any(carries))
+}

@@ -58,6 +58,20 @@ pub struct Joint {
     pub friction: Option<Friction>,
     /// Joint limits (link-referenced).
     pub limits: Limits,
+    /// For a joint that follows another (URDF `<mimic>`): which, and how. Such a joint has
+    /// no coordinate of its own, and [`Robot::dof`] does not count it.
+    pub mimic: Option<Mimic>,
+}
+
+/// A follower joint: `q = multiplier · q_leader + offset` (and `qd`, `qdd` scaled alike).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mimic {
+    /// The leader's index in [`Robot::joints`]: an independent joint.
+    pub leader: usize,
+    /// `m` of `q = m · q_leader + offset`.
+    pub multiplier: f64,
+    /// `offset` of `q = m · q_leader + offset` (rad or m).
+    pub offset: f64,
 }
 
 impl Joint {
@@ -102,16 +116,70 @@ pub struct Robot {
 }
 
 impl Robot {
-    /// Number of joints.
+    /// Number of independent joints: the length of `q` (mimic joints follow their leaders).
     pub fn dof(&self) -> usize {
-        self.joints.len()
+        self.joints.iter().filter(|j| j.mimic.is_none()).count()
     }
 
-    /// The gear matrix `G` (motor angles = `G` · link angles), n×n: the gear ratios on the
-    /// diagonal (zero for a joint without a motor) and the wrist coupling of eq. 2.39.
+    /// The independent joints, in chain order: joint `i` of `q`, `qd`, `qdd` and the outputs.
+    pub fn independent(&self) -> Vec<&Joint> {
+        self.joints.iter().filter(|j| j.mimic.is_none()).collect()
+    }
+
+    /// `S`, chain joints × independent joints: the chain's rates are `S qd` (a follower's
+    /// row holds its multiplier in its leader's column).
+    pub fn selection(&self) -> DMatrix<f64> {
+        let mut column = vec![0; self.joints.len()];
+        let mut k = 0;
+        for (i, j) in self.joints.iter().enumerate() {
+            if j.mimic.is_none() {
+                column[i] = k;
+                k += 1;
+            }
+        }
+        let mut s = DMatrix::zeros(self.joints.len(), k);
+        for (i, j) in self.joints.iter().enumerate() {
+            match j.mimic {
+                None => s[(i, column[i])] = 1.0,
+                Some(m) => s[(i, column[m.leader])] = m.multiplier,
+            }
+        }
+        s
+    }
+
+    /// Every chain joint's coordinate from the independent ones: `S q + offsets`.
+    pub fn chain_coordinates(&self, q: &[f64]) -> Vec<f64> {
+        let mut full = self.chain_rates(q);
+        for (v, j) in full.iter_mut().zip(&self.joints) {
+            if let Some(m) = j.mimic {
+                *v += m.offset;
+            }
+        }
+        full
+    }
+
+    /// Every chain joint's rate (or acceleration) from the independent ones: `S qd`.
+    pub fn chain_rates(&self, qd: &[f64]) -> Vec<f64> {
+        let mut it = qd.iter();
+        let mut full: Vec<f64> = Vec::with_capacity(self.joints.len());
+        for j in &self.joints {
+            full.push(if j.mimic.is_none() { it.next().copied().unwrap_or(0.0) } else { 0.0 });
+        }
+        for (i, j) in self.joints.iter().enumerate() {
+            if let Some(m) = j.mimic {
+                full[i] = m.multiplier * full[m.leader];
+            }
+        }
+        full
+    }
+
+    /// The gear matrix `G` (motor angles = `G` · link angles), n×n over the independent
+    /// joints: the gear ratios on the diagonal (zero for a joint without a motor) and the
+    /// wrist coupling of eq. 2.39.
     pub fn gear_matrix(&self) -> DMatrix<f64> {
         let n = self.dof();
-        let ratio = |i: usize| self.joints[i].motor.as_ref().map_or(0.0, |m| m.gear);
+        let joints = self.independent();
+        let ratio = |i: usize| joints[i].motor.as_ref().map_or(0.0, |m| m.gear);
         let mut g = DMatrix::from_fn(n, n, |i, j| if i == j { ratio(i) } else { 0.0 });
         if let Some(c) = &self.coupling
             && n >= 6
@@ -128,7 +196,7 @@ impl Robot {
         let g = self.gear_matrix();
         let jm = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
             self.dof(),
-            self.joints.iter().map(|j| j.motor.as_ref().map_or(0.0, |m| m.jm)),
+            self.independent().iter().map(|j| j.motor.as_ref().map_or(0.0, |m| m.jm)),
         ));
         g.transpose() * jm * g
     }

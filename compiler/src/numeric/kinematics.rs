@@ -30,7 +30,7 @@ pub(super) fn jacobian0(robot: &Robot, q: &[f64]) -> DMatrix<f64> {
     let poses = body_poses(robot, q);
     let tool = poses.last().copied().unwrap_or(robot.base) * robot.tool;
     let p_tool = tool.translation.vector;
-    let mut jac = DMatrix::zeros(6, robot.dof());
+    let mut jac = DMatrix::zeros(6, robot.joints.len());
     for (i, (joint, pose)) in robot.joints.iter().zip(&poses).enumerate() {
         // The joint axis passes through the body frame's origin (the motion is about it).
         let z: Vector3<f64> = pose.rotation * joint.axis.into_inner();

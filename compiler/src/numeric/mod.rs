@@ -42,12 +42,14 @@ pub struct Evaluation {
 pub struct NumericEngine<'r> {
     robot: &'r Robot,
     armature: DMatrix<f64>,
+    /// Chain joints × independent joints (identity without mimic joints).
+    selection: DMatrix<f64>,
 }
 
 impl<'r> NumericEngine<'r> {
     /// Prepares the engine (the armature matrix is computed once).
     pub fn new(robot: &'r Robot) -> NumericEngine<'r> {
-        NumericEngine { robot, armature: robot.armature() }
+        NumericEngine { robot, armature: robot.armature(), selection: robot.selection() }
     }
 
     /// The robot this engine evaluates.
@@ -69,7 +71,7 @@ impl<'r> NumericEngine<'r> {
         self.check("q", q)?;
         self.check("qd", qd)?;
         self.check("qdd", qdd)?;
-        let rigid = rne::rne(self.robot, q, qd, qdd, true);
+        let rigid = self.rne(q, qd, qdd, true);
         Ok(rigid + &self.armature * DVector::from_column_slice(qdd))
     }
 
@@ -77,7 +79,7 @@ impl<'r> NumericEngine<'r> {
     pub fn gravity(&self, q: &[f64]) -> Result<DVector<f64>, StateError> {
         self.check("q", q)?;
         let zero = vec![0.0; q.len()];
-        Ok(rne::rne(self.robot, q, &zero, &zero, true))
+        Ok(self.rne(q, &zero, &zero, true))
     }
 
     /// The joint-space inertia matrix `M(q)`, armature included, one RNE per column.
@@ -89,7 +91,7 @@ impl<'r> NumericEngine<'r> {
         let mut e = vec![0.0; n];
         for j in 0..n {
             e[j] = 1.0;
-            let column = rne::rne(self.robot, q, &zero, &e, false);
+            let column = self.rne(q, &zero, &e, false);
             for i in 0..n {
                 m[(i, j)] += column[i];
             }
@@ -103,19 +105,30 @@ impl<'r> NumericEngine<'r> {
         self.check("q", q)?;
         self.check("qd", qd)?;
         let zero = vec![0.0; q.len()];
-        Ok(rne::rne(self.robot, q, qd, &zero, false))
+        Ok(self.rne(q, qd, &zero, false))
     }
 
     /// Forward kinematics, world → tool, as a homogeneous matrix.
     pub fn fkine(&self, q: &[f64]) -> Result<Matrix4<f64>, StateError> {
         self.check("q", q)?;
-        Ok(kinematics::fkine(self.robot, q).to_homogeneous())
+        let q = self.robot.chain_coordinates(q);
+        Ok(kinematics::fkine(self.robot, &q).to_homogeneous())
     }
 
     /// The world-frame manipulator Jacobian of the tool frame origin, 6×n (vx vy vz wx wy wz).
     pub fn jacobian0(&self, q: &[f64]) -> Result<DMatrix<f64>, StateError> {
         self.check("q", q)?;
-        Ok(kinematics::jacobian0(self.robot, q))
+        let q = self.robot.chain_coordinates(q);
+        Ok(kinematics::jacobian0(self.robot, &q) * &self.selection)
+    }
+
+    /// The RNE of the whole chain at the state its independent coordinates give, its
+    /// torques mapped back onto them (`Sᵀ τ`: a leader feels its followers' torques).
+    fn rne(&self, q: &[f64], qd: &[f64], qdd: &[f64], gravity: bool) -> DVector<f64> {
+        let r = self.robot;
+        let tau =
+            rne::rne(r, &r.chain_coordinates(q), &r.chain_rates(qd), &r.chain_rates(qdd), gravity);
+        self.selection.tr_mul(&tau)
     }
 
     /// All six quantities at one state.

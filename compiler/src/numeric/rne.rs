@@ -16,7 +16,7 @@ pub(super) fn rne(
     qdd: &[f64],
     gravity: bool,
 ) -> DVector<f64> {
-    let n = robot.dof();
+    let n = robot.joints.len();
     let mut rot: Vec<Matrix3<f64>> = Vec::with_capacity(n);
     let mut pos: Vec<Vector3<f64>> = Vec::with_capacity(n);
     let mut force = vec![Vector3::zeros(); n]; // F_i = m a_c

@@ -50,7 +50,7 @@ impl Peaks {
     pub fn from_limits(robot: &Robot) -> Result<Peaks, MissingLimits> {
         let mut missing = Vec::new();
         let (mut qd, mut qdd) = (Vec::new(), Vec::new());
-        for (i, j) in robot.joints.iter().enumerate() {
+        for (i, j) in robot.independent().into_iter().enumerate() {
             match j.limits.qd {
                 Some(v) => qd.push(v),
                 None => missing.push(format!("links[{i}].limits.qd")),
@@ -85,7 +85,7 @@ pub struct RankedTerm {
 
 /// The bound of `|q|` for a prismatic joint (its range), 1 without one.
 fn q_bound(robot: &Robot, j: usize) -> f64 {
-    let joint = &robot.joints[j];
+    let joint = robot.independent()[j];
     match (joint.kind, joint.limits.q) {
         (JointKind::Prismatic, Some((lo, hi))) => {
             (lo + joint.offset).abs().max((hi + joint.offset).abs())

@@ -68,7 +68,7 @@ fn sample(robot: &Robot, peaks: &Peaks, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<
     let n = robot.dof();
     let (mut q, mut qd, mut qdd) =
         (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
-    for (j, joint) in robot.joints.iter().enumerate() {
+    for (j, joint) in robot.independent().into_iter().enumerate() {
         let (lo, hi) = joint.limits.q.unwrap_or(match joint.kind {
             JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
             JointKind::Prismatic => (-0.5, 0.5),
@@ -145,7 +145,7 @@ pub fn monte_carlo(
         let count = CHUNK.min(samples - c * CHUNK);
         for _ in 0..count {
             let (q, qd, qdd) = sample(robot, peaks, &mut rng);
-            for (j, joint) in robot.joints.iter().enumerate() {
+            for (j, joint) in robot.independent().into_iter().enumerate() {
                 let (sn, cs) = (q[j] + joint.offset).sin_cos();
                 vars[5 * j] = sn;
                 vars[5 * j + 1] = cs;

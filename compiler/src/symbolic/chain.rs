@@ -26,42 +26,66 @@ pub(crate) struct SymJoint {
     pub qdd: ExprId,
 }
 
-/// Builds the symbolic chain; the joint variables enter as `S_i`, `C_i` (revolute) or
-/// `q_i` (prismatic), `qd_i`, `qdd_i`.
+/// Builds the symbolic chain; the joint variables enter as `S_k`, `C_k` (revolute) or
+/// `q_k` (prismatic), `qd_k`, `qdd_k` of the independent joint `k`. A mimic joint has no
+/// variables of its own: its motion is its leader's, scaled and offset (`sin`, `cos` of
+/// `±θ_leader + δ` by the angle-sum identities).
 pub(crate) fn chain(ar: &mut Arena, robot: &Robot) -> Vec<SymJoint> {
+    let mut index = Vec::with_capacity(robot.joints.len());
+    let mut k = 0u8;
+    for j in &robot.joints {
+        index.push(k);
+        if j.mimic.is_none() {
+            k += 1;
+        }
+    }
     robot
         .joints
         .iter()
         .enumerate()
         .map(|(i, j)| {
-            let v = i as u8;
             let axis = j.axis.into_inner();
             let k = vector::constant(ar, &axis);
             let rf = *j.origin.rotation.matrix();
             let p0 = rf.transpose() * j.origin.translation.vector;
+            // (own variable index, multiplier, extra constant offset of the coordinate)
+            let (v, m, shift) = match j.mimic {
+                None => (index[i], 1.0, 0.0),
+                Some(mm) => (index[mm.leader], mm.multiplier, mm.offset),
+            };
             let (rm, p) = match j.kind {
                 JointKind::Revolute => {
                     let (s, c) = (ar.var(Var::Sin(v)), ar.var(Var::Cos(v)));
+                    let (s, c) = match j.mimic {
+                        None => (s, c),
+                        Some(mm) => {
+                            // θ_f = m θ_l + δ, with θ = q + offset.
+                            let delta = shift + j.offset - m * robot.joints[mm.leader].offset;
+                            let (sd, cd) = crate::expr::exact_sin_cos(delta);
+                            let (sd, cd) = (ar.constant(sd), ar.constant(cd));
+                            let ms = if m < 0.0 { ar.neg(s) } else { s };
+                            let (a, b) = (ar.mul(ms, cd), ar.mul(c, sd));
+                            let sin = ar.add(a, b);
+                            let (a, b) = (ar.mul(c, cd), ar.mul(ms, sd));
+                            let cos = ar.sub(a, b);
+                            (sin, cos)
+                        }
+                    };
                     (vector::axis_rotation(ar, &axis, s, c), vector::constant(ar, &p0))
                 }
                 JointKind::Prismatic => {
                     let q = ar.var(Var::Q(v));
-                    let off = ar.constant(j.offset);
-                    let d = ar.add(q, off);
+                    let (mc, off) = (ar.constant(m), ar.constant(j.offset + shift));
+                    let mq = ar.mul(mc, q);
+                    let d = ar.add(mq, off);
                     let base = vector::constant(ar, &p0);
                     let along = vector::scale(ar, d, k);
                     (vector::cmat(ar, &Matrix3::identity()), vector::add(ar, base, along))
                 }
             };
-            SymJoint {
-                kind: j.kind,
-                k,
-                rf,
-                rm,
-                p,
-                qd: ar.var(Var::Qd(v)),
-                qdd: ar.var(Var::Qdd(v)),
-            }
+            let mc = ar.constant(m);
+            let (qd, qdd) = (ar.var(Var::Qd(v)), ar.var(Var::Qdd(v)));
+            SymJoint { kind: j.kind, k, rf, rm, p, qd: ar.mul(mc, qd), qdd: ar.mul(mc, qdd) }
         })
         .collect()
 }

@@ -27,7 +27,11 @@ impl SymbolicEngine {
         roots.extend(dynamics.jacobian0.iter().flatten());
         roots.extend(dynamics.fkine.iter().flatten());
         let tape = Tape::new(&dynamics.arena, &roots);
-        Ok(SymbolicEngine { dynamics, tape, kinds: robot.joints.iter().map(|j| j.kind).collect() })
+        Ok(SymbolicEngine {
+            dynamics,
+            tape,
+            kinds: robot.independent().into_iter().map(|j| j.kind).collect(),
+        })
     }
 
     /// The DAGs behind this engine.

@@ -5,6 +5,7 @@ mod chain;
 mod crba;
 mod engine;
 mod kinematics;
+mod mimic;
 mod rne;
 mod vector;
 
@@ -51,22 +52,28 @@ impl SymbolicDynamics {
     pub fn with_arena(robot: &Robot, mut ar: Arena) -> Result<SymbolicDynamics, NodeLimit> {
         let start = Instant::now();
         let joints = chain::chain(&mut ar, robot);
+        let s = mimic::Selection::new(robot);
         let all = rne::Inputs { qd: true, qdd: true, gravity: true };
-        let mut torque = rne::rne(&mut ar, robot, &joints, all);
+        let torque = rne::rne(&mut ar, robot, &joints, all);
+        let mut torque = s.forces(&mut ar, torque);
         let armature = robot.armature();
+        let n = robot.dof();
         for (i, t) in torque.iter_mut().enumerate() {
-            for (j, joint) in joints.iter().enumerate() {
+            for j in 0..n {
                 let a = ar.constant(armature[(i, j)]);
-                let term = ar.mul(a, joint.qdd);
+                let qdd = ar.var(crate::expr::Var::Qdd(j as u8));
+                let term = ar.mul(a, qdd);
                 *t = ar.add(*t, term);
             }
         }
         let gravity =
             rne::rne(&mut ar, robot, &joints, rne::Inputs { qd: false, qdd: false, gravity: true });
+        let gravity = s.forces(&mut ar, gravity);
         let coriolis =
             rne::rne(&mut ar, robot, &joints, rne::Inputs { qd: true, qdd: false, gravity: false });
-        let mut inertia = crba::inertia(&mut ar, robot, &joints);
-        let n = joints.len();
+        let coriolis = s.forces(&mut ar, coriolis);
+        let inertia = crba::inertia(&mut ar, robot, &joints);
+        let mut inertia = s.inertia(&mut ar, inertia);
         for i in 0..n {
             for j in i..n {
                 let a = ar.constant(armature[(i, j)]);
@@ -76,6 +83,7 @@ impl SymbolicDynamics {
             }
         }
         let (fkine, jacobian0) = kinematics::kinematics(&mut ar, robot, &joints);
+        let jacobian0 = s.jacobian(&mut ar, jacobian0);
         ar.check()?;
         Ok(SymbolicDynamics {
             arena: ar,
@@ -85,7 +93,7 @@ impl SymbolicDynamics {
             inertia,
             jacobian0,
             fkine,
-            offsets: robot.joints.iter().map(|j| j.offset).collect(),
+            offsets: robot.independent().iter().map(|j| j.offset).collect(),
             build_seconds: start.elapsed().as_secs_f64(),
         })
     }
