@@ -22,13 +22,15 @@ fn compile(c: &mut Criterion) {
         let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
         group.bench_function(format!("{name}/dags"), |b| {
             b.iter(|| {
-                let robot = load(&path, &ChainSelection::default()).expect("model loads");
+                let sel = ChainSelection { allow_nonphysical: true, ..Default::default() };
+                let robot = load(&path, &sel).expect("model loads");
                 SymbolicDynamics::new(&robot).expect("fits the node limit")
             })
         });
         group.bench_function(format!("{name}/dags+expansion"), |b| {
             b.iter(|| {
-                let robot = load(&path, &ChainSelection::default()).expect("model loads");
+                let sel = ChainSelection { allow_nonphysical: true, ..Default::default() };
+                let robot = load(&path, &sel).expect("model loads");
                 let d = SymbolicDynamics::new(&robot).expect("fits the node limit");
                 expand(&d.arena, &d.torque, robot.dof()).expect("expands")
             })

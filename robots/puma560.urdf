@@ -3,14 +3,17 @@
      in URDF by hand from the DH table. Joint i's origin is Tx(a[i-1]) Rx(alpha[i-1]) Tz(d[i]);
      link i's frame is the DH frame before Tx(a[i]) Rx(alpha[i]), so each inertial sits at
      xyz = (a[i], 0, 0) + Rx(alpha[i]) com[i] with rpy = (alpha[i], 0, 0) and the DH inertia.
-     URDF has no motor data: this model is puma560.yaml without motors, friction and coupling. -->
+     URDF has no motor data: this model is puma560.yaml without motors, friction and coupling.
+     Link 1's table entry is only its moment about the joint axis (0.35); a URDF describes
+     whole bodies, so its two other moments are set to 0.175, the least a rigid body with that
+     axial moment can have. Link 1 turns about that axis alone: no torque depends on them. -->
 <robot name="puma560">
   <link name="base_link"/>
   <link name="link1">
     <inertial>
       <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <mass value="0"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0.35" iyz="0" izz="0"/>
+      <inertia ixx="0.175" ixy="0" ixz="0" iyy="0.35" iyz="0" izz="0.175"/>
     </inertial>
   </link>
   <link name="link2">

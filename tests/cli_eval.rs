@@ -110,14 +110,39 @@ fn urdf_chains_take_base_and_tip() {
         "eval",
         "robots/arm7.urdf",
         "--base",
-        "link3",
+        "pedestal",
         "--tip",
-        "link6",
+        "link3",
         "--q",
         "0.1,0.2,0.3",
         "--json",
     ]);
     assert_eq!(v[0]["torque"].as_array().unwrap().len(), 3);
+    // A base below a moving joint is refused, naming the joint.
+    fails_with(
+        &["eval", "robots/arm7.urdf", "--base", "link3", "--q", "0,0,0,0"],
+        &["--base", "fixed joints only", "\"a3\""],
+    );
+}
+
+#[test]
+fn a_nonphysical_urdf_inertia_needs_the_flag_and_a_dh_one_warns() {
+    let args = ["eval", "robots/puma560.urdf", "--q", "0,0,0,0,0,0"];
+    fails_with(
+        &args,
+        &["robots/puma560.urdf:30:7", "link[@name=\"link3\"]", "triangle", "--allow-nonphysical"],
+    );
+    let mut flagged = args.to_vec();
+    flagged.push("--allow-nonphysical");
+    let out = symdyn(&flagged);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // The DH table is used as written, with a warning at the entry (and none for link 1,
+    // whose only moment is about its joint axis).
+    let out = symdyn(&["eval", "robots/puma560.yaml", "--q", "0,0,0,0,0,0"]);
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("warning: robots/puma560.yaml:47:14: links[2].inertia"), "{err}");
+    assert_eq!(err.matches("warning:").count(), 1, "{err}");
 }
 
 #[test]

@@ -19,7 +19,7 @@ struct Puma;
 struct PumaMdh;
 
 #[derive(Dynamics)]
-#[dynamics(model = "robots/puma560.urdf")]
+#[dynamics(model = "robots/puma560.urdf", allow_nonphysical = true)]
 struct PumaUrdf;
 
 #[derive(Dynamics)]
@@ -39,17 +39,27 @@ struct Cylindrical3;
 struct Arm7;
 
 #[derive(Dynamics)]
-#[dynamics(model = "robots/arm7.urdf", base = "link3", tip = "camera")]
-struct Arm7Wrist;
+#[dynamics(model = "robots/arm7.urdf", tip = "camera")]
+struct Arm7Camera;
 
-const COVERED: [&str; 7] = [
+#[derive(Dynamics)]
+#[dynamics(model = "robots/workcell.urdf", base = "arm_base")]
+struct Workcell;
+
+#[derive(Dynamics)]
+#[dynamics(model = "robots/gripper_mimic.urdf")]
+struct GripperMimic;
+
+const COVERED: [&str; 9] = [
     "arm7.urdf",
     "cylindrical3.yaml",
+    "gripper_mimic.urdf",
     "planar2.yaml",
     "puma560.urdf",
     "puma560.yaml",
     "puma560_mdh.yaml",
     "stanford.yaml",
+    "workcell.urdf",
 ];
 
 fn close(what: &str, got: &[f64], want: &[f64]) {
@@ -104,17 +114,17 @@ fn derived_code_equals_the_numeric_engine() {
     let all = ChainSelection::default;
     check::<6, Puma>("puma560.yaml", all());
     check::<6, PumaMdh>("puma560_mdh.yaml", all());
-    check::<6, PumaUrdf>("puma560.urdf", all());
+    check::<6, PumaUrdf>("puma560.urdf", ChainSelection { allow_nonphysical: true, ..all() });
     check::<2, Planar2>("planar2.yaml", all());
     check::<6, Stanford>("stanford.yaml", all());
     check::<3, Cylindrical3>("cylindrical3.yaml", all());
     check::<7, Arm7>("arm7.urdf", all());
-    let wrist = ChainSelection {
-        base: Some("link3".into()),
-        tip: Some("camera".into()),
-        ..Default::default()
-    };
-    check::<2, Arm7Wrist>("arm7.urdf", wrist);
+    check::<5, Arm7Camera>("arm7.urdf", ChainSelection { tip: Some("camera".into()), ..all() });
+    check::<3, Workcell>(
+        "workcell.urdf",
+        ChainSelection { base: Some("arm_base".into()), ..all() },
+    );
+    check::<3, GripperMimic>("gripper_mimic.urdf", all());
 }
 
 #[test]

@@ -2,7 +2,8 @@
 //!
 //! ```text
 //! #[derive(Dynamics)]
-//! #[dynamics(model = "puma560.yaml")]   // relative to CARGO_MANIFEST_DIR; base/tip for URDF
+//! #[dynamics(model = "puma560.yaml")]   // relative to CARGO_MANIFEST_DIR; base/tip for URDF,
+//!                                       // allow_nonphysical = true as --allow-nonphysical
 //! struct Puma;
 //! ```
 //! expands to an inherent `impl Puma` with `DOF` and the six functions, an
@@ -22,6 +23,7 @@ struct Attr {
     model: syn::LitStr,
     base: Option<String>,
     tip: Option<String>,
+    allow_nonphysical: bool,
 }
 
 fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
@@ -30,7 +32,7 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
         if found.is_some() {
             return Err(syn::Error::new_spanned(attr, "only one #[dynamics(...)] attribute"));
         }
-        let (mut model, mut base, mut tip) = (None, None, None);
+        let (mut model, mut base, mut tip, mut allow_nonphysical) = (None, None, None, false);
         attr.parse_nested_meta(|meta| {
             let value = || -> syn::Result<syn::LitStr> { meta.value()?.parse() };
             if meta.path.is_ident("model") {
@@ -39,8 +41,11 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
                 base = Some(value()?.value());
             } else if meta.path.is_ident("tip") {
                 tip = Some(value()?.value());
+            } else if meta.path.is_ident("allow_nonphysical") {
+                let flag: syn::LitBool = meta.value()?.parse()?;
+                allow_nonphysical = flag.value;
             } else {
-                return Err(meta.error("expected `model`, `base` or `tip`"));
+                return Err(meta.error("expected `model`, `base`, `tip` or `allow_nonphysical`"));
             }
             Ok(())
         })?;
@@ -50,7 +55,7 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
                 "expected `model = \"path/to/robot.yaml\"` (relative to the crate's Cargo.toml)",
             )
         })?;
-        found = Some(Attr { model, base, tip });
+        found = Some(Attr { model, base, tip, allow_nonphysical });
     }
     found.ok_or_else(|| {
         syn::Error::new_spanned(
@@ -73,8 +78,11 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
             ),
         ));
     }
-    let selection =
-        ChainSelection { base: attr.base.clone(), tip: attr.tip.clone(), ..Default::default() };
+    let selection = ChainSelection {
+        base: attr.base.clone(),
+        tip: attr.tip.clone(),
+        allow_nonphysical: attr.allow_nonphysical,
+    };
     let robot = load(&path, &selection).map_err(|e| {
         // Name the file as the user wrote it, not by its absolute path.
         let shown = crate::ModelError { file: PathBuf::from(&relative), ..e };

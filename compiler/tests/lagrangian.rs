@@ -71,12 +71,13 @@ struct Body {
 /// Each body's world pose, COM and COM Jacobians.
 fn bodies(robot: &Robot, q: &[f64]) -> Vec<Body> {
     let n = robot.dof();
-    assert_eq!(q.len(), n);
     // (kind, axis direction in world, a point on the axis in world).
-    let mut axes: Vec<(JointKind, Vector3<f64>, Vector3<f64>)> = Vec::with_capacity(n);
+    // (kind, axis direction in world, a point on the axis in world, column, factor): a
+    // mimic joint's motion is its leader's column, scaled.
+    let mut axes: Vec<(JointKind, Vector3<f64>, Vector3<f64>, usize, f64)> = Vec::new();
     let mut out = Vec::with_capacity(n);
     let mut prev = robot.base;
-    for (joint, &qi) in robot.joints.iter().zip(q) {
+    for (joint, &(qi, column, factor)) in robot.joints.iter().zip(&common::chain_state(robot, q)) {
         // The joint frame (before the motion), in which the axis is given; a revolute
         // motion turns about the axis through this frame's origin.
         let joint_frame = prev * joint.origin;
@@ -84,20 +85,22 @@ fn bodies(robot: &Robot, q: &[f64]) -> Vec<Body> {
             joint.kind,
             joint_frame.rotation * joint.axis.into_inner(),
             joint_frame.translation.vector,
+            column,
+            factor,
         ));
         let pose = prev * joint.transform(qi);
         let r = *pose.rotation.matrix();
         let com = pose.transform_point(&Point3::from(joint.body.com)).coords;
         let mut jv = Matrix3xX::zeros(n);
         let mut jw = Matrix3xX::zeros(n);
-        for (j, (kind, z, o)) in axes.iter().enumerate() {
-            match kind {
-                JointKind::Revolute => {
-                    jv.set_column(j, &z.cross(&(com - o)));
-                    jw.set_column(j, z);
-                }
-                JointKind::Prismatic => jv.set_column(j, z),
-            }
+        for (kind, z, o, j, f) in &axes {
+            let (v, w) = match kind {
+                JointKind::Revolute => (z.cross(&(com - o)), *z),
+                JointKind::Prismatic => (*z, Vector3::zeros()),
+            };
+            let (cv, cw) = (jv.column(*j) + v * *f, jw.column(*j) + w * *f);
+            jv.set_column(*j, &cv);
+            jw.set_column(*j, &cw);
         }
         out.push(Body {
             mass: joint.body.mass,
@@ -251,7 +254,7 @@ fn joint_transform_is_origin_then_motion_about_the_axis() {
     for (name, robot, states, mut rng) in cases(1) {
         for _ in 0..states {
             let q = random_q(&robot, &mut rng);
-            for (joint, &qi) in robot.joints.iter().zip(&q) {
+            for (joint, &(qi, _, _)) in robot.joints.iter().zip(&chain_state(&robot, &q)) {
                 let s = qi + joint.offset;
                 let motion = match joint.kind {
                     JointKind::Revolute => Pose::from_parts(

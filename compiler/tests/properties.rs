@@ -56,7 +56,7 @@ fn shifted(q: &[f64], k: usize, s: f64) -> Vec<f64> {
 fn potential(robot: &Robot, q: &[f64]) -> f64 {
     let mut pose = robot.base;
     let mut v = 0.0;
-    for (joint, &qi) in robot.joints.iter().zip(q) {
+    for (joint, &(qi, _, _)) in robot.joints.iter().zip(&common::chain_state(robot, q)) {
         pose *= joint.transform(qi);
         let com = pose.transform_point(&Point3::from(joint.body.com)).coords;
         v -= joint.body.mass * robot.gravity.dot(&com);

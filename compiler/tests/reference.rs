@@ -11,7 +11,8 @@ use symdyn_compiler::{ChainSelection, NumericEngine, Robot, load};
 
 fn robot(file: &str) -> Robot {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
-    load(&path, &ChainSelection::default()).unwrap_or_else(|e| panic!("{e}"))
+    load(&path, &ChainSelection { allow_nonphysical: true, ..Default::default() })
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn close(a: &[f64], b: &[f64], tol: f64) -> bool {

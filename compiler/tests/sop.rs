@@ -12,8 +12,8 @@ use common::robots;
 
 fn random_state(robot: &Robot, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let q = robot
-        .joints
-        .iter()
+        .independent()
+        .into_iter()
         .map(|j| {
             let (lo, hi) = j.limits.q.unwrap_or(match j.kind {
                 JointKind::Revolute => (-PI, PI),
@@ -35,8 +35,8 @@ fn vars<'a>(
     qdd: &'a [f64],
 ) -> impl Fn(Var) -> f64 + 'a {
     move |v| match v {
-        Var::Sin(j) => (q[j as usize] + robot.joints[j as usize].offset).sin(),
-        Var::Cos(j) => (q[j as usize] + robot.joints[j as usize].offset).cos(),
+        Var::Sin(j) => (q[j as usize] + robot.independent()[j as usize].offset).sin(),
+        Var::Cos(j) => (q[j as usize] + robot.independent()[j as usize].offset).cos(),
         Var::Q(j) => q[j as usize],
         Var::Qd(j) => qd[j as usize],
         Var::Qdd(j) => qdd[j as usize],

@@ -25,8 +25,8 @@ fn symbolic_equals_numeric_on_ten_thousand_states_per_robot() {
         let mut rng = ChaCha8Rng::seed_from_u64(42);
         for _ in 0..10_000 {
             let q: Vec<f64> = robot
-                .joints
-                .iter()
+                .independent()
+                .into_iter()
                 .map(|j| {
                     let (lo, hi) = j.limits.q.unwrap_or(match j.kind {
                         JointKind::Revolute => (-PI, PI),

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{ChainSelection, NumericEngine, load};
+use symdyn_compiler::{ChainSelection, NumericEngine, SymbolicEngine, load, load_urdf_str};
 
 /// One joint on the way from the root: its origin, and for a chain joint (axis, index, prismatic).
 type Step = (Isometry3<f64>, Option<(Vector3<f64>, usize, bool)>);
@@ -38,7 +38,9 @@ fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
 
 fn tree(file: &str, chain: &[&str], tip: &str) -> Tree {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
-    let r = urdf_rs::read_file(path).unwrap();
+    // urdf-rs refuses a `<texture/>` without a file name, which the dynamics never read.
+    let text = std::fs::read_to_string(path).unwrap().replace("<texture/>", "");
+    let r = urdf_rs::read_from_string(&text).unwrap();
     let parent_of: HashMap<&str, &urdf_rs::Joint> =
         r.joints.iter().map(|j| (j.child.link.as_str(), j)).collect();
     let mut links = Vec::new();
@@ -150,7 +152,30 @@ fn check(file: &str, chain: &[&str], tip: &str, selection: ChainSelection) {
         assert!((&g - &ge).norm() <= 1e-7 * ge.norm().max(1.0), "{file} G at {q:?}:\n{g}\n{ge}");
         let tip_pose = pose(&t.tip_path, &q).to_homogeneous();
         assert!((tip_pose - e.fkine(&q).unwrap()).norm() < 1e-12, "{file} fkine at {q:?}");
+        let (jac, je) = (jacobian(&t.tip_path, &q), e.jacobian0(&q).unwrap());
+        assert!((&jac - &je).norm() < 1e-7, "{file} jacobian0 at {q:?}:\n{jac}\n{je}");
     }
+}
+
+/// The world-frame Jacobian of a pose by central differences (rows vx vy vz wx wy wz).
+fn jacobian(path: &[Step], q: &[f64]) -> DMatrix<f64> {
+    let h = 1e-6;
+    let x0 = pose(path, q);
+    let mut j = DMatrix::zeros(6, q.len());
+    for k in 0..q.len() {
+        let (mut qp, mut qm) = (q.to_vec(), q.to_vec());
+        qp[k] += h;
+        qm[k] -= h;
+        let (xp, xm) = (pose(path, &qp), pose(path, &qm));
+        let v = (xp.translation.vector - xm.translation.vector) / (2.0 * h);
+        let dr = (xp.rotation.to_rotation_matrix().into_inner()
+            - xm.rotation.to_rotation_matrix().into_inner())
+            / (2.0 * h);
+        let w = dr * x0.rotation.to_rotation_matrix().into_inner().transpose();
+        j.fixed_view_mut::<3, 1>(0, k).copy_from(&v);
+        j.fixed_view_mut::<3, 1>(3, k).copy_from(&Vector3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]));
+    }
+    j
 }
 
 #[test]
@@ -173,19 +198,101 @@ fn puma_urdf_matches_the_unmerged_tree() {
         "puma560.urdf",
         &["j1", "j2", "j3", "j4", "j5", "j6"],
         "tool0",
-        ChainSelection::default(),
+        ChainSelection { allow_nonphysical: true, ..Default::default() },
     );
 }
 
 #[test]
+fn a_tilted_wall_mount_keeps_the_world_frame() {
+    // The arm hangs below `world` by a tilted, translated fixed joint: with `--base
+    // arm_base` gravity stays along the world's -z and the poses stay in world axes.
+    let sel = ChainSelection { base: Some("arm_base".into()), ..Default::default() };
+    check("workcell.urdf", &["shoulder", "reach", "twist"], "tool0", sel);
+    // From the root itself, the same model.
+    check("workcell.urdf", &["shoulder", "reach", "twist"], "tool0", ChainSelection::default());
+    // The mount does not leave gravity along the base link's own -z: on this wall it pulls
+    // the shoulder (whose axis is the plate's normal) as no floor-standing arm's would be.
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/workcell.urdf");
+    let r = load(&path, &ChainSelection { base: Some("arm_base".into()), ..Default::default() })
+        .unwrap();
+    let g = NumericEngine::new(&r).gravity(&[0.0, 0.1, 0.0]).unwrap();
+    assert!(g[0].abs() > 1.0, "shoulder gravity torque {g}");
+}
+
+#[test]
 fn a_chain_from_a_middle_base_starts_there() {
+    // `flange` splits link 4 of arm7 by a fixed joint, but the links above it move: a base
+    // there is refused, naming the joint it hangs below.
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/arm7.urdf");
     let sel = ChainSelection {
         base: Some("link3".into()),
         tip: Some("link6".into()),
         ..Default::default()
     };
+    let e = load(&path, &sel).unwrap_err();
+    assert!(e.to_string().contains("below the revolute joint \"a3\""), "{e}");
+    // `pedestal` is fixed to the world: a chain from it is the whole arm.
+    let sel = ChainSelection { base: Some("pedestal".into()), ..Default::default() };
     let r = load(&path, &sel).unwrap();
     let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
-    assert_eq!(names, ["a4", "a5", "a6"]);
+    assert_eq!(names, ["a1", "a2", "a3", "a4", "a5", "a6", "a7"]);
+}
+
+/// `gripper_mimic.urdf` with its followers, against the same file without the `<mimic>`
+/// tags evaluated at the expanded state and combined with a selection written out here.
+#[test]
+fn mimic_joints_against_the_unconstrained_chain() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/gripper_mimic.urdf");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let free_text: String =
+        text.lines().filter(|l| !l.contains("<mimic")).collect::<Vec<_>>().join("\n");
+    let sel = ChainSelection::default();
+    let mimic = load_urdf_str(&text, "gripper_mimic.urdf", &sel).unwrap();
+    let free = load_urdf_str(&free_text, "free.urdf", &sel).unwrap();
+    assert_eq!((mimic.dof(), free.dof()), (3, 5));
+    // Chain order: shoulder, elbow, level (= -elbow + 0.4), screw, finger (= 0.5 screw + 0.005).
+    let s = DMatrix::from_row_slice(
+        5,
+        3,
+        &[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.5],
+    );
+    let offset = DVector::from_column_slice(&[0.0, 0.0, 0.4, 0.0, 0.005]);
+    let (em, ef) = (NumericEngine::new(&mimic), NumericEngine::new(&free));
+    let symbolic = SymbolicEngine::new(&mimic).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for _ in 0..200 {
+        let mut r = || rng.random_range(-1.5..1.5);
+        let (q, qd, qdd) = (
+            DVector::from_fn(3, |_, _| r()),
+            DVector::from_fn(3, |_, _| r()),
+            DVector::from_fn(3, |_, _| r()),
+        );
+        let qf = &s * &q + &offset;
+        let (qdf, qddf) = (&s * &qd, &s * &qdd);
+        let full = ef.evaluate(qf.as_slice(), qdf.as_slice(), qddf.as_slice()).unwrap();
+        let want_tau = s.transpose() * &full.torque;
+        let want_m = s.transpose() * &full.inertia * &s;
+        let want_j = &full.jacobian0 * &s;
+        for (what, got) in [
+            ("numeric", em.evaluate(q.as_slice(), qd.as_slice(), qdd.as_slice()).unwrap()),
+            ("symbolic", symbolic.evaluate(q.as_slice(), qd.as_slice(), qdd.as_slice()).unwrap()),
+        ] {
+            let close =
+                |a: &DMatrix<f64>, b: &DMatrix<f64>| (a - b).norm() <= 1e-11 * b.norm().max(1.0);
+            assert!(
+                (&got.torque - &want_tau).norm() <= 1e-11 * want_tau.norm().max(1.0),
+                "{what} torque {} vs {}",
+                got.torque,
+                want_tau
+            );
+            assert!(close(&got.inertia, &want_m), "{what} inertia {} vs {want_m}", got.inertia);
+            assert!(close(&got.jacobian0, &want_j), "{what} jacobian0");
+            assert!((got.fkine - full.fkine).norm() < 1e-12, "{what} fkine");
+            let want_g = s.transpose() * &full.gravity;
+            assert!(
+                (&got.gravity - &want_g).norm() <= 1e-11 * want_g.norm().max(1.0),
+                "{what} gravity"
+            );
+        }
+    }
 }

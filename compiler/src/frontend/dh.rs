@@ -64,7 +64,6 @@ pub(crate) fn load(
     file: &Path,
     warnings: &mut Vec<ModelError>,
 ) -> Result<Robot, ModelError> {
-    let _ = &warnings;
     let root = yaml::parse(text).map_err(|e| {
         ModelError::new(file, e.path, "valid YAML", format!("a syntax error: {}", e.message))
             .at(e.span)
@@ -106,6 +105,15 @@ pub(crate) fn load(
     for (i, item) in items.iter().enumerate() {
         let at = links_at.item(item, i);
         let l = link(&at, i)?;
+        // The joint axis in the frame the inertia is written in: z_(i-1) seen from the
+        // standard DH frame i, or z_i itself for modified DH.
+        let axis = match convention {
+            Convention::Modified => Vector3::z(),
+            _ => Vector3::new(0.0, l.alpha.sin(), l.alpha.cos()),
+        };
+        if let Some(c) = at.fields(LINK)?.get("inertia") {
+            warnings.extend(nonphysical(&c, &l.body.inertia, Some(&axis)));
+        }
         if let Some(j) = links.iter().position(|o| o.name == l.name) {
             return Err(
                 at.error("a unique link name", format!("{:?}, the name of links[{j}] too", l.name))
@@ -116,6 +124,11 @@ pub(crate) fn load(
     let n = links.len();
 
     let payload = f.get("payload").map(|c| inertial_block(&c)).transpose()?;
+    if let (Some(p), Some(c)) = (&payload, f.get("payload")) {
+        if let Some(c) = c.fields(&["mass", "com", "inertia"])?.get("inertia") {
+            warnings.extend(nonphysical(&c, &p.inertia, None));
+        }
+    }
     let coupling = f.get("coupling").map(|c| coupling(&c, &links)).transpose()?;
     let cull = f.get("cull").map(|c| cull(&c, n)).transpose()?;
 
@@ -230,6 +243,37 @@ fn inertial(f: &yaml::Fields<'_>) -> Result<Inertial, ModelError> {
     Ok(Inertial { mass, com, inertia })
 }
 
+/// A warning for an inertia no rigid body has (its principal moments break the triangle
+/// inequality), except the classic partial entry whose only non-zero moment is about the
+/// joint `axis`, where only that moment matters (the Puma's link 1).
+fn nonphysical(
+    c: &Cursor<'_>,
+    inertia: &Matrix3<f64>,
+    axis: Option<&Vector3<f64>>,
+) -> Option<ModelError> {
+    let moments = inertia.symmetric_eigenvalues();
+    let (a, b, cc) = super::triangle_violation(&moments)?;
+    if let Some(k) = axis {
+        let about = (k.transpose() * inertia * k)[0];
+        let rest = inertia - k * k.transpose() * about;
+        if rest.abs().max() <= 1e-12 * about.abs() {
+            return None;
+        }
+    }
+    Some(c.error(
+        "principal moments obeying the triangle inequality, as every rigid body's do",
+        format!(
+            "principal moments {}, {} and {} kg·m² ({} + {} < {}); the model is used as written",
+            super::short(a),
+            super::short(b),
+            super::short(cc),
+            super::short(a),
+            super::short(b),
+            super::short(cc)
+        ),
+    ))
+}
+
 fn inertial_block(c: &Cursor<'_>) -> Result<Inertial, ModelError> {
     inertial(&c.fields(&["mass", "com", "inertia"])?)
 }
@@ -267,8 +311,7 @@ fn inertia(c: &Cursor<'_>) -> Result<Matrix3<f64>, ModelError> {
             ));
         }
     };
-    let min = Inertial::min_eigenvalue(&m);
-    if min < -1e-12 * m.trace().abs().max(1e-300) {
+    if let Some(min) = super::negative_moment(&m) {
         return Err(c.error(
             "a positive semi-definite inertia (all principal moments >= 0)",
             format!("a principal moment of {min:e} kg·m²"),

@@ -118,3 +118,23 @@ fn unmoved_joint(robot: &Robot) -> Option<usize> {
     let n = robot.joints.len();
     (0..n).find(|&i| robot.joints[i].mimic.is_none() && !robot.joints[i..].iter().any(carries))
 }
+
+/// A number for a message: four significant digits.
+fn short(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e4).contains(&x.abs()) {
+        let s = format!("{:.4}", x);
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        if s == "-0" { "0".into() } else { s.into() }
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
+/// The most negative principal moment of an inertia, when it is negative beyond rounding:
+/// relative to its size, with an absolute floor of 1e-15 kg·m² (files that print products
+/// of inertia of 1e-20 on zero moments, as iCub's do, are rounding, not a claim).
+fn negative_moment(inertia: &nalgebra::Matrix3<f64>) -> Option<f64> {
+    let min = crate::model::Inertial::min_eigenvalue(inertia);
+    let scale = inertia.abs().max();
+    (min < -(1e-12 * scale + 1e-15)).then_some(min)
+}

@@ -42,14 +42,19 @@ pub struct Evaluation {
 pub struct NumericEngine<'r> {
     robot: &'r Robot,
     armature: DMatrix<f64>,
-    /// Chain joints × independent joints (identity without mimic joints).
-    selection: DMatrix<f64>,
+    /// Chain joints × independent joints; `None` without mimic joints (the identity).
+    selection: Option<DMatrix<f64>>,
 }
 
 impl<'r> NumericEngine<'r> {
     /// Prepares the engine (the armature matrix is computed once).
     pub fn new(robot: &'r Robot) -> NumericEngine<'r> {
-        NumericEngine { robot, armature: robot.armature(), selection: robot.selection() }
+        let mimic = robot.joints.iter().any(|j| j.mimic.is_some());
+        NumericEngine {
+            robot,
+            armature: robot.armature(),
+            selection: mimic.then(|| robot.selection()),
+        }
     }
 
     /// The robot this engine evaluates.
@@ -118,8 +123,11 @@ impl<'r> NumericEngine<'r> {
     /// The world-frame manipulator Jacobian of the tool frame origin, 6×n (vx vy vz wx wy wz).
     pub fn jacobian0(&self, q: &[f64]) -> Result<DMatrix<f64>, StateError> {
         self.check("q", q)?;
-        let q = self.robot.chain_coordinates(q);
-        Ok(kinematics::jacobian0(self.robot, &q) * &self.selection)
+        let j = kinematics::jacobian0(self.robot, &self.robot.chain_coordinates(q));
+        Ok(match &self.selection {
+            Some(s) => j * s,
+            None => j,
+        })
     }
 
     /// The RNE of the whole chain at the state its independent coordinates give, its
@@ -128,7 +136,10 @@ impl<'r> NumericEngine<'r> {
         let r = self.robot;
         let tau =
             rne::rne(r, &r.chain_coordinates(q), &r.chain_rates(qd), &r.chain_rates(qdd), gravity);
-        self.selection.tr_mul(&tau)
+        match &self.selection {
+            Some(s) => s.tr_mul(&tau),
+            None => tau,
+        }
     }
 
     /// All six quantities at one state.

@@ -31,8 +31,10 @@ pub fn robot_files() -> Vec<PathBuf> {
 }
 
 pub fn load_file(path: &Path) -> Robot {
-    let robot = load(path, &ChainSelection::default())
-        .unwrap_or_else(|e| panic!("{} does not load: {e}", path.display()));
+    // The Puma's published link-3 inertia is no rigid body's (see errors.rs): accepted here.
+    let sel = ChainSelection { allow_nonphysical: true, ..Default::default() };
+    let robot =
+        load(path, &sel).unwrap_or_else(|e| panic!("{} does not load: {e}", path.display()));
     assert!(robot.dof() > 0, "{} has no joints", path.display());
     robot
 }
@@ -51,7 +53,7 @@ pub fn robots() -> Vec<(String, Robot)> {
 
 /// The joint range (or ±π rad, ±0.5 m without one).
 pub fn range(robot: &Robot, i: usize) -> (f64, f64) {
-    let j = &robot.joints[i];
+    let j = robot.independent()[i];
     let default = match j.kind {
         JointKind::Revolute => (-PI, PI),
         JointKind::Prismatic => (-0.5, 0.5),
@@ -102,4 +104,30 @@ pub fn moved(robot: &Robot, rng: &mut ChaCha8Rng) -> Robot {
     let g = Vector3::from_fn(|_, _| normalish(rng));
     r.gravity = g * (9.81 / g.norm().max(1e-3));
     r
+}
+
+/// Every chain joint's coordinate, with the independent column it moves with and the
+/// factor (a mimic joint's multiplier), written out here from the `mimic` fields alone:
+/// `q_f = m · q_leader + offset`.
+pub fn chain_state(robot: &Robot, q: &[f64]) -> Vec<(f64, usize, f64)> {
+    let mut column = Vec::new();
+    let mut k = 0;
+    for j in &robot.joints {
+        column.push(k);
+        if j.mimic.is_none() {
+            k += 1;
+        }
+    }
+    assert_eq!(q.len(), k, "one value per independent joint");
+    robot
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| match j.mimic {
+            None => (q[column[i]], column[i], 1.0),
+            Some(m) => {
+                (m.multiplier * q[column[m.leader]] + m.offset, column[m.leader], m.multiplier)
+            }
+        })
+        .collect()
 }

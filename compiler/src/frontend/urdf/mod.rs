@@ -370,7 +370,9 @@ impl<'a> Tree<'a> {
                 continue;
             }
             let uj = &self.doc.joints[j];
-            if let Some(m) = &uj.mimic
+            // A `<mimic>` left on a fixed joint means nothing (urdfdom and Pinocchio skip it).
+            if uj.kind != JointType::Fixed
+                && let Some(m) = &uj.mimic
                 && let Some(leader) = path.iter().find(|&&p| self.doc.joints[p].name == m.joint)
                 && self.doc.joints[*leader].kind != JointType::Fixed
             {
@@ -395,9 +397,7 @@ impl<'a> Tree<'a> {
         }
         let m = ui.inertia;
         let moments = m.symmetric_eigenvalues();
-        let scale = m.trace().abs().max(1e-300);
-        let min = moments.min();
-        if min < -1e-12 * scale {
+        if let Some(min) = super::negative_moment(&m) {
             return Err(ui.inertia_at.error(
                 self.file,
                 "a positive semi-definite inertia",
@@ -410,7 +410,11 @@ impl<'a> Tree<'a> {
             return Err(ui.inertia_at.error(
                 self.file,
                 "principal moments obeying the triangle inequality, as every rigid body's do (--allow-nonphysical accepts them)",
-                format!("{a:e} + {b:e} < {c:e} kg·m²"),
+                format!(
+                    "principal moments {}, {} and {} kg·m² ({} + {} < {})",
+                    super::short(a), super::short(b), super::short(c),
+                    super::short(a), super::short(b), super::short(c)
+                ),
             ));
         }
         let local = Inertial { mass: ui.mass, com: Vector3::zeros(), inertia: m };
