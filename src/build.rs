@@ -65,15 +65,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     command += &args.culling.flags();
     let opts = PackageOptions { source, name: name.clone(), command, culling };
     let krate = symdyn_compiler::package(&robot, &dynamics, &opts).map_err(Error::msg)?;
-    for (path, contents) in &krate.files {
-        let file = out.join(path);
-        if let Some(dir) = file.parent() {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| Error::msg(format!("{}: cannot create: {e}", dir.display())))?;
-        }
-        std::fs::write(&file, contents)
-            .map_err(|e| Error::msg(format!("{}: cannot write: {e}", file.display())))?;
-    }
+    write_atomically(&out, &krate.files)?;
     let seconds = start.elapsed().as_secs_f64();
 
     let stdout = std::io::stdout();
@@ -93,6 +85,89 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     )?;
     o.flush()?;
     Ok(())
+}
+
+/// Test hook: fail after writing this many files (checks that nothing is lost).
+const FAIL_AFTER: &str = "SYMDYN_BUILD_FAIL_AFTER";
+
+/// Writes the crate into `.NAME.symdyn-partial` beside `out`, and only when every file is
+/// written swaps it into place: a failed or interrupted build leaves the earlier crate as it
+/// was. Top-level entries of the old directory that the crate does not write (`target/`,
+/// `Cargo.lock`, a user's notes) move into the new one; the rest is replaced whole.
+fn write_atomically(out: &Path, files: &[(String, String)]) -> Result<(), Error> {
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let base = out.file_name().map_or_else(|| "crate".into(), |n| n.to_string_lossy().into_owned());
+    let partial = parent.join(format!(".{base}.symdyn-partial"));
+    let old = parent.join(format!(".{base}.symdyn-old"));
+    let io = |what: &str, p: &Path, e: std::io::Error| {
+        Error::msg(format!("{}: cannot {what}: {e}", p.display()))
+    };
+    for leftover in [&partial, &old] {
+        if leftover.exists() {
+            std::fs::remove_dir_all(leftover).map_err(|e| io("remove", leftover, e))?;
+        }
+    }
+    std::fs::create_dir_all(&partial).map_err(|e| io("create", &partial, e))?;
+    let fail_after: Option<usize> = std::env::var(FAIL_AFTER).ok().and_then(|v| v.parse().ok());
+    let staged = (|| {
+        for (k, (path, contents)) in files.iter().enumerate() {
+            if fail_after == Some(k) {
+                return Err(Error::msg(format!("{FAIL_AFTER}={k}: build stopped on purpose")));
+            }
+            let file = partial.join(path);
+            if let Some(dir) = file.parent() {
+                std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
+            }
+            std::fs::write(&file, contents).map_err(|e| io("write", &file, e))?;
+        }
+        Ok(())
+    })();
+    if let Err(e) = staged {
+        let _ = std::fs::remove_dir_all(&partial);
+        return Err(e);
+    }
+    if !out.exists() {
+        return std::fs::rename(&partial, out).map_err(|e| io("move the new crate into", out, e));
+    }
+    // Keep what the crate does not write: move it into the new directory first.
+    let written: std::collections::BTreeSet<_> = files
+        .iter()
+        .filter_map(|(p, _)| Path::new(p).components().next())
+        .map(|c| c.as_os_str().to_owned())
+        .collect();
+    let mut kept = Vec::new();
+    let entries = std::fs::read_dir(out).map_err(|e| io("read", out, e))?;
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        if !written.contains(&name) {
+            kept.push(name);
+        }
+    }
+    let restore = |moved: &[std::ffi::OsString]| {
+        for name in moved {
+            let _ = std::fs::rename(partial.join(name), out.join(name));
+        }
+        let _ = std::fs::remove_dir_all(&partial);
+    };
+    for (k, name) in kept.iter().enumerate() {
+        if let Err(e) = std::fs::rename(out.join(name), partial.join(name)) {
+            restore(&kept[..k]);
+            return Err(io("keep", &out.join(name), e));
+        }
+    }
+    if let Err(e) = std::fs::rename(out, &old) {
+        restore(&kept);
+        return Err(io("move aside", out, e));
+    }
+    if let Err(e) = std::fs::rename(&partial, out) {
+        let _ = std::fs::rename(&old, out);
+        restore(&kept);
+        return Err(io("move the new crate into", out, e));
+    }
+    std::fs::remove_dir_all(&old).map_err(|e| io("remove the old crate", &old, e))
 }
 
 /// Names the generated crate cannot take: Rust keywords and the crates it links with.

@@ -142,3 +142,62 @@ fn build_takes_the_culling_options() {
     assert!(text.contains("| 1 | 20 % |"), "the doc table names the threshold");
     assert!(text.contains("--cull 0.2"), "the header's regeneration command keeps the options");
 }
+
+/// Every file under `dir`, with its bytes.
+fn snapshot(dir: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    let mut files = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let name = p.strip_prefix(dir).unwrap().to_string_lossy().into_owned();
+                files.push((name, std::fs::read(&p).unwrap()));
+            }
+        }
+    }
+    files.sort();
+    files
+}
+
+#[test]
+fn a_failed_build_leaves_the_earlier_crate_as_it_was() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("robot");
+    let o = out.to_str().unwrap();
+    let run = symdyn(&["build", "robots/planar2.yaml", "--out", o, "--name", "robot"]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    // What a user leaves in a generated crate: a build directory and a lock file.
+    std::fs::create_dir_all(out.join("target/release")).unwrap();
+    std::fs::write(out.join("target/release/keep"), "cache").unwrap();
+    std::fs::write(out.join("Cargo.lock"), "# lock").unwrap();
+    let before = snapshot(&out);
+    for fail_after in ["0", "1", "3"] {
+        let run = std::process::Command::new(env!("CARGO_BIN_EXE_symdyn"))
+            .args(["build", "robots/cylindrical3.yaml", "--out", o, "--name", "robot"])
+            .env("SYMDYN_BUILD_FAIL_AFTER", fail_after)
+            .current_dir(root())
+            .output()
+            .unwrap();
+        assert!(!run.status.success());
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert!(err.contains("stopped on purpose"), "{err}");
+        assert!(snapshot(&out) == before, "the old crate changed (failure after {fail_after})");
+        let names: Vec<String> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(names, ["robot"], "no partial crate left beside it");
+    }
+    // Without the failure the new crate replaces the old, keeping what symdyn does not write.
+    let run = symdyn(&["build", "robots/cylindrical3.yaml", "--out", o, "--name", "robot"]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let after = snapshot(&out);
+    assert!(after != before);
+    assert!(after.iter().any(|(n, b)| n.ends_with("keep") && b == b"cache"));
+    assert!(after.iter().any(|(n, b)| n == "Cargo.lock" && b == b"# lock"));
+    let lib = std::fs::read_to_string(out.join("src/lib.rs")).unwrap();
+    assert!(lib.contains("pub const DOF: usize = 3;"), "the new crate is in place");
+}

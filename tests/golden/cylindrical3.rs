@@ -3,6 +3,8 @@
 //! Dynamics of `cylindrical3`: 3 joints (RPP), as straight-line `no_std` code that allocates
 //! nothing and cannot panic. Each function computes the `sin`/`cos` it needs once.
 //!
+//! Poses and gravity in the model's world frame (`base` places frame 0 in it): `fkine` and `jacobian0` are expressed in it, and gravity is [0, 0, -9.81] m/s² there.
+//!
 //! Three-joint cylindrical robot (revolute, prismatic, prismatic)
 //!
 //! Package `cylindrical3`; regenerate with `symdyn build robots/cylindrical3.yaml`.

@@ -3,6 +3,8 @@
 //! Dynamics of `planar2`: 2 joints (RR), as straight-line `no_std` code that allocates
 //! nothing and cannot panic. Each function computes the `sin`/`cos` it needs once.
 //!
+//! Poses and gravity in the model's world frame (`base` places frame 0 in it): `fkine` and `jacobian0` are expressed in it, and gravity is [0, -9.81, 0] m/s² there.
+//!
 //! Two-link planar arm, uniform rods (Fu, Gonzalez and Lee, 1987)
 //!
 //! Package `planar2`; regenerate with `symdyn build robots/planar2.yaml`.

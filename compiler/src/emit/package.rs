@@ -131,6 +131,31 @@ fn lib_rs(
         s,
         "//! nothing and cannot panic. Each function computes the `sin`/`cos` it needs once."
     );
+    let _ = writeln!(s, "//!");
+    let g = robot.gravity;
+    let _ = writeln!(
+        s,
+        "//! Poses and gravity in {}: `fkine` and `jacobian0` are expressed in it, and gravity is [{}, {}, {}] m/s² there.",
+        robot.world, g[0], g[1], g[2]
+    );
+    let followers: Vec<String> = robot
+        .joints
+        .iter()
+        .filter_map(|j| {
+            let m = j.mimic?;
+            Some(format!(
+                "`{}` = {} · `{}` + {}",
+                j.name, m.multiplier, robot.joints[m.leader].name, m.offset
+            ))
+        })
+        .collect();
+    if !followers.is_empty() {
+        let _ = writeln!(
+            s,
+            "//! Mimic joints follow their leaders and take no input of their own: {}.",
+            followers.join(", ")
+        );
+    }
     if let Some(d) = &robot.description {
         let _ = writeln!(s, "//!");
         for line in d.lines() {

@@ -133,8 +133,18 @@ pub(crate) fn load(
     let cull = f.get("cull").map(|c| cull(&c, n)).transpose()?;
 
     let (joints, tool) = lower(convention, links, payload, tool);
-    let robot =
-        Robot { name, description, convention, gravity, base, tool, joints, coupling, cull };
+    let robot = Robot {
+        name,
+        description,
+        convention,
+        world: "the model's world frame (`base` places frame 0 in it)".into(),
+        gravity,
+        base,
+        tool,
+        joints,
+        coupling,
+        cull,
+    };
     super::check_finite(&robot, file)?;
     Ok(robot)
 }

@@ -101,6 +101,9 @@ pub struct Robot {
     pub description: Option<String>,
     /// What the model was written in.
     pub convention: Convention,
+    /// What the world frame is, in words: every pose, Jacobian and the gravity vector are
+    /// expressed in it (for a URDF, its root link's frame).
+    pub world: String,
     /// Gravitational acceleration in the world frame (m/s²).
     pub gravity: Vector3<f64>,
     /// World → frame 0.

@@ -3,6 +3,8 @@
 //! Dynamics of `puma560`: 6 joints (RRRRRR), as straight-line `no_std` code that allocates
 //! nothing and cannot panic. Each function computes the `sin`/`cos` it needs once.
 //!
+//! Poses and gravity in the model's world frame (`base` places frame 0 in it): `fkine` and `jacobian0` are expressed in it, and gravity is [0, 0, -9.81] m/s² there.
+//!
 //! Unimation Puma 560: standard DH (Table 2.1), consensus rigid-body set (Tables 2.3, 2.4, 2.7), drive train with wrist cross-coupling (eqs. 2.38-2.40, 2.58), friction (Table 2.12), motor and amplifier data (section 2.3), performance limits (Table 2.21).
 //!
 //! Package `puma560`; regenerate with `symdyn build robots/puma560.yaml`.

@@ -147,6 +147,7 @@ pub(crate) fn load(
         name: crate_name(&doc.name),
         description: None,
         convention: Convention::Urdf,
+        world: format!("the frame of the URDF's root link `{}`", doc.links[root].name),
         gravity: Vector3::new(0.0, 0.0, -9.81),
         base: base_pose,
         tool: acc,
