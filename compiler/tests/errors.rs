@@ -1204,3 +1204,133 @@ fn values_that_overflow_when_combined_are_rejected() {
     let e = fails(text);
     assert!(e.found.contains("overflow"), "{e}");
 }
+
+// ---------------------------------------------------------------- physical validity
+
+/// A link whose inertial is `inner` (the XML inside `<inertial>`).
+fn ulink_with(name: &str, inner: &str) -> String {
+    format!(r#"<link name="{name}"><inertial>{inner}</inertial></link>"#)
+}
+
+#[test]
+fn urdf_triangle_inequality_is_an_error_unless_allowed() {
+    let text = urdf(&[
+        ulink("base"),
+        ulink_with("l1", r#"<mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.05"/>"#),
+        ujoint("j1", "revolute", "base", "l1", ""),
+    ]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, r#"robot/link[@name="l1"]/inertial/inertia"#, "{e}");
+    assert_eq!(e.span, Some(Span { line: 4, col: 44 }), "{e}");
+    words(&e, &["triangle", "--allow-nonphysical"], &["0.01 + 0.01 < 0.05"]);
+    let sel = ChainSelection { allow_nonphysical: true, ..Default::default() };
+    let r = load_urdf_str(&text, "robot.urdf", &sel).expect("accepted when allowed");
+    assert!((r.joints[0].body.inertia[(2, 2)] - 0.05).abs() < 1e-15, "used as written");
+    // A negative moment stays an error with the flag.
+    let text = text.replace(r#"izz="0.05""#, r#"izz="-0.05""#);
+    let e = load_urdf_str(&text, "robot.urdf", &sel).expect_err("not PSD");
+    words(&e, &["positive semi-definite"], &[]);
+}
+
+#[test]
+fn urdf_links_fixed_to_the_world_are_not_validated() {
+    // Tiago's case: a 1 mg antenna with a non-PSD inertia on the fixed base.
+    let bad = r#"<mass value="1e-6"/><inertia ixx="1e-9" ixy="5e-9" iyy="1e-9" izz="1e-9"/>"#;
+    let text = urdf(&[
+        ulink("base"),
+        ulink_with("antenna", bad),
+        ulink("l1"),
+        ujoint("ja", "fixed", "base", "antenna", ""),
+        ujoint("j1", "revolute", "base", "l1", ""),
+    ]);
+    let sel = ChainSelection { tip: Some("l1".into()), ..Default::default() };
+    load_urdf_str(&text, "robot.urdf", &sel).expect("the antenna never reaches the torques");
+    // Hung on the moving link instead, it does.
+    let text = text.replace(
+        r#"parent link="base"/><child link="antenna""#,
+        r#"parent link="l1"/><child link="antenna""#,
+    );
+    let e = urdf_fails(&text, &sel);
+    assert_eq!(e.path, r#"robot/link[@name="antenna"]/inertial/inertia"#, "{e}");
+}
+
+#[test]
+fn urdf_elements_the_dynamics_do_not_read_never_stop_a_file() {
+    let extras = r#"<visual><geometry><mesh filename="package://x.dae"/></geometry><material name="m"><texture/></material></visual><collision><geometry><box size="1 1 1"/></geometry></collision><gazebo/><sensor name="s"/><unknown a="b"/>"#;
+    let link = format!(
+        r#"<link name="l1"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01"/></inertial>{extras}</link>"#
+    );
+    let text = urdf(&[
+        r#"<material name="grey"><texture/></material>"#.to_string(),
+        ulink("base"),
+        link,
+        ujoint("j1", "revolute", "base", "l1", r#"<dynamics damping="1"/><calibration rising="0"/><safety_controller k_velocity="1"/>"#),
+        r#"<transmission name="t"><joint name="j1"/><actuator name="a"/></transmission><gazebo reference="l1"/>"#.to_string(),
+    ]);
+    let r = load_urdf_str(&text, "robot.urdf", &ChainSelection::default()).expect("loads");
+    assert_eq!(r.dof(), 1);
+}
+
+#[test]
+fn urdf_a_joint_that_carries_nothing_is_an_error_naming_it() {
+    // l2 has no <inertial>: massless; j2 would have a zero row in the inertia matrix.
+    let text = urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        r#"<link name="l2"/>"#.to_string(),
+        ujoint("j1", "revolute", "base", "l1", ""),
+        ujoint("j2", "revolute", "l1", "l2", ""),
+    ]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, r#"robot/joint[@name="j2"]"#, "{e}");
+    assert!(e.span.is_some(), "{e}");
+    words(&e, &["singular"], &["no mass"]);
+    // A DH table may be kinematics only (every mass defaults to 0): it loads.
+    let dh = "name: r\nconvention: standard\nlinks:\n  - {joint: revolute, a: 1, mass: 1}\n  - {joint: revolute, a: 1}\n";
+    parses(dh);
+}
+
+#[test]
+fn urdf_xacro_and_non_urdf_documents_are_refused() {
+    let e = urdf_fails(
+        r#"<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:macro name="m"/></robot>"#,
+        &ChainSelection::default(),
+    );
+    words(&e, &["xacro"], &[]);
+    let e = urdf_fails("<model/>", &ChainSelection::default());
+    words(&e, &["<robot>"], &["<model>"]);
+    // Numbers that are not finite, placed at the attribute.
+    let text = three_joint_chain("revolute", "")
+        .replace(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 nan 1"/>"#);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, r#"robot/joint[@name="j1"]/axis/@xyz"#, "{e}");
+    words(&e, &["3 finite numbers"], &["nan"]);
+}
+
+#[test]
+fn dh_nonphysical_inertia_warns_at_its_place_except_an_axis_only_entry() {
+    use symdyn_compiler::load_with_warnings;
+    let dir = tempfile_dir();
+    let file = dir.join("warn.yaml");
+    let text = "name: r\nconvention: standard\nlinks:\n  - {joint: revolute, alpha: 90 deg, mass: 0, inertia: [0, 0.35, 0, 0, 0, 0]}\n  - {joint: revolute, a: 1, mass: 1, inertia: [0.066, 0.086, 0.0125, 0, 0, 0]}\n";
+    std::fs::write(&file, text).unwrap();
+    let (r, warnings) = load_with_warnings(&file, &ChainSelection::default()).expect("loads");
+    assert_eq!(r.dof(), 2);
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    let w = &warnings[0];
+    assert_eq!(w.path, "links[1].inertia", "{w}");
+    assert_eq!(w.span, Some(Span { line: 5, col: 47 }), "{w}");
+    words(w, &["triangle"], &["0.0125 + 0.066 < 0.086"]);
+    // An axis-only entry about the wrong axis (link 1's joint turns about its y) warns.
+    let text = text.replace("[0, 0.35, 0, 0, 0, 0]", "[0.35, 0, 0, 0, 0, 0]");
+    std::fs::write(&file, text).unwrap();
+    let (_, warnings) = load_with_warnings(&file, &ChainSelection::default()).expect("loads");
+    assert_eq!(warnings.len(), 2, "{warnings:?}");
+    assert_eq!(warnings[0].path, "links[0].inertia");
+}
+
+fn tempfile_dir() -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("symdyn-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
