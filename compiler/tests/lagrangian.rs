@@ -68,13 +68,16 @@ struct Body {
     jw: Matrix3xX<f64>,
 }
 
+/// A joint axis in the world: (kind, direction, a point on it, its column, its factor).
+type Axis = (JointKind, Vector3<f64>, Vector3<f64>, usize, f64);
+
 /// Each body's world pose, COM and COM Jacobians.
 fn bodies(robot: &Robot, q: &[f64]) -> Vec<Body> {
     let n = robot.dof();
     // (kind, axis direction in world, a point on the axis in world).
     // (kind, axis direction in world, a point on the axis in world, column, factor): a
     // mimic joint's motion is its leader's column, scaled.
-    let mut axes: Vec<(JointKind, Vector3<f64>, Vector3<f64>, usize, f64)> = Vec::new();
+    let mut axes: Vec<Axis> = Vec::new();
     let mut out = Vec::with_capacity(n);
     let mut prev = robot.base;
     for (joint, &(qi, column, factor)) in robot.joints.iter().zip(&common::chain_state(robot, q)) {

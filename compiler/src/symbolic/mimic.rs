@@ -45,20 +45,21 @@ impl Selection {
         if self.identity {
             return m;
         }
-        let n = self.rows.len();
         let mut out = vec![vec![ar.zero(); self.dof]; self.dof];
-        for a in 0..self.dof {
-            for b in a..self.dof {
-                let mut acc = ar.zero();
-                for i in (0..n).filter(|&i| self.rows[i].0 == a) {
-                    for j in (0..n).filter(|&j| self.rows[j].0 == b) {
-                        let w = ar.constant(self.rows[i].1 * self.rows[j].1);
-                        let term = ar.mul(w, m[i][j]);
-                        acc = ar.add(acc, term);
-                    }
+        for (i, &(a, wa)) in self.rows.iter().enumerate() {
+            for (j, &(b, wb)) in self.rows.iter().enumerate() {
+                // Upper triangle only; the lower is the same node.
+                if a <= b && (a < b || i <= j) {
+                    let w = ar.constant(if a == b && i != j { 2.0 } else { 1.0 } * wa * wb);
+                    let term = ar.mul(w, m[i][j]);
+                    out[a][b] = ar.add(out[a][b], term);
                 }
-                out[a][b] = acc;
-                out[b][a] = acc;
+            }
+        }
+        let upper = out.clone();
+        for (a, row) in out.iter_mut().enumerate() {
+            for (b, v) in row.iter_mut().enumerate().take(a) {
+                *v = upper[b][a];
             }
         }
         out
