@@ -1226,6 +1226,18 @@ fn urdf_triangle_inequality_is_an_error_unless_allowed() {
     let sel = ChainSelection { allow_nonphysical: true, ..Default::default() };
     let r = load_urdf_str(&text, "robot.urdf", &sel).expect("accepted when allowed");
     assert!((r.joints[0].body.inertia[(2, 2)] - 0.05).abs() < 1e-15, "used as written");
+    // Rounding is not a claim: iCub's zero inertias carry products of inertia of 1e-20.
+    let rounding = urdf(&[
+        ulink("base"),
+        ulink_with("l1", r#"<mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01"/>"#),
+        ulink_with(
+            "l2",
+            r#"<mass value="0.1"/><inertia ixx="0" ixz="1.35525e-20" iyy="0" izz="0"/>"#,
+        ),
+        ujoint("j1", "revolute", "base", "l1", ""),
+        ujoint("j2", "revolute", "l1", "l2", ""),
+    ]);
+    load_urdf_str(&rounding, "robot.urdf", &ChainSelection::default()).expect("rounding accepted");
     // A negative moment stays an error with the flag.
     let text = text.replace(r#"izz="0.05""#, r#"izz="-0.05""#);
     let e = load_urdf_str(&text, "robot.urdf", &sel).expect_err("not PSD");

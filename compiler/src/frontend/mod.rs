@@ -103,7 +103,9 @@ fn triangle_violation(moments: &nalgebra::Vector3<f64>) -> Option<(f64, f64, f64
     let mut m = [moments[0], moments[1], moments[2]];
     m.sort_by(f64::total_cmp);
     let [a, b, c] = m;
-    let tolerance = 1e-6 * (a.abs() + b.abs() + c.abs());
+    // Rounding, relative and absolute (as for the PSD test): iCub's zero inertias carry
+    // products of 1e-20 whose eigenvalues are ±1e-20.
+    let tolerance = 1e-6 * (a.abs() + b.abs() + c.abs()) + 1e-15;
     (a + b < c - tolerance).then_some((a, b, c))
 }
 
