@@ -18,19 +18,8 @@ fn the_committed_puma_crate_is_fresh() {
         written.push(file);
     }
     // Nothing else is generated: a file left over from an older emitter would be stale too.
-    let mut listed = Vec::new();
-    let mut stack = vec![out.clone()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                listed.push(p.strip_prefix(&out).unwrap().to_string_lossy().replace('\\', "/"));
-            }
-        }
-    }
-    listed.sort();
+    let listed: Vec<String> =
+        snapshot(&out).into_iter().map(|(name, _)| name.replace('\\', "/")).collect();
     written.sort();
     assert_eq!(listed, written);
     assert!(root().join("generated/puma560/Cargo.toml").exists());
