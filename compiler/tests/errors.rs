@@ -1346,3 +1346,15 @@ fn tempfile_dir() -> std::path::PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
+
+/// Found by the `yaml` fuzz target: 8 levels of 8 aliases (420 bytes) took 15 s and 3.3 GB
+/// as aliases were expanded by copying.
+#[test]
+fn alias_bomb_8_levels_is_refused_quickly() {
+    let text = include_str!("../../fuzz/corpus/regressions/yaml/alias_bomb_8_levels.yaml");
+    let start = std::time::Instant::now();
+    let e = fails(text);
+    assert!(start.elapsed().as_secs_f64() < 1.0, "took {:?}", start.elapsed());
+    assert!(e.span.is_some(), "{e}");
+    words(&e, &[], &["aliases that expand to more than 100000 nodes"]);
+}

@@ -74,7 +74,10 @@ enum Open {
 #[derive(Default)]
 struct Builder {
     stack: Vec<Open>,
-    anchors: HashMap<usize, Node>,
+    /// Each anchor's node and its size in nodes.
+    anchors: HashMap<usize, (Node, usize)>,
+    /// Nodes created by copying aliases so far (bounded: an alias bomb is an error).
+    expanded: usize,
     root: Option<Node>,
     documents: usize,
     error: Option<SyntaxError>,
@@ -108,7 +111,8 @@ impl Builder {
 
     fn finish(&mut self, node: Node, anchor: usize) {
         if anchor > 0 {
-            self.anchors.insert(anchor, node.clone());
+            let size = size(&node);
+            self.anchors.insert(anchor, (node.clone(), size));
         }
         match self.stack.last_mut() {
             None => {
@@ -149,6 +153,19 @@ impl Builder {
     }
 }
 
+/// How many nodes aliases may copy in all: each alias copies its anchor's tree, so nested
+/// aliases grow exponentially ("billion laughs"); no model comes near this.
+const MAX_EXPANDED: usize = 100_000;
+
+/// The number of nodes in a tree.
+fn size(node: &Node) -> usize {
+    1 + match &node.kind {
+        NodeKind::Seq(items) => items.iter().map(size).sum(),
+        NodeKind::Map(entries) => entries.iter().map(|(k, v)| size(k) + size(v)).sum(),
+        _ => 0,
+    }
+}
+
 impl MarkedEventReceiver for Builder {
     fn on_event(&mut self, ev: Event, mark: Marker) {
         if self.error.is_some() {
@@ -186,7 +203,14 @@ impl MarkedEventReceiver for Builder {
                 None => self.fail(at, "unbalanced end of collection".to_string()),
             },
             Event::Alias(id) => match self.anchors.get(&id) {
-                Some(node) => {
+                Some((_, n)) if self.expanded + n > MAX_EXPANDED => {
+                    let message = format!(
+                        "aliases that expand to more than {MAX_EXPANDED} nodes (a model needs a few hundred)"
+                    );
+                    self.fail(at, message);
+                }
+                Some((node, n)) => {
+                    self.expanded += n;
                     let node = Node { kind: node.kind.clone(), span: at };
                     self.finish(node, 0);
                 }

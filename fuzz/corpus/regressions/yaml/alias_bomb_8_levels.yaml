@@ -1,0 +1,13 @@
+name: bomb
+convention: standard
+x:
+  - &a [1, 1, 1, 1, 1, 1, 1, 1]
+  - &b [*a, *a, *a, *a, *a, *a, *a, *a]
+  - &c [*b, *b, *b, *b, *b, *b, *b, *b]
+  - &d [*c, *c, *c, *c, *c, *c, *c, *c]
+  - &e [*d, *d, *d, *d, *d, *d, *d, *d]
+  - &f [*e, *e, *e, *e, *e, *e, *e, *e]
+  - &g [*f, *f, *f, *f, *f, *f, *f, *f]
+  - &h [*g, *g, *g, *g, *g, *g, *g, *g]
+links:
+  - {joint: revolute}

@@ -1,0 +1,5 @@
+name: slider
+convention: standard
+links:
+  - joint: prismatic
+    d: 0.25
