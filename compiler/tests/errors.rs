@@ -1358,3 +1358,15 @@ fn alias_bomb_8_levels_is_refused_quickly() {
     assert!(e.span.is_some(), "{e}");
     words(&e, &[], &["aliases that expand to more than 100000 nodes"]);
 }
+
+#[test]
+fn urdf_root_errors_are_placed_at_the_robot_element() {
+    let e = urdf_fails(
+        "<?xml version=\"1.0\"?>\n<robot name=\"empty\"/>\n",
+        &ChainSelection::default(),
+    );
+    assert_eq!((e.path.as_str(), e.span), ("robot", Some(Span { line: 2, col: 1 })), "{e}");
+    let e = urdf_fails(&urdf(&[ulink("a"), ulink("b")]), &ChainSelection::default());
+    assert_eq!(e.span, Some(Span { line: 2, col: 1 }), "{e}");
+    words(&e, &["one root link"], &["`a`", "`b`"]);
+}

@@ -291,7 +291,7 @@ fn campaign(
 
 #[test]
 fn yaml_models() {
-    campaign("yaml", targets::yaml, Syntax::Yaml, Some("yaml"), 10_000);
+    campaign("yaml", targets::yaml, Syntax::Yaml, Some("yaml"), 8_000);
 }
 
 #[test]

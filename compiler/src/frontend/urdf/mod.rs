@@ -270,14 +270,12 @@ impl<'a> Tree<'a> {
     fn root(&self) -> Result<usize, ModelError> {
         let roots: Vec<usize> =
             (0..self.doc.links.len()).filter(|&l| self.parent_joint[l].is_none()).collect();
+        let at = &self.doc.at;
         match roots.as_slice() {
             [r] => Ok(*r),
-            [] => {
-                Err(ModelError::new(self.file, "robot", "a robot with at least one link", "none"))
-            }
-            _ => Err(ModelError::new(
+            [] => Err(at.error(self.file, "a robot with at least one link", "none")),
+            _ => Err(at.error(
                 self.file,
-                "robot",
                 "one root link (the world frame)",
                 format!("several roots: {}", self.names(&roots)),
             )),

@@ -33,6 +33,8 @@ impl Place {
 #[derive(Debug)]
 pub(super) struct Document {
     pub(super) name: String,
+    /// The `<robot>` element's place.
+    pub(super) at: Place,
     pub(super) links: Vec<Link>,
     pub(super) joints: Vec<JointElement>,
 }
@@ -147,7 +149,7 @@ pub(super) fn read(text: &str, file: &Path) -> Result<Document, ModelError> {
             _ => {}
         }
     }
-    Ok(Document { name, links, joints })
+    Ok(Document { name, at: root_at, links, joints })
 }
 
 fn is_xacro(ns: &str) -> bool {
