@@ -388,16 +388,13 @@ fn tests_rs(
     if let Some(c) = culled {
         // The culled sum of products evaluated term by term here, independent of the
         // re-factored code it is compared with.
+        let offsets: Vec<f64> = robot.independent().iter().map(|j| j.offset).collect();
         let values: Vec<Vec<f64>> = states
             .iter()
             .map(|(q, qd, qdd)| {
                 let at = |v: crate::expr::Var| match v {
-                    crate::expr::Var::Sin(j) => {
-                        (q[j as usize] + robot.independent()[j as usize].offset).sin()
-                    }
-                    crate::expr::Var::Cos(j) => {
-                        (q[j as usize] + robot.independent()[j as usize].offset).cos()
-                    }
+                    crate::expr::Var::Sin(j) => (q[j as usize] + offsets[j as usize]).sin(),
+                    crate::expr::Var::Cos(j) => (q[j as usize] + offsets[j as usize]).cos(),
                     crate::expr::Var::Q(j) => q[j as usize],
                     crate::expr::Var::Qd(j) => qd[j as usize],
                     crate::expr::Var::Qdd(j) => qdd[j as usize],
