@@ -1,7 +1,9 @@
 //! The generated Puma 560 (`generated/puma560`) against the numeric reference engine:
 //! torque (RNE + armature), gravity and the inertia matrix at a fixed state; and the
 //! speed/accuracy trade of culling: the full torque, the culled torque (model thresholds:
-//! 5 %, joint 2 at 1 %), the split form with precomputed coefficients, and the numeric RNE.
+//! 5 %, joint 2 at 1 %), the split form with precomputed coefficients, and the numeric RNE;
+//! and the identification family: the base regressor and `torque_with` (run-time
+//! parameters) beside `torque`.
 
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -36,6 +38,15 @@ fn bench(c: &mut Criterion) {
         b.iter(|| puma560::torque_from(black_box(&c), black_box(&qd), black_box(&qdd)))
     });
     g.bench_function("coefficients/generated", |b| b.iter(|| puma560::coefficients(black_box(&q))));
+    g.bench_function("regressor/generated", |b| {
+        b.iter(|| puma560::regressor(black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    let p = puma560::PARAMETERS;
+    g.bench_function("torque_with/generated", |b| {
+        b.iter(|| {
+            puma560::torque_with(black_box(&p), black_box(&q), black_box(&qd), black_box(&qdd))
+        })
+    });
     g.finish();
 }
 

@@ -22,6 +22,9 @@ pub(crate) struct Args {
     /// Overwrite a directory that symdyn did not generate.
     #[arg(long)]
     force: bool,
+    /// Friction columns (viscous and Coulomb per motor) in `regressor` and `torque_with`.
+    #[arg(long)]
+    friction: bool,
     #[command(flatten)]
     culling: crate::significance::Culling,
 }
@@ -63,7 +66,11 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         }
     };
     command += &args.culling.flags();
-    let opts = PackageOptions { source, name: name.clone(), command, culling };
+    if args.friction {
+        command += " --friction";
+    }
+    let opts =
+        PackageOptions { source, name: name.clone(), command, culling, friction: args.friction };
     let krate = symdyn_compiler::package(&robot, &dynamics, &opts).map_err(Error::msg)?;
     write_atomically(&out, &krate.files)?;
     let seconds = start.elapsed().as_secs_f64();

@@ -2,12 +2,15 @@
 
 mod build;
 mod eval;
+mod excite;
 mod figure;
 mod fixate;
 mod format;
+mod identify;
 mod model_file;
 mod ops;
 mod plant;
+mod regressor;
 mod reproduce;
 mod servo;
 mod significance;
@@ -34,12 +37,18 @@ enum Command {
     Ops(ops::Args),
     /// Rank the torque terms, and report what culling the insignificant ones costs.
     Significance(significance::Args),
+    /// The standard and base parameters of the torque's regressor, and their groupings.
+    Regressor(regressor::Args),
     /// The book's numbers beside what the models compute.
     Reproduce(reproduce::Args),
     /// Simulate a joint's servo loop: step and frequency responses, the joint-1 swing.
     Servo(servo::Args),
     /// Simulate the fixation visual loop on a moving target.
     Fixate(fixate::Args),
+    /// An optimised Fourier excitation trajectory for parameter identification.
+    Excite(excite::Args),
+    /// Estimate the base parameters from measured joint data (weighted least squares).
+    Identify(identify::Args),
 }
 
 fn main() -> ExitCode {
@@ -49,9 +58,12 @@ fn main() -> ExitCode {
         Command::Eval(args) => eval::run(&args),
         Command::Ops(args) => ops::run(&args),
         Command::Significance(args) => significance::run(&args),
+        Command::Regressor(args) => regressor::run(&args),
         Command::Reproduce(args) => reproduce::run(&args),
         Command::Servo(args) => servo::run(&args),
         Command::Fixate(args) => fixate::run(&args),
+        Command::Excite(args) => excite::run(&args),
+        Command::Identify(args) => identify::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

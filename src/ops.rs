@@ -26,7 +26,14 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let robot = args.file.load()?;
     let dynamics = SymbolicDynamics::new(&robot).map_err(|e| Error::msg(e.to_string()))?;
     let n = robot.dof() as i64;
-    let counts: Vec<(&str, OpCount)> = FUNCTIONS.iter().map(|f| (*f, dynamics.ops(f))).collect();
+    let mut counts: Vec<(&str, OpCount)> =
+        FUNCTIONS.iter().map(|f| (*f, dynamics.ops(f))).collect();
+    // The identification family (rigid-body parts, without friction columns).
+    let regressor = symdyn_compiler::regressor::Regressor::new(&robot, false)
+        .map_err(|e| Error::msg(e.to_string()))?;
+    let (y, with) = regressor.ops();
+    counts.push(("regressor", y));
+    counts.push(("torque_with", with));
     let start = std::time::Instant::now();
     // The expansion is combinatorial: a long chain may not fit. The counts of the factored
     // functions stand without it, so that is a note, not a failure.

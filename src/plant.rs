@@ -7,6 +7,7 @@ use symdyn_runtime::{Axis, Drive, Friction, PositionLoop, Quintic};
 use crate::Error;
 
 /// The committed generated Puma 560 crate as a `Dynamics<6>` type.
+#[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct Puma;
 symdyn_runtime::impl_dynamics!(Puma, puma560);
 

@@ -55,13 +55,13 @@ fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
     let engine = symdyn_compiler::NumericEngine::new(&robot);
     let gravity = |q: &[f64; 6]| -> [f64; 6] {
         match model {
-            None => Puma::gravity(q),
+            None => Puma.gravity(q),
             Some(_) => engine.gravity(q).map_or([f64::NAN; 6], |g| core::array::from_fn(|i| g[i])),
         }
     };
     let m11_at = |q: &[f64; 6]| -> f64 {
         match model {
-            None => Puma::inertia(q)[0][0],
+            None => Puma.inertia(q)[0][0],
             Some(_) => engine.inertia(q).map_or(f64::NAN, |m| m[(0, 0)]),
         }
     };
@@ -647,7 +647,7 @@ fn rows(model: Option<&std::path::Path>) -> Result<Vec<Row>, Error> {
             ),
         );
         ct.velocity_demand[0] = Some(1.0);
-        let mut arm: Arm<6, Puma> = Arm::new(qn, friction);
+        let mut arm: Arm<6, Puma> = Arm::new(Puma, qn, friction);
         let mut tau = [0.0; 6];
         let mut trace = Vec::new();
         symdyn_runtime::run(&mut arm, &mut [&mut ct], &mut tau, 2e-4, 0.5, &mut |t, p, _| {

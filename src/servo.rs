@@ -703,7 +703,7 @@ pub(crate) fn hybrid_run(
         end: q0[i],
         duration: 0.5,
     });
-    let t = Puma::fkine(&q0);
+    let t = Puma.fkine(&q0);
     let radius = t[0][3].hypot(t[1][3]);
     let target = target.unwrap_or(-0.0884 * radius);
     let klens = 1.0 / 0.766e-3; // pixel per metre
@@ -712,7 +712,7 @@ pub(crate) fn hybrid_run(
     let spectral_radius = hybrid_spectral_radius(radius * klens, field, 30.0, gains);
     let mut start_q = q0;
     start_q[0] += start;
-    let mut arm: Arm<6, Puma> = Arm::new(start_q, friction);
+    let mut arm: Arm<6, Puma> = Arm::new(Puma, start_q, friction);
     let ct = ComputedTorque::new(trajectory, friction, resolution, limit);
     let camera = Camera { klens, ..Camera::BOOK };
     let mut hy = Hybrid::new(ct, 0, (camera, radius, target), (gains.0, gains.1));
@@ -866,7 +866,7 @@ fn swing(robot: &Robot, j: usize, degrees: f64, duration: f64) -> Result<Series,
         end: q0[i] + if i == j { degrees.to_radians() } else { 0.0 },
         duration: 0.5,
     });
-    let mut arm: Arm<6, Puma> = Arm::new(q0, friction);
+    let mut arm: Arm<6, Puma> = Arm::new(Puma, q0, friction);
     let mut ct = ComputedTorque::new(trajectory, friction, resolution, limit);
     let mut tau = [0.0; 6];
     let mut rows = Vec::new();

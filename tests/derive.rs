@@ -10,43 +10,43 @@ use rand_chacha::ChaCha8Rng;
 use symdyn_compiler::{ChainSelection, JointKind, NumericEngine, load};
 use symdyn_macros::Dynamics;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/puma560.yaml")]
 struct Puma;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/puma560_mdh.yaml")]
 struct PumaMdh;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/puma560.urdf", allow_nonphysical = true)]
 struct PumaUrdf;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/planar2.yaml")]
 struct Planar2;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/stanford.yaml")]
 struct Stanford;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/cylindrical3.yaml")]
 struct Cylindrical3;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/arm7.urdf")]
 struct Arm7;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/arm7.urdf", tip = "camera")]
 struct Arm7Camera;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/workcell.urdf", base = "arm_base")]
 struct Workcell;
 
-#[derive(Dynamics)]
+#[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/gripper_mimic.urdf")]
 struct GripperMimic;
 
@@ -68,7 +68,11 @@ fn close(what: &str, got: &[f64], want: &[f64]) {
     }
 }
 
-fn check<const N: usize, D: symdyn_runtime::Dynamics<N>>(file: &str, selection: ChainSelection) {
+fn check<const N: usize, D: symdyn_runtime::Dynamics<N>>(
+    model: &D,
+    file: &str,
+    selection: ChainSelection,
+) {
     let robot = load(&common::root().join("robots").join(file), &selection).unwrap();
     assert_eq!(robot.dof(), N);
     assert_eq!(D::DOF, N);
@@ -88,12 +92,12 @@ fn check<const N: usize, D: symdyn_runtime::Dynamics<N>>(file: &str, selection: 
         let e = engine.evaluate(&q, &qd, &qdd).unwrap();
         let flat = |m: &[[f64; N]]| m.iter().flatten().copied().collect::<Vec<_>>();
         let row_major = |m: &nalgebra::DMatrix<f64>| m.transpose().as_slice().to_vec();
-        close(&format!("{file} torque"), &D::torque(&q, &qd, &qdd), e.torque.as_slice());
-        close(&format!("{file} gravity"), &D::gravity(&q), e.gravity.as_slice());
-        close(&format!("{file} coriolis"), &D::coriolis(&q, &qd), e.coriolis.as_slice());
-        close(&format!("{file} inertia"), &flat(&D::inertia(&q)), &row_major(&e.inertia));
-        close(&format!("{file} jacobian0"), &flat(&D::jacobian0(&q)), &row_major(&e.jacobian0));
-        let fk: Vec<f64> = D::fkine(&q).iter().flatten().copied().collect();
+        close(&format!("{file} torque"), &model.torque(&q, &qd, &qdd), e.torque.as_slice());
+        close(&format!("{file} gravity"), &model.gravity(&q), e.gravity.as_slice());
+        close(&format!("{file} coriolis"), &model.coriolis(&q, &qd), e.coriolis.as_slice());
+        close(&format!("{file} inertia"), &flat(&model.inertia(&q)), &row_major(&e.inertia));
+        close(&format!("{file} jacobian0"), &flat(&model.jacobian0(&q)), &row_major(&e.jacobian0));
+        let fk: Vec<f64> = model.fkine(&q).iter().flatten().copied().collect();
         close(&format!("{file} fkine"), &fk, e.fkine.transpose().as_slice());
     }
 }
@@ -112,19 +116,20 @@ fn every_robot_file_is_derived_here() {
 #[test]
 fn derived_code_equals_the_numeric_engine() {
     let all = ChainSelection::default;
-    check::<6, Puma>("puma560.yaml", all());
-    check::<6, PumaMdh>("puma560_mdh.yaml", all());
-    check::<6, PumaUrdf>("puma560.urdf", ChainSelection { allow_nonphysical: true, ..all() });
-    check::<2, Planar2>("planar2.yaml", all());
-    check::<6, Stanford>("stanford.yaml", all());
-    check::<3, Cylindrical3>("cylindrical3.yaml", all());
-    check::<7, Arm7>("arm7.urdf", all());
-    check::<5, Arm7Camera>("arm7.urdf", ChainSelection { tip: Some("camera".into()), ..all() });
-    check::<3, Workcell>(
+    check::<6, _>(&Puma, "puma560.yaml", all());
+    check::<6, _>(&PumaMdh, "puma560_mdh.yaml", all());
+    check::<6, _>(&PumaUrdf, "puma560.urdf", ChainSelection { allow_nonphysical: true, ..all() });
+    check::<2, _>(&Planar2, "planar2.yaml", all());
+    check::<6, _>(&Stanford, "stanford.yaml", all());
+    check::<3, _>(&Cylindrical3, "cylindrical3.yaml", all());
+    check::<7, _>(&Arm7, "arm7.urdf", all());
+    check::<5, _>(&Arm7Camera, "arm7.urdf", ChainSelection { tip: Some("camera".into()), ..all() });
+    check::<3, _>(
+        &Workcell,
         "workcell.urdf",
         ChainSelection { base: Some("arm_base".into()), ..all() },
     );
-    check::<3, GripperMimic>("gripper_mimic.urdf", all());
+    check::<3, _>(&GripperMimic, "gripper_mimic.urdf", all());
 }
 
 #[test]
@@ -142,4 +147,43 @@ fn the_associated_functions_read_as_the_contract_says() {
         close("torque", &Puma::torque(&q, &qd, &qd), &puma560::torque(&q, &qd, &qd));
         close("inertia", Puma::inertia(&q).as_flattened(), puma560::inertia(&q).as_flattened());
     }
+}
+
+/// `WithParameters` over a derived type with its own `PARAMETERS` against its `Dynamics`,
+/// and `regressor · PARAMETERS` against `torque_with`, at random states.
+fn check_parameterised<const N: usize, const P: usize, D>(model: D, seed: u64)
+where
+    D: symdyn_runtime::Dynamics<N> + symdyn_runtime::Parameterised<N, P> + Copy,
+{
+    use symdyn_runtime::{Dynamics as _, WithParameters};
+    let near = |what: &str, got: &[f64], want: &[f64]| {
+        let scale = want.iter().fold(1.0f64, |m, w| m.max(w.abs()));
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() <= 1e-9 * scale, "{what}: {g} vs {w}");
+        }
+    };
+    let with = WithParameters::new(model, D::PARAMETERS);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for _ in 0..200 {
+        let q: [f64; N] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let qd: [f64; N] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let qdd: [f64; N] = std::array::from_fn(|_| rng.random_range(-10.0..10.0));
+        near("torque", &with.torque(&q, &qd, &qdd), &model.torque(&q, &qd, &qdd));
+        near("gravity", &with.gravity(&q), &model.gravity(&q));
+        near("coriolis", &with.coriolis(&q, &qd), &model.coriolis(&q, &qd));
+        near("inertia", with.inertia(&q).as_flattened(), model.inertia(&q).as_flattened());
+        let y = model.regressor(&q, &qd, &qdd);
+        let yp: [f64; N] =
+            std::array::from_fn(|i| y[i].iter().zip(&D::PARAMETERS).map(|(a, b)| a * b).sum());
+        near("regressor", &yp, &model.torque_with(&D::PARAMETERS, &q, &qd, &qdd));
+    }
+}
+
+#[test]
+fn the_derived_parameterised_impl_reproduces_the_derived_dynamics() {
+    check_parameterised(Puma, 11);
+    check_parameterised(Planar2, 12);
+    check_parameterised(Cylindrical3, 13);
+    check_parameterised(Arm7, 14);
+    check_parameterised(GripperMimic, 15);
 }

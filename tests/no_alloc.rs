@@ -9,7 +9,7 @@ use std::cell::Cell;
 mod common;
 
 use symdyn_macros::Dynamics;
-use symdyn_runtime::Dynamics as _;
+use symdyn_runtime::{Dynamics as _, Parameterised as _, WithParameters};
 
 struct Counting;
 
@@ -68,12 +68,20 @@ fn generated_code_and_runtime_calls_never_allocate() {
         sink += puma560::coriolis(&q, &qd)[3];
         sink += puma560::jacobian0(&q)[4][4];
         sink += puma560::fkine(&q)[0][3];
-        sink += Puma::torque(&q, &qd, &qd)[0] + Puma::inverse_dynamics(&q, &qd, &qd)[1];
-        sink += Puma::kinetic_energy(&q, &qd) + Puma::inertia_times(&q, &qd)[0];
+        sink += Puma.torque(&q, &qd, &qd)[0] + Puma.inverse_dynamics(&q, &qd, &qd)[1];
+        sink += Puma.kinetic_energy(&q, &qd) + Puma.inertia_times(&q, &qd)[0];
         let q7 = [0.2; 7];
         sink += Arm7::torque(&q7, &q7, &q7)[6] + Arm7::fkine(&q7)[2][3];
-        sink += <Arm7 as symdyn_runtime::Dynamics<7>>::gravity(&q7)[1];
-        sink += <Arm7 as symdyn_runtime::Dynamics<7>>::jacobian0(&q7)[0][0];
+        sink += Arm7.gravity(&q7)[1] + Arm7.jacobian0(&q7)[0][0];
+        sink += <Arm7 as symdyn_runtime::Dynamics<7>>::gravity(&Arm7, &q7)[1];
+        // The parameterised side: the regressor, torque_with, and WithParameters.
+        sink += puma560::regressor(&q, &qd, &qd)[1][2];
+        sink += puma560::torque_with(&puma560::PARAMETERS, &q, &qd, &qd)[0];
+        sink += Puma.regressor(&q, &qd, &qd)[0][0] + Arm7.regressor(&q7, &q7, &q7)[6][0];
+        let identified = WithParameters::new(Puma, puma560::PARAMETERS);
+        sink += identified.torque(&q, &qd, &qd)[0] + identified.gravity(&q)[1];
+        sink += identified.inertia(&q)[2][2] + identified.coriolis(&q, &qd)[3];
+        sink += identified.friction_torque(&q, &qd)[0] + identified.kinetic_energy(&q, &qd);
     }
     std::hint::black_box(sink);
     assert_eq!(allocations(), before, "a generated function or runtime call allocated");
@@ -87,13 +95,17 @@ fn the_runtime_models_never_allocate() {
     let mut axis = Axis::new(5e-4, drive);
     let mut dvl = DigitalVelocityLoop::new(0.02, 0.02, 0.85);
     let q = Quintic { start: 0.0, end: 0.5, duration: 0.5 };
-    let mut arm: Arm<6, Puma> = Arm::new([0.1; 6], [(1.0, Friction::NONE); 6]);
+    let mut arm: Arm<6, Puma> = Arm::new(Puma, [0.1; 6], [(1.0, Friction::NONE); 6]);
+    let identified = WithParameters::new(Puma, puma560::PARAMETERS);
+    let mut arm_identified = Arm::new(identified, [0.1; 6], [(1.0, Friction::NONE); 6]);
     let mut sink = 0.0;
     for k in 0..1000 {
         let i = VelocityLoop::PUMA.current_demand(&axis, 1.0) + dvl.update(axis.theta, 1.0);
         axis.step(1e-4, drive.current(i, axis.omega), 0.0);
         sink += q.at(k as f64 * 1e-3).0;
         arm.step(1e-4, &[0.0; 6]);
+        arm_identified.step(1e-4, &[0.0; 6]);
+        sink += arm_identified.state.qd[1];
         sink += symdyn_runtime::dvl_poles(0.4)[0].re;
         let mut mode = symdyn_runtime::TwoInertia::JOINT1;
         mode.step(1e-5, 0.1);
@@ -170,7 +182,7 @@ fn the_visual_loop_models_never_allocate() {
     let ct = ComputedTorque::new(traj, [(1.0, Friction::NONE); 6], [0.0; 6], [100.0; 6]);
     let mut hybrid = Hybrid::new(ct, 0, (camera, 0.6, 0.01), (0.01, 1e-4));
     let arm: symdyn_runtime::Arm<6, Puma> =
-        symdyn_runtime::Arm::new([0.0; 6], [(1.0, Friction::NONE); 6]);
+        symdyn_runtime::Arm::new(Puma, [0.0; 6], [(1.0, Friction::NONE); 6]);
     let mut tau = [0.0; 6];
     for k in 0..50 {
         symdyn_runtime::Block::update(&mut hybrid, k as f64 * 0.002, &arm, &mut tau);

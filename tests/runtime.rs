@@ -5,6 +5,7 @@ mod common;
 use common::j1_drive as j1;
 use symdyn_runtime::{Arm, Axis, DigitalVelocityLoop, Drive, Dynamics, Friction, VelocityLoop};
 
+#[derive(Debug, Clone, Copy)]
 struct Puma;
 symdyn_runtime::impl_dynamics!(Puma, puma560);
 
@@ -130,14 +131,14 @@ fn the_digital_velocity_loop_tracks_a_constant_demand() {
 #[test]
 fn without_friction_or_control_the_arm_conserves_energy() {
     let mut arm: Arm<6, Puma> =
-        Arm::new([0.1, 0.7, -2.2, 0.4, 0.9, -1.3], [(1.0, Friction::NONE); 6]);
+        Arm::new(Puma, [0.1, 0.7, -2.2, 0.4, 0.9, -1.3], [(1.0, Friction::NONE); 6]);
     arm.state.qd = [0.5, -0.4, 0.8, 1.0, -1.2, 2.0];
     let potential = |q: &[f64; 6]| {
         // V(q) with ∇V = G, by integrating G·q along the straight line from 0 (Simpson).
         let steps = 2000;
         let f = |s: f64| {
             let qs: [f64; 6] = core::array::from_fn(|i| q[i] * s);
-            let g = Puma::gravity(&qs);
+            let g = Puma.gravity(&qs);
             (0..6).map(|i| g[i] * q[i]).sum::<f64>()
         };
         let h = 1.0 / steps as f64;
@@ -167,7 +168,7 @@ fn bad_inputs_never_panic() {
     axis.step(f64::INFINITY, 1.0, 0.0);
     axis.step(-1.0, 1.0, f64::NAN);
     assert!(axis.omega.is_finite() && axis.theta.is_finite());
-    let mut arm: Arm<6, Puma> = Arm::new([0.0; 6], [(1.0, Friction::NONE); 6]);
+    let mut arm: Arm<6, Puma> = Arm::new(Puma, [0.0; 6], [(1.0, Friction::NONE); 6]);
     arm.step(1e-3, &[f64::NAN; 6]);
     assert!(arm.fault);
     assert!(arm.state.q.iter().all(|v| v.is_finite()));
@@ -266,7 +267,7 @@ fn computed_torque_swing(model_at_demand: bool) {
         0.0,
     ];
     let friction = puma_friction();
-    let mut arm: Arm<6, Puma> = Arm::new(q0, friction);
+    let mut arm: Arm<6, Puma> = Arm::new(Puma, q0, friction);
     let trajectory: [Quintic; 6] = core::array::from_fn(|i| Quintic {
         start: q0[i],
         end: q0[i] + if i == 0 { 30f64.to_radians() } else { 0.0 },
@@ -368,7 +369,7 @@ fn stiction_holds_the_arm_joints_below_breakaway_and_releases_one_above() {
         0.0,
     ];
     let friction = puma_friction();
-    let g = Puma::gravity(&q0);
+    let g = Puma.gravity(&q0);
     // Gravity compensated, plus 90 % of the breakaway torque in the direction a positive
     // link torque turns each motor (motor torque = link torque / G: negative when G < 0).
     let breakaway = |i: usize| {
@@ -376,7 +377,7 @@ fn stiction_holds_the_arm_joints_below_breakaway_and_releases_one_above() {
         (if gear > 0.0 { f.ts_pos } else { -f.ts_neg }) * gear.abs()
     };
     let mut tau: [f64; 6] = core::array::from_fn(|i| g[i] + 0.9 * breakaway(i));
-    let mut arm: Arm<6, Puma> = Arm::new(q0, friction);
+    let mut arm: Arm<6, Puma> = Arm::new(Puma, q0, friction);
     for _ in 0..2000 {
         arm.step(1e-4, &tau);
     }
@@ -402,7 +403,7 @@ fn coupled_wrist_friction_balances_power() {
         symdyn_compiler::load(&common::root().join("robots/puma560.yaml"), &Default::default())
             .unwrap();
     let gm = robot.gear_matrix();
-    let mut arm: Arm<6, Puma> = Arm::new([0.0; 6], puma_friction());
+    let mut arm: Arm<6, Puma> = Arm::new(Puma, [0.0; 6], puma_friction());
     arm.gear = core::array::from_fn(|i| core::array::from_fn(|j| gm[(i, j)]));
     assert!(arm.gear[5][4] != 0.0, "coupled");
     let qd = [0.3, -0.2, 0.5, 1.1, -0.7, 2.0];

@@ -3,11 +3,15 @@
 //! ```text
 //! #[derive(Dynamics)]
 //! #[dynamics(model = "puma560.yaml")]   // relative to CARGO_MANIFEST_DIR; base/tip for URDF,
-//!                                       // allow_nonphysical = true as --allow-nonphysical
+//!                                       // allow_nonphysical = true as --allow-nonphysical,
+//!                                       // friction = true as build --friction
 //! struct Puma;
 //! ```
-//! expands to an inherent `impl Puma` with `DOF` and the six functions, an
-//! `impl symdyn_runtime::Dynamics<N> for Puma`, and an `include_bytes!` of the model so that
+//! expands to an inherent `impl Puma` with `DOF`, the six functions and the identification
+//! family (`STANDARD`, `PARAMS`, `PARAMETERS`, `PARAM_NAMES`, `regressor`, `torque_with`,
+//! `base_parameters`), an
+//! `impl symdyn_runtime::Dynamics<N> for Puma`, an `impl symdyn_runtime::Parameterised<N, P>`,
+//! and an `include_bytes!` of the model so that
 //! editing it rebuilds the crate.
 
 use std::path::{Path, PathBuf};
@@ -24,6 +28,7 @@ struct Attr {
     base: Option<String>,
     tip: Option<String>,
     allow_nonphysical: bool,
+    friction: bool,
 }
 
 fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
@@ -32,7 +37,8 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
         if found.is_some() {
             return Err(syn::Error::new_spanned(attr, "only one #[dynamics(...)] attribute"));
         }
-        let (mut model, mut base, mut tip, mut allow_nonphysical) = (None, None, None, false);
+        let (mut model, mut base, mut tip) = (None, None, None);
+        let (mut allow_nonphysical, mut friction) = (false, false);
         attr.parse_nested_meta(|meta| {
             let value = || -> syn::Result<syn::LitStr> { meta.value()?.parse() };
             if meta.path.is_ident("model") {
@@ -44,8 +50,12 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
             } else if meta.path.is_ident("allow_nonphysical") {
                 let flag: syn::LitBool = meta.value()?.parse()?;
                 allow_nonphysical = flag.value;
+            } else if meta.path.is_ident("friction") {
+                let flag: syn::LitBool = meta.value()?.parse()?;
+                friction = flag.value;
             } else {
-                return Err(meta.error("expected `model`, `base`, `tip` or `allow_nonphysical`"));
+                return Err(meta
+                    .error("expected `model`, `base`, `tip`, `allow_nonphysical` or `friction`"));
             }
             Ok(())
         })?;
@@ -55,7 +65,7 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
                 "expected `model = \"path/to/robot.yaml\"` (relative to the crate's Cargo.toml)",
             )
         })?;
-        found = Some(Attr { model, base, tip, allow_nonphysical });
+        found = Some(Attr { model, base, tip, allow_nonphysical, friction });
     }
     found.ok_or_else(|| {
         syn::Error::new_spanned(
@@ -95,7 +105,10 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         sin_cos: "::symdyn_runtime::__private::sin_cos".into(),
         vis: "pub".into(),
     };
-    let items: TokenStream = functions(&dynamics, &style).parse().map_err(|e| {
+    let regressor = crate::regressor::Regressor::new(&robot, attr.friction)
+        .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
+    let source = functions(&dynamics, &style) + &crate::emit::regressor_items(&regressor, &style);
+    let items: TokenStream = source.parse().map_err(|e| {
         syn::Error::new(attr.model.span(), format!("symdyn emitted invalid Rust (a bug): {e}"))
     })?;
     let n = robot.dof();
@@ -103,6 +116,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     let (impl_generics, ty_generics, where_clause) = input.generics.split_for_impl();
     let absolute = path.canonicalize().unwrap_or(path).to_string_lossy().into_owned();
     let doc = format!("Number of joints of `{}` (from `{relative}`).", robot.name);
+    let params = regressor.base.len();
     Ok(quote! {
         impl #impl_generics #ident #ty_generics #where_clause {
             #[doc = #doc]
@@ -110,23 +124,39 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
             #items
         }
         impl #impl_generics ::symdyn_runtime::Dynamics<#n> for #ident #ty_generics #where_clause {
-            fn torque(q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> [f64; #n] {
+            fn torque(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> [f64; #n] {
                 <Self>::torque(q, qd, qdd)
             }
-            fn gravity(q: &[f64; #n]) -> [f64; #n] {
+            fn gravity(&self, q: &[f64; #n]) -> [f64; #n] {
                 <Self>::gravity(q)
             }
-            fn inertia(q: &[f64; #n]) -> [[f64; #n]; #n] {
+            fn inertia(&self, q: &[f64; #n]) -> [[f64; #n]; #n] {
                 <Self>::inertia(q)
             }
-            fn coriolis(q: &[f64; #n], qd: &[f64; #n]) -> [f64; #n] {
+            fn coriolis(&self, q: &[f64; #n], qd: &[f64; #n]) -> [f64; #n] {
                 <Self>::coriolis(q, qd)
             }
-            fn jacobian0(q: &[f64; #n]) -> [[f64; #n]; 6] {
+            fn jacobian0(&self, q: &[f64; #n]) -> [[f64; #n]; 6] {
                 <Self>::jacobian0(q)
             }
-            fn fkine(q: &[f64; #n]) -> [[f64; 4]; 4] {
+            fn fkine(&self, q: &[f64; #n]) -> [[f64; 4]; 4] {
                 <Self>::fkine(q)
+            }
+        }
+        impl #impl_generics ::symdyn_runtime::Parameterised<#n, #params> for #ident #ty_generics #where_clause {
+            const PARAMETERS: [f64; #params] = <Self>::PARAMETERS;
+            const FRICTION: [bool; #params] = <Self>::PARAM_IS_FRICTION;
+            fn torque_with(
+                &self,
+                p: &[f64; #params],
+                q: &[f64; #n],
+                qd: &[f64; #n],
+                qdd: &[f64; #n],
+            ) -> [f64; #n] {
+                <Self>::torque_with(p, q, qd, qdd)
+            }
+            fn regressor(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> [[f64; #params]; #n] {
+                <Self>::regressor(q, qd, qdd)
             }
         }
         // Rebuild when the model file changes.
@@ -158,6 +188,20 @@ mod tests {
         assert!(out.contains(&items.to_string()), "the six functions, token for token");
         assert!(out.contains("pub const DOF : usize = 2usize"));
         assert!(out.contains("impl :: symdyn_runtime :: Dynamics < 2usize > for Arm"));
+        assert!(out.contains("fn torque (& self , q : & [f64 ; 2usize]"), "methods on &self");
+        assert!(out.contains("< Self > :: torque (q , qd , qdd)"), "calling the inherent items");
+        let regressor = crate::regressor::Regressor::new(&robot, false).unwrap();
+        let p = regressor.base.len();
+        let wanted = [
+            format!("impl :: symdyn_runtime :: Parameterised < 2usize , {p}usize > for Arm"),
+            format!("const PARAMETERS : [f64 ; {p}usize] = < Self > :: PARAMETERS"),
+            format!("const FRICTION : [bool ; {p}usize] = < Self > :: PARAM_IS_FRICTION"),
+        ];
+        for w in &wanted {
+            assert!(out.contains(w.as_str()), "{w}");
+        }
+        assert!(out.contains("< Self > :: torque_with (p , q , qd , qdd)"));
+        assert!(out.contains("< Self > :: regressor (q , qd , qdd)"));
         assert!(out.contains("include_bytes !"));
     }
 

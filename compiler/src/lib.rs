@@ -26,9 +26,11 @@ pub use angle::parse as parse_angle;
 mod error;
 mod expr;
 mod frontend;
+pub mod identify;
 mod input;
 mod model;
 mod numeric;
+pub mod regressor;
 mod significance;
 mod sop;
 mod symbolic;
@@ -39,7 +41,9 @@ pub use emit::{
     Culled, GeneratedCrate, MARKER, PackageOptions, Style, format_source, functions, package,
 };
 pub use error::{ModelError, Span};
-pub use expr::{Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops};
+pub use expr::{
+    Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops, derivative,
+};
 pub use frontend::{ChainSelection, load, load_str, load_urdf_str, load_with_warnings, valid_name};
 pub use input::{InputError, JointState, parse_csv, parse_states, read_states};
 pub use model::{

@@ -308,3 +308,8 @@ fn states_files() {
 fn state_lists() {
     campaign("csv", targets::csv, Syntax::Csv, None, 100_000);
 }
+
+#[test]
+fn identification_logs() {
+    campaign("data", targets::data, Syntax::Csv, None, 20_000);
+}

@@ -73,13 +73,16 @@ pub struct Arm<const N: usize, D> {
     /// Set when a step produced a non-positive-definite `M` or a non-finite value; the
     /// state is then left as it was.
     pub fault: bool,
-    _model: core::marker::PhantomData<D>,
+    /// The rigid-body model (a zero-sized type for generated code, or a
+    /// [`WithParameters`](crate::WithParameters) with identified parameters).
+    pub model: D,
 }
 
 #[allow(clippy::needless_range_loop)] // matrix index arithmetic reads best as loops
 impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
-    /// An arm at `q`, at rest, each joint with its gear ratio and motor friction (no coupling).
-    pub fn new(q: [f64; N], friction: [(f64, Friction); N]) -> Arm<N, D> {
+    /// An arm of `model` at `q`, at rest, each joint with its gear ratio and motor friction
+    /// (no coupling).
+    pub fn new(model: D, q: [f64; N], friction: [(f64, Friction); N]) -> Arm<N, D> {
         let mut gear = [[0.0; N]; N];
         for (i, row) in gear.iter_mut().enumerate() {
             row[i] = friction[i].0;
@@ -93,7 +96,7 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
                 friction[i].1.ts_pos != 0.0 || friction[i].1.ts_neg != 0.0
             }),
             fault: false,
-            _model: core::marker::PhantomData,
+            model,
         }
     }
 
@@ -115,8 +118,8 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
         tau: &[f64; N],
         held: &[bool; N],
     ) -> Option<([f64; N], [f64; N])> {
-        let m = D::inertia(&s.q);
-        let h = D::torque(&s.q, &s.qd, &[0.0; N]); // C qd + G
+        let m = self.model.inertia(&s.q);
+        let h = self.model.torque(&s.q, &s.qd, &[0.0; N]); // C qd + G
         let tf = self.friction_torque(&s.qd);
         let b: [f64; N] = core::array::from_fn(|i| tau[i] - h[i] - tf[i]);
         // Free joints: M_ff qdd_f = b_f (held joints' accelerations are zero).
@@ -206,7 +209,7 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
 
     /// Kinetic energy `½ qdᵀ M qd`.
     pub fn kinetic_energy(&self) -> f64 {
-        D::kinetic_energy(&self.state.q, &self.state.qd)
+        self.model.kinetic_energy(&self.state.q, &self.state.qd)
     }
 }
 

@@ -77,8 +77,9 @@ impl<const N: usize> ComputedTorque<N> {
         self.velocity
     }
 
-    /// One control sample at time `t` from measured angles.
-    pub fn control<D: Dynamics<N>>(&mut self, t: f64, measured: &[f64; N]) -> [f64; N] {
+    /// One control sample at time `t` from measured angles, with `model` as the controller's
+    /// model of the arm.
+    pub fn control<D: Dynamics<N>>(&mut self, model: &D, t: f64, measured: &[f64; N]) -> [f64; N] {
         match self.last {
             Some(last) => {
                 for i in 0..N {
@@ -106,8 +107,8 @@ impl<const N: usize> ComputedTorque<N> {
         }
         let (mq, mv) =
             if self.model_at_demand { (&demand_q, &demand_v) } else { (measured, &self.velocity) };
-        let m = D::inertia(mq);
-        let h = D::torque(mq, mv, &[0.0; N]);
+        let m = model.inertia(mq);
+        let h = model.torque(mq, mv, &[0.0; N]);
         let mut tau = [0.0; N];
         for i in 0..N {
             let mut s = h[i];
@@ -138,6 +139,6 @@ impl<const N: usize, D: Dynamics<N>> Block<Arm<N, D>> for ComputedTorque<N> {
             let q = plant.state.q[i];
             if r > 0.0 { libm::floor(q / r) * r } else { q }
         });
-        *input = self.control::<D>(t, &measured);
+        *input = self.control(&plant.model, t, &measured);
     }
 }

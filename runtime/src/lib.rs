@@ -1,37 +1,58 @@
 //! # symdyn-runtime
 //!
 //! The `no_std`, allocation-free side of symdyn: what code generated for a robot links
-//! into. The [`Dynamics`] trait is implemented by the derive macro of `symdyn-macros` or,
-//! for a crate written by `symdyn build`, by [`impl_dynamics!`]. The models of the Puma's
-//! drive and servo system (book chapter 2, §7.5.1, §8.1) build on it: [`Friction`],
-//! [`Drive`], a stick–slip [`Axis`], the rigid-body [`Arm`] plant, the [`VelocityLoop`] and
-//! [`DigitalVelocityLoop`] servos and the [`Quintic`] trajectory. Nothing allocates and
-//! nothing panics: bad numbers are clamped or reported.
+//! into. The [`Dynamics`] trait (methods on `&self`) is implemented by the derive macro of
+//! `symdyn-macros` or, for a crate written by `symdyn build`, by [`impl_dynamics!`], both on
+//! zero-sized types; both also implement [`Parameterised`] (the torque as a function of the
+//! base parameters), and [`WithParameters`] turns such a model with identified parameters
+//! back into a [`Dynamics`] model. The models of the Puma's drive and servo system (book
+//! chapter 2, §7.5.1, §8.1) build on it: [`Friction`], [`Drive`], a stick–slip [`Axis`],
+//! the rigid-body [`Arm`] plant, the [`VelocityLoop`] and [`DigitalVelocityLoop`] servos and
+//! the [`Quintic`] trajectory. Nothing allocates and nothing panics: bad numbers are clamped
+//! or reported.
 //!
 //! ```
-//! use symdyn_runtime::Dynamics;
+//! use symdyn_runtime::{Dynamics, Parameterised, WithParameters};
 //!
 //! /// A pendulum of unit mass and length, by hand: what generated code provides.
 //! struct Pendulum;
 //! impl Dynamics<1> for Pendulum {
-//!     fn torque(q: &[f64; 1], _qd: &[f64; 1], qdd: &[f64; 1]) -> [f64; 1] {
+//!     fn torque(&self, q: &[f64; 1], _qd: &[f64; 1], qdd: &[f64; 1]) -> [f64; 1] {
 //!         [qdd[0] + 9.81 * symdyn_runtime::__private::sin_cos(q[0]).0]
 //!     }
-//!     fn gravity(q: &[f64; 1]) -> [f64; 1] { Self::torque(q, &[0.0], &[0.0]) }
-//!     fn inertia(_q: &[f64; 1]) -> [[f64; 1]; 1] { [[1.0]] }
-//!     fn coriolis(_q: &[f64; 1], _qd: &[f64; 1]) -> [f64; 1] { [0.0] }
-//!     fn jacobian0(q: &[f64; 1]) -> [[f64; 1]; 6] {
+//!     fn gravity(&self, q: &[f64; 1]) -> [f64; 1] { self.torque(q, &[0.0], &[0.0]) }
+//!     fn inertia(&self, _q: &[f64; 1]) -> [[f64; 1]; 1] { [[1.0]] }
+//!     fn coriolis(&self, _q: &[f64; 1], _qd: &[f64; 1]) -> [f64; 1] { [0.0] }
+//!     fn jacobian0(&self, q: &[f64; 1]) -> [[f64; 1]; 6] {
 //!         let (s, c) = symdyn_runtime::__private::sin_cos(q[0]);
 //!         [[c], [0.0], [s], [0.0], [-1.0], [0.0]]
 //!     }
-//!     fn fkine(q: &[f64; 1]) -> [[f64; 4]; 4] {
+//!     fn fkine(&self, q: &[f64; 1]) -> [[f64; 4]; 4] {
 //!         let (s, c) = symdyn_runtime::__private::sin_cos(q[0]);
 //!         [[c, 0.0, s, s], [0.0, 1.0, 0.0, 0.0], [-s, 0.0, c, -c], [0.0, 0.0, 0.0, 1.0]]
 //!     }
 //! }
 //! assert_eq!(<Pendulum as Dynamics<1>>::DOF, 1);
-//! let tau = Pendulum::inverse_dynamics(&[0.0], &[0.0], &[2.0]);
+//! let tau = Pendulum.inverse_dynamics(&[0.0], &[0.0], &[2.0]);
 //! assert_eq!(tau, [2.0]);
+//!
+//! /// Its torque is linear in `[m l², m l g, viscous]`.
+//! impl Parameterised<1, 3> for Pendulum {
+//!     const PARAMETERS: [f64; 3] = [1.0, 9.81, 0.0];
+//!     const FRICTION: [bool; 3] = [false, false, true];
+//!     fn torque_with(&self, p: &[f64; 3], q: &[f64; 1], qd: &[f64; 1], qdd: &[f64; 1]) -> [f64; 1] {
+//!         let y = self.regressor(q, qd, qdd);
+//!         [y[0][0] * p[0] + y[0][1] * p[1] + y[0][2] * p[2]]
+//!     }
+//!     fn regressor(&self, q: &[f64; 1], qd: &[f64; 1], qdd: &[f64; 1]) -> [[f64; 3]; 1] {
+//!         [[qdd[0], symdyn_runtime::__private::sin_cos(q[0]).0, qd[0]]]
+//!     }
+//! }
+//! // Twice the mass, identified with viscous friction 0.5.
+//! let heavy = WithParameters::new(Pendulum, [2.0, 2.0 * 9.81, 0.5]);
+//! assert_eq!(heavy.inertia(&[0.3]), [[2.0]]);
+//! assert_eq!(heavy.torque(&[0.0], &[1.0], &[1.0]), [2.0]); // the rigid body only
+//! assert_eq!(heavy.friction_torque(&[0.0], &[1.0]), [0.5]);
 //! ```
 #![no_std]
 #![deny(missing_docs)]
@@ -49,6 +70,7 @@ mod friction;
 mod hybrid;
 mod multirate;
 mod pan_tilt;
+mod parameters;
 mod roots;
 mod servo;
 mod sim;
@@ -77,6 +99,7 @@ pub use friction::Friction;
 pub use hybrid::Hybrid;
 pub use multirate::{DelayAxis, HostAxis, MultiRate, UnimateAxis};
 pub use pan_tilt::{Centroid, PanTilt};
+pub use parameters::{Parameterised, WithParameters};
 pub use roots::{Complex, roots};
 pub use servo::{
     DigitalVelocityLoop, VelocityLoop, dvl_gain_for_real_pole, dvl_poles, dvl_response,
@@ -116,38 +139,67 @@ pub mod __private {
     }
 }
 
-/// Implements [`Dynamics`] for `$ty` by calling the free functions of a crate written by
-/// `symdyn build` (named `$krate`), so the generated crate needs no dependency on this one.
+/// Implements [`Dynamics`] and [`Parameterised`] for `$ty` (a zero-sized type, whose
+/// methods ignore `self`) by calling the free functions of a crate written by `symdyn build`
+/// (named `$krate`), so the generated crate needs no dependency on this one.
 ///
 /// ```ignore
 /// struct Puma;
 /// symdyn_runtime::impl_dynamics!(Puma, puma560);
+/// let g = Puma.gravity(&[0.0; 6]);
+/// let identified = symdyn_runtime::WithParameters::new(Puma, puma560::PARAMETERS);
 /// ```
 #[macro_export]
 macro_rules! impl_dynamics {
     ($ty:ty, $krate:ident) => {
         impl $crate::Dynamics<{ $krate::DOF }> for $ty {
             fn torque(
+                &self,
                 q: &[f64; $krate::DOF],
                 qd: &[f64; $krate::DOF],
                 qdd: &[f64; $krate::DOF],
             ) -> [f64; $krate::DOF] {
                 $krate::torque(q, qd, qdd)
             }
-            fn gravity(q: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
+            fn gravity(&self, q: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
                 $krate::gravity(q)
             }
-            fn inertia(q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; $krate::DOF] {
+            fn inertia(&self, q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; $krate::DOF] {
                 $krate::inertia(q)
             }
-            fn coriolis(q: &[f64; $krate::DOF], qd: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
+            fn coriolis(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+            ) -> [f64; $krate::DOF] {
                 $krate::coriolis(q, qd)
             }
-            fn jacobian0(q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; 6] {
+            fn jacobian0(&self, q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; 6] {
                 $krate::jacobian0(q)
             }
-            fn fkine(q: &[f64; $krate::DOF]) -> [[f64; 4]; 4] {
+            fn fkine(&self, q: &[f64; $krate::DOF]) -> [[f64; 4]; 4] {
                 $krate::fkine(q)
+            }
+        }
+        impl $crate::Parameterised<{ $krate::DOF }, { $krate::PARAMS }> for $ty {
+            const PARAMETERS: [f64; $krate::PARAMS] = $krate::PARAMETERS;
+            const FRICTION: [bool; $krate::PARAMS] = $krate::PARAM_IS_FRICTION;
+            fn torque_with(
+                &self,
+                p: &[f64; $krate::PARAMS],
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                qdd: &[f64; $krate::DOF],
+            ) -> [f64; $krate::DOF] {
+                $krate::torque_with(p, q, qd, qdd)
+            }
+            fn regressor(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                qdd: &[f64; $krate::DOF],
+            ) -> [[f64; $krate::PARAMS]; $krate::DOF] {
+                $krate::regressor(q, qd, qdd)
             }
         }
     };

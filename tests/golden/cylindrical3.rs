@@ -170,6 +170,194 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     ]
 }
 
+/// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
+/// origin in its frame, per joint the armature `Ia` (names in `STANDARD_NAMES`).
+#[rustfmt::skip]
+pub const STANDARD: usize = 33;
+
+/// The standard parameters' names.
+#[rustfmt::skip]
+pub const STANDARD_NAMES: [&str; STANDARD] = [
+    "XX1",
+    "XY1",
+    "XZ1",
+    "YY1",
+    "YZ1",
+    "ZZ1",
+    "MX1",
+    "MY1",
+    "MZ1",
+    "M1",
+    "Ia1",
+    "XX2",
+    "XY2",
+    "XZ2",
+    "YY2",
+    "YZ2",
+    "ZZ2",
+    "MX2",
+    "MY2",
+    "MZ2",
+    "M2",
+    "Ia2",
+    "XX3",
+    "XY3",
+    "XZ3",
+    "YY3",
+    "YZ3",
+    "ZZ3",
+    "MX3",
+    "MY3",
+    "MZ3",
+    "M3",
+    "Ia3",
+];
+
+/// The standard parameters' values in the model file.
+#[rustfmt::skip]
+pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
+    0.3,
+    0.0,
+    0.0,
+    0.3,
+    0.0,
+    0.04,
+    0.0,
+    0.0,
+    -1.2,
+    8.0,
+    0.96,
+    0.1,
+    0.0,
+    0.001,
+    0.030000000000000002,
+    -0.020000000000000004,
+    0.08000000000000002,
+    0.0,
+    0.4,
+    0.2,
+    4.0,
+    28.8,
+    0.165,
+    0.0,
+    0.0,
+    0.165,
+    0.0,
+    0.002,
+    0.0,
+    0.0,
+    -0.5,
+    2.0,
+    6.4,
+];
+
+/// Number of base parameters: the independent combinations of standard ones the torque
+/// depends on (found from the sum-of-products form).
+#[rustfmt::skip]
+pub const PARAMS: usize = 9;
+
+/// The base parameters' names (`R` marks one with others folded in).
+#[rustfmt::skip]
+pub const PARAM_NAMES: [&str; PARAMS] = [
+    "ZZR1",
+    "MXR1",
+    "MYR1",
+    "M2",
+    "Ia2",
+    "MX3",
+    "MZ3",
+    "M3",
+    "Ia3",
+];
+
+/// Each base parameter in standard ones:
+/// - `ZZR1 = ZZ1 + Ia1 + ZZ2 + YY3`
+/// - `MXR1 = MX1 - MY2`
+/// - `MYR1 = MY1 + MX2`
+/// - `M2 = M2`
+/// - `Ia2 = Ia2`
+/// - `MX3 = MX3`
+/// - `MZ3 = MZ3`
+/// - `M3 = M3`
+/// - `Ia3 = Ia3`
+#[rustfmt::skip]
+pub const PARAMETERS: [f64; PARAMS] = [1.245, -0.4, 0.0, 4.0, 28.8, 0.0, -0.5, 2.0, 6.4];
+
+/// Which base parameters are friction coefficients (the rigid-body functions ignore them).
+#[rustfmt::skip]
+pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
+    false, false, false, false, false, false, false, false, false,
+];
+
+/// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
+/// base parameter (`PARAM_NAMES`).
+///
+/// Cost: 12 multiplications, 9 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn regressor(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> [[f64; PARAMS]; DOF] {
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let [qdd1, qdd2, qdd3] = *qdd;
+    let (s1, c1) = sin_cos(q1);
+    let x0 = 0.9793658173053843 * c1 + 0.48784621451032706 * s1;
+    let x1 = 0.48784621451032706 * c1 - 0.9793658173053843 * s1;
+    let x2 = 9.748792164513597 + qdd2;
+    let x3 = qdd1 * q3;
+    let x4 = x1 + x3 + 2.0 * (qd1 * qd3);
+    let x5 = qdd3 + x0 - qd1 * (qd1 * q3);
+    let x6 = qd1 * qd1;
+    [
+        [qdd1, x1, -x0, 0.0, 0.0, -(x5 + q3 * x6), x3 + x4, q3 * x4, 0.0],
+        [0.0, 0.0, 0.0, x2, qdd2, 0.0, 0.0, x2, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, -qdd1, -x6, x5, qdd3],
+    ]
+}
+
+/// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
+/// `torque` with the parameters as inputs.
+///
+/// Cost: 27 multiplications, 19 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_with(
+    p: &[f64; PARAMS],
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> [f64; DOF] {
+    let [p0, p1, p2, p3, p4, p5, p6, p7, p8] = *p;
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let [qdd1, qdd2, qdd3] = *qdd;
+    let (s1, c1) = sin_cos(q1);
+    let x0 = 0.9793658173053843 * c1 + 0.48784621451032706 * s1;
+    let x1 = 0.48784621451032706 * c1 - 0.9793658173053843 * s1;
+    let x2 = 9.748792164513597 + qdd2;
+    let x3 = x1 + qdd1 * q3 + 2.0 * (qd1 * qd3);
+    let x4 = qdd3 + x0 - qd1 * (qd1 * q3);
+    [
+        qdd1 * p0 + p1 * x1 - p2 * x0 + p6 * x3 - p5 * x4
+            + q3 * (qdd1 * p6 + p7 * x3 - qd1 * (qd1 * p5)),
+        p3 * x2 + p7 * x2 + qdd2 * p4,
+        p7 * x4 - qdd1 * p5 - qd1 * (qd1 * p6) + qdd3 * p8,
+    ]
+}
+
+/// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a
+/// changed link enters here, then `torque_with`.
+#[must_use]
+#[rustfmt::skip]
+pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
+    let [_, _, _, _, _, s5, s6, s7, _, _, s10, _, _, _, _, _, s16, s17, s18, _, s20, s21,
+    _, _, _, s25, _, _, s28, _, s30, s31, s32] = *standard;
+    [s5 + s10 + s16 + s25, s6 - s18, s7 + s17, s20, s21, s28, s30, s31, s32]
+}
+
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form
 /// dropped (book §2.6.3) and the rest re-factored (multivariate Horner). A term is kept
 /// when its size at the nominal state (rates at 80 %, accelerations at 20 % of their

@@ -135,6 +135,180 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     ]
 }
 
+/// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
+/// origin in its frame, per joint the armature `Ia` (names in `STANDARD_NAMES`).
+#[rustfmt::skip]
+pub const STANDARD: usize = 22;
+
+/// The standard parameters' names.
+#[rustfmt::skip]
+pub const STANDARD_NAMES: [&str; STANDARD] = [
+    "XX1",
+    "XY1",
+    "XZ1",
+    "YY1",
+    "YZ1",
+    "ZZ1",
+    "MX1",
+    "MY1",
+    "MZ1",
+    "M1",
+    "Ia1",
+    "XX2",
+    "XY2",
+    "XZ2",
+    "YY2",
+    "YZ2",
+    "ZZ2",
+    "MX2",
+    "MY2",
+    "MZ2",
+    "M2",
+    "Ia2",
+];
+
+/// The standard parameters' values in the model file.
+#[rustfmt::skip]
+pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
+    0.0,
+    0.0,
+    0.0,
+    0.6666666666666666,
+    0.0,
+    0.6666666666666666,
+    1.0,
+    0.0,
+    0.0,
+    2.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.3333333333333333,
+    0.0,
+    0.3333333333333333,
+    0.5,
+    0.0,
+    0.0,
+    1.0,
+    0.0,
+];
+
+/// Number of base parameters: the independent combinations of standard ones the torque
+/// depends on (found from the sum-of-products form).
+#[rustfmt::skip]
+pub const PARAMS: usize = 7;
+
+/// The base parameters' names (`R` marks one with others folded in).
+#[rustfmt::skip]
+pub const PARAM_NAMES: [&str; PARAMS] = [
+    "ZZR1",
+    "MXR1",
+    "MY1",
+    "ZZ2",
+    "MX2",
+    "MY2",
+    "Ia2",
+];
+
+/// Each base parameter in standard ones:
+/// - `ZZR1 = ZZ1 + Ia1 + M2`
+/// - `MXR1 = MX1 + M2`
+/// - `MY1 = MY1`
+/// - `ZZ2 = ZZ2`
+/// - `MX2 = MX2`
+/// - `MY2 = MY2`
+/// - `Ia2 = Ia2`
+#[rustfmt::skip]
+pub const PARAMETERS: [f64; PARAMS] = [
+    1.6666666666666665,
+    2.0,
+    0.0,
+    0.3333333333333333,
+    0.5,
+    0.0,
+    0.0,
+];
+
+/// Which base parameters are friction coefficients (the rigid-body functions ignore them).
+#[rustfmt::skip]
+pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
+    false, false, false, false, false, false, false,
+];
+
+/// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
+/// base parameter (`PARAM_NAMES`).
+///
+/// Cost: 12 multiplications, 10 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn regressor(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> [[f64; PARAMS]; DOF] {
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let [qdd1, qdd2] = *qdd;
+    let (s1, c1) = sin_cos(q1);
+    let (s2, c2) = sin_cos(q2);
+    let x0 = 9.81 * s1;
+    let x1 = 9.81 * c1;
+    let x2 = qdd1 + x1;
+    let x3 = x0 - qd1 * qd1;
+    let x4 = qd1 + qd2;
+    let x5 = qdd1 + qdd2;
+    let x6 = c2 * x3 + s2 * x2;
+    let x7 = c2 * x2 - s2 * x3;
+    let x8 = x4 * x4;
+    [
+        [qdd1, x1, -x0, x5, x7 + c2 * x5 - s2 * x8, -(x6 + s2 * x5 + c2 * x8), 0.0],
+        [0.0, 0.0, 0.0, x5, x7, -x6, qdd2],
+    ]
+}
+
+/// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
+/// `torque` with the parameters as inputs.
+///
+/// Cost: 22 multiplications, 16 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_with(
+    p: &[f64; PARAMS],
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> [f64; DOF] {
+    let [p0, p1, p2, p3, p4, p5, p6] = *p;
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let [qdd1, qdd2] = *qdd;
+    let (s1, c1) = sin_cos(q1);
+    let (s2, c2) = sin_cos(q2);
+    let x0 = 9.81 * s1;
+    let x1 = 9.81 * c1;
+    let x2 = qdd1 + x1;
+    let x3 = x0 - qd1 * qd1;
+    let x4 = qd1 + qd2;
+    let x5 = qdd1 + qdd2;
+    let x6 = p3 * x5 + p4 * (c2 * x2 - s2 * x3) - p5 * (c2 * x3 + s2 * x2);
+    [
+        qdd1 * p0 + p1 * x1 - p2 * x0 + x6 + c2 * (p4 * x5 - x4 * (p5 * x4))
+            - s2 * (p5 * x5 + x4 * (p4 * x4)),
+        x6 + qdd2 * p6,
+    ]
+}
+
+/// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a
+/// changed link enters here, then `torque_with`.
+#[must_use]
+#[rustfmt::skip]
+pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
+    let [_, _, _, _, _, s5, s6, s7, _, _, s10, _, _, _, _, _, s16, s17, s18, _, s20, s21,
+    ] = *standard;
+    [s5 + s10 + s20, s6 + s20, s7, s16, s17, s18, s21]
+}
+
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form
 /// dropped (book §2.6.3) and the rest re-factored (multivariate Horner). A term is kept
 /// when its size at the nominal state (rates at 80 %, accelerations at 20 % of their

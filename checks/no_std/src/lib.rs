@@ -20,5 +20,18 @@ pub struct Planar2;
 
 /// Gravity torques of both, so the functions are used.
 pub fn gravity(q6: &[f64; 6], q2: &[f64; 2]) -> ([f64; 6], [f64; 2]) {
-    (Puma::gravity(q6), Planar2::gravity(q2))
+    (Puma.gravity(q6), Planar2::gravity(q2))
+}
+
+/// Gravity torques of the Puma 560 with identified base parameters `p`, through the
+/// runtime's adapter (so it builds without `std` too).
+pub fn identified_gravity(p: &[f64; puma560::PARAMS], q: &[f64; 6]) -> [f64; 6] {
+    symdyn_runtime::WithParameters::new(Puma, *p).gravity(q)
+}
+
+/// The regressor row sums of the derived arm, so its `Parameterised` impl is used.
+pub fn planar2_regressor(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
+    use symdyn_runtime::Parameterised as _;
+    let y = Planar2.regressor(q, qd, qdd);
+    [y[0].iter().sum(), y[1].iter().sum()]
 }

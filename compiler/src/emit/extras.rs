@@ -69,9 +69,10 @@ pub(crate) fn torque_culled(
     let f = Function {
         name: "torque_culled",
         doc,
-        inputs: Inputs { qd: true, qdd: true },
+        inputs: Inputs { qd: true, qdd: true, params: None },
         roots,
         shape: Shape::Vector,
+        epilogue: String::new(),
     };
     function::emit(arena, &f, dynamics.dof(), &dynamics.offsets, style)
 }
@@ -135,9 +136,10 @@ pub(crate) fn split_form(
         name: "coefficients_flat",
         doc: "The coefficients, flat: M's upper triangle, G, then the velocity pairs per joint."
             .into(),
-        inputs: Inputs { qd: false, qdd: false },
+        inputs: Inputs { qd: false, qdd: false, params: None },
         roots,
         shape: Shape::Flat(len),
+        epilogue: String::new(),
     };
     let mut s = String::new();
     let np = pairs.len();

@@ -19,6 +19,8 @@ pub(crate) enum Shape {
     Homogeneous,
     /// `[f64; len]`, a flat list.
     Flat(usize),
+    /// `[[f64; PARAMS]; DOF]` with `PARAMS` = the given count (the regressor).
+    Regressor(usize),
 }
 
 impl Shape {
@@ -29,6 +31,7 @@ impl Shape {
             Shape::Jacobian => (6, dof),
             Shape::Homogeneous => (4, 4),
             Shape::Flat(len) => (len, 1),
+            Shape::Regressor(params) => (dof, params),
         }
     }
 }
@@ -38,6 +41,8 @@ impl Shape {
 pub(crate) struct Inputs {
     pub qd: bool,
     pub qdd: bool,
+    /// A first argument `p: &[f64; PARAMS]` (its entries are [`Var::Param`]).
+    pub params: Option<usize>,
 }
 
 /// How the emitted code spells the things around it.
@@ -57,6 +62,9 @@ pub(crate) struct Function<'a> {
     pub inputs: Inputs,
     pub roots: Vec<ExprId>,
     pub shape: Shape,
+    /// Statements run on `out` (the result, bound mutably) before it is returned: what the
+    /// arena cannot express (the friction columns' signs).
+    pub epilogue: String,
 }
 
 const PREC_ADD: u8 = 1;
@@ -140,6 +148,7 @@ fn var_name(v: Var) -> String {
         Var::Q(j) => format!("q{}", j + 1),
         Var::Qd(j) => format!("qd{}", j + 1),
         Var::Qdd(j) => format!("qdd{}", j + 1),
+        Var::Param(k) => format!("p{k}"),
     }
 }
 
@@ -191,6 +200,12 @@ pub(crate) fn emit(
         let _ = writeln!(body, "let [{}] = *{array};", items.join(", "));
     };
     let has = |v: Var| vars.contains(&v);
+    if let Some(count) = f.inputs.params {
+        let items: Vec<String> = (0..count)
+            .map(|k| if has(Var::Param(k as u16)) { format!("p{k}") } else { "_".to_string() })
+            .collect();
+        let _ = writeln!(body, "let [{}] = *p;", items.join(", "));
+    }
     unpack(
         &mut body,
         "q",
@@ -251,10 +266,19 @@ pub(crate) fn emit(
             format!("[{}]", rows.join(", "))
         }
     };
-    let _ = writeln!(body, "{result}");
+    if f.epilogue.is_empty() {
+        let _ = writeln!(body, "{result}");
+    } else {
+        let _ = writeln!(body, "let mut out = {result};\n{}out", f.epilogue);
+    }
 
     let d = &style.dof;
-    let mut params = vec![format!("q: &[f64; {d}]")];
+    let prefix = d.strip_suffix("DOF").unwrap_or("");
+    let mut params = Vec::new();
+    if f.inputs.params.is_some() {
+        params.push(format!("p: &[f64; {prefix}PARAMS]"));
+    }
+    params.push(format!("q: &[f64; {d}]"));
     if f.inputs.qd {
         params.push(format!("qd: &[f64; {d}]"));
     }
@@ -267,6 +291,7 @@ pub(crate) fn emit(
         Shape::Jacobian => format!("[[f64; {d}]; 6]"),
         Shape::Homogeneous => "[[f64; 4]; 4]".to_string(),
         Shape::Flat(len) => format!("[f64; {len}]"),
+        Shape::Regressor(_) => format!("[[f64; {prefix}PARAMS]; {d}]"),
     };
     let doc: String = f.doc.lines().map(|l| format!("/// {l}\n")).collect();
     let vis = if matches!(f.shape, Shape::Flat(_)) { "" } else { style.vis.as_str() };

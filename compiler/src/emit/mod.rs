@@ -7,10 +7,12 @@
 mod extras;
 mod function;
 mod package;
+mod regressor;
 
 pub use extras::Culled;
 pub use function::Style;
 pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
+pub(crate) use regressor::items as regressor_items;
 
 use function::{Function, Inputs, Shape};
 
@@ -54,7 +56,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
         format!("\n\nCost: {} multiplications, {} additions, {} sin/cos.", c.mul, c.add, c.trig)
     };
     let flat = |m: &Vec<Vec<crate::expr::ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
-    let all = |qd, qdd| Inputs { qd, qdd };
+    let all = |qd, qdd| Inputs { qd, qdd, params: None };
     let list = [
         Function {
             name: "torque",
@@ -65,6 +67,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(true, true),
             roots: dynamics.torque.clone(),
             shape: Shape::Vector,
+            epilogue: String::new(),
         },
         Function {
             name: "gravity",
@@ -72,6 +75,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(false, false),
             roots: dynamics.gravity.clone(),
             shape: Shape::Vector,
+            epilogue: String::new(),
         },
         Function {
             name: "inertia",
@@ -82,6 +86,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(false, false),
             roots: flat(&dynamics.inertia),
             shape: Shape::Square,
+            epilogue: String::new(),
         },
         Function {
             name: "coriolis",
@@ -89,6 +94,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(true, false),
             roots: dynamics.coriolis.clone(),
             shape: Shape::Vector,
+            epilogue: String::new(),
         },
         Function {
             name: "jacobian0",
@@ -99,6 +105,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(false, false),
             roots: flat(&dynamics.jacobian0),
             shape: Shape::Jacobian,
+            epilogue: String::new(),
         },
         Function {
             name: "fkine",
@@ -109,6 +116,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(false, false),
             roots: flat(&dynamics.fkine),
             shape: Shape::Homogeneous,
+            epilogue: String::new(),
         },
     ];
     list.iter()

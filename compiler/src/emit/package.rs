@@ -6,6 +6,7 @@ use super::extras::{self, Culled};
 use super::{Style, format_source, functions};
 use crate::model::{JointKind, Robot};
 use crate::numeric::NumericEngine;
+use crate::regressor::Regressor;
 use crate::significance::{Peaks, culled, kept, monte_carlo, rank};
 use crate::sop::expand;
 use crate::symbolic::{FUNCTIONS, SymbolicDynamics};
@@ -22,6 +23,8 @@ pub struct PackageOptions {
     /// Peak rates/accelerations and per-joint thresholds for `torque_culled`; `None` leaves
     /// it out (a model without `limits.qd`/`limits.qdd`).
     pub culling: Option<(Peaks, Vec<f64>)>,
+    /// Friction columns in the regressor and `torque_with` (`symdyn build --friction`).
+    pub friction: bool,
 }
 
 /// Random states behind the error table in `torque_culled`'s documentation.
@@ -69,7 +72,16 @@ pub fn package(
         }
         _ => None,
     };
-    let lib = format_source(&lib_rs(robot, dynamics, opts, &header, &expansion, culled.as_ref()))?;
+    let regressor = Regressor::new(robot, opts.friction).map_err(|e| e.to_string())?;
+    let lib = format_source(&lib_rs(
+        robot,
+        dynamics,
+        &regressor,
+        opts,
+        &header,
+        &expansion,
+        culled.as_ref(),
+    ))?;
     let tests = format_source(&tests_rs(robot, opts, &header, culled.as_ref(), expansion.is_ok()))?;
     let files = vec![
         ("Cargo.toml".to_string(), cargo_toml(robot, opts, &header)),
@@ -112,6 +124,7 @@ std = []
 fn lib_rs(
     robot: &Robot,
     dynamics: &SymbolicDynamics,
+    regressor: &Regressor,
     opts: &PackageOptions,
     header: &str,
     expansion: &Result<Vec<crate::sop::Poly>, String>,
@@ -201,6 +214,8 @@ fn sin_cos(x: f64) -> (f64, f64) {
     );
     let style = Style { dof: "DOF".into(), sin_cos: "sin_cos".into(), vis: "pub".into() };
     s.push_str(&functions(dynamics, &style));
+    s.push('\n');
+    s.push_str(&super::regressor_items(regressor, &style));
     let mut arena = dynamics.arena.clone();
     match (expansion, culled) {
         (Ok(_), Some(c)) => {
@@ -221,6 +236,43 @@ fn sin_cos(x: f64) -> (f64, f64) {
         s.push_str(&split);
     }
     s
+}
+
+/// The link-side torque of the motors' friction at rates `qd`: motor velocities `w = G qd`,
+/// each motor `B w + Tc` by direction (nothing at rest), back through `Gᵀ` (a joint without
+/// a motor has its friction at the joint).
+fn motor_friction(robot: &Robot, qd: &[f64]) -> Vec<f64> {
+    let g = robot.gear_matrix();
+    let n = qd.len();
+    let ratio = |k: usize| if g[(k, k)] != 0.0 { 1.0 } else { 0.0 };
+    let joints = robot.independent();
+    let tm: Vec<f64> = (0..n)
+        .map(|k| {
+            let w: f64 =
+                if ratio(k) == 1.0 { (0..n).map(|j| g[(k, j)] * qd[j]).sum() } else { qd[k] };
+            match joints[k].friction {
+                Some(f) if w > 0.0 => f.viscous.pos * w + f.coulomb.pos,
+                Some(f) if w < 0.0 => f.viscous.neg * w + f.coulomb.neg,
+                _ => 0.0,
+            }
+        })
+        .collect();
+    (0..n)
+        .map(|j| {
+            (0..n)
+                .map(|k| {
+                    let gk = if ratio(k) == 1.0 {
+                        g[(k, j)]
+                    } else if k == j {
+                        1.0
+                    } else {
+                        0.0
+                    };
+                    gk * tm[k]
+                })
+                .sum()
+        })
+        .collect()
 }
 
 /// The Monte-Carlo error of each joint at its own threshold (`joints[i][0]`).
@@ -384,6 +436,40 @@ fn tests_rs(
         "#[rustfmt::skip]\nconst FKINE: [[[f64; 4]; 4]; {STATES}] = [{}];",
         list(&|k| matrix(evals[k].fkine.row_iter().map(|r| r.iter().copied().collect())))
     );
+    // Friction as the motors feel it (`Gᵀ τ_f(G qd)`), for the friction columns.
+    let _ = writeln!(
+        s,
+        "#[rustfmt::skip]\nconst FRICTION: [[f64; DOF]; {STATES}] = [{}];",
+        list(&|k| array(&if opts.friction {
+            motor_friction(robot, &states[k].1)
+        } else {
+            vec![0.0; n]
+        }))
+    );
+    s.push_str(
+        r#"
+/// `regressor · PARAMETERS` and `torque_with(&PARAMETERS, ..)` are the torque (plus the
+/// motors' friction when built with `--friction`).
+#[test]
+#[rustfmt::skip]
+fn the_regressor_and_torque_with_give_the_torque() {
+    for k in 0..Q.len() {
+        let want: [f64; DOF] = core::array::from_fn(|i| TORQUE[k][i] + FRICTION[k][i]);
+        let y = regressor(&Q[k], &QD[k], &QDD[k]);
+        let yp: [f64; DOF] = core::array::from_fn(|i| y[i].iter().zip(&PARAMETERS).map(|(a, b)| a * b).sum());
+        assert_close("regressor · PARAMETERS", k, &yp, &want);
+        assert_close("torque_with", k, &torque_with(&PARAMETERS, &Q[k], &QD[k], &QDD[k]), &want);
+    }
+}
+
+/// The standard → base map gives the base values of the model's standard parameters.
+#[test]
+#[rustfmt::skip]
+fn base_parameters_of_the_standard_values_are_the_parameters() {
+    assert_close("base_parameters", 0, &base_parameters(&STANDARD_PARAMETERS), &PARAMETERS);
+}
+"#,
+    );
     let _ = n;
     if let Some(c) = culled {
         // The culled sum of products evaluated term by term here, independent of the
@@ -398,6 +484,7 @@ fn tests_rs(
                     crate::expr::Var::Q(j) => q[j as usize],
                     crate::expr::Var::Qd(j) => qd[j as usize],
                     crate::expr::Var::Qdd(j) => qdd[j as usize],
+                    crate::expr::Var::Param(_) => f64::NAN,
                 };
                 c.polys.iter().map(|p| p.eval(&at)).collect()
             })

@@ -12,6 +12,7 @@ enum Op {
     Q(usize),
     Qd(usize),
     Qdd(usize),
+    Param(usize),
     Add(u32, u32),
     Mul(u32, u32),
     Neg(u32),
@@ -59,6 +60,7 @@ impl Tape {
                 Node::Var(Var::Q(j)) => Op::Q(j as usize),
                 Node::Var(Var::Qd(j)) => Op::Qd(j as usize),
                 Node::Var(Var::Qdd(j)) => Op::Qdd(j as usize),
+                Node::Var(Var::Param(k)) => Op::Param(k as usize),
                 Node::Add(a, b) => Op::Add(s(a), s(b)),
                 Node::Mul(a, b) => Op::Mul(s(a), s(b)),
                 Node::Neg(a) => Op::Neg(s(a)),
@@ -88,6 +90,7 @@ impl Tape {
                 Op::Q(j) => state.q[j],
                 Op::Qd(j) => state.qd[j],
                 Op::Qdd(j) => state.qdd[j],
+                Op::Param(k) => state.params[k],
                 Op::Add(a, b) => scratch[a as usize] + scratch[b as usize],
                 Op::Mul(a, b) => scratch[a as usize] * scratch[b as usize],
                 Op::Neg(a) => -scratch[a as usize],
@@ -113,4 +116,6 @@ pub struct TapeState<'a> {
     pub qd: &'a [f64],
     /// Joint accelerations.
     pub qdd: &'a [f64],
+    /// Parameter values (empty for expressions without [`Var::Param`]).
+    pub params: &'a [f64],
 }

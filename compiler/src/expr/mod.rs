@@ -7,12 +7,14 @@
 
 mod build;
 mod count;
+mod diff;
 mod eval;
 
 use std::collections::HashMap;
 
 pub(crate) use build::exact_sin_cos;
 pub use count::{OpCount, count_ops};
+pub use diff::derivative;
 pub use eval::{Tape, TapeState};
 
 /// An expression: an index into an [`Arena`].
@@ -45,13 +47,17 @@ pub enum Var {
     Qd(u8),
     /// `qdd_i`.
     Qdd(u8),
+    /// Inertial parameter `k` of a model whose parameters are inputs (`torque_with`): not a
+    /// joint variable.
+    Param(u16),
 }
 
 impl Var {
-    /// The 0-based joint the variable belongs to.
-    pub fn joint(self) -> usize {
+    /// The 0-based joint the variable belongs to (`None` for a parameter).
+    pub fn joint(self) -> Option<usize> {
         match self {
-            Var::Sin(j) | Var::Cos(j) | Var::Q(j) | Var::Qd(j) | Var::Qdd(j) => j as usize,
+            Var::Sin(j) | Var::Cos(j) | Var::Q(j) | Var::Qd(j) | Var::Qdd(j) => Some(j as usize),
+            Var::Param(_) => None,
         }
     }
 }
@@ -64,6 +70,7 @@ impl std::fmt::Display for Var {
             Var::Q(j) => write!(f, "q{}", j + 1),
             Var::Qd(j) => write!(f, "qd{}", j + 1),
             Var::Qdd(j) => write!(f, "qdd{}", j + 1),
+            Var::Param(k) => write!(f, "p[{k}]"),
         }
     }
 }

@@ -13,6 +13,9 @@ pub enum ExpandError {
     /// An exponent ran past 255.
     #[error("a monomial's exponent overflowed while expanding")]
     Overflow,
+    /// The expression has run-time parameters, which the joint-variable monomials cannot hold.
+    #[error("the expression holds run-time parameters, which the sum-of-products form does not")]
+    Parameter,
     /// The expansion ran past the term limit.
     #[error("the expansion grew past {0} terms in one expression")]
     TooLarge(usize),
@@ -58,6 +61,7 @@ pub fn expand(arena: &Arena, roots: &[ExprId], dof: usize) -> Result<Vec<Poly>, 
             |polys: &[Option<Poly>], id: ExprId| polys[id.index()].clone().unwrap_or_default();
         let p = match arena.nodes()[i] {
             Node::Const(bits) => Poly::constant(f64::from_bits(bits)),
+            Node::Var(crate::expr::Var::Param(_)) => return Err(ExpandError::Parameter),
             Node::Var(v) => Poly::var(v),
             Node::Add(a, b) => {
                 let (pa, pb) = (&polys[a.index()], &polys[b.index()]);

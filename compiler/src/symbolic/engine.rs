@@ -53,7 +53,7 @@ impl SymbolicEngine {
                 (sin[i], cos[i]) = (q[i] + self.dynamics.offsets[i]).sin_cos();
             }
         }
-        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd };
+        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
         let mut out = vec![0.0; self.tape.outputs()];
         self.tape.eval(&state, &mut Vec::new(), &mut out);
         let (torque, rest) = out.split_at(n);

@@ -7,14 +7,14 @@ use crate::model::Robot;
 
 /// The sparse selection: for each chain joint, its independent column and multiplier.
 #[derive(Debug)]
-pub(super) struct Selection {
+pub(crate) struct Selection {
     rows: Vec<(usize, f64)>,
     dof: usize,
     identity: bool,
 }
 
 impl Selection {
-    pub(super) fn new(robot: &Robot) -> Selection {
+    pub(crate) fn new(robot: &Robot) -> Selection {
         let s = robot.selection();
         let rows = (0..s.nrows())
             .map(|i| {
@@ -27,7 +27,7 @@ impl Selection {
     }
 
     /// `Sᵀ τ`: each follower's generalised force, times its multiplier, on its leader.
-    pub(super) fn forces(&self, ar: &mut Arena, tau: Vec<ExprId>) -> Vec<ExprId> {
+    pub(crate) fn forces(&self, ar: &mut Arena, tau: Vec<ExprId>) -> Vec<ExprId> {
         if self.identity {
             return tau;
         }

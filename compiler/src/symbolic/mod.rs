@@ -1,13 +1,13 @@
 //! The symbolic dynamics of a robot: expression DAGs for every function the generated code
 //! provides, in one hash-consed arena so that they share what they can.
 
-mod chain;
+pub(crate) mod chain;
 mod crba;
 mod engine;
 mod kinematics;
-mod mimic;
-mod rne;
-mod vector;
+pub(crate) mod mimic;
+pub(crate) mod rne;
+pub(crate) mod vector;
 
 use std::time::Instant;
 

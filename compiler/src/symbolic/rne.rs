@@ -39,38 +39,7 @@ pub(crate) fn rne(
     for (joint, link) in joints.iter().zip(&robot.joints) {
         let qd = if inputs.qd { joint.qd } else { ar.zero() };
         let qdd = if inputs.qdd { joint.qdd } else { ar.zero() };
-        // Into the joint frame (constant rotation), then the origin's acceleration.
-        let rft = joint.rf.transpose();
-        let wj = vector::cmat_vec(ar, &rft, w);
-        let wdj = vector::cmat_vec(ar, &rft, wd);
-        let vdj = vector::cmat_vec(ar, &rft, vd);
-        let wdp = vector::cross(ar, wdj, joint.p);
-        let wp = vector::cross(ar, wj, joint.p);
-        let wwp = vector::cross(ar, wj, wp);
-        let t = vector::add(ar, vdj, wdp);
-        let aj = vector::add(ar, t, wwp);
-        // Through the motion into the body frame.
-        let kqd = vector::scale(ar, qd, joint.k);
-        let kqdd = vector::scale(ar, qdd, joint.k);
-        match joint.kind {
-            JointKind::Revolute => {
-                let wb = vector::mat_t_vec(ar, &joint.rm, wj);
-                let wdb = vector::mat_t_vec(ar, &joint.rm, wdj);
-                let coriolis = vector::cross(ar, wb, kqd);
-                w = vector::add(ar, wb, kqd);
-                let t = vector::add(ar, wdb, kqdd);
-                wd = vector::add(ar, t, coriolis);
-                vd = vector::mat_t_vec(ar, &joint.rm, aj);
-            }
-            JointKind::Prismatic => {
-                w = wj;
-                wd = wdj;
-                let c = vector::cross(ar, w, kqd);
-                let c2 = vector::scale_const(ar, 2.0, c);
-                let t = vector::add(ar, aj, c2);
-                vd = vector::add(ar, t, kqdd);
-            }
-        }
+        (w, wd, vd) = step(ar, joint, (w, wd, vd), qd, qdd);
         let body = &link.body;
         let c = vector::constant(ar, &body.com);
         let wdc = vector::cross(ar, wd, c);
@@ -101,4 +70,44 @@ pub(crate) fn rne(
         carried = Some((f, m));
     }
     tau
+}
+
+/// The body's `(ω, ω̇, v̇)` in its frame from its parent's, across one joint moving at
+/// `qd`, `qdd` (book eqs. 2.12–2.16 in the chain's constant/motion split): into the joint
+/// frame (constant rotation), the origin's acceleration, then through the motion.
+pub(crate) fn step(
+    ar: &mut Arena,
+    joint: &SymJoint,
+    (w, wd, vd): (V3, V3, V3),
+    qd: ExprId,
+    qdd: ExprId,
+) -> (V3, V3, V3) {
+    let rft = joint.rf.transpose();
+    let wj = vector::cmat_vec(ar, &rft, w);
+    let wdj = vector::cmat_vec(ar, &rft, wd);
+    let vdj = vector::cmat_vec(ar, &rft, vd);
+    let wdp = vector::cross(ar, wdj, joint.p);
+    let wp = vector::cross(ar, wj, joint.p);
+    let wwp = vector::cross(ar, wj, wp);
+    let t = vector::add(ar, vdj, wdp);
+    let aj = vector::add(ar, t, wwp);
+    let kqd = vector::scale(ar, qd, joint.k);
+    let kqdd = vector::scale(ar, qdd, joint.k);
+    match joint.kind {
+        JointKind::Revolute => {
+            let wb = vector::mat_t_vec(ar, &joint.rm, wj);
+            let wdb = vector::mat_t_vec(ar, &joint.rm, wdj);
+            let coriolis = vector::cross(ar, wb, kqd);
+            let w = vector::add(ar, wb, kqd);
+            let t = vector::add(ar, wdb, kqdd);
+            let wd = vector::add(ar, t, coriolis);
+            (w, wd, vector::mat_t_vec(ar, &joint.rm, aj))
+        }
+        JointKind::Prismatic => {
+            let c = vector::cross(ar, wj, kqd);
+            let c2 = vector::scale_const(ar, 2.0, c);
+            let t = vector::add(ar, aj, c2);
+            (wj, wdj, vector::add(ar, t, kqdd))
+        }
+    }
 }

@@ -603,6 +603,1079 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     ]
 }
 
+/// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
+/// origin in its frame, per joint the armature `Ia` (names in `STANDARD_NAMES`).
+#[rustfmt::skip]
+pub const STANDARD: usize = 66;
+
+/// The standard parameters' names.
+#[rustfmt::skip]
+pub const STANDARD_NAMES: [&str; STANDARD] = [
+    "XX1",
+    "XY1",
+    "XZ1",
+    "YY1",
+    "YZ1",
+    "ZZ1",
+    "MX1",
+    "MY1",
+    "MZ1",
+    "M1",
+    "Ia1",
+    "XX2",
+    "XY2",
+    "XZ2",
+    "YY2",
+    "YZ2",
+    "ZZ2",
+    "MX2",
+    "MY2",
+    "MZ2",
+    "M2",
+    "Ia2",
+    "XX3",
+    "XY3",
+    "XZ3",
+    "YY3",
+    "YZ3",
+    "ZZ3",
+    "MX3",
+    "MY3",
+    "MZ3",
+    "M3",
+    "Ia3",
+    "XX4",
+    "XY4",
+    "XZ4",
+    "YY4",
+    "YZ4",
+    "ZZ4",
+    "MX4",
+    "MY4",
+    "MZ4",
+    "M4",
+    "Ia4",
+    "XX5",
+    "XY5",
+    "XZ5",
+    "YY5",
+    "YZ5",
+    "ZZ5",
+    "MX5",
+    "MY5",
+    "MZ5",
+    "M5",
+    "Ia5",
+    "XX6",
+    "XY6",
+    "XZ6",
+    "YY6",
+    "YZ6",
+    "ZZ6",
+    "MX6",
+    "MY6",
+    "MZ6",
+    "M6",
+    "Ia6",
+];
+
+/// The standard parameters' values in the model file.
+#[rustfmt::skip]
+pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.35,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    0.784029968642,
+    1.0311851499999998,
+    -0.0070992,
+    -0.269178,
+    1.50501635,
+    -0.023751,
+    0.620084,
+    1.1832,
+    0.10439999999999999,
+    3.9585,
+    17.4,
+    2.324814845,
+    0.090474288,
+    0.0,
+    0.0,
+    0.013454288,
+    -0.0047376,
+    0.10951999999999999,
+    0.0,
+    0.336,
+    0.06767999999999999,
+    4.8,
+    0.576873331938,
+    0.00209602,
+    0.0,
+    0.0,
+    0.00209602,
+    0.0,
+    0.0013,
+    0.0,
+    0.0,
+    0.015579999999999998,
+    0.82,
+    0.19079062612368,
+    0.0003,
+    0.0,
+    0.0,
+    0.0003,
+    0.0,
+    0.0004,
+    0.0,
+    0.0,
+    0.0,
+    0.34,
+    0.17070629165700002,
+    0.00024216,
+    0.0,
+    0.0,
+    0.00024216,
+    0.0,
+    4e-5,
+    0.0,
+    0.0,
+    0.0028799999999999997,
+    0.09,
+    0.19406450566800004,
+];
+
+/// Number of base parameters: the independent combinations of standard ones the torque
+/// depends on (found from the sum-of-products form).
+#[rustfmt::skip]
+pub const PARAMS: usize = 40;
+
+/// The base parameters' names (`R` marks one with others folded in).
+#[rustfmt::skip]
+pub const PARAM_NAMES: [&str; PARAMS] = [
+    "ZZR1",
+    "XXR2",
+    "XY2",
+    "XZR2",
+    "YZ2",
+    "ZZR2",
+    "MXR2",
+    "MY2",
+    "XXR3",
+    "XYR3",
+    "XZ3",
+    "YZ3",
+    "ZZR3",
+    "MXR3",
+    "MYR3",
+    "Ia3",
+    "XXR4",
+    "XY4",
+    "XZ4",
+    "YZ4",
+    "ZZR4",
+    "MX4",
+    "MYR4",
+    "Ia4",
+    "XXR5",
+    "XY5",
+    "XZ5",
+    "YZ5",
+    "ZZR5",
+    "MX5",
+    "MYR5",
+    "Ia5",
+    "XXR6",
+    "XY6",
+    "XZ6",
+    "YZ6",
+    "ZZ6",
+    "MX6",
+    "MY6",
+    "Ia6",
+];
+
+/// Each base parameter in standard ones:
+/// - `ZZR1 = ZZ1 + Ia1 + YY2 + YY3 + 0.3001 MZ3 + 0.2089662425 M3 + 0.2093783325 M4 + 0.2093783325 M5 + 0.2093783325 M6`
+/// - `XXR2 = XX2 - YY2 - 0.18645124 M3 - 0.18645124 M4 - 0.18645124 M5 - 0.18645124 M6`
+/// - `XY2 = XY2`
+/// - `XZR2 = XZ2 - 0.4318 MZ3 - 0.06479159 M3 - 0.06479159 M4 - 0.06479159 M5 - 0.06479159 M6`
+/// - `YZ2 = YZ2`
+/// - `ZZR2 = ZZ2 + Ia2 + 0.18645124 M3 + 0.18645124 M4 + 0.18645124 M5 + 0.18645124 M6`
+/// - `MXR2 = MX2 + 0.4318 M3 + 0.4318 M4 + 0.4318 M5 + 0.4318 M6`
+/// - `MY2 = MY2`
+/// - `XXR3 = XX3 - YY3 + YY4 + 0.8636 MZ4 + 0.18603915 M4 + 0.18603915 M5 + 0.18603915 M6`
+/// - `XYR3 = XY3 - 0.0203 MZ4 - 0.00876554 M4 - 0.00876554 M5 - 0.00876554 M6`
+/// - `XZ3 = XZ3`
+/// - `YZ3 = YZ3`
+/// - `ZZR3 = ZZ3 + YY4 + 0.8636 MZ4 + 0.18686333 M4 + 0.18686333 M5 + 0.18686333 M6`
+/// - `MXR3 = MX3 + 0.0203 M4 + 0.0203 M5 + 0.0203 M6`
+/// - `MYR3 = MY3 + MZ4 + 0.4318 M4 + 0.4318 M5 + 0.4318 M6`
+/// - `Ia3 = Ia3`
+/// - `XXR4 = XX4 - YY4 + YY5`
+/// - `XY4 = XY4`
+/// - `XZ4 = XZ4`
+/// - `YZ4 = YZ4`
+/// - `ZZR4 = ZZ4 + YY5`
+/// - `MX4 = MX4`
+/// - `MYR4 = MY4 - MZ5`
+/// - `Ia4 = Ia4`
+/// - `XXR5 = XX5 - YY5 + YY6`
+/// - `XY5 = XY5`
+/// - `XZ5 = XZ5`
+/// - `YZ5 = YZ5`
+/// - `ZZR5 = ZZ5 + YY6`
+/// - `MX5 = MX5`
+/// - `MYR5 = MY5 + MZ6`
+/// - `Ia5 = Ia5`
+/// - `XXR6 = XX6 - YY6`
+/// - `XY6 = XY6`
+/// - `XZ6 = XZ6`
+/// - `YZ6 = YZ6`
+/// - `ZZ6 = ZZ6`
+/// - `MX6 = MX6`
+/// - `MY6 = MY6`
+/// - `Ia6 = Ia6`
+#[rustfmt::skip]
+pub const PARAMETERS: [f64; PARAMS] = [
+    3.937572254267,
+    -1.6018612020000003,
+    -0.0070992,
+    -0.6903913434999803,
+    -0.023751,
+    4.072928846999999,
+    3.7955900000000002,
+    0.10439999999999999,
+    0.3251198455,
+    -0.011273199000000001,
+    0.0,
+    -0.0047376,
+    0.35865007050000003,
+    0.025374999999999998,
+    0.8913300000000001,
+    0.576873331938,
+    0.0003,
+    0.0,
+    0.0,
+    0.0,
+    0.0015999999999999999,
+    0.0,
+    0.0,
+    0.19079062612368,
+    0.00024216,
+    0.0,
+    0.0,
+    0.0,
+    0.00064216,
+    0.0,
+    0.0028799999999999997,
+    0.17070629165700002,
+    0.0,
+    0.0,
+    0.0,
+    0.0,
+    4e-5,
+    0.0,
+    0.0,
+    0.19406450566800004,
+];
+
+/// Which base parameters are friction coefficients (the rigid-body functions ignore them).
+#[rustfmt::skip]
+pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
+    false, false, false, false, false, false, false, false, false, false, false, false,
+    false, false, false, false, false, false, false, false, false, false, false, false,
+    false, false, false, false, false, false, false, false, false, false, false, false,
+    false, false, false, false,
+];
+
+/// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
+/// base parameter (`PARAM_NAMES`).
+///
+/// Cost: 555 multiplications, 375 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn regressor(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> [[f64; PARAMS]; DOF] {
+    let [_, q2, q3, q4, q5, q6] = *q;
+    let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+    let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+    let (s2, c2) = sin_cos(q2);
+    let (s3, c3) = sin_cos(q3);
+    let (s4, c4) = sin_cos(q4);
+    let (s5, c5) = sin_cos(q5);
+    let (s6, c6) = sin_cos(q6);
+    let x0 = qd1 * s2;
+    let x1 = qd1 * c2;
+    let x2 = qd2 * x1;
+    let x3 = qd2 * x0;
+    let x4 = -x3;
+    let x5 = qdd1 * s2 + x2;
+    let x6 = qdd1 * c2 + x4;
+    let x7 = 9.81 * s2;
+    let x8 = 9.81 * c2;
+    let x9 = 0.15005 * x1;
+    let x10 = 0.4318 * qd2 - 0.15005 * x0;
+    let x11 = 0.4318 * x1;
+    let x12 = x7 + 0.15005 * x6 - (x1 * x11 + qd2 * x10);
+    let x13 = qd2 * x9 + x0 * x11 + x8 + 0.4318 * qdd2 - 0.15005 * x5;
+    let x14 = x0 * x10 - x1 * x9 - 0.4318 * x6;
+    let x15 = c3 * x0 + s3 * x1;
+    let x16 = c3 * x1 - s3 * x0;
+    let x17 = qd2 + qd3;
+    let x18 = qdd2 + qdd3;
+    let x19 = c3 * x5 + s3 * x6 + qd3 * x16;
+    let x20 = c3 * x6 - s3 * x5 - qd3 * x15;
+    let x21 = c3 * x12 + s3 * x13;
+    let x22 = c3 * x13 - s3 * x12;
+    let x23 = 0.4318 * x17;
+    let x24 = 0.0203 * x16 - 0.4318 * x15;
+    let x25 = 0.0203 * x17;
+    let x26 = x21 - 0.4318 * x18 - (x17 * x25 + x16 * x24);
+    let x27 = 0.0203 * x20 - 0.4318 * x19 - x14 - (x16 * x23 + x15 * x25);
+    let x28 = x15 * x24 - x17 * x23 + x22 + 0.0203 * x18;
+    let x29 = c4 * x15 - s4 * x17;
+    let x30 = s4 * x15 + c4 * x17;
+    let x31 = qd4 + x16;
+    let x32 = qdd4 + x20;
+    let x33 = c4 * x19 - s4 * x18 - qd4 * x30;
+    let x34 = s4 * x19 + c4 * x18 + qd4 * x29;
+    let x35 = c4 * x26 + s4 * x27;
+    let x36 = c4 * x27 - s4 * x26;
+    let x37 = c5 * x29 + s5 * x31;
+    let x38 = c5 * x31 - s5 * x29;
+    let x39 = qd5 + x30;
+    let x40 = qdd5 + x34;
+    let x41 = c5 * x33 + s5 * x32 + qd5 * x38;
+    let x42 = c5 * x32 - s5 * x33 - qd5 * x37;
+    let x43 = c5 * x35 + s5 * x28;
+    let x44 = c5 * x28 - s5 * x35;
+    let x45 = c6 * x37 - s6 * x39;
+    let x46 = s6 * x37 + c6 * x39;
+    let x47 = qd6 + x38;
+    let x48 = qdd6 + x42;
+    let x49 = c6 * x41 - s6 * x40 - qd6 * x46;
+    let x50 = s6 * x41 + c6 * x40 + qd6 * x45;
+    let x51 = c6 * x43 + s6 * x36;
+    let x52 = c6 * x36 - s6 * x43;
+    let x53 = qdd6 - (0.01049 * qdd4 + 0.1805 * qdd5);
+    let x54 = x0 * x1;
+    let x55 = -x54;
+    let x56 = c2 * x3;
+    let x57 = x0 * x0;
+    let x58 = x1 * x1;
+    let x59 = qd2 * qd2;
+    let x60 = x15 * x17;
+    let x61 = x15 * x16;
+    let x62 = -x61;
+    let x63 = s3 * x60;
+    let x64 = c3 * x60;
+    let x65 = x16 * x17;
+    let x66 = x15 * x15;
+    let x67 = x16 * x16;
+    let x68 = x66 - x67;
+    let x69 = x20 - x60;
+    let x70 = x19 + x65;
+    let x71 = x17 * x17;
+    let x72 = x71 - x66;
+    let x73 = x18 + x61;
+    let x74 = x19 - x65;
+    let x75 = c3 * x73;
+    let x76 = s3 * x73;
+    let x77 = x67 - x71;
+    let x78 = x18 + x62;
+    let x79 = x20 + x60;
+    let x80 = x67 + x71;
+    let x81 = x75 - s3 * x80;
+    let x82 = s3 * x14;
+    let x83 = c3 * x14;
+    let x84 = x66 + x71;
+    let x85 = x61 - x18;
+    let x86 = -x21;
+    let x87 = s3 * x85 - c3 * x84;
+    let x88 = x29 * x31;
+    let x89 = x29 * x30;
+    let x90 = s4 * x88;
+    let x91 = c4 * x33 - x90;
+    let x92 = c4 * x88;
+    let x93 = -(s4 * x33 + x92);
+    let x94 = x30 * x31;
+    let x95 = x29 * x29;
+    let x96 = x30 * x30;
+    let x97 = -x96;
+    let x98 = x95 + x97;
+    let x99 = x34 + x88;
+    let x100 = x33 - x94;
+    let x101 = c4 * x99 + s4 * x100;
+    let x102 = -(c4 * x100 - s4 * x99);
+    let x103 = x31 * x31;
+    let x104 = x103 - x95;
+    let x105 = x32 - x89;
+    let x106 = x33 + x94;
+    let x107 = c4 * x105;
+    let x108 = x107 - s4 * x104;
+    let x109 = s4 * x105;
+    let x110 = -(x109 + c4 * x104);
+    let x111 = x97 + x103;
+    let x112 = x32 + x89;
+    let x113 = x88 - x34;
+    let x114 = s4 * x112;
+    let x115 = c4 * x111 + x114;
+    let x116 = c4 * x112;
+    let x117 = -(x116 - s4 * x111);
+    let x118 = x90 - c4 * x94;
+    let x119 = x92 + s4 * x94;
+    let x120 = x96 + x103;
+    let x121 = x109 + c4 * x120;
+    let x122 = x107 - s4 * x120;
+    let x123 = s4 * x28;
+    let x124 = c4 * x28;
+    let x125 = 0.4318 * x122;
+    let x126 = x123 - x125;
+    let x127 = x124 + 0.4318 * x121 + 0.0203 * x99;
+    let x128 = x36 + 0.0203 * x122;
+    let x129 = c3 * x99 - s3 * x121;
+    let x130 = x95 + x103;
+    let x131 = s4 * x130 - x116;
+    let x132 = x114 + c4 * x130;
+    let x133 = 0.4318 * x132;
+    let x134 = x124 + x133;
+    let x135 = x35 + 0.0203 * x132;
+    let x136 = -(x123 + 0.4318 * x131 - 0.0203 * x100);
+    let x137 = s3 * x131 + c3 * x100;
+    let x138 = x37 * x39;
+    let x139 = x37 * x38;
+    let x140 = -x139;
+    let x141 = s5 * x138;
+    let x142 = c5 * x41 - x141;
+    let x143 = c5 * x138;
+    let x144 = s5 * x41 + x143;
+    let x145 = c4 * x142 - s4 * x139;
+    let x146 = -(s4 * x142 + c4 * x139);
+    let x147 = x38 * x39;
+    let x148 = x37 * x37;
+    let x149 = x38 * x38;
+    let x150 = x148 - x149;
+    let x151 = x42 - x138;
+    let x152 = x41 + x147;
+    let x153 = c5 * x151 - s5 * x152;
+    let x154 = s5 * x151 + c5 * x152;
+    let x155 = c4 * x153 + s4 * x150;
+    let x156 = -(s4 * x153 - c4 * x150);
+    let x157 = x39 * x39;
+    let x158 = x157 - x148;
+    let x159 = x40 + x139;
+    let x160 = x41 - x147;
+    let x161 = c5 * x159;
+    let x162 = x161 - s5 * x158;
+    let x163 = s5 * x159;
+    let x164 = x163 + c5 * x158;
+    let x165 = c4 * x162 + s4 * x160;
+    let x166 = -(s4 * x162 - c4 * x160);
+    let x167 = x149 - x157;
+    let x168 = x40 + x140;
+    let x169 = x42 + x138;
+    let x170 = c5 * x167 - s5 * x168;
+    let x171 = s5 * x167 + c5 * x168;
+    let x172 = c4 * x170 + s4 * x169;
+    let x173 = -(s4 * x170 - c4 * x169);
+    let x174 = x141 + c5 * x147;
+    let x175 = s5 * x147 - x143;
+    let x176 = c4 * x174 + s4 * x40;
+    let x177 = -(s4 * x174 - c4 * x40);
+    let x178 = x149 + x157;
+    let x179 = x138 - x42;
+    let x180 = x163 + c5 * x178;
+    let x181 = x161 - s5 * x178;
+    let x182 = s5 * x36;
+    let x183 = -x182;
+    let x184 = c5 * x36;
+    let x185 = s4 * x179 - c4 * x180;
+    let x186 = s4 * x180 + c4 * x179;
+    let x187 = 0.4318 * x186;
+    let x188 = s4 * x44 - c4 * x182 + x187;
+    let x189 = x184 - 0.0203 * x186;
+    let x190 = -(0.4318 * x185 - 0.0203 * x181 - (s4 * x182 + c4 * x44));
+    let x191 = s3 * x185 + c3 * x181;
+    let x192 = x148 + x157;
+    let x193 = x139 - x40;
+    let x194 = c5 * x193 + s5 * x192;
+    let x195 = s5 * x193 - c5 * x192;
+    let x196 = c4 * x194 + s4 * x152;
+    let x197 = s4 * x194 - c4 * x152;
+    let x198 = 0.4318 * x197;
+    let x199 = c4 * x184 + s4 * x43 + x198;
+    let x200 = x183 + 0.0203 * x197;
+    let x201 = -(c4 * x43 - s4 * x184 + 0.4318 * x196 - 0.0203 * x195);
+    let x202 = s3 * x196 + c3 * x195;
+    let x203 = x45 * x47;
+    let x204 = x45 * x46;
+    let x205 = s6 * x203;
+    let x206 = c6 * x49 - x205;
+    let x207 = c6 * x203;
+    let x208 = s6 * x49 + x207;
+    let x209 = c5 * x206 - s5 * x204;
+    let x210 = s5 * x206 + c5 * x204;
+    let x211 = c4 * x209 - s4 * x208;
+    let x212 = -(s4 * x209 + c4 * x208);
+    let x213 = x46 * x47;
+    let x214 = x45 * x45;
+    let x215 = x46 * x46;
+    let x216 = -x215;
+    let x217 = x214 + x216;
+    let x218 = x50 + x203;
+    let x219 = x49 - x213;
+    let x220 = c6 * x218 + s6 * x219;
+    let x221 = c6 * x219 - s6 * x218;
+    let x222 = c5 * x220 + s5 * x217;
+    let x223 = c5 * x217 - s5 * x220;
+    let x224 = c4 * x222 + s4 * x221;
+    let x225 = -(c4 * x221 - s4 * x222);
+    let x226 = x47 * x47;
+    let x227 = x226 - x214;
+    let x228 = x48 - x204;
+    let x229 = x49 + x213;
+    let x230 = c6 * x228;
+    let x231 = x230 - s6 * x227;
+    let x232 = s6 * x228;
+    let x233 = x232 + c6 * x227;
+    let x234 = c5 * x231 - s5 * x229;
+    let x235 = s5 * x231 + c5 * x229;
+    let x236 = c4 * x234 - s4 * x233;
+    let x237 = -(s4 * x234 + c4 * x233);
+    let x238 = x216 + x226;
+    let x239 = x48 + x204;
+    let x240 = x203 - x50;
+    let x241 = s6 * x239;
+    let x242 = c6 * x238 + x241;
+    let x243 = c6 * x239;
+    let x244 = x243 - s6 * x238;
+    let x245 = c5 * x242 + s5 * x240;
+    let x246 = c5 * x240 - s5 * x242;
+    let x247 = c4 * x245 + s4 * x244;
+    let x248 = -(c4 * x244 - s4 * x245);
+    let x249 = x205 - c6 * x213;
+    let x250 = x207 + s6 * x213;
+    let x251 = c5 * x249 - s5 * x48;
+    let x252 = s5 * x249 + c5 * x48;
+    let x253 = c4 * x251 + s4 * x250;
+    let x254 = -(s4 * x251 - c4 * x250);
+    let x255 = x215 + x226;
+    let x256 = x232 + c6 * x255;
+    let x257 = x230 - s6 * x255;
+    let x258 = s6 * x44;
+    let x259 = c6 * x44;
+    let x260 = c5 * x256 + s5 * x218;
+    let x261 = c5 * x218 - s5 * x256;
+    let x262 = c5 * x258 - s5 * x52;
+    let x263 = s5 * x258 + c5 * x52;
+    let x264 = c4 * x260 + s4 * x257;
+    let x265 = c4 * x257 - s4 * x260;
+    let x266 = 0.4318 * x265;
+    let x267 = c4 * x262 + s4 * x259 - x266;
+    let x268 = x263 + 0.0203 * x265;
+    let x269 = -(s4 * x262 - c4 * x259 - (0.4318 * x264 + 0.0203 * x261));
+    let x270 = c3 * x261 - s3 * x264;
+    let x271 = x214 + x226;
+    let x272 = s6 * x271 - x243;
+    let x273 = x241 + c6 * x271;
+    let x274 = c5 * x272 - s5 * x219;
+    let x275 = s5 * x272 + c5 * x219;
+    let x276 = c5 * x259 + s5 * x51;
+    let x277 = s5 * x259 - c5 * x51;
+    let x278 = c4 * x274 + s4 * x273;
+    let x279 = s4 * x274 - c4 * x273;
+    let x280 = 0.4318 * x279;
+    let x281 = c4 * x276 - s4 * x258 - x280;
+    let x282 = x277 + 0.0203 * x279;
+    let x283 = -(s4 * x276 + c4 * x258 + 0.4318 * x278 - 0.0203 * x275);
+    let x284 = s3 * x278 + c3 * x275;
+    [
+        [
+            qdd1,
+            s2 * x5 + x56,
+            s2 * (x4 + x6) + c2 * (x2 + x5),
+            s2 * (qdd2 + x54) + c2 * (x59 - x57),
+            s2 * (x58 - x59) + c2 * (qdd2 + x55),
+            s2 * x2 - x56,
+            0.0,
+            0.0,
+            s2 * (c3 * x19 - x63) + c2 * (s3 * x19 + x64),
+            s2 * (c3 * x69 - s3 * x70) + c2 * (s3 * x69 + c3 * x70),
+            s2 * (x75 - s3 * x72) + c2 * (x76 + c3 * x72),
+            s2 * (c3 * x77 - s3 * x78) + c2 * (s3 * x77 + c3 * x78),
+            s2 * (x63 + c3 * x65) + c2 * (s3 * x65 - x64),
+            s2 * (x82 - 0.15005 * x81)
+                - c2 * (x83 + 0.15005 * (x76 + c3 * x80) + 0.4318 * (x60 - x20)),
+            s2 * (x83 - 0.15005 * x87)
+                + c2 * (x82 + 0.15005 * (c3 * x85 + s3 * x84) - 0.4318 * x70),
+            0.0,
+            s2 * (c3 * x91 - s3 * x89) + c2 * (s3 * x91 + c3 * x89),
+            c2 * (c3 * x98 - s3 * x101) - s2 * (c3 * x101 + s3 * x98),
+            s2 * (c3 * x108 - s3 * x106) + c2 * (s3 * x108 + c3 * x106),
+            c2 * (c3 * x113 - s3 * x115) - s2 * (c3 * x115 + s3 * x113),
+            s2 * (c3 * x118 - s3 * x32) + c2 * (s3 * x118 + c3 * x32),
+            s2 * (c3 * x126 - s3 * x128 - 0.15005 * x129)
+                + c2 * (s3 * x126 + c3 * x128 + x125 - 0.15005 * (c3 * x121 + s3 * x99)),
+            s2 * (c3 * x134 + s3 * x135 - 0.15005 * x137)
+                + c2
+                    * (s3 * x134 - c3 * x135 + 0.15005 * (c3 * x131 - s3 * x100) - x133),
+            0.0,
+            s2 * (c3 * x145 - s3 * x144) + c2 * (s3 * x145 + c3 * x144),
+            s2 * (c3 * x155 - s3 * x154) + c2 * (s3 * x155 + c3 * x154),
+            s2 * (c3 * x165 - s3 * x164) + c2 * (s3 * x165 + c3 * x164),
+            s2 * (c3 * x172 - s3 * x171) + c2 * (s3 * x172 + c3 * x171),
+            s2 * (c3 * x176 - s3 * x175) + c2 * (s3 * x176 + c3 * x175),
+            s2 * (c3 * x188 - s3 * x189 - 0.15005 * x191)
+                + c2
+                    * (s3 * x188 + c3 * x189 + 0.15005 * (c3 * x185 - s3 * x181) - x187),
+            c2 * (c3 * x200 - s3 * x199 + x198 + 0.15005 * (c3 * x196 - s3 * x195))
+                - s2 * (c3 * x199 + s3 * x200 + 0.15005 * x202),
+            0.0,
+            s2 * (c3 * x211 - s3 * x210) + c2 * (s3 * x211 + c3 * x210),
+            c2 * (c3 * x223 - s3 * x224) - s2 * (c3 * x224 + s3 * x223),
+            s2 * (c3 * x236 - s3 * x235) + c2 * (s3 * x236 + c3 * x235),
+            c2 * (c3 * x246 - s3 * x247) - s2 * (c3 * x247 + s3 * x246),
+            s2 * (c3 * x253 - s3 * x252) + c2 * (s3 * x253 + c3 * x252),
+            s2 * (c3 * x267 - s3 * x268 - 0.15005 * x270)
+                + c2
+                    * (s3 * x267 + c3 * x268 + x266 - 0.15005 * (c3 * x264 + s3 * x261)),
+            s2 * (c3 * x281 - s3 * x282 - 0.15005 * x284)
+                + c2
+                    * (s3 * x281 + c3 * x282 + x280 + 0.15005 * (c3 * x278 - s3 * x275)),
+            0.0,
+        ],
+        [
+            0.0,
+            x55,
+            x57 - x58,
+            x5 - x2,
+            x3 + x6,
+            qdd2,
+            x8,
+            -x7,
+            x62,
+            x68,
+            x74,
+            x79,
+            x18,
+            x22 + 0.4318 * x81,
+            x86 + 0.4318 * x87,
+            0.0,
+            x93,
+            x102,
+            x110,
+            x117,
+            x119,
+            x127 + 0.4318 * x129,
+            x136 + 0.4318 * x137,
+            0.0,
+            x146,
+            x156,
+            x166,
+            x173,
+            x177,
+            x190 + 0.4318 * x191,
+            x201 + 0.4318 * x202,
+            0.0,
+            x212,
+            x225,
+            x237,
+            x248,
+            x254,
+            x269 + 0.4318 * x270,
+            x283 + 0.4318 * x284,
+            0.0,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x62,
+            x68,
+            x74,
+            x79,
+            x18,
+            x22,
+            x86,
+            qdd3,
+            x93,
+            x102,
+            x110,
+            x117,
+            x119,
+            x127,
+            x136,
+            0.0,
+            x146,
+            x156,
+            x166,
+            x173,
+            x177,
+            x190,
+            x201,
+            0.0,
+            x212,
+            x225,
+            x237,
+            x248,
+            x254,
+            x269,
+            x283,
+            0.0,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x89,
+            x98,
+            x106,
+            x113,
+            x32,
+            x36,
+            -x35,
+            qdd4,
+            x144,
+            x154,
+            x164,
+            x171,
+            x175,
+            x184,
+            x183,
+            0.0,
+            x210,
+            x223,
+            x235,
+            x246,
+            x252,
+            x263,
+            x277,
+            -(0.01049 * x53),
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x140,
+            x150,
+            x160,
+            x169,
+            x40,
+            x44,
+            -x43,
+            qdd5,
+            -x208,
+            -x221,
+            -x233,
+            -x244,
+            x250,
+            x259,
+            -x258,
+            -(0.1805 * x53),
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x204,
+            x217,
+            x229,
+            x240,
+            x48,
+            x52,
+            -x51,
+            x53,
+        ],
+    ]
+}
+
+/// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
+/// `torque` with the parameters as inputs.
+///
+/// Cost: 327 multiplications, 248 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_with(
+    p: &[f64; PARAMS],
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> [f64; DOF] {
+    let [p0, p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11, p12, p13, p14, p15, p16, p17,
+    p18, p19, p20, p21, p22, p23, p24, p25, p26, p27, p28, p29, p30, p31, p32, p33, p34,
+    p35, p36, p37, p38, p39] = *p;
+    let [_, q2, q3, q4, q5, q6] = *q;
+    let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+    let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+    let (s2, c2) = sin_cos(q2);
+    let (s3, c3) = sin_cos(q3);
+    let (s4, c4) = sin_cos(q4);
+    let (s5, c5) = sin_cos(q5);
+    let (s6, c6) = sin_cos(q6);
+    let x0 = qd1 * s2;
+    let x1 = qd1 * c2;
+    let x2 = qdd1 * s2 + qd2 * x1;
+    let x3 = qdd1 * c2 - qd2 * x0;
+    let x4 = 9.81 * s2;
+    let x5 = 9.81 * c2;
+    let x6 = 0.15005 * x1;
+    let x7 = 0.4318 * qd2 - 0.15005 * x0;
+    let x8 = 0.4318 * x1;
+    let x9 = x4 + 0.15005 * x3 - (x1 * x8 + qd2 * x7);
+    let x10 = qd2 * x6 + x0 * x8 + x5 + 0.4318 * qdd2 - 0.15005 * x2;
+    let x11 = x0 * x7 - x1 * x6 - 0.4318 * x3;
+    let x12 = c3 * x0 + s3 * x1;
+    let x13 = c3 * x1 - s3 * x0;
+    let x14 = qd2 + qd3;
+    let x15 = qdd2 + qdd3;
+    let x16 = c3 * x2 + s3 * x3 + qd3 * x13;
+    let x17 = c3 * x3 - s3 * x2 - qd3 * x12;
+    let x18 = c3 * x9 + s3 * x10;
+    let x19 = c3 * x10 - s3 * x9;
+    let x20 = 0.4318 * x14;
+    let x21 = 0.0203 * x13 - 0.4318 * x12;
+    let x22 = 0.0203 * x14;
+    let x23 = x18 - 0.4318 * x15 - (x14 * x22 + x13 * x21);
+    let x24 = 0.0203 * x17 - 0.4318 * x16 - x11 - (x13 * x20 + x12 * x22);
+    let x25 = x12 * x21 - x14 * x20 + x19 + 0.0203 * x15;
+    let x26 = c4 * x12 - s4 * x14;
+    let x27 = s4 * x12 + c4 * x14;
+    let x28 = qd4 + x13;
+    let x29 = qdd4 + x17;
+    let x30 = c4 * x16 - s4 * x15 - qd4 * x27;
+    let x31 = s4 * x16 + c4 * x15 + qd4 * x26;
+    let x32 = c4 * x23 + s4 * x24;
+    let x33 = c4 * x24 - s4 * x23;
+    let x34 = c5 * x26 + s5 * x28;
+    let x35 = c5 * x28 - s5 * x26;
+    let x36 = qd5 + x27;
+    let x37 = qdd5 + x31;
+    let x38 = c5 * x30 + s5 * x29 + qd5 * x35;
+    let x39 = c5 * x29 - s5 * x30 - qd5 * x34;
+    let x40 = c5 * x32 + s5 * x25;
+    let x41 = c5 * x25 - s5 * x32;
+    let x42 = c6 * x34 - s6 * x36;
+    let x43 = s6 * x34 + c6 * x36;
+    let x44 = qd6 + x35;
+    let x45 = qdd6 + x39;
+    let x46 = c6 * x38 - s6 * x37 - qd6 * x43;
+    let x47 = s6 * x38 + c6 * x37 + qd6 * x42;
+    let x48 = qd2 * p3 + p1 * x0 + p2 * x1;
+    let x49 = p2 * x0 + qd2 * p4;
+    let x50 = qd2 * p5 + p3 * x0 + p4 * x1;
+    let x51 = p14 * x14;
+    let x52 = p13 * x14;
+    let x53 = p14 * x12 - p13 * x13;
+    let x54 = p10 * x14 + p8 * x12 + p9 * x13;
+    let x55 = p9 * x12 + p11 * x14;
+    let x56 = p12 * x14 + p10 * x12 + p11 * x13;
+    let x57 = p22 * x28;
+    let x58 = p21 * x28;
+    let x59 = p22 * x26 + p21 * x27;
+    let x60 = p18 * x28 + p16 * x26 - p17 * x27;
+    let x61 = p17 * x26 + p19 * x28;
+    let x62 = p20 * x28 + p18 * x26 - p19 * x27;
+    let x63 = p30 * x36;
+    let x64 = p29 * x36;
+    let x65 = p30 * x34 - p29 * x35;
+    let x66 = p26 * x36 + p24 * x34 + p25 * x35;
+    let x67 = p25 * x34 + p27 * x36;
+    let x68 = p28 * x36 + p26 * x34 + p27 * x35;
+    let x69 = p38 * x44;
+    let x70 = p37 * x44;
+    let x71 = p38 * x42 + p37 * x43;
+    let x72 = p38 * x45 + x43 * x71 + x44 * x70;
+    let x73 = p37 * x45 - (x44 * x69 + x42 * x71);
+    let x74 = p34 * x44 + p32 * x42 - p33 * x43;
+    let x75 = p33 * x42 + p35 * x44;
+    let x76 = p36 * x44 + p34 * x42 - p35 * x43;
+    let x77 = p38 * x41 + p34 * x45 + p32 * x46 - p33 * x47 - (x43 * x76 + x44 * x75);
+    let x78 = p33 * x46 + p35 * x45 + x44 * x74 - x42 * x76 - p37 * x41;
+    let x79 = p37 * (c6 * x33 - s6 * x40) - p38 * (c6 * x40 + s6 * x33) + p36 * x45
+        + p34 * x46 - p35 * x47 + x42 * x75 + x43 * x74;
+    let x80 = x35 * x65 - x36 * x64 - p30 * x37 - (c6 * x72 + s6 * x73);
+    let x81 = p29 * x37 - (x36 * x63 + x34 * x65) + p38 * x46 + p37 * x47 + x42 * x70
+        - x43 * x69;
+    let x82 = p26 * x37 + p24 * x38 + p25 * x39 + x35 * x68 - x36 * x67 - p30 * x33
+        + c6 * x77 - s6 * x78;
+    let x83 = p29 * x33 + p25 * x38 + p27 * x37 + x36 * x66 - x34 * x68 + x79;
+    let x84 = p29 * x41 - p30 * x40 + p28 * x37 + p26 * x38 + p27 * x39 + x34 * x67
+        - x35 * x66 - (s6 * x77 + c6 * x78);
+    let x85 = c5 * x80 - s5 * x81 - (p22 * x29 + x27 * x59 + x28 * x58);
+    let x86 = p21 * x29 - (x28 * x57 + x26 * x59)
+        - (p30 * x38 - p29 * x39 + x34 * x64 + x35 * x63 - (c6 * x73 - s6 * x72));
+    let x87 = p22 * x30 + p21 * x31 + x26 * x58 - x27 * x57 + s5 * x80 + c5 * x81;
+    let x88 = p22 * x25 + p18 * x29 + p16 * x30 - p17 * x31 - (x27 * x62 + x28 * x61)
+        + c5 * x82 - s5 * x83;
+    let x89 = p17 * x30 + p19 * x29 + x28 * x60 - x26 * x62 - p21 * x25 - x84;
+    let x90 = p21 * x33 - p22 * x32 + p20 * x29 + p18 * x30 - p19 * x31 + x26 * x61
+        + x27 * x60 + s5 * x82 + c5 * x83;
+    let x91 = c4 * x85 - s4 * x86;
+    let x92 = s4 * x85 + c4 * x86;
+    let x93 = x13 * x53 - x14 * x52 - p14 * x15 + x91;
+    let x94 = p13 * x15 - (x14 * x51 + x12 * x53) + x87;
+    let x95 = p14 * x11 + p10 * x15 + p8 * x16 + p9 * x17 + x13 * x56 - x14 * x55
+        + c4 * x88 - s4 * x89 - 0.4318 * x92;
+    let x96 = p9 * x16 + p11 * x15 + x14 * x54 - x12 * x56 - p13 * x11 + x90
+        + 0.0203 * x92;
+    let x97 = p13 * x19 - p14 * x18 + p12 * x15 + p10 * x16 + p11 * x17 + x12 * x55
+        - x13 * x54 - (s4 * x88 + c4 * x89 + 0.4318 * x91 - 0.0203 * x87);
+    let x98 = s3 * x93 + c3 * x94;
+    let x99 = p39 * (qdd6 - (0.01049 * qdd4 + 0.1805 * qdd5));
+    [
+        qdd1 * p0
+            + s2
+                * (qdd2 * p3 + p1 * x2 + p2 * x3 + x1 * x50 - qd2 * x49 + c3 * x95
+                    - s3 * x96 - 0.15005 * x98)
+            + c2
+                * (p2 * x2 + qdd2 * p4 + qd2 * x48 - x0 * x50 + s3 * x95 + c3 * x96
+                    + 0.15005 * (c3 * x93 - s3 * x94)
+                    - 0.4318 * (p14 * x16 - p13 * x17 + x12 * x52 + x13 * x51 - x92)),
+        p6 * x5 - p7 * x4 + qdd2 * p5 + p3 * x2 + p4 * x3 + x0 * x49 - x1 * x48 + x97
+            + 0.4318 * x98,
+        x97 + qdd3 * p15,
+        x90 + qdd4 * p23 - 0.01049 * x99,
+        x84 + qdd5 * p31 - 0.1805 * x99,
+        x79 + x99,
+    ]
+}
+
+/// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a
+/// changed link enters here, then `torque_with`.
+#[must_use]
+#[rustfmt::skip]
+pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
+    let [_, _, _, _, _, s5, _, _, _, _, s10, s11, s12, s13, s14, s15, s16, s17, s18, _,
+    _, s21, s22, s23, s24, s25, s26, s27, s28, s29, s30, s31, s32, s33, s34, s35, s36,
+    s37, s38, s39, s40, s41, s42, s43, s44, s45, s46, s47, s48, s49, s50, s51, s52, s53,
+    s54, s55, s56, s57, s58, s59, s60, s61, s62, s63, s64, s65] = *standard;
+    [
+        s5 + s10 + s14 + s25 + 0.3001 * s30 + 0.2089662425 * s31 + 0.2093783325 * s42
+            + 0.2093783325 * s53 + 0.2093783325 * s64,
+        s11 - s14 - 0.18645124 * s31 - 0.18645124 * s42 - 0.18645124 * s53
+            - 0.18645124 * s64,
+        s12,
+        s13 - 0.4318 * s30 - 0.06479158999999587 * s31 - 0.06479159 * s42
+            - 0.06479159 * s53 - 0.06479159 * s64,
+        s15,
+        s16 + s21 + 0.18645124 * s31 + 0.18645124 * s42 + 0.18645124 * s53
+            + 0.18645124 * s64,
+        s17 + 0.4318 * s31 + 0.4318 * s42 + 0.4318 * s53 + 0.4318 * s64,
+        s18,
+        s22 - s25 + s36 + 0.8636 * s41 + 0.18603915 * s42 + 0.18603915 * s53
+            + 0.18603915 * s64,
+        s23 - 0.0203 * s41 - 0.00876554 * s42 - 0.00876554 * s53 - 0.00876554 * s64,
+        s24,
+        s26,
+        s27 + s36 + 0.8636 * s41 + 0.18686333 * s42 + 0.18686333 * s53
+            + 0.18686333 * s64,
+        s28 + 0.0203 * s42 + 0.0203 * s53 + 0.0203 * s64,
+        s29 + s41 + 0.4318 * s42 + 0.4318 * s53 + 0.4318 * s64,
+        s32,
+        s33 - s36 + s47,
+        s34,
+        s35,
+        s37,
+        s38 + s47,
+        s39,
+        s40 - s52,
+        s43,
+        s44 - s47 + s58,
+        s45,
+        s46,
+        s48,
+        s49 + s58,
+        s50,
+        s51 + s63,
+        s54,
+        s55 - s58,
+        s56,
+        s57,
+        s59,
+        s60,
+        s61,
+        s62,
+        s65,
+    ]
+}
+
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form
 /// dropped (book §2.6.3) and the rest re-factored (multivariate Horner). A term is kept
 /// when its size at the nominal state (rates at 80 %, accelerations at 20 % of their

@@ -1169,6 +1169,51 @@ const FKINE: [[[f64; 4]; 4]; 8] = [
 ];
 
 #[rustfmt::skip]
+const FRICTION: [[f64; DOF]; 8] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+];
+
+/// `regressor · PARAMETERS` and `torque_with(&PARAMETERS, ..)` are the torque (plus the
+/// motors' friction when built with `--friction`).
+#[test]
+#[rustfmt::skip]
+fn the_regressor_and_torque_with_give_the_torque() {
+    for k in 0..Q.len() {
+        let want: [f64; DOF] = core::array::from_fn(|i| TORQUE[k][i] + FRICTION[k][i]);
+        let y = regressor(&Q[k], &QD[k], &QDD[k]);
+        let yp: [f64; DOF] = core::array::from_fn(|i| {
+            y[i].iter().zip(&PARAMETERS).map(|(a, b)| a * b).sum()
+        });
+        assert_close("regressor · PARAMETERS", k, &yp, &want);
+        assert_close(
+            "torque_with",
+            k,
+            &torque_with(&PARAMETERS, &Q[k], &QD[k], &QDD[k]),
+            &want,
+        );
+    }
+}
+
+/// The standard → base map gives the base values of the model's standard parameters.
+#[test]
+#[rustfmt::skip]
+fn base_parameters_of_the_standard_values_are_the_parameters() {
+    assert_close(
+        "base_parameters",
+        0,
+        &base_parameters(&STANDARD_PARAMETERS),
+        &PARAMETERS,
+    );
+}
+
+#[rustfmt::skip]
 const CULLED: [[f64; DOF]; 8] = [
     [
         -32.55699394962752,

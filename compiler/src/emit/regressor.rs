@@ -1,0 +1,205 @@
+//! The identification family's items: the parameter constants, `regressor`, `torque_with`
+//! and `base_parameters` (see `crate::regressor` for what the parameters are).
+
+use std::fmt::Write;
+
+use super::Style;
+use super::function::{self, Function, Inputs, Shape};
+use crate::regressor::{Kind, Law, Regressor};
+
+/// The items in `style` (unformatted source).
+pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
+    let n = reg.dof();
+    let p = reg.base.len();
+    let prefix = style.dof.strip_suffix("DOF").unwrap_or("");
+    let vis = &style.vis;
+    let mut s = String::new();
+    let names = |v: &mut dyn Iterator<Item = String>| {
+        v.map(|n| format!("{n:?}")).collect::<Vec<_>>().join(", ")
+    };
+    let floats = |v: &mut dyn Iterator<Item = f64>| v.map(literal).collect::<Vec<_>>().join(", ");
+    let friction = reg.standard.iter().any(|x| matches!(x.kind, Kind::Friction { .. }));
+    let _ = writeln!(
+        s,
+        "/// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame\n/// origin in its frame, per joint the armature `Ia`{} (names in `STANDARD_NAMES`).\n#[rustfmt::skip]\n{vis} const STANDARD: usize = {};",
+        if friction { " and friction" } else { "" },
+        reg.standard.len()
+    );
+    let _ = writeln!(
+        s,
+        "/// The standard parameters' names.\n#[rustfmt::skip]\n{vis} const STANDARD_NAMES: [&str; {prefix}STANDARD] = [{}];",
+        names(&mut reg.standard.iter().map(|x| x.name.clone()))
+    );
+    let _ = writeln!(
+        s,
+        "/// The standard parameters' values in the model file.\n#[rustfmt::skip]\n{vis} const STANDARD_PARAMETERS: [f64; {prefix}STANDARD] = [{}];",
+        floats(&mut reg.standard.iter().map(|x| x.value))
+    );
+    let _ = writeln!(
+        s,
+        "/// Number of base parameters: the independent combinations of standard ones the torque\n/// depends on ({}).\n#[rustfmt::skip]\n{vis} const PARAMS: usize = {p};",
+        match reg.grouping {
+            crate::regressor::Grouping::Symbolic => "found from the sum-of-products form",
+            crate::regressor::Grouping::Sampled =>
+                "found from the regressor sampled at random states",
+        }
+    );
+    let _ = writeln!(
+        s,
+        "/// The base parameters' names (`R` marks one with others folded in).\n#[rustfmt::skip]\n{vis} const PARAM_NAMES: [&str; {prefix}PARAMS] = [{}];",
+        names(&mut reg.base.iter().map(|b| b.name.clone()))
+    );
+    let _ = writeln!(s, "/// Each base parameter in standard ones:");
+    for b in &reg.base {
+        let _ = writeln!(s, "/// - `{} = {}`", b.name, reg.expression(b));
+    }
+    let _ = writeln!(
+        s,
+        "#[rustfmt::skip]\n{vis} const PARAMETERS: [f64; {prefix}PARAMS] = [{}];",
+        floats(&mut reg.base.iter().map(|b| b.value))
+    );
+    let _ = writeln!(
+        s,
+        "/// Which base parameters are friction coefficients (the rigid-body functions ignore them).\n#[rustfmt::skip]\n{vis} const PARAM_IS_FRICTION: [bool; {prefix}PARAMS] = [{}];",
+        reg.base
+            .iter()
+            .map(|b| matches!(reg.standard[b.terms[0].0].kind, Kind::Friction { .. }).to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+
+    // regressor: the kept columns, friction filled in after.
+    let roots = reg.roots();
+    let (c, with_count) = reg.ops();
+    let (motors, epilogue) = friction_code(reg, false);
+    let regressor = Function {
+        name: "regressor",
+        doc: format!(
+            "The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =\nbase parameter (`PARAM_NAMES`).\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
+            c.mul, c.add, c.trig
+        ),
+        inputs: Inputs { qd: true, qdd: true, params: None },
+        roots,
+        shape: Shape::Regressor(p),
+        epilogue,
+    };
+    let c = with_count;
+    let (motors, epilogue) = friction_code(reg, true);
+    let torque_with = Function {
+        name: "torque_with",
+        doc: format!(
+            "Joint torques for base parameters `p` (`PARAMETERS` gives `torque`{}): the recursion of\n`torque` with the parameters as inputs.\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
+            if friction { " plus friction" } else { "" },
+            c.mul,
+            c.add,
+            c.trig
+        ),
+        inputs: Inputs { qd: true, qdd: true, params: Some(p) },
+        roots: reg.torque_with.clone(),
+        shape: Shape::Vector,
+        epilogue,
+    };
+    s.push_str(&function::emit(&reg.arena, &regressor, n, &reg.offsets, style));
+    s.push('\n');
+    s.push_str(&function::emit(&reg.arena, &torque_with, n, &reg.offsets, style));
+    s.push('\n');
+
+    // base_parameters: a linear map.
+    let used: Vec<bool> = (0..reg.standard.len())
+        .map(|k| reg.base.iter().any(|b| b.terms.iter().any(|t| t.0 == k)))
+        .collect();
+    let unpack: Vec<String> = used
+        .iter()
+        .enumerate()
+        .map(|(k, u)| if *u { format!("s{k}") } else { "_".into() })
+        .collect();
+    let values: Vec<String> = reg
+        .base
+        .iter()
+        .map(|b| {
+            let mut e = String::new();
+            for (i, &(k, c)) in b.terms.iter().enumerate() {
+                let (sign, mag) = if c < 0.0 { ("-", -c) } else { ("+", c) };
+                match (i, sign) {
+                    (0, "-") => e.push('-'),
+                    (0, _) => {}
+                    _ => e.push_str(&format!(" {sign} ")),
+                }
+                if mag == 1.0 {
+                    e.push_str(&format!("s{k}"));
+                } else {
+                    e.push_str(&format!("{} * s{k}", literal(mag)));
+                }
+            }
+            e
+        })
+        .collect();
+    let _ = writeln!(
+        s,
+        "/// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a\n/// changed link enters here, then `torque_with`.\n#[must_use]\n#[rustfmt::skip]\n{vis} fn base_parameters(standard: &[f64; {prefix}STANDARD]) -> [f64; {prefix}PARAMS] {{\nlet [{}] = *standard;\n[{}]\n}}",
+        unpack.join(", "),
+        values.join(", ")
+    );
+    s
+}
+
+/// The friction columns' statements on `out` (for `torque_with` when `with`, added to the
+/// torques, else set in the regressor's columns) and a note for the cost line.
+fn friction_code(reg: &Regressor, with: bool) -> (String, String) {
+    let mut code = String::new();
+    let mut motors = std::collections::BTreeSet::new();
+    for (b, base) in reg.base.iter().enumerate() {
+        let Kind::Friction { joint, law } = reg.standard[base.terms[0].0].kind else {
+            continue;
+        };
+        let r = &reg.rows[joint];
+        if motors.insert(joint) {
+            let u: Vec<String> = r
+                .iter()
+                .enumerate()
+                .filter(|(_, x)| **x != 0.0)
+                .map(|(j, &x)| {
+                    if x == 1.0 { format!("qd[{j}]") } else { format!("{} * qd[{j}]", literal(x)) }
+                })
+                .collect();
+            let _ = writeln!(code, "let u{joint} = {};", u.join(" + "));
+        }
+        let u = format!("u{joint}");
+        let factor = match law {
+            Law::Viscous => u.clone(),
+            Law::Coulomb => {
+                format!("if {u} > 0.0 {{ 1.0 }} else if {u} < 0.0 {{ -1.0 }} else {{ 0.0 }}")
+            }
+            Law::ViscousPos => format!("if {u} > 0.0 {{ {u} }} else {{ 0.0 }}"),
+            Law::ViscousNeg => format!("if {u} < 0.0 {{ {u} }} else {{ 0.0 }}"),
+            Law::CoulombPos => format!("if {u} > 0.0 {{ 1.0 }} else {{ 0.0 }}"),
+            Law::CoulombNeg => format!("if {u} < 0.0 {{ 1.0 }} else {{ 0.0 }}"),
+        };
+        let wrapped = if law == Law::Viscous { factor.clone() } else { format!("({factor})") };
+        for (i, &x) in r.iter().enumerate() {
+            if x == 0.0 {
+                continue;
+            }
+            let scaled =
+                if x == 1.0 { wrapped.clone() } else { format!("{} * {wrapped}", literal(x)) };
+            if with {
+                let _ = writeln!(code, "out[{i}] += p[{b}] * {scaled};");
+            } else if x == 1.0 {
+                let _ = writeln!(code, "out[{i}][{b}] = {factor};");
+            } else {
+                let _ = writeln!(code, "out[{i}][{b}] = {scaled};");
+            }
+        }
+    }
+    let note =
+        if motors.is_empty() { String::new() } else { ", plus the friction columns".to_string() };
+    (note, code)
+}
+
+fn literal(v: f64) -> String {
+    let mut s = format!("{v:?}");
+    if !s.contains(['.', 'e', 'N', 'i']) {
+        s.push_str(".0");
+    }
+    s
+}

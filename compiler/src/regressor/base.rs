@@ -1,0 +1,233 @@
+//! Base parameters: which standard columns of the regressor are independent, and how the
+//! others fold into them.
+//!
+//! Each column is expanded into its sum of products, canonical modulo `S² + C² = 1`, so
+//! that two columns are dependent as functions exactly when their coefficient vectors are
+//! (monomials `S^a C^b` with `b ≤ 1` in each joint's trigonometry, times powers of `q`, `qd`,
+//! `qdd`, are linearly independent functions). Columns are taken in the standard order and
+//! kept when independent of those kept before (modified Gram–Schmidt, twice), so the kept
+//! parameter of a group is its most proximal one, as Khalil's grouping rules name them
+//! (`ZZR1 = ZZ1 + Ia1 + YY2 + …`). A dependent column's coefficients on the kept ones solve
+//! the polynomial identity `a_d = Σ β_k a_k` by least squares on those coefficient vectors,
+//! which the identity satisfies to rounding (checked), not on sampled states.
+//!
+//! A model too large to expand falls back to the same selection on the regressor sampled
+//! at random states; [`Grouping::Sampled`] says so.
+
+use std::collections::HashMap;
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::expr::{Arena, ExprId, Tape, TapeState};
+use crate::sop::{Monomial, expand};
+
+/// How the dependencies were found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Grouping {
+    /// From the sum-of-products coefficients (exact up to the rounding of the coefficients).
+    Symbolic,
+    /// From the regressor sampled at random states (the model was too large to expand).
+    Sampled,
+}
+
+/// The outcome: per column, kept or expressed in the kept ones.
+#[derive(Debug, Clone)]
+pub(crate) struct Dependencies {
+    /// Indices (into the columns given) of the kept columns, in order.
+    pub kept: Vec<usize>,
+    /// Per dependent column: `(column, [(kept position, β)])` with `a_column = Σ β a_kept`
+    /// (empty for a column that is identically zero).
+    pub dependent: Vec<Folded>,
+    pub grouping: Grouping,
+}
+
+/// Joint states `(q, qd, qdd)`.
+pub(crate) type States = Vec<(Vec<f64>, Vec<f64>, Vec<f64>)>;
+
+/// A column and its coefficients on the kept columns.
+type Folded = (usize, Vec<(usize, f64)>);
+
+/// Relative size below which a column's remainder counts as zero.
+const RANK_TOLERANCE: f64 = 1e-8;
+
+/// Size relative to the largest column below which a column counts as zero.
+const ZERO_COLUMN: f64 = 1e-12;
+
+/// Finds the dependencies among `columns` (each the DOF rows of one parameter's column).
+pub(crate) fn dependencies(
+    ar: &Arena,
+    columns: &[Vec<ExprId>],
+    dof: usize,
+    sample: &dyn Fn(usize) -> States,
+    offsets: &[f64],
+    revolute: &[bool],
+) -> Dependencies {
+    match coefficient_matrix(ar, columns, dof) {
+        Some(a) => select(&a, Grouping::Symbolic),
+        None => {
+            select(&sampled_matrix(ar, columns, dof, sample, offsets, revolute), Grouping::Sampled)
+        }
+    }
+}
+
+/// Rows `(joint row, monomial)`, one column per parameter; `None` if the expansion fails.
+fn coefficient_matrix(ar: &Arena, columns: &[Vec<ExprId>], dof: usize) -> Option<DMatrix<f64>> {
+    let roots: Vec<ExprId> = columns.iter().flatten().copied().collect();
+    let polys = expand(ar, &roots, dof).ok()?;
+    let mut keys: HashMap<(usize, Monomial), usize> = HashMap::new();
+    let mut entries = Vec::new();
+    for (c, column) in polys.chunks(dof).enumerate() {
+        for (row, poly) in column.iter().enumerate() {
+            for &(m, coeff) in &poly.terms {
+                let next = keys.len();
+                let k = *keys.entry((row, m)).or_insert(next);
+                entries.push((k, c, coeff));
+            }
+        }
+    }
+    let mut a = DMatrix::zeros(keys.len(), columns.len());
+    for (k, c, coeff) in entries {
+        a[(k, c)] += coeff;
+    }
+    Some(a)
+}
+
+/// The columns evaluated at random states, stacked (`states × dof` rows).
+fn sampled_matrix(
+    ar: &Arena,
+    columns: &[Vec<ExprId>],
+    dof: usize,
+    sample: &dyn Fn(usize) -> States,
+    offsets: &[f64],
+    revolute: &[bool],
+) -> DMatrix<f64> {
+    let roots: Vec<ExprId> = columns.iter().flatten().copied().collect();
+    let tape = Tape::new(ar, &roots);
+    let states = sample((3 * columns.len()).div_ceil(dof.max(1)).max(40));
+    let mut a = DMatrix::zeros(states.len() * dof, columns.len());
+    let mut out = vec![0.0; roots.len()];
+    let mut scratch = Vec::new();
+    for (s, (q, qd, qdd)) in states.iter().enumerate() {
+        let trig = |f: fn(f64) -> f64| -> Vec<f64> {
+            (0..dof).map(|i| if revolute[i] { f(q[i] + offsets[i]) } else { 0.0 }).collect()
+        };
+        let (sin, cos) = (trig(f64::sin), trig(f64::cos));
+        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+        tape.eval(&st, &mut scratch, &mut out);
+        for c in 0..columns.len() {
+            for r in 0..dof {
+                a[(s * dof + r, c)] = out[c * dof + r];
+            }
+        }
+    }
+    a
+}
+
+/// Greedy selection in column order, then each dependent column in the kept ones.
+fn select(a: &DMatrix<f64>, grouping: Grouping) -> Dependencies {
+    let mut basis: Vec<DVector<f64>> = Vec::new();
+    let mut kept = Vec::new();
+    let mut rest = Vec::new();
+    // A column this far below the largest is rounding (a `cos(π/2)` of 6e-17 in a URDF's
+    // rpy): nothing in the torque depends on its parameter.
+    let largest = a.column_iter().map(|c| c.norm()).fold(0.0, f64::max);
+    let negligible = |c: usize| a.column(c).norm() <= ZERO_COLUMN * largest;
+    for c in 0..a.ncols() {
+        let col = a.column(c).into_owned();
+        let norm = col.norm();
+        if negligible(c) {
+            rest.push(c);
+            continue;
+        }
+        let mut v = col.clone();
+        for _ in 0..2 {
+            for b in &basis {
+                let d = b.dot(&v);
+                v.axpy(-d, b, 1.0);
+            }
+        }
+        let r = v.norm();
+        if r > RANK_TOLERANCE * norm {
+            basis.push(v / r);
+            kept.push(c);
+        } else {
+            rest.push(c);
+        }
+    }
+    // Each dependent column in the kept ones; one whose identity does not hold to rounding
+    // (it was independent after all, just below the tolerance) is kept instead.
+    loop {
+        let (dependent, failed) = fold(a, &kept, &rest, &negligible);
+        match failed {
+            None => return Dependencies { kept, dependent, grouping },
+            Some(c) => {
+                rest.retain(|&r| r != c);
+                kept.push(c);
+                kept.sort_unstable();
+            }
+        }
+    }
+}
+
+/// `β` for every column of `rest` on the `kept` ones by least squares on unit-norm columns
+/// (the parameters' units differ by orders), or the first column whose residual is not
+/// rounding.
+fn fold(
+    a: &DMatrix<f64>,
+    kept: &[usize],
+    rest: &[usize],
+    negligible: &dyn Fn(usize) -> bool,
+) -> (Vec<Folded>, Option<usize>) {
+    let mut ak = a.select_columns(kept);
+    let norms: Vec<f64> = ak.column_iter().map(|c| c.norm()).collect();
+    for (mut c, n) in ak.column_iter_mut().zip(&norms) {
+        c /= *n;
+    }
+    let svd = ak.clone().svd(true, true);
+    let eps = 1e-13 * svd.singular_values.max();
+    let mut dependent = Vec::with_capacity(rest.len());
+    for &c in rest {
+        let col = a.column(c).into_owned();
+        if negligible(c) || kept.is_empty() {
+            dependent.push((c, Vec::new()));
+            continue;
+        }
+        let gamma = svd.solve(&col, eps).unwrap_or_else(|_| DVector::zeros(kept.len()));
+        if (&ak * &gamma - &col).norm() > 1e-9 * col.norm() {
+            return (dependent, Some(c));
+        }
+        let beta: Vec<f64> = gamma.iter().zip(&norms).map(|(g, n)| g / n).collect();
+        let scale = beta.iter().fold(1.0f64, |m, b| m.max(b.abs()));
+        let terms = beta
+            .iter()
+            .enumerate()
+            .filter_map(|(k, &b)| {
+                let b = snap(b, scale);
+                (b != 0.0).then_some((k, b))
+            })
+            .collect();
+        dependent.push((c, terms));
+    }
+    (dependent, None)
+}
+
+/// `b` with the least-squares rounding removed: zero below `1e-11·scale`, an integer within
+/// `1e-11` relative (a structural ±1 or 2), else the shortest
+/// decimal within 4e-14 relative (DH lengths are decimals, so their products are: `0.3001`
+/// rather than `0.3000999999999989`); a coefficient with no short decimal stays as solved.
+fn snap(b: f64, scale: f64) -> f64 {
+    if b.abs() < 1e-11 * scale {
+        return 0.0;
+    }
+    let whole = b.round();
+    if (whole - b).abs() <= 1e-11 * b.abs() {
+        return whole;
+    }
+    for digits in 0..13 {
+        let r: f64 = format!("{b:.digits$e}").parse().unwrap_or(b);
+        if (r - b).abs() <= 4e-14 * b.abs() {
+            return r;
+        }
+    }
+    b
+}

@@ -1,0 +1,362 @@
+//! Identification: the torque linear in the parameters, `τ = Y(q, q̇, q̈) π`.
+//!
+//! The rigid-body torque is built once more with every inertial and armature parameter a
+//! [`Var::Param`] (`rne.rs`); each standard column is its derivative with respect to one
+//! parameter (exact: the torque is linear in them). The base parameters (`base.rs`) are the
+//! kept columns with the dependent ones folded in, and `torque_with` is the same recursion
+//! with the kept parameters as inputs and the dependent ones zero: `Y_B π_B` without
+//! forming `Y_B`. Friction columns (`params.rs`) involve `sign` and are not expressions of
+//! the arena; they are always independent of the rigid-body ones (no rigid-body term is
+//! linear in the rates) and of each other, so each is its own base parameter.
+
+mod base;
+mod params;
+mod rne;
+
+use nalgebra::{DMatrix, DVector};
+
+pub use base::Grouping;
+pub use params::{INERTIAL, Kind, Law, Parameter};
+
+use crate::expr::{Arena, ExprId, NodeLimit, Tape, TapeState, Var, derivative};
+use crate::model::{JointKind, Robot};
+use crate::symbolic::chain;
+
+/// A base parameter: a linear combination of standard parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BaseParameter {
+    /// The kept parameter's name, with `R` before its joint number when others are folded
+    /// in (`ZZR1`, `MXR2`), as Khalil writes them.
+    pub name: String,
+    /// `(standard index, coefficient)`, the kept parameter first with coefficient 1.
+    pub terms: Vec<(usize, f64)>,
+    /// Its value for the model.
+    pub value: f64,
+}
+
+/// The regressor of a robot: standard and base parameters, their columns and `torque_with`.
+#[derive(Debug, Clone)]
+pub struct Regressor {
+    /// Every node.
+    pub arena: Arena,
+    /// The standard parameters, in order.
+    pub standard: Vec<Parameter>,
+    /// The base parameters, in order (each named after its first standard term).
+    pub base: Vec<BaseParameter>,
+    /// Standard parameters whose column is zero: nothing in the torque depends on them.
+    pub unidentifiable: Vec<usize>,
+    /// How the grouping was found.
+    pub grouping: Grouping,
+    /// Per standard parameter its column (one root per joint); `None` for friction.
+    pub columns: Vec<Option<Vec<ExprId>>>,
+    /// The rigid-body and armature part of `Y_B π_B`, in [`Var::Param`]`(b)` of base `b`.
+    pub torque_with: Vec<ExprId>,
+    /// `r_k`: each motor's gear row over its diagonal (see `params.rs`).
+    pub rows: Vec<Vec<f64>>,
+    /// Each independent joint's angle offset.
+    pub offsets: Vec<f64>,
+    kinds: Vec<JointKind>,
+    columns_tape: Tape,
+    with_tape: Tape,
+}
+
+impl Regressor {
+    /// The regressor of `robot`, with friction columns when `friction`.
+    pub fn new(robot: &Robot, friction: bool) -> Result<Regressor, NodeLimit> {
+        let standard = params::standard(robot, friction);
+        let mut ar = Arena::default();
+        let joints = chain::chain(&mut ar, robot);
+        let rows = params::motor_rows(robot);
+        let n = robot.dof();
+        // The torque in standard parameters.
+        let (links, armature) =
+            layout(&mut ar, robot, &standard, &mut |ar, s| ar.var(Var::Param(s as u16)));
+        let tau = rne::torque(&mut ar, robot, &joints, &links, &armature, &rows);
+        let mut columns: Vec<Option<Vec<ExprId>>> = Vec::with_capacity(standard.len());
+        for (s, p) in standard.iter().enumerate() {
+            columns.push(match p.kind {
+                Kind::Friction { .. } => None,
+                _ => Some(derivative(&mut ar, &tau, Var::Param(s as u16))),
+            });
+        }
+        ar.check()?;
+        let offsets: Vec<f64> = robot.independent().iter().map(|j| j.offset).collect();
+        let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
+        let revolute: Vec<bool> = kinds.iter().map(|k| *k == JointKind::Revolute).collect();
+        let rigid: Vec<usize> = (0..standard.len()).filter(|&s| columns[s].is_some()).collect();
+        let rigid_columns: Vec<Vec<ExprId>> =
+            rigid.iter().map(|&s| columns[s].clone().unwrap_or_default()).collect();
+        let sample = |count: usize| random_states(robot, count, 0x5eed);
+        let deps = base::dependencies(&ar, &rigid_columns, n, &sample, &offsets, &revolute);
+
+        // Base parameters in standard order: a kept rigid column or a friction parameter.
+        let mut groups: Vec<(usize, Vec<(usize, f64)>)> = Vec::new(); // (standard, terms)
+        let kept_std: Vec<usize> = deps.kept.iter().map(|&k| rigid[k]).collect();
+        for (s, p) in standard.iter().enumerate() {
+            if kept_std.contains(&s) || matches!(p.kind, Kind::Friction { .. }) {
+                groups.push((s, vec![(s, 1.0)]));
+            }
+        }
+        let mut unidentifiable = Vec::new();
+        for (c, terms) in &deps.dependent {
+            let d = rigid[*c];
+            if terms.is_empty() {
+                unidentifiable.push(d);
+            }
+            for &(k, beta) in terms {
+                let target = rigid[deps.kept[k]];
+                if let Some(g) = groups.iter_mut().find(|g| g.0 == target) {
+                    g.1.push((d, beta));
+                }
+            }
+        }
+        unidentifiable.sort_unstable();
+        let base: Vec<BaseParameter> = groups
+            .into_iter()
+            .map(|(s, mut terms)| {
+                terms[1..].sort_by_key(|t| t.0);
+                let name = if terms.len() > 1 {
+                    grouped_name(&standard[s].name)
+                } else {
+                    standard[s].name.clone()
+                };
+                let value = terms.iter().map(|&(k, b)| b * standard[k].value).sum();
+                BaseParameter { name, terms, value }
+            })
+            .collect();
+
+        // torque_with: kept parameters as inputs, dependent ones zero.
+        let position: Vec<Option<usize>> =
+            (0..standard.len()).map(|s| base.iter().position(|b| b.terms[0].0 == s)).collect();
+        let (links, armature) = layout(&mut ar, robot, &standard, &mut |ar, s| match position[s] {
+            Some(b) => ar.var(Var::Param(b as u16)),
+            None => ar.zero(),
+        });
+        let torque_with = rne::torque(&mut ar, robot, &joints, &links, &armature, &rows);
+        ar.check()?;
+
+        let all: Vec<ExprId> = rigid_columns.iter().flatten().copied().collect();
+        let columns_tape = Tape::new(&ar, &all);
+        let with_tape = Tape::new(&ar, &torque_with);
+        Ok(Regressor {
+            arena: ar,
+            standard,
+            base,
+            unidentifiable,
+            grouping: deps.grouping,
+            columns,
+            torque_with,
+            rows,
+            offsets,
+            kinds,
+            columns_tape,
+            with_tape,
+        })
+    }
+
+    /// The base regressor's entries, row-major (`DOF × base`); friction entries are zero
+    /// here (they are not expressions of the arena).
+    pub fn roots(&self) -> Vec<ExprId> {
+        let (n, p) = (self.dof(), self.base.len());
+        let mut roots = vec![self.arena.zero(); n * p];
+        for (b, base) in self.base.iter().enumerate() {
+            if let Some(col) = &self.columns[base.terms[0].0] {
+                for (i, &r) in col.iter().enumerate() {
+                    roots[i * p + b] = r;
+                }
+            }
+        }
+        roots
+    }
+
+    /// Operation counts of the base regressor and of `torque_with` (their rigid-body parts;
+    /// friction adds a few per motor).
+    pub fn ops(&self) -> (crate::expr::OpCount, crate::expr::OpCount) {
+        (
+            crate::expr::count_ops(&self.arena, &self.roots()),
+            crate::expr::count_ops(&self.arena, &self.torque_with),
+        )
+    }
+
+    /// Number of independent joints.
+    pub fn dof(&self) -> usize {
+        self.kinds.len()
+    }
+
+    /// The base parameters' values for the given standard ones.
+    pub fn base_values(&self, standard: &[f64]) -> Vec<f64> {
+        self.base
+            .iter()
+            .map(|b| {
+                b.terms.iter().map(|&(k, c)| c * standard.get(k).copied().unwrap_or(0.0)).sum()
+            })
+            .collect()
+    }
+
+    /// The base parameters' values for the model.
+    pub fn values(&self) -> Vec<f64> {
+        self.base.iter().map(|b| b.value).collect()
+    }
+
+    /// `expression` of a base parameter in standard names: `ZZ1 + Ia1 + 0.18645 M3`.
+    pub fn expression(&self, b: &BaseParameter) -> String {
+        let mut s = String::new();
+        for (i, &(k, c)) in b.terms.iter().enumerate() {
+            let name = &self.standard[k].name;
+            let (sign, mag) = if c < 0.0 { ("-", -c) } else { ("+", c) };
+            if i == 0 {
+                if sign == "-" {
+                    s.push('-');
+                }
+            } else {
+                s.push_str(&format!(" {sign} "));
+            }
+            if mag == 1.0 {
+                s.push_str(name);
+            } else {
+                s.push_str(&format!("{} {name}", format_coefficient(mag)));
+            }
+        }
+        s
+    }
+
+    /// The standard regressor (DOF × standard parameters) at one state.
+    pub fn standard_matrix(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DMatrix<f64> {
+        let n = self.dof();
+        let (sin, cos) = self.trig(q);
+        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+        let mut out = vec![0.0; self.columns_tape.outputs()];
+        self.columns_tape.eval(&st, &mut Vec::new(), &mut out);
+        let mut y = DMatrix::zeros(n, self.standard.len());
+        let mut next = 0;
+        for (s, p) in self.standard.iter().enumerate() {
+            match p.kind {
+                Kind::Friction { joint, law } => {
+                    let r = &self.rows[joint];
+                    let u: f64 = r.iter().zip(qd).map(|(a, b)| a * b).sum();
+                    let f = law.factor(u);
+                    for i in 0..n {
+                        y[(i, s)] = r[i] * f;
+                    }
+                }
+                _ => {
+                    for i in 0..n {
+                        y[(i, s)] = out[next * n + i];
+                    }
+                    next += 1;
+                }
+            }
+        }
+        y
+    }
+
+    /// The base regressor (DOF × base parameters) at one state.
+    pub fn matrix(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DMatrix<f64> {
+        let y = self.standard_matrix(q, qd, qdd);
+        let kept: Vec<usize> = self.base.iter().map(|b| b.terms[0].0).collect();
+        y.select_columns(&kept)
+    }
+
+    /// `Y_B π_B` by the parameterised recursion (friction included when the regressor has it).
+    pub fn torque_with(&self, p: &[f64], q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
+        let n = self.dof();
+        let (sin, cos) = self.trig(q);
+        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: p };
+        let mut out = vec![0.0; n];
+        self.with_tape.eval(&st, &mut Vec::new(), &mut out);
+        let mut tau = DVector::from_vec(out);
+        for (b, base) in self.base.iter().enumerate() {
+            if let Kind::Friction { joint, law } = self.standard[base.terms[0].0].kind {
+                let r = &self.rows[joint];
+                let u: f64 = r.iter().zip(qd).map(|(a, b)| a * b).sum();
+                let f = law.factor(u) * p[b];
+                for i in 0..n {
+                    tau[i] += r[i] * f;
+                }
+            }
+        }
+        tau
+    }
+
+    fn trig(&self, q: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let n = self.dof();
+        let (mut sin, mut cos) = (vec![0.0; n], vec![0.0; n]);
+        for i in 0..n {
+            if self.kinds[i] == JointKind::Revolute {
+                (sin[i], cos[i]) = (q[i] + self.offsets[i]).sin_cos();
+            }
+        }
+        (sin, cos)
+    }
+}
+
+/// Places parameter expressions into the recursion's layout: per chain link its ten, per
+/// independent joint its armature (zero where the model has no such parameter).
+fn layout(
+    ar: &mut Arena,
+    robot: &Robot,
+    standard: &[Parameter],
+    value: &mut dyn FnMut(&mut Arena, usize) -> ExprId,
+) -> (Vec<rne::LinkParams>, Vec<ExprId>) {
+    let mut links = vec![[ar.zero(); 10]; robot.joints.len()];
+    let mut armature = vec![ar.zero(); robot.dof()];
+    for (s, p) in standard.iter().enumerate() {
+        match p.kind {
+            Kind::Inertial { link, which } => links[link][which] = value(ar, s),
+            Kind::Armature { joint } => armature[joint] = value(ar, s),
+            Kind::Friction { .. } => {}
+        }
+    }
+    (links, armature)
+}
+
+/// `ZZ1` → `ZZR1`, `M3` → `MR3`.
+fn grouped_name(name: &str) -> String {
+    let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
+    format!("{}R{}", &name[..split], &name[split..])
+}
+
+/// A coefficient for people: up to 10 significant digits, no trailing zeros.
+pub fn format_coefficient(c: f64) -> String {
+    let s = format!("{:.10e}", c);
+    let v: f64 = s.parse().unwrap_or(c);
+    let mut t = format!("{v}");
+    if t.len() > 16 {
+        t = format!("{v:.6e}");
+    }
+    t
+}
+
+/// Random joint states within the model's limits (`q` uniform in its range or ±π, `qd` and
+/// `qdd` uniform within ±1 or the limit given), from a fixed seed.
+pub fn random_states(
+    robot: &Robot,
+    count: usize,
+    seed: u64,
+) -> Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+    let mut x = seed | 1;
+    let mut next = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let joints = robot.independent();
+    (0..count)
+        .map(|_| {
+            let mut q = Vec::with_capacity(joints.len());
+            let mut qd = Vec::with_capacity(joints.len());
+            let mut qdd = Vec::with_capacity(joints.len());
+            for j in &joints {
+                let (lo, hi) = j.limits.q.unwrap_or(match j.kind {
+                    JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
+                    JointKind::Prismatic => (-0.5, 0.5),
+                });
+                q.push(lo + (hi - lo) * next());
+                qd.push(j.limits.qd.unwrap_or(1.0) * (2.0 * next() - 1.0));
+                qdd.push(j.limits.qdd.unwrap_or(1.0) * (2.0 * next() - 1.0));
+            }
+            (q, qd, qdd)
+        })
+        .collect()
+}

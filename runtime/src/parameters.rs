@@ -1,0 +1,131 @@
+//! Models linear in their base parameters, and [`WithParameters`]: such a model with
+//! parameters chosen at run time (identified ones, a payload) as a [`Dynamics`] model.
+
+use crate::Dynamics;
+
+/// A model whose torque is linear in base parameters: what `symdyn build` crates and the derive provide.
+pub trait Parameterised<const N: usize, const P: usize> {
+    /// The model file's base parameters.
+    const PARAMETERS: [f64; P];
+    /// Which base parameters are friction coefficients (the rigid-body functions ignore them).
+    const FRICTION: [bool; P];
+    /// Joint torques for base parameters `p` (friction included when the model was built with it).
+    fn torque_with(&self, p: &[f64; P], q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N];
+    /// The base regressor: `torque_with(p, ..) = Y p`, row = joint, column = parameter.
+    fn regressor(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [[f64; P]; N];
+}
+
+/// A [`Parameterised`] model run with base parameters `params` instead of its own: a
+/// [`Dynamics`] model (so an [`Arm`](crate::Arm) or a
+/// [`ComputedTorque`](crate::ComputedTorque) can use identified parameters) built from
+/// `torque_with` alone.
+///
+/// The rigid-body functions use `params` with the friction entries
+/// ([`Parameterised::FRICTION`]) zeroed, on the fly (no copy is kept, so changing `params`
+/// takes effect at once); [`friction_torque`](WithParameters::friction_torque) is what the
+/// friction entries add. What each function costs, in calls of `torque_with`:
+///
+/// | function | calls |
+/// |---|---|
+/// | `torque` | 1 |
+/// | `gravity` | 1: `torque_with(p, q, 0, 0)` |
+/// | `coriolis` | 2: `torque_with(p, q, qd, 0) − gravity` |
+/// | `inertia` | `N + 1`: column `j` is `torque_with(p, q, 0, e_j) − gravity` |
+/// | `friction_torque` | 2 |
+///
+/// `jacobian0` and `fkine` are the wrapped model's: kinematics do not depend on inertial
+/// parameters. Nothing allocates and nothing panics.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WithParameters<M, const P: usize> {
+    /// The model: its `torque_with` and kinematics are used, its own parameters are not.
+    pub model: M,
+    /// The base parameters, in the model's order (friction entries included).
+    pub params: [f64; P],
+}
+
+impl<M, const P: usize> WithParameters<M, P> {
+    /// `model` with base parameters `params`.
+    pub const fn new(model: M, params: [f64; P]) -> WithParameters<M, P> {
+        WithParameters { model, params }
+    }
+
+    /// `params` with the friction entries zeroed.
+    fn rigid<const N: usize>(&self) -> [f64; P]
+    where
+        M: Parameterised<N, P>,
+    {
+        let mut p = self.params;
+        for (v, friction) in p.iter_mut().zip(M::FRICTION) {
+            if friction {
+                *v = 0.0;
+            }
+        }
+        p
+    }
+
+    /// The joint torques the friction entries of `params` add at `(q, qd)`:
+    /// `torque_with(params, q, qd, 0) − torque_with(rigid, q, qd, 0)` (zero when the model
+    /// has no friction columns).
+    pub fn friction_torque<const N: usize>(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N]
+    where
+        M: Parameterised<N, P>,
+    {
+        if !M::FRICTION.iter().any(|f| *f) {
+            return [0.0; N];
+        }
+        let zero = [0.0; N];
+        let all = self.model.torque_with(&self.params, q, qd, &zero);
+        let rigid = self.model.torque_with(&self.rigid(), q, qd, &zero);
+        core::array::from_fn(|i| all[i] - rigid[i])
+    }
+}
+
+impl<const N: usize, const P: usize, M> Dynamics<N> for WithParameters<M, P>
+where
+    M: Dynamics<N> + Parameterised<N, P>,
+{
+    fn torque(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        self.model.torque_with(&self.rigid(), q, qd, qdd)
+    }
+
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+        self.model.torque_with(&self.rigid(), q, &[0.0; N], &[0.0; N])
+    }
+
+    /// `N + 1` calls of `torque_with`: gravity, then one unit acceleration per column.
+    fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        let p = self.rigid();
+        let zero = [0.0; N];
+        let g = self.model.torque_with(&p, q, &zero, &zero);
+        let mut m = [[0.0; N]; N];
+        for j in 0..N {
+            let mut e = [0.0; N];
+            if let Some(ej) = e.get_mut(j) {
+                *ej = 1.0;
+            }
+            let column = self.model.torque_with(&p, q, &zero, &e);
+            for (row, (c, gi)) in m.iter_mut().zip(column.iter().zip(&g)) {
+                if let Some(mij) = row.get_mut(j) {
+                    *mij = c - gi;
+                }
+            }
+        }
+        m
+    }
+
+    fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        let p = self.rigid();
+        let zero = [0.0; N];
+        let h = self.model.torque_with(&p, q, qd, &zero);
+        let g = self.model.torque_with(&p, q, &zero, &zero);
+        core::array::from_fn(|i| h[i] - g[i])
+    }
+
+    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+        self.model.jacobian0(q)
+    }
+
+    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+        self.model.fkine(q)
+    }
+}

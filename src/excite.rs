@@ -1,0 +1,266 @@
+//! `symdyn excite`: an optimised Fourier excitation trajectory for identification.
+
+use std::io::{BufWriter, Write};
+use std::path::PathBuf;
+use std::time::Instant;
+
+use serde_json::json;
+use symdyn_compiler::JointKind;
+use symdyn_compiler::identify::{self, Fourier, Options};
+use symdyn_compiler::regressor::Regressor;
+
+use crate::Error;
+use crate::format::num;
+
+/// The long help: the trajectory, the condition number, the JSON keys.
+const HELP: &str = "\
+The trajectory is a Fourier series per joint,
+  q_i(t) = q0_i + sum_l (a_il/(w l)) sin(w l t) - (b_il/(w l)) cos(w l t),  w = 2 pi / period,
+starting at rest (qd = qdd = 0 at t = 0 and every period), within the model's limits less
+the margin (where the model has none: +-pi rad, 2 rad/s, 5 rad/s^2; prismatic +-0.5 m,
+0.5 m/s, 2 m/s^2), optimised (random starts, then a coordinate search; deterministic for a
+seed) for the condition number of the base regressor stacked over the samples, with its
+columns scaled to unit norm: the number printed, the unscaled one beside it.
+
+--json prints {\"model\", \"joints\", \"parameters\" (base parameters), \"friction\",
+\"harmonics\", \"period\", \"omega\", \"seed\", \"rate\", \"samples\", \"evaluations\",
+\"condition\", \"condition_initial\" (the first random coefficients), \"condition_unscaled\",
+\"condition_initial_unscaled\", \"coefficients\": [{\"joint\", \"name\", \"q0\", \"a\", \"b\"}],
+\"limits\": [{\"q\", \"qd\", \"qdd\", \"defaulted\"}], \"peaks\": [{\"q\", \"qd\", \"qdd\"}],
+\"out\"}; the condition numbers are at the samples of one period written to --out.";
+
+/// Arguments of `symdyn excite`.
+#[derive(Debug, clap::Args)]
+#[command(after_long_help = HELP)]
+pub(crate) struct Args {
+    #[command(flatten)]
+    file: crate::model_file::ModelFile,
+    /// Harmonics per joint (at least 2).
+    #[arg(long, default_value_t = 5)]
+    harmonics: usize,
+    /// The period of the trajectory (s).
+    #[arg(long, default_value_t = 10.0)]
+    period: f64,
+    /// Seed of the random starting coefficients (the result is the same for the same seed).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Samples per second written to --out.
+    #[arg(long, visible_alias = "samples-per-second", default_value_t = 100.0)]
+    rate: f64,
+    /// Periods written to --out.
+    #[arg(long, default_value_t = 1)]
+    periods: usize,
+    /// Condition-number evaluations the optimiser may spend.
+    #[arg(long, default_value_t = 1500)]
+    evaluations: usize,
+    /// Safety margin on every limit (0.05: 95 % of each speed and acceleration limit, the
+    /// central 95 % of each range).
+    #[arg(long, default_value_t = 0.05)]
+    margin: f64,
+    /// Include the friction columns in the regressor that is conditioned.
+    #[arg(long)]
+    friction: bool,
+    /// Write the samples as CSV: t,q1..qN,qd1..qdN,qdd1..qddN.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Print JSON instead of the summary.
+    #[arg(long)]
+    json: bool,
+}
+
+pub(crate) fn run(args: &Args) -> Result<(), Error> {
+    let start = Instant::now();
+    let robot = args.file.load()?;
+    if !(args.rate.is_finite() && args.rate > 0.0) {
+        return Err(Error::msg(format!(
+            "--rate: expected a positive number of samples per second, found {}",
+            args.rate
+        )));
+    }
+    if args.periods == 0 {
+        return Err(Error::msg("--periods: expected at least 1, found 0"));
+    }
+    let reg = Regressor::new(&robot, args.friction)
+        .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
+    let envelopes = identify::envelopes(&robot);
+    let joints = robot.independent();
+    for (i, (e, j)) in envelopes.iter().zip(&joints).enumerate() {
+        let (what, unit) = match j.kind {
+            JointKind::Revolute => ("revolute", "rad"),
+            JointKind::Prismatic => ("prismatic", "m"),
+        };
+        let mut using = Vec::new();
+        if e.defaulted[0] {
+            using.push(format!("q in [{}, {}] {unit}", num(e.q.0), num(e.q.1)));
+        }
+        if e.defaulted[1] {
+            using.push(format!("|qd| <= {} {unit}/s", num(e.qd)));
+        }
+        if e.defaulted[2] {
+            using.push(format!("|qdd| <= {} {unit}/s^2", num(e.qdd)));
+        }
+        if !using.is_empty() {
+            eprintln!(
+                "note: joint {} ({what}, {:?}): no such limit in the model; using {}",
+                i + 1,
+                j.name,
+                using.join(", ")
+            );
+        }
+    }
+    let options = Options {
+        harmonics: args.harmonics,
+        period: args.period,
+        seed: args.seed,
+        margin: args.margin,
+        evaluations: args.evaluations,
+        ..Options::default()
+    };
+    let e =
+        identify::optimise(&reg, &envelopes, &options).map_err(|e| Error::msg(e.to_string()))?;
+    let count = (args.period * args.rate).round() as usize * args.periods;
+    if count < 2 {
+        return Err(Error::msg(format!(
+            "--rate {} over --period {} gives {count} samples: need at least 2",
+            args.rate, args.period
+        )));
+    }
+    let times = Fourier::times(args.rate, count);
+    let states = e.trajectory.states(&times);
+    let one = &states[..count / args.periods];
+    let columns = identify::Columns::new(&reg);
+    let conditions = |f: &Fourier| {
+        let s = f.states(&times[..one.len()]);
+        let unscaled = columns.stacked(&s);
+        let mut scaled = unscaled.clone();
+        identify::scale_columns(&mut scaled);
+        (identify::matrix_condition(&scaled), identify::matrix_condition(&unscaled))
+    };
+    let (condition, unscaled) = conditions(&e.trajectory);
+    let (initial, initial_unscaled) = conditions(&e.initial);
+    if let Some(out) = &args.out {
+        std::fs::write(out, identify::csv(&times, &states, None)).map_err(|err| {
+            Error::msg(format!("{}: cannot write the samples: {err}", out.display()))
+        })?;
+    }
+    let peaks = e.trajectory.peaks((64 * args.harmonics).max(1024));
+    let seconds = start.elapsed().as_secs_f64();
+
+    let stdout = std::io::stdout();
+    let mut o = BufWriter::new(stdout.lock());
+    let f = &e.trajectory;
+    if args.json {
+        let coefficients: Vec<_> = (0..f.dof())
+            .map(|i| {
+                json!({"joint": i + 1, "name": joints[i].name, "q0": f.q0[i], "a": f.a[i], "b": f.b[i]})
+            })
+            .collect();
+        let limits: Vec<_> = envelopes
+            .iter()
+            .map(|e| {
+                let defaulted: Vec<&str> = ["q", "qd", "qdd"]
+                    .iter()
+                    .zip(e.defaulted)
+                    .filter(|(_, d)| *d)
+                    .map(|(n, _)| *n)
+                    .collect();
+                json!({"q": [e.q.0, e.q.1], "qd": e.qd, "qdd": e.qdd, "defaulted": defaulted})
+            })
+            .collect();
+        let peaks: Vec<_> =
+            peaks.iter().map(|p| json!({"q": [p.0, p.1], "qd": p.2, "qdd": p.3})).collect();
+        let v = json!({
+            "model": robot.name,
+            "joints": f.dof(),
+            "parameters": reg.base.len(),
+            "friction": args.friction,
+            "harmonics": f.harmonics(),
+            "period": f.period,
+            "omega": f.omega(),
+            "seed": args.seed,
+            "rate": args.rate,
+            "samples": count,
+            "evaluations": e.evaluations,
+            "condition": condition,
+            "condition_initial": initial,
+            "condition_unscaled": unscaled,
+            "condition_initial_unscaled": initial_unscaled,
+            "coefficients": coefficients,
+            "limits": limits,
+            "peaks": peaks,
+            "out": args.out.as_ref().map(|p| p.display().to_string()),
+        });
+        writeln!(o, "{}", serde_json::to_string_pretty(&v).unwrap_or_default())?;
+        o.flush()?;
+        return Ok(());
+    }
+    writeln!(
+        o,
+        "{}: {} joints, {} base parameters{}; {} harmonics, period {} s (ω_f = {} rad/s), seed {}",
+        robot.name,
+        f.dof(),
+        reg.base.len(),
+        if args.friction { " (friction included)" } else { "" },
+        f.harmonics(),
+        num(f.period),
+        num(f.omega()),
+        args.seed
+    )?;
+    writeln!(
+        o,
+        "condition number of the stacked base regressor at {} samples of one period, columns scaled to unit norm:",
+        one.len()
+    )?;
+    writeln!(
+        o,
+        "  random coefficients {:>10}   (unscaled {})",
+        num(initial),
+        num(initial_unscaled)
+    )?;
+    writeln!(
+        o,
+        "  optimised           {:>10}   (unscaled {}), {} evaluations, {:.1} s",
+        num(condition),
+        num(unscaled),
+        e.evaluations,
+        seconds
+    )?;
+    writeln!(
+        o,
+        "{:>5} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9}",
+        "joint",
+        "q0",
+        "q min",
+        "q max",
+        "range min",
+        "range max",
+        "|qd| max",
+        "limit",
+        "|qdd| max",
+        "limit"
+    )?;
+    for (i, (p, env)) in peaks.iter().zip(&envelopes).enumerate() {
+        writeln!(
+            o,
+            "{:>5} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9}",
+            i + 1,
+            num(f.q0[i]),
+            num(p.0),
+            num(p.1),
+            num(env.q.0),
+            num(env.q.1),
+            num(p.2),
+            num(env.qd),
+            num(p.3),
+            num(env.qdd)
+        )?;
+    }
+    match &args.out {
+        Some(out) => {
+            writeln!(o, "wrote {count} samples at {} Hz to {}", num(args.rate), out.display())?
+        }
+        None => writeln!(o, "(no --out: samples not written)")?,
+    }
+    o.flush()?;
+    Ok(())
+}
