@@ -3,7 +3,7 @@
 # one libFuzzer worker at a time, then a table of executions, wall time, coverage and
 # findings. See fuzz/README.md.
 #
-#   fuzz/run.sh                  # yaml urdf states csv, 10^6 inputs each
+#   fuzz/run.sh                  # yaml urdf states csv data, 10^6 inputs each
 #   RUNS=100000 fuzz/run.sh urdf # one target, fewer inputs
 #
 # Environment: RUNS (inputs per target), SANITIZER (cargo fuzz -s: none (default, the code
@@ -23,7 +23,7 @@ export SYMDYN_FUZZ_SKIP_OPEN=${SYMDYN_FUZZ_SKIP_OPEN:-1}
 export RUSTC_BOOTSTRAP=${RUSTC_BOOTSTRAP:-1}
 # Two cores, shared: one build job and one fuzzing process.
 export CARGO_BUILD_JOBS=${CARGO_BUILD_JOBS:-1}
-if [ $# -gt 0 ]; then TARGETS=("$@"); else TARGETS=(yaml urdf states csv); fi
+if [ $# -gt 0 ]; then TARGETS=("$@"); else TARGETS=(yaml urdf states csv data); fi
 
 cargo fuzz build -s "$SANITIZER" --debug-assertions
 

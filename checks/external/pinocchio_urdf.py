@@ -90,13 +90,17 @@ def check(n, seed, engine):
             worst = max(worst, err)
     return worst
 
-if len(sys.argv) > 1:
-    seeds = [int(sys.argv[1])]
-else:
-    seeds = range(40)
-worst = 0
-for seed in seeds:
-    n = 1 + seed % 9
-    for engine in ("numeric", "symbolic"):
-        worst = max(worst, check(n, seed, engine))
-print("worst relative error vs pinocchio:", worst)
+def main():
+    if len(sys.argv) > 1:
+        seeds = [int(sys.argv[1])]
+    else:
+        seeds = range(40)
+    worst = 0
+    for seed in seeds:
+        n = 1 + seed % 9
+        for engine in ("numeric", "symbolic"):
+            worst = max(worst, check(n, seed, engine))
+    print("worst relative error vs pinocchio:", worst)
+
+if __name__ == "__main__":
+    main()

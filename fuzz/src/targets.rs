@@ -157,6 +157,47 @@ pub fn csv(data: &[u8]) -> Outcome {
     }
 }
 
+/// The file name the identification-log target gives the parser.
+pub const DATA_FILE: &str = "fuzz.csv";
+
+/// (e) The measured log of `symdyn identify --data` (two joints):
+/// `identify::parse_data(text, "fuzz.csv", 2)`, then the samples it yields (derived rates
+/// included). Every rejection names the file first; accepted samples are finite.
+pub fn data(bytes: &[u8]) -> Outcome {
+    let text = String::from_utf8_lossy(bytes);
+    let named = |message: &str| {
+        assert!(
+            message.starts_with(&format!("{DATA_FILE}:")) || message.starts_with("--cutoff:"),
+            "a data error that does not name the file: {message}"
+        );
+    };
+    match symdyn_compiler::identify::parse_data(&text, DATA_FILE, 2) {
+        Ok(parsed) => match parsed.samples(10.0) {
+            Ok(samples) => {
+                for s in &samples.states {
+                    let all = s.q.iter().chain(&s.qd).chain(&s.qdd);
+                    assert!(
+                        all.copied().all(f64::is_finite),
+                        "non-finite derived state from {text:?}"
+                    );
+                }
+                Outcome::Accepted(samples.states.len())
+            }
+            Err(e) => {
+                named(&e.message);
+                Outcome::Unpositioned(e.message)
+            }
+        },
+        Err(e) => {
+            named(&e.message);
+            let mut parts = e.message.splitn(3, ':');
+            let _ = parts.next();
+            let line = parts.next().is_some_and(|l| l.parse::<usize>().is_ok());
+            if line { Outcome::Positioned } else { Outcome::Unpositioned(e.message) }
+        }
+    }
+}
+
 /// Above this many nodes after alias expansion, a YAML input is the open finding
 /// `yaml/alias_bomb_8_levels.yaml` (about a microsecond a node: 10^5 nodes are 0.1 s).
 pub const YAML_EXPANSION_LIMIT: usize = 100_000;

@@ -1,0 +1,97 @@
+"""symdyn's base regressor against Pinocchio's computeJointTorqueRegressor (pip `pin`).
+
+For each robot: both regressors at the same random states, stacked. Pinocchio's has ten
+columns per joint (m, m·c, I about the joint frame origin) and no drive terms, so it is
+given the armature (qdd_k on row k) and friction (qd_k, sign qd_k on row k) columns symdyn
+has with --friction (URDF joints have no motors: r_k = e_k). The column spaces agree when
+rank(pin) = rank(symdyn) = rank([pin | symdyn]); symdyn's count must be that rank, and
+Y·π must be Pinocchio's rnea.
+
+    cargo build --release && python3 checks/external/regressor_pinocchio.py
+"""
+import json, os, subprocess, sys, tempfile
+import numpy as np
+import pinocchio as pin
+
+sys.path.insert(0, os.path.dirname(__file__))
+from pinocchio_urdf import make_urdf  # noqa: E402
+
+SYMDYN = os.environ.get("SYMDYN", "target/release/symdyn")
+TMP = tempfile.mkdtemp(prefix="symdyn-regressor-")
+
+
+def rank(a):
+    a = a.copy()
+    norms = np.linalg.norm(a, axis=0)
+    keep = norms > 1e-12 * norms.max()
+    a = a[:, keep] / norms[keep]
+    s = np.linalg.svd(a, compute_uv=False)
+    return int((s > 1e-9 * s[0]).sum())
+
+
+def check(label, path, extra=(), lock=()):
+    model = pin.buildModelFromUrdf(path)
+    if lock:
+        # Joints off symdyn's chain are locked at zero, as symdyn locks them.
+        ids = [model.getJointId(name) for name in lock]
+        model = pin.buildReducedModel(model, ids, pin.neutral(model))
+    data = model.createData()
+    model.gravity.linear = np.array([0, 0, -9.81])
+    n = model.nv
+
+    def configuration(q0):
+        # A continuous joint is (cos, sin) in Pinocchio's configuration.
+        q = np.zeros(model.nq)
+        for jid in range(1, model.njoints):
+            jm = model.joints[jid]
+            if jm.nq == 2:
+                q[jm.idx_q], q[jm.idx_q + 1] = np.cos(q0[jm.idx_v]), np.sin(q0[jm.idx_v])
+            else:
+                q[jm.idx_q] = q0[jm.idx_v]
+        return q
+    rng = np.random.default_rng(4)
+    states = [{"q": rng.uniform(-2, 2, n).tolist(), "qd": rng.uniform(-2, 2, n).tolist(),
+               "qdd": rng.uniform(-3, 3, n).tolist()} for _ in range(max(40, 120 // n))]
+    sf = f"{TMP}/{label}.json"
+    json.dump(states, open(sf, "w"))
+    out = subprocess.run([SYMDYN, "regressor", path, "--friction", "--json", "--states", sf, *extra],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"{label}: {out.stderr}")
+    res = json.loads(out.stdout)
+    values = np.array([b["value"] for b in res["base"]])
+    yp, yo, worst = [], [], 0.0
+    for s, r in zip(states, res["at"]):
+        q, qd, qdd = (np.array(s[k]) for k in ("q", "qd", "qdd"))
+        q = configuration(q)
+        y = pin.computeJointTorqueRegressor(model, data, q, qd, qdd)
+        drive = np.hstack([np.diag(qdd), np.diag(qd), np.diag(np.sign(qd))])
+        yp.append(np.hstack([y, drive]))
+        ours = np.array(r["regressor"])
+        yo.append(ours)
+        tau = pin.rnea(model, data, q, qd, qdd)
+        worst = max(worst, np.max(np.abs(ours @ values - tau) / np.maximum(1, np.abs(tau))))
+    yp, yo = np.vstack(yp), np.vstack(yo)
+    rp, ro, rb = rank(yp), rank(yo), rank(np.hstack([yp, yo]))
+    ok = rp == ro == rb == res["params"]
+    print(f"{label:<14} dof {n}  standard {len(res['standard']):>3}  symdyn base {res['params']:>3}  "
+          f"rank pin+drive {rp:>3}  rank symdyn {ro:>3}  rank both {rb:>3}  "
+          f"Y·π vs rnea {worst:.1e}  {'same column space' if ok else 'MISMATCH'}")
+    return ok
+
+
+def main():
+    root = os.path.join(os.path.dirname(__file__), "..", "..", "robots")
+    ok = check("puma560.urdf", os.path.join(root, "puma560.urdf"), ["--allow-nonphysical"])
+    ok &= check("arm7.urdf", os.path.join(root, "arm7.urdf"), lock=["finger_joint"])
+    ok &= check("workcell.urdf", os.path.join(root, "workcell.urdf"))
+    for seed in (3, 7, 8):
+        text, _ = make_urdf(2 + seed % 7, seed)
+        path = f"{TMP}/random{seed}.urdf"
+        open(path, "w").write(text)
+        ok &= check(f"random{seed}", path, ["--allow-nonphysical"])
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
