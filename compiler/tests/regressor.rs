@@ -109,7 +109,7 @@ fn the_base_regressor_times_the_parameters_is_the_torque_on_every_robot() {
         let symbolic = SymbolicEngine::new(&robot).unwrap();
         let p = DVector::from_vec(reg.values());
         let mut rng = ChaCha8Rng::seed_from_u64(12);
-        let states = if robot.dof() > 6 { 1500 } else { 10_000 / 9 + 1 };
+        let states = 10_000;
         let mut worst = 0.0f64;
         for _ in 0..states {
             let (q, qd, qdd) = state(&robot, &mut rng);
