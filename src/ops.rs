@@ -34,6 +34,36 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let (y, with) = regressor.ops();
     counts.push(("regressor", y));
     counts.push(("torque_with", with));
+    // The derivative family: DAGs, and the unrolled LDLᵀ on top (its divisions, one per
+    // joint, are not in the counts).
+    let mut family = dynamics.clone();
+    let der = symdyn_compiler::Derivatives::new(&mut family, &robot);
+    let flat =
+        |m: &Vec<Vec<symdyn_compiler::ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
+    let mut pair = flat(&der.torque_dq);
+    pair.extend(flat(&der.torque_dqd));
+    counts.push(("torque_derivatives", symdyn_compiler::count_ops(&family.arena, &pair)));
+    counts.push((
+        "coriolis_matrix",
+        symdyn_compiler::count_ops(&family.arena, &flat(&der.coriolis_matrix)),
+    ));
+    let n_ = robot.dof();
+    let upper: Vec<symdyn_compiler::ExprId> = (0..n_)
+        .flat_map(|i| (i..n_).map(move |j| (i, j)))
+        .map(|(i, j)| family.inertia[i][j])
+        .chain(der.bias.iter().copied())
+        .collect();
+    let [factor, solve, inverse] = symdyn_compiler::linear_algebra_counts(n_);
+    let plus = |c: OpCount, a: (usize, usize, usize), b: (usize, usize, usize)| OpCount {
+        mul: c.mul + a.0 + b.0,
+        add: c.add + a.1 + b.1,
+        trig: c.trig,
+    };
+    counts.push((
+        "forward_dynamics",
+        plus(symdyn_compiler::count_ops(&family.arena, &upper), factor, solve),
+    ));
+    counts.push(("inverse_inertia", plus(dynamics.ops("inertia"), factor, inverse)));
     let start = std::time::Instant::now();
     // The expansion is combinatorial: a long chain may not fit. The counts of the factored
     // functions stand without it, so that is a note, not a failure.
@@ -70,13 +100,13 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         dynamics.build_seconds * 1e3
     );
     outln!(out);
-    outln!(out, "{:<12} {:>8} {:>8} {:>8} {:>8}", "function", "mul", "add", "mul+add", "sin/cos");
+    outln!(out, "{:<18} {:>8} {:>8} {:>8} {:>8}", "function", "mul", "add", "mul+add", "sin/cos");
     for (f, c) in &counts {
-        outln!(out, "{:<12} {:>8} {:>8} {:>8} {:>8}", f, c.mul, c.add, c.mul + c.add, c.trig);
+        outln!(out, "{:<18} {:>8} {:>8} {:>8} {:>8}", f, c.mul, c.add, c.mul + c.add, c.trig);
     }
     outln!(
         out,
-        "{:<12} {:>8} {:>8} {:>8} {:>8}   (general RNE, Luh-Walker-Paul: 150n-48, 131n-48)",
+        "{:<18} {:>8} {:>8} {:>8} {:>8}   (general RNE, Luh-Walker-Paul: 150n-48, 131n-48)",
         "ref. RNE",
         reference.0,
         reference.1,

@@ -187,3 +187,44 @@ fn the_derived_parameterised_impl_reproduces_the_derived_dynamics() {
     check_parameterised(Arm7, 14);
     check_parameterised(GripperMimic, 15);
 }
+
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "robots/puma560.yaml", friction = true)]
+struct PumaFriction;
+
+#[test]
+fn with_friction_the_derived_torque_with_adds_the_motors_friction() {
+    // The friction the regressor adds is the motors' (Gᵀ τ_f(G qd) with the wrist coupling,
+    // the model's direction-dependent values), computed here from the model directly.
+    let path = common::root().join("robots/puma560.yaml");
+    let robot = load(&path, &ChainSelection::default()).unwrap();
+    assert!(PumaFriction::PARAM_IS_FRICTION.iter().any(|f| *f));
+    let mut rng = ChaCha8Rng::seed_from_u64(77);
+    for _ in 0..500 {
+        let q: [f64; 6] = core::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let qd: [f64; 6] = core::array::from_fn(|_| rng.random_range(-2.0..2.0));
+        let qdd: [f64; 6] = core::array::from_fn(|_| rng.random_range(-2.0..2.0));
+        let p = PumaFriction::PARAMETERS;
+        let with = PumaFriction::torque_with(&p, &q, &qd, &qdd);
+        let rigid = PumaFriction::torque(&q, &qd, &qdd);
+        let y = PumaFriction::regressor(&q, &qd, &qdd);
+        let g = robot.gear_matrix();
+        let joints = robot.independent();
+        let tm: Vec<f64> = (0..6)
+            .map(|k| {
+                let w: f64 = (0..6).map(|j| g[(k, j)] * qd[j]).sum();
+                match joints[k].friction {
+                    Some(f) if w > 0.0 => f.viscous.pos * w + f.coulomb.pos,
+                    Some(f) if w < 0.0 => f.viscous.neg * w + f.coulomb.neg,
+                    _ => 0.0,
+                }
+            })
+            .collect();
+        for i in 0..6 {
+            let friction: f64 = (0..6).map(|k| g[(k, i)] * tm[k]).sum();
+            let yp: f64 = y[i].iter().zip(&p).map(|(a, b)| a * b).sum();
+            close("torque_with", &[with[i]], &[rigid[i] + friction]);
+            close("regressor", &[yp], &[with[i]]);
+        }
+    }
+}

@@ -20,6 +20,7 @@
 #![deny(missing_docs)]
 
 mod angle;
+mod derivatives;
 mod derive;
 mod emit;
 pub use angle::parse as parse_angle;
@@ -36,9 +37,11 @@ mod sop;
 mod symbolic;
 mod yaml;
 
+pub use derivatives::Derivatives;
 pub use derive::expand_derive;
 pub use emit::{
-    Culled, GeneratedCrate, MARKER, PackageOptions, Style, format_source, functions, package,
+    Culled, GeneratedCrate, MARKER, PackageOptions, Style, format_source, functions,
+    linear_algebra_counts, package,
 };
 pub use error::{ModelError, Span};
 pub use expr::{
@@ -50,7 +53,7 @@ pub use model::{
     Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Mimic,
     Motor, Pose, Robot,
 };
-pub use numeric::{Evaluation, NumericEngine, StateError};
+pub use numeric::{Evaluation, Family, Forward, NumericEngine, StateError};
 pub use significance::{
     CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, culled, horner, kept, monte_carlo,
     rank, states,

@@ -358,6 +358,213 @@ pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
     [s5 + s10 + s16 + s25, s6 - s18, s7 + s17, s20, s21, s28, s30, s31, s32]
 }
 
+/// `(∂τ/∂q, ∂τ/∂qd)` of `torque` (∂τ/∂qdd is `inertia`): row i = joint torque i,
+/// column j = variable j. Differentiated symbolically (forward mode), then factored.
+///
+/// Cost: 27 multiplications, 12 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_derivatives(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let [qdd1, _, _] = *qdd;
+    let (s1, c1) = sin_cos(q1);
+    let x0 = 0.9793658173053843 * c1 + 0.48784621451032706 * s1;
+    let x1 = 0.48784621451032706 * c1 - 0.9793658173053843 * s1;
+    (
+        [
+            [
+                0.5 * x0 - q3 * (2.0 * x0) + 0.4 * x0,
+                0.0,
+                2.0 * (x1 + qdd1 * q3 + 2.0 * (qd1 * qd3) - 0.25 * qdd1)
+                    + q3 * (2.0 * qdd1) - 0.5 * qdd1,
+            ],
+            [0.0, 0.0, 0.0],
+            [2.0 * x1, 0.0, -(2.0 * (qd1 * qd1))],
+        ],
+        [
+            [q3 * (4.0 * qd3) - qd3, 0.0, q3 * (4.0 * qd1) - qd1],
+            [0.0, 0.0, 0.0],
+            [2.0 * (0.5 * qd1 - 2.0 * (qd1 * q3)), 0.0, 0.0],
+        ],
+    )
+}
+
+/// The Coriolis matrix `C(q, qd)` of the Christoffel form: `C qd = coriolis(q, qd)` and
+/// `Ṁ = C + Cᵀ` (so `Ṁ − 2C` is skew-symmetric).
+///
+/// Cost: 5 multiplications, 1 additions, 0 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
+    let [_, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let x0 = -1.0 + 4.0 * q3;
+    let x1 = 0.5 * (qd1 * x0);
+    [[0.5 * (qd3 * x0), 0.0, x1], [0.0, 0.0, 0.0], [-x1, 0.0, 0.0]]
+}
+
+/// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
+///
+/// Cost: 19 multiplications, 13 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let (s1, c1) = sin_cos(q1);
+    let x0 = 0.48784621451032706 * c1 - 0.9793658173053843 * s1;
+    let x1 = qd1 * qd3;
+    [
+        0.9599999999999999 + 0.04 + 0.08000000000000002 + 0.165 + 2.0 * (q3 * q3) - q3,
+        0.0,
+        0.0,
+        34.8,
+        0.0,
+        8.4,
+        q3 * (2.0 * x0) - 0.5 * x0 - 0.4 * x0 + q3 * (4.0 * x1) - x1,
+        58.49275298708159,
+        2.0 * (0.9793658173053843 * c1 + 0.48784621451032706 * s1)
+            + 2.0 * (qd1 * (0.25 * qd1) - qd1 * (qd1 * q3)),
+    ]
+}
+
+/// Forward dynamics `qdd = M(q)⁻¹ (tau − C(q, qd) qd − G(q))`, armature included, friction
+/// not: `M` and the bias from one DAG, then an unrolled `LDLᵀ` solve (NaN, never a panic, if
+/// `M` is not positive definite).
+///
+/// Cost: `mass_and_bias` and 16 multiplications, 13 additions, 3 divisions.
+#[must_use]
+#[rustfmt::skip]
+pub fn forward_dynamics(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    tau: &[f64; DOF],
+) -> [f64; DOF] {
+    let [m0_0, m0_1, m0_2, m1_1, m1_2, m2_2, h0, h1, h2] = mass_and_bias(q, qd);
+    let [t0, t1, t2] = *tau;
+    let b0 = t0 - h0;
+    let b1 = t1 - h1;
+    let b2 = t2 - h2;
+    let d0 = m0_0;
+    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
+    let e1_0 = m0_1;
+    let l1_0 = e1_0 * r0;
+    let d1 = m1_1 - e1_0 * l1_0;
+    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
+    let e2_0 = m0_2;
+    let l2_0 = e2_0 * r0;
+    let e2_1 = m1_2 - e2_0 * l1_0;
+    let l2_1 = e2_1 * r1;
+    let d2 = m2_2 - e2_0 * l2_0 - e2_1 * l2_1;
+    let r2 = if d2 > 0.0 { 1.0 / d2 } else { f64::NAN };
+    let y0 = b0;
+    let y1 = b1 - l1_0 * y0;
+    let y2 = b2 - l2_0 * y0 - l2_1 * y1;
+    let x2 = y2 * r2;
+    let x1 = y1 * r1 - l2_1 * x2;
+    let x0 = y0 * r0 - l1_0 * x1 - l2_0 * x2;
+    [x0, x1, x2]
+}
+
+/// `M(q)⁻¹`, by an unrolled `LDLᵀ` of `inertia` (NaN if `M` is not positive definite).
+///
+/// Cost: `inertia` and 19 multiplications, 9 additions, 3 divisions.
+#[must_use]
+#[rustfmt::skip]
+pub fn inverse_inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
+    let [[m0_0, m0_1, m0_2], [_, m1_1, m1_2], [_, _, m2_2]] = inertia(q);
+    let d0 = m0_0;
+    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
+    let e1_0 = m0_1;
+    let l1_0 = e1_0 * r0;
+    let d1 = m1_1 - e1_0 * l1_0;
+    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
+    let e2_0 = m0_2;
+    let l2_0 = e2_0 * r0;
+    let e2_1 = m1_2 - e2_0 * l1_0;
+    let l2_1 = e2_1 * r1;
+    let d2 = m2_2 - e2_0 * l2_0 - e2_1 * l2_1;
+    let r2 = if d2 > 0.0 { 1.0 / d2 } else { f64::NAN };
+    let w1_0 = -l1_0;
+    let w2_0 = -l2_0 - l2_1 * w1_0;
+    let w2_1 = -l2_1;
+    let v0_0 = r0 + w1_0 * w1_0 * r1 + w2_0 * w2_0 * r2;
+    let v0_1 = w1_0 * r1 + w2_0 * w2_1 * r2;
+    let v0_2 = w2_0 * r2;
+    let v1_1 = r1 + w2_1 * w2_1 * r2;
+    let v1_2 = w2_1 * r2;
+    let v2_2 = r2;
+    [[v0_0, v0_1, v0_2], [v0_1, v1_1, v1_2], [v0_2, v1_2, v2_2]]
+}
+
+/// `(∂qdd/∂q, ∂qdd/∂qd, ∂qdd/∂tau = M⁻¹)` of `forward_dynamics` at `(q, qd, tau)`:
+/// `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives.
+#[must_use]
+#[rustfmt::skip]
+#[allow(clippy::type_complexity)]
+pub fn forward_derivatives(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    tau: &[f64; DOF],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let [m0_0, m0_1, m0_2, m1_1, m1_2, m2_2, h0, h1, h2] = mass_and_bias(q, qd);
+    let [t0, t1, t2] = *tau;
+    let b0 = t0 - h0;
+    let b1 = t1 - h1;
+    let b2 = t2 - h2;
+    let d0 = m0_0;
+    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
+    let e1_0 = m0_1;
+    let l1_0 = e1_0 * r0;
+    let d1 = m1_1 - e1_0 * l1_0;
+    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
+    let e2_0 = m0_2;
+    let l2_0 = e2_0 * r0;
+    let e2_1 = m1_2 - e2_0 * l1_0;
+    let l2_1 = e2_1 * r1;
+    let d2 = m2_2 - e2_0 * l2_0 - e2_1 * l2_1;
+    let r2 = if d2 > 0.0 { 1.0 / d2 } else { f64::NAN };
+    let y0 = b0;
+    let y1 = b1 - l1_0 * y0;
+    let y2 = b2 - l2_0 * y0 - l2_1 * y1;
+    let x2 = y2 * r2;
+    let x1 = y1 * r1 - l2_1 * x2;
+    let x0 = y0 * r0 - l1_0 * x1 - l2_0 * x2;
+    let w1_0 = -l1_0;
+    let w2_0 = -l2_0 - l2_1 * w1_0;
+    let w2_1 = -l2_1;
+    let v0_0 = r0 + w1_0 * w1_0 * r1 + w2_0 * w2_0 * r2;
+    let v0_1 = w1_0 * r1 + w2_0 * w2_1 * r2;
+    let v0_2 = w2_0 * r2;
+    let v1_1 = r1 + w2_1 * w2_1 * r2;
+    let v1_2 = w2_1 * r2;
+    let v2_2 = r2;
+    let qdd = [x0, x1, x2];
+    let minv = [[v0_0, v0_1, v0_2], [v0_1, v1_1, v1_2], [v0_2, v1_2, v2_2]];
+    let (a, b) = torque_derivatives(q, qd, &qdd);
+    (neg_product(&minv, &a), neg_product(&minv, &b), minv)
+}
+
+/// `−a b` for square matrices.
+#[must_use]
+#[rustfmt::skip]
+fn neg_product(a: &[[f64; DOF]; DOF], b: &[[f64; DOF]; DOF]) -> [[f64; DOF]; DOF] {
+    let mut out = [[0.0; DOF]; DOF];
+    for (o, ar) in out.iter_mut().zip(a) {
+        for (aik, br) in ar.iter().zip(b) {
+            for (x, bkj) in o.iter_mut().zip(br) {
+                *x -= aik * bkj;
+            }
+        }
+    }
+    out
+}
+
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form
 /// dropped (book §2.6.3) and the rest re-factored (multivariate Horner). A term is kept
 /// when its size at the nominal state (rates at 80 %, accelerations at 20 % of their

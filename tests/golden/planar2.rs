@@ -309,6 +309,189 @@ pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
     [s5 + s10 + s20, s6 + s20, s7, s16, s17, s18, s21]
 }
 
+/// `(∂τ/∂q, ∂τ/∂qd)` of `torque` (∂τ/∂qdd is `inertia`): row i = joint torque i,
+/// column j = variable j. Differentiated symbolically (forward mode), then factored.
+///
+/// Cost: 29 multiplications, 20 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_derivatives(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let [qdd1, qdd2] = *qdd;
+    let (s1, c1) = sin_cos(q1);
+    let (s2, c2) = sin_cos(q2);
+    let x0 = 9.81 * s1;
+    let x1 = 9.81 * c1;
+    let x2 = qdd1 + x1;
+    let x3 = x0 - qd1 * qd1;
+    let x4 = qd1 + qd2;
+    let x5 = c2 * x3 + s2 * x2;
+    let x6 = c2 * x2 - s2 * x3;
+    let x7 = c2 * x0 + s2 * x1;
+    let x8 = -(0.5 * x7);
+    let x9 = -(0.5 * x5);
+    let x10 = 2.0 * qd1;
+    let x11 = s2 * x10;
+    let x12 = 0.5 * x11;
+    (
+        [
+            [
+                x8 + s2 * (c2 * x1 - s2 * x0) - c2 * x7 - x0,
+                x9 + c2 * (x5 - x4 * (0.5 * x4)) + s2 * x6
+                    - (s2 * (x6 + 0.5 * (qdd1 + qdd2)) + c2 * x5),
+            ],
+            [x8, x9],
+        ],
+        [[x12 + c2 * x11 - s2 * (x4 + c2 * x10), -(s2 * x4)], [x12, 0.0]],
+    )
+}
+
+/// The Coriolis matrix `C(q, qd)` of the Christoffel form: `C qd = coriolis(q, qd)` and
+/// `Ṁ = C + Cᵀ` (so `Ṁ − 2C` is skew-symmetric).
+///
+/// Cost: 5 multiplications, 1 additions, 1 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
+    let [_, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let (s2, _) = sin_cos(q2);
+    let x0 = s2 * qd2;
+    let x1 = qd1 * s2;
+    [[-(0.5 * x0), -(0.5 * (x0 + x1))], [0.5 * x1, 0.0]]
+}
+
+/// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
+///
+/// Cost: 18 multiplications, 14 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let (s1, c1) = sin_cos(q1);
+    let (s2, c2) = sin_cos(q2);
+    let x0 = 9.81 * s1;
+    let x1 = 9.81 * c1;
+    let x2 = qd1 * qd1;
+    let x3 = qd1 + qd2;
+    let x4 = c2 * x1 - s2 * x0;
+    let x5 = 0.5 * x4;
+    let x6 = s2 * x2;
+    let x7 = 0.5 * x6;
+    [
+        0.6666666666666666 + 1.3333333333333333 + c2,
+        0.3333333333333333 + 0.5 * c2,
+        0.3333333333333333,
+        x1 + x5 + s2 * (c2 * x0 + s2 * x1) + c2 * x4 + x7 + c2 * x6
+            - s2 * (x3 * (0.5 * x3) + c2 * x2),
+        x5 + x7,
+    ]
+}
+
+/// Forward dynamics `qdd = M(q)⁻¹ (tau − C(q, qd) qd − G(q))`, armature included, friction
+/// not: `M` and the bias from one DAG, then an unrolled `LDLᵀ` solve (NaN, never a panic, if
+/// `M` is not positive definite).
+///
+/// Cost: `mass_and_bias` and 6 multiplications, 5 additions, 2 divisions.
+#[must_use]
+#[rustfmt::skip]
+pub fn forward_dynamics(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    tau: &[f64; DOF],
+) -> [f64; DOF] {
+    let [m0_0, m0_1, m1_1, h0, h1] = mass_and_bias(q, qd);
+    let [t0, t1] = *tau;
+    let b0 = t0 - h0;
+    let b1 = t1 - h1;
+    let d0 = m0_0;
+    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
+    let e1_0 = m0_1;
+    let l1_0 = e1_0 * r0;
+    let d1 = m1_1 - e1_0 * l1_0;
+    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
+    let y0 = b0;
+    let y1 = b1 - l1_0 * y0;
+    let x1 = y1 * r1;
+    let x0 = y0 * r0 - l1_0 * x1;
+    [x0, x1]
+}
+
+/// `M(q)⁻¹`, by an unrolled `LDLᵀ` of `inertia` (NaN if `M` is not positive definite).
+///
+/// Cost: `inertia` and 5 multiplications, 2 additions, 2 divisions.
+#[must_use]
+#[rustfmt::skip]
+pub fn inverse_inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
+    let [[m0_0, m0_1], [_, m1_1]] = inertia(q);
+    let d0 = m0_0;
+    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
+    let e1_0 = m0_1;
+    let l1_0 = e1_0 * r0;
+    let d1 = m1_1 - e1_0 * l1_0;
+    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
+    let w1_0 = -l1_0;
+    let v0_0 = r0 + w1_0 * w1_0 * r1;
+    let v0_1 = w1_0 * r1;
+    let v1_1 = r1;
+    [[v0_0, v0_1], [v0_1, v1_1]]
+}
+
+/// `(∂qdd/∂q, ∂qdd/∂qd, ∂qdd/∂tau = M⁻¹)` of `forward_dynamics` at `(q, qd, tau)`:
+/// `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives.
+#[must_use]
+#[rustfmt::skip]
+#[allow(clippy::type_complexity)]
+pub fn forward_derivatives(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    tau: &[f64; DOF],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let [m0_0, m0_1, m1_1, h0, h1] = mass_and_bias(q, qd);
+    let [t0, t1] = *tau;
+    let b0 = t0 - h0;
+    let b1 = t1 - h1;
+    let d0 = m0_0;
+    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
+    let e1_0 = m0_1;
+    let l1_0 = e1_0 * r0;
+    let d1 = m1_1 - e1_0 * l1_0;
+    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
+    let y0 = b0;
+    let y1 = b1 - l1_0 * y0;
+    let x1 = y1 * r1;
+    let x0 = y0 * r0 - l1_0 * x1;
+    let w1_0 = -l1_0;
+    let v0_0 = r0 + w1_0 * w1_0 * r1;
+    let v0_1 = w1_0 * r1;
+    let v1_1 = r1;
+    let qdd = [x0, x1];
+    let minv = [[v0_0, v0_1], [v0_1, v1_1]];
+    let (a, b) = torque_derivatives(q, qd, &qdd);
+    (neg_product(&minv, &a), neg_product(&minv, &b), minv)
+}
+
+/// `−a b` for square matrices.
+#[must_use]
+#[rustfmt::skip]
+fn neg_product(a: &[[f64; DOF]; DOF], b: &[[f64; DOF]; DOF]) -> [[f64; DOF]; DOF] {
+    let mut out = [[0.0; DOF]; DOF];
+    for (o, ar) in out.iter_mut().zip(a) {
+        for (aik, br) in ar.iter().zip(b) {
+            for (x, bkj) in o.iter_mut().zip(br) {
+                *x -= aik * bkj;
+            }
+        }
+    }
+    out
+}
+
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form
 /// dropped (book §2.6.3) and the rest re-factored (multivariate Horner). A term is kept
 /// when its size at the nominal state (rates at 80 %, accelerations at 20 % of their

@@ -6,7 +6,7 @@
 use std::fmt::Write;
 
 use super::Style;
-use super::function::{self, Function, Inputs, Shape};
+use super::function::{self, Extra, Function, Inputs, Shape};
 use crate::expr::{Arena, ExprId, Var};
 use crate::significance::{MonteCarlo, horner};
 use crate::sop::{Monomial, Poly, split};
@@ -72,7 +72,7 @@ pub(crate) fn torque_culled(
         inputs: Inputs { qd: true, qdd: true, params: None },
         roots,
         shape: Shape::Vector,
-        epilogue: String::new(),
+        extra: Extra::default(),
     };
     function::emit(arena, &f, dynamics.dof(), &dynamics.offsets, style)
 }
@@ -139,7 +139,7 @@ pub(crate) fn split_form(
         inputs: Inputs { qd: false, qdd: false, params: None },
         roots,
         shape: Shape::Flat(len),
-        epilogue: String::new(),
+        extra: Extra::default(),
     };
     let mut s = String::new();
     let np = pairs.len();

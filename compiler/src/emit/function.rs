@@ -21,6 +21,8 @@ pub(crate) enum Shape {
     Flat(usize),
     /// `[[f64; PARAMS]; DOF]` with `PARAMS` = the given count (the regressor).
     Regressor(usize),
+    /// `([[f64; DOF]; DOF], [[f64; DOF]; DOF])`, the roots of the first then the second.
+    Pair,
 }
 
 impl Shape {
@@ -32,6 +34,7 @@ impl Shape {
             Shape::Homogeneous => (4, 4),
             Shape::Flat(len) => (len, 1),
             Shape::Regressor(params) => (dof, params),
+            Shape::Pair => (2 * dof, dof),
         }
     }
 }
@@ -62,9 +65,20 @@ pub(crate) struct Function<'a> {
     pub inputs: Inputs,
     pub roots: Vec<ExprId>,
     pub shape: Shape,
-    /// Statements run on `out` (the result, bound mutably) before it is returned: what the
-    /// arena cannot express (the friction columns' signs).
-    pub epilogue: String,
+    /// What the arena cannot express (the friction columns' signs).
+    pub extra: Extra,
+}
+
+/// Source around a function's expressions, for what the arena cannot express.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Extra {
+    /// Statements after the inputs and the trigonometry (they may use the unpacked names
+    /// `qd1`…, `p0`…).
+    pub prelude: String,
+    /// Per root, a template whose `{}` is the root's expression (`None`: the expression).
+    pub wrap: Vec<Option<String>>,
+    /// Inputs the prelude or the templates use, unpacked even when no node uses them.
+    pub vars: Vec<Var>,
 }
 
 const PREC_ADD: u8 = 1;
@@ -199,7 +213,7 @@ pub(crate) fn emit(
             (0..dof).map(|j| if used(j) { name(j) } else { "_".to_string() }).collect();
         let _ = writeln!(body, "let [{}] = *{array};", items.join(", "));
     };
-    let has = |v: Var| vars.contains(&v);
+    let has = |v: Var| vars.contains(&v) || f.extra.vars.contains(&v);
     if let Some(count) = f.inputs.params {
         let items: Vec<String> = (0..count)
             .map(|k| if has(Var::Param(k as u16)) { format!("p{k}") } else { "_".to_string() })
@@ -233,6 +247,8 @@ pub(crate) fn emit(
         }
     }
 
+    body.push_str(&f.extra.prelude);
+
     // Shared interior nodes become locals, in arena (dependency) order.
     let mut printer = Printer { arena, names: vec![None; n] };
     let mut next = 0usize;
@@ -250,27 +266,49 @@ pub(crate) fn emit(
         printer.names[i] = Some(name);
     }
 
-    let root = |id: ExprId| printer.expr(id).0;
+    let wrapped = |k: usize, id: ExprId| {
+        let text = printer.expr(id).0;
+        match f.extra.wrap.get(k).and_then(|w| w.as_ref()) {
+            Some(template) => template.replace("{}", &text),
+            None => text,
+        }
+    };
     let result = match f.shape {
         Shape::Vector | Shape::Flat(_) => {
-            format!("[{}]", f.roots.iter().map(|&r| root(r)).collect::<Vec<_>>().join(", "))
+            let items: Vec<String> =
+                f.roots.iter().enumerate().map(|(k, &r)| wrapped(k, r)).collect();
+            format!("[{}]", items.join(", "))
+        }
+        Shape::Pair => {
+            let square = |first: usize| {
+                let rows: Vec<String> = (0..dof)
+                    .map(|r| {
+                        let row: Vec<String> = (0..dof)
+                            .map(|c| {
+                                let k = first + r * dof + c;
+                                wrapped(k, f.roots[k])
+                            })
+                            .collect();
+                        format!("[{}]", row.join(", "))
+                    })
+                    .collect();
+                format!("[{}]", rows.join(", "))
+            };
+            format!("({}, {})", square(0), square(dof * dof))
         }
         shape => {
             let (rows, cols) = shape.rows_cols(dof);
             let rows: Vec<String> = (0..rows)
                 .map(|r| {
-                    let row: Vec<String> = (0..cols).map(|c| root(f.roots[r * cols + c])).collect();
+                    let row: Vec<String> =
+                        (0..cols).map(|c| wrapped(r * cols + c, f.roots[r * cols + c])).collect();
                     format!("[{}]", row.join(", "))
                 })
                 .collect();
             format!("[{}]", rows.join(", "))
         }
     };
-    if f.epilogue.is_empty() {
-        let _ = writeln!(body, "{result}");
-    } else {
-        let _ = writeln!(body, "let mut out = {result};\n{}out", f.epilogue);
-    }
+    let _ = writeln!(body, "{result}");
 
     let d = &style.dof;
     let prefix = d.strip_suffix("DOF").unwrap_or("");
@@ -292,6 +330,7 @@ pub(crate) fn emit(
         Shape::Homogeneous => "[[f64; 4]; 4]".to_string(),
         Shape::Flat(len) => format!("[f64; {len}]"),
         Shape::Regressor(_) => format!("[[f64; {prefix}PARAMS]; {d}]"),
+        Shape::Pair => format!("([[f64; {d}]; {d}], [[f64; {d}]; {d}])"),
     };
     let doc: String = f.doc.lines().map(|l| format!("/// {l}\n")).collect();
     let vis = if matches!(f.shape, Shape::Flat(_)) { "" } else { style.vis.as_str() };

@@ -4,17 +4,20 @@
 //! Emission is deterministic: it walks the arena in index order and formats with
 //! `prettyplease`, so the same model gives byte-identical source.
 
+mod derivatives;
 mod extras;
 mod function;
 mod package;
 mod regressor;
 
+pub(crate) use derivatives::items as derivative_items;
+pub use derivatives::linear_algebra_counts;
 pub use extras::Culled;
 pub use function::Style;
 pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
 pub(crate) use regressor::items as regressor_items;
 
-use function::{Function, Inputs, Shape};
+use function::{Extra, Function, Inputs, Shape};
 
 use crate::symbolic::SymbolicDynamics;
 
@@ -67,7 +70,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(true, true),
             roots: dynamics.torque.clone(),
             shape: Shape::Vector,
-            epilogue: String::new(),
+            extra: Extra::default(),
         },
         Function {
             name: "gravity",
@@ -75,7 +78,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(false, false),
             roots: dynamics.gravity.clone(),
             shape: Shape::Vector,
-            epilogue: String::new(),
+            extra: Extra::default(),
         },
         Function {
             name: "inertia",
@@ -86,7 +89,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(false, false),
             roots: flat(&dynamics.inertia),
             shape: Shape::Square,
-            epilogue: String::new(),
+            extra: Extra::default(),
         },
         Function {
             name: "coriolis",
@@ -94,7 +97,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(true, false),
             roots: dynamics.coriolis.clone(),
             shape: Shape::Vector,
-            epilogue: String::new(),
+            extra: Extra::default(),
         },
         Function {
             name: "jacobian0",
@@ -105,7 +108,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(false, false),
             roots: flat(&dynamics.jacobian0),
             shape: Shape::Jacobian,
-            epilogue: String::new(),
+            extra: Extra::default(),
         },
         Function {
             name: "fkine",
@@ -116,7 +119,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             inputs: all(false, false),
             roots: flat(&dynamics.fkine),
             shape: Shape::Homogeneous,
-            epilogue: String::new(),
+            extra: Extra::default(),
         },
     ];
     list.iter()

@@ -216,6 +216,10 @@ fn sin_cos(x: f64) -> (f64, f64) {
     s.push_str(&functions(dynamics, &style));
     s.push('\n');
     s.push_str(&super::regressor_items(regressor, &style));
+    s.push('\n');
+    let mut with = dynamics.clone();
+    let derivatives = crate::derivatives::Derivatives::new(&mut with, robot);
+    s.push_str(&super::derivative_items(&with, &derivatives, &style));
     let mut arena = dynamics.arena.clone();
     match (expansion, culled) {
         (Ok(_), Some(c)) => {
@@ -358,6 +362,7 @@ fn tests_rs(
     let _ =
         writeln!(s, "//! (Generated code is kept as emitted: `#[rustfmt::skip]` on every item.)");
     let _ = writeln!(s, "#![allow(clippy::excessive_precision, clippy::unreadable_literal)]");
+    let _ = writeln!(s, "#![allow(clippy::needless_range_loop)]");
     let _ = writeln!(s, "use {}::*;", opts.name);
     let mut states = Vec::new();
     for _ in 0..STATES {
@@ -435,6 +440,100 @@ fn tests_rs(
         s,
         "#[rustfmt::skip]\nconst FKINE: [[[f64; 4]; 4]; {STATES}] = [{}];",
         list(&|k| matrix(evals[k].fkine.row_iter().map(|r| r.iter().copied().collect())))
+    );
+    // The torque's Jacobians by central differences of the numeric engine (step 1e-6).
+    let fd = |k: usize, wrt_q: bool| -> Vec<Vec<f64>> {
+        let (q, qd, qdd) = &states[k];
+        let mut cols = Vec::with_capacity(n);
+        for j in 0..n {
+            let h = 1e-6;
+            let (mut a, mut b) = (q.clone(), qd.clone());
+            let (mut a2, mut b2) = (q.clone(), qd.clone());
+            if wrt_q {
+                a[j] += h;
+                a2[j] -= h;
+            } else {
+                b[j] += h;
+                b2[j] -= h;
+            }
+            let plus = engine.torque(&a, &b, qdd).expect("the robot's length");
+            let minus = engine.torque(&a2, &b2, qdd).expect("the robot's length");
+            cols.push(((plus - minus) / (2.0 * h)).as_slice().to_vec());
+        }
+        (0..n).map(|i| (0..n).map(|j| cols[j][i]).collect()).collect()
+    };
+    let _ = writeln!(
+        s,
+        "#[rustfmt::skip]\nconst TORQUE_DQ: [[[f64; DOF]; DOF]; {STATES}] = [{}];",
+        list(&|k| matrix(fd(k, true).into_iter()))
+    );
+    let _ = writeln!(
+        s,
+        "#[rustfmt::skip]\nconst TORQUE_DQD: [[[f64; DOF]; DOF]; {STATES}] = [{}];",
+        list(&|k| matrix(fd(k, false).into_iter()))
+    );
+    s.push_str(
+        r#"
+/// The derivatives against central differences of the reference torque (step 1e-6).
+#[test]
+#[rustfmt::skip]
+fn torque_derivatives_match_differences_of_the_reference() {
+    for k in 0..Q.len() {
+        let (dq, dqd) = torque_derivatives(&Q[k], &QD[k], &QDD[k]);
+        for i in 0..DOF {
+            for j in 0..DOF {
+                let (w, v) = (TORQUE_DQ[k][i][j], TORQUE_DQD[k][i][j]);
+                assert!((dq[i][j] - w).abs() <= 1e-6 * w.abs().max(1.0), "state {k}: dtau{i}/dq{j}: {} vs {w}", dq[i][j]);
+                assert!((dqd[i][j] - v).abs() <= 1e-6 * v.abs().max(1.0), "state {k}: dtau{i}/dqd{j}: {} vs {v}", dqd[i][j]);
+            }
+        }
+    }
+}
+
+/// Forward dynamics inverts the torque; the inverse inertia inverts the inertia; the
+/// Coriolis matrix times the rates is the Coriolis torque.
+#[test]
+#[rustfmt::skip]
+fn forward_dynamics_inverse_inertia_and_the_coriolis_matrix_agree_with_the_reference() {
+    for k in 0..Q.len() {
+        assert_close("forward_dynamics", k, &forward_dynamics(&Q[k], &QD[k], &TORQUE[k]), &QDD[k]);
+        let minv = inverse_inertia(&Q[k]);
+        for i in 0..DOF {
+            let row: [f64; DOF] = core::array::from_fn(|j| (0..DOF).map(|l| minv[i][l] * INERTIA[k][l][j]).sum());
+            let unit: [f64; DOF] = core::array::from_fn(|j| if i == j { 1.0 } else { 0.0 });
+            assert_close("inverse_inertia · inertia", k, &row, &unit);
+        }
+        let c = coriolis_matrix(&Q[k], &QD[k]);
+        let cqd: [f64; DOF] = core::array::from_fn(|i| (0..DOF).map(|j| c[i][j] * QD[k][j]).sum());
+        assert_close("coriolis_matrix · qd", k, &cqd, &CORIOLIS[k]);
+    }
+}
+
+/// `forward_derivatives` against central differences of `forward_dynamics` itself.
+#[test]
+#[rustfmt::skip]
+fn forward_derivatives_match_differences_of_forward_dynamics() {
+    for k in 0..Q.len() {
+        let tau = TORQUE[k];
+        let (dq, dqd, dtau) = forward_derivatives(&Q[k], &QD[k], &tau);
+        let minv = inverse_inertia(&Q[k]);
+        for j in 0..DOF {
+            let h = 1e-6;
+            let diff = |f: &dyn Fn(f64) -> [f64; DOF]| -> [f64; DOF] {
+                let (a, b) = (f(h), f(-h));
+                core::array::from_fn(|i| (a[i] - b[i]) / (2.0 * h))
+            };
+            let by_q = diff(&|e| { let mut q = Q[k]; q[j] += e; forward_dynamics(&q, &QD[k], &tau) });
+            let by_qd = diff(&|e| { let mut qd = QD[k]; qd[j] += e; forward_dynamics(&Q[k], &qd, &tau) });
+            for i in 0..DOF {
+                assert!((dq[i][j] - by_q[i]).abs() <= 1e-5 * by_q[i].abs().max(1.0), "state {k}: dqdd{i}/dq{j}: {} vs {}", dq[i][j], by_q[i]);
+                assert!((dqd[i][j] - by_qd[i]).abs() <= 1e-5 * by_qd[i].abs().max(1.0), "state {k}: dqdd{i}/dqd{j}: {} vs {}", dqd[i][j], by_qd[i]);
+                assert!((dtau[i][j] - minv[i][j]).abs() <= 1e-12 * minv[i][j].abs().max(1.0));
+            }
+        }
+    }
+}
+"#,
     );
     // Friction as the motors feel it (`Gᵀ τ_f(G qd)`), for the friction columns.
     let _ = writeln!(

@@ -4,7 +4,8 @@
 use std::fmt::Write;
 
 use super::Style;
-use super::function::{self, Function, Inputs, Shape};
+use super::function::{self, Extra, Function, Inputs, Shape};
+use crate::expr::Var;
 use crate::regressor::{Kind, Law, Regressor};
 
 /// The items in `style` (unformatted source).
@@ -71,7 +72,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     // regressor: the kept columns, friction filled in after.
     let roots = reg.roots();
     let (c, with_count) = reg.ops();
-    let (motors, epilogue) = friction_code(reg, false);
+    let (motors, extra) = friction_code(reg, false);
     let regressor = Function {
         name: "regressor",
         doc: format!(
@@ -81,10 +82,10 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
         inputs: Inputs { qd: true, qdd: true, params: None },
         roots,
         shape: Shape::Regressor(p),
-        epilogue,
+        extra,
     };
     let c = with_count;
-    let (motors, epilogue) = friction_code(reg, true);
+    let (motors, extra) = friction_code(reg, true);
     let torque_with = Function {
         name: "torque_with",
         doc: format!(
@@ -97,7 +98,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
         inputs: Inputs { qd: true, qdd: true, params: Some(p) },
         roots: reg.torque_with.clone(),
         shape: Shape::Vector,
-        epilogue,
+        extra,
     };
     s.push_str(&function::emit(&reg.arena, &regressor, n, &reg.offsets, style));
     s.push('\n');
@@ -143,11 +144,16 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     s
 }
 
-/// The friction columns' statements on `out` (for `torque_with` when `with`, added to the
-/// torques, else set in the regressor's columns) and a note for the cost line.
-fn friction_code(reg: &Regressor, with: bool) -> (String, String) {
-    let mut code = String::new();
+/// The friction columns as source around the arena's expressions: per motor `k` with
+/// friction parameters its link-equivalent velocity `u{k} = r_k · qd`, per friction base
+/// parameter `b` its factor `f{b}`; in the regressor the entries `r_ik f{b}`, in
+/// `torque_with` the terms `+ p{b} · r_ik f{b}` on each row. Also a note for the cost line.
+fn friction_code(reg: &Regressor, with: bool) -> (String, Extra) {
+    let n = reg.dof();
+    let p = reg.base.len();
+    let mut extra = Extra { wrap: vec![None; if with { n } else { n * p }], ..Extra::default() };
     let mut motors = std::collections::BTreeSet::new();
+    let mut rows: Vec<Vec<String>> = vec![Vec::new(); n];
     for (b, base) in reg.base.iter().enumerate() {
         let Kind::Friction { joint, law } = reg.standard[base.terms[0].0].kind else {
             continue;
@@ -159,10 +165,15 @@ fn friction_code(reg: &Regressor, with: bool) -> (String, String) {
                 .enumerate()
                 .filter(|(_, x)| **x != 0.0)
                 .map(|(j, &x)| {
-                    if x == 1.0 { format!("qd[{j}]") } else { format!("{} * qd[{j}]", literal(x)) }
+                    extra.vars.push(Var::Qd(j as u8));
+                    if x == 1.0 {
+                        format!("qd{}", j + 1)
+                    } else {
+                        format!("{} * qd{}", literal(x), j + 1)
+                    }
                 })
                 .collect();
-            let _ = writeln!(code, "let u{joint} = {};", u.join(" + "));
+            let _ = writeln!(extra.prelude, "let u{joint} = {};", u.join(" + "));
         }
         let u = format!("u{joint}");
         let factor = match law {
@@ -175,25 +186,32 @@ fn friction_code(reg: &Regressor, with: bool) -> (String, String) {
             Law::CoulombPos => format!("if {u} > 0.0 {{ 1.0 }} else {{ 0.0 }}"),
             Law::CoulombNeg => format!("if {u} < 0.0 {{ 1.0 }} else {{ 0.0 }}"),
         };
-        let wrapped = if law == Law::Viscous { factor.clone() } else { format!("({factor})") };
+        let _ = writeln!(extra.prelude, "let f{b} = {factor};");
+        if with {
+            extra.vars.push(Var::Param(b as u16));
+        }
         for (i, &x) in r.iter().enumerate() {
             if x == 0.0 {
                 continue;
             }
-            let scaled =
-                if x == 1.0 { wrapped.clone() } else { format!("{} * {wrapped}", literal(x)) };
+            let scaled = if x == 1.0 { format!("f{b}") } else { format!("{} * f{b}", literal(x)) };
             if with {
-                let _ = writeln!(code, "out[{i}] += p[{b}] * {scaled};");
-            } else if x == 1.0 {
-                let _ = writeln!(code, "out[{i}][{b}] = {factor};");
+                rows[i].push(format!("p{b} * {scaled}"));
             } else {
-                let _ = writeln!(code, "out[{i}][{b}] = {scaled};");
+                extra.wrap[i * p + b] = Some(scaled);
+            }
+        }
+    }
+    if with {
+        for (i, terms) in rows.iter().enumerate() {
+            if !terms.is_empty() {
+                extra.wrap[i] = Some(format!("{{}} + {}", terms.join(" + ")));
             }
         }
     }
     let note =
         if motors.is_empty() { String::new() } else { ", plus the friction columns".to_string() };
-    (note, code)
+    (note, extra)
 }
 
 fn literal(v: f64) -> String {

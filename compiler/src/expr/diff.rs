@@ -6,8 +6,16 @@ use super::{Arena, ExprId, Node, Var};
 
 /// `∂ root / ∂ var` for every root. Sines and cosines are variables of their own here (the
 /// arena's joint variables), so `∂ S_i / ∂ C_i = 0`: differentiate with respect to
-/// `qd`, `qdd`, a prismatic `q` or a [`Var::Param`].
+/// `qd`, `qdd`, a prismatic `q` or a [`Var::Param`] (for a joint angle, see [`tangent`]).
 pub fn derivative(ar: &mut Arena, roots: &[ExprId], var: Var) -> Vec<ExprId> {
+    let one = ar.one();
+    tangent(ar, roots, &[(var, one)])
+}
+
+/// The directional derivative of every root when each variable `v` of `seeds` moves at the
+/// rate given beside it (others fixed): with `(S_j, C_j)` and `(C_j, −S_j)` it is `∂/∂q_j`
+/// of a revolute joint's angle.
+pub fn tangent(ar: &mut Arena, roots: &[ExprId], seeds: &[(Var, ExprId)]) -> Vec<ExprId> {
     let n = ar.len();
     let mut reach = vec![false; n];
     for r in roots {
@@ -34,13 +42,7 @@ pub fn derivative(ar: &mut Arena, roots: &[ExprId], var: Var) -> Vec<ExprId> {
         }
         d[i] = match ar.nodes()[i] {
             Node::Const(_) => zero,
-            Node::Var(v) => {
-                if v == var {
-                    ar.one()
-                } else {
-                    zero
-                }
-            }
+            Node::Var(v) => seeds.iter().find(|(s, _)| *s == v).map_or(zero, |&(_, rate)| rate),
             Node::Add(a, b) => {
                 let (da, db) = (d[a.index()], d[b.index()]);
                 ar.add(da, db)

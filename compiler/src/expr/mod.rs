@@ -14,7 +14,7 @@ use std::collections::HashMap;
 
 pub(crate) use build::exact_sin_cos;
 pub use count::{OpCount, count_ops};
-pub use diff::derivative;
+pub use diff::{derivative, tangent};
 pub use eval::{Tape, TapeState};
 
 /// An expression: an index into an [`Arena`].

@@ -1,8 +1,11 @@
 //! The numeric reference engine: plain recursive Newton–Euler and kinematics in `f64`,
 //! written for trust rather than speed. Everything symbolic is checked against it.
 
+mod family;
 mod kinematics;
 mod rne;
+
+pub use family::{Family, Forward};
 
 use nalgebra::{DMatrix, DVector, Matrix4};
 
@@ -12,7 +15,7 @@ use crate::model::Robot;
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{what} has {found} values, expected {expected} (one per joint)")]
 pub struct StateError {
-    /// Which vector (`q`, `qd` or `qdd`).
+    /// Which vector (`q`, `qd`, `qdd` or `tau`).
     pub what: &'static str,
     /// Its length.
     pub found: usize,

@@ -1,0 +1,105 @@
+//! The model as a family of functions: analytic derivatives of the torque and the
+//! Christoffel-form Coriolis matrix, differentiated in the arena of [`SymbolicDynamics`].
+//!
+//! Differentiation is forward mode (`expr::tangent`): one sweep over the torque's DAG per
+//! joint variable, the angle's seed being `(S_j, C_j)`, `(C_j, −S_j)`. Reverse mode would
+//! need one sweep per torque instead (`n` rather than `2n`), but each of its adjoints is a
+//! sum over a node's parents that the hash-consing cannot share between outputs, while the
+//! forward tangents of one variable share every node with the primal they differentiate;
+//! and the Jacobian here is square (`n` torques, `n` angles, `n` rates), where forward mode
+//! loses nothing in count. The derivatives are then factored like everything else: they
+//! are nodes of the same arena.
+//!
+//! Forward dynamics and the inverse inertia are not expressions here (they divide): the
+//! emitter (`emit/derivatives.rs`) writes them as unrolled `LDLᵀ` code on top of the DAGs.
+
+use crate::expr::{Arena, ExprId, Var, tangent};
+use crate::model::{JointKind, Robot};
+use crate::symbolic::SymbolicDynamics;
+
+/// The derivative family's DAGs, in the arena of the [`SymbolicDynamics`] they came from.
+#[derive(Debug, Clone)]
+pub struct Derivatives {
+    /// `∂τ_i/∂q_j`, row `i`, column `j`.
+    pub torque_dq: Vec<Vec<ExprId>>,
+    /// `∂τ_i/∂q̇_j`.
+    pub torque_dqd: Vec<Vec<ExprId>>,
+    /// `C(q, q̇)` with `C q̇ = coriolis` and `Ṁ = C + Cᵀ`:
+    /// `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`.
+    pub coriolis_matrix: Vec<Vec<ExprId>>,
+    /// `M(q) q̈`'s complement: `C(q, q̇) q̇ + G(q)`, the bias forward dynamics subtracts.
+    pub bias: Vec<ExprId>,
+}
+
+/// Variables and the rates they move at, for `expr::tangent`.
+type Seeds = Vec<(Var, ExprId)>;
+
+/// The seeds of `∂/∂q_j` for independent joint `j`.
+pub(crate) fn angle_seeds(ar: &mut Arena, kind: JointKind, j: usize) -> Seeds {
+    let j = j as u8;
+    match kind {
+        JointKind::Revolute => {
+            let (s, c) = (ar.var(Var::Sin(j)), ar.var(Var::Cos(j)));
+            let minus_s = ar.neg(s);
+            vec![(Var::Sin(j), c), (Var::Cos(j), minus_s)]
+        }
+        JointKind::Prismatic => vec![(Var::Q(j), ar.one())],
+    }
+}
+
+impl Derivatives {
+    /// Differentiates the torque and the inertia of `d` (built from `robot`) in `d`'s arena.
+    pub fn new(d: &mut SymbolicDynamics, robot: &Robot) -> Derivatives {
+        let n = d.dof();
+        let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
+        let ar = &mut d.arena;
+        let columns =
+            |ar: &mut Arena, roots: &[ExprId], seeds: &dyn Fn(&mut Arena, usize) -> Seeds| {
+                // Column j of the Jacobian of `roots`, transposed into rows at the end.
+                let cols: Vec<Vec<ExprId>> = (0..n)
+                    .map(|j| {
+                        let s = seeds(ar, j);
+                        tangent(ar, roots, &s)
+                    })
+                    .collect();
+                (0..roots.len())
+                    .map(|i| (0..n).map(|j| cols[j][i]).collect())
+                    .collect::<Vec<Vec<ExprId>>>()
+            };
+        let torque = d.torque.clone();
+        let torque_dq = columns(ar, &torque, &|ar, j| angle_seeds(ar, kinds[j], j));
+        let torque_dqd = columns(ar, &torque, &|ar, j| vec![(Var::Qd(j as u8), ar.one())]);
+        // ∂M/∂q_k over the upper triangle.
+        let upper: Vec<ExprId> = (0..n)
+            .flat_map(|i| (i..n).map(move |j| (i, j)))
+            .map(|(i, j)| d.inertia[i][j])
+            .collect();
+        let index = |i: usize, j: usize| {
+            let (a, b) = if i <= j { (i, j) } else { (j, i) };
+            a * n - a * (a + 1) / 2 + b
+        };
+        let dm: Vec<Vec<ExprId>> = (0..n)
+            .map(|k| {
+                let s = angle_seeds(ar, kinds[k], k);
+                tangent(ar, &upper, &s)
+            })
+            .collect();
+        let half = ar.constant(0.5);
+        let mut coriolis_matrix = vec![vec![ar.zero(); n]; n];
+        for (i, row) in coriolis_matrix.iter_mut().enumerate() {
+            for (j, c) in row.iter_mut().enumerate() {
+                let mut acc = ar.zero();
+                for k in 0..n {
+                    let a = ar.add(dm[k][index(i, j)], dm[j][index(i, k)]);
+                    let g = ar.sub(a, dm[i][index(j, k)]);
+                    let qd = ar.var(Var::Qd(k as u8));
+                    let t = ar.mul(g, qd);
+                    acc = ar.add(acc, t);
+                }
+                *c = ar.mul(half, acc);
+            }
+        }
+        let bias = d.coriolis.iter().zip(&d.gravity).map(|(&c, &g)| ar.add(c, g)).collect();
+        Derivatives { torque_dq, torque_dqd, coriolis_matrix, bias }
+    }
+}
