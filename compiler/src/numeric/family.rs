@@ -36,11 +36,11 @@ pub struct Forward {
 /// The relative step of the central differences.
 pub const STEP: f64 = 1e-6;
 
+/// A vector function of one of the state's vectors.
+type VectorFn<'a> = &'a dyn Fn(&[f64]) -> Result<DVector<f64>, StateError>;
+
 /// Central differences of `f` at `x`, one column per entry of `x`.
-fn jacobian(
-    x: &[f64],
-    f: &dyn Fn(&[f64]) -> Result<DVector<f64>, StateError>,
-) -> Result<DMatrix<f64>, StateError> {
+fn jacobian(x: &[f64], f: VectorFn<'_>) -> Result<DMatrix<f64>, StateError> {
     let mut columns = Vec::with_capacity(x.len());
     for j in 0..x.len() {
         let h = STEP * x[j].abs().max(1.0);
