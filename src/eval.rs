@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 use serde::Serialize;
 use symdyn_compiler::{
-    Evaluation, JointState as State, NumericEngine, Robot, SymbolicEngine, parse_csv, read_states,
+    Evaluation, Family, JointState as State, NumericEngine, Robot, SymbolicEngine, parse_csv,
+    read_states,
 };
 
 use crate::Error;
@@ -30,7 +31,12 @@ pub(crate) struct Args {
     /// Joint accelerations, comma-separated (default zeros).
     #[arg(long, allow_hyphen_values = true, requires = "q")]
     qdd: Option<String>,
-    /// A JSON file: an array of {"q": [...], "qd": [...], "qdd": [...]}.
+    /// Joint torques, comma-separated: adds forward dynamics (`forward`, `forward_dq`,
+    /// `forward_dqd`) at them.
+    #[arg(long, allow_hyphen_values = true, requires = "q")]
+    tau: Option<String>,
+    /// A JSON file: an array of {"q": [...], "qd": [...], "qdd": [...]} ("tau": [...] adds
+    /// forward dynamics).
     #[arg(long)]
     states: Option<PathBuf>,
     /// Which engine computes the values.
@@ -58,6 +64,16 @@ struct Output {
     coriolis: Vec<f64>,
     jacobian0: Vec<Vec<f64>>,
     fkine: Vec<Vec<f64>>,
+    torque_dq: Vec<Vec<f64>>,
+    torque_dqd: Vec<Vec<f64>>,
+    inverse_inertia: Vec<Vec<f64>>,
+    coriolis_matrix: Vec<Vec<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    forward: Option<Vec<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    forward_dq: Option<Vec<Vec<f64>>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    forward_dqd: Option<Vec<Vec<f64>>>,
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
@@ -68,6 +84,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
             q: parse_csv("--q", q)?,
             qd: args.qd.as_deref().map(|s| parse_csv("--qd", s)).transpose()?,
             qdd: args.qdd.as_deref().map(|s| parse_csv("--qdd", s)).transpose()?,
+            tau: args.tau.as_deref().map(|s| parse_csv("--tau", s)).transpose()?,
         }],
         (None, Some(file)) => read_states(file)?,
         (None, None) => return Err(Error::msg("give the state with --q or --states FILE")),
@@ -80,9 +97,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
                 .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?,
         ),
     };
-    let evaluate = |q: &[f64], qd: &[f64], qdd: &[f64]| match &symbolic {
-        Some(s) => s.evaluate(q, qd, qdd),
-        None => numeric.evaluate(q, qd, qdd),
+    let evaluate = |q: &[f64], qd: &[f64], qdd: &[f64], tau: Option<&[f64]>| match &symbolic {
+        Some(s) => Ok((s.evaluate(q, qd, qdd)?, s.family(q, qd, qdd, tau)?)),
+        None => Ok((numeric.evaluate(q, qd, qdd)?, numeric.family(q, qd, qdd, tau)?)),
     };
     let single = args.q.is_some();
     let mut results = Vec::with_capacity(states.len());
@@ -90,21 +107,23 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         let zeros = vec![0.0; n];
         let qd = s.qd.as_deref().unwrap_or(&zeros);
         let qdd = s.qdd.as_deref().unwrap_or(&zeros);
-        let e = evaluate(&s.q, qd, qdd).map_err(|e| {
-            let which =
-                if single { "the state".to_string() } else { format!("state {i} (0-based)") };
-            Error::msg(format!("{which}: {e} for `{}`", robot.name))
-        })?;
+        let e = evaluate(&s.q, qd, qdd, s.tau.as_deref()).map_err(
+            |e: symdyn_compiler::StateError| {
+                let which =
+                    if single { "the state".to_string() } else { format!("state {i} (0-based)") };
+                Error::msg(format!("{which}: {e} for `{}`", robot.name))
+            },
+        )?;
         results.push(e);
     }
     let stdout = std::io::stdout();
     let mut out = BufWriter::new(stdout.lock());
     if args.json {
-        let json: Vec<Output> = results.iter().map(output).collect();
+        let json: Vec<Output> = results.iter().map(|(e, f)| output(e, f)).collect();
         serde_json::to_writer(&mut out, &json).map_err(std::io::Error::from)?;
         writeln!(out)?;
     } else {
-        for (s, e) in states.iter().zip(&results) {
+        for (s, (e, _)) in states.iter().zip(&results) {
             table(&mut out, &robot, s, e, args.engine)?;
         }
     }
@@ -116,8 +135,15 @@ fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
     m.row_iter().map(|r| r.iter().copied().collect()).collect()
 }
 
-fn output(e: &Evaluation) -> Output {
+fn output(e: &Evaluation, f: &Family) -> Output {
     Output {
+        torque_dq: rows(&f.torque_dq),
+        torque_dqd: rows(&f.torque_dqd),
+        inverse_inertia: rows(&f.inverse_inertia),
+        coriolis_matrix: rows(&f.coriolis_matrix),
+        forward: f.forward.as_ref().map(|x| x.qdd.iter().copied().collect()),
+        forward_dq: f.forward.as_ref().map(|x| rows(&x.dq)),
+        forward_dqd: f.forward.as_ref().map(|x| rows(&x.dqd)),
         torque: e.torque.iter().copied().collect(),
         gravity: e.gravity.iter().copied().collect(),
         inertia: rows(&e.inertia),

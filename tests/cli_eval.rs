@@ -191,3 +191,76 @@ fn bad_inputs_are_clear_errors() {
     );
     fails_with(&["eval", "robots/puma560.yaml"], &["--q"]);
 }
+
+fn matrix(v: &serde_json::Value) -> Vec<Vec<f64>> {
+    v.as_array().unwrap().iter().map(floats).collect()
+}
+
+#[test]
+fn the_derivative_family_agrees_between_the_engines_and_forward_inverts_torque() {
+    // The numeric engine differentiates by central differences, the symbolic one
+    // analytically: they agree to the differences' accuracy. Forward dynamics at the
+    // torque of a state gives that state's accelerations back.
+    let dir = std::env::temp_dir().join(format!("symdyn-eval-family-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (model, n) in [
+        ("robots/puma560.yaml", 6),
+        ("robots/cylindrical3.yaml", 3),
+        ("robots/puma560_mdh.yaml", 6),
+        ("robots/gripper_mimic.urdf", 3),
+    ] {
+        let q: Vec<f64> = (0..n).map(|i| 0.3 + 0.2 * i as f64).collect();
+        let qd: Vec<f64> = (0..n).map(|i| 0.5 - 0.3 * i as f64).collect();
+        let qdd: Vec<f64> = (0..n).map(|i| 1.0 - 0.4 * i as f64).collect();
+        let csv = |v: &[f64]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",");
+        let first = json(&[
+            "eval",
+            model,
+            "--q",
+            &csv(&q),
+            "--qd",
+            &csv(&qd),
+            "--qdd",
+            &csv(&qdd),
+            "--json",
+        ]);
+        let tau = floats(&first[0]["torque"]);
+        let states = dir.join("s.json");
+        std::fs::write(
+            &states,
+            serde_json::json!([{"q": q, "qd": qd, "qdd": qdd, "tau": tau}]).to_string(),
+        )
+        .unwrap();
+        let s = states.to_string_lossy().into_owned();
+        let num = json(&["eval", model, "--states", &s, "--json"]);
+        let sym = json(&["eval", model, "--states", &s, "--json", "--engine", "symbolic"]);
+        for key in [
+            "torque_dq",
+            "torque_dqd",
+            "inverse_inertia",
+            "coriolis_matrix",
+            "forward_dq",
+            "forward_dqd",
+        ] {
+            let (a, b) = (matrix(&num[0][key]), matrix(&sym[0][key]));
+            assert_eq!((a.len(), a[0].len()), (n, n), "{model}: {key}");
+            let scale = a.iter().flatten().fold(1.0f64, |m, x| m.max(x.abs()));
+            for (ra, rb) in a.iter().zip(&b) {
+                for (x, y) in ra.iter().zip(rb) {
+                    assert!((x - y).abs() <= 1e-6 * scale, "{model}: {key}: {x} vs {y}");
+                }
+            }
+        }
+        for engine in [&num, &sym] {
+            for (got, want) in floats(&engine[0]["forward"]).iter().zip(&qdd) {
+                assert!(
+                    (got - want).abs() < 1e-9 * want.abs().max(1.0),
+                    "{model}: forward {got} vs {want}"
+                );
+            }
+        }
+        // Without a torque there is no forward dynamics to report.
+        assert!(first[0].get("forward").is_none());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

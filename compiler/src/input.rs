@@ -37,7 +37,7 @@ impl fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
-/// One state of a states file: joint coordinates, and optionally rates and accelerations
+/// One state of a states file: joint coordinates, and optionally rates, accelerations and torques
 /// (`None` where the file leaves them out; `symdyn eval` then uses zeros). Lengths are not
 /// checked here: the engines check them against the robot.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -51,6 +51,9 @@ pub struct JointState {
     /// Joint accelerations.
     #[serde(default)]
     pub qdd: Option<Vec<f64>>,
+    /// Joint torques, for forward dynamics (`symdyn eval` then reports `forward`).
+    #[serde(default)]
+    pub tau: Option<Vec<f64>>,
 }
 
 /// Parses a comma-separated list of finite numbers or angle strings (`"90 deg"`, `"pi/2"`:
@@ -112,7 +115,7 @@ mod tests {
     #[test]
     fn states_files_are_strict_and_positioned() {
         let s = parse_states(r#"[{"q": [1], "qdd": [2]}]"#, "s.json").unwrap();
-        assert_eq!(s, [JointState { q: vec![1.0], qd: None, qdd: Some(vec![2.0]) }]);
+        assert_eq!(s, [JointState { q: vec![1.0], qd: None, qdd: Some(vec![2.0]), tau: None }]);
         let e = parse_states("[{\"q\": [0]},\n {\"q\": oops}]", "s.json").unwrap_err();
         assert!(e.to_string().starts_with("s.json:2:"), "{e}");
         let e = parse_states(r#"[{"q": [0], "qx": []}]"#, "s.json").unwrap_err();
