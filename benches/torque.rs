@@ -2,8 +2,9 @@
 //! torque (RNE + armature), gravity and the inertia matrix at a fixed state; and the
 //! speed/accuracy trade of culling: the full torque, the culled torque (model thresholds:
 //! 5 %, joint 2 at 1 %), the split form with precomputed coefficients, and the numeric RNE;
-//! and the identification family: the base regressor and `torque_with` (run-time
-//! parameters) beside `torque`.
+//! the identification family: the base regressor and `torque_with` (run-time parameters)
+//! beside `torque`; and the derivative family (torque derivatives, forward dynamics and its
+//! derivatives, the inverse inertia, the Coriolis matrix).
 
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -46,6 +47,22 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             puma560::torque_with(black_box(&p), black_box(&q), black_box(&qd), black_box(&qdd))
         })
+    });
+    g.bench_function("torque_derivatives/generated", |b| {
+        b.iter(|| puma560::torque_derivatives(black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    let tau = puma560::torque(&q, &qd, &qdd);
+    g.bench_function("forward_dynamics/generated", |b| {
+        b.iter(|| puma560::forward_dynamics(black_box(&q), black_box(&qd), black_box(&tau)))
+    });
+    g.bench_function("forward_derivatives/generated", |b| {
+        b.iter(|| puma560::forward_derivatives(black_box(&q), black_box(&qd), black_box(&tau)))
+    });
+    g.bench_function("inverse_inertia/generated", |b| {
+        b.iter(|| puma560::inverse_inertia(black_box(&q)))
+    });
+    g.bench_function("coriolis_matrix/generated", |b| {
+        b.iter(|| puma560::coriolis_matrix(black_box(&q), black_box(&qd)))
     });
     g.finish();
 }
