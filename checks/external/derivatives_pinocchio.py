@@ -11,7 +11,7 @@ import numpy as np
 import pinocchio as pin
 
 sys.path.insert(0, os.path.dirname(__file__))
-from pinocchio_urdf import make_urdf  # noqa: E402
+from pinocchio_urdf import configuration, make_urdf  # noqa: E402
 
 SYMDYN = os.environ.get("SYMDYN", "target/release/symdyn")
 TMP = tempfile.mkdtemp(prefix="symdyn-derivatives-")
@@ -26,21 +26,12 @@ def check(label, path, extra=(), lock=()):
     data = model.createData()
     n = model.nv
 
-    def configuration(q0):
-        q = np.zeros(model.nq)
-        for jid in range(1, model.njoints):
-            jm = model.joints[jid]
-            if jm.nq == 2:
-                q[jm.idx_q], q[jm.idx_q + 1] = np.cos(q0[jm.idx_v]), np.sin(q0[jm.idx_v])
-            else:
-                q[jm.idx_q] = q0[jm.idx_v]
-        return q
 
     rng = np.random.default_rng(5)
     states = []
     for _ in range(20):
         q = rng.uniform(-2, 2, n); qd = rng.uniform(-2, 2, n); qdd = rng.uniform(-3, 3, n)
-        tau = pin.rnea(model, data, configuration(q), qd, qdd)
+        tau = pin.rnea(model, data, configuration(model, q), qd, qdd)
         states.append({"q": q.tolist(), "qd": qd.tolist(), "qdd": qdd.tolist(), "tau": tau.tolist()})
     sf = f"{TMP}/{label}.json"
     json.dump(states, open(sf, "w"))
@@ -51,7 +42,7 @@ def check(label, path, extra=(), lock=()):
     worst = {}
     for s, r in zip(states, json.loads(out.stdout)):
         q, qd, qdd, tau = (np.array(s[k]) for k in ("q", "qd", "qdd", "tau"))
-        qc = configuration(q)
+        qc = configuration(model, q)
         dq, dv, _ = pin.computeRNEADerivatives(model, data, qc, qd, qdd)
         aba = pin.aba(model, data, qc, qd, tau)
         adq, adv, adtau = pin.computeABADerivatives(model, data, qc, qd, tau)

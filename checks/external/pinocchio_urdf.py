@@ -44,6 +44,17 @@ def make_urdf(n, seed):
     joints.append(f'<joint name="tj" type="fixed"><parent link="{parent}"/><child link="tool"/><origin xyz="0.01 0.02 0.1" rpy="0.1 0.2 0.3"/></joint>')
     return '<robot name="r">' + "".join(links) + "".join(joints) + "</robot>", names
 
+def configuration(model, q0):
+    """Pinocchio's configuration for joint angles q0: a continuous joint is (cos, sin)."""
+    q = np.zeros(model.nq)
+    for jid in range(1, model.njoints):
+        jm = model.joints[jid]
+        if jm.nq == 2:
+            q[jm.idx_q], q[jm.idx_q + 1] = math.cos(q0[jm.idx_v]), math.sin(q0[jm.idx_v])
+        else:
+            q[jm.idx_q] = q0[jm.idx_v]
+    return q
+
 def check(n, seed, engine):
     text, names = make_urdf(n, seed)
     path = f"{TMP}/r{seed}.urdf"
@@ -58,7 +69,8 @@ def check(n, seed, engine):
         states.append({"q": q.tolist(), "qd": qd.tolist(), "qdd": qdd.tolist()})
     sf = f"{TMP}/s{seed}.json"
     json.dump(states, open(sf, "w"))
-    out = subprocess.run([SYMDYN, "eval", path, "--states", sf, "--json", "--engine", engine], capture_output=True, text=True)
+    # Random inertias need not obey the triangle inequality: accepted on purpose.
+    out = subprocess.run([SYMDYN, "eval", path, "--states", sf, "--json", "--engine", engine, "--allow-nonphysical"], capture_output=True, text=True)
     if out.returncode != 0:
         print("FAIL run", seed, out.stderr); return 1e9
     res = json.loads(out.stdout)
@@ -66,13 +78,7 @@ def check(n, seed, engine):
     fid = model.getFrameId("tool")
     for s, r in zip(states, res):
         q0, qd, qdd = map(np.array, (s["q"], s["qd"], s["qdd"]))
-        q = np.zeros(model.nq)
-        for jid in range(1, model.njoints):
-            jm = model.joints[jid]
-            if jm.nq == 2:
-                q[jm.idx_q] = math.cos(q0[jm.idx_v]); q[jm.idx_q + 1] = math.sin(q0[jm.idx_v])
-            else:
-                q[jm.idx_q] = q0[jm.idx_v]
+        q = configuration(model, q0)
         tau = pin.rnea(model, data, q, qd, qdd)
         g = pin.computeGeneralizedGravity(model, data, q)
         M = pin.crba(model, data, q); M = np.triu(M) + np.triu(M, 1).T

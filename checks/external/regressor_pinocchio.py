@@ -14,7 +14,7 @@ import numpy as np
 import pinocchio as pin
 
 sys.path.insert(0, os.path.dirname(__file__))
-from pinocchio_urdf import make_urdf  # noqa: E402
+from pinocchio_urdf import configuration, make_urdf  # noqa: E402
 
 SYMDYN = os.environ.get("SYMDYN", "target/release/symdyn")
 TMP = tempfile.mkdtemp(prefix="symdyn-regressor-")
@@ -39,16 +39,6 @@ def check(label, path, extra=(), lock=()):
     model.gravity.linear = np.array([0, 0, -9.81])
     n = model.nv
 
-    def configuration(q0):
-        # A continuous joint is (cos, sin) in Pinocchio's configuration.
-        q = np.zeros(model.nq)
-        for jid in range(1, model.njoints):
-            jm = model.joints[jid]
-            if jm.nq == 2:
-                q[jm.idx_q], q[jm.idx_q + 1] = np.cos(q0[jm.idx_v]), np.sin(q0[jm.idx_v])
-            else:
-                q[jm.idx_q] = q0[jm.idx_v]
-        return q
     rng = np.random.default_rng(4)
     states = [{"q": rng.uniform(-2, 2, n).tolist(), "qd": rng.uniform(-2, 2, n).tolist(),
                "qdd": rng.uniform(-3, 3, n).tolist()} for _ in range(max(40, 120 // n))]
@@ -63,7 +53,7 @@ def check(label, path, extra=(), lock=()):
     yp, yo, worst = [], [], 0.0
     for s, r in zip(states, res["at"]):
         q, qd, qdd = (np.array(s[k]) for k in ("q", "qd", "qdd"))
-        q = configuration(q)
+        q = configuration(model, q)
         y = pin.computeJointTorqueRegressor(model, data, q, qd, qdd)
         drive = np.hstack([np.diag(qdd), np.diag(qd), np.diag(np.sign(qd))])
         yp.append(np.hstack([y, drive]))
