@@ -142,3 +142,47 @@ fn computed_torque_on_the_identified_arm_matches_the_plain_puma() {
     assert!((plain_arm.state.q[0] - 30f64.to_radians()).abs() < 5e-3, "it swung");
     close("kinetic energy", &[with_arm.kinetic_energy()], &[plain_arm.kinetic_energy()], 1e-9);
 }
+
+/// The trait's provided derivative family (Cholesky, central differences) on a model that
+/// has only `torque_with` against the generated exact functions `impl_dynamics!` forwards.
+#[test]
+fn the_provided_derivative_family_approximates_the_generated_exact_one() {
+    let identified = WithParameters::new(Puma, puma560::PARAMETERS);
+    let mut rng = ChaCha8Rng::seed_from_u64(808);
+    let close = |what: &str, a: &[f64], b: &[f64], tol: f64| {
+        let scale = b.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() <= tol * scale, "{what}: {x} vs {y}");
+        }
+    };
+    for _ in 0..200 {
+        let q: [f64; 6] = core::array::from_fn(|_| rng.random_range(-2.0..2.0));
+        let qd: [f64; 6] = core::array::from_fn(|_| rng.random_range(-2.0..2.0));
+        let qdd: [f64; 6] = core::array::from_fn(|_| rng.random_range(-2.0..2.0));
+        let tau = Puma.torque(&q, &qd, &qdd);
+        // The forwarded functions are the crate's.
+        assert_eq!(Puma.forward_dynamics(&q, &qd, &tau), puma560::forward_dynamics(&q, &qd, &tau));
+        close("forward_dynamics", &identified.forward_dynamics(&q, &qd, &tau), &qdd, 1e-9);
+        close(
+            "inverse_inertia",
+            identified.inverse_inertia(&q).as_flattened(),
+            Puma.inverse_inertia(&q).as_flattened(),
+            1e-9,
+        );
+        let (a, b) = identified.torque_derivatives(&q, &qd, &qdd);
+        let (x, y) = Puma.torque_derivatives(&q, &qd, &qdd);
+        close("torque_dq", a.as_flattened(), x.as_flattened(), 1e-6);
+        close("torque_dqd", b.as_flattened(), y.as_flattened(), 1e-6);
+        close(
+            "coriolis_matrix",
+            identified.coriolis_matrix(&q, &qd).as_flattened(),
+            Puma.coriolis_matrix(&q, &qd).as_flattened(),
+            1e-6,
+        );
+        let (f1, f2, f3) = identified.forward_derivatives(&q, &qd, &tau);
+        let (g1, g2, g3) = Puma.forward_derivatives(&q, &qd, &tau);
+        close("forward_dq", f1.as_flattened(), g1.as_flattened(), 1e-6);
+        close("forward_dqd", f2.as_flattened(), g2.as_flattened(), 1e-6);
+        close("forward_dtau", f3.as_flattened(), g3.as_flattened(), 1e-9);
+    }
+}

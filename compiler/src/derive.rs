@@ -146,6 +146,22 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
             fn fkine(&self, q: &[f64; #n]) -> [[f64; 4]; 4] {
                 <Self>::fkine(q)
             }
+            fn forward_dynamics(&self, q: &[f64; #n], qd: &[f64; #n], tau: &[f64; #n]) -> [f64; #n] {
+                <Self>::forward_dynamics(q, qd, tau)
+            }
+            fn inverse_inertia(&self, q: &[f64; #n]) -> [[f64; #n]; #n] {
+                <Self>::inverse_inertia(q)
+            }
+            fn torque_derivatives(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> ([[f64; #n]; #n], [[f64; #n]; #n]) {
+                <Self>::torque_derivatives(q, qd, qdd)
+            }
+            fn coriolis_matrix(&self, q: &[f64; #n], qd: &[f64; #n]) -> [[f64; #n]; #n] {
+                <Self>::coriolis_matrix(q, qd)
+            }
+            #[allow(clippy::type_complexity)]
+            fn forward_derivatives(&self, q: &[f64; #n], qd: &[f64; #n], tau: &[f64; #n]) -> ([[f64; #n]; #n], [[f64; #n]; #n], [[f64; #n]; #n]) {
+                <Self>::forward_derivatives(q, qd, tau)
+            }
         }
         impl #impl_generics ::symdyn_runtime::Parameterised<#n, #params> for #ident #ty_generics #where_clause {
             const PARAMETERS: [f64; #params] = <Self>::PARAMETERS;

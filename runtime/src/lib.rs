@@ -180,6 +180,45 @@ macro_rules! impl_dynamics {
             fn fkine(&self, q: &[f64; $krate::DOF]) -> [[f64; 4]; 4] {
                 $krate::fkine(q)
             }
+            fn forward_dynamics(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                tau: &[f64; $krate::DOF],
+            ) -> [f64; $krate::DOF] {
+                $krate::forward_dynamics(q, qd, tau)
+            }
+            fn inverse_inertia(&self, q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; $krate::DOF] {
+                $krate::inverse_inertia(q)
+            }
+            fn torque_derivatives(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                qdd: &[f64; $krate::DOF],
+            ) -> ([[f64; $krate::DOF]; $krate::DOF], [[f64; $krate::DOF]; $krate::DOF]) {
+                $krate::torque_derivatives(q, qd, qdd)
+            }
+            fn coriolis_matrix(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+            ) -> [[f64; $krate::DOF]; $krate::DOF] {
+                $krate::coriolis_matrix(q, qd)
+            }
+            #[allow(clippy::type_complexity)]
+            fn forward_derivatives(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                tau: &[f64; $krate::DOF],
+            ) -> (
+                [[f64; $krate::DOF]; $krate::DOF],
+                [[f64; $krate::DOF]; $krate::DOF],
+                [[f64; $krate::DOF]; $krate::DOF],
+            ) {
+                $krate::forward_derivatives(q, qd, tau)
+            }
         }
         impl $crate::Parameterised<{ $krate::DOF }, { $krate::PARAMS }> for $ty {
             const PARAMETERS: [f64; $krate::PARAMS] = $krate::PARAMETERS;
