@@ -128,10 +128,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let times = Fourier::times(args.rate, count);
     let states = e.trajectory.states(&times);
     let one = &states[..count / args.periods];
-    let columns = identify::Columns::new(&reg);
     let conditions = |f: &Fourier| {
         let s = f.states(&times[..one.len()]);
-        let unscaled = columns.stacked(&s);
+        let unscaled = identify::stacked(&reg, &s);
         let mut scaled = unscaled.clone();
         identify::scale_columns(&mut scaled);
         (identify::matrix_condition(&scaled), identify::matrix_condition(&unscaled))

@@ -163,7 +163,7 @@ fn optimisation_lowers_the_condition_number_and_is_deterministic() {
 }
 
 #[test]
-fn the_fast_columns_are_the_regressor_matrix() {
+fn the_stacked_regressor_is_the_standard_one_at_the_kept_columns() {
     let c = puma();
     let friction = Regressor::new(&c.robot, true).unwrap();
     for reg in [&c.reg, &friction] {
@@ -174,7 +174,9 @@ fn the_fast_columns_are_the_regressor_matrix() {
         let w = identify::stacked(reg, &states);
         let n = reg.dof();
         for (k, s) in states.iter().enumerate() {
-            assert_eq!(w.rows(k * n, n), reg.matrix(&s.q, &s.qd, &s.qdd));
+            let kept: Vec<usize> = reg.base.iter().map(|b| b.terms[0].0).collect();
+            let standard = reg.standard_matrix(&s.q, &s.qd, &s.qdd).select_columns(&kept);
+            assert_eq!(w.rows(k * n, n), standard);
         }
     }
 }

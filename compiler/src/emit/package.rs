@@ -370,10 +370,7 @@ fn tests_rs(
             .independent()
             .into_iter()
             .map(|j| {
-                let (lo, hi) = j.limits.q.unwrap_or(match j.kind {
-                    JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
-                    JointKind::Prismatic => (-0.5, 0.5),
-                });
+                let (lo, hi) = j.range();
                 rng.range(lo, hi)
             })
             .collect();

@@ -29,7 +29,6 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::IdentifyError;
-use super::columns::Columns;
 use super::data::Samples;
 use super::excite::scale_columns;
 use crate::regressor::Regressor;
@@ -139,7 +138,7 @@ pub fn identify(reg: &Regressor, samples: &Samples) -> Result<Identification, Id
             )));
         }
     }
-    let y = Columns::new(reg).stacked(&samples.states);
+    let y = super::stacked(reg, &samples.states);
     let tau = DVector::from_iterator(k * n, samples.tau.iter().flatten().copied());
     // Finite inputs can still overflow (1e300 rad/s): the SVD must not see it.
     if let Some(row) =

@@ -44,7 +44,6 @@ use nalgebra::{DMatrix, SymmetricEigen};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::columns::Columns;
 use super::{IdentifyError, State};
 use crate::model::{JointKind, Robot};
 use crate::regressor::Regressor;
@@ -234,10 +233,10 @@ pub struct Excitation {
     pub grid: usize,
 }
 
-/// The base regressor stacked over `states`: row `k·n + j` is joint `j` at state `k` (see
-/// [`Columns`] to stack many times).
+/// The base regressor stacked over `states`: row `k·n + j` is joint `j` at state `k`
+/// ([`Regressor::stacked`]).
 pub fn stacked(reg: &Regressor, states: &[State]) -> DMatrix<f64> {
-    Columns::new(reg).stacked(states)
+    reg.stacked(states.iter().map(|s| (s.q.as_slice(), s.qd.as_slice(), s.qdd.as_slice())))
 }
 
 /// Scales every column of `w` to unit 2-norm; returns the norms (a zero column stays zero).
@@ -277,8 +276,8 @@ pub fn matrix_condition(w: &DMatrix<f64>) -> f64 {
 }
 
 /// The search's view of a joint: `[c, a_1..a_L, b_1..b_L]`, `q0` from `c`.
-struct Problem {
-    columns: Columns,
+struct Problem<'r> {
+    reg: &'r Regressor,
     inner: Vec<Envelope>,
     harmonics: usize,
     period: f64,
@@ -287,7 +286,7 @@ struct Problem {
     grid: Vec<f64>,
 }
 
-impl Problem {
+impl Problem<'_> {
     fn width(&self) -> usize {
         2 * self.harmonics + 1
     }
@@ -366,7 +365,7 @@ impl Problem {
     /// `ln` of the column-scaled condition number on the grid (the Gram matrix's
     /// eigenvalues; `+∞` when singular).
     fn cost(&self, f: &Fourier) -> f64 {
-        let w = self.columns.stacked(&f.states(&self.grid));
+        let w = stacked(self.reg, &f.states(&self.grid));
         let mut g = w.transpose() * &w;
         if !g.iter().all(|v| v.is_finite()) {
             return f64::INFINITY;
@@ -433,7 +432,7 @@ pub fn optimise(
     let dense =
         (0..dense_points).map(|k| trig(options.period * k as f64 / dense_points as f64)).collect();
     let problem = Problem {
-        columns: Columns::new(reg),
+        reg,
         inner: envelopes.iter().map(|e| e.narrowed(options.margin)).collect(),
         harmonics: l,
         period: options.period,

@@ -6,7 +6,6 @@
 //!   ([`optimise`], [`Fourier`], [`condition`]).
 //! - [`data`]: the measured samples read from CSV ([`parse_data`], [`Data::samples`]), with
 //!   rates and accelerations derived from the positions when the file has none.
-//! - [`columns`]: the stacked base regressor, evaluated fast ([`Columns`], [`stacked`]).
 //! - [`filter`]: the zero-phase Butterworth low-pass and the differences that derivation uses.
 //! - [`estimate`]: weighted least squares with per-joint weights from an ordinary pass, the
 //!   covariance of the estimates, and the identifiability check ([`identify`]).
@@ -33,13 +32,11 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-pub mod columns;
 pub mod data;
 pub mod estimate;
 pub mod excite;
 pub mod filter;
 
-pub use columns::Columns;
 pub use data::{DEFAULT_CUTOFF, Data, FILTER_ORDER, Samples, csv, parse_data, read_data};
 pub use estimate::{Estimate, Identification, RANK_TOLERANCE, identify};
 pub use excite::{

@@ -75,6 +75,15 @@ pub struct Mimic {
 }
 
 impl Joint {
+    /// The joint's range for sampling states: its `limits.q`, or ±π rad (revolute) and
+    /// ±0.5 m (prismatic) without one.
+    pub fn range(&self) -> (f64, f64) {
+        self.limits.q.unwrap_or(match self.kind {
+            JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
+            JointKind::Prismatic => (-0.5, 0.5),
+        })
+    }
+
     /// The transform from the previous body's frame to this body's frame at coordinate `q`.
     pub fn transform(&self, q: f64) -> Pose {
         let s = q + self.offset;

@@ -56,7 +56,10 @@ pub struct Regressor {
     /// Each independent joint's angle offset.
     pub offsets: Vec<f64>,
     kinds: Vec<JointKind>,
+    /// Every rigid standard column (for `standard_matrix`).
     columns_tape: Tape,
+    /// The base parameters' rigid columns only, in base order (for `matrix`, `stacked`).
+    base_tape: Tape,
     with_tape: Tape,
 }
 
@@ -137,6 +140,9 @@ impl Regressor {
 
         let all: Vec<ExprId> = rigid_columns.iter().flatten().copied().collect();
         let columns_tape = Tape::new(&ar, &all);
+        let kept: Vec<ExprId> =
+            base.iter().filter_map(|b| columns[b.terms[0].0].as_ref()).flatten().copied().collect();
+        let base_tape = Tape::new(&ar, &kept);
         let with_tape = Tape::new(&ar, &torque_with);
         Ok(Regressor {
             arena: ar,
@@ -150,6 +156,7 @@ impl Regressor {
             offsets,
             kinds,
             columns_tape,
+            base_tape,
             with_tape,
         })
     }
@@ -228,22 +235,19 @@ impl Regressor {
         let mut out = vec![0.0; self.columns_tape.outputs()];
         self.columns_tape.eval(&st, &mut Vec::new(), &mut out);
         let mut y = DMatrix::zeros(n, self.standard.len());
-        let mut next = 0;
+        let mut rigid = out.chunks(n.max(1));
         for (s, p) in self.standard.iter().enumerate() {
             match p.kind {
                 Kind::Friction { joint, law } => {
-                    let r = &self.rows[joint];
-                    let u: f64 = r.iter().zip(qd).map(|(a, b)| a * b).sum();
-                    let f = law.factor(u);
-                    for i in 0..n {
-                        y[(i, s)] = r[i] * f;
+                    let f = self.friction_factor(joint, law, qd);
+                    for (i, r) in self.rows[joint].iter().enumerate() {
+                        y[(i, s)] = r * f;
                     }
                 }
                 _ => {
-                    for i in 0..n {
-                        y[(i, s)] = out[next * n + i];
+                    for (i, v) in rigid.next().unwrap_or(&[]).iter().enumerate() {
+                        y[(i, s)] = *v;
                     }
-                    next += 1;
                 }
             }
         }
@@ -252,9 +256,49 @@ impl Regressor {
 
     /// The base regressor (DOF × base parameters) at one state.
     pub fn matrix(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DMatrix<f64> {
-        let y = self.standard_matrix(q, qd, qdd);
-        let kept: Vec<usize> = self.base.iter().map(|b| b.terms[0].0).collect();
-        y.select_columns(&kept)
+        self.stacked([(q, qd, qdd)])
+    }
+
+    /// The base regressor stacked over `states` (`(q, qd, qdd)` each): row `k·n + j` is
+    /// joint `j` at state `k`. One tape over the base columns only, its scratch reused.
+    pub fn stacked<'a, I>(&self, states: I) -> DMatrix<f64>
+    where
+        I: IntoIterator<Item = (&'a [f64], &'a [f64], &'a [f64])>,
+        I::IntoIter: ExactSizeIterator,
+    {
+        let states = states.into_iter();
+        let (n, p) = (self.dof(), self.base.len());
+        let mut w = DMatrix::zeros(states.len() * n, p);
+        let (mut scratch, mut out) = (Vec::new(), vec![0.0; self.base_tape.outputs()]);
+        for (k, (q, qd, qdd)) in states.enumerate() {
+            let (sin, cos) = self.trig(q);
+            let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+            self.base_tape.eval(&st, &mut scratch, &mut out);
+            let mut rigid = out.chunks(n.max(1));
+            for (c, b) in self.base.iter().enumerate() {
+                let s = b.terms[0].0;
+                match (self.standard[s].kind, &self.columns[s]) {
+                    (Kind::Friction { joint, law }, _) => {
+                        let f = self.friction_factor(joint, law, qd);
+                        for (i, r) in self.rows[joint].iter().enumerate() {
+                            w[(k * n + i, c)] = r * f;
+                        }
+                    }
+                    (_, Some(_)) => {
+                        for (i, v) in rigid.next().unwrap_or(&[]).iter().enumerate() {
+                            w[(k * n + i, c)] = *v;
+                        }
+                    }
+                    (_, None) => {}
+                }
+            }
+        }
+        w
+    }
+
+    /// A friction column's factor at rates `qd`: `law` of motor `joint`'s `u = r · qd`.
+    fn friction_factor(&self, joint: usize, law: Law, qd: &[f64]) -> f64 {
+        law.factor(self.rows[joint].iter().zip(qd).map(|(a, b)| a * b).sum())
     }
 
     /// `Y_B π_B` by the parameterised recursion (friction included when the regressor has it).
@@ -267,11 +311,9 @@ impl Regressor {
         let mut tau = DVector::from_vec(out);
         for (b, base) in self.base.iter().enumerate() {
             if let Kind::Friction { joint, law } = self.standard[base.terms[0].0].kind {
-                let r = &self.rows[joint];
-                let u: f64 = r.iter().zip(qd).map(|(a, b)| a * b).sum();
-                let f = law.factor(u) * p[b];
-                for i in 0..n {
-                    tau[i] += r[i] * f;
+                let f = self.friction_factor(joint, law, qd) * p[b];
+                for (t, r) in tau.iter_mut().zip(&self.rows[joint]) {
+                    *t += r * f;
                 }
             }
         }
@@ -348,10 +390,7 @@ pub fn random_states(
             let mut qd = Vec::with_capacity(joints.len());
             let mut qdd = Vec::with_capacity(joints.len());
             for j in &joints {
-                let (lo, hi) = j.limits.q.unwrap_or(match j.kind {
-                    JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
-                    JointKind::Prismatic => (-0.5, 0.5),
-                });
+                let (lo, hi) = j.range();
                 q.push(lo + (hi - lo) * next());
                 qd.push(j.limits.qd.unwrap_or(1.0) * (2.0 * next() - 1.0));
                 qdd.push(j.limits.qdd.unwrap_or(1.0) * (2.0 * next() - 1.0));

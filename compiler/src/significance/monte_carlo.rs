@@ -9,7 +9,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::{Peaks, RankedTerm, kept};
-use crate::model::{JointKind, Robot};
+use crate::model::Robot;
 
 const CHUNK: usize = 250;
 
@@ -69,10 +69,7 @@ fn sample(robot: &Robot, peaks: &Peaks, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<
     let (mut q, mut qd, mut qdd) =
         (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
     for (j, joint) in robot.independent().into_iter().enumerate() {
-        let (lo, hi) = joint.limits.q.unwrap_or(match joint.kind {
-            JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
-            JointKind::Prismatic => (-0.5, 0.5),
-        });
+        let (lo, hi) = joint.range();
         q.push(lo + (hi - lo) * rng.random::<f64>());
         qd.push(normal(rng) * peaks.qd[j] / 2.0);
         qdd.push(normal(rng) * peaks.qdd[j] / 2.0);
