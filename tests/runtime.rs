@@ -162,6 +162,63 @@ fn without_friction_or_control_the_arm_conserves_energy() {
 }
 
 #[test]
+fn the_generated_forward_dynamics_leaves_the_simulation_unchanged_to_rounding() {
+    // Arm integrates through the model's generated `forward_dynamics` (LDLᵀ) when no joint
+    // is held; the reference here is the same RK4 with `M qdd = tau − h − tau_f` solved by
+    // Cholesky (`solve_spd`) on `inertia` and `torque(q, qd, 0)`, as Arm did before.
+    let friction: [(f64, Friction); 6] =
+        core::array::from_fn(|i| (1.0, Friction::viscous([2.0, 3.0, 1.5, 0.1, 0.2, 0.05][i])));
+    let q0 = [0.1, 0.7, -2.2, 0.4, 0.9, -1.3];
+    let mut arm: Arm<6, Puma> = Arm::new(Puma, q0, friction);
+    arm.state.qd = [0.5, -0.4, 0.8, 1.0, -1.2, 2.0];
+    let (mut q, mut qd) = (arm.state.q, arm.state.qd);
+    let control = |t: f64, q: &[f64; 6], qd: &[f64; 6]| -> [f64; 6] {
+        // Gravity compensation and a PD loop about a slow sinusoid: a bounded, moving arm.
+        let g = Puma.gravity(q);
+        core::array::from_fn(|i| {
+            let demand = q0[i] + 0.3 * (1.3 * t + i as f64).sin();
+            g[i] + [80.0, 120.0, 60.0, 5.0, 5.0, 2.0][i] * (demand - q[i])
+                - [8.0, 12.0, 6.0, 0.3, 0.3, 0.1][i] * qd[i]
+        })
+    };
+    let accel = |arm: &Arm<6, Puma>, q: &[f64; 6], qd: &[f64; 6], tau: &[f64; 6]| {
+        let m = Puma.inertia(q);
+        let h = Puma.torque(q, qd, &[0.0; 6]);
+        let tf = arm.friction_torque(qd);
+        let b: [f64; 6] = core::array::from_fn(|i| tau[i] - h[i] - tf[i]);
+        symdyn_runtime::solve_spd(&m, &b).expect("M is positive definite")
+    };
+    let dt = 1e-3;
+    let mut worst: f64 = 0.0;
+    for k in 0..3000 {
+        arm.step(dt, &control(k as f64 * dt, &arm.state.q, &arm.state.qd));
+        let tau = control(k as f64 * dt, &q, &qd);
+        // The reference step.
+        let shift = |x: &[f64; 6], v: &[f64; 6], h: f64| -> [f64; 6] {
+            core::array::from_fn(|i| x[i] + h * v[i])
+        };
+        let (a1, v1) = (accel(&arm, &q, &qd, &tau), qd);
+        let (q2, qd2) = (shift(&q, &v1, dt / 2.0), shift(&qd, &a1, dt / 2.0));
+        let (a2, v2) = (accel(&arm, &q2, &qd2, &tau), qd2);
+        let (q3, qd3) = (shift(&q, &v2, dt / 2.0), shift(&qd, &a2, dt / 2.0));
+        let (a3, v3) = (accel(&arm, &q3, &qd3, &tau), qd3);
+        let (q4, qd4) = (shift(&q, &v3, dt), shift(&qd, &a3, dt));
+        let (a4, v4) = (accel(&arm, &q4, &qd4, &tau), qd4);
+        for i in 0..6 {
+            q[i] += dt / 6.0 * (v1[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]);
+            qd[i] += dt / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i]);
+        }
+        for i in 0..6 {
+            worst = worst.max((arm.state.q[i] - q[i]).abs()).max((arm.state.qd[i] - qd[i]).abs());
+        }
+    }
+    assert!(!arm.fault);
+    assert!(arm.stuck.iter().all(|s| !s), "no joint may stick in this test");
+    eprintln!("worst difference over 3 s: {worst:e}");
+    assert!(worst < 1e-12, "the simulation changed by {worst}");
+}
+
+#[test]
 fn bad_inputs_never_panic() {
     let mut axis = Axis::new(33e-6, j1());
     axis.step(1e-4, f64::NAN, 0.0);

@@ -112,15 +112,25 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
 
     /// Joint accelerations for joint torques `tau` at a state, with the joints in `held`
     /// kept at zero acceleration (their constraint torques are what stiction must supply).
+    /// With no joint held this is [`Dynamics::forward_dynamics`] of `tau` less friction;
+    /// otherwise the free joints' block of `inertia` is solved here. `None` if the result
+    /// is not finite (a model whose `M` is not positive definite).
     pub fn acceleration(
         &self,
         s: &ArmState<N>,
         tau: &[f64; N],
         held: &[bool; N],
     ) -> Option<([f64; N], [f64; N])> {
+        let tf = self.friction_torque(&s.qd);
+        if !held.iter().any(|h| *h) {
+            // Every joint free: the model's own forward dynamics (generated models give
+            // straight-line LDLᵀ code) of the torque left after friction.
+            let drive: [f64; N] = core::array::from_fn(|i| tau[i] - tf[i]);
+            let qdd = self.model.forward_dynamics(&s.q, &s.qd, &drive);
+            return qdd.iter().all(|a| a.is_finite()).then_some((qdd, [0.0; N]));
+        }
         let m = self.model.inertia(&s.q);
         let h = self.model.torque(&s.q, &s.qd, &[0.0; N]); // C qd + G
-        let tf = self.friction_torque(&s.qd);
         let b: [f64; N] = core::array::from_fn(|i| tau[i] - h[i] - tf[i]);
         // Free joints: M_ff qdd_f = b_f (held joints' accelerations are zero).
         let mut mf = [[0.0; N]; N];
