@@ -361,7 +361,7 @@ pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
 /// `(∂τ/∂q, ∂τ/∂qd)` of `torque` (∂τ/∂qdd is `inertia`): row i = joint torque i,
 /// column j = variable j. Differentiated symbolically (forward mode), then factored.
 ///
-/// Cost: 27 multiplications, 12 additions, 2 sin/cos.
+/// Cost: 22 multiplications, 10 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_derivatives(
@@ -375,6 +375,8 @@ pub fn torque_derivatives(
     let (s1, c1) = sin_cos(q1);
     let x0 = 0.9793658173053843 * c1 + 0.48784621451032706 * s1;
     let x1 = 0.48784621451032706 * c1 - 0.9793658173053843 * s1;
+    let x2 = -1.0 + 4.0 * q3;
+    let x3 = qd1 * x2;
     (
         [
             [
@@ -386,11 +388,7 @@ pub fn torque_derivatives(
             [0.0, 0.0, 0.0],
             [2.0 * x1, 0.0, -(2.0 * (qd1 * qd1))],
         ],
-        [
-            [q3 * (4.0 * qd3) - qd3, 0.0, q3 * (4.0 * qd1) - qd1],
-            [0.0, 0.0, 0.0],
-            [2.0 * (0.5 * qd1 - 2.0 * (qd1 * q3)), 0.0, 0.0],
-        ],
+        [[qd3 * x2, 0.0, x3], [0.0, 0.0, 0.0], [-x3, 0.0, 0.0]],
     )
 }
 
@@ -410,7 +408,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
 ///
-/// Cost: 19 multiplications, 13 additions, 2 sin/cos.
+/// Cost: 17 multiplications, 12 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
@@ -418,7 +416,7 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
     let [qd1, _, qd3] = *qd;
     let (s1, c1) = sin_cos(q1);
     let x0 = 0.48784621451032706 * c1 - 0.9793658173053843 * s1;
-    let x1 = qd1 * qd3;
+    let x1 = x0 + 2.0 * (qd1 * qd3);
     [
         0.9599999999999999 + 0.04 + 0.08000000000000002 + 0.165 + 2.0 * (q3 * q3) - q3,
         0.0,
@@ -426,10 +424,11 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
         34.8,
         0.0,
         8.4,
-        q3 * (2.0 * x0) - 0.5 * x0 - 0.4 * x0 + q3 * (4.0 * x1) - x1,
+        q3 * (2.0 * x1) - 0.5 * x1 - 0.4 * x0,
         58.49275298708159,
-        2.0 * (0.9793658173053843 * c1 + 0.48784621451032706 * s1)
-            + 2.0 * (qd1 * (0.25 * qd1) - qd1 * (qd1 * q3)),
+        2.0
+            * (0.9793658173053843 * c1 + 0.48784621451032706 * s1 - qd1 * (qd1 * q3)
+                + qd1 * (0.25 * qd1)),
     ]
 }
 

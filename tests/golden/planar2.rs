@@ -312,7 +312,7 @@ pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
 /// `(∂τ/∂q, ∂τ/∂qd)` of `torque` (∂τ/∂qdd is `inertia`): row i = joint torque i,
 /// column j = variable j. Differentiated symbolically (forward mode), then factored.
 ///
-/// Cost: 29 multiplications, 20 additions, 4 sin/cos.
+/// Cost: 24 multiplications, 18 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_derivatives(
@@ -333,21 +333,20 @@ pub fn torque_derivatives(
     let x5 = c2 * x3 + s2 * x2;
     let x6 = c2 * x2 - s2 * x3;
     let x7 = c2 * x0 + s2 * x1;
-    let x8 = -(0.5 * x7);
-    let x9 = -(0.5 * x5);
-    let x10 = 2.0 * qd1;
-    let x11 = s2 * x10;
-    let x12 = 0.5 * x11;
+    let x8 = s2 * qd2;
+    let x9 = qd1 * s2;
+    let x10 = -(0.5 * x7);
+    let x11 = -(0.5 * x5);
     (
         [
             [
-                x8 + s2 * (c2 * x1 - s2 * x0) - c2 * x7 - x0,
-                x9 + c2 * (x5 - x4 * (0.5 * x4)) + s2 * x6
+                x10 + s2 * (c2 * x1 - s2 * x0) - c2 * x7 - x0,
+                x11 + c2 * (x5 - x4 * (0.5 * x4)) + s2 * x6
                     - (s2 * (x6 + 0.5 * (qdd1 + qdd2)) + c2 * x5),
             ],
-            [x8, x9],
+            [x10, x11],
         ],
-        [[x12 + c2 * x11 - s2 * (x4 + c2 * x10), -(s2 * x4)], [x12, 0.0]],
+        [[-x8, -(x8 + x9)], [x9, 0.0]],
     )
 }
 
@@ -368,7 +367,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
 ///
-/// Cost: 18 multiplications, 14 additions, 4 sin/cos.
+/// Cost: 13 multiplications, 11 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
@@ -376,21 +375,17 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
     let [qd1, qd2] = *qd;
     let (s1, c1) = sin_cos(q1);
     let (s2, c2) = sin_cos(q2);
-    let x0 = 9.81 * s1;
-    let x1 = 9.81 * c1;
-    let x2 = qd1 * qd1;
-    let x3 = qd1 + qd2;
-    let x4 = c2 * x1 - s2 * x0;
-    let x5 = 0.5 * x4;
-    let x6 = s2 * x2;
-    let x7 = 0.5 * x6;
+    let x0 = 9.81 * c1;
+    let x1 = 9.81 * s1 - qd1 * qd1;
+    let x2 = qd1 + qd2;
+    let x3 = c2 * x0 - s2 * x1;
+    let x4 = 0.5 * x3;
     [
         0.6666666666666666 + 1.3333333333333333 + c2,
         0.3333333333333333 + 0.5 * c2,
         0.3333333333333333,
-        x1 + x5 + s2 * (c2 * x0 + s2 * x1) + c2 * x4 + x7 + c2 * x6
-            - s2 * (x3 * (0.5 * x3) + c2 * x2),
-        x5 + x7,
+        x0 + x4 + s2 * (c2 * x1 + s2 * x0 - x2 * (0.5 * x2)) + c2 * x3,
+        x4,
     ]
 }
 

@@ -1,14 +1,19 @@
 //! The model as a family of functions: analytic derivatives of the torque and the
 //! Christoffel-form Coriolis matrix, differentiated in the arena of [`SymbolicDynamics`].
 //!
-//! Differentiation is forward mode (`expr::tangent`): one sweep over the torque's DAG per
-//! joint variable, the angle's seed being `(S_j, C_j)`, `(C_j, −S_j)`. Reverse mode would
-//! need one sweep per torque instead (`n` rather than `2n`), but each of its adjoints is a
-//! sum over a node's parents that the hash-consing cannot share between outputs, while the
-//! forward tangents of one variable share every node with the primal they differentiate;
-//! and the Jacobian here is square (`n` torques, `n` angles, `n` rates), where forward mode
-//! loses nothing in count. The derivatives are then factored like everything else: they
-//! are nodes of the same arena.
+//! `∂τ/∂q` is forward mode (`expr::tangent`): one sweep over the torque's DAG per joint
+//! angle, the seed being `(S_j, C_j)`, `(C_j, −S_j)`. Reverse mode would need one sweep per
+//! torque instead (no fewer than the `n` angles for a square Jacobian), and each of its
+//! adjoints is a sum over a node's parents that the hash-consing cannot share between
+//! outputs, while the forward tangents of one variable share every node with the primal
+//! they differentiate.
+//!
+//! `∂τ/∂q̇` is not swept at all: the torque's velocity part is `Σ_jk Γ_ijk q̇_j q̇_k` with the
+//! Christoffel symbols `Γ` symmetric in `j, k`, so `∂τ/∂q̇ = 2C` for the Christoffel-form
+//! Coriolis matrix `C`, which is built from the `n` sweeps of `∂M/∂q_k` anyway. On the
+//! Puma that is 766 operations where sweeping `q̇` took 1336 (the pair: 2233, was 2710).
+//! The derivatives are then factored like everything else: they are nodes of the same
+//! arena.
 //!
 //! Forward dynamics and the inverse inertia are not expressions here (they divide): the
 //! emitter (`emit/derivatives.rs`) writes them as unrolled `LDLᵀ` code on top of the DAGs.
@@ -67,8 +72,6 @@ impl Derivatives {
                     .collect::<Vec<Vec<ExprId>>>()
             };
         let torque = d.torque.clone();
-        let torque_dq = columns(ar, &torque, &|ar, j| angle_seeds(ar, kinds[j], j));
-        let torque_dqd = columns(ar, &torque, &|ar, j| vec![(Var::Qd(j as u8), ar.one())]);
         // ∂M/∂q_k over the upper triangle.
         let upper: Vec<ExprId> = (0..n)
             .flat_map(|i| (i..n).map(move |j| (i, j)))
@@ -84,10 +87,13 @@ impl Derivatives {
                 tangent(ar, &upper, &s)
             })
             .collect();
+        // C_ij = ½ Σ_k Γ_ijk q̇_k with Γ symmetric in j, k; since τ's velocity part is
+        // Σ_jk Γ_ijk q̇_j q̇_k, ∂τ/∂q̇ = 2C exactly: the sums below are both.
         let half = ar.constant(0.5);
         let mut coriolis_matrix = vec![vec![ar.zero(); n]; n];
-        for (i, row) in coriolis_matrix.iter_mut().enumerate() {
-            for (j, c) in row.iter_mut().enumerate() {
+        let mut torque_dqd = vec![vec![ar.zero(); n]; n];
+        for i in 0..n {
+            for j in 0..n {
                 let mut acc = ar.zero();
                 for k in 0..n {
                     let a = ar.add(dm[k][index(i, j)], dm[j][index(i, k)]);
@@ -96,10 +102,12 @@ impl Derivatives {
                     let t = ar.mul(g, qd);
                     acc = ar.add(acc, t);
                 }
-                *c = ar.mul(half, acc);
+                torque_dqd[i][j] = acc;
+                coriolis_matrix[i][j] = ar.mul(half, acc);
             }
         }
-        let bias = d.coriolis.iter().zip(&d.gravity).map(|(&c, &g)| ar.add(c, g)).collect();
+        let torque_dq = columns(ar, &torque, &|ar, j| angle_seeds(ar, kinds[j], j));
+        let bias = d.bias.clone();
         Derivatives { torque_dq, torque_dqd, coriolis_matrix, bias }
     }
 }

@@ -27,6 +27,9 @@ pub struct SymbolicDynamics {
     pub gravity: Vec<ExprId>,
     /// `(C(q, qd) qd)_i`.
     pub coriolis: Vec<ExprId>,
+    /// `(C(q, qd) qd + G(q))_i`, the torque at zero acceleration from one pass (cheaper
+    /// than `coriolis` plus `gravity`): what forward dynamics subtracts.
+    pub bias: Vec<ExprId>,
     /// `M(q)`, row-major n×n, armature included; `inertia[i][j]` and `[j][i]` are one node.
     pub inertia: Vec<Vec<ExprId>>,
     /// 6×n, rows vx vy vz wx wy wz.
@@ -72,6 +75,9 @@ impl SymbolicDynamics {
         let coriolis =
             rne::rne(&mut ar, robot, &joints, rne::Inputs { qd: true, qdd: false, gravity: false });
         let coriolis = s.forces(&mut ar, coriolis);
+        let bias =
+            rne::rne(&mut ar, robot, &joints, rne::Inputs { qd: true, qdd: false, gravity: true });
+        let bias = s.forces(&mut ar, bias);
         let inertia = crba::inertia(&mut ar, robot, &joints);
         let mut inertia = s.inertia(&mut ar, inertia);
         for i in 0..n {
@@ -90,6 +96,7 @@ impl SymbolicDynamics {
             torque,
             gravity,
             coriolis,
+            bias,
             inertia,
             jacobian0,
             fkine,
