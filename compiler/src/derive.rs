@@ -103,6 +103,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     let style = Style {
         dof: "Self::DOF".into(),
         sin_cos: "::symdyn_runtime::__private::sin_cos".into(),
+        fma: "::symdyn_runtime::__private::fma".into(),
         vis: "pub".into(),
     };
     let regressor = crate::regressor::Regressor::new(&robot, attr.friction)
@@ -202,6 +203,7 @@ mod tests {
         let style = Style {
             dof: "Self::DOF".into(),
             sin_cos: "::symdyn_runtime::__private::sin_cos".into(),
+            fma: "::symdyn_runtime::__private::fma".into(),
             vis: "pub".into(),
         };
         let items: TokenStream = functions(&d, &style).parse().unwrap();

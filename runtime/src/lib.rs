@@ -137,6 +137,13 @@ pub mod __private {
     pub fn sin_cos(x: f64) -> (f64, f64) {
         (libm::sin(x), libm::cos(x))
     }
+
+    /// `a * b + c`. Not fused: `core` has no `mul_add` (a crate from `symdyn build`, with
+    /// `std`, fuses it where the target has FMA).
+    #[inline(always)]
+    pub fn fma(a: f64, b: f64, c: f64) -> f64 {
+        a * b + c
+    }
 }
 
 /// Implements [`Dynamics`] and [`Parameterised`] for `$ty` (a zero-sized type, whose

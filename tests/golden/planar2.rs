@@ -31,6 +31,15 @@ fn sin_cos(x: f64) -> (f64, f64) {
     #[cfg(not(feature = "std"))] { (libm::sin(x), libm::cos(x)) }
 }
 
+/// `a * b + c`: one fused instruction where the target has FMA and `std` gives `mul_add`
+/// (`RUSTFLAGS="-C target-cpu=native"`), otherwise the two operations.
+#[inline(always)]
+#[rustfmt::skip]
+fn fma(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(all(target_feature = "fma", feature = "std"))] { a.mul_add(b, c) }
+    #[cfg(not(all(target_feature = "fma", feature = "std")))] { a * b + c }
+}
+
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
@@ -45,14 +54,18 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let (s2, c2) = sin_cos(q2);
     let x0 = 9.81 * c1;
     let x1 = qdd1 + x0;
-    let x2 = 9.81 * s1 - qd1 * qd1;
+    let x2 = fma(9.81, s1, -(qd1 * qd1));
     let x3 = qd1 + qd2;
     let x4 = qdd1 + qdd2;
-    let x5 = c2 * x1 - s2 * x2 + 0.5 * x4;
-    let x6 = 0.08333333333333333 * x4 + 0.5 * x5;
+    let x5 = fma(0.5, x4, fma(-s2, x2, c2 * x1));
+    let x6 = fma(0.08333333333333333, x4, 0.5 * x5);
     [
-        x0 + 0.5 * qdd1 + 0.16666666666666666 * qdd1 + x6
-            + s2 * (c2 * x2 + s2 * x1 - x3 * (0.5 * x3)) + c2 * x5,
+        fma(0.5, qdd1, x0)
+            + fma(
+                0.16666666666666666,
+                qdd1,
+                x6 + fma(s2, fma(-x3, 0.5 * x3, fma(c2, x2, s2 * x1)), c2 * x5),
+            ),
         x6,
     ]
 }
@@ -68,9 +81,9 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let (s2, c2) = sin_cos(q2);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
-    let x2 = c2 * x1 - s2 * x0;
+    let x2 = fma(-s2, x0, c2 * x1);
     let x3 = 0.5 * x2;
-    [x1 + x3 + s2 * (c2 * x0 + s2 * x1) + c2 * x2, x3]
+    [x1 + x3 + fma(s2, fma(c2, x0, s2 * x1), c2 * x2), x3]
 }
 
 /// The joint-space inertia matrix `M(q)`, armature included (symmetric).
@@ -81,7 +94,7 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
 pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, q2] = *q;
     let (_, c2) = sin_cos(q2);
-    let x0 = 0.3333333333333333 + 0.5 * c2;
+    let x0 = fma(0.5, c2, 0.3333333333333333);
     [[0.6666666666666666 + 1.3333333333333333 + c2, x0], [x0, 0.3333333333333333]]
 }
 
@@ -98,7 +111,7 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let x1 = qd1 + qd2;
     let x2 = s2 * x0;
     let x3 = 0.5 * x2;
-    [x3 + c2 * x2 - s2 * (x1 * (0.5 * x1) + c2 * x0), x3]
+    [x3 + fma(-s2, fma(x1, 0.5 * x1, c2 * x0), c2 * x2), x3]
 }
 
 /// The manipulator Jacobian of the tool-frame origin in world axes, rows
@@ -111,8 +124,8 @@ pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let [q1, q2] = *q;
     let (s1, c1) = sin_cos(q1);
     let (s2, c2) = sin_cos(q2);
-    let x0 = c1 + c1 * c2 - s1 * s2;
-    let x1 = s1 + c1 * s2 + s1 * c2;
+    let x0 = c1 + fma(c1, c2, -(s1 * s2));
+    let x1 = s1 + fma(c1, s2, s1 * c2);
     [[-x1, -(x1 - s1)], [x0, x0 - c1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [1.0, 1.0]]
 }
 
@@ -125,8 +138,8 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     let [q1, q2] = *q;
     let (s1, c1) = sin_cos(q1);
     let (s2, c2) = sin_cos(q2);
-    let x0 = c1 * c2 - s1 * s2;
-    let x1 = c1 * s2 + s1 * c2;
+    let x0 = fma(c1, c2, -(s1 * s2));
+    let x1 = fma(c1, s2, s1 * c2);
     [
         [x0, -x1, 0.0, c1 + x0],
         [x1, x0, 0.0, s1 + x1],
@@ -255,14 +268,22 @@ pub fn regressor(
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
     let x2 = qdd1 + x1;
-    let x3 = x0 - qd1 * qd1;
+    let x3 = fma(-qd1, qd1, x0);
     let x4 = qd1 + qd2;
     let x5 = qdd1 + qdd2;
-    let x6 = c2 * x3 + s2 * x2;
-    let x7 = c2 * x2 - s2 * x3;
+    let x6 = fma(c2, x3, s2 * x2);
+    let x7 = fma(-s2, x3, c2 * x2);
     let x8 = x4 * x4;
     [
-        [qdd1, x1, -x0, x5, x7 + c2 * x5 - s2 * x8, -(x6 + s2 * x5 + c2 * x8), 0.0],
+        [
+            qdd1,
+            x1,
+            -x0,
+            x5,
+            x7 + fma(-s2, x8, c2 * x5),
+            -(x6 + fma(s2, x5, c2 * x8)),
+            0.0,
+        ],
         [0.0, 0.0, 0.0, x5, x7, -x6, qdd2],
     ]
 }
@@ -288,14 +309,14 @@ pub fn torque_with(
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
     let x2 = qdd1 + x1;
-    let x3 = x0 - qd1 * qd1;
+    let x3 = fma(-qd1, qd1, x0);
     let x4 = qd1 + qd2;
     let x5 = qdd1 + qdd2;
-    let x6 = p3 * x5 + p4 * (c2 * x2 - s2 * x3) - p5 * (c2 * x3 + s2 * x2);
+    let x6 = fma(p3, x5, fma(p4, fma(-s2, x3, c2 * x2), -(p5 * fma(c2, x3, s2 * x2))));
     [
-        qdd1 * p0 + p1 * x1 - p2 * x0 + x6 + c2 * (p4 * x5 - x4 * (p5 * x4))
-            - s2 * (p5 * x5 + x4 * (p4 * x4)),
-        x6 + qdd2 * p6,
+        fma(qdd1, p0, fma(p1, x1, -(p2 * x0))) + x6
+            + fma(-s2, fma(p5, x5, x4 * (p4 * x4)), c2 * fma(p4, x5, -(x4 * (p5 * x4)))),
+        fma(qdd2, p6, x6),
     ]
 }
 
@@ -328,11 +349,11 @@ pub fn torque_derivatives(
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
     let x2 = qdd1 + x1;
-    let x3 = x0 - qd1 * qd1;
+    let x3 = fma(-qd1, qd1, x0);
     let x4 = qd1 + qd2;
-    let x5 = c2 * x3 + s2 * x2;
-    let x6 = c2 * x2 - s2 * x3;
-    let x7 = c2 * x0 + s2 * x1;
+    let x5 = fma(c2, x3, s2 * x2);
+    let x6 = fma(-s2, x3, c2 * x2);
+    let x7 = fma(c2, x0, s2 * x1);
     let x8 = s2 * qd2;
     let x9 = qd1 * s2;
     let x10 = -(0.5 * x7);
@@ -340,9 +361,9 @@ pub fn torque_derivatives(
     (
         [
             [
-                x10 + s2 * (c2 * x1 - s2 * x0) - c2 * x7 - x0,
-                x11 + c2 * (x5 - x4 * (0.5 * x4)) + s2 * x6
-                    - (s2 * (x6 + 0.5 * (qdd1 + qdd2)) + c2 * x5),
+                x10 + fma(s2, fma(-s2, x0, c2 * x1), -(c2 * x7)) - x0,
+                x11 + fma(c2, fma(-x4, 0.5 * x4, x5), s2 * x6)
+                    - fma(s2, fma(0.5, qdd1 + qdd2, x6), c2 * x5),
             ],
             [x10, x11],
         ],
@@ -376,15 +397,15 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
     let (s1, c1) = sin_cos(q1);
     let (s2, c2) = sin_cos(q2);
     let x0 = 9.81 * c1;
-    let x1 = 9.81 * s1 - qd1 * qd1;
+    let x1 = fma(9.81, s1, -(qd1 * qd1));
     let x2 = qd1 + qd2;
-    let x3 = c2 * x0 - s2 * x1;
+    let x3 = fma(-s2, x1, c2 * x0);
     let x4 = 0.5 * x3;
     [
         0.6666666666666666 + 1.3333333333333333 + c2,
-        0.3333333333333333 + 0.5 * c2,
+        fma(0.5, c2, 0.3333333333333333),
         0.3333333333333333,
-        x0 + x4 + s2 * (c2 * x1 + s2 * x0 - x2 * (0.5 * x2)) + c2 * x3,
+        x0 + x4 + fma(s2, fma(-x2, 0.5 * x2, fma(c2, x1, s2 * x0)), c2 * x3),
         x4,
     ]
 }
@@ -512,10 +533,20 @@ pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
     let x0 = 4.905 * s1;
     let x1 = 0.3333333333333333 * qdd2;
     [
-        c2 * (4.905 * c1 + qdd1 + 0.5 * qdd2) + 19.62 * c1 + 2.0 * qdd1 + x1
-            - s2 * (qd2 * (qd1 + 0.5 * qd2) + x0),
-        qdd1 * (0.3333333333333333 + 0.5 * c2) + s2 * (qd1 * (0.5 * qd1) - x0) + x1
-            + c1 * (4.905 * c2),
+        fma(
+            -s2,
+            fma(qd2, fma(0.5, qd2, qd1), x0),
+            fma(
+                c2,
+                fma(4.905, c1, fma(0.5, qdd2, qdd1)),
+                fma(19.62, c1, fma(2.0, qdd1, x1)),
+            ),
+        ),
+        fma(
+            qdd1,
+            fma(0.5, c2, 0.3333333333333333),
+            fma(s2, fma(qd1, 0.5 * qd1, -x0), fma(c1, 4.905 * c2, x1)),
+        ),
     ]
 }
 
@@ -544,14 +575,14 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 11] {
     let (s2, c2) = sin_cos(q2);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
-    let x2 = c2 * x1 - s2 * x0;
+    let x2 = fma(-s2, x0, c2 * x1);
     let x3 = 0.5 * x2;
     let x4 = 0.5 * s2;
     [
         0.6666666666666666 + 1.3333333333333333 + c2,
-        0.3333333333333333 + 0.5 * c2,
+        fma(0.5, c2, 0.3333333333333333),
         0.3333333333333333,
-        x1 + x3 + s2 * (c2 * x0 + s2 * x1) + c2 * x2,
+        x1 + x3 + fma(s2, fma(c2, x0, s2 * x1), c2 * x2),
         x3,
         0.0,
         -s2,

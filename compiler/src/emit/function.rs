@@ -55,6 +55,8 @@ pub struct Style {
     pub dof: String,
     /// The function computing `(sin x, cos x)`.
     pub sin_cos: String,
+    /// The function computing `a * b + c` (fused where the target has FMA).
+    pub fma: String,
     /// Visibility and qualifiers before `fn`.
     pub vis: String,
 }
@@ -89,6 +91,7 @@ const PREC_ATOM: u8 = 4;
 struct Printer<'a> {
     arena: &'a Arena,
     names: Vec<Option<String>>,
+    fma: &'a str,
 }
 
 impl Printer<'_> {
@@ -109,6 +112,10 @@ impl Printer<'_> {
                 (format!("{} * {}", self.operand(a, PREC_MUL), self.operand(b, PREC_NEG)), PREC_MUL)
             }
             Node::Add(a, b) => {
+                // A product beside the addition fuses with it: `fma(x, y, c)`.
+                if let Some(text) = self.fused(a, b).or_else(|| self.fused(b, a)) {
+                    return (text, PREC_ATOM);
+                }
                 // a + -b is a subtraction; -a + b is b - a.
                 let (na, nb) = (self.negated(a), self.negated(b));
                 match (na, nb) {
@@ -127,6 +134,21 @@ impl Printer<'_> {
                 }
             }
         }
+    }
+
+    /// `fma(x, y, other)` when `product` is an unnamed `x * y` or `-(x * y)`.
+    fn fused(&self, product: ExprId, other: ExprId) -> Option<String> {
+        let (negated, id) = match self.negated(product) {
+            Some(x) => (true, x),
+            None => (false, product),
+        };
+        if self.names[id.index()].is_some() {
+            return None;
+        }
+        let Node::Mul(x, y) = self.arena.node(id) else { return None };
+        let first = self.expr(x).0;
+        let first = if negated { format!("-{}", self.operand(x, PREC_NEG + 1)) } else { first };
+        Some(format!("{}({first}, {}, {})", self.fma, self.expr(y).0, self.expr(other).0))
     }
 
     /// `x` when `id` is an unnamed `-x`.
@@ -250,7 +272,7 @@ pub(crate) fn emit(
     body.push_str(&f.extra.prelude);
 
     // Shared interior nodes become locals, in arena (dependency) order.
-    let mut printer = Printer { arena, names: vec![None; n] };
+    let mut printer = Printer { arena, names: vec![None; n], fma: &style.fma };
     let mut next = 0usize;
     for i in 0..n {
         if !reach[i] || uses[i] < 2 {

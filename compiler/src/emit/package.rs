@@ -210,9 +210,29 @@ fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
+/// `a * b + c`: one fused instruction where the target has FMA and `std` gives `mul_add`
+/// (`RUSTFLAGS="-C target-cpu=native"`), otherwise the two operations.
+#[inline(always)]
+#[rustfmt::skip]
+fn fma(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(all(target_feature = "fma", feature = "std"))]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(all(target_feature = "fma", feature = "std")))]
+    {
+        a * b + c
+    }
+}
+
 "#,
     );
-    let style = Style { dof: "DOF".into(), sin_cos: "sin_cos".into(), vis: "pub".into() };
+    let style = Style {
+        dof: "DOF".into(),
+        sin_cos: "sin_cos".into(),
+        fma: "fma".into(),
+        vis: "pub".into(),
+    };
     s.push_str(&functions(dynamics, &style));
     s.push('\n');
     s.push_str(&super::regressor_items(regressor, &style));

@@ -31,6 +31,15 @@ fn sin_cos(x: f64) -> (f64, f64) {
     #[cfg(not(feature = "std"))] { (libm::sin(x), libm::cos(x)) }
 }
 
+/// `a * b + c`: one fused instruction where the target has FMA and `std` gives `mul_add`
+/// (`RUSTFLAGS="-C target-cpu=native"`), otherwise the two operations.
+#[inline(always)]
+#[rustfmt::skip]
+fn fma(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(all(target_feature = "fma", feature = "std"))] { a.mul_add(b, c) }
+    #[cfg(not(all(target_feature = "fma", feature = "std")))] { a * b + c }
+}
+
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
@@ -48,132 +57,183 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let (s6, c6) = sin_cos(q6);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
-    let x2 = qdd1 * s2 + qd2 * x1;
-    let x3 = qdd1 * c2 - qd2 * x0;
+    let x2 = fma(qdd1, s2, qd2 * x1);
+    let x3 = fma(qdd1, c2, -(qd2 * x0));
     let x4 = 9.81 * s2;
     let x5 = 9.81 * c2;
-    let x6 = 0.2275 * x1 - 0.006 * qd2;
-    let x7 = 0.068 * qd2 - 0.2275 * x0;
-    let x8 = 0.006 * x0 - 0.068 * x1;
-    let x9 = x1 * x8 - qd2 * x7 + x4 + 0.2275 * x3 - 0.006 * qdd2;
-    let x10 = qd2 * x6 - x0 * x8 + x5 + 0.068 * qdd2 - 0.2275 * x2;
-    let x11 = 0.006 * x2 - 0.068 * x3 + x0 * x7 - x1 * x6;
+    let x6 = fma(0.2275, x1, -(0.006 * qd2));
+    let x7 = fma(0.068, qd2, -(0.2275 * x0));
+    let x8 = fma(0.006, x0, -(0.068 * x1));
+    let x9 = fma(x1, x8, -(qd2 * x7)) + x4 + fma(0.2275, x3, -(0.006 * qdd2));
+    let x10 = fma(qd2, x6, -(x0 * x8)) + x5 + fma(0.068, qdd2, -(0.2275 * x2));
+    let x11 = fma(0.006, x2, -(0.068 * x3)) + fma(x0, x7, -(x1 * x6));
     let x12 = 0.13 * x0;
     let x13 = 0.524 * x1;
     let x14 = 0.539 * qd2;
     let x15 = 0.15005 * x1;
-    let x16 = 0.4318 * qd2 - 0.15005 * x0;
+    let x16 = fma(0.4318, qd2, -(0.15005 * x0));
     let x17 = 0.4318 * x1;
-    let x18 = x4 + 0.15005 * x3 - (x1 * x17 + qd2 * x16);
-    let x19 = qd2 * x15 + x0 * x17 + x5 + 0.4318 * qdd2 - 0.15005 * x2;
-    let x20 = x0 * x16 - x1 * x15 - 0.4318 * x3;
-    let x21 = c3 * x0 + s3 * x1;
-    let x22 = c3 * x1 - s3 * x0;
+    let x18 = fma(0.15005, x3, x4) - fma(x1, x17, qd2 * x16);
+    let x19 = fma(qd2, x15, x0 * x17) + x5 + fma(0.4318, qdd2, -(0.15005 * x2));
+    let x20 = fma(-0.4318, x3, fma(x0, x16, -(x1 * x15)));
+    let x21 = fma(c3, x0, s3 * x1);
+    let x22 = fma(-s3, x0, c3 * x1);
     let x23 = qd2 + qd3;
     let x24 = qdd2 + qdd3;
-    let x25 = c3 * x2 + s3 * x3 + qd3 * x22;
-    let x26 = c3 * x3 - s3 * x2 - qd3 * x21;
-    let x27 = c3 * x18 + s3 * x19;
-    let x28 = c3 * x19 - s3 * x18;
-    let x29 = 0.0141 * x22 - 0.07 * x23;
+    let x25 = fma(qd3, x22, fma(c3, x2, s3 * x3));
+    let x26 = fma(-qd3, x21, fma(-s3, x2, c3 * x3));
+    let x27 = fma(c3, x18, s3 * x19);
+    let x28 = fma(-s3, x18, c3 * x19);
+    let x29 = fma(0.0141, x22, -(0.07 * x23));
     let x30 = 0.0141 * x21;
     let x31 = 0.07 * x21;
-    let x32 = x22 * x31 + x23 * x30 + x27 + 0.0141 * x26 - 0.07 * x24;
-    let x33 = x23 * x29 - x21 * x31 + x28 - 0.0141 * x25;
-    let x34 = x20 + 0.07 * x25 - (x21 * x30 + x22 * x29);
+    let x32 = fma(x22, x31, x23 * x30) + x27 + fma(0.0141, x26, -(0.07 * x24));
+    let x33 = fma(x23, x29, -(x21 * x31)) + fma(-0.0141, x25, x28);
+    let x34 = fma(0.07, x25, x20) - fma(x21, x30, x22 * x29);
     let x35 = 0.066 * x21;
     let x36 = 0.0125 * x22;
     let x37 = 0.086 * x23;
     let x38 = 0.4318 * x23;
-    let x39 = 0.0203 * x22 - 0.4318 * x21;
+    let x39 = fma(0.0203, x22, -(0.4318 * x21));
     let x40 = 0.0203 * x23;
-    let x41 = x27 - 0.4318 * x24 - (x23 * x40 + x22 * x39);
-    let x42 = 0.0203 * x26 - 0.4318 * x25 - x20 - (x22 * x38 + x21 * x40);
-    let x43 = x21 * x39 - x23 * x38 + x28 + 0.0203 * x24;
-    let x44 = c4 * x21 - s4 * x23;
-    let x45 = s4 * x21 + c4 * x23;
+    let x41 = fma(-0.4318, x24, x27) - fma(x23, x40, x22 * x39);
+    let x42 = fma(0.0203, x26, -(0.4318 * x25)) - x20 - fma(x22, x38, x21 * x40);
+    let x43 = fma(x21, x39, -(x23 * x38)) + fma(0.0203, x24, x28);
+    let x44 = fma(c4, x21, -(s4 * x23));
+    let x45 = fma(s4, x21, c4 * x23);
     let x46 = qd4 + x22;
     let x47 = qdd4 + x26;
-    let x48 = c4 * x25 - s4 * x24 - qd4 * x45;
-    let x49 = s4 * x25 + c4 * x24 + qd4 * x44;
-    let x50 = c4 * x41 + s4 * x42;
-    let x51 = c4 * x42 - s4 * x41;
+    let x48 = fma(-qd4, x45, fma(c4, x25, -(s4 * x24)));
+    let x49 = fma(qd4, x44, fma(s4, x25, c4 * x24));
+    let x50 = fma(c4, x41, s4 * x42);
+    let x51 = fma(-s4, x41, c4 * x42);
     let x52 = 0.019 * x45;
     let x53 = 0.019 * x44;
-    let x54 = x46 * x53 + x50 - 0.019 * x49;
-    let x55 = x51 - 0.019 * x48 - x46 * x52;
+    let x54 = fma(x46, x53, fma(-0.019, x49, x50));
+    let x55 = fma(-x46, x52, fma(-0.019, x48, x51));
     let x56 = 0.0018 * x44;
     let x57 = 0.0018 * x45;
     let x58 = 0.0013 * x46;
-    let x59 = c5 * x44 + s5 * x46;
-    let x60 = c5 * x46 - s5 * x44;
+    let x59 = fma(c5, x44, s5 * x46);
+    let x60 = fma(-s5, x44, c5 * x46);
     let x61 = qd5 + x45;
     let x62 = qdd5 + x49;
-    let x63 = c5 * x48 + s5 * x47 + qd5 * x60;
-    let x64 = c5 * x47 - s5 * x48 - qd5 * x59;
-    let x65 = c5 * x50 + s5 * x43;
-    let x66 = c5 * x43 - s5 * x50;
+    let x63 = fma(qd5, x60, fma(c5, x48, s5 * x47));
+    let x64 = fma(-qd5, x59, fma(-s5, x48, c5 * x47));
+    let x65 = fma(c5, x50, s5 * x43);
+    let x66 = fma(-s5, x50, c5 * x43);
     let x67 = 0.0003 * x59;
     let x68 = 0.0003 * x60;
     let x69 = 0.0004 * x61;
-    let x70 = c6 * x59 - s6 * x61;
-    let x71 = s6 * x59 + c6 * x61;
+    let x70 = fma(c6, x59, -(s6 * x61));
+    let x71 = fma(s6, x59, c6 * x61);
     let x72 = qd6 + x60;
-    let x73 = c6 * x63 - s6 * x62 - qd6 * x71;
-    let x74 = s6 * x63 + c6 * x62 + qd6 * x70;
+    let x73 = fma(-qd6, x71, fma(c6, x63, -(s6 * x62)));
+    let x74 = fma(qd6, x70, fma(s6, x63, c6 * x62));
     let x75 = 0.032 * x71;
     let x76 = 0.032 * x70;
-    let x77 = x72 * x76 + c6 * x65 + s6 * x51 - 0.032 * x74;
-    let x78 = c6 * x51 - s6 * x65 - 0.032 * x73 - x72 * x75;
+    let x77 = fma(x72, x76, fma(-0.032, x74, fma(c6, x65, s6 * x51)));
+    let x78 = fma(-x72, x75, fma(-0.032, x73, fma(-s6, x65, c6 * x51)));
     let x79 = 0.09 * x77;
     let x80 = 0.09 * x78;
     let x81 = 0.00015 * x70;
     let x82 = 0.00015 * x71;
     let x83 = 4e-5 * x72;
-    let x84 = 4e-5 * (qdd6 + x64) + x71 * x81 - x70 * x82;
-    let x85 = 0.00015 * x73 + x72 * x82 - x71 * x83 - 0.0028799999999999997 * x78;
-    let x86 = x72 * x81 - x70 * x83 - 0.00015 * x74 + 0.0028799999999999997 * x77;
-    let x87 = 0.34 * x65 + c6 * x79 - s6 * x80;
-    let x88 = 0.34 * x66 + 0.09 * (x66 - (x70 * x76 + x71 * x75));
-    let x89 = 0.0003 * x63 + x60 * x69 - x61 * x68 + c6 * x85 - s6 * x86;
-    let x90 = 0.0003 * x64 + x61 * x67 - x59 * x69 + x84;
-    let x91 = 0.0004 * x62 + x59 * x68 - x60 * x67 - (s6 * x85 + c6 * x86);
-    let x92 = 0.82 * x54 + c5 * x87 - s5 * x88;
-    let x93 = 0.82 * x55 + 0.34 * x51 + s6 * x79 + c6 * x80;
-    let x94 = 0.82 * (x43 - (x44 * x53 + x45 * x52)) + s5 * x87 + c5 * x88;
-    let x95 = 0.0013 * x47 + x45 * x56 - x44 * x57 + s5 * x89 + c5 * x90;
-    let x96 = 0.0018 * x48 + x46 * x57 - x45 * x58 + c5 * x89 - s5 * x90
-        - 0.015579999999999998 * x55;
-    let x97 = 0.015579999999999998 * x54 + x46 * x56 - x44 * x58 - 0.0018 * x49 - x91;
-    let x98 = c4 * x92 - s4 * x93;
-    let x99 = s4 * x92 + c4 * x93;
-    let x100 = 4.8 * x32 + x98;
-    let x101 = 4.8 * x33 + x94;
-    let x102 = 0.336 * x34 - 0.06767999999999999 * x33 + 0.066 * x25 + x22 * x37
-        - x23 * x36 + c4 * x96 - s4 * x97 - 0.4318 * x99;
-    let x103 = 0.06767999999999999 * x32 + 0.0125 * x26 + x23 * x35 - x21 * x37 + x95
-        + 0.0203 * x99;
-    let x104 = 0.086 * x24 + x21 * x36 - x22 * x35
-        - (s4 * x96 + c4 * x97 + 0.4318 * x98 - 0.0203 * x94) - 0.336 * x32;
-    let x105 = s3 * x100 + c3 * x101;
+    let x84 = fma(4e-5, qdd6 + x64, fma(-x70, x82, x71 * x81));
+    let x85 = fma(
+        -0.0028799999999999997,
+        x78,
+        fma(0.00015, x73, fma(-x71, x83, x72 * x82)),
+    );
+    let x86 = fma(
+        0.0028799999999999997,
+        x77,
+        fma(-0.00015, x74, fma(x72, x81, -(x70 * x83))),
+    );
+    let x87 = fma(0.34, x65, fma(c6, x79, -(s6 * x80)));
+    let x88 = fma(0.34, x66, 0.09 * (x66 - fma(x70, x76, x71 * x75)));
+    let x89 = fma(0.0003, x63, fma(x60, x69, -(x61 * x68))) + fma(c6, x85, -(s6 * x86));
+    let x90 = fma(0.0003, x64, fma(x61, x67, -(x59 * x69))) + x84;
+    let x91 = fma(0.0004, x62, fma(x59, x68, -(x60 * x67))) - fma(s6, x85, c6 * x86);
+    let x92 = fma(0.82, x54, fma(c5, x87, -(s5 * x88)));
+    let x93 = fma(0.82, x55, fma(0.34, x51, fma(s6, x79, c6 * x80)));
+    let x94 = fma(0.82, x43 - fma(x44, x53, x45 * x52), fma(s5, x87, c5 * x88));
+    let x95 = fma(0.0013, x47, fma(-x44, x57, x45 * x56)) + fma(s5, x89, c5 * x90);
+    let x96 = fma(
+        -0.015579999999999998,
+        x55,
+        fma(0.0018, x48, fma(-x45, x58, x46 * x57)) + fma(c5, x89, -(s5 * x90)),
+    );
+    let x97 = fma(
+        0.015579999999999998,
+        x54,
+        fma(-0.0018, x49, fma(x46, x56, -(x44 * x58))) - x91,
+    );
+    let x98 = fma(c4, x92, -(s4 * x93));
+    let x99 = fma(s4, x92, c4 * x93);
+    let x100 = fma(4.8, x32, x98);
+    let x101 = fma(4.8, x33, x94);
+    let x102 = fma(0.336, x34, -(0.06767999999999999 * x33))
+        + fma(0.066, x25, fma(x22, x37, -(x23 * x36)))
+        + fma(-0.4318, x99, fma(c4, x96, -(s4 * x97)));
+    let x103 = fma(
+        0.06767999999999999,
+        x32,
+        fma(0.0125, x26, fma(x23, x35, -(x21 * x37))) + fma(0.0203, x99, x95),
+    );
+    let x104 = fma(
+        -0.336,
+        x32,
+        fma(0.086, x24, fma(x21, x36, -(x22 * x35)))
+            - (fma(s4, x96, c4 * x97) + fma(0.4318, x98, -(0.0203 * x94))),
+    );
+    let x105 = fma(s3, x100, c3 * x101);
     [
-        0.35 * qdd1
-            + s2
-                * (0.10439999999999999 * x11 - 3.9585 * x10 + 0.13 * x2 + x1 * x14
-                    - qd2 * x13 + c3 * x102 - s3 * x103 - 0.15005 * x105)
-            + c2
-                * (3.9585 * x9 - 1.1832 * x11 + 0.524 * x3 + qd2 * x12 - x0 * x14
-                    + s3 * x102 + c3 * x103 + 0.15005 * (c3 * x100 - s3 * x101)
-                    - 0.4318 * (4.8 * x34 - x99)) + 0.784029968642 * qdd1,
-        1.1832 * x10 - 0.10439999999999999 * x9 + 0.539 * qdd2 + x0 * x13 - x1 * x12
-            + x104 + 0.4318 * x105 + 2.324814845 * qdd2,
-        x104 + 0.5768733319380001 * qdd3,
-        x95 + 0.19081198100129015 * qdd4 + 0.0003674504679345464 * qdd5
-            - 0.0020357366644573206 * qdd6,
-        x91 + 0.0003674504679345464 * qdd4 + 0.17702896176778987 * qdd5
-            - 0.035028643273074006 * qdd6,
-        x84 - 0.0020357366644573206 * qdd4 - 0.03502864327307401 * qdd5
-            + 0.19406450566800004 * qdd6,
+        fma(
+            0.784029968642,
+            qdd1,
+            fma(
+                0.35,
+                qdd1,
+                fma(
+                    s2,
+                    fma(0.10439999999999999, x11, -(3.9585 * x10))
+                        + fma(0.13, x2, fma(x1, x14, -(qd2 * x13)))
+                        + fma(-0.15005, x105, fma(c3, x102, -(s3 * x103))),
+                    c2
+                        * (fma(3.9585, x9, -(1.1832 * x11))
+                            + fma(0.524, x3, fma(qd2, x12, -(x0 * x14)))
+                            + fma(s3, x102, c3 * x103)
+                            + fma(
+                                0.15005,
+                                fma(c3, x100, -(s3 * x101)),
+                                -(0.4318 * fma(4.8, x34, -x99)),
+                            )),
+                ),
+            ),
+        ),
+        fma(
+            2.324814845,
+            qdd2,
+            fma(1.1832, x10, -(0.10439999999999999 * x9))
+                + fma(0.539, qdd2, fma(x0, x13, -(x1 * x12))) + fma(0.4318, x105, x104),
+        ),
+        fma(0.5768733319380001, qdd3, x104),
+        fma(
+            -0.0020357366644573206,
+            qdd6,
+            fma(0.0003674504679345464, qdd5, fma(0.19081198100129015, qdd4, x95)),
+        ),
+        fma(
+            -0.035028643273074006,
+            qdd6,
+            fma(0.17702896176778987, qdd5, fma(0.0003674504679345464, qdd4, x91)),
+        ),
+        fma(
+            0.19406450566800004,
+            qdd6,
+            fma(-0.03502864327307401, qdd5, fma(-0.0020357366644573206, qdd4, x84)),
+        ),
     ]
 }
 
@@ -191,42 +251,52 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let (s6, c6) = sin_cos(q6);
     let x0 = 9.81 * s2;
     let x1 = 9.81 * c2;
-    let x2 = c3 * x0 + s3 * x1;
-    let x3 = c3 * x1 - s3 * x0;
+    let x2 = fma(c3, x0, s3 * x1);
+    let x3 = fma(-s3, x0, c3 * x1);
     let x4 = c4 * x2;
     let x5 = s4 * x2;
-    let x6 = c5 * x4 + s5 * x3;
-    let x7 = c6 * x6 - s6 * x5;
-    let x8 = s6 * x6 + c6 * x5;
+    let x6 = fma(c5, x4, s5 * x3);
+    let x7 = fma(c6, x6, -(s6 * x5));
+    let x8 = fma(s6, x6, c6 * x5);
     let x9 = 0.09 * x7;
     let x10 = 0.09 * x8;
     let x11 = 0.0028799999999999997 * x8;
     let x12 = 0.0028799999999999997 * x7;
-    let x13 = c6 * x11 - s6 * x12;
-    let x14 = s6 * x11 + c6 * x12;
-    let x15 = 0.34 * x6 + c6 * x9 + s6 * x10;
-    let x16 = 0.43000000000000005 * (c5 * x3 - s5 * x4);
+    let x13 = fma(c6, x11, -(s6 * x12));
+    let x14 = fma(s6, x11, c6 * x12);
+    let x15 = fma(0.34, x6, fma(c6, x9, s6 * x10));
+    let x16 = 0.43000000000000005 * fma(-s5, x4, c5 * x3);
     let x17 = s5 * x13;
-    let x18 = 0.82 * x4 + c5 * x15 - s5 * x16;
-    let x19 = 0.82 * x5 + 0.34 * x5 - (s6 * x9 - c6 * x10);
-    let x20 = 0.82 * x3 + s5 * x15 + c5 * x16;
-    let x21 = c5 * x13 + 0.015579999999999998 * x5;
-    let x22 = x14 + 0.015579999999999998 * x4;
-    let x23 = c4 * x18 + s4 * x19;
-    let x24 = s4 * x18 - c4 * x19;
+    let x18 = fma(0.82, x4, fma(c5, x15, -(s5 * x16)));
+    let x19 = fma(0.82, x5, fma(0.34, x5, -fma(s6, x9, -(c6 * x10))));
+    let x20 = fma(0.82, x3, fma(s5, x15, c5 * x16));
+    let x21 = fma(c5, x13, 0.015579999999999998 * x5);
+    let x22 = fma(0.015579999999999998, x4, x14);
+    let x23 = fma(c4, x18, s4 * x19);
+    let x24 = fma(s4, x18, -(c4 * x19));
     let x25 = 0.4318 * x24;
-    let x26 = 4.8 * x2 + x23;
-    let x27 = 4.8 * x3 + x20;
-    let x28 = c4 * x21 - s4 * x22 - x25 - 0.06767999999999999 * x3;
-    let x29 = x17 + 0.0203 * x24 + 0.06767999999999999 * x2;
-    let x30 = -(s4 * x21 + c4 * x22 + 0.4318 * x23 - 0.0203 * x20 + 0.336 * x2);
-    let x31 = s3 * x26 + c3 * x27;
+    let x26 = fma(4.8, x2, x23);
+    let x27 = fma(4.8, x3, x20);
+    let x28 = fma(-0.06767999999999999, x3, fma(c4, x21, -(s4 * x22)) - x25);
+    let x29 = fma(0.06767999999999999, x2, fma(0.0203, x24, x17));
+    let x30 = -fma(
+        0.336,
+        x2,
+        fma(s4, x21, c4 * x22) + fma(0.4318, x23, -(0.0203 * x20)),
+    );
+    let x31 = fma(s3, x26, c3 * x27);
     [
-        s2 * (c3 * x28 - s3 * x29 - 0.15005 * x31 - 38.832885 * c2)
-            + c2
-                * (s3 * x28 + c3 * x29 + x25 + 0.15005 * (c3 * x26 - s3 * x27)
-                    + 38.832885 * s2),
-        x30 + 0.4318 * x31 + 11.607192 * c2 - 1.0241639999999999 * s2,
+        fma(
+            s2,
+            fma(-38.832885, c2, fma(-0.15005, x31, fma(c3, x28, -(s3 * x29)))),
+            c2
+                * fma(
+                    38.832885,
+                    s2,
+                    fma(s3, x28, c3 * x29) + fma(0.15005, fma(c3, x26, -(s3 * x27)), x25),
+                ),
+        ),
+        fma(0.4318, x31, x30) + fma(11.607192, c2, -(1.0241639999999999 * s2)),
         x30,
         x17,
         -x14,
@@ -248,8 +318,8 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let (s6, c6) = sin_cos(q6);
     let x0 = 0.00024216 * c6;
     let x1 = 0.00024216 * s6;
-    let x2 = c6 * x0 + s6 * x1;
-    let x3 = s6 * x0 - c6 * x1;
+    let x2 = fma(c6, x0, s6 * x1);
+    let x3 = fma(s6, x0, -(c6 * x1));
     let x4 = 0.0003 + x2;
     let x5 = 0.0004 + x2;
     let x6 = 0.0028799999999999997 * s5;
@@ -258,92 +328,110 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x9 = 0.00033999999999999997 * s5;
     let x10 = c5 * x3;
     let x11 = s5 * x3;
-    let x12 = s5 * x8 - c5 * x9;
+    let x12 = fma(s5, x8, -(c5 * x9));
     let x13 = 0.015579999999999998 + x7;
-    let x14 = 0.00209602 + c5 * x8 + s5 * x9;
+    let x14 = 0.00209602 + fma(c5, x8, s5 * x9);
     let x15 = 0.00209602 + x5;
-    let x16 = 0.0013 + s5 * (s5 * x4) + c5 * (0.00033999999999999997 * c5);
+    let x16 = 0.0013 + fma(s5, s5 * x4, c5 * (0.00033999999999999997 * c5));
     let x17 = c4 * x6;
     let x18 = s4 * x6;
     let x19 = s4 * x10;
-    let x20 = c4 * x14 - x19;
+    let x20 = fma(c4, x14, -x19);
     let x21 = c4 * x10;
-    let x22 = x21 - s4 * x15;
-    let x23 = c4 * x12 - s4 * x11;
+    let x22 = fma(-s4, x15, x21);
+    let x23 = fma(c4, x12, -(s4 * x11));
     let x24 = 0.0203 * x17;
     let x25 = -x24;
     let x26 = 0.4318 * x13;
     let x27 = 2.0 * (x25 + x26);
-    let x28 = s4 * x20 + c4 * x22 + 0.0203 * x18;
+    let x28 = fma(0.0203, x18, fma(s4, x20, c4 * x22));
     let x29 = 0.4318 * x17;
     let x30 = -x29;
-    let x31 = -0.010956925000000001 + x23 - (0.0203 * x13 + x30);
+    let x31 = -0.010956925000000001 + x23 - fma(0.0203, x13, x30);
     let x32 = -x26;
     let x33 = 0.025374999999999998 - x17;
-    let x34 = -(s4 * x12 + c4 * x11 + 0.4318 * x18);
+    let x34 = -fma(0.4318, x18, fma(s4, x12, c4 * x11));
     let x35 = 0.336 + 0.5397500000000001 + x13;
     let x36 = 0.06767999999999999 + x18;
-    let x37 = 0.090474288 + 0.23306405000000002 + c4 * x20 - s4 * x22 + x24 + x24 + x27;
+    let x37 = 0.090474288 + 0.23306405000000002 + fma(c4, x20, -(s4 * x22)) + x24 + x24
+        + x27;
     let x38 = 0.013454288 + 0.0005151125000000048 + x16 + x32 + x27 + x32;
     let x39 = -0.0047376 + x34;
-    let x40 = 0.10951999999999999 + x27 + 0.23357916250000002 + s4 * (x21 + s4 * x14)
-        + c4 * (x19 + c4 * x15);
-    let x41 = c3 * x33 - s3 * x35;
-    let x42 = s3 * x33 + c3 * x35;
+    let x40 = 0.10951999999999999 + x27 + 0.23357916250000002
+        + fma(s4, fma(s4, x14, x21), c4 * fma(c4, x15, x19));
+    let x41 = fma(c3, x33, -(s3 * x35));
+    let x42 = fma(s3, x33, c3 * x35);
     let x43 = s3 * x31;
-    let x44 = c3 * x37 - x43;
+    let x44 = fma(c3, x37, -x43);
     let x45 = c3 * x31;
-    let x46 = x45 - s3 * x38;
-    let x47 = c3 * x28 + s3 * x39;
+    let x46 = fma(-s3, x38, x45);
+    let x47 = fma(c3, x28, s3 * x39);
     let x48 = 0.4318 * x41;
     let x49 = 0.15005 * x36;
     let x50 = 2.0 * (x48 + x49);
     let x51 = -x48;
     let x52 = 0.15005 * x41;
-    let x53 = c3 * x39 - s3 * x28 - 0.15005 * x42;
+    let x53 = fma(-0.15005, x42, fma(-s3, x28, c3 * x39));
     let x54 = -x49;
-    let x55 = -0.0070992 + s3 * x44 + c3 * x46 - 0.4318 * x42;
-    let x56 = s2 * (-0.269178 + -0.3919891195 - x47 - (0.4318 * x36 + x52))
-        + c2 * (-0.023751 + x53);
+    let x55 = -0.0070992 + fma(-0.4318, x42, fma(s3, x44, c3 * x46));
+    let x56 = fma(
+        s2,
+        -0.269178 + -0.3919891195 - x47 - fma(0.4318, x36, x52),
+        c2 * (-0.023751 + x53),
+    );
     let x57 = x40 + x48;
-    let x58 = c2 * x53 - s2 * (x47 + x52);
+    let x58 = fma(-s2, x47 + x52, c2 * x53);
     let x59 = x23 + x29;
     let x60 = x16 + x25;
     let x61 = s3 * x18;
-    let x62 = x34 + 0.4318 * x61;
-    let x63 = s2 * (c3 * x59 - s3 * x60 - 0.15005 * x61)
-        + c2 * (s3 * x59 + c3 * x60 + x30 + 0.15005 * (c3 * x18));
+    let x62 = fma(0.4318, x61, x34);
+    let x63 = fma(
+        s2,
+        fma(-0.15005, x61, fma(c3, x59, -(s3 * x60))),
+        c2 * (fma(s3, x59, c3 * x60) + fma(0.15005, c3 * x18, x30)),
+    );
     let x64 = c4 * x7;
     let x65 = s4 * x7;
     let x66 = 0.4318 * x65;
-    let x67 = s4 * x5 - x21 + x66;
-    let x68 = 5.846399999999999e-5 * s5 - 0.4318 * x64 - (x19 + c4 * x5);
-    let x69 = x11 + 0.0203 * x65;
+    let x67 = fma(s4, x5, -x21) + x66;
+    let x68 = fma(-0.4318, x64, 5.846399999999999e-5 * s5) - fma(c4, x5, x19);
+    let x69 = fma(0.0203, x65, x11);
     let x70 = -x68;
-    let x71 = s3 * x64 + c3 * x6;
-    let x72 = -(x68 + 0.4318 * x71);
-    let x73 = s2 * (c3 * x67 + s3 * x69 + 0.15005 * x71)
-        + c2 * (s3 * x67 - c3 * x69 + 0.15005 * (s3 * x6 - c3 * x64) - x66);
+    let x71 = fma(s3, x64, c3 * x6);
+    let x72 = -fma(0.4318, x71, x68);
+    let x73 = fma(
+        s2,
+        fma(0.15005, x71, fma(c3, x67, s3 * x69)),
+        c2 * (fma(s3, x67, -(c3 * x69)) + fma(0.15005, fma(-c3, x64, s3 * x6), -x66)),
+    );
     let x74 = 4e-5 * s5;
     let x75 = 4e-5 * c5;
     let x76 = c4 * x74;
     let x77 = s4 * x74;
-    let x78 = c2 * (c3 * x75 - s3 * x76) - s2 * (c3 * x76 + s3 * x75);
+    let x78 = fma(-s2, fma(c3, x76, s3 * x75), c2 * fma(-s3, x76, c3 * x75));
     let x79 = 0.0003674504679345464 - x11;
     let x80 = -0.0020357366644573206 + x75;
     [
         [
             0.784029968642 + 0.35
-                + s2
-                    * (c2 * x55
-                        + s2
-                            * (1.0311851499999998 + 0.13621576512499994 + c3 * x44
-                                - s3 * x46 + x51 + x50 + x51))
-                + c2
-                    * (s2 * x55
-                        + c2
-                            * (1.50501635 + x50 + 1.264245767125 + s3 * (x45 + s3 * x37)
-                                + c3 * (x43 + c3 * x38))),
+                + fma(
+                    s2,
+                    fma(
+                        c2,
+                        x55,
+                        s2
+                            * (1.0311851499999998 + 0.13621576512499994
+                                + fma(c3, x44, -(s3 * x46)) + x51 + x50 + x51),
+                    ),
+                    c2
+                        * fma(
+                            s2,
+                            x55,
+                            c2
+                                * (1.50501635 + x50 + 1.264245767125
+                                    + fma(s3, fma(s3, x37, x45), c3 * fma(c3, x38, x43))),
+                        ),
+                ),
             x56,
             x58,
             x63,
@@ -382,117 +470,147 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
     let x3 = qd2 * x0;
-    let x4 = 0.2275 * x1 - 0.006 * qd2;
-    let x5 = 0.068 * qd2 - 0.2275 * x0;
-    let x6 = 0.006 * x0 - 0.068 * x1;
+    let x4 = fma(0.2275, x1, -(0.006 * qd2));
+    let x5 = fma(0.068, qd2, -(0.2275 * x0));
+    let x6 = fma(0.006, x0, -(0.068 * x1));
     let x7 = 0.13 * x0;
     let x8 = 0.524 * x1;
     let x9 = 0.539 * qd2;
     let x10 = 0.15005 * x1;
-    let x11 = 0.4318 * qd2 - 0.15005 * x0;
+    let x11 = fma(0.4318, qd2, -(0.15005 * x0));
     let x12 = 0.4318 * x1;
-    let x13 = c3 * x0 + s3 * x1;
-    let x14 = c3 * x1 - s3 * x0;
+    let x13 = fma(c3, x0, s3 * x1);
+    let x14 = fma(-s3, x0, c3 * x1);
     let x15 = qd2 + qd3;
-    let x16 = 0.0141 * x14 - 0.07 * x15;
+    let x16 = fma(0.0141, x14, -(0.07 * x15));
     let x17 = 0.0141 * x13;
     let x18 = 0.07 * x13;
     let x19 = 0.066 * x13;
     let x20 = 0.0125 * x14;
     let x21 = 0.086 * x15;
     let x22 = 0.4318 * x15;
-    let x23 = 0.0203 * x14 - 0.4318 * x13;
+    let x23 = fma(0.0203, x14, -(0.4318 * x13));
     let x24 = 0.0203 * x15;
-    let x25 = c4 * x13 - s4 * x15;
-    let x26 = s4 * x13 + c4 * x15;
+    let x25 = fma(c4, x13, -(s4 * x15));
+    let x26 = fma(s4, x13, c4 * x15);
     let x27 = qd4 + x14;
     let x28 = 0.019 * x26;
     let x29 = 0.019 * x25;
     let x30 = 0.0018 * x25;
     let x31 = 0.0018 * x26;
     let x32 = 0.0013 * x27;
-    let x33 = c5 * x25 + s5 * x27;
-    let x34 = c5 * x27 - s5 * x25;
+    let x33 = fma(c5, x25, s5 * x27);
+    let x34 = fma(-s5, x25, c5 * x27);
     let x35 = qd5 + x26;
     let x36 = 0.0003 * x33;
     let x37 = 0.0003 * x34;
     let x38 = 0.0004 * x35;
-    let x39 = c6 * x33 - s6 * x35;
-    let x40 = s6 * x33 + c6 * x35;
+    let x39 = fma(c6, x33, -(s6 * x35));
+    let x40 = fma(s6, x33, c6 * x35);
     let x41 = qd6 + x34;
     let x42 = 0.032 * x40;
     let x43 = 0.032 * x39;
     let x44 = 0.00015 * x39;
     let x45 = 0.00015 * x40;
     let x46 = 4e-5 * x41;
-    let x47 = x1 * x6 - qd2 * x5 - 0.2275 * x3;
-    let x48 = qd2 * x4 - x0 * x6 - 0.2275 * x2;
-    let x49 = x0 * x5 - x1 * x4 + 0.006 * x2 + 0.068 * x3;
-    let x50 = x1 * x12 + qd2 * x11 + 0.15005 * x3;
-    let x51 = qd2 * x10 + x0 * x12 - 0.15005 * x2;
-    let x52 = x0 * x11 - x1 * x10 + 0.4318 * x3;
-    let x53 = qd3 * x14 + c3 * x2 - s3 * x3;
-    let x54 = qd3 * x13 + s3 * x2 + c3 * x3;
-    let x55 = s3 * x51 - c3 * x50;
-    let x56 = s3 * x50 + c3 * x51;
-    let x57 = x14 * x18 + x15 * x17 + x55 - 0.0141 * x54;
-    let x58 = x15 * x16 - x13 * x18 + x56 - 0.0141 * x53;
-    let x59 = x52 + 0.07 * x53 - (x13 * x17 + x14 * x16);
-    let x60 = x55 - (x15 * x24 + x14 * x23);
-    let x61 = x14 * x22 + x13 * x24 + x52 + 0.0203 * x54 + 0.4318 * x53;
-    let x62 = x13 * x23 - x15 * x22 + x56;
-    let x63 = c4 * x53 - qd4 * x26;
-    let x64 = qd4 * x25 + s4 * x53;
-    let x65 = c4 * x60 - s4 * x61;
-    let x66 = s4 * x60 + c4 * x61;
-    let x67 = x27 * x29 + x65 - 0.019 * x64;
-    let x68 = x27 * x28 + x66 + 0.019 * x63;
-    let x69 = qd5 * x34 + c5 * x63 - s5 * x54;
-    let x70 = qd5 * x33 + s5 * x63 + c5 * x54;
-    let x71 = c5 * x65 + s5 * x62;
-    let x72 = c5 * x62 - s5 * x65;
-    let x73 = c6 * x69 - s6 * x64 - qd6 * x40;
-    let x74 = qd6 * x39 + s6 * x69 + c6 * x64;
-    let x75 = x41 * x43 + c6 * x71 - s6 * x66 - 0.032 * x74;
-    let x76 = x41 * x42 + s6 * x71 + c6 * x66 + 0.032 * x73;
+    let x47 = fma(-0.2275, x3, fma(x1, x6, -(qd2 * x5)));
+    let x48 = fma(-0.2275, x2, fma(qd2, x4, -(x0 * x6)));
+    let x49 = fma(x0, x5, -(x1 * x4)) + fma(0.006, x2, 0.068 * x3);
+    let x50 = fma(0.15005, x3, fma(x1, x12, qd2 * x11));
+    let x51 = fma(-0.15005, x2, fma(qd2, x10, x0 * x12));
+    let x52 = fma(0.4318, x3, fma(x0, x11, -(x1 * x10)));
+    let x53 = fma(qd3, x14, fma(c3, x2, -(s3 * x3)));
+    let x54 = fma(qd3, x13, fma(s3, x2, c3 * x3));
+    let x55 = fma(-c3, x50, s3 * x51);
+    let x56 = fma(s3, x50, c3 * x51);
+    let x57 = fma(x14, x18, x15 * x17) + fma(-0.0141, x54, x55);
+    let x58 = fma(x15, x16, -(x13 * x18)) + fma(-0.0141, x53, x56);
+    let x59 = fma(0.07, x53, x52) - fma(x13, x17, x14 * x16);
+    let x60 = x55 - fma(x15, x24, x14 * x23);
+    let x61 = fma(x14, x22, x13 * x24) + x52 + fma(0.0203, x54, 0.4318 * x53);
+    let x62 = fma(x13, x23, -(x15 * x22)) + x56;
+    let x63 = fma(-qd4, x26, c4 * x53);
+    let x64 = fma(qd4, x25, s4 * x53);
+    let x65 = fma(c4, x60, -(s4 * x61));
+    let x66 = fma(s4, x60, c4 * x61);
+    let x67 = fma(x27, x29, fma(-0.019, x64, x65));
+    let x68 = fma(x27, x28, fma(0.019, x63, x66));
+    let x69 = fma(qd5, x34, fma(c5, x63, -(s5 * x54)));
+    let x70 = fma(qd5, x33, fma(s5, x63, c5 * x54));
+    let x71 = fma(c5, x65, s5 * x62);
+    let x72 = fma(-s5, x65, c5 * x62);
+    let x73 = fma(-qd6, x40, fma(c6, x69, -(s6 * x64)));
+    let x74 = fma(qd6, x39, fma(s6, x69, c6 * x64));
+    let x75 = fma(x41, x43, fma(-0.032, x74, fma(c6, x71, -(s6 * x66))));
+    let x76 = fma(x41, x42, fma(0.032, x73, fma(s6, x71, c6 * x66)));
     let x77 = 0.09 * x75;
     let x78 = 0.09 * x76;
-    let x79 = x40 * x44 - x39 * x45 - 4e-5 * x70;
-    let x80 = x41 * x45 - x40 * x46 + 0.00015 * x73 + 0.0028799999999999997 * x76;
-    let x81 = x41 * x44 - x39 * x46 - 0.00015 * x74 + 0.0028799999999999997 * x75;
-    let x82 = 0.34 * x71 + c6 * x77 + s6 * x78;
-    let x83 = 0.34 * x72 + 0.09 * (x72 - (x39 * x43 + x40 * x42));
-    let x84 = x34 * x38 - x35 * x37 + 0.0003 * x69 + c6 * x80 - s6 * x81;
-    let x85 = x35 * x36 - x33 * x38 - 0.0003 * x70 + x79;
-    let x86 = x33 * x37 - x34 * x36 + 0.0004 * x64 - (s6 * x80 + c6 * x81);
-    let x87 = 0.82 * x67 + c5 * x82 - s5 * x83;
-    let x88 = 0.82 * x68 + 0.34 * x66 - (s6 * x77 - c6 * x78);
-    let x89 = 0.82 * (x62 - (x25 * x29 + x26 * x28)) + s5 * x82 + c5 * x83;
-    let x90 = x26 * x30 - x25 * x31 - 0.0013 * x54 + s5 * x84 + c5 * x85;
-    let x91 = 0.015579999999999998 * x68 + x27 * x31 - x26 * x32 + 0.0018 * x63
-        + c5 * x84 - s5 * x85;
-    let x92 = 0.015579999999999998 * x67 + x27 * x30 - x25 * x32 - 0.0018 * x64 - x86;
-    let x93 = c4 * x87 + s4 * x88;
-    let x94 = s4 * x87 - c4 * x88;
-    let x95 = 4.8 * x57 + x93;
-    let x96 = 4.8 * x58 + x89;
-    let x97 = 0.336 * x59 - 0.06767999999999999 * x58 + x14 * x21 - x15 * x20
-        + 0.066 * x53 + c4 * x91 - s4 * x92 - 0.4318 * x94;
-    let x98 = 0.06767999999999999 * x57 + x15 * x19 - x13 * x21 - 0.0125 * x54 + x90
-        + 0.0203 * x94;
-    let x99 = x13 * x20 - x14 * x19 - (s4 * x91 + c4 * x92 + 0.4318 * x93 - 0.0203 * x89)
-        - 0.336 * x57;
-    let x100 = s3 * x95 + c3 * x96;
+    let x79 = fma(-4e-5, x70, fma(-x39, x45, x40 * x44));
+    let x80 = fma(
+        0.0028799999999999997,
+        x76,
+        fma(0.00015, x73, fma(-x40, x46, x41 * x45)),
+    );
+    let x81 = fma(
+        0.0028799999999999997,
+        x75,
+        fma(-0.00015, x74, fma(x41, x44, -(x39 * x46))),
+    );
+    let x82 = fma(0.34, x71, fma(c6, x77, s6 * x78));
+    let x83 = fma(0.34, x72, 0.09 * (x72 - fma(x39, x43, x40 * x42)));
+    let x84 = fma(0.0003, x69, fma(x34, x38, -(x35 * x37))) + fma(c6, x80, -(s6 * x81));
+    let x85 = fma(-0.0003, x70, fma(x35, x36, -(x33 * x38))) + x79;
+    let x86 = fma(0.0004, x64, fma(x33, x37, -(x34 * x36))) - fma(s6, x80, c6 * x81);
+    let x87 = fma(0.82, x67, fma(c5, x82, -(s5 * x83)));
+    let x88 = fma(0.82, x68, fma(0.34, x66, -fma(s6, x77, -(c6 * x78))));
+    let x89 = fma(0.82, x62 - fma(x25, x29, x26 * x28), fma(s5, x82, c5 * x83));
+    let x90 = fma(-0.0013, x54, fma(-x25, x31, x26 * x30)) + fma(s5, x84, c5 * x85);
+    let x91 = fma(
+        0.015579999999999998,
+        x68,
+        fma(0.0018, x63, fma(-x26, x32, x27 * x31)) + fma(c5, x84, -(s5 * x85)),
+    );
+    let x92 = fma(
+        0.015579999999999998,
+        x67,
+        fma(-0.0018, x64, fma(x27, x30, -(x25 * x32))) - x86,
+    );
+    let x93 = fma(c4, x87, s4 * x88);
+    let x94 = fma(s4, x87, -(c4 * x88));
+    let x95 = fma(4.8, x57, x93);
+    let x96 = fma(4.8, x58, x89);
+    let x97 = fma(0.336, x59, -(0.06767999999999999 * x58))
+        + fma(0.066, x53, fma(x14, x21, -(x15 * x20)))
+        + fma(-0.4318, x94, fma(c4, x91, -(s4 * x92)));
+    let x98 = fma(
+        0.06767999999999999,
+        x57,
+        fma(-0.0125, x54, fma(x15, x19, -(x13 * x21))) + fma(0.0203, x94, x90),
+    );
+    let x99 = fma(
+        -0.336,
+        x57,
+        fma(x13, x20, -(x14 * x19))
+            - (fma(s4, x91, c4 * x92) + fma(0.4318, x93, -(0.0203 * x89))),
+    );
+    let x100 = fma(s3, x95, c3 * x96);
     [
-        s2
-            * (0.10439999999999999 * x49 - 3.9585 * x48 + x1 * x9 - qd2 * x8 + 0.13 * x2
-                + c3 * x97 - s3 * x98 - 0.15005 * x100)
-            + c2
-                * (3.9585 * x47 - 1.1832 * x49 + qd2 * x7 - x0 * x9 - 0.524 * x3
-                    + s3 * x97 + c3 * x98 + 0.15005 * (c3 * x95 - s3 * x96)
-                    - 0.4318 * (4.8 * x59 - x94)),
-        1.1832 * x48 - 0.10439999999999999 * x47 + x0 * x8 - x1 * x7 + x99
-            + 0.4318 * x100,
+        fma(
+            s2,
+            fma(0.10439999999999999, x49, -(3.9585 * x48))
+                + fma(0.13, x2, fma(x1, x9, -(qd2 * x8)))
+                + fma(-0.15005, x100, fma(c3, x97, -(s3 * x98))),
+            c2
+                * (fma(3.9585, x47, -(1.1832 * x49))
+                    + fma(-0.524, x3, fma(qd2, x7, -(x0 * x9))) + fma(s3, x97, c3 * x98)
+                    + fma(
+                        0.15005,
+                        fma(c3, x95, -(s3 * x96)),
+                        -(0.4318 * fma(4.8, x59, -x94)),
+                    )),
+        ),
+        fma(1.1832, x48, -(0.10439999999999999 * x47)) + fma(x0, x8, -(x1 * x7))
+            + fma(0.4318, x100, x99),
         x99,
         x90,
         x86,
@@ -518,33 +636,40 @@ pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let x2 = c1 * s2;
     let x3 = s1 * c2;
     let x4 = s1 * s2;
-    let x5 = 0.4318 * x1 + 0.15005 * s1;
-    let x6 = 0.4318 * x3 - 0.15005 * c1;
+    let x5 = fma(0.4318, x1, 0.15005 * s1);
+    let x6 = fma(0.4318, x3, -(0.15005 * c1));
     let x7 = 0.4318 * s2;
-    let x8 = c3 * x1 - s3 * x2;
-    let x9 = s3 * x1 + c3 * x2;
-    let x10 = c3 * x3 - s3 * x4;
-    let x11 = s3 * x3 + c3 * x4;
-    let x12 = s2 * c3 + c2 * s3;
-    let x13 = c2 * c3 - s2 * s3;
-    let x14 = x5 + 0.0203 * x8 - 0.4318 * x9;
-    let x15 = x6 + 0.0203 * x10 - 0.4318 * x11;
-    let x16 = x7 + 0.0203 * x12 + 0.4318 * x13;
+    let x8 = fma(c3, x1, -(s3 * x2));
+    let x9 = fma(s3, x1, c3 * x2);
+    let x10 = fma(c3, x3, -(s3 * x4));
+    let x11 = fma(s3, x3, c3 * x4);
+    let x12 = fma(s2, c3, c2 * s3);
+    let x13 = fma(-s2, s3, c2 * c3);
+    let x14 = x5 + fma(0.0203, x8, -(0.4318 * x9));
+    let x15 = x6 + fma(0.0203, x10, -(0.4318 * x11));
+    let x16 = x7 + fma(0.0203, x12, 0.4318 * x13);
     let x17 = x16 - x7;
     [
         [-x15, -(c1 * x16), -(c1 * x17), 0.0, 0.0, 0.0],
         [x14, -(s1 * x16), -(s1 * x17), 0.0, 0.0, 0.0],
-        [0.0, s1 * x15 + c1 * x14, s1 * (x15 - x6) + c1 * (x14 - x5), 0.0, 0.0, 0.0],
-        [0.0, s1, s1, -x9, s4 * x8 + s1 * c4, -(s5 * (c4 * x8 - s1 * s4) + c5 * x9)],
+        [0.0, fma(s1, x15, c1 * x14), fma(s1, x15 - x6, c1 * (x14 - x5)), 0.0, 0.0, 0.0],
+        [
+            0.0,
+            s1,
+            s1,
+            -x9,
+            fma(s4, x8, s1 * c4),
+            -fma(s5, fma(c4, x8, -(s1 * s4)), c5 * x9),
+        ],
         [
             0.0,
             x0,
             x0,
             -x11,
-            -(c1 * c4 - s4 * x10),
-            -(s5 * (c4 * x10 + c1 * s4) + c5 * x11),
+            -fma(-s4, x10, c1 * c4),
+            -fma(s5, fma(c4, x10, c1 * s4), c5 * x11),
         ],
-        [1.0, 0.0, 0.0, x13, s4 * x12, c5 * x13 - s5 * (c4 * x12)],
+        [1.0, 0.0, 0.0, x13, s4 * x12, fma(-s5, c4 * x12, c5 * x13)],
     ]
 }
 
@@ -565,39 +690,39 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     let x1 = c1 * s2;
     let x2 = s1 * c2;
     let x3 = s1 * s2;
-    let x4 = c3 * x0 - s3 * x1;
-    let x5 = s3 * x0 + c3 * x1;
-    let x6 = c3 * x2 - s3 * x3;
-    let x7 = s3 * x2 + c3 * x3;
-    let x8 = s2 * c3 + c2 * s3;
-    let x9 = c2 * c3 - s2 * s3;
-    let x10 = c4 * x4 - s1 * s4;
-    let x11 = s4 * x4 + s1 * c4;
-    let x12 = c4 * x6 + c1 * s4;
-    let x13 = c1 * c4 - s4 * x6;
+    let x4 = fma(c3, x0, -(s3 * x1));
+    let x5 = fma(s3, x0, c3 * x1);
+    let x6 = fma(c3, x2, -(s3 * x3));
+    let x7 = fma(s3, x2, c3 * x3);
+    let x8 = fma(s2, c3, c2 * s3);
+    let x9 = fma(-s2, s3, c2 * c3);
+    let x10 = fma(c4, x4, -(s1 * s4));
+    let x11 = fma(s4, x4, s1 * c4);
+    let x12 = fma(c4, x6, c1 * s4);
+    let x13 = fma(-s4, x6, c1 * c4);
     let x14 = c4 * x8;
     let x15 = s4 * x8;
-    let x16 = c5 * x10 - s5 * x5;
-    let x17 = c5 * x12 - s5 * x7;
-    let x18 = c5 * x14 + s5 * x9;
+    let x16 = fma(c5, x10, -(s5 * x5));
+    let x17 = fma(c5, x12, -(s5 * x7));
+    let x18 = fma(c5, x14, s5 * x9);
     [
         [
-            c6 * x16 - s6 * x11,
-            -(s6 * x16 + c6 * x11),
-            -(s5 * x10 + c5 * x5),
-            0.4318 * x0 + 0.15005 * s1 + 0.0203 * x4 - 0.4318 * x5,
+            fma(c6, x16, -(s6 * x11)),
+            -fma(s6, x16, c6 * x11),
+            -fma(s5, x10, c5 * x5),
+            fma(0.4318, x0, 0.15005 * s1) + fma(0.0203, x4, -(0.4318 * x5)),
         ],
         [
-            c6 * x17 + s6 * x13,
-            c6 * x13 - s6 * x17,
-            -(s5 * x12 + c5 * x7),
-            0.4318 * x2 - 0.15005 * c1 + 0.0203 * x6 - 0.4318 * x7,
+            fma(c6, x17, s6 * x13),
+            fma(-s6, x17, c6 * x13),
+            -fma(s5, x12, c5 * x7),
+            fma(0.4318, x2, -(0.15005 * c1)) + fma(0.0203, x6, -(0.4318 * x7)),
         ],
         [
-            c6 * x18 - s6 * x15,
-            -(s6 * x18 + c6 * x15),
-            c5 * x9 - s5 * x14,
-            0.4318 * s2 + 0.0203 * x8 + 0.4318 * x9,
+            fma(c6, x18, -(s6 * x15)),
+            -fma(s6, x18, c6 * x15),
+            fma(-s5, x14, c5 * x9),
+            fma(0.4318, s2, fma(0.0203, x8, 0.4318 * x9)),
         ],
         [0.0, 0.0, 0.0, 1.0],
     ]
@@ -918,55 +1043,55 @@ pub fn regressor(
     let x2 = qd2 * x1;
     let x3 = qd2 * x0;
     let x4 = -x3;
-    let x5 = qdd1 * s2 + x2;
-    let x6 = qdd1 * c2 + x4;
+    let x5 = fma(qdd1, s2, x2);
+    let x6 = fma(qdd1, c2, x4);
     let x7 = 9.81 * s2;
     let x8 = 9.81 * c2;
     let x9 = 0.15005 * x1;
-    let x10 = 0.4318 * qd2 - 0.15005 * x0;
+    let x10 = fma(0.4318, qd2, -(0.15005 * x0));
     let x11 = 0.4318 * x1;
-    let x12 = x7 + 0.15005 * x6 - (x1 * x11 + qd2 * x10);
-    let x13 = qd2 * x9 + x0 * x11 + x8 + 0.4318 * qdd2 - 0.15005 * x5;
-    let x14 = x0 * x10 - x1 * x9 - 0.4318 * x6;
-    let x15 = c3 * x0 + s3 * x1;
-    let x16 = c3 * x1 - s3 * x0;
+    let x12 = fma(0.15005, x6, x7) - fma(x1, x11, qd2 * x10);
+    let x13 = fma(qd2, x9, x0 * x11) + x8 + fma(0.4318, qdd2, -(0.15005 * x5));
+    let x14 = fma(-0.4318, x6, fma(x0, x10, -(x1 * x9)));
+    let x15 = fma(c3, x0, s3 * x1);
+    let x16 = fma(-s3, x0, c3 * x1);
     let x17 = qd2 + qd3;
     let x18 = qdd2 + qdd3;
-    let x19 = c3 * x5 + s3 * x6 + qd3 * x16;
-    let x20 = c3 * x6 - s3 * x5 - qd3 * x15;
-    let x21 = c3 * x12 + s3 * x13;
-    let x22 = c3 * x13 - s3 * x12;
+    let x19 = fma(qd3, x16, fma(c3, x5, s3 * x6));
+    let x20 = fma(-qd3, x15, fma(-s3, x5, c3 * x6));
+    let x21 = fma(c3, x12, s3 * x13);
+    let x22 = fma(-s3, x12, c3 * x13);
     let x23 = 0.4318 * x17;
-    let x24 = 0.0203 * x16 - 0.4318 * x15;
+    let x24 = fma(0.0203, x16, -(0.4318 * x15));
     let x25 = 0.0203 * x17;
-    let x26 = x21 - 0.4318 * x18 - (x17 * x25 + x16 * x24);
-    let x27 = 0.0203 * x20 - 0.4318 * x19 - x14 - (x16 * x23 + x15 * x25);
-    let x28 = x15 * x24 - x17 * x23 + x22 + 0.0203 * x18;
-    let x29 = c4 * x15 - s4 * x17;
-    let x30 = s4 * x15 + c4 * x17;
+    let x26 = fma(-0.4318, x18, x21) - fma(x17, x25, x16 * x24);
+    let x27 = fma(0.0203, x20, -(0.4318 * x19)) - x14 - fma(x16, x23, x15 * x25);
+    let x28 = fma(x15, x24, -(x17 * x23)) + fma(0.0203, x18, x22);
+    let x29 = fma(c4, x15, -(s4 * x17));
+    let x30 = fma(s4, x15, c4 * x17);
     let x31 = qd4 + x16;
     let x32 = qdd4 + x20;
-    let x33 = c4 * x19 - s4 * x18 - qd4 * x30;
-    let x34 = s4 * x19 + c4 * x18 + qd4 * x29;
-    let x35 = c4 * x26 + s4 * x27;
-    let x36 = c4 * x27 - s4 * x26;
-    let x37 = c5 * x29 + s5 * x31;
-    let x38 = c5 * x31 - s5 * x29;
+    let x33 = fma(-qd4, x30, fma(c4, x19, -(s4 * x18)));
+    let x34 = fma(qd4, x29, fma(s4, x19, c4 * x18));
+    let x35 = fma(c4, x26, s4 * x27);
+    let x36 = fma(-s4, x26, c4 * x27);
+    let x37 = fma(c5, x29, s5 * x31);
+    let x38 = fma(-s5, x29, c5 * x31);
     let x39 = qd5 + x30;
     let x40 = qdd5 + x34;
-    let x41 = c5 * x33 + s5 * x32 + qd5 * x38;
-    let x42 = c5 * x32 - s5 * x33 - qd5 * x37;
-    let x43 = c5 * x35 + s5 * x28;
-    let x44 = c5 * x28 - s5 * x35;
-    let x45 = c6 * x37 - s6 * x39;
-    let x46 = s6 * x37 + c6 * x39;
+    let x41 = fma(qd5, x38, fma(c5, x33, s5 * x32));
+    let x42 = fma(-qd5, x37, fma(-s5, x33, c5 * x32));
+    let x43 = fma(c5, x35, s5 * x28);
+    let x44 = fma(-s5, x35, c5 * x28);
+    let x45 = fma(c6, x37, -(s6 * x39));
+    let x46 = fma(s6, x37, c6 * x39);
     let x47 = qd6 + x38;
     let x48 = qdd6 + x42;
-    let x49 = c6 * x41 - s6 * x40 - qd6 * x46;
-    let x50 = s6 * x41 + c6 * x40 + qd6 * x45;
-    let x51 = c6 * x43 + s6 * x36;
-    let x52 = c6 * x36 - s6 * x43;
-    let x53 = qdd6 - (0.01049 * qdd4 + 0.1805 * qdd5);
+    let x49 = fma(-qd6, x46, fma(c6, x41, -(s6 * x40)));
+    let x50 = fma(qd6, x45, fma(s6, x41, c6 * x40));
+    let x51 = fma(c6, x43, s6 * x36);
+    let x52 = fma(-s6, x43, c6 * x36);
+    let x53 = qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5);
     let x54 = x0 * x1;
     let x55 = -x54;
     let x56 = c2 * x3;
@@ -994,19 +1119,19 @@ pub fn regressor(
     let x78 = x18 + x62;
     let x79 = x20 + x60;
     let x80 = x67 + x71;
-    let x81 = x75 - s3 * x80;
+    let x81 = fma(-s3, x80, x75);
     let x82 = s3 * x14;
     let x83 = c3 * x14;
     let x84 = x66 + x71;
     let x85 = x61 - x18;
     let x86 = -x21;
-    let x87 = s3 * x85 - c3 * x84;
+    let x87 = fma(s3, x85, -(c3 * x84));
     let x88 = x29 * x31;
     let x89 = x29 * x30;
     let x90 = s4 * x88;
-    let x91 = c4 * x33 - x90;
+    let x91 = fma(c4, x33, -x90);
     let x92 = c4 * x88;
-    let x93 = -(s4 * x33 + x92);
+    let x93 = -fma(s4, x33, x92);
     let x94 = x30 * x31;
     let x95 = x29 * x29;
     let x96 = x30 * x30;
@@ -1014,118 +1139,118 @@ pub fn regressor(
     let x98 = x95 + x97;
     let x99 = x34 + x88;
     let x100 = x33 - x94;
-    let x101 = c4 * x99 + s4 * x100;
-    let x102 = -(c4 * x100 - s4 * x99);
+    let x101 = fma(c4, x99, s4 * x100);
+    let x102 = -fma(-s4, x99, c4 * x100);
     let x103 = x31 * x31;
     let x104 = x103 - x95;
     let x105 = x32 - x89;
     let x106 = x33 + x94;
     let x107 = c4 * x105;
-    let x108 = x107 - s4 * x104;
+    let x108 = fma(-s4, x104, x107);
     let x109 = s4 * x105;
-    let x110 = -(x109 + c4 * x104);
+    let x110 = -fma(c4, x104, x109);
     let x111 = x97 + x103;
     let x112 = x32 + x89;
     let x113 = x88 - x34;
     let x114 = s4 * x112;
-    let x115 = c4 * x111 + x114;
+    let x115 = fma(c4, x111, x114);
     let x116 = c4 * x112;
-    let x117 = -(x116 - s4 * x111);
-    let x118 = x90 - c4 * x94;
-    let x119 = x92 + s4 * x94;
+    let x117 = -fma(-s4, x111, x116);
+    let x118 = fma(-c4, x94, x90);
+    let x119 = fma(s4, x94, x92);
     let x120 = x96 + x103;
-    let x121 = x109 + c4 * x120;
-    let x122 = x107 - s4 * x120;
+    let x121 = fma(c4, x120, x109);
+    let x122 = fma(-s4, x120, x107);
     let x123 = s4 * x28;
     let x124 = c4 * x28;
     let x125 = 0.4318 * x122;
     let x126 = x123 - x125;
-    let x127 = x124 + 0.4318 * x121 + 0.0203 * x99;
-    let x128 = x36 + 0.0203 * x122;
-    let x129 = c3 * x99 - s3 * x121;
+    let x127 = x124 + fma(0.4318, x121, 0.0203 * x99);
+    let x128 = fma(0.0203, x122, x36);
+    let x129 = fma(-s3, x121, c3 * x99);
     let x130 = x95 + x103;
-    let x131 = s4 * x130 - x116;
-    let x132 = x114 + c4 * x130;
+    let x131 = fma(s4, x130, -x116);
+    let x132 = fma(c4, x130, x114);
     let x133 = 0.4318 * x132;
     let x134 = x124 + x133;
-    let x135 = x35 + 0.0203 * x132;
-    let x136 = -(x123 + 0.4318 * x131 - 0.0203 * x100);
-    let x137 = s3 * x131 + c3 * x100;
+    let x135 = fma(0.0203, x132, x35);
+    let x136 = -(x123 + fma(0.4318, x131, -(0.0203 * x100)));
+    let x137 = fma(s3, x131, c3 * x100);
     let x138 = x37 * x39;
     let x139 = x37 * x38;
     let x140 = -x139;
     let x141 = s5 * x138;
-    let x142 = c5 * x41 - x141;
+    let x142 = fma(c5, x41, -x141);
     let x143 = c5 * x138;
-    let x144 = s5 * x41 + x143;
-    let x145 = c4 * x142 - s4 * x139;
-    let x146 = -(s4 * x142 + c4 * x139);
+    let x144 = fma(s5, x41, x143);
+    let x145 = fma(c4, x142, -(s4 * x139));
+    let x146 = -fma(s4, x142, c4 * x139);
     let x147 = x38 * x39;
     let x148 = x37 * x37;
     let x149 = x38 * x38;
     let x150 = x148 - x149;
     let x151 = x42 - x138;
     let x152 = x41 + x147;
-    let x153 = c5 * x151 - s5 * x152;
-    let x154 = s5 * x151 + c5 * x152;
-    let x155 = c4 * x153 + s4 * x150;
-    let x156 = -(s4 * x153 - c4 * x150);
+    let x153 = fma(c5, x151, -(s5 * x152));
+    let x154 = fma(s5, x151, c5 * x152);
+    let x155 = fma(c4, x153, s4 * x150);
+    let x156 = -fma(s4, x153, -(c4 * x150));
     let x157 = x39 * x39;
     let x158 = x157 - x148;
     let x159 = x40 + x139;
     let x160 = x41 - x147;
     let x161 = c5 * x159;
-    let x162 = x161 - s5 * x158;
+    let x162 = fma(-s5, x158, x161);
     let x163 = s5 * x159;
-    let x164 = x163 + c5 * x158;
-    let x165 = c4 * x162 + s4 * x160;
-    let x166 = -(s4 * x162 - c4 * x160);
+    let x164 = fma(c5, x158, x163);
+    let x165 = fma(c4, x162, s4 * x160);
+    let x166 = -fma(s4, x162, -(c4 * x160));
     let x167 = x149 - x157;
     let x168 = x40 + x140;
     let x169 = x42 + x138;
-    let x170 = c5 * x167 - s5 * x168;
-    let x171 = s5 * x167 + c5 * x168;
-    let x172 = c4 * x170 + s4 * x169;
-    let x173 = -(s4 * x170 - c4 * x169);
-    let x174 = x141 + c5 * x147;
-    let x175 = s5 * x147 - x143;
-    let x176 = c4 * x174 + s4 * x40;
-    let x177 = -(s4 * x174 - c4 * x40);
+    let x170 = fma(c5, x167, -(s5 * x168));
+    let x171 = fma(s5, x167, c5 * x168);
+    let x172 = fma(c4, x170, s4 * x169);
+    let x173 = -fma(s4, x170, -(c4 * x169));
+    let x174 = fma(c5, x147, x141);
+    let x175 = fma(s5, x147, -x143);
+    let x176 = fma(c4, x174, s4 * x40);
+    let x177 = -fma(s4, x174, -(c4 * x40));
     let x178 = x149 + x157;
     let x179 = x138 - x42;
-    let x180 = x163 + c5 * x178;
-    let x181 = x161 - s5 * x178;
+    let x180 = fma(c5, x178, x163);
+    let x181 = fma(-s5, x178, x161);
     let x182 = s5 * x36;
     let x183 = -x182;
     let x184 = c5 * x36;
-    let x185 = s4 * x179 - c4 * x180;
-    let x186 = s4 * x180 + c4 * x179;
+    let x185 = fma(-c4, x180, s4 * x179);
+    let x186 = fma(s4, x180, c4 * x179);
     let x187 = 0.4318 * x186;
-    let x188 = s4 * x44 - c4 * x182 + x187;
-    let x189 = x184 - 0.0203 * x186;
-    let x190 = -(0.4318 * x185 - 0.0203 * x181 - (s4 * x182 + c4 * x44));
-    let x191 = s3 * x185 + c3 * x181;
+    let x188 = fma(-c4, x182, s4 * x44) + x187;
+    let x189 = fma(-0.0203, x186, x184);
+    let x190 = -(fma(0.4318, x185, -(0.0203 * x181)) - fma(s4, x182, c4 * x44));
+    let x191 = fma(s3, x185, c3 * x181);
     let x192 = x148 + x157;
     let x193 = x139 - x40;
-    let x194 = c5 * x193 + s5 * x192;
-    let x195 = s5 * x193 - c5 * x192;
-    let x196 = c4 * x194 + s4 * x152;
-    let x197 = s4 * x194 - c4 * x152;
+    let x194 = fma(c5, x193, s5 * x192);
+    let x195 = fma(s5, x193, -(c5 * x192));
+    let x196 = fma(c4, x194, s4 * x152);
+    let x197 = fma(s4, x194, -(c4 * x152));
     let x198 = 0.4318 * x197;
-    let x199 = c4 * x184 + s4 * x43 + x198;
-    let x200 = x183 + 0.0203 * x197;
-    let x201 = -(c4 * x43 - s4 * x184 + 0.4318 * x196 - 0.0203 * x195);
-    let x202 = s3 * x196 + c3 * x195;
+    let x199 = fma(c4, x184, s4 * x43) + x198;
+    let x200 = fma(0.0203, x197, x183);
+    let x201 = -(fma(-s4, x184, c4 * x43) + fma(0.4318, x196, -(0.0203 * x195)));
+    let x202 = fma(s3, x196, c3 * x195);
     let x203 = x45 * x47;
     let x204 = x45 * x46;
     let x205 = s6 * x203;
-    let x206 = c6 * x49 - x205;
+    let x206 = fma(c6, x49, -x205);
     let x207 = c6 * x203;
-    let x208 = s6 * x49 + x207;
-    let x209 = c5 * x206 - s5 * x204;
-    let x210 = s5 * x206 + c5 * x204;
-    let x211 = c4 * x209 - s4 * x208;
-    let x212 = -(s4 * x209 + c4 * x208);
+    let x208 = fma(s6, x49, x207);
+    let x209 = fma(c5, x206, -(s5 * x204));
+    let x210 = fma(s5, x206, c5 * x204);
+    let x211 = fma(c4, x209, -(s4 * x208));
+    let x212 = -fma(s4, x209, c4 * x208);
     let x213 = x46 * x47;
     let x214 = x45 * x45;
     let x215 = x46 * x46;
@@ -1133,124 +1258,156 @@ pub fn regressor(
     let x217 = x214 + x216;
     let x218 = x50 + x203;
     let x219 = x49 - x213;
-    let x220 = c6 * x218 + s6 * x219;
-    let x221 = c6 * x219 - s6 * x218;
-    let x222 = c5 * x220 + s5 * x217;
-    let x223 = c5 * x217 - s5 * x220;
-    let x224 = c4 * x222 + s4 * x221;
-    let x225 = -(c4 * x221 - s4 * x222);
+    let x220 = fma(c6, x218, s6 * x219);
+    let x221 = fma(-s6, x218, c6 * x219);
+    let x222 = fma(c5, x220, s5 * x217);
+    let x223 = fma(-s5, x220, c5 * x217);
+    let x224 = fma(c4, x222, s4 * x221);
+    let x225 = -fma(-s4, x222, c4 * x221);
     let x226 = x47 * x47;
     let x227 = x226 - x214;
     let x228 = x48 - x204;
     let x229 = x49 + x213;
     let x230 = c6 * x228;
-    let x231 = x230 - s6 * x227;
+    let x231 = fma(-s6, x227, x230);
     let x232 = s6 * x228;
-    let x233 = x232 + c6 * x227;
-    let x234 = c5 * x231 - s5 * x229;
-    let x235 = s5 * x231 + c5 * x229;
-    let x236 = c4 * x234 - s4 * x233;
-    let x237 = -(s4 * x234 + c4 * x233);
+    let x233 = fma(c6, x227, x232);
+    let x234 = fma(c5, x231, -(s5 * x229));
+    let x235 = fma(s5, x231, c5 * x229);
+    let x236 = fma(c4, x234, -(s4 * x233));
+    let x237 = -fma(s4, x234, c4 * x233);
     let x238 = x216 + x226;
     let x239 = x48 + x204;
     let x240 = x203 - x50;
     let x241 = s6 * x239;
-    let x242 = c6 * x238 + x241;
+    let x242 = fma(c6, x238, x241);
     let x243 = c6 * x239;
-    let x244 = x243 - s6 * x238;
-    let x245 = c5 * x242 + s5 * x240;
-    let x246 = c5 * x240 - s5 * x242;
-    let x247 = c4 * x245 + s4 * x244;
-    let x248 = -(c4 * x244 - s4 * x245);
-    let x249 = x205 - c6 * x213;
-    let x250 = x207 + s6 * x213;
-    let x251 = c5 * x249 - s5 * x48;
-    let x252 = s5 * x249 + c5 * x48;
-    let x253 = c4 * x251 + s4 * x250;
-    let x254 = -(s4 * x251 - c4 * x250);
+    let x244 = fma(-s6, x238, x243);
+    let x245 = fma(c5, x242, s5 * x240);
+    let x246 = fma(-s5, x242, c5 * x240);
+    let x247 = fma(c4, x245, s4 * x244);
+    let x248 = -fma(-s4, x245, c4 * x244);
+    let x249 = fma(-c6, x213, x205);
+    let x250 = fma(s6, x213, x207);
+    let x251 = fma(c5, x249, -(s5 * x48));
+    let x252 = fma(s5, x249, c5 * x48);
+    let x253 = fma(c4, x251, s4 * x250);
+    let x254 = -fma(s4, x251, -(c4 * x250));
     let x255 = x215 + x226;
-    let x256 = x232 + c6 * x255;
-    let x257 = x230 - s6 * x255;
+    let x256 = fma(c6, x255, x232);
+    let x257 = fma(-s6, x255, x230);
     let x258 = s6 * x44;
     let x259 = c6 * x44;
-    let x260 = c5 * x256 + s5 * x218;
-    let x261 = c5 * x218 - s5 * x256;
-    let x262 = c5 * x258 - s5 * x52;
-    let x263 = s5 * x258 + c5 * x52;
-    let x264 = c4 * x260 + s4 * x257;
-    let x265 = c4 * x257 - s4 * x260;
+    let x260 = fma(c5, x256, s5 * x218);
+    let x261 = fma(-s5, x256, c5 * x218);
+    let x262 = fma(c5, x258, -(s5 * x52));
+    let x263 = fma(s5, x258, c5 * x52);
+    let x264 = fma(c4, x260, s4 * x257);
+    let x265 = fma(-s4, x260, c4 * x257);
     let x266 = 0.4318 * x265;
-    let x267 = c4 * x262 + s4 * x259 - x266;
-    let x268 = x263 + 0.0203 * x265;
-    let x269 = -(s4 * x262 - c4 * x259 - (0.4318 * x264 + 0.0203 * x261));
-    let x270 = c3 * x261 - s3 * x264;
+    let x267 = fma(c4, x262, s4 * x259) - x266;
+    let x268 = fma(0.0203, x265, x263);
+    let x269 = -(fma(s4, x262, -(c4 * x259)) - fma(0.4318, x264, 0.0203 * x261));
+    let x270 = fma(-s3, x264, c3 * x261);
     let x271 = x214 + x226;
-    let x272 = s6 * x271 - x243;
-    let x273 = x241 + c6 * x271;
-    let x274 = c5 * x272 - s5 * x219;
-    let x275 = s5 * x272 + c5 * x219;
-    let x276 = c5 * x259 + s5 * x51;
-    let x277 = s5 * x259 - c5 * x51;
-    let x278 = c4 * x274 + s4 * x273;
-    let x279 = s4 * x274 - c4 * x273;
+    let x272 = fma(s6, x271, -x243);
+    let x273 = fma(c6, x271, x241);
+    let x274 = fma(c5, x272, -(s5 * x219));
+    let x275 = fma(s5, x272, c5 * x219);
+    let x276 = fma(c5, x259, s5 * x51);
+    let x277 = fma(s5, x259, -(c5 * x51));
+    let x278 = fma(c4, x274, s4 * x273);
+    let x279 = fma(s4, x274, -(c4 * x273));
     let x280 = 0.4318 * x279;
-    let x281 = c4 * x276 - s4 * x258 - x280;
-    let x282 = x277 + 0.0203 * x279;
-    let x283 = -(s4 * x276 + c4 * x258 + 0.4318 * x278 - 0.0203 * x275);
-    let x284 = s3 * x278 + c3 * x275;
+    let x281 = fma(c4, x276, -(s4 * x258)) - x280;
+    let x282 = fma(0.0203, x279, x277);
+    let x283 = -(fma(s4, x276, c4 * x258) + fma(0.4318, x278, -(0.0203 * x275)));
+    let x284 = fma(s3, x278, c3 * x275);
     [
         [
             qdd1,
-            s2 * x5 + x56,
-            s2 * (x4 + x6) + c2 * (x2 + x5),
-            s2 * (qdd2 + x54) + c2 * (x59 - x57),
-            s2 * (x58 - x59) + c2 * (qdd2 + x55),
-            s2 * x2 - x56,
+            fma(s2, x5, x56),
+            fma(s2, x4 + x6, c2 * (x2 + x5)),
+            fma(s2, qdd2 + x54, c2 * (x59 - x57)),
+            fma(s2, x58 - x59, c2 * (qdd2 + x55)),
+            fma(s2, x2, -x56),
             0.0,
             0.0,
-            s2 * (c3 * x19 - x63) + c2 * (s3 * x19 + x64),
-            s2 * (c3 * x69 - s3 * x70) + c2 * (s3 * x69 + c3 * x70),
-            s2 * (x75 - s3 * x72) + c2 * (x76 + c3 * x72),
-            s2 * (c3 * x77 - s3 * x78) + c2 * (s3 * x77 + c3 * x78),
-            s2 * (x63 + c3 * x65) + c2 * (s3 * x65 - x64),
-            s2 * (x82 - 0.15005 * x81)
-                - c2 * (x83 + 0.15005 * (x76 + c3 * x80) + 0.4318 * (x60 - x20)),
-            s2 * (x83 - 0.15005 * x87)
-                + c2 * (x82 + 0.15005 * (c3 * x85 + s3 * x84) - 0.4318 * x70),
+            fma(s2, fma(c3, x19, -x63), c2 * fma(s3, x19, x64)),
+            fma(s2, fma(c3, x69, -(s3 * x70)), c2 * fma(s3, x69, c3 * x70)),
+            fma(s2, fma(-s3, x72, x75), c2 * fma(c3, x72, x76)),
+            fma(s2, fma(c3, x77, -(s3 * x78)), c2 * fma(s3, x77, c3 * x78)),
+            fma(s2, fma(c3, x65, x63), c2 * fma(s3, x65, -x64)),
+            fma(
+                s2,
+                fma(-0.15005, x81, x82),
+                -(c2 * (x83 + fma(0.15005, fma(c3, x80, x76), 0.4318 * (x60 - x20)))),
+            ),
+            fma(
+                s2,
+                fma(-0.15005, x87, x83),
+                c2 * (x82 + fma(0.15005, fma(c3, x85, s3 * x84), -(0.4318 * x70))),
+            ),
             0.0,
-            s2 * (c3 * x91 - s3 * x89) + c2 * (s3 * x91 + c3 * x89),
-            c2 * (c3 * x98 - s3 * x101) - s2 * (c3 * x101 + s3 * x98),
-            s2 * (c3 * x108 - s3 * x106) + c2 * (s3 * x108 + c3 * x106),
-            c2 * (c3 * x113 - s3 * x115) - s2 * (c3 * x115 + s3 * x113),
-            s2 * (c3 * x118 - s3 * x32) + c2 * (s3 * x118 + c3 * x32),
-            s2 * (c3 * x126 - s3 * x128 - 0.15005 * x129)
-                + c2 * (s3 * x126 + c3 * x128 + x125 - 0.15005 * (c3 * x121 + s3 * x99)),
-            s2 * (c3 * x134 + s3 * x135 - 0.15005 * x137)
-                + c2
-                    * (s3 * x134 - c3 * x135 + 0.15005 * (c3 * x131 - s3 * x100) - x133),
+            fma(s2, fma(c3, x91, -(s3 * x89)), c2 * fma(s3, x91, c3 * x89)),
+            fma(-s2, fma(c3, x101, s3 * x98), c2 * fma(-s3, x101, c3 * x98)),
+            fma(s2, fma(c3, x108, -(s3 * x106)), c2 * fma(s3, x108, c3 * x106)),
+            fma(-s2, fma(c3, x115, s3 * x113), c2 * fma(-s3, x115, c3 * x113)),
+            fma(s2, fma(c3, x118, -(s3 * x32)), c2 * fma(s3, x118, c3 * x32)),
+            fma(
+                s2,
+                fma(-0.15005, x129, fma(c3, x126, -(s3 * x128))),
+                c2
+                    * (fma(s3, x126, c3 * x128)
+                        + fma(-0.15005, fma(c3, x121, s3 * x99), x125)),
+            ),
+            fma(
+                s2,
+                fma(-0.15005, x137, fma(c3, x134, s3 * x135)),
+                c2
+                    * (fma(s3, x134, -(c3 * x135))
+                        + fma(0.15005, fma(c3, x131, -(s3 * x100)), -x133)),
+            ),
             0.0,
-            s2 * (c3 * x145 - s3 * x144) + c2 * (s3 * x145 + c3 * x144),
-            s2 * (c3 * x155 - s3 * x154) + c2 * (s3 * x155 + c3 * x154),
-            s2 * (c3 * x165 - s3 * x164) + c2 * (s3 * x165 + c3 * x164),
-            s2 * (c3 * x172 - s3 * x171) + c2 * (s3 * x172 + c3 * x171),
-            s2 * (c3 * x176 - s3 * x175) + c2 * (s3 * x176 + c3 * x175),
-            s2 * (c3 * x188 - s3 * x189 - 0.15005 * x191)
-                + c2
-                    * (s3 * x188 + c3 * x189 + 0.15005 * (c3 * x185 - s3 * x181) - x187),
-            c2 * (c3 * x200 - s3 * x199 + x198 + 0.15005 * (c3 * x196 - s3 * x195))
-                - s2 * (c3 * x199 + s3 * x200 + 0.15005 * x202),
+            fma(s2, fma(c3, x145, -(s3 * x144)), c2 * fma(s3, x145, c3 * x144)),
+            fma(s2, fma(c3, x155, -(s3 * x154)), c2 * fma(s3, x155, c3 * x154)),
+            fma(s2, fma(c3, x165, -(s3 * x164)), c2 * fma(s3, x165, c3 * x164)),
+            fma(s2, fma(c3, x172, -(s3 * x171)), c2 * fma(s3, x172, c3 * x171)),
+            fma(s2, fma(c3, x176, -(s3 * x175)), c2 * fma(s3, x176, c3 * x175)),
+            fma(
+                s2,
+                fma(-0.15005, x191, fma(c3, x188, -(s3 * x189))),
+                c2
+                    * (fma(s3, x188, c3 * x189)
+                        + fma(0.15005, fma(c3, x185, -(s3 * x181)), -x187)),
+            ),
+            fma(
+                -s2,
+                fma(0.15005, x202, fma(c3, x199, s3 * x200)),
+                c2
+                    * (fma(-s3, x199, c3 * x200)
+                        + fma(0.15005, fma(c3, x196, -(s3 * x195)), x198)),
+            ),
             0.0,
-            s2 * (c3 * x211 - s3 * x210) + c2 * (s3 * x211 + c3 * x210),
-            c2 * (c3 * x223 - s3 * x224) - s2 * (c3 * x224 + s3 * x223),
-            s2 * (c3 * x236 - s3 * x235) + c2 * (s3 * x236 + c3 * x235),
-            c2 * (c3 * x246 - s3 * x247) - s2 * (c3 * x247 + s3 * x246),
-            s2 * (c3 * x253 - s3 * x252) + c2 * (s3 * x253 + c3 * x252),
-            s2 * (c3 * x267 - s3 * x268 - 0.15005 * x270)
-                + c2
-                    * (s3 * x267 + c3 * x268 + x266 - 0.15005 * (c3 * x264 + s3 * x261)),
-            s2 * (c3 * x281 - s3 * x282 - 0.15005 * x284)
-                + c2
-                    * (s3 * x281 + c3 * x282 + x280 + 0.15005 * (c3 * x278 - s3 * x275)),
+            fma(s2, fma(c3, x211, -(s3 * x210)), c2 * fma(s3, x211, c3 * x210)),
+            fma(-s2, fma(c3, x224, s3 * x223), c2 * fma(-s3, x224, c3 * x223)),
+            fma(s2, fma(c3, x236, -(s3 * x235)), c2 * fma(s3, x236, c3 * x235)),
+            fma(-s2, fma(c3, x247, s3 * x246), c2 * fma(-s3, x247, c3 * x246)),
+            fma(s2, fma(c3, x253, -(s3 * x252)), c2 * fma(s3, x253, c3 * x252)),
+            fma(
+                s2,
+                fma(-0.15005, x270, fma(c3, x267, -(s3 * x268))),
+                c2
+                    * (fma(s3, x267, c3 * x268)
+                        + fma(-0.15005, fma(c3, x264, s3 * x261), x266)),
+            ),
+            fma(
+                s2,
+                fma(-0.15005, x284, fma(c3, x281, -(s3 * x282))),
+                c2
+                    * (fma(s3, x281, c3 * x282)
+                        + fma(0.15005, fma(c3, x278, -(s3 * x275)), x280)),
+            ),
             0.0,
         ],
         [
@@ -1267,32 +1424,32 @@ pub fn regressor(
             x74,
             x79,
             x18,
-            x22 + 0.4318 * x81,
-            x86 + 0.4318 * x87,
+            fma(0.4318, x81, x22),
+            fma(0.4318, x87, x86),
             0.0,
             x93,
             x102,
             x110,
             x117,
             x119,
-            x127 + 0.4318 * x129,
-            x136 + 0.4318 * x137,
+            fma(0.4318, x129, x127),
+            fma(0.4318, x137, x136),
             0.0,
             x146,
             x156,
             x166,
             x173,
             x177,
-            x190 + 0.4318 * x191,
-            x201 + 0.4318 * x202,
+            fma(0.4318, x191, x190),
+            fma(0.4318, x202, x201),
             0.0,
             x212,
             x225,
             x237,
             x248,
             x254,
-            x269 + 0.4318 * x270,
-            x283 + 0.4318 * x284,
+            fma(0.4318, x270, x269),
+            fma(0.4318, x284, x283),
             0.0,
         ],
         [
@@ -1491,128 +1648,157 @@ pub fn torque_with(
     let (s6, c6) = sin_cos(q6);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
-    let x2 = qdd1 * s2 + qd2 * x1;
-    let x3 = qdd1 * c2 - qd2 * x0;
+    let x2 = fma(qdd1, s2, qd2 * x1);
+    let x3 = fma(qdd1, c2, -(qd2 * x0));
     let x4 = 9.81 * s2;
     let x5 = 9.81 * c2;
     let x6 = 0.15005 * x1;
-    let x7 = 0.4318 * qd2 - 0.15005 * x0;
+    let x7 = fma(0.4318, qd2, -(0.15005 * x0));
     let x8 = 0.4318 * x1;
-    let x9 = x4 + 0.15005 * x3 - (x1 * x8 + qd2 * x7);
-    let x10 = qd2 * x6 + x0 * x8 + x5 + 0.4318 * qdd2 - 0.15005 * x2;
-    let x11 = x0 * x7 - x1 * x6 - 0.4318 * x3;
-    let x12 = c3 * x0 + s3 * x1;
-    let x13 = c3 * x1 - s3 * x0;
+    let x9 = fma(0.15005, x3, x4) - fma(x1, x8, qd2 * x7);
+    let x10 = fma(qd2, x6, x0 * x8) + x5 + fma(0.4318, qdd2, -(0.15005 * x2));
+    let x11 = fma(-0.4318, x3, fma(x0, x7, -(x1 * x6)));
+    let x12 = fma(c3, x0, s3 * x1);
+    let x13 = fma(-s3, x0, c3 * x1);
     let x14 = qd2 + qd3;
     let x15 = qdd2 + qdd3;
-    let x16 = c3 * x2 + s3 * x3 + qd3 * x13;
-    let x17 = c3 * x3 - s3 * x2 - qd3 * x12;
-    let x18 = c3 * x9 + s3 * x10;
-    let x19 = c3 * x10 - s3 * x9;
+    let x16 = fma(qd3, x13, fma(c3, x2, s3 * x3));
+    let x17 = fma(-qd3, x12, fma(-s3, x2, c3 * x3));
+    let x18 = fma(c3, x9, s3 * x10);
+    let x19 = fma(-s3, x9, c3 * x10);
     let x20 = 0.4318 * x14;
-    let x21 = 0.0203 * x13 - 0.4318 * x12;
+    let x21 = fma(0.0203, x13, -(0.4318 * x12));
     let x22 = 0.0203 * x14;
-    let x23 = x18 - 0.4318 * x15 - (x14 * x22 + x13 * x21);
-    let x24 = 0.0203 * x17 - 0.4318 * x16 - x11 - (x13 * x20 + x12 * x22);
-    let x25 = x12 * x21 - x14 * x20 + x19 + 0.0203 * x15;
-    let x26 = c4 * x12 - s4 * x14;
-    let x27 = s4 * x12 + c4 * x14;
+    let x23 = fma(-0.4318, x15, x18) - fma(x14, x22, x13 * x21);
+    let x24 = fma(0.0203, x17, -(0.4318 * x16)) - x11 - fma(x13, x20, x12 * x22);
+    let x25 = fma(x12, x21, -(x14 * x20)) + fma(0.0203, x15, x19);
+    let x26 = fma(c4, x12, -(s4 * x14));
+    let x27 = fma(s4, x12, c4 * x14);
     let x28 = qd4 + x13;
     let x29 = qdd4 + x17;
-    let x30 = c4 * x16 - s4 * x15 - qd4 * x27;
-    let x31 = s4 * x16 + c4 * x15 + qd4 * x26;
-    let x32 = c4 * x23 + s4 * x24;
-    let x33 = c4 * x24 - s4 * x23;
-    let x34 = c5 * x26 + s5 * x28;
-    let x35 = c5 * x28 - s5 * x26;
+    let x30 = fma(-qd4, x27, fma(c4, x16, -(s4 * x15)));
+    let x31 = fma(qd4, x26, fma(s4, x16, c4 * x15));
+    let x32 = fma(c4, x23, s4 * x24);
+    let x33 = fma(-s4, x23, c4 * x24);
+    let x34 = fma(c5, x26, s5 * x28);
+    let x35 = fma(-s5, x26, c5 * x28);
     let x36 = qd5 + x27;
     let x37 = qdd5 + x31;
-    let x38 = c5 * x30 + s5 * x29 + qd5 * x35;
-    let x39 = c5 * x29 - s5 * x30 - qd5 * x34;
-    let x40 = c5 * x32 + s5 * x25;
-    let x41 = c5 * x25 - s5 * x32;
-    let x42 = c6 * x34 - s6 * x36;
-    let x43 = s6 * x34 + c6 * x36;
+    let x38 = fma(qd5, x35, fma(c5, x30, s5 * x29));
+    let x39 = fma(-qd5, x34, fma(-s5, x30, c5 * x29));
+    let x40 = fma(c5, x32, s5 * x25);
+    let x41 = fma(-s5, x32, c5 * x25);
+    let x42 = fma(c6, x34, -(s6 * x36));
+    let x43 = fma(s6, x34, c6 * x36);
     let x44 = qd6 + x35;
     let x45 = qdd6 + x39;
-    let x46 = c6 * x38 - s6 * x37 - qd6 * x43;
-    let x47 = s6 * x38 + c6 * x37 + qd6 * x42;
-    let x48 = qd2 * p3 + p1 * x0 + p2 * x1;
-    let x49 = p2 * x0 + qd2 * p4;
-    let x50 = qd2 * p5 + p3 * x0 + p4 * x1;
+    let x46 = fma(-qd6, x43, fma(c6, x38, -(s6 * x37)));
+    let x47 = fma(qd6, x42, fma(s6, x38, c6 * x37));
+    let x48 = fma(qd2, p3, fma(p1, x0, p2 * x1));
+    let x49 = fma(p2, x0, qd2 * p4);
+    let x50 = fma(qd2, p5, fma(p3, x0, p4 * x1));
     let x51 = p14 * x14;
     let x52 = p13 * x14;
-    let x53 = p14 * x12 - p13 * x13;
-    let x54 = p10 * x14 + p8 * x12 + p9 * x13;
-    let x55 = p9 * x12 + p11 * x14;
-    let x56 = p12 * x14 + p10 * x12 + p11 * x13;
+    let x53 = fma(p14, x12, -(p13 * x13));
+    let x54 = fma(p10, x14, fma(p8, x12, p9 * x13));
+    let x55 = fma(p9, x12, p11 * x14);
+    let x56 = fma(p12, x14, fma(p10, x12, p11 * x13));
     let x57 = p22 * x28;
     let x58 = p21 * x28;
-    let x59 = p22 * x26 + p21 * x27;
-    let x60 = p18 * x28 + p16 * x26 - p17 * x27;
-    let x61 = p17 * x26 + p19 * x28;
-    let x62 = p20 * x28 + p18 * x26 - p19 * x27;
+    let x59 = fma(p22, x26, p21 * x27);
+    let x60 = fma(p18, x28, fma(p16, x26, -(p17 * x27)));
+    let x61 = fma(p17, x26, p19 * x28);
+    let x62 = fma(p20, x28, fma(p18, x26, -(p19 * x27)));
     let x63 = p30 * x36;
     let x64 = p29 * x36;
-    let x65 = p30 * x34 - p29 * x35;
-    let x66 = p26 * x36 + p24 * x34 + p25 * x35;
-    let x67 = p25 * x34 + p27 * x36;
-    let x68 = p28 * x36 + p26 * x34 + p27 * x35;
+    let x65 = fma(p30, x34, -(p29 * x35));
+    let x66 = fma(p26, x36, fma(p24, x34, p25 * x35));
+    let x67 = fma(p25, x34, p27 * x36);
+    let x68 = fma(p28, x36, fma(p26, x34, p27 * x35));
     let x69 = p38 * x44;
     let x70 = p37 * x44;
-    let x71 = p38 * x42 + p37 * x43;
-    let x72 = p38 * x45 + x43 * x71 + x44 * x70;
-    let x73 = p37 * x45 - (x44 * x69 + x42 * x71);
-    let x74 = p34 * x44 + p32 * x42 - p33 * x43;
-    let x75 = p33 * x42 + p35 * x44;
-    let x76 = p36 * x44 + p34 * x42 - p35 * x43;
-    let x77 = p38 * x41 + p34 * x45 + p32 * x46 - p33 * x47 - (x43 * x76 + x44 * x75);
-    let x78 = p33 * x46 + p35 * x45 + x44 * x74 - x42 * x76 - p37 * x41;
-    let x79 = p37 * (c6 * x33 - s6 * x40) - p38 * (c6 * x40 + s6 * x33) + p36 * x45
-        + p34 * x46 - p35 * x47 + x42 * x75 + x43 * x74;
-    let x80 = x35 * x65 - x36 * x64 - p30 * x37 - (c6 * x72 + s6 * x73);
-    let x81 = p29 * x37 - (x36 * x63 + x34 * x65) + p38 * x46 + p37 * x47 + x42 * x70
-        - x43 * x69;
-    let x82 = p26 * x37 + p24 * x38 + p25 * x39 + x35 * x68 - x36 * x67 - p30 * x33
-        + c6 * x77 - s6 * x78;
-    let x83 = p29 * x33 + p25 * x38 + p27 * x37 + x36 * x66 - x34 * x68 + x79;
-    let x84 = p29 * x41 - p30 * x40 + p28 * x37 + p26 * x38 + p27 * x39 + x34 * x67
-        - x35 * x66 - (s6 * x77 + c6 * x78);
-    let x85 = c5 * x80 - s5 * x81 - (p22 * x29 + x27 * x59 + x28 * x58);
-    let x86 = p21 * x29 - (x28 * x57 + x26 * x59)
-        - (p30 * x38 - p29 * x39 + x34 * x64 + x35 * x63 - (c6 * x73 - s6 * x72));
-    let x87 = p22 * x30 + p21 * x31 + x26 * x58 - x27 * x57 + s5 * x80 + c5 * x81;
-    let x88 = p22 * x25 + p18 * x29 + p16 * x30 - p17 * x31 - (x27 * x62 + x28 * x61)
-        + c5 * x82 - s5 * x83;
-    let x89 = p17 * x30 + p19 * x29 + x28 * x60 - x26 * x62 - p21 * x25 - x84;
-    let x90 = p21 * x33 - p22 * x32 + p20 * x29 + p18 * x30 - p19 * x31 + x26 * x61
-        + x27 * x60 + s5 * x82 + c5 * x83;
-    let x91 = c4 * x85 - s4 * x86;
-    let x92 = s4 * x85 + c4 * x86;
-    let x93 = x13 * x53 - x14 * x52 - p14 * x15 + x91;
-    let x94 = p13 * x15 - (x14 * x51 + x12 * x53) + x87;
-    let x95 = p14 * x11 + p10 * x15 + p8 * x16 + p9 * x17 + x13 * x56 - x14 * x55
-        + c4 * x88 - s4 * x89 - 0.4318 * x92;
-    let x96 = p9 * x16 + p11 * x15 + x14 * x54 - x12 * x56 - p13 * x11 + x90
-        + 0.0203 * x92;
-    let x97 = p13 * x19 - p14 * x18 + p12 * x15 + p10 * x16 + p11 * x17 + x12 * x55
-        - x13 * x54 - (s4 * x88 + c4 * x89 + 0.4318 * x91 - 0.0203 * x87);
-    let x98 = s3 * x93 + c3 * x94;
-    let x99 = p39 * (qdd6 - (0.01049 * qdd4 + 0.1805 * qdd5));
+    let x71 = fma(p38, x42, p37 * x43);
+    let x72 = fma(p38, x45, fma(x43, x71, x44 * x70));
+    let x73 = fma(p37, x45, -fma(x44, x69, x42 * x71));
+    let x74 = fma(p34, x44, fma(p32, x42, -(p33 * x43)));
+    let x75 = fma(p33, x42, p35 * x44);
+    let x76 = fma(p36, x44, fma(p34, x42, -(p35 * x43)));
+    let x77 = fma(
+        p38,
+        x41,
+        fma(p34, x45, fma(p32, x46, -(p33 * x47))) - fma(x43, x76, x44 * x75),
+    );
+    let x78 = fma(-p37, x41, fma(p33, x46, p35 * x45) + fma(x44, x74, -(x42 * x76)));
+    let x79 = fma(p37, fma(-s6, x40, c6 * x33), -(p38 * fma(c6, x40, s6 * x33)))
+        + fma(p36, x45, fma(p34, x46, -(p35 * x47))) + fma(x42, x75, x43 * x74);
+    let x80 = fma(-p30, x37, fma(x35, x65, -(x36 * x64))) - fma(c6, x72, s6 * x73);
+    let x81 = fma(p29, x37, -fma(x36, x63, x34 * x65)) + fma(p38, x46, p37 * x47)
+        + fma(x42, x70, -(x43 * x69));
+    let x82 = fma(
+        -p30,
+        x33,
+        fma(p26, x37, fma(p24, x38, p25 * x39)) + fma(x35, x68, -(x36 * x67)),
+    ) + fma(c6, x77, -(s6 * x78));
+    let x83 = fma(p29, x33, fma(p25, x38, p27 * x37) + fma(x36, x66, -(x34 * x68)))
+        + x79;
+    let x84 = fma(p29, x41, -(p30 * x40)) + fma(p28, x37, fma(p26, x38, p27 * x39))
+        + fma(x34, x67, -(x35 * x66)) - fma(s6, x77, c6 * x78);
+    let x85 = fma(c5, x80, -(s5 * x81)) - fma(p22, x29, fma(x27, x59, x28 * x58));
+    let x86 = fma(p21, x29, -fma(x28, x57, x26 * x59))
+        - (fma(p30, x38, -(p29 * x39)) + fma(x34, x64, x35 * x63)
+            - fma(-s6, x72, c6 * x73));
+    let x87 = fma(p22, x30, p21 * x31) + fma(x26, x58, -(x27 * x57))
+        + fma(s5, x80, c5 * x81);
+    let x88 = fma(
+        p22,
+        x25,
+        fma(p18, x29, fma(p16, x30, -(p17 * x31))) - fma(x27, x62, x28 * x61),
+    ) + fma(c5, x82, -(s5 * x83));
+    let x89 = fma(-p21, x25, fma(p17, x30, p19 * x29) + fma(x28, x60, -(x26 * x62)))
+        - x84;
+    let x90 = fma(p21, x33, -(p22 * x32)) + fma(p20, x29, fma(p18, x30, -(p19 * x31)))
+        + fma(x26, x61, x27 * x60) + fma(s5, x82, c5 * x83);
+    let x91 = fma(c4, x85, -(s4 * x86));
+    let x92 = fma(s4, x85, c4 * x86);
+    let x93 = fma(-p14, x15, fma(x13, x53, -(x14 * x52))) + x91;
+    let x94 = fma(p13, x15, -fma(x14, x51, x12 * x53)) + x87;
+    let x95 = fma(
+        p14,
+        x11,
+        fma(p10, x15, fma(p8, x16, p9 * x17)) + fma(x13, x56, -(x14 * x55)),
+    ) + fma(-0.4318, x92, fma(c4, x88, -(s4 * x89)));
+    let x96 = fma(-p13, x11, fma(p9, x16, p11 * x15) + fma(x14, x54, -(x12 * x56)))
+        + fma(0.0203, x92, x90);
+    let x97 = fma(p13, x19, -(p14 * x18)) + fma(p12, x15, fma(p10, x16, p11 * x17))
+        + fma(x12, x55, -(x13 * x54))
+        - (fma(s4, x88, c4 * x89) + fma(0.4318, x91, -(0.0203 * x87)));
+    let x98 = fma(s3, x93, c3 * x94);
+    let x99 = p39 * (qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5));
     [
-        qdd1 * p0
-            + s2
-                * (qdd2 * p3 + p1 * x2 + p2 * x3 + x1 * x50 - qd2 * x49 + c3 * x95
-                    - s3 * x96 - 0.15005 * x98)
-            + c2
-                * (p2 * x2 + qdd2 * p4 + qd2 * x48 - x0 * x50 + s3 * x95 + c3 * x96
-                    + 0.15005 * (c3 * x93 - s3 * x94)
-                    - 0.4318 * (p14 * x16 - p13 * x17 + x12 * x52 + x13 * x51 - x92)),
-        p6 * x5 - p7 * x4 + qdd2 * p5 + p3 * x2 + p4 * x3 + x0 * x49 - x1 * x48 + x97
-            + 0.4318 * x98,
-        x97 + qdd3 * p15,
-        x90 + qdd4 * p23 - 0.01049 * x99,
-        x84 + qdd5 * p31 - 0.1805 * x99,
+        fma(
+            qdd1,
+            p0,
+            fma(
+                s2,
+                fma(qdd2, p3, fma(p1, x2, p2 * x3)) + fma(x1, x50, -(qd2 * x49))
+                    + fma(-0.15005, x98, fma(c3, x95, -(s3 * x96))),
+                c2
+                    * (fma(p2, x2, qdd2 * p4) + fma(qd2, x48, -(x0 * x50))
+                        + fma(s3, x95, c3 * x96)
+                        + fma(
+                            0.15005,
+                            fma(c3, x93, -(s3 * x94)),
+                            -(0.4318
+                                * (fma(p14, x16, -(p13 * x17)) + fma(x12, x52, x13 * x51)
+                                    - x92)),
+                        )),
+            ),
+        ),
+        fma(p6, x5, -(p7 * x4)) + fma(qdd2, p5, fma(p3, x2, p4 * x3))
+            + fma(x0, x49, -(x1 * x48)) + fma(0.4318, x98, x97),
+        fma(qdd3, p15, x97),
+        fma(-0.01049, x99, fma(qdd4, p23, x90)),
+        fma(-0.1805, x99, fma(qdd5, p31, x84)),
         x79 + x99,
     ]
 }
@@ -1697,20 +1883,20 @@ pub fn torque_derivatives(
     let (s6, c6) = sin_cos(q6);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
-    let x2 = qdd1 * s2 + qd2 * x1;
-    let x3 = qdd1 * c2 - qd2 * x0;
+    let x2 = fma(qdd1, s2, qd2 * x1);
+    let x3 = fma(qdd1, c2, -(qd2 * x0));
     let x4 = 9.81 * s2;
     let x5 = 9.81 * c2;
     let x6 = 0.2275 * x3;
     let x7 = -(0.2275 * x2);
     let x8 = 0.2275 * x1;
-    let x9 = x8 - 0.006 * qd2;
+    let x9 = fma(-0.006, qd2, x8);
     let x10 = 0.2275 * x0;
-    let x11 = 0.068 * qd2 - x10;
-    let x12 = 0.006 * x0 - 0.068 * x1;
+    let x11 = fma(0.068, qd2, -x10);
+    let x12 = fma(0.006, x0, -(0.068 * x1));
     let x13 = x1 * x12;
     let x14 = -(x0 * x12);
-    let x15 = 0.006 * x2 - 0.068 * x3 + x0 * x11 - x1 * x9;
+    let x15 = fma(0.006, x2, -(0.068 * x3)) + fma(x0, x11, -(x1 * x9));
     let x16 = 0.13 * x0;
     let x17 = 0.524 * x1;
     let x18 = 0.539 * qd2;
@@ -1719,63 +1905,63 @@ pub fn torque_derivatives(
     let x21 = -(0.15005 * x2);
     let x22 = 0.15005 * x1;
     let x23 = 0.15005 * x0;
-    let x24 = 0.4318 * qd2 - x23;
+    let x24 = fma(0.4318, qd2, -x23);
     let x25 = 0.4318 * x1;
     let x26 = x1 * x25;
     let x27 = qd2 * x22;
     let x28 = x0 * x25;
-    let x29 = x4 + 0.15005 * x3;
-    let x30 = x29 - (x26 + qd2 * x24);
-    let x31 = x27 + x28 + x5 + 0.4318 * qdd2 + x21;
-    let x32 = x0 * x24 - x1 * x22 - 0.4318 * x3;
-    let x33 = c3 * x0 + s3 * x1;
-    let x34 = c3 * x1 - s3 * x0;
+    let x29 = fma(0.15005, x3, x4);
+    let x30 = x29 - fma(qd2, x24, x26);
+    let x31 = x27 + x28 + x5 + fma(0.4318, qdd2, x21);
+    let x32 = fma(-0.4318, x3, fma(x0, x24, -(x1 * x22)));
+    let x33 = fma(c3, x0, s3 * x1);
+    let x34 = fma(-s3, x0, c3 * x1);
     let x35 = qd2 + qd3;
     let x36 = qdd2 + qdd3;
-    let x37 = c3 * x2 + s3 * x3 + qd3 * x34;
-    let x38 = c3 * x3 - s3 * x2 - qd3 * x33;
-    let x39 = c3 * x30 + s3 * x31;
-    let x40 = c3 * x31 - s3 * x30;
+    let x37 = fma(qd3, x34, fma(c3, x2, s3 * x3));
+    let x38 = fma(-qd3, x33, fma(-s3, x2, c3 * x3));
+    let x39 = fma(c3, x30, s3 * x31);
+    let x40 = fma(-s3, x30, c3 * x31);
     let x41 = 0.0141 * x38;
     let x42 = -(0.0141 * x37);
     let x43 = 0.0141 * x34;
-    let x44 = x43 - 0.07 * x35;
+    let x44 = fma(-0.07, x35, x43);
     let x45 = 0.0141 * x33;
     let x46 = 0.07 * x33;
     let x47 = x34 * x46;
     let x48 = x35 * x45;
     let x49 = -(x33 * x46);
     let x50 = x40 + x42;
-    let x51 = x47 + x48 + x39 + x41 - 0.07 * x36;
-    let x52 = x35 * x44 + x49 + x50;
-    let x53 = x32 + 0.07 * x37 - (x33 * x45 + x34 * x44);
+    let x51 = x47 + x48 + x39 + fma(-0.07, x36, x41);
+    let x52 = fma(x35, x44, x49) + x50;
+    let x53 = fma(0.07, x37, x32) - fma(x33, x45, x34 * x44);
     let x54 = 0.066 * x33;
     let x55 = 0.0125 * x34;
     let x56 = 0.086 * x35;
     let x57 = x34 * x56;
     let x58 = -(x33 * x56);
     let x59 = 0.4318 * x35;
-    let x60 = 0.0203 * x34 - 0.4318 * x33;
+    let x60 = fma(0.0203, x34, -(0.4318 * x33));
     let x61 = 0.0203 * x35;
     let x62 = x34 * x60;
     let x63 = x33 * x60;
-    let x64 = x39 - 0.4318 * x36 - (x35 * x61 + x62);
-    let x65 = 0.0203 * x38 - 0.4318 * x37 - x32 - (x34 * x59 + x33 * x61);
-    let x66 = x63 - x35 * x59 + x40 + 0.0203 * x36;
-    let x67 = c4 * x33 - s4 * x35;
-    let x68 = s4 * x33 + c4 * x35;
+    let x64 = fma(-0.4318, x36, x39) - fma(x35, x61, x62);
+    let x65 = fma(0.0203, x38, -(0.4318 * x37)) - x32 - fma(x34, x59, x33 * x61);
+    let x66 = fma(-x35, x59, x63) + fma(0.0203, x36, x40);
+    let x67 = fma(c4, x33, -(s4 * x35));
+    let x68 = fma(s4, x33, c4 * x35);
     let x69 = qd4 + x34;
     let x70 = qdd4 + x38;
-    let x71 = c4 * x37 - s4 * x36 - qd4 * x68;
-    let x72 = s4 * x37 + c4 * x36 + qd4 * x67;
-    let x73 = c4 * x64 + s4 * x65;
-    let x74 = c4 * x65 - s4 * x64;
+    let x71 = fma(-qd4, x68, fma(c4, x37, -(s4 * x36)));
+    let x72 = fma(qd4, x67, fma(s4, x37, c4 * x36));
+    let x73 = fma(c4, x64, s4 * x65);
+    let x74 = fma(-s4, x64, c4 * x65);
     let x75 = 0.019 * x72;
     let x76 = 0.019 * x68;
     let x77 = 0.019 * x67;
     let x78 = x69 * x77;
     let x79 = x78 + x73 - x75;
-    let x80 = x74 - 0.019 * x71 - x69 * x76;
+    let x80 = fma(-x69, x76, fma(-0.019, x71, x74));
     let x81 = 0.82 * x80;
     let x82 = 0.0018 * x67;
     let x83 = 0.0018 * x68;
@@ -1783,15 +1969,15 @@ pub fn torque_derivatives(
     let x85 = 0.0018 * x71;
     let x86 = x68 * x84;
     let x87 = x69 * x83;
-    let x88 = x69 * x82 - x67 * x84 - 0.0018 * x72;
-    let x89 = c5 * x67 + s5 * x69;
-    let x90 = c5 * x69 - s5 * x67;
+    let x88 = fma(-0.0018, x72, fma(x69, x82, -(x67 * x84)));
+    let x89 = fma(c5, x67, s5 * x69);
+    let x90 = fma(-s5, x67, c5 * x69);
     let x91 = qd5 + x68;
     let x92 = qdd5 + x72;
-    let x93 = c5 * x71 + s5 * x70 + qd5 * x90;
-    let x94 = c5 * x70 - s5 * x71 - qd5 * x89;
-    let x95 = c5 * x73 + s5 * x66;
-    let x96 = c5 * x66 - s5 * x73;
+    let x93 = fma(qd5, x90, fma(c5, x71, s5 * x70));
+    let x94 = fma(-qd5, x89, fma(-s5, x71, c5 * x70));
+    let x95 = fma(c5, x73, s5 * x66);
+    let x96 = fma(-s5, x73, c5 * x66);
     let x97 = 0.34 * x95;
     let x98 = 0.34 * x96;
     let x99 = 0.0003 * x89;
@@ -1800,19 +1986,19 @@ pub fn torque_derivatives(
     let x102 = 0.0003 * x93;
     let x103 = x90 * x101;
     let x104 = x91 * x100;
-    let x105 = 0.0003 * x94 + x91 * x99 - x89 * x101;
-    let x106 = c6 * x89 - s6 * x91;
-    let x107 = s6 * x89 + c6 * x91;
+    let x105 = fma(0.0003, x94, fma(x91, x99, -(x89 * x101)));
+    let x106 = fma(c6, x89, -(s6 * x91));
+    let x107 = fma(s6, x89, c6 * x91);
     let x108 = qd6 + x90;
-    let x109 = c6 * x93 - s6 * x92 - qd6 * x107;
-    let x110 = s6 * x93 + c6 * x92 + qd6 * x106;
-    let x111 = c6 * x95 + s6 * x74;
+    let x109 = fma(-qd6, x107, fma(c6, x93, -(s6 * x92)));
+    let x110 = fma(qd6, x106, fma(s6, x93, c6 * x92));
+    let x111 = fma(c6, x95, s6 * x74);
     let x112 = 0.032 * x110;
     let x113 = 0.032 * x107;
     let x114 = 0.032 * x106;
     let x115 = x108 * x114;
     let x116 = x115 + x111 - x112;
-    let x117 = c6 * x74 - s6 * x95 - 0.032 * x109 - x108 * x113;
+    let x117 = fma(-x108, x113, fma(-0.032, x109, fma(-s6, x95, c6 * x74)));
     let x118 = 0.09 * x116;
     let x119 = 0.09 * x117;
     let x120 = 0.00015 * x106;
@@ -1821,10 +2007,10 @@ pub fn torque_derivatives(
     let x123 = 0.00015 * x109;
     let x124 = x107 * x122;
     let x125 = x108 * x121;
-    let x126 = x108 * x120 - x106 * x122 - 0.00015 * x110;
+    let x126 = fma(-0.00015, x110, fma(x108, x120, -(x106 * x122)));
     let x127 = 0.0028799999999999997 * x117;
     let x128 = x123 + x125 - x124 - x127;
-    let x129 = x126 + 0.0028799999999999997 * x116;
+    let x129 = fma(0.0028799999999999997, x116, x126);
     let x130 = c6 * x118;
     let x131 = s6 * x119;
     let x132 = -x131;
@@ -1835,9 +2021,9 @@ pub fn torque_derivatives(
     let x137 = s6 * x128;
     let x138 = c6 * x129;
     let x139 = x97 + x130 + x132;
-    let x140 = x98 + 0.09 * (x96 - (x106 * x114 + x107 * x113));
+    let x140 = fma(0.09, x96 - fma(x106, x114, x107 * x113), x98);
     let x141 = x102 + x103 - x104 + x135 + x136;
-    let x142 = x105 + 4e-5 * (qdd6 + x94) + x107 * x120 - x106 * x121;
+    let x142 = x105 + fma(4e-5, qdd6 + x94, fma(-x106, x121, x107 * x120));
     let x143 = c5 * x139;
     let x144 = s5 * x140;
     let x145 = s5 * x139;
@@ -1846,12 +2032,15 @@ pub fn torque_derivatives(
     let x148 = -(s5 * x142);
     let x149 = s5 * x141;
     let x150 = c5 * x142;
-    let x151 = 0.82 * x79 + x143 - x144;
-    let x152 = x81 + 0.34 * x74 + x133 + x134;
+    let x151 = fma(0.82, x79, x143 - x144);
+    let x152 = x81 + fma(0.34, x74, x133 + x134);
     let x153 = 0.015579999999999998 * x80;
     let x154 = x85 + x87 - x86 + x147 + x148 - x153;
-    let x155 = 0.015579999999999998 * x79 + x88
-        - (0.0004 * x92 + x89 * x100 - x90 * x99 - (x137 + x138));
+    let x155 = fma(
+        0.015579999999999998,
+        x79,
+        x88 - (fma(0.0004, x92, fma(x89, x100, -(x90 * x99))) - (x137 + x138)),
+    );
     let x156 = c4 * x151;
     let x157 = -(s4 * x152);
     let x158 = s4 * x151;
@@ -1859,12 +2048,20 @@ pub fn torque_derivatives(
     let x160 = x158 + x159;
     let x161 = c4 * x154;
     let x162 = -(s4 * x155);
-    let x163 = 4.8 * x51 + x156 + x157;
-    let x164 = 4.8 * x52 + 0.82 * (x66 - (x67 * x77 + x68 * x76)) + x145 + x146;
-    let x165 = 0.336 * x53 - 0.06767999999999999 * x52 + 0.066 * x37 + x57 - x35 * x55
-        + x161 + x162 - 0.4318 * x160;
-    let x166 = 0.06767999999999999 * x51 + 0.0125 * x38 + x35 * x54 + x58 + 0.0013 * x70
-        + x68 * x82 - x67 * x83 + x149 + x150 + 0.0203 * x160;
+    let x163 = fma(4.8, x51, x156 + x157);
+    let x164 = fma(4.8, x52, fma(0.82, x66 - fma(x67, x77, x68 * x76), x145 + x146));
+    let x165 = fma(0.336, x53, -(0.06767999999999999 * x52))
+        + fma(0.066, x37, fma(-x35, x55, x57)) + fma(-0.4318, x160, x161 + x162);
+    let x166 = fma(
+        0.06767999999999999,
+        x51,
+        fma(0.0125, x38, fma(x35, x54, x58))
+            + fma(
+                0.0203,
+                x160,
+                fma(0.0013, x70, fma(-x67, x83, x68 * x82)) + x149 + x150,
+            ),
+    );
     let x167 = c3 * x163;
     let x168 = -(s3 * x164);
     let x169 = s3 * x163;
@@ -1875,8 +2072,8 @@ pub fn torque_derivatives(
     let x174 = c3 * x166;
     let x175 = 0.00024216 * c6;
     let x176 = 0.00024216 * s6;
-    let x177 = c6 * x175 + s6 * x176;
-    let x178 = s6 * x175 - c6 * x176;
+    let x177 = fma(c6, x175, s6 * x176);
+    let x178 = fma(s6, x175, -(c6 * x176));
     let x179 = 0.0003 + x177;
     let x180 = 0.0004 + x177;
     let x181 = 0.0028799999999999997 * s5;
@@ -1902,13 +2099,13 @@ pub fn torque_derivatives(
     let x201 = s4 * x181;
     let x202 = s4 * x185;
     let x203 = -x202;
-    let x204 = c4 * x197 + x203;
+    let x204 = fma(c4, x197, x203);
     let x205 = c4 * x185;
-    let x206 = x205 - s4 * x198;
+    let x206 = fma(-s4, x198, x205);
     let x207 = s4 * x188;
-    let x208 = c4 * x193 - x207;
-    let x209 = x205 + s4 * x197;
-    let x210 = x202 + c4 * x198;
+    let x208 = fma(c4, x193, -x207);
+    let x209 = fma(s4, x197, x205);
+    let x210 = fma(c4, x198, x202);
     let x211 = c4 * x188;
     let x212 = c4 * x204;
     let x213 = s4 * x206;
@@ -1922,9 +2119,9 @@ pub fn torque_derivatives(
     let x221 = x214 + x215 + x220;
     let x222 = 0.4318 * x200;
     let x223 = -x222;
-    let x224 = -0.010956925000000001 + x208 - (0.0203 * x196 + x223);
+    let x224 = -0.010956925000000001 + x208 - fma(0.0203, x196, x223);
     let x225 = 0.4318 * x201;
-    let x226 = s4 * x193 + x211 + x225;
+    let x226 = fma(s4, x193, x211) + x225;
     let x227 = -x218;
     let x228 = 0.025374999999999998 - x200;
     let x229 = 0.336 + 0.5397500000000001 + x196;
@@ -1932,16 +2129,16 @@ pub fn torque_derivatives(
     let x231 = 0.090474288 + 0.23306405000000002 + x212 - x213 + x216 + x216 + x219;
     let x232 = 0.013454288 + 0.0005151125000000048 + x199 + x227 + x219 + x227;
     let x233 = -0.0047376 - x226;
-    let x234 = c3 * x228 - s3 * x229;
-    let x235 = s3 * x228 + c3 * x229;
+    let x234 = fma(c3, x228, -(s3 * x229));
+    let x235 = fma(s3, x228, c3 * x229);
     let x236 = s3 * x224;
-    let x237 = c3 * x231 - x236;
+    let x237 = fma(c3, x231, -x236);
     let x238 = c3 * x224;
-    let x239 = x238 - s3 * x232;
-    let x240 = c3 * x221 + s3 * x233;
-    let x241 = x238 + s3 * x231;
-    let x242 = x236 + c3 * x232;
-    let x243 = c3 * x233 - s3 * x221;
+    let x239 = fma(-s3, x232, x238);
+    let x240 = fma(c3, x221, s3 * x233);
+    let x241 = fma(s3, x231, x238);
+    let x242 = fma(c3, x232, x236);
+    let x243 = fma(-s3, x221, c3 * x233);
     let x244 = c3 * x237;
     let x245 = s3 * x239;
     let x246 = s3 * x237;
@@ -1949,30 +2146,30 @@ pub fn torque_derivatives(
     let x248 = s3 * x241;
     let x249 = c3 * x242;
     let x250 = 0.4318 * x234;
-    let x251 = 2.0 * (x250 + 0.15005 * x230);
+    let x251 = 2.0 * fma(0.15005, x230, x250);
     let x252 = -x250;
     let x253 = 0.15005 * x234;
     let x254 = 0.15005 * x235;
     let x255 = x243 - x254;
     let x256 = 1.0311851499999998 + 0.13621576512499994 + x244 - x245 + x252 + x251
         + x252;
-    let x257 = -0.0070992 + x246 + x247 - 0.4318 * x235;
+    let x257 = -0.0070992 + fma(-0.4318, x235, x246 + x247);
     let x258 = 1.50501635 + x251 + 1.264245767125 + x248 + x249;
     let x259 = s2 * x257;
     let x260 = c2 * x257;
     let x261 = c2 * (x240 + x253);
-    let x262 = x261 + s2 * x255;
+    let x262 = fma(s2, x255, x261);
     let x263 = x208 + x222;
     let x264 = x199 + x217;
     let x265 = c3 * x201;
     let x266 = s3 * x201;
     let x267 = c3 * x263;
     let x268 = s3 * x263;
-    let x269 = x268 + c3 * x264;
+    let x269 = fma(c3, x264, x268);
     let x270 = 0.15005 * x266;
     let x271 = 0.15005 * x265;
-    let x272 = c2 * (x267 - s3 * x264 - x270);
-    let x273 = x272 - s2 * (x269 + x223 + x271);
+    let x272 = c2 * (fma(-s3, x264, x267) - x270);
+    let x273 = fma(-s2, x269 + x223 + x271, x272);
     let x274 = c4 * x182;
     let x275 = s4 * x182;
     let x276 = s4 * x180;
@@ -1984,113 +2181,137 @@ pub fn torque_derivatives(
     let x282 = c3 * x274;
     let x283 = s3 * x181;
     let x284 = x283 - x282;
-    let x285 = s3 * x274 + c3 * x181;
+    let x285 = fma(s3, x274, c3 * x181);
     let x286 = s3 * x280;
     let x287 = c3 * x281;
     let x288 = 0.15005 * x285;
     let x289 = 0.15005 * x284;
-    let x290 = c2 * (c3 * x280 + s3 * x281 + x288);
-    let x291 = x290 - s2 * (x286 - x287 + x289 - x277);
+    let x290 = c2 * (fma(c3, x280, s3 * x281) + x288);
+    let x291 = fma(-s2, x286 - x287 + x289 - x277, x290);
     let x292 = 4e-5 * s5;
     let x293 = 4e-5 * c5;
     let x294 = c4 * x292;
     let x295 = s4 * x292;
-    let x296 = c2 * (c3 * x294 + s3 * x293) + s2 * (c3 * x293 - s3 * x294);
-    let x297 = s2 * (c2 * x256 - x259) + c2 * (x260 + s2 * x256)
-        + c2 * (x260 - s2 * x258) - s2 * (x259 + c2 * x258);
-    let x298 = x246 + c3 * x241 + x247 - s3 * x242;
+    let x296 = fma(c2, fma(c3, x294, s3 * x293), s2 * fma(-s3, x294, c3 * x293));
+    let x297 = fma(s2, fma(c2, x256, -x259), c2 * fma(s2, x256, x260))
+        + fma(c2, fma(-s2, x258, x260), -(s2 * fma(c2, x258, x259)));
+    let x298 = fma(c3, x241, x246) + fma(-s3, x242, x247);
     let x299 = 0.8636 * x235;
     let x300 = x252 + x244 - x248 - (x245 + x249);
-    let x301 = s2 * (x254 - x243) - x261;
-    let x302 = s2 * (c2 * x300 - s2 * x298) + c2 * (s2 * x300 + c2 * (x298 - x299));
+    let x301 = fma(s2, x254 - x243, -x261);
+    let x302 = fma(
+        s2,
+        fma(c2, x300, -(s2 * x298)),
+        c2 * fma(s2, x300, c2 * (x298 - x299)),
+    );
     let x303 = 0.4318 * x265;
-    let x304 = x272 - s2 * (x269 + x271);
+    let x304 = fma(-s2, x269 + x271, x272);
     let x305 = x282 - x283;
     let x306 = 0.4318 * x305;
-    let x307 = x290 + s2 * (x287 - x286 + 0.15005 * x305);
-    let x308 = x214 + c4 * x209 + x215 - s4 * x210;
+    let x307 = fma(s2, fma(0.15005, x305, x287 - x286), x290);
+    let x308 = fma(c4, x209, x214) + fma(-s4, x210, x215);
     let x309 = 0.0406 * x201;
-    let x310 = x216 + x212 - s4 * x209 - (x213 + c4 * x210);
+    let x310 = x216 + fma(-s4, x209, x212) - fma(c4, x210, x213);
     let x311 = x308 + x309;
     let x312 = s3 * x226;
     let x313 = -x312;
-    let x314 = x312 - c3 * x308;
+    let x314 = fma(-c3, x308, x312);
     let x315 = c3 * x226;
-    let x316 = x315 + s3 * x309;
-    let x317 = c3 * x310 - x268;
+    let x316 = fma(s3, x309, x315);
+    let x317 = fma(c3, x310, -x268);
     let x318 = 0.15005 * x200;
     let x319 = 2.0 * (x303 + x318);
     let x320 = -x303;
-    let x321 = s3 * x314 - c3 * x316 - 0.4318 * x266;
+    let x321 = fma(-0.4318, x266, fma(s3, x314, -(c3 * x316)));
     let x322 = -x318;
     let x323 = x311 + x322 + x319 + x322;
-    let x324 = c2 * (x270 + x267 + s3 * x310);
-    let x325 = s2 * (x317 + x222 + x271) + x324;
-    let x326 = s2 * (c2 * x321 + s2 * (c3 * x314 + s3 * x316 + x320 + x319 + x320))
-        + c2
-            * (s2 * x321
-                + c2 * (c3 * (x313 + c3 * x309) - s3 * (x315 + s3 * x308) + x319));
+    let x324 = c2 * (x270 + fma(s3, x310, x267));
+    let x325 = fma(s2, x317 + x222 + x271, x324);
+    let x326 = fma(
+        s2,
+        fma(c2, x321, s2 * (fma(c3, x314, s3 * x316) + x320 + x319 + x320)),
+        c2
+            * fma(
+                s2,
+                x321,
+                c2 * (fma(-s3, fma(s3, x308, x315), c3 * fma(c3, x309, x313)) + x319),
+            ),
+    );
     let x327 = x303 + x311;
-    let x328 = x324 + s2 * (x271 + x317);
+    let x328 = fma(s2, x271 + x317, x324);
     let x329 = c3 * x200;
     let x330 = s3 * x200;
     let x331 = 0.0203 * x274;
-    let x332 = x202 + c4 * x180 + x278;
+    let x332 = fma(c4, x180, x202) + x278;
     let x333 = x277 - (x205 - x276);
     let x334 = s3 * x275;
     let x335 = -(0.15005 * x334);
-    let x336 = 0.15005 * (c3 * x275) - x278;
+    let x336 = fma(0.15005, c3 * x275, -x278);
     let x337 = 0.4318 * x334;
     let x338 = x333 - x337;
-    let x339 = s2 * (c3 * x332 + s3 * x331 + x335) + c2 * (s3 * x332 - c3 * x331 + x336);
-    let x340 = s2 * (c3 * x295) + c2 * (s3 * x295);
-    let x341 = x191 + c5 * x186;
-    let x342 = x192 + s5 * x187;
+    let x339 = fma(
+        s2,
+        fma(c3, x332, s3 * x331) + x335,
+        c2 * (fma(s3, x332, -(c3 * x331)) + x336),
+    );
+    let x340 = fma(s2, c3 * x295, c2 * (s3 * x295));
+    let x341 = fma(c5, x186, x191);
+    let x342 = fma(s5, x187, x192);
     let x343 = x342 - x341;
     let x344 = x189 - x194 - (x195 - x190);
     let x345 = x341 - x342;
-    let x346 = x207 + c4 * x343;
-    let x347 = x203 + c4 * x344;
+    let x346 = fma(c4, x343, x207);
+    let x347 = fma(c4, x344, x203);
     let x348 = 0.0012435839999999998 * s5;
     let x349 = -(2.0 * (x331 + x348));
-    let x350 = c4 * x346 + s4 * x211 + x331 + x331 + x349;
-    let x351 = x279 + s4 * x346 - c4 * x211;
-    let x352 = x347 + x278 + 5.846399999999999e-5 * s5;
-    let x353 = s4 * (s4 * x343 - x211) - c4 * x207 + x349;
-    let x354 = x277 + x205 + s4 * x344;
+    let x350 = fma(c4, x346, s4 * x211) + x331 + x331 + x349;
+    let x351 = x279 + fma(s4, x346, -(c4 * x211));
+    let x352 = x347 + fma(5.846399999999999e-5, s5, x278);
+    let x353 = fma(s4, fma(s4, x343, -x211), -(c4 * x207)) + x349;
+    let x354 = x277 + fma(s4, x344, x205);
     let x355 = x345 + x348 + x348 + x349;
     let x356 = -x354;
     let x357 = s3 * x352;
-    let x358 = c3 * x350 - x357;
+    let x358 = fma(c3, x350, -x357);
     let x359 = c3 * x352;
-    let x360 = x359 - s3 * x355;
-    let x361 = c3 * x351 - s3 * x354;
+    let x360 = fma(-s3, x355, x359);
+    let x361 = fma(c3, x351, -(s3 * x354));
     let x362 = 0.4318 * x284;
     let x363 = 0.15005 * x275;
     let x364 = 2.0 * (x362 + x363);
     let x365 = -x362;
-    let x366 = 0.4318 * x285 + s3 * x358 + c3 * x360;
+    let x366 = fma(0.4318, x285, fma(s3, x358, c3 * x360));
     let x367 = -x363;
     let x368 = x353 + x367 + x364 + x367;
-    let x369 = c2 * (x288 - (s3 * x351 + c3 * x354));
-    let x370 = x369 - s2 * (x361 + x277 + x289);
-    let x371 = s2 * (c2 * x366 + s2 * (c3 * x358 - s3 * x360 + x365 + x364 + x365))
-        + c2
-            * (s2 * x366
-                + c2 * (s3 * (x359 + s3 * x350) + c3 * (x357 + c3 * x355) + x364));
+    let x369 = c2 * (x288 - fma(s3, x351, c3 * x354));
+    let x370 = fma(-s2, x361 + x277 + x289, x369);
+    let x371 = fma(
+        s2,
+        fma(c2, x366, s2 * (fma(c3, x358, -(s3 * x360)) + x365 + x364 + x365)),
+        c2
+            * fma(
+                s2,
+                x366,
+                c2 * (fma(s3, fma(s3, x350, x359), c3 * fma(c3, x355, x357)) + x364),
+            ),
+    );
     let x372 = x353 + x362;
-    let x373 = x369 - s2 * (x289 + x361);
+    let x373 = fma(-s2, x289 + x361, x369);
     let x374 = x278 + x347;
     let x375 = x345 - x331;
     let x376 = x337 + x356;
-    let x377 = s2 * (x335 + c3 * x374 - s3 * x375) + c2 * (x336 + s3 * x374 + c3 * x375);
+    let x377 = fma(
+        s2,
+        x335 + fma(c3, x374, -(s3 * x375)),
+        c2 * (x336 + fma(s3, x374, c3 * x375)),
+    );
     let x378 = x211 - x225;
-    let x379 = x207 + x222 + 5.846399999999999e-5 * c5;
+    let x379 = x207 + fma(5.846399999999999e-5, c5, x222);
     let x380 = x185 - x220;
-    let x381 = c3 * x182 - x330;
+    let x381 = fma(c3, x182, -x330);
     let x382 = c4 * x293;
     let x383 = s4 * x293;
-    let x384 = s2 * (c3 * x382 - s3 * x292) + c2 * (s3 * x382 + c3 * x292);
+    let x384 = fma(s2, fma(c3, x382, -(s3 * x292)), c2 * fma(s3, x382, c3 * x292));
     let x385 = qd1 * x297;
     let x386 = x301 - x262;
     let x387 = x273 - x325;
@@ -2105,7 +2326,7 @@ pub fn torque_derivatives(
     let x396 = qd6 * x340;
     let x397 = qd1 * x371;
     let x398 = qd6 * x384;
-    let x399 = qd4 * x340 - (qd2 * x296 + qd3 * x296) - qd5 * x384;
+    let x399 = fma(-qd5, x384, fma(qd4, x340, -fma(qd2, x296, qd3 * x296)));
     let x400 = x262 + x301;
     let x401 = x273 + x325;
     let x402 = x370 - x291;
@@ -2141,7 +2362,7 @@ pub fn torque_derivatives(
     let x432 = qd2 * x429;
     let x433 = qd4 * x345;
     let x434 = qd6 * x292;
-    let x435 = qd1 * x340 + qd2 * x294 + qd3 * x294;
+    let x435 = fma(qd3, x294, fma(qd1, x340, qd2 * x294));
     let x436 = qd5 * x292;
     let x437 = x291 - x370;
     let x438 = x307 - x373;
@@ -2153,308 +2374,435 @@ pub fn torque_derivatives(
     let x444 = qd3 * x383;
     let x445 = qd4 * x292;
     let x446 = x416 + x415 - x414;
-    let x447 = 0.006 * x1 + 0.068 * x0;
-    let x448 = x14 + x1 * x447 + qd2 * x8 + x5 + x7;
-    let x449 = qd2 * x10 + x13 + x0 * x447 + x4 + x6;
-    let x450 = 0.006 * x3 + 0.068 * x2 + x1 * x11 - x0 * x8 + x0 * x9 + x1 * x10;
+    let x447 = fma(0.006, x1, 0.068 * x0);
+    let x448 = fma(qd2, x8, fma(x1, x447, x14)) + x5 + x7;
+    let x449 = fma(qd2, x10, fma(x0, x447, x13)) + x4 + x6;
+    let x450 = fma(0.006, x3, 0.068 * x2) + fma(x1, x11, -(x0 * x8))
+        + fma(x0, x9, x1 * x10);
     let x451 = 0.13 * x1;
     let x452 = 0.524 * x0;
     let x453 = 0.4318 * x0;
     let x454 = x0 * x22;
-    let x455 = x27 + x28 + x1 * x453 + x5 + x21;
-    let x456 = x26 - x0 * x453 - qd2 * x23 - x29;
-    let x457 = 0.4318 * x2 + x1 * x24 - x454 + x454 + x1 * x23;
-    let x458 = c3 * x455 + s3 * x456;
-    let x459 = c3 * x456 - s3 * x455;
+    let x455 = x27 + fma(x1, x453, x28) + x5 + x21;
+    let x456 = fma(-qd2, x23, fma(-x0, x453, x26)) - x29;
+    let x457 = fma(0.4318, x2, fma(x1, x24, -x454) + fma(x1, x23, x454));
+    let x458 = fma(c3, x455, s3 * x456);
+    let x459 = fma(-s3, x455, c3 * x456);
     let x460 = 0.07 * x38;
     let x461 = 0.07 * x34;
-    let x462 = x49 + x34 * x461 + x35 * x43;
-    let x463 = x48 + x47 + x33 * x461;
+    let x462 = fma(x35, x43, fma(x34, x461, x49));
+    let x463 = x48 + fma(x33, x461, x47);
     let x464 = x34 * x45;
-    let x465 = -(x464 + x33 * x43 - (x464 + x33 * x44));
+    let x465 = -(fma(x33, x43, x464) - fma(x33, x44, x464));
     let x466 = x462 + x42 + x458;
     let x467 = x459 - x41 - x463;
     let x468 = x465 + x457 + x460;
     let x469 = 0.066 * x34;
     let x470 = 0.0125 * x33;
-    let x471 = x34 * x55 - x33 * x470 - (x34 * x469 - x33 * x54);
-    let x472 = 0.066 * x38 + x58 + x35 * x470;
-    let x473 = x35 * x469 - x57 - 0.0125 * x37;
-    let x474 = 0.0203 * x37 + 0.4318 * x38;
-    let x475 = 0.0203 * x33 + 0.4318 * x34;
-    let x476 = x63 + x34 * x475;
-    let x477 = x34 * x61 - x33 * x59;
-    let x478 = x62 - x33 * x475;
+    let x471 = fma(x34, x55, -(x33 * x470)) - fma(-x33, x54, x34 * x469);
+    let x472 = fma(0.066, x38, fma(x35, x470, x58));
+    let x473 = fma(-0.0125, x37, fma(x35, x469, -x57));
+    let x474 = fma(0.0203, x37, 0.4318 * x38);
+    let x475 = fma(0.0203, x33, 0.4318 * x34);
+    let x476 = fma(x34, x475, x63);
+    let x477 = fma(-x33, x59, x34 * x61);
+    let x478 = fma(-x33, x475, x62);
     let x479 = x458 + x476;
     let x480 = x477 + x457 + x474;
     let x481 = x459 + x478;
     let x482 = c4 * x34;
     let x483 = s4 * x34;
-    let x484 = c4 * x38 - qd4 * x483;
-    let x485 = s4 * x38 + qd4 * x482;
-    let x486 = c4 * x479 - s4 * x480;
-    let x487 = s4 * x479 + c4 * x480;
+    let x484 = fma(c4, x38, -(qd4 * x483));
+    let x485 = fma(s4, x38, qd4 * x482);
+    let x486 = fma(c4, x479, -(s4 * x480));
+    let x487 = fma(s4, x479, c4 * x480);
     let x488 = -(0.019 * x485);
     let x489 = 0.019 * x484;
     let x490 = 0.019 * x483;
     let x491 = 0.019 * x482;
-    let x492 = x69 * x491 - x33 * x77;
-    let x493 = x69 * x490 - x33 * x76;
-    let x494 = -(x77 * x482 + x67 * x491 + x76 * x483 + x68 * x490);
+    let x492 = fma(-x33, x77, x69 * x491);
+    let x493 = fma(-x33, x76, x69 * x490);
+    let x494 = -(fma(x77, x482, x67 * x491) + fma(x76, x483, x68 * x490));
     let x495 = x492 + x486 + x488;
     let x496 = x493 + x487 + x489;
     let x497 = 0.0018 * x482;
     let x498 = 0.0018 * x483;
     let x499 = 0.0013 * x33;
-    let x500 = 0.0018 * x484 + x69 * x498 - x33 * x83 - (x84 * x483 - x68 * x499);
-    let x501 = x69 * x497 - x33 * x82 - (x84 * x482 - x67 * x499) - 0.0018 * x485;
-    let x502 = x82 * x483 + x68 * x497 - (x83 * x482 + x67 * x498) - 0.0013 * x37;
-    let x503 = c5 * x482 - s5 * x33;
-    let x504 = s5 * x482 + c5 * x33;
-    let x505 = c5 * x484 - s5 * x37 - qd5 * x504;
-    let x506 = s5 * x484 + c5 * x37 + qd5 * x503;
-    let x507 = c5 * x486 + s5 * x481;
-    let x508 = c5 * x481 - s5 * x486;
+    let x500 = fma(
+        0.0018,
+        x484,
+        fma(-x33, x83, x69 * x498) - fma(x84, x483, -(x68 * x499)),
+    );
+    let x501 = fma(
+        -0.0018,
+        x485,
+        fma(-x33, x82, x69 * x497) - fma(x84, x482, -(x67 * x499)),
+    );
+    let x502 = fma(
+        -0.0013,
+        x37,
+        fma(x82, x483, x68 * x497) - fma(x83, x482, x67 * x498),
+    );
+    let x503 = fma(c5, x482, -(s5 * x33));
+    let x504 = fma(s5, x482, c5 * x33);
+    let x505 = fma(-qd5, x504, fma(c5, x484, -(s5 * x37)));
+    let x506 = fma(qd5, x503, fma(s5, x484, c5 * x37));
+    let x507 = fma(c5, x486, s5 * x481);
+    let x508 = fma(-s5, x486, c5 * x481);
     let x509 = 0.0003 * x503;
     let x510 = 0.0003 * x504;
     let x511 = 0.0004 * x483;
-    let x512 = 0.0003 * x505 + x90 * x511 - x101 * x504 - (x100 * x483 - x91 * x510);
-    let x513 = 0.0004 * x485 + x100 * x503 - x89 * x510 - (x90 * x509 - x99 * x504);
-    let x514 = c6 * x503 - s6 * x483;
-    let x515 = s6 * x503 + c6 * x483;
-    let x516 = c6 * x505 - s6 * x485 - qd6 * x515;
-    let x517 = s6 * x505 + c6 * x485 + qd6 * x514;
+    let x512 = fma(
+        0.0003,
+        x505,
+        fma(-x101, x504, x90 * x511) - fma(x100, x483, -(x91 * x510)),
+    );
+    let x513 = fma(
+        0.0004,
+        x485,
+        fma(x100, x503, -(x89 * x510)) - fma(-x99, x504, x90 * x509),
+    );
+    let x514 = fma(c6, x503, -(s6 * x483));
+    let x515 = fma(s6, x503, c6 * x483);
+    let x516 = fma(-qd6, x515, fma(c6, x505, -(s6 * x485)));
+    let x517 = fma(qd6, x514, fma(s6, x505, c6 * x485));
     let x518 = -(0.032 * x517);
     let x519 = 0.032 * x516;
     let x520 = 0.032 * x515;
     let x521 = 0.032 * x514;
-    let x522 = x108 * x521 - x114 * x504;
-    let x523 = x108 * x520 - x113 * x504;
-    let x524 = -(x114 * x514 + x106 * x521 + x113 * x515 + x107 * x520);
-    let x525 = x522 + c6 * x507 - s6 * x487 + x518;
-    let x526 = x523 + s6 * x507 + c6 * x487 + x519;
+    let x522 = fma(-x114, x504, x108 * x521);
+    let x523 = fma(-x113, x504, x108 * x520);
+    let x524 = -(fma(x114, x514, x106 * x521) + fma(x113, x515, x107 * x520));
+    let x525 = x522 + fma(c6, x507, -(s6 * x487)) + x518;
+    let x526 = x523 + fma(s6, x507, c6 * x487) + x519;
     let x527 = 0.09 * x525;
     let x528 = 0.09 * x526;
     let x529 = 0.00015 * x514;
     let x530 = 0.00015 * x515;
     let x531 = 4e-5 * x504;
-    let x532 = 0.00015 * x516 + x108 * x530 - x121 * x504 - (x122 * x515 - x107 * x531);
-    let x533 = x108 * x529 - x120 * x504 - (x122 * x514 - x106 * x531) - 0.00015 * x517;
-    let x534 = x120 * x515 + x107 * x529 - (x121 * x514 + x106 * x530) - 4e-5 * x506;
-    let x535 = x532 + 0.0028799999999999997 * x526;
-    let x536 = x533 + 0.0028799999999999997 * x525;
-    let x537 = 0.34 * x507 + c6 * x527 + s6 * x528;
-    let x538 = 0.34 * x508 + 0.09 * (x508 + x524);
-    let x539 = x512 + c6 * x535 - s6 * x536;
-    let x540 = x99 * x483 + x91 * x509 - (x101 * x503 + x89 * x511) - 0.0003 * x506
-        + x534;
-    let x541 = x513 - (s6 * x535 + c6 * x536);
+    let x532 = fma(
+        0.00015,
+        x516,
+        fma(-x121, x504, x108 * x530) - fma(x122, x515, -(x107 * x531)),
+    );
+    let x533 = fma(
+        -0.00015,
+        x517,
+        fma(-x120, x504, x108 * x529) - fma(x122, x514, -(x106 * x531)),
+    );
+    let x534 = fma(
+        -4e-5,
+        x506,
+        fma(x120, x515, x107 * x529) - fma(x121, x514, x106 * x530),
+    );
+    let x535 = fma(0.0028799999999999997, x526, x532);
+    let x536 = fma(0.0028799999999999997, x525, x533);
+    let x537 = fma(0.34, x507, fma(c6, x527, s6 * x528));
+    let x538 = fma(0.34, x508, 0.09 * (x508 + x524));
+    let x539 = x512 + fma(c6, x535, -(s6 * x536));
+    let x540 = fma(
+        -0.0003,
+        x506,
+        fma(x99, x483, x91 * x509) - fma(x101, x503, x89 * x511),
+    ) + x534;
+    let x541 = x513 - fma(s6, x535, c6 * x536);
     let x542 = -(s5 * x540);
     let x543 = c5 * x540;
-    let x544 = 0.82 * x495 + c5 * x537 - s5 * x538;
-    let x545 = s6 * x527 - c6 * x528 - 0.34 * x487 - 0.82 * x496;
-    let x546 = 0.82 * (x481 + x494) + s5 * x537 + c5 * x538;
-    let x547 = x502 + s5 * x539 + x543;
-    let x548 = 0.015579999999999998 * x496 + x500 + c5 * x539 + x542;
-    let x549 = 0.015579999999999998 * x495 + x501 - x541;
-    let x550 = c4 * x544 - s4 * x545;
-    let x551 = s4 * x544 + c4 * x545;
-    let x552 = 4.8 * x466 + x550;
-    let x553 = 4.8 * x467 + x546;
-    let x554 = 0.336 * x468 - 0.06767999999999999 * x467 + x472 + c4 * x548 - s4 * x549
-        - 0.4318 * x551;
-    let x555 = 0.06767999999999999 * x466 + x473 + x547 + 0.0203 * x551;
-    let x556 = x471 - (s4 * x548 + c4 * x549 + 0.4318 * x550 - 0.0203 * x546)
-        - 0.336 * x466;
-    let x557 = s3 * x552 + c3 * x553;
+    let x544 = fma(0.82, x495, fma(c5, x537, -(s5 * x538)));
+    let x545 = fma(-0.82, x496, fma(-0.34, x487, fma(s6, x527, -(c6 * x528))));
+    let x546 = fma(0.82, x481 + x494, fma(s5, x537, c5 * x538));
+    let x547 = x502 + fma(s5, x539, x543);
+    let x548 = fma(0.015579999999999998, x496, x500 + fma(c5, x539, x542));
+    let x549 = fma(0.015579999999999998, x495, x501 - x541);
+    let x550 = fma(c4, x544, -(s4 * x545));
+    let x551 = fma(s4, x544, c4 * x545);
+    let x552 = fma(4.8, x466, x550);
+    let x553 = fma(4.8, x467, x546);
+    let x554 = fma(0.336, x468, -(0.06767999999999999 * x467)) + x472
+        + fma(-0.4318, x551, fma(c4, x548, -(s4 * x549)));
+    let x555 = fma(0.06767999999999999, x466, x473 + fma(0.0203, x551, x547));
+    let x556 = fma(
+        -0.336,
+        x466,
+        x471 - (fma(s4, x548, c4 * x549) + fma(0.4318, x550, -(0.0203 * x546))),
+    );
+    let x557 = fma(s3, x552, c3 * x553);
     let x558 = x50 + x462;
     let x559 = x463 + x39 + x41;
     let x560 = x460 + x465;
     let x561 = x40 + x476;
     let x562 = x474 + x477;
     let x563 = x478 - x39;
-    let x564 = c4 * x561 - s4 * x562;
-    let x565 = s4 * x561 + c4 * x562;
+    let x564 = fma(c4, x561, -(s4 * x562));
+    let x565 = fma(s4, x561, c4 * x562);
     let x566 = x492 + x488 + x564;
     let x567 = x493 + x489 + x565;
-    let x568 = c5 * x564 + s5 * x563;
-    let x569 = c5 * x563 - s5 * x564;
-    let x570 = x522 + x518 + c6 * x568 - s6 * x565;
-    let x571 = x523 + x519 + s6 * x568 + c6 * x565;
+    let x568 = fma(c5, x564, s5 * x563);
+    let x569 = fma(-s5, x564, c5 * x563);
+    let x570 = x522 + x518 + fma(c6, x568, -(s6 * x565));
+    let x571 = x523 + x519 + fma(s6, x568, c6 * x565);
     let x572 = 0.09 * x570;
     let x573 = 0.09 * x571;
-    let x574 = x532 + 0.0028799999999999997 * x571;
-    let x575 = x533 + 0.0028799999999999997 * x570;
-    let x576 = 0.34 * x568 + c6 * x572 + s6 * x573;
-    let x577 = 0.34 * x569 + 0.09 * (x524 + x569);
-    let x578 = x512 + c6 * x574 - s6 * x575;
-    let x579 = x513 - (s6 * x574 + c6 * x575);
-    let x580 = 0.82 * x566 + c5 * x576 - s5 * x577;
-    let x581 = s6 * x572 - c6 * x573 - 0.34 * x565 - 0.82 * x567;
-    let x582 = 0.82 * (x494 + x563) + s5 * x576 + c5 * x577;
-    let x583 = x502 + x543 + s5 * x578;
-    let x584 = 0.015579999999999998 * x567 + x500 + x542 + c5 * x578;
-    let x585 = 0.015579999999999998 * x566 + x501 - x579;
-    let x586 = c4 * x580 - s4 * x581;
-    let x587 = s4 * x580 + c4 * x581;
-    let x588 = 4.8 * x558 + x586;
-    let x589 = x582 - 4.8 * x559;
-    let x590 = 0.336 * x560 + 0.06767999999999999 * x559 + x472 + c4 * x584 - s4 * x585
-        - 0.4318 * x587;
-    let x591 = 0.06767999999999999 * x558 + x473 + x583 + 0.0203 * x587;
-    let x592 = x471 - (s4 * x584 + c4 * x585 + 0.4318 * x586 - 0.0203 * x582)
-        - 0.336 * x558;
-    let x593 = x167 + s3 * x588 + x168 + c3 * x589;
+    let x574 = fma(0.0028799999999999997, x571, x532);
+    let x575 = fma(0.0028799999999999997, x570, x533);
+    let x576 = fma(0.34, x568, fma(c6, x572, s6 * x573));
+    let x577 = fma(0.34, x569, 0.09 * (x524 + x569));
+    let x578 = x512 + fma(c6, x574, -(s6 * x575));
+    let x579 = x513 - fma(s6, x574, c6 * x575);
+    let x580 = fma(0.82, x566, fma(c5, x576, -(s5 * x577)));
+    let x581 = fma(-0.82, x567, fma(-0.34, x565, fma(s6, x572, -(c6 * x573))));
+    let x582 = fma(0.82, x494 + x563, fma(s5, x576, c5 * x577));
+    let x583 = x502 + fma(s5, x578, x543);
+    let x584 = fma(0.015579999999999998, x567, x500 + fma(c5, x578, x542));
+    let x585 = fma(0.015579999999999998, x566, x501 - x579);
+    let x586 = fma(c4, x580, -(s4 * x581));
+    let x587 = fma(s4, x580, c4 * x581);
+    let x588 = fma(4.8, x558, x586);
+    let x589 = fma(-4.8, x559, x582);
+    let x590 = fma(0.336, x560, 0.06767999999999999 * x559) + x472
+        + fma(-0.4318, x587, fma(c4, x584, -(s4 * x585)));
+    let x591 = fma(0.06767999999999999, x558, x473 + fma(0.0203, x587, x583));
+    let x592 = fma(
+        -0.336,
+        x558,
+        x471 - (fma(s4, x584, c4 * x585) + fma(0.4318, x586, -(0.0203 * x582))),
+    );
+    let x593 = fma(s3, x588, x167) + fma(c3, x589, x168);
     let x594 = x75 - x73 - x78;
     let x595 = c5 * x68;
     let x596 = s5 * x68;
-    let x597 = qd5 * x596 - c5 * x72;
-    let x598 = s5 * x72 + qd5 * x595;
+    let x597 = fma(-c5, x72, qd5 * x596);
+    let x598 = fma(s5, x72, qd5 * x595);
     let x599 = c5 * x74;
     let x600 = s5 * x74;
     let x601 = 0.0003 * x595;
     let x602 = 0.0003 * x596;
     let x603 = 0.0004 * x67;
-    let x604 = c6 * x595 + s6 * x67;
-    let x605 = c6 * x67 - s6 * x595;
-    let x606 = c6 * x597 - s6 * x71 - qd6 * x605;
-    let x607 = s6 * x597 + c6 * x71 - qd6 * x604;
+    let x604 = fma(c6, x595, s6 * x67);
+    let x605 = fma(-s6, x595, c6 * x67);
+    let x606 = fma(-qd6, x605, fma(c6, x597, -(s6 * x71)));
+    let x607 = fma(-qd6, x604, fma(s6, x597, c6 * x71));
     let x608 = 0.032 * x605;
     let x609 = 0.032 * x604;
-    let x610 = x114 * x596 - x108 * x609 + c6 * x599 - s6 * x73 - 0.032 * x607;
-    let x611 = x113 * x596 + x108 * x608 + s6 * x599 + c6 * x73 + 0.032 * x606;
+    let x610 = fma(x114, x596, -(x108 * x609))
+        + fma(-0.032, x607, fma(c6, x599, -(s6 * x73)));
+    let x611 = fma(x113, x596, x108 * x608) + fma(0.032, x606, fma(s6, x599, c6 * x73));
     let x612 = 0.09 * x610;
     let x613 = 0.09 * x611;
     let x614 = 0.00015 * x604;
     let x615 = 0.00015 * x605;
     let x616 = 4e-5 * x596;
-    let x617 = 4e-5 * x598 + x120 * x605 - x107 * x614 - (x106 * x615 - x121 * x604);
-    let x618 = 0.00015 * x606 + x121 * x596 + x108 * x615 - (x122 * x605 + x107 * x616)
-        + 0.0028799999999999997 * x611;
-    let x619 = x120 * x596 - x108 * x614 - (x106 * x616 - x122 * x604) - 0.00015 * x607
-        + 0.0028799999999999997 * x610;
-    let x620 = 0.34 * x599 + c6 * x612 + s6 * x613;
-    let x621 = 0.34 * x600
-        + 0.09 * (x600 + x113 * x605 + x107 * x608 - (x114 * x604 + x106 * x609));
-    let x622 = 0.0003 * x597 + x101 * x596 + x90 * x603 - (x67 * x100 + x91 * x602)
-        + c6 * x618 - s6 * x619;
-    let x623 = 0.0003 * x598 + x67 * x99 - x91 * x601 - (x89 * x603 - x101 * x595)
-        + x617;
-    let x624 = 0.0004 * x71 + x89 * x602 - x100 * x595 - (x99 * x596 - x90 * x601)
-        - (s6 * x618 + c6 * x619);
-    let x625 = s5 * x620 - c5 * x621;
-    let x626 = s5 * x622 + c5 * x623;
-    let x627 = x81 + c5 * x620 + s5 * x621;
-    let x628 = 0.82 * x594 + s6 * x612 - c6 * x613 - 0.34 * x73;
-    let x629 = x88 + c5 * x622 - s5 * x623 - 0.015579999999999998 * x594;
+    let x617 = fma(
+        4e-5,
+        x598,
+        fma(x120, x605, -(x107 * x614)) - fma(-x121, x604, x106 * x615),
+    );
+    let x618 = fma(
+        0.0028799999999999997,
+        x611,
+        fma(0.00015, x606, fma(x121, x596, x108 * x615) - fma(x122, x605, x107 * x616)),
+    );
+    let x619 = fma(
+        0.0028799999999999997,
+        x610,
+        fma(
+            -0.00015,
+            x607,
+            fma(x120, x596, -(x108 * x614)) - fma(-x122, x604, x106 * x616),
+        ),
+    );
+    let x620 = fma(0.34, x599, fma(c6, x612, s6 * x613));
+    let x621 = fma(
+        0.34,
+        x600,
+        0.09 * (x600 + fma(x113, x605, x107 * x608) - fma(x114, x604, x106 * x609)),
+    );
+    let x622 = fma(
+        0.0003,
+        x597,
+        fma(x101, x596, x90 * x603) - fma(x67, x100, x91 * x602),
+    ) + fma(c6, x618, -(s6 * x619));
+    let x623 = fma(
+        0.0003,
+        x598,
+        fma(x67, x99, -(x91 * x601)) - fma(-x101, x595, x89 * x603),
+    ) + x617;
+    let x624 = fma(
+        0.0004,
+        x71,
+        fma(-x100, x595, x89 * x602) - fma(x99, x596, -(x90 * x601)),
+    ) - fma(s6, x618, c6 * x619);
+    let x625 = fma(s5, x620, -(c5 * x621));
+    let x626 = fma(s5, x622, c5 * x623);
+    let x627 = x81 + fma(c5, x620, s5 * x621);
+    let x628 = fma(0.82, x594, fma(-0.34, x73, fma(s6, x612, -(c6 * x613))));
+    let x629 = fma(-0.015579999999999998, x594, x88 + fma(c5, x622, -(s5 * x623)));
     let x630 = x153 + x86 - x87 - x85 - x624;
-    let x631 = c4 * x627 - x158 - (x159 + s4 * x628);
-    let x632 = x156 + s4 * x627 + x157 + c4 * x628;
+    let x631 = fma(c4, x627, -x158) - fma(s4, x628, x159);
+    let x632 = fma(s4, x627, x156) + fma(c4, x628, x157);
     let x633 = 0.4318 * x632;
-    let x634 = c4 * x629 - s4 * x154 - (c4 * x155 + s4 * x630) - x633;
-    let x635 = x626 + 0.0203 * x632;
-    let x636 = -(x161 + s4 * x629 + x162 + c4 * x630 + 0.4318 * x631 - 0.0203 * x625);
-    let x637 = s3 * x631 + c3 * x625;
+    let x634 = fma(-s4, x154, c4 * x629) - fma(c4, x155, s4 * x630) - x633;
+    let x635 = fma(0.0203, x632, x626);
+    let x636 = -(fma(s4, x629, x161) + fma(c4, x630, x162)
+        + fma(0.4318, x631, -(0.0203 * x625)));
+    let x637 = fma(s3, x631, c3 * x625);
     let x638 = c6 * x90;
     let x639 = s6 * x90;
-    let x640 = c6 * x94 - qd6 * x639;
-    let x641 = s6 * x94 + qd6 * x638;
+    let x640 = fma(c6, x94, -(qd6 * x639));
+    let x641 = fma(s6, x94, qd6 * x638);
     let x642 = 0.032 * x639;
     let x643 = 0.032 * x638;
-    let x644 = x108 * x643 - x89 * x114 + c6 * x96 - 0.032 * x641;
-    let x645 = x108 * x642 - x89 * x113 + s6 * x96 + 0.032 * x640;
+    let x644 = fma(-x89, x114, x108 * x643) + fma(c6, x96, -(0.032 * x641));
+    let x645 = fma(-x89, x113, x108 * x642) + fma(s6, x96, 0.032 * x640);
     let x646 = 0.09 * x644;
     let x647 = 0.09 * x645;
     let x648 = 0.00015 * x638;
     let x649 = 0.00015 * x639;
     let x650 = 4e-5 * x89;
-    let x651 = x120 * x639 + x107 * x648 - (x121 * x638 + x106 * x649) - 4e-5 * x93;
-    let x652 = 0.00015 * x640 + x108 * x649 - x89 * x121 - (x122 * x639 - x107 * x650)
-        + 0.0028799999999999997 * x645;
-    let x653 = x108 * x648 - x89 * x120 - (x122 * x638 - x106 * x650) - 0.00015 * x641
-        + 0.0028799999999999997 * x644;
-    let x654 = s6 * x646 - c6 * x647;
-    let x655 = s6 * x652 + c6 * x653;
-    let x656 = x98 + c6 * x646 + s6 * x647;
-    let x657 = x97
-        + 0.09 * (x95 + x114 * x638 + x106 * x643 + x113 * x639 + x107 * x642);
-    let x658 = x105 + c6 * x652 - s6 * x653;
+    let x651 = fma(
+        -4e-5,
+        x93,
+        fma(x120, x639, x107 * x648) - fma(x121, x638, x106 * x649),
+    );
+    let x652 = fma(
+        0.0028799999999999997,
+        x645,
+        fma(
+            0.00015,
+            x640,
+            fma(-x89, x121, x108 * x649) - fma(x122, x639, -(x107 * x650)),
+        ),
+    );
+    let x653 = fma(
+        0.0028799999999999997,
+        x644,
+        fma(
+            -0.00015,
+            x641,
+            fma(-x89, x120, x108 * x648) - fma(x122, x638, -(x106 * x650)),
+        ),
+    );
+    let x654 = fma(s6, x646, -(c6 * x647));
+    let x655 = fma(s6, x652, c6 * x653);
+    let x656 = x98 + fma(c6, x646, s6 * x647);
+    let x657 = fma(
+        0.09,
+        x95 + fma(x114, x638, x106 * x643) + fma(x113, x639, x107 * x642),
+        x97,
+    );
+    let x658 = x105 + fma(c6, x652, -(s6 * x653));
     let x659 = x104 - x103 - x102 + x651;
-    let x660 = c5 * x656 - x145 - (x146 - s5 * x657);
-    let x661 = x143 + s5 * x656 - (x144 + c5 * x657);
-    let x662 = c5 * x658 - x149 - (x150 + s5 * x659);
-    let x663 = x147 + s5 * x658 + x148 + c5 * x659;
-    let x664 = c4 * x660 - s4 * x654;
-    let x665 = s4 * x660 + c4 * x654;
+    let x660 = fma(c5, x656, -x145) - fma(-s5, x657, x146);
+    let x661 = fma(s5, x656, x143) - fma(c5, x657, x144);
+    let x662 = fma(c5, x658, -x149) - fma(s5, x659, x150);
+    let x663 = fma(s5, x658, x147) + fma(c5, x659, x148);
+    let x664 = fma(c4, x660, -(s4 * x654));
+    let x665 = fma(s4, x660, c4 * x654);
     let x666 = 0.4318 * x665;
-    let x667 = c4 * x662 - s4 * x655 - x666;
-    let x668 = x663 + 0.0203 * x665;
-    let x669 = -(s4 * x662 + c4 * x655 + 0.4318 * x664 - 0.0203 * x661);
-    let x670 = s3 * x664 + c3 * x661;
+    let x667 = fma(c4, x662, -(s4 * x655)) - x666;
+    let x668 = fma(0.0203, x665, x663);
+    let x669 = -(fma(s4, x662, c4 * x655) + fma(0.4318, x664, -(0.0203 * x661)));
+    let x670 = fma(s3, x664, c3 * x661);
     let x671 = x112 - x111 - x115;
     let x672 = 0.09 * x671;
-    let x673 = x126 - 0.0028799999999999997 * x671;
+    let x673 = fma(-0.0028799999999999997, x671, x126);
     let x674 = x127 + x124 - x125 - x123;
-    let x675 = x134 - x133 - (x134 + s6 * x672);
-    let x676 = x130 + x131 + x132 + c6 * x672;
-    let x677 = c6 * x673 - x137 - (x138 + s6 * x674);
-    let x678 = x135 + s6 * x673 + x136 + c6 * x674;
+    let x675 = x134 - x133 - fma(s6, x672, x134);
+    let x676 = x130 + x131 + fma(c6, x672, x132);
+    let x677 = fma(c6, x673, -x137) - fma(s6, x674, x138);
+    let x678 = fma(s6, x673, x135) + fma(c6, x674, x136);
     let x679 = c5 * x675;
     let x680 = s5 * x675;
     let x681 = c5 * x677;
     let x682 = s5 * x677;
-    let x683 = c4 * x679 - s4 * x676;
-    let x684 = s4 * x679 + c4 * x676;
+    let x683 = fma(c4, x679, -(s4 * x676));
+    let x684 = fma(s4, x679, c4 * x676);
     let x685 = 0.4318 * x684;
-    let x686 = c4 * x681 - s4 * x678 - x685;
-    let x687 = x682 + 0.0203 * x684;
-    let x688 = -(s4 * x681 + c4 * x678 + 0.4318 * x683 - 0.0203 * x680);
-    let x689 = s3 * x683 + c3 * x680;
+    let x686 = fma(c4, x681, -(s4 * x678)) - x685;
+    let x687 = fma(0.0203, x684, x682);
+    let x688 = -(fma(s4, x681, c4 * x678) + fma(0.4318, x683, -(0.0203 * x680)));
+    let x689 = fma(s3, x683, c3 * x680);
     (
         [
             [
                 0.0,
-                c2
-                    * (0.10439999999999999 * x15
-                        - 3.9585 * (qd2 * x9 + x14 + x5 + 0.068 * qdd2 + x7) + 0.13 * x2
-                        + x19 - qd2 * x17 + x171 + x172 - 0.15005 * (x169 + x170))
-                    + s2
-                        * (0.10439999999999999 * x450 + 3.9585 * x449 + 0.13 * x3 + x20
-                            + qd2 * x452 + c3 * x554 - s3 * x555 - 0.15005 * x557)
-                    + c2
-                        * (3.9585 * x448 - 1.1832 * x450 + qd2 * x451 - x19 - 0.524 * x2
-                            + s3 * x554 + c3 * x555 + 0.15005 * (c3 * x552 - s3 * x553)
-                            - 0.4318 * (4.8 * x468 - x551))
-                    - s2
-                        * (3.9585 * (x13 - qd2 * x11 + x4 + x6 - 0.006 * qdd2)
-                            - 1.1832 * x15 + 0.524 * x3 + qd2 * x16 + x20 + x173 + x174
-                            + 0.15005 * (x167 + x168) - 0.4318 * (4.8 * x53 - x160)),
-                s2 * (c3 * x590 - x173 - (x174 + s3 * x591) - 0.15005 * x593)
-                    + c2
-                        * (x171 + s3 * x590 + x172 + c3 * x591
-                            + 0.15005 * (c3 * x588 - x169 - (x170 + s3 * x589))
-                            - 0.4318 * (4.8 * x560 - x587)),
-                s2 * (c3 * x634 - s3 * x635 - 0.15005 * x637)
-                    + c2
-                        * (s3 * x634 + c3 * x635 + x633
-                            + 0.15005 * (c3 * x631 - s3 * x625)),
-                s2 * (c3 * x667 - s3 * x668 - 0.15005 * x670)
-                    + c2
-                        * (s3 * x667 + c3 * x668 + x666
-                            + 0.15005 * (c3 * x664 - s3 * x661)),
-                s2 * (c3 * x686 - s3 * x687 - 0.15005 * x689)
-                    + c2
-                        * (s3 * x686 + c3 * x687 + x685
-                            + 0.15005 * (c3 * x683 - s3 * x680)),
+                fma(
+                    c2,
+                    fma(
+                        0.10439999999999999,
+                        x15,
+                        -(3.9585 * (fma(qd2, x9, x14) + x5 + fma(0.068, qdd2, x7))),
+                    ) + fma(0.13, x2, fma(-qd2, x17, x19))
+                        + fma(-0.15005, x169 + x170, x171 + x172),
+                    s2
+                        * (fma(0.10439999999999999, x450, 3.9585 * x449)
+                            + fma(0.13, x3, fma(qd2, x452, x20))
+                            + fma(-0.15005, x557, fma(c3, x554, -(s3 * x555)))),
+                )
+                    + fma(
+                        -s2,
+                        fma(
+                            3.9585,
+                            fma(-qd2, x11, x13) + x4 + fma(-0.006, qdd2, x6),
+                            -(1.1832 * x15),
+                        ) + fma(0.524, x3, fma(qd2, x16, x20)) + x173 + x174
+                            + fma(
+                                0.15005,
+                                x167 + x168,
+                                -(0.4318 * fma(4.8, x53, -x160)),
+                            ),
+                        c2
+                            * (fma(3.9585, x448, -(1.1832 * x450))
+                                + fma(-0.524, x2, fma(qd2, x451, -x19))
+                                + fma(s3, x554, c3 * x555)
+                                + fma(
+                                    0.15005,
+                                    fma(c3, x552, -(s3 * x553)),
+                                    -(0.4318 * fma(4.8, x468, -x551)),
+                                )),
+                    ),
+                fma(
+                    s2,
+                    fma(-0.15005, x593, fma(c3, x590, -x173) - fma(s3, x591, x174)),
+                    c2
+                        * (fma(s3, x590, x171) + fma(c3, x591, x172)
+                            + fma(
+                                0.15005,
+                                fma(c3, x588, -x169) - fma(s3, x589, x170),
+                                -(0.4318 * fma(4.8, x560, -x587)),
+                            )),
+                ),
+                fma(
+                    s2,
+                    fma(-0.15005, x637, fma(c3, x634, -(s3 * x635))),
+                    c2
+                        * (fma(s3, x634, c3 * x635)
+                            + fma(0.15005, fma(c3, x631, -(s3 * x625)), x633)),
+                ),
+                fma(
+                    s2,
+                    fma(-0.15005, x670, fma(c3, x667, -(s3 * x668))),
+                    c2
+                        * (fma(s3, x667, c3 * x668)
+                            + fma(0.15005, fma(c3, x664, -(s3 * x661)), x666)),
+                ),
+                fma(
+                    s2,
+                    fma(-0.15005, x689, fma(c3, x686, -(s3 * x687))),
+                    c2
+                        * (fma(s3, x686, c3 * x687)
+                            + fma(0.15005, fma(c3, x683, -(s3 * x680)), x685)),
+                ),
             ],
             [
                 0.0,
-                x1 * x17 - x0 * x452 - (x1 * x451 - x0 * x16) + x556 + 0.4318 * x557
-                    - (1.1832 * x449 + 0.10439999999999999 * x448),
-                x592 + 0.4318 * x593,
-                x636 + 0.4318 * x637,
-                x669 + 0.4318 * x670,
-                x688 + 0.4318 * x689,
+                fma(x1, x17, -(x0 * x452)) - fma(-x0, x16, x1 * x451)
+                    + fma(0.4318, x557, x556)
+                    - fma(1.1832, x449, 0.10439999999999999 * x448),
+                fma(0.4318, x593, x592),
+                fma(0.4318, x637, x636),
+                fma(0.4318, x670, x669),
+                fma(0.4318, x689, x688),
             ],
             [0.0, x556, x592, x636, x669, x688],
             [0.0, x547, x583, x626, x663, x682],
@@ -2463,61 +2811,111 @@ pub fn torque_derivatives(
         ],
         [
             [
-                qd2 * x297 + qd3 * x302 + qd4 * x326 + qd5 * x371,
-                x385
-                    + qd2
-                        * (2.0
-                            * (c2
-                                * (-0.269178 + -0.3919891195 - x240
-                                    - (0.4318 * x230 + x253)) - s2 * (-0.023751 + x255)))
-                    + qd3 * x386 + qd4 * x387 + qd5 * x388 + x390,
-                x390 + x391 + qd2 * x386 - qd3 * (2.0 * x262) + qd4 * x392 + qd5 * x393,
-                x394 + qd2 * x387 + qd3 * x392
-                    + qd4
-                        * (2.0
-                            * (c2 * (x313 + c3 * x220 + x225 + 0.15005 * x329)
-                                - s2 * (x315 + s3 * x220 + 0.15005 * x330))) + qd5 * x395
-                    + x396,
-                x397 + qd2 * x388 + qd3 * x393 + qd4 * x395
-                    + qd5
-                        * (2.0
-                            * (s2 * (c3 * x378 + s3 * x380 + 0.15005 * x381)
-                                + c2
-                                    * (s3 * x378 - c3 * x380 + x225
-                                        + 0.15005 * (x329 + s3 * x182)))) - x398,
+                fma(qd5, x371, fma(qd4, x326, fma(qd2, x297, qd3 * x302))),
+                fma(
+                    qd5,
+                    x388,
+                    fma(
+                        qd4,
+                        x387,
+                        fma(
+                            qd3,
+                            x386,
+                            fma(
+                                qd2,
+                                2.0
+                                    * fma(
+                                        c2,
+                                        -0.269178 + -0.3919891195 - x240 - fma(0.4318, x230, x253),
+                                        -(s2 * (-0.023751 + x255)),
+                                    ),
+                                x385,
+                            ),
+                        ),
+                    ),
+                ) + x390,
+                x390
+                    + fma(
+                        qd5,
+                        x393,
+                        fma(qd4, x392, fma(-qd3, 2.0 * x262, fma(qd2, x386, x391))),
+                    ),
+                fma(
+                    qd5,
+                    x395,
+                    fma(
+                        qd4,
+                        2.0
+                            * fma(
+                                -s2,
+                                fma(0.15005, x330, fma(s3, x220, x315)),
+                                c2 * (fma(c3, x220, x313) + fma(0.15005, x329, x225)),
+                            ),
+                        fma(qd3, x392, fma(qd2, x387, x394)),
+                    ),
+                ) + x396,
+                fma(
+                    qd5,
+                    2.0
+                        * fma(
+                            s2,
+                            fma(0.15005, x381, fma(c3, x378, s3 * x380)),
+                            c2
+                                * (fma(s3, x378, -(c3 * x380))
+                                    + fma(0.15005, fma(s3, x182, x329), x225)),
+                        ),
+                    fma(qd4, x395, fma(qd3, x393, fma(qd2, x388, x397))),
+                ) - x398,
                 x399,
             ],
             [
-                x389 + qd3 * x400 - x385 - qd4 * x401 + qd5 * x402,
-                x403 + qd4 * x323 + qd5 * x368,
-                x403 + x404 - x405 + qd4 * x406 + qd5 * x407,
-                x409 - x408 + qd3 * x406 + qd4 * (2.0 * (0.4318 * x330 - x263))
-                    + qd5 * x410 + x411,
-                qd1 * x402 + x412 + qd3 * x407 + qd4 * x410
-                    - qd5 * (2.0 * (x379 + 0.4318 * x381)) + x413,
+                x389 + fma(qd5, x402, fma(-qd4, x401, fma(qd3, x400, -x385))),
+                fma(qd5, x368, fma(qd4, x323, x403)),
+                fma(qd5, x407, fma(qd4, x406, x403 + x404 - x405)),
+                fma(
+                    qd5,
+                    x410,
+                    fma(qd4, 2.0 * fma(0.4318, x330, -x263), fma(qd3, x406, x409 - x408)),
+                ) + x411,
+                fma(
+                    -qd5,
+                    2.0 * fma(0.4318, x381, x379),
+                    fma(qd4, x410, fma(qd3, x407, fma(qd1, x402, x412))),
+                ) + x413,
                 x417,
             ],
             [
-                x389 + qd5 * x419 - (x391 + qd2 * x400 + qd4 * x418),
-                x405 - x404 + qd4 * x420 + qd5 * x421,
-                qd4 * x311 + qd5 * x353,
-                x411 + qd2 * x420 - x422 + x423 - qd4 * (2.0 * x263) - qd5 * x424,
-                x413 + qd1 * x419 + x425 + x426 - qd4 * x424 - qd5 * (2.0 * x379),
+                x389 + fma(qd5, x419, -fma(qd4, x418, fma(qd2, x400, x391))),
+                fma(qd5, x421, fma(qd4, x420, x405 - x404)),
+                fma(qd4, x311, qd5 * x353),
+                x411
+                    + fma(
+                        -qd5,
+                        x424,
+                        fma(-qd4, 2.0 * x263, fma(qd2, x420, -x422) + x423),
+                    ),
+                x413
+                    + fma(
+                        -qd5,
+                        2.0 * x379,
+                        fma(-qd4, x424, fma(qd1, x419, x425) + x426),
+                    ),
                 x417,
             ],
             [
-                qd2 * x401 - x394 + qd3 * x418 + qd5 * x427 - x396,
-                x408 - x409 + qd3 * x428 + qd5 * x429 + x430,
-                x430 + x422 + qd2 * x428 - x423 + qd5 * x431,
+                fma(qd5, x427, fma(qd3, x418, fma(qd2, x401, -x394))) - x396,
+                fma(qd5, x429, fma(qd3, x428, x408 - x409)) + x430,
+                x430 + fma(qd5, x431, fma(qd2, x428, x422) - x423),
                 qd5 * x345,
-                qd1 * x427 + x432 + qd3 * x431 + x433 - qd5 * (2.0 * x185) - x434,
+                fma(-qd5, 2.0 * x185, fma(qd3, x431, fma(qd1, x427, x432)) + x433)
+                    - x434,
                 -(x435 + x436),
             ],
             [
-                x398 + qd2 * x437 - x397 + qd3 * x438 + qd4 * x439,
-                qd1 * x437 - x412 - qd3 * x421 - qd4 * x429 + x440,
-                x440 + qd1 * x438 - x425 - x426 + qd4 * x441,
-                x434 + qd1 * x439 - x432 + qd3 * x441 - x433,
+                x398 + fma(qd4, x439, fma(qd3, x438, fma(qd2, x437, -x397))),
+                fma(-qd4, x429, fma(-qd3, x421, fma(qd1, x437, -x412))) + x440,
+                x440 + fma(qd4, x441, fma(qd1, x438, -x425) - x426),
+                x434 + fma(qd3, x441, fma(qd1, x439, -x432)) - x433,
                 0.0,
                 x442 - x443 - x444 + x445,
             ],
@@ -2542,8 +2940,8 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let (s6, c6) = sin_cos(q6);
     let x0 = 0.00024216 * c6;
     let x1 = 0.00024216 * s6;
-    let x2 = c6 * x0 + s6 * x1;
-    let x3 = s6 * x0 - c6 * x1;
+    let x2 = fma(c6, x0, s6 * x1);
+    let x3 = fma(s6, x0, -(c6 * x1));
     let x4 = 0.0003 + x2;
     let x5 = 0.0004 + x2;
     let x6 = 0.0028799999999999997 * s5;
@@ -2569,13 +2967,13 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x26 = s4 * x6;
     let x27 = s4 * x10;
     let x28 = -x27;
-    let x29 = c4 * x22 + x28;
+    let x29 = fma(c4, x22, x28);
     let x30 = c4 * x10;
-    let x31 = x30 - s4 * x23;
+    let x31 = fma(-s4, x23, x30);
     let x32 = s4 * x13;
-    let x33 = c4 * x18 - x32;
-    let x34 = x30 + s4 * x22;
-    let x35 = x27 + c4 * x23;
+    let x33 = fma(c4, x18, -x32);
+    let x34 = fma(s4, x22, x30);
+    let x35 = fma(c4, x23, x27);
     let x36 = c4 * x13;
     let x37 = c4 * x29;
     let x38 = s4 * x31;
@@ -2589,9 +2987,9 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x46 = x39 + x40 + x45;
     let x47 = 0.4318 * x25;
     let x48 = -x47;
-    let x49 = -0.010956925000000001 + x33 - (0.0203 * x21 + x48);
+    let x49 = -0.010956925000000001 + x33 - fma(0.0203, x21, x48);
     let x50 = 0.4318 * x26;
-    let x51 = s4 * x18 + x36 + x50;
+    let x51 = fma(s4, x18, x36) + x50;
     let x52 = -x43;
     let x53 = 0.025374999999999998 - x25;
     let x54 = 0.336 + 0.5397500000000001 + x21;
@@ -2599,16 +2997,16 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x56 = 0.090474288 + 0.23306405000000002 + x37 - x38 + x41 + x41 + x44;
     let x57 = 0.013454288 + 0.0005151125000000048 + x24 + x52 + x44 + x52;
     let x58 = -0.0047376 - x51;
-    let x59 = c3 * x53 - s3 * x54;
-    let x60 = s3 * x53 + c3 * x54;
+    let x59 = fma(c3, x53, -(s3 * x54));
+    let x60 = fma(s3, x53, c3 * x54);
     let x61 = s3 * x49;
-    let x62 = c3 * x56 - x61;
+    let x62 = fma(c3, x56, -x61);
     let x63 = c3 * x49;
-    let x64 = x63 - s3 * x57;
-    let x65 = c3 * x46 + s3 * x58;
-    let x66 = x63 + s3 * x56;
-    let x67 = x61 + c3 * x57;
-    let x68 = c3 * x58 - s3 * x46;
+    let x64 = fma(-s3, x57, x63);
+    let x65 = fma(c3, x46, s3 * x58);
+    let x66 = fma(s3, x56, x63);
+    let x67 = fma(c3, x57, x61);
+    let x68 = fma(-s3, x46, c3 * x58);
     let x69 = c3 * x62;
     let x70 = s3 * x64;
     let x71 = s3 * x62;
@@ -2616,29 +3014,29 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x73 = s3 * x66;
     let x74 = c3 * x67;
     let x75 = 0.4318 * x59;
-    let x76 = 2.0 * (x75 + 0.15005 * x55);
+    let x76 = 2.0 * fma(0.15005, x55, x75);
     let x77 = -x75;
     let x78 = 0.15005 * x59;
     let x79 = 0.15005 * x60;
     let x80 = x68 - x79;
     let x81 = 1.0311851499999998 + 0.13621576512499994 + x69 - x70 + x77 + x76 + x77;
-    let x82 = -0.0070992 + x71 + x72 - 0.4318 * x60;
+    let x82 = -0.0070992 + fma(-0.4318, x60, x71 + x72);
     let x83 = 1.50501635 + x76 + 1.264245767125 + x73 + x74;
     let x84 = s2 * x82;
     let x85 = c2 * x82;
     let x86 = c2 * (x65 + x78);
-    let x87 = x86 + s2 * x80;
+    let x87 = fma(s2, x80, x86);
     let x88 = x33 + x47;
     let x89 = x24 + x42;
     let x90 = c3 * x26;
     let x91 = s3 * x26;
     let x92 = c3 * x88;
     let x93 = s3 * x88;
-    let x94 = x93 + c3 * x89;
+    let x94 = fma(c3, x89, x93);
     let x95 = 0.15005 * x91;
     let x96 = 0.15005 * x90;
-    let x97 = c2 * (x92 - s3 * x89 - x95);
-    let x98 = x97 - s2 * (x94 + x48 + x96);
+    let x97 = c2 * (fma(-s3, x89, x92) - x95);
+    let x98 = fma(-s2, x94 + x48 + x96, x97);
     let x99 = c4 * x7;
     let x100 = s4 * x7;
     let x101 = s4 * x5;
@@ -2650,113 +3048,137 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x107 = c3 * x99;
     let x108 = s3 * x6;
     let x109 = x108 - x107;
-    let x110 = s3 * x99 + c3 * x6;
+    let x110 = fma(s3, x99, c3 * x6);
     let x111 = s3 * x105;
     let x112 = c3 * x106;
     let x113 = 0.15005 * x110;
     let x114 = 0.15005 * x109;
-    let x115 = c2 * (c3 * x105 + s3 * x106 + x113);
-    let x116 = x115 - s2 * (x111 - x112 + x114 - x102);
+    let x115 = c2 * (fma(c3, x105, s3 * x106) + x113);
+    let x116 = fma(-s2, x111 - x112 + x114 - x102, x115);
     let x117 = 4e-5 * s5;
     let x118 = 4e-5 * c5;
     let x119 = c4 * x117;
     let x120 = s4 * x117;
-    let x121 = c2 * (c3 * x119 + s3 * x118) + s2 * (c3 * x118 - s3 * x119);
-    let x122 = s2 * (c2 * x81 - x84) + c2 * (x85 + s2 * x81) + c2 * (x85 - s2 * x83)
-        - s2 * (x84 + c2 * x83);
-    let x123 = x71 + c3 * x66 + x72 - s3 * x67;
+    let x121 = fma(c2, fma(c3, x119, s3 * x118), s2 * fma(-s3, x119, c3 * x118));
+    let x122 = fma(s2, fma(c2, x81, -x84), c2 * fma(s2, x81, x85))
+        + fma(c2, fma(-s2, x83, x85), -(s2 * fma(c2, x83, x84)));
+    let x123 = fma(c3, x66, x71) + fma(-s3, x67, x72);
     let x124 = 0.8636 * x60;
     let x125 = x77 + x69 - x73 - (x70 + x74);
-    let x126 = s2 * (x79 - x68) - x86;
-    let x127 = s2 * (c2 * x125 - s2 * x123) + c2 * (s2 * x125 + c2 * (x123 - x124));
+    let x126 = fma(s2, x79 - x68, -x86);
+    let x127 = fma(
+        s2,
+        fma(c2, x125, -(s2 * x123)),
+        c2 * fma(s2, x125, c2 * (x123 - x124)),
+    );
     let x128 = 0.4318 * x90;
-    let x129 = x97 - s2 * (x94 + x96);
+    let x129 = fma(-s2, x94 + x96, x97);
     let x130 = x107 - x108;
     let x131 = 0.4318 * x130;
-    let x132 = x115 + s2 * (x112 - x111 + 0.15005 * x130);
-    let x133 = x39 + c4 * x34 + x40 - s4 * x35;
+    let x132 = fma(s2, fma(0.15005, x130, x112 - x111), x115);
+    let x133 = fma(c4, x34, x39) + fma(-s4, x35, x40);
     let x134 = 0.0406 * x26;
-    let x135 = x41 + x37 - s4 * x34 - (x38 + c4 * x35);
+    let x135 = x41 + fma(-s4, x34, x37) - fma(c4, x35, x38);
     let x136 = x133 + x134;
     let x137 = s3 * x51;
     let x138 = -x137;
-    let x139 = x137 - c3 * x133;
+    let x139 = fma(-c3, x133, x137);
     let x140 = c3 * x51;
-    let x141 = x140 + s3 * x134;
-    let x142 = c3 * x135 - x93;
+    let x141 = fma(s3, x134, x140);
+    let x142 = fma(c3, x135, -x93);
     let x143 = 0.15005 * x25;
     let x144 = 2.0 * (x128 + x143);
     let x145 = -x128;
-    let x146 = s3 * x139 - c3 * x141 - 0.4318 * x91;
+    let x146 = fma(-0.4318, x91, fma(s3, x139, -(c3 * x141)));
     let x147 = -x143;
     let x148 = x136 + x147 + x144 + x147;
-    let x149 = c2 * (x95 + x92 + s3 * x135);
-    let x150 = s2 * (x142 + x47 + x96) + x149;
-    let x151 = s2 * (c2 * x146 + s2 * (c3 * x139 + s3 * x141 + x145 + x144 + x145))
-        + c2
-            * (s2 * x146
-                + c2 * (c3 * (x138 + c3 * x134) - s3 * (x140 + s3 * x133) + x144));
+    let x149 = c2 * (x95 + fma(s3, x135, x92));
+    let x150 = fma(s2, x142 + x47 + x96, x149);
+    let x151 = fma(
+        s2,
+        fma(c2, x146, s2 * (fma(c3, x139, s3 * x141) + x145 + x144 + x145)),
+        c2
+            * fma(
+                s2,
+                x146,
+                c2 * (fma(-s3, fma(s3, x133, x140), c3 * fma(c3, x134, x138)) + x144),
+            ),
+    );
     let x152 = x128 + x136;
-    let x153 = x149 + s2 * (x96 + x142);
+    let x153 = fma(s2, x96 + x142, x149);
     let x154 = c3 * x25;
     let x155 = s3 * x25;
     let x156 = 0.0203 * x99;
-    let x157 = x27 + c4 * x5 + x103;
+    let x157 = fma(c4, x5, x27) + x103;
     let x158 = x102 - (x30 - x101);
     let x159 = s3 * x100;
     let x160 = -(0.15005 * x159);
-    let x161 = 0.15005 * (c3 * x100) - x103;
+    let x161 = fma(0.15005, c3 * x100, -x103);
     let x162 = 0.4318 * x159;
     let x163 = x158 - x162;
-    let x164 = s2 * (c3 * x157 + s3 * x156 + x160) + c2 * (s3 * x157 - c3 * x156 + x161);
-    let x165 = s2 * (c3 * x120) + c2 * (s3 * x120);
-    let x166 = x16 + c5 * x11;
-    let x167 = x17 + s5 * x12;
+    let x164 = fma(
+        s2,
+        fma(c3, x157, s3 * x156) + x160,
+        c2 * (fma(s3, x157, -(c3 * x156)) + x161),
+    );
+    let x165 = fma(s2, c3 * x120, c2 * (s3 * x120));
+    let x166 = fma(c5, x11, x16);
+    let x167 = fma(s5, x12, x17);
     let x168 = x167 - x166;
     let x169 = x14 - x19 - (x20 - x15);
     let x170 = x166 - x167;
-    let x171 = x32 + c4 * x168;
-    let x172 = x28 + c4 * x169;
+    let x171 = fma(c4, x168, x32);
+    let x172 = fma(c4, x169, x28);
     let x173 = 0.0012435839999999998 * s5;
     let x174 = -(2.0 * (x156 + x173));
-    let x175 = c4 * x171 + s4 * x36 + x156 + x156 + x174;
-    let x176 = x104 + s4 * x171 - c4 * x36;
-    let x177 = x172 + x103 + 5.846399999999999e-5 * s5;
-    let x178 = s4 * (s4 * x168 - x36) - c4 * x32 + x174;
-    let x179 = x102 + x30 + s4 * x169;
+    let x175 = fma(c4, x171, s4 * x36) + x156 + x156 + x174;
+    let x176 = x104 + fma(s4, x171, -(c4 * x36));
+    let x177 = x172 + fma(5.846399999999999e-5, s5, x103);
+    let x178 = fma(s4, fma(s4, x168, -x36), -(c4 * x32)) + x174;
+    let x179 = x102 + fma(s4, x169, x30);
     let x180 = x170 + x173 + x173 + x174;
     let x181 = -x179;
     let x182 = s3 * x177;
-    let x183 = c3 * x175 - x182;
+    let x183 = fma(c3, x175, -x182);
     let x184 = c3 * x177;
-    let x185 = x184 - s3 * x180;
-    let x186 = c3 * x176 - s3 * x179;
+    let x185 = fma(-s3, x180, x184);
+    let x186 = fma(c3, x176, -(s3 * x179));
     let x187 = 0.4318 * x109;
     let x188 = 0.15005 * x100;
     let x189 = 2.0 * (x187 + x188);
     let x190 = -x187;
-    let x191 = 0.4318 * x110 + s3 * x183 + c3 * x185;
+    let x191 = fma(0.4318, x110, fma(s3, x183, c3 * x185));
     let x192 = -x188;
     let x193 = x178 + x192 + x189 + x192;
-    let x194 = c2 * (x113 - (s3 * x176 + c3 * x179));
-    let x195 = x194 - s2 * (x186 + x102 + x114);
-    let x196 = s2 * (c2 * x191 + s2 * (c3 * x183 - s3 * x185 + x190 + x189 + x190))
-        + c2
-            * (s2 * x191
-                + c2 * (s3 * (x184 + s3 * x175) + c3 * (x182 + c3 * x180) + x189));
+    let x194 = c2 * (x113 - fma(s3, x176, c3 * x179));
+    let x195 = fma(-s2, x186 + x102 + x114, x194);
+    let x196 = fma(
+        s2,
+        fma(c2, x191, s2 * (fma(c3, x183, -(s3 * x185)) + x190 + x189 + x190)),
+        c2
+            * fma(
+                s2,
+                x191,
+                c2 * (fma(s3, fma(s3, x175, x184), c3 * fma(c3, x180, x182)) + x189),
+            ),
+    );
     let x197 = x178 + x187;
-    let x198 = x194 - s2 * (x114 + x186);
+    let x198 = fma(-s2, x114 + x186, x194);
     let x199 = x103 + x172;
     let x200 = x170 - x156;
     let x201 = x162 + x181;
-    let x202 = s2 * (x160 + c3 * x199 - s3 * x200) + c2 * (x161 + s3 * x199 + c3 * x200);
+    let x202 = fma(
+        s2,
+        x160 + fma(c3, x199, -(s3 * x200)),
+        c2 * (x161 + fma(s3, x199, c3 * x200)),
+    );
     let x203 = x36 - x50;
-    let x204 = x32 + x47 + 5.846399999999999e-5 * c5;
+    let x204 = x32 + fma(5.846399999999999e-5, c5, x47);
     let x205 = x10 - x45;
-    let x206 = c3 * x7 - x155;
+    let x206 = fma(c3, x7, -x155);
     let x207 = c4 * x118;
     let x208 = s4 * x118;
-    let x209 = s2 * (c3 * x207 - s3 * x117) + c2 * (s3 * x207 + c3 * x117);
+    let x209 = fma(s2, fma(c3, x207, -(s3 * x117)), c2 * fma(s3, x207, c3 * x117));
     let x210 = qd1 * x122;
     let x211 = x126 - x87;
     let x212 = x98 - x150;
@@ -2771,7 +3193,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x221 = qd6 * x165;
     let x222 = qd1 * x196;
     let x223 = qd6 * x209;
-    let x224 = 0.5 * (qd4 * x165 - (qd2 * x121 + qd3 * x121) - qd5 * x209);
+    let x224 = 0.5 * fma(-qd5, x209, fma(qd4, x165, -fma(qd2, x121, qd3 * x121)));
     let x225 = x87 + x126;
     let x226 = x98 + x150;
     let x227 = x195 - x116;
@@ -2807,7 +3229,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x257 = qd2 * x254;
     let x258 = qd4 * x170;
     let x259 = qd6 * x117;
-    let x260 = qd1 * x165 + qd2 * x119 + qd3 * x119;
+    let x260 = fma(qd3, x119, fma(qd1, x165, qd2 * x119));
     let x261 = qd5 * x117;
     let x262 = x116 - x195;
     let x263 = x132 - x198;
@@ -2821,68 +3243,120 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x271 = 0.5 * (x241 + x240 - x239);
     [
         [
-            0.5 * (qd2 * x122 + qd3 * x127 + qd4 * x151 + qd5 * x196),
+            0.5 * fma(qd5, x196, fma(qd4, x151, fma(qd2, x122, qd3 * x127))),
             0.5
-                * (x210
-                    + qd2
-                        * (2.0
-                            * (c2
-                                * (-0.269178 + -0.3919891195 - x65 - (0.4318 * x55 + x78))
-                                - s2 * (-0.023751 + x80))) + qd3 * x211 + qd4 * x212
-                    + qd5 * x213 + x215),
+                * (fma(
+                    qd5,
+                    x213,
+                    fma(
+                        qd4,
+                        x212,
+                        fma(
+                            qd3,
+                            x211,
+                            fma(
+                                qd2,
+                                2.0
+                                    * fma(
+                                        c2,
+                                        -0.269178 + -0.3919891195 - x65 - fma(0.4318, x55, x78),
+                                        -(s2 * (-0.023751 + x80)),
+                                    ),
+                                x210,
+                            ),
+                        ),
+                    ),
+                ) + x215),
             0.5
-                * (x215 + x216 + qd2 * x211 - qd3 * (2.0 * x87) + qd4 * x217
-                    + qd5 * x218),
+                * (x215
+                    + fma(
+                        qd5,
+                        x218,
+                        fma(qd4, x217, fma(-qd3, 2.0 * x87, fma(qd2, x211, x216))),
+                    )),
             0.5
-                * (x219 + qd2 * x212 + qd3 * x217
-                    + qd4
-                        * (2.0
-                            * (c2 * (x138 + c3 * x45 + x50 + 0.15005 * x154)
-                                - s2 * (x140 + s3 * x45 + 0.15005 * x155))) + qd5 * x220
-                    + x221),
+                * (fma(
+                    qd5,
+                    x220,
+                    fma(
+                        qd4,
+                        2.0
+                            * fma(
+                                -s2,
+                                fma(0.15005, x155, fma(s3, x45, x140)),
+                                c2 * (fma(c3, x45, x138) + fma(0.15005, x154, x50)),
+                            ),
+                        fma(qd3, x217, fma(qd2, x212, x219)),
+                    ),
+                ) + x221),
             0.5
-                * (x222 + qd2 * x213 + qd3 * x218 + qd4 * x220
-                    + qd5
-                        * (2.0
-                            * (s2 * (c3 * x203 + s3 * x205 + 0.15005 * x206)
-                                + c2
-                                    * (s3 * x203 - c3 * x205 + x50
-                                        + 0.15005 * (x154 + s3 * x7)))) - x223),
+                * (fma(
+                    qd5,
+                    2.0
+                        * fma(
+                            s2,
+                            fma(0.15005, x206, fma(c3, x203, s3 * x205)),
+                            c2
+                                * (fma(s3, x203, -(c3 * x205))
+                                    + fma(0.15005, fma(s3, x7, x154), x50)),
+                        ),
+                    fma(qd4, x220, fma(qd3, x218, fma(qd2, x213, x222))),
+                ) - x223),
             x224,
         ],
         [
-            0.5 * (x214 + qd3 * x225 - x210 - qd4 * x226 + qd5 * x227),
-            0.5 * (x228 + qd4 * x148 + qd5 * x193),
-            0.5 * (x228 + x229 - x230 + qd4 * x231 + qd5 * x232),
+            0.5 * (x214 + fma(qd5, x227, fma(-qd4, x226, fma(qd3, x225, -x210)))),
+            0.5 * fma(qd5, x193, fma(qd4, x148, x228)),
+            0.5 * fma(qd5, x232, fma(qd4, x231, x228 + x229 - x230)),
             0.5
-                * (x234 - x233 + qd3 * x231 + qd4 * (2.0 * (0.4318 * x155 - x88))
-                    + qd5 * x235 + x236),
+                * (fma(
+                    qd5,
+                    x235,
+                    fma(qd4, 2.0 * fma(0.4318, x155, -x88), fma(qd3, x231, x234 - x233)),
+                ) + x236),
             0.5
-                * (qd1 * x227 + x237 + qd3 * x232 + qd4 * x235
-                    - qd5 * (2.0 * (x204 + 0.4318 * x206)) + x238),
+                * (fma(
+                    -qd5,
+                    2.0 * fma(0.4318, x206, x204),
+                    fma(qd4, x235, fma(qd3, x232, fma(qd1, x227, x237))),
+                ) + x238),
             x242,
         ],
         [
-            0.5 * (x214 + qd5 * x244 - (x216 + qd2 * x225 + qd4 * x243)),
-            0.5 * (x230 - x229 + qd4 * x245 + qd5 * x246),
-            0.5 * (qd4 * x136 + qd5 * x178),
-            0.5 * (x236 + qd2 * x245 - x247 + x248 - qd4 * (2.0 * x88) - qd5 * x249),
-            0.5 * (x238 + qd1 * x244 + x250 + x251 - qd4 * x249 - qd5 * (2.0 * x204)),
+            0.5 * (x214 + fma(qd5, x244, -fma(qd4, x243, fma(qd2, x225, x216)))),
+            0.5 * fma(qd5, x246, fma(qd4, x245, x230 - x229)),
+            0.5 * fma(qd4, x136, qd5 * x178),
+            0.5
+                * (x236
+                    + fma(
+                        -qd5,
+                        x249,
+                        fma(-qd4, 2.0 * x88, fma(qd2, x245, -x247) + x248),
+                    )),
+            0.5
+                * (x238
+                    + fma(
+                        -qd5,
+                        2.0 * x204,
+                        fma(-qd4, x249, fma(qd1, x244, x250) + x251),
+                    )),
             x242,
         ],
         [
-            0.5 * (qd2 * x226 - x219 + qd3 * x243 + qd5 * x252 - x221),
-            0.5 * (x233 - x234 + qd3 * x253 + qd5 * x254 + x255),
-            0.5 * (x255 + x247 + qd2 * x253 - x248 + qd5 * x256),
+            0.5 * (fma(qd5, x252, fma(qd3, x243, fma(qd2, x226, -x219))) - x221),
+            0.5 * (fma(qd5, x254, fma(qd3, x253, x233 - x234)) + x255),
+            0.5 * (x255 + fma(qd5, x256, fma(qd2, x253, x247) - x248)),
             0.5 * (qd5 * x170),
-            0.5 * (qd1 * x252 + x257 + qd3 * x256 + x258 - qd5 * (2.0 * x10) - x259),
+            0.5
+                * (fma(-qd5, 2.0 * x10, fma(qd3, x256, fma(qd1, x252, x257)) + x258)
+                    - x259),
             -(0.5 * (x260 + x261)),
         ],
         [
-            0.5 * (x223 + qd2 * x262 - x222 + qd3 * x263 + qd4 * x264),
-            0.5 * (qd1 * x262 - x237 - qd3 * x246 - qd4 * x254 + x265),
-            0.5 * (x265 + qd1 * x263 - x250 - x251 + qd4 * x266),
-            0.5 * (x259 + qd1 * x264 - x257 + qd3 * x266 - x258),
+            0.5 * (x223 + fma(qd4, x264, fma(qd3, x263, fma(qd2, x262, -x222)))),
+            0.5 * (fma(-qd4, x254, fma(-qd3, x246, fma(qd1, x262, -x237))) + x265),
+            0.5 * (x265 + fma(qd4, x266, fma(qd1, x263, -x250) - x251)),
+            0.5 * (x259 + fma(qd3, x266, fma(qd1, x264, -x257)) - x258),
             0.0,
             0.5 * (x267 - x268 - x269 + x270),
         ],
@@ -2909,111 +3383,134 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x3 = qd2 * x0;
     let x4 = 9.81 * s2;
     let x5 = 9.81 * c2;
-    let x6 = 0.2275 * x1 - 0.006 * qd2;
-    let x7 = 0.068 * qd2 - 0.2275 * x0;
-    let x8 = 0.006 * x0 - 0.068 * x1;
+    let x6 = fma(0.2275, x1, -(0.006 * qd2));
+    let x7 = fma(0.068, qd2, -(0.2275 * x0));
+    let x8 = fma(0.006, x0, -(0.068 * x1));
     let x9 = 0.13 * x0;
     let x10 = 0.524 * x1;
     let x11 = 0.539 * qd2;
     let x12 = 0.15005 * x1;
-    let x13 = 0.4318 * qd2 - 0.15005 * x0;
+    let x13 = fma(0.4318, qd2, -(0.15005 * x0));
     let x14 = 0.4318 * x1;
-    let x15 = c3 * x0 + s3 * x1;
-    let x16 = c3 * x1 - s3 * x0;
+    let x15 = fma(c3, x0, s3 * x1);
+    let x16 = fma(-s3, x0, c3 * x1);
     let x17 = qd2 + qd3;
-    let x18 = 0.0141 * x16 - 0.07 * x17;
+    let x18 = fma(0.0141, x16, -(0.07 * x17));
     let x19 = 0.0141 * x15;
     let x20 = 0.07 * x15;
     let x21 = 0.066 * x15;
     let x22 = 0.0125 * x16;
     let x23 = 0.086 * x17;
     let x24 = 0.4318 * x17;
-    let x25 = 0.0203 * x16 - 0.4318 * x15;
+    let x25 = fma(0.0203, x16, -(0.4318 * x15));
     let x26 = 0.0203 * x17;
-    let x27 = c4 * x15 - s4 * x17;
-    let x28 = s4 * x15 + c4 * x17;
+    let x27 = fma(c4, x15, -(s4 * x17));
+    let x28 = fma(s4, x15, c4 * x17);
     let x29 = qd4 + x16;
     let x30 = 0.019 * x28;
     let x31 = 0.019 * x27;
     let x32 = 0.0018 * x27;
     let x33 = 0.0018 * x28;
     let x34 = 0.0013 * x29;
-    let x35 = c5 * x27 + s5 * x29;
-    let x36 = c5 * x29 - s5 * x27;
+    let x35 = fma(c5, x27, s5 * x29);
+    let x36 = fma(-s5, x27, c5 * x29);
     let x37 = qd5 + x28;
     let x38 = 0.0003 * x35;
     let x39 = 0.0003 * x36;
     let x40 = 0.0004 * x37;
-    let x41 = c6 * x35 - s6 * x37;
-    let x42 = s6 * x35 + c6 * x37;
+    let x41 = fma(c6, x35, -(s6 * x37));
+    let x42 = fma(s6, x35, c6 * x37);
     let x43 = qd6 + x36;
     let x44 = 0.032 * x42;
     let x45 = 0.032 * x41;
     let x46 = 0.00015 * x41;
     let x47 = 0.00015 * x42;
     let x48 = 4e-5 * x43;
-    let x49 = x0 * x7 - x1 * x6 + 0.006 * x2 + 0.068 * x3;
-    let x50 = x0 * x13 - x1 * x12 + 0.4318 * x3;
-    let x51 = qd3 * x16 + c3 * x2 - s3 * x3;
-    let x52 = qd3 * x15 + s3 * x2 + c3 * x3;
-    let x53 = x50 + 0.07 * x51 - (x15 * x19 + x16 * x18);
-    let x54 = x16 * x24 + x15 * x26 + x50 + 0.0203 * x52 + 0.4318 * x51;
-    let x55 = c4 * x51 - qd4 * x28;
-    let x56 = qd4 * x27 + s4 * x51;
-    let x57 = qd5 * x36 + c5 * x55 - s5 * x52;
-    let x58 = qd5 * x35 + s5 * x55 + c5 * x52;
-    let x59 = c6 * x57 - s6 * x56 - qd6 * x42;
-    let x60 = qd6 * x41 + s6 * x57 + c6 * x56;
-    let x61 = x42 * x46 - x41 * x47 - 4e-5 * x58;
-    let x62 = x37 * x38 - x35 * x40 - 0.0003 * x58 + x61;
-    let x63 = x1 * x8 - qd2 * x7 + x4 - 0.2275 * x3;
-    let x64 = qd2 * x6 - x0 * x8 + x5 - 0.2275 * x2;
-    let x65 = x4 - 0.15005 * x3 - (x1 * x14 + qd2 * x13);
-    let x66 = qd2 * x12 + x0 * x14 + x5 - 0.15005 * x2;
-    let x67 = c3 * x65 + s3 * x66;
-    let x68 = c3 * x66 - s3 * x65;
-    let x69 = x16 * x20 + x17 * x19 + x67 - 0.0141 * x52;
-    let x70 = x17 * x18 - x15 * x20 + x68 - 0.0141 * x51;
-    let x71 = x67 - (x17 * x26 + x16 * x25);
-    let x72 = x15 * x25 - x17 * x24 + x68;
-    let x73 = c4 * x71 - s4 * x54;
-    let x74 = c4 * x54 + s4 * x71;
-    let x75 = x29 * x31 + x73 - 0.019 * x56;
-    let x76 = x29 * x30 + 0.019 * x55 + x74;
-    let x77 = c5 * x73 + s5 * x72;
-    let x78 = c5 * x72 - s5 * x73;
-    let x79 = x43 * x45 + c6 * x77 - s6 * x74 - 0.032 * x60;
-    let x80 = x43 * x44 + 0.032 * x59 + s6 * x77 + c6 * x74;
+    let x49 = fma(x0, x7, -(x1 * x6)) + fma(0.006, x2, 0.068 * x3);
+    let x50 = fma(0.4318, x3, fma(x0, x13, -(x1 * x12)));
+    let x51 = fma(qd3, x16, fma(c3, x2, -(s3 * x3)));
+    let x52 = fma(qd3, x15, fma(s3, x2, c3 * x3));
+    let x53 = fma(0.07, x51, x50) - fma(x15, x19, x16 * x18);
+    let x54 = fma(x16, x24, x15 * x26) + x50 + fma(0.0203, x52, 0.4318 * x51);
+    let x55 = fma(-qd4, x28, c4 * x51);
+    let x56 = fma(qd4, x27, s4 * x51);
+    let x57 = fma(qd5, x36, fma(c5, x55, -(s5 * x52)));
+    let x58 = fma(qd5, x35, fma(s5, x55, c5 * x52));
+    let x59 = fma(-qd6, x42, fma(c6, x57, -(s6 * x56)));
+    let x60 = fma(qd6, x41, fma(s6, x57, c6 * x56));
+    let x61 = fma(-4e-5, x58, fma(-x41, x47, x42 * x46));
+    let x62 = fma(-0.0003, x58, fma(x37, x38, -(x35 * x40))) + x61;
+    let x63 = fma(x1, x8, -(qd2 * x7)) + fma(-0.2275, x3, x4);
+    let x64 = fma(qd2, x6, -(x0 * x8)) + fma(-0.2275, x2, x5);
+    let x65 = fma(-0.15005, x3, x4) - fma(x1, x14, qd2 * x13);
+    let x66 = fma(qd2, x12, x0 * x14) + fma(-0.15005, x2, x5);
+    let x67 = fma(c3, x65, s3 * x66);
+    let x68 = fma(-s3, x65, c3 * x66);
+    let x69 = fma(x16, x20, x17 * x19) + fma(-0.0141, x52, x67);
+    let x70 = fma(x17, x18, -(x15 * x20)) + fma(-0.0141, x51, x68);
+    let x71 = x67 - fma(x17, x26, x16 * x25);
+    let x72 = fma(x15, x25, -(x17 * x24)) + x68;
+    let x73 = fma(-s4, x54, c4 * x71);
+    let x74 = fma(c4, x54, s4 * x71);
+    let x75 = fma(x29, x31, fma(-0.019, x56, x73));
+    let x76 = fma(x29, x30, fma(0.019, x55, x74));
+    let x77 = fma(c5, x73, s5 * x72);
+    let x78 = fma(-s5, x73, c5 * x72);
+    let x79 = fma(x43, x45, fma(-0.032, x60, fma(c6, x77, -(s6 * x74))));
+    let x80 = fma(x43, x44, fma(0.032, x59, fma(s6, x77, c6 * x74)));
     let x81 = 0.09 * x79;
     let x82 = 0.09 * x80;
-    let x83 = x43 * x47 - x42 * x48 + 0.00015 * x59 + 0.0028799999999999997 * x80;
-    let x84 = x43 * x46 - x41 * x48 - 0.00015 * x60 + 0.0028799999999999997 * x79;
-    let x85 = 0.34 * x77 + c6 * x81 + s6 * x82;
-    let x86 = 0.34 * x78 + 0.09 * (x78 - (x41 * x45 + x42 * x44));
-    let x87 = x36 * x40 - x37 * x39 + 0.0003 * x57 + c6 * x83 - s6 * x84;
-    let x88 = x35 * x39 - x36 * x38 + 0.0004 * x56 - (s6 * x83 + c6 * x84);
-    let x89 = 0.82 * x75 + c5 * x85 - s5 * x86;
-    let x90 = 0.82 * x76 + 0.34 * x74 - (s6 * x81 - c6 * x82);
-    let x91 = 0.82 * (x72 - (x27 * x31 + x28 * x30)) + s5 * x85 + c5 * x86;
-    let x92 = x28 * x32 - x27 * x33 - 0.0013 * x52 + c5 * x62 + s5 * x87;
-    let x93 = 0.015579999999999998 * x76 + x29 * x33 - x28 * x34 + 0.0018 * x55
-        + c5 * x87 - s5 * x62;
-    let x94 = 0.015579999999999998 * x75 + x29 * x32 - x27 * x34 - 0.0018 * x56 - x88;
-    let x95 = c4 * x89 + s4 * x90;
-    let x96 = s4 * x89 - c4 * x90;
-    let x97 = 4.8 * x69 + x95;
-    let x98 = 4.8 * x70 + x91;
-    let x99 = 0.336 * x53 - 0.06767999999999999 * x70 + x16 * x23 - x17 * x22
-        + 0.066 * x51 + c4 * x93 - s4 * x94 - 0.4318 * x96;
-    let x100 = 0.06767999999999999 * x69 + x17 * x21 - x15 * x23 - 0.0125 * x52 + x92
-        + 0.0203 * x96;
-    let x101 = x15 * x22 - x16 * x21
-        - (s4 * x93 + c4 * x94 + 0.4318 * x95 - 0.0203 * x91) - 0.336 * x69;
-    let x102 = s3 * x97 + c3 * x98;
+    let x83 = fma(
+        0.0028799999999999997,
+        x80,
+        fma(0.00015, x59, fma(-x42, x48, x43 * x47)),
+    );
+    let x84 = fma(
+        0.0028799999999999997,
+        x79,
+        fma(-0.00015, x60, fma(x43, x46, -(x41 * x48))),
+    );
+    let x85 = fma(0.34, x77, fma(c6, x81, s6 * x82));
+    let x86 = fma(0.34, x78, 0.09 * (x78 - fma(x41, x45, x42 * x44)));
+    let x87 = fma(0.0003, x57, fma(x36, x40, -(x37 * x39))) + fma(c6, x83, -(s6 * x84));
+    let x88 = fma(0.0004, x56, fma(x35, x39, -(x36 * x38))) - fma(s6, x83, c6 * x84);
+    let x89 = fma(0.82, x75, fma(c5, x85, -(s5 * x86)));
+    let x90 = fma(0.82, x76, fma(0.34, x74, -fma(s6, x81, -(c6 * x82))));
+    let x91 = fma(0.82, x72 - fma(x27, x31, x28 * x30), fma(s5, x85, c5 * x86));
+    let x92 = fma(-0.0013, x52, fma(-x27, x33, x28 * x32)) + fma(c5, x62, s5 * x87);
+    let x93 = fma(
+        0.015579999999999998,
+        x76,
+        fma(0.0018, x55, fma(-x28, x34, x29 * x33)) + fma(-s5, x62, c5 * x87),
+    );
+    let x94 = fma(
+        0.015579999999999998,
+        x75,
+        fma(-0.0018, x56, fma(x29, x32, -(x27 * x34))) - x88,
+    );
+    let x95 = fma(c4, x89, s4 * x90);
+    let x96 = fma(s4, x89, -(c4 * x90));
+    let x97 = fma(4.8, x69, x95);
+    let x98 = fma(4.8, x70, x91);
+    let x99 = fma(0.336, x53, -(0.06767999999999999 * x70))
+        + fma(0.066, x51, fma(x16, x23, -(x17 * x22)))
+        + fma(-0.4318, x96, fma(c4, x93, -(s4 * x94)));
+    let x100 = fma(
+        0.06767999999999999,
+        x69,
+        fma(-0.0125, x52, fma(x17, x21, -(x15 * x23))) + fma(0.0203, x96, x92),
+    );
+    let x101 = fma(
+        -0.336,
+        x69,
+        fma(x15, x22, -(x16 * x21))
+            - (fma(s4, x93, c4 * x94) + fma(0.4318, x95, -(0.0203 * x91))),
+    );
+    let x102 = fma(s3, x97, c3 * x98);
     let x103 = 0.00024216 * c6;
     let x104 = 0.00024216 * s6;
-    let x105 = c6 * x103 + s6 * x104;
-    let x106 = s6 * x103 - c6 * x104;
+    let x105 = fma(c6, x103, s6 * x104);
+    let x106 = fma(s6, x103, -(c6 * x104));
     let x107 = 0.0003 + x105;
     let x108 = 0.0004 + x105;
     let x109 = 0.0028799999999999997 * s5;
@@ -3022,90 +3519,109 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x112 = 0.00033999999999999997 * s5;
     let x113 = c5 * x106;
     let x114 = s5 * x106;
-    let x115 = s5 * x111 - c5 * x112;
+    let x115 = fma(s5, x111, -(c5 * x112));
     let x116 = 0.015579999999999998 + x110;
-    let x117 = 0.00209602 + c5 * x111 + s5 * x112;
+    let x117 = 0.00209602 + fma(c5, x111, s5 * x112);
     let x118 = 0.00209602 + x108;
-    let x119 = 0.0013 + s5 * (s5 * x107) + c5 * (0.00033999999999999997 * c5);
+    let x119 = 0.0013 + fma(s5, s5 * x107, c5 * (0.00033999999999999997 * c5));
     let x120 = c4 * x109;
     let x121 = s4 * x109;
     let x122 = s4 * x113;
-    let x123 = c4 * x117 - x122;
+    let x123 = fma(c4, x117, -x122);
     let x124 = c4 * x113;
-    let x125 = x124 - s4 * x118;
-    let x126 = c4 * x115 - s4 * x114;
+    let x125 = fma(-s4, x118, x124);
+    let x126 = fma(c4, x115, -(s4 * x114));
     let x127 = 0.0203 * x120;
     let x128 = -x127;
     let x129 = 0.4318 * x116;
     let x130 = 2.0 * (x128 + x129);
-    let x131 = s4 * x123 + c4 * x125 + 0.0203 * x121;
+    let x131 = fma(0.0203, x121, fma(s4, x123, c4 * x125));
     let x132 = 0.4318 * x120;
     let x133 = -x132;
-    let x134 = -0.010956925000000001 + x126 - (0.0203 * x116 + x133);
+    let x134 = -0.010956925000000001 + x126 - fma(0.0203, x116, x133);
     let x135 = -x129;
     let x136 = 0.025374999999999998 - x120;
-    let x137 = -(s4 * x115 + c4 * x114 + 0.4318 * x121);
+    let x137 = -fma(0.4318, x121, fma(s4, x115, c4 * x114));
     let x138 = 0.336 + 0.5397500000000001 + x116;
     let x139 = 0.06767999999999999 + x121;
-    let x140 = 0.090474288 + 0.23306405000000002 + c4 * x123 - s4 * x125 + x127 + x127
-        + x130;
+    let x140 = 0.090474288 + 0.23306405000000002 + fma(c4, x123, -(s4 * x125)) + x127
+        + x127 + x130;
     let x141 = 0.013454288 + 0.0005151125000000048 + x119 + x135 + x130 + x135;
     let x142 = -0.0047376 + x137;
-    let x143 = 0.10951999999999999 + x130 + 0.23357916250000002 + s4 * (x124 + s4 * x117)
-        + c4 * (x122 + c4 * x118);
-    let x144 = c3 * x136 - s3 * x138;
-    let x145 = s3 * x136 + c3 * x138;
+    let x143 = 0.10951999999999999 + x130 + 0.23357916250000002
+        + fma(s4, fma(s4, x117, x124), c4 * fma(c4, x118, x122));
+    let x144 = fma(c3, x136, -(s3 * x138));
+    let x145 = fma(s3, x136, c3 * x138);
     let x146 = s3 * x134;
-    let x147 = c3 * x140 - x146;
+    let x147 = fma(c3, x140, -x146);
     let x148 = c3 * x134;
-    let x149 = x148 - s3 * x141;
-    let x150 = c3 * x131 + s3 * x142;
+    let x149 = fma(-s3, x141, x148);
+    let x150 = fma(c3, x131, s3 * x142);
     let x151 = 0.4318 * x144;
     let x152 = 0.15005 * x139;
     let x153 = 2.0 * (x151 + x152);
     let x154 = -x151;
     let x155 = 0.15005 * x144;
-    let x156 = c3 * x142 - s3 * x131 - 0.15005 * x145;
+    let x156 = fma(-0.15005, x145, fma(-s3, x131, c3 * x142));
     let x157 = -x152;
-    let x158 = -0.0070992 + s3 * x147 + c3 * x149 - 0.4318 * x145;
+    let x158 = -0.0070992 + fma(-0.4318, x145, fma(s3, x147, c3 * x149));
     let x159 = x126 + x132;
     let x160 = x119 + x128;
     let x161 = s3 * x121;
     let x162 = c4 * x110;
     let x163 = s4 * x110;
     let x164 = 0.4318 * x163;
-    let x165 = s4 * x108 - x124 + x164;
-    let x166 = 5.846399999999999e-5 * s5 - 0.4318 * x162 - (x122 + c4 * x108);
-    let x167 = x114 + 0.0203 * x163;
-    let x168 = s3 * x162 + c3 * x109;
+    let x165 = fma(s4, x108, -x124) + x164;
+    let x166 = fma(-0.4318, x162, 5.846399999999999e-5 * s5) - fma(c4, x108, x122);
+    let x167 = fma(0.0203, x163, x114);
+    let x168 = fma(s3, x162, c3 * x109);
     let x169 = 4e-5 * s5;
     let x170 = 4e-5 * c5;
     let x171 = c4 * x169;
     let x172 = s4 * x169;
     [
         0.784029968642 + 0.35
-            + s2
-                * (c2 * x158
-                    + s2
-                        * (1.0311851499999998 + 0.13621576512499994 + c3 * x147
-                            - s3 * x149 + x154 + x153 + x154))
-            + c2
-                * (s2 * x158
-                    + c2
-                        * (1.50501635 + x153 + 1.264245767125 + s3 * (x148 + s3 * x140)
-                            + c3 * (x146 + c3 * x141))),
-        s2 * (-0.269178 + -0.3919891195 - x150 - (0.4318 * x139 + x155))
-            + c2 * (-0.023751 + x156),
-        c2 * x156 - s2 * (x150 + x155),
-        s2 * (c3 * x159 - s3 * x160 - 0.15005 * x161)
-            + c2 * (s3 * x159 + c3 * x160 + x133 + 0.15005 * (c3 * x121)),
-        s2 * (c3 * x165 + s3 * x167 + 0.15005 * x168)
-            + c2 * (s3 * x165 - c3 * x167 + 0.15005 * (s3 * x109 - c3 * x162) - x164),
-        c2 * (c3 * x170 - s3 * x171) - s2 * (c3 * x171 + s3 * x170),
+            + fma(
+                s2,
+                fma(
+                    c2,
+                    x158,
+                    s2
+                        * (1.0311851499999998 + 0.13621576512499994
+                            + fma(c3, x147, -(s3 * x149)) + x154 + x153 + x154),
+                ),
+                c2
+                    * fma(
+                        s2,
+                        x158,
+                        c2
+                            * (1.50501635 + x153 + 1.264245767125
+                                + fma(s3, fma(s3, x140, x148), c3 * fma(c3, x141, x146))),
+                    ),
+            ),
+        fma(
+            s2,
+            -0.269178 + -0.3919891195 - x150 - fma(0.4318, x139, x155),
+            c2 * (-0.023751 + x156),
+        ),
+        fma(-s2, x150 + x155, c2 * x156),
+        fma(
+            s2,
+            fma(-0.15005, x161, fma(c3, x159, -(s3 * x160))),
+            c2 * (fma(s3, x159, c3 * x160) + fma(0.15005, c3 * x121, x133)),
+        ),
+        fma(
+            s2,
+            fma(0.15005, x168, fma(c3, x165, s3 * x167)),
+            c2
+                * (fma(s3, x165, -(c3 * x167))
+                    + fma(0.15005, fma(-c3, x162, s3 * x109), -x164)),
+        ),
+        fma(-s2, fma(c3, x171, s3 * x170), c2 * fma(-s3, x171, c3 * x170)),
         2.324814845 + 0.620084 + 1.128030002 + x143 + x157 + x153 + x157,
         x143 + x151,
-        x137 + 0.4318 * x161,
-        -(x166 + 0.4318 * x168),
+        fma(0.4318, x161, x137),
+        -fma(0.4318, x168, x166),
         x172,
         0.5768733319380001 + x143,
         x137,
@@ -3117,15 +3633,23 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
         0.17702896176778987 + x108,
         -0.035028643273074006,
         0.19410450566800005,
-        s2
-            * (0.10439999999999999 * x49 - 3.9585 * x64 + x1 * x11 - qd2 * x10
-                + 0.13 * x2 + c3 * x99 - s3 * x100 - 0.15005 * x102)
-            + c2
-                * (3.9585 * x63 - 1.1832 * x49 + qd2 * x9 - x0 * x11 - 0.524 * x3
-                    + s3 * x99 + c3 * x100 + 0.15005 * (c3 * x97 - s3 * x98)
-                    - 0.4318 * (4.8 * x53 - x96)),
-        1.1832 * x64 - 0.10439999999999999 * x63 + x0 * x10 - x1 * x9 + x101
-            + 0.4318 * x102,
+        fma(
+            s2,
+            fma(0.10439999999999999, x49, -(3.9585 * x64))
+                + fma(0.13, x2, fma(x1, x11, -(qd2 * x10)))
+                + fma(-0.15005, x102, fma(c3, x99, -(s3 * x100))),
+            c2
+                * (fma(-1.1832, x49, 3.9585 * x63)
+                    + fma(-0.524, x3, fma(qd2, x9, -(x0 * x11)))
+                    + fma(s3, x99, c3 * x100)
+                    + fma(
+                        0.15005,
+                        fma(c3, x97, -(s3 * x98)),
+                        -(0.4318 * fma(4.8, x53, -x96)),
+                    )),
+        ),
+        fma(1.1832, x64, -(0.10439999999999999 * x63)) + fma(x0, x10, -(x1 * x9))
+            + fma(0.4318, x102, x101),
         x101,
         x92,
         x88,
@@ -3485,55 +4009,119 @@ pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
     let (s3, c3) = sin_cos(q3);
     let x0 = 1.2956793819999999 * s3;
     let x1 = 0.1384816665 * qdd3;
-    let x2 = 0.276963333 * qd2 + 0.1384816665 * qd3;
+    let x2 = fma(0.276963333, qd2, 0.1384816665 * qd3);
     let x3 = 0.6478396909999999 * qd3;
     let x4 = -(0.6478396909999999 * s3);
     let x5 = 0.6478396909999999 * c3;
     let x6 = 8.7439473 * s2;
     let x7 = -(0.38487629400000006 * s3);
     [
-        c2
-            * (c3
-                * (qd1
-                    * (c2 * (qd2 * (-1.539505176 + x0) + qd3 * (-0.769752588 + x0))
-                        + s2
+        fma(
+            c2,
+            fma(
+                c3,
+                fma(
+                    qd1,
+                    fma(
+                        c2,
+                        fma(qd2, -1.539505176 + x0, qd3 * (-0.769752588 + x0)),
+                        s2
                             * (c3
-                                * (1.2956793819999999 * qd2 + 1.2956793819999999 * qd3)))
-                    + qdd1
-                        * (s2 * (-0.769752588 + 0.647839691 * s3)
-                            - c2 * (0.647839691 * c3)) - (0.1384816665 * qdd2 + x1))
-                + s3
-                    * (qd3 * (qd1 * (0.769752588 * s2) + x2)
-                        + qd1 * (s2 * (1.539505176 * qd2)) - qdd1 * (0.769752588 * c2))
-                + qdd1 * (1.9257810475000001 * c2) - qd2 * (0.6903913435 * qd2)
-                - qd1 * (s2 * (3.8515620949999994 * qd2 + x3)))
-            + c3
-                * (qd1 * (qd2 * (0.7697525880000001 + x4) - s3 * x3) + s2 * (qd3 * x2)
-                    + qdd1 * (0.3239198455 * c3))
-            + s2 * (qdd2 * (-0.6903913435 + 0.1384816665 * s3) + s3 * x1)
-            + 2.337553212267 * qdd1,
-        c3
-            * (qd1
-                * (qd1
-                    * (c2 * (c2 * (0.769752588 + x4) - s2 * x5) + -0.384876294
-                        + 0.32391984549999997 * s3))
-                - (qd3 * (0.769752588 * qd2 + 0.384876294 * qd3) + x6))
-            + s2
-                * (qd1 * (qd1 * (c2 * (1.9257810475000001 - 0.769752588 * s3)))
-                    + -1.024164 - 0.6903913435 * qdd1) + 37.2347379 * c2
-            + 4.431918917500001 * qdd2 + 0.3589900705 * qdd3
-            - s3 * (8.7439473 * c2 + 0.769752588 * qdd2 + 0.384876294 * qdd3),
-        qd1
-            * (qd1
-                * (c2
-                    * (s2 * (x7 + 0.32391984549999997 - c3 * x5)
-                        + c2 * (c3 * (0.38487629400000006 + x4)))
-                    + s3 * (0.32391984549999997 * c3))) + qdd2 * (0.3589900705 + x7)
-            + c3 * (qd2 * (0.38487629400000006 * qd2) - x6) + 0.935863402438 * qdd3
-            - c2 * (8.7439473 * s3),
+                                * fma(1.2956793819999999, qd2, 1.2956793819999999 * qd3)),
+                    ),
+                    fma(
+                        qdd1,
+                        fma(
+                            s2,
+                            fma(0.647839691, s3, -0.769752588),
+                            -(c2 * (0.647839691 * c3)),
+                        ),
+                        -fma(0.1384816665, qdd2, x1),
+                    ),
+                ),
+                fma(
+                    s3,
+                    fma(
+                        qd3,
+                        fma(qd1, 0.769752588 * s2, x2),
+                        fma(qd1, s2 * (1.539505176 * qd2), -(qdd1 * (0.769752588 * c2))),
+                    ),
+                    fma(
+                        -qd1,
+                        s2 * fma(3.8515620949999994, qd2, x3),
+                        fma(qdd1, 1.9257810475000001 * c2, -(qd2 * (0.6903913435 * qd2))),
+                    ),
+                ),
+            ),
+            fma(
+                c3,
+                fma(
+                    qd1,
+                    fma(qd2, 0.7697525880000001 + x4, -(s3 * x3)),
+                    fma(s2, qd3 * x2, qdd1 * (0.3239198455 * c3)),
+                ),
+                fma(
+                    s2,
+                    fma(qdd2, fma(0.1384816665, s3, -0.6903913435), s3 * x1),
+                    2.337553212267 * qdd1,
+                ),
+            ),
+        ),
+        fma(
+            c3,
+            fma(
+                qd1,
+                qd1
+                    * fma(
+                        c2,
+                        fma(c2, 0.769752588 + x4, -(s2 * x5)),
+                        fma(0.32391984549999997, s3, -0.384876294),
+                    ),
+                -fma(qd3, fma(0.769752588, qd2, 0.384876294 * qd3), x6),
+            ),
+            fma(
+                s2,
+                fma(
+                    qd1,
+                    qd1 * (c2 * fma(-0.769752588, s3, 1.9257810475000001)),
+                    fma(-0.6903913435, qdd1, -1.024164),
+                ),
+                fma(
+                    -s3,
+                    fma(8.7439473, c2, fma(0.769752588, qdd2, 0.384876294 * qdd3)),
+                    fma(
+                        37.2347379,
+                        c2,
+                        fma(4.431918917500001, qdd2, 0.3589900705 * qdd3),
+                    ),
+                ),
+            ),
+        ),
+        fma(
+            qd1,
+            qd1
+                * fma(
+                    c2,
+                    fma(
+                        s2,
+                        x7 + fma(-c3, x5, 0.32391984549999997),
+                        c2 * (c3 * (0.38487629400000006 + x4)),
+                    ),
+                    s3 * (0.32391984549999997 * c3),
+                ),
+            fma(
+                qdd2,
+                0.3589900705 + x7,
+                fma(
+                    c3,
+                    fma(qd2, 0.38487629400000006 * qd2, -x6),
+                    fma(-c2, 8.7439473 * s3, 0.935863402438 * qdd3),
+                ),
+            ),
+        ),
         0.19265414100129016 * qdd4,
-        0.17767112176778987 * qdd5 - 0.035028643273074006 * qdd6,
-        0.19410450566800005 * qdd6 - 0.03502864327307401 * qdd5,
+        fma(-0.035028643273074006, qdd6, 0.17767112176778987 * qdd5),
+        fma(-0.03502864327307401, qdd5, 0.19410450566800005 * qdd6),
     ]
 }
 
@@ -3565,40 +4153,44 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let (s6, c6) = sin_cos(q6);
     let x0 = 9.81 * s2;
     let x1 = 9.81 * c2;
-    let x2 = c3 * x0 + s3 * x1;
-    let x3 = c3 * x1 - s3 * x0;
+    let x2 = fma(c3, x0, s3 * x1);
+    let x3 = fma(-s3, x0, c3 * x1);
     let x4 = c4 * x2;
     let x5 = s4 * x2;
-    let x6 = c5 * x4 + s5 * x3;
-    let x7 = c6 * x6 - s6 * x5;
-    let x8 = s6 * x6 + c6 * x5;
+    let x6 = fma(c5, x4, s5 * x3);
+    let x7 = fma(c6, x6, -(s6 * x5));
+    let x8 = fma(s6, x6, c6 * x5);
     let x9 = 0.09 * x7;
     let x10 = 0.09 * x8;
     let x11 = 0.0028799999999999997 * x8;
     let x12 = 0.0028799999999999997 * x7;
-    let x13 = c6 * x11 - s6 * x12;
-    let x14 = s6 * x11 + c6 * x12;
-    let x15 = 0.34 * x6 + c6 * x9 + s6 * x10;
-    let x16 = 0.43000000000000005 * (c5 * x3 - s5 * x4);
+    let x13 = fma(c6, x11, -(s6 * x12));
+    let x14 = fma(s6, x11, c6 * x12);
+    let x15 = fma(0.34, x6, fma(c6, x9, s6 * x10));
+    let x16 = 0.43000000000000005 * fma(-s5, x4, c5 * x3);
     let x17 = s5 * x13;
-    let x18 = 0.82 * x4 + c5 * x15 - s5 * x16;
-    let x19 = 0.82 * x5 + 0.34 * x5 - (s6 * x9 - c6 * x10);
-    let x20 = 0.82 * x3 + s5 * x15 + c5 * x16;
-    let x21 = c5 * x13 + 0.015579999999999998 * x5;
-    let x22 = x14 + 0.015579999999999998 * x4;
-    let x23 = c4 * x18 + s4 * x19;
-    let x24 = s4 * x18 - c4 * x19;
+    let x18 = fma(0.82, x4, fma(c5, x15, -(s5 * x16)));
+    let x19 = fma(0.82, x5, fma(0.34, x5, -fma(s6, x9, -(c6 * x10))));
+    let x20 = fma(0.82, x3, fma(s5, x15, c5 * x16));
+    let x21 = fma(c5, x13, 0.015579999999999998 * x5);
+    let x22 = fma(0.015579999999999998, x4, x14);
+    let x23 = fma(c4, x18, s4 * x19);
+    let x24 = fma(s4, x18, -(c4 * x19));
     let x25 = 0.4318 * x24;
-    let x26 = 4.8 * x2 + x23;
-    let x27 = 4.8 * x3 + x20;
-    let x28 = c4 * x21 - s4 * x22 - x25 - 0.06767999999999999 * x3;
-    let x29 = x17 + 0.0203 * x24 + 0.06767999999999999 * x2;
-    let x30 = -(s4 * x21 + c4 * x22 + 0.4318 * x23 - 0.0203 * x20 + 0.336 * x2);
-    let x31 = s3 * x26 + c3 * x27;
+    let x26 = fma(4.8, x2, x23);
+    let x27 = fma(4.8, x3, x20);
+    let x28 = fma(-0.06767999999999999, x3, fma(c4, x21, -(s4 * x22)) - x25);
+    let x29 = fma(0.06767999999999999, x2, fma(0.0203, x24, x17));
+    let x30 = -fma(
+        0.336,
+        x2,
+        fma(s4, x21, c4 * x22) + fma(0.4318, x23, -(0.0203 * x20)),
+    );
+    let x31 = fma(s3, x26, c3 * x27);
     let x32 = 0.00024216 * c6;
     let x33 = 0.00024216 * s6;
-    let x34 = c6 * x32 + s6 * x33;
-    let x35 = s6 * x32 - c6 * x33;
+    let x34 = fma(c6, x32, s6 * x33);
+    let x35 = fma(s6, x32, -(c6 * x33));
     let x36 = 0.0003 + x34;
     let x37 = 0.0004 + x34;
     let x38 = 0.0028799999999999997 * s5;
@@ -3607,51 +4199,52 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x41 = 0.00033999999999999997 * s5;
     let x42 = c5 * x35;
     let x43 = s5 * x35;
-    let x44 = s5 * x40 - c5 * x41;
+    let x44 = fma(s5, x40, -(c5 * x41));
     let x45 = 0.015579999999999998 + x39;
-    let x46 = 0.00209602 + c5 * x40 + s5 * x41;
+    let x46 = 0.00209602 + fma(c5, x40, s5 * x41);
     let x47 = 0.00209602 + x37;
-    let x48 = 0.0013 + s5 * (s5 * x36) + c5 * (0.00033999999999999997 * c5);
+    let x48 = 0.0013 + fma(s5, s5 * x36, c5 * (0.00033999999999999997 * c5));
     let x49 = c4 * x38;
     let x50 = s4 * x38;
     let x51 = s4 * x42;
-    let x52 = c4 * x46 - x51;
+    let x52 = fma(c4, x46, -x51);
     let x53 = c4 * x42;
-    let x54 = x53 - s4 * x47;
-    let x55 = c4 * x44 - s4 * x43;
+    let x54 = fma(-s4, x47, x53);
+    let x55 = fma(c4, x44, -(s4 * x43));
     let x56 = 0.0203 * x49;
     let x57 = -x56;
     let x58 = 0.4318 * x45;
     let x59 = 2.0 * (x57 + x58);
-    let x60 = s4 * x52 + c4 * x54 + 0.0203 * x50;
+    let x60 = fma(0.0203, x50, fma(s4, x52, c4 * x54));
     let x61 = 0.4318 * x49;
     let x62 = -x61;
-    let x63 = -0.010956925000000001 + x55 - (0.0203 * x45 + x62);
+    let x63 = -0.010956925000000001 + x55 - fma(0.0203, x45, x62);
     let x64 = -x58;
     let x65 = 0.025374999999999998 - x49;
-    let x66 = -(s4 * x44 + c4 * x43 + 0.4318 * x50);
+    let x66 = -fma(0.4318, x50, fma(s4, x44, c4 * x43));
     let x67 = 0.336 + 0.5397500000000001 + x45;
     let x68 = 0.06767999999999999 + x50;
-    let x69 = 0.090474288 + 0.23306405000000002 + c4 * x52 - s4 * x54 + x56 + x56 + x59;
+    let x69 = 0.090474288 + 0.23306405000000002 + fma(c4, x52, -(s4 * x54)) + x56 + x56
+        + x59;
     let x70 = 0.013454288 + 0.0005151125000000048 + x48 + x64 + x59 + x64;
     let x71 = -0.0047376 + x66;
-    let x72 = 0.10951999999999999 + x59 + 0.23357916250000002 + s4 * (x53 + s4 * x46)
-        + c4 * (x51 + c4 * x47);
-    let x73 = c3 * x65 - s3 * x67;
-    let x74 = s3 * x65 + c3 * x67;
+    let x72 = 0.10951999999999999 + x59 + 0.23357916250000002
+        + fma(s4, fma(s4, x46, x53), c4 * fma(c4, x47, x51));
+    let x73 = fma(c3, x65, -(s3 * x67));
+    let x74 = fma(s3, x65, c3 * x67);
     let x75 = s3 * x63;
-    let x76 = c3 * x69 - x75;
+    let x76 = fma(c3, x69, -x75);
     let x77 = c3 * x63;
-    let x78 = x77 - s3 * x70;
-    let x79 = c3 * x60 + s3 * x71;
+    let x78 = fma(-s3, x70, x77);
+    let x79 = fma(c3, x60, s3 * x71);
     let x80 = 0.4318 * x73;
     let x81 = 0.15005 * x68;
     let x82 = 2.0 * (x80 + x81);
     let x83 = -x80;
     let x84 = 0.15005 * x73;
-    let x85 = c3 * x71 - s3 * x60 - 0.15005 * x74;
+    let x85 = fma(-0.15005, x74, fma(-s3, x60, c3 * x71));
     let x86 = -x81;
-    let x87 = -0.0070992 + s3 * x76 + c3 * x78 - 0.4318 * x74;
+    let x87 = -0.0070992 + fma(-0.4318, x74, fma(s3, x76, c3 * x78));
     let x88 = x55 + x61;
     let x89 = x48 + x57;
     let x90 = s3 * x50;
@@ -3660,33 +4253,36 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x93 = 0.4318 * x92;
     let x94 = 5.846399999999999e-5 * s5;
     let x95 = -x94;
-    let x96 = s4 * x37 - x53 + x93;
-    let x97 = x94 - 0.4318 * x91 - (x51 + c4 * x37);
-    let x98 = x43 + 0.0203 * x92;
-    let x99 = s3 * x91 + c3 * x38;
+    let x96 = fma(s4, x37, -x53) + x93;
+    let x97 = fma(-0.4318, x91, x94) - fma(c4, x37, x51);
+    let x98 = fma(0.0203, x92, x43);
+    let x99 = fma(s3, x91, c3 * x38);
     let x100 = 4e-5 * s5;
     let x101 = 4e-5 * c5;
     let x102 = c4 * x100;
     let x103 = s4 * x100;
-    let x104 = c3 * x102 + s3 * x101;
+    let x104 = fma(c3, x102, s3 * x101);
     let x105 = s3 * x102;
     let x106 = c3 * x101;
     let x107 = 0.769752588 * s3;
     let x108 = 0.00080864 * c5;
     let x109 = c5 * x108;
-    let x110 = c4 * (c4 * (-0.0012086400000000002 + x109) + 0.0004677119999999999 * s5)
-        + 1.2956793819999999 + c5 * (0.009948671999999999 + x108);
+    let x110 = fma(
+        c4,
+        fma(c4, -0.0012086400000000002 + x109, 0.0004677119999999999 * s5),
+        fma(c5, 0.009948671999999999 + x108, 1.2956793819999999),
+    );
     let x111 = c3 * x110;
     let x112 = 0.00161728 * c5;
     let x113 = 0.0004677119999999999 * c5;
-    let x114 = s3 * (c4 * (s5 * (-0.009948671999999999 - x112)) + 0.090185592 + x113);
+    let x114 = s3 * fma(c4, s5 * (-0.009948671999999999 - x112), 0.090185592 + x113);
     let x115 = s3 * x110;
-    let x116 = c3 * (c4 * (s5 * (0.009948671999999999 + x112)) + -0.090185592 - x113);
+    let x116 = c3 * fma(c4, s5 * (0.009948671999999999 + x112), -0.090185592 - x113);
     let x117 = -(c4 * (0.00040432 * c4));
     let x118 = c5 * (-0.00040432 + x117);
     let x119 = 0.004974335999999999 * s3;
     let x120 = -(0.00023385599999999995 * s5);
-    let x121 = c4 * (0.0006043200000000001 * c4 + x120);
+    let x121 = c4 * fma(0.0006043200000000001, c4, x120);
     let x122 = -x108;
     let x123 = -0.004974335999999999 + x122;
     let x124 = 0.00023385599999999995 * c5;
@@ -3696,8 +4292,8 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x128 = -x127;
     let x129 = 0.0006043200000000001 + x128;
     let x130 = c4 * x129;
-    let x131 = -0.6478396909999999 + c5 * (-0.004974335999999999 + x126);
-    let x132 = s3 * (c4 * (x120 + x130) + x131);
+    let x131 = fma(c5, -0.004974335999999999 + x126, -0.6478396909999999);
+    let x132 = s3 * fma(c4, x120 + x130, x131);
     let x133 = c4 * (s5 * x123);
     let x134 = 0.045092796 + x124;
     let x135 = c3 * (x133 + x134);
@@ -3712,7 +4308,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x144 = -0.02191385 + x143;
     let x145 = -0.769752588 - x136;
     let x146 = 0.02191385 * s3;
-    let x147 = 0.0024871679999999997 + 0.00023385599999999995 * c3;
+    let x147 = fma(0.00023385599999999995, c3, 0.0024871679999999997);
     let x148 = 0.00023385599999999995 * s3;
     let x149 = 0.0024871679999999997 + x125;
     let x150 = x138 + x149;
@@ -3723,7 +4319,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x155 = s5 * x149;
     let x156 = 0.0008642879999999998 * s5;
     let x157 = c4 * x156;
-    let x158 = 0.004974335999999999 + 0.0016172799999999998 * c5;
+    let x158 = fma(0.0016172799999999998, c5, 0.004974335999999999);
     let x159 = c4 * (0.0008086399999999999 * s5);
     let x160 = 0.0008086399999999999 * c5;
     let x161 = -x160;
@@ -3746,7 +4342,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x178 = c5 * x173;
     let x179 = 0.00030216000000000005 - x178;
     let x180 = c4 * x179;
-    let x181 = 0.1384816665 + 0.0004321439999999999 * c5;
+    let x181 = fma(0.0004321439999999999, c5, 0.1384816665);
     let x182 = s3 * x181;
     let x183 = c4 * (0.0004321439999999999 * s5);
     let x184 = c3 * (-0.0038075187499999994 + x183);
@@ -3763,82 +4359,93 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x195 = x192 + x194;
     let x196 = -0.0006043200000000001 + x127;
     let x197 = s3 * x196;
-    let x198 = c4 * (s2 * x197 + c2 * (c3 * x129));
+    let x198 = c4 * fma(s2, x197, c2 * (c3 * x129));
     let x199 = 0.0008642879999999998 * c5;
     let x200 = 0.276963333 + x199;
-    let x201 = c4 * x152 + -0.00214432 + x127 - s4 * x156;
-    let x202 = s2 * (c3 * x201) + c2 * (s3 * x201);
+    let x201 = fma(c4, x152, fma(-s4, x156, -0.00214432 + x127));
+    let x202 = fma(s2, c3 * x201, c2 * (s3 * x201));
     let x203 = c4 * x199;
-    let x204 = s4
-        * (c5 * (s2 * (s3 * x139 + c3 * x164) + c2 * (s3 * x164 - c3 * x139))
-            + c2 * (0.00084432 * c3) - s2 * (0.00084432 * s3))
-        + s2 * (c3 * x203 - s3 * x156) + c2 * (s3 * x203 + c3 * x156);
+    let x204 = fma(
+        s4,
+        fma(
+            c5,
+            fma(s2, fma(s3, x139, c3 * x164), c2 * fma(s3, x164, -(c3 * x139))),
+            fma(-s2, 0.00084432 * s3, c2 * (0.00084432 * c3)),
+        ),
+        fma(s2, fma(-s3, x156, c3 * x203), c2 * fma(s3, x203, c3 * x156)),
+    );
     let x205 = 3.9999999999999996e-5 * s5;
     let x206 = c4 * x205;
     let x207 = s3 * x206;
     let x208 = 3.9999999999999996e-5 * c5;
     let x209 = c3 * x208;
     let x210 = -x206;
-    let x211 = c2 * (s3 * x208 + c3 * x206);
-    let x212 = s2 * (x207 - x209) - x211;
+    let x211 = c2 * fma(s3, x208, c3 * x206);
+    let x212 = fma(s2, x207 - x209, -x211);
     let x213 = 5.846399999999999e-5 * s3;
-    let x214 = c3 * x174 + x213;
+    let x214 = fma(c3, x174, x213);
     let x215 = -0.0012435839999999998 - x173;
     let x216 = 0.0012435839999999998 + x176;
     let x217 = 0.0004321439999999999 * s3;
     let x218 = 0.0004321439999999999 * c3;
-    let x219 = c4 * (c2 * x218 - s2 * x217);
+    let x219 = c4 * fma(-s2, x217, c2 * x218);
     let x220 = s3 * x140;
     let x221 = -0.0024871679999999997 + x194;
-    let x222 = x170 + c3 * x140;
+    let x222 = fma(c3, x140, x170);
     let x223 = x163 + x172;
     let x224 = 0.00044 * c3;
     let x225 = 0.00044 * s3;
     let x226 = s4
-        * (s5 * (s2 * (3.9999999999999996e-5 * c3) + c2 * (3.9999999999999996e-5 * s3)));
+        * (s5 * fma(s2, 3.9999999999999996e-5 * c3, c2 * (3.9999999999999996e-5 * s3)));
     let x227 = 0.0012435839999999998 * s3;
     let x228 = -x227;
     let x229 = 0.0012435839999999998 * c3;
     let x230 = s3 * x205;
     let x231 = c4 * x208;
     let x232 = c3 * x231;
-    let x233 = c2 * (s3 * x231 + c3 * x205);
-    let x234 = x131 + c4 * (x120 + c4 * (0.0006043200000000002 + x128));
+    let x233 = c2 * fma(s3, x231, c3 * x205);
+    let x234 = fma(c4, fma(c4, 0.0006043200000000002 + x128, x120), x131);
     let x235 = c3 * x234;
     let x236 = s3
-        * (c4 * (s5 * (0.004974335999999999 + x108)) + -0.04509279599999999 - x124);
+        * fma(c4, s5 * (0.004974335999999999 + x108), -0.04509279599999999 - x124);
     let x237 = s3 * x234;
     let x238 = c3 * (x133 + 0.04509279599999999 + x124);
     let x239 = c4 * (0.00020216 * c4);
     let x240 = c5 * (0.00020216 + x239);
-    let x241 = c4 * (x153 - 0.0003021600000000001 * c4);
+    let x241 = c4 * fma(-0.0003021600000000001, c4, x153);
     let x242 = s3
-        * (c4 * (x153 + c4 * (-0.0003021600000000001 + x178)) + 0.32391984549999997
-            + c5 * (0.0024871679999999997 + x173));
+        * fma(
+            c4,
+            fma(c4, -0.0003021600000000001 + x178, x153),
+            fma(c5, 0.0024871679999999997 + x173, 0.32391984549999997),
+        );
     let x243 = -0.022546397999999995 + x142;
-    let x244 = c3 * (c4 * x155 + x243);
+    let x244 = c3 * fma(c4, x155, x243);
     let x245 = 0.0012435839999999998 * c5;
     let x246 = -0.384876294 - x245;
     let x247 = x215 + x227;
     let x248 = c4 * (s5 * x247);
     let x249 = 5.846399999999999e-5 * c5;
     let x250 = -0.0024871679999999997 + x126;
-    let x251 = c2 * (x171 + c3 * x250);
-    let x252 = c4 * (s2 * (c3 * x151) + c2 * (s3 * x151));
-    let x253 = s2 * (0.00154 * c3) + c2 * (0.00154 * s3);
+    let x251 = c2 * fma(c3, x250, x171);
+    let x252 = c4 * fma(s2, c3 * x151, c2 * (s3 * x151));
+    let x253 = fma(s2, 0.00154 * c3, c2 * (0.00154 * s3));
     let x254 = -0.00011692799999999998 + x164;
     let x255 = c3 * x254;
-    let x256 = c2 * (x169 + s3 * x254);
+    let x256 = c2 * fma(s3, x254, x169);
     let x257 = s2 * x225;
     let x258 = c2 * x224;
     let x259 = x257 - x258;
-    let x260 = x211 + s2 * (x209 - x207);
+    let x260 = fma(s2, x209 - x207, x211);
     let x261 = c4 * (-0.00060432 + x127);
     let x262 = 0.0024871679999999997 * c3;
-    let x263 = s4 * (x261 + s5 * (0.00011692799999999998 + x262));
-    let x264 = c5 * (-0.00040431999999999995 + c4 * (0.00040431999999999995 * c4));
-    let x265 = s5 * (x264 + -0.0024871679999999997 + x137)
-        + c4 * (c5 * (-0.00011692799999999998 - x262));
+    let x263 = s4 * fma(s5, 0.00011692799999999998 + x262, x261);
+    let x264 = c5 * fma(c4, 0.00040431999999999995 * c4, -0.00040431999999999995);
+    let x265 = fma(
+        s5,
+        x264 + -0.0024871679999999997 + x137,
+        c4 * (c5 * (-0.00011692799999999998 - x262)),
+    );
     let x266 = c4 * (0.0012435839999999998 * s5);
     let x267 = -5.846399999999999e-5 - x229;
     let x268 = s4 * x208;
@@ -3848,11 +4455,11 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x272 = c4 * x271;
     let x273 = s4 * (x153 + x261);
     let x274 = c4 * x141;
-    let x275 = s5 * (-0.0024871679999999997 + x264) - x274;
+    let x275 = fma(s5, -0.0024871679999999997 + x264, -x274);
     let x276 = x192 + -0.0012435839999999998 + x194;
     let x277 = s3 * x166;
     let x278 = c2 * x222;
-    let x279 = c4 * (s2 * (c3 * x196) + c2 * x197);
+    let x279 = c4 * fma(s2, c3 * x196, c2 * x197);
     let x280 = -x253;
     let x281 = c5 * x139;
     let x282 = -0.00084432 + x281;
@@ -3865,41 +4472,60 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x289 = 0.00040432 * s3;
     let x290 = 0.0012435839999999998 + x125;
     let x291 = 0.00020216 * s5;
-    let x292 = -5.846399999999999e-5 + c4 * x291;
+    let x292 = fma(c4, x291, -5.846399999999999e-5);
     let x293 = s3 * x250;
-    let x294 = c2 * (x190 + s3 * x286);
+    let x294 = c2 * fma(s3, x286, x190);
     let x295 = x258 - x257;
     let x296 = 0.00084432 + x128;
     let x297 = c5 * (0.00020216 - x239);
     let x298 = s4 * (-0.00084432 + x127);
     let x299 = -x268;
-    let x300 = s2 * (x105 - x106) - c2 * x104;
+    let x300 = fma(-c2, x104, s2 * (x105 - x106));
     let x301 = c4 * x101;
     let x302 = s4 * x101;
     [
         0.784029968642 + 0.35
-            + s2
-                * (c2 * x87
-                    + s2
-                        * (1.0311851499999998 + 0.13621576512499994 + c3 * x76 - s3 * x78
-                            + x83 + x82 + x83))
-            + c2
-                * (s2 * x87
-                    + c2
-                        * (1.50501635 + x82 + 1.264245767125 + s3 * (x77 + s3 * x69)
-                            + c3 * (x75 + c3 * x70))),
-        s2 * (-0.269178 + -0.3919891195 - x79 - (0.4318 * x68 + x84))
-            + c2 * (-0.023751 + x85),
-        c2 * x85 - s2 * (x79 + x84),
-        s2 * (c3 * x88 - s3 * x89 - 0.15005 * x90)
-            + c2 * (s3 * x88 + c3 * x89 + x62 + 0.15005 * (c3 * x50)),
-        s2 * (c3 * x96 + s3 * x98 + 0.15005 * x99)
-            + c2 * (s3 * x96 - c3 * x98 + 0.15005 * (s3 * x38 - c3 * x91) - x93),
-        c2 * (x106 - x105) - s2 * x104,
+            + fma(
+                s2,
+                fma(
+                    c2,
+                    x87,
+                    s2
+                        * (1.0311851499999998 + 0.13621576512499994
+                            + fma(c3, x76, -(s3 * x78)) + x83 + x82 + x83),
+                ),
+                c2
+                    * fma(
+                        s2,
+                        x87,
+                        c2
+                            * (1.50501635 + x82 + 1.264245767125
+                                + fma(s3, fma(s3, x69, x77), c3 * fma(c3, x70, x75))),
+                    ),
+            ),
+        fma(
+            s2,
+            -0.269178 + -0.3919891195 - x79 - fma(0.4318, x68, x84),
+            c2 * (-0.023751 + x85),
+        ),
+        fma(-s2, x79 + x84, c2 * x85),
+        fma(
+            s2,
+            fma(-0.15005, x90, fma(c3, x88, -(s3 * x89))),
+            c2 * (fma(s3, x88, c3 * x89) + fma(0.15005, c3 * x50, x62)),
+        ),
+        fma(
+            s2,
+            fma(0.15005, x99, fma(c3, x96, s3 * x98)),
+            c2
+                * (fma(s3, x96, -(c3 * x98))
+                    + fma(0.15005, fma(-c3, x91, s3 * x38), -x93)),
+        ),
+        fma(-s2, x104, c2 * (x106 - x105)),
         2.324814845 + 0.620084 + 1.128030002 + x72 + x86 + x82 + x86,
         x72 + x80,
-        x66 + 0.4318 * x90,
-        -(x97 + 0.4318 * x99),
+        fma(0.4318, x90, x66),
+        -fma(0.4318, x99, x97),
         x103,
         0.5768733319380001 + x72,
         x66,
@@ -3911,133 +4537,270 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
         0.17702896176778987 + x37,
         -0.035028643273074006,
         0.19410450566800005,
-        s2 * (c3 * x28 - s3 * x29 - 0.15005 * x31 - 38.832885 * c2)
-            + c2
-                * (s3 * x28 + c3 * x29 + x25 + 0.15005 * (c3 * x26 - s3 * x27)
-                    + 38.832885 * s2),
-        x30 + 0.4318 * x31 + 11.607192 * c2 - 1.0241639999999999 * s2,
+        fma(
+            s2,
+            fma(-38.832885, c2, fma(-0.15005, x31, fma(c3, x28, -(s3 * x29)))),
+            c2
+                * fma(
+                    38.832885,
+                    s2,
+                    fma(s3, x28, c3 * x29) + fma(0.15005, fma(c3, x26, -(s3 * x27)), x25),
+                ),
+        ),
+        fma(0.4318, x31, x30) + fma(11.607192, c2, -(1.0241639999999999 * s2)),
         x30,
         x17,
         -x14,
         0.0,
         0.0,
-        c2
-            * (c3
-                * (s2 * (x111 + x114 + -0.0438277 + c4 * (0.004974335999999999 * s5))
-                    + c2 * (x115 + x116 + -1.539505176 - 0.004974335999999999 * c5))
-                + s2
-                    * (c5 * (x118 + -0.004974335999999999 + x119) + x121
-                        + -3.8515620949999994 + 1.539505176 * s3)
-                + c2
-                    * (c4 * (s5 * (x119 + x123)) + 0.016695995999999998 + x124
-                        - 0.0438277 * s3))
-            + c3 * (x132 + x135 + 0.7697525880000001 + x136) + c4 * (s5 * (x138 + x140))
-            + 0.021913850000000002 * s3 + -0.008347997999999999 + x142,
-        c2
-            * (c3 * (s2 * (x111 + x114 + x144) + c2 * (x115 + x116 + x145))
-                + s2
-                    * (c5 * (x118 + -0.004974335999999999 + x137) + x121
-                        + -0.6478396909999999 + x107)
-                + c2 * (c4 * (s5 * (x123 + x137)) + x134 - x146)) + c3 * (x132 + x135)
-            + c4 * (s5 * x140) + -0.022546398 + x142,
-        s4
-            * (c2
-                * (c3
-                    * (s5 * (c2 * (s3 * x123 + x147) + s2 * (c3 * x123 - x148))
-                        + c4
-                            * (s2 * (s3 * (0.00120864 - x109))
-                                + c2 * (c3 * (-0.00120864 + x109))))
-                    + s5 * (s2 * x150 - 0.00011692799999999998 * c2) + c2 * x152) + x153
-                + c3 * (c3 * (x152 + x154) + s3 * x155)) + x157,
-        c2
-            * (c3
-                * (c4
-                    * (c5
-                        * (c2
-                            * (s3 * x158 + -0.0024871679999999997
-                                + c3 * (-0.00023385599999999995 + x159))
-                            + s2 * (s3 * (0.00023385599999999995 - x159) + c3 * x158))
-                        - (s2 * (0.0008086399999999999 * c3)
-                            + c2 * (0.0008086399999999999 * s3)))
-                    + s5
-                        * (s2 * (x147 + s3 * (-0.004974335999999999 + x161))
-                            + c2 * (x148 + c3 * (0.004974335999999999 + x160))))
-                + c4
-                    * (c5 * (s2 * (x137 + x162) + c2 * x165)
-                        + 0.00040431999999999995 * s2)
-                + s5 * (c2 * x167 - 0.00011692799999999998 * s2))
-            + c3 * (c4 * (c5 * (s3 * x162 + c3 * x165) + x168) + s5 * (x169 + x171))
-            + c5 * (x172 + x163 - 0.00011692799999999998 * c4),
+        fma(
+            c2,
+            fma(
+                c3,
+                fma(
+                    s2,
+                    x111 + x114 + fma(c4, 0.004974335999999999 * s5, -0.0438277),
+                    c2 * (x115 + x116 + fma(-0.004974335999999999, c5, -1.539505176)),
+                ),
+                fma(
+                    s2,
+                    fma(
+                        c5,
+                        x118 + -0.004974335999999999 + x119,
+                        x121 + fma(1.539505176, s3, -3.8515620949999994),
+                    ),
+                    c2
+                        * fma(
+                            c4,
+                            s5 * (x119 + x123),
+                            fma(-0.0438277, s3, 0.016695995999999998 + x124),
+                        ),
+                ),
+            ),
+            fma(
+                c3,
+                x132 + x135 + 0.7697525880000001 + x136,
+                fma(
+                    c4,
+                    s5 * (x138 + x140),
+                    fma(0.021913850000000002, s3, -0.008347997999999999 + x142),
+                ),
+            ),
+        ),
+        fma(
+            c2,
+            fma(
+                c3,
+                fma(s2, x111 + x114 + x144, c2 * (x115 + x116 + x145)),
+                fma(
+                    s2,
+                    fma(
+                        c5,
+                        x118 + -0.004974335999999999 + x137,
+                        x121 + -0.6478396909999999 + x107,
+                    ),
+                    c2 * fma(c4, s5 * (x123 + x137), x134 - x146),
+                ),
+            ),
+            fma(c3, x132 + x135, fma(c4, s5 * x140, -0.022546398 + x142)),
+        ),
+        fma(
+            s4,
+            fma(
+                c2,
+                fma(
+                    c3,
+                    fma(
+                        s5,
+                        fma(c2, fma(s3, x123, x147), s2 * fma(c3, x123, -x148)),
+                        c4
+                            * fma(
+                                s2,
+                                s3 * (0.00120864 - x109),
+                                c2 * (c3 * (-0.00120864 + x109)),
+                            ),
+                    ),
+                    fma(s5, fma(s2, x150, -(0.00011692799999999998 * c2)), c2 * x152),
+                ),
+                fma(c3, fma(c3, x152 + x154, s3 * x155), x153),
+            ),
+            x157,
+        ),
+        fma(
+            c2,
+            fma(
+                c3,
+                fma(
+                    c4,
+                    fma(
+                        c5,
+                        fma(
+                            c2,
+                            fma(
+                                s3,
+                                x158,
+                                fma(
+                                    c3,
+                                    -0.00023385599999999995 + x159,
+                                    -0.0024871679999999997,
+                                ),
+                            ),
+                            s2 * fma(s3, 0.00023385599999999995 - x159, c3 * x158),
+                        ),
+                        -fma(
+                            s2,
+                            0.0008086399999999999 * c3,
+                            c2 * (0.0008086399999999999 * s3),
+                        ),
+                    ),
+                    s5
+                        * fma(
+                            s2,
+                            fma(s3, -0.004974335999999999 + x161, x147),
+                            c2 * fma(c3, 0.004974335999999999 + x160, x148),
+                        ),
+                ),
+                fma(
+                    c4,
+                    fma(
+                        c5,
+                        fma(s2, x137 + x162, c2 * x165),
+                        0.00040431999999999995 * s2,
+                    ),
+                    s5 * fma(c2, x167, -(0.00011692799999999998 * s2)),
+                ),
+            ),
+            fma(
+                c3,
+                fma(c4, fma(c5, fma(s3, x162, c3 * x165), x168), s5 * (x169 + x171)),
+                c5 * (x172 + fma(-0.00011692799999999998, c4, x163)),
+            ),
+        ),
         0.0,
-        c2
-            * (s4 * (s5 * (x175 + -0.0012435839999999998 + x177) + c3 * x180) + x182
-                + -0.6903913435 + x184)
-            + s2 * (s3 * (s4 * x187 + x189) + 0.023751 + c3 * (x181 + s4 * (s5 * x174))),
-        s4 * (s5 * (x191 + c2 * x195) + x198)
-            + s2 * (s3 * (0.007615037499999999 - x157) + c3 * x200)
-            + c2 * (s3 * x200 + c3 * (-0.007615037499999999 + x157)),
+        fma(
+            c2,
+            fma(
+                s4,
+                fma(s5, x175 + -0.0012435839999999998 + x177, c3 * x180),
+                x182 + -0.6903913435 + x184,
+            ),
+            s2
+                * fma(
+                    s3,
+                    fma(s4, x187, x189),
+                    fma(c3, fma(s4, s5 * x174, x181), 0.023751),
+                ),
+        ),
+        fma(
+            s4,
+            fma(s5, fma(c2, x195, x191), x198),
+            fma(
+                s2,
+                fma(s3, 0.007615037499999999 - x157, c3 * x200),
+                c2 * fma(s3, x200, c3 * (-0.007615037499999999 + x157)),
+            ),
+        ),
         x202,
         x204,
         x212,
-        s4
-            * (s5 * (s2 * x214 + c2 * (x175 + x177))
-                + c4 * (s2 * (s3 * x185) + c2 * (c3 * x179)))
-            + s2 * (s3 * x189 + c3 * x181) + c2 * (x182 + x184),
+        fma(
+            s4,
+            fma(
+                s5,
+                fma(s2, x214, c2 * (x175 + x177)),
+                c4 * fma(s2, s3 * x185, c2 * (c3 * x179)),
+            ),
+            fma(s2, fma(s3, x189, c3 * x181), c2 * (x182 + x184)),
+        ),
         x202,
         x204,
         x212,
-        s5 * (s4 * (c2 * (s3 * x215 + x216) + s2 * (c3 * x215 - x213)) + x219),
-        c5
-            * (c4 * (c2 * (x220 + x221) + s2 * x222) + c2 * (c3 * x223)
-                - s2 * (s3 * x223)) + c4 * (s2 * x224 + c2 * x225),
+        s5 * fma(s4, fma(c2, fma(s3, x215, x216), s2 * fma(c3, x215, -x213)), x219),
+        fma(
+            c5,
+            fma(
+                c4,
+                fma(c2, x220 + x221, s2 * x222),
+                fma(-s2, s3 * x223, c2 * (c3 * x223)),
+            ),
+            c4 * fma(s2, x224, c2 * x225),
+        ),
         x226,
-        s5 * (x219 + s4 * (c2 * (x216 + x228) - s2 * (x213 + x229)))
-            + c5 * (s2 * x218 + c2 * x217),
-        s2 * (x230 - x232) - x233,
+        fma(
+            s5,
+            fma(s4, fma(c2, x216 + x228, -(s2 * (x213 + x229))), x219),
+            c5 * fma(s2, x218, c2 * x217),
+        ),
+        fma(s2, x230 - x232, -x233),
         0.0,
-        c2
-            * (c3
-                * (s2 * (x235 + x236 + 0.02191385 - x143)
-                    + c2 * (x237 + x238 + 0.769752588 + x136))
-                + s2
-                    * (c5 * (x240 + 0.0024871679999999997 + x138) + 1.9257810475000001
-                        - x107 + x241)
-                + c2 * (c4 * (s5 * x150) + x146 + -0.008347997999999995 + x142))
-            + c3 * (x242 + x244 + x246) + x248 + 0.004173998999999999 + x249
-            - 0.010956925 * s3,
+        fma(
+            c2,
+            fma(
+                c3,
+                fma(
+                    s2,
+                    x235 + x236 + 0.02191385 - x143,
+                    c2 * (x237 + x238 + 0.769752588 + x136),
+                ),
+                fma(
+                    s2,
+                    fma(
+                        c5,
+                        x240 + 0.0024871679999999997 + x138,
+                        1.9257810475000001 - x107 + x241,
+                    ),
+                    c2 * fma(c4, s5 * x150, x146 + -0.008347997999999995 + x142),
+                ),
+            ),
+            fma(
+                c3,
+                x242 + x244 + x246,
+                x248 + fma(-0.010956925, s3, 0.004173998999999999 + x249),
+            ),
+        ),
         0.0,
         0.0,
-        c4 * (s5 * (s2 * (x192 + x221) + x251) + x252) + x253,
-        s4 * (c5 * (s2 * (x220 + -0.0024871679999999997 + x255) + x256) + x259),
+        fma(c4, fma(s5, fma(s2, x192 + x221, x251), x252), x253),
+        s4 * fma(c5, fma(s2, x220 + -0.0024871679999999997 + x255, x256), x259),
         x260,
         0.0,
-        s3 * x144 + c3 * x145,
+        fma(s3, x144, c3 * x145),
         x263,
         x265,
         0.0,
-        s3 * (-0.010956925 + x266) + c3 * x246,
+        fma(s3, -0.010956925 + x266, c3 * x246),
         x263,
         x265,
         0.0,
         x248,
-        s4 * (-0.00044 + c5 * x167),
+        s4 * fma(c5, x167, -0.00044),
         x206,
-        c4 * (s5 * (-0.0012435839999999998 + x227)) + c5 * x267,
+        fma(c4, s5 * (-0.0012435839999999998 + x227), c5 * x267),
         x268,
         0.0,
-        c2
-            * (c3 * (s2 * (x235 + x236 + x269) + c2 * (x237 + x238 + x270))
-                + s2
-                    * (c5 * (x240 + 0.0024871679999999997 + x228) + x241
-                        + 0.32391984549999997 - 0.38487629400000006 * s3)
-                + c2 * (c4 * (s5 * (x149 + x228)) + x243 + 0.010956925000000001 * s3))
-            + c3 * (x242 + x244) + x272 + 0.011273199 + x249,
+        fma(
+            c2,
+            fma(
+                c3,
+                fma(s2, x235 + x236 + x269, c2 * (x237 + x238 + x270)),
+                fma(
+                    s2,
+                    fma(
+                        c5,
+                        x240 + 0.0024871679999999997 + x228,
+                        x241 + fma(-0.38487629400000006, s3, 0.32391984549999997),
+                    ),
+                    c2 * fma(c4, s5 * (x149 + x228), fma(0.010956925000000001, s3, x243)),
+                ),
+            ),
+            fma(c3, x242 + x244, x272 + 0.011273199 + x249),
+        ),
         0.0,
         0.0,
-        x253 + c4 * (x252 + s5 * (x251 + s2 * x195)),
-        s4 * (x259 + c5 * (x256 + s2 * (x220 + x255))),
+        fma(c4, fma(s5, fma(s2, x195, x251), x252), x253),
+        s4 * fma(c5, fma(s2, x220 + x255, x256), x259),
         x260,
-        s3 * x269 + c3 * x270,
+        fma(s3, x269, c3 * x270),
         0.0,
         x273,
         x275,
@@ -4047,24 +4810,34 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
         x275,
         0.0,
         x272,
-        s4 * (-0.00044 + c5 * x166),
+        s4 * fma(c5, x166, -0.00044),
         x206,
         -(x249 + x266),
         x268,
         0.0,
-        x188
-            + s4
-                * (c2
-                    * (c3 * (x198 + s5 * (x191 + c2 * x276))
-                        + s5 * (s2 * x247 + 5.846399999999999e-5 * c2) + c2 * x186) + x95
-                    + c3 * (c3 * x187 + s3 * x271)),
-        c4 * (s5 * (s2 * (x277 + 0.0024871679999999997 + x193) + x278) + x279) + x280,
-        x280 + c4 * (x279 + s5 * (x278 + s2 * (x193 + x277))),
+        fma(
+            s4,
+            fma(
+                c2,
+                fma(
+                    c3,
+                    fma(s5, fma(c2, x276, x191), x198),
+                    fma(s5, fma(s2, x247, 5.846399999999999e-5 * c2), c2 * x186),
+                ),
+                fma(c3, fma(c3, x187, s3 * x271), x95),
+            ),
+            x188,
+        ),
+        fma(c4, fma(s5, fma(s2, x277 + 0.0024871679999999997 + x193, x278), x279), x280),
+        fma(c4, fma(s5, fma(s2, x193 + x277, x278), x279), x280),
         0.0,
-        c4 * (s2 * (c3 * x282) + c2 * (s3 * x282))
-            + s5 * (c5 * (c2 * (0.00040431999999999995 * c3) - s2 * x168)),
+        fma(
+            c4,
+            fma(s2, c3 * x282, c2 * (s3 * x282)),
+            s5 * (c5 * fma(-s2, x168, c2 * (0.00040431999999999995 * c3))),
+        ),
         -x226,
-        s4 * (x180 + s5 * x267),
+        s4 * fma(s5, x267, x180),
         s4 * (x130 + x154),
         0.0,
         x283,
@@ -4079,29 +4852,63 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
         0.0,
         -x205,
         0.0,
-        c2
-            * (c3
-                * (c4
-                    * (c5
-                        * (c2 * (s3 * x284 + 0.0012435839999999998 + x287)
-                            + s2 * (s3 * (-0.00011692799999999998 + x285) + c3 * x284))
-                        + s2 * x288 + c2 * x289) + s5 * (x251 + s2 * x276))
-                + c4 * (c5 * (s2 * (x228 + x290) + c2 * x292) - 0.00020216 * s2)
-                + s5 * (c2 * (x174 + x228) + 5.846399999999999e-5 * s2))
-            + c3 * (c4 * (c5 * (s3 * x290 + c3 * x292) - 0.00020216 * s3) + s5 * x214)
-            + c5 * (5.846399999999999e-5 * c4 - x291 - 0.0004321439999999999 * s4),
-        s4 * (c5 * (s2 * (x293 + 0.0024871679999999997 + x287) + x294) + x295),
-        s4 * (x295 + c5 * (x294 + s2 * (x287 + x293))),
-        c4 * (s2 * (c3 * x296) + c2 * (s3 * x296)) + s5 * (c5 * (s2 * x289 - c2 * x288)),
+        fma(
+            c2,
+            fma(
+                c3,
+                fma(
+                    c4,
+                    fma(
+                        c5,
+                        fma(
+                            c2,
+                            fma(s3, x284, 0.0012435839999999998 + x287),
+                            s2 * fma(s3, -0.00011692799999999998 + x285, c3 * x284),
+                        ),
+                        fma(s2, x288, c2 * x289),
+                    ),
+                    s5 * fma(s2, x276, x251),
+                ),
+                fma(
+                    c4,
+                    fma(c5, fma(s2, x228 + x290, c2 * x292), -(0.00020216 * s2)),
+                    s5 * fma(c2, x174 + x228, 5.846399999999999e-5 * s2),
+                ),
+            ),
+            fma(
+                c3,
+                fma(
+                    c4,
+                    fma(c5, fma(s3, x290, c3 * x292), -(0.00020216 * s3)),
+                    s5 * x214,
+                ),
+                c5
+                    * fma(
+                        -0.0004321439999999999,
+                        s4,
+                        fma(5.846399999999999e-5, c4, -x291),
+                    ),
+            ),
+        ),
+        s4 * fma(c5, fma(s2, x293 + 0.0024871679999999997 + x287, x294), x295),
+        s4 * fma(c5, fma(s2, x287 + x293, x294), x295),
+        fma(
+            c4,
+            fma(s2, c3 * x296, c2 * (s3 * x296)),
+            s5 * (c5 * fma(s2, x289, -(c2 * x288))),
+        ),
         0.0,
-        x233 + s2 * (x232 - x230),
-        s5 * (x297 + 0.0012435839999999998 + x228)
-            + c4 * (c5 * (5.846399999999999e-5 + x229)),
-        x274 + s5 * (0.0024871679999999997 + c5 * (0.00040432 + x117)),
+        fma(s2, x232 - x230, x233),
+        fma(
+            s5,
+            x297 + 0.0012435839999999998 + x228,
+            c4 * (c5 * (5.846399999999999e-5 + x229)),
+        ),
+        fma(s5, fma(c5, 0.00040432 + x117, 0.0024871679999999997), x274),
         x298,
         0.0,
         x299,
-        s5 * (0.0012435839999999998 + x297) + c4 * x249,
+        fma(s5, 0.0012435839999999998 + x297, c4 * x249),
         x298,
         0.0,
         x299,
@@ -4114,8 +4921,8 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
         0.0,
         x300,
         x300,
-        s4 * (s5 * (s2 * (4e-5 * c3) + c2 * (4e-5 * s3))),
-        s2 * (s3 * x100 - c3 * x301) - c2 * (s3 * x301 + c3 * x100),
+        s4 * (s5 * fma(s2, 4e-5 * c3, c2 * (4e-5 * s3))),
+        fma(s2, fma(s3, x100, -(c3 * x301)), -(c2 * fma(s3, x301, c3 * x100))),
         0.0,
         0.0,
         0.0,
