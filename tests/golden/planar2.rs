@@ -615,3 +615,214 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
         m2_1 * qdd1 + m2_2 * qdd2 + c2_0 * v0 + g2,
     ]
 }
+
+/// Every public function of this crate on nalgebra's statically sized types (feature
+/// `nalgebra`): same names and values, `[f64; N]` as `SVector<f64, N>` and the
+/// row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with `m[(i, j)]` the array's
+/// `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`). Each wrapper copies its
+/// arguments into the array function's and its result out; nothing can panic.
+///
+/// ```
+/// use planar2::{na, DOF};
+/// let q = nalgebra::SVector::<f64, DOF>::repeat(0.5);
+/// let j = na::jacobian0(&q); // 6 × DOF
+/// assert_eq!(j[(5, 0)], planar2::jacobian0(&q.into())[5][0]);
+/// ```
+#[cfg(feature = "nalgebra")]
+#[rustfmt::skip]
+pub mod na {
+    use nalgebra::{SMatrix, SVector};
+    use super::{Coefficients, DOF, PARAMS, STANDARD};
+
+    /// [`torque`](super::torque) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> SVector<f64, DOF> {
+        let r = super::torque(&(*q).into(), &(*qd).into(), &(*qdd).into());
+        SVector::from(r)
+    }
+
+    /// [`gravity`](super::gravity) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn gravity(q: &SVector<f64, DOF>) -> SVector<f64, DOF> {
+        let r = super::gravity(&(*q).into());
+        SVector::from(r)
+    }
+
+    /// [`inertia`](super::inertia) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn inertia(q: &SVector<f64, DOF>) -> SMatrix<f64, DOF, DOF> {
+        let r = super::inertia(&(*q).into());
+        SMatrix::<f64, DOF, DOF>::from(r).transpose()
+    }
+
+    /// [`coriolis`](super::coriolis) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn coriolis(q: &SVector<f64, DOF>, qd: &SVector<f64, DOF>) -> SVector<f64, DOF> {
+        let r = super::coriolis(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+
+    /// [`jacobian0`](super::jacobian0) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn jacobian0(q: &SVector<f64, DOF>) -> SMatrix<f64, 6, DOF> {
+        let r = super::jacobian0(&(*q).into());
+        SMatrix::<f64, DOF, 6>::from(r).transpose()
+    }
+
+    /// [`fkine`](super::fkine) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn fkine(q: &SVector<f64, DOF>) -> SMatrix<f64, 4, 4> {
+        let r = super::fkine(&(*q).into());
+        SMatrix::<f64, 4, 4>::from(r).transpose()
+    }
+
+    /// [`regressor`](super::regressor) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn regressor(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> SMatrix<f64, DOF, PARAMS> {
+        let r = super::regressor(&(*q).into(), &(*qd).into(), &(*qdd).into());
+        SMatrix::<f64, PARAMS, DOF>::from(r).transpose()
+    }
+
+    /// [`torque_with`](super::torque_with) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque_with(
+        p: &SVector<f64, PARAMS>,
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> SVector<f64, DOF> {
+        let r = super::torque_with(
+            &(*p).into(),
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+        );
+        SVector::from(r)
+    }
+
+    /// [`base_parameters`](super::base_parameters) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn base_parameters(standard: &SVector<f64, STANDARD>) -> SVector<f64, PARAMS> {
+        let r = super::base_parameters(&(*standard).into());
+        SVector::from(r)
+    }
+
+    /// [`torque_derivatives`](super::torque_derivatives) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque_derivatives(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> (SMatrix<f64, DOF, DOF>, SMatrix<f64, DOF, DOF>) {
+        let (r0, r1) = super::torque_derivatives(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+        );
+        (
+            SMatrix::<f64, DOF, DOF>::from(r0).transpose(),
+            SMatrix::<f64, DOF, DOF>::from(r1).transpose(),
+        )
+    }
+
+    /// [`coriolis_matrix`](super::coriolis_matrix) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn coriolis_matrix(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+    ) -> SMatrix<f64, DOF, DOF> {
+        let r = super::coriolis_matrix(&(*q).into(), &(*qd).into());
+        SMatrix::<f64, DOF, DOF>::from(r).transpose()
+    }
+
+    /// [`forward_dynamics`](super::forward_dynamics) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn forward_dynamics(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        tau: &SVector<f64, DOF>,
+    ) -> SVector<f64, DOF> {
+        let r = super::forward_dynamics(&(*q).into(), &(*qd).into(), &(*tau).into());
+        SVector::from(r)
+    }
+
+    /// [`inverse_inertia`](super::inverse_inertia) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn inverse_inertia(q: &SVector<f64, DOF>) -> SMatrix<f64, DOF, DOF> {
+        let r = super::inverse_inertia(&(*q).into());
+        SMatrix::<f64, DOF, DOF>::from(r).transpose()
+    }
+
+    /// [`forward_derivatives`](super::forward_derivatives) with nalgebra types.
+    #[inline]
+    #[must_use]
+    #[allow(clippy::type_complexity)]
+    pub fn forward_derivatives(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        tau: &SVector<f64, DOF>,
+    ) -> (SMatrix<f64, DOF, DOF>, SMatrix<f64, DOF, DOF>, SMatrix<f64, DOF, DOF>) {
+        let (r0, r1, r2) = super::forward_derivatives(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*tau).into(),
+        );
+        (
+            SMatrix::<f64, DOF, DOF>::from(r0).transpose(),
+            SMatrix::<f64, DOF, DOF>::from(r1).transpose(),
+            SMatrix::<f64, DOF, DOF>::from(r2).transpose(),
+        )
+    }
+
+    /// [`torque_culled`](super::torque_culled) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque_culled(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> SVector<f64, DOF> {
+        let r = super::torque_culled(&(*q).into(), &(*qd).into(), &(*qdd).into());
+        SVector::from(r)
+    }
+
+    /// [`coefficients`](super::coefficients) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn coefficients(q: &SVector<f64, DOF>) -> Coefficients {
+        super::coefficients(&(*q).into())
+    }
+
+    /// [`torque_from`](super::torque_from) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque_from(
+        c: &Coefficients,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> SVector<f64, DOF> {
+        let r = super::torque_from(c, &(*qd).into(), &(*qdd).into());
+        SVector::from(r)
+    }
+}

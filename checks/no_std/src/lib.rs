@@ -1,7 +1,8 @@
 //! A `#![no_std]` crate using generated code two ways: the crate `symdyn build` wrote
 //! (`generated/puma560`, without its `std` feature) and the derive macro. CI builds this
 //! package on its own (`cargo build -p symdyn-no-std-check`) so no other member turns
-//! `std` back on.
+//! `std` back on. The generated crate's `nalgebra` feature is on: its wrappers build
+//! without `std` too.
 #![no_std]
 #![deny(missing_docs)]
 
@@ -34,4 +35,9 @@ pub fn planar2_regressor(q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2
     use symdyn_runtime::Parameterised as _;
     let y = Planar2.regressor(q, qd, qdd);
     [y[0].iter().sum(), y[1].iter().sum()]
+}
+
+/// The Puma 560's inertia diagonal through the generated crate's `nalgebra` wrappers.
+pub fn inertia_diagonal(q: &[f64; 6]) -> [f64; 6] {
+    puma560::na::inertia(&(*q).into()).diagonal().into()
 }

@@ -7,6 +7,7 @@
 mod derivatives;
 mod extras;
 mod function;
+mod nalgebra;
 mod package;
 mod regressor;
 
@@ -28,19 +29,26 @@ pub fn format_source(source: &str) -> Result<String, String> {
     Ok(space_items(&prettyplease::unparse(&file)))
 }
 
-/// A blank line between top-level items (prettyplease leaves none).
+/// A blank line between top-level items (prettyplease leaves none), and between the items
+/// of an inline module that start with a doc comment or `#[test]`.
 fn space_items(text: &str) -> String {
     let mut out = String::with_capacity(text.len() + 256);
     let mut previous = "";
     for line in text.lines() {
         let item_start = !line.starts_with([' ', '}', ')', ']']) && !line.is_empty();
         let previous_ended =
-            previous == "}" || (previous.ends_with(';') && !previous.starts_with(' '));
+            previous == "}" || (previous.ends_with(';') && !previous.starts_with([' ', '/']));
         let after_inner_attr = previous.starts_with("#![") || previous == ")]";
-        if item_start
-            && (previous_ended || after_inner_attr)
-            && !line.starts_with("//!")
-            && !line.starts_with("#![")
+        let indent = line.len() - line.trim_start().len();
+        let nested_item = indent > 0
+            && (line.trim_start().starts_with("///") || line.trim_start() == "#[test]")
+            && previous.len() - previous.trim_start().len() == indent
+            && (previous.trim_start() == "}" || previous.ends_with(';'));
+        if nested_item
+            || (item_start
+                && (previous_ended || after_inner_attr)
+                && !line.starts_with("//!")
+                && !line.starts_with("#!["))
         {
             out.push('\n');
         }

@@ -3,6 +3,7 @@
 use std::fmt::Write;
 
 use super::extras::{self, Culled};
+use super::nalgebra::Wrappers;
 use super::{Style, format_source, functions};
 use crate::model::{JointKind, Robot};
 use crate::numeric::NumericEngine;
@@ -73,16 +74,15 @@ pub fn package(
         _ => None,
     };
     let regressor = Regressor::new(robot, opts.friction).map_err(|e| e.to_string())?;
-    let lib = format_source(&lib_rs(
-        robot,
-        dynamics,
-        &regressor,
-        opts,
-        &header,
-        &expansion,
-        culled.as_ref(),
-    ))?;
-    let tests = format_source(&tests_rs(robot, opts, &header, culled.as_ref(), expansion.is_ok()))?;
+    let mut lib = lib_rs(robot, dynamics, &regressor, opts, &header, &expansion, culled.as_ref());
+    // The `nalgebra` module wraps whatever the lines above emitted.
+    let wrappers = Wrappers::of(&lib)?;
+    lib.push('\n');
+    lib.push_str(&wrappers.module(&opts.name));
+    let lib = format_source(&lib)?;
+    let mut tests = tests_rs(robot, opts, &header, culled.as_ref(), expansion.is_ok());
+    tests.push_str(&wrappers.tests(&opts.name)?);
+    let tests = format_source(&tests)?;
     let files = vec![
         ("Cargo.toml".to_string(), cargo_toml(robot, opts, &header)),
         ("README.md".to_string(), readme(robot, dynamics, opts, &header)),
@@ -110,11 +110,14 @@ version = "{VERSION}"
 
 [dependencies]
 libm = "0.2"
+nalgebra = {{ version = "0.33", default-features = false, optional = true }}
 
 [features]
 default = ["std"]
 # Use the platform's sin/cos; without it, `libm`'s (for no_std targets).
 std = []
+# The module `na`: every function on nalgebra's `SVector`/`SMatrix` (no_std too).
+nalgebra = ["dep:nalgebra"]
 "#,
         name = opts.name,
         source = opts.source.replace('\\', "/"),
@@ -716,6 +719,13 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF];\n\
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF];   // C(q, qd) qd\n\
 pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6];                // rows vx vy vz wx wy wz\n\
 pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4];\n```\n\n",
+    );
+    let _ = writeln!(
+        s,
+        "With the feature `nalgebra` (off by default; `no_std` too) the module `na` has every\n\
+         function of the crate on nalgebra's `SVector`/`SMatrix`, same names, e.g.\n\
+         `na::inertia(&q) -> SMatrix<f64, DOF, DOF>`; a matrix's `m[(i, j)]` is the array\n\
+         version's `[i][j]`.\n"
     );
     s.push_str("Units are SI; joint coordinates in radians (revolute) or metres (prismatic).\n\n");
     s.push_str("| function | multiplications | additions | sin/cos |\n|---|---|---|---|\n");

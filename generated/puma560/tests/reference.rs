@@ -2287,3 +2287,262 @@ fn fkine_matches_the_reference() {
         assert_close("fkine", k, fkine(&Q[k]).as_flattened(), FKINE[k].as_flattened());
     }
 }
+
+/// The `nalgebra` wrappers against the array functions, entry by entry.
+#[cfg(feature = "nalgebra")]
+#[rustfmt::skip]
+mod nalgebra_wrappers {
+    use super::*;
+    use nalgebra::{SMatrix, SVector};
+
+    /// Built entry by entry, not by the conversion under test.
+    fn vector<const N: usize>(a: &[f64; N]) -> SVector<f64, N> {
+        SVector::from_fn(|i, _| a[i])
+    }
+
+    /// Bit for bit: the wrapper only copies.
+    fn same_vector<const N: usize>(
+        what: &str,
+        k: usize,
+        got: &SVector<f64, N>,
+        want: &[f64; N],
+    ) {
+        for i in 0..N {
+            let (g, w) = (got[i], want[i]);
+            assert_eq!(
+                g.to_bits(), w.to_bits(), "{what}, state {k}, entry {i}: {g} vs {w}"
+            );
+        }
+    }
+
+    /// Bit for bit, `got[(i, j)]` against `want[i][j]`.
+    fn same_matrix<const R: usize, const C: usize>(
+        what: &str,
+        k: usize,
+        got: &SMatrix<f64, R, C>,
+        want: &[[f64; C]; R],
+    ) {
+        for i in 0..R {
+            for j in 0..C {
+                let (g, w) = (got[(i, j)], want[i][j]);
+                assert_eq!(
+                    g.to_bits(), w.to_bits(),
+                    "{what}, state {k}, entry ({i}, {j}): {g} vs {w}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn torque() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let qdd: [f64; DOF] = QDD[k];
+            let want = puma560::torque(&q, &qd, &qdd);
+            let got = puma560::na::torque(&vector(&q), &vector(&qd), &vector(&qdd));
+            same_vector("torque", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn gravity() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::gravity(&q);
+            let got = puma560::na::gravity(&vector(&q));
+            same_vector("gravity", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn inertia() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::inertia(&q);
+            let got = puma560::na::inertia(&vector(&q));
+            same_matrix("inertia", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn coriolis() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let want = puma560::coriolis(&q, &qd);
+            let got = puma560::na::coriolis(&vector(&q), &vector(&qd));
+            same_vector("coriolis", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn jacobian0() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::jacobian0(&q);
+            let got = puma560::na::jacobian0(&vector(&q));
+            same_matrix("jacobian0", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn fkine() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::fkine(&q);
+            let got = puma560::na::fkine(&vector(&q));
+            same_matrix("fkine", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn regressor() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let qdd: [f64; DOF] = QDD[k];
+            let want = puma560::regressor(&q, &qd, &qdd);
+            let got = puma560::na::regressor(&vector(&q), &vector(&qd), &vector(&qdd));
+            same_matrix("regressor", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn torque_with() {
+        for k in 0..Q.len() {
+            let p: [f64; PARAMS] = PARAMETERS;
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let qdd: [f64; DOF] = QDD[k];
+            let want = puma560::torque_with(&p, &q, &qd, &qdd);
+            let got = puma560::na::torque_with(
+                &vector(&p),
+                &vector(&q),
+                &vector(&qd),
+                &vector(&qdd),
+            );
+            same_vector("torque_with", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn base_parameters() {
+        for k in 0..Q.len() {
+            let standard: [f64; STANDARD] = STANDARD_PARAMETERS;
+            let want = puma560::base_parameters(&standard);
+            let got = puma560::na::base_parameters(&vector(&standard));
+            same_vector("base_parameters", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn torque_derivatives() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let qdd: [f64; DOF] = QDD[k];
+            let (want0, want1) = puma560::torque_derivatives(&q, &qd, &qdd);
+            let (got0, got1) = puma560::na::torque_derivatives(
+                &vector(&q),
+                &vector(&qd),
+                &vector(&qdd),
+            );
+            same_matrix("torque_derivatives.0", k, &got0, &want0);
+            same_matrix("torque_derivatives.1", k, &got1, &want1);
+        }
+    }
+
+    #[test]
+    fn coriolis_matrix() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let want = puma560::coriolis_matrix(&q, &qd);
+            let got = puma560::na::coriolis_matrix(&vector(&q), &vector(&qd));
+            same_matrix("coriolis_matrix", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn forward_dynamics() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let tau: [f64; DOF] = TORQUE[k];
+            let want = puma560::forward_dynamics(&q, &qd, &tau);
+            let got = puma560::na::forward_dynamics(
+                &vector(&q),
+                &vector(&qd),
+                &vector(&tau),
+            );
+            same_vector("forward_dynamics", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn inverse_inertia() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::inverse_inertia(&q);
+            let got = puma560::na::inverse_inertia(&vector(&q));
+            same_matrix("inverse_inertia", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn forward_derivatives() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let tau: [f64; DOF] = TORQUE[k];
+            let (want0, want1, want2) = puma560::forward_derivatives(&q, &qd, &tau);
+            let (got0, got1, got2) = puma560::na::forward_derivatives(
+                &vector(&q),
+                &vector(&qd),
+                &vector(&tau),
+            );
+            same_matrix("forward_derivatives.0", k, &got0, &want0);
+            same_matrix("forward_derivatives.1", k, &got1, &want1);
+            same_matrix("forward_derivatives.2", k, &got2, &want2);
+        }
+    }
+
+    #[test]
+    fn torque_culled() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let qdd: [f64; DOF] = QDD[k];
+            let want = puma560::torque_culled(&q, &qd, &qdd);
+            let got = puma560::na::torque_culled(
+                &vector(&q),
+                &vector(&qd),
+                &vector(&qdd),
+            );
+            same_vector("torque_culled", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn coefficients() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::coefficients(&q);
+            let got = puma560::na::coefficients(&vector(&q));
+            assert_eq!(got, want, "coefficients, state {k}");
+        }
+    }
+
+    #[test]
+    fn torque_from() {
+        for k in 0..Q.len() {
+            let c: Coefficients = puma560::coefficients(&Q[k]);
+            let qd: [f64; DOF] = QD[k];
+            let qdd: [f64; DOF] = QDD[k];
+            let want = puma560::torque_from(&c, &qd, &qdd);
+            let got = puma560::na::torque_from(&c, &vector(&qd), &vector(&qdd));
+            same_vector("torque_from", k, &got, &want);
+        }
+    }
+}
