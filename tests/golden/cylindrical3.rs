@@ -108,8 +108,8 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, _, q3] = *q;
     [
         [
-            0.9599999999999999 + 0.04 + 0.08000000000000002 + fma(2.0, q3 * q3, 0.165)
-                - q3,
+            0.9599999999999999
+                + (0.04 + (0.08000000000000002 + (fma(2.0, q3 * q3, 0.165) - q3))),
             0.0,
             0.0,
         ],
@@ -208,6 +208,123 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
         ],
         [0.0, 0.0, 0.0, 1.0],
     ]
+}
+
+/// `a + b` lane by lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_add<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
+    let mut out = a;
+    for (x, y) in out.iter_mut().zip(b) {
+        *x += y;
+    }
+    out
+}
+
+/// `a * b` lane by lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_mul<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
+    let mut out = a;
+    for (x, y) in out.iter_mut().zip(b) {
+        *x *= y;
+    }
+    out
+}
+
+/// `-a` lane by lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_neg<const L: usize>(a: [f64; L]) -> [f64; L] {
+    let mut out = a;
+    for x in out.iter_mut() {
+        *x = -*x;
+    }
+    out
+}
+
+/// `a * b + c` lane by lane, fused as the scalar functions fuse it.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
+    let mut out = c;
+    for ((x, y), z) in out.iter_mut().zip(a).zip(b) {
+        *x = fma(y, z, *x);
+    }
+    out
+}
+
+/// `(sin, cos)` of each lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
+    let (mut s, mut c) = ([0.0; L], [0.0; L]);
+    for ((x, sx), cx) in a.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
+        (*sx, *cx) = sin_cos(*x);
+    }
+    (s, c)
+}
+
+/// `torque` of `L` states at once (structure of arrays: `q[j][k]` is joint `j` of state
+/// `k`); lane `k` of the result is bit for bit `torque` of state `k`.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_lanes<const L: usize>(
+    q: &[[f64; L]; DOF],
+    qd: &[[f64; L]; DOF],
+    qdd: &[[f64; L]; DOF],
+) -> [[f64; L]; DOF] {
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let [qdd1, qdd2, qdd3] = *qdd;
+    let (s1, c1) = lane_sin_cos(q1);
+    let t21 = lane_mul([0.48784621451032706; L], s1);
+    let t22 = lane_fma([0.9793658173053843; L], c1, t21);
+    let t25 = lane_mul([0.48784621451032706; L], c1);
+    let t26 = lane_fma(lane_neg([0.9793658173053843; L]), s1, t25);
+    let t35 = lane_mul([0.04; L], qdd1);
+    let t38 = lane_add([9.748792164513597; L], qdd2);
+    let t47 = lane_fma(lane_neg([0.1; L]), qdd1, t26);
+    let t61 = lane_mul(qd1, q3);
+    let t64 = lane_fma(qdd1, q3, t26);
+    let t65 = lane_fma(lane_neg(qd1), t61, t22);
+    let t66 = lane_mul(qd1, qd3);
+    let t68 = lane_fma([2.0; L], t66, t64);
+    let t69 = lane_add(qdd3, t65);
+    let t74 = lane_mul([0.25; L], qd1);
+    let t78 = lane_fma(lane_neg([0.25; L]), qdd1, t68);
+    let t79 = lane_fma(qd1, t74, t69);
+    let t80 = lane_mul([2.0; L], t78);
+    let t89 = lane_fma(lane_neg([0.5; L]), t78, t35);
+    let t94 = lane_fma(q3, t80, t89);
+    let t110 = lane_add(t35, t94);
+    let t113 = lane_fma(lane_neg([0.4; L]), t47, t110);
+    let t129 = lane_add(t35, t113);
+    let t134 = lane_fma([0.9599999999999999; L], qdd1, t129);
+    let t136 = lane_mul([28.8; L], qdd2);
+    let t137 = lane_fma([6.0; L], t38, t136);
+    let t139 = lane_mul([6.4; L], qdd3);
+    let t140 = lane_fma([2.0; L], t79, t139);
+    [t134, t137, t140]
+}
+
+/// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
+/// `gravity` of state `k`.
+#[must_use]
+#[rustfmt::skip]
+pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
+    let [q1, _, q3] = *q;
+    let (s1, c1) = lane_sin_cos(q1);
+    let t21 = lane_mul([0.48784621451032706; L], s1);
+    let t22 = lane_fma([0.9793658173053843; L], c1, t21);
+    let t25 = lane_mul([0.48784621451032706; L], c1);
+    let t26 = lane_fma(lane_neg([0.9793658173053843; L]), s1, t25);
+    let t145 = lane_mul([2.0; L], t26);
+    let t147 = lane_mul([2.0; L], t22);
+    let t154 = lane_mul(q3, t145);
+    let t156 = lane_fma(lane_neg([0.5; L]), t26, t154);
+    let t170 = lane_fma(lane_neg([0.4; L]), t26, t156);
+    [t170, [58.49275298708159; L], t147]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -469,7 +586,8 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x1 = fma(2.0, qd1 * qd3, x0);
     [
-        0.9599999999999999 + 0.04 + 0.08000000000000002 + fma(2.0, q3 * q3, 0.165) - q3,
+        0.9599999999999999
+            + (0.04 + (0.08000000000000002 + (fma(2.0, q3 * q3, 0.165) - q3))),
         0.0,
         0.0,
         34.8,
@@ -696,7 +814,8 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 27] {
     let (s1, c1) = sin_cos(q1);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     [
-        0.9599999999999999 + 0.04 + 0.08000000000000002 + fma(2.0, q3 * q3, 0.165) - q3,
+        0.9599999999999999
+            + (0.04 + (0.08000000000000002 + (fma(2.0, q3 * q3, 0.165) - q3))),
         0.0,
         0.0,
         34.8,

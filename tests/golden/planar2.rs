@@ -83,7 +83,7 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let x1 = 9.81 * c1;
     let x2 = fma(-s2, x0, c2 * x1);
     let x3 = 0.5 * x2;
-    [x1 + x3 + fma(s2, fma(c2, x0, s2 * x1), c2 * x2), x3]
+    [x1 + (x3 + fma(s2, fma(c2, x0, s2 * x1), c2 * x2)), x3]
 }
 
 /// The joint-space inertia matrix `M(q)`, armature included (symmetric).
@@ -95,7 +95,7 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, q2] = *q;
     let (_, c2) = sin_cos(q2);
     let x0 = fma(0.5, c2, 0.3333333333333333);
-    [[0.6666666666666666 + 1.3333333333333333 + c2, x0], [x0, 0.3333333333333333]]
+    [[0.6666666666666666 + (1.3333333333333333 + c2), x0], [x0, 0.3333333333333333]]
 }
 
 /// Coriolis and centripetal torques `C(q, qd) qd`.
@@ -146,6 +146,122 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
         [0.0, 0.0, 1.0, 0.0],
         [0.0, 0.0, 0.0, 1.0],
     ]
+}
+
+/// `a + b` lane by lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_add<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
+    let mut out = a;
+    for (x, y) in out.iter_mut().zip(b) {
+        *x += y;
+    }
+    out
+}
+
+/// `a * b` lane by lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_mul<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
+    let mut out = a;
+    for (x, y) in out.iter_mut().zip(b) {
+        *x *= y;
+    }
+    out
+}
+
+/// `-a` lane by lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_neg<const L: usize>(a: [f64; L]) -> [f64; L] {
+    let mut out = a;
+    for x in out.iter_mut() {
+        *x = -*x;
+    }
+    out
+}
+
+/// `a * b + c` lane by lane, fused as the scalar functions fuse it.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
+    let mut out = c;
+    for ((x, y), z) in out.iter_mut().zip(a).zip(b) {
+        *x = fma(y, z, *x);
+    }
+    out
+}
+
+/// `(sin, cos)` of each lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
+    let (mut s, mut c) = ([0.0; L], [0.0; L]);
+    for ((x, sx), cx) in a.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
+        (*sx, *cx) = sin_cos(*x);
+    }
+    (s, c)
+}
+
+/// `torque` of `L` states at once (structure of arrays: `q[j][k]` is joint `j` of state
+/// `k`); lane `k` of the result is bit for bit `torque` of state `k`.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_lanes<const L: usize>(
+    q: &[[f64; L]; DOF],
+    qd: &[[f64; L]; DOF],
+    qdd: &[[f64; L]; DOF],
+) -> [[f64; L]; DOF] {
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let [qdd1, qdd2] = *qdd;
+    let (s1, c1) = lane_sin_cos(q1);
+    let (s2, c2) = lane_sin_cos(q2);
+    let t15 = lane_mul([9.81; L], c1);
+    let t21 = lane_fma([0.5; L], qdd1, t15);
+    let t29 = lane_mul(qd1, qd1);
+    let t30 = lane_neg(t29);
+    let t31 = lane_add(qdd1, t15);
+    let t32 = lane_fma([9.81; L], s1, t30);
+    let t33 = lane_add(qd1, qd2);
+    let t34 = lane_add(qdd1, qdd2);
+    let t36 = lane_mul(s2, t31);
+    let t37 = lane_fma(c2, t32, t36);
+    let t40 = lane_mul(c2, t31);
+    let t41 = lane_fma(lane_neg(s2), t32, t40);
+    let t43 = lane_mul([0.5; L], t33);
+    let t46 = lane_fma([0.5; L], t34, t41);
+    let t47 = lane_fma(lane_neg(t33), t43, t37);
+    let t51 = lane_mul([0.5; L], t46);
+    let t52 = lane_fma([0.08333333333333333; L], t34, t51);
+    let t58 = lane_mul(c2, t46);
+    let t59 = lane_fma(s2, t47, t58);
+    let t60 = lane_add(t52, t59);
+    let t63 = lane_fma([0.16666666666666666; L], qdd1, t60);
+    let t64 = lane_add(t21, t63);
+    [t64, t52]
+}
+
+/// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
+/// `gravity` of state `k`.
+#[must_use]
+#[rustfmt::skip]
+pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
+    let [q1, q2] = *q;
+    let (s1, c1) = lane_sin_cos(q1);
+    let (s2, c2) = lane_sin_cos(q2);
+    let t14 = lane_mul([9.81; L], s1);
+    let t15 = lane_mul([9.81; L], c1);
+    let t69 = lane_mul(s2, t15);
+    let t70 = lane_fma(c2, t14, t69);
+    let t73 = lane_mul(c2, t15);
+    let t74 = lane_fma(lane_neg(s2), t14, t73);
+    let t75 = lane_mul([0.5; L], t74);
+    let t81 = lane_mul(c2, t74);
+    let t82 = lane_fma(s2, t70, t81);
+    let t83 = lane_add(t75, t82);
+    let t86 = lane_add(t15, t83);
+    [t86, t75]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -314,8 +430,13 @@ pub fn torque_with(
     let x5 = qdd1 + qdd2;
     let x6 = fma(p3, x5, fma(p4, fma(-s2, x3, c2 * x2), -(p5 * fma(c2, x3, s2 * x2))));
     [
-        fma(qdd1, p0, fma(p1, x1, -(p2 * x0))) + x6
-            + fma(-s2, fma(p5, x5, x4 * (p4 * x4)), c2 * fma(p4, x5, -(x4 * (p5 * x4)))),
+        fma(qdd1, p0, fma(p1, x1, -(p2 * x0)))
+            + (x6
+                + fma(
+                    -s2,
+                    fma(p5, x5, x4 * (p4 * x4)),
+                    c2 * fma(p4, x5, -(x4 * (p5 * x4))),
+                )),
         fma(qdd2, p6, x6),
     ]
 }
@@ -362,8 +483,9 @@ pub fn torque_derivatives(
         [
             [
                 x10 + fma(s2, fma(-s2, x0, c2 * x1), -(c2 * x7)) - x0,
-                x11 + fma(c2, fma(-x4, 0.5 * x4, x5), s2 * x6)
-                    - fma(s2, fma(0.5, qdd1 + qdd2, x6), c2 * x5),
+                x11
+                    + (fma(c2, fma(-x4, 0.5 * x4, x5), s2 * x6)
+                        - fma(s2, fma(0.5, qdd1 + qdd2, x6), c2 * x5)),
             ],
             [x10, x11],
         ],
@@ -402,10 +524,10 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
     let x3 = fma(-s2, x1, c2 * x0);
     let x4 = 0.5 * x3;
     [
-        0.6666666666666666 + 1.3333333333333333 + c2,
+        0.6666666666666666 + (1.3333333333333333 + c2),
         fma(0.5, c2, 0.3333333333333333),
         0.3333333333333333,
-        x0 + x4 + fma(s2, fma(-x2, 0.5 * x2, fma(c2, x1, s2 * x0)), c2 * x3),
+        x0 + (x4 + fma(s2, fma(-x2, 0.5 * x2, fma(c2, x1, s2 * x0)), c2 * x3)),
         x4,
     ]
 }
@@ -579,10 +701,10 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 11] {
     let x3 = 0.5 * x2;
     let x4 = 0.5 * s2;
     [
-        0.6666666666666666 + 1.3333333333333333 + c2,
+        0.6666666666666666 + (1.3333333333333333 + c2),
         fma(0.5, c2, 0.3333333333333333),
         0.3333333333333333,
-        x1 + x3 + fma(s2, fma(c2, x0, s2 * x1), c2 * x2),
+        x1 + (x3 + fma(s2, fma(c2, x0, s2 * x1), c2 * x2)),
         x3,
         0.0,
         -s2,

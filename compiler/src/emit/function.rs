@@ -116,7 +116,8 @@ impl Printer<'_> {
                 if let Some(text) = self.fused(a, b).or_else(|| self.fused(b, a)) {
                     return (text, PREC_ATOM);
                 }
-                // a + -b is a subtraction; -a + b is b - a.
+                // a + -b is a subtraction; -a + b is b - a. A sum on the right keeps its
+                // parentheses: floating-point addition does not reassociate.
                 let (na, nb) = (self.negated(a), self.negated(b));
                 match (na, nb) {
                     (_, Some(y)) => (
@@ -128,7 +129,7 @@ impl Printer<'_> {
                         PREC_ADD,
                     ),
                     (None, None) => (
-                        format!("{} + {}", self.operand(a, PREC_ADD), self.operand(b, PREC_ADD)),
+                        format!("{} + {}", self.operand(a, PREC_ADD), self.operand(b, PREC_MUL)),
                         PREC_ADD,
                     ),
                 }

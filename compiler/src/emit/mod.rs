@@ -7,6 +7,7 @@
 mod derivatives;
 mod extras;
 mod function;
+mod lanes;
 mod nalgebra;
 mod package;
 mod regressor;

@@ -111,7 +111,9 @@ impl Wrappers {
         let mut functions = Vec::new();
         for item in &file.items {
             let syn::Item::Fn(f) = item else { continue };
-            if !matches!(f.vis, syn::Visibility::Public(_)) {
+            // Private items, and the lane-parallel functions (generic over the lane count,
+            // structure of arrays: no matrix of nalgebra's is that layout), get no wrapper.
+            if !matches!(f.vis, syn::Visibility::Public(_)) || !f.sig.generics.params.is_empty() {
                 continue;
             }
             functions.push(signature(f)?);

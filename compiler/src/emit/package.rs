@@ -237,6 +237,7 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
         vis: "pub".into(),
     };
     s.push_str(&functions(dynamics, &style));
+    s.push_str(&super::lanes::items(dynamics, &style));
     s.push('\n');
     s.push_str(&super::regressor_items(regressor, &style));
     s.push('\n');
@@ -494,6 +495,25 @@ fn tests_rs(
     );
     s.push_str(
         r#"
+/// Every lane of `torque_lanes`, `gravity_lanes` is the scalar function of its state.
+#[test]
+fn lanes_are_the_scalar_functions_bit_for_bit() {
+    // Structure of arrays: q[j][k] is joint j of state k.
+    const K: usize = Q.len();
+    let soa = |a: &[[f64; DOF]; K]| -> [[f64; K]; DOF] {
+        core::array::from_fn(|j| core::array::from_fn(|k| a[k][j]))
+    };
+    let (q, qd, qdd) = (soa(&Q), soa(&QD), soa(&QDD));
+    let (t, g) = (torque_lanes(&q, &qd, &qdd), gravity_lanes(&q));
+    for k in 0..K {
+        let (tk, gk) = (torque(&Q[k], &QD[k], &QDD[k]), gravity(&Q[k]));
+        for j in 0..DOF {
+            assert_eq!(t[j][k].to_bits(), tk[j].to_bits(), "torque, state {k}, joint {j}");
+            assert_eq!(g[j][k].to_bits(), gk[j].to_bits(), "gravity, state {k}, joint {j}");
+        }
+    }
+}
+
 /// The derivatives against central differences of the reference torque (step 1e-6).
 #[test]
 #[rustfmt::skip]

@@ -64,8 +64,8 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let x6 = fma(0.2275, x1, -(0.006 * qd2));
     let x7 = fma(0.068, qd2, -(0.2275 * x0));
     let x8 = fma(0.006, x0, -(0.068 * x1));
-    let x9 = fma(x1, x8, -(qd2 * x7)) + x4 + fma(0.2275, x3, -(0.006 * qdd2));
-    let x10 = fma(qd2, x6, -(x0 * x8)) + x5 + fma(0.068, qdd2, -(0.2275 * x2));
+    let x9 = fma(x1, x8, -(qd2 * x7)) + (x4 + fma(0.2275, x3, -(0.006 * qdd2)));
+    let x10 = fma(qd2, x6, -(x0 * x8)) + (x5 + fma(0.068, qdd2, -(0.2275 * x2)));
     let x11 = fma(0.006, x2, -(0.068 * x3)) + fma(x0, x7, -(x1 * x6));
     let x12 = 0.13 * x0;
     let x13 = 0.524 * x1;
@@ -74,7 +74,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let x16 = fma(0.4318, qd2, -(0.15005 * x0));
     let x17 = 0.4318 * x1;
     let x18 = fma(0.15005, x3, x4) - fma(x1, x17, qd2 * x16);
-    let x19 = fma(qd2, x15, x0 * x17) + x5 + fma(0.4318, qdd2, -(0.15005 * x2));
+    let x19 = fma(qd2, x15, x0 * x17) + (x5 + fma(0.4318, qdd2, -(0.15005 * x2)));
     let x20 = fma(-0.4318, x3, fma(x0, x16, -(x1 * x15)));
     let x21 = fma(c3, x0, s3 * x1);
     let x22 = fma(-s3, x0, c3 * x1);
@@ -87,7 +87,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let x29 = fma(0.0141, x22, -(0.07 * x23));
     let x30 = 0.0141 * x21;
     let x31 = 0.07 * x21;
-    let x32 = fma(x22, x31, x23 * x30) + x27 + fma(0.0141, x26, -(0.07 * x24));
+    let x32 = fma(x22, x31, x23 * x30) + (x27 + fma(0.0141, x26, -(0.07 * x24)));
     let x33 = fma(x23, x29, -(x21 * x31)) + fma(-0.0141, x25, x28);
     let x34 = fma(0.07, x25, x20) - fma(x21, x30, x22 * x29);
     let x35 = 0.066 * x21;
@@ -174,8 +174,8 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let x100 = fma(4.8, x32, x98);
     let x101 = fma(4.8, x33, x94);
     let x102 = fma(0.336, x34, -(0.06767999999999999 * x33))
-        + fma(0.066, x25, fma(x22, x37, -(x23 * x36)))
-        + fma(-0.4318, x99, fma(c4, x96, -(s4 * x97)));
+        + (fma(0.066, x25, fma(x22, x37, -(x23 * x36)))
+            + fma(-0.4318, x99, fma(c4, x96, -(s4 * x97))));
     let x103 = fma(
         0.06767999999999999,
         x32,
@@ -198,17 +198,17 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
                 fma(
                     s2,
                     fma(0.10439999999999999, x11, -(3.9585 * x10))
-                        + fma(0.13, x2, fma(x1, x14, -(qd2 * x13)))
-                        + fma(-0.15005, x105, fma(c3, x102, -(s3 * x103))),
+                        + (fma(0.13, x2, fma(x1, x14, -(qd2 * x13)))
+                            + fma(-0.15005, x105, fma(c3, x102, -(s3 * x103)))),
                     c2
                         * (fma(3.9585, x9, -(1.1832 * x11))
-                            + fma(0.524, x3, fma(qd2, x12, -(x0 * x14)))
-                            + fma(s3, x102, c3 * x103)
-                            + fma(
-                                0.15005,
-                                fma(c3, x100, -(s3 * x101)),
-                                -(0.4318 * fma(4.8, x34, -x99)),
-                            )),
+                            + (fma(0.524, x3, fma(qd2, x12, -(x0 * x14)))
+                                + (fma(s3, x102, c3 * x103)
+                                    + fma(
+                                        0.15005,
+                                        fma(c3, x100, -(s3 * x101)),
+                                        -(0.4318 * fma(4.8, x34, -x99)),
+                                    )))),
                 ),
             ),
         ),
@@ -216,7 +216,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
             2.324814845,
             qdd2,
             fma(1.1832, x10, -(0.10439999999999999 * x9))
-                + fma(0.539, qdd2, fma(x0, x13, -(x1 * x12))) + fma(0.4318, x105, x104),
+                + (fma(0.539, qdd2, fma(x0, x13, -(x1 * x12))) + fma(0.4318, x105, x104)),
         ),
         fma(0.5768733319380001, qdd3, x104),
         fma(
@@ -351,14 +351,16 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x32 = -x26;
     let x33 = 0.025374999999999998 - x17;
     let x34 = -fma(0.4318, x18, fma(s4, x12, c4 * x11));
-    let x35 = 0.336 + 0.5397500000000001 + x13;
+    let x35 = 0.336 + (0.5397500000000001 + x13);
     let x36 = 0.06767999999999999 + x18;
-    let x37 = 0.090474288 + 0.23306405000000002 + fma(c4, x20, -(s4 * x22)) + x24 + x24
-        + x27;
-    let x38 = 0.013454288 + 0.0005151125000000048 + x16 + x32 + x27 + x32;
+    let x37 = 0.090474288
+        + (0.23306405000000002 + fma(c4, x20, -(s4 * x22)) + (x24 + (x24 + x27)));
+    let x38 = 0.013454288 + (0.0005151125000000048 + x16 + (x32 + (x27 + x32)));
     let x39 = -0.0047376 + x34;
-    let x40 = 0.10951999999999999 + x27 + 0.23357916250000002
-        + fma(s4, fma(s4, x14, x21), c4 * fma(c4, x15, x19));
+    let x40 = 0.10951999999999999
+        + (x27
+            + (0.23357916250000002
+                + fma(s4, fma(s4, x14, x21), c4 * fma(c4, x15, x19))));
     let x41 = fma(c3, x33, -(s3 * x35));
     let x42 = fma(s3, x33, c3 * x35);
     let x43 = s3 * x31;
@@ -376,7 +378,7 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x55 = -0.0070992 + fma(-0.4318, x42, fma(s3, x44, c3 * x46));
     let x56 = fma(
         s2,
-        -0.269178 + -0.3919891195 - x47 - fma(0.4318, x36, x52),
+        -0.269178 + (-0.3919891195 - x47 - fma(0.4318, x36, x52)),
         c2 * (-0.023751 + x53),
     );
     let x57 = x40 + x48;
@@ -413,25 +415,29 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x80 = -0.0020357366644573206 + x75;
     [
         [
-            0.784029968642 + 0.35
-                + fma(
-                    s2,
-                    fma(
-                        c2,
-                        x55,
-                        s2
-                            * (1.0311851499999998 + 0.13621576512499994
-                                + fma(c3, x44, -(s3 * x46)) + x51 + x50 + x51),
-                    ),
-                    c2
-                        * fma(
-                            s2,
+            0.784029968642
+                + (0.35
+                    + fma(
+                        s2,
+                        fma(
+                            c2,
                             x55,
-                            c2
-                                * (1.50501635 + x50 + 1.264245767125
-                                    + fma(s3, fma(s3, x37, x45), c3 * fma(c3, x38, x43))),
+                            s2
+                                * (1.0311851499999998
+                                    + (0.13621576512499994 + fma(c3, x44, -(s3 * x46))
+                                        + (x51 + (x50 + x51)))),
                         ),
-                ),
+                        c2
+                            * fma(
+                                s2,
+                                x55,
+                                c2
+                                    * (1.50501635
+                                        + (x50
+                                            + (1.264245767125
+                                                + fma(s3, fma(s3, x37, x45), c3 * fma(c3, x38, x43))))),
+                            ),
+                    )),
             x56,
             x58,
             x63,
@@ -440,7 +446,7 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
         ],
         [
             x56,
-            2.324814845 + 0.620084 + 1.128030002 + x40 + x54 + x50 + x54,
+            2.324814845 + (0.620084 + (1.128030002 + x40 + (x54 + (x50 + x54)))),
             x57,
             x62,
             x72,
@@ -527,7 +533,7 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let x58 = fma(x15, x16, -(x13 * x18)) + fma(-0.0141, x53, x56);
     let x59 = fma(0.07, x53, x52) - fma(x13, x17, x14 * x16);
     let x60 = x55 - fma(x15, x24, x14 * x23);
-    let x61 = fma(x14, x22, x13 * x24) + x52 + fma(0.0203, x54, 0.4318 * x53);
+    let x61 = fma(x14, x22, x13 * x24) + (x52 + fma(0.0203, x54, 0.4318 * x53));
     let x62 = fma(x13, x23, -(x15 * x22)) + x56;
     let x63 = fma(-qd4, x26, c4 * x53);
     let x64 = fma(qd4, x25, s4 * x53);
@@ -580,8 +586,8 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let x95 = fma(4.8, x57, x93);
     let x96 = fma(4.8, x58, x89);
     let x97 = fma(0.336, x59, -(0.06767999999999999 * x58))
-        + fma(0.066, x53, fma(x14, x21, -(x15 * x20)))
-        + fma(-0.4318, x94, fma(c4, x91, -(s4 * x92)));
+        + (fma(0.066, x53, fma(x14, x21, -(x15 * x20)))
+            + fma(-0.4318, x94, fma(c4, x91, -(s4 * x92))));
     let x98 = fma(
         0.06767999999999999,
         x57,
@@ -598,19 +604,20 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
         fma(
             s2,
             fma(0.10439999999999999, x49, -(3.9585 * x48))
-                + fma(0.13, x2, fma(x1, x9, -(qd2 * x8)))
-                + fma(-0.15005, x100, fma(c3, x97, -(s3 * x98))),
+                + (fma(0.13, x2, fma(x1, x9, -(qd2 * x8)))
+                    + fma(-0.15005, x100, fma(c3, x97, -(s3 * x98)))),
             c2
                 * (fma(3.9585, x47, -(1.1832 * x49))
-                    + fma(-0.524, x3, fma(qd2, x7, -(x0 * x9))) + fma(s3, x97, c3 * x98)
-                    + fma(
-                        0.15005,
-                        fma(c3, x95, -(s3 * x96)),
-                        -(0.4318 * fma(4.8, x59, -x94)),
-                    )),
+                    + (fma(-0.524, x3, fma(qd2, x7, -(x0 * x9)))
+                        + (fma(s3, x97, c3 * x98)
+                            + fma(
+                                0.15005,
+                                fma(c3, x95, -(s3 * x96)),
+                                -(0.4318 * fma(4.8, x59, -x94)),
+                            )))),
         ),
-        fma(1.1832, x48, -(0.10439999999999999 * x47)) + fma(x0, x8, -(x1 * x7))
-            + fma(0.4318, x100, x99),
+        fma(1.1832, x48, -(0.10439999999999999 * x47))
+            + (fma(x0, x8, -(x1 * x7)) + fma(0.4318, x100, x99)),
         x99,
         x90,
         x86,
@@ -726,6 +733,573 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
         ],
         [0.0, 0.0, 0.0, 1.0],
     ]
+}
+
+/// `a + b` lane by lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_add<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
+    let mut out = a;
+    for (x, y) in out.iter_mut().zip(b) {
+        *x += y;
+    }
+    out
+}
+
+/// `a * b` lane by lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_mul<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
+    let mut out = a;
+    for (x, y) in out.iter_mut().zip(b) {
+        *x *= y;
+    }
+    out
+}
+
+/// `-a` lane by lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_neg<const L: usize>(a: [f64; L]) -> [f64; L] {
+    let mut out = a;
+    for x in out.iter_mut() {
+        *x = -*x;
+    }
+    out
+}
+
+/// `a * b + c` lane by lane, fused as the scalar functions fuse it.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
+    let mut out = c;
+    for ((x, y), z) in out.iter_mut().zip(a).zip(b) {
+        *x = fma(y, z, *x);
+    }
+    out
+}
+
+/// `(sin, cos)` of each lane.
+#[inline(always)]
+#[rustfmt::skip]
+fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
+    let (mut s, mut c) = ([0.0; L], [0.0; L]);
+    for ((x, sx), cx) in a.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
+        (*sx, *cx) = sin_cos(*x);
+    }
+    (s, c)
+}
+
+/// `torque` of `L` states at once (structure of arrays: `q[j][k]` is joint `j` of state
+/// `k`); lane `k` of the result is bit for bit `torque` of state `k`.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_lanes<const L: usize>(
+    q: &[[f64; L]; DOF],
+    qd: &[[f64; L]; DOF],
+    qdd: &[[f64; L]; DOF],
+) -> [[f64; L]; DOF] {
+    let [_, q2, q3, q4, q5, q6] = *q;
+    let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+    let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+    let (s2, c2) = lane_sin_cos(q2);
+    let (s3, c3) = lane_sin_cos(q3);
+    let (s4, c4) = lane_sin_cos(q4);
+    let (s5, c5) = lane_sin_cos(q5);
+    let (s6, c6) = lane_sin_cos(q6);
+    let t40 = lane_mul(qd1, s2);
+    let t41 = lane_mul(qd1, c2);
+    let t44 = lane_mul(qd2, t41);
+    let t45 = lane_mul(qd2, t40);
+    let t46 = lane_neg(t45);
+    let t47 = lane_fma(qdd1, s2, t44);
+    let t48 = lane_fma(qdd1, c2, t46);
+    let t49 = lane_mul([9.81; L], s2);
+    let t50 = lane_mul([9.81; L], c2);
+    let t55 = lane_mul([0.006; L], qdd2);
+    let t56 = lane_neg(t55);
+    let t57 = lane_fma([0.2275; L], t48, t56);
+    let t59 = lane_mul([0.2275; L], t47);
+    let t60 = lane_neg(t59);
+    let t61 = lane_fma([0.068; L], qdd2, t60);
+    let t63 = lane_mul([0.068; L], t48);
+    let t64 = lane_neg(t63);
+    let t65 = lane_fma([0.006; L], t47, t64);
+    let t67 = lane_mul([0.006; L], qd2);
+    let t68 = lane_neg(t67);
+    let t69 = lane_fma([0.2275; L], t41, t68);
+    let t71 = lane_mul([0.2275; L], t40);
+    let t72 = lane_neg(t71);
+    let t73 = lane_fma([0.068; L], qd2, t72);
+    let t75 = lane_mul([0.068; L], t41);
+    let t76 = lane_neg(t75);
+    let t77 = lane_fma([0.006; L], t40, t76);
+    let t79 = lane_mul(qd2, t73);
+    let t80 = lane_neg(t79);
+    let t81 = lane_fma(t41, t77, t80);
+    let t83 = lane_mul(t40, t77);
+    let t84 = lane_neg(t83);
+    let t85 = lane_fma(qd2, t69, t84);
+    let t87 = lane_mul(t41, t69);
+    let t88 = lane_neg(t87);
+    let t89 = lane_fma(t40, t73, t88);
+    let t90 = lane_add(t49, t57);
+    let t91 = lane_add(t50, t61);
+    let t92 = lane_add(t81, t90);
+    let t93 = lane_add(t85, t91);
+    let t94 = lane_add(t65, t89);
+    let t100 = lane_mul([0.13; L], t40);
+    let t102 = lane_mul([0.524; L], t41);
+    let t104 = lane_mul([0.539; L], qd2);
+    let t109 = lane_mul(qd2, t102);
+    let t110 = lane_neg(t109);
+    let t111 = lane_fma(t41, t104, t110);
+    let t113 = lane_mul(t40, t104);
+    let t114 = lane_neg(t113);
+    let t115 = lane_fma(qd2, t100, t114);
+    let t117 = lane_mul(t41, t100);
+    let t118 = lane_neg(t117);
+    let t119 = lane_fma(t40, t102, t118);
+    let t120 = lane_fma([0.13; L], t47, t111);
+    let t121 = lane_fma([0.524; L], t48, t115);
+    let t122 = lane_fma([0.539; L], qdd2, t119);
+    let t125 = lane_mul([0.15005; L], t47);
+    let t126 = lane_neg(t125);
+    let t127 = lane_fma([0.4318; L], qdd2, t126);
+    let t130 = lane_mul([0.15005; L], t41);
+    let t132 = lane_mul([0.15005; L], t40);
+    let t133 = lane_neg(t132);
+    let t134 = lane_fma([0.4318; L], qd2, t133);
+    let t135 = lane_mul([0.4318; L], t41);
+    let t139 = lane_mul(qd2, t134);
+    let t141 = lane_fma(t41, t135, t139);
+    let t142 = lane_neg(t141);
+    let t144 = lane_mul(t40, t135);
+    let t146 = lane_fma(qd2, t130, t144);
+    let t148 = lane_mul(t41, t130);
+    let t149 = lane_neg(t148);
+    let t150 = lane_fma(t40, t134, t149);
+    let t151 = lane_fma([0.15005; L], t48, t49);
+    let t152 = lane_add(t50, t127);
+    let t153 = lane_add(t142, t151);
+    let t154 = lane_add(t146, t152);
+    let t155 = lane_fma(lane_neg([0.4318; L]), t48, t150);
+    let t157 = lane_mul(s3, t41);
+    let t158 = lane_fma(c3, t40, t157);
+    let t161 = lane_mul(c3, t41);
+    let t162 = lane_fma(lane_neg(s3), t40, t161);
+    let t164 = lane_mul(s3, t48);
+    let t165 = lane_fma(c3, t47, t164);
+    let t168 = lane_mul(c3, t48);
+    let t169 = lane_fma(lane_neg(s3), t47, t168);
+    let t173 = lane_add(qd2, qd3);
+    let t174 = lane_add(qdd2, qdd3);
+    let t175 = lane_fma(qd3, t162, t165);
+    let t176 = lane_fma(lane_neg(qd3), t158, t169);
+    let t178 = lane_mul(s3, t154);
+    let t179 = lane_fma(c3, t153, t178);
+    let t182 = lane_mul(c3, t154);
+    let t183 = lane_fma(lane_neg(s3), t153, t182);
+    let t187 = lane_mul([0.07; L], t174);
+    let t188 = lane_neg(t187);
+    let t189 = lane_fma([0.0141; L], t176, t188);
+    let t194 = lane_mul([0.07; L], t173);
+    let t195 = lane_neg(t194);
+    let t196 = lane_fma([0.0141; L], t162, t195);
+    let t197 = lane_mul([0.0141; L], t158);
+    let t199 = lane_mul([0.07; L], t158);
+    let t201 = lane_mul(t173, t197);
+    let t203 = lane_fma(t162, t199, t201);
+    let t205 = lane_mul(t158, t199);
+    let t206 = lane_neg(t205);
+    let t207 = lane_fma(t173, t196, t206);
+    let t210 = lane_mul(t162, t196);
+    let t212 = lane_fma(t158, t197, t210);
+    let t213 = lane_neg(t212);
+    let t214 = lane_add(t179, t189);
+    let t215 = lane_fma(lane_neg([0.0141; L]), t175, t183);
+    let t216 = lane_fma([0.07; L], t175, t155);
+    let t217 = lane_add(t203, t214);
+    let t218 = lane_add(t207, t215);
+    let t219 = lane_add(t213, t216);
+    let t225 = lane_mul([0.066; L], t158);
+    let t227 = lane_mul([0.0125; L], t162);
+    let t229 = lane_mul([0.086; L], t173);
+    let t234 = lane_mul(t173, t227);
+    let t235 = lane_neg(t234);
+    let t236 = lane_fma(t162, t229, t235);
+    let t238 = lane_mul(t158, t229);
+    let t239 = lane_neg(t238);
+    let t240 = lane_fma(t173, t225, t239);
+    let t242 = lane_mul(t162, t225);
+    let t243 = lane_neg(t242);
+    let t244 = lane_fma(t158, t227, t243);
+    let t245 = lane_fma([0.066; L], t175, t236);
+    let t246 = lane_fma([0.0125; L], t176, t240);
+    let t247 = lane_fma([0.086; L], t174, t244);
+    let t250 = lane_neg(t155);
+    let t254 = lane_mul([0.4318; L], t175);
+    let t255 = lane_neg(t254);
+    let t256 = lane_fma([0.0203; L], t176, t255);
+    let t259 = lane_mul([0.4318; L], t173);
+    let t262 = lane_mul([0.4318; L], t158);
+    let t263 = lane_neg(t262);
+    let t264 = lane_fma([0.0203; L], t162, t263);
+    let t265 = lane_mul([0.0203; L], t173);
+    let t269 = lane_mul(t162, t264);
+    let t271 = lane_fma(t173, t265, t269);
+    let t272 = lane_neg(t271);
+    let t275 = lane_mul(t158, t265);
+    let t277 = lane_fma(t162, t259, t275);
+    let t278 = lane_neg(t277);
+    let t280 = lane_mul(t173, t259);
+    let t281 = lane_neg(t280);
+    let t282 = lane_fma(t158, t264, t281);
+    let t283 = lane_fma(lane_neg([0.4318; L]), t174, t179);
+    let t284 = lane_add(t250, t256);
+    let t285 = lane_fma([0.0203; L], t174, t183);
+    let t286 = lane_add(t272, t283);
+    let t287 = lane_add(t278, t284);
+    let t288 = lane_add(t282, t285);
+    let t290 = lane_mul(s4, t173);
+    let t291 = lane_neg(t290);
+    let t292 = lane_fma(c4, t158, t291);
+    let t295 = lane_mul(c4, t173);
+    let t297 = lane_fma(s4, t158, t295);
+    let t300 = lane_mul(s4, t174);
+    let t301 = lane_neg(t300);
+    let t302 = lane_fma(c4, t175, t301);
+    let t305 = lane_mul(c4, t174);
+    let t307 = lane_fma(s4, t175, t305);
+    let t313 = lane_add(qd4, t162);
+    let t314 = lane_add(qdd4, t176);
+    let t315 = lane_fma(lane_neg(qd4), t297, t302);
+    let t316 = lane_fma(qd4, t292, t307);
+    let t319 = lane_mul(s4, t287);
+    let t320 = lane_fma(c4, t286, t319);
+    let t323 = lane_mul(c4, t287);
+    let t324 = lane_fma(lane_neg(s4), t286, t323);
+    let t330 = lane_mul([0.019; L], t297);
+    let t332 = lane_mul([0.019; L], t292);
+    let t340 = lane_mul(t297, t330);
+    let t342 = lane_fma(t292, t332, t340);
+    let t343 = lane_neg(t342);
+    let t344 = lane_fma(lane_neg([0.019; L]), t316, t320);
+    let t345 = lane_fma(lane_neg([0.019; L]), t315, t324);
+    let t346 = lane_fma(t313, t332, t344);
+    let t347 = lane_fma(lane_neg(t313), t330, t345);
+    let t348 = lane_add(t288, t343);
+    let t354 = lane_mul([0.0018; L], t292);
+    let t355 = lane_mul([0.0018; L], t297);
+    let t358 = lane_mul([0.0013; L], t313);
+    let t365 = lane_mul(t313, t355);
+    let t367 = lane_fma(lane_neg(t297), t358, t365);
+    let t369 = lane_mul(t292, t358);
+    let t370 = lane_neg(t369);
+    let t371 = lane_fma(t313, t354, t370);
+    let t374 = lane_mul(t297, t354);
+    let t376 = lane_fma(lane_neg(t292), t355, t374);
+    let t377 = lane_fma([0.0018; L], t315, t367);
+    let t378 = lane_fma(lane_neg([0.0018; L]), t316, t371);
+    let t379 = lane_fma([0.0013; L], t314, t376);
+    let t382 = lane_mul(s5, t313);
+    let t383 = lane_fma(c5, t292, t382);
+    let t386 = lane_mul(c5, t313);
+    let t387 = lane_fma(lane_neg(s5), t292, t386);
+    let t389 = lane_mul(s5, t314);
+    let t390 = lane_fma(c5, t315, t389);
+    let t393 = lane_mul(c5, t314);
+    let t394 = lane_fma(lane_neg(s5), t315, t393);
+    let t398 = lane_add(qd5, t297);
+    let t399 = lane_add(qdd5, t316);
+    let t400 = lane_fma(qd5, t387, t390);
+    let t401 = lane_fma(lane_neg(qd5), t383, t394);
+    let t403 = lane_mul(s5, t288);
+    let t404 = lane_fma(c5, t320, t403);
+    let t407 = lane_mul(c5, t288);
+    let t408 = lane_fma(lane_neg(s5), t320, t407);
+    let t415 = lane_mul([0.0003; L], t383);
+    let t416 = lane_mul([0.0003; L], t387);
+    let t418 = lane_mul([0.0004; L], t398);
+    let t423 = lane_mul(t398, t416);
+    let t424 = lane_neg(t423);
+    let t425 = lane_fma(t387, t418, t424);
+    let t427 = lane_mul(t383, t418);
+    let t428 = lane_neg(t427);
+    let t429 = lane_fma(t398, t415, t428);
+    let t431 = lane_mul(t387, t415);
+    let t432 = lane_neg(t431);
+    let t433 = lane_fma(t383, t416, t432);
+    let t434 = lane_fma([0.0003; L], t400, t425);
+    let t435 = lane_fma([0.0003; L], t401, t429);
+    let t436 = lane_fma([0.0004; L], t399, t433);
+    let t440 = lane_mul(s6, t398);
+    let t441 = lane_neg(t440);
+    let t442 = lane_fma(c6, t383, t441);
+    let t445 = lane_mul(c6, t398);
+    let t447 = lane_fma(s6, t383, t445);
+    let t450 = lane_mul(s6, t399);
+    let t451 = lane_neg(t450);
+    let t452 = lane_fma(c6, t400, t451);
+    let t455 = lane_mul(c6, t399);
+    let t457 = lane_fma(s6, t400, t455);
+    let t463 = lane_add(qd6, t387);
+    let t464 = lane_add(qdd6, t401);
+    let t465 = lane_fma(lane_neg(qd6), t447, t452);
+    let t466 = lane_fma(qd6, t442, t457);
+    let t469 = lane_mul(s6, t324);
+    let t470 = lane_fma(c6, t404, t469);
+    let t473 = lane_mul(c6, t324);
+    let t474 = lane_fma(lane_neg(s6), t404, t473);
+    let t480 = lane_mul([0.032; L], t447);
+    let t482 = lane_mul([0.032; L], t442);
+    let t490 = lane_mul(t447, t480);
+    let t492 = lane_fma(t442, t482, t490);
+    let t493 = lane_neg(t492);
+    let t494 = lane_fma(lane_neg([0.032; L]), t466, t470);
+    let t495 = lane_fma(lane_neg([0.032; L]), t465, t474);
+    let t496 = lane_fma(t463, t482, t494);
+    let t497 = lane_fma(lane_neg(t463), t480, t495);
+    let t498 = lane_add(t408, t493);
+    let t500 = lane_mul([0.09; L], t496);
+    let t501 = lane_mul([0.09; L], t497);
+    let t502 = lane_mul([0.09; L], t498);
+    let t504 = lane_mul([0.00015; L], t442);
+    let t505 = lane_mul([0.00015; L], t447);
+    let t508 = lane_mul([4e-5; L], t463);
+    let t515 = lane_mul(t463, t505);
+    let t517 = lane_fma(lane_neg(t447), t508, t515);
+    let t519 = lane_mul(t442, t508);
+    let t520 = lane_neg(t519);
+    let t521 = lane_fma(t463, t504, t520);
+    let t524 = lane_mul(t447, t504);
+    let t526 = lane_fma(lane_neg(t442), t505, t524);
+    let t527 = lane_fma([0.00015; L], t465, t517);
+    let t528 = lane_fma(lane_neg([0.00015; L]), t466, t521);
+    let t529 = lane_fma([4e-5; L], t464, t526);
+    let t534 = lane_fma(lane_neg([0.0028799999999999997; L]), t497, t527);
+    let t535 = lane_fma([0.0028799999999999997; L], t496, t528);
+    let t537 = lane_mul(s6, t501);
+    let t538 = lane_neg(t537);
+    let t539 = lane_fma(c6, t500, t538);
+    let t541 = lane_mul(c6, t501);
+    let t542 = lane_fma(s6, t500, t541);
+    let t544 = lane_mul(s6, t535);
+    let t545 = lane_neg(t544);
+    let t546 = lane_fma(c6, t534, t545);
+    let t548 = lane_mul(c6, t535);
+    let t549 = lane_fma(s6, t534, t548);
+    let t551 = lane_neg(t549);
+    let t552 = lane_fma([0.34; L], t404, t539);
+    let t553 = lane_fma([0.34; L], t408, t502);
+    let t554 = lane_fma([0.34; L], t324, t542);
+    let t556 = lane_add(t434, t546);
+    let t557 = lane_add(t435, t529);
+    let t558 = lane_add(t436, t551);
+    let t560 = lane_mul(s5, t553);
+    let t561 = lane_neg(t560);
+    let t562 = lane_fma(c5, t552, t561);
+    let t564 = lane_mul(c5, t553);
+    let t565 = lane_fma(s5, t552, t564);
+    let t567 = lane_mul(s5, t557);
+    let t568 = lane_neg(t567);
+    let t569 = lane_fma(c5, t556, t568);
+    let t571 = lane_mul(c5, t557);
+    let t572 = lane_fma(s5, t556, t571);
+    let t573 = lane_neg(t558);
+    let t574 = lane_fma([0.82; L], t346, t562);
+    let t575 = lane_fma([0.82; L], t347, t554);
+    let t576 = lane_fma([0.82; L], t348, t565);
+    let t581 = lane_add(t377, t569);
+    let t582 = lane_add(t378, t573);
+    let t583 = lane_add(t379, t572);
+    let t584 = lane_fma(lane_neg([0.015579999999999998; L]), t347, t581);
+    let t585 = lane_fma([0.015579999999999998; L], t346, t582);
+    let t587 = lane_mul(s4, t575);
+    let t588 = lane_neg(t587);
+    let t589 = lane_fma(c4, t574, t588);
+    let t591 = lane_mul(c4, t575);
+    let t592 = lane_fma(s4, t574, t591);
+    let t594 = lane_mul(s4, t585);
+    let t595 = lane_neg(t594);
+    let t596 = lane_fma(c4, t584, t595);
+    let t598 = lane_mul(c4, t585);
+    let t599 = lane_fma(s4, t584, t598);
+    let t603 = lane_mul([0.0203; L], t576);
+    let t604 = lane_neg(t603);
+    let t605 = lane_fma([0.4318; L], t589, t604);
+    let t607 = lane_fma(lane_neg([0.4318; L]), t592, t596);
+    let t608 = lane_add(t599, t605);
+    let t609 = lane_fma([0.0203; L], t592, t583);
+    let t610 = lane_neg(t592);
+    let t611 = lane_neg(t608);
+    let t612 = lane_fma([4.8; L], t217, t589);
+    let t613 = lane_fma([4.8; L], t218, t576);
+    let t614 = lane_fma([4.8; L], t219, t610);
+    let t618 = lane_mul([0.06767999999999999; L], t218);
+    let t619 = lane_neg(t618);
+    let t620 = lane_fma([0.336; L], t219, t619);
+    let t624 = lane_add(t245, t607);
+    let t625 = lane_add(t246, t609);
+    let t626 = lane_add(t247, t611);
+    let t627 = lane_add(t620, t624);
+    let t628 = lane_fma([0.06767999999999999; L], t217, t625);
+    let t629 = lane_fma(lane_neg([0.336; L]), t217, t626);
+    let t631 = lane_mul(s3, t613);
+    let t632 = lane_neg(t631);
+    let t633 = lane_fma(c3, t612, t632);
+    let t635 = lane_mul(c3, t613);
+    let t636 = lane_fma(s3, t612, t635);
+    let t638 = lane_mul(s3, t628);
+    let t639 = lane_neg(t638);
+    let t640 = lane_fma(c3, t627, t639);
+    let t642 = lane_mul(c3, t628);
+    let t643 = lane_fma(s3, t627, t642);
+    let t647 = lane_mul([0.4318; L], t614);
+    let t648 = lane_neg(t647);
+    let t649 = lane_fma([0.15005; L], t633, t648);
+    let t651 = lane_fma(lane_neg([0.15005; L]), t636, t640);
+    let t652 = lane_add(t643, t649);
+    let t653 = lane_fma([0.4318; L], t636, t629);
+    let t660 = lane_mul([3.9585; L], t93);
+    let t661 = lane_neg(t660);
+    let t662 = lane_fma([0.10439999999999999; L], t94, t661);
+    let t665 = lane_mul([1.1832; L], t94);
+    let t666 = lane_neg(t665);
+    let t667 = lane_fma([3.9585; L], t92, t666);
+    let t669 = lane_mul([0.10439999999999999; L], t92);
+    let t670 = lane_neg(t669);
+    let t671 = lane_fma([1.1832; L], t93, t670);
+    let t672 = lane_add(t120, t651);
+    let t673 = lane_add(t121, t652);
+    let t674 = lane_add(t122, t653);
+    let t675 = lane_add(t662, t672);
+    let t676 = lane_add(t667, t673);
+    let t677 = lane_add(t671, t674);
+    let t690 = lane_mul(c2, t676);
+    let t691 = lane_fma(s2, t675, t690);
+    let t694 = lane_fma([0.35; L], qdd1, t691);
+    let t697 = lane_fma([0.784029968642; L], qdd1, t694);
+    let t700 = lane_fma([2.324814845; L], qdd2, t677);
+    let t703 = lane_fma([0.5768733319380001; L], qdd3, t629);
+    let t706 = lane_fma([0.19081198100129015; L], qdd4, t583);
+    let t709 = lane_fma([0.0003674504679345464; L], qdd5, t706);
+    let t714 = lane_fma(lane_neg([0.0020357366644573206; L]), qdd6, t709);
+    let t716 = lane_fma([0.0003674504679345464; L], qdd4, t558);
+    let t719 = lane_fma([0.17702896176778987; L], qdd5, t716);
+    let t724 = lane_fma(lane_neg([0.035028643273074006; L]), qdd6, t719);
+    let t727 = lane_fma(lane_neg([0.0020357366644573206; L]), qdd4, t529);
+    let t732 = lane_fma(lane_neg([0.03502864327307401; L]), qdd5, t727);
+    let t735 = lane_fma([0.19406450566800004; L], qdd6, t732);
+    [t697, t700, t703, t714, t724, t735]
+}
+
+/// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
+/// `gravity` of state `k`.
+#[must_use]
+#[rustfmt::skip]
+pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
+    let [_, q2, q3, q4, q5, q6] = *q;
+    let (s2, c2) = lane_sin_cos(q2);
+    let (s3, c3) = lane_sin_cos(q3);
+    let (s4, c4) = lane_sin_cos(q4);
+    let (s5, c5) = lane_sin_cos(q5);
+    let (s6, c6) = lane_sin_cos(q6);
+    let t49 = lane_mul([9.81; L], s2);
+    let t50 = lane_mul([9.81; L], c2);
+    let t740 = lane_mul(s3, t50);
+    let t741 = lane_fma(c3, t49, t740);
+    let t744 = lane_mul(c3, t50);
+    let t745 = lane_fma(lane_neg(s3), t49, t744);
+    let t748 = lane_mul(c4, t741);
+    let t749 = lane_mul(s4, t741);
+    let t756 = lane_mul(s5, t745);
+    let t757 = lane_fma(c5, t748, t756);
+    let t760 = lane_mul(c5, t745);
+    let t761 = lane_fma(lane_neg(s5), t748, t760);
+    let t766 = lane_mul(s6, t749);
+    let t767 = lane_neg(t766);
+    let t768 = lane_fma(c6, t757, t767);
+    let t771 = lane_mul(c6, t749);
+    let t773 = lane_fma(s6, t757, t771);
+    let t775 = lane_mul([0.09; L], t768);
+    let t776 = lane_mul([0.09; L], t773);
+    let t779 = lane_mul([0.0028799999999999997; L], t773);
+    let t781 = lane_mul([0.0028799999999999997; L], t768);
+    let t783 = lane_mul(s6, t776);
+    let t785 = lane_fma(c6, t775, t783);
+    let t787 = lane_mul(c6, t776);
+    let t788 = lane_neg(t787);
+    let t789 = lane_fma(s6, t775, t788);
+    let t791 = lane_mul(s6, t781);
+    let t792 = lane_neg(t791);
+    let t793 = lane_fma(c6, t779, t792);
+    let t795 = lane_mul(c6, t781);
+    let t796 = lane_fma(s6, t779, t795);
+    let t797 = lane_neg(t789);
+    let t798 = lane_neg(t796);
+    let t799 = lane_fma([0.34; L], t757, t785);
+    let t801 = lane_mul([0.43000000000000005; L], t761);
+    let t802 = lane_fma([0.34; L], t749, t797);
+    let t804 = lane_mul(s5, t801);
+    let t805 = lane_neg(t804);
+    let t806 = lane_fma(c5, t799, t805);
+    let t808 = lane_mul(c5, t801);
+    let t809 = lane_fma(s5, t799, t808);
+    let t811 = lane_mul(s5, t793);
+    let t813 = lane_fma([0.82; L], t748, t806);
+    let t814 = lane_fma([0.82; L], t749, t802);
+    let t816 = lane_fma([0.82; L], t745, t809);
+    let t817 = lane_mul([0.015579999999999998; L], t749);
+    let t820 = lane_fma(c5, t793, t817);
+    let t821 = lane_fma([0.015579999999999998; L], t748, t796);
+    let t823 = lane_mul(s4, t814);
+    let t825 = lane_fma(c4, t813, t823);
+    let t827 = lane_mul(c4, t814);
+    let t828 = lane_neg(t827);
+    let t829 = lane_fma(s4, t813, t828);
+    let t831 = lane_mul(s4, t821);
+    let t832 = lane_neg(t831);
+    let t833 = lane_fma(c4, t820, t832);
+    let t835 = lane_mul(c4, t821);
+    let t836 = lane_fma(s4, t820, t835);
+    let t837 = lane_mul([0.4318; L], t829);
+    let t838 = lane_neg(t837);
+    let t840 = lane_mul([0.0203; L], t816);
+    let t841 = lane_neg(t840);
+    let t842 = lane_fma([0.4318; L], t825, t841);
+    let t844 = lane_add(t833, t838);
+    let t845 = lane_add(t836, t842);
+    let t846 = lane_fma([0.0203; L], t829, t811);
+    let t849 = lane_fma([4.8; L], t741, t825);
+    let t850 = lane_fma([4.8; L], t745, t816);
+    let t856 = lane_fma(lane_neg([0.06767999999999999; L]), t745, t844);
+    let t857 = lane_fma([0.06767999999999999; L], t741, t846);
+    let t858 = lane_fma([0.336; L], t741, t845);
+    let t859 = lane_neg(t858);
+    let t861 = lane_mul(s3, t850);
+    let t862 = lane_neg(t861);
+    let t863 = lane_fma(c3, t849, t862);
+    let t865 = lane_mul(c3, t850);
+    let t866 = lane_fma(s3, t849, t865);
+    let t868 = lane_mul(s3, t857);
+    let t869 = lane_neg(t868);
+    let t870 = lane_fma(c3, t856, t869);
+    let t872 = lane_mul(c3, t857);
+    let t873 = lane_fma(s3, t856, t872);
+    let t877 = lane_fma([0.15005; L], t863, t837);
+    let t879 = lane_fma(lane_neg([0.15005; L]), t866, t870);
+    let t880 = lane_add(t873, t877);
+    let t881 = lane_fma([0.4318; L], t866, t859);
+    let t891 = lane_mul([1.0241639999999999; L], s2);
+    let t892 = lane_neg(t891);
+    let t893 = lane_fma([11.607192; L], c2, t892);
+    let t894 = lane_fma(lane_neg([38.832885; L]), c2, t879);
+    let t895 = lane_fma([38.832885; L], s2, t880);
+    let t896 = lane_add(t881, t893);
+    let t909 = lane_mul(c2, t895);
+    let t910 = lane_fma(s2, t894, t909);
+    [t910, t896, t859, t811, t798, [0.0; L]]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -1051,7 +1625,7 @@ pub fn regressor(
     let x10 = fma(0.4318, qd2, -(0.15005 * x0));
     let x11 = 0.4318 * x1;
     let x12 = fma(0.15005, x6, x7) - fma(x1, x11, qd2 * x10);
-    let x13 = fma(qd2, x9, x0 * x11) + x8 + fma(0.4318, qdd2, -(0.15005 * x5));
+    let x13 = fma(qd2, x9, x0 * x11) + (x8 + fma(0.4318, qdd2, -(0.15005 * x5)));
     let x14 = fma(-0.4318, x6, fma(x0, x10, -(x1 * x9)));
     let x15 = fma(c3, x0, s3 * x1);
     let x16 = fma(-s3, x0, c3 * x1);
@@ -1656,7 +2230,7 @@ pub fn torque_with(
     let x7 = fma(0.4318, qd2, -(0.15005 * x0));
     let x8 = 0.4318 * x1;
     let x9 = fma(0.15005, x3, x4) - fma(x1, x8, qd2 * x7);
-    let x10 = fma(qd2, x6, x0 * x8) + x5 + fma(0.4318, qdd2, -(0.15005 * x2));
+    let x10 = fma(qd2, x6, x0 * x8) + (x5 + fma(0.4318, qdd2, -(0.15005 * x2)));
     let x11 = fma(-0.4318, x3, fma(x0, x7, -(x1 * x6)));
     let x12 = fma(c3, x0, s3 * x1);
     let x13 = fma(-s3, x0, c3 * x1);
@@ -1730,10 +2304,10 @@ pub fn torque_with(
     );
     let x78 = fma(-p37, x41, fma(p33, x46, p35 * x45) + fma(x44, x74, -(x42 * x76)));
     let x79 = fma(p37, fma(-s6, x40, c6 * x33), -(p38 * fma(c6, x40, s6 * x33)))
-        + fma(p36, x45, fma(p34, x46, -(p35 * x47))) + fma(x42, x75, x43 * x74);
+        + (fma(p36, x45, fma(p34, x46, -(p35 * x47))) + fma(x42, x75, x43 * x74));
     let x80 = fma(-p30, x37, fma(x35, x65, -(x36 * x64))) - fma(c6, x72, s6 * x73);
-    let x81 = fma(p29, x37, -fma(x36, x63, x34 * x65)) + fma(p38, x46, p37 * x47)
-        + fma(x42, x70, -(x43 * x69));
+    let x81 = fma(p29, x37, -fma(x36, x63, x34 * x65))
+        + (fma(p38, x46, p37 * x47) + fma(x42, x70, -(x43 * x69)));
     let x82 = fma(
         -p30,
         x33,
@@ -1741,8 +2315,9 @@ pub fn torque_with(
     ) + fma(c6, x77, -(s6 * x78));
     let x83 = fma(p29, x33, fma(p25, x38, p27 * x37) + fma(x36, x66, -(x34 * x68)))
         + x79;
-    let x84 = fma(p29, x41, -(p30 * x40)) + fma(p28, x37, fma(p26, x38, p27 * x39))
-        + fma(x34, x67, -(x35 * x66)) - fma(s6, x77, c6 * x78);
+    let x84 = fma(p29, x41, -(p30 * x40))
+        + (fma(p28, x37, fma(p26, x38, p27 * x39)) + fma(x34, x67, -(x35 * x66)))
+        - fma(s6, x77, c6 * x78);
     let x85 = fma(c5, x80, -(s5 * x81)) - fma(p22, x29, fma(x27, x59, x28 * x58));
     let x86 = fma(p21, x29, -fma(x28, x57, x26 * x59))
         - (fma(p30, x38, -(p29 * x39)) + fma(x34, x64, x35 * x63)
@@ -1756,8 +2331,9 @@ pub fn torque_with(
     ) + fma(c5, x82, -(s5 * x83));
     let x89 = fma(-p21, x25, fma(p17, x30, p19 * x29) + fma(x28, x60, -(x26 * x62)))
         - x84;
-    let x90 = fma(p21, x33, -(p22 * x32)) + fma(p20, x29, fma(p18, x30, -(p19 * x31)))
-        + fma(x26, x61, x27 * x60) + fma(s5, x82, c5 * x83);
+    let x90 = fma(p21, x33, -(p22 * x32))
+        + (fma(p20, x29, fma(p18, x30, -(p19 * x31))) + fma(x26, x61, x27 * x60))
+        + fma(s5, x82, c5 * x83);
     let x91 = fma(c4, x85, -(s4 * x86));
     let x92 = fma(s4, x85, c4 * x86);
     let x93 = fma(-p14, x15, fma(x13, x53, -(x14 * x52))) + x91;
@@ -1769,8 +2345,8 @@ pub fn torque_with(
     ) + fma(-0.4318, x92, fma(c4, x88, -(s4 * x89)));
     let x96 = fma(-p13, x11, fma(p9, x16, p11 * x15) + fma(x14, x54, -(x12 * x56)))
         + fma(0.0203, x92, x90);
-    let x97 = fma(p13, x19, -(p14 * x18)) + fma(p12, x15, fma(p10, x16, p11 * x17))
-        + fma(x12, x55, -(x13 * x54))
+    let x97 = fma(p13, x19, -(p14 * x18))
+        + (fma(p12, x15, fma(p10, x16, p11 * x17)) + fma(x12, x55, -(x13 * x54)))
         - (fma(s4, x88, c4 * x89) + fma(0.4318, x91, -(0.0203 * x87)));
     let x98 = fma(s3, x93, c3 * x94);
     let x99 = p39 * (qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5));
@@ -1784,18 +2360,19 @@ pub fn torque_with(
                     + fma(-0.15005, x98, fma(c3, x95, -(s3 * x96))),
                 c2
                     * (fma(p2, x2, qdd2 * p4) + fma(qd2, x48, -(x0 * x50))
-                        + fma(s3, x95, c3 * x96)
-                        + fma(
-                            0.15005,
-                            fma(c3, x93, -(s3 * x94)),
-                            -(0.4318
-                                * (fma(p14, x16, -(p13 * x17)) + fma(x12, x52, x13 * x51)
-                                    - x92)),
-                        )),
+                        + (fma(s3, x95, c3 * x96)
+                            + fma(
+                                0.15005,
+                                fma(c3, x93, -(s3 * x94)),
+                                -(0.4318
+                                    * (fma(p14, x16, -(p13 * x17)) + fma(x12, x52, x13 * x51)
+                                        - x92)),
+                            ))),
             ),
         ),
-        fma(p6, x5, -(p7 * x4)) + fma(qdd2, p5, fma(p3, x2, p4 * x3))
-            + fma(x0, x49, -(x1 * x48)) + fma(0.4318, x98, x97),
+        fma(p6, x5, -(p7 * x4))
+            + (fma(qdd2, p5, fma(p3, x2, p4 * x3)) + fma(x0, x49, -(x1 * x48)))
+            + fma(0.4318, x98, x97),
         fma(qdd3, p15, x97),
         fma(-0.01049, x99, fma(qdd4, p23, x90)),
         fma(-0.1805, x99, fma(qdd5, p31, x84)),
@@ -1912,7 +2489,7 @@ pub fn torque_derivatives(
     let x28 = x0 * x25;
     let x29 = fma(0.15005, x3, x4);
     let x30 = x29 - fma(qd2, x24, x26);
-    let x31 = x27 + x28 + x5 + fma(0.4318, qdd2, x21);
+    let x31 = x27 + x28 + (x5 + fma(0.4318, qdd2, x21));
     let x32 = fma(-0.4318, x3, fma(x0, x24, -(x1 * x22)));
     let x33 = fma(c3, x0, s3 * x1);
     let x34 = fma(-s3, x0, c3 * x1);
@@ -1932,7 +2509,7 @@ pub fn torque_derivatives(
     let x48 = x35 * x45;
     let x49 = -(x33 * x46);
     let x50 = x40 + x42;
-    let x51 = x47 + x48 + x39 + fma(-0.07, x36, x41);
+    let x51 = x47 + x48 + (x39 + fma(-0.07, x36, x41));
     let x52 = fma(x35, x44, x49) + x50;
     let x53 = fma(0.07, x37, x32) - fma(x33, x45, x34 * x44);
     let x54 = 0.066 * x33;
@@ -1960,7 +2537,7 @@ pub fn torque_derivatives(
     let x76 = 0.019 * x68;
     let x77 = 0.019 * x67;
     let x78 = x69 * x77;
-    let x79 = x78 + x73 - x75;
+    let x79 = x78 + (x73 - x75);
     let x80 = fma(-x69, x76, fma(-0.019, x71, x74));
     let x81 = 0.82 * x80;
     let x82 = 0.0018 * x67;
@@ -1997,7 +2574,7 @@ pub fn torque_derivatives(
     let x113 = 0.032 * x107;
     let x114 = 0.032 * x106;
     let x115 = x108 * x114;
-    let x116 = x115 + x111 - x112;
+    let x116 = x115 + (x111 - x112);
     let x117 = fma(-x108, x113, fma(-0.032, x109, fma(-s6, x95, c6 * x74)));
     let x118 = 0.09 * x116;
     let x119 = 0.09 * x117;
@@ -2009,7 +2586,7 @@ pub fn torque_derivatives(
     let x125 = x108 * x121;
     let x126 = fma(-0.00015, x110, fma(x108, x120, -(x106 * x122)));
     let x127 = 0.0028799999999999997 * x117;
-    let x128 = x123 + x125 - x124 - x127;
+    let x128 = x123 + (x125 - x124) - x127;
     let x129 = fma(0.0028799999999999997, x116, x126);
     let x130 = c6 * x118;
     let x131 = s6 * x119;
@@ -2020,9 +2597,9 @@ pub fn torque_derivatives(
     let x136 = -(s6 * x129);
     let x137 = s6 * x128;
     let x138 = c6 * x129;
-    let x139 = x97 + x130 + x132;
+    let x139 = x97 + (x130 + x132);
     let x140 = fma(0.09, x96 - fma(x106, x114, x107 * x113), x98);
-    let x141 = x102 + x103 - x104 + x135 + x136;
+    let x141 = x102 + (x103 - x104) + (x135 + x136);
     let x142 = x105 + fma(4e-5, qdd6 + x94, fma(-x106, x121, x107 * x120));
     let x143 = c5 * x139;
     let x144 = s5 * x140;
@@ -2035,7 +2612,7 @@ pub fn torque_derivatives(
     let x151 = fma(0.82, x79, x143 - x144);
     let x152 = x81 + fma(0.34, x74, x133 + x134);
     let x153 = 0.015579999999999998 * x80;
-    let x154 = x85 + x87 - x86 + x147 + x148 - x153;
+    let x154 = x85 + (x87 - x86) + (x147 + x148) - x153;
     let x155 = fma(
         0.015579999999999998,
         x79,
@@ -2051,7 +2628,7 @@ pub fn torque_derivatives(
     let x163 = fma(4.8, x51, x156 + x157);
     let x164 = fma(4.8, x52, fma(0.82, x66 - fma(x67, x77, x68 * x76), x145 + x146));
     let x165 = fma(0.336, x53, -(0.06767999999999999 * x52))
-        + fma(0.066, x37, fma(-x35, x55, x57)) + fma(-0.4318, x160, x161 + x162);
+        + (fma(0.066, x37, fma(-x35, x55, x57)) + fma(-0.4318, x160, x161 + x162));
     let x166 = fma(
         0.06767999999999999,
         x51,
@@ -2059,7 +2636,7 @@ pub fn torque_derivatives(
             + fma(
                 0.0203,
                 x160,
-                fma(0.0013, x70, fma(-x67, x83, x68 * x82)) + x149 + x150,
+                fma(0.0013, x70, fma(-x67, x83, x68 * x82)) + (x149 + x150),
             ),
     );
     let x167 = c3 * x163;
@@ -2092,9 +2669,9 @@ pub fn torque_derivatives(
     let x194 = s5 * x186;
     let x195 = c5 * x187;
     let x196 = 0.015579999999999998 + x182;
-    let x197 = 0.00209602 + x189 + x190;
+    let x197 = 0.00209602 + (x189 + x190);
     let x198 = 0.00209602 + x180;
-    let x199 = 0.0013 + x194 + x195;
+    let x199 = 0.0013 + (x194 + x195);
     let x200 = c4 * x181;
     let x201 = s4 * x181;
     let x202 = s4 * x185;
@@ -2124,10 +2701,11 @@ pub fn torque_derivatives(
     let x226 = fma(s4, x193, x211) + x225;
     let x227 = -x218;
     let x228 = 0.025374999999999998 - x200;
-    let x229 = 0.336 + 0.5397500000000001 + x196;
+    let x229 = 0.336 + (0.5397500000000001 + x196);
     let x230 = 0.06767999999999999 + x201;
-    let x231 = 0.090474288 + 0.23306405000000002 + x212 - x213 + x216 + x216 + x219;
-    let x232 = 0.013454288 + 0.0005151125000000048 + x199 + x227 + x219 + x227;
+    let x231 = 0.090474288
+        + (0.23306405000000002 + (x212 - x213) + (x216 + (x216 + x219)));
+    let x232 = 0.013454288 + (0.0005151125000000048 + x199 + (x227 + (x219 + x227)));
     let x233 = -0.0047376 - x226;
     let x234 = fma(c3, x228, -(s3 * x229));
     let x235 = fma(s3, x228, c3 * x229);
@@ -2151,10 +2729,10 @@ pub fn torque_derivatives(
     let x253 = 0.15005 * x234;
     let x254 = 0.15005 * x235;
     let x255 = x243 - x254;
-    let x256 = 1.0311851499999998 + 0.13621576512499994 + x244 - x245 + x252 + x251
-        + x252;
+    let x256 = 1.0311851499999998
+        + (0.13621576512499994 + (x244 - x245) + (x252 + (x251 + x252)));
     let x257 = -0.0070992 + fma(-0.4318, x235, x246 + x247);
-    let x258 = 1.50501635 + x251 + 1.264245767125 + x248 + x249;
+    let x258 = 1.50501635 + (x251 + (1.264245767125 + (x248 + x249)));
     let x259 = s2 * x257;
     let x260 = c2 * x257;
     let x261 = c2 * (x240 + x253);
@@ -2169,7 +2747,7 @@ pub fn torque_derivatives(
     let x270 = 0.15005 * x266;
     let x271 = 0.15005 * x265;
     let x272 = c2 * (fma(-s3, x264, x267) - x270);
-    let x273 = fma(-s2, x269 + x223 + x271, x272);
+    let x273 = fma(-s2, x269 + (x223 + x271), x272);
     let x274 = c4 * x182;
     let x275 = s4 * x182;
     let x276 = s4 * x180;
@@ -2187,7 +2765,7 @@ pub fn torque_derivatives(
     let x288 = 0.15005 * x285;
     let x289 = 0.15005 * x284;
     let x290 = c2 * (fma(c3, x280, s3 * x281) + x288);
-    let x291 = fma(-s2, x286 - x287 + x289 - x277, x290);
+    let x291 = fma(-s2, x286 - x287 + (x289 - x277), x290);
     let x292 = 4e-5 * s5;
     let x293 = 4e-5 * c5;
     let x294 = c4 * x292;
@@ -2197,7 +2775,7 @@ pub fn torque_derivatives(
         + fma(c2, fma(-s2, x258, x260), -(s2 * fma(c2, x258, x259)));
     let x298 = fma(c3, x241, x246) + fma(-s3, x242, x247);
     let x299 = 0.8636 * x235;
-    let x300 = x252 + x244 - x248 - (x245 + x249);
+    let x300 = x252 + (x244 - x248 - (x245 + x249));
     let x301 = fma(s2, x254 - x243, -x261);
     let x302 = fma(
         s2,
@@ -2211,7 +2789,7 @@ pub fn torque_derivatives(
     let x307 = fma(s2, fma(0.15005, x305, x287 - x286), x290);
     let x308 = fma(c4, x209, x214) + fma(-s4, x210, x215);
     let x309 = 0.0406 * x201;
-    let x310 = x216 + fma(-s4, x209, x212) - fma(c4, x210, x213);
+    let x310 = x216 + (fma(-s4, x209, x212) - fma(c4, x210, x213));
     let x311 = x308 + x309;
     let x312 = s3 * x226;
     let x313 = -x312;
@@ -2224,12 +2802,12 @@ pub fn torque_derivatives(
     let x320 = -x303;
     let x321 = fma(-0.4318, x266, fma(s3, x314, -(c3 * x316)));
     let x322 = -x318;
-    let x323 = x311 + x322 + x319 + x322;
+    let x323 = x311 + (x322 + (x319 + x322));
     let x324 = c2 * (x270 + fma(s3, x310, x267));
-    let x325 = fma(s2, x317 + x222 + x271, x324);
+    let x325 = fma(s2, x317 + (x222 + x271), x324);
     let x326 = fma(
         s2,
-        fma(c2, x321, s2 * (fma(c3, x314, s3 * x316) + x320 + x319 + x320)),
+        fma(c2, x321, s2 * (fma(c3, x314, s3 * x316) + (x320 + (x319 + x320)))),
         c2
             * fma(
                 s2,
@@ -2264,12 +2842,12 @@ pub fn torque_derivatives(
     let x347 = fma(c4, x344, x203);
     let x348 = 0.0012435839999999998 * s5;
     let x349 = -(2.0 * (x331 + x348));
-    let x350 = fma(c4, x346, s4 * x211) + x331 + x331 + x349;
+    let x350 = fma(c4, x346, s4 * x211) + (x331 + (x331 + x349));
     let x351 = x279 + fma(s4, x346, -(c4 * x211));
     let x352 = x347 + fma(5.846399999999999e-5, s5, x278);
     let x353 = fma(s4, fma(s4, x343, -x211), -(c4 * x207)) + x349;
     let x354 = x277 + fma(s4, x344, x205);
-    let x355 = x345 + x348 + x348 + x349;
+    let x355 = x345 + (x348 + (x348 + x349));
     let x356 = -x354;
     let x357 = s3 * x352;
     let x358 = fma(c3, x350, -x357);
@@ -2282,12 +2860,12 @@ pub fn torque_derivatives(
     let x365 = -x362;
     let x366 = fma(0.4318, x285, fma(s3, x358, c3 * x360));
     let x367 = -x363;
-    let x368 = x353 + x367 + x364 + x367;
+    let x368 = x353 + (x367 + (x364 + x367));
     let x369 = c2 * (x288 - fma(s3, x351, c3 * x354));
-    let x370 = fma(-s2, x361 + x277 + x289, x369);
+    let x370 = fma(-s2, x361 + (x277 + x289), x369);
     let x371 = fma(
         s2,
-        fma(c2, x366, s2 * (fma(c3, x358, -(s3 * x360)) + x365 + x364 + x365)),
+        fma(c2, x366, s2 * (fma(c3, x358, -(s3 * x360)) + (x365 + (x364 + x365)))),
         c2
             * fma(
                 s2,
@@ -2373,17 +2951,17 @@ pub fn torque_derivatives(
     let x443 = qd2 * x383;
     let x444 = qd3 * x383;
     let x445 = qd4 * x292;
-    let x446 = x416 + x415 - x414;
+    let x446 = x416 + (x415 - x414);
     let x447 = fma(0.006, x1, 0.068 * x0);
-    let x448 = fma(qd2, x8, fma(x1, x447, x14)) + x5 + x7;
-    let x449 = fma(qd2, x10, fma(x0, x447, x13)) + x4 + x6;
-    let x450 = fma(0.006, x3, 0.068 * x2) + fma(x1, x11, -(x0 * x8))
-        + fma(x0, x9, x1 * x10);
+    let x448 = fma(qd2, x8, fma(x1, x447, x14)) + (x5 + x7);
+    let x449 = fma(qd2, x10, fma(x0, x447, x13)) + (x4 + x6);
+    let x450 = fma(0.006, x3, 0.068 * x2)
+        + (fma(x1, x11, -(x0 * x8)) + fma(x0, x9, x1 * x10));
     let x451 = 0.13 * x1;
     let x452 = 0.524 * x0;
     let x453 = 0.4318 * x0;
     let x454 = x0 * x22;
-    let x455 = x27 + fma(x1, x453, x28) + x5 + x21;
+    let x455 = x27 + fma(x1, x453, x28) + (x5 + x21);
     let x456 = fma(-qd2, x23, fma(-x0, x453, x26)) - x29;
     let x457 = fma(0.4318, x2, fma(x1, x24, -x454) + fma(x1, x23, x454));
     let x458 = fma(c3, x455, s3 * x456);
@@ -2394,9 +2972,9 @@ pub fn torque_derivatives(
     let x463 = x48 + fma(x33, x461, x47);
     let x464 = x34 * x45;
     let x465 = -(fma(x33, x43, x464) - fma(x33, x44, x464));
-    let x466 = x462 + x42 + x458;
+    let x466 = x462 + (x42 + x458);
     let x467 = x459 - x41 - x463;
-    let x468 = x465 + x457 + x460;
+    let x468 = x465 + (x457 + x460);
     let x469 = 0.066 * x34;
     let x470 = 0.0125 * x33;
     let x471 = fma(x34, x55, -(x33 * x470)) - fma(-x33, x54, x34 * x469);
@@ -2408,7 +2986,7 @@ pub fn torque_derivatives(
     let x477 = fma(-x33, x59, x34 * x61);
     let x478 = fma(-x33, x475, x62);
     let x479 = x458 + x476;
-    let x480 = x477 + x457 + x474;
+    let x480 = x477 + (x457 + x474);
     let x481 = x459 + x478;
     let x482 = c4 * x34;
     let x483 = s4 * x34;
@@ -2423,8 +3001,8 @@ pub fn torque_derivatives(
     let x492 = fma(-x33, x77, x69 * x491);
     let x493 = fma(-x33, x76, x69 * x490);
     let x494 = -(fma(x77, x482, x67 * x491) + fma(x76, x483, x68 * x490));
-    let x495 = x492 + x486 + x488;
-    let x496 = x493 + x487 + x489;
+    let x495 = x492 + (x486 + x488);
+    let x496 = x493 + (x487 + x489);
     let x497 = 0.0018 * x482;
     let x498 = 0.0018 * x483;
     let x499 = 0.0013 * x33;
@@ -2473,8 +3051,8 @@ pub fn torque_derivatives(
     let x522 = fma(-x114, x504, x108 * x521);
     let x523 = fma(-x113, x504, x108 * x520);
     let x524 = -(fma(x114, x514, x106 * x521) + fma(x113, x515, x107 * x520));
-    let x525 = x522 + fma(c6, x507, -(s6 * x487)) + x518;
-    let x526 = x523 + fma(s6, x507, c6 * x487) + x519;
+    let x525 = x522 + (fma(c6, x507, -(s6 * x487)) + x518);
+    let x526 = x523 + (fma(s6, x507, c6 * x487) + x519);
     let x527 = 0.09 * x525;
     let x528 = 0.09 * x526;
     let x529 = 0.00015 * x514;
@@ -2518,8 +3096,8 @@ pub fn torque_derivatives(
     let x551 = fma(s4, x544, c4 * x545);
     let x552 = fma(4.8, x466, x550);
     let x553 = fma(4.8, x467, x546);
-    let x554 = fma(0.336, x468, -(0.06767999999999999 * x467)) + x472
-        + fma(-0.4318, x551, fma(c4, x548, -(s4 * x549)));
+    let x554 = fma(0.336, x468, -(0.06767999999999999 * x467))
+        + (x472 + fma(-0.4318, x551, fma(c4, x548, -(s4 * x549))));
     let x555 = fma(0.06767999999999999, x466, x473 + fma(0.0203, x551, x547));
     let x556 = fma(
         -0.336,
@@ -2528,19 +3106,19 @@ pub fn torque_derivatives(
     );
     let x557 = fma(s3, x552, c3 * x553);
     let x558 = x50 + x462;
-    let x559 = x463 + x39 + x41;
+    let x559 = x463 + (x39 + x41);
     let x560 = x460 + x465;
     let x561 = x40 + x476;
     let x562 = x474 + x477;
     let x563 = x478 - x39;
     let x564 = fma(c4, x561, -(s4 * x562));
     let x565 = fma(s4, x561, c4 * x562);
-    let x566 = x492 + x488 + x564;
-    let x567 = x493 + x489 + x565;
+    let x566 = x492 + (x488 + x564);
+    let x567 = x493 + (x489 + x565);
     let x568 = fma(c5, x564, s5 * x563);
     let x569 = fma(-s5, x564, c5 * x563);
-    let x570 = x522 + x518 + fma(c6, x568, -(s6 * x565));
-    let x571 = x523 + x519 + fma(s6, x568, c6 * x565);
+    let x570 = x522 + (x518 + fma(c6, x568, -(s6 * x565)));
+    let x571 = x523 + (x519 + fma(s6, x568, c6 * x565));
     let x572 = 0.09 * x570;
     let x573 = 0.09 * x571;
     let x574 = fma(0.0028799999999999997, x571, x532);
@@ -2559,8 +3137,8 @@ pub fn torque_derivatives(
     let x587 = fma(s4, x580, c4 * x581);
     let x588 = fma(4.8, x558, x586);
     let x589 = fma(-4.8, x559, x582);
-    let x590 = fma(0.336, x560, 0.06767999999999999 * x559) + x472
-        + fma(-0.4318, x587, fma(c4, x584, -(s4 * x585)));
+    let x590 = fma(0.336, x560, 0.06767999999999999 * x559)
+        + (x472 + fma(-0.4318, x587, fma(c4, x584, -(s4 * x585))));
     let x591 = fma(0.06767999999999999, x558, x473 + fma(0.0203, x587, x583));
     let x592 = fma(
         -0.336,
@@ -2615,7 +3193,7 @@ pub fn torque_derivatives(
     let x621 = fma(
         0.34,
         x600,
-        0.09 * (x600 + fma(x113, x605, x107 * x608) - fma(x114, x604, x106 * x609)),
+        0.09 * (x600 + (fma(x113, x605, x107 * x608) - fma(x114, x604, x106 * x609))),
     );
     let x622 = fma(
         0.0003,
@@ -2637,7 +3215,7 @@ pub fn torque_derivatives(
     let x627 = x81 + fma(c5, x620, s5 * x621);
     let x628 = fma(0.82, x594, fma(-0.34, x73, fma(s6, x612, -(c6 * x613))));
     let x629 = fma(-0.015579999999999998, x594, x88 + fma(c5, x622, -(s5 * x623)));
-    let x630 = x153 + x86 - x87 - x85 - x624;
+    let x630 = x153 + (x86 - x87 - x85 - x624);
     let x631 = fma(c4, x627, -x158) - fma(s4, x628, x159);
     let x632 = fma(s4, x627, x156) + fma(c4, x628, x157);
     let x633 = 0.4318 * x632;
@@ -2687,7 +3265,7 @@ pub fn torque_derivatives(
     let x656 = x98 + fma(c6, x646, s6 * x647);
     let x657 = fma(
         0.09,
-        x95 + fma(x114, x638, x106 * x643) + fma(x113, x639, x107 * x642),
+        x95 + (fma(x114, x638, x106 * x643) + fma(x113, x639, x107 * x642)),
         x97,
     );
     let x658 = x105 + fma(c6, x652, -(s6 * x653));
@@ -2706,7 +3284,7 @@ pub fn torque_derivatives(
     let x671 = x112 - x111 - x115;
     let x672 = 0.09 * x671;
     let x673 = fma(-0.0028799999999999997, x671, x126);
-    let x674 = x127 + x124 - x125 - x123;
+    let x674 = x127 + (x124 - x125 - x123);
     let x675 = x134 - x133 - fma(s6, x672, x134);
     let x676 = x130 + x131 + fma(c6, x672, x132);
     let x677 = fma(c6, x673, -x137) - fma(s6, x674, x138);
@@ -2731,35 +3309,38 @@ pub fn torque_derivatives(
                     fma(
                         0.10439999999999999,
                         x15,
-                        -(3.9585 * (fma(qd2, x9, x14) + x5 + fma(0.068, qdd2, x7))),
-                    ) + fma(0.13, x2, fma(-qd2, x17, x19))
-                        + fma(-0.15005, x169 + x170, x171 + x172),
+                        -(3.9585 * (fma(qd2, x9, x14) + (x5 + fma(0.068, qdd2, x7)))),
+                    )
+                        + (fma(0.13, x2, fma(-qd2, x17, x19))
+                            + fma(-0.15005, x169 + x170, x171 + x172)),
                     s2
                         * (fma(0.10439999999999999, x450, 3.9585 * x449)
-                            + fma(0.13, x3, fma(qd2, x452, x20))
-                            + fma(-0.15005, x557, fma(c3, x554, -(s3 * x555)))),
+                            + (fma(0.13, x3, fma(qd2, x452, x20))
+                                + fma(-0.15005, x557, fma(c3, x554, -(s3 * x555))))),
                 )
                     + fma(
                         -s2,
                         fma(
                             3.9585,
-                            fma(-qd2, x11, x13) + x4 + fma(-0.006, qdd2, x6),
+                            fma(-qd2, x11, x13) + (x4 + fma(-0.006, qdd2, x6)),
                             -(1.1832 * x15),
-                        ) + fma(0.524, x3, fma(qd2, x16, x20)) + x173 + x174
-                            + fma(
-                                0.15005,
-                                x167 + x168,
-                                -(0.4318 * fma(4.8, x53, -x160)),
-                            ),
+                        )
+                            + (fma(0.524, x3, fma(qd2, x16, x20))
+                                + (x173 + x174
+                                    + fma(
+                                        0.15005,
+                                        x167 + x168,
+                                        -(0.4318 * fma(4.8, x53, -x160)),
+                                    ))),
                         c2
                             * (fma(3.9585, x448, -(1.1832 * x450))
-                                + fma(-0.524, x2, fma(qd2, x451, -x19))
-                                + fma(s3, x554, c3 * x555)
-                                + fma(
-                                    0.15005,
-                                    fma(c3, x552, -(s3 * x553)),
-                                    -(0.4318 * fma(4.8, x468, -x551)),
-                                )),
+                                + (fma(-0.524, x2, fma(qd2, x451, -x19))
+                                    + (fma(s3, x554, c3 * x555)
+                                        + fma(
+                                            0.15005,
+                                            fma(c3, x552, -(s3 * x553)),
+                                            -(0.4318 * fma(4.8, x468, -x551)),
+                                        )))),
                     ),
                 fma(
                     s2,
@@ -2826,7 +3407,8 @@ pub fn torque_derivatives(
                                 2.0
                                     * fma(
                                         c2,
-                                        -0.269178 + -0.3919891195 - x240 - fma(0.4318, x230, x253),
+                                        -0.269178
+                                            + (-0.3919891195 - x240 - fma(0.4318, x230, x253)),
                                         -(s2 * (-0.023751 + x255)),
                                     ),
                                 x385,
@@ -2871,7 +3453,7 @@ pub fn torque_derivatives(
             [
                 x389 + fma(qd5, x402, fma(-qd4, x401, fma(qd3, x400, -x385))),
                 fma(qd5, x368, fma(qd4, x323, x403)),
-                fma(qd5, x407, fma(qd4, x406, x403 + x404 - x405)),
+                fma(qd5, x407, fma(qd4, x406, x403 + (x404 - x405))),
                 fma(
                     qd5,
                     x410,
@@ -2915,11 +3497,11 @@ pub fn torque_derivatives(
                 x398 + fma(qd4, x439, fma(qd3, x438, fma(qd2, x437, -x397))),
                 fma(-qd4, x429, fma(-qd3, x421, fma(qd1, x437, -x412))) + x440,
                 x440 + fma(qd4, x441, fma(qd1, x438, -x425) - x426),
-                x434 + fma(qd3, x441, fma(qd1, x439, -x432)) - x433,
+                x434 + (fma(qd3, x441, fma(qd1, x439, -x432)) - x433),
                 0.0,
                 x442 - x443 - x444 + x445,
             ],
-            [x399, x446, x446, x435 - x436, x444 + x443 - x442 - x445, 0.0],
+            [x399, x446, x446, x435 - x436, x444 + (x443 - x442) - x445, 0.0],
         ],
     )
 }
@@ -2960,9 +3542,9 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x19 = s5 * x11;
     let x20 = c5 * x12;
     let x21 = 0.015579999999999998 + x7;
-    let x22 = 0.00209602 + x14 + x15;
+    let x22 = 0.00209602 + (x14 + x15);
     let x23 = 0.00209602 + x5;
-    let x24 = 0.0013 + x19 + x20;
+    let x24 = 0.0013 + (x19 + x20);
     let x25 = c4 * x6;
     let x26 = s4 * x6;
     let x27 = s4 * x10;
@@ -2992,10 +3574,10 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x51 = fma(s4, x18, x36) + x50;
     let x52 = -x43;
     let x53 = 0.025374999999999998 - x25;
-    let x54 = 0.336 + 0.5397500000000001 + x21;
+    let x54 = 0.336 + (0.5397500000000001 + x21);
     let x55 = 0.06767999999999999 + x26;
-    let x56 = 0.090474288 + 0.23306405000000002 + x37 - x38 + x41 + x41 + x44;
-    let x57 = 0.013454288 + 0.0005151125000000048 + x24 + x52 + x44 + x52;
+    let x56 = 0.090474288 + (0.23306405000000002 + (x37 - x38) + (x41 + (x41 + x44)));
+    let x57 = 0.013454288 + (0.0005151125000000048 + x24 + (x52 + (x44 + x52)));
     let x58 = -0.0047376 - x51;
     let x59 = fma(c3, x53, -(s3 * x54));
     let x60 = fma(s3, x53, c3 * x54);
@@ -3019,9 +3601,10 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x78 = 0.15005 * x59;
     let x79 = 0.15005 * x60;
     let x80 = x68 - x79;
-    let x81 = 1.0311851499999998 + 0.13621576512499994 + x69 - x70 + x77 + x76 + x77;
+    let x81 = 1.0311851499999998
+        + (0.13621576512499994 + (x69 - x70) + (x77 + (x76 + x77)));
     let x82 = -0.0070992 + fma(-0.4318, x60, x71 + x72);
-    let x83 = 1.50501635 + x76 + 1.264245767125 + x73 + x74;
+    let x83 = 1.50501635 + (x76 + (1.264245767125 + (x73 + x74)));
     let x84 = s2 * x82;
     let x85 = c2 * x82;
     let x86 = c2 * (x65 + x78);
@@ -3036,7 +3619,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x95 = 0.15005 * x91;
     let x96 = 0.15005 * x90;
     let x97 = c2 * (fma(-s3, x89, x92) - x95);
-    let x98 = fma(-s2, x94 + x48 + x96, x97);
+    let x98 = fma(-s2, x94 + (x48 + x96), x97);
     let x99 = c4 * x7;
     let x100 = s4 * x7;
     let x101 = s4 * x5;
@@ -3054,7 +3637,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x113 = 0.15005 * x110;
     let x114 = 0.15005 * x109;
     let x115 = c2 * (fma(c3, x105, s3 * x106) + x113);
-    let x116 = fma(-s2, x111 - x112 + x114 - x102, x115);
+    let x116 = fma(-s2, x111 - x112 + (x114 - x102), x115);
     let x117 = 4e-5 * s5;
     let x118 = 4e-5 * c5;
     let x119 = c4 * x117;
@@ -3064,7 +3647,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
         + fma(c2, fma(-s2, x83, x85), -(s2 * fma(c2, x83, x84)));
     let x123 = fma(c3, x66, x71) + fma(-s3, x67, x72);
     let x124 = 0.8636 * x60;
-    let x125 = x77 + x69 - x73 - (x70 + x74);
+    let x125 = x77 + (x69 - x73 - (x70 + x74));
     let x126 = fma(s2, x79 - x68, -x86);
     let x127 = fma(
         s2,
@@ -3078,7 +3661,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x132 = fma(s2, fma(0.15005, x130, x112 - x111), x115);
     let x133 = fma(c4, x34, x39) + fma(-s4, x35, x40);
     let x134 = 0.0406 * x26;
-    let x135 = x41 + fma(-s4, x34, x37) - fma(c4, x35, x38);
+    let x135 = x41 + (fma(-s4, x34, x37) - fma(c4, x35, x38));
     let x136 = x133 + x134;
     let x137 = s3 * x51;
     let x138 = -x137;
@@ -3091,12 +3674,12 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x145 = -x128;
     let x146 = fma(-0.4318, x91, fma(s3, x139, -(c3 * x141)));
     let x147 = -x143;
-    let x148 = x136 + x147 + x144 + x147;
+    let x148 = x136 + (x147 + (x144 + x147));
     let x149 = c2 * (x95 + fma(s3, x135, x92));
-    let x150 = fma(s2, x142 + x47 + x96, x149);
+    let x150 = fma(s2, x142 + (x47 + x96), x149);
     let x151 = fma(
         s2,
-        fma(c2, x146, s2 * (fma(c3, x139, s3 * x141) + x145 + x144 + x145)),
+        fma(c2, x146, s2 * (fma(c3, x139, s3 * x141) + (x145 + (x144 + x145)))),
         c2
             * fma(
                 s2,
@@ -3131,12 +3714,12 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x172 = fma(c4, x169, x28);
     let x173 = 0.0012435839999999998 * s5;
     let x174 = -(2.0 * (x156 + x173));
-    let x175 = fma(c4, x171, s4 * x36) + x156 + x156 + x174;
+    let x175 = fma(c4, x171, s4 * x36) + (x156 + (x156 + x174));
     let x176 = x104 + fma(s4, x171, -(c4 * x36));
     let x177 = x172 + fma(5.846399999999999e-5, s5, x103);
     let x178 = fma(s4, fma(s4, x168, -x36), -(c4 * x32)) + x174;
     let x179 = x102 + fma(s4, x169, x30);
-    let x180 = x170 + x173 + x173 + x174;
+    let x180 = x170 + (x173 + (x173 + x174));
     let x181 = -x179;
     let x182 = s3 * x177;
     let x183 = fma(c3, x175, -x182);
@@ -3149,12 +3732,12 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x190 = -x187;
     let x191 = fma(0.4318, x110, fma(s3, x183, c3 * x185));
     let x192 = -x188;
-    let x193 = x178 + x192 + x189 + x192;
+    let x193 = x178 + (x192 + (x189 + x192));
     let x194 = c2 * (x113 - fma(s3, x176, c3 * x179));
-    let x195 = fma(-s2, x186 + x102 + x114, x194);
+    let x195 = fma(-s2, x186 + (x102 + x114), x194);
     let x196 = fma(
         s2,
-        fma(c2, x191, s2 * (fma(c3, x183, -(s3 * x185)) + x190 + x189 + x190)),
+        fma(c2, x191, s2 * (fma(c3, x183, -(s3 * x185)) + (x190 + (x189 + x190)))),
         c2
             * fma(
                 s2,
@@ -3240,7 +3823,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let x268 = qd2 * x208;
     let x269 = qd3 * x208;
     let x270 = qd4 * x117;
-    let x271 = 0.5 * (x241 + x240 - x239);
+    let x271 = 0.5 * (x241 + (x240 - x239));
     [
         [
             0.5 * fma(qd5, x196, fma(qd4, x151, fma(qd2, x122, qd3 * x127))),
@@ -3259,7 +3842,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
                                 2.0
                                     * fma(
                                         c2,
-                                        -0.269178 + -0.3919891195 - x65 - fma(0.4318, x55, x78),
+                                        -0.269178 + (-0.3919891195 - x65 - fma(0.4318, x55, x78)),
                                         -(s2 * (-0.023751 + x80)),
                                     ),
                                 x210,
@@ -3307,7 +3890,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
         [
             0.5 * (x214 + fma(qd5, x227, fma(-qd4, x226, fma(qd3, x225, -x210)))),
             0.5 * fma(qd5, x193, fma(qd4, x148, x228)),
-            0.5 * fma(qd5, x232, fma(qd4, x231, x228 + x229 - x230)),
+            0.5 * fma(qd5, x232, fma(qd4, x231, x228 + (x229 - x230))),
             0.5
                 * (fma(
                     qd5,
@@ -3356,11 +3939,11 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
             0.5 * (x223 + fma(qd4, x264, fma(qd3, x263, fma(qd2, x262, -x222)))),
             0.5 * (fma(-qd4, x254, fma(-qd3, x246, fma(qd1, x262, -x237))) + x265),
             0.5 * (x265 + fma(qd4, x266, fma(qd1, x263, -x250) - x251)),
-            0.5 * (x259 + fma(qd3, x266, fma(qd1, x264, -x257)) - x258),
+            0.5 * (x259 + (fma(qd3, x266, fma(qd1, x264, -x257)) - x258)),
             0.0,
             0.5 * (x267 - x268 - x269 + x270),
         ],
-        [x224, x271, x271, 0.5 * (x260 - x261), 0.5 * (x269 + x268 - x267 - x270), 0.0],
+        [x224, x271, x271, 0.5 * (x260 - x261), 0.5 * (x269 + (x268 - x267) - x270), 0.0],
     ]
 }
 
@@ -3431,7 +4014,7 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x51 = fma(qd3, x16, fma(c3, x2, -(s3 * x3)));
     let x52 = fma(qd3, x15, fma(s3, x2, c3 * x3));
     let x53 = fma(0.07, x51, x50) - fma(x15, x19, x16 * x18);
-    let x54 = fma(x16, x24, x15 * x26) + x50 + fma(0.0203, x52, 0.4318 * x51);
+    let x54 = fma(x16, x24, x15 * x26) + (x50 + fma(0.0203, x52, 0.4318 * x51));
     let x55 = fma(-qd4, x28, c4 * x51);
     let x56 = fma(qd4, x27, s4 * x51);
     let x57 = fma(qd5, x36, fma(c5, x55, -(s5 * x52)));
@@ -3493,8 +4076,8 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x97 = fma(4.8, x69, x95);
     let x98 = fma(4.8, x70, x91);
     let x99 = fma(0.336, x53, -(0.06767999999999999 * x70))
-        + fma(0.066, x51, fma(x16, x23, -(x17 * x22)))
-        + fma(-0.4318, x96, fma(c4, x93, -(s4 * x94)));
+        + (fma(0.066, x51, fma(x16, x23, -(x17 * x22)))
+            + fma(-0.4318, x96, fma(c4, x93, -(s4 * x94))));
     let x100 = fma(
         0.06767999999999999,
         x69,
@@ -3542,14 +4125,16 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x135 = -x129;
     let x136 = 0.025374999999999998 - x120;
     let x137 = -fma(0.4318, x121, fma(s4, x115, c4 * x114));
-    let x138 = 0.336 + 0.5397500000000001 + x116;
+    let x138 = 0.336 + (0.5397500000000001 + x116);
     let x139 = 0.06767999999999999 + x121;
-    let x140 = 0.090474288 + 0.23306405000000002 + fma(c4, x123, -(s4 * x125)) + x127
-        + x127 + x130;
-    let x141 = 0.013454288 + 0.0005151125000000048 + x119 + x135 + x130 + x135;
+    let x140 = 0.090474288
+        + (0.23306405000000002 + fma(c4, x123, -(s4 * x125)) + (x127 + (x127 + x130)));
+    let x141 = 0.013454288 + (0.0005151125000000048 + x119 + (x135 + (x130 + x135)));
     let x142 = -0.0047376 + x137;
-    let x143 = 0.10951999999999999 + x130 + 0.23357916250000002
-        + fma(s4, fma(s4, x117, x124), c4 * fma(c4, x118, x122));
+    let x143 = 0.10951999999999999
+        + (x130
+            + (0.23357916250000002
+                + fma(s4, fma(s4, x117, x124), c4 * fma(c4, x118, x122))));
     let x144 = fma(c3, x136, -(s3 * x138));
     let x145 = fma(s3, x136, c3 * x138);
     let x146 = s3 * x134;
@@ -3580,28 +4165,32 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x171 = c4 * x169;
     let x172 = s4 * x169;
     [
-        0.784029968642 + 0.35
-            + fma(
-                s2,
-                fma(
-                    c2,
-                    x158,
-                    s2
-                        * (1.0311851499999998 + 0.13621576512499994
-                            + fma(c3, x147, -(s3 * x149)) + x154 + x153 + x154),
-                ),
-                c2
-                    * fma(
-                        s2,
+        0.784029968642
+            + (0.35
+                + fma(
+                    s2,
+                    fma(
+                        c2,
                         x158,
-                        c2
-                            * (1.50501635 + x153 + 1.264245767125
-                                + fma(s3, fma(s3, x140, x148), c3 * fma(c3, x141, x146))),
+                        s2
+                            * (1.0311851499999998
+                                + (0.13621576512499994 + fma(c3, x147, -(s3 * x149))
+                                    + (x154 + (x153 + x154)))),
                     ),
-            ),
+                    c2
+                        * fma(
+                            s2,
+                            x158,
+                            c2
+                                * (1.50501635
+                                    + (x153
+                                        + (1.264245767125
+                                            + fma(s3, fma(s3, x140, x148), c3 * fma(c3, x141, x146))))),
+                        ),
+                )),
         fma(
             s2,
-            -0.269178 + -0.3919891195 - x150 - fma(0.4318, x139, x155),
+            -0.269178 + (-0.3919891195 - x150 - fma(0.4318, x139, x155)),
             c2 * (-0.023751 + x156),
         ),
         fma(-s2, x150 + x155, c2 * x156),
@@ -3618,7 +4207,7 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
                     + fma(0.15005, fma(-c3, x162, s3 * x109), -x164)),
         ),
         fma(-s2, fma(c3, x171, s3 * x170), c2 * fma(-s3, x171, c3 * x170)),
-        2.324814845 + 0.620084 + 1.128030002 + x143 + x157 + x153 + x157,
+        2.324814845 + (0.620084 + (1.128030002 + x143 + (x157 + (x153 + x157)))),
         x143 + x151,
         fma(0.4318, x161, x137),
         -fma(0.4318, x168, x166),
@@ -3636,20 +4225,20 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
         fma(
             s2,
             fma(0.10439999999999999, x49, -(3.9585 * x64))
-                + fma(0.13, x2, fma(x1, x11, -(qd2 * x10)))
-                + fma(-0.15005, x102, fma(c3, x99, -(s3 * x100))),
+                + (fma(0.13, x2, fma(x1, x11, -(qd2 * x10)))
+                    + fma(-0.15005, x102, fma(c3, x99, -(s3 * x100)))),
             c2
                 * (fma(-1.1832, x49, 3.9585 * x63)
-                    + fma(-0.524, x3, fma(qd2, x9, -(x0 * x11)))
-                    + fma(s3, x99, c3 * x100)
-                    + fma(
-                        0.15005,
-                        fma(c3, x97, -(s3 * x98)),
-                        -(0.4318 * fma(4.8, x53, -x96)),
-                    )),
+                    + (fma(-0.524, x3, fma(qd2, x9, -(x0 * x11)))
+                        + (fma(s3, x99, c3 * x100)
+                            + fma(
+                                0.15005,
+                                fma(c3, x97, -(s3 * x98)),
+                                -(0.4318 * fma(4.8, x53, -x96)),
+                            )))),
         ),
-        fma(1.1832, x64, -(0.10439999999999999 * x63)) + fma(x0, x10, -(x1 * x9))
-            + fma(0.4318, x102, x101),
+        fma(1.1832, x64, -(0.10439999999999999 * x63))
+            + (fma(x0, x10, -(x1 * x9)) + fma(0.4318, x102, x101)),
         x101,
         x92,
         x88,
@@ -4222,14 +4811,16 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x64 = -x58;
     let x65 = 0.025374999999999998 - x49;
     let x66 = -fma(0.4318, x50, fma(s4, x44, c4 * x43));
-    let x67 = 0.336 + 0.5397500000000001 + x45;
+    let x67 = 0.336 + (0.5397500000000001 + x45);
     let x68 = 0.06767999999999999 + x50;
-    let x69 = 0.090474288 + 0.23306405000000002 + fma(c4, x52, -(s4 * x54)) + x56 + x56
-        + x59;
-    let x70 = 0.013454288 + 0.0005151125000000048 + x48 + x64 + x59 + x64;
+    let x69 = 0.090474288
+        + (0.23306405000000002 + fma(c4, x52, -(s4 * x54)) + (x56 + (x56 + x59)));
+    let x70 = 0.013454288 + (0.0005151125000000048 + x48 + (x64 + (x59 + x64)));
     let x71 = -0.0047376 + x66;
-    let x72 = 0.10951999999999999 + x59 + 0.23357916250000002
-        + fma(s4, fma(s4, x46, x53), c4 * fma(c4, x47, x51));
+    let x72 = 0.10951999999999999
+        + (x59
+            + (0.23357916250000002
+                + fma(s4, fma(s4, x46, x53), c4 * fma(c4, x47, x51))));
     let x73 = fma(c3, x65, -(s3 * x67));
     let x74 = fma(s3, x65, c3 * x67);
     let x75 = s3 * x63;
@@ -4409,7 +5000,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x236 = s3
         * fma(c4, s5 * (0.004974335999999999 + x108), -0.04509279599999999 - x124);
     let x237 = s3 * x234;
-    let x238 = c3 * (x133 + 0.04509279599999999 + x124);
+    let x238 = c3 * (x133 + (0.04509279599999999 + x124));
     let x239 = c4 * (0.00020216 * c4);
     let x240 = c5 * (0.00020216 + x239);
     let x241 = c4 * fma(-0.0003021600000000001, c4, x153);
@@ -4443,7 +5034,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x264 = c5 * fma(c4, 0.00040431999999999995 * c4, -0.00040431999999999995);
     let x265 = fma(
         s5,
-        x264 + -0.0024871679999999997 + x137,
+        x264 + (-0.0024871679999999997 + x137),
         c4 * (c5 * (-0.00011692799999999998 - x262)),
     );
     let x266 = c4 * (0.0012435839999999998 * s5);
@@ -4456,7 +5047,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x273 = s4 * (x153 + x261);
     let x274 = c4 * x141;
     let x275 = fma(s5, -0.0024871679999999997 + x264, -x274);
-    let x276 = x192 + -0.0012435839999999998 + x194;
+    let x276 = x192 + (-0.0012435839999999998 + x194);
     let x277 = s3 * x166;
     let x278 = c2 * x222;
     let x279 = c4 * fma(s2, c3 * x196, c2 * x197);
@@ -4484,28 +5075,32 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let x301 = c4 * x101;
     let x302 = s4 * x101;
     [
-        0.784029968642 + 0.35
-            + fma(
-                s2,
-                fma(
-                    c2,
-                    x87,
-                    s2
-                        * (1.0311851499999998 + 0.13621576512499994
-                            + fma(c3, x76, -(s3 * x78)) + x83 + x82 + x83),
-                ),
-                c2
-                    * fma(
-                        s2,
+        0.784029968642
+            + (0.35
+                + fma(
+                    s2,
+                    fma(
+                        c2,
                         x87,
-                        c2
-                            * (1.50501635 + x82 + 1.264245767125
-                                + fma(s3, fma(s3, x69, x77), c3 * fma(c3, x70, x75))),
+                        s2
+                            * (1.0311851499999998
+                                + (0.13621576512499994 + fma(c3, x76, -(s3 * x78))
+                                    + (x83 + (x82 + x83)))),
                     ),
-            ),
+                    c2
+                        * fma(
+                            s2,
+                            x87,
+                            c2
+                                * (1.50501635
+                                    + (x82
+                                        + (1.264245767125
+                                            + fma(s3, fma(s3, x69, x77), c3 * fma(c3, x70, x75))))),
+                        ),
+                )),
         fma(
             s2,
-            -0.269178 + -0.3919891195 - x79 - fma(0.4318, x68, x84),
+            -0.269178 + (-0.3919891195 - x79 - fma(0.4318, x68, x84)),
             c2 * (-0.023751 + x85),
         ),
         fma(-s2, x79 + x84, c2 * x85),
@@ -4522,7 +5117,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
                     + fma(0.15005, fma(-c3, x91, s3 * x38), -x93)),
         ),
         fma(-s2, x104, c2 * (x106 - x105)),
-        2.324814845 + 0.620084 + 1.128030002 + x72 + x86 + x82 + x86,
+        2.324814845 + (0.620084 + (1.128030002 + x72 + (x86 + (x82 + x86)))),
         x72 + x80,
         fma(0.4318, x90, x66),
         -fma(0.4318, x99, x97),
@@ -4559,14 +5154,14 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
                 c3,
                 fma(
                     s2,
-                    x111 + x114 + fma(c4, 0.004974335999999999 * s5, -0.0438277),
-                    c2 * (x115 + x116 + fma(-0.004974335999999999, c5, -1.539505176)),
+                    x111 + (x114 + fma(c4, 0.004974335999999999 * s5, -0.0438277)),
+                    c2 * (x115 + (x116 + fma(-0.004974335999999999, c5, -1.539505176))),
                 ),
                 fma(
                     s2,
                     fma(
                         c5,
-                        x118 + -0.004974335999999999 + x119,
+                        x118 + (-0.004974335999999999 + x119),
                         x121 + fma(1.539505176, s3, -3.8515620949999994),
                     ),
                     c2
@@ -4579,7 +5174,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
             ),
             fma(
                 c3,
-                x132 + x135 + 0.7697525880000001 + x136,
+                x132 + (x135 + (0.7697525880000001 + x136)),
                 fma(
                     c4,
                     s5 * (x138 + x140),
@@ -4591,13 +5186,13 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
             c2,
             fma(
                 c3,
-                fma(s2, x111 + x114 + x144, c2 * (x115 + x116 + x145)),
+                fma(s2, x111 + (x114 + x144), c2 * (x115 + (x116 + x145))),
                 fma(
                     s2,
                     fma(
                         c5,
-                        x118 + -0.004974335999999999 + x137,
-                        x121 + -0.6478396909999999 + x107,
+                        x118 + (-0.004974335999999999 + x137),
+                        x121 + (-0.6478396909999999 + x107),
                     ),
                     c2 * fma(c4, s5 * (x123 + x137), x134 - x146),
                 ),
@@ -4681,8 +5276,8 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
             c2,
             fma(
                 s4,
-                fma(s5, x175 + -0.0012435839999999998 + x177, c3 * x180),
-                x182 + -0.6903913435 + x184,
+                fma(s5, x175 + (-0.0012435839999999998 + x177), c3 * x180),
+                x182 + (-0.6903913435 + x184),
             ),
             s2
                 * fma(
@@ -4739,29 +5334,29 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
                 c3,
                 fma(
                     s2,
-                    x235 + x236 + 0.02191385 - x143,
-                    c2 * (x237 + x238 + 0.769752588 + x136),
+                    x235 + (x236 + (0.02191385 - x143)),
+                    c2 * (x237 + (x238 + (0.769752588 + x136))),
                 ),
                 fma(
                     s2,
                     fma(
                         c5,
-                        x240 + 0.0024871679999999997 + x138,
+                        x240 + (0.0024871679999999997 + x138),
                         1.9257810475000001 - x107 + x241,
                     ),
-                    c2 * fma(c4, s5 * x150, x146 + -0.008347997999999995 + x142),
+                    c2 * fma(c4, s5 * x150, x146 + (-0.008347997999999995 + x142)),
                 ),
             ),
             fma(
                 c3,
-                x242 + x244 + x246,
+                x242 + (x244 + x246),
                 x248 + fma(-0.010956925, s3, 0.004173998999999999 + x249),
             ),
         ),
         0.0,
         0.0,
         fma(c4, fma(s5, fma(s2, x192 + x221, x251), x252), x253),
-        s4 * fma(c5, fma(s2, x220 + -0.0024871679999999997 + x255, x256), x259),
+        s4 * fma(c5, fma(s2, x220 + (-0.0024871679999999997 + x255), x256), x259),
         x260,
         0.0,
         fma(s3, x144, c3 * x145),
@@ -4782,18 +5377,18 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
             c2,
             fma(
                 c3,
-                fma(s2, x235 + x236 + x269, c2 * (x237 + x238 + x270)),
+                fma(s2, x235 + (x236 + x269), c2 * (x237 + (x238 + x270))),
                 fma(
                     s2,
                     fma(
                         c5,
-                        x240 + 0.0024871679999999997 + x228,
+                        x240 + (0.0024871679999999997 + x228),
                         x241 + fma(-0.38487629400000006, s3, 0.32391984549999997),
                     ),
                     c2 * fma(c4, s5 * (x149 + x228), fma(0.010956925000000001, s3, x243)),
                 ),
             ),
-            fma(c3, x242 + x244, x272 + 0.011273199 + x249),
+            fma(c3, x242 + x244, x272 + (0.011273199 + x249)),
         ),
         0.0,
         0.0,
@@ -4828,7 +5423,11 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
             ),
             x188,
         ),
-        fma(c4, fma(s5, fma(s2, x277 + 0.0024871679999999997 + x193, x278), x279), x280),
+        fma(
+            c4,
+            fma(s5, fma(s2, x277 + (0.0024871679999999997 + x193), x278), x279),
+            x280,
+        ),
         fma(c4, fma(s5, fma(s2, x193 + x277, x278), x279), x280),
         0.0,
         fma(
@@ -4890,7 +5489,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
                     ),
             ),
         ),
-        s4 * fma(c5, fma(s2, x293 + 0.0024871679999999997 + x287, x294), x295),
+        s4 * fma(c5, fma(s2, x293 + (0.0024871679999999997 + x287), x294), x295),
         s4 * fma(c5, fma(s2, x287 + x293, x294), x295),
         fma(
             c4,
@@ -4901,7 +5500,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
         fma(s2, x232 - x230, x233),
         fma(
             s5,
-            x297 + 0.0012435839999999998 + x228,
+            x297 + (0.0012435839999999998 + x228),
             c4 * (c5 * (5.846399999999999e-5 + x229)),
         ),
         fma(s5, fma(c5, 0.00040432 + x117, 0.0024871679999999997), x274),
