@@ -497,6 +497,7 @@ fn tests_rs(
         r#"
 /// Every lane of `torque_lanes`, `gravity_lanes` is the scalar function of its state.
 #[test]
+#[rustfmt::skip]
 fn lanes_are_the_scalar_functions_bit_for_bit() {
     // Structure of arrays: q[j][k] is joint j of state k.
     const K: usize = Q.len();

@@ -1979,6 +1979,7 @@ const TORQUE_DQD: [[[f64; DOF]; DOF]; 8] = [
 
 /// Every lane of `torque_lanes`, `gravity_lanes` is the scalar function of its state.
 #[test]
+#[rustfmt::skip]
 fn lanes_are_the_scalar_functions_bit_for_bit() {
     const K: usize = Q.len();
     let soa = |a: &[[f64; DOF]; K]| -> [[f64; K]; DOF] {
@@ -1989,8 +1990,12 @@ fn lanes_are_the_scalar_functions_bit_for_bit() {
     for k in 0..K {
         let (tk, gk) = (torque(&Q[k], &QD[k], &QDD[k]), gravity(&Q[k]));
         for j in 0..DOF {
-            assert_eq!(t[j][k].to_bits(), tk[j].to_bits(), "torque, state {k}, joint {j}");
-            assert_eq!(g[j][k].to_bits(), gk[j].to_bits(), "gravity, state {k}, joint {j}");
+            assert_eq!(
+                t[j] [k].to_bits(), tk[j].to_bits(), "torque, state {k}, joint {j}"
+            );
+            assert_eq!(
+                g[j] [k].to_bits(), gk[j].to_bits(), "gravity, state {k}, joint {j}"
+            );
         }
     }
 }
