@@ -52,8 +52,11 @@ struct Sums {
 /// A term compiled for evaluation: coefficient and (variable slot, exponent) factors.
 struct Term {
     coeff: f64,
-    factors: Vec<(usize, i32)>,
+    factors: Vec<(usize, usize)>,
 }
+
+/// States evaluated together.
+const LANES: usize = 8;
 
 /// One standard normal number (Box–Muller).
 fn normal(rng: &mut ChaCha8Rng) -> f64 {
@@ -117,11 +120,14 @@ pub fn monte_carlo(
                 .iter()
                 .map(|t| Term {
                     coeff: t.coeff,
-                    factors: t.monomial.slots().map(|(s, e)| (s, e as i32)).collect(),
+                    factors: t.monomial.slots().map(|(s, e)| (s, usize::from(e))).collect(),
                 })
                 .collect()
         })
         .collect();
+    // Powers 0..stride of every variable, tabulated per block.
+    let stride =
+        1 + terms.iter().flatten().flat_map(|t| t.factors.iter().map(|f| f.1)).max().unwrap_or(0);
     let keep: Vec<Vec<usize>> =
         ranked.iter().map(|r| thresholds.iter().map(|&t| kept(r, t)).collect()).collect();
     let chunks = samples.div_ceil(CHUNK);
@@ -137,36 +143,54 @@ pub fn monte_carlo(
             max: vec![vec![0.0; nt]; n],
             tau2: vec![0.0; n],
         };
-        let mut vars = vec![0.0; 5 * n];
-        let mut prefix = Vec::new();
+        // States in blocks of LANES: each term is evaluated for the whole block with
+        // fixed-length loops that vectorise; per sample the arithmetic is the scalar's
+        // (`coeff · Π powi`, accumulated in ranking order) and the sums take the samples
+        // in order, so the report does not depend on the block size.
         let count = CHUNK.min(samples - c * CHUNK);
-        for _ in 0..count {
-            let (q, qd, qdd) = sample(robot, peaks, &mut rng);
-            for (j, joint) in robot.independent().into_iter().enumerate() {
-                let (sn, cs) = (q[j] + joint.offset).sin_cos();
-                vars[5 * j] = sn;
-                vars[5 * j + 1] = cs;
-                vars[5 * j + 2] = q[j];
-                vars[5 * j + 3] = qd[j];
-                vars[5 * j + 4] = qdd[j];
+        let mut powers = vec![[0.0; LANES]; 5 * n * stride];
+        let mut prefix: Vec<[f64; LANES]> = Vec::new();
+        for block in (0..count).step_by(LANES) {
+            let lanes = LANES.min(count - block);
+            // Lane `l` of every power is written, so `l` indexes.
+            #[allow(clippy::needless_range_loop)]
+            for l in 0..lanes {
+                let (q, qd, qdd) = sample(robot, peaks, &mut rng);
+                for (j, joint) in robot.independent().into_iter().enumerate() {
+                    let (sn, cs) = (q[j] + joint.offset).sin_cos();
+                    for (k, v) in [sn, cs, q[j], qd[j], qdd[j]].into_iter().enumerate() {
+                        for e in 0..stride {
+                            powers[(5 * j + k) * stride + e][l] = v.powi(e as i32);
+                        }
+                    }
+                }
             }
             for i in 0..n {
                 // Terms in ranking order: the culled torque is a prefix, the error the rest.
                 prefix.clear();
-                let mut acc = 0.0;
-                prefix.push(0.0);
+                let mut acc = [0.0; LANES];
+                prefix.push(acc);
                 for t in &terms[i] {
-                    acc += t.coeff
-                        * t.factors.iter().map(|&(slot, e)| vars[slot].powi(e)).product::<f64>();
+                    let mut p = [1.0; LANES];
+                    for &(slot, e) in &t.factors {
+                        let v = &powers[slot * stride + e];
+                        for (x, y) in p.iter_mut().zip(v) {
+                            *x *= y;
+                        }
+                    }
+                    for (a, x) in acc.iter_mut().zip(p) {
+                        *a += t.coeff * x;
+                    }
                     prefix.push(acc);
                 }
-                let full = acc;
-                s.tau2[i] += full * full;
-                for (k, &kept) in keep[i].iter().enumerate() {
-                    let err = full - prefix[kept];
-                    s.err[i][k] += err;
-                    s.err2[i][k] += err * err;
-                    s.max[i][k] = s.max[i][k].max(err.abs());
+                for (l, &full) in acc.iter().enumerate().take(lanes) {
+                    s.tau2[i] += full * full;
+                    for (k, &kept) in keep[i].iter().enumerate() {
+                        let err = full - prefix[kept][l];
+                        s.err[i][k] += err;
+                        s.err2[i][k] += err * err;
+                        s.max[i][k] = s.max[i][k].max(err.abs());
+                    }
                 }
             }
         }
