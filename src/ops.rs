@@ -22,15 +22,21 @@ pub(crate) struct Args {
     json: bool,
 }
 
+fn op_json(c: OpCount) -> serde_json::Value {
+    json!({"mul": c.mul, "add": c.add, "trig": c.trig})
+}
+
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let robot = args.file.load()?;
-    let dynamics = SymbolicDynamics::new(&robot).map_err(|e| Error::msg(e.to_string()))?;
+    let general = SymbolicDynamics::new(&robot).map_err(|e| Error::msg(e.to_string()))?;
     let n = robot.dof() as i64;
+    let regressor = symdyn_compiler::regressor::Regressor::new(&robot, false)
+        .map_err(|e| Error::msg(e.to_string()))?;
+    // What `symdyn build` emits: the customised recursion where it is cheaper.
+    let dynamics = symdyn_compiler::regressor::group(&general, &regressor);
     let mut counts: Vec<(&str, OpCount)> =
         FUNCTIONS.iter().map(|f| (*f, dynamics.ops(f))).collect();
     // The identification family (rigid-body parts, without friction columns).
-    let regressor = symdyn_compiler::regressor::Regressor::new(&robot, false)
-        .map_err(|e| Error::msg(e.to_string()))?;
     let (y, with) = regressor.ops();
     counts.push(("regressor", y));
     counts.push(("torque_with", with));
@@ -68,7 +74,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     // The expansion is combinatorial: a long chain may not fit. The counts of the factored
     // functions stand without it, so that is a note, not a failure.
     let terms: Result<Vec<usize>, String> =
-        symdyn_compiler::expand(&dynamics.arena, &dynamics.torque, robot.dof())
+        symdyn_compiler::expand(&general.arena, &general.torque, robot.dof())
             .map(|e| e.iter().map(|p| p.len()).collect())
             .map_err(|e| e.to_string());
     let expand_seconds = start.elapsed().as_secs_f64();
@@ -79,14 +85,16 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     if args.json {
-        let functions: serde_json::Map<String, serde_json::Value> = counts
-            .iter()
-            .map(|(f, c)| (f.to_string(), json!({"mul": c.mul, "add": c.add, "trig": c.trig})))
-            .collect();
+        let functions: serde_json::Map<String, serde_json::Value> =
+            counts.iter().map(|(f, c)| (f.to_string(), op_json(*c))).collect();
         let v = json!({
             "functions": functions,
             "terms": terms.as_ref().ok(),
-            "reference": {"rne_general": {"mul": reference.0, "add": reference.1}},
+            "reference": {
+                "rne_general": {"mul": reference.0, "add": reference.1},
+                "torque_general": op_json(general.ops("torque")),
+                "gravity_general": op_json(general.ops("gravity")),
+            },
         });
         outln!(out, "{v}");
         out.flush()?;
@@ -113,6 +121,18 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         reference.0 + reference.1,
         ""
     );
+    for f in ["torque", "gravity"] {
+        let c = general.ops(f);
+        outln!(
+            out,
+            "{:<18} {:>8} {:>8} {:>8} {:>8}   (this model's general recursion; the above folds in its base parameters)",
+            format!("{f} (general)"),
+            c.mul,
+            c.add,
+            c.mul + c.add,
+            c.trig
+        );
+    }
     outln!(out);
     match &terms {
         Ok(terms) => outln!(

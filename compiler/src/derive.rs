@@ -108,6 +108,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     };
     let regressor = crate::regressor::Regressor::new(&robot, attr.friction)
         .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
+    let dynamics = crate::regressor::group(&dynamics, &regressor);
     let mut with = dynamics.clone();
     let derivatives = crate::derivatives::Derivatives::new(&mut with, &robot);
     let source = functions(&dynamics, &style)

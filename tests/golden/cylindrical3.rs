@@ -43,7 +43,7 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
-/// Cost: 23 multiplications, 18 additions, 2 sin/cos.
+/// Cost: 21 multiplications, 14 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
@@ -52,33 +52,24 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [qdd1, qdd2, qdd3] = *qdd;
     let (s1, c1) = sin_cos(q1);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
-    let x1 = 0.04 * qdd1;
-    let x2 = fma(-0.25, qdd1, fma(2.0, qd1 * qd3, fma(qdd1, q3, x0)));
+    let x1 = fma(2.0, qd1 * qd3, fma(qdd1, q3, x0));
     [
-        fma(
-            0.9599999999999999,
-            qdd1,
-            x1
-                + fma(
-                    -0.4,
-                    fma(-0.1, qdd1, x0),
-                    x1 + fma(q3, 2.0 * x2, fma(-0.5, x2, x1)),
-                ),
-        ),
+        fma(-0.4, x0, 1.245 * qdd1) + fma(-0.5, x1, q3 * fma(-0.5, qdd1, 2.0 * x1)),
         fma(6.0, 9.748792164513597 + qdd2, 28.8 * qdd2),
         fma(
-            2.0,
+            6.4,
+            qdd3,
             fma(
                 qd1,
-                0.25 * qd1,
-                qdd3
-                    + fma(
-                        -qd1,
-                        qd1 * q3,
-                        fma(0.9793658173053843, c1, 0.48784621451032706 * s1),
-                    ),
+                0.5 * qd1,
+                2.0
+                    * (qdd3
+                        + fma(
+                            -qd1,
+                            qd1 * q3,
+                            fma(0.9793658173053843, c1, 0.48784621451032706 * s1),
+                        )),
             ),
-            6.4 * qdd3,
         ),
     ]
 }
@@ -282,30 +273,27 @@ pub fn torque_lanes<const L: usize>(
     let t22 = lane_fma([0.9793658173053843; L], c1, t21);
     let t25 = lane_mul([0.48784621451032706; L], c1);
     let t26 = lane_fma(lane_neg([0.9793658173053843; L]), s1, t25);
-    let t35 = lane_mul([0.04; L], qdd1);
     let t38 = lane_add([9.748792164513597; L], qdd2);
-    let t47 = lane_fma(lane_neg([0.1; L]), qdd1, t26);
     let t61 = lane_mul(qd1, q3);
     let t64 = lane_fma(qdd1, q3, t26);
     let t65 = lane_fma(lane_neg(qd1), t61, t22);
     let t66 = lane_mul(qd1, qd3);
     let t68 = lane_fma([2.0; L], t66, t64);
     let t69 = lane_add(qdd3, t65);
-    let t74 = lane_mul([0.25; L], qd1);
-    let t78 = lane_fma(lane_neg([0.25; L]), qdd1, t68);
-    let t79 = lane_fma(qd1, t74, t69);
-    let t80 = lane_mul([2.0; L], t78);
-    let t89 = lane_fma(lane_neg([0.5; L]), t78, t35);
-    let t94 = lane_fma(q3, t80, t89);
-    let t110 = lane_add(t35, t94);
-    let t113 = lane_fma(lane_neg([0.4; L]), t47, t110);
-    let t129 = lane_add(t35, t113);
-    let t134 = lane_fma([0.9599999999999999; L], qdd1, t129);
     let t136 = lane_mul([28.8; L], qdd2);
     let t137 = lane_fma([6.0; L], t38, t136);
-    let t139 = lane_mul([6.4; L], qdd3);
-    let t140 = lane_fma([2.0; L], t79, t139);
-    [t134, t137, t140]
+    let t369 = lane_mul([0.5; L], qd1);
+    let t373 = lane_mul([1.245; L], qdd1);
+    let t374 = lane_fma(lane_neg([0.4; L]), t26, t373);
+    let t375 = lane_mul([2.0; L], t68);
+    let t376 = lane_mul([2.0; L], t69);
+    let t377 = lane_fma(lane_neg([0.5; L]), qdd1, t375);
+    let t378 = lane_fma(qd1, t369, t376);
+    let t381 = lane_mul(q3, t377);
+    let t382 = lane_fma(lane_neg([0.5; L]), t68, t381);
+    let t383 = lane_add(t374, t382);
+    let t384 = lane_fma([6.4; L], qdd3, t378);
+    [t383, t137, t384]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -522,7 +510,7 @@ pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
 /// `(∂τ/∂q, ∂τ/∂qd)` of `torque` (∂τ/∂qdd is `inertia`): row i = joint torque i,
 /// column j = variable j. Differentiated symbolically (forward mode), then factored.
 ///
-/// Cost: 22 multiplications, 10 additions, 2 sin/cos.
+/// Cost: 21 multiplications, 10 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_derivatives(
@@ -536,27 +524,25 @@ pub fn torque_derivatives(
     let (s1, c1) = sin_cos(q1);
     let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
     let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
-    let x2 = fma(4.0, q3, -1.0);
-    let x3 = qd1 * x2;
+    let x2 = -(0.5 * qdd1);
+    let x3 = fma(4.0, q3, -1.0);
+    let x4 = qd1 * x3;
     (
         [
             [
                 fma(0.4, x0, fma(0.5, x0, -(q3 * (2.0 * x0)))),
                 0.0,
-                fma(
-                    -0.5,
-                    qdd1,
-                    fma(
-                        2.0,
-                        fma(-0.25, qdd1, fma(2.0, qd1 * qd3, fma(qdd1, q3, x1))),
-                        q3 * (2.0 * qdd1),
+                x2
+                    + fma(
+                        q3,
+                        2.0 * qdd1,
+                        fma(2.0, fma(2.0, qd1 * qd3, fma(qdd1, q3, x1)), x2),
                     ),
-                ),
             ],
             [0.0, 0.0, 0.0],
             [2.0 * x1, 0.0, -(2.0 * (qd1 * qd1))],
         ],
-        [[qd3 * x2, 0.0, x3], [0.0, 0.0, 0.0], [-x3, 0.0, 0.0]],
+        [[qd3 * x3, 0.0, x4], [0.0, 0.0, 0.0], [-x4, 0.0, 0.0]],
     )
 }
 

@@ -43,7 +43,7 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
-/// Cost: 16 multiplications, 14 additions, 4 sin/cos.
+/// Cost: 14 multiplications, 10 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
@@ -52,38 +52,31 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [qdd1, qdd2] = *qdd;
     let (s1, c1) = sin_cos(q1);
     let (s2, c2) = sin_cos(q2);
-    let x0 = 9.81 * c1;
-    let x1 = qdd1 + x0;
-    let x2 = fma(9.81, s1, -(qd1 * qd1));
-    let x3 = qd1 + qd2;
-    let x4 = qdd1 + qdd2;
-    let x5 = fma(0.5, x4, fma(-s2, x2, c2 * x1));
-    let x6 = fma(0.08333333333333333, x4, 0.5 * x5);
+    let x0 = qd1 + qd2;
+    let x1 = qdd1 + qdd2;
+    let x2 = fma(
+        0.3333333333333333,
+        x1,
+        0.5 * fma(-s2, fma(9.81, s1, -(qd1 * qd1)), c2 * fma(9.81, c1, qdd1)),
+    );
     [
-        fma(0.5, qdd1, x0)
-            + fma(
-                0.16666666666666666,
-                qdd1,
-                x6 + fma(s2, fma(-x3, 0.5 * x3, fma(c2, x2, s2 * x1)), c2 * x5),
-            ),
-        x6,
+        fma(19.62, c1, 1.6666666666666665 * qdd1)
+            + (x2 + fma(-s2, x0 * (0.5 * x0), c2 * (0.5 * x1))),
+        x2,
     ]
 }
 
 /// Gravity torques `G(q)`.
 ///
-/// Cost: 9 multiplications, 5 additions, 4 sin/cos.
+/// Cost: 6 multiplications, 2 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let [q1, q2] = *q;
     let (s1, c1) = sin_cos(q1);
     let (s2, c2) = sin_cos(q2);
-    let x0 = 9.81 * s1;
-    let x1 = 9.81 * c1;
-    let x2 = fma(-s2, x0, c2 * x1);
-    let x3 = 0.5 * x2;
-    [x1 + (x3 + fma(s2, fma(c2, x0, s2 * x1), c2 * x2)), x3]
+    let x0 = 0.5 * fma(-s2, 9.81 * s1, c2 * (9.81 * c1));
+    [fma(19.62, c1, x0), x0]
 }
 
 /// The joint-space inertia matrix `M(q)`, armature included (symmetric).
@@ -217,29 +210,26 @@ pub fn torque_lanes<const L: usize>(
     let [qdd1, qdd2] = *qdd;
     let (s1, c1) = lane_sin_cos(q1);
     let (s2, c2) = lane_sin_cos(q2);
-    let t15 = lane_mul([9.81; L], c1);
-    let t21 = lane_fma([0.5; L], qdd1, t15);
     let t29 = lane_mul(qd1, qd1);
     let t30 = lane_neg(t29);
-    let t31 = lane_add(qdd1, t15);
+    let t31 = lane_fma([9.81; L], c1, qdd1);
     let t32 = lane_fma([9.81; L], s1, t30);
     let t33 = lane_add(qd1, qd2);
     let t34 = lane_add(qdd1, qdd2);
-    let t36 = lane_mul(s2, t31);
-    let t37 = lane_fma(c2, t32, t36);
     let t40 = lane_mul(c2, t31);
     let t41 = lane_fma(lane_neg(s2), t32, t40);
+    let t42 = lane_mul([0.5; L], t34);
     let t43 = lane_mul([0.5; L], t33);
-    let t46 = lane_fma([0.5; L], t34, t41);
-    let t47 = lane_fma(lane_neg(t33), t43, t37);
-    let t51 = lane_mul([0.5; L], t46);
-    let t52 = lane_fma([0.08333333333333333; L], t34, t51);
-    let t58 = lane_mul(c2, t46);
-    let t59 = lane_fma(s2, t47, t58);
-    let t60 = lane_add(t52, t59);
-    let t63 = lane_fma([0.16666666666666666; L], qdd1, t60);
-    let t64 = lane_add(t21, t63);
-    [t64, t52]
+    let t44 = lane_mul(t33, t43);
+    let t167 = lane_mul([1.6666666666666665; L], qdd1);
+    let t168 = lane_fma([19.62; L], c1, t167);
+    let t170 = lane_mul([0.5; L], t41);
+    let t171 = lane_fma([0.3333333333333333; L], t34, t170);
+    let t174 = lane_mul(c2, t42);
+    let t175 = lane_fma(lane_neg(s2), t44, t174);
+    let t176 = lane_add(t171, t175);
+    let t177 = lane_add(t168, t176);
+    [t177, t171]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -252,16 +242,11 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let (s2, c2) = lane_sin_cos(q2);
     let t14 = lane_mul([9.81; L], s1);
     let t15 = lane_mul([9.81; L], c1);
-    let t69 = lane_mul(s2, t15);
-    let t70 = lane_fma(c2, t14, t69);
     let t73 = lane_mul(c2, t15);
     let t74 = lane_fma(lane_neg(s2), t14, t73);
     let t75 = lane_mul([0.5; L], t74);
-    let t81 = lane_mul(c2, t74);
-    let t82 = lane_fma(s2, t70, t81);
-    let t83 = lane_add(t75, t82);
-    let t86 = lane_add(t15, t83);
-    [t86, t75]
+    let t178 = lane_fma([19.62; L], c1, t75);
+    [t178, t75]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -454,7 +439,7 @@ pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
 /// `(∂τ/∂q, ∂τ/∂qd)` of `torque` (∂τ/∂qdd is `inertia`): row i = joint torque i,
 /// column j = variable j. Differentiated symbolically (forward mode), then factored.
 ///
-/// Cost: 24 multiplications, 18 additions, 4 sin/cos.
+/// Cost: 17 multiplications, 10 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_derivatives(
@@ -469,27 +454,20 @@ pub fn torque_derivatives(
     let (s2, c2) = sin_cos(q2);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
-    let x2 = qdd1 + x1;
-    let x3 = fma(-qd1, qd1, x0);
-    let x4 = qd1 + qd2;
-    let x5 = fma(c2, x3, s2 * x2);
-    let x6 = fma(-s2, x3, c2 * x2);
-    let x7 = fma(c2, x0, s2 * x1);
-    let x8 = s2 * qd2;
-    let x9 = qd1 * s2;
-    let x10 = -(0.5 * x7);
-    let x11 = -(0.5 * x5);
+    let x2 = qd1 + qd2;
+    let x3 = s2 * qd2;
+    let x4 = qd1 * s2;
+    let x5 = 0.5 * fma(c2, x0, s2 * x1);
+    let x6 = 0.5 * fma(c2, fma(-qd1, qd1, x0), s2 * (qdd1 + x1));
     (
         [
             [
-                x10 + fma(s2, fma(-s2, x0, c2 * x1), -(c2 * x7)) - x0,
-                x11
-                    + (fma(c2, fma(-x4, 0.5 * x4, x5), s2 * x6)
-                        - fma(s2, fma(0.5, qdd1 + qdd2, x6), c2 * x5)),
+                -fma(19.62, s1, x5),
+                -(x6 + fma(c2, x2 * (0.5 * x2), s2 * (0.5 * (qdd1 + qdd2)))),
             ],
-            [x10, x11],
+            [-x5, -x6],
         ],
-        [[-x8, -(x8 + x9)], [x9, 0.0]],
+        [[-x3, -(x3 + x4)], [x4, 0.0]],
     )
 }
 
@@ -510,7 +488,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
 ///
-/// Cost: 13 multiplications, 11 additions, 4 sin/cos.
+/// Cost: 11 multiplications, 8 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
@@ -518,17 +496,14 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
     let [qd1, qd2] = *qd;
     let (s1, c1) = sin_cos(q1);
     let (s2, c2) = sin_cos(q2);
-    let x0 = 9.81 * c1;
-    let x1 = fma(9.81, s1, -(qd1 * qd1));
-    let x2 = qd1 + qd2;
-    let x3 = fma(-s2, x1, c2 * x0);
-    let x4 = 0.5 * x3;
+    let x0 = qd1 + qd2;
+    let x1 = 0.5 * fma(-s2, fma(9.81, s1, -(qd1 * qd1)), c2 * (9.81 * c1));
     [
         0.6666666666666666 + (1.3333333333333333 + c2),
         fma(0.5, c2, 0.3333333333333333),
         0.3333333333333333,
-        x0 + (x4 + fma(s2, fma(-x2, 0.5 * x2, fma(c2, x1, s2 * x0)), c2 * x3)),
-        x4,
+        fma(19.62, c1, fma(-s2, x0 * (0.5 * x0), x1)),
+        x1,
     ]
 }
 

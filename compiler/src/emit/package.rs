@@ -85,7 +85,10 @@ pub fn package(
     let tests = format_source(&tests)?;
     let files = vec![
         ("Cargo.toml".to_string(), cargo_toml(robot, opts, &header)),
-        ("README.md".to_string(), readme(robot, dynamics, opts, &header)),
+        (
+            "README.md".to_string(),
+            readme(robot, &crate::regressor::group(dynamics, &regressor), opts, &header),
+        ),
         ("src/lib.rs".to_string(), lib),
         ("tests/reference.rs".to_string(), tests),
     ];
@@ -236,12 +239,15 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
         fma: "fma".into(),
         vis: "pub".into(),
     };
-    s.push_str(&functions(dynamics, &style));
-    s.push_str(&super::lanes::items(dynamics, &style));
+    // The customised Newton–Euler (base parameters folded in) for what it is cheaper for;
+    // the sum-of-products forms below stay on the general recursion they were expanded from.
+    let grouped = crate::regressor::group(dynamics, regressor);
+    s.push_str(&functions(&grouped, &style));
+    s.push_str(&super::lanes::items(&grouped, &style));
     s.push('\n');
     s.push_str(&super::regressor_items(regressor, &style));
     s.push('\n');
-    let mut with = dynamics.clone();
+    let mut with = grouped.clone();
     let derivatives = crate::derivatives::Derivatives::new(&mut with, robot);
     s.push_str(&super::derivative_items(&with, &derivatives, &style));
     let mut arena = dynamics.arena.clone();

@@ -9,6 +9,7 @@ mod build;
 mod count;
 mod diff;
 mod eval;
+mod transfer;
 
 use std::collections::HashMap;
 
@@ -16,6 +17,7 @@ pub(crate) use build::exact_sin_cos;
 pub use count::{OpCount, count_ops};
 pub use diff::{derivative, tangent};
 pub use eval::{Tape, TapeState};
+pub use transfer::transfer;
 
 /// An expression: an index into an [`Arena`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]

@@ -8,14 +8,19 @@
 //! forming `Y_B`. Friction columns (`params.rs`) involve `sign` and are not expressions of
 //! the arena; they are always independent of the rigid-body ones (no rigid-body term is
 //! linear in the rates) and of each other, so each is its own base parameter.
+//!
+//! `grouped.rs` folds the model's base-parameter values back into `torque_with`: the
+//! customised Newton–Euler the emitters write (fewer operations than the general one).
 
 mod base;
+mod grouped;
 mod params;
 mod rne;
 
 use nalgebra::{DMatrix, DVector};
 
 pub use base::Grouping;
+pub use grouped::{Rates, group};
 pub use params::{INERTIAL, Kind, Law, Parameter};
 
 use crate::expr::{Arena, ExprId, NodeLimit, Tape, TapeState, Var, derivative};

@@ -43,7 +43,7 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
-/// Cost: 281 multiplications, 203 additions, 10 sin/cos.
+/// Cost: 217 multiplications, 156 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
@@ -59,247 +59,162 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let x1 = qd1 * c2;
     let x2 = fma(qdd1, s2, qd2 * x1);
     let x3 = fma(qdd1, c2, -(qd2 * x0));
-    let x4 = 9.81 * s2;
-    let x5 = 9.81 * c2;
-    let x6 = fma(0.2275, x1, -(0.006 * qd2));
-    let x7 = fma(0.068, qd2, -(0.2275 * x0));
-    let x8 = fma(0.006, x0, -(0.068 * x1));
-    let x9 = fma(x1, x8, -(qd2 * x7)) + (x4 + fma(0.2275, x3, -(0.006 * qdd2)));
-    let x10 = fma(qd2, x6, -(x0 * x8)) + (x5 + fma(0.068, qdd2, -(0.2275 * x2)));
-    let x11 = fma(0.006, x2, -(0.068 * x3)) + fma(x0, x7, -(x1 * x6));
-    let x12 = 0.13 * x0;
-    let x13 = 0.524 * x1;
-    let x14 = 0.539 * qd2;
-    let x15 = 0.15005 * x1;
-    let x16 = fma(0.4318, qd2, -(0.15005 * x0));
-    let x17 = 0.4318 * x1;
-    let x18 = fma(0.15005, x3, x4) - fma(x1, x17, qd2 * x16);
-    let x19 = fma(qd2, x15, x0 * x17) + (x5 + fma(0.4318, qdd2, -(0.15005 * x2)));
-    let x20 = fma(-0.4318, x3, fma(x0, x16, -(x1 * x15)));
-    let x21 = fma(c3, x0, s3 * x1);
-    let x22 = fma(-s3, x0, c3 * x1);
-    let x23 = qd2 + qd3;
-    let x24 = qdd2 + qdd3;
-    let x25 = fma(qd3, x22, fma(c3, x2, s3 * x3));
-    let x26 = fma(-qd3, x21, fma(-s3, x2, c3 * x3));
-    let x27 = fma(c3, x18, s3 * x19);
-    let x28 = fma(-s3, x18, c3 * x19);
-    let x29 = fma(0.0141, x22, -(0.07 * x23));
-    let x30 = 0.0141 * x21;
-    let x31 = 0.07 * x21;
-    let x32 = fma(x22, x31, x23 * x30) + (x27 + fma(0.0141, x26, -(0.07 * x24)));
-    let x33 = fma(x23, x29, -(x21 * x31)) + fma(-0.0141, x25, x28);
-    let x34 = fma(0.07, x25, x20) - fma(x21, x30, x22 * x29);
-    let x35 = 0.066 * x21;
-    let x36 = 0.0125 * x22;
-    let x37 = 0.086 * x23;
-    let x38 = 0.4318 * x23;
-    let x39 = fma(0.0203, x22, -(0.4318 * x21));
-    let x40 = 0.0203 * x23;
-    let x41 = fma(-0.4318, x24, x27) - fma(x23, x40, x22 * x39);
-    let x42 = fma(0.0203, x26, -(0.4318 * x25)) - x20 - fma(x22, x38, x21 * x40);
-    let x43 = fma(x21, x39, -(x23 * x38)) + fma(0.0203, x24, x28);
-    let x44 = fma(c4, x21, -(s4 * x23));
-    let x45 = fma(s4, x21, c4 * x23);
-    let x46 = qd4 + x22;
-    let x47 = qdd4 + x26;
-    let x48 = fma(-qd4, x45, fma(c4, x25, -(s4 * x24)));
-    let x49 = fma(qd4, x44, fma(s4, x25, c4 * x24));
-    let x50 = fma(c4, x41, s4 * x42);
-    let x51 = fma(-s4, x41, c4 * x42);
-    let x52 = 0.019 * x45;
-    let x53 = 0.019 * x44;
-    let x54 = fma(x46, x53, fma(-0.019, x49, x50));
-    let x55 = fma(-x46, x52, fma(-0.019, x48, x51));
-    let x56 = 0.0018 * x44;
-    let x57 = 0.0018 * x45;
-    let x58 = 0.0013 * x46;
-    let x59 = fma(c5, x44, s5 * x46);
-    let x60 = fma(-s5, x44, c5 * x46);
-    let x61 = qd5 + x45;
-    let x62 = qdd5 + x49;
-    let x63 = fma(qd5, x60, fma(c5, x48, s5 * x47));
-    let x64 = fma(-qd5, x59, fma(-s5, x48, c5 * x47));
-    let x65 = fma(c5, x50, s5 * x43);
-    let x66 = fma(-s5, x50, c5 * x43);
-    let x67 = 0.0003 * x59;
-    let x68 = 0.0003 * x60;
-    let x69 = 0.0004 * x61;
-    let x70 = fma(c6, x59, -(s6 * x61));
-    let x71 = fma(s6, x59, c6 * x61);
-    let x72 = qd6 + x60;
-    let x73 = fma(-qd6, x71, fma(c6, x63, -(s6 * x62)));
-    let x74 = fma(qd6, x70, fma(s6, x63, c6 * x62));
-    let x75 = 0.032 * x71;
-    let x76 = 0.032 * x70;
-    let x77 = fma(x72, x76, fma(-0.032, x74, fma(c6, x65, s6 * x51)));
-    let x78 = fma(-x72, x75, fma(-0.032, x73, fma(-s6, x65, c6 * x51)));
-    let x79 = 0.09 * x77;
-    let x80 = 0.09 * x78;
-    let x81 = 0.00015 * x70;
-    let x82 = 0.00015 * x71;
-    let x83 = 4e-5 * x72;
-    let x84 = fma(4e-5, qdd6 + x64, fma(-x70, x82, x71 * x81));
-    let x85 = fma(
+    let x4 = 0.15005 * x1;
+    let x5 = fma(0.4318, qd2, -(0.15005 * x0));
+    let x6 = 0.4318 * x1;
+    let x7 = fma(9.81, s2, 0.15005 * x3) - fma(x1, x6, qd2 * x5);
+    let x8 = fma(qd2, x4, x0 * x6) + fma(9.81, c2, fma(0.4318, qdd2, -(0.15005 * x2)));
+    let x9 = fma(-0.4318, x3, fma(x0, x5, -(x1 * x4)));
+    let x10 = fma(c3, x0, s3 * x1);
+    let x11 = fma(-s3, x0, c3 * x1);
+    let x12 = qd2 + qd3;
+    let x13 = qdd2 + qdd3;
+    let x14 = fma(qd3, x11, fma(c3, x2, s3 * x3));
+    let x15 = fma(-qd3, x10, fma(-s3, x2, c3 * x3));
+    let x16 = fma(c3, x7, s3 * x8);
+    let x17 = fma(-s3, x7, c3 * x8);
+    let x18 = 0.4318 * x12;
+    let x19 = fma(0.0203, x11, -(0.4318 * x10));
+    let x20 = 0.0203 * x12;
+    let x21 = fma(-0.4318, x13, x16) - fma(x12, x20, x11 * x19);
+    let x22 = fma(0.0203, x15, -(0.4318 * x14)) - x9 - fma(x11, x18, x10 * x20);
+    let x23 = fma(c4, x10, -(s4 * x12));
+    let x24 = fma(s4, x10, c4 * x12);
+    let x25 = qd4 + x11;
+    let x26 = qdd4 + x15;
+    let x27 = fma(-qd4, x24, fma(c4, x14, -(s4 * x13)));
+    let x28 = fma(c5, x23, s5 * x25);
+    let x29 = fma(-s5, x23, c5 * x25);
+    let x30 = qd5 + x24;
+    let x31 = qdd5 + fma(qd4, x23, fma(s4, x14, c4 * x13));
+    let x32 = fma(qd5, x29, fma(c5, x27, s5 * x26));
+    let x33 = 4e-5 * (qd6 + x29);
+    let x34 = 4e-5 * (qdd6 + fma(-qd5, x28, fma(-s5, x27, c5 * x26)));
+    let x35 = fma(s6, x28, c6 * x30) * x33;
+    let x36 = fma(c6, x28, -(s6 * x30)) * x33;
+    let x37 = qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5);
+    let x38 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
+    let x39 = fma(0.0070992, x0, 0.023751 * qd2);
+    let x40 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x41 = 0.8913300000000001 * x12;
+    let x42 = 0.025374999999999998 * x12;
+    let x43 = fma(0.8913300000000001, x10, -(0.025374999999999998 * x11));
+    let x44 = fma(0.3251198455, x10, -(0.011273199000000001 * x11));
+    let x45 = fma(0.011273199000000001, x10, 0.0047376 * x12);
+    let x46 = fma(-0.0047376, x11, 0.35865007050000003 * x12);
+    let x47 = 0.0003 * x23;
+    let x48 = 0.0015999999999999999 * x25;
+    let x49 = 0.0028799999999999997 * x30;
+    let x50 = 0.0028799999999999997 * x28;
+    let x51 = fma(x30, x49, x28 * x50);
+    let x52 = fma(-0.0028799999999999997, x31, x29 * x50);
+    let x53 = fma(0.0028799999999999997, x32, x29 * x49);
+    let x54 = 0.00024216 * x28;
+    let x55 = 0.00064216 * x30;
+    let x56 = fma(
         -0.0028799999999999997,
-        x78,
-        fma(0.00015, x73, fma(-x71, x83, x72 * x82)),
-    );
-    let x86 = fma(
-        0.0028799999999999997,
-        x77,
-        fma(-0.00015, x74, fma(x72, x81, -(x70 * x83))),
-    );
-    let x87 = fma(0.34, x65, fma(c6, x79, -(s6 * x80)));
-    let x88 = fma(0.34, x66, 0.09 * (x66 - fma(x70, x76, x71 * x75)));
-    let x89 = fma(0.0003, x63, fma(x60, x69, -(x61 * x68))) + fma(c6, x85, -(s6 * x86));
-    let x90 = fma(0.0003, x64, fma(x61, x67, -(x59 * x69))) + x84;
-    let x91 = fma(0.0004, x62, fma(x59, x68, -(x60 * x67))) - fma(s6, x85, c6 * x86);
-    let x92 = fma(0.82, x54, fma(c5, x87, -(s5 * x88)));
-    let x93 = fma(0.82, x55, fma(0.34, x51, fma(s6, x79, c6 * x80)));
-    let x94 = fma(0.82, x43 - fma(x44, x53, x45 * x52), fma(s5, x87, c5 * x88));
-    let x95 = fma(0.0013, x47, fma(-x44, x57, x45 * x56)) + fma(s5, x89, c5 * x90);
-    let x96 = fma(
-        -0.015579999999999998,
-        x55,
-        fma(0.0018, x48, fma(-x45, x58, x46 * x57)) + fma(c5, x89, -(s5 * x90)),
-    );
-    let x97 = fma(
-        0.015579999999999998,
-        x54,
-        fma(-0.0018, x49, fma(x46, x56, -(x44 * x58))) - x91,
-    );
-    let x98 = fma(c4, x92, -(s4 * x93));
-    let x99 = fma(s4, x92, c4 * x93);
-    let x100 = fma(4.8, x32, x98);
-    let x101 = fma(4.8, x33, x94);
-    let x102 = fma(0.336, x34, -(0.06767999999999999 * x33))
-        + (fma(0.066, x25, fma(x22, x37, -(x23 * x36)))
-            + fma(-0.4318, x99, fma(c4, x96, -(s4 * x97))));
-    let x103 = fma(
-        0.06767999999999999,
-        x32,
-        fma(0.0125, x26, fma(x23, x35, -(x21 * x37))) + fma(0.0203, x99, x95),
-    );
-    let x104 = fma(
-        -0.336,
-        x32,
-        fma(0.086, x24, fma(x21, x36, -(x22 * x35)))
-            - (fma(s4, x96, c4 * x97) + fma(0.4318, x98, -(0.0203 * x94))),
-    );
-    let x105 = fma(s3, x100, c3 * x101);
+        fma(-s4, x21, c4 * x22),
+        fma(0.00024216, x32, x29 * x55),
+    ) + fma(-c6, x35, s6 * x36);
+    let x57 = x34 + fma(x30, x54, -(x28 * x55));
+    let x58 = fma(
+        -0.0028799999999999997,
+        fma(
+            c5,
+            fma(c4, x21, s4 * x22),
+            s5 * (fma(x10, x19, -(x12 * x18)) + fma(0.0203, x13, x17)),
+        ),
+        fma(0.00064216, x31, -(x29 * x54)),
+    ) + fma(s6, x35, c6 * x36);
+    let x59 = fma(c5, x52, s5 * x51);
+    let x60 = fma(s5, x52, -(c5 * x51));
+    let x61 = fma(0.0003, x27, -(x24 * x48)) + fma(c5, x56, -(s5 * x57));
+    let x62 = fma(x25, x47, -(x23 * x48)) - x58;
+    let x63 = fma(0.0015999999999999999, x26, x24 * x47) + fma(s5, x56, c5 * x57);
+    let x64 = fma(c4, x59, s4 * x53);
+    let x65 = fma(s4, x59, -(c4 * x53));
+    let x66 = fma(-0.8913300000000001, x13, fma(x11, x43, -(x12 * x42))) + x64;
+    let x67 = fma(0.025374999999999998, x13, -fma(x12, x41, x10 * x43)) + x60;
+    let x68 = fma(
+        0.8913300000000001,
+        x9,
+        fma(0.3251198455, x14, -(0.011273199000000001 * x15)) + fma(x11, x46, x12 * x45),
+    ) + fma(-0.4318, x65, fma(c4, x61, -(s4 * x62)));
+    let x69 = fma(
+        -0.025374999999999998,
+        x9,
+        fma(x12, x44, -(x10 * x46)) - fma(0.011273199000000001, x14, 0.0047376 * x13),
+    ) + fma(0.0203, x65, x63);
+    let x70 = fma(0.025374999999999998, x17, -(0.8913300000000001 * x16))
+        + (fma(-0.0047376, x15, 0.35865007050000003 * x13) - fma(x10, x45, x11 * x44))
+        - (fma(s4, x61, c4 * x62) + fma(0.4318, x64, -(0.0203 * x60)));
+    let x71 = fma(s3, x66, c3 * x67);
     [
         fma(
-            0.784029968642,
+            3.937572254267,
             qdd1,
             fma(
-                0.35,
-                qdd1,
-                fma(
-                    s2,
-                    fma(0.10439999999999999, x11, -(3.9585 * x10))
-                        + (fma(0.13, x2, fma(x1, x14, -(qd2 * x13)))
-                            + fma(-0.15005, x105, fma(c3, x102, -(s3 * x103)))),
-                    c2
-                        * (fma(3.9585, x9, -(1.1832 * x11))
-                            + (fma(0.524, x3, fma(qd2, x12, -(x0 * x14)))
-                                + (fma(s3, x102, c3 * x103)
-                                    + fma(
-                                        0.15005,
-                                        fma(c3, x100, -(s3 * x101)),
-                                        -(0.4318 * fma(4.8, x34, -x99)),
-                                    )))),
-                ),
+                s2,
+                fma(x1, x40, qd2 * x39)
+                    - fma(
+                        0.6903913434999803,
+                        qdd2,
+                        fma(1.6018612020000003, x2, 0.0070992 * x3),
+                    ) + fma(-0.15005, x71, fma(c3, x68, -(s3 * x69))),
+                c2
+                    * (fma(s3, x68, c3 * x69)
+                        + fma(
+                            0.15005,
+                            fma(c3, x66, -(s3 * x67)),
+                            -(0.4318
+                                * (fma(
+                                    0.8913300000000001,
+                                    x14,
+                                    -(0.025374999999999998 * x15),
+                                ) + fma(x10, x42, x11 * x41) - x65)),
+                        )
+                        - (fma(0.0070992, x2, 0.023751 * qdd2)
+                            + fma(qd2, x38, x0 * x40))),
             ),
         ),
-        fma(
-            2.324814845,
-            qdd2,
-            fma(1.1832, x10, -(0.10439999999999999 * x9))
-                + (fma(0.539, qdd2, fma(x0, x13, -(x1 * x12))) + fma(0.4318, x105, x104)),
-        ),
-        fma(0.5768733319380001, qdd3, x104),
-        fma(
-            -0.0020357366644573206,
-            qdd6,
-            fma(0.0003674504679345464, qdd5, fma(0.19081198100129015, qdd4, x95)),
-        ),
-        fma(
-            -0.035028643273074006,
-            qdd6,
-            fma(0.17702896176778987, qdd5, fma(0.0003674504679345464, qdd4, x91)),
-        ),
-        fma(
-            0.19406450566800004,
-            qdd6,
-            fma(-0.03502864327307401, qdd5, fma(-0.0020357366644573206, qdd4, x84)),
-        ),
+        fma(37.234737900000006, c2, -(1.024164 * s2))
+            + (fma(4.072928846999999, qdd2, -fma(0.6903913434999803, x2, 0.023751 * x3))
+                + fma(-x0, x39, x1 * x38)) + fma(0.4318, x71, x70),
+        fma(0.576873331938, qdd3, x70),
+        fma(-0.00203573666445732, x37, fma(0.19079062612368, qdd4, x63)),
+        fma(-0.035028643273074006, x37, fma(0.17070629165700002, qdd5, x58)),
+        fma(0.19406450566800004, x37, x34),
     ]
 }
 
 /// Gravity torques `G(q)`.
 ///
-/// Cost: 76 multiplications, 45 additions, 10 sin/cos.
+/// Cost: 28 multiplications, 12 additions, 8 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
-    let [_, q2, q3, q4, q5, q6] = *q;
+    let [_, q2, q3, q4, q5, _] = *q;
     let (s2, c2) = sin_cos(q2);
     let (s3, c3) = sin_cos(q3);
     let (s4, c4) = sin_cos(q4);
     let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
     let x0 = 9.81 * s2;
     let x1 = 9.81 * c2;
     let x2 = fma(c3, x0, s3 * x1);
     let x3 = fma(-s3, x0, c3 * x1);
-    let x4 = c4 * x2;
-    let x5 = s4 * x2;
-    let x6 = fma(c5, x4, s5 * x3);
-    let x7 = fma(c6, x6, -(s6 * x5));
-    let x8 = fma(s6, x6, c6 * x5);
-    let x9 = 0.09 * x7;
-    let x10 = 0.09 * x8;
-    let x11 = 0.0028799999999999997 * x8;
-    let x12 = 0.0028799999999999997 * x7;
-    let x13 = fma(c6, x11, -(s6 * x12));
-    let x14 = fma(s6, x11, c6 * x12);
-    let x15 = fma(0.34, x6, fma(c6, x9, s6 * x10));
-    let x16 = 0.43000000000000005 * fma(-s5, x4, c5 * x3);
-    let x17 = s5 * x13;
-    let x18 = fma(0.82, x4, fma(c5, x15, -(s5 * x16)));
-    let x19 = fma(0.82, x5, fma(0.34, x5, -fma(s6, x9, -(c6 * x10))));
-    let x20 = fma(0.82, x3, fma(s5, x15, c5 * x16));
-    let x21 = fma(c5, x13, 0.015579999999999998 * x5);
-    let x22 = fma(0.015579999999999998, x4, x14);
-    let x23 = fma(c4, x18, s4 * x19);
-    let x24 = fma(s4, x18, -(c4 * x19));
-    let x25 = 0.4318 * x24;
-    let x26 = fma(4.8, x2, x23);
-    let x27 = fma(4.8, x3, x20);
-    let x28 = fma(-0.06767999999999999, x3, fma(c4, x21, -(s4 * x22)) - x25);
-    let x29 = fma(0.06767999999999999, x2, fma(0.0203, x24, x17));
-    let x30 = -fma(
-        0.336,
-        x2,
-        fma(s4, x21, c4 * x22) + fma(0.4318, x23, -(0.0203 * x20)),
-    );
-    let x31 = fma(s3, x26, c3 * x27);
+    let x4 = 0.0028799999999999997 * (s4 * x2);
+    let x5 = 0.0028799999999999997 * fma(c5, c4 * x2, s5 * x3);
+    let x6 = c5 * x4;
+    let x7 = s5 * x4;
+    let x8 = fma(c4, x6, -(s4 * x5));
+    let x9 = fma(0.025374999999999998, x3, -(0.8913300000000001 * x2))
+        - fma(s4, x6, c4 * x5);
     [
-        fma(
-            s2,
-            fma(-38.832885, c2, fma(-0.15005, x31, fma(c3, x28, -(s3 * x29)))),
-            c2
-                * fma(
-                    38.832885,
-                    s2,
-                    fma(s3, x28, c3 * x29) + fma(0.15005, fma(c3, x26, -(s3 * x27)), x25),
-                ),
-        ),
-        fma(0.4318, x31, x30) + fma(11.607192, c2, -(1.0241639999999999 * s2)),
-        x30,
-        x17,
-        -x14,
+        fma(s2, fma(c3, x8, -(s3 * x7)), c2 * fma(s3, x8, c3 * x7)),
+        fma(37.234737900000006, c2, -(1.024164 * s2)) + x9,
+        x9,
+        x7,
+        -x5,
         0.0,
     ]
 }
@@ -814,55 +729,7 @@ pub fn torque_lanes<const L: usize>(
     let t46 = lane_neg(t45);
     let t47 = lane_fma(qdd1, s2, t44);
     let t48 = lane_fma(qdd1, c2, t46);
-    let t49 = lane_mul([9.81; L], s2);
-    let t50 = lane_mul([9.81; L], c2);
-    let t55 = lane_mul([0.006; L], qdd2);
-    let t56 = lane_neg(t55);
-    let t57 = lane_fma([0.2275; L], t48, t56);
-    let t59 = lane_mul([0.2275; L], t47);
-    let t60 = lane_neg(t59);
-    let t61 = lane_fma([0.068; L], qdd2, t60);
-    let t63 = lane_mul([0.068; L], t48);
-    let t64 = lane_neg(t63);
-    let t65 = lane_fma([0.006; L], t47, t64);
-    let t67 = lane_mul([0.006; L], qd2);
-    let t68 = lane_neg(t67);
-    let t69 = lane_fma([0.2275; L], t41, t68);
-    let t71 = lane_mul([0.2275; L], t40);
-    let t72 = lane_neg(t71);
-    let t73 = lane_fma([0.068; L], qd2, t72);
-    let t75 = lane_mul([0.068; L], t41);
-    let t76 = lane_neg(t75);
-    let t77 = lane_fma([0.006; L], t40, t76);
-    let t79 = lane_mul(qd2, t73);
-    let t80 = lane_neg(t79);
-    let t81 = lane_fma(t41, t77, t80);
-    let t83 = lane_mul(t40, t77);
-    let t84 = lane_neg(t83);
-    let t85 = lane_fma(qd2, t69, t84);
-    let t87 = lane_mul(t41, t69);
-    let t88 = lane_neg(t87);
-    let t89 = lane_fma(t40, t73, t88);
-    let t90 = lane_add(t49, t57);
-    let t91 = lane_add(t50, t61);
-    let t92 = lane_add(t81, t90);
-    let t93 = lane_add(t85, t91);
-    let t94 = lane_add(t65, t89);
-    let t100 = lane_mul([0.13; L], t40);
-    let t102 = lane_mul([0.524; L], t41);
-    let t104 = lane_mul([0.539; L], qd2);
-    let t109 = lane_mul(qd2, t102);
-    let t110 = lane_neg(t109);
-    let t111 = lane_fma(t41, t104, t110);
-    let t113 = lane_mul(t40, t104);
-    let t114 = lane_neg(t113);
-    let t115 = lane_fma(qd2, t100, t114);
-    let t117 = lane_mul(t41, t100);
-    let t118 = lane_neg(t117);
-    let t119 = lane_fma(t40, t102, t118);
-    let t120 = lane_fma([0.13; L], t47, t111);
-    let t121 = lane_fma([0.524; L], t48, t115);
-    let t122 = lane_fma([0.539; L], qdd2, t119);
+    let t123 = lane_mul([0.15005; L], t48);
     let t125 = lane_mul([0.15005; L], t47);
     let t126 = lane_neg(t125);
     let t127 = lane_fma([0.4318; L], qdd2, t126);
@@ -879,8 +746,8 @@ pub fn torque_lanes<const L: usize>(
     let t148 = lane_mul(t41, t130);
     let t149 = lane_neg(t148);
     let t150 = lane_fma(t40, t134, t149);
-    let t151 = lane_fma([0.15005; L], t48, t49);
-    let t152 = lane_add(t50, t127);
+    let t151 = lane_fma([9.81; L], s2, t123);
+    let t152 = lane_fma([9.81; L], c2, t127);
     let t153 = lane_add(t142, t151);
     let t154 = lane_add(t146, t152);
     let t155 = lane_fma(lane_neg([0.4318; L]), t48, t150);
@@ -900,43 +767,6 @@ pub fn torque_lanes<const L: usize>(
     let t179 = lane_fma(c3, t153, t178);
     let t182 = lane_mul(c3, t154);
     let t183 = lane_fma(lane_neg(s3), t153, t182);
-    let t187 = lane_mul([0.07; L], t174);
-    let t188 = lane_neg(t187);
-    let t189 = lane_fma([0.0141; L], t176, t188);
-    let t194 = lane_mul([0.07; L], t173);
-    let t195 = lane_neg(t194);
-    let t196 = lane_fma([0.0141; L], t162, t195);
-    let t197 = lane_mul([0.0141; L], t158);
-    let t199 = lane_mul([0.07; L], t158);
-    let t201 = lane_mul(t173, t197);
-    let t203 = lane_fma(t162, t199, t201);
-    let t205 = lane_mul(t158, t199);
-    let t206 = lane_neg(t205);
-    let t207 = lane_fma(t173, t196, t206);
-    let t210 = lane_mul(t162, t196);
-    let t212 = lane_fma(t158, t197, t210);
-    let t213 = lane_neg(t212);
-    let t214 = lane_add(t179, t189);
-    let t215 = lane_fma(lane_neg([0.0141; L]), t175, t183);
-    let t216 = lane_fma([0.07; L], t175, t155);
-    let t217 = lane_add(t203, t214);
-    let t218 = lane_add(t207, t215);
-    let t219 = lane_add(t213, t216);
-    let t225 = lane_mul([0.066; L], t158);
-    let t227 = lane_mul([0.0125; L], t162);
-    let t229 = lane_mul([0.086; L], t173);
-    let t234 = lane_mul(t173, t227);
-    let t235 = lane_neg(t234);
-    let t236 = lane_fma(t162, t229, t235);
-    let t238 = lane_mul(t158, t229);
-    let t239 = lane_neg(t238);
-    let t240 = lane_fma(t173, t225, t239);
-    let t242 = lane_mul(t162, t225);
-    let t243 = lane_neg(t242);
-    let t244 = lane_fma(t158, t227, t243);
-    let t245 = lane_fma([0.066; L], t175, t236);
-    let t246 = lane_fma([0.0125; L], t176, t240);
-    let t247 = lane_fma([0.086; L], t174, t244);
     let t250 = lane_neg(t155);
     let t254 = lane_mul([0.4318; L], t175);
     let t255 = lane_neg(t254);
@@ -979,29 +809,6 @@ pub fn torque_lanes<const L: usize>(
     let t320 = lane_fma(c4, t286, t319);
     let t323 = lane_mul(c4, t287);
     let t324 = lane_fma(lane_neg(s4), t286, t323);
-    let t330 = lane_mul([0.019; L], t297);
-    let t332 = lane_mul([0.019; L], t292);
-    let t340 = lane_mul(t297, t330);
-    let t342 = lane_fma(t292, t332, t340);
-    let t343 = lane_neg(t342);
-    let t344 = lane_fma(lane_neg([0.019; L]), t316, t320);
-    let t345 = lane_fma(lane_neg([0.019; L]), t315, t324);
-    let t346 = lane_fma(t313, t332, t344);
-    let t347 = lane_fma(lane_neg(t313), t330, t345);
-    let t348 = lane_add(t288, t343);
-    let t354 = lane_mul([0.0018; L], t292);
-    let t355 = lane_mul([0.0018; L], t297);
-    let t358 = lane_mul([0.0013; L], t313);
-    let t365 = lane_mul(t313, t355);
-    let t367 = lane_fma(lane_neg(t297), t358, t365);
-    let t369 = lane_mul(t292, t358);
-    let t370 = lane_neg(t369);
-    let t371 = lane_fma(t313, t354, t370);
-    let t374 = lane_mul(t297, t354);
-    let t376 = lane_fma(lane_neg(t292), t355, t374);
-    let t377 = lane_fma([0.0018; L], t315, t367);
-    let t378 = lane_fma(lane_neg([0.0018; L]), t316, t371);
-    let t379 = lane_fma([0.0013; L], t314, t376);
     let t382 = lane_mul(s5, t313);
     let t383 = lane_fma(c5, t292, t382);
     let t386 = lane_mul(c5, t313);
@@ -1016,182 +823,209 @@ pub fn torque_lanes<const L: usize>(
     let t401 = lane_fma(lane_neg(qd5), t383, t394);
     let t403 = lane_mul(s5, t288);
     let t404 = lane_fma(c5, t320, t403);
-    let t407 = lane_mul(c5, t288);
-    let t408 = lane_fma(lane_neg(s5), t320, t407);
-    let t415 = lane_mul([0.0003; L], t383);
-    let t416 = lane_mul([0.0003; L], t387);
-    let t418 = lane_mul([0.0004; L], t398);
-    let t423 = lane_mul(t398, t416);
-    let t424 = lane_neg(t423);
-    let t425 = lane_fma(t387, t418, t424);
-    let t427 = lane_mul(t383, t418);
-    let t428 = lane_neg(t427);
-    let t429 = lane_fma(t398, t415, t428);
-    let t431 = lane_mul(t387, t415);
-    let t432 = lane_neg(t431);
-    let t433 = lane_fma(t383, t416, t432);
-    let t434 = lane_fma([0.0003; L], t400, t425);
-    let t435 = lane_fma([0.0003; L], t401, t429);
-    let t436 = lane_fma([0.0004; L], t399, t433);
     let t440 = lane_mul(s6, t398);
     let t441 = lane_neg(t440);
     let t442 = lane_fma(c6, t383, t441);
     let t445 = lane_mul(c6, t398);
     let t447 = lane_fma(s6, t383, t445);
-    let t450 = lane_mul(s6, t399);
-    let t451 = lane_neg(t450);
-    let t452 = lane_fma(c6, t400, t451);
-    let t455 = lane_mul(c6, t399);
-    let t457 = lane_fma(s6, t400, t455);
     let t463 = lane_add(qd6, t387);
     let t464 = lane_add(qdd6, t401);
-    let t465 = lane_fma(lane_neg(qd6), t447, t452);
-    let t466 = lane_fma(qd6, t442, t457);
-    let t469 = lane_mul(s6, t324);
-    let t470 = lane_fma(c6, t404, t469);
-    let t473 = lane_mul(c6, t324);
-    let t474 = lane_fma(lane_neg(s6), t404, t473);
-    let t480 = lane_mul([0.032; L], t447);
-    let t482 = lane_mul([0.032; L], t442);
-    let t490 = lane_mul(t447, t480);
-    let t492 = lane_fma(t442, t482, t490);
-    let t493 = lane_neg(t492);
-    let t494 = lane_fma(lane_neg([0.032; L]), t466, t470);
-    let t495 = lane_fma(lane_neg([0.032; L]), t465, t474);
-    let t496 = lane_fma(t463, t482, t494);
-    let t497 = lane_fma(lane_neg(t463), t480, t495);
-    let t498 = lane_add(t408, t493);
-    let t500 = lane_mul([0.09; L], t496);
-    let t501 = lane_mul([0.09; L], t497);
-    let t502 = lane_mul([0.09; L], t498);
-    let t504 = lane_mul([0.00015; L], t442);
-    let t505 = lane_mul([0.00015; L], t447);
     let t508 = lane_mul([4e-5; L], t463);
-    let t515 = lane_mul(t463, t505);
-    let t517 = lane_fma(lane_neg(t447), t508, t515);
+    let t512 = lane_mul([4e-5; L], t464);
+    let t513 = lane_mul(t447, t508);
     let t519 = lane_mul(t442, t508);
-    let t520 = lane_neg(t519);
-    let t521 = lane_fma(t463, t504, t520);
-    let t524 = lane_mul(t447, t504);
-    let t526 = lane_fma(lane_neg(t442), t505, t524);
-    let t527 = lane_fma([0.00015; L], t465, t517);
-    let t528 = lane_fma(lane_neg([0.00015; L]), t466, t521);
-    let t529 = lane_fma([4e-5; L], t464, t526);
-    let t534 = lane_fma(lane_neg([0.0028799999999999997; L]), t497, t527);
-    let t535 = lane_fma([0.0028799999999999997; L], t496, t528);
-    let t537 = lane_mul(s6, t501);
-    let t538 = lane_neg(t537);
-    let t539 = lane_fma(c6, t500, t538);
-    let t541 = lane_mul(c6, t501);
-    let t542 = lane_fma(s6, t500, t541);
-    let t544 = lane_mul(s6, t535);
-    let t545 = lane_neg(t544);
-    let t546 = lane_fma(c6, t534, t545);
-    let t548 = lane_mul(c6, t535);
-    let t549 = lane_fma(s6, t534, t548);
-    let t551 = lane_neg(t549);
-    let t552 = lane_fma([0.34; L], t404, t539);
-    let t553 = lane_fma([0.34; L], t408, t502);
-    let t554 = lane_fma([0.34; L], t324, t542);
-    let t556 = lane_add(t434, t546);
-    let t557 = lane_add(t435, t529);
-    let t558 = lane_add(t436, t551);
-    let t560 = lane_mul(s5, t553);
-    let t561 = lane_neg(t560);
-    let t562 = lane_fma(c5, t552, t561);
-    let t564 = lane_mul(c5, t553);
-    let t565 = lane_fma(s5, t552, t564);
-    let t567 = lane_mul(s5, t557);
-    let t568 = lane_neg(t567);
-    let t569 = lane_fma(c5, t556, t568);
-    let t571 = lane_mul(c5, t557);
-    let t572 = lane_fma(s5, t556, t571);
-    let t573 = lane_neg(t558);
-    let t574 = lane_fma([0.82; L], t346, t562);
-    let t575 = lane_fma([0.82; L], t347, t554);
-    let t576 = lane_fma([0.82; L], t348, t565);
-    let t581 = lane_add(t377, t569);
-    let t582 = lane_add(t378, t573);
-    let t583 = lane_add(t379, t572);
-    let t584 = lane_fma(lane_neg([0.015579999999999998; L]), t347, t581);
-    let t585 = lane_fma([0.015579999999999998; L], t346, t582);
-    let t587 = lane_mul(s4, t575);
-    let t588 = lane_neg(t587);
-    let t589 = lane_fma(c4, t574, t588);
-    let t591 = lane_mul(c4, t575);
-    let t592 = lane_fma(s4, t574, t591);
-    let t594 = lane_mul(s4, t585);
-    let t595 = lane_neg(t594);
-    let t596 = lane_fma(c4, t584, t595);
-    let t598 = lane_mul(c4, t585);
-    let t599 = lane_fma(s4, t584, t598);
-    let t603 = lane_mul([0.0203; L], t576);
-    let t604 = lane_neg(t603);
-    let t605 = lane_fma([0.4318; L], t589, t604);
-    let t607 = lane_fma(lane_neg([0.4318; L]), t592, t596);
-    let t608 = lane_add(t599, t605);
-    let t609 = lane_fma([0.0203; L], t592, t583);
-    let t610 = lane_neg(t592);
-    let t611 = lane_neg(t608);
-    let t612 = lane_fma([4.8; L], t217, t589);
-    let t613 = lane_fma([4.8; L], t218, t576);
-    let t614 = lane_fma([4.8; L], t219, t610);
-    let t618 = lane_mul([0.06767999999999999; L], t218);
-    let t619 = lane_neg(t618);
-    let t620 = lane_fma([0.336; L], t219, t619);
-    let t624 = lane_add(t245, t607);
-    let t625 = lane_add(t246, t609);
-    let t626 = lane_add(t247, t611);
-    let t627 = lane_add(t620, t624);
-    let t628 = lane_fma([0.06767999999999999; L], t217, t625);
-    let t629 = lane_fma(lane_neg([0.336; L]), t217, t626);
-    let t631 = lane_mul(s3, t613);
-    let t632 = lane_neg(t631);
-    let t633 = lane_fma(c3, t612, t632);
-    let t635 = lane_mul(c3, t613);
-    let t636 = lane_fma(s3, t612, t635);
-    let t638 = lane_mul(s3, t628);
-    let t639 = lane_neg(t638);
-    let t640 = lane_fma(c3, t627, t639);
-    let t642 = lane_mul(c3, t628);
-    let t643 = lane_fma(s3, t627, t642);
-    let t647 = lane_mul([0.4318; L], t614);
-    let t648 = lane_neg(t647);
-    let t649 = lane_fma([0.15005; L], t633, t648);
-    let t651 = lane_fma(lane_neg([0.15005; L]), t636, t640);
-    let t652 = lane_add(t643, t649);
-    let t653 = lane_fma([0.4318; L], t636, t629);
-    let t660 = lane_mul([3.9585; L], t93);
-    let t661 = lane_neg(t660);
-    let t662 = lane_fma([0.10439999999999999; L], t94, t661);
-    let t665 = lane_mul([1.1832; L], t94);
-    let t666 = lane_neg(t665);
-    let t667 = lane_fma([3.9585; L], t92, t666);
-    let t669 = lane_mul([0.10439999999999999; L], t92);
-    let t670 = lane_neg(t669);
-    let t671 = lane_fma([1.1832; L], t93, t670);
-    let t672 = lane_add(t120, t651);
-    let t673 = lane_add(t121, t652);
-    let t674 = lane_add(t122, t653);
-    let t675 = lane_add(t662, t672);
-    let t676 = lane_add(t667, t673);
-    let t677 = lane_add(t671, t674);
-    let t690 = lane_mul(c2, t676);
-    let t691 = lane_fma(s2, t675, t690);
-    let t694 = lane_fma([0.35; L], qdd1, t691);
-    let t697 = lane_fma([0.784029968642; L], qdd1, t694);
-    let t700 = lane_fma([2.324814845; L], qdd2, t677);
-    let t703 = lane_fma([0.5768733319380001; L], qdd3, t629);
-    let t706 = lane_fma([0.19081198100129015; L], qdd4, t583);
-    let t709 = lane_fma([0.0003674504679345464; L], qdd5, t706);
-    let t714 = lane_fma(lane_neg([0.0020357366644573206; L]), qdd6, t709);
-    let t716 = lane_fma([0.0003674504679345464; L], qdd4, t558);
-    let t719 = lane_fma([0.17702896176778987; L], qdd5, t716);
-    let t724 = lane_fma(lane_neg([0.035028643273074006; L]), qdd6, t719);
-    let t727 = lane_fma(lane_neg([0.0020357366644573206; L]), qdd4, t529);
-    let t732 = lane_fma(lane_neg([0.03502864327307401; L]), qdd5, t727);
-    let t735 = lane_fma([0.19406450566800004; L], qdd6, t732);
-    [t697, t700, t703, t714, t724, t735]
+    let t2120 = lane_mul([0.1805; L], qdd5);
+    let t2121 = lane_fma([0.01049; L], qdd4, t2120);
+    let t2122 = lane_neg(t2121);
+    let t2123 = lane_add(qdd6, t2122);
+    let t2129 = lane_mul([0.0070992; L], t48);
+    let t2134 = lane_fma([1.6018612020000003; L], t47, t2129);
+    let t2136 = lane_fma([0.6903913434999803; L], qdd2, t2134);
+    let t2137 = lane_neg(t2136);
+    let t2141 = lane_mul([0.023751; L], qdd2);
+    let t2143 = lane_fma([0.0070992; L], t47, t2141);
+    let t2147 = lane_mul([0.023751; L], t48);
+    let t2150 = lane_fma([0.6903913434999803; L], t47, t2147);
+    let t2151 = lane_neg(t2150);
+    let t2152 = lane_fma([4.072928846999999; L], qdd2, t2151);
+    let t2155 = lane_mul([0.0070992; L], t41);
+    let t2159 = lane_fma([1.6018612020000003; L], t40, t2155);
+    let t2161 = lane_fma([0.6903913434999803; L], qd2, t2159);
+    let t2165 = lane_mul([0.023751; L], qd2);
+    let t2167 = lane_fma([0.0070992; L], t40, t2165);
+    let t2171 = lane_mul([0.023751; L], t41);
+    let t2174 = lane_fma([0.6903913434999803; L], t40, t2171);
+    let t2175 = lane_neg(t2174);
+    let t2176 = lane_fma([4.072928846999999; L], qd2, t2175);
+    let t2178 = lane_mul(qd2, t2167);
+    let t2180 = lane_fma(t41, t2176, t2178);
+    let t2183 = lane_mul(t40, t2176);
+    let t2185 = lane_fma(qd2, t2161, t2183);
+    let t2189 = lane_mul(t41, t2161);
+    let t2191 = lane_fma(lane_neg(t40), t2167, t2189);
+    let t2195 = lane_mul([1.024164; L], s2);
+    let t2196 = lane_neg(t2195);
+    let t2197 = lane_fma([37.234737900000006; L], c2, t2196);
+    let t2198 = lane_add(t2137, t2180);
+    let t2199 = lane_add(t2143, t2185);
+    let t2200 = lane_neg(t2199);
+    let t2201 = lane_add(t2152, t2191);
+    let t2202 = lane_add(t2197, t2201);
+    let t2207 = lane_mul([0.025374999999999998; L], t176);
+    let t2208 = lane_neg(t2207);
+    let t2209 = lane_fma([0.8913300000000001; L], t175, t2208);
+    let t2210 = lane_mul([0.8913300000000001; L], t173);
+    let t2211 = lane_mul([0.025374999999999998; L], t173);
+    let t2213 = lane_mul([0.025374999999999998; L], t162);
+    let t2214 = lane_neg(t2213);
+    let t2215 = lane_fma([0.8913300000000001; L], t158, t2214);
+    let t2217 = lane_mul(t173, t2211);
+    let t2218 = lane_neg(t2217);
+    let t2219 = lane_fma(t162, t2215, t2218);
+    let t2221 = lane_mul(t158, t2215);
+    let t2222 = lane_fma(t173, t2210, t2221);
+    let t2223 = lane_neg(t2222);
+    let t2225 = lane_mul(t162, t2210);
+    let t2226 = lane_fma(t158, t2211, t2225);
+    let t2227 = lane_fma(lane_neg([0.8913300000000001; L]), t174, t2219);
+    let t2228 = lane_fma([0.025374999999999998; L], t174, t2223);
+    let t2229 = lane_add(t2209, t2226);
+    let t2232 = lane_mul([0.011273199000000001; L], t176);
+    let t2233 = lane_neg(t2232);
+    let t2234 = lane_fma([0.3251198455; L], t175, t2233);
+    let t2238 = lane_mul([0.0047376; L], t174);
+    let t2240 = lane_fma([0.011273199000000001; L], t175, t2238);
+    let t2241 = lane_neg(t2240);
+    let t2244 = lane_mul([0.35865007050000003; L], t174);
+    let t2245 = lane_fma(lane_neg([0.0047376; L]), t176, t2244);
+    let t2247 = lane_mul([0.011273199000000001; L], t162);
+    let t2248 = lane_neg(t2247);
+    let t2249 = lane_fma([0.3251198455; L], t158, t2248);
+    let t2252 = lane_mul([0.0047376; L], t173);
+    let t2254 = lane_fma([0.011273199000000001; L], t158, t2252);
+    let t2258 = lane_mul([0.35865007050000003; L], t173);
+    let t2259 = lane_fma(lane_neg([0.0047376; L]), t162, t2258);
+    let t2261 = lane_mul(t173, t2254);
+    let t2263 = lane_fma(t162, t2259, t2261);
+    let t2265 = lane_mul(t158, t2259);
+    let t2266 = lane_neg(t2265);
+    let t2267 = lane_fma(t173, t2249, t2266);
+    let t2270 = lane_mul(t162, t2249);
+    let t2272 = lane_fma(t158, t2254, t2270);
+    let t2273 = lane_neg(t2272);
+    let t2278 = lane_mul([0.8913300000000001; L], t179);
+    let t2279 = lane_neg(t2278);
+    let t2280 = lane_fma([0.025374999999999998; L], t183, t2279);
+    let t2281 = lane_add(t2234, t2263);
+    let t2282 = lane_add(t2241, t2267);
+    let t2283 = lane_add(t2245, t2273);
+    let t2284 = lane_fma([0.8913300000000001; L], t155, t2281);
+    let t2285 = lane_fma(lane_neg([0.025374999999999998; L]), t155, t2282);
+    let t2286 = lane_add(t2280, t2283);
+    let t2289 = lane_mul([0.0003; L], t292);
+    let t2290 = lane_mul([0.0015999999999999999; L], t313);
+    let t2291 = lane_mul(t297, t2290);
+    let t2292 = lane_neg(t2291);
+    let t2294 = lane_mul(t292, t2290);
+    let t2295 = lane_neg(t2294);
+    let t2296 = lane_fma(t313, t2289, t2295);
+    let t2297 = lane_mul(t297, t2289);
+    let t2298 = lane_fma([0.0003; L], t315, t2292);
+    let t2299 = lane_fma([0.0015999999999999999; L], t314, t2297);
+    let t2303 = lane_mul([0.0028799999999999997; L], t398);
+    let t2304 = lane_mul([0.0028799999999999997; L], t383);
+    let t2305 = lane_mul(t387, t2304);
+    let t2307 = lane_mul(t383, t2304);
+    let t2308 = lane_fma(t398, t2303, t2307);
+    let t2310 = lane_mul(t387, t2303);
+    let t2311 = lane_fma(lane_neg([0.0028799999999999997; L]), t399, t2305);
+    let t2312 = lane_fma([0.0028799999999999997; L], t400, t2310);
+    let t2315 = lane_mul([0.00024216; L], t383);
+    let t2316 = lane_mul([0.00064216; L], t398);
+    let t2317 = lane_mul(t387, t2316);
+    let t2319 = lane_mul(t383, t2316);
+    let t2320 = lane_neg(t2319);
+    let t2321 = lane_fma(t398, t2315, t2320);
+    let t2322 = lane_mul(t387, t2315);
+    let t2323 = lane_neg(t2322);
+    let t2328 = lane_fma([0.00024216; L], t400, t2317);
+    let t2329 = lane_fma([0.00064216; L], t399, t2323);
+    let t2330 = lane_fma(lane_neg([0.0028799999999999997; L]), t324, t2328);
+    let t2331 = lane_fma(lane_neg([0.0028799999999999997; L]), t404, t2329);
+    let t2334 = lane_mul(s6, t519);
+    let t2336 = lane_fma(lane_neg(c6), t513, t2334);
+    let t2339 = lane_mul(c6, t519);
+    let t2341 = lane_fma(s6, t513, t2339);
+    let t2343 = lane_add(t2330, t2336);
+    let t2344 = lane_add(t512, t2321);
+    let t2345 = lane_add(t2331, t2341);
+    let t2347 = lane_mul(s5, t2308);
+    let t2349 = lane_fma(c5, t2311, t2347);
+    let t2351 = lane_mul(c5, t2308);
+    let t2352 = lane_neg(t2351);
+    let t2353 = lane_fma(s5, t2311, t2352);
+    let t2355 = lane_mul(s5, t2344);
+    let t2356 = lane_neg(t2355);
+    let t2357 = lane_fma(c5, t2343, t2356);
+    let t2359 = lane_mul(c5, t2344);
+    let t2360 = lane_fma(s5, t2343, t2359);
+    let t2362 = lane_neg(t2345);
+    let t2363 = lane_add(t2298, t2357);
+    let t2364 = lane_add(t2296, t2362);
+    let t2365 = lane_add(t2299, t2360);
+    let t2367 = lane_mul(s4, t2312);
+    let t2369 = lane_fma(c4, t2349, t2367);
+    let t2371 = lane_mul(c4, t2312);
+    let t2372 = lane_neg(t2371);
+    let t2373 = lane_fma(s4, t2349, t2372);
+    let t2375 = lane_mul(s4, t2364);
+    let t2376 = lane_neg(t2375);
+    let t2377 = lane_fma(c4, t2363, t2376);
+    let t2379 = lane_mul(c4, t2364);
+    let t2380 = lane_fma(s4, t2363, t2379);
+    let t2384 = lane_mul([0.0203; L], t2353);
+    let t2385 = lane_neg(t2384);
+    let t2386 = lane_fma([0.4318; L], t2369, t2385);
+    let t2388 = lane_fma(lane_neg([0.4318; L]), t2373, t2377);
+    let t2389 = lane_add(t2380, t2386);
+    let t2390 = lane_fma([0.0203; L], t2373, t2365);
+    let t2391 = lane_neg(t2373);
+    let t2392 = lane_neg(t2389);
+    let t2393 = lane_add(t2227, t2369);
+    let t2394 = lane_add(t2228, t2353);
+    let t2395 = lane_add(t2229, t2391);
+    let t2396 = lane_add(t2284, t2388);
+    let t2397 = lane_add(t2285, t2390);
+    let t2398 = lane_add(t2286, t2392);
+    let t2400 = lane_mul(s3, t2394);
+    let t2401 = lane_neg(t2400);
+    let t2402 = lane_fma(c3, t2393, t2401);
+    let t2404 = lane_mul(c3, t2394);
+    let t2405 = lane_fma(s3, t2393, t2404);
+    let t2407 = lane_mul(s3, t2397);
+    let t2408 = lane_neg(t2407);
+    let t2409 = lane_fma(c3, t2396, t2408);
+    let t2411 = lane_mul(c3, t2397);
+    let t2412 = lane_fma(s3, t2396, t2411);
+    let t2416 = lane_mul([0.4318; L], t2395);
+    let t2417 = lane_neg(t2416);
+    let t2418 = lane_fma([0.15005; L], t2402, t2417);
+    let t2420 = lane_fma(lane_neg([0.15005; L]), t2405, t2409);
+    let t2421 = lane_add(t2412, t2418);
+    let t2422 = lane_fma([0.4318; L], t2405, t2398);
+    let t2423 = lane_add(t2198, t2420);
+    let t2424 = lane_add(t2200, t2421);
+    let t2425 = lane_add(t2202, t2422);
+    let t2427 = lane_mul(c2, t2424);
+    let t2428 = lane_fma(s2, t2423, t2427);
+    let t2429 = lane_fma([3.937572254267; L], qdd1, t2428);
+    let t2431 = lane_fma([0.576873331938; L], qdd3, t2398);
+    let t2433 = lane_fma([0.19079062612368; L], qdd4, t2365);
+    let t2435 = lane_fma([0.17070629165700002; L], qdd5, t2345);
+    let t2440 = lane_fma(lane_neg([0.00203573666445732; L]), t2123, t2433);
+    let t2443 = lane_fma(lane_neg([0.035028643273074006; L]), t2123, t2435);
+    let t2444 = lane_fma([0.19406450566800004; L], t2123, t512);
+    [t2429, t2425, t2431, t2440, t2443, t2444]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -1199,12 +1033,11 @@ pub fn torque_lanes<const L: usize>(
 #[must_use]
 #[rustfmt::skip]
 pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
-    let [_, q2, q3, q4, q5, q6] = *q;
+    let [_, q2, q3, q4, q5, _] = *q;
     let (s2, c2) = lane_sin_cos(q2);
     let (s3, c3) = lane_sin_cos(q3);
     let (s4, c4) = lane_sin_cos(q4);
     let (s5, c5) = lane_sin_cos(q5);
-    let (s6, c6) = lane_sin_cos(q6);
     let t49 = lane_mul([9.81; L], s2);
     let t50 = lane_mul([9.81; L], c2);
     let t740 = lane_mul(s3, t50);
@@ -1215,91 +1048,33 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t749 = lane_mul(s4, t741);
     let t756 = lane_mul(s5, t745);
     let t757 = lane_fma(c5, t748, t756);
-    let t760 = lane_mul(c5, t745);
-    let t761 = lane_fma(lane_neg(s5), t748, t760);
-    let t766 = lane_mul(s6, t749);
-    let t767 = lane_neg(t766);
-    let t768 = lane_fma(c6, t757, t767);
-    let t771 = lane_mul(c6, t749);
-    let t773 = lane_fma(s6, t757, t771);
-    let t775 = lane_mul([0.09; L], t768);
-    let t776 = lane_mul([0.09; L], t773);
-    let t779 = lane_mul([0.0028799999999999997; L], t773);
-    let t781 = lane_mul([0.0028799999999999997; L], t768);
-    let t783 = lane_mul(s6, t776);
-    let t785 = lane_fma(c6, t775, t783);
-    let t787 = lane_mul(c6, t776);
-    let t788 = lane_neg(t787);
-    let t789 = lane_fma(s6, t775, t788);
-    let t791 = lane_mul(s6, t781);
-    let t792 = lane_neg(t791);
-    let t793 = lane_fma(c6, t779, t792);
-    let t795 = lane_mul(c6, t781);
-    let t796 = lane_fma(s6, t779, t795);
-    let t797 = lane_neg(t789);
-    let t798 = lane_neg(t796);
-    let t799 = lane_fma([0.34; L], t757, t785);
-    let t801 = lane_mul([0.43000000000000005; L], t761);
-    let t802 = lane_fma([0.34; L], t749, t797);
-    let t804 = lane_mul(s5, t801);
-    let t805 = lane_neg(t804);
-    let t806 = lane_fma(c5, t799, t805);
-    let t808 = lane_mul(c5, t801);
-    let t809 = lane_fma(s5, t799, t808);
-    let t811 = lane_mul(s5, t793);
-    let t813 = lane_fma([0.82; L], t748, t806);
-    let t814 = lane_fma([0.82; L], t749, t802);
-    let t816 = lane_fma([0.82; L], t745, t809);
-    let t817 = lane_mul([0.015579999999999998; L], t749);
-    let t820 = lane_fma(c5, t793, t817);
-    let t821 = lane_fma([0.015579999999999998; L], t748, t796);
-    let t823 = lane_mul(s4, t814);
-    let t825 = lane_fma(c4, t813, t823);
-    let t827 = lane_mul(c4, t814);
-    let t828 = lane_neg(t827);
-    let t829 = lane_fma(s4, t813, t828);
-    let t831 = lane_mul(s4, t821);
-    let t832 = lane_neg(t831);
-    let t833 = lane_fma(c4, t820, t832);
-    let t835 = lane_mul(c4, t821);
-    let t836 = lane_fma(s4, t820, t835);
-    let t837 = lane_mul([0.4318; L], t829);
-    let t838 = lane_neg(t837);
-    let t840 = lane_mul([0.0203; L], t816);
-    let t841 = lane_neg(t840);
-    let t842 = lane_fma([0.4318; L], t825, t841);
-    let t844 = lane_add(t833, t838);
-    let t845 = lane_add(t836, t842);
-    let t846 = lane_fma([0.0203; L], t829, t811);
-    let t849 = lane_fma([4.8; L], t741, t825);
-    let t850 = lane_fma([4.8; L], t745, t816);
-    let t856 = lane_fma(lane_neg([0.06767999999999999; L]), t745, t844);
-    let t857 = lane_fma([0.06767999999999999; L], t741, t846);
-    let t858 = lane_fma([0.336; L], t741, t845);
-    let t859 = lane_neg(t858);
-    let t861 = lane_mul(s3, t850);
-    let t862 = lane_neg(t861);
-    let t863 = lane_fma(c3, t849, t862);
-    let t865 = lane_mul(c3, t850);
-    let t866 = lane_fma(s3, t849, t865);
-    let t868 = lane_mul(s3, t857);
-    let t869 = lane_neg(t868);
-    let t870 = lane_fma(c3, t856, t869);
-    let t872 = lane_mul(c3, t857);
-    let t873 = lane_fma(s3, t856, t872);
-    let t877 = lane_fma([0.15005; L], t863, t837);
-    let t879 = lane_fma(lane_neg([0.15005; L]), t866, t870);
-    let t880 = lane_add(t873, t877);
-    let t881 = lane_fma([0.4318; L], t866, t859);
-    let t891 = lane_mul([1.0241639999999999; L], s2);
-    let t892 = lane_neg(t891);
-    let t893 = lane_fma([11.607192; L], c2, t892);
-    let t894 = lane_fma(lane_neg([38.832885; L]), c2, t879);
-    let t895 = lane_fma([38.832885; L], s2, t880);
-    let t896 = lane_add(t881, t893);
-    let t909 = lane_mul(c2, t895);
-    let t910 = lane_fma(s2, t894, t909);
-    [t910, t896, t859, t811, t798, [0.0; L]]
+    let t2195 = lane_mul([1.024164; L], s2);
+    let t2196 = lane_neg(t2195);
+    let t2197 = lane_fma([37.234737900000006; L], c2, t2196);
+    let t2446 = lane_mul([0.8913300000000001; L], t741);
+    let t2447 = lane_neg(t2446);
+    let t2448 = lane_fma([0.025374999999999998; L], t745, t2447);
+    let t2449 = lane_mul([0.0028799999999999997; L], t749);
+    let t2451 = lane_mul([0.0028799999999999997; L], t757);
+    let t2452 = lane_neg(t2451);
+    let t2453 = lane_mul(c5, t2449);
+    let t2454 = lane_mul(s5, t2449);
+    let t2456 = lane_mul(s4, t2451);
+    let t2457 = lane_neg(t2456);
+    let t2458 = lane_fma(c4, t2453, t2457);
+    let t2460 = lane_mul(c4, t2451);
+    let t2461 = lane_fma(s4, t2453, t2460);
+    let t2462 = lane_neg(t2461);
+    let t2463 = lane_add(t2448, t2462);
+    let t2465 = lane_mul(s3, t2454);
+    let t2466 = lane_neg(t2465);
+    let t2467 = lane_fma(c3, t2458, t2466);
+    let t2469 = lane_mul(c3, t2454);
+    let t2470 = lane_fma(s3, t2458, t2469);
+    let t2471 = lane_add(t2197, t2463);
+    let t2473 = lane_mul(c2, t2470);
+    let t2474 = lane_fma(s2, t2467, t2473);
+    [t2474, t2471, t2463, t2454, t2452, [0.0; L]]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -2442,7 +2217,7 @@ pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
 /// `(∂τ/∂q, ∂τ/∂qd)` of `torque` (∂τ/∂qdd is `inertia`): row i = joint torque i,
 /// column j = variable j. Differentiated symbolically (forward mode), then factored.
 ///
-/// Cost: 1192 multiplications, 1041 additions, 10 sin/cos.
+/// Cost: 906 multiplications, 803 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_derivatives(
@@ -2462,1046 +2237,797 @@ pub fn torque_derivatives(
     let x1 = qd1 * c2;
     let x2 = fma(qdd1, s2, qd2 * x1);
     let x3 = fma(qdd1, c2, -(qd2 * x0));
-    let x4 = 9.81 * s2;
-    let x5 = 9.81 * c2;
-    let x6 = 0.2275 * x3;
-    let x7 = -(0.2275 * x2);
-    let x8 = 0.2275 * x1;
-    let x9 = fma(-0.006, qd2, x8);
-    let x10 = 0.2275 * x0;
-    let x11 = fma(0.068, qd2, -x10);
-    let x12 = fma(0.006, x0, -(0.068 * x1));
-    let x13 = x1 * x12;
-    let x14 = -(x0 * x12);
-    let x15 = fma(0.006, x2, -(0.068 * x3)) + fma(x0, x11, -(x1 * x9));
-    let x16 = 0.13 * x0;
-    let x17 = 0.524 * x1;
-    let x18 = 0.539 * qd2;
-    let x19 = x1 * x18;
-    let x20 = -(x0 * x18);
-    let x21 = -(0.15005 * x2);
-    let x22 = 0.15005 * x1;
-    let x23 = 0.15005 * x0;
-    let x24 = fma(0.4318, qd2, -x23);
-    let x25 = 0.4318 * x1;
-    let x26 = x1 * x25;
-    let x27 = qd2 * x22;
-    let x28 = x0 * x25;
-    let x29 = fma(0.15005, x3, x4);
-    let x30 = x29 - fma(qd2, x24, x26);
-    let x31 = x27 + x28 + (x5 + fma(0.4318, qdd2, x21));
-    let x32 = fma(-0.4318, x3, fma(x0, x24, -(x1 * x22)));
-    let x33 = fma(c3, x0, s3 * x1);
-    let x34 = fma(-s3, x0, c3 * x1);
-    let x35 = qd2 + qd3;
-    let x36 = qdd2 + qdd3;
-    let x37 = fma(qd3, x34, fma(c3, x2, s3 * x3));
-    let x38 = fma(-qd3, x33, fma(-s3, x2, c3 * x3));
-    let x39 = fma(c3, x30, s3 * x31);
-    let x40 = fma(-s3, x30, c3 * x31);
-    let x41 = 0.0141 * x38;
-    let x42 = -(0.0141 * x37);
-    let x43 = 0.0141 * x34;
-    let x44 = fma(-0.07, x35, x43);
-    let x45 = 0.0141 * x33;
-    let x46 = 0.07 * x33;
-    let x47 = x34 * x46;
-    let x48 = x35 * x45;
-    let x49 = -(x33 * x46);
-    let x50 = x40 + x42;
-    let x51 = x47 + x48 + (x39 + fma(-0.07, x36, x41));
-    let x52 = fma(x35, x44, x49) + x50;
-    let x53 = fma(0.07, x37, x32) - fma(x33, x45, x34 * x44);
-    let x54 = 0.066 * x33;
-    let x55 = 0.0125 * x34;
-    let x56 = 0.086 * x35;
-    let x57 = x34 * x56;
-    let x58 = -(x33 * x56);
-    let x59 = 0.4318 * x35;
-    let x60 = fma(0.0203, x34, -(0.4318 * x33));
-    let x61 = 0.0203 * x35;
-    let x62 = x34 * x60;
-    let x63 = x33 * x60;
-    let x64 = fma(-0.4318, x36, x39) - fma(x35, x61, x62);
-    let x65 = fma(0.0203, x38, -(0.4318 * x37)) - x32 - fma(x34, x59, x33 * x61);
-    let x66 = fma(-x35, x59, x63) + fma(0.0203, x36, x40);
-    let x67 = fma(c4, x33, -(s4 * x35));
-    let x68 = fma(s4, x33, c4 * x35);
-    let x69 = qd4 + x34;
-    let x70 = qdd4 + x38;
-    let x71 = fma(-qd4, x68, fma(c4, x37, -(s4 * x36)));
-    let x72 = fma(qd4, x67, fma(s4, x37, c4 * x36));
-    let x73 = fma(c4, x64, s4 * x65);
-    let x74 = fma(-s4, x64, c4 * x65);
-    let x75 = 0.019 * x72;
-    let x76 = 0.019 * x68;
-    let x77 = 0.019 * x67;
-    let x78 = x69 * x77;
-    let x79 = x78 + (x73 - x75);
-    let x80 = fma(-x69, x76, fma(-0.019, x71, x74));
-    let x81 = 0.82 * x80;
-    let x82 = 0.0018 * x67;
-    let x83 = 0.0018 * x68;
-    let x84 = 0.0013 * x69;
-    let x85 = 0.0018 * x71;
-    let x86 = x68 * x84;
-    let x87 = x69 * x83;
-    let x88 = fma(-0.0018, x72, fma(x69, x82, -(x67 * x84)));
-    let x89 = fma(c5, x67, s5 * x69);
-    let x90 = fma(-s5, x67, c5 * x69);
-    let x91 = qd5 + x68;
-    let x92 = qdd5 + x72;
-    let x93 = fma(qd5, x90, fma(c5, x71, s5 * x70));
-    let x94 = fma(-qd5, x89, fma(-s5, x71, c5 * x70));
-    let x95 = fma(c5, x73, s5 * x66);
-    let x96 = fma(-s5, x73, c5 * x66);
-    let x97 = 0.34 * x95;
-    let x98 = 0.34 * x96;
-    let x99 = 0.0003 * x89;
-    let x100 = 0.0003 * x90;
-    let x101 = 0.0004 * x91;
-    let x102 = 0.0003 * x93;
-    let x103 = x90 * x101;
-    let x104 = x91 * x100;
-    let x105 = fma(0.0003, x94, fma(x91, x99, -(x89 * x101)));
-    let x106 = fma(c6, x89, -(s6 * x91));
-    let x107 = fma(s6, x89, c6 * x91);
-    let x108 = qd6 + x90;
-    let x109 = fma(-qd6, x107, fma(c6, x93, -(s6 * x92)));
-    let x110 = fma(qd6, x106, fma(s6, x93, c6 * x92));
-    let x111 = fma(c6, x95, s6 * x74);
-    let x112 = 0.032 * x110;
-    let x113 = 0.032 * x107;
-    let x114 = 0.032 * x106;
-    let x115 = x108 * x114;
-    let x116 = x115 + (x111 - x112);
-    let x117 = fma(-x108, x113, fma(-0.032, x109, fma(-s6, x95, c6 * x74)));
-    let x118 = 0.09 * x116;
-    let x119 = 0.09 * x117;
-    let x120 = 0.00015 * x106;
-    let x121 = 0.00015 * x107;
-    let x122 = 4e-5 * x108;
-    let x123 = 0.00015 * x109;
-    let x124 = x107 * x122;
-    let x125 = x108 * x121;
-    let x126 = fma(-0.00015, x110, fma(x108, x120, -(x106 * x122)));
-    let x127 = 0.0028799999999999997 * x117;
-    let x128 = x123 + (x125 - x124) - x127;
-    let x129 = fma(0.0028799999999999997, x116, x126);
-    let x130 = c6 * x118;
-    let x131 = s6 * x119;
-    let x132 = -x131;
-    let x133 = s6 * x118;
-    let x134 = c6 * x119;
-    let x135 = c6 * x128;
-    let x136 = -(s6 * x129);
-    let x137 = s6 * x128;
-    let x138 = c6 * x129;
-    let x139 = x97 + (x130 + x132);
-    let x140 = fma(0.09, x96 - fma(x106, x114, x107 * x113), x98);
-    let x141 = x102 + (x103 - x104) + (x135 + x136);
-    let x142 = x105 + fma(4e-5, qdd6 + x94, fma(-x106, x121, x107 * x120));
-    let x143 = c5 * x139;
-    let x144 = s5 * x140;
-    let x145 = s5 * x139;
-    let x146 = c5 * x140;
-    let x147 = c5 * x141;
-    let x148 = -(s5 * x142);
-    let x149 = s5 * x141;
-    let x150 = c5 * x142;
-    let x151 = fma(0.82, x79, x143 - x144);
-    let x152 = x81 + fma(0.34, x74, x133 + x134);
-    let x153 = 0.015579999999999998 * x80;
-    let x154 = x85 + (x87 - x86) + (x147 + x148) - x153;
-    let x155 = fma(
-        0.015579999999999998,
-        x79,
-        x88 - (fma(0.0004, x92, fma(x89, x100, -(x90 * x99))) - (x137 + x138)),
-    );
-    let x156 = c4 * x151;
-    let x157 = -(s4 * x152);
-    let x158 = s4 * x151;
-    let x159 = c4 * x152;
-    let x160 = x158 + x159;
-    let x161 = c4 * x154;
-    let x162 = -(s4 * x155);
-    let x163 = fma(4.8, x51, x156 + x157);
-    let x164 = fma(4.8, x52, fma(0.82, x66 - fma(x67, x77, x68 * x76), x145 + x146));
-    let x165 = fma(0.336, x53, -(0.06767999999999999 * x52))
-        + (fma(0.066, x37, fma(-x35, x55, x57)) + fma(-0.4318, x160, x161 + x162));
-    let x166 = fma(
-        0.06767999999999999,
-        x51,
-        fma(0.0125, x38, fma(x35, x54, x58))
-            + fma(
-                0.0203,
-                x160,
-                fma(0.0013, x70, fma(-x67, x83, x68 * x82)) + (x149 + x150),
-            ),
-    );
-    let x167 = c3 * x163;
-    let x168 = -(s3 * x164);
-    let x169 = s3 * x163;
-    let x170 = c3 * x164;
-    let x171 = c3 * x165;
-    let x172 = -(s3 * x166);
-    let x173 = s3 * x165;
-    let x174 = c3 * x166;
-    let x175 = 0.00024216 * c6;
-    let x176 = 0.00024216 * s6;
-    let x177 = fma(c6, x175, s6 * x176);
-    let x178 = fma(s6, x175, -(c6 * x176));
-    let x179 = 0.0003 + x177;
-    let x180 = 0.0004 + x177;
-    let x181 = 0.0028799999999999997 * s5;
-    let x182 = 0.0028799999999999997 * c5;
-    let x183 = c5 * x179;
-    let x184 = 0.00033999999999999997 * s5;
-    let x185 = c5 * x178;
-    let x186 = s5 * x179;
-    let x187 = 0.00033999999999999997 * c5;
-    let x188 = s5 * x178;
-    let x189 = c5 * x183;
-    let x190 = s5 * x184;
-    let x191 = s5 * x183;
-    let x192 = c5 * x184;
-    let x193 = x191 - x192;
-    let x194 = s5 * x186;
-    let x195 = c5 * x187;
-    let x196 = 0.015579999999999998 + x182;
-    let x197 = 0.00209602 + (x189 + x190);
-    let x198 = 0.00209602 + x180;
-    let x199 = 0.0013 + (x194 + x195);
-    let x200 = c4 * x181;
-    let x201 = s4 * x181;
-    let x202 = s4 * x185;
-    let x203 = -x202;
-    let x204 = fma(c4, x197, x203);
-    let x205 = c4 * x185;
-    let x206 = fma(-s4, x198, x205);
-    let x207 = s4 * x188;
-    let x208 = fma(c4, x193, -x207);
-    let x209 = fma(s4, x197, x205);
-    let x210 = fma(c4, x198, x202);
-    let x211 = c4 * x188;
-    let x212 = c4 * x204;
-    let x213 = s4 * x206;
-    let x214 = s4 * x204;
-    let x215 = c4 * x206;
-    let x216 = 0.0203 * x200;
-    let x217 = -x216;
-    let x218 = 0.4318 * x196;
-    let x219 = 2.0 * (x217 + x218);
-    let x220 = 0.0203 * x201;
-    let x221 = x214 + x215 + x220;
-    let x222 = 0.4318 * x200;
-    let x223 = -x222;
-    let x224 = -0.010956925000000001 + x208 - fma(0.0203, x196, x223);
-    let x225 = 0.4318 * x201;
-    let x226 = fma(s4, x193, x211) + x225;
-    let x227 = -x218;
-    let x228 = 0.025374999999999998 - x200;
-    let x229 = 0.336 + (0.5397500000000001 + x196);
-    let x230 = 0.06767999999999999 + x201;
-    let x231 = 0.090474288
-        + (0.23306405000000002 + (x212 - x213) + (x216 + (x216 + x219)));
-    let x232 = 0.013454288 + (0.0005151125000000048 + x199 + (x227 + (x219 + x227)));
-    let x233 = -0.0047376 - x226;
-    let x234 = fma(c3, x228, -(s3 * x229));
-    let x235 = fma(s3, x228, c3 * x229);
-    let x236 = s3 * x224;
-    let x237 = fma(c3, x231, -x236);
-    let x238 = c3 * x224;
-    let x239 = fma(-s3, x232, x238);
-    let x240 = fma(c3, x221, s3 * x233);
-    let x241 = fma(s3, x231, x238);
-    let x242 = fma(c3, x232, x236);
-    let x243 = fma(-s3, x221, c3 * x233);
-    let x244 = c3 * x237;
-    let x245 = s3 * x239;
-    let x246 = s3 * x237;
-    let x247 = c3 * x239;
-    let x248 = s3 * x241;
-    let x249 = c3 * x242;
-    let x250 = 0.4318 * x234;
-    let x251 = 2.0 * fma(0.15005, x230, x250);
-    let x252 = -x250;
-    let x253 = 0.15005 * x234;
-    let x254 = 0.15005 * x235;
-    let x255 = x243 - x254;
-    let x256 = 1.0311851499999998
-        + (0.13621576512499994 + (x244 - x245) + (x252 + (x251 + x252)));
-    let x257 = -0.0070992 + fma(-0.4318, x235, x246 + x247);
-    let x258 = 1.50501635 + (x251 + (1.264245767125 + (x248 + x249)));
-    let x259 = s2 * x257;
-    let x260 = c2 * x257;
-    let x261 = c2 * (x240 + x253);
-    let x262 = fma(s2, x255, x261);
-    let x263 = x208 + x222;
-    let x264 = x199 + x217;
-    let x265 = c3 * x201;
-    let x266 = s3 * x201;
-    let x267 = c3 * x263;
-    let x268 = s3 * x263;
-    let x269 = fma(c3, x264, x268);
-    let x270 = 0.15005 * x266;
-    let x271 = 0.15005 * x265;
-    let x272 = c2 * (fma(-s3, x264, x267) - x270);
-    let x273 = fma(-s2, x269 + (x223 + x271), x272);
-    let x274 = c4 * x182;
-    let x275 = s4 * x182;
-    let x276 = s4 * x180;
-    let x277 = 0.4318 * x275;
-    let x278 = 0.4318 * x274;
-    let x279 = 0.0203 * x275;
-    let x280 = x276 - x205 + x277;
-    let x281 = x188 + x279;
-    let x282 = c3 * x274;
-    let x283 = s3 * x181;
-    let x284 = x283 - x282;
-    let x285 = fma(s3, x274, c3 * x181);
-    let x286 = s3 * x280;
-    let x287 = c3 * x281;
-    let x288 = 0.15005 * x285;
-    let x289 = 0.15005 * x284;
-    let x290 = c2 * (fma(c3, x280, s3 * x281) + x288);
-    let x291 = fma(-s2, x286 - x287 + (x289 - x277), x290);
-    let x292 = 4e-5 * s5;
-    let x293 = 4e-5 * c5;
-    let x294 = c4 * x292;
-    let x295 = s4 * x292;
-    let x296 = fma(c2, fma(c3, x294, s3 * x293), s2 * fma(-s3, x294, c3 * x293));
-    let x297 = fma(s2, fma(c2, x256, -x259), c2 * fma(s2, x256, x260))
-        + fma(c2, fma(-s2, x258, x260), -(s2 * fma(c2, x258, x259)));
-    let x298 = fma(c3, x241, x246) + fma(-s3, x242, x247);
-    let x299 = 0.8636 * x235;
-    let x300 = x252 + (x244 - x248 - (x245 + x249));
-    let x301 = fma(s2, x254 - x243, -x261);
-    let x302 = fma(
+    let x4 = 9.81 * c2;
+    let x5 = -(0.15005 * x2);
+    let x6 = 0.15005 * x1;
+    let x7 = 0.15005 * x0;
+    let x8 = fma(0.4318, qd2, -x7);
+    let x9 = 0.4318 * x1;
+    let x10 = x1 * x9;
+    let x11 = qd2 * x6;
+    let x12 = x0 * x9;
+    let x13 = fma(9.81, s2, 0.15005 * x3);
+    let x14 = x13 - fma(qd2, x8, x10);
+    let x15 = x11 + x12 + (x4 + fma(0.4318, qdd2, x5));
+    let x16 = fma(-0.4318, x3, fma(x0, x8, -(x1 * x6)));
+    let x17 = fma(c3, x0, s3 * x1);
+    let x18 = fma(-s3, x0, c3 * x1);
+    let x19 = qd2 + qd3;
+    let x20 = qdd2 + qdd3;
+    let x21 = fma(qd3, x18, fma(c3, x2, s3 * x3));
+    let x22 = fma(-qd3, x17, fma(-s3, x2, c3 * x3));
+    let x23 = fma(c3, x14, s3 * x15);
+    let x24 = fma(-s3, x14, c3 * x15);
+    let x25 = 0.4318 * x19;
+    let x26 = fma(0.0203, x18, -(0.4318 * x17));
+    let x27 = 0.0203 * x19;
+    let x28 = x18 * x26;
+    let x29 = x17 * x26;
+    let x30 = fma(-0.4318, x20, x23) - fma(x19, x27, x28);
+    let x31 = fma(0.0203, x22, -(0.4318 * x21)) - x16 - fma(x18, x25, x17 * x27);
+    let x32 = fma(-x19, x25, x29) + fma(0.0203, x20, x24);
+    let x33 = fma(c4, x17, -(s4 * x19));
+    let x34 = fma(s4, x17, c4 * x19);
+    let x35 = qd4 + x18;
+    let x36 = qdd4 + x22;
+    let x37 = fma(-qd4, x34, fma(c4, x21, -(s4 * x20)));
+    let x38 = fma(qd4, x33, fma(s4, x21, c4 * x20));
+    let x39 = fma(c4, x30, s4 * x31);
+    let x40 = fma(-s4, x30, c4 * x31);
+    let x41 = fma(c5, x33, s5 * x35);
+    let x42 = fma(-s5, x33, c5 * x35);
+    let x43 = qd5 + x34;
+    let x44 = qdd5 + x38;
+    let x45 = fma(qd5, x42, fma(c5, x37, s5 * x36));
+    let x46 = fma(-qd5, x41, fma(-s5, x37, c5 * x36));
+    let x47 = fma(c6, x41, -(s6 * x43));
+    let x48 = fma(s6, x41, c6 * x43);
+    let x49 = 4e-5 * (qd6 + x42);
+    let x50 = x48 * x49;
+    let x51 = x47 * x49;
+    let x52 = 0.00024216 * c6;
+    let x53 = 0.00024216 * s6;
+    let x54 = fma(c6, x52, s6 * x53);
+    let x55 = fma(s6, x52, -(c6 * x53));
+    let x56 = 0.0003 + x54;
+    let x57 = 0.0004 + x54;
+    let x58 = 0.0028799999999999997 * s5;
+    let x59 = 0.0028799999999999997 * c5;
+    let x60 = c5 * x56;
+    let x61 = 0.00033999999999999997 * s5;
+    let x62 = c5 * x55;
+    let x63 = s5 * x56;
+    let x64 = 0.00033999999999999997 * c5;
+    let x65 = s5 * x55;
+    let x66 = c5 * x60;
+    let x67 = s5 * x61;
+    let x68 = s5 * x60;
+    let x69 = c5 * x61;
+    let x70 = x68 - x69;
+    let x71 = s5 * x63;
+    let x72 = c5 * x64;
+    let x73 = 0.015579999999999998 + x59;
+    let x74 = 0.00209602 + (x66 + x67);
+    let x75 = 0.00209602 + x57;
+    let x76 = 0.0013 + (x71 + x72);
+    let x77 = c4 * x58;
+    let x78 = s4 * x58;
+    let x79 = s4 * x62;
+    let x80 = -x79;
+    let x81 = fma(c4, x74, x80);
+    let x82 = c4 * x62;
+    let x83 = fma(-s4, x75, x82);
+    let x84 = s4 * x65;
+    let x85 = fma(c4, x70, -x84);
+    let x86 = fma(s4, x74, x82);
+    let x87 = fma(c4, x75, x79);
+    let x88 = c4 * x65;
+    let x89 = c4 * x81;
+    let x90 = s4 * x83;
+    let x91 = s4 * x81;
+    let x92 = c4 * x83;
+    let x93 = 0.0203 * x77;
+    let x94 = -x93;
+    let x95 = 0.4318 * x73;
+    let x96 = 2.0 * (x94 + x95);
+    let x97 = 0.0203 * x78;
+    let x98 = x91 + x92 + x97;
+    let x99 = 0.4318 * x77;
+    let x100 = -x99;
+    let x101 = -0.010956925000000001 + x85 - fma(0.0203, x73, x100);
+    let x102 = 0.4318 * x78;
+    let x103 = fma(s4, x70, x88) + x102;
+    let x104 = -x95;
+    let x105 = 0.025374999999999998 - x77;
+    let x106 = 0.336 + (0.5397500000000001 + x73);
+    let x107 = 0.06767999999999999 + x78;
+    let x108 = 0.090474288 + (0.23306405000000002 + (x89 - x90) + (x93 + (x93 + x96)));
+    let x109 = 0.013454288 + (0.0005151125000000048 + x76 + (x104 + (x96 + x104)));
+    let x110 = -0.0047376 - x103;
+    let x111 = fma(c3, x105, -(s3 * x106));
+    let x112 = fma(s3, x105, c3 * x106);
+    let x113 = s3 * x101;
+    let x114 = fma(c3, x108, -x113);
+    let x115 = c3 * x101;
+    let x116 = fma(-s3, x109, x115);
+    let x117 = fma(c3, x98, s3 * x110);
+    let x118 = fma(s3, x108, x115);
+    let x119 = fma(c3, x109, x113);
+    let x120 = fma(-s3, x98, c3 * x110);
+    let x121 = c3 * x114;
+    let x122 = s3 * x116;
+    let x123 = s3 * x114;
+    let x124 = c3 * x116;
+    let x125 = s3 * x118;
+    let x126 = c3 * x119;
+    let x127 = 0.4318 * x111;
+    let x128 = 2.0 * fma(0.15005, x107, x127);
+    let x129 = -x127;
+    let x130 = 0.15005 * x111;
+    let x131 = 0.15005 * x112;
+    let x132 = x120 - x131;
+    let x133 = 1.0311851499999998
+        + (0.13621576512499994 + (x121 - x122) + (x129 + (x128 + x129)));
+    let x134 = -0.0070992 + fma(-0.4318, x112, x123 + x124);
+    let x135 = 1.50501635 + (x128 + (1.264245767125 + (x125 + x126)));
+    let x136 = s2 * x134;
+    let x137 = c2 * x134;
+    let x138 = c2 * (x117 + x130);
+    let x139 = fma(s2, x132, x138);
+    let x140 = x85 + x99;
+    let x141 = x76 + x94;
+    let x142 = c3 * x78;
+    let x143 = s3 * x78;
+    let x144 = c3 * x140;
+    let x145 = s3 * x140;
+    let x146 = fma(c3, x141, x145);
+    let x147 = 0.15005 * x143;
+    let x148 = 0.15005 * x142;
+    let x149 = c2 * (fma(-s3, x141, x144) - x147);
+    let x150 = fma(-s2, x146 + (x100 + x148), x149);
+    let x151 = c4 * x59;
+    let x152 = s4 * x59;
+    let x153 = s4 * x57;
+    let x154 = 0.4318 * x152;
+    let x155 = 0.4318 * x151;
+    let x156 = 0.0203 * x152;
+    let x157 = x153 - x82 + x154;
+    let x158 = x65 + x156;
+    let x159 = c3 * x151;
+    let x160 = s3 * x58;
+    let x161 = x160 - x159;
+    let x162 = fma(s3, x151, c3 * x58);
+    let x163 = s3 * x157;
+    let x164 = c3 * x158;
+    let x165 = 0.15005 * x162;
+    let x166 = 0.15005 * x161;
+    let x167 = c2 * (fma(c3, x157, s3 * x158) + x165);
+    let x168 = fma(-s2, x163 - x164 + (x166 - x154), x167);
+    let x169 = 4e-5 * s5;
+    let x170 = 4e-5 * c5;
+    let x171 = c4 * x169;
+    let x172 = s4 * x169;
+    let x173 = fma(c2, fma(c3, x171, s3 * x170), s2 * fma(-s3, x171, c3 * x170));
+    let x174 = 0.0070992 * x3;
+    let x175 = 0.0070992 * x2;
+    let x176 = 0.0070992 * x1;
+    let x177 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, x176));
+    let x178 = 0.0070992 * x0;
+    let x179 = fma(0.023751, qd2, x178);
+    let x180 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x181 = x1 * x180;
+    let x182 = x0 * x180;
+    let x183 = 0.8913300000000001 * x19;
+    let x184 = 0.025374999999999998 * x19;
+    let x185 = fma(0.8913300000000001, x17, -(0.025374999999999998 * x18));
+    let x186 = x18 * x185;
+    let x187 = x17 * x185;
+    let x188 = -(0.011273199000000001 * x22);
+    let x189 = 0.011273199000000001 * x21;
+    let x190 = 0.011273199000000001 * x18;
+    let x191 = fma(0.3251198455, x17, -x190);
+    let x192 = 0.011273199000000001 * x17;
+    let x193 = fma(0.0047376, x19, x192);
+    let x194 = fma(-0.0047376, x18, 0.35865007050000003 * x19);
+    let x195 = x18 * x194;
+    let x196 = -(x17 * x194);
+    let x197 = 0.0003 * x33;
+    let x198 = 0.0015999999999999999 * x35;
+    let x199 = x34 * x198;
+    let x200 = x33 * x198;
+    let x201 = 0.0028799999999999997 * x43;
+    let x202 = 0.0028799999999999997 * x41;
+    let x203 = x42 * x202;
+    let x204 = x41 * x202;
+    let x205 = fma(x43, x201, x204);
+    let x206 = fma(-0.0028799999999999997, x44, x203);
+    let x207 = fma(0.0028799999999999997, x45, x42 * x201);
+    let x208 = 0.00024216 * x41;
+    let x209 = 0.00064216 * x43;
+    let x210 = x42 * x209;
+    let x211 = -(x41 * x209);
+    let x212 = fma(-0.0028799999999999997, x40, fma(0.00024216, x45, x210))
+        + fma(-c6, x50, s6 * x51);
+    let x213 = fma(4e-5, qdd6 + x46, fma(x43, x208, x211));
+    let x214 = c5 * x206;
+    let x215 = s5 * x205;
+    let x216 = x214 + x215;
+    let x217 = s5 * x206;
+    let x218 = c5 * x205;
+    let x219 = c5 * x212;
+    let x220 = -(s5 * x213);
+    let x221 = s5 * x212;
+    let x222 = c5 * x213;
+    let x223 = fma(0.0003, x37, -x199) + (x219 + x220);
+    let x224 = fma(x35, x197, -x200)
+        - (fma(
+            -0.0028799999999999997,
+            fma(c5, x39, s5 * x32),
+            fma(0.00064216, x44, -(x42 * x208)),
+        ) + fma(s6, x50, c6 * x51));
+    let x225 = c4 * x216;
+    let x226 = s4 * x207;
+    let x227 = s4 * x216;
+    let x228 = c4 * x207;
+    let x229 = x227 - x228;
+    let x230 = c4 * x223;
+    let x231 = -(s4 * x224);
+    let x232 = fma(-0.8913300000000001, x20, fma(-x19, x184, x186)) + (x225 + x226);
+    let x233 = fma(0.025374999999999998, x20, -fma(x19, x183, x187)) + (x217 - x218);
+    let x234 = fma(
+        0.8913300000000001,
+        x16,
+        fma(0.3251198455, x21, x188) + fma(x19, x193, x195),
+    ) + fma(-0.4318, x229, x230 + x231);
+    let x235 = fma(
+        -0.025374999999999998,
+        x16,
+        fma(x19, x191, x196) - fma(0.0047376, x20, x189),
+    ) + fma(0.0203, x229, fma(0.0015999999999999999, x36, x34 * x197) + (x221 + x222));
+    let x236 = c3 * x232;
+    let x237 = -(s3 * x233);
+    let x238 = s3 * x232;
+    let x239 = c3 * x233;
+    let x240 = c3 * x234;
+    let x241 = -(s3 * x235);
+    let x242 = s3 * x234;
+    let x243 = c3 * x235;
+    let x244 = fma(s2, fma(c2, x133, -x136), c2 * fma(s2, x133, x137))
+        + fma(c2, fma(-s2, x135, x137), -(s2 * fma(c2, x135, x136)));
+    let x245 = fma(c3, x118, x123) + fma(-s3, x119, x124);
+    let x246 = 0.8636 * x112;
+    let x247 = x129 + (x121 - x125 - (x122 + x126));
+    let x248 = fma(s2, x131 - x120, -x138);
+    let x249 = fma(
         s2,
-        fma(c2, x300, -(s2 * x298)),
-        c2 * fma(s2, x300, c2 * (x298 - x299)),
+        fma(c2, x247, -(s2 * x245)),
+        c2 * fma(s2, x247, c2 * (x245 - x246)),
     );
-    let x303 = 0.4318 * x265;
-    let x304 = fma(-s2, x269 + x271, x272);
-    let x305 = x282 - x283;
-    let x306 = 0.4318 * x305;
-    let x307 = fma(s2, fma(0.15005, x305, x287 - x286), x290);
-    let x308 = fma(c4, x209, x214) + fma(-s4, x210, x215);
-    let x309 = 0.0406 * x201;
-    let x310 = x216 + (fma(-s4, x209, x212) - fma(c4, x210, x213));
-    let x311 = x308 + x309;
-    let x312 = s3 * x226;
-    let x313 = -x312;
-    let x314 = fma(-c3, x308, x312);
-    let x315 = c3 * x226;
-    let x316 = fma(s3, x309, x315);
-    let x317 = fma(c3, x310, -x268);
-    let x318 = 0.15005 * x200;
-    let x319 = 2.0 * (x303 + x318);
-    let x320 = -x303;
-    let x321 = fma(-0.4318, x266, fma(s3, x314, -(c3 * x316)));
-    let x322 = -x318;
-    let x323 = x311 + (x322 + (x319 + x322));
-    let x324 = c2 * (x270 + fma(s3, x310, x267));
-    let x325 = fma(s2, x317 + (x222 + x271), x324);
-    let x326 = fma(
+    let x250 = 0.4318 * x142;
+    let x251 = fma(-s2, x146 + x148, x149);
+    let x252 = x159 - x160;
+    let x253 = 0.4318 * x252;
+    let x254 = fma(s2, fma(0.15005, x252, x164 - x163), x167);
+    let x255 = fma(c4, x86, x91) + fma(-s4, x87, x92);
+    let x256 = 0.0406 * x78;
+    let x257 = x93 + (fma(-s4, x86, x89) - fma(c4, x87, x90));
+    let x258 = x255 + x256;
+    let x259 = s3 * x103;
+    let x260 = -x259;
+    let x261 = fma(-c3, x255, x259);
+    let x262 = c3 * x103;
+    let x263 = fma(s3, x256, x262);
+    let x264 = fma(c3, x257, -x145);
+    let x265 = 0.15005 * x77;
+    let x266 = 2.0 * (x250 + x265);
+    let x267 = -x250;
+    let x268 = fma(-0.4318, x143, fma(s3, x261, -(c3 * x263)));
+    let x269 = -x265;
+    let x270 = x258 + (x269 + (x266 + x269));
+    let x271 = c2 * (x147 + fma(s3, x257, x144));
+    let x272 = fma(s2, x264 + (x99 + x148), x271);
+    let x273 = fma(
         s2,
-        fma(c2, x321, s2 * (fma(c3, x314, s3 * x316) + (x320 + (x319 + x320)))),
+        fma(c2, x268, s2 * (fma(c3, x261, s3 * x263) + (x267 + (x266 + x267)))),
         c2
             * fma(
                 s2,
-                x321,
-                c2 * (fma(-s3, fma(s3, x308, x315), c3 * fma(c3, x309, x313)) + x319),
+                x268,
+                c2 * (fma(-s3, fma(s3, x255, x262), c3 * fma(c3, x256, x260)) + x266),
             ),
     );
-    let x327 = x303 + x311;
-    let x328 = fma(s2, x271 + x317, x324);
-    let x329 = c3 * x200;
-    let x330 = s3 * x200;
-    let x331 = 0.0203 * x274;
-    let x332 = fma(c4, x180, x202) + x278;
-    let x333 = x277 - (x205 - x276);
-    let x334 = s3 * x275;
-    let x335 = -(0.15005 * x334);
-    let x336 = fma(0.15005, c3 * x275, -x278);
-    let x337 = 0.4318 * x334;
-    let x338 = x333 - x337;
-    let x339 = fma(
+    let x274 = x250 + x258;
+    let x275 = fma(s2, x148 + x264, x271);
+    let x276 = c3 * x77;
+    let x277 = s3 * x77;
+    let x278 = 0.0203 * x151;
+    let x279 = fma(c4, x57, x79) + x155;
+    let x280 = x154 - (x82 - x153);
+    let x281 = s3 * x152;
+    let x282 = -(0.15005 * x281);
+    let x283 = fma(0.15005, c3 * x152, -x155);
+    let x284 = 0.4318 * x281;
+    let x285 = x280 - x284;
+    let x286 = fma(
         s2,
-        fma(c3, x332, s3 * x331) + x335,
-        c2 * (fma(s3, x332, -(c3 * x331)) + x336),
+        fma(c3, x279, s3 * x278) + x282,
+        c2 * (fma(s3, x279, -(c3 * x278)) + x283),
     );
-    let x340 = fma(s2, c3 * x295, c2 * (s3 * x295));
-    let x341 = fma(c5, x186, x191);
-    let x342 = fma(s5, x187, x192);
-    let x343 = x342 - x341;
-    let x344 = x189 - x194 - (x195 - x190);
-    let x345 = x341 - x342;
-    let x346 = fma(c4, x343, x207);
-    let x347 = fma(c4, x344, x203);
-    let x348 = 0.0012435839999999998 * s5;
-    let x349 = -(2.0 * (x331 + x348));
-    let x350 = fma(c4, x346, s4 * x211) + (x331 + (x331 + x349));
-    let x351 = x279 + fma(s4, x346, -(c4 * x211));
-    let x352 = x347 + fma(5.846399999999999e-5, s5, x278);
-    let x353 = fma(s4, fma(s4, x343, -x211), -(c4 * x207)) + x349;
-    let x354 = x277 + fma(s4, x344, x205);
-    let x355 = x345 + (x348 + (x348 + x349));
-    let x356 = -x354;
-    let x357 = s3 * x352;
-    let x358 = fma(c3, x350, -x357);
-    let x359 = c3 * x352;
-    let x360 = fma(-s3, x355, x359);
-    let x361 = fma(c3, x351, -(s3 * x354));
-    let x362 = 0.4318 * x284;
-    let x363 = 0.15005 * x275;
-    let x364 = 2.0 * (x362 + x363);
-    let x365 = -x362;
-    let x366 = fma(0.4318, x285, fma(s3, x358, c3 * x360));
-    let x367 = -x363;
-    let x368 = x353 + (x367 + (x364 + x367));
-    let x369 = c2 * (x288 - fma(s3, x351, c3 * x354));
-    let x370 = fma(-s2, x361 + (x277 + x289), x369);
-    let x371 = fma(
+    let x287 = fma(s2, c3 * x172, c2 * (s3 * x172));
+    let x288 = fma(c5, x63, x68);
+    let x289 = fma(s5, x64, x69);
+    let x290 = x289 - x288;
+    let x291 = x66 - x71 - (x72 - x67);
+    let x292 = x288 - x289;
+    let x293 = fma(c4, x290, x84);
+    let x294 = fma(c4, x291, x80);
+    let x295 = 0.0012435839999999998 * s5;
+    let x296 = -(2.0 * (x278 + x295));
+    let x297 = fma(c4, x293, s4 * x88) + (x278 + (x278 + x296));
+    let x298 = x156 + fma(s4, x293, -(c4 * x88));
+    let x299 = x294 + fma(5.846399999999999e-5, s5, x155);
+    let x300 = fma(s4, fma(s4, x290, -x88), -(c4 * x84)) + x296;
+    let x301 = x154 + fma(s4, x291, x82);
+    let x302 = x292 + (x295 + (x295 + x296));
+    let x303 = -x301;
+    let x304 = s3 * x299;
+    let x305 = fma(c3, x297, -x304);
+    let x306 = c3 * x299;
+    let x307 = fma(-s3, x302, x306);
+    let x308 = fma(c3, x298, -(s3 * x301));
+    let x309 = 0.4318 * x161;
+    let x310 = 0.15005 * x152;
+    let x311 = 2.0 * (x309 + x310);
+    let x312 = -x309;
+    let x313 = fma(0.4318, x162, fma(s3, x305, c3 * x307));
+    let x314 = -x310;
+    let x315 = x300 + (x314 + (x311 + x314));
+    let x316 = c2 * (x165 - fma(s3, x298, c3 * x301));
+    let x317 = fma(-s2, x308 + (x154 + x166), x316);
+    let x318 = fma(
         s2,
-        fma(c2, x366, s2 * (fma(c3, x358, -(s3 * x360)) + (x365 + (x364 + x365)))),
+        fma(c2, x313, s2 * (fma(c3, x305, -(s3 * x307)) + (x312 + (x311 + x312)))),
         c2
             * fma(
                 s2,
-                x366,
-                c2 * (fma(s3, fma(s3, x350, x359), c3 * fma(c3, x355, x357)) + x364),
+                x313,
+                c2 * (fma(s3, fma(s3, x297, x306), c3 * fma(c3, x302, x304)) + x311),
             ),
     );
-    let x372 = x353 + x362;
-    let x373 = fma(-s2, x289 + x361, x369);
-    let x374 = x278 + x347;
-    let x375 = x345 - x331;
-    let x376 = x337 + x356;
-    let x377 = fma(
+    let x319 = x300 + x309;
+    let x320 = fma(-s2, x166 + x308, x316);
+    let x321 = x155 + x294;
+    let x322 = x292 - x278;
+    let x323 = x284 + x303;
+    let x324 = fma(
         s2,
-        x335 + fma(c3, x374, -(s3 * x375)),
-        c2 * (x336 + fma(s3, x374, c3 * x375)),
+        x282 + fma(c3, x321, -(s3 * x322)),
+        c2 * (x283 + fma(s3, x321, c3 * x322)),
     );
-    let x378 = x211 - x225;
-    let x379 = x207 + fma(5.846399999999999e-5, c5, x222);
-    let x380 = x185 - x220;
-    let x381 = fma(c3, x182, -x330);
-    let x382 = c4 * x293;
-    let x383 = s4 * x293;
-    let x384 = fma(s2, fma(c3, x382, -(s3 * x292)), c2 * fma(s3, x382, c3 * x292));
-    let x385 = qd1 * x297;
-    let x386 = x301 - x262;
-    let x387 = x273 - x325;
-    let x388 = x291 + x370;
-    let x389 = qd6 * x296;
-    let x390 = -x389;
-    let x391 = qd1 * x302;
-    let x392 = x304 - x328;
-    let x393 = x307 + x373;
-    let x394 = qd1 * x326;
-    let x395 = x339 + x377;
-    let x396 = qd6 * x340;
-    let x397 = qd1 * x371;
-    let x398 = qd6 * x384;
-    let x399 = fma(-qd5, x384, fma(qd4, x340, -fma(qd2, x296, qd3 * x296)));
-    let x400 = x262 + x301;
-    let x401 = x273 + x325;
-    let x402 = x370 - x291;
-    let x403 = -(qd3 * x299);
-    let x404 = qd1 * x400;
-    let x405 = qd2 * x299;
-    let x406 = x303 + x327;
-    let x407 = x372 - x306;
-    let x408 = qd1 * x401;
-    let x409 = qd2 * x323;
-    let x410 = x376 - x338;
-    let x411 = qd6 * x294;
-    let x412 = qd2 * x368;
-    let x413 = qd6 * x383;
-    let x414 = qd1 * x296;
-    let x415 = qd4 * x294;
-    let x416 = qd5 * x383;
-    let x417 = x414 + x415 + x416;
-    let x418 = x304 + x328;
-    let x419 = x373 - x307;
-    let x420 = x320 + x327;
-    let x421 = x306 + x372;
-    let x422 = qd1 * x418;
-    let x423 = qd3 * x311;
-    let x424 = x333 + x354;
-    let x425 = qd2 * x421;
-    let x426 = qd3 * x353;
-    let x427 = x377 - x339;
-    let x428 = x303 - x327;
-    let x429 = x338 + x376;
-    let x430 = -x411;
-    let x431 = x333 + x356;
-    let x432 = qd2 * x429;
-    let x433 = qd4 * x345;
-    let x434 = qd6 * x292;
-    let x435 = fma(qd3, x294, fma(qd1, x340, qd2 * x294));
-    let x436 = qd5 * x292;
-    let x437 = x291 - x370;
-    let x438 = x307 - x373;
-    let x439 = x339 - x377;
-    let x440 = -x413;
-    let x441 = x354 - x333;
-    let x442 = qd1 * x384;
-    let x443 = qd2 * x383;
-    let x444 = qd3 * x383;
-    let x445 = qd4 * x292;
-    let x446 = x416 + (x415 - x414);
-    let x447 = fma(0.006, x1, 0.068 * x0);
-    let x448 = fma(qd2, x8, fma(x1, x447, x14)) + (x5 + x7);
-    let x449 = fma(qd2, x10, fma(x0, x447, x13)) + (x4 + x6);
-    let x450 = fma(0.006, x3, 0.068 * x2)
-        + (fma(x1, x11, -(x0 * x8)) + fma(x0, x9, x1 * x10));
-    let x451 = 0.13 * x1;
-    let x452 = 0.524 * x0;
-    let x453 = 0.4318 * x0;
-    let x454 = x0 * x22;
-    let x455 = x27 + fma(x1, x453, x28) + (x5 + x21);
-    let x456 = fma(-qd2, x23, fma(-x0, x453, x26)) - x29;
-    let x457 = fma(0.4318, x2, fma(x1, x24, -x454) + fma(x1, x23, x454));
-    let x458 = fma(c3, x455, s3 * x456);
-    let x459 = fma(-s3, x455, c3 * x456);
-    let x460 = 0.07 * x38;
-    let x461 = 0.07 * x34;
-    let x462 = fma(x35, x43, fma(x34, x461, x49));
-    let x463 = x48 + fma(x33, x461, x47);
-    let x464 = x34 * x45;
-    let x465 = -(fma(x33, x43, x464) - fma(x33, x44, x464));
-    let x466 = x462 + (x42 + x458);
-    let x467 = x459 - x41 - x463;
-    let x468 = x465 + (x457 + x460);
-    let x469 = 0.066 * x34;
-    let x470 = 0.0125 * x33;
-    let x471 = fma(x34, x55, -(x33 * x470)) - fma(-x33, x54, x34 * x469);
-    let x472 = fma(0.066, x38, fma(x35, x470, x58));
-    let x473 = fma(-0.0125, x37, fma(x35, x469, -x57));
-    let x474 = fma(0.0203, x37, 0.4318 * x38);
-    let x475 = fma(0.0203, x33, 0.4318 * x34);
-    let x476 = fma(x34, x475, x63);
-    let x477 = fma(-x33, x59, x34 * x61);
-    let x478 = fma(-x33, x475, x62);
-    let x479 = x458 + x476;
-    let x480 = x477 + (x457 + x474);
-    let x481 = x459 + x478;
-    let x482 = c4 * x34;
-    let x483 = s4 * x34;
-    let x484 = fma(c4, x38, -(qd4 * x483));
-    let x485 = fma(s4, x38, qd4 * x482);
-    let x486 = fma(c4, x479, -(s4 * x480));
-    let x487 = fma(s4, x479, c4 * x480);
-    let x488 = -(0.019 * x485);
-    let x489 = 0.019 * x484;
-    let x490 = 0.019 * x483;
-    let x491 = 0.019 * x482;
-    let x492 = fma(-x33, x77, x69 * x491);
-    let x493 = fma(-x33, x76, x69 * x490);
-    let x494 = -(fma(x77, x482, x67 * x491) + fma(x76, x483, x68 * x490));
-    let x495 = x492 + (x486 + x488);
-    let x496 = x493 + (x487 + x489);
-    let x497 = 0.0018 * x482;
-    let x498 = 0.0018 * x483;
-    let x499 = 0.0013 * x33;
-    let x500 = fma(
-        0.0018,
-        x484,
-        fma(-x33, x83, x69 * x498) - fma(x84, x483, -(x68 * x499)),
+    let x325 = x88 - x102;
+    let x326 = x84 + fma(5.846399999999999e-5, c5, x99);
+    let x327 = x62 - x97;
+    let x328 = fma(c3, x59, -x277);
+    let x329 = c4 * x170;
+    let x330 = s4 * x170;
+    let x331 = fma(s2, fma(c3, x329, -(s3 * x169)), c2 * fma(s3, x329, c3 * x169));
+    let x332 = qd1 * x244;
+    let x333 = x248 - x139;
+    let x334 = x150 - x272;
+    let x335 = x168 + x317;
+    let x336 = qd6 * x173;
+    let x337 = -x336;
+    let x338 = qd1 * x249;
+    let x339 = x251 - x275;
+    let x340 = x254 + x320;
+    let x341 = qd1 * x273;
+    let x342 = x286 + x324;
+    let x343 = qd6 * x287;
+    let x344 = qd1 * x318;
+    let x345 = qd6 * x331;
+    let x346 = fma(-qd5, x331, fma(qd4, x287, -fma(qd2, x173, qd3 * x173)));
+    let x347 = x139 + x248;
+    let x348 = x150 + x272;
+    let x349 = x317 - x168;
+    let x350 = -(qd3 * x246);
+    let x351 = qd1 * x347;
+    let x352 = qd2 * x246;
+    let x353 = x250 + x274;
+    let x354 = x319 - x253;
+    let x355 = qd1 * x348;
+    let x356 = qd2 * x270;
+    let x357 = x323 - x285;
+    let x358 = qd6 * x171;
+    let x359 = qd2 * x315;
+    let x360 = qd6 * x330;
+    let x361 = qd1 * x173;
+    let x362 = qd4 * x171;
+    let x363 = qd5 * x330;
+    let x364 = x361 + x362 + x363;
+    let x365 = x251 + x275;
+    let x366 = x320 - x254;
+    let x367 = x267 + x274;
+    let x368 = x253 + x319;
+    let x369 = qd1 * x365;
+    let x370 = qd3 * x258;
+    let x371 = x280 + x301;
+    let x372 = qd2 * x368;
+    let x373 = qd3 * x300;
+    let x374 = x324 - x286;
+    let x375 = x250 - x274;
+    let x376 = x285 + x323;
+    let x377 = -x358;
+    let x378 = x280 + x303;
+    let x379 = qd2 * x376;
+    let x380 = qd4 * x292;
+    let x381 = qd6 * x169;
+    let x382 = fma(qd3, x171, fma(qd1, x287, qd2 * x171));
+    let x383 = qd5 * x169;
+    let x384 = x168 - x317;
+    let x385 = x254 - x320;
+    let x386 = x286 - x324;
+    let x387 = -x360;
+    let x388 = x301 - x280;
+    let x389 = qd1 * x331;
+    let x390 = qd2 * x330;
+    let x391 = qd3 * x330;
+    let x392 = qd4 * x169;
+    let x393 = x363 + (x362 - x361);
+    let x394 = 0.4318 * x0;
+    let x395 = x0 * x6;
+    let x396 = x11 + fma(x1, x394, x12) + (x4 + x5);
+    let x397 = fma(-qd2, x7, fma(-x0, x394, x10)) - x13;
+    let x398 = fma(0.4318, x2, fma(x1, x8, -x395) + fma(x1, x7, x395));
+    let x399 = fma(c3, x396, s3 * x397);
+    let x400 = fma(-s3, x396, c3 * x397);
+    let x401 = fma(0.0203, x21, 0.4318 * x22);
+    let x402 = fma(0.0203, x17, 0.4318 * x18);
+    let x403 = fma(x18, x402, x29);
+    let x404 = fma(-x17, x25, x18 * x27);
+    let x405 = fma(-x17, x402, x28);
+    let x406 = x399 + x403;
+    let x407 = x404 + (x398 + x401);
+    let x408 = c4 * x18;
+    let x409 = s4 * x18;
+    let x410 = fma(c4, x22, -(qd4 * x409));
+    let x411 = fma(s4, x22, qd4 * x408);
+    let x412 = fma(c5, x408, -(s5 * x17));
+    let x413 = fma(s5, x408, c5 * x17);
+    let x414 = fma(-qd5, x413, fma(c5, x410, -(s5 * x21)));
+    let x415 = 4e-5 * x413;
+    let x416 = -(4e-5 * fma(qd5, x412, fma(s5, x410, c5 * x21)));
+    let x417 = fma(x49, fma(s6, x412, c6 * x409), -(x48 * x415));
+    let x418 = fma(x49, fma(c6, x412, -(s6 * x409)), -(x47 * x415));
+    let x419 = fma(1.6018612020000003, x1, -x178);
+    let x420 = fma(0.6903913434999803, x1, -(0.023751 * x0));
+    let x421 = fma(0.8913300000000001, x18, 0.025374999999999998 * x17);
+    let x422 = fma(0.3251198455, x18, x192);
+    let x423 = 0.0047376 * x17;
+    let x424 = fma(0.3251198455, x22, x189) + fma(x19, x190, fma(x18, x423, x196));
+    let x425 = x188 + fma(x19, x422, -fma(x17, x423, x195));
+    let x426 = fma(
+        0.0047376,
+        x21,
+        -(fma(x18, x193, x17 * x190) + fma(-x17, x191, x18 * x422)),
     );
-    let x501 = fma(
-        -0.0018,
-        x485,
-        fma(-x33, x82, x69 * x497) - fma(x84, x482, -(x67 * x499)),
-    );
-    let x502 = fma(
-        -0.0013,
-        x37,
-        fma(x82, x483, x68 * x497) - fma(x83, x482, x67 * x498),
-    );
-    let x503 = fma(c5, x482, -(s5 * x33));
-    let x504 = fma(s5, x482, c5 * x33);
-    let x505 = fma(-qd5, x504, fma(c5, x484, -(s5 * x37)));
-    let x506 = fma(qd5, x503, fma(s5, x484, c5 * x37));
-    let x507 = fma(c5, x486, s5 * x481);
-    let x508 = fma(-s5, x486, c5 * x481);
-    let x509 = 0.0003 * x503;
-    let x510 = 0.0003 * x504;
-    let x511 = 0.0004 * x483;
-    let x512 = fma(
-        0.0003,
-        x505,
-        fma(-x101, x504, x90 * x511) - fma(x100, x483, -(x91 * x510)),
-    );
-    let x513 = fma(
-        0.0004,
-        x485,
-        fma(x100, x503, -(x89 * x510)) - fma(-x99, x504, x90 * x509),
-    );
-    let x514 = fma(c6, x503, -(s6 * x483));
-    let x515 = fma(s6, x503, c6 * x483);
-    let x516 = fma(-qd6, x515, fma(c6, x505, -(s6 * x485)));
-    let x517 = fma(qd6, x514, fma(s6, x505, c6 * x485));
-    let x518 = -(0.032 * x517);
-    let x519 = 0.032 * x516;
-    let x520 = 0.032 * x515;
-    let x521 = 0.032 * x514;
-    let x522 = fma(-x114, x504, x108 * x521);
-    let x523 = fma(-x113, x504, x108 * x520);
-    let x524 = -(fma(x114, x514, x106 * x521) + fma(x113, x515, x107 * x520));
-    let x525 = x522 + (fma(c6, x507, -(s6 * x487)) + x518);
-    let x526 = x523 + (fma(s6, x507, c6 * x487) + x519);
-    let x527 = 0.09 * x525;
-    let x528 = 0.09 * x526;
-    let x529 = 0.00015 * x514;
-    let x530 = 0.00015 * x515;
-    let x531 = 4e-5 * x504;
-    let x532 = fma(
-        0.00015,
-        x516,
-        fma(-x121, x504, x108 * x530) - fma(x122, x515, -(x107 * x531)),
-    );
-    let x533 = fma(
-        -0.00015,
-        x517,
-        fma(-x120, x504, x108 * x529) - fma(x122, x514, -(x106 * x531)),
-    );
-    let x534 = fma(
-        -4e-5,
-        x506,
-        fma(x120, x515, x107 * x529) - fma(x121, x514, x106 * x530),
-    );
-    let x535 = fma(0.0028799999999999997, x526, x532);
-    let x536 = fma(0.0028799999999999997, x525, x533);
-    let x537 = fma(0.34, x507, fma(c6, x527, s6 * x528));
-    let x538 = fma(0.34, x508, 0.09 * (x508 + x524));
-    let x539 = x512 + fma(c6, x535, -(s6 * x536));
-    let x540 = fma(
-        -0.0003,
-        x506,
-        fma(x99, x483, x91 * x509) - fma(x101, x503, x89 * x511),
-    ) + x534;
-    let x541 = x513 - fma(s6, x535, c6 * x536);
-    let x542 = -(s5 * x540);
-    let x543 = c5 * x540;
-    let x544 = fma(0.82, x495, fma(c5, x537, -(s5 * x538)));
-    let x545 = fma(-0.82, x496, fma(-0.34, x487, fma(s6, x527, -(c6 * x528))));
-    let x546 = fma(0.82, x481 + x494, fma(s5, x537, c5 * x538));
-    let x547 = x502 + fma(s5, x539, x543);
-    let x548 = fma(0.015579999999999998, x496, x500 + fma(c5, x539, x542));
-    let x549 = fma(0.015579999999999998, x495, x501 - x541);
-    let x550 = fma(c4, x544, -(s4 * x545));
-    let x551 = fma(s4, x544, c4 * x545);
-    let x552 = fma(4.8, x466, x550);
-    let x553 = fma(4.8, x467, x546);
-    let x554 = fma(0.336, x468, -(0.06767999999999999 * x467))
-        + (x472 + fma(-0.4318, x551, fma(c4, x548, -(s4 * x549))));
-    let x555 = fma(0.06767999999999999, x466, x473 + fma(0.0203, x551, x547));
-    let x556 = fma(
-        -0.336,
-        x466,
-        x471 - (fma(s4, x548, c4 * x549) + fma(0.4318, x550, -(0.0203 * x546))),
-    );
-    let x557 = fma(s3, x552, c3 * x553);
-    let x558 = x50 + x462;
-    let x559 = x463 + (x39 + x41);
-    let x560 = x460 + x465;
-    let x561 = x40 + x476;
-    let x562 = x474 + x477;
-    let x563 = x478 - x39;
-    let x564 = fma(c4, x561, -(s4 * x562));
-    let x565 = fma(s4, x561, c4 * x562);
-    let x566 = x492 + (x488 + x564);
-    let x567 = x493 + (x489 + x565);
-    let x568 = fma(c5, x564, s5 * x563);
-    let x569 = fma(-s5, x564, c5 * x563);
-    let x570 = x522 + (x518 + fma(c6, x568, -(s6 * x565)));
-    let x571 = x523 + (x519 + fma(s6, x568, c6 * x565));
-    let x572 = 0.09 * x570;
-    let x573 = 0.09 * x571;
-    let x574 = fma(0.0028799999999999997, x571, x532);
-    let x575 = fma(0.0028799999999999997, x570, x533);
-    let x576 = fma(0.34, x568, fma(c6, x572, s6 * x573));
-    let x577 = fma(0.34, x569, 0.09 * (x524 + x569));
-    let x578 = x512 + fma(c6, x574, -(s6 * x575));
-    let x579 = x513 - fma(s6, x574, c6 * x575);
-    let x580 = fma(0.82, x566, fma(c5, x576, -(s5 * x577)));
-    let x581 = fma(-0.82, x567, fma(-0.34, x565, fma(s6, x572, -(c6 * x573))));
-    let x582 = fma(0.82, x494 + x563, fma(s5, x576, c5 * x577));
-    let x583 = x502 + fma(s5, x578, x543);
-    let x584 = fma(0.015579999999999998, x567, x500 + fma(c5, x578, x542));
-    let x585 = fma(0.015579999999999998, x566, x501 - x579);
-    let x586 = fma(c4, x580, -(s4 * x581));
-    let x587 = fma(s4, x580, c4 * x581);
-    let x588 = fma(4.8, x558, x586);
-    let x589 = fma(-4.8, x559, x582);
-    let x590 = fma(0.336, x560, 0.06767999999999999 * x559)
-        + (x472 + fma(-0.4318, x587, fma(c4, x584, -(s4 * x585))));
-    let x591 = fma(0.06767999999999999, x558, x473 + fma(0.0203, x587, x583));
-    let x592 = fma(
-        -0.336,
-        x558,
-        x471 - (fma(s4, x584, c4 * x585) + fma(0.4318, x586, -(0.0203 * x582))),
-    );
-    let x593 = fma(s3, x588, x167) + fma(c3, x589, x168);
-    let x594 = x75 - x73 - x78;
-    let x595 = c5 * x68;
-    let x596 = s5 * x68;
-    let x597 = fma(-c5, x72, qd5 * x596);
-    let x598 = fma(s5, x72, qd5 * x595);
-    let x599 = c5 * x74;
-    let x600 = s5 * x74;
-    let x601 = 0.0003 * x595;
-    let x602 = 0.0003 * x596;
-    let x603 = 0.0004 * x67;
-    let x604 = fma(c6, x595, s6 * x67);
-    let x605 = fma(-s6, x595, c6 * x67);
-    let x606 = fma(-qd6, x605, fma(c6, x597, -(s6 * x71)));
-    let x607 = fma(-qd6, x604, fma(s6, x597, c6 * x71));
-    let x608 = 0.032 * x605;
-    let x609 = 0.032 * x604;
-    let x610 = fma(x114, x596, -(x108 * x609))
-        + fma(-0.032, x607, fma(c6, x599, -(s6 * x73)));
-    let x611 = fma(x113, x596, x108 * x608) + fma(0.032, x606, fma(s6, x599, c6 * x73));
-    let x612 = 0.09 * x610;
-    let x613 = 0.09 * x611;
-    let x614 = 0.00015 * x604;
-    let x615 = 0.00015 * x605;
-    let x616 = 4e-5 * x596;
-    let x617 = fma(
-        4e-5,
-        x598,
-        fma(x120, x605, -(x107 * x614)) - fma(-x121, x604, x106 * x615),
-    );
-    let x618 = fma(
+    let x427 = 0.0003 * x408;
+    let x428 = 0.0015999999999999999 * x17;
+    let x429 = fma(-x17, x197, x35 * x427) - fma(x198, x408, -(x33 * x428));
+    let x430 = fma(0.0003, x410, -fma(x198, x409, -(x34 * x428)));
+    let x431 = fma(-0.0015999999999999999, x21, fma(x197, x409, x34 * x427));
+    let x432 = 0.0028799999999999997 * x409;
+    let x433 = 0.0028799999999999997 * x412;
+    let x434 = fma(x201, x409, x43 * x432) + fma(x202, x412, x41 * x433);
+    let x435 = fma(-0.0028799999999999997, x411, fma(-x202, x413, x42 * x433));
+    let x436 = fma(0.0028799999999999997, x414, fma(-x201, x413, x42 * x432));
+    let x437 = 0.00024216 * x412;
+    let x438 = 0.00064216 * x409;
+    let x439 = fma(0.00024216, x414, fma(-x209, x413, x42 * x438));
+    let x440 = fma(0.00064216, x411, -fma(-x208, x413, x42 * x437));
+    let x441 = fma(-c6, x417, s6 * x418);
+    let x442 = fma(s6, x417, c6 * x418);
+    let x443 = fma(0.0028799999999999997, fma(s4, x406, c4 * x407), x439) + x441;
+    let x444 = x416 + (fma(x208, x409, x43 * x437) - fma(x209, x412, x41 * x438));
+    let x445 = fma(
+        -0.0028799999999999997,
+        fma(c5, fma(c4, x406, -(s4 * x407)), s5 * (x400 + x405)),
+        x440,
+    ) + x442;
+    let x446 = fma(c5, x435, s5 * x434);
+    let x447 = fma(s5, x435, -(c5 * x434));
+    let x448 = -(s5 * x444);
+    let x449 = c5 * x444;
+    let x450 = x430 + fma(c5, x443, x448);
+    let x451 = x429 - x445;
+    let x452 = x431 + fma(s5, x443, x449);
+    let x453 = fma(c4, x446, s4 * x436);
+    let x454 = fma(s4, x446, -(c4 * x436));
+    let x455 = -(0.4318 * x454);
+    let x456 = fma(0.4318, x453, -(0.0203 * x447));
+    let x457 = 0.0203 * x454;
+    let x458 = fma(x18, x421, -x187) + x453;
+    let x459 = x447 - fma(x17, x421, x186);
+    let x460 = fma(0.8913300000000001, x398, x424)
+        + (fma(c4, x450, -(s4 * x451)) + x455);
+    let x461 = fma(-0.025374999999999998, x398, x425) + (x452 + x457);
+    let x462 = fma(0.025374999999999998, x400, -(0.8913300000000001 * x399)) + x426
+        - (fma(s4, x450, c4 * x451) + x456);
+    let x463 = c3 * x458;
+    let x464 = s3 * x459;
+    let x465 = s3 * x458;
+    let x466 = c3 * x459;
+    let x467 = x465 + x466;
+    let x468 = -(0.4318
+        * (fma(0.8913300000000001, x22, 0.025374999999999998 * x21)
+            + fma(x18, x184, -(x17 * x183)) - x454));
+    let x469 = x24 + x403;
+    let x470 = x401 + x404;
+    let x471 = x441 + fma(0.0028799999999999997, fma(s4, x469, c4 * x470), x439);
+    let x472 = x442
+        + fma(
+            -0.0028799999999999997,
+            fma(c5, fma(c4, x469, -(s4 * x470)), s5 * (x405 - x23)),
+            x440,
+        );
+    let x473 = x430 + fma(c5, x471, x448);
+    let x474 = x429 - x472;
+    let x475 = x431 + fma(s5, x471, x449);
+    let x476 = x424 + (x455 + fma(c4, x473, -(s4 * x474)));
+    let x477 = x425 + (x457 + x475);
+    let x478 = x426 - fma(0.025374999999999998, x23, 0.8913300000000001 * x24)
+        - (x456 + fma(s4, x473, c4 * x474));
+    let x479 = x236 + x465 + (x237 + x466);
+    let x480 = c5 * x34;
+    let x481 = s5 * x34;
+    let x482 = fma(-c5, x38, qd5 * x481);
+    let x483 = 4e-5 * x481;
+    let x484 = 4e-5 * fma(s5, x38, qd5 * x480);
+    let x485 = fma(x49, fma(-s6, x480, c6 * x33), x48 * x483);
+    let x486 = fma(-x49, fma(c6, x480, s6 * x33), x47 * x483);
+    let x487 = 0.0003 * x34;
+    let x488 = 0.0028799999999999997 * x33;
+    let x489 = 0.0028799999999999997 * x480;
+    let x490 = fma(x33, x201, x43 * x488) - fma(x202, x480, x41 * x489);
+    let x491 = fma(-0.0028799999999999997, x37, fma(x202, x481, -(x42 * x489)));
+    let x492 = fma(0.0028799999999999997, x482, fma(x201, x481, x42 * x488));
+    let x493 = 0.00024216 * x480;
+    let x494 = 0.00064216 * x33;
+    let x495 = fma(
         0.0028799999999999997,
-        x611,
-        fma(0.00015, x606, fma(x121, x596, x108 * x615) - fma(x122, x605, x107 * x616)),
-    );
-    let x619 = fma(
-        0.0028799999999999997,
-        x610,
-        fma(
-            -0.00015,
-            x607,
-            fma(x120, x596, -(x108 * x614)) - fma(-x122, x604, x106 * x616),
-        ),
-    );
-    let x620 = fma(0.34, x599, fma(c6, x612, s6 * x613));
-    let x621 = fma(
-        0.34,
-        x600,
-        0.09 * (x600 + (fma(x113, x605, x107 * x608) - fma(x114, x604, x106 * x609))),
-    );
-    let x622 = fma(
-        0.0003,
-        x597,
-        fma(x101, x596, x90 * x603) - fma(x67, x100, x91 * x602),
-    ) + fma(c6, x618, -(s6 * x619));
-    let x623 = fma(
-        0.0003,
-        x598,
-        fma(x67, x99, -(x91 * x601)) - fma(-x101, x595, x89 * x603),
-    ) + x617;
-    let x624 = fma(
-        0.0004,
-        x71,
-        fma(-x100, x595, x89 * x602) - fma(x99, x596, -(x90 * x601)),
-    ) - fma(s6, x618, c6 * x619);
-    let x625 = fma(s5, x620, -(c5 * x621));
-    let x626 = fma(s5, x622, c5 * x623);
-    let x627 = x81 + fma(c5, x620, s5 * x621);
-    let x628 = fma(0.82, x594, fma(-0.34, x73, fma(s6, x612, -(c6 * x613))));
-    let x629 = fma(-0.015579999999999998, x594, x88 + fma(c5, x622, -(s5 * x623)));
-    let x630 = x153 + (x86 - x87 - x85 - x624);
-    let x631 = fma(c4, x627, -x158) - fma(s4, x628, x159);
-    let x632 = fma(s4, x627, x156) + fma(c4, x628, x157);
-    let x633 = 0.4318 * x632;
-    let x634 = fma(-s4, x154, c4 * x629) - fma(c4, x155, s4 * x630) - x633;
-    let x635 = fma(0.0203, x632, x626);
-    let x636 = -(fma(s4, x629, x161) + fma(c4, x630, x162)
-        + fma(0.4318, x631, -(0.0203 * x625)));
-    let x637 = fma(s3, x631, c3 * x625);
-    let x638 = c6 * x90;
-    let x639 = s6 * x90;
-    let x640 = fma(c6, x94, -(qd6 * x639));
-    let x641 = fma(s6, x94, qd6 * x638);
-    let x642 = 0.032 * x639;
-    let x643 = 0.032 * x638;
-    let x644 = fma(-x89, x114, x108 * x643) + fma(c6, x96, -(0.032 * x641));
-    let x645 = fma(-x89, x113, x108 * x642) + fma(s6, x96, 0.032 * x640);
-    let x646 = 0.09 * x644;
-    let x647 = 0.09 * x645;
-    let x648 = 0.00015 * x638;
-    let x649 = 0.00015 * x639;
-    let x650 = 4e-5 * x89;
-    let x651 = fma(
-        -4e-5,
-        x93,
-        fma(x120, x639, x107 * x648) - fma(x121, x638, x106 * x649),
-    );
-    let x652 = fma(
-        0.0028799999999999997,
-        x645,
-        fma(
-            0.00015,
-            x640,
-            fma(-x89, x121, x108 * x649) - fma(x122, x639, -(x107 * x650)),
-        ),
-    );
-    let x653 = fma(
-        0.0028799999999999997,
-        x644,
-        fma(
-            -0.00015,
-            x641,
-            fma(-x89, x120, x108 * x648) - fma(x122, x638, -(x106 * x650)),
-        ),
-    );
-    let x654 = fma(s6, x646, -(c6 * x647));
-    let x655 = fma(s6, x652, c6 * x653);
-    let x656 = x98 + fma(c6, x646, s6 * x647);
-    let x657 = fma(
-        0.09,
-        x95 + (fma(x114, x638, x106 * x643) + fma(x113, x639, x107 * x642)),
-        x97,
-    );
-    let x658 = x105 + fma(c6, x652, -(s6 * x653));
-    let x659 = x104 - x103 - x102 + x651;
-    let x660 = fma(c5, x656, -x145) - fma(-s5, x657, x146);
-    let x661 = fma(s5, x656, x143) - fma(c5, x657, x144);
-    let x662 = fma(c5, x658, -x149) - fma(s5, x659, x150);
-    let x663 = fma(s5, x658, x147) + fma(c5, x659, x148);
-    let x664 = fma(c4, x660, -(s4 * x654));
-    let x665 = fma(s4, x660, c4 * x654);
-    let x666 = 0.4318 * x665;
-    let x667 = fma(c4, x662, -(s4 * x655)) - x666;
-    let x668 = fma(0.0203, x665, x663);
-    let x669 = -(fma(s4, x662, c4 * x655) + fma(0.4318, x664, -(0.0203 * x661)));
-    let x670 = fma(s3, x664, c3 * x661);
-    let x671 = x112 - x111 - x115;
-    let x672 = 0.09 * x671;
-    let x673 = fma(-0.0028799999999999997, x671, x126);
-    let x674 = x127 + (x124 - x125 - x123);
-    let x675 = x134 - x133 - fma(s6, x672, x134);
-    let x676 = x130 + x131 + fma(c6, x672, x132);
-    let x677 = fma(c6, x673, -x137) - fma(s6, x674, x138);
-    let x678 = fma(s6, x673, x135) + fma(c6, x674, x136);
-    let x679 = c5 * x675;
-    let x680 = s5 * x675;
-    let x681 = c5 * x677;
-    let x682 = s5 * x677;
-    let x683 = fma(c4, x679, -(s4 * x676));
-    let x684 = fma(s4, x679, c4 * x676);
-    let x685 = 0.4318 * x684;
-    let x686 = fma(c4, x681, -(s4 * x678)) - x685;
-    let x687 = fma(0.0203, x684, x682);
-    let x688 = -(fma(s4, x681, c4 * x678) + fma(0.4318, x683, -(0.0203 * x680)));
-    let x689 = fma(s3, x683, c3 * x680);
+        x39,
+        fma(0.00024216, x482, fma(x209, x481, x42 * x494)),
+    ) + fma(-c6, x485, s6 * x486);
+    let x496 = x484 + (fma(x33, x208, -(x43 * x493)) - fma(-x209, x480, x41 * x494));
+    let x497 = fma(
+        -0.0028799999999999997,
+        c5 * x40,
+        fma(0.00064216, x37, -fma(x208, x481, -(x42 * x493))),
+    ) + fma(s6, x485, c6 * x486);
+    let x498 = fma(c5, x491, s5 * x490);
+    let x499 = fma(s5, x491, -(c5 * x490));
+    let x500 = fma(c5, x495, -(s5 * x496)) - fma(0.0003, x38, x200);
+    let x501 = fma(-x35, x487, x199) - x497;
+    let x502 = fma(x33, x197, -(x34 * x487)) + fma(s5, x495, c5 * x496);
+    let x503 = fma(c4, x498, -x227) + fma(s4, x492, x228);
+    let x504 = fma(s4, x498, x225) - fma(c4, x492, -x226);
+    let x505 = 0.4318 * x504;
+    let x506 = fma(-s4, x223, c4 * x500) - fma(c4, x224, s4 * x501) - x505;
+    let x507 = fma(0.0203, x504, x502);
+    let x508 = -(fma(s4, x500, x230) + fma(c4, x501, x231)
+        + fma(0.4318, x503, -(0.0203 * x499)));
+    let x509 = fma(s3, x503, c3 * x499);
+    let x510 = 4e-5 * x41;
+    let x511 = -(4e-5 * x45);
+    let x512 = fma(x49, s6 * x42, -(x48 * x510));
+    let x513 = fma(x49, c6 * x42, -(x47 * x510));
+    let x514 = 0.0028799999999999997 * x42;
+    let x515 = fma(x42, x514, -x204);
+    let x516 = fma(x41, x514, x203);
+    let x517 = fma(0.0028799999999999997, x46, -(x41 * x201));
+    let x518 = 0.00024216 * x42;
+    let x519 = fma(0.00024216, x46, x211) + fma(-c6, x512, s6 * x513);
+    let x520 = x511 + fma(x43, x518, -x210);
+    let x521 = fma(s6, x512, c6 * x513)
+        - fma(
+            0.0028799999999999997,
+            fma(-s5, x39, c5 * x32),
+            fma(-x41, x208, x42 * x518),
+        );
+    let x522 = fma(c5, x515, -x217) + fma(s5, x516, x218);
+    let x523 = fma(s5, x515, x214) - fma(c5, x516, -x215);
+    let x524 = fma(c5, x519, -x221) - fma(s5, x520, x222);
+    let x525 = fma(s5, x519, x219) + fma(c5, x520, x220);
+    let x526 = fma(c4, x522, s4 * x517);
+    let x527 = fma(s4, x522, -(c4 * x517));
+    let x528 = 0.4318 * x527;
+    let x529 = fma(c4, x524, s4 * x521) - x528;
+    let x530 = fma(0.0203, x527, x525);
+    let x531 = -(fma(s4, x524, -(c4 * x521)) + fma(0.4318, x526, -(0.0203 * x523)));
+    let x532 = fma(s3, x526, c3 * x523);
     (
         [
             [
                 0.0,
                 fma(
                     c2,
-                    fma(
-                        0.10439999999999999,
-                        x15,
-                        -(3.9585 * (fma(qd2, x9, x14) + (x5 + fma(0.068, qdd2, x7)))),
-                    )
-                        + (fma(0.13, x2, fma(-qd2, x17, x19))
-                            + fma(-0.15005, x169 + x170, x171 + x172)),
+                    fma(qd2, x179, x181)
+                        - fma(
+                            0.6903913434999803,
+                            qdd2,
+                            fma(1.6018612020000003, x2, x174),
+                        ) + fma(-0.15005, x238 + x239, x240 + x241),
                     s2
-                        * (fma(0.10439999999999999, x450, 3.9585 * x449)
-                            + (fma(0.13, x3, fma(qd2, x452, x20))
-                                + fma(-0.15005, x557, fma(c3, x554, -(s3 * x555))))),
+                        * (fma(qd2, x176, -fma(x1, x420, x182))
+                            - fma(1.6018612020000003, x3, -x175)
+                            + fma(-0.15005, x467, fma(c3, x460, -(s3 * x461)))),
                 )
                     + fma(
                         -s2,
-                        fma(
-                            3.9585,
-                            fma(-qd2, x11, x13) + (x4 + fma(-0.006, qdd2, x6)),
-                            -(1.1832 * x15),
-                        )
-                            + (fma(0.524, x3, fma(qd2, x16, x20))
-                                + (x173 + x174
-                                    + fma(
-                                        0.15005,
-                                        x167 + x168,
-                                        -(0.4318 * fma(4.8, x53, -x160)),
-                                    ))),
+                        x242 + x243
+                            + fma(
+                                0.15005,
+                                x236 + x237,
+                                -(0.4318
+                                    * (fma(
+                                        0.8913300000000001,
+                                        x21,
+                                        -(0.025374999999999998 * x22),
+                                    ) + fma(x17, x184, x18 * x183) - x229)),
+                            ) - (fma(0.023751, qdd2, x175) + fma(qd2, x177, x182)),
                         c2
-                            * (fma(3.9585, x448, -(1.1832 * x450))
-                                + (fma(-0.524, x2, fma(qd2, x451, -x19))
-                                    + (fma(s3, x554, c3 * x555)
-                                        + fma(
-                                            0.15005,
-                                            fma(c3, x552, -(s3 * x553)),
-                                            -(0.4318 * fma(4.8, x468, -x551)),
-                                        )))),
+                            * (fma(s3, x460, c3 * x461) + fma(0.15005, x463 - x464, x468)
+                                - (x174 + fma(qd2, x419, fma(-x0, x420, x181)))),
                     ),
                 fma(
                     s2,
-                    fma(-0.15005, x593, fma(c3, x590, -x173) - fma(s3, x591, x174)),
+                    fma(-0.15005, x479, fma(c3, x476, -x242) - fma(s3, x477, x243)),
                     c2
-                        * (fma(s3, x590, x171) + fma(c3, x591, x172)
-                            + fma(
-                                0.15005,
-                                fma(c3, x588, -x169) - fma(s3, x589, x170),
-                                -(0.4318 * fma(4.8, x560, -x587)),
-                            )),
+                        * (fma(s3, x476, x240) + fma(c3, x477, x241)
+                            + fma(0.15005, x463 - x238 - (x239 + x464), x468)),
                 ),
                 fma(
                     s2,
-                    fma(-0.15005, x637, fma(c3, x634, -(s3 * x635))),
+                    fma(-0.15005, x509, fma(c3, x506, -(s3 * x507))),
                     c2
-                        * (fma(s3, x634, c3 * x635)
-                            + fma(0.15005, fma(c3, x631, -(s3 * x625)), x633)),
+                        * (fma(s3, x506, c3 * x507)
+                            + fma(0.15005, fma(c3, x503, -(s3 * x499)), x505)),
                 ),
                 fma(
                     s2,
-                    fma(-0.15005, x670, fma(c3, x667, -(s3 * x668))),
+                    fma(-0.15005, x532, fma(c3, x529, -(s3 * x530))),
                     c2
-                        * (fma(s3, x667, c3 * x668)
-                            + fma(0.15005, fma(c3, x664, -(s3 * x661)), x666)),
+                        * (fma(s3, x529, c3 * x530)
+                            + fma(0.15005, fma(c3, x526, -(s3 * x523)), x528)),
                 ),
-                fma(
-                    s2,
-                    fma(-0.15005, x689, fma(c3, x686, -(s3 * x687))),
-                    c2
-                        * (fma(s3, x686, c3 * x687)
-                            + fma(0.15005, fma(c3, x683, -(s3 * x680)), x685)),
-                ),
+                0.0,
             ],
             [
                 0.0,
-                fma(x1, x17, -(x0 * x452)) - fma(-x0, x16, x1 * x451)
-                    + fma(0.4318, x557, x556)
-                    - fma(1.1832, x449, 0.10439999999999999 * x448),
-                fma(0.4318, x593, x592),
-                fma(0.4318, x637, x636),
-                fma(0.4318, x670, x669),
-                fma(0.4318, x689, x688),
+                fma(-x0, x177, x1 * x419) - fma(x1, x179, x0 * x176)
+                    - fma(0.6903913434999803, x3, -(0.023751 * x2))
+                    - fma(37.234737900000006, s2, 1.024164 * c2)
+                    + fma(0.4318, x467, x462),
+                fma(0.4318, x479, x478),
+                fma(0.4318, x509, x508),
+                fma(0.4318, x532, x531),
+                0.0,
             ],
-            [0.0, x556, x592, x636, x669, x688],
-            [0.0, x547, x583, x626, x663, x682],
-            [0.0, x541, x579, x624, -x655, -x678],
-            [0.0, x534, x534, x617, x651, 0.0],
+            [0.0, x462, x478, x508, x531, 0.0],
+            [0.0, x452, x475, x502, x525, 0.0],
+            [0.0, x445, x472, x497, x521, 0.0],
+            [0.0, x416, x416, x484, x511, 0.0],
         ],
         [
             [
-                fma(qd5, x371, fma(qd4, x326, fma(qd2, x297, qd3 * x302))),
+                fma(qd5, x318, fma(qd4, x273, fma(qd2, x244, qd3 * x249))),
                 fma(
                     qd5,
-                    x388,
+                    x335,
                     fma(
                         qd4,
-                        x387,
+                        x334,
                         fma(
                             qd3,
-                            x386,
+                            x333,
                             fma(
                                 qd2,
                                 2.0
                                     * fma(
                                         c2,
                                         -0.269178
-                                            + (-0.3919891195 - x240 - fma(0.4318, x230, x253)),
-                                        -(s2 * (-0.023751 + x255)),
+                                            + (-0.3919891195 - x117 - fma(0.4318, x107, x130)),
+                                        -(s2 * (-0.023751 + x132)),
                                     ),
-                                x385,
+                                x332,
                             ),
                         ),
                     ),
-                ) + x390,
-                x390
+                ) + x337,
+                x337
                     + fma(
                         qd5,
-                        x393,
-                        fma(qd4, x392, fma(-qd3, 2.0 * x262, fma(qd2, x386, x391))),
+                        x340,
+                        fma(qd4, x339, fma(-qd3, 2.0 * x139, fma(qd2, x333, x338))),
                     ),
                 fma(
                     qd5,
-                    x395,
+                    x342,
                     fma(
                         qd4,
                         2.0
                             * fma(
                                 -s2,
-                                fma(0.15005, x330, fma(s3, x220, x315)),
-                                c2 * (fma(c3, x220, x313) + fma(0.15005, x329, x225)),
+                                fma(0.15005, x277, fma(s3, x97, x262)),
+                                c2 * (fma(c3, x97, x260) + fma(0.15005, x276, x102)),
                             ),
-                        fma(qd3, x392, fma(qd2, x387, x394)),
+                        fma(qd3, x339, fma(qd2, x334, x341)),
                     ),
-                ) + x396,
+                ) + x343,
                 fma(
                     qd5,
                     2.0
                         * fma(
                             s2,
-                            fma(0.15005, x381, fma(c3, x378, s3 * x380)),
+                            fma(0.15005, x328, fma(c3, x325, s3 * x327)),
                             c2
-                                * (fma(s3, x378, -(c3 * x380))
-                                    + fma(0.15005, fma(s3, x182, x329), x225)),
+                                * (fma(s3, x325, -(c3 * x327))
+                                    + fma(0.15005, fma(s3, x59, x276), x102)),
                         ),
-                    fma(qd4, x395, fma(qd3, x393, fma(qd2, x388, x397))),
-                ) - x398,
-                x399,
+                    fma(qd4, x342, fma(qd3, x340, fma(qd2, x335, x344))),
+                ) - x345,
+                x346,
             ],
             [
-                x389 + fma(qd5, x402, fma(-qd4, x401, fma(qd3, x400, -x385))),
-                fma(qd5, x368, fma(qd4, x323, x403)),
-                fma(qd5, x407, fma(qd4, x406, x403 + (x404 - x405))),
+                x336 + fma(qd5, x349, fma(-qd4, x348, fma(qd3, x347, -x332))),
+                fma(qd5, x315, fma(qd4, x270, x350)),
+                fma(qd5, x354, fma(qd4, x353, x350 + (x351 - x352))),
                 fma(
                     qd5,
-                    x410,
-                    fma(qd4, 2.0 * fma(0.4318, x330, -x263), fma(qd3, x406, x409 - x408)),
-                ) + x411,
+                    x357,
+                    fma(qd4, 2.0 * fma(0.4318, x277, -x140), fma(qd3, x353, x356 - x355)),
+                ) + x358,
                 fma(
                     -qd5,
-                    2.0 * fma(0.4318, x381, x379),
-                    fma(qd4, x410, fma(qd3, x407, fma(qd1, x402, x412))),
-                ) + x413,
-                x417,
+                    2.0 * fma(0.4318, x328, x326),
+                    fma(qd4, x357, fma(qd3, x354, fma(qd1, x349, x359))),
+                ) + x360,
+                x364,
             ],
             [
-                x389 + fma(qd5, x419, -fma(qd4, x418, fma(qd2, x400, x391))),
-                fma(qd5, x421, fma(qd4, x420, x405 - x404)),
-                fma(qd4, x311, qd5 * x353),
-                x411
+                x336 + fma(qd5, x366, -fma(qd4, x365, fma(qd2, x347, x338))),
+                fma(qd5, x368, fma(qd4, x367, x352 - x351)),
+                fma(qd4, x258, qd5 * x300),
+                x358
                     + fma(
                         -qd5,
-                        x424,
-                        fma(-qd4, 2.0 * x263, fma(qd2, x420, -x422) + x423),
+                        x371,
+                        fma(-qd4, 2.0 * x140, fma(qd2, x367, -x369) + x370),
                     ),
-                x413
+                x360
                     + fma(
                         -qd5,
-                        2.0 * x379,
-                        fma(-qd4, x424, fma(qd1, x419, x425) + x426),
+                        2.0 * x326,
+                        fma(-qd4, x371, fma(qd1, x366, x372) + x373),
                     ),
-                x417,
+                x364,
             ],
             [
-                fma(qd5, x427, fma(qd3, x418, fma(qd2, x401, -x394))) - x396,
-                fma(qd5, x429, fma(qd3, x428, x408 - x409)) + x430,
-                x430 + fma(qd5, x431, fma(qd2, x428, x422) - x423),
-                qd5 * x345,
-                fma(-qd5, 2.0 * x185, fma(qd3, x431, fma(qd1, x427, x432)) + x433)
-                    - x434,
-                -(x435 + x436),
+                fma(qd5, x374, fma(qd3, x365, fma(qd2, x348, -x341))) - x343,
+                fma(qd5, x376, fma(qd3, x375, x355 - x356)) + x377,
+                x377 + fma(qd5, x378, fma(qd2, x375, x369) - x370),
+                qd5 * x292,
+                fma(-qd5, 2.0 * x62, fma(qd3, x378, fma(qd1, x374, x379)) + x380) - x381,
+                -(x382 + x383),
             ],
             [
-                x398 + fma(qd4, x439, fma(qd3, x438, fma(qd2, x437, -x397))),
-                fma(-qd4, x429, fma(-qd3, x421, fma(qd1, x437, -x412))) + x440,
-                x440 + fma(qd4, x441, fma(qd1, x438, -x425) - x426),
-                x434 + (fma(qd3, x441, fma(qd1, x439, -x432)) - x433),
+                x345 + fma(qd4, x386, fma(qd3, x385, fma(qd2, x384, -x344))),
+                fma(-qd4, x376, fma(-qd3, x368, fma(qd1, x384, -x359))) + x387,
+                x387 + fma(qd4, x388, fma(qd1, x385, -x372) - x373),
+                x381 + (fma(qd3, x388, fma(qd1, x386, -x379)) - x380),
                 0.0,
-                x442 - x443 - x444 + x445,
+                x389 - x390 - x391 + x392,
             ],
-            [x399, x446, x446, x435 - x436, x444 + (x443 - x442) - x445, 0.0],
+            [x346, x393, x393, x382 - x383, x391 + (x390 - x389) - x392, 0.0],
         ],
     )
 }
@@ -3949,7 +3475,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
 ///
-/// Cost: 380 multiplications, 293 additions, 10 sin/cos.
+/// Cost: 318 multiplications, 248 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
@@ -3964,206 +3490,165 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
     let x3 = qd2 * x0;
-    let x4 = 9.81 * s2;
-    let x5 = 9.81 * c2;
-    let x6 = fma(0.2275, x1, -(0.006 * qd2));
-    let x7 = fma(0.068, qd2, -(0.2275 * x0));
-    let x8 = fma(0.006, x0, -(0.068 * x1));
-    let x9 = 0.13 * x0;
-    let x10 = 0.524 * x1;
-    let x11 = 0.539 * qd2;
-    let x12 = 0.15005 * x1;
-    let x13 = fma(0.4318, qd2, -(0.15005 * x0));
-    let x14 = 0.4318 * x1;
-    let x15 = fma(c3, x0, s3 * x1);
-    let x16 = fma(-s3, x0, c3 * x1);
-    let x17 = qd2 + qd3;
-    let x18 = fma(0.0141, x16, -(0.07 * x17));
-    let x19 = 0.0141 * x15;
-    let x20 = 0.07 * x15;
-    let x21 = 0.066 * x15;
-    let x22 = 0.0125 * x16;
-    let x23 = 0.086 * x17;
-    let x24 = 0.4318 * x17;
-    let x25 = fma(0.0203, x16, -(0.4318 * x15));
-    let x26 = 0.0203 * x17;
-    let x27 = fma(c4, x15, -(s4 * x17));
-    let x28 = fma(s4, x15, c4 * x17);
-    let x29 = qd4 + x16;
-    let x30 = 0.019 * x28;
-    let x31 = 0.019 * x27;
-    let x32 = 0.0018 * x27;
-    let x33 = 0.0018 * x28;
-    let x34 = 0.0013 * x29;
-    let x35 = fma(c5, x27, s5 * x29);
-    let x36 = fma(-s5, x27, c5 * x29);
-    let x37 = qd5 + x28;
-    let x38 = 0.0003 * x35;
-    let x39 = 0.0003 * x36;
-    let x40 = 0.0004 * x37;
-    let x41 = fma(c6, x35, -(s6 * x37));
-    let x42 = fma(s6, x35, c6 * x37);
-    let x43 = qd6 + x36;
-    let x44 = 0.032 * x42;
-    let x45 = 0.032 * x41;
-    let x46 = 0.00015 * x41;
-    let x47 = 0.00015 * x42;
-    let x48 = 4e-5 * x43;
-    let x49 = fma(x0, x7, -(x1 * x6)) + fma(0.006, x2, 0.068 * x3);
-    let x50 = fma(0.4318, x3, fma(x0, x13, -(x1 * x12)));
-    let x51 = fma(qd3, x16, fma(c3, x2, -(s3 * x3)));
-    let x52 = fma(qd3, x15, fma(s3, x2, c3 * x3));
-    let x53 = fma(0.07, x51, x50) - fma(x15, x19, x16 * x18);
-    let x54 = fma(x16, x24, x15 * x26) + (x50 + fma(0.0203, x52, 0.4318 * x51));
-    let x55 = fma(-qd4, x28, c4 * x51);
-    let x56 = fma(qd4, x27, s4 * x51);
-    let x57 = fma(qd5, x36, fma(c5, x55, -(s5 * x52)));
-    let x58 = fma(qd5, x35, fma(s5, x55, c5 * x52));
-    let x59 = fma(-qd6, x42, fma(c6, x57, -(s6 * x56)));
-    let x60 = fma(qd6, x41, fma(s6, x57, c6 * x56));
-    let x61 = fma(-4e-5, x58, fma(-x41, x47, x42 * x46));
-    let x62 = fma(-0.0003, x58, fma(x37, x38, -(x35 * x40))) + x61;
-    let x63 = fma(x1, x8, -(qd2 * x7)) + fma(-0.2275, x3, x4);
-    let x64 = fma(qd2, x6, -(x0 * x8)) + fma(-0.2275, x2, x5);
-    let x65 = fma(-0.15005, x3, x4) - fma(x1, x14, qd2 * x13);
-    let x66 = fma(qd2, x12, x0 * x14) + fma(-0.15005, x2, x5);
-    let x67 = fma(c3, x65, s3 * x66);
-    let x68 = fma(-s3, x65, c3 * x66);
-    let x69 = fma(x16, x20, x17 * x19) + fma(-0.0141, x52, x67);
-    let x70 = fma(x17, x18, -(x15 * x20)) + fma(-0.0141, x51, x68);
-    let x71 = x67 - fma(x17, x26, x16 * x25);
-    let x72 = fma(x15, x25, -(x17 * x24)) + x68;
-    let x73 = fma(-s4, x54, c4 * x71);
-    let x74 = fma(c4, x54, s4 * x71);
-    let x75 = fma(x29, x31, fma(-0.019, x56, x73));
-    let x76 = fma(x29, x30, fma(0.019, x55, x74));
-    let x77 = fma(c5, x73, s5 * x72);
-    let x78 = fma(-s5, x73, c5 * x72);
-    let x79 = fma(x43, x45, fma(-0.032, x60, fma(c6, x77, -(s6 * x74))));
-    let x80 = fma(x43, x44, fma(0.032, x59, fma(s6, x77, c6 * x74)));
-    let x81 = 0.09 * x79;
-    let x82 = 0.09 * x80;
-    let x83 = fma(
-        0.0028799999999999997,
-        x80,
-        fma(0.00015, x59, fma(-x42, x48, x43 * x47)),
-    );
-    let x84 = fma(
-        0.0028799999999999997,
-        x79,
-        fma(-0.00015, x60, fma(x43, x46, -(x41 * x48))),
-    );
-    let x85 = fma(0.34, x77, fma(c6, x81, s6 * x82));
-    let x86 = fma(0.34, x78, 0.09 * (x78 - fma(x41, x45, x42 * x44)));
-    let x87 = fma(0.0003, x57, fma(x36, x40, -(x37 * x39))) + fma(c6, x83, -(s6 * x84));
-    let x88 = fma(0.0004, x56, fma(x35, x39, -(x36 * x38))) - fma(s6, x83, c6 * x84);
-    let x89 = fma(0.82, x75, fma(c5, x85, -(s5 * x86)));
-    let x90 = fma(0.82, x76, fma(0.34, x74, -fma(s6, x81, -(c6 * x82))));
-    let x91 = fma(0.82, x72 - fma(x27, x31, x28 * x30), fma(s5, x85, c5 * x86));
-    let x92 = fma(-0.0013, x52, fma(-x27, x33, x28 * x32)) + fma(c5, x62, s5 * x87);
-    let x93 = fma(
-        0.015579999999999998,
-        x76,
-        fma(0.0018, x55, fma(-x28, x34, x29 * x33)) + fma(-s5, x62, c5 * x87),
-    );
-    let x94 = fma(
-        0.015579999999999998,
-        x75,
-        fma(-0.0018, x56, fma(x29, x32, -(x27 * x34))) - x88,
-    );
-    let x95 = fma(c4, x89, s4 * x90);
-    let x96 = fma(s4, x89, -(c4 * x90));
-    let x97 = fma(4.8, x69, x95);
-    let x98 = fma(4.8, x70, x91);
-    let x99 = fma(0.336, x53, -(0.06767999999999999 * x70))
-        + (fma(0.066, x51, fma(x16, x23, -(x17 * x22)))
-            + fma(-0.4318, x96, fma(c4, x93, -(s4 * x94))));
-    let x100 = fma(
-        0.06767999999999999,
-        x69,
-        fma(-0.0125, x52, fma(x17, x21, -(x15 * x23))) + fma(0.0203, x96, x92),
-    );
-    let x101 = fma(
-        -0.336,
-        x69,
-        fma(x15, x22, -(x16 * x21))
-            - (fma(s4, x93, c4 * x94) + fma(0.4318, x95, -(0.0203 * x91))),
-    );
-    let x102 = fma(s3, x97, c3 * x98);
-    let x103 = 0.00024216 * c6;
-    let x104 = 0.00024216 * s6;
-    let x105 = fma(c6, x103, s6 * x104);
-    let x106 = fma(s6, x103, -(c6 * x104));
-    let x107 = 0.0003 + x105;
-    let x108 = 0.0004 + x105;
-    let x109 = 0.0028799999999999997 * s5;
-    let x110 = 0.0028799999999999997 * c5;
-    let x111 = c5 * x107;
-    let x112 = 0.00033999999999999997 * s5;
-    let x113 = c5 * x106;
-    let x114 = s5 * x106;
-    let x115 = fma(s5, x111, -(c5 * x112));
-    let x116 = 0.015579999999999998 + x110;
-    let x117 = 0.00209602 + fma(c5, x111, s5 * x112);
-    let x118 = 0.00209602 + x108;
-    let x119 = 0.0013 + fma(s5, s5 * x107, c5 * (0.00033999999999999997 * c5));
-    let x120 = c4 * x109;
-    let x121 = s4 * x109;
-    let x122 = s4 * x113;
-    let x123 = fma(c4, x117, -x122);
-    let x124 = c4 * x113;
-    let x125 = fma(-s4, x118, x124);
-    let x126 = fma(c4, x115, -(s4 * x114));
-    let x127 = 0.0203 * x120;
-    let x128 = -x127;
-    let x129 = 0.4318 * x116;
-    let x130 = 2.0 * (x128 + x129);
-    let x131 = fma(0.0203, x121, fma(s4, x123, c4 * x125));
-    let x132 = 0.4318 * x120;
-    let x133 = -x132;
-    let x134 = -0.010956925000000001 + x126 - fma(0.0203, x116, x133);
-    let x135 = -x129;
-    let x136 = 0.025374999999999998 - x120;
-    let x137 = -fma(0.4318, x121, fma(s4, x115, c4 * x114));
-    let x138 = 0.336 + (0.5397500000000001 + x116);
-    let x139 = 0.06767999999999999 + x121;
-    let x140 = 0.090474288
-        + (0.23306405000000002 + fma(c4, x123, -(s4 * x125)) + (x127 + (x127 + x130)));
-    let x141 = 0.013454288 + (0.0005151125000000048 + x119 + (x135 + (x130 + x135)));
-    let x142 = -0.0047376 + x137;
-    let x143 = 0.10951999999999999
-        + (x130
+    let x4 = 0.15005 * x1;
+    let x5 = fma(0.4318, qd2, -(0.15005 * x0));
+    let x6 = 0.4318 * x1;
+    let x7 = fma(c3, x0, s3 * x1);
+    let x8 = fma(-s3, x0, c3 * x1);
+    let x9 = qd2 + qd3;
+    let x10 = 0.4318 * x9;
+    let x11 = fma(0.0203, x8, -(0.4318 * x7));
+    let x12 = 0.0203 * x9;
+    let x13 = fma(c4, x7, -(s4 * x9));
+    let x14 = fma(s4, x7, c4 * x9);
+    let x15 = qd4 + x8;
+    let x16 = fma(c5, x13, s5 * x15);
+    let x17 = fma(-s5, x13, c5 * x15);
+    let x18 = qd5 + x14;
+    let x19 = 4e-5 * (qd6 + x17);
+    let x20 = fma(s6, x16, c6 * x18) * x19;
+    let x21 = fma(c6, x16, -(s6 * x18)) * x19;
+    let x22 = fma(0.4318, x3, fma(x0, x5, -(x1 * x4)));
+    let x23 = fma(qd3, x8, fma(c3, x2, -(s3 * x3)));
+    let x24 = fma(qd3, x7, fma(s3, x2, c3 * x3));
+    let x25 = fma(x8, x10, x7 * x12) + (x22 + fma(0.0203, x24, 0.4318 * x23));
+    let x26 = fma(-qd4, x14, c4 * x23);
+    let x27 = fma(qd4, x13, s4 * x23);
+    let x28 = fma(qd5, x17, fma(c5, x26, -(s5 * x24)));
+    let x29 = -(4e-5 * fma(qd5, x16, fma(s5, x26, c5 * x24)));
+    let x30 = fma(9.81, s2, -(0.15005 * x3)) - fma(x1, x6, qd2 * x5);
+    let x31 = fma(qd2, x4, x0 * x6) + fma(9.81, c2, -(0.15005 * x2));
+    let x32 = fma(c3, x30, s3 * x31);
+    let x33 = fma(-s3, x30, c3 * x31);
+    let x34 = x32 - fma(x9, x12, x8 * x11);
+    let x35 = 0.00024216 * c6;
+    let x36 = 0.00024216 * s6;
+    let x37 = fma(c6, x35, s6 * x36);
+    let x38 = fma(s6, x35, -(c6 * x36));
+    let x39 = 0.0003 + x37;
+    let x40 = 0.0004 + x37;
+    let x41 = 0.0028799999999999997 * s5;
+    let x42 = 0.0028799999999999997 * c5;
+    let x43 = c5 * x39;
+    let x44 = 0.00033999999999999997 * s5;
+    let x45 = c5 * x38;
+    let x46 = s5 * x38;
+    let x47 = fma(s5, x43, -(c5 * x44));
+    let x48 = 0.015579999999999998 + x42;
+    let x49 = 0.00209602 + fma(c5, x43, s5 * x44);
+    let x50 = 0.00209602 + x40;
+    let x51 = 0.0013 + fma(s5, s5 * x39, c5 * (0.00033999999999999997 * c5));
+    let x52 = c4 * x41;
+    let x53 = s4 * x41;
+    let x54 = s4 * x45;
+    let x55 = fma(c4, x49, -x54);
+    let x56 = c4 * x45;
+    let x57 = fma(-s4, x50, x56);
+    let x58 = fma(c4, x47, -(s4 * x46));
+    let x59 = 0.0203 * x52;
+    let x60 = -x59;
+    let x61 = 0.4318 * x48;
+    let x62 = 2.0 * (x60 + x61);
+    let x63 = fma(0.0203, x53, fma(s4, x55, c4 * x57));
+    let x64 = 0.4318 * x52;
+    let x65 = -x64;
+    let x66 = -0.010956925000000001 + x58 - fma(0.0203, x48, x65);
+    let x67 = -x61;
+    let x68 = 0.025374999999999998 - x52;
+    let x69 = -fma(0.4318, x53, fma(s4, x47, c4 * x46));
+    let x70 = 0.336 + (0.5397500000000001 + x48);
+    let x71 = 0.06767999999999999 + x53;
+    let x72 = 0.090474288
+        + (0.23306405000000002 + fma(c4, x55, -(s4 * x57)) + (x59 + (x59 + x62)));
+    let x73 = 0.013454288 + (0.0005151125000000048 + x51 + (x67 + (x62 + x67)));
+    let x74 = -0.0047376 + x69;
+    let x75 = 0.10951999999999999
+        + (x62
             + (0.23357916250000002
-                + fma(s4, fma(s4, x117, x124), c4 * fma(c4, x118, x122))));
-    let x144 = fma(c3, x136, -(s3 * x138));
-    let x145 = fma(s3, x136, c3 * x138);
-    let x146 = s3 * x134;
-    let x147 = fma(c3, x140, -x146);
-    let x148 = c3 * x134;
-    let x149 = fma(-s3, x141, x148);
-    let x150 = fma(c3, x131, s3 * x142);
-    let x151 = 0.4318 * x144;
-    let x152 = 0.15005 * x139;
-    let x153 = 2.0 * (x151 + x152);
-    let x154 = -x151;
-    let x155 = 0.15005 * x144;
-    let x156 = fma(-0.15005, x145, fma(-s3, x131, c3 * x142));
-    let x157 = -x152;
-    let x158 = -0.0070992 + fma(-0.4318, x145, fma(s3, x147, c3 * x149));
-    let x159 = x126 + x132;
-    let x160 = x119 + x128;
-    let x161 = s3 * x121;
-    let x162 = c4 * x110;
-    let x163 = s4 * x110;
-    let x164 = 0.4318 * x163;
-    let x165 = fma(s4, x108, -x124) + x164;
-    let x166 = fma(-0.4318, x162, 5.846399999999999e-5 * s5) - fma(c4, x108, x122);
-    let x167 = fma(0.0203, x163, x114);
-    let x168 = fma(s3, x162, c3 * x109);
-    let x169 = 4e-5 * s5;
-    let x170 = 4e-5 * c5;
-    let x171 = c4 * x169;
-    let x172 = s4 * x169;
+                + fma(s4, fma(s4, x49, x56), c4 * fma(c4, x50, x54))));
+    let x76 = fma(c3, x68, -(s3 * x70));
+    let x77 = fma(s3, x68, c3 * x70);
+    let x78 = s3 * x66;
+    let x79 = fma(c3, x72, -x78);
+    let x80 = c3 * x66;
+    let x81 = fma(-s3, x73, x80);
+    let x82 = fma(c3, x63, s3 * x74);
+    let x83 = 0.4318 * x76;
+    let x84 = 0.15005 * x71;
+    let x85 = 2.0 * (x83 + x84);
+    let x86 = -x83;
+    let x87 = 0.15005 * x76;
+    let x88 = fma(-0.15005, x77, fma(-s3, x63, c3 * x74));
+    let x89 = -x84;
+    let x90 = -0.0070992 + fma(-0.4318, x77, fma(s3, x79, c3 * x81));
+    let x91 = x58 + x64;
+    let x92 = x51 + x60;
+    let x93 = s3 * x53;
+    let x94 = c4 * x42;
+    let x95 = s4 * x42;
+    let x96 = 0.4318 * x95;
+    let x97 = fma(s4, x40, -x56) + x96;
+    let x98 = fma(-0.4318, x94, 5.846399999999999e-5 * s5) - fma(c4, x40, x54);
+    let x99 = fma(0.0203, x95, x46);
+    let x100 = fma(s3, x94, c3 * x41);
+    let x101 = 4e-5 * s5;
+    let x102 = 4e-5 * c5;
+    let x103 = c4 * x101;
+    let x104 = s4 * x101;
+    let x105 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
+    let x106 = fma(0.0070992, x0, 0.023751 * qd2);
+    let x107 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x108 = 0.8913300000000001 * x9;
+    let x109 = 0.025374999999999998 * x9;
+    let x110 = fma(0.8913300000000001, x7, -(0.025374999999999998 * x8));
+    let x111 = fma(0.3251198455, x7, -(0.011273199000000001 * x8));
+    let x112 = fma(0.011273199000000001, x7, 0.0047376 * x9);
+    let x113 = fma(-0.0047376, x8, 0.35865007050000003 * x9);
+    let x114 = 0.0003 * x13;
+    let x115 = 0.0015999999999999999 * x15;
+    let x116 = 0.0028799999999999997 * x18;
+    let x117 = 0.0028799999999999997 * x16;
+    let x118 = fma(x18, x116, x16 * x117);
+    let x119 = 0.00024216 * x16;
+    let x120 = 0.00064216 * x18;
+    let x121 = fma(x17, x117, -(0.0028799999999999997 * x27));
+    let x122 = fma(x17, x116, 0.0028799999999999997 * x28);
+    let x123 = fma(-c6, x20, s6 * x21)
+        + fma(
+            0.0028799999999999997,
+            fma(c4, x25, s4 * x34),
+            fma(x17, x120, 0.00024216 * x28),
+        );
+    let x124 = x29 + fma(x18, x119, -(x16 * x120));
+    let x125 = fma(s6, x20, c6 * x21)
+        + fma(
+            -0.0028799999999999997,
+            fma(c5, fma(-s4, x25, c4 * x34), s5 * (fma(x7, x11, -(x9 * x10)) + x33)),
+            fma(-x17, x119, 0.00064216 * x27),
+        );
+    let x126 = fma(s5, x118, c5 * x121);
+    let x127 = fma(-c5, x118, s5 * x121);
+    let x128 = fma(-x14, x115, 0.0003 * x26) + fma(c5, x123, -(s5 * x124));
+    let x129 = fma(x15, x114, -(x13 * x115)) - x125;
+    let x130 = fma(x14, x114, -(0.0015999999999999999 * x24)) + fma(s5, x123, c5 * x124);
+    let x131 = fma(c4, x126, s4 * x122);
+    let x132 = fma(s4, x126, -(c4 * x122));
+    let x133 = fma(x8, x110, -(x9 * x109)) + x131;
+    let x134 = x127 - fma(x9, x108, x7 * x110);
+    let x135 = fma(
+        0.8913300000000001,
+        x22,
+        fma(x8, x113, x9 * x112) + fma(0.3251198455, x23, 0.011273199000000001 * x24),
+    ) + fma(-0.4318, x132, fma(c4, x128, -(s4 * x129)));
+    let x136 = fma(
+        -0.025374999999999998,
+        x22,
+        fma(-0.011273199000000001, x23, fma(x9, x111, -(x7 * x113))),
+    ) + fma(0.0203, x132, x130);
+    let x137 = fma(0.025374999999999998, x33, -(0.8913300000000001 * x32))
+        + fma(0.0047376, x24, -fma(x7, x112, x8 * x111))
+        - (fma(s4, x128, c4 * x129) + fma(0.4318, x131, -(0.0203 * x127)));
+    let x138 = fma(s3, x133, c3 * x134);
     [
         0.784029968642
             + (0.35
@@ -4171,78 +3656,79 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
                     s2,
                     fma(
                         c2,
-                        x158,
+                        x90,
                         s2
                             * (1.0311851499999998
-                                + (0.13621576512499994 + fma(c3, x147, -(s3 * x149))
-                                    + (x154 + (x153 + x154)))),
+                                + (0.13621576512499994 + fma(c3, x79, -(s3 * x81))
+                                    + (x86 + (x85 + x86)))),
                     ),
                     c2
                         * fma(
                             s2,
-                            x158,
+                            x90,
                             c2
                                 * (1.50501635
-                                    + (x153
+                                    + (x85
                                         + (1.264245767125
-                                            + fma(s3, fma(s3, x140, x148), c3 * fma(c3, x141, x146))))),
+                                            + fma(s3, fma(s3, x72, x80), c3 * fma(c3, x73, x78))))),
                         ),
                 )),
         fma(
             s2,
-            -0.269178 + (-0.3919891195 - x150 - fma(0.4318, x139, x155)),
-            c2 * (-0.023751 + x156),
+            -0.269178 + (-0.3919891195 - x82 - fma(0.4318, x71, x87)),
+            c2 * (-0.023751 + x88),
         ),
-        fma(-s2, x150 + x155, c2 * x156),
+        fma(-s2, x82 + x87, c2 * x88),
         fma(
             s2,
-            fma(-0.15005, x161, fma(c3, x159, -(s3 * x160))),
-            c2 * (fma(s3, x159, c3 * x160) + fma(0.15005, c3 * x121, x133)),
+            fma(-0.15005, x93, fma(c3, x91, -(s3 * x92))),
+            c2 * (fma(s3, x91, c3 * x92) + fma(0.15005, c3 * x53, x65)),
         ),
         fma(
             s2,
-            fma(0.15005, x168, fma(c3, x165, s3 * x167)),
+            fma(0.15005, x100, fma(c3, x97, s3 * x99)),
             c2
-                * (fma(s3, x165, -(c3 * x167))
-                    + fma(0.15005, fma(-c3, x162, s3 * x109), -x164)),
+                * (fma(s3, x97, -(c3 * x99))
+                    + fma(0.15005, fma(-c3, x94, s3 * x41), -x96)),
         ),
-        fma(-s2, fma(c3, x171, s3 * x170), c2 * fma(-s3, x171, c3 * x170)),
-        2.324814845 + (0.620084 + (1.128030002 + x143 + (x157 + (x153 + x157)))),
-        x143 + x151,
-        fma(0.4318, x161, x137),
-        -fma(0.4318, x168, x166),
-        x172,
-        0.5768733319380001 + x143,
-        x137,
-        -x166,
-        x172,
-        0.19081198100129015 + x119,
-        0.0003674504679345464 - x114,
-        -0.0020357366644573206 + x170,
-        0.17702896176778987 + x108,
+        fma(-s2, fma(c3, x103, s3 * x102), c2 * fma(-s3, x103, c3 * x102)),
+        2.324814845 + (0.620084 + (1.128030002 + x75 + (x89 + (x85 + x89)))),
+        x75 + x83,
+        fma(0.4318, x93, x69),
+        -fma(0.4318, x100, x98),
+        x104,
+        0.5768733319380001 + x75,
+        x69,
+        -x98,
+        x104,
+        0.19081198100129015 + x51,
+        0.0003674504679345464 - x46,
+        -0.0020357366644573206 + x102,
+        0.17702896176778987 + x40,
         -0.035028643273074006,
         0.19410450566800005,
         fma(
             s2,
-            fma(0.10439999999999999, x49, -(3.9585 * x64))
-                + (fma(0.13, x2, fma(x1, x11, -(qd2 * x10)))
-                    + fma(-0.15005, x102, fma(c3, x99, -(s3 * x100)))),
+            fma(x1, x107, qd2 * x106) + fma(-1.6018612020000003, x2, 0.0070992 * x3)
+                + fma(-0.15005, x138, fma(c3, x135, -(s3 * x136))),
             c2
-                * (fma(-1.1832, x49, 3.9585 * x63)
-                    + (fma(-0.524, x3, fma(qd2, x9, -(x0 * x11)))
-                        + (fma(s3, x99, c3 * x100)
-                            + fma(
-                                0.15005,
-                                fma(c3, x97, -(s3 * x98)),
-                                -(0.4318 * fma(4.8, x53, -x96)),
-                            )))),
+                * (fma(s3, x135, c3 * x136)
+                    + fma(
+                        0.15005,
+                        fma(c3, x133, -(s3 * x134)),
+                        -(0.4318
+                            * (fma(x7, x109, x8 * x108)
+                                + fma(0.8913300000000001, x23, 0.025374999999999998 * x24)
+                                - x132)),
+                    ) - fma(0.0070992, x2, fma(qd2, x105, x0 * x107))),
         ),
-        fma(1.1832, x64, -(0.10439999999999999 * x63))
-            + (fma(x0, x10, -(x1 * x9)) + fma(0.4318, x102, x101)),
-        x101,
-        x92,
-        x88,
-        x61,
+        fma(37.234737900000006, c2, -(1.024164 * s2))
+            + (fma(-x0, x106, x1 * x105) + fma(-0.6903913434999803, x2, 0.023751 * x3))
+            + fma(0.4318, x138, x137),
+        x137,
+        x130,
+        x125,
+        x29,
     ]
 }
 

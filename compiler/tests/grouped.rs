@@ -1,0 +1,94 @@
+//! The customised Newton–Euler (`regressor::group`: base parameters folded into the
+//! recursion as constants) against the general one, on every robot in `robots/` (prismatic,
+//! modified DH, URDF, mimic, coupled wrist), as given and moved: torque, gravity, the bias `C q̇ + G` and the
+//! derivatives differentiated from them, at 10⁴ random states (2·10³ past six joints).
+//! It must give the same values to rounding and fewer operations.
+
+mod common;
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use symdyn_compiler::regressor::{Regressor, group};
+use symdyn_compiler::{
+    Derivatives, ExprId, JointKind, Robot, SymbolicDynamics, Tape, TapeState, count_ops,
+};
+
+/// torque, gravity, bias, ∂τ/∂q, ∂τ/∂q̇ of `d`, as one tape.
+fn family(d: &SymbolicDynamics, robot: &Robot) -> (Tape, usize, usize) {
+    let mut d = d.clone();
+    let der = Derivatives::new(&mut d, robot);
+    let mut roots: Vec<ExprId> = Vec::new();
+    roots.extend(&d.torque);
+    roots.extend(&d.gravity);
+    roots.extend(&d.bias);
+    roots.extend(der.torque_dq.iter().flatten());
+    roots.extend(der.torque_dqd.iter().flatten());
+    let c = |r: &[ExprId]| {
+        let c = count_ops(&d.arena, r);
+        c.mul + c.add
+    };
+    let dq: Vec<ExprId> = der.torque_dq.iter().flatten().copied().collect();
+    (Tape::new(&d.arena, &roots), c(&d.torque) + c(&d.gravity), c(&dq))
+}
+
+fn check(name: &str, robot: &Robot) {
+    let general = SymbolicDynamics::new(robot).unwrap();
+    let regressor = Regressor::new(robot, false).unwrap();
+    let grouped = group(&general, &regressor);
+    let (a, ops_a, dq_a) = family(&general, robot);
+    let (b, ops_b, dq_b) = family(&grouped, robot);
+    assert!(ops_b <= ops_a, "{name}: grouped torque + gravity {ops_b} > general {ops_a}");
+    assert!(dq_b <= dq_a + dq_a / 4, "{name}: grouped ∂τ/∂q {dq_b} against general {dq_a}");
+    let n = robot.dof();
+    let offsets: Vec<f64> = robot.independent().iter().map(|j| j.offset).collect();
+    let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
+    let mut rng = ChaCha8Rng::seed_from_u64(17);
+    let states = if n > 6 { 2_000 } else { 10_000 };
+    let (mut x, mut y) = (vec![0.0; a.outputs()], vec![0.0; b.outputs()]);
+    let mut worst: f64 = 0.0;
+    for _ in 0..states {
+        let q = common::random_q(robot, &mut rng);
+        let qd = common::random_rates(robot, &mut rng);
+        let qdd = common::random_rates(robot, &mut rng);
+        let trig = |f: fn(f64) -> f64| -> Vec<f64> {
+            (0..n)
+                .map(|i| if kinds[i] == JointKind::Revolute { f(q[i] + offsets[i]) } else { 0.0 })
+                .collect()
+        };
+        let (sin, cos) = (trig(f64::sin), trig(f64::cos));
+        let st = TapeState { sin: &sin, cos: &cos, q: &q, qd: &qd, qdd: &qdd, params: &[] };
+        a.eval(&st, &mut Vec::new(), &mut x);
+        b.eval(&st, &mut Vec::new(), &mut y);
+        // Each block (torque, gravity, bias, ∂τ/∂q, ∂τ/∂q̇) relative to its own size.
+        for (k, (xs, ys)) in [(0, n), (n, 2 * n), (2 * n, 3 * n), (3 * n, 3 * n + n * n)]
+            .into_iter()
+            .chain([(3 * n + n * n, 3 * n + 2 * n * n)])
+            .map(|(lo, hi)| (&x[lo..hi], &y[lo..hi]))
+            .enumerate()
+        {
+            let scale = xs.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+            let err = xs.iter().zip(ys).fold(0.0_f64, |m, (u, v)| m.max((u - v).abs()));
+            worst = worst.max(err / scale);
+            assert!(err <= 1e-12 * scale, "{name}: block {k}: {err:e} (scale {scale:e})");
+        }
+    }
+    eprintln!(
+        "{name}: torque + gravity {ops_a} → {ops_b}, ∂τ/∂q {dq_a} → {dq_b}, worst {worst:.1e}"
+    );
+}
+
+#[test]
+fn the_grouped_recursion_is_the_general_one_on_every_robot() {
+    for (name, robot) in common::robots() {
+        check(&name, &robot);
+    }
+}
+
+#[test]
+fn the_grouped_recursion_is_the_general_one_on_moved_robots() {
+    // A random base, tool and gravity direction: the grouping depends on all three.
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for (name, robot) in common::robots() {
+        check(&format!("{name} moved"), &common::moved(&robot, &mut rng));
+    }
+}
