@@ -138,8 +138,8 @@ fn the_associated_functions_read_as_the_contract_says() {
     let g = Puma::gravity(&q);
     assert!((g[1] - 31.6399).abs() < 6e-5);
     assert_eq!(Puma::DOF, 6);
-    // The generated crate and the derived type are the same code (the derive's sin/cos are
-    // libm's, the crate's with `std` the platform's: equal to the last bits or so).
+    // The generated crate and the derived type are the same code, sines and cosines included
+    // (the same kernel text): bit for bit unless `fma` fuses in the crate (target FMA + std).
     let mut rng = ChaCha8Rng::seed_from_u64(8);
     for _ in 0..100 {
         let q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
@@ -147,6 +147,32 @@ fn the_associated_functions_read_as_the_contract_says() {
         close("torque", &Puma::torque(&q, &qd, &qd), &puma560::torque(&q, &qd, &qd));
         close("inertia", Puma::inertia(&q).as_flattened(), puma560::inertia(&q).as_flattened());
     }
+}
+
+#[test]
+#[cfg(not(target_feature = "fma"))]
+fn the_derived_puma_and_the_generated_crate_agree_bit_for_bit() {
+    let mut rng = ChaCha8Rng::seed_from_u64(14);
+    for _ in 0..10_000 {
+        let q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-10.0..10.0));
+        let qd: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let qdd: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&Puma::torque(&q, &qd, &qdd)), bits(&puma560::torque(&q, &qd, &qdd)));
+        assert_eq!(bits(&Puma::gravity(&q)), bits(&puma560::gravity(&q)));
+        assert_eq!(
+            bits(Puma::inertia(&q).as_flattened()),
+            bits(puma560::inertia(&q).as_flattened())
+        );
+        assert_eq!(bits(Puma::fkine(&q).as_flattened()), bits(puma560::fkine(&q).as_flattened()));
+    }
+}
+
+#[test]
+fn the_generated_crate_carries_the_runtime_kernel_verbatim() {
+    let root = common::root();
+    let read = |p: &str| std::fs::read(root.join(p)).unwrap();
+    assert_eq!(read("generated/puma560/src/trig.rs"), read("runtime/src/trig.rs"));
 }
 
 /// `WithParameters` over a derived type with its own `PARAMETERS` against its `Dynamics`,

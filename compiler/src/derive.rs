@@ -102,7 +102,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
     let style = Style {
         dof: "Self::DOF".into(),
-        sin_cos: "::symdyn_runtime::__private::sin_cos".into(),
+        sin_cos: "::symdyn_runtime::__private::sin_cos_array".into(),
         fma: "::symdyn_runtime::__private::fma".into(),
         vis: "pub".into(),
     };
@@ -202,7 +202,7 @@ mod tests {
         let d = SymbolicDynamics::new(&robot).unwrap();
         let style = Style {
             dof: "Self::DOF".into(),
-            sin_cos: "::symdyn_runtime::__private::sin_cos".into(),
+            sin_cos: "::symdyn_runtime::__private::sin_cos_array".into(),
             fma: "::symdyn_runtime::__private::fma".into(),
             vis: "pub".into(),
         };

@@ -78,6 +78,7 @@ mod smith;
 mod state_feedback;
 mod tracking;
 mod trajectory;
+mod trig;
 mod two_inertia;
 mod unimate;
 mod vision;
@@ -132,10 +133,13 @@ pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
 /// Not public API: what generated code calls.
 #[doc(hidden)]
 pub mod __private {
-    /// `(sin x, cos x)` without `std`.
+    pub use crate::trig::sin_cos_array;
+
+    /// `(sin x, cos x)` by [`sin_cos_array`] (what generated code computes).
     #[inline(always)]
     pub fn sin_cos(x: f64) -> (f64, f64) {
-        (libm::sin(x), libm::cos(x))
+        let ([s], [c]) = sin_cos_array([x]);
+        (s, c)
     }
 
     /// `a * b + c`. Not fused: `core` has no `mul_add` (a crate from `symdyn build`, with

@@ -24,12 +24,9 @@ extern crate std;
 /// Number of joints.
 pub const DOF: usize = 3;
 
-#[inline(always)]
-#[rustfmt::skip]
-fn sin_cos(x: f64) -> (f64, f64) {
-    #[cfg(feature = "std")] { x.sin_cos() }
-    #[cfg(not(feature = "std"))] { (libm::sin(x), libm::cos(x)) }
-}
+/// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).
+#[allow(dead_code)]
+mod trig;
 
 /// `a * b + c`: one fused instruction where the target has FMA and `std` gives `mul_add`
 /// (`RUSTFLAGS="-C target-cpu=native"`), otherwise the two operations.
@@ -50,7 +47,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x1 = 0.04 * qdd1;
     let x2 = fma(-0.25, qdd1, fma(2.0, qd1 * qd3, fma(qdd1, q3, x0)));
@@ -90,7 +87,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let [q1, _, q3] = *q;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     [
         fma(-0.4, x0, fma(-0.5, x0, q3 * (2.0 * x0))),
@@ -138,7 +135,7 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let [q1, q2, q3] = *q;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = 0.2 + q2;
     let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
     let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
@@ -178,7 +175,7 @@ pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 #[rustfmt::skip]
 pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     let [q1, q2, q3] = *q;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = 0.2 + q2;
     let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
     let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
@@ -343,7 +340,7 @@ pub fn regressor(
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
     let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x2 = 9.748792164513597 + qdd2;
@@ -374,7 +371,7 @@ pub fn torque_with(
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
     let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x2 = 9.748792164513597 + qdd2;
@@ -416,7 +413,7 @@ pub fn torque_derivatives(
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, _, _] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
     let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x2 = fma(4.0, q3, -1.0);
@@ -465,7 +462,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x1 = fma(2.0, qd1 * qd3, x0);
     [
@@ -643,7 +640,7 @@ pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = 2.0 * q3;
     [
         fma(
@@ -693,7 +690,7 @@ pub struct Coefficients {
 #[rustfmt::skip]
 fn coefficients_flat(q: &[f64; DOF]) -> [f64; 27] {
     let [q1, _, q3] = *q;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     [
         0.9599999999999999 + 0.04 + 0.08000000000000002 + fma(2.0, q3 * q3, 0.165) - q3,

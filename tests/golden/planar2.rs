@@ -24,12 +24,9 @@ extern crate std;
 /// Number of joints.
 pub const DOF: usize = 2;
 
-#[inline(always)]
-#[rustfmt::skip]
-fn sin_cos(x: f64) -> (f64, f64) {
-    #[cfg(feature = "std")] { x.sin_cos() }
-    #[cfg(not(feature = "std"))] { (libm::sin(x), libm::cos(x)) }
-}
+/// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).
+#[allow(dead_code)]
+mod trig;
 
 /// `a * b + c`: one fused instruction where the target has FMA and `std` gives `mul_add`
 /// (`RUSTFLAGS="-C target-cpu=native"`), otherwise the two operations.
@@ -50,8 +47,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
     let [qdd1, qdd2] = *qdd;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 9.81 * c1;
     let x1 = qdd1 + x0;
     let x2 = fma(9.81, s1, -(qd1 * qd1));
@@ -77,8 +73,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let [q1, q2] = *q;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
     let x2 = fma(-s2, x0, c2 * x1);
@@ -93,7 +88,7 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, q2] = *q;
-    let (_, c2) = sin_cos(q2);
+    let ([_], [c2]) = trig::sin_cos_array([q2]);
     let x0 = fma(0.5, c2, 0.3333333333333333);
     [[0.6666666666666666 + 1.3333333333333333 + c2, x0], [x0, 0.3333333333333333]]
 }
@@ -106,7 +101,7 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let [_, q2] = *q;
     let [qd1, qd2] = *qd;
-    let (s2, c2) = sin_cos(q2);
+    let ([s2], [c2]) = trig::sin_cos_array([q2]);
     let x0 = qd1 * qd1;
     let x1 = qd1 + qd2;
     let x2 = s2 * x0;
@@ -122,8 +117,7 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let [q1, q2] = *q;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = c1 + fma(c1, c2, -(s1 * s2));
     let x1 = s1 + fma(c1, s2, s1 * c2);
     [[-x1, -(x1 - s1)], [x0, x0 - c1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [1.0, 1.0]]
@@ -136,8 +130,7 @@ pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 #[rustfmt::skip]
 pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     let [q1, q2] = *q;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = fma(c1, c2, -(s1 * s2));
     let x1 = fma(c1, s2, s1 * c2);
     [
@@ -263,8 +256,7 @@ pub fn regressor(
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
     let [qdd1, qdd2] = *qdd;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
     let x2 = qdd1 + x1;
@@ -304,8 +296,7 @@ pub fn torque_with(
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
     let [qdd1, qdd2] = *qdd;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
     let x2 = qdd1 + x1;
@@ -344,8 +335,7 @@ pub fn torque_derivatives(
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
     let [qdd1, qdd2] = *qdd;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
     let x2 = qdd1 + x1;
@@ -380,7 +370,7 @@ pub fn torque_derivatives(
 pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, q2] = *q;
     let [qd1, qd2] = *qd;
-    let (s2, _) = sin_cos(q2);
+    let ([s2], [_]) = trig::sin_cos_array([q2]);
     let x0 = s2 * qd2;
     let x1 = qd1 * s2;
     [[-(0.5 * x0), -(0.5 * (x0 + x1))], [0.5 * x1, 0.0]]
@@ -394,8 +384,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 9.81 * c1;
     let x1 = fma(9.81, s1, -(qd1 * qd1));
     let x2 = qd1 + qd2;
@@ -528,8 +517,7 @@ pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
     let [qdd1, qdd2] = *qdd;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 4.905 * s1;
     let x1 = 0.3333333333333333 * qdd2;
     [
@@ -571,8 +559,7 @@ pub struct Coefficients {
 #[rustfmt::skip]
 fn coefficients_flat(q: &[f64; DOF]) -> [f64; 11] {
     let [q1, q2] = *q;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
     let x2 = fma(-s2, x0, c2 * x1);

@@ -53,7 +53,7 @@ pub(crate) struct Inputs {
 pub struct Style {
     /// The array length in signatures (`DOF`, or `Self::DOF` inside an impl).
     pub dof: String,
-    /// The function computing `(sin x, cos x)`.
+    /// The function computing `([sin x…], [cos x…])` of an array of angles.
     pub sin_cos: String,
     /// The function computing `a * b + c` (fused where the target has FMA).
     pub fma: String,
@@ -254,19 +254,30 @@ pub(crate) fn emit(
     if f.inputs.qdd {
         unpack(&mut body, "qdd", &|j| has(Var::Qdd(j as u8)), &|j| format!("qdd{}", j + 1));
     }
+    // The sines and cosines the function uses, all in one call of the array kernel.
+    let (mut angles, mut sines, mut cosines) = (Vec::new(), Vec::new(), Vec::new());
     for (j, &offset) in offsets.iter().enumerate().take(dof) {
         let (s, c) = (has(Var::Sin(j as u8)), has(Var::Cos(j as u8)));
         if s || c {
-            let angle = if offset == 0.0 {
+            angles.push(if offset == 0.0 {
                 format!("q{}", j + 1)
             } else {
                 let (lit, _) = literal(offset.abs());
                 format!("q{} {} {lit}", j + 1, if offset < 0.0 { "-" } else { "+" })
-            };
-            let sn = if s { format!("s{}", j + 1) } else { "_".into() };
-            let cn = if c { format!("c{}", j + 1) } else { "_".into() };
-            let _ = writeln!(body, "let ({sn}, {cn}) = {}({angle});", style.sin_cos);
+            });
+            sines.push(if s { format!("s{}", j + 1) } else { "_".into() });
+            cosines.push(if c { format!("c{}", j + 1) } else { "_".into() });
         }
+    }
+    if !angles.is_empty() {
+        let _ = writeln!(
+            body,
+            "let ([{}], [{}]) = {}([{}]);",
+            sines.join(", "),
+            cosines.join(", "),
+            style.sin_cos,
+            angles.join(", ")
+        );
     }
 
     body.push_str(&f.extra.prelude);

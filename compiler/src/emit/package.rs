@@ -43,6 +43,10 @@ pub const MARKER: &str = "[package.metadata.symdyn]";
 
 const VERSION: &str = env!("CARGO_PKG_VERSION");
 
+/// The sine–cosine kernel, written verbatim as `src/trig.rs`: the file the runtime compiles
+/// and tests (the derive calls it there), so both give the same bits.
+const TRIG: &str = include_str!("../../../runtime/src/trig.rs");
+
 /// Emits the crate for `robot`.
 pub fn package(
     robot: &Robot,
@@ -87,6 +91,7 @@ pub fn package(
         ("Cargo.toml".to_string(), cargo_toml(robot, opts, &header)),
         ("README.md".to_string(), readme(robot, dynamics, opts, &header)),
         ("src/lib.rs".to_string(), lib),
+        ("src/trig.rs".to_string(), TRIG.to_string()),
         ("tests/reference.rs".to_string(), tests),
     ];
     Ok(GeneratedCrate { files })
@@ -109,12 +114,12 @@ model = "{source}"
 version = "{VERSION}"
 
 [dependencies]
-libm = "0.2"
 nalgebra = {{ version = "0.33", default-features = false, optional = true }}
 
 [features]
 default = ["std"]
-# Use the platform's sin/cos; without it, `libm`'s (for no_std targets).
+# Links `std`; only `fma` uses it (`mul_add`, fused where the target has FMA). The sines and
+# cosines (src/trig.rs) are the same bits with or without it.
 std = []
 # The module `na`: every function on nalgebra's `SVector`/`SMatrix` (no_std too).
 nalgebra = ["dep:nalgebra"]
@@ -200,18 +205,9 @@ pub const DOF: usize = "#,
     let _ = writeln!(s, "{};", robot.dof());
     s.push_str(
         r#"
-#[inline(always)]
-#[rustfmt::skip]
-fn sin_cos(x: f64) -> (f64, f64) {
-    #[cfg(feature = "std")]
-    {
-        x.sin_cos()
-    }
-    #[cfg(not(feature = "std"))]
-    {
-        (libm::sin(x), libm::cos(x))
-    }
-}
+/// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).
+#[allow(dead_code)]
+mod trig;
 
 /// `a * b + c`: one fused instruction where the target has FMA and `std` gives `mul_add`
 /// (`RUSTFLAGS="-C target-cpu=native"`), otherwise the two operations.
@@ -232,7 +228,7 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
     );
     let style = Style {
         dof: "DOF".into(),
-        sin_cos: "sin_cos".into(),
+        sin_cos: "trig::sin_cos_array".into(),
         fma: "fma".into(),
         vis: "pub".into(),
     };
@@ -728,8 +724,10 @@ fn readme(
     let _ = writeln!(
         s,
         "\nStraight-line `#![no_std]` Rust: no allocation, no indexing that could panic, each\n\
-         `sin`/`cos` computed once, shared subexpressions bound to locals. Without the default\n\
-         feature `std` it uses `libm` for `sin`/`cos`.\n"
+         `sin`/`cos` computed once, shared subexpressions bound to locals. No dependency: the\n\
+         sines and cosines of all joint angles come from one branch-free, vectorisable kernel\n\
+         (`src/trig.rs`, within 1 ulp for |q| ≤ 1.6e6 rad, NaN for non-finite angles), the same\n\
+         bits with or without the default feature `std`.\n"
     );
     s.push_str(
         "```rust\npub const DOF: usize;\n\

@@ -24,12 +24,9 @@ extern crate std;
 /// Number of joints.
 pub const DOF: usize = 6;
 
-#[inline(always)]
-#[rustfmt::skip]
-fn sin_cos(x: f64) -> (f64, f64) {
-    #[cfg(feature = "std")] { x.sin_cos() }
-    #[cfg(not(feature = "std"))] { (libm::sin(x), libm::cos(x)) }
-}
+/// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).
+#[allow(dead_code)]
+mod trig;
 
 /// `a * b + c`: one fused instruction where the target has FMA and `std` gives `mul_add`
 /// (`RUSTFLAGS="-C target-cpu=native"`), otherwise the two operations.
@@ -50,11 +47,13 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = fma(qdd1, s2, qd2 * x1);
@@ -244,11 +243,13 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = 9.81 * s2;
     let x1 = 9.81 * c2;
     let x2 = fma(c3, x0, s3 * x1);
@@ -311,11 +312,13 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = 0.00024216 * c6;
     let x1 = 0.00024216 * s6;
     let x2 = fma(c6, x0, s6 * x1);
@@ -461,11 +464,13 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
@@ -626,11 +631,13 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let [q1, q2, q3, q4, q5, _] = *q;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
+    let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+    ]);
     let x0 = -c1;
     let x1 = c1 * c2;
     let x2 = c1 * s2;
@@ -680,12 +687,14 @@ pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 #[rustfmt::skip]
 pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     let [q1, q2, q3, q4, q5, q6] = *q;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = c1 * c2;
     let x1 = c1 * s2;
     let x2 = s1 * c2;
@@ -1033,11 +1042,13 @@ pub fn regressor(
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
@@ -1641,11 +1652,13 @@ pub fn torque_with(
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = fma(qdd1, s2, qd2 * x1);
@@ -1876,11 +1889,13 @@ pub fn torque_derivatives(
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = fma(qdd1, s2, qd2 * x1);
@@ -2933,11 +2948,13 @@ pub fn torque_derivatives(
 pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = 0.00024216 * c6;
     let x1 = 0.00024216 * s6;
     let x2 = fma(c6, x0, s6 * x1);
@@ -3372,11 +3389,13 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
@@ -4005,8 +4024,7 @@ pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
     let [_, q2, q3, _, _, _] = *q;
     let [qd1, qd2, qd3, _, _, _] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
+    let ([s2, s3], [c2, c3]) = trig::sin_cos_array([q2, q3]);
     let x0 = 1.2956793819999999 * s3;
     let x1 = 0.1384816665 * qdd3;
     let x2 = fma(0.276963333, qd2, 0.1384816665 * qd3);
@@ -4146,11 +4164,13 @@ pub struct Coefficients {
 #[rustfmt::skip]
 fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let [_, q2, q3, q4, q5, q6] = *q;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = 9.81 * s2;
     let x1 = 9.81 * c2;
     let x2 = fma(c3, x0, s3 * x1);

@@ -1,0 +1,111 @@
+// The sines and cosines of an array of angles: one branch-free loop that LLVM vectorises.
+//
+// This file is compiled and tested in `symdyn-runtime` (the derive macro calls it through
+// `__private`) and written verbatim, byte for byte, as `src/trig.rs` of every crate that
+// `symdyn build` writes, so the two compute bit-identical results. It only uses `core`,
+// plain `*` and `+` (never fused: Rust does not contract them), integer bit operations and
+// no branch, so it gives the same bits with or without `std` and on every target.
+//
+// Method, for each angle x:
+// - k = round(x · 2/π) by the 1.5 · 2⁵² shifter (core has no `round`); the quadrant is the
+//   low two bits of the shifted value;
+// - r = x − k · π/2 in double-double: π/2 = P1 + P2 + P3 + P4, P1..P3 with 33 significant
+//   bits so that k · Pi is exact for |k| < 2²⁰, P4 the next 53 bits (≈ 152 bits in all);
+//   x − k·P1 is exact (Sterbenz), then two error-free sums and a renormalisation;
+// - sin r = r + r³ S(r²) and cos r = 1 − r²/2 + r⁴ C(r²), S and C of degree 5: weighted
+//   least-squares fits of the relative error on |r| ≤ 0.7854 (iteratively reweighted towards
+//   minimax, 60-digit arithmetic, then rounded to f64; relative error of the polynomials with
+//   the rounded coefficients 1.2e-17 for sin, 1.1e-18 for cos), plus the first-order terms of
+//   the low part of r;
+// - swap and negate by the quadrant with integer masks.
+//
+// Accuracy (runtime/tests/trig.rs, against a double-double reference): at most 1 ulp from
+// the exact value for |x| ≤ 2²⁰ · π/2 ≈ 1.6e6 (tested over 10⁷ angles in |x| ≤ 10⁴ and
+// a sample up to 1.6e6). Beyond, k · P1 is rounded and the absolute error grows like
+// |x| · 2⁻⁵² (still finite, |result| ≤ 1 + 1e-15) up to |x| ≤ 2⁵⁰ ≈ 1.1e15. Larger |x|,
+// infinities and NaN give NaN for both.
+
+/// 2/π.
+const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
+/// 1.5 · 2⁵²: adding and subtracting it rounds to an integer while |y| < 2⁵¹.
+const SHIFTER: f64 = 6755399441055744.0;
+/// π/2 in four parts (33, 33, 33 and 53 significant bits).
+const P1: f64 = 1.5707963267341256;
+const P2: f64 = 6.077100506303966e-11;
+const P3: f64 = 2.0222662487111665e-21;
+const P4: f64 = 8.4784276603689e-32;
+/// The largest |x| computed; beyond (and for NaN) the results are NaN.
+const LIMIT: f64 = 1125899906842624.0; // 2⁵⁰
+/// sin r = r + r³ (S0 + S1 z + … + S5 z⁵), z = r².
+const S0: f64 = -0.1666666666666663;
+const S1: f64 = 0.008333333333322118;
+const S2: f64 = -0.0001984126982958895;
+const S3: f64 = 2.755731362119736e-06;
+const S4: f64 = -2.5050747735041076e-08;
+const S5: f64 = 1.589622861317472e-10;
+/// cos r = 1 − z/2 + z² (C0 + C1 z + … + C5 z⁵).
+const C0: f64 = 0.041666666666666595;
+const C1: f64 = -0.0013888888888873056;
+const C2: f64 = 2.4801587288850752e-05;
+const C3: f64 = -2.75573141790413e-07;
+const C4: f64 = 2.0875700809333563e-09;
+const C5: f64 = -1.1358534915237177e-11;
+
+/// `(sin, cos)` of every angle of `x`: within 1 ulp for |x| ≤ 1.6e6, absolute error about
+/// |x| · 2⁻⁵² up to 2⁵⁰, NaN beyond and for non-finite angles. Never panics; the same bits
+/// with and without `std`.
+#[inline(always)]
+pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    let mut sin = [0.0; N];
+    let mut cos = [0.0; N];
+    for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
+        (*s, *c) = sin_cos_one(*x);
+    }
+    (sin, cos)
+}
+
+/// `a + b` and its rounding error, for any `a`, `b` (Knuth's two-sum).
+#[inline(always)]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let a1 = s - b;
+    let b1 = s - a1;
+    (s, (a - a1) + (b - b1))
+}
+
+/// One angle; inlined into the loop of [`sin_cos_array`].
+#[inline(always)]
+fn sin_cos_one(x: f64) -> (f64, f64) {
+    // Quadrant.
+    let t = x * FRAC_2_PI + SHIFTER;
+    let k = t - SHIFTER;
+    let quadrant = t.to_bits() & 3;
+
+    // r + rl = x − k π/2.
+    let a = x - k * P1;
+    let (h, e1) = two_sum(a, -(k * P2));
+    let (h, e2) = two_sum(h, -(k * P3));
+    let l = (e1 + e2) - k * P4;
+    let r = h + l;
+    let rl = l - (r - h);
+
+    // The polynomials on |r| ≤ π/4.
+    let z = r * r;
+    let ps = S0 + z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * S5))));
+    let pc = C0 + z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * C5))));
+    let sin = r + ((r * z) * ps + rl * (1.0 - 0.5 * z));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let cos = w + (((1.0 - w) - hz) + ((z * z) * pc - r * rl));
+
+    // Quadrant 0: (s, c); 1: (c, −s); 2: (−s, −c); 3: (−c, s).
+    let swap = (quadrant & 1).wrapping_neg();
+    let (sb, cb) = (sin.to_bits(), cos.to_bits());
+    let so = ((sb & !swap) | (cb & swap)) ^ ((quadrant & 2) << 62);
+    let co = ((cb & !swap) | (sb & swap)) ^ (((quadrant + 1) & 2) << 62);
+
+    // NaN outside the range (the comparison is false for NaN).
+    let ok = (((x.to_bits() & !(1 << 63)) <= LIMIT.to_bits()) as u64).wrapping_neg();
+    let nan = f64::NAN.to_bits();
+    (f64::from_bits((so & ok) | (nan & !ok)), f64::from_bits((co & ok) | (nan & !ok)))
+}
