@@ -54,8 +54,12 @@ fn div(x: Dd, d: f64) -> Dd {
 }
 
 /// π/2 in four doubles (≈ 212 bits).
-const PIO2: [f64; 4] =
-    [1.5707963267948966, 6.123233995736766e-17, -1.4973849048591698e-33, 5.562271104316826e-50];
+const PIO2: [f64; 4] = [
+    core::f64::consts::FRAC_PI_2,
+    6.123233995736766e-17,
+    -1.4973849048591698e-33,
+    5.562271104316826e-50,
+];
 
 /// sin and cos of `x` in double-double: reduction by the long π/2 with exact products, then
 /// Taylor series to the 25th power (relative error ≈ 2⁻¹⁰⁰ on |r| ≤ π/4).
