@@ -24,12 +24,9 @@ extern crate std;
 /// Number of joints.
 pub const DOF: usize = 3;
 
-#[inline(always)]
-#[rustfmt::skip]
-fn sin_cos(x: f64) -> (f64, f64) {
-    #[cfg(feature = "std")] { x.sin_cos() }
-    #[cfg(not(feature = "std"))] { (libm::sin(x), libm::cos(x)) }
-}
+/// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).
+#[allow(dead_code)]
+mod trig;
 
 /// `a * b + c`: one fused instruction where the target has FMA and `std` gives `mul_add`
 /// (`RUSTFLAGS="-C target-cpu=native"`), otherwise the two operations.
@@ -50,7 +47,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x1 = fma(2.0, qd1 * qd3, fma(qdd1, q3, x0));
     [
@@ -81,7 +78,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let [q1, _, q3] = *q;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     [
         fma(-0.4, x0, fma(-0.5, x0, q3 * (2.0 * x0))),
@@ -129,7 +126,7 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let [q1, q2, q3] = *q;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = 0.2 + q2;
     let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
     let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
@@ -169,7 +166,7 @@ pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 #[rustfmt::skip]
 pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     let [q1, q2, q3] = *q;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = 0.2 + q2;
     let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
     let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
@@ -245,15 +242,11 @@ fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
     out
 }
 
-/// `(sin, cos)` of each lane.
+/// `(sin, cos)` of each lane: the crate's kernel, elementwise, over the lanes.
 #[inline(always)]
 #[rustfmt::skip]
 fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
-    let (mut s, mut c) = ([0.0; L], [0.0; L]);
-    for ((x, sx), cx) in a.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        (*sx, *cx) = sin_cos(*x);
-    }
-    (s, c)
+    trig::sin_cos_array(a)
 }
 
 /// `torque` of `L` states at once (structure of arrays: `q[j][k]` is joint `j` of state
@@ -448,7 +441,7 @@ pub fn regressor(
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
     let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x2 = 9.748792164513597 + qdd2;
@@ -479,7 +472,7 @@ pub fn torque_with(
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
     let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x2 = 9.748792164513597 + qdd2;
@@ -521,7 +514,7 @@ pub fn torque_derivatives(
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, _, _] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
     let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x2 = -(0.5 * qdd1);
@@ -568,7 +561,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x1 = fma(2.0, qd1 * qd3, x0);
     [
@@ -747,7 +740,7 @@ pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = 2.0 * q3;
     [
         fma(
@@ -797,7 +790,7 @@ pub struct Coefficients {
 #[rustfmt::skip]
 fn coefficients_flat(q: &[f64; DOF]) -> [f64; 27] {
     let [q1, _, q3] = *q;
-    let (s1, c1) = sin_cos(q1);
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     [
         0.9599999999999999

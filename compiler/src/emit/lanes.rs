@@ -82,15 +82,11 @@ fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
     out
 }
 
-/// `(sin, cos)` of each lane.
+/// `(sin, cos)` of each lane: the crate's kernel, elementwise, over the lanes.
 #[inline(always)]
 #[rustfmt::skip]
 fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
-    let (mut s, mut c) = ([0.0; L], [0.0; L]);
-    for ((x, sx), cx) in a.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        (*sx, *cx) = {sin_cos}(*x);
-    }
-    (s, c)
+    {sin_cos}(a)
 }
 "#;
 

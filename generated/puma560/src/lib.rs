@@ -24,12 +24,9 @@ extern crate std;
 /// Number of joints.
 pub const DOF: usize = 6;
 
-#[inline(always)]
-#[rustfmt::skip]
-fn sin_cos(x: f64) -> (f64, f64) {
-    #[cfg(feature = "std")] { x.sin_cos() }
-    #[cfg(not(feature = "std"))] { (libm::sin(x), libm::cos(x)) }
-}
+/// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).
+#[allow(dead_code)]
+mod trig;
 
 /// `a * b + c`: one fused instruction where the target has FMA and `std` gives `mul_add`
 /// (`RUSTFLAGS="-C target-cpu=native"`), otherwise the two operations.
@@ -50,11 +47,13 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = fma(qdd1, s2, qd2 * x1);
@@ -194,10 +193,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
     let [_, q2, q3, q4, q5, _] = *q;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
+    let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = trig::sin_cos_array([q2, q3, q4, q5]);
     let x0 = 9.81 * s2;
     let x1 = 9.81 * c2;
     let x2 = fma(c3, x0, s3 * x1);
@@ -226,11 +222,13 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = 0.00024216 * c6;
     let x1 = 0.00024216 * s6;
     let x2 = fma(c6, x0, s6 * x1);
@@ -382,11 +380,13 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
@@ -548,11 +548,13 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
 #[rustfmt::skip]
 pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let [q1, q2, q3, q4, q5, _] = *q;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
+    let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+    ]);
     let x0 = -c1;
     let x1 = c1 * c2;
     let x2 = c1 * s2;
@@ -602,12 +604,14 @@ pub fn jacobian0(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 #[rustfmt::skip]
 pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     let [q1, q2, q3, q4, q5, q6] = *q;
-    let (s1, c1) = sin_cos(q1);
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = c1 * c2;
     let x1 = c1 * s2;
     let x2 = s1 * c2;
@@ -694,15 +698,11 @@ fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
     out
 }
 
-/// `(sin, cos)` of each lane.
+/// `(sin, cos)` of each lane: the crate's kernel, elementwise, over the lanes.
 #[inline(always)]
 #[rustfmt::skip]
 fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
-    let (mut s, mut c) = ([0.0; L], [0.0; L]);
-    for ((x, sx), cx) in a.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        (*sx, *cx) = sin_cos(*x);
-    }
-    (s, c)
+    trig::sin_cos_array(a)
 }
 
 /// `torque` of `L` states at once (structure of arrays: `q[j][k]` is joint `j` of state
@@ -1382,11 +1382,13 @@ pub fn regressor(
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
@@ -1990,11 +1992,13 @@ pub fn torque_with(
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = fma(qdd1, s2, qd2 * x1);
@@ -2228,11 +2232,13 @@ pub fn torque_derivatives(
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = fma(qdd1, s2, qd2 * x1);
@@ -3041,11 +3047,13 @@ pub fn torque_derivatives(
 pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = 0.00024216 * c6;
     let x1 = 0.00024216 * s6;
     let x2 = fma(c6, x0, s6 * x1);
@@ -3481,11 +3489,13 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
@@ -4080,8 +4090,7 @@ pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
     let [_, q2, q3, _, _, _] = *q;
     let [qd1, qd2, qd3, _, _, _] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
+    let ([s2, s3], [c2, c3]) = trig::sin_cos_array([q2, q3]);
     let x0 = 1.2956793819999999 * s3;
     let x1 = 0.1384816665 * qdd3;
     let x2 = fma(0.276963333, qd2, 0.1384816665 * qd3);
@@ -4221,11 +4230,13 @@ pub struct Coefficients {
 #[rustfmt::skip]
 fn coefficients_flat(q: &[f64; DOF]) -> [f64; 153] {
     let [_, q2, q3, q4, q5, q6] = *q;
-    let (s2, c2) = sin_cos(q2);
-    let (s3, c3) = sin_cos(q3);
-    let (s4, c4) = sin_cos(q4);
-    let (s5, c5) = sin_cos(q5);
-    let (s6, c6) = sin_cos(q6);
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
     let x0 = 9.81 * s2;
     let x1 = 9.81 * c2;
     let x2 = fma(c3, x0, s3 * x1);
