@@ -4,7 +4,11 @@
 //! 5 %, joint 2 at 1 %), the split form with precomputed coefficients, and the numeric RNE;
 //! the identification family: the base regressor and `torque_with` (run-time parameters)
 //! beside `torque`; and the derivative family (torque derivatives, forward dynamics and its
-//! derivatives, the inverse inertia, the Coriolis matrix).
+//! derivatives, the inverse inertia, the Coriolis matrix); and the lane-parallel torque and
+//! gravity, per call of `L` states (divide by `L` for the time per state).
+//!
+//! The figures in the README are with `RUSTFLAGS="-C target-cpu=native"` (the peers' C is
+//! built with `-march=native`), which gives the emitted `fma` and the trig kernel AVX2/FMA.
 
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -63,6 +67,21 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("coriolis_matrix/generated", |b| {
         b.iter(|| puma560::coriolis_matrix(black_box(&q), black_box(&qd)))
+    });
+    // L states: the Puma's state shifted per lane (structure of arrays).
+    fn lanes<const L: usize>(x: &[f64; 6]) -> [[f64; L]; 6] {
+        core::array::from_fn(|j| core::array::from_fn(|k| x[j] + 0.01 * k as f64))
+    }
+    let (q4, qd4, qdd4) = (lanes::<4>(&q), lanes::<4>(&qd), lanes::<4>(&qdd));
+    g.bench_function("torque_lanes4/generated", |b| {
+        b.iter(|| puma560::torque_lanes(black_box(&q4), black_box(&qd4), black_box(&qdd4)))
+    });
+    g.bench_function("gravity_lanes4/generated", |b| {
+        b.iter(|| puma560::gravity_lanes(black_box(&q4)))
+    });
+    let (q8, qd8, qdd8) = (lanes::<8>(&q), lanes::<8>(&qd), lanes::<8>(&qdd));
+    g.bench_function("torque_lanes8/generated", |b| {
+        b.iter(|| puma560::torque_lanes(black_box(&q8), black_box(&qd8), black_box(&qdd8)))
     });
     g.finish();
 }
