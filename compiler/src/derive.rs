@@ -200,7 +200,9 @@ mod tests {
             syn::parse_quote! { #[dynamics(model = "robots/planar2.yaml")] struct Arm; };
         let out = expand_derive(&input, &root()).unwrap().to_string();
         let robot = load(&root().join("robots/planar2.yaml"), &ChainSelection::default()).unwrap();
-        let d = SymbolicDynamics::new(&robot).unwrap();
+        // What it emits: the customised recursion (base parameters folded in).
+        let regressor = crate::regressor::Regressor::new(&robot, false).unwrap();
+        let d = crate::regressor::group(&SymbolicDynamics::new(&robot).unwrap(), &regressor);
         let style = Style {
             dof: "Self::DOF".into(),
             sin_cos: "::symdyn_runtime::__private::sin_cos_array".into(),
@@ -213,7 +215,6 @@ mod tests {
         assert!(out.contains("impl :: symdyn_runtime :: Dynamics < 2usize > for Arm"));
         assert!(out.contains("fn torque (& self , q : & [f64 ; 2usize]"), "methods on &self");
         assert!(out.contains("< Self > :: torque (q , qd , qdd)"), "calling the inherent items");
-        let regressor = crate::regressor::Regressor::new(&robot, false).unwrap();
         let p = regressor.base.len();
         let wanted = [
             format!("impl :: symdyn_runtime :: Parameterised < 2usize , {p}usize > for Arm"),
