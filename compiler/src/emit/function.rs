@@ -178,7 +178,7 @@ fn literal(v: f64) -> (String, u8) {
     if v < 0.0 { (format!("-{s}"), PREC_NEG) } else { (s, PREC_ATOM) }
 }
 
-fn var_name(v: Var) -> String {
+pub(crate) fn var_name(v: Var) -> String {
     match v {
         Var::Sin(j) => format!("s{}", j + 1),
         Var::Cos(j) => format!("c{}", j + 1),
@@ -198,26 +198,7 @@ pub(crate) fn emit(
     style: &Style,
 ) -> String {
     let n = arena.len();
-    let mut uses = vec![0u32; n];
-    let mut reach = vec![false; n];
-    for r in &f.roots {
-        reach[r.index()] = true;
-        uses[r.index()] += 1;
-    }
-    for i in (0..n).rev() {
-        if !reach[i] {
-            continue;
-        }
-        let kids: &[ExprId] = &match arena.nodes()[i] {
-            Node::Add(a, b) | Node::Mul(a, b) => vec![a, b],
-            Node::Neg(a) => vec![a],
-            _ => vec![],
-        };
-        for k in kids {
-            reach[k.index()] = true;
-            uses[k.index()] += 1;
-        }
-    }
+    let (reach, uses) = crate::expr::reach(arena, &f.roots);
     let vars: BTreeSet<Var> = (0..n)
         .filter(|&i| reach[i])
         .filter_map(|i| match arena.nodes()[i] {

@@ -10,6 +10,7 @@
 use std::fmt::Write;
 
 use super::Style;
+use super::function::var_name;
 use crate::expr::{Arena, ExprId, Node, Var};
 use crate::symbolic::SymbolicDynamics;
 
@@ -105,26 +106,7 @@ fn function(
     let n = ar.len();
     let dof = &style.dof;
     let vis = &style.vis;
-    let mut uses = vec![0u32; n];
-    let mut reach = vec![false; n];
-    for r in roots {
-        reach[r.index()] = true;
-        uses[r.index()] += 1;
-    }
-    for i in (0..n).rev() {
-        if !reach[i] {
-            continue;
-        }
-        let kids = match ar.nodes()[i] {
-            Node::Add(a, b) | Node::Mul(a, b) => vec![a, b],
-            Node::Neg(a) => vec![a],
-            _ => vec![],
-        };
-        for k in kids {
-            reach[k.index()] = true;
-            uses[k.index()] += 1;
-        }
-    }
+    let (reach, uses) = crate::expr::reach(ar, roots);
     let used = |v: Var| (0..n).any(|i| reach[i] && ar.nodes()[i] == Node::Var(v));
     let mut body = String::new();
     let unpack = |body: &mut String, array: &str, has: &dyn Fn(usize) -> bool, prefix: &str| {
@@ -217,15 +199,4 @@ fn function(
     format!(
         "\n{doc}#[must_use]\n#[rustfmt::skip]\n{vis} fn {name}<const L: usize>({params}) -> [[f64; L]; {dof}] {{\n{body}}}\n"
     )
-}
-
-fn var_name(v: Var) -> String {
-    match v {
-        Var::Sin(j) => format!("s{}", j + 1),
-        Var::Cos(j) => format!("c{}", j + 1),
-        Var::Q(j) => format!("q{}", j + 1),
-        Var::Qd(j) => format!("qd{}", j + 1),
-        Var::Qdd(j) => format!("qdd{}", j + 1),
-        Var::Param(k) => format!("p{k}"),
-    }
 }

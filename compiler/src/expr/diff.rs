@@ -17,23 +17,7 @@ pub fn derivative(ar: &mut Arena, roots: &[ExprId], var: Var) -> Vec<ExprId> {
 /// of a revolute joint's angle.
 pub fn tangent(ar: &mut Arena, roots: &[ExprId], seeds: &[(Var, ExprId)]) -> Vec<ExprId> {
     let n = ar.len();
-    let mut reach = vec![false; n];
-    for r in roots {
-        reach[r.index()] = true;
-    }
-    for i in (0..n).rev() {
-        if !reach[i] {
-            continue;
-        }
-        match ar.nodes()[i] {
-            Node::Add(a, b) | Node::Mul(a, b) => {
-                reach[a.index()] = true;
-                reach[b.index()] = true;
-            }
-            Node::Neg(a) => reach[a.index()] = true,
-            _ => {}
-        }
-    }
+    let (reach, _) = super::reach(ar, roots);
     let zero = ar.zero();
     let mut d = vec![zero; n];
     for i in 0..n {

@@ -29,23 +29,7 @@ impl Tape {
     /// Compiles the expressions `roots` (children before parents, shared nodes once).
     pub fn new(arena: &Arena, roots: &[ExprId]) -> Tape {
         // Reachable nodes, in arena order: children come first by construction.
-        let mut reach = vec![false; arena.len()];
-        for r in roots {
-            reach[r.index()] = true;
-        }
-        for i in (0..arena.len()).rev() {
-            if !reach[i] {
-                continue;
-            }
-            match arena.nodes()[i] {
-                Node::Add(a, b) | Node::Mul(a, b) => {
-                    reach[a.index()] = true;
-                    reach[b.index()] = true;
-                }
-                Node::Neg(a) => reach[a.index()] = true,
-                _ => {}
-            }
-        }
+        let (reach, _) = super::reach(arena, roots);
         let mut slot: HashMap<usize, u32> = HashMap::new();
         let mut ops = Vec::new();
         for (i, node) in arena.nodes().iter().enumerate() {

@@ -92,6 +92,39 @@ pub enum Node {
     Neg(ExprId),
 }
 
+impl Node {
+    /// The node's operands (none for a leaf).
+    pub fn children(self) -> impl Iterator<Item = ExprId> {
+        let (a, b) = match self {
+            Node::Add(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
+            Node::Neg(a) => (Some(a), None),
+            Node::Const(_) | Node::Var(_) => (None, None),
+        };
+        a.into_iter().chain(b)
+    }
+}
+
+/// The nodes `roots` reach, and each one's uses: one per occurrence among the roots and
+/// one per reachable parent. Children precede parents, so one sweep down the arena does.
+pub(crate) fn reach(arena: &Arena, roots: &[ExprId]) -> (Vec<bool>, Vec<u32>) {
+    let n = arena.len();
+    let mut uses = vec![0u32; n];
+    let mut reach = vec![false; n];
+    for r in roots {
+        reach[r.index()] = true;
+        uses[r.index()] += 1;
+    }
+    for i in (0..n).rev() {
+        if reach[i] {
+            for c in arena.nodes()[i].children() {
+                reach[c.index()] = true;
+                uses[c.index()] += 1;
+            }
+        }
+    }
+    (reach, uses)
+}
+
 /// The arena ran past its node limit.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error(

@@ -12,23 +12,7 @@ pub fn transfer(
     leaf: &mut dyn FnMut(&mut Arena, Var) -> ExprId,
 ) -> Vec<ExprId> {
     let n = from.len();
-    let mut reach = vec![false; n];
-    for r in roots {
-        reach[r.index()] = true;
-    }
-    for i in (0..n).rev() {
-        if !reach[i] {
-            continue;
-        }
-        match from.nodes()[i] {
-            Node::Add(a, b) | Node::Mul(a, b) => {
-                reach[a.index()] = true;
-                reach[b.index()] = true;
-            }
-            Node::Neg(a) => reach[a.index()] = true,
-            _ => {}
-        }
-    }
+    let (reach, _) = super::reach(from, roots);
     let zero = into.zero();
     let mut map = vec![zero; n];
     for i in 0..n {

@@ -37,21 +37,7 @@ pub fn expand(arena: &Arena, roots: &[ExprId], dof: usize) -> Result<Vec<Poly>, 
     }
     let n = arena.len();
     // Uses of each node by reachable parents (roots count as a use that never ends).
-    let mut uses = vec![0u32; n];
-    let mut reach = vec![false; n];
-    for r in roots {
-        reach[r.index()] = true;
-        uses[r.index()] += 1;
-    }
-    for i in (0..n).rev() {
-        if !reach[i] {
-            continue;
-        }
-        for c in children(arena.nodes()[i]) {
-            reach[c.index()] = true;
-            uses[c.index()] += 1;
-        }
-    }
+    let (reach, mut uses) = crate::expr::reach(arena, roots);
     let mut polys: Vec<Option<Poly>> = vec![None; n];
     for i in 0..n {
         if !reach[i] {
@@ -82,7 +68,7 @@ pub fn expand(arena: &Arena, roots: &[ExprId], dof: usize) -> Result<Vec<Poly>, 
         if p.len() > TERM_LIMIT {
             return Err(ExpandError::TooLarge(TERM_LIMIT));
         }
-        for c in children(arena.nodes()[i]) {
+        for c in arena.nodes()[i].children() {
             let u = &mut uses[c.index()];
             *u -= 1;
             if *u == 0 {
@@ -92,13 +78,4 @@ pub fn expand(arena: &Arena, roots: &[ExprId], dof: usize) -> Result<Vec<Poly>, 
         polys[i] = Some(p);
     }
     Ok(roots.iter().map(|r| polys[r.index()].clone().unwrap_or_default()).collect())
-}
-
-fn children(node: Node) -> impl Iterator<Item = ExprId> {
-    let (a, b) = match node {
-        Node::Add(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
-        Node::Neg(a) => (Some(a), None),
-        _ => (None, None),
-    };
-    a.into_iter().chain(b)
 }
