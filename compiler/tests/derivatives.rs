@@ -75,7 +75,7 @@ fn derivatives_match_differences_of_the_numeric_engine_on_every_robot() {
         let compiled = Compiled::new(&robot);
         let n = robot.dof();
         let mut rng = ChaCha8Rng::seed_from_u64(31);
-        let states = if n > 6 { 2_000 } else { 10_000 / 4 };
+        let states = 10_000;
         for _ in 0..states {
             let q = common::random_q(&robot, &mut rng);
             let qd = common::random_rates(&robot, &mut rng);

@@ -1,7 +1,7 @@
 //! The customised Newton–Euler (`regressor::group`: base parameters folded into the
 //! recursion as constants) against the general one, on every robot in `robots/` (prismatic,
 //! modified DH, URDF, mimic, coupled wrist), as given and moved: torque, gravity, the bias `C q̇ + G` and the
-//! derivatives differentiated from them, at 10⁴ random states (2·10³ past six joints).
+//! derivatives differentiated from them, at 10⁴ random states.
 //! It must give the same values to rounding and fewer operations.
 
 mod common;
@@ -43,7 +43,7 @@ fn check(name: &str, robot: &Robot) {
     let offsets: Vec<f64> = robot.independent().iter().map(|j| j.offset).collect();
     let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
     let mut rng = ChaCha8Rng::seed_from_u64(17);
-    let states = if n > 6 { 2_000 } else { 10_000 };
+    let states = 10_000;
     let (mut x, mut y) = (vec![0.0; a.outputs()], vec![0.0; b.outputs()]);
     let mut worst: f64 = 0.0;
     for _ in 0..states {
