@@ -97,9 +97,21 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
                 .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?,
         ),
     };
+    // The derivative family is in the JSON only: the table does not compute it.
+    if !args.json && states.iter().any(|s| s.tau.is_some()) {
+        return Err(Error::msg(
+            "a \"tau\" (or --tau) asks for forward dynamics, which only --json prints: add --json",
+        ));
+    }
     let evaluate = |q: &[f64], qd: &[f64], qdd: &[f64], tau: Option<&[f64]>| match &symbolic {
-        Some(s) => Ok((s.evaluate(q, qd, qdd)?, s.family(q, qd, qdd, tau)?)),
-        None => Ok((numeric.evaluate(q, qd, qdd)?, numeric.family(q, qd, qdd, tau)?)),
+        Some(s) => Ok((
+            s.evaluate(q, qd, qdd)?,
+            if args.json { Some(s.family(q, qd, qdd, tau)?) } else { None },
+        )),
+        None => Ok((
+            numeric.evaluate(q, qd, qdd)?,
+            if args.json { Some(numeric.family(q, qd, qdd, tau)?) } else { None },
+        )),
     };
     let single = args.q.is_some();
     let mut results = Vec::with_capacity(states.len());
@@ -119,7 +131,8 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let stdout = std::io::stdout();
     let mut out = BufWriter::new(stdout.lock());
     if args.json {
-        let json: Vec<Output> = results.iter().map(|(e, f)| output(e, f)).collect();
+        let json: Vec<Output> =
+            results.iter().filter_map(|(e, f)| f.as_ref().map(|f| output(e, f))).collect();
         serde_json::to_writer(&mut out, &json).map_err(std::io::Error::from)?;
         writeln!(out)?;
     } else {

@@ -80,6 +80,40 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if args.periods == 0 {
         return Err(Error::msg("--periods: expected at least 1, found 0"));
     }
+    // Bounded so a run's work and output stay finite, and checked before the optimiser runs.
+    const MAX_SAMPLES: f64 = 1e7;
+    for (flag, value, most) in [
+        ("--harmonics", args.harmonics, 100),
+        ("--evaluations", args.evaluations, 100_000),
+        ("--periods", args.periods, 1000),
+    ] {
+        if value > most {
+            return Err(Error::msg(format!("{flag}: expected at most {most}, found {value}")));
+        }
+    }
+    if !(args.period.is_finite() && args.period > 0.0) {
+        return Err(Error::msg(format!(
+            "--period: expected a positive number of seconds, found {}",
+            args.period
+        )));
+    }
+    let per_period = (args.period * args.rate).round();
+    if per_period * args.periods as f64 > MAX_SAMPLES {
+        return Err(Error::msg(format!(
+            "--rate {} over --period {} × --periods {} gives {} samples: at most {MAX_SAMPLES:e}",
+            args.rate,
+            args.period,
+            args.periods,
+            per_period * args.periods as f64
+        )));
+    }
+    let count = per_period as usize * args.periods;
+    if count < 2 {
+        return Err(Error::msg(format!(
+            "--rate {} over --period {} gives {count} samples: need at least 2",
+            args.rate, args.period
+        )));
+    }
     let reg = Regressor::new(&robot, args.friction)
         .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
     let envelopes = identify::envelopes(&robot);
@@ -118,13 +152,6 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     };
     let e =
         identify::optimise(&reg, &envelopes, &options).map_err(|e| Error::msg(e.to_string()))?;
-    let count = (args.period * args.rate).round() as usize * args.periods;
-    if count < 2 {
-        return Err(Error::msg(format!(
-            "--rate {} over --period {} gives {count} samples: need at least 2",
-            args.rate, args.period
-        )));
-    }
     let times = Fourier::times(args.rate, count);
     let states = e.trajectory.states(&times);
     let one = &states[..count / args.periods];

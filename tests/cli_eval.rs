@@ -190,6 +190,11 @@ fn bad_inputs_are_clear_errors() {
         &["broken.json:2:"],
     );
     fails_with(&["eval", "robots/puma560.yaml"], &["--q"]);
+    // Forward dynamics is only in the JSON: a torque for the table is refused, not dropped.
+    fails_with(
+        &["eval", "robots/puma560.yaml", "--q", "0,0,0,0,0,0", "--tau", "1,2,3,4,5,6"],
+        &["--json"],
+    );
 }
 
 fn matrix(v: &serde_json::Value) -> Vec<Vec<f64>> {

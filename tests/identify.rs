@@ -332,4 +332,11 @@ fn bad_inputs_fail_with_a_message_that_names_them() {
         "--period: expected a positive number of seconds",
     );
     fails(&["excite", "robots/puma560.yaml", "--rate", "0"], "--rate: expected a positive number");
+    // Refused before any optimising: the work and the output would not be finite.
+    fails(&["excite", "robots/puma560.yaml", "--rate", "1e12"], "at most 1e7");
+    fails(&["excite", "robots/puma560.yaml", "--periods", "5000"], "--periods: expected at most");
+    fails(
+        &["excite", "robots/puma560.yaml", "--evaluations", "1000000000"],
+        "--evaluations: expected at most",
+    );
 }

@@ -108,12 +108,11 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     };
     let regressor = crate::regressor::Regressor::new(&robot, attr.friction)
         .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
-    let dynamics = crate::regressor::group(&dynamics, &regressor);
-    let mut with = dynamics.clone();
-    let derivatives = crate::derivatives::Derivatives::new(&mut with, &robot);
+    let mut dynamics = crate::regressor::group(&dynamics, &regressor);
+    let derivatives = crate::derivatives::Derivatives::new(&mut dynamics, &robot);
     let source = functions(&dynamics, &style)
         + &crate::emit::regressor_items(&regressor, &style)
-        + &crate::emit::derivative_items(&with, &derivatives, &style);
+        + &crate::emit::derivative_items(&dynamics, &derivatives, &style);
     let items: TokenStream = source.parse().map_err(|e| {
         syn::Error::new(attr.model.span(), format!("symdyn emitted invalid Rust (a bug): {e}"))
     })?;

@@ -91,7 +91,23 @@ const PREC_ATOM: u8 = 4;
 struct Printer<'a> {
     arena: &'a Arena,
     names: Vec<Option<String>>,
+    uses: &'a [u32],
     fma: &'a str,
+}
+
+/// The product an addition fuses with into `fma`: `(negated, x, y)` when `id` is `x * y`
+/// or `-(x * y)` used once each (so inlined, not bound to a local). The one rule for the
+/// scalar functions and the lanes, which must fuse alike to agree bit for bit.
+pub(crate) fn fusable(ar: &Arena, uses: &[u32], id: ExprId) -> Option<(bool, ExprId, ExprId)> {
+    let single = |id: ExprId| uses[id.index()] < 2;
+    let (negated, m) = match ar.node(id) {
+        Node::Neg(x) if single(id) => (true, x),
+        _ => (false, id),
+    };
+    match ar.node(m) {
+        Node::Mul(x, y) if single(m) => Some((negated, x, y)),
+        _ => None,
+    }
 }
 
 impl Printer<'_> {
@@ -139,16 +155,9 @@ impl Printer<'_> {
 
     /// `fma(x, y, other)` when `product` is an unnamed `x * y` or `-(x * y)`.
     fn fused(&self, product: ExprId, other: ExprId) -> Option<String> {
-        let (negated, id) = match self.negated(product) {
-            Some(x) => (true, x),
-            None => (false, product),
-        };
-        if self.names[id.index()].is_some() {
-            return None;
-        }
-        let Node::Mul(x, y) = self.arena.node(id) else { return None };
-        let first = self.expr(x).0;
-        let first = if negated { format!("-{}", self.operand(x, PREC_NEG + 1)) } else { first };
+        let (negated, x, y) = fusable(self.arena, self.uses, product)?;
+        let first =
+            if negated { format!("-{}", self.operand(x, PREC_NEG + 1)) } else { self.expr(x).0 };
         Some(format!("{}({first}, {}, {})", self.fma, self.expr(y).0, self.expr(other).0))
     }
 
@@ -265,7 +274,7 @@ pub(crate) fn emit(
     body.push_str(&f.extra.prelude);
 
     // Shared interior nodes become locals, in arena (dependency) order.
-    let mut printer = Printer { arena, names: vec![None; n], fma: &style.fma };
+    let mut printer = Printer { arena, names: vec![None; n], uses: &uses, fma: &style.fma };
     let mut next = 0usize;
     for i in 0..n {
         if !reach[i] || uses[i] < 2 {

@@ -10,7 +10,7 @@
 use std::fmt::Write;
 
 use super::Style;
-use super::function::var_name;
+use super::function::{fusable, var_name};
 use crate::expr::{Arena, ExprId, Node, Var};
 use crate::symbolic::SymbolicDynamics;
 
@@ -107,7 +107,14 @@ fn function(
     let dof = &style.dof;
     let vis = &style.vis;
     let (reach, uses) = crate::expr::reach(ar, roots);
-    let used = |v: Var| (0..n).any(|i| reach[i] && ar.nodes()[i] == Node::Var(v));
+    let vars: std::collections::BTreeSet<Var> = (0..n)
+        .filter(|&i| reach[i])
+        .filter_map(|i| match ar.nodes()[i] {
+            Node::Var(v) => Some(v),
+            _ => None,
+        })
+        .collect();
+    let used = |v: Var| vars.contains(&v);
     let mut body = String::new();
     let unpack = |body: &mut String, array: &str, has: &dyn Fn(usize) -> bool, prefix: &str| {
         let items: Vec<String> = (0..offsets.len())
@@ -138,18 +145,8 @@ fn function(
             let _ = writeln!(body, "let ({sn}, {cn}) = lane_sin_cos({angle});");
         }
     }
-    // A product used once beside an addition is fused into it, as `function.rs` does.
-    let single = |id: ExprId| uses[id.index()] < 2;
-    let product = |id: ExprId| -> Option<Product> {
-        let (negated, m) = match ar.node(id) {
-            Node::Neg(x) if single(id) => (true, x),
-            _ => (false, id),
-        };
-        match ar.node(m) {
-            Node::Mul(x, y) if single(m) => Some((negated, x, y)),
-            _ => None,
-        }
-    };
+    // A product used once beside an addition is fused into it, by `function.rs`'s rule.
+    let product = |id: ExprId| fusable(ar, &uses, id);
     // Which additions fuse which product (decided first: the products come earlier).
     let mut fused: Vec<Option<(Product, ExprId)>> = vec![None; n];
     let mut consumed = vec![false; n];

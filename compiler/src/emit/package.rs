@@ -78,7 +78,19 @@ pub fn package(
         _ => None,
     };
     let regressor = Regressor::new(robot, opts.friction).map_err(|e| e.to_string())?;
-    let mut lib = lib_rs(robot, dynamics, &regressor, opts, &header, &expansion, culled.as_ref());
+    // The customised Newton–Euler (base parameters folded in) for what it is cheaper for;
+    // the sum-of-products forms stay on the general recursion they were expanded from.
+    let mut grouped = crate::regressor::group(dynamics, &regressor);
+    let mut lib = lib_rs(
+        robot,
+        dynamics,
+        &mut grouped,
+        &regressor,
+        opts,
+        &header,
+        &expansion,
+        culled.as_ref(),
+    );
     // The `nalgebra` module wraps whatever the lines above emitted.
     let wrappers = Wrappers::of(&lib)?;
     lib.push('\n');
@@ -89,10 +101,7 @@ pub fn package(
     let tests = format_source(&tests)?;
     let files = vec![
         ("Cargo.toml".to_string(), cargo_toml(robot, opts, &header)),
-        (
-            "README.md".to_string(),
-            readme(robot, &crate::regressor::group(dynamics, &regressor), opts, &header),
-        ),
+        ("README.md".to_string(), readme(robot, &grouped, opts, &header)),
         ("src/lib.rs".to_string(), lib),
         ("src/trig.rs".to_string(), TRIG.to_string()),
         ("tests/reference.rs".to_string(), tests),
@@ -132,9 +141,13 @@ nalgebra = ["dep:nalgebra"]
     )
 }
 
+/// `dynamics` is the general recursion (for the sum-of-products forms), `grouped` what the
+/// other functions are emitted from (the derivatives are added to its arena).
+#[allow(clippy::too_many_arguments)]
 fn lib_rs(
     robot: &Robot,
     dynamics: &SymbolicDynamics,
+    grouped: &mut SymbolicDynamics,
     regressor: &Regressor,
     opts: &PackageOptions,
     header: &str,
@@ -235,17 +248,13 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
         fma: "fma".into(),
         vis: "pub".into(),
     };
-    // The customised Newton–Euler (base parameters folded in) for what it is cheaper for;
-    // the sum-of-products forms below stay on the general recursion they were expanded from.
-    let grouped = crate::regressor::group(dynamics, regressor);
-    s.push_str(&functions(&grouped, &style));
-    s.push_str(&super::lanes::items(&grouped, &style));
+    s.push_str(&functions(grouped, &style));
+    s.push_str(&super::lanes::items(grouped, &style));
     s.push('\n');
     s.push_str(&super::regressor_items(regressor, &style));
     s.push('\n');
-    let mut with = grouped.clone();
-    let derivatives = crate::derivatives::Derivatives::new(&mut with, robot);
-    s.push_str(&super::derivative_items(&with, &derivatives, &style));
+    let derivatives = crate::derivatives::Derivatives::new(grouped, robot);
+    s.push_str(&super::derivative_items(grouped, &derivatives, &style));
     let mut arena = dynamics.arena.clone();
     match (expansion, culled) {
         (Ok(_), Some(c)) => {
