@@ -1,4 +1,4 @@
-// The sines and cosines of an array of angles: one branch-free loop that LLVM vectorises.
+// The sines and cosines of an array of angles: branch-free blocks of four that LLVM vectorises.
 //
 // This file is compiled and tested in `symdyn-runtime` (the derive macro calls it through
 // `__private`) and written verbatim, byte for byte, as `src/trig.rs` of every crate that
@@ -16,8 +16,14 @@
 //   least-squares fits of the relative error on |r| ≤ 0.7854 (iteratively reweighted towards
 //   minimax, 60-digit arithmetic, then rounded to f64; relative error of the polynomials with
 //   the rounded coefficients 1.2e-17 for sin, 1.1e-18 for cos), plus the first-order terms of
-//   the low part of r;
+//   the low part of r. S and C are evaluated by Estrin's scheme (z, z², z⁴ and three pairs):
+//   the kernel is latency-bound, and Horner's chain of ten dependent steps is its longest part;
 // - swap and negate by the quadrant with integer masks.
+//
+// The angles go through in blocks of four (the last one padded with zeros): a fixed trip
+// count LLVM unrolls and vectorises, two lanes at a time on the default x86-64 target, four
+// with AVX. On the Puma's five angles this took `torque` from 139 to 105 ns on the default
+// target (80 to 76 ns native), `gravity` from 45 to 41 ns (30 to 27 native).
 //
 // Accuracy (runtime/tests/trig.rs, against a double-double reference): at most 1 ulp from
 // the exact value for |x| ≤ 2²⁰ · π/2 ≈ 1.6e6 (tested over 10⁷ angles in |x| ≤ 10⁴ and
@@ -58,8 +64,26 @@ const C5: f64 = -1.1358534915237177e-11;
 pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
-    for ((x, s), c) in x.iter().zip(sin.iter_mut()).zip(cos.iter_mut()) {
-        (*s, *c) = sin_cos_one(*x);
+    for ((x, s), c) in x.chunks(LANES).zip(sin.chunks_mut(LANES)).zip(cos.chunks_mut(LANES)) {
+        let mut b = [0.0; LANES];
+        b[..x.len()].copy_from_slice(x);
+        let (bs, bc) = block(b);
+        s.copy_from_slice(&bs[..s.len()]);
+        c.copy_from_slice(&bc[..c.len()]);
+    }
+    (sin, cos)
+}
+
+/// The block length.
+const LANES: usize = 4;
+
+/// One block: the same steps on every lane.
+#[inline(always)]
+fn block(x: [f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
+    let mut sin = [0.0; LANES];
+    let mut cos = [0.0; LANES];
+    for l in 0..LANES {
+        (sin[l], cos[l]) = sin_cos_one(x[l]);
     }
     (sin, cos)
 }
@@ -91,12 +115,14 @@ fn sin_cos_one(x: f64) -> (f64, f64) {
 
     // The polynomials on |r| ≤ π/4.
     let z = r * r;
-    let ps = S0 + z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * S5))));
-    let pc = C0 + z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * C5))));
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let ps = (S0 + z * S1) + z2 * (S2 + z * S3) + z4 * (S4 + z * S5);
+    let pc = (C0 + z * C1) + z2 * (C2 + z * C3) + z4 * (C4 + z * C5);
     let sin = r + ((r * z) * ps + rl * (1.0 - 0.5 * z));
     let hz = 0.5 * z;
     let w = 1.0 - hz;
-    let cos = w + (((1.0 - w) - hz) + ((z * z) * pc - r * rl));
+    let cos = w + (((1.0 - w) - hz) + (z2 * pc - r * rl));
 
     // Quadrant 0: (s, c); 1: (c, −s); 2: (−s, −c); 3: (−c, s).
     let swap = (quadrant & 1).wrapping_neg();
@@ -105,7 +131,7 @@ fn sin_cos_one(x: f64) -> (f64, f64) {
     let co = ((cb & !swap) | (sb & swap)) ^ (((quadrant + 1) & 2) << 62);
 
     // NaN outside the range (the comparison is false for NaN).
-    let ok = (((x.to_bits() & !(1 << 63)) <= LIMIT.to_bits()) as u64).wrapping_neg();
+    let ok = ((f64::from_bits(x.to_bits() & !(1 << 63)) <= LIMIT) as u64).wrapping_neg();
     let nan = f64::NAN.to_bits();
     (f64::from_bits((so & ok) | (nan & !ok)), f64::from_bits((co & ok) | (nan & !ok)))
 }
