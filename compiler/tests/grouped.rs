@@ -1,7 +1,7 @@
 //! The customised Newton–Euler (`regressor::group`: base parameters folded into the
 //! recursion as constants) against the general one, on every robot in `robots/` (prismatic,
-//! modified DH, URDF, mimic, coupled wrist), as given and moved: torque, gravity, the bias `C q̇ + G` and the
-//! derivatives differentiated from them, at 10⁴ random states.
+//! modified DH, URDF, mimic, coupled wrist), as given and moved: torque, gravity, the bias `C q̇ + G`, the Coriolis torques (from the recursion without
+//! gravity) and the derivatives differentiated from them, at 10⁴ random states.
 //! It must give the same values to rounding and fewer operations.
 
 mod common;
@@ -13,7 +13,7 @@ use symdyn_compiler::{
     Derivatives, ExprId, JointKind, Robot, SymbolicDynamics, Tape, TapeState, count_ops,
 };
 
-/// torque, gravity, bias, ∂τ/∂q, ∂τ/∂q̇ of `d`, as one tape.
+/// torque, gravity, bias, coriolis, ∂τ/∂q, ∂τ/∂q̇ of `d`, as one tape.
 fn family(d: &SymbolicDynamics, robot: &Robot) -> (Tape, usize, usize) {
     let mut d = d.clone();
     let der = Derivatives::new(&mut d, robot);
@@ -21,6 +21,7 @@ fn family(d: &SymbolicDynamics, robot: &Robot) -> (Tape, usize, usize) {
     roots.extend(&d.torque);
     roots.extend(&d.gravity);
     roots.extend(&d.bias);
+    roots.extend(&d.coriolis);
     roots.extend(der.torque_dq.iter().flatten());
     roots.extend(der.torque_dqd.iter().flatten());
     let c = |r: &[ExprId]| {
@@ -59,10 +60,10 @@ fn check(name: &str, robot: &Robot) {
         let st = TapeState { sin: &sin, cos: &cos, q: &q, qd: &qd, qdd: &qdd, params: &[] };
         a.eval(&st, &mut Vec::new(), &mut x);
         b.eval(&st, &mut Vec::new(), &mut y);
-        // Each block (torque, gravity, bias, ∂τ/∂q, ∂τ/∂q̇) relative to its own size.
-        for (k, (xs, ys)) in [(0, n), (n, 2 * n), (2 * n, 3 * n), (3 * n, 3 * n + n * n)]
+        // Each block (torque, gravity, bias, coriolis, ∂τ/∂q, ∂τ/∂q̇) relative to its own size.
+        for (k, (xs, ys)) in [(0, n), (n, 2 * n), (2 * n, 3 * n), (3 * n, 4 * n)]
             .into_iter()
-            .chain([(3 * n + n * n, 3 * n + 2 * n * n)])
+            .chain([(4 * n, 4 * n + n * n), (4 * n + n * n, 4 * n + 2 * n * n)])
             .map(|(lo, hi)| (&x[lo..hi], &y[lo..hi]))
             .enumerate()
         {

@@ -88,18 +88,16 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// Coriolis and centripetal torques `C(q, qd) qd`.
 ///
-/// Cost: 8 multiplications, 4 additions, 2 sin/cos.
+/// Cost: 6 multiplications, 2 additions, 1 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let [_, q2] = *q;
     let [qd1, qd2] = *qd;
-    let ([s2], [c2]) = trig::sin_cos_array([q2]);
-    let x0 = qd1 * qd1;
-    let x1 = qd1 + qd2;
-    let x2 = s2 * x0;
-    let x3 = 0.5 * x2;
-    [x3 + fma(-s2, fma(x1, 0.5 * x1, c2 * x0), c2 * x2), x3]
+    let ([s2], [_]) = trig::sin_cos_array([q2]);
+    let x0 = qd1 + qd2;
+    let x1 = 0.5 * (s2 * (qd1 * qd1));
+    [fma(-s2, x0 * (0.5 * x0), x1), x1]
 }
 
 /// The manipulator Jacobian of the tool-frame origin in world axes, rows

@@ -29,8 +29,17 @@ impl Regressor {
     /// `SymbolicDynamics`'s arena: the joint variables are shared), with the rates `rates`
     /// leaves (the others zero).
     pub fn grouped(&self, into: &mut Arena, rates: Rates) -> Vec<ExprId> {
+        self.fold(&self.torque_with, into, rates)
+    }
+
+    /// The Coriolis and centripetal torques `C q̇` so: `weightless_with` at `q̈ = 0`.
+    pub fn grouped_coriolis(&self, into: &mut Arena) -> Vec<ExprId> {
+        self.fold(&self.weightless_with, into, Rates::Velocity)
+    }
+
+    fn fold(&self, roots: &[ExprId], into: &mut Arena, rates: Rates) -> Vec<ExprId> {
         let values: Vec<f64> = self.base.iter().map(|b| b.value).collect();
-        transfer(&self.arena, &self.torque_with, into, &mut |ar, v| match v {
+        transfer(&self.arena, roots, into, &mut |ar, v| match v {
             Var::Param(k) => ar.constant(values.get(usize::from(k)).copied().unwrap_or(0.0)),
             Var::Qd(_) if rates == Rates::None => ar.zero(),
             Var::Qdd(_) if rates != Rates::Both => ar.zero(),
@@ -39,22 +48,33 @@ impl Regressor {
     }
 }
 
-/// `dynamics` with `torque`, `gravity` and `bias` in their grouped forms, each where that
-/// needs fewer operations than the general one (it always has on the robots here): what
-/// the emitters write. `inertia` stays the composite-body DAG (differentiating the grouped
-/// torque by `q̈` costs more) and `coriolis` the general pass.
+/// `dynamics` with `torque`, `gravity`, `bias` and `coriolis` in their grouped forms, each
+/// where that needs fewer operations than the general one (it has on the robots here but
+/// the cylindrical one's `coriolis`): what the emitters write. `inertia` stays the
+/// composite-body DAG: its columns from the grouped recursion at unit `q̈` cost more (Puma
+/// 337 operations against 243).
 pub fn group(dynamics: &SymbolicDynamics, regressor: &Regressor) -> SymbolicDynamics {
     let mut d = dynamics.clone();
-    let pick = |ar: &mut Arena, general: &[ExprId], rates: Rates| {
-        let grouped = regressor.grouped(ar, rates);
-        let cost = |roots: &[ExprId]| {
-            let c = count_ops(ar, roots);
-            c.mul + c.add
-        };
+    let ar = &mut d.arena;
+    let [torque, gravity, bias, coriolis] = [
+        regressor.grouped(ar, Rates::Both),
+        regressor.grouped(ar, Rates::None),
+        regressor.grouped(ar, Rates::Velocity),
+        regressor.grouped_coriolis(ar),
+    ];
+    let cost = |roots: &[ExprId]| {
+        let c = count_ops(&d.arena, roots);
+        c.mul + c.add
+    };
+    let pick = |general: &[ExprId], grouped: Vec<ExprId>| {
         if cost(&grouped) < cost(general) { grouped } else { general.to_vec() }
     };
-    d.torque = pick(&mut d.arena, &dynamics.torque, Rates::Both);
-    d.gravity = pick(&mut d.arena, &dynamics.gravity, Rates::None);
-    d.bias = pick(&mut d.arena, &dynamics.bias, Rates::Velocity);
+    let chosen = (
+        pick(&dynamics.torque, torque),
+        pick(&dynamics.gravity, gravity),
+        pick(&dynamics.bias, bias),
+        pick(&dynamics.coriolis, coriolis),
+    );
+    (d.torque, d.gravity, d.bias, d.coriolis) = chosen;
     d
 }

@@ -56,6 +56,10 @@ pub struct Regressor {
     pub columns: Vec<Option<Vec<ExprId>>>,
     /// The rigid-body and armature part of `Y_B π_B`, in [`Var::Param`]`(b)` of base `b`.
     pub torque_with: Vec<ExprId>,
+    /// `torque_with` without gravity. The same base parameters serve: a relation between
+    /// columns that holds at every state holds for their gravity parts (at `q̇ = q̈ = 0`),
+    /// and so for what is left.
+    pub weightless_with: Vec<ExprId>,
     /// `r_k`: each motor's gear row over its diagonal (see `params.rs`).
     pub rows: Vec<Vec<f64>>,
     /// Each independent joint's angle offset.
@@ -141,6 +145,8 @@ impl Regressor {
             None => ar.zero(),
         });
         let torque_with = rne::torque(&mut ar, robot, &joints, &links, &armature, &rows);
+        let weightless = Robot { gravity: nalgebra::Vector3::zeros(), ..robot.clone() };
+        let weightless_with = rne::torque(&mut ar, &weightless, &joints, &links, &armature, &rows);
         ar.check()?;
 
         let all: Vec<ExprId> = rigid_columns.iter().flatten().copied().collect();
@@ -157,6 +163,7 @@ impl Regressor {
             grouping: deps.grouping,
             columns,
             torque_with,
+            weightless_with,
             rows,
             offsets,
             kinds,

@@ -374,7 +374,7 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// Coriolis and centripetal torques `C(q, qd) qd`.
 ///
-/// Cost: 254 multiplications, 170 additions, 10 sin/cos.
+/// Cost: 190 multiplications, 125 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
@@ -391,152 +391,112 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
     let x3 = qd2 * x0;
-    let x4 = fma(0.2275, x1, -(0.006 * qd2));
-    let x5 = fma(0.068, qd2, -(0.2275 * x0));
-    let x6 = fma(0.006, x0, -(0.068 * x1));
-    let x7 = 0.13 * x0;
-    let x8 = 0.524 * x1;
-    let x9 = 0.539 * qd2;
-    let x10 = 0.15005 * x1;
-    let x11 = fma(0.4318, qd2, -(0.15005 * x0));
-    let x12 = 0.4318 * x1;
-    let x13 = fma(c3, x0, s3 * x1);
-    let x14 = fma(-s3, x0, c3 * x1);
-    let x15 = qd2 + qd3;
-    let x16 = fma(0.0141, x14, -(0.07 * x15));
-    let x17 = 0.0141 * x13;
-    let x18 = 0.07 * x13;
-    let x19 = 0.066 * x13;
-    let x20 = 0.0125 * x14;
-    let x21 = 0.086 * x15;
-    let x22 = 0.4318 * x15;
-    let x23 = fma(0.0203, x14, -(0.4318 * x13));
-    let x24 = 0.0203 * x15;
-    let x25 = fma(c4, x13, -(s4 * x15));
-    let x26 = fma(s4, x13, c4 * x15);
-    let x27 = qd4 + x14;
-    let x28 = 0.019 * x26;
-    let x29 = 0.019 * x25;
-    let x30 = 0.0018 * x25;
-    let x31 = 0.0018 * x26;
-    let x32 = 0.0013 * x27;
-    let x33 = fma(c5, x25, s5 * x27);
-    let x34 = fma(-s5, x25, c5 * x27);
-    let x35 = qd5 + x26;
-    let x36 = 0.0003 * x33;
-    let x37 = 0.0003 * x34;
-    let x38 = 0.0004 * x35;
-    let x39 = fma(c6, x33, -(s6 * x35));
-    let x40 = fma(s6, x33, c6 * x35);
-    let x41 = qd6 + x34;
-    let x42 = 0.032 * x40;
-    let x43 = 0.032 * x39;
-    let x44 = 0.00015 * x39;
-    let x45 = 0.00015 * x40;
-    let x46 = 4e-5 * x41;
-    let x47 = fma(-0.2275, x3, fma(x1, x6, -(qd2 * x5)));
-    let x48 = fma(-0.2275, x2, fma(qd2, x4, -(x0 * x6)));
-    let x49 = fma(x0, x5, -(x1 * x4)) + fma(0.006, x2, 0.068 * x3);
-    let x50 = fma(0.15005, x3, fma(x1, x12, qd2 * x11));
-    let x51 = fma(-0.15005, x2, fma(qd2, x10, x0 * x12));
-    let x52 = fma(0.4318, x3, fma(x0, x11, -(x1 * x10)));
-    let x53 = fma(qd3, x14, fma(c3, x2, -(s3 * x3)));
-    let x54 = fma(qd3, x13, fma(s3, x2, c3 * x3));
-    let x55 = fma(-c3, x50, s3 * x51);
-    let x56 = fma(s3, x50, c3 * x51);
-    let x57 = fma(x14, x18, x15 * x17) + fma(-0.0141, x54, x55);
-    let x58 = fma(x15, x16, -(x13 * x18)) + fma(-0.0141, x53, x56);
-    let x59 = fma(0.07, x53, x52) - fma(x13, x17, x14 * x16);
-    let x60 = x55 - fma(x15, x24, x14 * x23);
-    let x61 = fma(x14, x22, x13 * x24) + (x52 + fma(0.0203, x54, 0.4318 * x53));
-    let x62 = fma(x13, x23, -(x15 * x22)) + x56;
-    let x63 = fma(-qd4, x26, c4 * x53);
-    let x64 = fma(qd4, x25, s4 * x53);
-    let x65 = fma(c4, x60, -(s4 * x61));
-    let x66 = fma(s4, x60, c4 * x61);
-    let x67 = fma(x27, x29, fma(-0.019, x64, x65));
-    let x68 = fma(x27, x28, fma(0.019, x63, x66));
-    let x69 = fma(qd5, x34, fma(c5, x63, -(s5 * x54)));
-    let x70 = fma(qd5, x33, fma(s5, x63, c5 * x54));
-    let x71 = fma(c5, x65, s5 * x62);
-    let x72 = fma(-s5, x65, c5 * x62);
-    let x73 = fma(-qd6, x40, fma(c6, x69, -(s6 * x64)));
-    let x74 = fma(qd6, x39, fma(s6, x69, c6 * x64));
-    let x75 = fma(x41, x43, fma(-0.032, x74, fma(c6, x71, -(s6 * x66))));
-    let x76 = fma(x41, x42, fma(0.032, x73, fma(s6, x71, c6 * x66)));
-    let x77 = 0.09 * x75;
-    let x78 = 0.09 * x76;
-    let x79 = fma(-4e-5, x70, fma(-x39, x45, x40 * x44));
-    let x80 = fma(
-        0.0028799999999999997,
-        x76,
-        fma(0.00015, x73, fma(-x40, x46, x41 * x45)),
-    );
-    let x81 = fma(
-        0.0028799999999999997,
-        x75,
-        fma(-0.00015, x74, fma(x41, x44, -(x39 * x46))),
-    );
-    let x82 = fma(0.34, x71, fma(c6, x77, s6 * x78));
-    let x83 = fma(0.34, x72, 0.09 * (x72 - fma(x39, x43, x40 * x42)));
-    let x84 = fma(0.0003, x69, fma(x34, x38, -(x35 * x37))) + fma(c6, x80, -(s6 * x81));
-    let x85 = fma(-0.0003, x70, fma(x35, x36, -(x33 * x38))) + x79;
-    let x86 = fma(0.0004, x64, fma(x33, x37, -(x34 * x36))) - fma(s6, x80, c6 * x81);
-    let x87 = fma(0.82, x67, fma(c5, x82, -(s5 * x83)));
-    let x88 = fma(0.82, x68, fma(0.34, x66, -fma(s6, x77, -(c6 * x78))));
-    let x89 = fma(0.82, x62 - fma(x25, x29, x26 * x28), fma(s5, x82, c5 * x83));
-    let x90 = fma(-0.0013, x54, fma(-x25, x31, x26 * x30)) + fma(s5, x84, c5 * x85);
-    let x91 = fma(
-        0.015579999999999998,
-        x68,
-        fma(0.0018, x63, fma(-x26, x32, x27 * x31)) + fma(c5, x84, -(s5 * x85)),
-    );
-    let x92 = fma(
-        0.015579999999999998,
-        x67,
-        fma(-0.0018, x64, fma(x27, x30, -(x25 * x32))) - x86,
-    );
-    let x93 = fma(c4, x87, s4 * x88);
-    let x94 = fma(s4, x87, -(c4 * x88));
-    let x95 = fma(4.8, x57, x93);
-    let x96 = fma(4.8, x58, x89);
-    let x97 = fma(0.336, x59, -(0.06767999999999999 * x58))
-        + (fma(0.066, x53, fma(x14, x21, -(x15 * x20)))
-            + fma(-0.4318, x94, fma(c4, x91, -(s4 * x92))));
-    let x98 = fma(
-        0.06767999999999999,
-        x57,
-        fma(-0.0125, x54, fma(x15, x19, -(x13 * x21))) + fma(0.0203, x94, x90),
-    );
-    let x99 = fma(
-        -0.336,
-        x57,
-        fma(x13, x20, -(x14 * x19))
-            - (fma(s4, x91, c4 * x92) + fma(0.4318, x93, -(0.0203 * x89))),
-    );
-    let x100 = fma(s3, x95, c3 * x96);
+    let x4 = 0.15005 * x1;
+    let x5 = fma(0.4318, qd2, -(0.15005 * x0));
+    let x6 = 0.4318 * x1;
+    let x7 = fma(c3, x0, s3 * x1);
+    let x8 = fma(-s3, x0, c3 * x1);
+    let x9 = qd2 + qd3;
+    let x10 = 0.4318 * x9;
+    let x11 = fma(0.0203, x8, -(0.4318 * x7));
+    let x12 = 0.0203 * x9;
+    let x13 = fma(c4, x7, -(s4 * x9));
+    let x14 = fma(s4, x7, c4 * x9);
+    let x15 = qd4 + x8;
+    let x16 = fma(c5, x13, s5 * x15);
+    let x17 = fma(-s5, x13, c5 * x15);
+    let x18 = qd5 + x14;
+    let x19 = 4e-5 * (qd6 + x17);
+    let x20 = fma(s6, x16, c6 * x18) * x19;
+    let x21 = fma(c6, x16, -(s6 * x18)) * x19;
+    let x22 = fma(0.15005, x3, fma(x1, x6, qd2 * x5));
+    let x23 = fma(-0.15005, x2, fma(qd2, x4, x0 * x6));
+    let x24 = fma(0.4318, x3, fma(x0, x5, -(x1 * x4)));
+    let x25 = fma(qd3, x8, fma(c3, x2, -(s3 * x3)));
+    let x26 = fma(qd3, x7, fma(s3, x2, c3 * x3));
+    let x27 = fma(-c3, x22, s3 * x23);
+    let x28 = fma(s3, x22, c3 * x23);
+    let x29 = x27 - fma(x9, x12, x8 * x11);
+    let x30 = fma(x8, x10, x7 * x12) + (x24 + fma(0.0203, x26, 0.4318 * x25));
+    let x31 = fma(-qd4, x14, c4 * x25);
+    let x32 = fma(qd4, x13, s4 * x25);
+    let x33 = fma(qd5, x17, fma(c5, x31, -(s5 * x26)));
+    let x34 = -(4e-5 * fma(qd5, x16, fma(s5, x31, c5 * x26)));
+    let x35 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
+    let x36 = fma(0.0070992, x0, 0.023751 * qd2);
+    let x37 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x38 = 0.8913300000000001 * x9;
+    let x39 = 0.025374999999999998 * x9;
+    let x40 = fma(0.8913300000000001, x7, -(0.025374999999999998 * x8));
+    let x41 = fma(0.3251198455, x7, -(0.011273199000000001 * x8));
+    let x42 = fma(0.011273199000000001, x7, 0.0047376 * x9);
+    let x43 = fma(-0.0047376, x8, 0.35865007050000003 * x9);
+    let x44 = 0.0003 * x13;
+    let x45 = 0.0015999999999999999 * x15;
+    let x46 = 0.0028799999999999997 * x18;
+    let x47 = 0.0028799999999999997 * x16;
+    let x48 = fma(x18, x46, x16 * x47);
+    let x49 = 0.00024216 * x16;
+    let x50 = 0.00064216 * x18;
+    let x51 = fma(x17, x47, -(0.0028799999999999997 * x32));
+    let x52 = fma(x17, x46, 0.0028799999999999997 * x33);
+    let x53 = x34 + fma(x18, x49, -(x16 * x50));
+    let x54 = fma(s5, x48, c5 * x51);
+    let x55 = fma(-c5, x48, s5 * x51);
+    let x56 = fma(c4, x54, s4 * x52);
+    let x57 = fma(s4, x54, -(c4 * x52));
+    let x58 = fma(x8, x40, -(x9 * x39)) + x56;
+    let x59 = x55 - fma(x9, x38, x7 * x40);
+    let x60 = fma(s3, x58, c3 * x59);
+    let x61 = fma(-c6, x20, s6 * x21)
+        + fma(
+            0.0028799999999999997,
+            fma(s4, x29, c4 * x30),
+            fma(x17, x50, 0.00024216 * x33),
+        );
+    let x62 = fma(s6, x20, c6 * x21)
+        + fma(
+            -0.0028799999999999997,
+            fma(c5, fma(c4, x29, -(s4 * x30)), s5 * (fma(x7, x11, -(x9 * x10)) + x28)),
+            fma(-x17, x49, 0.00064216 * x32),
+        );
+    let x63 = fma(-x14, x45, 0.0003 * x31) + fma(-s5, x53, c5 * x61);
+    let x64 = fma(x15, x44, -(x13 * x45)) - x62;
+    let x65 = fma(x14, x44, -(0.0015999999999999999 * x26)) + fma(c5, x53, s5 * x61);
+    let x66 = fma(
+        0.8913300000000001,
+        x24,
+        fma(x8, x43, x9 * x42) + fma(0.3251198455, x25, 0.011273199000000001 * x26),
+    ) + fma(-0.4318, x57, fma(c4, x63, -(s4 * x64)));
+    let x67 = fma(
+        -0.025374999999999998,
+        x24,
+        fma(-0.011273199000000001, x25, fma(x9, x41, -(x7 * x43))),
+    ) + fma(0.0203, x57, x65);
+    let x68 = fma(0.0047376, x26, -fma(x7, x42, x8 * x41))
+        + fma(0.025374999999999998, x28, -(0.8913300000000001 * x27))
+        - (fma(0.4318, x56, -(0.0203 * x55)) + fma(s4, x63, c4 * x64));
     [
         fma(
             s2,
-            fma(0.10439999999999999, x49, -(3.9585 * x48))
-                + (fma(0.13, x2, fma(x1, x9, -(qd2 * x8)))
-                    + fma(-0.15005, x100, fma(c3, x97, -(s3 * x98)))),
+            fma(x1, x37, qd2 * x36) + fma(-1.6018612020000003, x2, 0.0070992 * x3)
+                + fma(-0.15005, x60, fma(c3, x66, -(s3 * x67))),
             c2
-                * (fma(3.9585, x47, -(1.1832 * x49))
-                    + (fma(-0.524, x3, fma(qd2, x7, -(x0 * x9)))
-                        + (fma(s3, x97, c3 * x98)
-                            + fma(
-                                0.15005,
-                                fma(c3, x95, -(s3 * x96)),
-                                -(0.4318 * fma(4.8, x59, -x94)),
-                            )))),
+                * (fma(
+                    0.15005,
+                    fma(c3, x58, -(s3 * x59)),
+                    -(0.4318
+                        * (fma(x7, x39, x8 * x38)
+                            + fma(0.8913300000000001, x25, 0.025374999999999998 * x26)
+                            - x57)),
+                ) + fma(s3, x66, c3 * x67) - fma(0.0070992, x2, fma(qd2, x35, x0 * x37))),
         ),
-        fma(1.1832, x48, -(0.10439999999999999 * x47))
-            + (fma(x0, x8, -(x1 * x7)) + fma(0.4318, x100, x99)),
-        x99,
-        x90,
-        x86,
-        x79,
+        fma(-x0, x36, x1 * x35) + fma(-0.6903913434999803, x2, 0.023751 * x3)
+            + fma(0.4318, x60, x68),
+        x68,
+        x65,
+        x62,
+        x34,
     ]
 }
 
