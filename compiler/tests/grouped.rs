@@ -1,7 +1,7 @@
 //! The customised Newton–Euler (`regressor::group`: base parameters folded into the
 //! recursion as constants) against the general one, on every robot in `robots/` (prismatic,
 //! modified DH, URDF, mimic, coupled wrist), as given and moved: torque, gravity, the bias `C q̇ + G`, the Coriolis torques (from the recursion without
-//! gravity) and the derivatives differentiated from them, at 10⁴ random states.
+//! gravity), the inertia matrix (composite bodies in the base parameters) and the derivatives differentiated from them, at 10⁴ random states.
 //! It must give the same values to rounding and fewer operations.
 
 mod common;
@@ -13,7 +13,7 @@ use symdyn_compiler::{
     Derivatives, ExprId, JointKind, Robot, SymbolicDynamics, Tape, TapeState, count_ops,
 };
 
-/// torque, gravity, bias, coriolis, ∂τ/∂q, ∂τ/∂q̇ of `d`, as one tape.
+/// torque, gravity, bias, coriolis, inertia, ∂τ/∂q, ∂τ/∂q̇ of `d`, as one tape.
 fn family(d: &SymbolicDynamics, robot: &Robot) -> (Tape, usize, usize) {
     let mut d = d.clone();
     let der = Derivatives::new(&mut d, robot);
@@ -22,6 +22,7 @@ fn family(d: &SymbolicDynamics, robot: &Robot) -> (Tape, usize, usize) {
     roots.extend(&d.gravity);
     roots.extend(&d.bias);
     roots.extend(&d.coriolis);
+    roots.extend(d.inertia.iter().flatten());
     roots.extend(der.torque_dq.iter().flatten());
     roots.extend(der.torque_dqd.iter().flatten());
     let c = |r: &[ExprId]| {
@@ -60,13 +61,14 @@ fn check(name: &str, robot: &Robot) {
         let st = TapeState { sin: &sin, cos: &cos, q: &q, qd: &qd, qdd: &qdd, params: &[] };
         a.eval(&st, &mut Vec::new(), &mut x);
         b.eval(&st, &mut Vec::new(), &mut y);
-        // Each block (torque, gravity, bias, coriolis, ∂τ/∂q, ∂τ/∂q̇) relative to its own size.
-        for (k, (xs, ys)) in [(0, n), (n, 2 * n), (2 * n, 3 * n), (3 * n, 4 * n)]
-            .into_iter()
-            .chain([(4 * n, 4 * n + n * n), (4 * n + n * n, 4 * n + 2 * n * n)])
-            .map(|(lo, hi)| (&x[lo..hi], &y[lo..hi]))
-            .enumerate()
-        {
+        // Each block (torque, gravity, bias, coriolis, inertia, ∂τ/∂q, ∂τ/∂q̇) relative to
+        // its own size.
+        let sizes = [n, n, n, n, n * n, n * n, n * n];
+        let ends = sizes.iter().scan(0, |end, s| {
+            *end += s;
+            Some((*end - s, *end))
+        });
+        for (k, (xs, ys)) in ends.map(|(lo, hi)| (&x[lo..hi], &y[lo..hi])).enumerate() {
             let scale = xs.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
             let err = xs.iter().zip(ys).fold(0.0_f64, |m, (u, v)| m.max((u - v).abs()));
             worst = worst.max(err / scale);

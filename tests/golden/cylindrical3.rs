@@ -89,21 +89,12 @@ pub fn gravity(q: &[f64; DOF]) -> [f64; DOF] {
 
 /// The joint-space inertia matrix `M(q)`, armature included (symmetric).
 ///
-/// Cost: 2 multiplications, 5 additions, 0 sin/cos.
+/// Cost: 2 multiplications, 2 additions, 0 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let [_, _, q3] = *q;
-    [
-        [
-            0.9599999999999999
-                + (0.04 + (0.08000000000000002 + (fma(2.0, q3 * q3, 0.165) - q3))),
-            0.0,
-            0.0,
-        ],
-        [0.0, 34.8, 0.0],
-        [0.0, 0.0, 8.4],
-    ]
+    [[1.245 + fma(2.0, q3 * q3, -q3), 0.0, 0.0], [0.0, 34.8, 0.0], [0.0, 0.0, 8.4]]
 }
 
 /// Coriolis and centripetal torques `C(q, qd) qd`.
@@ -555,7 +546,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
 ///
-/// Cost: 17 multiplications, 12 additions, 2 sin/cos.
+/// Cost: 17 multiplications, 9 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
@@ -565,8 +556,7 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     let x1 = fma(2.0, qd1 * qd3, x0);
     [
-        0.9599999999999999
-            + (0.04 + (0.08000000000000002 + (fma(2.0, q3 * q3, 0.165) - q3))),
+        1.245 + fma(2.0, q3 * q3, -q3),
         0.0,
         0.0,
         34.8,

@@ -208,15 +208,15 @@ pub fn torque_lanes<const L: usize>(
     let t42 = lane_mul([0.5; L], t34);
     let t43 = lane_mul([0.5; L], t33);
     let t44 = lane_mul(t33, t43);
-    let t167 = lane_mul([1.6666666666666665; L], qdd1);
-    let t168 = lane_fma([19.62; L], c1, t167);
-    let t170 = lane_mul([0.5; L], t41);
-    let t171 = lane_fma([0.3333333333333333; L], t34, t170);
-    let t174 = lane_mul(c2, t42);
-    let t175 = lane_fma(lane_neg(s2), t44, t174);
-    let t176 = lane_add(t171, t175);
-    let t177 = lane_add(t168, t176);
-    [t177, t171]
+    let t168 = lane_mul([1.6666666666666665; L], qdd1);
+    let t169 = lane_fma([19.62; L], c1, t168);
+    let t171 = lane_mul([0.5; L], t41);
+    let t172 = lane_fma([0.3333333333333333; L], t34, t171);
+    let t175 = lane_mul(c2, t42);
+    let t176 = lane_fma(lane_neg(s2), t44, t175);
+    let t177 = lane_add(t172, t176);
+    let t178 = lane_add(t169, t177);
+    [t178, t172]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -232,8 +232,8 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t73 = lane_mul(c2, t15);
     let t74 = lane_fma(lane_neg(s2), t14, t73);
     let t75 = lane_mul([0.5; L], t74);
-    let t178 = lane_fma([19.62; L], c1, t75);
-    [t178, t75]
+    let t179 = lane_fma([19.62; L], c1, t75);
+    [t179, t75]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame

@@ -37,6 +37,11 @@ impl Regressor {
         self.fold(&self.weightless_with, into, Rates::Velocity)
     }
 
+    /// `M(q)` so, row-major: `inertia_with` at the model's base values.
+    pub fn grouped_inertia(&self, into: &mut Arena) -> Vec<ExprId> {
+        self.fold(&self.inertia_with, into, Rates::None)
+    }
+
     fn fold(&self, roots: &[ExprId], into: &mut Arena, rates: Rates) -> Vec<ExprId> {
         let values: Vec<f64> = self.base.iter().map(|b| b.value).collect();
         transfer(&self.arena, roots, into, &mut |ar, v| match v {
@@ -48,11 +53,11 @@ impl Regressor {
     }
 }
 
-/// `dynamics` with `torque`, `gravity`, `bias` and `coriolis` in their grouped forms, each
-/// where that needs fewer operations than the general one (it has on the robots here but
-/// the cylindrical one's `coriolis`): what the emitters write. `inertia` stays the
-/// composite-body DAG: its columns from the grouped recursion at unit `q̈` cost more (Puma
-/// 337 operations against 243).
+/// `dynamics` with `torque`, `gravity`, `bias`, `coriolis` and `inertia` in their grouped
+/// forms, each where that needs fewer operations than the general one: what the emitters
+/// write. On the Puma 560: torque 484 → 373, gravity 121 → 40, coriolis 424 → 315, inertia
+/// 243 → 197 (its composite bodies in the base parameters; the grouped recursion at unit
+/// `q̈` would take 337).
 pub fn group(dynamics: &SymbolicDynamics, regressor: &Regressor) -> SymbolicDynamics {
     let mut d = dynamics.clone();
     let ar = &mut d.arena;
@@ -62,6 +67,7 @@ pub fn group(dynamics: &SymbolicDynamics, regressor: &Regressor) -> SymbolicDyna
         regressor.grouped(ar, Rates::Velocity),
         regressor.grouped_coriolis(ar),
     ];
+    let inertia = regressor.grouped_inertia(ar);
     let cost = |roots: &[ExprId]| {
         let c = count_ops(&d.arena, roots);
         c.mul + c.add
@@ -75,6 +81,9 @@ pub fn group(dynamics: &SymbolicDynamics, regressor: &Regressor) -> SymbolicDyna
         pick(&dynamics.bias, bias),
         pick(&dynamics.coriolis, coriolis),
     );
+    let general: Vec<ExprId> = dynamics.inertia.iter().flatten().copied().collect();
+    let inertia = pick(&general, inertia);
     (d.torque, d.gravity, d.bias, d.coriolis) = chosen;
+    d.inertia = inertia.chunks(d.inertia.len().max(1)).map(<[ExprId]>::to_vec).collect();
     d
 }

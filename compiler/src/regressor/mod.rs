@@ -26,6 +26,7 @@ pub use params::{INERTIAL, Kind, Law, Parameter};
 use crate::expr::{Arena, ExprId, NodeLimit, Tape, TapeState, Var, derivative};
 use crate::model::{JointKind, Robot};
 use crate::symbolic::chain;
+use crate::symbolic::mimic::Selection;
 
 /// A base parameter: a linear combination of standard parameters.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,6 +61,10 @@ pub struct Regressor {
     /// columns that holds at every state holds for their gravity parts (at `q̇ = q̈ = 0`),
     /// and so for what is left.
     pub weightless_with: Vec<ExprId>,
+    /// `M(q)` in the base parameters, row-major: the composite-body method on bodies whose
+    /// ten parameters are those of `torque_with` (the same base parameters serve, as for
+    /// `weightless_with`: `M`'s columns are parts of the torque's).
+    pub inertia_with: Vec<ExprId>,
     /// `r_k`: each motor's gear row over its diagonal (see `params.rs`).
     pub rows: Vec<Vec<f64>>,
     /// Each independent joint's angle offset.
@@ -147,6 +152,7 @@ impl Regressor {
         let torque_with = rne::torque(&mut ar, robot, &joints, &links, &armature, &rows);
         let weightless = Robot { gravity: nalgebra::Vector3::zeros(), ..robot.clone() };
         let weightless_with = rne::torque(&mut ar, &weightless, &joints, &links, &armature, &rows);
+        let inertia_with = inertia(&mut ar, robot, &joints, &links, &armature, &rows);
         ar.check()?;
 
         let all: Vec<ExprId> = rigid_columns.iter().flatten().copied().collect();
@@ -164,6 +170,7 @@ impl Regressor {
             columns,
             torque_with,
             weightless_with,
+            inertia_with,
             rows,
             offsets,
             kinds,
@@ -362,6 +369,39 @@ fn layout(
         }
     }
     (links, armature)
+}
+
+/// `M(q)` row-major for the parameter expressions `links` and `armature` (as `rne::torque`
+/// takes them): the composite-body method, then `Σ_k Ia_k r_k r_kᵀ`.
+fn inertia(
+    ar: &mut Arena,
+    robot: &Robot,
+    joints: &[chain::SymJoint],
+    links: &[rne::LinkParams],
+    armature: &[ExprId],
+    rows: &[Vec<f64>],
+) -> Vec<ExprId> {
+    use crate::symbolic::crba::{Composite, inertia_of};
+    let bodies = links
+        .iter()
+        .map(|p| Composite {
+            mass: p[9],
+            h: [p[6], p[7], p[8]],
+            io: [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]],
+        })
+        .collect();
+    let m = inertia_of(ar, joints, bodies);
+    let mut m = Selection::new(robot).inertia(ar, m);
+    for (&ia, r) in armature.iter().zip(rows) {
+        for (i, &ri) in r.iter().enumerate() {
+            for (j, &rj) in r.iter().enumerate() {
+                let c = ar.constant(ri * rj);
+                let t = ar.mul(c, ia);
+                m[i][j] = ar.add(m[i][j], t);
+            }
+        }
+    }
+    m.into_iter().flatten().collect()
 }
 
 /// `ZZ1` → `ZZR1`, `M3` → `MR3`.

@@ -11,10 +11,10 @@ use crate::expr::{Arena, ExprId};
 use crate::model::{JointKind, Robot};
 
 /// A composite body in some frame: mass, first moment `h = m c` and inertia about the origin.
-struct Composite {
-    mass: f64,
-    h: V3,
-    io: M3,
+pub(crate) struct Composite {
+    pub(crate) mass: ExprId,
+    pub(crate) h: V3,
+    pub(crate) io: M3,
 }
 
 #[allow(clippy::needless_range_loop)] // fills both triangles at once
@@ -45,7 +45,11 @@ fn body(ar: &mut Arena, robot: &Robot, i: usize) -> Composite {
     let c = b.com;
     let io: Matrix3<f64> =
         b.inertia + (Matrix3::identity() * c.dot(&c) - c * c.transpose()) * b.mass;
-    Composite { mass: b.mass, h: vector::constant(ar, &(c * b.mass)), io: vector::cmat(ar, &io) }
+    Composite {
+        mass: ar.constant(b.mass),
+        h: vector::constant(ar, &(c * b.mass)),
+        io: vector::cmat(ar, &io),
+    }
 }
 
 /// The composite `x` of body `child`'s frame, seen from the parent body's frame.
@@ -57,7 +61,7 @@ fn to_parent(ar: &mut Arena, child: &SymJoint, x: &Composite) -> Composite {
     let p = child.p;
     let pp = vector::dot(ar, p, p);
     let ph = vector::dot(ar, p, h1);
-    let m = ar.constant(x.mass);
+    let m = x.mass;
     let io2 = sym_entries(ar, |ar, i, j| {
         let mut acc = io1[i][j];
         let ppij = ar.mul(p[i], p[j]);
@@ -92,13 +96,22 @@ fn to_parent(ar: &mut Arena, child: &SymJoint, x: &Composite) -> Composite {
 
 /// `M(q)` without armature, row-major.
 pub(crate) fn inertia(ar: &mut Arena, robot: &Robot, joints: &[SymJoint]) -> Vec<Vec<ExprId>> {
+    let bodies = (0..joints.len()).map(|i| body(ar, robot, i)).collect();
+    inertia_of(ar, joints, bodies)
+}
+
+/// `M(q)` without armature of the given bodies (one per chain joint, in its frame).
+pub(crate) fn inertia_of(
+    ar: &mut Arena,
+    joints: &[SymJoint],
+    bodies: Vec<Composite>,
+) -> Vec<Vec<ExprId>> {
     let n = joints.len();
     let mut composites: Vec<Option<Composite>> = (0..n).map(|_| None).collect();
-    for i in (0..n).rev() {
-        let mut c = body(ar, robot, i);
+    for (i, mut c) in bodies.into_iter().enumerate().rev() {
         if let Some(child) = composites.get(i + 1).and_then(|c| c.as_ref()) {
             let x = to_parent(ar, &joints[i + 1], child);
-            c.mass += x.mass;
+            c.mass = ar.add(c.mass, x.mass);
             c.h = vector::add(ar, c.h, x.h);
             for r in 0..3 {
                 for s in 0..3 {
@@ -118,8 +131,7 @@ pub(crate) fn inertia(ar: &mut Arena, robot: &Robot, joints: &[SymJoint]) -> Vec
                 (vector::cross(ar, joint.k, c.h), vector::mat_vec(ar, &c.io, joint.k))
             }
             JointKind::Prismatic => {
-                let mass = ar.constant(c.mass);
-                (vector::scale(ar, mass, joint.k), vector::cross(ar, c.h, joint.k))
+                (vector::scale(ar, c.mass, joint.k), vector::cross(ar, c.h, joint.k))
             }
         };
         m[j][j] = chain::project(ar, joint, f, nn);

@@ -41,7 +41,7 @@ impl Selection {
     }
 
     /// `Sᵀ M S`, kept symmetric (one node for `[i][j]` and `[j][i]`).
-    pub(super) fn inertia(&self, ar: &mut Arena, m: Vec<Vec<ExprId>>) -> Vec<Vec<ExprId>> {
+    pub(crate) fn inertia(&self, ar: &mut Arena, m: Vec<Vec<ExprId>>) -> Vec<Vec<ExprId>> {
         if self.identity {
             return m;
         }

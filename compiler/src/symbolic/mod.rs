@@ -2,7 +2,7 @@
 //! provides, in one hash-consed arena so that they share what they can.
 
 pub(crate) mod chain;
-mod crba;
+pub(crate) mod crba;
 mod engine;
 mod kinematics;
 pub(crate) mod mimic;
