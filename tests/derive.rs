@@ -62,9 +62,12 @@ const COVERED: [&str; 9] = [
     "workcell.urdf",
 ];
 
+/// Equal to 1e-12 of the block's size: an entry that cancels to a small value carries the
+/// rounding of the larger terms it is summed from.
 fn close(what: &str, got: &[f64], want: &[f64]) {
+    let scale = want.iter().fold(1.0_f64, |m, w| m.max(w.abs()));
     for (g, w) in got.iter().zip(want) {
-        assert!((g - w).abs() <= 1e-12 * w.abs().max(1.0), "{what}: {g} vs {w}");
+        assert!((g - w).abs() <= 1e-12 * scale, "{what}: {g} vs {w} (scale {scale})");
     }
 }
 

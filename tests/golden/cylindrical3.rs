@@ -40,7 +40,7 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
-/// Cost: 21 multiplications, 14 additions, 2 sin/cos.
+/// Cost: 20 multiplications, 14 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
@@ -49,22 +49,23 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let [qdd1, qdd2, qdd3] = *qdd;
     let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
-    let x1 = fma(2.0, qd1 * qd3, fma(qdd1, q3, x0));
+    let x1 = qd1 * qd1;
+    let x2 = fma(2.0, qd1 * qd3, fma(qdd1, q3, x0));
     [
-        fma(-0.4, x0, 1.245 * qdd1) + fma(-0.5, x1, q3 * fma(-0.5, qdd1, 2.0 * x1)),
+        fma(-0.4, x0, 1.245 * qdd1) + fma(-0.5, x2, q3 * fma(-0.5, qdd1, 2.0 * x2)),
         fma(6.0, 9.748792164513597 + qdd2, 28.8 * qdd2),
         fma(
             6.4,
             qdd3,
             fma(
-                qd1,
-                0.5 * qd1,
+                0.5,
+                x1,
                 2.0
                     * (qdd3
-                        + fma(
-                            -qd1,
-                            qd1 * q3,
-                            fma(0.9793658173053843, c1, 0.48784621451032706 * s1),
+                        - fma(
+                            q3,
+                            x1,
+                            -fma(0.9793658173053843, c1, 0.48784621451032706 * s1),
                         )),
             ),
         ),
@@ -99,14 +100,15 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// Coriolis and centripetal torques `C(q, qd) qd`.
 ///
-/// Cost: 8 multiplications, 2 additions, 0 sin/cos.
+/// Cost: 7 multiplications, 2 additions, 0 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let [_, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
-    let x0 = qd1 * qd3;
-    [fma(q3, 4.0 * x0, -x0), 0.0, 2.0 * fma(-qd1, qd1 * q3, qd1 * (0.25 * qd1))]
+    let x0 = qd1 * qd1;
+    let x1 = qd1 * qd3;
+    [fma(q3, 4.0 * x1, -x1), 0.0, 2.0 * fma(-q3, x0, 0.25 * x0)]
 }
 
 /// The manipulator Jacobian of the tool-frame origin in world axes, rows
@@ -257,27 +259,28 @@ pub fn torque_lanes<const L: usize>(
     let t22 = lane_fma([0.9793658173053843; L], c1, t21);
     let t25 = lane_mul([0.48784621451032706; L], c1);
     let t26 = lane_fma(lane_neg([0.9793658173053843; L]), s1, t25);
-    let t38 = lane_add([9.748792164513597; L], qdd2);
-    let t61 = lane_mul(qd1, q3);
-    let t64 = lane_fma(qdd1, q3, t26);
-    let t65 = lane_fma(lane_neg(qd1), t61, t22);
-    let t66 = lane_mul(qd1, qd3);
-    let t68 = lane_fma([2.0; L], t66, t64);
-    let t69 = lane_add(qdd3, t65);
-    let t136 = lane_mul([28.8; L], qdd2);
-    let t137 = lane_fma([6.0; L], t38, t136);
-    let t369 = lane_mul([0.5; L], qd1);
-    let t373 = lane_mul([1.245; L], qdd1);
-    let t374 = lane_fma(lane_neg([0.4; L]), t26, t373);
-    let t375 = lane_mul([2.0; L], t68);
-    let t376 = lane_mul([2.0; L], t69);
-    let t377 = lane_fma(lane_neg([0.5; L]), qdd1, t375);
-    let t378 = lane_fma(qd1, t369, t376);
-    let t381 = lane_mul(q3, t377);
-    let t382 = lane_fma(lane_neg([0.5; L]), t68, t381);
-    let t383 = lane_add(t374, t382);
-    let t384 = lane_fma([6.4; L], qdd3, t378);
-    [t383, t137, t384]
+    let t28 = lane_mul(qd1, qd1);
+    let t39 = lane_neg(t22);
+    let t41 = lane_add([9.748792164513597; L], qdd2);
+    let t66 = lane_fma(qdd1, q3, t26);
+    let t67 = lane_fma(q3, t28, t39);
+    let t68 = lane_neg(t67);
+    let t69 = lane_mul(qd1, qd3);
+    let t71 = lane_fma([2.0; L], t69, t66);
+    let t72 = lane_add(qdd3, t68);
+    let t137 = lane_mul([28.8; L], qdd2);
+    let t138 = lane_fma([6.0; L], t41, t137);
+    let t372 = lane_mul([1.245; L], qdd1);
+    let t373 = lane_fma(lane_neg([0.4; L]), t26, t372);
+    let t374 = lane_mul([2.0; L], t71);
+    let t375 = lane_mul([2.0; L], t72);
+    let t376 = lane_fma(lane_neg([0.5; L]), qdd1, t374);
+    let t377 = lane_fma([0.5; L], t28, t375);
+    let t380 = lane_mul(q3, t376);
+    let t381 = lane_fma(lane_neg([0.5; L]), t71, t380);
+    let t382 = lane_add(t373, t381);
+    let t383 = lane_fma([6.4; L], qdd3, t377);
+    [t382, t138, t383]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -291,12 +294,12 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t22 = lane_fma([0.9793658173053843; L], c1, t21);
     let t25 = lane_mul([0.48784621451032706; L], c1);
     let t26 = lane_fma(lane_neg([0.9793658173053843; L]), s1, t25);
-    let t145 = lane_mul([2.0; L], t26);
-    let t147 = lane_mul([2.0; L], t22);
-    let t154 = lane_mul(q3, t145);
-    let t156 = lane_fma(lane_neg([0.5; L]), t26, t154);
-    let t170 = lane_fma(lane_neg([0.4; L]), t26, t156);
-    [t170, [58.49275298708159; L], t147]
+    let t146 = lane_mul([2.0; L], t26);
+    let t148 = lane_mul([2.0; L], t22);
+    let t155 = lane_mul(q3, t146);
+    let t157 = lane_fma(lane_neg([0.5; L]), t26, t155);
+    let t171 = lane_fma(lane_neg([0.4; L]), t26, t157);
+    [t171, [58.49275298708159; L], t148]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -421,7 +424,7 @@ pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
 /// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
 /// base parameter (`PARAM_NAMES`).
 ///
-/// Cost: 12 multiplications, 9 additions, 2 sin/cos.
+/// Cost: 10 multiplications, 9 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn regressor(
@@ -433,24 +436,25 @@ pub fn regressor(
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
     let ([s1], [c1]) = trig::sin_cos_array([q1]);
-    let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
-    let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
-    let x2 = 9.748792164513597 + qdd2;
-    let x3 = qdd1 * q3;
-    let x4 = fma(2.0, qd1 * qd3, x1 + x3);
-    let x5 = qdd3 + fma(-qd1, qd1 * q3, x0);
-    let x6 = qd1 * qd1;
+    let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
+    let x1 = qd1 * qd1;
+    let x2 = -fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
+    let x3 = 9.748792164513597 + qdd2;
+    let x4 = qdd1 * q3;
+    let x5 = q3 * x1;
+    let x6 = fma(2.0, qd1 * qd3, x0 + x4);
+    let x7 = qdd3 - (x2 + x5);
     [
-        [qdd1, x1, -x0, 0.0, 0.0, -fma(q3, x6, x5), x3 + x4, q3 * x4, 0.0],
-        [0.0, 0.0, 0.0, x2, qdd2, 0.0, 0.0, x2, 0.0],
-        [0.0, 0.0, 0.0, 0.0, 0.0, -qdd1, -x6, x5, qdd3],
+        [qdd1, x0, x2, 0.0, 0.0, -(x5 + x7), x4 + x6, q3 * x6, 0.0],
+        [0.0, 0.0, 0.0, x3, qdd2, 0.0, 0.0, x3, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, -qdd1, -x1, x7, qdd3],
     ]
 }
 
 /// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
 /// `torque` with the parameters as inputs.
 ///
-/// Cost: 27 multiplications, 19 additions, 2 sin/cos.
+/// Cost: 25 multiplications, 19 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with(
@@ -466,18 +470,15 @@ pub fn torque_with(
     let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
     let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
-    let x2 = 9.748792164513597 + qdd2;
-    let x3 = fma(2.0, qd1 * qd3, fma(qdd1, q3, x1));
-    let x4 = qdd3 + fma(-qd1, qd1 * q3, x0);
+    let x2 = qd1 * qd1;
+    let x3 = 9.748792164513597 + qdd2;
+    let x4 = fma(2.0, qd1 * qd3, fma(qdd1, q3, x1));
+    let x5 = qdd3 - fma(q3, x2, -x0);
     [
         fma(qdd1, p0, fma(p1, x1, -(p2 * x0)))
-            + fma(
-                q3,
-                fma(-qd1, qd1 * p5, fma(qdd1, p6, p7 * x3)),
-                fma(p6, x3, -(p5 * x4)),
-            ),
-        fma(qdd2, p4, fma(p3, x2, p7 * x2)),
-        fma(qdd3, p8, fma(-qd1, qd1 * p6, fma(p7, x4, -(qdd1 * p5)))),
+            + fma(q3, fma(p7, x4, fma(qdd1, p6, -(p5 * x2))), fma(p6, x4, -(p5 * x5))),
+        fma(qdd2, p4, fma(p3, x3, p7 * x3)),
+        fma(qdd3, p8, fma(p7, x5, -fma(p6, x2, qdd1 * p5))),
     ]
 }
 
@@ -546,7 +547,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
 ///
-/// Cost: 17 multiplications, 9 additions, 2 sin/cos.
+/// Cost: 16 multiplications, 9 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
@@ -554,7 +555,8 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
     let [qd1, _, qd3] = *qd;
     let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
-    let x1 = fma(2.0, qd1 * qd3, x0);
+    let x1 = qd1 * qd1;
+    let x2 = fma(2.0, qd1 * qd3, x0);
     [
         1.245 + fma(2.0, q3 * q3, -q3),
         0.0,
@@ -562,17 +564,13 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
         34.8,
         0.0,
         8.4,
-        fma(-0.4, x0, fma(-0.5, x1, q3 * (2.0 * x1))),
+        fma(-0.4, x0, fma(-0.5, x2, q3 * (2.0 * x2))),
         58.49275298708159,
         2.0
             * fma(
-                qd1,
-                0.25 * qd1,
-                fma(
-                    -qd1,
-                    qd1 * q3,
-                    fma(0.9793658173053843, c1, 0.48784621451032706 * s1),
-                ),
+                0.25,
+                x1,
+                -fma(q3, x1, -fma(0.9793658173053843, c1, 0.48784621451032706 * s1)),
             ),
     ]
 }

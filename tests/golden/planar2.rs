@@ -57,7 +57,7 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     );
     [
         fma(19.62, c1, 1.6666666666666665 * qdd1)
-            + (x2 + fma(-s2, x0 * (0.5 * x0), c2 * (0.5 * x1))),
+            + (x2 + fma(-s2, 0.5 * (x0 * x0), c2 * (0.5 * x1))),
         x2,
     ]
 }
@@ -97,7 +97,7 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let ([s2], [_]) = trig::sin_cos_array([q2]);
     let x0 = qd1 + qd2;
     let x1 = 0.5 * (s2 * (qd1 * qd1));
-    [fma(-s2, x0 * (0.5 * x0), x1), x1]
+    [fma(-s2, 0.5 * (x0 * x0), x1), x1]
 }
 
 /// The manipulator Jacobian of the tool-frame origin in world axes, rows
@@ -197,23 +197,23 @@ pub fn torque_lanes<const L: usize>(
     let [qdd1, qdd2] = *qdd;
     let (s1, c1) = lane_sin_cos(q1);
     let (s2, c2) = lane_sin_cos(q2);
-    let t29 = lane_mul(qd1, qd1);
-    let t30 = lane_neg(t29);
-    let t31 = lane_fma([9.81; L], c1, qdd1);
-    let t32 = lane_fma([9.81; L], s1, t30);
+    let t17 = lane_mul(qd1, qd1);
+    let t18 = lane_neg(t17);
+    let t31 = lane_fma([9.81; L], s1, t18);
+    let t32 = lane_fma([9.81; L], c1, qdd1);
     let t33 = lane_add(qd1, qd2);
     let t34 = lane_add(qdd1, qdd2);
-    let t40 = lane_mul(c2, t31);
-    let t41 = lane_fma(lane_neg(s2), t32, t40);
-    let t42 = lane_mul([0.5; L], t34);
-    let t43 = lane_mul([0.5; L], t33);
-    let t44 = lane_mul(t33, t43);
+    let t40 = lane_mul(c2, t32);
+    let t41 = lane_fma(lane_neg(s2), t31, t40);
+    let t42 = lane_mul(t33, t33);
+    let t45 = lane_mul([0.5; L], t42);
+    let t47 = lane_mul([0.5; L], t34);
     let t168 = lane_mul([1.6666666666666665; L], qdd1);
     let t169 = lane_fma([19.62; L], c1, t168);
     let t171 = lane_mul([0.5; L], t41);
     let t172 = lane_fma([0.3333333333333333; L], t34, t171);
-    let t175 = lane_mul(c2, t42);
-    let t176 = lane_fma(lane_neg(s2), t44, t175);
+    let t175 = lane_mul(c2, t47);
+    let t176 = lane_fma(lane_neg(s2), t45, t175);
     let t177 = lane_add(t172, t176);
     let t178 = lane_add(t169, t177);
     [t178, t172]
@@ -229,11 +229,11 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let (s2, c2) = lane_sin_cos(q2);
     let t14 = lane_mul([9.81; L], s1);
     let t15 = lane_mul([9.81; L], c1);
-    let t73 = lane_mul(c2, t15);
-    let t74 = lane_fma(lane_neg(s2), t14, t73);
-    let t75 = lane_mul([0.5; L], t74);
-    let t179 = lane_fma([19.62; L], c1, t75);
-    [t179, t75]
+    let t75 = lane_mul(c2, t15);
+    let t76 = lane_fma(lane_neg(s2), t14, t75);
+    let t77 = lane_mul([0.5; L], t76);
+    let t179 = lane_fma([19.62; L], c1, t77);
+    [t179, t77]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -354,12 +354,12 @@ pub fn regressor(
     let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
-    let x2 = qdd1 + x1;
-    let x3 = fma(-qd1, qd1, x0);
+    let x2 = fma(-qd1, qd1, x0);
+    let x3 = qdd1 + x1;
     let x4 = qd1 + qd2;
     let x5 = qdd1 + qdd2;
-    let x6 = fma(c2, x3, s2 * x2);
-    let x7 = fma(-s2, x3, c2 * x2);
+    let x6 = fma(c2, x2, s2 * x3);
+    let x7 = fma(-s2, x2, c2 * x3);
     let x8 = x4 * x4;
     [
         [
@@ -378,7 +378,7 @@ pub fn regressor(
 /// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
 /// `torque` with the parameters as inputs.
 ///
-/// Cost: 22 multiplications, 16 additions, 4 sin/cos.
+/// Cost: 21 multiplications, 16 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with(
@@ -394,20 +394,16 @@ pub fn torque_with(
     let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
     let x0 = 9.81 * s1;
     let x1 = 9.81 * c1;
-    let x2 = qdd1 + x1;
-    let x3 = fma(-qd1, qd1, x0);
+    let x2 = fma(-qd1, qd1, x0);
+    let x3 = qdd1 + x1;
     let x4 = qd1 + qd2;
     let x5 = qdd1 + qdd2;
-    let x6 = fma(p3, x5, fma(p4, fma(-s2, x3, c2 * x2), -(p5 * fma(c2, x3, s2 * x2))));
+    let x6 = x4 * x4;
+    let x7 = fma(p3, x5, fma(p4, fma(-s2, x2, c2 * x3), -(p5 * fma(c2, x2, s2 * x3))));
     [
         fma(qdd1, p0, fma(p1, x1, -(p2 * x0)))
-            + (x6
-                + fma(
-                    -s2,
-                    fma(p5, x5, x4 * (p4 * x4)),
-                    c2 * fma(p4, x5, -(x4 * (p5 * x4))),
-                )),
-        fma(qdd2, p6, x6),
+            + (x7 + fma(-s2, fma(p4, x6, p5 * x5), c2 * fma(p4, x5, -(p5 * x6)))),
+        fma(qdd2, p6, x7),
     ]
 }
 
@@ -447,7 +443,7 @@ pub fn torque_derivatives(
         [
             [
                 -fma(19.62, s1, x5),
-                -(x6 + fma(c2, x2 * (0.5 * x2), s2 * (0.5 * (qdd1 + qdd2)))),
+                -(x6 + fma(c2, 0.5 * (x2 * x2), s2 * (0.5 * (qdd1 + qdd2)))),
             ],
             [-x5, -x6],
         ],
@@ -485,7 +481,7 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
         0.6666666666666666 + (1.3333333333333333 + c2),
         fma(0.5, c2, 0.3333333333333333),
         0.3333333333333333,
-        fma(19.62, c1, fma(-s2, x0 * (0.5 * x0), x1)),
+        fma(19.62, c1, fma(-s2, 0.5 * (x0 * x0), x1)),
         x1,
     ]
 }

@@ -4,7 +4,7 @@
 //! model's own values substituted as constants, every product of an eliminated parameter
 //! vanishes and every grouped one is a single constant: the same torque (to rounding, the
 //! values being sums of the standard ones) in fewer operations. On the Puma 560 `torque`
-//! falls from 484 to 373 operations, `gravity` from 121 to 40, and `∂τ/∂q`, differentiated
+//! falls from 456 to 355 operations, `gravity` from 121 to 40, and `∂τ/∂q`, differentiated
 //! from it, from 1467 to 943. The general recursion stays the reference (`symdyn ops`
 //! reports it) and the one the sum-of-products analyses expand: their term counts are the
 //! book's, with no rounding residue of a grouping in them.
@@ -55,7 +55,7 @@ impl Regressor {
 
 /// `dynamics` with `torque`, `gravity`, `bias`, `coriolis` and `inertia` in their grouped
 /// forms, each where that needs fewer operations than the general one: what the emitters
-/// write. On the Puma 560: torque 484 → 373, gravity 121 → 40, coriolis 424 → 315, inertia
+/// write. On the Puma 560: torque 456 → 355, gravity 121 → 40, coriolis 424 → 297, inertia
 /// 243 → 197 (its composite bodies in the base parameters; the grouped recursion at unit
 /// `q̈` would take 337).
 pub fn group(dynamics: &SymbolicDynamics, regressor: &Regressor) -> SymbolicDynamics {

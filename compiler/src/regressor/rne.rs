@@ -38,13 +38,11 @@ pub(crate) fn torque(
         let inertia: M3 = [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]];
         let mc: V3 = [p[6], p[7], p[8]];
         let m = p[9];
-        // f = m v̇ + ω̇ × mc + ω × (ω × mc)
+        // f = m v̇ + ω̇ × mc + ω × (ω × mc) = m v̇ + U mc
         let mv = vector::scale(ar, m, vd);
-        let a = vector::cross(ar, wd, mc);
-        let wm = vector::cross(ar, w, mc);
-        let b = vector::cross(ar, w, wm);
-        let t = vector::add(ar, mv, a);
-        let f = vector::add(ar, t, b);
+        let u = vector::spin(ar, w, wd);
+        let umc = vector::mat_vec(ar, &u, mc);
+        let f = vector::add(ar, mv, umc);
         // n = I ω̇ + ω × (I ω) + mc × v̇
         let iwd = vector::mat_vec(ar, &inertia, wd);
         let iw = vector::mat_vec(ar, &inertia, w);

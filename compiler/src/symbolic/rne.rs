@@ -42,11 +42,9 @@ pub(crate) fn rne(
         (w, wd, vd) = step(ar, joint, (w, wd, vd), qd, qdd);
         let body = &link.body;
         let c = vector::constant(ar, &body.com);
-        let wdc = vector::cross(ar, wd, c);
-        let wc = vector::cross(ar, w, c);
-        let wwc = vector::cross(ar, w, wc);
-        let t = vector::add(ar, vd, wdc);
-        let ac = vector::add(ar, t, wwc);
+        let u = vector::spin(ar, w, wd);
+        let uc = vector::mat_vec(ar, &u, c);
+        let ac = vector::add(ar, vd, uc);
         force.push(vector::scale_const(ar, body.mass, ac));
         let iw = vector::cmat_vec(ar, &body.inertia, w);
         let iwd = vector::cmat_vec(ar, &body.inertia, wd);
@@ -85,12 +83,12 @@ pub(crate) fn step(
     let rft = joint.rf.transpose();
     let wj = vector::cmat_vec(ar, &rft, w);
     let wdj = vector::cmat_vec(ar, &rft, wd);
-    let vdj = vector::cmat_vec(ar, &rft, vd);
-    let wdp = vector::cross(ar, wdj, joint.p);
-    let wp = vector::cross(ar, wj, joint.p);
-    let wwp = vector::cross(ar, wj, wp);
-    let t = vector::add(ar, vdj, wdp);
-    let aj = vector::add(ar, t, wwp);
+    // The joint origin's acceleration, p seen from the parent's frame: R_fᵀ (v̇ + U R_f p).
+    let u = vector::spin(ar, w, wd);
+    let pp = vector::cmat_vec(ar, &joint.rf, joint.p);
+    let up = vector::mat_vec(ar, &u, pp);
+    let t = vector::add(ar, vd, up);
+    let aj = vector::cmat_vec(ar, &rft, t);
     let kqd = vector::scale(ar, qd, joint.k);
     let kqdd = vector::scale(ar, qdd, joint.k);
     match joint.kind {

@@ -125,3 +125,23 @@ pub(crate) fn axis_rotation(ar: &mut Arena, k: &Vector3<f64>, s: ExprId, c: Expr
     }
     out
 }
+
+/// `U = [ω̇]× + ω ωᵀ − |ω|² I`, so that `U a = ω̇ × a + ω × (ω × a)`: the acceleration of a
+/// point fixed in a body relative to its origin. Built once per body, it serves every such
+/// point (the next joint's origin, the centre of mass or first moment) at nine products
+/// each, where the two cross products take twelve.
+pub(crate) fn spin(ar: &mut Arena, w: V3, wd: V3) -> M3 {
+    let [x, y, z] = w;
+    let (xx, yy, zz) = (ar.mul(x, x), ar.mul(y, y), ar.mul(z, z));
+    let (xy, xz, yz) = (ar.mul(x, y), ar.mul(x, z), ar.mul(y, z));
+    let mut diagonal = |a, b| {
+        let s = ar.add(a, b);
+        ar.neg(s)
+    };
+    let d = [diagonal(yy, zz), diagonal(xx, zz), diagonal(xx, yy)];
+    [
+        [d[0], ar.sub(xy, wd[2]), ar.add(xz, wd[1])],
+        [ar.add(xy, wd[2]), d[1], ar.sub(yz, wd[0])],
+        [ar.sub(xz, wd[1]), ar.add(yz, wd[0]), d[2]],
+    ]
+}

@@ -40,7 +40,7 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
-/// Cost: 217 multiplications, 156 additions, 10 sin/cos.
+/// Cost: 202 multiplications, 153 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
@@ -56,96 +56,96 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
-    let x2 = fma(qdd1, s2, qd2 * x1);
-    let x3 = fma(qdd1, c2, -(qd2 * x0));
-    let x4 = 0.15005 * x1;
-    let x5 = fma(0.4318, qd2, -(0.15005 * x0));
-    let x6 = 0.4318 * x1;
-    let x7 = fma(9.81, s2, 0.15005 * x3) - fma(x1, x6, qd2 * x5);
-    let x8 = fma(qd2, x4, x0 * x6) + fma(9.81, c2, fma(0.4318, qdd2, -(0.15005 * x2)));
-    let x9 = fma(-0.4318, x3, fma(x0, x5, -(x1 * x4)));
+    let x2 = qd2 * x1;
+    let x3 = qd2 * x0;
+    let x4 = fma(qdd1, s2, x2);
+    let x5 = fma(qdd1, c2, -x3);
+    let x6 = x1 * x1;
+    let x7 = fma(0.4318, x3 - x5, -(0.15005 * fma(x0, x0, x6)));
+    let x8 = fma(9.81, s2, fma(-0.4318, fma(qd2, qd2, x6), 0.15005 * (x3 + x5)));
+    let x9 = fma(9.81, c2, fma(0.4318, fma(x0, x1, qdd2), 0.15005 * (x2 - x4)));
     let x10 = fma(c3, x0, s3 * x1);
     let x11 = fma(-s3, x0, c3 * x1);
     let x12 = qd2 + qd3;
     let x13 = qdd2 + qdd3;
-    let x14 = fma(qd3, x11, fma(c3, x2, s3 * x3));
-    let x15 = fma(-qd3, x10, fma(-s3, x2, c3 * x3));
-    let x16 = fma(c3, x7, s3 * x8);
-    let x17 = fma(-s3, x7, c3 * x8);
-    let x18 = 0.4318 * x12;
-    let x19 = fma(0.0203, x11, -(0.4318 * x10));
-    let x20 = 0.0203 * x12;
-    let x21 = fma(-0.4318, x13, x16) - fma(x12, x20, x11 * x19);
-    let x22 = fma(0.0203, x15, -(0.4318 * x14)) - x9 - fma(x11, x18, x10 * x20);
-    let x23 = fma(c4, x10, -(s4 * x12));
-    let x24 = fma(s4, x10, c4 * x12);
-    let x25 = qd4 + x11;
-    let x26 = qdd4 + x15;
-    let x27 = fma(-qd4, x24, fma(c4, x14, -(s4 * x13)));
-    let x28 = fma(c5, x23, s5 * x25);
-    let x29 = fma(-s5, x23, c5 * x25);
-    let x30 = qd5 + x24;
-    let x31 = qdd5 + fma(qd4, x23, fma(s4, x14, c4 * x13));
-    let x32 = fma(qd5, x29, fma(c5, x27, s5 * x26));
-    let x33 = 4e-5 * (qd6 + x29);
-    let x34 = 4e-5 * (qdd6 + fma(-qd5, x28, fma(-s5, x27, c5 * x26)));
-    let x35 = fma(s6, x28, c6 * x30) * x33;
-    let x36 = fma(c6, x28, -(s6 * x30)) * x33;
-    let x37 = qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5);
-    let x38 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
-    let x39 = fma(0.0070992, x0, 0.023751 * qd2);
-    let x40 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
-    let x41 = 0.8913300000000001 * x12;
-    let x42 = 0.025374999999999998 * x12;
-    let x43 = fma(0.8913300000000001, x10, -(0.025374999999999998 * x11));
-    let x44 = fma(0.3251198455, x10, -(0.011273199000000001 * x11));
-    let x45 = fma(0.011273199000000001, x10, 0.0047376 * x12);
-    let x46 = fma(-0.0047376, x11, 0.35865007050000003 * x12);
-    let x47 = 0.0003 * x23;
-    let x48 = 0.0015999999999999999 * x25;
-    let x49 = 0.0028799999999999997 * x30;
-    let x50 = 0.0028799999999999997 * x28;
-    let x51 = fma(x30, x49, x28 * x50);
-    let x52 = fma(-0.0028799999999999997, x31, x29 * x50);
-    let x53 = fma(0.0028799999999999997, x32, x29 * x49);
-    let x54 = 0.00024216 * x28;
-    let x55 = 0.00064216 * x30;
+    let x14 = fma(qd3, x11, fma(c3, x4, s3 * x5));
+    let x15 = fma(-qd3, x10, fma(-s3, x4, c3 * x5));
+    let x16 = fma(c3, x8, s3 * x9);
+    let x17 = fma(-s3, x8, c3 * x9);
+    let x18 = x12 * x12;
+    let x19 = x10 * x11;
+    let x20 = fma(x11, x11, x18);
+    let x21 = fma(x10, x10, x18);
+    let x22 = x19 - x13;
+    let x23 = x13 + x19;
+    let x24 = fma(x10, x12, -x15);
+    let x25 = fma(x11, x12, x14);
+    let x26 = x16 + fma(-0.0203, x20, 0.4318 * x22);
+    let x27 = x7 + fma(0.0203, x24, 0.4318 * x25);
+    let x28 = fma(c4, x10, -(s4 * x12));
+    let x29 = fma(s4, x10, c4 * x12);
+    let x30 = qd4 + x11;
+    let x31 = qdd4 + x15;
+    let x32 = fma(-qd4, x29, fma(c4, x14, -(s4 * x13)));
+    let x33 = fma(c5, x28, s5 * x30);
+    let x34 = fma(-s5, x28, c5 * x30);
+    let x35 = qd5 + x29;
+    let x36 = qdd5 + fma(qd4, x28, fma(s4, x14, c4 * x13));
+    let x37 = fma(qd5, x34, fma(c5, x32, s5 * x31));
+    let x38 = 4e-5 * (qd6 + x34);
+    let x39 = 4e-5 * (qdd6 + fma(-qd5, x33, fma(-s5, x32, c5 * x31)));
+    let x40 = fma(s6, x33, c6 * x35) * x38;
+    let x41 = fma(c6, x33, -(s6 * x35)) * x38;
+    let x42 = qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5);
+    let x43 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
+    let x44 = fma(0.0070992, x0, 0.023751 * qd2);
+    let x45 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x46 = fma(0.3251198455, x10, -(0.011273199000000001 * x11));
+    let x47 = fma(0.011273199000000001, x10, 0.0047376 * x12);
+    let x48 = fma(-0.0047376, x11, 0.35865007050000003 * x12);
+    let x49 = 0.0003 * x28;
+    let x50 = 0.0015999999999999999 * x30;
+    let x51 = 0.0028799999999999997 * fma(x33, x34, -x36);
+    let x52 = 0.0028799999999999997 * fma(x33, x33, x35 * x35);
+    let x53 = 0.0028799999999999997 * fma(x34, x35, x37);
+    let x54 = 0.00024216 * x33;
+    let x55 = 0.00064216 * x35;
     let x56 = fma(
-        -0.0028799999999999997,
-        fma(-s4, x21, c4 * x22),
-        fma(0.00024216, x32, x29 * x55),
-    ) + fma(-c6, x35, s6 * x36);
-    let x57 = x34 + fma(x30, x54, -(x28 * x55));
+        0.0028799999999999997,
+        fma(s4, x26, c4 * x27),
+        fma(0.00024216, x37, x34 * x55),
+    ) + fma(-c6, x40, s6 * x41);
+    let x57 = x39 + fma(x35, x54, -(x33 * x55));
     let x58 = fma(
         -0.0028799999999999997,
         fma(
             c5,
-            fma(c4, x21, s4 * x22),
-            s5 * (fma(x10, x19, -(x12 * x18)) + fma(0.0203, x13, x17)),
+            fma(c4, x26, -(s4 * x27)),
+            s5 * (x17 + fma(0.0203, x23, -(0.4318 * x21))),
         ),
-        fma(0.00064216, x31, -(x29 * x54)),
-    ) + fma(s6, x35, c6 * x36);
-    let x59 = fma(c5, x52, s5 * x51);
-    let x60 = fma(s5, x52, -(c5 * x51));
-    let x61 = fma(0.0003, x27, -(x24 * x48)) + fma(c5, x56, -(s5 * x57));
-    let x62 = fma(x25, x47, -(x23 * x48)) - x58;
-    let x63 = fma(0.0015999999999999999, x26, x24 * x47) + fma(s5, x56, c5 * x57);
+        fma(0.00064216, x36, -(x34 * x54)),
+    ) + fma(s6, x40, c6 * x41);
+    let x59 = fma(c5, x51, s5 * x52);
+    let x60 = fma(s5, x51, -(c5 * x52));
+    let x61 = fma(0.0003, x32, -(x29 * x50)) + fma(c5, x56, -(s5 * x57));
+    let x62 = fma(x30, x49, -(x28 * x50)) - x58;
+    let x63 = fma(0.0015999999999999999, x31, x29 * x49) + fma(s5, x56, c5 * x57);
     let x64 = fma(c4, x59, s4 * x53);
     let x65 = fma(s4, x59, -(c4 * x53));
-    let x66 = fma(-0.8913300000000001, x13, fma(x11, x43, -(x12 * x42))) + x64;
-    let x67 = fma(0.025374999999999998, x13, -fma(x12, x41, x10 * x43)) + x60;
+    let x66 = fma(-0.025374999999999998, x20, 0.8913300000000001 * x22) + x64;
+    let x67 = fma(0.025374999999999998, x23, -(0.8913300000000001 * x21)) + x60;
     let x68 = fma(
         0.8913300000000001,
-        x9,
-        fma(0.3251198455, x14, -(0.011273199000000001 * x15)) + fma(x11, x46, x12 * x45),
+        x7,
+        fma(0.3251198455, x14, -(0.011273199000000001 * x15)) + fma(x11, x48, x12 * x47),
     ) + fma(-0.4318, x65, fma(c4, x61, -(s4 * x62)));
     let x69 = fma(
         -0.025374999999999998,
-        x9,
-        fma(x12, x44, -(x10 * x46)) - fma(0.011273199000000001, x14, 0.0047376 * x13),
+        x7,
+        fma(x12, x46, -(x10 * x48)) - fma(0.011273199000000001, x14, 0.0047376 * x13),
     ) + fma(0.0203, x65, x63);
     let x70 = fma(0.025374999999999998, x17, -(0.8913300000000001 * x16))
-        + (fma(-0.0047376, x15, 0.35865007050000003 * x13) - fma(x10, x45, x11 * x44))
+        + (fma(-0.0047376, x15, 0.35865007050000003 * x13) - fma(x10, x47, x11 * x46))
         - (fma(s4, x61, c4 * x62) + fma(0.4318, x64, -(0.0203 * x60)));
     let x71 = fma(s3, x66, c3 * x67);
     [
@@ -154,11 +154,11 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
             qdd1,
             fma(
                 s2,
-                fma(x1, x40, qd2 * x39)
+                fma(x1, x45, qd2 * x44)
                     - fma(
                         0.6903913434999803,
                         qdd2,
-                        fma(1.6018612020000003, x2, 0.0070992 * x3),
+                        fma(1.6018612020000003, x4, 0.0070992 * x5),
                     ) + fma(-0.15005, x71, fma(c3, x68, -(s3 * x69))),
                 c2
                     * (fma(s3, x68, c3 * x69)
@@ -166,23 +166,20 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
                             0.15005,
                             fma(c3, x66, -(s3 * x67)),
                             -(0.4318
-                                * (fma(
-                                    0.8913300000000001,
-                                    x14,
-                                    -(0.025374999999999998 * x15),
-                                ) + fma(x10, x42, x11 * x41) - x65)),
+                                * (fma(0.025374999999999998, x24, 0.8913300000000001 * x25)
+                                    - x65)),
                         )
-                        - (fma(0.0070992, x2, 0.023751 * qdd2)
-                            + fma(qd2, x38, x0 * x40))),
+                        - (fma(0.0070992, x4, 0.023751 * qdd2)
+                            + fma(qd2, x43, x0 * x45))),
             ),
         ),
         fma(37.234737900000006, c2, -(1.024164 * s2))
-            + (fma(4.072928846999999, qdd2, -fma(0.6903913434999803, x2, 0.023751 * x3))
-                + fma(-x0, x39, x1 * x38)) + fma(0.4318, x71, x70),
+            + (fma(4.072928846999999, qdd2, -fma(0.6903913434999803, x4, 0.023751 * x5))
+                + fma(-x0, x44, x1 * x43)) + fma(0.4318, x71, x70),
         fma(0.576873331938, qdd3, x70),
-        fma(-0.00203573666445732, x37, fma(0.19079062612368, qdd4, x63)),
-        fma(-0.035028643273074006, x37, fma(0.17070629165700002, qdd5, x58)),
-        fma(0.19406450566800004, x37, x34),
+        fma(-0.00203573666445732, x42, fma(0.19079062612368, qdd4, x63)),
+        fma(-0.035028643273074006, x42, fma(0.17070629165700002, qdd5, x58)),
+        fma(0.19406450566800004, x42, x39),
     ]
 }
 
@@ -349,7 +346,7 @@ pub fn inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// Coriolis and centripetal torques `C(q, qd) qd`.
 ///
-/// Cost: 190 multiplications, 125 additions, 10 sin/cos.
+/// Cost: 178 multiplications, 119 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
@@ -366,112 +363,111 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
     let x3 = qd2 * x0;
-    let x4 = 0.15005 * x1;
-    let x5 = fma(0.4318, qd2, -(0.15005 * x0));
-    let x6 = 0.4318 * x1;
-    let x7 = fma(c3, x0, s3 * x1);
-    let x8 = fma(-s3, x0, c3 * x1);
-    let x9 = qd2 + qd3;
-    let x10 = 0.4318 * x9;
-    let x11 = fma(0.0203, x8, -(0.4318 * x7));
-    let x12 = 0.0203 * x9;
-    let x13 = fma(c4, x7, -(s4 * x9));
-    let x14 = fma(s4, x7, c4 * x9);
-    let x15 = qd4 + x8;
+    let x4 = x1 * x1;
+    let x5 = 0.4318 * fma(qd2, qd2, x4);
+    let x6 = fma(c3, x0, s3 * x1);
+    let x7 = fma(-s3, x0, c3 * x1);
+    let x8 = qd2 + qd3;
+    let x9 = x8 * x8;
+    let x10 = x6 * x7;
+    let x11 = fma(x7, x7, x9);
+    let x12 = fma(x6, x6, x9);
+    let x13 = fma(c4, x6, -(s4 * x8));
+    let x14 = fma(s4, x6, c4 * x8);
+    let x15 = qd4 + x7;
     let x16 = fma(c5, x13, s5 * x15);
     let x17 = fma(-s5, x13, c5 * x15);
     let x18 = qd5 + x14;
     let x19 = 4e-5 * (qd6 + x17);
     let x20 = fma(s6, x16, c6 * x18) * x19;
     let x21 = fma(c6, x16, -(s6 * x18)) * x19;
-    let x22 = fma(0.15005, x3, fma(x1, x6, qd2 * x5));
-    let x23 = fma(-0.15005, x2, fma(qd2, x4, x0 * x6));
-    let x24 = fma(0.4318, x3, fma(x0, x5, -(x1 * x4)));
-    let x25 = fma(qd3, x8, fma(c3, x2, -(s3 * x3)));
-    let x26 = fma(qd3, x7, fma(s3, x2, c3 * x3));
-    let x27 = fma(-c3, x22, s3 * x23);
-    let x28 = fma(s3, x22, c3 * x23);
-    let x29 = x27 - fma(x9, x12, x8 * x11);
-    let x30 = fma(x8, x10, x7 * x12) + (x24 + fma(0.0203, x26, 0.4318 * x25));
-    let x31 = fma(-qd4, x14, c4 * x25);
-    let x32 = fma(qd4, x13, s4 * x25);
-    let x33 = fma(qd5, x17, fma(c5, x31, -(s5 * x26)));
-    let x34 = -(4e-5 * fma(qd5, x16, fma(s5, x31, c5 * x26)));
-    let x35 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
-    let x36 = fma(0.0070992, x0, 0.023751 * qd2);
-    let x37 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
-    let x38 = 0.8913300000000001 * x9;
-    let x39 = 0.025374999999999998 * x9;
-    let x40 = fma(0.8913300000000001, x7, -(0.025374999999999998 * x8));
-    let x41 = fma(0.3251198455, x7, -(0.011273199000000001 * x8));
-    let x42 = fma(0.011273199000000001, x7, 0.0047376 * x9);
-    let x43 = fma(-0.0047376, x8, 0.35865007050000003 * x9);
-    let x44 = 0.0003 * x13;
-    let x45 = 0.0015999999999999999 * x15;
-    let x46 = 0.0028799999999999997 * x18;
-    let x47 = 0.0028799999999999997 * x16;
-    let x48 = fma(x18, x46, x16 * x47);
-    let x49 = 0.00024216 * x16;
-    let x50 = 0.00064216 * x18;
-    let x51 = fma(x17, x47, -(0.0028799999999999997 * x32));
-    let x52 = fma(x17, x46, 0.0028799999999999997 * x33);
-    let x53 = x34 + fma(x18, x49, -(x16 * x50));
-    let x54 = fma(s5, x48, c5 * x51);
-    let x55 = fma(-c5, x48, s5 * x51);
-    let x56 = fma(c4, x54, s4 * x52);
-    let x57 = fma(s4, x54, -(c4 * x52));
-    let x58 = fma(x8, x40, -(x9 * x39)) + x56;
-    let x59 = x55 - fma(x9, x38, x7 * x40);
-    let x60 = fma(s3, x58, c3 * x59);
-    let x61 = fma(-c6, x20, s6 * x21)
+    let x22 = 0.4318 * (x0 * x1);
+    let x23 = fma(-0.15005, fma(x0, x0, x4), 0.8636 * x3);
+    let x24 = fma(qd3, x7, fma(c3, x2, -(s3 * x3)));
+    let x25 = fma(qd3, x6, fma(s3, x2, c3 * x3));
+    let x26 = fma(-c3, x5, s3 * x22);
+    let x27 = fma(s3, x5, c3 * x22);
+    let x28 = fma(x6, x8, x25);
+    let x29 = fma(x7, x8, x24);
+    let x30 = x26 + fma(-0.0203, x11, 0.4318 * x10);
+    let x31 = x23 + fma(0.0203, x28, 0.4318 * x29);
+    let x32 = fma(-qd4, x14, c4 * x24);
+    let x33 = fma(qd4, x13, s4 * x24);
+    let x34 = fma(qd5, x17, fma(c5, x32, -(s5 * x25)));
+    let x35 = -(4e-5 * fma(qd5, x16, fma(s5, x32, c5 * x25)));
+    let x36 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
+    let x37 = fma(0.0070992, x0, 0.023751 * qd2);
+    let x38 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x39 = fma(0.3251198455, x6, -(0.011273199000000001 * x7));
+    let x40 = fma(0.011273199000000001, x6, 0.0047376 * x8);
+    let x41 = fma(-0.0047376, x7, 0.35865007050000003 * x8);
+    let x42 = 0.0003 * x13;
+    let x43 = 0.0015999999999999999 * x15;
+    let x44 = 0.0028799999999999997 * fma(x16, x16, x18 * x18);
+    let x45 = 0.00024216 * x16;
+    let x46 = 0.00064216 * x18;
+    let x47 = 0.0028799999999999997 * fma(x16, x17, -x33);
+    let x48 = 0.0028799999999999997 * fma(x17, x18, x34);
+    let x49 = x35 + fma(x18, x45, -(x16 * x46));
+    let x50 = fma(s5, x44, c5 * x47);
+    let x51 = fma(-c5, x44, s5 * x47);
+    let x52 = fma(c4, x50, s4 * x48);
+    let x53 = fma(s4, x50, -(c4 * x48));
+    let x54 = fma(-0.025374999999999998, x11, 0.8913300000000001 * x10) + x52;
+    let x55 = fma(-0.8913300000000001, x12, 0.025374999999999998 * x10) + x51;
+    let x56 = fma(s3, x54, c3 * x55);
+    let x57 = fma(-c6, x20, s6 * x21)
         + fma(
             0.0028799999999999997,
-            fma(s4, x29, c4 * x30),
-            fma(x17, x50, 0.00024216 * x33),
+            fma(s4, x30, c4 * x31),
+            fma(x17, x46, 0.00024216 * x34),
         );
-    let x62 = fma(s6, x20, c6 * x21)
+    let x58 = fma(s6, x20, c6 * x21)
         + fma(
             -0.0028799999999999997,
-            fma(c5, fma(c4, x29, -(s4 * x30)), s5 * (fma(x7, x11, -(x9 * x10)) + x28)),
-            fma(-x17, x49, 0.00064216 * x32),
+            fma(
+                c5,
+                fma(c4, x30, -(s4 * x31)),
+                s5 * (x27 + fma(-0.4318, x12, 0.0203 * x10)),
+            ),
+            fma(-x17, x45, 0.00064216 * x33),
         );
-    let x63 = fma(-x14, x45, 0.0003 * x31) + fma(-s5, x53, c5 * x61);
-    let x64 = fma(x15, x44, -(x13 * x45)) - x62;
-    let x65 = fma(x14, x44, -(0.0015999999999999999 * x26)) + fma(c5, x53, s5 * x61);
-    let x66 = fma(
+    let x59 = fma(-x14, x43, 0.0003 * x32) + fma(-s5, x49, c5 * x57);
+    let x60 = fma(x15, x42, -(x13 * x43)) - x58;
+    let x61 = fma(x14, x42, -(0.0015999999999999999 * x25)) + fma(c5, x49, s5 * x57);
+    let x62 = fma(
         0.8913300000000001,
-        x24,
-        fma(x8, x43, x9 * x42) + fma(0.3251198455, x25, 0.011273199000000001 * x26),
-    ) + fma(-0.4318, x57, fma(c4, x63, -(s4 * x64)));
-    let x67 = fma(
+        x23,
+        fma(x7, x41, x8 * x40) + fma(0.3251198455, x24, 0.011273199000000001 * x25),
+    ) + fma(-0.4318, x53, fma(c4, x59, -(s4 * x60)));
+    let x63 = fma(
         -0.025374999999999998,
-        x24,
-        fma(-0.011273199000000001, x25, fma(x9, x41, -(x7 * x43))),
-    ) + fma(0.0203, x57, x65);
-    let x68 = fma(0.0047376, x26, -fma(x7, x42, x8 * x41))
-        + fma(0.025374999999999998, x28, -(0.8913300000000001 * x27))
-        - (fma(0.4318, x56, -(0.0203 * x55)) + fma(s4, x63, c4 * x64));
+        x23,
+        fma(-0.011273199000000001, x24, fma(x8, x39, -(x6 * x41))),
+    ) + fma(0.0203, x53, x61);
+    let x64 = fma(0.0047376, x25, -fma(x6, x40, x7 * x39))
+        + fma(0.025374999999999998, x27, -(0.8913300000000001 * x26))
+        - (fma(0.4318, x52, -(0.0203 * x51)) + fma(s4, x59, c4 * x60));
     [
         fma(
             s2,
-            fma(x1, x37, qd2 * x36) + fma(-1.6018612020000003, x2, 0.0070992 * x3)
-                + fma(-0.15005, x60, fma(c3, x66, -(s3 * x67))),
+            fma(x1, x38, qd2 * x37) + fma(-1.6018612020000003, x2, 0.0070992 * x3)
+                + fma(-0.15005, x56, fma(c3, x62, -(s3 * x63))),
             c2
                 * (fma(
                     0.15005,
-                    fma(c3, x58, -(s3 * x59)),
+                    fma(c3, x54, -(s3 * x55)),
                     -(0.4318
-                        * (fma(x7, x39, x8 * x38)
-                            + fma(0.8913300000000001, x25, 0.025374999999999998 * x26)
-                            - x57)),
-                ) + fma(s3, x66, c3 * x67) - fma(0.0070992, x2, fma(qd2, x35, x0 * x37))),
+                        * (fma(0.025374999999999998, x28, 0.8913300000000001 * x29)
+                            - x53)),
+                ) + fma(s3, x62, c3 * x63) - fma(0.0070992, x2, fma(qd2, x36, x0 * x38))),
         ),
-        fma(-x0, x36, x1 * x35) + fma(-0.6903913434999803, x2, 0.023751 * x3)
-            + fma(0.4318, x60, x68),
-        x68,
-        x65,
-        x62,
-        x34,
+        fma(-x0, x37, x1 * x36) + fma(-0.6903913434999803, x2, 0.023751 * x3)
+            + fma(0.4318, x56, x64),
+        x64,
+        x61,
+        x58,
+        x35,
     ]
 }
 
@@ -657,310 +653,291 @@ pub fn torque_lanes<const L: usize>(
     let (s4, c4) = lane_sin_cos(q4);
     let (s5, c5) = lane_sin_cos(q5);
     let (s6, c6) = lane_sin_cos(q6);
-    let t40 = lane_mul(qd1, s2);
-    let t41 = lane_mul(qd1, c2);
-    let t44 = lane_mul(qd2, t41);
-    let t45 = lane_mul(qd2, t40);
-    let t46 = lane_neg(t45);
-    let t47 = lane_fma(qdd1, s2, t44);
-    let t48 = lane_fma(qdd1, c2, t46);
-    let t123 = lane_mul([0.15005; L], t48);
-    let t125 = lane_mul([0.15005; L], t47);
-    let t126 = lane_neg(t125);
-    let t127 = lane_fma([0.4318; L], qdd2, t126);
-    let t130 = lane_mul([0.15005; L], t41);
-    let t132 = lane_mul([0.15005; L], t40);
+    let t43 = lane_mul(qd1, s2);
+    let t44 = lane_mul(qd1, c2);
+    let t47 = lane_mul(qd2, t44);
+    let t48 = lane_mul(qd2, t43);
+    let t49 = lane_neg(t48);
+    let t50 = lane_fma(qdd1, s2, t47);
+    let t51 = lane_fma(qdd1, c2, t49);
+    let t58 = lane_mul(t44, t44);
+    let t61 = lane_fma(qd2, qd2, t58);
+    let t65 = lane_fma(t43, t43, t58);
+    let t69 = lane_add(t48, t51);
+    let t70 = lane_fma(t43, t44, qdd2);
+    let t71 = lane_neg(t50);
+    let t72 = lane_add(t47, t71);
+    let t73 = lane_neg(t51);
+    let t74 = lane_add(t48, t73);
+    let t126 = lane_mul([0.15005; L], t69);
+    let t127 = lane_fma(lane_neg([0.4318; L]), t61, t126);
+    let t129 = lane_mul([0.15005; L], t72);
+    let t130 = lane_fma([0.4318; L], t70, t129);
+    let t132 = lane_mul([0.15005; L], t65);
     let t133 = lane_neg(t132);
-    let t134 = lane_fma([0.4318; L], qd2, t133);
-    let t135 = lane_mul([0.4318; L], t41);
-    let t139 = lane_mul(qd2, t134);
-    let t141 = lane_fma(t41, t135, t139);
-    let t142 = lane_neg(t141);
-    let t144 = lane_mul(t40, t135);
-    let t146 = lane_fma(qd2, t130, t144);
-    let t148 = lane_mul(t41, t130);
-    let t149 = lane_neg(t148);
-    let t150 = lane_fma(t40, t134, t149);
-    let t151 = lane_fma([9.81; L], s2, t123);
-    let t152 = lane_fma([9.81; L], c2, t127);
-    let t153 = lane_add(t142, t151);
-    let t154 = lane_add(t146, t152);
-    let t155 = lane_fma(lane_neg([0.4318; L]), t48, t150);
-    let t157 = lane_mul(s3, t41);
-    let t158 = lane_fma(c3, t40, t157);
-    let t161 = lane_mul(c3, t41);
-    let t162 = lane_fma(lane_neg(s3), t40, t161);
-    let t164 = lane_mul(s3, t48);
-    let t165 = lane_fma(c3, t47, t164);
-    let t168 = lane_mul(c3, t48);
-    let t169 = lane_fma(lane_neg(s3), t47, t168);
-    let t173 = lane_add(qd2, qd3);
-    let t174 = lane_add(qdd2, qdd3);
-    let t175 = lane_fma(qd3, t162, t165);
-    let t176 = lane_fma(lane_neg(qd3), t158, t169);
-    let t178 = lane_mul(s3, t154);
-    let t179 = lane_fma(c3, t153, t178);
-    let t182 = lane_mul(c3, t154);
-    let t183 = lane_fma(lane_neg(s3), t153, t182);
-    let t250 = lane_neg(t155);
-    let t254 = lane_mul([0.4318; L], t175);
-    let t255 = lane_neg(t254);
-    let t256 = lane_fma([0.0203; L], t176, t255);
-    let t259 = lane_mul([0.4318; L], t173);
-    let t262 = lane_mul([0.4318; L], t158);
-    let t263 = lane_neg(t262);
-    let t264 = lane_fma([0.0203; L], t162, t263);
-    let t265 = lane_mul([0.0203; L], t173);
-    let t269 = lane_mul(t162, t264);
-    let t271 = lane_fma(t173, t265, t269);
-    let t272 = lane_neg(t271);
-    let t275 = lane_mul(t158, t265);
-    let t277 = lane_fma(t162, t259, t275);
-    let t278 = lane_neg(t277);
-    let t280 = lane_mul(t173, t259);
-    let t281 = lane_neg(t280);
-    let t282 = lane_fma(t158, t264, t281);
-    let t283 = lane_fma(lane_neg([0.4318; L]), t174, t179);
-    let t284 = lane_add(t250, t256);
-    let t285 = lane_fma([0.0203; L], t174, t183);
-    let t286 = lane_add(t272, t283);
-    let t287 = lane_add(t278, t284);
-    let t288 = lane_add(t282, t285);
-    let t290 = lane_mul(s4, t173);
-    let t291 = lane_neg(t290);
-    let t292 = lane_fma(c4, t158, t291);
-    let t295 = lane_mul(c4, t173);
-    let t297 = lane_fma(s4, t158, t295);
-    let t300 = lane_mul(s4, t174);
-    let t301 = lane_neg(t300);
-    let t302 = lane_fma(c4, t175, t301);
-    let t305 = lane_mul(c4, t174);
-    let t307 = lane_fma(s4, t175, t305);
-    let t313 = lane_add(qd4, t162);
-    let t314 = lane_add(qdd4, t176);
-    let t315 = lane_fma(lane_neg(qd4), t297, t302);
-    let t316 = lane_fma(qd4, t292, t307);
-    let t319 = lane_mul(s4, t287);
-    let t320 = lane_fma(c4, t286, t319);
-    let t323 = lane_mul(c4, t287);
-    let t324 = lane_fma(lane_neg(s4), t286, t323);
-    let t382 = lane_mul(s5, t313);
-    let t383 = lane_fma(c5, t292, t382);
-    let t386 = lane_mul(c5, t313);
-    let t387 = lane_fma(lane_neg(s5), t292, t386);
-    let t389 = lane_mul(s5, t314);
-    let t390 = lane_fma(c5, t315, t389);
-    let t393 = lane_mul(c5, t314);
-    let t394 = lane_fma(lane_neg(s5), t315, t393);
-    let t398 = lane_add(qd5, t297);
-    let t399 = lane_add(qdd5, t316);
-    let t400 = lane_fma(qd5, t387, t390);
-    let t401 = lane_fma(lane_neg(qd5), t383, t394);
-    let t403 = lane_mul(s5, t288);
-    let t404 = lane_fma(c5, t320, t403);
-    let t440 = lane_mul(s6, t398);
-    let t441 = lane_neg(t440);
-    let t442 = lane_fma(c6, t383, t441);
-    let t445 = lane_mul(c6, t398);
-    let t447 = lane_fma(s6, t383, t445);
-    let t463 = lane_add(qd6, t387);
-    let t464 = lane_add(qdd6, t401);
-    let t508 = lane_mul([4e-5; L], t463);
-    let t512 = lane_mul([4e-5; L], t464);
-    let t513 = lane_mul(t447, t508);
-    let t519 = lane_mul(t442, t508);
-    let t2120 = lane_mul([0.1805; L], qdd5);
-    let t2121 = lane_fma([0.01049; L], qdd4, t2120);
-    let t2122 = lane_neg(t2121);
-    let t2123 = lane_add(qdd6, t2122);
-    let t2129 = lane_mul([0.0070992; L], t48);
-    let t2134 = lane_fma([1.6018612020000003; L], t47, t2129);
-    let t2136 = lane_fma([0.6903913434999803; L], qdd2, t2134);
-    let t2137 = lane_neg(t2136);
-    let t2141 = lane_mul([0.023751; L], qdd2);
-    let t2143 = lane_fma([0.0070992; L], t47, t2141);
-    let t2147 = lane_mul([0.023751; L], t48);
-    let t2150 = lane_fma([0.6903913434999803; L], t47, t2147);
-    let t2151 = lane_neg(t2150);
-    let t2152 = lane_fma([4.072928846999999; L], qdd2, t2151);
-    let t2155 = lane_mul([0.0070992; L], t41);
-    let t2159 = lane_fma([1.6018612020000003; L], t40, t2155);
-    let t2161 = lane_fma([0.6903913434999803; L], qd2, t2159);
-    let t2165 = lane_mul([0.023751; L], qd2);
-    let t2167 = lane_fma([0.0070992; L], t40, t2165);
-    let t2171 = lane_mul([0.023751; L], t41);
-    let t2174 = lane_fma([0.6903913434999803; L], t40, t2171);
-    let t2175 = lane_neg(t2174);
-    let t2176 = lane_fma([4.072928846999999; L], qd2, t2175);
-    let t2178 = lane_mul(qd2, t2167);
-    let t2180 = lane_fma(t41, t2176, t2178);
-    let t2183 = lane_mul(t40, t2176);
-    let t2185 = lane_fma(qd2, t2161, t2183);
-    let t2189 = lane_mul(t41, t2161);
-    let t2191 = lane_fma(lane_neg(t40), t2167, t2189);
-    let t2195 = lane_mul([1.024164; L], s2);
-    let t2196 = lane_neg(t2195);
-    let t2197 = lane_fma([37.234737900000006; L], c2, t2196);
-    let t2198 = lane_add(t2137, t2180);
-    let t2199 = lane_add(t2143, t2185);
-    let t2200 = lane_neg(t2199);
-    let t2201 = lane_add(t2152, t2191);
-    let t2202 = lane_add(t2197, t2201);
-    let t2207 = lane_mul([0.025374999999999998; L], t176);
-    let t2208 = lane_neg(t2207);
-    let t2209 = lane_fma([0.8913300000000001; L], t175, t2208);
-    let t2210 = lane_mul([0.8913300000000001; L], t173);
-    let t2211 = lane_mul([0.025374999999999998; L], t173);
-    let t2213 = lane_mul([0.025374999999999998; L], t162);
-    let t2214 = lane_neg(t2213);
-    let t2215 = lane_fma([0.8913300000000001; L], t158, t2214);
-    let t2217 = lane_mul(t173, t2211);
-    let t2218 = lane_neg(t2217);
-    let t2219 = lane_fma(t162, t2215, t2218);
-    let t2221 = lane_mul(t158, t2215);
-    let t2222 = lane_fma(t173, t2210, t2221);
-    let t2223 = lane_neg(t2222);
-    let t2225 = lane_mul(t162, t2210);
-    let t2226 = lane_fma(t158, t2211, t2225);
-    let t2227 = lane_fma(lane_neg([0.8913300000000001; L]), t174, t2219);
-    let t2228 = lane_fma([0.025374999999999998; L], t174, t2223);
-    let t2229 = lane_add(t2209, t2226);
-    let t2232 = lane_mul([0.011273199000000001; L], t176);
-    let t2233 = lane_neg(t2232);
-    let t2234 = lane_fma([0.3251198455; L], t175, t2233);
-    let t2238 = lane_mul([0.0047376; L], t174);
-    let t2240 = lane_fma([0.011273199000000001; L], t175, t2238);
-    let t2241 = lane_neg(t2240);
-    let t2244 = lane_mul([0.35865007050000003; L], t174);
-    let t2245 = lane_fma(lane_neg([0.0047376; L]), t176, t2244);
-    let t2247 = lane_mul([0.011273199000000001; L], t162);
-    let t2248 = lane_neg(t2247);
-    let t2249 = lane_fma([0.3251198455; L], t158, t2248);
-    let t2252 = lane_mul([0.0047376; L], t173);
-    let t2254 = lane_fma([0.011273199000000001; L], t158, t2252);
-    let t2258 = lane_mul([0.35865007050000003; L], t173);
-    let t2259 = lane_fma(lane_neg([0.0047376; L]), t162, t2258);
-    let t2261 = lane_mul(t173, t2254);
-    let t2263 = lane_fma(t162, t2259, t2261);
-    let t2265 = lane_mul(t158, t2259);
-    let t2266 = lane_neg(t2265);
-    let t2267 = lane_fma(t173, t2249, t2266);
-    let t2270 = lane_mul(t162, t2249);
-    let t2272 = lane_fma(t158, t2254, t2270);
-    let t2273 = lane_neg(t2272);
-    let t2278 = lane_mul([0.8913300000000001; L], t179);
-    let t2279 = lane_neg(t2278);
-    let t2280 = lane_fma([0.025374999999999998; L], t183, t2279);
-    let t2281 = lane_add(t2234, t2263);
-    let t2282 = lane_add(t2241, t2267);
-    let t2283 = lane_add(t2245, t2273);
-    let t2284 = lane_fma([0.8913300000000001; L], t155, t2281);
-    let t2285 = lane_fma(lane_neg([0.025374999999999998; L]), t155, t2282);
-    let t2286 = lane_add(t2280, t2283);
-    let t2289 = lane_mul([0.0003; L], t292);
-    let t2290 = lane_mul([0.0015999999999999999; L], t313);
-    let t2291 = lane_mul(t297, t2290);
-    let t2292 = lane_neg(t2291);
-    let t2294 = lane_mul(t292, t2290);
-    let t2295 = lane_neg(t2294);
-    let t2296 = lane_fma(t313, t2289, t2295);
-    let t2297 = lane_mul(t297, t2289);
-    let t2298 = lane_fma([0.0003; L], t315, t2292);
-    let t2299 = lane_fma([0.0015999999999999999; L], t314, t2297);
-    let t2303 = lane_mul([0.0028799999999999997; L], t398);
-    let t2304 = lane_mul([0.0028799999999999997; L], t383);
-    let t2305 = lane_mul(t387, t2304);
-    let t2307 = lane_mul(t383, t2304);
-    let t2308 = lane_fma(t398, t2303, t2307);
-    let t2310 = lane_mul(t387, t2303);
-    let t2311 = lane_fma(lane_neg([0.0028799999999999997; L]), t399, t2305);
-    let t2312 = lane_fma([0.0028799999999999997; L], t400, t2310);
-    let t2315 = lane_mul([0.00024216; L], t383);
-    let t2316 = lane_mul([0.00064216; L], t398);
-    let t2317 = lane_mul(t387, t2316);
-    let t2319 = lane_mul(t383, t2316);
-    let t2320 = lane_neg(t2319);
-    let t2321 = lane_fma(t398, t2315, t2320);
-    let t2322 = lane_mul(t387, t2315);
-    let t2323 = lane_neg(t2322);
-    let t2328 = lane_fma([0.00024216; L], t400, t2317);
-    let t2329 = lane_fma([0.00064216; L], t399, t2323);
-    let t2330 = lane_fma(lane_neg([0.0028799999999999997; L]), t324, t2328);
-    let t2331 = lane_fma(lane_neg([0.0028799999999999997; L]), t404, t2329);
-    let t2334 = lane_mul(s6, t519);
-    let t2336 = lane_fma(lane_neg(c6), t513, t2334);
-    let t2339 = lane_mul(c6, t519);
-    let t2341 = lane_fma(s6, t513, t2339);
-    let t2343 = lane_add(t2330, t2336);
-    let t2344 = lane_add(t512, t2321);
-    let t2345 = lane_add(t2331, t2341);
-    let t2347 = lane_mul(s5, t2308);
-    let t2349 = lane_fma(c5, t2311, t2347);
-    let t2351 = lane_mul(c5, t2308);
-    let t2352 = lane_neg(t2351);
-    let t2353 = lane_fma(s5, t2311, t2352);
-    let t2355 = lane_mul(s5, t2344);
-    let t2356 = lane_neg(t2355);
-    let t2357 = lane_fma(c5, t2343, t2356);
-    let t2359 = lane_mul(c5, t2344);
-    let t2360 = lane_fma(s5, t2343, t2359);
-    let t2362 = lane_neg(t2345);
-    let t2363 = lane_add(t2298, t2357);
-    let t2364 = lane_add(t2296, t2362);
-    let t2365 = lane_add(t2299, t2360);
-    let t2367 = lane_mul(s4, t2312);
-    let t2369 = lane_fma(c4, t2349, t2367);
-    let t2371 = lane_mul(c4, t2312);
-    let t2372 = lane_neg(t2371);
-    let t2373 = lane_fma(s4, t2349, t2372);
-    let t2375 = lane_mul(s4, t2364);
-    let t2376 = lane_neg(t2375);
-    let t2377 = lane_fma(c4, t2363, t2376);
-    let t2379 = lane_mul(c4, t2364);
-    let t2380 = lane_fma(s4, t2363, t2379);
-    let t2384 = lane_mul([0.0203; L], t2353);
-    let t2385 = lane_neg(t2384);
-    let t2386 = lane_fma([0.4318; L], t2369, t2385);
-    let t2388 = lane_fma(lane_neg([0.4318; L]), t2373, t2377);
-    let t2389 = lane_add(t2380, t2386);
-    let t2390 = lane_fma([0.0203; L], t2373, t2365);
-    let t2391 = lane_neg(t2373);
-    let t2392 = lane_neg(t2389);
-    let t2393 = lane_add(t2227, t2369);
-    let t2394 = lane_add(t2228, t2353);
-    let t2395 = lane_add(t2229, t2391);
-    let t2396 = lane_add(t2284, t2388);
-    let t2397 = lane_add(t2285, t2390);
-    let t2398 = lane_add(t2286, t2392);
-    let t2400 = lane_mul(s3, t2394);
-    let t2401 = lane_neg(t2400);
-    let t2402 = lane_fma(c3, t2393, t2401);
-    let t2404 = lane_mul(c3, t2394);
-    let t2405 = lane_fma(s3, t2393, t2404);
-    let t2407 = lane_mul(s3, t2397);
-    let t2408 = lane_neg(t2407);
-    let t2409 = lane_fma(c3, t2396, t2408);
-    let t2411 = lane_mul(c3, t2397);
-    let t2412 = lane_fma(s3, t2396, t2411);
-    let t2416 = lane_mul([0.4318; L], t2395);
-    let t2417 = lane_neg(t2416);
-    let t2418 = lane_fma([0.15005; L], t2402, t2417);
-    let t2420 = lane_fma(lane_neg([0.15005; L]), t2405, t2409);
-    let t2421 = lane_add(t2412, t2418);
-    let t2422 = lane_fma([0.4318; L], t2405, t2398);
-    let t2423 = lane_add(t2198, t2420);
-    let t2424 = lane_add(t2200, t2421);
-    let t2425 = lane_add(t2202, t2422);
-    let t2427 = lane_mul(c2, t2424);
-    let t2428 = lane_fma(s2, t2423, t2427);
-    let t2429 = lane_fma([3.937572254267; L], qdd1, t2428);
-    let t2431 = lane_fma([0.576873331938; L], qdd3, t2398);
-    let t2433 = lane_fma([0.19079062612368; L], qdd4, t2365);
-    let t2435 = lane_fma([0.17070629165700002; L], qdd5, t2345);
-    let t2440 = lane_fma(lane_neg([0.00203573666445732; L]), t2123, t2433);
-    let t2443 = lane_fma(lane_neg([0.035028643273074006; L]), t2123, t2435);
-    let t2444 = lane_fma([0.19406450566800004; L], t2123, t512);
-    [t2429, t2425, t2431, t2440, t2443, t2444]
+    let t134 = lane_fma([0.4318; L], t74, t133);
+    let t135 = lane_fma([9.81; L], s2, t127);
+    let t136 = lane_fma([9.81; L], c2, t130);
+    let t138 = lane_mul(s3, t44);
+    let t139 = lane_fma(c3, t43, t138);
+    let t142 = lane_mul(c3, t44);
+    let t143 = lane_fma(lane_neg(s3), t43, t142);
+    let t145 = lane_mul(s3, t51);
+    let t146 = lane_fma(c3, t50, t145);
+    let t149 = lane_mul(c3, t51);
+    let t150 = lane_fma(lane_neg(s3), t50, t149);
+    let t154 = lane_add(qd2, qd3);
+    let t155 = lane_add(qdd2, qdd3);
+    let t156 = lane_fma(qd3, t143, t146);
+    let t157 = lane_fma(lane_neg(qd3), t139, t150);
+    let t159 = lane_mul(s3, t136);
+    let t160 = lane_fma(c3, t135, t159);
+    let t163 = lane_mul(c3, t136);
+    let t164 = lane_fma(lane_neg(s3), t135, t163);
+    let t169 = lane_mul(t154, t154);
+    let t170 = lane_mul(t139, t143);
+    let t173 = lane_fma(t143, t143, t169);
+    let t175 = lane_fma(t139, t139, t169);
+    let t179 = lane_neg(t155);
+    let t180 = lane_add(t170, t179);
+    let t182 = lane_add(t155, t170);
+    let t185 = lane_neg(t157);
+    let t186 = lane_fma(t139, t154, t185);
+    let t187 = lane_fma(t143, t154, t156);
+    let t233 = lane_mul([0.4318; L], t180);
+    let t234 = lane_fma(lane_neg([0.0203; L]), t173, t233);
+    let t236 = lane_mul([0.4318; L], t175);
+    let t237 = lane_neg(t236);
+    let t238 = lane_fma([0.0203; L], t182, t237);
+    let t240 = lane_mul([0.4318; L], t187);
+    let t241 = lane_fma([0.0203; L], t186, t240);
+    let t242 = lane_add(t160, t234);
+    let t243 = lane_add(t164, t238);
+    let t244 = lane_add(t134, t241);
+    let t247 = lane_mul(s4, t154);
+    let t248 = lane_neg(t247);
+    let t249 = lane_fma(c4, t139, t248);
+    let t252 = lane_mul(c4, t154);
+    let t254 = lane_fma(s4, t139, t252);
+    let t257 = lane_mul(s4, t155);
+    let t258 = lane_neg(t257);
+    let t259 = lane_fma(c4, t156, t258);
+    let t262 = lane_mul(c4, t155);
+    let t264 = lane_fma(s4, t156, t262);
+    let t270 = lane_add(qd4, t143);
+    let t271 = lane_add(qdd4, t157);
+    let t272 = lane_fma(lane_neg(qd4), t254, t259);
+    let t273 = lane_fma(qd4, t249, t264);
+    let t276 = lane_mul(s4, t244);
+    let t277 = lane_neg(t276);
+    let t278 = lane_fma(c4, t242, t277);
+    let t281 = lane_mul(c4, t244);
+    let t283 = lane_fma(s4, t242, t281);
+    let t353 = lane_mul(s5, t270);
+    let t354 = lane_fma(c5, t249, t353);
+    let t357 = lane_mul(c5, t270);
+    let t358 = lane_fma(lane_neg(s5), t249, t357);
+    let t360 = lane_mul(s5, t271);
+    let t361 = lane_fma(c5, t272, t360);
+    let t364 = lane_mul(c5, t271);
+    let t365 = lane_fma(lane_neg(s5), t272, t364);
+    let t369 = lane_add(qd5, t254);
+    let t370 = lane_add(qdd5, t273);
+    let t371 = lane_fma(qd5, t358, t361);
+    let t372 = lane_fma(lane_neg(qd5), t354, t365);
+    let t374 = lane_mul(s5, t243);
+    let t375 = lane_fma(c5, t278, t374);
+    let t382 = lane_mul(t369, t369);
+    let t388 = lane_fma(t354, t354, t382);
+    let t392 = lane_neg(t370);
+    let t393 = lane_fma(t354, t358, t392);
+    let t400 = lane_fma(t358, t369, t371);
+    let t430 = lane_mul(s6, t369);
+    let t431 = lane_neg(t430);
+    let t432 = lane_fma(c6, t354, t431);
+    let t435 = lane_mul(c6, t369);
+    let t437 = lane_fma(s6, t354, t435);
+    let t453 = lane_add(qd6, t358);
+    let t454 = lane_add(qdd6, t372);
+    let t513 = lane_mul([4e-5; L], t453);
+    let t517 = lane_mul([4e-5; L], t454);
+    let t518 = lane_mul(t437, t513);
+    let t524 = lane_mul(t432, t513);
+    let t2131 = lane_mul([0.1805; L], qdd5);
+    let t2132 = lane_fma([0.01049; L], qdd4, t2131);
+    let t2133 = lane_neg(t2132);
+    let t2134 = lane_add(qdd6, t2133);
+    let t2140 = lane_mul([0.0070992; L], t51);
+    let t2145 = lane_fma([1.6018612020000003; L], t50, t2140);
+    let t2147 = lane_fma([0.6903913434999803; L], qdd2, t2145);
+    let t2148 = lane_neg(t2147);
+    let t2152 = lane_mul([0.023751; L], qdd2);
+    let t2154 = lane_fma([0.0070992; L], t50, t2152);
+    let t2158 = lane_mul([0.023751; L], t51);
+    let t2161 = lane_fma([0.6903913434999803; L], t50, t2158);
+    let t2162 = lane_neg(t2161);
+    let t2163 = lane_fma([4.072928846999999; L], qdd2, t2162);
+    let t2166 = lane_mul([0.0070992; L], t44);
+    let t2170 = lane_fma([1.6018612020000003; L], t43, t2166);
+    let t2172 = lane_fma([0.6903913434999803; L], qd2, t2170);
+    let t2176 = lane_mul([0.023751; L], qd2);
+    let t2178 = lane_fma([0.0070992; L], t43, t2176);
+    let t2182 = lane_mul([0.023751; L], t44);
+    let t2185 = lane_fma([0.6903913434999803; L], t43, t2182);
+    let t2186 = lane_neg(t2185);
+    let t2187 = lane_fma([4.072928846999999; L], qd2, t2186);
+    let t2189 = lane_mul(qd2, t2178);
+    let t2191 = lane_fma(t44, t2187, t2189);
+    let t2194 = lane_mul(t43, t2187);
+    let t2196 = lane_fma(qd2, t2172, t2194);
+    let t2200 = lane_mul(t44, t2172);
+    let t2202 = lane_fma(lane_neg(t43), t2178, t2200);
+    let t2206 = lane_mul([1.024164; L], s2);
+    let t2207 = lane_neg(t2206);
+    let t2208 = lane_fma([37.234737900000006; L], c2, t2207);
+    let t2209 = lane_add(t2148, t2191);
+    let t2210 = lane_add(t2154, t2196);
+    let t2211 = lane_neg(t2210);
+    let t2212 = lane_add(t2163, t2202);
+    let t2213 = lane_add(t2208, t2212);
+    let t2216 = lane_mul([0.8913300000000001; L], t180);
+    let t2217 = lane_fma(lane_neg([0.025374999999999998; L]), t173, t2216);
+    let t2219 = lane_mul([0.8913300000000001; L], t175);
+    let t2220 = lane_neg(t2219);
+    let t2221 = lane_fma([0.025374999999999998; L], t182, t2220);
+    let t2223 = lane_mul([0.8913300000000001; L], t187);
+    let t2224 = lane_fma([0.025374999999999998; L], t186, t2223);
+    let t2227 = lane_mul([0.011273199000000001; L], t157);
+    let t2228 = lane_neg(t2227);
+    let t2229 = lane_fma([0.3251198455; L], t156, t2228);
+    let t2233 = lane_mul([0.0047376; L], t155);
+    let t2235 = lane_fma([0.011273199000000001; L], t156, t2233);
+    let t2236 = lane_neg(t2235);
+    let t2239 = lane_mul([0.35865007050000003; L], t155);
+    let t2240 = lane_fma(lane_neg([0.0047376; L]), t157, t2239);
+    let t2242 = lane_mul([0.011273199000000001; L], t143);
+    let t2243 = lane_neg(t2242);
+    let t2244 = lane_fma([0.3251198455; L], t139, t2243);
+    let t2247 = lane_mul([0.0047376; L], t154);
+    let t2249 = lane_fma([0.011273199000000001; L], t139, t2247);
+    let t2253 = lane_mul([0.35865007050000003; L], t154);
+    let t2254 = lane_fma(lane_neg([0.0047376; L]), t143, t2253);
+    let t2256 = lane_mul(t154, t2249);
+    let t2258 = lane_fma(t143, t2254, t2256);
+    let t2260 = lane_mul(t139, t2254);
+    let t2261 = lane_neg(t2260);
+    let t2262 = lane_fma(t154, t2244, t2261);
+    let t2265 = lane_mul(t143, t2244);
+    let t2267 = lane_fma(t139, t2249, t2265);
+    let t2268 = lane_neg(t2267);
+    let t2273 = lane_mul([0.8913300000000001; L], t160);
+    let t2274 = lane_neg(t2273);
+    let t2275 = lane_fma([0.025374999999999998; L], t164, t2274);
+    let t2276 = lane_add(t2229, t2258);
+    let t2277 = lane_add(t2236, t2262);
+    let t2278 = lane_add(t2240, t2268);
+    let t2279 = lane_fma([0.8913300000000001; L], t134, t2276);
+    let t2280 = lane_fma(lane_neg([0.025374999999999998; L]), t134, t2277);
+    let t2281 = lane_add(t2275, t2278);
+    let t2284 = lane_mul([0.0003; L], t249);
+    let t2285 = lane_mul([0.0015999999999999999; L], t270);
+    let t2286 = lane_mul(t254, t2285);
+    let t2287 = lane_neg(t2286);
+    let t2289 = lane_mul(t249, t2285);
+    let t2290 = lane_neg(t2289);
+    let t2291 = lane_fma(t270, t2284, t2290);
+    let t2292 = lane_mul(t254, t2284);
+    let t2293 = lane_fma([0.0003; L], t272, t2287);
+    let t2294 = lane_fma([0.0015999999999999999; L], t271, t2292);
+    let t2295 = lane_mul([0.0028799999999999997; L], t393);
+    let t2296 = lane_mul([0.0028799999999999997; L], t388);
+    let t2298 = lane_mul([0.0028799999999999997; L], t400);
+    let t2301 = lane_mul([0.00024216; L], t354);
+    let t2302 = lane_mul([0.00064216; L], t369);
+    let t2303 = lane_mul(t358, t2302);
+    let t2305 = lane_mul(t354, t2302);
+    let t2306 = lane_neg(t2305);
+    let t2307 = lane_fma(t369, t2301, t2306);
+    let t2308 = lane_mul(t358, t2301);
+    let t2309 = lane_neg(t2308);
+    let t2313 = lane_fma([0.00024216; L], t371, t2303);
+    let t2314 = lane_fma([0.00064216; L], t370, t2309);
+    let t2315 = lane_fma([0.0028799999999999997; L], t283, t2313);
+    let t2316 = lane_fma(lane_neg([0.0028799999999999997; L]), t375, t2314);
+    let t2319 = lane_mul(s6, t524);
+    let t2321 = lane_fma(lane_neg(c6), t518, t2319);
+    let t2324 = lane_mul(c6, t524);
+    let t2326 = lane_fma(s6, t518, t2324);
+    let t2328 = lane_add(t2315, t2321);
+    let t2329 = lane_add(t517, t2307);
+    let t2330 = lane_add(t2316, t2326);
+    let t2332 = lane_mul(s5, t2296);
+    let t2334 = lane_fma(c5, t2295, t2332);
+    let t2336 = lane_mul(c5, t2296);
+    let t2337 = lane_neg(t2336);
+    let t2338 = lane_fma(s5, t2295, t2337);
+    let t2340 = lane_mul(s5, t2329);
+    let t2341 = lane_neg(t2340);
+    let t2342 = lane_fma(c5, t2328, t2341);
+    let t2344 = lane_mul(c5, t2329);
+    let t2345 = lane_fma(s5, t2328, t2344);
+    let t2347 = lane_neg(t2330);
+    let t2348 = lane_add(t2293, t2342);
+    let t2349 = lane_add(t2291, t2347);
+    let t2350 = lane_add(t2294, t2345);
+    let t2352 = lane_mul(s4, t2298);
+    let t2354 = lane_fma(c4, t2334, t2352);
+    let t2356 = lane_mul(c4, t2298);
+    let t2357 = lane_neg(t2356);
+    let t2358 = lane_fma(s4, t2334, t2357);
+    let t2360 = lane_mul(s4, t2349);
+    let t2361 = lane_neg(t2360);
+    let t2362 = lane_fma(c4, t2348, t2361);
+    let t2364 = lane_mul(c4, t2349);
+    let t2365 = lane_fma(s4, t2348, t2364);
+    let t2369 = lane_mul([0.0203; L], t2338);
+    let t2370 = lane_neg(t2369);
+    let t2371 = lane_fma([0.4318; L], t2354, t2370);
+    let t2373 = lane_fma(lane_neg([0.4318; L]), t2358, t2362);
+    let t2374 = lane_add(t2365, t2371);
+    let t2375 = lane_fma([0.0203; L], t2358, t2350);
+    let t2376 = lane_neg(t2358);
+    let t2377 = lane_neg(t2374);
+    let t2378 = lane_add(t2217, t2354);
+    let t2379 = lane_add(t2221, t2338);
+    let t2380 = lane_add(t2224, t2376);
+    let t2381 = lane_add(t2279, t2373);
+    let t2382 = lane_add(t2280, t2375);
+    let t2383 = lane_add(t2281, t2377);
+    let t2385 = lane_mul(s3, t2379);
+    let t2386 = lane_neg(t2385);
+    let t2387 = lane_fma(c3, t2378, t2386);
+    let t2389 = lane_mul(c3, t2379);
+    let t2390 = lane_fma(s3, t2378, t2389);
+    let t2392 = lane_mul(s3, t2382);
+    let t2393 = lane_neg(t2392);
+    let t2394 = lane_fma(c3, t2381, t2393);
+    let t2396 = lane_mul(c3, t2382);
+    let t2397 = lane_fma(s3, t2381, t2396);
+    let t2401 = lane_mul([0.4318; L], t2380);
+    let t2402 = lane_neg(t2401);
+    let t2403 = lane_fma([0.15005; L], t2387, t2402);
+    let t2405 = lane_fma(lane_neg([0.15005; L]), t2390, t2394);
+    let t2406 = lane_add(t2397, t2403);
+    let t2407 = lane_fma([0.4318; L], t2390, t2383);
+    let t2408 = lane_add(t2209, t2405);
+    let t2409 = lane_add(t2211, t2406);
+    let t2410 = lane_add(t2213, t2407);
+    let t2412 = lane_mul(c2, t2409);
+    let t2413 = lane_fma(s2, t2408, t2412);
+    let t2414 = lane_fma([3.937572254267; L], qdd1, t2413);
+    let t2416 = lane_fma([0.576873331938; L], qdd3, t2383);
+    let t2418 = lane_fma([0.19079062612368; L], qdd4, t2350);
+    let t2420 = lane_fma([0.17070629165700002; L], qdd5, t2330);
+    let t2425 = lane_fma(lane_neg([0.00203573666445732; L]), t2134, t2418);
+    let t2428 = lane_fma(lane_neg([0.035028643273074006; L]), t2134, t2420);
+    let t2429 = lane_fma([0.19406450566800004; L], t2134, t517);
+    [t2414, t2410, t2416, t2425, t2428, t2429]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -973,43 +950,43 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let (s3, c3) = lane_sin_cos(q3);
     let (s4, c4) = lane_sin_cos(q4);
     let (s5, c5) = lane_sin_cos(q5);
-    let t49 = lane_mul([9.81; L], s2);
-    let t50 = lane_mul([9.81; L], c2);
-    let t740 = lane_mul(s3, t50);
-    let t741 = lane_fma(c3, t49, t740);
-    let t744 = lane_mul(c3, t50);
-    let t745 = lane_fma(lane_neg(s3), t49, t744);
-    let t748 = lane_mul(c4, t741);
-    let t749 = lane_mul(s4, t741);
-    let t756 = lane_mul(s5, t745);
-    let t757 = lane_fma(c5, t748, t756);
-    let t2195 = lane_mul([1.024164; L], s2);
-    let t2196 = lane_neg(t2195);
-    let t2197 = lane_fma([37.234737900000006; L], c2, t2196);
-    let t2446 = lane_mul([0.8913300000000001; L], t741);
-    let t2447 = lane_neg(t2446);
-    let t2448 = lane_fma([0.025374999999999998; L], t745, t2447);
-    let t2449 = lane_mul([0.0028799999999999997; L], t749);
-    let t2451 = lane_mul([0.0028799999999999997; L], t757);
-    let t2452 = lane_neg(t2451);
-    let t2453 = lane_mul(c5, t2449);
-    let t2454 = lane_mul(s5, t2449);
-    let t2456 = lane_mul(s4, t2451);
-    let t2457 = lane_neg(t2456);
-    let t2458 = lane_fma(c4, t2453, t2457);
-    let t2460 = lane_mul(c4, t2451);
-    let t2461 = lane_fma(s4, t2453, t2460);
-    let t2462 = lane_neg(t2461);
-    let t2463 = lane_add(t2448, t2462);
-    let t2465 = lane_mul(s3, t2454);
-    let t2466 = lane_neg(t2465);
-    let t2467 = lane_fma(c3, t2458, t2466);
-    let t2469 = lane_mul(c3, t2454);
-    let t2470 = lane_fma(s3, t2458, t2469);
-    let t2471 = lane_add(t2197, t2463);
-    let t2473 = lane_mul(c2, t2470);
-    let t2474 = lane_fma(s2, t2467, t2473);
-    [t2474, t2471, t2463, t2454, t2452, [0.0; L]]
+    let t52 = lane_mul([9.81; L], s2);
+    let t53 = lane_mul([9.81; L], c2);
+    let t748 = lane_mul(s3, t53);
+    let t749 = lane_fma(c3, t52, t748);
+    let t752 = lane_mul(c3, t53);
+    let t753 = lane_fma(lane_neg(s3), t52, t752);
+    let t756 = lane_mul(c4, t749);
+    let t757 = lane_mul(s4, t749);
+    let t764 = lane_mul(s5, t753);
+    let t765 = lane_fma(c5, t756, t764);
+    let t2206 = lane_mul([1.024164; L], s2);
+    let t2207 = lane_neg(t2206);
+    let t2208 = lane_fma([37.234737900000006; L], c2, t2207);
+    let t2431 = lane_mul([0.8913300000000001; L], t749);
+    let t2432 = lane_neg(t2431);
+    let t2433 = lane_fma([0.025374999999999998; L], t753, t2432);
+    let t2434 = lane_mul([0.0028799999999999997; L], t757);
+    let t2435 = lane_mul([0.0028799999999999997; L], t765);
+    let t2436 = lane_neg(t2435);
+    let t2437 = lane_mul(c5, t2434);
+    let t2438 = lane_mul(s5, t2434);
+    let t2440 = lane_mul(s4, t2435);
+    let t2441 = lane_neg(t2440);
+    let t2442 = lane_fma(c4, t2437, t2441);
+    let t2444 = lane_mul(c4, t2435);
+    let t2445 = lane_fma(s4, t2437, t2444);
+    let t2446 = lane_neg(t2445);
+    let t2447 = lane_add(t2433, t2446);
+    let t2449 = lane_mul(s3, t2438);
+    let t2450 = lane_neg(t2449);
+    let t2451 = lane_fma(c3, t2442, t2450);
+    let t2453 = lane_mul(c3, t2438);
+    let t2454 = lane_fma(s3, t2442, t2453);
+    let t2455 = lane_add(t2208, t2447);
+    let t2457 = lane_mul(c2, t2454);
+    let t2458 = lane_fma(s2, t2451, t2457);
+    [t2458, t2455, t2447, t2438, t2436, [0.0; L]]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -1306,7 +1283,7 @@ pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
 /// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
 /// base parameter (`PARAM_NAMES`).
 ///
-/// Cost: 555 multiplications, 375 additions, 10 sin/cos.
+/// Cost: 538 multiplications, 369 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn regressor(
@@ -1333,451 +1310,449 @@ pub fn regressor(
     let x6 = fma(qdd1, c2, x4);
     let x7 = 9.81 * s2;
     let x8 = 9.81 * c2;
-    let x9 = 0.15005 * x1;
-    let x10 = fma(0.4318, qd2, -(0.15005 * x0));
-    let x11 = 0.4318 * x1;
-    let x12 = fma(0.15005, x6, x7) - fma(x1, x11, qd2 * x10);
-    let x13 = fma(qd2, x9, x0 * x11) + (x8 + fma(0.4318, qdd2, -(0.15005 * x5)));
-    let x14 = fma(-0.4318, x6, fma(x0, x10, -(x1 * x9)));
-    let x15 = fma(c3, x0, s3 * x1);
-    let x16 = fma(-s3, x0, c3 * x1);
-    let x17 = qd2 + qd3;
-    let x18 = qdd2 + qdd3;
-    let x19 = fma(qd3, x16, fma(c3, x5, s3 * x6));
-    let x20 = fma(-qd3, x15, fma(-s3, x5, c3 * x6));
-    let x21 = fma(c3, x12, s3 * x13);
-    let x22 = fma(-s3, x12, c3 * x13);
-    let x23 = 0.4318 * x17;
-    let x24 = fma(0.0203, x16, -(0.4318 * x15));
-    let x25 = 0.0203 * x17;
-    let x26 = fma(-0.4318, x18, x21) - fma(x17, x25, x16 * x24);
-    let x27 = fma(0.0203, x20, -(0.4318 * x19)) - x14 - fma(x16, x23, x15 * x25);
-    let x28 = fma(x15, x24, -(x17 * x23)) + fma(0.0203, x18, x22);
-    let x29 = fma(c4, x15, -(s4 * x17));
-    let x30 = fma(s4, x15, c4 * x17);
-    let x31 = qd4 + x16;
-    let x32 = qdd4 + x20;
-    let x33 = fma(-qd4, x30, fma(c4, x19, -(s4 * x18)));
-    let x34 = fma(qd4, x29, fma(s4, x19, c4 * x18));
-    let x35 = fma(c4, x26, s4 * x27);
-    let x36 = fma(-s4, x26, c4 * x27);
-    let x37 = fma(c5, x29, s5 * x31);
-    let x38 = fma(-s5, x29, c5 * x31);
-    let x39 = qd5 + x30;
-    let x40 = qdd5 + x34;
-    let x41 = fma(qd5, x38, fma(c5, x33, s5 * x32));
-    let x42 = fma(-qd5, x37, fma(-s5, x33, c5 * x32));
-    let x43 = fma(c5, x35, s5 * x28);
-    let x44 = fma(-s5, x35, c5 * x28);
-    let x45 = fma(c6, x37, -(s6 * x39));
-    let x46 = fma(s6, x37, c6 * x39);
-    let x47 = qd6 + x38;
-    let x48 = qdd6 + x42;
-    let x49 = fma(-qd6, x46, fma(c6, x41, -(s6 * x40)));
-    let x50 = fma(qd6, x45, fma(s6, x41, c6 * x40));
-    let x51 = fma(c6, x43, s6 * x36);
-    let x52 = fma(-s6, x43, c6 * x36);
-    let x53 = qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5);
-    let x54 = x0 * x1;
-    let x55 = -x54;
-    let x56 = c2 * x3;
-    let x57 = x0 * x0;
-    let x58 = x1 * x1;
-    let x59 = qd2 * qd2;
-    let x60 = x15 * x17;
-    let x61 = x15 * x16;
-    let x62 = -x61;
-    let x63 = s3 * x60;
-    let x64 = c3 * x60;
-    let x65 = x16 * x17;
-    let x66 = x15 * x15;
-    let x67 = x16 * x16;
-    let x68 = x66 - x67;
-    let x69 = x20 - x60;
-    let x70 = x19 + x65;
-    let x71 = x17 * x17;
-    let x72 = x71 - x66;
-    let x73 = x18 + x61;
-    let x74 = x19 - x65;
-    let x75 = c3 * x73;
-    let x76 = s3 * x73;
-    let x77 = x67 - x71;
-    let x78 = x18 + x62;
-    let x79 = x20 + x60;
-    let x80 = x67 + x71;
-    let x81 = fma(-s3, x80, x75);
-    let x82 = s3 * x14;
-    let x83 = c3 * x14;
-    let x84 = x66 + x71;
-    let x85 = x61 - x18;
-    let x86 = -x21;
-    let x87 = fma(s3, x85, -(c3 * x84));
-    let x88 = x29 * x31;
-    let x89 = x29 * x30;
-    let x90 = s4 * x88;
-    let x91 = fma(c4, x33, -x90);
-    let x92 = c4 * x88;
-    let x93 = -fma(s4, x33, x92);
-    let x94 = x30 * x31;
-    let x95 = x29 * x29;
-    let x96 = x30 * x30;
-    let x97 = -x96;
-    let x98 = x95 + x97;
-    let x99 = x34 + x88;
-    let x100 = x33 - x94;
-    let x101 = fma(c4, x99, s4 * x100);
-    let x102 = -fma(-s4, x99, c4 * x100);
-    let x103 = x31 * x31;
-    let x104 = x103 - x95;
-    let x105 = x32 - x89;
-    let x106 = x33 + x94;
-    let x107 = c4 * x105;
-    let x108 = fma(-s4, x104, x107);
-    let x109 = s4 * x105;
-    let x110 = -fma(c4, x104, x109);
-    let x111 = x97 + x103;
-    let x112 = x32 + x89;
-    let x113 = x88 - x34;
-    let x114 = s4 * x112;
-    let x115 = fma(c4, x111, x114);
-    let x116 = c4 * x112;
-    let x117 = -fma(-s4, x111, x116);
-    let x118 = fma(-c4, x94, x90);
-    let x119 = fma(s4, x94, x92);
-    let x120 = x96 + x103;
-    let x121 = fma(c4, x120, x109);
-    let x122 = fma(-s4, x120, x107);
-    let x123 = s4 * x28;
-    let x124 = c4 * x28;
-    let x125 = 0.4318 * x122;
-    let x126 = x123 - x125;
-    let x127 = x124 + fma(0.4318, x121, 0.0203 * x99);
-    let x128 = fma(0.0203, x122, x36);
-    let x129 = fma(-s3, x121, c3 * x99);
-    let x130 = x95 + x103;
-    let x131 = fma(s4, x130, -x116);
-    let x132 = fma(c4, x130, x114);
-    let x133 = 0.4318 * x132;
-    let x134 = x124 + x133;
-    let x135 = fma(0.0203, x132, x35);
-    let x136 = -(x123 + fma(0.4318, x131, -(0.0203 * x100)));
-    let x137 = fma(s3, x131, c3 * x100);
-    let x138 = x37 * x39;
-    let x139 = x37 * x38;
-    let x140 = -x139;
-    let x141 = s5 * x138;
-    let x142 = fma(c5, x41, -x141);
-    let x143 = c5 * x138;
-    let x144 = fma(s5, x41, x143);
-    let x145 = fma(c4, x142, -(s4 * x139));
-    let x146 = -fma(s4, x142, c4 * x139);
-    let x147 = x38 * x39;
-    let x148 = x37 * x37;
-    let x149 = x38 * x38;
-    let x150 = x148 - x149;
-    let x151 = x42 - x138;
-    let x152 = x41 + x147;
-    let x153 = fma(c5, x151, -(s5 * x152));
-    let x154 = fma(s5, x151, c5 * x152);
-    let x155 = fma(c4, x153, s4 * x150);
-    let x156 = -fma(s4, x153, -(c4 * x150));
-    let x157 = x39 * x39;
-    let x158 = x157 - x148;
-    let x159 = x40 + x139;
-    let x160 = x41 - x147;
-    let x161 = c5 * x159;
-    let x162 = fma(-s5, x158, x161);
-    let x163 = s5 * x159;
-    let x164 = fma(c5, x158, x163);
-    let x165 = fma(c4, x162, s4 * x160);
-    let x166 = -fma(s4, x162, -(c4 * x160));
-    let x167 = x149 - x157;
-    let x168 = x40 + x140;
-    let x169 = x42 + x138;
-    let x170 = fma(c5, x167, -(s5 * x168));
-    let x171 = fma(s5, x167, c5 * x168);
-    let x172 = fma(c4, x170, s4 * x169);
-    let x173 = -fma(s4, x170, -(c4 * x169));
-    let x174 = fma(c5, x147, x141);
-    let x175 = fma(s5, x147, -x143);
-    let x176 = fma(c4, x174, s4 * x40);
-    let x177 = -fma(s4, x174, -(c4 * x40));
-    let x178 = x149 + x157;
-    let x179 = x138 - x42;
-    let x180 = fma(c5, x178, x163);
-    let x181 = fma(-s5, x178, x161);
-    let x182 = s5 * x36;
-    let x183 = -x182;
-    let x184 = c5 * x36;
-    let x185 = fma(-c4, x180, s4 * x179);
-    let x186 = fma(s4, x180, c4 * x179);
-    let x187 = 0.4318 * x186;
-    let x188 = fma(-c4, x182, s4 * x44) + x187;
-    let x189 = fma(-0.0203, x186, x184);
-    let x190 = -(fma(0.4318, x185, -(0.0203 * x181)) - fma(s4, x182, c4 * x44));
-    let x191 = fma(s3, x185, c3 * x181);
-    let x192 = x148 + x157;
-    let x193 = x139 - x40;
-    let x194 = fma(c5, x193, s5 * x192);
-    let x195 = fma(s5, x193, -(c5 * x192));
-    let x196 = fma(c4, x194, s4 * x152);
-    let x197 = fma(s4, x194, -(c4 * x152));
-    let x198 = 0.4318 * x197;
-    let x199 = fma(c4, x184, s4 * x43) + x198;
-    let x200 = fma(0.0203, x197, x183);
-    let x201 = -(fma(-s4, x184, c4 * x43) + fma(0.4318, x196, -(0.0203 * x195)));
-    let x202 = fma(s3, x196, c3 * x195);
-    let x203 = x45 * x47;
-    let x204 = x45 * x46;
-    let x205 = s6 * x203;
-    let x206 = fma(c6, x49, -x205);
-    let x207 = c6 * x203;
-    let x208 = fma(s6, x49, x207);
-    let x209 = fma(c5, x206, -(s5 * x204));
-    let x210 = fma(s5, x206, c5 * x204);
-    let x211 = fma(c4, x209, -(s4 * x208));
-    let x212 = -fma(s4, x209, c4 * x208);
-    let x213 = x46 * x47;
-    let x214 = x45 * x45;
-    let x215 = x46 * x46;
-    let x216 = -x215;
-    let x217 = x214 + x216;
-    let x218 = x50 + x203;
-    let x219 = x49 - x213;
-    let x220 = fma(c6, x218, s6 * x219);
-    let x221 = fma(-s6, x218, c6 * x219);
-    let x222 = fma(c5, x220, s5 * x217);
-    let x223 = fma(-s5, x220, c5 * x217);
-    let x224 = fma(c4, x222, s4 * x221);
-    let x225 = -fma(-s4, x222, c4 * x221);
-    let x226 = x47 * x47;
-    let x227 = x226 - x214;
-    let x228 = x48 - x204;
-    let x229 = x49 + x213;
-    let x230 = c6 * x228;
-    let x231 = fma(-s6, x227, x230);
-    let x232 = s6 * x228;
-    let x233 = fma(c6, x227, x232);
-    let x234 = fma(c5, x231, -(s5 * x229));
-    let x235 = fma(s5, x231, c5 * x229);
-    let x236 = fma(c4, x234, -(s4 * x233));
-    let x237 = -fma(s4, x234, c4 * x233);
-    let x238 = x216 + x226;
-    let x239 = x48 + x204;
-    let x240 = x203 - x50;
-    let x241 = s6 * x239;
-    let x242 = fma(c6, x238, x241);
-    let x243 = c6 * x239;
-    let x244 = fma(-s6, x238, x243);
-    let x245 = fma(c5, x242, s5 * x240);
-    let x246 = fma(-s5, x242, c5 * x240);
+    let x9 = x0 * x0;
+    let x10 = x1 * x1;
+    let x11 = qd2 * qd2;
+    let x12 = x0 * x1;
+    let x13 = x3 + x6;
+    let x14 = qdd2 + x12;
+    let x15 = fma(0.4318, x3 - x6, -(0.15005 * (x9 + x10)));
+    let x16 = x7 + fma(-0.4318, x10 + x11, 0.15005 * x13);
+    let x17 = x8 + fma(0.4318, x14, 0.15005 * (x2 - x5));
+    let x18 = fma(c3, x0, s3 * x1);
+    let x19 = fma(-s3, x0, c3 * x1);
+    let x20 = qd2 + qd3;
+    let x21 = qdd2 + qdd3;
+    let x22 = fma(qd3, x19, fma(c3, x5, s3 * x6));
+    let x23 = fma(-qd3, x18, fma(-s3, x5, c3 * x6));
+    let x24 = fma(c3, x16, s3 * x17);
+    let x25 = fma(-s3, x16, c3 * x17);
+    let x26 = x18 * x18;
+    let x27 = x19 * x19;
+    let x28 = x20 * x20;
+    let x29 = x18 * x19;
+    let x30 = x18 * x20;
+    let x31 = x19 * x20;
+    let x32 = x27 + x28;
+    let x33 = x26 + x28;
+    let x34 = x29 - x21;
+    let x35 = x23 + x30;
+    let x36 = x21 + x29;
+    let x37 = x30 - x23;
+    let x38 = x22 + x31;
+    let x39 = 0.4318 * x38;
+    let x40 = x24 + fma(-0.0203, x32, 0.4318 * x34);
+    let x41 = x25 + fma(0.0203, x36, -(0.4318 * x33));
+    let x42 = x15 + fma(0.0203, x37, x39);
+    let x43 = fma(c4, x18, -(s4 * x20));
+    let x44 = fma(s4, x18, c4 * x20);
+    let x45 = qd4 + x19;
+    let x46 = qdd4 + x23;
+    let x47 = fma(-qd4, x44, fma(c4, x22, -(s4 * x21)));
+    let x48 = fma(qd4, x43, fma(s4, x22, c4 * x21));
+    let x49 = fma(c4, x40, -(s4 * x42));
+    let x50 = fma(s4, x40, c4 * x42);
+    let x51 = -x50;
+    let x52 = x43 * x43;
+    let x53 = x44 * x44;
+    let x54 = -x53;
+    let x55 = x45 * x45;
+    let x56 = x43 * x44;
+    let x57 = x43 * x45;
+    let x58 = x44 * x45;
+    let x59 = x53 + x55;
+    let x60 = x52 + x55;
+    let x61 = x46 + x56;
+    let x62 = x57 - x48;
+    let x63 = x46 - x56;
+    let x64 = x47 + x58;
+    let x65 = x48 + x57;
+    let x66 = x47 - x58;
+    let x67 = fma(c5, x43, s5 * x45);
+    let x68 = fma(-s5, x43, c5 * x45);
+    let x69 = qd5 + x44;
+    let x70 = qdd5 + x48;
+    let x71 = fma(qd5, x68, fma(c5, x47, s5 * x46));
+    let x72 = fma(-qd5, x67, fma(-s5, x47, c5 * x46));
+    let x73 = fma(c5, x49, s5 * x41);
+    let x74 = fma(-s5, x49, c5 * x41);
+    let x75 = x67 * x67;
+    let x76 = x68 * x68;
+    let x77 = x69 * x69;
+    let x78 = x67 * x68;
+    let x79 = x67 * x69;
+    let x80 = x68 * x69;
+    let x81 = x76 + x77;
+    let x82 = x75 + x77;
+    let x83 = x78 - x70;
+    let x84 = x72 + x79;
+    let x85 = x70 + x78;
+    let x86 = x79 - x72;
+    let x87 = x71 + x80;
+    let x88 = fma(c6, x67, -(s6 * x69));
+    let x89 = fma(s6, x67, c6 * x69);
+    let x90 = qd6 + x68;
+    let x91 = qdd6 + x72;
+    let x92 = fma(-qd6, x89, fma(c6, x71, -(s6 * x70)));
+    let x93 = fma(qd6, x88, fma(s6, x71, c6 * x70));
+    let x94 = fma(c6, x73, -(s6 * x50));
+    let x95 = fma(s6, x73, c6 * x50);
+    let x96 = x88 * x88;
+    let x97 = x89 * x89;
+    let x98 = -x97;
+    let x99 = x90 * x90;
+    let x100 = x88 * x89;
+    let x101 = x88 * x90;
+    let x102 = x89 * x90;
+    let x103 = x97 + x99;
+    let x104 = x96 + x99;
+    let x105 = x91 + x100;
+    let x106 = x101 - x93;
+    let x107 = x91 - x100;
+    let x108 = x92 + x102;
+    let x109 = x93 + x101;
+    let x110 = x92 - x102;
+    let x111 = qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5);
+    let x112 = -x12;
+    let x113 = c2 * x3;
+    let x114 = -x29;
+    let x115 = s3 * x30;
+    let x116 = c3 * x30;
+    let x117 = x26 - x27;
+    let x118 = x23 - x30;
+    let x119 = x28 - x26;
+    let x120 = x22 - x31;
+    let x121 = c3 * x36;
+    let x122 = s3 * x36;
+    let x123 = x27 - x28;
+    let x124 = x21 + x114;
+    let x125 = fma(-s3, x32, x121);
+    let x126 = s3 * x15;
+    let x127 = c3 * x15;
+    let x128 = -x24;
+    let x129 = fma(s3, x34, -(c3 * x33));
+    let x130 = s4 * x57;
+    let x131 = fma(c4, x47, -x130);
+    let x132 = c4 * x57;
+    let x133 = -fma(s4, x47, x132);
+    let x134 = x52 + x54;
+    let x135 = fma(c4, x65, s4 * x66);
+    let x136 = -fma(-s4, x65, c4 * x66);
+    let x137 = x55 - x52;
+    let x138 = c4 * x63;
+    let x139 = fma(-s4, x137, x138);
+    let x140 = s4 * x63;
+    let x141 = -fma(c4, x137, x140);
+    let x142 = x54 + x55;
+    let x143 = s4 * x61;
+    let x144 = fma(c4, x142, x143);
+    let x145 = c4 * x61;
+    let x146 = -fma(-s4, x142, x145);
+    let x147 = fma(-c4, x58, x130);
+    let x148 = fma(s4, x58, x132);
+    let x149 = fma(c4, x59, x140);
+    let x150 = fma(-s4, x59, x138);
+    let x151 = s4 * x41;
+    let x152 = c4 * x41;
+    let x153 = 0.4318 * x150;
+    let x154 = x151 - x153;
+    let x155 = x152 + fma(0.4318, x149, 0.0203 * x65);
+    let x156 = fma(0.0203, x150, x51);
+    let x157 = fma(-s3, x149, c3 * x65);
+    let x158 = fma(s4, x60, -x145);
+    let x159 = fma(c4, x60, x143);
+    let x160 = 0.4318 * x159;
+    let x161 = x152 + x160;
+    let x162 = fma(0.0203, x159, x49);
+    let x163 = -(x151 + fma(0.4318, x158, -(0.0203 * x66)));
+    let x164 = fma(s3, x158, c3 * x66);
+    let x165 = -x78;
+    let x166 = s5 * x79;
+    let x167 = fma(c5, x71, -x166);
+    let x168 = c5 * x79;
+    let x169 = fma(s5, x71, x168);
+    let x170 = fma(c4, x167, -(s4 * x78));
+    let x171 = -fma(s4, x167, c4 * x78);
+    let x172 = x75 - x76;
+    let x173 = x72 - x79;
+    let x174 = fma(c5, x173, -(s5 * x87));
+    let x175 = fma(s5, x173, c5 * x87);
+    let x176 = fma(c4, x174, s4 * x172);
+    let x177 = -fma(s4, x174, -(c4 * x172));
+    let x178 = x77 - x75;
+    let x179 = x71 - x80;
+    let x180 = c5 * x85;
+    let x181 = fma(-s5, x178, x180);
+    let x182 = s5 * x85;
+    let x183 = fma(c5, x178, x182);
+    let x184 = fma(c4, x181, s4 * x179);
+    let x185 = -fma(s4, x181, -(c4 * x179));
+    let x186 = x76 - x77;
+    let x187 = x70 + x165;
+    let x188 = fma(c5, x186, -(s5 * x187));
+    let x189 = fma(s5, x186, c5 * x187);
+    let x190 = fma(c4, x188, s4 * x84);
+    let x191 = -fma(s4, x188, -(c4 * x84));
+    let x192 = fma(c5, x80, x166);
+    let x193 = fma(s5, x80, -x168);
+    let x194 = fma(c4, x192, s4 * x70);
+    let x195 = -fma(s4, x192, -(c4 * x70));
+    let x196 = fma(c5, x81, x182);
+    let x197 = fma(-s5, x81, x180);
+    let x198 = s5 * x50;
+    let x199 = c5 * x50;
+    let x200 = fma(-c4, x196, s4 * x86);
+    let x201 = fma(s4, x196, c4 * x86);
+    let x202 = 0.4318 * x201;
+    let x203 = fma(c4, x198, s4 * x74) + x202;
+    let x204 = fma(0.0203, x201, x199);
+    let x205 = -(fma(s4, x198, -(c4 * x74)) + fma(0.4318, x200, -(0.0203 * x197)));
+    let x206 = fma(s3, x200, c3 * x197);
+    let x207 = fma(c5, x83, s5 * x82);
+    let x208 = fma(s5, x83, -(c5 * x82));
+    let x209 = fma(c4, x207, s4 * x87);
+    let x210 = fma(s4, x207, -(c4 * x87));
+    let x211 = 0.4318 * x210;
+    let x212 = fma(c4, x199, -(s4 * x73)) - x211;
+    let x213 = fma(0.0203, x210, x198);
+    let x214 = -(fma(s4, x199, c4 * x73) + fma(0.4318, x209, -(0.0203 * x208)));
+    let x215 = fma(s3, x209, c3 * x208);
+    let x216 = s6 * x101;
+    let x217 = fma(c6, x92, -x216);
+    let x218 = c6 * x101;
+    let x219 = fma(s6, x92, x218);
+    let x220 = fma(c5, x217, -(s5 * x100));
+    let x221 = fma(s5, x217, c5 * x100);
+    let x222 = fma(c4, x220, -(s4 * x219));
+    let x223 = -fma(s4, x220, c4 * x219);
+    let x224 = x96 + x98;
+    let x225 = fma(c6, x109, s6 * x110);
+    let x226 = fma(-s6, x109, c6 * x110);
+    let x227 = fma(c5, x225, s5 * x224);
+    let x228 = fma(-s5, x225, c5 * x224);
+    let x229 = fma(c4, x227, s4 * x226);
+    let x230 = -fma(-s4, x227, c4 * x226);
+    let x231 = x99 - x96;
+    let x232 = c6 * x107;
+    let x233 = fma(-s6, x231, x232);
+    let x234 = s6 * x107;
+    let x235 = fma(c6, x231, x234);
+    let x236 = fma(c5, x233, -(s5 * x108));
+    let x237 = fma(s5, x233, c5 * x108);
+    let x238 = fma(c4, x236, -(s4 * x235));
+    let x239 = -fma(s4, x236, c4 * x235);
+    let x240 = x98 + x99;
+    let x241 = s6 * x105;
+    let x242 = fma(c6, x240, x241);
+    let x243 = c6 * x105;
+    let x244 = fma(-s6, x240, x243);
+    let x245 = fma(c5, x242, s5 * x106);
+    let x246 = fma(-s5, x242, c5 * x106);
     let x247 = fma(c4, x245, s4 * x244);
     let x248 = -fma(-s4, x245, c4 * x244);
-    let x249 = fma(-c6, x213, x205);
-    let x250 = fma(s6, x213, x207);
-    let x251 = fma(c5, x249, -(s5 * x48));
-    let x252 = fma(s5, x249, c5 * x48);
+    let x249 = fma(-c6, x102, x216);
+    let x250 = fma(s6, x102, x218);
+    let x251 = fma(c5, x249, -(s5 * x91));
+    let x252 = fma(s5, x249, c5 * x91);
     let x253 = fma(c4, x251, s4 * x250);
     let x254 = -fma(s4, x251, -(c4 * x250));
-    let x255 = x215 + x226;
-    let x256 = fma(c6, x255, x232);
-    let x257 = fma(-s6, x255, x230);
-    let x258 = s6 * x44;
-    let x259 = c6 * x44;
-    let x260 = fma(c5, x256, s5 * x218);
-    let x261 = fma(-s5, x256, c5 * x218);
-    let x262 = fma(c5, x258, -(s5 * x52));
-    let x263 = fma(s5, x258, c5 * x52);
-    let x264 = fma(c4, x260, s4 * x257);
-    let x265 = fma(-s4, x260, c4 * x257);
-    let x266 = 0.4318 * x265;
-    let x267 = fma(c4, x262, s4 * x259) - x266;
-    let x268 = fma(0.0203, x265, x263);
-    let x269 = -(fma(s4, x262, -(c4 * x259)) - fma(0.4318, x264, 0.0203 * x261));
-    let x270 = fma(-s3, x264, c3 * x261);
-    let x271 = x214 + x226;
-    let x272 = fma(s6, x271, -x243);
-    let x273 = fma(c6, x271, x241);
-    let x274 = fma(c5, x272, -(s5 * x219));
-    let x275 = fma(s5, x272, c5 * x219);
-    let x276 = fma(c5, x259, s5 * x51);
-    let x277 = fma(s5, x259, -(c5 * x51));
-    let x278 = fma(c4, x274, s4 * x273);
-    let x279 = fma(s4, x274, -(c4 * x273));
-    let x280 = 0.4318 * x279;
-    let x281 = fma(c4, x276, -(s4 * x258)) - x280;
-    let x282 = fma(0.0203, x279, x277);
-    let x283 = -(fma(s4, x276, c4 * x258) + fma(0.4318, x278, -(0.0203 * x275)));
-    let x284 = fma(s3, x278, c3 * x275);
+    let x255 = fma(c6, x103, x234);
+    let x256 = fma(-s6, x103, x232);
+    let x257 = s6 * x74;
+    let x258 = c6 * x74;
+    let x259 = fma(c5, x255, s5 * x109);
+    let x260 = fma(-s5, x255, c5 * x109);
+    let x261 = fma(c5, x257, s5 * x95);
+    let x262 = fma(s5, x257, -(c5 * x95));
+    let x263 = fma(c4, x259, s4 * x256);
+    let x264 = fma(-s4, x259, c4 * x256);
+    let x265 = 0.4318 * x264;
+    let x266 = fma(c4, x261, s4 * x258) - x265;
+    let x267 = fma(0.0203, x264, x262);
+    let x268 = -(fma(s4, x261, -(c4 * x258)) - fma(0.4318, x263, 0.0203 * x260));
+    let x269 = fma(-s3, x263, c3 * x260);
+    let x270 = fma(s6, x104, -x243);
+    let x271 = fma(c6, x104, x241);
+    let x272 = fma(c5, x270, -(s5 * x110));
+    let x273 = fma(s5, x270, c5 * x110);
+    let x274 = fma(c5, x258, s5 * x94);
+    let x275 = fma(s5, x258, -(c5 * x94));
+    let x276 = fma(c4, x272, s4 * x271);
+    let x277 = fma(s4, x272, -(c4 * x271));
+    let x278 = 0.4318 * x277;
+    let x279 = fma(c4, x274, -(s4 * x257)) - x278;
+    let x280 = fma(0.0203, x277, x275);
+    let x281 = -(fma(s4, x274, c4 * x257) + fma(0.4318, x276, -(0.0203 * x273)));
+    let x282 = fma(s3, x276, c3 * x273);
     [
         [
             qdd1,
-            fma(s2, x5, x56),
+            fma(s2, x5, x113),
             fma(s2, x4 + x6, c2 * (x2 + x5)),
-            fma(s2, qdd2 + x54, c2 * (x59 - x57)),
-            fma(s2, x58 - x59, c2 * (qdd2 + x55)),
-            fma(s2, x2, -x56),
+            fma(s2, x14, c2 * (x11 - x9)),
+            fma(s2, x10 - x11, c2 * (qdd2 + x112)),
+            fma(s2, x2, -x113),
             0.0,
             0.0,
-            fma(s2, fma(c3, x19, -x63), c2 * fma(s3, x19, x64)),
-            fma(s2, fma(c3, x69, -(s3 * x70)), c2 * fma(s3, x69, c3 * x70)),
-            fma(s2, fma(-s3, x72, x75), c2 * fma(c3, x72, x76)),
-            fma(s2, fma(c3, x77, -(s3 * x78)), c2 * fma(s3, x77, c3 * x78)),
-            fma(s2, fma(c3, x65, x63), c2 * fma(s3, x65, -x64)),
+            fma(s2, fma(c3, x22, -x115), c2 * fma(s3, x22, x116)),
+            fma(s2, fma(c3, x118, -(s3 * x38)), c2 * fma(s3, x118, c3 * x38)),
+            fma(s2, fma(-s3, x119, x121), c2 * fma(c3, x119, x122)),
+            fma(s2, fma(c3, x123, -(s3 * x124)), c2 * fma(s3, x123, c3 * x124)),
+            fma(s2, fma(c3, x31, x115), c2 * fma(s3, x31, -x116)),
             fma(
                 s2,
-                fma(-0.15005, x81, x82),
-                -(c2 * (x83 + fma(0.15005, fma(c3, x80, x76), 0.4318 * (x60 - x20)))),
+                fma(-0.15005, x125, x126),
+                -(c2 * (x127 + fma(0.15005, fma(c3, x32, x122), 0.4318 * x37))),
             ),
             fma(
                 s2,
-                fma(-0.15005, x87, x83),
-                c2 * (x82 + fma(0.15005, fma(c3, x85, s3 * x84), -(0.4318 * x70))),
+                fma(-0.15005, x129, x127),
+                c2 * (x126 + fma(0.15005, fma(c3, x34, s3 * x33), -x39)),
             ),
             0.0,
-            fma(s2, fma(c3, x91, -(s3 * x89)), c2 * fma(s3, x91, c3 * x89)),
-            fma(-s2, fma(c3, x101, s3 * x98), c2 * fma(-s3, x101, c3 * x98)),
-            fma(s2, fma(c3, x108, -(s3 * x106)), c2 * fma(s3, x108, c3 * x106)),
-            fma(-s2, fma(c3, x115, s3 * x113), c2 * fma(-s3, x115, c3 * x113)),
-            fma(s2, fma(c3, x118, -(s3 * x32)), c2 * fma(s3, x118, c3 * x32)),
+            fma(s2, fma(c3, x131, -(s3 * x56)), c2 * fma(s3, x131, c3 * x56)),
+            fma(-s2, fma(c3, x135, s3 * x134), c2 * fma(-s3, x135, c3 * x134)),
+            fma(s2, fma(c3, x139, -(s3 * x64)), c2 * fma(s3, x139, c3 * x64)),
+            fma(-s2, fma(c3, x144, s3 * x62), c2 * fma(-s3, x144, c3 * x62)),
+            fma(s2, fma(c3, x147, -(s3 * x46)), c2 * fma(s3, x147, c3 * x46)),
             fma(
                 s2,
-                fma(-0.15005, x129, fma(c3, x126, -(s3 * x128))),
+                fma(-0.15005, x157, fma(c3, x154, -(s3 * x156))),
                 c2
-                    * (fma(s3, x126, c3 * x128)
-                        + fma(-0.15005, fma(c3, x121, s3 * x99), x125)),
+                    * (fma(s3, x154, c3 * x156)
+                        + fma(-0.15005, fma(c3, x149, s3 * x65), x153)),
             ),
             fma(
                 s2,
-                fma(-0.15005, x137, fma(c3, x134, s3 * x135)),
+                fma(-0.15005, x164, fma(c3, x161, s3 * x162)),
                 c2
-                    * (fma(s3, x134, -(c3 * x135))
-                        + fma(0.15005, fma(c3, x131, -(s3 * x100)), -x133)),
+                    * (fma(s3, x161, -(c3 * x162))
+                        + fma(0.15005, fma(c3, x158, -(s3 * x66)), -x160)),
             ),
             0.0,
-            fma(s2, fma(c3, x145, -(s3 * x144)), c2 * fma(s3, x145, c3 * x144)),
-            fma(s2, fma(c3, x155, -(s3 * x154)), c2 * fma(s3, x155, c3 * x154)),
-            fma(s2, fma(c3, x165, -(s3 * x164)), c2 * fma(s3, x165, c3 * x164)),
-            fma(s2, fma(c3, x172, -(s3 * x171)), c2 * fma(s3, x172, c3 * x171)),
+            fma(s2, fma(c3, x170, -(s3 * x169)), c2 * fma(s3, x170, c3 * x169)),
             fma(s2, fma(c3, x176, -(s3 * x175)), c2 * fma(s3, x176, c3 * x175)),
+            fma(s2, fma(c3, x184, -(s3 * x183)), c2 * fma(s3, x184, c3 * x183)),
+            fma(s2, fma(c3, x190, -(s3 * x189)), c2 * fma(s3, x190, c3 * x189)),
+            fma(s2, fma(c3, x194, -(s3 * x193)), c2 * fma(s3, x194, c3 * x193)),
             fma(
                 s2,
-                fma(-0.15005, x191, fma(c3, x188, -(s3 * x189))),
+                fma(-0.15005, x206, fma(c3, x203, s3 * x204)),
                 c2
-                    * (fma(s3, x188, c3 * x189)
-                        + fma(0.15005, fma(c3, x185, -(s3 * x181)), -x187)),
+                    * (fma(s3, x203, -(c3 * x204))
+                        + fma(0.15005, fma(c3, x200, -(s3 * x197)), -x202)),
             ),
             fma(
-                -s2,
-                fma(0.15005, x202, fma(c3, x199, s3 * x200)),
+                s2,
+                fma(-0.15005, x215, fma(c3, x212, -(s3 * x213))),
                 c2
-                    * (fma(-s3, x199, c3 * x200)
-                        + fma(0.15005, fma(c3, x196, -(s3 * x195)), x198)),
+                    * (fma(s3, x212, c3 * x213)
+                        + fma(0.15005, fma(c3, x209, -(s3 * x208)), x211)),
             ),
             0.0,
-            fma(s2, fma(c3, x211, -(s3 * x210)), c2 * fma(s3, x211, c3 * x210)),
-            fma(-s2, fma(c3, x224, s3 * x223), c2 * fma(-s3, x224, c3 * x223)),
-            fma(s2, fma(c3, x236, -(s3 * x235)), c2 * fma(s3, x236, c3 * x235)),
+            fma(s2, fma(c3, x222, -(s3 * x221)), c2 * fma(s3, x222, c3 * x221)),
+            fma(-s2, fma(c3, x229, s3 * x228), c2 * fma(-s3, x229, c3 * x228)),
+            fma(s2, fma(c3, x238, -(s3 * x237)), c2 * fma(s3, x238, c3 * x237)),
             fma(-s2, fma(c3, x247, s3 * x246), c2 * fma(-s3, x247, c3 * x246)),
             fma(s2, fma(c3, x253, -(s3 * x252)), c2 * fma(s3, x253, c3 * x252)),
             fma(
                 s2,
-                fma(-0.15005, x270, fma(c3, x267, -(s3 * x268))),
+                fma(-0.15005, x269, fma(c3, x266, -(s3 * x267))),
                 c2
-                    * (fma(s3, x267, c3 * x268)
-                        + fma(-0.15005, fma(c3, x264, s3 * x261), x266)),
+                    * (fma(s3, x266, c3 * x267)
+                        + fma(-0.15005, fma(c3, x263, s3 * x260), x265)),
             ),
             fma(
                 s2,
-                fma(-0.15005, x284, fma(c3, x281, -(s3 * x282))),
+                fma(-0.15005, x282, fma(c3, x279, -(s3 * x280))),
                 c2
-                    * (fma(s3, x281, c3 * x282)
-                        + fma(0.15005, fma(c3, x278, -(s3 * x275)), x280)),
+                    * (fma(s3, x279, c3 * x280)
+                        + fma(0.15005, fma(c3, x276, -(s3 * x273)), x278)),
             ),
             0.0,
         ],
         [
             0.0,
-            x55,
-            x57 - x58,
+            x112,
+            x9 - x10,
             x5 - x2,
-            x3 + x6,
+            x13,
             qdd2,
             x8,
             -x7,
-            x62,
-            x68,
-            x74,
-            x79,
-            x18,
-            fma(0.4318, x81, x22),
-            fma(0.4318, x87, x86),
-            0.0,
-            x93,
-            x102,
-            x110,
+            x114,
             x117,
-            x119,
-            fma(0.4318, x129, x127),
-            fma(0.4318, x137, x136),
+            x120,
+            x35,
+            x21,
+            fma(0.4318, x125, x25),
+            fma(0.4318, x129, x128),
             0.0,
-            x146,
-            x156,
-            x166,
-            x173,
-            x177,
-            fma(0.4318, x191, x190),
-            fma(0.4318, x202, x201),
-            0.0,
-            x212,
-            x225,
-            x237,
-            x248,
-            x254,
-            fma(0.4318, x270, x269),
-            fma(0.4318, x284, x283),
-            0.0,
-        ],
-        [
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            x62,
-            x68,
-            x74,
-            x79,
-            x18,
-            x22,
-            x86,
-            qdd3,
-            x93,
-            x102,
-            x110,
-            x117,
-            x119,
-            x127,
+            x133,
             x136,
-            0.0,
+            x141,
             x146,
-            x156,
-            x166,
-            x173,
-            x177,
-            x190,
-            x201,
+            x148,
+            fma(0.4318, x157, x155),
+            fma(0.4318, x164, x163),
             0.0,
-            x212,
-            x225,
-            x237,
+            x171,
+            x177,
+            x185,
+            x191,
+            x195,
+            fma(0.4318, x206, x205),
+            fma(0.4318, x215, x214),
+            0.0,
+            x223,
+            x230,
+            x239,
             x248,
             x254,
-            x269,
-            x283,
+            fma(0.4318, x269, x268),
+            fma(0.4318, x282, x281),
+            0.0,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            x114,
+            x117,
+            x120,
+            x35,
+            x21,
+            x25,
+            x128,
+            qdd3,
+            x133,
+            x136,
+            x141,
+            x146,
+            x148,
+            x155,
+            x163,
+            0.0,
+            x171,
+            x177,
+            x185,
+            x191,
+            x195,
+            x205,
+            x214,
+            0.0,
+            x223,
+            x230,
+            x239,
+            x248,
+            x254,
+            x268,
+            x281,
             0.0,
         ],
         [
@@ -1797,30 +1772,30 @@ pub fn regressor(
             0.0,
             0.0,
             0.0,
-            x89,
-            x98,
-            x106,
-            x113,
-            x32,
-            x36,
-            -x35,
+            x56,
+            x134,
+            x64,
+            x62,
+            x46,
+            x51,
+            -x49,
             qdd4,
-            x144,
-            x154,
-            x164,
-            x171,
+            x169,
             x175,
-            x184,
             x183,
+            x189,
+            x193,
+            -x199,
+            x198,
             0.0,
-            x210,
-            x223,
-            x235,
+            x221,
+            x228,
+            x237,
             x246,
             x252,
-            x263,
-            x277,
-            -(0.01049 * x53),
+            x262,
+            x275,
+            -(0.01049 * x111),
         ],
         [
             0.0,
@@ -1847,22 +1822,22 @@ pub fn regressor(
             0.0,
             0.0,
             0.0,
-            x140,
-            x150,
-            x160,
-            x169,
-            x40,
-            x44,
-            -x43,
+            x165,
+            x172,
+            x179,
+            x84,
+            x70,
+            x74,
+            -x73,
             qdd5,
-            -x208,
-            -x221,
-            -x233,
+            -x219,
+            -x226,
+            -x235,
             -x244,
             x250,
-            x259,
-            -x258,
-            -(0.1805 * x53),
+            x258,
+            -x257,
+            -(0.1805 * x111),
         ],
         [
             0.0,
@@ -1897,14 +1872,14 @@ pub fn regressor(
             0.0,
             0.0,
             0.0,
-            x204,
-            x217,
-            x229,
-            x240,
-            x48,
-            x52,
-            -x51,
-            x53,
+            x100,
+            x224,
+            x108,
+            x106,
+            x91,
+            -x95,
+            -x94,
+            x111,
         ],
     ]
 }
@@ -1912,7 +1887,7 @@ pub fn regressor(
 /// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
 /// `torque` with the parameters as inputs.
 ///
-/// Cost: 327 multiplications, 248 additions, 10 sin/cos.
+/// Cost: 307 multiplications, 248 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with(
@@ -1936,161 +1911,158 @@ pub fn torque_with(
     ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
-    let x2 = fma(qdd1, s2, qd2 * x1);
-    let x3 = fma(qdd1, c2, -(qd2 * x0));
-    let x4 = 9.81 * s2;
-    let x5 = 9.81 * c2;
-    let x6 = 0.15005 * x1;
-    let x7 = fma(0.4318, qd2, -(0.15005 * x0));
-    let x8 = 0.4318 * x1;
-    let x9 = fma(0.15005, x3, x4) - fma(x1, x8, qd2 * x7);
-    let x10 = fma(qd2, x6, x0 * x8) + (x5 + fma(0.4318, qdd2, -(0.15005 * x2)));
-    let x11 = fma(-0.4318, x3, fma(x0, x7, -(x1 * x6)));
+    let x2 = qd2 * x1;
+    let x3 = qd2 * x0;
+    let x4 = fma(qdd1, s2, x2);
+    let x5 = fma(qdd1, c2, -x3);
+    let x6 = 9.81 * s2;
+    let x7 = 9.81 * c2;
+    let x8 = x1 * x1;
+    let x9 = fma(0.4318, x3 - x5, -(0.15005 * fma(x0, x0, x8)));
+    let x10 = x6 + fma(-0.4318, fma(qd2, qd2, x8), 0.15005 * (x3 + x5));
+    let x11 = x7 + fma(0.4318, fma(x0, x1, qdd2), 0.15005 * (x2 - x4));
     let x12 = fma(c3, x0, s3 * x1);
     let x13 = fma(-s3, x0, c3 * x1);
     let x14 = qd2 + qd3;
     let x15 = qdd2 + qdd3;
-    let x16 = fma(qd3, x13, fma(c3, x2, s3 * x3));
-    let x17 = fma(-qd3, x12, fma(-s3, x2, c3 * x3));
-    let x18 = fma(c3, x9, s3 * x10);
-    let x19 = fma(-s3, x9, c3 * x10);
-    let x20 = 0.4318 * x14;
-    let x21 = fma(0.0203, x13, -(0.4318 * x12));
-    let x22 = 0.0203 * x14;
-    let x23 = fma(-0.4318, x15, x18) - fma(x14, x22, x13 * x21);
-    let x24 = fma(0.0203, x17, -(0.4318 * x16)) - x11 - fma(x13, x20, x12 * x22);
-    let x25 = fma(x12, x21, -(x14 * x20)) + fma(0.0203, x15, x19);
-    let x26 = fma(c4, x12, -(s4 * x14));
-    let x27 = fma(s4, x12, c4 * x14);
-    let x28 = qd4 + x13;
-    let x29 = qdd4 + x17;
-    let x30 = fma(-qd4, x27, fma(c4, x16, -(s4 * x15)));
-    let x31 = fma(qd4, x26, fma(s4, x16, c4 * x15));
-    let x32 = fma(c4, x23, s4 * x24);
-    let x33 = fma(-s4, x23, c4 * x24);
-    let x34 = fma(c5, x26, s5 * x28);
-    let x35 = fma(-s5, x26, c5 * x28);
-    let x36 = qd5 + x27;
-    let x37 = qdd5 + x31;
-    let x38 = fma(qd5, x35, fma(c5, x30, s5 * x29));
-    let x39 = fma(-qd5, x34, fma(-s5, x30, c5 * x29));
-    let x40 = fma(c5, x32, s5 * x25);
-    let x41 = fma(-s5, x32, c5 * x25);
-    let x42 = fma(c6, x34, -(s6 * x36));
-    let x43 = fma(s6, x34, c6 * x36);
-    let x44 = qd6 + x35;
-    let x45 = qdd6 + x39;
-    let x46 = fma(-qd6, x43, fma(c6, x38, -(s6 * x37)));
-    let x47 = fma(qd6, x42, fma(s6, x38, c6 * x37));
-    let x48 = fma(qd2, p3, fma(p1, x0, p2 * x1));
-    let x49 = fma(p2, x0, qd2 * p4);
-    let x50 = fma(qd2, p5, fma(p3, x0, p4 * x1));
-    let x51 = p14 * x14;
-    let x52 = p13 * x14;
-    let x53 = fma(p14, x12, -(p13 * x13));
-    let x54 = fma(p10, x14, fma(p8, x12, p9 * x13));
-    let x55 = fma(p9, x12, p11 * x14);
-    let x56 = fma(p12, x14, fma(p10, x12, p11 * x13));
-    let x57 = p22 * x28;
-    let x58 = p21 * x28;
-    let x59 = fma(p22, x26, p21 * x27);
-    let x60 = fma(p18, x28, fma(p16, x26, -(p17 * x27)));
-    let x61 = fma(p17, x26, p19 * x28);
-    let x62 = fma(p20, x28, fma(p18, x26, -(p19 * x27)));
-    let x63 = p30 * x36;
-    let x64 = p29 * x36;
-    let x65 = fma(p30, x34, -(p29 * x35));
-    let x66 = fma(p26, x36, fma(p24, x34, p25 * x35));
-    let x67 = fma(p25, x34, p27 * x36);
-    let x68 = fma(p28, x36, fma(p26, x34, p27 * x35));
-    let x69 = p38 * x44;
-    let x70 = p37 * x44;
-    let x71 = fma(p38, x42, p37 * x43);
-    let x72 = fma(p38, x45, fma(x43, x71, x44 * x70));
-    let x73 = fma(p37, x45, -fma(x44, x69, x42 * x71));
-    let x74 = fma(p34, x44, fma(p32, x42, -(p33 * x43)));
-    let x75 = fma(p33, x42, p35 * x44);
-    let x76 = fma(p36, x44, fma(p34, x42, -(p35 * x43)));
-    let x77 = fma(
+    let x16 = fma(qd3, x13, fma(c3, x4, s3 * x5));
+    let x17 = fma(-qd3, x12, fma(-s3, x4, c3 * x5));
+    let x18 = fma(c3, x10, s3 * x11);
+    let x19 = fma(-s3, x10, c3 * x11);
+    let x20 = x14 * x14;
+    let x21 = x12 * x13;
+    let x22 = fma(x13, x13, x20);
+    let x23 = fma(x12, x12, x20);
+    let x24 = x21 - x15;
+    let x25 = x15 + x21;
+    let x26 = fma(x12, x14, -x17);
+    let x27 = fma(x13, x14, x16);
+    let x28 = x18 + fma(-0.0203, x22, 0.4318 * x24);
+    let x29 = x19 + fma(0.0203, x25, -(0.4318 * x23));
+    let x30 = x9 + fma(0.0203, x26, 0.4318 * x27);
+    let x31 = fma(c4, x12, -(s4 * x14));
+    let x32 = fma(s4, x12, c4 * x14);
+    let x33 = qd4 + x13;
+    let x34 = qdd4 + x17;
+    let x35 = fma(-qd4, x32, fma(c4, x16, -(s4 * x15)));
+    let x36 = fma(qd4, x31, fma(s4, x16, c4 * x15));
+    let x37 = fma(c4, x28, -(s4 * x30));
+    let x38 = fma(s4, x28, c4 * x30);
+    let x39 = x33 * x33;
+    let x40 = x31 * x32;
+    let x41 = fma(c5, x31, s5 * x33);
+    let x42 = fma(-s5, x31, c5 * x33);
+    let x43 = qd5 + x32;
+    let x44 = qdd5 + x36;
+    let x45 = fma(qd5, x42, fma(c5, x35, s5 * x34));
+    let x46 = fma(-qd5, x41, fma(-s5, x35, c5 * x34));
+    let x47 = fma(c5, x37, s5 * x29);
+    let x48 = fma(-s5, x37, c5 * x29);
+    let x49 = x43 * x43;
+    let x50 = x41 * x42;
+    let x51 = fma(c6, x41, -(s6 * x43));
+    let x52 = fma(s6, x41, c6 * x43);
+    let x53 = qd6 + x42;
+    let x54 = qdd6 + x46;
+    let x55 = fma(-qd6, x52, fma(c6, x45, -(s6 * x44)));
+    let x56 = fma(qd6, x51, fma(s6, x45, c6 * x44));
+    let x57 = x53 * x53;
+    let x58 = x51 * x52;
+    let x59 = fma(qd2, p3, fma(p1, x0, p2 * x1));
+    let x60 = fma(p2, x0, qd2 * p4);
+    let x61 = fma(qd2, p5, fma(p3, x0, p4 * x1));
+    let x62 = fma(p10, x14, fma(p8, x12, p9 * x13));
+    let x63 = fma(p9, x12, p11 * x14);
+    let x64 = fma(p12, x14, fma(p10, x12, p11 * x13));
+    let x65 = fma(p18, x33, fma(p16, x31, -(p17 * x32)));
+    let x66 = fma(p17, x31, p19 * x33);
+    let x67 = fma(p20, x33, fma(p18, x31, -(p19 * x32)));
+    let x68 = fma(p26, x43, fma(p24, x41, p25 * x42));
+    let x69 = fma(p25, x41, p27 * x43);
+    let x70 = fma(p28, x43, fma(p26, x41, p27 * x42));
+    let x71 = fma(p37, fma(x52, x52, x57), p38 * (x54 + x58));
+    let x72 = fma(p37, x54 - x58, -(p38 * fma(x51, x51, x57)));
+    let x73 = fma(p34, x53, fma(p32, x51, -(p33 * x52)));
+    let x74 = fma(p33, x51, p35 * x53);
+    let x75 = fma(p36, x53, fma(p34, x51, -(p35 * x52)));
+    let x76 = fma(
         p38,
-        x41,
-        fma(p34, x45, fma(p32, x46, -(p33 * x47))) - fma(x43, x76, x44 * x75),
+        x48,
+        fma(p34, x54, fma(p32, x55, -(p33 * x56))) - fma(x52, x75, x53 * x74),
     );
-    let x78 = fma(-p37, x41, fma(p33, x46, p35 * x45) + fma(x44, x74, -(x42 * x76)));
-    let x79 = fma(p37, fma(-s6, x40, c6 * x33), -(p38 * fma(c6, x40, s6 * x33)))
-        + (fma(p36, x45, fma(p34, x46, -(p35 * x47))) + fma(x42, x75, x43 * x74));
-    let x80 = fma(-p30, x37, fma(x35, x65, -(x36 * x64))) - fma(c6, x72, s6 * x73);
-    let x81 = fma(p29, x37, -fma(x36, x63, x34 * x65))
-        + (fma(p38, x46, p37 * x47) + fma(x42, x70, -(x43 * x69)));
-    let x82 = fma(
-        -p30,
-        x33,
-        fma(p26, x37, fma(p24, x38, p25 * x39)) + fma(x35, x68, -(x36 * x67)),
-    ) + fma(c6, x77, -(s6 * x78));
-    let x83 = fma(p29, x33, fma(p25, x38, p27 * x37) + fma(x36, x66, -(x34 * x68)))
-        + x79;
-    let x84 = fma(p29, x41, -(p30 * x40))
-        + (fma(p28, x37, fma(p26, x38, p27 * x39)) + fma(x34, x67, -(x35 * x66)))
-        - fma(s6, x77, c6 * x78);
-    let x85 = fma(c5, x80, -(s5 * x81)) - fma(p22, x29, fma(x27, x59, x28 * x58));
-    let x86 = fma(p21, x29, -fma(x28, x57, x26 * x59))
-        - (fma(p30, x38, -(p29 * x39)) + fma(x34, x64, x35 * x63)
-            - fma(-s6, x72, c6 * x73));
-    let x87 = fma(p22, x30, p21 * x31) + fma(x26, x58, -(x27 * x57))
-        + fma(s5, x80, c5 * x81);
-    let x88 = fma(
+    let x77 = fma(-p37, x48, fma(p33, x55, p35 * x54) + fma(x53, x73, -(x51 * x75)));
+    let x78 = fma(p36, x54, fma(p34, x55, -(p35 * x56))) + fma(x51, x74, x52 * x73)
+        - fma(p37, fma(s6, x47, c6 * x38), p38 * fma(c6, x47, -(s6 * x38)));
+    let x79 = fma(-p29, fma(x42, x42, x49), p30 * (x50 - x44)) - fma(c6, x71, s6 * x72);
+    let x80 = fma(p29, x44 + x50, -(p30 * fma(x41, x41, x49)))
+        + fma(p37, fma(x51, x53, x56), p38 * fma(-x52, x53, x55));
+    let x81 = fma(
+        p30,
+        x38,
+        fma(p26, x44, fma(p24, x45, p25 * x46)) + fma(x42, x70, -(x43 * x69)),
+    ) + fma(c6, x76, -(s6 * x77));
+    let x82 = fma(-p29, x38, fma(p25, x45, p27 * x44) + fma(x43, x68, -(x41 * x70)))
+        + x78;
+    let x83 = fma(p29, x48, -(p30 * x47))
+        + (fma(p28, x44, fma(p26, x45, p27 * x46)) + fma(x41, x69, -(x42 * x68)))
+        - fma(s6, x76, c6 * x77);
+    let x84 = fma(c5, x79, -(s5 * x80))
+        - fma(p21, fma(x32, x32, x39), p22 * (x34 + x40));
+    let x85 = fma(p21, x34 - x40, -(p22 * fma(x31, x31, x39)))
+        - (fma(p29, fma(x41, x43, -x46), p30 * fma(x42, x43, x45))
+            - fma(-s6, x71, c6 * x72));
+    let x86 = fma(p21, fma(x31, x33, x36), p22 * fma(-x32, x33, x35))
+        + fma(s5, x79, c5 * x80);
+    let x87 = fma(
         p22,
-        x25,
-        fma(p18, x29, fma(p16, x30, -(p17 * x31))) - fma(x27, x62, x28 * x61),
-    ) + fma(c5, x82, -(s5 * x83));
-    let x89 = fma(-p21, x25, fma(p17, x30, p19 * x29) + fma(x28, x60, -(x26 * x62)))
-        - x84;
-    let x90 = fma(p21, x33, -(p22 * x32))
-        + (fma(p20, x29, fma(p18, x30, -(p19 * x31))) + fma(x26, x61, x27 * x60))
-        + fma(s5, x82, c5 * x83);
-    let x91 = fma(c4, x85, -(s4 * x86));
-    let x92 = fma(s4, x85, c4 * x86);
-    let x93 = fma(-p14, x15, fma(x13, x53, -(x14 * x52))) + x91;
-    let x94 = fma(p13, x15, -fma(x14, x51, x12 * x53)) + x87;
-    let x95 = fma(
+        x29,
+        fma(p18, x34, fma(p16, x35, -(p17 * x36))) - fma(x32, x67, x33 * x66),
+    ) + fma(c5, x81, -(s5 * x82));
+    let x88 = fma(-p21, x29, fma(p17, x35, p19 * x34) + fma(x33, x65, -(x31 * x67)))
+        - x83;
+    let x89 = fma(p20, x34, fma(p18, x35, -(p19 * x36))) + fma(x31, x66, x32 * x65)
+        - fma(p21, x38, p22 * x37) + fma(s5, x81, c5 * x82);
+    let x90 = fma(c4, x84, -(s4 * x85));
+    let x91 = fma(s4, x84, c4 * x85);
+    let x92 = fma(-p13, x22, p14 * x24) + x90;
+    let x93 = fma(p13, x25, -(p14 * x23)) + x86;
+    let x94 = fma(
         p14,
-        x11,
-        fma(p10, x15, fma(p8, x16, p9 * x17)) + fma(x13, x56, -(x14 * x55)),
-    ) + fma(-0.4318, x92, fma(c4, x88, -(s4 * x89)));
-    let x96 = fma(-p13, x11, fma(p9, x16, p11 * x15) + fma(x14, x54, -(x12 * x56)))
-        + fma(0.0203, x92, x90);
-    let x97 = fma(p13, x19, -(p14 * x18))
-        + (fma(p12, x15, fma(p10, x16, p11 * x17)) + fma(x12, x55, -(x13 * x54)))
-        - (fma(s4, x88, c4 * x89) + fma(0.4318, x91, -(0.0203 * x87)));
-    let x98 = fma(s3, x93, c3 * x94);
-    let x99 = p39 * (qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5));
+        x9,
+        fma(p10, x15, fma(p8, x16, p9 * x17)) + fma(x13, x64, -(x14 * x63)),
+    ) + fma(-0.4318, x91, fma(c4, x87, -(s4 * x88)));
+    let x95 = fma(-p13, x9, fma(p9, x16, p11 * x15) + fma(x14, x62, -(x12 * x64)))
+        + fma(0.0203, x91, x89);
+    let x96 = fma(p13, x19, -(p14 * x18))
+        + (fma(p12, x15, fma(p10, x16, p11 * x17)) + fma(x12, x63, -(x13 * x62)))
+        - (fma(s4, x87, c4 * x88) + fma(0.4318, x90, -(0.0203 * x86)));
+    let x97 = fma(s3, x92, c3 * x93);
+    let x98 = p39 * (qdd6 - fma(0.01049, qdd4, 0.1805 * qdd5));
     [
         fma(
             qdd1,
             p0,
             fma(
                 s2,
-                fma(qdd2, p3, fma(p1, x2, p2 * x3)) + fma(x1, x50, -(qd2 * x49))
-                    + fma(-0.15005, x98, fma(c3, x95, -(s3 * x96))),
+                fma(qdd2, p3, fma(p1, x4, p2 * x5)) + fma(x1, x61, -(qd2 * x60))
+                    + fma(-0.15005, x97, fma(c3, x94, -(s3 * x95))),
                 c2
-                    * (fma(p2, x2, qdd2 * p4) + fma(qd2, x48, -(x0 * x50))
-                        + (fma(s3, x95, c3 * x96)
+                    * (fma(p2, x4, qdd2 * p4) + fma(qd2, x59, -(x0 * x61))
+                        + (fma(s3, x94, c3 * x95)
                             + fma(
                                 0.15005,
-                                fma(c3, x93, -(s3 * x94)),
-                                -(0.4318
-                                    * (fma(p14, x16, -(p13 * x17)) + fma(x12, x52, x13 * x51)
-                                        - x92)),
+                                fma(c3, x92, -(s3 * x93)),
+                                -(0.4318 * (fma(p13, x26, p14 * x27) - x91)),
                             ))),
             ),
         ),
-        fma(p6, x5, -(p7 * x4))
-            + (fma(qdd2, p5, fma(p3, x2, p4 * x3)) + fma(x0, x49, -(x1 * x48)))
-            + fma(0.4318, x98, x97),
-        fma(qdd3, p15, x97),
-        fma(-0.01049, x99, fma(qdd4, p23, x90)),
-        fma(-0.1805, x99, fma(qdd5, p31, x84)),
-        x79 + x99,
+        fma(p6, x7, -(p7 * x6))
+            + (fma(qdd2, p5, fma(p3, x4, p4 * x5)) + fma(x0, x60, -(x1 * x59)))
+            + fma(0.4318, x97, x96),
+        fma(qdd3, p15, x96),
+        fma(-0.01049, x98, fma(qdd4, p23, x89)),
+        fma(-0.1805, x98, fma(qdd5, p31, x83)),
+        x78 + x98,
     ]
 }
 
@@ -2156,7 +2128,7 @@ pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
 /// `(∂τ/∂q, ∂τ/∂qd)` of `torque` (∂τ/∂qdd is `inertia`): row i = joint torque i,
 /// column j = variable j. Differentiated symbolically (forward mode), then factored.
 ///
-/// Cost: 876 multiplications, 760 additions, 10 sin/cos.
+/// Cost: 850 multiplications, 742 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_derivatives(
@@ -2176,766 +2148,752 @@ pub fn torque_derivatives(
     ]);
     let x0 = qd1 * s2;
     let x1 = qd1 * c2;
-    let x2 = fma(qdd1, s2, qd2 * x1);
-    let x3 = fma(qdd1, c2, -(qd2 * x0));
-    let x4 = 9.81 * c2;
-    let x5 = -(0.15005 * x2);
-    let x6 = 0.15005 * x1;
-    let x7 = 0.15005 * x0;
-    let x8 = fma(0.4318, qd2, -x7);
-    let x9 = 0.4318 * x1;
-    let x10 = x1 * x9;
-    let x11 = qd2 * x6;
-    let x12 = x0 * x9;
-    let x13 = fma(9.81, s2, 0.15005 * x3);
-    let x14 = x13 - fma(qd2, x8, x10);
-    let x15 = x11 + x12 + (x4 + fma(0.4318, qdd2, x5));
-    let x16 = fma(-0.4318, x3, fma(x0, x8, -(x1 * x6)));
+    let x2 = qd2 * x1;
+    let x3 = qd2 * x0;
+    let x4 = fma(qdd1, s2, x2);
+    let x5 = fma(qdd1, c2, -x3);
+    let x6 = 9.81 * s2;
+    let x7 = 9.81 * c2;
+    let x8 = x0 * x0;
+    let x9 = x1 * x1;
+    let x10 = x0 * x1;
+    let x11 = x2 + x4;
+    let x12 = 0.15005 * (x3 + x5);
+    let x13 = 0.15005 * (x2 - x4);
+    let x14 = fma(0.4318, x3 - x5, -(0.15005 * (x8 + x9)));
+    let x15 = x6 + fma(-0.4318, fma(qd2, qd2, x9), x12);
+    let x16 = x7 + fma(0.4318, qdd2 + x10, x13);
     let x17 = fma(c3, x0, s3 * x1);
     let x18 = fma(-s3, x0, c3 * x1);
     let x19 = qd2 + qd3;
     let x20 = qdd2 + qdd3;
-    let x21 = fma(qd3, x18, fma(c3, x2, s3 * x3));
-    let x22 = fma(-qd3, x17, fma(-s3, x2, c3 * x3));
-    let x23 = fma(c3, x14, s3 * x15);
-    let x24 = fma(-s3, x14, c3 * x15);
-    let x25 = 0.4318 * x19;
-    let x26 = fma(0.0203, x18, -(0.4318 * x17));
-    let x27 = 0.0203 * x19;
-    let x28 = x18 * x26;
-    let x29 = x17 * x26;
-    let x30 = fma(-0.4318, x20, x23) - fma(x19, x27, x28);
-    let x31 = fma(0.0203, x22, -(0.4318 * x21)) - x16 - fma(x18, x25, x17 * x27);
-    let x32 = fma(-x19, x25, x29) + fma(0.0203, x20, x24);
-    let x33 = fma(c4, x17, -(s4 * x19));
-    let x34 = fma(s4, x17, c4 * x19);
-    let x35 = qd4 + x18;
-    let x36 = qdd4 + x22;
-    let x37 = fma(-qd4, x34, fma(c4, x21, -(s4 * x20)));
-    let x38 = fma(qd4, x33, fma(s4, x21, c4 * x20));
-    let x39 = fma(c4, x30, s4 * x31);
-    let x40 = fma(-s4, x30, c4 * x31);
-    let x41 = fma(c5, x33, s5 * x35);
-    let x42 = fma(-s5, x33, c5 * x35);
-    let x43 = qd5 + x34;
-    let x44 = qdd5 + x38;
-    let x45 = fma(qd5, x42, fma(c5, x37, s5 * x36));
-    let x46 = fma(-qd5, x41, fma(-s5, x37, c5 * x36));
-    let x47 = fma(c6, x41, -(s6 * x43));
-    let x48 = fma(s6, x41, c6 * x43);
-    let x49 = 4e-5 * (qd6 + x42);
-    let x50 = x48 * x49;
-    let x51 = x47 * x49;
-    let x52 = 0.0028799999999999997 * s5;
-    let x53 = 0.0028799999999999997 * c5;
-    let x54 = c4 * x52;
-    let x55 = s4 * x52;
-    let x56 = 0.0203 * x54;
-    let x57 = -x56;
-    let x58 = 0.0203 * x55;
-    let x59 = 0.4318 * x54;
-    let x60 = -x59;
-    let x61 = 0.4318 * x55;
-    let x62 = 0.025374999999999998 - x54;
-    let x63 = c3 * x55;
-    let x64 = s3 * x55;
-    let x65 = 0.15005 * x64;
-    let x66 = 0.15005 * x63;
-    let x67 = c4 * x53;
-    let x68 = s4 * x53;
-    let x69 = 0.4318 * x68;
-    let x70 = 0.4318 * x67;
-    let x71 = 0.0203 * x68;
-    let x72 = c3 * x67;
-    let x73 = s3 * x52;
-    let x74 = x73 - x72;
-    let x75 = fma(s3, x67, c3 * x52);
-    let x76 = 0.15005 * x75;
-    let x77 = 0.15005 * x74;
-    let x78 = 4e-5 * s5;
-    let x79 = 4e-5 * c5;
-    let x80 = c4 * x78;
-    let x81 = s4 * x78;
-    let x82 = fma(c2, fma(c3, x80, s3 * x79), s2 * fma(-s3, x80, c3 * x79));
-    let x83 = 0.0070992 * x3;
-    let x84 = 0.0070992 * x2;
-    let x85 = 0.0070992 * x1;
-    let x86 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, x85));
-    let x87 = 0.0070992 * x0;
-    let x88 = fma(0.023751, qd2, x87);
-    let x89 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
-    let x90 = x1 * x89;
-    let x91 = x0 * x89;
-    let x92 = 0.8913300000000001 * x19;
-    let x93 = 0.025374999999999998 * x19;
-    let x94 = fma(0.8913300000000001, x17, -(0.025374999999999998 * x18));
-    let x95 = x18 * x94;
-    let x96 = x17 * x94;
-    let x97 = -(0.011273199000000001 * x22);
-    let x98 = 0.011273199000000001 * x21;
-    let x99 = 0.011273199000000001 * x18;
-    let x100 = fma(0.3251198455, x17, -x99);
-    let x101 = 0.011273199000000001 * x17;
-    let x102 = fma(0.0047376, x19, x101);
-    let x103 = fma(-0.0047376, x18, 0.35865007050000003 * x19);
-    let x104 = x18 * x103;
-    let x105 = -(x17 * x103);
-    let x106 = 0.0003 * x33;
-    let x107 = 0.0015999999999999999 * x35;
-    let x108 = x34 * x107;
-    let x109 = x33 * x107;
-    let x110 = 0.0028799999999999997 * x43;
-    let x111 = 0.0028799999999999997 * x41;
-    let x112 = x42 * x111;
-    let x113 = x41 * x111;
-    let x114 = fma(x43, x110, x113);
-    let x115 = fma(-0.0028799999999999997, x44, x112);
-    let x116 = fma(0.0028799999999999997, x45, x42 * x110);
-    let x117 = 0.00024216 * x41;
-    let x118 = 0.00064216 * x43;
-    let x119 = x42 * x118;
-    let x120 = -(x41 * x118);
-    let x121 = fma(-0.0028799999999999997, x40, fma(0.00024216, x45, x119))
-        + fma(-c6, x50, s6 * x51);
-    let x122 = fma(4e-5, qdd6 + x46, fma(x43, x117, x120));
-    let x123 = c5 * x115;
-    let x124 = s5 * x114;
-    let x125 = x123 + x124;
-    let x126 = s5 * x115;
-    let x127 = c5 * x114;
-    let x128 = c5 * x121;
-    let x129 = -(s5 * x122);
-    let x130 = s5 * x121;
-    let x131 = c5 * x122;
-    let x132 = fma(0.0003, x37, -x108) + (x128 + x129);
-    let x133 = fma(x35, x106, -x109)
+    let x21 = fma(qd3, x18, fma(c3, x4, s3 * x5));
+    let x22 = fma(-qd3, x17, fma(-s3, x4, c3 * x5));
+    let x23 = fma(c3, x15, s3 * x16);
+    let x24 = fma(-s3, x15, c3 * x16);
+    let x25 = x17 * x17;
+    let x26 = x18 * x18;
+    let x27 = x19 * x19;
+    let x28 = x17 * x18;
+    let x29 = x17 * x19;
+    let x30 = x26 + x27;
+    let x31 = x25 + x27;
+    let x32 = x28 - x20;
+    let x33 = x20 + x28;
+    let x34 = x29 - x22;
+    let x35 = fma(x18, x19, x21);
+    let x36 = x23 + fma(-0.0203, x30, 0.4318 * x32);
+    let x37 = x24 + fma(0.0203, x33, -(0.4318 * x31));
+    let x38 = x14 + fma(0.0203, x34, 0.4318 * x35);
+    let x39 = fma(c4, x17, -(s4 * x19));
+    let x40 = fma(s4, x17, c4 * x19);
+    let x41 = qd4 + x18;
+    let x42 = qdd4 + x22;
+    let x43 = fma(-qd4, x40, fma(c4, x21, -(s4 * x20)));
+    let x44 = fma(qd4, x39, fma(s4, x21, c4 * x20));
+    let x45 = fma(c4, x36, -(s4 * x38));
+    let x46 = fma(s4, x36, c4 * x38);
+    let x47 = fma(c5, x39, s5 * x41);
+    let x48 = fma(-s5, x39, c5 * x41);
+    let x49 = qd5 + x40;
+    let x50 = qdd5 + x44;
+    let x51 = fma(qd5, x48, fma(c5, x43, s5 * x42));
+    let x52 = fma(-qd5, x47, fma(-s5, x43, c5 * x42));
+    let x53 = x47 * x47;
+    let x54 = x47 * x48;
+    let x55 = fma(c6, x47, -(s6 * x49));
+    let x56 = fma(s6, x47, c6 * x49);
+    let x57 = 4e-5 * (qd6 + x48);
+    let x58 = x56 * x57;
+    let x59 = x55 * x57;
+    let x60 = 0.0028799999999999997 * s5;
+    let x61 = 0.0028799999999999997 * c5;
+    let x62 = c4 * x60;
+    let x63 = s4 * x60;
+    let x64 = 0.0203 * x62;
+    let x65 = -x64;
+    let x66 = 0.0203 * x63;
+    let x67 = 0.4318 * x62;
+    let x68 = -x67;
+    let x69 = 0.4318 * x63;
+    let x70 = 0.025374999999999998 - x62;
+    let x71 = c3 * x63;
+    let x72 = s3 * x63;
+    let x73 = 0.15005 * x72;
+    let x74 = 0.15005 * x71;
+    let x75 = c4 * x61;
+    let x76 = s4 * x61;
+    let x77 = 0.4318 * x76;
+    let x78 = 0.4318 * x75;
+    let x79 = 0.0203 * x76;
+    let x80 = c3 * x75;
+    let x81 = s3 * x60;
+    let x82 = x81 - x80;
+    let x83 = fma(s3, x75, c3 * x60);
+    let x84 = 0.15005 * x83;
+    let x85 = 0.15005 * x82;
+    let x86 = 4e-5 * s5;
+    let x87 = 4e-5 * c5;
+    let x88 = c4 * x86;
+    let x89 = s4 * x86;
+    let x90 = fma(c2, fma(c3, x88, s3 * x87), s2 * fma(-s3, x88, c3 * x87));
+    let x91 = 0.0070992 * x5;
+    let x92 = 0.0070992 * x4;
+    let x93 = 0.0070992 * x1;
+    let x94 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, x93));
+    let x95 = 0.0070992 * x0;
+    let x96 = fma(0.023751, qd2, x95);
+    let x97 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x98 = x1 * x97;
+    let x99 = x0 * x97;
+    let x100 = -(0.011273199000000001 * x22);
+    let x101 = 0.011273199000000001 * x21;
+    let x102 = 0.011273199000000001 * x18;
+    let x103 = fma(0.3251198455, x17, -x102);
+    let x104 = 0.011273199000000001 * x17;
+    let x105 = fma(0.0047376, x19, x104);
+    let x106 = fma(-0.0047376, x18, 0.35865007050000003 * x19);
+    let x107 = x18 * x106;
+    let x108 = -(x17 * x106);
+    let x109 = 0.0003 * x39;
+    let x110 = 0.0015999999999999999 * x41;
+    let x111 = x40 * x110;
+    let x112 = x39 * x110;
+    let x113 = 0.0028799999999999997 * (x54 - x50);
+    let x114 = 0.0028799999999999997 * fma(x49, x49, x53);
+    let x115 = 0.0028799999999999997 * fma(x48, x49, x51);
+    let x116 = 0.00024216 * x47;
+    let x117 = 0.00064216 * x49;
+    let x118 = x48 * x117;
+    let x119 = -(x47 * x117);
+    let x120 = fma(0.0028799999999999997, x46, fma(0.00024216, x51, x118))
+        + fma(-c6, x58, s6 * x59);
+    let x121 = fma(4e-5, qdd6 + x52, fma(x49, x116, x119));
+    let x122 = c5 * x113;
+    let x123 = s5 * x114;
+    let x124 = x122 + x123;
+    let x125 = s5 * x113;
+    let x126 = c5 * x114;
+    let x127 = c5 * x120;
+    let x128 = -(s5 * x121);
+    let x129 = s5 * x120;
+    let x130 = c5 * x121;
+    let x131 = fma(0.0003, x43, -x111) + (x127 + x128);
+    let x132 = fma(x41, x109, -x112)
         - (fma(
             -0.0028799999999999997,
-            fma(c5, x39, s5 * x32),
-            fma(0.00064216, x44, -(x42 * x117)),
-        ) + fma(s6, x50, c6 * x51));
-    let x134 = c4 * x125;
-    let x135 = s4 * x116;
-    let x136 = s4 * x125;
-    let x137 = c4 * x116;
-    let x138 = x136 - x137;
-    let x139 = c4 * x132;
-    let x140 = -(s4 * x133);
-    let x141 = fma(-0.8913300000000001, x20, fma(-x19, x93, x95)) + (x134 + x135);
-    let x142 = fma(0.025374999999999998, x20, -fma(x19, x92, x96)) + (x126 - x127);
-    let x143 = fma(
+            fma(c5, x45, s5 * x37),
+            fma(0.00064216, x50, -(x48 * x116)),
+        ) + fma(s6, x58, c6 * x59));
+    let x133 = c4 * x124;
+    let x134 = s4 * x115;
+    let x135 = s4 * x124;
+    let x136 = c4 * x115;
+    let x137 = x135 - x136;
+    let x138 = c4 * x131;
+    let x139 = -(s4 * x132);
+    let x140 = fma(-0.025374999999999998, x30, 0.8913300000000001 * x32) + (x133 + x134);
+    let x141 = fma(0.025374999999999998, x33, -(0.8913300000000001 * x31))
+        + (x125 - x126);
+    let x142 = fma(
         0.8913300000000001,
-        x16,
-        fma(0.3251198455, x21, x97) + fma(x19, x102, x104),
-    ) + fma(-0.4318, x138, x139 + x140);
-    let x144 = fma(
+        x14,
+        fma(0.3251198455, x21, x100) + fma(x19, x105, x107),
+    ) + fma(-0.4318, x137, x138 + x139);
+    let x143 = fma(
         -0.025374999999999998,
-        x16,
-        fma(x19, x100, x105) - fma(0.0047376, x20, x98),
-    ) + fma(0.0203, x138, fma(0.0015999999999999999, x36, x34 * x106) + (x130 + x131));
-    let x145 = c3 * x141;
-    let x146 = -(s3 * x142);
-    let x147 = s3 * x141;
+        x14,
+        fma(x19, x103, x108) - fma(0.0047376, x20, x101),
+    ) + fma(0.0203, x137, fma(0.0015999999999999999, x42, x40 * x109) + (x129 + x130));
+    let x144 = c3 * x140;
+    let x145 = -(s3 * x141);
+    let x146 = s3 * x140;
+    let x147 = c3 * x141;
     let x148 = c3 * x142;
-    let x149 = c3 * x143;
-    let x150 = -(s3 * x144);
-    let x151 = s3 * x143;
-    let x152 = c3 * x144;
-    let x153 = 0.00024216 * c5;
-    let x154 = 0.00024216 * s5;
-    let x155 = c5 * x153;
-    let x156 = s5 * x78;
-    let x157 = s5 * x153;
-    let x158 = c5 * x78;
-    let x159 = x157 - x158;
-    let x160 = s5 * x154;
-    let x161 = c5 * x79;
-    let x162 = 0.0003 + (x155 + x156);
-    let x163 = 0.0015999999999999999 + (x160 + x161);
-    let x164 = c4 * x162;
-    let x165 = 0.00064216 * s4;
-    let x166 = c4 * x159;
-    let x167 = s4 * x162;
-    let x168 = 0.00064216 * c4;
-    let x169 = c4 * x164;
-    let x170 = s4 * x165;
-    let x171 = s4 * x164;
-    let x172 = c4 * x165;
-    let x173 = 0.0012435839999999998 * c5;
-    let x174 = 2.0 * (x57 + x173);
-    let x175 = x58 + (x171 - x172);
-    let x176 = 5.846399999999999e-5 * c5;
-    let x177 = fma(s4, x159, x61);
-    let x178 = -x173;
-    let x179 = x163 + (x178 + (x174 + x178));
-    let x180 = 0.8913300000000001 + x53;
-    let x181 = 0.3251198455 + (x169 + x170 + (x56 + (x56 + x174)));
-    let x182 = -0.011273199000000001 + (x166 - (x60 + x176));
-    let x183 = -0.0047376 - x177;
-    let x184 = fma(c3, x62, -(s3 * x180));
-    let x185 = fma(s3, x62, c3 * x180);
-    let x186 = s3 * x182;
-    let x187 = fma(c3, x181, -x186);
-    let x188 = c3 * x182;
-    let x189 = fma(-s3, x179, x188);
-    let x190 = fma(c3, x175, s3 * x183);
-    let x191 = fma(s3, x181, x188);
-    let x192 = fma(c3, x179, x186);
-    let x193 = c3 * x187;
-    let x194 = s3 * x189;
-    let x195 = s3 * x187;
-    let x196 = c3 * x189;
-    let x197 = s3 * x191;
-    let x198 = c3 * x192;
-    let x199 = 0.4318 * x184;
-    let x200 = 2.0 * fma(0.15005, x55, x199);
-    let x201 = -x199;
-    let x202 = 0.15005 * x184;
-    let x203 = x197 + x198 + x200;
-    let x204 = fma(-0.15005, x185, fma(-s3, x175, c3 * x183));
-    let x205 = -1.6018612020000003 + (x193 - x194 + (x201 + (x200 + x201)));
-    let x206 = -0.0070992 + fma(-0.4318, x185, x195 + x196);
-    let x207 = s2 * x206;
-    let x208 = c2 * x206;
-    let x209 = x59 + x166;
-    let x210 = x57 + x163;
-    let x211 = c3 * x209;
-    let x212 = s3 * x209;
-    let x213 = fma(c3, x210, x212);
-    let x214 = x69 + x165;
-    let x215 = x72 - x73;
-    let x216 = s3 * x214;
-    let x217 = c3 * x71;
-    let x218 = 0.15005 * x215;
-    let x219 = fma(c2, fma(s2, x205, x208), s2 * fma(c2, x205, -x207))
-        + fma(-s2, fma(c2, x203, x207), c2 * fma(-s2, x203, x208));
-    let x220 = c2 * (fma(-s3, x210, x211) - x65);
-    let x221 = fma(-s2, x60 + x66 + x213, x220);
-    let x222 = c2 * (x76 + fma(c3, x214, s3 * x71));
-    let x223 = fma(-s2, x216 - x217 - (x69 + x218), x222);
-    let x224 = 0.4318 * x63;
-    let x225 = 0.4318 * x215;
-    let x226 = fma(c3, x191, x195) + fma(-s3, x192, x196);
-    let x227 = 0.8636 * x185;
-    let x228 = x201 + (x193 - x197 - (x194 + x198));
-    let x229 = fma(
+    let x149 = -(s3 * x143);
+    let x150 = s3 * x142;
+    let x151 = c3 * x143;
+    let x152 = 0.00024216 * c5;
+    let x153 = 0.00024216 * s5;
+    let x154 = c5 * x152;
+    let x155 = s5 * x86;
+    let x156 = s5 * x152;
+    let x157 = c5 * x86;
+    let x158 = x156 - x157;
+    let x159 = s5 * x153;
+    let x160 = c5 * x87;
+    let x161 = 0.0003 + (x154 + x155);
+    let x162 = 0.0015999999999999999 + (x159 + x160);
+    let x163 = c4 * x161;
+    let x164 = 0.00064216 * s4;
+    let x165 = c4 * x158;
+    let x166 = s4 * x161;
+    let x167 = 0.00064216 * c4;
+    let x168 = c4 * x163;
+    let x169 = s4 * x164;
+    let x170 = s4 * x163;
+    let x171 = c4 * x164;
+    let x172 = 0.0012435839999999998 * c5;
+    let x173 = 2.0 * (x65 + x172);
+    let x174 = x66 + (x170 - x171);
+    let x175 = 5.846399999999999e-5 * c5;
+    let x176 = fma(s4, x158, x69);
+    let x177 = -x172;
+    let x178 = x162 + (x177 + (x173 + x177));
+    let x179 = 0.8913300000000001 + x61;
+    let x180 = 0.3251198455 + (x168 + x169 + (x64 + (x64 + x173)));
+    let x181 = -0.011273199000000001 + (x165 - (x68 + x175));
+    let x182 = -0.0047376 - x176;
+    let x183 = fma(c3, x70, -(s3 * x179));
+    let x184 = fma(s3, x70, c3 * x179);
+    let x185 = s3 * x181;
+    let x186 = fma(c3, x180, -x185);
+    let x187 = c3 * x181;
+    let x188 = fma(-s3, x178, x187);
+    let x189 = fma(c3, x174, s3 * x182);
+    let x190 = fma(s3, x180, x187);
+    let x191 = fma(c3, x178, x185);
+    let x192 = c3 * x186;
+    let x193 = s3 * x188;
+    let x194 = s3 * x186;
+    let x195 = c3 * x188;
+    let x196 = s3 * x190;
+    let x197 = c3 * x191;
+    let x198 = 0.4318 * x183;
+    let x199 = 2.0 * fma(0.15005, x63, x198);
+    let x200 = -x198;
+    let x201 = 0.15005 * x183;
+    let x202 = x196 + x197 + x199;
+    let x203 = fma(-0.15005, x184, fma(-s3, x174, c3 * x182));
+    let x204 = -1.6018612020000003 + (x192 - x193 + (x200 + (x199 + x200)));
+    let x205 = -0.0070992 + fma(-0.4318, x184, x194 + x195);
+    let x206 = s2 * x205;
+    let x207 = c2 * x205;
+    let x208 = x67 + x165;
+    let x209 = x65 + x162;
+    let x210 = c3 * x208;
+    let x211 = s3 * x208;
+    let x212 = fma(c3, x209, x211);
+    let x213 = x77 + x164;
+    let x214 = x80 - x81;
+    let x215 = s3 * x213;
+    let x216 = c3 * x79;
+    let x217 = 0.15005 * x214;
+    let x218 = fma(c2, fma(s2, x204, x207), s2 * fma(c2, x204, -x206))
+        + fma(-s2, fma(c2, x202, x206), c2 * fma(-s2, x202, x207));
+    let x219 = c2 * (fma(-s3, x209, x210) - x73);
+    let x220 = fma(-s2, x68 + x74 + x212, x219);
+    let x221 = c2 * (x84 + fma(c3, x213, s3 * x79));
+    let x222 = fma(-s2, x215 - x216 - (x77 + x217), x221);
+    let x223 = 0.4318 * x71;
+    let x224 = 0.4318 * x214;
+    let x225 = fma(c3, x190, x194) + fma(-s3, x191, x195);
+    let x226 = 0.8636 * x184;
+    let x227 = x200 + (x192 - x196 - (x193 + x197));
+    let x228 = fma(
         s2,
-        fma(c2, x228, -(s2 * x226)),
-        c2 * fma(s2, x228, c2 * (x226 - x227)),
+        fma(c2, x227, -(s2 * x225)),
+        c2 * fma(s2, x227, c2 * (x225 - x226)),
     );
-    let x230 = -x224;
-    let x231 = fma(-s2, x66 + x213, x220);
-    let x232 = fma(s2, x218 + (x217 - x216), x222);
-    let x233 = c3 * x54;
-    let x234 = s3 * x54;
-    let x235 = 0.0203 * x67;
-    let x236 = s3 * x68;
-    let x237 = -(0.15005 * x236);
-    let x238 = 0.4318 * x236;
-    let x239 = fma(s2, c3 * x81, c2 * (s3 * x81));
-    let x240 = fma(c4, x167, x171);
-    let x241 = fma(s4, x168, x172);
-    let x242 = x241 - x240;
-    let x243 = 0.0406 * x55;
-    let x244 = x56 + (fma(-s4, x167, x169) - fma(c4, x168, -x170));
-    let x245 = x240 - x241 + x243;
-    let x246 = s3 * x177;
-    let x247 = -x246;
-    let x248 = fma(c3, x242, x246);
-    let x249 = c3 * x177;
-    let x250 = fma(s3, x243, x249);
-    let x251 = fma(c3, x244, -x212);
-    let x252 = 0.15005 * x54;
-    let x253 = -x252;
-    let x254 = 2.0 * (x224 + x252);
-    let x255 = fma(-0.4318, x64, fma(s3, x248, -(c3 * x250)));
-    let x256 = x245 + (x253 + (x253 + x254));
-    let x257 = c2 * (x65 + fma(s3, x244, x211));
-    let x258 = fma(s2, x251 + (x59 + x66), x257);
-    let x259 = fma(
+    let x229 = -x223;
+    let x230 = fma(-s2, x74 + x212, x219);
+    let x231 = fma(s2, x217 + (x216 - x215), x221);
+    let x232 = c3 * x62;
+    let x233 = s3 * x62;
+    let x234 = 0.0203 * x75;
+    let x235 = s3 * x76;
+    let x236 = -(0.15005 * x235);
+    let x237 = 0.4318 * x235;
+    let x238 = fma(s2, c3 * x89, c2 * (s3 * x89));
+    let x239 = fma(c4, x166, x170);
+    let x240 = fma(s4, x167, x171);
+    let x241 = x240 - x239;
+    let x242 = 0.0406 * x63;
+    let x243 = x64 + (fma(-s4, x166, x168) - fma(c4, x167, -x169));
+    let x244 = x239 - x240 + x242;
+    let x245 = s3 * x176;
+    let x246 = -x245;
+    let x247 = fma(c3, x241, x245);
+    let x248 = c3 * x176;
+    let x249 = fma(s3, x242, x248);
+    let x250 = fma(c3, x243, -x211);
+    let x251 = 0.15005 * x62;
+    let x252 = -x251;
+    let x253 = 2.0 * (x223 + x251);
+    let x254 = fma(-0.4318, x72, fma(s3, x247, -(c3 * x249)));
+    let x255 = x244 + (x252 + (x252 + x253));
+    let x256 = c2 * (x73 + fma(s3, x243, x210));
+    let x257 = fma(s2, x250 + (x67 + x74), x256);
+    let x258 = fma(
         s2,
-        fma(c2, x255, s2 * (fma(c3, x248, s3 * x250) + (x230 + (x230 + x254)))),
+        fma(c2, x254, s2 * (fma(c3, x247, s3 * x249) + (x229 + (x229 + x253)))),
         c2
             * fma(
                 s2,
-                x255,
-                c2 * (fma(s3, fma(s3, x242, -x249), c3 * fma(c3, x243, x247)) + x254),
+                x254,
+                c2 * (fma(s3, fma(s3, x241, -x248), c3 * fma(c3, x242, x246)) + x253),
             ),
     );
-    let x260 = x224 + x245;
-    let x261 = fma(s2, x66 + x251, x257);
-    let x262 = s3 * x58;
-    let x263 = c3 * x58;
-    let x264 = x70 + x168;
-    let x265 = -x214;
-    let x266 = 0.15005 * (c3 * x68);
-    let x267 = x238 + x265;
-    let x268 = fma(
+    let x259 = x223 + x244;
+    let x260 = fma(s2, x74 + x250, x256);
+    let x261 = s3 * x66;
+    let x262 = c3 * x66;
+    let x263 = x78 + x167;
+    let x264 = -x213;
+    let x265 = 0.15005 * (c3 * x76);
+    let x266 = x237 + x264;
+    let x267 = fma(
         s2,
-        x237 + fma(c3, x264, s3 * x235),
-        c2 * (fma(s3, x264, -(c3 * x235)) - (x70 - x266)),
+        x236 + fma(c3, x263, s3 * x234),
+        c2 * (fma(s3, x263, -(c3 * x234)) - (x78 - x265)),
     );
-    let x269 = fma(c3, x53, -x234);
-    let x270 = c4 * x79;
-    let x271 = s4 * x79;
-    let x272 = fma(s2, fma(c3, x270, -(s3 * x78)), c2 * fma(s3, x270, c3 * x78));
-    let x273 = fma(c5, x154, x157);
-    let x274 = fma(s5, x79, x158);
-    let x275 = x274 - x273;
-    let x276 = x155 - x160 - (x161 - x156);
-    let x277 = x273 - x274;
+    let x268 = fma(c3, x61, -x233);
+    let x269 = c4 * x87;
+    let x270 = s4 * x87;
+    let x271 = fma(s2, fma(c3, x269, -(s3 * x86)), c2 * fma(s3, x269, c3 * x86));
+    let x272 = fma(c5, x153, x156);
+    let x273 = fma(s5, x87, x157);
+    let x274 = x273 - x272;
+    let x275 = x154 - x159 - (x160 - x155);
+    let x276 = x272 - x273;
+    let x277 = c4 * x274;
     let x278 = c4 * x275;
-    let x279 = c4 * x276;
-    let x280 = 0.0012435839999999998 * s5;
-    let x281 = -(2.0 * (x235 + x280));
-    let x282 = fma(c4, x278, x235 + (x235 + x281));
-    let x283 = fma(s4, x278, x71);
-    let x284 = x279 + fma(5.846399999999999e-5, s5, x70);
-    let x285 = fma(s4, s4 * x275, x281);
-    let x286 = fma(s4, x276, x69);
-    let x287 = x277 + (x280 + (x280 + x281));
-    let x288 = s3 * x284;
-    let x289 = fma(c3, x282, -x288);
-    let x290 = c3 * x284;
-    let x291 = fma(-s3, x287, x290);
-    let x292 = fma(c3, x283, -(s3 * x286));
-    let x293 = 0.4318 * x74;
-    let x294 = 0.15005 * x68;
-    let x295 = -x294;
-    let x296 = 2.0 * (x293 + x294);
-    let x297 = -x293;
-    let x298 = fma(0.4318, x75, fma(s3, x289, c3 * x291));
-    let x299 = x285 + (x295 + (x295 + x296));
-    let x300 = c2 * (x76 - fma(s3, x283, c3 * x286));
-    let x301 = fma(-s2, x292 + (x69 + x77), x300);
-    let x302 = fma(
+    let x279 = 0.0012435839999999998 * s5;
+    let x280 = -(2.0 * (x234 + x279));
+    let x281 = fma(c4, x277, x234 + (x234 + x280));
+    let x282 = fma(s4, x277, x79);
+    let x283 = x278 + fma(5.846399999999999e-5, s5, x78);
+    let x284 = fma(s4, s4 * x274, x280);
+    let x285 = fma(s4, x275, x77);
+    let x286 = x276 + (x279 + (x279 + x280));
+    let x287 = s3 * x283;
+    let x288 = fma(c3, x281, -x287);
+    let x289 = c3 * x283;
+    let x290 = fma(-s3, x286, x289);
+    let x291 = fma(c3, x282, -(s3 * x285));
+    let x292 = 0.4318 * x82;
+    let x293 = 0.15005 * x76;
+    let x294 = -x293;
+    let x295 = 2.0 * (x292 + x293);
+    let x296 = -x292;
+    let x297 = fma(0.4318, x83, fma(s3, x288, c3 * x290));
+    let x298 = x284 + (x294 + (x294 + x295));
+    let x299 = c2 * (x84 - fma(s3, x282, c3 * x285));
+    let x300 = fma(-s2, x291 + (x77 + x85), x299);
+    let x301 = fma(
         s2,
-        fma(c2, x298, s2 * (fma(c3, x289, -(s3 * x291)) + (x297 + (x296 + x297)))),
+        fma(c2, x297, s2 * (fma(c3, x288, -(s3 * x290)) + (x296 + (x295 + x296)))),
         c2
             * fma(
                 s2,
-                x298,
-                c2 * (fma(s3, fma(s3, x282, x290), c3 * fma(c3, x287, x288)) + x296),
+                x297,
+                c2 * (fma(s3, fma(s3, x281, x289), c3 * fma(c3, x286, x287)) + x295),
             ),
     );
-    let x303 = x285 + x293;
-    let x304 = fma(-s2, x77 + x292, x300);
-    let x305 = x70 + x279;
-    let x306 = x277 - x235;
-    let x307 = x286 - x238;
-    let x308 = fma(
+    let x302 = x284 + x292;
+    let x303 = fma(-s2, x85 + x291, x299);
+    let x304 = x78 + x278;
+    let x305 = x276 - x234;
+    let x306 = x285 - x237;
+    let x307 = fma(
         s2,
-        x237 + fma(c3, x305, -(s3 * x306)),
-        c2 * (x266 - x70 + fma(s3, x305, c3 * x306)),
+        x236 + fma(c3, x304, -(s3 * x305)),
+        c2 * (x265 - x78 + fma(s3, x304, c3 * x305)),
     );
-    let x309 = x59 + x176;
-    let x310 = qd1 * x219;
-    let x311 = 2.0 * fma(c2, x190 + x202, s2 * x204);
-    let x312 = -(qd3 * x311);
-    let x313 = x221 - x258;
-    let x314 = x223 + x301;
-    let x315 = qd6 * x82;
-    let x316 = -x315;
-    let x317 = qd1 * x229;
-    let x318 = x231 - x261;
-    let x319 = x232 + x304;
-    let x320 = qd1 * x259;
-    let x321 = x268 + x308;
-    let x322 = qd6 * x239;
-    let x323 = qd1 * x302;
-    let x324 = qd6 * x272;
-    let x325 = fma(-qd5, x272, fma(qd4, x239, -fma(qd2, x82, qd3 * x82)));
-    let x326 = x221 + x258;
-    let x327 = x301 - x223;
-    let x328 = qd3 * x227;
-    let x329 = qd2 * x227;
-    let x330 = x224 + x260;
-    let x331 = x303 - x225;
-    let x332 = qd1 * x326;
-    let x333 = qd2 * x256;
-    let x334 = x267 - x307;
-    let x335 = qd6 * x80;
-    let x336 = qd2 * x299;
-    let x337 = qd6 * x271;
-    let x338 = qd1 * x82;
-    let x339 = qd4 * x80;
-    let x340 = qd5 * x271;
-    let x341 = x338 + x339 + x340;
-    let x342 = x231 + x261;
-    let x343 = x304 - x232;
-    let x344 = x230 + x260;
-    let x345 = x225 + x303;
-    let x346 = qd1 * x342;
-    let x347 = qd3 * x245;
-    let x348 = x214 + x286;
-    let x349 = qd2 * x345;
-    let x350 = qd3 * x285;
-    let x351 = x308 - x268;
-    let x352 = x224 - x260;
-    let x353 = x267 + x307;
-    let x354 = -x335;
-    let x355 = x214 - x286;
-    let x356 = qd2 * x353;
-    let x357 = qd4 * x277;
-    let x358 = qd6 * x78;
-    let x359 = fma(qd3, x80, fma(qd1, x239, qd2 * x80));
-    let x360 = qd5 * x78;
-    let x361 = x223 - x301;
-    let x362 = x232 - x304;
-    let x363 = x268 - x308;
-    let x364 = -x337;
-    let x365 = x265 + x286;
-    let x366 = qd1 * x272;
-    let x367 = qd2 * x271;
-    let x368 = qd3 * x271;
-    let x369 = qd4 * x78;
-    let x370 = x340 + (x339 - x338);
-    let x371 = 0.4318 * x0;
-    let x372 = x0 * x6;
-    let x373 = x11 + fma(x1, x371, x12) + (x4 + x5);
-    let x374 = fma(-qd2, x7, fma(-x0, x371, x10)) - x13;
-    let x375 = fma(0.4318, x2, fma(x1, x8, -x372) + fma(x1, x7, x372));
-    let x376 = fma(c3, x373, s3 * x374);
-    let x377 = fma(-s3, x373, c3 * x374);
-    let x378 = fma(0.0203, x21, 0.4318 * x22);
-    let x379 = fma(0.0203, x17, 0.4318 * x18);
-    let x380 = fma(x18, x379, x29);
-    let x381 = fma(-x17, x25, x18 * x27);
-    let x382 = fma(-x17, x379, x28);
-    let x383 = x376 + x380;
-    let x384 = x381 + (x375 + x378);
-    let x385 = c4 * x18;
-    let x386 = s4 * x18;
-    let x387 = fma(c4, x22, -(qd4 * x386));
-    let x388 = fma(s4, x22, qd4 * x385);
-    let x389 = fma(c5, x385, -(s5 * x17));
-    let x390 = fma(s5, x385, c5 * x17);
-    let x391 = fma(-qd5, x390, fma(c5, x387, -(s5 * x21)));
-    let x392 = 4e-5 * x390;
-    let x393 = -(4e-5 * fma(qd5, x389, fma(s5, x387, c5 * x21)));
-    let x394 = fma(x49, fma(s6, x389, c6 * x386), -(x48 * x392));
-    let x395 = fma(x49, fma(c6, x389, -(s6 * x386)), -(x47 * x392));
-    let x396 = fma(1.6018612020000003, x1, -x87);
-    let x397 = fma(0.6903913434999803, x1, -(0.023751 * x0));
-    let x398 = fma(0.8913300000000001, x18, 0.025374999999999998 * x17);
-    let x399 = fma(0.3251198455, x18, x101);
-    let x400 = 0.0047376 * x17;
-    let x401 = fma(0.3251198455, x22, x98) + fma(x19, x99, fma(x18, x400, x105));
-    let x402 = x97 + fma(x19, x399, -fma(x17, x400, x104));
-    let x403 = fma(
+    let x308 = x67 + x175;
+    let x309 = qd1 * x218;
+    let x310 = 2.0 * fma(c2, x189 + x201, s2 * x203);
+    let x311 = -(qd3 * x310);
+    let x312 = x220 - x257;
+    let x313 = x222 + x300;
+    let x314 = qd6 * x90;
+    let x315 = -x314;
+    let x316 = qd1 * x228;
+    let x317 = x230 - x260;
+    let x318 = x231 + x303;
+    let x319 = qd1 * x258;
+    let x320 = x267 + x307;
+    let x321 = qd6 * x238;
+    let x322 = qd1 * x301;
+    let x323 = qd6 * x271;
+    let x324 = fma(-qd5, x271, fma(qd4, x238, -fma(qd2, x90, qd3 * x90)));
+    let x325 = x220 + x257;
+    let x326 = x300 - x222;
+    let x327 = qd3 * x226;
+    let x328 = qd2 * x226;
+    let x329 = x223 + x259;
+    let x330 = x302 - x224;
+    let x331 = qd1 * x325;
+    let x332 = qd2 * x255;
+    let x333 = x266 - x306;
+    let x334 = qd6 * x88;
+    let x335 = qd2 * x298;
+    let x336 = qd6 * x270;
+    let x337 = qd1 * x90;
+    let x338 = qd4 * x88;
+    let x339 = qd5 * x270;
+    let x340 = x337 + x338 + x339;
+    let x341 = x230 + x260;
+    let x342 = x303 - x231;
+    let x343 = x229 + x259;
+    let x344 = x224 + x302;
+    let x345 = qd1 * x341;
+    let x346 = qd3 * x244;
+    let x347 = x213 + x285;
+    let x348 = qd2 * x344;
+    let x349 = qd3 * x284;
+    let x350 = x307 - x267;
+    let x351 = x223 - x259;
+    let x352 = x266 + x306;
+    let x353 = -x334;
+    let x354 = x213 - x285;
+    let x355 = qd2 * x352;
+    let x356 = qd4 * x276;
+    let x357 = qd6 * x86;
+    let x358 = fma(qd3, x88, fma(qd1, x238, qd2 * x88));
+    let x359 = qd5 * x86;
+    let x360 = x222 - x300;
+    let x361 = x231 - x303;
+    let x362 = x267 - x307;
+    let x363 = -x336;
+    let x364 = x264 + x285;
+    let x365 = qd1 * x271;
+    let x366 = qd2 * x270;
+    let x367 = qd3 * x270;
+    let x368 = qd4 * x86;
+    let x369 = x339 + (x338 - x337);
+    let x370 = x7 + fma(0.8636, x10, x13);
+    let x371 = fma(0.4318, x9 - x8, -x12) - x6;
+    let x372 = fma(c3, x370, s3 * x371);
+    let x373 = fma(-s3, x370, c3 * x371);
+    let x374 = x26 - x25;
+    let x375 = x22 - x29;
+    let x376 = fma(0.0406, x28, 0.4318 * x374);
+    let x377 = fma(0.0203, x374, -(0.8636 * x28));
+    let x378 = fma(0.0203, x35, 0.4318 * x375);
+    let x379 = x372 + x376;
+    let x380 = fma(0.4318, x11, x378);
+    let x381 = c4 * x18;
+    let x382 = s4 * x18;
+    let x383 = fma(c4, x22, -(qd4 * x382));
+    let x384 = fma(s4, x22, qd4 * x381);
+    let x385 = fma(c5, x381, -(s5 * x17));
+    let x386 = fma(s5, x381, c5 * x17);
+    let x387 = fma(-qd5, x386, fma(c5, x383, -(s5 * x21)));
+    let x388 = 4e-5 * x386;
+    let x389 = -(4e-5 * fma(qd5, x385, fma(s5, x383, c5 * x21)));
+    let x390 = fma(x57, fma(s6, x385, c6 * x382), -(x56 * x388));
+    let x391 = fma(x57, fma(c6, x385, -(s6 * x382)), -(x55 * x388));
+    let x392 = fma(1.6018612020000003, x1, -x95);
+    let x393 = fma(0.6903913434999803, x1, -(0.023751 * x0));
+    let x394 = fma(0.3251198455, x18, x104);
+    let x395 = 0.0047376 * x17;
+    let x396 = fma(0.3251198455, x22, x101) + fma(x19, x102, fma(x18, x395, x108));
+    let x397 = x100 + fma(x19, x394, -fma(x17, x395, x107));
+    let x398 = fma(
         0.0047376,
         x21,
-        -(fma(x18, x102, x17 * x99) + fma(-x17, x100, x18 * x399)),
+        -(fma(x18, x105, x17 * x102) + fma(-x17, x103, x18 * x394)),
     );
-    let x404 = 0.0003 * x385;
-    let x405 = 0.0015999999999999999 * x17;
-    let x406 = fma(-x17, x106, x35 * x404) - fma(x107, x385, -(x33 * x405));
-    let x407 = fma(0.0003, x387, -fma(x107, x386, -(x34 * x405)));
-    let x408 = fma(-0.0015999999999999999, x21, fma(x106, x386, x34 * x404));
-    let x409 = 0.0028799999999999997 * x386;
-    let x410 = 0.0028799999999999997 * x389;
-    let x411 = fma(x110, x386, x43 * x409) + fma(x111, x389, x41 * x410);
-    let x412 = fma(-0.0028799999999999997, x388, fma(-x111, x390, x42 * x410));
-    let x413 = fma(0.0028799999999999997, x391, fma(-x110, x390, x42 * x409));
-    let x414 = 0.00024216 * x389;
-    let x415 = 0.00064216 * x386;
-    let x416 = fma(0.00024216, x391, fma(-x118, x390, x42 * x415));
-    let x417 = fma(0.00064216, x388, -fma(-x117, x390, x42 * x414));
-    let x418 = fma(-c6, x394, s6 * x395);
-    let x419 = fma(s6, x394, c6 * x395);
-    let x420 = fma(0.0028799999999999997, fma(s4, x383, c4 * x384), x416) + x418;
-    let x421 = x393 + (fma(x117, x386, x43 * x414) - fma(x118, x389, x41 * x415));
-    let x422 = fma(
+    let x399 = 0.0003 * x381;
+    let x400 = 0.0015999999999999999 * x17;
+    let x401 = fma(-x17, x109, x41 * x399) - fma(x110, x381, -(x39 * x400));
+    let x402 = fma(0.0003, x383, -fma(x110, x382, -(x40 * x400)));
+    let x403 = fma(-0.0015999999999999999, x21, fma(x109, x382, x40 * x399));
+    let x404 = 0.0028799999999999997 * (fma(x48, x385, -(x47 * x386)) - x384);
+    let x405 = 0.0028799999999999997 * fma(2.0, x47 * x385, 2.0 * (x49 * x382));
+    let x406 = 0.0028799999999999997 * (x387 + fma(-x49, x386, x48 * x382));
+    let x407 = 0.00024216 * x385;
+    let x408 = 0.00064216 * x382;
+    let x409 = fma(0.00024216, x387, fma(-x117, x386, x48 * x408));
+    let x410 = fma(0.00064216, x384, -fma(-x116, x386, x48 * x407));
+    let x411 = fma(-c6, x390, s6 * x391);
+    let x412 = fma(s6, x390, c6 * x391);
+    let x413 = fma(0.0028799999999999997, fma(s4, x379, c4 * x380), x409) + x411;
+    let x414 = x389 + (fma(x116, x382, x49 * x407) - fma(x117, x385, x47 * x408));
+    let x415 = fma(
         -0.0028799999999999997,
-        fma(c5, fma(c4, x383, -(s4 * x384)), s5 * (x377 + x382)),
-        x417,
-    ) + x419;
-    let x423 = fma(c5, x412, s5 * x411);
-    let x424 = fma(s5, x412, -(c5 * x411));
-    let x425 = -(s5 * x421);
-    let x426 = c5 * x421;
-    let x427 = x407 + fma(c5, x420, x425);
-    let x428 = x406 - x422;
-    let x429 = x408 + fma(s5, x420, x426);
-    let x430 = fma(c4, x423, s4 * x413);
-    let x431 = fma(s4, x423, -(c4 * x413));
-    let x432 = -(0.4318 * x431);
-    let x433 = fma(0.4318, x430, -(0.0203 * x424));
-    let x434 = 0.0203 * x431;
-    let x435 = fma(x18, x398, -x96) + x430;
-    let x436 = x424 - fma(x17, x398, x95);
-    let x437 = fma(0.8913300000000001, x375, x401)
-        + (fma(c4, x427, -(s4 * x428)) + x432);
-    let x438 = fma(-0.025374999999999998, x375, x402) + (x429 + x434);
-    let x439 = fma(0.025374999999999998, x377, -(0.8913300000000001 * x376)) + x403
-        - (fma(s4, x427, c4 * x428) + x433);
-    let x440 = c3 * x435;
-    let x441 = s3 * x436;
-    let x442 = s3 * x435;
-    let x443 = c3 * x436;
-    let x444 = x442 + x443;
-    let x445 = -(0.4318
-        * (fma(0.8913300000000001, x22, 0.025374999999999998 * x21)
-            + fma(x18, x93, -(x17 * x92)) - x431));
-    let x446 = x24 + x380;
-    let x447 = x378 + x381;
-    let x448 = x418 + fma(0.0028799999999999997, fma(s4, x446, c4 * x447), x416);
-    let x449 = x419
+        fma(c5, fma(c4, x379, -(s4 * x380)), s5 * (x373 + x377)),
+        x410,
+    ) + x412;
+    let x416 = fma(c5, x404, s5 * x405);
+    let x417 = fma(s5, x404, -(c5 * x405));
+    let x418 = -(s5 * x414);
+    let x419 = c5 * x414;
+    let x420 = x402 + fma(c5, x413, x418);
+    let x421 = x401 - x415;
+    let x422 = x403 + fma(s5, x413, x419);
+    let x423 = fma(c4, x416, s4 * x406);
+    let x424 = fma(s4, x416, -(c4 * x406));
+    let x425 = -(0.4318 * x424);
+    let x426 = fma(0.4318, x423, -(0.0203 * x417));
+    let x427 = 0.0203 * x424;
+    let x428 = fma(0.050749999999999997, x28, 0.8913300000000001 * x374) + x423;
+    let x429 = fma(0.025374999999999998, x374, -(1.7826600000000001 * x28)) + x417;
+    let x430 = fma(0.38487629400000006, x11, x396)
+        + (fma(c4, x420, -(s4 * x421)) + x425);
+    let x431 = fma(-0.010956925, x11, x397) + (x422 + x427);
+    let x432 = fma(0.025374999999999998, x373, -(0.8913300000000001 * x372)) + x398
+        - (fma(s4, x420, c4 * x421) + x426);
+    let x433 = c3 * x428;
+    let x434 = s3 * x429;
+    let x435 = s3 * x428;
+    let x436 = c3 * x429;
+    let x437 = x435 + x436;
+    let x438 = -(0.4318
+        * (fma(0.025374999999999998, x35, 0.8913300000000001 * x375) - x424));
+    let x439 = x24 + x376;
+    let x440 = x411 + fma(0.0028799999999999997, fma(s4, x439, c4 * x378), x409);
+    let x441 = x412
         + fma(
             -0.0028799999999999997,
-            fma(c5, fma(c4, x446, -(s4 * x447)), s5 * (x382 - x23)),
-            x417,
+            fma(c5, fma(c4, x439, -(s4 * x378)), s5 * (x377 - x23)),
+            x410,
         );
-    let x450 = x407 + fma(c5, x448, x425);
-    let x451 = x406 - x449;
-    let x452 = x408 + fma(s5, x448, x426);
-    let x453 = x401 + (x432 + fma(c4, x450, -(s4 * x451)));
-    let x454 = x402 + (x434 + x452);
-    let x455 = x403 - fma(0.025374999999999998, x23, 0.8913300000000001 * x24)
-        - (x433 + fma(s4, x450, c4 * x451));
-    let x456 = x145 + x442 + (x146 + x443);
-    let x457 = c5 * x34;
-    let x458 = s5 * x34;
-    let x459 = fma(-c5, x38, qd5 * x458);
-    let x460 = 4e-5 * x458;
-    let x461 = 4e-5 * fma(s5, x38, qd5 * x457);
-    let x462 = fma(x49, fma(-s6, x457, c6 * x33), x48 * x460);
-    let x463 = fma(-x49, fma(c6, x457, s6 * x33), x47 * x460);
-    let x464 = 0.0003 * x34;
-    let x465 = 0.0028799999999999997 * x33;
-    let x466 = 0.0028799999999999997 * x457;
-    let x467 = fma(x33, x110, x43 * x465) - fma(x111, x457, x41 * x466);
-    let x468 = fma(-0.0028799999999999997, x37, fma(x111, x458, -(x42 * x466)));
-    let x469 = fma(0.0028799999999999997, x459, fma(x110, x458, x42 * x465));
-    let x470 = 0.00024216 * x457;
-    let x471 = 0.00064216 * x33;
-    let x472 = fma(
+    let x442 = x402 + fma(c5, x440, x418);
+    let x443 = x401 - x441;
+    let x444 = x403 + fma(s5, x440, x419);
+    let x445 = x396 + (x425 + fma(c4, x442, -(s4 * x443)));
+    let x446 = x397 + (x427 + x444);
+    let x447 = x398 - fma(0.025374999999999998, x23, 0.8913300000000001 * x24)
+        - (x426 + fma(s4, x442, c4 * x443));
+    let x448 = x144 + x435 + (x145 + x436);
+    let x449 = c5 * x40;
+    let x450 = s5 * x40;
+    let x451 = fma(-c5, x44, qd5 * x450);
+    let x452 = 4e-5 * x450;
+    let x453 = 4e-5 * fma(s5, x44, qd5 * x449);
+    let x454 = fma(x57, fma(-s6, x449, c6 * x39), x56 * x452);
+    let x455 = fma(-x57, fma(c6, x449, s6 * x39), x55 * x452);
+    let x456 = 0.0003 * x40;
+    let x457 = 0.0028799999999999997 * (fma(-x48, x449, x47 * x450) - x43);
+    let x458 = 0.0028799999999999997 * fma(-2.0, x47 * x449, 2.0 * (x39 * x49));
+    let x459 = 0.0028799999999999997 * (x451 + fma(x49, x450, x39 * x48));
+    let x460 = 0.00024216 * x449;
+    let x461 = 0.00064216 * x39;
+    let x462 = fma(
         0.0028799999999999997,
-        x39,
-        fma(0.00024216, x459, fma(x118, x458, x42 * x471)),
-    ) + fma(-c6, x462, s6 * x463);
-    let x473 = x461 + (fma(x33, x117, -(x43 * x470)) - fma(-x118, x457, x41 * x471));
-    let x474 = fma(
-        -0.0028799999999999997,
-        c5 * x40,
-        fma(0.00064216, x37, -fma(x117, x458, -(x42 * x470))),
-    ) + fma(s6, x462, c6 * x463);
-    let x475 = fma(c5, x468, s5 * x467);
-    let x476 = fma(s5, x468, -(c5 * x467));
-    let x477 = fma(c5, x472, -(s5 * x473)) - fma(0.0003, x38, x109);
-    let x478 = fma(-x35, x464, x108) - x474;
-    let x479 = fma(x33, x106, -(x34 * x464)) + fma(s5, x472, c5 * x473);
-    let x480 = fma(c4, x475, -x136) + fma(s4, x469, x137);
-    let x481 = fma(s4, x475, x134) - fma(c4, x469, -x135);
-    let x482 = 0.4318 * x481;
-    let x483 = fma(-s4, x132, c4 * x477) - fma(c4, x133, s4 * x478) - x482;
-    let x484 = fma(0.0203, x481, x479);
-    let x485 = -(fma(s4, x477, x139) + fma(c4, x478, x140)
-        + fma(0.4318, x480, -(0.0203 * x476)));
-    let x486 = fma(s3, x480, c3 * x476);
-    let x487 = 4e-5 * x41;
-    let x488 = -(4e-5 * x45);
-    let x489 = fma(x49, s6 * x42, -(x48 * x487));
-    let x490 = fma(x49, c6 * x42, -(x47 * x487));
-    let x491 = 0.0028799999999999997 * x42;
-    let x492 = fma(x42, x491, -x113);
-    let x493 = fma(x41, x491, x112);
-    let x494 = fma(0.0028799999999999997, x46, -(x41 * x110));
-    let x495 = 0.00024216 * x42;
-    let x496 = fma(0.00024216, x46, x120) + fma(-c6, x489, s6 * x490);
-    let x497 = x488 + fma(x43, x495, -x119);
-    let x498 = fma(s6, x489, c6 * x490)
+        x45,
+        fma(0.00024216, x451, fma(x117, x450, x48 * x461)),
+    ) + fma(-c6, x454, s6 * x455);
+    let x463 = x453 + (fma(x39, x116, -(x49 * x460)) - fma(-x117, x449, x47 * x461));
+    let x464 = fma(
+        0.0028799999999999997,
+        c5 * x46,
+        fma(0.00064216, x43, -fma(x116, x450, -(x48 * x460))),
+    ) + fma(s6, x454, c6 * x455);
+    let x465 = fma(c5, x457, s5 * x458);
+    let x466 = fma(s5, x457, -(c5 * x458));
+    let x467 = fma(c5, x462, -(s5 * x463)) - fma(0.0003, x44, x112);
+    let x468 = fma(-x41, x456, x111) - x464;
+    let x469 = fma(x39, x109, -(x40 * x456)) + fma(s5, x462, c5 * x463);
+    let x470 = fma(c4, x465, -x135) + fma(s4, x459, x136);
+    let x471 = fma(s4, x465, x133) - fma(c4, x459, -x134);
+    let x472 = 0.4318 * x471;
+    let x473 = fma(-s4, x131, c4 * x467) - fma(c4, x132, s4 * x468) - x472;
+    let x474 = fma(0.0203, x471, x469);
+    let x475 = -(fma(s4, x467, x138) + fma(c4, x468, x139)
+        + fma(0.4318, x470, -(0.0203 * x466)));
+    let x476 = fma(s3, x470, c3 * x466);
+    let x477 = 4e-5 * x47;
+    let x478 = -(4e-5 * x51);
+    let x479 = fma(x57, s6 * x48, -(x56 * x477));
+    let x480 = fma(x57, c6 * x48, -(x55 * x477));
+    let x481 = 0.0028799999999999997 * fma(x48, x48, -x53);
+    let x482 = 0.0057599999999999995 * x54;
+    let x483 = 0.0028799999999999997 * fma(-x47, x49, x52);
+    let x484 = 0.00024216 * x48;
+    let x485 = fma(0.00024216, x52, x119) + fma(-c6, x479, s6 * x480);
+    let x486 = x478 + fma(x49, x484, -x118);
+    let x487 = fma(s6, x479, c6 * x480)
         - fma(
             0.0028799999999999997,
-            fma(-s5, x39, c5 * x32),
-            fma(-x41, x117, x42 * x495),
+            fma(-s5, x45, c5 * x37),
+            fma(-x47, x116, x48 * x484),
         );
-    let x499 = fma(c5, x492, -x126) + fma(s5, x493, x127);
-    let x500 = fma(s5, x492, x123) - fma(c5, x493, -x124);
-    let x501 = fma(c5, x496, -x130) - fma(s5, x497, x131);
-    let x502 = fma(s5, x496, x128) + fma(c5, x497, x129);
-    let x503 = fma(c4, x499, s4 * x494);
-    let x504 = fma(s4, x499, -(c4 * x494));
-    let x505 = 0.4318 * x504;
-    let x506 = fma(c4, x501, s4 * x498) - x505;
-    let x507 = fma(0.0203, x504, x502);
-    let x508 = -(fma(s4, x501, -(c4 * x498)) + fma(0.4318, x503, -(0.0203 * x500)));
-    let x509 = fma(s3, x503, c3 * x500);
+    let x488 = fma(c5, x481, -x125) + fma(s5, x482, x126);
+    let x489 = fma(s5, x481, x122) - fma(c5, x482, -x123);
+    let x490 = fma(c5, x485, -x129) - fma(s5, x486, x130);
+    let x491 = fma(s5, x485, x127) + fma(c5, x486, x128);
+    let x492 = fma(c4, x488, s4 * x483);
+    let x493 = fma(s4, x488, -(c4 * x483));
+    let x494 = 0.4318 * x493;
+    let x495 = fma(c4, x490, s4 * x487) - x494;
+    let x496 = fma(0.0203, x493, x491);
+    let x497 = -(fma(s4, x490, -(c4 * x487)) + fma(0.4318, x492, -(0.0203 * x489)));
+    let x498 = fma(s3, x492, c3 * x489);
     (
         [
             [
                 0.0,
                 fma(
                     c2,
-                    fma(qd2, x88, x90)
-                        - fma(0.6903913434999803, qdd2, fma(1.6018612020000003, x2, x83))
-                        + fma(-0.15005, x147 + x148, x149 + x150),
+                    fma(qd2, x96, x98)
+                        - fma(0.6903913434999803, qdd2, fma(1.6018612020000003, x4, x91))
+                        + fma(-0.15005, x146 + x147, x148 + x149),
                     s2
-                        * (fma(qd2, x85, -fma(x1, x397, x91))
-                            - fma(1.6018612020000003, x3, -x84)
-                            + fma(-0.15005, x444, fma(c3, x437, -(s3 * x438)))),
+                        * (fma(qd2, x93, -fma(x1, x393, x99))
+                            - fma(1.6018612020000003, x5, -x92)
+                            + fma(-0.15005, x437, fma(c3, x430, -(s3 * x431)))),
                 )
                     + fma(
                         -s2,
-                        x151 + x152
+                        x150 + x151
                             + fma(
                                 0.15005,
-                                x145 + x146,
+                                x144 + x145,
                                 -(0.4318
-                                    * (fma(
-                                        0.8913300000000001,
-                                        x21,
-                                        -(0.025374999999999998 * x22),
-                                    ) + fma(x17, x93, x18 * x92) - x138)),
-                            ) - (fma(0.023751, qdd2, x84) + fma(qd2, x86, x91)),
+                                    * (fma(0.025374999999999998, x34, 0.8913300000000001 * x35)
+                                        - x137)),
+                            ) - (fma(0.023751, qdd2, x92) + fma(qd2, x94, x99)),
                         c2
-                            * (fma(s3, x437, c3 * x438) + fma(0.15005, x440 - x441, x445)
-                                - (x83 + fma(qd2, x396, fma(-x0, x397, x90)))),
+                            * (fma(s3, x430, c3 * x431) + fma(0.15005, x433 - x434, x438)
+                                - (x91 + fma(qd2, x392, fma(-x0, x393, x98)))),
                     ),
                 fma(
                     s2,
-                    fma(-0.15005, x456, fma(c3, x453, -x151) - fma(s3, x454, x152)),
+                    fma(-0.15005, x448, fma(c3, x445, -x150) - fma(s3, x446, x151)),
                     c2
-                        * (fma(s3, x453, x149) + fma(c3, x454, x150)
-                            + fma(0.15005, x440 - x147 - (x148 + x441), x445)),
+                        * (fma(s3, x445, x148) + fma(c3, x446, x149)
+                            + fma(0.15005, x433 - x146 - (x147 + x434), x438)),
                 ),
                 fma(
                     s2,
-                    fma(-0.15005, x486, fma(c3, x483, -(s3 * x484))),
+                    fma(-0.15005, x476, fma(c3, x473, -(s3 * x474))),
                     c2
-                        * (fma(s3, x483, c3 * x484)
-                            + fma(0.15005, fma(c3, x480, -(s3 * x476)), x482)),
+                        * (fma(s3, x473, c3 * x474)
+                            + fma(0.15005, fma(c3, x470, -(s3 * x466)), x472)),
                 ),
                 fma(
                     s2,
-                    fma(-0.15005, x509, fma(c3, x506, -(s3 * x507))),
+                    fma(-0.15005, x498, fma(c3, x495, -(s3 * x496))),
                     c2
-                        * (fma(s3, x506, c3 * x507)
-                            + fma(0.15005, fma(c3, x503, -(s3 * x500)), x505)),
+                        * (fma(s3, x495, c3 * x496)
+                            + fma(0.15005, fma(c3, x492, -(s3 * x489)), x494)),
                 ),
                 0.0,
             ],
             [
                 0.0,
-                fma(-x0, x86, x1 * x396) - fma(x1, x88, x0 * x85)
-                    - fma(0.6903913434999803, x3, -(0.023751 * x2))
+                fma(-x0, x94, x1 * x392) - fma(x1, x96, x0 * x93)
+                    - fma(0.6903913434999803, x5, -(0.023751 * x4))
                     - fma(37.234737900000006, s2, 1.024164 * c2)
-                    + fma(0.4318, x444, x439),
-                fma(0.4318, x456, x455),
-                fma(0.4318, x486, x485),
-                fma(0.4318, x509, x508),
+                    + fma(0.4318, x437, x432),
+                fma(0.4318, x448, x447),
+                fma(0.4318, x476, x475),
+                fma(0.4318, x498, x497),
                 0.0,
             ],
-            [0.0, x439, x455, x485, x508, 0.0],
-            [0.0, x429, x452, x479, x502, 0.0],
-            [0.0, x422, x449, x474, x498, 0.0],
-            [0.0, x393, x393, x461, x488, 0.0],
+            [0.0, x432, x447, x475, x497, 0.0],
+            [0.0, x422, x444, x469, x491, 0.0],
+            [0.0, x415, x441, x464, x487, 0.0],
+            [0.0, x389, x389, x453, x478, 0.0],
         ],
         [
             [
-                fma(qd5, x302, fma(qd4, x259, fma(qd2, x219, qd3 * x229))),
+                fma(qd5, x301, fma(qd4, x258, fma(qd2, x218, qd3 * x228))),
                 fma(
                     qd5,
-                    x314,
+                    x313,
                     fma(
                         qd4,
-                        x313,
+                        x312,
                         fma(
                             qd2,
                             2.0
                                 * fma(
                                     c2,
-                                    -0.6903913434999803 - (x190 + (x61 + x202)),
-                                    -(s2 * (-0.023751 + x204)),
+                                    -0.6903913434999803 - (x189 + (x69 + x201)),
+                                    -(s2 * (-0.023751 + x203)),
                                 ),
-                            x310,
-                        ) + x312,
+                            x309,
+                        ) + x311,
                     ),
-                ) + x316,
-                x316 + fma(qd5, x319, fma(qd4, x318, x312 + fma(-qd2, x311, x317))),
+                ) + x315,
+                x315 + fma(qd5, x318, fma(qd4, x317, x311 + fma(-qd2, x310, x316))),
                 fma(
                     qd5,
-                    x321,
+                    x320,
                     fma(
                         qd4,
                         2.0
                             * fma(
                                 -s2,
-                                fma(0.15005, x234, x249 + x262),
-                                c2 * (fma(0.15005, x233, x61) + (x247 + x263)),
+                                fma(0.15005, x233, x248 + x261),
+                                c2 * (fma(0.15005, x232, x69) + (x246 + x262)),
                             ),
-                        fma(qd3, x318, fma(qd2, x313, x320)),
+                        fma(qd3, x317, fma(qd2, x312, x319)),
                     ),
-                ) + x322,
+                ) + x321,
                 fma(
                     qd5,
                     2.0
                         * fma(
                             s2,
-                            fma(0.15005, x269, -fma(c3, x61, x262)),
+                            fma(0.15005, x268, -fma(c3, x69, x261)),
                             c2
-                                * (fma(-s3, x61, x263)
-                                    + fma(0.15005, fma(s3, x53, x233), x61)),
+                                * (fma(-s3, x69, x262)
+                                    + fma(0.15005, fma(s3, x61, x232), x69)),
                         ),
-                    fma(qd4, x321, fma(qd3, x319, fma(qd2, x314, x323))),
-                ) - x324,
-                x325,
+                    fma(qd4, x320, fma(qd3, x318, fma(qd2, x313, x322))),
+                ) - x323,
+                x324,
             ],
             [
-                x315 + fma(qd5, x327, -fma(qd4, x326, x310)),
-                fma(qd5, x299, fma(qd4, x256, -x328)),
-                fma(qd5, x331, fma(qd4, x330, -(x328 + x329))),
+                x314 + fma(qd5, x326, -fma(qd4, x325, x309)),
+                fma(qd5, x298, fma(qd4, x255, -x327)),
+                fma(qd5, x330, fma(qd4, x329, -(x327 + x328))),
                 fma(
                     qd5,
-                    x334,
+                    x333,
                     fma(
                         -qd4,
-                        2.0 * fma(-0.4318, x234, x209),
-                        fma(qd3, x330, x333 - x332),
+                        2.0 * fma(-0.4318, x233, x208),
+                        fma(qd3, x329, x332 - x331),
                     ),
-                ) + x335,
+                ) + x334,
                 fma(
                     -qd5,
-                    2.0 * fma(0.4318, x269, x309),
-                    fma(qd4, x334, fma(qd3, x331, fma(qd1, x327, x336))),
-                ) + x337,
-                x341,
+                    2.0 * fma(0.4318, x268, x308),
+                    fma(qd4, x333, fma(qd3, x330, fma(qd1, x326, x335))),
+                ) + x336,
+                x340,
             ],
             [
-                x315 + fma(qd5, x343, -fma(qd4, x342, x317)),
-                fma(qd5, x345, fma(qd4, x344, x329)),
-                fma(qd4, x245, qd5 * x285),
-                x335
+                x314 + fma(qd5, x342, -fma(qd4, x341, x316)),
+                fma(qd5, x344, fma(qd4, x343, x328)),
+                fma(qd4, x244, qd5 * x284),
+                x334
                     + fma(
                         -qd5,
-                        x348,
-                        fma(-qd4, 2.0 * x209, fma(qd2, x344, -x346) + x347),
+                        x347,
+                        fma(-qd4, 2.0 * x208, fma(qd2, x343, -x345) + x346),
                     ),
-                x337
+                x336
                     + fma(
                         -qd5,
-                        2.0 * x309,
-                        fma(-qd4, x348, fma(qd1, x343, x349) + x350),
+                        2.0 * x308,
+                        fma(-qd4, x347, fma(qd1, x342, x348) + x349),
                     ),
-                x341,
+                x340,
             ],
             [
-                fma(qd5, x351, fma(qd3, x342, fma(qd2, x326, -x320))) - x322,
-                fma(-qd5, x353, fma(qd3, x352, x332 - x333)) + x354,
-                x354 + fma(qd5, x355, fma(qd2, x352, x346) - x347),
-                qd5 * x277,
-                fma(qd3, x355, fma(qd1, x351, -x356)) + x357 - x358,
-                -(x359 + x360),
+                fma(qd5, x350, fma(qd3, x341, fma(qd2, x325, -x319))) - x321,
+                fma(-qd5, x352, fma(qd3, x351, x331 - x332)) + x353,
+                x353 + fma(qd5, x354, fma(qd2, x351, x345) - x346),
+                qd5 * x276,
+                fma(qd3, x354, fma(qd1, x350, -x355)) + x356 - x357,
+                -(x358 + x359),
             ],
             [
-                x324 + fma(qd4, x363, fma(qd3, x362, fma(qd2, x361, -x323))),
-                fma(qd4, x353, fma(-qd3, x345, fma(qd1, x361, -x336))) + x364,
-                x364 + fma(qd4, x365, fma(qd1, x362, -x349) - x350),
-                x358 + (fma(qd3, x365, fma(qd1, x363, x356)) - x357),
+                x323 + fma(qd4, x362, fma(qd3, x361, fma(qd2, x360, -x322))),
+                fma(qd4, x352, fma(-qd3, x344, fma(qd1, x360, -x335))) + x363,
+                x363 + fma(qd4, x364, fma(qd1, x361, -x348) - x349),
+                x357 + (fma(qd3, x364, fma(qd1, x362, x355)) - x356),
                 0.0,
-                x366 - x367 - x368 + x369,
+                x365 - x366 - x367 + x368,
             ],
-            [x325, x370, x370, x359 - x360, x368 + (x367 - x366) - x369, 0.0],
+            [x324, x369, x369, x358 - x359, x367 + (x366 - x365) - x368, 0.0],
         ],
     )
 }
@@ -3342,7 +3300,7 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 
 /// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
 ///
-/// Cost: 301 multiplications, 219 additions, 10 sin/cos.
+/// Cost: 289 multiplications, 213 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
@@ -3359,222 +3317,221 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x1 = qd1 * c2;
     let x2 = qd2 * x1;
     let x3 = qd2 * x0;
-    let x4 = 0.15005 * x1;
-    let x5 = fma(0.4318, qd2, -(0.15005 * x0));
-    let x6 = 0.4318 * x1;
-    let x7 = fma(c3, x0, s3 * x1);
-    let x8 = fma(-s3, x0, c3 * x1);
-    let x9 = qd2 + qd3;
-    let x10 = 0.4318 * x9;
-    let x11 = fma(0.0203, x8, -(0.4318 * x7));
-    let x12 = 0.0203 * x9;
-    let x13 = fma(c4, x7, -(s4 * x9));
-    let x14 = fma(s4, x7, c4 * x9);
-    let x15 = qd4 + x8;
-    let x16 = fma(c5, x13, s5 * x15);
-    let x17 = fma(-s5, x13, c5 * x15);
-    let x18 = qd5 + x14;
-    let x19 = 4e-5 * (qd6 + x17);
-    let x20 = fma(s6, x16, c6 * x18) * x19;
-    let x21 = fma(c6, x16, -(s6 * x18)) * x19;
-    let x22 = fma(0.4318, x3, fma(x0, x5, -(x1 * x4)));
-    let x23 = fma(qd3, x8, fma(c3, x2, -(s3 * x3)));
-    let x24 = fma(qd3, x7, fma(s3, x2, c3 * x3));
-    let x25 = fma(x8, x10, x7 * x12) + (x22 + fma(0.0203, x24, 0.4318 * x23));
-    let x26 = fma(-qd4, x14, c4 * x23);
-    let x27 = fma(qd4, x13, s4 * x23);
-    let x28 = fma(qd5, x17, fma(c5, x26, -(s5 * x24)));
-    let x29 = -(4e-5 * fma(qd5, x16, fma(s5, x26, c5 * x24)));
-    let x30 = fma(9.81, s2, -(0.15005 * x3)) - fma(x1, x6, qd2 * x5);
-    let x31 = fma(qd2, x4, x0 * x6) + fma(9.81, c2, -(0.15005 * x2));
-    let x32 = fma(c3, x30, s3 * x31);
-    let x33 = fma(-s3, x30, c3 * x31);
-    let x34 = x32 - fma(x9, x12, x8 * x11);
-    let x35 = 0.0028799999999999997 * s5;
-    let x36 = 0.0028799999999999997 * c5;
-    let x37 = c4 * x35;
-    let x38 = s4 * x35;
-    let x39 = 0.0203 * x37;
-    let x40 = -x39;
-    let x41 = 0.4318 * x37;
-    let x42 = -x41;
-    let x43 = 0.4318 * x38;
-    let x44 = 0.025374999999999998 - x37;
-    let x45 = s3 * x38;
-    let x46 = c4 * x36;
-    let x47 = s4 * x36;
-    let x48 = 0.4318 * x47;
-    let x49 = 0.0203 * x47;
-    let x50 = fma(s3, x46, c3 * x35);
-    let x51 = 4e-5 * s5;
-    let x52 = 4e-5 * c5;
-    let x53 = c4 * x51;
-    let x54 = s4 * x51;
-    let x55 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
-    let x56 = fma(0.0070992, x0, 0.023751 * qd2);
-    let x57 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
-    let x58 = 0.8913300000000001 * x9;
-    let x59 = 0.025374999999999998 * x9;
-    let x60 = fma(0.8913300000000001, x7, -(0.025374999999999998 * x8));
-    let x61 = fma(0.3251198455, x7, -(0.011273199000000001 * x8));
-    let x62 = fma(0.011273199000000001, x7, 0.0047376 * x9);
-    let x63 = fma(-0.0047376, x8, 0.35865007050000003 * x9);
-    let x64 = 0.0003 * x13;
-    let x65 = 0.0015999999999999999 * x15;
-    let x66 = 0.0028799999999999997 * x18;
-    let x67 = 0.0028799999999999997 * x16;
-    let x68 = fma(x18, x66, x16 * x67);
-    let x69 = 0.00024216 * x16;
-    let x70 = 0.00064216 * x18;
-    let x71 = fma(x17, x67, -(0.0028799999999999997 * x27));
-    let x72 = fma(x17, x66, 0.0028799999999999997 * x28);
-    let x73 = fma(-c6, x20, s6 * x21)
+    let x4 = x1 * x1;
+    let x5 = fma(c3, x0, s3 * x1);
+    let x6 = fma(-s3, x0, c3 * x1);
+    let x7 = qd2 + qd3;
+    let x8 = x7 * x7;
+    let x9 = x5 * x6;
+    let x10 = fma(x6, x6, x8);
+    let x11 = fma(x5, x5, x8);
+    let x12 = fma(c4, x5, -(s4 * x7));
+    let x13 = fma(s4, x5, c4 * x7);
+    let x14 = qd4 + x6;
+    let x15 = fma(c5, x12, s5 * x14);
+    let x16 = fma(-s5, x12, c5 * x14);
+    let x17 = qd5 + x13;
+    let x18 = 4e-5 * (qd6 + x16);
+    let x19 = fma(s6, x15, c6 * x17) * x18;
+    let x20 = fma(c6, x15, -(s6 * x17)) * x18;
+    let x21 = fma(-0.15005, fma(x0, x0, x4), 0.8636 * x3);
+    let x22 = fma(qd3, x6, fma(c3, x2, -(s3 * x3)));
+    let x23 = fma(qd3, x5, fma(s3, x2, c3 * x3));
+    let x24 = fma(x5, x7, x23);
+    let x25 = fma(x6, x7, x22);
+    let x26 = x21 + fma(0.0203, x24, 0.4318 * x25);
+    let x27 = fma(-qd4, x13, c4 * x22);
+    let x28 = fma(qd4, x12, s4 * x22);
+    let x29 = fma(qd5, x16, fma(c5, x27, -(s5 * x23)));
+    let x30 = -(4e-5 * fma(qd5, x15, fma(s5, x27, c5 * x23)));
+    let x31 = fma(9.81, s2, -(0.4318 * fma(qd2, qd2, x4)));
+    let x32 = fma(9.81, c2, 0.4318 * (x0 * x1));
+    let x33 = fma(c3, x31, s3 * x32);
+    let x34 = fma(-s3, x31, c3 * x32);
+    let x35 = fma(-0.0203, x10, 0.4318 * x9) + x33;
+    let x36 = 0.0028799999999999997 * s5;
+    let x37 = 0.0028799999999999997 * c5;
+    let x38 = c4 * x36;
+    let x39 = s4 * x36;
+    let x40 = 0.0203 * x38;
+    let x41 = -x40;
+    let x42 = 0.4318 * x38;
+    let x43 = -x42;
+    let x44 = 0.4318 * x39;
+    let x45 = 0.025374999999999998 - x38;
+    let x46 = s3 * x39;
+    let x47 = c4 * x37;
+    let x48 = s4 * x37;
+    let x49 = 0.4318 * x48;
+    let x50 = 0.0203 * x48;
+    let x51 = fma(s3, x47, c3 * x36);
+    let x52 = 4e-5 * s5;
+    let x53 = 4e-5 * c5;
+    let x54 = c4 * x52;
+    let x55 = s4 * x52;
+    let x56 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
+    let x57 = fma(0.0070992, x0, 0.023751 * qd2);
+    let x58 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x59 = fma(0.3251198455, x5, -(0.011273199000000001 * x6));
+    let x60 = fma(0.011273199000000001, x5, 0.0047376 * x7);
+    let x61 = fma(-0.0047376, x6, 0.35865007050000003 * x7);
+    let x62 = 0.0003 * x12;
+    let x63 = 0.0015999999999999999 * x14;
+    let x64 = 0.0028799999999999997 * fma(x15, x15, x17 * x17);
+    let x65 = 0.00024216 * x15;
+    let x66 = 0.00064216 * x17;
+    let x67 = 0.0028799999999999997 * fma(x15, x16, -x28);
+    let x68 = 0.0028799999999999997 * fma(x16, x17, x29);
+    let x69 = fma(-c6, x19, s6 * x20)
         + fma(
             0.0028799999999999997,
-            fma(c4, x25, s4 * x34),
-            fma(x17, x70, 0.00024216 * x28),
+            fma(c4, x26, s4 * x35),
+            fma(x16, x66, 0.00024216 * x29),
         );
-    let x74 = x29 + fma(x18, x69, -(x16 * x70));
-    let x75 = fma(s6, x20, c6 * x21)
+    let x70 = x30 + fma(x17, x65, -(x15 * x66));
+    let x71 = fma(s6, x19, c6 * x20)
         + fma(
             -0.0028799999999999997,
-            fma(c5, fma(-s4, x25, c4 * x34), s5 * (fma(x7, x11, -(x9 * x10)) + x33)),
-            fma(-x17, x69, 0.00064216 * x27),
+            fma(
+                c5,
+                fma(-s4, x26, c4 * x35),
+                s5 * (fma(-0.4318, x11, 0.0203 * x9) + x34),
+            ),
+            fma(-x16, x65, 0.00064216 * x28),
         );
-    let x76 = fma(s5, x68, c5 * x71);
-    let x77 = fma(-c5, x68, s5 * x71);
-    let x78 = fma(-x14, x65, 0.0003 * x26) + fma(c5, x73, -(s5 * x74));
-    let x79 = fma(x15, x64, -(x13 * x65)) - x75;
-    let x80 = fma(x14, x64, -(0.0015999999999999999 * x24)) + fma(s5, x73, c5 * x74);
-    let x81 = fma(c4, x76, s4 * x72);
-    let x82 = fma(s4, x76, -(c4 * x72));
-    let x83 = fma(x8, x60, -(x9 * x59)) + x81;
-    let x84 = x77 - fma(x9, x58, x7 * x60);
-    let x85 = fma(
+    let x72 = fma(s5, x64, c5 * x67);
+    let x73 = fma(-c5, x64, s5 * x67);
+    let x74 = fma(-x13, x63, 0.0003 * x27) + fma(c5, x69, -(s5 * x70));
+    let x75 = fma(x14, x62, -(x12 * x63)) - x71;
+    let x76 = fma(x13, x62, -(0.0015999999999999999 * x23)) + fma(s5, x69, c5 * x70);
+    let x77 = fma(c4, x72, s4 * x68);
+    let x78 = fma(s4, x72, -(c4 * x68));
+    let x79 = fma(-0.025374999999999998, x10, 0.8913300000000001 * x9) + x77;
+    let x80 = fma(-0.8913300000000001, x11, 0.025374999999999998 * x9) + x73;
+    let x81 = fma(
         0.8913300000000001,
-        x22,
-        fma(x8, x63, x9 * x62) + fma(0.3251198455, x23, 0.011273199000000001 * x24),
-    ) + fma(-0.4318, x82, fma(c4, x78, -(s4 * x79)));
-    let x86 = fma(
+        x21,
+        fma(x6, x61, x7 * x60) + fma(0.3251198455, x22, 0.011273199000000001 * x23),
+    ) + fma(-0.4318, x78, fma(c4, x74, -(s4 * x75)));
+    let x82 = fma(
         -0.025374999999999998,
-        x22,
-        fma(-0.011273199000000001, x23, fma(x9, x61, -(x7 * x63))),
-    ) + fma(0.0203, x82, x80);
-    let x87 = fma(0.025374999999999998, x33, -(0.8913300000000001 * x32))
-        + fma(0.0047376, x24, -fma(x7, x62, x8 * x61))
-        - (fma(s4, x78, c4 * x79) + fma(0.4318, x81, -(0.0203 * x77)));
-    let x88 = fma(s3, x83, c3 * x84);
-    let x89 = 0.00024216 * c5;
-    let x90 = fma(s5, x89, -(c5 * x51));
-    let x91 = 0.0003 + fma(c5, x89, s5 * x51);
-    let x92 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x52);
-    let x93 = c4 * x91;
-    let x94 = 0.00064216 * s4;
-    let x95 = c4 * x90;
-    let x96 = 0.00064216 * c4;
-    let x97 = 0.0012435839999999998 * c5;
-    let x98 = 2.0 * (x40 + x97);
-    let x99 = fma(0.0203, x38, fma(s4, x93, -(c4 * x94)));
-    let x100 = fma(s4, x90, x43);
-    let x101 = -x97;
-    let x102 = x92 + (x101 + (x98 + x101));
-    let x103 = -x100;
-    let x104 = 0.8913300000000001 + x36;
-    let x105 = 0.3251198455 + (fma(c4, x93, s4 * x94) + (x39 + (x39 + x98)));
-    let x106 = -0.011273199000000001 + (x95 - fma(5.846399999999999e-5, c5, x42));
-    let x107 = -0.0047376 + x103;
-    let x108 = 0.35865007050000003 + (fma(s4, s4 * x91, c4 * x96) + x98);
-    let x109 = fma(c3, x44, -(s3 * x104));
-    let x110 = fma(s3, x44, c3 * x104);
-    let x111 = s3 * x106;
-    let x112 = fma(c3, x105, -x111);
-    let x113 = c3 * x106;
-    let x114 = fma(-s3, x102, x113);
-    let x115 = fma(c3, x99, s3 * x107);
-    let x116 = 0.4318 * x109;
-    let x117 = 0.15005 * x38;
-    let x118 = -x117;
-    let x119 = 2.0 * (x116 + x117);
-    let x120 = -x116;
-    let x121 = 0.15005 * x109;
-    let x122 = fma(-0.15005, x110, fma(-s3, x99, c3 * x107));
-    let x123 = -0.0070992 + fma(-0.4318, x110, fma(s3, x112, c3 * x114));
-    let x124 = x41 + x95;
-    let x125 = x40 + x92;
-    let x126 = x48 + x94;
-    let x127 = x96 + fma(0.4318, x46, -(5.846399999999999e-5 * s5));
+        x21,
+        fma(-0.011273199000000001, x22, fma(x7, x59, -(x5 * x61))),
+    ) + fma(0.0203, x78, x76);
+    let x83 = fma(0.025374999999999998, x34, -(0.8913300000000001 * x33))
+        + fma(0.0047376, x23, -fma(x5, x60, x6 * x59))
+        - (fma(s4, x74, c4 * x75) + fma(0.4318, x77, -(0.0203 * x73)));
+    let x84 = fma(s3, x79, c3 * x80);
+    let x85 = 0.00024216 * c5;
+    let x86 = fma(s5, x85, -(c5 * x52));
+    let x87 = 0.0003 + fma(c5, x85, s5 * x52);
+    let x88 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x53);
+    let x89 = c4 * x87;
+    let x90 = 0.00064216 * s4;
+    let x91 = c4 * x86;
+    let x92 = 0.00064216 * c4;
+    let x93 = 0.0012435839999999998 * c5;
+    let x94 = 2.0 * (x41 + x93);
+    let x95 = fma(0.0203, x39, fma(s4, x89, -(c4 * x90)));
+    let x96 = fma(s4, x86, x44);
+    let x97 = -x93;
+    let x98 = x88 + (x97 + (x94 + x97));
+    let x99 = -x96;
+    let x100 = 0.8913300000000001 + x37;
+    let x101 = 0.3251198455 + (fma(c4, x89, s4 * x90) + (x40 + (x40 + x94)));
+    let x102 = -0.011273199000000001 + (x91 - fma(5.846399999999999e-5, c5, x43));
+    let x103 = -0.0047376 + x99;
+    let x104 = 0.35865007050000003 + (fma(s4, s4 * x87, c4 * x92) + x94);
+    let x105 = fma(c3, x45, -(s3 * x100));
+    let x106 = fma(s3, x45, c3 * x100);
+    let x107 = s3 * x102;
+    let x108 = fma(c3, x101, -x107);
+    let x109 = c3 * x102;
+    let x110 = fma(-s3, x98, x109);
+    let x111 = fma(c3, x95, s3 * x103);
+    let x112 = 0.4318 * x105;
+    let x113 = 0.15005 * x39;
+    let x114 = -x113;
+    let x115 = 2.0 * (x112 + x113);
+    let x116 = -x112;
+    let x117 = 0.15005 * x105;
+    let x118 = fma(-0.15005, x106, fma(-s3, x95, c3 * x103));
+    let x119 = -0.0070992 + fma(-0.4318, x106, fma(s3, x108, c3 * x110));
+    let x120 = x42 + x91;
+    let x121 = x41 + x88;
+    let x122 = x49 + x90;
+    let x123 = x92 + fma(0.4318, x47, -(5.846399999999999e-5 * s5));
     [
         3.937572254267
             + fma(
                 s2,
                 fma(
                     c2,
-                    x123,
+                    x119,
                     s2
                         * (-1.6018612020000003
-                            + (fma(c3, x112, -(s3 * x114)) + (x120 + (x119 + x120)))),
+                            + (fma(c3, x108, -(s3 * x110)) + (x116 + (x115 + x116)))),
                 ),
                 c2
                     * fma(
                         s2,
-                        x123,
+                        x119,
                         c2
-                            * (fma(s3, fma(s3, x105, x113), c3 * fma(c3, x102, x111))
-                                + x119),
+                            * (fma(s3, fma(s3, x101, x109), c3 * fma(c3, x98, x107))
+                                + x115),
                     ),
             ),
-        fma(s2, -0.6903913434999803 - (x115 + (x43 + x121)), c2 * (-0.023751 + x122)),
-        fma(-s2, x115 + x121, c2 * x122),
+        fma(s2, -0.6903913434999803 - (x111 + (x44 + x117)), c2 * (-0.023751 + x118)),
+        fma(-s2, x111 + x117, c2 * x118),
         fma(
             s2,
-            fma(-0.15005, x45, fma(c3, x124, -(s3 * x125))),
-            c2 * (fma(0.15005, c3 * x38, x42) + fma(s3, x124, c3 * x125)),
+            fma(-0.15005, x46, fma(c3, x120, -(s3 * x121))),
+            c2 * (fma(0.15005, c3 * x39, x43) + fma(s3, x120, c3 * x121)),
         ),
         fma(
             s2,
-            fma(0.15005, x50, fma(c3, x126, s3 * x49)),
+            fma(0.15005, x51, fma(c3, x122, s3 * x50)),
             c2
-                * (fma(s3, x126, -(c3 * x49))
-                    - fma(0.15005, fma(c3, x46, -(s3 * x35)), x48)),
+                * (fma(s3, x122, -(c3 * x50))
+                    - fma(0.15005, fma(c3, x47, -(s3 * x36)), x49)),
         ),
-        fma(-s2, fma(c3, x53, s3 * x52), c2 * fma(-s3, x53, c3 * x52)),
-        4.072928846999999 + (x108 + (x118 + (x118 + x119))),
-        x108 + x116,
-        -fma(-0.4318, x45, x100),
-        fma(-0.4318, x50, x127),
-        x54,
-        0.576873331938 + x108,
-        x103,
-        x127,
-        x54,
-        2.1354877610157288e-5 + (0.19079062612368 + x92),
+        fma(-s2, fma(c3, x54, s3 * x53), c2 * fma(-s3, x54, c3 * x53)),
+        4.072928846999999 + (x104 + (x114 + (x114 + x115))),
+        x104 + x112,
+        -fma(-0.4318, x46, x96),
+        fma(-0.4318, x51, x123),
+        x55,
+        0.576873331938 + x104,
+        x99,
+        x123,
+        x55,
+        2.1354877610157288e-5 + (0.19079062612368 + x88),
         0.0003674504679345463,
-        -0.00203573666445732 + x52,
+        -0.00203573666445732 + x53,
         0.17767112176778987,
         -0.035028643273074006,
         0.19410450566800005,
         fma(
             s2,
-            fma(x1, x57, qd2 * x56) + fma(-1.6018612020000003, x2, 0.0070992 * x3)
-                + fma(-0.15005, x88, fma(c3, x85, -(s3 * x86))),
+            fma(x1, x58, qd2 * x57) + fma(-1.6018612020000003, x2, 0.0070992 * x3)
+                + fma(-0.15005, x84, fma(c3, x81, -(s3 * x82))),
             c2
-                * (fma(s3, x85, c3 * x86)
+                * (fma(s3, x81, c3 * x82)
                     + fma(
                         0.15005,
-                        fma(c3, x83, -(s3 * x84)),
+                        fma(c3, x79, -(s3 * x80)),
                         -(0.4318
-                            * (fma(x7, x59, x8 * x58)
-                                + fma(0.8913300000000001, x23, 0.025374999999999998 * x24)
-                                - x82)),
-                    ) - fma(0.0070992, x2, fma(qd2, x55, x0 * x57))),
+                            * (fma(0.025374999999999998, x24, 0.8913300000000001 * x25)
+                                - x78)),
+                    ) - fma(0.0070992, x2, fma(qd2, x56, x0 * x58))),
         ),
         fma(37.234737900000006, c2, -(1.024164 * s2))
-            + (fma(-x0, x56, x1 * x55) + fma(-0.6903913434999803, x2, 0.023751 * x3))
-            + fma(0.4318, x88, x87),
-        x87,
-        x80,
-        x75,
-        x29,
+            + (fma(-x0, x57, x1 * x56) + fma(-0.6903913434999803, x2, 0.023751 * x3))
+            + fma(0.4318, x84, x83),
+        x83,
+        x76,
+        x71,
+        x30,
     ]
 }
 
