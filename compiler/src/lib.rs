@@ -29,6 +29,7 @@ mod expr;
 mod frontend;
 pub mod identify;
 mod input;
+mod interpreted;
 mod model;
 mod numeric;
 pub mod regressor;
@@ -49,6 +50,9 @@ pub use expr::{
 };
 pub use frontend::{ChainSelection, load, load_str, load_urdf_str, load_with_warnings, valid_name};
 pub use input::{InputError, JointState, parse_csv, parse_states, read_states};
+pub use interpreted::{
+    Dags, Interpreted, InterpretedError, MAX_DISPATCH_DOF, WithDof, dispatch, dispatch_with,
+};
 pub use model::{
     Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Mimic,
     Motor, Pose, Robot,
