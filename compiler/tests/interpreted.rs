@@ -303,14 +303,7 @@ impl WithDof for Which {
 }
 
 fn chain(joints: usize) -> Robot {
-    let mut yaml = format!("name: chain{joints}\nconvention: standard\nlinks:\n");
-    for i in 0..joints {
-        let alpha = if i % 2 == 0 { "\"90 deg\"" } else { "0" };
-        yaml.push_str(&format!(
-            "  - {{joint: revolute, a: 0.1, alpha: {alpha}, mass: 1.0, com: [-0.05, 0, 0]}}\n"
-        ));
-    }
-    load_str(&yaml, "chain.yaml").unwrap()
+    common::chain(joints)
 }
 
 #[test]

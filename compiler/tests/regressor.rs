@@ -188,43 +188,63 @@ fn the_base_parameters_are_as_many_as_the_sampled_regressors_rank_and_independen
     for (name, robot) in common::robots() {
         let reg = Regressor::new(&robot, true).unwrap();
         assert_eq!(reg.grouping, Grouping::Symbolic, "{name}");
-        let n = robot.dof();
-        let mut rng = ChaCha8Rng::seed_from_u64(9);
-        let states = 3 * reg.standard.len() / n + 20;
-        let mut ys = DMatrix::zeros(states * n, reg.standard.len());
-        let mut yb = DMatrix::zeros(states * n, reg.base.len());
-        for s in 0..states {
-            let (q, qd, qdd) = state(&robot, &mut rng);
-            ys.view_mut((s * n, 0), (n, reg.standard.len()))
-                .copy_from(&reg.standard_matrix(&q, &qd, &qdd));
-            yb.view_mut((s * n, 0), (n, reg.base.len())).copy_from(&reg.matrix(&q, &qd, &qdd));
-        }
-        // Columns scaled to unit norm so that units do not decide the rank; a column 1e-12
-        // below the largest is rounding (cos(π/2) in a URDF rpy) and dropped.
-        let unit = |m: &DMatrix<f64>| {
-            let mut m = m.clone();
-            let largest = m.column_iter().map(|c| c.norm()).fold(0.0, f64::max);
-            for mut c in m.column_iter_mut() {
-                let norm = c.norm();
-                if norm > 1e-12 * largest {
-                    c /= norm;
-                } else {
-                    c.fill(0.0);
-                }
-            }
-            m
-        };
-        assert_eq!(
-            rank(&unit(&ys)),
-            reg.base.len(),
-            "{name}: rank of the sampled standard regressor"
-        );
-        assert_eq!(
-            rank(&unit(&yb)),
-            reg.base.len(),
-            "{name}: the base regressor has full column rank"
-        );
+        independent_and_complete(&name, &robot, &reg);
     }
+}
+
+/// Too large to expand within its budget, a ten-joint chain's grouping is found on sampled
+/// states: as many base parameters as the rank, and `torque_with` at their values is the
+/// numeric engine's torque.
+#[test]
+fn a_chain_too_large_to_expand_groups_on_samples() {
+    let robot = common::chain(10);
+    let reg = Regressor::new(&robot, false).unwrap();
+    assert_eq!(reg.grouping, Grouping::Sampled);
+    assert!(reg.base.len() < reg.standard.len() - 20, "{} base", reg.base.len());
+    independent_and_complete("chain10", &robot, &reg);
+    let engine = NumericEngine::new(&robot);
+    let p = reg.values();
+    let mut rng = ChaCha8Rng::seed_from_u64(31);
+    for _ in 0..500 {
+        let (q, qd, qdd) = state(&robot, &mut rng);
+        let tau = engine.torque(&q, &qd, &qdd).unwrap();
+        let with = reg.torque_with(&p, &q, &qd, &qdd);
+        let err = (&with - &tau).amax() / tau.amax().max(1.0);
+        assert!(err < 1e-10, "torque_with vs numeric torque: {err:e}");
+    }
+}
+
+/// The standard regressor sampled at fresh states has the rank of the base parameters, and
+/// the base regressor full column rank.
+fn independent_and_complete(name: &str, robot: &Robot, reg: &Regressor) {
+    let n = robot.dof();
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    let states = 3 * reg.standard.len() / n + 20;
+    let mut ys = DMatrix::zeros(states * n, reg.standard.len());
+    let mut yb = DMatrix::zeros(states * n, reg.base.len());
+    for s in 0..states {
+        let (q, qd, qdd) = state(&robot, &mut rng);
+        ys.view_mut((s * n, 0), (n, reg.standard.len()))
+            .copy_from(&reg.standard_matrix(&q, &qd, &qdd));
+        yb.view_mut((s * n, 0), (n, reg.base.len())).copy_from(&reg.matrix(&q, &qd, &qdd));
+    }
+    // Columns scaled to unit norm so that units do not decide the rank; a column 1e-12
+    // below the largest is rounding (cos(π/2) in a URDF rpy) and dropped.
+    let unit = |m: &DMatrix<f64>| {
+        let mut m = m.clone();
+        let largest = m.column_iter().map(|c| c.norm()).fold(0.0, f64::max);
+        for mut c in m.column_iter_mut() {
+            let norm = c.norm();
+            if norm > 1e-12 * largest {
+                c /= norm;
+            } else {
+                c.fill(0.0);
+            }
+        }
+        m
+    };
+    assert_eq!(rank(&unit(&ys)), reg.base.len(), "{name}: rank of the sampled standard regressor");
+    assert_eq!(rank(&unit(&yb)), reg.base.len(), "{name}: the base regressor has full column rank");
 }
 
 #[test]

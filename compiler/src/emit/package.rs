@@ -9,7 +9,7 @@ use crate::model::{JointKind, Robot};
 use crate::numeric::NumericEngine;
 use crate::regressor::Regressor;
 use crate::significance::{Peaks, culled, kept, monte_carlo, rank};
-use crate::sop::expand;
+use crate::sop::expand_within;
 use crate::symbolic::{FUNCTIONS, SymbolicDynamics};
 
 /// What `symdyn build` needs to know beyond the robot.
@@ -27,6 +27,11 @@ pub struct PackageOptions {
     /// Friction columns in the regressor and `torque_with` (`symdyn build --friction`).
     pub friction: bool,
 }
+
+/// Most terms the torque's sum-of-products expansion may hold at once for the culled torque
+/// and the split form to be written: the Puma 560's torque has 1 017 terms, the seven-joint
+/// `arm7`'s 12 k; a general twelve-joint chain's 3.6 M would be 13 MB of source.
+const EXPANSION_BUDGET: usize = 200_000;
 
 /// Random states behind the error table in `torque_culled`'s documentation.
 const CULL_SAMPLES: usize = 2000;
@@ -58,9 +63,9 @@ pub fn package(
         opts.source, opts.command
     );
     // The sum-of-products form feeds the culled torque and the split form; a chain too
-    // long to expand gets neither (said in the crate docs).
-    let expansion =
-        expand(&dynamics.arena, &dynamics.torque, robot.dof()).map_err(|e| e.to_string());
+    // long to expand within `EXPANSION_BUDGET` gets neither (said in the crate docs).
+    let expansion = expand_within(&dynamics.arena, &dynamics.torque, robot.dof(), EXPANSION_BUDGET)
+        .map_err(|e| e.to_string());
     let culled = match (&expansion, &opts.culling) {
         (Ok(expansion), Some((peaks, thresholds))) => {
             let ranked: Vec<_> = expansion.iter().map(|p| rank(robot, p, peaks)).collect();
@@ -101,7 +106,7 @@ pub fn package(
     let tests = format_source(&tests)?;
     let files = vec![
         ("Cargo.toml".to_string(), cargo_toml(robot, opts, &header)),
-        ("README.md".to_string(), readme(robot, &grouped, opts, &header)),
+        ("README.md".to_string(), readme(robot, &grouped, opts, &header, expansion.as_ref().err())),
         ("src/lib.rs".to_string(), lib),
         ("src/trig.rs".to_string(), TRIG.to_string()),
         ("tests/reference.rs".to_string(), tests),
@@ -742,6 +747,7 @@ fn readme(
     dynamics: &SymbolicDynamics,
     opts: &PackageOptions,
     header: &str,
+    unexpanded: Option<&String>,
 ) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "<!-- {header} -->");
@@ -781,6 +787,13 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4];\n```\n\n",
          `na::inertia(&q) -> SMatrix<f64, DOF, DOF>`; a matrix's `m[(i, j)]` is the array\n\
          version's `[i][j]`.\n"
     );
+    if let Some(e) = unexpanded {
+        let _ = writeln!(
+            s,
+            "No `torque_culled`, `coefficients` or `torque_from`: they are written from the torque's\n\
+             sum of products, and {e}.\n"
+        );
+    }
     s.push_str("Units are SI; joint coordinates in radians (revolute) or metres (prismatic).\n\n");
     s.push_str("| function | multiplications | additions | sin/cos |\n|---|---|---|---|\n");
     for f in FUNCTIONS {

@@ -11,15 +11,16 @@
 //! the polynomial identity `a_d = Σ β_k a_k` by least squares on those coefficient vectors,
 //! which the identity satisfies to rounding (checked), not on sampled states.
 //!
-//! A model too large to expand falls back to the same selection on the regressor sampled
-//! at random states; [`Grouping::Sampled`] says so.
+//! A model too large to expand within a budget (about nine joints of a general chain)
+//! falls back to the same selection on the regressor sampled at random states;
+//! [`Grouping::Sampled`] says so.
 
 use std::collections::HashMap;
 
 use nalgebra::{DMatrix, DVector};
 
 use crate::expr::{Arena, ExprId, Tape, TapeState};
-use crate::sop::{Monomial, expand};
+use crate::sop::{Monomial, expand_within};
 
 /// How the dependencies were found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -47,6 +48,14 @@ pub(crate) type States = Vec<(Vec<f64>, Vec<f64>, Vec<f64>)>;
 /// A column and its coefficients on the kept columns.
 type Folded = (usize, Vec<(usize, f64)>);
 
+/// Most terms the columns' expansion may hold at once: beyond (about nine joints of a
+/// general chain) the sampled selection is used, whose cost does not grow with the
+/// expansion. The Puma 560 needs 11 k, the seven-joint `arm7` 150 k; a nine-joint chain 490 k.
+const EXPANSION_BUDGET: usize = 400_000;
+
+/// Most entries of the coefficient matrix (80 MB), whose Gram–Schmidt takes `rows · cols²`.
+const COEFFICIENT_LIMIT: usize = 10_000_000;
+
 /// Relative size below which a column's remainder counts as zero.
 const RANK_TOLERANCE: f64 = 1e-8;
 
@@ -73,7 +82,7 @@ pub(crate) fn dependencies(
 /// Rows `(joint row, monomial)`, one column per parameter; `None` if the expansion fails.
 fn coefficient_matrix(ar: &Arena, columns: &[Vec<ExprId>], dof: usize) -> Option<DMatrix<f64>> {
     let roots: Vec<ExprId> = columns.iter().flatten().copied().collect();
-    let polys = expand(ar, &roots, dof).ok()?;
+    let polys = expand_within(ar, &roots, dof, EXPANSION_BUDGET).ok()?;
     let mut keys: HashMap<(usize, Monomial), usize> = HashMap::new();
     let mut entries = Vec::new();
     for (c, column) in polys.chunks(dof).enumerate() {
@@ -84,6 +93,9 @@ fn coefficient_matrix(ar: &Arena, columns: &[Vec<ExprId>], dof: usize) -> Option
                 entries.push((k, c, coeff));
             }
         }
+    }
+    if keys.len().saturating_mul(columns.len()) > COEFFICIENT_LIMIT {
+        return None;
     }
     let mut a = DMatrix::zeros(keys.len(), columns.len());
     for (k, c, coeff) in entries {

@@ -19,6 +19,9 @@ pub enum ExpandError {
     /// The expansion ran past the term limit.
     #[error("the expansion grew past {0} terms in one expression")]
     TooLarge(usize),
+    /// The expressions alive at one time held more terms than the budget.
+    #[error("the expansion held more than {0} terms at once")]
+    OverBudget(usize),
 }
 
 impl From<Overflow> for ExpandError {
@@ -30,8 +33,22 @@ impl From<Overflow> for ExpandError {
 /// Most terms one intermediate polynomial may reach.
 const TERM_LIMIT: usize = 2_000_000;
 
+/// Most terms all the polynomials alive at once may hold (about 300 MB).
+const LIVE_LIMIT: usize = 4_000_000;
+
 /// Expands every root into its sum of products.
 pub fn expand(arena: &Arena, roots: &[ExprId], dof: usize) -> Result<Vec<Poly>, ExpandError> {
+    expand_within(arena, roots, dof, LIVE_LIMIT)
+}
+
+/// [`expand`], giving up once the polynomials alive at one time (the roots' included) hold
+/// more than `budget` terms: a bound on memory, and on time, since each term is built once.
+pub fn expand_within(
+    arena: &Arena,
+    roots: &[ExprId],
+    dof: usize,
+    budget: usize,
+) -> Result<Vec<Poly>, ExpandError> {
     if dof > MAX_JOINTS {
         return Err(ExpandError::TooManyJoints(dof));
     }
@@ -39,6 +56,7 @@ pub fn expand(arena: &Arena, roots: &[ExprId], dof: usize) -> Result<Vec<Poly>, 
     // Uses of each node by reachable parents (roots count as a use that never ends).
     let (reach, mut uses) = crate::expr::reach(arena, roots);
     let mut polys: Vec<Option<Poly>> = vec![None; n];
+    let mut live = 0;
     for i in 0..n {
         if !reach[i] {
             continue;
@@ -72,8 +90,12 @@ pub fn expand(arena: &Arena, roots: &[ExprId], dof: usize) -> Result<Vec<Poly>, 
             let u = &mut uses[c.index()];
             *u -= 1;
             if *u == 0 {
-                polys[c.index()] = None;
+                live -= polys[c.index()].take().map_or(0, |p| p.len());
             }
+        }
+        live += p.len();
+        if live > budget {
+            return Err(ExpandError::OverBudget(budget));
         }
         polys[i] = Some(p);
     }

@@ -4,7 +4,7 @@
 mod expand;
 mod poly;
 
-pub use expand::{ExpandError, expand};
+pub use expand::{ExpandError, expand, expand_within};
 pub use poly::{MAX_JOINTS, Monomial, Poly};
 
 use crate::expr::Var;

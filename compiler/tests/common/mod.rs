@@ -131,3 +131,16 @@ pub fn chain_state(robot: &Robot, q: &[f64]) -> Vec<(f64, usize, f64)> {
         })
         .collect()
 }
+
+/// A general chain of `joints` revolute joints (α alternating 90° and 0), 1 kg each.
+#[allow(dead_code)]
+pub fn chain(joints: usize) -> Robot {
+    let mut yaml = format!("name: chain{joints}\nconvention: standard\nlinks:\n");
+    for i in 0..joints {
+        let alpha = if i % 2 == 0 { "\"90 deg\"" } else { "0" };
+        yaml.push_str(&format!(
+            "  - {{joint: revolute, a: 0.1, alpha: {alpha}, mass: 1.0, com: [-0.05, 0, 0]}}\n"
+        ));
+    }
+    symdyn_compiler::load_str(&yaml, "chain.yaml").unwrap()
+}
