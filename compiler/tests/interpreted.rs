@@ -12,7 +12,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use symdyn_compiler::{
     Dags, Interpreted, InterpretedError, JointKind, NumericEngine, Robot, WithDof, dispatch,
-    dispatch_with, load_str,
+    dispatch_with,
 };
 use symdyn_runtime::{Arm, Dynamics, Friction};
 

@@ -223,7 +223,7 @@ fn independent_and_complete(name: &str, robot: &Robot, reg: &Regressor) {
     let mut ys = DMatrix::zeros(states * n, reg.standard.len());
     let mut yb = DMatrix::zeros(states * n, reg.base.len());
     for s in 0..states {
-        let (q, qd, qdd) = state(&robot, &mut rng);
+        let (q, qd, qdd) = state(robot, &mut rng);
         ys.view_mut((s * n, 0), (n, reg.standard.len()))
             .copy_from(&reg.standard_matrix(&q, &qd, &qdd));
         yb.view_mut((s * n, 0), (n, reg.base.len())).copy_from(&reg.matrix(&q, &qd, &qdd));
