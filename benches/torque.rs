@@ -35,6 +35,9 @@ fn bench(c: &mut Criterion) {
     g.bench_function("gravity/numeric", |b| b.iter(|| engine.gravity(black_box(&q))));
     g.bench_function("inertia/generated", |b| b.iter(|| puma560::inertia(black_box(&q))));
     g.bench_function("inertia/numeric", |b| b.iter(|| engine.inertia(black_box(&q))));
+    g.bench_function("coriolis/generated", |b| {
+        b.iter(|| puma560::coriolis(black_box(&q), black_box(&qd)))
+    });
     g.bench_function("torque_culled/generated", |b| {
         b.iter(|| puma560::torque_culled(black_box(&q), black_box(&qd), black_box(&qdd)))
     });
