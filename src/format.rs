@@ -1,19 +1,6 @@
 //! Human-readable numbers and tables for the terminal.
 
-/// A number in about six significant digits, like C's `%.6g`.
-pub(crate) fn num(x: f64) -> String {
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let a = x.abs();
-    if (1e-4..1e6).contains(&a) {
-        let digits = (5 - a.log10().floor() as i32).clamp(0, 10) as usize;
-        let s = format!("{x:.digits$}");
-        if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
-    } else {
-        format!("{x:.5e}")
-    }
-}
+pub(crate) use symdyn_experiments::{csv, num};
 
 /// The name clap gives a value on the command line (`digital-velocity`, `single-rate`).
 pub(crate) fn name(v: impl clap::ValueEnum) -> String {
@@ -23,18 +10,4 @@ pub(crate) fn name(v: impl clap::ValueEnum) -> String {
 /// A row of right-aligned cells.
 pub(crate) fn row(cells: impl IntoIterator<Item = String>, width: usize) -> String {
     cells.into_iter().map(|c| format!("{c:>width$}")).collect::<Vec<_>>().join(" ")
-}
-
-#[cfg(test)]
-mod tests {
-    use super::num;
-
-    #[test]
-    fn numbers_read_well() {
-        assert_eq!(num(31.639906), "31.6399");
-        assert_eq!(num(0.0), "0");
-        assert_eq!(num(-1.5), "-1.5");
-        assert_eq!(num(2.8253e-2), "0.028253");
-        assert_eq!(num(1.23e-9), "1.23000e-9");
-    }
 }

@@ -3,13 +3,11 @@
 mod build;
 mod eval;
 mod excite;
-mod figure;
 mod fixate;
 mod format;
 mod identify;
 mod model_file;
 mod ops;
-mod plant;
 mod regressor;
 mod reproduce;
 mod servo;
@@ -115,6 +113,18 @@ impl From<symdyn_compiler::InputError> for Error {
     fn from(e: symdyn_compiler::InputError) -> Error {
         Error::msg(e.message)
     }
+}
+
+impl From<symdyn_experiments::Error> for Error {
+    fn from(e: symdyn_experiments::Error) -> Error {
+        Error::msg(e.to_string())
+    }
+}
+
+/// Writes `text` to `file`, or says which file could not be written.
+pub(crate) fn write_file(file: &std::path::Path, text: &str) -> Result<(), Error> {
+    std::fs::write(file, text)
+        .map_err(|e| Error::msg(format!("{}: cannot write: {e}", file.display())))
 }
 
 impl From<std::io::Error> for Error {

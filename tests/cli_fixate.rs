@@ -245,3 +245,35 @@ fn flags_a_run_would_ignore_are_refused() {
         assert!(err.contains(bad[bad.len() - 2]), "{bad:?}: {err}");
     }
 }
+
+#[test]
+fn the_pan_axis_comes_from_robot_and_pan_joint() {
+    // The feed-forward loop runs on the pan joint's drive model: the default is the
+    // compiled-in Puma's joint 6, the same as the file's.
+    let run = |extra: &[&str]| {
+        let mut a = vec!["fixate", "--json", "--controller", "feedforward"];
+        a.extend_from_slice(extra);
+        json(&a)
+    };
+    let default = run(&[]);
+    assert_eq!(run(&["--robot", "robots/puma560.yaml", "--pan-joint", "6"]), default);
+    // Joint 4's drive (another gear, the forearm's inertia) is another loop.
+    let j4 = run(&["--robot", "robots/puma560.yaml", "--pan-joint", "4"]);
+    assert_ne!(j4["rms_px"], default["rms_px"]);
+    // The Stanford arm's file gives its motors' inertia and gear only: a clear error naming
+    // the fields the drive needs.
+    let out = symdyn(&["fixate", "--robot", "robots/stanford.yaml", "--pan-joint", "6"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && !err.contains("panicked"), "{err}");
+    assert!(err.contains("joint 6's motor gives no Km, Rm, Ki, imax or vmax"), "{err}");
+    for bad in [&["--pan-joint", "7"][..], &["--pan-joint", "0"]] {
+        let out = symdyn(&[&["fixate"][..], bad].concat());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains("--pan-joint: expected 1 to 6"), "{err}");
+    }
+    // Two axes tilt on the joint before the pan joint.
+    let two = run(&["--two-axis", "--pan-joint", "6"]);
+    assert_eq!(two, run(&["--two-axis"]));
+    let out = symdyn(&["fixate", "--controller", "feedforward", "--two-axis", "--pan-joint", "1"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("pan joint 1 has none"));
+}

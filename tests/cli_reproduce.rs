@@ -25,30 +25,23 @@ fn every_row_has_the_contract_fields() {
 }
 
 #[test]
-fn the_rows_this_session_supplies_are_close_to_the_book() {
+fn the_json_rows_are_the_librarys() {
+    // The numbers against the book are checked in experiments/tests/reproduce.rs; the CLI
+    // prints the library's rows, every field, `book` null where it was lost.
     let all = rows(&["reproduce", "--json"]);
-    let get = |id: &str| {
-        all.iter().find(|r| r["id"] == id).unwrap_or_else(|| panic!("row {id}"))["ours"]
-            .as_f64()
-            .unwrap()
-    };
-    let within = |id: &str, want: f64, rel: f64| {
-        let got = get(id);
-        assert!((got - want).abs() <= rel * want.abs(), "{id}: {got} vs {want}");
-    };
-    within("gravity-qn-j2", 31.6399, 1e-5);
-    within("j6-velocity-loop-dc-gain", 12.8, 0.02);
-    within("j6-velocity-loop-pole", 137.0, 0.08);
-    within("dac-usable-range", 0.88, 0.01);
-    for (j, v) in [120.0, 163.0, 129.0, 406.0, 366.0, 440.0].iter().enumerate() {
-        within(&format!("j{}-vsat-speed", j + 1), *v, 0.01);
+    let lib = symdyn_experiments::reproduce::reproduce(&Default::default()).unwrap();
+    assert_eq!(all.len(), lib.len());
+    for (r, l) in all.iter().zip(&lib) {
+        assert_eq!(r["id"], l.id.as_str());
+        // serde_json's reader (without `float_roundtrip`) may land an ulp away.
+        let same = |json: &serde_json::Value, x: f64| match json.as_f64() {
+            Some(v) => (v - x).abs() <= 4.0 * f64::EPSILON * x.abs(),
+            None => json.is_null() && !x.is_finite(),
+        };
+        assert!(same(&r["ours"], l.ours) && same(&r["book"], l.book), "{r} vs {l:?}");
+        assert_eq!((r["unit"].as_str(), r["source"].as_str()), (Some(l.unit), Some(l.source)));
+        assert_eq!(r["note"], l.note.as_str());
     }
-    // §8.1.3, Fig. 8.3: the swing bottoms out at the velocity loop's limit (Table 2.20's
-    // 1.42 rad/s; the book measured 1.6) and starts to decelerate at about 0.45 s.
-    within("j1-unimate-swing-vsat", -1.6, 0.15);
-    within("j1-unimate-decel-time", 0.45, 0.05);
-    within("j6-dvl-pole-real", 0.384, 1e-6);
-    within("j6-dvl-pole-complex-abs", 0.564, 0.01);
 }
 
 #[test]

@@ -183,54 +183,14 @@ fn a_step_that_stiction_holds_has_no_time_constant() {
 }
 
 #[test]
-fn the_simulated_digital_velocity_loop_follows_its_discrete_linear_model() {
-    // Written out here from the loop's structure (§7.5.1): the motor `Km/(Js + B)` behind a
-    // zero-order hold at T = 20 ms, the 3-point estimator (3 − 4z⁻¹ + z⁻²)/(2T) on its
-    // angle, and the PI Kv (1 − 0.85 z⁻¹)/(1 − z⁻¹):
-    // Ω/Ωd = C·Pω / (1 + C·E·Pθ), evaluated at z = e^{jωT}.
+fn the_digital_velocity_frequency_response_reports_its_loop_parameters() {
+    // The numbers are checked against the loop's discrete linear model in
+    // experiments/tests/servo.rs; the CLI gives the parameters that model needs.
     let v = json(&["servo", "--loop", "digital-velocity", "--response", "frequency", "--json"]);
-    let s = |k: &str| v["summary"][k].as_f64().unwrap();
-    let (kv, j, b, km, t) = (s("kv"), s("inertia"), s("viscous"), s("km"), 0.02);
-    type C = (f64, f64);
-    let mul = |a: C, b: C| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
-    let div = |a: C, b: C| {
-        let d = b.0 * b.0 + b.1 * b.1;
-        ((a.0 * b.0 + a.1 * b.1) / d, (a.1 * b.0 - a.0 * b.1) / d)
-    };
-    let p = b / j;
-    let a = (-p * t).exp();
-    let model = |f: f64| {
-        let w = std::f64::consts::TAU * f * t;
-        let z = (w.cos(), w.sin());
-        let zi = div((1.0, 0.0), z);
-        let zi2 = mul(zi, zi);
-        let p_omega = div(((km / b) * (1.0 - a), 0.0), (z.0 - a, z.1));
-        let b1 = (km / b) * (t - (1.0 - a) / p);
-        let b0 = (km / b) * ((1.0 - a) / p - a * t);
-        let p_theta = div((b1 * z.0 + b0, b1 * z.1), mul((z.0 - 1.0, z.1), (z.0 - a, z.1)));
-        let e = ((3.0 - 4.0 * zi.0 + zi2.0) / (2.0 * t), (-4.0 * zi.1 + zi2.1) / (2.0 * t));
-        let c = div((kv * (1.0 - 0.85 * zi.0), -kv * 0.85 * zi.1), (1.0 - zi.0, -zi.1));
-        let cl = div(mul(c, p_omega), (1.0 + mul(mul(c, e), p_theta).0, mul(mul(c, e), p_theta).1));
-        (20.0 * (cl.0.hypot(cl.1)).log10(), cl.1.atan2(cl.0).to_degrees())
-    };
-    let rows = v["rows"].as_array().unwrap();
-    let mut checked = 0;
-    for r in rows {
-        let (f, db, phase) =
-            (r[0].as_f64().unwrap(), r[1].as_f64().unwrap(), r[2].as_f64().unwrap());
-        // The model is of the speed at the sampling instants; the simulation correlates the
-        // continuous speed, whose inter-sample ripple shows above a few hertz.
-        if f > 2.5 {
-            continue;
-        }
-        let (want_db, want_phase) = model(f);
-        assert!(
-            (db - want_db).abs() < 0.1 && (phase - want_phase).abs() < 1.0,
-            "{f} Hz: simulated {db} dB {phase}°, model {want_db} dB {want_phase}°"
-        );
-        checked += 1;
+    for k in ["minus_3dB", "phase_lag_at_0.67_Hz", "kv", "inertia", "viscous", "km"] {
+        assert!(v["summary"][k].is_number(), "{k}: {v}");
     }
-    assert!(checked >= 10, "{checked} frequencies");
+    assert_eq!(v["columns"], serde_json::json!(["f_Hz", "gain_dB", "phase_deg"]));
 }
 
 #[test]
@@ -256,4 +216,49 @@ fn only_a_puma_models_joint_1_is_trimmed_to_table_2_20() {
     std::fs::write(&other, text).unwrap();
     let untrimmed = peak(Some(other.to_str().unwrap()));
     assert!(untrimmed < -1.7 && untrimmed > -1.92, "{untrimmed}");
+}
+
+#[test]
+fn computed_torque_moves_every_joint_or_one_to_its_target() {
+    let run = |extra: &[&str]| {
+        let mut a = vec!["servo", "--loop", "computed-torque", "--json"];
+        a.extend_from_slice(extra);
+        json(&a)
+    };
+    // --joint all: one error column per joint, then the torques; the summary per joint.
+    let all = run(&["--joint", "all", "--amplitude", "5"]);
+    let columns: Vec<String> = all["columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_str().unwrap().to_string())
+        .collect();
+    let mut want = vec!["t_s".to_string()];
+    want.extend((1..=6).map(|j| format!("error{j}_rad")));
+    want.extend((1..=6).map(|j| format!("torque{j}_Nm")));
+    assert_eq!(columns, want);
+    for j in 1..=6 {
+        assert!(all["summary"][format!("peak_error{j}")].is_number(), "{all}");
+    }
+    assert_eq!(all["rows"][0].as_array().unwrap().len(), 13);
+    // --to: one joint's absolute target in degrees, the same run as the swing that ends there
+    // (qn's joint 2 is at 45°).
+    let to = run(&["--joint", "2", "--to", "55"]);
+    let swing = run(&["--joint", "2", "--amplitude", "10"]);
+    assert_eq!(to["summary"], swing["summary"]);
+    // Refusals that say which flag.
+    for (bad, says) in [
+        (&["servo", "--loop", "computed-torque", "--to", "1,2"][..], "--to: expected 6"),
+        (&["servo", "--loop", "computed-torque", "--to", "10", "--amplitude", "5"], "--to"),
+        (&["servo", "--to", "10"], "--to"),
+        (&["servo", "--joint", "all"], "--joint all"),
+        (&["servo", "--joint", "x"], "--joint"),
+    ] {
+        let out = symdyn(bad);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success() && !err.contains("panicked") && err.contains(says),
+            "{bad:?}: {err}"
+        );
+    }
 }

@@ -1,0 +1,99 @@
+//! The fixation loop called as a library: against the closed loop worked out separately,
+//! the book's figures, and the pan axis taken from a robot's drive.
+
+use symdyn_experiments::fixation::{
+    Controller, FixationSetup, LoopModel, TwoAxisSetup, fixate, pan_axis, two_axis,
+};
+use symdyn_runtime::{Complex, roots};
+
+fn puma() -> symdyn_compiler::Robot {
+    symdyn_experiments::puma().unwrap()
+}
+
+#[test]
+fn pole_placement_moves_along_its_root_locus_with_the_lens_gain() {
+    // Eq. 7.23's design, from the book's numbers alone: on the plant Klens/(z²(z − 1)) with
+    // the printed denominator R = z³ − 0.6 z² + 0.4 z − 0.8, the closed loop
+    // R (z³ − z²) + Klens S must be z³ (z − 0.4)(z² − 1.2 z + 0.52) (poles 0.6 ± 0.4j, 0.4,
+    // 0) at Klens = 708: so 708 S = 0.992 z³ − 0.8 z² (the printed 7.01 : 5.65), and at
+    // another lens gain, k = Klens/708, the loop is z² (z⁴ − 1.6 z³ + z² +
+    // (0.992 k − 1.2) z + 0.8 − 0.8 k).
+    let pan = pan_axis(&puma(), 6).unwrap();
+    for klens in [500.0, 708.0, 1000.0, 1200.0] {
+        let k = klens / 708.0;
+        let ch = [1.0, -1.6, 1.0, 0.992 * k - 1.2, 0.8 - 0.8 * k];
+        let mut out = [Complex::default(); 15];
+        let n = roots(&ch, &mut out);
+        let want = out[..n].iter().map(|z| z.abs()).fold(0.0, f64::max);
+        let setup =
+            FixationSetup { controller: Controller::Poleplace, klens, ..Default::default() };
+        let run = fixate(&pan, &setup).unwrap();
+        assert!(
+            (run.dominant_pole_abs - want).abs() < 2e-3,
+            "{klens}: {} vs {want}",
+            run.dominant_pole_abs
+        );
+    }
+}
+
+#[test]
+fn the_single_rate_loop_is_linear_and_the_pid_reproduces_fig_7_5() {
+    let pan = pan_axis(&puma(), 6).unwrap();
+    let rms = |v: f64| {
+        let setup = FixationSetup { peak_velocity: v, ..Default::default() };
+        fixate(&pan, &setup).unwrap().merits(setup.duration, setup.klens).rms_px
+    };
+    assert!((rms(0.5) / rms(0.25) - 2.0).abs() < 0.05);
+    let setup =
+        FixationSetup { controller: Controller::Pid, peak_velocity: 0.84, ..Default::default() };
+    let pkpk = fixate(&pan, &setup).unwrap().merits(5.0, 708.0).pkpk_px;
+    assert!((pkpk - 90.0).abs() < 10.0, "{pkpk} px (the book: about 90)");
+}
+
+#[test]
+fn the_pan_axis_is_the_robots_joint_drive_at_its_nominal_pose() {
+    // The Puma's joint 6 by default: its drive, and M66 at qn reflected through the gear.
+    let robot = puma();
+    let pan = pan_axis(&robot, 6).unwrap();
+    let d = symdyn_experiments::drive(&robot, 5).unwrap();
+    let m = symdyn_compiler::NumericEngine::new(&robot).inertia(&symdyn_experiments::QN).unwrap();
+    assert_eq!(pan.drive, d);
+    assert!((pan.inertia - m[(5, 5)] / (d.gear * d.gear)).abs() < 1e-15);
+    // Another joint's drive changes a run on the drive model: joint 4 carries the forearm's
+    // inertia behind a slower gear.
+    let ff = FixationSetup {
+        controller: Controller::Feedforward,
+        model: LoopModel::Nonlinear,
+        ..Default::default()
+    };
+    let rms = |joint| {
+        let run = fixate(&pan_axis(&robot, joint).unwrap(), &ff).unwrap();
+        run.merits(ff.duration, ff.klens).rms_px
+    };
+    assert_ne!(rms(4), rms(6));
+    // A drive without the motor data is a clear error naming what is missing.
+    let stanford = symdyn_compiler::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/stanford.yaml"),
+        &Default::default(),
+    )
+    .unwrap();
+    let err = pan_axis(&stanford, 6).unwrap_err().to_string();
+    assert_eq!(
+        err,
+        "joint 6's motor gives no Km, Rm, Ki, imax or vmax, which the servo models need"
+    );
+    assert!(pan_axis(&robot, 7).is_err() && pan_axis(&robot, 0).is_err());
+}
+
+#[test]
+fn two_axis_fixation_corrects_the_wrist_coupling() {
+    let robot = puma();
+    let run = two_axis(&robot, &TwoAxisSetup { peak_velocity: 1.0, ..Default::default() }).unwrap();
+    assert_eq!(run.coupling, robot.gear_matrix()[(5, 4)]);
+    assert!(run.coupling != 0.0);
+    // The tilt motion is half the pan's, so is its error, roughly; both far under the
+    // feedback designs' tens of pixels.
+    assert!(run.pan_px.0 < 12.0 && run.tilt_px.0 < 1.2 * run.pan_px.0 && run.lost_fields == 0);
+    let first = TwoAxisSetup { pan_joint: 1, ..Default::default() };
+    assert!(two_axis(&robot, &first).is_err());
+}
