@@ -3,10 +3,9 @@
 use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
-use serde::Serialize;
 use symdyn_compiler::{
-    Evaluation, Family, JointState as State, NumericEngine, Robot, SymbolicEngine, parse_csv,
-    read_states,
+    Evaluation, EvaluationRecord, JointState as State, NumericEngine, Robot, SymbolicEngine,
+    parse_csv, read_states,
 };
 
 use crate::Error;
@@ -53,27 +52,6 @@ enum Engine {
     Numeric,
     /// The compiler's symbolic expressions, run by an interpreter.
     Symbolic,
-}
-
-/// One state's results, as `--json` prints them.
-#[derive(Debug, Serialize)]
-struct Output {
-    torque: Vec<f64>,
-    gravity: Vec<f64>,
-    inertia: Vec<Vec<f64>>,
-    coriolis: Vec<f64>,
-    jacobian0: Vec<Vec<f64>>,
-    fkine: Vec<Vec<f64>>,
-    torque_dq: Vec<Vec<f64>>,
-    torque_dqd: Vec<Vec<f64>>,
-    inverse_inertia: Vec<Vec<f64>>,
-    coriolis_matrix: Vec<Vec<f64>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    forward: Option<Vec<f64>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    forward_dq: Option<Vec<Vec<f64>>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    forward_dqd: Option<Vec<Vec<f64>>>,
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
@@ -131,8 +109,10 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let stdout = std::io::stdout();
     let mut out = BufWriter::new(stdout.lock());
     if args.json {
-        let json: Vec<Output> =
-            results.iter().filter_map(|(e, f)| f.as_ref().map(|f| output(e, f))).collect();
+        let json: Vec<EvaluationRecord> = results
+            .iter()
+            .filter_map(|(e, f)| f.as_ref().map(|f| EvaluationRecord::new(e, f)))
+            .collect();
         serde_json::to_writer(&mut out, &json).map_err(std::io::Error::from)?;
         writeln!(out)?;
     } else {
@@ -142,28 +122,6 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     }
     out.flush()?;
     Ok(())
-}
-
-fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
-    m.row_iter().map(|r| r.iter().copied().collect()).collect()
-}
-
-fn output(e: &Evaluation, f: &Family) -> Output {
-    Output {
-        torque_dq: rows(&f.torque_dq),
-        torque_dqd: rows(&f.torque_dqd),
-        inverse_inertia: rows(&f.inverse_inertia),
-        coriolis_matrix: rows(&f.coriolis_matrix),
-        forward: f.forward.as_ref().map(|x| x.qdd.iter().copied().collect()),
-        forward_dq: f.forward.as_ref().map(|x| rows(&x.dq)),
-        forward_dqd: f.forward.as_ref().map(|x| rows(&x.dqd)),
-        torque: e.torque.iter().copied().collect(),
-        gravity: e.gravity.iter().copied().collect(),
-        inertia: rows(&e.inertia),
-        coriolis: e.coriolis.iter().copied().collect(),
-        jacobian0: rows(&e.jacobian0),
-        fkine: e.fkine.row_iter().map(|r| r.iter().copied().collect()).collect(),
-    }
 }
 
 fn table(

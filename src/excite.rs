@@ -155,13 +155,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let times = Fourier::times(args.rate, count);
     let states = e.trajectory.states(&times);
     let one = &states[..count / args.periods];
-    let conditions = |f: &Fourier| {
-        let s = f.states(&times[..one.len()]);
-        let unscaled = identify::stacked(&reg, &s);
-        let mut scaled = unscaled.clone();
-        identify::scale_columns(&mut scaled);
-        (identify::matrix_condition(&scaled), identify::matrix_condition(&unscaled))
-    };
+    let conditions = |f: &Fourier| identify::conditions(&reg, &f.states(&times[..one.len()]));
     let (condition, unscaled) = conditions(&e.trajectory);
     let (initial, initial_unscaled) = conditions(&e.initial);
     if let Some(out) = &args.out {

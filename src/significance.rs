@@ -194,7 +194,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     }
 
     if let Some(file) = &args.histogram {
-        histogram(file, &robot, &ranked)?;
+        let title = format!("{}: log10 |coefficient| of the torque terms", robot.name);
+        let coeffs: Vec<f64> = ranked.iter().flatten().map(|t| t.coeff).collect();
+        symdyn_experiments::figure::histogram(file, &title, &coeffs)?;
     }
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
@@ -311,43 +313,4 @@ fn report_text(
         "* the model's threshold for that joint (cull); errors in N·m (N for prismatic joints)"
     )?;
     Ok(())
-}
-
-fn histogram(file: &PathBuf, robot: &Robot, ranked: &[Vec<RankedTerm>]) -> Result<(), Error> {
-    use plotters::prelude::*;
-    let logs: Vec<f64> =
-        ranked.iter().flatten().map(|t| t.coeff.abs().log10()).filter(|v| v.is_finite()).collect();
-    let lo = logs.iter().copied().fold(f64::INFINITY, f64::min).floor() as i32;
-    let hi = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max).ceil() as i32;
-    let (lo, hi) = if lo < hi { (lo, hi) } else { (-1, 1) };
-    let bins_per_decade = 4;
-    let nbins = ((hi - lo) * bins_per_decade) as usize;
-    let mut counts = vec![0u32; nbins.max(1)];
-    for v in &logs {
-        let b = (((v - lo as f64) * bins_per_decade as f64) as usize).min(counts.len() - 1);
-        counts[b] += 1;
-    }
-    let ymax = counts.iter().copied().max().unwrap_or(1).max(1);
-    let plot = || -> Result<(), Box<dyn std::error::Error>> {
-        let root = SVGBackend::new(file, (800, 480)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!("{}: log10 |coefficient| of the torque terms", robot.name),
-                ("sans-serif", 20),
-            )
-            .margin(16)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(lo as f64..hi as f64, 0u32..ymax + ymax / 10 + 1)?;
-        chart.configure_mesh().x_desc("log10 |coefficient|").y_desc("terms").draw()?;
-        chart.draw_series(counts.iter().enumerate().map(|(b, &c)| {
-            let x0 = lo as f64 + b as f64 / bins_per_decade as f64;
-            let x1 = x0 + 1.0 / bins_per_decade as f64;
-            Rectangle::new([(x0, 0), (x1, c)], BLUE.mix(0.6).filled())
-        }))?;
-        root.present()?;
-        Ok(())
-    };
-    plot().map_err(|e| Error::msg(format!("{}: cannot write the histogram: {e}", file.display())))
 }

@@ -20,6 +20,7 @@
 #![deny(missing_docs)]
 
 mod angle;
+mod counts;
 mod derivatives;
 mod derive;
 mod emit;
@@ -31,12 +32,15 @@ pub mod identify;
 mod input;
 mod model;
 mod numeric;
+mod package_dir;
+mod record;
 pub mod regressor;
 mod significance;
 mod sop;
 mod symbolic;
 mod yaml;
 
+pub use counts::{FunctionCounts, function_counts};
 pub use derivatives::Derivatives;
 pub use derive::expand_derive;
 pub use emit::{
@@ -54,6 +58,8 @@ pub use model::{
     Motor, Pose, Robot,
 };
 pub use numeric::{Evaluation, Family, Forward, NumericEngine, StateError};
+pub use package_dir::{Target, target, valid_package_name, write_crate};
+pub use record::EvaluationRecord;
 pub use significance::{
     CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, culled, horner, kept, monte_carlo,
     rank, states,

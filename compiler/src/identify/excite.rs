@@ -261,6 +261,14 @@ pub fn condition(reg: &Regressor, states: &[State]) -> f64 {
     matrix_condition(&w)
 }
 
+/// [`condition`] and the same without the column scaling, from one stacking.
+pub fn conditions(reg: &Regressor, states: &[State]) -> (f64, f64) {
+    let unscaled = stacked(reg, states);
+    let mut scaled = unscaled.clone();
+    scale_columns(&mut scaled);
+    (matrix_condition(&scaled), matrix_condition(&unscaled))
+}
+
 /// `σ_max / σ_min` of `w` (infinite when `σ_min` is zero or `w` has more columns than rows).
 pub fn matrix_condition(w: &DMatrix<f64>) -> f64 {
     if w.ncols() == 0 {

@@ -41,7 +41,7 @@ pub use data::{DEFAULT_CUTOFF, Data, FILTER_ORDER, Samples, csv, parse_data, rea
 pub use estimate::{Estimate, Identification, RANK_TOLERANCE, identify};
 pub use excite::{
     DEFAULT_PRISMATIC, DEFAULT_REVOLUTE, Envelope, Excitation, Fourier, Options, condition,
-    envelopes, matrix_condition, optimise, scale_columns, stacked,
+    conditions, envelopes, matrix_condition, optimise, scale_columns, stacked,
 };
 pub use filter::Butterworth;
 
