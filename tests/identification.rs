@@ -12,7 +12,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use symdyn_compiler::regressor::Regressor;
 use symdyn_compiler::{ChainSelection, Robot, load};
-use symdyn_runtime::{Arm, Dynamics, Friction, WithParameters};
+use symdyn_runtime::{Arm, Dynamics, WithParameters};
 
 #[derive(Debug, Clone, Copy, Default)]
 struct Puma;
@@ -111,22 +111,7 @@ fn experiment(seed: &str, periods: f64, every: usize) -> Log {
         &with_payload(&names, &puma560::STANDARD_PARAMETERS).try_into().unwrap(),
     );
     let model = WithParameters::new(Puma, truth);
-    let friction: [(f64, Friction); N] = core::array::from_fn(|i| {
-        let j = &robot.joints[i];
-        let f = j.friction.unwrap();
-        let gear = j.motor.map_or(1.0, |m| m.gear);
-        (
-            gear,
-            Friction {
-                b_pos: f.viscous.pos,
-                b_neg: f.viscous.neg,
-                tc_pos: f.coulomb.pos,
-                tc_neg: f.coulomb.neg,
-                ts_pos: f.stiction.pos,
-                ts_neg: f.stiction.neg,
-            },
-        )
-    });
+    let friction = symdyn_experiments::ArmDrives::<N>::of(&robot).unwrap().friction;
     let (q0, _, _) = traj.at(0.0);
     let mut arm = Arm::new(model, q0, friction);
     // The wrist's cross-coupling too: the motors turn at G qd.

@@ -93,14 +93,7 @@ fn swing<D: Dynamics<6>>(
     friction: [(f64, Friction); 6],
     resolution: [f64; 6],
 ) -> (Vec<[f64; 12]>, Arm<6, D>) {
-    let q0 = [
-        0.0,
-        std::f64::consts::FRAC_PI_4,
-        -std::f64::consts::PI,
-        0.0,
-        std::f64::consts::FRAC_PI_4,
-        0.0,
-    ];
+    let q0 = symdyn_experiments::QN; // the nominal pose qn
     let trajectory: [Quintic; 6] = core::array::from_fn(|i| Quintic {
         start: q0[i],
         end: q0[i] + if i == 0 { 30f64.to_radians() } else { 0.05 },

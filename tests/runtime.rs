@@ -315,14 +315,7 @@ fn computed_torque_swing(model_at_demand: bool) {
     use symdyn_runtime::{ComputedTorque, Quintic, run};
     // §8.1.5: joint 1 swings 30° in 0.5 s; the others hold. Control every 2 ms on encoder
     // angles (1000 counts per motor revolution), plant integrated at 0.2 ms with friction.
-    let q0 = [
-        0.0,
-        std::f64::consts::FRAC_PI_4,
-        -std::f64::consts::PI,
-        0.0,
-        std::f64::consts::FRAC_PI_4,
-        0.0,
-    ];
+    let q0 = symdyn_experiments::QN; // the nominal pose qn
     let friction = puma_friction();
     let mut arm: Arm<6, Puma> = Arm::new(Puma, q0, friction);
     let trajectory: [Quintic; 6] = core::array::from_fn(|i| Quintic {
@@ -417,14 +410,7 @@ fn the_unimate_swing_saturates_the_velocity() {
 
 #[test]
 fn stiction_holds_the_arm_joints_below_breakaway_and_releases_one_above() {
-    let q0 = [
-        0.0,
-        std::f64::consts::FRAC_PI_4,
-        -std::f64::consts::PI,
-        0.0,
-        std::f64::consts::FRAC_PI_4,
-        0.0,
-    ];
+    let q0 = symdyn_experiments::QN; // the nominal pose qn
     let friction = puma_friction();
     let g = Puma.gravity(&q0);
     // Gravity compensated, plus 90 % of the breakaway torque in the direction a positive

@@ -125,33 +125,23 @@ pub fn write(file: &Path, panels: &[Panel], x_label: &str, caption: &str) -> Res
                     }
                 }};
             }
-            if panel.log_x {
-                let lo = x0.max(1e-6);
-                let mut chart =
-                    builder.build_cartesian_2d((lo..x1).log_scale(), (y0 - pad)..(y1 + pad))?;
-                let mut mesh = chart.configure_mesh();
-                mesh.disable_mesh()
-                    .y_desc(panel.y_label.as_str())
-                    .y_label_formatter(&y_tick)
-                    .label_style(("serif", 13));
-                if last {
-                    mesh.x_desc(x_label);
-                }
-                mesh.draw()?;
-                curves!(chart);
-            } else {
-                let mut chart = builder.build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))?;
-                let mut mesh = chart.configure_mesh();
-                mesh.disable_mesh()
-                    .y_desc(panel.y_label.as_str())
-                    .y_label_formatter(&y_tick)
-                    .label_style(("serif", 13));
-                if last {
-                    mesh.x_desc(x_label);
-                }
-                mesh.draw()?;
-                curves!(chart);
+            // The chart on an x axis of either kind (linear, or log for frequencies).
+            macro_rules! chart {
+                ($x:expr) => {{
+                    let mut chart = builder.build_cartesian_2d($x, (y0 - pad)..(y1 + pad))?;
+                    let mut mesh = chart.configure_mesh();
+                    mesh.disable_mesh()
+                        .y_desc(panel.y_label.as_str())
+                        .y_label_formatter(&y_tick)
+                        .label_style(("serif", 13));
+                    if last {
+                        mesh.x_desc(x_label);
+                    }
+                    mesh.draw()?;
+                    curves!(chart);
+                }};
             }
+            if panel.log_x { chart!((x0.max(1e-6)..x1).log_scale()) } else { chart!(x0..x1) }
         }
         root.present()?;
         Ok(())

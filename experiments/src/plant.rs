@@ -65,9 +65,16 @@ pub(crate) fn joint_index(robot: &Robot, joint: usize) -> Result<usize, Error> {
     Ok(joint - 1)
 }
 
+/// Joint `j` (0-based) of the model, or an error saying how many there are.
+fn joint(robot: &Robot, j: usize) -> Result<&symdyn_compiler::Joint, Error> {
+    robot.independent().get(j).copied().ok_or_else(|| {
+        Error::setup(format!("joint {}: the model has {} joints", j + 1, robot.dof()))
+    })
+}
+
 /// A joint's motor friction from the model (none when the model gives none).
-fn friction(robot: &Robot, j: usize) -> Friction {
-    robot.independent()[j].friction.map_or(Friction::NONE, |f| Friction {
+fn friction(joint: &symdyn_compiler::Joint) -> Friction {
+    joint.friction.map_or(Friction::NONE, |f| Friction {
         b_pos: f.viscous.pos,
         b_neg: f.viscous.neg,
         tc_pos: f.coulomb.pos,
@@ -80,7 +87,8 @@ fn friction(robot: &Robot, j: usize) -> Friction {
 /// Joint `j`'s (0-based) motor, amplifier and friction from the model; an error naming
 /// every field the motor lacks.
 pub fn drive(robot: &Robot, j: usize) -> Result<Drive, Error> {
-    let m = robot.independent()[j]
+    let joint = joint(robot, j)?;
+    let m = joint
         .motor
         .ok_or_else(|| Error::setup(format!("joint {} has no motor in the model", j + 1)))?;
     let fields = [("Km", m.km), ("Rm", m.rm), ("Ki", m.ki), ("imax", m.imax), ("vmax", m.vmax)];
@@ -106,7 +114,7 @@ pub fn drive(robot: &Robot, j: usize) -> Result<Drive, Error> {
         imax,
         vmax,
         encoder: m.encoder.unwrap_or(0) as f64,
-        friction: friction(robot, j),
+        friction: friction(joint),
     })
 }
 
@@ -138,7 +146,7 @@ pub fn velocity_loop(robot: &Robot, j: usize, d: &Drive) -> Result<VelocityLoop,
 /// the armature `G² Jm`) reflected through the gear.
 pub fn motor_inertia(robot: &Robot, j: usize, q: &[f64]) -> Result<f64, Error> {
     let m = NumericEngine::new(robot).inertia(q).map_err(|e| Error::setup(e.to_string()))?;
-    let g = robot.independent()[j].motor.map_or(1.0, |m| m.gear);
+    let g = joint(robot, j)?.motor.map_or(1.0, |m| m.gear);
     Ok(m[(j, j)] / (g * g))
 }
 
@@ -175,7 +183,7 @@ impl<const N: usize> ArmDrives<N> {
         };
         for (j, joint) in joints.iter().enumerate() {
             let gear = joint.motor.map_or(1.0, |m| m.gear);
-            out.friction[j] = (gear, friction(robot, j));
+            out.friction[j] = (gear, friction(joint));
             out.limit[j] = joint.limits.torque.unwrap_or(f64::INFINITY);
             if let Some(e) = joint.motor.and_then(|m| m.encoder).filter(|&e| e > 0) {
                 out.resolution[j] = std::f64::consts::TAU / e as f64 / gear.abs();

@@ -8,11 +8,10 @@ use crate::{Error, num};
 
 pub(super) fn rows(c: &Context, t: &mut Table) -> Result<(), Error> {
     let robot = c.robot;
-    let model = c.given.then_some(());
     let qn = crate::QN;
     // The arm rows simulate the committed generated Puma; another model changes only their
     // drives and friction.
-    let arm_note = if model.is_some() {
+    let arm_note = if c.given {
         " (--model: the arm's rigid-body dynamics stay the committed generated Puma's; its drives and friction are the model's)"
     } else {
         ""

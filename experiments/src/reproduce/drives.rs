@@ -10,7 +10,6 @@ use crate::{Error, num};
 
 pub(super) fn rows(c: &Context, t: &mut Table) -> Result<(), Error> {
     let robot = c.robot;
-    let model = c.given.then_some(());
     let gravity = |q: &[f64; 6]| c.gravity(q);
     let d6 = c.d6;
     // Gravity at the nominal pose, from the generated code.
@@ -23,7 +22,7 @@ pub(super) fn rows(c: &Context, t: &mut Table) -> Result<(), Error> {
             g[j],
             "N·m",
             "puma560.md reference; §2.2.2",
-            if model.is_none() {
+            if !c.given {
                 "generated torque code (generated/puma560), consensus parameters".into()
             } else {
                 "the numeric engine on the given model".into()

@@ -52,8 +52,9 @@ pub struct HybridRun {
 /// at the nominal pose; the target sits `target` m (laterally, at the camera's radius) from
 /// where the swing ends — by default where the book's arm came to rest, θ1 = −0.0884 rad
 /// (the book also says "approximately 20 mm", which at this pose's radius would be
-/// −0.033 rad: the two printed numbers disagree). Klens = 0.766 mm/pixel; the visual PD gains (set "empirically" in
-/// the book) are those of [`hybrid_gains`]. An error if a joint's drive is incomplete.
+/// −0.033 rad: the two printed numbers disagree). Klens = 0.766 mm/pixel; the visual PD
+/// gains (set "empirically" in the book) are those of [`hybrid_gains`]. The arm is the
+/// committed generated Puma with `robot`'s drives; an error if one is incomplete.
 pub fn hybrid(robot: &Robot, setup: &HybridSetup) -> Result<HybridRun, Error> {
     check_duration(setup.duration)?;
     if setup.target.is_some_and(|t| !(t.is_finite() && t.abs() <= 1.0)) {
@@ -62,8 +63,9 @@ pub fn hybrid(robot: &Robot, setup: &HybridSetup) -> Result<HybridRun, Error> {
     let (target, duration) = (setup.target, setup.duration);
     let q0 = QN;
     let ArmDrives { friction, limit, resolution } = ArmDrives::<6>::of(robot)?;
-    for i in 0..6 {
-        crate::plant::drive(robot, i)?;
+    // Every drive complete (the limits are the current limits), as the book's arm's are.
+    for j in 0..6 {
+        crate::plant::drive(robot, j)?;
     }
     let start = 0.5;
     let trajectory: [Quintic; 6] = core::array::from_fn(|i| Quintic {
