@@ -69,6 +69,15 @@ pub(crate) struct Args {
     /// Puma model's joint 1 (name `puma560…`) is trimmed to its Table 2.20 speed.
     #[arg(long)]
     model: Option<PathBuf>,
+    /// URDF only: the link the chain starts from (default: the root link).
+    #[arg(long, requires = "model")]
+    base: Option<String>,
+    /// URDF only: the link the chain ends at (default: the deepest leaf).
+    #[arg(long, requires = "model")]
+    tip: Option<String>,
+    /// URDF only: accept inertias that break the triangle inequality of principal moments.
+    #[arg(long, requires = "model")]
+    allow_nonphysical: bool,
     /// The joint, 1-based; `all` moves every joint (--loop computed-torque only).
     #[arg(long, default_value = "6", value_parser = parse_joint)]
     joint: JointArg,
@@ -84,8 +93,10 @@ pub(crate) struct Args {
     /// book's arm came to rest).
     #[arg(long)]
     amplitude: Option<f64>,
-    /// Computed torque: target angles in degrees, comma-separated, absolute: one per joint,
-    /// or one with a single --joint (instead of the --amplitude swing from qn).
+    /// Computed torque: targets, comma-separated, absolute, in degrees (metres for a
+    /// prismatic joint): one per joint, or one with a single --joint. Without it the Puma
+    /// swings by --amplitude from qn, and a --model's joints go to the middle of their
+    /// `limits.q` (halfway to the upper limit for a joint that starts there).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     to: Vec<f64>,
     /// Simulated time, s.
@@ -104,7 +115,14 @@ pub(crate) struct Args {
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let robot = match &args.model {
-        Some(p) => symdyn_compiler::load(p, &Default::default())?,
+        Some(p) => {
+            let selection = symdyn_compiler::ChainSelection {
+                base: args.base.clone(),
+                tip: args.tip.clone(),
+                allow_nonphysical: args.allow_nonphysical,
+            };
+            symdyn_compiler::load(p, &selection)?
+        }
         None => symdyn_experiments::puma()?,
     };
     let n = robot.dof();
@@ -177,20 +195,24 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
             exp::digital_velocity_step(&robot, &s)?
         }
         (Loop::ComputedTorque, Response::Swing | Response::Step) => {
-            // The arm plant runs the committed generated Puma: another model's drives would
-            // be paired with dynamics that are not its own.
-            if args.model.is_some() {
-                return Err(Error::msg(
-                    "--loop computed-torque runs the committed generated Puma 560; leave out --model",
-                ));
-            }
             let joints = match args.joint {
                 JointArg::All => Joints::All,
                 JointArg::One(j) => Joints::One(j),
             };
-            let to = targets(args, n, joint)?;
-            let degrees = amplitude.unwrap_or(30.0);
-            exp::puma_swing(&robot, joints, (degrees, to), duration.unwrap_or(0.8))?.series
+            if args.model.is_some() {
+                // Any model: its interpreted dynamics, the plant and the controller's model.
+                if amplitude.is_some() {
+                    return Err(Error::msg(
+                        "--amplitude swings the committed Puma from qn; with --model give the targets with --to (default: mid-range)",
+                    ));
+                }
+                let to = model_targets(args, &robot, joint)?;
+                exp::track(&robot, joints, to.as_deref(), duration)?.series
+            } else {
+                let to = targets(args, n, joint)?;
+                let degrees = amplitude.unwrap_or(30.0);
+                exp::puma_swing(&robot, joints, (degrees, to), duration.unwrap_or(0.8))?.series
+            }
         }
         (Loop::Hybrid, Response::Swing | Response::Step) => {
             if args.model.is_some() || joint != 1 {
@@ -237,6 +259,38 @@ fn targets(args: &Args, n: usize, joint: usize) -> Result<Option<[f64; 6]>, Erro
         (_, k) => {
             return Err(Error::msg(format!(
                 "--to: expected {n} comma-separated angles in degrees (or one with --joint J), found {k}"
+            )));
+        }
+    }
+    Ok(Some(to))
+}
+
+/// `--to` for a `--model`: every joint's target (rad or m); the joints `--to` does not name
+/// keep their start ([`symdyn_experiments::nominal_pose`]).
+fn model_targets(
+    args: &Args,
+    robot: &symdyn_compiler::Robot,
+    joint: usize,
+) -> Result<Option<Vec<f64>>, Error> {
+    if args.to.is_empty() {
+        return Ok(None);
+    }
+    if args.to.iter().any(|d| !(d.is_finite() && d.abs() <= 720.0)) {
+        return Err(Error::msg("--to: expected finite angles of at most 720° in size"));
+    }
+    let joints = robot.independent();
+    let si = |i: usize, v: f64| match joints[i].kind {
+        symdyn_compiler::JointKind::Revolute => v.to_radians(),
+        symdyn_compiler::JointKind::Prismatic => v,
+    };
+    let n = joints.len();
+    let mut to = symdyn_experiments::nominal_pose(robot);
+    match (args.joint, args.to.len()) {
+        (JointArg::One(_), 1) => to[joint - 1] = si(joint - 1, args.to[0]),
+        (_, k) if k == n => to = (0..n).map(|i| si(i, args.to[i])).collect(),
+        (_, k) => {
+            return Err(Error::msg(format!(
+                "--to: expected {n} comma-separated targets (or one with --joint J), found {k}"
             )));
         }
     }

@@ -92,18 +92,56 @@ fn current_mode_runs_into_voltage_saturation() {
 }
 
 #[test]
-fn computed_torque_refuses_a_model_it_would_not_simulate() {
-    let out = symdyn(&[
+fn computed_torque_runs_any_model_file() {
+    // The Stanford arm and the Panda URDF as published, interpreted: one error column per
+    // joint, every joint to its default target.
+    for (model, extra, n) in [
+        ("robots/stanford.yaml", &[][..], 6),
+        ("robots/external/panda.urdf", &["--tip", "panda_hand_tcp"][..], 7),
+    ] {
+        let mut a = vec!["servo", "--loop", "computed-torque", "--joint", "all", "--json"];
+        a.extend(["--model", model]);
+        a.extend(extra);
+        let v = json(&a);
+        let columns: Vec<&str> =
+            v["columns"].as_array().unwrap().iter().map(|c| c.as_str().unwrap()).collect();
+        let errors: Vec<String> = (1..=n).map(|j| format!("error{j}_rad")).collect();
+        assert_eq!(columns[0], "t_s");
+        assert_eq!(columns[1..=n], errors[..], "{model}");
+        assert!(v["rows"].as_array().unwrap().len() > 100, "{model}");
+        let peak = v["summary"]["peak_error"].as_f64().unwrap();
+        assert!(peak > 0.0 && peak < 5e-3, "{model}: {peak}");
+        assert!(v["summary"][format!("final_error{n}")].is_number(), "{model}");
+    }
+    // One joint to a target of its own (the Stanford arm's prismatic joint 3, in metres).
+    let one = [
         "servo",
         "--loop",
         "computed-torque",
         "--model",
         "robots/stanford.yaml",
         "--joint",
-        "1",
-    ]);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("leave out --model"));
+        "3",
+        "--to",
+        "0.9",
+        "--json",
+    ];
+    let v = json(&one);
+    assert!(v["summary"]["final_error"].as_f64().unwrap().abs() < 1e-3);
+    let fails = |args: &[&str], says: &str| {
+        let out = symdyn(args);
+        assert!(!out.status.success(), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(says), "{args:?}: {err}");
+    };
+    let stanford = ["servo", "--loop", "computed-torque", "--model", "robots/stanford.yaml"];
+    fails(&[&stanford[..], &["--amplitude", "10"]].concat(), "give the targets with --to");
+    fails(&[&stanford[..], &["--to", "1,2"]].concat(), "--to: expected 6");
+    fails(&["servo", "--loop", "computed-torque", "--tip", "x"], "--model");
+    fails(
+        &["servo", "--loop", "computed-torque", "--model", "robots/external/panda.urdf"],
+        "--tip",
+    );
 }
 
 #[test]

@@ -222,3 +222,64 @@ fn hybrid_control_takes_over_and_settles_on_the_target() {
     let far = hybrid(&puma(), &HybridSetup { target: Some(-0.08), ..Default::default() }).unwrap();
     assert!(far.final_angle() < run.final_angle());
 }
+
+/// A model file from the repository's `robots/`.
+fn model(file: &str, tip: Option<&str>) -> symdyn_compiler::Robot {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
+    let selection =
+        symdyn_compiler::ChainSelection { tip: tip.map(str::to_string), ..Default::default() };
+    symdyn_compiler::load(&path, &selection).unwrap()
+}
+
+#[test]
+fn computed_torque_tracks_every_joint_of_three_robots_from_their_model_files() {
+    // The Stanford arm (a prismatic joint), the Panda as published (URDF) and the Puma,
+    // each interpreted from its file: every joint to its default target (mid-range, or
+    // halfway to the upper limit), the move timed by the model's limits.
+    for (file, tip) in [
+        ("stanford.yaml", None),
+        ("external/panda.urdf", Some("panda_hand_tcp")),
+        ("puma560.yaml", None),
+    ] {
+        let robot = model(file, tip);
+        let run = symdyn_experiments::servo::track(&robot, Joints::All, None, None).unwrap();
+        let start = symdyn_experiments::nominal_pose(&robot);
+        let q = robot.independent();
+        for j in 0..robot.dof() {
+            // Every joint really moved: its start and target differ by a twentieth of its range.
+            let (lo, hi) = q[j].limits.q.unwrap();
+            let target = if (0.5 * (lo + hi) - start[j]).abs() > 0.01 * (hi - lo) {
+                0.5 * (lo + hi)
+            } else {
+                0.5 * (start[j] + hi)
+            };
+            assert!((target - start[j]).abs() > 0.05 * (hi - lo), "{file} joint {}", j + 1);
+            // Tracked during the move and on target at the end: the Puma's Coulomb friction,
+            // 80 % fed forward, leaves it a milliradian or two short.
+            let (peak, end) = (run.peak_error[j], run.final_error[j].abs());
+            assert!(peak < 5e-3, "{file} joint {}: peak error {peak}", j + 1);
+            assert!(end < 2e-3, "{file} joint {}: final error {end}", j + 1);
+        }
+    }
+}
+
+#[test]
+fn the_interpreted_puma_runs_the_generated_pumas_computed_torque() {
+    // Without friction or encoders nothing but rounding separates the interpreted model
+    // from the committed generated crate.
+    let robot = puma();
+    let mut to = QN;
+    for (t, d) in to.iter_mut().zip([20.0, -15.0, 25.0, 30.0, -20.0, 40.0]) {
+        *t += f64::to_radians(d);
+    }
+    let setup = ComputedTorqueSetup { start: QN, to, ..ComputedTorqueSetup::default() };
+    let interpreted = symdyn_compiler::Interpreted::<6>::new(&robot).unwrap();
+    let a = computed_torque(&interpreted, &setup).unwrap();
+    let b = computed_torque(&Puma, &setup).unwrap();
+    for (ra, rb) in a.series.rows.iter().zip(&b.series.rows) {
+        for (x, y) in ra.iter().zip(rb) {
+            assert!((x - y).abs() <= 1e-9 * y.abs().max(1.0), "{x} vs {y}");
+        }
+    }
+    assert!(b.peak_error.iter().all(|e| *e > 1e-5), "the arm moved: {:?}", b.peak_error);
+}

@@ -286,3 +286,88 @@ pub fn puma_swing(
         ComputedTorqueSetup { duration, ..ComputedTorqueSetup::for_robot(robot, QN, to, joints)? };
     computed_torque(&Puma, &setup)
 }
+
+/// Computed torque on any model file: its interpreted dynamics
+/// ([`Interpreted<N>`](symdyn_compiler::Interpreted), `N` picked from the model by
+/// [`dispatch`](symdyn_compiler::dispatch)) as plant and controller model, its drives
+/// ([`ArmDrives::of`]), from [`nominal_pose`](crate::nominal_pose): the `joints` each to
+/// `to` (rad or m, one per joint), by default to the middle of its `limits.q`; a joint
+/// that starts there goes halfway to its upper limit instead, and one without limits
+/// moves 0.5 rad (revolute) or 0.1 m (prismatic). The quintics take the book's 0.5 s, or
+/// longer where a moving joint's `limits.qd` or `limits.qdd` needs it (a quintic's peak
+/// speed is 15/8 and its peak acceleration 10/√3 of the move over its time, squared for
+/// the latter); `duration` defaults to that time plus 0.3 s.
+pub fn track(
+    robot: &Robot,
+    joints: Joints,
+    to: Option<&[f64]>,
+    duration: Option<f64>,
+) -> Result<Tracking, Error> {
+    let n = robot.dof();
+    if let Joints::One(j) = joints {
+        joint_index(robot, j)?;
+    }
+    let start = crate::nominal_pose(robot);
+    let to: Vec<f64> = match to {
+        Some(t) if t.len() == n => t.to_vec(),
+        Some(t) => {
+            return Err(Error::setup(format!("expected {n} target angles, found {}", t.len())));
+        }
+        None => robot
+            .independent()
+            .iter()
+            .zip(&start)
+            .map(|(j, &s)| match (j.limits.q, j.kind) {
+                (Some((lo, hi)), _) if (0.5 * (lo + hi) - s).abs() > 0.01 * (hi - lo) => {
+                    0.5 * (lo + hi)
+                }
+                (Some((_, hi)), _) => 0.5 * (s + hi),
+                (None, symdyn_compiler::JointKind::Revolute) => s + 0.5,
+                (None, symdyn_compiler::JointKind::Prismatic) => s + 0.1,
+            })
+            .collect(),
+    };
+    let mut move_time: f64 = 0.5;
+    for (i, j) in robot.independent().iter().enumerate() {
+        let moves = matches!(joints, Joints::All) || joints == Joints::One(i + 1);
+        let delta = (to[i] - start[i]).abs();
+        if !moves || !delta.is_finite() {
+            continue;
+        }
+        if let Some(v) = j.limits.qd.filter(|v| *v > 0.0) {
+            move_time = move_time.max(15.0 / 8.0 * delta / v);
+        }
+        if let Some(a) = j.limits.qdd.filter(|a| *a > 0.0) {
+            move_time = move_time.max((10.0 / 3f64.sqrt() * delta / a).sqrt());
+        }
+    }
+    let duration = duration.unwrap_or(move_time + 0.3);
+    let run = Track { robot, joints, start, to, move_time, duration };
+    symdyn_compiler::dispatch(robot, run).map_err(|e| Error::setup(e.to_string()))?
+}
+
+/// [`track`] once `N` is known.
+struct Track<'a> {
+    robot: &'a Robot,
+    joints: Joints,
+    start: Vec<f64>,
+    to: Vec<f64>,
+    move_time: f64,
+    duration: f64,
+}
+
+impl symdyn_compiler::WithDof for Track<'_> {
+    type Output = Result<Tracking, Error>;
+
+    fn run<const N: usize>(self, model: symdyn_compiler::Interpreted<N>) -> Self::Output {
+        let at =
+            |v: &[f64]| -> [f64; N] { core::array::from_fn(|i| v.get(i).copied().unwrap_or(0.0)) };
+        let (start, to) = (at(&self.start), at(&self.to));
+        let setup = ComputedTorqueSetup {
+            move_time: self.move_time,
+            duration: self.duration,
+            ..ComputedTorqueSetup::for_robot(self.robot, start, to, self.joints)?
+        };
+        computed_torque(&model, &setup)
+    }
+}

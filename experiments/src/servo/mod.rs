@@ -10,7 +10,9 @@ mod hybrid;
 mod position;
 mod velocity;
 
-pub use computed_torque::{ComputedTorqueSetup, Joints, Tracking, computed_torque, puma_swing};
+pub use computed_torque::{
+    ComputedTorqueSetup, Joints, Tracking, computed_torque, puma_swing, track,
+};
 pub(crate) use digital::frequency_at;
 pub use digital::{
     DigitalFrequencySetup, DigitalStepSetup, digital_velocity_frequency, digital_velocity_step,
