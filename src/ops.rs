@@ -47,6 +47,8 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
                 "rne_general": {"mul": reference.0, "add": reference.1},
                 "torque_general": op_json(general[0].1),
                 "gravity_general": op_json(general[1].1),
+                "coriolis_general": op_json(general[2].1),
+                "inertia_general": op_json(general[3].1),
             },
         });
         outln!(out, "{v}");

@@ -10,8 +10,9 @@ pub struct FunctionCounts {
     /// identification family (rigid-body parts) and the derivative family (the unrolled
     /// `LDLᵀ`'s divisions, one per joint, not counted).
     pub counts: Vec<(&'static str, OpCount)>,
-    /// The general recursion's torque and gravity, before the base parameters fold in.
-    pub general: [(&'static str, OpCount); 2],
+    /// The general recursion's torque, gravity, coriolis and the general composite-body
+    /// inertia, before the base parameters fold in.
+    pub general: [(&'static str, OpCount); 4],
     /// Sum-of-products terms per joint, or why the torque did not expand.
     pub terms: Result<Vec<usize>, String>,
     /// Seconds the expansion took.
@@ -67,7 +68,7 @@ pub fn function_counts(robot: &Robot) -> Result<FunctionCounts, String> {
     let expand_seconds = start.elapsed().as_secs_f64();
     Ok(FunctionCounts {
         counts,
-        general: [("torque", general.ops("torque")), ("gravity", general.ops("gravity"))],
+        general: ["torque", "gravity", "coriolis", "inertia"].map(|f| (f, general.ops(f))),
         terms,
         expand_seconds,
         build_seconds: dynamics.build_seconds,

@@ -55,7 +55,7 @@ impl Regressor {
 
 /// `dynamics` with `torque`, `gravity`, `bias`, `coriolis` and `inertia` in their grouped
 /// forms, each where that needs fewer operations than the general one: what the emitters
-/// write. On the Puma 560: torque 456 → 355, gravity 121 → 40, coriolis 424 → 297, inertia
+/// write. On the Puma 560: torque 456 → 355, gravity 121 → 40, coriolis 392 → 297, inertia
 /// 243 → 197 (its composite bodies in the base parameters; the grouped recursion at unit
 /// `q̈` would take 337).
 pub fn group(dynamics: &SymbolicDynamics, regressor: &Regressor) -> SymbolicDynamics {
