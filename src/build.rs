@@ -4,7 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use symdyn_compiler::{FUNCTIONS, MARKER, PackageOptions, SymbolicDynamics};
+use symdyn_compiler::{MARKER, PackageOptions, SymbolicDynamics};
 
 use crate::Error;
 
@@ -79,8 +79,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let mut o = std::io::BufWriter::new(stdout.lock());
     writeln!(o, "{name}: {} joints, from {}", robot.dof(), args.file.model.display())?;
     writeln!(o, "{:<12} {:>8} {:>8} {:>8}", "function", "mul", "add", "sin/cos")?;
-    for f in FUNCTIONS {
-        let c = dynamics.ops(f);
+    for (f, c) in &krate.counts {
         writeln!(o, "{f:<12} {:>8} {:>8} {:>8}", c.mul, c.add, c.trig)?;
     }
     writeln!(

@@ -41,6 +41,9 @@ const CULL_SAMPLES: usize = 2000;
 pub struct GeneratedCrate {
     /// `(path relative to the crate root, contents)`.
     pub files: Vec<(String, String)>,
+    /// The operation counts of the contract functions as emitted (the customised
+    /// recursion where it is cheaper), in [`FUNCTIONS`](crate::FUNCTIONS) order.
+    pub counts: Vec<(&'static str, crate::expr::OpCount)>,
 }
 
 /// The marker `symdyn build` looks for before overwriting a directory.
@@ -111,7 +114,8 @@ pub fn package(
         ("src/trig.rs".to_string(), TRIG.to_string()),
         ("tests/reference.rs".to_string(), tests),
     ];
-    Ok(GeneratedCrate { files })
+    let counts = crate::symbolic::FUNCTIONS.iter().map(|f| (*f, grouped.ops(f))).collect();
+    Ok(GeneratedCrate { files, counts })
 }
 
 fn cargo_toml(robot: &Robot, opts: &PackageOptions, header: &str) -> String {
