@@ -206,10 +206,14 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
                         "--amplitude swings the committed Puma from qn; with --model give the targets with --to (default: mid-range)",
                     ));
                 }
-                let to = model_targets(args, &robot, joint)?;
+                let to = targets(args, &robot, joint)?;
                 exp::track(&robot, joints, to.as_deref(), duration)?.series
             } else {
-                let to = targets(args, n, joint)?;
+                let to = targets(args, &robot, joint)?
+                    .map(|t| {
+                        <[f64; 6]>::try_from(t).map_err(|_| Error::msg("the Puma has 6 joints"))
+                    })
+                    .transpose()?;
                 let degrees = amplitude.unwrap_or(30.0);
                 exp::puma_swing(&robot, joints, (degrees, to), duration.unwrap_or(0.8))?.series
             }
@@ -238,36 +242,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     write(args, &series)
 }
 
-/// `--to` as every joint's target (rad) for computed torque: the joints that do not move
-/// keep qn's angle.
-fn targets(args: &Args, n: usize, joint: usize) -> Result<Option<[f64; 6]>, Error> {
-    if args.to.is_empty() {
-        return Ok(None);
-    }
-    if args.amplitude.is_some() {
-        return Err(Error::msg(
-            "--to sets the targets, --amplitude a swing from qn: give one of them",
-        ));
-    }
-    if args.to.iter().any(|d| !(d.is_finite() && d.abs() <= 720.0)) {
-        return Err(Error::msg("--to: expected finite angles of at most 720° in size"));
-    }
-    let mut to = symdyn_experiments::QN;
-    match (args.joint, args.to.len()) {
-        (JointArg::One(_), 1) => to[joint - 1] = args.to[0].to_radians(),
-        (_, k) if k == n => to = std::array::from_fn(|i| args.to[i].to_radians()),
-        (_, k) => {
-            return Err(Error::msg(format!(
-                "--to: expected {n} comma-separated angles in degrees (or one with --joint J), found {k}"
-            )));
-        }
-    }
-    Ok(Some(to))
-}
-
-/// `--to` for a `--model`: every joint's target (rad or m); the joints `--to` does not name
-/// keep their start ([`symdyn_experiments::nominal_pose`]).
-fn model_targets(
+/// `--to` as every joint's target (rad, or m for a prismatic joint); the joints it does not
+/// name keep their start ([`symdyn_experiments::nominal_pose`]: qn on the Puma).
+fn targets(
     args: &Args,
     robot: &symdyn_compiler::Robot,
     joint: usize,
@@ -275,8 +252,13 @@ fn model_targets(
     if args.to.is_empty() {
         return Ok(None);
     }
+    if args.model.is_none() && args.amplitude.is_some() {
+        return Err(Error::msg(
+            "--to sets the targets, --amplitude a swing from qn: give one of them",
+        ));
+    }
     if args.to.iter().any(|d| !(d.is_finite() && d.abs() <= 720.0)) {
-        return Err(Error::msg("--to: expected finite angles of at most 720° in size"));
+        return Err(Error::msg("--to: expected finite angles of at most 720° (or metres) in size"));
     }
     let joints = robot.independent();
     let si = |i: usize, v: f64| match joints[i].kind {
