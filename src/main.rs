@@ -116,8 +116,14 @@ impl From<symdyn_compiler::InputError> for Error {
 }
 
 impl From<symdyn_experiments::Error> for Error {
+    /// A field error names its flag: `peak_velocity` is `--peak-velocity`.
     fn from(e: symdyn_experiments::Error) -> Error {
-        Error::msg(e.to_string())
+        match e {
+            symdyn_experiments::Error::Field { field, message } => {
+                Error::msg(format!("--{}: {message}", field.replace('_', "-")))
+            }
+            e => Error::msg(e.to_string()),
+        }
     }
 }
 

@@ -1,62 +1,23 @@
 //! `symdyn servo`: parses the flags, runs one of `symdyn_experiments::servo`'s experiments
-//! and writes its series as CSV, SVG, JSON or a summary table.
+//! ([`exp::run`] of a [`Request`]) and writes its series as CSV, SVG, JSON or a summary
+//! table.
 
 use std::io::Write;
 use std::path::PathBuf;
 
 use serde_json::json;
-use symdyn_experiments::Series;
-use symdyn_experiments::servo::{
-    self as exp, CurrentStepSetup, DigitalFrequencySetup, DigitalStepSetup, HybridSetup, Joints,
-    MAX_DURATION, MIN_DURATION, PositionFrequencySetup, UnimateMoveSetup, VelocityFrequencySetup,
-    VelocityStepSetup,
-};
+use symdyn_experiments::servo::{self as exp, Joints, Loop, Request, Response};
 
 use crate::Error;
 use crate::format::name;
 
-/// Which loop to simulate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum Loop {
-    /// The analog velocity loop (§2.3.5, eq. 2.77).
-    Velocity,
-    /// The Unimate digital position loop (§2.3.6) over the analog velocity loop.
-    Position,
-    /// Current mode (Fig. 2.27): the host sets the motor current directly.
-    Current,
-    /// The 50 Hz digital axis-velocity loop (§7.5.1).
-    DigitalVelocity,
-    /// The 2 ms computed-torque controller (§8.1.5) on the whole arm.
-    ComputedTorque,
-    /// Hybrid visual control of joint 1 (§8.1.6): the computed-torque swing until the
-    /// target is in view, then a 20 ms visual PD law over the computed-torque velocity loop.
-    Hybrid,
-}
-
-/// What to excite it with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum Response {
-    /// A step of the demand.
-    Step,
-    /// Sinusoidal demands over a frequency sweep (gain and phase by correlation).
-    Frequency,
-    /// The 30° joint swing in 0.5 s (quintic), for computed torque.
-    Swing,
-}
-
-/// `--joint`: one joint, or every joint (computed torque).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum JointArg {
-    One(usize),
-    All,
-}
-
-fn parse_joint(s: &str) -> Result<JointArg, String> {
+/// `--joint`: a number, or `all`.
+fn parse_joint(s: &str) -> Result<Joints, String> {
     match s {
-        "all" => Ok(JointArg::All),
+        "all" => Ok(Joints::All),
         _ => s
             .parse()
-            .map(JointArg::One)
+            .map(Joints::One)
             .map_err(|_| format!("expected a joint number or `all`, found {s:?}")),
     }
 }
@@ -80,7 +41,7 @@ pub(crate) struct Args {
     allow_nonphysical: bool,
     /// The joint, 1-based; `all` moves every joint (--loop computed-torque only).
     #[arg(long, default_value = "6", value_parser = parse_joint)]
-    joint: JointArg,
+    joint: Joints,
     /// The loop.
     #[arg(long = "loop", value_enum, default_value_t = Loop::Velocity)]
     servo: Loop,
@@ -125,207 +86,35 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         }
         None => symdyn_experiments::puma()?,
     };
-    let n = robot.dof();
-    let joint = match args.joint {
-        JointArg::One(j) if j == 0 || j > n => {
-            return Err(Error::msg(format!("--joint: expected 1 to {n}, found {j}")));
-        }
-        JointArg::One(j) => j,
-        JointArg::All if args.servo == Loop::ComputedTorque => 1,
-        JointArg::All => {
-            return Err(Error::msg(
-                "--joint all moves every joint: use it with --loop computed-torque",
-            ));
-        }
-    };
-    check(args)?;
-    let (amplitude, duration) = (args.amplitude, args.duration);
-    let series = match (args.servo, args.response) {
-        (Loop::Position, Response::Step) => {
-            let to = amplitude.unwrap_or(1.0).to_radians();
-            let s = UnimateMoveSetup {
-                duration: duration.unwrap_or(1.0),
-                ..UnimateMoveSetup::step(joint, to)
-            };
-            exp::position_move(&robot, &s)?
-        }
-        (Loop::Position, Response::Swing) => {
-            let d = UnimateMoveSetup::default(); // Fig. 8.3 swings from 0.5 rad to 0
-            let from = amplitude.map_or(d.from, f64::to_radians);
-            let s = UnimateMoveSetup { joint, from, duration: duration.unwrap_or(d.duration), ..d };
-            exp::position_move(&robot, &s)?
-        }
-        (Loop::Velocity, Response::Step) => {
-            let d = VelocityStepSetup::default();
-            let s = VelocityStepSetup {
-                joint,
-                volts: amplitude.unwrap_or(d.volts),
-                duration: duration.unwrap_or(d.duration),
-            };
-            exp::velocity_step(&robot, &s)?
-        }
-        (Loop::Velocity, Response::Frequency) => {
-            let volts = amplitude.unwrap_or(VelocityFrequencySetup::default().volts);
-            exp::velocity_frequency(&robot, &VelocityFrequencySetup { joint, volts })?
-        }
-        (Loop::Current, Response::Step) => {
-            let d = CurrentStepSetup::default();
-            let s = CurrentStepSetup {
-                joint,
-                amps: amplitude.unwrap_or(d.amps),
-                duration: duration.unwrap_or(d.duration),
-            };
-            exp::current_step(&robot, &s)?
-        }
-        (Loop::DigitalVelocity, Response::Frequency) => {
-            let speed = amplitude.unwrap_or(DigitalFrequencySetup::default().speed);
-            exp::digital_velocity_frequency(&robot, &DigitalFrequencySetup { joint, speed })?
-        }
-        (Loop::Position, Response::Frequency) => {
-            let a = amplitude.map_or(PositionFrequencySetup::default().amplitude, f64::to_radians);
-            exp::position_frequency(&robot, &PositionFrequencySetup { joint, amplitude: a })?
-        }
-        (Loop::DigitalVelocity, Response::Step) => {
-            let d = DigitalStepSetup::default();
-            let s = DigitalStepSetup {
-                joint,
-                speed: amplitude.unwrap_or(d.speed),
-                duration: duration.unwrap_or(d.duration),
-            };
-            exp::digital_velocity_step(&robot, &s)?
-        }
-        (Loop::ComputedTorque, Response::Swing | Response::Step) => {
-            let joints = match args.joint {
-                JointArg::All => Joints::All,
-                JointArg::One(j) => Joints::One(j),
-            };
-            if args.model.is_some() {
-                // Any model: its interpreted dynamics, the plant and the controller's model.
-                if amplitude.is_some() {
-                    return Err(Error::msg(
-                        "--amplitude swings the committed Puma from qn; with --model give the targets with --to (default: mid-range)",
-                    ));
-                }
-                let to = targets(args, &robot, joint)?;
-                exp::track(&robot, joints, to.as_deref(), duration)?.series
-            } else {
-                let to = targets(args, &robot, joint)?
-                    .map(|t| {
-                        <[f64; 6]>::try_from(t).map_err(|_| Error::msg("the Puma has 6 joints"))
-                    })
-                    .transpose()?;
-                let degrees = amplitude.unwrap_or(30.0);
-                exp::puma_swing(&robot, joints, (degrees, to), duration.unwrap_or(0.8))?.series
-            }
-        }
-        (Loop::Hybrid, Response::Swing | Response::Step) => {
-            if args.model.is_some() || joint != 1 {
-                return Err(Error::msg(
-                    "--loop hybrid is joint 1 of the committed generated Puma 560 (§8.1.6); use --joint 1 and leave out --model",
-                ));
-            }
-            let d = HybridSetup::default();
-            let s = HybridSetup {
-                target: amplitude.map(|mm| mm * 1e-3),
-                duration: duration.unwrap_or(d.duration),
-            };
-            exp::hybrid(&robot, &s)?.series()
-        }
-        (l, r) => {
-            return Err(Error::msg(format!(
-                "--response {} is not available for --loop {}",
-                name(r),
-                name(l)
-            )));
-        }
-    };
-    write(args, &series)
-}
-
-/// `--to` as every joint's target (rad, or m for a prismatic joint); the joints it does not
-/// name keep their start ([`symdyn_experiments::nominal_pose`]: qn on the Puma).
-fn targets(
-    args: &Args,
-    robot: &symdyn_compiler::Robot,
-    joint: usize,
-) -> Result<Option<Vec<f64>>, Error> {
-    if args.to.is_empty() {
-        return Ok(None);
-    }
-    if args.model.is_none() && args.amplitude.is_some() {
+    if args.joint == Joints::All && args.servo != Loop::ComputedTorque {
         return Err(Error::msg(
-            "--to sets the targets, --amplitude a swing from qn: give one of them",
+            "--joint all moves every joint: use it with --loop computed-torque",
         ));
     }
-    if args.to.iter().any(|d| !(d.is_finite() && d.abs() <= 720.0)) {
-        return Err(Error::msg("--to: expected finite angles of at most 720° (or metres) in size"));
-    }
-    let joints = robot.independent();
-    let si = |i: usize, v: f64| match joints[i].kind {
-        symdyn_compiler::JointKind::Revolute => v.to_radians(),
-        symdyn_compiler::JointKind::Prismatic => v,
-    };
-    let n = joints.len();
-    let mut to = symdyn_experiments::nominal_pose(robot);
-    match (args.joint, args.to.len()) {
-        (JointArg::One(_), 1) => to[joint - 1] = si(joint - 1, args.to[0]),
-        (_, k) if k == n => to = (0..n).map(|i| si(i, args.to[i])).collect(),
-        (_, k) => {
-            return Err(Error::msg(format!(
-                "--to: expected {n} comma-separated targets (or one with --joint J), found {k}"
-            )));
-        }
-    }
-    Ok(Some(to))
-}
-
-/// The numeric arguments' ranges.
-fn check(args: &Args) -> Result<(), Error> {
-    if !args.to.is_empty() && args.servo != Loop::ComputedTorque {
+    if args.model.is_some() && args.amplitude.is_some() && args.servo == Loop::ComputedTorque {
         return Err(Error::msg(
-            "--to sets computed torque's targets: use it with --loop computed-torque",
+            "--amplitude swings the committed Puma from qn; with --model give the targets with --to (default: mid-range)",
         ));
     }
-    if let Some(d) = args.duration {
-        if args.response == Response::Frequency {
-            return Err(Error::msg(
-                "--duration does not apply to --response frequency: each frequency runs for whole periods of its own",
-            ));
-        }
-        if !(d.is_finite() && (MIN_DURATION..=MAX_DURATION).contains(&d)) {
-            return Err(Error::msg(format!(
-                "--duration: expected {MIN_DURATION} to {MAX_DURATION} s, found {d}"
-            )));
-        }
+    if !args.servo.responses().contains(&args.response) {
+        let (r, l) = (name(args.response), name(args.servo));
+        return Err(Error::msg(format!("--response {r} is not available for --loop {l}")));
     }
-    if let Some(a) = args.amplitude {
-        // The hybrid loop's amplitude is the target's offset, where 0 is a real choice.
-        let zero_ok = args.servo == Loop::Hybrid;
-        // A frequency response's amplitude is a sine's: it must be positive.
-        let positive = args.response == Response::Frequency;
-        if !(a.is_finite() && a.abs() <= 1e3 && (zero_ok || a != 0.0) && (!positive || a > 0.0)) {
-            let kind = if positive {
-                "positive "
-            } else if zero_ok {
-                ""
-            } else {
-                "non-zero "
-            };
-            return Err(Error::msg(format!(
-                "--amplitude: expected a finite, {kind}value of at most 1000 in size, found {a}"
-            )));
-        }
-    }
-    Ok(())
-}
-
-/// The series to `--csv`, `--plot` and standard output.
-fn write(args: &Args, series: &Series) -> Result<(), Error> {
+    let request = Request {
+        servo: args.servo,
+        response: args.response,
+        joints: args.joint,
+        amplitude: args.amplitude,
+        to: args.to.clone(),
+        duration: args.duration,
+        interpreted: args.model.is_some(),
+    };
+    let series = exp::run(&robot, &request)?;
     if let Some(file) = &args.csv {
         crate::write_file(file, &series.csv())?;
     }
     if let Some(file) = &args.plot {
-        symdyn_experiments::figure::series(file, series)?;
+        symdyn_experiments::figure::series(file, &series)?;
     }
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());

@@ -10,6 +10,16 @@ pub enum Error {
     /// needs, a design with no solution, a value out of its range).
     #[error("{0}")]
     Setup(String),
+    /// One value of the set-up is out of its range, or does not apply to this run: the
+    /// field's name (as the set-up spells it, `peak_velocity`; the CLI's flag is the same
+    /// with hyphens) and what was expected of it.
+    #[error("{field}: {message}")]
+    Field {
+        /// The set-up's field.
+        field: &'static str,
+        /// What was expected, and what was found.
+        message: String,
+    },
     /// The simulation met a non-positive-definite inertia matrix or a non-finite value.
     #[error("the simulation met a non-positive-definite M or a non-finite value")]
     Fault,
@@ -29,5 +39,10 @@ impl Error {
     /// A set-up error with this message.
     pub(crate) fn setup(message: impl Into<String>) -> Error {
         Error::Setup(message.into())
+    }
+
+    /// A field error: `field` and what was expected of it.
+    pub(crate) fn field(field: &'static str, message: impl Into<String>) -> Error {
+        Error::Field { field, message: message.into() }
     }
 }

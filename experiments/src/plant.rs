@@ -60,7 +60,7 @@ pub fn nominal_pose(robot: &Robot) -> Vec<f64> {
 pub(crate) fn joint_index(robot: &Robot, joint: usize) -> Result<usize, Error> {
     let n = robot.dof();
     if joint == 0 || joint > n {
-        return Err(Error::setup(format!("joint: expected 1 to {n}, found {joint}")));
+        return Err(Error::field("joint", format!("expected 1 to {n}, found {joint}")));
     }
     Ok(joint - 1)
 }

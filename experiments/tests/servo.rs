@@ -283,3 +283,50 @@ fn the_interpreted_puma_runs_the_generated_pumas_computed_torque() {
     }
     assert!(b.peak_error.iter().all(|e| *e > 1e-5), "the arm moved: {:?}", b.peak_error);
 }
+
+#[test]
+fn a_request_runs_the_set_up_its_loop_and_response_name_with_the_books_defaults() {
+    use symdyn_experiments::Error;
+    use symdyn_experiments::servo::{Loop, Request, Response, VelocityStepSetup, run, targets};
+    let robot = puma();
+    // Left to its defaults a request is the typed set-up's `Default`.
+    let step = run(&robot, &Request::default()).unwrap();
+    assert_eq!(
+        step,
+        symdyn_experiments::servo::velocity_step(&robot, &VelocityStepSetup::default()).unwrap()
+    );
+    // The position swing of Fig. 8.3 from its default start, on joint 1.
+    let swing = Request {
+        servo: Loop::Position,
+        response: Response::Swing,
+        joints: Joints::One(1),
+        ..Request::default()
+    };
+    assert_eq!(
+        run(&robot, &swing).unwrap(),
+        position_move(&robot, &UnimateMoveSetup::default()).unwrap()
+    );
+    // Values out of range, or for another run, are field errors naming the field.
+    let field = |r: Request| match run(&robot, &r) {
+        Err(Error::Field { field, .. }) => field,
+        other => panic!("{r:?}: {other:?}"),
+    };
+    assert_eq!(field(Request { duration: Some(1e9), ..Request::default() }), "duration");
+    assert_eq!(field(Request { amplitude: Some(0.0), ..Request::default() }), "amplitude");
+    assert_eq!(field(Request { to: vec![10.0], ..Request::default() }), "to");
+    assert_eq!(field(Request { joints: Joints::One(7), ..Request::default() }), "joint");
+    let frequency =
+        Request { response: Response::Frequency, duration: Some(1.0), ..Request::default() };
+    assert_eq!(field(frequency), "duration");
+    // Targets: degrees for revolute joints, metres for prismatic ones (Stanford's joint 3),
+    // the others at the start pose.
+    let stanford = model("stanford.yaml", None);
+    let start = symdyn_experiments::nominal_pose(&stanford);
+    let one = targets(&stanford, Joints::One(3), &[0.4]).unwrap().unwrap();
+    assert_eq!(one[2], 0.4);
+    assert_eq!([&one[..2], &one[3..]].concat(), [&start[..2], &start[3..]].concat());
+    let all = targets(&stanford, Joints::All, &[90.0, 0.0, 0.2, 0.0, 0.0, -45.0]).unwrap().unwrap();
+    assert!((all[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && all[2] == 0.2);
+    assert!((all[5] + std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+    assert!(targets(&stanford, Joints::All, &[1.0, 2.0]).is_err());
+}

@@ -130,7 +130,7 @@ pub fn computed_torque<const N: usize, D: Dynamics<N>>(
     check_duration(setup.duration)?;
     if let Joints::One(j) = setup.joints {
         if j == 0 || j > N {
-            return Err(Error::setup(format!("joint: expected 1 to {N}, found {j}")));
+            return Err(Error::field("joint", format!("expected 1 to {N}, found {j}")));
         }
     }
     let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
@@ -311,7 +311,7 @@ pub fn track(
     let to: Vec<f64> = match to {
         Some(t) if t.len() == n => t.to_vec(),
         Some(t) => {
-            return Err(Error::setup(format!("expected {n} target angles, found {}", t.len())));
+            return Err(Error::field("to", format!("expected {n} targets, found {}", t.len())));
         }
         None => robot
             .independent()

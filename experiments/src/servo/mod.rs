@@ -8,6 +8,7 @@ mod digital;
 mod frequency;
 mod hybrid;
 mod position;
+mod request;
 mod velocity;
 
 pub use computed_torque::{
@@ -23,6 +24,7 @@ pub use position::{
     PositionFrequencySetup, UnimateMove, UnimateMoveSetup, position_frequency, position_move,
     unimate_move,
 };
+pub use request::{Loop, Request, Response, run, targets};
 pub use velocity::{
     CurrentStepSetup, VelocityFrequencySetup, VelocityStepSetup, current_step, step_response,
     velocity_frequency, velocity_step,
@@ -41,20 +43,24 @@ pub(crate) fn check_duration(duration: f64) -> Result<(), Error> {
     if duration.is_finite() && (MIN_DURATION..=MAX_DURATION).contains(&duration) {
         Ok(())
     } else {
-        Err(Error::setup(format!(
-            "duration: expected {MIN_DURATION} to {MAX_DURATION} s, found {duration}"
-        )))
+        Err(Error::field(
+            "duration",
+            format!("expected {MIN_DURATION} to {MAX_DURATION} s, found {duration}"),
+        ))
     }
 }
 
 /// `value` checked finite and at most 1000 in size (and, if `positive`, above zero).
-pub(crate) fn check_amplitude(what: &str, value: f64, positive: bool) -> Result<(), Error> {
+pub(crate) fn check_amplitude(what: &'static str, value: f64, positive: bool) -> Result<(), Error> {
     if value.is_finite() && value.abs() <= 1e3 && (!positive || value > 0.0) {
         Ok(())
     } else {
-        Err(Error::setup(format!(
-            "{what}: expected a finite value of at most 1000 in size{}, found {value}",
-            if positive { ", above 0" } else { "" }
-        )))
+        Err(Error::field(
+            what,
+            format!(
+                "expected a finite value of at most 1000 in size{}, found {value}",
+                if positive { ", above 0" } else { "" }
+            ),
+        ))
     }
 }
