@@ -87,8 +87,6 @@ pub(crate) struct Args {
     json: bool,
 }
 
-/// The shortest RMS window, s (five fields).
-const MIN_WINDOW: f64 = 0.1;
 /// The book's exposure interval, ms (§6.4.5).
 const EXPOSURE_MS: f64 = 2.0;
 
@@ -103,20 +101,12 @@ fn write_lost(out: &mut impl Write, lost: usize) -> std::io::Result<()> {
     Ok(())
 }
 
-/// `--robot` (or the compiled-in Puma), with `--pan-joint` checked against it.
+/// `--robot`, or the compiled-in Puma.
 fn robot(args: &Args) -> Result<Robot, Error> {
-    let robot = match &args.robot {
+    Ok(match &args.robot {
         Some(p) => symdyn_compiler::load(p, &Default::default())?,
         None => symdyn_experiments::puma()?,
-    };
-    let n = robot.dof();
-    if args.pan_joint == 0 || args.pan_joint > n {
-        return Err(Error::msg(format!(
-            "--pan-joint: expected 1 to {n}, found {}",
-            args.pan_joint
-        )));
-    }
-    Ok(robot)
+    })
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
@@ -238,19 +228,8 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     Ok(())
 }
 
-/// The numeric arguments' ranges.
+/// Flags the run would ignore (the library checks the values' ranges).
 fn check(args: &Args) -> Result<(), Error> {
-    if !(args.klens.is_finite()
-        && args.klens > 0.0
-        && args.klens <= 1e5
-        && args.kp.is_none_or(|k| k.is_finite() && k.abs() <= 1.0)
-        && args.peak_velocity.is_finite()
-        && args.peak_velocity.abs() <= 100.0)
-    {
-        return Err(Error::msg(
-            "--klens: expected more than 0 and at most 1e5 pixel/rad; --kp: at most 1 in size; --peak-velocity: at most 100 rad/s in size",
-        ));
-    }
     if args.kp.is_some() && (args.controller != Controller::Proportional || args.axis.is_some()) {
         return Err(Error::msg(
             "--kp sets the proportional controller's gain (without --axis, whose gain is set for ζ = 0.7); the other controllers' gains come from their designs",
@@ -264,19 +243,8 @@ fn check(args: &Args) -> Result<(), Error> {
             "--exposure applies to the feedback controllers on --model multi-rate or nonlinear (without --axis); this run samples each field ideally",
         ));
     }
-    if let Some(e) = args.exposure {
-        if !(e.is_finite() && (0.0..=20.0).contains(&e)) {
-            return Err(Error::msg("--exposure: expected 0 to 20 ms (a field)"));
-        }
-    }
-    if !(args.duration.is_finite()
-        && args.duration >= WINDOW_START + MIN_WINDOW
-        && args.duration <= 600.0)
-    {
-        return Err(Error::msg(format!(
-            "--duration: expected at least {} s (the RMS window starts at {WINDOW_START} s) and at most 600 s",
-            WINDOW_START + MIN_WINDOW
-        )));
+    if args.exposure.is_some_and(|e| !(e.is_finite() && (0.0..=20.0).contains(&e))) {
+        return Err(Error::msg("--exposure: expected 0 to 20 ms (a field)"));
     }
     Ok(())
 }

@@ -97,3 +97,27 @@ fn two_axis_fixation_corrects_the_wrist_coupling() {
     let first = TwoAxisSetup { pan_joint: 1, ..Default::default() };
     assert!(two_axis(&robot, &first).is_err());
 }
+
+#[test]
+fn values_out_of_range_are_field_errors_naming_the_field() {
+    use symdyn_experiments::Error;
+    let robot = puma();
+    let pan = pan_axis(&robot, 6).unwrap();
+    let field = |setup: FixationSetup| match fixate(&pan, &setup) {
+        Err(Error::Field { field, .. }) => field,
+        other => panic!("{setup:?}: {:?}", other.map(|r| r.latency_ms)),
+    };
+    let d = FixationSetup::default();
+    // The RMS window starts at 1 s: a run must reach past it.
+    assert_eq!(field(FixationSetup { duration: 1.05, ..d }), "duration");
+    assert!(fixate(&pan, &FixationSetup { duration: 1.2, ..d }).is_ok());
+    assert_eq!(field(FixationSetup { klens: 0.0, ..d }), "klens");
+    assert_eq!(field(FixationSetup { kp: f64::NAN, ..d }), "kp");
+    assert_eq!(field(FixationSetup { peak_velocity: 1e3, ..d }), "peak_velocity");
+    assert_eq!(field(FixationSetup { exposure: 0.05, ..d }), "exposure");
+    for j in [0, 7] {
+        assert!(matches!(pan_axis(&robot, j), Err(Error::Field { field: "pan_joint", .. })));
+    }
+    let two = TwoAxisSetup { duration: 1e4, ..TwoAxisSetup::default() };
+    assert!(matches!(two_axis(&robot, &two), Err(Error::Field { field: "duration", .. })));
+}

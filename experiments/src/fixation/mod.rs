@@ -22,7 +22,7 @@ pub use feedforward::feedforward_lag;
 pub use run::{Merits, Run, rms_pkpk};
 pub use setup::{
     AxisMode, Controller, DESIGN_KLENS, FEEDFORWARD_ALPHA, Filter, FixationSetup, KP, LoopModel,
-    PAN_JOINT, THROW, TR, TV, Target, WINDOW_START, pan_axis,
+    MAX_DURATION, MIN_DURATION, PAN_JOINT, THROW, TR, TV, Target, WINDOW_START, pan_axis,
 };
 pub use two_axis::{TwoAxisRun, TwoAxisSetup, two_axis};
 

@@ -5,7 +5,7 @@ use symdyn_compiler::Robot;
 use symdyn_runtime::Axis;
 
 use crate::Error;
-use crate::plant::{joint_axis, joint_index, nominal_pose};
+use crate::plant::{joint_axis, nominal_pose};
 
 /// The visual-feedback compensator (§7.3, §7.5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -174,28 +174,59 @@ impl FixationSetup {
         }
     }
 
-    /// Its values checked: every one finite and in range, so a run's work stays bounded.
+    /// Its values checked: every one finite and in range, so a run's work stays bounded;
+    /// an [`Error::Field`] naming the first that is not.
     pub(crate) fn check(&self) -> Result<(), Error> {
-        let ok = self.klens.is_finite()
-            && self.klens > 0.0
-            && self.klens <= 1e5
-            && self.design_klens.is_finite()
-            && self.design_klens > 0.0
-            && self.kp.is_finite()
-            && self.kp.abs() <= 1.0
-            && self.peak_velocity.is_finite()
-            && self.peak_velocity.abs() <= 100.0
-            && (0.0..=TV).contains(&self.exposure)
-            && (0.0..=1.0).contains(&self.alpha)
-            && self.duration.is_finite()
-            && (TV..=600.0).contains(&self.duration);
-        if ok {
-            Ok(())
-        } else {
-            Err(Error::setup(
-                "fixation: klens in (0, 1e5] pixel/rad, |kp| ≤ 1, |peak velocity| ≤ 100 rad/s, exposure in [0, 20] ms, α in [0, 1], duration in [0.02, 600] s",
-            ))
-        }
+        let (klens, kp, v, e) = (self.klens, self.kp, self.peak_velocity, self.exposure);
+        require(
+            klens > 0.0 && klens <= 1e5,
+            "klens",
+            "more than 0 and at most 1e5 pixel/rad",
+            klens,
+        )?;
+        let design = self.design_klens;
+        require(
+            design > 0.0 && design <= 1e5,
+            "design_klens",
+            "more than 0 and at most 1e5 pixel/rad",
+            design,
+        )?;
+        require(kp.abs() <= 1.0, "kp", "at most 1 in size", kp)?;
+        require(v.abs() <= 100.0, "peak_velocity", "at most 100 rad/s in size", v)?;
+        require((0.0..=TV).contains(&e), "exposure", "0 to 0.02 s (a field)", e)?;
+        require((0.0..=1.0).contains(&self.alpha), "alpha", "0 to 1", self.alpha)?;
+        check_duration(self.duration)
+    }
+}
+
+/// The shortest fixation run, s: the RMS window from [`WINDOW_START`] holds five fields.
+pub const MIN_DURATION: f64 = WINDOW_START + 0.1;
+/// The longest, s.
+pub const MAX_DURATION: f64 = 600.0;
+
+/// `duration` checked against [`MIN_DURATION`] and [`MAX_DURATION`].
+pub(crate) fn check_duration(duration: f64) -> Result<(), Error> {
+    require(
+        (MIN_DURATION..=MAX_DURATION).contains(&duration),
+        "duration",
+        format_args!(
+            "at least {MIN_DURATION} s (the RMS window starts at {WINDOW_START} s) and at most {MAX_DURATION} s"
+        ),
+        duration,
+    )
+}
+
+/// `Ok` if `ok` and `found` is finite, else the field error "expected …, found …".
+fn require(
+    ok: bool,
+    field: &'static str,
+    expected: impl std::fmt::Display,
+    found: f64,
+) -> Result<(), Error> {
+    if ok && found.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::field(field, format!("expected {expected}, found {found}")))
     }
 }
 
@@ -203,6 +234,9 @@ impl FixationSetup {
 /// inertia its motor sees at the robot's nominal pose (the Puma's qn). An error naming the
 /// drive's missing fields when the model lacks them.
 pub fn pan_axis(robot: &Robot, joint: usize) -> Result<Axis, Error> {
-    let j = joint_index(robot, joint)?;
-    joint_axis(robot, j, &nominal_pose(robot))
+    let n = robot.dof();
+    if joint == 0 || joint > n {
+        return Err(Error::field("pan_joint", format!("expected 1 to {n}, found {joint}")));
+    }
+    joint_axis(robot, joint - 1, &nominal_pose(robot))
 }
