@@ -58,7 +58,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         command += " --allow-nonphysical";
     }
     // torque_culled needs peaks to rank terms by; without limits (or --nominal-*) it is left out.
-    let culling = match args.culling.peaks(&robot) {
+    let culling = match args.culling.peaks(&robot)? {
         Ok(peaks) => Some((peaks, args.culling.thresholds(&robot)?)),
         Err(e) => {
             eprintln!("note: no torque_culled: {e}");

@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use serde_json::json;
-use symdyn_compiler::{MonteCarlo, Peaks, RankedTerm, Robot, SymbolicDynamics};
+use symdyn_compiler::{MissingLimits, MonteCarlo, Peaks, RankedTerm, Robot, SymbolicDynamics};
 
 use crate::Error;
 use crate::format::num;
@@ -83,82 +83,27 @@ impl Culling {
         s
     }
 
-    /// The peaks: the model's limits unless nominal values are given.
-    pub(crate) fn peaks(&self, robot: &Robot) -> Result<Peaks, Error> {
-        let n = robot.dof();
-        match (self.nominal_qd.is_empty(), self.nominal_qdd.is_empty()) {
-            (true, true) => Peaks::from_limits(robot).map_err(|e| Error::msg(e.to_string())),
-            (false, false) => {
-                for (flag, v) in
-                    [("--nominal-qd", &self.nominal_qd), ("--nominal-qdd", &self.nominal_qdd)]
-                {
-                    if v.len() != n {
-                        return Err(Error::msg(format!(
-                            "{flag}: expected {n} values (one per joint), found {}",
-                            v.len()
-                        )));
-                    }
-                    if v.iter().any(|x| !x.is_finite() || *x < 0.0) {
-                        return Err(Error::msg(format!("{flag}: expected finite values >= 0")));
-                    }
-                }
-                Ok(Peaks::from_nominal(&self.nominal_qd, &self.nominal_qdd))
-            }
-            _ => Err(Error::msg("give both --nominal-qd and --nominal-qdd, or neither")),
-        }
+    /// The peaks: the nominal values if given, else the model's limits (`Ok(Err(_))`
+    /// when it has none).
+    pub(crate) fn peaks(&self, robot: &Robot) -> Result<Result<Peaks, MissingLimits>, Error> {
+        Ok(match Peaks::nominal(robot, &self.nominal_qd, &self.nominal_qdd)? {
+            Some(p) => Ok(p),
+            None => Peaks::from_limits(robot),
+        })
     }
 
     /// Each joint's threshold: command line, else the model's `cull`, else 5 %.
     pub(crate) fn thresholds(&self, robot: &Robot) -> Result<Vec<f64>, Error> {
-        let n = robot.dof();
-        let check = |what: &str, f: f64| {
-            if (0.0..=1.0).contains(&f) {
-                Ok(f)
-            } else {
-                Err(Error::msg(format!("{what}: expected a fraction between 0 and 1, found {f}")))
-            }
-        };
-        let default = match self.cull {
-            Some(f) => check("--cull", f)?,
-            None => robot.cull.as_ref().map_or(0.05, |c| c.default),
-        };
-        let mut t: Vec<f64> = (1..=n)
-            .map(|j| match (&self.cull, &robot.cull) {
-                (None, Some(c)) => c.threshold(j),
-                _ => default,
-            })
-            .collect();
-        for &(j, f) in &self.cull_joint {
-            if j == 0 || j > n {
-                return Err(Error::msg(format!(
-                    "--cull-joint: expected a joint from 1 to {n}, found {j}"
-                )));
-            }
-            t[j - 1] = check("--cull-joint", f)?;
-        }
-        Ok(t)
+        Ok(symdyn_compiler::thresholds(robot, self.cull, &self.cull_joint)?)
     }
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let robot = args.file.load()?;
     let n = robot.dof();
-    let peaks = args.culling.peaks(&robot)?;
+    let peaks = args.culling.peaks(&robot)?.map_err(|e| Error::msg(e.to_string()))?;
     let chosen = args.culling.thresholds(&robot)?;
-    for &t in &args.thresholds {
-        if !(0.0..=1.0).contains(&t) {
-            return Err(Error::msg(format!(
-                "--thresholds: expected fractions between 0 and 1, found {t}"
-            )));
-        }
-    }
-    let mut thresholds: Vec<f64> = [0.05, 0.01]
-        .into_iter()
-        .chain(args.thresholds.iter().copied())
-        .chain(chosen.iter().copied())
-        .collect();
-    thresholds.sort_by(|a, b| b.total_cmp(a));
-    thresholds.dedup();
+    let thresholds = symdyn_compiler::report_thresholds(&args.thresholds, &chosen)?;
 
     let dynamics = SymbolicDynamics::new(&robot).map_err(|e| Error::msg(e.to_string()))?;
     let expansion = symdyn_compiler::expand(&dynamics.arena, &dynamics.torque, n)

@@ -66,7 +66,7 @@ pub use package_dir::{Target, target, valid_package_name, write_crate};
 pub use record::EvaluationRecord;
 pub use significance::{
     CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, culled, horner, kept, monte_carlo,
-    rank, states,
+    rank, report_thresholds, states, thresholds,
 };
 pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
 pub use symbolic::{FUNCTIONS, SymbolicDynamics, SymbolicEngine};

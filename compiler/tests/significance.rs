@@ -166,3 +166,31 @@ fn the_report_is_the_same_for_the_same_seed() {
     let c = monte_carlo(&r, &ranked, &peaks, &[0.05], 1234, 6, &|_| {});
     assert_ne!(a, c);
 }
+
+#[test]
+fn thresholds_and_nominal_peaks_come_from_the_flags_else_the_model() {
+    use symdyn_compiler::{report_thresholds, thresholds};
+    let puma = robot("puma560.yaml");
+    // The model's cull: 5 % except joint 2's 1 %; --cull replaces every joint's, and
+    // --cull-joint one joint's after that.
+    assert_eq!(thresholds(&puma, None, &[]).unwrap(), [0.05, 0.01, 0.05, 0.05, 0.05, 0.05]);
+    assert_eq!(thresholds(&puma, Some(0.1), &[(6, 0.2)]).unwrap(), [0.1, 0.1, 0.1, 0.1, 0.1, 0.2]);
+    let err = |r: Result<Vec<f64>, symdyn_compiler::InputError>| r.unwrap_err().message;
+    assert!(err(thresholds(&puma, Some(1.5), &[])).starts_with("--cull:"));
+    assert!(
+        err(thresholds(&puma, None, &[(7, 0.1)]))
+            .starts_with("--cull-joint: expected a joint from 1 to 6")
+    );
+    // The report lists 5 %, 1 %, the extra and the chosen ones, largest first, once each.
+    assert_eq!(report_thresholds(&[0.2, 0.01], &[0.05, 0.02]).unwrap(), [0.2, 0.05, 0.02, 0.01]);
+    assert!(err(report_thresholds(&[-0.1], &[])).starts_with("--thresholds:"));
+    // Nominal values are 80 % and 20 % of the peaks; none given leaves the limits to apply.
+    assert_eq!(Peaks::nominal(&puma, &[], &[]).unwrap(), None);
+    let qd = [0.8, 1.6, 0.8, 0.8, 0.8, 0.8];
+    let p = Peaks::nominal(&puma, &qd, &[0.2; 6]).unwrap().unwrap();
+    assert_eq!((p.qd[1], p.qdd[0]), (2.0, 1.0));
+    let nominal_err = |qd: &[f64], qdd: &[f64]| Peaks::nominal(&puma, qd, qdd).unwrap_err().message;
+    assert!(nominal_err(&qd[..5], &[0.2; 6]).starts_with("--nominal-qd: expected 6 values"));
+    assert!(nominal_err(&qd, &[-1.0; 6]).starts_with("--nominal-qdd: expected finite"));
+    assert!(nominal_err(&qd, &[]).contains("both"));
+}

@@ -11,6 +11,7 @@ mod refactor;
 pub use monte_carlo::{CullStats, MonteCarlo, monte_carlo, states};
 pub use refactor::horner;
 
+use crate::InputError;
 use crate::expr::Var;
 use crate::model::{JointKind, Robot};
 use crate::sop::{Monomial, Poly};
@@ -63,6 +64,31 @@ impl Peaks {
         if missing.is_empty() { Ok(Peaks { qd, qdd }) } else { Err(MissingLimits { missing }) }
     }
 
+    /// The peaks from nominal rates and accelerations as `--nominal-qd` and
+    /// `--nominal-qdd` give them: `None` when both are empty (the model's limits then
+    /// apply: [`Peaks::from_limits`]), else both checked, one finite value ≥ 0 per joint.
+    pub fn nominal(robot: &Robot, qd: &[f64], qdd: &[f64]) -> Result<Option<Peaks>, InputError> {
+        let n = robot.dof();
+        match (qd.is_empty(), qdd.is_empty()) {
+            (true, true) => Ok(None),
+            (false, false) => {
+                for (flag, v) in [("--nominal-qd", qd), ("--nominal-qdd", qdd)] {
+                    if v.len() != n {
+                        let found = v.len();
+                        return Err(input(format!(
+                            "{flag}: expected {n} values (one per joint), found {found}"
+                        )));
+                    }
+                    if v.iter().any(|x| !x.is_finite() || *x < 0.0) {
+                        return Err(input(format!("{flag}: expected finite values >= 0")));
+                    }
+                }
+                Ok(Some(Peaks::from_nominal(qd, qdd)))
+            }
+            _ => Err(input("give both --nominal-qd and --nominal-qdd, or neither")),
+        }
+    }
+
     /// The peaks from nominal values given directly (nominal = 80 % / 20 % of peak).
     pub fn from_nominal(qd: &[f64], qdd: &[f64]) -> Peaks {
         Peaks {
@@ -70,6 +96,53 @@ impl Peaks {
             qdd: qdd.iter().map(|v| v / 0.2).collect(),
         }
     }
+}
+
+/// Each joint's cull threshold: `every` (`--cull`) for all joints if given, else the
+/// model's `cull` (5 % without one), then the `(joint, fraction)` pairs of `--cull-joint`
+/// (joints 1-based). Every fraction is checked to lie in [0, 1].
+pub fn thresholds(
+    robot: &Robot,
+    every: Option<f64>,
+    joints: &[(usize, f64)],
+) -> Result<Vec<f64>, InputError> {
+    let n = robot.dof();
+    let check = |flag: &str, f: f64| {
+        if (0.0..=1.0).contains(&f) {
+            Ok(f)
+        } else {
+            Err(input(format!("{flag}: expected a fraction between 0 and 1, found {f}")))
+        }
+    };
+    let mut t: Vec<f64> = match (every, &robot.cull) {
+        (Some(f), _) => vec![check("--cull", f)?; n],
+        (None, Some(c)) => (1..=n).map(|j| c.threshold(j)).collect(),
+        (None, None) => vec![0.05; n],
+    };
+    for &(j, f) in joints {
+        if j == 0 || j > n {
+            return Err(input(format!("--cull-joint: expected a joint from 1 to {n}, found {j}")));
+        }
+        t[j - 1] = check("--cull-joint", f)?;
+    }
+    Ok(t)
+}
+
+/// The thresholds a report lists: 5 % and 1 % (Table 2.24's), the `extra` ones asked for
+/// (`--thresholds`, checked to lie in [0, 1]) and each joint's `chosen` one, largest first,
+/// each once.
+pub fn report_thresholds(extra: &[f64], chosen: &[f64]) -> Result<Vec<f64>, InputError> {
+    if let Some(t) = extra.iter().find(|t| !(0.0..=1.0).contains(*t)) {
+        return Err(input(format!("--thresholds: expected fractions between 0 and 1, found {t}")));
+    }
+    let mut all: Vec<f64> = [0.05, 0.01].iter().chain(extra).chain(chosen).copied().collect();
+    all.sort_by(|a, b| b.total_cmp(a));
+    all.dedup();
+    Ok(all)
+}
+
+fn input(message: impl Into<String>) -> InputError {
+    InputError { message: message.into() }
 }
 
 /// One ranked term of a joint's torque.
