@@ -5,7 +5,6 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use serde_json::json;
-use symdyn_compiler::JointKind;
 use symdyn_compiler::identify::{self, Fourier, Options};
 use symdyn_compiler::regressor::Regressor;
 
@@ -71,74 +70,18 @@ pub(crate) struct Args {
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let start = Instant::now();
     let robot = args.file.load()?;
-    if !(args.rate.is_finite() && args.rate > 0.0) {
-        return Err(Error::msg(format!(
-            "--rate: expected a positive number of samples per second, found {}",
-            args.rate
-        )));
-    }
-    if args.periods == 0 {
-        return Err(Error::msg("--periods: expected at least 1, found 0"));
-    }
-    // Bounded so a run's work and output stay finite, and checked before the optimiser runs.
-    const MAX_SAMPLES: f64 = 1e7;
-    for (flag, value, most) in [
-        ("--harmonics", args.harmonics, 100),
-        ("--evaluations", args.evaluations, 100_000),
-        ("--periods", args.periods, 1000),
-    ] {
-        if value > most {
-            return Err(Error::msg(format!("{flag}: expected at most {most}, found {value}")));
-        }
-    }
-    if !(args.period.is_finite() && args.period > 0.0) {
-        return Err(Error::msg(format!(
-            "--period: expected a positive number of seconds, found {}",
-            args.period
-        )));
-    }
-    let per_period = (args.period * args.rate).round();
-    if per_period * args.periods as f64 > MAX_SAMPLES {
-        return Err(Error::msg(format!(
-            "--rate {} over --period {} × --periods {} gives {} samples: at most {MAX_SAMPLES:e}",
-            args.rate,
-            args.period,
-            args.periods,
-            per_period * args.periods as f64
-        )));
-    }
-    let count = per_period as usize * args.periods;
-    if count < 2 {
-        return Err(Error::msg(format!(
-            "--rate {} over --period {} gives {count} samples: need at least 2",
-            args.rate, args.period
-        )));
-    }
+    let count = identify::sample_count(args.rate, args.period, args.periods)?;
     let reg = Regressor::new(&robot, args.friction)
         .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
     let envelopes = identify::envelopes(&robot);
     let joints = robot.independent();
     for (i, (e, j)) in envelopes.iter().zip(&joints).enumerate() {
-        let (what, unit) = match j.kind {
-            JointKind::Revolute => ("revolute", "rad"),
-            JointKind::Prismatic => ("prismatic", "m"),
-        };
-        let mut using = Vec::new();
-        if e.defaulted[0] {
-            using.push(format!("q in [{}, {}] {unit}", num(e.q.0), num(e.q.1)));
-        }
-        if e.defaulted[1] {
-            using.push(format!("|qd| <= {} {unit}/s", num(e.qd)));
-        }
-        if e.defaulted[2] {
-            using.push(format!("|qdd| <= {} {unit}/s^2", num(e.qdd)));
-        }
-        if !using.is_empty() {
+        if let Some(used) = e.defaults_used(j.kind) {
+            let what = format!("{:?}", j.kind).to_lowercase();
             eprintln!(
-                "note: joint {} ({what}, {:?}): no such limit in the model; using {}",
+                "note: joint {} ({what}, {:?}): no such limit in the model; using {used}",
                 i + 1,
-                j.name,
-                using.join(", ")
+                j.name
             );
         }
     }
@@ -150,8 +93,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         evaluations: args.evaluations,
         ..Options::default()
     };
-    let e =
-        identify::optimise(&reg, &envelopes, &options).map_err(|e| Error::msg(e.to_string()))?;
+    let e = identify::optimise(&reg, &envelopes, &options)?;
     let times = Fourier::times(args.rate, count);
     let states = e.trajectory.states(&times);
     let one = &states[..count / args.periods];

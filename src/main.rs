@@ -115,6 +115,12 @@ impl From<symdyn_compiler::InputError> for Error {
     }
 }
 
+impl From<symdyn_compiler::identify::IdentifyError> for Error {
+    fn from(e: symdyn_compiler::identify::IdentifyError) -> Error {
+        Error::msg(e.to_string())
+    }
+}
+
 impl From<symdyn_experiments::Error> for Error {
     /// A field error names its flag: `peak_velocity` is `--peak-velocity`.
     fn from(e: symdyn_experiments::Error) -> Error {

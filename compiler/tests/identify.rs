@@ -599,3 +599,36 @@ fn the_filter_and_differences_are_what_derivation_uses() {
         assert!((d - want).abs() < 1.1e-3, "{k}: {d} vs {want}");
     }
 }
+
+#[test]
+fn the_sample_count_and_the_defaulted_limits_are_checked_and_named() {
+    use symdyn_compiler::JointKind;
+    use symdyn_compiler::identify::{DEFAULT_PRISMATIC, DEFAULT_REVOLUTE, Envelope, sample_count};
+    // 100 Hz over 10 s, twice: 2000 samples; bounds refused with the flag that set them.
+    assert_eq!(sample_count(100.0, 10.0, 2).unwrap(), 2000);
+    assert_eq!(sample_count(0.3, 10.0, 1).unwrap(), 3);
+    let err =
+        |r: Result<usize, symdyn_compiler::identify::IdentifyError>| r.unwrap_err().to_string();
+    assert!(err(sample_count(0.0, 10.0, 1)).starts_with("--rate:"));
+    assert!(err(sample_count(f64::NAN, 10.0, 1)).starts_with("--rate:"));
+    assert!(err(sample_count(100.0, -1.0, 1)).starts_with("--period:"));
+    assert!(err(sample_count(100.0, 10.0, 0)).starts_with("--periods: expected at least 1"));
+    assert!(err(sample_count(100.0, 10.0, 1001)).starts_with("--periods: expected at most"));
+    assert!(err(sample_count(1e12, 10.0, 1)).contains("at most 1e7"));
+    assert!(err(sample_count(0.1, 10.0, 1)).contains("need at least 2"));
+    // Only the limits the model lacked are named, in the joint's unit.
+    let limited = Envelope { q: (-1.0, 2.5), qd: 1.0, qdd: 3.0, defaulted: [false, true, false] };
+    assert_eq!(limited.defaults_used(JointKind::Revolute).unwrap(), "|qd| <= 1 rad/s");
+    assert_eq!(
+        DEFAULT_PRISMATIC.defaults_used(JointKind::Prismatic).unwrap(),
+        "q in [-0.5, 0.5] m, |qd| <= 0.5 m/s, |qdd| <= 2 m/s^2"
+    );
+    assert!(
+        DEFAULT_REVOLUTE
+            .defaults_used(JointKind::Revolute)
+            .unwrap()
+            .starts_with("q in [-3.1416, 3.1416] rad")
+    );
+    let given = Envelope { defaulted: [false; 3], ..limited };
+    assert_eq!(given.defaults_used(JointKind::Revolute), None);
+}

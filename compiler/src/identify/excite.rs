@@ -85,6 +85,64 @@ impl Envelope {
     }
 }
 
+impl Envelope {
+    /// What the defaulted limits are, for a note to the user (`q in [-3.142, 3.142] rad,
+    /// |qd| <= 2 rad/s`); `None` when the model gives every limit.
+    pub fn defaults_used(&self, kind: JointKind) -> Option<String> {
+        let unit = match kind {
+            JointKind::Revolute => "rad",
+            JointKind::Prismatic => "m",
+        };
+        let g = |x: f64| format!("{x:.4}").trim_end_matches('0').trim_end_matches('.').to_string();
+        let used: Vec<String> = [
+            format!("q in [{}, {}] {unit}", g(self.q.0), g(self.q.1)),
+            format!("|qd| <= {} {unit}/s", g(self.qd)),
+            format!("|qdd| <= {} {unit}/s^2", g(self.qdd)),
+        ]
+        .into_iter()
+        .zip(self.defaulted)
+        .filter_map(|(s, d)| d.then_some(s))
+        .collect();
+        (!used.is_empty()).then(|| used.join(", "))
+    }
+}
+
+/// The most samples [`sample_count`] allows.
+pub const MAX_SAMPLES: usize = 10_000_000;
+
+/// How many samples `periods` periods of `period` s give at `rate` per second (as `symdyn
+/// excite --out` writes them), checked: a positive rate and period, 1 to 1000 periods, 2
+/// to [`MAX_SAMPLES`] samples, so a run's work and output stay finite.
+pub fn sample_count(rate: f64, period: f64, periods: usize) -> Result<usize, IdentifyError> {
+    let bad = |what: String| Err(IdentifyError::Options(what));
+    if !(rate.is_finite() && rate > 0.0) {
+        return bad(format!(
+            "--rate: expected a positive number of samples per second, found {rate}"
+        ));
+    }
+    match periods {
+        0 => return bad("--periods: expected at least 1, found 0".into()),
+        1001.. => return bad(format!("--periods: expected at most 1000, found {periods}")),
+        _ => {}
+    }
+    if !(period.is_finite() && period > 0.0) {
+        return bad(format!("--period: expected a positive number of seconds, found {period}"));
+    }
+    let total = (period * rate).round() * periods as f64;
+    if total > MAX_SAMPLES as f64 {
+        return bad(format!(
+            "--rate {rate} over --period {period} × --periods {periods} gives {total} samples: at most {:e}",
+            MAX_SAMPLES as f64
+        ));
+    }
+    if total < 2.0 {
+        return bad(format!(
+            "--rate {rate} over --period {period} gives {total} samples: need at least 2"
+        ));
+    }
+    Ok(total as usize)
+}
+
 /// Per independent joint its envelope: the model's limits, defaults where it has none.
 pub fn envelopes(robot: &Robot) -> Vec<Envelope> {
     robot
@@ -406,9 +464,15 @@ pub fn optimise(
     if envelopes.len() != n {
         return bad(format!("{} envelopes for {n} joints", envelopes.len()));
     }
-    if l < 2 {
+    if !(2..=100).contains(&l) {
         return bad(format!(
-            "--harmonics: expected at least 2 (one degree of freedom of each joint's a and b is spent on starting at rest), found {l}"
+            "--harmonics: expected at least 2 (one degree of freedom of each joint's a and b is spent on starting at rest) and at most 100, found {l}"
+        ));
+    }
+    if options.evaluations > 100_000 {
+        return bad(format!(
+            "--evaluations: expected at most 100000, found {}",
+            options.evaluations
         ));
     }
     if !(options.period.is_finite() && options.period > 0.0) {

@@ -40,8 +40,9 @@ pub mod filter;
 pub use data::{DEFAULT_CUTOFF, Data, FILTER_ORDER, Samples, csv, parse_data, read_data};
 pub use estimate::{Estimate, Identification, RANK_TOLERANCE, identify};
 pub use excite::{
-    DEFAULT_PRISMATIC, DEFAULT_REVOLUTE, Envelope, Excitation, Fourier, Options, condition,
-    conditions, envelopes, matrix_condition, optimise, scale_columns, stacked,
+    DEFAULT_PRISMATIC, DEFAULT_REVOLUTE, Envelope, Excitation, Fourier, MAX_SAMPLES, Options,
+    condition, conditions, envelopes, matrix_condition, optimise, sample_count, scale_columns,
+    stacked,
 };
 pub use filter::Butterworth;
 
