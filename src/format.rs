@@ -1,6 +1,7 @@
 //! Human-readable numbers and tables for the terminal.
 
-pub(crate) use symdyn_experiments::{csv, num};
+pub(crate) use symdyn_compiler::num;
+pub(crate) use symdyn_experiments::csv;
 
 /// The name clap gives a value on the command line (`digital-velocity`, `single-rate`).
 pub(crate) fn name(v: impl clap::ValueEnum) -> String {

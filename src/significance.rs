@@ -4,11 +4,11 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use serde_json::json;
-use symdyn_compiler::{MissingLimits, MonteCarlo, Peaks, RankedTerm, Robot, SymbolicDynamics};
+use symdyn_compiler::{
+    MissingLimits, Peaks, RankedTerm, Robot, SignificanceReport, SymbolicDynamics,
+};
 
 use crate::Error;
-use crate::format::num;
 
 /// Arguments of `symdyn significance`.
 #[derive(Debug, clap::Args)]
@@ -143,119 +143,20 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         let coeffs: Vec<f64> = ranked.iter().flatten().map(|t| t.coeff).collect();
         symdyn_experiments::figure::histogram(file, &title, &coeffs)?;
     }
+    let report = SignificanceReport {
+        model: &robot.name,
+        ranked: &ranked,
+        monte_carlo: &mc,
+        chosen: &chosen,
+        top: args.top,
+    };
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     if args.json {
-        writeln!(out, "{}", report_json(&ranked, &mc, &chosen, args.top))?;
+        writeln!(out, "{}", report.json())?;
     } else {
-        report_text(&mut out, &robot, &ranked, &mc, &chosen, args.top)?;
+        write!(out, "{report}")?;
     }
     out.flush()?;
-    Ok(())
-}
-
-fn report_json(
-    ranked: &[Vec<RankedTerm>],
-    mc: &MonteCarlo,
-    chosen: &[f64],
-    top: usize,
-) -> serde_json::Value {
-    let joints: Vec<serde_json::Value> = ranked
-        .iter()
-        .enumerate()
-        .map(|(i, r)| {
-            let top: Vec<serde_json::Value> = r
-                .iter()
-                .take(top)
-                .map(|t| json!({"term": t.monomial.to_string(), "coeff": t.coeff, "nominal": t.nominal}))
-                .collect();
-            let cull: Vec<serde_json::Value> = mc.joints[i]
-                .iter()
-                .map(|s| {
-                    json!({"threshold": s.threshold, "kept": s.kept, "err_mean": s.err_mean,
-                           "err_std": s.err_std, "err_max": s.err_max, "tau_rms": s.tau_rms})
-                })
-                .collect();
-            json!({"joint": i + 1, "terms": r.len(), "threshold": chosen[i], "top": top, "cull": cull})
-        })
-        .collect();
-    json!({"samples": mc.samples, "joints": joints})
-}
-
-fn report_text(
-    out: &mut impl Write,
-    robot: &Robot,
-    ranked: &[Vec<RankedTerm>],
-    mc: &MonteCarlo,
-    chosen: &[f64],
-    top: usize,
-) -> std::io::Result<()> {
-    let total: usize = ranked.iter().map(Vec::len).sum();
-    writeln!(
-        out,
-        "{}: {} torque terms; nominal state: rates at 80 %, accelerations at 20 % of peak; {} random states",
-        robot.name, total, mc.samples
-    )?;
-    writeln!(
-        out,
-        "left: most significant terms (Table 2.22); right: culling error, full - culled (Table 2.24)"
-    )?;
-    writeln!(out)?;
-    let left_w = 44;
-    writeln!(
-        out,
-        "{:<5}{:<left_w$}  {:>9} {:>11} {:>10} {:>10} {:>10} {:>10}",
-        "joint",
-        "   coeff       term                nominal",
-        "threshold",
-        "kept/total",
-        "mean",
-        "std",
-        "max",
-        "rms tau"
-    )?;
-    for (i, r) in ranked.iter().enumerate() {
-        let left: Vec<String> = r
-            .iter()
-            .take(top)
-            .map(|t| {
-                format!(
-                    "{:>10}  {:<18} {:>10}",
-                    num(t.coeff),
-                    t.monomial.to_string(),
-                    num(t.nominal)
-                )
-            })
-            .collect();
-        let right: Vec<String> = mc.joints[i]
-            .iter()
-            .map(|s| {
-                let mark = if s.threshold == chosen[i] { "*" } else { " " };
-                format!(
-                    "{:>8}{mark} {:>11} {:>10} {:>10} {:>10} {:>10}",
-                    format!("{}%", num(s.threshold * 100.0)),
-                    format!("{}/{}", s.kept, s.total),
-                    num(s.err_mean),
-                    num(s.err_std),
-                    num(s.err_max),
-                    num(s.tau_rms)
-                )
-            })
-            .collect();
-        for k in 0..left.len().max(right.len()) {
-            let label = if k == 0 { format!("{}", i + 1) } else { String::new() };
-            writeln!(
-                out,
-                "{label:<5}{:<left_w$}  {}",
-                left.get(k).map_or("", String::as_str),
-                right.get(k).map_or("", String::as_str)
-            )?;
-        }
-        writeln!(out)?;
-    }
-    writeln!(
-        out,
-        "* the model's threshold for that joint (cull); errors in N·m (N for prismatic joints)"
-    )?;
     Ok(())
 }

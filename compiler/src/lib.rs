@@ -27,6 +27,7 @@ mod emit;
 pub use angle::parse as parse_angle;
 mod error;
 mod expr;
+mod format;
 mod frontend;
 pub mod identify;
 mod input;
@@ -52,6 +53,7 @@ pub use error::{ModelError, Span};
 pub use expr::{
     Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops, derivative,
 };
+pub use format::num;
 pub use frontend::{ChainSelection, load, load_str, load_urdf_str, load_with_warnings, valid_name};
 pub use input::{InputError, JointState, parse_csv, parse_states, read_states};
 pub use interpreted::{
@@ -65,8 +67,8 @@ pub use numeric::{Evaluation, Family, Forward, NumericEngine, StateError};
 pub use package_dir::{Target, target, valid_package_name, write_crate};
 pub use record::EvaluationRecord;
 pub use significance::{
-    CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, culled, horner, kept, monte_carlo,
-    rank, report_thresholds, states, thresholds,
+    CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, SignificanceReport, culled, horner,
+    kept, monte_carlo, rank, report_thresholds, states, thresholds,
 };
 pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
 pub use symbolic::{FUNCTIONS, SymbolicDynamics, SymbolicEngine};

@@ -27,16 +27,15 @@
 mod error;
 pub mod figure;
 pub mod fixation;
-mod format;
 mod plant;
 pub mod reproduce;
 mod series;
 pub mod servo;
 
 pub use error::Error;
-pub use format::num;
 pub use plant::{
     ArmDrives, J1_VELOCITY_LIMIT, PUMA_MODEL, Puma, QN, drive, is_puma, joint_axis, motor_inertia,
     nominal_pose, puma, rest_pose, velocity_loop,
 };
 pub use series::{Merit, Series, csv};
+pub use symdyn_compiler::num;

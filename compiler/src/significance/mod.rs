@@ -7,9 +7,11 @@
 
 mod monte_carlo;
 mod refactor;
+mod report;
 
 pub use monte_carlo::{CullStats, MonteCarlo, monte_carlo, states};
 pub use refactor::horner;
+pub use report::SignificanceReport;
 
 use crate::InputError;
 use crate::expr::Var;

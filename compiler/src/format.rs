@@ -1,4 +1,4 @@
-//! Numbers as people read them.
+//! Numbers as people read them, in every report and table.
 
 /// A number in about six significant digits, like C's `%.6g` (trailing zeros dropped).
 pub fn num(x: f64) -> String {
