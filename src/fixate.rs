@@ -4,11 +4,10 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use serde_json::json;
 use symdyn_compiler::Robot;
 use symdyn_experiments::fixation::{
     self as exp, AxisMode, Controller, DESIGN_KLENS, Filter, FixationSetup, KP, LoopModel,
-    PAN_JOINT, Target, TwoAxisSetup, WINDOW_START,
+    PAN_JOINT, Report, Target, TwoAxisReport, TwoAxisSetup, WINDOW_START,
 };
 
 use crate::Error;
@@ -90,17 +89,6 @@ pub(crate) struct Args {
 /// The book's exposure interval, ms (§6.4.5).
 const EXPOSURE_MS: f64 = 2.0;
 
-/// The text output's line for `lost` fields, if any.
-fn write_lost(out: &mut impl Write, lost: usize) -> std::io::Result<()> {
-    if lost > 0 {
-        writeln!(
-            out,
-            "  target lost      {lost:>10} of the window's fields (their error is an unbounded sensor's)"
-        )?;
-    }
-    Ok(())
-}
-
 /// `--robot`, or the compiled-in Puma.
 fn robot(args: &Args) -> Result<Robot, Error> {
     Ok(match &args.robot {
@@ -160,69 +148,33 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         seed: args.seed,
     };
     let result = exp::fixate(&pan, &setup)?;
-    let m = result.merits(args.duration, args.klens);
-    let (rms, pkpk, lost) = (m.rms_px, m.pkpk_px, m.lost_fields);
+    let report = Report::new(&setup, &result);
     if let Some(file) = &args.csv {
         let head = "t_s,target_rad,camera_rad,error_px,velocity_demand_rad_s,target_velocity_estimate_rad_s";
         crate::write_file(file, &crate::format::csv(head, &result.rows))?;
     }
-    let (controller, model_name) = (name(args.controller), name(model));
     if let Some(file) = &args.plot {
         let caption = format!(
-            "{controller} controller, {model_name} model: RMS error {rms:.1} pixel over [{WINDOW_START}, {}] s",
+            "{} controller, {} model: RMS error {:.1} pixel over [{WINDOW_START}, {}] s",
+            name(args.controller),
+            name(model),
+            report.rms_px,
             args.duration
         );
         symdyn_experiments::figure::fixation(file, &result.rows, &caption)?;
     }
+    print(args.json, &report)
+}
+
+/// `report` as JSON or text on standard output.
+fn print(json: bool, report: &(impl serde::Serialize + std::fmt::Display)) -> Result<(), Error> {
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
-    let linear = model != LoopModel::Nonlinear;
-    let summary = json!({
-        "controller": controller,
-        "model": model_name,
-        "filter": feedforward.then(|| name(setup.filter)),
-        "rms_px": rms,
-        "pkpk_px": pkpk,
-        "latency_ms": result.latency_ms,
-        "dominant_pole_hz": (model == LoopModel::SingleRate).then_some(result.dominant_pole_hz),
-        "single_rate_dominant_pole_hz": result.dominant_pole_hz,
-        "dominant_pole_abs": result.dominant_pole_abs,
-        "linear_model_stable": result.dominant_pole_abs.is_finite().then_some(result.dominant_pole_abs < 1.0),
-        "linear": linear,
-        "robot_clock_phase_ms": result.phase.map(|p| p * 1e3),
-        "window_s": [WINDOW_START, args.duration],
-        "lost_fields": lost,
-        "seed": args.seed,
-    });
-    if args.json {
-        writeln!(out, "{summary}")?;
+    if json {
+        serde_json::to_writer(&mut out, report).map_err(std::io::Error::from)?;
+        writeln!(out)?;
     } else {
-        writeln!(out, "fixation: {} controller, {} model", controller, model_name)?;
-        writeln!(
-            out,
-            "  rms error        {:>10.2} px  (eq. 7.9, t in [{WINDOW_START}, {}] s)",
-            rms, args.duration
-        )?;
-        writeln!(out, "  peak-to-peak     {:>10.2} px", pkpk)?;
-        write_lost(&mut out, lost)?;
-        writeln!(out, "  latency          {:>10.1} ms", result.latency_ms)?;
-        if result.dominant_pole_hz.is_finite() {
-            let of = match (model, args.axis) {
-                (LoopModel::SingleRate, _) => "",
-                (_, Some(_)) => "  (of the linear model it was designed on)",
-                _ => "  (of the single-rate model)",
-            };
-            writeln!(out, "  dominant pole    {:>10.2} Hz{of}", result.dominant_pole_hz)?;
-            let verdict = if result.dominant_pole_abs < 1.0 { "stable" } else { "UNSTABLE" };
-            writeln!(out, "  its |z|          {:>10.3}     ({verdict})", result.dominant_pole_abs)?;
-        }
-        if let Some(p) = result.phase {
-            writeln!(
-                out,
-                "  robot clock      {:>10.2} ms after the camera's (from --seed)",
-                p * 1e3
-            )?;
-        }
+        write!(out, "{report}")?;
     }
     out.flush()?;
     Ok(())
@@ -271,50 +223,16 @@ fn two_axis(args: &Args) -> Result<(), Error> {
         duration: args.duration,
     };
     let run = exp::two_axis(&robot, &setup)?;
-    let (rms, d, g) = (run.rms_px, args.duration, run.coupling);
-    let ((rms_pan, pkpk_pan), (rms_tilt, pkpk_tilt)) = (run.pan_px, run.tilt_px);
     if let Some(file) = &args.csv {
         let head = "t_s,target_pan_rad,target_tilt_rad,camera_pan_rad,camera_tilt_rad,error_x_px,error_y_px";
         crate::write_file(file, &crate::format::csv(head, &run.rows))?;
     }
     if let Some(file) = &args.plot {
         let caption = format!(
-            "two-axis fixation, feed-forward controller, wrist coupling corrected: RMS error {rms:.1} pixel over [{WINDOW_START}, {d}] s"
+            "two-axis fixation, feed-forward controller, wrist coupling corrected: RMS error {:.1} pixel over [{WINDOW_START}, {}] s",
+            run.rms_px, args.duration
         );
         symdyn_experiments::figure::two_axis(file, &run.rows, &caption)?;
     }
-    let summary = json!({
-        "controller": "feedforward",
-        "model": "nonlinear",
-        "two_axis": true,
-        "filter": name(filter),
-        "rms_px": rms,
-        "pkpk_px": pkpk_pan,
-        "rms_pan_px": rms_pan,
-        "rms_tilt_px": rms_tilt,
-        "pkpk_tilt_px": pkpk_tilt,
-        "latency_ms": 3.0 * exp::TV * 1e3,
-        "dominant_pole_hz": null,
-        "coupling_G65": g,
-        "window_s": [WINDOW_START, d],
-        "lost_fields": run.lost_fields,
-        "seed": args.seed,
-    });
-    let stdout = std::io::stdout();
-    let mut out = std::io::BufWriter::new(stdout.lock());
-    if args.json {
-        writeln!(out, "{summary}")?;
-    } else {
-        let (p, t) = (setup.pan_joint, setup.pan_joint - 1);
-        writeln!(
-            out,
-            "two-axis fixation (pan joint {p}, tilt joint {t}), feed-forward controller, coupling G{p}{t} = {g:.3} corrected"
-        )?;
-        writeln!(out, "  rms error        {rms:>10.2} px  (radial, t in [{WINDOW_START}, {d}] s)")?;
-        writeln!(out, "  rms pan / tilt   {rms_pan:>10.2} / {rms_tilt:.2} px")?;
-        writeln!(out, "  peak-to-peak     {pkpk_pan:>10.2} / {pkpk_tilt:.2} px")?;
-        write_lost(&mut out, run.lost_fields)?;
-    }
-    out.flush()?;
-    Ok(())
+    print(args.json, &TwoAxisReport::new(&setup, &run, args.seed))
 }

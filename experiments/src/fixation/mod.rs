@@ -13,12 +13,14 @@ mod axis_mode;
 mod compensators;
 mod feedback;
 mod feedforward;
+mod report;
 mod run;
 mod setup;
 mod two_axis;
 
 pub use compensators::{compensator, pid, poleplace};
 pub use feedforward::feedforward_lag;
+pub use report::{Report, TwoAxisReport};
 pub use run::{Merits, Run, rms_pkpk};
 pub use setup::{
     AxisMode, Controller, DESIGN_KLENS, FEEDFORWARD_ALPHA, Filter, FixationSetup, KP, LoopModel,

@@ -8,7 +8,8 @@ use crate::Error;
 use crate::plant::{joint_axis, nominal_pose};
 
 /// The visual-feedback compensator (§7.3, §7.5).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Controller {
     /// Proportional (§6.4), or for ζ = 0.7 under an axis mode (§7.4).
@@ -28,7 +29,8 @@ pub enum Controller {
 }
 
 /// The loop model (§6.4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum LoopModel {
     /// The single-rate linear model: vision and robot on the 20 ms field.
@@ -40,7 +42,8 @@ pub enum LoopModel {
 }
 
 /// The axis control mode under the visual loop (§7.4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum AxisMode {
     /// The demand is a torque.
@@ -54,7 +57,8 @@ pub enum AxisMode {
 }
 
 /// The feed-forward controller's target-velocity estimator (§7.5.2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Filter {
     /// α–β, critically damped.
@@ -68,7 +72,8 @@ pub enum Filter {
 }
 
 /// The target's motion.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Target {
     /// The standard `M sin(4.2 t)` (eq. 7.10), `M = V / 4.2`.
