@@ -4,12 +4,10 @@ use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 use std::time::Instant;
 
-use serde_json::json;
-use symdyn_compiler::identify::{self, Fourier, Options};
+use symdyn_compiler::identify::{self, ExcitationReport, Fourier, Options};
 use symdyn_compiler::regressor::Regressor;
 
 use crate::Error;
-use crate::format::num;
 
 /// The long help: the trajectory, the condition number, the JSON keys.
 const HELP: &str = "\
@@ -108,120 +106,28 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let peaks = e.trajectory.peaks((64 * args.harmonics).max(1024));
     let seconds = start.elapsed().as_secs_f64();
 
+    let names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
+    let report = ExcitationReport {
+        model: &robot.name,
+        joints: &names,
+        excitation: &e,
+        parameters: reg.base.len(),
+        friction: args.friction,
+        seed: args.seed,
+        rate: args.rate,
+        samples: count,
+        one_period: one.len(),
+        conditions: [condition, initial, unscaled, initial_unscaled],
+        peaks: &peaks,
+        out: args.out.as_deref(),
+        seconds,
+    };
     let stdout = std::io::stdout();
     let mut o = BufWriter::new(stdout.lock());
-    let f = &e.trajectory;
     if args.json {
-        let coefficients: Vec<_> = (0..f.dof())
-            .map(|i| {
-                json!({"joint": i + 1, "name": joints[i].name, "q0": f.q0[i], "a": f.a[i], "b": f.b[i]})
-            })
-            .collect();
-        let limits: Vec<_> = envelopes
-            .iter()
-            .map(|e| {
-                let defaulted: Vec<&str> = ["q", "qd", "qdd"]
-                    .iter()
-                    .zip(e.defaulted)
-                    .filter(|(_, d)| *d)
-                    .map(|(n, _)| *n)
-                    .collect();
-                json!({"q": [e.q.0, e.q.1], "qd": e.qd, "qdd": e.qdd, "defaulted": defaulted})
-            })
-            .collect();
-        let peaks: Vec<_> =
-            peaks.iter().map(|p| json!({"q": [p.0, p.1], "qd": p.2, "qdd": p.3})).collect();
-        let v = json!({
-            "model": robot.name,
-            "joints": f.dof(),
-            "parameters": reg.base.len(),
-            "friction": args.friction,
-            "harmonics": f.harmonics(),
-            "period": f.period,
-            "omega": f.omega(),
-            "seed": args.seed,
-            "rate": args.rate,
-            "samples": count,
-            "evaluations": e.evaluations,
-            "condition": condition,
-            "condition_initial": initial,
-            "condition_unscaled": unscaled,
-            "condition_initial_unscaled": initial_unscaled,
-            "coefficients": coefficients,
-            "limits": limits,
-            "peaks": peaks,
-            "out": args.out.as_ref().map(|p| p.display().to_string()),
-        });
-        writeln!(o, "{}", serde_json::to_string_pretty(&v).unwrap_or_default())?;
-        o.flush()?;
-        return Ok(());
-    }
-    writeln!(
-        o,
-        "{}: {} joints, {} base parameters{}; {} harmonics, period {} s (ω_f = {} rad/s), seed {}",
-        robot.name,
-        f.dof(),
-        reg.base.len(),
-        if args.friction { " (friction included)" } else { "" },
-        f.harmonics(),
-        num(f.period),
-        num(f.omega()),
-        args.seed
-    )?;
-    writeln!(
-        o,
-        "condition number of the stacked base regressor at {} samples of one period, columns scaled to unit norm:",
-        one.len()
-    )?;
-    writeln!(
-        o,
-        "  random coefficients {:>10}   (unscaled {})",
-        num(initial),
-        num(initial_unscaled)
-    )?;
-    writeln!(
-        o,
-        "  optimised           {:>10}   (unscaled {}), {} evaluations, {:.1} s",
-        num(condition),
-        num(unscaled),
-        e.evaluations,
-        seconds
-    )?;
-    writeln!(
-        o,
-        "{:>5} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9}",
-        "joint",
-        "q0",
-        "q min",
-        "q max",
-        "range min",
-        "range max",
-        "|qd| max",
-        "limit",
-        "|qdd| max",
-        "limit"
-    )?;
-    for (i, (p, env)) in peaks.iter().zip(&envelopes).enumerate() {
-        writeln!(
-            o,
-            "{:>5} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9}",
-            i + 1,
-            num(f.q0[i]),
-            num(p.0),
-            num(p.1),
-            num(env.q.0),
-            num(env.q.1),
-            num(p.2),
-            num(env.qd),
-            num(p.3),
-            num(env.qdd)
-        )?;
-    }
-    match &args.out {
-        Some(out) => {
-            writeln!(o, "wrote {count} samples at {} Hz to {}", num(args.rate), out.display())?
-        }
-        None => writeln!(o, "(no --out: samples not written)")?,
+        writeln!(o, "{}", serde_json::to_string_pretty(&report.json()).unwrap_or_default())?;
+    } else {
+        write!(o, "{report}")?;
     }
     o.flush()?;
     Ok(())

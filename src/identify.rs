@@ -4,11 +4,10 @@ use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
 use serde_json::json;
-use symdyn_compiler::identify::{self, DEFAULT_CUTOFF};
+use symdyn_compiler::identify::{self, DEFAULT_CUTOFF, IdentificationReport};
 use symdyn_compiler::regressor::Regressor;
 
 use crate::Error;
-use crate::format::num;
 
 /// The long help: the data file, the estimate, the JSON keys.
 const HELP: &str = "\
@@ -68,81 +67,20 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
             })?;
     }
 
+    let report = IdentificationReport {
+        model: &robot.name,
+        data: &args.data,
+        samples: &samples,
+        fit: &fit,
+        friction: args.friction,
+        out: args.out.as_deref(),
+    };
     let stdout = std::io::stdout();
     let mut o = BufWriter::new(stdout.lock());
     if args.json {
-        let parameters: Vec<_> = fit
-            .parameters
-            .iter()
-            .map(
-                |p| json!({"name": p.name, "estimate": p.estimate, "std": p.std, "model": p.model}),
-            )
-            .collect();
-        let v = json!({
-            "parameters": parameters,
-            "condition": fit.condition,
-            "residual_rms": fit.residual_rms,
-            "sigma": fit.sigma,
-            "samples": fit.samples,
-            "trimmed": samples.trimmed,
-            "derived": {"qd": samples.derived_qd, "qdd": samples.derived_qdd},
-            "cutoff": samples.cutoff,
-            "friction": args.friction,
-        });
-        writeln!(o, "{}", serde_json::to_string_pretty(&v).unwrap_or_default())?;
-        o.flush()?;
-        return Ok(());
-    }
-    let derived: Vec<&str> = [(samples.derived_qd, "qd"), (samples.derived_qdd, "qdd")]
-        .iter()
-        .filter(|d| d.0)
-        .map(|d| d.1)
-        .collect();
-    writeln!(
-        o,
-        "{}: {} base parameters{} from {} samples of {}",
-        robot.name,
-        fit.parameters.len(),
-        if args.friction { " (friction included)" } else { "" },
-        fit.samples,
-        args.data.display()
-    )?;
-    if !derived.is_empty() {
-        writeln!(
-            o,
-            "{} derived from q (Butterworth order {}, {} Hz, zero phase); {} samples left out at each end",
-            derived.join(" and "),
-            identify::FILTER_ORDER,
-            num(args.cutoff),
-            samples.trimmed
-        )?;
-    }
-    writeln!(
-        o,
-        "condition number (weighted regressor, columns scaled to unit norm): {}",
-        num(fit.condition)
-    )?;
-    let list = |v: &[f64]| v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ");
-    writeln!(o, "residual rms per joint: {}", list(&fit.residual_rms))?;
-    writeln!(
-        o,
-        "{:<10} {:>14} {:>12} {:>14} {:>10}",
-        "parameter", "estimate", "std", "model", "std %"
-    )?;
-    for p in &fit.parameters {
-        let rel = if p.estimate != 0.0 { 100.0 * p.std / p.estimate.abs() } else { f64::INFINITY };
-        writeln!(
-            o,
-            "{:<10} {:>14} {:>12} {:>14} {:>10}",
-            p.name,
-            num(p.estimate),
-            num(p.std),
-            num(p.model),
-            if rel.is_finite() { num(rel) } else { "inf".into() }
-        )?;
-    }
-    if let Some(out) = &args.out {
-        writeln!(o, "wrote the estimates to {}", out.display())?;
+        writeln!(o, "{}", serde_json::to_string_pretty(&report.json()).unwrap_or_default())?;
+    } else {
+        write!(o, "{report}")?;
     }
     o.flush()?;
     Ok(())

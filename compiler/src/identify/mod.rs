@@ -36,6 +36,7 @@ pub mod data;
 pub mod estimate;
 pub mod excite;
 pub mod filter;
+mod report;
 
 pub use data::{DEFAULT_CUTOFF, Data, FILTER_ORDER, Samples, csv, parse_data, read_data};
 pub use estimate::{Estimate, Identification, RANK_TOLERANCE, identify};
@@ -45,6 +46,7 @@ pub use excite::{
     stacked,
 };
 pub use filter::Butterworth;
+pub use report::{ExcitationReport, IdentificationReport};
 
 use crate::input::InputError;
 
