@@ -103,7 +103,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let request = Request {
         servo: args.servo,
         response: args.response,
-        joints: args.joint,
+        joint: args.joint,
         amplitude: args.amplitude,
         to: args.to.clone(),
         duration: args.duration,

@@ -299,7 +299,7 @@ fn a_request_runs_the_set_up_its_loop_and_response_name_with_the_books_defaults(
     let swing = Request {
         servo: Loop::Position,
         response: Response::Swing,
-        joints: Joints::One(1),
+        joint: Joints::One(1),
         ..Request::default()
     };
     assert_eq!(
@@ -314,7 +314,7 @@ fn a_request_runs_the_set_up_its_loop_and_response_name_with_the_books_defaults(
     assert_eq!(field(Request { duration: Some(1e9), ..Request::default() }), "duration");
     assert_eq!(field(Request { amplitude: Some(0.0), ..Request::default() }), "amplitude");
     assert_eq!(field(Request { to: vec![10.0], ..Request::default() }), "to");
-    assert_eq!(field(Request { joints: Joints::One(7), ..Request::default() }), "joint");
+    assert_eq!(field(Request { joint: Joints::One(7), ..Request::default() }), "joint");
     let frequency =
         Request { response: Response::Frequency, duration: Some(1.0), ..Request::default() };
     assert_eq!(field(frequency), "duration");

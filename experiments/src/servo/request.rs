@@ -64,7 +64,7 @@ pub struct Request {
     /// The excitation (one of [`Loop::responses`]).
     pub response: Response,
     /// The joint; [`Joints::All`] for computed torque only.
-    pub joints: Joints,
+    pub joint: Joints,
     /// The demand's size: volts for the velocity loop, amperes in current mode, motor rad/s
     /// for the digital velocity loop, degrees for a position step, the start of the
     /// position swing and computed torque's swing from qn (the committed Puma), and for the
@@ -88,7 +88,7 @@ impl Default for Request {
         Request {
             servo: Loop::Velocity,
             response: Response::Step,
-            joints: Joints::One(6),
+            joint: Joints::One(6),
             amplitude: None,
             to: Vec::new(),
             duration: None,
@@ -101,13 +101,13 @@ impl Default for Request {
 /// ([`Error::Field`]) when a value is out of range or does not apply to the run.
 pub fn run(robot: &Robot, request: &Request) -> Result<Series, Error> {
     use super as exp;
-    let Request { servo, response, joints, amplitude, duration, .. } = *request;
+    let Request { servo, response, joint: joints, amplitude, duration, .. } = *request;
     check(request)?;
     let joint = match joints {
         Joints::One(j) => crate::plant::joint_index(robot, j)? + 1,
         Joints::All if servo == Loop::ComputedTorque => 1,
         Joints::All => {
-            return Err(Error::field("joints", "every joint moves under computed torque only"));
+            return Err(Error::field("joint", "all: every joint moves under computed torque only"));
         }
     };
     let to = targets(robot, joints, &request.to)?;
