@@ -69,6 +69,15 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let start = Instant::now();
     let robot = args.file.load()?;
     let count = identify::sample_count(args.rate, args.period, args.periods)?;
+    let options = Options {
+        harmonics: args.harmonics,
+        period: args.period,
+        seed: args.seed,
+        margin: args.margin,
+        evaluations: args.evaluations,
+        ..Options::default()
+    };
+    options.check()?;
     let reg = Regressor::new(&robot, args.friction)
         .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
     let envelopes = identify::envelopes(&robot);
@@ -83,14 +92,6 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
             );
         }
     }
-    let options = Options {
-        harmonics: args.harmonics,
-        period: args.period,
-        seed: args.seed,
-        margin: args.margin,
-        evaluations: args.evaluations,
-        ..Options::default()
-    };
     let e = identify::optimise(&reg, &envelopes, &options)?;
     let times = Fourier::times(args.rate, count);
     let states = e.trajectory.states(&times);

@@ -244,6 +244,16 @@ fn flags_a_run_would_ignore_are_refused() {
         assert!(!out.status.success() && !err.contains("panicked"), "{bad:?}: {err}");
         assert!(err.contains(bad[bad.len() - 2]), "{bad:?}: {err}");
     }
+    // Values out of range: the library's field errors, named as the flags.
+    for (bad, says) in [
+        (["--peak-velocity", "1e3"], "error: --peak-velocity: expected at most 100 rad/s"),
+        (["--klens", "0"], "error: --klens: expected more than 0"),
+        (["--duration", "1e9"], "error: --duration: expected at least 1.1 s"),
+    ] {
+        let out = symdyn(&[&["fixate"][..], &bad].concat());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.starts_with(says), "{bad:?}: {err}");
+    }
 }
 
 #[test]

@@ -140,6 +140,11 @@ fn build_takes_the_culling_options() {
     assert!(text.contains("pub fn torque_culled"));
     assert!(text.contains("| 1 | 20 % |"), "the doc table names the threshold");
     assert!(text.contains("--cull 0.2"), "the header's regeneration command keeps the options");
+    // Nominal values that are wrong are an error, not a crate without torque_culled.
+    let a = ["build", "robots/arm7.urdf", "--out", out.to_str().unwrap(), "--force"];
+    let run = symdyn(&[&a[..], &["--nominal-qd", "1,1", "--nominal-qdd", "2,2"]].concat());
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success() && err.contains("--nominal-qd: expected 7 values"), "{err}");
 }
 
 /// Every file under `dir`, with its bytes.

@@ -327,6 +327,8 @@ fn bad_inputs_fail_with_a_message_that_names_them() {
         &["excite", "robots/puma560.yaml", "--harmonics", "1"],
         "--harmonics: expected at least 2",
     );
+    fails(&["excite", "robots/puma560.yaml", "--harmonics", "101"], "and at most 100, found 101");
+    fails(&["excite", "robots/puma560.yaml", "--margin", "1"], "--margin: expected a fraction");
     fails(
         &["excite", "robots/puma560.yaml", "--period=-1"],
         "--period: expected a positive number of seconds",

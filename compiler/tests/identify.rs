@@ -570,9 +570,18 @@ fn bad_excitation_options_are_rejected() {
         ),
         (
             Options { margin: 1.0, ..Options::default() },
-            "the safety margin must lie in [0, 1), found 1",
+            "--margin: expected a fraction in [0, 1), found 1",
+        ),
+        (Options { harmonics: 101, ..Options::default() }, "--harmonics: expected at least 2"),
+        (
+            Options { evaluations: 100_001, ..Options::default() },
+            "--evaluations: expected at most 100000, found 100001",
         ),
     ] {
+        assert_eq!(
+            opts.check().unwrap_err().to_string(),
+            identify::optimise(&c.reg, &env, &opts).unwrap_err().to_string()
+        );
         let err = identify::optimise(&c.reg, &env, &opts).unwrap_err().to_string();
         assert!(err.starts_with(want), "{err}");
     }
@@ -623,11 +632,9 @@ fn the_sample_count_and_the_defaulted_limits_are_checked_and_named() {
         DEFAULT_PRISMATIC.defaults_used(JointKind::Prismatic).unwrap(),
         "q in [-0.5, 0.5] m, |qd| <= 0.5 m/s, |qdd| <= 2 m/s^2"
     );
-    assert!(
-        DEFAULT_REVOLUTE
-            .defaults_used(JointKind::Revolute)
-            .unwrap()
-            .starts_with("q in [-3.1416, 3.1416] rad")
+    assert_eq!(
+        DEFAULT_REVOLUTE.defaults_used(JointKind::Revolute).unwrap(),
+        "q in [-3.14159, 3.14159] rad, |qd| <= 2 rad/s, |qdd| <= 5 rad/s^2"
     );
     let given = Envelope { defaulted: [false; 3], ..limited };
     assert_eq!(given.defaults_used(JointKind::Revolute), None);

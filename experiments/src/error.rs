@@ -11,8 +11,10 @@ pub enum Error {
     #[error("{0}")]
     Setup(String),
     /// One value of the set-up is out of its range, or does not apply to this run: the
-    /// field's name (as the set-up spells it, `peak_velocity`; the CLI's flag is the same
-    /// with hyphens) and what was expected of it.
+    /// field's name as the set-up spells it (`peak_velocity`) and what was expected of it.
+    /// Where the CLI has a flag of that name (`--peak-velocity`) it reports the error as
+    /// the flag's; the CLI checks the values it converts (`--exposure` in ms, the servo's
+    /// `--amplitude` for `volts`, `amps` and `speed`) before they reach a set-up.
     #[error("{field}: {message}")]
     Field {
         /// The set-up's field.

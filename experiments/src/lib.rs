@@ -39,3 +39,16 @@ pub use plant::{
 };
 pub use series::{Merit, Series, csv};
 pub use symdyn_compiler::num;
+
+/// A value's name as the command line and the JSON spell it: `SingleRate` is
+/// `single-rate` (clap's `ValueEnum` and serde's `kebab-case` agree).
+pub(crate) fn kebab(value: impl std::fmt::Debug) -> String {
+    let mut s = String::new();
+    for (i, c) in format!("{value:?}").chars().enumerate() {
+        if c.is_uppercase() && i > 0 {
+            s.push('-');
+        }
+        s.extend(c.to_lowercase());
+    }
+    s
+}

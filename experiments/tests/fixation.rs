@@ -121,3 +121,63 @@ fn values_out_of_range_are_field_errors_naming_the_field() {
     let two = TwoAxisSetup { duration: 1e4, ..TwoAxisSetup::default() };
     assert!(matches!(two_axis(&robot, &two), Err(Error::Field { field: "duration", .. })));
 }
+
+#[test]
+fn the_report_has_the_contract_keys_and_the_command_lines_names() {
+    use symdyn_experiments::fixation::{Filter, Report, TwoAxisReport};
+    let robot = puma();
+    let pan = pan_axis(&robot, 6).unwrap();
+    let setup = FixationSetup { model: LoopModel::MultiRate, ..FixationSetup::default() };
+    let run = fixate(&pan, &setup).unwrap();
+    let report = Report::new(&setup, &run);
+    let v = serde_json::to_value(&report).unwrap();
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    let mut want = vec![
+        "controller",
+        "model",
+        "filter",
+        "rms_px",
+        "pkpk_px",
+        "latency_ms",
+        "dominant_pole_hz",
+        "single_rate_dominant_pole_hz",
+        "dominant_pole_abs",
+        "linear_model_stable",
+        "linear",
+        "robot_clock_phase_ms",
+        "window_s",
+        "lost_fields",
+        "seed",
+    ];
+    let mut keys = keys.clone();
+    keys.sort();
+    want.sort();
+    assert_eq!(keys, want);
+    // Names as the command line spells them; a feedback run has no filter, and its
+    // dominant pole is the single-rate model's only on that model.
+    assert_eq!(
+        (v["controller"].as_str(), v["model"].as_str()),
+        (Some("proportional"), Some("multi-rate"))
+    );
+    assert!(v["filter"].is_null() && v["dominant_pole_hz"].is_null(), "{v}");
+    assert_eq!(v["rms_px"].as_f64(), Some(run.merits(setup.duration, setup.klens).rms_px));
+    assert!(v["robot_clock_phase_ms"].is_number() && v["linear"] == true, "{v}");
+    assert!(
+        report.to_string().starts_with("fixation: proportional controller, multi-rate model\n")
+    );
+    // The feed-forward controller has no linear model: its pole is NaN, written as null.
+    let ff = FixationSetup {
+        controller: Controller::Feedforward,
+        model: LoopModel::Nonlinear,
+        filter: Filter::AbCd,
+        ..FixationSetup::default()
+    };
+    let v = serde_json::to_value(Report::new(&ff, &fixate(&pan, &ff).unwrap())).unwrap();
+    assert_eq!(v["filter"].as_str(), Some("ab-cd"));
+    assert!(v["dominant_pole_abs"].is_null() && v["linear_model_stable"].is_null(), "{v}");
+    let two = TwoAxisSetup::default();
+    let report = TwoAxisReport::new(&two, &two_axis(&robot, &two).unwrap(), 1);
+    let v = serde_json::to_value(&report).unwrap();
+    assert!(v["coupling_G65"].is_number() && v.get("pan_joint").is_none(), "{v}");
+    assert!(report.to_string().starts_with("two-axis fixation (pan joint 6, tilt joint 5)"));
+}

@@ -86,14 +86,15 @@ impl Envelope {
 }
 
 impl Envelope {
-    /// What the defaulted limits are, for a note to the user (`q in [-3.142, 3.142] rad,
-    /// |qd| <= 2 rad/s`); `None` when the model gives every limit.
+    /// What the defaulted limits are, for a note to the user (`q in [-3.14159, 3.14159] rad,
+    /// |qd| <= 2 rad/s, |qdd| <= 5 rad/s^2` for a revolute joint without limits); `None`
+    /// when the model gives every limit.
     pub fn defaults_used(&self, kind: JointKind) -> Option<String> {
         let unit = match kind {
             JointKind::Revolute => "rad",
             JointKind::Prismatic => "m",
         };
-        let g = |x: f64| format!("{x:.4}").trim_end_matches('0').trim_end_matches('.').to_string();
+        let g = crate::num;
         let used: Vec<String> = [
             format!("q in [{}, {}] {unit}", g(self.q.0), g(self.q.1)),
             format!("|qd| <= {} {unit}/s", g(self.qd)),
@@ -269,6 +270,39 @@ impl Default for Options {
             restarts: 8,
             evaluations: 1500,
         }
+    }
+}
+
+impl Options {
+    /// The options checked, as [`optimise`] checks them before any work: 2 to 100
+    /// harmonics, at most 100 000 evaluations, a positive period, a margin in [0, 1).
+    pub fn check(&self) -> Result<(), IdentifyError> {
+        let (options, l) = (self, self.harmonics);
+        let bad = |what: String| Err(IdentifyError::Options(what));
+        if !(2..=100).contains(&l) {
+            return bad(format!(
+                "--harmonics: expected at least 2 (one degree of freedom of each joint's a and b is spent on starting at rest) and at most 100, found {l}"
+            ));
+        }
+        if options.evaluations > 100_000 {
+            return bad(format!(
+                "--evaluations: expected at most 100000, found {}",
+                options.evaluations
+            ));
+        }
+        if !(options.period.is_finite() && options.period > 0.0) {
+            return bad(format!(
+                "--period: expected a positive number of seconds, found {}",
+                options.period
+            ));
+        }
+        if !(0.0..1.0).contains(&options.margin) {
+            return bad(format!(
+                "--margin: expected a fraction in [0, 1), found {}",
+                options.margin
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -460,29 +494,10 @@ pub fn optimise(
 ) -> Result<Excitation, IdentifyError> {
     let n = reg.dof();
     let l = options.harmonics;
+    options.check()?;
     let bad = |what: String| Err(IdentifyError::Options(what));
     if envelopes.len() != n {
         return bad(format!("{} envelopes for {n} joints", envelopes.len()));
-    }
-    if !(2..=100).contains(&l) {
-        return bad(format!(
-            "--harmonics: expected at least 2 (one degree of freedom of each joint's a and b is spent on starting at rest) and at most 100, found {l}"
-        ));
-    }
-    if options.evaluations > 100_000 {
-        return bad(format!(
-            "--evaluations: expected at most 100000, found {}",
-            options.evaluations
-        ));
-    }
-    if !(options.period.is_finite() && options.period > 0.0) {
-        return bad(format!(
-            "--period: expected a positive number of seconds, found {}",
-            options.period
-        ));
-    }
-    if !(0.0..1.0).contains(&options.margin) {
-        return bad(format!("the safety margin must lie in [0, 1), found {}", options.margin));
     }
     for (i, e) in envelopes.iter().enumerate() {
         if !(e.q.0 < e.q.1 && e.qd > 0.0 && e.qdd > 0.0) {

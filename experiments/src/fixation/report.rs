@@ -79,8 +79,8 @@ impl Display for Report {
         writeln!(
             out,
             "fixation: {} controller, {} model",
-            kebab(self.controller),
-            kebab(self.model)
+            crate::kebab(self.controller),
+            crate::kebab(self.model)
         )?;
         writeln!(
             out,
@@ -200,17 +200,4 @@ fn lost(out: &mut fmt::Formatter<'_>, lost: usize) -> fmt::Result {
         )?;
     }
     Ok(())
-}
-
-/// A value's name as the command line and the JSON spell it: `SingleRate` is
-/// `single-rate`.
-pub(crate) fn kebab(value: impl fmt::Debug) -> String {
-    let mut s = String::new();
-    for (i, c) in format!("{value:?}").chars().enumerate() {
-        if c.is_uppercase() && i > 0 {
-            s.push('-');
-        }
-        s.extend(c.to_lowercase());
-    }
-    s
 }

@@ -67,8 +67,9 @@ pub struct Request {
     pub joint: Joints,
     /// The demand's size: volts for the velocity loop, amperes in current mode, motor rad/s
     /// for the digital velocity loop, degrees for a position step, the start of the
-    /// position swing and computed torque's swing from qn (the committed Puma), and for the
-    /// hybrid loop the target's offset from the swing's end in mm.
+    /// position swing, the position loop's setpoint sine and computed torque's swing from
+    /// qn (the committed Puma), and for the hybrid loop the target's offset from the
+    /// swing's end in mm.
     pub amplitude: Option<f64>,
     /// Computed torque's targets, absolute, in degrees (metres for a prismatic joint): one
     /// per joint, or one for a single joint; the others hold their start
@@ -98,7 +99,9 @@ impl Default for Request {
 }
 
 /// Runs `request` on `robot`: the series of the set-up it names. An error naming the field
-/// ([`Error::Field`]) when a value is out of range or does not apply to the run.
+/// ([`Error::Field`]) when a value is out of range or does not apply to the run, and
+/// [`Error::Setup`] when the robot cannot do it (a drive without the fields the loop needs,
+/// hybrid control off the committed Puma).
 pub fn run(robot: &Robot, request: &Request) -> Result<Series, Error> {
     use super as exp;
     let Request { servo, response, joint: joints, amplitude, duration, .. } = *request;
@@ -168,7 +171,13 @@ pub fn run(robot: &Robot, request: &Request) -> Result<Series, Error> {
         }
         (Loop::ComputedTorque, _) => {
             let to = to
-                .map(|t| <[f64; 6]>::try_from(t).map_err(|_| Error::setup("the Puma has 6 joints")))
+                .map(|t| {
+                    <[f64; 6]>::try_from(t).map_err(|_| {
+                        Error::setup(
+                            "the committed Puma has 6 joints: run another model interpreted",
+                        )
+                    })
+                })
                 .transpose()?;
             exp::puma_swing(
                 robot,
@@ -179,8 +188,14 @@ pub fn run(robot: &Robot, request: &Request) -> Result<Series, Error> {
             .series
         }
         (Loop::Hybrid, _) => {
-            if request.interpreted || joint != 1 {
+            if request.interpreted {
                 return Err(Error::setup(
+                    "hybrid control runs on the committed generated Puma 560 (§8.1.6), not on an interpreted model",
+                ));
+            }
+            if joint != 1 {
+                return Err(Error::field(
+                    "joint",
                     "hybrid control is joint 1 of the committed generated Puma 560 (§8.1.6)",
                 ));
             }
@@ -194,7 +209,11 @@ pub fn run(robot: &Robot, request: &Request) -> Result<Series, Error> {
         (l, r) => {
             return Err(Error::field(
                 "response",
-                format!("{r:?} is not one of the {l:?} loop's responses"),
+                format!(
+                    "{} is not one of the {} loop's responses",
+                    crate::kebab(r),
+                    crate::kebab(l)
+                ),
             ));
         }
     })
@@ -209,7 +228,7 @@ fn check(request: &Request) -> Result<(), Error> {
     if !request.to.is_empty() && amplitude.is_some() && !request.interpreted {
         return Err(Error::field(
             "to",
-            "sets the targets, amplitude a swing from qn: give one of them",
+            "sets the targets and amplitude a swing from qn: give one of them",
         ));
     }
     if amplitude.is_some() && request.interpreted && servo == Loop::ComputedTorque {
