@@ -6,7 +6,7 @@ use super::{Arena, ExprId, Node, Var};
 
 /// `∂ root / ∂ var` for every root. Sines and cosines are variables of their own here (the
 /// arena's joint variables), so `∂ S_i / ∂ C_i = 0`: differentiate with respect to
-/// `qd`, `qdd`, a prismatic `q` or a [`Var::Param`] (for a joint angle, see [`tangent`]).
+/// `qd`, `qdd`, a prismatic `q` or a [`Var::Param`] (for a joint angle, see `tangent`).
 pub fn derivative(ar: &mut Arena, roots: &[ExprId], var: Var) -> Vec<ExprId> {
     let one = ar.one();
     tangent(ar, roots, &[(var, one)])
