@@ -52,3 +52,18 @@ pub(crate) fn kebab(value: impl std::fmt::Debug) -> String {
     }
     s
 }
+
+/// `Ok` if `ok` and `found` is finite, else the field error "expected …, found …": the one
+/// range check of every set-up.
+pub(crate) fn require(
+    ok: bool,
+    field: &'static str,
+    expected: impl std::fmt::Display,
+    found: f64,
+) -> Result<(), Error> {
+    if ok && found.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::field(field, format!("expected {expected}, found {found}")))
+    }
+}

@@ -155,3 +155,63 @@ pub trait Dynamics<const N: usize> {
         0.5 * mv.iter().zip(qd).map(|(a, b)| a * b).sum::<f64>()
     }
 }
+
+/// A borrowed model is a model: every method, the defaulted ones (the derivative family,
+/// forward dynamics) included, is `D`'s own, so an `Arm` (which owns its model) runs a
+/// caller's model without a copy and without falling back to the finite-difference
+/// defaults.
+impl<const N: usize, D: Dynamics<N> + ?Sized> Dynamics<N> for &D {
+    fn torque(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        (**self).torque(q, qd, qdd)
+    }
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+        (**self).gravity(q)
+    }
+    fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        (**self).inertia(q)
+    }
+    fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        (**self).coriolis(q, qd)
+    }
+    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+        (**self).jacobian0(q)
+    }
+    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+        (**self).fkine(q)
+    }
+    fn forward_dynamics(&self, q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
+        (**self).forward_dynamics(q, qd, tau)
+    }
+    fn inverse_inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        (**self).inverse_inertia(q)
+    }
+    fn torque_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> ([[f64; N]; N], [[f64; N]; N]) {
+        (**self).torque_derivatives(q, qd, qdd)
+    }
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+        (**self).coriolis_matrix(q, qd)
+    }
+    #[allow(clippy::type_complexity)]
+    fn forward_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> ([[f64; N]; N], [[f64; N]; N], [[f64; N]; N]) {
+        (**self).forward_derivatives(q, qd, tau)
+    }
+    fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        (**self).inverse_dynamics(q, qd, qdd)
+    }
+    fn inertia_times(&self, q: &[f64; N], v: &[f64; N]) -> [f64; N] {
+        (**self).inertia_times(q, v)
+    }
+    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        (**self).kinetic_energy(q, qd)
+    }
+}

@@ -4,8 +4,8 @@
 use symdyn_compiler::Robot;
 use symdyn_runtime::Axis;
 
-use crate::Error;
 use crate::plant::{joint_axis, nominal_pose};
+use crate::{Error, require};
 
 /// The visual-feedback compensator (§7.3, §7.5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -219,20 +219,6 @@ pub(crate) fn check_duration(duration: f64) -> Result<(), Error> {
         ),
         duration,
     )
-}
-
-/// `Ok` if `ok` and `found` is finite, else the field error "expected …, found …".
-fn require(
-    ok: bool,
-    field: &'static str,
-    expected: impl std::fmt::Display,
-    found: f64,
-) -> Result<(), Error> {
-    if ok && found.is_finite() {
-        Ok(())
-    } else {
-        Err(Error::field(field, format!("expected {expected}, found {found}")))
-    }
 }
 
 /// Joint `joint` (1-based) of `robot` as the fixation loop's pan axis: its drive and the

@@ -5,7 +5,6 @@
 use symdyn_compiler::Robot;
 use symdyn_runtime::{Arm, ComputedTorque, Dynamics, Quintic};
 
-use super::borrowed::Borrowed;
 use super::check_duration;
 use crate::plant::{ArmDrives, Puma, QN, joint_index};
 use crate::series::{columns, merit};
@@ -157,7 +156,7 @@ pub fn computed_torque<const N: usize, D: Dynamics<N>>(
     ct.lambda = setup.lambda;
     ct.friction_scale = setup.friction_scale;
     ct.min_speed = core::array::from_fn(|i| 2.0 * d.resolution[i] / setup.period);
-    let mut arm = Arm::new(Borrowed(model), setup.start, d.friction);
+    let mut arm = Arm::new(model, setup.start, d.friction);
     let mut tau = [0.0; N];
     // Per row: t, then per joint demand, angle, demanded and actual speed, torque.
     let mut log: Vec<(f64, [[f64; 5]; N])> = Vec::new();

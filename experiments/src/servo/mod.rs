@@ -2,7 +2,6 @@
 //! mode, the Unimate position loop, the 50 Hz digital axis-velocity loop, computed torque
 //! on the whole arm and hybrid visual control of joint 1.
 
-mod borrowed;
 mod computed_torque;
 mod digital;
 mod frequency;
@@ -40,27 +39,13 @@ pub const MIN_DURATION: f64 = 0.05;
 
 /// `duration` checked against [`MIN_DURATION`] and [`MAX_DURATION`].
 pub(crate) fn check_duration(duration: f64) -> Result<(), Error> {
-    if duration.is_finite() && (MIN_DURATION..=MAX_DURATION).contains(&duration) {
-        Ok(())
-    } else {
-        Err(Error::field(
-            "duration",
-            format!("expected {MIN_DURATION} to {MAX_DURATION} s, found {duration}"),
-        ))
-    }
+    let ok = (MIN_DURATION..=MAX_DURATION).contains(&duration);
+    crate::require(ok, "duration", format_args!("{MIN_DURATION} to {MAX_DURATION} s"), duration)
 }
 
 /// `value` checked finite and at most 1000 in size (and, if `positive`, above zero).
 pub(crate) fn check_amplitude(what: &'static str, value: f64, positive: bool) -> Result<(), Error> {
-    if value.is_finite() && value.abs() <= 1e3 && (!positive || value > 0.0) {
-        Ok(())
-    } else {
-        Err(Error::field(
-            what,
-            format!(
-                "expected a finite value of at most 1000 in size{}, found {value}",
-                if positive { ", above 0" } else { "" }
-            ),
-        ))
-    }
+    let above = if positive { ", above 0" } else { "" };
+    let ok = value.abs() <= 1e3 && (!positive || value > 0.0);
+    crate::require(ok, what, format_args!("a finite value of at most 1000 in size{above}"), value)
 }

@@ -250,17 +250,14 @@ fn check(request: &Request) -> Result<(), Error> {
         // The hybrid loop's amplitude is the target's offset, where 0 is a real choice; a
         // frequency response's is a sine's, which must be positive.
         let (zero_ok, positive) = (servo == Loop::Hybrid, response == Response::Frequency);
-        if !(a.is_finite() && a.abs() <= 1e3 && (zero_ok || a != 0.0) && (!positive || a > 0.0)) {
-            let kind = match (positive, zero_ok) {
-                (true, _) => "positive ",
-                (false, true) => "",
-                (false, false) => "non-zero ",
-            };
-            return Err(Error::field(
-                "amplitude",
-                format!("expected a finite, {kind}value of at most 1000 in size, found {a}"),
-            ));
-        }
+        let ok = a.abs() <= 1e3 && (zero_ok || a != 0.0) && (!positive || a > 0.0);
+        let kind = match (positive, zero_ok) {
+            (true, _) => "positive ",
+            (false, true) => "",
+            (false, false) => "non-zero ",
+        };
+        let expected = format_args!("a finite, {kind}value of at most 1000 in size");
+        crate::require(ok, "amplitude", expected, a)?;
     }
     Ok(())
 }
