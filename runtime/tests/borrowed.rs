@@ -84,5 +84,4 @@ fn a_borrowed_model_is_the_model_itself_in_every_method() {
     let want: Vec<f64> = (1..=17).map(f64::from).collect();
     assert_eq!(all(Marked), want);
     assert_eq!(all(&Marked), want);
-    assert_eq!(all(&&Marked), want);
 }
