@@ -4,7 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use symdyn_compiler::{MARKER, PackageOptions, SymbolicDynamics};
+use symdyn_compiler::{CompileOptions, Compiled, Dags, MARKER, PackageOptions};
 
 use crate::Error;
 
@@ -41,8 +41,6 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let out = args.out.clone().unwrap_or_else(|| PathBuf::from(&name));
     check_target(&out, args.force)?;
 
-    let dynamics = SymbolicDynamics::new(&robot)
-        .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
     let source = args.file.model.display().to_string().replace('\\', "/");
     let mut command = format!("symdyn build {source}");
     if args.name.is_some() {
@@ -69,9 +67,12 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if args.friction {
         command += " --friction";
     }
+    let options = CompileOptions { dags: Dags::Grouped, friction: args.friction };
+    let compiled = Compiled::new(&robot, &options)
+        .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
     let opts =
         PackageOptions { source, name: name.clone(), command, culling, friction: args.friction };
-    let krate = symdyn_compiler::package(&robot, &dynamics, &opts).map_err(Error::msg)?;
+    let krate = symdyn_compiler::package(&compiled, &opts).map_err(Error::msg)?;
     write_atomically(&out, &krate.files)?;
     let seconds = start.elapsed().as_secs_f64();
 

@@ -34,7 +34,7 @@ fn torque_culled_is_the_culled_sum_of_products_at_the_model_thresholds() {
             Var::Q(j) => q[j as usize],
             Var::Qd(j) => qd[j as usize],
             Var::Qdd(j) => qdd[j as usize],
-            Var::Param(_) => f64::NAN,
+            Var::Tau(_) | Var::Param(_) => f64::NAN,
         };
         let got = puma560::torque_culled(&q, &qd, &qdd);
         for i in 0..6 {

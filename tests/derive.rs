@@ -171,6 +171,62 @@ fn the_derived_puma_and_the_generated_crate_agree_bit_for_bit() {
     }
 }
 
+/// The derived type and `Interpreted::<N>` on the grouped DAGs run the same nodes of one
+/// pipeline (`Compiled`), the forward-dynamics program included: bit for bit at 10⁴ states
+/// (the derive never fuses: the runtime's `fma` is `a * b + c`).
+fn same_bits_as_interpreted<const N: usize, D: symdyn_runtime::Dynamics<N>>(
+    model: &D,
+    file: &str,
+    selection: ChainSelection,
+) {
+    use symdyn_compiler::{Dags, Interpreted};
+    let robot = load(&common::root().join("robots").join(file), &selection).unwrap();
+    let interpreted = Interpreted::<N>::with_dags(&robot, Dags::Grouped).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for k in 0..10_000 {
+        let q: [f64; N] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let qd: [f64; N] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let qdd: [f64; N] = std::array::from_fn(|_| rng.random_range(-10.0..10.0));
+        let tau: [f64; N] = std::array::from_fn(|_| rng.random_range(-50.0..50.0));
+        let at = |what: &str| format!("{file} {what}, state {k}");
+        let same = |what: &str, a: &[f64], b: &[f64]| assert_eq!(bits(a), bits(b), "{}", at(what));
+        same("torque", &model.torque(&q, &qd, &qdd), &interpreted.torque(&q, &qd, &qdd));
+        same("gravity", &model.gravity(&q), &interpreted.gravity(&q));
+        same("inertia", model.inertia(&q).as_flattened(), interpreted.inertia(&q).as_flattened());
+        let (a, b) =
+            (model.forward_dynamics(&q, &qd, &tau), interpreted.forward_dynamics(&q, &qd, &tau));
+        same("forward_dynamics", &a, &b);
+        let (a, b) = (model.inverse_inertia(&q), interpreted.inverse_inertia(&q));
+        same("inverse_inertia", a.as_flattened(), b.as_flattened());
+        let (a, b) = (
+            model.forward_derivatives(&q, &qd, &tau),
+            interpreted.forward_derivatives(&q, &qd, &tau),
+        );
+        same("forward_derivatives dq", a.0.as_flattened(), b.0.as_flattened());
+        same("forward_derivatives dqd", a.1.as_flattened(), b.1.as_flattened());
+        same("forward_derivatives dtau", a.2.as_flattened(), b.2.as_flattened());
+    }
+}
+
+#[test]
+fn every_derived_robot_and_its_interpreted_model_agree_bit_for_bit() {
+    let all = ChainSelection::default;
+    same_bits_as_interpreted::<6, _>(&Puma, "puma560.yaml", all());
+    same_bits_as_interpreted::<6, _>(&PumaMdh, "puma560_mdh.yaml", all());
+    let nonphysical = ChainSelection { allow_nonphysical: true, ..all() };
+    same_bits_as_interpreted::<6, _>(&PumaUrdf, "puma560.urdf", nonphysical);
+    same_bits_as_interpreted::<2, _>(&Planar2, "planar2.yaml", all());
+    same_bits_as_interpreted::<6, _>(&Stanford, "stanford.yaml", all());
+    same_bits_as_interpreted::<3, _>(&Cylindrical3, "cylindrical3.yaml", all());
+    same_bits_as_interpreted::<7, _>(&Arm7, "arm7.urdf", all());
+    let camera = ChainSelection { tip: Some("camera".into()), ..all() };
+    same_bits_as_interpreted::<5, _>(&Arm7Camera, "arm7.urdf", camera);
+    let workcell = ChainSelection { base: Some("arm_base".into()), ..all() };
+    same_bits_as_interpreted::<3, _>(&Workcell, "workcell.urdf", workcell);
+    same_bits_as_interpreted::<3, _>(&GripperMimic, "gripper_mimic.urdf", all());
+}
+
 #[test]
 fn the_generated_crate_carries_the_runtime_kernel_verbatim() {
     let root = common::root();

@@ -21,7 +21,7 @@ use quote::quote;
 
 use crate::emit::{Style, functions};
 use crate::frontend::{ChainSelection, load};
-use crate::symbolic::SymbolicDynamics;
+use crate::pipeline::{CompileOptions, Compiled, Dags};
 
 struct Attr {
     model: syn::LitStr,
@@ -98,21 +98,16 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         let shown = crate::ModelError { file: PathBuf::from(&relative), ..e };
         syn::Error::new(attr.model.span(), shown.to_string())
     })?;
-    let dynamics = SymbolicDynamics::new(&robot)
+    let options = CompileOptions { dags: Dags::Grouped, friction: attr.friction };
+    let compiled = Compiled::new(&robot, &options)
         .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
-    let style = Style {
-        dof: "Self::DOF".into(),
-        sin_cos: "::symdyn_runtime::__private::sin_cos_array".into(),
-        fma: "::symdyn_runtime::__private::fma".into(),
-        vis: "pub".into(),
+    let Some(regressor) = &compiled.regressor else {
+        unreachable!("Dags::Grouped builds the regressor")
     };
-    let regressor = crate::regressor::Regressor::new(&robot, attr.friction)
-        .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
-    let mut dynamics = crate::regressor::group(&dynamics, &regressor);
-    let derivatives = crate::derivatives::Derivatives::new(&mut dynamics, &robot);
-    let source = functions(&dynamics, &style)
-        + &crate::emit::regressor_items(&regressor, &style)
-        + &crate::emit::derivative_items(&dynamics, &derivatives, &style);
+    let style = Style::Derive;
+    let source = functions(&compiled.dynamics, &style)
+        + &crate::emit::regressor_items(regressor, &style)
+        + &crate::emit::derivative_items(&compiled, &style);
     let items: TokenStream = source.parse().map_err(|e| {
         syn::Error::new(attr.model.span(), format!("symdyn emitted invalid Rust (a bug): {e}"))
     })?;
@@ -200,15 +195,10 @@ mod tests {
         let out = expand_derive(&input, &root()).unwrap().to_string();
         let robot = load(&root().join("robots/planar2.yaml"), &ChainSelection::default()).unwrap();
         // What it emits: the customised recursion (base parameters folded in).
-        let regressor = crate::regressor::Regressor::new(&robot, false).unwrap();
-        let d = crate::regressor::group(&SymbolicDynamics::new(&robot).unwrap(), &regressor);
-        let style = Style {
-            dof: "Self::DOF".into(),
-            sin_cos: "::symdyn_runtime::__private::sin_cos_array".into(),
-            fma: "::symdyn_runtime::__private::fma".into(),
-            vis: "pub".into(),
-        };
-        let items: TokenStream = functions(&d, &style).parse().unwrap();
+        let options = CompileOptions { dags: Dags::Grouped, friction: false };
+        let compiled = Compiled::new(&robot, &options).unwrap();
+        let regressor = compiled.regressor.as_ref().unwrap();
+        let items: TokenStream = functions(&compiled.dynamics, &Style::Derive).parse().unwrap();
         assert!(out.contains(&items.to_string()), "the six functions, token for token");
         assert!(out.contains("pub const DOF : usize = 2usize"));
         assert!(out.contains("impl :: symdyn_runtime :: Dynamics < 2usize > for Arm"));

@@ -5,34 +5,12 @@
 
 use symdyn_runtime::Dynamics;
 
-use crate::derivatives::Derivatives;
-use crate::expr::{ExprId, NodeLimit, Tape, TapeState};
+use crate::expr::{NodeLimit, Tape, TapeState};
 use crate::model::{JointKind, Robot};
-use crate::regressor::{Regressor, group};
-use crate::symbolic::SymbolicDynamics;
+use crate::pipeline::{CompileOptions, Compiled, Dags};
 
 /// The most joints [`dispatch`] handles (`Interpreted::<N>::new` itself takes any `N`).
 pub const MAX_DISPATCH_DOF: usize = 12;
-
-/// Which DAGs an [`Interpreted`] model runs for `torque`, `gravity`, the bias `C q̇ + G` and
-/// `∂τ/∂q` (the others are the same either way: `inertia` by composite rigid bodies,
-/// `coriolis` from the general Newton–Euler pass, `jacobian0`, `fkine`, and the
-/// Christoffel-form `C` with `∂τ/∂q̇ = 2C` from `∂M/∂q`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Dags {
-    /// The general Newton–Euler recursion of [`SymbolicDynamics`] (what
-    /// [`SymbolicEngine`](crate::SymbolicEngine) runs): built in milliseconds for any chain.
-    #[default]
-    General,
-    /// The grouped (customised Newton–Euler) recursion that `symdyn build` and the derive
-    /// emit ([`regressor::group`](crate::regressor::group): base parameters folded in as
-    /// constants, each function where that is cheaper): fewer operations (the Puma's torque
-    /// 373 against 484) and the emitted crate's values bit for bit. It is built through the
-    /// regressor's base-parameter analysis, as `symdyn build` is, and that grows about
-    /// fourfold a joint (chains of 7, 8, 9, 10 revolute joints: 0.4 s, 1.6 s, 8 s, and 29 s
-    /// in 3.3 GB; 12 joints ran out of 24 GB).
-    Grouped,
-}
 
 /// Why a robot cannot be interpreted.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -104,8 +82,12 @@ pub struct Interpreted<const N: usize> {
     /// `∂τ/∂q` then `∂τ/∂q̇`, row-major.
     torque_derivatives: Tape,
     coriolis_matrix: Tape,
-    /// `M` row-major, then the bias `C q̇ + G`.
-    mass_and_bias: Tape,
+    /// The `LDLᵀ` program: `q̈` at `(q, q̇, τ)`.
+    forward_dynamics: Tape,
+    /// `M⁻¹` row-major, from the same factors.
+    inverse_inertia: Tape,
+    /// `∂q̈/∂q`, `∂q̈/∂q̇`, then `M⁻¹`, row-major.
+    forward_derivatives: Tape,
 }
 
 impl<const N: usize> Interpreted<N> {
@@ -127,35 +109,32 @@ impl<const N: usize> Interpreted<N> {
                 found: robot.dof(),
             });
         }
-        let mut d = SymbolicDynamics::new(robot)?;
-        if dags == Dags::Grouped {
-            d = group(&d, &Regressor::new(robot, false)?);
-        }
-        let der = Derivatives::new(&mut d, robot);
-        // Grouping and differentiating grew the arena: past its limit it returned zeros.
-        d.arena.check()?;
-        let flat = |m: &[Vec<ExprId>]| m.iter().flatten().copied().collect::<Vec<ExprId>>();
-        let tape = |roots: &[ExprId]| Tape::new(&d.arena, roots);
-        let inertia = flat(&d.inertia);
-        let mut derivatives = flat(&der.torque_dq);
-        derivatives.extend(der.torque_dqd.iter().flatten());
-        let mut mass_and_bias = inertia.clone();
-        mass_and_bias.extend(&d.bias);
-        Ok(Interpreted {
-            name: robot.name.clone(),
+        let compiled = Compiled::new(robot, &CompileOptions { dags, friction: false })?;
+        Ok(Interpreted::of(&compiled, dags))
+    }
+
+    /// The model of what the pipeline compiled (with `N` its joints, checked by the
+    /// callers), one tape per function.
+    fn of(compiled: &Compiled, dags: Dags) -> Interpreted<N> {
+        let independent = compiled.robot.independent();
+        let tape = |function: &str| Tape::new(&compiled.dynamics.arena, &compiled.roots(function));
+        Interpreted {
+            name: compiled.robot.name.clone(),
             dags,
             revolute: core::array::from_fn(|i| independent[i].kind == JointKind::Revolute),
             offsets: core::array::from_fn(|i| independent[i].offset),
-            torque: tape(&d.torque),
-            gravity: tape(&d.gravity),
-            inertia: tape(&inertia),
-            coriolis: tape(&d.coriolis),
-            jacobian0: tape(&flat(&d.jacobian0)),
-            fkine: tape(&flat(&d.fkine)),
-            torque_derivatives: tape(&derivatives),
-            coriolis_matrix: tape(&flat(&der.coriolis_matrix)),
-            mass_and_bias: tape(&mass_and_bias),
-        })
+            torque: tape("torque"),
+            gravity: tape("gravity"),
+            inertia: tape("inertia"),
+            coriolis: tape("coriolis"),
+            jacobian0: tape("jacobian0"),
+            fkine: tape("fkine"),
+            torque_derivatives: tape("torque_derivatives"),
+            coriolis_matrix: tape("coriolis_matrix"),
+            forward_dynamics: tape("forward_dynamics"),
+            inverse_inertia: tape("inverse_inertia"),
+            forward_derivatives: tape("forward_derivatives"),
+        }
     }
 
     /// The robot's name (from its model file).
@@ -178,7 +157,27 @@ impl<const N: usize> Interpreted<N> {
                 (sin[i], cos[i]) = (0.0, 0.0);
             }
         }
-        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
+        tape.eval(&state, &mut Vec::new(), out);
+    }
+
+    /// Runs a forward-dynamics tape at `(q, qd, tau)` into `out`.
+    fn run_forward(
+        &self,
+        tape: &Tape,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+        out: &mut [f64],
+    ) {
+        let angles: [f64; N] = core::array::from_fn(|i| q[i] + self.offsets[i]);
+        let (mut sin, mut cos) = symdyn_runtime::__private::sin_cos_array(angles);
+        for i in 0..N {
+            if !self.revolute[i] {
+                (sin[i], cos[i]) = (0.0, 0.0);
+            }
+        }
+        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd: &[0.0; N], tau, params: &[] };
         tape.eval(&state, &mut Vec::new(), out);
     }
 }
@@ -221,13 +220,33 @@ impl<const N: usize> Dynamics<N> for Interpreted<N> {
     }
 
     fn forward_dynamics(&self, q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
-        // `M` (N² entries, row-major) then the bias `C q̇ + G` (N), from one tape.
-        let mut out = vec![0.0; N * N + N];
-        self.run(&self.mass_and_bias, q, qd, &[0.0; N], &mut out);
-        let (m, bias) = out.split_at(N * N);
-        let m: [[f64; N]; N] = core::array::from_fn(|i| core::array::from_fn(|j| m[i * N + j]));
-        let b: [f64; N] = core::array::from_fn(|i| tau[i] - bias[i]);
-        symdyn_runtime::solve_spd(&m, &b).unwrap_or([f64::NAN; N])
+        let mut out = [0.0; N];
+        self.run_forward(&self.forward_dynamics, q, qd, tau, &mut out);
+        out
+    }
+
+    fn inverse_inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        let mut out = [[0.0; N]; N];
+        self.run(&self.inverse_inertia, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
+        out
+    }
+
+    fn forward_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> ([[f64; N]; N], [[f64; N]; N], [[f64; N]; N]) {
+        let mut out = [[[0.0; N]; N]; 3];
+        self.run_forward(
+            &self.forward_derivatives,
+            q,
+            qd,
+            tau,
+            out.as_flattened_mut().as_flattened_mut(),
+        );
+        let [dq, dqd, minv] = out;
+        (dq, dqd, minv)
     }
 
     fn torque_derivatives(

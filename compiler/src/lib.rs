@@ -35,6 +35,7 @@ mod interpreted;
 mod model;
 mod numeric;
 mod package_dir;
+mod pipeline;
 mod record;
 pub mod regressor;
 mod significance;
@@ -46,8 +47,7 @@ pub use counts::{FunctionCounts, function_counts};
 pub use derivatives::Derivatives;
 pub use derive::expand_derive;
 pub use emit::{
-    Culled, GeneratedCrate, MARKER, PackageOptions, Style, format_source, functions,
-    linear_algebra_counts, package,
+    Culled, GeneratedCrate, MARKER, PackageOptions, Style, format_source, functions, package,
 };
 pub use error::{ModelError, Span};
 pub use expr::{
@@ -57,7 +57,7 @@ pub use format::num;
 pub use frontend::{ChainSelection, load, load_str, load_urdf_str, load_with_warnings, valid_name};
 pub use input::{InputError, JointState, parse_csv, parse_states, read_states};
 pub use interpreted::{
-    Dags, Interpreted, InterpretedError, MAX_DISPATCH_DOF, WithDof, dispatch, dispatch_with,
+    Interpreted, InterpretedError, MAX_DISPATCH_DOF, WithDof, dispatch, dispatch_with,
 };
 pub use model::{
     Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Mimic,
@@ -65,10 +65,11 @@ pub use model::{
 };
 pub use numeric::{Evaluation, Family, Forward, NumericEngine, StateError};
 pub use package_dir::{Target, target, valid_package_name, write_crate};
+pub use pipeline::{CompileOptions, Compiled, Dags, FAMILY};
 pub use record::EvaluationRecord;
 pub use significance::{
     CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, SignificanceReport, culled, horner,
     kept, monte_carlo, rank, report_thresholds, states, thresholds,
 };
 pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
-pub use symbolic::{FUNCTIONS, SymbolicDynamics, SymbolicEngine};
+pub use symbolic::{FUNCTIONS, ForwardProgram, SymbolicDynamics, SymbolicEngine};

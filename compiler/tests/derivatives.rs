@@ -54,7 +54,7 @@ impl Compiled {
                 .collect()
         };
         let (sin, cos) = (trig(f64::sin), trig(f64::cos));
-        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
         let mut out = vec![0.0; self.tape.outputs()];
         self.tape.eval(&st, &mut Vec::new(), &mut out);
         let m = |k: usize| DMatrix::from_row_slice(n, n, &out[k * n * n..(k + 1) * n * n]);

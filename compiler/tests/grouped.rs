@@ -1,4 +1,4 @@
-//! The customised Newton–Euler (`regressor::group`: base parameters folded into the
+//! The customised Newton–Euler (`Dags::Grouped`: base parameters folded into the
 //! recursion as constants) against the general one, on every robot in `robots/` (prismatic,
 //! modified DH, URDF, mimic, coupled wrist), as given and moved: torque, gravity, the bias `C q̇ + G`, the Coriolis torques (from the recursion without
 //! gravity), the inertia matrix (composite bodies in the base parameters) and the derivatives differentiated from them, at 10⁴ random states.
@@ -8,15 +8,13 @@ mod common;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::regressor::{Regressor, group};
 use symdyn_compiler::{
-    Derivatives, ExprId, JointKind, Robot, SymbolicDynamics, Tape, TapeState, count_ops,
+    CompileOptions, Compiled, Dags, ExprId, JointKind, Robot, Tape, TapeState, count_ops,
 };
 
-/// torque, gravity, bias, coriolis, inertia, ∂τ/∂q, ∂τ/∂q̇ of `d`, as one tape.
-fn family(d: &SymbolicDynamics, robot: &Robot) -> (Tape, usize, usize) {
-    let mut d = d.clone();
-    let der = Derivatives::new(&mut d, robot);
+/// torque, gravity, bias, coriolis, inertia, ∂τ/∂q, ∂τ/∂q̇ of `c`, as one tape.
+fn family(c: &Compiled) -> (Tape, usize, usize) {
+    let (d, der) = (&c.dynamics, &c.derivatives);
     let mut roots: Vec<ExprId> = Vec::new();
     roots.extend(&d.torque);
     roots.extend(&d.gravity);
@@ -34,11 +32,9 @@ fn family(d: &SymbolicDynamics, robot: &Robot) -> (Tape, usize, usize) {
 }
 
 fn check(name: &str, robot: &Robot) {
-    let general = SymbolicDynamics::new(robot).unwrap();
-    let regressor = Regressor::new(robot, false).unwrap();
-    let grouped = group(&general, &regressor);
-    let (a, ops_a, dq_a) = family(&general, robot);
-    let (b, ops_b, dq_b) = family(&grouped, robot);
+    let compile = |dags| Compiled::new(robot, &CompileOptions { dags, friction: false }).unwrap();
+    let (a, ops_a, dq_a) = family(&compile(Dags::General));
+    let (b, ops_b, dq_b) = family(&compile(Dags::Grouped));
     assert!(ops_b <= ops_a, "{name}: grouped torque + gravity {ops_b} > general {ops_a}");
     assert!(dq_b <= dq_a + dq_a / 4, "{name}: grouped ∂τ/∂q {dq_b} against general {dq_a}");
     let n = robot.dof();
@@ -58,7 +54,8 @@ fn check(name: &str, robot: &Robot) {
                 .collect()
         };
         let (sin, cos) = (trig(f64::sin), trig(f64::cos));
-        let st = TapeState { sin: &sin, cos: &cos, q: &q, qd: &qd, qdd: &qdd, params: &[] };
+        let st =
+            TapeState { sin: &sin, cos: &cos, q: &q, qd: &qd, qdd: &qdd, tau: &[], params: &[] };
         a.eval(&st, &mut Vec::new(), &mut x);
         b.eval(&st, &mut Vec::new(), &mut y);
         // Each block (torque, gravity, bias, coriolis, inertia, ∂τ/∂q, ∂τ/∂q̇) relative to

@@ -272,10 +272,20 @@ fn against_generated(dags: Dags) {
         dag("dtau/dqd", a.1.as_flattened(), b.1.as_flattened());
         let (a, b) = (model.coriolis_matrix(&q, &qd), Puma.coriolis_matrix(&q, &qd));
         dag("coriolis_matrix", a.as_flattened(), b.as_flattened());
-        differ += usize::from(!exact);
-        // Cholesky here, the crate's unrolled LDLᵀ there: equal to rounding only.
+        // The forward-dynamics program: the same unrolled LDLᵀ nodes here and there.
         let (a, b) = (model.forward_dynamics(&q, &qd, &tau), Puma.forward_dynamics(&q, &qd, &tau));
-        worst.record("forward_dynamics", rel(&a, &b), 1e-12, &at);
+        dag("forward_dynamics", &a, &b);
+        dag(
+            "inverse_inertia",
+            model.inverse_inertia(&q).as_flattened(),
+            Puma.inverse_inertia(&q).as_flattened(),
+        );
+        let (a, b) =
+            (model.forward_derivatives(&q, &qd, &tau), Puma.forward_derivatives(&q, &qd, &tau));
+        dag("dqdd/dq", a.0.as_flattened(), b.0.as_flattened());
+        dag("dqdd/dqd", a.1.as_flattened(), b.1.as_flattened());
+        dag("dqdd/dtau", a.2.as_flattened(), b.2.as_flattened());
+        differ += usize::from(!exact);
         // And forward dynamics inverts the generated torque.
         let back = model.forward_dynamics(&q, &qd, &Puma.torque(&q, &qd, &qdd));
         worst.record("forward(torque(qdd)) - qdd", rel(&back, &qdd), 1e-9, &at);

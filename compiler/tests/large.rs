@@ -4,12 +4,13 @@
 
 mod common;
 
-use symdyn_compiler::{PackageOptions, SymbolicDynamics, package};
+use symdyn_compiler::{CompileOptions, Compiled, Dags, PackageOptions, package};
 
 #[test]
 fn a_twelve_joint_chain_is_written_without_its_sum_of_products_functions() {
     let robot = common::chain(12);
-    let dynamics = SymbolicDynamics::new(&robot).unwrap();
+    let options = CompileOptions { dags: Dags::Grouped, friction: false };
+    let compiled = Compiled::new(&robot, &options).unwrap();
     let opts = PackageOptions {
         source: "chain.yaml".into(),
         name: "chain12".into(),
@@ -17,7 +18,7 @@ fn a_twelve_joint_chain_is_written_without_its_sum_of_products_functions() {
         culling: None,
         friction: false,
     };
-    let krate = package(&robot, &dynamics, &opts).unwrap();
+    let krate = package(&compiled, &opts).unwrap();
     let file = |name: &str| {
         krate.files.iter().find(|(p, _)| p == name).map(|(_, s)| s.as_str()).unwrap_or("")
     };

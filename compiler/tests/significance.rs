@@ -101,7 +101,7 @@ fn the_monte_carlo_statistics_equal_a_direct_recomputation() {
                     Var::Q(j) => q[j as usize],
                     Var::Qd(j) => qd[j as usize],
                     Var::Qdd(j) => qdd[j as usize],
-                    Var::Param(_) => f64::NAN,
+                    Var::Tau(_) | Var::Param(_) => f64::NAN,
                 };
                 let full = engine.torque(q, qd, qdd).unwrap()[i];
                 let err = full - cull[i].eval(&at);

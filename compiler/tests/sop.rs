@@ -40,7 +40,7 @@ fn vars<'a>(
         Var::Q(j) => q[j as usize],
         Var::Qd(j) => qd[j as usize],
         Var::Qdd(j) => qdd[j as usize],
-        Var::Param(_) => f64::NAN,
+        Var::Tau(_) | Var::Param(_) => f64::NAN,
     }
 }
 

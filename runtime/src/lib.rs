@@ -148,6 +148,12 @@ pub mod __private {
     pub fn fma(a: f64, b: f64, c: f64) -> f64 {
         a * b + c
     }
+
+    /// `1 / d` for a positive pivot `d`, NaN otherwise (the `LDLᵀ` of forward dynamics).
+    #[inline(always)]
+    pub fn recip(d: f64) -> f64 {
+        if d > 0.0 { 1.0 / d } else { f64::NAN }
+    }
 }
 
 /// Implements [`Dynamics`] and [`Parameterised`] for `$ty` (a zero-sized type, whose

@@ -37,6 +37,14 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
     #[cfg(not(all(target_feature = "fma", feature = "std")))] { a * b + c }
 }
 
+/// `1 / d` for a positive pivot `d`, NaN otherwise: the one division, in the `LDLᵀ` of
+/// forward dynamics and `M⁻¹` (a matrix that is not positive definite gives NaN).
+#[inline(always)]
+#[rustfmt::skip]
+fn recip(d: f64) -> f64 {
+    if d > 0.0 { 1.0 / d } else { f64::NAN }
+}
+
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
@@ -545,41 +553,11 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     [[0.5 * (qd3 * x0), 0.0, x1], [0.0, 0.0, 0.0], [-x1, 0.0, 0.0]]
 }
 
-/// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
-///
-/// Cost: 16 multiplications, 9 additions, 2 sin/cos.
-#[must_use]
-#[rustfmt::skip]
-fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 9] {
-    let [q1, _, q3] = *q;
-    let [qd1, _, qd3] = *qd;
-    let ([s1], [c1]) = trig::sin_cos_array([q1]);
-    let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
-    let x1 = qd1 * qd1;
-    let x2 = fma(2.0, qd1 * qd3, x0);
-    [
-        1.245 + fma(2.0, q3 * q3, -q3),
-        0.0,
-        0.0,
-        34.8,
-        0.0,
-        8.4,
-        fma(-0.4, x0, fma(-0.5, x2, q3 * (2.0 * x2))),
-        58.49275298708159,
-        2.0
-            * fma(
-                0.25,
-                x1,
-                -fma(q3, x1, -fma(0.9793658173053843, c1, 0.48784621451032706 * s1)),
-            ),
-    ]
-}
-
 /// Forward dynamics `qdd = M(q)⁻¹ (tau − C(q, qd) qd − G(q))`, armature included, friction
-/// not: `M` and the bias from one DAG, then an unrolled `LDLᵀ` solve (NaN, never a panic, if
-/// `M` is not positive definite).
+/// not: an unrolled `LDLᵀ` of `M` and its solve, one program with `M` and the bias (NaN,
+/// never a panic, if `M` is not positive definite).
 ///
-/// Cost: `mass_and_bias` and 16 multiplications, 13 additions, 3 divisions.
+/// Cost: 19 multiplications, 12 additions, 1 divisions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn forward_dynamics(
@@ -587,65 +565,48 @@ pub fn forward_dynamics(
     qd: &[f64; DOF],
     tau: &[f64; DOF],
 ) -> [f64; DOF] {
-    let [m0_0, m0_1, m0_2, m1_1, m1_2, m2_2, h0, h1, h2] = mass_and_bias(q, qd);
-    let [t0, t1, t2] = *tau;
-    let b0 = t0 - h0;
-    let b1 = t1 - h1;
-    let b2 = t2 - h2;
-    let d0 = m0_0;
-    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
-    let e1_0 = m0_1;
-    let l1_0 = e1_0 * r0;
-    let d1 = m1_1 - e1_0 * l1_0;
-    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
-    let e2_0 = m0_2;
-    let l2_0 = e2_0 * r0;
-    let e2_1 = m1_2 - e2_0 * l1_0;
-    let l2_1 = e2_1 * r1;
-    let d2 = m2_2 - e2_0 * l2_0 - e2_1 * l2_1;
-    let r2 = if d2 > 0.0 { 1.0 / d2 } else { f64::NAN };
-    let y0 = b0;
-    let y1 = b1 - l1_0 * y0;
-    let y2 = b2 - l2_0 * y0 - l2_1 * y1;
-    let x2 = y2 * r2;
-    let x1 = y1 * r1 - l2_1 * x2;
-    let x0 = y0 * r0 - l1_0 * x1 - l2_0 * x2;
-    [x0, x1, x2]
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let [tau1, tau2, tau3] = *tau;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
+    let x1 = qd1 * qd1;
+    let x2 = fma(2.0, qd1 * qd3, x0);
+    [
+        recip(1.245 + fma(2.0, q3 * q3, -q3))
+            * (tau1 - fma(-0.4, x0, fma(-0.5, x2, q3 * (2.0 * x2)))),
+        0.02873563218390805 * (-58.49275298708159 + tau2),
+        0.11904761904761904
+            * fma(
+                -2.0,
+                fma(
+                    0.25,
+                    x1,
+                    -fma(q3, x1, -fma(0.9793658173053843, c1, 0.48784621451032706 * s1)),
+                ),
+                tau3,
+            ),
+    ]
 }
 
 /// `M(q)⁻¹`, by an unrolled `LDLᵀ` of `inertia` (NaN if `M` is not positive definite).
 ///
-/// Cost: `inertia` and 19 multiplications, 9 additions, 3 divisions.
+/// Cost: 2 multiplications, 2 additions, 1 divisions, 0 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn inverse_inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
-    let [[m0_0, m0_1, m0_2], [_, m1_1, m1_2], [_, _, m2_2]] = inertia(q);
-    let d0 = m0_0;
-    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
-    let e1_0 = m0_1;
-    let l1_0 = e1_0 * r0;
-    let d1 = m1_1 - e1_0 * l1_0;
-    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
-    let e2_0 = m0_2;
-    let l2_0 = e2_0 * r0;
-    let e2_1 = m1_2 - e2_0 * l1_0;
-    let l2_1 = e2_1 * r1;
-    let d2 = m2_2 - e2_0 * l2_0 - e2_1 * l2_1;
-    let r2 = if d2 > 0.0 { 1.0 / d2 } else { f64::NAN };
-    let w1_0 = -l1_0;
-    let w2_0 = -l2_0 - l2_1 * w1_0;
-    let w2_1 = -l2_1;
-    let v0_0 = r0 + w1_0 * w1_0 * r1 + w2_0 * w2_0 * r2;
-    let v0_1 = w1_0 * r1 + w2_0 * w2_1 * r2;
-    let v0_2 = w2_0 * r2;
-    let v1_1 = r1 + w2_1 * w2_1 * r2;
-    let v1_2 = w2_1 * r2;
-    let v2_2 = r2;
-    [[v0_0, v0_1, v0_2], [v0_1, v1_1, v1_2], [v0_2, v1_2, v2_2]]
+    let [_, _, q3] = *q;
+    [
+        [recip(1.245 + fma(2.0, q3 * q3, -q3)), 0.0, 0.0],
+        [0.0, 0.02873563218390805, 0.0],
+        [0.0, 0.0, 0.11904761904761904],
+    ]
 }
 
 /// `(∂qdd/∂q, ∂qdd/∂qd, ∂qdd/∂tau = M⁻¹)` of `forward_dynamics` at `(q, qd, tau)`:
-/// `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives.
+/// `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives, from the same factors.
+///
+/// Cost: 33 multiplications, 16 additions, 1 divisions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 #[allow(clippy::type_complexity)]
@@ -654,57 +615,40 @@ pub fn forward_derivatives(
     qd: &[f64; DOF],
     tau: &[f64; DOF],
 ) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
-    let [m0_0, m0_1, m0_2, m1_1, m1_2, m2_2, h0, h1, h2] = mass_and_bias(q, qd);
-    let [t0, t1, t2] = *tau;
-    let b0 = t0 - h0;
-    let b1 = t1 - h1;
-    let b2 = t2 - h2;
-    let d0 = m0_0;
-    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
-    let e1_0 = m0_1;
-    let l1_0 = e1_0 * r0;
-    let d1 = m1_1 - e1_0 * l1_0;
-    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
-    let e2_0 = m0_2;
-    let l2_0 = e2_0 * r0;
-    let e2_1 = m1_2 - e2_0 * l1_0;
-    let l2_1 = e2_1 * r1;
-    let d2 = m2_2 - e2_0 * l2_0 - e2_1 * l2_1;
-    let r2 = if d2 > 0.0 { 1.0 / d2 } else { f64::NAN };
-    let y0 = b0;
-    let y1 = b1 - l1_0 * y0;
-    let y2 = b2 - l2_0 * y0 - l2_1 * y1;
-    let x2 = y2 * r2;
-    let x1 = y1 * r1 - l2_1 * x2;
-    let x0 = y0 * r0 - l1_0 * x1 - l2_0 * x2;
-    let w1_0 = -l1_0;
-    let w2_0 = -l2_0 - l2_1 * w1_0;
-    let w2_1 = -l2_1;
-    let v0_0 = r0 + w1_0 * w1_0 * r1 + w2_0 * w2_0 * r2;
-    let v0_1 = w1_0 * r1 + w2_0 * w2_1 * r2;
-    let v0_2 = w2_0 * r2;
-    let v1_1 = r1 + w2_1 * w2_1 * r2;
-    let v1_2 = w2_1 * r2;
-    let v2_2 = r2;
-    let qdd = [x0, x1, x2];
-    let minv = [[v0_0, v0_1, v0_2], [v0_1, v1_1, v1_2], [v0_2, v1_2, v2_2]];
-    let (a, b) = torque_derivatives(q, qd, &qdd);
-    (neg_product(&minv, &a), neg_product(&minv, &b), minv)
-}
-
-/// `−a b` for square matrices.
-#[must_use]
-#[rustfmt::skip]
-fn neg_product(a: &[[f64; DOF]; DOF], b: &[[f64; DOF]; DOF]) -> [[f64; DOF]; DOF] {
-    let mut out = [[0.0; DOF]; DOF];
-    for (o, ar) in out.iter_mut().zip(a) {
-        for (aik, br) in ar.iter().zip(b) {
-            for (x, bkj) in o.iter_mut().zip(br) {
-                *x -= aik * bkj;
-            }
-        }
-    }
-    out
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let [tau1, _, _] = *tau;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
+    let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
+    let x2 = 2.0 * (qd1 * qd3);
+    let x3 = x1 + x2;
+    let x4 = fma(4.0, q3, -1.0);
+    let x5 = qd1 * x4;
+    let x6 = recip(1.245 + fma(2.0, q3 * q3, -q3));
+    let x7 = x6 * (tau1 - fma(-0.4, x1, fma(-0.5, x3, q3 * (2.0 * x3))));
+    let x8 = -(0.5 * x7);
+    (
+        [
+            [
+                -(fma(0.4, x0, fma(0.5, x0, -(q3 * (2.0 * x0)))) * x6),
+                0.0,
+                -(x6 * (x8 + fma(q3, 2.0 * x7, fma(2.0, x2 + fma(q3, x7, x1), x8)))),
+            ],
+            [0.0, 0.0, 0.0],
+            [-(0.23809523809523808 * x1), 0.0, 0.23809523809523808 * (qd1 * qd1)],
+        ],
+        [
+            [-(qd3 * x4 * x6), 0.0, -(x5 * x6)],
+            [0.0, 0.0, 0.0],
+            [0.11904761904761904 * x5, 0.0, 0.0],
+        ],
+        [
+            [x6, 0.0, 0.0],
+            [0.0, 0.02873563218390805, 0.0],
+            [0.0, 0.0, 0.11904761904761904],
+        ],
+    )
 }
 
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form

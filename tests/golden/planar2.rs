@@ -37,6 +37,14 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
     #[cfg(not(all(target_feature = "fma", feature = "std")))] { a * b + c }
 }
 
+/// `1 / d` for a positive pivot `d`, NaN otherwise: the one division, in the `LDLᵀ` of
+/// forward dynamics and `M⁻¹` (a matrix that is not positive definite gives NaN).
+#[inline(always)]
+#[rustfmt::skip]
+fn recip(d: f64) -> f64 {
+    if d > 0.0 { 1.0 / d } else { f64::NAN }
+}
+
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
@@ -466,31 +474,11 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     [[-(0.5 * x0), -(0.5 * (x0 + x1))], [0.5 * x1, 0.0]]
 }
 
-/// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
-///
-/// Cost: 11 multiplications, 8 additions, 4 sin/cos.
-#[must_use]
-#[rustfmt::skip]
-fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 5] {
-    let [q1, q2] = *q;
-    let [qd1, qd2] = *qd;
-    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
-    let x0 = qd1 + qd2;
-    let x1 = 0.5 * fma(-s2, fma(9.81, s1, -(qd1 * qd1)), c2 * (9.81 * c1));
-    [
-        0.6666666666666666 + (1.3333333333333333 + c2),
-        fma(0.5, c2, 0.3333333333333333),
-        0.3333333333333333,
-        fma(19.62, c1, fma(-s2, 0.5 * (x0 * x0), x1)),
-        x1,
-    ]
-}
-
 /// Forward dynamics `qdd = M(q)⁻¹ (tau − C(q, qd) qd − G(q))`, armature included, friction
-/// not: `M` and the bias from one DAG, then an unrolled `LDLᵀ` solve (NaN, never a panic, if
-/// `M` is not positive definite).
+/// not: an unrolled `LDLᵀ` of `M` and its solve, one program with `M` and the bias (NaN,
+/// never a panic, if `M` is not positive definite).
 ///
-/// Cost: `mass_and_bias` and 6 multiplications, 5 additions, 2 divisions.
+/// Cost: 17 multiplications, 13 additions, 2 divisions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn forward_dynamics(
@@ -498,45 +486,40 @@ pub fn forward_dynamics(
     qd: &[f64; DOF],
     tau: &[f64; DOF],
 ) -> [f64; DOF] {
-    let [m0_0, m0_1, m1_1, h0, h1] = mass_and_bias(q, qd);
-    let [t0, t1] = *tau;
-    let b0 = t0 - h0;
-    let b1 = t1 - h1;
-    let d0 = m0_0;
-    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
-    let e1_0 = m0_1;
-    let l1_0 = e1_0 * r0;
-    let d1 = m1_1 - e1_0 * l1_0;
-    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
-    let y0 = b0;
-    let y1 = b1 - l1_0 * y0;
-    let x1 = y1 * r1;
-    let x0 = y0 * r0 - l1_0 * x1;
-    [x0, x1]
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let [tau1, tau2] = *tau;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = qd1 + qd2;
+    let x1 = 0.5 * fma(-s2, fma(9.81, s1, -(qd1 * qd1)), c2 * (9.81 * c1));
+    let x2 = fma(0.5, c2, 0.3333333333333333);
+    let x3 = recip(0.6666666666666666 + (1.3333333333333333 + c2));
+    let x4 = x2 * x3;
+    let x5 = tau1 - fma(19.62, c1, fma(-s2, 0.5 * (x0 * x0), x1));
+    let x6 = recip(fma(-x2, x4, 0.3333333333333333)) * fma(-x4, x5, tau2 - x1);
+    [fma(x3, x5, -(x4 * x6)), x6]
 }
 
 /// `M(q)⁻¹`, by an unrolled `LDLᵀ` of `inertia` (NaN if `M` is not positive definite).
 ///
-/// Cost: `inertia` and 5 multiplications, 2 additions, 2 divisions.
+/// Cost: 6 multiplications, 5 additions, 2 divisions, 1 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn inverse_inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
-    let [[m0_0, m0_1], [_, m1_1]] = inertia(q);
-    let d0 = m0_0;
-    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
-    let e1_0 = m0_1;
-    let l1_0 = e1_0 * r0;
-    let d1 = m1_1 - e1_0 * l1_0;
-    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
-    let w1_0 = -l1_0;
-    let v0_0 = r0 + w1_0 * w1_0 * r1;
-    let v0_1 = w1_0 * r1;
-    let v1_1 = r1;
-    [[v0_0, v0_1], [v0_1, v1_1]]
+    let [_, q2] = *q;
+    let ([_], [c2]) = trig::sin_cos_array([q2]);
+    let x0 = fma(0.5, c2, 0.3333333333333333);
+    let x1 = recip(0.6666666666666666 + (1.3333333333333333 + c2));
+    let x2 = x0 * x1;
+    let x3 = recip(fma(-x0, x2, 0.3333333333333333));
+    let x4 = -(x2 * x3);
+    [[fma(x3, x2 * x2, x1), x4], [x4, x3]]
 }
 
 /// `(∂qdd/∂q, ∂qdd/∂qd, ∂qdd/∂tau = M⁻¹)` of `forward_dynamics` at `(q, qd, tau)`:
-/// `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives.
+/// `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives, from the same factors.
+///
+/// Cost: 46 multiplications, 28 additions, 2 divisions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 #[allow(clippy::type_complexity)]
@@ -545,43 +528,41 @@ pub fn forward_derivatives(
     qd: &[f64; DOF],
     tau: &[f64; DOF],
 ) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
-    let [m0_0, m0_1, m1_1, h0, h1] = mass_and_bias(q, qd);
-    let [t0, t1] = *tau;
-    let b0 = t0 - h0;
-    let b1 = t1 - h1;
-    let d0 = m0_0;
-    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
-    let e1_0 = m0_1;
-    let l1_0 = e1_0 * r0;
-    let d1 = m1_1 - e1_0 * l1_0;
-    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
-    let y0 = b0;
-    let y1 = b1 - l1_0 * y0;
-    let x1 = y1 * r1;
-    let x0 = y0 * r0 - l1_0 * x1;
-    let w1_0 = -l1_0;
-    let v0_0 = r0 + w1_0 * w1_0 * r1;
-    let v0_1 = w1_0 * r1;
-    let v1_1 = r1;
-    let qdd = [x0, x1];
-    let minv = [[v0_0, v0_1], [v0_1, v1_1]];
-    let (a, b) = torque_derivatives(q, qd, &qdd);
-    (neg_product(&minv, &a), neg_product(&minv, &b), minv)
-}
-
-/// `−a b` for square matrices.
-#[must_use]
-#[rustfmt::skip]
-fn neg_product(a: &[[f64; DOF]; DOF], b: &[[f64; DOF]; DOF]) -> [[f64; DOF]; DOF] {
-    let mut out = [[0.0; DOF]; DOF];
-    for (o, ar) in out.iter_mut().zip(a) {
-        for (aik, br) in ar.iter().zip(b) {
-            for (x, bkj) in o.iter_mut().zip(br) {
-                *x -= aik * bkj;
-            }
-        }
-    }
-    out
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let [tau1, tau2] = *tau;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = 9.81 * s1;
+    let x1 = 9.81 * c1;
+    let x2 = fma(-qd1, qd1, x0);
+    let x3 = qd1 + qd2;
+    let x4 = 0.5 * (x3 * x3);
+    let x5 = 0.5 * fma(-s2, x2, c2 * x1);
+    let x6 = fma(0.5, c2, 0.3333333333333333);
+    let x7 = s2 * qd2;
+    let x8 = qd1 * s2;
+    let x9 = x7 + x8;
+    let x10 = 0.5 * fma(c2, x0, s2 * x1);
+    let x11 = fma(19.62, s1, x10);
+    let x12 = recip(0.6666666666666666 + (1.3333333333333333 + c2));
+    let x13 = x6 * x12;
+    let x14 = recip(fma(-x6, x13, 0.3333333333333333));
+    let x15 = tau1 - fma(19.62, c1, fma(-s2, x4, x5));
+    let x16 = x14 * fma(-x13, x15, tau2 - x5);
+    let x17 = fma(x12, x15, -(x13 * x16));
+    let x18 = fma(x14, x13 * x13, x12);
+    let x19 = x13 * x14;
+    let x20 = -x19;
+    let x21 = 0.5 * fma(c2, x2, s2 * (x1 + x17));
+    let x22 = x21 + fma(c2, x4, s2 * (0.5 * (x16 + x17)));
+    (
+        [
+            [fma(x11, x18, -(x10 * x19)), fma(x18, x22, -(x19 * x21))],
+            [fma(-x11, x19, x10 * x14), fma(-x19, x22, x14 * x21)],
+        ],
+        [[fma(x7, x18, x8 * x19), x9 * x18], [-fma(x7, x19, x8 * x14), -(x9 * x19)]],
+        [[x18, x20], [x20, x14]],
+    )
 }
 
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form

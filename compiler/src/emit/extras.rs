@@ -69,7 +69,7 @@ pub(crate) fn torque_culled(
     let f = Function {
         name: "torque_culled",
         doc,
-        inputs: Inputs { qd: true, qdd: true, params: None },
+        inputs: Inputs { qd: true, qdd: true, tau: false, params: None },
         roots,
         shape: Shape::Vector,
         extra: Extra::default(),
@@ -136,7 +136,7 @@ pub(crate) fn split_form(
         name: "coefficients_flat",
         doc: "The coefficients, flat: M's upper triangle, G, then the velocity pairs per joint."
             .into(),
-        inputs: Inputs { qd: false, qdd: false, params: None },
+        inputs: Inputs { qd: false, qdd: false, tau: false, params: None },
         roots,
         shape: Shape::Flat(len),
         extra: Extra::default(),
@@ -198,7 +198,7 @@ pub(crate) fn split_form(
          #[must_use]\n#[rustfmt::skip]\n{} fn coefficients(q: &[f64; DOF]) -> Coefficients {{\n\
          let [{}] = coefficients_flat(q);\n\
          Coefficients {{ inertia: [{}], gravity: [{}], velocity: [{}] }}\n}}",
-        style.vis,
+        style.vis(),
         names.join(", "),
         inertia.join(", "),
         gravity.join(", "),
@@ -258,7 +258,7 @@ pub(crate) fn split_form(
         "/// The torque from precomputed [`Coefficients`]: equals [`torque`] at the `q` they were\n\
          /// computed for (to rounding). Cost: {mults} multiplications.\n\
          #[must_use]\n#[rustfmt::skip]\n{} fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {{\n{body}}}",
-        style.vis
+        style.vis()
     );
     Some(s)
 }

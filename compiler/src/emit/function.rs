@@ -21,8 +21,8 @@ pub(crate) enum Shape {
     Flat(usize),
     /// `[[f64; PARAMS]; DOF]` with `PARAMS` = the given count (the regressor).
     Regressor(usize),
-    /// `([[f64; DOF]; DOF], [[f64; DOF]; DOF])`, the roots of the first then the second.
-    Pair,
+    /// A tuple of `k` matrices `[[f64; DOF]; DOF]`, the roots of each in turn.
+    Squares(usize),
 }
 
 impl Shape {
@@ -34,7 +34,7 @@ impl Shape {
             Shape::Homogeneous => (4, 4),
             Shape::Flat(len) => (len, 1),
             Shape::Regressor(params) => (dof, params),
-            Shape::Pair => (2 * dof, dof),
+            Shape::Squares(k) => (k * dof, dof),
         }
     }
 }
@@ -44,21 +44,67 @@ impl Shape {
 pub(crate) struct Inputs {
     pub qd: bool,
     pub qdd: bool,
+    /// A last argument `tau` (forward dynamics: [`Var::Tau`]).
+    pub tau: bool,
     /// A first argument `p: &[f64; PARAMS]` (its entries are [`Var::Param`]).
     pub params: Option<usize>,
 }
 
-/// How the emitted code spells the things around it.
-#[derive(Debug, Clone)]
-pub struct Style {
-    /// The array length in signatures (`DOF`, or `Self::DOF` inside an impl).
-    pub dof: String,
+/// Where emitted functions live, which decides how they spell what is around them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Style {
+    /// Free functions of a crate written by `symdyn build`, beside its `DOF`, `trig`
+    /// module, `fma` and `recip`.
+    Crate,
+    /// Associated functions inside the derive's `impl` block, calling the runtime's kernel.
+    Derive,
+}
+
+impl Style {
+    /// The array length in signatures.
+    pub fn dof(self) -> &'static str {
+        match self {
+            Style::Crate => "DOF",
+            Style::Derive => "Self::DOF",
+        }
+    }
+
+    /// What names a sibling item (`Self::` inside an impl).
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Style::Crate => "",
+            Style::Derive => "Self::",
+        }
+    }
+
     /// The function computing `([sin x…], [cos x…])` of an array of angles.
-    pub sin_cos: String,
+    pub fn sin_cos(self) -> &'static str {
+        match self {
+            Style::Crate => "trig::sin_cos_array",
+            Style::Derive => "::symdyn_runtime::__private::sin_cos_array",
+        }
+    }
+
     /// The function computing `a * b + c` (fused where the target has FMA).
-    pub fma: String,
-    /// Visibility and qualifiers before `fn`.
-    pub vis: String,
+    pub fn fma(self) -> &'static str {
+        match self {
+            Style::Crate => "fma",
+            Style::Derive => "::symdyn_runtime::__private::fma",
+        }
+    }
+
+    /// The function computing `1 / d` for `d > 0`, NaN otherwise (the `LDLᵀ` pivots).
+    pub fn recip(self) -> &'static str {
+        match self {
+            Style::Crate => "recip",
+            Style::Derive => "::symdyn_runtime::__private::recip",
+        }
+    }
+
+    /// Visibility before `fn`.
+    pub fn vis(self) -> &'static str {
+        "pub"
+    }
 }
 
 pub(crate) struct Function<'a> {
@@ -93,6 +139,7 @@ struct Printer<'a> {
     names: Vec<Option<String>>,
     uses: &'a [u32],
     fma: &'a str,
+    recip: &'a str,
 }
 
 /// The product an addition fuses with into `fma`: `(negated, x, y)` when `id` is `x * y`
@@ -124,6 +171,7 @@ impl Printer<'_> {
             Node::Const(bits) => literal(f64::from_bits(bits)),
             Node::Var(v) => (var_name(v), PREC_ATOM),
             Node::Neg(a) => (format!("-{}", self.operand(a, PREC_NEG)), PREC_NEG),
+            Node::Recip(a) => (format!("{}({})", self.recip, self.expr(a).0), PREC_ATOM),
             Node::Mul(a, b) => {
                 (format!("{} * {}", self.operand(a, PREC_MUL), self.operand(b, PREC_NEG)), PREC_MUL)
             }
@@ -194,6 +242,7 @@ pub(crate) fn var_name(v: Var) -> String {
         Var::Q(j) => format!("q{}", j + 1),
         Var::Qd(j) => format!("qd{}", j + 1),
         Var::Qdd(j) => format!("qdd{}", j + 1),
+        Var::Tau(j) => format!("tau{}", j + 1),
         Var::Param(k) => format!("p{k}"),
     }
 }
@@ -245,6 +294,9 @@ pub(crate) fn emit(
     if f.inputs.qdd {
         unpack(&mut body, "qdd", &|j| has(Var::Qdd(j as u8)), &|j| format!("qdd{}", j + 1));
     }
+    if f.inputs.tau {
+        unpack(&mut body, "tau", &|j| has(Var::Tau(j as u8)), &|j| format!("tau{}", j + 1));
+    }
     // The sines and cosines the function uses, all in one call of the array kernel.
     let (mut angles, mut sines, mut cosines) = (Vec::new(), Vec::new(), Vec::new());
     for (j, &offset) in offsets.iter().enumerate().take(dof) {
@@ -266,7 +318,7 @@ pub(crate) fn emit(
             "let ([{}], [{}]) = {}([{}]);",
             sines.join(", "),
             cosines.join(", "),
-            style.sin_cos,
+            style.sin_cos(),
             angles.join(", ")
         );
     }
@@ -274,7 +326,13 @@ pub(crate) fn emit(
     body.push_str(&f.extra.prelude);
 
     // Shared interior nodes become locals, in arena (dependency) order.
-    let mut printer = Printer { arena, names: vec![None; n], uses: &uses, fma: &style.fma };
+    let mut printer = Printer {
+        arena,
+        names: vec![None; n],
+        uses: &uses,
+        fma: style.fma(),
+        recip: style.recip(),
+    };
     let mut next = 0usize;
     for i in 0..n {
         if !reach[i] || uses[i] < 2 {
@@ -303,7 +361,7 @@ pub(crate) fn emit(
                 f.roots.iter().enumerate().map(|(k, &r)| wrapped(k, r)).collect();
             format!("[{}]", items.join(", "))
         }
-        Shape::Pair => {
+        Shape::Squares(k) => {
             let square = |first: usize| {
                 let rows: Vec<String> = (0..dof)
                     .map(|r| {
@@ -318,7 +376,8 @@ pub(crate) fn emit(
                     .collect();
                 format!("[{}]", rows.join(", "))
             };
-            format!("({}, {})", square(0), square(dof * dof))
+            let squares: Vec<String> = (0..k).map(|m| square(m * dof * dof)).collect();
+            format!("({})", squares.join(", "))
         }
         shape => {
             let (rows, cols) = shape.rows_cols(dof);
@@ -334,8 +393,8 @@ pub(crate) fn emit(
     };
     let _ = writeln!(body, "{result}");
 
-    let d = &style.dof;
-    let prefix = d.strip_suffix("DOF").unwrap_or("");
+    let d = style.dof();
+    let prefix = style.prefix();
     let mut params = Vec::new();
     if f.inputs.params.is_some() {
         params.push(format!("p: &[f64; {prefix}PARAMS]"));
@@ -347,6 +406,9 @@ pub(crate) fn emit(
     if f.inputs.qdd {
         params.push(format!("qdd: &[f64; {d}]"));
     }
+    if f.inputs.tau {
+        params.push(format!("tau: &[f64; {d}]"));
+    }
     let ret = match f.shape {
         Shape::Vector => format!("[f64; {d}]"),
         Shape::Square => format!("[[f64; {d}]; {d}]"),
@@ -354,12 +416,20 @@ pub(crate) fn emit(
         Shape::Homogeneous => "[[f64; 4]; 4]".to_string(),
         Shape::Flat(len) => format!("[f64; {len}]"),
         Shape::Regressor(_) => format!("[[f64; {prefix}PARAMS]; {d}]"),
-        Shape::Pair => format!("([[f64; {d}]; {d}], [[f64; {d}]; {d}])"),
+        Shape::Squares(k) => {
+            let squares = vec![format!("[[f64; {d}]; {d}]"); k];
+            format!("({})", squares.join(", "))
+        }
     };
     let doc: String = f.doc.lines().map(|l| format!("/// {l}\n")).collect();
-    let vis = if matches!(f.shape, Shape::Flat(_)) { "" } else { style.vis.as_str() };
+    let vis = if matches!(f.shape, Shape::Flat(_)) { "" } else { style.vis() };
+    let allow = if matches!(f.shape, Shape::Squares(k) if k > 2) {
+        "#[allow(clippy::type_complexity)]\n"
+    } else {
+        ""
+    };
     format!(
-        "{doc}#[must_use]\n#[rustfmt::skip]\n{vis} fn {}({}) -> {ret} {{\n{body}}}\n",
+        "{doc}#[must_use]\n#[rustfmt::skip]\n{allow}{vis} fn {}({}) -> {ret} {{\n{body}}}\n",
         f.name,
         params.join(", ")
     )

@@ -16,7 +16,7 @@ use crate::symbolic::SymbolicDynamics;
 
 /// The lane helpers (private to the crate) and `torque_lanes`, `gravity_lanes`.
 pub(crate) fn items(d: &SymbolicDynamics, style: &Style) -> String {
-    let mut s = HELPERS.replace("{fma}", &style.fma).replace("{sin_cos}", &style.sin_cos);
+    let mut s = HELPERS.replace("{fma}", style.fma()).replace("{sin_cos}", style.sin_cos());
     s.push_str(&function(
         &d.arena,
         "torque_lanes",
@@ -104,8 +104,8 @@ fn function(
     style: &Style,
 ) -> String {
     let n = ar.len();
-    let dof = &style.dof;
-    let vis = &style.vis;
+    let dof = style.dof();
+    let vis = style.vis();
     let (reach, uses) = crate::expr::reach(ar, roots);
     let vars: std::collections::BTreeSet<Var> = (0..n)
         .filter(|&i| reach[i])
@@ -181,6 +181,8 @@ fn function(
             (Node::Add(a, b), _) => format!("lane_add({}, {})", local(a), local(b)),
             (Node::Mul(a, b), _) => format!("lane_mul({}, {})", local(a), local(b)),
             (Node::Neg(a), _) => format!("lane_neg({})", local(a)),
+            // Never reached: the lanes are torque and gravity, which do not divide.
+            (Node::Recip(a), _) => format!("lane_recip({})", local(a)),
             (Node::Const(_) | Node::Var(_), _) => continue,
         };
         let _ = writeln!(body, "let t{i} = {text};");

@@ -13,7 +13,6 @@ mod package;
 mod regressor;
 
 pub(crate) use derivatives::items as derivative_items;
-pub use derivatives::linear_algebra_counts;
 pub use extras::Culled;
 pub use function::Style;
 pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
@@ -68,7 +67,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
         format!("\n\nCost: {} multiplications, {} additions, {} sin/cos.", c.mul, c.add, c.trig)
     };
     let flat = |m: &Vec<Vec<crate::expr::ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
-    let all = |qd, qdd| Inputs { qd, qdd, params: None };
+    let all = |qd, qdd| Inputs { qd, qdd, tau: false, params: None };
     let list = [
         Function {
             name: "torque",

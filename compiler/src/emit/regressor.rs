@@ -12,8 +12,8 @@ use crate::regressor::{Kind, Law, Regressor};
 pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     let n = reg.dof();
     let p = reg.base.len();
-    let prefix = style.dof.strip_suffix("DOF").unwrap_or("");
-    let vis = &style.vis;
+    let prefix = style.prefix();
+    let vis = style.vis();
     let mut s = String::new();
     let names = |v: &mut dyn Iterator<Item = String>| {
         v.map(|n| format!("{n:?}")).collect::<Vec<_>>().join(", ")
@@ -79,7 +79,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
             "The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =\nbase parameter (`PARAM_NAMES`).\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
             c.mul, c.add, c.trig
         ),
-        inputs: Inputs { qd: true, qdd: true, params: None },
+        inputs: Inputs { qd: true, qdd: true, tau: false, params: None },
         roots,
         shape: Shape::Regressor(p),
         extra,
@@ -95,7 +95,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
             c.add,
             c.trig
         ),
-        inputs: Inputs { qd: true, qdd: true, params: Some(p) },
+        inputs: Inputs { qd: true, qdd: true, tau: false, params: Some(p) },
         roots: reg.torque_with.clone(),
         shape: Shape::Vector,
         extra,

@@ -45,6 +45,14 @@ impl Arena {
         }
     }
 
+    /// `1 / a` if `a > 0`, else NaN ([`Node::Recip`]); a positive constant folds.
+    pub fn recip(&mut self, a: ExprId) -> ExprId {
+        match self.as_const(a) {
+            Some(c) if c > 0.0 => self.constant(1.0 / c),
+            _ => self.intern(Node::Recip(a)),
+        }
+    }
+
     /// `a + b`.
     pub fn add(&mut self, a: ExprId, b: ExprId) -> ExprId {
         if let (Some(x), Some(y)) = (self.as_const(a), self.as_const(b)) {
@@ -278,7 +286,7 @@ mod tests {
         for (i, node) in a.nodes().iter().enumerate() {
             let kids: Vec<ExprId> = match *node {
                 Node::Add(p, q) | Node::Mul(p, q) => vec![p, q],
-                Node::Neg(p) => vec![p],
+                Node::Neg(p) | Node::Recip(p) => vec![p],
                 _ => vec![],
             };
             assert!(kids.iter().all(|k| k.index() < i));

@@ -17,6 +17,8 @@ pub struct OpCount {
     pub add: usize,
     /// Sines and cosines.
     pub trig: usize,
+    /// Divisions (the reciprocal pivots of `LDLᵀ`).
+    pub div: usize,
 }
 
 /// Counts what evaluating every root needs, with common subexpressions shared.
@@ -41,6 +43,10 @@ pub fn count_ops(arena: &Arena, roots: &[ExprId]) -> OpCount {
                 stack.extend([a, b]);
             }
             Node::Neg(a) => stack.push(a),
+            Node::Recip(a) => {
+                count.div += 1;
+                stack.push(a);
+            }
         }
     }
     count
@@ -58,6 +64,6 @@ mod tests {
         let x = a.mul(sc, qd); // 2 mul
         let y = a.sub(sc, qd); // 1 add (a subtraction), sc shared
         let z = a.neg(x); // free
-        assert_eq!(count_ops(&a, &[x, y, z]), OpCount { mul: 2, add: 1, trig: 2 });
+        assert_eq!(count_ops(&a, &[x, y, z]), OpCount { mul: 2, add: 1, trig: 2, div: 0 });
     }
 }

@@ -41,6 +41,14 @@ pub fn tangent(ar: &mut Arena, roots: &[ExprId], seeds: &[(Var, ExprId)]) -> Vec
                 let da = d[a.index()];
                 ar.neg(da)
             }
+            // d(1/a) = −(1/a)² da
+            Node::Recip(a) => {
+                let da = d[a.index()];
+                let r = ExprId::from_index(i);
+                let rr = ar.mul(r, r);
+                let t = ar.mul(rr, da);
+                ar.neg(t)
+            }
         };
     }
     roots.iter().map(|r| d[r.index()]).collect()
@@ -68,6 +76,7 @@ mod tests {
             q: &[],
             qd: &[xv],
             qdd: &[],
+            tau: &[],
             params: &[pv],
         };
         let mut out = [0.0];

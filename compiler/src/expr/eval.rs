@@ -12,10 +12,12 @@ enum Op {
     Q(usize),
     Qd(usize),
     Qdd(usize),
+    Tau(usize),
     Param(usize),
     Add(u32, u32),
     Mul(u32, u32),
     Neg(u32),
+    Recip(u32),
 }
 
 /// Compiled expressions: evaluates all roots for one state in one pass.
@@ -44,10 +46,12 @@ impl Tape {
                 Node::Var(Var::Q(j)) => Op::Q(j as usize),
                 Node::Var(Var::Qd(j)) => Op::Qd(j as usize),
                 Node::Var(Var::Qdd(j)) => Op::Qdd(j as usize),
+                Node::Var(Var::Tau(j)) => Op::Tau(j as usize),
                 Node::Var(Var::Param(k)) => Op::Param(k as usize),
                 Node::Add(a, b) => Op::Add(s(a), s(b)),
                 Node::Mul(a, b) => Op::Mul(s(a), s(b)),
                 Node::Neg(a) => Op::Neg(s(a)),
+                Node::Recip(a) => Op::Recip(s(a)),
             };
             slot.insert(i, ops.len() as u32);
             ops.push(op);
@@ -74,10 +78,15 @@ impl Tape {
                 Op::Q(j) => state.q[j],
                 Op::Qd(j) => state.qd[j],
                 Op::Qdd(j) => state.qdd[j],
+                Op::Tau(j) => state.tau[j],
                 Op::Param(k) => state.params[k],
                 Op::Add(a, b) => scratch[a as usize] + scratch[b as usize],
                 Op::Mul(a, b) => scratch[a as usize] * scratch[b as usize],
                 Op::Neg(a) => -scratch[a as usize],
+                Op::Recip(a) => {
+                    let d = scratch[a as usize];
+                    if d > 0.0 { 1.0 / d } else { f64::NAN }
+                }
             };
             scratch.push(v);
         }
@@ -100,6 +109,8 @@ pub struct TapeState<'a> {
     pub qd: &'a [f64],
     /// Joint accelerations.
     pub qdd: &'a [f64],
+    /// Applied joint torques (forward dynamics; empty elsewhere).
+    pub tau: &'a [f64],
     /// Parameter values (empty for expressions without [`Var::Param`]).
     pub params: &'a [f64],
 }

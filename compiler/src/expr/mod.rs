@@ -17,7 +17,7 @@ pub(crate) use build::exact_sin_cos;
 pub use count::{OpCount, count_ops};
 pub use diff::{derivative, tangent};
 pub use eval::{Tape, TapeState};
-pub use transfer::transfer;
+pub use transfer::{substitute, transfer};
 
 /// An expression: an index into an [`Arena`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -49,6 +49,8 @@ pub enum Var {
     Qd(u8),
     /// `qdd_i`.
     Qdd(u8),
+    /// `tau_i`, the applied joint torque of forward dynamics.
+    Tau(u8),
     /// Inertial parameter `k` of a model whose parameters are inputs (`torque_with`): not a
     /// joint variable.
     Param(u16),
@@ -58,7 +60,9 @@ impl Var {
     /// The 0-based joint the variable belongs to (`None` for a parameter).
     pub fn joint(self) -> Option<usize> {
         match self {
-            Var::Sin(j) | Var::Cos(j) | Var::Q(j) | Var::Qd(j) | Var::Qdd(j) => Some(j as usize),
+            Var::Sin(j) | Var::Cos(j) | Var::Q(j) | Var::Qd(j) | Var::Qdd(j) | Var::Tau(j) => {
+                Some(j as usize)
+            }
             Var::Param(_) => None,
         }
     }
@@ -72,6 +76,7 @@ impl std::fmt::Display for Var {
             Var::Q(j) => write!(f, "q{}", j + 1),
             Var::Qd(j) => write!(f, "qd{}", j + 1),
             Var::Qdd(j) => write!(f, "qdd{}", j + 1),
+            Var::Tau(j) => write!(f, "tau{}", j + 1),
             Var::Param(k) => write!(f, "p[{k}]"),
         }
     }
@@ -90,6 +95,9 @@ pub enum Node {
     Mul(ExprId, ExprId),
     /// `-a`.
     Neg(ExprId),
+    /// `1 / a` where `a > 0`, NaN otherwise (a pivot of `LDLᵀ`: the one division, and a
+    /// matrix that is not positive definite gives NaN, never a trap).
+    Recip(ExprId),
 }
 
 impl Node {
@@ -97,7 +105,7 @@ impl Node {
     pub fn children(self) -> impl Iterator<Item = ExprId> {
         let (a, b) = match self {
             Node::Add(a, b) | Node::Mul(a, b) => (Some(a), Some(b)),
-            Node::Neg(a) => (Some(a), None),
+            Node::Neg(a) | Node::Recip(a) => (Some(a), None),
             Node::Const(_) | Node::Var(_) => (None, None),
         };
         a.into_iter().chain(b)

@@ -25,6 +25,42 @@ pub fn transfer(
             Node::Add(a, b) => into.add(map[a.index()], map[b.index()]),
             Node::Mul(a, b) => into.mul(map[a.index()], map[b.index()]),
             Node::Neg(a) => into.neg(map[a.index()]),
+            Node::Recip(a) => into.recip(map[a.index()]),
+        };
+    }
+    roots.iter().map(|r| map[r.index()]).collect()
+}
+
+/// `roots` rebuilt in their own arena with each variable `v` for which `leaf` gives
+/// `Some(e)` replaced by `e` (through the smart constructors, so what the replacement makes
+/// foldable folds); nodes that do not reach a replaced variable keep their ids.
+pub fn substitute(
+    ar: &mut Arena,
+    roots: &[ExprId],
+    leaf: &mut dyn FnMut(&mut Arena, Var) -> Option<ExprId>,
+) -> Vec<ExprId> {
+    let n = ar.len();
+    let (reach, _) = super::reach(ar, roots);
+    let mut map: Vec<ExprId> = (0..n).map(ExprId::from_index).collect();
+    for i in 0..n {
+        if !reach[i] {
+            continue;
+        }
+        let node = ar.nodes()[i];
+        if node.children().all(|c| map[c.index()] == c) {
+            if let Node::Var(v) = node {
+                if let Some(e) = leaf(ar, v) {
+                    map[i] = e;
+                }
+            }
+            continue;
+        }
+        map[i] = match node {
+            Node::Add(a, b) => ar.add(map[a.index()], map[b.index()]),
+            Node::Mul(a, b) => ar.mul(map[a.index()], map[b.index()]),
+            Node::Neg(a) => ar.neg(map[a.index()]),
+            Node::Recip(a) => ar.recip(map[a.index()]),
+            Node::Const(_) | Node::Var(_) => map[i],
         };
     }
     roots.iter().map(|r| map[r.index()]).collect()
@@ -50,5 +86,18 @@ mod tests {
         let qd_b = b.var(Var::Qd(0));
         let c = b.constant(2.5);
         assert_eq!(out[0], b.mul(c, qd_b));
+    }
+
+    #[test]
+    fn substitution_replaces_a_variable_and_keeps_what_does_not_reach_it() {
+        let mut a = Arena::default();
+        let (s, qdd, qd) = (a.var(Var::Sin(0)), a.var(Var::Qdd(0)), a.var(Var::Qd(0)));
+        let sq = a.mul(s, qd);
+        let e = a.add(sq, qdd);
+        let two = a.constant(2.0);
+        let x = a.mul(two, s);
+        let out = substitute(&mut a, &[e, sq], &mut |_, v| (v == Var::Qdd(0)).then_some(x));
+        let want = a.add(sq, x);
+        assert_eq!(out, vec![want, sq]);
     }
 }

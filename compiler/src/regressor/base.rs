@@ -124,7 +124,7 @@ fn sampled_matrix(
             (0..dof).map(|i| if revolute[i] { f(q[i] + offsets[i]) } else { 0.0 }).collect()
         };
         let (sin, cos) = (trig(f64::sin), trig(f64::cos));
-        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
         tape.eval(&st, &mut scratch, &mut out);
         for c in 0..columns.len() {
             for r in 0..dof {

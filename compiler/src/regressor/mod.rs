@@ -9,18 +9,17 @@
 //! the arena; they are always independent of the rigid-body ones (no rigid-body term is
 //! linear in the rates) and of each other, so each is its own base parameter.
 //!
-//! `grouped.rs` folds the model's base-parameter values back into `torque_with`: the
-//! customised Newton–Euler the emitters write (fewer operations than the general one).
+//! The pipeline (`crate::pipeline::group`) folds the model's base-parameter values back
+//! into `torque_with`: the customised Newton–Euler the emitters write (fewer operations
+//! than the general one).
 
 mod base;
-mod grouped;
 mod params;
 mod rne;
 
 use nalgebra::{DMatrix, DVector};
 
 pub use base::Grouping;
-pub use grouped::{Rates, group};
 pub use params::{INERTIAL, Kind, Law, Parameter};
 
 use crate::expr::{Arena, ExprId, NodeLimit, Tape, TapeState, Var, derivative};
@@ -250,7 +249,7 @@ impl Regressor {
     pub fn standard_matrix(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DMatrix<f64> {
         let n = self.dof();
         let (sin, cos) = self.trig(q);
-        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
         let mut out = vec![0.0; self.columns_tape.outputs()];
         self.columns_tape.eval(&st, &mut Vec::new(), &mut out);
         let mut y = DMatrix::zeros(n, self.standard.len());
@@ -291,7 +290,7 @@ impl Regressor {
         let (mut scratch, mut out) = (Vec::new(), vec![0.0; self.base_tape.outputs()]);
         for (k, (q, qd, qdd)) in states.enumerate() {
             let (sin, cos) = self.trig(q);
-            let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+            let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
             self.base_tape.eval(&st, &mut scratch, &mut out);
             let mut rigid = out.chunks(n.max(1));
             for (c, b) in self.base.iter().enumerate() {
@@ -324,7 +323,7 @@ impl Regressor {
     pub fn torque_with(&self, p: &[f64], q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
         let n = self.dof();
         let (sin, cos) = self.trig(q);
-        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: p };
+        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: p };
         let mut out = vec![0.0; n];
         self.with_tape.eval(&st, &mut Vec::new(), &mut out);
         let mut tau = DVector::from_vec(out);

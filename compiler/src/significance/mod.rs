@@ -176,7 +176,7 @@ pub fn rank(robot: &Robot, torque: &Poly, peaks: &Peaks) -> Vec<RankedTerm> {
         Var::Q(j) => q_bound(robot, j as usize),
         Var::Qd(j) => 0.8 * peaks.qd[j as usize],
         Var::Qdd(j) => 0.2 * peaks.qdd[j as usize],
-        Var::Param(_) => 1.0,
+        Var::Tau(_) | Var::Param(_) => 1.0,
     };
     let mut terms: Vec<RankedTerm> = torque
         .terms

@@ -16,6 +16,10 @@ pub enum ExpandError {
     /// The expression has run-time parameters, which the joint-variable monomials cannot hold.
     #[error("the expression holds run-time parameters, which the sum-of-products form does not")]
     Parameter,
+    /// The expression divides or holds applied torques (forward dynamics): not a polynomial
+    /// in the joint variables.
+    #[error("the expression divides (forward dynamics), which the sum-of-products form does not")]
+    NotPolynomial,
     /// The expansion ran past the term limit.
     #[error("the expansion grew past {0} terms in one expression")]
     TooLarge(usize),
@@ -66,6 +70,9 @@ pub fn expand_within(
         let p = match arena.nodes()[i] {
             Node::Const(bits) => Poly::constant(f64::from_bits(bits)),
             Node::Var(crate::expr::Var::Param(_)) => return Err(ExpandError::Parameter),
+            Node::Var(crate::expr::Var::Tau(_)) | Node::Recip(_) => {
+                return Err(ExpandError::NotPolynomial);
+            }
             Node::Var(v) => Poly::var(v),
             Node::Add(a, b) => {
                 let (pa, pb) = (&polys[a.index()], &polys[b.index()]);

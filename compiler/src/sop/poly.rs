@@ -20,7 +20,9 @@ fn slot(v: Var) -> usize {
         Var::Q(_) => 2,
         Var::Qd(_) => 3,
         Var::Qdd(_) => 4,
-        Var::Param(_) => unreachable!("expand refuses parameters before making monomials"),
+        Var::Tau(_) | Var::Param(_) => {
+            unreachable!("expand refuses torques and parameters before making monomials")
+        }
     };
     5 * v.joint().unwrap_or(0) + kind
 }

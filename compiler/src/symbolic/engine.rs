@@ -67,7 +67,7 @@ impl SymbolicEngine {
         let e = self.evaluate(q, qd, qdd)?;
         let jac = |qdd: &[f64]| -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
             let (sin, cos) = self.trig(q);
-            let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+            let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
             let mut out = vec![0.0; self.family.outputs()];
             self.family.eval(&state, &mut Vec::new(), &mut out);
             let m = |k: usize| DMatrix::from_row_slice(n, n, &out[k * n * n..(k + 1) * n * n]);
@@ -113,7 +113,7 @@ impl SymbolicEngine {
                 (sin[i], cos[i]) = (q[i] + self.dynamics.offsets[i]).sin_cos();
             }
         }
-        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
         let mut out = vec![0.0; self.tape.outputs()];
         self.tape.eval(&state, &mut Vec::new(), &mut out);
         let (torque, rest) = out.split_at(n);

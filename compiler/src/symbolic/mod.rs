@@ -5,6 +5,7 @@ pub(crate) mod chain;
 pub(crate) mod crba;
 mod engine;
 mod kinematics;
+pub(crate) mod ldlt;
 pub(crate) mod mimic;
 pub(crate) mod rne;
 pub(crate) mod vector;
@@ -12,6 +13,7 @@ pub(crate) mod vector;
 use std::time::Instant;
 
 pub use engine::SymbolicEngine;
+pub use ldlt::ForwardProgram;
 
 use crate::expr::{Arena, ExprId, NodeLimit, OpCount, count_ops};
 use crate::model::Robot;

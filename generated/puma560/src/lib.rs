@@ -37,6 +37,14 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
     #[cfg(not(all(target_feature = "fma", feature = "std")))] { a * b + c }
 }
 
+/// `1 / d` for a positive pivot `d`, NaN otherwise: the one division, in the `LDLᵀ` of
+/// forward dynamics and `M⁻¹` (a matrix that is not positive definite gives NaN).
+#[inline(always)]
+#[rustfmt::skip]
+fn recip(d: f64) -> f64 {
+    if d > 0.0 { 1.0 / d } else { f64::NAN }
+}
+
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the
 /// reflected motor armature included, friction not.
 ///
@@ -3298,14 +3306,21 @@ pub fn coriolis_matrix(q: &[f64; DOF], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     ]
 }
 
-/// `M(q)`'s upper triangle (row by row), then `C(q, qd) qd + G(q)`.
+/// Forward dynamics `qdd = M(q)⁻¹ (tau − C(q, qd) qd − G(q))`, armature included, friction
+/// not: an unrolled `LDLᵀ` of `M` and its solve, one program with `M` and the bias (NaN,
+/// never a panic, if `M` is not positive definite).
 ///
-/// Cost: 289 multiplications, 213 additions, 10 sin/cos.
+/// Cost: 375 multiplications, 284 additions, 6 divisions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
-fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
+pub fn forward_dynamics(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    tau: &[f64; DOF],
+) -> [f64; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+    let [tau1, tau2, tau3, tau4, tau5, tau6] = *tau;
     let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
         q2,
         q3,
@@ -3343,7 +3358,7 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x27 = fma(-qd4, x13, c4 * x22);
     let x28 = fma(qd4, x12, s4 * x22);
     let x29 = fma(qd5, x16, fma(c5, x27, -(s5 * x23)));
-    let x30 = -(4e-5 * fma(qd5, x15, fma(s5, x27, c5 * x23)));
+    let x30 = 4e-5 * fma(qd5, x15, fma(s5, x27, c5 * x23));
     let x31 = fma(9.81, s2, -(0.4318 * fma(qd2, qd2, x4)));
     let x32 = fma(9.81, c2, 0.4318 * (x0 * x1));
     let x33 = fma(c3, x31, s3 * x32);
@@ -3369,27 +3384,30 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
     let x53 = 4e-5 * c5;
     let x54 = c4 * x52;
     let x55 = s4 * x52;
-    let x56 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
-    let x57 = fma(0.0070992, x0, 0.023751 * qd2);
-    let x58 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
-    let x59 = fma(0.3251198455, x5, -(0.011273199000000001 * x6));
-    let x60 = fma(0.011273199000000001, x5, 0.0047376 * x7);
-    let x61 = fma(-0.0047376, x6, 0.35865007050000003 * x7);
-    let x62 = 0.0003 * x12;
-    let x63 = 0.0015999999999999999 * x14;
-    let x64 = 0.0028799999999999997 * fma(x15, x15, x17 * x17);
-    let x65 = 0.00024216 * x15;
-    let x66 = 0.00064216 * x17;
-    let x67 = 0.0028799999999999997 * fma(x15, x16, -x28);
-    let x68 = 0.0028799999999999997 * fma(x16, x17, x29);
-    let x69 = fma(-c6, x19, s6 * x20)
+    let x56 = fma(-s2, fma(c3, x54, s3 * x53), c2 * fma(-s3, x54, c3 * x53));
+    let x57 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, 0.0070992 * x1));
+    let x58 = fma(0.0070992, x0, 0.023751 * qd2);
+    let x59 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x60 = fma(0.3251198455, x5, -(0.011273199000000001 * x6));
+    let x61 = fma(0.011273199000000001, x5, 0.0047376 * x7);
+    let x62 = fma(-0.0047376, x6, 0.35865007050000003 * x7);
+    let x63 = 0.0003 * x12;
+    let x64 = 0.0015999999999999999 * x14;
+    let x65 = 0.0028799999999999997 * fma(x15, x15, x17 * x17);
+    let x66 = 0.00024216 * x15;
+    let x67 = 0.00064216 * x17;
+    let x68 = 0.0028799999999999997 * fma(x15, x16, -x28);
+    let x69 = 0.0028799999999999997 * fma(x16, x17, x29);
+    let x70 = fma(-c6, x19, s6 * x20)
         + fma(
             0.0028799999999999997,
             fma(c4, x26, s4 * x35),
-            fma(x16, x66, 0.00024216 * x29),
+            fma(x16, x67, 0.00024216 * x29),
         );
-    let x70 = x30 + fma(x17, x65, -(x15 * x66));
-    let x71 = fma(s6, x19, c6 * x20)
+    let x71 = fma(x17, x66, -(x15 * x67)) - x30;
+    let x72 = fma(s5, x65, c5 * x68);
+    let x73 = fma(-c5, x65, s5 * x68);
+    let x74 = -(fma(s6, x19, c6 * x20)
         + fma(
             -0.0028799999999999997,
             fma(
@@ -3397,71 +3415,84 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
                 fma(-s4, x26, c4 * x35),
                 s5 * (fma(-0.4318, x11, 0.0203 * x9) + x34),
             ),
-            fma(-x16, x65, 0.00064216 * x28),
-        );
-    let x72 = fma(s5, x64, c5 * x67);
-    let x73 = fma(-c5, x64, s5 * x67);
-    let x74 = fma(-x13, x63, 0.0003 * x27) + fma(c5, x69, -(s5 * x70));
-    let x75 = fma(x14, x62, -(x12 * x63)) - x71;
-    let x76 = fma(x13, x62, -(0.0015999999999999999 * x23)) + fma(s5, x69, c5 * x70);
-    let x77 = fma(c4, x72, s4 * x68);
-    let x78 = fma(s4, x72, -(c4 * x68));
-    let x79 = fma(-0.025374999999999998, x10, 0.8913300000000001 * x9) + x77;
-    let x80 = fma(-0.8913300000000001, x11, 0.025374999999999998 * x9) + x73;
-    let x81 = fma(
+            fma(-x16, x66, 0.00064216 * x28),
+        ));
+    let x75 = fma(-x13, x64, 0.0003 * x27) + fma(c5, x70, -(s5 * x71));
+    let x76 = fma(x14, x63, -(x12 * x64)) + x74;
+    let x77 = fma(x13, x63, -(0.0015999999999999999 * x23)) + fma(s5, x70, c5 * x71);
+    let x78 = fma(c4, x72, s4 * x69);
+    let x79 = fma(s4, x72, -(c4 * x69));
+    let x80 = fma(-0.025374999999999998, x10, 0.8913300000000001 * x9) + x78;
+    let x81 = fma(-0.8913300000000001, x11, 0.025374999999999998 * x9) + x73;
+    let x82 = fma(
         0.8913300000000001,
         x21,
-        fma(x6, x61, x7 * x60) + fma(0.3251198455, x22, 0.011273199000000001 * x23),
-    ) + fma(-0.4318, x78, fma(c4, x74, -(s4 * x75)));
-    let x82 = fma(
+        fma(x6, x62, x7 * x61) + fma(0.3251198455, x22, 0.011273199000000001 * x23),
+    ) + fma(-0.4318, x79, fma(c4, x75, -(s4 * x76)));
+    let x83 = fma(
         -0.025374999999999998,
         x21,
-        fma(-0.011273199000000001, x22, fma(x7, x59, -(x5 * x61))),
-    ) + fma(0.0203, x78, x76);
-    let x83 = fma(0.025374999999999998, x34, -(0.8913300000000001 * x33))
-        + fma(0.0047376, x23, -fma(x5, x60, x6 * x59))
-        - (fma(s4, x74, c4 * x75) + fma(0.4318, x77, -(0.0203 * x73)));
-    let x84 = fma(s3, x79, c3 * x80);
-    let x85 = 0.00024216 * c5;
-    let x86 = fma(s5, x85, -(c5 * x52));
-    let x87 = 0.0003 + fma(c5, x85, s5 * x52);
-    let x88 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x53);
-    let x89 = c4 * x87;
-    let x90 = 0.00064216 * s4;
-    let x91 = c4 * x86;
-    let x92 = 0.00064216 * c4;
-    let x93 = 0.0012435839999999998 * c5;
-    let x94 = 2.0 * (x41 + x93);
-    let x95 = fma(0.0203, x39, fma(s4, x89, -(c4 * x90)));
-    let x96 = fma(s4, x86, x44);
-    let x97 = -x93;
-    let x98 = x88 + (x97 + (x94 + x97));
-    let x99 = -x96;
+        fma(-0.011273199000000001, x22, fma(x7, x60, -(x5 * x62))),
+    ) + fma(0.0203, x79, x77);
+    let x84 = fma(0.025374999999999998, x34, -(0.8913300000000001 * x33))
+        + fma(0.0047376, x23, -fma(x5, x61, x6 * x60))
+        - (fma(s4, x75, c4 * x76) + fma(0.4318, x78, -(0.0203 * x73)));
+    let x85 = fma(s3, x80, c3 * x81);
+    let x86 = 0.00024216 * c5;
+    let x87 = fma(s5, x86, -(c5 * x52));
+    let x88 = 0.0003 + fma(c5, x86, s5 * x52);
+    let x89 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x53);
+    let x90 = c4 * x88;
+    let x91 = 0.00064216 * s4;
+    let x92 = c4 * x87;
+    let x93 = 0.00064216 * c4;
+    let x94 = 0.0012435839999999998 * c5;
+    let x95 = 2.0 * (x41 + x94);
+    let x96 = fma(0.0203, x39, fma(s4, x90, -(c4 * x91)));
+    let x97 = fma(s4, x87, x44);
+    let x98 = -x94;
+    let x99 = x89 + (x98 + (x95 + x98));
     let x100 = 0.8913300000000001 + x37;
-    let x101 = 0.3251198455 + (fma(c4, x89, s4 * x90) + (x40 + (x40 + x94)));
-    let x102 = -0.011273199000000001 + (x91 - fma(5.846399999999999e-5, c5, x43));
-    let x103 = -0.0047376 + x99;
-    let x104 = 0.35865007050000003 + (fma(s4, s4 * x87, c4 * x92) + x94);
+    let x101 = 0.3251198455 + (fma(c4, x90, s4 * x91) + (x40 + (x40 + x95)));
+    let x102 = -0.011273199000000001 + (x92 - fma(5.846399999999999e-5, c5, x43));
+    let x103 = -0.0047376 - x97;
+    let x104 = 0.35865007050000003 + (fma(s4, s4 * x88, c4 * x93) + x95);
     let x105 = fma(c3, x45, -(s3 * x100));
     let x106 = fma(s3, x45, c3 * x100);
     let x107 = s3 * x102;
     let x108 = fma(c3, x101, -x107);
     let x109 = c3 * x102;
-    let x110 = fma(-s3, x98, x109);
-    let x111 = fma(c3, x95, s3 * x103);
+    let x110 = fma(-s3, x99, x109);
+    let x111 = fma(c3, x96, s3 * x103);
     let x112 = 0.4318 * x105;
     let x113 = 0.15005 * x39;
     let x114 = -x113;
     let x115 = 2.0 * (x112 + x113);
     let x116 = -x112;
     let x117 = 0.15005 * x105;
-    let x118 = fma(-0.15005, x106, fma(-s3, x95, c3 * x103));
+    let x118 = fma(-0.15005, x106, fma(-s3, x96, c3 * x103));
     let x119 = -0.0070992 + fma(-0.4318, x106, fma(s3, x108, c3 * x110));
-    let x120 = x42 + x91;
-    let x121 = x41 + x88;
-    let x122 = x49 + x90;
-    let x123 = x92 + fma(0.4318, x47, -(5.846399999999999e-5 * s5));
-    [
+    let x120 = fma(
+        s2,
+        -0.6903913434999803 - (x111 + (x44 + x117)),
+        c2 * (-0.023751 + x118),
+    );
+    let x121 = fma(-s2, x111 + x117, c2 * x118);
+    let x122 = x42 + x92;
+    let x123 = x41 + x89;
+    let x124 = fma(
+        s2,
+        fma(-0.15005, x46, fma(c3, x122, -(s3 * x123))),
+        c2 * (fma(0.15005, c3 * x39, x43) + fma(s3, x122, c3 * x123)),
+    );
+    let x125 = x49 + x91;
+    let x126 = x93 + fma(0.4318, x47, -(5.846399999999999e-5 * s5));
+    let x127 = fma(
+        s2,
+        fma(0.15005, x51, fma(c3, x125, s3 * x50)),
+        c2 * (fma(s3, x125, -(c3 * x50)) - fma(0.15005, fma(c3, x47, -(s3 * x36)), x49)),
+    );
+    let x128 = recip(
         3.937572254267
             + fma(
                 s2,
@@ -3477,247 +3508,388 @@ fn mass_and_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 27] {
                         s2,
                         x119,
                         c2
-                            * (fma(s3, fma(s3, x101, x109), c3 * fma(c3, x98, x107))
+                            * (fma(s3, fma(s3, x101, x109), c3 * fma(c3, x99, x107))
                                 + x115),
                     ),
             ),
-        fma(s2, -0.6903913434999803 - (x111 + (x44 + x117)), c2 * (-0.023751 + x118)),
-        fma(-s2, x111 + x117, c2 * x118),
+    );
+    let x129 = x120 * x128;
+    let x130 = recip(
+        fma(-x120, x129, 4.072928846999999 + (x104 + (x114 + (x114 + x115)))),
+    );
+    let x131 = x121 * x128;
+    let x132 = fma(-x121, x129, x104 + x112);
+    let x133 = x130 * x132;
+    let x134 = recip(fma(-x132, x133, fma(-x121, x131, 0.576873331938 + x104)));
+    let x135 = x124 * x128;
+    let x136 = fma(x124, x129, fma(-0.4318, x46, x97));
+    let x137 = x130 * x136;
+    let x138 = fma(x133, x136, -fma(x124, x131, x97));
+    let x139 = x134 * x138;
+    let x140 = recip(
         fma(
-            s2,
-            fma(-0.15005, x46, fma(c3, x120, -(s3 * x121))),
-            c2 * (fma(0.15005, c3 * x39, x43) + fma(s3, x120, c3 * x121)),
+            -x138,
+            x139,
+            fma(
+                -x136,
+                x137,
+                fma(-x124, x135, 2.1354877610157288e-5 + (0.19079062612368 + x89)),
+            ),
         ),
+    );
+    let x141 = x127 * x128;
+    let x142 = fma(-x127, x129, fma(-0.4318, x51, x126));
+    let x143 = x130 * x142;
+    let x144 = fma(-x133, x142, fma(-x127, x131, x126));
+    let x145 = x134 * x144;
+    let x146 = fma(
+        -x139,
+        x144,
+        fma(x137, x142, fma(-x127, x135, 0.0003674504679345463)),
+    );
+    let x147 = x140 * x146;
+    let x148 = recip(
         fma(
-            s2,
-            fma(0.15005, x51, fma(c3, x122, s3 * x50)),
-            c2
-                * (fma(s3, x122, -(c3 * x50))
-                    - fma(0.15005, fma(c3, x47, -(s3 * x36)), x49)),
+            -x146,
+            x147,
+            fma(-x144, x145, fma(-x142, x143, fma(-x127, x141, 0.17767112176778987))),
         ),
-        fma(-s2, fma(c3, x54, s3 * x53), c2 * fma(-s3, x54, c3 * x53)),
-        4.072928846999999 + (x104 + (x114 + (x114 + x115))),
-        x104 + x112,
-        -fma(-0.4318, x46, x96),
-        fma(-0.4318, x51, x123),
-        x55,
-        0.576873331938 + x104,
-        x99,
-        x123,
-        x55,
-        2.1354877610157288e-5 + (0.19079062612368 + x88),
-        0.0003674504679345463,
-        -0.00203573666445732 + x53,
-        0.17767112176778987,
-        -0.035028643273074006,
-        0.19410450566800005,
-        fma(
+    );
+    let x149 = x56 * x128;
+    let x150 = fma(-x56, x129, x55);
+    let x151 = x130 * x150;
+    let x152 = fma(-x133, x150, fma(-x56, x131, x55));
+    let x153 = x134 * x152;
+    let x154 = fma(
+        -x139,
+        x152,
+        fma(x137, x150, fma(-x56, x135, -0.00203573666445732 + x53)),
+    );
+    let x155 = x140 * x154;
+    let x156 = fma(
+        -x147,
+        x154,
+        fma(-x145, x152, fma(-x143, x150, fma(-x56, x141, -0.035028643273074006))),
+    );
+    let x157 = x148 * x156;
+    let x158 = tau1
+        - fma(
             s2,
-            fma(x1, x58, qd2 * x57) + fma(-1.6018612020000003, x2, 0.0070992 * x3)
-                + fma(-0.15005, x84, fma(c3, x81, -(s3 * x82))),
+            fma(x1, x59, qd2 * x58) + fma(-1.6018612020000003, x2, 0.0070992 * x3)
+                + fma(-0.15005, x85, fma(c3, x82, -(s3 * x83))),
             c2
-                * (fma(s3, x81, c3 * x82)
+                * (fma(s3, x82, c3 * x83)
                     + fma(
                         0.15005,
-                        fma(c3, x79, -(s3 * x80)),
+                        fma(c3, x80, -(s3 * x81)),
                         -(0.4318
                             * (fma(0.025374999999999998, x24, 0.8913300000000001 * x25)
-                                - x78)),
-                    ) - fma(0.0070992, x2, fma(qd2, x56, x0 * x58))),
-        ),
-        fma(37.234737900000006, c2, -(1.024164 * s2))
-            + (fma(-x0, x57, x1 * x56) + fma(-0.6903913434999803, x2, 0.023751 * x3))
-            + fma(0.4318, x84, x83),
-        x83,
-        x76,
-        x71,
-        x30,
-    ]
-}
-
-/// Forward dynamics `qdd = M(q)⁻¹ (tau − C(q, qd) qd − G(q))`, armature included, friction
-/// not: `M` and the bias from one DAG, then an unrolled `LDLᵀ` solve (NaN, never a panic, if
-/// `M` is not positive definite).
-///
-/// Cost: `mass_and_bias` and 86 multiplications, 71 additions, 6 divisions.
-#[must_use]
-#[rustfmt::skip]
-pub fn forward_dynamics(
-    q: &[f64; DOF],
-    qd: &[f64; DOF],
-    tau: &[f64; DOF],
-) -> [f64; DOF] {
-    let [m0_0, m0_1, m0_2, m0_3, m0_4, m0_5, m1_1, m1_2, m1_3, m1_4, m1_5, m2_2, m2_3,
-    m2_4, m2_5, m3_3, m3_4, m3_5, m4_4, m4_5, m5_5, h0, h1, h2, h3, h4, h5] = mass_and_bias(
-        q,
-        qd,
+                                - x79)),
+                    ) - fma(0.0070992, x2, fma(qd2, x57, x0 * x59))),
+        );
+    let x159 = fma(
+        -x129,
+        x158,
+        tau2
+            - (fma(37.234737900000006, c2, -(1.024164 * s2))
+                + (fma(-x0, x58, x1 * x57) + fma(-0.6903913434999803, x2, 0.023751 * x3))
+                + fma(0.4318, x85, x84)),
     );
-    let [t0, t1, t2, t3, t4, t5] = *tau;
-    let b0 = t0 - h0;
-    let b1 = t1 - h1;
-    let b2 = t2 - h2;
-    let b3 = t3 - h3;
-    let b4 = t4 - h4;
-    let b5 = t5 - h5;
-    let d0 = m0_0;
-    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
-    let e1_0 = m0_1;
-    let l1_0 = e1_0 * r0;
-    let d1 = m1_1 - e1_0 * l1_0;
-    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
-    let e2_0 = m0_2;
-    let l2_0 = e2_0 * r0;
-    let e2_1 = m1_2 - e2_0 * l1_0;
-    let l2_1 = e2_1 * r1;
-    let d2 = m2_2 - e2_0 * l2_0 - e2_1 * l2_1;
-    let r2 = if d2 > 0.0 { 1.0 / d2 } else { f64::NAN };
-    let e3_0 = m0_3;
-    let l3_0 = e3_0 * r0;
-    let e3_1 = m1_3 - e3_0 * l1_0;
-    let l3_1 = e3_1 * r1;
-    let e3_2 = m2_3 - e3_0 * l2_0 - e3_1 * l2_1;
-    let l3_2 = e3_2 * r2;
-    let d3 = m3_3 - e3_0 * l3_0 - e3_1 * l3_1 - e3_2 * l3_2;
-    let r3 = if d3 > 0.0 { 1.0 / d3 } else { f64::NAN };
-    let e4_0 = m0_4;
-    let l4_0 = e4_0 * r0;
-    let e4_1 = m1_4 - e4_0 * l1_0;
-    let l4_1 = e4_1 * r1;
-    let e4_2 = m2_4 - e4_0 * l2_0 - e4_1 * l2_1;
-    let l4_2 = e4_2 * r2;
-    let e4_3 = m3_4 - e4_0 * l3_0 - e4_1 * l3_1 - e4_2 * l3_2;
-    let l4_3 = e4_3 * r3;
-    let d4 = m4_4 - e4_0 * l4_0 - e4_1 * l4_1 - e4_2 * l4_2 - e4_3 * l4_3;
-    let r4 = if d4 > 0.0 { 1.0 / d4 } else { f64::NAN };
-    let e5_0 = m0_5;
-    let l5_0 = e5_0 * r0;
-    let e5_1 = m1_5 - e5_0 * l1_0;
-    let l5_1 = e5_1 * r1;
-    let e5_2 = m2_5 - e5_0 * l2_0 - e5_1 * l2_1;
-    let l5_2 = e5_2 * r2;
-    let e5_3 = m3_5 - e5_0 * l3_0 - e5_1 * l3_1 - e5_2 * l3_2;
-    let l5_3 = e5_3 * r3;
-    let e5_4 = m4_5 - e5_0 * l4_0 - e5_1 * l4_1 - e5_2 * l4_2 - e5_3 * l4_3;
-    let l5_4 = e5_4 * r4;
-    let d5 = m5_5 - e5_0 * l5_0 - e5_1 * l5_1 - e5_2 * l5_2 - e5_3 * l5_3 - e5_4 * l5_4;
-    let r5 = if d5 > 0.0 { 1.0 / d5 } else { f64::NAN };
-    let y0 = b0;
-    let y1 = b1 - l1_0 * y0;
-    let y2 = b2 - l2_0 * y0 - l2_1 * y1;
-    let y3 = b3 - l3_0 * y0 - l3_1 * y1 - l3_2 * y2;
-    let y4 = b4 - l4_0 * y0 - l4_1 * y1 - l4_2 * y2 - l4_3 * y3;
-    let y5 = b5 - l5_0 * y0 - l5_1 * y1 - l5_2 * y2 - l5_3 * y3 - l5_4 * y4;
-    let x5 = y5 * r5;
-    let x4 = y4 * r4 - l5_4 * x5;
-    let x3 = y3 * r3 - l4_3 * x4 - l5_3 * x5;
-    let x2 = y2 * r2 - l3_2 * x3 - l4_2 * x4 - l5_2 * x5;
-    let x1 = y1 * r1 - l2_1 * x2 - l3_1 * x3 - l4_1 * x4 - l5_1 * x5;
-    let x0 = y0 * r0 - l1_0 * x1 - l2_0 * x2 - l3_0 * x3 - l4_0 * x4 - l5_0 * x5;
-    [x0, x1, x2, x3, x4, x5]
+    let x160 = fma(-x133, x159, fma(-x131, x158, tau3 - x84));
+    let x161 = fma(-x139, x160, fma(x137, x159, fma(-x135, x158, tau4 - x77)));
+    let x162 = fma(
+        -x147,
+        x161,
+        fma(-x145, x160, fma(-x143, x159, fma(-x141, x158, x74 + tau5))),
+    );
+    let x163 = recip(
+        fma(
+            -x156,
+            x157,
+            fma(
+                -x154,
+                x155,
+                fma(-x152, x153, fma(-x150, x151, fma(-x56, x149, 0.19410450566800005))),
+            ),
+        ),
+    )
+        * fma(
+            -x157,
+            x162,
+            fma(
+                -x155,
+                x161,
+                fma(-x153, x160, fma(-x151, x159, fma(-x149, x158, x30 + tau6))),
+            ),
+        );
+    let x164 = fma(x148, x162, -(x157 * x163));
+    let x165 = fma(-x155, x163, fma(x140, x161, -(x147 * x164)));
+    let x166 = fma(-x153, x163, fma(-x145, x164, fma(x134, x160, -(x139 * x165))));
+    let x167 = fma(
+        -x151,
+        x163,
+        fma(-x143, x164, fma(x137, x165, fma(x130, x159, -(x133 * x166)))),
+    );
+    [
+        fma(
+            -x149,
+            x163,
+            fma(
+                -x141,
+                x164,
+                fma(-x135, x165, fma(-x131, x166, fma(x128, x158, -(x129 * x167)))),
+            ),
+        ),
+        x167,
+        x166,
+        x165,
+        x164,
+        x163,
+    ]
 }
 
 /// `M(q)⁻¹`, by an unrolled `LDLᵀ` of `inertia` (NaN if `M` is not positive definite).
 ///
-/// Cost: `inertia` and 155 multiplications, 90 additions, 6 divisions.
+/// Cost: 262 multiplications, 180 additions, 6 divisions, 8 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn inverse_inertia(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
-    let [[m0_0, m0_1, m0_2, m0_3, m0_4, m0_5], [_, m1_1, m1_2, m1_3, m1_4, m1_5], [_, _,
-    m2_2, m2_3, m2_4, m2_5], [_, _, _, m3_3, m3_4, m3_5], [_, _, _, _, m4_4, m4_5], [_,
-    _, _, _, _, m5_5]] = inertia(q);
-    let d0 = m0_0;
-    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
-    let e1_0 = m0_1;
-    let l1_0 = e1_0 * r0;
-    let d1 = m1_1 - e1_0 * l1_0;
-    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
-    let e2_0 = m0_2;
-    let l2_0 = e2_0 * r0;
-    let e2_1 = m1_2 - e2_0 * l1_0;
-    let l2_1 = e2_1 * r1;
-    let d2 = m2_2 - e2_0 * l2_0 - e2_1 * l2_1;
-    let r2 = if d2 > 0.0 { 1.0 / d2 } else { f64::NAN };
-    let e3_0 = m0_3;
-    let l3_0 = e3_0 * r0;
-    let e3_1 = m1_3 - e3_0 * l1_0;
-    let l3_1 = e3_1 * r1;
-    let e3_2 = m2_3 - e3_0 * l2_0 - e3_1 * l2_1;
-    let l3_2 = e3_2 * r2;
-    let d3 = m3_3 - e3_0 * l3_0 - e3_1 * l3_1 - e3_2 * l3_2;
-    let r3 = if d3 > 0.0 { 1.0 / d3 } else { f64::NAN };
-    let e4_0 = m0_4;
-    let l4_0 = e4_0 * r0;
-    let e4_1 = m1_4 - e4_0 * l1_0;
-    let l4_1 = e4_1 * r1;
-    let e4_2 = m2_4 - e4_0 * l2_0 - e4_1 * l2_1;
-    let l4_2 = e4_2 * r2;
-    let e4_3 = m3_4 - e4_0 * l3_0 - e4_1 * l3_1 - e4_2 * l3_2;
-    let l4_3 = e4_3 * r3;
-    let d4 = m4_4 - e4_0 * l4_0 - e4_1 * l4_1 - e4_2 * l4_2 - e4_3 * l4_3;
-    let r4 = if d4 > 0.0 { 1.0 / d4 } else { f64::NAN };
-    let e5_0 = m0_5;
-    let l5_0 = e5_0 * r0;
-    let e5_1 = m1_5 - e5_0 * l1_0;
-    let l5_1 = e5_1 * r1;
-    let e5_2 = m2_5 - e5_0 * l2_0 - e5_1 * l2_1;
-    let l5_2 = e5_2 * r2;
-    let e5_3 = m3_5 - e5_0 * l3_0 - e5_1 * l3_1 - e5_2 * l3_2;
-    let l5_3 = e5_3 * r3;
-    let e5_4 = m4_5 - e5_0 * l4_0 - e5_1 * l4_1 - e5_2 * l4_2 - e5_3 * l4_3;
-    let l5_4 = e5_4 * r4;
-    let d5 = m5_5 - e5_0 * l5_0 - e5_1 * l5_1 - e5_2 * l5_2 - e5_3 * l5_3 - e5_4 * l5_4;
-    let r5 = if d5 > 0.0 { 1.0 / d5 } else { f64::NAN };
-    let w1_0 = -l1_0;
-    let w2_0 = -l2_0 - l2_1 * w1_0;
-    let w3_0 = -l3_0 - l3_1 * w1_0 - l3_2 * w2_0;
-    let w4_0 = -l4_0 - l4_1 * w1_0 - l4_2 * w2_0 - l4_3 * w3_0;
-    let w5_0 = -l5_0 - l5_1 * w1_0 - l5_2 * w2_0 - l5_3 * w3_0 - l5_4 * w4_0;
-    let w2_1 = -l2_1;
-    let w3_1 = -l3_1 - l3_2 * w2_1;
-    let w4_1 = -l4_1 - l4_2 * w2_1 - l4_3 * w3_1;
-    let w5_1 = -l5_1 - l5_2 * w2_1 - l5_3 * w3_1 - l5_4 * w4_1;
-    let w3_2 = -l3_2;
-    let w4_2 = -l4_2 - l4_3 * w3_2;
-    let w5_2 = -l5_2 - l5_3 * w3_2 - l5_4 * w4_2;
-    let w4_3 = -l4_3;
-    let w5_3 = -l5_3 - l5_4 * w4_3;
-    let w5_4 = -l5_4;
-    let v0_0 = r0 + w1_0 * w1_0 * r1 + w2_0 * w2_0 * r2 + w3_0 * w3_0 * r3
-        + w4_0 * w4_0 * r4 + w5_0 * w5_0 * r5;
-    let v0_1 = w1_0 * r1 + w2_0 * w2_1 * r2 + w3_0 * w3_1 * r3 + w4_0 * w4_1 * r4
-        + w5_0 * w5_1 * r5;
-    let v0_2 = w2_0 * r2 + w3_0 * w3_2 * r3 + w4_0 * w4_2 * r4 + w5_0 * w5_2 * r5;
-    let v0_3 = w3_0 * r3 + w4_0 * w4_3 * r4 + w5_0 * w5_3 * r5;
-    let v0_4 = w4_0 * r4 + w5_0 * w5_4 * r5;
-    let v0_5 = w5_0 * r5;
-    let v1_1 = r1 + w2_1 * w2_1 * r2 + w3_1 * w3_1 * r3 + w4_1 * w4_1 * r4
-        + w5_1 * w5_1 * r5;
-    let v1_2 = w2_1 * r2 + w3_1 * w3_2 * r3 + w4_1 * w4_2 * r4 + w5_1 * w5_2 * r5;
-    let v1_3 = w3_1 * r3 + w4_1 * w4_3 * r4 + w5_1 * w5_3 * r5;
-    let v1_4 = w4_1 * r4 + w5_1 * w5_4 * r5;
-    let v1_5 = w5_1 * r5;
-    let v2_2 = r2 + w3_2 * w3_2 * r3 + w4_2 * w4_2 * r4 + w5_2 * w5_2 * r5;
-    let v2_3 = w3_2 * r3 + w4_2 * w4_3 * r4 + w5_2 * w5_3 * r5;
-    let v2_4 = w4_2 * r4 + w5_2 * w5_4 * r5;
-    let v2_5 = w5_2 * r5;
-    let v3_3 = r3 + w4_3 * w4_3 * r4 + w5_3 * w5_3 * r5;
-    let v3_4 = w4_3 * r4 + w5_3 * w5_4 * r5;
-    let v3_5 = w5_3 * r5;
-    let v4_4 = r4 + w5_4 * w5_4 * r5;
-    let v4_5 = w5_4 * r5;
-    let v5_5 = r5;
+    let [_, q2, q3, q4, q5, _] = *q;
+    let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = trig::sin_cos_array([q2, q3, q4, q5]);
+    let x0 = 0.0028799999999999997 * s5;
+    let x1 = 0.0028799999999999997 * c5;
+    let x2 = c4 * x0;
+    let x3 = s4 * x0;
+    let x4 = 0.0203 * x2;
+    let x5 = -x4;
+    let x6 = 0.4318 * x2;
+    let x7 = -x6;
+    let x8 = 0.4318 * x3;
+    let x9 = 0.025374999999999998 - x2;
+    let x10 = s3 * x3;
+    let x11 = c4 * x1;
+    let x12 = s4 * x1;
+    let x13 = 0.4318 * x12;
+    let x14 = 0.0203 * x12;
+    let x15 = fma(s3, x11, c3 * x0);
+    let x16 = 4e-5 * s5;
+    let x17 = 4e-5 * c5;
+    let x18 = c4 * x16;
+    let x19 = s4 * x16;
+    let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
+    let x21 = 0.00024216 * c5;
+    let x22 = fma(s5, x21, -(c5 * x16));
+    let x23 = 0.0003 + fma(c5, x21, s5 * x16);
+    let x24 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
+    let x25 = c4 * x23;
+    let x26 = 0.00064216 * s4;
+    let x27 = c4 * x22;
+    let x28 = 0.00064216 * c4;
+    let x29 = 0.0012435839999999998 * c5;
+    let x30 = 2.0 * (x5 + x29);
+    let x31 = fma(0.0203, x3, fma(s4, x25, -(c4 * x26)));
+    let x32 = fma(s4, x22, x8);
+    let x33 = -x29;
+    let x34 = x24 + (x33 + (x30 + x33));
+    let x35 = 0.8913300000000001 + x1;
+    let x36 = 0.3251198455 + (fma(c4, x25, s4 * x26) + (x4 + (x4 + x30)));
+    let x37 = -0.011273199000000001 + (x27 - fma(5.846399999999999e-5, c5, x7));
+    let x38 = -0.0047376 - x32;
+    let x39 = 0.35865007050000003 + (fma(s4, s4 * x23, c4 * x28) + x30);
+    let x40 = fma(c3, x9, -(s3 * x35));
+    let x41 = fma(s3, x9, c3 * x35);
+    let x42 = s3 * x37;
+    let x43 = fma(c3, x36, -x42);
+    let x44 = c3 * x37;
+    let x45 = fma(-s3, x34, x44);
+    let x46 = fma(c3, x31, s3 * x38);
+    let x47 = 0.4318 * x40;
+    let x48 = 0.15005 * x3;
+    let x49 = -x48;
+    let x50 = 2.0 * (x47 + x48);
+    let x51 = -x47;
+    let x52 = 0.15005 * x40;
+    let x53 = fma(-0.15005, x41, fma(-s3, x31, c3 * x38));
+    let x54 = -0.0070992 + fma(-0.4318, x41, fma(s3, x43, c3 * x45));
+    let x55 = fma(s2, -0.6903913434999803 - (x46 + (x8 + x52)), c2 * (-0.023751 + x53));
+    let x56 = fma(-s2, x46 + x52, c2 * x53);
+    let x57 = x6 + x27;
+    let x58 = x5 + x24;
+    let x59 = fma(
+        s2,
+        fma(-0.15005, x10, fma(c3, x57, -(s3 * x58))),
+        c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x57, c3 * x58)),
+    );
+    let x60 = x13 + x26;
+    let x61 = x28 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
+    let x62 = fma(
+        s2,
+        fma(0.15005, x15, fma(c3, x60, s3 * x14)),
+        c2 * (fma(s3, x60, -(c3 * x14)) - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
+    );
+    let x63 = recip(
+        3.937572254267
+            + fma(
+                s2,
+                fma(
+                    c2,
+                    x54,
+                    s2
+                        * (-1.6018612020000003
+                            + (fma(c3, x43, -(s3 * x45)) + (x51 + (x50 + x51)))),
+                ),
+                c2
+                    * fma(
+                        s2,
+                        x54,
+                        c2 * (fma(s3, fma(s3, x36, x44), c3 * fma(c3, x34, x42)) + x50),
+                    ),
+            ),
+    );
+    let x64 = x55 * x63;
+    let x65 = recip(fma(-x55, x64, 4.072928846999999 + (x39 + (x49 + (x49 + x50)))));
+    let x66 = x56 * x63;
+    let x67 = fma(-x56, x64, x39 + x47);
+    let x68 = x65 * x67;
+    let x69 = recip(fma(-x67, x68, fma(-x56, x66, 0.576873331938 + x39)));
+    let x70 = x59 * x63;
+    let x71 = fma(x59, x64, fma(-0.4318, x10, x32));
+    let x72 = x65 * x71;
+    let x73 = fma(x68, x71, -fma(x59, x66, x32));
+    let x74 = x69 * x73;
+    let x75 = recip(
+        fma(
+            -x73,
+            x74,
+            fma(
+                -x71,
+                x72,
+                fma(-x59, x70, 2.1354877610157288e-5 + (0.19079062612368 + x24)),
+            ),
+        ),
+    );
+    let x76 = x62 * x63;
+    let x77 = fma(-x62, x64, fma(-0.4318, x15, x61));
+    let x78 = x65 * x77;
+    let x79 = fma(-x68, x77, fma(-x62, x66, x61));
+    let x80 = x69 * x79;
+    let x81 = fma(-x74, x79, fma(x72, x77, fma(-x62, x70, 0.0003674504679345463)));
+    let x82 = x75 * x81;
+    let x83 = recip(
+        fma(
+            -x81,
+            x82,
+            fma(-x79, x80, fma(-x77, x78, fma(-x62, x76, 0.17767112176778987))),
+        ),
+    );
+    let x84 = x20 * x63;
+    let x85 = fma(-x20, x64, x19);
+    let x86 = x65 * x85;
+    let x87 = fma(-x68, x85, fma(-x20, x66, x19));
+    let x88 = x69 * x87;
+    let x89 = fma(-x74, x87, fma(x72, x85, fma(-x20, x70, -0.00203573666445732 + x17)));
+    let x90 = x75 * x89;
+    let x91 = fma(
+        -x82,
+        x89,
+        fma(-x80, x87, fma(-x78, x85, fma(-x20, x76, -0.035028643273074006))),
+    );
+    let x92 = x83 * x91;
+    let x93 = recip(
+        fma(
+            -x91,
+            x92,
+            fma(
+                -x89,
+                x90,
+                fma(-x87, x88, fma(-x85, x86, fma(-x20, x84, 0.19410450566800005))),
+            ),
+        ),
+    );
+    let x94 = fma(x64, x68, -x66);
+    let x95 = fma(x74, x94, fma(x64, x72, x70));
+    let x96 = fma(x82, x95, fma(-x80, x94, fma(x64, x78, -x76)));
+    let x97 = fma(-x92, x96, fma(x90, x95, fma(-x88, x94, fma(x64, x86, -x84))));
+    let x98 = fma(x68, x74, x72);
+    let x99 = fma(-x82, x98, fma(x68, x80, -x78));
+    let x100 = fma(-x92, x99, fma(-x90, x98, fma(x68, x88, -x86)));
+    let x101 = fma(x74, x82, -x80);
+    let x102 = fma(-x92, x101, fma(x74, x90, -x88));
+    let x103 = fma(x82, x92, -x90);
+    let x104 = fma(
+        x93,
+        x97 * x100,
+        fma(x83, x96 * x99, -fma(x75, x95 * x98, fma(x64, x65, x69 * (x68 * x94)))),
+    );
+    let x105 = fma(
+        x93,
+        x97 * x102,
+        fma(x83, x96 * x101, fma(x69, x94, x75 * (x74 * x95))),
+    );
+    let x106 = fma(x93, x97 * x103, -fma(x75, x95, x83 * (x82 * x96)));
+    let x107 = fma(x83, x96, -(x93 * (x92 * x97)));
+    let x108 = x93 * x97;
+    let x109 = fma(
+        x93,
+        x100 * x102,
+        fma(x83, x99 * x101, -fma(x68, x69, x75 * (x74 * x98))),
+    );
+    let x110 = fma(x93, x100 * x103, fma(x75, x98, -(x83 * (x82 * x99))));
+    let x111 = fma(x83, x99, -(x93 * (x92 * x100)));
+    let x112 = x93 * x100;
+    let x113 = fma(x93, x102 * x103, -fma(x74, x75, x83 * (x82 * x101)));
+    let x114 = fma(x83, x101, -(x93 * (x92 * x102)));
+    let x115 = x93 * x102;
+    let x116 = -fma(x82, x83, x93 * (x92 * x103));
+    let x117 = x93 * x103;
+    let x118 = -(x92 * x93);
     [
-        [v0_0, v0_1, v0_2, v0_3, v0_4, v0_5],
-        [v0_1, v1_1, v1_2, v1_3, v1_4, v1_5],
-        [v0_2, v1_2, v2_2, v2_3, v2_4, v2_5],
-        [v0_3, v1_3, v2_3, v3_3, v3_4, v3_5],
-        [v0_4, v1_4, v2_4, v3_4, v4_4, v4_5],
-        [v0_5, v1_5, v2_5, v3_5, v4_5, v5_5],
+        [
+            fma(
+                x93,
+                x97 * x97,
+                fma(
+                    x83,
+                    x96 * x96,
+                    fma(x75, x95 * x95, fma(x69, x94 * x94, fma(x65, x64 * x64, x63))),
+                ),
+            ),
+            x104,
+            x105,
+            x106,
+            x107,
+            x108,
+        ],
+        [
+            x104,
+            fma(
+                x93,
+                x100 * x100,
+                fma(x83, x99 * x99, fma(x75, x98 * x98, fma(x69, x68 * x68, x65))),
+            ),
+            x109,
+            x110,
+            x111,
+            x112,
+        ],
+        [
+            x105,
+            x109,
+            fma(x93, x102 * x102, fma(x83, x101 * x101, fma(x75, x74 * x74, x69))),
+            x113,
+            x114,
+            x115,
+        ],
+        [x106, x110, x113, fma(x93, x103 * x103, fma(x83, x82 * x82, x75)), x116, x117],
+        [x107, x111, x114, x116, fma(x93, x92 * x92, x83), x118],
+        [x108, x112, x115, x117, x118, x93],
     ]
 }
 
 /// `(∂qdd/∂q, ∂qdd/∂qd, ∂qdd/∂tau = M⁻¹)` of `forward_dynamics` at `(q, qd, tau)`:
-/// `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives.
+/// `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives, from the same factors.
+///
+/// Cost: 1477 multiplications, 1269 additions, 6 divisions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 #[allow(clippy::type_complexity)]
@@ -3726,137 +3898,1453 @@ pub fn forward_derivatives(
     qd: &[f64; DOF],
     tau: &[f64; DOF],
 ) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
-    let [m0_0, m0_1, m0_2, m0_3, m0_4, m0_5, m1_1, m1_2, m1_3, m1_4, m1_5, m2_2, m2_3,
-    m2_4, m2_5, m3_3, m3_4, m3_5, m4_4, m4_5, m5_5, h0, h1, h2, h3, h4, h5] = mass_and_bias(
-        q,
-        qd,
+    let [_, q2, q3, q4, q5, q6] = *q;
+    let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+    let [tau1, tau2, tau3, tau4, tau5, tau6] = *tau;
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
+    let x0 = qd1 * s2;
+    let x1 = qd1 * c2;
+    let x2 = qd2 * x1;
+    let x3 = qd2 * x0;
+    let x4 = 9.81 * s2;
+    let x5 = 9.81 * c2;
+    let x6 = x0 * x0;
+    let x7 = x1 * x1;
+    let x8 = x0 * x1;
+    let x9 = -(0.4318 * fma(qd2, qd2, x7));
+    let x10 = -(0.15005 * (x6 + x7));
+    let x11 = fma(c3, x0, s3 * x1);
+    let x12 = fma(-s3, x0, c3 * x1);
+    let x13 = qd3 * x12;
+    let x14 = qd3 * x11;
+    let x15 = qd2 + qd3;
+    let x16 = x11 * x11;
+    let x17 = x12 * x12;
+    let x18 = x15 * x15;
+    let x19 = x11 * x12;
+    let x20 = x11 * x15;
+    let x21 = x12 * x15;
+    let x22 = x17 + x18;
+    let x23 = x16 + x18;
+    let x24 = -(0.0203 * x22);
+    let x25 = -(0.4318 * x23);
+    let x26 = fma(c4, x11, -(s4 * x15));
+    let x27 = fma(s4, x11, c4 * x15);
+    let x28 = -(qd4 * x27);
+    let x29 = qd4 * x26;
+    let x30 = qd4 + x12;
+    let x31 = fma(c5, x26, s5 * x30);
+    let x32 = fma(-s5, x26, c5 * x30);
+    let x33 = qd5 * x32;
+    let x34 = qd5 * x31;
+    let x35 = qd5 + x27;
+    let x36 = x31 * x31;
+    let x37 = x31 * x32;
+    let x38 = x32 * x35;
+    let x39 = fma(c6, x31, -(s6 * x35));
+    let x40 = fma(s6, x31, c6 * x35);
+    let x41 = 4e-5 * (qd6 + x32);
+    let x42 = x40 * x41;
+    let x43 = x39 * x41;
+    let x44 = fma(0.8636, x3, x10);
+    let x45 = x13 + fma(c3, x2, -(s3 * x3));
+    let x46 = x14 + fma(s3, x2, c3 * x3);
+    let x47 = x20 + x46;
+    let x48 = x21 + x45;
+    let x49 = x44 + fma(0.0203, x47, 0.4318 * x48);
+    let x50 = fma(c4, x45, x28);
+    let x51 = fma(s4, x45, x29);
+    let x52 = x33 + fma(c5, x50, -(s5 * x46));
+    let x53 = 4e-5 * (x34 + fma(s5, x50, c5 * x46));
+    let x54 = x4 + x9;
+    let x55 = fma(0.4318, x8, x5);
+    let x56 = fma(c3, x54, s3 * x55);
+    let x57 = fma(-s3, x54, c3 * x55);
+    let x58 = fma(0.4318, x19, x24) + x56;
+    let x59 = 0.0028799999999999997 * s5;
+    let x60 = 0.0028799999999999997 * c5;
+    let x61 = c4 * x59;
+    let x62 = s4 * x59;
+    let x63 = 0.0203 * x61;
+    let x64 = -x63;
+    let x65 = 0.0203 * x62;
+    let x66 = 0.4318 * x61;
+    let x67 = -x66;
+    let x68 = 0.4318 * x62;
+    let x69 = 0.025374999999999998 - x61;
+    let x70 = c3 * x62;
+    let x71 = s3 * x62;
+    let x72 = 0.15005 * x71;
+    let x73 = 0.15005 * x70;
+    let x74 = c4 * x60;
+    let x75 = s4 * x60;
+    let x76 = 0.4318 * x75;
+    let x77 = 0.4318 * x74;
+    let x78 = 5.846399999999999e-5 * s5;
+    let x79 = 0.0203 * x75;
+    let x80 = c3 * x74;
+    let x81 = s3 * x59;
+    let x82 = x81 - x80;
+    let x83 = fma(s3, x74, c3 * x59);
+    let x84 = 0.15005 * x83;
+    let x85 = 0.15005 * x82;
+    let x86 = 0.4318 * x83;
+    let x87 = 4e-5 * s5;
+    let x88 = 4e-5 * c5;
+    let x89 = c4 * x87;
+    let x90 = s4 * x87;
+    let x91 = fma(c3, x89, s3 * x88);
+    let x92 = fma(-s3, x89, c3 * x88);
+    let x93 = fma(c2, x91, s2 * x92);
+    let x94 = fma(-s2, x91, c2 * x92);
+    let x95 = 0.0070992 * x1;
+    let x96 = fma(0.6903913434999803, qd2, fma(1.6018612020000003, x0, x95));
+    let x97 = 0.0070992 * x0;
+    let x98 = fma(0.023751, qd2, x97);
+    let x99 = fma(4.072928846999999, qd2, -fma(0.6903913434999803, x0, 0.023751 * x1));
+    let x100 = x1 * x99;
+    let x101 = fma(qd2, x98, x100);
+    let x102 = x0 * x99;
+    let x103 = fma(qd2, x96, x102);
+    let x104 = -(0.025374999999999998 * x22);
+    let x105 = -(0.8913300000000001 * x23);
+    let x106 = 0.011273199000000001 * x12;
+    let x107 = fma(0.3251198455, x11, -x106);
+    let x108 = 0.011273199000000001 * x11;
+    let x109 = fma(0.0047376, x15, x108);
+    let x110 = fma(-0.0047376, x12, 0.35865007050000003 * x15);
+    let x111 = x12 * x110;
+    let x112 = fma(x15, x109, x111);
+    let x113 = -(x11 * x110);
+    let x114 = fma(x15, x107, x113);
+    let x115 = 0.0003 * x26;
+    let x116 = 0.0015999999999999999 * x30;
+    let x117 = x27 * x116;
+    let x118 = -x117;
+    let x119 = x26 * x116;
+    let x120 = fma(x30, x115, -x119);
+    let x121 = x27 * x115;
+    let x122 = 0.0028799999999999997 * fma(x35, x35, x36);
+    let x123 = 0.00024216 * x31;
+    let x124 = 0.00064216 * x35;
+    let x125 = x32 * x124;
+    let x126 = -(x31 * x124);
+    let x127 = fma(x35, x123, x126);
+    let x128 = -(x32 * x123);
+    let x129 = fma(-c6, x42, s6 * x43);
+    let x130 = fma(s6, x42, c6 * x43);
+    let x131 = s5 * x122;
+    let x132 = c5 * x122;
+    let x133 = -x132;
+    let x134 = 0.0028799999999999997 * (x37 - x51);
+    let x135 = 0.0028799999999999997 * (x38 + x52);
+    let x136 = x129
+        + fma(0.0028799999999999997, fma(c4, x49, s4 * x58), fma(0.00024216, x52, x125));
+    let x137 = x127 - x53;
+    let x138 = fma(c5, x134, x131);
+    let x139 = fma(s5, x134, x133);
+    let x140 = -(x130
+        + fma(
+            -0.0028799999999999997,
+            fma(c5, fma(-s4, x49, c4 * x58), s5 * (fma(0.0203, x19, x25) + x57)),
+            fma(0.00064216, x51, x128),
+        ));
+    let x141 = fma(0.0003, x50, x118) + fma(c5, x136, -(s5 * x137));
+    let x142 = x120 + x140;
+    let x143 = fma(-0.0015999999999999999, x46, x121) + fma(s5, x136, c5 * x137);
+    let x144 = fma(c4, x138, s4 * x135);
+    let x145 = fma(s4, x138, -(c4 * x135));
+    let x146 = fma(0.8913300000000001, x19, x104) + x144;
+    let x147 = fma(0.025374999999999998, x19, x105) + x139;
+    let x148 = fma(
+        0.8913300000000001,
+        x44,
+        x112 + fma(0.3251198455, x45, 0.011273199000000001 * x46),
+    ) + fma(-0.4318, x145, fma(c4, x141, -(s4 * x142)));
+    let x149 = fma(-0.025374999999999998, x44, fma(-0.011273199000000001, x45, x114))
+        + fma(0.0203, x145, x143);
+    let x150 = fma(0.025374999999999998, x57, -(0.8913300000000001 * x56))
+        + fma(0.0047376, x46, -fma(x11, x109, x12 * x107))
+        - (fma(s4, x141, c4 * x142) + fma(0.4318, x144, -(0.0203 * x139)));
+    let x151 = fma(s3, x146, c3 * x147);
+    let x152 = 0.00024216 * c5;
+    let x153 = 0.00024216 * s5;
+    let x154 = c5 * x152;
+    let x155 = s5 * x87;
+    let x156 = s5 * x152;
+    let x157 = c5 * x87;
+    let x158 = x156 - x157;
+    let x159 = s5 * x153;
+    let x160 = c5 * x88;
+    let x161 = 0.0003 + (x154 + x155);
+    let x162 = 0.0015999999999999999 + (x159 + x160);
+    let x163 = c4 * x161;
+    let x164 = 0.00064216 * s4;
+    let x165 = c4 * x158;
+    let x166 = s4 * x161;
+    let x167 = 0.00064216 * c4;
+    let x168 = c4 * x163;
+    let x169 = s4 * x164;
+    let x170 = s4 * x163;
+    let x171 = c4 * x164;
+    let x172 = s4 * x166;
+    let x173 = c4 * x167;
+    let x174 = 0.0012435839999999998 * c5;
+    let x175 = 2.0 * (x64 + x174);
+    let x176 = x65 + (x170 - x171);
+    let x177 = 5.846399999999999e-5 * c5;
+    let x178 = fma(s4, x158, x68);
+    let x179 = -x174;
+    let x180 = x162 + (x179 + (x175 + x179));
+    let x181 = 0.8913300000000001 + x60;
+    let x182 = 0.3251198455 + (x168 + x169 + (x63 + (x63 + x175)));
+    let x183 = -0.011273199000000001 + (x165 - (x67 + x177));
+    let x184 = -0.0047376 - x178;
+    let x185 = 0.35865007050000003 + (x172 + x173 + x175);
+    let x186 = fma(c3, x69, -(s3 * x181));
+    let x187 = fma(s3, x69, c3 * x181);
+    let x188 = s3 * x183;
+    let x189 = fma(c3, x182, -x188);
+    let x190 = c3 * x183;
+    let x191 = fma(-s3, x180, x190);
+    let x192 = fma(c3, x176, s3 * x184);
+    let x193 = fma(s3, x182, x190);
+    let x194 = fma(c3, x180, x188);
+    let x195 = c3 * x189;
+    let x196 = s3 * x191;
+    let x197 = s3 * x189;
+    let x198 = c3 * x191;
+    let x199 = s3 * x193;
+    let x200 = c3 * x194;
+    let x201 = 0.4318 * x186;
+    let x202 = 0.15005 * x62;
+    let x203 = -x202;
+    let x204 = 2.0 * (x201 + x202);
+    let x205 = -x201;
+    let x206 = 0.15005 * x186;
+    let x207 = x199 + x200 + x204;
+    let x208 = fma(-0.15005, x187, fma(-s3, x176, c3 * x184));
+    let x209 = -1.6018612020000003 + (x195 - x196 + (x205 + (x204 + x205)));
+    let x210 = -0.0070992 + fma(-0.4318, x187, x197 + x198);
+    let x211 = -0.6903913434999803 - (x192 + (x68 + x206));
+    let x212 = -0.023751 + x208;
+    let x213 = s2 * x210;
+    let x214 = c2 * x210;
+    let x215 = fma(s2, x209, x214);
+    let x216 = fma(c2, x207, x213);
+    let x217 = fma(s2, x211, c2 * x212);
+    let x218 = x192 + x206;
+    let x219 = fma(-s2, x218, c2 * x208);
+    let x220 = x66 + x165;
+    let x221 = x64 + x162;
+    let x222 = c3 * x220;
+    let x223 = s3 * x220;
+    let x224 = fma(c3, x221, x223);
+    let x225 = -(0.4318 * x71);
+    let x226 = fma(-s3, x221, x222) - x72;
+    let x227 = x67 + x73 + x224;
+    let x228 = fma(s2, x226, c2 * x227);
+    let x229 = x76 + x164;
+    let x230 = x167 + (x77 - x78);
+    let x231 = x80 - x81;
+    let x232 = s3 * x229;
+    let x233 = c3 * x79;
+    let x234 = 0.15005 * x231;
+    let x235 = x84 + fma(c3, x229, s3 * x79);
+    let x236 = x232 - x233 - (x76 + x234);
+    let x237 = fma(s2, x235, c2 * x236);
+    let x238 = fma(c2, x215, s2 * fma(c2, x209, -x213))
+        + fma(-s2, x216, c2 * fma(-s2, x207, x214));
+    let x239 = c2 * x226;
+    let x240 = fma(-s2, x227, x239);
+    let x241 = c2 * x235;
+    let x242 = fma(-s2, x236, x241);
+    let x243 = 0.4318 * x70;
+    let x244 = 0.4318 * x231;
+    let x245 = fma(c3, x193, x197) + fma(-s3, x194, x198);
+    let x246 = 0.8636 * x187;
+    let x247 = x205 + (x195 - x199 - (x196 + x200));
+    let x248 = fma(
+        s2,
+        fma(c2, x247, -(s2 * x245)),
+        c2 * fma(s2, x247, c2 * (x245 - x246)),
     );
-    let [t0, t1, t2, t3, t4, t5] = *tau;
-    let b0 = t0 - h0;
-    let b1 = t1 - h1;
-    let b2 = t2 - h2;
-    let b3 = t3 - h3;
-    let b4 = t4 - h4;
-    let b5 = t5 - h5;
-    let d0 = m0_0;
-    let r0 = if d0 > 0.0 { 1.0 / d0 } else { f64::NAN };
-    let e1_0 = m0_1;
-    let l1_0 = e1_0 * r0;
-    let d1 = m1_1 - e1_0 * l1_0;
-    let r1 = if d1 > 0.0 { 1.0 / d1 } else { f64::NAN };
-    let e2_0 = m0_2;
-    let l2_0 = e2_0 * r0;
-    let e2_1 = m1_2 - e2_0 * l1_0;
-    let l2_1 = e2_1 * r1;
-    let d2 = m2_2 - e2_0 * l2_0 - e2_1 * l2_1;
-    let r2 = if d2 > 0.0 { 1.0 / d2 } else { f64::NAN };
-    let e3_0 = m0_3;
-    let l3_0 = e3_0 * r0;
-    let e3_1 = m1_3 - e3_0 * l1_0;
-    let l3_1 = e3_1 * r1;
-    let e3_2 = m2_3 - e3_0 * l2_0 - e3_1 * l2_1;
-    let l3_2 = e3_2 * r2;
-    let d3 = m3_3 - e3_0 * l3_0 - e3_1 * l3_1 - e3_2 * l3_2;
-    let r3 = if d3 > 0.0 { 1.0 / d3 } else { f64::NAN };
-    let e4_0 = m0_4;
-    let l4_0 = e4_0 * r0;
-    let e4_1 = m1_4 - e4_0 * l1_0;
-    let l4_1 = e4_1 * r1;
-    let e4_2 = m2_4 - e4_0 * l2_0 - e4_1 * l2_1;
-    let l4_2 = e4_2 * r2;
-    let e4_3 = m3_4 - e4_0 * l3_0 - e4_1 * l3_1 - e4_2 * l3_2;
-    let l4_3 = e4_3 * r3;
-    let d4 = m4_4 - e4_0 * l4_0 - e4_1 * l4_1 - e4_2 * l4_2 - e4_3 * l4_3;
-    let r4 = if d4 > 0.0 { 1.0 / d4 } else { f64::NAN };
-    let e5_0 = m0_5;
-    let l5_0 = e5_0 * r0;
-    let e5_1 = m1_5 - e5_0 * l1_0;
-    let l5_1 = e5_1 * r1;
-    let e5_2 = m2_5 - e5_0 * l2_0 - e5_1 * l2_1;
-    let l5_2 = e5_2 * r2;
-    let e5_3 = m3_5 - e5_0 * l3_0 - e5_1 * l3_1 - e5_2 * l3_2;
-    let l5_3 = e5_3 * r3;
-    let e5_4 = m4_5 - e5_0 * l4_0 - e5_1 * l4_1 - e5_2 * l4_2 - e5_3 * l4_3;
-    let l5_4 = e5_4 * r4;
-    let d5 = m5_5 - e5_0 * l5_0 - e5_1 * l5_1 - e5_2 * l5_2 - e5_3 * l5_3 - e5_4 * l5_4;
-    let r5 = if d5 > 0.0 { 1.0 / d5 } else { f64::NAN };
-    let y0 = b0;
-    let y1 = b1 - l1_0 * y0;
-    let y2 = b2 - l2_0 * y0 - l2_1 * y1;
-    let y3 = b3 - l3_0 * y0 - l3_1 * y1 - l3_2 * y2;
-    let y4 = b4 - l4_0 * y0 - l4_1 * y1 - l4_2 * y2 - l4_3 * y3;
-    let y5 = b5 - l5_0 * y0 - l5_1 * y1 - l5_2 * y2 - l5_3 * y3 - l5_4 * y4;
-    let x5 = y5 * r5;
-    let x4 = y4 * r4 - l5_4 * x5;
-    let x3 = y3 * r3 - l4_3 * x4 - l5_3 * x5;
-    let x2 = y2 * r2 - l3_2 * x3 - l4_2 * x4 - l5_2 * x5;
-    let x1 = y1 * r1 - l2_1 * x2 - l3_1 * x3 - l4_1 * x4 - l5_1 * x5;
-    let x0 = y0 * r0 - l1_0 * x1 - l2_0 * x2 - l3_0 * x3 - l4_0 * x4 - l5_0 * x5;
-    let w1_0 = -l1_0;
-    let w2_0 = -l2_0 - l2_1 * w1_0;
-    let w3_0 = -l3_0 - l3_1 * w1_0 - l3_2 * w2_0;
-    let w4_0 = -l4_0 - l4_1 * w1_0 - l4_2 * w2_0 - l4_3 * w3_0;
-    let w5_0 = -l5_0 - l5_1 * w1_0 - l5_2 * w2_0 - l5_3 * w3_0 - l5_4 * w4_0;
-    let w2_1 = -l2_1;
-    let w3_1 = -l3_1 - l3_2 * w2_1;
-    let w4_1 = -l4_1 - l4_2 * w2_1 - l4_3 * w3_1;
-    let w5_1 = -l5_1 - l5_2 * w2_1 - l5_3 * w3_1 - l5_4 * w4_1;
-    let w3_2 = -l3_2;
-    let w4_2 = -l4_2 - l4_3 * w3_2;
-    let w5_2 = -l5_2 - l5_3 * w3_2 - l5_4 * w4_2;
-    let w4_3 = -l4_3;
-    let w5_3 = -l5_3 - l5_4 * w4_3;
-    let w5_4 = -l5_4;
-    let v0_0 = r0 + w1_0 * w1_0 * r1 + w2_0 * w2_0 * r2 + w3_0 * w3_0 * r3
-        + w4_0 * w4_0 * r4 + w5_0 * w5_0 * r5;
-    let v0_1 = w1_0 * r1 + w2_0 * w2_1 * r2 + w3_0 * w3_1 * r3 + w4_0 * w4_1 * r4
-        + w5_0 * w5_1 * r5;
-    let v0_2 = w2_0 * r2 + w3_0 * w3_2 * r3 + w4_0 * w4_2 * r4 + w5_0 * w5_2 * r5;
-    let v0_3 = w3_0 * r3 + w4_0 * w4_3 * r4 + w5_0 * w5_3 * r5;
-    let v0_4 = w4_0 * r4 + w5_0 * w5_4 * r5;
-    let v0_5 = w5_0 * r5;
-    let v1_1 = r1 + w2_1 * w2_1 * r2 + w3_1 * w3_1 * r3 + w4_1 * w4_1 * r4
-        + w5_1 * w5_1 * r5;
-    let v1_2 = w2_1 * r2 + w3_1 * w3_2 * r3 + w4_1 * w4_2 * r4 + w5_1 * w5_2 * r5;
-    let v1_3 = w3_1 * r3 + w4_1 * w4_3 * r4 + w5_1 * w5_3 * r5;
-    let v1_4 = w4_1 * r4 + w5_1 * w5_4 * r5;
-    let v1_5 = w5_1 * r5;
-    let v2_2 = r2 + w3_2 * w3_2 * r3 + w4_2 * w4_2 * r4 + w5_2 * w5_2 * r5;
-    let v2_3 = w3_2 * r3 + w4_2 * w4_3 * r4 + w5_2 * w5_3 * r5;
-    let v2_4 = w4_2 * r4 + w5_2 * w5_4 * r5;
-    let v2_5 = w5_2 * r5;
-    let v3_3 = r3 + w4_3 * w4_3 * r4 + w5_3 * w5_3 * r5;
-    let v3_4 = w4_3 * r4 + w5_3 * w5_4 * r5;
-    let v3_5 = w5_3 * r5;
-    let v4_4 = r4 + w5_4 * w5_4 * r5;
-    let v4_5 = w5_4 * r5;
-    let v5_5 = r5;
-    let qdd = [x0, x1, x2, x3, x4, x5];
-    let minv = [
-        [v0_0, v0_1, v0_2, v0_3, v0_4, v0_5],
-        [v0_1, v1_1, v1_2, v1_3, v1_4, v1_5],
-        [v0_2, v1_2, v2_2, v2_3, v2_4, v2_5],
-        [v0_3, v1_3, v2_3, v3_3, v3_4, v3_5],
-        [v0_4, v1_4, v2_4, v3_4, v4_4, v4_5],
-        [v0_5, v1_5, v2_5, v3_5, v4_5, v5_5],
-    ];
-    let (a, b) = torque_derivatives(q, qd, &qdd);
-    (neg_product(&minv, &a), neg_product(&minv, &b), minv)
-}
-
-/// `−a b` for square matrices.
-#[must_use]
-#[rustfmt::skip]
-fn neg_product(a: &[[f64; DOF]; DOF], b: &[[f64; DOF]; DOF]) -> [[f64; DOF]; DOF] {
-    let mut out = [[0.0; DOF]; DOF];
-    for (o, ar) in out.iter_mut().zip(a) {
-        for (aik, br) in ar.iter().zip(b) {
-            for (x, bkj) in o.iter_mut().zip(br) {
-                *x -= aik * bkj;
-            }
-        }
-    }
-    out
+    let x249 = -x243;
+    let x250 = fma(-s2, x73 + x224, x239);
+    let x251 = fma(s2, x234 + (x233 - x232), x241);
+    let x252 = c3 * x61;
+    let x253 = s3 * x61;
+    let x254 = 0.0203 * x74;
+    let x255 = s3 * x75;
+    let x256 = -(0.15005 * x255);
+    let x257 = 0.4318 * x255;
+    let x258 = fma(s2, c3 * x90, c2 * (s3 * x90));
+    let x259 = fma(c4, x166, x170);
+    let x260 = fma(s4, x167, x171);
+    let x261 = x260 - x259;
+    let x262 = 0.0406 * x62;
+    let x263 = x63 + (x168 - x172 - (x173 - x169));
+    let x264 = x259 - x260 + x262;
+    let x265 = s3 * x178;
+    let x266 = -x265;
+    let x267 = fma(c3, x261, x265);
+    let x268 = c3 * x178;
+    let x269 = fma(s3, x262, x268);
+    let x270 = fma(c3, x263, -x223);
+    let x271 = 0.15005 * x61;
+    let x272 = -x271;
+    let x273 = 2.0 * (x243 + x271);
+    let x274 = x225 + fma(s3, x267, -(c3 * x269));
+    let x275 = x264 + (x272 + (x272 + x273));
+    let x276 = c2 * (x72 + fma(s3, x263, x222));
+    let x277 = fma(s2, x270 + (x66 + x73), x276);
+    let x278 = fma(
+        s2,
+        fma(c2, x274, s2 * (fma(c3, x267, s3 * x269) + (x249 + (x249 + x273)))),
+        c2
+            * fma(
+                s2,
+                x274,
+                c2 * (fma(s3, fma(s3, x261, -x268), c3 * fma(c3, x262, x266)) + x273),
+            ),
+    );
+    let x279 = x243 + x264;
+    let x280 = fma(s2, x73 + x270, x276);
+    let x281 = s3 * x65;
+    let x282 = c3 * x65;
+    let x283 = x77 + x167;
+    let x284 = -x229;
+    let x285 = 0.15005 * (c3 * x75);
+    let x286 = x257 + x284;
+    let x287 = fma(
+        s2,
+        x256 + fma(c3, x283, s3 * x254),
+        c2 * (fma(s3, x283, -(c3 * x254)) - (x77 - x285)),
+    );
+    let x288 = fma(c3, x60, -x253);
+    let x289 = c4 * x88;
+    let x290 = s4 * x88;
+    let x291 = fma(s2, fma(c3, x289, -(s3 * x87)), c2 * fma(s3, x289, c3 * x87));
+    let x292 = fma(c5, x153, x156);
+    let x293 = fma(s5, x88, x157);
+    let x294 = x293 - x292;
+    let x295 = x154 - x159 - (x160 - x155);
+    let x296 = x292 - x293;
+    let x297 = c4 * x294;
+    let x298 = c4 * x295;
+    let x299 = 0.0012435839999999998 * s5;
+    let x300 = -(2.0 * (x254 + x299));
+    let x301 = fma(c4, x297, x254 + (x254 + x300));
+    let x302 = fma(s4, x297, x79);
+    let x303 = x298 + (x77 + x78);
+    let x304 = fma(s4, s4 * x294, x300);
+    let x305 = fma(s4, x295, x76);
+    let x306 = x296 + (x299 + (x299 + x300));
+    let x307 = s3 * x303;
+    let x308 = fma(c3, x301, -x307);
+    let x309 = c3 * x303;
+    let x310 = fma(-s3, x306, x309);
+    let x311 = fma(c3, x302, -(s3 * x305));
+    let x312 = 0.4318 * x82;
+    let x313 = 0.15005 * x75;
+    let x314 = -x313;
+    let x315 = 2.0 * (x312 + x313);
+    let x316 = -x312;
+    let x317 = x86 + fma(s3, x308, c3 * x310);
+    let x318 = x304 + (x314 + (x314 + x315));
+    let x319 = c2 * (x84 - fma(s3, x302, c3 * x305));
+    let x320 = fma(-s2, x311 + (x76 + x85), x319);
+    let x321 = fma(
+        s2,
+        fma(c2, x317, s2 * (fma(c3, x308, -(s3 * x310)) + (x316 + (x315 + x316)))),
+        c2
+            * fma(
+                s2,
+                x317,
+                c2 * (fma(s3, fma(s3, x301, x309), c3 * fma(c3, x306, x307)) + x315),
+            ),
+    );
+    let x322 = x304 + x312;
+    let x323 = fma(-s2, x85 + x311, x319);
+    let x324 = x77 + x298;
+    let x325 = x296 - x254;
+    let x326 = x305 - x257;
+    let x327 = fma(
+        s2,
+        x256 + fma(c3, x324, -(s3 * x325)),
+        c2 * (x285 - x77 + fma(s3, x324, c3 * x325)),
+    );
+    let x328 = x66 + x177;
+    let x329 = fma(qd5, x321, fma(qd4, x278, fma(qd2, x238, qd3 * x248)));
+    let x330 = qd1 * x238;
+    let x331 = 2.0 * fma(c2, x218, s2 * x208);
+    let x332 = -(qd3 * x331);
+    let x333 = x240 - x277;
+    let x334 = x242 + x320;
+    let x335 = qd6 * x93;
+    let x336 = -x335;
+    let x337 = fma(
+        qd5,
+        x334,
+        fma(qd4, x333, fma(qd2, 2.0 * fma(c2, x211, -(s2 * x212)), x330) + x332),
+    ) + x336;
+    let x338 = qd1 * x248;
+    let x339 = x250 - x280;
+    let x340 = x251 + x323;
+    let x341 = x336 + fma(qd5, x340, fma(qd4, x339, x332 + fma(-qd2, x331, x338)));
+    let x342 = qd1 * x278;
+    let x343 = x287 + x327;
+    let x344 = qd6 * x258;
+    let x345 = fma(
+        qd5,
+        x343,
+        fma(
+            qd4,
+            2.0
+                * fma(
+                    -s2,
+                    fma(0.15005, x253, x268 + x281),
+                    c2 * (fma(0.15005, x252, x68) + (x266 + x282)),
+                ),
+            fma(qd3, x339, fma(qd2, x333, x342)),
+        ),
+    ) + x344;
+    let x346 = qd1 * x321;
+    let x347 = qd6 * x291;
+    let x348 = fma(
+        qd5,
+        2.0
+            * fma(
+                s2,
+                fma(0.15005, x288, -fma(c3, x68, x281)),
+                c2 * (fma(-s3, x68, x282) + fma(0.15005, fma(s3, x60, x252), x68)),
+            ),
+        fma(qd4, x343, fma(qd3, x340, fma(qd2, x334, x346))),
+    ) - x347;
+    let x349 = fma(-qd5, x291, fma(qd4, x258, -fma(qd2, x93, qd3 * x93)));
+    let x350 = x240 + x277;
+    let x351 = x320 - x242;
+    let x352 = x335 + fma(qd5, x351, -fma(qd4, x350, x330));
+    let x353 = qd3 * x246;
+    let x354 = fma(qd5, x318, fma(qd4, x275, -x353));
+    let x355 = qd2 * x246;
+    let x356 = x243 + x279;
+    let x357 = x322 - x244;
+    let x358 = fma(qd5, x357, fma(qd4, x356, -(x353 + x355)));
+    let x359 = qd1 * x350;
+    let x360 = qd2 * x275;
+    let x361 = x286 - x326;
+    let x362 = qd6 * x89;
+    let x363 = fma(
+        qd5,
+        x361,
+        fma(-qd4, 2.0 * fma(-0.4318, x253, x220), fma(qd3, x356, x360 - x359)),
+    ) + x362;
+    let x364 = qd2 * x318;
+    let x365 = qd6 * x290;
+    let x366 = fma(
+        -qd5,
+        2.0 * fma(0.4318, x288, x328),
+        fma(qd4, x361, fma(qd3, x357, fma(qd1, x351, x364))),
+    ) + x365;
+    let x367 = qd1 * x93;
+    let x368 = qd4 * x89;
+    let x369 = qd5 * x290;
+    let x370 = x367 + x368 + x369;
+    let x371 = x250 + x280;
+    let x372 = x323 - x251;
+    let x373 = x335 + fma(qd5, x372, -fma(qd4, x371, x338));
+    let x374 = x249 + x279;
+    let x375 = x244 + x322;
+    let x376 = fma(qd5, x375, fma(qd4, x374, x355));
+    let x377 = fma(qd4, x264, qd5 * x304);
+    let x378 = qd1 * x371;
+    let x379 = qd3 * x264;
+    let x380 = x229 + x305;
+    let x381 = x362
+        + fma(-qd5, x380, fma(-qd4, 2.0 * x220, fma(qd2, x374, -x378) + x379));
+    let x382 = qd2 * x375;
+    let x383 = qd3 * x304;
+    let x384 = x365
+        + fma(-qd5, 2.0 * x328, fma(-qd4, x380, fma(qd1, x372, x382) + x383));
+    let x385 = x327 - x287;
+    let x386 = fma(qd5, x385, fma(qd3, x371, fma(qd2, x350, -x342))) - x344;
+    let x387 = x243 - x279;
+    let x388 = x286 + x326;
+    let x389 = -x362;
+    let x390 = fma(-qd5, x388, fma(qd3, x387, x359 - x360)) + x389;
+    let x391 = x229 - x305;
+    let x392 = x389 + fma(qd5, x391, fma(qd2, x387, x378) - x379);
+    let x393 = qd5 * x296;
+    let x394 = qd2 * x388;
+    let x395 = qd4 * x296;
+    let x396 = qd6 * x87;
+    let x397 = fma(qd3, x391, fma(qd1, x385, -x394)) + x395 - x396;
+    let x398 = fma(qd3, x89, fma(qd1, x258, qd2 * x89));
+    let x399 = qd5 * x87;
+    let x400 = x398 + x399;
+    let x401 = x242 - x320;
+    let x402 = x251 - x323;
+    let x403 = x287 - x327;
+    let x404 = x347 + fma(qd4, x403, fma(qd3, x402, fma(qd2, x401, -x346)));
+    let x405 = -x365;
+    let x406 = fma(qd4, x388, fma(-qd3, x375, fma(qd1, x401, -x364))) + x405;
+    let x407 = x284 + x305;
+    let x408 = x405 + fma(qd4, x407, fma(qd1, x402, -x382) - x383);
+    let x409 = x396 + (fma(qd3, x407, fma(qd1, x403, x394)) - x395);
+    let x410 = qd1 * x291;
+    let x411 = qd2 * x290;
+    let x412 = qd3 * x290;
+    let x413 = qd4 * x87;
+    let x414 = x410 - x411 - x412 + x413;
+    let x415 = x369 + (x368 - x367);
+    let x416 = x398 - x399;
+    let x417 = x412 + (x411 - x410) - x413;
+    let x418 = x17 - x16;
+    let x419 = fma(0.0406, x19, 0.4318 * x418);
+    let x420 = fma(0.0203, x418, -(0.8636 * x19));
+    let x421 = c4 * x12;
+    let x422 = s4 * x12;
+    let x423 = fma(c5, x421, -(s5 * x11));
+    let x424 = fma(s5, x421, c5 * x11);
+    let x425 = 4e-5 * x424;
+    let x426 = fma(x41, fma(s6, x423, c6 * x422), -(x40 * x425));
+    let x427 = fma(x41, fma(c6, x423, -(s6 * x422)), -(x39 * x425));
+    let x428 = fma(1.6018612020000003, x1, -x97);
+    let x429 = fma(0.6903913434999803, x1, -(0.023751 * x0));
+    let x430 = fma(0.3251198455, x12, x108);
+    let x431 = 0.0047376 * x11;
+    let x432 = 0.0003 * x421;
+    let x433 = 0.0015999999999999999 * x11;
+    let x434 = fma(-x11, x115, x30 * x432) - fma(x116, x421, -(x26 * x433));
+    let x435 = 0.0028799999999999997 * fma(2.0, x31 * x423, 2.0 * (x35 * x422));
+    let x436 = 0.00024216 * x423;
+    let x437 = 0.00064216 * x422;
+    let x438 = fma(-c6, x426, s6 * x427);
+    let x439 = fma(s6, x426, c6 * x427);
+    let x440 = c5 * x27;
+    let x441 = s5 * x27;
+    let x442 = 4e-5 * x441;
+    let x443 = fma(x41, fma(-s6, x440, c6 * x26), x40 * x442);
+    let x444 = fma(-x41, fma(c6, x440, s6 * x26), x39 * x442);
+    let x445 = 0.0003 * x27;
+    let x446 = 0.0028799999999999997 * fma(-2.0, x31 * x440, 2.0 * (x26 * x35));
+    let x447 = 0.00024216 * x440;
+    let x448 = 0.00064216 * x26;
+    let x449 = 4e-5 * x31;
+    let x450 = fma(x41, s6 * x32, -(x40 * x449));
+    let x451 = fma(x41, c6 * x32, -(x39 * x449));
+    let x452 = 0.0028799999999999997 * fma(x32, x32, -x36);
+    let x453 = 0.0057599999999999995 * x37;
+    let x454 = 0.00024216 * x32;
+    let x455 = recip(3.937572254267 + fma(s2, x215, c2 * x216));
+    let x456 = x217 * x455;
+    let x457 = recip(
+        fma(-x217, x456, 4.072928846999999 + (x185 + (x203 + (x203 + x204)))),
+    );
+    let x458 = x219 * x455;
+    let x459 = fma(-x219, x456, x185 + x201);
+    let x460 = x457 * x459;
+    let x461 = recip(fma(-x459, x460, fma(-x219, x458, 0.576873331938 + x185)));
+    let x462 = x228 * x455;
+    let x463 = fma(x228, x456, x178 + x225);
+    let x464 = x457 * x463;
+    let x465 = fma(x460, x463, -fma(x228, x458, x178));
+    let x466 = x461 * x465;
+    let x467 = recip(
+        fma(
+            -x465,
+            x466,
+            fma(
+                -x463,
+                x464,
+                fma(-x228, x462, 2.1354877610157288e-5 + (0.19079062612368 + x162)),
+            ),
+        ),
+    );
+    let x468 = x237 * x455;
+    let x469 = fma(-x237, x456, x230 - x86);
+    let x470 = x457 * x469;
+    let x471 = fma(-x460, x469, fma(-x237, x458, x230));
+    let x472 = x461 * x471;
+    let x473 = fma(
+        -x466,
+        x471,
+        fma(x464, x469, fma(-x237, x462, 0.0003674504679345463)),
+    );
+    let x474 = x467 * x473;
+    let x475 = recip(
+        fma(
+            -x473,
+            x474,
+            fma(-x471, x472, fma(-x469, x470, fma(-x237, x468, 0.17767112176778987))),
+        ),
+    );
+    let x476 = x94 * x455;
+    let x477 = fma(-x94, x456, x90);
+    let x478 = x457 * x477;
+    let x479 = fma(-x460, x477, fma(-x94, x458, x90));
+    let x480 = x461 * x479;
+    let x481 = fma(
+        -x466,
+        x479,
+        fma(x464, x477, fma(-x94, x462, -0.00203573666445732 + x88)),
+    );
+    let x482 = x467 * x481;
+    let x483 = fma(
+        -x474,
+        x481,
+        fma(-x472, x479, fma(-x470, x477, fma(-x94, x468, -0.035028643273074006))),
+    );
+    let x484 = x475 * x483;
+    let x485 = recip(
+        fma(
+            -x483,
+            x484,
+            fma(
+                -x481,
+                x482,
+                fma(-x479, x480, fma(-x477, x478, fma(-x94, x476, 0.19410450566800005))),
+            ),
+        ),
+    );
+    let x486 = tau1
+        - fma(
+            s2,
+            x101 + fma(-1.6018612020000003, x2, 0.0070992 * x3)
+                + fma(-0.15005, x151, fma(c3, x148, -(s3 * x149))),
+            c2
+                * (fma(s3, x148, c3 * x149)
+                    + fma(
+                        0.15005,
+                        fma(c3, x146, -(s3 * x147)),
+                        -(0.4318
+                            * (fma(0.025374999999999998, x47, 0.8913300000000001 * x48)
+                                - x145)),
+                    ) - fma(0.0070992, x2, x103)),
+        );
+    let x487 = fma(
+        -x456,
+        x486,
+        tau2
+            - (fma(37.234737900000006, c2, -(1.024164 * s2))
+                + (fma(-x0, x98, x1 * x96) + fma(-0.6903913434999803, x2, 0.023751 * x3))
+                + fma(0.4318, x151, x150)),
+    );
+    let x488 = fma(-x460, x487, fma(-x458, x486, tau3 - x150));
+    let x489 = fma(-x466, x488, fma(x464, x487, fma(-x462, x486, tau4 - x143)));
+    let x490 = fma(
+        -x474,
+        x489,
+        fma(-x472, x488, fma(-x470, x487, fma(-x468, x486, x140 + tau5))),
+    );
+    let x491 = x485
+        * fma(
+            -x484,
+            x490,
+            fma(
+                -x482,
+                x489,
+                fma(-x480, x488, fma(-x478, x487, fma(-x476, x486, x53 + tau6))),
+            ),
+        );
+    let x492 = fma(x475, x490, -(x484 * x491));
+    let x493 = fma(-x482, x491, fma(x467, x489, -(x474 * x492)));
+    let x494 = fma(-x480, x491, fma(-x472, x492, fma(x461, x488, -(x466 * x493))));
+    let x495 = fma(
+        -x478,
+        x491,
+        fma(-x470, x492, fma(x464, x493, fma(x457, x487, -(x460 * x494)))),
+    );
+    let x496 = fma(
+        -x476,
+        x491,
+        fma(
+            -x468,
+            x492,
+            fma(-x462, x493, fma(-x458, x494, fma(x455, x486, -(x456 * x495)))),
+        ),
+    );
+    let x497 = fma(x456, x460, -x458);
+    let x498 = fma(x466, x497, fma(x456, x464, x462));
+    let x499 = fma(x474, x498, fma(-x472, x497, fma(x456, x470, -x468)));
+    let x500 = fma(
+        -x484,
+        x499,
+        fma(x482, x498, fma(-x480, x497, fma(x456, x478, -x476))),
+    );
+    let x501 = fma(x460, x466, x464);
+    let x502 = fma(-x474, x501, fma(x460, x472, -x470));
+    let x503 = fma(-x484, x502, fma(-x482, x501, fma(x460, x480, -x478)));
+    let x504 = fma(x466, x474, -x472);
+    let x505 = fma(-x484, x504, fma(x466, x482, -x480));
+    let x506 = fma(x474, x484, -x482);
+    let x507 = fma(
+        x485,
+        x500 * x500,
+        fma(
+            x475,
+            x499 * x499,
+            fma(x467, x498 * x498, fma(x461, x497 * x497, fma(x457, x456 * x456, x455))),
+        ),
+    );
+    let x508 = fma(
+        x485,
+        x500 * x503,
+        fma(
+            x475,
+            x499 * x502,
+            -fma(x467, x498 * x501, fma(x456, x457, x461 * (x460 * x497))),
+        ),
+    );
+    let x509 = fma(
+        x485,
+        x500 * x505,
+        fma(x475, x499 * x504, fma(x461, x497, x467 * (x466 * x498))),
+    );
+    let x510 = fma(x485, x500 * x506, -fma(x467, x498, x475 * (x474 * x499)));
+    let x511 = fma(x475, x499, -(x485 * (x484 * x500)));
+    let x512 = x485 * x500;
+    let x513 = fma(
+        x485,
+        x503 * x503,
+        fma(x475, x502 * x502, fma(x467, x501 * x501, fma(x461, x460 * x460, x457))),
+    );
+    let x514 = fma(
+        x485,
+        x503 * x505,
+        fma(x475, x502 * x504, -fma(x460, x461, x467 * (x466 * x501))),
+    );
+    let x515 = fma(x485, x503 * x506, fma(x467, x501, -(x475 * (x474 * x502))));
+    let x516 = fma(x475, x502, -(x485 * (x484 * x503)));
+    let x517 = x485 * x503;
+    let x518 = fma(
+        x485,
+        x505 * x505,
+        fma(x475, x504 * x504, fma(x467, x466 * x466, x461)),
+    );
+    let x519 = fma(x485, x505 * x506, -fma(x466, x467, x475 * (x474 * x504)));
+    let x520 = fma(x475, x504, -(x485 * (x484 * x505)));
+    let x521 = x485 * x505;
+    let x522 = fma(x485, x506 * x506, fma(x475, x474 * x474, x467));
+    let x523 = fma(x474, x475, x485 * (x484 * x506));
+    let x524 = -x523;
+    let x525 = x485 * x506;
+    let x526 = fma(x485, x484 * x484, x475);
+    let x527 = x484 * x485;
+    let x528 = -x527;
+    let x529 = fma(s2, x496, x2);
+    let x530 = fma(c2, x496, -x3);
+    let x531 = x2 + x529;
+    let x532 = 0.15005 * (x3 + x530);
+    let x533 = 0.15005 * (x2 - x529);
+    let x534 = fma(0.4318, x3 - x530, x10);
+    let x535 = x4 + (x9 + x532);
+    let x536 = x5 + fma(0.4318, x8 + x495, x533);
+    let x537 = x494 + x495;
+    let x538 = x13 + fma(c3, x529, s3 * x530);
+    let x539 = fma(-s3, x529, c3 * x530) - x14;
+    let x540 = fma(c3, x535, s3 * x536);
+    let x541 = fma(-s3, x535, c3 * x536);
+    let x542 = x19 - x537;
+    let x543 = x19 + x537;
+    let x544 = x20 - x539;
+    let x545 = x21 + x538;
+    let x546 = x540 + fma(0.4318, x542, x24);
+    let x547 = x541 + fma(0.0203, x543, x25);
+    let x548 = x534 + fma(0.0203, x544, 0.4318 * x545);
+    let x549 = x493 + x539;
+    let x550 = x28 + fma(c4, x538, -(s4 * x537));
+    let x551 = x29 + fma(s4, x538, c4 * x537);
+    let x552 = fma(c4, x546, -(s4 * x548));
+    let x553 = fma(s4, x546, c4 * x548);
+    let x554 = x492 + x551;
+    let x555 = x33 + fma(c5, x550, s5 * x549);
+    let x556 = fma(-s5, x550, c5 * x549) - x34;
+    let x557 = 0.0070992 * x530;
+    let x558 = 0.0070992 * x529;
+    let x559 = -(0.011273199000000001 * x539);
+    let x560 = 0.011273199000000001 * x538;
+    let x561 = 0.0028799999999999997 * (x37 - x554);
+    let x562 = 0.0028799999999999997 * (x38 + x555);
+    let x563 = x129 + fma(0.0028799999999999997, x553, fma(0.00024216, x555, x125));
+    let x564 = fma(4e-5, x491 + x556, x127);
+    let x565 = c5 * x561;
+    let x566 = x131 + x565;
+    let x567 = s5 * x561;
+    let x568 = c5 * x563;
+    let x569 = -(s5 * x564);
+    let x570 = s5 * x563;
+    let x571 = c5 * x564;
+    let x572 = fma(0.0003, x550, x118) + (x568 + x569);
+    let x573 = x120
+        - (x130
+            + fma(
+                -0.0028799999999999997,
+                fma(c5, x552, s5 * x547),
+                fma(0.00064216, x554, x128),
+            ));
+    let x574 = c4 * x566;
+    let x575 = s4 * x562;
+    let x576 = s4 * x566;
+    let x577 = c4 * x562;
+    let x578 = x576 - x577;
+    let x579 = c4 * x572;
+    let x580 = -(s4 * x573);
+    let x581 = fma(0.8913300000000001, x542, x104) + (x574 + x575);
+    let x582 = fma(0.025374999999999998, x543, x105) + (x133 + x567);
+    let x583 = fma(0.8913300000000001, x534, x112 + fma(0.3251198455, x538, x559))
+        + fma(-0.4318, x578, x579 + x580);
+    let x584 = fma(-0.025374999999999998, x534, x114 - fma(0.0047376, x537, x560))
+        + fma(0.0203, x578, fma(0.0015999999999999999, x549, x121) + (x570 + x571));
+    let x585 = c3 * x581;
+    let x586 = -(s3 * x582);
+    let x587 = s3 * x581;
+    let x588 = c3 * x582;
+    let x589 = c3 * x583;
+    let x590 = -(s3 * x584);
+    let x591 = s3 * x583;
+    let x592 = c3 * x584;
+    let x593 = x5 + fma(0.8636, x8, x533);
+    let x594 = fma(0.4318, x7 - x6, -x532) - x4;
+    let x595 = fma(c3, x593, s3 * x594);
+    let x596 = fma(-s3, x593, c3 * x594);
+    let x597 = x539 - x20;
+    let x598 = fma(0.0203, x545, 0.4318 * x597);
+    let x599 = x419 + x595;
+    let x600 = fma(0.4318, x531, x598);
+    let x601 = fma(-qd4, x422, c4 * x539);
+    let x602 = fma(qd4, x421, s4 * x539);
+    let x603 = fma(-qd5, x424, fma(c5, x601, -(s5 * x538)));
+    let x604 = 4e-5 * fma(qd5, x423, fma(s5, x601, c5 * x538));
+    let x605 = fma(x15, x106, fma(x12, x431, x113)) + fma(0.3251198455, x539, x560);
+    let x606 = fma(x15, x430, -fma(x11, x431, x111)) + x559;
+    let x607 = fma(
+        0.0047376,
+        x538,
+        -(fma(x12, x109, x11 * x106) + fma(-x11, x107, x12 * x430)),
+    );
+    let x608 = fma(0.0003, x601, -fma(x116, x422, -(x27 * x433)));
+    let x609 = fma(-0.0015999999999999999, x538, fma(x115, x422, x27 * x432));
+    let x610 = 0.0028799999999999997 * (fma(x32, x423, -(x31 * x424)) - x602);
+    let x611 = 0.0028799999999999997 * (fma(-x35, x424, x32 * x422) + x603);
+    let x612 = fma(0.00024216, x603, fma(-x124, x424, x32 * x437));
+    let x613 = fma(0.00064216, x602, -fma(-x123, x424, x32 * x436));
+    let x614 = x438 + fma(0.0028799999999999997, fma(s4, x599, c4 * x600), x612);
+    let x615 = fma(x123, x422, x35 * x436) - fma(x124, x423, x31 * x437) - x604;
+    let x616 = x439
+        + fma(
+            -0.0028799999999999997,
+            fma(c5, fma(c4, x599, -(s4 * x600)), s5 * (x420 + x596)),
+            x613,
+        );
+    let x617 = fma(s5, x435, c5 * x610);
+    let x618 = fma(-c5, x435, s5 * x610);
+    let x619 = -(s5 * x615);
+    let x620 = c5 * x615;
+    let x621 = x608 + fma(c5, x614, x619);
+    let x622 = x434 - x616;
+    let x623 = x609 + fma(s5, x614, x620);
+    let x624 = fma(c4, x617, s4 * x611);
+    let x625 = fma(s4, x617, -(c4 * x611));
+    let x626 = -(0.4318 * x625);
+    let x627 = fma(0.4318, x624, -(0.0203 * x618));
+    let x628 = 0.0203 * x625;
+    let x629 = fma(0.050749999999999997, x19, 0.8913300000000001 * x418) + x624;
+    let x630 = fma(0.025374999999999998, x418, -(1.7826600000000001 * x19)) + x618;
+    let x631 = fma(0.38487629400000006, x531, x605)
+        + (fma(c4, x621, -(s4 * x622)) + x626);
+    let x632 = fma(-0.010956925, x531, x606) + (x623 + x628);
+    let x633 = fma(0.025374999999999998, x596, -(0.8913300000000001 * x595)) + x607
+        - (fma(s4, x621, c4 * x622) + x627);
+    let x634 = c3 * x629;
+    let x635 = s3 * x630;
+    let x636 = s3 * x629;
+    let x637 = c3 * x630;
+    let x638 = x636 + x637;
+    let x639 = -(0.4318
+        * (fma(0.025374999999999998, x545, 0.8913300000000001 * x597) - x625));
+    let x640 = fma(-x0, x96, x1 * x428) - fma(x1, x98, x0 * x95)
+        - fma(0.6903913434999803, x530, -(0.023751 * x529))
+        - fma(37.234737900000006, s2, 1.024164 * c2) + fma(0.4318, x638, x633);
+    let x641 = fma(
+        c2,
+        x101 - fma(0.6903913434999803, x495, fma(1.6018612020000003, x529, x557))
+            + fma(-0.15005, x587 + x588, x589 + x590),
+        s2
+            * (fma(qd2, x95, -fma(x1, x429, x102)) - fma(1.6018612020000003, x530, -x558)
+                + fma(-0.15005, x638, fma(c3, x631, -(s3 * x632)))),
+    )
+        + fma(
+            -s2,
+            x591 + x592
+                + fma(
+                    0.15005,
+                    x585 + x586,
+                    -(0.4318
+                        * (fma(0.025374999999999998, x544, 0.8913300000000001 * x545)
+                            - x578)),
+                ) - (x103 + fma(0.023751, x495, x558)),
+            c2
+                * (fma(s3, x631, c3 * x632) + fma(0.15005, x634 - x635, x639)
+                    - (fma(qd2, x428, fma(-x0, x429, x100)) + x557)),
+        );
+    let x642 = x419 + x541;
+    let x643 = x438 + fma(0.0028799999999999997, fma(s4, x642, c4 * x598), x612);
+    let x644 = x439
+        + fma(
+            -0.0028799999999999997,
+            fma(c5, fma(c4, x642, -(s4 * x598)), s5 * (x420 - x540)),
+            x613,
+        );
+    let x645 = x608 + fma(c5, x643, x619);
+    let x646 = x434 - x644;
+    let x647 = x609 + fma(s5, x643, x620);
+    let x648 = x605 + (x626 + fma(c4, x645, -(s4 * x646)));
+    let x649 = x606 + (x628 + x647);
+    let x650 = x607 - fma(0.025374999999999998, x540, 0.8913300000000001 * x541)
+        - (x627 + fma(s4, x645, c4 * x646));
+    let x651 = x585 + x636 + (x586 + x637);
+    let x652 = fma(0.4318, x651, x650);
+    let x653 = fma(
+        s2,
+        fma(-0.15005, x651, fma(c3, x648, -x591) - fma(s3, x649, x592)),
+        c2
+            * (fma(s3, x648, x589) + fma(c3, x649, x590)
+                + fma(0.15005, x634 - x587 - (x588 + x635), x639)),
+    );
+    let x654 = fma(qd5, x441, -(c5 * x551));
+    let x655 = 4e-5 * fma(qd5, x440, s5 * x551);
+    let x656 = 0.0028799999999999997 * (fma(-x32, x440, x31 * x441) - x550);
+    let x657 = 0.0028799999999999997 * (fma(x35, x441, x26 * x32) + x654);
+    let x658 = fma(-c6, x443, s6 * x444)
+        + fma(
+            0.0028799999999999997,
+            x552,
+            fma(0.00024216, x654, fma(x124, x441, x32 * x448)),
+        );
+    let x659 = fma(x26, x123, -(x35 * x447)) - fma(-x124, x440, x31 * x448) + x655;
+    let x660 = fma(s6, x443, c6 * x444)
+        + fma(
+            0.0028799999999999997,
+            c5 * x553,
+            fma(0.00064216, x550, -fma(x123, x441, -(x32 * x447))),
+        );
+    let x661 = fma(s5, x446, c5 * x656);
+    let x662 = fma(-c5, x446, s5 * x656);
+    let x663 = fma(c5, x658, -(s5 * x659)) - fma(0.0003, x551, x119);
+    let x664 = fma(-x30, x445, x117) - x660;
+    let x665 = fma(x26, x115, -(x27 * x445)) + fma(s5, x658, c5 * x659);
+    let x666 = fma(c4, x661, -x576) + fma(s4, x657, x577);
+    let x667 = fma(s4, x661, x574) - fma(c4, x657, -x575);
+    let x668 = 0.4318 * x667;
+    let x669 = fma(-s4, x572, c4 * x663) - fma(c4, x573, s4 * x664) - x668;
+    let x670 = fma(s4, x663, x579) + fma(c4, x664, x580)
+        + fma(0.4318, x666, -(0.0203 * x662));
+    let x671 = fma(0.0203, x667, x665);
+    let x672 = fma(s3, x666, c3 * x662);
+    let x673 = fma(0.4318, x672, -x670);
+    let x674 = fma(
+        s2,
+        fma(-0.15005, x672, fma(c3, x669, -(s3 * x671))),
+        c2 * (fma(s3, x669, c3 * x671) + fma(0.15005, fma(c3, x666, -(s3 * x662)), x668)),
+    );
+    let x675 = 4e-5 * x555;
+    let x676 = 0.0028799999999999997 * fma(-x31, x35, x556);
+    let x677 = fma(-c6, x450, s6 * x451) + fma(0.00024216, x556, x126);
+    let x678 = fma(x35, x454, -x125) - x675;
+    let x679 = fma(s6, x450, c6 * x451)
+        - fma(
+            0.0028799999999999997,
+            fma(-s5, x552, c5 * x547),
+            fma(-x31, x123, x32 * x454),
+        );
+    let x680 = fma(s5, x453, x132) + fma(c5, x452, -x567);
+    let x681 = fma(s5, x452, x565) - fma(c5, x453, -x131);
+    let x682 = fma(c5, x677, -x570) - fma(s5, x678, x571);
+    let x683 = fma(s5, x677, x568) + fma(c5, x678, x569);
+    let x684 = fma(c4, x680, s4 * x676);
+    let x685 = fma(s4, x680, -(c4 * x676));
+    let x686 = 0.4318 * x685;
+    let x687 = fma(c4, x682, s4 * x679) - x686;
+    let x688 = fma(s4, x682, -(c4 * x679)) + fma(0.4318, x684, -(0.0203 * x681));
+    let x689 = fma(0.0203, x685, x683);
+    let x690 = fma(s3, x684, c3 * x681);
+    let x691 = fma(0.4318, x690, -x688);
+    let x692 = fma(
+        s2,
+        fma(-0.15005, x690, fma(c3, x687, -(s3 * x689))),
+        c2 * (fma(s3, x687, c3 * x689) + fma(0.15005, fma(c3, x684, -(s3 * x681)), x686)),
+    );
+    let x693 = x512 * x604;
+    let x694 = x517 * x604;
+    let x695 = x521 * x604;
+    let x696 = x525 * x604;
+    let x697 = -(x527 * x604);
+    let x698 = x485 * x604;
+    let x699 = x349 * x512;
+    let x700 = x415 * x512;
+    let x701 = x415 * x517;
+    let x702 = x370 * x514;
+    let x703 = x415 * x521;
+    let x704 = -(x415 * x525);
+    let x705 = x415 * x527;
+    let x706 = -(x415 * x485);
+    (
+        [
+            [
+                0.0,
+                x693
+                    - fma(
+                        x511,
+                        x616,
+                        fma(x510, x623, fma(x509, x633, fma(x507, x641, x508 * x640))),
+                    ),
+                x693
+                    - fma(
+                        x511,
+                        x644,
+                        fma(x510, x647, fma(x509, x650, fma(x507, x653, x508 * x652))),
+                    ),
+                fma(
+                    -x512,
+                    x655,
+                    fma(
+                        -x511,
+                        x660,
+                        fma(-x510, x665, fma(x509, x670, -fma(x507, x674, x508 * x673))),
+                    ),
+                ),
+                fma(
+                    x512,
+                    x675,
+                    fma(
+                        -x511,
+                        x679,
+                        fma(-x510, x683, fma(x509, x688, -fma(x507, x692, x508 * x691))),
+                    ),
+                ),
+                0.0,
+            ],
+            [
+                0.0,
+                x694
+                    - fma(
+                        x516,
+                        x616,
+                        fma(x515, x623, fma(x514, x633, fma(x508, x641, x513 * x640))),
+                    ),
+                x694
+                    - fma(
+                        x516,
+                        x644,
+                        fma(x515, x647, fma(x514, x650, fma(x508, x653, x513 * x652))),
+                    ),
+                fma(
+                    -x517,
+                    x655,
+                    fma(
+                        -x516,
+                        x660,
+                        fma(-x515, x665, fma(x514, x670, -fma(x508, x674, x513 * x673))),
+                    ),
+                ),
+                fma(
+                    x517,
+                    x675,
+                    fma(
+                        -x516,
+                        x679,
+                        fma(-x515, x683, fma(x514, x688, -fma(x508, x692, x513 * x691))),
+                    ),
+                ),
+                0.0,
+            ],
+            [
+                0.0,
+                x695
+                    - fma(
+                        x520,
+                        x616,
+                        fma(x519, x623, fma(x518, x633, fma(x509, x641, x514 * x640))),
+                    ),
+                x695
+                    - fma(
+                        x520,
+                        x644,
+                        fma(x519, x647, fma(x518, x650, fma(x509, x653, x514 * x652))),
+                    ),
+                fma(
+                    -x521,
+                    x655,
+                    fma(
+                        -x520,
+                        x660,
+                        fma(-x519, x665, fma(x518, x670, -fma(x509, x674, x514 * x673))),
+                    ),
+                ),
+                fma(
+                    x521,
+                    x675,
+                    fma(
+                        -x520,
+                        x679,
+                        fma(-x519, x683, fma(x518, x688, -fma(x509, x692, x514 * x691))),
+                    ),
+                ),
+                0.0,
+            ],
+            [
+                0.0,
+                fma(
+                    x523,
+                    x616,
+                    -fma(x522, x623, fma(x519, x633, fma(x510, x641, x515 * x640))),
+                ) + x696,
+                x696
+                    + fma(
+                        x523,
+                        x644,
+                        -fma(x522, x647, fma(x519, x650, fma(x510, x653, x515 * x652))),
+                    ),
+                fma(
+                    -x525,
+                    x655,
+                    fma(
+                        x523,
+                        x660,
+                        fma(-x522, x665, fma(x519, x670, -fma(x510, x674, x515 * x673))),
+                    ),
+                ),
+                fma(
+                    x525,
+                    x675,
+                    fma(
+                        x523,
+                        x679,
+                        fma(-x522, x683, fma(x519, x688, -fma(x510, x692, x515 * x691))),
+                    ),
+                ),
+                0.0,
+            ],
+            [
+                0.0,
+                fma(
+                    -x526,
+                    x616,
+                    fma(x523, x623, -fma(x520, x633, fma(x511, x641, x516 * x640))),
+                ) + x697,
+                x697
+                    + fma(
+                        -x526,
+                        x644,
+                        fma(x523, x647, -fma(x520, x650, fma(x511, x653, x516 * x652))),
+                    ),
+                fma(
+                    x527,
+                    x655,
+                    fma(
+                        -x526,
+                        x660,
+                        fma(x523, x665, fma(x520, x670, -fma(x511, x674, x516 * x673))),
+                    ),
+                ),
+                fma(
+                    -x527,
+                    x675,
+                    fma(
+                        -x526,
+                        x679,
+                        fma(x523, x683, fma(x520, x688, -fma(x511, x692, x516 * x691))),
+                    ),
+                ),
+                0.0,
+            ],
+            [
+                0.0,
+                fma(
+                    x527,
+                    x616,
+                    -fma(x525, x623, fma(x521, x633, fma(x512, x641, x517 * x640))),
+                ) + x698,
+                x698
+                    + fma(
+                        x527,
+                        x644,
+                        -fma(x525, x647, fma(x521, x650, fma(x512, x653, x517 * x652))),
+                    ),
+                fma(
+                    -x485,
+                    x655,
+                    fma(
+                        x527,
+                        x660,
+                        fma(-x525, x665, fma(x521, x670, -fma(x512, x674, x517 * x673))),
+                    ),
+                ),
+                fma(
+                    x485,
+                    x675,
+                    fma(
+                        x527,
+                        x679,
+                        fma(-x525, x683, fma(x521, x688, -fma(x512, x692, x517 * x691))),
+                    ),
+                ),
+                0.0,
+            ],
+        ],
+        [
+            [
+                -(fma(
+                    x404,
+                    x511,
+                    fma(x386, x510, fma(x373, x509, fma(x329, x507, x352 * x508))),
+                ) + x699),
+                -(fma(
+                    x406,
+                    x511,
+                    fma(x390, x510, fma(x376, x509, fma(x337, x507, x354 * x508))),
+                ) + x700),
+                -(x700
+                    + fma(
+                        x408,
+                        x511,
+                        fma(x392, x510, fma(x377, x509, fma(x341, x507, x358 * x508))),
+                    )),
+                -fma(
+                    x416,
+                    x512,
+                    fma(
+                        x409,
+                        x511,
+                        fma(x393, x510, fma(x381, x509, fma(x345, x507, x363 * x508))),
+                    ),
+                ),
+                -fma(
+                    x417,
+                    x512,
+                    fma(x397, x510, fma(x384, x509, fma(x348, x507, x366 * x508))),
+                ),
+                fma(
+                    -x414,
+                    x511,
+                    fma(x400, x510, -fma(x370, x509, fma(x349, x507, x370 * x508))),
+                ),
+            ],
+            [
+                -fma(
+                    x349,
+                    x517,
+                    fma(
+                        x404,
+                        x516,
+                        fma(x386, x515, fma(x373, x514, fma(x329, x508, x352 * x513))),
+                    ),
+                ),
+                -(fma(
+                    x406,
+                    x516,
+                    fma(x390, x515, fma(x376, x514, fma(x337, x508, x354 * x513))),
+                ) + x701),
+                -(x701
+                    + fma(
+                        x408,
+                        x516,
+                        fma(x392, x515, fma(x377, x514, fma(x341, x508, x358 * x513))),
+                    )),
+                -fma(
+                    x416,
+                    x517,
+                    fma(
+                        x409,
+                        x516,
+                        fma(x393, x515, fma(x381, x514, fma(x345, x508, x363 * x513))),
+                    ),
+                ),
+                -fma(
+                    x417,
+                    x517,
+                    fma(x397, x515, fma(x384, x514, fma(x348, x508, x366 * x513))),
+                ),
+                fma(-x414, x516, fma(x400, x515, -(fma(x349, x508, x370 * x513) + x702))),
+            ],
+            [
+                -fma(
+                    x349,
+                    x521,
+                    fma(
+                        x404,
+                        x520,
+                        fma(x386, x519, fma(x373, x518, fma(x329, x509, x352 * x514))),
+                    ),
+                ),
+                -(fma(
+                    x406,
+                    x520,
+                    fma(x390, x519, fma(x376, x518, fma(x337, x509, x354 * x514))),
+                ) + x703),
+                -(x703
+                    + fma(
+                        x408,
+                        x520,
+                        fma(x392, x519, fma(x377, x518, fma(x341, x509, x358 * x514))),
+                    )),
+                -fma(
+                    x416,
+                    x521,
+                    fma(
+                        x409,
+                        x520,
+                        fma(x393, x519, fma(x381, x518, fma(x345, x509, x363 * x514))),
+                    ),
+                ),
+                -fma(
+                    x417,
+                    x521,
+                    fma(x397, x519, fma(x384, x518, fma(x348, x509, x366 * x514))),
+                ),
+                fma(
+                    -x414,
+                    x520,
+                    fma(x400, x519, -fma(x370, x518, fma(x349, x509, x702))),
+                ),
+            ],
+            [
+                fma(
+                    -x349,
+                    x525,
+                    fma(
+                        x404,
+                        x523,
+                        -fma(x386, x522, fma(x373, x519, fma(x329, x510, x352 * x515))),
+                    ),
+                ),
+                fma(
+                    x406,
+                    x523,
+                    -fma(x390, x522, fma(x376, x519, fma(x337, x510, x354 * x515))),
+                ) + x704,
+                x704
+                    + fma(
+                        x408,
+                        x523,
+                        -fma(x392, x522, fma(x377, x519, fma(x341, x510, x358 * x515))),
+                    ),
+                fma(
+                    -x416,
+                    x525,
+                    fma(
+                        x409,
+                        x523,
+                        -fma(x393, x522, fma(x381, x519, fma(x345, x510, x363 * x515))),
+                    ),
+                ),
+                -fma(
+                    x417,
+                    x525,
+                    fma(x397, x522, fma(x384, x519, fma(x348, x510, x366 * x515))),
+                ),
+                fma(
+                    x414,
+                    x523,
+                    fma(x400, x522, -fma(x370, x519, fma(x349, x510, x370 * x515))),
+                ),
+            ],
+            [
+                fma(
+                    x349,
+                    x527,
+                    fma(
+                        -x404,
+                        x526,
+                        fma(x386, x523, -fma(x373, x520, fma(x329, x511, x352 * x516))),
+                    ),
+                ),
+                fma(
+                    -x406,
+                    x526,
+                    fma(x390, x523, -fma(x376, x520, fma(x337, x511, x354 * x516))),
+                ) + x705,
+                x705
+                    + fma(
+                        -x408,
+                        x526,
+                        fma(x392, x523, -fma(x377, x520, fma(x341, x511, x358 * x516))),
+                    ),
+                fma(
+                    x416,
+                    x527,
+                    fma(
+                        -x409,
+                        x526,
+                        fma(x393, x523, -fma(x381, x520, fma(x345, x511, x363 * x516))),
+                    ),
+                ),
+                fma(
+                    x417,
+                    x527,
+                    fma(x397, x523, -fma(x384, x520, fma(x348, x511, x366 * x516))),
+                ),
+                -fma(
+                    x414,
+                    x526,
+                    fma(x400, x523, fma(x370, x520, fma(x349, x511, x370 * x516))),
+                ),
+            ],
+            [
+                fma(
+                    -x349,
+                    x485,
+                    fma(
+                        x404,
+                        x527,
+                        -fma(x386, x525, fma(x373, x521, fma(x329, x512, x352 * x517))),
+                    ),
+                ),
+                fma(
+                    x406,
+                    x527,
+                    -fma(x390, x525, fma(x376, x521, fma(x337, x512, x354 * x517))),
+                ) + x706,
+                x706
+                    + fma(
+                        x408,
+                        x527,
+                        -fma(x392, x525, fma(x377, x521, fma(x341, x512, x358 * x517))),
+                    ),
+                fma(
+                    -x416,
+                    x485,
+                    fma(
+                        x409,
+                        x527,
+                        -fma(x393, x525, fma(x381, x521, fma(x345, x512, x363 * x517))),
+                    ),
+                ),
+                -fma(
+                    x417,
+                    x485,
+                    fma(x397, x525, fma(x384, x521, fma(x348, x512, x366 * x517))),
+                ),
+                fma(x414, x527, fma(x400, x525, -fma(x370, x521, fma(x370, x517, x699)))),
+            ],
+        ],
+        [
+            [x507, x508, x509, x510, x511, x512],
+            [x508, x513, x514, x515, x516, x517],
+            [x509, x514, x518, x519, x520, x521],
+            [x510, x515, x519, x522, x524, x525],
+            [x511, x516, x520, x524, x526, x528],
+            [x512, x517, x521, x525, x528, x485],
+        ],
+    )
 }
 
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form

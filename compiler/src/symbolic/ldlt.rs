@@ -1,0 +1,183 @@
+//! Forward dynamics as one symbolic program: `M = L D Lᵀ` unrolled over the inertia
+//! matrix's DAG, the solve for `q̈ = M⁻¹ (τ − C q̇ − G)`, and `M⁻¹ = Wᵀ D⁻¹ W` with
+//! `W = L⁻¹`, all as nodes of the arena the inertia lives in.
+//!
+//! Being nodes, they are what every consumer sees alike: the emitter prints them, the
+//! operation counter counts them (structural zeros of `M` fold away, shared pivots count
+//! once), and the tape runs them, so an interpreted model and the generated crate compute
+//! the same bits. The one division is [`Arena::recip`], `1/d` for a positive pivot and NaN
+//! otherwise: a matrix that is not positive definite gives NaN, never a trap.
+//!
+//! The statements are Banachiewicz's order (row by row, each entry a left-to-right sum), so
+//! the rounding is that of the textbook loop.
+
+use crate::expr::{Arena, ExprId, Var};
+
+/// The factors of `M = L D Lᵀ`, as nodes.
+#[derive(Debug, Clone)]
+pub(crate) struct Factors {
+    /// `l[i][j]` for `j < i` (unit lower triangle; other entries unused).
+    l: Vec<Vec<ExprId>>,
+    /// `1 / d_i` (NaN unless the pivot `d_i` is positive).
+    r: Vec<ExprId>,
+}
+
+/// `M = L D Lᵀ` of the symmetric `m` (its upper triangle is read).
+pub(crate) fn factor(ar: &mut Arena, m: &[Vec<ExprId>]) -> Factors {
+    let n = m.len();
+    let zero = ar.zero();
+    let mut l = vec![vec![zero; n]; n];
+    // e[i][k] = l[i][k] d[k], kept for the next rows' sums.
+    let mut e = vec![vec![zero; n]; n];
+    let mut r = vec![zero; n];
+    for i in 0..n {
+        for j in 0..i {
+            let mut acc = m[j][i];
+            for k in 0..j {
+                let t = ar.mul(e[i][k], l[j][k]);
+                acc = ar.sub(acc, t);
+            }
+            e[i][j] = acc;
+            l[i][j] = ar.mul(acc, r[j]);
+        }
+        let mut d = m[i][i];
+        for k in 0..i {
+            let t = ar.mul(e[i][k], l[i][k]);
+            d = ar.sub(d, t);
+        }
+        r[i] = ar.recip(d);
+    }
+    Factors { l, r }
+}
+
+/// `x` with `L D Lᵀ x = b`.
+pub(crate) fn solve(ar: &mut Arena, f: &Factors, b: &[ExprId]) -> Vec<ExprId> {
+    let n = b.len();
+    let mut y = Vec::with_capacity(n);
+    for i in 0..n {
+        let mut acc = b[i];
+        for k in 0..i {
+            let t = ar.mul(f.l[i][k], y[k]);
+            acc = ar.sub(acc, t);
+        }
+        y.push(acc);
+    }
+    let mut x = vec![ar.zero(); n];
+    for i in (0..n).rev() {
+        let mut acc = ar.mul(y[i], f.r[i]);
+        for k in i + 1..n {
+            let t = ar.mul(f.l[k][i], x[k]);
+            acc = ar.sub(acc, t);
+        }
+        x[i] = acc;
+    }
+    x
+}
+
+/// `M⁻¹ = Wᵀ D⁻¹ W` with `W = L⁻¹`, row-major (`[i][j]` and `[j][i]` one node).
+pub(crate) fn inverse(ar: &mut Arena, f: &Factors) -> Vec<Vec<ExprId>> {
+    let n = f.r.len();
+    let zero = ar.zero();
+    // w[i][j] for i > j; the unit diagonal is implicit.
+    let mut w = vec![vec![zero; n]; n];
+    for j in 0..n {
+        for i in j + 1..n {
+            let mut acc = ar.neg(f.l[i][j]);
+            for k in j + 1..i {
+                let t = ar.mul(f.l[i][k], w[k][j]);
+                acc = ar.sub(acc, t);
+            }
+            w[i][j] = acc;
+        }
+    }
+    let mut v = vec![vec![zero; n]; n];
+    for i in 0..n {
+        for j in i..n {
+            let mut acc: Option<ExprId> = None;
+            for k in j..n {
+                let t = match (k == i, k == j) {
+                    (true, true) => f.r[k],
+                    (false, true) => ar.mul(w[k][i], f.r[k]),
+                    (true, false) => ar.mul(w[k][j], f.r[k]),
+                    (false, false) => {
+                        let p = ar.mul(w[k][i], w[k][j]);
+                        ar.mul(p, f.r[k])
+                    }
+                };
+                acc = Some(match acc {
+                    None => t,
+                    Some(a) => ar.add(a, t),
+                });
+            }
+            let entry = acc.unwrap_or(zero);
+            v[i][j] = entry;
+            v[j][i] = entry;
+        }
+    }
+    v
+}
+
+/// Forward dynamics and the inverse inertia of one model, as nodes.
+#[derive(Debug, Clone)]
+pub struct ForwardProgram {
+    /// `q̈ = M⁻¹ (τ − C q̇ − G)`, in the joint variables and [`Var::Tau`].
+    pub forward_dynamics: Vec<ExprId>,
+    /// `M⁻¹(q)`, row-major, the two triangles the same nodes.
+    pub inverse_inertia: Vec<Vec<ExprId>>,
+    /// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)` at `(q, q̇, τ)`: `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂q̇` at the
+    /// accelerations forward dynamics gives, and the inverse from the same factors.
+    pub forward_derivatives: [Vec<Vec<ExprId>>; 3],
+}
+
+impl ForwardProgram {
+    /// The program over `inertia` (`M`), `bias` (`C q̇ + G`) and the torque's derivatives
+    /// (in `q̈`, which forward dynamics' accelerations replace), all in `ar`.
+    pub fn new(
+        ar: &mut Arena,
+        inertia: &[Vec<ExprId>],
+        bias: &[ExprId],
+        torque_dq: &[Vec<ExprId>],
+        torque_dqd: &[Vec<ExprId>],
+    ) -> ForwardProgram {
+        let n = bias.len();
+        let f = factor(ar, inertia);
+        let b: Vec<ExprId> = (0..n)
+            .map(|i| {
+                let tau = ar.var(Var::Tau(i as u8));
+                ar.sub(tau, bias[i])
+            })
+            .collect();
+        let forward_dynamics = solve(ar, &f, &b);
+        let inverse_inertia = inverse(ar, &f);
+        // ∂τ/∂q at the accelerations forward dynamics gives.
+        let flat: Vec<ExprId> = torque_dq.iter().flatten().copied().collect();
+        let at = crate::expr::substitute(ar, &flat, &mut |_, v| match v {
+            Var::Qdd(j) => forward_dynamics.get(usize::from(j)).copied(),
+            _ => None,
+        });
+        let dq: Vec<Vec<ExprId>> = at.chunks(n.max(1)).map(<[ExprId]>::to_vec).collect();
+        let product = |ar: &mut Arena, a: &[Vec<ExprId>]| -> Vec<Vec<ExprId>> {
+            (0..n)
+                .map(|i| {
+                    (0..n)
+                        .map(|j| {
+                            let mut acc = ar.zero();
+                            for (k, row) in a.iter().enumerate() {
+                                let t = ar.mul(inverse_inertia[i][k], row[j]);
+                                acc = ar.sub(acc, t);
+                            }
+                            acc
+                        })
+                        .collect()
+                })
+                .collect()
+        };
+        let dq = product(ar, &dq);
+        let dqd = product(ar, torque_dqd);
+        ForwardProgram {
+            forward_dynamics,
+            forward_derivatives: [dq, dqd, inverse_inertia.clone()],
+            inverse_inertia,
+        }
+    }
+}
