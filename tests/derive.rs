@@ -180,6 +180,7 @@ fn same_bits_as_interpreted<const N: usize, D: symdyn_runtime::Dynamics<N>>(
     selection: ChainSelection,
 ) {
     use symdyn_compiler::{Dags, Interpreted};
+    use symdyn_runtime::Dynamics as _;
     let robot = load(&common::root().join("robots").join(file), &selection).unwrap();
     let interpreted = Interpreted::<N>::with_dags(&robot, Dags::Grouped).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(21);

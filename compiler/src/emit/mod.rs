@@ -25,8 +25,17 @@ use crate::symbolic::SymbolicDynamics;
 /// Formats Rust source with `prettyplease`; an `Err` means the emitter produced invalid
 /// Rust (a bug), reported with syn's message.
 pub fn format_source(source: &str) -> Result<String, String> {
-    let file = syn::parse_file(source).map_err(|e| format!("emitted Rust does not parse: {e}"))?;
-    Ok(space_items(&prettyplease::unparse(&file)))
+    Ok(format_file(&parse(source)?))
+}
+
+/// Parses emitted source; an `Err` is a bug of the emitter, with syn's message.
+fn parse(source: &str) -> Result<syn::File, String> {
+    syn::parse_file(source).map_err(|e| format!("emitted Rust does not parse: {e}"))
+}
+
+/// A parsed file formatted as [`format_source`] formats.
+fn format_file(file: &syn::File) -> String {
+    space_items(&prettyplease::unparse(file))
 }
 
 /// A blank line between top-level items (prettyplease leaves none), and between the items

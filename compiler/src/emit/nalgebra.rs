@@ -103,11 +103,9 @@ pub(crate) struct Wrappers {
 }
 
 impl Wrappers {
-    /// Reads every top-level `pub fn` of `source` (the emitted, unformatted `lib.rs`). An
-    /// `Err` is a signature this emitter cannot translate: a bug to fix here.
-    pub(crate) fn of(source: &str) -> Result<Self, String> {
-        let file =
-            syn::parse_file(source).map_err(|e| format!("emitted Rust does not parse: {e}"))?;
+    /// Reads every top-level `pub fn` of `file` (the emitted `lib.rs`). An `Err` is a
+    /// signature this emitter cannot translate: a bug to fix here.
+    pub(crate) fn of(file: &syn::File) -> Result<Self, String> {
         let mut functions = Vec::new();
         for item in &file.items {
             let syn::Item::Fn(f) = item else { continue };
@@ -480,7 +478,7 @@ fn private(q: &[f64; DOF]) -> [f64; DOF] { *q }
 
     #[test]
     fn every_public_function_gets_a_wrapper_and_only_those() {
-        let w = Wrappers::of(SOURCE).unwrap();
+        let w = Wrappers::of(&syn::parse_file(SOURCE).unwrap()).unwrap();
         let names: Vec<&str> = w.functions.iter().map(|f| f.name.as_str()).collect();
         assert_eq!(names, ["torque", "jacobian0", "pair", "torque_from"]);
         let module = crate::emit::format_source(&format!("{SOURCE}{}", w.module("robot"))).unwrap();
@@ -507,9 +505,15 @@ fn private(q: &[f64; DOF]) -> [f64; DOF] { *q }
 
     #[test]
     fn a_signature_it_cannot_translate_is_an_error() {
-        let err = Wrappers::of("pub fn f(x: &[u8; 3]) -> [f64; 3] { [0.0; 3] }").unwrap_err();
+        let err = Wrappers::of(
+            &syn::parse_file("pub fn f(x: &[u8; 3]) -> [f64; 3] { [0.0; 3] }").unwrap(),
+        )
+        .unwrap_err();
         assert!(err.contains("`f`"), "{err}");
-        let w = Wrappers::of("pub struct S; pub fn f(s: &S) -> [f64; 3] { [0.0; 3] }").unwrap();
+        let w = Wrappers::of(
+            &syn::parse_file("pub struct S; pub fn f(s: &S) -> [f64; 3] { [0.0; 3] }").unwrap(),
+        )
+        .unwrap();
         assert!(w.tests("robot").unwrap_err().contains("`s: S`"));
     }
 

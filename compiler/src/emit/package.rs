@@ -90,12 +90,12 @@ pub fn package(compiled: &Compiled, opts: &PackageOptions) -> Result<GeneratedCr
     };
     // The customised Newton–Euler (base parameters folded in) for what it is cheaper for;
     // the sum-of-products forms stay on the general recursion they were expanded from.
-    let mut lib = lib_rs(compiled, regressor, opts, &header, &expansion, culled.as_ref());
-    // The `nalgebra` module wraps whatever the lines above emitted.
-    let wrappers = Wrappers::of(&lib)?;
-    lib.push('\n');
-    lib.push_str(&wrappers.module(&opts.name));
-    let lib = format_source(&lib)?;
+    let lib = lib_rs(compiled, regressor, opts, &header, &expansion, culled.as_ref());
+    // The `nalgebra` module wraps whatever the lines above emitted (parsed once).
+    let mut file = super::parse(&lib)?;
+    let wrappers = Wrappers::of(&file)?;
+    file.items.extend(super::parse(&wrappers.module(&opts.name))?.items);
+    let lib = super::format_file(&file);
     let mut tests = tests_rs(robot, opts, &header, culled.as_ref(), expansion.is_ok());
     tests.push_str(&wrappers.tests(&opts.name)?);
     let tests = format_source(&tests)?;

@@ -1,7 +1,5 @@
 //! An interpreter: a straight-line tape compiled from the reachable part of the arena.
 
-use std::collections::HashMap;
-
 use super::{Arena, ExprId, Node, Var};
 
 #[derive(Debug, Clone, Copy)]
@@ -32,13 +30,13 @@ impl Tape {
     pub fn new(arena: &Arena, roots: &[ExprId]) -> Tape {
         // Reachable nodes, in arena order: children come first by construction.
         let (reach, _) = super::reach(arena, roots);
-        let mut slot: HashMap<usize, u32> = HashMap::new();
+        let mut slot: Vec<u32> = vec![0; arena.len()];
         let mut ops = Vec::new();
         for (i, node) in arena.nodes().iter().enumerate() {
             if !reach[i] {
                 continue;
             }
-            let s = |id: ExprId| slot[&id.index()];
+            let s = |id: ExprId| slot[id.index()];
             let op = match *node {
                 Node::Const(bits) => Op::Const(f64::from_bits(bits)),
                 Node::Var(Var::Sin(j)) => Op::Sin(j as usize),
@@ -53,10 +51,10 @@ impl Tape {
                 Node::Neg(a) => Op::Neg(s(a)),
                 Node::Recip(a) => Op::Recip(s(a)),
             };
-            slot.insert(i, ops.len() as u32);
+            slot[i] = ops.len() as u32;
             ops.push(op);
         }
-        let roots = roots.iter().map(|r| slot[&r.index()]).collect();
+        let roots = roots.iter().map(|r| slot[r.index()]).collect();
         Tape { ops, roots }
     }
 

@@ -11,7 +11,7 @@ mod diff;
 mod eval;
 mod transfer;
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 pub(crate) use build::exact_sin_cos;
 pub use count::{OpCount, count_ops};
@@ -147,7 +147,7 @@ pub struct NodeLimit {
 #[derive(Debug, Clone)]
 pub struct Arena {
     nodes: Vec<Node>,
-    index: HashMap<Node, ExprId>,
+    index: FxHashMap<Node, ExprId>,
     limit: usize,
     exhausted: bool,
 }
@@ -162,7 +162,8 @@ impl Arena {
     /// An empty arena that refuses to grow past `limit` nodes. Construction never fails:
     /// past the limit every constructor returns zero and [`Arena::check`] reports it.
     pub fn with_node_limit(limit: usize) -> Arena {
-        let mut a = Arena { nodes: Vec::new(), index: HashMap::new(), limit, exhausted: false };
+        let mut a =
+            Arena { nodes: Vec::new(), index: FxHashMap::default(), limit, exhausted: false };
         // Ids 0 and 1 are always the constants 0 and 1.
         a.intern(Node::Const(0f64.to_bits()));
         a.intern(Node::Const(1f64.to_bits()));

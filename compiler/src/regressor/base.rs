@@ -15,7 +15,7 @@
 //! falls back to the same selection on the regressor sampled at random states;
 //! [`Grouping::Sampled`] says so.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 use nalgebra::{DMatrix, DVector};
 
@@ -79,29 +79,73 @@ pub(crate) fn dependencies(
     }
 }
 
-/// Rows `(joint row, monomial)`, one column per parameter; `None` if the expansion fails.
+/// The triangular factor `R` of the coefficient matrix `A = Q R` (rows `(joint row,
+/// monomial)`, one column per parameter; `None` if the expansion fails). `Q` is orthonormal,
+/// so `R`'s columns have `A`'s lengths and inner products: every question `select` asks
+/// (which columns are independent, and how the others combine) has the same answer on
+/// `R`, a square matrix of the parameters' count, as on `A`, which has a row per monomial
+/// (the seven-joint `arm7`: tens of thousands).
 fn coefficient_matrix(ar: &Arena, columns: &[Vec<ExprId>], dof: usize) -> Option<DMatrix<f64>> {
     let roots: Vec<ExprId> = columns.iter().flatten().copied().collect();
     let polys = expand_within(ar, &roots, dof, EXPANSION_BUDGET).ok()?;
-    let mut keys: HashMap<(usize, Monomial), usize> = HashMap::new();
-    let mut entries = Vec::new();
+    let mut keys: FxHashMap<(usize, Monomial), usize> = FxHashMap::default();
+    let mut rows: Vec<Vec<(usize, f64)>> = Vec::new();
     for (c, column) in polys.chunks(dof).enumerate() {
         for (row, poly) in column.iter().enumerate() {
             for &(m, coeff) in &poly.terms {
                 let next = keys.len();
                 let k = *keys.entry((row, m)).or_insert(next);
-                entries.push((k, c, coeff));
+                if k == rows.len() {
+                    rows.push(Vec::new());
+                }
+                rows[k].push((c, coeff));
             }
         }
     }
     if keys.len().saturating_mul(columns.len()) > COEFFICIENT_LIMIT {
         return None;
     }
-    let mut a = DMatrix::zeros(keys.len(), columns.len());
-    for (k, c, coeff) in entries {
-        a[(k, c)] += coeff;
+    Some(triangular(&rows, columns.len()))
+}
+
+/// `R` of `A = Q R` for the sparse rows of `A` (each `(column, value)`, columns ascending
+/// within a column's entries summed), by Givens rotations row by row: each row is rotated
+/// into the rows of `R` it meets, so the work is the rows' fill-in, never `A` densely.
+fn triangular(rows: &[Vec<(usize, f64)>], cols: usize) -> DMatrix<f64> {
+    let mut r = DMatrix::<f64>::zeros(cols, cols);
+    // Row j of R holds anything yet (its pivot may be zero for a dependent column).
+    let mut used = vec![false; cols];
+    let mut w = vec![0.0; cols];
+    for row in rows {
+        w.iter_mut().for_each(|x| *x = 0.0);
+        for &(c, v) in row {
+            w[c] += v;
+        }
+        for j in 0..cols {
+            if w[j] == 0.0 {
+                continue;
+            }
+            if !used[j] {
+                for k in j..cols {
+                    r[(j, k)] = w[k];
+                }
+                used[j] = true;
+                break;
+            }
+            // Rotate (R_j, w) so that w_j vanishes.
+            let (a, b) = (r[(j, j)], w[j]);
+            let h = a.hypot(b);
+            let (cs, sn) = (a / h, b / h);
+            r[(j, j)] = h;
+            w[j] = 0.0;
+            for k in j + 1..cols {
+                let (x, y) = (r[(j, k)], w[k]);
+                r[(j, k)] = cs * x + sn * y;
+                w[k] = cs * y - sn * x;
+            }
+        }
     }
-    Some(a)
+    r
 }
 
 /// The columns evaluated at random states, stacked (`states × dof` rows).

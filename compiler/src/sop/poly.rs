@@ -1,7 +1,7 @@
 //! Polynomials in the joint variables with `f64` coefficients, kept canonical modulo
 //! `S_i² + C_i² = 1`: no monomial holds `S_i` to a power above one (`S_i² → 1 − C_i²`).
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 use crate::expr::Var;
 
@@ -71,10 +71,13 @@ impl Monomial {
 
     fn times(&self, other: &Monomial) -> Option<Monomial> {
         let mut out = [0u8; SLOTS];
+        let mut overflow = false;
         for (o, (a, b)) in out.iter_mut().zip(self.0.iter().zip(&other.0)) {
-            *o = a.checked_add(*b)?;
+            let (sum, carry) = a.overflowing_add(*b);
+            *o = sum;
+            overflow |= carry;
         }
-        Some(Monomial(out))
+        (!overflow).then_some(Monomial(out))
     }
 
     /// The non-zero exponents by variable slot (`5 j + kind`, kind 0..5 = S, C, q, qd, qdd).
@@ -143,10 +146,11 @@ pub struct Poly {
 /// of what was summed) is an exact zero.
 const CANCELLED: f64 = 1e-11;
 
-/// Accumulates terms, reducing `S² → 1 − C²` and dropping cancelled coefficients.
+/// Accumulates terms, reducing `S² → 1 − C²` and dropping cancelled coefficients. Each
+/// monomial's coefficient is summed in push order (the hasher decides nothing but speed).
 #[derive(Debug, Default)]
 pub(crate) struct Accumulator {
-    map: HashMap<Monomial, (f64, f64)>,
+    map: FxHashMap<Monomial, (f64, f64)>,
 }
 
 impl Accumulator {
@@ -200,13 +204,36 @@ impl Poly {
         Poly { terms: vec![(Monomial::var(v), 1.0)] }
     }
 
-    /// `a + b`.
+    /// `a + b`: the two sorted term lists merged (canonical operands stay canonical: no
+    /// `S²` can appear), a monomial in both summed as `0 + a + b` and dropped if that
+    /// cancelled, as [`Accumulator`] sums.
     pub fn add(a: &Poly, b: &Poly) -> Poly {
-        let mut acc = Accumulator::default();
-        for (m, c) in a.terms.iter().chain(&b.terms) {
-            acc.push(*m, *c);
+        let mut terms = Vec::with_capacity(a.terms.len() + b.terms.len());
+        let (mut i, mut j) = (0, 0);
+        while i < a.terms.len() && j < b.terms.len() {
+            let ((ma, ca), (mb, cb)) = (a.terms[i], b.terms[j]);
+            match ma.cmp(&mb) {
+                std::cmp::Ordering::Less => {
+                    terms.push((ma, ca));
+                    i += 1;
+                }
+                std::cmp::Ordering::Greater => {
+                    terms.push((mb, cb));
+                    j += 1;
+                }
+                std::cmp::Ordering::Equal => {
+                    let (sum, size) = (0.0 + ca + cb, 0.0 + ca.abs() + cb.abs());
+                    if sum.abs() > CANCELLED * size {
+                        terms.push((ma, sum));
+                    }
+                    i += 1;
+                    j += 1;
+                }
+            }
         }
-        acc.finish()
+        terms.extend_from_slice(&a.terms[i..]);
+        terms.extend_from_slice(&b.terms[j..]);
+        Poly { terms }
     }
 
     /// `-a`.
@@ -216,7 +243,9 @@ impl Poly {
 
     /// `a · b`.
     pub fn mul(a: &Poly, b: &Poly) -> Result<Poly, Overflow> {
-        let mut acc = Accumulator::default();
+        let capacity = a.terms.len().saturating_mul(b.terms.len()).min(1 << 12);
+        let mut acc =
+            Accumulator { map: FxHashMap::with_capacity_and_hasher(capacity, Default::default()) };
         for (ma, ca) in &a.terms {
             for (mb, cb) in &b.terms {
                 acc.push(ma.times(mb).ok_or(Overflow)?, ca * cb);
