@@ -1,10 +1,14 @@
 //! The compiler itself: model file → every factored DAG, and → the full sum-of-products
-//! expansion of the torques, for each robot in `robots/`.
+//! expansion of the torques, for each robot in `robots/`; and the whole of `symdyn build`
+//! (load, `Compiled::new`, `package`) on the Puma 560 and the seven-joint `arm7`.
 
 use std::path::PathBuf;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use symdyn_compiler::{ChainSelection, SymbolicDynamics, expand, load};
+use symdyn_compiler::{
+    ChainSelection, CompileOptions, Compiled, Dags, PackageOptions, Peaks, SymbolicDynamics,
+    expand, load, thresholds,
+};
 
 fn models() -> Vec<PathBuf> {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robots");
@@ -39,5 +43,33 @@ fn compile(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, compile);
+/// Model file in, every file of the crate out, as `symdyn build` does it (minus the writing).
+fn package(c: &mut Criterion) {
+    let mut group = c.benchmark_group("package");
+    group.sample_size(10);
+    for file in ["puma560.yaml", "arm7.urdf"] {
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
+        group.bench_function(file, |b| {
+            b.iter(|| {
+                let robot = load(&path, &ChainSelection::default()).expect("model loads");
+                let culling = Peaks::from_limits(&robot)
+                    .ok()
+                    .and_then(|peaks| Some((peaks, thresholds(&robot, None, &[]).ok()?)));
+                let options = CompileOptions { dags: Dags::Grouped, friction: false };
+                let compiled = Compiled::new(&robot, &options).expect("fits the node limit");
+                let opts = PackageOptions {
+                    source: file.into(),
+                    name: robot.name.clone(),
+                    command: format!("symdyn build {file}"),
+                    culling,
+                    friction: false,
+                };
+                symdyn_compiler::package(&compiled, &opts).expect("emits")
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, compile, package);
 criterion_main!(benches);
