@@ -8,6 +8,24 @@
 //! Two-link planar arm, uniform rods (Fu, Gonzalez and Lee, 1987)
 //!
 //! Package `planar2`; regenerate with `symdyn build robots/planar2.yaml`.
+//!
+//! ```
+//! use planar2::{DOF, forward_dynamics, torque, torque_derivatives, torque_lanes};
+//!
+//! let (q, qd, qdd) = ([0.1; DOF], [0.2; DOF], [0.3; DOF]);
+//! let tau = torque(&q, &qd, &qdd); // M(q) qdd + C(q, qd) qd + G(q)
+//! // Forward dynamics inverts it.
+//! let back = forward_dynamics(&q, &qd, &tau);
+//! let scale = qdd.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+//! assert!(back.iter().zip(&qdd).all(|(a, b)| (a - b).abs() <= 1e-6 * scale));
+//! // ∂τ/∂q and ∂τ/∂qd, row = torque, column = variable.
+//! let (dq, dqd) = torque_derivatives(&q, &qd, &qdd);
+//! assert_eq!((dq.len(), dqd[0].len()), (DOF, DOF));
+//! // Four states at once: lane 0 is the state above, bit for bit.
+//! let lanes = |x: [f64; DOF]| x.map(|v| [v, 0.0, -v, 1.0]);
+//! let many = torque_lanes::<4>(&lanes(q), &lanes(qd), &lanes(qdd));
+//! assert!((0..DOF).all(|i| many[i][0] == tau[i]));
+//! ```
 #![no_std]
 #![allow(
     clippy::excessive_precision,

@@ -10,6 +10,7 @@ mod function;
 mod lanes;
 mod nalgebra;
 mod package;
+mod readme;
 mod regressor;
 
 pub(crate) use derivatives::items as derivative_items;
