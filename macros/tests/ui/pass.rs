@@ -3,7 +3,7 @@
 use symdyn_macros::Dynamics;
 
 #[derive(Dynamics)]
-#[dynamics(model = "../../../../robots/planar2.yaml")]
+#[dynamics(model = "robots/planar2.yaml")]
 struct Arm;
 
 fn main() {
