@@ -3,8 +3,9 @@
 //! over its seeds (`robots/`, `fuzz/corpus/seeds/<target>/`), the committed crash corpus
 //! (`fuzz/corpus/regressions/<target>/`) and a fixed-seed run of structure-aware mutations
 //! (`fuzz/src/mutate.rs`, libFuzzer's custom mutator). An input that panics or takes more
-//! than a second (release) fails the test and is written to `target/fuzz-smoke/<target>/`
-//! for `cargo fuzz run <target> FILE` and for the regressions directory; a runaway input
+//! than a second (release) fails the test and is written to `tmp/fuzz-smoke/<target>/` in
+//! the target directory (cargo's `CARGO_TARGET_TMPDIR`, wherever that directory is), for
+//! `cargo fuzz run <target> FILE` and for the regressions directory; a runaway input
 //! (4 GiB resident, or two minutes) aborts the test process after writing itself there as
 //! `runaway`. The long campaign is `fuzz/run.sh`; see `fuzz/README.md`.
 //!
@@ -149,10 +150,10 @@ fn run(target: &'static str, f: fn(&[u8]) -> Outcome, data: &[u8]) -> Result<Out
 }
 
 fn save(target: &str, what: &str, data: &[u8]) -> PathBuf {
-    let dir = root().join("target/fuzz-smoke").join(target);
-    std::fs::create_dir_all(&dir).expect("target/fuzz-smoke is writable");
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz-smoke").join(target);
+    std::fs::create_dir_all(&dir).expect("the target directory is writable");
     let path = dir.join(what);
-    std::fs::write(&path, data).expect("target/fuzz-smoke is writable");
+    std::fs::write(&path, data).expect("the target directory is writable");
     path
 }
 
