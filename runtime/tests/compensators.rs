@@ -13,71 +13,13 @@ use symdyn_runtime::{
     lqg, lqr, observer_compensator, place, smith, smith_place, state_feedback,
 };
 
+mod common;
+use common::{Z, poly_add, poly_eval, poly_from_roots, poly_mul, zabs, zdiv, zmul};
+
 const KLENS: f64 = 708.0;
 
 fn c(re: f64, im: f64) -> Complex {
     Complex { re, im }
-}
-
-// ---- Polynomials and complex numbers, written here independently of the crate. ----
-
-type Z = (f64, f64);
-fn zmul(a: Z, b: Z) -> Z {
-    (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
-}
-fn zdiv(a: Z, b: Z) -> Z {
-    let d = b.0 * b.0 + b.1 * b.1;
-    ((a.0 * b.0 + a.1 * b.1) / d, (a.1 * b.0 - a.0 * b.1) / d)
-}
-fn zabs(a: Z) -> f64 {
-    a.0.hypot(a.1)
-}
-
-/// Highest power first.
-fn poly_mul(a: &[f64], b: &[f64]) -> Vec<f64> {
-    let mut out = vec![0.0; a.len() + b.len() - 1];
-    for (i, x) in a.iter().enumerate() {
-        for (j, y) in b.iter().enumerate() {
-            out[i + j] += x * y;
-        }
-    }
-    out
-}
-
-fn poly_add(a: &[f64], b: &[f64]) -> Vec<f64> {
-    let n = a.len().max(b.len());
-    let mut out = vec![0.0; n];
-    for (i, x) in a.iter().enumerate() {
-        out[n - a.len() + i] += x;
-    }
-    for (i, x) in b.iter().enumerate() {
-        out[n - b.len() + i] += x;
-    }
-    out
-}
-
-/// Π (z − p), real coefficients (the imaginary parts cancel for conjugate sets).
-fn poly_from_roots(roots: &[Complex]) -> Vec<f64> {
-    let mut p: Vec<Z> = vec![(1.0, 0.0)];
-    for r in roots {
-        let mut next = vec![(0.0, 0.0); p.len() + 1];
-        for (i, &x) in p.iter().enumerate() {
-            next[i].0 += x.0;
-            next[i].1 += x.1;
-            let m = zmul(x, (r.re, r.im));
-            next[i + 1].0 -= m.0;
-            next[i + 1].1 -= m.1;
-        }
-        p = next;
-    }
-    p.iter().map(|x| x.0).collect()
-}
-
-fn eval(p: &[f64], z: Z) -> Z {
-    p.iter().fold((0.0, 0.0), |acc, &k| {
-        let m = zmul(acc, z);
-        (m.0 + k, m.1)
-    })
 }
 
 /// `(S, R)` of a compensator, highest power first, trimmed to its order.
@@ -244,7 +186,7 @@ fn reference_poles_with_deadbeat_estimator() {
     assert_poly_eq(&closed_loop(&d), &want, 1e-9, "closed loop");
     // Type 2: the compensator has a pole at 1 (R(1) = 0).
     let (_, r) = sr(&d);
-    assert!(eval(&r, (1.0, 0.0)).0.abs() < 1e-9, "R(1) = {:?}", eval(&r, (1.0, 0.0)));
+    assert!(poly_eval(&r, (1.0, 0.0)).0.abs() < 1e-9, "R(1) = {:?}", poly_eval(&r, (1.0, 0.0)));
 }
 
 #[test]
@@ -256,10 +198,10 @@ fn gains_place_the_eigenvalues_they_were_asked_for() {
     let ke = ackermann_estimator(&plant, &[c(0.4, 0.1), c(0.4, -0.1)]).unwrap();
     for z in PROBES {
         let got = det_zi_minus(&closed_loop_matrix(&aug, &k), z);
-        let want = eval(&poly_from_roots(&ctrl), z);
+        let want = poly_eval(&poly_from_roots(&ctrl), z);
         assert!(zabs((got.0 - want.0, got.1 - want.1)) < 1e-9 * (1.0 + zabs(want)));
         let got = det_zi_minus(&estimator_matrix(&plant, &ke), z);
-        let want = eval(&poly_from_roots(&[c(0.4, 0.1), c(0.4, -0.1), c(0.0, 0.0)]), z);
+        let want = poly_eval(&poly_from_roots(&[c(0.4, 0.1), c(0.4, -0.1), c(0.0, 0.0)]), z);
         assert!(zabs((got.0 - want.0, got.1 - want.1)) < 1e-9 * (1.0 + zabs(want)));
     }
 }
@@ -329,7 +271,7 @@ fn lqg_gains_satisfy_the_riccati_equation_and_separate() {
                 det_zi_minus(&closed_loop_matrix(&aug, &ctrl.gain), z),
                 det_zi_minus(&estimator_matrix(&plant, &est.gain), z),
             );
-            let got = eval(&cl, z);
+            let got = poly_eval(&cl, z);
             assert!(zabs((got.0 - want.0, got.1 - want.1)) < 1e-8 * (1.0 + zabs(want)));
         }
         assert!(max_pole(&d) < 1.0, "closed loop stable: {}", max_pole(&d));
@@ -457,7 +399,7 @@ fn type1_and_smith_ramp_errors_are_the_final_value_theorem_s() {
     for d in type1 {
         let d = d.unwrap();
         let (s, r) = sr(&d);
-        let want = slope / (KLENS * eval(&s, (1.0, 0.0)).0 / eval(&r, (1.0, 0.0)).0);
+        let want = slope / (KLENS * poly_eval(&s, (1.0, 0.0)).0 / poly_eval(&r, (1.0, 0.0)).0);
         let (mean, _) = ramp_error(d, v);
         assert!(want > 1.0 && (mean - want).abs() < 0.5, "type 1: {mean} px, expected {want}");
     }

@@ -1,48 +1,16 @@
 //! The velocity feed-forward controller (§7.5, eq. 7.62) over a digital axis-velocity loop.
 
-use symdyn_runtime::{
-    Axis, Camera, DigitalVelocityLoop, Drive, Feedforward, FeedforwardLoop, FilterKind, Friction,
-    Tracker,
-};
+use symdyn_runtime::{Axis, Camera, Feedforward, FeedforwardLoop, FilterKind, Tracker};
 
-/// Joint 6's drive (Table 2.13 motor constants), with or without its friction.
-fn drive(friction: bool) -> Drive {
-    Drive {
-        jm: 33e-6,
-        gear: 76.686,
-        km: 0.0534,
-        rm: 3.9,
-        ki: 0.2,
-        imax: 1.5,
-        vmax: 40.0,
-        encoder: 500.0,
-        friction: if friction {
-            Friction {
-                b_pos: 3.67e-5,
-                b_neg: 3.67e-5,
-                tc_pos: 3.96e-3,
-                tc_neg: -1.05e-2,
-                ts_pos: 5e-3,
-                ts_neg: -1.2e-2,
-            }
-        } else {
-            Friction { b_pos: 3.67e-5, b_neg: 3.67e-5, ..Friction::NONE }
-        },
-    }
-}
+mod common;
+use common::{J6_FRICTION, J6_VISCOUS, dvl, j6_drive};
 
 fn looped(kind: FilterKind, friction: bool) -> FeedforwardLoop {
-    let d = drive(friction);
-    // The PI gain for the book's closed-loop real pole at 0.384 (eq. 7.41) for this motor:
-    // ZOH of Km/(s(Js + B)) times the estimator's 3/(2T).
-    let (j, t) = (4e-5, 0.02);
-    let p = d.friction.b_pos / j;
-    let lead = d.km / d.friction.b_pos * (t - (1.0 - (-p * t).exp()) / p);
-    let k = symdyn_runtime::dvl_gain_for_real_pole(0.384, 0.1, 1.0).unwrap();
-    let dvl = DigitalVelocityLoop::new(t, k / (lead * 3.0 / (2.0 * t)), 0.85);
+    let d = j6_drive(if friction { J6_FRICTION } else { J6_VISCOUS });
+    let j = 4e-5;
     let camera = Camera { target_radius: 20.0, ..Camera::BOOK };
     let ff = Feedforward::book(Tracker::book(kind, 0.02), camera.klens);
-    FeedforwardLoop::new(camera, ff, dvl, Axis::new(j, d))
+    FeedforwardLoop::new(camera, ff, dvl(&d, j), Axis::new(j, d))
 }
 
 #[test]

@@ -1,35 +1,15 @@
 //! Two-axis fixation on pan and tilt (§6.3.1, §7.5.3): the wrist coupling correction and
 //! the thrown ball.
 
-use symdyn_runtime::{
-    Axis, Camera, DigitalVelocityLoop, Drive, Feedforward, FilterKind, Friction, PanTilt, Tracker,
-};
+use symdyn_runtime::{Axis, Camera, Drive, Feedforward, FilterKind, PanTilt, Tracker};
 
-fn drive(gear: f64) -> Drive {
-    Drive {
-        jm: 33e-6,
-        gear,
-        km: 0.0534,
-        rm: 3.9,
-        ki: 0.2,
-        imax: 1.5,
-        vmax: 40.0,
-        encoder: 500.0,
-        friction: Friction { b_pos: 3.67e-5, b_neg: 3.67e-5, ..Friction::NONE },
-    }
-}
-
-/// The PI gain for the closed-loop real pole at 0.384 (eq. 7.41) for this motor.
-fn dvl(d: &Drive, j: f64) -> DigitalVelocityLoop {
-    let t = 0.02;
-    let p = d.friction.b_pos / j;
-    let lead = d.km / d.friction.b_pos * (t - (1.0 - (-p * t).exp()) / p);
-    let k = symdyn_runtime::dvl_gain_for_real_pole(0.384, 0.1, 1.0).unwrap();
-    DigitalVelocityLoop::new(t, k / (lead * 3.0 / (2.0 * t)), 0.85)
-}
+mod common;
+use common::{J6_VISCOUS, dvl, j6_drive};
 
 fn wrist(kind: FilterKind) -> PanTilt {
-    let (d5, d6) = (drive(71.923), drive(76.686));
+    let d6 = j6_drive(J6_VISCOUS);
+    // Joint 5's gear on joint 6's motor.
+    let d5 = Drive { gear: 71.923, ..d6 };
     let j = 4e-5;
     let camera = Camera { target_radius: 15.0, ..Camera::BOOK };
     let ff = || Feedforward::book(Tracker::book(kind, 0.02), camera.klens);

@@ -7,6 +7,9 @@ use symdyn_runtime::{
     Arm, ComputedTorque, Dynamics, Friction, Parameterised, Quintic, WithParameters, run,
 };
 
+mod common;
+use common::close;
+
 /// A planar 2R arm in a vertical plane (gravity along −y): link masses, the first link's
 /// length, the centres of mass along the links, the moments about them, and each joint's
 /// viscous friction (which the rigid-body functions leave out).
@@ -167,13 +170,6 @@ impl Parameterised<1, 2> for Pendulum {
     }
 }
 
-fn close(what: &str, got: &[f64], want: &[f64]) {
-    assert_eq!(got.len(), want.len());
-    for (g, w) in got.iter().zip(want) {
-        assert!((g - w).abs() <= 1e-12 * w.abs().max(1.0), "{what}: {g} vs {w}");
-    }
-}
-
 /// SplitMix64 in [-1, 1): states without a dependency.
 fn states(seed: u64, count: usize) -> Vec<([f64; 2], [f64; 2], [f64; 2])> {
     let mut s = seed;
@@ -201,17 +197,18 @@ where
     M: Dynamics<2> + Parameterised<2, 7>,
 {
     for (q, qd, qdd) in states(seed, 500) {
-        close("torque", &with.torque(&q, &qd, &qdd), &direct.torque(&q, &qd, &qdd));
-        close("gravity", &with.gravity(&q), &direct.gravity(&q));
-        close("coriolis", &with.coriolis(&q, &qd), &direct.coriolis(&q, &qd));
-        close("inertia", with.inertia(&q).as_flattened(), direct.inertia(&q).as_flattened());
+        close("torque", &with.torque(&q, &qd, &qdd), &direct.torque(&q, &qd, &qdd), 1e-12);
+        close("gravity", &with.gravity(&q), &direct.gravity(&q), 1e-12);
+        close("coriolis", &with.coriolis(&q, &qd), &direct.coriolis(&q, &qd), 1e-12);
+        close("inertia", with.inertia(&q).as_flattened(), direct.inertia(&q).as_flattened(), 1e-12);
         close(
             "inverse_dynamics",
             &with.inverse_dynamics(&q, &qd, &qdd),
             &direct.inverse_dynamics(&q, &qd, &qdd),
+            1e-12,
         );
         let (ke_w, ke_d) = (with.kinetic_energy(&q, &qd), direct.kinetic_energy(&q, &qd));
-        close("kinetic energy", &[ke_w], &[ke_d]);
+        close("kinetic energy", &[ke_w], &[ke_d], 1e-12);
     }
 }
 
@@ -223,7 +220,7 @@ fn the_hand_written_model_is_linear_in_its_base_parameters() {
         // The linear form with the friction entries gives the direct torque plus friction.
         let want = arm.torque(&q, &qd, &qdd);
         let want = [want[0] + 0.4 * qd[0], want[1] + 0.25 * qd[1]];
-        close("torque_with", &arm.torque_with(&p, &q, &qd, &qdd), &want);
+        close("torque_with", &arm.torque_with(&p, &q, &qd, &qdd), &want, 1e-12);
     }
 }
 
@@ -268,13 +265,13 @@ fn friction_entries_are_ignored_by_the_rigid_body_functions() {
         assert_eq!(with.coriolis(&q, &qd), rigid.coriolis(&q, &qd));
         assert_eq!(with.inertia(&q), rigid.inertia(&q));
         // ... and appear in friction_torque, zero without them.
-        close("friction", &with.friction_torque(&q, &qd), &[0.4 * qd[0], 0.25 * qd[1]]);
+        close("friction", &with.friction_torque(&q, &qd), &[0.4 * qd[0], 0.25 * qd[1]], 1e-12);
         assert_eq!(rigid.friction_torque(&q, &qd), [0.0; 2]);
     }
     // Changing `params` takes effect at once (nothing is cached).
     let mut changed = with;
     changed.params[6] = 1.0;
-    close("friction", &changed.friction_torque(&[0.0; 2], &[1.0, 2.0]), &[0.4, 2.0]);
+    close("friction", &changed.friction_torque(&[0.0; 2], &[1.0, 2.0]), &[0.4, 2.0], 1e-12);
 }
 
 #[test]
@@ -282,7 +279,7 @@ fn a_model_without_friction_columns_has_zero_friction_torque() {
     let with = WithParameters::new(Pendulum, [2.0, 2.0 * 9.81]);
     assert_eq!(with.friction_torque(&[0.3], &[5.0]), [0.0]);
     assert_eq!(with.inertia(&[0.3]), [[2.0]]);
-    close("gravity", &with.gravity(&[0.3]), &[2.0 * 9.81 * 0.3f64.sin()]);
+    close("gravity", &with.gravity(&[0.3]), &[2.0 * 9.81 * 0.3f64.sin()], 1e-12);
     assert_eq!(with.coriolis(&[0.3], &[5.0]), [0.0]);
 }
 
@@ -301,12 +298,12 @@ fn an_arm_over_with_parameters_steps_like_the_arm_over_the_direct_model() {
         let tau = [3.0 * (4.0 * t).sin(), -1.0 + 0.5 * t];
         direct.step(5e-4, &tau);
         identified.step(5e-4, &tau);
-        close("q", &identified.state.q, &direct.state.q);
-        close("qd", &identified.state.qd, &direct.state.qd);
+        close("q", &identified.state.q, &direct.state.q, 1e-12);
+        close("qd", &identified.state.qd, &direct.state.qd, 1e-12);
     }
     assert!(!direct.fault && !identified.fault);
     assert!(direct.state.q[0] != q0[0], "it moved");
-    close("kinetic energy", &[identified.kinetic_energy()], &[direct.kinetic_energy()]);
+    close("kinetic energy", &[identified.kinetic_energy()], &[direct.kinetic_energy()], 1e-12);
 }
 
 #[test]
@@ -338,7 +335,7 @@ fn computed_torque_over_with_parameters_matches_the_direct_model() {
     let identified = simulate(with, ct, q0, friction);
     assert_eq!(direct.len(), identified.len());
     for (a, b) in identified.iter().zip(&direct) {
-        close("state", a, b);
+        close("state", a, b, 1e-12);
     }
     let end = direct.last().unwrap();
     assert!((end[0] - trajectory[0].end).abs() < 1e-2, "tracked: {end:?}");
@@ -351,6 +348,7 @@ fn computed_torque_over_with_parameters_matches_the_direct_model() {
             "control",
             &a.control(&with, t, &measured),
             &b.control(&Planar2R::NOMINAL, t, &measured),
+            1e-12,
         );
     }
 }

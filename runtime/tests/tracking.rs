@@ -5,6 +5,9 @@
 
 use symdyn_runtime::{Estimate, FilterKind, TargetMotion, Tracker};
 
+mod common;
+use common::within;
+
 /// The visual loop's field period, s.
 const T: f64 = 0.02;
 
@@ -23,10 +26,6 @@ const FIXED: [FilterKind; 3] = [
 ];
 
 /// `|a − b| ≤ tol`, with a message.
-fn close(a: f64, b: f64, tol: f64, what: &str) {
-    assert!((a - b).abs() <= tol, "{what}: {a} vs {b} (difference {:e}, tolerance {tol:e})", a - b);
-}
-
 /// The dimensionless gains `(α, β, γ)` a fixed-gain tracker applies, identified from its
 /// behaviour: initiate it on zeros, then one measurement of 1 is an innovation of 1, so the
 /// correction is `x̂ = α`, `v̂ = β/T`, `â = γ/2T²`.
@@ -99,9 +98,9 @@ fn every_kind_tracks_constant_velocity_with_no_lag() {
                 tracker.update(truth);
             }
             let e = tracker.estimate();
-            close(e.velocity, v, 1e-9, &format!("{kind:?} α = {alpha}: velocity"));
-            close(e.position, truth, 1e-9, &format!("{kind:?} α = {alpha}: position"));
-            close(e.acceleration, 0.0, 1e-9, &format!("{kind:?} α = {alpha}: acceleration"));
+            within(&format!("{kind:?} α = {alpha}: velocity"), e.velocity, v, 1e-9);
+            within(&format!("{kind:?} α = {alpha}: position"), e.position, truth, 1e-9);
+            within(&format!("{kind:?} α = {alpha}: acceleration"), e.acceleration, 0.0, 1e-9);
         }
     }
 }
@@ -135,7 +134,7 @@ fn fixed_gain_filters_obey_their_characteristic_polynomials() {
                     let n = poly.len();
                     let residual: f64 =
                         field(&w[n]) + (0..n).map(|i| poly[i] * field(&w[n - 1 - i])).sum::<f64>();
-                    close(residual, 0.0, 1e-12, &format!("{kind:?} α = {alpha}: recurrence"));
+                    within(&format!("{kind:?} α = {alpha}: recurrence"), residual, 0.0, 1e-12);
                 }
             }
         }
@@ -146,18 +145,18 @@ fn fixed_gain_filters_obey_their_characteristic_polynomials() {
 fn critical_damping_gives_a_repeated_real_pole_pair() {
     for alpha in [0.1, 0.3, 0.5, Tracker::DEFAULT_ALPHA, 0.8, 0.95] {
         let (a, b, g) = identify(FilterKind::AlphaBetaCritical, alpha);
-        close(a, alpha, 1e-12, "α");
+        within("α", a, alpha, 1e-12);
         assert_eq!(g, 0.0);
         // Roots of z² + p z + q by the quadratic formula.
         let (p, q) = (a + b - 2.0, 1.0 - a);
         let discriminant = p * p - 4.0 * q;
-        close(discriminant, 0.0, 1e-13, &format!("α = {alpha}: discriminant"));
+        within(&format!("α = {alpha}: discriminant"), discriminant, 0.0, 1e-13);
         let spread = discriminant.abs().sqrt() / 2.0;
         let centre = -p / 2.0;
         assert!(spread < 1e-6, "α = {alpha}: poles {centre} ± {spread} not repeated");
         assert!(centre > 0.0 && centre < 1.0, "α = {alpha}: pole {centre} not stable and real");
         // A repeated pole c: the product of the roots c² is q.
-        close(centre * centre, q, 1e-12, &format!("α = {alpha}: c² = 1 − α"));
+        within(&format!("α = {alpha}: c² = 1 − α"), centre * centre, q, 1e-12);
     }
 }
 
@@ -165,8 +164,8 @@ fn critical_damping_gives_a_repeated_real_pole_pair() {
 fn benedict_bordner_gains_obey_eq_7_51() {
     for alpha in [0.1, 0.3, 0.5, Tracker::DEFAULT_ALPHA, 0.8, 0.95] {
         let (a, b, g) = identify(FilterKind::AlphaBetaBenedictBordner, alpha);
-        close(a, alpha, 1e-12, "α");
-        close(b, a * a / (2.0 - a), 1e-12, &format!("α = {alpha}: β = α²/(2 − α)"));
+        within("α", a, alpha, 1e-12);
+        within(&format!("α = {alpha}: β = α²/(2 − α)"), b, a * a / (2.0 - a), 1e-12);
         assert_eq!(g, 0.0);
     }
 }
@@ -175,9 +174,9 @@ fn benedict_bordner_gains_obey_eq_7_51() {
 fn alpha_beta_gamma_gains_obey_the_steady_kalman_relations() {
     for alpha in [0.1, 0.3, 0.5, Tracker::DEFAULT_ALPHA, 0.8, 0.95] {
         let (a, b, g) = identify(FilterKind::AlphaBetaGamma, alpha);
-        close(a, alpha, 1e-12, "α");
-        close(b, 2.0 * (2.0 - a) - 4.0 * (1.0 - a).sqrt(), 1e-12, "β = 2(2 − α) − 4√(1 − α)");
-        close(g, b * b / a, 1e-10, "γ = β²/α");
+        within("α", a, alpha, 1e-12);
+        within("β = 2(2 − α) − 4√(1 − α)", b, 2.0 * (2.0 - a) - 4.0 * (1.0 - a).sqrt(), 1e-12);
+        within("γ = β²/α", g, b * b / a, 1e-10);
         // Jury's conditions for the cubic of the α–β–γ filter: stable.
         let (c2, c1, c0) = (a + b + g / 4.0 - 3.0, 3.0 - 2.0 * a - b + g / 4.0, a - 1.0);
         assert!(1.0 + c2 + c1 + c0 > 0.0 && 1.0 - c2 + c1 - c0 > 0.0 && c0.abs() < 1.0);
@@ -216,8 +215,8 @@ fn constant_velocity_filters_lag_a_parabola_by_the_predicted_amount() {
         let (ex, ev) = parabola_lag(g.alpha, g.beta, a);
         let e = tracker.estimate();
         let what = format!("{:?} α = {}", tracker.kind(), g.alpha);
-        close(e.position - truth.0, ex, 1e-9 * ex.abs(), &format!("{what}: position lag"));
-        close(e.velocity - truth.1, ev, 1e-9 * ev.abs(), &format!("{what}: velocity lag"));
+        within(&format!("{what}: position lag"), e.position - truth.0, ex, 1e-9 * ex.abs());
+        within(&format!("{what}: velocity lag"), e.velocity - truth.1, ev, 1e-9 * ev.abs());
         assert!(ex < 0.0 && ev < 0.0, "{what}: the estimate trails the target");
     }
 }
@@ -243,15 +242,15 @@ fn constant_acceleration_filters_track_a_thrown_target_with_no_lag() {
         }
         let e = tracker.estimate();
         let what = format!("{:?} α = {}", tracker.kind(), tracker.gains().alpha);
-        close(e.position, truth.0, 1e-9, &format!("{what}: position"));
-        close(e.velocity, truth.1, 1e-9, &format!("{what}: velocity"));
-        close(e.acceleration, a, 1e-8, &format!("{what}: acceleration"));
+        within(&format!("{what}: position"), e.position, truth.0, 1e-9);
+        within(&format!("{what}: velocity"), e.velocity, truth.1, 1e-9);
+        within(&format!("{what}: acceleration"), e.acceleration, a, 1e-8);
         // And the motion model extrapolates the parabola.
         let h = 0.1;
         let ahead = tracker.predict(h);
         let tau = (599.0 - 5.0) * T + h;
-        close(ahead.position, x0 + v0 * tau + 0.5 * a * tau * tau, 1e-8, "predicted position");
-        close(ahead.velocity, v0 + a * tau, 1e-8, "predicted velocity");
+        within("predicted position", ahead.position, x0 + v0 * tau + 0.5 * a * tau * tau, 1e-8);
+        within("predicted velocity", ahead.velocity, v0 + a * tau, 1e-8);
     }
 }
 
@@ -297,21 +296,21 @@ fn kalman_covariance_converges_to_the_riccati_solution() {
                     assert_eq!(p[i][j], 0.0, "{motion:?}: unused state has covariance");
                     continue;
                 }
-                close(p[i][j], rhs, 1e-10 * scale, &format!("{motion:?}: Riccati P[{i}][{j}]"));
-                close(p[i][j], p[j][i], 1e-15 * scale, "P symmetric");
+                within(&format!("{motion:?}: Riccati P[{i}][{j}]"), p[i][j], rhs, 1e-10 * scale);
+                within("P symmetric", p[i][j], p[j][i], 1e-15 * scale);
             }
             assert!(p[i][i] >= 0.0);
         }
         // The gain is P Cᵀ / (C P Cᵀ + R), and it is what the next update applies.
         let gains = tracker.gains();
-        close(gains.alpha, p[0][0] / s, 1e-12, "α = P₀₀/S");
-        close(gains.beta, T * p[1][0] / s, 1e-12, "β = T P₁₀/S");
-        close(gains.gamma, 2.0 * T * T * p[2][0] / s, 1e-12, "γ = 2T² P₂₀/S");
+        within("α = P₀₀/S", gains.alpha, p[0][0] / s, 1e-12);
+        within("β = T P₁₀/S", gains.beta, T * p[1][0] / s, 1e-12);
+        within("γ = 2T² P₂₀/S", gains.gamma, 2.0 * T * T * p[2][0] / s, 1e-12);
         let (mut a, mut b) = (tracker, tracker);
         let (ea, eb) = (a.update(0.5), b.update(0.5 + 1e-3));
-        close((eb.position - ea.position) / 1e-3, gains.alpha, 1e-9, "applied α");
-        close((eb.velocity - ea.velocity) * T / 1e-3, gains.beta, 1e-9, "applied β");
-        close((eb.acceleration - ea.acceleration) * 2.0 * T * T / 1e-3, gains.gamma, 1e-9, "γ");
+        within("applied α", (eb.position - ea.position) / 1e-3, gains.alpha, 1e-9);
+        within("applied β", (eb.velocity - ea.velocity) * T / 1e-3, gains.beta, 1e-9);
+        within("γ", (eb.acceleration - ea.acceleration) * 2.0 * T * T / 1e-3, gains.gamma, 1e-9);
     }
 }
 
@@ -334,23 +333,23 @@ fn kalman_steady_gain_obeys_kalata_and_can_be_frozen() {
             // Kalata's relations for the steady state, with Λ = σw T²/σe.
             let index = sw * T * T / se;
             let what = format!("{motion:?} Λ = {index}");
-            close(b, 2.0 * (2.0 - a) - 4.0 * (1.0 - a).sqrt(), 1e-9, &format!("{what}: β(α)"));
+            within(&format!("{what}: β(α)"), b, 2.0 * (2.0 - a) - 4.0 * (1.0 - a).sqrt(), 1e-9);
             match motion {
                 TargetMotion::ConstantVelocity => {
-                    close(b / (1.0 - a).sqrt(), index, 1e-8 * index, &format!("{what}: Λ"));
+                    within(&format!("{what}: Λ"), b / (1.0 - a).sqrt(), index, 1e-8 * index);
                     assert_eq!(g.gamma, 0.0);
                 }
                 TargetMotion::ConstantAcceleration => {
-                    close(g.gamma, b * b / a, 1e-9, &format!("{what}: γ = β²/α"));
-                    close(g.gamma / (2.0 * (1.0 - a).sqrt()), index, 1e-8 * index, "Λ");
+                    within(&format!("{what}: γ = β²/α"), g.gamma, b * b / a, 1e-9);
+                    within("Λ", g.gamma / (2.0 * (1.0 - a).sqrt()), index, 1e-8 * index);
                 }
             }
             // Freezing gives the same gain, which then no longer changes.
             let mut frozen = Tracker::kalman(motion, T, sw, se).steady_state();
             let h = frozen.gains();
-            close(h.alpha, a, 1e-9, "frozen α");
-            close(h.beta, b, 1e-9, "frozen β");
-            close(h.gamma, g.gamma, 1e-9, "frozen γ");
+            within("frozen α", h.alpha, a, 1e-9);
+            within("frozen β", h.beta, b, 1e-9);
+            within("frozen γ", h.gamma, g.gamma, 1e-9);
             for k in 0..10 {
                 frozen.update(k as f64);
                 assert_eq!(frozen.gains(), h);
@@ -360,7 +359,7 @@ fn kalman_steady_gain_obeys_kalata_and_can_be_frozen() {
     // The book's Kalman trackers settle to the default α.
     for kind in [FilterKind::Kalman, FilterKind::KalmanAcceleration] {
         let steady = Tracker::book(kind, T).steady_state().gains();
-        close(steady.alpha, Tracker::DEFAULT_ALPHA, 1e-9, &format!("{kind:?}: α"));
+        within(&format!("{kind:?}: α"), steady.alpha, Tracker::DEFAULT_ALPHA, 1e-9);
     }
 }
 
@@ -381,7 +380,7 @@ fn velocity_noise_is_reduced_against_differencing() {
     let differencing: f64 =
         measurements.windows(2).map(|w| ((w[1].1 - w[0].1) / T - v).powi(2)).sum::<f64>()
             / (n - 1) as f64;
-    close(differencing / (2.0 * sigma * sigma / (T * T)), 1.0, 0.02, "differencing variance");
+    within("differencing variance", differencing / (2.0 * sigma * sigma / (T * T)), 1.0, 0.02);
     for kind in ALL {
         let mut tracker = Tracker::book(kind, T);
         let mut sum = 0.0;
@@ -399,7 +398,7 @@ fn velocity_noise_is_reduced_against_differencing() {
             let g = tracker.gains();
             let (a, b) = (g.alpha, g.beta);
             let theory = b * b / (a * (4.0 - 2.0 * a - b));
-            close(ratio / theory, 1.0, 0.05, &format!("{kind:?}: ratio {ratio} vs {theory}"));
+            within(&format!("{kind:?}: ratio {ratio} vs {theory}"), ratio / theory, 1.0, 0.05);
         }
     }
 }
@@ -416,7 +415,7 @@ fn initiation_needs_consecutive_measurements() {
         assert!(!tracker.initiated(), "{kind:?}: a gap restarts initiation");
         assert_eq!(e.velocity, 0.0);
         let e = tracker.update(1.52);
-        close(e.velocity, 0.02 / T, 1e-12, "first-difference velocity");
+        within("first-difference velocity", e.velocity, 0.02 / T, 1e-12);
         assert_eq!(e.position, 1.52);
         assert_eq!(tracker.initiated(), kind.motion() == TargetMotion::ConstantVelocity);
     }
@@ -429,9 +428,9 @@ fn initiation_needs_consecutive_measurements() {
         tracker.update(x(1.0));
         let e = tracker.update(x(2.0));
         assert!(tracker.initiated());
-        close(e.position, x(2.0), 1e-12, "3-point position");
-        close(e.velocity, v0 + a * 2.0 * T, 1e-10, "3-point velocity");
-        close(e.acceleration, a, 1e-7, "3-point acceleration");
+        within("3-point position", e.position, x(2.0), 1e-12);
+        within("3-point velocity", e.velocity, v0 + a * 2.0 * T, 1e-10);
+        within("3-point acceleration", e.acceleration, a, 1e-7);
         assert_eq!(tracker.covariance().is_some(), kind == FilterKind::KalmanAcceleration);
     }
 }
@@ -501,13 +500,13 @@ fn dropouts_coast_and_bad_values_never_poison_the_estimate() {
             };
             tracker.update(y);
         }
-        close(
+        within(
+            &format!("{kind:?}: velocity after dropouts"),
             tracker.estimate().velocity,
             0.7,
             1e-9,
-            &format!("{kind:?}: velocity after dropouts"),
         );
-        close(tracker.estimate().position, 0.1 + 0.7 * 799.0 * T, 1e-9, "position after dropouts");
+        within("position after dropouts", tracker.estimate().position, 0.1 + 0.7 * 799.0 * T, 1e-9);
     }
     // Unusable parameters are replaced or clamped, never propagated.
     let mut odd = Vec::new();
@@ -552,7 +551,7 @@ fn reset_forgets_the_target_and_book_uses_the_defaults() {
         let e = tracker.update(-1.0);
         assert_eq!((e.position, e.velocity, e.acceleration), (-1.0, 0.0, 0.0));
         if !matches!(kind, FilterKind::Kalman | FilterKind::KalmanAcceleration) {
-            close(tracker.gains().alpha, 0.65, 0.0, "default α");
+            within("default α", tracker.gains().alpha, 0.65, 0.0);
         }
     }
 }
@@ -604,11 +603,11 @@ fn kalman_covariance_is_the_actual_prediction_error_covariance() {
                 for j in 0..n {
                     let actual = sum[i][j] / trials as f64;
                     let scale = (p[i][i] * p[j][j]).sqrt();
-                    close(
+                    within(
+                        &format!("{motion:?} step {step} P[{i}][{j}]"),
                         actual,
                         p[i][j],
                         0.06 * scale,
-                        &format!("{motion:?} step {step} P[{i}][{j}]"),
                     );
                 }
             }

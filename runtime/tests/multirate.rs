@@ -4,6 +4,9 @@
 
 use symdyn_runtime::{Camera, Compensator, DelayAxis, HostAxis, MultiRate};
 
+mod common;
+use common::j6_drive;
+
 const DT: f64 = 1e-4;
 
 /// Seconds from a target step at the first field to the camera's first motion.
@@ -69,20 +72,10 @@ fn with_both_clocks_at_20_ms_the_loop_is_its_difference_equation() {
 
 #[test]
 fn the_unimate_axis_follows_the_linear_model_for_small_slow_motions() {
-    use symdyn_runtime::{Axis, Drive, Friction, PositionLoop, UnimateAxis};
-    // Joint 6's drive (Table 2.13 values) without friction, so only the servo dynamics
-    // differ from the pure delay.
-    let d = Drive {
-        jm: 33e-6,
-        gear: 76.686,
-        km: 0.0534,
-        rm: 3.9,
-        ki: 0.2,
-        imax: 1.5,
-        vmax: 40.0,
-        encoder: 500.0,
-        friction: Friction::NONE,
-    };
+    use symdyn_runtime::{Axis, Friction, PositionLoop, UnimateAxis};
+    // Joint 6's drive without friction, so only the servo dynamics differ from the pure
+    // delay.
+    let d = j6_drive(Friction::NONE);
     let axis = UnimateAxis::new(Axis::new(40e-6, d), PositionLoop::new(16, true));
     let c = Compensator::proportional(0.08 / 708.0);
     let camera = Camera { target_radius: 40.0, ..Camera::BOOK };

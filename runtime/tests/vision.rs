@@ -2,6 +2,9 @@
 
 use symdyn_runtime::{Camera, SingleRate, disc};
 
+mod common;
+use common::{Z, poly_eval, zadd, zmul, zpow, zscale};
+
 #[test]
 fn the_centroid_of_a_rasterised_disc_is_unbiased_over_sub_pixel_offsets() {
     // Binary rasterisation quantises the blob, but averaged over sub-pixel positions the
@@ -109,31 +112,14 @@ fn the_pid_loop_poles_are_those_of_its_characteristic_polynomial() {
     let (poles, n) = lp.poles();
     assert_eq!(n, 5);
     for p in &poles[..n] {
-        let z = num_complex(p.re, p.im);
-        let val = add(
-            mul(pow(z, 3), pow(add(z, (-1.0, 0.0)), 2)),
-            scale(mul(add(z, (-0.3, 0.0)), add(z, (-0.9, 0.0))), k),
+        let z = (p.re, p.im);
+        let val = zadd(
+            zmul(zpow(z, 3), zpow(zadd(z, (-1.0, 0.0)), 2)),
+            zscale(zmul(zadd(z, (-0.3, 0.0)), zadd(z, (-0.9, 0.0))), k),
         );
         assert!(val.0.abs() < 1e-12 && val.1.abs() < 1e-12, "{val:?}");
     }
     assert!(lp.dominant_pole().abs() < 1.0, "stable");
-}
-
-type C = (f64, f64);
-fn num_complex(re: f64, im: f64) -> C {
-    (re, im)
-}
-fn add(a: C, b: C) -> C {
-    (a.0 + b.0, a.1 + b.1)
-}
-fn mul(a: C, b: C) -> C {
-    (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
-}
-fn scale(a: C, k: f64) -> C {
-    (a.0 * k, a.1 * k)
-}
-fn pow(a: C, n: u32) -> C {
-    (0..n).fold((1.0, 0.0), |acc, _| mul(acc, a))
 }
 
 #[test]
@@ -152,11 +138,6 @@ fn the_multirate_delay_pattern_repeats_every_140_ms_with_a_6_to_8_ms_mean() {
         let d = multirate_mean_delay(tv, tr, 0.003);
         assert!(d.is_nan() || d >= 0.0, "{tv} {tr}: {d}");
     }
-}
-
-/// `p(z)` for real coefficients, highest power first.
-fn eval_poly(p: &[f64], z: C) -> C {
-    p.iter().fold((0.0, 0.0), |acc, &c| add(mul(acc, z), (c, 0.0)))
 }
 
 #[test]
@@ -187,25 +168,25 @@ fn pole_placement_on_the_single_rate_plant_gives_the_denominator_of_eq_7_23() {
     lp.compensator = d;
     let (p, m) = lp.poles();
     assert_eq!(m, 6);
-    let acl = |z: C| {
+    let acl = |z: Z| {
         let mut v = (1.0, 0.0);
         for q in [(0.6, 0.4), (0.6, -0.4), (0.4, 0.0)] {
-            v = mul(v, add(z, scale(q, -1.0)));
+            v = zmul(v, zadd(z, zscale(q, -1.0)));
         }
-        mul(v, pow(z, 3))
+        zmul(v, zpow(z, 3))
     };
     for z in &p[..m] {
         let z = (z.re, z.im);
-        let ch = add(
-            mul(eval_poly(&r[..=3], z), eval_poly(&[1.0, -1.0, 0.0, 0.0], z)),
-            scale(eval_poly(&s[..=3], z), 708.0),
+        let ch = zadd(
+            zmul(poly_eval(&r[..=3], z), poly_eval(&[1.0, -1.0, 0.0, 0.0], z)),
+            zscale(poly_eval(&s[..=3], z), 708.0),
         );
         assert!(ch.0.hypot(ch.1) < 1e-9, "a root of the characteristic polynomial");
     }
     for z in [(0.3, 0.2), (-0.7, 0.1), (1.2, -0.5)] {
-        let ch = add(
-            mul(eval_poly(&r[..=3], z), eval_poly(&[1.0, -1.0, 0.0, 0.0], z)),
-            scale(eval_poly(&s[..=3], z), 708.0),
+        let ch = zadd(
+            zmul(poly_eval(&r[..=3], z), poly_eval(&[1.0, -1.0, 0.0, 0.0], z)),
+            zscale(poly_eval(&s[..=3], z), 708.0),
         );
         let want = acl(z);
         assert!((ch.0 - want.0).abs() < 1e-9 && (ch.1 - want.1).abs() < 1e-9, "{ch:?} {want:?}");
@@ -246,17 +227,17 @@ fn pole_placement_solves_the_diophantine_equation_for_other_plants() {
         let (s, r, n) = d.polynomials();
         // R has (z − 1)^t.
         if t == 1 {
-            assert!(eval_poly(&r[..=n], (1.0, 0.0)).0.abs() < 1e-12);
+            assert!(poly_eval(&r[..=n], (1.0, 0.0)).0.abs() < 1e-12);
         }
         for z in [(0.3, 0.2), (-0.7, 0.1), (1.2, -0.5)] {
-            let lhs = add(
-                mul(eval_poly(a, z), eval_poly(&r[..=n], z)),
-                mul(eval_poly(b, z), eval_poly(&s[..=n], z)),
+            let lhs = zadd(
+                zmul(poly_eval(a, z), poly_eval(&r[..=n], z)),
+                zmul(poly_eval(b, z), poly_eval(&s[..=n], z)),
             );
-            let lhs = scale(lhs, 1.0 / a[0]);
-            let mut want = pow(z, (2 * (a.len() - 1 + t) - 1 - t - poles.len()) as u32);
+            let lhs = zscale(lhs, 1.0 / a[0]);
+            let mut want = zpow(z, (2 * (a.len() - 1 + t) - 1 - t - poles.len()) as u32);
             for q in poles {
-                want = mul(want, add(z, (-q.re, -q.im)));
+                want = zmul(want, zadd(z, (-q.re, -q.im)));
             }
             assert!(
                 (lhs.0 - want.0).abs() < 1e-9 && (lhs.1 - want.1).abs() < 1e-9,
