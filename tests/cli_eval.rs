@@ -2,12 +2,7 @@
 
 mod common;
 
-use common::{json, symdyn};
-
-fn floats(v: &serde_json::Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
-}
-
+use common::{floats, json, symdyn};
 #[test]
 fn json_has_every_key_with_the_right_shape() {
     let v = json(&["eval", "robots/puma560.yaml", "--q", "0,45deg,-180deg,0,pi/4,0", "--json"]);

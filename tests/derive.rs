@@ -5,6 +5,8 @@ mod common;
 
 use std::f64::consts::PI;
 
+use common::close;
+
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use symdyn_compiler::{ChainSelection, JointKind, NumericEngine, load};
@@ -62,15 +64,6 @@ const COVERED: [&str; 9] = [
     "workcell.urdf",
 ];
 
-/// Equal to 1e-12 of the block's size: an entry that cancels to a small value carries the
-/// rounding of the larger terms it is summed from.
-fn close(what: &str, got: &[f64], want: &[f64]) {
-    let scale = want.iter().fold(1.0_f64, |m, w| m.max(w.abs()));
-    for (g, w) in got.iter().zip(want) {
-        assert!((g - w).abs() <= 1e-12 * scale, "{what}: {g} vs {w} (scale {scale})");
-    }
-}
-
 fn check<const N: usize, D: symdyn_runtime::Dynamics<N>>(
     model: &D,
     file: &str,
@@ -95,13 +88,18 @@ fn check<const N: usize, D: symdyn_runtime::Dynamics<N>>(
         let e = engine.evaluate(&q, &qd, &qdd).unwrap();
         let flat = |m: &[[f64; N]]| m.iter().flatten().copied().collect::<Vec<_>>();
         let row_major = |m: &nalgebra::DMatrix<f64>| m.transpose().as_slice().to_vec();
-        close(&format!("{file} torque"), &model.torque(&q, &qd, &qdd), e.torque.as_slice());
-        close(&format!("{file} gravity"), &model.gravity(&q), e.gravity.as_slice());
-        close(&format!("{file} coriolis"), &model.coriolis(&q, &qd), e.coriolis.as_slice());
-        close(&format!("{file} inertia"), &flat(&model.inertia(&q)), &row_major(&e.inertia));
-        close(&format!("{file} jacobian0"), &flat(&model.jacobian0(&q)), &row_major(&e.jacobian0));
+        close(&format!("{file} torque"), &model.torque(&q, &qd, &qdd), e.torque.as_slice(), 1e-12);
+        close(&format!("{file} gravity"), &model.gravity(&q), e.gravity.as_slice(), 1e-12);
+        close(&format!("{file} coriolis"), &model.coriolis(&q, &qd), e.coriolis.as_slice(), 1e-12);
+        close(&format!("{file} inertia"), &flat(&model.inertia(&q)), &row_major(&e.inertia), 1e-12);
+        close(
+            &format!("{file} jacobian0"),
+            &flat(&model.jacobian0(&q)),
+            &row_major(&e.jacobian0),
+            1e-12,
+        );
         let fk: Vec<f64> = model.fkine(&q).iter().flatten().copied().collect();
-        close(&format!("{file} fkine"), &fk, e.fkine.transpose().as_slice());
+        close(&format!("{file} fkine"), &fk, e.fkine.transpose().as_slice(), 1e-12);
     }
 }
 
@@ -147,8 +145,13 @@ fn the_associated_functions_read_as_the_contract_says() {
     for _ in 0..100 {
         let q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
         let qd: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
-        close("torque", &Puma::torque(&q, &qd, &qd), &puma560::torque(&q, &qd, &qd));
-        close("inertia", Puma::inertia(&q).as_flattened(), puma560::inertia(&q).as_flattened());
+        close("torque", &Puma::torque(&q, &qd, &qd), &puma560::torque(&q, &qd, &qd), 1e-12);
+        close(
+            "inertia",
+            Puma::inertia(&q).as_flattened(),
+            puma560::inertia(&q).as_flattened(),
+            1e-12,
+        );
     }
 }
 
@@ -252,8 +255,8 @@ fn with_friction_the_derived_torque_with_adds_the_motors_friction() {
         for i in 0..6 {
             let friction: f64 = (0..6).map(|k| g[(k, i)] * tm[k]).sum();
             let yp: f64 = y[i].iter().zip(&p).map(|(a, b)| a * b).sum();
-            close("torque_with", &[with[i]], &[rigid[i] + friction]);
-            close("regressor", &[yp], &[with[i]]);
+            close("torque_with", &[with[i]], &[rigid[i] + friction], 1e-12);
+            close("regressor", &[yp], &[with[i]], 1e-12);
         }
     }
 }
@@ -281,5 +284,5 @@ fn the_derived_trait_forwards_the_derivative_family() {
         PumaFriction.forward_derivatives(&q, &qd, &tau),
         PumaFriction::forward_derivatives(&q, &qd, &tau)
     );
-    close("forward_dynamics", &PumaFriction.forward_dynamics(&q, &qd, &tau), &qdd);
+    close("forward_dynamics", &PumaFriction.forward_dynamics(&q, &qd, &tau), &qdd, 1e-12);
 }

@@ -66,15 +66,12 @@ struct Fourier {
 impl Fourier {
     fn from_json(v: &serde_json::Value) -> Fourier {
         let omega = v["omega"].as_f64().unwrap();
-        let list = |x: &serde_json::Value| -> Vec<f64> {
-            x.as_array().unwrap().iter().map(|y| y.as_f64().unwrap()).collect()
-        };
         let c = v["coefficients"].as_array().unwrap();
         Fourier {
             omega,
             q0: c.iter().map(|j| j["q0"].as_f64().unwrap()).collect(),
-            a: c.iter().map(|j| list(&j["a"])).collect(),
-            b: c.iter().map(|j| list(&j["b"])).collect(),
+            a: c.iter().map(|j| common::floats(&j["a"])).collect(),
+            b: c.iter().map(|j| common::floats(&j["b"])).collect(),
         }
     }
 
@@ -231,8 +228,7 @@ fn identification_recovers_the_payload_arm_within_three_sigma_and_predicts_torqu
     eprintln!("the payload moves {moved:?}");
     let saved: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-    let values: Vec<f64> =
-        saved["values"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    let values = common::floats(&saved["values"]);
     assert_eq!(values, estimates, "--out holds the estimates in torque_with's order");
 
     // Prediction along another excitation, noise-free: the identified model's torque (by

@@ -5,16 +5,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{json, symdyn};
-
-fn floats(v: &serde_json::Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap_or_else(|| panic!("not an array: {v}"))
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
-
+use common::{floats, json, symdyn};
 /// Reads the excitation CSV and appends `tau1..tau6` from `puma560::torque`; with
 /// `keep_rates` false the qd/qdd columns are dropped (identify then derives them).
 fn with_torques(csv: &Path, out: &Path, keep_rates: bool) -> usize {

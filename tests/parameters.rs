@@ -2,6 +2,9 @@
 //! same dynamics as the crate's functions, and the same computed-torque simulation as the
 //! plain `impl_dynamics!` type.
 
+mod common;
+
+use common::close;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use symdyn_runtime::{
@@ -11,15 +14,6 @@ use symdyn_runtime::{
 #[derive(Debug, Clone, Copy)]
 struct Puma;
 symdyn_runtime::impl_dynamics!(Puma, puma560);
-
-/// `got` equals `want` to `tol` relative to the larger of `want`'s largest entry and 1.
-fn close(what: &str, got: &[f64], want: &[f64], tol: f64) {
-    assert_eq!(got.len(), want.len());
-    let scale = want.iter().fold(1.0f64, |m, w| m.max(w.abs()));
-    for (g, w) in got.iter().zip(want) {
-        assert!((g - w).abs() <= tol * scale, "{what}: {g} vs {w} (scale {scale})");
-    }
-}
 
 fn identified() -> WithParameters<Puma, { puma560::PARAMS }> {
     WithParameters::new(Puma, puma560::PARAMETERS)

@@ -21,6 +21,25 @@ pub fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
+/// A JSON array of numbers.
+pub fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x.as_f64().unwrap_or_else(|| panic!("not a number: {x}")))
+        .collect()
+}
+
+/// Every entry of `got` is `want`'s to `tol` relative to the larger of 1 and `want`'s
+/// largest entry.
+pub fn close(what: &str, got: &[f64], want: &[f64], tol: f64) {
+    assert_eq!(got.len(), want.len(), "{what}: lengths");
+    let scale = want.iter().fold(1.0_f64, |m, w| m.max(w.abs()));
+    for (g, w) in got.iter().zip(want) {
+        assert!((g - w).abs() <= tol * scale, "{what}: {g} vs {w} (scale {scale})");
+    }
+}
+
 /// Compares `actual` with the golden file at `path` (relative to the root); with
 /// `SYMDYN_BLESS=1` rewrites the file instead. Fails with a line diff.
 pub fn assert_golden(path: &str, actual: &str) {
