@@ -61,13 +61,6 @@ impl Compiled {
         Evaluated { dq: m(0), dqd: m(1), c: m(2), bias: out[3 * n * n..].to_vec() }
     }
 }
-
-fn close(what: &str, got: &DMatrix<f64>, want: &DMatrix<f64>, tol: f64) {
-    let scale = want.amax().max(1.0);
-    let err = (got - want).amax();
-    assert!(err <= tol * scale, "{what}: error {err:e} (scale {scale:e})\n{got}\n{want}");
-}
-
 #[test]
 fn derivatives_match_differences_of_the_numeric_engine_on_every_robot() {
     for (name, robot) in common::robots() {
@@ -104,8 +97,8 @@ fn derivatives_match_differences_of_the_numeric_engine_on_every_robot() {
                 |s: f64| -> Vec<f64> { q.iter().zip(&qd).map(|(a, b)| a + s * b).collect() };
             mdot += (engine.inertia(&along(h)).unwrap() - engine.inertia(&along(-h)).unwrap())
                 / (2.0 * h);
-            close(&format!("{name}: dtau/dq"), &e.dq, &fq, 1e-6);
-            close(&format!("{name}: dtau/dqd"), &e.dqd, &fqd, 1e-6);
+            common::close(&format!("{name}: dtau/dq"), e.dq.as_slice(), fq.as_slice(), 1e-6);
+            common::close(&format!("{name}: dtau/dqd"), e.dqd.as_slice(), fqd.as_slice(), 1e-6);
             let qdv = nalgebra::DVector::from_column_slice(&qd);
             let cqd = &e.c * &qdv;
             let coriolis = engine.coriolis(&q, &qd).unwrap();
@@ -118,10 +111,10 @@ fn derivatives_match_differences_of_the_numeric_engine_on_every_robot() {
                 "{name}: bias"
             );
             let skew = &mdot - 2.0 * &e.c;
-            close(
+            common::close(
                 &format!("{name}: Ṁ − 2C + (Ṁ − 2C)ᵀ"),
-                &(&skew + skew.transpose()),
-                &DMatrix::zeros(n, n),
+                (&skew + skew.transpose()).as_slice(),
+                DMatrix::zeros(n, n).as_slice(),
                 1e-6 * mdot.amax().max(1.0),
             );
         }

@@ -6,6 +6,8 @@
 //! written one line per array entry, and changes one line, so the line of the defect is
 //! known by construction.
 
+mod common;
+
 use std::f64::consts::PI;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
@@ -149,11 +151,6 @@ fn words(e: &ModelError, expected: &[&str], found: &[&str]) {
         assert!(e.found.contains(w), "found {:?} should mention {w:?} ({e})", e.found);
     }
 }
-
-fn close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-12 * (1.0 + b.abs())
-}
-
 #[test]
 fn base_document_is_valid() {
     let r = parses(&edited(|_| {}));
@@ -323,7 +320,7 @@ fn symmetric_psd_inertia_matrix_is_accepted() {
     let text =
         with_line(INERTIA0, "    inertia: [[0.01, 0, 0], [0, 0.02, 0.001], [0, 0.001, 0.03]]");
     let r = parses(&text);
-    assert!(close(r.joints[0].body.inertia.trace(), 0.06));
+    common::close("inertia trace", &[r.joints[0].body.inertia.trace()], &[0.06], 1e-12);
 }
 
 #[test]
@@ -756,7 +753,7 @@ fn file_that_does_not_exist() {
 
 #[test]
 fn tip_selection_on_a_dh_file() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/puma560.yaml");
+    let path = common::robots_dir().join("puma560.yaml");
     let sel = ChainSelection { base: None, tip: Some("wrist_yaw".into()), ..Default::default() };
     let e = load(&path, &sel).expect_err("--tip needs URDF");
     assert_eq!(e.path, "");
@@ -782,7 +779,7 @@ fn angle_strings() {
         let text = with_line(THETA0, &format!("    theta: {s}"));
         let r = parses(&text);
         // For a revolute joint, theta is the offset added to q.
-        assert!(close(r.joints[0].offset, want), "{s}: {} != {want}", r.joints[0].offset);
+        common::close(s, &[r.joints[0].offset], &[want], 1e-12);
     }
 }
 
@@ -794,7 +791,7 @@ fn angle_strings_in_limits_and_twist() {
     });
     let r = parses(&text);
     let (lo, hi) = r.joints[0].limits.q.expect("limits");
-    assert!(close(lo, -3.0 * PI / 4.0) && close(hi, PI / 2.0), "{lo} {hi}");
+    common::close("limits", &[lo, hi], &[-3.0 * PI / 4.0, PI / 2.0], 1e-12);
 }
 
 #[test]
@@ -806,10 +803,10 @@ fn scientific_notation() {
     });
     let r = parses(&text);
     let j = &r.joints[0];
-    assert!(close(j.body.mass, 1e-3), "{}", j.body.mass);
+    common::close("mass", &[j.body.mass], &[1e-3], 1e-12);
     let m = j.motor.expect("motor");
-    assert!(close(m.jm, 200e-6), "{}", m.jm);
-    assert!(close(m.gear, -62.6111), "{}", m.gear);
+    common::close("Jm", &[m.jm], &[200e-6], 1e-12);
+    common::close("G", &[m.gear], &[-62.6111], 1e-12);
     assert_eq!(m.lm, Some(2.83e-3));
 }
 
@@ -837,7 +834,7 @@ fn prismatic_joint_and_defaults() {
     let text = "name: slider\nconvention: standard\nlinks:\n  - joint: prismatic\n    d: 0.25\n";
     let r = parses(text);
     assert_eq!(r.joints[0].kind, JointKind::Prismatic);
-    assert!(close(r.joints[0].offset, 0.25));
+    common::close("offset", &[r.joints[0].offset], &[0.25], 1e-12);
     assert_eq!(r.joints[0].name, "link1");
     // The default gravity of the spec.
     assert_eq!((r.gravity[0], r.gravity[1], r.gravity[2]), (0.0, 0.0, -9.81));

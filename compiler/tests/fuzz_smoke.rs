@@ -16,6 +16,7 @@
 //! of it are skipped (and counted). Once fixed, delete the line: the input then guards the
 //! fix like every other regression.
 
+mod common;
 #[path = "../../fuzz/src/mutate.rs"]
 mod mutate;
 #[path = "../../fuzz/src/targets.rs"]
@@ -39,10 +40,6 @@ const HANG: Duration =
 const MAX_LEN: usize = 8192;
 /// The CLI's main thread has 8 MiB of stack; the targets get the same.
 const STACK: usize = 8 << 20;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("the workspace root").to_path_buf()
-}
 
 /// The files of a directory, sorted by name (none if it does not exist).
 fn files(dir: &Path, ext: Option<&str>) -> Vec<(String, Vec<u8>)> {
@@ -72,8 +69,8 @@ struct Open {
 }
 
 fn open_findings(target: &str) -> Vec<Open> {
-    let text =
-        std::fs::read_to_string(root().join("fuzz/corpus/regressions/OPEN")).unwrap_or_default();
+    let text = std::fs::read_to_string(common::workspace().join("fuzz/corpus/regressions/OPEN"))
+        .unwrap_or_default();
     text.lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .filter_map(|l| {
@@ -169,11 +166,13 @@ fn campaign(
     let worker = move || {
         let start = Instant::now();
         let open = open_findings(target);
-        let mut seeds =
-            robots.map(|ext| files(&root().join("robots"), Some(ext))).unwrap_or_default();
-        seeds.extend(files(&root().join("fuzz/corpus/seeds").join(target), None));
+        let mut seeds = robots
+            .map(|ext| files(&common::workspace().join("robots"), Some(ext)))
+            .unwrap_or_default();
+        seeds.extend(files(&common::workspace().join("fuzz/corpus/seeds").join(target), None));
         assert!(!seeds.is_empty(), "{target}: no seeds");
-        let regressions = files(&root().join("fuzz/corpus/regressions").join(target), None);
+        let regressions =
+            files(&common::workspace().join("fuzz/corpus/regressions").join(target), None);
         let mut failures = Vec::new();
         let mut tally: BTreeMap<&str, usize> = BTreeMap::new();
         // Rejections without a position, by what they expected (the text after "expected").

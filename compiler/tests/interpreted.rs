@@ -20,20 +20,6 @@ use symdyn_runtime::{Arm, Dynamics, Friction};
 struct Puma;
 symdyn_runtime::impl_dynamics!(Puma, puma560);
 
-/// `max |got − want| / max(1, max |want|)`; NaN if any difference is (so `<=` fails).
-fn rel<'a>(got: impl IntoIterator<Item = &'a f64>, want: impl IntoIterator<Item = &'a f64>) -> f64 {
-    let (mut err, mut scale) = (0.0_f64, 1.0_f64);
-    for (g, w) in got.into_iter().zip(want) {
-        let d = (g - w).abs();
-        if d.is_nan() {
-            return f64::NAN;
-        }
-        err = err.max(d);
-        scale = scale.max(w.abs());
-    }
-    err / scale
-}
-
 /// A matrix's entries, row by row.
 fn rows(m: &DMatrix<f64>) -> Vec<f64> {
     (0..m.nrows()).flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)])).collect()
@@ -92,19 +78,29 @@ impl WithDof for AgainstNumeric<'_> {
             let at = format!("{} state {k}", self.name);
             let tol = 1e-12;
             let t = model.torque(&q, &qd, &qdd);
-            worst.record("torque", rel(&t, want.torque.as_slice()), tol, &at);
+            worst.record("torque", common::rel_err(&t, want.torque.as_slice()), tol, &at);
             let g = model.gravity(&q);
-            worst.record("gravity", rel(&g, want.gravity.as_slice()), tol, &at);
+            worst.record("gravity", common::rel_err(&g, want.gravity.as_slice()), tol, &at);
             let m = model.inertia(&q);
-            worst.record("inertia", rel(m.as_flattened(), &rows(&want.inertia)), tol, &at);
+            worst.record(
+                "inertia",
+                common::rel_err(m.as_flattened(), &rows(&want.inertia)),
+                tol,
+                &at,
+            );
             let c = model.coriolis(&q, &qd);
-            worst.record("coriolis", rel(&c, want.coriolis.as_slice()), tol, &at);
+            worst.record("coriolis", common::rel_err(&c, want.coriolis.as_slice()), tol, &at);
             let j = model.jacobian0(&q);
-            worst.record("jacobian0", rel(j.as_flattened(), &rows(&want.jacobian0)), tol, &at);
+            worst.record(
+                "jacobian0",
+                common::rel_err(j.as_flattened(), &rows(&want.jacobian0)),
+                tol,
+                &at,
+            );
             let f = model.fkine(&q);
             let fk: Vec<f64> =
                 (0..4).flat_map(|i| (0..4).map(move |j| (i, j))).map(|ij| want.fkine[ij]).collect();
-            worst.record("fkine", rel(f.as_flattened(), &fk), tol, &at);
+            worst.record("fkine", common::rel_err(f.as_flattened(), &fk), tol, &at);
         }
         worst
     }
@@ -198,14 +194,19 @@ impl WithDof for DerivativesAgainstDifferences<'_> {
             let (dq, dqd) = model.torque_derivatives(&q, &qd, &qdd);
             let c = model.coriolis_matrix(&q, &qd);
             let tol = 1e-6;
-            worst.record("dtau/dq", rel(dq.as_flattened(), &rows(&fq)), tol, &at);
-            worst.record("dtau/dqd", rel(dqd.as_flattened(), &rows(&fqd)), tol, &at);
-            worst.record("C (Christoffel)", rel(c.as_flattened(), &rows(&christoffel)), tol, &at);
+            worst.record("dtau/dq", common::rel_err(dq.as_flattened(), &rows(&fq)), tol, &at);
+            worst.record("dtau/dqd", common::rel_err(dqd.as_flattened(), &rows(&fqd)), tol, &at);
+            worst.record(
+                "C (Christoffel)",
+                common::rel_err(c.as_flattened(), &rows(&christoffel)),
+                tol,
+                &at,
+            );
             let cm = DMatrix::from_fn(N, N, |i, j| c[i][j]);
             let cqd = &cm * DVector::from_column_slice(&qd);
-            worst.record("C qd", rel(cqd.as_slice(), coriolis.as_slice()), 1e-11, &at);
+            worst.record("C qd", common::rel_err(cqd.as_slice(), coriolis.as_slice()), 1e-11, &at);
             let sum = &cm + cm.transpose();
-            worst.record("Mdot = C + C^T", rel(&rows(&sum), &rows(&mdot)), tol, &at);
+            worst.record("Mdot = C + C^T", common::rel_err(&rows(&sum), &rows(&mdot)), tol, &at);
         }
         worst
     }
@@ -258,7 +259,7 @@ fn against_generated(dags: Dags) {
         let mut exact = true;
         let mut dag = |what, a: &[f64], b: &[f64]| {
             exact &= a == b;
-            worst.record(what, rel(a, b), 1e-12, &at);
+            worst.record(what, common::rel_err(a, b), 1e-12, &at);
         };
         dag("torque", &model.torque(&q, &qd, &qdd), &Puma.torque(&q, &qd, &qdd));
         dag("gravity", &model.gravity(&q), &Puma.gravity(&q));
@@ -275,10 +276,10 @@ fn against_generated(dags: Dags) {
         differ += usize::from(!exact);
         // Cholesky here, the crate's unrolled LDLᵀ there: equal to rounding only.
         let (a, b) = (model.forward_dynamics(&q, &qd, &tau), Puma.forward_dynamics(&q, &qd, &tau));
-        worst.record("forward_dynamics", rel(&a, &b), 1e-12, &at);
+        worst.record("forward_dynamics", common::rel_err(&a, &b), 1e-12, &at);
         // And forward dynamics inverts the generated torque.
         let back = model.forward_dynamics(&q, &qd, &Puma.torque(&q, &qd, &qdd));
-        worst.record("forward(torque(qdd)) - qdd", rel(&back, &qdd), 1e-9, &at);
+        worst.record("forward(torque(qdd)) - qdd", common::rel_err(&back, &qdd), 1e-9, &at);
     }
     worst.report(&format!("puma560 ({dags:?}) against the generated crate"));
     eprintln!(

@@ -18,8 +18,6 @@
 use std::ops::{Add, Mul, Sub};
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Point3, Rotation3, Translation3, Vector3};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use symdyn_compiler::{JointKind, NumericEngine, Pose, Robot};
 
 mod common;
@@ -36,18 +34,6 @@ const FLOOR: f64 = 1e-12;
 
 // ---------------------------------------------------------------------------------------
 // Robots and random states.
-
-/// The robot as loaded (`STATES` states) and moved (`MOVED_STATES` states), with a seed each.
-fn cases(seed: u64) -> Vec<(String, Robot, usize, ChaCha8Rng)> {
-    let mut out = Vec::new();
-    for (k, (name, robot)) in robots().into_iter().enumerate() {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_add(1000 * k as u64));
-        let m = moved(&robot, &mut rng);
-        out.push((name.clone(), robot, STATES, rng.clone()));
-        out.push((format!("{name} (moved base/tool/gravity)"), m, MOVED_STATES, rng));
-    }
-    out
-}
 
 // ---------------------------------------------------------------------------------------
 // The Lagrangian formulation, from the joint transforms only.
@@ -167,13 +153,6 @@ where
 {
     stencil([f(-2.0 * h), f(-h), f(h), f(2.0 * h)], h)
 }
-
-fn shifted(q: &[f64], k: usize, s: f64) -> Vec<f64> {
-    let mut v = q.to_vec();
-    v[k] += s;
-    v
-}
-
 fn along(q: &[f64], dir: &[f64], t: f64) -> Vec<f64> {
     q.iter().zip(dir).map(|(a, b)| a + b * t).collect()
 }
@@ -254,7 +233,7 @@ fn state_text(q: &[f64], qd: &[f64]) -> String {
 #[test]
 fn joint_transform_is_origin_then_motion_about_the_axis() {
     // The Lagrangian below is built on this reading of `Joint::transform`.
-    for (name, robot, states, mut rng) in cases(1) {
+    for (name, robot, states, mut rng) in cases(1, STATES, MOVED_STATES) {
         for _ in 0..states {
             let q = random_q(&robot, &mut rng);
             for (joint, &(qi, _, _)) in robot.joints.iter().zip(&chain_state(&robot, &q)) {
@@ -283,7 +262,7 @@ fn joint_transform_is_origin_then_motion_about_the_axis() {
 
 #[test]
 fn forward_kinematics_matches_the_chain_composed_here() {
-    for (name, robot, states, mut rng) in cases(2) {
+    for (name, robot, states, mut rng) in cases(2, STATES, MOVED_STATES) {
         let engine = NumericEngine::new(&robot);
         let mut worst = Worst::default();
         for _ in 0..states {
@@ -299,7 +278,7 @@ fn forward_kinematics_matches_the_chain_composed_here() {
 
 #[test]
 fn inertia_matrix_matches_the_lagrangian() {
-    for (name, robot, states, mut rng) in cases(3) {
+    for (name, robot, states, mut rng) in cases(3, STATES, MOVED_STATES) {
         let engine = NumericEngine::new(&robot);
         let mut worst = Worst::default();
         for _ in 0..states {
@@ -316,7 +295,7 @@ fn inertia_matrix_matches_the_lagrangian() {
 
 #[test]
 fn gravity_matches_the_gradient_of_the_potential() {
-    for (name, robot, states, mut rng) in cases(4) {
+    for (name, robot, states, mut rng) in cases(4, STATES, MOVED_STATES) {
         let engine = NumericEngine::new(&robot);
         let mut analytic_vs_engine = Worst::default();
         let mut analytic_vs_fd = Worst::default();
@@ -341,7 +320,7 @@ fn gravity_matches_the_gradient_of_the_potential() {
 
 #[test]
 fn coriolis_matches_the_lagrangian() {
-    for (name, robot, states, mut rng) in cases(5) {
+    for (name, robot, states, mut rng) in cases(5, STATES, MOVED_STATES) {
         let engine = NumericEngine::new(&robot);
         let mut worst = Worst::default();
         let mut worst_plain = 0.0_f64;
@@ -367,7 +346,7 @@ fn coriolis_matches_the_lagrangian() {
 
 #[test]
 fn kinetic_energy_matches_the_body_velocities() {
-    for (name, robot, states, mut rng) in cases(6) {
+    for (name, robot, states, mut rng) in cases(6, STATES, MOVED_STATES) {
         let engine = NumericEngine::new(&robot);
         let mut mine = Worst::default();
         let mut theirs = Worst::default();

@@ -27,31 +27,9 @@ const FLOOR: f64 = 1e-12;
 
 static PUMA: LazyLock<Robot> = LazyLock::new(|| load_file(&robots_dir().join("puma560.yaml")));
 
-/// Every robot as loaded (`states` states) and moved (`moved_states` states), each with
-/// its own seeded generator.
-fn cases(seed: u64, states: usize, moved_states: usize) -> Vec<(String, Robot, usize, ChaCha8Rng)> {
-    let mut out = Vec::new();
-    for (k, (name, robot)) in robots().into_iter().enumerate() {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_add(1000 * k as u64));
-        let m = moved(&robot, &mut rng);
-        out.push((name.clone(), robot, states, rng.clone()));
-        if moved_states > 0 {
-            out.push((format!("{name} (moved base/tool/gravity)"), m, moved_states, rng));
-        }
-    }
-    out
-}
-
 fn dv(v: &[f64]) -> DVector<f64> {
     DVector::from_column_slice(v)
 }
-
-fn shifted(q: &[f64], k: usize, s: f64) -> Vec<f64> {
-    let mut v = q.to_vec();
-    v[k] += s;
-    v
-}
-
 /// `V(q) = −Σ m gᵀ p_c`, from the body poses `base · T_1(q_1) ⋯ T_i(q_i)`.
 fn potential(robot: &Robot, q: &[f64]) -> f64 {
     let mut pose = robot.base;

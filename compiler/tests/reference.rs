@@ -2,37 +2,14 @@
 //! closed-form two-link arm, and the same robot written three ways (DH, MDH, URDF).
 
 use std::f64::consts::PI;
-use std::path::PathBuf;
 
 use nalgebra::{DMatrix, DVector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{ChainSelection, NumericEngine, Robot, load};
+use symdyn_compiler::{NumericEngine, Robot};
 
-fn robot(file: &str) -> Robot {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
-    load(&path, &ChainSelection { allow_nonphysical: true, ..Default::default() })
-        .unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
-    let scale = a.iter().chain(b).fold(1.0f64, |m, v| m.max(v.abs()));
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol * scale)
-}
-
-fn random_state(r: &Robot, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-    let q = r
-        .joints
-        .iter()
-        .map(|j| {
-            let (lo, hi) = j.limits.q.unwrap_or((-PI, PI));
-            rng.random_range(lo..=hi)
-        })
-        .collect();
-    let qd = (0..r.dof()).map(|_| rng.random_range(-2.0..2.0)).collect();
-    let qdd = (0..r.dof()).map(|_| rng.random_range(-5.0..5.0)).collect();
-    (q, qd, qdd)
-}
+mod common;
+use common::{close, random_state, robot};
 
 const QN: [f64; 6] = [0.0, PI / 4.0, -PI, 0.0, PI / 4.0, 0.0];
 /// `../shared/spec/puma560.md`: gravity torque at qn.
@@ -85,11 +62,11 @@ fn two_link_arm_matches_its_closed_form() {
     for _ in 0..2000 {
         let (q, qd, qdd) = random_state(&r, &mut rng);
         let (tau, m, h, g) = two_link_closed_form(&q, &qd, &qdd);
-        assert!(close(e.torque(&q, &qd, &qdd).unwrap().as_slice(), &tau, 1e-12));
-        assert!(close(e.gravity(&q).unwrap().as_slice(), &g, 1e-12));
-        assert!(close(e.coriolis(&q, &qd).unwrap().as_slice(), &h, 1e-12));
+        close("torque", e.torque(&q, &qd, &qdd).unwrap().as_slice(), &tau, 1e-12);
+        close("gravity", e.gravity(&q).unwrap().as_slice(), &g, 1e-12);
+        close("coriolis", e.coriolis(&q, &qd).unwrap().as_slice(), &h, 1e-12);
         let mm = e.inertia(&q).unwrap();
-        assert!(close(mm.as_slice(), &[m[0][0], m[1][0], m[0][1], m[1][1]], 1e-12));
+        close("inertia", mm.as_slice(), &[m[0][0], m[1][0], m[0][1], m[1][1]], 1e-12);
         // The tip: (l c1 + l c12, l s1 + l s12).
         let t = e.fkine(&q).unwrap();
         let (x, y) = (q[0].cos() + (q[0] + q[1]).cos(), q[0].sin() + (q[0] + q[1]).sin());
@@ -113,12 +90,7 @@ fn assert_same_dynamics(a: &Robot, b: &Robot, states: usize, seed: u64) {
             ("fkine", x.fkine.as_slice(), y.fkine.as_slice()),
         ];
         for (what, u, v) in pairs {
-            assert!(
-                close(u, v, 1e-12),
-                "{} vs {}: {what} at q = {q:?}\n{u:?}\n{v:?}",
-                a.name,
-                b.name
-            );
+            close(&format!("{} vs {}: {what} at q = {q:?}", a.name, b.name), u, v, 1e-12);
         }
     }
 }
@@ -253,10 +225,7 @@ fn random_chains_agree_in_standard_and_modified_dh() {
 fn a_payload_adds_its_weight_through_the_tool_jacobian() {
     // The camera of Table 2.11 (0.425 kg) at the wrist centre, which is the Puma's tool
     // origin: its gravity torque is m Jvᵀ(−g) with the tool Jacobian.
-    let base = std::fs::read_to_string(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/puma560.yaml"),
-    )
-    .unwrap();
+    let base = std::fs::read_to_string(common::robots_dir().join("puma560.yaml")).unwrap();
     let with = format!(
         "{base}payload: {{mass: 0.425, com: [0, 0, 0], inertia: [6.2e-3, 6.2e-3, 1.0e-3, 0, 0, 0]}}\n"
     );

@@ -58,15 +58,6 @@ fn with_standard(robot: &Robot, reg: &Regressor, values: &[f64]) -> Robot {
     }
     r
 }
-
-fn state(robot: &Robot, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-    (
-        common::random_q(robot, rng),
-        common::random_rates(robot, rng),
-        common::random_rates(robot, rng),
-    )
-}
-
 /// Motor friction seen by the links, `Gᵀ τ_f(G qd)`, from the model's motor-side values.
 fn friction_torque(robot: &Robot, qd: &[f64]) -> DVector<f64> {
     let g = robot.gear_matrix();
@@ -112,7 +103,7 @@ fn the_base_regressor_times_the_parameters_is_the_torque_on_every_robot() {
         let states = 10_000;
         let mut worst = 0.0f64;
         for _ in 0..states {
-            let (q, qd, qdd) = state(&robot, &mut rng);
+            let (q, qd, qdd) = common::random_state(&robot, &mut rng);
             let tau = engine.torque(&q, &qd, &qdd).unwrap();
             let scale = tau.amax().max(1.0);
             let y = reg.matrix(&q, &qd, &qdd);
@@ -136,7 +127,7 @@ fn friction_columns_give_the_models_motor_friction() {
         let p = DVector::from_vec(reg.values());
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         for _ in 0..2000 {
-            let (q, qd, qdd) = state(&robot, &mut rng);
+            let (q, qd, qdd) = common::random_state(&robot, &mut rng);
             let want = engine.torque(&q, &qd, &qdd).unwrap() + friction_torque(&robot, &qd);
             let got = reg.matrix(&q, &qd, &qdd) * &p;
             let with = reg.torque_with(p.as_slice(), &q, &qd, &qdd);
@@ -155,7 +146,7 @@ fn standard_columns_are_the_torques_sensitivity_to_each_parameter() {
         let reg = Regressor::new(&robot, false).unwrap();
         let values: Vec<f64> = reg.standard.iter().map(|p| p.value).collect();
         let mut rng = ChaCha8Rng::seed_from_u64(5);
-        let (q, qd, qdd) = state(&robot, &mut rng);
+        let (q, qd, qdd) = common::random_state(&robot, &mut rng);
         let y = reg.standard_matrix(&q, &qd, &qdd);
         let base = NumericEngine::new(&robot).torque(&q, &qd, &qdd).unwrap();
         for s in 0..reg.standard.len() {
@@ -206,7 +197,7 @@ fn a_chain_too_large_to_expand_groups_on_samples() {
     let p = reg.values();
     let mut rng = ChaCha8Rng::seed_from_u64(31);
     for _ in 0..500 {
-        let (q, qd, qdd) = state(&robot, &mut rng);
+        let (q, qd, qdd) = common::random_state(&robot, &mut rng);
         let tau = engine.torque(&q, &qd, &qdd).unwrap();
         let with = reg.torque_with(&p, &q, &qd, &qdd);
         let err = (&with - &tau).amax() / tau.amax().max(1.0);
@@ -223,7 +214,7 @@ fn independent_and_complete(name: &str, robot: &Robot, reg: &Regressor) {
     let mut ys = DMatrix::zeros(states * n, reg.standard.len());
     let mut yb = DMatrix::zeros(states * n, reg.base.len());
     for s in 0..states {
-        let (q, qd, qdd) = state(robot, &mut rng);
+        let (q, qd, qdd) = common::random_state(robot, &mut rng);
         ys.view_mut((s * n, 0), (n, reg.standard.len()))
             .copy_from(&reg.standard_matrix(&q, &qd, &qdd));
         yb.view_mut((s * n, 0), (n, reg.base.len())).copy_from(&reg.matrix(&q, &qd, &qdd));
@@ -280,7 +271,7 @@ fn changes_that_keep_the_base_parameters_keep_the_torque() {
         let (e0, r1) = (NumericEngine::new(&robot), with_standard(&robot, &reg, &moved));
         let e1 = NumericEngine::new(&r1);
         for _ in 0..200 {
-            let (q, qd, qdd) = state(&robot, &mut rng);
+            let (q, qd, qdd) = common::random_state(&robot, &mut rng);
             let (t0, t1) = (e0.torque(&q, &qd, &qdd).unwrap(), e1.torque(&q, &qd, &qdd).unwrap());
             assert!(
                 (&t0 - &t1).amax() < 1e-10 * t0.amax().max(1.0),
@@ -292,7 +283,7 @@ fn changes_that_keep_the_base_parameters_keep_the_torque() {
         bumped[reg.base[0].terms[0].0] += 0.5;
         let r2 = with_standard(&robot, &reg, &bumped);
         let e2 = NumericEngine::new(&r2);
-        let (q, qd, qdd) = state(&robot, &mut rng);
+        let (q, qd, qdd) = common::random_state(&robot, &mut rng);
         let (t0, t2) = (e0.torque(&q, &qd, &qdd).unwrap(), e2.torque(&q, &qd, &qdd).unwrap());
         assert!((&t0 - &t2).amax() > 1e-6, "{name}: {} has no effect", reg.base[0].name);
     }

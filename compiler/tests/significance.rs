@@ -1,20 +1,13 @@
 //! Significance ranking, culling and the Monte-Carlo report against hand computations and
 //! a direct recomputation with the numeric engine.
 
-use std::path::PathBuf;
+mod common;
 
+use common::robot;
 use symdyn_compiler::{
-    ChainSelection, NumericEngine, Peaks, Robot, SymbolicDynamics, Var, culled, expand, kept, load,
-    monte_carlo, rank, states,
+    NumericEngine, Peaks, Robot, SymbolicDynamics, Var, culled, expand, kept, monte_carlo, rank,
+    states,
 };
-
-fn robot(file: &str) -> Robot {
-    load(
-        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file),
-        &ChainSelection::default(),
-    )
-    .unwrap()
-}
 
 fn expansion(r: &Robot) -> Vec<symdyn_compiler::Poly> {
     let d = SymbolicDynamics::new(r).unwrap();

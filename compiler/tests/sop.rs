@@ -1,32 +1,12 @@
 //! The sum-of-products form against the factored DAGs it was expanded from, and its split
 //! into M, C qd and G against the separately built inertia, Coriolis and gravity DAGs.
 
-use std::f64::consts::PI;
-
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{JointKind, NumericEngine, Robot, SymbolicDynamics, Var, expand, split};
+use symdyn_compiler::{NumericEngine, Robot, SymbolicDynamics, Var, expand, split};
 
 mod common;
-use common::robots;
-
-fn random_state(robot: &Robot, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-    let q = robot
-        .independent()
-        .into_iter()
-        .map(|j| {
-            let (lo, hi) = j.limits.q.unwrap_or(match j.kind {
-                JointKind::Revolute => (-PI, PI),
-                JointKind::Prismatic => (-0.5, 0.5),
-            });
-            rng.random_range(lo..=hi)
-        })
-        .collect();
-    let qd = (0..robot.dof()).map(|_| rng.random_range(-3.0..3.0)).collect();
-    let qdd = (0..robot.dof()).map(|_| rng.random_range(-10.0..10.0)).collect();
-    (q, qd, qdd)
-}
-
+use common::{random_state, robots};
 /// The value of every variable at a state.
 fn vars<'a>(
     robot: &'a Robot,
@@ -43,11 +23,6 @@ fn vars<'a>(
         Var::Param(_) => f64::NAN,
     }
 }
-
-fn close(a: f64, b: f64, scale: f64) -> bool {
-    (a - b).abs() <= 1e-10 * scale.max(1.0)
-}
-
 #[test]
 fn the_expansion_equals_the_factored_form_and_splits_into_m_c_g() {
     for (name, robot) in robots() {
@@ -69,15 +44,16 @@ fn the_expansion_equals_the_factored_form_and_splits_into_m_c_g() {
             // Size of what the terms add up to, for a relative tolerance.
             for i in 0..n {
                 let scale: f64 = torque[i].terms.iter().map(|(m, c)| (c * m.eval(&at)).abs()).sum();
-                assert!(close(torque[i].eval(&at), e.torque[i], scale), "{name} torque {i}");
-                assert!(close(parts[i].gravity.eval(&at), e.gravity[i], scale), "{name} G {i}");
+                let tol = 1e-10 * scale.max(1.0);
+                assert!((torque[i].eval(&at) - e.torque[i]).abs() <= tol, "{name} torque {i}");
+                assert!((parts[i].gravity.eval(&at) - e.gravity[i]).abs() <= tol, "{name} G {i}");
                 assert!(
-                    close(parts[i].coriolis.eval(&at), e.coriolis[i], scale),
+                    (parts[i].coriolis.eval(&at) - e.coriolis[i]).abs() <= tol,
                     "{name} C qd {i}"
                 );
                 for j in 0..n {
                     assert!(
-                        close(parts[i].inertia[j].eval(&at), e.inertia[(i, j)], scale),
+                        (parts[i].inertia[j].eval(&at) - e.inertia[(i, j)]).abs() <= tol,
                         "{name} M {i},{j}"
                     );
                 }

@@ -3,8 +3,9 @@
 //! here from `urdf-rs` data with nalgebra's own Euler angles, Jacobians by central
 //! differences.
 
+mod common;
+
 use std::collections::HashMap;
-use std::path::PathBuf;
 
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
@@ -37,7 +38,7 @@ fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
 }
 
 fn tree(file: &str, chain: &[&str], tip: &str) -> Tree {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
+    let path = common::robots_dir().join(file);
     // urdf-rs refuses a `<texture/>` without a file name, which the dynamics never read.
     let text = std::fs::read_to_string(path).unwrap().replace("<texture/>", "");
     let r = urdf_rs::read_from_string(&text).unwrap();
@@ -137,7 +138,7 @@ fn energy_m_g(t: &Tree, q: &[f64], g: Vector3<f64>) -> (DMatrix<f64>, DVector<f6
 }
 
 fn check(file: &str, chain: &[&str], tip: &str, selection: ChainSelection) {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
+    let path = common::robots_dir().join(file);
     let robot = load(&path, &selection).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(robot.dof(), chain.len());
     let t = tree(file, chain, tip);
@@ -212,7 +213,7 @@ fn a_tilted_wall_mount_keeps_the_world_frame() {
     check("workcell.urdf", &["shoulder", "reach", "twist"], "tool0", ChainSelection::default());
     // The mount does not leave gravity along the base link's own -z: on this wall it pulls
     // the shoulder (whose axis is the plate's normal) as no floor-standing arm's would be.
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/workcell.urdf");
+    let path = common::robots_dir().join("workcell.urdf");
     let r = load(&path, &ChainSelection { base: Some("arm_base".into()), ..Default::default() })
         .unwrap();
     let g = NumericEngine::new(&r).gravity(&[0.0, 0.1, 0.0]).unwrap();
@@ -223,7 +224,7 @@ fn a_tilted_wall_mount_keeps_the_world_frame() {
 fn a_chain_from_a_middle_base_starts_there() {
     // `flange` splits link 4 of arm7 by a fixed joint, but the links above it move: a base
     // there is refused, naming the joint it hangs below.
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/arm7.urdf");
+    let path = common::robots_dir().join("arm7.urdf");
     let sel = ChainSelection {
         base: Some("link3".into()),
         tip: Some("link6".into()),
@@ -242,7 +243,7 @@ fn a_chain_from_a_middle_base_starts_there() {
 /// tags evaluated at the expanded state and combined with a selection written out here.
 #[test]
 fn mimic_joints_against_the_unconstrained_chain() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robots/gripper_mimic.urdf");
+    let path = common::robots_dir().join("gripper_mimic.urdf");
     let text = std::fs::read_to_string(&path).unwrap();
     let free_text: String =
         text.lines().filter(|l| !l.contains("<mimic")).collect::<Vec<_>>().join("\n");

@@ -1,15 +1,12 @@
 //! The fixation loop called as a library: against the closed loop worked out separately,
 //! the book's figures, and the pan axis taken from a robot's drive.
 
+mod common;
+use common::{model, puma};
 use symdyn_experiments::fixation::{
     Controller, FixationSetup, LoopModel, TwoAxisSetup, fixate, pan_axis, two_axis,
 };
 use symdyn_runtime::{Complex, roots};
-
-fn puma() -> symdyn_compiler::Robot {
-    symdyn_experiments::puma().unwrap()
-}
-
 #[test]
 fn pole_placement_moves_along_its_root_locus_with_the_lens_gain() {
     // Eq. 7.23's design, from the book's numbers alone: on the plant Klens/(z²(z − 1)) with
@@ -72,11 +69,7 @@ fn the_pan_axis_is_the_robots_joint_drive_at_its_nominal_pose() {
     };
     assert_ne!(rms(4), rms(6));
     // A drive without the motor data is a clear error naming what is missing.
-    let stanford = symdyn_compiler::load(
-        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/stanford.yaml"),
-        &Default::default(),
-    )
-    .unwrap();
+    let stanford = model("stanford.yaml", None);
     let err = pan_axis(&stanford, 6).unwrap_err().to_string();
     assert_eq!(
         err,

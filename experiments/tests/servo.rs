@@ -1,6 +1,8 @@
 //! The servo experiments called as a library, each against an independent computation or
 //! the book's value.
 
+mod common;
+use common::{model, puma};
 use symdyn_experiments::servo::{
     ComputedTorqueSetup, CurrentStepSetup, DigitalFrequencySetup, HybridSetup, Joints,
     UnimateMoveSetup, computed_torque, current_step, digital_velocity_frequency, hybrid,
@@ -8,11 +10,6 @@ use symdyn_experiments::servo::{
 };
 use symdyn_experiments::{Puma, QN, drive};
 use symdyn_runtime::{Axis, Drive, Dynamics, Friction, VelocityLoop};
-
-/// The compiled-in Puma 560.
-fn puma() -> symdyn_compiler::Robot {
-    symdyn_experiments::puma().unwrap()
-}
 
 #[test]
 fn the_simulated_digital_velocity_loop_follows_its_discrete_linear_model() {
@@ -221,14 +218,6 @@ fn hybrid_control_takes_over_and_settles_on_the_target() {
     assert!(run.settled_at < 1.0 && (run.final_angle() + 0.0884).abs() < 0.002);
     let far = hybrid(&puma(), &HybridSetup { target: Some(-0.08), ..Default::default() }).unwrap();
     assert!(far.final_angle() < run.final_angle());
-}
-
-/// A model file from the repository's `robots/`.
-fn model(file: &str, tip: Option<&str>) -> symdyn_compiler::Robot {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
-    let selection =
-        symdyn_compiler::ChainSelection { tip: tip.map(str::to_string), ..Default::default() };
-    symdyn_compiler::load(&path, &selection).unwrap()
 }
 
 #[test]

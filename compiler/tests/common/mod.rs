@@ -5,12 +5,22 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 use nalgebra::{Rotation3, Translation3, Unit, Vector3};
-use rand::Rng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use symdyn_compiler::{ChainSelection, JointKind, Pose, Robot, load};
 
+/// The workspace root (this crate's parent directory).
+pub fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("the workspace root").to_path_buf()
+}
+
 pub fn robots_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots")
+    workspace().join("robots")
+}
+
+/// `robots/<file>`, loaded.
+pub fn robot(file: &str) -> Robot {
+    load_file(&robots_dir().join(file))
 }
 
 pub fn robot_files() -> Vec<PathBuf> {
@@ -83,6 +93,62 @@ pub fn normalish(rng: &mut ChaCha8Rng) -> f64 {
 
 pub fn random_rates(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
     (0..robot.dof()).map(|_| normalish(rng)).collect()
+}
+
+/// A random state `(q, qd, qdd)`: `random_q`, then `random_rates` twice.
+pub fn random_state(robot: &Robot, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let q = random_q(robot, rng);
+    let qd = random_rates(robot, rng);
+    (q, qd, random_rates(robot, rng))
+}
+
+/// `q` with entry `k` moved by `s`.
+pub fn shifted(q: &[f64], k: usize, s: f64) -> Vec<f64> {
+    let mut v = q.to_vec();
+    v[k] += s;
+    v
+}
+
+/// Every robot as loaded (`states` states) and moved (`moved_states` states, none if 0),
+/// each with its own seeded generator.
+pub fn cases(
+    seed: u64,
+    states: usize,
+    moved_states: usize,
+) -> Vec<(String, Robot, usize, ChaCha8Rng)> {
+    let mut out = Vec::new();
+    for (k, (name, robot)) in robots().into_iter().enumerate() {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_add(1000 * k as u64));
+        let m = moved(&robot, &mut rng);
+        out.push((name.clone(), robot, states, rng.clone()));
+        if moved_states > 0 {
+            out.push((format!("{name} (moved base/tool/gravity)"), m, moved_states, rng));
+        }
+    }
+    out
+}
+
+/// The largest difference of `got` and `want` relative to the larger of 1 and `want`'s
+/// largest entry (NaN if a difference is).
+pub fn rel_err(got: &[f64], want: &[f64]) -> f64 {
+    let (mut err, mut scale) = (0.0_f64, 1.0_f64);
+    for (g, w) in got.iter().zip(want) {
+        let d = (g - w).abs();
+        if d.is_nan() {
+            return f64::NAN;
+        }
+        err = err.max(d);
+        scale = scale.max(w.abs());
+    }
+    err / scale
+}
+
+/// Every entry of `got` is `want`'s to `tol` relative to the larger of 1 and `want`'s
+/// largest entry.
+pub fn close(what: &str, got: &[f64], want: &[f64], tol: f64) {
+    assert_eq!(got.len(), want.len(), "{what}: lengths");
+    let err = rel_err(got, want);
+    assert!(err <= tol, "{what}: relative error {err:e} (tolerance {tol:e})\n{got:?}\n{want:?}");
 }
 
 pub fn random_pose(rng: &mut ChaCha8Rng) -> Pose {
