@@ -27,7 +27,7 @@ pub enum Dags {
     /// The grouped (customised Newton–Euler) recursion that `symdyn build` and the derive
     /// emit ([`regressor::group`](crate::regressor::group): base parameters folded in as
     /// constants, each function where that is cheaper): fewer operations (the Puma's torque
-    /// 373 against 484) and the emitted crate's values bit for bit. It is built through the
+    /// 355 against 456) and the emitted crate's values bit for bit. It is built through the
     /// regressor's base-parameter analysis, as `symdyn build` is, and that grows about
     /// fourfold a joint (chains of 7, 8, 9, 10 revolute joints: 0.4 s, 1.6 s, 8 s, and 29 s
     /// in 3.3 GB; 12 joints ran out of 24 GB).

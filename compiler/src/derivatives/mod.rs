@@ -11,7 +11,7 @@
 //! `∂τ/∂q̇` is not swept at all: the torque's velocity part is `Σ_jk Γ_ijk q̇_j q̇_k` with the
 //! Christoffel symbols `Γ` symmetric in `j, k`, so `∂τ/∂q̇ = 2C` for the Christoffel-form
 //! Coriolis matrix `C`, which is built from the `n` sweeps of `∂M/∂q_k` anyway. On the
-//! Puma that is 766 operations where sweeping `q̇` took 1336 (the pair: 2233, was 2710).
+//! Puma that is 766 operations where sweeping `q̇` took 1336 (the pair: 2099).
 //! The derivatives are then factored like everything else: they are nodes of the same
 //! arena.
 //!

@@ -5,7 +5,7 @@
 //! vanishes and every grouped one is a single constant: the same torque (to rounding, the
 //! values being sums of the standard ones) in fewer operations. On the Puma 560 `torque`
 //! falls from 456 to 355 operations, `gravity` from 121 to 40, and `∂τ/∂q`, differentiated
-//! from it, from 1467 to 943. The general recursion stays the reference (`symdyn ops`
+//! from it, from 1333 to 899. The general recursion stays the reference (`symdyn ops`
 //! reports it) and the one the sum-of-products analyses expand: their term counts are the
 //! book's, with no rounding residue of a grouping in them.
 
