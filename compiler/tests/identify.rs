@@ -22,7 +22,7 @@ struct Case {
 }
 
 fn case(file: &str) -> Case {
-    let robot = common::load_file(&common::robots_dir().join(file));
+    let robot = common::robot(file);
     let reg = Regressor::new(&robot, false).unwrap();
     let options = Options { evaluations: 300, seed: 7, ..Options::default() };
     let excitation = identify::optimise(&reg, &identify::envelopes(&robot), &options).unwrap();

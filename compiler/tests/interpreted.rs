@@ -229,10 +229,6 @@ fn the_derivatives_match_differences_of_the_numeric_engine_on_every_robot() {
     all.report("every robot");
 }
 
-fn puma() -> Robot {
-    common::load_file(&common::robots_dir().join("puma560.yaml"))
-}
-
 #[test]
 fn the_puma_agrees_with_the_generated_crate() {
     for dags in [Dags::Grouped, Dags::General] {
@@ -242,7 +238,7 @@ fn the_puma_agrees_with_the_generated_crate() {
 
 /// Every function of `Interpreted<6>` on `dags` against the generated crate at 10⁴ states.
 fn against_generated(dags: Dags) {
-    let robot = puma();
+    let robot = common::robot("puma560.yaml");
     let model = Interpreted::<6>::with_dags(&robot, dags).unwrap();
     assert_eq!(model.dags(), dags);
     let mut rng = ChaCha8Rng::seed_from_u64(41);
@@ -303,30 +299,29 @@ impl WithDof for Which {
     }
 }
 
-fn chain(joints: usize) -> Robot {
-    common::chain(joints)
-}
-
 #[test]
 fn dispatch_picks_the_number_of_joints() {
-    assert_eq!(dispatch(&chain(1), Which).unwrap(), (1, 1, "chain1".to_string()));
-    assert_eq!(dispatch(&puma(), Which).unwrap(), (6, 6, "puma560".to_string()));
-    let grouped = dispatch_with(&puma(), Dags::Grouped, Which).unwrap();
+    assert_eq!(dispatch(&common::chain(1), Which).unwrap(), (1, 1, "chain1".to_string()));
+    assert_eq!(
+        dispatch(&common::robot("puma560.yaml"), Which).unwrap(),
+        (6, 6, "puma560".to_string())
+    );
+    let grouped = dispatch_with(&common::robot("puma560.yaml"), Dags::Grouped, Which).unwrap();
     assert_eq!(grouped, (6, 6, "puma560".to_string()));
-    let arm7 = common::load_file(&common::robots_dir().join("arm7.urdf"));
+    let arm7 = common::robot("arm7.urdf");
     assert_eq!(dispatch(&arm7, Which).unwrap().0, 7);
     // Mimic followers are not joints of the model.
-    let gripper = common::load_file(&common::robots_dir().join("gripper_mimic.urdf"));
+    let gripper = common::robot("gripper_mimic.urdf");
     assert_eq!(gripper.joints.len(), 5);
     assert_eq!(dispatch(&gripper, Which).unwrap().0, 3);
-    let err = dispatch(&chain(13), Which).unwrap_err();
+    let err = dispatch(&common::chain(13), Which).unwrap_err();
     assert_eq!(err, InterpretedError::Unsupported { found: 13 });
     assert_eq!(err.to_string(), "expected 1 to 12 joints, found 13");
     // The longest and the shortest chain dispatch takes, against the numeric engine (the
     // general DAGs of 12 joints build in milliseconds).
-    assert_eq!(dispatch(&chain(12), Which).unwrap().0, 12);
+    assert_eq!(dispatch(&common::chain(12), Which).unwrap().0, 12);
     for joints in [1, 12] {
-        let (robot, name) = (chain(joints), format!("chain{joints}"));
+        let (robot, name) = (common::chain(joints), format!("chain{joints}"));
         let visitor = AgainstNumeric { name: &name, robot: &robot, states: 200, seed: 9 };
         dispatch(&robot, visitor).unwrap().report(&name);
     }
@@ -334,13 +329,13 @@ fn dispatch_picks_the_number_of_joints() {
 
 #[test]
 fn a_model_of_the_wrong_size_is_an_error() {
-    let err = Interpreted::<5>::new(&puma()).unwrap_err();
+    let err = Interpreted::<5>::new(&common::robot("puma560.yaml")).unwrap_err();
     assert_eq!(err, InterpretedError::Dof { robot: "puma560".into(), expected: 5, found: 6 });
     assert_eq!(
         err.to_string(),
         "`puma560` has 6 independent joints (mimic followers not counted), expected 5"
     );
-    let gripper = common::load_file(&common::robots_dir().join("gripper_mimic.urdf"));
+    let gripper = common::robot("gripper_mimic.urdf");
     assert!(matches!(
         Interpreted::<5>::new(&gripper),
         Err(InterpretedError::Dof { expected: 5, found: 3, .. })
@@ -350,7 +345,7 @@ fn a_model_of_the_wrong_size_is_an_error() {
 
 #[test]
 fn non_finite_states_give_non_finite_values_without_a_panic() {
-    let model = Interpreted::<6>::new(&puma()).unwrap();
+    let model = Interpreted::<6>::new(&common::robot("puma560.yaml")).unwrap();
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300] {
         let q = [0.1, bad, 0.3, -0.2, 0.5, 0.0];
         let x = [bad; 6];
@@ -372,7 +367,7 @@ fn non_finite_states_give_non_finite_values_without_a_panic() {
 fn the_model_is_send_and_sync() {
     fn send_sync<T: Send + Sync + Clone + std::fmt::Debug>() {}
     send_sync::<Interpreted<6>>();
-    let model = Interpreted::<6>::new(&puma()).unwrap();
+    let model = Interpreted::<6>::new(&common::robot("puma560.yaml")).unwrap();
     let q = [0.1, -0.4, 0.3, 0.2, -0.5, 0.7];
     let want = model.gravity(&q);
     std::thread::scope(|s| {
@@ -399,7 +394,7 @@ fn hold(model: Interpreted<7>, q0: [f64; 7], compensate: bool) -> (f64, f64, boo
 
 #[test]
 fn an_arm_under_gravity_compensation_stays_at_rest() {
-    let robot = common::load_file(&common::robots_dir().join("arm7.urdf"));
+    let robot = common::robot("arm7.urdf");
     let model = Interpreted::<7>::new(&robot).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let q0 = array::<7>(&common::random_q(&robot, &mut rng));

@@ -25,7 +25,7 @@ const FLOOR: f64 = 1e-12;
 // ---------------------------------------------------------------------------------------
 // Robots and random states.
 
-static PUMA: LazyLock<Robot> = LazyLock::new(|| load_file(&robots_dir().join("puma560.yaml")));
+static PUMA: LazyLock<Robot> = LazyLock::new(|| robot("puma560.yaml"));
 
 fn dv(v: &[f64]) -> DVector<f64> {
     DVector::from_column_slice(v)

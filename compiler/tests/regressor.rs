@@ -121,7 +121,7 @@ fn the_base_regressor_times_the_parameters_is_the_torque_on_every_robot() {
 #[test]
 fn friction_columns_give_the_models_motor_friction() {
     for file in ["puma560.yaml", "stanford.yaml"] {
-        let robot = common::load_file(&common::robots_dir().join(file));
+        let robot = common::robot(file);
         let reg = Regressor::new(&robot, true).unwrap();
         let engine = NumericEngine::new(&robot);
         let p = DVector::from_vec(reg.values());
@@ -294,7 +294,7 @@ fn the_puma_groups_as_khalil_and_gautier_count() {
     // PUMA 560 (standard DH, armature): 36 base inertial parameters plus the armature of
     // joints 3–6 (Ia1 folds into ZZR1 since axis 1 is vertical and first; Ia2 into ZZR2,
     // since axis 2 is perpendicular to it and link 2's z-rate is qd2 alone).
-    let robot = common::load_file(&common::robots_dir().join("puma560.yaml"));
+    let robot = common::robot("puma560.yaml");
     let reg = Regressor::new(&robot, false).unwrap();
     assert_eq!(reg.standard.len(), 66);
     assert_eq!(reg.base.len(), 40);
