@@ -3,8 +3,9 @@
 //! over its seeds (`robots/`, `fuzz/corpus/seeds/<target>/`), the committed crash corpus
 //! (`fuzz/corpus/regressions/<target>/`) and a fixed-seed run of structure-aware mutations
 //! (`fuzz/src/mutate.rs`, libFuzzer's custom mutator). An input that panics or takes more
-//! than a second (release) fails the test and is written to `target/fuzz-smoke/<target>/`
-//! for `cargo fuzz run <target> FILE` and for the regressions directory; a runaway input
+//! than a second (release) fails the test and is written to `tmp/fuzz-smoke/<target>/` in
+//! the target directory (cargo's `CARGO_TARGET_TMPDIR`, wherever that directory is), for
+//! `cargo fuzz run <target> FILE` and for the regressions directory; a runaway input
 //! (4 GiB resident, or two minutes) aborts the test process after writing itself there as
 //! `runaway`. The long campaign is `fuzz/run.sh`; see `fuzz/README.md`.
 //!
@@ -15,6 +16,7 @@
 //! of it are skipped (and counted). Once fixed, delete the line: the input then guards the
 //! fix like every other regression.
 
+mod common;
 #[path = "../../fuzz/src/mutate.rs"]
 mod mutate;
 #[path = "../../fuzz/src/targets.rs"]
@@ -38,10 +40,6 @@ const HANG: Duration =
 const MAX_LEN: usize = 8192;
 /// The CLI's main thread has 8 MiB of stack; the targets get the same.
 const STACK: usize = 8 << 20;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("the workspace root").to_path_buf()
-}
 
 /// The files of a directory, sorted by name (none if it does not exist).
 fn files(dir: &Path, ext: Option<&str>) -> Vec<(String, Vec<u8>)> {
@@ -71,8 +69,8 @@ struct Open {
 }
 
 fn open_findings(target: &str) -> Vec<Open> {
-    let text =
-        std::fs::read_to_string(root().join("fuzz/corpus/regressions/OPEN")).unwrap_or_default();
+    let text = std::fs::read_to_string(common::workspace().join("fuzz/corpus/regressions/OPEN"))
+        .unwrap_or_default();
     text.lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .filter_map(|l| {
@@ -149,10 +147,10 @@ fn run(target: &'static str, f: fn(&[u8]) -> Outcome, data: &[u8]) -> Result<Out
 }
 
 fn save(target: &str, what: &str, data: &[u8]) -> PathBuf {
-    let dir = root().join("target/fuzz-smoke").join(target);
-    std::fs::create_dir_all(&dir).expect("target/fuzz-smoke is writable");
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz-smoke").join(target);
+    std::fs::create_dir_all(&dir).expect("the target directory is writable");
     let path = dir.join(what);
-    std::fs::write(&path, data).expect("target/fuzz-smoke is writable");
+    std::fs::write(&path, data).expect("the target directory is writable");
     path
 }
 
@@ -168,11 +166,13 @@ fn campaign(
     let worker = move || {
         let start = Instant::now();
         let open = open_findings(target);
-        let mut seeds =
-            robots.map(|ext| files(&root().join("robots"), Some(ext))).unwrap_or_default();
-        seeds.extend(files(&root().join("fuzz/corpus/seeds").join(target), None));
+        let mut seeds = robots
+            .map(|ext| files(&common::workspace().join("robots"), Some(ext)))
+            .unwrap_or_default();
+        seeds.extend(files(&common::workspace().join("fuzz/corpus/seeds").join(target), None));
         assert!(!seeds.is_empty(), "{target}: no seeds");
-        let regressions = files(&root().join("fuzz/corpus/regressions").join(target), None);
+        let regressions =
+            files(&common::workspace().join("fuzz/corpus/regressions").join(target), None);
         let mut failures = Vec::new();
         let mut tally: BTreeMap<&str, usize> = BTreeMap::new();
         // Rejections without a position, by what they expected (the text after "expected").

@@ -20,20 +20,6 @@ use symdyn_runtime::{Arm, Dynamics, Friction};
 struct Puma;
 symdyn_runtime::impl_dynamics!(Puma, puma560);
 
-/// `max |got − want| / max(1, max |want|)`; NaN if any difference is (so `<=` fails).
-fn rel<'a>(got: impl IntoIterator<Item = &'a f64>, want: impl IntoIterator<Item = &'a f64>) -> f64 {
-    let (mut err, mut scale) = (0.0_f64, 1.0_f64);
-    for (g, w) in got.into_iter().zip(want) {
-        let d = (g - w).abs();
-        if d.is_nan() {
-            return f64::NAN;
-        }
-        err = err.max(d);
-        scale = scale.max(w.abs());
-    }
-    err / scale
-}
-
 /// A matrix's entries, row by row.
 fn rows(m: &DMatrix<f64>) -> Vec<f64> {
     (0..m.nrows()).flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)])).collect()
@@ -92,19 +78,29 @@ impl WithDof for AgainstNumeric<'_> {
             let at = format!("{} state {k}", self.name);
             let tol = 1e-12;
             let t = model.torque(&q, &qd, &qdd);
-            worst.record("torque", rel(&t, want.torque.as_slice()), tol, &at);
+            worst.record("torque", common::rel_err(&t, want.torque.as_slice()), tol, &at);
             let g = model.gravity(&q);
-            worst.record("gravity", rel(&g, want.gravity.as_slice()), tol, &at);
+            worst.record("gravity", common::rel_err(&g, want.gravity.as_slice()), tol, &at);
             let m = model.inertia(&q);
-            worst.record("inertia", rel(m.as_flattened(), &rows(&want.inertia)), tol, &at);
+            worst.record(
+                "inertia",
+                common::rel_err(m.as_flattened(), &rows(&want.inertia)),
+                tol,
+                &at,
+            );
             let c = model.coriolis(&q, &qd);
-            worst.record("coriolis", rel(&c, want.coriolis.as_slice()), tol, &at);
+            worst.record("coriolis", common::rel_err(&c, want.coriolis.as_slice()), tol, &at);
             let j = model.jacobian0(&q);
-            worst.record("jacobian0", rel(j.as_flattened(), &rows(&want.jacobian0)), tol, &at);
+            worst.record(
+                "jacobian0",
+                common::rel_err(j.as_flattened(), &rows(&want.jacobian0)),
+                tol,
+                &at,
+            );
             let f = model.fkine(&q);
             let fk: Vec<f64> =
                 (0..4).flat_map(|i| (0..4).map(move |j| (i, j))).map(|ij| want.fkine[ij]).collect();
-            worst.record("fkine", rel(f.as_flattened(), &fk), tol, &at);
+            worst.record("fkine", common::rel_err(f.as_flattened(), &fk), tol, &at);
         }
         worst
     }
@@ -198,14 +194,19 @@ impl WithDof for DerivativesAgainstDifferences<'_> {
             let (dq, dqd) = model.torque_derivatives(&q, &qd, &qdd);
             let c = model.coriolis_matrix(&q, &qd);
             let tol = 1e-6;
-            worst.record("dtau/dq", rel(dq.as_flattened(), &rows(&fq)), tol, &at);
-            worst.record("dtau/dqd", rel(dqd.as_flattened(), &rows(&fqd)), tol, &at);
-            worst.record("C (Christoffel)", rel(c.as_flattened(), &rows(&christoffel)), tol, &at);
+            worst.record("dtau/dq", common::rel_err(dq.as_flattened(), &rows(&fq)), tol, &at);
+            worst.record("dtau/dqd", common::rel_err(dqd.as_flattened(), &rows(&fqd)), tol, &at);
+            worst.record(
+                "C (Christoffel)",
+                common::rel_err(c.as_flattened(), &rows(&christoffel)),
+                tol,
+                &at,
+            );
             let cm = DMatrix::from_fn(N, N, |i, j| c[i][j]);
             let cqd = &cm * DVector::from_column_slice(&qd);
-            worst.record("C qd", rel(cqd.as_slice(), coriolis.as_slice()), 1e-11, &at);
+            worst.record("C qd", common::rel_err(cqd.as_slice(), coriolis.as_slice()), 1e-11, &at);
             let sum = &cm + cm.transpose();
-            worst.record("Mdot = C + C^T", rel(&rows(&sum), &rows(&mdot)), tol, &at);
+            worst.record("Mdot = C + C^T", common::rel_err(&rows(&sum), &rows(&mdot)), tol, &at);
         }
         worst
     }
@@ -228,10 +229,6 @@ fn the_derivatives_match_differences_of_the_numeric_engine_on_every_robot() {
     all.report("every robot");
 }
 
-fn puma() -> Robot {
-    common::load_file(&common::robots_dir().join("puma560.yaml"))
-}
-
 #[test]
 fn the_puma_agrees_with_the_generated_crate() {
     for dags in [Dags::Grouped, Dags::General] {
@@ -241,7 +238,7 @@ fn the_puma_agrees_with_the_generated_crate() {
 
 /// Every function of `Interpreted<6>` on `dags` against the generated crate at 10⁴ states.
 fn against_generated(dags: Dags) {
-    let robot = puma();
+    let robot = common::robot("puma560.yaml");
     let model = Interpreted::<6>::with_dags(&robot, dags).unwrap();
     assert_eq!(model.dags(), dags);
     let mut rng = ChaCha8Rng::seed_from_u64(41);
@@ -258,7 +255,7 @@ fn against_generated(dags: Dags) {
         let mut exact = true;
         let mut dag = |what, a: &[f64], b: &[f64]| {
             exact &= a == b;
-            worst.record(what, rel(a, b), 1e-12, &at);
+            worst.record(what, common::rel_err(a, b), 1e-12, &at);
         };
         dag("torque", &model.torque(&q, &qd, &qdd), &Puma.torque(&q, &qd, &qdd));
         dag("gravity", &model.gravity(&q), &Puma.gravity(&q));
@@ -288,7 +285,7 @@ fn against_generated(dags: Dags) {
         differ += usize::from(!exact);
         // And forward dynamics inverts the generated torque.
         let back = model.forward_dynamics(&q, &qd, &Puma.torque(&q, &qd, &qdd));
-        worst.record("forward(torque(qdd)) - qdd", rel(&back, &qdd), 1e-9, &at);
+        worst.record("forward(torque(qdd)) - qdd", common::rel_err(&back, &qdd), 1e-9, &at);
     }
     worst.report(&format!("puma560 ({dags:?}) against the generated crate"));
     eprintln!(
@@ -312,30 +309,29 @@ impl WithDof for Which {
     }
 }
 
-fn chain(joints: usize) -> Robot {
-    common::chain(joints)
-}
-
 #[test]
 fn dispatch_picks_the_number_of_joints() {
-    assert_eq!(dispatch(&chain(1), Which).unwrap(), (1, 1, "chain1".to_string()));
-    assert_eq!(dispatch(&puma(), Which).unwrap(), (6, 6, "puma560".to_string()));
-    let grouped = dispatch_with(&puma(), Dags::Grouped, Which).unwrap();
+    assert_eq!(dispatch(&common::chain(1), Which).unwrap(), (1, 1, "chain1".to_string()));
+    assert_eq!(
+        dispatch(&common::robot("puma560.yaml"), Which).unwrap(),
+        (6, 6, "puma560".to_string())
+    );
+    let grouped = dispatch_with(&common::robot("puma560.yaml"), Dags::Grouped, Which).unwrap();
     assert_eq!(grouped, (6, 6, "puma560".to_string()));
-    let arm7 = common::load_file(&common::robots_dir().join("arm7.urdf"));
+    let arm7 = common::robot("arm7.urdf");
     assert_eq!(dispatch(&arm7, Which).unwrap().0, 7);
     // Mimic followers are not joints of the model.
-    let gripper = common::load_file(&common::robots_dir().join("gripper_mimic.urdf"));
+    let gripper = common::robot("gripper_mimic.urdf");
     assert_eq!(gripper.joints.len(), 5);
     assert_eq!(dispatch(&gripper, Which).unwrap().0, 3);
-    let err = dispatch(&chain(13), Which).unwrap_err();
+    let err = dispatch(&common::chain(13), Which).unwrap_err();
     assert_eq!(err, InterpretedError::Unsupported { found: 13 });
     assert_eq!(err.to_string(), "expected 1 to 12 joints, found 13");
     // The longest and the shortest chain dispatch takes, against the numeric engine (the
     // general DAGs of 12 joints build in milliseconds).
-    assert_eq!(dispatch(&chain(12), Which).unwrap().0, 12);
+    assert_eq!(dispatch(&common::chain(12), Which).unwrap().0, 12);
     for joints in [1, 12] {
-        let (robot, name) = (chain(joints), format!("chain{joints}"));
+        let (robot, name) = (common::chain(joints), format!("chain{joints}"));
         let visitor = AgainstNumeric { name: &name, robot: &robot, states: 200, seed: 9 };
         dispatch(&robot, visitor).unwrap().report(&name);
     }
@@ -343,13 +339,13 @@ fn dispatch_picks_the_number_of_joints() {
 
 #[test]
 fn a_model_of_the_wrong_size_is_an_error() {
-    let err = Interpreted::<5>::new(&puma()).unwrap_err();
+    let err = Interpreted::<5>::new(&common::robot("puma560.yaml")).unwrap_err();
     assert_eq!(err, InterpretedError::Dof { robot: "puma560".into(), expected: 5, found: 6 });
     assert_eq!(
         err.to_string(),
         "`puma560` has 6 independent joints (mimic followers not counted), expected 5"
     );
-    let gripper = common::load_file(&common::robots_dir().join("gripper_mimic.urdf"));
+    let gripper = common::robot("gripper_mimic.urdf");
     assert!(matches!(
         Interpreted::<5>::new(&gripper),
         Err(InterpretedError::Dof { expected: 5, found: 3, .. })
@@ -359,7 +355,7 @@ fn a_model_of_the_wrong_size_is_an_error() {
 
 #[test]
 fn non_finite_states_give_non_finite_values_without_a_panic() {
-    let model = Interpreted::<6>::new(&puma()).unwrap();
+    let model = Interpreted::<6>::new(&common::robot("puma560.yaml")).unwrap();
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300] {
         let q = [0.1, bad, 0.3, -0.2, 0.5, 0.0];
         let x = [bad; 6];
@@ -381,7 +377,7 @@ fn non_finite_states_give_non_finite_values_without_a_panic() {
 fn the_model_is_send_and_sync() {
     fn send_sync<T: Send + Sync + Clone + std::fmt::Debug>() {}
     send_sync::<Interpreted<6>>();
-    let model = Interpreted::<6>::new(&puma()).unwrap();
+    let model = Interpreted::<6>::new(&common::robot("puma560.yaml")).unwrap();
     let q = [0.1, -0.4, 0.3, 0.2, -0.5, 0.7];
     let want = model.gravity(&q);
     std::thread::scope(|s| {
@@ -408,7 +404,7 @@ fn hold(model: Interpreted<7>, q0: [f64; 7], compensate: bool) -> (f64, f64, boo
 
 #[test]
 fn an_arm_under_gravity_compensation_stays_at_rest() {
-    let robot = common::load_file(&common::robots_dir().join("arm7.urdf"));
+    let robot = common::robot("arm7.urdf");
     let model = Interpreted::<7>::new(&robot).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let q0 = array::<7>(&common::random_q(&robot, &mut rng));
