@@ -58,6 +58,9 @@ pub enum InterpretedError {
     /// Building the DAGs (or the regressor they are grouped through) ran past the node limit.
     #[error(transparent)]
     NodeLimit(#[from] NodeLimit),
+    /// The regressor the grouped DAGs are built through refused the robot.
+    #[error(transparent)]
+    Regressor(#[from] crate::regressor::RegressorError),
 }
 
 /// A robot's dynamics, `N` independent joints, interpreted from its DAGs: a

@@ -1198,11 +1198,241 @@ fn two_links_with_the_same_name_are_rejected() {
     assert!(e.expected.contains("unique link name"), "{e}");
 }
 
+// ---------------------------------------------------------------- magnitudes no robot has
+
+/// `BASE` with `line` replaced by `text`: rejected at `path`, at the column of `value`, the
+/// message naming the quantity and its bound (`expected`) and the value (`found`).
+#[track_caller]
+fn out_of_bounds(line: usize, text: &str, path: &str, value: &str, expected: &[&str], found: &str) {
+    let doc = with_line(line, text);
+    let e = fails(&doc);
+    check(&e, path, line, col(&doc, line, value), expected, &[found]);
+    words(&e, &["README.md", "Model files"], &[]);
+}
+
 #[test]
-fn values_that_overflow_when_combined_are_rejected() {
-    let text = "name: r\nconvention: standard\nlinks:\n  - {joint: revolute, mass: 1.0e308}\npayload: {mass: 1.0e308, com: [1.0e300, 0, 0]}\n";
-    let e = fails(text);
-    assert!(e.found.contains("overflow"), "{e}");
+fn dh_magnitudes_no_robot_has_are_refused_naming_the_bound() {
+    let length = ["a length", "at most 1e4 m"];
+    out_of_bounds(A0, "    a: 1e308", "links[0].a", "1e308", &length, "1e308 m");
+    out_of_bounds(A0 + 2, "    d: -1.5e4", "links[0].d", "-1.5e4", &length, "-1.5e4 m");
+    let angle = ["an angle", "at most 1e4 rad"];
+    out_of_bounds(THETA0, "    theta: 1e300", "links[0].theta", "1e300", &angle, "1e300 rad");
+    out_of_bounds(ALPHA0, "    alpha: \"1e300*pi\"", "links[0].alpha", "\"", &angle, "rad");
+    let gravity = ["a gravity component", "at most 1e3 m/s²"];
+    out_of_bounds(GRAVITY, "gravity: [0, 0, -1e308]", "gravity[2]", "-1e308", &gravity, "-1e308");
+    out_of_bounds(
+        MASS0,
+        "    mass: 1e308",
+        "links[0].mass",
+        "1e308",
+        &["a mass", "1e6 kg"],
+        "1e308 kg",
+    );
+    out_of_bounds(COM0, "    com: [0.1, 1e308, 0]", "links[0].com[1]", "1e308", &length, "1e308 m");
+    let inertia = ["an inertia", "at most 1e9 kg·m²"];
+    out_of_bounds(
+        INERTIA0,
+        "    inertia: [1e308, 0.02, 0.03, 0, 0, 0]",
+        "links[0].inertia[0]",
+        "1e308",
+        &inertia,
+        "1e308",
+    );
+    out_of_bounds(
+        INERTIA0,
+        "    inertia: [[0.01, 0, 0], [0, 0.02, 0], [0, 0, 2e9]]",
+        "links[0].inertia[2][2]",
+        "2e9",
+        &inertia,
+        "2e9",
+    );
+    out_of_bounds(
+        MOTOR0,
+        "    motor: {Jm: 1e308, G: 50}",
+        "links[0].motor.Jm",
+        "1e308",
+        &inertia,
+        "1e308",
+    );
+    let gear = ["a gear ratio", "from 1e-7 to 1e7"];
+    out_of_bounds(
+        MOTOR0,
+        "    motor: {Jm: 2e-4, G: 1e-300}",
+        "links[0].motor.G",
+        "1e-300",
+        &gear,
+        "1e-300",
+    );
+    out_of_bounds(
+        MOTOR0,
+        "    motor: {Jm: 2e-4, G: -1e8}",
+        "links[0].motor.G",
+        "-1e8",
+        &gear,
+        "-1e8",
+    );
+    out_of_bounds(
+        MOTOR0,
+        "    motor: {Jm: 2e-4, G: 50, Km: 0.2, vmax: 1e308}",
+        "links[0].motor.vmax",
+        "1e308",
+        &["a motor constant", "1e6"],
+        "1e308",
+    );
+    out_of_bounds(
+        FRICTION0,
+        "    friction: {viscous: {pos: 1e308, neg: 1e-3}}",
+        "links[0].friction.viscous.pos",
+        "1e308",
+        &["a viscous friction coefficient", "1e10"],
+        "1e308",
+    );
+    let torque = ["a torque or force", "at most 1e10"];
+    out_of_bounds(
+        FRICTION0,
+        "    friction: {coulomb: {pos: 0.1, neg: -1e308}, stiction: {pos: 0.2, neg: -0.2}}",
+        "links[0].friction.coulomb.neg",
+        "-1e308",
+        &torque,
+        "-1e308",
+    );
+    out_of_bounds(
+        LINK1 + 10,
+        "    friction: {B: 1.0e-3, Tc: [1e308, -0.1]}",
+        "links[1].friction.Tc[0]",
+        "1e308",
+        &torque,
+        "1e308",
+    );
+    out_of_bounds(
+        LIMITS0,
+        "    limits: {q: [-1e308, 1]}",
+        "links[0].limits.q[0]",
+        "-1e308",
+        &angle,
+        "-1e308 rad",
+    );
+    let speed = ["a joint speed", "1e4 rad/s or m/s"];
+    out_of_bounds(
+        LIMITS0,
+        "    limits: {qd: 1e308}",
+        "links[0].limits.qd",
+        "1e308",
+        &speed,
+        "1e308",
+    );
+    let acceleration = ["a joint acceleration", "1e6"];
+    out_of_bounds(
+        LIMITS0,
+        "    limits: {qdd: 1e7}",
+        "links[0].limits.qdd",
+        "1e7",
+        &acceleration,
+        "1e7",
+    );
+    out_of_bounds(
+        LIMITS0,
+        "    limits: {torque: 1e11}",
+        "links[0].limits.torque",
+        "1e11",
+        &torque,
+        "1e11",
+    );
+}
+
+#[test]
+fn dh_magnitudes_out_of_bounds_in_poses_payload_and_coupling() {
+    let text = inserted(4, "base: {xyz: [1e308, 0, 0]}");
+    let e = fails(&text);
+    check(&e, "base.xyz[0]", 4, col(&text, 4, "1e308"), &["a length"], &["1e308 m"]);
+    let text = inserted(4, "tool: {rpy: [0, -1e300, 0]}");
+    let e = fails(&text);
+    check(&e, "tool.rpy[1]", 4, col(&text, 4, "-1e300"), &["an angle"], &["-1e300 rad"]);
+    let text = inserted(CULL, "payload: {mass: 1, com: [0, 0, 1e308]}");
+    let e = fails(&text);
+    check(&e, "payload.com[2]", CULL, col(&text, CULL, "1e308"), &["a length"], &["1e308 m"]);
+    // The wrist coupling of the Puma (six joints, motors on 4 to 6).
+    let puma = include_str!("../../robots/puma560.yaml");
+    let line = puma.lines().position(|l| l.starts_with("coupling:")).expect("a coupling") + 1;
+    let text = puma.replace("G46: -0.01049", "G46: -1e308");
+    let e = fails(&text);
+    check(&e, "coupling.G46", line, col(&text, line, "-1e308"), &["a ratio", "1e7"], &["-1e308"]);
+    // A prismatic joint's limits are lengths.
+    let text = edited(|l| {
+        l[JOINT1 - 1] = "    joint: prismatic".into();
+        l[27] = "    limits: {q: [0, 2e4]}".into();
+    });
+    let e = fails(&text);
+    check(&e, "links[1].limits.q[1]", 28, col(&text, 28, "2e4"), &["a length"], &["2e4 m"]);
+}
+
+/// A six-joint DH model with every value at its bound (or where the bound makes the
+/// largest products: the least gear ratio under the largest coupling).
+fn at_the_bounds() -> String {
+    let link = "  - {joint: revolute, a: 1e4, alpha: \"90 deg\", d: -1e4, theta: 1e4, mass: 1e6, com: [1e4, -1e4, 1e4], inertia: [1e9, 1e9, 1e9, 0, 0, 0], motor: {Jm: 1e9, G: 1e-7, Km: 1e6, Rm: 1e6, Lm: 1e6, Ki: -1e6, imax: 1e6, vmax: 1e6}, friction: {B: 1e10, Tc: [1e10, -1e10]}, limits: {q: [-1e4, 1e4], qd: 1e4, qdd: 1e6, torque: 1e10}}";
+    let wrist = link.replace("G: 1e-7", "G: 1e7");
+    let mut text = String::from("name: huge\nconvention: standard\ngravity: [1e3, -1e3, 1e3]\n");
+    text.push_str("base: {xyz: [1e4, 1e4, -1e4], rpy: [1e4, 1, 2]}\ntool: {xyz: [1e4, 0, 1e4]}\n");
+    text.push_str("links:\n");
+    for i in 0..6 {
+        text.push_str(if i < 4 { link } else { &wrist });
+        text.push('\n');
+    }
+    text.push_str("coupling: {G45: 1e7, G46: -1e7, G56: 1e7}\n");
+    text.push_str(
+        "payload: {mass: 1e6, com: [1e4, 1e4, 1e4], inertia: [1e9, 1e9, 1e9, 0, 0, 0]}\n",
+    );
+    text
+}
+
+#[test]
+fn a_model_at_every_bound_loads_and_its_regressor_stays_finite() {
+    use symdyn_compiler::NumericEngine;
+    use symdyn_compiler::regressor::Regressor;
+    let robot = parses(&at_the_bounds());
+    assert_eq!(robot.dof(), 6);
+    let reg = Regressor::new(&robot, true).expect("finite products at the bounds");
+    assert!(reg.values().iter().all(|v| v.is_finite()), "{:?}", reg.values());
+    let engine = NumericEngine::new(&robot);
+    let q = [1e4, -1e4, 1e4, -1e4, 1e4, -1e4];
+    let (qd, qdd) = ([1e4; 6], [-1e6; 6]);
+    let e = engine.evaluate(&q, &qd, &qdd).expect("six joints");
+    let all = e.torque.iter().chain(e.inertia.iter()).chain(e.gravity.iter());
+    assert!(all.copied().all(f64::is_finite), "{e:?}");
+    let y = reg.matrix(&q, &qd, &qdd);
+    assert!(y.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn a_robot_built_in_code_with_absurd_values_is_an_error_not_a_panic() {
+    use symdyn_compiler::regressor::{Regressor, RegressorError};
+    use symdyn_compiler::{Dags, Interpreted, function_counts};
+    let planar = load_str(include_str!("../../robots/planar2.yaml"), "planar2.yaml").unwrap();
+    let mut long = planar.clone();
+    long.joints[1].origin.translation.vector.x = 1e308;
+    let mut heavy = planar.clone();
+    heavy.gravity.x = -1e308; // planar2 swings in the x-y plane
+    let mut nan = planar.clone();
+    nan.joints[0].body.mass = f64::NAN;
+    for (what, robot) in
+        [("a 1e308 m link", &long), ("a 1e308 m/s² gravity", &heavy), ("a NaN mass", &nan)]
+    {
+        let outcome = catch_unwind(AssertUnwindSafe(|| Regressor::new(robot, false)));
+        let result = outcome.unwrap_or_else(|_| panic!("{what}: Regressor::new panicked"));
+        match result {
+            Err(e @ RegressorError::NotFinite { .. }) => {
+                assert!(e.to_string().contains("not finite"), "{what}: {e}");
+            }
+            Err(e) => panic!("{what}: another error: {e}"),
+            Ok(r) => panic!("{what}: a regressor with base values {:?}", r.values()),
+        }
+        let interpreted = catch_unwind(AssertUnwindSafe(|| {
+            Interpreted::<2>::with_dags(robot, Dags::Grouped).map(|_| ())
+        }));
+        assert!(interpreted.expect("no panic").is_err(), "{what}: the grouped DAGs");
+        let counts = catch_unwind(AssertUnwindSafe(|| function_counts(robot).map(|_| ())));
+        assert!(counts.expect("no panic").is_err(), "{what}: symdyn ops' counts");
+    }
 }
 
 // ---------------------------------------------------------------- physical validity

@@ -12,6 +12,10 @@ use std::path::Path;
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::bounds::{
+    ACCELERATION, ANGLE, Bound, ELECTRICAL, GEAR, GRAVITY, INERTIA, LENGTH, MASS, RATIO, SPEED,
+    TORQUE, VISCOUS,
+};
 use super::pose::{rx, rz, tx, tz, xyz_rpy};
 use crate::error::ModelError;
 use crate::model::{
@@ -89,7 +93,7 @@ pub(crate) fn load(
         }
     };
     let gravity = match f.get("gravity") {
-        Some(c) => c.vec3()?,
+        Some(c) => vec3(&c, number, &GRAVITY)?,
         None => Vector3::new(0.0, 0.0, -9.81),
     };
     let base = f.get("base").map(|c| pose(&c)).transpose()?.unwrap_or_else(Pose::identity);
@@ -133,7 +137,7 @@ pub(crate) fn load(
     let cull = f.get("cull").map(|c| cull(&c, n)).transpose()?;
 
     let (joints, tool) = lower(convention, links, payload, tool);
-    let robot = Robot {
+    Ok(Robot {
         name,
         description,
         convention,
@@ -144,9 +148,7 @@ pub(crate) fn load(
         joints,
         coupling,
         cull,
-    };
-    super::check_finite(&robot, file)?;
-    Ok(robot)
+    })
 }
 
 fn lower(
@@ -213,11 +215,63 @@ pub fn valid_name(name: &str) -> bool {
         && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
 }
 
+/// The number `read` takes from `c`, refused beyond `bound` (at `c`'s position).
+fn bounded(c: &Cursor<'_>, read: Reader, bound: &Bound) -> Result<f64, ModelError> {
+    let v = read(c)?;
+    bound.check(v).map_err(|(expected, found)| c.error(expected, found))
+}
+
+/// The three numbers `read` takes from the list at `c`, each within `bound`.
+fn vec3(c: &Cursor<'_>, read: Reader, bound: &Bound) -> Result<Vector3<f64>, ModelError> {
+    let items = c.items_exact(3)?;
+    let mut v = Vector3::zeros();
+    for (i, item) in items.iter().enumerate() {
+        v[i] = bounded(&c.item(item, i), read, bound)?;
+    }
+    Ok(v)
+}
+
+/// The value of `key` in `f`, read by `read` within `bound`, if present.
+fn field(
+    f: &yaml::Fields<'_>,
+    key: &str,
+    read: Reader,
+    bound: &Bound,
+) -> Result<Option<f64>, ModelError> {
+    f.get(key).map(|c| bounded(&c, read, bound)).transpose()
+}
+
+/// The value of `key` in `f`, read by `read` within `bound`; an error if absent.
+fn required(
+    f: &yaml::Fields<'_>,
+    key: &str,
+    read: Reader,
+    bound: &Bound,
+) -> Result<f64, ModelError> {
+    bounded(&f.require(key)?, read, bound)
+}
+
+fn number(c: &Cursor<'_>) -> Result<f64, ModelError> {
+    c.number()
+}
+
+fn non_negative(c: &Cursor<'_>) -> Result<f64, ModelError> {
+    c.non_negative()
+}
+
+fn positive(c: &Cursor<'_>) -> Result<f64, ModelError> {
+    c.positive()
+}
+
+fn angle(c: &Cursor<'_>) -> Result<f64, ModelError> {
+    c.angle()
+}
+
 fn pose(c: &Cursor<'_>) -> Result<Pose, ModelError> {
     let f = c.fields(&["xyz", "rpy"])?;
-    let xyz = f.get("xyz").map(|c| c.vec3()).transpose()?.unwrap_or_else(Vector3::zeros);
-    let rpy = f.get("rpy").map(|c| c.vec3_angles()).transpose()?.unwrap_or_else(Vector3::zeros);
-    Ok(xyz_rpy(xyz, rpy))
+    let xyz = f.get("xyz").map(|c| vec3(&c, number, &LENGTH)).transpose()?;
+    let rpy = f.get("rpy").map(|c| vec3(&c, angle, &ANGLE)).transpose()?;
+    Ok(xyz_rpy(xyz.unwrap_or_else(Vector3::zeros), rpy.unwrap_or_else(Vector3::zeros)))
 }
 
 fn link(c: &Cursor<'_>, i: usize) -> Result<DhLink, ModelError> {
@@ -232,11 +286,11 @@ fn link(c: &Cursor<'_>, i: usize) -> Result<DhLink, ModelError> {
         "prismatic" => JointKind::Prismatic,
         other => return Err(joint_at.error("`revolute` or `prismatic`", format!("{other:?}"))),
     };
-    let num = |key: &str| f.get(key).map(|c| c.number()).transpose().map(|v| v.unwrap_or(0.0));
-    let ang = |key: &str| f.get(key).map(|c| c.angle()).transpose().map(|v| v.unwrap_or(0.0));
-    let a = num("a")?;
+    let length = |key: &str| field(&f, key, number, &LENGTH).map(|v| v.unwrap_or(0.0));
+    let ang = |key: &str| field(&f, key, angle, &ANGLE).map(|v| v.unwrap_or(0.0));
+    let a = length("a")?;
     let alpha = ang("alpha")?;
-    let d = num("d")?;
+    let d = length("d")?;
     let theta = ang("theta")?;
     let body = inertial(&f)?;
     let motor = f.get("motor").map(|c| motor(&c)).transpose()?;
@@ -247,8 +301,9 @@ fn link(c: &Cursor<'_>, i: usize) -> Result<DhLink, ModelError> {
 
 /// `mass`, `com`, `inertia` of a link or payload mapping.
 fn inertial(f: &yaml::Fields<'_>) -> Result<Inertial, ModelError> {
-    let mass = f.get("mass").map(|c| c.non_negative()).transpose()?.unwrap_or(0.0);
-    let com = f.get("com").map(|c| c.vec3()).transpose()?.unwrap_or_else(Vector3::zeros);
+    let mass = field(f, "mass", non_negative, &MASS)?.unwrap_or(0.0);
+    let com = f.get("com").map(|c| vec3(&c, number, &LENGTH)).transpose()?;
+    let com = com.unwrap_or_else(Vector3::zeros);
     let inertia = f.get("inertia").map(|c| inertia(&c)).transpose()?.unwrap_or_else(Matrix3::zeros);
     Ok(Inertial { mass, com, inertia })
 }
@@ -295,7 +350,7 @@ fn inertia(c: &Cursor<'_>) -> Result<Matrix3<f64>, ModelError> {
         6 => {
             let mut v = [0.0; 6];
             for (k, item) in items.iter().enumerate() {
-                v[k] = c.item(item, k).number()?;
+                v[k] = bounded(&c.item(item, k), number, &INERTIA)?;
             }
             let [xx, yy, zz, xy, yz, xz] = v;
             Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
@@ -305,7 +360,7 @@ fn inertia(c: &Cursor<'_>) -> Result<Matrix3<f64>, ModelError> {
             for (r, row) in items.iter().enumerate() {
                 let row = c.item(row, r);
                 for (k, item) in row.items_exact(3)?.iter().enumerate() {
-                    m[(r, k)] = row.item(item, k).number()?;
+                    m[(r, k)] = bounded(&row.item(item, k), number, &INERTIA)?;
                 }
             }
             let scale = m.abs().max().max(f64::MIN_POSITIVE);
@@ -332,13 +387,9 @@ fn inertia(c: &Cursor<'_>) -> Result<Matrix3<f64>, ModelError> {
 
 fn motor(c: &Cursor<'_>) -> Result<Motor, ModelError> {
     let f = c.fields(MOTOR)?;
-    let opt = |key: &str, read: fn(&Cursor<'_>) -> Result<f64, ModelError>| {
-        f.get(key).map(|c| read(&c)).transpose()
-    };
-    let (positive, non_negative, number): (Reader, Reader, Reader) =
-        (|c| c.positive(), |c| c.non_negative(), |c| c.number());
+    let opt = |key: &str, read: Reader| field(&f, key, read, &ELECTRICAL);
     let gear_at = f.require("G")?;
-    let gear = gear_at.number()?;
+    let gear = bounded(&gear_at, number, &GEAR)?;
     if gear == 0.0 {
         return Err(gear_at.error("a non-zero gear ratio", "0"));
     }
@@ -353,7 +404,7 @@ fn motor(c: &Cursor<'_>) -> Result<Motor, ModelError> {
         None => None,
     };
     Ok(Motor {
-        jm: f.require("Jm")?.non_negative()?,
+        jm: required(&f, "Jm", non_negative, &INERTIA)?,
         gear,
         km: opt("Km", positive)?,
         rm: opt("Rm", non_negative)?,
@@ -377,11 +428,12 @@ fn friction(c: &Cursor<'_>) -> Result<Friction, ModelError> {
     }
     let zero = Directional { pos: 0.0, neg: 0.0 };
     let (viscous, coulomb, stiction) = if short {
-        let b = f.get("B").map(|c| c.non_negative()).transpose()?.unwrap_or(0.0);
+        let b = field(&f, "B", non_negative, &VISCOUS)?.unwrap_or(0.0);
         let tc = match f.get("Tc") {
             Some(t) => {
                 let items = t.items_exact(2)?;
-                signed_pair(&t, t.item(&items[0], 0).number()?, t.item(&items[1], 1).number()?)?
+                let at = |k: usize| bounded(&t.item(&items[k], k), number, &TORQUE);
+                signed_pair(&t, at(0)?, at(1)?)?
             }
             None => zero,
         };
@@ -391,8 +443,8 @@ fn friction(c: &Cursor<'_>) -> Result<Friction, ModelError> {
             Some(v) => {
                 let vf = v.fields(&["pos", "neg"])?;
                 Directional {
-                    pos: vf.require("pos")?.non_negative()?,
-                    neg: vf.require("neg")?.non_negative()?,
+                    pos: required(&vf, "pos", non_negative, &VISCOUS)?,
+                    neg: required(&vf, "neg", non_negative, &VISCOUS)?,
                 }
             }
             None => zero,
@@ -407,7 +459,7 @@ fn friction(c: &Cursor<'_>) -> Result<Friction, ModelError> {
 /// `{pos, neg}` signed as measured: `pos >= 0`, `neg <= 0`.
 fn directional(c: &Cursor<'_>) -> Result<Directional, ModelError> {
     let f = c.fields(&["pos", "neg"])?;
-    signed_pair(c, f.require("pos")?.number()?, f.require("neg")?.number()?)
+    signed_pair(c, required(&f, "pos", number, &TORQUE)?, required(&f, "neg", number, &TORQUE)?)
 }
 
 fn signed_pair(c: &Cursor<'_>, pos: f64, neg: f64) -> Result<Directional, ModelError> {
@@ -428,8 +480,8 @@ fn limits(c: &Cursor<'_>, kind: JointKind) -> Result<Limits, ModelError> {
             let read = |k: usize| {
                 let item = qc.item(&items[k], k);
                 match kind {
-                    JointKind::Revolute => item.angle(),
-                    JointKind::Prismatic => item.number(),
+                    JointKind::Revolute => bounded(&item, angle, &ANGLE),
+                    JointKind::Prismatic => bounded(&item, number, &LENGTH),
                 }
             };
             let (lo, hi) = (read(0)?, read(1)?);
@@ -440,8 +492,12 @@ fn limits(c: &Cursor<'_>, kind: JointKind) -> Result<Limits, ModelError> {
         }
         None => None,
     };
-    let pos = |key: &str| f.get(key).map(|c| c.positive()).transpose();
-    Ok(Limits { q, qd: pos("qd")?, qdd: pos("qdd")?, torque: pos("torque")? })
+    Ok(Limits {
+        q,
+        qd: field(&f, "qd", positive, &SPEED)?,
+        qdd: field(&f, "qdd", positive, &ACCELERATION)?,
+        torque: field(&f, "torque", positive, &TORQUE)?,
+    })
 }
 
 fn coupling(c: &Cursor<'_>, links: &[DhLink]) -> Result<Coupling, ModelError> {
@@ -458,7 +514,7 @@ fn coupling(c: &Cursor<'_>, links: &[DhLink]) -> Result<Coupling, ModelError> {
             format!("no motor on joint {}", j + 1),
         ));
     }
-    let num = |key: &str| f.get(key).map(|c| c.number()).transpose().map(|v| v.unwrap_or(0.0));
+    let num = |key: &str| field(&f, key, number, &RATIO).map(|v| v.unwrap_or(0.0));
     Ok(Coupling { g45: num("G45")?, g46: num("G46")?, g56: num("G56")? })
 }
 

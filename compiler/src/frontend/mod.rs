@@ -1,5 +1,8 @@
-//! Front ends: model files → [`Robot`]. DH/MDH YAML in `dh.rs`, URDF in `urdf.rs`.
+//! Front ends: model files → [`Robot`]. DH/MDH YAML in `dh.rs`, URDF in `urdf.rs`; every
+//! number either reads is checked against its quantity's bound (`bounds.rs`) where it
+//! enters, so every later stage gets values whose products stay finite.
 
+mod bounds;
 mod dh;
 pub use dh::valid_name;
 mod pose;
@@ -68,33 +71,6 @@ pub fn load_urdf_str(
     selection: &ChainSelection,
 ) -> Result<Robot, ModelError> {
     urdf::load(text, file.as_ref(), selection)
-}
-
-/// Rejects a model whose values overflowed while lowering (e.g. `mass: 1e308` combined
-/// with a far-away COM): every later stage assumes finite numbers.
-fn check_finite(robot: &Robot, file: &Path) -> Result<(), ModelError> {
-    let pose_ok = |p: &crate::model::Pose| {
-        p.translation.vector.iter().chain(p.rotation.matrix().iter()).all(|v| v.is_finite())
-    };
-    let ok = pose_ok(&robot.base)
-        && pose_ok(&robot.tool)
-        && robot.gravity.iter().all(|v| v.is_finite())
-        && robot.joints.iter().all(|j| {
-            pose_ok(&j.origin)
-                && j.offset.is_finite()
-                && j.body.mass.is_finite()
-                && j.body.com.iter().chain(j.body.inertia.iter()).all(|v| v.is_finite())
-        });
-    if ok {
-        Ok(())
-    } else {
-        Err(ModelError::new(
-            file,
-            "",
-            "values whose transforms and inertials stay finite",
-            "an overflow to infinity or NaN (values far too large)",
-        ))
-    }
 }
 
 /// The principal moments `(a, b, c)` with `a + b < c` beyond rounding, if any: no rigid

@@ -14,6 +14,10 @@
 //! A model too large to expand within a budget (about nine joints of a general chain)
 //! falls back to the same selection on the regressor sampled at random states;
 //! [`Grouping::Sampled`] says so.
+//!
+//! A matrix with a value that is not finite, or whose columns' norms overflow (a model
+//! built in code with a length of 1e308, which the front ends refuse), is an error naming
+//! the first such column: no rank decision can be made on it.
 
 use std::collections::HashMap;
 
@@ -62,6 +66,11 @@ const RANK_TOLERANCE: f64 = 1e-8;
 /// Size relative to the largest column below which a column counts as zero.
 const ZERO_COLUMN: f64 = 1e-12;
 
+/// The column (an index into the columns given) whose coefficients or samples are not
+/// finite, or whose norm overflows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct NotFinite(pub usize);
+
 /// Finds the dependencies among `columns` (each the DOF rows of one parameter's column).
 pub(crate) fn dependencies(
     ar: &Arena,
@@ -70,7 +79,7 @@ pub(crate) fn dependencies(
     sample: &dyn Fn(usize) -> States,
     offsets: &[f64],
     revolute: &[bool],
-) -> Dependencies {
+) -> Result<Dependencies, NotFinite> {
     match coefficient_matrix(ar, columns, dof) {
         Some(a) => select(&a, Grouping::Symbolic),
         None => {
@@ -136,7 +145,10 @@ fn sampled_matrix(
 }
 
 /// Greedy selection in column order, then each dependent column in the kept ones.
-fn select(a: &DMatrix<f64>, grouping: Grouping) -> Dependencies {
+fn select(a: &DMatrix<f64>, grouping: Grouping) -> Result<Dependencies, NotFinite> {
+    if let Some(c) = (0..a.ncols()).find(|&c| !a.column(c).norm().is_finite()) {
+        return Err(NotFinite(c));
+    }
     let mut basis: Vec<DVector<f64>> = Vec::new();
     let mut kept = Vec::new();
     let mut rest = Vec::new();
@@ -171,7 +183,7 @@ fn select(a: &DMatrix<f64>, grouping: Grouping) -> Dependencies {
     loop {
         let (dependent, failed) = fold(a, &kept, &rest, &negligible);
         match failed {
-            None => return Dependencies { kept, dependent, grouping },
+            None => return Ok(Dependencies { kept, dependent, grouping }),
             Some(c) => {
                 rest.retain(|&r| r != c);
                 kept.push(c);
@@ -190,6 +202,10 @@ fn fold(
     rest: &[usize],
     negligible: &dyn Fn(usize) -> bool,
 ) -> (Vec<Folded>, Option<usize>) {
+    if kept.is_empty() {
+        // Every column is zero (nothing to decompose): none is identifiable.
+        return (rest.iter().map(|&c| (c, Vec::new())).collect(), None);
+    }
     let mut ak = a.select_columns(kept);
     let norms: Vec<f64> = ak.column_iter().map(|c| c.norm()).collect();
     for (mut c, n) in ak.column_iter_mut().zip(&norms) {
@@ -200,7 +216,7 @@ fn fold(
     let mut dependent = Vec::with_capacity(rest.len());
     for &c in rest {
         let col = a.column(c).into_owned();
-        if negligible(c) || kept.is_empty() {
+        if negligible(c) {
             dependent.push((c, Vec::new()));
             continue;
         }

@@ -28,6 +28,26 @@ use crate::model::{JointKind, Robot};
 use crate::symbolic::chain;
 use crate::symbolic::mimic::Selection;
 
+/// Why [`Regressor::new`] refused a robot.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum RegressorError {
+    /// The expressions grew past the arena's node limit.
+    #[error(transparent)]
+    NodeLimit(#[from] NodeLimit),
+    /// A column of the regressor, or a base parameter's value, is not finite: the model's
+    /// values are so large that their products overflow (the front ends refuse such values;
+    /// a `Robot` built in code can hold them).
+    #[error(
+        "the regressor's {what} `{parameter}` is not finite: the model's values are too large for their products to stay finite (a length, mass or gravity no robot has)"
+    )]
+    NotFinite {
+        /// `column of` or `base parameter`.
+        what: &'static str,
+        /// The standard or base parameter's name.
+        parameter: String,
+    },
+}
+
 /// A base parameter: a linear combination of standard parameters.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BaseParameter {
@@ -78,8 +98,9 @@ pub struct Regressor {
 }
 
 impl Regressor {
-    /// The regressor of `robot`, with friction columns when `friction`.
-    pub fn new(robot: &Robot, friction: bool) -> Result<Regressor, NodeLimit> {
+    /// The regressor of `robot`, with friction columns when `friction`. Fails, never
+    /// panics, when the arena's node limit is hit or the model's values overflow.
+    pub fn new(robot: &Robot, friction: bool) -> Result<Regressor, RegressorError> {
         let standard = params::standard(robot, friction);
         let mut ar = Arena::default();
         let joints = chain::chain(&mut ar, robot);
@@ -104,7 +125,11 @@ impl Regressor {
         let rigid_columns: Vec<Vec<ExprId>> =
             rigid.iter().map(|&s| columns[s].clone().unwrap_or_default()).collect();
         let sample = |count: usize| random_states(robot, count, 0x5eed);
-        let deps = base::dependencies(&ar, &rigid_columns, n, &sample, &offsets, &revolute);
+        let deps = base::dependencies(&ar, &rigid_columns, n, &sample, &offsets, &revolute)
+            .map_err(|base::NotFinite(c)| RegressorError::NotFinite {
+                what: "column of",
+                parameter: standard[rigid[c]].name.clone(),
+            })?;
 
         // Base parameters in standard order: a kept rigid column or a friction parameter.
         let mut groups: Vec<(usize, Vec<(usize, f64)>)> = Vec::new(); // (standard, terms)
@@ -141,6 +166,12 @@ impl Regressor {
                 BaseParameter { name, terms, value }
             })
             .collect();
+        if let Some(b) = base.iter().find(|b| !b.value.is_finite()) {
+            return Err(RegressorError::NotFinite {
+                what: "base parameter",
+                parameter: b.name.clone(),
+            });
+        }
 
         // torque_with: kept parameters as inputs, dependent ones zero.
         let position: Vec<Option<usize>> =

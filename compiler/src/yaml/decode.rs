@@ -2,8 +2,6 @@
 
 use std::path::Path;
 
-use nalgebra::Vector3;
-
 use super::node::{Node, NodeKind};
 use crate::angle;
 use crate::error::ModelError;
@@ -167,28 +165,6 @@ impl<'a> Cursor<'a> {
                 .map_err(|_| self.error("a whole number >= 0", self.describe())),
             _ => Err(self.error("a whole number >= 0", self.describe())),
         }
-    }
-
-    /// Three numbers.
-    pub fn vec3(&self) -> Result<Vector3<f64>, ModelError> {
-        self.vec3_with(|c| c.number())
-    }
-
-    /// Three angles.
-    pub fn vec3_angles(&self) -> Result<Vector3<f64>, ModelError> {
-        self.vec3_with(|c| c.angle())
-    }
-
-    fn vec3_with(
-        &self,
-        read: impl Fn(&Cursor<'a>) -> Result<f64, ModelError>,
-    ) -> Result<Vector3<f64>, ModelError> {
-        let items = self.items_exact(3)?;
-        let mut v = Vector3::zeros();
-        for (i, item) in items.iter().enumerate() {
-            v[i] = read(&self.item(item, i))?;
-        }
-        Ok(v)
     }
 }
 

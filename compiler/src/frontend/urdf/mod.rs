@@ -155,7 +155,6 @@ pub(crate) fn load(
         coupling: None,
         cull: None,
     };
-    super::check_finite(&robot, file)?;
     if let Some(i) = super::unmoved_joint(&robot) {
         let uj = doc.joints.iter().find(|j| j.name == robot.joints[i].name).map(|j| &j.at);
         let e = err(

@@ -8,6 +8,7 @@ use std::path::Path;
 use nalgebra::{Matrix3, Vector3};
 use roxmltree::{Node, TextPos};
 
+use super::super::bounds::{ANGLE, Bound, INERTIA, LENGTH, MASS, RATIO, SPEED, TORQUE};
 use crate::error::{ModelError, Span};
 
 /// Where an element or attribute is: its position and its path in the document, e.g.
@@ -191,12 +192,14 @@ impl Reader<'_, '_> {
             .ok_or_else(|| at.error(self.file, format!("a `{name}` attribute"), "none"))
     }
 
-    /// An optional attribute as `N` finite numbers separated by white space.
+    /// An optional attribute as `N` finite numbers separated by white space, each within
+    /// `bound`.
     fn numbers<const N: usize>(
         &self,
         node: Node<'_, '_>,
         at: &Place,
         name: &str,
+        bound: &Bound,
     ) -> Result<Option<[f64; N]>, ModelError> {
         let Some(text) = node.attribute(name) else { return Ok(None) };
         let place = self.attr_place(node, at, name);
@@ -207,11 +210,16 @@ impl Reader<'_, '_> {
             return Err(place.error(self.file, what, format!("{text:?}")));
         }
         let mut out = [0.0; N];
-        for (v, p) in out.iter_mut().zip(&parts) {
+        for (k, (v, p)) in out.iter_mut().zip(&parts).enumerate() {
             *v = match p.parse::<f64>() {
                 Ok(x) if x.is_finite() => x,
                 _ => return Err(place.error(self.file, what, format!("{text:?}"))),
             };
+            if let Err((expected, found)) = bound.check(*v) {
+                let found =
+                    if N == 1 { found } else { format!("{found} (number {} of {text:?})", k + 1) };
+                return Err(place.error(self.file, expected, found));
+            }
         }
         Ok(Some(out))
     }
@@ -221,8 +229,9 @@ impl Reader<'_, '_> {
         node: Node<'_, '_>,
         at: &Place,
         name: &str,
+        bound: &Bound,
     ) -> Result<Option<f64>, ModelError> {
-        Ok(self.numbers::<1>(node, at, name)?.map(|[v]| v))
+        Ok(self.numbers::<1>(node, at, name, bound)?.map(|[v]| v))
     }
 
     /// The first child element called `tag`, with its place.
@@ -243,10 +252,11 @@ impl Reader<'_, '_> {
         let Some((o, o_at)) = self.child(node, at, "origin") else {
             return Ok(Origin { xyz: Vector3::zeros(), rpy: Vector3::zeros() });
         };
-        let v = |name| -> Result<Vector3<f64>, ModelError> {
-            Ok(self.numbers::<3>(o, &o_at, name)?.map_or_else(Vector3::zeros, Vector3::from))
+        let v = |name, bound| -> Result<Vector3<f64>, ModelError> {
+            let v = self.numbers::<3>(o, &o_at, name, bound)?;
+            Ok(v.map_or_else(Vector3::zeros, Vector3::from))
         };
-        Ok(Origin { xyz: v("xyz")?, rpy: v("rpy")? })
+        Ok(Origin { xyz: v("xyz", &LENGTH)?, rpy: v("rpy", &ANGLE)? })
     }
 
     fn named(&self, node: Node<'_, '_>, kind: &str) -> Result<(String, Place), ModelError> {
@@ -271,14 +281,14 @@ impl Reader<'_, '_> {
             .child(node, at, "mass")
             .ok_or_else(|| at.error(self.file, "a <mass value=\"…\"/> element", "none"))?;
         let mass = self
-            .number(m, &mass_at, "value")?
+            .number(m, &mass_at, "value", &MASS)?
             .ok_or_else(|| mass_at.error(self.file, "a `value` attribute", "none"))?;
         let (i, inertia_at) = self
             .child(node, at, "inertia")
             .ok_or_else(|| at.error(self.file, "an <inertia ixx … izz/> element", "none"))?;
         let mut v = [0.0; 6];
         for (k, name) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"].into_iter().enumerate() {
-            v[k] = self.number(i, &inertia_at, name)?.unwrap_or(0.0);
+            v[k] = self.number(i, &inertia_at, name, &INERTIA)?.unwrap_or(0.0);
         }
         let [xx, xy, xz, yy, yz, zz] = v;
         let inertia = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
@@ -315,16 +325,19 @@ impl Reader<'_, '_> {
         let (axis, axis_at) = match self.child(node, &at, "axis") {
             Some((a, a_at)) => {
                 let place = self.attr_place(a, &a_at, "xyz");
-                (self.numbers::<3>(a, &a_at, "xyz")?.map_or(Vector3::x(), Vector3::from), place)
+                let xyz = self.numbers::<3>(a, &a_at, "xyz", &RATIO)?;
+                (xyz.map_or(Vector3::x(), Vector3::from), place)
             }
             None => (Vector3::x(), at.clone()),
         };
+        // A position: a length on a prismatic joint, an angle on any other.
+        let position = if kind == JointType::Prismatic { &LENGTH } else { &ANGLE };
         let limit = match self.child(node, &at, "limit") {
             Some((l, l_at)) => Some(LimitElement {
-                lower: self.number(l, &l_at, "lower")?,
-                upper: self.number(l, &l_at, "upper")?,
-                effort: self.number(l, &l_at, "effort")?,
-                velocity: self.number(l, &l_at, "velocity")?,
+                lower: self.number(l, &l_at, "lower", position)?,
+                upper: self.number(l, &l_at, "upper", position)?,
+                effort: self.number(l, &l_at, "effort", &TORQUE)?,
+                velocity: self.number(l, &l_at, "velocity", &SPEED)?,
                 at: l_at,
             }),
             None => None,
@@ -332,8 +345,8 @@ impl Reader<'_, '_> {
         let mimic = match self.child(node, &at, "mimic") {
             Some((m, m_at)) => Some(MimicElement {
                 joint: self.required(m, &m_at, "joint")?.to_string(),
-                multiplier: self.number(m, &m_at, "multiplier")?.unwrap_or(1.0),
-                offset: self.number(m, &m_at, "offset")?.unwrap_or(0.0),
+                multiplier: self.number(m, &m_at, "multiplier", &RATIO)?.unwrap_or(1.0),
+                offset: self.number(m, &m_at, "offset", position)?.unwrap_or(0.0),
                 at: m_at,
             }),
             None => None,
