@@ -1435,6 +1435,130 @@ fn a_robot_built_in_code_with_absurd_values_is_an_error_not_a_panic() {
     }
 }
 
+/// The three-joint chain (its middle joint a revolute follower of j1) with the first
+/// `from` in element `within` (`link l1`, `joint j2`) replaced by `to`: rejected at `path`
+/// on the line of `to`, naming the quantity and bound and the value.
+#[track_caller]
+fn urdf_out_of_bounds(
+    within: &str,
+    [from, to]: [&str; 2],
+    path: &str,
+    expected: &[&str],
+    found: &str,
+) {
+    let text = three_joint_chain("revolute", r#"<mimic joint="j1" multiplier="1" offset="0"/>"#);
+    let (tag, name) = within.split_once(' ').expect("`link NAME` or `joint NAME`");
+    let at = text.find(&format!(r#"<{tag} name="{name}""#)).expect("the element");
+    let (head, tail) = text.split_at(at);
+    assert!(tail.contains(from), "{from} not in {within}");
+    let text = format!("{head}{}", tail.replacen(from, to, 1));
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, format!(r#"robot/{tag}[@name="{name}"]{path}"#), "{e}");
+    let line = text.lines().position(|l| l.contains(to)).expect("the edit") + 1;
+    assert_eq!(e.span.map(|s| s.line), Some(line), "{e}");
+    words(&e, expected, &[found]);
+    words(&e, &["README.md", "Model files"], &[]);
+}
+
+#[test]
+fn urdf_magnitudes_no_robot_has_are_refused_naming_the_bound() {
+    let origin = r#"<origin xyz="0 0 0.1" rpy="0 0 0"/>"#;
+    urdf_out_of_bounds(
+        "joint j1",
+        [origin, r#"<origin xyz="0 0 1e308" rpy="0 0 0"/>"#],
+        "/origin/@xyz",
+        &["a length", "at most 1e4 m"],
+        "1e308 m (number 3 of \"0 0 1e308\")",
+    );
+    urdf_out_of_bounds(
+        "joint j1",
+        [origin, r#"<origin xyz="0 0 0.1" rpy="-1e300 0 0"/>"#],
+        "/origin/@rpy",
+        &["an angle", "1e4 rad"],
+        "-1e300 rad",
+    );
+    urdf_out_of_bounds(
+        "link l1",
+        [r#"<mass value="1"/>"#, r#"<mass value="1e308"/>"#],
+        "/inertial/mass/@value",
+        &["a mass", "1e6 kg"],
+        "1e308 kg",
+    );
+    urdf_out_of_bounds(
+        "link l1",
+        [r#"ixx="0.01""#, r#"ixx="1e308""#],
+        "/inertial/inertia/@ixx",
+        &["an inertia", "1e9"],
+        "1e308",
+    );
+    urdf_out_of_bounds(
+        "link l1",
+        [r#"<origin xyz="0 0 0""#, r#"<origin xyz="0 -2e4 0""#],
+        "/inertial/origin/@xyz",
+        &["a length"],
+        "-2e4 m",
+    );
+    urdf_out_of_bounds(
+        "joint j1",
+        [r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 1e308 1"/>"#],
+        "/axis/@xyz",
+        &["a ratio", "1e7"],
+        "1e308",
+    );
+    let limit = r#"<limit lower="-1" upper="1" effort="10" velocity="2"/>"#;
+    let with = |attributes: &str| format!("<limit {attributes}/>");
+    urdf_out_of_bounds(
+        "joint j1",
+        [limit, &with(r#"lower="-1e308" upper="1" effort="10" velocity="2""#)],
+        "/limit/@lower",
+        &["an angle"],
+        "-1e308 rad",
+    );
+    urdf_out_of_bounds(
+        "joint j3",
+        [limit, &with(r#"lower="-1" upper="1" effort="1e308" velocity="2""#)],
+        "/limit/@effort",
+        &["a torque or force", "1e10"],
+        "1e308",
+    );
+    urdf_out_of_bounds(
+        "joint j1",
+        [limit, &with(r#"lower="-1" upper="1" effort="10" velocity="1e308""#)],
+        "/limit/@velocity",
+        &["a joint speed", "1e4"],
+        "1e308",
+    );
+    // A mimic's multiplier is a ratio, its offset a position.
+    let mimic = r#"<mimic joint="j1" multiplier="1" offset="0"/>"#;
+    urdf_out_of_bounds(
+        "joint j2",
+        [mimic, r#"<mimic joint="j1" multiplier="1" offset="1e300"/>"#],
+        "/mimic/@offset",
+        &["an angle"],
+        "1e300 rad",
+    );
+    urdf_out_of_bounds(
+        "joint j2",
+        [mimic, r#"<mimic joint="j1" multiplier="-1e308" offset="0"/>"#],
+        "/mimic/@multiplier",
+        &["a ratio"],
+        "-1e308",
+    );
+    // A prismatic joint's limits are lengths.
+    let text = three_joint_chain("prismatic", "");
+    let at = text.find(r#"<joint name="j2""#).expect("j2");
+    let (head, tail) = text.split_at(at);
+    let text = format!("{head}{}", tail.replacen(r#"upper="1""#, r#"upper="1e5""#, 1));
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, r#"robot/joint[@name="j2"]/limit/@upper"#, "{e}");
+    words(&e, &["a length"], &["1e5 m"]);
+    // Every link is read, a link fixed to the world too (its mass never reaches the
+    // torques, but a number no robot has is a mistake wherever it is).
+    let text = three_joint_chain("revolute", "").replacen(r#"value="1""#, r#"value="1e308""#, 1);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert_eq!(e.path, r#"robot/link[@name="base"]/inertial/mass/@value"#, "{e}");
+}
+
 // ---------------------------------------------------------------- physical validity
 
 /// A link whose inertial is `inner` (the XML inside `<inertial>`).
