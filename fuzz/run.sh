@@ -3,7 +3,7 @@
 # one libFuzzer worker at a time, then a table of executions, wall time, coverage and
 # findings. See fuzz/README.md.
 #
-#   fuzz/run.sh                  # yaml urdf states csv data, 10^6 inputs each
+#   fuzz/run.sh                  # yaml urdf states csv data pipeline, 10^6 inputs each
 #   RUNS=100000 fuzz/run.sh urdf # one target, fewer inputs
 #
 # Environment: RUNS (inputs per target), SANITIZER (cargo fuzz -s: none (default, the code
@@ -23,7 +23,7 @@ export SYMDYN_FUZZ_SKIP_OPEN=${SYMDYN_FUZZ_SKIP_OPEN:-1}
 export RUSTC_BOOTSTRAP=${RUSTC_BOOTSTRAP:-1}
 # Two cores, shared: one build job and one fuzzing process.
 export CARGO_BUILD_JOBS=${CARGO_BUILD_JOBS:-1}
-if [ $# -gt 0 ]; then TARGETS=("$@"); else TARGETS=(yaml urdf states csv data); fi
+if [ $# -gt 0 ]; then TARGETS=("$@"); else TARGETS=(yaml urdf states csv data pipeline); fi
 
 cargo fuzz build -s "$SANITIZER" --debug-assertions
 
@@ -38,13 +38,21 @@ for t in "${TARGETS[@]}"; do
     case $t in
         yaml) cp ../robots/*.yaml "$seeds"/ ;;
         urdf) cp ../robots/*.urdf "$seeds"/ ;;
+        pipeline) cp ../robots/*.yaml ../robots/*.urdf "$seeds"/ ;;
     esac
-    cp corpus/seeds/"$t"/* "$seeds"/
+    [ -d corpus/seeds/"$t" ] && cp corpus/seeds/"$t"/* "$seeds"/
     # The regressions too, but not the open hangs: libFuzzer would stop on them at once.
     for f in corpus/regressions/"$t"/*; do
         [ -f "$f" ] || continue
         grep -qP "^$t/$(basename "$f")\thang\t" corpus/regressions/OPEN 2>/dev/null || cp "$f" "$seeds"/
     done
+    # The whole pipeline on a general six-joint chain takes about three seconds; its inputs
+    # are models of either format, so it takes both dictionaries.
+    timeout=1 dict=dict/$t.dict
+    if [ "$t" = pipeline ]; then
+        timeout=10 dict=corpus/work/pipeline.dict
+        cat dict/yaml.dict dict/urdf.dict > "$dict"
+    fi
     log=logs/$t.log
     : > "$log"
     done_runs=0 restarts=0 findings=0
@@ -55,7 +63,7 @@ for t in "${TARGETS[@]}"; do
         offset=$(stat -c %s "$log")
         set +e
         cargo fuzz run -s "$SANITIZER" --debug-assertions "$t" "$work" "$seeds" -- \
-            -runs="$left" -timeout=1 -max_len=8192 -rss_limit_mb=2048 -dict=dict/"$t".dict \
+            -runs="$left" -timeout="$timeout" -max_len=8192 -rss_limit_mb=2048 -dict="$dict" \
             -print_final_stats=1 -artifact_prefix="$artifacts" \
             >> "$log" 2>&1
         status=$?

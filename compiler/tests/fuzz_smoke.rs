@@ -3,8 +3,9 @@
 //! over its seeds (`robots/`, `fuzz/corpus/seeds/<target>/`), the committed crash corpus
 //! (`fuzz/corpus/regressions/<target>/`) and a fixed-seed run of structure-aware mutations
 //! (`fuzz/src/mutate.rs`, libFuzzer's custom mutator). An input that panics or takes more
-//! than a second (release) fails the test and is written to `target/fuzz-smoke/<target>/`
-//! for `cargo fuzz run <target> FILE` and for the regressions directory; a runaway input
+//! than a second (release; ten for the whole pipeline) fails the test and is written to
+//! `target/fuzz-smoke/<target>/` for `cargo fuzz run <target> FILE` and for the
+//! regressions directory; a runaway input
 //! (4 GiB resident, or two minutes) aborts the test process after writing itself there as
 //! `runaway`. The long campaign is `fuzz/run.sh`; see `fuzz/README.md`.
 //!
@@ -34,6 +35,10 @@ const SCALE: usize = if cfg!(debug_assertions) { 10 } else { 1 };
 /// Longer than this for one input is a hang (libFuzzer's `-timeout=1`).
 const HANG: Duration =
     if cfg!(debug_assertions) { Duration::from_secs(20) } else { Duration::from_secs(1) };
+/// The same for the whole pipeline (`run.sh` gives it `-timeout=10`): a general six-joint
+/// chain takes about three seconds.
+const PIPELINE_HANG: Duration =
+    if cfg!(debug_assertions) { Duration::from_secs(200) } else { Duration::from_secs(10) };
 /// libFuzzer's `-max_len`.
 const MAX_LEN: usize = 8192;
 /// The CLI's main thread has 8 MiB of stack; the targets get the same.
@@ -142,8 +147,9 @@ fn run(target: &'static str, f: fn(&[u8]) -> Outcome, data: &[u8]) -> Result<Out
     let result = catch_unwind(AssertUnwindSafe(|| f(data))).map_err(|p| panic_message(&*p));
     lock().remove(target);
     let took = start.elapsed();
-    if took > HANG {
-        return Err(format!("hang: {took:?} for one input (limit {HANG:?})"));
+    let hang = if target == "pipeline" { PIPELINE_HANG } else { HANG };
+    if took > hang {
+        return Err(format!("hang: {took:?} for one input (limit {hang:?})"));
     }
     result
 }
@@ -159,8 +165,8 @@ fn save(target: &str, what: &str, data: &[u8]) -> PathBuf {
 fn campaign(
     target: &'static str,
     f: fn(&[u8]) -> Outcome,
-    syntax: Syntax,
-    robots: Option<&'static str>,
+    syntax: fn(&[u8]) -> Syntax,
+    robots: &'static [&'static str],
     mutations: usize,
 ) {
     let mutations = mutations / SCALE;
@@ -168,8 +174,8 @@ fn campaign(
     let worker = move || {
         let start = Instant::now();
         let open = open_findings(target);
-        let mut seeds =
-            robots.map(|ext| files(&root().join("robots"), Some(ext))).unwrap_or_default();
+        let mut seeds: Vec<(String, Vec<u8>)> =
+            robots.iter().flat_map(|ext| files(&root().join("robots"), Some(ext))).collect();
         seeds.extend(files(&root().join("fuzz/corpus/seeds").join(target), None));
         assert!(!seeds.is_empty(), "{target}: no seeds");
         let regressions = files(&root().join("fuzz/corpus/regressions").join(target), None);
@@ -240,7 +246,7 @@ fn campaign(
         let mut known = 0;
         for i in 0..mutations {
             let parent = &pool[rng.below(pool.len())];
-            let child = mutate::mutate(parent, syntax, &mut rng, MAX_LEN);
+            let child = mutate::mutate(parent, syntax(parent), &mut rng, MAX_LEN);
             if let Some(file) = targets::known_hang(target, &child)
                 && open.iter().any(|o| o.hang && o.file == file)
             {
@@ -291,25 +297,32 @@ fn campaign(
 
 #[test]
 fn yaml_models() {
-    campaign("yaml", targets::yaml, Syntax::Yaml, Some("yaml"), 8_000);
+    campaign("yaml", targets::yaml, |_| Syntax::Yaml, &["yaml"], 8_000);
 }
 
 #[test]
 fn urdf_models() {
-    campaign("urdf", targets::urdf, Syntax::Urdf, Some("urdf"), 6_000);
+    campaign("urdf", targets::urdf, |_| Syntax::Urdf, &["urdf"], 6_000);
 }
 
 #[test]
 fn states_files() {
-    campaign("states", targets::states, Syntax::Json, None, 30_000);
+    campaign("states", targets::states, |_| Syntax::Json, &[], 30_000);
 }
 
 #[test]
 fn state_lists() {
-    campaign("csv", targets::csv, Syntax::Csv, None, 100_000);
+    campaign("csv", targets::csv, |_| Syntax::Csv, &[], 100_000);
 }
 
 #[test]
 fn identification_logs() {
-    campaign("data", targets::data, Syntax::Csv, None, 20_000);
+    campaign("data", targets::data, |_| Syntax::Csv, &[], 20_000);
+}
+
+/// Load → every family → emit, on both formats (the regressions hold the ±1e308 lengths,
+/// offsets, origins and gravities that once panicked in the regressor's grouping).
+#[test]
+fn whole_pipeline() {
+    campaign("pipeline", targets::pipeline, Syntax::of_model, &["yaml", "urdf"], 800);
 }

@@ -23,6 +23,14 @@ pub enum Syntax {
     Csv,
 }
 
+impl Syntax {
+    /// A model file's syntax as `symdyn` decides it by content: URDF when the text starts
+    /// with `<`, DH YAML otherwise.
+    pub fn of_model(data: &[u8]) -> Syntax {
+        if data.trim_ascii_start().starts_with(b"<") { Syntax::Urdf } else { Syntax::Yaml }
+    }
+}
+
 /// SplitMix64: small, fast, and the same everywhere.
 #[derive(Debug, Clone)]
 pub struct Rng(u64);

@@ -12,15 +12,24 @@
 //!   file, the message starts `file:line:col:`;
 //! - a model that loads has at least one joint and evaluates, numerically, at the zero
 //!   state (and builds its symbolic DAGs when it has at most [`SYMBOLIC_MAX_JOINTS`]);
-//! - a list that parses has one finite number per comma-separated item.
+//! - a list that parses has one finite number per comma-separated item;
+//! - (the `pipeline` target) a model that loads, with at most [`PIPELINE_MAX_JOINTS`]
+//!   joints, goes through everything `symdyn eval`, `ops` and `build` do — the numeric and
+//!   symbolic engines with their derivative families, the operation counts, the regressor
+//!   and its grouping, the derivative DAGs, the emitted crate — without a panic, and, its
+//!   values being within the front ends' bounds, every value it evaluates at states within
+//!   its limits is finite, and neither the regressor nor the emitter refuses it (only a node
+//!   limit may).
 //!
 //! Time is not checked here: libFuzzer's `-timeout=1` and the smoke test do that.
 
 use std::path::Path;
 
+use symdyn_compiler::regressor::{Regressor, RegressorError, group, random_states};
 use symdyn_compiler::{
-    ChainSelection, ModelError, NumericEngine, Robot, SymbolicDynamics, load_str, load_urdf_str,
-    parse_csv, parse_states,
+    ChainSelection, Derivatives, ModelError, NumericEngine, PackageOptions, Peaks, Robot,
+    SymbolicDynamics, SymbolicEngine, function_counts, load_str, load_urdf_str, package, parse_csv,
+    parse_states, thresholds,
 };
 
 /// The file name the YAML target gives the loader.
@@ -33,6 +42,10 @@ pub const STATES_FILE: &str = "fuzz.json";
 pub const CSV_FLAG: &str = "--q";
 /// Models with at most this many joints also get their symbolic DAGs built.
 pub const SYMBOLIC_MAX_JOINTS: usize = 7;
+/// Models with at most this many joints (chain joints, mimic followers included) go
+/// through the whole pipeline in the `pipeline` target: a general six-joint chain takes
+/// about three seconds (`symdyn ops` and `build` each expand it), the Puma half a second.
+pub const PIPELINE_MAX_JOINTS: usize = 6;
 
 /// What an input did, for the smoke test's tally.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -95,6 +108,105 @@ pub fn urdf(data: &[u8]) -> Outcome {
             }
         }
     }
+}
+
+/// (f) A model, DH YAML or URDF (URDF when the text starts with `<`, as `symdyn` decides
+/// by content), through the whole pipeline: load, then for a model of at most
+/// [`PIPELINE_MAX_JOINTS`] joints every family `symdyn eval`, `ops` and `build` compute
+/// and the emitted crate. A rejection is checked as in [`yaml`] and [`urdf`] (named,
+/// positioned when it is a syntax error of the file's format).
+pub fn pipeline(data: &[u8]) -> Outcome {
+    let text = String::from_utf8_lossy(data);
+    if text.trim_start().starts_with('<') {
+        return match load_urdf_str(&text, URDF_FILE, &ChainSelection::default()) {
+            Ok(robot) => Outcome::Accepted(whole(&robot, URDF_FILE)),
+            Err(_) => urdf(data),
+        };
+    }
+    match load_str(&text, YAML_FILE) {
+        Ok(robot) => Outcome::Accepted(whole(&robot, YAML_FILE)),
+        Err(_) => yaml(data),
+    }
+}
+
+/// Everything after loading, for a small enough model; returns the number of independent
+/// joints.
+fn whole(robot: &Robot, file: &str) -> usize {
+    let n = exercise(robot);
+    if robot.joints.len() > PIPELINE_MAX_JOINTS {
+        return n;
+    }
+    let finite = |what: &str, values: &mut dyn Iterator<Item = &f64>| {
+        let all: Vec<f64> = values.copied().collect();
+        assert!(all.iter().all(|v| v.is_finite()), "{file}: {what} not finite: {all:?}");
+    };
+    let states = random_states(robot, 3, 0xF022);
+    // `symdyn eval --engine numeric`: every quantity and the derivative family.
+    let numeric = NumericEngine::new(robot);
+    for (q, qd, qdd) in &states {
+        let e = numeric.evaluate(q, qd, qdd).expect("a state of the robot's length");
+        finite("the numeric torque", &mut e.torque.iter().chain(&e.gravity).chain(&e.coriolis));
+        finite("the numeric inertia", &mut e.inertia.iter().chain(&e.jacobian0).chain(&e.fkine));
+        let tau: Vec<f64> = e.torque.iter().copied().collect();
+        let f = numeric.family(q, qd, qdd, Some(&tau)).expect("the robot's length");
+        finite("the numeric ∂τ/∂q", &mut f.torque_dq.iter().chain(&f.torque_dqd));
+    }
+    // `symdyn eval --engine symbolic`: a node limit is an answer, not a failure.
+    let Ok(engine) = SymbolicEngine::new(robot) else { return n };
+    for (q, qd, qdd) in &states {
+        let e = engine.evaluate(q, qd, qdd).expect("a state of the robot's length");
+        finite("the symbolic torque", &mut e.torque.iter().chain(&e.gravity).chain(&e.coriolis));
+        finite("the symbolic inertia", &mut e.inertia.iter().chain(&e.jacobian0));
+        let f = engine.family(q, qd, qdd, None).expect("the robot's length");
+        finite("the symbolic ∂τ/∂q", &mut f.torque_dq.iter().chain(&f.torque_dqd));
+    }
+    // `symdyn ops`.
+    if let Err(e) = function_counts(robot) {
+        assert!(e.contains("nodes"), "{file}: symdyn ops' counts refused the model: {e}");
+    }
+    // The regressor, its grouping and the grouped DAGs' derivatives (what `build` emits).
+    let regressor = match Regressor::new(robot, true) {
+        Ok(r) => r,
+        Err(RegressorError::NodeLimit(_)) => return n,
+        Err(e) => panic!("{file}: the regressor refused a model within the bounds: {e}"),
+    };
+    finite("the base parameters", &mut regressor.values().iter());
+    for (q, qd, qdd) in &states {
+        finite("the base regressor", &mut regressor.matrix(q, qd, qdd).iter());
+    }
+    let dynamics = engine.dynamics();
+    let mut grouped = group(dynamics, &regressor);
+    let derivatives = Derivatives::new(&mut grouped, robot);
+    assert_eq!(derivatives.torque_dq.len(), n);
+    // `symdyn build`: the crate, with the culled torque when the limits allow it.
+    let culling = Peaks::from_limits(robot)
+        .ok()
+        .map(|p| (p, thresholds(robot, None, &[]).expect("the model's own thresholds")));
+    let opts = PackageOptions {
+        source: file.into(),
+        name: robot.name.clone(),
+        command: format!("symdyn build {file}"),
+        culling,
+        friction: true,
+    };
+    match package(robot, dynamics, &opts) {
+        Ok(krate) => {
+            let lib = krate.files.iter().find(|(path, _)| path == "src/lib.rs");
+            let (_, lib) = lib.expect("a src/lib.rs");
+            // A constant that overflowed would be written `inf.0` or `NaN`, which parse.
+            for line in lib.lines().filter(|l| !l.trim_start().starts_with("//")) {
+                let mut tokens = line.split(|c: char| !c.is_alphanumeric() && c != '_');
+                assert!(
+                    !tokens.any(|t| t == "inf" || t == "NaN"),
+                    "{file}: a non-finite constant in the emitted crate: {line}"
+                );
+            }
+        }
+        Err(e) => {
+            assert!(e.contains("nodes"), "{file}: symdyn build refused the model: {e}");
+        }
+    }
+    n
 }
 
 /// (c) The `--states FILE` JSON of `symdyn eval`: `parse_states(text, "fuzz.json")`, then
@@ -207,7 +319,9 @@ pub const YAML_EXPANSION_LIMIT: usize = 100_000;
 /// the memory there is), and run them like any other once its line is deleted.
 pub fn known_hang(target: &str, data: &[u8]) -> Option<&'static str> {
     match target {
-        "yaml" if yaml_expanded_nodes(&String::from_utf8_lossy(data)) > YAML_EXPANSION_LIMIT => {
+        "yaml" | "pipeline"
+            if yaml_expanded_nodes(&String::from_utf8_lossy(data)) > YAML_EXPANSION_LIMIT =>
+        {
             Some("alias_bomb_8_levels.yaml")
         }
         _ => None,
