@@ -73,7 +73,7 @@ impl Bound {
         };
         Err((
             format!(
-                "{} {range} (larger than any machine's; README.md, \"Model files\", gives the bounds)",
+                "{} {range} (about a hundred times the largest machine's; README.md, \"Model files\", lists the bounds)",
                 self.what
             ),
             format!("{v:e}{unit}"),
