@@ -1433,6 +1433,17 @@ fn a_robot_built_in_code_with_absurd_values_is_an_error_not_a_panic() {
         let counts = catch_unwind(AssertUnwindSafe(|| function_counts(robot).map(|_| ())));
         assert!(counts.expect("no panic").is_err(), "{what}: symdyn ops' counts");
     }
+    // A coupling of 1e308 on the Puma's wrist: the columns keep parameters that `∞ − ∞`
+    // left behind, and the sampled selection met them (an index past the end, once).
+    let mut puma = load_str(include_str!("../../robots/puma560.yaml"), "puma560.yaml").unwrap();
+    if let Some(c) = puma.coupling.as_mut() {
+        c.g46 = 1e308;
+    }
+    let outcome = catch_unwind(AssertUnwindSafe(|| Regressor::new(&puma, false).map(|_| ())));
+    let result = outcome.unwrap_or_else(|_| panic!("a 1e308 coupling: Regressor::new panicked"));
+    assert!(matches!(result, Err(RegressorError::NotFinite { .. })), "{result:?}");
+    let counts = catch_unwind(AssertUnwindSafe(|| function_counts(&puma).map(|_| ())));
+    assert!(counts.expect("no panic").is_err(), "a 1e308 coupling: symdyn ops' counts");
 }
 
 /// The three-joint chain (its middle joint a revolute follower of j1) with the first

@@ -71,20 +71,25 @@ const ZERO_COLUMN: f64 = 1e-12;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct NotFinite(pub usize);
 
+/// The joint structure the sampled selection evaluates the columns with.
+pub(crate) struct Joints<'a> {
+    pub dof: usize,
+    pub offsets: &'a [f64],
+    pub revolute: &'a [bool],
+    /// How many parameters the torque the columns are derivatives of has.
+    pub params: usize,
+}
+
 /// Finds the dependencies among `columns` (each the DOF rows of one parameter's column).
 pub(crate) fn dependencies(
     ar: &Arena,
     columns: &[Vec<ExprId>],
-    dof: usize,
+    joints: &Joints<'_>,
     sample: &dyn Fn(usize) -> States,
-    offsets: &[f64],
-    revolute: &[bool],
 ) -> Result<Dependencies, NotFinite> {
-    match coefficient_matrix(ar, columns, dof) {
+    match coefficient_matrix(ar, columns, joints.dof) {
         Some(a) => select(&a, Grouping::Symbolic),
-        None => {
-            select(&sampled_matrix(ar, columns, dof, sample, offsets, revolute), Grouping::Sampled)
-        }
+        None => select(&sampled_matrix(ar, columns, joints, sample), Grouping::Sampled),
     }
 }
 
@@ -113,15 +118,18 @@ fn coefficient_matrix(ar: &Arena, columns: &[Vec<ExprId>], dof: usize) -> Option
     Some(a)
 }
 
-/// The columns evaluated at random states, stacked (`states × dof` rows).
+/// The columns evaluated at random states, stacked (`states × dof` rows). A column of a
+/// torque linear in its parameters holds none of them; one that still does (the algebra
+/// broken by a constant that overflowed: `∞·p − ∞·p` is not folded to zero) reads NaN for
+/// them, and is refused as not finite.
 fn sampled_matrix(
     ar: &Arena,
     columns: &[Vec<ExprId>],
-    dof: usize,
+    joints: &Joints<'_>,
     sample: &dyn Fn(usize) -> States,
-    offsets: &[f64],
-    revolute: &[bool],
 ) -> DMatrix<f64> {
+    let Joints { dof, offsets, revolute, params } = *joints;
+    let params = vec![f64::NAN; params];
     let roots: Vec<ExprId> = columns.iter().flatten().copied().collect();
     let tape = Tape::new(ar, &roots);
     let states = sample((3 * columns.len()).div_ceil(dof.max(1)).max(40));
@@ -133,7 +141,7 @@ fn sampled_matrix(
             (0..dof).map(|i| if revolute[i] { f(q[i] + offsets[i]) } else { 0.0 }).collect()
         };
         let (sin, cos) = (trig(f64::sin), trig(f64::cos));
-        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &[] };
+        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, params: &params };
         tape.eval(&st, &mut scratch, &mut out);
         for c in 0..columns.len() {
             for r in 0..dof {

@@ -125,11 +125,14 @@ impl Regressor {
         let rigid_columns: Vec<Vec<ExprId>> =
             rigid.iter().map(|&s| columns[s].clone().unwrap_or_default()).collect();
         let sample = |count: usize| random_states(robot, count, 0x5eed);
-        let deps = base::dependencies(&ar, &rigid_columns, n, &sample, &offsets, &revolute)
-            .map_err(|base::NotFinite(c)| RegressorError::NotFinite {
+        let structure =
+            base::Joints { dof: n, offsets: &offsets, revolute: &revolute, params: standard.len() };
+        let deps = base::dependencies(&ar, &rigid_columns, &structure, &sample).map_err(
+            |base::NotFinite(c)| RegressorError::NotFinite {
                 what: "column of",
                 parameter: standard[rigid[c]].name.clone(),
-            })?;
+            },
+        )?;
 
         // Base parameters in standard order: a kept rigid column or a friction parameter.
         let mut groups: Vec<(usize, Vec<(usize, f64)>)> = Vec::new(); // (standard, terms)
