@@ -3,7 +3,7 @@
 //! which includes this file by path).
 //!
 //! A mutation is one to four token-level edits of a seed: numbers swapped for NaN, infinities,
-//! `-0`, `1e308` or joint counts around the model's limits; lines duplicated, dropped, moved
+//! `-0`, `1e308`, values at the front ends' bounds or joint counts around the model's limits; lines duplicated, dropped, moved
 //! or re-indented; YAML keys renamed and values replaced (nested aliases included); YAML list items
 //! (links) repeated; XML elements dropped, duplicated, renamed or moved, attributes dropped,
 //! duplicated, renamed or given other values (another link's name, a malformed vector); JSON
@@ -404,6 +404,12 @@ const CSV_ITEMS: &[&str] = &[
     "90 \u{b0}",
 ];
 
+/// Numbers to put where a number of a model file was, besides [`NUMBERS`]: at the front
+/// ends' bounds and just past them (README.md, "Model files"); within them, nothing the
+/// pipeline computes may overflow.
+const BOUNDS: &[&str] =
+    &["1e3", "-1e4", "10000.000001", "1e6", "1e7", "-1e7", "1e-7", "9.99e-8", "1e9", "1e10"];
+
 /// Numbers to put where a number was.
 const NUMBERS: &[&str] = &[
     "0",
@@ -569,6 +575,9 @@ fn generic(s: &mut Vec<u8>, syntax: Syntax, rng: &mut Rng) {
                         rng.pick(&[&b"e300"[..], b"e-300", b"000000", b"9"]).unwrap_or(&&b""[..]),
                     );
                     v
+                }
+                2 if matches!(syntax, Syntax::Yaml | Syntax::Urdf) => {
+                    rng.pick(BOUNDS).unwrap_or(&"0").as_bytes().to_vec()
                 }
                 _ => rng.pick(NUMBERS).unwrap_or(&"0").as_bytes().to_vec(),
             };
