@@ -36,6 +36,18 @@ pub enum InterpretedError {
     /// Building the DAGs (or the regressor they are grouped through) ran past the node limit.
     #[error(transparent)]
     NodeLimit(#[from] NodeLimit),
+    /// The regressor the grouped DAGs are built through refused the robot.
+    #[error(transparent)]
+    Regressor(#[from] crate::regressor::RegressorError),
+}
+
+impl From<crate::pipeline::CompileError> for InterpretedError {
+    fn from(e: crate::pipeline::CompileError) -> InterpretedError {
+        match e {
+            crate::pipeline::CompileError::NodeLimit(limit) => InterpretedError::NodeLimit(limit),
+            crate::pipeline::CompileError::Regressor(e) => InterpretedError::Regressor(e),
+        }
+    }
 }
 
 /// A robot's dynamics, `N` independent joints, interpreted from its DAGs: a

@@ -65,7 +65,7 @@ pub use model::{
 };
 pub use numeric::{Evaluation, Family, Forward, NumericEngine, StateError};
 pub use package_dir::{Target, target, valid_package_name, write_crate};
-pub use pipeline::{CompileOptions, Compiled, Dags, FAMILY};
+pub use pipeline::{CompileError, CompileOptions, Compiled, Dags, FAMILY};
 pub use record::EvaluationRecord;
 pub use significance::{
     CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, SignificanceReport, culled, horner,

@@ -18,7 +18,7 @@ mod group;
 use crate::derivatives::Derivatives;
 use crate::expr::{ExprId, NodeLimit, OpCount, count_ops};
 use crate::model::Robot;
-use crate::regressor::Regressor;
+use crate::regressor::{Regressor, RegressorError};
 use crate::symbolic::{ForwardProgram, SymbolicDynamics};
 
 /// Which DAGs a [`Compiled`] model holds for `torque`, `gravity`, the bias `C q̇ + G`,
@@ -46,6 +46,26 @@ pub struct CompileOptions {
     pub friction: bool,
 }
 
+/// Why a robot could not be compiled.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum CompileError {
+    /// The expressions grew past the arena's node limit.
+    #[error(transparent)]
+    NodeLimit(#[from] NodeLimit),
+    /// The regressor (of [`Dags::Grouped`]) refused the robot: a value that is not finite.
+    #[error(transparent)]
+    Regressor(RegressorError),
+}
+
+impl From<RegressorError> for CompileError {
+    fn from(e: RegressorError) -> CompileError {
+        match e {
+            RegressorError::NodeLimit(limit) => CompileError::NodeLimit(limit),
+            e => CompileError::Regressor(e),
+        }
+    }
+}
+
 /// A robot compiled: every DAG that is emitted, counted or interpreted.
 #[derive(Debug, Clone)]
 pub struct Compiled {
@@ -66,8 +86,10 @@ pub struct Compiled {
 }
 
 impl Compiled {
-    /// Builds every family of `robot`. Fails only when an arena runs past its node limit.
-    pub fn new(robot: &Robot, options: &CompileOptions) -> Result<Compiled, NodeLimit> {
+    /// Builds every family of `robot`. Fails when an arena runs past its node limit, or
+    /// when the regressor finds values that are not finite (a `Robot` built in code with
+    /// magnitudes the front ends refuse).
+    pub fn new(robot: &Robot, options: &CompileOptions) -> Result<Compiled, CompileError> {
         let general = SymbolicDynamics::new(robot)?;
         let mut dynamics = general.clone();
         let regressor = match options.dags {

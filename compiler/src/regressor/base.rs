@@ -14,6 +14,10 @@
 //! A model too large to expand within a budget (about nine joints of a general chain)
 //! falls back to the same selection on the regressor sampled at random states;
 //! [`Grouping::Sampled`] says so.
+//!
+//! A matrix with a value that is not finite, or whose columns' norms overflow (a model
+//! built in code with a length of 1e308, which the front ends refuse), is an error naming
+//! the first such column: no rank decision can be made on it.
 
 use rustc_hash::FxHashMap;
 
@@ -62,20 +66,30 @@ const RANK_TOLERANCE: f64 = 1e-8;
 /// Size relative to the largest column below which a column counts as zero.
 const ZERO_COLUMN: f64 = 1e-12;
 
+/// The column (an index into the columns given) whose coefficients or samples are not
+/// finite, or whose norm overflows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct NotFinite(pub usize);
+
+/// The joint structure the sampled selection evaluates the columns with.
+pub(crate) struct Joints<'a> {
+    pub dof: usize,
+    pub offsets: &'a [f64],
+    pub revolute: &'a [bool],
+    /// How many parameters the torque the columns are derivatives of has.
+    pub params: usize,
+}
+
 /// Finds the dependencies among `columns` (each the DOF rows of one parameter's column).
 pub(crate) fn dependencies(
     ar: &Arena,
     columns: &[Vec<ExprId>],
-    dof: usize,
+    joints: &Joints<'_>,
     sample: &dyn Fn(usize) -> States,
-    offsets: &[f64],
-    revolute: &[bool],
-) -> Dependencies {
-    match coefficient_matrix(ar, columns, dof) {
+) -> Result<Dependencies, NotFinite> {
+    match coefficient_matrix(ar, columns, joints.dof) {
         Some(a) => select(&a, Grouping::Symbolic),
-        None => {
-            select(&sampled_matrix(ar, columns, dof, sample, offsets, revolute), Grouping::Sampled)
-        }
+        None => select(&sampled_matrix(ar, columns, joints, sample), Grouping::Sampled),
     }
 }
 
@@ -148,15 +162,18 @@ fn triangular(rows: &[Vec<(usize, f64)>], cols: usize) -> DMatrix<f64> {
     r
 }
 
-/// The columns evaluated at random states, stacked (`states × dof` rows).
+/// The columns evaluated at random states, stacked (`states × dof` rows). A column of a
+/// torque linear in its parameters holds none of them; one that still does (the algebra
+/// broken by a constant that overflowed: `∞·p − ∞·p` is not folded to zero) reads NaN for
+/// them, and is refused as not finite.
 fn sampled_matrix(
     ar: &Arena,
     columns: &[Vec<ExprId>],
-    dof: usize,
+    joints: &Joints<'_>,
     sample: &dyn Fn(usize) -> States,
-    offsets: &[f64],
-    revolute: &[bool],
 ) -> DMatrix<f64> {
+    let Joints { dof, offsets, revolute, params } = *joints;
+    let params = vec![f64::NAN; params];
     let roots: Vec<ExprId> = columns.iter().flatten().copied().collect();
     let tape = Tape::new(ar, &roots);
     let states = sample((3 * columns.len()).div_ceil(dof.max(1)).max(40));
@@ -168,7 +185,7 @@ fn sampled_matrix(
             (0..dof).map(|i| if revolute[i] { f(q[i] + offsets[i]) } else { 0.0 }).collect()
         };
         let (sin, cos) = (trig(f64::sin), trig(f64::cos));
-        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
+        let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &params };
         tape.eval(&st, &mut scratch, &mut out);
         for c in 0..columns.len() {
             for r in 0..dof {
@@ -180,7 +197,10 @@ fn sampled_matrix(
 }
 
 /// Greedy selection in column order, then each dependent column in the kept ones.
-fn select(a: &DMatrix<f64>, grouping: Grouping) -> Dependencies {
+fn select(a: &DMatrix<f64>, grouping: Grouping) -> Result<Dependencies, NotFinite> {
+    if let Some(c) = (0..a.ncols()).find(|&c| !a.column(c).norm().is_finite()) {
+        return Err(NotFinite(c));
+    }
     let mut basis: Vec<DVector<f64>> = Vec::new();
     let mut kept = Vec::new();
     let mut rest = Vec::new();
@@ -215,7 +235,7 @@ fn select(a: &DMatrix<f64>, grouping: Grouping) -> Dependencies {
     loop {
         let (dependent, failed) = fold(a, &kept, &rest, &negligible);
         match failed {
-            None => return Dependencies { kept, dependent, grouping },
+            None => return Ok(Dependencies { kept, dependent, grouping }),
             Some(c) => {
                 rest.retain(|&r| r != c);
                 kept.push(c);
@@ -234,6 +254,10 @@ fn fold(
     rest: &[usize],
     negligible: &dyn Fn(usize) -> bool,
 ) -> (Vec<Folded>, Option<usize>) {
+    if kept.is_empty() {
+        // Every column is zero (nothing to decompose): none is identifiable.
+        return (rest.iter().map(|&c| (c, Vec::new())).collect(), None);
+    }
     let mut ak = a.select_columns(kept);
     let norms: Vec<f64> = ak.column_iter().map(|c| c.norm()).collect();
     for (mut c, n) in ak.column_iter_mut().zip(&norms) {
@@ -244,7 +268,7 @@ fn fold(
     let mut dependent = Vec::with_capacity(rest.len());
     for &c in rest {
         let col = a.column(c).into_owned();
-        if negligible(c) || kept.is_empty() {
+        if negligible(c) {
             dependent.push((c, Vec::new()));
             continue;
         }
