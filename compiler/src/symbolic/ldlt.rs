@@ -11,6 +11,9 @@
 //! The statements are Banachiewicz's order (row by row, each entry a left-to-right sum), so
 //! the rounding is that of the textbook loop.
 
+// Triangle index arithmetic reads best as the textbook's loops.
+#![allow(clippy::needless_range_loop)]
+
 use crate::expr::{Arena, ExprId, Var};
 
 /// The factors of `M = L D Lᵀ`, as nodes.
