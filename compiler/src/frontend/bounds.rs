@@ -1,12 +1,13 @@
 //! The largest magnitude a model file may give each quantity.
 //!
 //! Every number a front end reads is checked against its quantity's bound where it enters,
-//! with the file's position. Each bound is about a hundred times the largest machine there
-//! is (a serial robot or a crane), so no model of one is refused, and small enough that no
-//! product the pipeline forms can overflow: with 32 links at most, the largest products
+//! with the file's position. Each bound is well beyond the largest machine there is (about a
+//! hundred times, for most), so no model of a real robot is refused, and small enough that
+//! no product the pipeline forms can overflow: with 32 links at most, the largest products
 //! (an armature `Jm·r²` through a coupled gear row, a Coriolis torque `M·q̇²`, the
-//! sum-of-products coefficients, the squares in a column's norm) stay below about 1e120,
-//! far from the 1.8e308 at which a double becomes infinite. A value of `1e308` that is
+//! sum-of-products coefficients, the squares in a column's norm) stay many orders of
+//! magnitude below the 1.8e308 at which a double becomes infinite (a model with every value
+//! at its bound is tested to stay finite). A value of `1e308` that is
 //! itself finite would otherwise turn into `inf` or NaN three multiplications later.
 //! README.md ("Model files") gives the table and where each bound comes from.
 
@@ -73,7 +74,7 @@ impl Bound {
         };
         Err((
             format!(
-                "{} {range} (about a hundred times the largest machine's; README.md, \"Model files\", lists the bounds)",
+                "{} {range} (beyond any machine's; README.md, \"Model files\", lists the bounds)",
                 self.what
             ),
             format!("{v:e}{unit}"),
