@@ -71,7 +71,7 @@ fn close(what: &str, got: &[f64], want: &[f64]) {
     }
 }
 
-fn check<const N: usize, D: symdyn_runtime::Dynamics<N>>(
+fn check<const N: usize, D: symdyn_runtime::Dynamics<N> + symdyn_runtime::Kinematics<N>>(
     model: &D,
     file: &str,
     selection: ChainSelection,
@@ -260,26 +260,25 @@ fn with_friction_the_derived_torque_with_adds_the_motors_friction() {
 
 #[test]
 fn the_derived_trait_forwards_the_derivative_family() {
-    use symdyn_runtime::Dynamics;
+    use symdyn_runtime::{Derivatives, Dynamics, ForwardDerivatives, TorqueDerivatives};
     let (q, qd, qdd) = (
         [0.1, 0.7, -2.2, 0.4, 0.9, -1.3],
         [0.8, -0.5, 1.1, 2.0, -1.7, 3.0],
         [1.5, -2.0, 3.0, -4.0, 5.0, -6.0],
     );
     let tau = PumaFriction::torque(&q, &qd, &qdd);
-    assert_eq!(
-        PumaFriction.torque_derivatives(&q, &qd, &qdd),
-        PumaFriction::torque_derivatives(&q, &qd, &qdd)
-    );
+    let (dq, dqd) = PumaFriction::torque_derivatives(&q, &qd, &qdd);
+    assert_eq!(PumaFriction.torque_derivatives(&q, &qd, &qdd), TorqueDerivatives { dq, dqd });
     assert_eq!(
         PumaFriction.forward_dynamics(&q, &qd, &tau),
         PumaFriction::forward_dynamics(&q, &qd, &tau)
     );
     assert_eq!(PumaFriction.inverse_inertia(&q), PumaFriction::inverse_inertia(&q));
     assert_eq!(PumaFriction.coriolis_matrix(&q, &qd), PumaFriction::coriolis_matrix(&q, &qd));
+    let (dq, dqd, inverse_inertia) = PumaFriction::forward_derivatives(&q, &qd, &tau);
     assert_eq!(
         PumaFriction.forward_derivatives(&q, &qd, &tau),
-        PumaFriction::forward_derivatives(&q, &qd, &tau)
+        ForwardDerivatives { dq, dqd, inverse_inertia }
     );
     close("forward_dynamics", &PumaFriction.forward_dynamics(&q, &qd, &tau), &qdd);
 }

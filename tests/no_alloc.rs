@@ -9,7 +9,9 @@ use std::cell::Cell;
 mod common;
 
 use symdyn_macros::Dynamics;
-use symdyn_runtime::{Dynamics as _, Parameterised as _, WithParameters};
+use symdyn_runtime::{
+    Derivatives as _, Dynamics as _, Kinematics as _, Parameterised as _, WithParameters,
+};
 
 struct Counting;
 
@@ -82,6 +84,14 @@ fn generated_code_and_runtime_calls_never_allocate() {
         sink += identified.torque(&q, &qd, &qd)[0] + identified.gravity(&q)[1];
         sink += identified.inertia(&q)[2][2] + identified.coriolis(&q, &qd)[3];
         sink += identified.friction_torque(&q, &qd)[0] + identified.kinetic_energy(&q, &qd);
+        // The derivative family: generated, WithParameters' exact one, finite differences.
+        sink += Puma.forward_derivatives(&q, &qd, &qd).dq[0][0] + Puma.bias(&q, &qd)[0];
+        sink += identified.torque_derivatives(&q, &qd, &qd).dqd[1][1];
+        sink += identified.coriolis_matrix(&q, &qd)[0][1];
+        sink += identified.forward_derivatives(&q, &qd, &qd).inverse_inertia[2][2];
+        let approx = symdyn_runtime::FiniteDifferences::new(Puma);
+        sink += approx.torque_derivatives(&q, &qd, &qd).dq[0][0];
+        sink += approx.forward_derivatives(&q, &qd, &qd).dqd[3][3];
     }
     std::hint::black_box(sink);
     assert_eq!(allocations(), before, "a generated function or runtime call allocated");

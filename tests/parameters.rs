@@ -5,7 +5,8 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use symdyn_runtime::{
-    Arm, ComputedTorque, Dynamics, Friction, Parameterised, Quintic, WithParameters, run,
+    Arm, ComputedTorque, Derivatives, Dynamics, FiniteDifferences, Friction, Kinematics,
+    Parameterised, Quintic, WithParameters, run,
 };
 
 #[derive(Debug, Clone, Copy)]
@@ -136,10 +137,10 @@ fn computed_torque_on_the_identified_arm_matches_the_plain_puma() {
     close("kinetic energy", &[with_arm.kinetic_energy()], &[plain_arm.kinetic_energy()], 1e-9);
 }
 
-/// The trait's provided derivative family (Cholesky, central differences) on a model that
-/// has only `torque_with` against the generated exact functions `impl_dynamics!` forwards.
+/// `WithParameters`' derivative family (from the generated `torque_with_derivatives`, and
+/// Cholesky for `M⁻¹`) against the generated exact functions `impl_dynamics!` forwards.
 #[test]
-fn the_provided_derivative_family_approximates_the_generated_exact_one() {
+fn with_parameters_derivatives_are_the_generated_exact_ones() {
     let identified = WithParameters::new(Puma, puma560::PARAMETERS);
     let mut rng = ChaCha8Rng::seed_from_u64(808);
     let close = |what: &str, a: &[f64], b: &[f64], tol: f64| {
@@ -162,20 +163,30 @@ fn the_provided_derivative_family_approximates_the_generated_exact_one() {
             Puma.inverse_inertia(&q).as_flattened(),
             1e-9,
         );
-        let (a, b) = identified.torque_derivatives(&q, &qd, &qdd);
-        let (x, y) = Puma.torque_derivatives(&q, &qd, &qdd);
-        close("torque_dq", a.as_flattened(), x.as_flattened(), 1e-6);
-        close("torque_dqd", b.as_flattened(), y.as_flattened(), 1e-6);
+        // Exact: `torque_with_derivatives` (its own DAG) against the generated family.
+        let a = identified.torque_derivatives(&q, &qd, &qdd);
+        let x = Puma.torque_derivatives(&q, &qd, &qdd);
+        close("torque_dq", a.dq.as_flattened(), x.dq.as_flattened(), 1e-11);
+        close("torque_dqd", a.dqd.as_flattened(), x.dqd.as_flattened(), 1e-11);
         close(
             "coriolis_matrix",
             identified.coriolis_matrix(&q, &qd).as_flattened(),
             Puma.coriolis_matrix(&q, &qd).as_flattened(),
-            1e-6,
+            1e-11,
         );
-        let (f1, f2, f3) = identified.forward_derivatives(&q, &qd, &tau);
-        let (g1, g2, g3) = Puma.forward_derivatives(&q, &qd, &tau);
-        close("forward_dq", f1.as_flattened(), g1.as_flattened(), 1e-6);
-        close("forward_dqd", f2.as_flattened(), g2.as_flattened(), 1e-6);
-        close("forward_dtau", f3.as_flattened(), g3.as_flattened(), 1e-9);
+        let f = identified.forward_derivatives(&q, &qd, &tau);
+        let g = Puma.forward_derivatives(&q, &qd, &tau);
+        close("forward_dq", f.dq.as_flattened(), g.dq.as_flattened(), 1e-9);
+        close("forward_dqd", f.dqd.as_flattened(), g.dqd.as_flattened(), 1e-9);
+        close(
+            "forward_dtau",
+            f.inverse_inertia.as_flattened(),
+            g.inverse_inertia.as_flattened(),
+            1e-9,
+        );
+        // The explicit approximation: central differences of the same model, about 1e-8.
+        let d = FiniteDifferences::new(identified).torque_derivatives(&q, &qd, &qdd);
+        close("finite dq", d.dq.as_flattened(), x.dq.as_flattened(), 1e-6);
+        close("finite dqd", d.dqd.as_flattened(), x.dqd.as_flattened(), 1e-6);
     }
 }

@@ -3,7 +3,9 @@
 mod common;
 
 use common::j1_drive as j1;
-use symdyn_runtime::{Arm, Axis, DigitalVelocityLoop, Drive, Dynamics, Friction, VelocityLoop};
+use symdyn_runtime::{
+    Arm, Axis, DigitalVelocityLoop, Directional, Drive, Dynamics, Friction, VelocityLoop,
+};
 
 #[derive(Debug, Clone, Copy)]
 struct Puma;
@@ -238,67 +240,49 @@ fn puma_friction() -> [(f64, Friction); 6] {
         (
             -62.6111,
             Friction {
-                b_pos: 1.46e-3,
-                b_neg: 1.49e-3,
-                tc_pos: 0.435,
-                tc_neg: -0.395,
-                ts_pos: 0.569,
-                ts_neg: -0.588,
+                viscous: Directional::new(1.46e-3, 1.49e-3),
+                coulomb: Directional::new(0.435, -0.395),
+                stiction: Directional::new(0.569, -0.588),
             },
         ),
         (
             107.815,
             Friction {
-                b_pos: 0.928e-3,
-                b_neg: 0.705e-3,
-                tc_pos: 0.126,
-                tc_neg: -70.9e-3,
-                ts_pos: 0.141,
-                ts_neg: -95.1e-3,
+                viscous: Directional::new(0.928e-3, 0.705e-3),
+                coulomb: Directional::new(0.126, -70.9e-3),
+                stiction: Directional::new(0.141, -95.1e-3),
             },
         ),
         (
             -53.7063,
             Friction {
-                b_pos: 1.78e-3,
-                b_neg: 0.972e-3,
-                tc_pos: 0.105,
-                tc_neg: -0.132,
-                ts_pos: 0.164,
-                ts_neg: -0.158,
+                viscous: Directional::new(1.78e-3, 0.972e-3),
+                coulomb: Directional::new(0.105, -0.132),
+                stiction: Directional::new(0.164, -0.158),
             },
         ),
         (
             76.0364,
             Friction {
-                b_pos: 64.4e-6,
-                b_neg: 77.9e-6,
-                tc_pos: 11.2e-3,
-                tc_neg: -16.9e-3,
-                ts_pos: 14.7e-3,
-                ts_neg: -21.8e-3,
+                viscous: Directional::new(64.4e-6, 77.9e-6),
+                coulomb: Directional::new(11.2e-3, -16.9e-3),
+                stiction: Directional::new(14.7e-3, -21.8e-3),
             },
         ),
         (
             71.923,
             Friction {
-                b_pos: 93.4e-6,
-                b_neg: 71.8e-6,
-                tc_pos: 9.26e-3,
-                tc_neg: -14.5e-3,
-                ts_pos: 5.72e-3,
-                ts_neg: -13.1e-3,
+                viscous: Directional::new(93.4e-6, 71.8e-6),
+                coulomb: Directional::new(9.26e-3, -14.5e-3),
+                stiction: Directional::new(5.72e-3, -13.1e-3),
             },
         ),
         (
             76.686,
             Friction {
-                b_pos: 40.3e-6,
-                b_neg: 33.1e-6,
-                tc_pos: 3.96e-3,
-                tc_neg: -10.5e-3,
-                ts_pos: 5.44e-3,
-                ts_neg: -9.21e-3,
+                viscous: Directional::new(40.3e-6, 33.1e-6),
+                coulomb: Directional::new(3.96e-3, -10.5e-3),
+                stiction: Directional::new(5.44e-3, -9.21e-3),
             },
         ),
     ]
@@ -417,7 +401,7 @@ fn stiction_holds_the_arm_joints_below_breakaway_and_releases_one_above() {
     // link torque turns each motor (motor torque = link torque / G: negative when G < 0).
     let breakaway = |i: usize| {
         let (gear, f) = friction[i];
-        (if gear > 0.0 { f.ts_pos } else { -f.ts_neg }) * gear.abs()
+        (if gear > 0.0 { f.stiction.pos } else { -f.stiction.neg }) * gear.abs()
     };
     let mut tau: [f64; 6] = core::array::from_fn(|i| g[i] + 0.9 * breakaway(i));
     let mut arm: Arm<6, Puma> = Arm::new(Puma, q0, friction);

@@ -10,7 +10,7 @@
 //! expands to an inherent `impl Puma` with `DOF`, the six functions and the identification
 //! family (`STANDARD`, `PARAMS`, `PARAMETERS`, `PARAM_NAMES`, `regressor`, `torque_with`,
 //! `base_parameters`), an
-//! `impl symdyn_runtime::Dynamics<N> for Puma`, an `impl symdyn_runtime::Parameterised<N, P>`,
+//! `impl symdyn_runtime::{Dynamics, Kinematics, Derivatives}<N> for Puma`, an `impl symdyn_runtime::Parameterised<N, P>`,
 //! and an `include_bytes!` of the model so that
 //! editing it rebuilds the crate.
 
@@ -132,20 +132,14 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
             fn torque(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> [f64; #n] {
                 <Self>::torque(q, qd, qdd)
             }
-            fn gravity(&self, q: &[f64; #n]) -> [f64; #n] {
-                <Self>::gravity(q)
-            }
             fn inertia(&self, q: &[f64; #n]) -> [[f64; #n]; #n] {
                 <Self>::inertia(q)
             }
+            fn gravity(&self, q: &[f64; #n]) -> [f64; #n] {
+                <Self>::gravity(q)
+            }
             fn coriolis(&self, q: &[f64; #n], qd: &[f64; #n]) -> [f64; #n] {
                 <Self>::coriolis(q, qd)
-            }
-            fn jacobian0(&self, q: &[f64; #n]) -> [[f64; #n]; 6] {
-                <Self>::jacobian0(q)
-            }
-            fn fkine(&self, q: &[f64; #n]) -> [[f64; 4]; 4] {
-                <Self>::fkine(q)
             }
             fn forward_dynamics(&self, q: &[f64; #n], qd: &[f64; #n], tau: &[f64; #n]) -> [f64; #n] {
                 <Self>::forward_dynamics(q, qd, tau)
@@ -153,15 +147,26 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
             fn inverse_inertia(&self, q: &[f64; #n]) -> [[f64; #n]; #n] {
                 <Self>::inverse_inertia(q)
             }
-            fn torque_derivatives(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> ([[f64; #n]; #n], [[f64; #n]; #n]) {
-                <Self>::torque_derivatives(q, qd, qdd)
+        }
+        impl #impl_generics ::symdyn_runtime::Kinematics<#n> for #ident #ty_generics #where_clause {
+            fn jacobian0(&self, q: &[f64; #n]) -> [[f64; #n]; 6] {
+                <Self>::jacobian0(q)
+            }
+            fn fkine(&self, q: &[f64; #n]) -> [[f64; 4]; 4] {
+                <Self>::fkine(q)
+            }
+        }
+        impl #impl_generics ::symdyn_runtime::Derivatives<#n> for #ident #ty_generics #where_clause {
+            fn torque_derivatives(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> ::symdyn_runtime::TorqueDerivatives<#n> {
+                let (dq, dqd) = <Self>::torque_derivatives(q, qd, qdd);
+                ::symdyn_runtime::TorqueDerivatives { dq, dqd }
             }
             fn coriolis_matrix(&self, q: &[f64; #n], qd: &[f64; #n]) -> [[f64; #n]; #n] {
                 <Self>::coriolis_matrix(q, qd)
             }
-            #[allow(clippy::type_complexity)]
-            fn forward_derivatives(&self, q: &[f64; #n], qd: &[f64; #n], tau: &[f64; #n]) -> ([[f64; #n]; #n], [[f64; #n]; #n], [[f64; #n]; #n]) {
-                <Self>::forward_derivatives(q, qd, tau)
+            fn forward_derivatives(&self, q: &[f64; #n], qd: &[f64; #n], tau: &[f64; #n]) -> ::symdyn_runtime::ForwardDerivatives<#n> {
+                let (dq, dqd, inverse_inertia) = <Self>::forward_derivatives(q, qd, tau);
+                ::symdyn_runtime::ForwardDerivatives { dq, dqd, inverse_inertia }
             }
         }
         impl #impl_generics ::symdyn_runtime::Parameterised<#n, #params> for #ident #ty_generics #where_clause {
@@ -175,6 +180,16 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
                 qdd: &[f64; #n],
             ) -> [f64; #n] {
                 <Self>::torque_with(p, q, qd, qdd)
+            }
+            fn torque_with_derivatives(
+                &self,
+                p: &[f64; #params],
+                q: &[f64; #n],
+                qd: &[f64; #n],
+                qdd: &[f64; #n],
+            ) -> ::symdyn_runtime::TorqueDerivatives<#n> {
+                let (dq, dqd) = <Self>::torque_with_derivatives(p, q, qd, qdd);
+                ::symdyn_runtime::TorqueDerivatives { dq, dqd }
             }
             fn regressor(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> [[f64; #params]; #n] {
                 <Self>::regressor(q, qd, qdd)

@@ -190,33 +190,21 @@ impl<const N: usize> Dynamics<N> for Interpreted<N> {
         out
     }
 
-    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
-        let mut out = [0.0; N];
-        self.run(&self.gravity, q, &[0.0; N], &[0.0; N], &mut out);
-        out
-    }
-
     fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
         let mut out = [[0.0; N]; N];
         self.run(&self.inertia, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
         out
     }
 
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+        let mut out = [0.0; N];
+        self.run(&self.gravity, q, &[0.0; N], &[0.0; N], &mut out);
+        out
+    }
+
     fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
         let mut out = [0.0; N];
         self.run(&self.coriolis, q, qd, &[0.0; N], &mut out);
-        out
-    }
-
-    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
-        let mut out = [[0.0; N]; 6];
-        self.run(&self.jacobian0, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
-        out
-    }
-
-    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
-        let mut out = [[0.0; 4]; 4];
-        self.run(&self.fkine, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
         out
     }
 
@@ -229,23 +217,52 @@ impl<const N: usize> Dynamics<N> for Interpreted<N> {
         let b: [f64; N] = core::array::from_fn(|i| tau[i] - bias[i]);
         symdyn_runtime::solve_spd(&m, &b).unwrap_or([f64::NAN; N])
     }
+}
 
+impl<const N: usize> symdyn_runtime::Kinematics<N> for Interpreted<N> {
+    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+        let mut out = [[0.0; N]; 6];
+        self.run(&self.jacobian0, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
+        out
+    }
+
+    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+        let mut out = [[0.0; 4]; 4];
+        self.run(&self.fkine, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
+        out
+    }
+}
+
+impl<const N: usize> symdyn_runtime::Derivatives<N> for Interpreted<N> {
     fn torque_derivatives(
         &self,
         q: &[f64; N],
         qd: &[f64; N],
         qdd: &[f64; N],
-    ) -> ([[f64; N]; N], [[f64; N]; N]) {
+    ) -> symdyn_runtime::TorqueDerivatives<N> {
         let mut out = [[[0.0; N]; N]; 2];
         self.run(&self.torque_derivatives, q, qd, qdd, out.as_flattened_mut().as_flattened_mut());
         let [dq, dqd] = out;
-        (dq, dqd)
+        symdyn_runtime::TorqueDerivatives { dq, dqd }
     }
 
     fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
         let mut out = [[0.0; N]; N];
         self.run(&self.coriolis_matrix, q, qd, &[0.0; N], out.as_flattened_mut());
         out
+    }
+
+    /// `−M⁻¹ ∂τ/∂q`, `−M⁻¹ ∂τ/∂qd` at the forward dynamics' accelerations, and `M⁻¹` by
+    /// Cholesky of the interpreted `M`.
+    fn forward_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> symdyn_runtime::ForwardDerivatives<N> {
+        let qdd = self.forward_dynamics(q, qd, tau);
+        let torque = self.torque_derivatives(q, qd, &qdd);
+        symdyn_runtime::ForwardDerivatives::from_torque(self.inverse_inertia(q), &torque)
     }
 }
 

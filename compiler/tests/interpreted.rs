@@ -14,7 +14,7 @@ use symdyn_compiler::{
     Dags, Interpreted, InterpretedError, JointKind, NumericEngine, Robot, WithDof, dispatch,
     dispatch_with,
 };
-use symdyn_runtime::{Arm, Dynamics, Friction};
+use symdyn_runtime::{Arm, Derivatives, Dynamics, Friction, Kinematics};
 
 /// The generated Puma crate as a `Dynamics<6>` model.
 struct Puma;
@@ -195,7 +195,8 @@ impl WithDof for DerivativesAgainstDifferences<'_> {
             let coriolis = engine.coriolis(&q, &qd).unwrap();
 
             let (q, qd, qdd) = (array::<N>(&q), array::<N>(&qd), array::<N>(&qdd));
-            let (dq, dqd) = model.torque_derivatives(&q, &qd, &qdd);
+            let symdyn_runtime::TorqueDerivatives { dq, dqd } =
+                model.torque_derivatives(&q, &qd, &qdd);
             let c = model.coriolis_matrix(&q, &qd);
             let tol = 1e-6;
             worst.record("dtau/dq", rel(dq.as_flattened(), &rows(&fq)), tol, &at);
@@ -268,8 +269,8 @@ fn against_generated(dags: Dags) {
         dag("fkine", model.fkine(&q).as_flattened(), Puma.fkine(&q).as_flattened());
         let (a, b) =
             (model.torque_derivatives(&q, &qd, &qdd), Puma.torque_derivatives(&q, &qd, &qdd));
-        dag("dtau/dq", a.0.as_flattened(), b.0.as_flattened());
-        dag("dtau/dqd", a.1.as_flattened(), b.1.as_flattened());
+        dag("dtau/dq", a.dq.as_flattened(), b.dq.as_flattened());
+        dag("dtau/dqd", a.dqd.as_flattened(), b.dqd.as_flattened());
         let (a, b) = (model.coriolis_matrix(&q, &qd), Puma.coriolis_matrix(&q, &qd));
         dag("coriolis_matrix", a.as_flattened(), b.as_flattened());
         differ += usize::from(!exact);

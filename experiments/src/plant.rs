@@ -72,16 +72,10 @@ fn joint(robot: &Robot, j: usize) -> Result<&symdyn_compiler::Joint, Error> {
     })
 }
 
-/// A joint's motor friction from the model (none when the model gives none).
+/// A joint's motor friction from the model (none when the model gives none): the model
+/// file's `Friction` is the runtime's.
 fn friction(joint: &symdyn_compiler::Joint) -> Friction {
-    joint.friction.map_or(Friction::NONE, |f| Friction {
-        b_pos: f.viscous.pos,
-        b_neg: f.viscous.neg,
-        tc_pos: f.coulomb.pos,
-        tc_neg: f.coulomb.neg,
-        ts_pos: f.stiction.pos,
-        ts_neg: f.stiction.neg,
-    })
+    joint.friction.unwrap_or(Friction::NONE)
 }
 
 /// Joint `j`'s (0-based) motor, amplifier and friction from the model; an error naming

@@ -7,7 +7,7 @@ use symdyn_experiments::servo::{
     position_move, puma_swing, step_response,
 };
 use symdyn_experiments::{Puma, QN, drive};
-use symdyn_runtime::{Axis, Drive, Dynamics, Friction, VelocityLoop};
+use symdyn_runtime::{Axis, Drive, Dynamics, Friction, Kinematics, VelocityLoop};
 
 /// The compiled-in Puma 560.
 fn puma() -> symdyn_compiler::Robot {
@@ -89,7 +89,8 @@ fn current_mode_settles_at_the_voltage_saturated_speed() {
     let d = drive(&robot, 0).unwrap();
     let run =
         current_step(&robot, &CurrentStepSetup { joint: 1, amps: d.imax, duration: 3.0 }).unwrap();
-    let want = (d.km * d.vmax / d.rm - d.friction.tc_pos) / (d.friction.b_pos + d.km * d.km / d.rm);
+    let want = (d.km * d.vmax / d.rm - d.friction.coulomb.pos)
+        / (d.friction.viscous.pos + d.km * d.km / d.rm);
     let speed = run.merit("final_speed").unwrap();
     assert!((speed / want - 1.0).abs() < 1e-3, "{speed} vs {want}");
     assert!((speed - 120.0).abs() < 1.2, "{speed}");
@@ -131,6 +132,9 @@ impl Dynamics<1> for Pendulum {
     fn coriolis(&self, _q: &[f64; 1], _qd: &[f64; 1]) -> [f64; 1] {
         [0.0]
     }
+}
+
+impl Kinematics<1> for Pendulum {
     fn jacobian0(&self, q: &[f64; 1]) -> [[f64; 1]; 6] {
         let (s, c) = q[0].sin_cos();
         [[-self.l * s], [self.l * c], [0.0], [0.0], [0.0], [1.0]]

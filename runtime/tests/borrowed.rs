@@ -1,7 +1,10 @@
-//! `&D` as a model: each method is `D`'s own, the overridden defaults included (a borrow
-//! that fell back to the trait's finite-difference defaults would change the numbers).
+//! `&D` as a model: each method of every model trait is `D`'s own, the provided ones
+//! included (they are exact, so a borrow that fell back to them would only be slower, but
+//! it would change these marker values).
 
-use symdyn_runtime::Dynamics;
+use symdyn_runtime::{
+    Derivatives, Dynamics, ForwardDerivatives, Kinematics, Parameterised, TorqueDerivatives,
+};
 
 /// Every method overridden to return its own marker value.
 struct Marked;
@@ -21,26 +24,11 @@ impl Dynamics<1> for Marked {
     fn coriolis(&self, _: &[f64; 1], _: &[f64; 1]) -> [f64; 1] {
         [4.0]
     }
-    fn jacobian0(&self, _: &[f64; 1]) -> [[f64; 1]; 6] {
-        [[5.0]; 6]
-    }
-    fn fkine(&self, _: &[f64; 1]) -> [[f64; 4]; 4] {
-        [[6.0; 4]; 4]
-    }
     fn forward_dynamics(&self, _: &[f64; 1], _: &[f64; 1], _: &[f64; 1]) -> [f64; 1] {
         [7.0]
     }
     fn inverse_inertia(&self, _: &[f64; 1]) -> M1 {
         [[8.0]]
-    }
-    fn torque_derivatives(&self, _: &[f64; 1], _: &[f64; 1], _: &[f64; 1]) -> (M1, M1) {
-        ([[9.0]], [[10.0]])
-    }
-    fn coriolis_matrix(&self, _: &[f64; 1], _: &[f64; 1]) -> M1 {
-        [[11.0]]
-    }
-    fn forward_derivatives(&self, _: &[f64; 1], _: &[f64; 1], _: &[f64; 1]) -> (M1, M1, M1) {
-        ([[12.0]], [[13.0]], [[14.0]])
     }
     fn inverse_dynamics(&self, _: &[f64; 1], _: &[f64; 1], _: &[f64; 1]) -> [f64; 1] {
         [15.0]
@@ -51,13 +39,63 @@ impl Dynamics<1> for Marked {
     fn kinetic_energy(&self, _: &[f64; 1], _: &[f64; 1]) -> f64 {
         17.0
     }
+    fn bias(&self, _: &[f64; 1], _: &[f64; 1]) -> [f64; 1] {
+        [18.0]
+    }
+}
+
+impl Kinematics<1> for Marked {
+    fn jacobian0(&self, _: &[f64; 1]) -> [[f64; 1]; 6] {
+        [[5.0]; 6]
+    }
+    fn fkine(&self, _: &[f64; 1]) -> [[f64; 4]; 4] {
+        [[6.0; 4]; 4]
+    }
+}
+
+impl Derivatives<1> for Marked {
+    fn torque_derivatives(&self, _: &[f64; 1], _: &[f64; 1], _: &[f64; 1]) -> TorqueDerivatives<1> {
+        TorqueDerivatives { dq: [[9.0]], dqd: [[10.0]] }
+    }
+    fn coriolis_matrix(&self, _: &[f64; 1], _: &[f64; 1]) -> M1 {
+        [[11.0]]
+    }
+    fn forward_derivatives(
+        &self,
+        _: &[f64; 1],
+        _: &[f64; 1],
+        _: &[f64; 1],
+    ) -> ForwardDerivatives<1> {
+        ForwardDerivatives { dq: [[12.0]], dqd: [[13.0]], inverse_inertia: [[14.0]] }
+    }
+}
+
+impl Parameterised<1, 1> for Marked {
+    const PARAMETERS: [f64; 1] = [19.0];
+    const FRICTION: [bool; 1] = [true];
+    fn torque_with(&self, _: &[f64; 1], _: &[f64; 1], _: &[f64; 1], _: &[f64; 1]) -> [f64; 1] {
+        [20.0]
+    }
+    fn torque_with_derivatives(
+        &self,
+        _: &[f64; 1],
+        _: &[f64; 1],
+        _: &[f64; 1],
+        _: &[f64; 1],
+    ) -> TorqueDerivatives<1> {
+        TorqueDerivatives { dq: [[21.0]], dqd: [[22.0]] }
+    }
+    fn regressor(&self, _: &[f64; 1], _: &[f64; 1], _: &[f64; 1]) -> [[f64; 1]; 1] {
+        [[23.0]]
+    }
 }
 
 /// Every method of `m`, in the order of their markers.
-fn all<D: Dynamics<1>>(m: D) -> Vec<f64> {
+fn all<D: Derivatives<1> + Kinematics<1> + Parameterised<1, 1>>(m: D) -> Vec<f64> {
     let x = [0.5];
-    let (a, b) = m.torque_derivatives(&x, &x, &x);
-    let (c, d, e) = m.forward_derivatives(&x, &x, &x);
+    let t = m.torque_derivatives(&x, &x, &x);
+    let f = m.forward_derivatives(&x, &x, &x);
+    let w = m.torque_with_derivatives(&x, &x, &x, &x);
     vec![
         m.torque(&x, &x, &x)[0],
         m.gravity(&x)[0],
@@ -67,21 +105,28 @@ fn all<D: Dynamics<1>>(m: D) -> Vec<f64> {
         m.fkine(&x)[0][0],
         m.forward_dynamics(&x, &x, &x)[0],
         m.inverse_inertia(&x)[0][0],
-        a[0][0],
-        b[0][0],
+        t.dq[0][0],
+        t.dqd[0][0],
         m.coriolis_matrix(&x, &x)[0][0],
-        c[0][0],
-        d[0][0],
-        e[0][0],
+        f.dq[0][0],
+        f.dqd[0][0],
+        f.inverse_inertia[0][0],
         m.inverse_dynamics(&x, &x, &x)[0],
         m.inertia_times(&x, &x)[0],
         m.kinetic_energy(&x, &x),
+        m.bias(&x, &x)[0],
+        D::PARAMETERS[0],
+        m.torque_with(&x, &x, &x, &x)[0],
+        w.dq[0][0],
+        w.dqd[0][0],
+        m.regressor(&x, &x, &x)[0][0],
     ]
 }
 
 #[test]
 fn a_borrowed_model_is_the_model_itself_in_every_method() {
-    let want: Vec<f64> = (1..=17).map(f64::from).collect();
+    let want: Vec<f64> = (1..=23).map(f64::from).collect();
     assert_eq!(all(Marked), want);
     assert_eq!(all(&Marked), want);
+    assert_eq!(<&Marked as Parameterised<1, 1>>::FRICTION, [true]);
 }

@@ -1,8 +1,8 @@
 //! The velocity feed-forward controller (§7.5, eq. 7.62) over a digital axis-velocity loop.
 
 use symdyn_runtime::{
-    Axis, Camera, DigitalVelocityLoop, Drive, Feedforward, FeedforwardLoop, FilterKind, Friction,
-    Tracker,
+    Axis, Camera, DigitalVelocityLoop, Directional, Drive, Feedforward, FeedforwardLoop,
+    FilterKind, Friction, Tracker,
 };
 
 /// Joint 6's drive (Table 2.13 motor constants), with or without its friction.
@@ -18,15 +18,12 @@ fn drive(friction: bool) -> Drive {
         encoder: 500.0,
         friction: if friction {
             Friction {
-                b_pos: 3.67e-5,
-                b_neg: 3.67e-5,
-                tc_pos: 3.96e-3,
-                tc_neg: -1.05e-2,
-                ts_pos: 5e-3,
-                ts_neg: -1.2e-2,
+                viscous: Directional::new(3.67e-5, 3.67e-5),
+                coulomb: Directional::new(3.96e-3, -1.05e-2),
+                stiction: Directional::new(5e-3, -1.2e-2),
             }
         } else {
-            Friction { b_pos: 3.67e-5, b_neg: 3.67e-5, ..Friction::NONE }
+            Friction::viscous(3.67e-5)
         },
     }
 }
@@ -36,8 +33,8 @@ fn looped(kind: FilterKind, friction: bool) -> FeedforwardLoop {
     // The PI gain for the book's closed-loop real pole at 0.384 (eq. 7.41) for this motor:
     // ZOH of Km/(s(Js + B)) times the estimator's 3/(2T).
     let (j, t) = (4e-5, 0.02);
-    let p = d.friction.b_pos / j;
-    let lead = d.km / d.friction.b_pos * (t - (1.0 - (-p * t).exp()) / p);
+    let p = d.friction.viscous.pos / j;
+    let lead = d.km / d.friction.viscous.pos * (t - (1.0 - (-p * t).exp()) / p);
     let k = symdyn_runtime::dvl_gain_for_real_pole(0.384, 0.1, 1.0).unwrap();
     let dvl = DigitalVelocityLoop::new(t, k / (lead * 3.0 / (2.0 * t)), 0.85);
     let camera = Camera { target_radius: 20.0, ..Camera::BOOK };

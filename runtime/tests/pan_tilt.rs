@@ -15,15 +15,15 @@ fn drive(gear: f64) -> Drive {
         imax: 1.5,
         vmax: 40.0,
         encoder: 500.0,
-        friction: Friction { b_pos: 3.67e-5, b_neg: 3.67e-5, ..Friction::NONE },
+        friction: Friction::viscous(3.67e-5),
     }
 }
 
 /// The PI gain for the closed-loop real pole at 0.384 (eq. 7.41) for this motor.
 fn dvl(d: &Drive, j: f64) -> DigitalVelocityLoop {
     let t = 0.02;
-    let p = d.friction.b_pos / j;
-    let lead = d.km / d.friction.b_pos * (t - (1.0 - (-p * t).exp()) / p);
+    let p = d.friction.viscous.pos / j;
+    let lead = d.km / d.friction.viscous.pos * (t - (1.0 - (-p * t).exp()) / p);
     let k = symdyn_runtime::dvl_gain_for_real_pole(0.384, 0.1, 1.0).unwrap();
     DigitalVelocityLoop::new(t, k / (lead * 3.0 / (2.0 * t)), 0.85)
 }

@@ -4,7 +4,8 @@
 //! steps the same `Arm`.
 
 use symdyn_runtime::{
-    Arm, ComputedTorque, Dynamics, Friction, Parameterised, Quintic, WithParameters, run,
+    Arm, ComputedTorque, Derivatives, Dynamics, FiniteDifferences, Friction, Kinematics,
+    Parameterised, Quintic, TorqueDerivatives, WithParameters, run,
 };
 
 /// A planar 2R arm in a vertical plane (gravity along −y): link masses, the first link's
@@ -83,7 +84,9 @@ impl Dynamics<2> for Planar2R {
         let h = self.m2 * self.l1 * self.lc2 * q[1].sin();
         [-h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0]]
     }
+}
 
+impl Kinematics<2> for Planar2R {
     fn jacobian0(&self, q: &[f64; 2]) -> [[f64; 2]; 6] {
         let (s1, c1) = q[0].sin_cos();
         let (s12, c12) = (q[0] + q[1]).sin_cos();
@@ -120,6 +123,31 @@ impl Parameterised<2, 7> for Planar2R {
         core::array::from_fn(|i| y[i].iter().zip(p).map(|(a, b)| a * b).sum())
     }
 
+    /// `∂(Y p)/∂q` and `∂(Y p)/∂qd` of the rigid-body columns (the first five), by hand.
+    fn torque_with_derivatives(
+        &self,
+        p: &[f64; 7],
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        qdd: &[f64; 2],
+    ) -> TorqueDerivatives<2> {
+        let (s1, s2, c2) = (q[0].sin(), q[1].sin(), q[1].cos());
+        let s12 = (q[0] + q[1]).sin();
+        let ([v1, v2], [a1, a2]) = (*qd, *qdd);
+        // Column 3's entries and their derivatives in q2, qd1, qd2.
+        let y3_q2 =
+            [-s2 * (2.0 * a1 + a2) - c2 * (2.0 * v1 * v2 + v2 * v2), -s2 * a1 + c2 * v1 * v1];
+        let y3_v1 = [-2.0 * s2 * v2, 2.0 * s2 * v1];
+        let y3_v2 = [-s2 * (2.0 * v1 + 2.0 * v2), 0.0];
+        TorqueDerivatives {
+            dq: [
+                [-s1 * p[3] - s12 * p[4], y3_q2[0] * p[2] - s12 * p[4]],
+                [-s12 * p[4], y3_q2[1] * p[2] - s12 * p[4]],
+            ],
+            dqd: [[y3_v1[0] * p[2], y3_v2[0] * p[2]], [y3_v1[1] * p[2], y3_v2[1] * p[2]]],
+        }
+    }
+
     fn regressor(&self, q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [[f64; 7]; 2] {
         let (s2, c2) = q[1].sin_cos();
         let (c1, c12) = (q[0].cos(), (q[0] + q[1]).cos());
@@ -148,12 +176,6 @@ impl Dynamics<1> for Pendulum {
     fn coriolis(&self, _q: &[f64; 1], _qd: &[f64; 1]) -> [f64; 1] {
         [0.0]
     }
-    fn jacobian0(&self, q: &[f64; 1]) -> [[f64; 1]; 6] {
-        [[q[0].cos()], [0.0], [q[0].sin()], [0.0], [-1.0], [0.0]]
-    }
-    fn fkine(&self, _q: &[f64; 1]) -> [[f64; 4]; 4] {
-        [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
-    }
 }
 
 impl Parameterised<1, 2> for Pendulum {
@@ -161,6 +183,15 @@ impl Parameterised<1, 2> for Pendulum {
     const FRICTION: [bool; 2] = [false, false];
     fn torque_with(&self, p: &[f64; 2], q: &[f64; 1], _qd: &[f64; 1], qdd: &[f64; 1]) -> [f64; 1] {
         [p[0] * qdd[0] + p[1] * q[0].sin()]
+    }
+    fn torque_with_derivatives(
+        &self,
+        p: &[f64; 2],
+        q: &[f64; 1],
+        _qd: &[f64; 1],
+        _qdd: &[f64; 1],
+    ) -> TorqueDerivatives<1> {
+        TorqueDerivatives { dq: [[p[1] * q[0].cos()]], dqd: [[0.0]] }
     }
     fn regressor(&self, q: &[f64; 1], _qd: &[f64; 1], qdd: &[f64; 1]) -> [[f64; 2]; 1] {
         [[qdd[0], q[0].sin()]]
@@ -198,7 +229,7 @@ fn states(seed: u64, count: usize) -> Vec<([f64; 2], [f64; 2], [f64; 2])> {
 /// Every rigid-body function of `with` against the direct model `direct`.
 fn same_dynamics<M>(with: &WithParameters<M, 7>, direct: &Planar2R, seed: u64)
 where
-    M: Dynamics<2> + Parameterised<2, 7>,
+    M: Parameterised<2, 7>,
 {
     for (q, qd, qdd) in states(seed, 500) {
         close("torque", &with.torque(&q, &qd, &qdd), &direct.torque(&q, &qd, &qdd));
@@ -371,4 +402,78 @@ fn non_finite_parameters_fault_the_arm_without_panicking() {
     let inf = WithParameters::new(Planar2R::NOMINAL, [f64::INFINITY; 7]);
     assert!(inf.inertia(&[0.0; 2]).as_flattened().iter().any(|v| !v.is_finite()));
     let _ = inf.friction_torque(&[0.0; 2], &[1.0; 2]);
+}
+
+/// `Planar2R`'s two required functions only: everything else is the trait's.
+struct Required(Planar2R);
+
+impl Dynamics<2> for Required {
+    fn torque(&self, q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
+        self.0.torque(q, qd, qdd)
+    }
+    fn inertia(&self, q: &[f64; 2]) -> [[f64; 2]; 2] {
+        self.0.inertia(q)
+    }
+}
+
+#[test]
+fn the_provided_functions_are_exact() {
+    let direct = Planar2R::NOMINAL;
+    let model = Required(direct);
+    for (q, qd, tau) in states(7, 300) {
+        close("gravity", &model.gravity(&q), &direct.gravity(&q));
+        close("coriolis", &model.coriolis(&q, &qd), &direct.coriolis(&q, &qd));
+        let g = direct.gravity(&q);
+        let c = direct.coriolis(&q, &qd);
+        close("bias", &model.bias(&q, &qd), &[c[0] + g[0], c[1] + g[1]]);
+        // The forward dynamics inverts the direct torque; M⁻¹ inverts M.
+        let qdd = model.forward_dynamics(&q, &qd, &tau);
+        close("forward dynamics", &direct.torque(&q, &qd, &qdd), &tau);
+        let (m, minv) = (direct.inertia(&q), model.inverse_inertia(&q));
+        let product: Vec<f64> = (0..4)
+            .map(|ij| m[ij / 2][0] * minv[0][ij % 2] + m[ij / 2][1] * minv[1][ij % 2])
+            .collect();
+        close("M M⁻¹", &product, &[1.0, 0.0, 0.0, 1.0]);
+    }
+}
+
+/// `a` within `tol` (relative to the larger of 1 and the entry) of `b`.
+fn near(what: &str, a: &[f64], b: &[f64], tol: f64) {
+    for (x, y) in a.iter().zip(b) {
+        assert!((x - y).abs() <= tol * y.abs().max(1.0), "{what}: {x} vs {y}");
+    }
+}
+
+#[test]
+fn with_parameters_has_exact_derivatives() {
+    // Another arm's parameters, with friction entries (which the derivatives ignore).
+    let other = Planar2R { m2: 0.7, lc2: 0.12, i2: 0.018, b1: 0.4, b2: 0.25, ..Planar2R::NOMINAL };
+    let rigid = Planar2R { b1: 0.0, b2: 0.0, ..other };
+    let with = WithParameters::new(Planar2R::NOMINAL, other.base());
+    let approx = FiniteDifferences::new(rigid);
+    for (q, qd, qdd) in states(8, 300) {
+        let (exact, fd) =
+            (with.torque_derivatives(&q, &qd, &qdd), approx.torque_derivatives(&q, &qd, &qdd));
+        near("∂τ/∂q", exact.dq.as_flattened(), fd.dq.as_flattened(), 1e-7);
+        near("∂τ/∂qd", exact.dqd.as_flattened(), fd.dqd.as_flattened(), 1e-7);
+        // C qd is the Coriolis torque, and Ṁ = C + Cᵀ (Ṁ by central differences along qd).
+        let c = with.coriolis_matrix(&q, &qd);
+        let cqd: Vec<f64> = c.iter().map(|row| row[0] * qd[0] + row[1] * qd[1]).collect();
+        close("C qd", &cqd, &rigid.coriolis(&q, &qd));
+        near("C", c.as_flattened(), approx.coriolis_matrix(&q, &qd).as_flattened(), 1e-7);
+        let h = 1e-6;
+        let (mp, mm) = (
+            rigid.inertia(&[q[0] + h * qd[0], q[1] + h * qd[1]]),
+            rigid.inertia(&[q[0] - h * qd[0], q[1] - h * qd[1]]),
+        );
+        let sum: Vec<f64> = (0..4).map(|ij| c[ij / 2][ij % 2] + c[ij % 2][ij / 2]).collect();
+        let mdot: Vec<f64> =
+            (0..4).map(|ij| (mp[ij / 2][ij % 2] - mm[ij / 2][ij % 2]) / (2.0 * h)).collect();
+        near("Ṁ = C + Cᵀ", &sum, &mdot, 1e-7);
+        let (f, g) =
+            (with.forward_derivatives(&q, &qd, &qdd), approx.forward_derivatives(&q, &qd, &qdd));
+        near("∂qdd/∂q", f.dq.as_flattened(), g.dq.as_flattened(), 1e-6);
+        near("∂qdd/∂qd", f.dqd.as_flattened(), g.dqd.as_flattened(), 1e-6);
+        close("M⁻¹", f.inverse_inertia.as_flattened(), g.inverse_inertia.as_flattened());
+    }
 }

@@ -63,12 +63,9 @@ pub fn j1_drive() -> symdyn_runtime::Drive {
         vmax: 38.9,
         encoder: 1000.0,
         friction: symdyn_runtime::Friction {
-            b_pos: 1.46e-3,
-            b_neg: 1.49e-3,
-            tc_pos: 0.435,
-            tc_neg: -0.395,
-            ts_pos: 0.569,
-            ts_neg: -0.588,
+            viscous: symdyn_runtime::Directional::new(1.46e-3, 1.49e-3),
+            coulomb: symdyn_runtime::Directional::new(0.435, -0.395),
+            stiction: symdyn_runtime::Directional::new(0.569, -0.588),
         },
     }
 }

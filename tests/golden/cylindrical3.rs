@@ -482,6 +482,61 @@ pub fn torque_with(
     ]
 }
 
+/// `(∂τ/∂q, ∂τ/∂qd)` of `torque_with` at base parameters `p`, friction terms left out
+/// (exact for `p` without friction: the derivatives of the rigid-body torque `p` gives),
+/// row i = joint torque i, column j = variable j. Differentiated symbolically (forward
+/// mode), then factored.
+///
+/// Cost: 33 multiplications, 18 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_with_derivatives(
+    p: &[f64; PARAMS],
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let [_, p1, p2, _, _, p5, p6, p7, _] = *p;
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let [qdd1, _, _] = *qdd;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
+    let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
+    let x2 = qd1 * qd1;
+    let x3 = qdd1 * p6;
+    let x4 = p5 * x2;
+    let x5 = 2.0 * qd1;
+    let x6 = p6 * x5;
+    let x7 = q3 * x5;
+    let x8 = 2.0 * qd3;
+    (
+        [
+            [
+                -(fma(p1, x0, p2 * x1) + fma(q3, p7 * x0, fma(p6, x0, p5 * x1))),
+                0.0,
+                x3 + x4
+                    + fma(
+                        q3,
+                        qdd1 * p7,
+                        fma(p7, fma(2.0, qd1 * qd3, fma(qdd1, q3, x1)), x3 - x4),
+                    ),
+            ],
+            [0.0, 0.0, 0.0],
+            [p7 * x1, 0.0, -(p7 * x2)],
+        ],
+        [
+            [
+                fma(q3, fma(p7, x8, -(p5 * x5)), fma(p6, x8, p5 * x7)),
+                0.0,
+                fma(q3, p7 * x5, x6),
+            ],
+            [0.0, 0.0, 0.0],
+            [-fma(p7, x7, x6), 0.0, 0.0],
+        ],
+    )
+}
+
 /// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a
 /// changed link enters here, then `torque_with`.
 #[must_use]
@@ -984,6 +1039,27 @@ pub mod na {
             &(*qdd).into(),
         );
         SVector::from(r)
+    }
+
+    /// [`torque_with_derivatives`](super::torque_with_derivatives) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque_with_derivatives(
+        p: &SVector<f64, PARAMS>,
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> (SMatrix<f64, DOF, DOF>, SMatrix<f64, DOF, DOF>) {
+        let (r0, r1) = super::torque_with_derivatives(
+            &(*p).into(),
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+        );
+        (
+            SMatrix::<f64, DOF, DOF>::from(r0).transpose(),
+            SMatrix::<f64, DOF, DOF>::from(r1).transpose(),
+        )
     }
 
     /// [`base_parameters`](super::base_parameters) with nalgebra types.

@@ -407,6 +407,50 @@ pub fn torque_with(
     ]
 }
 
+/// `(∂τ/∂q, ∂τ/∂qd)` of `torque_with` at base parameters `p`, friction terms left out
+/// (exact for `p` without friction: the derivatives of the rigid-body torque `p` gives),
+/// row i = joint torque i, column j = variable j. Differentiated symbolically (forward
+/// mode), then factored.
+///
+/// Cost: 34 multiplications, 19 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_with_derivatives(
+    p: &[f64; PARAMS],
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let [_, p1, p2, _, p4, p5, _] = *p;
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let [qdd1, qdd2] = *qdd;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = 9.81 * s1;
+    let x1 = 9.81 * c1;
+    let x2 = fma(-qd1, qd1, x0);
+    let x3 = qdd1 + x1;
+    let x4 = qd1 + qd2;
+    let x5 = qdd1 + qdd2;
+    let x6 = x4 * x4;
+    let x7 = fma(p4, fma(s2, x1, c2 * x0), p5 * fma(c2, x1, -(s2 * x0)));
+    let x8 = fma(p4, fma(c2, x2, s2 * x3), p5 * fma(-s2, x2, c2 * x3));
+    let x9 = 2.0 * qd1;
+    let x10 = 2.0 * x4;
+    let x11 = fma(p4, s2 * x9, p5 * (c2 * x9));
+    let x12 = -fma(s2, p4 * x10, c2 * (p5 * x10));
+    (
+        [
+            [
+                -(fma(p1, x0, p2 * x1) + x7),
+                -(fma(c2, fma(p4, x6, p5 * x5), s2 * fma(p4, x5, -(p5 * x6))) + x8),
+            ],
+            [-x7, -x8],
+        ],
+        [[x11 + x12, x12], [x11, 0.0]],
+    )
+}
+
 /// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a
 /// changed link enters here, then `torque_with`.
 #[must_use]
@@ -814,6 +858,27 @@ pub mod na {
             &(*qdd).into(),
         );
         SVector::from(r)
+    }
+
+    /// [`torque_with_derivatives`](super::torque_with_derivatives) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque_with_derivatives(
+        p: &SVector<f64, PARAMS>,
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> (SMatrix<f64, DOF, DOF>, SMatrix<f64, DOF, DOF>) {
+        let (r0, r1) = super::torque_with_derivatives(
+            &(*p).into(),
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+        );
+        (
+            SMatrix::<f64, DOF, DOF>::from(r0).transpose(),
+            SMatrix::<f64, DOF, DOF>::from(r1).transpose(),
+        )
     }
 
     /// [`base_parameters`](super::base_parameters) with nalgebra types.

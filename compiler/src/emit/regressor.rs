@@ -5,7 +5,7 @@ use std::fmt::Write;
 
 use super::Style;
 use super::function::{self, Extra, Function, Inputs, Shape};
-use crate::expr::Var;
+use crate::expr::{ExprId, Var};
 use crate::regressor::{Kind, Law, Regressor};
 
 /// The items in `style` (unformatted source).
@@ -104,6 +104,8 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     s.push('\n');
     s.push_str(&function::emit(&reg.arena, &torque_with, n, &reg.offsets, style));
     s.push('\n');
+    s.push_str(&torque_with_derivatives(reg, p, style));
+    s.push('\n');
 
     // base_parameters: a linear map.
     let used: Vec<bool> = (0..reg.standard.len())
@@ -142,6 +144,47 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
         values.join(", ")
     );
     s
+}
+
+/// `torque_with_derivatives`: `(∂τ/∂q, ∂τ/∂qd)` of `torque_with`'s DAG (the rigid-body
+/// recursion in the base parameters; the friction terms are source around it, not nodes),
+/// forward mode (`expr::tangent`) in a copy of the regressor's arena, one sweep per
+/// variable. The seed of `∂/∂q_j` is `S_j → C_j`, `C_j → −S_j`, `q_j → 1` together: a
+/// revolute joint's angle enters only through `S_j, C_j` and a prismatic one's only
+/// through `q_j`, so the unused half is never reached.
+fn torque_with_derivatives(reg: &Regressor, p: usize, style: &Style) -> String {
+    let n = reg.dof();
+    let mut ar = reg.arena.clone();
+    // One tangent per variable: the q_j, then the qd_j; each gives column j of a matrix.
+    let mut columns: Vec<Vec<ExprId>> = Vec::with_capacity(2 * n);
+    for j in 0..n as u8 {
+        let (sj, cj, one) = (ar.var(Var::Sin(j)), ar.var(Var::Cos(j)), ar.one());
+        let minus_s = ar.neg(sj);
+        let seeds = [(Var::Sin(j), cj), (Var::Cos(j), minus_s), (Var::Q(j), one)];
+        columns.push(crate::expr::tangent(&mut ar, &reg.torque_with, &seeds));
+    }
+    for j in 0..n as u8 {
+        let one = ar.one();
+        columns.push(crate::expr::tangent(&mut ar, &reg.torque_with, &[(Var::Qd(j), one)]));
+    }
+    // Row-major: ∂τ/∂q, then ∂τ/∂qd.
+    let roots: Vec<ExprId> = columns
+        .chunks(n.max(1))
+        .flat_map(|matrix| (0..n).flat_map(move |i| matrix.iter().map(move |col| col[i])))
+        .collect();
+    let c = crate::expr::count_ops(&ar, &roots);
+    let f = Function {
+        name: "torque_with_derivatives",
+        doc: format!(
+            "`(∂τ/∂q, ∂τ/∂qd)` of `torque_with` at base parameters `p`, friction terms left out\n(exact for `p` without friction: the derivatives of the rigid-body torque `p` gives),\nrow i = joint torque i, column j = variable j. Differentiated symbolically (forward\nmode), then factored.\n\nCost: {} multiplications, {} additions, {} sin/cos.",
+            c.mul, c.add, c.trig
+        ),
+        inputs: Inputs { qd: true, qdd: true, params: Some(p) },
+        roots,
+        shape: Shape::Pair,
+        extra: Extra::default(),
+    };
+    function::emit(&ar, &f, n, &reg.offsets, style)
 }
 
 /// The friction columns as source around the arena's expressions: per motor `k` with

@@ -25,28 +25,9 @@ pub struct Motor {
     pub encoder: Option<u64>,
 }
 
-/// A pair of values for positive and negative motor velocity.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Directional {
-    /// For positive velocity.
-    pub pos: f64,
-    /// For negative velocity.
-    pub neg: f64,
-}
-
-/// Motor-referenced friction (book eqs. 2.43–2.44, Table 2.12).
-///
-/// While moving at motor velocity `w`, the motor must supply `B_dir·w + Tc_dir`;
-/// at rest, up to the stiction torque is held.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Friction {
-    /// Viscous coefficients, both ≥ 0, N·m·s/rad.
-    pub viscous: Directional,
-    /// Coulomb torques as measured: `pos` ≥ 0, `neg` ≤ 0, N·m.
-    pub coulomb: Directional,
-    /// Breakaway torques as measured (equal to `coulomb` when not given), N·m.
-    pub stiction: Directional,
-}
+/// Motor-referenced friction (book eqs. 2.43–2.44, Table 2.12) and its directional pairs:
+/// the runtime's types, so a model file's friction is what the simulation runs.
+pub use symdyn_runtime::{Directional, Friction};
 
 /// Joint limits, link-referenced.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -29,9 +29,9 @@ pub(crate) fn axis_mode(
     let g2 = d.gear * d.gear;
     let linear = symdyn_runtime::AxisLinear {
         inertia: axis.inertia * g2,
-        damping: d.friction.b_pos * g2,
+        damping: d.friction.viscous.pos * g2,
         velocity_pole: symdyn_runtime::VelocityLoop::PUMA
-            .linear(d.ki, d.km, axis.inertia, d.friction.b_pos)
+            .linear(d.ki, d.km, axis.inertia, d.friction.viscous.pos)
             .1,
         period: TV,
     };

@@ -19,7 +19,7 @@ const PERIOD: f64 = 0.02;
 /// zero-order-hold discretised `Km/(s(Js + B))` times the 3-point estimator's `3/(2T)`
 /// (the book's 6.02e-4 scale is for its own units).
 pub fn dvl_gain(d: &Drive, inertia: f64, period: f64) -> f64 {
-    let b = d.friction.b_pos.max(1e-9);
+    let b = d.friction.viscous.pos.max(1e-9);
     let p = b / inertia;
     let a = (-p * period).exp();
     let lead = d.km / b * (period - (1.0 - a) / p);
@@ -167,7 +167,7 @@ pub(crate) fn frequency_at(
             merit("phase_lag_at_0.67_Hz", lag, "deg"),
             merit("kv", kv, "A per radm/s"),
             merit("inertia", inertia, "kg·m² (motor side)"),
-            merit("viscous", d.friction.b_pos, "N·m·s/radm"),
+            merit("viscous", d.friction.viscous.pos, "N·m·s/radm"),
             merit("km", d.km, "N·m/A"),
         ],
     })

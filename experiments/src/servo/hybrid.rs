@@ -2,7 +2,7 @@
 //! in view, then a 20 ms visual PD(+I) law over the computed-torque velocity loop.
 
 use symdyn_compiler::Robot;
-use symdyn_runtime::{Arm, Camera, ComputedTorque, Dynamics, Hybrid, Quintic};
+use symdyn_runtime::{Arm, Camera, ComputedTorque, Hybrid, Kinematics, Quintic};
 
 use super::check_duration;
 use crate::plant::{ArmDrives, Puma, QN};

@@ -2066,6 +2066,1075 @@ pub fn torque_with(
     ]
 }
 
+/// `(∂τ/∂q, ∂τ/∂qd)` of `torque_with` at base parameters `p`, friction terms left out
+/// (exact for `p` without friction: the derivatives of the rigid-body torque `p` gives),
+/// row i = joint torque i, column j = variable j. Differentiated symbolically (forward
+/// mode), then factored.
+///
+/// Cost: 1851 multiplications, 1492 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_with_derivatives(
+    p: &[f64; PARAMS],
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let [_, p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11, p12, p13, p14, _, p16, p17,
+    p18, p19, p20, p21, p22, _, p24, p25, p26, p27, p28, p29, p30, _, p32, p33, p34, p35,
+    p36, p37, p38, _] = *p;
+    let [_, q2, q3, q4, q5, q6] = *q;
+    let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+    let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
+    let x0 = qd1 * s2;
+    let x1 = qd1 * c2;
+    let x2 = qd2 * x1;
+    let x3 = qd2 * x0;
+    let x4 = fma(qdd1, s2, x2);
+    let x5 = fma(qdd1, c2, -x3);
+    let x6 = 9.81 * s2;
+    let x7 = 9.81 * c2;
+    let x8 = x0 * x0;
+    let x9 = x1 * x1;
+    let x10 = x0 * x1;
+    let x11 = 0.15005 * (x3 + x5);
+    let x12 = 0.15005 * (x2 - x4);
+    let x13 = fma(0.4318, x3 - x5, -(0.15005 * (x8 + x9)));
+    let x14 = x6 + fma(-0.4318, fma(qd2, qd2, x9), x11);
+    let x15 = x7 + fma(0.4318, qdd2 + x10, x12);
+    let x16 = fma(c3, x0, s3 * x1);
+    let x17 = fma(-s3, x0, c3 * x1);
+    let x18 = qd2 + qd3;
+    let x19 = qdd2 + qdd3;
+    let x20 = fma(qd3, x17, fma(c3, x4, s3 * x5));
+    let x21 = fma(-qd3, x16, fma(-s3, x4, c3 * x5));
+    let x22 = fma(c3, x14, s3 * x15);
+    let x23 = fma(-s3, x14, c3 * x15);
+    let x24 = x16 * x16;
+    let x25 = x17 * x17;
+    let x26 = x18 * x18;
+    let x27 = x16 * x17;
+    let x28 = x16 * x18;
+    let x29 = x25 + x26;
+    let x30 = x24 + x26;
+    let x31 = x27 - x19;
+    let x32 = x19 + x27;
+    let x33 = x28 - x21;
+    let x34 = fma(x17, x18, x20);
+    let x35 = x22 + fma(-0.0203, x29, 0.4318 * x31);
+    let x36 = x23 + fma(0.0203, x32, -(0.4318 * x30));
+    let x37 = x13 + fma(0.0203, x33, 0.4318 * x34);
+    let x38 = fma(c4, x16, -(s4 * x18));
+    let x39 = fma(s4, x16, c4 * x18);
+    let x40 = qd4 + x17;
+    let x41 = qdd4 + x21;
+    let x42 = fma(-qd4, x39, fma(c4, x20, -(s4 * x19)));
+    let x43 = fma(qd4, x38, fma(s4, x20, c4 * x19));
+    let x44 = fma(c4, x35, -(s4 * x37));
+    let x45 = fma(s4, x35, c4 * x37);
+    let x46 = x38 * x38;
+    let x47 = x39 * x39;
+    let x48 = x40 * x40;
+    let x49 = x38 * x39;
+    let x50 = fma(x38, x40, x43);
+    let x51 = fma(-x39, x40, x42);
+    let x52 = fma(c5, x38, s5 * x40);
+    let x53 = fma(-s5, x38, c5 * x40);
+    let x54 = qd5 + x39;
+    let x55 = qdd5 + x43;
+    let x56 = fma(qd5, x53, fma(c5, x42, s5 * x41));
+    let x57 = fma(-qd5, x52, fma(-s5, x42, c5 * x41));
+    let x58 = fma(c5, x44, s5 * x36);
+    let x59 = fma(-s5, x44, c5 * x36);
+    let x60 = x52 * x52;
+    let x61 = x53 * x53;
+    let x62 = x54 * x54;
+    let x63 = x52 * x53;
+    let x64 = x52 * x54;
+    let x65 = fma(x53, x54, x56);
+    let x66 = fma(c6, x52, -(s6 * x54));
+    let x67 = fma(s6, x52, c6 * x54);
+    let x68 = qd6 + x53;
+    let x69 = qdd6 + x57;
+    let x70 = fma(-qd6, x67, fma(c6, x56, -(s6 * x55)));
+    let x71 = fma(qd6, x66, fma(s6, x56, c6 * x55));
+    let x72 = fma(c6, x58, -(s6 * x45));
+    let x73 = fma(s6, x58, c6 * x45);
+    let x74 = x66 * x66;
+    let x75 = x67 * x67;
+    let x76 = x68 * x68;
+    let x77 = x66 * x67;
+    let x78 = fma(x66, x68, x71);
+    let x79 = fma(-x67, x68, x70);
+    let x80 = x21 - x28;
+    let x81 = x46 - x47;
+    let x82 = s5 * x45;
+    let x83 = c5 * x45;
+    let x84 = x74 - x75;
+    let x85 = p2 * x5;
+    let x86 = p2 * x4;
+    let x87 = p2 * x1;
+    let x88 = qd2 * p3;
+    let x89 = x88 + fma(p1, x0, x87);
+    let x90 = p2 * x0;
+    let x91 = qd2 * p4;
+    let x92 = x90 + x91;
+    let x93 = fma(qd2, p5, fma(p3, x0, p4 * x1));
+    let x94 = x1 * x93;
+    let x95 = -(x0 * x93);
+    let x96 = p9 * x21;
+    let x97 = p9 * x20;
+    let x98 = p9 * x17;
+    let x99 = p10 * x18;
+    let x100 = x99 + fma(p8, x16, x98);
+    let x101 = p9 * x16;
+    let x102 = p11 * x18;
+    let x103 = x101 + x102;
+    let x104 = fma(p12, x18, fma(p10, x16, p11 * x17));
+    let x105 = x17 * x104;
+    let x106 = -(x16 * x104);
+    let x107 = -(p17 * x43);
+    let x108 = p17 * x42;
+    let x109 = p17 * x39;
+    let x110 = -x109;
+    let x111 = p18 * x40;
+    let x112 = x111 + fma(p16, x38, x110);
+    let x113 = p17 * x38;
+    let x114 = p19 * x40;
+    let x115 = x113 + x114;
+    let x116 = fma(p20, x40, fma(p18, x38, -(p19 * x39)));
+    let x117 = x39 * x116;
+    let x118 = x38 * x116;
+    let x119 = p25 * x57;
+    let x120 = p25 * x56;
+    let x121 = p25 * x53;
+    let x122 = p26 * x54;
+    let x123 = x122 + fma(p24, x52, x121);
+    let x124 = p25 * x52;
+    let x125 = p27 * x54;
+    let x126 = x124 + x125;
+    let x127 = fma(p28, x54, fma(p26, x52, p27 * x53));
+    let x128 = x53 * x127;
+    let x129 = -(x52 * x127);
+    let x130 = fma(p37, x75 + x76, p38 * (x69 + x77));
+    let x131 = fma(p37, x69 - x77, -(p38 * (x74 + x76)));
+    let x132 = -(p33 * x71);
+    let x133 = p33 * x70;
+    let x134 = p33 * x67;
+    let x135 = -x134;
+    let x136 = p34 * x68;
+    let x137 = x136 + fma(p32, x66, x135);
+    let x138 = p33 * x66;
+    let x139 = p35 * x68;
+    let x140 = x138 + x139;
+    let x141 = fma(p36, x68, fma(p34, x66, -(p35 * x67)));
+    let x142 = x67 * x141;
+    let x143 = x66 * x141;
+    let x144 = fma(p38, x59, fma(p34, x69, fma(p32, x70, x132)) - fma(x68, x140, x142));
+    let x145 = fma(-p37, x59, fma(p35, x69, x133) + fma(x68, x137, -x143));
+    let x146 = c6 * x130;
+    let x147 = s6 * x131;
+    let x148 = -(s6 * x130);
+    let x149 = c6 * x131;
+    let x150 = c6 * x144;
+    let x151 = -(s6 * x145);
+    let x152 = s6 * x144;
+    let x153 = c6 * x145;
+    let x154 = fma(-p29, x61 + x62, p30 * (x63 - x55)) - (x146 + x147);
+    let x155 = fma(p29, x55 + x63, -(p30 * (x60 + x62))) + fma(p37, x78, p38 * x79);
+    let x156 = fma(p30, x45, fma(p26, x55, fma(p24, x56, x119)) + fma(-x54, x126, x128))
+        + (x150 + x151);
+    let x157 = fma(-p29, x45, fma(p27, x55, x120) + fma(x54, x123, x129))
+        + (fma(p36, x69, fma(p34, x70, -(p35 * x71))) + fma(x66, x140, x67 * x137)
+            - fma(p37, x73, p38 * x72));
+    let x158 = c5 * x154;
+    let x159 = -(s5 * x155);
+    let x160 = s5 * x154;
+    let x161 = c5 * x155;
+    let x162 = c5 * x156;
+    let x163 = -(s5 * x157);
+    let x164 = s5 * x156;
+    let x165 = c5 * x157;
+    let x166 = x158 + x159 - fma(p21, x47 + x48, p22 * (x41 + x49));
+    let x167 = fma(p21, x41 - x49, -(p22 * (x46 + x48)))
+        - (fma(p29, x64 - x57, p30 * x65) - (x148 + x149));
+    let x168 = fma(p22, x36, fma(p18, x41, fma(p16, x42, x107)) - fma(x40, x115, x117))
+        + (x162 + x163);
+    let x169 = fma(-p21, x36, fma(p19, x41, x108) + fma(x40, x112, -x118))
+        - (fma(p29, x59, -(p30 * x58))
+            + (fma(p28, x55, fma(p26, x56, p27 * x57)) + fma(x52, x126, -(x53 * x123)))
+            - (x152 + x153));
+    let x170 = c4 * x166;
+    let x171 = -(s4 * x167);
+    let x172 = s4 * x166;
+    let x173 = c4 * x167;
+    let x174 = x172 + x173;
+    let x175 = c4 * x168;
+    let x176 = -(s4 * x169);
+    let x177 = fma(-p13, x29, p14 * x31) + (x170 + x171);
+    let x178 = fma(p13, x32, -(p14 * x30)) + (fma(p21, x50, p22 * x51) + (x160 + x161));
+    let x179 = fma(p14, x13, fma(p10, x19, fma(p8, x20, x96)) + fma(-x18, x103, x105))
+        + fma(-0.4318, x174, x175 + x176);
+    let x180 = fma(-p13, x13, fma(p11, x19, x97) + fma(x18, x100, x106))
+        + fma(
+            0.0203,
+            x174,
+            fma(p20, x41, fma(p18, x42, -(p19 * x43))) + fma(x38, x115, x39 * x112)
+                - fma(p21, x45, p22 * x44) + (x164 + x165),
+        );
+    let x181 = c3 * x177;
+    let x182 = -(s3 * x178);
+    let x183 = s3 * x177;
+    let x184 = c3 * x178;
+    let x185 = c3 * x179;
+    let x186 = -(s3 * x180);
+    let x187 = s3 * x179;
+    let x188 = c3 * x180;
+    let x189 = s6 * p33;
+    let x190 = fma(c6, p33, s6 * p32);
+    let x191 = fma(s6, p34, c6 * p35);
+    let x192 = 0.4318 * (x2 + x4);
+    let x193 = x7 + fma(0.8636, x10, x12);
+    let x194 = fma(0.4318, x9 - x8, -x11) - x6;
+    let x195 = fma(c3, x193, s3 * x194);
+    let x196 = fma(-s3, x193, c3 * x194);
+    let x197 = 2.0 * x27;
+    let x198 = x25 - x24;
+    let x199 = fma(0.0406, x27, 0.4318 * x198);
+    let x200 = fma(0.0203, x198, -(0.8636 * x27));
+    let x201 = fma(0.0203, x34, 0.4318 * x80);
+    let x202 = x195 + x199;
+    let x203 = x196 + x200;
+    let x204 = x192 + x201;
+    let x205 = c4 * x17;
+    let x206 = s4 * x17;
+    let x207 = fma(c4, x21, -(qd4 * x206));
+    let x208 = fma(s4, x21, qd4 * x205);
+    let x209 = fma(c4, x202, -(s4 * x204));
+    let x210 = fma(s4, x202, c4 * x204);
+    let x211 = -(2.0 * (x16 * x40));
+    let x212 = fma(x39, x205, x38 * x206);
+    let x213 = -(s5 * x16);
+    let x214 = fma(c5, x205, x213);
+    let x215 = c5 * x16;
+    let x216 = fma(s5, x205, x215);
+    let x217 = fma(-qd5, x216, fma(c5, x207, -(s5 * x20)));
+    let x218 = fma(qd5, x214, fma(s5, x207, c5 * x20));
+    let x219 = fma(c5, x209, s5 * x203);
+    let x220 = fma(-s5, x209, c5 * x203);
+    let x221 = 2.0 * (x54 * x206);
+    let x222 = fma(x53, x214, -(x52 * x216));
+    let x223 = fma(c6, x214, -(s6 * x206));
+    let x224 = fma(s6, x214, c6 * x206);
+    let x225 = fma(-qd6, x224, fma(c6, x217, -(s6 * x208)));
+    let x226 = fma(qd6, x223, fma(s6, x217, c6 * x208));
+    let x227 = -(2.0 * (x68 * x216));
+    let x228 = fma(x67, x223, x66 * x224);
+    let x229 = fma(p1, x1, -x90);
+    let x230 = p3 * x1;
+    let x231 = p4 * x0;
+    let x232 = x230 - x231;
+    let x233 = fma(p8, x17, -x101);
+    let x234 = p10 * x17;
+    let x235 = p11 * x16;
+    let x236 = x234 - x235;
+    let x237 = fma(p8, x21, -x97) + fma(-x18, x98, fma(x17, x236, x106));
+    let x238 = x96 + fma(x18, x233, -fma(x16, x236, x105));
+    let x239 = fma(p10, x21, -(p11 * x20))
+        + (fma(x17, x103, x16 * x98) - fma(-x16, x100, x17 * x233));
+    let x240 = -(p18 * x16);
+    let x241 = x240 + fma(p16, x205, -(p17 * x206));
+    let x242 = -(p19 * x16);
+    let x243 = fma(p17, x205, x242);
+    let x244 = -(p20 * x16);
+    let x245 = x244 + fma(p18, x205, -(p19 * x206));
+    let x246 = fma(-p18, x20, fma(p16, x207, -(p17 * x208)))
+        - (fma(x116, x206, x39 * x245) + fma(-x16, x115, x40 * x243));
+    let x247 = fma(p17, x207, -(p19 * x20))
+        + (fma(-x16, x112, x40 * x241) - fma(x116, x205, x38 * x245));
+    let x248 = fma(-p20, x20, fma(p18, x207, -(p19 * x208)))
+        + (fma(x115, x205, x38 * x243) + fma(x112, x206, x39 * x241));
+    let x249 = fma(p26, x206, fma(p24, x214, -(p25 * x216)));
+    let x250 = fma(p25, x214, p27 * x206);
+    let x251 = fma(p28, x206, fma(p26, x214, -(p27 * x216)));
+    let x252 = fma(p26, x208, fma(p24, x217, -(p25 * x218)))
+        + (fma(-x127, x216, x53 * x251) - fma(x126, x206, x54 * x250));
+    let x253 = fma(p25, x217, p27 * x208)
+        + (fma(x123, x206, x54 * x249) - fma(x127, x214, x52 * x251));
+    let x254 = fma(p28, x208, fma(p26, x217, -(p27 * x218)))
+        + (fma(x126, x214, x52 * x250) - fma(-x123, x216, x53 * x249));
+    let x255 = fma(p37, fma(2.0, x67 * x224, x227), p38 * (x228 - x218));
+    let x256 = fma(p37, x218 + x228, p38 * fma(2.0, x66 * x223, x227));
+    let x257 = fma(-p34, x216, fma(p32, x223, -(p33 * x224)));
+    let x258 = fma(p33, x223, -(p35 * x216));
+    let x259 = fma(-p36, x216, fma(p34, x223, -(p35 * x224)));
+    let x260 = fma(-p34, x218, fma(p32, x225, -(p33 * x226)))
+        - (fma(x141, x224, x67 * x259) + fma(-x140, x216, x68 * x258));
+    let x261 = fma(p33, x225, -(p35 * x218))
+        + (fma(-x137, x216, x68 * x257) - fma(x141, x223, x66 * x259));
+    let x262 = fma(-p36, x218, fma(p34, x225, -(p35 * x226)))
+        + (fma(x140, x223, x66 * x258) + fma(x137, x224, x67 * x257));
+    let x263 = fma(p38, x220, x260);
+    let x264 = fma(-p37, x220, x261);
+    let x265 = x262
+        - fma(p37, fma(s6, x219, c6 * x210), p38 * fma(c6, x219, -(s6 * x210)));
+    let x266 = fma(-p29, fma(-2.0, x53 * x216, x221), p30 * (x222 - x208))
+        - fma(c6, x255, -(s6 * x256));
+    let x267 = fma(p29, x208 + x222, -(p30 * fma(2.0, x52 * x214, x221)))
+        + fma(
+            p37,
+            x226 + fma(x68, x223, -(x66 * x216)),
+            p38 * (x225 - fma(x68, x224, -(x67 * x216))),
+        );
+    let x268 = fma(p30, x210, x252) + fma(c6, x263, -(s6 * x264));
+    let x269 = fma(-p29, x210, x253) + x265;
+    let x270 = fma(p29, x220, -(p30 * x219)) + x254 - fma(s6, x263, c6 * x264);
+    let x271 = fma(c5, x266, -(s5 * x267))
+        - fma(p21, fma(2.0, x39 * x206, x211), p22 * (x212 - x20));
+    let x272 = fma(p21, x20 + x212, p22 * fma(2.0, x38 * x205, x211))
+        + (fma(
+            p29,
+            x218 + fma(x54, x214, x52 * x206),
+            p30 * (x217 + fma(-x54, x216, x53 * x206)),
+        ) + fma(s6, x255, c6 * x256));
+    let x273 = fma(
+        p21,
+        x208 + fma(x40, x205, -(x16 * x38)),
+        p22 * (x207 - fma(x40, x206, -(x16 * x39))),
+    ) + fma(s5, x266, c5 * x267);
+    let x274 = fma(p22, x203, x246) + fma(c5, x268, -(s5 * x269));
+    let x275 = fma(-p21, x203, x247) - x270;
+    let x276 = x248 - fma(p21, x210, p22 * x209) + fma(s5, x268, c5 * x269);
+    let x277 = fma(c4, x271, s4 * x272);
+    let x278 = fma(s4, x271, -(c4 * x272));
+    let x279 = -(0.4318 * x278);
+    let x280 = fma(0.4318, x277, -(0.0203 * x273));
+    let x281 = 0.0203 * x278;
+    let x282 = fma(p13, x197, p14 * x198) + x277;
+    let x283 = fma(p13, x198, -(p14 * x197)) + x273;
+    let x284 = fma(p14, x192, x237) + (fma(c4, x274, -(s4 * x275)) + x279);
+    let x285 = fma(-p13, x192, x238) + (x276 + x281);
+    let x286 = fma(p13, x196, -(p14 * x195)) + x239 - (fma(s4, x274, c4 * x275) + x280);
+    let x287 = c3 * x282;
+    let x288 = s3 * x283;
+    let x289 = s3 * x282;
+    let x290 = c3 * x283;
+    let x291 = x289 + x290;
+    let x292 = -(0.4318 * (fma(p13, x34, p14 * x80) - x278));
+    let x293 = x23 + x199;
+    let x294 = x200 - x22;
+    let x295 = fma(c4, x293, -(s4 * x201));
+    let x296 = fma(s4, x293, c4 * x201);
+    let x297 = fma(c5, x295, s5 * x294);
+    let x298 = fma(-s5, x295, c5 * x294);
+    let x299 = fma(p38, x298, x260);
+    let x300 = fma(-p37, x298, x261);
+    let x301 = x262
+        - fma(p37, fma(s6, x297, c6 * x296), p38 * fma(c6, x297, -(s6 * x296)));
+    let x302 = fma(p30, x296, x252) + fma(c6, x299, -(s6 * x300));
+    let x303 = fma(-p29, x296, x253) + x301;
+    let x304 = x254 + fma(p29, x298, -(p30 * x297)) - fma(s6, x299, c6 * x300);
+    let x305 = fma(p22, x294, x246) + fma(c5, x302, -(s5 * x303));
+    let x306 = fma(-p21, x294, x247) - x304;
+    let x307 = x248 - fma(p21, x296, p22 * x295) + fma(s5, x302, c5 * x303);
+    let x308 = x237 + (x279 + fma(c4, x305, -(s4 * x306)));
+    let x309 = x238 + (x281 + x307);
+    let x310 = x239 - fma(p13, x22, p14 * x23) - (x280 + fma(s4, x305, c4 * x306));
+    let x311 = x181 + x289 + (x182 + x290);
+    let x312 = 2.0 * x49;
+    let x313 = c5 * x39;
+    let x314 = s5 * x39;
+    let x315 = fma(-c5, x43, qd5 * x314);
+    let x316 = fma(s5, x43, qd5 * x313);
+    let x317 = 2.0 * (x38 * x54);
+    let x318 = fma(-x53, x313, x52 * x314);
+    let x319 = s6 * x38;
+    let x320 = fma(c6, x313, x319);
+    let x321 = c6 * x38;
+    let x322 = fma(-s6, x313, x321);
+    let x323 = fma(-qd6, x322, fma(c6, x315, -(s6 * x42)));
+    let x324 = fma(-qd6, x320, fma(s6, x315, c6 * x42));
+    let x325 = 2.0 * (x68 * x314);
+    let x326 = fma(-x67, x320, x66 * x322);
+    let x327 = fma(p16, x39, x113);
+    let x328 = fma(p18, x39, p19 * x38);
+    let x329 = p26 * x38;
+    let x330 = x329 + fma(-p24, x313, p25 * x314);
+    let x331 = p27 * x38;
+    let x332 = fma(-p25, x313, x331);
+    let x333 = p28 * x38;
+    let x334 = x333 + fma(-p26, x313, p27 * x314);
+    let x335 = fma(p37, fma(2.0, x67 * x322, x325), p38 * (x316 + x326));
+    let x336 = fma(p37, x316 - x326, -(p38 * fma(-2.0, x66 * x320, x325)));
+    let x337 = fma(p34, x314, -fma(p32, x320, p33 * x322));
+    let x338 = fma(-p33, x320, p35 * x314);
+    let x339 = fma(p36, x314, -fma(p34, x320, p35 * x322));
+    let x340 = fma(
+        p38,
+        x82,
+        fma(p34, x316, fma(p32, x323, -(p33 * x324)))
+            - (fma(x141, x322, x67 * x339) + fma(x140, x314, x68 * x338)),
+    );
+    let x341 = fma(
+        -p37,
+        x82,
+        fma(p33, x323, p35 * x316)
+            + (fma(x137, x314, x68 * x337) - fma(-x141, x320, x66 * x339)),
+    );
+    let x342 = fma(p36, x316, fma(p34, x323, -(p35 * x324)))
+        + (fma(-x140, x320, x66 * x338) + fma(x137, x322, x67 * x337))
+        - fma(p37, fma(-s6, x83, c6 * x44), -(p38 * fma(c6, x83, s6 * x44)));
+    let x343 = fma(-p29, fma(2.0, x53 * x314, x317), p30 * (x318 - x42))
+        - fma(c6, x335, s6 * x336);
+    let x344 = fma(p29, x42 + x318, -(p30 * fma(-2.0, x52 * x313, x317)))
+        + fma(
+            p37,
+            x324 + fma(-x68, x320, x66 * x314),
+            p38 * (x323 - fma(x68, x322, x67 * x314)),
+        );
+    let x345 = fma(
+        p30,
+        x44,
+        fma(p26, x42, fma(p24, x315, p25 * x316))
+            + (fma(x127, x314, x53 * x334) - fma(x38, x126, x54 * x332)),
+    ) + fma(c6, x340, -(s6 * x341));
+    let x346 = fma(
+        -p29,
+        x44,
+        fma(p25, x315, p27 * x42)
+            + (fma(x38, x123, x54 * x330) - fma(-x127, x313, x52 * x334)),
+    ) + x342;
+    let x347 = fma(p29, x82, p30 * x83)
+        + (fma(p28, x42, fma(p26, x315, p27 * x316))
+            + (fma(-x126, x313, x52 * x332) - fma(x123, x314, x53 * x330)))
+        - fma(s6, x340, c6 * x341);
+    let x348 = fma(c5, x343, -(s5 * x344)) - fma(p21, x312, p22 * x81);
+    let x349 = fma(-p21, x81, p22 * x312)
+        - (fma(
+            p29,
+            fma(-x54, x313, x38 * x52) - x316,
+            p30 * (x315 + fma(x54, x314, x38 * x53)),
+        ) - fma(-s6, x335, c6 * x336));
+    let x350 = fma(p21, x51, -(p22 * x50)) + fma(s5, x343, c5 * x344);
+    let x351 = fma(c5, x345, -(s5 * x346))
+        - (fma(p16, x43, x108) + fma(-x40, x109, fma(-x39, x328, x118)));
+    let x352 = x107 + fma(-x40, x327, fma(x38, x328, x117)) - x347;
+    let x353 = fma(x38, x112, -(x39 * x327)) - fma(x39, x115, x38 * x109)
+        - fma(p18, x43, p19 * x42) - fma(p21, x44, -(p22 * x45))
+        + fma(s5, x345, c5 * x346);
+    let x354 = fma(c4, x348, -x172) - fma(s4, x349, x173);
+    let x355 = fma(s4, x348, x170) + fma(c4, x349, x171);
+    let x356 = 0.4318 * x355;
+    let x357 = fma(-s4, x168, c4 * x351) - fma(c4, x169, s4 * x352) - x356;
+    let x358 = fma(0.0203, x355, x353);
+    let x359 = -(fma(s4, x351, x175) + fma(c4, x352, x176)
+        + fma(0.4318, x354, -(0.0203 * x350)));
+    let x360 = fma(s3, x354, c3 * x350);
+    let x361 = 2.0 * x63;
+    let x362 = x61 - x60;
+    let x363 = c6 * x53;
+    let x364 = s6 * x53;
+    let x365 = fma(c6, x57, -(qd6 * x364));
+    let x366 = fma(s6, x57, qd6 * x363);
+    let x367 = -(2.0 * (x52 * x68));
+    let x368 = fma(x67, x363, x66 * x364);
+    let x369 = fma(p24, x53, -x124);
+    let x370 = p26 * x53;
+    let x371 = p27 * x52;
+    let x372 = x370 - x371;
+    let x373 = fma(p37, fma(2.0, x67 * x364, x367), p38 * (x368 - x56));
+    let x374 = fma(p37, x56 + x368, p38 * fma(2.0, x66 * x363, x367));
+    let x375 = -(p34 * x52);
+    let x376 = x375 + fma(p32, x363, -(p33 * x364));
+    let x377 = -(p35 * x52);
+    let x378 = fma(p33, x363, x377);
+    let x379 = -(p36 * x52);
+    let x380 = x379 + fma(p34, x363, -(p35 * x364));
+    let x381 = fma(
+        -p38,
+        x58,
+        fma(-p34, x56, fma(p32, x365, -(p33 * x366)))
+            - (fma(x141, x364, x67 * x380) + fma(-x52, x140, x68 * x378)),
+    );
+    let x382 = fma(
+        p37,
+        x58,
+        fma(p33, x365, -(p35 * x56))
+            + (fma(-x52, x137, x68 * x376) - fma(x141, x363, x66 * x380)),
+    );
+    let x383 = fma(-p36, x56, fma(p34, x365, -(p35 * x366)))
+        + (fma(x140, x363, x66 * x378) + fma(x137, x364, x67 * x376))
+        - fma(p37, s6 * x59, p38 * (c6 * x59));
+    let x384 = fma(p29, x361, p30 * x362) - fma(c6, x373, -(s6 * x374));
+    let x385 = fma(p29, x362, -(p30 * x361))
+        + fma(
+            p37,
+            x366 + fma(x68, x363, -(x52 * x66)),
+            p38 * (x365 - fma(x68, x364, -(x52 * x67))),
+        );
+    let x386 = fma(p29, x65, p30 * (x57 - x64)) + fma(s6, x373, c6 * x374);
+    let x387 = fma(p24, x57, -x120) + fma(-x54, x121, fma(x53, x372, x129))
+        + fma(c6, x381, -(s6 * x382));
+    let x388 = x119 + fma(x54, x369, -fma(x52, x372, x128)) + x383;
+    let x389 = fma(p26, x57, -(p27 * x56))
+        + (fma(x53, x126, x52 * x121) - fma(-x52, x123, x53 * x369))
+        - fma(p29, x58, p30 * x59) - fma(s6, x381, c6 * x382);
+    let x390 = fma(c5, x384, -x160) - fma(s5, x385, x161);
+    let x391 = fma(s5, x384, x158) + fma(c5, x385, x159);
+    let x392 = fma(c5, x387, -x164) - fma(s5, x388, x165);
+    let x393 = fma(s5, x387, x162) + fma(c5, x388, x163);
+    let x394 = fma(c4, x390, s4 * x386);
+    let x395 = fma(s4, x390, -(c4 * x386));
+    let x396 = 0.4318 * x395;
+    let x397 = fma(c4, x392, s4 * x389) - x396;
+    let x398 = fma(0.0203, x395, x393);
+    let x399 = -(fma(s4, x392, -(c4 * x389)) + fma(0.4318, x394, -(0.0203 * x391)));
+    let x400 = fma(s3, x394, c3 * x391);
+    let x401 = 2.0 * x77;
+    let x402 = fma(p37, x401, p38 * x84);
+    let x403 = fma(-p37, x84, p38 * x401);
+    let x404 = fma(p37, x79, -(p38 * x78));
+    let x405 = fma(p32, x67, x138);
+    let x406 = fma(p34, x67, p35 * x66);
+    let x407 = fma(p32, x71, x133) + fma(-x68, x134, fma(-x67, x406, x143));
+    let x408 = x132 + fma(-x68, x405, fma(x66, x406, x142));
+    let x409 = fma(x66, x137, -(x67 * x405)) - fma(x67, x140, x66 * x134)
+        - fma(p34, x71, p35 * x70) - fma(p37, x72, -(p38 * x73));
+    let x410 = fma(c6, x402, x148) + fma(s6, x403, x149);
+    let x411 = fma(c6, x403, -x147) - fma(s6, x402, x146);
+    let x412 = fma(c6, x407, x152) + fma(s6, x408, x153);
+    let x413 = fma(-s6, x407, x150) + fma(c6, x408, x151);
+    let x414 = fma(c5, x410, s5 * x404);
+    let x415 = fma(-s5, x410, c5 * x404);
+    let x416 = fma(c5, x412, s5 * x409);
+    let x417 = fma(-s5, x412, c5 * x409);
+    let x418 = fma(c4, x414, s4 * x411);
+    let x419 = fma(-s4, x414, c4 * x411);
+    let x420 = 0.4318 * x419;
+    let x421 = fma(c4, x416, s4 * x413) + x420;
+    let x422 = fma(0.0203, x419, x417);
+    let x423 = -(fma(-s4, x416, c4 * x413) - fma(0.4318, x418, 0.0203 * x415));
+    let x424 = fma(-s3, x418, c3 * x415);
+    let x425 = c2 * qd2;
+    let x426 = s2 * qd2;
+    let x427 = c2 * x1;
+    let x428 = 0.8636 * x427;
+    let x429 = 0.4318 * fma(s2, x1, c2 * x0);
+    let x430 = fma(0.8636, x426, -(0.15005 * fma(2.0, s2 * x0, 2.0 * x427)));
+    let x431 = fma(s2, c3, c2 * s3);
+    let x432 = fma(-s2, s3, c2 * c3);
+    let x433 = fma(qd3, x432, fma(c3, x425, -(s3 * x426)));
+    let x434 = fma(qd3, x431, fma(s3, x425, c3 * x426));
+    let x435 = fma(-c3, x428, s3 * x429);
+    let x436 = fma(s3, x428, c3 * x429);
+    let x437 = x16 * x431;
+    let x438 = x17 * x432;
+    let x439 = fma(x17, x431, x16 * x432);
+    let x440 = fma(x18, x431, x434);
+    let x441 = fma(x18, x432, x433);
+    let x442 = x435 + fma(-0.0406, x438, 0.4318 * x439);
+    let x443 = x436 + fma(0.0203, x439, -(0.8636 * x437));
+    let x444 = x430 + fma(0.0203, x440, 0.4318 * x441);
+    let x445 = c4 * x431;
+    let x446 = s4 * x431;
+    let x447 = fma(c4, x433, -(qd4 * x446));
+    let x448 = fma(s4, x433, qd4 * x445);
+    let x449 = fma(c4, x442, -(s4 * x444));
+    let x450 = fma(s4, x442, c4 * x444);
+    let x451 = 2.0 * (x40 * x432);
+    let x452 = fma(x39, x445, x38 * x446);
+    let x453 = fma(c5, x445, s5 * x432);
+    let x454 = fma(-s5, x445, c5 * x432);
+    let x455 = fma(qd5, x454, fma(c5, x447, -(s5 * x434)));
+    let x456 = fma(qd5, x453, fma(s5, x447, c5 * x434));
+    let x457 = fma(c5, x449, s5 * x443);
+    let x458 = fma(-s5, x449, c5 * x443);
+    let x459 = 2.0 * (x54 * x446);
+    let x460 = fma(x53, x453, x52 * x454);
+    let x461 = fma(c6, x453, -(s6 * x446));
+    let x462 = fma(s6, x453, c6 * x446);
+    let x463 = fma(-qd6, x462, fma(c6, x455, -(s6 * x448)));
+    let x464 = fma(qd6, x461, fma(s6, x455, c6 * x448));
+    let x465 = 2.0 * (x68 * x454);
+    let x466 = fma(x67, x461, x66 * x462);
+    let x467 = fma(s2, p1, c2 * p2);
+    let x468 = s2 * p2;
+    let x469 = fma(s2, p3, c2 * p4);
+    let x470 = fma(p8, x431, p9 * x432);
+    let x471 = p9 * x431;
+    let x472 = fma(p10, x431, p11 * x432);
+    let x473 = fma(p18, x432, fma(p16, x445, -(p17 * x446)));
+    let x474 = fma(p17, x445, p19 * x432);
+    let x475 = fma(p20, x432, fma(p18, x445, -(p19 * x446)));
+    let x476 = fma(p26, x446, fma(p24, x453, p25 * x454));
+    let x477 = fma(p25, x453, p27 * x446);
+    let x478 = fma(p28, x446, fma(p26, x453, p27 * x454));
+    let x479 = fma(p37, fma(2.0, x67 * x462, x465), p38 * (x466 - x456));
+    let x480 = fma(p37, x456 + x466, p38 * fma(2.0, x66 * x461, x465));
+    let x481 = fma(p34, x454, fma(p32, x461, -(p33 * x462)));
+    let x482 = fma(p33, x461, p35 * x454);
+    let x483 = fma(p36, x454, fma(p34, x461, -(p35 * x462)));
+    let x484 = fma(
+        p38,
+        x458,
+        fma(-p34, x456, fma(p32, x463, -(p33 * x464)))
+            - (fma(x141, x462, x67 * x483) + fma(x140, x454, x68 * x482)),
+    );
+    let x485 = fma(
+        -p37,
+        x458,
+        fma(p33, x463, -(p35 * x456))
+            + (fma(x137, x454, x68 * x481) - fma(x141, x461, x66 * x483)),
+    );
+    let x486 = fma(-p36, x456, fma(p34, x463, -(p35 * x464)))
+        + (fma(x140, x461, x66 * x482) + fma(x137, x462, x67 * x481))
+        - fma(p37, fma(s6, x457, c6 * x450), p38 * fma(c6, x457, -(s6 * x450)));
+    let x487 = fma(-p29, fma(2.0, x53 * x454, x459), p30 * (x460 - x448))
+        - fma(c6, x479, -(s6 * x480));
+    let x488 = fma(p29, x448 + x460, -(p30 * fma(2.0, x52 * x453, x459)))
+        + fma(
+            p37,
+            x464 + fma(x68, x461, x66 * x454),
+            p38 * (x463 - fma(x68, x462, x67 * x454)),
+        );
+    let x489 = fma(
+        p30,
+        x450,
+        fma(p26, x448, fma(p24, x455, -(p25 * x456)))
+            + (fma(x127, x454, x53 * x478) - fma(x126, x446, x54 * x477)),
+    ) + fma(c6, x484, -(s6 * x485));
+    let x490 = fma(
+        -p29,
+        x450,
+        fma(p25, x455, p27 * x448)
+            + (fma(x123, x446, x54 * x476) - fma(x127, x453, x52 * x478)),
+    ) + x486;
+    let x491 = fma(p29, x458, -(p30 * x457))
+        + (fma(p28, x448, fma(p26, x455, -(p27 * x456)))
+            + (fma(x126, x453, x52 * x477) - fma(x123, x454, x53 * x476)))
+        - fma(s6, x484, c6 * x485);
+    let x492 = fma(c5, x487, -(s5 * x488))
+        - fma(p21, fma(2.0, x39 * x446, x451), p22 * (x452 - x434));
+    let x493 = fma(p21, x434 + x452, p22 * fma(2.0, x38 * x445, x451))
+        + (fma(
+            p29,
+            x456 + fma(x54, x453, x52 * x446),
+            p30 * (x455 + fma(x54, x454, x53 * x446)),
+        ) + fma(s6, x479, c6 * x480));
+    let x494 = fma(
+        p21,
+        x448 + fma(x40, x445, x38 * x432),
+        p22 * (x447 - fma(x40, x446, x39 * x432)),
+    ) + fma(s5, x487, c5 * x488);
+    let x495 = fma(
+        p22,
+        x443,
+        fma(-p18, x434, fma(p16, x447, -(p17 * x448)))
+            - (fma(x116, x446, x39 * x475) + fma(x115, x432, x40 * x474)),
+    ) + fma(c5, x489, -(s5 * x490));
+    let x496 = fma(
+        -p21,
+        x443,
+        fma(p17, x447, -(p19 * x434))
+            + (fma(x112, x432, x40 * x473) - fma(x116, x445, x38 * x475)),
+    ) - x491;
+    let x497 = fma(-p20, x434, fma(p18, x447, -(p19 * x448)))
+        + (fma(x115, x445, x38 * x474) + fma(x112, x446, x39 * x473))
+        - fma(p21, x450, p22 * x449) + fma(s5, x489, c5 * x490);
+    let x498 = fma(c4, x492, s4 * x493);
+    let x499 = fma(s4, x492, -(c4 * x493));
+    let x500 = fma(-p13, 2.0 * x438, p14 * x439) + x498;
+    let x501 = fma(p13, x439, -(p14 * (2.0 * x437))) + x494;
+    let x502 = fma(
+        p14,
+        x430,
+        fma(p8, x433, -(p9 * x434)) + fma(-x18, x471, fma(x104, x432, x17 * x472)),
+    ) + fma(-0.4318, x499, fma(c4, x495, -(s4 * x496)));
+    let x503 = fma(
+        -p13,
+        x430,
+        fma(p9, x433, fma(x18, x470, -fma(x104, x431, x16 * x472))),
+    ) + fma(0.0203, x499, x497);
+    let x504 = fma(p13, x436, -(p14 * x435))
+        + (fma(p10, x433, -(p11 * x434))
+            + (fma(x103, x431, x16 * x471) - fma(x100, x432, x17 * x470)))
+        - (fma(s4, x495, c4 * x496) + fma(0.4318, x498, -(0.0203 * x494)));
+    let x505 = fma(s3, x500, c3 * x501);
+    let x506 = 0.8636 * qd2;
+    let x507 = 0.8636 * x0;
+    let x508 = c3 * x506;
+    let x509 = s3 * x506;
+    let x510 = 2.0 * x18;
+    let x511 = 0.0406 * x18;
+    let x512 = 0.8636 * x18;
+    let x513 = fma(0.0406, x16, 0.8636 * x17);
+    let x514 = x508 + x511;
+    let x515 = x509 - x512;
+    let x516 = x507 + x513;
+    let x517 = fma(-c4, qd4, x205);
+    let x518 = fma(-s4, qd4, x206);
+    let x519 = fma(c4, x514, s4 * x516);
+    let x520 = fma(-s4, x514, c4 * x516);
+    let x521 = fma(-s4, x39, c4 * x38);
+    let x522 = s4 * c5;
+    let x523 = s4 * s5;
+    let x524 = fma(qd5, x523, fma(c5, x517, x213));
+    let x525 = fma(qd5, x522, -fma(s5, x517, x215));
+    let x526 = fma(-c5, x519, s5 * x515);
+    let x527 = fma(s5, x519, c5 * x515);
+    let x528 = 2.0 * (c4 * x54);
+    let x529 = fma(-x53, x522, x52 * x523);
+    let x530 = fma(c6, x522, c4 * s6);
+    let x531 = fma(-s6, x522, c4 * c6);
+    let x532 = fma(-qd6, x531, fma(c6, x524, -(s6 * x518)));
+    let x533 = fma(-qd6, x530, fma(s6, x524, c6 * x518));
+    let x534 = 2.0 * (x68 * x523);
+    let x535 = fma(-x67, x530, x66 * x531);
+    let x536 = x233 + fma(p12, x17, -(x102 + x103));
+    let x537 = x98 + fma(-p12, x16, x99 + x100);
+    let x538 = x236 + (x235 - x234);
+    let x539 = fma(s4, p16, c4 * p17);
+    let x540 = s4 * p17;
+    let x541 = fma(s4, p18, c4 * p19);
+    let x542 = x240 + fma(p16, x517, -(p17 * x518))
+        - fma(-x40, x540, fma(c4, x116, -(x39 * x541)));
+    let x543 = fma(p17, x517, x242) + fma(-x40, x539, fma(s4, x116, x38 * x541));
+    let x544 = x244 + fma(p18, x517, -(p19 * x518))
+        + (fma(c4, x112, -(x39 * x539)) - fma(s4, x115, x38 * x540));
+    let x545 = fma(c4, p26, fma(-p24, x522, p25 * x523));
+    let x546 = fma(-p25, x522, c4 * p27);
+    let x547 = fma(c4, p28, fma(-p26, x522, p27 * x523));
+    let x548 = fma(p26, x518, fma(p24, x524, p25 * x525))
+        + (fma(x127, x523, x53 * x547) - fma(c4, x126, x54 * x546));
+    let x549 = fma(p25, x524, p27 * x518)
+        + (fma(c4, x123, x54 * x545) - fma(-x127, x522, x52 * x547));
+    let x550 = fma(p28, x518, fma(p26, x524, p27 * x525))
+        + (fma(-x126, x522, x52 * x546) - fma(x123, x523, x53 * x545));
+    let x551 = fma(p37, fma(2.0, x67 * x531, x534), p38 * (x525 + x535));
+    let x552 = fma(p37, x525 - x535, -(p38 * fma(-2.0, x66 * x530, x534)));
+    let x553 = fma(p34, x523, -fma(p32, x530, p33 * x531));
+    let x554 = fma(-p33, x530, p35 * x523);
+    let x555 = fma(p36, x523, -fma(p34, x530, p35 * x531));
+    let x556 = fma(p34, x525, fma(p32, x532, -(p33 * x533)))
+        - (fma(x141, x531, x67 * x555) + fma(x140, x523, x68 * x554));
+    let x557 = fma(p33, x532, p35 * x525)
+        + (fma(x137, x523, x68 * x553) - fma(-x141, x530, x66 * x555));
+    let x558 = fma(p36, x525, fma(p34, x532, -(p35 * x533)))
+        + (fma(-x140, x530, x66 * x554) + fma(x137, x531, x67 * x553));
+    let x559 = fma(p38, x527, x556);
+    let x560 = fma(-p37, x527, x557);
+    let x561 = x558
+        - fma(p37, fma(s6, x526, c6 * x520), p38 * fma(c6, x526, -(s6 * x520)));
+    let x562 = fma(-p29, fma(2.0, x53 * x523, x528), p30 * (x529 - x518))
+        - fma(c6, x551, s6 * x552);
+    let x563 = fma(p29, x518 + x529, -(p30 * fma(-2.0, x52 * x522, x528)))
+        + fma(
+            p37,
+            x533 + fma(-x68, x530, x66 * x523),
+            p38 * (x532 - fma(x68, x531, x67 * x523)),
+        );
+    let x564 = fma(p30, x520, x548) + fma(c6, x559, -(s6 * x560));
+    let x565 = fma(-p29, x520, x549) + x561;
+    let x566 = fma(p29, x527, -(p30 * x526)) + x550 - fma(s6, x559, c6 * x560);
+    let x567 = fma(c5, x562, -(s5 * x563))
+        - fma(p21, 2.0 * (c4 * x39), p22 * (x521 - x16));
+    let x568 = fma(-p21, x16 + x521, p22 * (2.0 * (s4 * x38)))
+        - (fma(
+            p29,
+            fma(-x54, x522, c4 * x52) - x525,
+            p30 * (x524 + fma(x54, x523, c4 * x53)),
+        ) - fma(-s6, x551, c6 * x552));
+    let x569 = fma(p21, fma(-s4, x40, x518), p22 * fma(-c4, x40, x517))
+        + fma(s5, x562, c5 * x563);
+    let x570 = fma(p22, x515, x542) + fma(c5, x564, -(s5 * x565));
+    let x571 = fma(-p21, x515, x543) - x566;
+    let x572 = x544 - fma(p21, x520, -(p22 * x519)) + fma(s5, x564, c5 * x565);
+    let x573 = fma(c4, x567, -(s4 * x568));
+    let x574 = fma(s4, x567, c4 * x568);
+    let x575 = -(0.4318 * x574);
+    let x576 = fma(0.4318, x573, -(0.0203 * x569));
+    let x577 = 0.0203 * x574;
+    let x578 = fma(-p13, x510, x573);
+    let x579 = fma(-p14, x510, x569);
+    let x580 = fma(p14, x507, x536) + (fma(c4, x570, -(s4 * x571)) + x575);
+    let x581 = fma(-p13, x507, x537) + (x572 + x577);
+    let x582 = fma(p13, x509, p14 * x508) + x538 - (fma(s4, x570, c4 * x571) + x576);
+    let x583 = fma(s3, x578, c3 * x579);
+    let x584 = -(0.15005 * x583);
+    let x585 = fma(
+        0.15005,
+        fma(c3, x578, -(s3 * x579)),
+        -(0.4318 * (fma(p13, 2.0 * x16, p14 * (2.0 * x17)) - x574)),
+    );
+    let x586 = 0.4318 * x583;
+    let x587 = fma(c4, x511, s4 * x513);
+    let x588 = fma(-s4, x511, c4 * x513);
+    let x589 = fma(c5, x587, s5 * x512);
+    let x590 = fma(s5, x587, -(c5 * x512));
+    let x591 = fma(p38, x590, x556);
+    let x592 = fma(-p37, x590, x557);
+    let x593 = x558
+        - fma(p37, fma(-s6, x589, c6 * x588), -(p38 * fma(c6, x589, s6 * x588)));
+    let x594 = fma(p30, x588, x548) + fma(c6, x591, -(s6 * x592));
+    let x595 = fma(-p29, x588, x549) + x593;
+    let x596 = x550 + fma(p29, x590, p30 * x589) - fma(s6, x591, c6 * x592);
+    let x597 = fma(-p22, x512, x542) + fma(c5, x594, -(s5 * x595));
+    let x598 = fma(p21, x512, x543) - x596;
+    let x599 = x544 - fma(p21, x588, -(p22 * x587)) + fma(s5, x594, c5 * x595);
+    let x600 = x536 + (x575 + fma(c4, x597, -(s4 * x598)));
+    let x601 = x537 + (x577 + x599);
+    let x602 = x538 - (x576 + fma(s4, x597, c4 * x598));
+    let x603 = 2.0 * x40;
+    let x604 = fma(c5, qd5, -x313);
+    let x605 = fma(-s5, qd5, x314);
+    let x606 = fma(s5, x53, c5 * x52);
+    let x607 = s5 * c6;
+    let x608 = s5 * s6;
+    let x609 = fma(-qd6, x608, fma(c6, x604, -x319));
+    let x610 = fma(qd6, x607, fma(s6, x604, x321));
+    let x611 = 2.0 * (c5 * x68);
+    let x612 = fma(x67, x607, x66 * x608);
+    let x613 = fma(s5, p24, c5 * p25);
+    let x614 = s5 * p25;
+    let x615 = fma(s5, p26, c5 * p27);
+    let x616 = fma(p37, fma(2.0, x67 * x608, x611), p38 * (x605 + x612));
+    let x617 = fma(p37, x605 - x612, -(p38 * fma(2.0, x66 * x607, x611)));
+    let x618 = fma(c5, p34, fma(p32, x607, -(p33 * x608)));
+    let x619 = fma(p33, x607, c5 * p35);
+    let x620 = fma(c5, p36, fma(p34, x607, -(p35 * x608)));
+    let x621 = fma(p34, x605, fma(p32, x609, -(p33 * x610)))
+        - (fma(x141, x608, x67 * x620) + fma(c5, x140, x68 * x619));
+    let x622 = fma(p33, x609, p35 * x605)
+        + (fma(c5, x137, x68 * x618) - fma(x141, x607, x66 * x620));
+    let x623 = fma(p36, x605, fma(p34, x609, -(p35 * x610)))
+        + (fma(x140, x607, x66 * x619) + fma(x137, x608, x67 * x618));
+    let x624 = fma(-p29, 2.0 * (c5 * x53), p30 * (x606 - x38))
+        - fma(c6, x616, s6 * x617);
+    let x625 = fma(p29, x38 + x606, -(p30 * (2.0 * (s5 * x52))))
+        + fma(
+            p37,
+            x610 + fma(x68, x607, c5 * x66),
+            p38 * (x609 - fma(x68, x608, c5 * x67)),
+        );
+    let x626 = x329 + fma(p24, x604, p25 * x605)
+        + fma(-x54, x614, fma(c5, x127, x53 * x615)) + fma(c6, x621, -(s6 * x622));
+    let x627 = fma(p25, x604, x331) + fma(x54, x613, -fma(s5, x127, x52 * x615)) + x623;
+    let x628 = x333 + fma(p26, x604, p27 * x605)
+        + (fma(s5, x126, x52 * x614) - fma(c5, x123, x53 * x613))
+        - fma(s6, x621, c6 * x622);
+    let x629 = fma(s5, x626, c5 * x627);
+    let x630 = fma(-p21, x603, fma(c5, x624, -(s5 * x625)));
+    let x631 = fma(
+        p22,
+        x603,
+        fma(p29, fma(s5, x54, -x605), p30 * fma(c5, x54, x604))
+            - fma(-s6, x616, c6 * x617),
+    );
+    let x632 = fma(p21, 2.0 * x38, -(p22 * (2.0 * x39))) + fma(s5, x624, c5 * x625);
+    let x633 = fma(c5, x626, -(s5 * x627)) - (x327 + fma(p20, x39, x114 + x115));
+    let x634 = x110 + fma(-p20, x38, x111 + x112) - x628;
+    let x635 = fma(c4, x630, s4 * x631);
+    let x636 = fma(s4, x630, -(c4 * x631));
+    let x637 = 0.4318 * x636;
+    let x638 = fma(c4, x633, -(s4 * x634)) - x637;
+    let x639 = fma(0.0203, x636, x629);
+    let x640 = -(fma(s4, x633, c4 * x634) + fma(0.4318, x635, -(0.0203 * x632)));
+    let x641 = fma(s3, x635, c3 * x632);
+    let x642 = 2.0 * x54;
+    let x643 = fma(-c6, qd6, x363);
+    let x644 = fma(-s6, qd6, x364);
+    let x645 = fma(-s6, x67, c6 * x66);
+    let x646 = fma(p37, 2.0 * (c6 * x67), p38 * (x645 - x52));
+    let x647 = fma(-p37, x52 + x645, p38 * (2.0 * (s6 * x66)));
+    let x648 = x375 + fma(p32, x643, -(p33 * x644))
+        - fma(-x68, x189, fma(c6, x141, -(x67 * x191)));
+    let x649 = fma(p33, x643, x377) + fma(-x68, x190, fma(s6, x141, x66 * x191));
+    let x650 = x379 + fma(p34, x643, -(p35 * x644))
+        + (fma(c6, x137, -(x67 * x190)) - fma(s6, x140, x66 * x189));
+    let x651 = fma(p29, x642, fma(c6, x646, s6 * x647));
+    let x652 = fma(-p30, x642, fma(p37, fma(-s6, x68, x644), p38 * fma(-c6, x68, x643)));
+    let x653 = fma(p29, 2.0 * x52, p30 * (2.0 * x53)) - fma(-s6, x646, c6 * x647);
+    let x654 = x369 + fma(p28, x53, -(x125 + x126)) + fma(c6, x648, -(s6 * x649));
+    let x655 = x121 + fma(-p28, x52, x122 + x123) + x650;
+    let x656 = x372 + (x371 - x370) - fma(s6, x648, c6 * x649);
+    let x657 = fma(c5, x651, s5 * x652);
+    let x658 = fma(-s5, x651, c5 * x652);
+    let x659 = fma(c5, x654, -(s5 * x655));
+    let x660 = fma(s5, x654, c5 * x655);
+    let x661 = fma(-c4, x657, s4 * x653);
+    let x662 = fma(s4, x657, c4 * x653);
+    let x663 = 0.4318 * x662;
+    let x664 = fma(c4, x659, s4 * x656) + x663;
+    let x665 = fma(-0.0203, x662, x660);
+    let x666 = -(fma(s4, x659, -(c4 * x656)) + fma(0.4318, x661, -(0.0203 * x658)));
+    let x667 = fma(s3, x661, c3 * x658);
+    let x668 = 2.0 * x68;
+    let x669 = p37 * x668;
+    let x670 = p38 * x668;
+    let x671 = fma(p37, 2.0 * x66, -(p38 * (2.0 * x67)));
+    let x672 = x405 + fma(p36, x67, x139 + x140);
+    let x673 = x135 + fma(-p36, x66, x136 + x137);
+    let x674 = fma(c6, x669, -(s6 * x670));
+    let x675 = fma(s6, x669, c6 * x670);
+    let x676 = fma(c6, x672, s6 * x673);
+    let x677 = fma(-s6, x672, c6 * x673);
+    let x678 = fma(c5, x674, s5 * x671);
+    let x679 = fma(-s5, x674, c5 * x671);
+    let x680 = c5 * x676;
+    let x681 = s5 * x676;
+    let x682 = fma(-c4, x678, s4 * x675);
+    let x683 = fma(s4, x678, c4 * x675);
+    let x684 = 0.4318 * x683;
+    let x685 = x684 - fma(c4, x680, s4 * x677);
+    let x686 = fma(0.0203, x683, x681);
+    let x687 = -(fma(-s4, x680, c4 * x677) + fma(0.4318, x682, -(0.0203 * x679)));
+    let x688 = fma(s3, x682, c3 * x679);
+    (
+        [
+            [
+                0.0,
+                fma(
+                    c2,
+                    fma(qdd2, p3, fma(p1, x4, x85)) + fma(-qd2, x92, x94)
+                        + fma(-0.15005, x183 + x184, x185 + x186),
+                    s2
+                        * (fma(p1, x5, -x86) + fma(-qd2, x87, fma(x1, x232, x95))
+                            + fma(-0.15005, x291, fma(c3, x284, -(s3 * x285)))),
+                )
+                    + fma(
+                        -s2,
+                        fma(qdd2, p4, x86) + fma(qd2, x89, x95)
+                            + (x187 + x188
+                                + fma(
+                                    0.15005,
+                                    x181 + x182,
+                                    -(0.4318 * (fma(p13, x33, p14 * x34) - x174)),
+                                )),
+                        c2
+                            * (x85 + fma(qd2, x229, -fma(x0, x232, x94))
+                                + (fma(s3, x284, c3 * x285)
+                                    + fma(0.15005, x287 - x288, x292))),
+                    ),
+                fma(
+                    s2,
+                    fma(-0.15005, x311, fma(c3, x308, -x187) - fma(s3, x309, x188)),
+                    c2
+                        * (fma(s3, x308, x185) + fma(c3, x309, x186)
+                            + fma(0.15005, x287 - x183 - (x184 + x288), x292)),
+                ),
+                fma(
+                    s2,
+                    fma(-0.15005, x360, fma(c3, x357, -(s3 * x358))),
+                    c2
+                        * (fma(s3, x357, c3 * x358)
+                            + fma(0.15005, fma(c3, x354, -(s3 * x350)), x356)),
+                ),
+                fma(
+                    s2,
+                    fma(-0.15005, x400, fma(c3, x397, -(s3 * x398))),
+                    c2
+                        * (fma(s3, x397, c3 * x398)
+                            + fma(0.15005, fma(c3, x394, -(s3 * x391)), x396)),
+                ),
+                fma(
+                    -s2,
+                    fma(0.15005, x424, fma(c3, x421, s3 * x422)),
+                    c2
+                        * (fma(-s3, x421, c3 * x422)
+                            + fma(-0.15005, fma(c3, x418, s3 * x415), x420)),
+                ),
+            ],
+            [
+                0.0,
+                fma(p3, x5, -(p4 * x4))
+                    + (fma(x1, x92, x0 * x87) - fma(-x0, x89, x1 * x229))
+                    - fma(p6, x6, p7 * x7) + fma(0.4318, x291, x286),
+                fma(0.4318, x311, x310),
+                fma(0.4318, x360, x359),
+                fma(0.4318, x400, x399),
+                fma(0.4318, x424, x423),
+            ],
+            [0.0, x286, x310, x359, x399, x423],
+            [0.0, x276, x307, x353, x393, x417],
+            [0.0, x270, x304, x347, x389, -x413],
+            [0.0, x265, x301, x342, x383, x409],
+        ],
+        [
+            [
+                fma(
+                    s2,
+                    fma(p1, x425, -(p2 * x426))
+                        + fma(-qd2, x468, fma(c2, x93, x1 * x469))
+                        + fma(-0.15005, x505, fma(c3, x502, -(s3 * x503))),
+                    c2
+                        * (fma(p2, x425, fma(qd2, x467, -fma(s2, x93, x0 * x469)))
+                            + (fma(s3, x502, c3 * x503)
+                                + fma(
+                                    0.15005,
+                                    fma(c3, x500, -(s3 * x501)),
+                                    -(0.4318 * (fma(p13, x440, p14 * x441) - x499)),
+                                ))),
+                ),
+                fma(
+                    s2,
+                    x229 + fma(p5, x1, -(x91 + x92))
+                        + (fma(c3, x580, -(s3 * x581)) + x584),
+                    c2
+                        * (x87 + fma(-p5, x0, x88 + x89)
+                            + (fma(s3, x580, c3 * x581) + x585)),
+                ),
+                fma(
+                    s2,
+                    x584 + fma(c3, x600, -(s3 * x601)),
+                    c2 * (x585 + fma(s3, x600, c3 * x601)),
+                ),
+                fma(
+                    s2,
+                    fma(-0.15005, x641, fma(c3, x638, -(s3 * x639))),
+                    c2
+                        * (fma(s3, x638, c3 * x639)
+                            + fma(0.15005, fma(c3, x635, -(s3 * x632)), x637)),
+                ),
+                fma(
+                    s2,
+                    fma(-0.15005, x667, fma(c3, x664, -(s3 * x665))),
+                    c2
+                        * (fma(s3, x664, c3 * x665)
+                            + fma(0.15005, fma(c3, x661, -(s3 * x658)), -x663)),
+                ),
+                fma(
+                    s2,
+                    fma(-0.15005, x688, fma(c3, x685, s3 * x686)),
+                    c2
+                        * (fma(s3, x685, -(c3 * x686))
+                            + fma(0.15005, fma(c3, x682, -(s3 * x679)), -x684)),
+                ),
+            ],
+            [
+                fma(p3, x425, -(p4 * x426))
+                    + (fma(s2, x92, x0 * x468) - fma(c2, x89, x1 * x467))
+                    + fma(0.4318, x505, x504),
+                x232 + (x231 - x230) + (x582 + x586),
+                x586 + x602,
+                fma(0.4318, x641, x640),
+                fma(0.4318, x667, x666),
+                fma(0.4318, x688, x687),
+            ],
+            [x504, x582, x602, x640, x666, x687],
+            [x497, x572, x599, x629, x660, -x681],
+            [x491, x566, x596, x628, x656, -x677],
+            [x486, x561, x593, x623, x650, 0.0],
+        ],
+    )
+}
+
 /// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a
 /// changed link enters here, then `torque_with`.
 #[must_use]
@@ -5336,6 +6405,27 @@ pub mod na {
             &(*qdd).into(),
         );
         SVector::from(r)
+    }
+
+    /// [`torque_with_derivatives`](super::torque_with_derivatives) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque_with_derivatives(
+        p: &SVector<f64, PARAMS>,
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> (SMatrix<f64, DOF, DOF>, SMatrix<f64, DOF, DOF>) {
+        let (r0, r1) = super::torque_with_derivatives(
+            &(*p).into(),
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+        );
+        (
+            SMatrix::<f64, DOF, DOF>::from(r0).transpose(),
+            SMatrix::<f64, DOF, DOF>::from(r1).transpose(),
+        )
     }
 
     /// [`base_parameters`](super::base_parameters) with nalgebra types.

@@ -2450,6 +2450,25 @@ mod nalgebra_wrappers {
     }
 
     #[test]
+    fn torque_with_derivatives() {
+        for k in 0..Q.len() {
+            let p: [f64; PARAMS] = PARAMETERS;
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let qdd: [f64; DOF] = QDD[k];
+            let (want0, want1) = puma560::torque_with_derivatives(&p, &q, &qd, &qdd);
+            let (got0, got1) = puma560::na::torque_with_derivatives(
+                &vector(&p),
+                &vector(&q),
+                &vector(&qd),
+                &vector(&qdd),
+            );
+            same_matrix("torque_with_derivatives.0", k, &got0, &want0);
+            same_matrix("torque_with_derivatives.1", k, &got1, &want1);
+        }
+    }
+
+    #[test]
     fn base_parameters() {
         for k in 0..Q.len() {
             let standard: [f64; STANDARD] = STANDARD_PARAMETERS;

@@ -9,9 +9,9 @@
 //! gain (0.766 mm/pixel at the working distance, §8.1), rasterised and measured by moments
 //! like every other camera here, and reported one field late.
 
-use crate::Dynamics;
-use crate::arm::Arm;
-use crate::computed_torque::ComputedTorque;
+use crate::model::Dynamics;
+use crate::plant::Arm;
+use crate::servo::ComputedTorque;
 use crate::sim::Block;
 use crate::vision::Camera;
 

@@ -5,10 +5,10 @@
 //! model) or the Unimate position loop on a stick–slip axis (the non-linear model, with its
 //! DAC, voltage and friction non-linearities, so the actuator saturates as in Table 7.1).
 
-use crate::axis::Axis;
-use crate::compensator::Compensator;
-use crate::unimate::{PositionLoop, T_SERVO};
+use crate::plant::Axis;
+use crate::servo::{PositionLoop, T_SERVO};
 use crate::vision::Camera;
+use crate::vision::Compensator;
 
 /// An axis taking position setpoints from the robot controller on the axis's own clock.
 pub trait HostAxis {

@@ -1,7 +1,7 @@
 //! Models linear in their base parameters, and [`WithParameters`]: such a model with
-//! parameters chosen at run time (identified ones, a payload) as a [`Dynamics`] model.
+//! parameters chosen at run time (identified ones, a payload) as a model.
 
-use crate::Dynamics;
+use super::{Derivatives, Dynamics, ForwardDerivatives, Kinematics, TorqueDerivatives};
 
 /// A model whose torque is linear in base parameters: what `symdyn build` crates and the derive provide.
 pub trait Parameterised<const N: usize, const P: usize> {
@@ -11,6 +11,16 @@ pub trait Parameterised<const N: usize, const P: usize> {
     const FRICTION: [bool; P];
     /// Joint torques for base parameters `p` (friction included when the model was built with it).
     fn torque_with(&self, p: &[f64; P], q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N];
+    /// `∂/∂q` and `∂/∂qd` of `torque_with`'s rigid-body part at `p` (the friction entries
+    /// of `p` are ignored): the exact derivatives of `torque_with` for a `p` whose friction
+    /// entries are zero.
+    fn torque_with_derivatives(
+        &self,
+        p: &[f64; P],
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> TorqueDerivatives<N>;
     /// The base regressor: `torque_with(p, ..) = Y p`, row = joint, column = parameter.
     fn regressor(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [[f64; P]; N];
 }
@@ -18,7 +28,7 @@ pub trait Parameterised<const N: usize, const P: usize> {
 /// A [`Parameterised`] model run with base parameters `params` instead of its own: a
 /// [`Dynamics`] model (so an [`Arm`](crate::Arm) or a
 /// [`ComputedTorque`](crate::ComputedTorque) can use identified parameters) built from
-/// `torque_with` alone.
+/// `torque_with` alone, with exact [`Derivatives`] from `torque_with_derivatives`.
 ///
 /// The rigid-body functions use `params` with the friction entries
 /// ([`Parameterised::FRICTION`]) zeroed, on the fly (no copy is kept, so changing `params`
@@ -27,11 +37,16 @@ pub trait Parameterised<const N: usize, const P: usize> {
 ///
 /// | function | calls |
 /// |---|---|
-/// | `torque` | 1 |
-/// | `gravity` | 1: `torque_with(p, q, 0, 0)` |
-/// | `coriolis` | 2: `torque_with(p, q, qd, 0) − gravity` |
+/// | `torque`, `bias`, `gravity` | 1 |
+/// | `coriolis` | 2: `bias − gravity` |
 /// | `inertia` | `N + 1`: column `j` is `torque_with(p, q, 0, e_j) − gravity` |
+/// | `forward_dynamics`, `inverse_inertia` | `N + 2`, `N + 1`: Cholesky of `inertia` |
 /// | `friction_torque` | 2 |
+///
+/// and `torque_derivatives` one call of `torque_with_derivatives`, `coriolis_matrix` one
+/// (`C = ½ ∂τ/∂qd`, exact: the torque's velocity part is a quadratic form whose
+/// Christoffel symbols are symmetric), `forward_derivatives` one plus the forward dynamics
+/// and `M⁻¹`.
 ///
 /// `jacobian0` and `fkine` are the wrapped model's: kinematics do not depend on inertial
 /// parameters. Nothing allocates and nothing panics.
@@ -80,16 +95,9 @@ impl<M, const P: usize> WithParameters<M, P> {
     }
 }
 
-impl<const N: usize, const P: usize, M> Dynamics<N> for WithParameters<M, P>
-where
-    M: Dynamics<N> + Parameterised<N, P>,
-{
+impl<const N: usize, const P: usize, M: Parameterised<N, P>> Dynamics<N> for WithParameters<M, P> {
     fn torque(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         self.model.torque_with(&self.rigid(), q, qd, qdd)
-    }
-
-    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
-        self.model.torque_with(&self.rigid(), q, &[0.0; N], &[0.0; N])
     }
 
     /// `N + 1` calls of `torque_with`: gravity, then one unit acceleration per column.
@@ -112,20 +120,47 @@ where
         }
         m
     }
+}
 
-    fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
-        let p = self.rigid();
-        let zero = [0.0; N];
-        let h = self.model.torque_with(&p, q, qd, &zero);
-        let g = self.model.torque_with(&p, q, &zero, &zero);
-        core::array::from_fn(|i| h[i] - g[i])
-    }
-
+impl<const N: usize, const P: usize, M> Kinematics<N> for WithParameters<M, P>
+where
+    M: Kinematics<N>,
+{
     fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
         self.model.jacobian0(q)
     }
 
     fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
         self.model.fkine(q)
+    }
+}
+
+impl<const N: usize, const P: usize, M: Parameterised<N, P>> Derivatives<N>
+    for WithParameters<M, P>
+{
+    fn torque_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> TorqueDerivatives<N> {
+        self.model.torque_with_derivatives(&self.rigid(), q, qd, qdd)
+    }
+
+    /// `½ ∂τ/∂qd` (at any acceleration: `τ` is affine in it).
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+        let d = self.model.torque_with_derivatives(&self.rigid(), q, qd, &[0.0; N]);
+        d.dqd.map(|row| row.map(|x| 0.5 * x))
+    }
+
+    fn forward_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> ForwardDerivatives<N> {
+        let qdd = self.forward_dynamics(q, qd, tau);
+        let torque = self.torque_derivatives(q, qd, &qdd);
+        ForwardDerivatives::from_torque(self.inverse_inertia(q), &torque)
     }
 }

@@ -42,8 +42,8 @@
 //! stable compensators readily (as the book says), but those track the sinusoid worse
 //! than the PID: ≥ 95 pixel peak-to-peak in our search, 123 for the reference poles.
 
-use crate::Complex;
-use crate::compensator::{Compensator, MAX_ORDER};
+use crate::linalg::{Complex, dot, identity, mat_mul, mat_vec, solve, transpose};
+use crate::vision::{Compensator, MAX_ORDER};
 
 /// A single-input single-output discrete state-space model of order `N` (eqs. 7.20–7.21):
 /// `x_{k+1} = Φ x_k + Δ u_k`, `y_k = C x_k` (no direct feedthrough).
@@ -469,73 +469,4 @@ fn poly_from_poles(poles: &[Complex], n: usize) -> Option<[f64; MAX_ORDER + 1]> 
 
 fn finite_model<const N: usize>(ss: &StateSpace<N>) -> bool {
     ss.phi.iter().flatten().chain(&ss.delta).chain(&ss.c).all(|x| x.is_finite())
-}
-
-fn identity<const N: usize>() -> [[f64; N]; N] {
-    let mut m = [[0.0; N]; N];
-    for (i, row) in m.iter_mut().enumerate() {
-        row[i] = 1.0;
-    }
-    m
-}
-
-fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
-fn mat_vec<const N: usize>(m: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
-    m.map(|row| dot(&row, v))
-}
-
-fn mat_mul<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N]) -> [[f64; N]; N] {
-    let mut c = [[0.0; N]; N];
-    for i in 0..N {
-        for j in 0..N {
-            c[i][j] = (0..N).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
-}
-
-fn transpose<const N: usize>(a: &[[f64; N]; N]) -> [[f64; N]; N] {
-    let mut t = [[0.0; N]; N];
-    for i in 0..N {
-        for j in 0..N {
-            t[j][i] = a[i][j];
-        }
-    }
-    t
-}
-
-/// `A x = b` by Gaussian elimination with partial pivoting; `None` if (numerically) singular.
-fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
-    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
-    if !(scale > 0.0 && scale.is_finite()) {
-        return None;
-    }
-    for col in 0..N {
-        let p =
-            (col..N).max_by(|&i, &j| libm::fabs(a[i][col]).total_cmp(&libm::fabs(a[j][col])))?;
-        let pivot = libm::fabs(a[p][col]);
-        if pivot.is_nan() || pivot <= 1e-12 * scale {
-            return None;
-        }
-        a.swap(col, p);
-        b.swap(col, p);
-        let (top, rest) = a.split_at_mut(col + 1);
-        let (pivot_row, bc) = (&top[col], b[col]);
-        for (row, bi) in rest.iter_mut().zip(b[col + 1..].iter_mut()) {
-            let f = row[col] / pivot_row[col];
-            for (x, y) in row[col..].iter_mut().zip(&pivot_row[col..]) {
-                *x -= f * y;
-            }
-            *bi -= f * bc;
-        }
-    }
-    let mut x = [0.0; N];
-    for row in (0..N).rev() {
-        let acc = b[row] - (row + 1..N).map(|k| a[row][k] * x[k]).sum::<f64>();
-        x[row] = acc / a[row][row];
-    }
-    x.iter().all(|v| v.is_finite()).then_some(x)
 }

@@ -7,10 +7,10 @@
 //! motion into motor-6 motion, `θm6 = G6 θ6 + G65 θ5`; the motor-6 demand is corrected for
 //! it explicitly, `ω_m6 = G6 θ̇6 + G65 θ̇5`, as the book does.
 
-use crate::axis::Axis;
-use crate::feedforward::Feedforward;
+use crate::plant::Axis;
 use crate::servo::DigitalVelocityLoop;
 use crate::vision::Camera;
+use crate::vision::Feedforward;
 
 /// The pan/tilt fixation loop.
 #[derive(Debug, Clone, Copy)]

@@ -3,8 +3,8 @@
 //! velocity demand with one more sample of delay, so that `xr/xt = K/(z³ − z² + K)` with
 //! `K = Kp·Klens·Tv/Tr`.
 
-use crate::compensator::{Compensator, MAX_ORDER};
 use crate::vision::Camera;
+use crate::vision::{Compensator, MAX_ORDER};
 
 /// The loop's state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -83,7 +83,7 @@ impl SingleRate {
     /// The closed-loop poles: roots of `R(z)·z²(z − 1) + Klens·S(z)` for the compensator
     /// `S/R` of order `n` (in positive powers); for a gain, those of `z³ − z² + K`.
     /// Returns them and their count (`n + 3`).
-    pub fn poles(&self) -> ([crate::Complex; 15], usize) {
+    pub fn poles(&self) -> ([crate::linalg::Complex; 15], usize) {
         let (s, r, n) = self.compensator.polynomials();
         // R(z)·(z³ − z²): degree n + 3, highest power first.
         let mut ch = [0.0; MAX_ORDER + 4];
@@ -94,18 +94,18 @@ impl SingleRate {
         for (i, si) in s[..=n].iter().enumerate() {
             ch[3 + i] += self.camera.klens * si;
         }
-        let mut out = [crate::Complex::default(); 15];
-        let m = crate::roots(&ch[..n + 4], &mut out);
+        let mut out = [crate::linalg::Complex::default(); 15];
+        let m = crate::linalg::roots(&ch[..n + 4], &mut out);
         (out, m)
     }
 
     /// The dominant (largest-modulus) pole.
-    pub fn dominant_pole(&self) -> crate::Complex {
+    pub fn dominant_pole(&self) -> crate::linalg::Complex {
         let (p, n) = self.poles();
         p[..n]
             .iter()
             .copied()
-            .fold(crate::Complex::default(), |a, b| if b.abs() > a.abs() { b } else { a })
+            .fold(crate::linalg::Complex::default(), |a, b| if b.abs() > a.abs() { b } else { a })
     }
 
     /// The dominant (largest-modulus) pole as a frequency, Hz: `|ln z| / (2π T)`.

@@ -1,6 +1,6 @@
 //! Servo blocks of the Puma's joint controllers (§2.3.5, §7.5.1) and their linear models.
 
-use crate::axis::Axis;
+use crate::plant::Axis;
 
 /// The analog velocity loop (§2.3.5, eq. 2.77): the velocity demand voltage, less the
 /// synthetic tachometer's `Kvel·Ktach·ω`, amplified by `Kgain` into the current loop.
@@ -25,7 +25,7 @@ impl VelocityLoop {
     /// transconductance's magnitude is used: its sign is the amplifier's polarity, which
     /// the loop's wiring compensates.
     pub fn current_demand(&self, axis: &Axis, volts: f64) -> f64 {
-        let v = crate::clamp(volts, -self.demand_limit, self.demand_limit);
+        let v = crate::linalg::clamp(volts, -self.demand_limit, self.demand_limit);
         libm::fabs(axis.drive.ki) * self.kgain * (v - self.kvel * self.ktach * axis.omega)
     }
 
@@ -37,10 +37,14 @@ impl VelocityLoop {
     /// and finite and the drive can deliver the speed: the current `(B ω + τc)/Km` within
     /// `imax` and the voltage `Rm i + Km ω` within `vmax` (else the amplifier, not the
     /// velocity loop, sets the limit).
-    pub fn with_saturated_speed(self, drive: &crate::Drive, speed: f64) -> Option<VelocityLoop> {
+    pub fn with_saturated_speed(
+        self,
+        drive: &crate::plant::Drive,
+        speed: f64,
+    ) -> Option<VelocityLoop> {
         let f = &drive.friction;
-        let b = 0.5 * (f.b_pos + f.b_neg);
-        let tc = 0.5 * (libm::fabs(f.tc_pos) + libm::fabs(f.tc_neg));
+        let b = 0.5 * (f.viscous.pos + f.viscous.neg);
+        let tc = 0.5 * (libm::fabs(f.coulomb.pos) + libm::fabs(f.coulomb.neg));
         let forward = self.kgain * libm::fabs(drive.ki) * drive.km;
         let w = libm::fabs(speed);
         if !(forward > 0.0 && drive.km > 0.0 && w > 0.0) {
@@ -121,7 +125,7 @@ impl DigitalVelocityLoop {
 /// The joint-6 digital axis-velocity loop as the book models it (§7.5.1, eq. 7.41): open
 /// loop `K (z − 0.85)(z + 0.81)(z − 1/3) / (z² (z − 0.534)(z − 1))` with `K = 6.02e-4·Kv`.
 /// Returns the four closed-loop poles for gain `k`.
-pub fn dvl_poles(k: f64) -> [crate::Complex; 4] {
+pub fn dvl_poles(k: f64) -> [crate::linalg::Complex; 4] {
     // Denominator z²(z − 0.534)(z − 1) = z⁴ − 1.534 z³ + 0.534 z².
     let den = [1.0, -1.534, 0.534, 0.0, 0.0];
     // Numerator (z − 0.85)(z + 0.81)(z − 1/3): expand.
@@ -131,8 +135,8 @@ pub fn dvl_poles(k: f64) -> [crate::Complex; 4] {
     for i in 0..5 {
         p[i] = den[i] + k * num[i];
     }
-    let mut out = [crate::Complex::default(); 15];
-    crate::roots(&p, &mut out);
+    let mut out = [crate::linalg::Complex::default(); 15];
+    crate::linalg::roots(&p, &mut out);
     [out[0], out[1], out[2], out[3]]
 }
 
@@ -165,10 +169,10 @@ pub fn dvl_gain_for_real_pole(pole: f64, lo: f64, hi: f64) -> Option<f64> {
 
 /// The closed-loop frequency response `Ω̂/Ωd` of the [`dvl_poles`] model with gain `k` at
 /// `f` Hz (sampled at 50 Hz): `L/(1 + L)` at `z = e^{j2πfT}`.
-pub fn dvl_response(k: f64, f: f64) -> crate::Complex {
+pub fn dvl_response(k: f64, f: f64) -> crate::linalg::Complex {
     let w = core::f64::consts::TAU * f * 0.02;
-    let z = crate::Complex { re: libm::cos(w), im: libm::sin(w) };
-    let c = |re: f64| crate::Complex { re, im: 0.0 };
+    let z = crate::linalg::Complex { re: libm::cos(w), im: libm::sin(w) };
+    let c = |re: f64| crate::linalg::Complex { re, im: 0.0 };
     let num = z.sub(c(0.85)).mul(z.add(c(0.81))).mul(z.sub(c(1.0 / 3.0))).mul(c(k));
     let den = z.mul(z).mul(z.sub(c(0.534))).mul(z.sub(c(1.0)));
     num.div(den.add(num))

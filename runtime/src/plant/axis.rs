@@ -2,7 +2,7 @@
 //! (book eq. 2.62 and Hill's method: zero velocity while stuck; the motion equation driven
 //! by the torque less the Coulomb friction once it breaks away).
 
-use crate::drive::Drive;
+use crate::plant::Drive;
 
 /// The state and parameters of a single axis, motor side.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,7 +56,8 @@ impl Axis {
     /// exactly (first-order linear ODE), stopping at ω = 0 if it is reached.
     fn advance(&mut self, dt: f64, applied: f64, dir: f64) {
         let f = self.drive.friction;
-        let (b, tc) = if dir > 0.0 { (f.b_pos, f.tc_pos) } else { (f.b_neg, f.tc_neg) };
+        let (b, tc) =
+            if dir > 0.0 { (f.viscous.pos, f.coulomb.pos) } else { (f.viscous.neg, f.coulomb.neg) };
         let j = self.inertia;
         let drive = applied - tc;
         let w0 = self.omega;

@@ -19,7 +19,7 @@ impl Quintic {
         if self.duration.is_nan() || self.duration <= 0.0 {
             return (self.end, 0.0, 0.0);
         }
-        let tau = crate::clamp(t / self.duration, 0.0, 1.0);
+        let tau = crate::linalg::clamp(t / self.duration, 0.0, 1.0);
         let d = self.end - self.start;
         let (t2, t3) = (tau * tau, tau * tau * tau);
         let s = t3 * (10.0 - 15.0 * tau + 6.0 * t2);

@@ -11,7 +11,7 @@
 //! when the axis leaves station: its state is not reset ("bumpless" switching) but relaxes
 //! with the lag's 1 s time constant.
 
-use crate::axis::Axis;
+use crate::plant::Axis;
 use crate::servo::VelocityLoop;
 
 /// The servo period, s.
@@ -90,7 +90,7 @@ impl PositionLoop {
     /// The velocity demand (V) the analog electronics produce now.
     pub fn velocity_demand(&self) -> f64 {
         let u = self.stage_gain * self.dac + self.integral;
-        crate::clamp(
+        crate::linalg::clamp(
             LEAD_HF * u - LEAD_RESIDUE * self.lead,
             -self.velocity_loop.demand_limit,
             self.velocity_loop.demand_limit,
@@ -121,7 +121,7 @@ impl PositionLoop {
             let measured = if count > 0.0 { libm::floor(axis.theta / count) } else { 0.0 };
             let error = libm::round(demand) - measured;
             // 12-bit DAC: 10/2048 V per count of error, -10 V ... 9.995 V.
-            self.dac = crate::clamp(error * 10.0 / 2048.0, -10.0, 10.0 - 10.0 / 2048.0);
+            self.dac = crate::linalg::clamp(error * 10.0 / 2048.0, -10.0, 10.0 - 10.0 / 2048.0);
             self.on_station = libm::fabs(error) < self.station;
             self.ticks += 1;
         }

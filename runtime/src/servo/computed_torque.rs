@@ -3,11 +3,11 @@
 //! measured (encoder-quantised) angles, with a filtered velocity estimate and friction
 //! feed-forward scaled down.
 
-use crate::Dynamics;
-use crate::arm::Arm;
-use crate::friction::Friction;
+use crate::model::Dynamics;
+use crate::plant::Arm;
+use crate::plant::Friction;
+use crate::servo::Quintic;
 use crate::sim::Block;
-use crate::trajectory::Quintic;
 
 /// The controller for an `N`-joint arm following one quintic per joint.
 #[derive(Debug, Clone, Copy)]
@@ -122,7 +122,7 @@ impl<const N: usize> ComputedTorque<N> {
             };
             let (g, f) = self.friction[i];
             s += self.friction_scale * g * f.moving(g * v);
-            tau[i] = crate::clamp(s, -self.limit[i], self.limit[i]);
+            tau[i] = crate::linalg::clamp(s, -self.limit[i], self.limit[i]);
         }
         tau
     }

@@ -1,4 +1,5 @@
-//! Polynomial roots (Durand–Kerner), for the closed-loop poles of the linear loop models.
+//! Complex numbers and polynomial roots (Durand–Kerner), for the closed-loop poles of the
+//! linear loop models.
 
 /// A complex number.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

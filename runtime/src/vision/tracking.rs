@@ -24,6 +24,8 @@
 //!   centroid error" the book reports in Y — so [`FilterKind::KalmanAcceleration`] is offered
 //!   too: it tracks a parabola with no steady-state lag.
 
+use crate::linalg::{all_finite, mat_mul, mat_vec, transpose};
+
 /// The visual loop's field period, s: what an unusable `period` is replaced by.
 const FIELD: f64 = 0.02;
 /// Smallest and largest accepted α.
@@ -478,7 +480,7 @@ impl Tracker {
     /// `Φ P Φᵀ + Q`, symmetrised.
     fn propagate(&self, p: Mat) -> Mat {
         let phi = self.phi();
-        let fpf = mul(&mul(&phi, &p), &transpose(&phi));
+        let fpf = mat_mul(&mat_mul(&phi, &p), &transpose(&phi));
         let mut out = [[0.0; 3]; 3];
         for (i, row) in out.iter_mut().enumerate() {
             for (j, o) in row.iter_mut().enumerate() {
@@ -500,7 +502,7 @@ impl Tracker {
         for (row, li) in a.iter_mut().zip(l) {
             row[0] -= li;
         }
-        let mut post = mul(&mul(&a, p), &transpose(&a));
+        let mut post = mat_mul(&mat_mul(&a, p), &transpose(&a));
         for (row, li) in post.iter_mut().zip(l) {
             for (x, lj) in row.iter_mut().zip(l) {
                 *x += li * self.r * lj;
@@ -510,7 +512,7 @@ impl Tracker {
     }
 
     fn correct(&mut self, measured: f64) {
-        let prior = apply(&self.phi(), self.state);
+        let prior = mat_vec(&self.phi(), &self.state);
         let innovation = measured - prior[0];
         let (gain, p) = if self.recursive() {
             let (gain, post) = self.posterior(&self.p);
@@ -532,7 +534,7 @@ impl Tracker {
 
     /// A field without a usable measurement: predict, do not correct.
     fn coast(&mut self) {
-        let state = apply(&self.phi(), self.state);
+        let state = mat_vec(&self.phi(), &self.state);
         let p = if self.recursive() { self.propagate(self.p) } else { self.p };
         if state.iter().all(|x| x.is_finite()) && all_finite(&p) {
             self.state = state;
@@ -559,36 +561,4 @@ fn kalata_process(motion: TargetMotion, alpha: f64, period: f64, measurement: f6
 /// `x` clamped to `range`; `default` for NaN.
 fn sane(x: f64, range: (f64, f64), default: f64) -> f64 {
     if x.is_nan() { default } else { x.clamp(range.0, range.1) }
-}
-
-fn all_finite(m: &Mat) -> bool {
-    m.iter().flatten().all(|x| x.is_finite())
-}
-
-fn mul(a: &Mat, b: &Mat) -> Mat {
-    let mut out = [[0.0; 3]; 3];
-    for (i, row) in out.iter_mut().enumerate() {
-        for (j, o) in row.iter_mut().enumerate() {
-            *o = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    out
-}
-
-fn transpose(a: &Mat) -> Mat {
-    let mut out = [[0.0; 3]; 3];
-    for (i, row) in a.iter().enumerate() {
-        for (j, x) in row.iter().enumerate() {
-            out[j][i] = *x;
-        }
-    }
-    out
-}
-
-fn apply(a: &Mat, x: [f64; 3]) -> [f64; 3] {
-    let mut out = [0.0; 3];
-    for (o, row) in out.iter_mut().zip(a) {
-        *o = row.iter().zip(x).map(|(r, x)| r * x).sum();
-    }
-    out
 }

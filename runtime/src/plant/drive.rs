@@ -1,6 +1,6 @@
 //! A joint's drive: current-loop amplifier, motor and its electrical limits (§2.3.2–2.3.4).
 
-use crate::friction::Friction;
+use crate::plant::Friction;
 
 /// The motor, amplifier and friction of one joint, all motor-referenced.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,13 +30,13 @@ impl Drive {
     /// clamped to the current limit, and, once the amplifier's voltage saturates, falling
     /// with speed as the back EMF eats the margin: `(±vmax − Km w) / Rm` (Fig. 2.16–2.18).
     pub fn current(&self, i_demand: f64, w: f64) -> f64 {
-        let i = crate::clamp(i_demand, -self.imax, self.imax);
+        let i = crate::linalg::clamp(i_demand, -self.imax, self.imax);
         if self.rm <= 0.0 {
             return i;
         }
         let up = (self.vmax - self.km * w) / self.rm;
         let down = (-self.vmax - self.km * w) / self.rm;
-        crate::clamp(i, down, up)
+        crate::linalg::clamp(i, down, up)
     }
 
     /// The current the current loop asks for from a demand voltage (`Ki · v`).

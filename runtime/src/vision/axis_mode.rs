@@ -7,11 +7,9 @@
 //! voltage saturation, the analog velocity loop, the Unimate position loop, stick–slip
 //! friction) for simulation.
 
-use crate::axis::Axis;
-use crate::compensator::Compensator;
-use crate::servo::VelocityLoop;
-use crate::unimate::PositionLoop;
-use crate::vision::Camera;
+use crate::plant::Axis;
+use crate::servo::{PositionLoop, VelocityLoop};
+use crate::vision::{Camera, Compensator};
 
 /// What the visual loop commands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -127,13 +125,7 @@ pub fn identify<X: Actuator>(
         y = [next, y[0]];
         u = [demand, u[0]];
     }
-    let mut normal =
-        [[0.0; crate::compensator::MAX_UNKNOWNS + 1]; crate::compensator::MAX_UNKNOWNS];
-    for (row, src) in normal.iter_mut().zip(&m) {
-        row[..4].copy_from_slice(&src[..4]);
-        row[4] = src[4];
-    }
-    let x = crate::compensator::solve(&mut normal, 4)?;
+    let x = crate::linalg::solve_augmented(&mut m, 4)?;
     x.iter().all(|v| v.is_finite()).then_some(([0.0, x[2], x[3]], [1.0, x[0], x[1]]))
 }
 
@@ -238,7 +230,7 @@ impl Actuator for DriveAxis {
         }
         let vl = self.velocity_loop();
         let j = self.axis.inertia;
-        let (volts_per_speed, _) = vl.linear(d.ki, d.km, j, d.friction.b_pos);
+        let (volts_per_speed, _) = vl.linear(d.ki, d.km, j, d.friction.viscous.pos);
         for _ in 0..steps {
             let i = match self.mode {
                 // Link torque to motor current.

@@ -1,48 +1,9 @@
 //! The rigid-body arm as a plant: forward dynamics from the generated model,
 //! `M(q) qdd = tau − C(q, qd) qd − G(q) − tau_f`, integrated by fixed-step RK4.
 
-use crate::Dynamics;
-use crate::friction::Friction;
-
-/// Solves `m x = b` for a symmetric positive-definite `m` (Cholesky); `None` if `m` is not
-/// positive definite (or not finite).
-#[allow(clippy::needless_range_loop)] // triangular index arithmetic reads best as loops
-pub fn solve_spd<const N: usize>(m: &[[f64; N]; N], b: &[f64; N]) -> Option<[f64; N]> {
-    let mut l = [[0.0; N]; N];
-    for i in 0..N {
-        for j in 0..=i {
-            let mut s = m[i][j];
-            for k in 0..j {
-                s -= l[i][k] * l[j][k];
-            }
-            if i == j {
-                if s.is_nan() || s <= 0.0 || !s.is_finite() {
-                    return None;
-                }
-                l[i][i] = libm::sqrt(s);
-            } else {
-                l[i][j] = s / l[j][j];
-            }
-        }
-    }
-    let mut y = [0.0; N];
-    for i in 0..N {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[i][k] * y[k];
-        }
-        y[i] = s / l[i][i];
-    }
-    let mut x = [0.0; N];
-    for i in (0..N).rev() {
-        let mut s = y[i];
-        for k in i + 1..N {
-            s -= l[k][i] * x[k];
-        }
-        x[i] = s / l[i][i];
-    }
-    Some(x)
-}
+use crate::linalg::solve_spd;
+use crate::model::Dynamics;
+use crate::plant::Friction;
 
 /// The arm's joint state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -92,9 +53,7 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
             gear,
             motors: core::array::from_fn(|i| friction[i].1),
             // At rest, every joint whose motor has stiction starts held.
-            stuck: core::array::from_fn(|i| {
-                friction[i].1.ts_pos != 0.0 || friction[i].1.ts_neg != 0.0
-            }),
+            stuck: core::array::from_fn(|i| friction[i].1.sticks()),
             fault: false,
             model,
         }
@@ -199,7 +158,7 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
         match result {
             Some(mut s) => {
                 for i in 0..N {
-                    let has_stiction = self.motors[i].ts_pos != 0.0 || self.motors[i].ts_neg != 0.0;
+                    let has_stiction = self.motors[i].sticks();
                     if held[i] {
                         s.qd[i] = 0.0;
                         s.q[i] = s0.q[i];

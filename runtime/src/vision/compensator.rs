@@ -3,7 +3,7 @@
 //! placement by the Diophantine equation (Åström & Wittenmark), which is how eq. 7.23 was
 //! designed.
 
-use crate::Complex;
+use crate::linalg::Complex;
 
 /// The highest compensator order held.
 pub const MAX_ORDER: usize = 8;
@@ -116,7 +116,7 @@ fn trim(p: &[f64]) -> &[f64] {
 }
 
 /// Largest linear system [`place`] solves.
-pub(crate) const MAX_UNKNOWNS: usize = 2 * MAX_ORDER;
+const MAX_UNKNOWNS: usize = 2 * MAX_ORDER;
 
 /// Pole placement (Åström & Wittenmark's polynomial design) for the plant `B(z)/A(z)`
 /// (coefficients in positive powers, highest first; `deg B < deg A`): the controller
@@ -195,7 +195,7 @@ pub fn place(a: &[f64], b: &[f64], integrators: usize, poles: &[Complex]) -> Opt
             }
         }
     }
-    let x = solve(&mut m, unknowns)?;
+    let x = crate::linalg::solve_augmented(&mut m, unknowns)?;
     let mut r = [0.0; MAX_ORDER + 1];
     r[0] = 1.0;
     r[1..=r_deg].copy_from_slice(&x[..r_deg]);
@@ -207,42 +207,6 @@ pub fn place(a: &[f64], b: &[f64], integrators: usize, poles: &[Complex]) -> Opt
         rdeg += 1;
     }
     Compensator::from_polynomials(&x[r_deg..unknowns], &r[..=rdeg])
-}
-
-/// Gaussian elimination with partial pivoting on the augmented `n × (n+1)` system (the
-/// right-hand side in column `n`); `None` if singular or not finite.
-pub(crate) fn solve(
-    m: &mut [[f64; MAX_UNKNOWNS + 1]; MAX_UNKNOWNS],
-    n: usize,
-) -> Option<[f64; MAX_UNKNOWNS]> {
-    for col in 0..n {
-        let pivot =
-            (col..n).max_by(|&i, &j| libm::fabs(m[i][col]).total_cmp(&libm::fabs(m[j][col])))?;
-        if libm::fabs(m[pivot][col]).partial_cmp(&1e-300) != Some(core::cmp::Ordering::Greater) {
-            return None;
-        }
-        m.swap(col, pivot);
-        let (top, rest) = m.split_at_mut(col + 1);
-        let p = &top[col];
-        for r in rest.iter_mut().take(n - col - 1) {
-            let f = r[col] / p[col];
-            for (rk, pk) in r[col..=n].iter_mut().zip(&p[col..=n]) {
-                *rk -= f * pk;
-            }
-        }
-    }
-    let mut x = [0.0; MAX_UNKNOWNS];
-    for row in (0..n).rev() {
-        let mut acc = m[row][n];
-        for (mk, xk) in m[row][row + 1..n].iter().zip(&x[row + 1..n]) {
-            acc -= mk * xk;
-        }
-        x[row] = acc / m[row][row];
-        if !x[row].is_finite() {
-            return None;
-        }
-    }
-    Some(x)
 }
 
 /// The damping factor of a discrete pole `z` (its `s = ln z / T`): `−ln|z| / |ln z|`; 1 for
@@ -277,7 +241,7 @@ pub fn gain_for_damping(a: &[f64], b: &[f64], zeta: f64) -> Option<f64> {
             ch[off + i] += k * bi;
         }
         let mut out = [Complex::default(); 15];
-        let n = crate::roots(&ch[..a.len()], &mut out);
+        let n = crate::linalg::roots(&ch[..a.len()], &mut out);
         let dominant = out[..n]
             .iter()
             .copied()
@@ -341,5 +305,5 @@ pub fn closed_loop_poles(a: &[f64], b: &[f64], d: &Compensator, out: &mut [Compl
             ch[off + i + j] += bi * sj;
         }
     }
-    crate::roots(&ch[..=deg], out)
+    crate::linalg::roots(&ch[..=deg], out)
 }

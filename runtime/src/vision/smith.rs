@@ -42,8 +42,8 @@
 //! the loop, a constant-velocity target leaves the error `d·Klens·v·T` even with the Type 2
 //! primary: the overall loop is not Type 2.
 
-use crate::Complex;
-use crate::compensator::{Compensator, MAX_ORDER, place};
+use crate::linalg::Complex;
+use crate::vision::{Compensator, MAX_ORDER, place};
 
 /// The pure delay of the standard split `Klens/(z²(z − 1)) = z⁻² · Klens/(z − 1)`.
 pub const SMITH_DELAY: usize = 2;

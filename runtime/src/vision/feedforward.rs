@@ -13,10 +13,10 @@
 //! the constant-acceleration filters) — "it is unproductive to start moving upon first
 //! sighting the target since its velocity is unknown".
 
-use crate::axis::Axis;
+use crate::plant::Axis;
 use crate::servo::DigitalVelocityLoop;
-use crate::tracking::Tracker;
 use crate::vision::Camera;
+use crate::vision::Tracker;
 
 /// The control law of eq. 7.62.
 #[derive(Debug, Clone, Copy)]

@@ -1,0 +1,92 @@
+//! A borrowed model is a model: `&D` implements every model trait `D` does, each function
+//! `D`'s own, so an [`Arm`](crate::Arm) (which owns its model) runs a caller's model without
+//! a copy. The provided functions are forwarded too (only for their cost: the defaults
+//! are exact), and the derivative family has no defaults to fall back to.
+
+use super::{
+    Derivatives, Dynamics, ForwardDerivatives, Kinematics, Parameterised, TorqueDerivatives,
+};
+
+impl<const N: usize, D: Dynamics<N> + ?Sized> Dynamics<N> for &D {
+    fn torque(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        (**self).torque(q, qd, qdd)
+    }
+    fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        (**self).inertia(q)
+    }
+    fn bias(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        (**self).bias(q, qd)
+    }
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+        (**self).gravity(q)
+    }
+    fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        (**self).coriolis(q, qd)
+    }
+    fn forward_dynamics(&self, q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
+        (**self).forward_dynamics(q, qd, tau)
+    }
+    fn inverse_inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        (**self).inverse_inertia(q)
+    }
+    fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        (**self).inverse_dynamics(q, qd, qdd)
+    }
+    fn inertia_times(&self, q: &[f64; N], v: &[f64; N]) -> [f64; N] {
+        (**self).inertia_times(q, v)
+    }
+    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        (**self).kinetic_energy(q, qd)
+    }
+}
+
+impl<const N: usize, D: Kinematics<N> + ?Sized> Kinematics<N> for &D {
+    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+        (**self).jacobian0(q)
+    }
+    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+        (**self).fkine(q)
+    }
+}
+
+impl<const N: usize, D: Derivatives<N> + ?Sized> Derivatives<N> for &D {
+    fn torque_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> TorqueDerivatives<N> {
+        (**self).torque_derivatives(q, qd, qdd)
+    }
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+        (**self).coriolis_matrix(q, qd)
+    }
+    fn forward_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> ForwardDerivatives<N> {
+        (**self).forward_derivatives(q, qd, tau)
+    }
+}
+
+impl<const N: usize, const P: usize, D: Parameterised<N, P> + ?Sized> Parameterised<N, P> for &D {
+    const PARAMETERS: [f64; P] = D::PARAMETERS;
+    const FRICTION: [bool; P] = D::FRICTION;
+    fn torque_with(&self, p: &[f64; P], q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        (**self).torque_with(p, q, qd, qdd)
+    }
+    fn torque_with_derivatives(
+        &self,
+        p: &[f64; P],
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> TorqueDerivatives<N> {
+        (**self).torque_with_derivatives(p, q, qd, qdd)
+    }
+    fn regressor(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [[f64; P]; N] {
+        (**self).regressor(q, qd, qdd)
+    }
+}

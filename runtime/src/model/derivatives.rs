@@ -1,0 +1,71 @@
+//! [`Derivatives`]: the derivative family, and the named results it returns.
+
+use super::Dynamics;
+
+/// `∂τ/∂q` and `∂τ/∂qd` of the inverse dynamics at `(q, qd, qdd)` (`∂τ/∂qdd` is `M`):
+/// row = joint torque, column = variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueDerivatives<const N: usize> {
+    /// `∂τ/∂q`.
+    pub dq: [[f64; N]; N],
+    /// `∂τ/∂qd`.
+    pub dqd: [[f64; N]; N],
+}
+
+/// The derivatives of the forward dynamics `qdd(q, qd, tau)` at a state: row = joint
+/// acceleration, column = variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardDerivatives<const N: usize> {
+    /// `∂qdd/∂q = −M⁻¹ ∂τ/∂q` at the accelerations the forward dynamics gives.
+    pub dq: [[f64; N]; N],
+    /// `∂qdd/∂qd = −M⁻¹ ∂τ/∂qd`.
+    pub dqd: [[f64; N]; N],
+    /// `∂qdd/∂tau = M⁻¹`.
+    pub inverse_inertia: [[f64; N]; N],
+}
+
+impl<const N: usize> ForwardDerivatives<N> {
+    /// The forward derivatives from `M⁻¹` and the torque derivatives at the accelerations
+    /// the forward dynamics gives: `(−M⁻¹ ∂τ/∂q, −M⁻¹ ∂τ/∂qd, M⁻¹)` (exact when `torque`
+    /// is).
+    pub fn from_torque(
+        inverse_inertia: [[f64; N]; N],
+        torque: &TorqueDerivatives<N>,
+    ) -> ForwardDerivatives<N> {
+        let minv = &inverse_inertia;
+        let product = |x: &[[f64; N]; N]| -> [[f64; N]; N] {
+            core::array::from_fn(|i| {
+                core::array::from_fn(|j| -(0..N).map(|k| minv[i][k] * x[k][j]).sum::<f64>())
+            })
+        };
+        ForwardDerivatives { dq: product(&torque.dq), dqd: product(&torque.dqd), inverse_inertia }
+    }
+}
+
+/// The derivative family of a [`Dynamics`] model. Nothing here is provided: a model states
+/// how it differentiates — generated models symbolically, [`WithParameters`](crate::WithParameters)
+/// through the generated `torque_with_derivatives`, and any model by central differences
+/// when wrapped in [`FiniteDifferences`](crate::FiniteDifferences), the user's explicit
+/// choice of an approximation. A wrapper that does not forward these does not compile.
+pub trait Derivatives<const N: usize>: Dynamics<N> {
+    /// `∂τ/∂q` and `∂τ/∂qd` of [`torque`](Dynamics::torque) at `(q, qd, qdd)`.
+    fn torque_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> TorqueDerivatives<N>;
+
+    /// The Christoffel-form Coriolis matrix `C(q, qd)`: `C qd = coriolis`, `Ṁ = C + Cᵀ`
+    /// (so `Ṁ − 2C` is skew-symmetric).
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N];
+
+    /// The derivatives of [`forward_dynamics`](Dynamics::forward_dynamics) at
+    /// `(q, qd, tau)` ([`ForwardDerivatives::from_torque`] builds them from the torque's).
+    fn forward_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> ForwardDerivatives<N>;
+}

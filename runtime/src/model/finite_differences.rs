@@ -1,0 +1,153 @@
+//! [`FiniteDifferences`]: the derivative family by central differences, for a model that
+//! has no exact one — chosen explicitly, never a silent default.
+
+use super::{Derivatives, Dynamics, ForwardDerivatives, Kinematics, TorqueDerivatives};
+
+/// A [`Dynamics`] model with [`Derivatives`] by central differences (step
+/// `1e-6·max(1, |x|)`: about 1e-8 relative, not exact): `torque_derivatives` differences
+/// `torque`, `coriolis_matrix` differences `inertia` (the Christoffel sums of `∂M/∂q`), and
+/// `forward_derivatives` is `−M⁻¹` times those at the forward dynamics' accelerations.
+///
+/// Every [`Dynamics`] and [`Kinematics`] function is the wrapped model's own. Nothing
+/// allocates and nothing panics.
+///
+/// ```
+/// use symdyn_runtime::{Derivatives, Dynamics, FiniteDifferences};
+///
+/// /// `τ = q̈ + 9.81 sin q`, by hand: no derivatives of its own.
+/// struct Pendulum;
+/// impl Dynamics<1> for Pendulum {
+///     fn torque(&self, q: &[f64; 1], _qd: &[f64; 1], qdd: &[f64; 1]) -> [f64; 1] {
+///         [qdd[0] + 9.81 * libm_sin(q[0])]
+///     }
+///     fn inertia(&self, _q: &[f64; 1]) -> [[f64; 1]; 1] { [[1.0]] }
+/// }
+/// # fn libm_sin(x: f64) -> f64 { symdyn_runtime::__private::sin_cos(x).0 }
+/// let approx = FiniteDifferences::new(Pendulum);
+/// let d = approx.torque_derivatives(&[0.0], &[0.0], &[0.0]);
+/// assert!((d.dq[0][0] - 9.81).abs() < 1e-7); // ∂τ/∂q = 9.81 cos 0
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FiniteDifferences<M> {
+    /// The model differenced.
+    pub model: M,
+}
+
+impl<M> FiniteDifferences<M> {
+    /// `model` with central-difference derivatives.
+    pub const fn new(model: M) -> FiniteDifferences<M> {
+        FiniteDifferences { model }
+    }
+}
+
+/// The central-difference step for a variable at `x`.
+fn step(x: f64) -> f64 {
+    1e-6 * libm::fabs(x).max(1.0)
+}
+
+impl<const N: usize, M: Dynamics<N>> Dynamics<N> for FiniteDifferences<M> {
+    fn torque(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        self.model.torque(q, qd, qdd)
+    }
+    fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        self.model.inertia(q)
+    }
+    fn bias(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        self.model.bias(q, qd)
+    }
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+        self.model.gravity(q)
+    }
+    fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        self.model.coriolis(q, qd)
+    }
+    fn forward_dynamics(&self, q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
+        self.model.forward_dynamics(q, qd, tau)
+    }
+    fn inverse_inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+        self.model.inverse_inertia(q)
+    }
+    fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+        self.model.inverse_dynamics(q, qd, qdd)
+    }
+    fn inertia_times(&self, q: &[f64; N], v: &[f64; N]) -> [f64; N] {
+        self.model.inertia_times(q, v)
+    }
+    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        self.model.kinetic_energy(q, qd)
+    }
+}
+
+impl<const N: usize, M: Kinematics<N>> Kinematics<N> for FiniteDifferences<M> {
+    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+        self.model.jacobian0(q)
+    }
+    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+        self.model.fkine(q)
+    }
+}
+
+impl<const N: usize, M: Dynamics<N>> Derivatives<N> for FiniteDifferences<M> {
+    fn torque_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> TorqueDerivatives<N> {
+        let mut dq = [[0.0; N]; N];
+        let mut dqd = [[0.0; N]; N];
+        for j in 0..N {
+            for (wrt, out) in [(0, &mut dq), (1, &mut dqd)] {
+                let x = if wrt == 0 { q } else { qd };
+                let h = step(x[j]);
+                let (mut a, mut b) = (*x, *x);
+                a[j] += h;
+                b[j] -= h;
+                let (ta, tb) = if wrt == 0 {
+                    (self.model.torque(&a, qd, qdd), self.model.torque(&b, qd, qdd))
+                } else {
+                    (self.model.torque(q, &a, qdd), self.model.torque(q, &b, qdd))
+                };
+                for (row, (p, m)) in out.iter_mut().zip(ta.iter().zip(&tb)) {
+                    row[j] = (p - m) / (2.0 * h);
+                }
+            }
+        }
+        TorqueDerivatives { dq, dqd }
+    }
+
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+        let mut dm = [[[0.0; N]; N]; N];
+        for (k, d) in dm.iter_mut().enumerate() {
+            let h = step(q[k]);
+            let (mut a, mut b) = (*q, *q);
+            a[k] += h;
+            b[k] -= h;
+            let (ma, mb) = (self.model.inertia(&a), self.model.inertia(&b));
+            for i in 0..N {
+                for j in 0..N {
+                    d[i][j] = (ma[i][j] - mb[i][j]) / (2.0 * h);
+                }
+            }
+        }
+        let mut c = [[0.0; N]; N];
+        for i in 0..N {
+            for j in 0..N {
+                c[i][j] =
+                    (0..N).map(|k| 0.5 * (dm[k][i][j] + dm[j][i][k] - dm[i][j][k]) * qd[k]).sum();
+            }
+        }
+        c
+    }
+
+    fn forward_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        tau: &[f64; N],
+    ) -> ForwardDerivatives<N> {
+        let qdd = self.model.forward_dynamics(q, qd, tau);
+        let torque = self.torque_derivatives(q, qd, &qdd);
+        ForwardDerivatives::from_torque(self.model.inverse_inertia(q), &torque)
+    }
+}

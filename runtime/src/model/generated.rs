@@ -1,0 +1,121 @@
+//! [`impl_dynamics!`](crate::impl_dynamics): the model traits for a crate `symdyn build`
+//! wrote, which has no dependency on this one (its functions return tuples where the
+//! traits return named structs).
+
+/// Implements [`Dynamics`](crate::Dynamics), [`Kinematics`](crate::Kinematics),
+/// [`Derivatives`](crate::Derivatives) and [`Parameterised`](crate::Parameterised) for `$ty`
+/// (a zero-sized type, whose methods ignore `self`) by calling the free functions of a
+/// crate written by `symdyn build` (named `$krate`), so the generated crate needs no
+/// dependency on this one. Every function is the generated crate's own.
+///
+/// ```ignore
+/// struct Puma;
+/// symdyn_runtime::impl_dynamics!(Puma, puma560);
+/// let g = Puma.gravity(&[0.0; 6]);
+/// let identified = symdyn_runtime::WithParameters::new(Puma, puma560::PARAMETERS);
+/// ```
+#[macro_export]
+macro_rules! impl_dynamics {
+    ($ty:ty, $krate:ident) => {
+        impl $crate::Dynamics<{ $krate::DOF }> for $ty {
+            fn torque(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                qdd: &[f64; $krate::DOF],
+            ) -> [f64; $krate::DOF] {
+                $krate::torque(q, qd, qdd)
+            }
+            fn inertia(&self, q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; $krate::DOF] {
+                $krate::inertia(q)
+            }
+            fn gravity(&self, q: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
+                $krate::gravity(q)
+            }
+            fn coriolis(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+            ) -> [f64; $krate::DOF] {
+                $krate::coriolis(q, qd)
+            }
+            fn forward_dynamics(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                tau: &[f64; $krate::DOF],
+            ) -> [f64; $krate::DOF] {
+                $krate::forward_dynamics(q, qd, tau)
+            }
+            fn inverse_inertia(&self, q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; $krate::DOF] {
+                $krate::inverse_inertia(q)
+            }
+        }
+        impl $crate::Kinematics<{ $krate::DOF }> for $ty {
+            fn jacobian0(&self, q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; 6] {
+                $krate::jacobian0(q)
+            }
+            fn fkine(&self, q: &[f64; $krate::DOF]) -> [[f64; 4]; 4] {
+                $krate::fkine(q)
+            }
+        }
+        impl $crate::Derivatives<{ $krate::DOF }> for $ty {
+            fn torque_derivatives(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                qdd: &[f64; $krate::DOF],
+            ) -> $crate::TorqueDerivatives<{ $krate::DOF }> {
+                let (dq, dqd) = $krate::torque_derivatives(q, qd, qdd);
+                $crate::TorqueDerivatives { dq, dqd }
+            }
+            fn coriolis_matrix(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+            ) -> [[f64; $krate::DOF]; $krate::DOF] {
+                $krate::coriolis_matrix(q, qd)
+            }
+            fn forward_derivatives(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                tau: &[f64; $krate::DOF],
+            ) -> $crate::ForwardDerivatives<{ $krate::DOF }> {
+                let (dq, dqd, inverse_inertia) = $krate::forward_derivatives(q, qd, tau);
+                $crate::ForwardDerivatives { dq, dqd, inverse_inertia }
+            }
+        }
+        impl $crate::Parameterised<{ $krate::DOF }, { $krate::PARAMS }> for $ty {
+            const PARAMETERS: [f64; $krate::PARAMS] = $krate::PARAMETERS;
+            const FRICTION: [bool; $krate::PARAMS] = $krate::PARAM_IS_FRICTION;
+            fn torque_with(
+                &self,
+                p: &[f64; $krate::PARAMS],
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                qdd: &[f64; $krate::DOF],
+            ) -> [f64; $krate::DOF] {
+                $krate::torque_with(p, q, qd, qdd)
+            }
+            fn torque_with_derivatives(
+                &self,
+                p: &[f64; $krate::PARAMS],
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                qdd: &[f64; $krate::DOF],
+            ) -> $crate::TorqueDerivatives<{ $krate::DOF }> {
+                let (dq, dqd) = $krate::torque_with_derivatives(p, q, qd, qdd);
+                $crate::TorqueDerivatives { dq, dqd }
+            }
+            fn regressor(
+                &self,
+                q: &[f64; $krate::DOF],
+                qd: &[f64; $krate::DOF],
+                qdd: &[f64; $krate::DOF],
+            ) -> [[f64; $krate::PARAMS]; $krate::DOF] {
+                $krate::regressor(q, qd, qdd)
+            }
+        }
+    };
+}
