@@ -3,8 +3,9 @@
 //! `#[derive(Dynamics)]` compiles a robot model file into the type's associated functions
 //! at build time: `DOF`, `torque`, `gravity`, `inertia`, `coriolis`, `jacobian0`, `fkine`,
 //! the identification family (`PARAMS`, `PARAMETERS`, `PARAM_IS_FRICTION`, `torque_with`,
-//! `regressor`, …), and implementations of `symdyn_runtime::Dynamics<DOF>` (methods on
-//! `&self` calling those functions) and `symdyn_runtime::Parameterised<DOF, PARAMS>`.
+//! `regressor`, …), and implementations of `symdyn_runtime::{Dynamics, Kinematics,
+//! Derivatives}<DOF>` (methods on `&self` calling those functions) and
+//! `symdyn_runtime::Parameterised<DOF, PARAMS>`.
 //!
 //! ```ignore
 //! use symdyn_macros::Dynamics;
