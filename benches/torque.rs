@@ -49,7 +49,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("regressor/generated", |b| {
         b.iter(|| puma560::regressor(black_box(&q), black_box(&qd), black_box(&qdd)))
     });
-    let p = puma560::PARAMETERS;
+    let p = puma560::BASE_VALUES;
     g.bench_function("torque_with/generated", |b| {
         b.iter(|| {
             puma560::torque_with(black_box(&p), black_box(&q), black_box(&qd), black_box(&qdd))

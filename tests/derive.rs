@@ -178,8 +178,8 @@ fn the_generated_crate_carries_the_runtime_kernel_verbatim() {
     assert_eq!(read("generated/puma560/src/trig.rs"), read("runtime/src/trig.rs"));
 }
 
-/// `WithParameters` over a derived type with its own `PARAMETERS` against its `Dynamics`,
-/// and `regressor · PARAMETERS` against `torque_with`, at random states.
+/// `WithParameters` over a derived type with its own `BASE_VALUES` against its `Dynamics`,
+/// and `regressor · BASE_VALUES` against `torque_with`, at random states.
 fn check_parameterised<const N: usize, const P: usize, D>(model: D, seed: u64)
 where
     D: symdyn_runtime::Dynamics<N> + symdyn_runtime::Parameterised<N, P> + Copy,
@@ -191,7 +191,7 @@ where
             assert!((g - w).abs() <= 1e-9 * scale, "{what}: {g} vs {w}");
         }
     };
-    let with = WithParameters::new(model, D::PARAMETERS);
+    let with = WithParameters::new(model, D::BASE_VALUES);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     for _ in 0..200 {
         let q: [f64; N] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
@@ -203,8 +203,8 @@ where
         near("inertia", with.inertia(&q).as_flattened(), model.inertia(&q).as_flattened());
         let y = model.regressor(&q, &qd, &qdd);
         let yp: [f64; N] =
-            std::array::from_fn(|i| y[i].iter().zip(&D::PARAMETERS).map(|(a, b)| a * b).sum());
-        near("regressor", &yp, &model.torque_with(&D::PARAMETERS, &q, &qd, &qdd));
+            std::array::from_fn(|i| y[i].iter().zip(&D::BASE_VALUES).map(|(a, b)| a * b).sum());
+        near("regressor", &yp, &model.torque_with(&D::BASE_VALUES, &q, &qd, &qdd));
     }
 }
 
@@ -227,13 +227,13 @@ fn with_friction_the_derived_torque_with_adds_the_motors_friction() {
     // the model's direction-dependent values), computed here from the model directly.
     let path = common::root().join("robots/puma560.yaml");
     let robot = load(&path, &ChainSelection::default()).unwrap();
-    assert!(PumaFriction::PARAM_IS_FRICTION.iter().any(|f| *f));
+    assert!(PumaFriction::BASE_IS_FRICTION.iter().any(|f| *f));
     let mut rng = ChaCha8Rng::seed_from_u64(77);
     for _ in 0..500 {
         let q: [f64; 6] = core::array::from_fn(|_| rng.random_range(-3.0..3.0));
         let qd: [f64; 6] = core::array::from_fn(|_| rng.random_range(-2.0..2.0));
         let qdd: [f64; 6] = core::array::from_fn(|_| rng.random_range(-2.0..2.0));
-        let p = PumaFriction::PARAMETERS;
+        let p = PumaFriction::BASE_VALUES;
         let with = PumaFriction::torque_with(&p, &q, &qd, &qdd);
         let rigid = PumaFriction::torque(&q, &qd, &qdd);
         let y = PumaFriction::regressor(&q, &qd, &qdd);

@@ -108,7 +108,7 @@ fn experiment(seed: &str, periods: f64, every: usize) -> Log {
     let robot = puma();
     let names = puma560::STANDARD_NAMES;
     let truth = puma560::base_parameters(
-        &with_payload(&names, &puma560::STANDARD_PARAMETERS).try_into().unwrap(),
+        &with_payload(&names, &puma560::STANDARD_VALUES).try_into().unwrap(),
     );
     let model = WithParameters::new(Puma, truth);
     let friction = symdyn_experiments::ArmDrives::<N>::of(&robot).unwrap().friction;

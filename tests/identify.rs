@@ -86,7 +86,7 @@ fn an_excitation_and_the_generated_torques_give_the_crates_parameters_back() {
     assert_eq!(e["joints"], 6);
     assert_eq!(e["harmonics"], 5);
     assert_eq!(e["samples"], 1000);
-    assert_eq!(e["parameters"].as_u64(), Some(puma560::PARAMS as u64));
+    assert_eq!(e["parameters"].as_u64(), Some(puma560::BASE_COUNT as u64));
     let (after, before) =
         (e["condition"].as_f64().unwrap(), e["condition_initial"].as_f64().unwrap());
     assert!(after.is_finite() && after >= 1.0 && after < before, "{before} -> {after}");
@@ -132,14 +132,14 @@ fn an_excitation_and_the_generated_torques_give_the_crates_parameters_back() {
     assert_eq!(floats(&v["residual_rms"]).len(), 6);
     assert!(v["condition"].as_f64().unwrap() >= 1.0);
     let parameters = v["parameters"].as_array().unwrap();
-    assert_eq!(parameters.len(), puma560::PARAMS);
-    let largest = puma560::PARAMETERS.iter().fold(0.0f64, |m, p| m.max(p.abs()));
+    assert_eq!(parameters.len(), puma560::BASE_COUNT);
+    let largest = puma560::BASE_VALUES.iter().fold(0.0f64, |m, p| m.max(p.abs()));
     for (k, p) in parameters.iter().enumerate() {
         let mut keys: Vec<&str> = p.as_object().unwrap().keys().map(String::as_str).collect();
         keys.sort_unstable();
         assert_eq!(keys, ["estimate", "model", "name", "std"]);
-        assert_eq!(p["name"], puma560::PARAM_NAMES[k]);
-        let want = puma560::PARAMETERS[k];
+        assert_eq!(p["name"], puma560::BASE_NAMES[k]);
+        let want = puma560::BASE_VALUES[k];
         let model = p["model"].as_f64().unwrap();
         assert!(
             (model - want).abs() <= 1e-12 * want.abs().max(1e-6 * largest),
@@ -149,7 +149,7 @@ fn an_excitation_and_the_generated_torques_give_the_crates_parameters_back() {
         // crate's parameters to 1e-8 (of the value, or 1e-6 of the largest for zeros).
         let got = p["estimate"].as_f64().unwrap();
         let err = (got - want).abs() / want.abs().max(1e-6 * largest);
-        assert!(err < 1e-8, "{}: {got} vs {want} ({err:e})", puma560::PARAM_NAMES[k]);
+        assert!(err < 1e-8, "{}: {got} vs {want} ({err:e})", puma560::BASE_NAMES[k]);
         assert!(p["std"].as_f64().unwrap() >= 0.0);
     }
     // --out: names and values, in torque_with's order; they give the crate's torque back.
@@ -157,8 +157,8 @@ fn an_excitation_and_the_generated_torques_give_the_crates_parameters_back() {
         serde_json::from_str(&std::fs::read_to_string(&params).unwrap()).unwrap();
     let names: Vec<&str> =
         out["names"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
-    assert_eq!(names, puma560::PARAM_NAMES);
-    let values: [f64; puma560::PARAMS] = floats(&out["values"]).try_into().unwrap();
+    assert_eq!(names, puma560::BASE_NAMES);
+    let values: [f64; puma560::BASE_COUNT] = floats(&out["values"]).try_into().unwrap();
     let (q, qd, qdd) = (
         [0.1, -0.4, 0.7, 0.2, -0.3, 1.1],
         [0.5, -1.0, 0.3, 0.2, 0.0, -0.7],
@@ -184,9 +184,9 @@ fn an_excitation_and_the_generated_torques_give_the_crates_parameters_back() {
     for p in f["parameters"].as_array().unwrap() {
         let name = p["name"].as_str().unwrap();
         let got = p["estimate"].as_f64().unwrap();
-        match puma560::PARAM_NAMES.iter().position(|n| *n == name) {
+        match puma560::BASE_NAMES.iter().position(|n| *n == name) {
             Some(k) => {
-                let want = puma560::PARAMETERS[k];
+                let want = puma560::BASE_VALUES[k];
                 assert!(
                     (got - want).abs() < 1e-8 * want.abs().max(1e-6 * largest),
                     "{name}: {got} vs {want}"
@@ -200,7 +200,7 @@ fn an_excitation_and_the_generated_torques_give_the_crates_parameters_back() {
             }
         }
     }
-    assert_eq!(rigid, puma560::PARAMS);
+    assert_eq!(rigid, puma560::BASE_COUNT);
 
     // Positions only: qd and qdd derived (and the filter's ends left out).
     let positions = dir.path().join("positions.csv");
@@ -212,13 +212,13 @@ fn an_excitation_and_the_generated_torques_give_the_crates_parameters_back() {
     assert_eq!(d["trimmed"], 20);
     assert_eq!(d["samples"], 960);
     for (k, p) in d["parameters"].as_array().unwrap().iter().enumerate() {
-        let want = puma560::PARAMETERS[k];
+        let want = puma560::BASE_VALUES[k];
         if want.abs() > 0.01 * largest {
             let got = p["estimate"].as_f64().unwrap();
             assert!(
                 (got - want).abs() < 1e-3 * want.abs(),
                 "{}: {got} vs {want}",
-                puma560::PARAM_NAMES[k]
+                puma560::BASE_NAMES[k]
             );
         }
     }

@@ -78,9 +78,9 @@ fn generated_code_and_runtime_calls_never_allocate() {
         sink += <Arm7 as symdyn_runtime::Dynamics<7>>::gravity(&Arm7, &q7)[1];
         // The parameterised side: the regressor, torque_with, and WithParameters.
         sink += puma560::regressor(&q, &qd, &qd)[1][2];
-        sink += puma560::torque_with(&puma560::PARAMETERS, &q, &qd, &qd)[0];
+        sink += puma560::torque_with(&puma560::BASE_VALUES, &q, &qd, &qd)[0];
         sink += Puma.regressor(&q, &qd, &qd)[0][0] + Arm7.regressor(&q7, &q7, &q7)[6][0];
-        let identified = WithParameters::new(Puma, puma560::PARAMETERS);
+        let identified = WithParameters::new(Puma, puma560::BASE_VALUES);
         sink += identified.torque(&q, &qd, &qd)[0] + identified.gravity(&q)[1];
         sink += identified.inertia(&q)[2][2] + identified.coriolis(&q, &qd)[3];
         sink += identified.friction_torque(&q, &qd)[0] + identified.kinetic_energy(&q, &qd);
@@ -106,7 +106,7 @@ fn the_runtime_models_never_allocate() {
     let mut dvl = DigitalVelocityLoop::new(0.02, 0.02, 0.85);
     let q = Quintic { start: 0.0, end: 0.5, duration: 0.5 };
     let mut arm: Arm<6, Puma> = Arm::new(Puma, [0.1; 6], [(1.0, Friction::NONE); 6]);
-    let identified = WithParameters::new(Puma, puma560::PARAMETERS);
+    let identified = WithParameters::new(Puma, puma560::BASE_VALUES);
     let mut arm_identified = Arm::new(identified, [0.1; 6], [(1.0, Friction::NONE); 6]);
     let mut sink = 0.0;
     for k in 0..1000 {

@@ -22,23 +22,26 @@ fn close(what: &str, got: &[f64], want: &[f64], tol: f64) {
     }
 }
 
-fn identified() -> WithParameters<Puma, { puma560::PARAMS }> {
-    WithParameters::new(Puma, puma560::PARAMETERS)
+fn identified() -> WithParameters<Puma, { puma560::BASE_COUNT }> {
+    WithParameters::new(Puma, puma560::BASE_VALUES)
 }
 
 #[test]
 fn the_macro_implements_parameterised_from_the_crate() {
-    assert_eq!(<Puma as Parameterised<6, { puma560::PARAMS }>>::PARAMETERS, puma560::PARAMETERS);
     assert_eq!(
-        <Puma as Parameterised<6, { puma560::PARAMS }>>::FRICTION,
-        puma560::PARAM_IS_FRICTION
+        <Puma as Parameterised<6, { puma560::BASE_COUNT }>>::BASE_VALUES,
+        puma560::BASE_VALUES
+    );
+    assert_eq!(
+        <Puma as Parameterised<6, { puma560::BASE_COUNT }>>::BASE_IS_FRICTION,
+        puma560::BASE_IS_FRICTION
     );
     let mut rng = ChaCha8Rng::seed_from_u64(20);
     for _ in 0..100 {
         let q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
         let qd: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
         let qdd: [f64; 6] = std::array::from_fn(|_| rng.random_range(-10.0..10.0));
-        let p = &puma560::PARAMETERS;
+        let p = &puma560::BASE_VALUES;
         assert_eq!(Puma.torque_with(p, &q, &qd, &qdd), puma560::torque_with(p, &q, &qd, &qdd));
         assert_eq!(Puma.regressor(&q, &qd, &qdd), puma560::regressor(&q, &qd, &qdd));
     }
@@ -73,7 +76,7 @@ fn with_the_crates_parameters_it_gives_the_crates_dynamics() {
 fn a_payload_enters_through_the_parameters() {
     // Doubling every rigid-body base parameter doubles every rigid-body function.
     let mut doubled = identified();
-    for (p, friction) in doubled.params.iter_mut().zip(puma560::PARAM_IS_FRICTION) {
+    for (p, friction) in doubled.params.iter_mut().zip(puma560::BASE_IS_FRICTION) {
         if !friction {
             *p *= 2.0;
         }
@@ -141,7 +144,7 @@ fn computed_torque_on_the_identified_arm_matches_the_plain_puma() {
 /// Cholesky for `M⁻¹`) against the generated exact functions `impl_dynamics!` forwards.
 #[test]
 fn with_parameters_derivatives_are_the_generated_exact_ones() {
-    let identified = WithParameters::new(Puma, puma560::PARAMETERS);
+    let identified = WithParameters::new(Puma, puma560::BASE_VALUES);
     let mut rng = ChaCha8Rng::seed_from_u64(808);
     let close = |what: &str, a: &[f64], b: &[f64], tol: f64| {
         let scale = b.iter().fold(1.0f64, |m, x| m.max(x.abs()));

@@ -8,7 +8,7 @@
 //! struct Puma;
 //! ```
 //! expands to an inherent `impl Puma` with `DOF`, the six functions and the identification
-//! family (`STANDARD`, `PARAMS`, `PARAMETERS`, `PARAM_NAMES`, `regressor`, `torque_with`,
+//! family (`STANDARD_COUNT`, `BASE_COUNT`, `BASE_VALUES`, `BASE_NAMES`, `regressor`, `torque_with`,
 //! `base_parameters`), an
 //! `impl symdyn_runtime::{Dynamics, Kinematics, Derivatives}<N> for Puma`, an `impl symdyn_runtime::Parameterised<N, P>`,
 //! and an `include_bytes!` of the model so that
@@ -170,8 +170,8 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
             }
         }
         impl #impl_generics ::symdyn_runtime::Parameterised<#n, #params> for #ident #ty_generics #where_clause {
-            const PARAMETERS: [f64; #params] = <Self>::PARAMETERS;
-            const FRICTION: [bool; #params] = <Self>::PARAM_IS_FRICTION;
+            const BASE_VALUES: [f64; #params] = <Self>::BASE_VALUES;
+            const BASE_IS_FRICTION: [bool; #params] = <Self>::BASE_IS_FRICTION;
             fn torque_with(
                 &self,
                 p: &[f64; #params],
@@ -232,8 +232,8 @@ mod tests {
         let p = regressor.base.len();
         let wanted = [
             format!("impl :: symdyn_runtime :: Parameterised < 2usize , {p}usize > for Arm"),
-            format!("const PARAMETERS : [f64 ; {p}usize] = < Self > :: PARAMETERS"),
-            format!("const FRICTION : [bool ; {p}usize] = < Self > :: PARAM_IS_FRICTION"),
+            format!("const BASE_VALUES : [f64 ; {p}usize] = < Self > :: BASE_VALUES"),
+            format!("const BASE_IS_FRICTION : [bool ; {p}usize] = < Self > :: BASE_IS_FRICTION"),
         ];
         for w in &wanted {
             assert!(out.contains(w.as_str()), "{w}");

@@ -2,10 +2,10 @@
 //!
 //! `#[derive(Dynamics)]` compiles a robot model file into the type's associated functions
 //! at build time: `DOF`, `torque`, `gravity`, `inertia`, `coriolis`, `jacobian0`, `fkine`,
-//! the identification family (`PARAMS`, `PARAMETERS`, `PARAM_IS_FRICTION`, `torque_with`,
+//! the identification family (`BASE_COUNT`, `BASE_VALUES`, `BASE_IS_FRICTION`, `torque_with`,
 //! `regressor`, …), and implementations of `symdyn_runtime::{Dynamics, Kinematics,
 //! Derivatives}<DOF>` (methods on `&self` calling those functions) and
-//! `symdyn_runtime::Parameterised<DOF, PARAMS>`.
+//! `symdyn_runtime::Parameterised<DOF, BASE_COUNT>`.
 //!
 //! ```ignore
 //! use symdyn_macros::Dynamics;

@@ -38,8 +38,8 @@
 //!
 //! /// Its torque is linear in `[m l², m l g, viscous]`.
 //! impl Parameterised<1, 3> for Pendulum {
-//!     const PARAMETERS: [f64; 3] = [1.0, 9.81, 0.0];
-//!     const FRICTION: [bool; 3] = [false, false, true];
+//!     const BASE_VALUES: [f64; 3] = [1.0, 9.81, 0.0];
+//!     const BASE_IS_FRICTION: [bool; 3] = [false, false, true];
 //!     fn torque_with(&self, p: &[f64; 3], q: &[f64; 1], qd: &[f64; 1], qdd: &[f64; 1]) -> [f64; 1] {
 //!         let y = self.regressor(q, qd, qdd);
 //!         [y[0][0] * p[0] + y[0][1] * p[1] + y[0][2] * p[2]]

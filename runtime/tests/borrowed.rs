@@ -71,8 +71,8 @@ impl Derivatives<1> for Marked {
 }
 
 impl Parameterised<1, 1> for Marked {
-    const PARAMETERS: [f64; 1] = [19.0];
-    const FRICTION: [bool; 1] = [true];
+    const BASE_VALUES: [f64; 1] = [19.0];
+    const BASE_IS_FRICTION: [bool; 1] = [true];
     fn torque_with(&self, _: &[f64; 1], _: &[f64; 1], _: &[f64; 1], _: &[f64; 1]) -> [f64; 1] {
         [20.0]
     }
@@ -115,7 +115,7 @@ fn all<D: Derivatives<1> + Kinematics<1> + Parameterised<1, 1>>(m: D) -> Vec<f64
         m.inertia_times(&x, &x)[0],
         m.kinetic_energy(&x, &x),
         m.bias(&x, &x)[0],
-        D::PARAMETERS[0],
+        D::BASE_VALUES[0],
         m.torque_with(&x, &x, &x, &x)[0],
         w.dq[0][0],
         w.dqd[0][0],
@@ -128,5 +128,5 @@ fn a_borrowed_model_is_the_model_itself_in_every_method() {
     let want: Vec<f64> = (1..=23).map(f64::from).collect();
     assert_eq!(all(Marked), want);
     assert_eq!(all(&Marked), want);
-    assert_eq!(<&Marked as Parameterised<1, 1>>::FRICTION, [true]);
+    assert_eq!(<&Marked as Parameterised<1, 1>>::BASE_IS_FRICTION, [true]);
 }

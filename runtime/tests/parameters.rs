@@ -115,8 +115,8 @@ impl Kinematics<2> for Planar2R {
 
 /// The linear form: from the base parameters alone (`self`'s physical values unused).
 impl Parameterised<2, 7> for Planar2R {
-    const PARAMETERS: [f64; 7] = Planar2R::NOMINAL.base();
-    const FRICTION: [bool; 7] = [false, false, false, false, false, true, true];
+    const BASE_VALUES: [f64; 7] = Planar2R::NOMINAL.base();
+    const BASE_IS_FRICTION: [bool; 7] = [false, false, false, false, false, true, true];
 
     fn torque_with(&self, p: &[f64; 7], q: &[f64; 2], qd: &[f64; 2], qdd: &[f64; 2]) -> [f64; 2] {
         let y = self.regressor(q, qd, qdd);
@@ -179,8 +179,8 @@ impl Dynamics<1> for Pendulum {
 }
 
 impl Parameterised<1, 2> for Pendulum {
-    const PARAMETERS: [f64; 2] = [1.0, 9.81];
-    const FRICTION: [bool; 2] = [false, false];
+    const BASE_VALUES: [f64; 2] = [1.0, 9.81];
+    const BASE_IS_FRICTION: [bool; 2] = [false, false];
     fn torque_with(&self, p: &[f64; 2], q: &[f64; 1], _qd: &[f64; 1], qdd: &[f64; 1]) -> [f64; 1] {
         [p[0] * qdd[0] + p[1] * q[0].sin()]
     }
@@ -261,7 +261,7 @@ fn the_hand_written_model_is_linear_in_its_base_parameters() {
 #[test]
 fn with_the_nominal_parameters_it_reproduces_the_direct_model() {
     let direct = Planar2R::NOMINAL;
-    let with = WithParameters::new(Planar2R::NOMINAL, Planar2R::PARAMETERS);
+    let with = WithParameters::new(Planar2R::NOMINAL, Planar2R::BASE_VALUES);
     same_dynamics(&with, &direct, 2);
     for (q, _, _) in states(3, 50) {
         assert_eq!(with.jacobian0(&q), direct.jacobian0(&q));
@@ -288,7 +288,7 @@ fn other_parameters_give_the_other_arm() {
 
 #[test]
 fn friction_entries_are_ignored_by_the_rigid_body_functions() {
-    let rigid = WithParameters::new(Planar2R::NOMINAL, Planar2R::PARAMETERS);
+    let rigid = WithParameters::new(Planar2R::NOMINAL, Planar2R::BASE_VALUES);
     let with_friction = Planar2R { b1: 0.4, b2: 0.25, ..Planar2R::NOMINAL };
     let with = WithParameters::new(Planar2R::NOMINAL, with_friction.base());
     same_dynamics(&with, &Planar2R::NOMINAL, 5);
@@ -321,7 +321,7 @@ fn a_model_without_friction_columns_has_zero_friction_torque() {
 fn an_arm_over_with_parameters_steps_like_the_arm_over_the_direct_model() {
     let friction = [(1.0, Friction::viscous(0.3)), (1.0, Friction::viscous(0.1))];
     let q0 = [0.3, -0.7];
-    let with = WithParameters::new(Planar2R::NOMINAL, Planar2R::PARAMETERS);
+    let with = WithParameters::new(Planar2R::NOMINAL, Planar2R::BASE_VALUES);
     let mut direct = Arm::new(Planar2R::NOMINAL, q0, friction);
     let mut identified = Arm::new(with, q0, friction);
     identified.state.qd = [0.5, -1.0];
@@ -365,7 +365,7 @@ fn computed_torque_over_with_parameters_matches_the_direct_model() {
         trace
     }
     let direct = simulate(Planar2R::NOMINAL, ct, q0, friction);
-    let with = WithParameters::new(Planar2R::NOMINAL, Planar2R::PARAMETERS);
+    let with = WithParameters::new(Planar2R::NOMINAL, Planar2R::BASE_VALUES);
     let identified = simulate(with, ct, q0, friction);
     assert_eq!(direct.len(), identified.len());
     for (a, b) in identified.iter().zip(&direct) {
@@ -388,7 +388,7 @@ fn computed_torque_over_with_parameters_matches_the_direct_model() {
 
 #[test]
 fn non_finite_parameters_fault_the_arm_without_panicking() {
-    let mut p = Planar2R::PARAMETERS;
+    let mut p = Planar2R::BASE_VALUES;
     p[0] = f64::NAN;
     let mut arm = Arm::new(
         WithParameters::new(Planar2R::NOMINAL, p),

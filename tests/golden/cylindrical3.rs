@@ -305,11 +305,11 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
 /// origin in its frame, per joint the armature `Ia` (names in `STANDARD_NAMES`).
 #[rustfmt::skip]
-pub const STANDARD: usize = 33;
+pub const STANDARD_COUNT: usize = 33;
 
 /// The standard parameters' names.
 #[rustfmt::skip]
-pub const STANDARD_NAMES: [&str; STANDARD] = [
+pub const STANDARD_NAMES: [&str; STANDARD_COUNT] = [
     "XX1",
     "XY1",
     "XZ1",
@@ -347,7 +347,7 @@ pub const STANDARD_NAMES: [&str; STANDARD] = [
 
 /// The standard parameters' values in the model file.
 #[rustfmt::skip]
-pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
+pub const STANDARD_VALUES: [f64; STANDARD_COUNT] = [
     0.3,
     0.0,
     0.0,
@@ -386,11 +386,11 @@ pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
 /// Number of base parameters: the independent combinations of standard ones the torque
 /// depends on (found from the sum-of-products form).
 #[rustfmt::skip]
-pub const PARAMS: usize = 9;
+pub const BASE_COUNT: usize = 9;
 
 /// The base parameters' names (`R` marks one with others folded in).
 #[rustfmt::skip]
-pub const PARAM_NAMES: [&str; PARAMS] = [
+pub const BASE_NAMES: [&str; BASE_COUNT] = [
     "ZZR1",
     "MXR1",
     "MYR1",
@@ -413,16 +413,26 @@ pub const PARAM_NAMES: [&str; PARAMS] = [
 /// - `M3 = M3`
 /// - `Ia3 = Ia3`
 #[rustfmt::skip]
-pub const PARAMETERS: [f64; PARAMS] = [1.245, -0.4, 0.0, 4.0, 28.8, 0.0, -0.5, 2.0, 6.4];
+pub const BASE_VALUES: [f64; BASE_COUNT] = [
+    1.245,
+    -0.4,
+    0.0,
+    4.0,
+    28.8,
+    0.0,
+    -0.5,
+    2.0,
+    6.4,
+];
 
 /// Which base parameters are friction coefficients (the rigid-body functions ignore them).
 #[rustfmt::skip]
-pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
+pub const BASE_IS_FRICTION: [bool; BASE_COUNT] = [
     false, false, false, false, false, false, false, false, false,
 ];
 
 /// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
-/// base parameter (`PARAM_NAMES`).
+/// base parameter (`BASE_NAMES`).
 ///
 /// Cost: 10 multiplications, 9 additions, 2 sin/cos.
 #[must_use]
@@ -431,7 +441,7 @@ pub fn regressor(
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
-) -> [[f64; PARAMS]; DOF] {
+) -> [[f64; BASE_COUNT]; DOF] {
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
@@ -451,14 +461,14 @@ pub fn regressor(
     ]
 }
 
-/// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
+/// Joint torques for base parameters `p` (`BASE_VALUES` gives `torque`): the recursion of
 /// `torque` with the parameters as inputs.
 ///
 /// Cost: 25 multiplications, 19 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with(
-    p: &[f64; PARAMS],
+    p: &[f64; BASE_COUNT],
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
@@ -491,7 +501,7 @@ pub fn torque_with(
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with_derivatives(
-    p: &[f64; PARAMS],
+    p: &[f64; BASE_COUNT],
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
@@ -541,7 +551,7 @@ pub fn torque_with_derivatives(
 /// changed link enters here, then `torque_with`.
 #[must_use]
 #[rustfmt::skip]
-pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
+pub fn base_parameters(standard: &[f64; STANDARD_COUNT]) -> [f64; BASE_COUNT] {
     let [_, _, _, _, _, s5, s6, s7, _, _, s10, _, _, _, _, _, s16, s17, s18, _, s20, s21,
     _, _, _, s25, _, _, s28, _, s30, s31, s32] = *standard;
     [s5 + s10 + s16 + s25, s6 - s18, s7 + s17, s20, s21, s28, s30, s31, s32]
@@ -957,7 +967,7 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
 #[rustfmt::skip]
 pub mod na {
     use nalgebra::{SMatrix, SVector};
-    use super::{Coefficients, DOF, PARAMS, STANDARD};
+    use super::{BASE_COUNT, Coefficients, DOF, STANDARD_COUNT};
 
     /// [`torque`](super::torque) with nalgebra types.
     #[inline]
@@ -1018,16 +1028,16 @@ pub mod na {
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
-    ) -> SMatrix<f64, DOF, PARAMS> {
+    ) -> SMatrix<f64, DOF, BASE_COUNT> {
         let r = super::regressor(&(*q).into(), &(*qd).into(), &(*qdd).into());
-        SMatrix::<f64, PARAMS, DOF>::from(r).transpose()
+        SMatrix::<f64, BASE_COUNT, DOF>::from(r).transpose()
     }
 
     /// [`torque_with`](super::torque_with) with nalgebra types.
     #[inline]
     #[must_use]
     pub fn torque_with(
-        p: &SVector<f64, PARAMS>,
+        p: &SVector<f64, BASE_COUNT>,
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
@@ -1045,7 +1055,7 @@ pub mod na {
     #[inline]
     #[must_use]
     pub fn torque_with_derivatives(
-        p: &SVector<f64, PARAMS>,
+        p: &SVector<f64, BASE_COUNT>,
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
@@ -1065,7 +1075,9 @@ pub mod na {
     /// [`base_parameters`](super::base_parameters) with nalgebra types.
     #[inline]
     #[must_use]
-    pub fn base_parameters(standard: &SVector<f64, STANDARD>) -> SVector<f64, PARAMS> {
+    pub fn base_parameters(
+        standard: &SVector<f64, STANDARD_COUNT>,
+    ) -> SVector<f64, BASE_COUNT> {
         let r = super::base_parameters(&(*standard).into());
         SVector::from(r)
     }

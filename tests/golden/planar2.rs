@@ -239,11 +239,11 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
 /// origin in its frame, per joint the armature `Ia` (names in `STANDARD_NAMES`).
 #[rustfmt::skip]
-pub const STANDARD: usize = 22;
+pub const STANDARD_COUNT: usize = 22;
 
 /// The standard parameters' names.
 #[rustfmt::skip]
-pub const STANDARD_NAMES: [&str; STANDARD] = [
+pub const STANDARD_NAMES: [&str; STANDARD_COUNT] = [
     "XX1",
     "XY1",
     "XZ1",
@@ -270,7 +270,7 @@ pub const STANDARD_NAMES: [&str; STANDARD] = [
 
 /// The standard parameters' values in the model file.
 #[rustfmt::skip]
-pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
+pub const STANDARD_VALUES: [f64; STANDARD_COUNT] = [
     0.0,
     0.0,
     0.0,
@@ -298,11 +298,11 @@ pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
 /// Number of base parameters: the independent combinations of standard ones the torque
 /// depends on (found from the sum-of-products form).
 #[rustfmt::skip]
-pub const PARAMS: usize = 7;
+pub const BASE_COUNT: usize = 7;
 
 /// The base parameters' names (`R` marks one with others folded in).
 #[rustfmt::skip]
-pub const PARAM_NAMES: [&str; PARAMS] = [
+pub const BASE_NAMES: [&str; BASE_COUNT] = [
     "ZZR1",
     "MXR1",
     "MY1",
@@ -321,7 +321,7 @@ pub const PARAM_NAMES: [&str; PARAMS] = [
 /// - `MY2 = MY2`
 /// - `Ia2 = Ia2`
 #[rustfmt::skip]
-pub const PARAMETERS: [f64; PARAMS] = [
+pub const BASE_VALUES: [f64; BASE_COUNT] = [
     1.6666666666666665,
     2.0,
     0.0,
@@ -333,12 +333,12 @@ pub const PARAMETERS: [f64; PARAMS] = [
 
 /// Which base parameters are friction coefficients (the rigid-body functions ignore them).
 #[rustfmt::skip]
-pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
+pub const BASE_IS_FRICTION: [bool; BASE_COUNT] = [
     false, false, false, false, false, false, false,
 ];
 
 /// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
-/// base parameter (`PARAM_NAMES`).
+/// base parameter (`BASE_NAMES`).
 ///
 /// Cost: 12 multiplications, 10 additions, 4 sin/cos.
 #[must_use]
@@ -347,7 +347,7 @@ pub fn regressor(
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
-) -> [[f64; PARAMS]; DOF] {
+) -> [[f64; BASE_COUNT]; DOF] {
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
     let [qdd1, qdd2] = *qdd;
@@ -375,14 +375,14 @@ pub fn regressor(
     ]
 }
 
-/// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
+/// Joint torques for base parameters `p` (`BASE_VALUES` gives `torque`): the recursion of
 /// `torque` with the parameters as inputs.
 ///
 /// Cost: 21 multiplications, 16 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with(
-    p: &[f64; PARAMS],
+    p: &[f64; BASE_COUNT],
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
@@ -416,7 +416,7 @@ pub fn torque_with(
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with_derivatives(
-    p: &[f64; PARAMS],
+    p: &[f64; BASE_COUNT],
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
@@ -455,7 +455,7 @@ pub fn torque_with_derivatives(
 /// changed link enters here, then `torque_with`.
 #[must_use]
 #[rustfmt::skip]
-pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
+pub fn base_parameters(standard: &[f64; STANDARD_COUNT]) -> [f64; BASE_COUNT] {
     let [_, _, _, _, _, s5, s6, s7, _, _, s10, _, _, _, _, _, s16, s17, s18, _, s20, s21,
     ] = *standard;
     [s5 + s10 + s20, s6 + s20, s7, s16, s17, s18, s21]
@@ -776,7 +776,7 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
 #[rustfmt::skip]
 pub mod na {
     use nalgebra::{SMatrix, SVector};
-    use super::{Coefficients, DOF, PARAMS, STANDARD};
+    use super::{BASE_COUNT, Coefficients, DOF, STANDARD_COUNT};
 
     /// [`torque`](super::torque) with nalgebra types.
     #[inline]
@@ -837,16 +837,16 @@ pub mod na {
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
-    ) -> SMatrix<f64, DOF, PARAMS> {
+    ) -> SMatrix<f64, DOF, BASE_COUNT> {
         let r = super::regressor(&(*q).into(), &(*qd).into(), &(*qdd).into());
-        SMatrix::<f64, PARAMS, DOF>::from(r).transpose()
+        SMatrix::<f64, BASE_COUNT, DOF>::from(r).transpose()
     }
 
     /// [`torque_with`](super::torque_with) with nalgebra types.
     #[inline]
     #[must_use]
     pub fn torque_with(
-        p: &SVector<f64, PARAMS>,
+        p: &SVector<f64, BASE_COUNT>,
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
@@ -864,7 +864,7 @@ pub mod na {
     #[inline]
     #[must_use]
     pub fn torque_with_derivatives(
-        p: &SVector<f64, PARAMS>,
+        p: &SVector<f64, BASE_COUNT>,
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
@@ -884,7 +884,9 @@ pub mod na {
     /// [`base_parameters`](super::base_parameters) with nalgebra types.
     #[inline]
     #[must_use]
-    pub fn base_parameters(standard: &SVector<f64, STANDARD>) -> SVector<f64, PARAMS> {
+    pub fn base_parameters(
+        standard: &SVector<f64, STANDARD_COUNT>,
+    ) -> SVector<f64, BASE_COUNT> {
         let r = super::base_parameters(&(*standard).into());
         SVector::from(r)
     }

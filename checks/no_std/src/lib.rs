@@ -26,7 +26,7 @@ pub fn gravity(q6: &[f64; 6], q2: &[f64; 2]) -> ([f64; 6], [f64; 2]) {
 
 /// Gravity torques of the Puma 560 with identified base parameters `p`, through the
 /// runtime's adapter (so it builds without `std` too).
-pub fn identified_gravity(p: &[f64; puma560::PARAMS], q: &[f64; 6]) -> [f64; 6] {
+pub fn identified_gravity(p: &[f64; puma560::BASE_COUNT], q: &[f64; 6]) -> [f64; 6] {
     symdyn_runtime::WithParameters::new(Puma, *p).gravity(q)
 }
 

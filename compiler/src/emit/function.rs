@@ -19,7 +19,7 @@ pub(crate) enum Shape {
     Homogeneous,
     /// `[f64; len]`, a flat list.
     Flat(usize),
-    /// `[[f64; PARAMS]; DOF]` with `PARAMS` = the given count (the regressor).
+    /// `[[f64; BASE_COUNT]; DOF]` with `BASE_COUNT` = the given count (the regressor).
     Regressor(usize),
     /// `([[f64; DOF]; DOF], [[f64; DOF]; DOF])`, the roots of the first then the second.
     Pair,
@@ -44,7 +44,7 @@ impl Shape {
 pub(crate) struct Inputs {
     pub qd: bool,
     pub qdd: bool,
-    /// A first argument `p: &[f64; PARAMS]` (its entries are [`Var::Param`]).
+    /// A first argument `p: &[f64; BASE_COUNT]` (its entries are [`Var::Param`]).
     pub params: Option<usize>,
 }
 
@@ -338,7 +338,7 @@ pub(crate) fn emit(
     let prefix = d.strip_suffix("DOF").unwrap_or("");
     let mut params = Vec::new();
     if f.inputs.params.is_some() {
-        params.push(format!("p: &[f64; {prefix}PARAMS]"));
+        params.push(format!("p: &[f64; {prefix}BASE_COUNT]"));
     }
     params.push(format!("q: &[f64; {d}]"));
     if f.inputs.qd {
@@ -353,7 +353,7 @@ pub(crate) fn emit(
         Shape::Jacobian => format!("[[f64; {d}]; 6]"),
         Shape::Homogeneous => "[[f64; 4]; 4]".to_string(),
         Shape::Flat(len) => format!("[f64; {len}]"),
-        Shape::Regressor(_) => format!("[[f64; {prefix}PARAMS]; {d}]"),
+        Shape::Regressor(_) => format!("[[f64; {prefix}BASE_COUNT]; {d}]"),
         Shape::Pair => format!("([[f64; {d}]; {d}], [[f64; {d}]; {d}])"),
     };
     let doc: String = f.doc.lines().map(|l| format!("/// {l}\n")).collect();

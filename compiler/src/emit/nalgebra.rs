@@ -364,8 +364,8 @@ fn test_value(crate_name: &str, a: &Arg) -> Option<String> {
             ("qd", "DOF") => "QD[k]".into(),
             ("qdd", "DOF") => "QDD[k]".into(),
             ("tau", "DOF") => "TORQUE[k]".into(),
-            ("p", "PARAMS") => "PARAMETERS".into(),
-            ("standard", "STANDARD") => "STANDARD_PARAMETERS".into(),
+            ("p", "BASE_COUNT") => "BASE_VALUES".into(),
+            ("standard", "STANDARD_COUNT") => "STANDARD_VALUES".into(),
             _ => format!("core::array::from_fn(|i| {filler})"),
         },
         Ty::Matrix { cols, .. } => {

@@ -608,7 +608,7 @@ fn forward_derivatives_match_differences_of_forward_dynamics() {
     );
     s.push_str(
         r#"
-/// `regressor · PARAMETERS` and `torque_with(&PARAMETERS, ..)` are the torque (plus the
+/// `regressor · BASE_VALUES` and `torque_with(&BASE_VALUES, ..)` are the torque (plus the
 /// motors' friction when built with `--friction`).
 #[test]
 #[rustfmt::skip]
@@ -616,9 +616,9 @@ fn the_regressor_and_torque_with_give_the_torque() {
     for k in 0..Q.len() {
         let want: [f64; DOF] = core::array::from_fn(|i| TORQUE[k][i] + FRICTION[k][i]);
         let y = regressor(&Q[k], &QD[k], &QDD[k]);
-        let yp: [f64; DOF] = core::array::from_fn(|i| y[i].iter().zip(&PARAMETERS).map(|(a, b)| a * b).sum());
-        assert_close("regressor · PARAMETERS", k, &yp, &want);
-        assert_close("torque_with", k, &torque_with(&PARAMETERS, &Q[k], &QD[k], &QDD[k]), &want);
+        let yp: [f64; DOF] = core::array::from_fn(|i| y[i].iter().zip(&BASE_VALUES).map(|(a, b)| a * b).sum());
+        assert_close("regressor · BASE_VALUES", k, &yp, &want);
+        assert_close("torque_with", k, &torque_with(&BASE_VALUES, &Q[k], &QD[k], &QDD[k]), &want);
     }
 }
 
@@ -626,7 +626,7 @@ fn the_regressor_and_torque_with_give_the_torque() {
 #[test]
 #[rustfmt::skip]
 fn base_parameters_of_the_standard_values_are_the_parameters() {
-    assert_close("base_parameters", 0, &base_parameters(&STANDARD_PARAMETERS), &PARAMETERS);
+    assert_close("base_parameters", 0, &base_parameters(&STANDARD_VALUES), &BASE_VALUES);
 }
 "#,
     );

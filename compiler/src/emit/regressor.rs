@@ -22,23 +22,23 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     let friction = reg.standard.iter().any(|x| matches!(x.kind, Kind::Friction { .. }));
     let _ = writeln!(
         s,
-        "/// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame\n/// origin in its frame, per joint the armature `Ia`{} (names in `STANDARD_NAMES`).\n#[rustfmt::skip]\n{vis} const STANDARD: usize = {};",
+        "/// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame\n/// origin in its frame, per joint the armature `Ia`{} (names in `STANDARD_NAMES`).\n#[rustfmt::skip]\n{vis} const STANDARD_COUNT: usize = {};",
         if friction { " and friction" } else { "" },
         reg.standard.len()
     );
     let _ = writeln!(
         s,
-        "/// The standard parameters' names.\n#[rustfmt::skip]\n{vis} const STANDARD_NAMES: [&str; {prefix}STANDARD] = [{}];",
+        "/// The standard parameters' names.\n#[rustfmt::skip]\n{vis} const STANDARD_NAMES: [&str; {prefix}STANDARD_COUNT] = [{}];",
         names(&mut reg.standard.iter().map(|x| x.name.clone()))
     );
     let _ = writeln!(
         s,
-        "/// The standard parameters' values in the model file.\n#[rustfmt::skip]\n{vis} const STANDARD_PARAMETERS: [f64; {prefix}STANDARD] = [{}];",
+        "/// The standard parameters' values in the model file.\n#[rustfmt::skip]\n{vis} const STANDARD_VALUES: [f64; {prefix}STANDARD_COUNT] = [{}];",
         floats(&mut reg.standard.iter().map(|x| x.value))
     );
     let _ = writeln!(
         s,
-        "/// Number of base parameters: the independent combinations of standard ones the torque\n/// depends on ({}).\n#[rustfmt::skip]\n{vis} const PARAMS: usize = {p};",
+        "/// Number of base parameters: the independent combinations of standard ones the torque\n/// depends on ({}).\n#[rustfmt::skip]\n{vis} const BASE_COUNT: usize = {p};",
         match reg.grouping {
             crate::regressor::Grouping::Symbolic => "found from the sum-of-products form",
             crate::regressor::Grouping::Sampled =>
@@ -47,7 +47,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     );
     let _ = writeln!(
         s,
-        "/// The base parameters' names (`R` marks one with others folded in).\n#[rustfmt::skip]\n{vis} const PARAM_NAMES: [&str; {prefix}PARAMS] = [{}];",
+        "/// The base parameters' names (`R` marks one with others folded in).\n#[rustfmt::skip]\n{vis} const BASE_NAMES: [&str; {prefix}BASE_COUNT] = [{}];",
         names(&mut reg.base.iter().map(|b| b.name.clone()))
     );
     let _ = writeln!(s, "/// Each base parameter in standard ones:");
@@ -56,12 +56,12 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     }
     let _ = writeln!(
         s,
-        "#[rustfmt::skip]\n{vis} const PARAMETERS: [f64; {prefix}PARAMS] = [{}];",
+        "#[rustfmt::skip]\n{vis} const BASE_VALUES: [f64; {prefix}BASE_COUNT] = [{}];",
         floats(&mut reg.base.iter().map(|b| b.value))
     );
     let _ = writeln!(
         s,
-        "/// Which base parameters are friction coefficients (the rigid-body functions ignore them).\n#[rustfmt::skip]\n{vis} const PARAM_IS_FRICTION: [bool; {prefix}PARAMS] = [{}];",
+        "/// Which base parameters are friction coefficients (the rigid-body functions ignore them).\n#[rustfmt::skip]\n{vis} const BASE_IS_FRICTION: [bool; {prefix}BASE_COUNT] = [{}];",
         reg.base
             .iter()
             .map(|b| matches!(reg.standard[b.terms[0].0].kind, Kind::Friction { .. }).to_string())
@@ -76,7 +76,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     let regressor = Function {
         name: "regressor",
         doc: format!(
-            "The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =\nbase parameter (`PARAM_NAMES`).\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
+            "The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =\nbase parameter (`BASE_NAMES`).\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
             c.mul, c.add, c.trig
         ),
         inputs: Inputs { qd: true, qdd: true, params: None },
@@ -89,7 +89,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     let torque_with = Function {
         name: "torque_with",
         doc: format!(
-            "Joint torques for base parameters `p` (`PARAMETERS` gives `torque`{}): the recursion of\n`torque` with the parameters as inputs.\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
+            "Joint torques for base parameters `p` (`BASE_VALUES` gives `torque`{}): the recursion of\n`torque` with the parameters as inputs.\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
             if friction { " plus friction" } else { "" },
             c.mul,
             c.add,
@@ -139,7 +139,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
         .collect();
     let _ = writeln!(
         s,
-        "/// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a\n/// changed link enters here, then `torque_with`.\n#[must_use]\n#[rustfmt::skip]\n{vis} fn base_parameters(standard: &[f64; {prefix}STANDARD]) -> [f64; {prefix}PARAMS] {{\nlet [{}] = *standard;\n[{}]\n}}",
+        "/// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a\n/// changed link enters here, then `torque_with`.\n#[must_use]\n#[rustfmt::skip]\n{vis} fn base_parameters(standard: &[f64; {prefix}STANDARD_COUNT]) -> [f64; {prefix}BASE_COUNT] {{\nlet [{}] = *standard;\n[{}]\n}}",
         unpack.join(", "),
         values.join(", ")
     );

@@ -992,11 +992,11 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
 /// origin in its frame, per joint the armature `Ia` (names in `STANDARD_NAMES`).
 #[rustfmt::skip]
-pub const STANDARD: usize = 66;
+pub const STANDARD_COUNT: usize = 66;
 
 /// The standard parameters' names.
 #[rustfmt::skip]
-pub const STANDARD_NAMES: [&str; STANDARD] = [
+pub const STANDARD_NAMES: [&str; STANDARD_COUNT] = [
     "XX1",
     "XY1",
     "XZ1",
@@ -1067,7 +1067,7 @@ pub const STANDARD_NAMES: [&str; STANDARD] = [
 
 /// The standard parameters' values in the model file.
 #[rustfmt::skip]
-pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
+pub const STANDARD_VALUES: [f64; STANDARD_COUNT] = [
     0.0,
     0.0,
     0.0,
@@ -1139,11 +1139,11 @@ pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
 /// Number of base parameters: the independent combinations of standard ones the torque
 /// depends on (found from the sum-of-products form).
 #[rustfmt::skip]
-pub const PARAMS: usize = 40;
+pub const BASE_COUNT: usize = 40;
 
 /// The base parameters' names (`R` marks one with others folded in).
 #[rustfmt::skip]
-pub const PARAM_NAMES: [&str; PARAMS] = [
+pub const BASE_NAMES: [&str; BASE_COUNT] = [
     "ZZR1",
     "XXR2",
     "XY2",
@@ -1228,7 +1228,7 @@ pub const PARAM_NAMES: [&str; PARAMS] = [
 /// - `MY6 = MY6`
 /// - `Ia6 = Ia6`
 #[rustfmt::skip]
-pub const PARAMETERS: [f64; PARAMS] = [
+pub const BASE_VALUES: [f64; BASE_COUNT] = [
     3.937572254267,
     -1.6018612020000003,
     -0.0070992,
@@ -1273,7 +1273,7 @@ pub const PARAMETERS: [f64; PARAMS] = [
 
 /// Which base parameters are friction coefficients (the rigid-body functions ignore them).
 #[rustfmt::skip]
-pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
+pub const BASE_IS_FRICTION: [bool; BASE_COUNT] = [
     false, false, false, false, false, false, false, false, false, false, false, false,
     false, false, false, false, false, false, false, false, false, false, false, false,
     false, false, false, false, false, false, false, false, false, false, false, false,
@@ -1281,7 +1281,7 @@ pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
 ];
 
 /// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
-/// base parameter (`PARAM_NAMES`).
+/// base parameter (`BASE_NAMES`).
 ///
 /// Cost: 538 multiplications, 369 additions, 10 sin/cos.
 #[must_use]
@@ -1290,7 +1290,7 @@ pub fn regressor(
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
-) -> [[f64; PARAMS]; DOF] {
+) -> [[f64; BASE_COUNT]; DOF] {
     let [_, q2, q3, q4, q5, q6] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
@@ -1884,14 +1884,14 @@ pub fn regressor(
     ]
 }
 
-/// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
+/// Joint torques for base parameters `p` (`BASE_VALUES` gives `torque`): the recursion of
 /// `torque` with the parameters as inputs.
 ///
 /// Cost: 307 multiplications, 248 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with(
-    p: &[f64; PARAMS],
+    p: &[f64; BASE_COUNT],
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
@@ -2075,7 +2075,7 @@ pub fn torque_with(
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with_derivatives(
-    p: &[f64; PARAMS],
+    p: &[f64; BASE_COUNT],
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
@@ -3139,7 +3139,7 @@ pub fn torque_with_derivatives(
 /// changed link enters here, then `torque_with`.
 #[must_use]
 #[rustfmt::skip]
-pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
+pub fn base_parameters(standard: &[f64; STANDARD_COUNT]) -> [f64; BASE_COUNT] {
     let [_, _, _, _, _, s5, _, _, _, _, s10, s11, s12, s13, s14, s15, s16, s17, s18, _,
     _, s21, s22, s23, s24, s25, s26, s27, s28, s29, s30, s31, s32, s33, s34, s35, s36,
     s37, s38, s39, s40, s41, s42, s43, s44, s45, s46, s47, s48, s49, s50, s51, s52, s53,
@@ -6323,7 +6323,7 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
 #[rustfmt::skip]
 pub mod na {
     use nalgebra::{SMatrix, SVector};
-    use super::{Coefficients, DOF, PARAMS, STANDARD};
+    use super::{BASE_COUNT, Coefficients, DOF, STANDARD_COUNT};
 
     /// [`torque`](super::torque) with nalgebra types.
     #[inline]
@@ -6384,16 +6384,16 @@ pub mod na {
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
-    ) -> SMatrix<f64, DOF, PARAMS> {
+    ) -> SMatrix<f64, DOF, BASE_COUNT> {
         let r = super::regressor(&(*q).into(), &(*qd).into(), &(*qdd).into());
-        SMatrix::<f64, PARAMS, DOF>::from(r).transpose()
+        SMatrix::<f64, BASE_COUNT, DOF>::from(r).transpose()
     }
 
     /// [`torque_with`](super::torque_with) with nalgebra types.
     #[inline]
     #[must_use]
     pub fn torque_with(
-        p: &SVector<f64, PARAMS>,
+        p: &SVector<f64, BASE_COUNT>,
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
@@ -6411,7 +6411,7 @@ pub mod na {
     #[inline]
     #[must_use]
     pub fn torque_with_derivatives(
-        p: &SVector<f64, PARAMS>,
+        p: &SVector<f64, BASE_COUNT>,
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
@@ -6431,7 +6431,9 @@ pub mod na {
     /// [`base_parameters`](super::base_parameters) with nalgebra types.
     #[inline]
     #[must_use]
-    pub fn base_parameters(standard: &SVector<f64, STANDARD>) -> SVector<f64, PARAMS> {
+    pub fn base_parameters(
+        standard: &SVector<f64, STANDARD_COUNT>,
+    ) -> SVector<f64, BASE_COUNT> {
         let r = super::base_parameters(&(*standard).into());
         SVector::from(r)
     }

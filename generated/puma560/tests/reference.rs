@@ -2110,7 +2110,7 @@ const FRICTION: [[f64; DOF]; 8] = [
     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
 ];
 
-/// `regressor · PARAMETERS` and `torque_with(&PARAMETERS, ..)` are the torque (plus the
+/// `regressor · BASE_VALUES` and `torque_with(&BASE_VALUES, ..)` are the torque (plus the
 /// motors' friction when built with `--friction`).
 #[test]
 #[rustfmt::skip]
@@ -2119,13 +2119,13 @@ fn the_regressor_and_torque_with_give_the_torque() {
         let want: [f64; DOF] = core::array::from_fn(|i| TORQUE[k][i] + FRICTION[k][i]);
         let y = regressor(&Q[k], &QD[k], &QDD[k]);
         let yp: [f64; DOF] = core::array::from_fn(|i| {
-            y[i].iter().zip(&PARAMETERS).map(|(a, b)| a * b).sum()
+            y[i].iter().zip(&BASE_VALUES).map(|(a, b)| a * b).sum()
         });
-        assert_close("regressor · PARAMETERS", k, &yp, &want);
+        assert_close("regressor · BASE_VALUES", k, &yp, &want);
         assert_close(
             "torque_with",
             k,
-            &torque_with(&PARAMETERS, &Q[k], &QD[k], &QDD[k]),
+            &torque_with(&BASE_VALUES, &Q[k], &QD[k], &QDD[k]),
             &want,
         );
     }
@@ -2135,12 +2135,7 @@ fn the_regressor_and_torque_with_give_the_torque() {
 #[test]
 #[rustfmt::skip]
 fn base_parameters_of_the_standard_values_are_the_parameters() {
-    assert_close(
-        "base_parameters",
-        0,
-        &base_parameters(&STANDARD_PARAMETERS),
-        &PARAMETERS,
-    );
+    assert_close("base_parameters", 0, &base_parameters(&STANDARD_VALUES), &BASE_VALUES);
 }
 
 #[rustfmt::skip]
@@ -2434,7 +2429,7 @@ mod nalgebra_wrappers {
     #[test]
     fn torque_with() {
         for k in 0..Q.len() {
-            let p: [f64; PARAMS] = PARAMETERS;
+            let p: [f64; BASE_COUNT] = BASE_VALUES;
             let q: [f64; DOF] = Q[k];
             let qd: [f64; DOF] = QD[k];
             let qdd: [f64; DOF] = QDD[k];
@@ -2452,7 +2447,7 @@ mod nalgebra_wrappers {
     #[test]
     fn torque_with_derivatives() {
         for k in 0..Q.len() {
-            let p: [f64; PARAMS] = PARAMETERS;
+            let p: [f64; BASE_COUNT] = BASE_VALUES;
             let q: [f64; DOF] = Q[k];
             let qd: [f64; DOF] = QD[k];
             let qdd: [f64; DOF] = QDD[k];
@@ -2471,7 +2466,7 @@ mod nalgebra_wrappers {
     #[test]
     fn base_parameters() {
         for k in 0..Q.len() {
-            let standard: [f64; STANDARD] = STANDARD_PARAMETERS;
+            let standard: [f64; STANDARD_COUNT] = STANDARD_VALUES;
             let want = puma560::base_parameters(&standard);
             let got = puma560::na::base_parameters(&vector(&standard));
             same_vector("base_parameters", k, &got, &want);

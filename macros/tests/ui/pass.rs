@@ -14,7 +14,7 @@ fn main() {
     assert_eq!(Arm::DOF, 2);
     assert!((g[0] - t[0]).abs() < 1e-12);
     let _ = (Arm::inertia(&q), Arm::coriolis(&q, &q), Arm::jacobian0(&q), Arm::fkine(&q));
-    let p = <Arm as Parameterised<2, { Arm::PARAMS }>>::PARAMETERS;
+    let p = <Arm as Parameterised<2, { Arm::BASE_COUNT }>>::BASE_VALUES;
     let w = Arm.torque_with(&p, &q, &[0.0; 2], &[0.0; 2]);
     assert!((w[0] - t[0]).abs() < 1e-9);
     let identified = WithParameters::new(Arm, p);

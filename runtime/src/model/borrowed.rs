@@ -72,8 +72,8 @@ impl<const N: usize, D: Derivatives<N> + ?Sized> Derivatives<N> for &D {
 }
 
 impl<const N: usize, const P: usize, D: Parameterised<N, P> + ?Sized> Parameterised<N, P> for &D {
-    const PARAMETERS: [f64; P] = D::PARAMETERS;
-    const FRICTION: [bool; P] = D::FRICTION;
+    const BASE_VALUES: [f64; P] = D::BASE_VALUES;
+    const BASE_IS_FRICTION: [bool; P] = D::BASE_IS_FRICTION;
     fn torque_with(&self, p: &[f64; P], q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         (**self).torque_with(p, q, qd, qdd)
     }

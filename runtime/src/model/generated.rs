@@ -12,7 +12,7 @@
 /// struct Puma;
 /// symdyn_runtime::impl_dynamics!(Puma, puma560);
 /// let g = Puma.gravity(&[0.0; 6]);
-/// let identified = symdyn_runtime::WithParameters::new(Puma, puma560::PARAMETERS);
+/// let identified = symdyn_runtime::WithParameters::new(Puma, puma560::BASE_VALUES);
 /// ```
 #[macro_export]
 macro_rules! impl_dynamics {
@@ -86,12 +86,12 @@ macro_rules! impl_dynamics {
                 $crate::ForwardDerivatives { dq, dqd, inverse_inertia }
             }
         }
-        impl $crate::Parameterised<{ $krate::DOF }, { $krate::PARAMS }> for $ty {
-            const PARAMETERS: [f64; $krate::PARAMS] = $krate::PARAMETERS;
-            const FRICTION: [bool; $krate::PARAMS] = $krate::PARAM_IS_FRICTION;
+        impl $crate::Parameterised<{ $krate::DOF }, { $krate::BASE_COUNT }> for $ty {
+            const BASE_VALUES: [f64; $krate::BASE_COUNT] = $krate::BASE_VALUES;
+            const BASE_IS_FRICTION: [bool; $krate::BASE_COUNT] = $krate::BASE_IS_FRICTION;
             fn torque_with(
                 &self,
-                p: &[f64; $krate::PARAMS],
+                p: &[f64; $krate::BASE_COUNT],
                 q: &[f64; $krate::DOF],
                 qd: &[f64; $krate::DOF],
                 qdd: &[f64; $krate::DOF],
@@ -100,7 +100,7 @@ macro_rules! impl_dynamics {
             }
             fn torque_with_derivatives(
                 &self,
-                p: &[f64; $krate::PARAMS],
+                p: &[f64; $krate::BASE_COUNT],
                 q: &[f64; $krate::DOF],
                 qd: &[f64; $krate::DOF],
                 qdd: &[f64; $krate::DOF],
@@ -113,7 +113,7 @@ macro_rules! impl_dynamics {
                 q: &[f64; $krate::DOF],
                 qd: &[f64; $krate::DOF],
                 qdd: &[f64; $krate::DOF],
-            ) -> [[f64; $krate::PARAMS]; $krate::DOF] {
+            ) -> [[f64; $krate::BASE_COUNT]; $krate::DOF] {
                 $krate::regressor(q, qd, qdd)
             }
         }

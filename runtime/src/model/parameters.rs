@@ -6,9 +6,9 @@ use super::{Derivatives, Dynamics, ForwardDerivatives, Kinematics, TorqueDerivat
 /// A model whose torque is linear in base parameters: what `symdyn build` crates and the derive provide.
 pub trait Parameterised<const N: usize, const P: usize> {
     /// The model file's base parameters.
-    const PARAMETERS: [f64; P];
+    const BASE_VALUES: [f64; P];
     /// Which base parameters are friction coefficients (the rigid-body functions ignore them).
-    const FRICTION: [bool; P];
+    const BASE_IS_FRICTION: [bool; P];
     /// Joint torques for base parameters `p` (friction included when the model was built with it).
     fn torque_with(&self, p: &[f64; P], q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N];
     /// `∂/∂q` and `∂/∂qd` of `torque_with`'s rigid-body part at `p` (the friction entries
@@ -31,7 +31,7 @@ pub trait Parameterised<const N: usize, const P: usize> {
 /// `torque_with` alone, with exact [`Derivatives`] from `torque_with_derivatives`.
 ///
 /// The rigid-body functions use `params` with the friction entries
-/// ([`Parameterised::FRICTION`]) zeroed, on the fly (no copy is kept, so changing `params`
+/// ([`Parameterised::BASE_IS_FRICTION`]) zeroed, on the fly (no copy is kept, so changing `params`
 /// takes effect at once); [`friction_torque`](WithParameters::friction_torque) is what the
 /// friction entries add. What each function costs, in calls of `torque_with`:
 ///
@@ -70,7 +70,7 @@ impl<M, const P: usize> WithParameters<M, P> {
         M: Parameterised<N, P>,
     {
         let mut p = self.params;
-        for (v, friction) in p.iter_mut().zip(M::FRICTION) {
+        for (v, friction) in p.iter_mut().zip(M::BASE_IS_FRICTION) {
             if friction {
                 *v = 0.0;
             }
@@ -85,7 +85,7 @@ impl<M, const P: usize> WithParameters<M, P> {
     where
         M: Parameterised<N, P>,
     {
-        if !M::FRICTION.iter().any(|f| *f) {
+        if !M::BASE_IS_FRICTION.iter().any(|f| *f) {
             return [0.0; N];
         }
         let zero = [0.0; N];
