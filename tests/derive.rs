@@ -64,7 +64,7 @@ const COVERED: [&str; 9] = [
     "workcell.urdf",
 ];
 
-fn check<const N: usize, D: symdyn_runtime::Dynamics<N>>(
+fn check<const N: usize, D: symdyn_runtime::Dynamics<N> + symdyn_runtime::Kinematics<N>>(
     model: &D,
     file: &str,
     selection: ChainSelection,
@@ -177,13 +177,13 @@ fn the_derived_puma_and_the_generated_crate_agree_bit_for_bit() {
 /// The derived type and `Interpreted::<N>` on the grouped DAGs run the same nodes of one
 /// pipeline (`Compiled`), the forward-dynamics program included: bit for bit at 10⁴ states
 /// (the derive never fuses: the runtime's `fma` is `a * b + c`).
-fn same_bits_as_interpreted<const N: usize, D: symdyn_runtime::Dynamics<N>>(
+fn same_bits_as_interpreted<const N: usize, D: symdyn_runtime::Derivatives<N>>(
     model: &D,
     file: &str,
     selection: ChainSelection,
 ) {
     use symdyn_compiler::{Dags, Interpreted};
-    use symdyn_runtime::Dynamics as _;
+    use symdyn_runtime::{Derivatives as _, Dynamics as _};
     let robot = load(&common::root().join("robots").join(file), &selection).unwrap();
     let interpreted = Interpreted::<N>::with_dags(&robot, Dags::Grouped).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(21);
@@ -197,6 +197,7 @@ fn same_bits_as_interpreted<const N: usize, D: symdyn_runtime::Dynamics<N>>(
         let same = |what: &str, a: &[f64], b: &[f64]| assert_eq!(bits(a), bits(b), "{}", at(what));
         same("torque", &model.torque(&q, &qd, &qdd), &interpreted.torque(&q, &qd, &qdd));
         same("gravity", &model.gravity(&q), &interpreted.gravity(&q));
+        same("bias", &model.bias(&q, &qd), &interpreted.bias(&q, &qd));
         same("inertia", model.inertia(&q).as_flattened(), interpreted.inertia(&q).as_flattened());
         let (a, b) =
             (model.forward_dynamics(&q, &qd, &tau), interpreted.forward_dynamics(&q, &qd, &tau));
@@ -207,9 +208,10 @@ fn same_bits_as_interpreted<const N: usize, D: symdyn_runtime::Dynamics<N>>(
             model.forward_derivatives(&q, &qd, &tau),
             interpreted.forward_derivatives(&q, &qd, &tau),
         );
-        same("forward_derivatives dq", a.0.as_flattened(), b.0.as_flattened());
-        same("forward_derivatives dqd", a.1.as_flattened(), b.1.as_flattened());
-        same("forward_derivatives dtau", a.2.as_flattened(), b.2.as_flattened());
+        same("forward_derivatives dq", a.dq.as_flattened(), b.dq.as_flattened());
+        same("forward_derivatives dqd", a.dqd.as_flattened(), b.dqd.as_flattened());
+        let (a, b) = (a.inverse_inertia, b.inverse_inertia);
+        same("forward_derivatives dtau", a.as_flattened(), b.as_flattened());
     }
 }
 
@@ -238,8 +240,8 @@ fn the_generated_crate_carries_the_runtime_kernel_verbatim() {
     assert_eq!(read("generated/puma560/src/trig.rs"), read("runtime/src/trig.rs"));
 }
 
-/// `WithParameters` over a derived type with its own `PARAMETERS` against its `Dynamics`,
-/// and `regressor · PARAMETERS` against `torque_with`, at random states.
+/// `WithParameters` over a derived type with its own `BASE_VALUES` against its `Dynamics`,
+/// and `regressor · BASE_VALUES` against `torque_with`, at random states.
 fn check_parameterised<const N: usize, const P: usize, D>(model: D, seed: u64)
 where
     D: symdyn_runtime::Dynamics<N> + symdyn_runtime::Parameterised<N, P> + Copy,
@@ -251,7 +253,7 @@ where
             assert!((g - w).abs() <= 1e-9 * scale, "{what}: {g} vs {w}");
         }
     };
-    let with = WithParameters::new(model, D::PARAMETERS);
+    let with = WithParameters::new(model, D::BASE_VALUES);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     for _ in 0..200 {
         let q: [f64; N] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
@@ -263,8 +265,8 @@ where
         near("inertia", with.inertia(&q).as_flattened(), model.inertia(&q).as_flattened());
         let y = model.regressor(&q, &qd, &qdd);
         let yp: [f64; N] =
-            std::array::from_fn(|i| y[i].iter().zip(&D::PARAMETERS).map(|(a, b)| a * b).sum());
-        near("regressor", &yp, &model.torque_with(&D::PARAMETERS, &q, &qd, &qdd));
+            std::array::from_fn(|i| y[i].iter().zip(&D::BASE_VALUES).map(|(a, b)| a * b).sum());
+        near("regressor", &yp, &model.torque_with(&D::BASE_VALUES, &q, &qd, &qdd));
     }
 }
 
@@ -287,13 +289,13 @@ fn with_friction_the_derived_torque_with_adds_the_motors_friction() {
     // the model's direction-dependent values), computed here from the model directly.
     let path = common::root().join("robots/puma560.yaml");
     let robot = load(&path, &ChainSelection::default()).unwrap();
-    assert!(PumaFriction::PARAM_IS_FRICTION.iter().any(|f| *f));
+    assert!(PumaFriction::BASE_IS_FRICTION.iter().any(|f| *f));
     let mut rng = ChaCha8Rng::seed_from_u64(77);
     for _ in 0..500 {
         let q: [f64; 6] = core::array::from_fn(|_| rng.random_range(-3.0..3.0));
         let qd: [f64; 6] = core::array::from_fn(|_| rng.random_range(-2.0..2.0));
         let qdd: [f64; 6] = core::array::from_fn(|_| rng.random_range(-2.0..2.0));
-        let p = PumaFriction::PARAMETERS;
+        let p = PumaFriction::BASE_VALUES;
         let with = PumaFriction::torque_with(&p, &q, &qd, &qdd);
         let rigid = PumaFriction::torque(&q, &qd, &qdd);
         let y = PumaFriction::regressor(&q, &qd, &qdd);
@@ -320,26 +322,25 @@ fn with_friction_the_derived_torque_with_adds_the_motors_friction() {
 
 #[test]
 fn the_derived_trait_forwards_the_derivative_family() {
-    use symdyn_runtime::Dynamics;
+    use symdyn_runtime::{Derivatives, Dynamics, ForwardDerivatives, TorqueDerivatives};
     let (q, qd, qdd) = (
         [0.1, 0.7, -2.2, 0.4, 0.9, -1.3],
         [0.8, -0.5, 1.1, 2.0, -1.7, 3.0],
         [1.5, -2.0, 3.0, -4.0, 5.0, -6.0],
     );
     let tau = PumaFriction::torque(&q, &qd, &qdd);
-    assert_eq!(
-        PumaFriction.torque_derivatives(&q, &qd, &qdd),
-        PumaFriction::torque_derivatives(&q, &qd, &qdd)
-    );
+    let (dq, dqd) = PumaFriction::torque_derivatives(&q, &qd, &qdd);
+    assert_eq!(PumaFriction.torque_derivatives(&q, &qd, &qdd), TorqueDerivatives { dq, dqd });
     assert_eq!(
         PumaFriction.forward_dynamics(&q, &qd, &tau),
         PumaFriction::forward_dynamics(&q, &qd, &tau)
     );
     assert_eq!(PumaFriction.inverse_inertia(&q), PumaFriction::inverse_inertia(&q));
     assert_eq!(PumaFriction.coriolis_matrix(&q, &qd), PumaFriction::coriolis_matrix(&q, &qd));
+    let (dq, dqd, inverse_inertia) = PumaFriction::forward_derivatives(&q, &qd, &tau);
     assert_eq!(
         PumaFriction.forward_derivatives(&q, &qd, &tau),
-        PumaFriction::forward_derivatives(&q, &qd, &tau)
+        ForwardDerivatives { dq, dqd, inverse_inertia }
     );
     close("forward_dynamics", &PumaFriction.forward_dynamics(&q, &qd, &tau), &qdd, 1e-12);
 }

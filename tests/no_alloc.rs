@@ -9,7 +9,9 @@ use std::cell::Cell;
 mod common;
 
 use symdyn_macros::Dynamics;
-use symdyn_runtime::{Dynamics as _, Parameterised as _, WithParameters};
+use symdyn_runtime::{
+    Derivatives as _, Dynamics as _, Kinematics as _, Parameterised as _, WithParameters,
+};
 
 struct Counting;
 
@@ -76,12 +78,20 @@ fn generated_code_and_runtime_calls_never_allocate() {
         sink += <Arm7 as symdyn_runtime::Dynamics<7>>::gravity(&Arm7, &q7)[1];
         // The parameterised side: the regressor, torque_with, and WithParameters.
         sink += puma560::regressor(&q, &qd, &qd)[1][2];
-        sink += puma560::torque_with(&puma560::PARAMETERS, &q, &qd, &qd)[0];
+        sink += puma560::torque_with(&puma560::BASE_VALUES, &q, &qd, &qd)[0];
         sink += Puma.regressor(&q, &qd, &qd)[0][0] + Arm7.regressor(&q7, &q7, &q7)[6][0];
-        let identified = WithParameters::new(Puma, puma560::PARAMETERS);
+        let identified = WithParameters::new(Puma, puma560::BASE_VALUES);
         sink += identified.torque(&q, &qd, &qd)[0] + identified.gravity(&q)[1];
         sink += identified.inertia(&q)[2][2] + identified.coriolis(&q, &qd)[3];
         sink += identified.friction_torque(&q, &qd)[0] + identified.kinetic_energy(&q, &qd);
+        // The derivative family: generated, WithParameters' exact one, finite differences.
+        sink += Puma.forward_derivatives(&q, &qd, &qd).dq[0][0] + Puma.bias(&q, &qd)[0];
+        sink += identified.torque_derivatives(&q, &qd, &qd).dqd[1][1];
+        sink += identified.coriolis_matrix(&q, &qd)[0][1];
+        sink += identified.forward_derivatives(&q, &qd, &qd).inverse_inertia[2][2];
+        let approx = symdyn_runtime::FiniteDifferences::new(Puma);
+        sink += approx.torque_derivatives(&q, &qd, &qd).dq[0][0];
+        sink += approx.forward_derivatives(&q, &qd, &qd).dqd[3][3];
     }
     std::hint::black_box(sink);
     assert_eq!(allocations(), before, "a generated function or runtime call allocated");
@@ -96,7 +106,7 @@ fn the_runtime_models_never_allocate() {
     let mut dvl = DigitalVelocityLoop::new(0.02, 0.02, 0.85);
     let q = Quintic { start: 0.0, end: 0.5, duration: 0.5 };
     let mut arm: Arm<6, Puma> = Arm::new(Puma, [0.1; 6], [(1.0, Friction::NONE); 6]);
-    let identified = WithParameters::new(Puma, puma560::PARAMETERS);
+    let identified = WithParameters::new(Puma, puma560::BASE_VALUES);
     let mut arm_identified = Arm::new(identified, [0.1; 6], [(1.0, Friction::NONE); 6]);
     let mut sink = 0.0;
     for k in 0..1000 {

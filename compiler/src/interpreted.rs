@@ -89,6 +89,8 @@ pub struct Interpreted<const N: usize> {
     /// `M` row-major, every entry (the two triangles are the same nodes).
     inertia: Tape,
     coriolis: Tape,
+    /// `C q̇ + G`, one pass.
+    bias: Tape,
     jacobian0: Tape,
     fkine: Tape,
     /// `∂τ/∂q` then `∂τ/∂q̇`, row-major.
@@ -139,6 +141,7 @@ impl<const N: usize> Interpreted<N> {
             gravity: tape("gravity"),
             inertia: tape("inertia"),
             coriolis: tape("coriolis"),
+            bias: tape("bias"),
             jacobian0: tape("jacobian0"),
             fkine: tape("fkine"),
             torque_derivatives: tape("torque_derivatives"),
@@ -201,15 +204,15 @@ impl<const N: usize> Dynamics<N> for Interpreted<N> {
         out
     }
 
-    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
-        let mut out = [0.0; N];
-        self.run(&self.gravity, q, &[0.0; N], &[0.0; N], &mut out);
-        out
-    }
-
     fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
         let mut out = [[0.0; N]; N];
         self.run(&self.inertia, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
+        out
+    }
+
+    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+        let mut out = [0.0; N];
+        self.run(&self.gravity, q, &[0.0; N], &[0.0; N], &mut out);
         out
     }
 
@@ -219,15 +222,9 @@ impl<const N: usize> Dynamics<N> for Interpreted<N> {
         out
     }
 
-    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
-        let mut out = [[0.0; N]; 6];
-        self.run(&self.jacobian0, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
-        out
-    }
-
-    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
-        let mut out = [[0.0; 4]; 4];
-        self.run(&self.fkine, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
+    fn bias(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+        let mut out = [0.0; N];
+        self.run(&self.bias, q, qd, &[0.0; N], &mut out);
         out
     }
 
@@ -242,13 +239,49 @@ impl<const N: usize> Dynamics<N> for Interpreted<N> {
         self.run(&self.inverse_inertia, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
         out
     }
+}
 
+impl<const N: usize> symdyn_runtime::Kinematics<N> for Interpreted<N> {
+    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+        let mut out = [[0.0; N]; 6];
+        self.run(&self.jacobian0, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
+        out
+    }
+
+    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+        let mut out = [[0.0; 4]; 4];
+        self.run(&self.fkine, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
+        out
+    }
+}
+
+impl<const N: usize> symdyn_runtime::Derivatives<N> for Interpreted<N> {
+    fn torque_derivatives(
+        &self,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+    ) -> symdyn_runtime::TorqueDerivatives<N> {
+        let mut out = [[[0.0; N]; N]; 2];
+        self.run(&self.torque_derivatives, q, qd, qdd, out.as_flattened_mut().as_flattened_mut());
+        let [dq, dqd] = out;
+        symdyn_runtime::TorqueDerivatives { dq, dqd }
+    }
+
+    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+        let mut out = [[0.0; N]; N];
+        self.run(&self.coriolis_matrix, q, qd, &[0.0; N], out.as_flattened_mut());
+        out
+    }
+
+    /// The forward-dynamics program's `−M⁻¹ ∂τ/∂q`, `−M⁻¹ ∂τ/∂qd` and `M⁻¹` (one tape, the
+    /// crate's nodes).
     fn forward_derivatives(
         &self,
         q: &[f64; N],
         qd: &[f64; N],
         tau: &[f64; N],
-    ) -> ([[f64; N]; N], [[f64; N]; N], [[f64; N]; N]) {
+    ) -> symdyn_runtime::ForwardDerivatives<N> {
         let mut out = [[[0.0; N]; N]; 3];
         self.run_forward(
             &self.forward_derivatives,
@@ -257,26 +290,8 @@ impl<const N: usize> Dynamics<N> for Interpreted<N> {
             tau,
             out.as_flattened_mut().as_flattened_mut(),
         );
-        let [dq, dqd, minv] = out;
-        (dq, dqd, minv)
-    }
-
-    fn torque_derivatives(
-        &self,
-        q: &[f64; N],
-        qd: &[f64; N],
-        qdd: &[f64; N],
-    ) -> ([[f64; N]; N], [[f64; N]; N]) {
-        let mut out = [[[0.0; N]; N]; 2];
-        self.run(&self.torque_derivatives, q, qd, qdd, out.as_flattened_mut().as_flattened_mut());
-        let [dq, dqd] = out;
-        (dq, dqd)
-    }
-
-    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
-        let mut out = [[0.0; N]; N];
-        self.run(&self.coriolis_matrix, q, qd, &[0.0; N], out.as_flattened_mut());
-        out
+        let [dq, dqd, inverse_inertia] = out;
+        symdyn_runtime::ForwardDerivatives { dq, dqd, inverse_inertia }
     }
 }
 

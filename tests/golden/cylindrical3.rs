@@ -137,6 +137,31 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     [fma(q3, 4.0 * x1, -x1), 0.0, 2.0 * fma(-q3, x0, 0.25 * x0)]
 }
 
+/// The bias torques `C(q, qd) qd + G(q)` (Pinocchio's `nonLinearEffects`): `torque` at
+/// zero acceleration, from one pass.
+///
+/// Cost: 14 multiplications, 7 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
+    let x1 = qd1 * qd1;
+    let x2 = fma(2.0, qd1 * qd3, x0);
+    [
+        fma(-0.4, x0, fma(-0.5, x2, q3 * (2.0 * x2))),
+        58.49275298708159,
+        2.0
+            * fma(
+                0.25,
+                x1,
+                -fma(q3, x1, -fma(0.9793658173053843, c1, 0.48784621451032706 * s1)),
+            ),
+    ]
+}
+
 /// The manipulator Jacobian of the tool-frame origin in world axes, rows
 /// `vx vy vz wx wy wz`.
 ///
@@ -331,11 +356,11 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
 /// origin in its frame, per joint the armature `Ia` (names in `STANDARD_NAMES`).
 #[rustfmt::skip]
-pub const STANDARD: usize = 33;
+pub const STANDARD_COUNT: usize = 33;
 
 /// The standard parameters' names.
 #[rustfmt::skip]
-pub const STANDARD_NAMES: [&str; STANDARD] = [
+pub const STANDARD_NAMES: [&str; STANDARD_COUNT] = [
     "XX1",
     "XY1",
     "XZ1",
@@ -373,7 +398,7 @@ pub const STANDARD_NAMES: [&str; STANDARD] = [
 
 /// The standard parameters' values in the model file.
 #[rustfmt::skip]
-pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
+pub const STANDARD_VALUES: [f64; STANDARD_COUNT] = [
     0.3,
     0.0,
     0.0,
@@ -412,11 +437,11 @@ pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
 /// Number of base parameters: the independent combinations of standard ones the torque
 /// depends on (found from the sum-of-products form).
 #[rustfmt::skip]
-pub const PARAMS: usize = 9;
+pub const BASE_COUNT: usize = 9;
 
 /// The base parameters' names (`R` marks one with others folded in).
 #[rustfmt::skip]
-pub const PARAM_NAMES: [&str; PARAMS] = [
+pub const BASE_NAMES: [&str; BASE_COUNT] = [
     "ZZR1",
     "MXR1",
     "MYR1",
@@ -439,16 +464,26 @@ pub const PARAM_NAMES: [&str; PARAMS] = [
 /// - `M3 = M3`
 /// - `Ia3 = Ia3`
 #[rustfmt::skip]
-pub const PARAMETERS: [f64; PARAMS] = [1.245, -0.4, 0.0, 4.0, 28.8, 0.0, -0.5, 2.0, 6.4];
+pub const BASE_VALUES: [f64; BASE_COUNT] = [
+    1.245,
+    -0.4,
+    0.0,
+    4.0,
+    28.8,
+    0.0,
+    -0.5,
+    2.0,
+    6.4,
+];
 
 /// Which base parameters are friction coefficients (the rigid-body functions ignore them).
 #[rustfmt::skip]
-pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
+pub const BASE_IS_FRICTION: [bool; BASE_COUNT] = [
     false, false, false, false, false, false, false, false, false,
 ];
 
 /// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
-/// base parameter (`PARAM_NAMES`).
+/// base parameter (`BASE_NAMES`).
 ///
 /// Cost: 10 multiplications, 9 additions, 2 sin/cos.
 #[must_use]
@@ -457,7 +492,7 @@ pub fn regressor(
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
-) -> [[f64; PARAMS]; DOF] {
+) -> [[f64; BASE_COUNT]; DOF] {
     let [q1, _, q3] = *q;
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
@@ -477,14 +512,14 @@ pub fn regressor(
     ]
 }
 
-/// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
+/// Joint torques for base parameters `p` (`BASE_VALUES` gives `torque`): the recursion of
 /// `torque` with the parameters as inputs.
 ///
 /// Cost: 25 multiplications, 19 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with(
-    p: &[f64; PARAMS],
+    p: &[f64; BASE_COUNT],
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
@@ -508,11 +543,66 @@ pub fn torque_with(
     ]
 }
 
+/// `(∂τ/∂q, ∂τ/∂qd)` of `torque_with` at base parameters `p`, friction terms left out
+/// (exact for `p` without friction: the derivatives of the rigid-body torque `p` gives),
+/// row i = joint torque i, column j = variable j. Differentiated symbolically (forward
+/// mode), then factored.
+///
+/// Cost: 33 multiplications, 18 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_with_derivatives(
+    p: &[f64; BASE_COUNT],
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let [_, p1, p2, _, _, p5, p6, p7, _] = *p;
+    let [q1, _, q3] = *q;
+    let [qd1, _, qd3] = *qd;
+    let [qdd1, _, _] = *qdd;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = fma(0.9793658173053843, c1, 0.48784621451032706 * s1);
+    let x1 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
+    let x2 = qd1 * qd1;
+    let x3 = qdd1 * p6;
+    let x4 = p5 * x2;
+    let x5 = 2.0 * qd1;
+    let x6 = p6 * x5;
+    let x7 = q3 * x5;
+    let x8 = 2.0 * qd3;
+    (
+        [
+            [
+                -(fma(p1, x0, p2 * x1) + fma(q3, p7 * x0, fma(p6, x0, p5 * x1))),
+                0.0,
+                x3 + x4
+                    + fma(
+                        q3,
+                        qdd1 * p7,
+                        fma(p7, fma(2.0, qd1 * qd3, fma(qdd1, q3, x1)), x3 - x4),
+                    ),
+            ],
+            [0.0, 0.0, 0.0],
+            [p7 * x1, 0.0, -(p7 * x2)],
+        ],
+        [
+            [
+                fma(q3, fma(p7, x8, -(p5 * x5)), fma(p6, x8, p5 * x7)),
+                0.0,
+                fma(q3, p7 * x5, x6),
+            ],
+            [0.0, 0.0, 0.0],
+            [-fma(p7, x7, x6), 0.0, 0.0],
+        ],
+    )
+}
+
 /// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a
 /// changed link enters here, then `torque_with`.
 #[must_use]
 #[rustfmt::skip]
-pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
+pub fn base_parameters(standard: &[f64; STANDARD_COUNT]) -> [f64; BASE_COUNT] {
     let [_, _, _, _, _, s5, s6, s7, _, _, s10, _, _, _, _, _, s16, s17, s18, _, s20, s21,
     _, _, _, s25, _, _, s28, _, s30, s31, s32] = *standard;
     [s5 + s10 + s16 + s25, s6 - s18, s7 + s17, s20, s21, s28, s30, s31, s32]
@@ -864,7 +954,7 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
 #[rustfmt::skip]
 pub mod na {
     use nalgebra::{SMatrix, SVector};
-    use super::{Coefficients, DOF, PARAMS, STANDARD};
+    use super::{BASE_COUNT, Coefficients, DOF, STANDARD_COUNT};
 
     /// [`torque`](super::torque) with nalgebra types.
     #[inline]
@@ -902,6 +992,14 @@ pub mod na {
         SVector::from(r)
     }
 
+    /// [`bias`](super::bias) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn bias(q: &SVector<f64, DOF>, qd: &SVector<f64, DOF>) -> SVector<f64, DOF> {
+        let r = super::bias(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+
     /// [`jacobian0`](super::jacobian0) with nalgebra types.
     #[inline]
     #[must_use]
@@ -925,16 +1023,16 @@ pub mod na {
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
-    ) -> SMatrix<f64, DOF, PARAMS> {
+    ) -> SMatrix<f64, DOF, BASE_COUNT> {
         let r = super::regressor(&(*q).into(), &(*qd).into(), &(*qdd).into());
-        SMatrix::<f64, PARAMS, DOF>::from(r).transpose()
+        SMatrix::<f64, BASE_COUNT, DOF>::from(r).transpose()
     }
 
     /// [`torque_with`](super::torque_with) with nalgebra types.
     #[inline]
     #[must_use]
     pub fn torque_with(
-        p: &SVector<f64, PARAMS>,
+        p: &SVector<f64, BASE_COUNT>,
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
@@ -948,10 +1046,33 @@ pub mod na {
         SVector::from(r)
     }
 
+    /// [`torque_with_derivatives`](super::torque_with_derivatives) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque_with_derivatives(
+        p: &SVector<f64, BASE_COUNT>,
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> (SMatrix<f64, DOF, DOF>, SMatrix<f64, DOF, DOF>) {
+        let (r0, r1) = super::torque_with_derivatives(
+            &(*p).into(),
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+        );
+        (
+            SMatrix::<f64, DOF, DOF>::from(r0).transpose(),
+            SMatrix::<f64, DOF, DOF>::from(r1).transpose(),
+        )
+    }
+
     /// [`base_parameters`](super::base_parameters) with nalgebra types.
     #[inline]
     #[must_use]
-    pub fn base_parameters(standard: &SVector<f64, STANDARD>) -> SVector<f64, PARAMS> {
+    pub fn base_parameters(
+        standard: &SVector<f64, STANDARD_COUNT>,
+    ) -> SVector<f64, BASE_COUNT> {
         let r = super::base_parameters(&(*standard).into());
         SVector::from(r)
     }

@@ -126,6 +126,21 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     [fma(-s2, 0.5 * (x0 * x0), x1), x1]
 }
 
+/// The bias torques `C(q, qd) qd + G(q)` (Pinocchio's `nonLinearEffects`): `torque` at
+/// zero acceleration, from one pass.
+///
+/// Cost: 10 multiplications, 5 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = qd1 + qd2;
+    let x1 = 0.5 * fma(-s2, fma(9.81, s1, -(qd1 * qd1)), c2 * (9.81 * c1));
+    [fma(19.62, c1, fma(-s2, 0.5 * (x0 * x0), x1)), x1]
+}
+
 /// The manipulator Jacobian of the tool-frame origin in world axes, rows
 /// `vx vy vz wx wy wz`.
 ///
@@ -265,11 +280,11 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
 /// origin in its frame, per joint the armature `Ia` (names in `STANDARD_NAMES`).
 #[rustfmt::skip]
-pub const STANDARD: usize = 22;
+pub const STANDARD_COUNT: usize = 22;
 
 /// The standard parameters' names.
 #[rustfmt::skip]
-pub const STANDARD_NAMES: [&str; STANDARD] = [
+pub const STANDARD_NAMES: [&str; STANDARD_COUNT] = [
     "XX1",
     "XY1",
     "XZ1",
@@ -296,7 +311,7 @@ pub const STANDARD_NAMES: [&str; STANDARD] = [
 
 /// The standard parameters' values in the model file.
 #[rustfmt::skip]
-pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
+pub const STANDARD_VALUES: [f64; STANDARD_COUNT] = [
     0.0,
     0.0,
     0.0,
@@ -324,11 +339,11 @@ pub const STANDARD_PARAMETERS: [f64; STANDARD] = [
 /// Number of base parameters: the independent combinations of standard ones the torque
 /// depends on (found from the sum-of-products form).
 #[rustfmt::skip]
-pub const PARAMS: usize = 7;
+pub const BASE_COUNT: usize = 7;
 
 /// The base parameters' names (`R` marks one with others folded in).
 #[rustfmt::skip]
-pub const PARAM_NAMES: [&str; PARAMS] = [
+pub const BASE_NAMES: [&str; BASE_COUNT] = [
     "ZZR1",
     "MXR1",
     "MY1",
@@ -347,7 +362,7 @@ pub const PARAM_NAMES: [&str; PARAMS] = [
 /// - `MY2 = MY2`
 /// - `Ia2 = Ia2`
 #[rustfmt::skip]
-pub const PARAMETERS: [f64; PARAMS] = [
+pub const BASE_VALUES: [f64; BASE_COUNT] = [
     1.6666666666666665,
     2.0,
     0.0,
@@ -359,12 +374,12 @@ pub const PARAMETERS: [f64; PARAMS] = [
 
 /// Which base parameters are friction coefficients (the rigid-body functions ignore them).
 #[rustfmt::skip]
-pub const PARAM_IS_FRICTION: [bool; PARAMS] = [
+pub const BASE_IS_FRICTION: [bool; BASE_COUNT] = [
     false, false, false, false, false, false, false,
 ];
 
 /// The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =
-/// base parameter (`PARAM_NAMES`).
+/// base parameter (`BASE_NAMES`).
 ///
 /// Cost: 12 multiplications, 10 additions, 4 sin/cos.
 #[must_use]
@@ -373,7 +388,7 @@ pub fn regressor(
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
-) -> [[f64; PARAMS]; DOF] {
+) -> [[f64; BASE_COUNT]; DOF] {
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
     let [qdd1, qdd2] = *qdd;
@@ -401,14 +416,14 @@ pub fn regressor(
     ]
 }
 
-/// Joint torques for base parameters `p` (`PARAMETERS` gives `torque`): the recursion of
+/// Joint torques for base parameters `p` (`BASE_VALUES` gives `torque`): the recursion of
 /// `torque` with the parameters as inputs.
 ///
 /// Cost: 21 multiplications, 16 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn torque_with(
-    p: &[f64; PARAMS],
+    p: &[f64; BASE_COUNT],
     q: &[f64; DOF],
     qd: &[f64; DOF],
     qdd: &[f64; DOF],
@@ -433,11 +448,55 @@ pub fn torque_with(
     ]
 }
 
+/// `(∂τ/∂q, ∂τ/∂qd)` of `torque_with` at base parameters `p`, friction terms left out
+/// (exact for `p` without friction: the derivatives of the rigid-body torque `p` gives),
+/// row i = joint torque i, column j = variable j. Differentiated symbolically (forward
+/// mode), then factored.
+///
+/// Cost: 34 multiplications, 19 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn torque_with_derivatives(
+    p: &[f64; BASE_COUNT],
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let [_, p1, p2, _, p4, p5, _] = *p;
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let [qdd1, qdd2] = *qdd;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = 9.81 * s1;
+    let x1 = 9.81 * c1;
+    let x2 = fma(-qd1, qd1, x0);
+    let x3 = qdd1 + x1;
+    let x4 = qd1 + qd2;
+    let x5 = qdd1 + qdd2;
+    let x6 = x4 * x4;
+    let x7 = fma(p4, fma(s2, x1, c2 * x0), p5 * fma(c2, x1, -(s2 * x0)));
+    let x8 = fma(p4, fma(c2, x2, s2 * x3), p5 * fma(-s2, x2, c2 * x3));
+    let x9 = 2.0 * qd1;
+    let x10 = 2.0 * x4;
+    let x11 = fma(p4, s2 * x9, p5 * (c2 * x9));
+    let x12 = -fma(s2, p4 * x10, c2 * (p5 * x10));
+    (
+        [
+            [
+                -(fma(p1, x0, p2 * x1) + x7),
+                -(fma(c2, fma(p4, x6, p5 * x5), s2 * fma(p4, x5, -(p5 * x6))) + x8),
+            ],
+            [-x7, -x8],
+        ],
+        [[x11 + x12, x12], [x11, 0.0]],
+    )
+}
+
 /// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a
 /// changed link enters here, then `torque_with`.
 #[must_use]
 #[rustfmt::skip]
-pub fn base_parameters(standard: &[f64; STANDARD]) -> [f64; PARAMS] {
+pub fn base_parameters(standard: &[f64; STANDARD_COUNT]) -> [f64; BASE_COUNT] {
     let [_, _, _, _, _, s5, s6, s7, _, _, s10, _, _, _, _, _, s16, s17, s18, _, s20, s21,
     ] = *standard;
     [s5 + s10 + s20, s6 + s20, s7, s16, s17, s18, s21]
@@ -731,7 +790,7 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
 #[rustfmt::skip]
 pub mod na {
     use nalgebra::{SMatrix, SVector};
-    use super::{Coefficients, DOF, PARAMS, STANDARD};
+    use super::{BASE_COUNT, Coefficients, DOF, STANDARD_COUNT};
 
     /// [`torque`](super::torque) with nalgebra types.
     #[inline]
@@ -769,6 +828,14 @@ pub mod na {
         SVector::from(r)
     }
 
+    /// [`bias`](super::bias) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn bias(q: &SVector<f64, DOF>, qd: &SVector<f64, DOF>) -> SVector<f64, DOF> {
+        let r = super::bias(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+
     /// [`jacobian0`](super::jacobian0) with nalgebra types.
     #[inline]
     #[must_use]
@@ -792,16 +859,16 @@ pub mod na {
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
-    ) -> SMatrix<f64, DOF, PARAMS> {
+    ) -> SMatrix<f64, DOF, BASE_COUNT> {
         let r = super::regressor(&(*q).into(), &(*qd).into(), &(*qdd).into());
-        SMatrix::<f64, PARAMS, DOF>::from(r).transpose()
+        SMatrix::<f64, BASE_COUNT, DOF>::from(r).transpose()
     }
 
     /// [`torque_with`](super::torque_with) with nalgebra types.
     #[inline]
     #[must_use]
     pub fn torque_with(
-        p: &SVector<f64, PARAMS>,
+        p: &SVector<f64, BASE_COUNT>,
         q: &SVector<f64, DOF>,
         qd: &SVector<f64, DOF>,
         qdd: &SVector<f64, DOF>,
@@ -815,10 +882,33 @@ pub mod na {
         SVector::from(r)
     }
 
+    /// [`torque_with_derivatives`](super::torque_with_derivatives) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn torque_with_derivatives(
+        p: &SVector<f64, BASE_COUNT>,
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+    ) -> (SMatrix<f64, DOF, DOF>, SMatrix<f64, DOF, DOF>) {
+        let (r0, r1) = super::torque_with_derivatives(
+            &(*p).into(),
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+        );
+        (
+            SMatrix::<f64, DOF, DOF>::from(r0).transpose(),
+            SMatrix::<f64, DOF, DOF>::from(r1).transpose(),
+        )
+    }
+
     /// [`base_parameters`](super::base_parameters) with nalgebra types.
     #[inline]
     #[must_use]
-    pub fn base_parameters(standard: &SVector<f64, STANDARD>) -> SVector<f64, PARAMS> {
+    pub fn base_parameters(
+        standard: &SVector<f64, STANDARD_COUNT>,
+    ) -> SVector<f64, BASE_COUNT> {
         let r = super::base_parameters(&(*standard).into());
         SVector::from(r)
     }

@@ -69,7 +69,7 @@ fn space_items(text: &str) -> String {
     out
 }
 
-/// The six functions' items in `style` (unformatted source).
+/// The contract functions' items in `style` (unformatted source): the six, and `bias`.
 pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
     let n = dynamics.dof();
     let ops = |f: &str| {
@@ -114,6 +114,17 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             doc: format!("Coriolis and centripetal torques `C(q, qd) qd`.{}", ops("coriolis")),
             inputs: all(true, false),
             roots: dynamics.coriolis.clone(),
+            shape: Shape::Vector,
+            extra: Extra::default(),
+        },
+        Function {
+            name: "bias",
+            doc: format!(
+                "The bias torques `C(q, qd) qd + G(q)` (Pinocchio's `nonLinearEffects`): `torque` at\nzero acceleration, from one pass.{}",
+                ops("bias")
+            ),
+            inputs: all(true, false),
+            roots: dynamics.bias.clone(),
             shape: Shape::Vector,
             extra: Extra::default(),
         },

@@ -5,7 +5,7 @@ use std::fmt::Write;
 
 use super::Style;
 use super::function::{self, Extra, Function, Inputs, Shape};
-use crate::expr::Var;
+use crate::expr::{ExprId, Var};
 use crate::regressor::{Kind, Law, Regressor};
 
 /// The items in `style` (unformatted source).
@@ -22,23 +22,23 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     let friction = reg.standard.iter().any(|x| matches!(x.kind, Kind::Friction { .. }));
     let _ = writeln!(
         s,
-        "/// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame\n/// origin in its frame, per joint the armature `Ia`{} (names in `STANDARD_NAMES`).\n#[rustfmt::skip]\n{vis} const STANDARD: usize = {};",
+        "/// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame\n/// origin in its frame, per joint the armature `Ia`{} (names in `STANDARD_NAMES`).\n#[rustfmt::skip]\n{vis} const STANDARD_COUNT: usize = {};",
         if friction { " and friction" } else { "" },
         reg.standard.len()
     );
     let _ = writeln!(
         s,
-        "/// The standard parameters' names.\n#[rustfmt::skip]\n{vis} const STANDARD_NAMES: [&str; {prefix}STANDARD] = [{}];",
+        "/// The standard parameters' names.\n#[rustfmt::skip]\n{vis} const STANDARD_NAMES: [&str; {prefix}STANDARD_COUNT] = [{}];",
         names(&mut reg.standard.iter().map(|x| x.name.clone()))
     );
     let _ = writeln!(
         s,
-        "/// The standard parameters' values in the model file.\n#[rustfmt::skip]\n{vis} const STANDARD_PARAMETERS: [f64; {prefix}STANDARD] = [{}];",
+        "/// The standard parameters' values in the model file.\n#[rustfmt::skip]\n{vis} const STANDARD_VALUES: [f64; {prefix}STANDARD_COUNT] = [{}];",
         floats(&mut reg.standard.iter().map(|x| x.value))
     );
     let _ = writeln!(
         s,
-        "/// Number of base parameters: the independent combinations of standard ones the torque\n/// depends on ({}).\n#[rustfmt::skip]\n{vis} const PARAMS: usize = {p};",
+        "/// Number of base parameters: the independent combinations of standard ones the torque\n/// depends on ({}).\n#[rustfmt::skip]\n{vis} const BASE_COUNT: usize = {p};",
         match reg.grouping {
             crate::regressor::Grouping::Symbolic => "found from the sum-of-products form",
             crate::regressor::Grouping::Sampled =>
@@ -47,7 +47,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     );
     let _ = writeln!(
         s,
-        "/// The base parameters' names (`R` marks one with others folded in).\n#[rustfmt::skip]\n{vis} const PARAM_NAMES: [&str; {prefix}PARAMS] = [{}];",
+        "/// The base parameters' names (`R` marks one with others folded in).\n#[rustfmt::skip]\n{vis} const BASE_NAMES: [&str; {prefix}BASE_COUNT] = [{}];",
         names(&mut reg.base.iter().map(|b| b.name.clone()))
     );
     let _ = writeln!(s, "/// Each base parameter in standard ones:");
@@ -56,12 +56,12 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     }
     let _ = writeln!(
         s,
-        "#[rustfmt::skip]\n{vis} const PARAMETERS: [f64; {prefix}PARAMS] = [{}];",
+        "#[rustfmt::skip]\n{vis} const BASE_VALUES: [f64; {prefix}BASE_COUNT] = [{}];",
         floats(&mut reg.base.iter().map(|b| b.value))
     );
     let _ = writeln!(
         s,
-        "/// Which base parameters are friction coefficients (the rigid-body functions ignore them).\n#[rustfmt::skip]\n{vis} const PARAM_IS_FRICTION: [bool; {prefix}PARAMS] = [{}];",
+        "/// Which base parameters are friction coefficients (the rigid-body functions ignore them).\n#[rustfmt::skip]\n{vis} const BASE_IS_FRICTION: [bool; {prefix}BASE_COUNT] = [{}];",
         reg.base
             .iter()
             .map(|b| matches!(reg.standard[b.terms[0].0].kind, Kind::Friction { .. }).to_string())
@@ -76,7 +76,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     let regressor = Function {
         name: "regressor",
         doc: format!(
-            "The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =\nbase parameter (`PARAM_NAMES`).\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
+            "The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =\nbase parameter (`BASE_NAMES`).\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
             c.mul, c.add, c.trig
         ),
         inputs: Inputs { qd: true, qdd: true, tau: false, params: None },
@@ -89,7 +89,7 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     let torque_with = Function {
         name: "torque_with",
         doc: format!(
-            "Joint torques for base parameters `p` (`PARAMETERS` gives `torque`{}): the recursion of\n`torque` with the parameters as inputs.\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
+            "Joint torques for base parameters `p` (`BASE_VALUES` gives `torque`{}): the recursion of\n`torque` with the parameters as inputs.\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
             if friction { " plus friction" } else { "" },
             c.mul,
             c.add,
@@ -103,6 +103,8 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
     s.push_str(&function::emit(&reg.arena, &regressor, n, &reg.offsets, style));
     s.push('\n');
     s.push_str(&function::emit(&reg.arena, &torque_with, n, &reg.offsets, style));
+    s.push('\n');
+    s.push_str(&torque_with_derivatives(reg, p, style));
     s.push('\n');
 
     // base_parameters: a linear map.
@@ -137,11 +139,52 @@ pub(crate) fn items(reg: &Regressor, style: &Style) -> String {
         .collect();
     let _ = writeln!(
         s,
-        "/// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a\n/// changed link enters here, then `torque_with`.\n#[must_use]\n#[rustfmt::skip]\n{vis} fn base_parameters(standard: &[f64; {prefix}STANDARD]) -> [f64; {prefix}PARAMS] {{\nlet [{}] = *standard;\n[{}]\n}}",
+        "/// The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a\n/// changed link enters here, then `torque_with`.\n#[must_use]\n#[rustfmt::skip]\n{vis} fn base_parameters(standard: &[f64; {prefix}STANDARD_COUNT]) -> [f64; {prefix}BASE_COUNT] {{\nlet [{}] = *standard;\n[{}]\n}}",
         unpack.join(", "),
         values.join(", ")
     );
     s
+}
+
+/// `torque_with_derivatives`: `(∂τ/∂q, ∂τ/∂qd)` of `torque_with`'s DAG (the rigid-body
+/// recursion in the base parameters; the friction terms are source around it, not nodes),
+/// forward mode (`expr::tangent`) in a copy of the regressor's arena, one sweep per
+/// variable. The seed of `∂/∂q_j` is `S_j → C_j`, `C_j → −S_j`, `q_j → 1` together: a
+/// revolute joint's angle enters only through `S_j, C_j` and a prismatic one's only
+/// through `q_j`, so the unused half is never reached.
+fn torque_with_derivatives(reg: &Regressor, p: usize, style: &Style) -> String {
+    let n = reg.dof();
+    let mut ar = reg.arena.clone();
+    // One tangent per variable: the q_j, then the qd_j; each gives column j of a matrix.
+    let mut columns: Vec<Vec<ExprId>> = Vec::with_capacity(2 * n);
+    for j in 0..n as u8 {
+        let (sj, cj, one) = (ar.var(Var::Sin(j)), ar.var(Var::Cos(j)), ar.one());
+        let minus_s = ar.neg(sj);
+        let seeds = [(Var::Sin(j), cj), (Var::Cos(j), minus_s), (Var::Q(j), one)];
+        columns.push(crate::expr::tangent(&mut ar, &reg.torque_with, &seeds));
+    }
+    for j in 0..n as u8 {
+        let one = ar.one();
+        columns.push(crate::expr::tangent(&mut ar, &reg.torque_with, &[(Var::Qd(j), one)]));
+    }
+    // Row-major: ∂τ/∂q, then ∂τ/∂qd.
+    let roots: Vec<ExprId> = columns
+        .chunks(n.max(1))
+        .flat_map(|matrix| (0..n).flat_map(move |i| matrix.iter().map(move |col| col[i])))
+        .collect();
+    let c = crate::expr::count_ops(&ar, &roots);
+    let f = Function {
+        name: "torque_with_derivatives",
+        doc: format!(
+            "`(∂τ/∂q, ∂τ/∂qd)` of `torque_with` at base parameters `p`, friction terms left out\n(exact for `p` without friction: the derivatives of the rigid-body torque `p` gives),\nrow i = joint torque i, column j = variable j. Differentiated symbolically (forward\nmode), then factored.\n\nCost: {} multiplications, {} additions, {} sin/cos.",
+            c.mul, c.add, c.trig
+        ),
+        inputs: Inputs { qd: true, qdd: true, tau: false, params: Some(p) },
+        roots,
+        shape: Shape::Squares(2),
+        extra: Extra::default(),
+    };
+    function::emit(&ar, &f, n, &reg.offsets, style)
 }
 
 /// The friction columns as source around the arena's expressions: per motor `k` with

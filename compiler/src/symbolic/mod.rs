@@ -120,6 +120,7 @@ impl SymbolicDynamics {
             "torque" => self.torque.clone(),
             "gravity" => self.gravity.clone(),
             "coriolis" => self.coriolis.clone(),
+            "bias" => self.bias.clone(),
             "inertia" => {
                 let n = self.dof();
                 (0..n)

@@ -2,7 +2,7 @@
 //! polynomial arithmetic written here independently of the crate's own.
 #![allow(dead_code)]
 
-use symdyn_runtime::{DigitalVelocityLoop, Drive, Friction};
+use symdyn_runtime::{DigitalVelocityLoop, Directional, Drive, Friction};
 
 /// Joint 6's drive (Table 2.13's motor constants) with the given motor friction.
 pub fn j6_drive(friction: Friction) -> Drive {
@@ -21,12 +21,9 @@ pub fn j6_drive(friction: Friction) -> Drive {
 
 /// Joint 6's motor friction (Table 2.12).
 pub const J6_FRICTION: Friction = Friction {
-    b_pos: 3.67e-5,
-    b_neg: 3.67e-5,
-    tc_pos: 3.96e-3,
-    tc_neg: -1.05e-2,
-    ts_pos: 5e-3,
-    ts_neg: -1.2e-2,
+    viscous: Directional::new(3.67e-5, 3.67e-5),
+    coulomb: Directional::new(3.96e-3, -1.05e-2),
+    stiction: Directional::new(5e-3, -1.2e-2),
 };
 
 /// The 50 Hz digital velocity loop whose PI gain puts the closed-loop real pole at 0.384
@@ -34,14 +31,14 @@ pub const J6_FRICTION: Friction = Friction {
 /// the estimator's `3/(2T)`.
 pub fn dvl(d: &Drive, j: f64) -> DigitalVelocityLoop {
     let t = 0.02;
-    let p = d.friction.b_pos / j;
-    let lead = d.km / d.friction.b_pos * (t - (1.0 - (-p * t).exp()) / p);
+    let p = d.friction.viscous.pos / j;
+    let lead = d.km / d.friction.viscous.pos * (t - (1.0 - (-p * t).exp()) / p);
     let k = symdyn_runtime::dvl_gain_for_real_pole(0.384, 0.1, 1.0).unwrap();
     DigitalVelocityLoop::new(t, k / (lead * 3.0 / (2.0 * t)), 0.85)
 }
 
 /// Joint 6's viscous friction alone.
-pub const J6_VISCOUS: Friction = Friction { b_pos: 3.67e-5, b_neg: 3.67e-5, ..Friction::NONE };
+pub const J6_VISCOUS: Friction = Friction::viscous(3.67e-5);
 
 /// Every entry of `got` is `want`'s to `tol` relative to the larger of 1 and `want`'s
 /// largest entry.
