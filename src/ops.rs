@@ -57,7 +57,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     }
     outln!(
         out,
-        "{}: {} joints, symbolic model built in {:.1} ms",
+        "{}: {} joints, every family compiled in {:.1} ms",
         robot.name,
         n,
         build_seconds * 1e3

@@ -18,22 +18,25 @@ pub struct FunctionCounts {
     pub terms: Result<Vec<usize>, String>,
     /// Seconds the expansion took.
     pub expand_seconds: f64,
-    /// Seconds the symbolic model took to build.
+    /// Seconds the pipeline (`Compiled::new`: every family) took.
     pub build_seconds: f64,
 }
 
-/// The functions `symdyn ops` lists, in order (the identification family after the six).
-const LISTED: [&str; 10] = [
+/// The functions `symdyn ops` lists, in order (the identification family after the
+/// contract's seven).
+const LISTED: [&str; 12] = [
     "torque",
     "gravity",
     "inertia",
     "coriolis",
     "jacobian0",
     "fkine",
+    "bias",
     "torque_derivatives",
     "coriolis_matrix",
     "forward_dynamics",
     "inverse_inertia",
+    "forward_derivatives",
 ];
 
 /// Counts every function of `robot` as `symdyn build` emits it (the pipeline's grouped
@@ -50,14 +53,14 @@ pub fn function_counts(robot: &Robot) -> Result<FunctionCounts, String> {
 /// identification family's counts).
 pub(crate) fn counts_of(compiled: &Compiled, build_seconds: f64) -> FunctionCounts {
     let mut counts: Vec<(&str, OpCount)> =
-        LISTED[..6].iter().map(|f| (*f, compiled.ops(f))).collect();
+        LISTED[..7].iter().map(|f| (*f, compiled.ops(f))).collect();
     if let Some(regressor) = &compiled.regressor {
         // The identification family (rigid-body parts, without friction columns).
         let (y, with) = regressor.ops();
         counts.push(("regressor", y));
         counts.push(("torque_with", with));
     }
-    counts.extend(LISTED[6..].iter().map(|f| (*f, compiled.ops(f))));
+    counts.extend(LISTED[7..].iter().map(|f| (*f, compiled.ops(f))));
     let general = &compiled.general;
     let start = std::time::Instant::now();
     // The expansion is combinatorial: a long chain may not fit. The counts of the factored

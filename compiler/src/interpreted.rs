@@ -59,10 +59,10 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
 /// and accelerations), `jacobian0`, `fkine`; and the exact derivative family of
 /// [`Derivatives`] rather than the trait's finite differences: `torque_derivatives`
 /// (`∂τ/∂q` by forward mode through the torque's DAG, `∂τ/∂q̇ = 2C`) and `coriolis_matrix`
-/// (the Christoffel-form `C` from `∂M/∂q`). `forward_dynamics` solves the interpreted `M`
-/// and bias `C q̇ + G` (one tape) by Cholesky ([`symdyn_runtime::solve_spd`]; NaN if `M` is
-/// not positive definite, where generated code runs an unrolled `LDLᵀ`);
-/// `inverse_inertia` and `forward_derivatives` are the trait's defaults on top of those.
+/// (the Christoffel-form `C` from `∂M/∂q`); and `forward_dynamics`, `inverse_inertia` and
+/// `forward_derivatives` run the pipeline's forward-dynamics program
+/// ([`ForwardProgram`](crate::ForwardProgram): the unrolled `LDLᵀ` the generated crate
+/// runs, NaN if `M` is not positive definite).
 ///
 /// Sines and cosines are the ones generated code computes (the runtime's `sin_cos_array`
 /// kernel) of `q_i + offset_i`, for revolute joints only (a prismatic joint's offset is
@@ -70,10 +70,9 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
 /// in the DAG's own association, as emitted code does: with [`Dags::Grouped`] and without
 /// FMA the model and the generated crate agree bit for bit.
 ///
-/// Each method runs only its own tape (one per function: torque; gravity; inertia;
-/// coriolis; jacobian0; fkine; `∂τ/∂q` with `∂τ/∂q̇`; the Coriolis matrix; `M` with the
-/// bias). A call allocates one scratch vector the length of its tape (the node values;
-/// `forward_dynamics` a second for `M` and the bias) and keeps no cache, so the model is
+/// Each method runs only its own tape (one per function of
+/// [`Compiled::roots`](crate::Compiled::roots)). A call allocates one scratch vector the
+/// length of its tape (the node values) and keeps no cache, so the model is
 /// `Send + Sync` and threads share nothing. Any state, finite or not, is evaluated
 /// without a panic: NaN in gives NaN out.
 #[derive(Debug, Clone)]

@@ -29,7 +29,9 @@ fn a_twelve_joint_chain_is_written_without_its_sum_of_products_functions() {
     for f in ["torque_culled", "coefficients", "torque_from"] {
         assert!(!lib.contains(&format!("pub fn {f}(")), "{f} written");
     }
-    assert!(lib.len() < 2_000_000, "{} bytes", lib.len());
+    // Bounded: every family unrolled (the forward derivatives 2n³ products, the derivatives of
+    // `torque_with` too) is about 2 MB at twelve joints; the sum of products would add 13 MB.
+    assert!(lib.len() < 3_000_000, "{} bytes", lib.len());
     assert!(
         file("README.md").contains("No `torque_culled`, `coefficients` or `torque_from`"),
         "the README does not say what is left out"

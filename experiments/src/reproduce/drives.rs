@@ -79,7 +79,7 @@ pub(super) fn rows(c: &Context, t: &mut Table) -> Result<(), Error> {
         10.0 / 11.3,
         "V",
         "eq. 2.83",
-        "10 V of velocity demand over the ≈11.3 gain the book gives lead network (DC gain 13·37.3/373 = 1.3) and integral/gain stage together: arithmetic on the book's own numbers until the position-loop model lands".into(),
+        "10 V of velocity demand over the ≈11.3 gain the book gives lead network (DC gain 13·37.3/373 = 1.3) and integral/gain stage together: arithmetic on the book's own numbers, the stage the position-loop rows model (`Ks = 11.3/1.3` with the lead network)".into(),
     );
 
     // Voltage-saturated no-load motor speeds (Table 2.21): full current demand, motor alone.
