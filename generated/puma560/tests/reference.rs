@@ -2272,6 +2272,16 @@ fn coriolis_matches_the_reference() {
     }
 }
 
+/// The bias is the reference's Coriolis and gravity torques together.
+#[test]
+#[rustfmt::skip]
+fn bias_matches_the_reference() {
+    for k in 0..Q.len() {
+        let want: [f64; DOF] = core::array::from_fn(|i| CORIOLIS[k][i] + GRAVITY[k][i]);
+        assert_close("bias", k, &bias(&Q[k], &QD[k]), &want);
+    }
+}
+
 #[test]
 #[rustfmt::skip]
 fn inertia_matches_the_reference() {
