@@ -1,7 +1,7 @@
 //! Operation counts of every function `symdyn build` emits (book Table 2.23), for
 //! `symdyn ops`.
 
-use crate::pipeline::{CompileOptions, Compiled, Dags};
+use crate::pipeline::{CompileOptions, Compiled, Dags, FAMILY};
 use crate::{OpCount, Robot};
 
 /// The operation counts of a model's emitted functions.
@@ -22,23 +22,6 @@ pub struct FunctionCounts {
     pub build_seconds: f64,
 }
 
-/// The functions `symdyn ops` lists, in order (the identification family after the
-/// contract's seven).
-const LISTED: [&str; 12] = [
-    "torque",
-    "gravity",
-    "inertia",
-    "coriolis",
-    "jacobian0",
-    "fkine",
-    "bias",
-    "torque_derivatives",
-    "coriolis_matrix",
-    "forward_dynamics",
-    "inverse_inertia",
-    "forward_derivatives",
-];
-
 /// Counts every function of `robot` as `symdyn build` emits it (the pipeline's grouped
 /// DAGs). An error if the model cannot be compiled.
 pub fn function_counts(robot: &Robot) -> Result<FunctionCounts, String> {
@@ -52,15 +35,17 @@ pub fn function_counts(robot: &Robot) -> Result<FunctionCounts, String> {
 /// [`function_counts`] of a model already compiled (with [`Dags::Grouped`] for the
 /// identification family's counts).
 pub(crate) fn counts_of(compiled: &Compiled, build_seconds: f64) -> FunctionCounts {
+    // The pipeline's functions in its order, the identification family after the contract's
+    // seven.
     let mut counts: Vec<(&str, OpCount)> =
-        LISTED[..7].iter().map(|f| (*f, compiled.ops(f))).collect();
+        FAMILY[..7].iter().map(|f| (*f, compiled.ops(f))).collect();
     if let Some(regressor) = &compiled.regressor {
         // The identification family (rigid-body parts, without friction columns).
         let (y, with) = regressor.ops();
         counts.push(("regressor", y));
         counts.push(("torque_with", with));
     }
-    counts.extend(LISTED[7..].iter().map(|f| (*f, compiled.ops(f))));
+    counts.extend(FAMILY[7..].iter().map(|f| (*f, compiled.ops(f))));
     let general = &compiled.general;
     let start = std::time::Instant::now();
     // The expansion is combinatorial: a long chain may not fit. The counts of the factored

@@ -163,16 +163,7 @@ impl<const N: usize> Interpreted<N> {
 
     /// Runs `tape` at `(q, qd, qdd)` into `out` (the tape's outputs, in root order).
     fn run(&self, tape: &Tape, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N], out: &mut [f64]) {
-        let angles: [f64; N] = core::array::from_fn(|i| q[i] + self.offsets[i]);
-        let (mut sin, mut cos) = symdyn_runtime::__private::sin_cos_array(angles);
-        // A prismatic joint has no angle: its `q` enters the DAG, its S and C never do.
-        for i in 0..N {
-            if !self.revolute[i] {
-                (sin[i], cos[i]) = (0.0, 0.0);
-            }
-        }
-        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
-        tape.eval(&state, &mut Vec::new(), out);
+        self.eval(tape, q, qd, qdd, &[], out);
     }
 
     /// Runs a forward-dynamics tape at `(q, qd, tau)` into `out`.
@@ -184,14 +175,27 @@ impl<const N: usize> Interpreted<N> {
         tau: &[f64; N],
         out: &mut [f64],
     ) {
+        self.eval(tape, q, qd, &[0.0; N], tau, out);
+    }
+
+    fn eval(
+        &self,
+        tape: &Tape,
+        q: &[f64; N],
+        qd: &[f64; N],
+        qdd: &[f64; N],
+        tau: &[f64],
+        out: &mut [f64],
+    ) {
         let angles: [f64; N] = core::array::from_fn(|i| q[i] + self.offsets[i]);
         let (mut sin, mut cos) = symdyn_runtime::__private::sin_cos_array(angles);
+        // A prismatic joint has no angle: its `q` enters the DAG, its S and C never do.
         for i in 0..N {
             if !self.revolute[i] {
                 (sin[i], cos[i]) = (0.0, 0.0);
             }
         }
-        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd: &[0.0; N], tau, params: &[] };
+        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau, params: &[] };
         tape.eval(&state, &mut Vec::new(), out);
     }
 }
