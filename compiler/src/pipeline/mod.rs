@@ -119,7 +119,7 @@ impl Compiled {
         self.dynamics.dof()
     }
 
-    /// The roots of one emitted function by name, as [`Compiled::functions`] lists them
+    /// The roots of one emitted function by name, one of [`FAMILY`]
     /// (matrices row-major; `inertia` and `inverse_inertia` whole); empty for another name.
     pub fn roots(&self, function: &str) -> Vec<ExprId> {
         let flat = |m: &[Vec<ExprId>]| m.iter().flatten().copied().collect::<Vec<_>>();
@@ -149,12 +149,6 @@ impl Compiled {
     /// The operation count of one function evaluated on its own (shared nodes once).
     pub fn ops(&self, function: &str) -> OpCount {
         count_ops(&self.dynamics.arena, &self.roots(function))
-    }
-
-    /// The functions of the model's DAGs, in the order `symdyn ops` and the generated
-    /// crate list them.
-    pub fn functions() -> &'static [&'static str] {
-        &FAMILY
     }
 }
 

@@ -184,3 +184,52 @@ impl ForwardProgram {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::{Tape, TapeState};
+
+    /// A constant 2×2 `M` folds to numbers: the program against the hand-worked inverse and
+    /// solve, and NaN (never a trap) for a matrix that is not positive definite.
+    fn program(m: [[f64; 2]; 2]) -> ([f64; 2], [[f64; 2]; 2]) {
+        let mut ar = Arena::default();
+        let mm: Vec<Vec<ExprId>> =
+            m.iter().map(|row| row.iter().map(|&v| ar.constant(v)).collect()).collect();
+        let bias = vec![ar.constant(1.0), ar.constant(-2.0)];
+        let zero = vec![vec![ar.zero(); 2]; 2];
+        let p = ForwardProgram::new(&mut ar, &mm, &bias, &zero, &zero);
+        let mut roots = p.forward_dynamics.clone();
+        roots.extend(p.inverse_inertia.iter().flatten());
+        let tape = Tape::new(&ar, &roots);
+        let tau = [3.0, 0.5];
+        let st =
+            TapeState { sin: &[], cos: &[], q: &[], qd: &[], qdd: &[], tau: &tau, params: &[] };
+        let mut out = [0.0; 6];
+        tape.eval(&st, &mut Vec::new(), &mut out);
+        ([out[0], out[1]], [[out[2], out[3]], [out[4], out[5]]])
+    }
+
+    #[test]
+    fn the_program_solves_and_inverts_by_hand() {
+        let (x, inv) = program([[4.0, 1.0], [1.0, 3.0]]);
+        // det 11: M⁻¹ = [[3, −1], [−1, 4]] / 11; b = τ − bias = [2, 2.5].
+        let want_inv = [[3.0 / 11.0, -1.0 / 11.0], [-1.0 / 11.0, 4.0 / 11.0]];
+        let want_x = [(3.0 * 2.0 - 2.5) / 11.0, (-2.0 + 4.0 * 2.5) / 11.0];
+        for i in 0..2 {
+            assert!((x[i] - want_x[i]).abs() < 1e-15, "{x:?} vs {want_x:?}");
+            for j in 0..2 {
+                assert!((inv[i][j] - want_inv[i][j]).abs() < 1e-15, "{inv:?}");
+            }
+        }
+        assert_eq!(inv[0][1].to_bits(), inv[1][0].to_bits(), "one node for both triangles");
+    }
+
+    #[test]
+    fn a_matrix_that_is_not_positive_definite_gives_nan() {
+        for m in [[[1.0, 2.0], [2.0, 1.0]], [[0.0, 0.0], [0.0, 1.0]], [[-1.0, 0.0], [0.0, 1.0]]] {
+            let (x, inv) = program(m);
+            assert!(x.iter().chain(inv.iter().flatten()).any(|v| v.is_nan()), "{m:?}: {x:?}");
+        }
+    }
+}
