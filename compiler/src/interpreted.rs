@@ -57,7 +57,7 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
 /// `symdyn build` emits them with [`Interpreted::with_dags`]): `torque`, `gravity`,
 /// `inertia` (composite rigid bodies), `coriolis` (the Newton–Euler pass without gravity
 /// and accelerations), `jacobian0`, `fkine`; and the exact derivative family of
-/// [`Derivatives`] rather than the trait's finite differences: `torque_derivatives`
+/// [`Derivatives`](crate::Derivatives), exact rather than by finite differences: `torque_derivatives`
 /// (`∂τ/∂q` by forward mode through the torque's DAG, `∂τ/∂q̇ = 2C`) and `coriolis_matrix`
 /// (the Christoffel-form `C` from `∂M/∂q`); and `forward_dynamics`, `inverse_inertia` and
 /// `forward_derivatives` run the pipeline's forward-dynamics program

@@ -206,7 +206,7 @@ impl Poly {
 
     /// `a + b`: the two sorted term lists merged (canonical operands stay canonical: no
     /// `S²` can appear), a monomial in both summed as `0 + a + b` and dropped if that
-    /// cancelled, as [`Accumulator`] sums.
+    /// cancelled, as the accumulator of products sums.
     pub fn add(a: &Poly, b: &Poly) -> Poly {
         let mut terms = Vec::with_capacity(a.terms.len() + b.terms.len());
         let (mut i, mut j) = (0, 0);
