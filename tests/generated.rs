@@ -78,11 +78,11 @@ fn the_build_summary_names_the_counts_and_the_place() {
     // The counts are those of the functions written: the generated torque's doc comment.
     let lib = std::fs::read_to_string(out.join("src/lib.rs")).unwrap();
     let row = text.lines().find(|l| l.starts_with("torque ")).unwrap();
-    let (mul, add) = match row.split_whitespace().collect::<Vec<_>>()[..] {
-        [_, m, a, _] => (m.to_string(), a.to_string()),
+    let (mul, add, trig) = match row.split_whitespace().collect::<Vec<_>>()[..] {
+        [_, m, a, t] => (m.to_string(), a.to_string(), t.to_string()),
         _ => panic!("{row}"),
     };
-    let doc = format!("Cost: {mul} multiplications, {add} additions, 10 sin/cos.");
+    let doc = format!("Cost: {mul} multiplications, {add} additions, {trig} sin/cos.");
     let torque = lib.find("pub fn torque(").unwrap();
     assert!(lib[..torque].ends_with(&format!("{doc}\n#[must_use]\n#[rustfmt::skip]\n")), "{row}");
 }

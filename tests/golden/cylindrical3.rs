@@ -78,21 +78,20 @@ pub fn torque(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
     let x1 = qd1 * qd1;
     let x2 = fma(2.0, qd1 * qd3, fma(qdd1, q3, x0));
     [
-        fma(-0.4, x0, 1.245 * qdd1) + fma(-0.5, x2, q3 * fma(-0.5, qdd1, 2.0 * x2)),
+        fma(-0.4, x0, 1.245 * qdd1) + fma(-0.5, x2, q3 * fma(2.0, x2, -(0.5 * qdd1))),
         fma(6.0, 9.748792164513597 + qdd2, 28.8 * qdd2),
         fma(
             6.4,
             qdd3,
             fma(
-                0.5,
-                x1,
-                2.0
-                    * (qdd3
-                        - fma(
-                            q3,
-                            x1,
-                            -fma(0.9793658173053843, c1, 0.48784621451032706 * s1),
-                        )),
+                2.0,
+                qdd3
+                    - fma(
+                        q3,
+                        x1,
+                        -fma(0.9793658173053843, c1, 0.48784621451032706 * s1),
+                    ),
+                0.5 * x1,
             ),
         ),
     ]
@@ -134,7 +133,7 @@ pub fn coriolis(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     let [qd1, _, qd3] = *qd;
     let x0 = qd1 * qd1;
     let x1 = qd1 * qd3;
-    [fma(q3, 4.0 * x1, -x1), 0.0, 2.0 * fma(-q3, x0, 0.25 * x0)]
+    [fma(q3, 4.0 * x1, -x1), 0.0, fma(0.5, x0, -(2.0 * (q3 * x0)))]
 }
 
 /// The bias torques `C(q, qd) qd + G(q)` (Pinocchio's `nonLinearEffects`): `torque` at
@@ -153,12 +152,11 @@ pub fn bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; DOF] {
     [
         fma(-0.4, x0, fma(-0.5, x2, q3 * (2.0 * x2))),
         58.49275298708159,
-        2.0
-            * fma(
-                0.25,
-                x1,
-                -fma(q3, x1, -fma(0.9793658173053843, c1, 0.48784621451032706 * s1)),
-            ),
+        fma(
+            0.5,
+            x1,
+            -(2.0 * fma(q3, x1, -fma(0.9793658173053843, c1, 0.48784621451032706 * s1))),
+        ),
     ]
 }
 
@@ -306,32 +304,33 @@ pub fn torque_lanes<const L: usize>(
     let [qd1, _, qd3] = *qd;
     let [qdd1, qdd2, qdd3] = *qdd;
     let (s1, c1) = lane_sin_cos(q1);
-    let t21 = lane_mul([0.48784621451032706; L], s1);
-    let t22 = lane_fma([0.9793658173053843; L], c1, t21);
-    let t25 = lane_mul([0.48784621451032706; L], c1);
-    let t26 = lane_fma(lane_neg([0.9793658173053843; L]), s1, t25);
-    let t28 = lane_mul(qd1, qd1);
-    let t39 = lane_neg(t22);
-    let t41 = lane_add([9.748792164513597; L], qdd2);
-    let t66 = lane_fma(qdd1, q3, t26);
-    let t67 = lane_fma(q3, t28, t39);
-    let t68 = lane_neg(t67);
-    let t69 = lane_mul(qd1, qd3);
-    let t71 = lane_fma([2.0; L], t69, t66);
-    let t72 = lane_add(qdd3, t68);
-    let t137 = lane_mul([28.8; L], qdd2);
-    let t138 = lane_fma([6.0; L], t41, t137);
-    let t372 = lane_mul([1.245; L], qdd1);
-    let t373 = lane_fma(lane_neg([0.4; L]), t26, t372);
-    let t374 = lane_mul([2.0; L], t71);
-    let t375 = lane_mul([2.0; L], t72);
-    let t376 = lane_fma(lane_neg([0.5; L]), qdd1, t374);
-    let t377 = lane_fma([0.5; L], t28, t375);
-    let t380 = lane_mul(q3, t376);
-    let t381 = lane_fma(lane_neg([0.5; L]), t71, t380);
-    let t382 = lane_add(t373, t381);
-    let t383 = lane_fma([6.4; L], qdd3, t377);
-    [t382, t138, t383]
+    let t38 = lane_mul([0.48784621451032706; L], s1);
+    let t39 = lane_fma([0.9793658173053843; L], c1, t38);
+    let t42 = lane_mul([0.48784621451032706; L], c1);
+    let t43 = lane_fma(lane_neg([0.9793658173053843; L]), s1, t42);
+    let t47 = lane_mul(qd1, qd1);
+    let t60 = lane_neg(t39);
+    let t61 = lane_add([9.748792164513597; L], qdd2);
+    let t104 = lane_fma(qdd1, q3, t43);
+    let t105 = lane_fma(q3, t47, t60);
+    let t106 = lane_neg(t105);
+    let t107 = lane_mul(qd1, qd3);
+    let t109 = lane_fma([2.0; L], t107, t104);
+    let t110 = lane_add(qdd3, t106);
+    let t115 = lane_mul([0.5; L], qdd1);
+    let t116 = lane_neg(t115);
+    let t117 = lane_mul([0.5; L], t47);
+    let t119 = lane_fma([2.0; L], t109, t116);
+    let t120 = lane_fma([2.0; L], t110, t117);
+    let t133 = lane_mul(q3, t119);
+    let t158 = lane_mul([28.8; L], qdd2);
+    let t159 = lane_fma([6.0; L], t61, t158);
+    let t161 = lane_fma([6.4; L], qdd3, t120);
+    let t370 = lane_mul([1.245; L], qdd1);
+    let t371 = lane_fma(lane_neg([0.4; L]), t43, t370);
+    let t372 = lane_fma(lane_neg([0.5; L]), t109, t133);
+    let t373 = lane_add(t371, t372);
+    [t373, t159, t161]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -341,16 +340,16 @@ pub fn torque_lanes<const L: usize>(
 pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let [q1, _, q3] = *q;
     let (s1, c1) = lane_sin_cos(q1);
-    let t21 = lane_mul([0.48784621451032706; L], s1);
-    let t22 = lane_fma([0.9793658173053843; L], c1, t21);
-    let t25 = lane_mul([0.48784621451032706; L], c1);
-    let t26 = lane_fma(lane_neg([0.9793658173053843; L]), s1, t25);
-    let t146 = lane_mul([2.0; L], t26);
-    let t148 = lane_mul([2.0; L], t22);
-    let t155 = lane_mul(q3, t146);
-    let t157 = lane_fma(lane_neg([0.5; L]), t26, t155);
-    let t171 = lane_fma(lane_neg([0.4; L]), t26, t157);
-    [t171, [58.49275298708159; L], t148]
+    let t38 = lane_mul([0.48784621451032706; L], s1);
+    let t39 = lane_fma([0.9793658173053843; L], c1, t38);
+    let t42 = lane_mul([0.48784621451032706; L], c1);
+    let t43 = lane_fma(lane_neg([0.9793658173053843; L]), s1, t42);
+    let t165 = lane_mul([2.0; L], t43);
+    let t167 = lane_mul([2.0; L], t39);
+    let t174 = lane_mul(q3, t165);
+    let t176 = lane_fma(lane_neg([0.5; L]), t43, t174);
+    let t183 = lane_fma(lane_neg([0.4; L]), t43, t176);
+    [t183, [58.49275298708159; L], t167]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -685,15 +684,17 @@ pub fn forward_dynamics(
             * (tau1 - fma(-0.4, x0, fma(-0.5, x2, q3 * (2.0 * x2)))),
         0.02873563218390805 * (-58.49275298708159 + tau2),
         0.11904761904761904
-            * fma(
-                -2.0,
-                fma(
-                    0.25,
+            * (tau3
+                - fma(
+                    0.5,
                     x1,
-                    -fma(q3, x1, -fma(0.9793658173053843, c1, 0.48784621451032706 * s1)),
-                ),
-                tau3,
-            ),
+                    -(2.0
+                        * fma(
+                            q3,
+                            x1,
+                            -fma(0.9793658173053843, c1, 0.48784621451032706 * s1),
+                        )),
+                )),
     ]
 }
 
@@ -797,7 +798,7 @@ pub fn torque_culled(q: &[f64; DOF], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
             fma(
                 0.8814292355748459,
                 s1,
-                fma(-0.4390615930592944, c1, fma(-qd1, qd3, 1.2449999999999999 * qdd1)),
+                fma(-0.4390615930592944, c1, fma(-qd1, qd3, 1.245 * qdd1)),
             ),
         ),
         fma(34.8, qdd2, 58.49275298708159),
@@ -833,8 +834,7 @@ fn coefficients_flat(q: &[f64; DOF]) -> [f64; 27] {
     let ([s1], [c1]) = trig::sin_cos_array([q1]);
     let x0 = fma(-0.9793658173053843, s1, 0.48784621451032706 * c1);
     [
-        0.9599999999999999
-            + (0.04 + (0.08000000000000002 + (fma(2.0, q3 * q3, 0.165) - q3))),
+        0.96 + (0.04 + (0.08000000000000002 + (fma(2.0, q3 * q3, 0.165) - q3))),
         0.0,
         0.0,
         34.8,

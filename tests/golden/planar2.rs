@@ -238,9 +238,9 @@ pub fn torque_lanes<const L: usize>(
     let [qdd1, qdd2] = *qdd;
     let (s1, c1) = lane_sin_cos(q1);
     let (s2, c2) = lane_sin_cos(q2);
-    let t17 = lane_mul(qd1, qd1);
-    let t18 = lane_neg(t17);
-    let t31 = lane_fma([9.81; L], s1, t18);
+    let t23 = lane_mul(qd1, qd1);
+    let t24 = lane_neg(t23);
+    let t31 = lane_fma([9.81; L], s1, t24);
     let t32 = lane_fma([9.81; L], c1, qdd1);
     let t33 = lane_add(qd1, qd2);
     let t34 = lane_add(qdd1, qdd2);
@@ -249,15 +249,15 @@ pub fn torque_lanes<const L: usize>(
     let t42 = lane_mul(t33, t33);
     let t45 = lane_mul([0.5; L], t42);
     let t47 = lane_mul([0.5; L], t34);
-    let t168 = lane_mul([1.6666666666666665; L], qdd1);
-    let t169 = lane_fma([19.62; L], c1, t168);
-    let t171 = lane_mul([0.5; L], t41);
-    let t172 = lane_fma([0.3333333333333333; L], t34, t171);
-    let t175 = lane_mul(c2, t47);
-    let t176 = lane_fma(lane_neg(s2), t45, t175);
-    let t177 = lane_add(t172, t176);
-    let t178 = lane_add(t169, t177);
-    [t178, t172]
+    let t52 = lane_mul([0.5; L], t41);
+    let t53 = lane_fma([0.3333333333333333; L], t34, t52);
+    let t161 = lane_mul([1.6666666666666665; L], qdd1);
+    let t162 = lane_fma([19.62; L], c1, t161);
+    let t165 = lane_mul(c2, t47);
+    let t166 = lane_fma(lane_neg(s2), t45, t165);
+    let t167 = lane_add(t53, t166);
+    let t168 = lane_add(t162, t167);
+    [t168, t53]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -268,13 +268,13 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let [q1, q2] = *q;
     let (s1, c1) = lane_sin_cos(q1);
     let (s2, c2) = lane_sin_cos(q2);
-    let t14 = lane_mul([9.81; L], s1);
-    let t15 = lane_mul([9.81; L], c1);
-    let t75 = lane_mul(c2, t15);
-    let t76 = lane_fma(lane_neg(s2), t14, t75);
-    let t77 = lane_mul([0.5; L], t76);
-    let t179 = lane_fma([19.62; L], c1, t77);
-    [t179, t77]
+    let t18 = lane_mul([9.81; L], s1);
+    let t19 = lane_mul([9.81; L], c1);
+    let t70 = lane_mul(c2, t19);
+    let t71 = lane_fma(lane_neg(s2), t18, t70);
+    let t72 = lane_mul([0.5; L], t71);
+    let t169 = lane_fma([19.62; L], c1, t72);
+    [t169, t72]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame

@@ -1,54 +1,67 @@
 //! The customised Newton–Euler: the torque with the model's base parameters folded in.
 //!
-//! `torque_with` is the recursion in the base parameters, the dependent ones zero. With the
-//! model's own values substituted as constants, every product of an eliminated parameter
-//! vanishes and every grouped one is a single constant: the same torque (to rounding, the
-//! values being sums of the standard ones) in fewer operations. On the Puma 560 `torque`
-//! falls from 456 to 355 operations and `gravity` from 121 to 40. The general recursion stays
+//! The one Newton–Euler (`symbolic::rne`) and composite-body method (`symbolic::crba`) run
+//! on the base parameters: each kept standard parameter its group's value, the dependent
+//! ones zero — `torque_with` of the regressor with the model's values as constants. Every
+//! product of an eliminated parameter vanishes and every grouped one is a single constant:
+//! the same torque (to rounding, the values being sums of the standard ones) in fewer
+//! operations. On the Puma 560 `torque` falls from 380 to 326 operations and `gravity` from
+//! 97 to 40. The general recursion stays
 //! the reference (`symdyn ops` reports it) and the one the sum-of-products analyses expand:
 //! their term counts are the book's, with no rounding residue of a grouping in them.
 
 use crate::expr::{Arena, ExprId, Var, count_ops, transfer};
+use crate::model::Robot;
 use crate::regressor::Regressor;
 use crate::symbolic::SymbolicDynamics;
-
-/// Which rates a folded recursion keeps.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Rates {
-    /// `q̇` and `q̈`: the torque.
-    Both,
-    /// `q̈ = 0`: `C q̇ + G`.
-    Velocity,
-    /// `q̇ = q̈ = 0`: the gravity.
-    None,
-}
-
-/// `roots` of the regressor's arena at the model's base-parameter values, built into `into`
-/// (a `SymbolicDynamics`'s arena: the joint variables are shared), the rates `rates` drops
-/// zero.
-fn fold(regressor: &Regressor, roots: &[ExprId], into: &mut Arena, rates: Rates) -> Vec<ExprId> {
-    let values: Vec<f64> = regressor.base.iter().map(|b| b.value).collect();
-    transfer(&regressor.arena, roots, into, &mut |ar, v| match v {
-        Var::Param(k) => ar.constant(values.get(usize::from(k)).copied().unwrap_or(0.0)),
-        Var::Qd(_) if rates == Rates::None => ar.zero(),
-        Var::Qdd(_) if rates != Rates::Both => ar.zero(),
-        v => ar.var(v),
-    })
-}
+use crate::symbolic::chain;
+use crate::symbolic::crba;
+use crate::symbolic::inertials::Inertials;
+use crate::symbolic::rne::{self, Inputs};
 
 /// Replaces `torque`, `gravity`, `bias`, `coriolis` and `inertia` of `d` (the general
-/// recursion) by their grouped forms, each where that needs fewer operations: `torque_with`
-/// at the base values for the first three, `weightless_with` at `q̈ = 0` for `C q̇`, and
-/// the composite bodies in the base parameters for `M` (on the Puma 560: torque 456 → 355,
-/// gravity 121 → 40, coriolis 392 → 297, inertia 243 → 197). The general roots stay in the
-/// arena for whoever kept them.
-pub(crate) fn group(d: &mut SymbolicDynamics, regressor: &Regressor) {
-    let ar = &mut d.arena;
-    let torque = fold(regressor, &regressor.torque_with, ar, Rates::Both);
-    let gravity = fold(regressor, &regressor.torque_with, ar, Rates::None);
-    let bias = fold(regressor, &regressor.torque_with, ar, Rates::Velocity);
-    let coriolis = fold(regressor, &regressor.weightless_with, ar, Rates::Velocity);
-    let inertia = fold(regressor, &regressor.inertia_with, ar, Rates::None);
+/// recursion of `robot`) by the same recursions on the model's base-parameter values, each
+/// where that needs fewer operations (on the Puma 560: torque 380 → 326, gravity 97 → 40,
+/// coriolis 314 → 268, inertia 243 → 196). The general roots stay in the arena for whoever
+/// kept them.
+///
+/// The recursions run on the base parameters as symbols (`Var::Param(b)`, the dependent
+/// ones zero) in a scratch arena, and are then folded into `d`'s arena at the values:
+/// folding the finished symbolic DAG finds a few more common factors than running the
+/// recursion on the constants directly (the Stanford arm's inertia 127 operations against
+/// 130; equal on the others).
+pub(crate) fn group(d: &mut SymbolicDynamics, robot: &Robot, regressor: &Regressor) {
+    let mut scratch = Arena::default();
+    let joints = chain::chain(&mut scratch, robot);
+    let position: Vec<Option<usize>> = (0..regressor.standard.len())
+        .map(|s| regressor.base.iter().position(|b| b.terms[0].0 == s))
+        .collect();
+    let base = Inertials::of(
+        &mut scratch,
+        robot,
+        &regressor.standard,
+        &mut |ar, s| match position[s] {
+            Some(b) => ar.var(Var::Param(b as u16)),
+            None => ar.zero(),
+        },
+        &|s| Some(position[s].map_or(0.0, |b| regressor.base[b].value)),
+    );
+    let ar = &mut scratch;
+    let run = |ar: &mut Arena, inputs: Inputs| rne::torque(ar, robot, &joints, &base, inputs);
+    let symbolic = [
+        run(ar, Inputs::ALL),
+        run(ar, Inputs::GRAVITY),
+        run(ar, Inputs::BIAS),
+        run(ar, Inputs::CORIOLIS),
+        crba::inertia(ar, robot, &joints, &base).into_iter().flatten().collect(),
+    ];
+    let values: Vec<f64> = regressor.base.iter().map(|b| b.value).collect();
+    let [torque, gravity, bias, coriolis, inertia] = symbolic.map(|roots| {
+        transfer(&scratch, &roots, &mut d.arena, &mut |ar, v| match v {
+            Var::Param(k) => ar.constant(values.get(usize::from(k)).copied().unwrap_or(0.0)),
+            v => ar.var(v),
+        })
+    });
     let cost = |ar: &Arena, roots: &[ExprId]| {
         let c = count_ops(ar, roots);
         c.mul + c.add

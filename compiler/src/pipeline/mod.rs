@@ -32,7 +32,7 @@ pub enum Dags {
     General,
     /// The grouped (customised Newton–Euler) recursion that `symdyn build` and the derive
     /// emit: base parameters folded in as constants, each function where that is cheaper
-    /// (the Puma's torque 355 operations against 456), built through the regressor's
+    /// (the Puma's torque 326 operations against 380), built through the regressor's
     /// base-parameter analysis.
     Grouped,
 }
@@ -96,7 +96,7 @@ impl Compiled {
             Dags::General => None,
             Dags::Grouped => {
                 let regressor = Regressor::new(robot, options.friction)?;
-                group::group(&mut dynamics, &regressor);
+                group::group(&mut dynamics, robot, &regressor);
                 Some(regressor)
             }
         };

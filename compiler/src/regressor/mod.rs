@@ -1,7 +1,7 @@
 //! Identification: the torque linear in the parameters, `τ = Y(q, q̇, q̈) π`.
 //!
-//! The rigid-body torque is built once more with every inertial and armature parameter a
-//! [`Var::Param`] (`rne.rs`); each standard column is its derivative with respect to one
+//! The one Newton–Euler (`symbolic::rne`) runs with every inertial and armature parameter
+//! a [`Var::Param`] (`symbolic::inertials::Inertials::symbols`); each standard column is its derivative with respect to one
 //! parameter (exact: the torque is linear in them). The base parameters (`base.rs`) are the
 //! kept columns with the dependent ones folded in, and `torque_with` is the same recursion
 //! with the kept parameters as inputs and the dependent ones zero: `Y_B π_B` without
@@ -9,23 +9,24 @@
 //! the arena; they are always independent of the rigid-body ones (no rigid-body term is
 //! linear in the rates) and of each other, so each is its own base parameter.
 //!
-//! The pipeline (`crate::pipeline::group`) folds the model's base-parameter values back
-//! into `torque_with`: the customised Newton–Euler the emitters write (fewer operations
+//! The pipeline (`crate::pipeline::group`) runs the same recursion at the model's
+//! base-parameter values: the customised Newton–Euler the emitters write (fewer operations
 //! than the general one).
 
 mod base;
 mod params;
-mod rne;
 
 use nalgebra::{DMatrix, DVector};
 
 pub use base::Grouping;
 pub use params::{INERTIAL, Kind, Law, Parameter};
+pub(crate) use params::{motor_rows, standard};
 
 use crate::expr::{Arena, ExprId, NodeLimit, Tape, TapeState, Var, derivative};
 use crate::model::{JointKind, Robot};
 use crate::symbolic::chain;
-use crate::symbolic::mimic::Selection;
+use crate::symbolic::inertials::Inertials;
+use crate::symbolic::rne::{self, Inputs};
 
 /// Why [`Regressor::new`] refused a robot.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -76,14 +77,6 @@ pub struct Regressor {
     pub columns: Vec<Option<Vec<ExprId>>>,
     /// The rigid-body and armature part of `Y_B π_B`, in [`Var::Param`]`(b)` of base `b`.
     pub torque_with: Vec<ExprId>,
-    /// `torque_with` without gravity. The same base parameters serve: a relation between
-    /// columns that holds at every state holds for their gravity parts (at `q̇ = q̈ = 0`),
-    /// and so for what is left.
-    pub weightless_with: Vec<ExprId>,
-    /// `M(q)` in the base parameters, row-major: the composite-body method on bodies whose
-    /// ten parameters are those of `torque_with` (the same base parameters serve, as for
-    /// `weightless_with`: `M`'s columns are parts of the torque's).
-    pub inertia_with: Vec<ExprId>,
     /// `r_k`: each motor's gear row over its diagonal (see `params.rs`).
     pub rows: Vec<Vec<f64>>,
     /// Each independent joint's angle offset.
@@ -106,9 +99,8 @@ impl Regressor {
         let rows = params::motor_rows(robot);
         let n = robot.dof();
         // The torque in standard parameters.
-        let (links, armature) =
-            layout(&mut ar, robot, &standard, &mut |ar, s| ar.var(Var::Param(s as u16)));
-        let tau = rne::torque(&mut ar, robot, &joints, &links, &armature, &rows);
+        let symbols = Inertials::symbols(&mut ar, robot, &standard);
+        let tau = rne::torque(&mut ar, robot, &joints, &symbols, Inputs::ALL);
         let mut columns: Vec<Option<Vec<ExprId>>> = Vec::with_capacity(standard.len());
         for (s, p) in standard.iter().enumerate() {
             columns.push(match p.kind {
@@ -178,14 +170,18 @@ impl Regressor {
         // torque_with: kept parameters as inputs, dependent ones zero.
         let position: Vec<Option<usize>> =
             (0..standard.len()).map(|s| base.iter().position(|b| b.terms[0].0 == s)).collect();
-        let (links, armature) = layout(&mut ar, robot, &standard, &mut |ar, s| match position[s] {
-            Some(b) => ar.var(Var::Param(b as u16)),
-            None => ar.zero(),
-        });
-        let torque_with = rne::torque(&mut ar, robot, &joints, &links, &armature, &rows);
-        let weightless = Robot { gravity: nalgebra::Vector3::zeros(), ..robot.clone() };
-        let weightless_with = rne::torque(&mut ar, &weightless, &joints, &links, &armature, &rows);
-        let inertia_with = inertia(&mut ar, robot, &joints, &links, &armature, &rows);
+        let free = |_| None;
+        let kept = Inertials::of(
+            &mut ar,
+            robot,
+            &standard,
+            &mut |ar, s| match position[s] {
+                Some(b) => ar.var(Var::Param(b as u16)),
+                None => ar.zero(),
+            },
+            &free,
+        );
+        let torque_with = rne::torque(&mut ar, robot, &joints, &kept, Inputs::ALL);
         ar.check()?;
 
         let all: Vec<ExprId> = rigid_columns.iter().flatten().copied().collect();
@@ -202,8 +198,6 @@ impl Regressor {
             grouping: deps.grouping,
             columns,
             torque_with,
-            weightless_with,
-            inertia_with,
             rows,
             offsets,
             kinds,
@@ -382,59 +376,6 @@ impl Regressor {
         }
         (sin, cos)
     }
-}
-
-/// Places parameter expressions into the recursion's layout: per chain link its ten, per
-/// independent joint its armature (zero where the model has no such parameter).
-fn layout(
-    ar: &mut Arena,
-    robot: &Robot,
-    standard: &[Parameter],
-    value: &mut dyn FnMut(&mut Arena, usize) -> ExprId,
-) -> (Vec<rne::LinkParams>, Vec<ExprId>) {
-    let mut links = vec![[ar.zero(); 10]; robot.joints.len()];
-    let mut armature = vec![ar.zero(); robot.dof()];
-    for (s, p) in standard.iter().enumerate() {
-        match p.kind {
-            Kind::Inertial { link, which } => links[link][which] = value(ar, s),
-            Kind::Armature { joint } => armature[joint] = value(ar, s),
-            Kind::Friction { .. } => {}
-        }
-    }
-    (links, armature)
-}
-
-/// `M(q)` row-major for the parameter expressions `links` and `armature` (as `rne::torque`
-/// takes them): the composite-body method, then `Σ_k Ia_k r_k r_kᵀ`.
-fn inertia(
-    ar: &mut Arena,
-    robot: &Robot,
-    joints: &[chain::SymJoint],
-    links: &[rne::LinkParams],
-    armature: &[ExprId],
-    rows: &[Vec<f64>],
-) -> Vec<ExprId> {
-    use crate::symbolic::crba::{Composite, inertia_of};
-    let bodies = links
-        .iter()
-        .map(|p| Composite {
-            mass: p[9],
-            h: [p[6], p[7], p[8]],
-            io: [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]],
-        })
-        .collect();
-    let m = inertia_of(ar, joints, bodies);
-    let mut m = Selection::new(robot).inertia(ar, m);
-    for (&ia, r) in armature.iter().zip(rows) {
-        for (i, &ri) in r.iter().enumerate() {
-            for (j, &rj) in r.iter().enumerate() {
-                let c = ar.constant(ri * rj);
-                let t = ar.mul(c, ia);
-                m[i][j] = ar.add(m[i][j], t);
-            }
-        }
-    }
-    m.into_iter().flatten().collect()
 }
 
 /// `ZZ1` → `ZZR1`, `M3` → `MR3`.

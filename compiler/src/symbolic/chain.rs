@@ -96,6 +96,12 @@ pub(crate) fn chain(ar: &mut Arena, robot: &Robot) -> Vec<SymJoint> {
 pub(crate) fn to_parent(ar: &mut Arena, child: &SymJoint, f: V3, n: V3) -> (V3, V3) {
     let g = vector::mat_vec(ar, &child.rm, f);
     let h = vector::mat_vec(ar, &child.rm, n);
+    joint_to_parent(ar, child, g, h)
+}
+
+/// A force and moment at joint `child`'s origin in its joint-frame axes (before the
+/// motion), carried to the parent's origin in the parent's body axes.
+pub(crate) fn joint_to_parent(ar: &mut Arena, child: &SymJoint, g: V3, h: V3) -> (V3, V3) {
     let pg = vector::cross(ar, child.p, g);
     let moment = vector::add(ar, h, pg);
     (vector::cmat_vec(ar, &child.rf, g), vector::cmat_vec(ar, &child.rf, moment))

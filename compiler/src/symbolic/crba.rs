@@ -3,19 +3,16 @@
 //! each column as the force a unit acceleration of joint `j` needs, carried down the chain.
 //! Symmetric by construction (the lower triangle mirrors the upper).
 
-use nalgebra::Matrix3;
-
 use super::chain::{self, SymJoint};
-use super::vector::{self, M3, V3};
+use super::inertials::{Body, Inertials};
+use super::mimic::Selection;
+use super::vector::{self, M3};
 use crate::expr::{Arena, ExprId};
 use crate::model::{JointKind, Robot};
 
-/// A composite body in some frame: mass, first moment `h = m c` and inertia about the origin.
-pub(crate) struct Composite {
-    pub(crate) mass: ExprId,
-    pub(crate) h: V3,
-    pub(crate) io: M3,
-}
+/// A composite body in some frame: mass, first moment `h = m c` and inertia about the
+/// origin — a body's own parameters to start with.
+type Composite = Body;
 
 #[allow(clippy::needless_range_loop)] // fills both triangles at once
 fn sym_entries(ar: &mut Arena, f: impl Fn(&mut Arena, usize, usize) -> ExprId) -> M3 {
@@ -37,19 +34,6 @@ fn rotate_sym(ar: &mut Arena, r: &M3, a: &M3) -> M3 {
         let t = [ar.mul(ra[i][0], r[j][0]), ar.mul(ra[i][1], r[j][1]), ar.mul(ra[i][2], r[j][2])];
         ar.sum(t)
     })
-}
-
-/// The body alone, in its own frame.
-fn body(ar: &mut Arena, robot: &Robot, i: usize) -> Composite {
-    let b = &robot.joints[i].body;
-    let c = b.com;
-    let io: Matrix3<f64> =
-        b.inertia + (Matrix3::identity() * c.dot(&c) - c * c.transpose()) * b.mass;
-    Composite {
-        mass: ar.constant(b.mass),
-        h: vector::constant(ar, &(c * b.mass)),
-        io: vector::cmat(ar, &io),
-    }
 }
 
 /// The composite `x` of body `child`'s frame, seen from the parent body's frame.
@@ -94,18 +78,22 @@ fn to_parent(ar: &mut Arena, child: &SymJoint, x: &Composite) -> Composite {
     }
 }
 
-/// `M(q)` without armature, row-major.
-pub(crate) fn inertia(ar: &mut Arena, robot: &Robot, joints: &[SymJoint]) -> Vec<Vec<ExprId>> {
-    let bodies = (0..joints.len()).map(|i| body(ar, robot, i)).collect();
-    inertia_of(ar, joints, bodies)
+/// `M(q)` of the bodies and motors `inertials` over the independent joints, armature
+/// included; `[i][j]` and `[j][i]` are one node.
+pub(crate) fn inertia(
+    ar: &mut Arena,
+    robot: &Robot,
+    joints: &[SymJoint],
+    inertials: &Inertials,
+) -> Vec<Vec<ExprId>> {
+    let m = inertia_of(ar, joints, inertials.bodies.clone());
+    let mut m = Selection::new(robot).inertia(ar, m);
+    inertials.add_armature_inertia(ar, &mut m);
+    m
 }
 
 /// `M(q)` without armature of the given bodies (one per chain joint, in its frame).
-pub(crate) fn inertia_of(
-    ar: &mut Arena,
-    joints: &[SymJoint],
-    bodies: Vec<Composite>,
-) -> Vec<Vec<ExprId>> {
+fn inertia_of(ar: &mut Arena, joints: &[SymJoint], bodies: Vec<Composite>) -> Vec<Vec<ExprId>> {
     let n = joints.len();
     let mut composites: Vec<Option<Composite>> = (0..n).map(|_| None).collect();
     for (i, mut c) in bodies.into_iter().enumerate().rev() {

@@ -1,4 +1,5 @@
-//! `--engine symbolic`: the DAGs run by an interpreter, with the numeric engine's API.
+//! `--engine symbolic`: the pipeline's general DAGs run by an interpreter, with the numeric
+//! engine's API.
 
 use nalgebra::{DMatrix, DVector, Matrix4};
 
@@ -6,51 +7,59 @@ use super::SymbolicDynamics;
 use crate::expr::{Tape, TapeState};
 use crate::model::{JointKind, Robot};
 use crate::numeric::{Evaluation, Family, Forward, StateError};
+use crate::pipeline::{CompileOptions, Compiled, Dags};
 
-/// Evaluates a robot's symbolic DAGs.
+/// Evaluates a robot's symbolic DAGs: [`Compiled`] with [`Dags::General`], every function
+/// one tape, forward dynamics and `M⁻¹` the `LDLᵀ` program (no linear algebra of its own).
 #[derive(Debug, Clone)]
 pub struct SymbolicEngine {
-    dynamics: SymbolicDynamics,
+    compiled: Compiled,
+    /// torque, gravity, coriolis, inertia, jacobian0, fkine.
     tape: Tape,
-    /// `∂τ/∂q`, `∂τ/∂q̇` and the Coriolis matrix (`crate::derivatives`).
+    /// `∂τ/∂q`, `∂τ/∂q̇`, the Coriolis matrix and `M⁻¹` (`crate::derivatives`, the program).
     family: Tape,
+    /// `q̈`, then `∂q̈/∂q`, `∂q̈/∂q̇` (and `M⁻¹` again) at `(q, q̇, τ)`.
+    forward: Tape,
     kinds: Vec<JointKind>,
 }
 
 impl SymbolicEngine {
-    /// Builds the DAGs of `robot` and compiles them into one tape.
-    pub fn new(robot: &Robot) -> Result<SymbolicEngine, crate::expr::NodeLimit> {
-        let mut dynamics = SymbolicDynamics::new(robot)?;
-        let der = crate::derivatives::Derivatives::new(&mut dynamics, robot);
-        let mut family = Vec::new();
-        family.extend(der.torque_dq.iter().flatten());
-        family.extend(der.torque_dqd.iter().flatten());
-        family.extend(der.coriolis_matrix.iter().flatten());
-        let family = Tape::new(&dynamics.arena, &family);
-        let mut roots = Vec::new();
-        roots.extend(&dynamics.torque);
-        roots.extend(&dynamics.gravity);
-        roots.extend(&dynamics.coriolis);
-        roots.extend(dynamics.inertia.iter().flatten());
-        roots.extend(dynamics.jacobian0.iter().flatten());
-        roots.extend(dynamics.fkine.iter().flatten());
-        let tape = Tape::new(&dynamics.arena, &roots);
+    /// Compiles `robot` (the general recursion) and its functions into tapes.
+    pub fn new(robot: &Robot) -> Result<SymbolicEngine, crate::pipeline::CompileError> {
+        let compiled =
+            Compiled::new(robot, &CompileOptions { dags: Dags::General, friction: false })?;
+        let roots = |names: &[&str]| -> Vec<_> {
+            names.iter().flat_map(|name| compiled.roots(name)).collect()
+        };
+        let tape = Tape::new(
+            &compiled.dynamics.arena,
+            &roots(&["torque", "gravity", "coriolis", "inertia", "jacobian0", "fkine"]),
+        );
+        let family = Tape::new(
+            &compiled.dynamics.arena,
+            &roots(&["torque_derivatives", "coriolis_matrix", "inverse_inertia"]),
+        );
+        let forward = Tape::new(
+            &compiled.dynamics.arena,
+            &roots(&["forward_dynamics", "forward_derivatives"]),
+        );
         Ok(SymbolicEngine {
-            dynamics,
             tape,
             family,
+            forward,
             kinds: robot.independent().into_iter().map(|j| j.kind).collect(),
+            compiled,
         })
     }
 
     /// The DAGs behind this engine.
     pub fn dynamics(&self) -> &SymbolicDynamics {
-        &self.dynamics
+        &self.compiled.dynamics
     }
 
-    /// The derivative family at one state: `∂τ/∂q`, `∂τ/∂q̇` and `C` from their DAGs,
-    /// `M⁻¹` and forward dynamics from the DAGs' `M` and bias by nalgebra, and
-    /// `∂q̈/∂q = −M⁻¹ ∂τ/∂q` (likewise `q̇`) at the accelerations forward dynamics gives.
+    /// The derivative family at one state, every part from its DAG: `∂τ/∂q`, `∂τ/∂q̇`, `C`,
+    /// `M⁻¹` (NaN where `M` is not positive definite) and, with a torque, forward dynamics
+    /// and `∂q̈/∂q = −M⁻¹ ∂τ/∂q` (likewise `q̇`) at the accelerations it gives.
     pub fn family(
         &self,
         q: &[f64],
@@ -59,63 +68,47 @@ impl SymbolicEngine {
         tau: Option<&[f64]>,
     ) -> Result<Family, StateError> {
         let n = self.kinds.len();
-        if let Some(t) = tau
-            && t.len() != n
-        {
-            return Err(StateError { what: "tau", found: t.len(), expected: n });
+        check(n, &[("q", q), ("qd", qd), ("qdd", qdd)])?;
+        if let Some(t) = tau {
+            check(n, &[("tau", t)])?;
         }
-        let e = self.evaluate(q, qd, qdd)?;
-        let jac = |qdd: &[f64]| -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-            let (sin, cos) = self.trig(q);
-            let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
-            let mut out = vec![0.0; self.family.outputs()];
-            self.family.eval(&state, &mut Vec::new(), &mut out);
-            let m = |k: usize| DMatrix::from_row_slice(n, n, &out[k * n * n..(k + 1) * n * n]);
-            (m(0), m(1), m(2))
-        };
-        let (torque_dq, torque_dqd, coriolis_matrix) = jac(qdd);
-        let inverse_inertia = e
-            .inertia
-            .clone()
-            .try_inverse()
-            .unwrap_or_else(|| DMatrix::from_element(n, n, f64::NAN));
+        let out = self.run(&self.family, q, qd, qdd, &[]);
+        let m = |k: usize| DMatrix::from_row_slice(n, n, &out[k * n * n..(k + 1) * n * n]);
         let forward = tau.map(|tau| {
-            let b = DVector::from_column_slice(tau) - &e.coriolis - &e.gravity;
-            let qdd = &inverse_inertia * b;
-            let (a, v, _) = jac(qdd.as_slice());
-            Forward { dq: -(&inverse_inertia * a), dqd: -(&inverse_inertia * v), qdd }
+            let out = self.run(&self.forward, q, qd, &vec![0.0; n], tau);
+            let (qdd, rest) = out.split_at(n);
+            let m = |k: usize| DMatrix::from_row_slice(n, n, &rest[k * n * n..(k + 1) * n * n]);
+            Forward { qdd: DVector::from_column_slice(qdd), dq: m(0), dqd: m(1) }
         });
-        Ok(Family { torque_dq, torque_dqd, inverse_inertia, coriolis_matrix, forward })
+        Ok(Family {
+            torque_dq: m(0),
+            torque_dqd: m(1),
+            coriolis_matrix: m(2),
+            inverse_inertia: m(3),
+            forward,
+        })
     }
 
-    fn trig(&self, q: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    /// One tape at one state.
+    fn run(&self, tape: &Tape, q: &[f64], qd: &[f64], qdd: &[f64], tau: &[f64]) -> Vec<f64> {
         let n = self.kinds.len();
         let (mut sin, mut cos) = (vec![0.0; n], vec![0.0; n]);
-        for i in 0..n.min(q.len()) {
+        for i in 0..n {
             if self.kinds[i] == JointKind::Revolute {
-                (sin[i], cos[i]) = (q[i] + self.dynamics.offsets[i]).sin_cos();
+                (sin[i], cos[i]) = (q[i] + self.compiled.dynamics.offsets[i]).sin_cos();
             }
         }
-        (sin, cos)
+        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau, params: &[] };
+        let mut out = vec![0.0; tape.outputs()];
+        tape.eval(&state, &mut Vec::new(), &mut out);
+        out
     }
 
     /// All six quantities at one state.
     pub fn evaluate(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Evaluation, StateError> {
         let n = self.kinds.len();
-        for (what, v) in [("q", q), ("qd", qd), ("qdd", qdd)] {
-            if v.len() != n {
-                return Err(StateError { what, found: v.len(), expected: n });
-            }
-        }
-        let (mut sin, mut cos) = (vec![0.0; n], vec![0.0; n]);
-        for i in 0..n {
-            if self.kinds[i] == JointKind::Revolute {
-                (sin[i], cos[i]) = (q[i] + self.dynamics.offsets[i]).sin_cos();
-            }
-        }
-        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
-        let mut out = vec![0.0; self.tape.outputs()];
-        self.tape.eval(&state, &mut Vec::new(), &mut out);
+        check(n, &[("q", q), ("qd", qd), ("qdd", qdd)])?;
+        let out = self.run(&self.tape, q, qd, qdd, &[]);
         let (torque, rest) = out.split_at(n);
         let (gravity, rest) = rest.split_at(n);
         let (coriolis, rest) = rest.split_at(n);
@@ -129,5 +122,13 @@ impl SymbolicEngine {
             jacobian0: DMatrix::from_row_slice(6, n, jac),
             fkine: Matrix4::from_row_slice(fk),
         })
+    }
+}
+
+/// Each named vector has `n` entries.
+fn check(n: usize, vectors: &[(&'static str, &[f64])]) -> Result<(), StateError> {
+    match vectors.iter().find(|(_, v)| v.len() != n) {
+        Some(&(what, v)) => Err(StateError { what, found: v.len(), expected: n }),
+        None => Ok(()),
     }
 }

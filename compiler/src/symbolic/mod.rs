@@ -4,6 +4,7 @@
 pub(crate) mod chain;
 pub(crate) mod crba;
 mod engine;
+pub(crate) mod inertials;
 mod kinematics;
 pub(crate) mod ldlt;
 pub(crate) mod mimic;
@@ -17,6 +18,8 @@ pub use ldlt::ForwardProgram;
 
 use crate::expr::{Arena, ExprId, NodeLimit, OpCount, count_ops};
 use crate::model::Robot;
+use inertials::Inertials;
+use rne::Inputs;
 
 /// The six functions, as expression DAGs.
 #[derive(Debug, Clone)]
@@ -57,39 +60,14 @@ impl SymbolicDynamics {
     pub fn with_arena(robot: &Robot, mut ar: Arena) -> Result<SymbolicDynamics, NodeLimit> {
         let start = Instant::now();
         let joints = chain::chain(&mut ar, robot);
+        let model = Inertials::model(&mut ar, robot);
+        let run = |ar: &mut Arena, inputs: Inputs| rne::torque(ar, robot, &joints, &model, inputs);
+        let torque = run(&mut ar, Inputs::ALL);
+        let gravity = run(&mut ar, Inputs::GRAVITY);
+        let coriolis = run(&mut ar, Inputs::CORIOLIS);
+        let bias = run(&mut ar, Inputs::BIAS);
+        let inertia = crba::inertia(&mut ar, robot, &joints, &model);
         let s = mimic::Selection::new(robot);
-        let all = rne::Inputs { qd: true, qdd: true, gravity: true };
-        let torque = rne::rne(&mut ar, robot, &joints, all);
-        let mut torque = s.forces(&mut ar, torque);
-        let armature = robot.armature();
-        let n = robot.dof();
-        for (i, t) in torque.iter_mut().enumerate() {
-            for j in 0..n {
-                let a = ar.constant(armature[(i, j)]);
-                let qdd = ar.var(crate::expr::Var::Qdd(j as u8));
-                let term = ar.mul(a, qdd);
-                *t = ar.add(*t, term);
-            }
-        }
-        let gravity =
-            rne::rne(&mut ar, robot, &joints, rne::Inputs { qd: false, qdd: false, gravity: true });
-        let gravity = s.forces(&mut ar, gravity);
-        let coriolis =
-            rne::rne(&mut ar, robot, &joints, rne::Inputs { qd: true, qdd: false, gravity: false });
-        let coriolis = s.forces(&mut ar, coriolis);
-        let bias =
-            rne::rne(&mut ar, robot, &joints, rne::Inputs { qd: true, qdd: false, gravity: true });
-        let bias = s.forces(&mut ar, bias);
-        let inertia = crba::inertia(&mut ar, robot, &joints);
-        let mut inertia = s.inertia(&mut ar, inertia);
-        for i in 0..n {
-            for j in i..n {
-                let a = ar.constant(armature[(i, j)]);
-                let v = ar.add(inertia[i][j], a);
-                inertia[i][j] = v;
-                inertia[j][i] = v;
-            }
-        }
         let (fkine, jacobian0) = kinematics::kinematics(&mut ar, robot, &joints);
         let jacobian0 = s.jacobian(&mut ar, jacobian0);
         ar.check()?;

@@ -1,15 +1,25 @@
-//! Symbolic recursive Newton–Euler (book eqs. 2.12–2.25) on the general chain, in body
-//! frames, with every product taken through the constant/motion split of each joint.
+//! The symbolic recursive Newton–Euler (book eqs. 2.12–2.25) on the chain, in body frames,
+//! with every product taken through the constant/motion split of each joint — the one
+//! recursion of the compiler. It takes each body's inertial parameters as expressions
+//! ([`Inertials`]: the model's numbers, [`Var::Param`](crate::expr::Var::Param) or the
+//! base-parameter values), so the general torque, the regressor's columns, `torque_with`
+//! and the customised Newton–Euler are this one function on different parameters.
+//!
+//! Each body's wrench about its frame origin, `f = m v̇ + ω̇ × h + ω × (ω × h)`,
+//! `n = I_O ω̇ + ω × (I_O ω) + h × v̇` (`h = m c`), is linear in the ten parameters: the
+//! form in which `τ = Y π` holds.
 
 use nalgebra::Vector3;
 
 use super::chain::{self, SymJoint};
-use super::vector::{self, V3};
+use super::inertials::Inertials;
+use super::mimic::Selection;
+use super::vector::{self, M3, V3};
 use crate::expr::{Arena, ExprId};
 use crate::model::{JointKind, Robot};
 
 /// Which inputs the pass sees: zero rates, zero accelerations or no gravity give the
-/// gravity and Coriolis functions from the same recursion.
+/// gravity, Coriolis and bias functions from the same recursion.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Inputs {
     pub qd: bool,
@@ -17,11 +27,23 @@ pub(crate) struct Inputs {
     pub gravity: bool,
 }
 
-/// Rigid-body joint torques (no armature).
-pub(crate) fn rne(
+impl Inputs {
+    /// Everything: the torque.
+    pub(crate) const ALL: Inputs = Inputs { qd: true, qdd: true, gravity: true };
+    /// `q̇ = q̈ = 0`: the gravity.
+    pub(crate) const GRAVITY: Inputs = Inputs { qd: false, qdd: false, gravity: true };
+    /// `q̈ = 0`, no gravity: `C q̇`.
+    pub(crate) const CORIOLIS: Inputs = Inputs { qd: true, qdd: false, gravity: false };
+    /// `q̈ = 0`: the bias `C q̇ + G`.
+    pub(crate) const BIAS: Inputs = Inputs { qd: true, qdd: false, gravity: true };
+}
+
+/// The independent joints' torques of the bodies and motors `inertials`, armature included.
+pub(crate) fn torque(
     ar: &mut Arena,
     robot: &Robot,
     joints: &[SymJoint],
+    inertials: &Inertials,
     inputs: Inputs,
 ) -> Vec<ExprId> {
     let n = joints.len();
@@ -33,52 +55,94 @@ pub(crate) fn rne(
     let mut w = vector::zero(ar);
     let mut wd = vector::zero(ar);
     let mut vd = vector::constant(ar, &base_acc);
-    let mut force = Vec::with_capacity(n);
-    let mut moment = Vec::with_capacity(n);
-
-    for (joint, link) in joints.iter().zip(&robot.joints) {
+    let mut wrench = Vec::with_capacity(n);
+    // Whether body i's wrench is in its joint frame (before the motion) rather than its own.
+    let mut in_joint = vec![false; n];
+    for (i, (joint, body)) in joints.iter().zip(&inertials.bodies).enumerate() {
         let qd = if inputs.qd { joint.qd } else { ar.zero() };
         let qdd = if inputs.qdd { joint.qdd } else { ar.zero() };
-        (w, wd, vd) = step(ar, joint, (w, wd, vd), qd, qdd);
-        let body = &link.body;
-        let c = vector::constant(ar, &body.com);
+        // The last body's kinematics serve only its own wrench: if the joint's rotation
+        // leaves the body's parameters as they are, the wrench is the same in the joint
+        // frame, which needs neither rotation through the motion.
+        in_joint[i] = i + 1 == n && inertials.symmetric[i];
+        (w, wd, vd) = step(ar, joint, (w, wd, vd), qd, qdd, in_joint[i]);
+        // f = m v̇ + ω̇ × h + ω × (ω × h) = m v̇ + U h
+        let mv = vector::scale(ar, body.mass, vd);
         let u = vector::spin(ar, w, wd);
-        let uc = vector::mat_vec(ar, &u, c);
-        let ac = vector::add(ar, vd, uc);
-        force.push(vector::scale_const(ar, body.mass, ac));
-        let iw = vector::cmat_vec(ar, &body.inertia, w);
-        let iwd = vector::cmat_vec(ar, &body.inertia, wd);
-        let gyro = vector::cross(ar, w, iw);
-        moment.push(vector::add(ar, iwd, gyro));
+        let uh = vector::mat_vec(ar, &u, body.h);
+        let f = vector::add(ar, mv, uh);
+        // n = I ω̇ + ω × (I ω) + h × v̇
+        let euler = euler(ar, &body.io, &u, w, wd);
+        let hv = vector::cross(ar, body.h, vd);
+        let m = vector::add(ar, euler, hv);
+        wrench.push((f, m));
     }
-
     let mut tau = vec![ar.zero(); n];
     let mut carried: Option<(V3, V3)> = None; // (f, n) of body i+1 in body i+1's frame
     for i in (0..n).rev() {
         let (fc, nc) = match carried {
+            Some((f, m)) if in_joint[i + 1] => chain::joint_to_parent(ar, &joints[i + 1], f, m),
             Some((f, m)) => chain::to_parent(ar, &joints[i + 1], f, m),
             None => (vector::zero(ar), vector::zero(ar)),
         };
-        let c = vector::constant(ar, &robot.joints[i].body.com);
-        let f = vector::add(ar, fc, force[i]);
-        let cf = vector::cross(ar, c, force[i]);
-        let t = vector::add(ar, moment[i], nc);
-        let m = vector::add(ar, t, cf);
+        let f = vector::add(ar, fc, wrench[i].0);
+        let m = vector::add(ar, nc, wrench[i].1);
         tau[i] = chain::project(ar, &joints[i], f, m);
         carried = Some((f, m));
+    }
+    let mut tau = Selection::new(robot).forces(ar, tau);
+    if inputs.qdd {
+        inertials.add_armature_torque(ar, &mut tau);
     }
     tau
 }
 
-/// The body's `(ω, ω̇, v̇)` in its frame from its parent's, across one joint moving at
-/// `qd`, `qdd` (book eqs. 2.12–2.16 in the chain's constant/motion split): into the joint
-/// frame (constant rotation), the origin's acceleration, then through the motion.
-pub(crate) fn step(
+/// Euler's `I ω̇ + ω × (I ω)` through the entries of `U = [ω̇]× + ω ωᵀ − |ω|² I` (Khalil's
+/// form): with the products `ωᵢ ωⱼ` and `U` built once per body for its first moment and its
+/// child's origin, each component is five products of an inertia entry —
+/// `n_x = XX ω̇x − XY U₂₀ + XZ U₁₀ + YZ (U₁₁ − U₂₂) + (ZZ − YY) ωy ωz`, and cyclically —
+/// where `I ω`, its cross product and `I ω̇` take 24.
+fn euler(ar: &mut Arena, io: &M3, u: &M3, w: V3, wd: V3) -> V3 {
+    let [[xx, xy, xz], [_, yy, yz], [_, _, zz]] = *io;
+    let product = |ar: &mut Arena, a: usize, b: usize| ar.mul(w[a], w[b]);
+    let (wyz, wxz, wxy) = (product(ar, 1, 2), product(ar, 0, 2), product(ar, 0, 1));
+    let term = |ar: &mut Arena, terms: [(ExprId, ExprId); 5]| {
+        let products = terms.map(|(c, x)| ar.mul(c, x));
+        ar.sum(products)
+    };
+    let (u00, u11, u22) = (u[0][0], u[1][1], u[2][2]);
+    let x = {
+        let squares = ar.sub(u11, u22);
+        let moments = ar.sub(zz, yy);
+        let minus = ar.neg(u[2][0]);
+        term(ar, [(xx, wd[0]), (xy, minus), (xz, u[1][0]), (yz, squares), (moments, wyz)])
+    };
+    let y = {
+        let squares = ar.sub(u22, u00);
+        let moments = ar.sub(xx, zz);
+        let minus = ar.neg(u[0][1]);
+        term(ar, [(xy, u[2][1]), (yy, wd[1]), (yz, minus), (xz, squares), (moments, wxz)])
+    };
+    let z = {
+        let squares = ar.sub(u00, u11);
+        let moments = ar.sub(yy, xx);
+        let minus = ar.neg(u[1][2]);
+        term(ar, [(xz, minus), (yz, u[0][2]), (zz, wd[2]), (xy, squares), (moments, wxy)])
+    };
+    [x, y, z]
+}
+
+/// The body's `(ω, ω̇, v̇)` from its parent's, across one joint moving at `qd`, `qdd` (book
+/// eqs. 2.12–2.16 in the chain's constant/motion split): into the joint frame (constant
+/// rotation), the origin's acceleration, then through the motion — in the body's frame, or
+/// with `in_joint` (revolute joints) in the joint frame, the motion's rotation left out.
+fn step(
     ar: &mut Arena,
     joint: &SymJoint,
     (w, wd, vd): (V3, V3, V3),
     qd: ExprId,
     qdd: ExprId,
+    in_joint: bool,
 ) -> (V3, V3, V3) {
     let rft = joint.rf.transpose();
     let wj = vector::cmat_vec(ar, &rft, w);
@@ -92,6 +156,13 @@ pub(crate) fn step(
     let kqd = vector::scale(ar, qd, joint.k);
     let kqdd = vector::scale(ar, qdd, joint.k);
     match joint.kind {
+        JointKind::Revolute if in_joint => {
+            let coriolis = vector::cross(ar, wj, kqd);
+            let w = vector::add(ar, wj, kqd);
+            let t = vector::add(ar, wdj, kqdd);
+            let wd = vector::add(ar, t, coriolis);
+            (w, wd, aj)
+        }
         JointKind::Revolute => {
             let wb = vector::mat_t_vec(ar, &joint.rm, wj);
             let wdb = vector::mat_t_vec(ar, &joint.rm, wdj);
@@ -107,5 +178,81 @@ pub(crate) fn step(
             let t = vector::add(ar, aj, c2);
             (wj, wdj, vector::add(ar, t, kqdd))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::{Tape, TapeState};
+    use crate::symbolic::chain;
+
+    fn puma() -> Robot {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/puma560.yaml");
+        crate::frontend::load(&path, &Default::default()).expect("the committed Puma loads")
+    }
+
+    /// The torque of `inertials` at `count` pseudo-random states.
+    fn torques(robot: &Robot, inertials: impl Fn(&mut Arena) -> Inertials) -> Vec<Vec<f64>> {
+        let mut ar = Arena::default();
+        let joints = chain::chain(&mut ar, robot);
+        let inertials = inertials(&mut ar);
+        let tau = torque(&mut ar, robot, &joints, &inertials, Inputs::ALL);
+        let tape = Tape::new(&ar, &tau);
+        crate::regressor::random_states(robot, 500, 7)
+            .iter()
+            .map(|(q, qd, qdd)| {
+                let (sin, cos): (Vec<f64>, Vec<f64>) = q
+                    .iter()
+                    .zip(&robot.independent())
+                    .map(|(q, j)| (q + j.offset).sin_cos())
+                    .unzip();
+                let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
+                let mut out = vec![0.0; tau.len()];
+                tape.eval(&st, &mut Vec::new(), &mut out);
+                out
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_last_body_symmetric_about_its_axis_gives_the_same_torque_in_its_joint_frame() {
+        let robot = puma();
+        let mut probe = Arena::default();
+        let model = Inertials::model(&mut probe, &robot);
+        // Links 1, 4, 5 and 6 of the Puma are symmetric about their axes (only the last,
+        // which has no child, is computed in its joint frame); links 2 and 3 are not.
+        assert_eq!(model.symmetric, [true, false, false, true, true, true]);
+        let joint_frame = torques(&robot, |ar| Inertials::model(ar, &robot));
+        let body_frame = torques(&robot, |ar| {
+            let mut i = Inertials::model(ar, &robot);
+            i.symmetric.fill(false);
+            i
+        });
+        for (a, b) in joint_frame.iter().zip(&body_frame) {
+            for (x, y) in a.iter().zip(b) {
+                assert!((x - y).abs() <= 1e-12 * (1.0 + y.abs()), "{x} against {y}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_body_off_its_axis_is_not_symmetric() {
+        let mut robot = puma();
+        let mut ar = Arena::default();
+        for change in 0..3 {
+            let body = &mut robot.joints[5].body;
+            match change {
+                0 => body.com.x = 1e-3,
+                1 => body.inertia[(0, 1)] = 1e-9,
+                _ => body.inertia[(1, 1)] += 1e-9,
+            }
+            let i = Inertials::model(&mut ar, &robot);
+            assert!(!i.symmetric[5], "change {change}");
+            robot = puma();
+        }
+        // Symbols that stay free are never symmetric.
+        let standard = crate::regressor::standard(&robot, false);
+        assert!(Inertials::symbols(&mut ar, &robot, &standard).symmetric.iter().all(|s| !s));
     }
 }
