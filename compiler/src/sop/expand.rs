@@ -106,5 +106,42 @@ pub fn expand_within(
         }
         polys[i] = Some(p);
     }
-    Ok(roots.iter().map(|r| polys[r.index()].clone().unwrap_or_default()).collect())
+    Ok(roots.iter().map(|r| without_noise(polys[r.index()].clone().unwrap_or_default())).collect())
+}
+
+/// A root's terms more than `NOISE` below its largest coefficient are rounding: products of
+/// a generic joint origin's rotation entries that are orthogonal only to `f64` precision
+/// (`r₁₁ r₁₂ + r₂₁ r₂₂ + r₃₁ r₃₂ ≈ 1e-17`) carried through the recursion. On a seven-joint arm
+/// with generic geometry 60 % of the first joint's terms are below 1e-16 of its largest and
+/// none lies between 1e-8 and 1e-16; the regressor's columns draw the same line.
+const NOISE: f64 = 1e-12;
+
+fn without_noise(mut p: Poly) -> Poly {
+    let largest = p.terms.iter().fold(0.0f64, |m, t| m.max(t.1.abs()));
+    p.terms.retain(|t| t.1.abs() > NOISE * largest);
+    p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::Var;
+
+    #[test]
+    fn terms_far_below_the_largest_are_rounding_and_the_rest_stay() {
+        // 2 + 1e-9 qd1 + 3e-17 qd2, and a root with nothing but small terms.
+        let mut ar = Arena::default();
+        let (qd1, qd2) = (ar.var(Var::Qd(0)), ar.var(Var::Qd(1)));
+        let (c1, c2, two) = (ar.constant(1e-9), ar.constant(3e-17), ar.constant(2.0));
+        let (t1, t2) = (ar.mul(c1, qd1), ar.mul(c2, qd2));
+        let s = ar.add(two, t1);
+        let e = ar.add(s, t2);
+        let small = ar.mul(c2, qd1);
+        let p = expand(&ar, &[e, small], 2).unwrap();
+        let kept: Vec<f64> = p[0].terms.iter().map(|t| t.1).collect();
+        assert_eq!(kept.len(), 2, "{kept:?}");
+        assert!(kept.contains(&2.0) && kept.contains(&1e-9));
+        // Relative to the root's own largest term: a root of small terms keeps them.
+        assert_eq!(p[1].terms.len(), 1);
+    }
 }
