@@ -19,7 +19,7 @@ use std::path::{Path, PathBuf};
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use crate::emit::{Style, functions};
+use crate::emit::{Style, render};
 use crate::frontend::{ChainSelection, load};
 use crate::pipeline::{CompileOptions, Compiled, Dags};
 
@@ -105,12 +105,10 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         unreachable!("Dags::Grouped builds the regressor")
     };
     let style = Style::Derive;
-    let source = functions(&compiled.dynamics, &style)
-        + &crate::emit::regressor_items(regressor, &style)
-        + &crate::emit::derivative_items(&compiled, &style);
-    let items: TokenStream = source.parse().map_err(|e| {
-        syn::Error::new(attr.model.span(), format!("symdyn emitted invalid Rust (a bug): {e}"))
+    let table = crate::emit::items(&compiled, style).map_err(|e| {
+        syn::Error::new(attr.model.span(), format!("symdyn could not emit the model (a bug): {e}"))
     })?;
+    let items = render(&table, style);
     let n = robot.dof();
     let ident = &input.ident;
     let (impl_generics, ty_generics, where_clause) = input.generics.split_for_impl();
@@ -216,8 +214,9 @@ mod tests {
         let options = CompileOptions { dags: Dags::Grouped, friction: false };
         let compiled = Compiled::new(&robot, &options).unwrap();
         let regressor = compiled.regressor.as_ref().unwrap();
-        let items: TokenStream = functions(&compiled.dynamics, &Style::Derive).parse().unwrap();
-        assert!(out.contains(&items.to_string()), "the six functions, token for token");
+        let items =
+            render(&crate::emit::contract(&compiled.dynamics, Style::Derive), Style::Derive);
+        assert!(out.contains(&items.to_string()), "the contract functions, token for token");
         assert!(out.contains("pub const DOF : usize = 2usize"));
         assert!(out.contains("impl :: symdyn_runtime :: Dynamics < 2usize > for Arm"));
         assert!(out.contains("fn torque (& self , q : & [f64 ; 2usize]"), "methods on &self");

@@ -6,13 +6,13 @@
 //! The factorisation divides through `recip`: a pivot that is not positive (which no valid
 //! model gives) makes its reciprocal NaN, so the results are NaN — never a trap or a panic.
 
-use super::Style;
-use super::function::{self, Extra, Function, Inputs, Shape};
+use super::function::{self, Extra, Inputs, Shape, Spec};
+use super::{Family, Item, Style};
 use crate::expr::{ExprId, count_ops};
 use crate::pipeline::Compiled;
 
-/// The items in `style` (unformatted source).
-pub(crate) fn items(c: &Compiled, style: &Style) -> String {
+/// The items in `style`.
+pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
     let d = &c.dynamics;
     let cost = |roots: &[ExprId]| {
         let k = count_ops(&d.arena, roots);
@@ -21,13 +21,18 @@ pub(crate) fn items(c: &Compiled, style: &Style) -> String {
     };
     let function = |name: &'static str, doc: &str, inputs: Inputs, shape: Shape| {
         let roots = c.roots(name);
-        Function {
+        let family = match name {
+            "torque_derivatives" | "coriolis_matrix" => Family::Derivatives,
+            _ => Family::Forward,
+        };
+        Spec {
             name,
             doc: format!("{doc}\n\nCost: {}.", cost(&roots)),
             inputs,
             roots,
             shape,
             extra: Extra::default(),
+            family,
         }
     };
     let inputs = |qd, qdd, tau| Inputs { qd, qdd, tau, params: None };
@@ -64,7 +69,6 @@ pub(crate) fn items(c: &Compiled, style: &Style) -> String {
         ),
     ];
     list.iter()
-        .map(|f| function::emit(&d.arena, f, d.dof(), &d.offsets, style))
-        .collect::<Vec<_>>()
-        .join("\n")
+        .map(|f| Item::Function(function::emit(&d.arena, f, d.dof(), &d.offsets, style)))
+        .collect()
 }

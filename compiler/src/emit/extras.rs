@@ -5,8 +5,12 @@
 
 use std::fmt::Write;
 
-use super::Style;
-use super::function::{self, Extra, Function, Inputs, Shape};
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use super::function::{self, Extra, Inputs, Shape, Spec, pattern, unpack};
+use super::item::{Arg, Entry, Function, Len, Ty, doc_attrs, ident};
+use super::{Family, Item, Style};
 use crate::expr::{Arena, ExprId, Var};
 use crate::significance::{MonteCarlo, horner};
 use crate::sop::{Monomial, Poly, split};
@@ -26,13 +30,13 @@ pub struct Culled {
     pub report: MonteCarlo,
 }
 
-/// `torque_culled`, the source of the function.
+/// `torque_culled`.
 pub(crate) fn torque_culled(
     arena: &mut Arena,
     dynamics: &SymbolicDynamics,
     culled: &Culled,
-    style: &Style,
-) -> String {
+    style: Style,
+) -> Item {
     let roots: Vec<ExprId> = culled.polys.iter().map(|p| horner(arena, &p.terms)).collect();
     let ops = crate::expr::count_ops(arena, &roots);
     let mut doc = String::from(
@@ -66,15 +70,16 @@ pub(crate) fn torque_culled(
         "\nCost: {} multiplications, {} additions, {} sin/cos.",
         ops.mul, ops.add, ops.trig
     );
-    let f = Function {
+    let f = Spec {
         name: "torque_culled",
         doc,
         inputs: Inputs { qd: true, qdd: true, tau: false, params: None },
         roots,
         shape: Shape::Vector,
         extra: Extra::default(),
+        family: Family::Sums,
     };
-    function::emit(arena, &f, dynamics.dof(), &dynamics.offsets, style)
+    Item::Function(function::emit(arena, &f, dynamics.dof(), &dynamics.offsets, style))
 }
 
 /// The velocity pairs `(j, k)`, `j <= k`, in order.
@@ -103,15 +108,15 @@ fn velocity_coefficient(coriolis: &Poly, j: usize, k: usize) -> Vec<(Monomial, f
         .collect()
 }
 
-/// `Coefficients`, `coefficients` and `torque_from`; `None` when the torque does not split
-/// (it always does for a correct expansion).
+/// `PAIRS`, `Coefficients`, `coefficients_flat`, `coefficients` and `torque_from` (crate
+/// style only); `None` when the torque does not split (it always does for a correct
+/// expansion).
 #[allow(clippy::needless_range_loop)] // triangle and matrix index arithmetic reads best as loops
 pub(crate) fn split_form(
     arena: &mut Arena,
     dynamics: &SymbolicDynamics,
     expansion: &[Poly],
-    style: &Style,
-) -> Option<String> {
+) -> Option<Vec<Item>> {
     let n = dynamics.dof();
     let pairs = pairs(n);
     let mut roots = Vec::new();
@@ -132,7 +137,7 @@ pub(crate) fn split_form(
         }
     }
     let len = roots.len();
-    let flat = Function {
+    let flat = Spec {
         name: "coefficients_flat",
         doc: "The coefficients, flat: M's upper triangle, G, then the velocity pairs per joint."
             .into(),
@@ -140,125 +145,154 @@ pub(crate) fn split_form(
         roots,
         shape: Shape::Flat(len),
         extra: Extra::default(),
+        family: Family::Sums,
     };
-    let mut s = String::new();
     let np = pairs.len();
-    let _ = writeln!(s, "/// Number of velocity pairs `(j, k)`, `j <= k`: `DOF (DOF + 1) / 2`.");
-    let _ = writeln!(s, "pub const PAIRS: usize = {np};");
+    let mut items = Vec::new();
+    let pairs_doc = "Number of velocity pairs `(j, k)`, `j <= k`: `DOF (DOF + 1) / 2`.";
+    let count = proc_macro2::Literal::usize_unsuffixed(np);
+    items.push(Item::Other {
+        tokens: quote! {
+            #[doc = " Number of velocity pairs `(j, k)`, `j <= k`: `DOF (DOF + 1) / 2`."]
+            pub const PAIRS: usize = #count;
+        },
+        entry: Some(Entry {
+            name: "PAIRS".into(),
+            kind: "const",
+            doc: pairs_doc.into(),
+            family: Family::Sums,
+        }),
+    });
     let pair_list: Vec<String> =
         pairs.iter().map(|(j, k)| format!("({}, {})", j + 1, k + 1)).collect();
-    let _ = writeln!(
-        s,
-        "/// The q-dependent factors of the torque (book §2.5): `tau_i = Σ_j inertia[i][j] qdd_j +\n\
-         /// Σ_p velocity[i][p] qd_j qd_k + gravity[i]`, with the pairs `p = (j, k)` in the order\n\
-         /// {} (1-based joints).\n\
-         #[derive(Debug, Clone, Copy, PartialEq)]\n\
-         pub struct Coefficients {{\n\
-         /// `M(q)`, armature included.\n\
-         pub inertia: [[f64; DOF]; DOF],\n\
-         /// `G(q)`.\n\
-         pub gravity: [f64; DOF],\n\
-         /// The Coriolis and centripetal coefficients of each velocity pair.\n\
-         pub velocity: [[f64; PAIRS]; DOF],\n\
-         }}",
+    let doc = format!(
+        "The q-dependent factors of the torque (book §2.5): `tau_i = Σ_j inertia[i][j] qdd_j +\n\
+         Σ_p velocity[i][p] qd_j qd_k + gravity[i]`, with the pairs `p = (j, k)` in the order\n\
+         {} (1-based joints).",
         pair_list.join(", ")
     );
-    s.push_str(&function::emit(arena, &flat, n, &dynamics.offsets, style));
+    let attrs = doc_attrs(&doc);
+    items.push(Item::Other {
+        tokens: quote! {
+            #attrs
+            #[derive(Debug, Clone, Copy, PartialEq)]
+            pub struct Coefficients {
+                /// `M(q)`, armature included.
+                pub inertia: [[f64; DOF]; DOF],
+                /// `G(q)`.
+                pub gravity: [f64; DOF],
+                /// The Coriolis and centripetal coefficients of each velocity pair.
+                pub velocity: [[f64; PAIRS]; DOF],
+            }
+        },
+        entry: Some(Entry {
+            name: "Coefficients".into(),
+            kind: "struct",
+            doc,
+            family: Family::Sums,
+        }),
+    });
+    items.push(Item::Function(function::emit(arena, &flat, n, &dynamics.offsets, Style::Crate)));
     // coefficients(q): unpack the flat list into the struct.
-    let names: Vec<String> = (0..len).map(|k| format!("k{k}")).collect();
+    let names: Vec<proc_macro2::Ident> = (0..len).map(|k| ident(&format!("k{k}"))).collect();
     let mut idx = 0;
-    let mut upper = vec![vec![String::new(); n]; n];
+    let mut upper = vec![vec![None; n]; n];
     for i in 0..n {
         for j in i..n {
-            upper[i][j] = names[idx].clone();
+            upper[i][j] = Some(names[idx].clone());
             idx += 1;
         }
     }
-    let inertia: Vec<String> = (0..n)
-        .map(|i| {
-            let row: Vec<String> = (0..n)
-                .map(|j| if j >= i { upper[i][j].clone() } else { upper[j][i].clone() })
-                .collect();
-            format!("[{}]", row.join(", "))
-        })
-        .collect();
-    let gravity: Vec<String> = (0..n).map(|i| names[idx + i].clone()).collect();
+    let inertia = (0..n).map(|i| {
+        let row = (0..n).map(|j| if j >= i { &upper[i][j] } else { &upper[j][i] });
+        quote!([#(#row),*])
+    });
+    let gravity = &names[idx..idx + n];
     idx += n;
-    let velocity: Vec<String> = (0..n)
-        .map(|i| {
-            format!(
-                "[{}]",
-                (0..np).map(|p| names[idx + i * np + p].clone()).collect::<Vec<_>>().join(", ")
-            )
-        })
-        .collect();
-    let _ = writeln!(
-        s,
-        "/// The q-dependent coefficients at `q`: refresh at a lower rate than [`torque_from`] runs.\n\
-         #[must_use]\n#[rustfmt::skip]\n{} fn coefficients(q: &[f64; DOF]) -> Coefficients {{\n\
-         let [{}] = coefficients_flat(q);\n\
-         Coefficients {{ inertia: [{}], gravity: [{}], velocity: [{}] }}\n}}",
-        style.vis(),
-        names.join(", "),
-        inertia.join(", "),
-        gravity.join(", "),
-        velocity.join(", ")
-    );
+    let velocity = (0..n).map(|i| {
+        let row = &names[idx + i * np..idx + (i + 1) * np];
+        quote!([#(#row),*])
+    });
+    let dof = || Ty::Vector(Len::Dof);
+    items.push(Item::Function(Function {
+        name: "coefficients".into(),
+        doc: "The q-dependent coefficients at `q`: refresh at a lower rate than [`torque_from`] runs."
+            .into(),
+        args: vec![Arg::new("q", dof())],
+        ret: Ty::Named("Coefficients"),
+        body: quote! {
+            let [#(#names),*] = coefficients_flat(q);
+            Coefficients { inertia: [#(#inertia),*], gravity: [#(#gravity),*], velocity: [#(#velocity),*] }
+        },
+        public: true,
+        lanes: false,
+        family: Family::Sums,
+    }));
     // torque_from(c, qd, qdd): the cheap per-cycle part.
-    let mut body = String::new();
     let used: Vec<bool> = (0..np).map(|p| (0..n).any(|i| nonzero[i][p])).collect();
     let qd_used = |j: usize| pairs.iter().zip(&used).any(|(&(a, b), &u)| u && (a == j || b == j));
-    let qd: Vec<String> =
-        (0..n).map(|j| if qd_used(j) { format!("qd{}", j + 1) } else { "_".into() }).collect();
-    let qdd: Vec<String> = (1..=n).map(|j| format!("qdd{j}")).collect();
-    let _ = writeln!(body, "let [{}] = *qd;", qd.join(", "));
-    let _ = writeln!(body, "let [{}] = *qdd;", qdd.join(", "));
+    let mut body = unpack("qd", qd_used, "qd", n);
+    body.extend(unpack("qdd", |_| true, "qdd", n));
     for (p, &(j, k)) in pairs.iter().enumerate() {
         if used[p] {
-            let _ = writeln!(body, "let v{p} = qd{} * qd{};", j + 1, k + 1);
+            let (v, a, b) = (
+                ident(&format!("v{p}")),
+                ident(&format!("qd{}", j + 1)),
+                ident(&format!("qd{}", k + 1)),
+            );
+            body.extend(quote!(let #v = #a * #b;));
         }
     }
-    let _ = writeln!(
-        body,
-        "let Coefficients {{ inertia: [{}], gravity: [{}], velocity: [{}] }} = *c;",
-        (0..n)
-            .map(|i| format!(
-                "[{}]",
-                (0..n).map(|j| format!("m{}_{}", i + 1, j + 1)).collect::<Vec<_>>().join(", ")
-            ))
-            .collect::<Vec<_>>()
-            .join(", "),
-        (0..n).map(|i| format!("g{}", i + 1)).collect::<Vec<_>>().join(", "),
-        (0..n)
-            .map(|i| format!(
-                "[{}]",
-                (0..np)
-                    .map(|p| if nonzero[i][p] { format!("c{}_{p}", i + 1) } else { "_".into() })
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ))
-            .collect::<Vec<_>>()
-            .join(", ")
-    );
-    let rows: Vec<String> = (0..n)
-        .map(|i| {
-            let mut t: Vec<String> =
-                (0..n).map(|j| format!("m{}_{} * qdd{}", i + 1, j + 1, j + 1)).collect();
-            t.extend((0..np).filter(|&p| nonzero[i][p]).map(|p| format!("c{}_{p} * v{p}", i + 1)));
-            t.push(format!("g{}", i + 1));
-            t.join(" + ")
-        })
-        .collect();
-    let _ = writeln!(body, "[{}]", rows.join(", "));
+    let m = |i: usize, j: usize| ident(&format!("m{}_{}", i + 1, j + 1));
+    let g = |i: usize| ident(&format!("g{}", i + 1));
+    let c = |i: usize, p: usize| ident(&format!("c{}_{p}", i + 1));
+    let m_rows = (0..n).map(|i| {
+        let row = (0..n).map(|j| m(i, j));
+        quote!([#(#row),*])
+    });
+    let g_all = (0..n).map(g);
+    let c_rows = (0..n).map(|i| {
+        let row = (0..np).map(|p| pattern(nonzero[i][p], &c(i, p).to_string()));
+        quote!([#(#row),*])
+    });
+    body.extend(quote! {
+        let Coefficients { inertia: [#(#m_rows),*], gravity: [#(#g_all),*], velocity: [#(#c_rows),*] } = *c;
+    });
+    let rows = (0..n).map(|i| {
+        let mut t: Vec<TokenStream> = (0..n)
+            .map(|j| {
+                let (m, qdd) = (m(i, j), ident(&format!("qdd{}", j + 1)));
+                quote!(#m * #qdd)
+            })
+            .collect();
+        t.extend((0..np).filter(|&p| nonzero[i][p]).map(|p| {
+            let (c, v) = (c(i, p), ident(&format!("v{p}")));
+            quote!(#c * #v)
+        }));
+        let g = g(i);
+        t.push(quote!(#g));
+        quote!(#(#t)+*)
+    });
+    body.extend(quote!([#(#rows),*]));
     let mults = n * n
         + (0..n).map(|i| nonzero[i].iter().filter(|x| **x).count()).sum::<usize>()
         + used.iter().filter(|x| **x).count();
-    let _ = writeln!(
-        s,
-        "/// The torque from precomputed [`Coefficients`]: equals [`torque`] at the `q` they were\n\
-         /// computed for (to rounding). Cost: {mults} multiplications.\n\
-         #[must_use]\n#[rustfmt::skip]\n{} fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {{\n{body}}}",
-        style.vis()
-    );
-    Some(s)
+    items.push(Item::Function(Function {
+        name: "torque_from".into(),
+        doc: format!(
+            "The torque from precomputed [`Coefficients`]: equals [`torque`] at the `q` they were\n\
+             computed for (to rounding). Cost: {mults} multiplications."
+        ),
+        args: vec![
+            Arg::new("c", Ty::Named("Coefficients")),
+            Arg::new("qd", dof()),
+            Arg::new("qdd", dof()),
+        ],
+        ret: dof(),
+        body,
+        public: true,
+        lanes: false,
+        family: Family::Sums,
+    }));
+    Some(items)
 }

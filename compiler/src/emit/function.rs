@@ -1,9 +1,12 @@
 //! One function's body: joint variables unpacked, each `sin`/`cos` once, every shared node
-//! bound to a local, single-use nodes inlined with minimal parentheses.
+//! bound to a local, single-use nodes inlined with minimal parentheses, all as tokens.
 
 use std::collections::BTreeSet;
-use std::fmt::Write;
 
+use proc_macro2::{Ident, TokenStream};
+use quote::quote;
+
+use super::item::{self, Arg, Family, Len, Ty, float, ident};
 use crate::expr::{Arena, ExprId, Node, Var};
 
 /// The shape of a function's result (matrices row-major in the roots).
@@ -17,7 +20,7 @@ pub(crate) enum Shape {
     Jacobian,
     /// `[[f64; 4]; 4]`.
     Homogeneous,
-    /// `[f64; len]`, a flat list.
+    /// `[f64; len]`, a flat list (a private helper).
     Flat(usize),
     /// `[[f64; BASE_COUNT]; DOF]` with `BASE_COUNT` = the given count (the regressor).
     Regressor(usize),
@@ -37,6 +40,19 @@ impl Shape {
             Shape::Squares(k) => (k * dof, dof),
         }
     }
+
+    /// The result type.
+    fn ty(self) -> Ty {
+        match self {
+            Shape::Vector => Ty::Vector(Len::Dof),
+            Shape::Square => Ty::SQUARE,
+            Shape::Jacobian => Ty::Matrix { rows: Len::Fixed(6), cols: Len::Dof },
+            Shape::Homogeneous => Ty::Matrix { rows: Len::Fixed(4), cols: Len::Fixed(4) },
+            Shape::Flat(len) => Ty::Vector(Len::Fixed(len)),
+            Shape::Regressor(_) => Ty::Matrix { rows: Len::Dof, cols: Len::BaseCount },
+            Shape::Squares(k) => Ty::Tuple(vec![Ty::SQUARE; k]),
+        }
+    }
 }
 
 /// Which inputs a function takes, in order.
@@ -50,6 +66,24 @@ pub(crate) struct Inputs {
     pub params: Option<usize>,
 }
 
+impl Inputs {
+    /// The arguments, in order.
+    pub(crate) fn args(self) -> Vec<Arg> {
+        let v = || Ty::Vector(Len::Dof);
+        let mut args = Vec::new();
+        if self.params.is_some() {
+            args.push(Arg::new("p", Ty::Vector(Len::BaseCount)));
+        }
+        args.push(Arg::new("q", v()));
+        for (on, name) in [(self.qd, "qd"), (self.qdd, "qdd"), (self.tau, "tau")] {
+            if on {
+                args.push(Arg::new(name, v()));
+            }
+        }
+        args
+    }
+}
+
 /// Where emitted functions live, which decides how they spell what is around them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Style {
@@ -61,53 +95,33 @@ pub enum Style {
 }
 
 impl Style {
-    /// The array length in signatures.
-    pub fn dof(self) -> &'static str {
-        match self {
-            Style::Crate => "DOF",
-            Style::Derive => "Self::DOF",
-        }
-    }
-
-    /// What names a sibling item (`Self::` inside an impl).
-    pub fn prefix(self) -> &'static str {
-        match self {
-            Style::Crate => "",
-            Style::Derive => "Self::",
-        }
-    }
-
     /// The function computing `([sin x…], [cos x…])` of an array of angles.
-    pub fn sin_cos(self) -> &'static str {
+    pub(crate) fn sin_cos(self) -> TokenStream {
         match self {
-            Style::Crate => "trig::sin_cos_array",
-            Style::Derive => "::symdyn_runtime::__private::sin_cos_array",
+            Style::Crate => quote!(trig::sin_cos_array),
+            Style::Derive => quote!(::symdyn_runtime::__private::sin_cos_array),
         }
     }
 
     /// The function computing `a * b + c` (fused where the target has FMA).
-    pub fn fma(self) -> &'static str {
+    pub(crate) fn fma(self) -> TokenStream {
         match self {
-            Style::Crate => "fma",
-            Style::Derive => "::symdyn_runtime::__private::fma",
+            Style::Crate => quote!(fma),
+            Style::Derive => quote!(::symdyn_runtime::__private::fma),
         }
     }
 
     /// The function computing `1 / d` for `d > 0`, NaN otherwise (the `LDLᵀ` pivots).
-    pub fn recip(self) -> &'static str {
+    pub(crate) fn recip(self) -> TokenStream {
         match self {
-            Style::Crate => "recip",
-            Style::Derive => "::symdyn_runtime::__private::recip",
+            Style::Crate => quote!(recip),
+            Style::Derive => quote!(::symdyn_runtime::__private::recip),
         }
-    }
-
-    /// Visibility before `fn`.
-    pub fn vis(self) -> &'static str {
-        "pub"
     }
 }
 
-pub(crate) struct Function<'a> {
+/// A function to emit from DAG roots.
+pub(crate) struct Spec<'a> {
     pub name: &'a str,
     pub doc: String,
     pub inputs: Inputs,
@@ -115,18 +129,28 @@ pub(crate) struct Function<'a> {
     pub shape: Shape,
     /// What the arena cannot express (the friction columns' signs).
     pub extra: Extra,
+    pub family: Family,
 }
 
-/// Source around a function's expressions, for what the arena cannot express.
+/// Tokens around a function's expressions, for what the arena cannot express.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Extra {
     /// Statements after the inputs and the trigonometry (they may use the unpacked names
     /// `qd1`…, `p0`…).
-    pub prelude: String,
-    /// Per root, a template whose `{}` is the root's expression (`None`: the expression).
-    pub wrap: Vec<Option<String>>,
-    /// Inputs the prelude or the templates use, unpacked even when no node uses them.
+    pub prelude: TokenStream,
+    /// Per root, what becomes of the root's expression (`None`: the expression).
+    pub wrap: Vec<Option<Wrap>>,
+    /// Inputs the prelude or the wrappers use, unpacked even when no node uses them.
     pub vars: Vec<Var>,
+}
+
+/// What becomes of a root's expression.
+#[derive(Debug, Clone)]
+pub(crate) enum Wrap {
+    /// These tokens instead.
+    Replace(TokenStream),
+    /// The expression plus each of these terms (`e + t0 + t1`).
+    Append(Vec<TokenStream>),
 }
 
 const PREC_ADD: u8 = 1;
@@ -136,12 +160,11 @@ const PREC_ATOM: u8 = 4;
 
 struct Printer<'a> {
     arena: &'a Arena,
-    names: Vec<Option<String>>,
+    names: Vec<Option<Ident>>,
     uses: &'a [u32],
-    fma: &'a str,
-    recip: &'a str,
+    fma: TokenStream,
+    recip: TokenStream,
 }
-
 /// The product an addition fuses with into `fma`: `(negated, x, y)` when `id` is `x * y`
 /// or `-(x * y)` used once each (so inlined, not bound to a local). The one rule for the
 /// scalar functions and the lanes, which must fuse alike to agree bit for bit.
@@ -159,54 +182,70 @@ pub(crate) fn fusable(ar: &Arena, uses: &[u32], id: ExprId) -> Option<(bool, Exp
 
 impl Printer<'_> {
     /// The expression with the precedence of its top operator.
-    fn expr(&self, id: ExprId) -> (String, u8) {
+    fn expr(&self, id: ExprId) -> (TokenStream, u8) {
         if let Some(name) = &self.names[id.index()] {
-            return (name.clone(), PREC_ATOM);
+            return (quote!(#name), PREC_ATOM);
         }
         self.node(id)
     }
 
-    fn node(&self, id: ExprId) -> (String, u8) {
+    fn node(&self, id: ExprId) -> (TokenStream, u8) {
         match self.arena.node(id) {
             Node::Const(bits) => literal(f64::from_bits(bits)),
-            Node::Var(v) => (var_name(v), PREC_ATOM),
-            Node::Neg(a) => (format!("-{}", self.operand(a, PREC_NEG)), PREC_NEG),
-            Node::Recip(a) => (format!("{}({})", self.recip, self.expr(a).0), PREC_ATOM),
+            Node::Var(v) => {
+                let v = var_ident(v);
+                (quote!(#v), PREC_ATOM)
+            }
+            Node::Neg(a) => {
+                let a = self.operand(a, PREC_NEG);
+                (quote!(-#a), PREC_NEG)
+            }
+            Node::Recip(a) => {
+                let (recip, a) = (&self.recip, self.expr(a).0);
+                (quote!(#recip(#a)), PREC_ATOM)
+            }
             Node::Mul(a, b) => {
-                (format!("{} * {}", self.operand(a, PREC_MUL), self.operand(b, PREC_NEG)), PREC_MUL)
+                let (a, b) = (self.operand(a, PREC_MUL), self.operand(b, PREC_NEG));
+                (quote!(#a * #b), PREC_MUL)
             }
             Node::Add(a, b) => {
                 // A product beside the addition fuses with it: `fma(x, y, c)`.
-                if let Some(text) = self.fused(a, b).or_else(|| self.fused(b, a)) {
-                    return (text, PREC_ATOM);
+                if let Some(tokens) = self.fused(a, b).or_else(|| self.fused(b, a)) {
+                    return (tokens, PREC_ATOM);
                 }
                 // a + -b is a subtraction; -a + b is b - a. A sum on the right keeps its
                 // parentheses: floating-point addition does not reassociate.
                 let (na, nb) = (self.negated(a), self.negated(b));
-                match (na, nb) {
-                    (_, Some(y)) => (
-                        format!("{} - {}", self.operand(a, PREC_ADD), self.operand(y, PREC_MUL)),
-                        PREC_ADD,
-                    ),
-                    (Some(x), None) => (
-                        format!("{} - {}", self.operand(b, PREC_ADD), self.operand(x, PREC_MUL)),
-                        PREC_ADD,
-                    ),
-                    (None, None) => (
-                        format!("{} + {}", self.operand(a, PREC_ADD), self.operand(b, PREC_MUL)),
-                        PREC_ADD,
-                    ),
-                }
+                let tokens = match (na, nb) {
+                    (_, Some(y)) => {
+                        let (a, y) = (self.operand(a, PREC_ADD), self.operand(y, PREC_MUL));
+                        quote!(#a - #y)
+                    }
+                    (Some(x), None) => {
+                        let (b, x) = (self.operand(b, PREC_ADD), self.operand(x, PREC_MUL));
+                        quote!(#b - #x)
+                    }
+                    (None, None) => {
+                        let (a, b) = (self.operand(a, PREC_ADD), self.operand(b, PREC_MUL));
+                        quote!(#a + #b)
+                    }
+                };
+                (tokens, PREC_ADD)
             }
         }
     }
 
     /// `fma(x, y, other)` when `product` is an unnamed `x * y` or `-(x * y)`.
-    fn fused(&self, product: ExprId, other: ExprId) -> Option<String> {
+    fn fused(&self, product: ExprId, other: ExprId) -> Option<TokenStream> {
         let (negated, x, y) = fusable(self.arena, self.uses, product)?;
-        let first =
-            if negated { format!("-{}", self.operand(x, PREC_NEG + 1)) } else { self.expr(x).0 };
-        Some(format!("{}({first}, {}, {})", self.fma, self.expr(y).0, self.expr(other).0))
+        let first = if negated {
+            let x = self.operand(x, PREC_NEG + 1);
+            quote!(-#x)
+        } else {
+            self.expr(x).0
+        };
+        let (fma, y, other) = (&self.fma, self.expr(y).0, self.expr(other).0);
+        Some(quote!(#fma(#first, #y, #other)))
     }
 
     /// `x` when `id` is an unnamed `-x`.
@@ -221,18 +260,15 @@ impl Printer<'_> {
     }
 
     /// The expression, parenthesised unless its precedence is at least `min`.
-    fn operand(&self, id: ExprId, min: u8) -> String {
+    fn operand(&self, id: ExprId, min: u8) -> TokenStream {
         let (s, p) = self.expr(id);
-        if p >= min { s } else { format!("({s})") }
+        if p >= min { s } else { quote!((#s)) }
     }
 }
 
-fn literal(v: f64) -> (String, u8) {
-    let mut s = format!("{:?}", v.abs());
-    if !s.contains(['.', 'e']) {
-        s.push_str(".0");
-    }
-    if v < 0.0 { (format!("-{s}"), PREC_NEG) } else { (s, PREC_ATOM) }
+/// A constant: a negative one is a negation (`-0.0` is written `0.0`, as it always was).
+fn literal(v: f64) -> (TokenStream, u8) {
+    if v < 0.0 { (float(v), PREC_NEG) } else { (float(v.abs()), PREC_ATOM) }
 }
 
 pub(crate) fn var_name(v: Var) -> String {
@@ -247,14 +283,51 @@ pub(crate) fn var_name(v: Var) -> String {
     }
 }
 
-/// The Rust source of one function.
+pub(crate) fn var_ident(v: Var) -> Ident {
+    ident(&var_name(v))
+}
+
+/// `name` when `used`, `_` otherwise (a pattern in a destructuring `let`).
+pub(crate) fn pattern(used: bool, name: &str) -> TokenStream {
+    if used {
+        let id = ident(name);
+        quote!(#id)
+    } else {
+        quote!(_)
+    }
+}
+
+/// `let [q1, _, q3] = *q;`.
+pub(crate) fn unpack(
+    array: &str,
+    used: impl Fn(usize) -> bool,
+    prefix: &str,
+    n: usize,
+) -> TokenStream {
+    let items = (0..n).map(|j| pattern(used(j), &format!("{prefix}{}", j + 1)));
+    let array = ident(array);
+    quote!(let [#(#items),*] = *#array;)
+}
+
+/// The angle of joint `j` (0-based) with its offset: `q3` or `q3 - 1.5707963267948966`.
+pub(crate) fn angle(j: usize, offset: f64) -> TokenStream {
+    let q = ident(&format!("q{}", j + 1));
+    if offset == 0.0 {
+        quote!(#q)
+    } else {
+        let lit = float(offset.abs());
+        if offset < 0.0 { quote!(#q - #lit) } else { quote!(#q + #lit) }
+    }
+}
+
+/// The function of `f`'s roots, its body printed from the arena.
 pub(crate) fn emit(
     arena: &Arena,
-    f: &Function<'_>,
+    f: &Spec<'_>,
     dof: usize,
     offsets: &[f64],
-    style: &Style,
-) -> String {
+    style: Style,
+) -> item::Function {
     let n = arena.len();
     let (reach, uses) = crate::expr::reach(arena, &f.roots);
     let vars: BTreeSet<Var> = (0..n)
@@ -265,65 +338,45 @@ pub(crate) fn emit(
         })
         .collect();
 
-    let mut body = String::new();
+    let mut body = TokenStream::new();
     // Unpack the inputs (no indexing, nothing that can panic).
-    let unpack = |body: &mut String,
-                  array: &str,
-                  used: &dyn Fn(usize) -> bool,
-                  name: &dyn Fn(usize) -> String| {
-        let items: Vec<String> =
-            (0..dof).map(|j| if used(j) { name(j) } else { "_".to_string() }).collect();
-        let _ = writeln!(body, "let [{}] = *{array};", items.join(", "));
-    };
     let has = |v: Var| vars.contains(&v) || f.extra.vars.contains(&v);
     if let Some(count) = f.inputs.params {
-        let items: Vec<String> = (0..count)
-            .map(|k| if has(Var::Param(k as u16)) { format!("p{k}") } else { "_".to_string() })
-            .collect();
-        let _ = writeln!(body, "let [{}] = *p;", items.join(", "));
+        let items = (0..count).map(|k| pattern(has(Var::Param(k as u16)), &format!("p{k}")));
+        body.extend(quote!(let [#(#items),*] = *p;));
     }
-    unpack(
-        &mut body,
+    let joint = |j: usize| j as u8;
+    body.extend(unpack(
         "q",
-        &|j| has(Var::Sin(j as u8)) || has(Var::Cos(j as u8)) || has(Var::Q(j as u8)),
-        &|j| format!("q{}", j + 1),
-    );
+        |j| has(Var::Sin(joint(j))) || has(Var::Cos(joint(j))) || has(Var::Q(joint(j))),
+        "q",
+        dof,
+    ));
     if f.inputs.qd {
-        unpack(&mut body, "qd", &|j| has(Var::Qd(j as u8)), &|j| format!("qd{}", j + 1));
+        body.extend(unpack("qd", |j| has(Var::Qd(joint(j))), "qd", dof));
     }
     if f.inputs.qdd {
-        unpack(&mut body, "qdd", &|j| has(Var::Qdd(j as u8)), &|j| format!("qdd{}", j + 1));
+        body.extend(unpack("qdd", |j| has(Var::Qdd(joint(j))), "qdd", dof));
     }
     if f.inputs.tau {
-        unpack(&mut body, "tau", &|j| has(Var::Tau(j as u8)), &|j| format!("tau{}", j + 1));
+        body.extend(unpack("tau", |j| has(Var::Tau(joint(j))), "tau", dof));
     }
     // The sines and cosines the function uses, all in one call of the array kernel.
     let (mut angles, mut sines, mut cosines) = (Vec::new(), Vec::new(), Vec::new());
     for (j, &offset) in offsets.iter().enumerate().take(dof) {
-        let (s, c) = (has(Var::Sin(j as u8)), has(Var::Cos(j as u8)));
+        let (s, c) = (has(Var::Sin(joint(j))), has(Var::Cos(joint(j))));
         if s || c {
-            angles.push(if offset == 0.0 {
-                format!("q{}", j + 1)
-            } else {
-                let (lit, _) = literal(offset.abs());
-                format!("q{} {} {lit}", j + 1, if offset < 0.0 { "-" } else { "+" })
-            });
-            sines.push(if s { format!("s{}", j + 1) } else { "_".into() });
-            cosines.push(if c { format!("c{}", j + 1) } else { "_".into() });
+            angles.push(angle(j, offset));
+            sines.push(pattern(s, &format!("s{}", j + 1)));
+            cosines.push(pattern(c, &format!("c{}", j + 1)));
         }
     }
     if !angles.is_empty() {
-        let _ = writeln!(
-            body,
-            "let ([{}], [{}]) = {}([{}]);",
-            sines.join(", "),
-            cosines.join(", "),
-            style.sin_cos(),
-            angles.join(", ")
-        );
+        let sin_cos = style.sin_cos();
+        body.extend(quote!(let ([#(#sines),*], [#(#cosines),*]) = #sin_cos([#(#angles),*]);));
     }
 
-    body.push_str(&f.extra.prelude);
+    body.extend(f.extra.prelude.clone());
 
     // Shared interior nodes become locals, in arena (dependency) order.
     let mut printer = Printer {
@@ -341,96 +394,55 @@ pub(crate) fn emit(
         if matches!(arena.nodes()[i], Node::Const(_) | Node::Var(_)) {
             continue;
         }
-        let (text, _) = printer.node(ExprId::from_index(i));
-        let name = format!("x{next}");
+        let (value, _) = printer.node(ExprId::from_index(i));
+        let name = ident(&format!("x{next}"));
         next += 1;
-        let _ = writeln!(body, "let {name} = {text};");
+        body.extend(quote!(let #name = #value;));
         printer.names[i] = Some(name);
     }
 
     let wrapped = |k: usize, id: ExprId| {
-        let text = printer.expr(id).0;
+        let e = printer.expr(id).0;
         match f.extra.wrap.get(k).and_then(|w| w.as_ref()) {
-            Some(template) => template.replace("{}", &text),
-            None => text,
+            Some(Wrap::Replace(tokens)) => tokens.clone(),
+            Some(Wrap::Append(terms)) => quote!(#e #(+ #terms)*),
+            None => e,
         }
+    };
+    let matrix = |first: usize, rows: usize, cols: usize| {
+        let rows = (0..rows).map(|r| {
+            let row = (0..cols).map(|c| {
+                let k = first + r * cols + c;
+                wrapped(k, f.roots[k])
+            });
+            quote!([#(#row),*])
+        });
+        quote!([#(#rows),*])
     };
     let result = match f.shape {
         Shape::Vector | Shape::Flat(_) => {
-            let items: Vec<String> =
-                f.roots.iter().enumerate().map(|(k, &r)| wrapped(k, r)).collect();
-            format!("[{}]", items.join(", "))
+            let items = f.roots.iter().enumerate().map(|(k, &r)| wrapped(k, r));
+            quote!([#(#items),*])
         }
         Shape::Squares(k) => {
-            let square = |first: usize| {
-                let rows: Vec<String> = (0..dof)
-                    .map(|r| {
-                        let row: Vec<String> = (0..dof)
-                            .map(|c| {
-                                let k = first + r * dof + c;
-                                wrapped(k, f.roots[k])
-                            })
-                            .collect();
-                        format!("[{}]", row.join(", "))
-                    })
-                    .collect();
-                format!("[{}]", rows.join(", "))
-            };
-            let squares: Vec<String> = (0..k).map(|m| square(m * dof * dof)).collect();
-            format!("({})", squares.join(", "))
+            let squares = (0..k).map(|m| matrix(m * dof * dof, dof, dof));
+            quote!((#(#squares),*))
         }
         shape => {
             let (rows, cols) = shape.rows_cols(dof);
-            let rows: Vec<String> = (0..rows)
-                .map(|r| {
-                    let row: Vec<String> =
-                        (0..cols).map(|c| wrapped(r * cols + c, f.roots[r * cols + c])).collect();
-                    format!("[{}]", row.join(", "))
-                })
-                .collect();
-            format!("[{}]", rows.join(", "))
+            matrix(0, rows, cols)
         }
     };
-    let _ = writeln!(body, "{result}");
+    body.extend(result);
 
-    let d = style.dof();
-    let prefix = style.prefix();
-    let mut params = Vec::new();
-    if f.inputs.params.is_some() {
-        params.push(format!("p: &[f64; {prefix}BASE_COUNT]"));
+    item::Function {
+        name: f.name.to_string(),
+        doc: f.doc.clone(),
+        args: f.inputs.args(),
+        ret: f.shape.ty(),
+        body,
+        public: !matches!(f.shape, Shape::Flat(_)),
+        lanes: false,
+        family: f.family,
     }
-    params.push(format!("q: &[f64; {d}]"));
-    if f.inputs.qd {
-        params.push(format!("qd: &[f64; {d}]"));
-    }
-    if f.inputs.qdd {
-        params.push(format!("qdd: &[f64; {d}]"));
-    }
-    if f.inputs.tau {
-        params.push(format!("tau: &[f64; {d}]"));
-    }
-    let ret = match f.shape {
-        Shape::Vector => format!("[f64; {d}]"),
-        Shape::Square => format!("[[f64; {d}]; {d}]"),
-        Shape::Jacobian => format!("[[f64; {d}]; 6]"),
-        Shape::Homogeneous => "[[f64; 4]; 4]".to_string(),
-        Shape::Flat(len) => format!("[f64; {len}]"),
-        Shape::Regressor(_) => format!("[[f64; {prefix}BASE_COUNT]; {d}]"),
-        Shape::Squares(k) => {
-            let squares = vec![format!("[[f64; {d}]; {d}]"); k];
-            format!("({})", squares.join(", "))
-        }
-    };
-    let doc: String = f.doc.lines().map(|l| format!("/// {l}\n")).collect();
-    let vis = if matches!(f.shape, Shape::Flat(_)) { "" } else { style.vis() };
-    let allow = if matches!(f.shape, Shape::Squares(k) if k > 2) {
-        "#[allow(clippy::type_complexity)]\n"
-    } else {
-        ""
-    };
-    format!(
-        "{doc}#[must_use]\n#[rustfmt::skip]\n{allow}{vis} fn {}({}) -> {ret} {{\n{body}}}\n",
-        f.name,
-        params.join(", ")
-    )
 }

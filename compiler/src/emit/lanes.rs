@@ -7,89 +7,93 @@
 //! it (a product used once, beside an addition), so lane `k` of `torque_lanes` is
 //! bit-identical to `torque` of state `k`.
 
-use std::fmt::Write;
+use proc_macro2::TokenStream;
+use quote::quote;
 
-use super::Style;
-use super::function::{fusable, var_name};
+use super::function::{fusable, pattern, unpack, var_ident};
+use super::item::{Arg, Function, Len, Ty, float, ident};
+use super::{Family, Item, Style};
 use crate::expr::{Arena, ExprId, Node, Var};
 use crate::symbolic::SymbolicDynamics;
 
 /// The lane helpers (private to the crate) and `torque_lanes`, `gravity_lanes`.
-pub(crate) fn items(d: &SymbolicDynamics, style: &Style) -> String {
-    let mut s = HELPERS.replace("{fma}", style.fma()).replace("{sin_cos}", style.sin_cos());
-    s.push_str(&function(
-        &d.arena,
-        "torque_lanes",
-        "`torque` of `L` states at once (structure of arrays: `q[j][k]` is joint `j` of state\n`k`); lane `k` of the result is bit for bit `torque` of state `k`.",
-        &d.torque,
-        true,
-        &d.offsets,
-        style,
-    ));
-    s.push_str(&function(
-        &d.arena,
-        "gravity_lanes",
-        "`gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit\n`gravity` of state `k`.",
-        &d.gravity,
-        false,
-        &d.offsets,
-        style,
-    ));
-    s
+pub(crate) fn items(d: &SymbolicDynamics, style: Style) -> Vec<Item> {
+    vec![
+        Item::Other { tokens: helpers(style), entry: None },
+        Item::Function(function(
+            &d.arena,
+            "torque_lanes",
+            "`torque` of `L` states at once (structure of arrays: `q[j][k]` is joint `j` of state\n`k`); lane `k` of the result is bit for bit `torque` of state `k`.",
+            &d.torque,
+            true,
+            &d.offsets,
+        )),
+        Item::Function(function(
+            &d.arena,
+            "gravity_lanes",
+            "`gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit\n`gravity` of state `k`.",
+            &d.gravity,
+            false,
+            &d.offsets,
+        )),
+    ]
 }
 
-const HELPERS: &str = r#"
-/// `a + b` lane by lane.
-#[inline(always)]
-#[rustfmt::skip]
-fn lane_add<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
-    let mut out = a;
-    for (x, y) in out.iter_mut().zip(b) {
-        *x += y;
+fn helpers(style: Style) -> TokenStream {
+    let (fma, sin_cos) = (style.fma(), style.sin_cos());
+    quote! {
+        /// `a + b` lane by lane.
+        #[inline(always)]
+        #[rustfmt::skip]
+        fn lane_add<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
+            let mut out = a;
+            for (x, y) in out.iter_mut().zip(b) {
+                *x += y;
+            }
+            out
+        }
+
+        /// `a * b` lane by lane.
+        #[inline(always)]
+        #[rustfmt::skip]
+        fn lane_mul<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
+            let mut out = a;
+            for (x, y) in out.iter_mut().zip(b) {
+                *x *= y;
+            }
+            out
+        }
+
+        /// `-a` lane by lane.
+        #[inline(always)]
+        #[rustfmt::skip]
+        fn lane_neg<const L: usize>(a: [f64; L]) -> [f64; L] {
+            let mut out = a;
+            for x in out.iter_mut() {
+                *x = -*x;
+            }
+            out
+        }
+
+        /// `a * b + c` lane by lane, fused as the scalar functions fuse it.
+        #[inline(always)]
+        #[rustfmt::skip]
+        fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
+            let mut out = c;
+            for ((x, y), z) in out.iter_mut().zip(a).zip(b) {
+                *x = #fma(y, z, *x);
+            }
+            out
+        }
+
+        /// `(sin, cos)` of each lane: the crate's kernel, elementwise, over the lanes.
+        #[inline(always)]
+        #[rustfmt::skip]
+        fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
+            #sin_cos(a)
+        }
     }
-    out
 }
-
-/// `a * b` lane by lane.
-#[inline(always)]
-#[rustfmt::skip]
-fn lane_mul<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
-    let mut out = a;
-    for (x, y) in out.iter_mut().zip(b) {
-        *x *= y;
-    }
-    out
-}
-
-/// `-a` lane by lane.
-#[inline(always)]
-#[rustfmt::skip]
-fn lane_neg<const L: usize>(a: [f64; L]) -> [f64; L] {
-    let mut out = a;
-    for x in out.iter_mut() {
-        *x = -*x;
-    }
-    out
-}
-
-/// `a * b + c` lane by lane, fused as the scalar functions fuse it.
-#[inline(always)]
-#[rustfmt::skip]
-fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
-    let mut out = c;
-    for ((x, y), z) in out.iter_mut().zip(a).zip(b) {
-        *x = {fma}(y, z, *x);
-    }
-    out
-}
-
-/// `(sin, cos)` of each lane: the crate's kernel, elementwise, over the lanes.
-#[inline(always)]
-#[rustfmt::skip]
-fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
-    {sin_cos}(a)
-}
-"#;
 
 /// A product `(negated, x, y)`: `x * y`, or `-(x * y)` when `negated`.
 type Product = (bool, ExprId, ExprId);
@@ -101,11 +105,8 @@ fn function(
     roots: &[ExprId],
     rates: bool,
     offsets: &[f64],
-    style: &Style,
-) -> String {
+) -> Function {
     let n = ar.len();
-    let dof = style.dof();
-    let vis = style.vis();
     let (reach, uses) = crate::expr::reach(ar, roots);
     let vars: std::collections::BTreeSet<Var> = (0..n)
         .filter(|&i| reach[i])
@@ -115,34 +116,31 @@ fn function(
         })
         .collect();
     let used = |v: Var| vars.contains(&v);
-    let mut body = String::new();
-    let unpack = |body: &mut String, array: &str, has: &dyn Fn(usize) -> bool, prefix: &str| {
-        let items: Vec<String> = (0..offsets.len())
-            .map(|j| if has(j) { format!("{prefix}{}", j + 1) } else { "_".into() })
-            .collect();
-        let _ = writeln!(body, "let [{}] = *{array};", items.join(", "));
-    };
-    unpack(
-        &mut body,
+    let dof = offsets.len();
+    let joint = |j: usize| j as u8;
+    let mut body = unpack(
         "q",
-        &|j| used(Var::Sin(j as u8)) || used(Var::Cos(j as u8)) || used(Var::Q(j as u8)),
+        |j| used(Var::Sin(joint(j))) || used(Var::Cos(joint(j))) || used(Var::Q(joint(j))),
         "q",
+        dof,
     );
     if rates {
-        unpack(&mut body, "qd", &|j| used(Var::Qd(j as u8)), "qd");
-        unpack(&mut body, "qdd", &|j| used(Var::Qdd(j as u8)), "qdd");
+        body.extend(unpack("qd", |j| used(Var::Qd(joint(j))), "qd", dof));
+        body.extend(unpack("qdd", |j| used(Var::Qdd(joint(j))), "qdd", dof));
     }
     for (j, offset) in offsets.iter().enumerate() {
-        let (s, c) = (used(Var::Sin(j as u8)), used(Var::Cos(j as u8)));
+        let (s, c) = (used(Var::Sin(joint(j))), used(Var::Cos(joint(j))));
         if s || c {
-            let sn = if s { format!("s{}", j + 1) } else { "_".into() };
-            let cn = if c { format!("c{}", j + 1) } else { "_".into() };
+            let sn = pattern(s, &format!("s{}", j + 1));
+            let cn = pattern(c, &format!("c{}", j + 1));
+            let q = ident(&format!("q{}", j + 1));
             let angle = if *offset == 0.0 {
-                format!("q{}", j + 1)
+                quote!(#q)
             } else {
-                format!("lane_add(q{}, [{offset:?}; L])", j + 1)
+                let o = float(*offset);
+                quote!(lane_add(#q, [#o; L]))
             };
-            let _ = writeln!(body, "let ({sn}, {cn}) = lane_sin_cos({angle});");
+            body.extend(quote!(let (#sn, #cn) = lane_sin_cos(#angle);));
         }
     }
     // A product used once beside an addition is fused into it, by `function.rs`'s rule.
@@ -162,40 +160,75 @@ fn function(
             }
         }
     }
-    let local = |id: ExprId| -> String {
+    let local = |id: ExprId| -> TokenStream {
         match ar.node(id) {
-            Node::Const(bits) => format!("[{:?}; L]", f64::from_bits(bits)),
-            Node::Var(v) => var_name(v),
-            _ => format!("t{}", id.index()),
+            Node::Const(bits) => {
+                let v = float(f64::from_bits(bits));
+                quote!([#v; L])
+            }
+            Node::Var(v) => {
+                let v = var_ident(v);
+                quote!(#v)
+            }
+            _ => {
+                let t = ident(&format!("t{}", id.index()));
+                quote!(#t)
+            }
         }
     };
     for i in 0..n {
         if !reach[i] || consumed[i] || matches!(ar.nodes()[i], Node::Const(_) | Node::Var(_)) {
             continue;
         }
-        let text = match (ar.nodes()[i], fused[i]) {
+        let value = match (ar.nodes()[i], fused[i]) {
             (Node::Add(..), Some(((negated, x, y), other))) => {
-                let x = if negated { format!("lane_neg({})", local(x)) } else { local(x) };
-                format!("lane_fma({x}, {}, {})", local(y), local(other))
+                let x = if negated {
+                    let x = local(x);
+                    quote!(lane_neg(#x))
+                } else {
+                    local(x)
+                };
+                let (y, other) = (local(y), local(other));
+                quote!(lane_fma(#x, #y, #other))
             }
-            (Node::Add(a, b), _) => format!("lane_add({}, {})", local(a), local(b)),
-            (Node::Mul(a, b), _) => format!("lane_mul({}, {})", local(a), local(b)),
-            (Node::Neg(a), _) => format!("lane_neg({})", local(a)),
+            (Node::Add(a, b), _) => {
+                let (a, b) = (local(a), local(b));
+                quote!(lane_add(#a, #b))
+            }
+            (Node::Mul(a, b), _) => {
+                let (a, b) = (local(a), local(b));
+                quote!(lane_mul(#a, #b))
+            }
+            (Node::Neg(a), _) => {
+                let a = local(a);
+                quote!(lane_neg(#a))
+            }
             // Never reached: the lanes are torque and gravity, which do not divide.
-            (Node::Recip(a), _) => format!("lane_recip({})", local(a)),
+            (Node::Recip(a), _) => {
+                let a = local(a);
+                quote!(lane_recip(#a))
+            }
             (Node::Const(_) | Node::Var(_), _) => continue,
         };
-        let _ = writeln!(body, "let t{i} = {text};");
+        let t = ident(&format!("t{i}"));
+        body.extend(quote!(let #t = #value;));
     }
-    let result: Vec<String> = roots.iter().map(|&r| local(r)).collect();
-    let _ = writeln!(body, "[{}]", result.join(", "));
-    let params = if rates {
-        format!("q: &[[f64; L]; {dof}], qd: &[[f64; L]; {dof}], qdd: &[[f64; L]; {dof}]")
-    } else {
-        format!("q: &[[f64; L]; {dof}]")
-    };
-    let doc: String = doc.lines().map(|l| format!("/// {l}\n")).collect();
-    format!(
-        "\n{doc}#[must_use]\n#[rustfmt::skip]\n{vis} fn {name}<const L: usize>({params}) -> [[f64; L]; {dof}] {{\n{body}}}\n"
-    )
+    let result = roots.iter().map(|&r| local(r));
+    body.extend(quote!([#(#result),*]));
+    let lanes = Ty::Matrix { rows: Len::Dof, cols: Len::Lanes };
+    let mut args = vec![Arg::new("q", lanes.clone())];
+    if rates {
+        args.push(Arg::new("qd", lanes.clone()));
+        args.push(Arg::new("qdd", lanes.clone()));
+    }
+    Function {
+        name: name.into(),
+        doc: doc.into(),
+        args,
+        ret: lanes,
+        body,
+        public: true,
+        lanes: true,
+        family: Family::Lanes,
+    }
 }

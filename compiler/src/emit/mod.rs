@@ -6,21 +6,23 @@
 
 mod derivatives;
 mod extras;
+mod friction;
 mod function;
+mod item;
 mod lanes;
 mod nalgebra;
 mod package;
 mod readme;
 mod regressor;
 
-pub(crate) use derivatives::items as derivative_items;
 pub use extras::Culled;
 pub use function::Style;
 pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
-pub(crate) use regressor::items as regressor_items;
 
-use function::{Extra, Function, Inputs, Shape};
+use function::{Extra, Inputs, Shape, Spec};
+pub(crate) use item::{Family, Item, render};
 
+use crate::pipeline::Compiled;
 use crate::symbolic::SymbolicDynamics;
 
 /// Formats Rust source with `prettyplease`; an `Err` means the emitter produced invalid
@@ -33,7 +35,6 @@ pub fn format_source(source: &str) -> Result<String, String> {
 fn parse(source: &str) -> Result<syn::File, String> {
     syn::parse_file(source).map_err(|e| format!("emitted Rust does not parse: {e}"))
 }
-
 /// A parsed file formatted as [`format_source`] formats.
 fn format_file(file: &syn::File) -> String {
     space_items(&prettyplease::unparse(file))
@@ -69,8 +70,8 @@ fn space_items(text: &str) -> String {
     out
 }
 
-/// The contract functions' items in `style` (unformatted source): the six, and `bias`.
-pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
+/// The contract functions in `style`: the six, and `bias`.
+pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
     let n = dynamics.dof();
     let ops = |f: &str| {
         let c = dynamics.ops(f);
@@ -79,7 +80,7 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
     let flat = |m: &Vec<Vec<crate::expr::ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
     let all = |qd, qdd| Inputs { qd, qdd, tau: false, params: None };
     let list = [
-        Function {
+        Spec {
             name: "torque",
             doc: format!(
                 "Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the\nreflected motor armature included, friction not.{}",
@@ -89,16 +90,18 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             roots: dynamics.torque.clone(),
             shape: Shape::Vector,
             extra: Extra::default(),
+            family: Family::Dynamics,
         },
-        Function {
+        Spec {
             name: "gravity",
             doc: format!("Gravity torques `G(q)`.{}", ops("gravity")),
             inputs: all(false, false),
             roots: dynamics.gravity.clone(),
             shape: Shape::Vector,
             extra: Extra::default(),
+            family: Family::Dynamics,
         },
-        Function {
+        Spec {
             name: "inertia",
             doc: format!(
                 "The joint-space inertia matrix `M(q)`, armature included (symmetric).{}",
@@ -108,16 +111,18 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             roots: flat(&dynamics.inertia),
             shape: Shape::Square,
             extra: Extra::default(),
+            family: Family::Dynamics,
         },
-        Function {
+        Spec {
             name: "coriolis",
             doc: format!("Coriolis and centripetal torques `C(q, qd) qd`.{}", ops("coriolis")),
             inputs: all(true, false),
             roots: dynamics.coriolis.clone(),
             shape: Shape::Vector,
             extra: Extra::default(),
+            family: Family::Dynamics,
         },
-        Function {
+        Spec {
             name: "bias",
             doc: format!(
                 "The bias torques `C(q, qd) qd + G(q)` (Pinocchio's `nonLinearEffects`): `torque` at\nzero acceleration, from one pass.{}",
@@ -127,8 +132,9 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             roots: dynamics.bias.clone(),
             shape: Shape::Vector,
             extra: Extra::default(),
+            family: Family::Dynamics,
         },
-        Function {
+        Spec {
             name: "jacobian0",
             doc: format!(
                 "The manipulator Jacobian of the tool-frame origin in world axes, rows\n`vx vy vz wx wy wz`.{}",
@@ -138,8 +144,9 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             roots: flat(&dynamics.jacobian0),
             shape: Shape::Jacobian,
             extra: Extra::default(),
+            family: Family::Kinematics,
         },
-        Function {
+        Spec {
             name: "fkine",
             doc: format!(
                 "Forward kinematics: the world → tool transform, homogeneous.{}",
@@ -149,10 +156,25 @@ pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
             roots: flat(&dynamics.fkine),
             shape: Shape::Homogeneous,
             extra: Extra::default(),
+            family: Family::Kinematics,
         },
     ];
     list.iter()
-        .map(|f| function::emit(&dynamics.arena, f, n, &dynamics.offsets, style))
-        .collect::<Vec<_>>()
-        .join("\n")
+        .map(|f| Item::Function(function::emit(&dynamics.arena, f, n, &dynamics.offsets, style)))
+        .collect()
+}
+
+/// Every item the pipeline's DAGs give in `style`, in the crate's order: the contract
+/// functions, the lanes (crate only), the identification family and the derivative family.
+pub(crate) fn items(compiled: &Compiled, style: Style) -> Result<Vec<Item>, String> {
+    let regressor = compiled.regressor.as_ref().ok_or(
+        "a crate is emitted from the grouped DAGs (Dags::Grouped): no regressor was built",
+    )?;
+    let mut items = contract(&compiled.dynamics, style);
+    if style == Style::Crate {
+        items.extend(lanes::items(&compiled.dynamics, style));
+    }
+    items.extend(regressor::items(regressor, style));
+    items.extend(derivatives::items(compiled, style));
+    Ok(items)
 }

@@ -1,8 +1,7 @@
 //! The generated crate's `README.md`, and the example its crate docs run as a doctest.
 //!
-//! The README lists every public item of the emitted `lib.rs` (read from the parsed file
-//! the formatter prints, so it lists exactly what is there), grouped by family, each with
-//! the first line of its documentation.
+//! The README lists every public item of the crate's table (so it lists exactly what is
+//! emitted), grouped by family, each with the first sentence of its documentation.
 
 use std::fmt::Write;
 
@@ -10,87 +9,8 @@ use crate::model::Robot;
 use crate::pipeline::Compiled;
 use crate::symbolic::FUNCTIONS;
 
+use super::item::{Family, Item, summary};
 use super::package::PackageOptions;
-
-/// One public item of the generated crate.
-#[derive(Debug, Clone)]
-pub(crate) struct Item {
-    name: String,
-    /// `fn`, `const`, `struct` or `mod`.
-    kind: &'static str,
-    /// The first sentence of its doc comment.
-    summary: String,
-}
-
-/// The public items of `file`, in file order.
-pub(crate) fn items(file: &syn::File) -> Vec<Item> {
-    let summary = |attrs: &[syn::Attribute]| -> String {
-        let mut text = String::new();
-        for a in attrs.iter().filter(|a| a.path().is_ident("doc")) {
-            if let syn::Meta::NameValue(nv) = &a.meta
-                && let syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) = &nv.value
-            {
-                let line = s.value();
-                let line = line.trim();
-                // The summary ends at the first paragraph, list or table.
-                if line.is_empty() || line.starts_with("- ") || line.starts_with(['|', '#']) {
-                    break;
-                }
-                if !text.is_empty() {
-                    text.push(' ');
-                }
-                text.push_str(line);
-            }
-        }
-        // The first sentence: up to a period followed by a space (or the end).
-        match text.find(". ") {
-            Some(end) => text[..=end].to_string(),
-            None => text,
-        }
-    };
-    let public = |v: &syn::Visibility| matches!(v, syn::Visibility::Public(_));
-    file.items
-        .iter()
-        .filter_map(|item| {
-            let (name, kind, attrs) = match item {
-                syn::Item::Fn(f) if public(&f.vis) => (f.sig.ident.to_string(), "fn", &f.attrs),
-                syn::Item::Const(c) if public(&c.vis) => (c.ident.to_string(), "const", &c.attrs),
-                syn::Item::Struct(s) if public(&s.vis) => (s.ident.to_string(), "struct", &s.attrs),
-                syn::Item::Mod(m) if public(&m.vis) => (m.ident.to_string(), "mod", &m.attrs),
-                _ => return None,
-            };
-            Some(Item { summary: summary(attrs), name, kind })
-        })
-        .collect()
-}
-
-/// The family an item belongs to, in the README's order.
-fn family(item: &Item) -> usize {
-    match item.name.as_str() {
-        "torque" | "gravity" | "inertia" | "coriolis" | "bias" => 1,
-        "jacobian0" | "fkine" => 2,
-        "torque_derivatives" | "coriolis_matrix" => 3,
-        "forward_dynamics" | "inverse_inertia" | "forward_derivatives" => 4,
-        "torque_lanes" | "gravity_lanes" => 5,
-        "regressor" | "torque_with" | "base_parameters" => 6,
-        "torque_culled" | "coefficients" | "torque_from" | "Coefficients" | "PAIRS" => 7,
-        "na" => 8,
-        _ if item.kind == "const" && item.name != "DOF" => 6,
-        _ => 0,
-    }
-}
-
-const FAMILIES: [&str; 9] = [
-    "The model",
-    "Dynamics",
-    "Kinematics",
-    "Derivatives",
-    "Forward dynamics",
-    "Many states at once (structure of arrays, each lane bit for bit the scalar function)",
-    "Identification (the torque linear in the base parameters)",
-    "Culled torque and split form (from the torque's sum of products)",
-    "nalgebra",
-];
 
 /// Rust lines calling `torque`, `forward_dynamics`, `torque_derivatives` and
 /// `torque_lanes` of the crate `krate`, checking what each promises.
@@ -123,6 +43,7 @@ pub(crate) fn readme(
     unexpanded: Option<&String>,
     items: &[Item],
 ) -> String {
+    let entries: Vec<_> = items.iter().filter_map(Item::entry).collect();
     let robot: &Robot = &compiled.robot;
     let mut s = String::new();
     let _ = writeln!(s, "<!-- {header} -->");
@@ -149,14 +70,14 @@ pub(crate) fn readme(
          radians (revolute) or metres (prismatic); matrices are row-major arrays.\n"
     );
     let _ = writeln!(s, "```rust\n{}```\n", example(&opts.name));
-    for (k, title) in FAMILIES.iter().enumerate() {
-        let members: Vec<&Item> = items.iter().filter(|i| family(i) == k).collect();
+    for (family, title) in Family::ALL {
+        let members: Vec<_> = entries.iter().filter(|e| e.3 == family).collect();
         if members.is_empty() {
             continue;
         }
         let _ = writeln!(s, "## {title}\n");
-        for i in members {
-            let _ = writeln!(s, "- `{}` ({}): {}", i.name, i.kind, i.summary);
+        for (name, kind, doc, _) in members {
+            let _ = writeln!(s, "- `{name}` ({kind}): {}", summary(doc));
         }
         s.push('\n');
     }

@@ -2328,6 +2328,12 @@ mod nalgebra_wrappers {
         SVector::from_fn(|i, _| a[i])
     }
 
+    /// Built entry by entry: `m[(i, j)] = a[i][j]` (no function takes a matrix today).
+    #[allow(dead_code)]
+    fn matrix<const R: usize, const C: usize>(a: &[[f64; C]; R]) -> SMatrix<f64, R, C> {
+        SMatrix::from_fn(|i, j| a[i][j])
+    }
+
     /// Bit for bit: the wrapper only copies.
     fn same_vector<const N: usize>(
         what: &str,
