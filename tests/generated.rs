@@ -5,6 +5,16 @@ mod common;
 
 use common::{assert_golden, root, symdyn};
 
+/// Every file `symdyn build` writes.
+const FILES: [&str; 6] = [
+    "Cargo.toml",
+    "README.md",
+    "src/lib.rs",
+    "src/trig.rs",
+    "tests/reference.rs",
+    "tests/reference/data.rs",
+];
+
 #[test]
 fn the_committed_puma_crate_is_fresh() {
     let dir = tempfile::tempdir().unwrap();
@@ -12,7 +22,7 @@ fn the_committed_puma_crate_is_fresh() {
     let run = symdyn(&["build", "robots/puma560.yaml", "--out", out.to_str().unwrap()]);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     let mut written = Vec::new();
-    for file in ["Cargo.toml", "README.md", "src/lib.rs", "src/trig.rs", "tests/reference.rs"] {
+    for file in FILES {
         let fresh = std::fs::read_to_string(out.join(file)).unwrap();
         assert_golden(&format!("generated/puma560/{file}"), &fresh);
         written.push(file);
@@ -34,7 +44,7 @@ fn building_twice_gives_byte_identical_crates() {
             let run = symdyn(&["build", model, "--out", out.to_str().unwrap(), "--name", "robot"]);
             assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
         }
-        for file in ["Cargo.toml", "README.md", "src/lib.rs", "src/trig.rs", "tests/reference.rs"] {
+        for file in FILES {
             assert_eq!(
                 std::fs::read(a.join(file)).unwrap(),
                 std::fs::read(b.join(file)).unwrap(),
@@ -71,7 +81,7 @@ fn the_build_summary_names_the_counts_and_the_place() {
     let run = symdyn(&["build", "robots/puma560.yaml", "--out", out.to_str().unwrap()]);
     let text = String::from_utf8_lossy(&run.stdout);
     assert!(
-        text.contains("6 joints") && text.contains("torque") && text.contains("wrote 5 files"),
+        text.contains("6 joints") && text.contains("torque") && text.contains("wrote 6 files"),
         "{text}"
     );
     assert!(text.contains(out.to_str().unwrap()));

@@ -13,6 +13,7 @@ mod lanes;
 mod nalgebra;
 mod package;
 mod readme;
+mod reference;
 mod regressor;
 
 pub use extras::Culled;

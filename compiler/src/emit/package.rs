@@ -1,4 +1,5 @@
-//! The generated crate: `Cargo.toml`, `src/lib.rs`, `tests/reference.rs`, `README.md`.
+//! The generated crate: `Cargo.toml`, `src/lib.rs` (from the table of items), `README.md`,
+//! `src/trig.rs` and the reference tests (`reference.rs`).
 
 use std::fmt::Write;
 
@@ -6,9 +7,8 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::extras::{self, Culled};
-use super::{Family, Item, Style, format_source};
+use super::{Family, Item, Style};
 use crate::model::{JointKind, Robot};
-use crate::numeric::NumericEngine;
 use crate::pipeline::Compiled;
 use crate::significance::{Peaks, culled, kept, monte_carlo, rank};
 use crate::sop::expand_within;
@@ -56,9 +56,6 @@ const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// and tests (the derive calls it there), so both give the same bits.
 const TRIG: &str = include_str!("../../../runtime/src/trig.rs");
 
-/// The helpers of the `nalgebra` wrappers' tests (a template compiled in the workspace).
-const NALGEBRA_HELPERS: &str = include_str!("../../templates/reference/nalgebra.rs");
-
 /// Emits the crate of a model compiled with [`Dags::Grouped`](crate::Dags::Grouped) (an
 /// error otherwise: the identification family needs the regressor).
 pub fn package(compiled: &Compiled, opts: &PackageOptions) -> Result<GeneratedCrate, String> {
@@ -96,12 +93,9 @@ pub fn package(compiled: &Compiled, opts: &PackageOptions) -> Result<GeneratedCr
     let na_tests = wrappers.tests(&opts.name)?;
     table.push(na);
     let lib = super::format_file(&super::item::file(lib_rs(robot, opts, &header, &table))?);
-    let mut tests = tests_rs(robot, opts, &header, culled.as_ref(), expansion.is_ok());
-    tests.push_str(&format!(
-        "\n/// The `nalgebra` wrappers against the array functions, entry by entry.\n#[cfg(feature = \"nalgebra\")]\n#[rustfmt::skip]\nmod nalgebra_wrappers {{\nuse super::*;\n{}\n{na_tests}\n}}\n",
-        NALGEBRA_HELPERS
-    ));
-    let tests = format_source(&tests)?;
+    let split = table.iter().any(|i| matches!(i, Item::Function(f) if f.name == "coefficients"));
+    let (tests, data) =
+        super::reference::files(robot, opts, &header, culled.as_ref(), split, na_tests)?;
     let files = vec![
         ("Cargo.toml".to_string(), cargo_toml(robot, opts, &header)),
         (
@@ -111,6 +105,7 @@ pub fn package(compiled: &Compiled, opts: &PackageOptions) -> Result<GeneratedCr
         ("src/lib.rs".to_string(), lib),
         ("src/trig.rs".to_string(), TRIG.to_string()),
         ("tests/reference.rs".to_string(), tests),
+        ("tests/reference/data.rs".to_string(), data),
     ];
     let counts = crate::symbolic::FUNCTIONS.iter().map(|f| (*f, compiled.ops(f))).collect();
     Ok(GeneratedCrate { files, counts })
@@ -292,43 +287,6 @@ fn lib_rs(robot: &Robot, opts: &PackageOptions, header: &str, items: &[Item]) ->
     }
 }
 
-/// The link-side torque of the motors' friction at rates `qd`: motor velocities `w = G qd`,
-/// each motor `B w + Tc` by direction (nothing at rest), back through `Gᵀ` (a joint without
-/// a motor has its friction at the joint).
-fn motor_friction(robot: &Robot, qd: &[f64]) -> Vec<f64> {
-    let g = robot.gear_matrix();
-    let n = qd.len();
-    let ratio = |k: usize| if g[(k, k)] != 0.0 { 1.0 } else { 0.0 };
-    let joints = robot.independent();
-    let tm: Vec<f64> = (0..n)
-        .map(|k| {
-            let w: f64 =
-                if ratio(k) == 1.0 { (0..n).map(|j| g[(k, j)] * qd[j]).sum() } else { qd[k] };
-            match joints[k].friction {
-                Some(f) if w > 0.0 => f.viscous.pos * w + f.coulomb.pos,
-                Some(f) if w < 0.0 => f.viscous.neg * w + f.coulomb.neg,
-                _ => 0.0,
-            }
-        })
-        .collect();
-    (0..n)
-        .map(|j| {
-            (0..n)
-                .map(|k| {
-                    let gk = if ratio(k) == 1.0 {
-                        g[(k, j)]
-                    } else if k == j {
-                        1.0
-                    } else {
-                        0.0
-                    };
-                    gk * tm[k]
-                })
-                .sum()
-        })
-        .collect()
-}
-
 /// The Monte-Carlo error of each joint at its own threshold (`joints[i][0]`).
 fn per_joint_report(
     robot: &Robot,
@@ -358,406 +316,4 @@ pub(crate) fn kinds(robot: &Robot) -> String {
             JointKind::Prismatic => 'P',
         })
         .collect()
-}
-
-/// A small deterministic generator (SplitMix64): generation-time states must not vary.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-}
-
-fn array(v: &[f64]) -> String {
-    format!("[{}]", v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", "))
-}
-
-fn matrix(rows: impl Iterator<Item = Vec<f64>>) -> String {
-    format!("[{}]", rows.map(|r| array(&r)).collect::<Vec<_>>().join(", "))
-}
-
-pub(crate) const STATES: usize = 8;
-
-fn tests_rs(
-    robot: &Robot,
-    opts: &PackageOptions,
-    header: &str,
-    culled: Option<&Culled>,
-    split: bool,
-) -> String {
-    let n = robot.dof();
-    let engine = NumericEngine::new(robot);
-    let mut rng = SplitMix(0x5eed);
-    let mut s = String::new();
-    let _ = writeln!(s, "//! {header}");
-    let _ = writeln!(s, "//!");
-    let _ = writeln!(
-        s,
-        "//! Each function against values computed by symdyn's numeric reference engine (a plain"
-    );
-    let _ = writeln!(
-        s,
-        "//! recursive Newton–Euler in `f64`) at {STATES} states when this crate was generated."
-    );
-    let _ =
-        writeln!(s, "//! (Generated code is kept as emitted: `#[rustfmt::skip]` on every item.)");
-    let _ = writeln!(s, "#![allow(clippy::excessive_precision, clippy::unreadable_literal)]");
-    let _ = writeln!(s, "#![allow(clippy::needless_range_loop)]");
-    let _ = writeln!(s, "use {}::*;", opts.name);
-    let mut states = Vec::new();
-    for _ in 0..STATES {
-        let q: Vec<f64> = robot
-            .independent()
-            .into_iter()
-            .map(|j| {
-                let (lo, hi) = j.range();
-                rng.range(lo, hi)
-            })
-            .collect();
-        let qd: Vec<f64> = robot
-            .independent()
-            .into_iter()
-            .map(|j| rng.range(-1.0, 1.0) * j.limits.qd.unwrap_or(1.0))
-            .collect();
-        let qdd: Vec<f64> = robot
-            .independent()
-            .into_iter()
-            .map(|j| rng.range(-1.0, 1.0) * j.limits.qdd.unwrap_or(1.0))
-            .collect();
-        states.push((q, qd, qdd));
-    }
-    let evals: Vec<_> = states
-        .iter()
-        .map(|(q, qd, qdd)| {
-            engine.evaluate(q, qd, qdd).expect("generated states have the robot's length")
-        })
-        .collect();
-    let list = |f: &dyn Fn(usize) -> String| (0..STATES).map(f).collect::<Vec<_>>().join(",\n");
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst Q: [[f64; DOF]; {STATES}] = [{}];",
-        list(&|k| array(&states[k].0))
-    );
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst QD: [[f64; DOF]; {STATES}] = [{}];",
-        list(&|k| array(&states[k].1))
-    );
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst QDD: [[f64; DOF]; {STATES}] = [{}];",
-        list(&|k| array(&states[k].2))
-    );
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst TORQUE: [[f64; DOF]; {STATES}] = [{}];",
-        list(&|k| array(evals[k].torque.as_slice()))
-    );
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst GRAVITY: [[f64; DOF]; {STATES}] = [{}];",
-        list(&|k| array(evals[k].gravity.as_slice()))
-    );
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst CORIOLIS: [[f64; DOF]; {STATES}] = [{}];",
-        list(&|k| array(evals[k].coriolis.as_slice()))
-    );
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst INERTIA: [[[f64; DOF]; DOF]; {STATES}] = [{}];",
-        list(&|k| matrix(evals[k].inertia.row_iter().map(|r| r.iter().copied().collect())))
-    );
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst JACOBIAN0: [[[f64; DOF]; 6]; {STATES}] = [{}];",
-        list(&|k| matrix(evals[k].jacobian0.row_iter().map(|r| r.iter().copied().collect())))
-    );
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst FKINE: [[[f64; 4]; 4]; {STATES}] = [{}];",
-        list(&|k| matrix(evals[k].fkine.row_iter().map(|r| r.iter().copied().collect())))
-    );
-    // The torque's Jacobians by central differences of the numeric engine (step 1e-6).
-    let fd = |k: usize, wrt_q: bool| -> Vec<Vec<f64>> {
-        let (q, qd, qdd) = &states[k];
-        let mut cols = Vec::with_capacity(n);
-        for j in 0..n {
-            let h = 1e-6;
-            let (mut a, mut b) = (q.clone(), qd.clone());
-            let (mut a2, mut b2) = (q.clone(), qd.clone());
-            if wrt_q {
-                a[j] += h;
-                a2[j] -= h;
-            } else {
-                b[j] += h;
-                b2[j] -= h;
-            }
-            let plus = engine.torque(&a, &b, qdd).expect("the robot's length");
-            let minus = engine.torque(&a2, &b2, qdd).expect("the robot's length");
-            cols.push(((plus - minus) / (2.0 * h)).as_slice().to_vec());
-        }
-        (0..n).map(|i| (0..n).map(|j| cols[j][i]).collect()).collect()
-    };
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst TORQUE_DQ: [[[f64; DOF]; DOF]; {STATES}] = [{}];",
-        list(&|k| matrix(fd(k, true).into_iter()))
-    );
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst TORQUE_DQD: [[[f64; DOF]; DOF]; {STATES}] = [{}];",
-        list(&|k| matrix(fd(k, false).into_iter()))
-    );
-    s.push_str(
-        r#"
-/// Every lane of `torque_lanes`, `gravity_lanes` is the scalar function of its state.
-#[test]
-#[rustfmt::skip]
-fn lanes_are_the_scalar_functions_bit_for_bit() {
-    // Structure of arrays: q[j][k] is joint j of state k.
-    const K: usize = Q.len();
-    let soa = |a: &[[f64; DOF]; K]| -> [[f64; K]; DOF] {
-        core::array::from_fn(|j| core::array::from_fn(|k| a[k][j]))
-    };
-    let (q, qd, qdd) = (soa(&Q), soa(&QD), soa(&QDD));
-    let (t, g) = (torque_lanes(&q, &qd, &qdd), gravity_lanes(&q));
-    for k in 0..K {
-        let (tk, gk) = (torque(&Q[k], &QD[k], &QDD[k]), gravity(&Q[k]));
-        for j in 0..DOF {
-            assert_eq!(t[j][k].to_bits(), tk[j].to_bits(), "torque, state {k}, joint {j}");
-            assert_eq!(g[j][k].to_bits(), gk[j].to_bits(), "gravity, state {k}, joint {j}");
-        }
-    }
-}
-
-/// The derivatives against central differences of the reference torque (step 1e-6).
-#[test]
-#[rustfmt::skip]
-fn torque_derivatives_match_differences_of_the_reference() {
-    for k in 0..Q.len() {
-        let (dq, dqd) = torque_derivatives(&Q[k], &QD[k], &QDD[k]);
-        for i in 0..DOF {
-            for j in 0..DOF {
-                let (w, v) = (TORQUE_DQ[k][i][j], TORQUE_DQD[k][i][j]);
-                assert!((dq[i][j] - w).abs() <= 1e-6 * w.abs().max(1.0), "state {k}: dtau{i}/dq{j}: {} vs {w}", dq[i][j]);
-                assert!((dqd[i][j] - v).abs() <= 1e-6 * v.abs().max(1.0), "state {k}: dtau{i}/dqd{j}: {} vs {v}", dqd[i][j]);
-            }
-        }
-    }
-}
-
-/// Forward dynamics inverts the torque; the inverse inertia inverts the inertia; the
-/// Coriolis matrix times the rates is the Coriolis torque.
-#[test]
-#[rustfmt::skip]
-fn forward_dynamics_inverse_inertia_and_the_coriolis_matrix_agree_with_the_reference() {
-    for k in 0..Q.len() {
-        assert_close("forward_dynamics", k, &forward_dynamics(&Q[k], &QD[k], &TORQUE[k]), &QDD[k]);
-        let minv = inverse_inertia(&Q[k]);
-        for i in 0..DOF {
-            let row: [f64; DOF] = core::array::from_fn(|j| (0..DOF).map(|l| minv[i][l] * INERTIA[k][l][j]).sum());
-            let unit: [f64; DOF] = core::array::from_fn(|j| if i == j { 1.0 } else { 0.0 });
-            assert_close("inverse_inertia · inertia", k, &row, &unit);
-        }
-        let c = coriolis_matrix(&Q[k], &QD[k]);
-        let cqd: [f64; DOF] = core::array::from_fn(|i| (0..DOF).map(|j| c[i][j] * QD[k][j]).sum());
-        assert_close("coriolis_matrix · qd", k, &cqd, &CORIOLIS[k]);
-    }
-}
-
-/// `forward_derivatives` against central differences of `forward_dynamics` itself.
-#[test]
-#[rustfmt::skip]
-fn forward_derivatives_match_differences_of_forward_dynamics() {
-    for k in 0..Q.len() {
-        let tau = TORQUE[k];
-        let (dq, dqd, dtau) = forward_derivatives(&Q[k], &QD[k], &tau);
-        let minv = inverse_inertia(&Q[k]);
-        for j in 0..DOF {
-            let h = 1e-6;
-            let diff = |f: &dyn Fn(f64) -> [f64; DOF]| -> [f64; DOF] {
-                let (a, b) = (f(h), f(-h));
-                core::array::from_fn(|i| (a[i] - b[i]) / (2.0 * h))
-            };
-            let by_q = diff(&|e| { let mut q = Q[k]; q[j] += e; forward_dynamics(&q, &QD[k], &tau) });
-            let by_qd = diff(&|e| { let mut qd = QD[k]; qd[j] += e; forward_dynamics(&Q[k], &qd, &tau) });
-            for i in 0..DOF {
-                assert!((dq[i][j] - by_q[i]).abs() <= 1e-5 * by_q[i].abs().max(1.0), "state {k}: dqdd{i}/dq{j}: {} vs {}", dq[i][j], by_q[i]);
-                assert!((dqd[i][j] - by_qd[i]).abs() <= 1e-5 * by_qd[i].abs().max(1.0), "state {k}: dqdd{i}/dqd{j}: {} vs {}", dqd[i][j], by_qd[i]);
-                assert!((dtau[i][j] - minv[i][j]).abs() <= 1e-12 * minv[i][j].abs().max(1.0));
-            }
-        }
-    }
-}
-"#,
-    );
-    // Friction as the motors feel it (`Gᵀ τ_f(G qd)`), for the friction columns.
-    let _ = writeln!(
-        s,
-        "#[rustfmt::skip]\nconst FRICTION: [[f64; DOF]; {STATES}] = [{}];",
-        list(&|k| array(&if opts.friction {
-            motor_friction(robot, &states[k].1)
-        } else {
-            vec![0.0; n]
-        }))
-    );
-    s.push_str(
-        r#"
-/// `regressor · BASE_VALUES` and `torque_with(&BASE_VALUES, ..)` are the torque (plus the
-/// motors' friction when built with `--friction`).
-#[test]
-#[rustfmt::skip]
-fn the_regressor_and_torque_with_give_the_torque() {
-    for k in 0..Q.len() {
-        let want: [f64; DOF] = core::array::from_fn(|i| TORQUE[k][i] + FRICTION[k][i]);
-        let y = regressor(&Q[k], &QD[k], &QDD[k]);
-        let yp: [f64; DOF] = core::array::from_fn(|i| y[i].iter().zip(&BASE_VALUES).map(|(a, b)| a * b).sum());
-        assert_close("regressor · BASE_VALUES", k, &yp, &want);
-        assert_close("torque_with", k, &torque_with(&BASE_VALUES, &Q[k], &QD[k], &QDD[k]), &want);
-    }
-}
-
-/// The standard → base map gives the base values of the model's standard parameters.
-#[test]
-#[rustfmt::skip]
-fn base_parameters_of_the_standard_values_are_the_parameters() {
-    assert_close("base_parameters", 0, &base_parameters(&STANDARD_VALUES), &BASE_VALUES);
-}
-"#,
-    );
-    let _ = n;
-    if let Some(c) = culled {
-        // The culled sum of products evaluated term by term here, independent of the
-        // re-factored code it is compared with.
-        let offsets: Vec<f64> = robot.independent().iter().map(|j| j.offset).collect();
-        let values: Vec<Vec<f64>> = states
-            .iter()
-            .map(|(q, qd, qdd)| {
-                let at = |v: crate::expr::Var| match v {
-                    crate::expr::Var::Sin(j) => (q[j as usize] + offsets[j as usize]).sin(),
-                    crate::expr::Var::Cos(j) => (q[j as usize] + offsets[j as usize]).cos(),
-                    crate::expr::Var::Q(j) => q[j as usize],
-                    crate::expr::Var::Qd(j) => qd[j as usize],
-                    crate::expr::Var::Qdd(j) => qdd[j as usize],
-                    crate::expr::Var::Tau(_) | crate::expr::Var::Param(_) => f64::NAN,
-                };
-                c.polys.iter().map(|p| p.eval(&at)).collect()
-            })
-            .collect();
-        let _ = writeln!(
-            s,
-            "#[rustfmt::skip]\nconst CULLED: [[f64; DOF]; {STATES}] = [{}];",
-            list(&|k| array(&values[k]))
-        );
-        s.push_str(
-            r#"
-/// `torque_culled` is the culled sum of products, re-factored.
-#[test]
-#[rustfmt::skip]
-fn torque_culled_matches_the_culled_sum_of_products() {
-    for k in 0..Q.len() {
-        assert_close("torque_culled", k, &torque_culled(&Q[k], &QD[k], &QDD[k]), &CULLED[k]);
-    }
-}
-"#,
-        );
-    }
-    if split {
-        s.push_str(
-            r#"
-/// The split form gives the full torque back.
-#[test]
-#[rustfmt::skip]
-fn torque_from_coefficients_is_the_torque() {
-    for k in 0..Q.len() {
-        let c = coefficients(&Q[k]);
-        assert_close("torque_from", k, &torque_from(&c, &QD[k], &QDD[k]), &TORQUE[k]);
-        assert_close("coefficients.inertia", k, c.inertia.as_flattened(), INERTIA[k].as_flattened());
-        assert_close("coefficients.gravity", k, &c.gravity, &GRAVITY[k]);
-    }
-}
-"#,
-        );
-    }
-    s.push_str(
-        r#"
-/// Relative to the value's size, absolute near zero.
-#[rustfmt::skip]
-fn assert_close(what: &str, k: usize, got: &[f64], want: &[f64]) {
-    for (i, (g, w)) in got.iter().zip(want).enumerate() {
-        assert!((g - w).abs() <= 1e-9 * w.abs().max(1.0), "{what}, state {k}, entry {i}: {g} vs {w}");
-    }
-}
-
-#[test]
-#[rustfmt::skip]
-fn torque_matches_the_reference() {
-    for k in 0..Q.len() {
-        assert_close("torque", k, &torque(&Q[k], &QD[k], &QDD[k]), &TORQUE[k]);
-    }
-}
-
-#[test]
-#[rustfmt::skip]
-fn gravity_matches_the_reference() {
-    for k in 0..Q.len() {
-        assert_close("gravity", k, &gravity(&Q[k]), &GRAVITY[k]);
-    }
-}
-
-#[test]
-#[rustfmt::skip]
-fn coriolis_matches_the_reference() {
-    for k in 0..Q.len() {
-        assert_close("coriolis", k, &coriolis(&Q[k], &QD[k]), &CORIOLIS[k]);
-    }
-}
-
-/// The bias is the reference's Coriolis and gravity torques together.
-#[test]
-#[rustfmt::skip]
-fn bias_matches_the_reference() {
-    for k in 0..Q.len() {
-        let want: [f64; DOF] = core::array::from_fn(|i| CORIOLIS[k][i] + GRAVITY[k][i]);
-        assert_close("bias", k, &bias(&Q[k], &QD[k]), &want);
-    }
-}
-
-#[test]
-#[rustfmt::skip]
-fn inertia_matches_the_reference() {
-    for k in 0..Q.len() {
-        assert_close("inertia", k, inertia(&Q[k]).as_flattened(), INERTIA[k].as_flattened());
-    }
-}
-
-#[test]
-#[rustfmt::skip]
-fn jacobian0_matches_the_reference() {
-    for k in 0..Q.len() {
-        assert_close("jacobian0", k, jacobian0(&Q[k]).as_flattened(), JACOBIAN0[k].as_flattened());
-    }
-}
-
-#[test]
-#[rustfmt::skip]
-fn fkine_matches_the_reference() {
-    for k in 0..Q.len() {
-        assert_close("fkine", k, fkine(&Q[k]).as_flattened(), FKINE[k].as_flattened());
-    }
-}
-"#,
-    );
-    s
 }

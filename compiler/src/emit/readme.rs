@@ -96,7 +96,7 @@ pub(crate) fn readme(
     let _ = writeln!(
         s,
         "\n`cargo test` checks every function against symdyn's numeric reference engine at {}\nstates computed when the crate was generated. Regenerate with `{}`.",
-        super::package::STATES,
+        super::reference::STATES,
         opts.command
     );
     s

@@ -1,0 +1,225 @@
+//! The generated crate's reference tests: `tests/reference.rs`, the tests themselves from
+//! the templates in `compiler/templates/reference/` (real Rust, compiled, linted and run in
+//! the workspace by `compiler/tests/reference_templates.rs` against the committed Puma
+//! crate), and `tests/reference/data.rs`, the only generated part: the states and what
+//! symdyn's numeric reference engine computes there.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use super::Culled;
+use super::item::{float, inner_doc_attrs};
+use super::package::PackageOptions;
+use crate::expr::Var;
+use crate::model::Robot;
+use crate::numeric::NumericEngine;
+
+/// The reference states.
+pub(crate) const STATES: usize = 8;
+
+/// The seed of the reference states (`regressor::random_states`).
+const SEED: u64 = 0x5eed;
+
+/// The templates, in the order they are written; the optional ones only for a crate with
+/// the functions they test.
+const CORE: &str = include_str!("../../templates/reference/core.rs");
+const CULLED: &str = include_str!("../../templates/reference/culled.rs");
+const SPLIT: &str = include_str!("../../templates/reference/split.rs");
+const NALGEBRA: &str = include_str!("../../templates/reference/nalgebra.rs");
+
+/// `tests/reference.rs` and `tests/reference/data.rs`, formatted. `na_tests`: the `nalgebra`
+/// wrappers' tests (one per wrapper, from the crate's table).
+pub(crate) fn files(
+    robot: &Robot,
+    opts: &PackageOptions,
+    header: &str,
+    culled: Option<&Culled>,
+    split: bool,
+    na_tests: TokenStream,
+) -> Result<(String, String), String> {
+    let doc = inner_doc_attrs(&format!(
+        "{header}\n\nEach function against values computed by symdyn's numeric reference engine (a plain\nrecursive Newton–Euler in `f64`) at {STATES} states when this crate was generated (the\ndata in `reference/data.rs`; the tests are symdyn's templates).\n(Generated code is kept as emitted: `#[rustfmt::skip]` on every item.)"
+    ));
+    let krate = super::item::ident(&opts.name);
+    let mut templates = vec![CORE];
+    if culled.is_some() {
+        templates.push(CULLED);
+    }
+    if split {
+        templates.push(SPLIT);
+    }
+    let mut tests = TokenStream::new();
+    for t in templates {
+        tests.extend(template(t)?);
+    }
+    let helpers = template(NALGEBRA)?;
+    let reference = quote! {
+        #doc
+        #![allow(clippy::needless_range_loop)]
+        use #krate::*;
+        #[path = "reference/data.rs"]
+        mod data;
+        use data::*;
+        #tests
+        /// The `nalgebra` wrappers against the array functions, entry by entry.
+        #[cfg(feature = "nalgebra")]
+        #[rustfmt::skip]
+        mod nalgebra_wrappers {
+            use super::*;
+            #helpers
+            #na_tests
+        }
+    };
+    let data = data(robot, opts, header, culled);
+    let format = |t| Ok::<_, String>(super::format_file(&super::item::file(t)?));
+    Ok((format(reference)?, format(data)?))
+}
+
+/// A template's items, each marked `#[rustfmt::skip]` (the generated crate keeps
+/// prettyplease's layout).
+fn template(text: &str) -> Result<TokenStream, String> {
+    let file = syn::parse_file(text).map_err(|e| format!("a test template does not parse: {e}"))?;
+    let skip: syn::Attribute = syn::parse_quote!(#[rustfmt::skip]);
+    let mut out = TokenStream::new();
+    for mut item in file.items {
+        match &mut item {
+            syn::Item::Fn(f) => f.attrs.push(skip.clone()),
+            syn::Item::Const(c) => c.attrs.push(skip.clone()),
+            syn::Item::Mod(m) => m.attrs.push(skip.clone()),
+            _ => {}
+        }
+        out.extend(quote!(#item));
+    }
+    Ok(out)
+}
+
+/// `[a, b, …]` of floats.
+fn array(v: &[f64]) -> TokenStream {
+    let v = v.iter().map(|&x| float(x));
+    quote!([#(#v),*])
+}
+
+/// `[[…], …]` of rows.
+fn matrix(rows: impl Iterator<Item = Vec<f64>>) -> TokenStream {
+    let rows = rows.map(|r| array(&r));
+    quote!([#(#rows),*])
+}
+
+/// The data module: the states, the reference's values there, the friction the regressor
+/// adds, the culled sum of products evaluated term by term.
+fn data(
+    robot: &Robot,
+    opts: &PackageOptions,
+    header: &str,
+    culled: Option<&Culled>,
+) -> TokenStream {
+    let n = robot.dof();
+    let engine = NumericEngine::new(robot);
+    let states = crate::regressor::random_states(robot, STATES, SEED);
+    let evals: Vec<_> = states
+        .iter()
+        .map(|(q, qd, qdd)| {
+            let e = engine.evaluate(q, qd, qdd).expect("generated states have the robot's length");
+            let f =
+                engine.family(q, qd, qdd, None).expect("generated states have the robot's length");
+            (e, f)
+        })
+        .collect();
+    let rows =
+        |m: &nalgebra::DMatrix<f64>| matrix(m.row_iter().map(|r| r.iter().copied().collect()));
+    let per_state = |name: &str, ty: TokenStream, value: &dyn Fn(usize) -> TokenStream| {
+        let (id, values) = (super::item::ident(name), (0..STATES).map(value));
+        let count = proc_macro2::Literal::usize_unsuffixed(STATES);
+        quote! {
+            #[rustfmt::skip]
+            pub const #id: [#ty; #count] = [#(#values),*];
+        }
+    };
+    let vector = quote!([f64; DOF]);
+    let square = quote!([[f64; DOF]; DOF]);
+    let mut items = vec![
+        per_state("Q", vector.clone(), &|k| array(&states[k].0)),
+        per_state("QD", vector.clone(), &|k| array(&states[k].1)),
+        per_state("QDD", vector.clone(), &|k| array(&states[k].2)),
+        per_state("TORQUE", vector.clone(), &|k| array(evals[k].0.torque.as_slice())),
+        per_state("GRAVITY", vector.clone(), &|k| array(evals[k].0.gravity.as_slice())),
+        per_state("CORIOLIS", vector.clone(), &|k| array(evals[k].0.coriolis.as_slice())),
+        per_state("INERTIA", square.clone(), &|k| rows(&evals[k].0.inertia)),
+        per_state("JACOBIAN0", quote!([[f64; DOF]; 6]), &|k| rows(&evals[k].0.jacobian0)),
+        per_state("FKINE", quote!([[f64; 4]; 4]), &|k| {
+            matrix(evals[k].0.fkine.row_iter().map(|r| r.iter().copied().collect()))
+        }),
+        per_state("TORQUE_DQ", square.clone(), &|k| rows(&evals[k].1.torque_dq)),
+        per_state("TORQUE_DQD", square, &|k| rows(&evals[k].1.torque_dqd)),
+        // Friction as the motors feel it (`Gᵀ τ_f(G qd)`), for the friction columns.
+        per_state("FRICTION", vector.clone(), &|k| {
+            array(&if opts.friction { motor_friction(robot, &states[k].1) } else { vec![0.0; n] })
+        }),
+    ];
+    if let Some(c) = culled {
+        // The culled sum of products evaluated term by term here, independent of the
+        // re-factored code it is compared with.
+        let offsets: Vec<f64> = robot.independent().iter().map(|j| j.offset).collect();
+        let values: Vec<Vec<f64>> = states
+            .iter()
+            .map(|(q, qd, qdd)| {
+                let at = |v: Var| match v {
+                    Var::Sin(j) => (q[j as usize] + offsets[j as usize]).sin(),
+                    Var::Cos(j) => (q[j as usize] + offsets[j as usize]).cos(),
+                    Var::Q(j) => q[j as usize],
+                    Var::Qd(j) => qd[j as usize],
+                    Var::Qdd(j) => qdd[j as usize],
+                    Var::Tau(_) | Var::Param(_) => f64::NAN,
+                };
+                c.polys.iter().map(|p| p.eval(&at)).collect()
+            })
+            .collect();
+        items.push(per_state("CULLED", vector, &|k| array(&values[k])));
+    }
+    let doc = inner_doc_attrs(&format!(
+        "{header}\n\nThe data of `tests/reference.rs`: {STATES} states within the model's limits, and at each\nwhat symdyn's numeric reference engine computes (the torque's derivatives by its central\ndifferences)."
+    ));
+    quote! {
+        #doc
+        #![allow(clippy::excessive_precision, clippy::unreadable_literal)]
+        use super::DOF;
+        #(#items)*
+    }
+}
+
+/// The link-side torque of the motors' friction at rates `qd`: motor velocities `w = G qd`,
+/// each motor `B w + Tc` by direction (nothing at rest), back through `Gᵀ` (a joint without
+/// a motor has its friction at the joint).
+fn motor_friction(robot: &Robot, qd: &[f64]) -> Vec<f64> {
+    let g = robot.gear_matrix();
+    let n = qd.len();
+    let ratio = |k: usize| if g[(k, k)] != 0.0 { 1.0 } else { 0.0 };
+    let joints = robot.independent();
+    let tm: Vec<f64> = (0..n)
+        .map(|k| {
+            let w: f64 =
+                if ratio(k) == 1.0 { (0..n).map(|j| g[(k, j)] * qd[j]).sum() } else { qd[k] };
+            match joints[k].friction {
+                Some(f) if w > 0.0 => f.viscous.pos * w + f.coulomb.pos,
+                Some(f) if w < 0.0 => f.viscous.neg * w + f.coulomb.neg,
+                _ => 0.0,
+            }
+        })
+        .collect();
+    (0..n)
+        .map(|j| {
+            (0..n)
+                .map(|k| {
+                    let gk = if ratio(k) == 1.0 {
+                        g[(k, j)]
+                    } else if k == j {
+                        1.0
+                    } else {
+                        0.0
+                    };
+                    gk * tm[k]
+                })
+                .sum()
+        })
+        .collect()
+}

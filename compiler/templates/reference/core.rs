@@ -1,0 +1,192 @@
+/// Relative to the value's size, absolute near zero.
+fn assert_close(what: &str, k: usize, got: &[f64], want: &[f64]) {
+    for (i, (g, w)) in got.iter().zip(want).enumerate() {
+        assert!(
+            (g - w).abs() <= 1e-9 * w.abs().max(1.0),
+            "{what}, state {k}, entry {i}: {g} vs {w}"
+        );
+    }
+}
+
+#[test]
+fn torque_matches_the_reference() {
+    for k in 0..Q.len() {
+        assert_close("torque", k, &torque(&Q[k], &QD[k], &QDD[k]), &TORQUE[k]);
+    }
+}
+
+#[test]
+fn gravity_matches_the_reference() {
+    for k in 0..Q.len() {
+        assert_close("gravity", k, &gravity(&Q[k]), &GRAVITY[k]);
+    }
+}
+
+#[test]
+fn coriolis_matches_the_reference() {
+    for k in 0..Q.len() {
+        assert_close("coriolis", k, &coriolis(&Q[k], &QD[k]), &CORIOLIS[k]);
+    }
+}
+
+/// The bias is the reference's Coriolis and gravity torques together.
+#[test]
+fn bias_matches_the_reference() {
+    for k in 0..Q.len() {
+        let want: [f64; DOF] = core::array::from_fn(|i| CORIOLIS[k][i] + GRAVITY[k][i]);
+        assert_close("bias", k, &bias(&Q[k], &QD[k]), &want);
+    }
+}
+
+#[test]
+fn inertia_matches_the_reference() {
+    for k in 0..Q.len() {
+        assert_close("inertia", k, inertia(&Q[k]).as_flattened(), INERTIA[k].as_flattened());
+    }
+}
+
+#[test]
+fn jacobian0_matches_the_reference() {
+    for k in 0..Q.len() {
+        assert_close("jacobian0", k, jacobian0(&Q[k]).as_flattened(), JACOBIAN0[k].as_flattened());
+    }
+}
+
+#[test]
+fn fkine_matches_the_reference() {
+    for k in 0..Q.len() {
+        assert_close("fkine", k, fkine(&Q[k]).as_flattened(), FKINE[k].as_flattened());
+    }
+}
+
+/// Every lane of `torque_lanes`, `gravity_lanes` is the scalar function of its state.
+#[test]
+fn lanes_are_the_scalar_functions_bit_for_bit() {
+    // Structure of arrays: q[j][k] is joint j of state k.
+    const K: usize = Q.len();
+    let soa = |a: &[[f64; DOF]; K]| -> [[f64; K]; DOF] {
+        core::array::from_fn(|j| core::array::from_fn(|k| a[k][j]))
+    };
+    let (q, qd, qdd) = (soa(&Q), soa(&QD), soa(&QDD));
+    let (t, g) = (torque_lanes(&q, &qd, &qdd), gravity_lanes(&q));
+    for k in 0..K {
+        let (tk, gk) = (torque(&Q[k], &QD[k], &QDD[k]), gravity(&Q[k]));
+        for j in 0..DOF {
+            assert_eq!(t[j][k].to_bits(), tk[j].to_bits(), "torque, state {k}, joint {j}");
+            assert_eq!(g[j][k].to_bits(), gk[j].to_bits(), "gravity, state {k}, joint {j}");
+        }
+    }
+}
+
+/// The derivatives against the reference's central differences of its torque.
+#[test]
+fn torque_derivatives_match_differences_of_the_reference() {
+    for k in 0..Q.len() {
+        let (dq, dqd) = torque_derivatives(&Q[k], &QD[k], &QDD[k]);
+        for i in 0..DOF {
+            for j in 0..DOF {
+                let (w, v) = (TORQUE_DQ[k][i][j], TORQUE_DQD[k][i][j]);
+                let (a, b) = (dq[i][j], dqd[i][j]);
+                assert!(
+                    (a - w).abs() <= 1e-6 * w.abs().max(1.0),
+                    "state {k}: dtau{i}/dq{j}: {a} vs {w}"
+                );
+                assert!(
+                    (b - v).abs() <= 1e-6 * v.abs().max(1.0),
+                    "state {k}: dtau{i}/dqd{j}: {b} vs {v}"
+                );
+            }
+        }
+    }
+}
+
+/// Forward dynamics inverts the torque; the inverse inertia inverts the inertia; the
+/// Coriolis matrix times the rates is the Coriolis torque.
+#[test]
+fn forward_dynamics_inverse_inertia_and_the_coriolis_matrix_agree_with_the_reference() {
+    for k in 0..Q.len() {
+        assert_close("forward_dynamics", k, &forward_dynamics(&Q[k], &QD[k], &TORQUE[k]), &QDD[k]);
+        let minv = inverse_inertia(&Q[k]);
+        for i in 0..DOF {
+            let row: [f64; DOF] =
+                core::array::from_fn(|j| (0..DOF).map(|l| minv[i][l] * INERTIA[k][l][j]).sum());
+            let unit: [f64; DOF] = core::array::from_fn(|j| if i == j { 1.0 } else { 0.0 });
+            assert_close("inverse_inertia · inertia", k, &row, &unit);
+        }
+        let c = coriolis_matrix(&Q[k], &QD[k]);
+        let cqd: [f64; DOF] = core::array::from_fn(|i| (0..DOF).map(|j| c[i][j] * QD[k][j]).sum());
+        assert_close("coriolis_matrix · qd", k, &cqd, &CORIOLIS[k]);
+    }
+}
+
+/// `forward_derivatives` against central differences of `forward_dynamics` itself.
+#[test]
+fn forward_derivatives_match_differences_of_forward_dynamics() {
+    for k in 0..Q.len() {
+        let tau = TORQUE[k];
+        let (dq, dqd, dtau) = forward_derivatives(&Q[k], &QD[k], &tau);
+        let minv = inverse_inertia(&Q[k]);
+        for j in 0..DOF {
+            let h = 1e-6;
+            let diff = |f: &dyn Fn(f64) -> [f64; DOF]| -> [f64; DOF] {
+                let (a, b) = (f(h), f(-h));
+                core::array::from_fn(|i| (a[i] - b[i]) / (2.0 * h))
+            };
+            let by_q = diff(&|e| {
+                let mut q = Q[k];
+                q[j] += e;
+                forward_dynamics(&q, &QD[k], &tau)
+            });
+            let by_qd = diff(&|e| {
+                let mut qd = QD[k];
+                qd[j] += e;
+                forward_dynamics(&Q[k], &qd, &tau)
+            });
+            for i in 0..DOF {
+                let (a, w) = (dq[i][j], by_q[i]);
+                assert!(
+                    (a - w).abs() <= 1e-5 * w.abs().max(1.0),
+                    "state {k}: dqdd{i}/dq{j}: {a} vs {w}"
+                );
+                let (b, v) = (dqd[i][j], by_qd[i]);
+                assert!(
+                    (b - v).abs() <= 1e-5 * v.abs().max(1.0),
+                    "state {k}: dqdd{i}/dqd{j}: {b} vs {v}"
+                );
+                assert!((dtau[i][j] - minv[i][j]).abs() <= 1e-12 * minv[i][j].abs().max(1.0));
+            }
+        }
+    }
+}
+
+/// `regressor · BASE_VALUES` and `torque_with(&BASE_VALUES, ..)` are the torque (plus the
+/// motors' friction when built with `--friction`).
+#[test]
+fn the_regressor_and_torque_with_give_the_torque() {
+    for k in 0..Q.len() {
+        let want: [f64; DOF] = core::array::from_fn(|i| TORQUE[k][i] + FRICTION[k][i]);
+        let y = regressor(&Q[k], &QD[k], &QDD[k]);
+        let yp: [f64; DOF] =
+            core::array::from_fn(|i| y[i].iter().zip(&BASE_VALUES).map(|(a, b)| a * b).sum());
+        assert_close("regressor · BASE_VALUES", k, &yp, &want);
+        assert_close("torque_with", k, &torque_with(&BASE_VALUES, &Q[k], &QD[k], &QDD[k]), &want);
+    }
+}
+
+/// `torque_with_derivatives` at `BASE_VALUES` is `torque_derivatives` (the friction terms
+/// are left out of both).
+#[test]
+fn torque_with_derivatives_at_the_base_values_are_the_torque_derivatives() {
+    for k in 0..Q.len() {
+        let (dq, dqd) = torque_derivatives(&Q[k], &QD[k], &QDD[k]);
+        let (wq, wqd) = torque_with_derivatives(&BASE_VALUES, &Q[k], &QD[k], &QDD[k]);
+        assert_close("torque_with_derivatives.0", k, wq.as_flattened(), dq.as_flattened());
+        assert_close("torque_with_derivatives.1", k, wqd.as_flattened(), dqd.as_flattened());
+    }
+}
+
+/// The standard → base map gives the base values of the model's standard parameters.
+#[test]
+fn base_parameters_of_the_standard_values_are_the_parameters() {
+    assert_close("base_parameters", 0, &base_parameters(&STANDARD_VALUES), &BASE_VALUES);
+}
