@@ -19,7 +19,7 @@ use std::path::{Path, PathBuf};
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use crate::emit::{Style, render};
+use crate::emit::{Function, Item, Len, Style, Ty, render};
 use crate::frontend::{ChainSelection, load};
 use crate::pipeline::{CompileOptions, Compiled, Dags};
 
@@ -115,6 +115,30 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     let absolute = path.canonicalize().unwrap_or(path).to_string_lossy().into_owned();
     let doc = format!("Number of joints of `{}` (from `{relative}`).", robot.name);
     let params = regressor.base.len();
+    let methods = |names: &[(&str, Returns)]| -> syn::Result<TokenStream> {
+        names
+            .iter()
+            .map(|&(name, result)| {
+                let f = table
+                    .iter()
+                    .find_map(|i| match i {
+                        Item::Function(f) if f.name == name => Some(f),
+                        _ => None,
+                    })
+                    .ok_or_else(|| {
+                        syn::Error::new(
+                            attr.model.span(),
+                            format!("symdyn emitted no `{name}` (a bug)"),
+                        )
+                    })?;
+                Ok(method(f, result, n, params))
+            })
+            .collect()
+    };
+    let [dynamics, kinematics, derivatives, parameterised] =
+        [&DYNAMICS[..], &KINEMATICS, &DERIVATIVES, &PARAMETERISED].map(methods);
+    let (dynamics, kinematics, derivatives, parameterised) =
+        (dynamics?, kinematics?, derivatives?, parameterised?);
     Ok(quote! {
         impl #impl_generics #ident #ty_generics #where_clause {
             #[doc = #doc]
@@ -122,78 +146,114 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
             #items
         }
         impl #impl_generics ::symdyn_runtime::Dynamics<#n> for #ident #ty_generics #where_clause {
-            fn torque(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> [f64; #n] {
-                <Self>::torque(q, qd, qdd)
-            }
-            fn inertia(&self, q: &[f64; #n]) -> [[f64; #n]; #n] {
-                <Self>::inertia(q)
-            }
-            fn gravity(&self, q: &[f64; #n]) -> [f64; #n] {
-                <Self>::gravity(q)
-            }
-            fn coriolis(&self, q: &[f64; #n], qd: &[f64; #n]) -> [f64; #n] {
-                <Self>::coriolis(q, qd)
-            }
-            fn bias(&self, q: &[f64; #n], qd: &[f64; #n]) -> [f64; #n] {
-                <Self>::bias(q, qd)
-            }
-            fn forward_dynamics(&self, q: &[f64; #n], qd: &[f64; #n], tau: &[f64; #n]) -> [f64; #n] {
-                <Self>::forward_dynamics(q, qd, tau)
-            }
-            fn inverse_inertia(&self, q: &[f64; #n]) -> [[f64; #n]; #n] {
-                <Self>::inverse_inertia(q)
-            }
+            #dynamics
         }
         impl #impl_generics ::symdyn_runtime::Kinematics<#n> for #ident #ty_generics #where_clause {
-            fn jacobian0(&self, q: &[f64; #n]) -> [[f64; #n]; 6] {
-                <Self>::jacobian0(q)
-            }
-            fn fkine(&self, q: &[f64; #n]) -> [[f64; 4]; 4] {
-                <Self>::fkine(q)
-            }
+            #kinematics
         }
         impl #impl_generics ::symdyn_runtime::Derivatives<#n> for #ident #ty_generics #where_clause {
-            fn torque_derivatives(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> ::symdyn_runtime::TorqueDerivatives<#n> {
-                let (dq, dqd) = <Self>::torque_derivatives(q, qd, qdd);
-                ::symdyn_runtime::TorqueDerivatives { dq, dqd }
-            }
-            fn coriolis_matrix(&self, q: &[f64; #n], qd: &[f64; #n]) -> [[f64; #n]; #n] {
-                <Self>::coriolis_matrix(q, qd)
-            }
-            fn forward_derivatives(&self, q: &[f64; #n], qd: &[f64; #n], tau: &[f64; #n]) -> ::symdyn_runtime::ForwardDerivatives<#n> {
-                let (dq, dqd, inverse_inertia) = <Self>::forward_derivatives(q, qd, tau);
-                ::symdyn_runtime::ForwardDerivatives { dq, dqd, inverse_inertia }
-            }
+            #derivatives
         }
         impl #impl_generics ::symdyn_runtime::Parameterised<#n, #params> for #ident #ty_generics #where_clause {
             const BASE_VALUES: [f64; #params] = <Self>::BASE_VALUES;
             const BASE_IS_FRICTION: [bool; #params] = <Self>::BASE_IS_FRICTION;
-            fn torque_with(
-                &self,
-                p: &[f64; #params],
-                q: &[f64; #n],
-                qd: &[f64; #n],
-                qdd: &[f64; #n],
-            ) -> [f64; #n] {
-                <Self>::torque_with(p, q, qd, qdd)
-            }
-            fn torque_with_derivatives(
-                &self,
-                p: &[f64; #params],
-                q: &[f64; #n],
-                qd: &[f64; #n],
-                qdd: &[f64; #n],
-            ) -> ::symdyn_runtime::TorqueDerivatives<#n> {
-                let (dq, dqd) = <Self>::torque_with_derivatives(p, q, qd, qdd);
-                ::symdyn_runtime::TorqueDerivatives { dq, dqd }
-            }
-            fn regressor(&self, q: &[f64; #n], qd: &[f64; #n], qdd: &[f64; #n]) -> [[f64; #params]; #n] {
-                <Self>::regressor(q, qd, qdd)
-            }
+            #parameterised
         }
         // Rebuild when the model file changes.
         const _: &[u8] = include_bytes!(#absolute);
     })
+}
+
+/// What a trait method returns: the associated function's result, or its tuple as the
+/// runtime's named struct (`TorqueDerivatives { dq, dqd }`).
+#[derive(Clone, Copy)]
+enum Returns {
+    Same,
+    Named(&'static str, &'static [&'static str]),
+}
+
+const TORQUE_DERIVATIVES: Returns = Returns::Named("TorqueDerivatives", &["dq", "dqd"]);
+
+/// The table's functions each runtime trait takes, in the traits' order.
+const DYNAMICS: [(&str, Returns); 7] = [
+    ("torque", Returns::Same),
+    ("inertia", Returns::Same),
+    ("gravity", Returns::Same),
+    ("coriolis", Returns::Same),
+    ("bias", Returns::Same),
+    ("forward_dynamics", Returns::Same),
+    ("inverse_inertia", Returns::Same),
+];
+const KINEMATICS: [(&str, Returns); 2] = [("jacobian0", Returns::Same), ("fkine", Returns::Same)];
+const DERIVATIVES: [(&str, Returns); 3] = [
+    ("torque_derivatives", TORQUE_DERIVATIVES),
+    ("coriolis_matrix", Returns::Same),
+    (
+        "forward_derivatives",
+        Returns::Named("ForwardDerivatives", &["dq", "dqd", "inverse_inertia"]),
+    ),
+];
+const PARAMETERISED: [(&str, Returns); 3] = [
+    ("torque_with", Returns::Same),
+    ("torque_with_derivatives", TORQUE_DERIVATIVES),
+    ("regressor", Returns::Same),
+];
+
+/// A length with the model's numbers: `DOF` is `n`, `BASE_COUNT` is `params`.
+fn concrete(len: Len, n: usize, params: usize) -> TokenStream {
+    match len {
+        Len::Dof => quote!(#n),
+        Len::BaseCount => quote!(#params),
+        other => other.tokens(Style::Crate),
+    }
+}
+
+/// A type with the model's numbers.
+fn concrete_ty(ty: &Ty, n: usize, params: usize) -> TokenStream {
+    match ty {
+        Ty::Vector(len) => {
+            let len = concrete(*len, n, params);
+            quote!([f64; #len])
+        }
+        Ty::Matrix { rows, cols } => {
+            let (r, c) = (concrete(*rows, n, params), concrete(*cols, n, params));
+            quote!([[f64; #c]; #r])
+        }
+        Ty::Tuple(m) => {
+            let m = m.iter().map(|t| concrete_ty(t, n, params));
+            quote!((#(#m),*))
+        }
+        Ty::Named(_) => ty.tokens(Style::Crate),
+    }
+}
+
+/// The trait method forwarding to the associated function `f`.
+fn method(f: &Function, result: Returns, n: usize, params: usize) -> TokenStream {
+    let name = quote::format_ident!("{}", f.name);
+    let args: Vec<_> = f.args.iter().map(|a| quote::format_ident!("{}", a.name)).collect();
+    let types = f.args.iter().map(|a| concrete_ty(&a.ty, n, params));
+    let call = quote!(<Self>::#name(#(#args),*));
+    let (ret, body) = match result {
+        Returns::Same => (concrete_ty(&f.ret, n, params), call),
+        Returns::Named(ty, fields) => {
+            let (ty, fields) = (
+                quote::format_ident!("{ty}"),
+                fields.iter().map(|x| quote::format_ident!("{x}")).collect::<Vec<_>>(),
+            );
+            (
+                quote!(::symdyn_runtime::#ty<#n>),
+                quote! {
+                    let (#(#fields),*) = #call;
+                    ::symdyn_runtime::#ty { #(#fields),* }
+                },
+            )
+        }
+    };
+    quote! {
+        fn #name(&self, #(#args: &#types),*) -> #ret {
+            #body
+        }
+    }
 }
 
 #[cfg(test)]

@@ -21,7 +21,7 @@ pub use function::Style;
 pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
 
 use function::{Extra, Inputs, Shape, Spec};
-pub(crate) use item::{Family, Item, render};
+pub(crate) use item::{Family, Function, Item, Len, Ty, render};
 
 use crate::pipeline::Compiled;
 use crate::symbolic::SymbolicDynamics;
