@@ -1,7 +1,7 @@
 //! Operation counts of every function `symdyn build` emits (book Table 2.23), for
 //! `symdyn ops`.
 
-use crate::pipeline::{CompileOptions, Compiled, Dags, FAMILY};
+use crate::pipeline::{CompileOptions, Compiled, Dags};
 use crate::{OpCount, Robot};
 
 /// The operation counts of a model's emitted functions.
@@ -35,17 +35,9 @@ pub fn function_counts(robot: &Robot) -> Result<FunctionCounts, String> {
 /// [`function_counts`] of a model already compiled (with [`Dags::Grouped`] for the
 /// identification family's counts).
 pub(crate) fn counts_of(compiled: &Compiled, build_seconds: f64) -> FunctionCounts {
-    // The pipeline's functions in its order, the identification family after the contract's
-    // seven.
-    let mut counts: Vec<(&str, OpCount)> =
-        FAMILY[..7].iter().map(|f| (*f, compiled.ops(f))).collect();
-    if let Some(regressor) = &compiled.regressor {
-        // The identification family (rigid-body parts, without friction columns).
-        let (y, with) = regressor.ops();
-        counts.push(("regressor", y));
-        counts.push(("torque_with", with));
-    }
-    counts.extend(FAMILY[7..].iter().map(|f| (*f, compiled.ops(f))));
+    // The emitted table's counted functions (the contract's seven, the identification
+    // family's rigid-body parts, the derivative family), as their documentation states them.
+    let counts = crate::emit::costs(compiled);
     let general = &compiled.general;
     let start = std::time::Instant::now();
     // The expansion is combinatorial: a long chain may not fit. The counts of the factored

@@ -105,9 +105,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         unreachable!("Dags::Grouped builds the regressor")
     };
     let style = Style::Derive;
-    let table = crate::emit::items(&compiled, style).map_err(|e| {
-        syn::Error::new(attr.model.span(), format!("symdyn could not emit the model (a bug): {e}"))
-    })?;
+    let table = crate::emit::items(&compiled, style);
     let items = render(&table, style);
     let n = robot.dof();
     let ident = &input.ident;

@@ -8,14 +8,13 @@
 
 use super::function::{self, Extra, Inputs, Shape, Spec};
 use super::{Family, Item, Style};
-use crate::expr::{ExprId, count_ops};
+use crate::expr::{OpCount, count_ops};
 use crate::pipeline::Compiled;
 
 /// The items in `style`.
 pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
     let d = &c.dynamics;
-    let cost = |roots: &[ExprId]| {
-        let k = count_ops(&d.arena, roots);
+    let cost = |k: OpCount| {
         let div = if k.div > 0 { format!(", {} divisions", k.div) } else { String::new() };
         format!("{} multiplications, {} additions{div}, {} sin/cos", k.mul, k.add, k.trig)
     };
@@ -25,10 +24,12 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
             "torque_derivatives" | "coriolis_matrix" => Family::Derivatives,
             _ => Family::Forward,
         };
+        let k = count_ops(&d.arena, &roots);
         Spec {
             name,
-            doc: format!("{doc}\n\nCost: {}.", cost(&roots)),
+            doc: format!("{doc}\n\nCost: {}.", cost(k)),
             inputs,
+            cost: Some(k),
             roots,
             shape,
             extra: Extra::default(),

@@ -78,6 +78,7 @@ pub(crate) fn torque_culled(
         shape: Shape::Vector,
         extra: Extra::default(),
         family: Family::Sums,
+        cost: None,
     };
     Item::Function(function::emit(arena, &f, dynamics.dof(), &dynamics.offsets, style))
 }
@@ -146,6 +147,7 @@ pub(crate) fn split_form(
         shape: Shape::Flat(len),
         extra: Extra::default(),
         family: Family::Sums,
+        cost: None,
     };
     let np = pairs.len();
     let mut items = Vec::new();
@@ -215,7 +217,7 @@ pub(crate) fn split_form(
     });
     let dof = || Ty::Vector(Len::Dof);
     items.push(Item::Function(Function {
-        name: "coefficients".into(),
+        name: "coefficients",
         doc: "The q-dependent coefficients at `q`: refresh at a lower rate than [`torque_from`] runs."
             .into(),
         args: vec![Arg::new("q", dof())],
@@ -227,6 +229,7 @@ pub(crate) fn split_form(
         public: true,
         lanes: false,
         family: Family::Sums,
+        cost: None,
     }));
     // torque_from(c, qd, qdd): the cheap per-cycle part.
     let used: Vec<bool> = (0..np).map(|p| (0..n).any(|i| nonzero[i][p])).collect();
@@ -278,7 +281,7 @@ pub(crate) fn split_form(
         + (0..n).map(|i| nonzero[i].iter().filter(|x| **x).count()).sum::<usize>()
         + used.iter().filter(|x| **x).count();
     items.push(Item::Function(Function {
-        name: "torque_from".into(),
+        name: "torque_from",
         doc: format!(
             "The torque from precomputed [`Coefficients`]: equals [`torque`] at the `q` they were\n\
              computed for (to rounding). Cost: {mults} multiplications."
@@ -293,6 +296,7 @@ pub(crate) fn split_form(
         public: true,
         lanes: false,
         family: Family::Sums,
+        cost: None,
     }));
     Some(items)
 }

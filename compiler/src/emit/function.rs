@@ -121,8 +121,8 @@ impl Style {
 }
 
 /// A function to emit from DAG roots.
-pub(crate) struct Spec<'a> {
-    pub name: &'a str,
+pub(crate) struct Spec {
+    pub name: &'static str,
     pub doc: String,
     pub inputs: Inputs,
     pub roots: Vec<ExprId>,
@@ -130,6 +130,8 @@ pub(crate) struct Spec<'a> {
     /// What the arena cannot express (the friction columns' signs).
     pub extra: Extra,
     pub family: Family,
+    /// The operation count `symdyn ops` lists for it (`None`: not listed).
+    pub cost: Option<crate::expr::OpCount>,
 }
 
 /// Tokens around a function's expressions, for what the arena cannot express.
@@ -323,7 +325,7 @@ pub(crate) fn angle(j: usize, offset: f64) -> TokenStream {
 /// The function of `f`'s roots, its body printed from the arena.
 pub(crate) fn emit(
     arena: &Arena,
-    f: &Spec<'_>,
+    f: &Spec,
     dof: usize,
     offsets: &[f64],
     style: Style,
@@ -436,7 +438,7 @@ pub(crate) fn emit(
     body.extend(result);
 
     item::Function {
-        name: f.name.to_string(),
+        name: f.name,
         doc: f.doc.clone(),
         args: f.inputs.args(),
         ret: f.shape.ty(),
@@ -444,5 +446,6 @@ pub(crate) fn emit(
         public: !matches!(f.shape, Shape::Flat(_)),
         lanes: false,
         family: f.family,
+        cost: f.cost,
     }
 }

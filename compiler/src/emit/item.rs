@@ -158,7 +158,7 @@ impl Family {
 /// One emitted function.
 #[derive(Debug, Clone)]
 pub(crate) struct Function {
-    pub name: String,
+    pub name: &'static str,
     /// Its documentation, lines separated by `\n`.
     pub doc: String,
     pub args: Vec<Arg>,
@@ -170,6 +170,8 @@ pub(crate) struct Function {
     /// Generic over `const L: usize` (the lanes).
     pub lanes: bool,
     pub family: Family,
+    /// The operation count `symdyn ops` lists for it (`None`: not listed).
+    pub cost: Option<crate::expr::OpCount>,
 }
 
 impl Function {
@@ -258,7 +260,7 @@ impl Item {
     /// `(name, kind, doc, family)` of a listed item.
     pub(crate) fn entry(&self) -> Option<(&str, &'static str, &str, Family)> {
         match self {
-            Item::Function(f) if f.public => Some((&f.name, "fn", &f.doc, f.family)),
+            Item::Function(f) if f.public => Some((f.name, "fn", &f.doc, f.family)),
             Item::Other { entry: Some(e), .. } => Some((&e.name, e.kind, &e.doc, e.family)),
             _ => None,
         }
@@ -349,7 +351,7 @@ mod tests {
     #[test]
     fn a_function_renders_its_signature_in_both_styles() {
         let f = Function {
-            name: "pair".into(),
+            name: "pair",
             doc: "Two.\n\nMore.".into(),
             args: vec![
                 Arg::new("p", Ty::Vector(Len::BaseCount)),
@@ -364,6 +366,7 @@ mod tests {
             public: true,
             lanes: false,
             family: Family::Dynamics,
+            cost: None,
         };
         let text = prettyplease::unparse(&file(f.tokens(Style::Crate)).unwrap());
         for want in [

@@ -100,7 +100,7 @@ type Product = (bool, ExprId, ExprId);
 
 fn function(
     ar: &Arena,
-    name: &str,
+    name: &'static str,
     doc: &str,
     roots: &[ExprId],
     rates: bool,
@@ -222,7 +222,7 @@ fn function(
         args.push(Arg::new("qdd", lanes.clone()));
     }
     Function {
-        name: name.into(),
+        name,
         doc: doc.into(),
         args,
         ret: lanes,
@@ -230,5 +230,6 @@ fn function(
         public: true,
         lanes: true,
         family: Family::Lanes,
+        cost: None,
     }
 }

@@ -74,108 +74,114 @@ fn space_items(text: &str) -> String {
 /// The contract functions in `style`: the six, and `bias`.
 pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
     let n = dynamics.dof();
-    let ops = |f: &str| {
-        let c = dynamics.ops(f);
-        format!("\n\nCost: {} multiplications, {} additions, {} sin/cos.", c.mul, c.add, c.trig)
-    };
     let flat = |m: &Vec<Vec<crate::expr::ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
     let all = |qd, qdd| Inputs { qd, qdd, tau: false, params: None };
+    let (dynamics_, kinematics) = (Family::Dynamics, Family::Kinematics);
     let list = [
-        Spec {
-            name: "torque",
-            doc: format!(
-                "Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the\nreflected motor armature included, friction not.{}",
-                ops("torque")
-            ),
-            inputs: all(true, true),
-            roots: dynamics.torque.clone(),
-            shape: Shape::Vector,
-            extra: Extra::default(),
-            family: Family::Dynamics,
-        },
-        Spec {
-            name: "gravity",
-            doc: format!("Gravity torques `G(q)`.{}", ops("gravity")),
-            inputs: all(false, false),
-            roots: dynamics.gravity.clone(),
-            shape: Shape::Vector,
-            extra: Extra::default(),
-            family: Family::Dynamics,
-        },
-        Spec {
-            name: "inertia",
-            doc: format!(
-                "The joint-space inertia matrix `M(q)`, armature included (symmetric).{}",
-                ops("inertia")
-            ),
-            inputs: all(false, false),
-            roots: flat(&dynamics.inertia),
-            shape: Shape::Square,
-            extra: Extra::default(),
-            family: Family::Dynamics,
-        },
-        Spec {
-            name: "coriolis",
-            doc: format!("Coriolis and centripetal torques `C(q, qd) qd`.{}", ops("coriolis")),
-            inputs: all(true, false),
-            roots: dynamics.coriolis.clone(),
-            shape: Shape::Vector,
-            extra: Extra::default(),
-            family: Family::Dynamics,
-        },
-        Spec {
-            name: "bias",
-            doc: format!(
-                "The bias torques `C(q, qd) qd + G(q)` (Pinocchio's `nonLinearEffects`): `torque` at\nzero acceleration, from one pass.{}",
-                ops("bias")
-            ),
-            inputs: all(true, false),
-            roots: dynamics.bias.clone(),
-            shape: Shape::Vector,
-            extra: Extra::default(),
-            family: Family::Dynamics,
-        },
-        Spec {
-            name: "jacobian0",
-            doc: format!(
-                "The manipulator Jacobian of the tool-frame origin in world axes, rows\n`vx vy vz wx wy wz`.{}",
-                ops("jacobian0")
-            ),
-            inputs: all(false, false),
-            roots: flat(&dynamics.jacobian0),
-            shape: Shape::Jacobian,
-            extra: Extra::default(),
-            family: Family::Kinematics,
-        },
-        Spec {
-            name: "fkine",
-            doc: format!(
-                "Forward kinematics: the world → tool transform, homogeneous.{}",
-                ops("fkine")
-            ),
-            inputs: all(false, false),
-            roots: flat(&dynamics.fkine),
-            shape: Shape::Homogeneous,
-            extra: Extra::default(),
-            family: Family::Kinematics,
-        },
+        (
+            "torque",
+            "Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the\nreflected motor armature included, friction not.",
+            all(true, true),
+            dynamics.torque.clone(),
+            Shape::Vector,
+            dynamics_,
+        ),
+        (
+            "gravity",
+            "Gravity torques `G(q)`.",
+            all(false, false),
+            dynamics.gravity.clone(),
+            Shape::Vector,
+            dynamics_,
+        ),
+        (
+            "inertia",
+            "The joint-space inertia matrix `M(q)`, armature included (symmetric).",
+            all(false, false),
+            flat(&dynamics.inertia),
+            Shape::Square,
+            dynamics_,
+        ),
+        (
+            "coriolis",
+            "Coriolis and centripetal torques `C(q, qd) qd`.",
+            all(true, false),
+            dynamics.coriolis.clone(),
+            Shape::Vector,
+            dynamics_,
+        ),
+        (
+            "bias",
+            "The bias torques `C(q, qd) qd + G(q)` (Pinocchio's `nonLinearEffects`): `torque` at\nzero acceleration, from one pass.",
+            all(true, false),
+            dynamics.bias.clone(),
+            Shape::Vector,
+            dynamics_,
+        ),
+        (
+            "jacobian0",
+            "The manipulator Jacobian of the tool-frame origin in world axes, rows\n`vx vy vz wx wy wz`.",
+            all(false, false),
+            flat(&dynamics.jacobian0),
+            Shape::Jacobian,
+            kinematics,
+        ),
+        (
+            "fkine",
+            "Forward kinematics: the world → tool transform, homogeneous.",
+            all(false, false),
+            flat(&dynamics.fkine),
+            Shape::Homogeneous,
+            kinematics,
+        ),
     ];
-    list.iter()
-        .map(|f| Item::Function(function::emit(&dynamics.arena, f, n, &dynamics.offsets, style)))
+    list.into_iter()
+        .map(|(name, doc, inputs, roots, shape, family)| {
+            let c = dynamics.ops(name);
+            let doc = format!(
+                "{doc}\n\nCost: {} multiplications, {} additions, {} sin/cos.",
+                c.mul, c.add, c.trig
+            );
+            let spec = Spec {
+                name,
+                doc,
+                inputs,
+                roots,
+                shape,
+                extra: Extra::default(),
+                family,
+                cost: Some(c),
+            };
+            Item::Function(function::emit(&dynamics.arena, &spec, n, &dynamics.offsets, style))
+        })
+        .collect()
+}
+
+/// The operation counts `symdyn ops` lists, in the table's order: every function of the
+/// derive's table (the crate's without the lanes, the sum-of-products forms and `na`) that
+/// has one.
+pub(crate) fn costs(compiled: &Compiled) -> Vec<(&'static str, crate::expr::OpCount)> {
+    items(compiled, Style::Derive)
+        .iter()
+        .filter_map(|i| match i {
+            Item::Function(f) => Some((f.name, f.cost?)),
+            Item::Other { .. } => None,
+        })
         .collect()
 }
 
 /// Every item the pipeline's DAGs give in `style`, in the crate's order: the contract
 /// functions, the lanes (crate only), the identification family and the derivative family.
-pub(crate) fn items(compiled: &Compiled, style: Style) -> Result<Vec<Item>, String> {
-    let regressor = compiled.regressor.as_ref().ok_or(
-        "a crate is emitted from the grouped DAGs (Dags::Grouped): no regressor was built",
-    )?;
+/// (The identification family only when the model was compiled with
+/// [`Dags::Grouped`](crate::Dags::Grouped).)
+pub(crate) fn items(compiled: &Compiled, style: Style) -> Vec<Item> {
     let mut items = contract(&compiled.dynamics, style);
     if style == Style::Crate {
         items.extend(lanes::items(&compiled.dynamics, style));
     }
-    items.extend(regressor::items(regressor, style));
+    if let Some(regressor) = &compiled.regressor {
+        items.extend(regressor::items(regressor, style));
+    }
     items.extend(derivatives::items(compiled, style));
-    Ok(items)
+    items
 }

@@ -175,7 +175,7 @@ impl<'a> Wrappers<'a> {
         let module = ident(MODULE);
         let mut tests = Vec::new();
         for f in &self.functions {
-            let name = ident(&f.name);
+            let name = ident(f.name);
             let mut lets = Vec::new();
             let (mut array_args, mut na_args) = (Vec::new(), Vec::new());
             for a in &f.args {
@@ -209,7 +209,7 @@ impl<'a> Wrappers<'a> {
             let pattern = |p: &[Ident]| if tuple { quote!((#(#p),*)) } else { quote!(#(#p)*) };
             let (want_pat, got_pat) = (pattern(&want), pattern(&got));
             let checks = ret.iter().enumerate().map(|(i, ty)| {
-                let what = if tuple { format!("{}.{i}", f.name) } else { f.name.clone() };
+                let what = if tuple { format!("{}.{i}", f.name) } else { f.name.to_string() };
                 let (g, w) = (&got[i], &want[i]);
                 match ty {
                     Ty::Vector(_) => quote!(same_vector(#what, k, &#g, &#w);),
@@ -238,7 +238,7 @@ impl<'a> Wrappers<'a> {
 
 /// One wrapper: `[`name`](super::name) with nalgebra types`.
 fn wrapper(f: &Function) -> TokenStream {
-    let name = ident(&f.name);
+    let name = ident(f.name);
     let doc = format!(" [`{0}`](super::{0}) with nalgebra types.", f.name);
     let allow = f.allow();
     let args = f.args.iter().map(|a| {
@@ -307,9 +307,9 @@ mod tests {
     use super::*;
     use crate::emit::item::{Arg, Len};
 
-    fn function(name: &str, args: Vec<Arg>, ret: Ty) -> Item {
+    fn function(name: &'static str, args: Vec<Arg>, ret: Ty) -> Item {
         Item::Function(Function {
-            name: name.into(),
+            name,
             doc: "Doc.".into(),
             args,
             ret,
@@ -317,6 +317,7 @@ mod tests {
             public: name != "private",
             lanes: false,
             family: Family::Dynamics,
+            cost: None,
         })
     }
 
@@ -347,7 +348,7 @@ mod tests {
     fn every_public_function_gets_a_wrapper_and_only_those() {
         let items = table();
         let w = Wrappers::of(&items).unwrap();
-        let names: Vec<&str> = w.functions.iter().map(|f| f.name.as_str()).collect();
+        let names: Vec<&str> = w.functions.iter().map(|f| f.name).collect();
         assert_eq!(names, ["torque", "jacobian0", "triple", "torque_from"]);
         let Item::Other { tokens, .. } = w.module("robot") else { unreachable!() };
         let module = crate::emit::format_file(&crate::emit::item::file(tokens).unwrap());

@@ -7,7 +7,6 @@ use std::fmt::Write;
 
 use crate::model::Robot;
 use crate::pipeline::Compiled;
-use crate::symbolic::FUNCTIONS;
 
 use super::item::{Family, Item, summary};
 use super::package::PackageOptions;
@@ -89,8 +88,7 @@ pub(crate) fn readme(
         );
     }
     s.push_str("| function | multiplications | additions | sin/cos |\n|---|---|---|---|\n");
-    for f in FUNCTIONS {
-        let c = compiled.ops(f);
+    for (f, c) in super::package::contract_counts(items) {
         let _ = writeln!(s, "| `{f}` | {} | {} | {} |", c.mul, c.add, c.trig);
     }
     let _ = writeln!(

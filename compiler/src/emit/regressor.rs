@@ -104,6 +104,7 @@ pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
         shape: Shape::Regressor(p),
         extra,
         family: id,
+        cost: Some(c),
     };
     let c = with_count;
     let (motors, extra) = friction_code(reg, true);
@@ -121,6 +122,7 @@ pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
         shape: Shape::Vector,
         extra,
         family: id,
+        cost: Some(c),
     };
     for f in [&regressor, &torque_with] {
         items.push(Item::Function(function::emit(&reg.arena, f, n, &reg.offsets, style)));
@@ -161,7 +163,7 @@ fn base_parameters(reg: &Regressor) -> Function {
         e
     });
     Function {
-        name: "base_parameters".into(),
+        name: "base_parameters",
         doc: "The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a\nchanged link enters here, then `torque_with`.".into(),
         args: vec![Arg::new("standard", Ty::Vector(Len::StandardCount))],
         ret: Ty::Vector(Len::BaseCount),
@@ -172,6 +174,7 @@ fn base_parameters(reg: &Regressor) -> Function {
         public: true,
         lanes: false,
         family: Family::Identification,
+        cost: None,
     }
 }
 
@@ -213,6 +216,8 @@ fn torque_with_derivatives(reg: &Regressor, p: usize, style: Style) -> Item {
         shape: Shape::Squares(2),
         extra: Extra::default(),
         family: Family::Identification,
+        // Not listed by `symdyn ops` (its count is in its documentation).
+        cost: None,
     };
     Item::Function(function::emit(&ar, &f, n, &reg.offsets, style))
 }
