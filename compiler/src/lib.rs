@@ -46,7 +46,7 @@ mod yaml;
 pub use counts::{FunctionCounts, function_counts};
 pub use derivatives::Derivatives;
 pub use derive::expand_derive;
-pub use emit::{Culled, GeneratedCrate, MARKER, PackageOptions, Style, format_source, package};
+pub use emit::{Culled, GeneratedCrate, MARKER, PackageOptions, Style, package};
 pub use error::{ModelError, Span};
 pub use expr::{
     Arena, ExprId, Node, NodeLimit, OpCount, Tape, TapeState, Var, count_ops, derivative,

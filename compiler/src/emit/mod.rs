@@ -26,17 +26,7 @@ pub(crate) use item::{Family, Function, Item, Len, Ty, render};
 use crate::pipeline::Compiled;
 use crate::symbolic::SymbolicDynamics;
 
-/// Formats Rust source with `prettyplease`; an `Err` means the emitter produced invalid
-/// Rust (a bug), reported with syn's message.
-pub fn format_source(source: &str) -> Result<String, String> {
-    Ok(format_file(&parse(source)?))
-}
-
-/// Parses emitted source; an `Err` is a bug of the emitter, with syn's message.
-fn parse(source: &str) -> Result<syn::File, String> {
-    syn::parse_file(source).map_err(|e| format!("emitted Rust does not parse: {e}"))
-}
-/// A parsed file formatted as [`format_source`] formats.
+/// A file formatted as every emitted file is: prettyplease, then a blank line between items.
 fn format_file(file: &syn::File) -> String {
     space_items(&prettyplease::unparse(file))
 }

@@ -223,3 +223,32 @@ fn motor_friction(robot: &Robot, qd: &[f64]) -> Vec<f64> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::emit::{Item, Style};
+    use crate::pipeline::{CompileOptions, Compiled, Dags};
+
+    /// Every public function of a crate's table is called by a reference template: the
+    /// pipeline's in `core.rs`, the sum-of-products forms in theirs.
+    #[test]
+    fn the_templates_test_every_function_of_the_table() {
+        let robot = crate::frontend::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/planar2.yaml"),
+            &crate::frontend::ChainSelection::default(),
+        )
+        .unwrap();
+        let compiled =
+            Compiled::new(&robot, &CompileOptions { dags: Dags::Grouped, friction: true }).unwrap();
+        for item in crate::emit::items(&compiled, Style::Crate) {
+            if let Item::Function(f) = item
+                && f.public
+            {
+                assert!(CORE.contains(&format!("{}(", f.name)), "core.rs does not call {}", f.name);
+            }
+        }
+        assert!(CULLED.contains("torque_culled("));
+        assert!(SPLIT.contains("coefficients(") && SPLIT.contains("torque_from("));
+    }
+}
