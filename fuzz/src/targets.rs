@@ -193,11 +193,13 @@ fn whole(robot: &Robot, file: &str) -> usize {
         Ok(krate) => {
             let lib = krate.files.iter().find(|(path, _)| path == "src/lib.rs");
             let (_, lib) = lib.expect("a src/lib.rs");
-            // A constant that overflowed would be written `inf.0` or `NaN`, which parse.
+            // A constant that overflowed would be written `f64::INFINITY` or `f64::NAN` (the
+            // one legitimate NaN is `recip`'s answer to a pivot that is not positive).
             for line in lib.lines().filter(|l| !l.trim_start().starts_with("//")) {
                 let mut tokens = line.split(|c: char| !c.is_alphanumeric() && c != '_');
+                let recip = line.contains("1.0 / d");
                 assert!(
-                    !tokens.any(|t| t == "inf" || t == "NaN"),
+                    !tokens.any(|t| t == "INFINITY" || (t == "NAN" && !recip)),
                     "{file}: a non-finite constant in the emitted crate: {line}"
                 );
             }
