@@ -63,13 +63,13 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         build_seconds * 1e3
     );
     outln!(out);
-    outln!(out, "{:<18} {:>8} {:>8} {:>8} {:>8}", "function", "mul", "add", "mul+add", "sin/cos");
+    outln!(out, "{:<23} {:>8} {:>8} {:>8} {:>8}", "function", "mul", "add", "mul+add", "sin/cos");
     for (f, c) in &counts {
-        outln!(out, "{:<18} {:>8} {:>8} {:>8} {:>8}", f, c.mul, c.add, c.mul + c.add, c.trig);
+        outln!(out, "{:<23} {:>8} {:>8} {:>8} {:>8}", f, c.mul, c.add, c.mul + c.add, c.trig);
     }
     outln!(
         out,
-        "{:<18} {:>8} {:>8} {:>8} {:>8}   (general RNE, Luh-Walker-Paul: 150n-48, 131n-48)",
+        "{:<23} {:>8} {:>8} {:>8} {:>8}   (general RNE, Luh-Walker-Paul: 150n-48, 131n-48)",
         "ref. RNE",
         reference.0,
         reference.1,
@@ -79,7 +79,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     for (f, c) in general {
         outln!(
             out,
-            "{:<18} {:>8} {:>8} {:>8} {:>8}   (this model's general recursion; the above folds in its base parameters)",
+            "{:<23} {:>8} {:>8} {:>8} {:>8}   (this model's general recursion; the above folds in its base parameters)",
             format!("{f} (general)"),
             c.mul,
             c.add,

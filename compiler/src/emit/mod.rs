@@ -6,35 +6,27 @@
 
 mod derivatives;
 mod extras;
+mod friction;
 mod function;
+mod item;
 mod lanes;
 mod nalgebra;
 mod package;
 mod readme;
+mod reference;
 mod regressor;
 
-pub(crate) use derivatives::items as derivative_items;
 pub use extras::Culled;
 pub use function::Style;
 pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
-pub(crate) use regressor::items as regressor_items;
 
-use function::{Extra, Function, Inputs, Shape};
+use function::{Extra, Inputs, Shape, Spec};
+pub(crate) use item::{Family, Function, Item, Len, Ty, render};
 
+use crate::pipeline::Compiled;
 use crate::symbolic::SymbolicDynamics;
 
-/// Formats Rust source with `prettyplease`; an `Err` means the emitter produced invalid
-/// Rust (a bug), reported with syn's message.
-pub fn format_source(source: &str) -> Result<String, String> {
-    Ok(format_file(&parse(source)?))
-}
-
-/// Parses emitted source; an `Err` is a bug of the emitter, with syn's message.
-fn parse(source: &str) -> Result<syn::File, String> {
-    syn::parse_file(source).map_err(|e| format!("emitted Rust does not parse: {e}"))
-}
-
-/// A parsed file formatted as [`format_source`] formats.
+/// A file formatted as every emitted file is: prettyplease, then a blank line between items.
 fn format_file(file: &syn::File) -> String {
     space_items(&prettyplease::unparse(file))
 }
@@ -69,90 +61,117 @@ fn space_items(text: &str) -> String {
     out
 }
 
-/// The contract functions' items in `style` (unformatted source): the six, and `bias`.
-pub fn functions(dynamics: &SymbolicDynamics, style: &Style) -> String {
+/// The contract functions in `style`: the six, and `bias`.
+pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
     let n = dynamics.dof();
-    let ops = |f: &str| {
-        let c = dynamics.ops(f);
-        format!("\n\nCost: {} multiplications, {} additions, {} sin/cos.", c.mul, c.add, c.trig)
-    };
     let flat = |m: &Vec<Vec<crate::expr::ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
     let all = |qd, qdd| Inputs { qd, qdd, tau: false, params: None };
+    let (dynamics_, kinematics) = (Family::Dynamics, Family::Kinematics);
     let list = [
-        Function {
-            name: "torque",
-            doc: format!(
-                "Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the\nreflected motor armature included, friction not.{}",
-                ops("torque")
-            ),
-            inputs: all(true, true),
-            roots: dynamics.torque.clone(),
-            shape: Shape::Vector,
-            extra: Extra::default(),
-        },
-        Function {
-            name: "gravity",
-            doc: format!("Gravity torques `G(q)`.{}", ops("gravity")),
-            inputs: all(false, false),
-            roots: dynamics.gravity.clone(),
-            shape: Shape::Vector,
-            extra: Extra::default(),
-        },
-        Function {
-            name: "inertia",
-            doc: format!(
-                "The joint-space inertia matrix `M(q)`, armature included (symmetric).{}",
-                ops("inertia")
-            ),
-            inputs: all(false, false),
-            roots: flat(&dynamics.inertia),
-            shape: Shape::Square,
-            extra: Extra::default(),
-        },
-        Function {
-            name: "coriolis",
-            doc: format!("Coriolis and centripetal torques `C(q, qd) qd`.{}", ops("coriolis")),
-            inputs: all(true, false),
-            roots: dynamics.coriolis.clone(),
-            shape: Shape::Vector,
-            extra: Extra::default(),
-        },
-        Function {
-            name: "bias",
-            doc: format!(
-                "The bias torques `C(q, qd) qd + G(q)` (Pinocchio's `nonLinearEffects`): `torque` at\nzero acceleration, from one pass.{}",
-                ops("bias")
-            ),
-            inputs: all(true, false),
-            roots: dynamics.bias.clone(),
-            shape: Shape::Vector,
-            extra: Extra::default(),
-        },
-        Function {
-            name: "jacobian0",
-            doc: format!(
-                "The manipulator Jacobian of the tool-frame origin in world axes, rows\n`vx vy vz wx wy wz`.{}",
-                ops("jacobian0")
-            ),
-            inputs: all(false, false),
-            roots: flat(&dynamics.jacobian0),
-            shape: Shape::Jacobian,
-            extra: Extra::default(),
-        },
-        Function {
-            name: "fkine",
-            doc: format!(
-                "Forward kinematics: the world → tool transform, homogeneous.{}",
-                ops("fkine")
-            ),
-            inputs: all(false, false),
-            roots: flat(&dynamics.fkine),
-            shape: Shape::Homogeneous,
-            extra: Extra::default(),
-        },
+        (
+            "torque",
+            "Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the\nreflected motor armature included, friction not.",
+            all(true, true),
+            dynamics.torque.clone(),
+            Shape::Vector,
+            dynamics_,
+        ),
+        (
+            "gravity",
+            "Gravity torques `G(q)`.",
+            all(false, false),
+            dynamics.gravity.clone(),
+            Shape::Vector,
+            dynamics_,
+        ),
+        (
+            "inertia",
+            "The joint-space inertia matrix `M(q)`, armature included (symmetric).",
+            all(false, false),
+            flat(&dynamics.inertia),
+            Shape::Square,
+            dynamics_,
+        ),
+        (
+            "coriolis",
+            "Coriolis and centripetal torques `C(q, qd) qd`.",
+            all(true, false),
+            dynamics.coriolis.clone(),
+            Shape::Vector,
+            dynamics_,
+        ),
+        (
+            "bias",
+            "The bias torques `C(q, qd) qd + G(q)` (Pinocchio's `nonLinearEffects`): `torque` at\nzero acceleration, from one pass.",
+            all(true, false),
+            dynamics.bias.clone(),
+            Shape::Vector,
+            dynamics_,
+        ),
+        (
+            "jacobian0",
+            "The manipulator Jacobian of the tool-frame origin in world axes, rows\n`vx vy vz wx wy wz`.",
+            all(false, false),
+            flat(&dynamics.jacobian0),
+            Shape::Jacobian,
+            kinematics,
+        ),
+        (
+            "fkine",
+            "Forward kinematics: the world → tool transform, homogeneous.",
+            all(false, false),
+            flat(&dynamics.fkine),
+            Shape::Homogeneous,
+            kinematics,
+        ),
     ];
-    list.iter()
-        .map(|f| function::emit(&dynamics.arena, f, n, &dynamics.offsets, style))
-        .collect::<Vec<_>>()
-        .join("\n")
+    list.into_iter()
+        .map(|(name, doc, inputs, roots, shape, family)| {
+            let c = dynamics.ops(name);
+            let doc = format!(
+                "{doc}\n\nCost: {} multiplications, {} additions, {} sin/cos.",
+                c.mul, c.add, c.trig
+            );
+            let spec = Spec {
+                name,
+                doc,
+                inputs,
+                roots,
+                shape,
+                extra: Extra::default(),
+                family,
+                cost: Some(c),
+            };
+            Item::Function(function::emit(&dynamics.arena, &spec, n, &dynamics.offsets, style))
+        })
+        .collect()
+}
+
+/// The operation counts `symdyn ops` lists, in the table's order: every function of the
+/// derive's table (the crate's without the lanes, the sum-of-products forms and `na`) that
+/// has one.
+pub(crate) fn costs(compiled: &Compiled) -> Vec<(&'static str, crate::expr::OpCount)> {
+    items(compiled, Style::Derive)
+        .iter()
+        .filter_map(|i| match i {
+            Item::Function(f) => Some((f.name, f.cost?)),
+            Item::Other { .. } => None,
+        })
+        .collect()
+}
+
+/// Every item the pipeline's DAGs give in `style`, in the crate's order: the contract
+/// functions, the lanes (crate only), the identification family and the derivative family.
+/// (The identification family only when the model was compiled with
+/// [`Dags::Grouped`](crate::Dags::Grouped).)
+pub(crate) fn items(compiled: &Compiled, style: Style) -> Vec<Item> {
+    let mut items = contract(&compiled.dynamics, style);
+    if style == Style::Crate {
+        items.extend(lanes::items(&compiled.dynamics, style));
+    }
+    if let Some(regressor) = &compiled.regressor {
+        items.extend(regressor::items(regressor, style));
+    }
+    items.extend(derivatives::items(compiled, style));
+    items
 }

@@ -20,7 +20,7 @@ use nalgebra::{DMatrix, DVector};
 
 pub use base::Grouping;
 pub use params::{INERTIAL, Kind, Law, Parameter};
-pub(crate) use params::{motor_rows, standard};
+pub(crate) use params::{Piecewise, Term, motor_rows, standard};
 
 use crate::expr::{Arena, ExprId, NodeLimit, Tape, TapeState, Var, derivative};
 use crate::model::{JointKind, Robot};

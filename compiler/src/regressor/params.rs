@@ -43,24 +43,69 @@ pub enum Law {
     CoulombNeg,
 }
 
-impl Law {
-    /// The factor at link-equivalent motor velocity `u`.
-    pub fn factor(self, u: f64) -> f64 {
+/// A factor's value on one side of zero.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Term {
+    /// `u` itself.
+    U,
+    /// A constant.
+    One,
+    MinusOne,
+    Zero,
+}
+
+impl Term {
+    /// Its value at `u`.
+    fn eval(self, u: f64) -> f64 {
         match self {
-            Law::Viscous => u,
-            Law::Coulomb => {
-                if u > 0.0 {
-                    1.0
-                } else if u < 0.0 {
-                    -1.0
-                } else {
-                    0.0
-                }
-            }
-            Law::ViscousPos => u.max(0.0),
-            Law::ViscousNeg => u.min(0.0),
-            Law::CoulombPos => f64::from(u > 0.0),
-            Law::CoulombNeg => f64::from(u < 0.0),
+            Term::U => u,
+            Term::One => 1.0,
+            Term::MinusOne => -1.0,
+            Term::Zero => 0.0,
+        }
+    }
+}
+
+/// `positive` while `u > 0`, `negative` while `u < 0`, `zero` otherwise (at rest, or NaN).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Piecewise {
+    pub positive: Term,
+    pub negative: Term,
+    pub zero: Term,
+}
+
+impl Piecewise {
+    /// The factor at `u`.
+    pub(crate) fn eval(self, u: f64) -> f64 {
+        if u > 0.0 {
+            self.positive.eval(u)
+        } else if u < 0.0 {
+            self.negative.eval(u)
+        } else {
+            self.zero.eval(u)
+        }
+    }
+}
+
+impl Law {
+    /// The factor at link-equivalent motor velocity `u` (0 at rest; NaN stays NaN only for
+    /// the symmetric viscous law, whose factor is `u` itself).
+    pub fn factor(self, u: f64) -> f64 {
+        self.piecewise().eval(u)
+    }
+
+    /// The law's definition: its value by the sign of `u`, which evaluates ([`Law::factor`])
+    /// and is emitted (`emit/friction.rs`).
+    pub(crate) fn piecewise(self) -> Piecewise {
+        use Term::{MinusOne, One, U, Zero};
+        let law = |positive, negative, zero| Piecewise { positive, negative, zero };
+        match self {
+            Law::Viscous => law(U, U, U),
+            Law::Coulomb => law(One, MinusOne, Zero),
+            Law::ViscousPos => law(U, Zero, Zero),
+            Law::ViscousNeg => law(Zero, U, Zero),
+            Law::CoulombPos => law(One, Zero, Zero),
+            Law::CoulombNeg => law(Zero, One, Zero),
         }
     }
 }
