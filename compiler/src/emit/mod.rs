@@ -26,39 +26,64 @@ pub(crate) use item::{Family, Function, Item, Len, Ty, render};
 use crate::pipeline::Compiled;
 use crate::symbolic::SymbolicDynamics;
 
-/// A file formatted as every emitted file is: prettyplease, then a blank line between items.
+/// A file formatted as every emitted file is: its inner attributes, then each item laid out
+/// by prettyplease on its own with a blank line between items (consecutive `use`s kept
+/// together); an inline module's items the same way, one level in. The spacing is the
+/// items', not a reading of the lines.
 fn format_file(file: &syn::File) -> String {
-    space_items(&prettyplease::unparse(file))
+    let mut out = prettyplease::unparse(&syn::File {
+        shebang: None,
+        attrs: file.attrs.clone(),
+        items: Vec::new(),
+    });
+    if !out.is_empty() && !out.ends_with('\n') {
+        out.push('\n');
+    }
+    out.push_str(&format_items(&file.items, !out.is_empty()));
+    out
 }
 
-/// A blank line between top-level items (prettyplease leaves none), and between the items
-/// of an inline module that start with a doc comment or `#[test]`.
-fn space_items(text: &str) -> String {
-    let mut out = String::with_capacity(text.len() + 256);
-    let mut previous = "";
-    for line in text.lines() {
-        let item_start = !line.starts_with([' ', '}', ')', ']']) && !line.is_empty();
-        let previous_ended =
-            previous == "}" || (previous.ends_with(';') && !previous.starts_with([' ', '/']));
-        let after_inner_attr = previous.starts_with("#![") || previous == ")]";
-        let indent = line.len() - line.trim_start().len();
-        let nested_item = indent > 0
-            && (line.trim_start().starts_with("///") || line.trim_start() == "#[test]")
-            && previous.len() - previous.trim_start().len() == indent
-            && (previous.trim_start() == "}" || previous.ends_with(';'));
-        if nested_item
-            || (item_start
-                && (previous_ended || after_inner_attr)
-                && !line.starts_with("//!")
-                && !line.starts_with("#!["))
-        {
+/// `items` one after another, each laid out alone; `after` when something precedes them.
+fn format_items(items: &[syn::Item], after: bool) -> String {
+    let mut out = String::new();
+    let mut previous: Option<&syn::Item> = None;
+    for item in items {
+        let uses = matches!((previous, item), (Some(syn::Item::Use(_)), syn::Item::Use(_)));
+        if (previous.is_some() || after) && !uses {
             out.push('\n');
         }
-        out.push_str(line);
-        out.push('\n');
-        previous = line;
+        out.push_str(&format_item(item));
+        previous = Some(item);
     }
     out
+}
+
+/// One item; an inline module's body through [`format_items`], indented.
+fn format_item(item: &syn::Item) -> String {
+    let alone = |item: syn::Item| {
+        prettyplease::unparse(&syn::File { shebang: None, attrs: Vec::new(), items: vec![item] })
+    };
+    let syn::Item::Mod(module) = item else { return alone(item.clone()) };
+    let Some((brace, items)) = &module.content.as_ref().filter(|(_, items)| !items.is_empty())
+    else {
+        return alone(item.clone());
+    };
+    let shell = alone(syn::Item::Mod(syn::ItemMod {
+        content: Some((*brace, Vec::new())),
+        ..module.clone()
+    }));
+    let inner_attributes = module.attrs.iter().any(|a| matches!(a.style, syn::AttrStyle::Inner(_)));
+    let body: String = format_items(items, inner_attributes)
+        .lines()
+        .map(|line| if line.is_empty() { "\n".to_string() } else { format!("    {line}\n") })
+        .collect();
+    match shell.strip_suffix("{}\n") {
+        Some(head) => format!("{head}{{\n{body}}}\n"),
+        None => {
+            let head = shell.strip_suffix("}\n").unwrap_or(&shell);
+            format!("{head}{body}}}\n")
+        }
+    }
 }
 
 /// The contract functions in `style`: the six, and `bias`.
@@ -174,4 +199,29 @@ pub(crate) fn items(compiled: &Compiled, style: Style) -> Vec<Item> {
     }
     items.extend(derivatives::items(compiled, style));
     items
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn items_are_spaced_by_what_they_are() {
+        let file: syn::File = syn::parse_quote! {
+            #![no_std]
+            use a::b;
+            use c::d;
+            /// One.
+            pub fn one() {}
+            const TWO: u8 = 2;
+            pub mod inner {
+                #![allow(unused)]
+                use e::f;
+                pub fn three() {}
+                #[test]
+                fn four() {}
+            }
+            mod empty {}
+        };
+        let want = "#![no_std]\n\nuse a::b;\nuse c::d;\n\n/// One.\npub fn one() {}\n\nconst TWO: u8 = 2;\n\npub mod inner {\n    #![allow(unused)]\n\n    use e::f;\n\n    pub fn three() {}\n\n    #[test]\n    fn four() {}\n}\n\nmod empty {}\n";
+        assert_eq!(super::format_file(&file), want);
+    }
 }

@@ -328,9 +328,7 @@ mod nalgebra_wrappers {
     ) {
         for i in 0..N {
             let (g, w) = (got[i], want[i]);
-            assert_eq!(
-                g.to_bits(), w.to_bits(), "{what}, state {k}, entry {i}: {g} vs {w}"
-            );
+            assert_eq!(g.to_bits(), w.to_bits(), "{what}, state {k}, entry {i}: {g} vs {w}");
         }
     }
 
@@ -565,11 +563,7 @@ mod nalgebra_wrappers {
             let qd: [f64; DOF] = QD[k];
             let qdd: [f64; DOF] = QDD[k];
             let want = puma560::torque_culled(&q, &qd, &qdd);
-            let got = puma560::na::torque_culled(
-                &vector(&q),
-                &vector(&qd),
-                &vector(&qdd),
-            );
+            let got = puma560::na::torque_culled(&vector(&q), &vector(&qd), &vector(&qdd));
             same_vector("torque_culled", k, &got, &want);
         }
     }
