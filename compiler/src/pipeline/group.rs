@@ -33,9 +33,7 @@ use crate::symbolic::rne::{self, Inputs};
 pub(crate) fn group(d: &mut SymbolicDynamics, robot: &Robot, regressor: &Regressor) {
     let mut scratch = Arena::default();
     let joints = chain::chain(&mut scratch, robot);
-    let position: Vec<Option<usize>> = (0..regressor.standard.len())
-        .map(|s| regressor.base.iter().position(|b| b.terms[0].0 == s))
-        .collect();
+    let position = regressor.kept_as();
     let base = Inertials::of(
         &mut scratch,
         robot,

@@ -168,8 +168,7 @@ impl Regressor {
         }
 
         // torque_with: kept parameters as inputs, dependent ones zero.
-        let position: Vec<Option<usize>> =
-            (0..standard.len()).map(|s| base.iter().position(|b| b.terms[0].0 == s)).collect();
+        let position = kept_as(standard.len(), &base);
         let free = |_| None;
         let kept = Inertials::of(
             &mut ar,
@@ -229,6 +228,12 @@ impl Regressor {
             crate::expr::count_ops(&self.arena, &self.roots()),
             crate::expr::count_ops(&self.arena, &self.torque_with),
         )
+    }
+
+    /// Per standard parameter, the base parameter it is kept as (`None`: dependent or
+    /// unidentifiable): `torque_with`'s inputs in the standard layout.
+    pub(crate) fn kept_as(&self) -> Vec<Option<usize>> {
+        kept_as(self.standard.len(), &self.base)
     }
 
     /// Number of independent joints.
@@ -376,6 +381,12 @@ impl Regressor {
         }
         (sin, cos)
     }
+}
+
+/// Per standard parameter, the base parameter it is kept as (`None`: dependent, folded
+/// into others, or unidentifiable).
+fn kept_as(standard: usize, base: &[BaseParameter]) -> Vec<Option<usize>> {
+    (0..standard).map(|s| base.iter().position(|b| b.terms[0].0 == s)).collect()
 }
 
 /// `ZZ1` → `ZZR1`, `M3` → `MR3`.
