@@ -11,12 +11,12 @@
 //! `∂τ/∂q̇` is not swept at all: the torque's velocity part is `Σ_jk Γ_ijk q̇_j q̇_k` with the
 //! Christoffel symbols `Γ` symmetric in `j, k`, so `∂τ/∂q̇ = 2C` for the Christoffel-form
 //! Coriolis matrix `C`, which is built from the `n` sweeps of `∂M/∂q_k` anyway. On the
-//! Puma that is 766 operations where sweeping `q̇` took 1336 (the pair: 2099).
+//! Puma this halves the pair's cost against sweeping `q̇` too.
 //! The derivatives are then factored like everything else: they are nodes of the same
 //! arena.
 //!
-//! Forward dynamics and the inverse inertia are not expressions here (they divide): the
-//! emitter (`emit/derivatives.rs`) writes them as unrolled `LDLᵀ` code on top of the DAGs.
+//! Forward dynamics, the inverse inertia and their derivatives are the `LDLᵀ` program of
+//! `symbolic/ldlt.rs`, built on these DAGs in the same arena.
 
 use crate::expr::{Arena, ExprId, Var, tangent};
 use crate::model::{JointKind, Robot};

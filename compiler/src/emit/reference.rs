@@ -245,10 +245,19 @@ mod tests {
             if let Item::Function(f) = item
                 && f.public
             {
-                assert!(CORE.contains(&format!("{}(", f.name)), "core.rs does not call {}", f.name);
+                assert!(calls(CORE, f.name), "core.rs does not call {}", f.name);
             }
         }
-        assert!(CULLED.contains("torque_culled("));
-        assert!(SPLIT.contains("coefficients(") && SPLIT.contains("torque_from("));
+        assert!(calls(CULLED, "torque_culled"));
+        assert!(calls(SPLIT, "coefficients") && calls(SPLIT, "torque_from"));
+        // A name inside another (`inertia` in `inverse_inertia`) is not a call of it.
+        assert!(!calls("inverse_inertia(q)", "inertia") && calls("x = inertia(q)", "inertia"));
+    }
+
+    /// Whether `source` calls `name(`, the name standing alone (not the end of a longer one).
+    fn calls(source: &str, name: &str) -> bool {
+        source
+            .match_indices(&format!("{name}("))
+            .any(|(at, _)| !source[..at].ends_with(|c: char| c.is_alphanumeric() || c == '_'))
     }
 }

@@ -2,7 +2,8 @@
 //!
 //! The one Newton–Euler (`symbolic::rne`) and composite-body method (`symbolic::crba`) run
 //! on the base parameters: each kept standard parameter its group's value, the dependent
-//! ones zero — `torque_with` of the regressor with the model's values as constants. Every
+//! ones zero — `torque_with`'s recursion with the model's values (the same DAG but where the
+//! values make the last body symmetric about its axis, `symbolic/inertials.rs`). Every
 //! product of an eliminated parameter vanishes and every grouped one is a single constant:
 //! the same torque (to rounding, the values being sums of the standard ones) in fewer
 //! operations. On the Puma 560 `torque` falls from 380 to 326 operations and `gravity` from
@@ -33,16 +34,13 @@ use crate::symbolic::rne::{self, Inputs};
 pub(crate) fn group(d: &mut SymbolicDynamics, robot: &Robot, regressor: &Regressor) {
     let mut scratch = Arena::default();
     let joints = chain::chain(&mut scratch, robot);
-    let position = regressor.kept_as();
-    let base = Inertials::of(
+    let values: Vec<f64> = regressor.base.iter().map(|b| b.value).collect();
+    let base = Inertials::base(
         &mut scratch,
         robot,
         &regressor.standard,
-        &mut |ar, s| match position[s] {
-            Some(b) => ar.var(Var::Param(b as u16)),
-            None => ar.zero(),
-        },
-        &|s| Some(position[s].map_or(0.0, |b| regressor.base[b].value)),
+        &regressor.kept_as(),
+        Some(&values),
     );
     let ar = &mut scratch;
     let run = |ar: &mut Arena, inputs: Inputs| rne::torque(ar, robot, &joints, &base, inputs);
@@ -53,7 +51,6 @@ pub(crate) fn group(d: &mut SymbolicDynamics, robot: &Robot, regressor: &Regress
         run(ar, Inputs::CORIOLIS),
         crba::inertia(ar, robot, &joints, &base).into_iter().flatten().collect(),
     ];
-    let values: Vec<f64> = regressor.base.iter().map(|b| b.value).collect();
     let [torque, gravity, bias, coriolis, inertia] = symbolic.map(|roots| {
         transfer(&scratch, &roots, &mut d.arena, &mut |ar, v| match v {
             Var::Param(k) => ar.constant(values.get(usize::from(k)).copied().unwrap_or(0.0)),

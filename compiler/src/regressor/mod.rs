@@ -168,18 +168,8 @@ impl Regressor {
         }
 
         // torque_with: kept parameters as inputs, dependent ones zero.
-        let position = kept_as(standard.len(), &base);
-        let free = |_| None;
-        let kept = Inertials::of(
-            &mut ar,
-            robot,
-            &standard,
-            &mut |ar, s| match position[s] {
-                Some(b) => ar.var(Var::Param(b as u16)),
-                None => ar.zero(),
-            },
-            &free,
-        );
+        let kept =
+            Inertials::base(&mut ar, robot, &standard, &kept_as(standard.len(), &base), None);
         let torque_with = rne::torque(&mut ar, robot, &joints, &kept, Inputs::ALL);
         ar.check()?;
 

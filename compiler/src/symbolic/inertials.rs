@@ -119,6 +119,33 @@ impl Inertials {
         Inertials::of(ar, robot, &standard, &mut |ar, s| ar.constant(value(s)), &known)
     }
 
+    /// The base parameters as [`Var::Param`]`(b)`: each standard parameter kept as base
+    /// parameter `b` (`kept_as[s]`, `regressor::Regressor::kept_as`) that symbol, the
+    /// others zero. `values`, when given, are the numbers the symbols will be folded at.
+    pub(crate) fn base(
+        ar: &mut Arena,
+        robot: &Robot,
+        standard: &[Parameter],
+        kept_as: &[Option<usize>],
+        values: Option<&[f64]>,
+    ) -> Inertials {
+        let known = |s: usize| match (kept_as[s], values) {
+            (Some(b), Some(v)) => v.get(b).copied(),
+            (None, Some(_)) => Some(0.0),
+            (_, None) => None,
+        };
+        Inertials::of(
+            ar,
+            robot,
+            standard,
+            &mut |ar, s| match kept_as[s] {
+                Some(b) => ar.var(Var::Param(b as u16)),
+                None => ar.zero(),
+            },
+            &known,
+        )
+    }
+
     /// The standard parameters as [`Var::Param`]`(s)`, free.
     pub(crate) fn symbols(ar: &mut Arena, robot: &Robot, standard: &[Parameter]) -> Inertials {
         let free = |_| None;

@@ -236,6 +236,28 @@ mod tests {
         }
     }
 
+    /// Whether the torque of `inertials` depends on the last joint's angle.
+    fn reads_last_angle(robot: &Robot, symmetric: bool) -> bool {
+        let mut ar = Arena::default();
+        let joints = chain::chain(&mut ar, robot);
+        let mut inertials = Inertials::model(&mut ar, robot);
+        inertials.symmetric.fill(symmetric);
+        let last = robot.dof() as u8 - 1;
+        let (s, c) = (ar.var(crate::expr::Var::Sin(last)), ar.var(crate::expr::Var::Cos(last)));
+        let tau = torque(&mut ar, robot, &joints, &inertials, Inputs::ALL);
+        let (reach, _) = crate::expr::reach(&ar, &tau);
+        reach[s.index()] || reach[c.index()]
+    }
+
+    #[test]
+    fn in_its_joint_frame_the_symmetric_last_body_needs_no_last_angle() {
+        let robot = puma();
+        // Only the frame makes the difference: in its own frame the flange's wrench is
+        // rotated through q6 and back.
+        assert!(reads_last_angle(&robot, false));
+        assert!(!reads_last_angle(&robot, true));
+    }
+
     #[test]
     fn a_body_off_its_axis_is_not_symmetric() {
         let mut robot = puma();
