@@ -188,6 +188,7 @@ fn lower(
         joints.push(Joint {
             name: l.name,
             kind: l.kind,
+            parent: joints.len().checked_sub(1),
             origin,
             axis: Vector3::z_axis(),
             offset,

@@ -85,16 +85,24 @@ fn triangle_violation(moments: &nalgebra::Vector3<f64>) -> Option<(f64, f64, f64
     (a + b < c - tolerance).then_some((a, b, c))
 }
 
-/// The first independent joint beyond which the chain carries no mass, no rotational
-/// inertia and no motor armature: its row of the inertia matrix is zero.
+/// The first independent joint whose subtree (itself and every joint it supports) carries
+/// no mass, no rotational inertia and no motor armature: its row of the inertia matrix is
+/// zero.
 fn unmoved_joint(robot: &Robot) -> Option<usize> {
     let carries = |j: &crate::model::Joint| {
         j.body.mass > 0.0
             || j.body.inertia.iter().any(|v| *v != 0.0)
             || j.motor.as_ref().is_some_and(|m| m.jm != 0.0 && m.gear != 0.0)
     };
-    let n = robot.joints.len();
-    (0..n).find(|&i| robot.joints[i].mimic.is_none() && !robot.joints[i..].iter().any(carries))
+    // Whether anything in each joint's subtree carries: children come after their parents,
+    // so one backward pass folds every subtree into its root.
+    let mut loaded: Vec<bool> = robot.joints.iter().map(carries).collect();
+    for i in (0..robot.joints.len()).rev() {
+        if let Some(p) = robot.joints[i].parent {
+            loaded[p] |= loaded[i];
+        }
+    }
+    (0..robot.joints.len()).find(|&i| robot.joints[i].mimic.is_none() && !loaded[i])
 }
 
 /// A number for a message: four significant digits.

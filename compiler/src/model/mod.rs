@@ -1,9 +1,15 @@
-//! The one internal representation of a serial chain that every front end lowers into.
+//! The one internal representation of a robot that every front end lowers into: a
+//! kinematic tree of joints over a parent array (a serial chain being the tree in which each
+//! joint's parent is the joint before it).
 //!
-//! A joint is "a constant transform, then a motion about (revolute) or along (prismatic) a
-//! unit axis". The body that moves with joint `i` is described in the frame reached after
-//! that motion. Standard DH, modified DH and URDF all become this; see `ARCHITECTURE.md`
-//! for how each lowers.
+//! A joint is "a constant transform from its parent's body frame, then a motion about
+//! (revolute) or along (prismatic) a unit axis". The body that moves with joint `i` is
+//! described in the frame reached after that motion. Standard DH, modified DH and URDF all
+//! become this; see `ARCHITECTURE.md` for how each lowers.
+//!
+//! **Invariant:** a joint's parent comes before it (`parent(i) < i`), so one pass in index
+//! order meets every parent before its children and one pass backwards every child before
+//! its parent — what every recursion over the tree relies on.
 
 mod drive;
 mod inertial;
@@ -43,8 +49,11 @@ pub struct Joint {
     pub name: String,
     /// Revolute or prismatic.
     pub kind: JointKind,
-    /// The constant transform from the previous body's frame (frame 0 for the first joint)
-    /// to the joint frame, in which `axis` is given.
+    /// The joint this one's body hangs from: an index into [`Robot::joints`] smaller than
+    /// this joint's own, or `None` for a joint on the base (frame 0).
+    pub parent: Option<usize>,
+    /// The constant transform from the parent body's frame (frame 0 for a joint on the
+    /// base) to the joint frame, in which `axis` is given.
     pub origin: Pose,
     /// Unit axis of the motion, in the joint frame.
     pub axis: Unit<Vector3<f64>>,
@@ -84,7 +93,7 @@ impl Joint {
         })
     }
 
-    /// The transform from the previous body's frame to this body's frame at coordinate `q`.
+    /// The transform from the parent body's frame to this body's frame at coordinate `q`.
     pub fn transform(&self, q: f64) -> Pose {
         let s = q + self.offset;
         let motion = match self.kind {
@@ -101,7 +110,7 @@ impl Joint {
     }
 }
 
-/// A serial-chain robot: the model every analysis and emitter works from.
+/// A robot, a kinematic tree on a fixed base: the model every analysis and emitter works from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Robot {
     /// `[a-z][a-z0-9_]*`; becomes the generated crate's name.
@@ -117,9 +126,9 @@ pub struct Robot {
     pub gravity: Vector3<f64>,
     /// World → frame 0.
     pub base: Pose,
-    /// Last body's frame → tool frame.
+    /// The tip body's frame ([`Robot::tip`]) → tool frame.
     pub tool: Pose,
-    /// The joints, base to tip.
+    /// The joints, each after its parent (a chain: base to tip).
     pub joints: Vec<Joint>,
     /// Wrist gear cross-coupling (book eq. 2.39), if any.
     pub coupling: Option<Coupling>,
@@ -128,6 +137,51 @@ pub struct Robot {
 }
 
 impl Robot {
+    /// Whether the tree is a serial chain: every joint's parent the joint before it.
+    pub fn is_chain(&self) -> bool {
+        self.joints.iter().enumerate().all(|(i, j)| j.parent == i.checked_sub(1))
+    }
+
+    /// Whether joint `a` supports joint `b`: `a` is `b` or one of its ancestors (`b`'s body
+    /// moves when `a` does).
+    pub fn supports(&self, a: usize, b: usize) -> bool {
+        let mut at = Some(b);
+        while let Some(i) = at {
+            if i == a {
+                return true;
+            }
+            if i < a {
+                return false;
+            }
+            at = self.joints[i].parent;
+        }
+        false
+    }
+
+    /// The joints whose parent is none of the joints: the tree's leaves, in index order.
+    pub fn leaves(&self) -> Vec<usize> {
+        let mut has_child = vec![false; self.joints.len()];
+        for j in &self.joints {
+            if let Some(p) = j.parent {
+                has_child[p] = true;
+            }
+        }
+        (0..self.joints.len()).filter(|&i| !has_child[i]).collect()
+    }
+
+    /// The joint whose body carries the tool: the last joint (a leaf), whose pose and
+    /// Jacobian `fkine` and `jacobian0` give. On a tree with several leaves the others are
+    /// [`Robot::other_tips`].
+    pub fn tip(&self) -> Option<usize> {
+        self.joints.len().checked_sub(1)
+    }
+
+    /// The leaves other than [`Robot::tip`]: bodies whose kinematics no function reports.
+    pub fn other_tips(&self) -> Vec<usize> {
+        let tip = self.tip();
+        self.leaves().into_iter().filter(|&l| Some(l) != tip).collect()
+    }
+
     /// Number of independent joints: the length of `q` (mimic joints follow their leaders).
     pub fn dof(&self) -> usize {
         self.joints.iter().filter(|j| j.mimic.is_none()).count()

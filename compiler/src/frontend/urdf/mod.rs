@@ -116,6 +116,7 @@ pub(crate) fn load(
         joints.push(Joint {
             name: uj.name.clone(),
             kind,
+            parent: joints.len().checked_sub(1),
             origin: acc * origin,
             axis: Unit::new_normalize(axis),
             offset: 0.0,
