@@ -70,4 +70,4 @@ pub use significance::{
     kept, monte_carlo, rank, report_thresholds, states, thresholds,
 };
 pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
-pub use symbolic::{FUNCTIONS, ForwardProgram, SymbolicDynamics, SymbolicEngine};
+pub use symbolic::{Elimination, FUNCTIONS, ForwardProgram, SymbolicDynamics, SymbolicEngine};

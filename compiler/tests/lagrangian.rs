@@ -1,4 +1,4 @@
-//! An independent Lagrangian (energy) formulation of the chain dynamics, written here from
+//! An independent Lagrangian (energy) formulation of the dynamics of chains and trees, written here from
 //! the robot data alone (joint transforms, inertial data, armature), checked against the
 //! numeric recursive Newton–Euler engine (`shared/spec/dynamics.md`, "How to know it is
 //! right": "an independent Lagrangian (energy) formulation gives the same M and G").
@@ -57,16 +57,20 @@ struct Body {
 /// A joint axis in the world: (kind, direction, a point on it, its column, its factor).
 type Axis = (JointKind, Vector3<f64>, Vector3<f64>, usize, f64);
 
-/// Each body's world pose, COM and COM Jacobians.
+/// Each body's world pose, COM and COM Jacobians: a body moves with the joints on its path
+/// from the base (its parent's path and its own joint), over the model's parent array.
 fn bodies(robot: &Robot, q: &[f64]) -> Vec<Body> {
     let n = robot.dof();
-    // (kind, axis direction in world, a point on the axis in world).
-    // (kind, axis direction in world, a point on the axis in world, column, factor): a
-    // mimic joint's motion is its leader's column, scaled.
-    let mut axes: Vec<Axis> = Vec::new();
-    let mut out = Vec::with_capacity(n);
-    let mut prev = robot.base;
+    // For each body, the joint axes on its path from the base: (kind, axis direction in
+    // world, a point on the axis in world, column, factor); a mimic joint's motion is its
+    // leader's column, scaled.
+    let mut paths: Vec<Vec<Axis>> = Vec::new();
+    let mut out: Vec<Body> = Vec::with_capacity(n);
     for (joint, &(qi, column, factor)) in robot.joints.iter().zip(&common::chain_state(robot, q)) {
+        let (prev, mut axes) = match joint.parent {
+            Some(p) => (out[p].pose, paths[p].clone()),
+            None => (robot.base, Vec::new()),
+        };
         // The joint frame (before the motion), in which the axis is given; a revolute
         // motion turns about the axis through this frame's origin.
         let joint_frame = prev * joint.origin;
@@ -99,7 +103,7 @@ fn bodies(robot: &Robot, q: &[f64]) -> Vec<Body> {
             jv,
             jw,
         });
-        prev = pose;
+        paths.push(axes);
     }
     out
 }

@@ -32,10 +32,11 @@ fn dv(v: &[f64]) -> DVector<f64> {
 }
 /// `V(q) = −Σ m gᵀ p_c`, from the body poses `base · T_1(q_1) ⋯ T_i(q_i)`.
 fn potential(robot: &Robot, q: &[f64]) -> f64 {
-    let mut pose = robot.base;
+    let mut poses: Vec<symdyn_compiler::Pose> = Vec::new();
     let mut v = 0.0;
     for (joint, &(qi, _, _)) in robot.joints.iter().zip(&common::chain_state(robot, q)) {
-        pose *= joint.transform(qi);
+        let pose = joint.parent.map_or(robot.base, |p| poses[p]) * joint.transform(qi);
+        poses.push(pose);
         let com = pose.transform_point(&Point3::from(joint.body.com)).coords;
         v -= joint.body.mass * robot.gravity.dot(&com);
     }

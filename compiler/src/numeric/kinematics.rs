@@ -4,34 +4,33 @@ use nalgebra::{DMatrix, Vector3};
 
 use crate::model::{JointKind, Pose, Robot};
 
-/// The pose of every body frame in the world frame, base to tip.
+/// The pose of every body frame in the world frame, in joint order.
 pub(super) fn body_poses(robot: &Robot, q: &[f64]) -> Vec<Pose> {
-    let mut t = robot.base;
-    robot
-        .joints
-        .iter()
-        .zip(q)
-        .map(|(j, &qi)| {
-            t *= j.transform(qi);
-            t
-        })
-        .collect()
+    let mut poses: Vec<Pose> = Vec::with_capacity(robot.joints.len());
+    for (j, &qi) in robot.joints.iter().zip(q) {
+        let parent = j.parent.map_or(robot.base, |p| poses[p]);
+        poses.push(parent * j.transform(qi));
+    }
+    poses
 }
 
-/// World → tool.
+/// World → tool (the tool on the tip's body).
 pub(super) fn fkine(robot: &Robot, q: &[f64]) -> Pose {
-    let last = body_poses(robot, q).last().copied().unwrap_or(robot.base);
-    last * robot.tool
+    let tip = robot.tip().map_or(robot.base, |t| body_poses(robot, q)[t]);
+    tip * robot.tool
 }
 
 /// 6×n: column i is the tool-origin velocity (vx vy vz) and angular velocity (wx wy wz)
-/// for unit `qd_i`, in world axes.
+/// for unit `qd_i`, in world axes; zero for a joint that does not support the tip.
 pub(super) fn jacobian0(robot: &Robot, q: &[f64]) -> DMatrix<f64> {
     let poses = body_poses(robot, q);
-    let tool = poses.last().copied().unwrap_or(robot.base) * robot.tool;
+    let tool = robot.tip().map_or(robot.base, |t| poses[t]) * robot.tool;
     let p_tool = tool.translation.vector;
     let mut jac = DMatrix::zeros(6, robot.joints.len());
     for (i, (joint, pose)) in robot.joints.iter().zip(&poses).enumerate() {
+        if !robot.tip().is_some_and(|t| robot.supports(i, t)) {
+            continue;
+        }
         // The joint axis passes through the body frame's origin (the motion is about it).
         let z: Vector3<f64> = pose.rotation * joint.axis.into_inner();
         let o = pose.translation.vector;

@@ -1,7 +1,7 @@
-//! Recursive Newton–Euler on the general chain (book eqs. 2.12–2.25, in body frames).
+//! Recursive Newton–Euler over the tree (book eqs. 2.12–2.25, in body frames).
 //!
 //! Every quantity of body `i` is expressed in body `i`'s frame (the frame after joint `i`'s
-//! motion). `R` and `p` are the rotation and origin of body `i` in body `i−1`'s frame.
+//! motion). `R` and `p` are the rotation and origin of body `i` in its parent's frame.
 
 use nalgebra::{DVector, Matrix3, Vector3};
 
@@ -23,34 +23,36 @@ pub(super) fn rne(
     let mut moment = vec![Vector3::zeros(); n]; // N_i about the COM
 
     // Base: at rest, accelerating upwards against gravity (−R_baseᵀ g, in frame 0).
-    let mut w = Vector3::zeros();
-    let mut wd = Vector3::zeros();
-    let mut vd =
+    let base_vd =
         if gravity { -(robot.base.rotation.inverse() * robot.gravity) } else { Vector3::zeros() };
+    let mut motion: Vec<(Vector3<f64>, Vector3<f64>, Vector3<f64>)> = Vec::with_capacity(n);
 
     for (i, joint) in robot.joints.iter().enumerate() {
+        let (w, wd, vd) =
+            joint.parent.map_or((Vector3::zeros(), Vector3::zeros(), base_vd), |p| motion[p]);
         let t = joint.transform(q[i]);
         let r = *t.rotation.matrix();
         let p = t.translation.vector;
         let z = joint.axis.into_inner();
         let rt = r.transpose();
 
-        // Acceleration of this body's origin, carried from the previous body.
+        // Acceleration of this body's origin, carried from its parent.
         let vd_carried = rt * (vd + wd.cross(&p) + w.cross(&w.cross(&p)));
         let w_carried = rt * w;
         let wd_carried = rt * wd;
-        match joint.kind {
-            JointKind::Revolute => {
-                w = w_carried + z * qd[i];
-                wd = wd_carried + z * qdd[i] + w_carried.cross(&(z * qd[i]));
-                vd = vd_carried;
-            }
-            JointKind::Prismatic => {
-                w = w_carried;
-                wd = wd_carried;
-                vd = vd_carried + w.cross(&(z * qd[i])) * 2.0 + z * qdd[i];
-            }
-        }
+        let (w, wd, vd) = match joint.kind {
+            JointKind::Revolute => (
+                w_carried + z * qd[i],
+                wd_carried + z * qdd[i] + w_carried.cross(&(z * qd[i])),
+                vd_carried,
+            ),
+            JointKind::Prismatic => (
+                w_carried,
+                wd_carried,
+                vd_carried + w_carried.cross(&(z * qd[i])) * 2.0 + z * qdd[i],
+            ),
+        };
+        motion.push((w, wd, vd));
 
         let body = &joint.body;
         let c = body.com;
@@ -62,25 +64,29 @@ pub(super) fn rne(
     }
 
     let mut tau = DVector::zeros(n);
-    let mut f_next = Vector3::zeros();
-    let mut n_next = Vector3::zeros();
+    // Each body's total force and moment (about its origin, in its frame), children first.
+    let mut f_total = vec![Vector3::zeros(); n];
+    let mut n_total = vec![Vector3::zeros(); n];
     for i in (0..n).rev() {
-        // Force and moment that body i+1 exerts back, expressed in frame i.
-        let (f_child, n_child, p_child) = if i + 1 < n {
-            (rot[i + 1] * f_next, rot[i + 1] * n_next, pos[i + 1])
-        } else {
-            (Vector3::zeros(), Vector3::zeros(), Vector3::zeros())
-        };
+        // Forces and moments the children exert back, expressed in frame i.
+        let (mut f_child, mut n_child, mut pf) =
+            (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+        for k in (i + 1..n).filter(|&k| robot.joints[k].parent == Some(i)) {
+            let fk = rot[k] * f_total[k];
+            f_child += fk;
+            n_child += rot[k] * n_total[k];
+            pf += pos[k].cross(&fk);
+        }
         let c = robot.joints[i].body.com;
         let f = f_child + force[i];
-        let m = moment[i] + n_child + c.cross(&force[i]) + p_child.cross(&f_child);
+        let m = moment[i] + n_child + c.cross(&force[i]) + pf;
         let z = robot.joints[i].axis.into_inner();
         tau[i] = match robot.joints[i].kind {
             JointKind::Revolute => m.dot(&z),
             JointKind::Prismatic => f.dot(&z),
         };
-        f_next = f;
-        n_next = m;
+        f_total[i] = f;
+        n_total[i] = m;
     }
     tau
 }

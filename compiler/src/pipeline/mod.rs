@@ -19,7 +19,7 @@ use crate::derivatives::Derivatives;
 use crate::expr::{ExprId, NodeLimit, OpCount, count_ops};
 use crate::model::Robot;
 use crate::regressor::{Regressor, RegressorError};
-use crate::symbolic::{ForwardProgram, SymbolicDynamics};
+use crate::symbolic::{Elimination, ForwardProgram, SymbolicDynamics};
 
 /// Which DAGs a [`Compiled`] model holds for `torque`, `gravity`, the bias `C q̇ + G`,
 /// `coriolis` and `inertia` (and so for everything derived from them).
@@ -103,6 +103,7 @@ impl Compiled {
         let derivatives = Derivatives::new(&mut dynamics, robot);
         let forward = ForwardProgram::new(
             &mut dynamics.arena,
+            Elimination::of(robot),
             &dynamics.inertia,
             &derivatives.bias,
             &derivatives.torque_dq,

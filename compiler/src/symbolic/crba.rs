@@ -1,6 +1,7 @@
 //! The joint-space inertia matrix built directly by the composite-rigid-body method:
-//! composite mass, first moment and rotational inertia accumulated from the tip, then
-//! each column as the force a unit acceleration of joint `j` needs, carried down the chain.
+//! composite mass, first moment and rotational inertia accumulated from the leaves, then
+//! each column as the force a unit acceleration of joint `j` needs, carried down the joints
+//! that support `j` (the other entries of the column are the tree's structural zeros).
 //! Symmetric by construction (the lower triangle mirrors the upper).
 
 use super::chain::{self, SymJoint};
@@ -79,26 +80,37 @@ fn to_parent(ar: &mut Arena, child: &SymJoint, x: &Composite) -> Composite {
 }
 
 /// `M(q)` of the bodies and motors `inertials` over the independent joints, armature
-/// included; `[i][j]` and `[j][i]` are one node.
+/// included; `[i][j]` and `[j][i]` are one node, and an entry of two joints on different
+/// branches (neither supporting the other) is the literal zero.
 pub(crate) fn inertia(
     ar: &mut Arena,
     robot: &Robot,
     joints: &[SymJoint],
     inertials: &Inertials,
 ) -> Vec<Vec<ExprId>> {
-    let m = inertia_of(ar, joints, inertials.bodies.clone());
+    let parents: Vec<Option<usize>> = robot.joints.iter().map(|j| j.parent).collect();
+    let m = inertia_of(ar, joints, &parents, inertials.bodies.clone());
     let mut m = Selection::new(robot).inertia(ar, m);
     inertials.add_armature_inertia(ar, &mut m);
     m
 }
 
-/// `M(q)` without armature of the given bodies (one per chain joint, in its frame).
-fn inertia_of(ar: &mut Arena, joints: &[SymJoint], bodies: Vec<Composite>) -> Vec<Vec<ExprId>> {
+/// `M(q)` without armature of the given bodies (one per joint, in its frame) over the tree
+/// `parents`.
+fn inertia_of(
+    ar: &mut Arena,
+    joints: &[SymJoint],
+    parents: &[Option<usize>],
+    bodies: Vec<Composite>,
+) -> Vec<Vec<ExprId>> {
     let n = joints.len();
+    // Composite bodies from the leaves in: each body plus its children's composites, which
+    // come after it (children after their parents).
     let mut composites: Vec<Option<Composite>> = (0..n).map(|_| None).collect();
     for (i, mut c) in bodies.into_iter().enumerate().rev() {
-        if let Some(child) = composites.get(i + 1).and_then(|c| c.as_ref()) {
-            let x = to_parent(ar, &joints[i + 1], child);
+        for child in (i + 1..n).filter(|&k| parents[k] == Some(i)) {
+            let Some(x) = composites[child].as_ref() else { continue };
+            let x = to_parent(ar, &joints[child], x);
             c.mass = ar.add(c.mass, x.mass);
             c.h = vector::add(ar, c.h, x.h);
             for r in 0..3 {
@@ -123,11 +135,14 @@ fn inertia_of(ar: &mut Arena, joints: &[SymJoint], bodies: Vec<Composite>) -> Ve
             }
         };
         m[j][j] = chain::project(ar, joint, f, nn);
-        for i in (0..j).rev() {
-            (f, nn) = chain::to_parent(ar, &joints[i + 1], f, nn);
+        // Down the joints that support j: the force a unit acceleration of j needs, at each.
+        let mut child = j;
+        while let Some(i) = parents[child] {
+            (f, nn) = chain::to_parent(ar, &joints[child], f, nn);
             let v = chain::project(ar, &joints[i], f, nn);
             m[i][j] = v;
             m[j][i] = v;
+            child = i;
         }
     }
     m

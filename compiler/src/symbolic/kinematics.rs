@@ -6,7 +6,8 @@ use crate::expr::{Arena, ExprId};
 use crate::model::{JointKind, Robot};
 
 /// World → tool as a 4×4 homogeneous matrix (row-major), and the 6×n Jacobian of the tool
-/// origin in world axes (rows vx vy vz wx wy wz).
+/// origin in world axes (rows vx vy vz wx wy wz): the tool on the tip's body
+/// ([`Robot::tip`]), the columns of joints that do not support it zero.
 pub(crate) fn kinematics(
     ar: &mut Arena,
     robot: &Robot,
@@ -14,15 +15,20 @@ pub(crate) fn kinematics(
 ) -> (Vec<Vec<ExprId>>, Vec<Vec<ExprId>>) {
     let mut r: M3 = vector::cmat(ar, robot.base.rotation.matrix());
     let mut p: V3 = vector::constant(ar, &robot.base.translation.vector);
-    let mut axes = Vec::with_capacity(joints.len());
-    for j in joints {
+    // The joints from the base to the tip.
+    let mut path: Vec<usize> =
+        std::iter::successors(robot.tip(), |&i| robot.joints[i].parent).collect();
+    path.reverse();
+    let mut axes = Vec::with_capacity(path.len());
+    for &i in &path {
+        let j = &joints[i];
         let rf = vector::cmat(ar, &j.rf);
         let a = vector::mat_mat(ar, &r, &rf); // world ← joint frame
         let offset = vector::mat_vec(ar, &a, j.p);
         p = vector::add(ar, p, offset);
         // The axis is the same in the joint and body frames.
         let z = vector::mat_vec(ar, &a, j.k);
-        axes.push((z, p, j.kind));
+        axes.push((i, z, p, j.kind));
         r = vector::mat_mat(ar, &a, &j.rm);
     }
     let rt = vector::cmat(ar, robot.tool.rotation.matrix());
@@ -40,7 +46,7 @@ pub(crate) fn kinematics(
 
     let n = joints.len();
     let mut jac = vec![vec![ar.zero(); n]; 6];
-    for (col, (z, o, kind)) in axes.into_iter().enumerate() {
+    for (col, z, o, kind) in axes {
         let (v, w) = match kind {
             JointKind::Revolute => {
                 let no = [ar.neg(o[0]), ar.neg(o[1]), ar.neg(o[2])];

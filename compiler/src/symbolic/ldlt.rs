@@ -1,6 +1,7 @@
 //! Forward dynamics as one symbolic program: `M = L D Lᵀ` unrolled over the inertia
-//! matrix's DAG, the solve for `q̈ = M⁻¹ (τ − C q̇ − G)`, and `M⁻¹ = Wᵀ D⁻¹ W` with
-//! `W = L⁻¹`, all as nodes of the arena the inertia lives in.
+//! matrix's DAG (in the order [`Elimination`] gives: a tree's from the leaves, so its
+//! branch-induced zeros stay zero), the solve for `q̈ = M⁻¹ (τ − C q̇ − G)`, and
+//! `M⁻¹ = Wᵀ D⁻¹ W` with `W = L⁻¹`, all as nodes of the arena the inertia lives in.
 //!
 //! Being nodes, they are what every consumer sees alike: the emitter prints them, the
 //! operation counter counts them (structural zeros of `M` fold away, shared pivots count
@@ -120,6 +121,34 @@ pub(crate) fn inverse(ar: &mut Arena, f: &Factors) -> Vec<Vec<ExprId>> {
     v
 }
 
+/// The order in which the factorisation eliminates the joints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Elimination {
+    /// Base to tip, `M = L D Lᵀ`: a chain's `M` is dense, and this is the textbook loop.
+    FromBase,
+    /// Last joint first, `M = Lᵀ D L` (Featherstone's LTDL): on a tree whose joints come
+    /// after their parents, eliminating children before parents creates no fill, so the
+    /// factors keep the branch-induced zeros of `M` and cost only the pairs of joints on
+    /// one branch. It is the base-to-tip program on `M` with its joints in reverse order.
+    FromLeaves,
+}
+
+impl Elimination {
+    /// The order for `robot`: from the base for a serial chain (what chains have always
+    /// computed), from the leaves for any other tree.
+    pub fn of(robot: &crate::model::Robot) -> Elimination {
+        if robot.is_chain() { Elimination::FromBase } else { Elimination::FromLeaves }
+    }
+
+    /// Position `a` of the elimination order holds joint `order[a]`.
+    fn order(self, n: usize) -> Vec<usize> {
+        match self {
+            Elimination::FromBase => (0..n).collect(),
+            Elimination::FromLeaves => (0..n).rev().collect(),
+        }
+    }
+}
+
 /// Forward dynamics and the inverse inertia of one model, as nodes.
 #[derive(Debug, Clone)]
 pub struct ForwardProgram {
@@ -134,24 +163,40 @@ pub struct ForwardProgram {
 
 impl ForwardProgram {
     /// The program over `inertia` (`M`), `bias` (`C q̇ + G`) and the torque's derivatives
-    /// (in `q̈`, which forward dynamics' accelerations replace), all in `ar`.
+    /// (in `q̈`, which forward dynamics' accelerations replace), all in `ar`, factoring in
+    /// the order `elimination`.
     pub fn new(
         ar: &mut Arena,
+        elimination: Elimination,
         inertia: &[Vec<ExprId>],
         bias: &[ExprId],
         torque_dq: &[Vec<ExprId>],
         torque_dqd: &[Vec<ExprId>],
     ) -> ForwardProgram {
         let n = bias.len();
-        let f = factor(ar, inertia);
-        let b: Vec<ExprId> = (0..n)
-            .map(|i| {
+        let order = elimination.order(n);
+        let permuted: Vec<Vec<ExprId>> =
+            order.iter().map(|&i| order.iter().map(|&j| inertia[i][j]).collect()).collect();
+        let f = factor(ar, &permuted);
+        let b: Vec<ExprId> = order
+            .iter()
+            .map(|&i| {
                 let tau = ar.var(Var::Tau(i as u8));
                 ar.sub(tau, bias[i])
             })
             .collect();
-        let forward_dynamics = solve(ar, &f, &b);
-        let inverse_inertia = inverse(ar, &f);
+        let x = solve(ar, &f, &b);
+        let mut forward_dynamics = vec![ar.zero(); n];
+        for (a, &i) in order.iter().enumerate() {
+            forward_dynamics[i] = x[a];
+        }
+        let v = inverse(ar, &f);
+        let mut inverse_inertia = vec![vec![ar.zero(); n]; n];
+        for (a, &i) in order.iter().enumerate() {
+            for (b, &j) in order.iter().enumerate() {
+                inverse_inertia[i][j] = v[a][b];
+            }
+        }
         // ∂τ/∂q at the accelerations forward dynamics gives.
         let flat: Vec<ExprId> = torque_dq.iter().flatten().copied().collect();
         let at = crate::expr::substitute(ar, &flat, &mut |_, v| match v {
@@ -198,7 +243,7 @@ mod tests {
             m.iter().map(|row| row.iter().map(|&v| ar.constant(v)).collect()).collect();
         let bias = vec![ar.constant(1.0), ar.constant(-2.0)];
         let zero = vec![vec![ar.zero(); 2]; 2];
-        let p = ForwardProgram::new(&mut ar, &mm, &bias, &zero, &zero);
+        let p = ForwardProgram::new(&mut ar, Elimination::FromBase, &mm, &bias, &zero, &zero);
         let mut roots = p.forward_dynamics.clone();
         roots.extend(p.inverse_inertia.iter().flatten());
         let tape = Tape::new(&ar, &roots);

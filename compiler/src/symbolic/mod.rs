@@ -14,7 +14,7 @@ pub(crate) mod vector;
 use std::time::Instant;
 
 pub use engine::SymbolicEngine;
-pub use ldlt::ForwardProgram;
+pub use ldlt::{Elimination, ForwardProgram};
 
 use crate::expr::{Arena, ExprId, NodeLimit, OpCount, count_ops};
 use crate::model::Robot;

@@ -1,4 +1,5 @@
-//! The symbolic recursive Newton–Euler (book eqs. 2.12–2.25) on the chain, in body frames,
+//! The symbolic recursive Newton–Euler (book eqs. 2.12–2.25) over the tree's parent array,
+//! in body frames,
 //! with every product taken through the constant/motion split of each joint — the one
 //! recursion of the compiler. It takes each body's inertial parameters as expressions
 //! ([`Inertials`]: the model's numbers, [`Var::Param`](crate::expr::Var::Param) or the
@@ -52,20 +53,23 @@ pub(crate) fn torque(
     } else {
         Vector3::zeros()
     };
-    let mut w = vector::zero(ar);
-    let mut wd = vector::zero(ar);
-    let mut vd = vector::constant(ar, &base_acc);
+    let base = (vector::zero(ar), vector::zero(ar), vector::constant(ar, &base_acc));
+    let leaves = robot.leaves();
+    // Each body's (ω, ω̇, v̇), in its own frame (or its joint frame, below).
+    let mut motion: Vec<(V3, V3, V3)> = Vec::with_capacity(n);
     let mut wrench = Vec::with_capacity(n);
     // Whether body i's wrench is in its joint frame (before the motion) rather than its own.
     let mut in_joint = vec![false; n];
     for (i, (joint, body)) in joints.iter().zip(&inertials.bodies).enumerate() {
         let qd = if inputs.qd { joint.qd } else { ar.zero() };
         let qdd = if inputs.qdd { joint.qdd } else { ar.zero() };
-        // The last body's kinematics serve only its own wrench: if the joint's rotation
+        // A leaf body's kinematics serve only its own wrench: if the joint's rotation
         // leaves the body's parameters as they are, the wrench is the same in the joint
         // frame, which needs neither rotation through the motion.
-        in_joint[i] = i + 1 == n && inertials.symmetric[i];
-        (w, wd, vd) = step(ar, joint, (w, wd, vd), qd, qdd, in_joint[i]);
+        in_joint[i] = leaves.contains(&i) && inertials.symmetric[i];
+        let parent = robot.joints[i].parent.map_or(base, |p| motion[p]);
+        let (w, wd, vd) = step(ar, joint, parent, qd, qdd, in_joint[i]);
+        motion.push((w, wd, vd));
         // f = m v̇ + ω̇ × h + ω × (ω × h) = m v̇ + U h
         let mv = vector::scale(ar, body.mass, vd);
         let u = vector::spin(ar, w, wd);
@@ -78,17 +82,29 @@ pub(crate) fn torque(
         wrench.push((f, m));
     }
     let mut tau = vec![ar.zero(); n];
-    let mut carried: Option<(V3, V3)> = None; // (f, n) of body i+1 in body i+1's frame
+    // Each body's total wrench (its own and its subtree's) at its origin, in its axes (or
+    // its joint frame's): children come after their parents, so a backward pass meets all
+    // of a body's children before the body.
+    let mut total: Vec<(V3, V3)> = Vec::with_capacity(n);
     for i in (0..n).rev() {
-        let (fc, nc) = match carried {
-            Some((f, m)) if in_joint[i + 1] => chain::joint_to_parent(ar, &joints[i + 1], f, m),
-            Some((f, m)) => chain::to_parent(ar, &joints[i + 1], f, m),
-            None => (vector::zero(ar), vector::zero(ar)),
-        };
+        let mut carried: Option<(V3, V3)> = None;
+        for c in (i + 1..n).filter(|&c| robot.joints[c].parent == Some(i)) {
+            let (f, m) = total[n - 1 - c];
+            let up = if in_joint[c] {
+                chain::joint_to_parent(ar, &joints[c], f, m)
+            } else {
+                chain::to_parent(ar, &joints[c], f, m)
+            };
+            carried = Some(match carried {
+                None => up,
+                Some((f, m)) => (vector::add(ar, f, up.0), vector::add(ar, m, up.1)),
+            });
+        }
+        let (fc, nc) = carried.unwrap_or_else(|| (vector::zero(ar), vector::zero(ar)));
         let f = vector::add(ar, fc, wrench[i].0);
         let m = vector::add(ar, nc, wrench[i].1);
         tau[i] = chain::project(ar, &joints[i], f, m);
-        carried = Some((f, m));
+        total.push((f, m));
     }
     let mut tau = Selection::new(robot).forces(ar, tau);
     if inputs.qdd {

@@ -49,16 +49,45 @@ pub fn load_file(path: &Path) -> Robot {
     robot
 }
 
-/// Every robot file, loaded: (file name, robot).
+/// Every robot file, loaded, then the [`trees`]: (name, robot).
 pub fn robots() -> Vec<(String, Robot)> {
-    robot_files()
+    let mut all: Vec<(String, Robot)> = robot_files()
         .into_iter()
         .map(|path| {
             let name =
                 path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
             (name, load_file(&path))
         })
-        .collect()
+        .collect();
+    all.extend(trees());
+    all
+}
+
+/// Kinematic trees made from committed chains by hanging some of their joints from other
+/// parents (each joint keeps its origin, now relative to the new parent's body): revolute
+/// and prismatic joints, standard and modified DH, URDF, and mimic joints whose leaders sit
+/// on another branch. Any parent array with parents before their children is a valid tree.
+pub fn trees() -> Vec<(String, Robot)> {
+    let tree = |file: &str, parents: &[Option<usize>]| {
+        let mut robot = robot(file);
+        assert_eq!(robot.joints.len(), parents.len(), "{file}");
+        for (j, p) in robot.joints.iter_mut().zip(parents) {
+            j.parent = *p;
+        }
+        robot.name = format!("{}_tree", robot.name);
+        (format!("{file} as a tree {parents:?}"), robot)
+    };
+    vec![
+        // Two branches from the upper arm: the forearm alone, and the wrist.
+        tree("puma560.yaml", &[None, Some(0), Some(1), Some(1), Some(3), Some(4)]),
+        // Modified DH, three branches from the base and the upper arm.
+        tree("puma560_mdh.yaml", &[None, Some(0), None, Some(2), Some(1), Some(4)]),
+        // A prismatic joint with two wrist joints hanging from it side by side.
+        tree("stanford.yaml", &[None, Some(0), Some(1), Some(2), Some(2), Some(4)]),
+        // The level joint (a mimic of the elbow) on the shoulder's other branch, and the
+        // finger (a mimic of the screw) on the elbow's.
+        tree("gripper_mimic.urdf", &[None, Some(0), Some(0), Some(2), Some(1)]),
+    ]
 }
 
 /// The joint range (or ±π rad, ±0.5 m without one).
