@@ -111,7 +111,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if args.json {
         let json: Vec<EvaluationRecord> = results
             .iter()
-            .filter_map(|(e, f)| f.as_ref().map(|f| EvaluationRecord::new(e, f)))
+            .filter_map(|(e, f)| f.as_ref().map(|f| EvaluationRecord::new(&robot, e, f)))
             .collect();
         serde_json::to_writer(&mut out, &json).map_err(std::io::Error::from)?;
         writeln!(out)?;
@@ -166,6 +166,16 @@ fn table(
     writeln!(out, "\ninertia M(q):")?;
     for r in e.inertia.row_iter() {
         writeln!(out, "  {}", row(r.iter().map(|&v| num(v)), W))?;
+    }
+    let others = robot.other_tips();
+    if let (Some(tip), false) = (robot.tip(), others.is_empty()) {
+        let names: Vec<&str> = others.iter().map(|&i| robot.joints[i].name.as_str()).collect();
+        writeln!(
+            out,
+            "\njacobian0 and fkine are the tip's, `{}`'s; the other tips' ({}) come with frames",
+            robot.joints[tip].name,
+            names.join(", ")
+        )?;
     }
     writeln!(out, "\njacobian0 (rows vx vy vz wx wy wz):")?;
     for r in e.jacobian0.row_iter() {

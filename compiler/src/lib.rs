@@ -1,8 +1,8 @@
 //! # symdyn-compiler
 //!
-//! Robot models in, dynamics out. This crate reads a serial-chain robot from a
-//! Denavit–Hartenberg YAML file (standard or modified) or from URDF, lowers it into one
-//! internal chain ([`Robot`]), and computes its dynamics.
+//! Robot models in, dynamics out. This crate reads a robot — a serial chain or a kinematic
+//! tree on a fixed base — from a Denavit–Hartenberg YAML file (standard or modified) or from
+//! URDF, lowers it into one internal tree ([`Robot`]), and computes its dynamics.
 //!
 //! ```
 //! use symdyn_compiler::{NumericEngine, load_str};

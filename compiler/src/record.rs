@@ -4,12 +4,21 @@
 use nalgebra::DMatrix;
 use serde::Serialize;
 
-use crate::{Evaluation, Family};
+use crate::{Evaluation, Family, Robot};
 
 /// One state's results as rows of numbers: every dynamic quantity, the derivative family,
 /// and forward dynamics where a torque was given (`None` otherwise, left out of the JSON).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EvaluationRecord {
+    /// The independent joints' names, in coordinate order (the order of every vector and
+    /// of the matrices' rows and columns).
+    pub joints: Vec<String>,
+    /// The joint whose body carries the tool: what `jacobian0` and `fkine` are of.
+    pub tip: Option<String>,
+    /// The tree's other leaf joints, whose kinematics no function gives yet (left out when
+    /// there are none, as on every chain).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub tips_left_out: Vec<String>,
     /// τ(q, q̇, q̈).
     pub torque: Vec<f64>,
     /// G(q).
@@ -46,9 +55,13 @@ fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
 }
 
 impl EvaluationRecord {
-    /// The record of an evaluation and its derivative family.
-    pub fn new(e: &Evaluation, f: &Family) -> EvaluationRecord {
+    /// The record of an evaluation of `robot` and its derivative family.
+    pub fn new(robot: &Robot, e: &Evaluation, f: &Family) -> EvaluationRecord {
+        let name = |i: usize| robot.joints[i].name.clone();
         EvaluationRecord {
+            joints: robot.independent().iter().map(|j| j.name.clone()).collect(),
+            tip: robot.tip().map(name),
+            tips_left_out: robot.other_tips().into_iter().map(name).collect(),
             torque_dq: rows(&f.torque_dq),
             torque_dqd: rows(&f.torque_dqd),
             inverse_inertia: rows(&f.inverse_inertia),
