@@ -196,7 +196,16 @@ impl<const N: usize> Interpreted<N> {
             }
         }
         let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau, params: &[] };
-        tape.eval(&state, &mut Vec::new(), out);
+        // The tape's registers: one buffer per thread, grown to the largest tape once, so a
+        // simulation step allocates nothing.
+        thread_local! {
+            static REGISTERS: core::cell::RefCell<Vec<f64>> = const { core::cell::RefCell::new(Vec::new()) };
+        }
+        REGISTERS.with(|r| match r.try_borrow_mut() {
+            Ok(mut registers) => tape.eval(&state, &mut registers, out),
+            // Re-entered on this thread (a tape cannot call back, but never panic for it).
+            Err(_) => tape.eval(&state, &mut Vec::new(), out),
+        });
     }
 }
 

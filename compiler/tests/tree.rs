@@ -111,8 +111,8 @@ fn factoring_from_the_leaves_keeps_the_branch_zeros_and_the_values() {
         let n = robot.dof();
         let exact = (0..n).all(|i| {
             (0..n).all(|j| {
-                (c.dynamics.inertia[i][j] == zero)
-                    == !(robot.supports(i, j) || robot.supports(j, i))
+                let related = robot.supports(i, j) || robot.supports(j, i);
+                (c.dynamics.inertia[i][j] == zero) != related
             })
         });
         if exact && robot.joints.iter().all(|j| j.mimic.is_none()) {
