@@ -139,6 +139,12 @@ fn the_associated_functions_read_as_the_contract_says() {
     let g = Puma::gravity(&q);
     assert!((g[1] - 31.6399).abs() < 6e-5);
     assert_eq!(Puma::DOF, 6);
+    // The coordinates' shape and names, as the model file has them.
+    assert_eq!((Puma::NQ, Puma::NV, Puma::FLOATING), (6, 6, false));
+    assert_eq!((puma560::NQ, puma560::NV, puma560::FLOATING), (6, 6, false));
+    let names = ["waist", "shoulder", "elbow", "wrist_roll", "wrist_pitch", "wrist_yaw"];
+    assert_eq!(Puma::JOINT_NAMES, names);
+    assert_eq!(puma560::JOINT_NAMES, names);
     // The generated crate and the derived type are the same code, sines and cosines included
     // (the same kernel text): bit for bit unless `fma` fuses in the crate (target FMA + std).
     let mut rng = ChaCha8Rng::seed_from_u64(8);

@@ -113,6 +113,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     let absolute = path.canonicalize().unwrap_or(path).to_string_lossy().into_owned();
     let doc = format!("Number of joints of `{}` (from `{relative}`).", robot.name);
     let params = regressor.base.len();
+    let joint_names: Vec<String> = robot.independent().iter().map(|j| j.name.clone()).collect();
     let methods = |names: &[(&str, Returns)]| -> syn::Result<TokenStream> {
         names
             .iter()
@@ -141,6 +142,14 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         impl #impl_generics #ident #ty_generics #where_clause {
             #[doc = #doc]
             pub const DOF: usize = #n;
+            /// Number of configuration coordinates (the length of `q`).
+            pub const NQ: usize = #n;
+            /// Number of velocity coordinates (the length of `qd`, `qdd` and the torques).
+            pub const NV: usize = #n;
+            /// Whether the base is floating (a free-flyer joint at the root); this one is fixed.
+            pub const FLOATING: bool = false;
+            /// The joints' names, in coordinate order (as the model file names them).
+            pub const JOINT_NAMES: [&'static str; #n] = [#(#joint_names),*];
             #items
         }
         impl #impl_generics ::symdyn_runtime::Dynamics<#n> for #ident #ty_generics #where_clause {

@@ -149,7 +149,58 @@ nalgebra = ["dep:nalgebra"]
     )
 }
 
-/// The crate's table: `DOF`, the private helpers, every function of the pipeline's DAGs,
+/// `NQ`, `NV`, `FLOATING` and `JOINT_NAMES`: the coordinates' shape and names, what code
+/// written for trees and floating bases reads (on a fixed base `NQ = NV = DOF`).
+fn model_constants(robot: &crate::model::Robot) -> Vec<Item> {
+    let count = proc_macro2::Literal::usize_unsuffixed(robot.dof());
+    let names: Vec<String> = robot.independent().iter().map(|j| j.name.clone()).collect();
+    let constant = |name: &str, doc: &str, tokens: proc_macro2::TokenStream| Item::Other {
+        tokens,
+        entry: Some(super::item::Entry {
+            name: name.into(),
+            kind: "const",
+            doc: doc.into(),
+            family: Family::Model,
+        }),
+    };
+    vec![
+        constant(
+            "NQ",
+            "Number of configuration coordinates (the length of `q`).",
+            quote! {
+                /// Number of configuration coordinates (the length of `q`).
+                pub const NQ: usize = #count;
+            },
+        ),
+        constant(
+            "NV",
+            "Number of velocity coordinates (the length of `qd`, `qdd` and the torques).",
+            quote! {
+                /// Number of velocity coordinates (the length of `qd`, `qdd` and the torques).
+                pub const NV: usize = #count;
+            },
+        ),
+        constant(
+            "FLOATING",
+            "Whether the base is floating (a free-flyer joint at the root); this one is fixed.",
+            quote! {
+                /// Whether the base is floating (a free-flyer joint at the root); this one is
+                /// fixed.
+                pub const FLOATING: bool = false;
+            },
+        ),
+        constant(
+            "JOINT_NAMES",
+            "The joints' names, in coordinate order (as the model file names them).",
+            quote! {
+                /// The joints' names, in coordinate order (as the model file names them).
+                pub const JOINT_NAMES: [&str; DOF] = [#(#names),*];
+            },
+        ),
+    ]
+}
+
+/// The crate's table: `DOF`, the coordinates' constants, the private helpers, every function of the pipeline's DAGs,
 /// then what the sum-of-products expansion gives (the culled torque, the split form).
 fn crate_items(
     compiled: &Compiled,
@@ -158,21 +209,20 @@ fn crate_items(
 ) -> Result<Vec<Item>, String> {
     let style = Style::Crate;
     let count = proc_macro2::Literal::usize_unsuffixed(compiled.robot.dof());
-    let mut items = vec![
-        Item::Other {
-            tokens: quote! {
-                /// Number of joints.
-                pub const DOF: usize = #count;
-            },
-            entry: Some(super::item::Entry {
-                name: "DOF".into(),
-                kind: "const",
-                doc: "Number of joints.".into(),
-                family: Family::Model,
-            }),
+    let mut items = vec![Item::Other {
+        tokens: quote! {
+            /// Number of joints.
+            pub const DOF: usize = #count;
         },
-        Item::Other { tokens: helpers(), entry: None },
-    ];
+        entry: Some(super::item::Entry {
+            name: "DOF".into(),
+            kind: "const",
+            doc: "Number of joints.".into(),
+            family: Family::Model,
+        }),
+    }];
+    items.extend(model_constants(&compiled.robot));
+    items.push(Item::Other { tokens: helpers(), entry: None });
     items.extend(super::items(compiled, style));
     // The general recursion feeds the sum-of-products forms.
     let dynamics = &compiled.general;

@@ -42,6 +42,20 @@ extern crate std;
 /// Number of joints.
 pub const DOF: usize = 6;
 
+/// Number of configuration coordinates (the length of `q`).
+pub const NQ: usize = 6;
+
+/// Number of velocity coordinates (the length of `qd`, `qdd` and the torques).
+pub const NV: usize = 6;
+
+/// Whether the base is floating (a free-flyer joint at the root); this one is
+/// fixed.
+pub const FLOATING: bool = false;
+
+/// The joints' names, in coordinate order (as the model file names them).
+pub const JOINT_NAMES: [&str; DOF] =
+    ["waist", "shoulder", "elbow", "wrist_roll", "wrist_pitch", "wrist_yaw"];
+
 /// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).
 #[allow(dead_code)]
 mod trig;
