@@ -50,6 +50,10 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
     }
 }
 
+/// Most angles a model has: one per joint (a model file may have 32) and one per mimic
+/// joint with an angle of its own.
+const N_ANGLES: usize = 64;
+
 /// A robot's dynamics, `N` independent joints, interpreted from its DAGs: a
 /// [`Dynamics<N>`] model built at run time from a [`Robot`].
 ///
@@ -71,8 +75,8 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
 /// FMA the model and the generated crate agree bit for bit.
 ///
 /// Each method runs only its own tape (one per function of
-/// [`Compiled::roots`](crate::Compiled::roots)). A call allocates one scratch vector the
-/// length of its tape (the node values) and keeps no cache, so the model is
+/// [`Compiled::roots`](crate::Compiled::roots)). A call evaluates into one register buffer per
+/// thread (grown once to the longest tape) and the model keeps no cache, so it is
 /// `Send + Sync` and threads share nothing. Any state, finite or not, is evaluated
 /// without a panic: NaN in gives NaN out.
 #[derive(Debug, Clone)]
@@ -83,6 +87,9 @@ pub struct Interpreted<const N: usize> {
     revolute: [bool; N],
     /// Each independent joint's angle offset (`S_i = sin(q_i + offset_i)`).
     offsets: [f64; N],
+    /// The mimic joints' own angles ([`Robot::angles`] past the first `N`; all the angles
+    /// at most `N_ANGLES`).
+    extra: Vec<crate::model::Angle>,
     torque: Tape,
     gravity: Tape,
     /// `M` row-major, every entry (the two triangles are the same nodes).
@@ -136,6 +143,7 @@ impl<const N: usize> Interpreted<N> {
             dags,
             revolute: core::array::from_fn(|i| independent[i].kind == JointKind::Revolute),
             offsets: core::array::from_fn(|i| independent[i].offset),
+            extra: compiled.dynamics.angles.iter().skip(N).copied().collect(),
             torque: tape("torque"),
             gravity: tape("gravity"),
             inertia: tape("inertia"),
@@ -195,7 +203,20 @@ impl<const N: usize> Interpreted<N> {
                 (sin[i], cos[i]) = (0.0, 0.0);
             }
         }
-        let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau, params: &[] };
+        // The mimic joints' own angles after the joints' (the kernel is the same lane by
+        // lane, so one angle at a time gives generated code's bits).
+        let (mut all_sin, mut all_cos) = ([0.0; N_ANGLES], [0.0; N_ANGLES]);
+        let (sin, cos): (&[f64], &[f64]) = if self.extra.is_empty() {
+            (&sin, &cos)
+        } else {
+            all_sin[..N].copy_from_slice(&sin);
+            all_cos[..N].copy_from_slice(&cos);
+            for (k, a) in self.extra.iter().enumerate().take(N_ANGLES - N) {
+                (all_sin[N + k], all_cos[N + k]) = symdyn_runtime::__private::sin_cos(a.at(q));
+            }
+            (&all_sin[..N + self.extra.len()], &all_cos[..N + self.extra.len()])
+        };
+        let state = TapeState { sin, cos, q, qd, qdd, tau, params: &[] };
         // The tape's registers: one buffer per thread, grown to the largest tape once, so a
         // simulation step allocates nothing.
         thread_local! {

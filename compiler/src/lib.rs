@@ -58,8 +58,8 @@ pub use interpreted::{
     Interpreted, InterpretedError, MAX_DISPATCH_DOF, WithDof, dispatch, dispatch_with,
 };
 pub use model::{
-    Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Mimic,
-    Motor, Pose, Robot,
+    Angle, Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits,
+    Mimic, Motor, Pose, Robot,
 };
 pub use numeric::{Evaluation, Family, Forward, NumericEngine, StateError};
 pub use package_dir::{Target, target, valid_package_name, write_crate};

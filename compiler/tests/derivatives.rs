@@ -7,9 +7,7 @@ mod common;
 use nalgebra::DMatrix;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{
-    Derivatives, ExprId, JointKind, NumericEngine, SymbolicDynamics, Tape, TapeState,
-};
+use symdyn_compiler::{Derivatives, ExprId, NumericEngine, SymbolicDynamics, Tape, TapeState};
 
 struct Evaluated {
     dq: DMatrix<f64>,
@@ -20,8 +18,7 @@ struct Evaluated {
 
 struct Compiled {
     tape: Tape,
-    offsets: Vec<f64>,
-    kinds: Vec<JointKind>,
+    robot: symdyn_compiler::Robot,
 }
 
 impl Compiled {
@@ -33,27 +30,12 @@ impl Compiled {
         roots.extend(der.torque_dqd.iter().flatten());
         roots.extend(der.coriolis_matrix.iter().flatten());
         roots.extend(&der.bias);
-        Compiled {
-            tape: Tape::new(&d.arena, &roots),
-            offsets: d.offsets.clone(),
-            kinds: robot.independent().iter().map(|j| j.kind).collect(),
-        }
+        Compiled { tape: Tape::new(&d.arena, &roots), robot: robot.clone() }
     }
 
     fn eval(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> Evaluated {
         let n = q.len();
-        let trig = |f: fn(f64) -> f64| -> Vec<f64> {
-            (0..n)
-                .map(|i| {
-                    if self.kinds[i] == JointKind::Revolute {
-                        f(q[i] + self.offsets[i])
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
-        };
-        let (sin, cos) = (trig(f64::sin), trig(f64::cos));
+        let (sin, cos) = common::trig(&self.robot, q);
         let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &[] };
         let mut out = vec![0.0; self.tape.outputs()];
         self.tape.eval(&st, &mut Vec::new(), &mut out);

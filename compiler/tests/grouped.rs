@@ -8,9 +8,7 @@ mod common;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{
-    CompileOptions, Compiled, Dags, ExprId, JointKind, Robot, Tape, TapeState, count_ops,
-};
+use symdyn_compiler::{CompileOptions, Compiled, Dags, ExprId, Robot, Tape, TapeState, count_ops};
 
 /// torque, gravity, bias, coriolis, inertia, ∂τ/∂q, ∂τ/∂q̇ of `c`, as one tape.
 fn family(c: &Compiled) -> (Tape, usize, usize) {
@@ -38,8 +36,6 @@ fn check(name: &str, robot: &Robot) {
     assert!(ops_b <= ops_a, "{name}: grouped torque + gravity {ops_b} > general {ops_a}");
     assert!(dq_b <= dq_a + dq_a / 4, "{name}: grouped ∂τ/∂q {dq_b} against general {dq_a}");
     let n = robot.dof();
-    let offsets: Vec<f64> = robot.independent().iter().map(|j| j.offset).collect();
-    let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
     let mut rng = ChaCha8Rng::seed_from_u64(17);
     let states = 10_000;
     let (mut x, mut y) = (vec![0.0; a.outputs()], vec![0.0; b.outputs()]);
@@ -48,12 +44,7 @@ fn check(name: &str, robot: &Robot) {
         let q = common::random_q(robot, &mut rng);
         let qd = common::random_rates(robot, &mut rng);
         let qdd = common::random_rates(robot, &mut rng);
-        let trig = |f: fn(f64) -> f64| -> Vec<f64> {
-            (0..n)
-                .map(|i| if kinds[i] == JointKind::Revolute { f(q[i] + offsets[i]) } else { 0.0 })
-                .collect()
-        };
-        let (sin, cos) = (trig(f64::sin), trig(f64::cos));
+        let (sin, cos) = common::trig(robot, &q);
         let st =
             TapeState { sin: &sin, cos: &cos, q: &q, qd: &qd, qdd: &qdd, tau: &[], params: &[] };
         a.eval(&st, &mut Vec::new(), &mut x);

@@ -178,7 +178,10 @@ fn rank(a: &DMatrix<f64>) -> usize {
 fn the_base_parameters_are_as_many_as_the_sampled_regressors_rank_and_independent() {
     for (name, robot) in common::robots() {
         let reg = Regressor::new(&robot, true).unwrap();
-        assert_eq!(reg.grouping, Grouping::Symbolic, "{name}");
+        // A mimic joint's own angle is outside the sum-of-products form: sampled states.
+        let own_angle = robot.angles().len() > robot.dof();
+        let want = if own_angle { Grouping::Sampled } else { Grouping::Symbolic };
+        assert_eq!(reg.grouping, want, "{name}");
         independent_and_complete(&name, &robot, &reg);
     }
 }

@@ -28,6 +28,12 @@ fn the_expansion_equals_the_factored_form_and_splits_into_m_c_g() {
     for (name, robot) in robots() {
         let n = robot.dof();
         let dynamics = SymbolicDynamics::new(&robot).unwrap();
+        if robot.angles().len() > n {
+            // A mimic joint's own angle: refused, clearly.
+            let e = expand(&dynamics.arena, &dynamics.torque, n).unwrap_err();
+            assert_eq!(e, symdyn_compiler::ExpandError::OwnAngle, "{name}");
+            continue;
+        }
         let torque = expand(&dynamics.arena, &dynamics.torque, n).unwrap();
         let parts: Vec<_> = torque
             .iter()

@@ -44,7 +44,7 @@ fn joints_on_different_branches_have_a_literal_zero_in_the_inertia_matrix() {
 
 #[test]
 fn a_mimic_joint_on_another_branch_couples_its_leaders_branch() {
-    let (name, robot) = common::trees().pop().expect("the gripper tree");
+    let (name, robot) = common::trees().into_iter().nth(3).expect("the gripper tree");
     assert!(name.starts_with("gripper_mimic"), "{name}");
     let c = compiled(&robot);
     let zero = c.dynamics.arena.zero();
@@ -70,7 +70,7 @@ fn forward(c: &Compiled, order: Elimination, q: &[f64], qd: &[f64], tau: &[f64])
     roots.extend(p.inverse_inertia.iter().flatten());
     let tape = Tape::new(&ar, &roots);
     let (sin, cos): (Vec<f64>, Vec<f64>) =
-        q.iter().zip(c.robot.independent()).map(|(q, j)| (q + j.offset).sin_cos()).unzip();
+        c.robot.angles().iter().map(|a| a.at(q).sin_cos()).unzip();
     let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd: &[], tau, params: &[] };
     let mut out = vec![0.0; roots.len()];
     tape.eval(&st, &mut Vec::new(), &mut out);
@@ -83,6 +83,9 @@ fn factoring_from_the_leaves_keeps_the_branch_zeros_and_the_values() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
     for (name, robot) in common::trees() {
         let c = compiled(&robot);
+        if robot.is_chain() {
+            continue;
+        }
         assert_eq!(Elimination::of(&robot), Elimination::FromLeaves, "{name}");
         let ops = |order| {
             let mut ar = c.dynamics.arena.clone();

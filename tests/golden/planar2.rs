@@ -53,6 +53,7 @@ pub const NV: usize = 2;
 pub const FLOATING: bool = false;
 
 /// The joints' names, in coordinate order (as the model file names them).
+#[rustfmt::skip]
 pub const JOINT_NAMES: [&str; DOF] = ["shoulder", "elbow"];
 
 /// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).

@@ -19,7 +19,7 @@
 //! `symbolic/ldlt.rs`, built on these DAGs in the same arena.
 
 use crate::expr::{Arena, ExprId, Var, tangent};
-use crate::model::{JointKind, Robot};
+use crate::model::{Angle, JointKind, Robot};
 use crate::symbolic::SymbolicDynamics;
 
 /// The derivative family's DAGs, in the arena of the [`SymbolicDynamics`] they came from.
@@ -39,16 +39,28 @@ pub struct Derivatives {
 /// Variables and the rates they move at, for `expr::tangent`.
 type Seeds = Vec<(Var, ExprId)>;
 
-/// The seeds of `∂/∂q_j` for independent joint `j`.
-pub(crate) fn angle_seeds(ar: &mut Arena, kind: JointKind, j: usize) -> Seeds {
-    let j = j as u8;
+/// The seeds of `∂/∂q_j` for independent joint `j`: its own `S_j`, `C_j` (or `q_j`), and
+/// every mimic joint's own angle `m q_j + c` that moves with it (at `m` times the rate).
+pub(crate) fn angle_seeds(ar: &mut Arena, angles: &[Angle], kind: JointKind, j: usize) -> Seeds {
+    let j8 = j as u8;
     match kind {
         JointKind::Revolute => {
-            let (s, c) = (ar.var(Var::Sin(j)), ar.var(Var::Cos(j)));
+            let (s, c) = (ar.var(Var::Sin(j8)), ar.var(Var::Cos(j8)));
             let minus_s = ar.neg(s);
-            vec![(Var::Sin(j), c), (Var::Cos(j), minus_s)]
+            let mut seeds = vec![(Var::Sin(j8), c), (Var::Cos(j8), minus_s)];
+            for (k, a) in angles.iter().enumerate().skip(j + 1) {
+                if a.coordinate == j {
+                    let k = k as u8;
+                    let (s, c, m) =
+                        (ar.var(Var::Sin(k)), ar.var(Var::Cos(k)), ar.constant(a.multiplier));
+                    let (mc, ms) = (ar.mul(m, c), ar.mul(m, s));
+                    let minus_ms = ar.neg(ms);
+                    seeds.extend([(Var::Sin(k), mc), (Var::Cos(k), minus_ms)]);
+                }
+            }
+            seeds
         }
-        JointKind::Prismatic => vec![(Var::Q(j), ar.one())],
+        JointKind::Prismatic => vec![(Var::Q(j8), ar.one())],
     }
 }
 
@@ -57,6 +69,7 @@ impl Derivatives {
     pub fn new(d: &mut SymbolicDynamics, robot: &Robot) -> Derivatives {
         let n = d.dof();
         let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
+        let angles = d.angles.clone();
         let ar = &mut d.arena;
         let columns =
             |ar: &mut Arena, roots: &[ExprId], seeds: &dyn Fn(&mut Arena, usize) -> Seeds| {
@@ -83,7 +96,7 @@ impl Derivatives {
         };
         let dm: Vec<Vec<ExprId>> = (0..n)
             .map(|k| {
-                let s = angle_seeds(ar, kinds[k], k);
+                let s = angle_seeds(ar, &angles, kinds[k], k);
                 tangent(ar, &upper, &s)
             })
             .collect();
@@ -106,7 +119,7 @@ impl Derivatives {
                 coriolis_matrix[i][j] = ar.mul(half, acc);
             }
         }
-        let torque_dq = columns(ar, &torque, &|ar, j| angle_seeds(ar, kinds[j], j));
+        let torque_dq = columns(ar, &torque, &|ar, j| angle_seeds(ar, &angles, kinds[j], j));
         let bias = d.bias.clone();
         Derivatives { torque_dq, torque_dqd, coriolis_matrix, bias }
     }

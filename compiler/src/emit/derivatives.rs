@@ -70,6 +70,6 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
         ),
     ];
     list.iter()
-        .map(|f| Item::Function(function::emit(&d.arena, f, d.dof(), &d.offsets, style)))
+        .map(|f| Item::Function(function::emit(&d.arena, f, d.dof(), &d.angles, style)))
         .collect()
 }

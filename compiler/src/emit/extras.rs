@@ -80,7 +80,7 @@ pub(crate) fn torque_culled(
         family: Family::Sums,
         cost: None,
     };
-    Item::Function(function::emit(arena, &f, dynamics.dof(), &dynamics.offsets, style))
+    Item::Function(function::emit(arena, &f, dynamics.dof(), &dynamics.angles, style))
 }
 
 /// The velocity pairs `(j, k)`, `j <= k`, in order.
@@ -194,7 +194,7 @@ pub(crate) fn split_form(
             family: Family::Sums,
         }),
     });
-    items.push(Item::Function(function::emit(arena, &flat, n, &dynamics.offsets, Style::Crate)));
+    items.push(Item::Function(function::emit(arena, &flat, n, &dynamics.angles, Style::Crate)));
     // coefficients(q): unpack the flat list into the struct.
     let names: Vec<proc_macro2::Ident> = (0..len).map(|k| ident(&format!("k{k}"))).collect();
     let mut idx = 0;

@@ -8,6 +8,7 @@ use quote::quote;
 
 use super::item::{self, Arg, Family, Len, Ty, float, ident};
 use crate::expr::{Arena, ExprId, Node, Var};
+use crate::model::Angle;
 
 /// The shape of a function's result (matrices row-major in the roots).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -311,15 +312,31 @@ pub(crate) fn unpack(
     quote!(let [#(#items),*] = *#array;)
 }
 
-/// The angle of joint `j` (0-based) with its offset: `q3` or `q3 - 1.5707963267948966`.
-pub(crate) fn angle(j: usize, offset: f64) -> TokenStream {
-    let q = ident(&format!("q{}", j + 1));
-    if offset == 0.0 {
+/// An angle as the source computes it: `q3`, `q3 - 1.5707963267948966`, or for a mimic
+/// joint's own angle `0.5 * q2 + 0.1` (`-(0.5 * q2)` for a negative multiplier).
+pub(crate) fn angle(a: &Angle) -> TokenStream {
+    let q = ident(&format!("q{}", a.coordinate + 1));
+    let scaled = if a.multiplier == 1.0 {
         quote!(#q)
     } else {
-        let lit = float(offset.abs());
-        if offset < 0.0 { quote!(#q - #lit) } else { quote!(#q + #lit) }
+        let m = float(a.multiplier.abs());
+        if a.multiplier < 0.0 { quote!(-(#m * #q)) } else { quote!(#m * #q) }
+    };
+    if a.offset == 0.0 {
+        scaled
+    } else {
+        let lit = float(a.offset.abs());
+        if a.offset < 0.0 { quote!(#scaled - #lit) } else { quote!(#scaled + #lit) }
     }
+}
+
+/// Whether coordinate `j` is read: its `q`, or an angle that moves with it.
+pub(crate) fn reads_q(angles: &[Angle], j: usize, used: impl Fn(Var) -> bool) -> bool {
+    used(Var::Q(j as u8))
+        || angles
+            .iter()
+            .enumerate()
+            .any(|(k, a)| a.coordinate == j && (used(Var::Sin(k as u8)) || used(Var::Cos(k as u8))))
 }
 
 /// The function of `f`'s roots, its body printed from the arena.
@@ -327,7 +344,7 @@ pub(crate) fn emit(
     arena: &Arena,
     f: &Spec,
     dof: usize,
-    offsets: &[f64],
+    angles: &[Angle],
     style: Style,
 ) -> item::Function {
     let n = arena.len();
@@ -348,12 +365,7 @@ pub(crate) fn emit(
         body.extend(quote!(let [#(#items),*] = *p;));
     }
     let joint = |j: usize| j as u8;
-    body.extend(unpack(
-        "q",
-        |j| has(Var::Sin(joint(j))) || has(Var::Cos(joint(j))) || has(Var::Q(joint(j))),
-        "q",
-        dof,
-    ));
+    body.extend(unpack("q", |j| reads_q(angles, j, has), "q", dof));
     if f.inputs.qd {
         body.extend(unpack("qd", |j| has(Var::Qd(joint(j))), "qd", dof));
     }
@@ -364,18 +376,18 @@ pub(crate) fn emit(
         body.extend(unpack("tau", |j| has(Var::Tau(joint(j))), "tau", dof));
     }
     // The sines and cosines the function uses, all in one call of the array kernel.
-    let (mut angles, mut sines, mut cosines) = (Vec::new(), Vec::new(), Vec::new());
-    for (j, &offset) in offsets.iter().enumerate().take(dof) {
+    let (mut values, mut sines, mut cosines) = (Vec::new(), Vec::new(), Vec::new());
+    for (j, a) in angles.iter().enumerate() {
         let (s, c) = (has(Var::Sin(joint(j))), has(Var::Cos(joint(j))));
         if s || c {
-            angles.push(angle(j, offset));
+            values.push(angle(a));
             sines.push(pattern(s, &format!("s{}", j + 1)));
             cosines.push(pattern(c, &format!("c{}", j + 1)));
         }
     }
-    if !angles.is_empty() {
+    if !values.is_empty() {
         let sin_cos = style.sin_cos();
-        body.extend(quote!(let ([#(#sines),*], [#(#cosines),*]) = #sin_cos([#(#angles),*]);));
+        body.extend(quote!(let ([#(#sines),*], [#(#cosines),*]) = #sin_cos([#(#values),*]);));
     }
 
     body.extend(f.extra.prelude.clone());

@@ -14,6 +14,7 @@ use super::function::{fusable, pattern, unpack, var_ident};
 use super::item::{Arg, Function, Len, Ty, float, ident};
 use super::{Family, Item, Style};
 use crate::expr::{Arena, ExprId, Node, Var};
+use crate::model::Angle;
 use crate::symbolic::SymbolicDynamics;
 
 /// The lane helpers (private to the crate) and `torque_lanes`, `gravity_lanes`.
@@ -26,7 +27,8 @@ pub(crate) fn items(d: &SymbolicDynamics, style: Style) -> Vec<Item> {
             "`torque` of `L` states at once (structure of arrays: `q[j][k]` is joint `j` of state\n`k`); lane `k` of the result is bit for bit `torque` of state `k`.",
             &d.torque,
             true,
-            &d.offsets,
+            &d.angles,
+            d.dof(),
         )),
         Item::Function(function(
             &d.arena,
@@ -34,7 +36,8 @@ pub(crate) fn items(d: &SymbolicDynamics, style: Style) -> Vec<Item> {
             "`gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit\n`gravity` of state `k`.",
             &d.gravity,
             false,
-            &d.offsets,
+            &d.angles,
+            d.dof(),
         )),
     ]
 }
@@ -104,7 +107,8 @@ fn function(
     doc: &str,
     roots: &[ExprId],
     rates: bool,
-    offsets: &[f64],
+    angles: &[Angle],
+    dof: usize,
 ) -> Function {
     let n = ar.len();
     let (reach, uses) = crate::expr::reach(ar, roots);
@@ -116,29 +120,30 @@ fn function(
         })
         .collect();
     let used = |v: Var| vars.contains(&v);
-    let dof = offsets.len();
     let joint = |j: usize| j as u8;
-    let mut body = unpack(
-        "q",
-        |j| used(Var::Sin(joint(j))) || used(Var::Cos(joint(j))) || used(Var::Q(joint(j))),
-        "q",
-        dof,
-    );
+    let mut body = unpack("q", |j| super::function::reads_q(angles, j, used), "q", dof);
     if rates {
         body.extend(unpack("qd", |j| used(Var::Qd(joint(j))), "qd", dof));
         body.extend(unpack("qdd", |j| used(Var::Qdd(joint(j))), "qdd", dof));
     }
-    for (j, offset) in offsets.iter().enumerate() {
+    for (j, a) in angles.iter().enumerate() {
         let (s, c) = (used(Var::Sin(joint(j))), used(Var::Cos(joint(j))));
         if s || c {
             let sn = pattern(s, &format!("s{}", j + 1));
             let cn = pattern(c, &format!("c{}", j + 1));
-            let q = ident(&format!("q{}", j + 1));
-            let angle = if *offset == 0.0 {
+            let q = ident(&format!("q{}", a.coordinate + 1));
+            // The scalar code's `m * q + offset` (`-(|m| * q)`, the same bits as `m * q`).
+            let scaled = if a.multiplier == 1.0 {
                 quote!(#q)
             } else {
-                let o = float(*offset);
-                quote!(lane_add(#q, [#o; L]))
+                let m = float(a.multiplier);
+                quote!(lane_mul([#m; L], #q))
+            };
+            let angle = if a.offset == 0.0 {
+                scaled
+            } else {
+                let o = float(a.offset);
+                quote!(lane_add(#scaled, [#o; L]))
             };
             body.extend(quote!(let (#sn, #cn) = lane_sin_cos(#angle);));
         }

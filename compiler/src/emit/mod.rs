@@ -167,7 +167,7 @@ pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
                 family,
                 cost: Some(c),
             };
-            Item::Function(function::emit(&dynamics.arena, &spec, n, &dynamics.offsets, style))
+            Item::Function(function::emit(&dynamics.arena, &spec, n, &dynamics.angles, style))
         })
         .collect()
 }

@@ -194,6 +194,7 @@ fn model_constants(robot: &crate::model::Robot) -> Vec<Item> {
             "The joints' names, in coordinate order (as the model file names them).",
             quote! {
                 /// The joints' names, in coordinate order (as the model file names them).
+                #[rustfmt::skip]
                 pub const JOINT_NAMES: [&str; DOF] = [#(#names),*];
             },
         ),

@@ -159,13 +159,13 @@ fn data(
     if let Some(c) = culled {
         // The culled sum of products evaluated term by term here, independent of the
         // re-factored code it is compared with.
-        let offsets: Vec<f64> = robot.independent().iter().map(|j| j.offset).collect();
+        let angles = robot.angles();
         let values: Vec<Vec<f64>> = states
             .iter()
             .map(|(q, qd, qdd)| {
                 let at = |v: Var| match v {
-                    Var::Sin(j) => (q[j as usize] + offsets[j as usize]).sin(),
-                    Var::Cos(j) => (q[j as usize] + offsets[j as usize]).cos(),
+                    Var::Sin(j) => angles[j as usize].at(q).sin(),
+                    Var::Cos(j) => angles[j as usize].at(q).cos(),
                     Var::Q(j) => q[j as usize],
                     Var::Qd(j) => qd[j as usize],
                     Var::Qdd(j) => qdd[j as usize],

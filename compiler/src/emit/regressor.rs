@@ -8,6 +8,7 @@ use super::function::{self, Extra, Inputs, Shape, Spec, Wrap, pattern};
 use super::item::{Arg, Function, Len, Ty, float, ident};
 use super::{Family, Item, Style};
 use crate::expr::{ExprId, Var};
+use crate::model::JointKind;
 use crate::regressor::{Kind, Regressor};
 
 /// The items in `style`.
@@ -125,7 +126,7 @@ pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
         cost: Some(c),
     };
     for f in [&regressor, &torque_with] {
-        items.push(Item::Function(function::emit(&reg.arena, f, n, &reg.offsets, style)));
+        items.push(Item::Function(function::emit(&reg.arena, f, n, &reg.angles, style)));
     }
     items.push(torque_with_derivatives(reg, p, style));
     items.push(Item::Function(base_parameters(reg)));
@@ -189,10 +190,16 @@ fn torque_with_derivatives(reg: &Regressor, p: usize, style: Style) -> Item {
     let mut ar = reg.arena.clone();
     // One tangent per variable: the q_j, then the qd_j; each gives column j of a matrix.
     let mut columns: Vec<Vec<ExprId>> = Vec::with_capacity(2 * n);
-    for j in 0..n as u8 {
-        let (sj, cj, one) = (ar.var(Var::Sin(j)), ar.var(Var::Cos(j)), ar.one());
-        let minus_s = ar.neg(sj);
-        let seeds = [(Var::Sin(j), cj), (Var::Cos(j), minus_s), (Var::Q(j), one)];
+    for j in 0..n {
+        // Both kinds' seeds at once: the unused half is never reached.
+        let mut seeds =
+            crate::derivatives::angle_seeds(&mut ar, &reg.angles, JointKind::Revolute, j);
+        seeds.extend(crate::derivatives::angle_seeds(
+            &mut ar,
+            &reg.angles,
+            JointKind::Prismatic,
+            j,
+        ));
         columns.push(crate::expr::tangent(&mut ar, &reg.torque_with, &seeds));
     }
     for j in 0..n as u8 {
@@ -218,7 +225,7 @@ fn torque_with_derivatives(reg: &Regressor, p: usize, style: Style) -> Item {
         family: Family::Identification,
         cost: Some(c),
     };
-    Item::Function(function::emit(&ar, &f, n, &reg.offsets, style))
+    Item::Function(function::emit(&ar, &f, n, &reg.angles, style))
 }
 
 /// The friction columns as tokens around the arena's expressions: per motor `k` with

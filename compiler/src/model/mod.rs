@@ -83,6 +83,48 @@ pub struct Mimic {
     pub offset: f64,
 }
 
+/// One angle whose sine and cosine the dynamics read: `multiplier · q[coordinate] + offset`.
+/// [`Robot::angles`] lists them: first one per independent joint (`q_k + offset_k`: a
+/// prismatic joint's is never read), then one per revolute mimic joint whose multiplier is
+/// not ±1 (`m q_leader + c`, which the angle-sum identities cannot make from its leader's).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Angle {
+    /// The independent coordinate it moves with.
+    pub coordinate: usize,
+    /// `m` of `m · q + offset`.
+    pub multiplier: f64,
+    /// The constant part (rad).
+    pub offset: f64,
+}
+
+impl Angle {
+    /// Its value at the independent coordinates `q` (for a multiplier of 1 exactly
+    /// `q[coordinate] + offset`).
+    pub fn at(&self, q: &[f64]) -> f64 {
+        let x = q.get(self.coordinate).copied().unwrap_or(f64::NAN);
+        self.multiplier * x + self.offset
+    }
+}
+
+/// The sines and cosines of `angles` at the independent coordinates `q` (`f64::sin_cos`),
+/// zero for the angle of a joint that is not revolute (`revolute[k]` false: a prismatic
+/// joint's `S`, `C` never enter the dynamics).
+pub(crate) fn trig(angles: &[Angle], revolute: &[bool], q: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    angles
+        .iter()
+        .enumerate()
+        .map(
+            |(k, a)| {
+                if revolute.get(k).copied().unwrap_or(true) {
+                    a.at(q).sin_cos()
+                } else {
+                    (0.0, 0.0)
+                }
+            },
+        )
+        .unzip()
+}
+
 impl Joint {
     /// The joint's range for sampling states: its `limits.q`, or ±π rad (revolute) and
     /// ±0.5 m (prismatic) without one.
@@ -211,6 +253,50 @@ impl Robot {
             }
         }
         s
+    }
+
+    /// The angles whose sines and cosines the dynamics read, [`Angle`]'s order: `Sin(k)`
+    /// and `Cos(k)` of the symbolic code are those of angle `k`.
+    pub fn angles(&self) -> Vec<Angle> {
+        let mut angles: Vec<Angle> = (0..self.dof())
+            .zip(self.independent())
+            .map(|(k, j)| Angle { coordinate: k, multiplier: 1.0, offset: j.offset })
+            .collect();
+        let coordinate = self.coordinates();
+        for j in &self.joints {
+            if let Some(m) = j.mimic
+                && Self::own_angle(j)
+            {
+                angles.push(Angle {
+                    coordinate: coordinate[m.leader],
+                    multiplier: m.multiplier,
+                    offset: m.offset + j.offset,
+                });
+            }
+        }
+        angles
+    }
+
+    /// Whether joint `j`, a mimic joint, has an angle of its own in [`Robot::angles`]: a
+    /// revolute follower whose multiplier is not ±1.
+    pub(crate) fn own_angle(j: &Joint) -> bool {
+        j.kind == JointKind::Revolute && j.mimic.is_some_and(|m| m.multiplier.abs() != 1.0)
+    }
+
+    /// For every joint, the index of its independent coordinate (a follower: the one after
+    /// the independent joints before it; use its leader's).
+    fn coordinates(&self) -> Vec<usize> {
+        let mut k = 0;
+        self.joints
+            .iter()
+            .map(|j| {
+                let c = k;
+                if j.mimic.is_none() {
+                    k += 1;
+                }
+                c
+            })
+            .collect()
     }
 
     /// Every chain joint's coordinate from the independent ones: `S q + offsets`.

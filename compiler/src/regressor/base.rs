@@ -74,7 +74,7 @@ pub(crate) struct NotFinite(pub usize);
 /// The joint structure the sampled selection evaluates the columns with.
 pub(crate) struct Joints<'a> {
     pub dof: usize,
-    pub offsets: &'a [f64],
+    pub angles: &'a [crate::model::Angle],
     pub revolute: &'a [bool],
     /// How many parameters the torque the columns are derivatives of has.
     pub params: usize,
@@ -172,7 +172,7 @@ fn sampled_matrix(
     joints: &Joints<'_>,
     sample: &dyn Fn(usize) -> States,
 ) -> DMatrix<f64> {
-    let Joints { dof, offsets, revolute, params } = *joints;
+    let Joints { dof, angles, revolute, params } = *joints;
     let params = vec![f64::NAN; params];
     let roots: Vec<ExprId> = columns.iter().flatten().copied().collect();
     let tape = Tape::new(ar, &roots);
@@ -181,10 +181,7 @@ fn sampled_matrix(
     let mut out = vec![0.0; roots.len()];
     let mut scratch = Vec::new();
     for (s, (q, qd, qdd)) in states.iter().enumerate() {
-        let trig = |f: fn(f64) -> f64| -> Vec<f64> {
-            (0..dof).map(|i| if revolute[i] { f(q[i] + offsets[i]) } else { 0.0 }).collect()
-        };
-        let (sin, cos) = (trig(f64::sin), trig(f64::cos));
+        let (sin, cos) = crate::model::trig(angles, revolute, q);
         let st = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau: &[], params: &params };
         tape.eval(&st, &mut scratch, &mut out);
         for c in 0..columns.len() {

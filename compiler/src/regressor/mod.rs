@@ -79,8 +79,8 @@ pub struct Regressor {
     pub torque_with: Vec<ExprId>,
     /// `r_k`: each motor's gear row over its diagonal (see `params.rs`).
     pub rows: Vec<Vec<f64>>,
-    /// Each independent joint's angle offset.
-    pub offsets: Vec<f64>,
+    /// The angles `Var::Sin(k)`/`Var::Cos(k)` are of ([`Robot::angles`]).
+    pub angles: Vec<crate::model::Angle>,
     kinds: Vec<JointKind>,
     /// Every rigid standard column (for `standard_matrix`).
     columns_tape: Tape,
@@ -109,7 +109,7 @@ impl Regressor {
             });
         }
         ar.check()?;
-        let offsets: Vec<f64> = robot.independent().iter().map(|j| j.offset).collect();
+        let angles = robot.angles();
         let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
         let revolute: Vec<bool> = kinds.iter().map(|k| *k == JointKind::Revolute).collect();
         let rigid: Vec<usize> = (0..standard.len()).filter(|&s| columns[s].is_some()).collect();
@@ -117,7 +117,7 @@ impl Regressor {
             rigid.iter().map(|&s| columns[s].clone().unwrap_or_default()).collect();
         let sample = |count: usize| random_states(robot, count, 0x5eed);
         let structure =
-            base::Joints { dof: n, offsets: &offsets, revolute: &revolute, params: standard.len() };
+            base::Joints { dof: n, angles: &angles, revolute: &revolute, params: standard.len() };
         let deps = base::dependencies(&ar, &rigid_columns, &structure, &sample).map_err(
             |base::NotFinite(c)| RegressorError::NotFinite {
                 what: "column of",
@@ -188,7 +188,7 @@ impl Regressor {
             columns,
             torque_with,
             rows,
-            offsets,
+            angles,
             kinds,
             columns_tape,
             base_tape,
@@ -362,14 +362,8 @@ impl Regressor {
     }
 
     fn trig(&self, q: &[f64]) -> (Vec<f64>, Vec<f64>) {
-        let n = self.dof();
-        let (mut sin, mut cos) = (vec![0.0; n], vec![0.0; n]);
-        for i in 0..n {
-            if self.kinds[i] == JointKind::Revolute {
-                (sin[i], cos[i]) = (q[i] + self.offsets[i]).sin_cos();
-            }
-        }
-        (sin, cos)
+        let revolute: Vec<bool> = self.kinds.iter().map(|k| *k == JointKind::Revolute).collect();
+        crate::model::trig(&self.angles, &revolute, q)
     }
 }
 

@@ -26,6 +26,12 @@ pub enum ExpandError {
     /// The expressions alive at one time held more terms than the budget.
     #[error("the expansion held more than {0} terms at once")]
     OverBudget(usize),
+    /// A mimic joint's own angle (`sin(m q + c)` with `m` not ±1): the monomials are in the
+    /// joints' own sines and cosines only.
+    #[error(
+        "the sum-of-products form covers mimic joints with multipliers 1 and -1 only (a revolute follower with another multiplier has an angle of its own)"
+    )]
+    OwnAngle,
 }
 
 impl From<Overflow> for ExpandError {
@@ -70,6 +76,11 @@ pub fn expand_within(
         let p = match arena.nodes()[i] {
             Node::Const(bits) => Poly::constant(f64::from_bits(bits)),
             Node::Var(crate::expr::Var::Param(_)) => return Err(ExpandError::Parameter),
+            Node::Var(crate::expr::Var::Sin(j) | crate::expr::Var::Cos(j))
+                if usize::from(j) >= dof =>
+            {
+                return Err(ExpandError::OwnAngle);
+            }
             Node::Var(crate::expr::Var::Tau(_)) | Node::Recip(_) => {
                 return Err(ExpandError::NotPolynomial);
             }

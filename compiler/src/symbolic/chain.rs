@@ -28,8 +28,9 @@ pub(crate) struct SymJoint {
 
 /// Builds the symbolic chain; the joint variables enter as `S_k`, `C_k` (revolute) or
 /// `q_k` (prismatic), `qd_k`, `qdd_k` of the independent joint `k`. A mimic joint has no
-/// variables of its own: its motion is its leader's, scaled and offset (`sin`, `cos` of
-/// `±θ_leader + δ` by the angle-sum identities).
+/// coordinate of its own: its motion is its leader's, scaled and offset (`sin`, `cos` of
+/// `±θ_leader + δ` by the angle-sum identities; for another multiplier, those of its own
+/// entry of [`Robot::angles`]).
 pub(crate) fn chain(ar: &mut Arena, robot: &Robot) -> Vec<SymJoint> {
     let mut index = Vec::with_capacity(robot.joints.len());
     let mut k = 0u8;
@@ -37,6 +38,15 @@ pub(crate) fn chain(ar: &mut Arena, robot: &Robot) -> Vec<SymJoint> {
         index.push(k);
         if j.mimic.is_none() {
             k += 1;
+        }
+    }
+    // A follower with an angle of its own: its position in `Robot::angles`.
+    let mut own = vec![None; robot.joints.len()];
+    let mut next = k;
+    for (i, j) in robot.joints.iter().enumerate() {
+        if Robot::own_angle(j) {
+            own[i] = Some(next);
+            next += 1;
         }
     }
     robot
@@ -56,9 +66,11 @@ pub(crate) fn chain(ar: &mut Arena, robot: &Robot) -> Vec<SymJoint> {
             let (rm, p) = match j.kind {
                 JointKind::Revolute => {
                     let (s, c) = (ar.var(Var::Sin(v)), ar.var(Var::Cos(v)));
-                    let (s, c) = match j.mimic {
-                        None => (s, c),
-                        Some(mm) => {
+                    let (s, c) = match (j.mimic, own[i]) {
+                        (None, _) => (s, c),
+                        // sin and cos of m θ_l + δ, an angle of its own.
+                        (Some(_), Some(a)) => (ar.var(Var::Sin(a)), ar.var(Var::Cos(a))),
+                        (Some(mm), None) => {
                             // θ_f = m θ_l + δ, with θ = q + offset.
                             let delta = shift + j.offset - m * robot.joints[mm.leader].offset;
                             let (sd, cd) = crate::expr::exact_sin_cos(delta);

@@ -91,13 +91,8 @@ impl SymbolicEngine {
 
     /// One tape at one state.
     fn run(&self, tape: &Tape, q: &[f64], qd: &[f64], qdd: &[f64], tau: &[f64]) -> Vec<f64> {
-        let n = self.kinds.len();
-        let (mut sin, mut cos) = (vec![0.0; n], vec![0.0; n]);
-        for i in 0..n {
-            if self.kinds[i] == JointKind::Revolute {
-                (sin[i], cos[i]) = (q[i] + self.compiled.dynamics.offsets[i]).sin_cos();
-            }
-        }
+        let revolute: Vec<bool> = self.kinds.iter().map(|k| *k == JointKind::Revolute).collect();
+        let (sin, cos) = crate::model::trig(&self.compiled.dynamics.angles, &revolute, q);
         let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau, params: &[] };
         let mut out = vec![0.0; tape.outputs()];
         tape.eval(&state, &mut Vec::new(), &mut out);

@@ -41,8 +41,9 @@ pub struct SymbolicDynamics {
     pub jacobian0: Vec<Vec<ExprId>>,
     /// 4×4 world → tool.
     pub fkine: Vec<Vec<ExprId>>,
-    /// Each revolute joint's angle offset (`S_i = sin(q_i + offset_i)`).
-    pub offsets: Vec<f64>,
+    /// The angles `Var::Sin(k)`/`Var::Cos(k)` are of ([`Robot::angles`]): `S_k = sin(q_k +
+    /// offset_k)` for the independent joints, then the mimic joints' own angles.
+    pub angles: Vec<crate::model::Angle>,
     /// How long building took, seconds.
     pub build_seconds: f64,
 }
@@ -80,7 +81,7 @@ impl SymbolicDynamics {
             inertia,
             jacobian0,
             fkine,
-            offsets: robot.independent().iter().map(|j| j.offset).collect(),
+            angles: robot.angles(),
             build_seconds: start.elapsed().as_secs_f64(),
         })
     }

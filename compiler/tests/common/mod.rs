@@ -87,7 +87,33 @@ pub fn trees() -> Vec<(String, Robot)> {
         // The level joint (a mimic of the elbow) on the shoulder's other branch, and the
         // finger (a mimic of the screw) on the elbow's.
         tree("gripper_mimic.urdf", &[None, Some(0), Some(0), Some(2), Some(1)]),
+        own_angle(),
     ]
+}
+
+/// The gripper with its revolute follower at multiplier 0.7 (`sin(0.7 q + c)`: an angle of
+/// its own, not one of its leader's by the angle-sum identities), as a chain.
+pub fn own_angle() -> (String, Robot) {
+    let mut robot = robot("gripper_mimic.urdf");
+    let level = robot.joints.iter_mut().find(|j| j.name == "level_joint").expect("level_joint");
+    level.mimic.as_mut().expect("a follower").multiplier = 0.7;
+    robot.name = "gripper_own_angle".into();
+    ("gripper_mimic.urdf with the level joint at 0.7 times the elbow".into(), robot)
+}
+
+/// The sines and cosines a tape reads at `q`: of every angle of `Robot::angles` (the joints'
+/// `q + offset`, then the mimic joints' own), zero for a prismatic joint's.
+pub fn trig(robot: &Robot, q: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let independent = robot.independent();
+    robot
+        .angles()
+        .iter()
+        .enumerate()
+        .map(|(k, a)| match independent.get(k).map(|j| j.kind) {
+            Some(JointKind::Prismatic) => (0.0, 0.0),
+            _ => a.at(q).sin_cos(),
+        })
+        .unzip()
 }
 
 /// The joint range (or ±π rad, ±0.5 m without one).

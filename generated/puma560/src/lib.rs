@@ -53,8 +53,15 @@ pub const NV: usize = 6;
 pub const FLOATING: bool = false;
 
 /// The joints' names, in coordinate order (as the model file names them).
-pub const JOINT_NAMES: [&str; DOF] =
-    ["waist", "shoulder", "elbow", "wrist_roll", "wrist_pitch", "wrist_yaw"];
+#[rustfmt::skip]
+pub const JOINT_NAMES: [&str; DOF] = [
+    "waist",
+    "shoulder",
+    "elbow",
+    "wrist_roll",
+    "wrist_pitch",
+    "wrist_yaw",
+];
 
 /// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).
 #[allow(dead_code)]
