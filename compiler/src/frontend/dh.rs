@@ -1,12 +1,23 @@
 //! The DH YAML front end (`../shared/spec/model-format.md`): decode, validate, lower.
 //!
-//! Lowering, with `Cᵢ = Tx(aᵢ)·Rx(αᵢ)`:
-//! - standard DH, `ᵢ₋₁Aᵢ = Rz(θᵢ+q)·Tz(dᵢ)·Cᵢ`: joint `i` has origin `Cᵢ₋₁·Tz(dᵢ)` (revolute) or
-//!   `Cᵢ₋₁·Rz(θᵢ)` (prismatic), motion about/along z; the body frame is the DH frame before
-//!   `Cᵢ`, so the link's inertials are moved through `Cᵢ`, and `Cₙ` joins the tool transform;
-//! - modified DH, `ᵢ₋₁Aᵢ = Rx(αᵢ₋₁)·Tx(aᵢ₋₁)·Rz(θᵢ+q)·Tz(dᵢ)` (row `i` holds `aᵢ₋₁`, `αᵢ₋₁`):
-//!   origin `Rx(α)·Tx(a)·Tz(d)` (revolute) or `Rx(α)·Tx(a)·Rz(θ)` (prismatic); the body frame
-//!   is the MDH frame, inertials unchanged.
+//! Links are numbered in the file's order from 1; a link's `parent` (default: the link
+//! before) must come before it, so joint `i` of the model is link `i + 1` and its parent
+//! joint is the parent link's number − 1 (`None` for the base, 0). `flip` negates the joint
+//! axis and the offset: the DH variable becomes `−q + θ` (or `−q + d`), the Robotics
+//! Toolbox's `flip`, with no change to the model.
+//!
+//! Lowering, with `Cᵢ = Tx(aᵢ)·Rx(αᵢ)` and `p` the parent link:
+//! - standard DH, `ₚAᵢ = Rz(θᵢ+q)·Tz(dᵢ)·Cᵢ` from the parent's DH frame: joint `i` has origin
+//!   `Cₚ·Tz(dᵢ)` (revolute) or `Cₚ·Rz(θᵢ)` (prismatic; `Cₚ` the identity on the base),
+//!   motion about/along z; the body frame is the DH frame before `Cᵢ`, so the link's
+//!   inertials are moved through `Cᵢ`, and `Cₙ` of the last link (the tip) joins the tool
+//!   transform — on a tree, each child of link `i` takes `Cᵢ` into its origin, and a leaf
+//!   other than the tip keeps its `Cᵢ` only in its inertials;
+//! - modified DH, `ₚAᵢ = Rz(γᵢ)·Tz(bᵢ)·Rx(αᵢ)·Tx(aᵢ)·Rz(θᵢ+q)·Tz(dᵢ)` (Khalil–Kleinfinger;
+//!   without `gamma`/`b` Craig's step, row `i` holding `aᵢ₋₁`, `αᵢ₋₁`): origin
+//!   `Rz(γ)·Tz(b)·Rx(α)·Tx(a)·Tz(d)` (revolute) or `Rz(γ)·Tz(b)·Rx(α)·Tx(a)·Rz(θ)`
+//!   (prismatic), `Rz(γ)·Tz(b)` left out when both are zero; the body frame is the MDH
+//!   frame, inertials unchanged.
 
 use std::path::Path;
 
@@ -42,8 +53,8 @@ const TOP: &[&str] = &[
     "payload",
 ];
 const LINK: &[&str] = &[
-    "name", "joint", "a", "alpha", "d", "theta", "mass", "com", "inertia", "motor", "friction",
-    "limits",
+    "name", "parent", "joint", "a", "alpha", "d", "theta", "gamma", "b", "flip", "mass", "com",
+    "inertia", "motor", "friction", "limits",
 ];
 const MOTOR: &[&str] = &["Jm", "G", "Km", "Rm", "Lm", "Ki", "imax", "vmax", "encoder"];
 const FRICTION: &[&str] = &["viscous", "coulomb", "stiction", "B", "Tc"];
@@ -52,11 +63,18 @@ const LIMITS: &[&str] = &["q", "qd", "qdd", "torque"];
 /// One link as written, before lowering.
 struct DhLink {
     name: String,
+    /// The parent joint's index (the parent link's number − 1), `None` on the base.
+    parent: Option<usize>,
     kind: JointKind,
     a: f64,
     alpha: f64,
     d: f64,
     theta: f64,
+    /// Khalil's `γ` and `b` (modified DH only; zero when absent).
+    gamma: f64,
+    b: f64,
+    /// Whether the joint moves the other way (`−q + θ`, `−q + d`).
+    flip: bool,
     body: Inertial,
     motor: Option<Motor>,
     friction: Option<Friction>,
@@ -108,7 +126,7 @@ pub(crate) fn load(
     let mut links: Vec<DhLink> = Vec::with_capacity(items.len());
     for (i, item) in items.iter().enumerate() {
         let at = links_at.item(item, i);
-        let l = link(&at, i)?;
+        let l = link(&at, i, items.len(), convention)?;
         // The joint axis in the frame the inertia is written in: z_(i-1) seen from the
         // standard DH frame i, or z_i itself for modified DH.
         let axis = match convention {
@@ -159,7 +177,9 @@ fn lower(
 ) -> (Vec<Joint>, Pose) {
     let n = links.len();
     let mut joints = Vec::with_capacity(n);
-    let mut previous = Pose::identity(); // C_{i-1} for standard DH
+    // C_i of every link so far, for standard DH (the identity for modified DH): the constant
+    // part from each link's body frame to its DH frame, which its children start from.
+    let mut constant: Vec<Pose> = Vec::with_capacity(n);
     for (i, l) in links.into_iter().enumerate() {
         let mut body = l.body;
         if i + 1 == n
@@ -167,30 +187,42 @@ fn lower(
         {
             body = body.combined(p);
         }
-        let (origin, offset, body, next) = match convention {
+        let (origin, body, c) = match convention {
             Convention::Standard => {
                 let c = tx(l.a) * rx(l.alpha);
+                let from = l.parent.map_or_else(Pose::identity, |p| constant[p]);
                 let origin = match l.kind {
-                    JointKind::Revolute => previous * tz(l.d),
-                    JointKind::Prismatic => previous * rz(l.theta),
+                    JointKind::Revolute => from * tz(l.d),
+                    JointKind::Prismatic => from * rz(l.theta),
                 };
-                (origin, offset(&l), body.transformed(&c), c)
+                (origin, body.transformed(&c), c)
             }
             _ => {
                 let origin = match l.kind {
                     JointKind::Revolute => rx(l.alpha) * tx(l.a) * tz(l.d),
                     JointKind::Prismatic => rx(l.alpha) * tx(l.a) * rz(l.theta),
                 };
-                (origin, offset(&l), body, Pose::identity())
+                let origin = if l.gamma != 0.0 || l.b != 0.0 {
+                    rz(l.gamma) * tz(l.b) * origin
+                } else {
+                    origin
+                };
+                (origin, body, Pose::identity())
             }
         };
-        previous = next;
+        constant.push(c);
+        // Flipped: Rot(−z, q − θ) = Rot(z, θ − q), and Tz along −z likewise.
+        let (axis, offset) = if l.flip {
+            (-Vector3::z_axis(), -offset(&l))
+        } else {
+            (Vector3::z_axis(), offset(&l))
+        };
         joints.push(Joint {
             name: l.name,
             kind: l.kind,
-            parent: joints.len().checked_sub(1),
+            parent: l.parent,
             origin,
-            axis: Vector3::z_axis(),
+            axis,
             offset,
             body,
             motor: l.motor,
@@ -199,7 +231,9 @@ fn lower(
             mimic: None,
         });
     }
-    (joints, previous * tool)
+    // The tip is the last link: its C_n joins the tool.
+    let last = constant.last().copied().unwrap_or_else(Pose::identity);
+    (joints, last * tool)
 }
 
 fn offset(l: &DhLink) -> f64 {
@@ -275,11 +309,16 @@ fn pose(c: &Cursor<'_>) -> Result<Pose, ModelError> {
     Ok(xyz_rpy(xyz.unwrap_or_else(Vector3::zeros), rpy.unwrap_or_else(Vector3::zeros)))
 }
 
-fn link(c: &Cursor<'_>, i: usize) -> Result<DhLink, ModelError> {
+/// Link `i` (0-based) of `n`, in a file of `convention`.
+fn link(c: &Cursor<'_>, i: usize, n: usize, convention: Convention) -> Result<DhLink, ModelError> {
     let f = c.fields(LINK)?;
     let name = match f.get("name") {
         Some(n) => n.text()?.to_string(),
         None => format!("link{}", i + 1),
+    };
+    let parent = match f.get("parent") {
+        Some(p) => parent(&p, i, n)?,
+        None => i.checked_sub(1),
     };
     let joint_at = f.require("joint")?;
     let kind = match joint_at.text()? {
@@ -293,11 +332,86 @@ fn link(c: &Cursor<'_>, i: usize) -> Result<DhLink, ModelError> {
     let alpha = ang("alpha")?;
     let d = length("d")?;
     let theta = ang("theta")?;
+    if convention == Convention::Standard
+        && let Some(k) = ["gamma", "b"].into_iter().find(|k| f.get(k).is_some())
+    {
+        let at = f.get(k).expect("present");
+        return Err(at.error(
+            format!(
+                "`{k}` only in a modified-DH file (`convention: modified`, the \
+                 Khalil–Kleinfinger notation for trees)"
+            ),
+            format!("`{k}` in a standard-DH file"),
+        ));
+    }
+    let gamma = ang("gamma")?;
+    let b = length("b")?;
+    let flip = f.get("flip").map(|c| boolean(&c)).transpose()?.unwrap_or(false);
     let body = inertial(&f)?;
     let motor = f.get("motor").map(|c| motor(&c)).transpose()?;
     let friction = f.get("friction").map(|c| friction(&c)).transpose()?;
     let limits = f.get("limits").map(|c| limits(&c, kind)).transpose()?.unwrap_or_default();
-    Ok(DhLink { name, kind, a, alpha, d, theta, body, motor, friction, limits })
+    Ok(DhLink {
+        name,
+        parent,
+        kind,
+        a,
+        alpha,
+        d,
+        theta,
+        gamma,
+        b,
+        flip,
+        body,
+        motor,
+        friction,
+        limits,
+    })
+}
+
+/// The `parent` of link `i` (0-based) of `n`: a link number from 0 (the base) to `i` (the
+/// link before), as the parent joint's index.
+fn parent(c: &Cursor<'_>, i: usize, n: usize) -> Result<Option<usize>, ModelError> {
+    let expected = || {
+        if i == 0 {
+            "0, the base (the first link has no link before it to hang from)".to_string()
+        } else {
+            format!(
+                "a link number from 0 to {i} (0 = the base; links count from 1, and a parent \
+                 comes before its children in `links`)"
+            )
+        }
+    };
+    let NodeKind::Scalar { text, quoted: false } = &c.node.kind else {
+        return Err(c.error(expected(), c.describe()));
+    };
+    let Ok(p) = text.trim().parse::<u64>() else {
+        return Err(c.error(expected(), c.describe()));
+    };
+    let own = i as u64 + 1;
+    if p >= own {
+        let found = if p == own {
+            format!("`{p}`, this link itself")
+        } else if p <= n as u64 {
+            format!("`{p}`, a link after this one")
+        } else {
+            format!("`{p}`, but the file has {n} links")
+        };
+        return Err(c.error(expected(), found));
+    }
+    Ok((p as usize).checked_sub(1))
+}
+
+/// `true` or `false`.
+fn boolean(c: &Cursor<'_>) -> Result<bool, ModelError> {
+    match &c.node.kind {
+        NodeKind::Scalar { text, quoted: false } => match text.trim() {
+            "true" | "True" | "TRUE" => Ok(true),
+            "false" | "False" | "FALSE" => Ok(false),
+            _ => Err(c.error("`true` or `false`", c.describe())),
+        },
+        _ => Err(c.error("`true` or `false`", c.describe())),
+    }
 }
 
 /// `mass`, `com`, `inertia` of a link or payload mapping.
