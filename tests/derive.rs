@@ -52,7 +52,11 @@ struct Workcell;
 #[dynamics(model = "robots/gripper_mimic.urdf")]
 struct GripperMimic;
 
-const COVERED: [&str; 9] = [
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "robots/torso2.yaml")]
+struct Torso2;
+
+const COVERED: [&str; 10] = [
     "arm7.urdf",
     "cylindrical3.yaml",
     "gripper_mimic.urdf",
@@ -61,6 +65,7 @@ const COVERED: [&str; 9] = [
     "puma560.yaml",
     "puma560_mdh.yaml",
     "stanford.yaml",
+    "torso2.yaml",
     "workcell.urdf",
 ];
 
@@ -131,6 +136,7 @@ fn derived_code_equals_the_numeric_engine() {
         ChainSelection { base: Some("arm_base".into()), ..all() },
     );
     check::<3, _>(&GripperMimic, "gripper_mimic.urdf", all());
+    check::<7, _>(&Torso2, "torso2.yaml", all());
 }
 
 #[test]

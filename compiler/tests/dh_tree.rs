@@ -15,7 +15,7 @@ use std::path::Path;
 use nalgebra::{Matrix3, Point3, Rotation3, Translation3, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use symdyn_compiler::{JointKind, ModelError, Pose, Robot, load_str};
+use symdyn_compiler::{ChainSelection, JointKind, ModelError, Pose, Robot, load_str};
 
 const FILE: &str = "tree.yaml";
 
@@ -359,7 +359,7 @@ fn chain_files_are_the_same_robot_as_with_the_defaults_written_out() {
         let text = std::fs::read_to_string(&path).unwrap();
         let robot = parses(&text);
         if !robot.is_chain() {
-            continue;
+            continue; // a tree file (torso2.yaml), tested below
         }
         seen += 1;
         let modified = text.contains("convention: modified");
@@ -401,6 +401,65 @@ fn a_chain_is_the_tree_whose_parents_are_the_links_before() {
             for i in 0..6 {
                 close(&format!("link {}", i + 1), &model[i], &hand[i], 1e-12);
             }
+        }
+    }
+}
+
+// ---------------------------------------------------------------- robots/torso2.yaml
+
+#[test]
+fn torso2_loads_without_warnings_as_a_two_arm_tree() {
+    let path = common::robots_dir().join("torso2.yaml");
+    let (robot, warnings) =
+        symdyn_compiler::load_with_warnings(&path, &ChainSelection::default()).unwrap();
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert_eq!(robot.name, "torso2");
+    assert!(robot.description.is_some());
+    let parents: Vec<Option<usize>> = robot.joints.iter().map(|j| j.parent).collect();
+    assert_eq!(parents, [None, Some(0), Some(1), Some(2), Some(0), Some(4), Some(5)]);
+    assert!(!robot.is_chain());
+    assert_eq!(robot.leaves(), [3, 6]);
+    assert_eq!(robot.tip(), Some(6));
+    assert_eq!(robot.other_tips(), [3]);
+    assert!(robot.joints.iter().all(|j| j.limits.q.is_some() && j.body.mass > 0.0));
+    let flipped: Vec<&str> = robot
+        .joints
+        .iter()
+        .filter(|j| j.axis == -Vector3::z_axis())
+        .map(|j| j.name.as_str())
+        .collect();
+    assert_eq!(flipped, ["l_shoulder_flex", "l_elbow"]);
+
+    // The T-pose: the left hand (the tool) 0.2 + 0.3 + 0.25 m to the torso's -x, at the
+    // shoulders' height 0.4 + 0.45 m.
+    let q0 = [0.0; 7];
+    let frames = frames_of_model(&robot, &q0);
+    let hand = (frames[6] * robot.tool).translation.vector;
+    assert!((hand - Vector3::new(-0.75, 0.0, 0.85)).norm() < 1e-15, "{hand}");
+    let right = frames[3].translation.vector;
+    assert!((right - Vector3::new(0.5, 0.0, 0.85)).norm() < 1e-15, "{right}");
+
+    // The left arm mirrors the right (x of the torso frame negated) for the same angles.
+    let mirror = Matrix3::from_diagonal(&Vector3::new(-1.0, 1.0, 1.0));
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    for _ in 0..100 {
+        let mut q: Vec<f64> = (0..7)
+            .map(|i| {
+                let (lo, hi) = robot.joints[i].range();
+                rng.random_range(lo..hi)
+            })
+            .collect();
+        q.copy_within(1..4, 4);
+        let frames = frames_of_model(&robot, &q);
+        let torso = frames[0].inverse();
+        for (r, l) in [(1, 4), (2, 5), (3, 6)] {
+            let pr = (torso * frames[r]).translation.vector;
+            let pl = (torso * frames[l]).translation.vector;
+            assert!((mirror * pr - pl).norm() < 1e-14, "joint {r}: {pr} mirrors to {pl}?");
+            // A point on each forearm (and upper arm) mirrors too.
+            let ar = (torso * frames[r]) * Point3::new(0.1, 0.0, 0.0);
+            let al = (torso * frames[l]) * Point3::new(0.1, 0.0, 0.0);
+            assert!((mirror * ar.coords - al.coords).norm() < 1e-14, "joint {r}");
         }
     }
 }
