@@ -27,11 +27,11 @@ const fn bound(what: &'static str, unit: &'static str, max: f64) -> Bound {
     Bound { what, unit, max, min: 0.0 }
 }
 
-/// Lengths, offsets, centres of mass, origins and prismatic limits: 10 km, a hundred
-/// times the largest crane (about 100 m).
+/// Lengths (DH `a`, `d`, Khalil's `b`), offsets, centres of mass, origins and prismatic
+/// limits: 10 km, a hundred times the largest crane (about 100 m).
 pub(crate) const LENGTH: Bound = bound("a length", "m", 1e4);
-/// Angles (`alpha`, `theta`, `rpy`, revolute limits and offsets): about 1600 turns, more
-/// than any joint's range, where a double still resolves 2e-12 rad.
+/// Angles (`alpha`, `theta`, Khalil's `gamma`, `rpy`, revolute limits and offsets): about
+/// 1600 turns, more than any joint's range, where a double still resolves 2e-12 rad.
 pub(crate) const ANGLE: Bound = bound("an angle", "rad", 1e4);
 /// Masses: 1000 t, a hundred times the heaviest industrial robot (about 10 t).
 pub(crate) const MASS: Bound = bound("a mass", "kg", 1e6);
