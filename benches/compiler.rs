@@ -20,20 +20,28 @@ fn models() -> Vec<PathBuf> {
     v
 }
 
+/// The default selection, but arm7.urdf (a tree: a finger slides on link 5) as its arm, the
+/// chain to `tool0`, as these benchmarks have always measured it.
+fn selection(path: &std::path::Path) -> ChainSelection {
+    let arm7 = path.file_name().is_some_and(|n| n == "arm7.urdf");
+    let tips = if arm7 { vec!["tool0".to_string()] } else { Vec::new() };
+    ChainSelection { tips, allow_nonphysical: true, ..Default::default() }
+}
+
 fn compile(c: &mut Criterion) {
     let mut group = c.benchmark_group("compile");
     for path in models() {
         let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
         group.bench_function(format!("{name}/dags"), |b| {
             b.iter(|| {
-                let sel = ChainSelection { allow_nonphysical: true, ..Default::default() };
+                let sel = selection(&path);
                 let robot = load(&path, &sel).expect("model loads");
                 SymbolicDynamics::new(&robot).expect("fits the node limit")
             })
         });
         group.bench_function(format!("{name}/dags+expansion"), |b| {
             b.iter(|| {
-                let sel = ChainSelection { allow_nonphysical: true, ..Default::default() };
+                let sel = selection(&path);
                 let robot = load(&path, &sel).expect("model loads");
                 let d = SymbolicDynamics::new(&robot).expect("fits the node limit");
                 expand(&d.arena, &d.torque, robot.dof()).expect("expands")
@@ -51,7 +59,7 @@ fn package(c: &mut Criterion) {
         let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robots").join(file);
         group.bench_function(file, |b| {
             b.iter(|| {
-                let robot = load(&path, &ChainSelection::default()).expect("model loads");
+                let robot = load(&path, &selection(&path)).expect("model loads");
                 let culling = Peaks::from_limits(&robot)
                     .ok()
                     .and_then(|peaks| Some((peaks, thresholds(&robot, None, &[]).ok()?)));

@@ -49,7 +49,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if let Some(b) = &args.file.base {
         command += &format!(" --base {b}");
     }
-    if let Some(t) = &args.file.tip {
+    for t in &args.file.tips {
         command += &format!(" --tip {t}");
     }
     if args.file.allow_nonphysical {

@@ -7,18 +7,20 @@ use symdyn_compiler::{ChainSelection, Robot};
 
 use crate::Error;
 
-/// A model file and, for URDF, which chain to take out of it.
+/// A model file and, for URDF, which part of its tree to load.
 #[derive(Debug, clap::Args)]
 pub(crate) struct ModelFile {
     /// The robot: a DH YAML model or a URDF file.
     pub(crate) model: PathBuf,
-    /// URDF only: the link the chain starts from (default: the root link). Poses and
+    /// URDF only: the link the model starts from (default: the root link). Poses and
     /// gravity stay in the root link's frame.
     #[arg(long)]
     pub(crate) base: Option<String>,
-    /// URDF only: the link the chain ends at (default: the deepest leaf).
-    #[arg(long)]
-    pub(crate) tip: Option<String>,
+    /// URDF only, repeatable (`--tip a --tip b`): keep only the joints that support these
+    /// links, the others locked at zero; one --tip is a serial chain. Default: the whole
+    /// tree below the base.
+    #[arg(long = "tip", value_name = "LINK")]
+    pub(crate) tips: Vec<String>,
     /// URDF only: accept inertias that break the triangle inequality of principal moments.
     #[arg(long)]
     pub(crate) allow_nonphysical: bool,
@@ -29,7 +31,7 @@ impl ModelFile {
     pub(crate) fn selection(&self) -> ChainSelection {
         ChainSelection {
             base: self.base.clone(),
-            tip: self.tip.clone(),
+            tips: self.tips.clone(),
             allow_nonphysical: self.allow_nonphysical,
         }
     }

@@ -30,12 +30,14 @@ pub(crate) struct Args {
     /// Puma model's joint 1 (name `puma560…`) is trimmed to its Table 2.20 speed.
     #[arg(long)]
     model: Option<PathBuf>,
-    /// URDF only: the link the chain starts from (default: the root link).
+    /// URDF only: the link the model starts from (default: the root link).
     #[arg(long, requires = "model")]
     base: Option<String>,
-    /// URDF only: the link the chain ends at (default: the deepest leaf).
-    #[arg(long, requires = "model")]
-    tip: Option<String>,
+    /// URDF only, repeatable (`--tip a --tip b`): keep only the joints that support these
+    /// links, the others locked at zero; one --tip is a serial chain. Default: the whole
+    /// tree below the base.
+    #[arg(long = "tip", value_name = "LINK", requires = "model")]
+    tips: Vec<String>,
     /// URDF only: accept inertias that break the triangle inequality of principal moments.
     #[arg(long, requires = "model")]
     allow_nonphysical: bool,
@@ -79,7 +81,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         Some(p) => {
             let selection = symdyn_compiler::ChainSelection {
                 base: args.base.clone(),
-                tip: args.tip.clone(),
+                tips: args.tips.clone(),
                 allow_nonphysical: args.allow_nonphysical,
             };
             symdyn_compiler::load(p, &selection)?

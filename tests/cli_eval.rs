@@ -113,6 +113,11 @@ fn urdf_chains_take_base_and_tip() {
         "--json",
     ]);
     assert_eq!(v[0]["torque"].as_array().unwrap().len(), 3);
+    // --tip repeats: the hand's wrist, index finger and thumb (which follows the index
+    // finger's base), the middle finger locked: four independent joints.
+    let hand = ["eval", "robots/hand3.urdf", "--tip", "f1_tip", "--tip", "f3_tip"];
+    let v = json(&[&hand[..], &["--q", "0.1,0.2,0.3,0.4", "--json"]].concat());
+    assert_eq!(v[0]["torque"].as_array().unwrap().len(), 4);
     // A base below a moving joint is refused, naming the joint.
     fails_with(
         &["eval", "robots/arm7.urdf", "--base", "link3", "--q", "0,0,0,0"],

@@ -45,13 +45,15 @@ fn the_ops_table_sets_the_general_rne_beside_ours() {
 
 #[test]
 fn the_symbolic_engine_gives_the_numeric_engine_results() {
+    // arm7.urdf is a tree (a finger slides on link 5): its arm is the chain to `tool0`.
     for model in ["robots/puma560.yaml", "robots/stanford.yaml", "robots/arm7.urdf"] {
         let n = if model.ends_with("urdf") { 7 } else { 6 };
+        let tip: &[&str] = if model.ends_with("urdf") { &["--tip", "tool0"] } else { &[] };
         let q: Vec<String> = (0..n).map(|i| format!("{}", 0.3 * i as f64 - 0.7)).collect();
         let qd: Vec<String> = (0..n).map(|i| format!("{}", 0.5 - 0.2 * i as f64)).collect();
         let (q, qd) = (q.join(","), qd.join(","));
         let args = |engine: &'static str| {
-            vec![
+            let mut a = vec![
                 "eval".to_string(),
                 model.into(),
                 "--q".into(),
@@ -63,7 +65,9 @@ fn the_symbolic_engine_gives_the_numeric_engine_results() {
                 "--engine".into(),
                 engine.into(),
                 "--json".into(),
-            ]
+            ];
+            a.extend(tip.iter().map(|s| s.to_string()));
+            a
         };
         let run = |engine| {
             let a = args(engine);

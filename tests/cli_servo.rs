@@ -138,10 +138,10 @@ fn computed_torque_runs_any_model_file() {
     fails(&[&stanford[..], &["--amplitude", "10"]].concat(), "give the targets with --to");
     fails(&[&stanford[..], &["--to", "1,2"]].concat(), "--to: expected 6");
     fails(&["servo", "--loop", "computed-torque", "--tip", "x"], "--model");
-    fails(
-        &["servo", "--loop", "computed-torque", "--model", "robots/external/panda.urdf"],
-        "--tip",
-    );
+    // --tip is repeatable and every one reaches the loader. (Without --tip the Panda once
+    // failed here, its deepest leaf ambiguous; the default is now the whole tree.)
+    let panda = ["servo", "--loop", "computed-torque", "--model", "robots/external/panda.urdf"];
+    fails(&[&panda[..], &["--tip", "panda_hand_tcp", "--tip", "nope"]].concat(), "\"nope\"");
 }
 
 #[test]

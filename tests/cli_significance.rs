@@ -103,21 +103,21 @@ fn the_same_seed_gives_the_same_report() {
 
 #[test]
 fn missing_limits_are_a_clear_error_and_nominal_values_fix_it() {
-    let out = symdyn(&["significance", "robots/arm7.urdf", "--samples", "100"]);
+    // arm7.urdf is a tree (a finger slides on link 5): its arm is the chain to `tool0`.
+    let arm = ["robots/arm7.urdf", "--tip", "tool0"];
+    let out = symdyn(&[&["significance"][..], &arm, &["--samples", "100"]].concat());
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("links[0].limits.qdd") && err.contains("--nominal-qd"), "{err}");
-    let v = json(&[
-        "significance",
-        "robots/arm7.urdf",
-        "--samples",
-        "100",
-        "--nominal-qd",
-        "1,1,1,1,1,1,1",
-        "--nominal-qdd",
-        "2,2,2,2,2,2,2",
-        "--json",
-    ]);
+    let v = json(
+        &[
+            &["significance"][..],
+            &arm,
+            &["--samples", "100", "--nominal-qd", "1,1,1,1,1,1,1"],
+            &["--nominal-qdd", "2,2,2,2,2,2,2", "--json"],
+        ]
+        .concat(),
+    );
     assert_eq!(v["joints"].as_array().unwrap().len(), 7);
 }
 

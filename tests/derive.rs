@@ -36,8 +36,9 @@ struct Stanford;
 #[dynamics(model = "robots/cylindrical3.yaml")]
 struct Cylindrical3;
 
+/// arm7.urdf is a tree (a finger slides on link 5): its arm is the chain to `tool0`.
 #[derive(Debug, Clone, Copy, Dynamics)]
-#[dynamics(model = "robots/arm7.urdf")]
+#[dynamics(model = "robots/arm7.urdf", tip = "tool0")]
 struct Arm7;
 
 #[derive(Debug, Clone, Copy, Dynamics)]
@@ -52,10 +53,18 @@ struct Workcell;
 #[dynamics(model = "robots/gripper_mimic.urdf")]
 struct GripperMimic;
 
-const COVERED: [&str; 9] = [
+/// The hand's middle finger: the wrist and f2's two joints, the other fingers locked (the
+/// thumb follows the index finger, both locked). The whole tree is derived once the
+/// dynamics are the tree's.
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "robots/hand3.urdf", tip = "f2_tip")]
+struct Hand3Middle;
+
+const COVERED: [&str; 10] = [
     "arm7.urdf",
     "cylindrical3.yaml",
     "gripper_mimic.urdf",
+    "hand3.urdf",
     "planar2.yaml",
     "puma560.urdf",
     "puma560.yaml",
@@ -123,14 +132,21 @@ fn derived_code_equals_the_numeric_engine() {
     check::<2, _>(&Planar2, "planar2.yaml", all());
     check::<6, _>(&Stanford, "stanford.yaml", all());
     check::<3, _>(&Cylindrical3, "cylindrical3.yaml", all());
-    check::<7, _>(&Arm7, "arm7.urdf", all());
-    check::<5, _>(&Arm7Camera, "arm7.urdf", ChainSelection { tip: Some("camera".into()), ..all() });
+    let tool0 = ChainSelection { tips: vec!["tool0".into()], ..all() };
+    check::<7, _>(&Arm7, "arm7.urdf", tool0);
+    check::<5, _>(
+        &Arm7Camera,
+        "arm7.urdf",
+        ChainSelection { tips: vec!["camera".into()], ..all() },
+    );
     check::<3, _>(
         &Workcell,
         "workcell.urdf",
         ChainSelection { base: Some("arm_base".into()), ..all() },
     );
     check::<3, _>(&GripperMimic, "gripper_mimic.urdf", all());
+    let middle = ChainSelection { tips: vec!["f2_tip".into()], ..all() };
+    check::<3, _>(&Hand3Middle, "hand3.urdf", middle);
 }
 
 #[test]
@@ -225,12 +241,15 @@ fn every_derived_robot_and_its_interpreted_model_agree_bit_for_bit() {
     same_bits_as_interpreted::<2, _>(&Planar2, "planar2.yaml", all());
     same_bits_as_interpreted::<6, _>(&Stanford, "stanford.yaml", all());
     same_bits_as_interpreted::<3, _>(&Cylindrical3, "cylindrical3.yaml", all());
-    same_bits_as_interpreted::<7, _>(&Arm7, "arm7.urdf", all());
-    let camera = ChainSelection { tip: Some("camera".into()), ..all() };
+    let tool0 = ChainSelection { tips: vec!["tool0".into()], ..all() };
+    same_bits_as_interpreted::<7, _>(&Arm7, "arm7.urdf", tool0);
+    let camera = ChainSelection { tips: vec!["camera".into()], ..all() };
     same_bits_as_interpreted::<5, _>(&Arm7Camera, "arm7.urdf", camera);
     let workcell = ChainSelection { base: Some("arm_base".into()), ..all() };
     same_bits_as_interpreted::<3, _>(&Workcell, "workcell.urdf", workcell);
     same_bits_as_interpreted::<3, _>(&GripperMimic, "gripper_mimic.urdf", all());
+    let middle = ChainSelection { tips: vec!["f2_tip".into()], ..all() };
+    same_bits_as_interpreted::<3, _>(&Hand3Middle, "hand3.urdf", middle);
 }
 
 #[test]

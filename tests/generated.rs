@@ -38,10 +38,15 @@ fn the_committed_puma_crate_is_fresh() {
 #[test]
 fn building_twice_gives_byte_identical_crates() {
     let dir = tempfile::tempdir().unwrap();
+    // arm7.urdf is a tree (a finger slides on link 5): its arm is the chain to `tool0`.
     for model in ["robots/planar2.yaml", "robots/arm7.urdf", "robots/stanford.yaml"] {
         let (a, b) = (dir.path().join("a"), dir.path().join("b"));
         for out in [&a, &b] {
-            let run = symdyn(&["build", model, "--out", out.to_str().unwrap(), "--name", "robot"]);
+            let mut args = vec!["build", model, "--out", out.to_str().unwrap(), "--name", "robot"];
+            if model.ends_with("urdf") {
+                args.extend(["--tip", "tool0"]);
+            }
+            let run = symdyn(&args);
             assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
         }
         for file in FILES {
@@ -131,7 +136,8 @@ fn build_takes_the_culling_options() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("arm");
     let lib = |args: &[&str]| {
-        let mut a = vec!["build", "robots/arm7.urdf", "--out", out.to_str().unwrap(), "--force"];
+        let mut a = vec!["build", "robots/arm7.urdf", "--tip", "tool0"];
+        a.extend(["--out", out.to_str().unwrap(), "--force"]);
         a.extend_from_slice(args);
         let run = symdyn(&a);
         assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
@@ -151,7 +157,8 @@ fn build_takes_the_culling_options() {
     assert!(text.contains("| 1 | 20 % |"), "the doc table names the threshold");
     assert!(text.contains("--cull 0.2"), "the header's regeneration command keeps the options");
     // Nominal values that are wrong are an error, not a crate without torque_culled.
-    let a = ["build", "robots/arm7.urdf", "--out", out.to_str().unwrap(), "--force"];
+    let a =
+        ["build", "robots/arm7.urdf", "--tip", "tool0", "--out", out.to_str().unwrap(), "--force"];
     let run = symdyn(&[&a[..], &["--nominal-qd", "1,1", "--nominal-qdd", "2,2"]].concat());
     let err = String::from_utf8_lossy(&run.stderr);
     assert!(!run.status.success() && err.contains("--nominal-qd: expected 7 values"), "{err}");

@@ -45,7 +45,7 @@ fn allocations() -> usize {
 }
 
 #[derive(Dynamics)]
-#[dynamics(model = "robots/arm7.urdf")]
+#[dynamics(model = "robots/arm7.urdf", tip = "tool0")]
 struct Arm7;
 
 struct Puma;

@@ -63,7 +63,8 @@ def check(label, path, extra=(), lock=()):
 def main():
     root = os.path.join(os.path.dirname(__file__), "..", "..", "robots")
     worst = check("puma560.urdf", os.path.join(root, "puma560.urdf"), ["--allow-nonphysical"])
-    worst = max(worst, check("arm7.urdf", os.path.join(root, "arm7.urdf"), lock=["finger_joint"]))
+    worst = max(worst, check("arm7.urdf", os.path.join(root, "arm7.urdf"), ["--tip", "tool0"],
+                            lock=["finger_joint"]))
     for seed in (3, 8):
         text, _ = make_urdf(2 + seed % 7, seed)
         path = f"{TMP}/random{seed}.urdf"

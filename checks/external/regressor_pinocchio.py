@@ -73,7 +73,7 @@ def check(label, path, extra=(), lock=()):
 def main():
     root = os.path.join(os.path.dirname(__file__), "..", "..", "robots")
     ok = check("puma560.urdf", os.path.join(root, "puma560.urdf"), ["--allow-nonphysical"])
-    ok &= check("arm7.urdf", os.path.join(root, "arm7.urdf"), lock=["finger_joint"])
+    ok &= check("arm7.urdf", os.path.join(root, "arm7.urdf"), ["--tip", "tool0"], lock=["finger_joint"])
     ok &= check("workcell.urdf", os.path.join(root, "workcell.urdf"))
     for seed in (3, 7, 8):
         text, _ = make_urdf(2 + seed % 7, seed)

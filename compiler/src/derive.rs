@@ -2,7 +2,8 @@
 //!
 //! ```text
 //! #[derive(Dynamics)]
-//! #[dynamics(model = "puma560.yaml")]   // relative to CARGO_MANIFEST_DIR; base/tip for URDF,
+//! #[dynamics(model = "puma560.yaml")]   // relative to CARGO_MANIFEST_DIR; base/tip for URDF
+//!                                       // (tip = "a", tip = "b" as --tip a --tip b),
 //!                                       // allow_nonphysical = true as --allow-nonphysical,
 //!                                       // friction = true as build --friction
 //! struct Puma;
@@ -26,7 +27,7 @@ use crate::pipeline::{CompileOptions, Compiled, Dags};
 struct Attr {
     model: syn::LitStr,
     base: Option<String>,
-    tip: Option<String>,
+    tips: Vec<String>,
     allow_nonphysical: bool,
     friction: bool,
 }
@@ -37,7 +38,7 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
         if found.is_some() {
             return Err(syn::Error::new_spanned(attr, "only one #[dynamics(...)] attribute"));
         }
-        let (mut model, mut base, mut tip) = (None, None, None);
+        let (mut model, mut base, mut tips) = (None, None, Vec::new());
         let (mut allow_nonphysical, mut friction) = (false, false);
         attr.parse_nested_meta(|meta| {
             let value = || -> syn::Result<syn::LitStr> { meta.value()?.parse() };
@@ -46,7 +47,8 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
             } else if meta.path.is_ident("base") {
                 base = Some(value()?.value());
             } else if meta.path.is_ident("tip") {
-                tip = Some(value()?.value());
+                // Repeatable, as --tip: each one more link to keep.
+                tips.push(value()?.value());
             } else if meta.path.is_ident("allow_nonphysical") {
                 let flag: syn::LitBool = meta.value()?.parse()?;
                 allow_nonphysical = flag.value;
@@ -65,7 +67,7 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
                 "expected `model = \"path/to/robot.yaml\"` (relative to the crate's Cargo.toml)",
             )
         })?;
-        found = Some(Attr { model, base, tip, allow_nonphysical, friction });
+        found = Some(Attr { model, base, tips, allow_nonphysical, friction });
     }
     found.ok_or_else(|| {
         syn::Error::new_spanned(
@@ -90,7 +92,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     }
     let selection = ChainSelection {
         base: attr.base.clone(),
-        tip: attr.tip.clone(),
+        tips: attr.tips.clone(),
         allow_nonphysical: attr.allow_nonphysical,
     };
     let robot = load(&path, &selection).map_err(|e| {
@@ -291,6 +293,20 @@ mod tests {
         assert!(out.contains("< Self > :: torque_with (p , q , qd , qdd)"));
         assert!(out.contains("< Self > :: regressor (q , qd , qdd)"));
         assert!(out.contains("include_bytes !"));
+    }
+
+    #[test]
+    fn tip_may_be_given_several_times_as_the_cli_flag() {
+        let input: syn::DeriveInput = syn::parse_quote! {
+            #[dynamics(model = "robots/hand3.urdf", tip = "f1_tip", base = "base", tip = "f2_tip")]
+            struct Hand;
+        };
+        let attr = attribute(&input).unwrap();
+        assert_eq!(attr.tips, ["f1_tip", "f2_tip"]);
+        assert_eq!(attr.base.as_deref(), Some("base"));
+        let none: syn::DeriveInput =
+            syn::parse_quote! { #[dynamics(model = "robots/hand3.urdf")] struct Hand; };
+        assert!(attribute(&none).unwrap().tips.is_empty());
     }
 
     #[test]

@@ -754,7 +754,7 @@ fn file_that_does_not_exist() {
 #[test]
 fn tip_selection_on_a_dh_file() {
     let path = common::robots_dir().join("puma560.yaml");
-    let sel = ChainSelection { base: None, tip: Some("wrist_yaw".into()), ..Default::default() };
+    let sel = ChainSelection { base: None, tips: vec!["wrist_yaw".into()], ..Default::default() };
     let e = load(&path, &sel).expect_err("--tip needs URDF");
     assert_eq!(e.path, "");
     words(&e, &["URDF"], &["DH"]);
@@ -927,7 +927,7 @@ fn urdf_mimic_joint_whose_leader_is_off_the_chain_or_a_mimic() {
             ujoint("jl", "revolute", "base", "side", ""),
         ];
         parts.push(String::new());
-        let sel = ChainSelection { tip: Some("l2".into()), ..Default::default() };
+        let sel = ChainSelection { tips: vec!["l2".into()], ..Default::default() };
         let e = urdf_fails(&urdf(&parts), &sel);
         assert_eq!(e.path, r#"robot/joint[@name="j2"]/mimic"#, "{e}");
         words(&e, &["mimic"], &[what]);
@@ -1026,20 +1026,25 @@ fn forked() -> String {
 }
 
 #[test]
-fn urdf_ambiguous_deepest_leaf() {
-    let e = urdf_fails(&forked(), &ChainSelection::default());
-    assert_eq!(e.path, "--tip", "{e}");
-    words(&e, &["--tip", "`left`", "`right`"], &["`left`", "`right`"]);
+fn urdf_a_fork_loads_whole_and_a_tip_picks_a_branch() {
+    // Once the default was the deepest leaf, and this fork an error naming both leaves; the
+    // default is now the whole tree, siblings in file order.
+    let r = load_urdf_str(&forked(), "robot.urdf", &ChainSelection::default()).expect("a tree");
+    let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(names, ["j1", "jl", "jr"]);
+    let parents: Vec<Option<usize>> = r.joints.iter().map(|j| j.parent).collect();
+    assert_eq!(parents, [None, Some(0), Some(0)]);
 
-    let sel = ChainSelection { base: None, tip: Some("right".into()), ..Default::default() };
+    let sel = ChainSelection { base: None, tips: vec!["right".into()], ..Default::default() };
     let r = load_urdf_str(&forked(), "robot.urdf", &sel).expect("an explicit tip resolves it");
     let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
     assert_eq!(names, ["j1", "jr"]);
+    assert!(r.is_chain());
 }
 
 #[test]
 fn urdf_tip_that_does_not_exist() {
-    let sel = ChainSelection { base: None, tip: Some("hand".into()), ..Default::default() };
+    let sel = ChainSelection { base: None, tips: vec!["hand".into()], ..Default::default() };
     let e = urdf_fails(&forked(), &sel);
     assert_eq!(e.path, "--tip", "{e}");
     words(&e, &["`left`", "`base`"], &["hand"]);
@@ -1049,7 +1054,7 @@ fn urdf_tip_that_does_not_exist() {
 fn urdf_base_that_does_not_exist() {
     let sel = ChainSelection {
         base: Some("ground".into()),
-        tip: Some("left".into()),
+        tips: vec!["left".into()],
         ..Default::default()
     };
     let e = urdf_fails(&forked(), &sel);
@@ -1070,7 +1075,7 @@ fn urdf_tip_not_below_base() {
     ]);
     let sel = ChainSelection {
         base: Some("mount".into()),
-        tip: Some("other".into()),
+        tips: vec!["other".into()],
         ..Default::default()
     };
     let e = urdf_fails(&text, &sel);
@@ -1081,7 +1086,7 @@ fn urdf_tip_not_below_base() {
 fn urdf_base_below_a_moving_joint() {
     let sel = ChainSelection {
         base: Some("left".into()),
-        tip: Some("left".into()),
+        tips: vec!["left".into()],
         ..Default::default()
     };
     let e = urdf_fails(&forked(), &sel);
@@ -1617,7 +1622,7 @@ fn urdf_links_fixed_to_the_world_are_not_validated() {
         ujoint("ja", "fixed", "base", "antenna", ""),
         ujoint("j1", "revolute", "base", "l1", ""),
     ]);
-    let sel = ChainSelection { tip: Some("l1".into()), ..Default::default() };
+    let sel = ChainSelection { tips: vec!["l1".into()], ..Default::default() };
     load_urdf_str(&text, "robot.urdf", &sel).expect("the antenna never reaches the torques");
     // Hung on the moving link instead, it does.
     let text = text.replace(

@@ -182,13 +182,15 @@ fn jacobian(path: &[Step], q: &[f64]) -> DMatrix<f64> {
 #[test]
 fn arm7_matches_the_unmerged_tree() {
     let chain = ["a1", "a2", "a3", "a4", "a5", "a6", "a7"];
-    check("arm7.urdf", &chain, "tool0", ChainSelection::default());
+    // arm7 is a tree (a finger slides on link 5): the arm's chain is the one to `tool0`.
+    let sel = ChainSelection { tips: vec!["tool0".into()], ..Default::default() };
+    check("arm7.urdf", &chain, "tool0", sel);
 }
 
 #[test]
 fn arm7_to_the_camera_matches_the_unmerged_tree() {
     let chain = ["a1", "a2", "a3", "a4", "a5"];
-    let sel = ChainSelection { base: None, tip: Some("camera".into()), ..Default::default() };
+    let sel = ChainSelection { base: None, tips: vec!["camera".into()], ..Default::default() };
     // With the tip at the camera, link6 onwards hangs off the chain: locked at zero, kept.
     check("arm7.urdf", &chain, "camera", sel);
 }
@@ -227,13 +229,17 @@ fn a_chain_from_a_middle_base_starts_there() {
     let path = common::robots_dir().join("arm7.urdf");
     let sel = ChainSelection {
         base: Some("link3".into()),
-        tip: Some("link6".into()),
+        tips: vec!["link6".into()],
         ..Default::default()
     };
     let e = load(&path, &sel).unwrap_err();
     assert!(e.to_string().contains("below the revolute joint \"a3\""), "{e}");
-    // `pedestal` is fixed to the world: a chain from it is the whole arm.
-    let sel = ChainSelection { base: Some("pedestal".into()), ..Default::default() };
+    // `pedestal` is fixed to the world: a chain from it to `tool0` is the whole arm.
+    let sel = ChainSelection {
+        base: Some("pedestal".into()),
+        tips: vec!["tool0".into()],
+        ..Default::default()
+    };
     let r = load(&path, &sel).unwrap();
     let names: Vec<&str> = r.joints.iter().map(|j| j.name.as_str()).collect();
     assert_eq!(names, ["a1", "a2", "a3", "a4", "a5", "a6", "a7"]);

@@ -1,4 +1,4 @@
-//! Front ends: model files → [`Robot`]. DH/MDH YAML in `dh.rs`, URDF in `urdf.rs`; every
+//! Front ends: model files → [`Robot`]. DH/MDH YAML in `dh.rs`, URDF in `urdf/`; every
 //! number either reads is checked against its quantity's bound (`bounds.rs`) where it
 //! enters, so every later stage gets values whose products stay finite.
 
@@ -13,14 +13,15 @@ use std::path::Path;
 use crate::error::ModelError;
 use crate::model::Robot;
 
-/// Which serial chain to take out of a URDF tree: `--base` and `--tip` link names.
-/// `None` means the default (the root link; the deepest leaf).
+/// Which part of a URDF tree to load: the `--base` link and the `--tip` links. The default
+/// is the whole tree below the root link; tips keep only the joints that support them (one
+/// tip: a serial chain), the others locked at zero.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct ChainSelection {
-    /// The base link.
+    /// The base link (`None`: the root link).
     pub base: Option<String>,
-    /// The tip link.
-    pub tip: Option<String>,
+    /// The tip links (empty: every joint below the base).
+    pub tips: Vec<String>,
     /// Accept URDF inertias that break the triangle inequality of the principal moments
     /// (`--allow-nonphysical`); every other check still applies.
     pub allow_nonphysical: bool,
@@ -46,7 +47,7 @@ pub fn load_with_warnings(
     if is_urdf {
         return urdf::load(&text, path, selection).map(|r| (r, Vec::new()));
     }
-    if selection.base.is_some() || selection.tip.is_some() {
+    if selection.base.is_some() || !selection.tips.is_empty() {
         return Err(ModelError::new(
             path,
             "",

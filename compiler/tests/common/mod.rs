@@ -42,7 +42,13 @@ pub fn robot_files() -> Vec<PathBuf> {
 
 pub fn load_file(path: &Path) -> Robot {
     // The Puma's published link-3 inertia is no rigid body's (see errors.rs): accepted here.
-    let sel = ChainSelection { allow_nonphysical: true, ..Default::default() };
+    // arm7.urdf is a tree (a finger slides on link 5): these suites take its arm, the chain
+    // to `tool0`, as they did when a URDF's default was its deepest leaf.
+    let tips = match path.file_name().and_then(|n| n.to_str()) {
+        Some("arm7.urdf") => vec!["tool0".to_string()],
+        _ => Vec::new(),
+    };
+    let sel = ChainSelection { tips, allow_nonphysical: true, ..Default::default() };
     let robot =
         load(path, &sel).unwrap_or_else(|e| panic!("{} does not load: {e}", path.display()));
     assert!(robot.dof() > 0, "{} has no joints", path.display());

@@ -9,7 +9,9 @@ pub fn puma() -> symdyn_compiler::Robot {
 /// `robots/<file>` of the workspace, loaded, with `tip` chosen for a URDF.
 pub fn model(file: &str, tip: Option<&str>) -> symdyn_compiler::Robot {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
-    let selection =
-        symdyn_compiler::ChainSelection { tip: tip.map(str::to_string), ..Default::default() };
+    let selection = symdyn_compiler::ChainSelection {
+        tips: tip.into_iter().map(str::to_string).collect(),
+        ..Default::default()
+    };
     symdyn_compiler::load(&path, &selection).unwrap()
 }

@@ -1,25 +1,46 @@
-//! The URDF front end: a serial chain between a base and a tip link.
+//! The URDF front end: the kinematic tree below a base link, or the part of it that
+//! supports chosen tip links.
 //!
 //! `xml.rs` reads the dynamics' subset of the document (with positions); this file turns
-//! the link tree into one chain:
+//! the link tree into the model's tree of moving joints:
 //! - The world frame is the **root link's** frame, gravity `[0, 0, −9.81]` in it (the URDF,
 //!   ROS and Pinocchio convention). A `--base` below the root must hang from it by fixed
 //!   joints only; their transform becomes the model's `base` pose.
-//! - Fixed joints are merged away: a body reached through fixed joints becomes part of the
-//!   moving body before it (or of the ground, before the first moving joint, where its
-//!   inertial data never reaches the torques and is not read), and its transform joins the
-//!   next joint's origin (or the tool transform, after the last).
-//! - Everything else hanging off the chain (a gripper finger, the links past a chosen tip)
-//!   is locked at its joints' zero position and merged into the chain body it hangs from,
-//!   as Pinocchio's reduced models lock joints at the reference configuration.
-//! - A `<mimic>` joint on the chain follows its leader, `q = m·q_leader + offset`.
+//! - **Which joints.** Without `--tip`, every moving joint below the base (as Pinocchio's
+//!   `buildModelFromUrdf` loads the tree). With `--tip LINK` (repeatable), the joints that
+//!   support those links: the ones on the way from the base to each tip. Every other joint
+//!   below the base is locked at its zero position and its subtree merged into the body it
+//!   hangs from, as Pinocchio's `buildReducedModel` locks joints at the reference
+//!   configuration. One `--tip` is a serial chain.
+//! - **Numbering.** Depth-first from the base, a parent before its children; the children of
+//!   a link in the order their joints appear in the file (a joint reached through fixed
+//!   joints takes the place of the first fixed joint on the way to it), so every subtree is
+//!   a contiguous run. `Joint::parent` is the nearest moving ancestor (`None`: the base).
+//! - Fixed joints are merged away, on each branch: a body reached through fixed joints
+//!   becomes part of the moving body before it (or of the ground, before the first moving
+//!   joint of its branch, where its inertial data never reaches the torques and is not read),
+//!   and its transform joins the origin of each moving joint below it (or the tool
+//!   transform). A fixed branch that leads to no moving joint (and is not the tool's) is
+//!   merged whole, as a locked branch is.
+//! - **The tool** (`Robot::tool`, from the last joint's body, [`Robot::tip`]): with `--tip`,
+//!   the fixed transform to the tip link in that body (the body of the last joint always
+//!   holds one; when it holds several, the one given last). Without `--tip`, the fixed
+//!   transform to the body's deepest link (in fixed joints from the body's own link) when
+//!   one is deepest, else the identity: a chain ending in `tool0` keeps its tool; a body
+//!   with two fixed branches of the same depth names none.
+//! - A `<mimic>` joint follows its leader, `q = m·q_leader + offset`, on its own branch or
+//!   another (before or after it in the numbering). The leader is a moving joint of the
+//!   model that is itself no follower, of the follower's kind (a revolute follower with
+//!   `m = ±1`); a follower whose leader is locked, or a locked joint merged into a moving
+//!   body whose leader moves, is an error at its `<mimic>`.
+//! - At most `MAX_LINKS` (32) moving joints, followers included, counted before building.
 //! - Inertial data that enters the dynamics is checked: mass ≥ 0, inertia positive
 //!   semi-definite and (unless `allow_nonphysical`) its principal moments obeying the
 //!   triangle inequality, as no rigid body can break it.
 
 mod xml;
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 use std::path::Path;
 
 use nalgebra::{Unit, Vector3};
@@ -38,6 +59,28 @@ struct Tree<'a> {
     parent_joint: Vec<Option<usize>>,
     /// For each link, the joints of which it is the parent, in file order.
     child_joints: Vec<Vec<usize>>,
+}
+
+/// Which URDF joints the model is built along (the rest below the base are locked and
+/// merged), and the link that names the tool, when one is known before building.
+struct Selected {
+    kept: Vec<bool>,
+    tool: Option<usize>,
+}
+
+/// A link of the model's tree: the body it is part of (a model joint, `None` for the
+/// ground) and its pose in that body's frame.
+struct Placed {
+    link: usize,
+    body: Option<usize>,
+    pose: Pose,
+}
+
+/// The model's joints, each with its URDF `<mimic>`, and where every kept link went.
+struct Built<'a> {
+    joints: Vec<Joint>,
+    leaders: Vec<Option<&'a xml::MimicElement>>,
+    placed: Vec<Placed>,
 }
 
 fn pose(o: &Origin) -> Pose {
@@ -60,90 +103,36 @@ pub(crate) fn load(
         None => root,
     };
     let base_pose = tree.mount(base)?;
-    let tip = match &sel.tip {
-        Some(t) => tree.find(t, "--tip")?,
-        None => tree.deepest_leaf(base)?,
-    };
-
-    // The joints from base to tip.
-    let mut path = Vec::new();
-    let mut at = tip;
-    while at != base {
-        let Some(j) = tree.parent_joint[at] else {
-            return Err(err(
-                "--tip".into(),
-                &format!("--tip below --base `{}`", doc.links[base].name),
-                format!("link `{}` is not below it", doc.links[tip].name),
-            ));
-        };
-        path.push(j);
-        at = tree.link[doc.joints[j].parent.as_str()];
-    }
-    path.reverse();
-
-    let mut joints: Vec<Joint> = Vec::new();
-    let mut leaders: Vec<Option<&xml::MimicElement>> = Vec::new();
-    let mut acc = Pose::identity(); // from the current body's frame to the next joint's frame
-    for &j in &path {
-        let uj = &doc.joints[j];
-        let child = tree.link[uj.child.as_str()];
-        let origin = pose(&uj.origin);
-        let kind = match uj.kind {
-            JointType::Fixed => {
-                acc *= origin;
-                // Before the first moving joint the body is part of the ground.
-                if let Some(last) = joints.last_mut() {
-                    let merged = tree.subtree_inertial(child, &path)?.transformed(&acc);
-                    last.body = last.body.combined(&merged);
-                }
-                continue;
-            }
-            JointType::Revolute | JointType::Continuous => JointKind::Revolute,
-            JointType::Prismatic => JointKind::Prismatic,
-            other => {
-                return Err(uj.at.error(
-                    file,
-                    "a revolute, continuous, prismatic or fixed joint on the chain",
-                    format!("a {other:?} joint").to_lowercase(),
-                ));
-            }
-        };
-        let axis = uj.axis;
-        if axis.norm() < 1e-12 {
-            return Err(uj.axis_at.error(file, "a non-zero joint axis", format!("{axis:?}")));
+    let mut tips = Vec::new();
+    for t in &sel.tips {
+        let l = tree.find(t, "--tip")?;
+        if !tips.contains(&l) {
+            tips.push(l);
         }
-        let limits = limits(uj, file)?;
-        joints.push(Joint {
-            name: uj.name.clone(),
-            kind,
-            parent: joints.len().checked_sub(1),
-            origin: acc * origin,
-            axis: Unit::new_normalize(axis),
-            offset: 0.0,
-            body: tree.subtree_inertial(child, &path)?,
-            motor: None,
-            friction: None,
-            limits,
-            mimic: None,
-        });
-        leaders.push(uj.mimic.as_ref());
-        acc = Pose::identity();
     }
-    if joints.is_empty() {
-        return Err(err(
-            String::new(),
-            "at least one revolute, continuous or prismatic joint between base and tip",
-            format!("none between `{}` and `{}`", doc.links[base].name, doc.links[tip].name),
-        ));
-    }
-    tree.mimics(&path, &mut joints, &leaders)?;
-    if joints.len() > super::dh::MAX_LINKS {
+    let selected = if tips.is_empty() { tree.whole(base)? } else { tree.supporting(base, &tips)? };
+    // Counted before building: a file of a million joints is refused as quickly as any.
+    let moving = (doc.joints.iter().zip(&selected.kept))
+        .filter(|(j, kept)| **kept && j.kind != JointType::Fixed)
+        .count();
+    if moving > super::dh::MAX_LINKS {
         return Err(err(
             String::new(),
             &format!("at most {} moving joints", super::dh::MAX_LINKS),
-            format!("{}", joints.len()),
+            format!("{moving}"),
         ));
     }
+    let Built { mut joints, leaders, placed } = tree.build(base, &selected.kept)?;
+    let Some(last) = joints.len().checked_sub(1) else {
+        unreachable!("the selection holds a moving joint")
+    };
+    let in_last = |l: usize| placed.iter().find(|p| p.link == l && p.body == Some(last));
+    let tool_link = match selected.tool {
+        Some(l) => in_last(l),
+        None => tips.iter().rev().find_map(|&t| in_last(t)),
+    };
+    let tool = tool_link.map_or_else(Pose::identity, |p| p.pose);
+    tree.mimics(&mut joints, &leaders)?;
     let robot = Robot {
         name: crate_name(&doc.name),
         description: None,
@@ -151,7 +140,7 @@ pub(crate) fn load(
         world: format!("the frame of the URDF's root link `{}`", doc.links[root].name),
         gravity: Vector3::new(0.0, 0.0, -9.81),
         base: base_pose,
-        tool: acc,
+        tool,
         joints,
         coupling: None,
         cull: None,
@@ -327,62 +316,214 @@ impl<'a> Tree<'a> {
             .join(", ")
     }
 
-    /// The leaf farthest (in joints) from `base`; an error when several tie.
-    fn deepest_leaf(&self, base: usize) -> Result<usize, ModelError> {
-        let mut depth: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
-        let mut leaves = Vec::new();
-        let mut stack = vec![(base, 0usize)];
-        while let Some((l, d)) = stack.pop() {
-            let children = &self.child_joints[l];
-            if children.is_empty() {
-                depth.entry(d).or_default().push(l);
-                leaves.push(l);
-            }
-            for &j in children.iter().rev() {
-                stack.push((self.link[self.doc.joints[j].child.as_str()], d + 1));
-            }
-        }
-        let Some((_, deepest)) = depth.iter().next_back() else {
-            return Ok(base);
-        };
-        if deepest.len() > 1 {
-            leaves.sort_unstable();
-            return Err(ModelError::new(
-                self.file,
-                "--tip",
-                format!(
-                    "one deepest leaf link, or a choice with --tip (deepest: {})",
-                    self.names(deepest)
-                ),
-                format!("several leaves: {}", self.names(&leaves)),
-            ));
-        }
-        Ok(deepest[0])
+    /// The link a joint hangs from.
+    fn parent_link(&self, j: usize) -> usize {
+        self.link[self.doc.joints[j].parent.as_str()]
     }
 
-    /// The inertial of `link` with everything attached to it off `path` (moving joints locked
-    /// at zero), in `link`'s frame.
-    fn subtree_inertial(&self, link: usize, path: &[usize]) -> Result<Inertial, ModelError> {
+    /// The link a joint moves.
+    fn child_link(&self, j: usize) -> usize {
+        self.link[self.doc.joints[j].child.as_str()]
+    }
+
+    /// The joints below `link`, depth first, each after its parent, children in file order.
+    fn preorder(&self, link: usize) -> Vec<usize> {
+        let mut out = Vec::new();
+        let mut stack: Vec<usize> = self.child_joints[link].iter().rev().copied().collect();
+        while let Some(j) = stack.pop() {
+            out.push(j);
+            stack.extend(self.child_joints[self.child_link(j)].iter().rev());
+        }
+        out
+    }
+
+    /// No `--tip`: every moving joint below `base`, the fixed joints on the way to them, and
+    /// those on the way to the tool link (the last moving joint's deepest link, when one is
+    /// deepest). A fixed branch that leads to neither is left to be merged whole.
+    fn whole(&self, base: usize) -> Result<Selected, ModelError> {
+        let order = self.preorder(base);
+        let mut kept = vec![false; self.doc.joints.len()];
+        let mut leads = vec![false; self.doc.links.len()];
+        // Children before parents: a joint is kept if it moves or leads to one that does.
+        for &j in order.iter().rev() {
+            kept[j] = self.doc.joints[j].kind != JointType::Fixed || leads[self.child_link(j)];
+            leads[self.parent_link(j)] |= kept[j];
+        }
+        let Some(&last) =
+            order.iter().rev().find(|&&j| self.doc.joints[j].kind != JointType::Fixed)
+        else {
+            return Err(ModelError::new(
+                self.file,
+                "",
+                "at least one revolute, continuous or prismatic joint below the base",
+                format!("none below `{}`", self.doc.links[base].name),
+            ));
+        };
+        // Below the last moving joint every joint is fixed (a moving one would come later).
+        let body = self.child_link(last);
+        let mut deepest: Vec<usize> = vec![body];
+        let mut depth = 0;
+        let mut stack = vec![(body, 0usize)];
+        while let Some((l, d)) = stack.pop() {
+            if d > depth {
+                (depth, deepest) = (d, vec![l]);
+            } else if d == depth && l != body {
+                deepest.push(l);
+            }
+            for &j in self.child_joints[l].iter().rev() {
+                stack.push((self.child_link(j), d + 1));
+            }
+        }
+        let tool = match deepest.as_slice() {
+            [l] => {
+                let mut at = *l;
+                while at != body {
+                    let Some(j) = self.parent_joint[at] else { unreachable!("below the body") };
+                    kept[j] = true;
+                    at = self.parent_link(j);
+                }
+                Some(*l)
+            }
+            _ => None,
+        };
+        Ok(Selected { kept, tool })
+    }
+
+    /// `--tip`s: the joints on the way from `base` to each tip link.
+    fn supporting(&self, base: usize, tips: &[usize]) -> Result<Selected, ModelError> {
+        let mut kept = vec![false; self.doc.joints.len()];
+        for &tip in tips {
+            let mut at = tip;
+            let mut moving = false;
+            while at != base {
+                let Some(j) = self.parent_joint[at] else {
+                    return Err(ModelError::new(
+                        self.file,
+                        "--tip",
+                        format!("--tip below --base `{}`", self.doc.links[base].name),
+                        format!("link `{}` is not below it", self.doc.links[tip].name),
+                    ));
+                };
+                kept[j] = true;
+                moving |= self.doc.joints[j].kind != JointType::Fixed;
+                at = self.parent_link(j);
+            }
+            if !moving {
+                return Err(ModelError::new(
+                    self.file,
+                    "",
+                    "at least one revolute, continuous or prismatic joint between base and tip",
+                    format!(
+                        "none between `{}` and `{}`",
+                        self.doc.links[base].name, self.doc.links[tip].name
+                    ),
+                ));
+            }
+        }
+        Ok(Selected { kept, tool: None })
+    }
+
+    /// The model's joints along the kept joints below `base`, depth first: fixed joints
+    /// merged into the body before them (their transforms composed into the origins of the
+    /// moving joints below them), everything not kept locked and merged where it hangs.
+    fn build(&self, base: usize, kept: &[bool]) -> Result<Built<'a>, ModelError> {
+        let doc = self.doc;
+        let mut joints: Vec<Joint> = Vec::new();
+        let mut leaders = Vec::new();
+        let mut placed = vec![Placed { link: base, body: None, pose: Pose::identity() }];
+        // (joint, the body it hangs from, that body's frame → the joint's parent link frame)
+        let mut stack: Vec<(usize, Option<usize>, Pose)> = Vec::new();
+        let push = |stack: &mut Vec<_>, link: usize, body: Option<usize>, acc: Pose| {
+            for &j in self.child_joints[link].iter().rev() {
+                if kept[j] {
+                    stack.push((j, body, acc));
+                }
+            }
+        };
+        push(&mut stack, base, None, Pose::identity());
+        while let Some((j, body, acc)) = stack.pop() {
+            let uj = &doc.joints[j];
+            let child = self.child_link(j);
+            let origin = pose(&uj.origin);
+            let kind = match uj.kind {
+                JointType::Fixed => {
+                    let acc = acc * origin;
+                    // Before the first moving joint the body is part of the ground.
+                    if let Some(b) = body {
+                        let merged = self.subtree_inertial(child, kept)?.transformed(&acc);
+                        joints[b].body = joints[b].body.combined(&merged);
+                    }
+                    placed.push(Placed { link: child, body, pose: acc });
+                    push(&mut stack, child, body, acc);
+                    continue;
+                }
+                JointType::Revolute | JointType::Continuous => JointKind::Revolute,
+                JointType::Prismatic => JointKind::Prismatic,
+                other => {
+                    return Err(uj.at.error(
+                        self.file,
+                        "a revolute, continuous, prismatic or fixed joint (or --tip links that leave it locked)",
+                        format!("a {other:?} joint").to_lowercase(),
+                    ));
+                }
+            };
+            let axis = uj.axis;
+            if axis.norm() < 1e-12 {
+                return Err(uj.axis_at.error(
+                    self.file,
+                    "a non-zero joint axis",
+                    format!("{axis:?}"),
+                ));
+            }
+            let limits = limits(uj, self.file)?;
+            let index = joints.len();
+            joints.push(Joint {
+                name: uj.name.clone(),
+                kind,
+                parent: body,
+                origin: acc * origin,
+                axis: Unit::new_normalize(axis),
+                offset: 0.0,
+                body: self.subtree_inertial(child, kept)?,
+                motor: None,
+                friction: None,
+                limits,
+                mimic: None,
+            });
+            leaders.push(uj.mimic.as_ref());
+            placed.push(Placed { link: child, body: Some(index), pose: Pose::identity() });
+            push(&mut stack, child, Some(index), Pose::identity());
+        }
+        Ok(Built { joints, leaders, placed })
+    }
+
+    /// The inertial of `link` with everything attached to it by joints not kept (moving
+    /// joints locked at zero), in `link`'s frame.
+    fn subtree_inertial(&self, link: usize, kept: &[bool]) -> Result<Inertial, ModelError> {
         let mut total = self.link_inertial(link)?;
         for &j in &self.child_joints[link] {
-            if path.contains(&j) {
+            if kept[j] {
                 continue;
             }
             let uj = &self.doc.joints[j];
             // A `<mimic>` left on a fixed joint means nothing (urdfdom and Pinocchio skip it).
             if uj.kind != JointType::Fixed
                 && let Some(m) = &uj.mimic
-                && let Some(leader) = path.iter().find(|&&p| self.doc.joints[p].name == m.joint)
-                && self.doc.joints[*leader].kind != JointType::Fixed
+                && let Some(leader) = self.doc.joints.iter().position(|l| l.name == m.joint)
+                && kept[leader]
+                && self.doc.joints[leader].kind != JointType::Fixed
             {
                 return Err(m.at.error(
                     self.file,
-                    "no joint off the chain that mimics a joint on it (a serial chain cannot carry both branches)",
-                    format!("joint {:?} off the chain mimics chain joint {:?}", uj.name, m.joint),
+                    "no locked joint that mimics a moving one (a --tip below it keeps it moving)",
+                    format!(
+                        "joint {:?}, off the chain and locked at zero, mimics joint {:?}, which moves",
+                        uj.name, m.joint
+                    ),
                 ));
             }
-            let child = self.link[uj.child.as_str()];
-            let body = self.subtree_inertial(child, path)?.transformed(&pose(&uj.origin));
+            let child = self.child_link(j);
+            let body = self.subtree_inertial(child, kept)?.transformed(&pose(&uj.origin));
             total = total.combined(&body);
         }
         Ok(total)
@@ -420,11 +561,10 @@ impl<'a> Tree<'a> {
         Ok(local.transformed(&pose(&ui.origin)))
     }
 
-    /// Resolves the chain's `<mimic>` tags: a follower names an independent joint on the
-    /// chain.
+    /// Resolves the model's `<mimic>` tags: a follower names an independent joint of the
+    /// model, on its own branch or another.
     fn mimics(
         &self,
-        path: &[usize],
         joints: &mut [Joint],
         leaders: &[Option<&xml::MimicElement>],
     ) -> Result<(), ModelError> {
@@ -434,19 +574,19 @@ impl<'a> Tree<'a> {
             let Some(m) = m else { continue };
             let follower = joints[i].name.clone();
             let Some(&l) = index.get(m.joint.as_str()) else {
-                let found = if self.doc.joints.iter().any(|j| j.name == m.joint) {
-                    let fixed = path.iter().any(|&p| self.doc.joints[p].name == m.joint);
-                    if fixed {
+                let found = match self.doc.joints.iter().position(|j| j.name == m.joint) {
+                    Some(l) if self.doc.joints[l].kind == JointType::Fixed => {
                         format!("{:?}, a fixed joint", m.joint)
-                    } else {
-                        format!("{:?}, a joint off the chain", m.joint)
                     }
-                } else {
-                    format!("{:?}, which is not a joint of this robot", m.joint)
+                    Some(_) => format!(
+                        "{:?}, a joint off the chain, locked at zero (a --tip below it keeps it)",
+                        m.joint
+                    ),
+                    None => format!("{:?}, which is not a joint of this robot", m.joint),
                 };
                 return Err(m.at.error(
                     self.file,
-                    format!("joint {follower:?} to mimic a moving joint on the chain"),
+                    format!("joint {follower:?} to mimic a moving joint of the model"),
                     found,
                 ));
             };
