@@ -36,8 +36,9 @@ struct Stanford;
 #[dynamics(model = "robots/cylindrical3.yaml")]
 struct Cylindrical3;
 
+/// arm7.urdf is a tree (a finger slides on link 5): its arm is the chain to `tool0`.
 #[derive(Debug, Clone, Copy, Dynamics)]
-#[dynamics(model = "robots/arm7.urdf")]
+#[dynamics(model = "robots/arm7.urdf", tip = "tool0")]
 struct Arm7;
 
 #[derive(Debug, Clone, Copy, Dynamics)]
@@ -56,10 +57,23 @@ struct GripperMimic;
 #[dynamics(model = "robots/torso2.yaml")]
 struct Torso2;
 
-const COVERED: [&str; 10] = [
+/// The whole hand: the wrist and three fingers on separate branches, the thumb's base a
+/// follower of the index finger's.
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "robots/hand3.urdf")]
+struct Hand3;
+
+/// The hand's middle finger: the wrist and f2's two joints, the other fingers locked (the
+/// thumb follows the index finger, both locked).
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "robots/hand3.urdf", tip = "f2_tip")]
+struct Hand3Middle;
+
+const COVERED: [&str; 11] = [
     "arm7.urdf",
     "cylindrical3.yaml",
     "gripper_mimic.urdf",
+    "hand3.urdf",
     "planar2.yaml",
     "puma560.urdf",
     "puma560.yaml",
@@ -128,8 +142,13 @@ fn derived_code_equals_the_numeric_engine() {
     check::<2, _>(&Planar2, "planar2.yaml", all());
     check::<6, _>(&Stanford, "stanford.yaml", all());
     check::<3, _>(&Cylindrical3, "cylindrical3.yaml", all());
-    check::<7, _>(&Arm7, "arm7.urdf", all());
-    check::<5, _>(&Arm7Camera, "arm7.urdf", ChainSelection { tip: Some("camera".into()), ..all() });
+    let tool0 = ChainSelection { tips: vec!["tool0".into()], ..all() };
+    check::<7, _>(&Arm7, "arm7.urdf", tool0);
+    check::<5, _>(
+        &Arm7Camera,
+        "arm7.urdf",
+        ChainSelection { tips: vec!["camera".into()], ..all() },
+    );
     check::<3, _>(
         &Workcell,
         "workcell.urdf",
@@ -137,6 +156,9 @@ fn derived_code_equals_the_numeric_engine() {
     );
     check::<3, _>(&GripperMimic, "gripper_mimic.urdf", all());
     check::<7, _>(&Torso2, "torso2.yaml", all());
+    check::<6, _>(&Hand3, "hand3.urdf", all());
+    let middle = ChainSelection { tips: vec!["f2_tip".into()], ..all() };
+    check::<3, _>(&Hand3Middle, "hand3.urdf", middle);
 }
 
 #[test]
@@ -237,12 +259,17 @@ fn every_derived_robot_and_its_interpreted_model_agree_bit_for_bit() {
     same_bits_as_interpreted::<2, _>(&Planar2, "planar2.yaml", all());
     same_bits_as_interpreted::<6, _>(&Stanford, "stanford.yaml", all());
     same_bits_as_interpreted::<3, _>(&Cylindrical3, "cylindrical3.yaml", all());
-    same_bits_as_interpreted::<7, _>(&Arm7, "arm7.urdf", all());
-    let camera = ChainSelection { tip: Some("camera".into()), ..all() };
+    let tool0 = ChainSelection { tips: vec!["tool0".into()], ..all() };
+    same_bits_as_interpreted::<7, _>(&Arm7, "arm7.urdf", tool0);
+    let camera = ChainSelection { tips: vec!["camera".into()], ..all() };
     same_bits_as_interpreted::<5, _>(&Arm7Camera, "arm7.urdf", camera);
     let workcell = ChainSelection { base: Some("arm_base".into()), ..all() };
     same_bits_as_interpreted::<3, _>(&Workcell, "workcell.urdf", workcell);
     same_bits_as_interpreted::<3, _>(&GripperMimic, "gripper_mimic.urdf", all());
+    same_bits_as_interpreted::<7, _>(&Torso2, "torso2.yaml", all());
+    same_bits_as_interpreted::<6, _>(&Hand3, "hand3.urdf", all());
+    let middle = ChainSelection { tips: vec!["f2_tip".into()], ..all() };
+    same_bits_as_interpreted::<3, _>(&Hand3Middle, "hand3.urdf", middle);
 }
 
 #[test]
