@@ -93,11 +93,14 @@ fn current_mode_runs_into_voltage_saturation() {
 
 #[test]
 fn computed_torque_runs_any_model_file() {
-    // The Stanford arm and the Panda URDF as published, interpreted: one error column per
-    // joint, every joint to its default target.
+    // The Stanford arm and the Panda URDF as published, interpreted, and two fixed-base
+    // trees (the two-arm torso, the whole hand with its thumb following the index finger
+    // on another branch): one error column per joint, every joint to its default target.
     for (model, extra, n) in [
         ("robots/stanford.yaml", &[][..], 6),
         ("robots/external/panda.urdf", &["--tip", "panda_hand_tcp"][..], 7),
+        ("robots/torso2.yaml", &[][..], 7),
+        ("robots/hand3.urdf", &[][..], 6),
     ] {
         let mut a = vec!["servo", "--loop", "computed-torque", "--joint", "all", "--json"];
         a.extend(["--model", model]);
