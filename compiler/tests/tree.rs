@@ -136,3 +136,41 @@ fn a_chain_factors_from_the_base() {
         assert_eq!(Elimination::of(&common::robot(file)), Elimination::FromBase, "{file}");
     }
 }
+
+#[test]
+fn hyq_on_a_fixed_base_is_four_legs_whose_inertia_blocks_do_not_touch() {
+    use rand::SeedableRng;
+    let path = common::robots_dir().join("external/hyq.urdf");
+    let selection =
+        symdyn_compiler::ChainSelection { allow_nonphysical: true, ..Default::default() };
+    let robot = symdyn_compiler::load(&path, &selection).expect("HyQ loads");
+    assert_eq!(robot.dof(), 12);
+    assert_eq!(robot.leaves(), [2, 5, 8, 11], "one leaf per leg, depth-first");
+    let parents: Vec<Option<usize>> = robot.joints.iter().map(|j| j.parent).collect();
+    for leg in 0..4 {
+        assert_eq!(parents[3 * leg..3 * leg + 3], [None, Some(3 * leg), Some(3 * leg + 1)]);
+    }
+    let c = compiled(&robot);
+    let zero = c.dynamics.arena.zero();
+    for i in 0..12 {
+        for j in 0..12 {
+            assert_eq!(c.dynamics.inertia[i][j] == zero, i / 3 != j / 3, "M[{i}][{j}]");
+        }
+    }
+    // The symbolic engine against the numeric reference, the family included.
+    let symbolic = symdyn_compiler::SymbolicEngine::new(&robot).expect("compiles");
+    let numeric = symdyn_compiler::NumericEngine::new(&robot);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
+    for _ in 0..200 {
+        let (q, qd, qdd) = common::random_state(&robot, &mut rng);
+        let a = symbolic.evaluate(&q, &qd, &qdd).expect("evaluates");
+        let b = numeric.evaluate(&q, &qd, &qdd).expect("evaluates");
+        common::close("torque", a.torque.as_slice(), b.torque.as_slice(), 1e-12);
+        common::close("inertia", a.inertia.as_slice(), b.inertia.as_slice(), 1e-12);
+        common::close("jacobian0", a.jacobian0.as_slice(), b.jacobian0.as_slice(), 1e-12);
+        let f =
+            symbolic.family(&q, &qd, &qdd, Some(&a.torque.as_slice().to_vec())).expect("family");
+        let forward = f.forward.expect("a torque was given");
+        common::close("forward dynamics", forward.qdd.as_slice(), &qdd, 1e-9);
+    }
+}
