@@ -168,8 +168,7 @@ fn hyq_on_a_fixed_base_is_four_legs_whose_inertia_blocks_do_not_touch() {
         common::close("torque", a.torque.as_slice(), b.torque.as_slice(), 1e-12);
         common::close("inertia", a.inertia.as_slice(), b.inertia.as_slice(), 1e-12);
         common::close("jacobian0", a.jacobian0.as_slice(), b.jacobian0.as_slice(), 1e-12);
-        let f =
-            symbolic.family(&q, &qd, &qdd, Some(&a.torque.as_slice().to_vec())).expect("family");
+        let f = symbolic.family(&q, &qd, &qdd, Some(a.torque.as_slice())).expect("family");
         let forward = f.forward.expect("a torque was given");
         common::close("forward dynamics", forward.qdd.as_slice(), &qdd, 1e-9);
     }
