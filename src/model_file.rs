@@ -24,6 +24,11 @@ pub(crate) struct ModelFile {
     /// URDF only: accept inertias that break the triangle inequality of principal moments.
     #[arg(long)]
     pub(crate) allow_nonphysical: bool,
+    /// URDF only: a floating base (a free-flyer joint at the base link: `q` starts with
+    /// `x y z qx qy qz qw`, `qd` with the base's linear and angular velocity in its frame).
+    /// `symdyn eval --engine numeric` only, so far.
+    #[arg(long)]
+    pub(crate) floating: bool,
 }
 
 impl ModelFile {
@@ -33,11 +38,24 @@ impl ModelFile {
             base: self.base.clone(),
             tips: self.tips.clone(),
             allow_nonphysical: self.allow_nonphysical,
+            floating: self.floating,
         }
     }
 
-    /// Loads the model; warnings go to stderr as `warning: file:line:col: …` lines.
+    /// Loads the model for a command that computes fixed bases only (every one but
+    /// `eval --engine numeric`): `--floating` is refused, clearly.
     pub(crate) fn load(&self) -> Result<Robot, Error> {
+        if self.floating {
+            return Err(Error::msg(
+                "--floating: only `symdyn eval --engine numeric` computes a floating base so far (the compiled functions are being built)",
+            ));
+        }
+        self.load_any()
+    }
+
+    /// Loads the model, a floating base included; warnings go to stderr as
+    /// `warning: file:line:col: …` lines.
+    pub(crate) fn load_any(&self) -> Result<Robot, Error> {
         let (robot, warnings) =
             symdyn_compiler::load_with_warnings(&self.model, &self.selection())?;
         for w in warnings {

@@ -83,6 +83,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
                 base: args.base.clone(),
                 tips: args.tips.clone(),
                 allow_nonphysical: args.allow_nonphysical,
+                floating: false,
             };
             symdyn_compiler::load(p, &selection)?
         }

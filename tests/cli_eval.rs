@@ -269,3 +269,42 @@ fn the_derivative_family_agrees_between_the_engines_and_forward_inverts_torque()
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_floating_base_is_evaluated_by_the_numeric_engine_with_pinocchios_coordinates() {
+    // hand3: six independent joints; q = [x y z qx qy qz qw, joints], v six longer.
+    let q = "0.1,0.2,0.3,0,0,0.6,0.8,0.1,0.2,0.3,0.4,0.5,0.6";
+    let v = json(&["eval", "robots/hand3.urdf", "--floating", "--json", "--q", q]);
+    let r = &v[0];
+    let joints: Vec<&str> =
+        r["joints"].as_array().unwrap().iter().map(|j| j.as_str().unwrap()).collect();
+    assert_eq!(joints[0], "root_joint");
+    assert_eq!(joints.len(), 7);
+    assert_eq!(floats(&r["torque"]).len(), 12);
+    assert_eq!(r["inertia"].as_array().unwrap().len(), 12);
+    // At rest the base holds the whole weight: |f| = m g, whatever the orientation.
+    let f = floats(&r["gravity"]);
+    let weight = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+    assert!(weight > 1.0, "{weight}");
+    // A quaternion far from unit norm, the symbolic engine, the table and other commands:
+    // clear errors.
+    let far = "0,0,0,0,0,0,2,0,0,0,0,0,0";
+    fails_with(
+        &["eval", "robots/hand3.urdf", "--floating", "--json", "--q", far],
+        &["unit quaternion", "norm 2"],
+    );
+    let numeric_only = ["only `--engine numeric --json`"];
+    fails_with(&["eval", "robots/hand3.urdf", "--floating", "--q", q], &numeric_only);
+    fails_with(
+        &["eval", "robots/hand3.urdf", "--floating", "--json", "--engine", "symbolic", "--q", q],
+        &numeric_only,
+    );
+    fails_with(
+        &["ops", "robots/hand3.urdf", "--floating"],
+        &["--floating", "eval --engine numeric"],
+    );
+    fails_with(
+        &["eval", "robots/puma560.yaml", "--floating", "--json", "--q", q],
+        &["--floating only with a URDF"],
+    );
+}

@@ -94,6 +94,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         base: attr.base.clone(),
         tips: attr.tips.clone(),
         allow_nonphysical: attr.allow_nonphysical,
+        floating: false,
     };
     let robot = load(&path, &selection).map_err(|e| {
         // Name the file as the user wrote it, not by its absolute path.

@@ -46,6 +46,9 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
         match e {
             crate::pipeline::CompileError::NodeLimit(limit) => InterpretedError::NodeLimit(limit),
             crate::pipeline::CompileError::Regressor(e) => InterpretedError::Regressor(e),
+            crate::pipeline::CompileError::Floating => {
+                InterpretedError::Regressor(crate::regressor::RegressorError::Floating)
+            }
         }
     }
 }

@@ -11,7 +11,9 @@ use crate::{Evaluation, Family, Robot};
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EvaluationRecord {
     /// The independent joints' names, in coordinate order (the order of every vector and
-    /// of the matrices' rows and columns).
+    /// of the matrices' rows and columns); a floating base first, as one entry
+    /// `root_joint` (Pinocchio's name) for its seven configuration and six velocity
+    /// coordinates.
     pub joints: Vec<String>,
     /// The joint whose body carries the tool: what `jacobian0` and `fkine` are of.
     pub tip: Option<String>,
@@ -59,7 +61,13 @@ impl EvaluationRecord {
     pub fn new(robot: &Robot, e: &Evaluation, f: &Family) -> EvaluationRecord {
         let name = |i: usize| robot.joints[i].name.clone();
         EvaluationRecord {
-            joints: robot.independent().iter().map(|j| j.name.clone()).collect(),
+            joints: robot
+                .floating
+                .as_ref()
+                .map(|_| "root_joint".to_string())
+                .into_iter()
+                .chain(robot.independent().iter().map(|j| j.name.clone()))
+                .collect(),
             tip: robot.tip().map(name),
             tips_left_out: robot.other_tips().into_iter().map(name).collect(),
             torque_dq: rows(&f.torque_dq),

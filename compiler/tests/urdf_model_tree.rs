@@ -146,6 +146,7 @@ fn selection(base: Option<&str>, tips: &[&str]) -> ChainSelection {
         base: base.map(str::to_string),
         tips: tips.iter().map(|t| t.to_string()).collect(),
         allow_nonphysical: true,
+        floating: false,
     }
 }
 

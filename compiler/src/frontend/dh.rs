@@ -162,6 +162,7 @@ pub(crate) fn load(
         world: "the model's world frame (`base` places frame 0 in it)".into(),
         gravity,
         base,
+        floating: None,
         tool,
         joints,
         coupling,

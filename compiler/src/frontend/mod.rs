@@ -25,6 +25,9 @@ pub struct ChainSelection {
     /// Accept URDF inertias that break the triangle inequality of the principal moments
     /// (`--allow-nonphysical`); every other check still applies.
     pub allow_nonphysical: bool,
+    /// A floating base (`--floating`): a free-flyer joint between the world and the base
+    /// link, which becomes a body with its inertial data and everything fixed to it.
+    pub floating: bool,
 }
 
 /// Reads a robot from a file: URDF when the name ends in `.urdf` (or the text starts with
@@ -52,6 +55,14 @@ pub fn load_with_warnings(
             path,
             "",
             "--base/--tip only with a URDF model (a DH file is already one chain)",
+            "a DH YAML model",
+        ));
+    }
+    if selection.floating {
+        return Err(ModelError::new(
+            path,
+            "",
+            "--floating only with a URDF model (a DH model's floating base, `base: floating`, is not built yet)",
             "a DH YAML model",
         ));
     }

@@ -166,8 +166,12 @@ pub struct Robot {
     pub world: String,
     /// Gravitational acceleration in the world frame (m/s²).
     pub gravity: Vector3<f64>,
-    /// World → frame 0.
+    /// World → frame 0 (the identity for a floating base, whose pose is in `q`).
     pub base: Pose,
+    /// A floating base: a free-flyer joint between the world and frame 0 (Pinocchio's
+    /// `JointModelFreeFlyer`), carrying this body (in frame 0). `None`: frame 0 is fixed
+    /// where `base` puts it.
+    pub floating: Option<Inertial>,
     /// The tip body's frame ([`Robot::tip`]) → tool frame.
     pub tool: Pose,
     /// The joints, each after its parent (a chain: base to tip).
@@ -224,7 +228,20 @@ impl Robot {
         self.leaves().into_iter().filter(|&l| Some(l) != tip).collect()
     }
 
-    /// Number of independent joints: the length of `q` (mimic joints follow their leaders).
+    /// The length of the configuration `q`: seven for a floating base (`x y z`, then the
+    /// quaternion `qx qy qz qw`) and one per independent joint.
+    pub fn nq(&self) -> usize {
+        self.dof() + if self.floating.is_some() { 7 } else { 0 }
+    }
+
+    /// The length of the velocity, acceleration and force vectors: six for a floating base
+    /// (linear, then angular, in the base frame) and one per independent joint.
+    pub fn nv(&self) -> usize {
+        self.dof() + if self.floating.is_some() { 6 } else { 0 }
+    }
+
+    /// Number of independent joints (mimic joints follow their leaders): the length of `q`
+    /// on a fixed base.
     pub fn dof(&self) -> usize {
         self.joints.iter().filter(|j| j.mimic.is_none()).count()
     }

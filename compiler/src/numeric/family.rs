@@ -53,6 +53,49 @@ fn jacobian(x: &[f64], f: VectorFn<'_>) -> Result<DMatrix<f64>, StateError> {
 }
 
 impl NumericEngine<'_> {
+    /// `q` moved by `h` along tangent direction `k`: `q_k + h` on a fixed base; on a
+    /// floating base Pinocchio's `integrate` along a unit twist — a base translation `R h e_k`
+    /// (in the base's axes), a base rotation `R exp(h [e_k]×)` (renormalised), or a joint.
+    fn moved(&self, q: &[f64], k: usize, h: f64) -> Vec<f64> {
+        let mut out = q.to_vec();
+        if self.robot().floating.is_none() {
+            out[k] += h;
+            return out;
+        }
+        let quaternion = nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]);
+        let r = nalgebra::UnitQuaternion::from_quaternion(quaternion);
+        match k {
+            0..3 => {
+                let d = r * nalgebra::Vector3::from_fn(|i, _| if i == k { h } else { 0.0 });
+                for i in 0..3 {
+                    out[i] += d[i];
+                }
+            }
+            3..6 => {
+                let axis = nalgebra::Vector3::from_fn(|i, _| if i == k - 3 { h } else { 0.0 });
+                let turned = r * nalgebra::UnitQuaternion::from_scaled_axis(axis);
+                let c = turned.coords; // (i, j, k, w)
+                out[3..7].copy_from_slice(&[c[0], c[1], c[2], c[3]]);
+            }
+            _ => out[k + 1] += h,
+        }
+        out
+    }
+
+    /// Central differences of `f` at `q` in the tangent space: one column per velocity
+    /// coordinate.
+    fn tangent_jacobian(&self, q: &[f64], f: VectorFn<'_>) -> Result<DMatrix<f64>, StateError> {
+        let n = self.robot().nv();
+        let floating = self.robot().floating.is_some();
+        let mut columns = Vec::with_capacity(n);
+        for k in 0..n {
+            let x = if floating { if k < 6 { 0.0 } else { q[k + 1] } } else { q[k] };
+            let h = STEP * x.abs().max(1.0);
+            columns.push((f(&self.moved(q, k, h))? - f(&self.moved(q, k, -h))?) / (2.0 * h));
+        }
+        Ok(DMatrix::from_columns(&columns))
+    }
+
     /// Forward dynamics `M(q)⁻¹ (τ − C q̇ − G)`, armature included, friction not (NaN if `M`
     /// is not positive definite).
     pub fn forward_dynamics(
@@ -62,7 +105,7 @@ impl NumericEngine<'_> {
         tau: &[f64],
     ) -> Result<DVector<f64>, StateError> {
         self.check("tau", tau)?;
-        let n = q.len();
+        let n = self.robot().nv();
         let m = self.inertia(q)?;
         let h = self.torque(q, qd, &vec![0.0; n])?;
         let b = DVector::from_column_slice(tau) - h;
@@ -77,32 +120,39 @@ impl NumericEngine<'_> {
         qdd: &[f64],
         tau: Option<&[f64]>,
     ) -> Result<Family, StateError> {
-        let n = q.len();
+        let n = self.robot().nv();
         self.check("q", q)?;
         self.check("qd", qd)?;
         self.check("qdd", qdd)?;
-        let torque_dq = jacobian(q, &|x| self.torque(x, qd, qdd))?;
+        let torque_dq = self.tangent_jacobian(q, &|x| self.torque(x, qd, qdd))?;
         let torque_dqd = jacobian(qd, &|x| self.torque(q, x, qdd))?;
         let m = self.inertia(q)?;
         let inverse_inertia =
             m.clone().try_inverse().unwrap_or_else(|| DMatrix::from_element(n, n, f64::NAN));
-        // ∂M/∂q_k by central differences, then the Christoffel sums.
-        let mut dm = Vec::with_capacity(n);
-        for k in 0..n {
-            let h = STEP * q[k].abs().max(1.0);
-            let (mut a, mut b) = (q.to_vec(), q.to_vec());
-            a[k] += h;
-            b[k] -= h;
-            dm.push((self.inertia(&a)? - self.inertia(&b)?) / (2.0 * h));
-        }
-        let coriolis_matrix = DMatrix::from_fn(n, n, |i, j| {
-            (0..n).map(|k| 0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)]) * qd[k]).sum()
-        });
+        let coriolis_matrix = if self.robot().floating.is_some() {
+            // The base's velocity is a quasi-velocity, which the Christoffel symbols of M do
+            // not cover: C = ½ ∂(C q̇)/∂q̇, a factorisation with C q̇ right (Euler's theorem on
+            // the quadratic form).
+            jacobian(qd, &|x| self.coriolis(q, x))? * 0.5
+        } else {
+            // ∂M/∂q_k by central differences, then the Christoffel sums.
+            let mut dm = Vec::with_capacity(n);
+            for k in 0..n {
+                let h = STEP * q[k].abs().max(1.0);
+                let (mut a, mut b) = (q.to_vec(), q.to_vec());
+                a[k] += h;
+                b[k] -= h;
+                dm.push((self.inertia(&a)? - self.inertia(&b)?) / (2.0 * h));
+            }
+            DMatrix::from_fn(n, n, |i, j| {
+                (0..n).map(|k| 0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)]) * qd[k]).sum()
+            })
+        };
         let forward = match tau {
             None => None,
             Some(tau) => {
                 let qdd = self.forward_dynamics(q, qd, tau)?;
-                let dq = jacobian(q, &|x| self.forward_dynamics(x, qd, tau))?;
+                let dq = self.tangent_jacobian(q, &|x| self.forward_dynamics(x, qd, tau))?;
                 let dqd = jacobian(qd, &|x| self.forward_dynamics(q, x, tau))?;
                 Some(Forward { qdd, dq, dqd })
             }

@@ -7,13 +7,15 @@ mod rne;
 
 pub use family::{Family, Forward};
 
-use nalgebra::{DMatrix, DVector, Matrix4};
+use nalgebra::{DMatrix, DVector, Matrix4, Vector3};
 
-use crate::model::Robot;
+use crate::model::{Pose, Robot};
 
 /// A state whose length does not match the robot.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{what} has {found} values, expected {expected} (one per joint)")]
+#[error(
+    "{what} has {found} values, expected {expected} (one per joint; a floating base's q adds seven, its other vectors six)"
+)]
 pub struct StateError {
     /// Which vector (`q`, `qd`, `qdd` or `tau`).
     pub what: &'static str,
@@ -66,7 +68,8 @@ impl<'r> NumericEngine<'r> {
     }
 
     fn check(&self, what: &'static str, v: &[f64]) -> Result<(), StateError> {
-        let expected = self.robot.dof();
+        // The configuration has `nq` entries, every other vector `nv` (equal on a fixed base).
+        let expected = if what == "q" { self.robot.nq() } else { self.robot.nv() };
         if v.len() == expected {
             Ok(())
         } else {
@@ -74,28 +77,36 @@ impl<'r> NumericEngine<'r> {
         }
     }
 
-    /// Inverse dynamics `tau = M(q) qdd + C(q, qd) qd + G(q)`, armature included.
+    /// Inverse dynamics `tau = M(q) qdd + C(q, qd) qd + G(q)`, armature included. On a
+    /// floating base `q` is `[x y z qx qy qz qw, joints…]` (the quaternion normalised here),
+    /// `qd`, `qdd` and the result `nv` long, the base's six entries first.
     pub fn torque(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<DVector<f64>, StateError> {
         self.check("q", q)?;
         self.check("qd", qd)?;
         self.check("qdd", qdd)?;
-        let rigid = self.rne(q, qd, qdd, true);
-        Ok(rigid + &self.armature * DVector::from_column_slice(qdd))
+        let mut tau = self.rne(q, qd, qdd, true);
+        let k = self.robot.nv() - self.robot.dof();
+        let armature = &self.armature * DVector::from_column_slice(&qdd[k..]);
+        let mut joints = tau.rows_mut(k, self.robot.dof());
+        joints += armature;
+        Ok(tau)
     }
 
     /// Gravity torque `G(q)`.
     pub fn gravity(&self, q: &[f64]) -> Result<DVector<f64>, StateError> {
         self.check("q", q)?;
-        let zero = vec![0.0; q.len()];
+        let zero = vec![0.0; self.robot.nv()];
         Ok(self.rne(q, &zero, &zero, true))
     }
 
     /// The joint-space inertia matrix `M(q)`, armature included, one RNE per column.
     pub fn inertia(&self, q: &[f64]) -> Result<DMatrix<f64>, StateError> {
         self.check("q", q)?;
-        let n = q.len();
+        let n = self.robot.nv();
+        let k = n - self.robot.dof();
         let zero = vec![0.0; n];
-        let mut m = self.armature.clone();
+        let mut m = DMatrix::zeros(n, n);
+        m.view_mut((k, k), (n - k, n - k)).copy_from(&self.armature);
         let mut e = vec![0.0; n];
         for j in 0..n {
             e[j] = 1.0;
@@ -112,35 +123,91 @@ impl<'r> NumericEngine<'r> {
     pub fn coriolis(&self, q: &[f64], qd: &[f64]) -> Result<DVector<f64>, StateError> {
         self.check("q", q)?;
         self.check("qd", qd)?;
-        let zero = vec![0.0; q.len()];
+        let zero = vec![0.0; self.robot.nv()];
         Ok(self.rne(q, qd, &zero, false))
     }
 
     /// Forward kinematics, world → tool, as a homogeneous matrix.
     pub fn fkine(&self, q: &[f64]) -> Result<Matrix4<f64>, StateError> {
         self.check("q", q)?;
+        let (base, q) = self.base_pose(q);
         let q = self.robot.chain_coordinates(q);
-        Ok(kinematics::fkine(self.robot, &q).to_homogeneous())
+        Ok(kinematics::fkine(self.robot, &base, &q).to_homogeneous())
     }
 
-    /// The world-frame manipulator Jacobian of the tool frame origin, 6×n (vx vy vz wx wy wz).
+    /// The world-frame manipulator Jacobian of the tool frame origin, 6×nv (vx vy vz wx wy
+    /// wz); on a floating base its first six columns are the base's velocity (in its axes).
     pub fn jacobian0(&self, q: &[f64]) -> Result<DMatrix<f64>, StateError> {
         self.check("q", q)?;
-        let j = kinematics::jacobian0(self.robot, &self.robot.chain_coordinates(q));
-        Ok(match &self.selection {
+        let (base, joints) = self.base_pose(q);
+        let j = kinematics::jacobian0(self.robot, &base, &self.robot.chain_coordinates(joints));
+        let j = match &self.selection {
             Some(s) => j * s,
             None => j,
-        })
+        };
+        if self.robot.floating.is_none() {
+            return Ok(j);
+        }
+        // v_tool = R v_b + (R ω_b) × (p_tool − p_b), ω_tool = R ω_b.
+        let r = *base.rotation.matrix();
+        let d = kinematics::fkine(self.robot, &base, &self.robot.chain_coordinates(joints))
+            .translation
+            .vector
+            - base.translation.vector;
+        let mut out = DMatrix::zeros(6, self.robot.nv());
+        for k in 0..3 {
+            let axis = r.column(k).into_owned();
+            out.fixed_view_mut::<3, 1>(0, k).copy_from(&axis);
+            out.fixed_view_mut::<3, 1>(0, 3 + k).copy_from(&axis.cross(&d));
+            out.fixed_view_mut::<3, 1>(3, 3 + k).copy_from(&axis);
+        }
+        out.view_mut((0, 6), (6, self.robot.dof())).copy_from(&j);
+        Ok(out)
     }
 
-    /// The RNE of the whole chain at the state its independent coordinates give, its
+    /// The pose of frame 0 in the world (a floating base's from `q`, its quaternion
+    /// normalised) and the joints' part of `q`.
+    fn base_pose<'q>(&self, q: &'q [f64]) -> (Pose, &'q [f64]) {
+        if self.robot.floating.is_none() {
+            return (self.robot.base, q);
+        }
+        let quaternion = nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]);
+        let rotation = nalgebra::UnitQuaternion::from_quaternion(quaternion).to_rotation_matrix();
+        let translation = nalgebra::Translation3::new(q[0], q[1], q[2]);
+        (Pose::from_parts(translation, rotation), &q[7..])
+    }
+
+    /// The RNE of the whole tree at the state its independent coordinates give, its
     /// torques mapped back onto them (`Sᵀ τ`: a leader feels its followers' torques).
     fn rne(&self, q: &[f64], qd: &[f64], qdd: &[f64], gravity: bool) -> DVector<f64> {
         let r = self.robot;
-        let tau =
-            rne::rne(r, &r.chain_coordinates(q), &r.chain_rates(qd), &r.chain_rates(qdd), gravity);
+        let (pose, q) = self.base_pose(q);
+        let k = r.nv() - r.dof();
+        let base = r.floating.as_ref().map(|_| rne::Base {
+            rotation: *pose.rotation.matrix(),
+            v: Vector3::new(qd[0], qd[1], qd[2]),
+            w: Vector3::new(qd[3], qd[4], qd[5]),
+            a: Vector3::new(qdd[0], qdd[1], qdd[2]),
+            wd: Vector3::new(qdd[3], qdd[4], qdd[5]),
+        });
+        let (qd, qdd) = (&qd[k..], &qdd[k..]);
+        let tau = rne::rne(
+            r,
+            &r.chain_coordinates(q),
+            &r.chain_rates(qd),
+            &r.chain_rates(qdd),
+            gravity,
+            base.as_ref(),
+        );
         match &self.selection {
-            Some(s) => s.tr_mul(&tau),
+            Some(s) if k == 0 => s.tr_mul(&tau),
+            Some(s) => {
+                let joints = s.tr_mul(&tau.rows(k, tau.len() - k));
+                let mut out = DVector::zeros(k + joints.len());
+                out.rows_mut(0, k).copy_from(&tau.rows(0, k));
+                out.rows_mut(k, joints.len()).copy_from(&joints);
+                out
+            }
             None => tau,
         }
     }

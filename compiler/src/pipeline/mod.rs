@@ -55,6 +55,11 @@ pub enum CompileError {
     /// The regressor (of [`Dags::Grouped`]) refused the robot: a value that is not finite.
     #[error(transparent)]
     Regressor(RegressorError),
+    /// A floating base: only the numeric engine computes one so far.
+    #[error(
+        "a floating base is computed by the numeric engine only so far (the compiled functions are being built)"
+    )]
+    Floating,
 }
 
 impl From<RegressorError> for CompileError {
@@ -90,6 +95,9 @@ impl Compiled {
     /// when the regressor finds values that are not finite (a `Robot` built in code with
     /// magnitudes the front ends refuse).
     pub fn new(robot: &Robot, options: &CompileOptions) -> Result<Compiled, CompileError> {
+        if robot.floating.is_some() {
+            return Err(CompileError::Floating);
+        }
         let general = SymbolicDynamics::new(robot)?;
         let mut dynamics = general.clone();
         let regressor = match options.dags {

@@ -46,6 +46,9 @@ pub enum RegressorError {
         /// The standard or base parameter's name.
         parameter: String,
     },
+    /// A floating base: its regressor is not built yet.
+    #[error("a floating base has no regressor yet (the numeric engine computes its dynamics)")]
+    Floating,
 }
 
 /// A base parameter: a linear combination of standard parameters.
@@ -93,6 +96,9 @@ impl Regressor {
     /// The regressor of `robot`, with friction columns when `friction`. Fails, never
     /// panics, when the arena's node limit is hit or the model's values overflow.
     pub fn new(robot: &Robot, friction: bool) -> Result<Regressor, RegressorError> {
+        if robot.floating.is_some() {
+            return Err(RegressorError::Floating);
+        }
         let standard = params::standard(robot, friction);
         let mut ar = Arena::default();
         let joints = chain::chain(&mut ar, robot);

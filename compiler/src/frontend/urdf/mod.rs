@@ -76,11 +76,13 @@ struct Placed {
     pose: Pose,
 }
 
-/// The model's joints, each with its URDF `<mimic>`, and where every kept link went.
+/// The model's joints, each with its URDF `<mimic>`, where every kept link went, and the
+/// base link's body (with everything fixed or locked to it; read for a floating base only).
 struct Built<'a> {
     joints: Vec<Joint>,
     leaders: Vec<Option<&'a xml::MimicElement>>,
     placed: Vec<Placed>,
+    ground: Inertial,
 }
 
 fn pose(o: &Origin) -> Pose {
@@ -122,7 +124,8 @@ pub(crate) fn load(
             format!("{moving}"),
         ));
     }
-    let Built { mut joints, leaders, placed } = tree.build(base, &selected.kept)?;
+    let Built { mut joints, leaders, placed, ground } =
+        tree.build(base, &selected.kept, sel.floating)?;
     let Some(last) = joints.len().checked_sub(1) else {
         unreachable!("the selection holds a moving joint")
     };
@@ -139,7 +142,9 @@ pub(crate) fn load(
         convention: Convention::Urdf,
         world: format!("the frame of the URDF's root link `{}`", doc.links[root].name),
         gravity: Vector3::new(0.0, 0.0, -9.81),
-        base: base_pose,
+        // A floating base's pose is the configuration's: frame 0 is the base link's.
+        base: if sel.floating { Pose::identity() } else { base_pose },
+        floating: sel.floating.then_some(ground),
         tool,
         joints,
         coupling: None,
@@ -426,8 +431,12 @@ impl<'a> Tree<'a> {
     /// The model's joints along the kept joints below `base`, depth first: fixed joints
     /// merged into the body before them (their transforms composed into the origins of the
     /// moving joints below them), everything not kept locked and merged where it hangs.
-    fn build(&self, base: usize, kept: &[bool]) -> Result<Built<'a>, ModelError> {
+    fn build(&self, base: usize, kept: &[bool], floating: bool) -> Result<Built<'a>, ModelError> {
         let doc = self.doc;
+        // On a fixed base the ground's inertial data never reaches the torques and is not
+        // read; a floating base is a body like the others.
+        let mut ground =
+            if floating { self.subtree_inertial(base, kept)? } else { Inertial::zero() };
         let mut joints: Vec<Joint> = Vec::new();
         let mut leaders = Vec::new();
         let mut placed = vec![Placed { link: base, body: None, pose: Pose::identity() }];
@@ -452,6 +461,9 @@ impl<'a> Tree<'a> {
                     if let Some(b) = body {
                         let merged = self.subtree_inertial(child, kept)?.transformed(&acc);
                         joints[b].body = joints[b].body.combined(&merged);
+                    } else if floating {
+                        let merged = self.subtree_inertial(child, kept)?.transformed(&acc);
+                        ground = ground.combined(&merged);
                     }
                     placed.push(Placed { link: child, body, pose: acc });
                     push(&mut stack, child, body, acc);
@@ -494,7 +506,7 @@ impl<'a> Tree<'a> {
             placed.push(Placed { link: child, body: Some(index), pose: Pose::identity() });
             push(&mut stack, child, Some(index), Pose::identity());
         }
-        Ok(Built { joints, leaders, placed })
+        Ok(Built { joints, leaders, placed, ground })
     }
 
     /// The inertial of `link` with everything attached to it by joints not kept (moving

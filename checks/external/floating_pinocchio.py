@@ -1,0 +1,127 @@
+"""Floating bases: `symdyn eval --floating --engine numeric` against Pinocchio's
+`buildModelFromUrdf(path, JointModelFreeFlyer())` on random URDF trees and HyQ.
+
+Conventions are Pinocchio's: q = [x y z qx qy qz qw, joints...] (the base origin in the world
+and the unit quaternion world <- base), v = [linear, angular velocity of the base in its own
+frame, joint rates...], the base's generalised force the wrench on it in its frame; joints
+matched by name (symdyn's "joints" begin with "root_joint"). Compared: rnea, gravity, crba,
+nonLinearEffects, aba, computeMinverse, computeRNEADerivatives and computeABADerivatives (in
+the tangent space; symdyn's numeric engine by central differences there, about 1e-8),
+computeCoriolisMatrix as C·v, the tip's placement and LOCAL_WORLD_ALIGNED frame Jacobian.
+
+    cargo build --release && python3 checks/external/floating_pinocchio.py [-v]
+"""
+import json, math, os, subprocess, sys, tempfile
+import numpy as np
+import pinocchio as pin
+
+sys.path.insert(0, os.path.dirname(__file__))
+from trees_pinocchio import make_tree, tool_frame  # noqa: E402
+
+SYMDYN = os.environ.get("SYMDYN", "target/release/symdyn")
+TMP = tempfile.mkdtemp(prefix="symdyn-floating-")
+ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
+
+
+def check(label, path, tool, extra=()):
+    model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())
+    model.gravity.linear = np.array([0, 0, -9.81])
+    data = model.createData()
+    nv = model.nv
+    rng = np.random.default_rng(len(label))
+    neutral = ["0"] * 6 + ["1"] + ["0"] * (nv - 6)
+    out = subprocess.run([SYMDYN, "eval", path, "--floating", "--json", "--q", ",".join(neutral),
+                          *extra], capture_output=True, text=True)
+    if out.returncode != 0:
+        print(f"{label}: symdyn refused: {out.stderr.strip()}")
+        return math.inf
+    names = json.loads(out.stdout)[0]["joints"]
+    order = [model.getJointId(n) for n in names]
+    assert names[0] == "root_joint"
+    p = np.concatenate([np.arange(6)] + [[model.joints[j].idx_v] for j in order[1:]]).astype(int)
+    states = []
+    for _ in range(10):
+        quat = rng.normal(size=4); quat /= np.linalg.norm(quat)
+        qj = rng.uniform(-2, 2, nv - 6)
+        states.append({"q": list(rng.uniform(-1, 1, 3)) + list(quat) + list(qj),
+                       "qd": list(rng.uniform(-2, 2, nv)), "qdd": list(rng.uniform(-3, 3, nv)),
+                       "tau": list(rng.uniform(-5, 5, nv))})
+    sf = f"{TMP}/{label}.json"
+    json.dump(states, open(sf, "w"))
+    out = subprocess.run([SYMDYN, "eval", path, "--floating", "--json", "--states", sf, *extra],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        print(f"{label}: symdyn refused: {out.stderr.strip()}")
+        return math.inf
+    fid = model.getFrameId(tool)
+    worst = {}
+    for s, r in zip(states, json.loads(out.stdout)):
+        q = np.zeros(model.nq)
+        q[:7] = s["q"][:7]
+        for i, jid in enumerate(order[1:]):
+            jm = model.joints[jid]
+            x = s["q"][7 + i]
+            if jm.nq == 2:
+                q[jm.idx_q], q[jm.idx_q + 1] = math.cos(x), math.sin(x)
+            else:
+                q[jm.idx_q] = x
+        v, a, tau = np.zeros(nv), np.zeros(nv), np.zeros(nv)
+        v[p], a[p], tau[p] = s["qd"], s["qdd"], s["tau"]
+        vec = lambda x: np.asarray(x)[p]
+        mat = lambda x: np.asarray(x)[np.ix_(p, p)]
+        sym = lambda m: np.triu(m) + np.triu(m, 1).T
+        dq, dv, _ = (x.copy() for x in pin.computeRNEADerivatives(model, data, q, v, a))
+        adq, adv, _ = (x.copy() for x in pin.computeABADerivatives(model, data, q, v, tau))
+        cm = pin.computeCoriolisMatrix(model, data, q, v).copy()
+        pin.forwardKinematics(model, data, q)
+        pin.updateFramePlacements(model, data)
+        T = data.oMf[fid].homogeneous.copy()
+        J = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)[:, p]
+        for name, x, y, tol in [
+            ("torque", vec(pin.rnea(model, data, q, v, a)), r["torque"], 1e-9),
+            ("gravity", vec(pin.computeGeneralizedGravity(model, data, q)), r["gravity"], 1e-9),
+            ("inertia", mat(sym(pin.crba(model, data, q))), r["inertia"], 1e-9),
+            ("bias", vec(pin.nonLinearEffects(model, data, q, v)), np.add(r["coriolis"], r["gravity"]), 1e-9),
+            ("aba", vec(pin.aba(model, data, q, v, tau)), r["forward"], 1e-9),
+            ("Minverse", mat(sym(pin.computeMinverse(model, data, q))), r["inverse_inertia"], 1e-9),
+            ("rnea_dq", mat(dq), r["torque_dq"], 1e-6),
+            ("rnea_dv", mat(dv), r["torque_dqd"], 1e-6),
+            ("aba_dq", mat(adq), r["forward_dq"], 1e-6),
+            ("aba_dv", mat(adv), r["forward_dqd"], 1e-6),
+            ("coriolis_v", vec(cm @ v), np.asarray(r["coriolis_matrix"]) @ np.asarray(s["qd"]), 1e-6),
+            ("fkine", T, r["fkine"], 1e-9),
+            ("jacobian0", J, r["jacobian0"], 1e-9),
+        ]:
+            x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float).reshape(np.shape(x))
+            err = np.max(np.abs(x - y)) / max(1.0, np.max(np.abs(x)))
+            if err > tol and "-v" in sys.argv:
+                print(f"{label} {name}: {err:.2e}\n{x}\n{y}")
+            worst[name] = max(worst.get(name, (0.0, tol))[0], err), tol
+    print(f"{label:<10} nv {nv:>2}: " + " ".join(f"{k} {e:.0e}" for k, (e, _) in worst.items()))
+    return max(e / tol for e, tol in worst.values())
+
+
+def main():
+    worst = 0.0
+    for seed in range(12):
+        text, child = make_tree(3 + seed % 8, 100 + seed)
+        # A trunk with mass: a massless base link with one joint on it would make the base's
+        # rotation and that joint's the same motion of one body, and M singular.
+        trunk = ('<link name="base"><inertial><origin xyz="0.01 -0.02 0.03" rpy="0.1 0.2 0.3"/>'
+                 '<mass value="7.5"/><inertia ixx="0.2" ixy="0.01" ixz="-0.02" iyy="0.3" iyz="0.015" izz="0.25"/>'
+                 '</inertial></link>')
+        text = text.replace('<link name="base"/>', trunk)
+        path = f"{TMP}/t{seed}.urdf"
+        open(path, "w").write(text)
+        out = subprocess.run([SYMDYN, "eval", path, "--json", "--q", ",".join(["0"] * (3 + seed % 8)),
+                              "--allow-nonphysical"], capture_output=True, text=True)
+        tip = json.loads(out.stdout)[0]["tip"]
+        worst = max(worst, check(f"tree{seed}", path, tool_frame(child, tip), ["--allow-nonphysical"]))
+    hyq = os.path.join(ROOT, "robots", "external", "hyq.urdf")
+    worst = max(worst, check("hyq", hyq, "rh_foot", ["--allow-nonphysical"]))
+    print(f"worst error / tolerance: {worst:.1e}")
+    sys.exit(0 if worst < 1 else 1)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,189 @@
+//! Floating bases in the numeric reference engine (Pinocchio's free-flyer conventions:
+//! `q = [x y z qx qy qz qw, joints…]`, `v = [linear, angular velocity of the base in its
+//! frame, joint rates…]`), checked against what must hold whatever the formulation:
+//! - at rest the joints feel what the same robot bolted down at that pose feels, and the base
+//!   carries the whole weight, at the whole centre of mass;
+//! - `M` does not depend on where the base is or how it is turned;
+//! - the tool's velocity is `J v` (finite differences of `fkine` along the motion);
+//! - the kinetic energy `½ vᵀ M v` is the bodies' `½ m |v_c|² + ½ ωᵀ I ω`, with their
+//!   velocities from finite differences of their poses along the motion.
+//!
+//! Pinocchio itself is compared in `checks/external/floating_pinocchio.py`.
+
+mod common;
+
+use nalgebra::{DVector, Matrix3, Point3, Quaternion, UnitQuaternion, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use symdyn_compiler::{ChainSelection, NumericEngine, Pose, Robot, load};
+
+fn floating(file: &str) -> Robot {
+    let selection =
+        ChainSelection { floating: true, allow_nonphysical: true, ..Default::default() };
+    load(&common::robots_dir().join(file), &selection).expect("loads floating")
+}
+
+/// A random configuration: a base pose, a unit quaternion, joints in range.
+fn random_q(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    let mut q: Vec<f64> = (0..3).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let quat: Vector3<f64> = Vector3::from_fn(|_, _| rng.random_range(-1.0..1.0));
+    let w: f64 = rng.random_range(-1.0..1.0);
+    let norm = (quat.norm_squared() + w * w).sqrt();
+    q.extend([quat.x / norm, quat.y / norm, quat.z / norm, w / norm]);
+    q.extend(common::random_q(robot, rng));
+    q
+}
+
+fn base_pose(q: &[f64]) -> Pose {
+    let r = UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]));
+    Pose::from_parts(nalgebra::Translation3::new(q[0], q[1], q[2]), r.to_rotation_matrix())
+}
+
+/// `q` moved for `t` seconds at velocity `v` (first order in the base, exact enough for a
+/// central difference): position `+ R v t`, orientation `R exp(ω t)`, joints `+ q̇ t`.
+fn moved(q: &[f64], v: &[f64], t: f64) -> Vec<f64> {
+    let pose = base_pose(q);
+    let mut out = q.to_vec();
+    let d = pose.rotation * Vector3::new(v[0], v[1], v[2]) * t;
+    for i in 0..3 {
+        out[i] += d[i];
+    }
+    let r = UnitQuaternion::from_rotation_matrix(&pose.rotation)
+        * UnitQuaternion::from_scaled_axis(Vector3::new(v[3], v[4], v[5]) * t);
+    out[3..7].copy_from_slice(&[r.i, r.j, r.k, r.w]);
+    for (x, rate) in out[7..].iter_mut().zip(&v[6..]) {
+        *x += rate * t;
+    }
+    out
+}
+
+fn robots() -> Vec<(&'static str, Robot)> {
+    ["external/hyq.urdf", "hand3.urdf", "arm7.urdf"].map(|f| (f, floating(f))).into()
+}
+
+#[test]
+fn at_rest_the_joints_feel_the_bolted_down_robot_and_the_base_holds_the_weight() {
+    let mut rng = ChaCha8Rng::seed_from_u64(41);
+    for (name, robot) in robots() {
+        let engine = NumericEngine::new(&robot);
+        let body = robot.floating.expect("a floating base");
+        for _ in 0..50 {
+            let q = random_q(&robot, &mut rng);
+            let tau = engine.gravity(&q).unwrap();
+            // The same robot bolted down at that pose.
+            let mut fixed = robot.clone();
+            fixed.floating = None;
+            fixed.base = base_pose(&q);
+            let joints = NumericEngine::new(&fixed).gravity(&q[7..]).unwrap();
+            common::close(
+                &format!("{name}: joints"),
+                &tau.as_slice()[6..],
+                joints.as_slice(),
+                1e-12,
+            );
+            // The base holds up every body: f = −m Rᵀ g at the whole centre of mass.
+            let pose = base_pose(&q);
+            let (mut mass, mut moment) = (body.mass, body.com * body.mass);
+            let poses = body_poses(&robot, &q);
+            for (j, p) in robot.joints.iter().zip(&poses) {
+                let c = pose.inverse() * p * Point3::from(j.body.com);
+                mass += j.body.mass;
+                moment += c.coords * j.body.mass;
+            }
+            let up: Vector3<f64> = -(pose.rotation.inverse() * robot.gravity);
+            let f = up * mass;
+            let n = (moment / mass).cross(&f);
+            let want = [f.x, f.y, f.z, n.x, n.y, n.z];
+            common::close(&format!("{name}: base wrench"), &tau.as_slice()[..6], &want, 1e-12);
+        }
+    }
+}
+
+/// Each body's world pose, composed here from the joint transforms and the parents.
+fn body_poses(robot: &Robot, q: &[f64]) -> Vec<Pose> {
+    let mut poses: Vec<Pose> = Vec::new();
+    for (j, &(qi, _, _)) in robot.joints.iter().zip(&common::chain_state(robot, &q[7..])) {
+        let parent = j.parent.map_or(base_pose(q), |p| poses[p]);
+        poses.push(parent * j.transform(qi));
+    }
+    poses
+}
+
+#[test]
+fn the_inertia_matrix_does_not_depend_on_the_base_pose() {
+    let mut rng = ChaCha8Rng::seed_from_u64(42);
+    for (name, robot) in robots() {
+        let engine = NumericEngine::new(&robot);
+        for _ in 0..20 {
+            let q = random_q(&robot, &mut rng);
+            let mut other = random_q(&robot, &mut rng);
+            other[7..].copy_from_slice(&q[7..]);
+            let (a, b) = (engine.inertia(&q).unwrap(), engine.inertia(&other).unwrap());
+            common::close(name, a.as_slice(), b.as_slice(), 1e-12);
+        }
+    }
+}
+
+#[test]
+fn the_tool_moves_at_j_v_and_the_kinetic_energy_is_the_bodies() {
+    let mut rng = ChaCha8Rng::seed_from_u64(43);
+    let h = 1e-5;
+    for (name, robot) in robots() {
+        let engine = NumericEngine::new(&robot);
+        let n = robot.nv();
+        for _ in 0..20 {
+            let q = random_q(&robot, &mut rng);
+            let v: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let (a, b) = (moved(&q, &v, h), moved(&q, &v, -h));
+            // Tool velocity.
+            let (ta, tb) = (engine.fkine(&a).unwrap(), engine.fkine(&b).unwrap());
+            let dp = (ta.fixed_view::<3, 1>(0, 3) - tb.fixed_view::<3, 1>(0, 3)) / (2.0 * h);
+            let dr: Matrix3<f64> =
+                (ta.fixed_view::<3, 3>(0, 0) - tb.fixed_view::<3, 3>(0, 0)) / (2.0 * h);
+            let r = engine.fkine(&q).unwrap().fixed_view::<3, 3>(0, 0).into_owned();
+            let w = dr * r.transpose(); // [ω]×
+            let want = [dp[0], dp[1], dp[2], w[(2, 1)], w[(0, 2)], w[(1, 0)]];
+            let jv = engine.jacobian0(&q).unwrap() * DVector::from_column_slice(&v);
+            common::close(&format!("{name}: J v"), jv.as_slice(), &want, 1e-8);
+            // Kinetic energy, body by body (the base's body included).
+            let m = engine.inertia(&q).unwrap();
+            let vv = DVector::from_column_slice(&v);
+            let kinetic = 0.5 * vv.dot(&(&m * &vv));
+            let mut bodies: Vec<(Pose, Pose, Pose, &symdyn_compiler::Inertial)> = vec![(
+                base_pose(&q),
+                base_pose(&a),
+                base_pose(&b),
+                robot.floating.as_ref().expect("floating"),
+            )];
+            let (pq, pa, pb) =
+                (body_poses(&robot, &q), body_poses(&robot, &a), body_poses(&robot, &b));
+            for (k, j) in robot.joints.iter().enumerate() {
+                bodies.push((pq[k], pa[k], pb[k], &j.body));
+            }
+            let mut sum = 0.0;
+            for (p, pa, pb, body) in bodies {
+                let c = |x: &Pose| x * Point3::from(body.com);
+                let vc = (c(&pa) - c(&pb)) / (2.0 * h);
+                let dr = (pa.rotation.matrix() - pb.rotation.matrix()) / (2.0 * h);
+                let wx = dr * p.rotation.matrix().transpose();
+                let w = Vector3::new(wx[(2, 1)], wx[(0, 2)], wx[(1, 0)]);
+                let inertia = p.rotation.matrix() * body.inertia * p.rotation.matrix().transpose();
+                sum += 0.5 * body.mass * vc.norm_squared() + 0.5 * w.dot(&(inertia * w));
+            }
+            assert!((kinetic - sum).abs() <= 1e-7 * (1.0 + kinetic), "{name}: {kinetic} vs {sum}");
+        }
+    }
+}
+
+#[test]
+fn a_floating_state_has_seven_configuration_and_six_velocity_coordinates() {
+    let robot = floating("hand3.urdf");
+    assert_eq!((robot.nq(), robot.nv()), (robot.dof() + 7, robot.dof() + 6));
+    let engine = NumericEngine::new(&robot);
+    let e = engine.torque(&vec![0.0; robot.nv()], &vec![0.0; robot.nv()], &vec![0.0; robot.nv()]);
+    assert_eq!(e.unwrap_err().expected, robot.nq());
+    // The compiled pipeline says clearly that it does not cover floating bases yet.
+    let options = symdyn_compiler::CompileOptions::default();
+    let e = symdyn_compiler::Compiled::new(&robot, &options).unwrap_err();
+    assert_eq!(e, symdyn_compiler::CompileError::Floating);
+}
