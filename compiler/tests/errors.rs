@@ -1740,3 +1740,31 @@ fn urdf_root_errors_are_placed_at_the_robot_element() {
     assert_eq!(e.span, Some(Span { line: 2, col: 1 }), "{e}");
     words(&e, &["one root link"], &["`a`", "`b`"]);
 }
+
+#[test]
+fn urdf_limits_urdf_ignores_are_not_read() {
+    // sdformat writes ±1e16 for "unlimited": on a fixed joint (whose <limit> URDF ignores)
+    // and a continuous joint's lower/upper it must not stop the file; on a revolute joint
+    // it is still a bound no robot has.
+    let huge = r#"<limit lower="-1e+16" upper="1e+16" effort="0" velocity="0"/>"#;
+    let joint = |name: &str, kind: &str, parent: &str, child: &str| {
+        format!(
+            r#"<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>{huge}</joint>"#
+        )
+    };
+    let text = urdf(&[
+        ulink("base"),
+        ulink("l1"),
+        ulink("l2"),
+        ulink("rotor"),
+        ujoint("j1", "revolute", "base", "l1", ""),
+        joint("spin", "continuous", "l1", "l2"),
+        joint("rotor_mount", "fixed", "l2", "rotor"),
+    ]);
+    let r = load_urdf_str(&text, "robot.urdf", &ChainSelection::default()).expect("loads");
+    assert_eq!(r.dof(), 2);
+    assert_eq!(r.joints[1].limits.q, None, "a continuous joint has no range");
+    let text = urdf(&[ulink("base"), ulink("l1"), joint("j1", "revolute", "base", "l1")]);
+    let e = urdf_fails(&text, &ChainSelection::default());
+    assert!(e.path.ends_with("limit/@lower"), "{e}");
+}

@@ -332,10 +332,14 @@ impl Reader<'_, '_> {
         };
         // A position: a length on a prismatic joint, an angle on any other.
         let position = if kind == JointType::Prismatic { &LENGTH } else { &ANGLE };
-        let limit = match self.child(node, &at, "limit") {
+        // Read what URDF means: a fixed joint's `<limit>` is ignored, as are a continuous
+        // joint's `lower` and `upper` (sdformat writes ±1e16 there for "unlimited").
+        let bounded = matches!(kind, JointType::Revolute | JointType::Prismatic);
+        let moving = bounded || kind == JointType::Continuous;
+        let limit = match self.child(node, &at, "limit").filter(|_| moving) {
             Some((l, l_at)) => Some(LimitElement {
-                lower: self.number(l, &l_at, "lower", position)?,
-                upper: self.number(l, &l_at, "upper", position)?,
+                lower: if bounded { self.number(l, &l_at, "lower", position)? } else { None },
+                upper: if bounded { self.number(l, &l_at, "upper", position)? } else { None },
                 effort: self.number(l, &l_at, "effort", &TORQUE)?,
                 velocity: self.number(l, &l_at, "velocity", &SPEED)?,
                 at: l_at,
