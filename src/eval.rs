@@ -56,9 +56,9 @@ enum Engine {
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let robot = if args.file.floating {
-        if args.engine != Engine::Numeric || !args.json {
+        if !args.json {
             return Err(Error::msg(
-                "--floating: only `--engine numeric --json` computes a floating base so far (the compiled functions are being built)",
+                "--floating: the results of a floating base are printed with --json only, so far",
             ));
         }
         args.file.load_any()?

@@ -26,7 +26,7 @@ pub(crate) struct ModelFile {
     pub(crate) allow_nonphysical: bool,
     /// URDF only: a floating base (a free-flyer joint at the base link: `q` starts with
     /// `x y z qx qy qz qw`, `qd` with the base's linear and angular velocity in its frame).
-    /// `symdyn eval --engine numeric` only, so far.
+    /// `symdyn eval --json` only, so far.
     #[arg(long)]
     pub(crate) floating: bool,
 }
@@ -47,7 +47,7 @@ impl ModelFile {
     pub(crate) fn load(&self) -> Result<Robot, Error> {
         if self.floating {
             return Err(Error::msg(
-                "--floating: only `symdyn eval --engine numeric` computes a floating base so far (the compiled functions are being built)",
+                "--floating: only `symdyn eval --json` computes a floating base so far (its emitted functions are being built)",
             ));
         }
         self.load_any()

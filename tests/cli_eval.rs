@@ -293,16 +293,41 @@ fn a_floating_base_is_evaluated_by_the_numeric_engine_with_pinocchios_coordinate
         &["eval", "robots/hand3.urdf", "--floating", "--json", "--q", far],
         &["unit quaternion", "norm 2"],
     );
-    let numeric_only = ["only `--engine numeric --json`"];
-    fails_with(&["eval", "robots/hand3.urdf", "--floating", "--q", q], &numeric_only);
-    fails_with(
-        &["eval", "robots/hand3.urdf", "--floating", "--json", "--engine", "symbolic", "--q", q],
-        &numeric_only,
-    );
-    fails_with(
-        &["ops", "robots/hand3.urdf", "--floating"],
-        &["--floating", "eval --engine numeric"],
-    );
+    fails_with(&["eval", "robots/hand3.urdf", "--floating", "--q", q], &["--json only"]);
+    fails_with(&["ops", "robots/hand3.urdf", "--floating"], &["only `symdyn eval --json`"]);
+    // Both engines agree (the symbolic one exact, the numeric one's family by differences).
+    let tau = "1,2,3,0.1,0.2,0.3,0.5,0.4,0.3,0.2,0.1,0.05";
+    let args = |engine| {
+        let floating = ["eval", "robots/hand3.urdf", "--floating", "--json", "--q", q];
+        let mut a: Vec<&str> = floating.to_vec();
+        a.extend(["--qd", tau, "--tau", tau, "--engine", engine]);
+        json(&a)
+    };
+    let (a, b) = (&args("numeric")[0], &args("symbolic")[0]);
+    for (key, tol) in [
+        ("torque", 1e-12),
+        ("inertia", 1e-12),
+        ("fkine", 1e-12),
+        ("jacobian0", 1e-12),
+        ("forward", 1e-10),
+        ("inverse_inertia", 1e-10),
+        ("torque_dq", 1e-6),
+        ("torque_dqd", 1e-6),
+        // Central differences of a solve at the light hand's large accelerations.
+        ("forward_dq", 1e-4),
+        ("forward_dqd", 1e-4),
+    ] {
+        fn flat(v: &serde_json::Value, out: &mut Vec<f64>) {
+            match v {
+                serde_json::Value::Array(a) => a.iter().for_each(|x| flat(x, out)),
+                x => out.push(x.as_f64().expect("a number")),
+            }
+        }
+        let (mut x, mut y) = (Vec::new(), Vec::new());
+        flat(&a[key], &mut x);
+        flat(&b[key], &mut y);
+        common::close(key, &y, &x, tol);
+    }
     fails_with(
         &["eval", "robots/puma560.yaml", "--floating", "--json", "--q", q],
         &["--floating only with a URDF"],

@@ -23,7 +23,14 @@ TMP = tempfile.mkdtemp(prefix="symdyn-floating-")
 ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 
 
+ENGINES = ("numeric", "symbolic")
+
+
 def check(label, path, tool, extra=()):
+    return max(check_engine(label, path, tool, engine, extra) for engine in ENGINES)
+
+
+def check_engine(label, path, tool, engine, extra):
     model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())
     model.gravity.linear = np.array([0, 0, -9.81])
     data = model.createData()
@@ -48,8 +55,8 @@ def check(label, path, tool, extra=()):
                        "tau": list(rng.uniform(-5, 5, nv))})
     sf = f"{TMP}/{label}.json"
     json.dump(states, open(sf, "w"))
-    out = subprocess.run([SYMDYN, "eval", path, "--floating", "--json", "--states", sf, *extra],
-                         capture_output=True, text=True)
+    out = subprocess.run([SYMDYN, "eval", path, "--floating", "--json", "--states", sf,
+                          "--engine", engine, *extra], capture_output=True, text=True)
     if out.returncode != 0:
         print(f"{label}: symdyn refused: {out.stderr.strip()}")
         return math.inf
@@ -97,7 +104,10 @@ def check(label, path, tool, extra=()):
             if err > tol and "-v" in sys.argv:
                 print(f"{label} {name}: {err:.2e}\n{x}\n{y}")
             worst[name] = max(worst.get(name, (0.0, tol))[0], err), tol
-    print(f"{label:<10} nv {nv:>2}: " + " ".join(f"{k} {e:.0e}" for k, (e, _) in worst.items()))
+    if engine == "symbolic":  # exact: the derivatives too
+        for k in ("rnea_dq", "rnea_dv", "aba_dq", "aba_dv", "coriolis_v"):
+            worst[k] = worst[k][0], 1e-9
+    print(f"{label:<10} {engine:<8} nv {nv:>2}: " + " ".join(f"{k} {e:.0e}" for k, (e, _) in worst.items()))
     return max(e / tol for e, tol in worst.values())
 
 

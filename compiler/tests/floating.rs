@@ -182,8 +182,55 @@ fn a_floating_state_has_seven_configuration_and_six_velocity_coordinates() {
     let engine = NumericEngine::new(&robot);
     let e = engine.torque(&vec![0.0; robot.nv()], &vec![0.0; robot.nv()], &vec![0.0; robot.nv()]);
     assert_eq!(e.unwrap_err().expected, robot.nq());
-    // The compiled pipeline says clearly that it does not cover floating bases yet.
-    let options = symdyn_compiler::CompileOptions::default();
+    // The grouped (emitted) functions say clearly that they do not cover floating bases yet.
+    let options = symdyn_compiler::CompileOptions {
+        dags: symdyn_compiler::Dags::Grouped,
+        ..Default::default()
+    };
     let e = symdyn_compiler::Compiled::new(&robot, &options).unwrap_err();
     assert_eq!(e, symdyn_compiler::CompileError::Floating);
+}
+
+#[test]
+fn the_symbolic_dags_of_a_floating_base_are_the_numeric_engines() {
+    let mut rng = ChaCha8Rng::seed_from_u64(44);
+    for (name, robot) in robots() {
+        let numeric = NumericEngine::new(&robot);
+        let symbolic = symdyn_compiler::SymbolicEngine::new(&robot).expect("compiles");
+        let n = robot.nv();
+        for _ in 0..30 {
+            let q = random_q(&robot, &mut rng);
+            let v: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let a: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let (x, y) =
+                (numeric.evaluate(&q, &v, &a).unwrap(), symbolic.evaluate(&q, &v, &a).unwrap());
+            for (what, p, s) in [
+                ("torque", x.torque.as_slice(), y.torque.as_slice()),
+                ("gravity", x.gravity.as_slice(), y.gravity.as_slice()),
+                ("coriolis", x.coriolis.as_slice(), y.coriolis.as_slice()),
+                ("inertia", x.inertia.as_slice(), y.inertia.as_slice()),
+                ("jacobian0", x.jacobian0.as_slice(), y.jacobian0.as_slice()),
+                ("fkine", x.fkine.as_slice(), y.fkine.as_slice()),
+            ] {
+                common::close(&format!("{name}: {what}"), s, p, 1e-12);
+            }
+            let tau = x.torque.as_slice();
+            let (fx, fy) = (
+                numeric.family(&q, &v, &a, Some(tau)).unwrap(),
+                symbolic.family(&q, &v, &a, Some(tau)).unwrap(),
+            );
+            let (gx, gy) = (fx.forward.unwrap(), fy.forward.unwrap());
+            common::close(&format!("{name}: forward dynamics"), gy.qdd.as_slice(), &a, 1e-9);
+            for (what, p, s, tol) in [
+                ("∂τ/∂q", fx.torque_dq.as_slice(), fy.torque_dq.as_slice(), 1e-6),
+                ("∂τ/∂v", fx.torque_dqd.as_slice(), fy.torque_dqd.as_slice(), 1e-6),
+                ("C", fx.coriolis_matrix.as_slice(), fy.coriolis_matrix.as_slice(), 1e-6),
+                ("M⁻¹", fx.inverse_inertia.as_slice(), fy.inverse_inertia.as_slice(), 1e-9),
+                ("∂q̈/∂q", gx.dq.as_slice(), gy.dq.as_slice(), 1e-4),
+                ("∂q̈/∂v", gx.dqd.as_slice(), gy.dqd.as_slice(), 1e-4),
+            ] {
+                common::close(&format!("{name}: {what}"), s, p, tol);
+            }
+        }
+    }
 }

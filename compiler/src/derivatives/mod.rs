@@ -48,8 +48,9 @@ pub(crate) fn angle_seeds(ar: &mut Arena, angles: &[Angle], kind: JointKind, j: 
             let (s, c) = (ar.var(Var::Sin(j8)), ar.var(Var::Cos(j8)));
             let minus_s = ar.neg(s);
             let mut seeds = vec![(Var::Sin(j8), c), (Var::Cos(j8), minus_s)];
+            let coordinate = angles.get(j).map_or(j, |a| a.coordinate);
             for (k, a) in angles.iter().enumerate().skip(j + 1) {
-                if a.coordinate == j {
+                if a.coordinate == coordinate {
                     let k = k as u8;
                     let (s, c, m) =
                         (ar.var(Var::Sin(k)), ar.var(Var::Cos(k)), ar.constant(a.multiplier));
@@ -60,17 +61,95 @@ pub(crate) fn angle_seeds(ar: &mut Arena, angles: &[Angle], kind: JointKind, j: 
             }
             seeds
         }
-        JointKind::Prismatic => vec![(Var::Q(j8), ar.one())],
+        JointKind::Prismatic => {
+            let c = angles.get(j).map_or(j8, |a| a.coordinate as u8);
+            vec![(Var::Q(c), ar.one())]
+        }
     }
 }
 
+/// The seeds of `∂/∂δ_k` for a floating base's tangent direction `k` (Pinocchio's
+/// `integrate`: a translation `R δ` in the world, a rotation `R exp([δ]×)`): the origin
+/// moves along column `k` of `R`, the quaternion `q` at `½ q ⊗ (e_k, 0)`.
+fn base_seeds(ar: &mut Arena, robot: &Robot, k: usize) -> Seeds {
+    let Some(b) = crate::symbolic::base::floating(ar, robot, false, false) else {
+        return Vec::new();
+    };
+    if k < 3 {
+        return (0..3).map(|i| (Var::Q(i as u8), b.rotation[i][k])).collect();
+    }
+    let [x, y, z, w] = [3u8, 4, 5, 6].map(|i| ar.var(Var::Q(i)));
+    let half = ar.constant(0.5);
+    let mut h = |a: ExprId, negative: bool| {
+        let t = ar.mul(half, a);
+        if negative { ar.neg(t) } else { t }
+    };
+    // (dx, dy, dz, dw) of ½ q ⊗ (e_k, 0) = ½ (w e_k + u × e_k, −u · e_k), u = (x, y, z).
+    let d = match k {
+        3 => [h(w, false), h(z, false), h(y, true), h(x, true)],
+        4 => [h(z, true), h(w, false), h(x, false), h(y, true)],
+        _ => [h(y, false), h(x, true), h(w, false), h(z, true)],
+    };
+    (3u8..7).zip(d).map(|(i, r)| (Var::Q(i), r)).collect()
+}
+
 impl Derivatives {
+    /// The family of a floating-base model, in the tangent space (as Pinocchio's
+    /// `computeRNEADerivatives`): `∂τ/∂q` along the base's six directions and the joints,
+    /// `∂τ/∂v` directly, and `C = ½ ∂τ/∂v` — the base's velocity is a quasi-velocity, which
+    /// the Christoffel symbols of `M` do not cover; this `C` has `C v` right (the velocity
+    /// part of `τ` is a quadratic form in `v`).
+    fn floating(
+        ar: &mut Arena,
+        torque: Vec<ExprId>,
+        bias: Vec<ExprId>,
+        robot: &Robot,
+        kinds: &[JointKind],
+        angles: &[Angle],
+    ) -> Derivatives {
+        let n = torque.len();
+        let transpose = |cols: Vec<Vec<ExprId>>| -> Vec<Vec<ExprId>> {
+            (0..n).map(|i| (0..n).map(|j| cols[j][i]).collect()).collect()
+        };
+        let dq: Vec<Vec<ExprId>> = (0..n)
+            .map(|k| {
+                let seeds = if k < 6 {
+                    base_seeds(ar, robot, k)
+                } else {
+                    angle_seeds(ar, angles, kinds[k - 6], k - 6)
+                };
+                tangent(ar, &torque, &seeds)
+            })
+            .collect();
+        let dv: Vec<Vec<ExprId>> = (0..n)
+            .map(|k| {
+                let one = ar.one();
+                tangent(ar, &torque, &[(Var::Qd(k as u8), one)])
+            })
+            .collect();
+        let torque_dqd = transpose(dv);
+        let half = ar.constant(0.5);
+        let coriolis_matrix =
+            torque_dqd.iter().map(|row| row.iter().map(|&x| ar.mul(half, x)).collect()).collect();
+        Derivatives { torque_dq: transpose(dq), torque_dqd, coriolis_matrix, bias }
+    }
+
     /// Differentiates the torque and the inertia of `d` (built from `robot`) in `d`'s arena.
     pub fn new(d: &mut SymbolicDynamics, robot: &Robot) -> Derivatives {
         let n = d.dof();
         let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
         let angles = d.angles.clone();
         let ar = &mut d.arena;
+        if robot.floating.is_some() {
+            return Derivatives::floating(
+                ar,
+                d.torque.clone(),
+                d.bias.clone(),
+                robot,
+                &kinds,
+                &angles,
+            );
+        }
         let columns =
             |ar: &mut Arena, roots: &[ExprId], seeds: &dyn Fn(&mut Arena, usize) -> Seeds| {
                 // Column j of the Jacobian of `roots`, transposed into rows at the end.

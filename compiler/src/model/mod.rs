@@ -83,7 +83,8 @@ pub struct Mimic {
     pub offset: f64,
 }
 
-/// One angle whose sine and cosine the dynamics read: `multiplier · q[coordinate] + offset`.
+/// One angle whose sine and cosine the dynamics read: `multiplier · q[coordinate] + offset`
+/// (`coordinate` indexes the whole configuration: past a floating base's seven).
 /// [`Robot::angles`] lists them: first one per independent joint (`q_k + offset_k`: a
 /// prismatic joint's is never read), then one per revolute mimic joint whose multiplier is
 /// not ±1 (`m q_leader + c`, which the angle-sum identities cannot make from its leader's).
@@ -240,6 +241,17 @@ impl Robot {
         self.dof() + if self.floating.is_some() { 6 } else { 0 }
     }
 
+    /// Where the joints' coordinates start in `q`: after a floating base's seven.
+    pub fn configuration_offset(&self) -> usize {
+        self.nq() - self.dof()
+    }
+
+    /// Where the joints' rates start in `qd` (and accelerations, torques): after a floating
+    /// base's six.
+    pub fn velocity_offset(&self) -> usize {
+        self.nv() - self.dof()
+    }
+
     /// Number of independent joints (mimic joints follow their leaders): the length of `q`
     /// on a fixed base.
     pub fn dof(&self) -> usize {
@@ -275,11 +287,12 @@ impl Robot {
     /// The angles whose sines and cosines the dynamics read, [`Angle`]'s order: `Sin(k)`
     /// and `Cos(k)` of the symbolic code are those of angle `k`.
     pub fn angles(&self) -> Vec<Angle> {
+        let first = self.configuration_offset();
         let mut angles: Vec<Angle> = (0..self.dof())
             .zip(self.independent())
-            .map(|(k, j)| Angle { coordinate: k, multiplier: 1.0, offset: j.offset })
+            .map(|(k, j)| Angle { coordinate: first + k, multiplier: 1.0, offset: j.offset })
             .collect();
-        let coordinate = self.coordinates();
+        let coordinate: Vec<usize> = self.coordinates().iter().map(|c| first + c).collect();
         for j in &self.joints {
             if let Some(m) = j.mimic
                 && Self::own_angle(j)

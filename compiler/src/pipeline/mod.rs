@@ -55,9 +55,10 @@ pub enum CompileError {
     /// The regressor (of [`Dags::Grouped`]) refused the robot: a value that is not finite.
     #[error(transparent)]
     Regressor(RegressorError),
-    /// A floating base: only the numeric engine computes one so far.
+    /// A floating base with [`Dags::Grouped`]: its regressor and emitted functions are
+    /// not built yet (the general DAGs and both engines are).
     #[error(
-        "a floating base is computed by the numeric engine only so far (the compiled functions are being built)"
+        "a floating base has no grouped (emitted) functions yet: `symdyn eval` computes it, `symdyn build` and the derive not yet"
     )]
     Floating,
 }
@@ -95,7 +96,7 @@ impl Compiled {
     /// when the regressor finds values that are not finite (a `Robot` built in code with
     /// magnitudes the front ends refuse).
     pub fn new(robot: &Robot, options: &CompileOptions) -> Result<Compiled, CompileError> {
-        if robot.floating.is_some() {
+        if robot.floating.is_some() && options.dags == Dags::Grouped {
             return Err(CompileError::Floating);
         }
         let general = SymbolicDynamics::new(robot)?;

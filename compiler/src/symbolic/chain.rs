@@ -40,6 +40,8 @@ pub(crate) fn chain(ar: &mut Arena, robot: &Robot) -> Vec<SymJoint> {
             k += 1;
         }
     }
+    // The joints' coordinates and rates come after a floating base's.
+    let (first_q, first_v) = (robot.configuration_offset() as u8, robot.velocity_offset() as u8);
     // A follower with an angle of its own: its position in `Robot::angles`.
     let mut own = vec![None; robot.joints.len()];
     let mut next = k;
@@ -86,7 +88,7 @@ pub(crate) fn chain(ar: &mut Arena, robot: &Robot) -> Vec<SymJoint> {
                     (vector::axis_rotation(ar, &axis, s, c), vector::constant(ar, &p0))
                 }
                 JointKind::Prismatic => {
-                    let q = ar.var(Var::Q(v));
+                    let q = ar.var(Var::Q(first_q + v));
                     let (mc, off) = (ar.constant(m), ar.constant(j.offset + shift));
                     let mq = ar.mul(mc, q);
                     let d = ar.add(mq, off);
@@ -96,7 +98,7 @@ pub(crate) fn chain(ar: &mut Arena, robot: &Robot) -> Vec<SymJoint> {
                 }
             };
             let mc = ar.constant(m);
-            let (qd, qdd) = (ar.var(Var::Qd(v)), ar.var(Var::Qdd(v)));
+            let (qd, qdd) = (ar.var(Var::Qd(first_v + v)), ar.var(Var::Qdd(first_v + v)));
             SymJoint { kind: j.kind, k, rf, rm, p, qd: ar.mul(mc, qd), qdd: ar.mul(mc, qdd) }
         })
         .collect()

@@ -89,20 +89,43 @@ pub(crate) fn inertia(
     inertials: &Inertials,
 ) -> Vec<Vec<ExprId>> {
     let parents: Vec<Option<usize>> = robot.joints.iter().map(|j| j.parent).collect();
-    let m = inertia_of(ar, joints, &parents, inertials.bodies.clone());
-    let mut m = Selection::new(robot).inertia(ar, m);
+    let base = super::base::floating(ar, robot, false, false).map(|b| b.body);
+    let (m, base_blocks) = inertia_of(ar, joints, &parents, inertials.bodies.clone(), base);
+    let selection = Selection::new(robot);
+    let mut m = selection.inertia(ar, m);
     inertials.add_armature_inertia(ar, &mut m);
-    m
+    let Some((bb, bc)) = base_blocks else { return m };
+    // A floating base: its 6 × 6 block, its rows against the independent joints (`· S`),
+    // then the joints' block.
+    let bj = selection.jacobian(ar, bc);
+    let n = m.len();
+    let mut full = vec![vec![ar.zero(); n + 6]; n + 6];
+    for r in 0..6 {
+        full[r][..6].copy_from_slice(&bb[r]);
+        for k in 0..n {
+            full[r][6 + k] = bj[r][k];
+            full[6 + k][r] = bj[r][k];
+        }
+    }
+    for (i, row) in m.into_iter().enumerate() {
+        full[6 + i][6..].copy_from_slice(&row);
+    }
+    full
 }
 
+/// The floating base's blocks of `M`: its own 6 × 6 (rows and columns linear, then
+/// angular) and its rows against each chain joint.
+type BaseBlocks = (Vec<Vec<ExprId>>, Vec<Vec<ExprId>>);
+
 /// `M(q)` without armature of the given bodies (one per joint, in its frame) over the tree
-/// `parents`.
+/// `parents`, and with a floating base (its body `base`) the base's blocks.
 fn inertia_of(
     ar: &mut Arena,
     joints: &[SymJoint],
     parents: &[Option<usize>],
     bodies: Vec<Composite>,
-) -> Vec<Vec<ExprId>> {
+    base: Option<Composite>,
+) -> (Vec<Vec<ExprId>>, Option<BaseBlocks>) {
     let n = joints.len();
     // Composite bodies from the leaves in: each body plus its children's composites, which
     // come after it (children after their parents).
@@ -111,18 +134,13 @@ fn inertia_of(
         for child in (i + 1..n).filter(|&k| parents[k] == Some(i)) {
             let Some(x) = composites[child].as_ref() else { continue };
             let x = to_parent(ar, &joints[child], x);
-            c.mass = ar.add(c.mass, x.mass);
-            c.h = vector::add(ar, c.h, x.h);
-            for r in 0..3 {
-                for s in 0..3 {
-                    c.io[r][s] = ar.add(c.io[r][s], x.io[r][s]);
-                }
-            }
+            add_composite(ar, &mut c, &x);
         }
         composites[i] = Some(c);
     }
 
     let mut m = vec![vec![ar.zero(); n]; n];
+    let mut base_columns = vec![vec![ar.zero(); n]; 6];
     for j in 0..n {
         let Some(c) = composites[j].as_ref() else { continue };
         let joint = &joints[j];
@@ -144,6 +162,49 @@ fn inertia_of(
             m[j][i] = v;
             child = i;
         }
+        // And on to a floating base: the wrench it must supply, in its axes.
+        if base.is_some() {
+            (f, nn) = chain::to_parent(ar, &joints[child], f, nn);
+            for r in 0..3 {
+                base_columns[r][j] = f[r];
+                base_columns[3 + r][j] = nn[r];
+            }
+        }
     }
-    m
+    let Some(mut total) = base else { return (m, None) };
+    // The whole robot as one composite on the base: `f = m a + α × h`, `n = I α + h × a`.
+    for root in (0..n).filter(|&k| parents[k].is_none()) {
+        let Some(x) = composites[root].as_ref() else { continue };
+        let x = to_parent(ar, &joints[root], x);
+        add_composite(ar, &mut total, &x);
+    }
+    let zero = ar.zero();
+    let mut bb = vec![vec![zero; 6]; 6];
+    let h = total.h;
+    for r in 0..3 {
+        bb[r][r] = total.mass;
+        for c in 0..3 {
+            bb[3 + r][3 + c] = total.io[r][c];
+        }
+    }
+    // [h]× in the angular rows' linear columns, its transpose in the linear rows' angular ones.
+    let skew = [[zero, ar.neg(h[2]), h[1]], [h[2], zero, ar.neg(h[0])], [ar.neg(h[1]), h[0], zero]];
+    for r in 0..3 {
+        for c in 0..3 {
+            bb[3 + r][c] = skew[r][c];
+            bb[c][3 + r] = skew[r][c];
+        }
+    }
+    (m, Some((bb, base_columns)))
+}
+
+/// `c += x`, entry by entry.
+fn add_composite(ar: &mut Arena, c: &mut Composite, x: &Composite) {
+    c.mass = ar.add(c.mass, x.mass);
+    c.h = vector::add(ar, c.h, x.h);
+    for r in 0..3 {
+        for s in 0..3 {
+            c.io[r][s] = ar.add(c.io[r][s], x.io[r][s]);
+        }
+    }
 }

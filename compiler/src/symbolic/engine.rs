@@ -21,6 +21,8 @@ pub struct SymbolicEngine {
     /// `q̈`, then `∂q̈/∂q`, `∂q̈/∂q̇` (and `M⁻¹` again) at `(q, q̇, τ)`.
     forward: Tape,
     kinds: Vec<JointKind>,
+    /// `nq` and `nv` (equal on a fixed base).
+    sizes: (usize, usize),
 }
 
 impl SymbolicEngine {
@@ -48,6 +50,7 @@ impl SymbolicEngine {
             family,
             forward,
             kinds: robot.independent().into_iter().map(|j| j.kind).collect(),
+            sizes: (robot.nq(), robot.nv()),
             compiled,
         })
     }
@@ -67,8 +70,9 @@ impl SymbolicEngine {
         qdd: &[f64],
         tau: Option<&[f64]>,
     ) -> Result<Family, StateError> {
-        let n = self.kinds.len();
-        check(n, &[("q", q), ("qd", qd), ("qdd", qdd)])?;
+        let n = self.sizes.1;
+        check(self.sizes.0, &[("q", q)])?;
+        check(n, &[("qd", qd), ("qdd", qdd)])?;
         if let Some(t) = tau {
             check(n, &[("tau", t)])?;
         }
@@ -101,8 +105,9 @@ impl SymbolicEngine {
 
     /// All six quantities at one state.
     pub fn evaluate(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Evaluation, StateError> {
-        let n = self.kinds.len();
-        check(n, &[("q", q), ("qd", qd), ("qdd", qdd)])?;
+        let n = self.sizes.1;
+        check(self.sizes.0, &[("q", q)])?;
+        check(n, &[("qd", qd), ("qdd", qdd)])?;
         let out = self.run(&self.tape, q, qd, qdd, &[]);
         let (torque, rest) = out.split_at(n);
         let (gravity, rest) = rest.split_at(n);

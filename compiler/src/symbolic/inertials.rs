@@ -28,6 +28,19 @@ pub(crate) struct Body {
 }
 
 impl Body {
+    /// The constants of a model body: mass, `h = m c` and the inertia about its origin
+    /// (`I_c + m (|c|² 1 − c cᵀ)`).
+    pub(crate) fn constant(ar: &mut Arena, b: &crate::model::Inertial) -> Body {
+        let c = b.com;
+        let io = b.inertia
+            + (nalgebra::Matrix3::identity() * c.norm_squared() - c * c.transpose()) * b.mass;
+        Body {
+            mass: ar.constant(b.mass),
+            h: super::vector::constant(ar, &(c * b.mass)),
+            io: std::array::from_fn(|i| std::array::from_fn(|j| ar.constant(io[(i, j)]))),
+        }
+    }
+
     /// From the ten in [`crate::regressor::INERTIAL`] order.
     fn of(p: &[ExprId; 10]) -> Body {
         Body {
@@ -69,6 +82,9 @@ pub(crate) struct Inertials {
     armature: Vec<ExprId>,
     /// Per independent joint, `r_k` (`regressor::motor_rows`).
     rows: Vec<Vec<f64>>,
+    /// Where the joints' accelerations start among the velocity coordinates (after a
+    /// floating base's six).
+    first_v: usize,
 }
 
 impl Inertials {
@@ -108,6 +124,7 @@ impl Inertials {
             symmetric,
             armature,
             rows: motor_rows(robot),
+            first_v: robot.velocity_offset(),
         }
     }
 
@@ -158,7 +175,7 @@ impl Inertials {
             let mut dot = ar.zero();
             for (j, &rj) in r.iter().enumerate() {
                 let c = ar.constant(rj);
-                let qdd = ar.var(Var::Qdd(j as u8));
+                let qdd = ar.var(Var::Qdd((self.first_v + j) as u8));
                 let t = ar.mul(c, qdd);
                 dot = ar.add(dot, t);
             }

@@ -13,8 +13,15 @@ pub(crate) fn kinematics(
     robot: &Robot,
     joints: &[SymJoint],
 ) -> (Vec<Vec<ExprId>>, Vec<Vec<ExprId>>) {
-    let mut r: M3 = vector::cmat(ar, robot.base.rotation.matrix());
-    let mut p: V3 = vector::constant(ar, &robot.base.translation.vector);
+    let floating = super::base::floating(ar, robot, false, false);
+    let (mut r, mut p): (M3, V3) = match &floating {
+        None => (
+            vector::cmat(ar, robot.base.rotation.matrix()),
+            vector::constant(ar, &robot.base.translation.vector),
+        ),
+        Some(b) => (b.rotation, b.position),
+    };
+    let (r_base, p_base) = (r, p);
     // The joints from the base to the tip.
     let mut path: Vec<usize> =
         std::iter::successors(robot.tip(), |&i| robot.joints[i].parent).collect();
@@ -45,8 +52,24 @@ pub(crate) fn kinematics(
     fkine[3][3] = ar.one();
 
     let n = joints.len();
-    let mut jac = vec![vec![ar.zero(); n]; 6];
+    let k = if floating.is_some() { 6 } else { 0 };
+    let mut jac = vec![vec![ar.zero(); n + k]; 6];
+    if floating.is_some() {
+        // The base's velocity in its axes: v_tool = R v + (R ω) × (p_tool − p_base).
+        let no = [ar.neg(p_base[0]), ar.neg(p_base[1]), ar.neg(p_base[2])];
+        let d = vector::add(ar, p_tool, no);
+        for c in 0..3 {
+            let axis = [r_base[0][c], r_base[1][c], r_base[2][c]];
+            let v = vector::cross(ar, axis, d);
+            for row in 0..3 {
+                jac[row][c] = axis[row];
+                jac[row][3 + c] = v[row];
+                jac[3 + row][3 + c] = axis[row];
+            }
+        }
+    }
     for (col, z, o, kind) in axes {
+        let col = col + k;
         let (v, w) = match kind {
             JointKind::Revolute => {
                 let no = [ar.neg(o[0]), ar.neg(o[1]), ar.neg(o[2])];

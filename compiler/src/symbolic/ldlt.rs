@@ -134,10 +134,15 @@ pub enum Elimination {
 }
 
 impl Elimination {
-    /// The order for `robot`: from the base for a serial chain (what chains have always
-    /// computed), from the leaves for any other tree.
+    /// The order for `robot`: from the base for a serial chain on a fixed base (what chains
+    /// have always computed), from the leaves for any other tree and a floating base (whose
+    /// six coordinates are every joint's ancestors).
     pub fn of(robot: &crate::model::Robot) -> Elimination {
-        if robot.is_chain() { Elimination::FromBase } else { Elimination::FromLeaves }
+        if robot.is_chain() && robot.floating.is_none() {
+            Elimination::FromBase
+        } else {
+            Elimination::FromLeaves
+        }
     }
 
     /// Position `a` of the elimination order holds joint `order[a]`.

@@ -66,7 +66,7 @@ impl Selection {
     }
 
     /// `J S` for a matrix with one column per chain joint.
-    pub(super) fn jacobian(&self, ar: &mut Arena, j: Vec<Vec<ExprId>>) -> Vec<Vec<ExprId>> {
+    pub(crate) fn jacobian(&self, ar: &mut Arena, j: Vec<Vec<ExprId>>) -> Vec<Vec<ExprId>> {
         if self.identity {
             return j;
         }

@@ -1,6 +1,7 @@
 //! The symbolic dynamics of a robot: expression DAGs for every function the generated code
 //! provides, in one hash-consed arena so that they share what they can.
 
+pub(crate) mod base;
 pub(crate) mod chain;
 pub(crate) mod crba;
 mod engine;
@@ -70,7 +71,18 @@ impl SymbolicDynamics {
         let inertia = crba::inertia(&mut ar, robot, &joints, &model);
         let s = mimic::Selection::new(robot);
         let (fkine, jacobian0) = kinematics::kinematics(&mut ar, robot, &joints);
-        let jacobian0 = s.jacobian(&mut ar, jacobian0);
+        // The selection maps the joints' columns (after a floating base's six).
+        let k = robot.velocity_offset();
+        let (base, chain): (Vec<Vec<ExprId>>, Vec<Vec<ExprId>>) =
+            jacobian0.into_iter().map(|row| (row[..k].to_vec(), row[k..].to_vec())).unzip();
+        let jacobian0 = base
+            .into_iter()
+            .zip(s.jacobian(&mut ar, chain))
+            .map(|(mut b, j)| {
+                b.extend(j);
+                b
+            })
+            .collect();
         ar.check()?;
         Ok(SymbolicDynamics {
             arena: ar,

@@ -48,12 +48,28 @@ pub(crate) fn torque(
     inputs: Inputs,
 ) -> Vec<ExprId> {
     let n = joints.len();
-    let base_acc: Vector3<f64> = if inputs.gravity {
-        -(robot.base.rotation.inverse() * robot.gravity)
-    } else {
-        Vector3::zeros()
+    let floating = super::base::floating(ar, robot, inputs.qd, inputs.qdd);
+    let base = match &floating {
+        None => {
+            let base_acc: Vector3<f64> = if inputs.gravity {
+                -(robot.base.rotation.inverse() * robot.gravity)
+            } else {
+                Vector3::zeros()
+            };
+            (vector::zero(ar), vector::zero(ar), vector::constant(ar, &base_acc))
+        }
+        // A floating base moves as its coordinates say; gravity enters as its origin
+        // accelerating upwards, −Rᵀ g in its axes.
+        Some(b) => {
+            let (w, wd, mut vd) = b.motion;
+            if inputs.gravity {
+                let g = vector::constant(ar, &(-robot.gravity));
+                let up = vector::mat_t_vec(ar, &b.rotation, g);
+                vd = vector::add(ar, vd, up);
+            }
+            (w, wd, vd)
+        }
     };
-    let base = (vector::zero(ar), vector::zero(ar), vector::constant(ar, &base_acc));
     let leaves = robot.leaves();
     // Each body's (ω, ω̇, v̇), in its own frame (or its joint frame, below).
     let mut motion: Vec<(V3, V3, V3)> = Vec::with_capacity(n);
@@ -110,7 +126,28 @@ pub(crate) fn torque(
     if inputs.qdd {
         inertials.add_armature_torque(ar, &mut tau);
     }
-    tau
+    let Some(b) = floating else { return tau };
+    // The floating base's wrench at its origin, in its axes: its own body's and what every
+    // joint on it carries down.
+    let (w, wd, vd) = base;
+    let mv = vector::scale(ar, b.body.mass, vd);
+    let u = vector::spin(ar, w, wd);
+    let uh = vector::mat_vec(ar, &u, b.body.h);
+    let mut f = vector::add(ar, mv, uh);
+    let e = euler(ar, &b.body.io, &u, w, wd);
+    let hv = vector::cross(ar, b.body.h, vd);
+    let mut m = vector::add(ar, e, hv);
+    for c in (0..n).filter(|&c| robot.joints[c].parent.is_none()) {
+        let (fc, mc) = total[n - 1 - c];
+        let (fc, mc) = if in_joint[c] {
+            chain::joint_to_parent(ar, &joints[c], fc, mc)
+        } else {
+            chain::to_parent(ar, &joints[c], fc, mc)
+        };
+        f = vector::add(ar, f, fc);
+        m = vector::add(ar, m, mc);
+    }
+    f.into_iter().chain(m).chain(tau).collect()
 }
 
 /// Euler's `I ω̇ + ω × (I ω)` through the entries of `U = [ω̇]× + ω ωᵀ − |ω|² I` (Khalil's

@@ -1,0 +1,92 @@
+//! A floating base in symbols (Pinocchio's free-flyer): its pose from the configuration's
+//! first seven coordinates — the origin `x y z` and the quaternion `qx qy qz qw`, world ←
+//! base —, its velocity and acceleration from the first six velocity coordinates (linear,
+//! then angular, in its own axes), and its body.
+//!
+//! The rotation is the quaternion's homogeneous form divided by its squared norm, so any
+//! non-zero quaternion gives a rotation (as the numeric engine normalises) and a zero one
+//! NaN ([`Arena::recip`]). The dynamics read the base's pose only through gravity, `Rᵀ g`;
+//! the kinematics through its pose.
+
+use super::inertials::Body;
+use super::vector::{M3, V3};
+use crate::expr::{Arena, ExprId, Var};
+use crate::model::Robot;
+
+/// The floating base's symbols.
+#[derive(Debug, Clone)]
+pub(crate) struct FloatingBase {
+    /// World ← base.
+    pub rotation: M3,
+    /// The base origin in the world.
+    pub position: V3,
+    /// `(ω, ω̇, v̇)` of the base in its axes, `v̇` the origin's acceleration `a + ω × v`.
+    pub motion: (V3, V3, V3),
+    /// Its own body, in its frame.
+    pub body: Body,
+}
+
+/// The floating base of `robot`, or `None` on a fixed base; `rates` and `accelerations`
+/// false leave its velocity or acceleration out (gravity, Coriolis and bias passes).
+pub(crate) fn floating(
+    ar: &mut Arena,
+    robot: &Robot,
+    rates: bool,
+    accelerations: bool,
+) -> Option<FloatingBase> {
+    let body = robot.floating.as_ref()?;
+    let q = |ar: &mut Arena, k: u8| ar.var(Var::Q(k));
+    let [x, y, z, w] = [3, 4, 5, 6].map(|k| q(ar, k));
+    let position = [0, 1, 2].map(|k| q(ar, k));
+    let sq = |ar: &mut Arena, a: ExprId| ar.mul(a, a);
+    let [xx, yy, zz, ww] = [x, y, z, w].map(|a| sq(ar, a));
+    let norm = ar.sum([xx, yy, zz, ww]);
+    let r = ar.recip(norm);
+    let two = ar.constant(2.0);
+    // 2 (a b ± c d) / |q|², and (±a² ± b² ± c² ± d²) / |q|².
+    let cross = |ar: &mut Arena, a: ExprId, b: ExprId, c: ExprId, d: ExprId, plus: bool| {
+        let (ab, cd) = (ar.mul(a, b), ar.mul(c, d));
+        let s = if plus { ar.add(ab, cd) } else { ar.sub(ab, cd) };
+        let t = ar.mul(two, s);
+        ar.mul(t, r)
+    };
+    let diagonal = |ar: &mut Arena, plus: [bool; 3]| {
+        let mut acc = ww;
+        for (term, p) in [xx, yy, zz].into_iter().zip(plus) {
+            acc = if p { ar.add(acc, term) } else { ar.sub(acc, term) };
+        }
+        ar.mul(acc, r)
+    };
+    let rotation = [
+        [
+            diagonal(ar, [true, false, false]),
+            cross(ar, x, y, z, w, false),
+            cross(ar, x, z, y, w, true),
+        ],
+        [
+            cross(ar, x, y, z, w, true),
+            diagonal(ar, [false, true, false]),
+            cross(ar, y, z, x, w, false),
+        ],
+        [
+            cross(ar, x, z, y, w, false),
+            cross(ar, y, z, x, w, true),
+            diagonal(ar, [false, false, true]),
+        ],
+    ];
+    let zero = ar.zero();
+    let rate = |ar: &mut Arena, k: u8| if rates { ar.var(Var::Qd(k)) } else { zero };
+    let acc = |ar: &mut Arena, k: u8| if accelerations { ar.var(Var::Qdd(k)) } else { zero };
+    let v = [0, 1, 2].map(|k| rate(ar, k));
+    let omega = [3, 4, 5].map(|k| rate(ar, k));
+    let a = [0, 1, 2].map(|k| acc(ar, k));
+    let omega_dot = [3, 4, 5].map(|k| acc(ar, k));
+    let wv = super::vector::cross(ar, omega, v);
+    let vd = super::vector::add(ar, a, wv);
+    Some(FloatingBase {
+        rotation,
+        position,
+        motion: (omega, omega_dot, vd),
+        body: Body::constant(ar, body),
+    })
+}
