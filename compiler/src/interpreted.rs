@@ -39,6 +39,15 @@ pub enum InterpretedError {
     /// The regressor the grouped DAGs are built through refused the robot.
     #[error(transparent)]
     Regressor(#[from] crate::regressor::RegressorError),
+    /// A floating base: its configuration and velocity differ in length, which the
+    /// runtime's `Dynamics<N>` does not take yet.
+    #[error(
+        "`{robot}` has a floating base, which an interpreted model does not take yet (`symdyn eval` computes it)"
+    )]
+    Floating {
+        /// The robot's name.
+        robot: String,
+    },
 }
 
 impl From<crate::pipeline::CompileError> for InterpretedError {
@@ -47,7 +56,7 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
             crate::pipeline::CompileError::NodeLimit(limit) => InterpretedError::NodeLimit(limit),
             crate::pipeline::CompileError::Regressor(e) => InterpretedError::Regressor(e),
             crate::pipeline::CompileError::Floating => {
-                InterpretedError::Regressor(crate::regressor::RegressorError::Floating)
+                InterpretedError::Floating { robot: String::new() }
             }
         }
     }
@@ -124,6 +133,9 @@ impl<const N: usize> Interpreted<N> {
 
     /// [`Interpreted::new`] with the DAGs `dags` chooses.
     pub fn with_dags(robot: &Robot, dags: Dags) -> Result<Interpreted<N>, InterpretedError> {
+        if robot.floating.is_some() {
+            return Err(InterpretedError::Floating { robot: robot.name.clone() });
+        }
         let independent = robot.independent();
         if robot.dof() != N || independent.len() != N {
             return Err(InterpretedError::Dof {

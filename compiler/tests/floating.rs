@@ -189,6 +189,9 @@ fn a_floating_state_has_seven_configuration_and_six_velocity_coordinates() {
     };
     let e = symdyn_compiler::Compiled::new(&robot, &options).unwrap_err();
     assert_eq!(e, symdyn_compiler::CompileError::Floating);
+    // Nor does an interpreted model (the runtime's traits take one length for q and qd).
+    let e = symdyn_compiler::Interpreted::<6>::new(&robot).unwrap_err();
+    assert!(matches!(e, symdyn_compiler::InterpretedError::Floating { .. }), "{e}");
 }
 
 #[test]

@@ -55,8 +55,8 @@ fn a_mimic_joint_on_another_branch_couples_its_leaders_branch() {
     assert!(c.dynamics.inertia.iter().flatten().all(|&e| e != zero));
 }
 
-/// The forward-dynamics program of `c` factored in `order`, evaluated at one state.
-fn forward(c: &Compiled, order: Elimination, q: &[f64], qd: &[f64], tau: &[f64]) -> Vec<f64> {
+/// The forward-dynamics program of `c` factored in `order`, in a copy of its arena.
+fn program(c: &Compiled, order: Elimination) -> (symdyn_compiler::Arena, ForwardProgram) {
     let mut ar = c.dynamics.arena.clone();
     let p = ForwardProgram::new(
         &mut ar,
@@ -66,6 +66,12 @@ fn forward(c: &Compiled, order: Elimination, q: &[f64], qd: &[f64], tau: &[f64])
         &c.derivatives.torque_dq,
         &c.derivatives.torque_dqd,
     );
+    (ar, p)
+}
+
+/// The forward-dynamics program of `c` factored in `order`, evaluated at one state.
+fn forward(c: &Compiled, order: Elimination, q: &[f64], qd: &[f64], tau: &[f64]) -> Vec<f64> {
+    let (ar, p) = program(c, order);
     let mut roots: Vec<ExprId> = p.forward_dynamics.clone();
     roots.extend(p.inverse_inertia.iter().flatten());
     let tape = Tape::new(&ar, &roots);
@@ -88,18 +94,10 @@ fn factoring_from_the_leaves_keeps_the_branch_zeros_and_the_values() {
         }
         assert_eq!(Elimination::of(&robot), Elimination::FromLeaves, "{name}");
         let ops = |order| {
-            let mut ar = c.dynamics.arena.clone();
+            let (ar, p) = program(&c, order);
             let inertia: Vec<ExprId> = c.dynamics.inertia.iter().flatten().copied().collect();
             let total = |c: symdyn_compiler::OpCount| c.mul + c.add + c.div;
             let base = total(count_ops(&ar, &inertia));
-            let p = ForwardProgram::new(
-                &mut ar,
-                order,
-                &c.dynamics.inertia,
-                &c.derivatives.bias,
-                &c.derivatives.torque_dq,
-                &c.derivatives.torque_dqd,
-            );
             let mut roots = inertia.clone();
             roots.extend(p.inverse_inertia.iter().flatten());
             total(count_ops(&ar, &roots)) - base
