@@ -237,3 +237,70 @@ fn the_symbolic_dags_of_a_floating_base_are_the_numeric_engines() {
         }
     }
 }
+
+/// The time derivative of the state `(q, v)` with no joint torques: `ṗ = R v`, the
+/// quaternion at `½ q ⊗ (ω, 0)`, the joints at their rates, `v̇` by forward dynamics.
+fn rates(engine: &NumericEngine, q: &[f64], v: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let n = v.len();
+    let vd = engine.forward_dynamics(q, v, &vec![0.0; n]).expect("forward dynamics");
+    let pose = base_pose(q);
+    let p = pose.rotation * Vector3::new(v[0], v[1], v[2]);
+    let r = Quaternion::new(q[6], q[3], q[4], q[5]) * Quaternion::new(0.0, v[3], v[4], v[5]) * 0.5;
+    let mut qd = vec![p.x, p.y, p.z, r.i, r.j, r.k, r.w];
+    qd.extend_from_slice(&v[6..]);
+    (qd, vd.as_slice().to_vec())
+}
+
+#[test]
+fn free_floating_in_zero_gravity_the_momentum_is_kept() {
+    // HyQ and the hand, thrown spinning with their joints moving, no torque anywhere: the
+    // spatial momentum about the world origin, `R M[0..6] v` shifted from the base origin,
+    // stays what it was, to what RK4 (4th order, 1 ms) makes of 2 s.
+    let mut rng = ChaCha8Rng::seed_from_u64(45);
+    for file in ["external/hyq.urdf", "hand3.urdf"] {
+        let mut robot = floating(file);
+        robot.gravity = Vector3::zeros();
+        let engine = NumericEngine::new(&robot);
+        let n = robot.nv();
+        let mut q = random_q(&robot, &mut rng);
+        let mut v: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let momentum = |q: &[f64], v: &[f64]| -> [f64; 6] {
+            let m = engine.inertia(q).unwrap();
+            let h = m * DVector::from_column_slice(v);
+            let pose = base_pose(q);
+            let linear = pose.rotation * Vector3::new(h[0], h[1], h[2]);
+            let angular = pose.rotation * Vector3::new(h[3], h[4], h[5])
+                + pose.translation.vector.cross(&linear);
+            [linear.x, linear.y, linear.z, angular.x, angular.y, angular.z]
+        };
+        let start = momentum(&q, &v);
+        let dt = 1e-3;
+        for _ in 0..2000 {
+            let step = |q: &[f64], v: &[f64], dq: &[f64], dv: &[f64], h: f64| {
+                let q: Vec<f64> = q.iter().zip(dq).map(|(x, d)| x + h * d).collect();
+                let v: Vec<f64> = v.iter().zip(dv).map(|(x, d)| x + h * d).collect();
+                (q, v)
+            };
+            let (k1q, k1v) = rates(&engine, &q, &v);
+            let (q2, v2) = step(&q, &v, &k1q, &k1v, dt / 2.0);
+            let (k2q, k2v) = rates(&engine, &q2, &v2);
+            let (q3, v3) = step(&q, &v, &k2q, &k2v, dt / 2.0);
+            let (k3q, k3v) = rates(&engine, &q3, &v3);
+            let (q4, v4) = step(&q, &v, &k3q, &k3v, dt);
+            let (k4q, k4v) = rates(&engine, &q4, &v4);
+            let avg = |a: &[f64], b: &[f64], c: &[f64], d: &[f64]| -> Vec<f64> {
+                (0..a.len()).map(|i| (a[i] + 2.0 * b[i] + 2.0 * c[i] + d[i]) / 6.0).collect()
+            };
+            (q, v) = step(&q, &v, &avg(&k1q, &k2q, &k3q, &k4q), &avg(&k1v, &k2v, &k3v, &k4v), dt);
+            let norm = (q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]).sqrt();
+            q[3..7].iter_mut().for_each(|x| *x /= norm);
+        }
+        let end = momentum(&q, &v);
+        let scale = start.iter().map(|x| x.abs()).fold(0.0, f64::max);
+        let drift = start.iter().zip(&end).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        println!("{file}: momentum drift over 2 s {:.1e} relative", drift / scale);
+        assert!(drift <= 1e-9 * scale, "{file}: {start:?} → {end:?}");
+        // And it moved: the base turned and the joints swung.
+        assert!(robot.difference(&random_q(&robot, &mut rng), &q).iter().any(|x| x.abs() > 0.1));
+    }
+}

@@ -11,6 +11,8 @@
 //! order meets every parent before its children and one pass backwards every child before
 //! its parent — what every recursion over the tree relies on.
 
+mod configuration;
+pub(crate) use configuration::pose as floating_pose;
 mod drive;
 mod inertial;
 

@@ -53,35 +53,6 @@ fn jacobian(x: &[f64], f: VectorFn<'_>) -> Result<DMatrix<f64>, StateError> {
 }
 
 impl NumericEngine<'_> {
-    /// `q` moved by `h` along tangent direction `k`: `q_k + h` on a fixed base; on a
-    /// floating base Pinocchio's `integrate` along a unit twist — a base translation `R h e_k`
-    /// (in the base's axes), a base rotation `R exp(h [e_k]×)` (renormalised), or a joint.
-    fn moved(&self, q: &[f64], k: usize, h: f64) -> Vec<f64> {
-        let mut out = q.to_vec();
-        if self.robot().floating.is_none() {
-            out[k] += h;
-            return out;
-        }
-        let quaternion = nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]);
-        let r = nalgebra::UnitQuaternion::from_quaternion(quaternion);
-        match k {
-            0..3 => {
-                let d = r * nalgebra::Vector3::from_fn(|i, _| if i == k { h } else { 0.0 });
-                for i in 0..3 {
-                    out[i] += d[i];
-                }
-            }
-            3..6 => {
-                let axis = nalgebra::Vector3::from_fn(|i, _| if i == k - 3 { h } else { 0.0 });
-                let turned = r * nalgebra::UnitQuaternion::from_scaled_axis(axis);
-                let c = turned.coords; // (i, j, k, w)
-                out[3..7].copy_from_slice(&[c[0], c[1], c[2], c[3]]);
-            }
-            _ => out[k + 1] += h,
-        }
-        out
-    }
-
     /// Central differences of `f` at `q` in the tangent space: one column per velocity
     /// coordinate.
     fn tangent_jacobian(&self, q: &[f64], f: VectorFn<'_>) -> Result<DMatrix<f64>, StateError> {
@@ -91,7 +62,13 @@ impl NumericEngine<'_> {
         for k in 0..n {
             let x = if floating { if k < 6 { 0.0 } else { q[k + 1] } } else { q[k] };
             let h = STEP * x.abs().max(1.0);
-            columns.push((f(&self.moved(q, k, h))? - f(&self.moved(q, k, -h))?) / (2.0 * h));
+            // Along Pinocchio's `integrate` (on a fixed base `q_k ± h`).
+            let along = |h: f64| {
+                let mut v = vec![0.0; n];
+                v[k] = h;
+                self.robot().integrate(q, &v)
+            };
+            columns.push((f(&along(h))? - f(&along(-h))?) / (2.0 * h));
         }
         Ok(DMatrix::from_columns(&columns))
     }

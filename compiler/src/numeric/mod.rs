@@ -171,10 +171,7 @@ impl<'r> NumericEngine<'r> {
         if self.robot.floating.is_none() {
             return (self.robot.base, q);
         }
-        let quaternion = nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]);
-        let rotation = nalgebra::UnitQuaternion::from_quaternion(quaternion).to_rotation_matrix();
-        let translation = nalgebra::Translation3::new(q[0], q[1], q[2]);
-        (Pose::from_parts(translation, rotation), &q[7..])
+        (crate::model::floating_pose(q), &q[7..])
     }
 
     /// The RNE of the whole tree at the state its independent coordinates give, its

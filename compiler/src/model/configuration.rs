@@ -1,0 +1,142 @@
+//! The configuration space, Pinocchio's operations on it: `neutral`, `integrate` and
+//! `difference`. On a fixed base a configuration is a vector and these are `0`, `q + v` and
+//! `q1 − q0`; a floating base's first seven coordinates are a pose in SE(3), moved along the
+//! body-frame twist `(v, ω)` by the exponential map and compared by its logarithm.
+
+use nalgebra::{Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
+
+use super::{Pose, Robot};
+
+impl Robot {
+    /// The reference configuration: every joint at zero, a floating base at the world's
+    /// origin, unturned (`[0, 0, 0, 0, 0, 0, 1, 0, …]`).
+    pub fn neutral(&self) -> Vec<f64> {
+        let mut q = vec![0.0; self.nq()];
+        if self.floating.is_some() {
+            q[6] = 1.0;
+        }
+        q
+    }
+
+    /// `q` moved along the velocity `v` for unit time (Pinocchio's `integrate(q, v)`): the
+    /// joints by `v`, a floating base by the exponential of its body-frame twist, `T ·
+    /// exp([v, ω])`. `q` must have `nq` entries and `v` `nv`; the result's quaternion is
+    /// normalised.
+    pub fn integrate(&self, q: &[f64], v: &[f64]) -> Vec<f64> {
+        let mut out = q.to_vec();
+        let (k, first) = (self.velocity_offset(), self.configuration_offset());
+        for (x, dx) in out[first..].iter_mut().zip(&v[k..]) {
+            *x += dx;
+        }
+        if self.floating.is_some() {
+            let moved =
+                pose(q) * exp6(&Vector3::new(v[0], v[1], v[2]), &Vector3::new(v[3], v[4], v[5]));
+            write_pose(&mut out, &moved);
+        }
+        out
+    }
+
+    /// The velocity that takes `q0` to `q1` in unit time (Pinocchio's `difference`): the
+    /// inverse of [`Robot::integrate`], `integrate(q0, difference(q0, q1)) = q1`.
+    pub fn difference(&self, q0: &[f64], q1: &[f64]) -> Vec<f64> {
+        let (k, first) = (self.velocity_offset(), self.configuration_offset());
+        let mut v = vec![0.0; self.nv()];
+        for (i, x) in v[k..].iter_mut().enumerate() {
+            *x = q1[first + i] - q0[first + i];
+        }
+        if self.floating.is_some() {
+            let (lin, ang) = log6(&(pose(q0).inverse() * pose(q1)));
+            v[..3].copy_from_slice(lin.as_slice());
+            v[3..6].copy_from_slice(ang.as_slice());
+        }
+        v
+    }
+}
+
+/// The floating base's pose in `q` (its quaternion normalised).
+pub(crate) fn pose(q: &[f64]) -> Pose {
+    let r = UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]));
+    Pose::from_parts(Translation3::new(q[0], q[1], q[2]), r.to_rotation_matrix())
+}
+
+fn write_pose(q: &mut [f64], t: &Pose) {
+    q[..3].copy_from_slice(t.translation.vector.as_slice());
+    let r = UnitQuaternion::from_rotation_matrix(&t.rotation);
+    q[3..7].copy_from_slice(&[r.i, r.j, r.k, r.w]);
+}
+
+/// `[ω]×`.
+fn skew(w: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -w.z, w.y, w.z, 0.0, -w.x, -w.y, w.x, 0.0)
+}
+
+/// `V(ω)` of SE(3)'s exponential, `exp([v, ω]) = (exp([ω]×), V(ω) v)`, and its series near 0.
+fn v_matrix(w: &Vector3<f64>) -> Matrix3<f64> {
+    let t2 = w.norm_squared();
+    let t = t2.sqrt();
+    let (a, b) = if t < 1e-4 {
+        (0.5 - t2 / 24.0, 1.0 / 6.0 - t2 / 120.0)
+    } else {
+        ((1.0 - t.cos()) / t2, (t - t.sin()) / (t2 * t))
+    };
+    let k = skew(w);
+    Matrix3::identity() + k * a + k * k * b
+}
+
+/// SE(3)'s exponential of the body twist `(v, ω)`.
+fn exp6(v: &Vector3<f64>, w: &Vector3<f64>) -> Pose {
+    let r = UnitQuaternion::from_scaled_axis(*w).to_rotation_matrix();
+    Pose::from_parts(Translation3::from(v_matrix(w) * v), r)
+}
+
+/// SE(3)'s logarithm: the body twist `(v, ω)` with `exp6(v, ω) = t`.
+fn log6(t: &Pose) -> (Vector3<f64>, Vector3<f64>) {
+    let w = UnitQuaternion::from_rotation_matrix(&t.rotation).scaled_axis();
+    let v = v_matrix(&w).try_inverse().unwrap_or_else(Matrix3::identity) * t.translation.vector;
+    (v, w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn floating() -> Robot {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/hand3.urdf");
+        let selection = crate::ChainSelection { floating: true, ..Default::default() };
+        crate::frontend::load(&path, &selection).expect("the hand loads floating")
+    }
+
+    #[test]
+    fn integrate_and_difference_invert_each_other_and_integrate_is_the_exponential() {
+        let robot = floating();
+        let q0 = robot.integrate(
+            &robot.neutral(),
+            &[0.3, -0.2, 0.5, 0.4, -1.1, 0.7, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6],
+        );
+        for scale in [1e-6, 1e-2, 0.5, 1.5] {
+            let v: Vec<f64> = (0..robot.nv()).map(|i| scale * ((i as f64) * 0.7).sin()).collect();
+            let q1 = robot.integrate(&q0, &v);
+            let back = robot.difference(&q0, &q1);
+            for (a, b) in back.iter().zip(&v) {
+                assert!((a - b).abs() < 1e-12, "{back:?} vs {v:?}");
+            }
+            // A twist held for unit time is the limit of many small steps along it (the
+            // body-frame velocity is constant in the body frame).
+            let mut q = q0.clone();
+            let steps = 2000;
+            let small: Vec<f64> = v.iter().map(|x| x / steps as f64).collect();
+            for _ in 0..steps {
+                q = robot.integrate(&q, &small);
+            }
+            // (Compared as poses: a quaternion and its negation are one rotation.)
+            let gap = robot.difference(&q, &q1);
+            assert!(gap.iter().all(|x| x.abs() < 1e-9), "{gap:?}");
+        }
+        // On a fixed base they are + and −.
+        let mut fixed = robot.clone();
+        fixed.floating = None;
+        assert_eq!(fixed.neutral(), vec![0.0; fixed.dof()]);
+        assert_eq!(fixed.integrate(&[1.0; 6], &[0.5; 6]), vec![1.5; 6]);
+        assert_eq!(fixed.difference(&[1.0; 6], &[0.25; 6]), vec![-0.75; 6]);
+    }
+}
