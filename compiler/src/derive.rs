@@ -214,7 +214,8 @@ fn concrete(len: Len, n: usize, params: usize) -> TokenStream {
     match len {
         Len::Dof => quote!(#n),
         Len::BaseCount => quote!(#params),
-        other => other.tokens(Style::Crate),
+        // Inside the trait impls: `Self::STANDARD_COUNT` (the type's own constant), `L`, a number.
+        other => other.tokens(Style::Derive),
     }
 }
 
