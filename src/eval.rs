@@ -94,10 +94,12 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         Some(s) => Ok((
             s.evaluate(q, qd, qdd)?,
             if args.json { Some(s.family(q, qd, qdd, tau)?) } else { None },
+            s.floating_torque(q, qd, qdd)?,
         )),
         None => Ok((
             numeric.evaluate(q, qd, qdd)?,
             if args.json { Some(numeric.family(q, qd, qdd, tau)?) } else { None },
+            numeric.floating_torque(q, qd, qdd)?,
         )),
     };
     let single = args.q.is_some();
@@ -132,12 +134,14 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if args.json {
         let json: Vec<EvaluationRecord> = results
             .iter()
-            .filter_map(|(e, f)| f.as_ref().map(|f| EvaluationRecord::new(&robot, e, f)))
+            .filter_map(|(e, f, id)| {
+                f.as_ref().map(|f| EvaluationRecord::new(&robot, e, f, id.as_ref()))
+            })
             .collect();
         serde_json::to_writer(&mut out, &json).map_err(std::io::Error::from)?;
         writeln!(out)?;
     } else {
-        for (s, (e, _)) in states.iter().zip(&results) {
+        for (s, (e, _, _)) in states.iter().zip(&results) {
             table(&mut out, &robot, s, e, args.engine)?;
         }
     }

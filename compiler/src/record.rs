@@ -50,6 +50,10 @@ pub struct EvaluationRecord {
     /// ∂q̈/∂q̇ at it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub forward_dqd: Option<Vec<Vec<f64>>>,
+    /// A floating base left unactuated: `[a_base, τ_joints]` for the joints' accelerations
+    /// of `qdd` (RobCoGen's `id`); floating models only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub floating_torque: Option<Vec<f64>>,
 }
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
@@ -58,7 +62,12 @@ fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
 
 impl EvaluationRecord {
     /// The record of an evaluation of `robot` and its derivative family.
-    pub fn new(robot: &Robot, e: &Evaluation, f: &Family) -> EvaluationRecord {
+    pub fn new(
+        robot: &Robot,
+        e: &Evaluation,
+        f: &Family,
+        floating_torque: Option<&nalgebra::DVector<f64>>,
+    ) -> EvaluationRecord {
         let name = |i: usize| robot.joints[i].name.clone();
         EvaluationRecord {
             joints: robot
@@ -83,6 +92,7 @@ impl EvaluationRecord {
             coriolis: e.coriolis.iter().copied().collect(),
             jacobian0: rows(&e.jacobian0),
             fkine: e.fkine.row_iter().map(|r| r.iter().copied().collect()).collect(),
+            floating_torque: floating_torque.map(|t| t.iter().copied().collect()),
         }
     }
 }

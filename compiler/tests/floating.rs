@@ -304,3 +304,46 @@ fn free_floating_in_zero_gravity_the_momentum_is_kept() {
         assert!(robot.difference(&random_q(&robot, &mut rng), &q).iter().any(|x| x.abs() > 0.1));
     }
 }
+
+#[test]
+fn with_the_base_unactuated_the_base_acceleration_needs_no_force_on_it() {
+    // floating_torque (RobCoGen's id): the torque at [a_base, q̈_joints] has a zero base
+    // wrench and the joint torques it returns; the two engines agree.
+    let mut rng = ChaCha8Rng::seed_from_u64(46);
+    for (name, robot) in robots() {
+        let numeric = NumericEngine::new(&robot);
+        let symbolic = symdyn_compiler::SymbolicEngine::new(&robot).expect("compiles");
+        let n = robot.nv();
+        for _ in 0..30 {
+            let q = random_q(&robot, &mut rng);
+            let v: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let a: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let x = numeric.floating_torque(&q, &v, &a).unwrap().expect("floating");
+            let y = symbolic.floating_torque(&q, &v, &a).unwrap().expect("floating");
+            common::close(&format!("{name}: engines"), y.as_slice(), x.as_slice(), 1e-10);
+            let mut acc = a.clone();
+            acc[..6].copy_from_slice(&x.as_slice()[..6]);
+            let tau = numeric.torque(&q, &v, &acc).unwrap();
+            let scale = tau.amax().max(1.0);
+            assert!(
+                tau.rows(0, 6).amax() <= 1e-10 * scale,
+                "{name}: base wrench {:?}",
+                tau.rows(0, 6)
+            );
+            common::close(
+                &format!("{name}: joints"),
+                &x.as_slice()[6..],
+                &tau.as_slice()[6..],
+                1e-10,
+            );
+        }
+    }
+    // A fixed base has none.
+    let fixed = common::robot("puma560.yaml");
+    assert!(
+        NumericEngine::new(&fixed)
+            .floating_torque(&[0.0; 6], &[0.0; 6], &[0.0; 6])
+            .unwrap()
+            .is_none()
+    );
+}

@@ -92,6 +92,35 @@ impl<'r> NumericEngine<'r> {
         Ok(tau)
     }
 
+    /// A floating base left unactuated (RobCoGen's `id`): the base acceleration that needs
+    /// no force on it and the joints' torques, `[a_base, τ_joints]`, for the joints'
+    /// accelerations in `qdd` (its first six entries are not read): `M_bb a = −τ₀_b` with
+    /// `τ₀` the torque at zero base acceleration, solved by nalgebra's LU. `None` on a
+    /// fixed base.
+    pub fn floating_torque(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> Result<Option<DVector<f64>>, StateError> {
+        if self.robot.floating.is_none() {
+            return Ok(None);
+        }
+        let mut at_rest = qdd.to_vec();
+        at_rest.iter_mut().take(6).for_each(|x| *x = 0.0);
+        let tau0 = self.torque(q, qd, &at_rest)?;
+        let m = self.inertia(q)?;
+        let a = m.fixed_view::<6, 6>(0, 0).into_owned().lu().solve(&-tau0.fixed_rows::<6>(0));
+        let a = a.unwrap_or_else(|| nalgebra::Vector6::from_element(f64::NAN));
+        let mut out = tau0.clone();
+        out.fixed_rows_mut::<6>(0).copy_from(&a);
+        let n = self.robot.nv();
+        let coupling = m.view((6, 0), (n - 6, 6)) * a;
+        let mut joints = out.rows_mut(6, n - 6);
+        joints += coupling;
+        Ok(Some(out))
+    }
+
     /// Gravity torque `G(q)`.
     pub fn gravity(&self, q: &[f64]) -> Result<DVector<f64>, StateError> {
         self.check("q", q)?;

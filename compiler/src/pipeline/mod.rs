@@ -89,6 +89,9 @@ pub struct Compiled {
     pub derivatives: Derivatives,
     /// Forward dynamics, `M⁻¹` and their derivatives, in `dynamics.arena`.
     pub forward: ForwardProgram,
+    /// A floating base's inverse dynamics with the base unactuated (`[a_base, τ_joints]`
+    /// for the joints' accelerations), in `dynamics.arena`; `None` on a fixed base.
+    pub floating_torque: Option<Vec<ExprId>>,
 }
 
 impl Compiled {
@@ -118,10 +121,22 @@ impl Compiled {
             &derivatives.torque_dq,
             &derivatives.torque_dqd,
         );
+        let floating_torque = robot.floating.is_some().then(|| {
+            let (torque, inertia) = (dynamics.torque.clone(), dynamics.inertia.clone());
+            crate::symbolic::base::floating_torque(&mut dynamics.arena, &torque, &inertia)
+        });
         // Grouping, differentiating and factoring grew the arena: past its limit it
         // returned zeros.
         dynamics.arena.check()?;
-        Ok(Compiled { robot: robot.clone(), general, regressor, dynamics, derivatives, forward })
+        Ok(Compiled {
+            robot: robot.clone(),
+            general,
+            regressor,
+            dynamics,
+            derivatives,
+            forward,
+            floating_torque,
+        })
     }
 
     /// Number of independent joints.
@@ -152,6 +167,7 @@ impl Compiled {
             "forward_dynamics" => fwd.forward_dynamics.clone(),
             "inverse_inertia" => flat(&fwd.inverse_inertia),
             "forward_derivatives" => fwd.forward_derivatives.iter().flat_map(|m| flat(m)).collect(),
+            "floating_torque" => self.floating_torque.clone().unwrap_or_default(),
             _ => Vec::new(),
         }
     }

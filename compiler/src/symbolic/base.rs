@@ -90,3 +90,33 @@ pub(crate) fn floating(
         body: Body::constant(ar, body),
     })
 }
+
+/// Inverse dynamics with an unactuated floating base (RobCoGen's `id`): for the joints'
+/// accelerations (the base's six of `Var::Qdd` ignored) the base acceleration that needs
+/// no force on the base, then the joints' torques — `[a_base, τ_joints]`. With `τ₀` the
+/// torque at zero base acceleration: `M_bb a = −τ₀_b` (a 6 × 6 `L D Lᵀ`), `τ = τ₀_j + M_jb a`.
+pub(crate) fn floating_torque(
+    ar: &mut Arena,
+    torque: &[ExprId],
+    inertia: &[Vec<ExprId>],
+) -> Vec<ExprId> {
+    let zero = ar.zero();
+    let at_rest = crate::expr::substitute(ar, torque, &mut |_, v| match v {
+        Var::Qdd(k) if k < 6 => Some(zero),
+        _ => None,
+    });
+    let block: Vec<Vec<ExprId>> = inertia[..6].iter().map(|row| row[..6].to_vec()).collect();
+    let f = super::ldlt::factor(ar, &block);
+    let minus: Vec<ExprId> = at_rest[..6].iter().map(|&t| ar.neg(t)).collect();
+    let a = super::ldlt::solve(ar, &f, &minus);
+    let mut out = a.clone();
+    for (j, &t0) in at_rest.iter().enumerate().skip(6) {
+        let mut acc = t0;
+        for (k, &ak) in a.iter().enumerate() {
+            let t = ar.mul(inertia[j][k], ak);
+            acc = ar.add(acc, t);
+        }
+        out.push(acc);
+    }
+    out
+}

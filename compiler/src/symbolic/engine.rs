@@ -20,6 +20,8 @@ pub struct SymbolicEngine {
     family: Tape,
     /// `q̈`, then `∂q̈/∂q`, `∂q̈/∂q̇` (and `M⁻¹` again) at `(q, q̇, τ)`.
     forward: Tape,
+    /// A floating base's `[a_base, τ_joints]` (empty on a fixed base).
+    floating_torque: Tape,
     kinds: Vec<JointKind>,
     /// `nq` and `nv` (equal on a fixed base).
     sizes: (usize, usize),
@@ -45,10 +47,12 @@ impl SymbolicEngine {
             &compiled.dynamics.arena,
             &roots(&["forward_dynamics", "forward_derivatives"]),
         );
+        let floating_torque = Tape::new(&compiled.dynamics.arena, &roots(&["floating_torque"]));
         Ok(SymbolicEngine {
             tape,
             family,
             forward,
+            floating_torque,
             kinds: robot.independent().into_iter().map(|j| j.kind).collect(),
             sizes: (robot.nq(), robot.nv()),
             compiled,
@@ -101,6 +105,23 @@ impl SymbolicEngine {
         let mut out = vec![0.0; tape.outputs()];
         tape.eval(&state, &mut Vec::new(), &mut out);
         out
+    }
+
+    /// A floating base left unactuated (RobCoGen's `id`): the base acceleration that needs
+    /// no force on it and the joints' torques, `[a_base, τ_joints]`, for the joints'
+    /// accelerations in `qdd` (its first six entries are not read). `None` on a fixed base.
+    pub fn floating_torque(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> Result<Option<DVector<f64>>, StateError> {
+        check(self.sizes.0, &[("q", q)])?;
+        check(self.sizes.1, &[("qd", qd), ("qdd", qdd)])?;
+        if self.compiled.floating_torque.is_none() {
+            return Ok(None);
+        }
+        Ok(Some(DVector::from_vec(self.run(&self.floating_torque, q, qd, qdd, &[]))))
     }
 
     /// All six quantities at one state.
