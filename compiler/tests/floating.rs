@@ -34,6 +34,15 @@ fn random_q(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
     q
 }
 
+/// A random state: a configuration and velocities and accelerations in [−1, 1].
+fn random_state(robot: &Robot, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let q = random_q(robot, rng);
+    let n = robot.nv();
+    let v: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let a: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+    (q, v, a)
+}
+
 fn base_pose(q: &[f64]) -> Pose {
     let r = UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]));
     Pose::from_parts(nalgebra::Translation3::new(q[0], q[1], q[2]), r.to_rotation_matrix())
@@ -200,11 +209,8 @@ fn the_symbolic_dags_of_a_floating_base_are_the_numeric_engines() {
     for (name, robot) in robots() {
         let numeric = NumericEngine::new(&robot);
         let symbolic = symdyn_compiler::SymbolicEngine::new(&robot).expect("compiles");
-        let n = robot.nv();
         for _ in 0..30 {
-            let q = random_q(&robot, &mut rng);
-            let v: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
-            let a: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let (q, v, a) = random_state(&robot, &mut rng);
             let (x, y) =
                 (numeric.evaluate(&q, &v, &a).unwrap(), symbolic.evaluate(&q, &v, &a).unwrap());
             for (what, p, s) in [
@@ -261,9 +267,8 @@ fn free_floating_in_zero_gravity_the_momentum_is_kept() {
         let mut robot = floating(file);
         robot.gravity = Vector3::zeros();
         let engine = NumericEngine::new(&robot);
-        let n = robot.nv();
-        let mut q = random_q(&robot, &mut rng);
-        let mut v: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let (mut q, mut v, _) = random_state(&robot, &mut rng);
+        let first = q.clone();
         let momentum = |q: &[f64], v: &[f64]| -> [f64; 6] {
             let m = engine.inertia(q).unwrap();
             let h = m * DVector::from_column_slice(v);
@@ -300,8 +305,8 @@ fn free_floating_in_zero_gravity_the_momentum_is_kept() {
         let drift = start.iter().zip(&end).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         println!("{file}: momentum drift over 2 s {:.1e} relative", drift / scale);
         assert!(drift <= 1e-9 * scale, "{file}: {start:?} → {end:?}");
-        // And it moved: the base turned and the joints swung.
-        assert!(robot.difference(&random_q(&robot, &mut rng), &q).iter().any(|x| x.abs() > 0.1));
+        // And it moved: the base turned or travelled, or the joints swung.
+        assert!(robot.difference(&first, &q).iter().any(|x| x.abs() > 0.1), "{file}: {q:?}");
     }
 }
 
@@ -313,11 +318,8 @@ fn with_the_base_unactuated_the_base_acceleration_needs_no_force_on_it() {
     for (name, robot) in robots() {
         let numeric = NumericEngine::new(&robot);
         let symbolic = symdyn_compiler::SymbolicEngine::new(&robot).expect("compiles");
-        let n = robot.nv();
         for _ in 0..30 {
-            let q = random_q(&robot, &mut rng);
-            let v: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
-            let a: Vec<f64> = (0..n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let (q, v, a) = random_state(&robot, &mut rng);
             let x = numeric.floating_torque(&q, &v, &a).unwrap().expect("floating");
             let y = symbolic.floating_torque(&q, &v, &a).unwrap().expect("floating");
             common::close(&format!("{name}: engines"), y.as_slice(), x.as_slice(), 1e-10);
