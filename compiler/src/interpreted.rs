@@ -136,6 +136,10 @@ impl<const N: usize> Interpreted<N> {
         if robot.floating.is_some() {
             return Err(InterpretedError::Floating { robot: robot.name.clone() });
         }
+        let angles = robot.angles().len();
+        if angles > N_ANGLES || N > N_ANGLES {
+            return Err(InterpretedError::Unsupported { found: angles.max(N) });
+        }
         let independent = robot.independent();
         if robot.dof() != N || independent.len() != N {
             return Err(InterpretedError::Dof {

@@ -306,7 +306,10 @@ fn free_floating_in_zero_gravity_the_momentum_is_kept() {
         println!("{file}: momentum drift over 2 s {:.1e} relative", drift / scale);
         assert!(drift <= 1e-9 * scale, "{file}: {start:?} → {end:?}");
         // And it moved: the base turned or travelled, or the joints swung.
-        assert!(robot.difference(&first, &q).iter().any(|x| x.abs() > 0.1), "{file}: {q:?}");
+        assert!(
+            robot.difference(&first, &q).unwrap().iter().any(|x| x.abs() > 0.1),
+            "{file}: {q:?}"
+        );
     }
 }
 

@@ -43,29 +43,29 @@ type Seeds = Vec<(Var, ExprId)>;
 /// every mimic joint's own angle `m q_j + c` that moves with it (at `m` times the rate).
 pub(crate) fn angle_seeds(ar: &mut Arena, angles: &[Angle], kind: JointKind, j: usize) -> Seeds {
     let j8 = j as u8;
-    match kind {
+    let mut seeds = match kind {
         JointKind::Revolute => {
             let (s, c) = (ar.var(Var::Sin(j8)), ar.var(Var::Cos(j8)));
             let minus_s = ar.neg(s);
-            let mut seeds = vec![(Var::Sin(j8), c), (Var::Cos(j8), minus_s)];
-            let coordinate = angles.get(j).map_or(j, |a| a.coordinate);
-            for (k, a) in angles.iter().enumerate().skip(j + 1) {
-                if a.coordinate == coordinate {
-                    let k = k as u8;
-                    let (s, c, m) =
-                        (ar.var(Var::Sin(k)), ar.var(Var::Cos(k)), ar.constant(a.multiplier));
-                    let (mc, ms) = (ar.mul(m, c), ar.mul(m, s));
-                    let minus_ms = ar.neg(ms);
-                    seeds.extend([(Var::Sin(k), mc), (Var::Cos(k), minus_ms)]);
-                }
-            }
-            seeds
+            vec![(Var::Sin(j8), c), (Var::Cos(j8), minus_s)]
         }
         JointKind::Prismatic => {
             let c = angles.get(j).map_or(j8, |a| a.coordinate as u8);
             vec![(Var::Q(c), ar.one())]
         }
+    };
+    // The followers' own angles that move with this coordinate.
+    let coordinate = angles.get(j).map_or(j, |a| a.coordinate);
+    for (k, a) in angles.iter().enumerate().skip(j + 1) {
+        if a.coordinate == coordinate {
+            let k = k as u8;
+            let (s, c, m) = (ar.var(Var::Sin(k)), ar.var(Var::Cos(k)), ar.constant(a.multiplier));
+            let (mc, ms) = (ar.mul(m, c), ar.mul(m, s));
+            let minus_ms = ar.neg(ms);
+            seeds.extend([(Var::Sin(k), mc), (Var::Cos(k), minus_ms)]);
+        }
     }
+    seeds
 }
 
 /// The seeds of `∂/∂δ_k` for a floating base's tangent direction `k` (Pinocchio's

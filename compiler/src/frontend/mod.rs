@@ -109,11 +109,21 @@ fn unmoved_joint(robot: &Robot) -> Option<usize> {
     // Whether anything in each joint's subtree carries: children come after their parents,
     // so one backward pass folds every subtree into its root.
     let mut loaded: Vec<bool> = robot.joints.iter().map(carries).collect();
-    for i in (0..robot.joints.len()).rev() {
-        if let Some(p) = robot.joints[i].parent {
-            loaded[p] |= loaded[i];
+    let fold = |loaded: &mut Vec<bool>| {
+        for i in (0..robot.joints.len()).rev() {
+            if let Some(p) = robot.joints[i].parent {
+                loaded[p] |= loaded[i];
+            }
+        }
+    };
+    fold(&mut loaded);
+    // A leader moves its followers' loads too, wherever they hang (then up its own parents).
+    for (i, j) in robot.joints.iter().enumerate() {
+        if let Some(m) = j.mimic {
+            loaded[m.leader] |= loaded[i];
         }
     }
+    fold(&mut loaded);
     (0..robot.joints.len()).find(|&i| robot.joints[i].mimic.is_none() && !loaded[i])
 }
 

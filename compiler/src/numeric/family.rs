@@ -16,7 +16,8 @@ pub struct Family {
     pub torque_dqd: DMatrix<f64>,
     /// `M(q)⁻¹` (NaN if `M` is singular).
     pub inverse_inertia: DMatrix<f64>,
-    /// The Christoffel-form `C(q, q̇)`: `C q̇ = coriolis`, `Ṁ = C + Cᵀ`.
+    /// The Christoffel-form `C(q, q̇)`: `C q̇ = coriolis`, `Ṁ = C + Cᵀ` (on a floating base
+    /// `½ ∂(C q̇)/∂q̇`, which has `C q̇` right).
     pub coriolis_matrix: DMatrix<f64>,
     /// Forward dynamics and its derivatives, when a torque was given.
     pub forward: Option<Forward>,
@@ -68,7 +69,7 @@ impl NumericEngine<'_> {
                 v[k] = h;
                 self.robot().integrate(q, &v)
             };
-            columns.push((f(&along(h))? - f(&along(-h))?) / (2.0 * h));
+            columns.push((f(&along(h)?)? - f(&along(-h)?)?) / (2.0 * h));
         }
         Ok(DMatrix::from_columns(&columns))
     }

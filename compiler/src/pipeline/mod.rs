@@ -139,7 +139,7 @@ impl Compiled {
         })
     }
 
-    /// Number of independent joints.
+    /// The length of the torque: the independent joints, and a floating base's six.
     pub fn dof(&self) -> usize {
         self.dynamics.dof()
     }

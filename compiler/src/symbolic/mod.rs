@@ -98,7 +98,7 @@ impl SymbolicDynamics {
         })
     }
 
-    /// Number of joints.
+    /// The length of the torque: the independent joints, and a floating base's six.
     pub fn dof(&self) -> usize {
         self.torque.len()
     }
