@@ -281,6 +281,21 @@ fn a_floating_base_is_evaluated_by_the_numeric_engine_with_pinocchios_coordinate
     assert_eq!(joints[0], "root_joint");
     assert_eq!(joints.len(), 7);
     assert_eq!(floats(&r["torque"]).len(), 12);
+    // Left unactuated at rest, the whole hand falls freely: the base accelerates at g (in
+    // its axes, which this quaternion turns about the vertical only) and does not turn.
+    let rest = "0.1,0.2,0.3,0,0,0.6,0.8,0,0,0,0,0,0";
+    let id = floats(
+        &json(&["eval", "robots/hand3.urdf", "--floating", "--json", "--q", rest])[0]["floating_torque"],
+    );
+    common::close("free fall", &id[..6], &[0.0, 0.0, -9.81, 0.0, 0.0, 0.0], 1e-9);
+    // The fixed hand's tip is the thumb's last joint; the other fingers' are named.
+    let fixed = &json(&["eval", "robots/hand3.urdf", "--json", "--q", "0,0,0,0,0,0"])[0];
+    assert_eq!(fixed["tip"], "f3_j2");
+    assert_eq!(fixed["tips_left_out"], serde_json::json!(["f1_j2", "f2_j2"]));
+    assert!(fixed.get("floating_torque").is_none());
+    let table = symdyn(&["eval", "robots/hand3.urdf", "--q", "0,0,0,0,0,0"]);
+    let text = String::from_utf8(table.stdout).unwrap();
+    assert!(text.contains("the tip's, `f3_j2`'s; the other tips' (f1_j2, f2_j2)"), "{text}");
     assert_eq!(r["inertia"].as_array().unwrap().len(), 12);
     // At rest the base holds the whole weight: |f| = m g, whatever the orientation.
     let f = floats(&r["gravity"]);

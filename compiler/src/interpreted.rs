@@ -42,7 +42,7 @@ pub enum InterpretedError {
     /// A floating base: its configuration and velocity differ in length, which the
     /// runtime's `Dynamics<N>` does not take yet.
     #[error(
-        "`{robot}` has a floating base, which an interpreted model does not take yet (`symdyn eval` computes it)"
+        "{robot} has a floating base, which an interpreted model does not take yet (`symdyn eval` computes it)"
     )]
     Floating {
         /// The robot's name.
@@ -55,8 +55,9 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
         match e {
             crate::pipeline::CompileError::NodeLimit(limit) => InterpretedError::NodeLimit(limit),
             crate::pipeline::CompileError::Regressor(e) => InterpretedError::Regressor(e),
+            // (`with_dags` refuses a floating base by name before compiling.)
             crate::pipeline::CompileError::Floating => {
-                InterpretedError::Floating { robot: String::new() }
+                InterpretedError::Floating { robot: "the robot".into() }
             }
         }
     }
@@ -134,7 +135,7 @@ impl<const N: usize> Interpreted<N> {
     /// [`Interpreted::new`] with the DAGs `dags` chooses.
     pub fn with_dags(robot: &Robot, dags: Dags) -> Result<Interpreted<N>, InterpretedError> {
         if robot.floating.is_some() {
-            return Err(InterpretedError::Floating { robot: robot.name.clone() });
+            return Err(InterpretedError::Floating { robot: format!("`{}`", robot.name) });
         }
         let angles = robot.angles().len();
         if angles > N_ANGLES || N > N_ANGLES {

@@ -1768,3 +1768,32 @@ fn urdf_limits_urdf_ignores_are_not_read() {
     let e = urdf_fails(&text, &ChainSelection::default());
     assert!(e.path.ends_with("limit/@lower"), "{e}");
 }
+
+#[test]
+fn urdf_a_leader_moving_only_a_follower_on_another_branch_is_not_unmoved() {
+    // j1's own link is massless, but j2 (on another branch) follows it carrying mass: j1's
+    // row of M is m² M_22, not zero, so the model loads; without the follower it is refused.
+    let massless = r#"<link name="a"/>"#.to_string();
+    let parts = |mimic: &str| {
+        urdf(&[
+            ulink("base"),
+            massless.clone(),
+            ulink("b"),
+            ujoint("j1", "revolute", "base", "a", ""),
+            format!(
+                r#"<joint name="j2" type="revolute"><parent link="base"/><child link="b"/><origin xyz="0.1 0 0"/><axis xyz="1 0 0"/>{mimic}</joint>"#
+            ),
+        ])
+    };
+    let r = load_urdf_str(
+        &parts(r#"<mimic joint="j1" multiplier="2"/>"#),
+        "r.urdf",
+        &ChainSelection::default(),
+    )
+    .expect("the follower moves with j1");
+    assert_eq!(r.dof(), 1);
+    let m = symdyn_compiler::NumericEngine::new(&r).inertia(&[0.3]).unwrap();
+    assert!(m[(0, 0)] > 0.0, "{m}");
+    let e = urdf_fails(&parts(""), &ChainSelection::default());
+    assert!(e.path.contains("j1"), "{e}");
+}
