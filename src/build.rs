@@ -31,7 +31,12 @@ pub(crate) struct Args {
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let start = Instant::now();
-    let robot = args.file.load()?;
+    let robot = args.file.load_any()?;
+    if args.friction && robot.floating.is_some() {
+        return Err(Error::msg(
+            "--friction: a floating base has no regressor yet (its crate has no identification family)",
+        ));
+    }
     let name = args.name.clone().unwrap_or_else(|| robot.name.clone());
     if !symdyn_compiler::valid_package_name(&name) {
         return Err(Error::msg(format!(
@@ -54,6 +59,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     }
     if args.file.allow_nonphysical {
         command += " --allow-nonphysical";
+    }
+    if args.file.floating {
+        command += " --floating";
     }
     // torque_culled needs peaks to rank terms by; without limits (or --nominal-*) it is left out.
     let culling = match args.culling.peaks(&robot)? {
@@ -78,7 +86,8 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
 
     let stdout = std::io::stdout();
     let mut o = std::io::BufWriter::new(stdout.lock());
-    writeln!(o, "{name}: {} joints, from {}", robot.dof(), args.file.model.display())?;
+    let base = if robot.floating.is_some() { " and a floating base" } else { "" };
+    writeln!(o, "{name}: {} joints{base}, from {}", robot.dof(), args.file.model.display())?;
     writeln!(o, "{:<12} {:>8} {:>8} {:>8}", "function", "mul", "add", "sin/cos")?;
     for (f, c) in &krate.counts {
         writeln!(o, "{f:<12} {:>8} {:>8} {:>8}", c.mul, c.add, c.trig)?;

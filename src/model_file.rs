@@ -26,7 +26,7 @@ pub(crate) struct ModelFile {
     pub(crate) allow_nonphysical: bool,
     /// URDF only: a floating base (a free-flyer joint at the base link: `q` starts with
     /// `x y z qx qy qz qw`, `qd` with the base's linear and angular velocity in its frame).
-    /// `symdyn eval --json` only, so far.
+    /// `symdyn eval` and `symdyn build` only, so far.
     #[arg(long)]
     pub(crate) floating: bool,
 }
@@ -42,12 +42,12 @@ impl ModelFile {
         }
     }
 
-    /// Loads the model for a command that computes fixed bases only (every one but
-    /// `eval --engine numeric`): `--floating` is refused, clearly.
+    /// Loads the model for a command that computes fixed bases only (every one but `eval`
+    /// and `build`): `--floating` is refused, clearly.
     pub(crate) fn load(&self) -> Result<Robot, Error> {
         if self.floating {
             return Err(Error::msg(
-                "--floating: only `symdyn eval --json` computes a floating base so far (its emitted functions are being built)",
+                "--floating: only `symdyn eval` and `symdyn build` take a floating base so far",
             ));
         }
         self.load_any()

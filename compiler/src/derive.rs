@@ -5,7 +5,8 @@
 //! #[dynamics(model = "puma560.yaml")]   // relative to CARGO_MANIFEST_DIR; base/tip for URDF
 //!                                       // (tip = "a", tip = "b" as --tip a --tip b),
 //!                                       // allow_nonphysical = true as --allow-nonphysical,
-//!                                       // friction = true as build --friction
+//!                                       // friction = true as build --friction,
+//!                                       // floating = true as --floating (URDF)
 //! struct Puma;
 //! ```
 //! expands to an inherent `impl Puma` with `DOF`, the six functions and the identification
@@ -30,6 +31,7 @@ struct Attr {
     tips: Vec<String>,
     allow_nonphysical: bool,
     friction: bool,
+    floating: bool,
 }
 
 fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
@@ -39,7 +41,7 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
             return Err(syn::Error::new_spanned(attr, "only one #[dynamics(...)] attribute"));
         }
         let (mut model, mut base, mut tips) = (None, None, Vec::new());
-        let (mut allow_nonphysical, mut friction) = (false, false);
+        let (mut allow_nonphysical, mut friction, mut floating) = (false, false, false);
         attr.parse_nested_meta(|meta| {
             let value = || -> syn::Result<syn::LitStr> { meta.value()?.parse() };
             if meta.path.is_ident("model") {
@@ -55,9 +57,13 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
             } else if meta.path.is_ident("friction") {
                 let flag: syn::LitBool = meta.value()?.parse()?;
                 friction = flag.value;
+            } else if meta.path.is_ident("floating") {
+                let flag: syn::LitBool = meta.value()?.parse()?;
+                floating = flag.value;
             } else {
-                return Err(meta
-                    .error("expected `model`, `base`, `tip`, `allow_nonphysical` or `friction`"));
+                return Err(meta.error(
+                    "expected `model`, `base`, `tip`, `allow_nonphysical`, `friction` or `floating`",
+                ));
             }
             Ok(())
         })?;
@@ -67,7 +73,13 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
                 "expected `model = \"path/to/robot.yaml\"` (relative to the crate's Cargo.toml)",
             )
         })?;
-        found = Some(Attr { model, base, tips, allow_nonphysical, friction });
+        if floating && friction {
+            return Err(syn::Error::new_spanned(
+                attr,
+                "`friction = true` needs the regressor, which a floating base does not have yet",
+            ));
+        }
+        found = Some(Attr { model, base, tips, allow_nonphysical, friction, floating });
     }
     found.ok_or_else(|| {
         syn::Error::new_spanned(
@@ -94,7 +106,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         base: attr.base.clone(),
         tips: attr.tips.clone(),
         allow_nonphysical: attr.allow_nonphysical,
-        floating: false,
+        floating: attr.floating,
     };
     let robot = load(&path, &selection).map_err(|e| {
         // Name the file as the user wrote it, not by its absolute path.
@@ -104,19 +116,30 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     let options = CompileOptions { dags: Dags::Grouped, friction: attr.friction };
     let compiled = Compiled::new(&robot, &options)
         .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
-    let Some(regressor) = &compiled.regressor else {
-        unreachable!("Dags::Grouped builds the regressor")
-    };
+    // (Dags::Grouped builds the regressor on a fixed base; a floating base has none yet.)
+    let regressor = compiled.regressor.as_ref();
     let style = Style::Derive;
     let table = crate::emit::items(&compiled, style);
     let items = render(&table, style);
-    let n = robot.dof();
+    let (n, nq) = (robot.nv(), robot.nq());
+    let floating = robot.floating.is_some();
     let ident = &input.ident;
     let (impl_generics, ty_generics, where_clause) = input.generics.split_for_impl();
     let absolute = path.canonicalize().unwrap_or(path).to_string_lossy().into_owned();
-    let doc = format!("Number of joints of `{}` (from `{relative}`).", robot.name);
-    let params = regressor.base.len();
-    let joint_names: Vec<String> = robot.independent().iter().map(|j| j.name.clone()).collect();
+    let doc = if floating {
+        format!(
+            "Number of velocity coordinates of `{}` (from `{relative}`): the floating base's six and one per joint.",
+            robot.name
+        )
+    } else {
+        format!("Number of joints of `{}` (from `{relative}`).", robot.name)
+    };
+    let params = regressor.map_or(0, |r| r.base.len());
+    let mut joint_names: Vec<String> = robot.independent().iter().map(|j| j.name.clone()).collect();
+    if floating {
+        joint_names.insert(0, "root_joint".into());
+    }
+    let names = joint_names.len();
     let methods = |names: &[(&str, Returns)]| -> syn::Result<TokenStream> {
         names
             .iter()
@@ -133,42 +156,57 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
                             format!("symdyn emitted no `{name}` (a bug)"),
                         )
                     })?;
-                Ok(method(f, result, n, params))
+                Ok(method(f, result, Sizes { n, nq, params }))
             })
             .collect()
     };
-    let [dynamics, kinematics, derivatives, parameterised] =
-        [&DYNAMICS[..], &KINEMATICS, &DERIVATIVES, &PARAMETERISED].map(methods);
-    let (dynamics, kinematics, derivatives, parameterised) =
-        (dynamics?, kinematics?, derivatives?, parameterised?);
+    let [dynamics, kinematics, derivatives] =
+        [&DYNAMICS[..], &KINEMATICS, &DERIVATIVES].map(methods);
+    let (dynamics, kinematics, derivatives) = (dynamics?, kinematics?, derivatives?);
+    let parameterised = match regressor {
+        Some(_) => {
+            let methods = methods(&PARAMETERISED)?;
+            quote! {
+                impl #impl_generics ::symdyn_runtime::Parameterised<#n, #params> for #ident #ty_generics #where_clause {
+                    const BASE_VALUES: [f64; #params] = <Self>::BASE_VALUES;
+                    const BASE_IS_FRICTION: [bool; #params] = <Self>::BASE_IS_FRICTION;
+                    #methods
+                }
+            }
+        }
+        None => quote!(),
+    };
+    // The trait parameters: `<N>` on a fixed base, `<N, NQ>` on a floating one.
+    let shape = if floating { quote!(#n, #nq) } else { quote!(#n) };
+    let floating_doc = if floating {
+        "Whether the base is floating (a free-flyer joint at the root): this one is, its coordinates first."
+    } else {
+        "Whether the base is floating (a free-flyer joint at the root); this one is fixed."
+    };
     Ok(quote! {
         impl #impl_generics #ident #ty_generics #where_clause {
             #[doc = #doc]
             pub const DOF: usize = #n;
             /// Number of configuration coordinates (the length of `q`).
-            pub const NQ: usize = #n;
+            pub const NQ: usize = #nq;
             /// Number of velocity coordinates (the length of `qd`, `qdd` and the torques).
             pub const NV: usize = #n;
-            /// Whether the base is floating (a free-flyer joint at the root); this one is fixed.
-            pub const FLOATING: bool = false;
+            #[doc = #floating_doc]
+            pub const FLOATING: bool = #floating;
             /// The joints' names, in coordinate order (as the model file names them).
-            pub const JOINT_NAMES: [&'static str; #n] = [#(#joint_names),*];
+            pub const JOINT_NAMES: [&'static str; #names] = [#(#joint_names),*];
             #items
         }
-        impl #impl_generics ::symdyn_runtime::Dynamics<#n> for #ident #ty_generics #where_clause {
+        impl #impl_generics ::symdyn_runtime::Dynamics<#shape> for #ident #ty_generics #where_clause {
             #dynamics
         }
-        impl #impl_generics ::symdyn_runtime::Kinematics<#n> for #ident #ty_generics #where_clause {
+        impl #impl_generics ::symdyn_runtime::Kinematics<#shape> for #ident #ty_generics #where_clause {
             #kinematics
         }
-        impl #impl_generics ::symdyn_runtime::Derivatives<#n> for #ident #ty_generics #where_clause {
+        impl #impl_generics ::symdyn_runtime::Derivatives<#shape> for #ident #ty_generics #where_clause {
             #derivatives
         }
-        impl #impl_generics ::symdyn_runtime::Parameterised<#n, #params> for #ident #ty_generics #where_clause {
-            const BASE_VALUES: [f64; #params] = <Self>::BASE_VALUES;
-            const BASE_IS_FRICTION: [bool; #params] = <Self>::BASE_IS_FRICTION;
-            #parameterised
-        }
+        #parameterised
         // Rebuild when the model file changes.
         const _: &[u8] = include_bytes!(#absolute);
     })
@@ -209,10 +247,20 @@ const PARAMETERISED: [(&str, Returns); 3] = [
     ("regressor", Returns::Same),
 ];
 
-/// A length with the model's numbers: `DOF` is `n`, `BASE_COUNT` is `params`.
-fn concrete(len: Len, n: usize, params: usize) -> TokenStream {
+/// The model's numbers: `DOF` (the velocity coordinates), `NQ`, `BASE_COUNT`.
+#[derive(Clone, Copy)]
+struct Sizes {
+    n: usize,
+    nq: usize,
+    params: usize,
+}
+
+/// A length with the model's numbers.
+fn concrete(len: Len, sizes: Sizes) -> TokenStream {
+    let Sizes { n, nq, params } = sizes;
     match len {
         Len::Dof => quote!(#n),
+        Len::Nq => quote!(#nq),
         Len::BaseCount => quote!(#params),
         // Inside the trait impls: `Self::STANDARD_COUNT` (the type's own constant), `L`, a number.
         other => other.tokens(Style::Derive),
@@ -220,18 +268,18 @@ fn concrete(len: Len, n: usize, params: usize) -> TokenStream {
 }
 
 /// A type with the model's numbers.
-fn concrete_ty(ty: &Ty, n: usize, params: usize) -> TokenStream {
+fn concrete_ty(ty: &Ty, sizes: Sizes) -> TokenStream {
     match ty {
         Ty::Vector(len) => {
-            let len = concrete(*len, n, params);
+            let len = concrete(*len, sizes);
             quote!([f64; #len])
         }
         Ty::Matrix { rows, cols } => {
-            let (r, c) = (concrete(*rows, n, params), concrete(*cols, n, params));
+            let (r, c) = (concrete(*rows, sizes), concrete(*cols, sizes));
             quote!([[f64; #c]; #r])
         }
         Ty::Tuple(m) => {
-            let m = m.iter().map(|t| concrete_ty(t, n, params));
+            let m = m.iter().map(|t| concrete_ty(t, sizes));
             quote!((#(#m),*))
         }
         Ty::Named(_) => ty.tokens(Style::Crate),
@@ -239,13 +287,14 @@ fn concrete_ty(ty: &Ty, n: usize, params: usize) -> TokenStream {
 }
 
 /// The trait method forwarding to the associated function `f`.
-fn method(f: &Function, result: Returns, n: usize, params: usize) -> TokenStream {
+fn method(f: &Function, result: Returns, sizes: Sizes) -> TokenStream {
+    let n = sizes.n;
     let name = quote::format_ident!("{}", f.name);
     let args: Vec<_> = f.args.iter().map(|a| quote::format_ident!("{}", a.name)).collect();
-    let types = f.args.iter().map(|a| concrete_ty(&a.ty, n, params));
+    let types = f.args.iter().map(|a| concrete_ty(&a.ty, sizes));
     let call = quote!(<Self>::#name(#(#args),*));
     let (ret, body) = match result {
-        Returns::Same => (concrete_ty(&f.ret, n, params), call),
+        Returns::Same => (concrete_ty(&f.ret, sizes), call),
         Returns::Named(ty, fields) => {
             let (ty, fields) = (
                 quote::format_ident!("{ty}"),

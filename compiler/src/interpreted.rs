@@ -55,10 +55,6 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
         match e {
             crate::pipeline::CompileError::NodeLimit(limit) => InterpretedError::NodeLimit(limit),
             crate::pipeline::CompileError::Regressor(e) => InterpretedError::Regressor(e),
-            // (`with_dags` refuses a floating base by name before compiling.)
-            crate::pipeline::CompileError::Floating => {
-                InterpretedError::Floating { robot: "the robot".into() }
-            }
         }
     }
 }

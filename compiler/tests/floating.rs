@@ -191,13 +191,15 @@ fn a_floating_state_has_seven_configuration_and_six_velocity_coordinates() {
     let engine = NumericEngine::new(&robot);
     let e = engine.torque(&vec![0.0; robot.nv()], &vec![0.0; robot.nv()], &vec![0.0; robot.nv()]);
     assert_eq!(e.unwrap_err().expected, robot.nq());
-    // The grouped (emitted) functions say clearly that they do not cover floating bases yet.
+    // The grouped (emitted) functions of a floating base are its general DAGs: it has no
+    // regressor (no base parameters) yet.
     let options = symdyn_compiler::CompileOptions {
         dags: symdyn_compiler::Dags::Grouped,
         ..Default::default()
     };
-    let e = symdyn_compiler::Compiled::new(&robot, &options).unwrap_err();
-    assert_eq!(e, symdyn_compiler::CompileError::Floating);
+    let c = symdyn_compiler::Compiled::new(&robot, &options).unwrap();
+    assert!(c.regressor.is_none() && c.floating_torque.is_some());
+    assert_eq!(c.dynamics.torque, c.general.torque);
     // Nor does an interpreted model (the runtime's traits take one length for q and qd).
     let e = symdyn_compiler::Interpreted::<6>::new(&robot).unwrap_err();
     assert!(matches!(e, symdyn_compiler::InterpretedError::Floating { .. }), "{e}");

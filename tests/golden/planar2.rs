@@ -43,18 +43,20 @@ extern crate std;
 pub const DOF: usize = 2;
 
 /// Number of configuration coordinates (the length of `q`).
+#[rustfmt::skip]
 pub const NQ: usize = 2;
 
 /// Number of velocity coordinates (the length of `qd`, `qdd` and the torques).
+#[rustfmt::skip]
 pub const NV: usize = 2;
 
-/// Whether the base is floating (a free-flyer joint at the root); this one is
-/// fixed.
+/// Whether the base is floating (a free-flyer joint at the root); this one is fixed.
+#[rustfmt::skip]
 pub const FLOATING: bool = false;
 
 /// The joints' names, in coordinate order (as the model file names them).
 #[rustfmt::skip]
-pub const JOINT_NAMES: [&str; DOF] = ["shoulder", "elbow"];
+pub const JOINT_NAMES: [&str; 2] = ["shoulder", "elbow"];
 
 /// The sines and cosines of arrays of angles (the kernel of `symdyn-runtime`, verbatim).
 #[allow(dead_code)]
@@ -654,6 +656,31 @@ pub fn forward_derivatives(
         [[fma(x7, x18, x8 * x19), x9 * x18], [-fma(x7, x19, x8 * x14), -(x9 * x19)]],
         [[x18, x20], [x20, x14]],
     )
+}
+
+/// The reference configuration (Pinocchio's `neutral`): every joint at zero, a floating
+/// base at the world's origin, unturned.
+#[must_use]
+#[rustfmt::skip]
+pub fn neutral() -> [f64; DOF] {
+    [0.0; DOF]
+}
+
+/// `q` moved along the velocity `v` for `dt` (Pinocchio's `integrate` of `v dt`): the joints
+/// by `v dt`, a floating base by the exponential of its body twist, its quaternion
+/// normalised.
+#[must_use]
+#[rustfmt::skip]
+pub fn integrate(q: &[f64; DOF], v: &[f64; DOF], dt: f64) -> [f64; DOF] {
+    core::array::from_fn(|i| q[i] + v[i] * dt)
+}
+
+/// The velocity that takes `q0` to `q1` in unit time (Pinocchio's `difference`), the
+/// inverse of `integrate`: `integrate(q0, difference(q0, q1), 1.0) = q1`.
+#[must_use]
+#[rustfmt::skip]
+pub fn difference(q0: &[f64; DOF], q1: &[f64; DOF]) -> [f64; DOF] {
+    core::array::from_fn(|i| q1[i] - q0[i])
 }
 
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form

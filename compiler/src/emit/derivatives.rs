@@ -6,7 +6,7 @@
 //! The factorisation divides through `recip`: a pivot that is not positive (which no valid
 //! model gives) makes its reciprocal NaN, so the results are NaN — never a trap or a panic.
 
-use super::function::{self, Extra, Inputs, Shape, Spec};
+use super::function::{self, Dims, Extra, Inputs, Shape, Spec};
 use super::{Family, Item, Style};
 use crate::expr::{OpCount, count_ops};
 use crate::pipeline::Compiled;
@@ -70,6 +70,6 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
         ),
     ];
     list.iter()
-        .map(|f| Item::Function(function::emit(&d.arena, f, d.dof(), &d.angles, style)))
+        .map(|f| Item::Function(function::emit(&d.arena, f, Dims::of(d), &d.angles, style)))
         .collect()
 }

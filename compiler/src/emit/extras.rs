@@ -8,7 +8,7 @@ use std::fmt::Write;
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::function::{self, Extra, Inputs, Shape, Spec, pattern, unpack};
+use super::function::{self, Dims, Extra, Inputs, Shape, Spec, pattern, unpack};
 use super::item::{Arg, Entry, Function, Len, Ty, doc_attrs, ident};
 use super::{Family, Item, Style};
 use crate::expr::{Arena, ExprId, Var};
@@ -80,7 +80,7 @@ pub(crate) fn torque_culled(
         family: Family::Sums,
         cost: None,
     };
-    Item::Function(function::emit(arena, &f, dynamics.dof(), &dynamics.angles, style))
+    Item::Function(function::emit(arena, &f, Dims::of(dynamics), &dynamics.angles, style))
 }
 
 /// The velocity pairs `(j, k)`, `j <= k`, in order.
@@ -194,7 +194,13 @@ pub(crate) fn split_form(
             family: Family::Sums,
         }),
     });
-    items.push(Item::Function(function::emit(arena, &flat, n, &dynamics.angles, Style::Crate)));
+    items.push(Item::Function(function::emit(
+        arena,
+        &flat,
+        Dims::of(dynamics),
+        &dynamics.angles,
+        Style::Crate,
+    )));
     // coefficients(q): unpack the flat list into the struct.
     let names: Vec<proc_macro2::Ident> = (0..len).map(|k| ident(&format!("k{k}"))).collect();
     let mut idx = 0;

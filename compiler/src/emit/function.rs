@@ -56,6 +56,32 @@ impl Shape {
     }
 }
 
+/// The lengths of a function's joint arrays.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Dims {
+    /// The configuration `q`'s.
+    pub nq: usize,
+    /// The velocities', accelerations', torques' (`DOF`).
+    pub nv: usize,
+}
+
+impl Dims {
+    /// A fixed base's: `q` as long as the rest.
+    pub(crate) fn fixed(n: usize) -> Dims {
+        Dims { nq: n, nv: n }
+    }
+
+    /// The dynamics' (a floating base's `q` is one longer than its velocities).
+    pub(crate) fn of(d: &crate::symbolic::SymbolicDynamics) -> Dims {
+        Dims { nq: d.nq, nv: d.dof() }
+    }
+
+    /// `q`'s type: `[f64; DOF]`, or `[f64; NQ]` when the lengths differ.
+    pub(crate) fn q(self) -> Ty {
+        Ty::Vector(if self.nq == self.nv { Len::Dof } else { Len::Nq })
+    }
+}
+
 /// Which inputs a function takes, in order.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Inputs {
@@ -69,13 +95,13 @@ pub(crate) struct Inputs {
 
 impl Inputs {
     /// The arguments, in order.
-    pub(crate) fn args(self) -> Vec<Arg> {
+    pub(crate) fn args(self, dims: Dims) -> Vec<Arg> {
         let v = || Ty::Vector(Len::Dof);
         let mut args = Vec::new();
         if self.params.is_some() {
             args.push(Arg::new("p", Ty::Vector(Len::BaseCount)));
         }
-        args.push(Arg::new("q", v()));
+        args.push(Arg::new("q", dims.q()));
         for (on, name) in [(self.qd, "qd"), (self.qdd, "qdd"), (self.tau, "tau")] {
             if on {
                 args.push(Arg::new(name, v()));
@@ -343,10 +369,11 @@ pub(crate) fn reads_q(angles: &[Angle], j: usize, used: impl Fn(Var) -> bool) ->
 pub(crate) fn emit(
     arena: &Arena,
     f: &Spec,
-    dof: usize,
+    dims: Dims,
     angles: &[Angle],
     style: Style,
 ) -> item::Function {
+    let dof = dims.nv;
     let n = arena.len();
     let (reach, uses) = crate::expr::reach(arena, &f.roots);
     let vars: BTreeSet<Var> = (0..n)
@@ -365,7 +392,7 @@ pub(crate) fn emit(
         body.extend(quote!(let [#(#items),*] = *p;));
     }
     let joint = |j: usize| j as u8;
-    body.extend(unpack("q", |j| reads_q(angles, j, has), "q", dof));
+    body.extend(unpack("q", |j| reads_q(angles, j, has), "q", dims.nq));
     if f.inputs.qd {
         body.extend(unpack("qd", |j| has(Var::Qd(joint(j))), "qd", dof));
     }
@@ -452,7 +479,7 @@ pub(crate) fn emit(
     item::Function {
         name: f.name,
         doc: f.doc.clone(),
-        args: f.inputs.args(),
+        args: f.inputs.args(dims),
         ret: f.shape.ty(),
         body,
         public: !matches!(f.shape, Shape::Flat(_)),

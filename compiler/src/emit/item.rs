@@ -11,8 +11,11 @@ use super::Style;
 /// An array length in a signature.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Len {
-    /// `DOF` (`Self::DOF` inside the derive's impl).
+    /// `DOF` (`Self::DOF` inside the derive's impl): the velocity coordinates.
     Dof,
+    /// `NQ`: the configuration coordinates of a floating base (`q` only; on a fixed base
+    /// `q` is `DOF` long).
+    Nq,
     /// `BASE_COUNT`.
     BaseCount,
     /// `STANDARD_COUNT`.
@@ -35,6 +38,7 @@ impl Len {
         };
         match self {
             Len::Dof => name("DOF"),
+            Len::Nq => name("NQ"),
             Len::BaseCount => name("BASE_COUNT"),
             Len::StandardCount => name("STANDARD_COUNT"),
             Len::Lanes => quote!(L),
@@ -49,6 +53,7 @@ impl Len {
     pub(crate) fn name(self) -> Option<&'static str> {
         match self {
             Len::Dof => Some("DOF"),
+            Len::Nq => Some("NQ"),
             Len::BaseCount => Some("BASE_COUNT"),
             Len::StandardCount => Some("STANDARD_COUNT"),
             Len::Lanes | Len::Fixed(_) => None,
@@ -127,6 +132,8 @@ pub(crate) enum Family {
     Derivatives,
     /// `forward_dynamics`, `inverse_inertia`, `forward_derivatives`.
     Forward,
+    /// `neutral`, `integrate`, `difference`, a floating base's `floating_torque`.
+    Configuration,
     /// `torque_lanes`, `gravity_lanes`.
     Lanes,
     /// The parameter constants, `regressor`, `torque_with`, … .
@@ -139,12 +146,13 @@ pub(crate) enum Family {
 
 impl Family {
     /// Every family in the README's order, with its heading.
-    pub(crate) const ALL: [(Family, &'static str); 9] = [
+    pub(crate) const ALL: [(Family, &'static str); 10] = [
         (Family::Model, "The model"),
         (Family::Dynamics, "Dynamics"),
         (Family::Kinematics, "Kinematics"),
         (Family::Derivatives, "Derivatives"),
         (Family::Forward, "Forward dynamics"),
+        (Family::Configuration, "Configuration space (and a floating base's inverse dynamics)"),
         (
             Family::Lanes,
             "Many states at once (structure of arrays, each lane bit for bit the scalar function)",

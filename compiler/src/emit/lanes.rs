@@ -10,7 +10,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::function::{fusable, pattern, unpack, var_ident};
+use super::function::{Dims, fusable, pattern, unpack, var_ident};
 use super::item::{Arg, Function, Len, Ty, float, ident};
 use super::{Family, Item, Style};
 use crate::expr::{Arena, ExprId, Node, Var};
@@ -28,7 +28,7 @@ pub(crate) fn items(d: &SymbolicDynamics, style: Style) -> Vec<Item> {
             &d.torque,
             true,
             &d.angles,
-            d.dof(),
+            Dims::of(d),
         )),
         Item::Function(function(
             &d.arena,
@@ -37,7 +37,7 @@ pub(crate) fn items(d: &SymbolicDynamics, style: Style) -> Vec<Item> {
             &d.gravity,
             false,
             &d.angles,
-            d.dof(),
+            Dims::of(d),
         )),
     ]
 }
@@ -108,8 +108,9 @@ fn function(
     roots: &[ExprId],
     rates: bool,
     angles: &[Angle],
-    dof: usize,
+    dims: Dims,
 ) -> Function {
+    let dof = dims.nv;
     let n = ar.len();
     let (reach, uses) = crate::expr::reach(ar, roots);
     let vars: std::collections::BTreeSet<Var> = (0..n)
@@ -121,7 +122,7 @@ fn function(
         .collect();
     let used = |v: Var| vars.contains(&v);
     let joint = |j: usize| j as u8;
-    let mut body = unpack("q", |j| super::function::reads_q(angles, j, used), "q", dof);
+    let mut body = unpack("q", |j| super::function::reads_q(angles, j, used), "q", dims.nq);
     if rates {
         body.extend(unpack("qd", |j| used(Var::Qd(joint(j))), "qd", dof));
         body.extend(unpack("qdd", |j| used(Var::Qdd(joint(j))), "qdd", dof));
@@ -225,7 +226,11 @@ fn function(
     let result = roots.iter().map(|&r| local(r));
     body.extend(quote!([#(#result),*]));
     let lanes = Ty::Matrix { rows: Len::Dof, cols: Len::Lanes };
-    let mut args = vec![Arg::new("q", lanes.clone())];
+    let configuration = match dims.q() {
+        Ty::Vector(rows) => Ty::Matrix { rows, cols: Len::Lanes },
+        _ => lanes.clone(),
+    };
+    let mut args = vec![Arg::new("q", configuration)];
     if rates {
         args.push(Arg::new("qd", lanes.clone()));
         args.push(Arg::new("qdd", lanes.clone()));

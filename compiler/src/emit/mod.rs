@@ -4,6 +4,7 @@
 //! Emission is deterministic: it walks the arena in index order and formats with
 //! `prettyplease`, so the same model gives byte-identical source.
 
+mod configuration;
 mod derivatives;
 mod extras;
 mod friction;
@@ -20,7 +21,7 @@ pub use extras::Culled;
 pub use function::Style;
 pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
 
-use function::{Extra, Inputs, Shape, Spec};
+use function::{Dims, Extra, Inputs, Shape, Spec};
 pub(crate) use item::{Family, Function, Item, Len, Ty, render};
 
 use crate::pipeline::Compiled;
@@ -88,7 +89,6 @@ fn format_item(item: &syn::Item) -> String {
 
 /// The contract functions in `style`: the six, and `bias`.
 pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
-    let n = dynamics.dof();
     let flat = |m: &Vec<Vec<crate::expr::ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
     let all = |qd, qdd| Inputs { qd, qdd, tau: false, params: None };
     let (dynamics_, kinematics) = (Family::Dynamics, Family::Kinematics);
@@ -167,7 +167,13 @@ pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
                 family,
                 cost: Some(c),
             };
-            Item::Function(function::emit(&dynamics.arena, &spec, n, &dynamics.angles, style))
+            Item::Function(function::emit(
+                &dynamics.arena,
+                &spec,
+                Dims::of(dynamics),
+                &dynamics.angles,
+                style,
+            ))
         })
         .collect()
 }
@@ -198,6 +204,7 @@ pub(crate) fn items(compiled: &Compiled, style: Style) -> Vec<Item> {
         items.extend(regressor::items(regressor, style));
     }
     items.extend(derivatives::items(compiled, style));
+    items.extend(configuration::items(compiled, style));
     items
 }
 

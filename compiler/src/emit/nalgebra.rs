@@ -123,6 +123,8 @@ impl<'a> Wrappers<'a> {
                 }
             }
         }
+        // A floating base's `q` is `NQ` long.
+        let q = if roots.contains("NQ") { "NQ" } else { "DOF" };
         let doc = format!(
             "Every public function of this crate on nalgebra's statically sized types (feature\n\
              `nalgebra`): same names and values, `[f64; N]` as `SVector<f64, N>` and the\n\
@@ -131,8 +133,8 @@ impl<'a> Wrappers<'a> {
              arguments into the array function's and its result out; nothing can panic.\n\
              \n\
              ```\n\
-             use {crate_name}::{{{MODULE}, DOF}};\n\
-             let q = nalgebra::SVector::<f64, DOF>::repeat(0.5);\n\
+             use {crate_name}::{{{MODULE}, {q}}};\n\
+             let q = nalgebra::SVector::<f64, {q}>::repeat(0.5);\n\
              let j = {MODULE}::jacobian0(&q); // 6 × DOF\n\
              assert_eq!(j[(5, 0)], {crate_name}::jacobian0(&q.into())[5][0]);\n\
              ```"
@@ -285,7 +287,7 @@ fn test_value(krate: &Ident, name: &str, ty: &Ty) -> Option<TokenStream> {
     let filler = quote!(0.25 + 0.125 * (i + k) as f64);
     Some(match ty {
         Ty::Vector(n) => match (name, n) {
-            ("q", Len::Dof) => quote!(Q[k]),
+            ("q", Len::Dof | Len::Nq) => quote!(Q[k]),
             ("qd", Len::Dof) => quote!(QD[k]),
             ("qdd", Len::Dof) => quote!(QDD[k]),
             ("tau", Len::Dof) => quote!(TORQUE[k]),

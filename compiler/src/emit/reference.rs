@@ -13,6 +13,7 @@ use super::package::PackageOptions;
 use crate::expr::Var;
 use crate::model::Robot;
 use crate::numeric::NumericEngine;
+use crate::pipeline::Compiled;
 
 /// The reference states.
 pub(crate) const STATES: usize = 8;
@@ -23,6 +24,8 @@ const SEED: u64 = 0x5eed;
 /// The templates, in the order they are written; the optional ones only for a crate with
 /// the functions they test.
 const CORE: &str = include_str!("../../templates/reference/core.rs");
+const IDENTIFICATION: &str = include_str!("../../templates/reference/identification.rs");
+const FLOATING: &str = include_str!("../../templates/reference/floating.rs");
 const CULLED: &str = include_str!("../../templates/reference/culled.rs");
 const SPLIT: &str = include_str!("../../templates/reference/split.rs");
 const NALGEBRA: &str = include_str!("../../templates/reference/nalgebra.rs");
@@ -30,7 +33,7 @@ const NALGEBRA: &str = include_str!("../../templates/reference/nalgebra.rs");
 /// `tests/reference.rs` and `tests/reference/data.rs`, formatted. `na_tests`: the `nalgebra`
 /// wrappers' tests (one per wrapper, from the crate's table).
 pub(crate) fn files(
-    robot: &Robot,
+    compiled: &Compiled,
     opts: &PackageOptions,
     header: &str,
     culled: Option<&Culled>,
@@ -40,8 +43,15 @@ pub(crate) fn files(
     let doc = inner_doc_attrs(&format!(
         "{header}\n\nEach function against values computed by symdyn's numeric reference engine (a plain\nrecursive Newton–Euler in `f64`) at {STATES} states when this crate was generated (the\ndata in `reference/data.rs`; the tests are symdyn's templates).\n(Generated code is kept as emitted: `#[rustfmt::skip]` on every item.)"
     ));
+    let robot = &compiled.robot;
     let krate = super::item::ident(&opts.name);
     let mut templates = vec![CORE];
+    if compiled.regressor.is_some() {
+        templates.push(IDENTIFICATION);
+    }
+    if compiled.floating_torque.is_some() {
+        templates.push(FLOATING);
+    }
     if culled.is_some() {
         templates.push(CULLED);
     }
@@ -113,7 +123,7 @@ fn data(
     header: &str,
     culled: Option<&Culled>,
 ) -> TokenStream {
-    let n = robot.dof();
+    let n = robot.nv();
     let engine = NumericEngine::new(robot);
     let states = crate::regressor::random_states(robot, STATES, SEED);
     let evals: Vec<_> = states
@@ -136,9 +146,24 @@ fn data(
         }
     };
     let vector = quote!([f64; DOF]);
+    let configuration = quote!([f64; NQ]);
     let square = quote!([[f64; DOF]; DOF]);
+    let integrated: Vec<Vec<f64>> = states
+        .iter()
+        .map(|(q, qd, _)| {
+            let v: Vec<f64> = qd.iter().map(|x| 0.1 * x).collect();
+            robot.integrate(q, &v).expect("generated states have the robot's length")
+        })
+        .collect();
+    let neutral = array(&robot.neutral());
     let mut items = vec![
-        per_state("Q", vector.clone(), &|k| array(&states[k].0)),
+        quote! {
+            #[rustfmt::skip]
+            pub const NEUTRAL: #configuration = #neutral;
+        },
+        per_state("Q", configuration.clone(), &|k| array(&states[k].0)),
+        // `integrate(Q, QD, 0.1)` by the reference (nalgebra's exponential of SE(3)).
+        per_state("INTEGRATED", configuration.clone(), &|k| array(&integrated[k])),
         per_state("QD", vector.clone(), &|k| array(&states[k].1)),
         per_state("QDD", vector.clone(), &|k| array(&states[k].2)),
         per_state("TORQUE", vector.clone(), &|k| array(evals[k].0.torque.as_slice())),
@@ -156,6 +181,16 @@ fn data(
             array(&if opts.friction { motor_friction(robot, &states[k].1) } else { vec![0.0; n] })
         }),
     ];
+    if robot.floating.is_some() {
+        let values: Vec<Vec<f64>> = states
+            .iter()
+            .map(|(q, qd, qdd)| match engine.floating_torque(q, qd, qdd) {
+                Ok(Some(t)) => t.as_slice().to_vec(),
+                _ => vec![f64::NAN; robot.nv()],
+            })
+            .collect();
+        items.push(per_state("FLOATING_TORQUE", vector.clone(), &|k| array(&values[k])));
+    }
     if let Some(c) = culled {
         // The culled sum of products evaluated term by term here, independent of the
         // re-factored code it is compared with.
@@ -182,7 +217,7 @@ fn data(
     quote! {
         #doc
         #![allow(clippy::excessive_precision, clippy::unreadable_literal)]
-        use super::DOF;
+        use super::{DOF, NQ};
         #(#items)*
     }
 }
@@ -227,7 +262,7 @@ fn motor_friction(robot: &Robot, qd: &[f64]) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::emit::{Item, Style};
+    use crate::emit::Style;
     use crate::pipeline::{CompileOptions, Compiled, Dags};
 
     /// Every public function of a crate's table is called by a reference template: the
@@ -242,12 +277,14 @@ mod tests {
         let compiled =
             Compiled::new(&robot, &CompileOptions { dags: Dags::Grouped, friction: true }).unwrap();
         for item in crate::emit::items(&compiled, Style::Crate) {
-            if let Item::Function(f) = item
-                && f.public
-            {
-                assert!(calls(CORE, f.name), "core.rs does not call {}", f.name);
+            if let Some((name, "fn", _, _)) = item.entry() {
+                assert!(
+                    calls(CORE, name) || calls(IDENTIFICATION, name),
+                    "no template calls {name}"
+                );
             }
         }
+        assert!(calls(FLOATING, "floating_torque"));
         assert!(calls(CULLED, "torque_culled"));
         assert!(calls(SPLIT, "coefficients") && calls(SPLIT, "torque_from"));
         // A name inside another (`inertia` in `inverse_inertia`) is not a call of it.

@@ -4,7 +4,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::function::{self, Extra, Inputs, Shape, Spec, Wrap, pattern};
+use super::function::{self, Dims, Extra, Inputs, Shape, Spec, Wrap, pattern};
 use super::item::{Arg, Function, Len, Ty, float, ident};
 use super::{Family, Item, Style};
 use crate::expr::{ExprId, Var};
@@ -126,7 +126,13 @@ pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
         cost: Some(c),
     };
     for f in [&regressor, &torque_with] {
-        items.push(Item::Function(function::emit(&reg.arena, f, n, &reg.angles, style)));
+        items.push(Item::Function(function::emit(
+            &reg.arena,
+            f,
+            Dims::fixed(n),
+            &reg.angles,
+            style,
+        )));
     }
     items.push(torque_with_derivatives(reg, p, style));
     items.push(Item::Function(base_parameters(reg)));
@@ -225,7 +231,7 @@ fn torque_with_derivatives(reg: &Regressor, p: usize, style: Style) -> Item {
         family: Family::Identification,
         cost: Some(c),
     };
-    Item::Function(function::emit(&ar, &f, n, &reg.angles, style))
+    Item::Function(function::emit(&ar, &f, Dims::fixed(n), &reg.angles, style))
 }
 
 /// The friction columns as tokens around the arena's expressions: per motor `k` with

@@ -33,7 +33,11 @@ impl Robot {
         if self.floating.is_some() {
             let twist = (Vector3::new(v[0], v[1], v[2]), Vector3::new(v[3], v[4], v[5]));
             let moved = pose(q) * exp6(&twist.0, &twist.1);
-            write_pose(&mut out, &moved);
+            out[..3].copy_from_slice(moved.translation.vector.as_slice());
+            // The quaternion by composition, `q ⊗ exp(ω)` (Pinocchio's sign, continuous
+            // along the motion), not read back from the rotation matrix.
+            let r = rotation(q) * UnitQuaternion::from_scaled_axis(twist.1);
+            out[3..7].copy_from_slice(&[r.i, r.j, r.k, r.w]);
         }
         Ok(out)
     }
@@ -73,16 +77,14 @@ impl Robot {
     }
 }
 
-/// The floating base's pose in `q` (its quaternion normalised).
-pub(crate) fn pose(q: &[f64]) -> Pose {
-    let r = UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]));
-    Pose::from_parts(Translation3::new(q[0], q[1], q[2]), r.to_rotation_matrix())
+/// The floating base's orientation in `q`, normalised.
+fn rotation(q: &[f64]) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(q[6], q[3], q[4], q[5]))
 }
 
-fn write_pose(q: &mut [f64], t: &Pose) {
-    q[..3].copy_from_slice(t.translation.vector.as_slice());
-    let r = UnitQuaternion::from_rotation_matrix(&t.rotation);
-    q[3..7].copy_from_slice(&[r.i, r.j, r.k, r.w]);
+/// The floating base's pose in `q` (its quaternion normalised).
+pub(crate) fn pose(q: &[f64]) -> Pose {
+    Pose::from_parts(Translation3::new(q[0], q[1], q[2]), rotation(q).to_rotation_matrix())
 }
 
 /// `[ω]×`.

@@ -55,12 +55,6 @@ pub enum CompileError {
     /// The regressor (of [`Dags::Grouped`]) refused the robot: a value that is not finite.
     #[error(transparent)]
     Regressor(RegressorError),
-    /// A floating base with [`Dags::Grouped`]: its regressor and emitted functions are
-    /// not built yet (the general DAGs and both engines are).
-    #[error(
-        "a floating base has no grouped (emitted) functions yet: `symdyn eval` computes it, `symdyn build` and the derive not yet"
-    )]
-    Floating,
 }
 
 impl From<RegressorError> for CompileError {
@@ -80,7 +74,7 @@ pub struct Compiled {
     /// The general recursion, in its own arena: the reference and what the sum-of-products
     /// forms (culling, the split form, term counts) expand.
     pub general: SymbolicDynamics,
-    /// The regressor and base parameters ([`Dags::Grouped`] only).
+    /// The regressor and base parameters ([`Dags::Grouped`] on a fixed base only).
     pub regressor: Option<Regressor>,
     /// The functions as emitted ([`CompileOptions::dags`]'s DAGs), with the derivative family and
     /// the forward-dynamics program in the same arena.
@@ -99,12 +93,12 @@ impl Compiled {
     /// when the regressor finds values that are not finite (a `Robot` built in code with
     /// magnitudes the front ends refuse).
     pub fn new(robot: &Robot, options: &CompileOptions) -> Result<Compiled, CompileError> {
-        if robot.floating.is_some() && options.dags == Dags::Grouped {
-            return Err(CompileError::Floating);
-        }
         let general = SymbolicDynamics::new(robot)?;
         let mut dynamics = general.clone();
         let regressor = match options.dags {
+            // A floating base has no regressor yet (its base parameters are not found):
+            // its grouped DAGs are the general ones.
+            Dags::Grouped if robot.floating.is_some() => None,
             Dags::General => None,
             Dags::Grouped => {
                 let regressor = Regressor::new(robot, options.friction)?;

@@ -397,7 +397,9 @@ pub fn format_coefficient(c: f64) -> String {
 }
 
 /// Random joint states within the model's limits (`q` uniform in its range or ±π, `qd` and
-/// `qdd` uniform within ±1 or the limit given), from a fixed seed.
+/// `qdd` uniform within ±1 or the limit given), from a fixed seed. A floating base's
+/// coordinates come first: its origin within ±1 m, a unit quaternion (four uniform numbers
+/// normalised), its twist and acceleration within ±1.
 pub fn random_states(
     robot: &Robot,
     count: usize,
@@ -413,9 +415,19 @@ pub fn random_states(
     let joints = robot.independent();
     (0..count)
         .map(|_| {
-            let mut q = Vec::with_capacity(joints.len());
-            let mut qd = Vec::with_capacity(joints.len());
-            let mut qdd = Vec::with_capacity(joints.len());
+            let mut q = Vec::with_capacity(robot.nq());
+            let mut qd = Vec::with_capacity(robot.nv());
+            let mut qdd = Vec::with_capacity(robot.nv());
+            if robot.floating.is_some() {
+                let mut uniform =
+                    |n: usize| -> Vec<f64> { (0..n).map(|_| 2.0 * next() - 1.0).collect() };
+                q.extend(uniform(3));
+                let r = uniform(4);
+                let norm = r.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-3);
+                q.extend(r.iter().map(|x| x / norm));
+                qd.extend(uniform(6));
+                qdd.extend(uniform(6));
+            }
             for j in &joints {
                 let (lo, hi) = j.range();
                 q.push(lo + (hi - lo) * next());

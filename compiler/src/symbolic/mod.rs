@@ -45,6 +45,9 @@ pub struct SymbolicDynamics {
     /// The angles `Var::Sin(k)`/`Var::Cos(k)` are of ([`Robot::angles`]): `S_k = sin(q_k +
     /// offset_k)` for the independent joints, then the mimic joints' own angles.
     pub angles: Vec<crate::model::Angle>,
+    /// The length of the configuration `q`: the torque's, or a floating base's one more
+    /// (its seven coordinates for six velocities).
+    pub nq: usize,
     /// How long building took, seconds.
     pub build_seconds: f64,
 }
@@ -94,6 +97,7 @@ impl SymbolicDynamics {
             jacobian0,
             fkine,
             angles: robot.angles(),
+            nq: robot.nq(),
             build_seconds: start.elapsed().as_secs_f64(),
         })
     }

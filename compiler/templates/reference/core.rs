@@ -67,7 +67,8 @@ fn lanes_are_the_scalar_functions_bit_for_bit() {
     let soa = |a: &[[f64; DOF]; K]| -> [[f64; K]; DOF] {
         core::array::from_fn(|j| core::array::from_fn(|k| a[k][j]))
     };
-    let (q, qd, qdd) = (soa(&Q), soa(&QD), soa(&QDD));
+    let q: [[f64; K]; NQ] = core::array::from_fn(|j| core::array::from_fn(|k| Q[k][j]));
+    let (qd, qdd) = (soa(&QD), soa(&QDD));
     let (t, g) = (torque_lanes(&q, &qd, &qdd), gravity_lanes(&q));
     for k in 0..K {
         let (tk, gk) = (torque(&Q[k], &QD[k], &QDD[k]), gravity(&Q[k]));
@@ -119,7 +120,8 @@ fn forward_dynamics_inverse_inertia_and_the_coriolis_matrix_agree_with_the_refer
     }
 }
 
-/// `forward_derivatives` against central differences of `forward_dynamics` itself.
+/// `forward_derivatives` against central differences of `forward_dynamics` itself (in `q`
+/// along `integrate`, the tangent space of a floating base).
 #[test]
 fn forward_derivatives_match_differences_of_forward_dynamics() {
     for k in 0..Q.len() {
@@ -133,9 +135,8 @@ fn forward_derivatives_match_differences_of_forward_dynamics() {
                 core::array::from_fn(|i| (a[i] - b[i]) / (2.0 * h))
             };
             let by_q = diff(&|e| {
-                let mut q = Q[k];
-                q[j] += e;
-                forward_dynamics(&q, &QD[k], &tau)
+                let step: [f64; DOF] = core::array::from_fn(|i| if i == j { e } else { 0.0 });
+                forward_dynamics(&integrate(&Q[k], &step, 1.0), &QD[k], &tau)
             });
             let by_qd = diff(&|e| {
                 let mut qd = QD[k];
@@ -159,34 +160,14 @@ fn forward_derivatives_match_differences_of_forward_dynamics() {
     }
 }
 
-/// `regressor · BASE_VALUES` and `torque_with(&BASE_VALUES, ..)` are the torque (plus the
-/// motors' friction when built with `--friction`).
+/// `integrate` and `difference` against the reference's own (nalgebra's exponential and
+/// logarithm on a floating base), and `neutral`.
 #[test]
-fn the_regressor_and_torque_with_give_the_torque() {
+fn the_configuration_space_matches_the_reference() {
     for k in 0..Q.len() {
-        let want: [f64; DOF] = core::array::from_fn(|i| TORQUE[k][i] + FRICTION[k][i]);
-        let y = regressor(&Q[k], &QD[k], &QDD[k]);
-        let yp: [f64; DOF] =
-            core::array::from_fn(|i| y[i].iter().zip(&BASE_VALUES).map(|(a, b)| a * b).sum());
-        assert_close("regressor · BASE_VALUES", k, &yp, &want);
-        assert_close("torque_with", k, &torque_with(&BASE_VALUES, &Q[k], &QD[k], &QDD[k]), &want);
+        assert_close("integrate", k, &integrate(&Q[k], &QD[k], 0.1), &INTEGRATED[k]);
+        let v: [f64; DOF] = core::array::from_fn(|i| 0.1 * QD[k][i]);
+        assert_close("difference", k, &difference(&Q[k], &INTEGRATED[k]), &v);
     }
-}
-
-/// `torque_with_derivatives` at `BASE_VALUES` is `torque_derivatives` (the friction terms
-/// are left out of both).
-#[test]
-fn torque_with_derivatives_at_the_base_values_are_the_torque_derivatives() {
-    for k in 0..Q.len() {
-        let (dq, dqd) = torque_derivatives(&Q[k], &QD[k], &QDD[k]);
-        let (wq, wqd) = torque_with_derivatives(&BASE_VALUES, &Q[k], &QD[k], &QDD[k]);
-        assert_close("torque_with_derivatives.0", k, wq.as_flattened(), dq.as_flattened());
-        assert_close("torque_with_derivatives.1", k, wqd.as_flattened(), dqd.as_flattened());
-    }
-}
-
-/// The standard → base map gives the base values of the model's standard parameters.
-#[test]
-fn base_parameters_of_the_standard_values_are_the_parameters() {
-    assert_close("base_parameters", 0, &base_parameters(&STANDARD_VALUES), &BASE_VALUES);
+    assert_close("neutral", 0, &neutral(), &NEUTRAL);
 }

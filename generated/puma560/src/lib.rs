@@ -43,18 +43,20 @@ extern crate std;
 pub const DOF: usize = 6;
 
 /// Number of configuration coordinates (the length of `q`).
+#[rustfmt::skip]
 pub const NQ: usize = 6;
 
 /// Number of velocity coordinates (the length of `qd`, `qdd` and the torques).
+#[rustfmt::skip]
 pub const NV: usize = 6;
 
-/// Whether the base is floating (a free-flyer joint at the root); this one is
-/// fixed.
+/// Whether the base is floating (a free-flyer joint at the root); this one is fixed.
+#[rustfmt::skip]
 pub const FLOATING: bool = false;
 
 /// The joints' names, in coordinate order (as the model file names them).
 #[rustfmt::skip]
-pub const JOINT_NAMES: [&str; DOF] = [
+pub const JOINT_NAMES: [&str; 6] = [
     "waist",
     "shoulder",
     "elbow",
@@ -6991,6 +6993,31 @@ pub fn forward_derivatives(
             [x488, x493, x497, x501, x504, x461],
         ],
     )
+}
+
+/// The reference configuration (Pinocchio's `neutral`): every joint at zero, a floating
+/// base at the world's origin, unturned.
+#[must_use]
+#[rustfmt::skip]
+pub fn neutral() -> [f64; DOF] {
+    [0.0; DOF]
+}
+
+/// `q` moved along the velocity `v` for `dt` (Pinocchio's `integrate` of `v dt`): the joints
+/// by `v dt`, a floating base by the exponential of its body twist, its quaternion
+/// normalised.
+#[must_use]
+#[rustfmt::skip]
+pub fn integrate(q: &[f64; DOF], v: &[f64; DOF], dt: f64) -> [f64; DOF] {
+    core::array::from_fn(|i| q[i] + v[i] * dt)
+}
+
+/// The velocity that takes `q0` to `q1` in unit time (Pinocchio's `difference`), the
+/// inverse of `integrate`: `integrate(q0, difference(q0, q1), 1.0) = q1`.
+#[must_use]
+#[rustfmt::skip]
+pub fn difference(q0: &[f64; DOF], q1: &[f64; DOF]) -> [f64; DOF] {
+    core::array::from_fn(|i| q1[i] - q0[i])
 }
 
 /// The torque of [`torque`] with the insignificant terms of its sum-of-products form

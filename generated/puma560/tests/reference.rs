@@ -100,7 +100,8 @@ fn lanes_are_the_scalar_functions_bit_for_bit() {
     let soa = |a: &[[f64; DOF]; K]| -> [[f64; K]; DOF] {
         core::array::from_fn(|j| core::array::from_fn(|k| a[k][j]))
     };
-    let (q, qd, qdd) = (soa(&Q), soa(&QD), soa(&QDD));
+    let q: [[f64; K]; NQ] = core::array::from_fn(|j| core::array::from_fn(|k| Q[k][j]));
+    let (qd, qdd) = (soa(&QD), soa(&QDD));
     let (t, g) = (torque_lanes(&q, &qd, &qdd), gravity_lanes(&q));
     for k in 0..K {
         let (tk, gk) = (torque(&Q[k], &QD[k], &QDD[k]), gravity(&Q[k]));
@@ -168,7 +169,8 @@ fn forward_dynamics_inverse_inertia_and_the_coriolis_matrix_agree_with_the_refer
     }
 }
 
-/// `forward_derivatives` against central differences of `forward_dynamics` itself.
+/// `forward_derivatives` against central differences of `forward_dynamics` itself (in `q`
+/// along `integrate`, the tangent space of a floating base).
 #[test]
 #[rustfmt::skip]
 fn forward_derivatives_match_differences_of_forward_dynamics() {
@@ -184,9 +186,10 @@ fn forward_derivatives_match_differences_of_forward_dynamics() {
             };
             let by_q = diff(
                 &|e| {
-                    let mut q = Q[k];
-                    q[j] += e;
-                    forward_dynamics(&q, &QD[k], &tau)
+                    let step: [f64; DOF] = core::array::from_fn(|i| {
+                        if i == j { e } else { 0.0 }
+                    });
+                    forward_dynamics(&integrate(&Q[k], &step, 1.0), &QD[k], &tau)
                 },
             );
             let by_qd = diff(
@@ -214,6 +217,19 @@ fn forward_derivatives_match_differences_of_forward_dynamics() {
             }
         }
     }
+}
+
+/// `integrate` and `difference` against the reference's own (nalgebra's exponential and
+/// logarithm on a floating base), and `neutral`.
+#[test]
+#[rustfmt::skip]
+fn the_configuration_space_matches_the_reference() {
+    for k in 0..Q.len() {
+        assert_close("integrate", k, &integrate(&Q[k], &QD[k], 0.1), &INTEGRATED[k]);
+        let v: [f64; DOF] = core::array::from_fn(|i| 0.1 * QD[k][i]);
+        assert_close("difference", k, &difference(&Q[k], &INTEGRATED[k]), &v);
+    }
+    assert_close("neutral", 0, &neutral(), &NEUTRAL);
 }
 
 /// `regressor · BASE_VALUES` and `torque_with(&BASE_VALUES, ..)` are the torque (plus the

@@ -7,63 +7,72 @@ use super::{
     Derivatives, Dynamics, ForwardDerivatives, Kinematics, Parameterised, TorqueDerivatives,
 };
 
-impl<const N: usize, D: Dynamics<N> + ?Sized> Dynamics<N> for &D {
-    fn torque(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+impl<const N: usize, const NQ: usize, D: Dynamics<N, NQ> + ?Sized> Dynamics<N, NQ> for &D {
+    fn torque(&self, q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         (**self).torque(q, qd, qdd)
     }
-    fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+    fn inertia(&self, q: &[f64; NQ]) -> [[f64; N]; N] {
         (**self).inertia(q)
     }
-    fn bias(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+    fn bias(&self, q: &[f64; NQ], qd: &[f64; N]) -> [f64; N] {
         (**self).bias(q, qd)
     }
-    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+    fn gravity(&self, q: &[f64; NQ]) -> [f64; N] {
         (**self).gravity(q)
     }
-    fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+    fn coriolis(&self, q: &[f64; NQ], qd: &[f64; N]) -> [f64; N] {
         (**self).coriolis(q, qd)
     }
-    fn forward_dynamics(&self, q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
+    fn forward_dynamics(&self, q: &[f64; NQ], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
         (**self).forward_dynamics(q, qd, tau)
     }
-    fn inverse_inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+    fn inverse_inertia(&self, q: &[f64; NQ]) -> [[f64; N]; N] {
         (**self).inverse_inertia(q)
     }
-    fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+    fn inverse_dynamics(&self, q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         (**self).inverse_dynamics(q, qd, qdd)
     }
-    fn inertia_times(&self, q: &[f64; N], v: &[f64; N]) -> [f64; N] {
+    fn inertia_times(&self, q: &[f64; NQ], v: &[f64; N]) -> [f64; N] {
         (**self).inertia_times(q, v)
     }
-    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
+    fn kinetic_energy(&self, q: &[f64; NQ], qd: &[f64; N]) -> f64 {
         (**self).kinetic_energy(q, qd)
+    }
+    fn neutral(&self) -> [f64; NQ] {
+        (**self).neutral()
+    }
+    fn integrate(&self, q: &[f64; NQ], v: &[f64; N], dt: f64) -> [f64; NQ] {
+        (**self).integrate(q, v, dt)
+    }
+    fn difference(&self, q0: &[f64; NQ], q1: &[f64; NQ]) -> [f64; N] {
+        (**self).difference(q0, q1)
     }
 }
 
-impl<const N: usize, D: Kinematics<N> + ?Sized> Kinematics<N> for &D {
-    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+impl<const N: usize, const NQ: usize, D: Kinematics<N, NQ> + ?Sized> Kinematics<N, NQ> for &D {
+    fn jacobian0(&self, q: &[f64; NQ]) -> [[f64; N]; 6] {
         (**self).jacobian0(q)
     }
-    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+    fn fkine(&self, q: &[f64; NQ]) -> [[f64; 4]; 4] {
         (**self).fkine(q)
     }
 }
 
-impl<const N: usize, D: Derivatives<N> + ?Sized> Derivatives<N> for &D {
+impl<const N: usize, const NQ: usize, D: Derivatives<N, NQ> + ?Sized> Derivatives<N, NQ> for &D {
     fn torque_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         qdd: &[f64; N],
     ) -> TorqueDerivatives<N> {
         (**self).torque_derivatives(q, qd, qdd)
     }
-    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+    fn coriolis_matrix(&self, q: &[f64; NQ], qd: &[f64; N]) -> [[f64; N]; N] {
         (**self).coriolis_matrix(q, qd)
     }
     fn forward_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         tau: &[f64; N],
     ) -> ForwardDerivatives<N> {

@@ -47,24 +47,27 @@ impl<const N: usize> ForwardDerivatives<N> {
 /// through the generated `torque_with_derivatives`, and any model by central differences
 /// when wrapped in [`FiniteDifferences`](crate::FiniteDifferences), the user's explicit
 /// choice of an approximation. A wrapper that does not forward these does not compile.
-pub trait Derivatives<const N: usize>: Dynamics<N> {
-    /// `∂τ/∂q` and `∂τ/∂qd` of [`torque`](Dynamics::torque) at `(q, qd, qdd)`.
+pub trait Derivatives<const N: usize, const NQ: usize = N>: Dynamics<N, NQ> {
+    /// `∂τ/∂q` and `∂τ/∂qd` of [`torque`](Dynamics::torque) at `(q, qd, qdd)`; on a floating
+    /// base `∂τ/∂q` is in the tangent space, along [`Dynamics::integrate`] (Pinocchio's
+    /// `computeRNEADerivatives`), `N × N` like the rest.
     fn torque_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         qdd: &[f64; N],
     ) -> TorqueDerivatives<N>;
 
     /// The Christoffel-form Coriolis matrix `C(q, qd)`: `C qd = coriolis`, `Ṁ = C + Cᵀ`
-    /// (so `Ṁ − 2C` is skew-symmetric).
-    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N];
+    /// (so `Ṁ − 2C` is skew-symmetric); on a floating base, whose velocity is a
+    /// quasi-velocity, `½ ∂(C qd)/∂qd`.
+    fn coriolis_matrix(&self, q: &[f64; NQ], qd: &[f64; N]) -> [[f64; N]; N];
 
     /// The derivatives of [`forward_dynamics`](Dynamics::forward_dynamics) at
     /// `(q, qd, tau)` ([`ForwardDerivatives::from_torque`] builds them from the torque's).
     fn forward_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         tau: &[f64; N],
     ) -> ForwardDerivatives<N>;

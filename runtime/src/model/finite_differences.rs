@@ -34,6 +34,15 @@ pub struct FiniteDifferences<M> {
 }
 
 impl<M> FiniteDifferences<M> {
+    /// `q` moved by `h` along velocity coordinate `j` (`integrate(q, h e_j, 1)`).
+    fn moved<const N: usize, const NQ: usize>(&self, q: &[f64; NQ], j: usize, h: f64) -> [f64; NQ]
+    where
+        M: Dynamics<N, NQ>,
+    {
+        let v: [f64; N] = core::array::from_fn(|i| if i == j { h } else { 0.0 });
+        self.model.integrate(q, &v, 1.0)
+    }
+
     /// `model` with central-difference derivatives.
     pub const fn new(model: M) -> FiniteDifferences<M> {
         FiniteDifferences { model }
@@ -45,92 +54,120 @@ fn step(x: f64) -> f64 {
     1e-6 * libm::fabs(x).max(1.0)
 }
 
-impl<const N: usize, M: Dynamics<N>> Dynamics<N> for FiniteDifferences<M> {
-    fn torque(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+impl<const N: usize, const NQ: usize, M: Dynamics<N, NQ>> Dynamics<N, NQ> for FiniteDifferences<M> {
+    fn torque(&self, q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         self.model.torque(q, qd, qdd)
     }
-    fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+    fn inertia(&self, q: &[f64; NQ]) -> [[f64; N]; N] {
         self.model.inertia(q)
     }
-    fn bias(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+    fn bias(&self, q: &[f64; NQ], qd: &[f64; N]) -> [f64; N] {
         self.model.bias(q, qd)
     }
-    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+    fn gravity(&self, q: &[f64; NQ]) -> [f64; N] {
         self.model.gravity(q)
     }
-    fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+    fn coriolis(&self, q: &[f64; NQ], qd: &[f64; N]) -> [f64; N] {
         self.model.coriolis(q, qd)
     }
-    fn forward_dynamics(&self, q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
+    fn forward_dynamics(&self, q: &[f64; NQ], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
         self.model.forward_dynamics(q, qd, tau)
     }
-    fn inverse_inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+    fn inverse_inertia(&self, q: &[f64; NQ]) -> [[f64; N]; N] {
         self.model.inverse_inertia(q)
     }
-    fn inverse_dynamics(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+    fn inverse_dynamics(&self, q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         self.model.inverse_dynamics(q, qd, qdd)
     }
-    fn inertia_times(&self, q: &[f64; N], v: &[f64; N]) -> [f64; N] {
+    fn inertia_times(&self, q: &[f64; NQ], v: &[f64; N]) -> [f64; N] {
         self.model.inertia_times(q, v)
     }
-    fn kinetic_energy(&self, q: &[f64; N], qd: &[f64; N]) -> f64 {
+    fn kinetic_energy(&self, q: &[f64; NQ], qd: &[f64; N]) -> f64 {
         self.model.kinetic_energy(q, qd)
+    }
+    fn neutral(&self) -> [f64; NQ] {
+        self.model.neutral()
+    }
+    fn integrate(&self, q: &[f64; NQ], v: &[f64; N], dt: f64) -> [f64; NQ] {
+        self.model.integrate(q, v, dt)
+    }
+    fn difference(&self, q0: &[f64; NQ], q1: &[f64; NQ]) -> [f64; N] {
+        self.model.difference(q0, q1)
     }
 }
 
-impl<const N: usize, M: Kinematics<N>> Kinematics<N> for FiniteDifferences<M> {
-    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+impl<const N: usize, const NQ: usize, M: Kinematics<N, NQ>> Kinematics<N, NQ>
+    for FiniteDifferences<M>
+{
+    fn jacobian0(&self, q: &[f64; NQ]) -> [[f64; N]; 6] {
         self.model.jacobian0(q)
     }
-    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+    fn fkine(&self, q: &[f64; NQ]) -> [[f64; 4]; 4] {
         self.model.fkine(q)
     }
 }
 
-impl<const N: usize, M: Dynamics<N>> Derivatives<N> for FiniteDifferences<M> {
+impl<const N: usize, const NQ: usize, M: Dynamics<N, NQ>> Derivatives<N, NQ>
+    for FiniteDifferences<M>
+{
     fn torque_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         qdd: &[f64; N],
     ) -> TorqueDerivatives<N> {
         let mut dq = [[0.0; N]; N];
         let mut dqd = [[0.0; N]; N];
         for j in 0..N {
-            for (wrt, out) in [(0, &mut dq), (1, &mut dqd)] {
-                let x = if wrt == 0 { q } else { qd };
-                let h = step(x[j]);
-                let (mut a, mut b) = (*x, *x);
-                a[j] += h;
-                b[j] -= h;
-                let (ta, tb) = if wrt == 0 {
-                    (self.model.torque(&a, qd, qdd), self.model.torque(&b, qd, qdd))
-                } else {
-                    (self.model.torque(q, &a, qdd), self.model.torque(q, &b, qdd))
-                };
-                for (row, (p, m)) in out.iter_mut().zip(ta.iter().zip(&tb)) {
-                    row[j] = (p - m) / (2.0 * h);
-                }
+            // In q along `integrate` (`q ± h e_j` on a fixed base, the tangent space of a
+            // floating one).
+            let h = step(q.get(j).copied().unwrap_or(0.0));
+            let (a, b) = (self.moved(q, j, h), self.moved(q, j, -h));
+            let (ta, tb) = (self.model.torque(&a, qd, qdd), self.model.torque(&b, qd, qdd));
+            for (row, (p, m)) in dq.iter_mut().zip(ta.iter().zip(&tb)) {
+                row[j] = (p - m) / (2.0 * h);
+            }
+            let h = step(qd[j]);
+            let (mut a, mut b) = (*qd, *qd);
+            a[j] += h;
+            b[j] -= h;
+            let (ta, tb) = (self.model.torque(q, &a, qdd), self.model.torque(q, &b, qdd));
+            for (row, (p, m)) in dqd.iter_mut().zip(ta.iter().zip(&tb)) {
+                row[j] = (p - m) / (2.0 * h);
             }
         }
         TorqueDerivatives { dq, dqd }
     }
 
-    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+    fn coriolis_matrix(&self, q: &[f64; NQ], qd: &[f64; N]) -> [[f64; N]; N] {
+        let mut c = [[0.0; N]; N];
+        if NQ != N {
+            // A floating base's velocity is a quasi-velocity: C = ½ ∂(C qd)/∂qd.
+            for j in 0..N {
+                let h = step(qd[j]);
+                let (mut a, mut b) = (*qd, *qd);
+                a[j] += h;
+                b[j] -= h;
+                let (ca, cb) = (self.model.coriolis(q, &a), self.model.coriolis(q, &b));
+                for i in 0..N {
+                    c[i][j] = 0.5 * (ca[i] - cb[i]) / (2.0 * h);
+                }
+            }
+            return c;
+        }
         let mut dm = [[[0.0; N]; N]; N];
         for (k, d) in dm.iter_mut().enumerate() {
             let h = step(q[k]);
-            let (mut a, mut b) = (*q, *q);
-            a[k] += h;
-            b[k] -= h;
-            let (ma, mb) = (self.model.inertia(&a), self.model.inertia(&b));
+            let (ma, mb) = (
+                self.model.inertia(&self.moved(q, k, h)),
+                self.model.inertia(&self.moved(q, k, -h)),
+            );
             for i in 0..N {
                 for j in 0..N {
                     d[i][j] = (ma[i][j] - mb[i][j]) / (2.0 * h);
                 }
             }
         }
-        let mut c = [[0.0; N]; N];
         for i in 0..N {
             for j in 0..N {
                 c[i][j] =
@@ -142,7 +179,7 @@ impl<const N: usize, M: Dynamics<N>> Derivatives<N> for FiniteDifferences<M> {
 
     fn forward_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         tau: &[f64; N],
     ) -> ForwardDerivatives<N> {

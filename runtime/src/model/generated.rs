@@ -8,6 +8,10 @@
 /// crate written by `symdyn build` (named `$krate`), so the generated crate needs no
 /// dependency on this one. Every function is the generated crate's own.
 ///
+/// A floating-base crate (`symdyn build --floating`) takes `floating`: its traits are
+/// `Dynamics<DOF, NQ>` and the rest, and it has no `Parameterised` (no regressor yet):
+/// `impl_dynamics!(Hyq, hyq, floating)`.
+///
 /// ```ignore
 /// struct Puma;
 /// symdyn_runtime::impl_dynamics!(Puma, puma560);
@@ -16,56 +20,63 @@
 /// ```
 #[macro_export]
 macro_rules! impl_dynamics {
+    ($ty:ty, $krate:ident, floating) => {
+        $crate::impl_dynamics!(@model $ty, $krate);
+    };
     ($ty:ty, $krate:ident) => {
-        impl $crate::Dynamics<{ $krate::DOF }> for $ty {
+        $crate::impl_dynamics!(@model $ty, $krate);
+        $crate::impl_dynamics!(@parameterised $ty, $krate);
+    };
+    (@model $ty:ty, $krate:ident) => {
+        impl $crate::Dynamics<{ $krate::DOF }, { $krate::NQ }> for $ty {
             fn torque(
                 &self,
-                q: &[f64; $krate::DOF],
+                q: &[f64; $krate::NQ],
                 qd: &[f64; $krate::DOF],
                 qdd: &[f64; $krate::DOF],
             ) -> [f64; $krate::DOF] {
                 $krate::torque(q, qd, qdd)
             }
-            fn inertia(&self, q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; $krate::DOF] {
+            fn inertia(&self, q: &[f64; $krate::NQ]) -> [[f64; $krate::DOF]; $krate::DOF] {
                 $krate::inertia(q)
             }
-            fn gravity(&self, q: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
+            fn gravity(&self, q: &[f64; $krate::NQ]) -> [f64; $krate::DOF] {
                 $krate::gravity(q)
             }
             fn coriolis(
                 &self,
-                q: &[f64; $krate::DOF],
+                q: &[f64; $krate::NQ],
                 qd: &[f64; $krate::DOF],
             ) -> [f64; $krate::DOF] {
                 $krate::coriolis(q, qd)
             }
-            fn bias(&self, q: &[f64; $krate::DOF], qd: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
+            fn bias(&self, q: &[f64; $krate::NQ], qd: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
                 $krate::bias(q, qd)
             }
             fn forward_dynamics(
                 &self,
-                q: &[f64; $krate::DOF],
+                q: &[f64; $krate::NQ],
                 qd: &[f64; $krate::DOF],
                 tau: &[f64; $krate::DOF],
             ) -> [f64; $krate::DOF] {
                 $krate::forward_dynamics(q, qd, tau)
             }
-            fn inverse_inertia(&self, q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; $krate::DOF] {
+            fn inverse_inertia(&self, q: &[f64; $krate::NQ]) -> [[f64; $krate::DOF]; $krate::DOF] {
                 $krate::inverse_inertia(q)
             }
         }
-        impl $crate::Kinematics<{ $krate::DOF }> for $ty {
-            fn jacobian0(&self, q: &[f64; $krate::DOF]) -> [[f64; $krate::DOF]; 6] {
+        impl $crate::Kinematics<{ $krate::DOF }, { $krate::NQ }> for $ty {
+            fn jacobian0(&self, q: &[f64; $krate::NQ]) -> [[f64; $krate::DOF]; 6] {
                 $krate::jacobian0(q)
             }
-            fn fkine(&self, q: &[f64; $krate::DOF]) -> [[f64; 4]; 4] {
+            fn fkine(&self, q: &[f64; $krate::NQ]) -> [[f64; 4]; 4] {
                 $krate::fkine(q)
             }
         }
-        impl $crate::Derivatives<{ $krate::DOF }> for $ty {
+        impl $crate::Derivatives<{ $krate::DOF }, { $krate::NQ }> for $ty {
             fn torque_derivatives(
                 &self,
-                q: &[f64; $krate::DOF],
+                q: &[f64; $krate::NQ],
                 qd: &[f64; $krate::DOF],
                 qdd: &[f64; $krate::DOF],
             ) -> $crate::TorqueDerivatives<{ $krate::DOF }> {
@@ -74,14 +85,14 @@ macro_rules! impl_dynamics {
             }
             fn coriolis_matrix(
                 &self,
-                q: &[f64; $krate::DOF],
+                q: &[f64; $krate::NQ],
                 qd: &[f64; $krate::DOF],
             ) -> [[f64; $krate::DOF]; $krate::DOF] {
                 $krate::coriolis_matrix(q, qd)
             }
             fn forward_derivatives(
                 &self,
-                q: &[f64; $krate::DOF],
+                q: &[f64; $krate::NQ],
                 qd: &[f64; $krate::DOF],
                 tau: &[f64; $krate::DOF],
             ) -> $crate::ForwardDerivatives<{ $krate::DOF }> {
@@ -89,6 +100,8 @@ macro_rules! impl_dynamics {
                 $crate::ForwardDerivatives { dq, dqd, inverse_inertia }
             }
         }
+    };
+    (@parameterised $ty:ty, $krate:ident) => {
         impl $crate::Parameterised<{ $krate::DOF }, { $krate::BASE_COUNT }> for $ty {
             const BASE_VALUES: [f64; $krate::BASE_COUNT] = $krate::BASE_VALUES;
             const BASE_IS_FRICTION: [bool; $krate::BASE_COUNT] = $krate::BASE_IS_FRICTION;

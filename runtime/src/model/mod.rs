@@ -5,6 +5,7 @@
 //! impls, and [`impl_dynamics!`](crate::impl_dynamics) for crates from `symdyn build`.
 
 mod borrowed;
+pub mod configuration;
 mod derivatives;
 mod dynamics;
 mod finite_differences;

@@ -1,15 +1,16 @@
 //! The rigid-body arm as a plant: forward dynamics from the generated model,
-//! `M(q) qdd = tau − C(q, qd) qd − G(q) − tau_f`, integrated by fixed-step RK4.
+//! `M(q) qdd = tau − C(q, qd) qd − G(q) − tau_f`, integrated by fixed-step RK4 (on a
+//! floating base's configuration space: the pose's rate from its body twist).
 
 use crate::linalg::solve_spd;
 use crate::model::Dynamics;
 use crate::plant::Friction;
 
-/// The arm's joint state.
+/// The arm's joint state (`NQ` configuration coordinates, `N` on a fixed base).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ArmState<const N: usize> {
-    /// Joint coordinates.
-    pub q: [f64; N],
+pub struct ArmState<const N: usize, const NQ: usize = N> {
+    /// Joint coordinates (a floating base's pose first).
+    pub q: [f64; NQ],
     /// Joint rates.
     pub qd: [f64; N],
 }
@@ -21,10 +22,15 @@ pub struct ArmState<const N: usize> {
 /// Stick–slip per joint (Hill's method): a joint at rest stays at rest while the torque
 /// needed to hold it, reflected to its motor, is inside the stiction band; the others move
 /// with it held. A moving joint whose velocity would change sign within a step stops.
+///
+/// A floating base (`NQ = N + 1`, the model's [`configuration`](crate::configuration)) has
+/// no motors: give its six velocity coordinates a zero ratio and [`Friction::NONE`]. RK4
+/// then runs on the configuration's coordinates, the base's pose moving at the rate its body
+/// twist gives it (`ṗ = R v`, `q̇ = ½ q ⊗ ω`), its quaternion normalised after each step.
 #[derive(Debug, Clone, Copy)]
-pub struct Arm<const N: usize, D> {
+pub struct Arm<const N: usize, D, const NQ: usize = N> {
     /// The state.
-    pub state: ArmState<N>,
+    pub state: ArmState<N, NQ>,
     /// The gear matrix `G` (diagonal ratios, plus any wrist coupling).
     pub gear: [[f64; N]; N],
     /// Each motor's friction (use [`Friction::NONE`] for none).
@@ -40,10 +46,10 @@ pub struct Arm<const N: usize, D> {
 }
 
 #[allow(clippy::needless_range_loop)] // matrix index arithmetic reads best as loops
-impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
+impl<const N: usize, const NQ: usize, D: Dynamics<N, NQ>> Arm<N, D, NQ> {
     /// An arm of `model` at `q`, at rest, each joint with its gear ratio and motor friction
     /// (no coupling).
-    pub fn new(model: D, q: [f64; N], friction: [(f64, Friction); N]) -> Arm<N, D> {
+    pub fn new(model: D, q: [f64; NQ], friction: [(f64, Friction); N]) -> Arm<N, D, NQ> {
         let mut gear = [[0.0; N]; N];
         for (i, row) in gear.iter_mut().enumerate() {
             row[i] = friction[i].0;
@@ -76,7 +82,7 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
     /// is not finite (a model whose `M` is not positive definite).
     pub fn acceleration(
         &self,
-        s: &ArmState<N>,
+        s: &ArmState<N, NQ>,
         tau: &[f64; N],
         held: &[bool; N],
     ) -> Option<([f64; N], [f64; N])> {
@@ -134,11 +140,16 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
             }
         }
         let held = self.stuck;
-        let deriv = |s: &ArmState<N>| self.acceleration(s, tau, &held).map(|(a, _)| (s.qd, a));
-        let shift = |s: &ArmState<N>, k: &([f64; N], [f64; N]), h: f64| {
+        let deriv = |s: &ArmState<N, NQ>| {
+            let rate = crate::configuration::rate(&s.q, &s.qd);
+            self.acceleration(s, tau, &held).map(|(a, _)| (rate, a))
+        };
+        let shift = |s: &ArmState<N, NQ>, k: &([f64; NQ], [f64; N]), h: f64| {
             let mut out = *s;
-            for i in 0..N {
+            for i in 0..NQ {
                 out.q[i] += h * k.0[i];
+            }
+            for i in 0..N {
                 out.qd[i] += h * k.1[i];
             }
             out
@@ -149,10 +160,13 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
             let k3 = deriv(&shift(&s0, &k2, dt / 2.0))?;
             let k4 = deriv(&shift(&s0, &k3, dt))?;
             let mut s = s0;
-            for i in 0..N {
+            for i in 0..NQ {
                 s.q[i] += dt / 6.0 * (k1.0[i] + 2.0 * k2.0[i] + 2.0 * k3.0[i] + k4.0[i]);
+            }
+            for i in 0..N {
                 s.qd[i] += dt / 6.0 * (k1.1[i] + 2.0 * k2.1[i] + 2.0 * k3.1[i] + k4.1[i]);
             }
+            s.q = crate::configuration::normalised::<NQ, N>(&s.q);
             s.q.iter().chain(&s.qd).all(|v| v.is_finite()).then_some(s)
         })();
         match result {
@@ -160,8 +174,12 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
                 for i in 0..N {
                     let has_stiction = self.motors[i].sticks();
                     if held[i] {
+                        // (A floating base's coordinates have no motor, so never stick.)
+                        let c = i + NQ.saturating_sub(N);
                         s.qd[i] = 0.0;
-                        s.q[i] = s0.q[i];
+                        if let (Some(x), Some(x0)) = (s.q.get_mut(c), s0.q.get(c)) {
+                            *x = *x0;
+                        }
                     } else if has_stiction && s0.qd[i] * s.qd[i] < 0.0 {
                         // Velocity crossed zero within the step: stop there and stick.
                         s.qd[i] = 0.0;
@@ -182,7 +200,7 @@ impl<const N: usize, D: Dynamics<N>> Arm<N, D> {
     }
 }
 
-impl<const N: usize, D: Dynamics<N>> crate::sim::Plant for Arm<N, D> {
+impl<const N: usize, const NQ: usize, D: Dynamics<N, NQ>> crate::sim::Plant for Arm<N, D, NQ> {
     type Input = [f64; N];
 
     fn step(&mut self, dt: f64, input: &[f64; N]) {

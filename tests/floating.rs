@@ -1,0 +1,200 @@
+//! Floating bases through the emitted code: `#[derive(Dynamics)]` with `floating = true`
+//! (the emitter `symdyn build --floating` uses) against the numeric reference engine, the
+//! runtime's traits of different `q` and `qd` lengths, and momentum through `Arm`.
+
+mod common;
+
+use common::close;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use symdyn_compiler::{ChainSelection, NumericEngine, Robot, load};
+use symdyn_macros::Dynamics;
+use symdyn_runtime::{Arm, Derivatives, Dynamics as _, FiniteDifferences, Friction};
+
+/// The three-fingered hand on a free-flyer (its thumb a −0.8 follower on another branch).
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "robots/hand3.urdf", floating = true)]
+struct FloatingHand;
+
+/// HyQ (example-robot-data's URDF), floating: 12 joints on four legs.
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "robots/external/hyq.urdf", floating = true, allow_nonphysical = true)]
+struct Hyq;
+
+fn robot(file: &str) -> Robot {
+    let selection =
+        ChainSelection { floating: true, allow_nonphysical: true, ..Default::default() };
+    load(&common::root().join("robots").join(file), &selection).unwrap()
+}
+
+/// A state: the base anywhere with any orientation (a unit quaternion), the joints within
+/// ±π (within their limits where they have them), rates and accelerations moderate.
+fn state<const N: usize, const NQ: usize>(
+    robot: &Robot,
+    rng: &mut ChaCha8Rng,
+) -> ([f64; NQ], [f64; N], [f64; N]) {
+    let mut q = [0.0; NQ];
+    for x in &mut q[..7] {
+        *x = rng.random_range(-1.0..1.0);
+    }
+    let norm = q[3..7].iter().map(|x| x * x).sum::<f64>().sqrt();
+    for x in &mut q[3..7] {
+        *x /= norm;
+    }
+    for (x, j) in q[7..].iter_mut().zip(robot.independent()) {
+        let (lo, hi) = j.range();
+        *x = rng.random_range(lo..=hi);
+    }
+    let qd = std::array::from_fn(|_| rng.random_range(-2.0..2.0));
+    let qdd = std::array::from_fn(|_| rng.random_range(-5.0..5.0));
+    (q, qd, qdd)
+}
+
+fn check<const N: usize, const NQ: usize, D>(model: &D, file: &str, count: usize)
+where
+    D: symdyn_runtime::Derivatives<N, NQ> + Copy,
+{
+    let robot = robot(file);
+    assert_eq!((robot.nv(), robot.nq()), (N, NQ));
+    let engine = NumericEngine::new(&robot);
+    let differences = FiniteDifferences::new(*model);
+    let mut rng = ChaCha8Rng::seed_from_u64(23);
+    let row_major = |m: &nalgebra::DMatrix<f64>| m.transpose().as_slice().to_vec();
+    let flat = |m: &[[f64; N]]| m.iter().flatten().copied().collect::<Vec<_>>();
+    for k in 0..count {
+        let (q, qd, qdd) = state::<N, NQ>(&robot, &mut rng);
+        let e = engine.evaluate(&q, &qd, &qdd).unwrap();
+        close(&format!("{file} torque"), &model.torque(&q, &qd, &qdd), e.torque.as_slice(), 1e-11);
+        close(&format!("{file} gravity"), &model.gravity(&q), e.gravity.as_slice(), 1e-11);
+        close(&format!("{file} coriolis"), &model.coriolis(&q, &qd), e.coriolis.as_slice(), 1e-11);
+        close(&format!("{file} inertia"), &flat(&model.inertia(&q)), &row_major(&e.inertia), 1e-11);
+        let tau = model.torque(&q, &qd, &qdd);
+        close(
+            &format!("{file} forward_dynamics"),
+            &model.forward_dynamics(&q, &qd, &tau),
+            &qdd,
+            1e-8,
+        );
+        if k % 50 == 0 {
+            // The derivatives in the tangent space against central differences along
+            // `integrate` (the runtime's, on the derived torque).
+            let (exact, approx) = (
+                model.torque_derivatives(&q, &qd, &qdd),
+                differences.torque_derivatives(&q, &qd, &qdd),
+            );
+            close(&format!("{file} ∂τ/∂q"), &flat(&exact.dq), &flat(&approx.dq), 1e-6);
+            close(&format!("{file} ∂τ/∂qd"), &flat(&exact.dqd), &flat(&approx.dqd), 1e-6);
+            let (c, c_fd) = (model.coriolis_matrix(&q, &qd), differences.coriolis_matrix(&q, &qd));
+            close(&format!("{file} coriolis_matrix"), &flat(&c), &flat(&c_fd), 1e-6);
+        }
+    }
+}
+
+#[test]
+fn the_derived_floating_models_are_the_numeric_engine() {
+    check::<12, 13, _>(&FloatingHand, "hand3.urdf", 2000);
+    check::<18, 19, _>(&Hyq, "external/hyq.urdf", 2000);
+}
+
+#[test]
+fn the_derived_floating_torque_is_the_numeric_engines() {
+    let robot = robot("external/hyq.urdf");
+    let engine = NumericEngine::new(&robot);
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for _ in 0..500 {
+        let (q, qd, qdd) = state::<18, 19>(&robot, &mut rng);
+        let want = engine.floating_torque(&q, &qd, &qdd).unwrap().unwrap();
+        close("hyq floating_torque", &Hyq::floating_torque(&q, &qd, &qdd), want.as_slice(), 1e-10);
+    }
+    assert_eq!(Hyq::JOINT_NAMES[0], "root_joint");
+    assert_eq!((Hyq::NQ, Hyq::NV, Hyq::DOF, Hyq::FLOATING), (19, 18, 18, true));
+}
+
+/// The world-frame linear momentum and the angular momentum about the centre of mass, from
+/// the base's rows of `M v` (the base's momentum in its own frame, about its origin), and
+/// the total mass.
+fn momentum<D: symdyn_runtime::Dynamics<18, 19>>(
+    model: &D,
+    q: &[f64; 19],
+    v: &[f64; 18],
+) -> ([f64; 3], [f64; 3], f64) {
+    let m = model.inertia(q);
+    let h = model.inertia_times(q, v);
+    let mass = m[0][0];
+    // The base-frame centre of mass from the coupling block, M[0..3][3..6] = −m [c]×.
+    let c = [m[1][5] / mass, m[2][3] / mass, m[0][4] / mass];
+    let r = rotation(q);
+    let rot =
+        |x: [f64; 3]| -> [f64; 3] { std::array::from_fn(|i| (0..3).map(|j| r[i][j] * x[j]).sum()) };
+    let (p, l) = (rot([h[0], h[1], h[2]]), rot([h[3], h[4], h[5]]));
+    // About the world origin, then about the centre of mass.
+    let origin = [q[0], q[1], q[2]];
+    let com: [f64; 3] = {
+        let rc = rot(c);
+        std::array::from_fn(|i| origin[i] + rc[i])
+    };
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    };
+    let lo: [f64; 3] = {
+        let op = cross(origin, p);
+        std::array::from_fn(|i| l[i] + op[i])
+    };
+    let cp = cross(com, p);
+    (p, std::array::from_fn(|i| lo[i] - cp[i]), mass)
+}
+
+fn rotation(q: &[f64; 19]) -> [[f64; 3]; 3] {
+    let n = (q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]).sqrt();
+    let (x, y, z, w) = (q[3] / n, q[4] / n, q[5] / n, q[6] / n);
+    [
+        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)],
+        [2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)],
+        [2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)],
+    ]
+}
+
+/// HyQ thrown tumbling, its legs driven by joint torques alone for 2 s through `Arm` (RK4
+/// on the configuration space): gravity changes the linear momentum by `m g t` exactly and
+/// leaves the angular momentum about the centre of mass alone; both hold to 1e-9.
+#[test]
+fn a_free_floating_hyq_keeps_its_momentum_through_the_arm() {
+    let q0 = {
+        let mut q = Hyq.neutral();
+        q[7..].copy_from_slice(&[0.1, 0.6, -1.2, -0.1, 0.6, -1.2, 0.1, -0.6, 1.2, -0.1, -0.6, 1.2]);
+        q
+    };
+    let mut arm = Arm::new(Hyq, q0, [(1.0, Friction::NONE); 18]);
+    arm.stuck = [false; 18];
+    arm.state.qd = [
+        0.5, -0.3, 1.0, 0.8, -0.4, 0.6, 1.0, -1.0, 0.5, -0.5, 1.0, -1.0, 0.3, 0.2, -0.4, 0.1, 0.5,
+        -0.2,
+    ];
+    let (p0, l0, mass) = momentum(&Hyq, &arm.state.q, &arm.state.qd);
+    let g = robot("external/hyq.urdf").gravity;
+    // RK4's error falls as dt⁴ here (1e-3: 1e-9 of the linear momentum, 4e-8 of the angular).
+    let dt = 2.5e-4;
+    let (mut p_scale, mut l_scale) = (0.0_f64, 0.0_f64);
+    let mut worst = (0.0_f64, 0.0_f64);
+    for step in 1..=8000 {
+        let t = step as f64 * dt;
+        let tau: [f64; 18] =
+            std::array::from_fn(|i| if i < 6 { 0.0 } else { 2.0 * (3.0 * t + i as f64).sin() });
+        arm.step(dt, &tau);
+        assert!(!arm.fault);
+        let (p, l, _) = momentum(&Hyq, &arm.state.q, &arm.state.qd);
+        let norm = |x: [f64; 3]| (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+        p_scale = p_scale.max(norm(p));
+        l_scale = l_scale.max(norm(l));
+        let dp: [f64; 3] = std::array::from_fn(|i| p[i] - p0[i] - mass * g[i] * t);
+        let dl: [f64; 3] = std::array::from_fn(|i| l[i] - l0[i]);
+        worst = (worst.0.max(norm(dp)), worst.1.max(norm(dl)));
+    }
+    // The legs moved: the joint angles are far from where they started.
+    let moved =
+        arm.state.q[7..].iter().zip(&q0[7..]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(moved > 0.1, "{moved}");
+    assert!(worst.0 <= 1e-9 * p_scale, "linear momentum drifted {} of {p_scale}", worst.0);
+    assert!(worst.1 <= 1e-9 * l_scale, "angular momentum drifted {} of {l_scale}", worst.1);
+}
