@@ -175,11 +175,12 @@ impl Arena {
     }
 }
 
-/// `(sin x, cos x)`, exact (0, ±1) when `x` is a multiple of 90° to within 1e-12 rad.
+/// `(sin x, cos x)`, exact (0, ±1) when `x` is a multiple of 90° to within 1e-9 rad (URDF
+/// files write π/2 as `1.57079632679`, 4.9e-12 rad short).
 pub(crate) fn exact_sin_cos(x: f64) -> (f64, f64) {
     let k = x / std::f64::consts::FRAC_PI_2;
     let r = k.round();
-    if (k - r).abs() < 1e-12 / std::f64::consts::FRAC_PI_2 {
+    if (k - r).abs() < 1e-9 / std::f64::consts::FRAC_PI_2 {
         match (r as i64).rem_euclid(4) {
             0 => (0.0, 1.0),
             1 => (1.0, 0.0),
