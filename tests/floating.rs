@@ -85,6 +85,15 @@ where
             );
             close(&format!("{file} ∂τ/∂q"), &flat(&exact.dq), &flat(&approx.dq), 1e-6);
             close(&format!("{file} ∂τ/∂qd"), &flat(&exact.dqd), &flat(&approx.dqd), 1e-6);
+            // HyQ's is composed of the crate's own functions (past the unrolled size).
+            let (f, f_fd) = (
+                model.forward_derivatives(&q, &qd, &tau),
+                differences.forward_derivatives(&q, &qd, &tau),
+            );
+            close(&format!("{file} ∂qdd/∂q"), &flat(&f.dq), &flat(&f_fd.dq), 1e-6);
+            close(&format!("{file} ∂qdd/∂qd"), &flat(&f.dqd), &flat(&f_fd.dqd), 1e-6);
+            let minv = flat(&model.inverse_inertia(&q));
+            close(&format!("{file} ∂qdd/∂tau"), &flat(&f.inverse_inertia), &minv, 1e-12);
             let (c, c_fd) = (model.coriolis_matrix(&q, &qd), differences.coriolis_matrix(&q, &qd));
             close(&format!("{file} coriolis_matrix"), &flat(&c), &flat(&c_fd), 1e-6);
         }

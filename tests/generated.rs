@@ -102,6 +102,55 @@ fn the_build_summary_names_the_counts_and_the_place() {
     assert!(lib[..torque].ends_with(&format!("{doc}\n#[must_use]\n#[rustfmt::skip]\n")), "{row}");
 }
 
+/// `--floating`: the crate's shape (`q` of `NQ`), its configuration space on `libm`, and
+/// `--friction` refused (no regressor yet). Its values are checked where it is compiled
+/// (`tests/floating.rs` through the derive, `.ci/run` the HyQ crate's own tests).
+#[test]
+fn a_floating_base_builds_a_crate_of_its_shape() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("hand");
+    let run = symdyn(&["build", "robots/hand3.urdf", "--floating", "--out", out.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&run.stdout);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(
+        text.contains("6 joints and a floating base") && text.contains("wrote 7 files"),
+        "{text}"
+    );
+    let lib = std::fs::read_to_string(out.join("src/lib.rs")).unwrap();
+    for want in [
+        "pub const DOF: usize = 12;",
+        "pub const NQ: usize = 13;",
+        "pub const FLOATING: bool = true;",
+        "\"root_joint\",",
+        "pub fn torque(q: &[f64; NQ], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF]",
+        "pub fn floating_torque(",
+        "pub fn integrate(q: &[f64; NQ], v: &[f64; DOF], dt: f64) -> [f64; NQ]",
+        "mod configuration;",
+    ] {
+        assert!(lib.contains(want), "{want} missing");
+    }
+    assert!(!lib.contains("pub fn regressor("), "no regressor on a floating base yet");
+    let configuration = std::fs::read_to_string(out.join("src/configuration.rs")).unwrap();
+    let runtime =
+        std::fs::read_to_string(root().join("runtime/src/model/configuration.rs")).unwrap();
+    assert_eq!(configuration, runtime, "the runtime's file, verbatim");
+    let cargo = std::fs::read_to_string(out.join("Cargo.toml")).unwrap();
+    assert!(cargo.contains("libm = \"0.2\"") && cargo.contains("--floating"), "{cargo}");
+    let friction = symdyn(&[
+        "build",
+        "robots/hand3.urdf",
+        "--floating",
+        "--friction",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!friction.status.success());
+    assert!(
+        String::from_utf8_lossy(&friction.stderr)
+            .contains("--friction: a floating base has no regressor")
+    );
+}
+
 #[test]
 fn the_two_link_emitter_output_is_golden() {
     let dir = tempfile::tempdir().unwrap();

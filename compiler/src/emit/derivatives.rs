@@ -5,11 +5,25 @@
 //!
 //! The factorisation divides through `recip`: a pivot that is not positive (which no valid
 //! model gives) makes its reciprocal NaN, so the results are NaN — never a trap or a panic.
+//!
+//! `forward_derivatives` is unrolled up to [`UNROLLED_FORWARD_DERIVATIVES`] operations
+//! (the fixed-base HyQ: 2.8 k); past it (the floating HyQ: 31 k; a humanoid's 38 velocities: 183 k, 8 MB of
+//! source that takes many minutes to build) it is written as what it is — `forward_dynamics`,
+//! `torque_derivatives` there and `inverse_inertia` of the crate, and the two products
+//! `−M⁻¹ ∂τ` as loops over arrays — the same values in `2 N³` more operations than the
+//! unrolled DAG shares, and a few lines of source.
+
+use proc_macro2::TokenStream;
+use quote::quote;
 
 use super::function::{self, Dims, Extra, Inputs, Shape, Spec};
 use super::{Family, Item, Style};
 use crate::expr::{OpCount, count_ops};
 use crate::pipeline::Compiled;
+
+/// Most operations (multiplications and additions) an unrolled `forward_derivatives` may
+/// have; past it the function composes the crate's own.
+pub(crate) const UNROLLED_FORWARD_DERIVATIVES: usize = 20_000;
 
 /// The items in `style`.
 pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
@@ -70,6 +84,62 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
         ),
     ];
     list.iter()
-        .map(|f| Item::Function(function::emit(&d.arena, f, Dims::of(d), &d.angles, style)))
+        .map(|f| {
+            let mut emitted = function::emit(&d.arena, f, Dims::of(d), &d.angles, style);
+            let k = f.cost.unwrap_or_default();
+            if f.name == "forward_derivatives" && k.mul + k.add > UNROLLED_FORWARD_DERIVATIVES {
+                let parts = ["forward_dynamics", "torque_derivatives", "inverse_inertia"]
+                    .map(|name| count_ops(&d.arena, &c.roots(name)));
+                let n = d.dof();
+                let products = 2 * n * n * n;
+                let total = OpCount {
+                    mul: parts.iter().map(|p| p.mul).sum::<usize>() + products,
+                    add: parts.iter().map(|p| p.add).sum::<usize>() + products,
+                    div: parts.iter().map(|p| p.div).sum(),
+                    trig: parts.iter().map(|p| p.trig).sum(),
+                };
+                emitted.doc = format!(
+                    "`(∂qdd/∂q, ∂qdd/∂qd, ∂qdd/∂tau = M⁻¹)` of `forward_dynamics` at `(q, qd, tau)`:\n`−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives. Unrolled it would be\n{} operations, past symdyn's {UNROLLED_FORWARD_DERIVATIVES}: it calls `forward_dynamics`, `torque_derivatives`\nand `inverse_inertia` and forms the two products by loops.\n\nCost: {}.",
+                    k.mul + k.add,
+                    cost(total)
+                );
+                emitted.body = composed(style);
+                emitted.cost = Some(total);
+            }
+            Item::Function(emitted)
+        })
         .collect()
+}
+
+/// `forward_derivatives` from the crate's own functions and two loop products (no indexing:
+/// rows and columns are zipped).
+fn composed(style: Style) -> TokenStream {
+    let call = |name: &str| {
+        let id = super::item::ident(name);
+        match style {
+            Style::Crate => quote!(#id),
+            Style::Derive => quote!(Self::#id),
+        }
+    };
+    let (fd, td, minv) =
+        (call("forward_dynamics"), call("torque_derivatives"), call("inverse_inertia"));
+    let dof = super::item::Len::Dof.tokens(style);
+    quote! {
+        let qdd = #fd(q, qd, tau);
+        let (dq, dqd) = #td(q, qd, &qdd);
+        let minv = #minv(q);
+        // −M⁻¹ x, row by row: out_i = −Σ_k minv_ik x_k.
+        let product = |x: &[[f64; #dof]; #dof]| {
+            minv.map(|row| {
+                let mut out = [0.0; #dof];
+                for (m, xk) in row.iter().zip(x) {
+                    for (o, v) in out.iter_mut().zip(xk) {
+                        *o -= m * v;
+                    }
+                }
+                out
+            })
+        };
+        (product(&dq), product(&dqd), minv)
+    }
 }
