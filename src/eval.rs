@@ -55,16 +55,12 @@ enum Engine {
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
-    let robot = if args.file.floating {
-        if !args.json {
-            return Err(Error::msg(
-                "--floating: the results of a floating base are printed with --json only, so far",
-            ));
-        }
-        args.file.load_any()?
-    } else {
-        args.file.load()?
-    };
+    let robot = args.file.load_any()?;
+    if robot.floating.is_some() && !args.json {
+        return Err(Error::msg(
+            "a floating base (--floating, `base: floating`): its results are printed with --json only, so far",
+        ));
+    }
     let n = robot.nv();
     let states = match (&args.q, &args.states) {
         (Some(q), _) => vec![State {

@@ -50,7 +50,14 @@ impl ModelFile {
                 "--floating: only `symdyn eval` and `symdyn build` take a floating base so far",
             ));
         }
-        self.load_any()
+        let robot = self.load_any()?;
+        if robot.floating.is_some() {
+            return Err(Error::msg(format!(
+                "{}: `base: floating`: only `symdyn eval` and `symdyn build` take a floating base so far",
+                self.model.display()
+            )));
+        }
+        Ok(robot)
     }
 
     /// Loads the model, a floating base included; warnings go to stderr as

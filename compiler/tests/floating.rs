@@ -354,3 +354,44 @@ fn with_the_base_unactuated_the_base_acceleration_needs_no_force_on_it() {
             .is_none()
     );
 }
+
+/// `base: floating` in a DH file is the free-flyer `--floating` adds to a URDF: the Puma as
+/// DH YAML (motors dropped, as the URDF has none) against `puma560.urdf` (whose base link is
+/// massless, as frame 0 of a DH file is), both floating.
+#[test]
+fn a_dh_file_with_base_floating_is_the_urdf_on_a_free_flyer() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
+    let text = std::fs::read_to_string(root.join("puma560.yaml")).unwrap();
+    assert!(!text.contains("\nbase:"), "the Puma file places no base");
+    // On a fixed base only the waist's inertia about its axis (0.35) matters, and the YAML
+    // gives only that; floating, the two across it do too (the URDF's 0.175).
+    let waist = "inertia: [0, 0.35, 0, 0, 0, 0]";
+    assert!(text.contains(waist));
+    let text = text.replacen(waist, "inertia: [0.175, 0.35, 0.175, 0, 0, 0]", 1);
+    let dh = symdyn_compiler::load_str(&format!("{text}\nbase: floating\n"), "puma560.yaml")
+        .unwrap()
+        .without_motors();
+    let selection =
+        ChainSelection { floating: true, allow_nonphysical: true, ..Default::default() };
+    let urdf = symdyn_compiler::load(&root.join("puma560.urdf"), &selection).unwrap();
+    assert_eq!((dh.nq(), dh.nv()), (13, 12));
+    let (a, b) = (NumericEngine::new(&dh), NumericEngine::new(&urdf));
+    let mut rng = ChaCha8Rng::seed_from_u64(61);
+    for _ in 0..500 {
+        let (q, v, acc) = random_state(&dh, &mut rng);
+        let (x, y) = (a.evaluate(&q, &v, &acc).unwrap(), b.evaluate(&q, &v, &acc).unwrap());
+        for (what, u, w) in [
+            ("torque", x.torque.as_slice(), y.torque.as_slice()),
+            ("inertia", x.inertia.as_slice(), y.inertia.as_slice()),
+            ("fkine", x.fkine.as_slice(), y.fkine.as_slice()),
+        ] {
+            let scale = w.iter().fold(1.0_f64, |m, t| m.max(t.abs()));
+            for (p, r) in u.iter().zip(w) {
+                assert!((p - r).abs() <= 1e-11 * scale, "{what}: {p} vs {r}");
+            }
+        }
+    }
+    // A base that is neither a pose nor `floating` is a positioned error.
+    let e = symdyn_compiler::load_str(&format!("{text}\nbase: flying\n"), "p.yaml").unwrap_err();
+    assert!(e.to_string().contains("`floating`") && e.to_string().contains("flying"), "{e}");
+}

@@ -114,7 +114,18 @@ pub(crate) fn load(
         Some(c) => vec3(&c, number, &GRAVITY)?,
         None => Vector3::new(0.0, 0.0, -9.81),
     };
-    let base = f.get("base").map(|c| pose(&c)).transpose()?.unwrap_or_else(Pose::identity);
+    // `base: floating` puts a free-flyer between the world and frame 0 (massless: the
+    // links carry the mass); otherwise `base` is frame 0's pose.
+    let (base, floating) = match f.get("base") {
+        Some(c) if c.text().is_ok() => match c.text()? {
+            "floating" => (Pose::identity(), Some(crate::model::Inertial::zero())),
+            other => {
+                return Err(c.error("a pose {xyz, rpy}, or `floating`", format!("{other:?}")));
+            }
+        },
+        Some(c) => (pose(&c)?, None),
+        None => (Pose::identity(), None),
+    };
     let tool = f.get("tool").map(|c| pose(&c)).transpose()?.unwrap_or_else(Pose::identity);
 
     let links_at = f.require("links")?;
@@ -162,7 +173,7 @@ pub(crate) fn load(
         world: "the model's world frame (`base` places frame 0 in it)".into(),
         gravity,
         base,
-        floating: None,
+        floating,
         tool,
         joints,
         coupling,

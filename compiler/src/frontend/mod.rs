@@ -62,7 +62,7 @@ pub fn load_with_warnings(
         return Err(ModelError::new(
             path,
             "",
-            "--floating only with a URDF model (a DH model's floating base, `base: floating`, is not built yet)",
+            "--floating only with a URDF model (a DH model says `base: floating`)",
             "a DH YAML model",
         ));
     }
