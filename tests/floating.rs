@@ -106,6 +106,51 @@ fn the_derived_floating_models_are_the_numeric_engine() {
     check::<18, 19, _>(&Hyq, "external/hyq.urdf", 2000);
 }
 
+/// The interpreted model of the grouped DAGs (a floating base's are the general ones) runs
+/// the derived type's nodes: the same bits (the derive never fuses).
+fn same_bits_as_interpreted<const N: usize, const NQ: usize, D: Derivatives<N, NQ>>(
+    model: &D,
+    file: &str,
+) {
+    let robot = robot(file);
+    let interpreted =
+        symdyn_compiler::Interpreted::<N, NQ>::with_dags(&robot, symdyn_compiler::Dags::Grouped)
+            .unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    let flat = |m: &[[f64; N]]| m.iter().flatten().copied().collect::<Vec<_>>();
+    for _ in 0..200 {
+        let (q, qd, qdd) = state::<N, NQ>(&robot, &mut rng);
+        assert_eq!(
+            bits(&model.torque(&q, &qd, &qdd)),
+            bits(&interpreted.torque(&q, &qd, &qdd)),
+            "{file} torque"
+        );
+        assert_eq!(
+            bits(&flat(&model.inertia(&q))),
+            bits(&flat(&interpreted.inertia(&q))),
+            "{file} inertia"
+        );
+        let tau = model.torque(&q, &qd, &qdd);
+        assert_eq!(
+            bits(&model.forward_dynamics(&q, &qd, &tau)),
+            bits(&interpreted.forward_dynamics(&q, &qd, &tau)),
+            "{file} forward_dynamics"
+        );
+        let (a, b) = (
+            model.torque_derivatives(&q, &qd, &qdd),
+            interpreted.torque_derivatives(&q, &qd, &qdd),
+        );
+        assert_eq!(bits(&flat(&a.dq)), bits(&flat(&b.dq)), "{file} ∂τ/∂q");
+    }
+}
+
+#[test]
+fn the_interpreted_floating_models_are_the_derived_ones_bit_for_bit() {
+    same_bits_as_interpreted::<12, 13, _>(&FloatingHand, "hand3.urdf");
+    same_bits_as_interpreted::<18, 19, _>(&Hyq, "external/hyq.urdf");
+}
+
 #[test]
 fn the_derived_floating_torque_is_the_numeric_engines() {
     let robot = robot("external/hyq.urdf");

@@ -39,14 +39,22 @@ pub enum InterpretedError {
     /// The regressor the grouped DAGs are built through refused the robot.
     #[error(transparent)]
     Regressor(#[from] crate::regressor::RegressorError),
-    /// A floating base: its configuration and velocity differ in length, which the
-    /// runtime's `Dynamics<N>` does not take yet.
+    /// A floating base asked for as a fixed one (`Interpreted<N>`), or a fixed base as a
+    /// floating one (`Interpreted<N, NQ>` with `NQ = N + 1`).
     #[error(
-        "{robot} has a floating base, which an interpreted model does not take yet (`symdyn eval` computes it)"
+        "`{robot}` has {nq} configuration and {nv} velocity coordinates, expected {expected_nq} and {expected_nv} (a floating base is `Interpreted<NV, NQ>`)"
     )]
-    Floating {
+    Shape {
         /// The robot's name.
         robot: String,
+        /// [`Robot::nq`].
+        nq: usize,
+        /// [`Robot::nv`].
+        nv: usize,
+        /// The `NQ` asked for.
+        expected_nq: usize,
+        /// The `N` asked for.
+        expected_nv: usize,
     },
 }
 
@@ -64,7 +72,10 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
 const N_ANGLES: usize = 64;
 
 /// A robot's dynamics, `N` independent joints, interpreted from its DAGs: a
-/// [`Dynamics<N>`] model built at run time from a [`Robot`].
+/// [`Dynamics<N>`] model built at run time from a [`Robot`]. A floating base is
+/// `Interpreted<N, NQ>` with its `N` velocity and `NQ = N + 1` configuration coordinates (a
+/// [`Dynamics<N, NQ>`](symdyn_runtime::Dynamics), which an `Arm` simulates);
+/// [`dispatch`] picks `N` for fixed bases only.
 ///
 /// Every method runs a tape of the DAGs [`Dags`] chooses (general by default; grouped as
 /// `symdyn build` emits them with [`Interpreted::with_dags`]): `torque`, `gravity`,
@@ -78,8 +89,9 @@ const N_ANGLES: usize = 64;
 /// runs, NaN if `M` is not positive definite).
 ///
 /// Sines and cosines are the ones generated code computes (the runtime's `sin_cos_array`
-/// kernel) of `q_i + offset_i`, for revolute joints only (a prismatic joint's offset is
-/// inside the DAG), as `SymbolicEngine` feeds its tape; and a tape evaluates each node once
+/// kernel, four angles at a time) of every angle of [`Robot::angles`] (`q_i + offset_i`,
+/// a mimic joint's own `m q_l + c`), for revolute joints only (a prismatic joint's offset
+/// is inside the DAG), as `SymbolicEngine` feeds its tape; and a tape evaluates each node once
 /// in the DAG's own association, as emitted code does: with [`Dags::Grouped`] and without
 /// FMA the model and the generated crate agree bit for bit.
 ///
@@ -89,16 +101,13 @@ const N_ANGLES: usize = 64;
 /// `Send + Sync` and threads share nothing. Any state, finite or not, is evaluated
 /// without a panic: NaN in gives NaN out.
 #[derive(Debug, Clone)]
-pub struct Interpreted<const N: usize> {
+pub struct Interpreted<const N: usize, const NQ: usize = N> {
     name: String,
     dags: Dags,
-    /// `true` where the independent joint is revolute (its `S`, `C` are inputs).
-    revolute: [bool; N],
-    /// Each independent joint's angle offset (`S_i = sin(q_i + offset_i)`).
-    offsets: [f64; N],
-    /// The mimic joints' own angles ([`Robot::angles`] past the first `N`; all the angles
-    /// at most `N_ANGLES`).
-    extra: Vec<crate::model::Angle>,
+    /// Every angle `S_k`/`C_k` are of ([`Robot::angles`]: the independent joints', then the
+    /// mimic joints' own; at most `N_ANGLES`), and whether it is a prismatic joint's (no
+    /// angle: its `S`, `C` are never read, and are zero).
+    angles: Vec<(crate::model::Angle, bool)>,
     torque: Tape,
     gravity: Tape,
     /// `M` row-major, every entry (the two triangles are the same nodes).
@@ -119,26 +128,34 @@ pub struct Interpreted<const N: usize> {
     forward_derivatives: Tape,
 }
 
-impl<const N: usize> Interpreted<N> {
+impl<const N: usize, const NQ: usize> Interpreted<N, NQ> {
     /// Builds `robot`'s general DAGs and their derivative family ([`Dags::General`]) and
     /// compiles one tape per function. Fails if `robot` does not have exactly `N`
-    /// independent joints ([`Robot::dof`]: a mimic follower is not one) or if the DAGs grow
-    /// past the arena's node limit; never panics.
-    pub fn new(robot: &Robot) -> Result<Interpreted<N>, InterpretedError> {
+    /// independent joints ([`Robot::dof`]: a mimic follower is not one) — on a floating
+    /// base `N` velocity coordinates, its six and the joints', and `NQ = N + 1`
+    /// configuration coordinates — or if the DAGs grow past the arena's node limit; never
+    /// panics.
+    pub fn new(robot: &Robot) -> Result<Interpreted<N, NQ>, InterpretedError> {
         Interpreted::with_dags(robot, Dags::General)
     }
 
     /// [`Interpreted::new`] with the DAGs `dags` chooses.
-    pub fn with_dags(robot: &Robot, dags: Dags) -> Result<Interpreted<N>, InterpretedError> {
-        if robot.floating.is_some() {
-            return Err(InterpretedError::Floating { robot: format!("`{}`", robot.name) });
-        }
+    pub fn with_dags(robot: &Robot, dags: Dags) -> Result<Interpreted<N, NQ>, InterpretedError> {
         let angles = robot.angles().len();
         if angles > N_ANGLES || N > N_ANGLES {
             return Err(InterpretedError::Unsupported { found: angles.max(N) });
         }
-        let independent = robot.independent();
-        if robot.dof() != N || independent.len() != N {
+        if robot.floating.is_some() || NQ != N {
+            if (robot.nq(), robot.nv()) != (NQ, N) {
+                return Err(InterpretedError::Shape {
+                    robot: robot.name.clone(),
+                    nq: robot.nq(),
+                    nv: robot.nv(),
+                    expected_nq: NQ,
+                    expected_nv: N,
+                });
+            }
+        } else if robot.dof() != N {
             return Err(InterpretedError::Dof {
                 robot: robot.name.clone(),
                 expected: N,
@@ -151,15 +168,21 @@ impl<const N: usize> Interpreted<N> {
 
     /// The model of what the pipeline compiled (with `N` its joints, checked by the
     /// callers), one tape per function.
-    fn of(compiled: &Compiled, dags: Dags) -> Interpreted<N> {
+    fn of(compiled: &Compiled, dags: Dags) -> Interpreted<N, NQ> {
         let independent = compiled.robot.independent();
         let tape = |function: &str| Tape::new(&compiled.dynamics.arena, &compiled.roots(function));
+        let prismatic =
+            |k: usize| independent.get(k).is_some_and(|j| j.kind == JointKind::Prismatic);
         Interpreted {
             name: compiled.robot.name.clone(),
             dags,
-            revolute: core::array::from_fn(|i| independent[i].kind == JointKind::Revolute),
-            offsets: core::array::from_fn(|i| independent[i].offset),
-            extra: compiled.dynamics.angles.iter().skip(N).copied().collect(),
+            angles: compiled
+                .dynamics
+                .angles
+                .iter()
+                .enumerate()
+                .map(|(k, a)| (*a, prismatic(k)))
+                .collect(),
             torque: tape("torque"),
             gravity: tape("gravity"),
             inertia: tape("inertia"),
@@ -186,7 +209,7 @@ impl<const N: usize> Interpreted<N> {
     }
 
     /// Runs `tape` at `(q, qd, qdd)` into `out` (the tape's outputs, in root order).
-    fn run(&self, tape: &Tape, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N], out: &mut [f64]) {
+    fn run(&self, tape: &Tape, q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N], out: &mut [f64]) {
         self.eval(tape, q, qd, qdd, &[], out);
     }
 
@@ -194,7 +217,7 @@ impl<const N: usize> Interpreted<N> {
     fn run_forward(
         &self,
         tape: &Tape,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         tau: &[f64; N],
         out: &mut [f64],
@@ -205,33 +228,26 @@ impl<const N: usize> Interpreted<N> {
     fn eval(
         &self,
         tape: &Tape,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         qdd: &[f64; N],
         tau: &[f64],
         out: &mut [f64],
     ) {
-        let angles: [f64; N] = core::array::from_fn(|i| q[i] + self.offsets[i]);
-        let (mut sin, mut cos) = symdyn_runtime::__private::sin_cos_array(angles);
-        // A prismatic joint has no angle: its `q` enters the DAG, its S and C never do.
-        for i in 0..N {
-            if !self.revolute[i] {
-                (sin[i], cos[i]) = (0.0, 0.0);
+        // Every angle through the kernel four at a time (it computes each lane alone, so
+        // these are generated code's bits); a prismatic joint's S and C are zero.
+        let (mut sin, mut cos) = ([0.0; N_ANGLES], [0.0; N_ANGLES]);
+        let count = self.angles.len().min(N_ANGLES);
+        for (block, chunk) in self.angles[..count].chunks(4).enumerate() {
+            let x: [f64; 4] = core::array::from_fn(|l| chunk.get(l).map_or(0.0, |(a, _)| a.at(q)));
+            let (s4, c4) = symdyn_runtime::__private::sin_cos_array(x);
+            for (l, (_, prismatic)) in chunk.iter().enumerate() {
+                if !prismatic {
+                    (sin[4 * block + l], cos[4 * block + l]) = (s4[l], c4[l]);
+                }
             }
         }
-        // The mimic joints' own angles after the joints' (the kernel is the same lane by
-        // lane, so one angle at a time gives generated code's bits).
-        let (mut all_sin, mut all_cos) = ([0.0; N_ANGLES], [0.0; N_ANGLES]);
-        let (sin, cos): (&[f64], &[f64]) = if self.extra.is_empty() {
-            (&sin, &cos)
-        } else {
-            all_sin[..N].copy_from_slice(&sin);
-            all_cos[..N].copy_from_slice(&cos);
-            for (k, a) in self.extra.iter().enumerate().take(N_ANGLES - N) {
-                (all_sin[N + k], all_cos[N + k]) = symdyn_runtime::__private::sin_cos(a.at(q));
-            }
-            (&all_sin[..N + self.extra.len()], &all_cos[..N + self.extra.len()])
-        };
+        let (sin, cos) = (&sin[..count], &cos[..count]);
         let state = TapeState { sin, cos, q, qd, qdd, tau, params: &[] };
         // The tape's registers: one buffer per thread, grown to the largest tape once, so a
         // simulation step allocates nothing.
@@ -246,68 +262,68 @@ impl<const N: usize> Interpreted<N> {
     }
 }
 
-impl<const N: usize> Dynamics<N> for Interpreted<N> {
-    fn torque(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+impl<const N: usize, const NQ: usize> Dynamics<N, NQ> for Interpreted<N, NQ> {
+    fn torque(&self, q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         let mut out = [0.0; N];
         self.run(&self.torque, q, qd, qdd, &mut out);
         out
     }
 
-    fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+    fn inertia(&self, q: &[f64; NQ]) -> [[f64; N]; N] {
         let mut out = [[0.0; N]; N];
         self.run(&self.inertia, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
         out
     }
 
-    fn gravity(&self, q: &[f64; N]) -> [f64; N] {
+    fn gravity(&self, q: &[f64; NQ]) -> [f64; N] {
         let mut out = [0.0; N];
         self.run(&self.gravity, q, &[0.0; N], &[0.0; N], &mut out);
         out
     }
 
-    fn coriolis(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+    fn coriolis(&self, q: &[f64; NQ], qd: &[f64; N]) -> [f64; N] {
         let mut out = [0.0; N];
         self.run(&self.coriolis, q, qd, &[0.0; N], &mut out);
         out
     }
 
-    fn bias(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N] {
+    fn bias(&self, q: &[f64; NQ], qd: &[f64; N]) -> [f64; N] {
         let mut out = [0.0; N];
         self.run(&self.bias, q, qd, &[0.0; N], &mut out);
         out
     }
 
-    fn forward_dynamics(&self, q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
+    fn forward_dynamics(&self, q: &[f64; NQ], qd: &[f64; N], tau: &[f64; N]) -> [f64; N] {
         let mut out = [0.0; N];
         self.run_forward(&self.forward_dynamics, q, qd, tau, &mut out);
         out
     }
 
-    fn inverse_inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+    fn inverse_inertia(&self, q: &[f64; NQ]) -> [[f64; N]; N] {
         let mut out = [[0.0; N]; N];
         self.run(&self.inverse_inertia, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
         out
     }
 }
 
-impl<const N: usize> symdyn_runtime::Kinematics<N> for Interpreted<N> {
-    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+impl<const N: usize, const NQ: usize> symdyn_runtime::Kinematics<N, NQ> for Interpreted<N, NQ> {
+    fn jacobian0(&self, q: &[f64; NQ]) -> [[f64; N]; 6] {
         let mut out = [[0.0; N]; 6];
         self.run(&self.jacobian0, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
         out
     }
 
-    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+    fn fkine(&self, q: &[f64; NQ]) -> [[f64; 4]; 4] {
         let mut out = [[0.0; 4]; 4];
         self.run(&self.fkine, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
         out
     }
 }
 
-impl<const N: usize> symdyn_runtime::Derivatives<N> for Interpreted<N> {
+impl<const N: usize, const NQ: usize> symdyn_runtime::Derivatives<N, NQ> for Interpreted<N, NQ> {
     fn torque_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         qdd: &[f64; N],
     ) -> symdyn_runtime::TorqueDerivatives<N> {
@@ -317,7 +333,7 @@ impl<const N: usize> symdyn_runtime::Derivatives<N> for Interpreted<N> {
         symdyn_runtime::TorqueDerivatives { dq, dqd }
     }
 
-    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+    fn coriolis_matrix(&self, q: &[f64; NQ], qd: &[f64; N]) -> [[f64; N]; N] {
         let mut out = [[0.0; N]; N];
         self.run(&self.coriolis_matrix, q, qd, &[0.0; N], out.as_flattened_mut());
         out
@@ -327,7 +343,7 @@ impl<const N: usize> symdyn_runtime::Derivatives<N> for Interpreted<N> {
     /// crate's nodes).
     fn forward_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         tau: &[f64; N],
     ) -> symdyn_runtime::ForwardDerivatives<N> {

@@ -200,9 +200,12 @@ fn a_floating_state_has_seven_configuration_and_six_velocity_coordinates() {
     let c = symdyn_compiler::Compiled::new(&robot, &options).unwrap();
     assert!(c.regressor.is_none() && c.floating_torque.is_some());
     assert_eq!(c.dynamics.torque, c.general.torque);
-    // Nor does an interpreted model (the runtime's traits take one length for q and qd).
+    // An interpreted model takes it with both lengths, `Interpreted<NV, NQ>`, and names
+    // them when asked for a fixed base's.
     let e = symdyn_compiler::Interpreted::<6>::new(&robot).unwrap_err();
-    assert!(matches!(e, symdyn_compiler::InterpretedError::Floating { .. }), "{e}");
+    assert!(matches!(e, symdyn_compiler::InterpretedError::Shape { nq: 13, nv: 12, .. }), "{e}");
+    assert!(e.to_string().contains("13 configuration and 12 velocity coordinates"), "{e}");
+    assert!(symdyn_compiler::Interpreted::<12, 13>::new(&robot).is_ok());
 }
 
 #[test]
