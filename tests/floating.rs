@@ -142,7 +142,86 @@ fn same_bits_as_interpreted<const N: usize, const NQ: usize, D: Derivatives<N, N
             interpreted.torque_derivatives(&q, &qd, &qdd),
         );
         assert_eq!(bits(&flat(&a.dq)), bits(&flat(&b.dq)), "{file} ∂τ/∂q");
+        assert_eq!(bits(&flat(&a.dqd)), bits(&flat(&b.dqd)), "{file} ∂τ/∂qd");
+        let (c, d) = (model.coriolis_matrix(&q, &qd), interpreted.coriolis_matrix(&q, &qd));
+        assert_eq!(bits(&flat(&c)), bits(&flat(&d)), "{file} coriolis_matrix");
+        // HyQ's is composed (crate, derive and interpreted model alike), the hand's unrolled.
+        let (f, g) = (
+            model.forward_derivatives(&q, &qd, &tau),
+            interpreted.forward_derivatives(&q, &qd, &tau),
+        );
+        assert_eq!(bits(&flat(&f.dq)), bits(&flat(&g.dq)), "{file} ∂qdd/∂q");
+        assert_eq!(bits(&flat(&f.dqd)), bits(&flat(&g.dqd)), "{file} ∂qdd/∂qd");
     }
+}
+
+/// `impl_dynamics!(T, krate, floating)` over a module shaped as a floating crate (its free
+/// functions are the derived HyQ's): the traits forward every function.
+mod hyq_crate {
+    use super::Hyq;
+    pub const DOF: usize = 18;
+    pub const NQ: usize = 19;
+    pub fn torque(q: &[f64; NQ], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
+        Hyq::torque(q, qd, qdd)
+    }
+    pub fn inertia(q: &[f64; NQ]) -> [[f64; DOF]; DOF] {
+        Hyq::inertia(q)
+    }
+    pub fn gravity(q: &[f64; NQ]) -> [f64; DOF] {
+        Hyq::gravity(q)
+    }
+    pub fn coriolis(q: &[f64; NQ], qd: &[f64; DOF]) -> [f64; DOF] {
+        Hyq::coriolis(q, qd)
+    }
+    pub fn bias(q: &[f64; NQ], qd: &[f64; DOF]) -> [f64; DOF] {
+        Hyq::bias(q, qd)
+    }
+    pub fn forward_dynamics(q: &[f64; NQ], qd: &[f64; DOF], tau: &[f64; DOF]) -> [f64; DOF] {
+        Hyq::forward_dynamics(q, qd, tau)
+    }
+    pub fn inverse_inertia(q: &[f64; NQ]) -> [[f64; DOF]; DOF] {
+        Hyq::inverse_inertia(q)
+    }
+    pub fn jacobian0(q: &[f64; NQ]) -> [[f64; DOF]; 6] {
+        Hyq::jacobian0(q)
+    }
+    pub fn fkine(q: &[f64; NQ]) -> [[f64; 4]; 4] {
+        Hyq::fkine(q)
+    }
+    pub fn torque_derivatives(
+        q: &[f64; NQ],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+        Hyq::torque_derivatives(q, qd, qdd)
+    }
+    pub fn coriolis_matrix(q: &[f64; NQ], qd: &[f64; DOF]) -> [[f64; DOF]; DOF] {
+        Hyq::coriolis_matrix(q, qd)
+    }
+    #[allow(clippy::type_complexity)]
+    pub fn forward_derivatives(
+        q: &[f64; NQ],
+        qd: &[f64; DOF],
+        tau: &[f64; DOF],
+    ) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+        Hyq::forward_derivatives(q, qd, tau)
+    }
+}
+
+struct HyqModel;
+symdyn_runtime::impl_dynamics!(HyqModel, hyq_crate, floating);
+
+#[test]
+fn impl_dynamics_takes_a_floating_crate() {
+    use symdyn_runtime::Kinematics;
+    let robot = robot("external/hyq.urdf");
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let (q, qd, qdd) = state::<18, 19>(&robot, &mut rng);
+    assert_eq!(HyqModel.torque(&q, &qd, &qdd), Hyq.torque(&q, &qd, &qdd));
+    assert_eq!(HyqModel.bias(&q, &qd), Hyq.bias(&q, &qd));
+    assert_eq!(HyqModel.fkine(&q), Hyq.fkine(&q));
+    assert_eq!(HyqModel.forward_derivatives(&q, &qd, &qdd), Hyq.forward_derivatives(&q, &qd, &qdd));
+    assert_eq!(HyqModel.integrate(&q, &qd, 0.1), Hyq::integrate(&q, &qd, 0.1));
 }
 
 #[test]

@@ -113,6 +113,12 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         let shown = crate::ModelError { file: PathBuf::from(&relative), ..e };
         syn::Error::new(attr.model.span(), shown.to_string())
     })?;
+    if robot.floating.is_some() && attr.friction {
+        return Err(syn::Error::new(
+            attr.model.span(),
+            "`friction = true` needs the regressor, which a floating base (`base: floating`) does not have yet",
+        ));
+    }
     let options = CompileOptions { dags: Dags::Grouped, friction: attr.friction };
     let compiled = Compiled::new(&robot, &options)
         .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
@@ -193,7 +199,8 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
             pub const NV: usize = #n;
             #[doc = #floating_doc]
             pub const FLOATING: bool = #floating;
-            /// The joints' names, in coordinate order (as the model file names them).
+            /// The joints' names, in coordinate order (as the model file names them; a
+            /// floating base first, as `root_joint`, for its seven and six coordinates).
             pub const JOINT_NAMES: [&'static str; #names] = [#(#joint_names),*];
             #items
         }

@@ -83,7 +83,7 @@ const N_ANGLES: usize = 64;
 /// and accelerations), `jacobian0`, `fkine`; and the exact derivative family of
 /// [`Derivatives`](crate::Derivatives), exact rather than by finite differences: `torque_derivatives`
 /// (`∂τ/∂q` by forward mode through the torque's DAG, `∂τ/∂q̇ = 2C`) and `coriolis_matrix`
-/// (the Christoffel-form `C` from `∂M/∂q`); and `forward_dynamics`, `inverse_inertia` and
+/// (the Christoffel-form `C` from `∂M/∂q`; a floating base's `½ ∂(C q̇)/∂q̇`); and `forward_dynamics`, `inverse_inertia` and
 /// `forward_derivatives` run the pipeline's forward-dynamics program
 /// ([`ForwardProgram`](crate::ForwardProgram): the unrolled `LDLᵀ` the generated crate
 /// runs, NaN if `M` is not positive definite).
@@ -93,7 +93,8 @@ const N_ANGLES: usize = 64;
 /// a mimic joint's own `m q_l + c`), for revolute joints only (a prismatic joint's offset
 /// is inside the DAG), as `SymbolicEngine` feeds its tape; and a tape evaluates each node once
 /// in the DAG's own association, as emitted code does: with [`Dags::Grouped`] and without
-/// FMA the model and the generated crate agree bit for bit.
+/// FMA the model and the generated crate agree bit for bit (a composed `forward_derivatives`
+/// is composed here the same way).
 ///
 /// Each method runs only its own tape (one per function of
 /// [`Compiled::roots`](crate::Compiled::roots)). A call evaluates into one register buffer per
@@ -124,8 +125,9 @@ pub struct Interpreted<const N: usize, const NQ: usize = N> {
     forward_dynamics: Tape,
     /// `M⁻¹` row-major, from the same factors.
     inverse_inertia: Tape,
-    /// `∂q̈/∂q`, `∂q̈/∂q̇`, then `M⁻¹`, row-major.
-    forward_derivatives: Tape,
+    /// `∂q̈/∂q`, `∂q̈/∂q̇`, then `M⁻¹`, row-major; `None` past the size the crate unrolls,
+    /// where it is composed as the crate composes it.
+    forward_derivatives: Option<Tape>,
 }
 
 impl<const N: usize, const NQ: usize> Interpreted<N, NQ> {
@@ -194,7 +196,8 @@ impl<const N: usize, const NQ: usize> Interpreted<N, NQ> {
             coriolis_matrix: tape("coriolis_matrix"),
             forward_dynamics: tape("forward_dynamics"),
             inverse_inertia: tape("inverse_inertia"),
-            forward_derivatives: tape("forward_derivatives"),
+            forward_derivatives: (!crate::emit::composes_forward_derivatives(compiled))
+                .then(|| tape("forward_derivatives")),
         }
     }
 
@@ -340,21 +343,35 @@ impl<const N: usize, const NQ: usize> symdyn_runtime::Derivatives<N, NQ> for Int
     }
 
     /// The forward-dynamics program's `−M⁻¹ ∂τ/∂q`, `−M⁻¹ ∂τ/∂qd` and `M⁻¹` (one tape, the
-    /// crate's nodes).
+    /// crate's nodes); past the size the crate unrolls, as the crate composes them:
+    /// `forward_dynamics`, `torque_derivatives` there and `inverse_inertia`, then the two
+    /// products in the crate's order (the same bits).
     fn forward_derivatives(
         &self,
         q: &[f64; NQ],
         qd: &[f64; N],
         tau: &[f64; N],
     ) -> symdyn_runtime::ForwardDerivatives<N> {
+        let Some(tape) = &self.forward_derivatives else {
+            let qdd = self.forward_dynamics(q, qd, tau);
+            let d = self.torque_derivatives(q, qd, &qdd);
+            let minv = self.inverse_inertia(q);
+            let product = |x: &[[f64; N]; N]| {
+                minv.map(|row| {
+                    let mut out = [0.0; N];
+                    for (m, xk) in row.iter().zip(x) {
+                        for (o, v) in out.iter_mut().zip(xk) {
+                            *o -= m * v;
+                        }
+                    }
+                    out
+                })
+            };
+            let (dq, dqd) = (product(&d.dq), product(&d.dqd));
+            return symdyn_runtime::ForwardDerivatives { dq, dqd, inverse_inertia: minv };
+        };
         let mut out = [[[0.0; N]; N]; 3];
-        self.run_forward(
-            &self.forward_derivatives,
-            q,
-            qd,
-            tau,
-            out.as_flattened_mut().as_flattened_mut(),
-        );
+        self.run_forward(tape, q, qd, tau, out.as_flattened_mut().as_flattened_mut());
         let [dq, dqd, inverse_inertia] = out;
         symdyn_runtime::ForwardDerivatives { dq, dqd, inverse_inertia }
     }

@@ -18,7 +18,7 @@ use crate::pipeline::Compiled;
 
 const NEUTRAL: &str = "The reference configuration (Pinocchio's `neutral`): every joint at zero, a floating\nbase at the world's origin, unturned.";
 const INTEGRATE: &str = "`q` moved along the velocity `v` for `dt` (Pinocchio's `integrate` of `v dt`): the joints\nby `v dt`, a floating base by the exponential of its body twist, its quaternion\nnormalised.";
-const DIFFERENCE: &str = "The velocity that takes `q0` to `q1` in unit time (Pinocchio's `difference`), the\ninverse of `integrate`: `integrate(q0, difference(q0, q1), 1.0) = q1`.";
+const DIFFERENCE: &str = "The velocity that takes `q0` to `q1` in unit time (Pinocchio's `difference`), the\ninverse of `integrate`: `integrate(q0, difference(q0, q1), 1.0)` is `q1` (a floating\nbase's quaternion possibly negated: the same rotation).";
 
 /// The items in `style`: the three of the configuration space, then a floating base's
 /// `floating_torque`.

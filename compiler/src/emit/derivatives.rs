@@ -51,6 +51,11 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
         }
     };
     let inputs = |qd, qdd, tau| Inputs { qd, qdd, tau, params: None };
+    let coriolis_doc = if c.robot.floating.is_some() {
+        "The Coriolis matrix `C(q, qd) = ½ ∂(C qd)/∂qd`: `C qd = coriolis(q, qd)`. A floating\nbase's velocity is a quasi-velocity (its twist in its own axes), for which the Christoffel\nform does not exist: this `C` is not the one with `Ṁ − 2C` skew-symmetric (Pinocchio's\n`computeCoriolisMatrix`)."
+    } else {
+        "The Coriolis matrix `C(q, qd)` of the Christoffel form: `C qd = coriolis(q, qd)` and\n`Ṁ = C + Cᵀ` (so `Ṁ − 2C` is skew-symmetric)."
+    };
     let list = [
         function(
             "torque_derivatives",
@@ -58,12 +63,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
             inputs(true, true, false),
             Shape::Squares(2),
         ),
-        function(
-            "coriolis_matrix",
-            "The Coriolis matrix `C(q, qd)` of the Christoffel form: `C qd = coriolis(q, qd)` and\n`Ṁ = C + Cᵀ` (so `Ṁ − 2C` is skew-symmetric).",
-            inputs(true, false, false),
-            Shape::Square,
-        ),
+        function("coriolis_matrix", coriolis_doc, inputs(true, false, false), Shape::Square),
         function(
             "forward_dynamics",
             "Forward dynamics `qdd = M(q)⁻¹ (tau − C(q, qd) qd − G(q))`, armature included, friction\nnot: an unrolled `LDLᵀ` of `M` and its solve, one program with `M` and the bias (NaN,\nnever a panic, if `M` is not positive definite).",
@@ -87,7 +87,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
         .map(|f| {
             let mut emitted = function::emit(&d.arena, f, Dims::of(d), &d.angles, style);
             let k = f.cost.unwrap_or_default();
-            if f.name == "forward_derivatives" && k.mul + k.add > UNROLLED_FORWARD_DERIVATIVES {
+            if f.name == "forward_derivatives" && composes_forward_derivatives(c) {
                 let parts = ["forward_dynamics", "torque_derivatives", "inverse_inertia"]
                     .map(|name| count_ops(&d.arena, &c.roots(name)));
                 let n = d.dof();
@@ -109,6 +109,13 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
             Item::Function(emitted)
         })
         .collect()
+}
+
+/// Whether `forward_derivatives` is composed (past [`UNROLLED_FORWARD_DERIVATIVES`]
+/// operations unrolled): the crate, the derive and the interpreted model alike.
+pub(crate) fn composes_forward_derivatives(c: &Compiled) -> bool {
+    let k = count_ops(&c.dynamics.arena, &c.roots("forward_derivatives"));
+    k.mul + k.add > UNROLLED_FORWARD_DERIVATIVES
 }
 
 /// `forward_derivatives` from the crate's own functions and two loop products (no indexing:

@@ -21,6 +21,7 @@ pub use extras::Culled;
 pub use function::Style;
 pub use package::{GeneratedCrate, MARKER, PackageOptions, package};
 
+pub(crate) use derivatives::composes_forward_derivatives;
 use function::{Dims, Extra, Inputs, Shape, Spec};
 pub(crate) use item::{Family, Function, Item, Len, Ty, render};
 

@@ -126,8 +126,9 @@ impl<'a> Wrappers<'a> {
         // A floating base's `q` is `NQ` long.
         let q = if roots.contains("NQ") { "NQ" } else { "DOF" };
         let doc = format!(
-            "Every public function of this crate on nalgebra's statically sized types (feature\n\
-             `nalgebra`): same names and values, `[f64; N]` as `SVector<f64, N>` and the\n\
+            "Every public function of this crate computed from the model's DAGs on nalgebra's\n\
+             statically sized types (feature `nalgebra`; the configuration space's `neutral`,\n\
+             `integrate` and `difference` take arrays only): same names and values, `[f64; N]` as `SVector<f64, N>` and the\n\
              row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with `m[(i, j)]` the array's\n\
              `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`). Each wrapper copies its\n\
              arguments into the array function's and its result out; nothing can panic.\n\

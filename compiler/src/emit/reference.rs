@@ -80,7 +80,7 @@ pub(crate) fn files(
             #na_tests
         }
     };
-    let data = data(robot, opts, header, culled);
+    let data = data(robot, opts, header, culled, compiled.regressor.is_some());
     let format = |t| Ok::<_, String>(super::format_file(&super::item::file(t)?));
     Ok((format(reference)?, format(data)?))
 }
@@ -122,6 +122,7 @@ fn data(
     opts: &PackageOptions,
     header: &str,
     culled: Option<&Culled>,
+    identification: bool,
 ) -> TokenStream {
     let n = robot.nv();
     let engine = NumericEngine::new(robot);
@@ -176,11 +177,13 @@ fn data(
         }),
         per_state("TORQUE_DQ", square.clone(), &|k| rows(&evals[k].1.torque_dq)),
         per_state("TORQUE_DQD", square, &|k| rows(&evals[k].1.torque_dqd)),
-        // Friction as the motors feel it (`Gᵀ τ_f(G qd)`), for the friction columns.
-        per_state("FRICTION", vector.clone(), &|k| {
-            array(&if opts.friction { motor_friction(robot, &states[k].1) } else { vec![0.0; n] })
-        }),
     ];
+    if identification {
+        // Friction as the motors feel it (`Gᵀ τ_f(G qd)`), for the friction columns.
+        items.push(per_state("FRICTION", vector.clone(), &|k| {
+            array(&if opts.friction { motor_friction(robot, &states[k].1) } else { vec![0.0; n] })
+        }));
+    }
     if robot.floating.is_some() {
         let values: Vec<Vec<f64>> = states
             .iter()

@@ -78,8 +78,9 @@ pub fn integrate<const NQ: usize, const NV: usize>(
 }
 
 /// The velocity that takes `q0` to `q1` in unit time (Pinocchio's `difference`): the
-/// inverse of [`integrate`], `integrate(q0, difference(q0, q1), 1) = q1`; a floating base's
-/// part is `log(T0⁻¹ T1)`, the shorter way round.
+/// inverse of [`integrate`], `integrate(q0, difference(q0, q1), 1)` is `q1`'s pose (its
+/// quaternion possibly `q1`'s negated: the same rotation); a floating base's part is
+/// `log(T0⁻¹ T1)`, the shorter way round.
 #[must_use]
 pub fn difference<const NQ: usize, const NV: usize>(q0: &[f64; NQ], q1: &[f64; NQ]) -> [f64; NV] {
     let Some((first, k)) = offsets(NQ, NV) else { return [f64::NAN; NV] };
@@ -116,7 +117,7 @@ pub fn difference<const NQ: usize, const NV: usize>(q0: &[f64; NQ], q1: &[f64; N
 /// The time derivative of the configuration at velocity `v`: `v` itself on a fixed base; a
 /// floating base's origin moves at `R v_linear` (world axes), its quaternion at
 /// `½ q ⊗ (ω, 0)` (for any norm of `q`, which it keeps to first order). What an integrator
-/// of `q` in its coordinates (the runtime's [`Arm`](crate::Arm), RK4) steps with.
+/// of `q` in its coordinates (the runtime's `Arm`, RK4) steps with.
 #[must_use]
 pub fn rate<const NQ: usize, const NV: usize>(q: &[f64; NQ], v: &[f64; NV]) -> [f64; NQ] {
     let Some((first, k)) = offsets(NQ, NV) else { return [f64::NAN; NQ] };
@@ -212,6 +213,24 @@ mod tests {
             for (a, b) in back.iter().zip(&v) {
                 assert!((a - b).abs() < 1e-12, "{back:?} vs {v:?}");
             }
+        }
+    }
+
+    /// Past half a turn the logarithm goes the shorter way: the same pose, its quaternion
+    /// possibly negated.
+    #[test]
+    fn difference_takes_the_shorter_way_round() {
+        let q0 = integrate::<7, 6>(&neutral::<7, 6>(), &[0.3, -0.2, 0.5, 0.4, -1.1, 0.7], 1.0);
+        let v = [0.2, 0.1, -0.3, 2.0, -2.5, 1.0]; // |ω| = 3.35 rad > π
+        let q1 = integrate(&q0, &v, 1.0);
+        let back: [f64; 6] = difference(&q0, &q1);
+        let angle = libm::sqrt(dot([back[3], back[4], back[5]], [back[3], back[4], back[5]]));
+        assert!(angle < core::f64::consts::PI, "{angle}");
+        let again = integrate(&q0, &back, 1.0);
+        let sign = if again[6] * q1[6] < 0.0 { -1.0 } else { 1.0 };
+        for i in 0..7 {
+            let want = if (3..7).contains(&i) { sign * q1[i] } else { q1[i] };
+            assert!((again[i] - want).abs() < 1e-12, "{again:?} vs {q1:?}");
         }
     }
 

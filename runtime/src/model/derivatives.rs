@@ -60,7 +60,8 @@ pub trait Derivatives<const N: usize, const NQ: usize = N>: Dynamics<N, NQ> {
 
     /// The Christoffel-form Coriolis matrix `C(q, qd)`: `C qd = coriolis`, `Ṁ = C + Cᵀ`
     /// (so `Ṁ − 2C` is skew-symmetric); on a floating base, whose velocity is a
-    /// quasi-velocity, `½ ∂(C qd)/∂qd`.
+    /// quasi-velocity, `½ ∂(C qd)/∂qd`, which has `C qd = coriolis` but not the skew
+    /// property (that is Pinocchio's `computeCoriolisMatrix`, not built here).
     fn coriolis_matrix(&self, q: &[f64; NQ], qd: &[f64; N]) -> [[f64; N]; N];
 
     /// The derivatives of [`forward_dynamics`](Dynamics::forward_dynamics) at

@@ -5,8 +5,10 @@ use super::{Derivatives, Dynamics, ForwardDerivatives, Kinematics, TorqueDerivat
 
 /// A [`Dynamics`] model with [`Derivatives`] by central differences (step
 /// `1e-6·max(1, |x|)`: about 1e-8 relative, not exact): `torque_derivatives` differences
-/// `torque`, `coriolis_matrix` differences `inertia` (the Christoffel sums of `∂M/∂q`), and
-/// `forward_derivatives` is `−M⁻¹` times those at the forward dynamics' accelerations.
+/// `torque` (in `q` along the model's `integrate`: the tangent space of a floating base),
+/// `coriolis_matrix` differences `inertia` (the Christoffel sums of `∂M/∂q`; on a floating
+/// base `½ ∂(C qd)/∂qd`, differences of `coriolis`), and `forward_derivatives` is `−M⁻¹`
+/// times those at the forward dynamics' accelerations.
 ///
 /// Every [`Dynamics`] and [`Kinematics`] function is the wrapped model's own. Nothing
 /// allocates and nothing panics.
@@ -121,7 +123,10 @@ impl<const N: usize, const NQ: usize, M: Dynamics<N, NQ>> Derivatives<N, NQ>
         for j in 0..N {
             // In q along `integrate` (`q ± h e_j` on a fixed base, the tangent space of a
             // floating one).
-            let h = step(q.get(j).copied().unwrap_or(0.0));
+            // The step's scale: the coordinate velocity j moves (none for a floating base's
+            // six, whose tangent directions start at zero).
+            let coordinate = if NQ == N { Some(j) } else { j.checked_sub(6).map(|k| k + 7) };
+            let h = step(coordinate.and_then(|c| q.get(c)).copied().unwrap_or(0.0));
             let (a, b) = (self.moved(q, j, h), self.moved(q, j, -h));
             let (ta, tb) = (self.model.torque(&a, qd, qdd), self.model.torque(&b, qd, qdd));
             for (row, (p, m)) in dq.iter_mut().zip(ta.iter().zip(&tb)) {

@@ -24,7 +24,8 @@ pub struct ArmState<const N: usize, const NQ: usize = N> {
 /// with it held. A moving joint whose velocity would change sign within a step stops.
 ///
 /// A floating base (`NQ = N + 1`, the model's [`configuration`](crate::configuration)) has
-/// no motors: give its six velocity coordinates a zero ratio and [`Friction::NONE`]. RK4
+/// no motors (`new` gives its six velocity coordinates no ratio and no friction, whatever
+/// it is passed for them, so they never stick). RK4
 /// then runs on the configuration's coordinates, the base's pose moving at the rate its body
 /// twist gives it (`ṗ = R v`, `q̇ = ½ q ⊗ ω`), its quaternion normalised after each step.
 #[derive(Debug, Clone, Copy)]
@@ -50,6 +51,10 @@ impl<const N: usize, const NQ: usize, D: Dynamics<N, NQ>> Arm<N, D, NQ> {
     /// An arm of `model` at `q`, at rest, each joint with its gear ratio and motor friction
     /// (no coupling).
     pub fn new(model: D, q: [f64; NQ], friction: [(f64, Friction); N]) -> Arm<N, D, NQ> {
+        // A floating base's six coordinates have no motor, whatever `friction` says.
+        let base = if NQ == N { 0 } else { 6 };
+        let friction: [(f64, Friction); N] =
+            core::array::from_fn(|i| if i < base { (0.0, Friction::NONE) } else { friction[i] });
         let mut gear = [[0.0; N]; N];
         for (i, row) in gear.iter_mut().enumerate() {
             row[i] = friction[i].0;
