@@ -316,6 +316,41 @@ pub(crate) fn var_ident(v: Var) -> Ident {
     ident(&var_name(v))
 }
 
+/// Most `let`s a function binds one after another; past it they are bound in groups.
+/// rustc's debug information opens one lexical scope per `let`, nested, and LLVM recurses
+/// once per scope: a debug build of a function with a few thousand (the floating HyQ's
+/// `torque_derivatives` has 3 188) overflows its stack.
+const FLAT_LOCALS: usize = 1024;
+
+/// Locals per group past [`FLAT_LOCALS`]: the scopes nest about `count / GROUP + GROUP` deep.
+const GROUP: usize = 256;
+
+/// The locals' `let`s, in order: one after another, or past [`FLAT_LOCALS`] in groups, each
+/// `let (x0, …) = { let x0 = …; …; (x0, …) };` (the same values, computed in the same order).
+pub(crate) fn bindings(locals: &[(Ident, TokenStream)]) -> TokenStream {
+    let flat = |chunk: &[(Ident, TokenStream)]| -> TokenStream {
+        chunk.iter().map(|(n, v)| quote!(let #n = #v;)).collect()
+    };
+    if locals.len() <= FLAT_LOCALS {
+        return flat(locals);
+    }
+    locals
+        .chunks(GROUP)
+        .map(|chunk| {
+            if chunk.len() == 1 {
+                return flat(chunk);
+            }
+            let names: Vec<&Ident> = chunk.iter().map(|(n, _)| n).collect();
+            let lets = flat(chunk);
+            // A local used only inside its own group is bound again outside unused.
+            quote! {
+                #[allow(unused_variables)]
+                let (#(#names),*) = { #lets (#(#names),*) };
+            }
+        })
+        .collect()
+}
+
 /// `name` when `used`, `_` otherwise (a pattern in a destructuring `let`).
 pub(crate) fn pattern(used: bool, name: &str) -> TokenStream {
     if used {
@@ -427,7 +462,7 @@ pub(crate) fn emit(
         fma: style.fma(),
         recip: style.recip(),
     };
-    let mut next = 0usize;
+    let mut locals = Vec::new();
     for i in 0..n {
         if !reach[i] || uses[i] < 2 {
             continue;
@@ -436,11 +471,11 @@ pub(crate) fn emit(
             continue;
         }
         let (value, _) = printer.node(ExprId::from_index(i));
-        let name = ident(&format!("x{next}"));
-        next += 1;
-        body.extend(quote!(let #name = #value;));
+        let name = ident(&format!("x{}", locals.len()));
+        locals.push((name.clone(), value));
         printer.names[i] = Some(name);
     }
+    body.extend(bindings(&locals));
 
     let wrapped = |k: usize, id: ExprId| {
         let e = printer.expr(id).0;

@@ -10,7 +10,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use super::function::{Dims, fusable, pattern, unpack, var_ident};
+use super::function::{Dims, bindings, fusable, pattern, unpack, var_ident};
 use super::item::{Arg, Function, Len, Ty, float, ident};
 use super::{Family, Item, Style};
 use crate::expr::{Arena, ExprId, Node, Var};
@@ -182,6 +182,7 @@ fn function(
             }
         }
     };
+    let mut locals = Vec::new();
     for i in 0..n {
         if !reach[i] || consumed[i] || matches!(ar.nodes()[i], Node::Const(_) | Node::Var(_)) {
             continue;
@@ -220,9 +221,9 @@ fn function(
             }
             (Node::Const(_) | Node::Var(_), _) => continue,
         };
-        let t = ident(&format!("t{i}"));
-        body.extend(quote!(let #t = #value;));
+        locals.push((ident(&format!("t{i}")), value));
     }
+    body.extend(bindings(&locals));
     let result = roots.iter().map(|&r| local(r));
     body.extend(quote!([#(#result),*]));
     let lanes = Ty::Matrix { rows: Len::Dof, cols: Len::Lanes };

@@ -128,10 +128,11 @@ impl<'a> Wrappers<'a> {
         let doc = format!(
             "Every public function of this crate computed from the model's DAGs on nalgebra's\n\
              statically sized types (feature `nalgebra`; the configuration space's `neutral`,\n\
-             `integrate` and `difference` take arrays only): same names and values, `[f64; N]` as `SVector<f64, N>` and the\n\
-             row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with `m[(i, j)]` the array's\n\
-             `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`). Each wrapper copies its\n\
-             arguments into the array function's and its result out; nothing can panic.\n\
+             `integrate` and `difference` take arrays only): same names and values, `[f64; N]`\n\
+             as `SVector<f64, N>` and the row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with\n\
+             `m[(i, j)]` the array's `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`).\n\
+             Each wrapper copies its arguments into the array function's and its result out;\n\
+             nothing can panic.\n\
              \n\
              ```\n\
              use {crate_name}::{{{MODULE}, {q}}};\n\

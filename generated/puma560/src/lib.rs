@@ -7013,7 +7013,8 @@ pub fn integrate(q: &[f64; DOF], v: &[f64; DOF], dt: f64) -> [f64; DOF] {
 }
 
 /// The velocity that takes `q0` to `q1` in unit time (Pinocchio's `difference`), the
-/// inverse of `integrate`: `integrate(q0, difference(q0, q1), 1.0) = q1`.
+/// inverse of `integrate`: `integrate(q0, difference(q0, q1), 1.0)` is `q1` (a floating
+/// base's quaternion possibly negated: the same rotation).
 #[must_use]
 #[rustfmt::skip]
 pub fn difference(q0: &[f64; DOF], q1: &[f64; DOF]) -> [f64; DOF] {
@@ -8389,11 +8390,13 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
     ]
 }
 
-/// Every public function of this crate on nalgebra's statically sized types (feature
-/// `nalgebra`): same names and values, `[f64; N]` as `SVector<f64, N>` and the
-/// row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with `m[(i, j)]` the array's
-/// `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`). Each wrapper copies its
-/// arguments into the array function's and its result out; nothing can panic.
+/// Every public function of this crate computed from the model's DAGs on nalgebra's
+/// statically sized types (feature `nalgebra`; the configuration space's `neutral`,
+/// `integrate` and `difference` take arrays only): same names and values, `[f64; N]`
+/// as `SVector<f64, N>` and the row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with
+/// `m[(i, j)]` the array's `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`).
+/// Each wrapper copies its arguments into the array function's and its result out;
+/// nothing can panic.
 ///
 /// ```
 /// use puma560::{na, DOF};
