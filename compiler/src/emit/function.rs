@@ -523,3 +523,35 @@ pub(crate) fn emit(
         cost: f.cost,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quote::ToTokens;
+
+    /// 1100 locals, each the one before plus one: grouped (4 groups of 256 and one of 76),
+    /// every name still bound outside its group, and the value chain intact.
+    #[test]
+    fn many_locals_are_bound_in_groups() {
+        let locals: Vec<(Ident, TokenStream)> = (0..1100)
+            .map(|i| {
+                let value = if i == 0 {
+                    quote!(1.0)
+                } else {
+                    let p = ident(&format!("x{}", i - 1));
+                    quote!(#p + 1.0)
+                };
+                (ident(&format!("x{i}")), value)
+            })
+            .collect();
+        let body = bindings(&locals);
+        let f: syn::ItemFn = syn::parse2(quote!(fn f() -> f64 { #body x1099 })).unwrap();
+        assert_eq!(f.block.stmts.len(), 5 + 1, "five grouped lets and the result");
+        let first = f.block.stmts[0].to_token_stream().to_string();
+        assert!(first.starts_with("# [allow (unused_variables)] let (x0 , x1 ,"), "{first}");
+        assert!(first.contains("x255)") && !first.contains("x256 "), "{first}");
+        // Up to the limit, one `let` each.
+        let flat = bindings(&locals[..FLAT_LOCALS]).to_string();
+        assert_eq!(flat.matches("let ").count(), FLAT_LOCALS);
+    }
+}
