@@ -26,7 +26,7 @@ pub(crate) struct ModelFile {
     pub(crate) allow_nonphysical: bool,
     /// URDF only: a floating base (a free-flyer joint at the base link: `q` starts with
     /// `x y z qx qy qz qw`, `qd` with the base's linear and angular velocity in its frame).
-    /// `symdyn eval` and `symdyn build` only, so far.
+    /// `symdyn eval`, `build` and `ops` only, so far.
     #[arg(long)]
     pub(crate) floating: bool,
 }
@@ -42,18 +42,18 @@ impl ModelFile {
         }
     }
 
-    /// Loads the model for a command that computes fixed bases only (every one but `eval`
-    /// and `build`): `--floating` is refused, clearly.
+    /// Loads the model for a command that computes fixed bases only (every one but `eval`,
+    /// `build` and `ops`): `--floating` is refused, clearly.
     pub(crate) fn load(&self) -> Result<Robot, Error> {
         if self.floating {
             return Err(Error::msg(
-                "--floating: only `symdyn eval` and `symdyn build` take a floating base so far",
+                "--floating: only `symdyn eval`, `build` and `ops` take a floating base so far",
             ));
         }
         let robot = self.load_any()?;
         if robot.floating.is_some() {
             return Err(Error::msg(format!(
-                "{}: `base: floating`: only `symdyn eval` and `symdyn build` take a floating base so far",
+                "{}: `base: floating`: only `symdyn eval`, `build` and `ops` take a floating base so far",
                 self.model.display()
             )));
         }

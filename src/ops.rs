@@ -27,7 +27,7 @@ fn op_json(c: OpCount) -> serde_json::Value {
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
-    let robot = args.file.load()?;
+    let robot = args.file.load_any()?;
     let FunctionCounts { counts, general, terms, expand_seconds, build_seconds } =
         symdyn_compiler::function_counts(&robot).map_err(Error::msg)?;
     let n = robot.dof() as i64;
@@ -55,9 +55,10 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         out.flush()?;
         return Ok(());
     }
+    let base = if robot.floating.is_some() { " and a floating base" } else { "" };
     outln!(
         out,
-        "{}: {} joints, every family compiled in {:.1} ms",
+        "{}: {} joints{base}, every family compiled in {:.1} ms",
         robot.name,
         n,
         build_seconds * 1e3
@@ -76,10 +77,15 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         reference.0 + reference.1,
         ""
     );
+    let folded = if robot.floating.is_some() {
+        "the above are these: a floating base has no base parameters yet"
+    } else {
+        "the above folds in its base parameters"
+    };
     for (f, c) in general {
         outln!(
             out,
-            "{:<23} {:>8} {:>8} {:>8} {:>8}   (this model's general recursion; the above folds in its base parameters)",
+            "{:<23} {:>8} {:>8} {:>8} {:>8}   (this model's general recursion; {folded})",
             format!("{f} (general)"),
             c.mul,
             c.add,

@@ -310,8 +310,8 @@ fn a_floating_base_is_evaluated_by_the_numeric_engine_with_pinocchios_coordinate
     );
     fails_with(&["eval", "robots/hand3.urdf", "--floating", "--q", q], &["--json only"]);
     fails_with(
-        &["ops", "robots/hand3.urdf", "--floating"],
-        &["only `symdyn eval` and `symdyn build`"],
+        &["regressor", "robots/hand3.urdf", "--floating"],
+        &["only `symdyn eval`, `build` and `ops`"],
     );
     // Both engines agree (the symbolic one exact, the numeric one's family by differences).
     let tau = "1,2,3,0.1,0.2,0.3,0.5,0.4,0.3,0.2,0.1,0.05";

@@ -109,3 +109,22 @@ fn a_broken_pipe_is_not_an_error() {
     let out = child.wait_with_output().unwrap();
     assert!(!String::from_utf8_lossy(&out.stderr).contains("panicked"));
 }
+
+/// A floating base's counts: every function, `floating_torque` among them, the general
+/// recursion named as what is emitted, and why there are no sum-of-products terms.
+#[test]
+fn ops_counts_a_floating_base() {
+    let out = symdyn(&["ops", "robots/hand3.urdf", "--floating"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("6 joints and a floating base"), "{text}");
+    assert!(text.lines().any(|l| l.starts_with("floating_torque ")), "{text}");
+    assert!(text.contains("a floating base has no base parameters yet"), "{text}");
+    assert!(text.contains("no sum of products"), "{text}");
+    // The emitted torque is the general recursion's (no grouping without a regressor).
+    let row = |name: &str| {
+        let line = text.lines().find(|l| l.starts_with(name))?;
+        line[name.len()..].split_whitespace().next().map(str::to_string)
+    };
+    assert_eq!(row("torque "), row("torque (general)"));
+}

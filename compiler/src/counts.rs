@@ -42,10 +42,13 @@ pub(crate) fn counts_of(compiled: &Compiled, build_seconds: f64) -> FunctionCoun
     let start = std::time::Instant::now();
     // The expansion is combinatorial: a long chain may not fit. The counts of the factored
     // functions stand without it, so that is a note, not a failure.
-    let terms: Result<Vec<usize>, String> =
+    let terms: Result<Vec<usize>, String> = if compiled.robot.floating.is_some() {
+        Err("a floating base's torque has no sum of products: its rotation divides by the quaternion's squared norm".into())
+    } else {
         crate::expand(&general.arena, &general.torque, general.dof())
             .map(|e| e.iter().map(|p| p.len()).collect())
-            .map_err(|e| e.to_string());
+            .map_err(|e| e.to_string())
+    };
     let expand_seconds = start.elapsed().as_secs_f64();
     FunctionCounts {
         counts,
