@@ -56,11 +56,7 @@ enum Engine {
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let robot = args.file.load_any()?;
-    if robot.floating.is_some() && !args.json {
-        return Err(Error::msg(
-            "a floating base (--floating, `base: floating`): its results are printed with --json only, so far",
-        ));
-    }
+
     let n = robot.nv();
     let states = match (&args.q, &args.states) {
         (Some(q), _) => vec![State {
@@ -153,17 +149,35 @@ fn table(
     engine: Engine,
 ) -> std::io::Result<()> {
     const W: usize = 12;
-    let n = robot.dof();
-    let unit = |j: usize| match robot.independent()[j].kind {
-        symdyn_compiler::JointKind::Revolute => "N·m",
-        symdyn_compiler::JointKind::Prismatic => "N",
+    // A floating base's six velocity coordinates come first (its pose is printed above the
+    // table: its seven configuration coordinates do not fit one per row).
+    let (n, k, first) = (robot.nv(), robot.velocity_offset(), robot.configuration_offset());
+    const BASE: [&str; 6] = ["base vx", "base vy", "base vz", "base wx", "base wy", "base wz"];
+    let joints = robot.independent();
+    let unit = |j: usize| {
+        if j < k {
+            return if j < 3 { "N" } else { "N·m" };
+        }
+        match joints[j - k].kind {
+            symdyn_compiler::JointKind::Revolute => "N·m",
+            symdyn_compiler::JointKind::Prismatic => "N",
+        }
     };
     let zeros = vec![0.0; n];
     let how = match engine {
         Engine::Numeric => "numeric RNE",
         Engine::Symbolic => "symbolic",
     };
-    writeln!(out, "{} ({} joints, {how})", robot.name, n)?;
+    if robot.floating.is_some() {
+        writeln!(out, "{} ({} joints on a floating base, {how})", robot.name, robot.dof())?;
+        writeln!(
+            out,
+            "base pose (x y z qx qy qz qw): {}",
+            s.q[..first].iter().map(|&v| num(v).trim().to_string()).collect::<Vec<_>>().join(" ")
+        )?;
+    } else {
+        writeln!(out, "{} ({} joints, {how})", robot.name, n)?;
+    }
     writeln!(
         out,
         "{:>4} {:<14} {}",
@@ -172,17 +186,19 @@ fn table(
         row(["q", "qd", "qdd", "torque", "gravity", "coriolis", ""].map(String::from), W)
     )?;
     for j in 0..n {
+        let q = if j < k { String::new() } else { num(s.q[first + j - k]) };
         let cells = [
-            s.q[j],
             s.qd.as_deref().unwrap_or(&zeros)[j],
             s.qdd.as_deref().unwrap_or(&zeros)[j],
             e.torque[j],
             e.gravity[j],
             e.coriolis[j],
         ];
-        let mut cells: Vec<String> = cells.iter().map(|&v| num(v)).collect();
+        let mut cells: Vec<String> =
+            std::iter::once(q).chain(cells.iter().map(|&v| num(v))).collect();
         cells.push(unit(j).to_string());
-        writeln!(out, "{:>4} {:<14} {}", j + 1, robot.independent()[j].name, row(cells, W))?;
+        let name = if j < k { BASE[j] } else { joints[j - k].name.as_str() };
+        writeln!(out, "{:>4} {:<14} {}", j + 1, name, row(cells, W))?;
     }
     writeln!(out, "\ninertia M(q):")?;
     for r in e.inertia.row_iter() {

@@ -308,7 +308,25 @@ fn a_floating_base_is_evaluated_by_the_numeric_engine_with_pinocchios_coordinate
         &["eval", "robots/hand3.urdf", "--floating", "--json", "--q", far],
         &["unit quaternion", "norm 2"],
     );
-    fails_with(&["eval", "robots/hand3.urdf", "--floating", "--q", q], &["--json only"]);
+    // The table: the base's pose above it, its six velocity coordinates first, the joints'
+    // coordinates after the base's seven.
+    let table = symdyn(&["eval", "robots/hand3.urdf", "--floating", "--q", q]);
+    assert!(table.status.success(), "{}", String::from_utf8_lossy(&table.stderr));
+    let text = String::from_utf8_lossy(&table.stdout);
+    assert!(
+        text.contains("6 joints on a floating base")
+            && text.contains("base pose (x y z qx qy qz qw):"),
+        "{text}"
+    );
+    let rows: Vec<&str> = text
+        .lines()
+        .filter(|l| l.trim_start().starts_with(|c: char| c.is_ascii_digit()))
+        .take(12)
+        .collect();
+    assert!(
+        rows[0].contains("base vx") && rows[5].contains("base wz") && rows[6].contains("wrist"),
+        "{text}"
+    );
     fails_with(
         &["regressor", "robots/hand3.urdf", "--floating"],
         &["only `symdyn eval`, `build` and `ops`"],
