@@ -9,8 +9,9 @@ use crate::expr::{NodeLimit, Tape, TapeState};
 use crate::model::{JointKind, Robot};
 use crate::pipeline::{CompileOptions, Compiled, Dags};
 
-/// The most joints [`dispatch`] handles (`Interpreted::<N>::new` itself takes any `N`).
-pub const MAX_DISPATCH_DOF: usize = 12;
+/// The most joints [`dispatch`] handles, a model file's most (`Interpreted::<N>::new` itself
+/// takes any `N`).
+pub const MAX_DISPATCH_DOF: usize = 32;
 
 /// Why a robot cannot be interpreted.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -416,7 +417,7 @@ pub trait WithDof {
 
 /// Builds `robot`'s [`Interpreted<N>`] (general DAGs) for `N = robot.dof()` and runs
 /// `visitor` on it. Fails for no joints or more than [`MAX_DISPATCH_DOF`] ("expected 1 to
-/// 12 joints, found 14"), or if the DAGs grow past the node limit.
+/// 32 joints, found 33"), or if the DAGs grow past the node limit.
 pub fn dispatch<V: WithDof>(robot: &Robot, visitor: V) -> Result<V::Output, InterpretedError> {
     dispatch_with(robot, Dags::General, visitor)
 }
@@ -447,6 +448,26 @@ pub fn dispatch_with<V: WithDof>(
         10 => go::<10, V>(robot, dags, visitor),
         11 => go::<11, V>(robot, dags, visitor),
         12 => go::<12, V>(robot, dags, visitor),
+        13 => go::<13, V>(robot, dags, visitor),
+        14 => go::<14, V>(robot, dags, visitor),
+        15 => go::<15, V>(robot, dags, visitor),
+        16 => go::<16, V>(robot, dags, visitor),
+        17 => go::<17, V>(robot, dags, visitor),
+        18 => go::<18, V>(robot, dags, visitor),
+        19 => go::<19, V>(robot, dags, visitor),
+        20 => go::<20, V>(robot, dags, visitor),
+        21 => go::<21, V>(robot, dags, visitor),
+        22 => go::<22, V>(robot, dags, visitor),
+        23 => go::<23, V>(robot, dags, visitor),
+        24 => go::<24, V>(robot, dags, visitor),
+        25 => go::<25, V>(robot, dags, visitor),
+        26 => go::<26, V>(robot, dags, visitor),
+        27 => go::<27, V>(robot, dags, visitor),
+        28 => go::<28, V>(robot, dags, visitor),
+        29 => go::<29, V>(robot, dags, visitor),
+        30 => go::<30, V>(robot, dags, visitor),
+        31 => go::<31, V>(robot, dags, visitor),
+        32 => go::<32, V>(robot, dags, visitor),
         found => Err(InterpretedError::Unsupported { found }),
     }
 }

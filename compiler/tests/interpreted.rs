@@ -325,12 +325,17 @@ fn dispatch_picks_the_number_of_joints() {
     let gripper = common::robot("gripper_mimic.urdf");
     assert_eq!(gripper.joints.len(), 5);
     assert_eq!(dispatch(&gripper, Which).unwrap().0, 3);
-    let err = dispatch(&common::chain(13), Which).unwrap_err();
-    assert_eq!(err, InterpretedError::Unsupported { found: 13 });
-    assert_eq!(err.to_string(), "expected 1 to 12 joints, found 13");
-    // The longest and the shortest chain dispatch takes, against the numeric engine (the
-    // general DAGs of 12 joints build in milliseconds).
-    assert_eq!(dispatch(&common::chain(12), Which).unwrap().0, 12);
+    // One joint more than a model file may have (built in code: the front ends refuse it).
+    let mut long = common::chain(32);
+    let mut extra = long.joints[31].clone();
+    (extra.name, extra.parent) = ("j33".into(), Some(31));
+    long.joints.push(extra);
+    let err = dispatch(&long, Which).unwrap_err();
+    assert_eq!(err, InterpretedError::Unsupported { found: 33 });
+    assert_eq!(err.to_string(), "expected 1 to 32 joints, found 33");
+    // The longest and the shortest chain dispatch takes (a model file's most joints), and
+    // two against the numeric engine.
+    assert_eq!(dispatch(&common::chain(32), Which).unwrap().0, 32);
     for joints in [1, 12] {
         let (robot, name) = (common::chain(joints), format!("chain{joints}"));
         let visitor = AgainstNumeric { name: &name, robot: &robot, states: 200, seed: 9 };
