@@ -9,7 +9,13 @@ nonLinearEffects, aba, computeMinverse, computeRNEADerivatives and computeABADer
 the tangent space; symdyn's numeric engine by central differences there, about 1e-8),
 computeCoriolisMatrix as C·v, the tip's placement and LOCAL_WORLD_ALIGNED frame Jacobian.
 
-    cargo build --release && python3 checks/external/floating_pinocchio.py [-v]
+    cargo build --release && python3 checks/external/floating_pinocchio.py [-v] [--erd]
+
+With --erd, also every robot of example-robot-data (as `example_robot_data_trees.py` finds
+them) on a free-flyer: the whole tree, the tool symdyn's tip's (as that script picks it).
+Robots with mimic joints are left out here (Pinocchio's free-flyer model makes a follower
+independent; the fixed-base script covers them through its chain rule); a robot symdyn or
+Pinocchio refuses is listed with the reason.
 """
 import json, math, os, subprocess, sys, tempfile
 import numpy as np
@@ -111,6 +117,51 @@ def check_engine(label, path, tool, engine, extra):
     return max(e / tol for e, tol in worst.values())
 
 
+def example_robot_data():
+    """Every example-robot-data URDF without mimic joints, floating; the worst ratio."""
+    import example_robot_data_trees as trees  # noqa: E402 (its loaders, Tree, tool_link)
+    worst = 0.0
+    entries, _ = trees.ERD.collection(False)
+    for name, _aliases, path, _note in entries:
+        label = name[:10]
+        if path is None:
+            continue
+        try:
+            tree = trees.ERD.Tree(path)
+        except Exception as e:  # noqa: BLE001
+            print(f"{label}: cannot parse: {e}")
+            continue
+        if len(tree.roots) != 1 or any(tree.is_mimic(n) for n in tree.joints):
+            print(f"{label}: left out ({'mimic joints' if len(tree.roots) == 1 else 'several roots'})")
+            continue
+        extra = []
+        probe = lambda extra: subprocess.run([SYMDYN, "eval", path, "--json", "--q", "0", *extra],
+                                             capture_output=True, text=True)
+        # Floating, the base link's own inertia counts too: probe that for non-physical ones.
+        if "--allow-nonphysical" in probe(["--floating"]).stderr:
+            extra = ["--allow-nonphysical"]
+        out = probe(extra)
+        # The probe's q has the wrong length on purpose: the error names the joints' count.
+        try:
+            dof = int(out.stderr.split("expected ")[1].split()[0].rstrip(","))
+        except (IndexError, ValueError):
+            print(f"{label}: symdyn refused: {out.stderr.strip()}")
+            continue
+        out = subprocess.run([SYMDYN, "eval", path, "--json", "--q", ",".join(["0"] * dof), *extra],
+                             capture_output=True, text=True)
+        if out.returncode != 0:
+            print(f"{label}: symdyn refused: {out.stderr.strip()}")
+            continue
+        tip = json.loads(out.stdout)[0]["tip"]
+        order, kids = trees.preorder(tree, tree.roots[0])
+        tool = trees.tool_link(tree, kids, tip)
+        try:
+            worst = max(worst, check(label, path, tool, extra))
+        except Exception as e:  # noqa: BLE001
+            print(f"{label}: Pinocchio cannot load or run it: {e}")
+    return worst
+
+
 def main():
     worst = 0.0
     for seed in range(12):
@@ -129,6 +180,8 @@ def main():
         worst = max(worst, check(f"tree{seed}", path, tool_frame(child, tip), ["--allow-nonphysical"]))
     hyq = os.path.join(ROOT, "robots", "external", "hyq.urdf")
     worst = max(worst, check("hyq", hyq, "rh_foot", ["--allow-nonphysical"]))
+    if "--erd" in sys.argv:
+        worst = max(worst, example_robot_data())
     print(f"worst error / tolerance: {worst:.1e}")
     sys.exit(0 if worst < 1 else 1)
 
