@@ -40,6 +40,14 @@ pub enum InterpretedError {
     /// The regressor the grouped DAGs are built through refused the robot.
     #[error(transparent)]
     Regressor(#[from] crate::regressor::RegressorError),
+    /// [`dispatch`] was given a floating base: it picks one length, a fixed base's.
+    #[error(
+        "`{robot}` has a floating base, which `dispatch` (`servo --model`, `fixate --robot`) does not take: their experiments are on fixed bases"
+    )]
+    FloatingDispatch {
+        /// The robot's name.
+        robot: String,
+    },
     /// A floating base asked for as a fixed one (`Interpreted<N>`), or a fixed base as a
     /// floating one (`Interpreted<N, NQ>` with `NQ = N + 1`).
     #[error(
@@ -434,6 +442,9 @@ pub fn dispatch_with<V: WithDof>(
         visitor: V,
     ) -> Result<V::Output, InterpretedError> {
         Ok(visitor.run(Interpreted::<N>::with_dags(robot, dags)?))
+    }
+    if robot.floating.is_some() {
+        return Err(InterpretedError::FloatingDispatch { robot: robot.name.clone() });
     }
     match robot.dof() {
         1 => go::<1, V>(robot, dags, visitor),

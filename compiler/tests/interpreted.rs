@@ -330,6 +330,12 @@ fn dispatch_picks_the_number_of_joints() {
     let mut extra = long.joints[31].clone();
     (extra.name, extra.parent) = ("j33".into(), Some(31));
     long.joints.push(extra);
+    // A floating base is not dispatched, and says so.
+    let mut floating = common::chain(3);
+    floating.floating = Some(symdyn_compiler::Inertial::zero());
+    let e = dispatch(&floating, Which).unwrap_err();
+    assert!(matches!(e, InterpretedError::FloatingDispatch { .. }), "{e}");
+    assert!(e.to_string().contains("floating base, which `dispatch`"), "{e}");
     let err = dispatch(&long, Which).unwrap_err();
     assert_eq!(err, InterpretedError::Unsupported { found: 33 });
     assert_eq!(err.to_string(), "expected 1 to 32 joints, found 33");
