@@ -298,7 +298,12 @@ fn a_free_floating_hyq_keeps_its_momentum_through_the_arm() {
         q[7..].copy_from_slice(&[0.1, 0.6, -1.2, -0.1, 0.6, -1.2, 0.1, -0.6, 1.2, -0.1, -0.6, 1.2]);
         q
     };
-    let mut arm = Arm::new(Hyq, q0, [(1.0, Friction::NONE); 18]);
+    // Whatever friction is passed for the base's six coordinates, they get no motor.
+    let mut arm = Arm::new(Hyq, q0, [(1.0, Friction::viscous(5.0)); 18]);
+    assert!(arm.motors[..6].iter().all(|m| *m == Friction::NONE), "the base has no motor");
+    assert!((0..6).all(|i| arm.gear[i][i] == 0.0) && arm.motors[6] == Friction::viscous(5.0));
+    // The joints' motors then frictionless, so that the momentum is the rigid body's alone.
+    arm.motors = [Friction::NONE; 18];
     arm.stuck = [false; 18];
     arm.state.qd = [
         0.5, -0.3, 1.0, 0.8, -0.4, 0.6, 1.0, -1.0, 0.5, -0.5, 1.0, -1.0, 0.3, 0.2, -0.4, 0.1, 0.5,

@@ -210,8 +210,8 @@ fn function(
                 let a = local(a);
                 quote!(lane_neg(#a))
             }
-            // The lanes are torque and gravity, which do not divide; were one to, this is the
-            // crate's `recip` lane by lane (no helper of its own).
+            // A floating base's torque and gravity divide by the quaternion's squared norm:
+            // the crate's `recip`, lane by lane (no helper of its own).
             (Node::Recip(a), _) => {
                 let a = local(a);
                 quote!(core::array::from_fn(|k| {
