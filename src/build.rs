@@ -32,11 +32,6 @@ pub(crate) struct Args {
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let start = Instant::now();
     let robot = args.file.load_any()?;
-    if args.friction && robot.floating.is_some() {
-        return Err(Error::msg(
-            "--friction: a floating base has no regressor yet (its crate has no identification family)",
-        ));
-    }
     let name = args.name.clone().unwrap_or_else(|| robot.name.clone());
     if !symdyn_compiler::valid_package_name(&name) {
         return Err(Error::msg(format!(

@@ -43,17 +43,17 @@ impl ModelFile {
     }
 
     /// Loads the model for a command that computes fixed bases only (every one but `eval`,
-    /// `build` and `ops`): `--floating` is refused, clearly.
+    /// `build`, `ops` and `regressor`): `--floating` is refused, clearly.
     pub(crate) fn load(&self) -> Result<Robot, Error> {
         if self.floating {
             return Err(Error::msg(
-                "--floating: only `symdyn eval`, `build` and `ops` take a floating base so far",
+                "--floating: only `symdyn eval`, `build`, `ops` and `regressor` take a floating base so far",
             ));
         }
         let robot = self.load_any()?;
         if robot.floating.is_some() {
             return Err(Error::msg(format!(
-                "{}: `base: floating`: only `symdyn eval`, `build` and `ops` take a floating base so far",
+                "{}: `base: floating`: only `symdyn eval`, `build`, `ops` and `regressor` take a floating base so far",
                 self.model.display()
             )));
         }

@@ -77,11 +77,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         reference.0 + reference.1,
         ""
     );
-    let folded = if robot.floating.is_some() {
-        "the above are these: a floating base has no base parameters yet"
-    } else {
-        "the above folds in its base parameters"
-    };
+    let folded = "the above folds in its base parameters";
     for (f, c) in general {
         outln!(
             out,

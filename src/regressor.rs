@@ -26,12 +26,12 @@ pub(crate) struct Args {
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Error> {
-    let robot = args.file.load()?;
+    let robot = args.file.load_any()?;
     let start = std::time::Instant::now();
     let reg = Regressor::new(&robot, args.friction)
         .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
     let seconds = start.elapsed().as_secs_f64();
-    let n = reg.dof();
+    let (n, nq) = (reg.dof(), reg.nq());
     let mut at = Vec::new();
     if args.states.is_some() && !args.json {
         return Err(Error::msg("--states prints its regressors as JSON: add --json"));
@@ -40,10 +40,10 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         for (i, st) in symdyn_compiler::read_states(file)?.into_iter().enumerate() {
             let zeros = vec![0.0; n];
             let (qd, qdd) = (st.qd.unwrap_or_else(|| zeros.clone()), st.qdd.unwrap_or(zeros));
-            for (what, v) in [("q", &st.q), ("qd", &qd), ("qdd", &qdd)] {
-                if v.len() != n {
+            for (what, v, len) in [("q", &st.q, nq), ("qd", &qd, n), ("qdd", &qdd, n)] {
+                if v.len() != len {
                     return Err(Error::msg(format!(
-                        "{}: state {}: expected {n} values of {what}, found {}",
+                        "{}: state {}: expected {len} values of {what}, found {}",
                         file.display(),
                         i + 1,
                         v.len()
@@ -81,16 +81,18 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     }
     writeln!(
         out,
-        "{}: {} joints, {} standard parameters, {} base parameters ({:.0} ms)",
+        "{}: {} joints{}, {} standard parameters, {} base parameters ({:.0} ms)",
         robot.name,
-        reg.dof(),
+        robot.dof(),
+        if robot.floating.is_some() { " and a floating base" } else { "" },
         reg.standard.len(),
         reg.base.len(),
         seconds * 1e3
     )?;
     writeln!(
         out,
-        "standard: per link XX XY XZ YY YZ ZZ (about the frame origin) MX MY MZ (m·c) M, in the link's frame; per joint Ia{}",
+        "standard: {}per link XX XY XZ YY YZ ZZ (about the frame origin) MX MY MZ (m·c) M, in the link's frame; per joint Ia{}",
+        if robot.floating.is_some() { "the floating base's ten as link 0, " } else { "" },
         if args.friction { " and friction" } else { "" }
     )?;
     writeln!(
@@ -98,6 +100,8 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         "grouping: {}",
         match reg.grouping {
             Grouping::Symbolic => "exact, from the sum-of-products coefficients",
+            Grouping::Sampled if robot.floating.is_some() =>
+                "from the regressor sampled at random states (a floating base's rotation is no polynomial)",
             Grouping::Sampled =>
                 "from the regressor sampled at random states (the model is too large to expand)",
         }

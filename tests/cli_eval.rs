@@ -328,8 +328,8 @@ fn a_floating_base_is_evaluated_by_the_numeric_engine_with_pinocchios_coordinate
         "{text}"
     );
     fails_with(
-        &["regressor", "robots/hand3.urdf", "--floating"],
-        &["only `symdyn eval`, `build` and `ops`"],
+        &["significance", "robots/hand3.urdf", "--floating"],
+        &["only `symdyn eval`, `build`, `ops` and `regressor`"],
     );
     // Both engines agree (the symbolic one exact, the numeric one's family by differences).
     let tau = "1,2,3,0.1,0.2,0.3,0.5,0.4,0.3,0.2,0.1,0.05";

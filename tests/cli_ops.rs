@@ -110,8 +110,9 @@ fn a_broken_pipe_is_not_an_error() {
     assert!(!String::from_utf8_lossy(&out.stderr).contains("panicked"));
 }
 
-/// A floating base's counts: every function, `floating_torque` among them, the general
-/// recursion named as what is emitted, and why there are no sum-of-products terms.
+/// A floating base's counts: every function, `floating_torque` and the identification
+/// family among them, the grouped recursion no dearer than the general one, and why there
+/// are no sum-of-products terms.
 #[test]
 fn ops_counts_a_floating_base() {
     let out = symdyn(&["ops", "robots/hand3.urdf", "--floating"]);
@@ -119,12 +120,15 @@ fn ops_counts_a_floating_base() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("6 joints and a floating base"), "{text}");
     assert!(text.lines().any(|l| l.starts_with("floating_torque ")), "{text}");
-    assert!(text.contains("a floating base has no base parameters yet"), "{text}");
+    for f in ["regressor ", "torque_with ", "torque_with_derivatives "] {
+        assert!(text.lines().any(|l| l.starts_with(f)), "{f}: {text}");
+    }
     assert!(text.contains("no sum of products"), "{text}");
-    // The emitted torque is the general recursion's (no grouping without a regressor).
-    let row = |name: &str| {
+    // The emitted torque, folded at the base parameters, is cheaper than the general one.
+    let row = |name: &str| -> Option<usize> {
         let line = text.lines().find(|l| l.starts_with(name))?;
-        line[name.len()..].split_whitespace().next().map(str::to_string)
+        line[name.len()..].split_whitespace().nth(2)?.parse().ok()
     };
-    assert_eq!(row("torque "), row("torque (general)"));
+    let (grouped, general) = (row("torque ").unwrap(), row("torque (general)").unwrap());
+    assert!(grouped < general, "{grouped} vs {general}: {text}");
 }

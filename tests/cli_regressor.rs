@@ -83,3 +83,41 @@ fn build_with_friction_emits_the_friction_columns_and_says_so() {
     assert!(!plain.contains("\"FVp1\""), "without --friction there are no friction columns");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A floating base (`--floating`): the base's ten parameters first and all kept, `10 + 7`
+/// per revolute body plus the armatures, grouped on samples, and at a state of `nq`
+/// coordinates `Y · values` is `eval`'s torque.
+#[test]
+fn a_floating_base_has_a_regressor() {
+    let v = json(&["regressor", "robots/hand3.urdf", "--floating", "--json"]);
+    assert_eq!(v["dof"], 12);
+    assert_eq!(v["params"], 65);
+    assert_eq!(v["grouping"], "sampled");
+    let standard = v["standard"].as_array().unwrap();
+    assert_eq!(standard[0], "XX0");
+    assert_eq!(standard[9], "M0");
+    let dir = tempfile::tempdir().unwrap();
+    let states = dir.path().join("s.json");
+    let (w, x) = (0.8f64, 0.6f64);
+    let q: Vec<f64> = [0.1, -0.2, 0.3, x, 0.0, 0.0, w].into_iter().chain([0.3; 6]).collect();
+    let rates: Vec<f64> = (0..12).map(|k| 0.1 * k as f64 - 0.4).collect();
+    let state = serde_json::json!([{"q": q, "qd": rates, "qdd": rates}]);
+    std::fs::write(&states, state.to_string()).unwrap();
+    let s = states.to_string_lossy().into_owned();
+    let v = json(&["regressor", "robots/hand3.urdf", "--floating", "--json", "--states", &s]);
+    let e = json(&["eval", "robots/hand3.urdf", "--floating", "--states", &s, "--json"]);
+    let values: Vec<f64> =
+        v["base"].as_array().unwrap().iter().map(|b| b["value"].as_f64().unwrap()).collect();
+    let y = v["at"][0]["regressor"].as_array().unwrap();
+    assert_eq!(y.len(), 12);
+    for (row, tau) in y.iter().zip(e[0]["torque"].as_array().unwrap()) {
+        let yp: f64 =
+            row.as_array().unwrap().iter().zip(&values).map(|(a, b)| a.as_f64().unwrap() * b).sum();
+        let tau = tau.as_f64().unwrap();
+        assert!((yp - tau).abs() < 1e-9 * tau.abs().max(1.0), "{yp} vs {tau}");
+    }
+    let table = symdyn(&["regressor", "robots/hand3.urdf", "--floating"]);
+    let text = String::from_utf8_lossy(&table.stdout);
+    assert!(text.contains("6 joints and a floating base"), "{text}");
+    assert!(text.contains("the floating base's ten as link 0"), "{text}");
+}

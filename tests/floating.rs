@@ -155,12 +155,34 @@ fn same_bits_as_interpreted<const N: usize, const NQ: usize, D: Derivatives<N, N
     }
 }
 
-/// `impl_dynamics!(T, krate, floating)` over a module shaped as a floating crate (its free
+/// `impl_dynamics!(T, krate)` over a module shaped as a floating crate (its free
 /// functions are the derived HyQ's): the traits forward every function.
 mod hyq_crate {
     use super::Hyq;
     pub const DOF: usize = 18;
     pub const NQ: usize = 19;
+    pub const BASE_COUNT: usize = Hyq::BASE_COUNT;
+    pub const BASE_VALUES: [f64; BASE_COUNT] = Hyq::BASE_VALUES;
+    pub const BASE_IS_FRICTION: [bool; BASE_COUNT] = Hyq::BASE_IS_FRICTION;
+    pub fn torque_with(
+        p: &[f64; BASE_COUNT],
+        q: &[f64; NQ],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> [f64; DOF] {
+        Hyq::torque_with(p, q, qd, qdd)
+    }
+    pub fn torque_with_derivatives(
+        p: &[f64; BASE_COUNT],
+        q: &[f64; NQ],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+        Hyq::torque_with_derivatives(p, q, qd, qdd)
+    }
+    pub fn regressor(q: &[f64; NQ], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [[f64; BASE_COUNT]; DOF] {
+        Hyq::regressor(q, qd, qdd)
+    }
     pub fn torque(q: &[f64; NQ], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
         Hyq::torque(q, qd, qdd)
     }
@@ -209,7 +231,7 @@ mod hyq_crate {
 }
 
 struct HyqModel;
-symdyn_runtime::impl_dynamics!(HyqModel, hyq_crate, floating);
+symdyn_runtime::impl_dynamics!(HyqModel, hyq_crate);
 
 #[test]
 fn impl_dynamics_takes_a_floating_crate() {
@@ -222,6 +244,10 @@ fn impl_dynamics_takes_a_floating_crate() {
     assert_eq!(HyqModel.fkine(&q), Hyq.fkine(&q));
     assert_eq!(HyqModel.forward_derivatives(&q, &qd, &qdd), Hyq.forward_derivatives(&q, &qd, &qdd));
     assert_eq!(HyqModel.integrate(&q, &qd, 0.1), Hyq::integrate(&q, &qd, 0.1));
+    use symdyn_runtime::Parameterised;
+    let p = Hyq::BASE_VALUES;
+    assert_eq!(HyqModel.torque_with(&p, &q, &qd, &qdd), Hyq::torque_with(&p, &q, &qd, &qdd));
+    assert_eq!(HyqModel.regressor(&q, &qd, &qdd), Hyq::regressor(&q, &qd, &qdd));
 }
 
 #[test]

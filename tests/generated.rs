@@ -102,9 +102,10 @@ fn the_build_summary_names_the_counts_and_the_place() {
     assert!(lib[..torque].ends_with(&format!("{doc}\n#[must_use]\n#[rustfmt::skip]\n")), "{row}");
 }
 
-/// `--floating`: the crate's shape (`q` of `NQ`), its configuration space on `libm`, and
-/// `--friction` refused (no regressor yet). Its values are checked where it is compiled
-/// (`tests/floating.rs` through the derive, `.ci/run` the HyQ crate's own tests).
+/// `--floating`: the crate's shape (`q` of `NQ`), its configuration space on `libm`, its
+/// identification family (the base's ten parameters first), with `--friction` the friction
+/// columns on the joints' rates (after the base's six). Its values are checked where it is
+/// compiled (`tests/floating.rs` through the derive, `.ci/run` the HyQ crate's own tests).
 #[test]
 fn a_floating_base_builds_a_crate_of_its_shape() {
     let dir = tempfile::tempdir().unwrap();
@@ -129,7 +130,15 @@ fn a_floating_base_builds_a_crate_of_its_shape() {
     ] {
         assert!(lib.contains(want), "{want} missing");
     }
-    assert!(!lib.contains("pub fn regressor("), "no regressor on a floating base yet");
+    // 10 + 7 per revolute body (seven, one a mimic follower) + 6 armatures.
+    for want in [
+        "pub const BASE_COUNT: usize = 65;",
+        "pub fn regressor(\n    q: &[f64; NQ],\n    qd: &[f64; DOF],\n    qdd: &[f64; DOF],\n) -> [[f64; BASE_COUNT]; DOF]",
+        "pub fn torque_with(\n    p: &[f64; BASE_COUNT],\n    q: &[f64; NQ],",
+        "\"XX0\",",
+    ] {
+        assert!(lib.contains(want), "{want} missing");
+    }
     let configuration = std::fs::read_to_string(out.join("src/configuration.rs")).unwrap();
     let runtime =
         std::fs::read_to_string(root().join("runtime/src/model/configuration.rs")).unwrap();
@@ -144,11 +153,11 @@ fn a_floating_base_builds_a_crate_of_its_shape() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(!friction.status.success());
-    assert!(
-        String::from_utf8_lossy(&friction.stderr)
-            .contains("--friction: a floating base has no regressor")
-    );
+    assert!(friction.status.success(), "{}", String::from_utf8_lossy(&friction.stderr));
+    let lib = std::fs::read_to_string(out.join("src/lib.rs")).unwrap();
+    // The first joint's motor: its rate is the seventh velocity coordinate.
+    assert!(lib.contains("let u0 = qd7;"), "friction on the joints' rates");
+    assert!(lib.contains("\"FV1\","), "friction parameters named by joint");
 }
 
 #[test]

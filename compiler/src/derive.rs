@@ -73,12 +73,6 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
                 "expected `model = \"path/to/robot.yaml\"` (relative to the crate's Cargo.toml)",
             )
         })?;
-        if floating && friction {
-            return Err(syn::Error::new_spanned(
-                attr,
-                "`friction = true` needs the regressor, which a floating base does not have yet",
-            ));
-        }
         found = Some(Attr { model, base, tips, allow_nonphysical, friction, floating });
     }
     found.ok_or_else(|| {
@@ -113,16 +107,9 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         let shown = crate::ModelError { file: PathBuf::from(&relative), ..e };
         syn::Error::new(attr.model.span(), shown.to_string())
     })?;
-    if robot.floating.is_some() && attr.friction {
-        return Err(syn::Error::new(
-            attr.model.span(),
-            "`friction = true` needs the regressor, which a floating base (`base: floating`) does not have yet",
-        ));
-    }
     let options = CompileOptions { dags: Dags::Grouped, friction: attr.friction };
     let compiled = Compiled::new(&robot, &options)
         .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
-    // (Dags::Grouped builds the regressor on a fixed base; a floating base has none yet.)
     let regressor = compiled.regressor.as_ref();
     let style = Style::Derive;
     let table = crate::emit::items(&compiled, style);
@@ -169,11 +156,14 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     let [dynamics, kinematics, derivatives] =
         [&DYNAMICS[..], &KINEMATICS, &DERIVATIVES].map(methods);
     let (dynamics, kinematics, derivatives) = (dynamics?, kinematics?, derivatives?);
+    // The trait parameters: `<N>` on a fixed base, `<N, NQ>` on a floating one.
+    let shape = if floating { quote!(#n, #nq) } else { quote!(#n) };
+    let parameters = if floating { quote!(#n, #params, #nq) } else { quote!(#n, #params) };
     let parameterised = match regressor {
         Some(_) => {
             let methods = methods(&PARAMETERISED)?;
             quote! {
-                impl #impl_generics ::symdyn_runtime::Parameterised<#n, #params> for #ident #ty_generics #where_clause {
+                impl #impl_generics ::symdyn_runtime::Parameterised<#parameters> for #ident #ty_generics #where_clause {
                     const BASE_VALUES: [f64; #params] = <Self>::BASE_VALUES;
                     const BASE_IS_FRICTION: [bool; #params] = <Self>::BASE_IS_FRICTION;
                     #methods
@@ -182,8 +172,6 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         }
         None => quote!(),
     };
-    // The trait parameters: `<N>` on a fixed base, `<N, NQ>` on a floating one.
-    let shape = if floating { quote!(#n, #nq) } else { quote!(#n) };
     let floating_doc = if floating {
         "Whether the base is floating (a free-flyer joint at the root): this one is, its coordinates first."
     } else {

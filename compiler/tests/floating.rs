@@ -191,15 +191,18 @@ fn a_floating_state_has_seven_configuration_and_six_velocity_coordinates() {
     let engine = NumericEngine::new(&robot);
     let e = engine.torque(&vec![0.0; robot.nv()], &vec![0.0; robot.nv()], &vec![0.0; robot.nv()]);
     assert_eq!(e.unwrap_err().expected, robot.nq());
-    // The grouped (emitted) functions of a floating base are its general DAGs: it has no
-    // regressor (no base parameters) yet.
+    // The grouped (emitted) functions of a floating base are built through its regressor,
+    // whose first ten standard parameters are the base body's.
     let options = symdyn_compiler::CompileOptions {
         dags: symdyn_compiler::Dags::Grouped,
         ..Default::default()
     };
     let c = symdyn_compiler::Compiled::new(&robot, &options).unwrap();
-    assert!(c.regressor.is_none() && c.floating_torque.is_some());
-    assert_eq!(c.dynamics.torque, c.general.torque);
+    let reg = c.regressor.as_ref().expect("a regressor");
+    assert_eq!((reg.dof(), reg.nq()), (robot.nv(), robot.nq()));
+    assert!(c.floating_torque.is_some());
+    let names: Vec<&str> = reg.standard[..10].iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["XX0", "XY0", "XZ0", "YY0", "YZ0", "ZZ0", "MX0", "MY0", "MZ0", "M0"]);
     // An interpreted model takes it with both lengths, `Interpreted<NV, NQ>`, and names
     // them when asked for a fixed base's.
     let e = symdyn_compiler::Interpreted::<6>::new(&robot).unwrap_err();

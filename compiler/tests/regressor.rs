@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use symdyn_compiler::regressor::{Grouping, Kind, Regressor};
-use symdyn_compiler::{Motor, NumericEngine, Robot, SymbolicEngine};
+use symdyn_compiler::{Inertial, JointKind, Motor, NumericEngine, Robot, SymbolicEngine};
 
 /// The robot whose bodies and motors have the given standard parameters (link params about
 /// the frame origin back to COM form; `Ia = G² Jm` back to `Jm`). Written from the
@@ -16,20 +16,27 @@ fn with_standard(robot: &Robot, reg: &Regressor, values: &[f64]) -> Robot {
     let mut r = robot.clone();
     let mut link = vec![[0.0; 10]; r.joints.len()];
     let mut ia = vec![None; r.dof()];
+    let mut base = [0.0; 10];
     for (p, &v) in reg.standard.iter().zip(values) {
         match p.kind {
+            Kind::Base { which } => base[which] = v,
             Kind::Inertial { link: l, which } => link[l][which] = v,
             Kind::Armature { joint } => ia[joint] = Some(v),
             Kind::Friction { .. } => {}
         }
     }
-    for (j, p) in r.joints.iter_mut().zip(&link) {
+    let body = |p: &[f64; 10]| {
         let m = p[9];
         let c = if m != 0.0 { Vector3::new(p[6], p[7], p[8]) / m } else { Vector3::zeros() };
         let io = Matrix3::new(p[0], p[1], p[2], p[1], p[3], p[4], p[2], p[4], p[5]);
-        j.body.mass = m;
-        j.body.com = c;
-        j.body.inertia = io - (Matrix3::identity() * c.dot(&c) - c * c.transpose()) * m;
+        let inertia = io - (Matrix3::identity() * c.dot(&c) - c * c.transpose()) * m;
+        Inertial { mass: m, com: c, inertia }
+    };
+    for (j, p) in r.joints.iter_mut().zip(&link) {
+        j.body = body(p);
+    }
+    if r.floating.is_some() {
+        r.floating = Some(body(&base));
     }
     let mut k = 0;
     for j in r.joints.iter_mut() {
@@ -58,8 +65,18 @@ fn with_standard(robot: &Robot, reg: &Regressor, values: &[f64]) -> Robot {
     }
     r
 }
-/// Motor friction seen by the links, `Gᵀ τ_f(G qd)`, from the model's motor-side values.
+/// Motor friction seen by the links, `Gᵀ τ_f(G qd)`, from the model's motor-side values
+/// (a floating base's six coordinates feel none).
 fn friction_torque(robot: &Robot, qd: &[f64]) -> DVector<f64> {
+    let first = robot.velocity_offset();
+    let joints = joint_friction(robot, &qd[first..]);
+    let mut out = DVector::zeros(qd.len());
+    out.rows_mut(first, joints.len()).copy_from(&joints);
+    out
+}
+
+/// [`friction_torque`] of the joints' rates.
+fn joint_friction(robot: &Robot, qd: &[f64]) -> DVector<f64> {
     let g = robot.gear_matrix();
     let w = &g * DVector::from_column_slice(qd);
     let joints = robot.independent();
@@ -92,9 +109,16 @@ fn friction_torque(robot: &Robot, qd: &[f64]) -> DVector<f64> {
     gt * tm
 }
 
+/// Every robot of `robots/`, the trees made of them, and the floating bases.
+fn robots() -> Vec<(String, Robot)> {
+    let mut all = common::robots();
+    all.extend(common::floating());
+    all
+}
+
 #[test]
 fn the_base_regressor_times_the_parameters_is_the_torque_on_every_robot() {
-    for (name, robot) in common::robots() {
+    for (name, robot) in robots() {
         let reg = Regressor::new(&robot, false).unwrap();
         let engine = NumericEngine::new(&robot);
         let symbolic = SymbolicEngine::new(&robot).unwrap();
@@ -120,8 +144,12 @@ fn the_base_regressor_times_the_parameters_is_the_torque_on_every_robot() {
 
 #[test]
 fn friction_columns_give_the_models_motor_friction() {
-    for file in ["puma560.yaml", "stanford.yaml"] {
-        let robot = common::robot(file);
+    let floating = common::floating().into_iter().find(|(n, _)| n.starts_with("puma560"));
+    let robots = [("puma560.yaml".to_string(), common::robot("puma560.yaml"))]
+        .into_iter()
+        .chain([("stanford.yaml".to_string(), common::robot("stanford.yaml"))])
+        .chain(floating);
+    for (file, robot) in robots {
         let reg = Regressor::new(&robot, true).unwrap();
         let engine = NumericEngine::new(&robot);
         let p = DVector::from_vec(reg.values());
@@ -142,7 +170,7 @@ fn friction_columns_give_the_models_motor_friction() {
 fn standard_columns_are_the_torques_sensitivity_to_each_parameter() {
     // τ is linear in the standard parameters, so a difference of the numeric engine's
     // torques on rebuilt robots is a column exactly (to rounding).
-    for (name, robot) in common::robots() {
+    for (name, robot) in robots() {
         let reg = Regressor::new(&robot, false).unwrap();
         let values: Vec<f64> = reg.standard.iter().map(|p| p.value).collect();
         let mut rng = ChaCha8Rng::seed_from_u64(5);
@@ -176,11 +204,13 @@ fn rank(a: &DMatrix<f64>) -> usize {
 
 #[test]
 fn the_base_parameters_are_as_many_as_the_sampled_regressors_rank_and_independent() {
-    for (name, robot) in common::robots() {
+    for (name, robot) in robots() {
         let reg = Regressor::new(&robot, true).unwrap();
-        // A mimic joint's own angle is outside the sum-of-products form: sampled states.
+        // A mimic joint's own angle, and a floating base's rotation (divided by the
+        // quaternion's norm), are outside the sum-of-products form: sampled states.
         let own_angle = robot.angles().len() > robot.dof();
-        let want = if own_angle { Grouping::Sampled } else { Grouping::Symbolic };
+        let sampled = own_angle || robot.floating.is_some();
+        let want = if sampled { Grouping::Sampled } else { Grouping::Symbolic };
         assert_eq!(reg.grouping, want, "{name}");
         independent_and_complete(&name, &robot, &reg);
     }
@@ -211,7 +241,7 @@ fn a_chain_too_large_to_expand_groups_on_samples() {
 /// The standard regressor sampled at fresh states has the rank of the base parameters, and
 /// the base regressor full column rank.
 fn independent_and_complete(name: &str, robot: &Robot, reg: &Regressor) {
-    let n = robot.dof();
+    let n = robot.nv();
     let mut rng = ChaCha8Rng::seed_from_u64(9);
     let states = 3 * reg.standard.len() / n + 20;
     let mut ys = DMatrix::zeros(states * n, reg.standard.len());
@@ -243,7 +273,7 @@ fn independent_and_complete(name: &str, robot: &Robot, reg: &Regressor) {
 
 #[test]
 fn changes_that_keep_the_base_parameters_keep_the_torque() {
-    for (name, robot) in common::robots() {
+    for (name, robot) in robots() {
         let reg = Regressor::new(&robot, false).unwrap();
         let values: Vec<f64> = reg.standard.iter().map(|p| p.value).collect();
         let mut rng = ChaCha8Rng::seed_from_u64(21);
@@ -317,5 +347,26 @@ fn the_puma_groups_as_khalil_and_gautier_count() {
                 || !reg.base.iter().any(|b| b.name == n),
             "{n}"
         );
+    }
+}
+
+/// On a floating base nothing is fixed, so the base's ten parameters are all identifiable
+/// and each revolute joint regroups exactly three of its body's ten (its `YY`, `MZ`, `M`
+/// into the parent's), whatever the geometry: `10 + 7 n` inertial base parameters for `n`
+/// revolute joints (Ayusawa, Venture and Nakamura, IJRR 2014; a mimic follower's body
+/// counts), plus each motor's armature, which moves its joint only.
+#[test]
+fn a_floating_base_has_ten_plus_seven_per_revolute_joint() {
+    for (name, robot) in common::floating() {
+        let reg = Regressor::new(&robot, false).unwrap();
+        assert_eq!(reg.grouping, Grouping::Sampled, "{name}");
+        // Every body on a revolute joint (a mimic follower's too), one armature per motor.
+        let revolute = robot.joints.iter().filter(|j| j.kind == JointKind::Revolute).count();
+        assert_eq!(revolute, robot.joints.len(), "{name}: every joint revolute");
+        assert_eq!(reg.base.len(), 10 + 7 * revolute + robot.dof(), "{name}");
+        // The base's own ten are kept, as themselves (the most proximal parameters).
+        for (b, which) in reg.base.iter().take(10).zip(symdyn_compiler::regressor::INERTIAL) {
+            assert!(b.name.starts_with(which) && b.name.ends_with('0'), "{name}: {}", b.name);
+        }
     }
 }

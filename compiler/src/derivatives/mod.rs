@@ -71,12 +71,10 @@ pub(crate) fn angle_seeds(ar: &mut Arena, angles: &[Angle], kind: JointKind, j: 
 /// The seeds of `∂/∂δ_k` for a floating base's tangent direction `k` (Pinocchio's
 /// `integrate`: a translation `R δ` in the world, a rotation `R exp([δ]×)`): the origin
 /// moves along column `k` of `R`, the quaternion `q` at `½ q ⊗ (e_k, 0)`.
-fn base_seeds(ar: &mut Arena, robot: &Robot, k: usize) -> Seeds {
-    let Some(b) = crate::symbolic::base::floating(ar, robot, false, false) else {
-        return Vec::new();
-    };
+fn base_seeds(ar: &mut Arena, k: usize) -> Seeds {
     if k < 3 {
-        return (0..3).map(|i| (Var::Q(i as u8), b.rotation[i][k])).collect();
+        let rotation = crate::symbolic::base::rotation(ar);
+        return (0..3).map(|i| (Var::Q(i as u8), rotation[i][k])).collect();
     }
     let [x, y, z, w] = [3u8, 4, 5, 6].map(|i| ar.var(Var::Q(i)));
     let half = ar.constant(0.5);
@@ -93,6 +91,23 @@ fn base_seeds(ar: &mut Arena, robot: &Robot, k: usize) -> Seeds {
     (3u8..7).zip(d).map(|(i, r)| (Var::Q(i), r)).collect()
 }
 
+/// The seeds of `∂/∂` velocity coordinate `k` in the tangent space: with `first_v = 6` a
+/// floating base's six directions first ([`base_seeds`]), then the independent joints'
+/// angles ([`angle_seeds`]; `kinds` theirs).
+pub(crate) fn tangent_seeds(
+    ar: &mut Arena,
+    angles: &[Angle],
+    kinds: &[JointKind],
+    first_v: usize,
+    k: usize,
+) -> Seeds {
+    if k < first_v {
+        base_seeds(ar, k)
+    } else {
+        angle_seeds(ar, angles, kinds[k - first_v], k - first_v)
+    }
+}
+
 impl Derivatives {
     /// The family of a floating-base model, in the tangent space (as Pinocchio's
     /// `computeRNEADerivatives`): `∂τ/∂q` along the base's six directions and the joints,
@@ -103,7 +118,6 @@ impl Derivatives {
         ar: &mut Arena,
         torque: Vec<ExprId>,
         bias: Vec<ExprId>,
-        robot: &Robot,
         kinds: &[JointKind],
         angles: &[Angle],
     ) -> Derivatives {
@@ -113,11 +127,7 @@ impl Derivatives {
         };
         let dq: Vec<Vec<ExprId>> = (0..n)
             .map(|k| {
-                let seeds = if k < 6 {
-                    base_seeds(ar, robot, k)
-                } else {
-                    angle_seeds(ar, angles, kinds[k - 6], k - 6)
-                };
+                let seeds = tangent_seeds(ar, angles, kinds, 6, k);
                 tangent(ar, &torque, &seeds)
             })
             .collect();
@@ -141,14 +151,7 @@ impl Derivatives {
         let angles = d.angles.clone();
         let ar = &mut d.arena;
         if robot.floating.is_some() {
-            return Derivatives::floating(
-                ar,
-                d.torque.clone(),
-                d.bias.clone(),
-                robot,
-                &kinds,
-                &angles,
-            );
+            return Derivatives::floating(ar, d.torque.clone(), d.bias.clone(), &kinds, &angles);
         }
         let columns =
             |ar: &mut Arena, roots: &[ExprId], seeds: &dyn Fn(&mut Arena, usize) -> Seeds| {

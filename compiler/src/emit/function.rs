@@ -66,14 +66,14 @@ pub(crate) struct Dims {
 }
 
 impl Dims {
-    /// A fixed base's: `q` as long as the rest.
-    pub(crate) fn fixed(n: usize) -> Dims {
-        Dims { nq: n, nv: n }
-    }
-
     /// The dynamics' (a floating base's `q` is one longer than its velocities).
     pub(crate) fn of(d: &crate::symbolic::SymbolicDynamics) -> Dims {
         Dims { nq: d.nq, nv: d.dof() }
+    }
+
+    /// The regressor's (the same as its model's dynamics).
+    pub(crate) fn of_regressor(r: &crate::regressor::Regressor) -> Dims {
+        Dims { nq: r.nq(), nv: r.dof() }
     }
 
     /// `q`'s type: `[f64; DOF]`, or `[f64; NQ]` when the lengths differ.

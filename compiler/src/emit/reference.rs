@@ -227,8 +227,10 @@ fn data(
 
 /// The link-side torque of the motors' friction at rates `qd`: motor velocities `w = G qd`,
 /// each motor `B w + Tc` by direction (nothing at rest), back through `Gᵀ` (a joint without
-/// a motor has its friction at the joint).
+/// a motor has its friction at the joint); a floating base's six feel none.
 fn motor_friction(robot: &Robot, qd: &[f64]) -> Vec<f64> {
+    let first = robot.velocity_offset();
+    let qd = qd.get(first..).unwrap_or(&[]);
     let g = robot.gear_matrix();
     let n = qd.len();
     let ratio = |k: usize| if g[(k, k)] != 0.0 { 1.0 } else { 0.0 };
@@ -244,22 +246,21 @@ fn motor_friction(robot: &Robot, qd: &[f64]) -> Vec<f64> {
             }
         })
         .collect();
-    (0..n)
-        .map(|j| {
-            (0..n)
-                .map(|k| {
-                    let gk = if ratio(k) == 1.0 {
-                        g[(k, j)]
-                    } else if k == j {
-                        1.0
-                    } else {
-                        0.0
-                    };
-                    gk * tm[k]
-                })
-                .sum()
-        })
-        .collect()
+    let joint_side = (0..n).map(|j| {
+        (0..n)
+            .map(|k| {
+                let gk = if ratio(k) == 1.0 {
+                    g[(k, j)]
+                } else if k == j {
+                    1.0
+                } else {
+                    0.0
+                };
+                gk * tm[k]
+            })
+            .sum::<f64>()
+    });
+    std::iter::repeat_n(0.0, first).chain(joint_side).collect()
 }
 
 #[cfg(test)]

@@ -8,12 +8,10 @@ use super::function::{self, Dims, Extra, Inputs, Shape, Spec, Wrap, pattern};
 use super::item::{Arg, Function, Len, Ty, float, ident};
 use super::{Family, Item, Style};
 use crate::expr::{ExprId, Var};
-use crate::model::JointKind;
 use crate::regressor::{Kind, Regressor};
 
 /// The items in `style`.
 pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
-    let n = reg.dof();
     let p = reg.base.len();
     let (standard, base) = (Len::StandardCount.tokens(style), Len::BaseCount.tokens(style));
     let names = |v: Vec<String>| quote!([#(#v),*]);
@@ -129,7 +127,7 @@ pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
         items.push(Item::Function(function::emit(
             &reg.arena,
             f,
-            Dims::fixed(n),
+            Dims::of_regressor(reg),
             &reg.angles,
             style,
         )));
@@ -188,24 +186,22 @@ fn base_parameters(reg: &Regressor) -> Function {
 /// `torque_with_derivatives`: `(∂τ/∂q, ∂τ/∂qd)` of `torque_with`'s DAG (the rigid-body
 /// recursion in the base parameters; the friction terms are source around it, not nodes),
 /// forward mode (`expr::tangent`) in a copy of the regressor's arena, one sweep per
-/// variable. The seed of `∂/∂q_j` is `S_j → C_j`, `C_j → −S_j`, `q_j → 1` together: a
-/// revolute joint's angle enters only through `S_j, C_j` and a prismatic one's only
-/// through `q_j`, so the unused half is never reached.
+/// variable, seeded as `torque_derivatives` is (`derivatives::tangent_seeds`: on a floating
+/// base in the tangent space).
 fn torque_with_derivatives(reg: &Regressor, p: usize, style: Style) -> Item {
     let n = reg.dof();
     let mut ar = reg.arena.clone();
-    // One tangent per variable: the q_j, then the qd_j; each gives column j of a matrix.
+    // One tangent per variable: the q_j (a floating base's six directions first), then
+    // the qd_j; each gives column j of a matrix.
     let mut columns: Vec<Vec<ExprId>> = Vec::with_capacity(2 * n);
-    for j in 0..n {
-        // Both kinds' seeds at once: the unused half is never reached.
-        let mut seeds =
-            crate::derivatives::angle_seeds(&mut ar, &reg.angles, JointKind::Revolute, j);
-        seeds.extend(crate::derivatives::angle_seeds(
+    for k in 0..n {
+        let seeds = crate::derivatives::tangent_seeds(
             &mut ar,
             &reg.angles,
-            JointKind::Prismatic,
-            j,
-        ));
+            reg.kinds(),
+            reg.velocity_offset(),
+            k,
+        );
         columns.push(crate::expr::tangent(&mut ar, &reg.torque_with, &seeds));
     }
     for j in 0..n as u8 {
@@ -231,7 +227,7 @@ fn torque_with_derivatives(reg: &Regressor, p: usize, style: Style) -> Item {
         family: Family::Identification,
         cost: Some(c),
     };
-    Item::Function(function::emit(&ar, &f, Dims::fixed(n), &reg.angles, style))
+    Item::Function(function::emit(&ar, &f, Dims::of_regressor(reg), &reg.angles, style))
 }
 
 /// The friction columns as tokens around the arena's expressions: per motor `k` with
@@ -242,6 +238,8 @@ fn torque_with_derivatives(reg: &Regressor, p: usize, style: Style) -> Item {
 fn friction_code(reg: &Regressor, with: bool) -> (String, Extra) {
     let n = reg.dof();
     let p = reg.base.len();
+    // The motor rows are over the joints, which come after a floating base's six.
+    let first = reg.velocity_offset();
     let mut extra = Extra { wrap: vec![None; if with { n } else { n * p }], ..Extra::default() };
     let mut motors = std::collections::BTreeSet::new();
     let mut rows: Vec<Vec<TokenStream>> = vec![Vec::new(); n];
@@ -257,8 +255,9 @@ fn friction_code(reg: &Regressor, with: bool) -> (String, Extra) {
                 .enumerate()
                 .filter(|(_, x)| **x != 0.0)
                 .map(|(j, &x)| {
-                    extra.vars.push(Var::Qd(j as u8));
-                    let qd = ident(&format!("qd{}", j + 1));
+                    let v = Var::Qd((first + j) as u8);
+                    extra.vars.push(v);
+                    let qd = super::function::var_ident(v);
                     if x == 1.0 {
                         quote!(#qd)
                     } else {
@@ -279,6 +278,7 @@ fn friction_code(reg: &Regressor, with: bool) -> (String, Extra) {
             if x == 0.0 {
                 continue;
             }
+            let i = first + i;
             let scaled = if x == 1.0 {
                 quote!(#f)
             } else {

@@ -74,7 +74,7 @@ pub struct Compiled {
     /// The general recursion, in its own arena: the reference and what the sum-of-products
     /// forms (culling, the split form, term counts) expand.
     pub general: SymbolicDynamics,
-    /// The regressor and base parameters ([`Dags::Grouped`] on a fixed base only).
+    /// The regressor and base parameters ([`Dags::Grouped`] only).
     pub regressor: Option<Regressor>,
     /// The functions as emitted ([`CompileOptions::dags`]'s DAGs), with the derivative family and
     /// the forward-dynamics program in the same arena.
@@ -96,9 +96,6 @@ impl Compiled {
         let general = SymbolicDynamics::new(robot)?;
         let mut dynamics = general.clone();
         let regressor = match options.dags {
-            // A floating base has no regressor yet (its base parameters are not found):
-            // its grouped DAGs are the general ones.
-            Dags::Grouped if robot.floating.is_some() => None,
             Dags::General => None,
             Dags::Grouped => {
                 let regressor = Regressor::new(robot, options.friction)?;

@@ -11,8 +11,9 @@
 //! the polynomial identity `a_d = Σ β_k a_k` by least squares on those coefficient vectors,
 //! which the identity satisfies to rounding (checked), not on sampled states.
 //!
-//! A model too large to expand within a budget (about nine joints of a general chain)
-//! falls back to the same selection on the regressor sampled at random states;
+//! A model too large to expand within a budget (about nine joints of a general chain), or
+//! with a floating base (its rotation divides by the quaternion's squared norm: no
+//! polynomial), falls back to the same selection on the regressor sampled at random states;
 //! [`Grouping::Sampled`] says so.
 //!
 //! A matrix with a value that is not finite, or whose columns' norms overflow (a model
@@ -78,6 +79,9 @@ pub(crate) struct Joints<'a> {
     pub revolute: &'a [bool],
     /// How many parameters the torque the columns are derivatives of has.
     pub params: usize,
+    /// The columns are polynomials in the joints' trigonometry, which the symbolic
+    /// selection expands: not a floating base's, whose rotation divides by `|q|²`.
+    pub polynomial: bool,
 }
 
 /// Finds the dependencies among `columns` (each the DOF rows of one parameter's column).
@@ -87,7 +91,9 @@ pub(crate) fn dependencies(
     joints: &Joints<'_>,
     sample: &dyn Fn(usize) -> States,
 ) -> Result<Dependencies, NotFinite> {
-    match coefficient_matrix(ar, columns, joints.dof) {
+    let symbolic =
+        if joints.polynomial { coefficient_matrix(ar, columns, joints.dof) } else { None };
+    match symbolic {
         Some(a) => select(&a, Grouping::Symbolic),
         None => select(&sampled_matrix(ar, columns, joints, sample), Grouping::Sampled),
     }
@@ -172,7 +178,7 @@ fn sampled_matrix(
     joints: &Joints<'_>,
     sample: &dyn Fn(usize) -> States,
 ) -> DMatrix<f64> {
-    let Joints { dof, angles, revolute, params } = *joints;
+    let Joints { dof, angles, revolute, params, .. } = *joints;
     let params = vec![f64::NAN; params];
     let roots: Vec<ExprId> = columns.iter().flatten().copied().collect();
     let tape = Tape::new(ar, &roots);

@@ -46,9 +46,6 @@ pub enum RegressorError {
         /// The standard or base parameter's name.
         parameter: String,
     },
-    /// A floating base: its regressor is not built yet.
-    #[error("a floating base has no regressor yet (the numeric engine computes its dynamics)")]
-    Floating,
 }
 
 /// A base parameter: a linear combination of standard parameters.
@@ -85,6 +82,10 @@ pub struct Regressor {
     /// The angles `Var::Sin(k)`/`Var::Cos(k)` are of ([`Robot::angles`]).
     pub angles: Vec<crate::model::Angle>,
     kinds: Vec<JointKind>,
+    /// Where the joints' rates start in `qd` (after a floating base's six).
+    first_v: usize,
+    /// The configuration's length (a floating base's seven and the joints).
+    nq: usize,
     /// Every rigid standard column (for `standard_matrix`).
     columns_tape: Tape,
     /// The base parameters' rigid columns only, in base order (for `matrix`, `stacked`).
@@ -96,14 +97,11 @@ impl Regressor {
     /// The regressor of `robot`, with friction columns when `friction`. Fails, never
     /// panics, when the arena's node limit is hit or the model's values overflow.
     pub fn new(robot: &Robot, friction: bool) -> Result<Regressor, RegressorError> {
-        if robot.floating.is_some() {
-            return Err(RegressorError::Floating);
-        }
         let standard = params::standard(robot, friction);
         let mut ar = Arena::default();
         let joints = chain::chain(&mut ar, robot);
         let rows = params::motor_rows(robot);
-        let n = robot.dof();
+        let n = robot.nv();
         // The torque in standard parameters.
         let symbols = Inertials::symbols(&mut ar, robot, &standard);
         let tau = rne::torque(&mut ar, robot, &joints, &symbols, Inputs::ALL);
@@ -122,8 +120,13 @@ impl Regressor {
         let rigid_columns: Vec<Vec<ExprId>> =
             rigid.iter().map(|&s| columns[s].clone().unwrap_or_default()).collect();
         let sample = |count: usize| random_states(robot, count, 0x5eed);
-        let structure =
-            base::Joints { dof: n, angles: &angles, revolute: &revolute, params: standard.len() };
+        let structure = base::Joints {
+            dof: n,
+            angles: &angles,
+            revolute: &revolute,
+            params: standard.len(),
+            polynomial: robot.floating.is_none(),
+        };
         let deps = base::dependencies(&ar, &rigid_columns, &structure, &sample).map_err(
             |base::NotFinite(c)| RegressorError::NotFinite {
                 what: "column of",
@@ -196,6 +199,8 @@ impl Regressor {
             rows,
             angles,
             kinds,
+            first_v: robot.velocity_offset(),
+            nq: robot.nq(),
             columns_tape,
             base_tape,
             with_tape,
@@ -232,9 +237,24 @@ impl Regressor {
         kept_as(self.standard.len(), &self.base)
     }
 
-    /// Number of independent joints.
+    /// The torque's length: the independent joints, and a floating base's six.
     pub fn dof(&self) -> usize {
-        self.kinds.len()
+        self.first_v + self.kinds.len()
+    }
+
+    /// Where the joints' rates start in `qd` (and their torques): after a floating base's six.
+    pub fn velocity_offset(&self) -> usize {
+        self.first_v
+    }
+
+    /// The independent joints' kinds.
+    pub(crate) fn kinds(&self) -> &[JointKind] {
+        &self.kinds
+    }
+
+    /// The length of `q`: a floating base's seven and the joints.
+    pub fn nq(&self) -> usize {
+        self.nq
     }
 
     /// The base parameters' values for the given standard ones.
@@ -288,7 +308,7 @@ impl Regressor {
                 Kind::Friction { joint, law } => {
                     let f = self.friction_factor(joint, law, qd);
                     for (i, r) in self.rows[joint].iter().enumerate() {
-                        y[(i, s)] = r * f;
+                        y[(self.first_v + i, s)] = r * f;
                     }
                 }
                 _ => {
@@ -328,7 +348,7 @@ impl Regressor {
                     (Kind::Friction { joint, law }, _) => {
                         let f = self.friction_factor(joint, law, qd);
                         for (i, r) in self.rows[joint].iter().enumerate() {
-                            w[(k * n + i, c)] = r * f;
+                            w[(k * n + self.first_v + i, c)] = r * f;
                         }
                     }
                     (_, Some(_)) => {
@@ -345,7 +365,8 @@ impl Regressor {
 
     /// A friction column's factor at rates `qd`: `law` of motor `joint`'s `u = r · qd`.
     fn friction_factor(&self, joint: usize, law: Law, qd: &[f64]) -> f64 {
-        law.factor(self.rows[joint].iter().zip(qd).map(|(a, b)| a * b).sum())
+        let joints = qd.get(self.first_v..).unwrap_or(&[]);
+        law.factor(self.rows[joint].iter().zip(joints).map(|(a, b)| a * b).sum())
     }
 
     /// `Y_B π_B` by the parameterised recursion (friction included when the regressor has it).
@@ -359,7 +380,7 @@ impl Regressor {
         for (b, base) in self.base.iter().enumerate() {
             if let Kind::Friction { joint, law } = self.standard[base.terms[0].0].kind {
                 let f = self.friction_factor(joint, law, qd) * p[b];
-                for (t, r) in tau.iter_mut().zip(&self.rows[joint]) {
+                for (t, r) in tau.iter_mut().skip(self.first_v).zip(&self.rows[joint]) {
                     *t += r * f;
                 }
             }

@@ -7,6 +7,8 @@
 //! for a URDF the child link's frame — the ten `XXj XYj XZj YYj YZj ZZj MXj MYj MZj Mj`
 //! (inertia about the origin, first moments `m·c`, mass), as Khalil and SymPyBotics write
 //! them. Then per independent joint `k` the armature `Iak` and, when asked, friction.
+//! A floating base's own body comes first, as link 0: `XX0 … M0` in the base frame
+//! (Pinocchio's `computeJointTorqueRegressor` has it first too, as its root joint's body).
 //!
 //! Motors are reflected through the gear matrix `G` (motor angles = `G q`). With `r_k` its
 //! row `k` divided by `G_kk` (so `r_kk = 1`; `e_k` without a motor) and `u_k = r_k · qd` the
@@ -21,7 +23,7 @@
 
 use nalgebra::Matrix3;
 
-use crate::model::{Directional, Robot};
+use crate::model::{Directional, Inertial, Robot};
 
 /// One of the ten inertial parameters of a link.
 pub const INERTIAL: [&str; 10] = ["XX", "XY", "XZ", "YY", "YZ", "ZZ", "MX", "MY", "MZ", "M"];
@@ -120,6 +122,12 @@ pub enum Kind {
         /// Index into [`INERTIAL`].
         which: usize,
     },
+    /// Inertial parameter `which` (an index into [`INERTIAL`]) of a floating base's own
+    /// body, in the base frame.
+    Base {
+        /// Index into [`INERTIAL`].
+        which: usize,
+    },
     /// The armature of independent joint `joint`'s motor.
     Armature {
         /// 0-based independent joint.
@@ -145,8 +153,28 @@ pub struct Parameter {
     pub kind: Kind,
 }
 
-/// The standard parameters of `robot`, in order: per chain link its ten, then (for an
-/// independent joint) `Ia` and, with `friction`, the friction coefficients.
+/// The ten of a body, in [`INERTIAL`] order: inertia about its frame's origin
+/// (`I_c + m (|c|² 1 − c cᵀ)`), first moment `m c`, mass.
+fn ten(b: &Inertial) -> [f64; 10] {
+    let c = b.com;
+    let io = b.inertia + (Matrix3::identity() * c.dot(&c) - c * c.transpose()) * b.mass;
+    [
+        io[(0, 0)],
+        io[(0, 1)],
+        io[(0, 2)],
+        io[(1, 1)],
+        io[(1, 2)],
+        io[(2, 2)],
+        b.mass * c.x,
+        b.mass * c.y,
+        b.mass * c.z,
+        b.mass,
+    ]
+}
+
+/// The standard parameters of `robot`, in order: a floating base's ten, then per chain
+/// link its ten and (for an independent joint) `Ia` and, with `friction`, the friction
+/// coefficients.
 pub fn standard(robot: &Robot, friction: bool) -> Vec<Parameter> {
     let asymmetric = friction && asymmetric(robot);
     let laws: &[Law] = match (friction, asymmetric) {
@@ -155,24 +183,14 @@ pub fn standard(robot: &Robot, friction: bool) -> Vec<Parameter> {
         (true, true) => &[Law::ViscousPos, Law::ViscousNeg, Law::CoulombPos, Law::CoulombNeg],
     };
     let mut out = Vec::new();
+    if let Some(b) = &robot.floating {
+        for (which, (name, value)) in INERTIAL.iter().zip(ten(b)).enumerate() {
+            out.push(Parameter { name: format!("{name}0"), value, kind: Kind::Base { which } });
+        }
+    }
     let mut k = 0;
     for (i, j) in robot.joints.iter().enumerate() {
-        let b = &j.body;
-        let c = b.com;
-        let io = b.inertia + (Matrix3::identity() * c.dot(&c) - c * c.transpose()) * b.mass;
-        let values = [
-            io[(0, 0)],
-            io[(0, 1)],
-            io[(0, 2)],
-            io[(1, 1)],
-            io[(1, 2)],
-            io[(2, 2)],
-            b.mass * c.x,
-            b.mass * c.y,
-            b.mass * c.z,
-            b.mass,
-        ];
-        for (which, (name, value)) in INERTIAL.iter().zip(values).enumerate() {
+        for (which, (name, value)) in INERTIAL.iter().zip(ten(&j.body)).enumerate() {
             out.push(Parameter {
                 name: format!("{name}{}", i + 1),
                 value,

@@ -1,14 +1,13 @@
 //! A floating base in symbols (Pinocchio's free-flyer): its pose from the configuration's
 //! first seven coordinates — the origin `x y z` and the quaternion `qx qy qz qw`, world ←
 //! base —, its velocity and acceleration from the first six velocity coordinates (linear,
-//! then angular, in its own axes), and its body.
+//! then angular, in its own axes). Its own body is one of the [`Inertials`](super::inertials::Inertials).
 //!
 //! The rotation is the quaternion's homogeneous form divided by its squared norm, so any
 //! non-zero quaternion gives a rotation (as the numeric engine normalises) and a zero one
 //! NaN ([`Arena::recip`]). The dynamics read the base's pose only through gravity, `Rᵀ g`;
 //! the kinematics through its pose.
 
-use super::inertials::Body;
 use super::vector::{M3, V3};
 use crate::expr::{Arena, ExprId, Var};
 use crate::model::Robot;
@@ -22,8 +21,6 @@ pub(crate) struct FloatingBase {
     pub position: V3,
     /// `(ω, ω̇, v̇)` of the base in its axes, `v̇` the origin's acceleration `a + ω × v`.
     pub motion: (V3, V3, V3),
-    /// Its own body, in its frame.
-    pub body: Body,
 }
 
 /// The floating base of `robot`, or `None` on a fixed base; `rates` and `accelerations`
@@ -34,10 +31,32 @@ pub(crate) fn floating(
     rates: bool,
     accelerations: bool,
 ) -> Option<FloatingBase> {
-    let body = robot.floating.as_ref()?;
-    let q = |ar: &mut Arena, k: u8| ar.var(Var::Q(k));
-    let [x, y, z, w] = [3, 4, 5, 6].map(|k| q(ar, k));
-    let position = [0, 1, 2].map(|k| q(ar, k));
+    robot.floating.as_ref()?;
+    // (The quaternion's nodes first: the order the emitted locals follow.)
+    let [x, y, z, w] = [3, 4, 5, 6].map(|k| ar.var(Var::Q(k)));
+    let position = [0, 1, 2].map(|k| ar.var(Var::Q(k)));
+    let rotation = rotation_of(ar, [x, y, z, w]);
+    let zero = ar.zero();
+    let rate = |ar: &mut Arena, k: u8| if rates { ar.var(Var::Qd(k)) } else { zero };
+    let acc = |ar: &mut Arena, k: u8| if accelerations { ar.var(Var::Qdd(k)) } else { zero };
+    let v = [0, 1, 2].map(|k| rate(ar, k));
+    let omega = [3, 4, 5].map(|k| rate(ar, k));
+    let a = [0, 1, 2].map(|k| acc(ar, k));
+    let omega_dot = [3, 4, 5].map(|k| acc(ar, k));
+    let wv = super::vector::cross(ar, omega, v);
+    let vd = super::vector::add(ar, a, wv);
+    Some(FloatingBase { rotation, position, motion: (omega, omega_dot, vd) })
+}
+
+/// World ← base: the rotation of the quaternion `Q(3..7)` (`qx qy qz qw`), its homogeneous
+/// form divided by its squared norm.
+pub(crate) fn rotation(ar: &mut Arena) -> M3 {
+    let quaternion = [3, 4, 5, 6].map(|k| ar.var(Var::Q(k)));
+    rotation_of(ar, quaternion)
+}
+
+/// The rotation of the quaternion `[x, y, z, w]`.
+fn rotation_of(ar: &mut Arena, [x, y, z, w]: [ExprId; 4]) -> M3 {
     let sq = |ar: &mut Arena, a: ExprId| ar.mul(a, a);
     let [xx, yy, zz, ww] = [x, y, z, w].map(|a| sq(ar, a));
     let norm = ar.sum([xx, yy, zz, ww]);
@@ -57,7 +76,7 @@ pub(crate) fn floating(
         }
         ar.mul(acc, r)
     };
-    let rotation = [
+    [
         [
             diagonal(ar, [true, false, false]),
             cross(ar, x, y, z, w, false),
@@ -73,22 +92,7 @@ pub(crate) fn floating(
             cross(ar, y, z, x, w, true),
             diagonal(ar, [false, false, true]),
         ],
-    ];
-    let zero = ar.zero();
-    let rate = |ar: &mut Arena, k: u8| if rates { ar.var(Var::Qd(k)) } else { zero };
-    let acc = |ar: &mut Arena, k: u8| if accelerations { ar.var(Var::Qdd(k)) } else { zero };
-    let v = [0, 1, 2].map(|k| rate(ar, k));
-    let omega = [3, 4, 5].map(|k| rate(ar, k));
-    let a = [0, 1, 2].map(|k| acc(ar, k));
-    let omega_dot = [3, 4, 5].map(|k| acc(ar, k));
-    let wv = super::vector::cross(ar, omega, v);
-    let vd = super::vector::add(ar, a, wv);
-    Some(FloatingBase {
-        rotation,
-        position,
-        motion: (omega, omega_dot, vd),
-        body: Body::constant(ar, body),
-    })
+    ]
 }
 
 /// Inverse dynamics with an unactuated floating base (RobCoGen's `id`): for the joints'

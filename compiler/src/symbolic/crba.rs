@@ -89,7 +89,7 @@ pub(crate) fn inertia(
     inertials: &Inertials,
 ) -> Vec<Vec<ExprId>> {
     let parents: Vec<Option<usize>> = robot.joints.iter().map(|j| j.parent).collect();
-    let base = super::base::floating(ar, robot, false, false).map(|b| b.body);
+    let base = inertials.base.clone();
     let (m, base_blocks) = inertia_of(ar, joints, &parents, inertials.bodies.clone(), base);
     let selection = Selection::new(robot);
     let mut m = selection.inertia(ar, m);

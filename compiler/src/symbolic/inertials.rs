@@ -1,7 +1,7 @@
-//! The inertial parameters the recursions take, as expressions: per chain link its ten
-//! (`XX XY XZ YY YZ ZZ MX MY MZ M`, inertia about the link frame's origin and first moment
-//! `m c`, the standard parameters of `regressor::params`), per independent joint its
-//! armature `Ia_k` along the motor row `r_k`.
+//! The inertial parameters the recursions take, as expressions: per chain link (and for a
+//! floating base's own body) its ten (`XX XY XZ YY YZ ZZ MX MY MZ M`, inertia about the
+//! body frame's origin and first moment `m c`, the standard parameters of
+//! `regressor::params`), per independent joint its armature `Ia_k` along the motor row `r_k`.
 //!
 //! The same recursion (`rne.rs`, `crba.rs`) runs on numbers (the model's values: the
 //! general dynamics), on [`Var::Param`] (the regressor's columns and `torque_with`) and on
@@ -28,19 +28,6 @@ pub(crate) struct Body {
 }
 
 impl Body {
-    /// The constants of a model body: mass, `h = m c` and the inertia about its origin
-    /// (`I_c + m (|c|² 1 − c cᵀ)`).
-    pub(crate) fn constant(ar: &mut Arena, b: &crate::model::Inertial) -> Body {
-        let c = b.com;
-        let io = b.inertia
-            + (nalgebra::Matrix3::identity() * c.norm_squared() - c * c.transpose()) * b.mass;
-        Body {
-            mass: ar.constant(b.mass),
-            h: super::vector::constant(ar, &(c * b.mass)),
-            io: std::array::from_fn(|i| std::array::from_fn(|j| ar.constant(io[(i, j)]))),
-        }
-    }
-
     /// From the ten in [`crate::regressor::INERTIAL`] order.
     fn of(p: &[ExprId; 10]) -> Body {
         Body {
@@ -71,6 +58,8 @@ fn symmetric_about(axis: &Unit<Vector3<f64>>, p: &[Option<f64>; 10]) -> bool {
 /// Every body and motor of a chain, as expressions.
 #[derive(Debug, Clone)]
 pub(crate) struct Inertials {
+    /// A floating base's own body, in its frame (`None` on a fixed base).
+    pub(crate) base: Option<Body>,
     /// Per chain link.
     pub(crate) bodies: Vec<Body>,
     /// Per chain link: the joint is revolute about a coordinate axis and the body's
@@ -103,8 +92,10 @@ impl Inertials {
         let mut ten = vec![[ar.zero(); 10]; links];
         let mut numbers = vec![[Some(0.0); 10]; links];
         let mut armature = vec![ar.zero(); robot.dof()];
+        let mut base = [ar.zero(); 10];
         for (s, p) in standard.iter().enumerate() {
             match p.kind {
+                Kind::Base { which } => base[which] = value(ar, s),
                 Kind::Inertial { link, which } => {
                     ten[link][which] = value(ar, s);
                     numbers[link][which] = known(s);
@@ -120,6 +111,7 @@ impl Inertials {
             .map(|(j, p)| j.kind == JointKind::Revolute && symmetric_about(&j.axis, p))
             .collect();
         Inertials {
+            base: robot.floating.as_ref().map(|_| Body::of(&base)),
             bodies: ten.iter().map(Body::of).collect(),
             symmetric,
             armature,

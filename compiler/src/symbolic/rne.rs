@@ -126,16 +126,16 @@ pub(crate) fn torque(
     if inputs.qdd {
         inertials.add_armature_torque(ar, &mut tau);
     }
-    let Some(b) = floating else { return tau };
+    let (Some(_), Some(body)) = (floating, &inertials.base) else { return tau };
     // The floating base's wrench at its origin, in its axes: its own body's and what every
     // joint on it carries down.
     let (w, wd, vd) = base;
-    let mv = vector::scale(ar, b.body.mass, vd);
+    let mv = vector::scale(ar, body.mass, vd);
     let u = vector::spin(ar, w, wd);
-    let uh = vector::mat_vec(ar, &u, b.body.h);
+    let uh = vector::mat_vec(ar, &u, body.h);
     let mut f = vector::add(ar, mv, uh);
-    let e = euler(ar, &b.body.io, &u, w, wd);
-    let hv = vector::cross(ar, b.body.h, vd);
+    let e = euler(ar, &body.io, &u, w, wd);
+    let hv = vector::cross(ar, body.h, vd);
     let mut m = vector::add(ar, e, hv);
     for c in (0..n).filter(|&c| robot.joints[c].parent.is_none()) {
         let (fc, mc) = total[n - 1 - c];

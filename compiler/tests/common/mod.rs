@@ -156,11 +156,58 @@ pub fn random_rates(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
     (0..robot.dof()).map(|_| normalish(rng)).collect()
 }
 
-/// A random state `(q, qd, qdd)`: `random_q`, then `random_rates` twice.
+/// A random state `(q, qd, qdd)`: `random_q`, then `random_rates` twice. A floating base's
+/// coordinates come first: its origin uniform within ±1 m, a unit quaternion (four
+/// normal deviates normalised), its six rates and accelerations `normalish`.
 pub fn random_state(robot: &Robot, rng: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-    let q = random_q(robot, rng);
-    let qd = random_rates(robot, rng);
-    (q, qd, random_rates(robot, rng))
+    if robot.floating.is_none() {
+        let q = random_q(robot, rng);
+        let qd = random_rates(robot, rng);
+        return (q, qd, random_rates(robot, rng));
+    }
+    let mut q: Vec<f64> = (0..3).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let quaternion: Vec<f64> = (0..4).map(|_| normalish(rng)).collect();
+    let norm = quaternion.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-3);
+    q.extend(quaternion.iter().map(|x| x / norm));
+    q.extend(random_q(robot, rng));
+    let mut rates = || -> Vec<f64> {
+        let mut v: Vec<f64> = (0..6).map(|_| normalish(rng)).collect();
+        v.extend(random_rates(robot, rng));
+        v
+    };
+    let qd = rates();
+    (q, qd, rates())
+}
+
+/// Floating-base robots: HyQ and the three-fingered hand on a free-flyer (URDF trees), and
+/// the Puma's DH table on a floating base with a body of its own, and link 1 given a mass
+/// (the table's is zero: its first moments would be no rigid body's when a test moves them).
+pub fn floating() -> Vec<(String, Robot)> {
+    let urdf = |file: &str| {
+        let selection = symdyn_compiler::ChainSelection {
+            floating: true,
+            allow_nonphysical: true,
+            ..Default::default()
+        };
+        let robot = symdyn_compiler::load(&robots_dir().join(file), &selection)
+            .unwrap_or_else(|e| panic!("{file}: {e}"));
+        (format!("{file} on a floating base"), robot)
+    };
+    let mut puma = robot("puma560.yaml");
+    puma.base = Pose::identity();
+    puma.floating = Some(symdyn_compiler::Inertial {
+        mass: 7.5,
+        com: nalgebra::Vector3::new(0.05, -0.02, 0.3),
+        inertia: nalgebra::Matrix3::new(0.4, 0.01, -0.02, 0.01, 0.5, 0.03, -0.02, 0.03, 0.3),
+    });
+    puma.joints[0].body.mass = 2.0;
+    puma.joints[0].body.com = nalgebra::Vector3::new(0.0, 0.03, -0.05);
+    puma.name = "puma560_floating".into();
+    vec![
+        urdf("external/hyq.urdf"),
+        urdf("hand3.urdf"),
+        ("puma560.yaml on a floating base with a body".into(), puma),
+    ]
 }
 
 /// `q` with entry `k` moved by `s`.

@@ -80,22 +80,25 @@ impl<const N: usize, const NQ: usize, D: Derivatives<N, NQ> + ?Sized> Derivative
     }
 }
 
-impl<const N: usize, const P: usize, D: Parameterised<N, P> + ?Sized> Parameterised<N, P> for &D {
+impl<const N: usize, const P: usize, const NQ: usize, D> Parameterised<N, P, NQ> for &D
+where
+    D: Parameterised<N, P, NQ> + ?Sized,
+{
     const BASE_VALUES: [f64; P] = D::BASE_VALUES;
     const BASE_IS_FRICTION: [bool; P] = D::BASE_IS_FRICTION;
-    fn torque_with(&self, p: &[f64; P], q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+    fn torque_with(&self, p: &[f64; P], q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         (**self).torque_with(p, q, qd, qdd)
     }
     fn torque_with_derivatives(
         &self,
         p: &[f64; P],
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         qdd: &[f64; N],
     ) -> TorqueDerivatives<N> {
         (**self).torque_with_derivatives(p, q, qd, qdd)
     }
-    fn regressor(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [[f64; P]; N] {
+    fn regressor(&self, q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [[f64; P]; N] {
         (**self).regressor(q, qd, qdd)
     }
 }

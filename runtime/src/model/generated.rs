@@ -8,9 +8,9 @@
 /// crate written by `symdyn build` (named `$krate`), so the generated crate needs no
 /// dependency on this one. Every function is the generated crate's own.
 ///
-/// A floating-base crate (`symdyn build --floating`) takes `floating`: its traits are
-/// `Dynamics<DOF, NQ>` and the rest, and it has no `Parameterised` (no regressor yet):
-/// `impl_dynamics!(Hyq, hyq, floating)`.
+/// The traits are `Dynamics<DOF, NQ>` and the rest, so a floating-base crate (`symdyn build
+/// --floating`, whose `q` is one longer than its velocities) takes the same call:
+/// `impl_dynamics!(Hyq, hyq)`.
 ///
 /// ```ignore
 /// struct Puma;
@@ -20,9 +20,6 @@
 /// ```
 #[macro_export]
 macro_rules! impl_dynamics {
-    ($ty:ty, $krate:ident, floating) => {
-        $crate::impl_dynamics!(@model $ty, $krate);
-    };
     ($ty:ty, $krate:ident) => {
         $crate::impl_dynamics!(@model $ty, $krate);
         $crate::impl_dynamics!(@parameterised $ty, $krate);
@@ -102,13 +99,13 @@ macro_rules! impl_dynamics {
         }
     };
     (@parameterised $ty:ty, $krate:ident) => {
-        impl $crate::Parameterised<{ $krate::DOF }, { $krate::BASE_COUNT }> for $ty {
+        impl $crate::Parameterised<{ $krate::DOF }, { $krate::BASE_COUNT }, { $krate::NQ }> for $ty {
             const BASE_VALUES: [f64; $krate::BASE_COUNT] = $krate::BASE_VALUES;
             const BASE_IS_FRICTION: [bool; $krate::BASE_COUNT] = $krate::BASE_IS_FRICTION;
             fn torque_with(
                 &self,
                 p: &[f64; $krate::BASE_COUNT],
-                q: &[f64; $krate::DOF],
+                q: &[f64; $krate::NQ],
                 qd: &[f64; $krate::DOF],
                 qdd: &[f64; $krate::DOF],
             ) -> [f64; $krate::DOF] {
@@ -117,7 +114,7 @@ macro_rules! impl_dynamics {
             fn torque_with_derivatives(
                 &self,
                 p: &[f64; $krate::BASE_COUNT],
-                q: &[f64; $krate::DOF],
+                q: &[f64; $krate::NQ],
                 qd: &[f64; $krate::DOF],
                 qdd: &[f64; $krate::DOF],
             ) -> $crate::TorqueDerivatives<{ $krate::DOF }> {
@@ -126,7 +123,7 @@ macro_rules! impl_dynamics {
             }
             fn regressor(
                 &self,
-                q: &[f64; $krate::DOF],
+                q: &[f64; $krate::NQ],
                 qd: &[f64; $krate::DOF],
                 qdd: &[f64; $krate::DOF],
             ) -> [[f64; $krate::BASE_COUNT]; $krate::DOF] {

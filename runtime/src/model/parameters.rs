@@ -3,26 +3,28 @@
 
 use super::{Derivatives, Dynamics, ForwardDerivatives, Kinematics, TorqueDerivatives};
 
-/// A model whose torque is linear in base parameters: what `symdyn build` crates and the derive provide.
-pub trait Parameterised<const N: usize, const P: usize> {
+/// A model whose torque is linear in base parameters: what `symdyn build` crates and the
+/// derive provide. `N` velocity coordinates, `P` base parameters, `NQ` configuration
+/// coordinates (`N + 1` on a floating base, whose ten own parameters come first).
+pub trait Parameterised<const N: usize, const P: usize, const NQ: usize = N> {
     /// The model file's base parameters.
     const BASE_VALUES: [f64; P];
     /// Which base parameters are friction coefficients (the rigid-body functions ignore them).
     const BASE_IS_FRICTION: [bool; P];
     /// Joint torques for base parameters `p` (friction included when the model was built with it).
-    fn torque_with(&self, p: &[f64; P], q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N];
+    fn torque_with(&self, p: &[f64; P], q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N];
     /// `∂/∂q` and `∂/∂qd` of `torque_with`'s rigid-body part at `p` (the friction entries
     /// of `p` are ignored): the exact derivatives of `torque_with` for a `p` whose friction
     /// entries are zero.
     fn torque_with_derivatives(
         &self,
         p: &[f64; P],
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         qdd: &[f64; N],
     ) -> TorqueDerivatives<N>;
     /// The base regressor: `torque_with(p, ..) = Y p`, row = joint, column = parameter.
-    fn regressor(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [[f64; P]; N];
+    fn regressor(&self, q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [[f64; P]; N];
 }
 
 /// A [`Parameterised`] model run with base parameters `params` instead of its own: a
@@ -65,9 +67,9 @@ impl<M, const P: usize> WithParameters<M, P> {
     }
 
     /// `params` with the friction entries zeroed.
-    fn rigid<const N: usize>(&self) -> [f64; P]
+    fn rigid<const N: usize, const NQ: usize>(&self) -> [f64; P]
     where
-        M: Parameterised<N, P>,
+        M: Parameterised<N, P, NQ>,
     {
         let mut p = self.params;
         for (v, friction) in p.iter_mut().zip(M::BASE_IS_FRICTION) {
@@ -81,9 +83,13 @@ impl<M, const P: usize> WithParameters<M, P> {
     /// The joint torques the friction entries of `params` add at `(q, qd)`:
     /// `torque_with(params, q, qd, 0) − torque_with(rigid, q, qd, 0)` (zero when the model
     /// has no friction columns).
-    pub fn friction_torque<const N: usize>(&self, q: &[f64; N], qd: &[f64; N]) -> [f64; N]
+    pub fn friction_torque<const N: usize, const NQ: usize>(
+        &self,
+        q: &[f64; NQ],
+        qd: &[f64; N],
+    ) -> [f64; N]
     where
-        M: Parameterised<N, P>,
+        M: Parameterised<N, P, NQ>,
     {
         if !M::BASE_IS_FRICTION.iter().any(|f| *f) {
             return [0.0; N];
@@ -95,13 +101,16 @@ impl<M, const P: usize> WithParameters<M, P> {
     }
 }
 
-impl<const N: usize, const P: usize, M: Parameterised<N, P>> Dynamics<N> for WithParameters<M, P> {
-    fn torque(&self, q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
+impl<const N: usize, const P: usize, const NQ: usize, M> Dynamics<N, NQ> for WithParameters<M, P>
+where
+    M: Parameterised<N, P, NQ>,
+{
+    fn torque(&self, q: &[f64; NQ], qd: &[f64; N], qdd: &[f64; N]) -> [f64; N] {
         self.model.torque_with(&self.rigid(), q, qd, qdd)
     }
 
     /// `N + 1` calls of `torque_with`: gravity, then one unit acceleration per column.
-    fn inertia(&self, q: &[f64; N]) -> [[f64; N]; N] {
+    fn inertia(&self, q: &[f64; NQ]) -> [[f64; N]; N] {
         let p = self.rigid();
         let zero = [0.0; N];
         let g = self.model.torque_with(&p, q, &zero, &zero);
@@ -122,25 +131,26 @@ impl<const N: usize, const P: usize, M: Parameterised<N, P>> Dynamics<N> for Wit
     }
 }
 
-impl<const N: usize, const P: usize, M> Kinematics<N> for WithParameters<M, P>
+impl<const N: usize, const P: usize, const NQ: usize, M> Kinematics<N, NQ> for WithParameters<M, P>
 where
-    M: Kinematics<N>,
+    M: Kinematics<N, NQ>,
 {
-    fn jacobian0(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+    fn jacobian0(&self, q: &[f64; NQ]) -> [[f64; N]; 6] {
         self.model.jacobian0(q)
     }
 
-    fn fkine(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+    fn fkine(&self, q: &[f64; NQ]) -> [[f64; 4]; 4] {
         self.model.fkine(q)
     }
 }
 
-impl<const N: usize, const P: usize, M: Parameterised<N, P>> Derivatives<N>
-    for WithParameters<M, P>
+impl<const N: usize, const P: usize, const NQ: usize, M> Derivatives<N, NQ> for WithParameters<M, P>
+where
+    M: Parameterised<N, P, NQ>,
 {
     fn torque_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         qdd: &[f64; N],
     ) -> TorqueDerivatives<N> {
@@ -148,14 +158,14 @@ impl<const N: usize, const P: usize, M: Parameterised<N, P>> Derivatives<N>
     }
 
     /// `½ ∂τ/∂qd` (at any acceleration: `τ` is affine in it).
-    fn coriolis_matrix(&self, q: &[f64; N], qd: &[f64; N]) -> [[f64; N]; N] {
+    fn coriolis_matrix(&self, q: &[f64; NQ], qd: &[f64; N]) -> [[f64; N]; N] {
         let d = self.model.torque_with_derivatives(&self.rigid(), q, qd, &[0.0; N]);
         d.dqd.map(|row| row.map(|x| 0.5 * x))
     }
 
     fn forward_derivatives(
         &self,
-        q: &[f64; N],
+        q: &[f64; NQ],
         qd: &[f64; N],
         tau: &[f64; N],
     ) -> ForwardDerivatives<N> {
