@@ -94,8 +94,29 @@ where
             close(&format!("{file} ∂qdd/∂qd"), &flat(&f.dqd), &flat(&f_fd.dqd), 1e-6);
             let minv = flat(&model.inverse_inertia(&q));
             close(&format!("{file} ∂qdd/∂tau"), &flat(&f.inverse_inertia), &minv, 1e-12);
-            let (c, c_fd) = (model.coriolis_matrix(&q, &qd), differences.coriolis_matrix(&q, &qd));
-            close(&format!("{file} coriolis_matrix"), &flat(&c), &flat(&c_fd), 1e-6);
+            // Pinocchio's Coriolis matrix: the numeric engine's (world frame, J̇ by
+            // differences), `C qd` the Coriolis torque, and `Ṁ − 2C` skew-symmetric with
+            // `Ṁ` central differences of `inertia` along the motion.
+            let c = model.coriolis_matrix(&q, &qd);
+            let family = engine.family(&q, &qd, &qdd, None).unwrap();
+            close(&format!("{file} C"), &flat(&c), &row_major(&family.coriolis_matrix), 1e-6);
+            let cv: Vec<f64> =
+                c.iter().map(|row| row.iter().zip(&qd).map(|(a, b)| a * b).sum()).collect();
+            close(&format!("{file} C qd"), &cv, &model.coriolis(&q, &qd), 1e-12);
+            let h = 1e-6;
+            let (ahead, behind) = (
+                model.inertia(&model.integrate(&q, &qd, h)),
+                model.inertia(&model.integrate(&q, &qd, -h)),
+            );
+            let mut worst = 0.0f64;
+            for i in 0..N {
+                for j in 0..N {
+                    let dm = |i: usize, j: usize| (ahead[i][j] - behind[i][j]) / (2.0 * h);
+                    let s = |i: usize, j: usize| dm(i, j) - 2.0 * c[i][j];
+                    worst = worst.max((s(i, j) + s(j, i)).abs());
+                }
+            }
+            assert!(worst < 1e-6, "{file}: Ṁ − 2C is not skew-symmetric: {worst:e}");
         }
     }
 }

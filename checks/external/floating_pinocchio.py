@@ -7,7 +7,7 @@ frame, joint rates...], the base's generalised force the wrench on it in its fra
 matched by name (symdyn's "joints" begin with "root_joint"). Compared: rnea, gravity, crba,
 nonLinearEffects, aba, computeMinverse, computeRNEADerivatives and computeABADerivatives (in
 the tangent space; symdyn's numeric engine by central differences there, about 1e-8),
-computeCoriolisMatrix as C·v, the tip's placement and LOCAL_WORLD_ALIGNED frame Jacobian.
+computeCoriolisMatrix (the matrix, and C·v), the tip's placement and LOCAL_WORLD_ALIGNED frame Jacobian.
 
     cargo build --release && python3 checks/external/floating_pinocchio.py [-v] [--erd]
 
@@ -102,6 +102,7 @@ def check_engine(label, path, tool, engine, extra):
             ("aba_dq", mat(adq), r["forward_dq"], 1e-6),
             ("aba_dv", mat(adv), r["forward_dqd"], 1e-6),
             ("coriolis_v", vec(cm @ v), np.asarray(r["coriolis_matrix"]) @ np.asarray(s["qd"]), 1e-6),
+            ("coriolis_matrix", mat(cm), r["coriolis_matrix"], 1e-6),
             ("fkine", T, r["fkine"], 1e-9),
             ("jacobian0", J, r["jacobian0"], 1e-9),
         ]:
@@ -111,7 +112,7 @@ def check_engine(label, path, tool, engine, extra):
                 print(f"{label} {name}: {err:.2e}\n{x}\n{y}")
             worst[name] = max(worst.get(name, (0.0, tol))[0], err), tol
     if engine == "symbolic":  # exact: the derivatives too
-        for k in ("rnea_dq", "rnea_dv", "aba_dq", "aba_dv", "coriolis_v"):
+        for k in ("rnea_dq", "rnea_dv", "aba_dq", "aba_dv", "coriolis_v", "coriolis_matrix"):
             worst[k] = worst[k][0], 1e-9
     print(f"{label:<10} {engine:<8} nv {nv:>2}: " + " ".join(f"{k} {e:.0e}" for k, (e, _) in worst.items()))
     return max(e / tol for e, tol in worst.values())

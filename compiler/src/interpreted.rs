@@ -92,7 +92,7 @@ const N_ANGLES: usize = 64;
 /// and accelerations), `jacobian0`, `fkine`; and the exact derivative family of
 /// [`Derivatives`](crate::Derivatives), exact rather than by finite differences: `torque_derivatives`
 /// (`∂τ/∂q` by forward mode through the torque's DAG, `∂τ/∂q̇ = 2C`) and `coriolis_matrix`
-/// (the Christoffel-form `C` from `∂M/∂q`; a floating base's `½ ∂(C q̇)/∂q̇`); and `forward_dynamics`, `inverse_inertia` and
+/// (the Christoffel-form `C` from `∂M/∂q`; a floating base's Pinocchio's); and `forward_dynamics`, `inverse_inertia` and
 /// `forward_derivatives` run the pipeline's forward-dynamics program
 /// ([`ForwardProgram`](crate::ForwardProgram): the unrolled `LDLᵀ` the generated crate
 /// runs, NaN if `M` is not positive definite).

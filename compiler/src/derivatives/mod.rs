@@ -111,12 +111,22 @@ pub(crate) fn tangent_seeds(
 impl Derivatives {
     /// The family of a floating-base model, in the tangent space (as Pinocchio's
     /// `computeRNEADerivatives`): `∂τ/∂q` along the base's six directions and the joints,
-    /// `∂τ/∂v` directly, and `C = ½ ∂τ/∂v` — the base's velocity is a quasi-velocity, which
-    /// the Christoffel symbols of `M` do not cover; this `C` has `C v` right (the velocity
-    /// part of `τ` is a quadratic form in `v`).
+    /// `∂τ/∂v` directly, and Pinocchio's Coriolis matrix from it.
+    ///
+    /// The base's velocity is a quasi-velocity, which the Christoffel symbols of `M` do not
+    /// cover. Pinocchio's `C = Σᵢ Jᵢᵀ (Iᵢ J̇ᵢ + Bᵢ Jᵢ)` is bilinear, `C(v) x = P(v, x)`,
+    /// so `½ ∂τ/∂v · x = ½ (P(v, x) + P(x, v))`; and `P(v, x) − P(x, v) = M[:, base] (v_b ×
+    /// x_b)`: in each body's force the `Bᵢ` terms and the joints' brackets cancel, leaving
+    /// the inertia times the base's own bracket (`v_b × x_b`, the spatial cross product of
+    /// its two twists) carried to the body. Hence `C = ½ ∂τ/∂v + ½ M[:, 0..6] (v_b×)` on the
+    /// base's six columns: a few hundred operations on top of `∂τ/∂v`, against a recursion
+    /// per column. The numeric engine computes Pinocchio's sum itself (world frame, `J̇` by
+    /// differences), which the tests hold this to; `checks/external/floating_pinocchio.py`
+    /// holds it to Pinocchio's.
     fn floating(
         ar: &mut Arena,
         torque: Vec<ExprId>,
+        inertia: &[Vec<ExprId>],
         bias: Vec<ExprId>,
         kinds: &[JointKind],
         angles: &[Angle],
@@ -139,8 +149,23 @@ impl Derivatives {
             .collect();
         let torque_dqd = transpose(dv);
         let half = ar.constant(0.5);
-        let coriolis_matrix =
+        let mut coriolis_matrix: Vec<Vec<ExprId>> =
             torque_dqd.iter().map(|row| row.iter().map(|&x| ar.mul(half, x)).collect()).collect();
+        // + ½ M[i, 0..6] (v_b × e_k) for the base's columns k, v_b = (v, ω):
+        // (v, ω) × (u, μ) = (ω × u + v × μ, ω × μ), and a · (w × e) = (a × w) · e.
+        let v = [0u8, 1, 2].map(|k| ar.var(Var::Qd(k)));
+        let w = [3u8, 4, 5].map(|k| ar.var(Var::Qd(k)));
+        for (row, m) in coriolis_matrix.iter_mut().zip(inertia) {
+            let (linear, angular) = ([m[0], m[1], m[2]], [m[3], m[4], m[5]]);
+            let lw = crate::symbolic::vector::cross(ar, linear, w);
+            let lv = crate::symbolic::vector::cross(ar, linear, v);
+            let aw = crate::symbolic::vector::cross(ar, angular, w);
+            let ang = crate::symbolic::vector::add(ar, lv, aw);
+            for (k, &extra) in lw.iter().chain(&ang).enumerate() {
+                let t = ar.mul(half, extra);
+                row[k] = ar.add(row[k], t);
+            }
+        }
         Derivatives { torque_dq: transpose(dq), torque_dqd, coriolis_matrix, bias }
     }
 
@@ -151,7 +176,14 @@ impl Derivatives {
         let angles = d.angles.clone();
         let ar = &mut d.arena;
         if robot.floating.is_some() {
-            return Derivatives::floating(ar, d.torque.clone(), d.bias.clone(), &kinds, &angles);
+            return Derivatives::floating(
+                ar,
+                d.torque.clone(),
+                &d.inertia,
+                d.bias.clone(),
+                &kinds,
+                &angles,
+            );
         }
         let columns =
             |ar: &mut Arena, roots: &[ExprId], seeds: &dyn Fn(&mut Arena, usize) -> Seeds| {

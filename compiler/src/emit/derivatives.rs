@@ -52,7 +52,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
     };
     let inputs = |qd, qdd, tau| Inputs { qd, qdd, tau, params: None };
     let coriolis_doc = if c.robot.floating.is_some() {
-        "The Coriolis matrix `C(q, qd) = ½ ∂(C qd)/∂qd`: `C qd = coriolis(q, qd)`. A floating\nbase's velocity is a quasi-velocity (its twist in its own axes), for which the Christoffel\nform does not exist: this `C` is not the one with `Ṁ − 2C` skew-symmetric (Pinocchio's\n`computeCoriolisMatrix`)."
+        "The Coriolis matrix `C(q, qd)` of Pinocchio's `computeCoriolisMatrix`: `C qd =\ncoriolis(q, qd)` and `Ṁ − 2C` skew-symmetric. (A floating base's velocity is a\nquasi-velocity, its twist in its own axes, for which the Christoffel form does not exist:\nthis is `Σᵢ Jᵢᵀ (Iᵢ J̇ᵢ + Bᵢ Jᵢ)` over the bodies, `Bᵢ` skew-symmetric.)"
     } else {
         "The Coriolis matrix `C(q, qd)` of the Christoffel form: `C qd = coriolis(q, qd)` and\n`Ṁ = C + Cᵀ` (so `Ṁ − 2C` is skew-symmetric)."
     };

@@ -17,7 +17,7 @@ pub struct Family {
     /// `M(q)⁻¹` (NaN if `M` is singular).
     pub inverse_inertia: DMatrix<f64>,
     /// The Christoffel-form `C(q, q̇)`: `C q̇ = coriolis`, `Ṁ = C + Cᵀ` (on a floating base
-    /// `½ ∂(C q̇)/∂q̇`, which has `C q̇` right).
+    /// Pinocchio's `computeCoriolisMatrix`, which has both too).
     pub coriolis_matrix: DMatrix<f64>,
     /// Forward dynamics and its derivatives, when a torque was given.
     pub forward: Option<Forward>,
@@ -109,9 +109,8 @@ impl NumericEngine<'_> {
             m.clone().try_inverse().unwrap_or_else(|| DMatrix::from_element(n, n, f64::NAN));
         let coriolis_matrix = if self.robot().floating.is_some() {
             // The base's velocity is a quasi-velocity, which the Christoffel symbols of M do
-            // not cover: C = ½ ∂(C q̇)/∂q̇, a factorisation with C q̇ right (Euler's theorem on
-            // the quadratic form).
-            jacobian(qd, &|x| self.coriolis(q, x))? * 0.5
+            // not cover: Pinocchio's construction, `coriolis.rs`.
+            self.spatial_coriolis(q, qd)?
         } else {
             // ∂M/∂q_k by central differences, then the Christoffel sums.
             let mut dm = Vec::with_capacity(n);

@@ -1,6 +1,7 @@
 //! The numeric reference engine: plain recursive Newton–Euler and kinematics in `f64`,
 //! written for trust rather than speed. Everything symbolic is checked against it.
 
+mod coriolis;
 mod family;
 mod kinematics;
 mod rne;

@@ -59,9 +59,12 @@ pub trait Derivatives<const N: usize, const NQ: usize = N>: Dynamics<N, NQ> {
     ) -> TorqueDerivatives<N>;
 
     /// The Christoffel-form Coriolis matrix `C(q, qd)`: `C qd = coriolis`, `Ṁ = C + Cᵀ`
-    /// (so `Ṁ − 2C` is skew-symmetric); on a floating base, whose velocity is a
-    /// quasi-velocity, `½ ∂(C qd)/∂qd`, which has `C qd = coriolis` but not the skew
-    /// property (that is Pinocchio's `computeCoriolisMatrix`, not built here).
+    /// (so `Ṁ − 2C` is skew-symmetric). A floating base's velocity is a quasi-velocity,
+    /// which has no Christoffel form: generated models give Pinocchio's
+    /// `computeCoriolisMatrix` (`C qd = coriolis`, `Ṁ − 2C` skew-symmetric);
+    /// [`FiniteDifferences`](crate::FiniteDifferences) and
+    /// [`WithParameters`](crate::WithParameters) `½ ∂(C qd)/∂qd` (`C qd = coriolis`, no
+    /// skew property).
     fn coriolis_matrix(&self, q: &[f64; NQ], qd: &[f64; N]) -> [[f64; N]; N];
 
     /// The derivatives of [`forward_dynamics`](Dynamics::forward_dynamics) at

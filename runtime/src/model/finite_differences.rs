@@ -7,7 +7,8 @@ use super::{Derivatives, Dynamics, ForwardDerivatives, Kinematics, TorqueDerivat
 /// `1e-6·max(1, |x|)`: about 1e-8 relative, not exact): `torque_derivatives` differences
 /// `torque` (in `q` along the model's `integrate`: the tangent space of a floating base),
 /// `coriolis_matrix` differences `inertia` (the Christoffel sums of `∂M/∂q`; on a floating
-/// base `½ ∂(C qd)/∂qd`, differences of `coriolis`), and `forward_derivatives` is `−M⁻¹`
+/// base `½ ∂(C qd)/∂qd`, differences of `coriolis`: `C qd` right, but not the
+/// skew-symmetric `Ṁ − 2C` of a generated model's, which needs the bodies), and `forward_derivatives` is `−M⁻¹`
 /// times those at the forward dynamics' accelerations.
 ///
 /// Every [`Dynamics`] and [`Kinematics`] function is the wrapped model's own. Nothing

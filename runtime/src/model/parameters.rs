@@ -47,7 +47,8 @@ pub trait Parameterised<const N: usize, const P: usize, const NQ: usize = N> {
 ///
 /// and `torque_derivatives` one call of `torque_with_derivatives`, `coriolis_matrix` one
 /// (`C = ½ ∂τ/∂qd`, exact: the torque's velocity part is a quadratic form whose
-/// Christoffel symbols are symmetric), `forward_derivatives` one plus the forward dynamics
+/// Christoffel symbols are symmetric; on a floating base `C qd` is right but `Ṁ − 2C` is
+/// not skew-symmetric, as it is for the generated model's), `forward_derivatives` one plus the forward dynamics
 /// and `M⁻¹`.
 ///
 /// `jacobian0` and `fkine` are the wrapped model's: kinematics do not depend on inertial
