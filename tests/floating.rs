@@ -294,10 +294,10 @@ fn the_derived_floating_torque_is_the_numeric_engines() {
 /// The world-frame linear momentum and the angular momentum about the centre of mass, from
 /// the base's rows of `M v` (the base's momentum in its own frame, about its origin), and
 /// the total mass.
-fn momentum<D: symdyn_runtime::Dynamics<18, 19>>(
+fn momentum<const N: usize, const NQ: usize, D: symdyn_runtime::Dynamics<N, NQ>>(
     model: &D,
-    q: &[f64; 19],
-    v: &[f64; 18],
+    q: &[f64; NQ],
+    v: &[f64; N],
 ) -> ([f64; 3], [f64; 3], f64) {
     let m = model.inertia(q);
     let h = model.inertia_times(q, v);
@@ -325,7 +325,7 @@ fn momentum<D: symdyn_runtime::Dynamics<18, 19>>(
     (p, std::array::from_fn(|i| lo[i] - cp[i]), mass)
 }
 
-fn rotation(q: &[f64; 19]) -> [[f64; 3]; 3] {
+fn rotation(q: &[f64]) -> [[f64; 3]; 3] {
     let n = (q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]).sqrt();
     let (x, y, z, w) = (q[3] / n, q[4] / n, q[5] / n, q[6] / n);
     [
@@ -356,19 +356,34 @@ fn a_free_floating_hyq_keeps_its_momentum_through_the_arm() {
         0.5, -0.3, 1.0, 0.8, -0.4, 0.6, 1.0, -1.0, 0.5, -0.5, 1.0, -1.0, 0.3, 0.2, -0.4, 0.1, 0.5,
         -0.2,
     ];
-    let (p0, l0, mass) = momentum(&Hyq, &arm.state.q, &arm.state.qd);
-    let g = robot("external/hyq.urdf").gravity;
-    // RK4's error falls as dt⁴ here (1e-3: 1e-9 of the linear momentum, 4e-8 of the angular).
-    let dt = 2.5e-4;
+    drive_and_keep_momentum(&mut arm, &robot("external/hyq.urdf"), &q0, 2.5e-4, &[2.0; 18]);
+}
+
+/// Drives `arm`'s joints (not its base) with smooth torques (`amplitude` each) for 2 s at
+/// `dt` and checks that the linear momentum grows as `m g t` and the angular momentum about
+/// the centre of mass stays, to 1e-9 of their sizes (RK4's error falls as dt⁴ here: at 1e-3, 1e-9 of the
+/// linear momentum and 4e-8 of the angular on HyQ), and that the joints moved.
+fn drive_and_keep_momentum<const N: usize, const NQ: usize, D>(
+    arm: &mut Arm<N, D, NQ>,
+    robot: &Robot,
+    q0: &[f64; NQ],
+    dt: f64,
+    amplitude: &[f64; N],
+) where
+    D: symdyn_runtime::Dynamics<N, NQ>,
+{
+    let (p0, l0, mass) = momentum(&arm.model, &arm.state.q, &arm.state.qd);
+    let g = robot.gravity;
     let (mut p_scale, mut l_scale) = (0.0_f64, 0.0_f64);
     let mut worst = (0.0_f64, 0.0_f64);
-    for step in 1..=8000 {
+    for step in 1..=(2.0 / dt).round() as usize {
         let t = step as f64 * dt;
-        let tau: [f64; 18] =
-            std::array::from_fn(|i| if i < 6 { 0.0 } else { 2.0 * (3.0 * t + i as f64).sin() });
+        let tau: [f64; N] = std::array::from_fn(|i| {
+            if i < 6 { 0.0 } else { amplitude[i] * (3.0 * t + i as f64).sin() }
+        });
         arm.step(dt, &tau);
         assert!(!arm.fault);
-        let (p, l, _) = momentum(&Hyq, &arm.state.q, &arm.state.qd);
+        let (p, l, _) = momentum(&arm.model, &arm.state.q, &arm.state.qd);
         let norm = |x: [f64; 3]| (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
         p_scale = p_scale.max(norm(p));
         l_scale = l_scale.max(norm(l));
@@ -376,10 +391,36 @@ fn a_free_floating_hyq_keeps_its_momentum_through_the_arm() {
         let dl: [f64; 3] = std::array::from_fn(|i| l[i] - l0[i]);
         worst = (worst.0.max(norm(dp)), worst.1.max(norm(dl)));
     }
-    // The legs moved: the joint angles are far from where they started.
+    // The limbs moved: the joint angles are far from where they started.
     let moved =
         arm.state.q[7..].iter().zip(&q0[7..]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     assert!(moved > 0.1, "{moved}");
     assert!(worst.0 <= 1e-9 * p_scale, "linear momentum drifted {} of {p_scale}", worst.0);
     assert!(worst.1 <= 1e-9 * l_scale, "angular momentum drifted {} of {l_scale}", worst.1);
+}
+
+/// Atlas (rbd-benchmarks, 30 joints, floating: 36 velocities), thrown tumbling under
+/// gravity with its joints driven, through the interpreted model (the emitted DAGs run
+/// by the tape; a derived Atlas would take a minute and a half to build in every test run):
+/// the same momentum checks as HyQ's.
+#[test]
+fn a_free_floating_atlas_keeps_its_momentum_through_the_arm() {
+    let robot = robot("external/rbd-benchmarks/atlas.urdf");
+    let model = symdyn_compiler::Interpreted::<36, 37>::new(&robot).unwrap();
+    let mut q0 = model.neutral();
+    for (x, j) in q0[7..].iter_mut().zip(robot.independent()) {
+        let (lo, hi) = j.range();
+        *x = lo + 0.3 * (hi - lo);
+    }
+    let mut arm = Arm::new(model, q0, [(1.0, Friction::NONE); 36]);
+    arm.stuck = [false; 36];
+    // Tumbling, the limbs at rest to start with.
+    arm.state.qd =
+        std::array::from_fn(|i| if i < 6 { 0.3 * ((i as f64) * 1.7).sin() } else { 0.0 });
+    // Its joints see effective inertias from 1e-5 kg·m² (the talus) to about 1 (the back,
+    // which turns the light pelvis and legs against the heavy torso): each driven at
+    // about 2 rad/s², its torque scaled by `1 / (M⁻¹)ᵢᵢ`, as HyQ's legs are by 2 N m.
+    let minv = arm.model.inverse_inertia(&q0);
+    let amplitude: [f64; 36] = std::array::from_fn(|i| 2.0 / minv[i][i]);
+    drive_and_keep_momentum(&mut arm, &robot, &q0, 2.5e-4, &amplitude);
 }

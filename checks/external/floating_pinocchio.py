@@ -11,6 +11,8 @@ computeCoriolisMatrix (the matrix, and C·v), the tip's placement and LOCAL_WORL
 
     cargo build --release && python3 checks/external/floating_pinocchio.py [-v] [--erd]
 
+rbd-benchmarks' iiwa, HyQ and Atlas (`robots/external/rbd-benchmarks/`), fixed and floating.
+
 With --erd, also every robot of example-robot-data (as `example_robot_data_trees.py` finds
 them) on a free-flyer: the whole tree, the tool symdyn's tip's (as that script picks it).
 Robots with mimic joints are left out here (Pinocchio's free-flyer model makes a follower
@@ -32,48 +34,60 @@ ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 ENGINES = ("numeric", "symbolic")
 
 
-def check(label, path, tool, extra=()):
-    return max(check_engine(label, path, tool, engine, extra) for engine in ENGINES)
+def check(label, path, tool, extra=(), floating=True):
+    return max(check_engine(label, path, tool, engine, extra, floating) for engine in ENGINES)
 
 
-def check_engine(label, path, tool, engine, extra):
-    model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())
+def check_engine(label, path, tool, engine, extra, floating=True):
+    """One engine against Pinocchio; `floating=False`: the same on the fixed base."""
+    if floating:
+        model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())
+    else:
+        model = pin.buildModelFromUrdf(path)
     model.gravity.linear = np.array([0, 0, -9.81])
     data = model.createData()
     nv = model.nv
+    nb, flag = (6, ["--floating"]) if floating else (0, [])
     rng = np.random.default_rng(len(label))
-    neutral = ["0"] * 6 + ["1"] + ["0"] * (nv - 6)
-    out = subprocess.run([SYMDYN, "eval", path, "--floating", "--json", "--q", ",".join(neutral),
+    neutral = (["0"] * 6 + ["1"] if floating else []) + ["0"] * (nv - nb)
+    out = subprocess.run([SYMDYN, "eval", path, *flag, "--json", "--q", ",".join(neutral),
                           *extra], capture_output=True, text=True)
     if out.returncode != 0:
         print(f"{label}: symdyn refused: {out.stderr.strip()}")
         return math.inf
     names = json.loads(out.stdout)[0]["joints"]
     order = [model.getJointId(n) for n in names]
-    assert names[0] == "root_joint"
-    p = np.concatenate([np.arange(6)] + [[model.joints[j].idx_v] for j in order[1:]]).astype(int)
+    if floating:
+        assert names[0] == "root_joint"
+        joints = order[1:]
+        p = np.concatenate([np.arange(6)] + [[model.joints[j].idx_v] for j in joints]).astype(int)
+    else:
+        joints = order
+        p = np.array([model.joints[j].idx_v for j in joints], dtype=int)
     states = []
     for _ in range(10):
         quat = rng.normal(size=4); quat /= np.linalg.norm(quat)
-        qj = rng.uniform(-2, 2, nv - 6)
-        states.append({"q": list(rng.uniform(-1, 1, 3)) + list(quat) + list(qj),
+        qj = rng.uniform(-2, 2, nv - nb)
+        base = list(rng.uniform(-1, 1, 3)) + list(quat) if floating else []
+        states.append({"q": base + list(qj),
                        "qd": list(rng.uniform(-2, 2, nv)), "qdd": list(rng.uniform(-3, 3, nv)),
                        "tau": list(rng.uniform(-5, 5, nv))})
     sf = f"{TMP}/{label}.json"
     json.dump(states, open(sf, "w"))
-    out = subprocess.run([SYMDYN, "eval", path, "--floating", "--json", "--states", sf,
+    out = subprocess.run([SYMDYN, "eval", path, *flag, "--json", "--states", sf,
                           "--engine", engine, *extra], capture_output=True, text=True)
     if out.returncode != 0:
         print(f"{label}: symdyn refused: {out.stderr.strip()}")
         return math.inf
     fid = model.getFrameId(tool)
-    worst = {}
+    worst, notes = {}, set()
     for s, r in zip(states, json.loads(out.stdout)):
         q = np.zeros(model.nq)
-        q[:7] = s["q"][:7]
-        for i, jid in enumerate(order[1:]):
+        nqb = 7 if floating else 0
+        q[:nqb] = s["q"][:nqb]
+        for i, jid in enumerate(joints):
             jm = model.joints[jid]
-            x = s["q"][7 + i]
+            x = s["q"][nqb + i]
             if jm.nq == 2:
                 q[jm.idx_q], q[jm.idx_q + 1] = math.cos(x), math.sin(x)
             else:
@@ -90,6 +104,13 @@ def check_engine(label, path, tool, engine, extra):
         pin.updateFramePlacements(model, data)
         T = data.oMf[fid].homogeneous.copy()
         J = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)[:, p]
+        # A massless base link with one joint on it (rbd-benchmarks' iiwa, floating: its
+        # "world" link) makes the base's rotation and that joint's one motion of one body:
+        # M is singular and forward dynamics, M⁻¹ and their derivatives do not exist.
+        singular = np.linalg.cond(pin.crba(model, data, q)) > 1e12
+        skip = ("aba", "Minverse", "aba_dq", "aba_dv") if singular else ()
+        if singular:
+            notes.add("M singular: aba, Minverse and their derivatives not compared")
         for name, x, y, tol in [
             ("torque", vec(pin.rnea(model, data, q, v, a)), r["torque"], 1e-9),
             ("gravity", vec(pin.computeGeneralizedGravity(model, data, q)), r["gravity"], 1e-9),
@@ -106,6 +127,8 @@ def check_engine(label, path, tool, engine, extra):
             ("fkine", T, r["fkine"], 1e-9),
             ("jacobian0", J, r["jacobian0"], 1e-9),
         ]:
+            if name in skip:
+                continue
             x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float).reshape(np.shape(x))
             err = np.max(np.abs(x - y)) / max(1.0, np.max(np.abs(x)))
             if err > tol and "-v" in sys.argv:
@@ -113,8 +136,10 @@ def check_engine(label, path, tool, engine, extra):
             worst[name] = max(worst.get(name, (0.0, tol))[0], err), tol
     if engine == "symbolic":  # exact: the derivatives too
         for k in ("rnea_dq", "rnea_dv", "aba_dq", "aba_dv", "coriolis_v", "coriolis_matrix"):
-            worst[k] = worst[k][0], 1e-9
-    print(f"{label:<10} {engine:<8} nv {nv:>2}: " + " ".join(f"{k} {e:.0e}" for k, (e, _) in worst.items()))
+            if k in worst:
+                worst[k] = worst[k][0], 1e-9
+    print(f"{label:<10} {engine:<8} {'floating' if floating else 'fixed':<8} nv {nv:>2}: "
+          + " ".join(f"{k} {e:.0e}" for k, (e, _) in worst.items()) + "".join(f" ({n})" for n in notes))
     return max(e / tol for e, tol in worst.values())
 
 
@@ -181,6 +206,13 @@ def main():
         worst = max(worst, check(f"tree{seed}", path, tool_frame(child, tip), ["--allow-nonphysical"]))
     hyq = os.path.join(ROOT, "robots", "external", "hyq.urdf")
     worst = max(worst, check("hyq", hyq, "rh_foot", ["--allow-nonphysical"]))
+    # rbd-benchmarks' three robots, fixed and floating (the tool: symdyn's tip, its last joint's
+    # child link).
+    rbd = os.path.join(ROOT, "robots", "external", "rbd-benchmarks")
+    for name, tool in (("iiwa", "lbr_iiwa_link_7"), ("hyq", "rh_lowerleg"), ("atlas", "r_foot")):
+        for floating in (False, True):
+            label = f"rbd-{name}{'-f' if floating else ''}"
+            worst = max(worst, check(label, os.path.join(rbd, f"{name}.urdf"), tool, (), floating))
     if "--erd" in sys.argv:
         worst = max(worst, example_robot_data())
     print(f"worst error / tolerance: {worst:.1e}")
