@@ -125,6 +125,7 @@ impl Derivatives {
     /// holds it to Pinocchio's.
     fn floating(
         ar: &mut Arena,
+        gravity: nalgebra::Vector3<f64>,
         torque: Vec<ExprId>,
         inertia: &[Vec<ExprId>],
         bias: Vec<ExprId>,
@@ -135,10 +136,35 @@ impl Derivatives {
         let transpose = |cols: Vec<Vec<ExprId>>| -> Vec<Vec<ExprId>> {
             (0..n).map(|i| (0..n).map(|j| cols[j][i]).collect()).collect()
         };
+        // The base's pose enters the torque only through gravity in its axes, `g_b = Rᵀ g`,
+        // as the origin accelerating by `−g_b`: `∂τ/∂g_b = −M[:, 0..3]`. Its position not at
+        // all (columns 0..3 zero), and turning it by `exp(δ [e_k]×)` moves `g_b` at
+        // `g_b × e_k`: column `3 + k` is `−M[:, 0..3] (g_b × e_k)`, three products a row,
+        // where a tangent sweep through the quaternion carries gravity down every body.
+        let rotation = crate::symbolic::base::rotation(ar);
+        let g = crate::symbolic::vector::constant(ar, &gravity);
+        let gb = crate::symbolic::vector::mat_t_vec(ar, &rotation, g);
+        let zero = ar.zero();
         let dq: Vec<Vec<ExprId>> = (0..n)
-            .map(|k| {
-                let seeds = tangent_seeds(ar, angles, kinds, 6, k);
-                tangent(ar, &torque, &seeds)
+            .map(|k| match k {
+                0..3 => vec![zero; n],
+                3..6 => {
+                    let mut e = [zero; 3];
+                    e[k - 3] = ar.one();
+                    let turn = crate::symbolic::vector::cross(ar, gb, e);
+                    inertia
+                        .iter()
+                        .map(|row| {
+                            let pull =
+                                crate::symbolic::vector::dot(ar, [row[0], row[1], row[2]], turn);
+                            ar.neg(pull)
+                        })
+                        .collect()
+                }
+                _ => {
+                    let seeds = tangent_seeds(ar, angles, kinds, 6, k);
+                    tangent(ar, &torque, &seeds)
+                }
             })
             .collect();
         let dv: Vec<Vec<ExprId>> = (0..n)
@@ -178,6 +204,7 @@ impl Derivatives {
         if robot.floating.is_some() {
             return Derivatives::floating(
                 ar,
+                robot.gravity,
                 d.torque.clone(),
                 &d.inertia,
                 d.bias.clone(),
