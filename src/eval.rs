@@ -97,18 +97,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let single = args.q.is_some();
     let mut results = Vec::with_capacity(states.len());
     for (i, s) in states.iter().enumerate() {
-        // A floating base's orientation is a unit quaternion: one far from unit norm is a
-        // mistake, not a rotation (the engine normalises what rounding leaves).
-        if robot.floating.is_some() && s.q.len() >= 7 {
-            let norm = s.q[3..7].iter().map(|x| x * x).sum::<f64>().sqrt();
-            if norm.is_nan() || (norm - 1.0).abs() > 1e-6 {
-                let which =
-                    if single { "the state".to_string() } else { format!("state {i} (0-based)") };
-                return Err(Error::msg(format!(
-                    "{which}: q[3..7] = (qx, qy, qz, qw) has norm {norm}, expected a unit quaternion (within 1e-6)"
-                )));
-            }
-        }
+        let which =
+            || if single { "the state".to_string() } else { format!("state {i} (0-based)") };
+        crate::model_file::unit_quaternion(&robot, &s.q, which)?;
         let zeros = vec![0.0; n];
         let qd = s.qd.as_deref().unwrap_or(&zeros);
         let qdd = s.qdd.as_deref().unwrap_or(&zeros);

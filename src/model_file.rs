@@ -71,3 +71,24 @@ impl ModelFile {
         Ok(robot)
     }
 }
+
+/// A floating base's orientation is a unit quaternion: one far from unit norm (more than
+/// 1e-6) is a mistake, not a rotation (the engines normalise what rounding leaves), and an
+/// error naming the state (`which`).
+pub(crate) fn unit_quaternion(
+    robot: &Robot,
+    q: &[f64],
+    which: impl Fn() -> String,
+) -> Result<(), Error> {
+    let Some(quaternion) = q.get(3..7).filter(|_| robot.floating.is_some()) else {
+        return Ok(());
+    };
+    let norm = quaternion.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if norm.is_nan() || (norm - 1.0).abs() > 1e-6 {
+        return Err(Error::msg(format!(
+            "{}: q[3..7] = (qx, qy, qz, qw) has norm {norm}, expected a unit quaternion (within 1e-6)",
+            which()
+        )));
+    }
+    Ok(())
+}

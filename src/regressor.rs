@@ -50,6 +50,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
                     )));
                 }
             }
+            crate::model_file::unit_quaternion(&robot, &st.q, || {
+                format!("{}: state {}", file.display(), i + 1)
+            })?;
             let y = reg.matrix(&st.q, &qd, &qdd);
             let rows: Vec<Vec<f64>> = y.row_iter().map(|r| r.iter().copied().collect()).collect();
             at.push(json!({"q": st.q, "qd": qd, "qdd": qdd, "regressor": rows}));

@@ -116,6 +116,16 @@ fn a_floating_base_has_a_regressor() {
         let tau = tau.as_f64().unwrap();
         assert!((yp - tau).abs() < 1e-9 * tau.abs().max(1.0), "{yp} vs {tau}");
     }
+    // A quaternion far from unit norm is a mistake, not a rotation: refused, as `eval` does.
+    let zero: Vec<f64> = [0.1, -0.2, 0.3, 0.0, 0.0, 0.0, 0.0].into_iter().chain([0.3; 6]).collect();
+    std::fs::write(&states, serde_json::json!([{"q": zero, "qd": rates}]).to_string()).unwrap();
+    let out = symdyn(&["regressor", "robots/hand3.urdf", "--floating", "--json", "--states", &s]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("state 1: q[3..7]") && err.contains("expected a unit quaternion"),
+        "{err}"
+    );
     let table = symdyn(&["regressor", "robots/hand3.urdf", "--floating"]);
     let text = String::from_utf8_lossy(&table.stdout);
     assert!(text.contains("6 joints and a floating base"), "{text}");

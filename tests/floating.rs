@@ -127,8 +127,9 @@ fn the_derived_floating_models_are_the_numeric_engine() {
     check::<18, 19, _>(&Hyq, "external/hyq.urdf", 2000);
 }
 
-/// The interpreted model of the grouped DAGs (a floating base's are the general ones) runs
-/// the derived type's nodes: the same bits (the derive never fuses).
+/// The interpreted model of the grouped DAGs (the customised Newton–Euler, through the
+/// floating base's base parameters) runs the derived type's nodes: the same bits (the
+/// derive never fuses).
 fn same_bits_as_interpreted<const N: usize, const NQ: usize, D: Derivatives<N, NQ>>(
     model: &D,
     file: &str,
@@ -400,7 +401,7 @@ fn drive_and_keep_momentum<const N: usize, const NQ: usize, D>(
 }
 
 /// Atlas (rbd-benchmarks, 30 joints, floating: 36 velocities), thrown tumbling under
-/// gravity with its joints driven, through the interpreted model (the emitted DAGs run
+/// gravity with its joints driven, through the interpreted model (the general DAGs run
 /// by the tape; a derived Atlas would take a minute and a half to build in every test run):
 /// the same momentum checks as HyQ's.
 #[test]

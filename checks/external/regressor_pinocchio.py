@@ -7,8 +7,8 @@ has with --friction (URDF joints have no motors: r_k = e_k). The column spaces a
 rank(pin) = rank(symdyn) = rank([pin | symdyn]); symdyn's count must be that rank, and
 Y·π must be Pinocchio's rnea.
 
-On a floating base (`--floating`, Pinocchio's `JointModelFreeFlyer()`): the same on HyQ,
-the hand and random trees, rows matched by joint name (symdyn's "joints" from `eval`), the
+On a floating base (`--floating`, Pinocchio's `JointModelFreeFlyer()`): the same on HyQ
+and six random trees, rows matched by joint name (symdyn's "joints" from `eval`), the
 drive columns on the joints' rows only, Pinocchio's configuration built from symdyn's.
 
     cargo build --release && python3 checks/external/regressor_pinocchio.py

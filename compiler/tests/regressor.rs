@@ -366,7 +366,31 @@ fn a_floating_base_has_ten_plus_seven_per_revolute_joint() {
         assert_eq!(reg.base.len(), 10 + 7 * revolute + robot.dof(), "{name}");
         // The base's own ten are kept, as themselves (the most proximal parameters).
         for (b, which) in reg.base.iter().take(10).zip(symdyn_compiler::regressor::INERTIAL) {
-            assert!(b.name.starts_with(which) && b.name.ends_with('0'), "{name}: {}", b.name);
+            // Itself, or with others folded in (`XXR0`).
+            let ok = b.name == format!("{which}0") || b.name == format!("{which}R0");
+            assert!(ok, "{name}: {}", b.name);
         }
     }
+}
+
+/// Identification takes a fixed base: a floating base's regressor is refused there with a
+/// reason (its states have `nq` coordinates, the estimator's samples one per torque), not
+/// read past the end of a configuration.
+#[test]
+fn identification_refuses_a_floating_base() {
+    use symdyn_compiler::identify::{Samples, State, identify};
+    let (_, robot) = common::floating().swap_remove(0);
+    let reg = Regressor::new(&robot, false).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let (states, tau): (Vec<State>, Vec<Vec<f64>>) = (0..40)
+        .map(|_| {
+            let (q, qd, qdd) = common::random_state(&robot, &mut rng);
+            let tau = NumericEngine::new(&robot).torque(&q, &qd, &qdd).unwrap().as_slice().to_vec();
+            (State { q, qd, qdd }, tau)
+        })
+        .unzip();
+    let samples =
+        Samples { states, tau, derived_qd: false, derived_qdd: false, trimmed: 0, cutoff: None };
+    let e = identify(&reg, &samples).unwrap_err();
+    assert!(e.to_string().contains("fixed base"), "{e}");
 }

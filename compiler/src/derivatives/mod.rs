@@ -11,7 +11,9 @@
 //! `∂τ/∂q̇` is not swept at all: the torque's velocity part is `Σ_jk Γ_ijk q̇_j q̇_k` with the
 //! Christoffel symbols `Γ` symmetric in `j, k`, so `∂τ/∂q̇ = 2C` for the Christoffel-form
 //! Coriolis matrix `C`, which is built from the `n` sweeps of `∂M/∂q_k` anyway. On the
-//! Puma this halves the pair's cost against sweeping `q̇` too.
+//! Puma this halves the pair's cost against sweeping `q̇` too. (A floating base's velocity
+//! is a quasi-velocity, with no Christoffel form: it sweeps `v`, and its Coriolis matrix is
+//! Pinocchio's, from `∂τ/∂v` and `M` in closed form, `Derivatives::floating`.)
 //! The derivatives are then factored like everything else: they are nodes of the same
 //! arena.
 //!
@@ -30,7 +32,8 @@ pub struct Derivatives {
     /// `∂τ_i/∂q̇_j`.
     pub torque_dqd: Vec<Vec<ExprId>>,
     /// `C(q, q̇)` with `C q̇ = coriolis` and `Ṁ = C + Cᵀ`:
-    /// `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`.
+    /// `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k` on a fixed base; on a
+    /// floating one Pinocchio's `computeCoriolisMatrix` (`Ṁ − 2C` skew-symmetric).
     pub coriolis_matrix: Vec<Vec<ExprId>>,
     /// `M(q) q̈`'s complement: `C(q, q̇) q̇ + G(q)`, the bias forward dynamics subtracts.
     pub bias: Vec<ExprId>,

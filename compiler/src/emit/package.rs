@@ -61,13 +61,12 @@ const TRIG: &str = include_str!("../../../runtime/src/trig.rs");
 const CONFIGURATION: &str = include_str!("../../../runtime/src/model/configuration.rs");
 
 /// Emits the crate of a model compiled with [`Dags::Grouped`](crate::Dags::Grouped) (an
-/// error otherwise: the identification family needs the regressor, which a floating base
-/// does not have yet).
+/// error otherwise: the identification family needs the regressor).
 pub fn package(compiled: &Compiled, opts: &PackageOptions) -> Result<GeneratedCrate, String> {
     let robot = &compiled.robot;
     let dynamics = &compiled.general;
     let floating = robot.floating.is_some();
-    if compiled.regressor.is_none() && !floating {
+    if compiled.regressor.is_none() {
         return Err(
             "a crate is emitted from the grouped DAGs (Dags::Grouped): no regressor was built"
                 .into(),

@@ -28,7 +28,12 @@ pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
         constant(
             "STANDARD_COUNT",
             &format!(
-                "Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame\norigin in its frame, per joint the armature `Ia`{} (names in `STANDARD_NAMES`).",
+                "Number of standard parameters: {}per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame\norigin in its frame, per joint the armature `Ia`{} (names in `STANDARD_NAMES`).",
+                if reg.velocity_offset() > 0 {
+                    "the floating base's ten first (`XX0 … M0`), then "
+                } else {
+                    ""
+                },
                 if friction { " and friction" } else { "" }
             ),
             quote!(usize),
@@ -95,8 +100,15 @@ pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
     let regressor = Spec {
         name: "regressor",
         doc: format!(
-            "The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = joint, column =\nbase parameter (`BASE_NAMES`).\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
-            c.mul, c.add, c.trig
+            "The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = {}, column =\nbase parameter (`BASE_NAMES`).\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
+            if reg.velocity_offset() > 0 {
+                "the torque's entry (the base's wrench first)"
+            } else {
+                "joint"
+            },
+            c.mul,
+            c.add,
+            c.trig
         ),
         inputs: Inputs { qd: true, qdd: true, tau: false, params: None },
         roots,

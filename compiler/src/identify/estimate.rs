@@ -122,6 +122,12 @@ const REWEIGHTINGS: usize = 20;
 
 /// Identifies `reg`'s base parameters from `samples` (module documentation).
 pub fn identify(reg: &Regressor, samples: &Samples) -> Result<Identification, IdentifyError> {
+    if reg.velocity_offset() > 0 {
+        return Err(IdentifyError::Options(
+            "identification takes a fixed base (a floating base's regressor is for `torque_with`)"
+                .into(),
+        ));
+    }
     let n = reg.dof();
     let p = reg.base.len();
     let k = samples.states.len();

@@ -496,6 +496,9 @@ pub fn optimise(
     let l = options.harmonics;
     options.check()?;
     let bad = |what: String| Err(IdentifyError::Options(what));
+    if reg.velocity_offset() > 0 {
+        return bad("an excitation is designed for a fixed base's joints".into());
+    }
     if envelopes.len() != n {
         return bad(format!("{} envelopes for {n} joints", envelopes.len()));
     }
