@@ -425,3 +425,55 @@ fn a_free_floating_atlas_keeps_its_momentum_through_the_arm() {
     let amplitude: [f64; 36] = std::array::from_fn(|i| 2.0 / minv[i][i]);
     drive_and_keep_momentum(&mut arm, &robot, &q0, 2.5e-4, &amplitude);
 }
+
+/// The Puma's table on a floating base, with its directional motor friction
+/// (`tests/models/puma560_floating.yaml`).
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "tests/models/puma560_floating.yaml", friction = true)]
+struct FloatingPuma;
+
+/// The emitted friction columns of a floating base sit on the joints' rates and rows (after
+/// the base's six): `regressor · BASE_VALUES` and `torque_with(BASE_VALUES)` are the numeric
+/// engine's torque plus the motors' friction, `Gᵀ τ_f(G qd)` on the joints' rows, written
+/// here from the model's motor-side values (the Puma's differ by direction).
+#[test]
+fn a_floating_bases_friction_columns_are_the_motors_friction() {
+    let robot =
+        load(&common::root().join("tests/models/puma560_floating.yaml"), &Default::default())
+            .unwrap();
+    let engine = NumericEngine::new(&robot);
+    let g = robot.gear_matrix();
+    let joints = robot.independent();
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    let mut moving = 0;
+    for _ in 0..500 {
+        let (q, qd, qdd) = state::<12, 13>(&robot, &mut rng);
+        let mut want: Vec<f64> = engine.torque(&q, &qd, &qdd).unwrap().as_slice().to_vec();
+        // Motor velocities w = G qd (joints' part), friction B w + Tc by direction, back by Gᵀ.
+        let rates = &qd[6..];
+        let motor: Vec<f64> = (0..6)
+            .map(|k| {
+                let w: f64 = (0..6).map(|j| g[(k, j)] * rates[j]).sum();
+                match joints[k].friction {
+                    Some(f) if w > 0.0 => f.viscous.pos * w + f.coulomb.pos,
+                    Some(f) if w < 0.0 => f.viscous.neg * w + f.coulomb.neg,
+                    _ => 0.0,
+                }
+            })
+            .collect();
+        for j in 0..6 {
+            want[6 + j] += (0..6).map(|k| g[(k, j)] * motor[k]).sum::<f64>();
+        }
+        moving += usize::from(motor.iter().any(|m| *m != 0.0));
+        let y = FloatingPuma::regressor(&q, &qd, &qdd);
+        let yp: Vec<f64> = y
+            .iter()
+            .map(|row| row.iter().zip(&FloatingPuma::BASE_VALUES).map(|(a, b)| a * b).sum())
+            .collect();
+        close("regressor · BASE_VALUES", &yp, &want, 1e-10);
+        let with = FloatingPuma::torque_with(&FloatingPuma::BASE_VALUES, &q, &qd, &qdd);
+        close("torque_with", &with, &want, 1e-10);
+    }
+    assert!(moving > 400, "the motors' friction was exercised: {moving}");
+    assert_eq!((FloatingPuma::NQ, FloatingPuma::DOF), (13, 12));
+}
