@@ -338,20 +338,9 @@ fn with_friction_the_derived_torque_with_adds_the_motors_friction() {
         let with = PumaFriction::torque_with(&p, &q, &qd, &qdd);
         let rigid = PumaFriction::torque(&q, &qd, &qdd);
         let y = PumaFriction::regressor(&q, &qd, &qdd);
-        let g = robot.gear_matrix();
-        let joints = robot.independent();
-        let tm: Vec<f64> = (0..6)
-            .map(|k| {
-                let w: f64 = (0..6).map(|j| g[(k, j)] * qd[j]).sum();
-                match joints[k].friction {
-                    Some(f) if w > 0.0 => f.viscous.pos * w + f.coulomb.pos,
-                    Some(f) if w < 0.0 => f.viscous.neg * w + f.coulomb.neg,
-                    _ => 0.0,
-                }
-            })
-            .collect();
+        let motor = common::motor_friction(&robot, &qd);
         for i in 0..6 {
-            let friction: f64 = (0..6).map(|k| g[(k, i)] * tm[k]).sum();
+            let friction = motor[i];
             let yp: f64 = y[i].iter().zip(&p).map(|(a, b)| a * b).sum();
             close("torque_with", &[with[i]], &[rigid[i] + friction], 1e-12);
             close("regressor", &[yp], &[with[i]], 1e-12);

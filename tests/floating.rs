@@ -442,29 +442,17 @@ fn a_floating_bases_friction_columns_are_the_motors_friction() {
         load(&common::root().join("tests/models/puma560_floating.yaml"), &Default::default())
             .unwrap();
     let engine = NumericEngine::new(&robot);
-    let g = robot.gear_matrix();
-    let joints = robot.independent();
     let mut rng = ChaCha8Rng::seed_from_u64(8);
     let mut moving = 0;
     for _ in 0..500 {
         let (q, qd, qdd) = state::<12, 13>(&robot, &mut rng);
         let mut want: Vec<f64> = engine.torque(&q, &qd, &qdd).unwrap().as_slice().to_vec();
-        // Motor velocities w = G qd (joints' part), friction B w + Tc by direction, back by Gᵀ.
-        let rates = &qd[6..];
-        let motor: Vec<f64> = (0..6)
-            .map(|k| {
-                let w: f64 = (0..6).map(|j| g[(k, j)] * rates[j]).sum();
-                match joints[k].friction {
-                    Some(f) if w > 0.0 => f.viscous.pos * w + f.coulomb.pos,
-                    Some(f) if w < 0.0 => f.viscous.neg * w + f.coulomb.neg,
-                    _ => 0.0,
-                }
-            })
-            .collect();
-        for j in 0..6 {
-            want[6 + j] += (0..6).map(|k| g[(k, j)] * motor[k]).sum::<f64>();
+        // The joints' rows feel the motors' friction; the base's six none.
+        let friction = common::motor_friction(&robot, &qd[6..]);
+        for (w, f) in want[6..].iter_mut().zip(&friction) {
+            *w += f;
         }
-        moving += usize::from(motor.iter().any(|m| *m != 0.0));
+        moving += usize::from(friction.iter().any(|f| *f != 0.0));
         let y = FloatingPuma::regressor(&q, &qd, &qdd);
         let yp: Vec<f64> = y
             .iter()

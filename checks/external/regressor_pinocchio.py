@@ -33,6 +33,30 @@ def rank(a):
     return int((s > 1e-9 * s[0]).sum())
 
 
+def symdyn_at(label, path, states, extra):
+    """`symdyn regressor --friction --json --states` at `states`: its JSON and base values."""
+    sf = f"{TMP}/{label}.json"
+    json.dump(states, open(sf, "w"))
+    out = subprocess.run([SYMDYN, "regressor", path, "--friction", "--json", "--states", sf, *extra],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"{label}: {out.stderr}")
+    res = json.loads(out.stdout)
+    return res, np.array([b["value"] for b in res["base"]])
+
+
+def report(label, n, res, yp, yo, worst, tol=float("inf")):
+    """Ranks of Pinocchio's (with the drive columns), symdyn's and both, printed; whether
+    the column spaces agree and symdyn's count is the rank (and Y·π within `tol`)."""
+    yp, yo = np.vstack(yp), np.vstack(yo)
+    rp, ro, rb = rank(yp), rank(yo), rank(np.hstack([yp, yo]))
+    ok = rp == ro == rb == res["params"] and worst < tol
+    print(f"{label:<14} nv {n:>2}  standard {len(res['standard']):>3}  symdyn base {res['params']:>3}  "
+          f"rank pin+drive {rp:>3}  rank symdyn {ro:>3}  rank both {rb:>3}  "
+          f"Y·π vs rnea {worst:.1e}  {'same column space' if ok else 'MISMATCH'}")
+    return ok
+
+
 def check(label, path, extra=(), lock=()):
     model = pin.buildModelFromUrdf(path)
     if lock:
@@ -46,14 +70,7 @@ def check(label, path, extra=(), lock=()):
     rng = np.random.default_rng(4)
     states = [{"q": rng.uniform(-2, 2, n).tolist(), "qd": rng.uniform(-2, 2, n).tolist(),
                "qdd": rng.uniform(-3, 3, n).tolist()} for _ in range(max(40, 120 // n))]
-    sf = f"{TMP}/{label}.json"
-    json.dump(states, open(sf, "w"))
-    out = subprocess.run([SYMDYN, "regressor", path, "--friction", "--json", "--states", sf, *extra],
-                         capture_output=True, text=True)
-    if out.returncode != 0:
-        sys.exit(f"{label}: {out.stderr}")
-    res = json.loads(out.stdout)
-    values = np.array([b["value"] for b in res["base"]])
+    res, values = symdyn_at(label, path, states, extra)
     yp, yo, worst = [], [], 0.0
     for s, r in zip(states, res["at"]):
         q, qd, qdd = (np.array(s[k]) for k in ("q", "qd", "qdd"))
@@ -65,13 +82,7 @@ def check(label, path, extra=(), lock=()):
         yo.append(ours)
         tau = pin.rnea(model, data, q, qd, qdd)
         worst = max(worst, np.max(np.abs(ours @ values - tau) / np.maximum(1, np.abs(tau))))
-    yp, yo = np.vstack(yp), np.vstack(yo)
-    rp, ro, rb = rank(yp), rank(yo), rank(np.hstack([yp, yo]))
-    ok = rp == ro == rb == res["params"]
-    print(f"{label:<14} dof {n}  standard {len(res['standard']):>3}  symdyn base {res['params']:>3}  "
-          f"rank pin+drive {rp:>3}  rank symdyn {ro:>3}  rank both {rb:>3}  "
-          f"Y·π vs rnea {worst:.1e}  {'same column space' if ok else 'MISMATCH'}")
-    return ok
+    return report(label, n, res, yp, yo, worst)
 
 
 def check_floating(label, path, extra=()):
@@ -95,14 +106,7 @@ def check_floating(label, path, extra=()):
         quat /= np.linalg.norm(quat)
         states.append({"q": list(rng.uniform(-1, 1, 3)) + list(quat) + list(rng.uniform(-2, 2, nv - 6)),
                        "qd": list(rng.uniform(-2, 2, nv)), "qdd": list(rng.uniform(-3, 3, nv))})
-    sf = f"{TMP}/{label}.json"
-    json.dump(states, open(sf, "w"))
-    out = subprocess.run([SYMDYN, "regressor", path, "--floating", "--friction", "--json",
-                          "--states", sf, *extra], capture_output=True, text=True)
-    if out.returncode != 0:
-        sys.exit(f"{label}: {out.stderr}")
-    res = json.loads(out.stdout)
-    values = np.array([b["value"] for b in res["base"]])
+    res, values = symdyn_at(label, path, states, ["--floating", *extra])
     yp, yo, worst = [], [], 0.0
     for s, r in zip(states, res["at"]):
         q = np.zeros(model.nq)
@@ -125,13 +129,7 @@ def check_floating(label, path, extra=()):
         yo.append(ours)
         tau = pin.rnea(model, data, q, v, a)[p]
         worst = max(worst, np.max(np.abs(ours @ values - tau) / np.maximum(1, np.abs(tau))))
-    yp, yo = np.vstack(yp), np.vstack(yo)
-    rp, ro, rb = rank(yp), rank(yo), rank(np.hstack([yp, yo]))
-    ok = rp == ro == rb == res["params"] and worst < 1e-9
-    print(f"{label:<14} nv {nv:>2}  standard {len(res['standard']):>3}  symdyn base {res['params']:>3}  "
-          f"rank pin+drive {rp:>3}  rank symdyn {ro:>3}  rank both {rb:>3}  "
-          f"Y·π vs rnea {worst:.1e}  {'same column space' if ok else 'MISMATCH'}")
-    return ok
+    return report(label, nv, res, yp, yo, worst, 1e-9)
 
 
 def main():

@@ -88,3 +88,24 @@ pub fn j1_drive() -> symdyn_runtime::Drive {
         },
     }
 }
+
+/// The motors' friction as the joints feel it, `Gᵀ τ_f(G qd)`, written from the model's
+/// motor-side values: motor velocities `w = G qd` (the joints' rates), `B w + Tc` by the
+/// direction of `w` (nothing at rest), back through `Gᵀ`. Every motor of the robots it is
+/// used on has a gear.
+pub fn motor_friction(robot: &symdyn_compiler::Robot, rates: &[f64]) -> Vec<f64> {
+    let g = robot.gear_matrix();
+    let joints = robot.independent();
+    let n = rates.len();
+    let motor: Vec<f64> = (0..n)
+        .map(|k| {
+            let w: f64 = (0..n).map(|j| g[(k, j)] * rates[j]).sum();
+            match joints[k].friction {
+                Some(f) if w > 0.0 => f.viscous.pos * w + f.coulomb.pos,
+                Some(f) if w < 0.0 => f.viscous.neg * w + f.coulomb.neg,
+                _ => 0.0,
+            }
+        })
+        .collect();
+    (0..n).map(|j| (0..n).map(|k| g[(k, j)] * motor[k]).sum()).collect()
+}
