@@ -26,7 +26,7 @@ pub(crate) struct ModelFile {
     pub(crate) allow_nonphysical: bool,
     /// URDF only: a floating base (a free-flyer joint at the base link: `q` starts with
     /// `x y z qx qy qz qw`, `qd` with the base's linear and angular velocity in its frame).
-    /// `symdyn eval`, `build` and `ops` only, so far.
+    /// `symdyn eval`, `build`, `ops` and `regressor` only, so far.
     #[arg(long)]
     pub(crate) floating: bool,
 }

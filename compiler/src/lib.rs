@@ -40,6 +40,7 @@ mod record;
 pub mod regressor;
 mod significance;
 mod sop;
+mod svd;
 mod symbolic;
 mod yaml;
 

@@ -216,6 +216,20 @@ fn the_base_parameters_are_as_many_as_the_sampled_regressors_rank_and_independen
     }
 }
 
+/// A random five-joint URDF (`checks/external/pinocchio_urdf.py`'s `make_urdf(5, 3)`) on
+/// which nalgebra's SVD once failed to recompose its matrix (dimforge/nalgebra#1172), so an
+/// exactly dependent column (`M2`, on joint 1's row only) was kept: 36 base parameters
+/// against the rank's 35. Pinocchio's regressor with the drives' ten columns has rank 45.
+#[test]
+fn a_random_urdf_groups_to_its_rank() {
+    let path = common::workspace().join("compiler/tests/models/random5.urdf");
+    let robot = common::load_file(&path);
+    let reg = Regressor::new(&robot, false).unwrap();
+    assert_eq!(reg.grouping, Grouping::Symbolic);
+    assert_eq!(reg.base.len(), 35);
+    independent_and_complete("random5.urdf", &robot, &reg);
+}
+
 /// Too large to expand within its budget, a ten-joint chain's grouping is found on sampled
 /// states: as many base parameters as the rank, and `torque_with` at their values is the
 /// numeric engine's torque.

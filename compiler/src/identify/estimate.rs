@@ -83,8 +83,8 @@ struct Solve {
 /// Solves `min ‖a x − b‖` by SVD of `a` with unit-norm columns.
 fn solve(mut a: DMatrix<f64>, b: &DVector<f64>) -> Solve {
     let norms = scale_columns(&mut a);
-    let svd = a.svd(true, true);
-    let (u, vt) = (svd.u.unwrap_or_default(), svd.v_t.unwrap_or_default());
+    let svd = crate::svd::svd(&a);
+    let (u, v) = (&svd.u, &svd.v);
     let s = &svd.singular_values;
     let utb = u.tr_mul(b);
     let p = norms.len();
@@ -93,8 +93,8 @@ fn solve(mut a: DMatrix<f64>, b: &DVector<f64>) -> Solve {
     for i in 0..s.len() {
         let c = utb[i] / s[i];
         for k in 0..p {
-            x[k] += vt[(i, k)] * c;
-            var[k] += (vt[(i, k)] / s[i]).powi(2);
+            x[k] += v[(k, i)] * c;
+            var[k] += (v[(k, i)] / s[i]).powi(2);
         }
     }
     for k in 0..p {
@@ -161,15 +161,15 @@ pub fn identify(reg: &Regressor, samples: &Samples) -> Result<Identification, Id
     let norms = scale_columns(&mut scaled);
     let mut involved: Vec<usize> =
         (0..p).filter(|&c| norms[c] == 0.0 || !norms[c].is_finite()).collect();
-    let svd = scaled.clone().svd(false, true);
+    let svd = crate::svd::svd(&scaled);
     let s = &svd.singular_values;
-    let vt = svd.v_t.unwrap_or_default();
+    let v = &svd.v;
     let top = s.max();
     let null: Vec<usize> =
         (0..s.len()).filter(|&i| s[i].is_nan() || s[i] <= RANK_TOLERANCE * top).collect();
     if !involved.is_empty() || !null.is_empty() {
         for c in 0..p {
-            let weight: f64 = null.iter().map(|&i| vt[(i, c)].powi(2)).sum::<f64>().sqrt();
+            let weight: f64 = null.iter().map(|&i| v[(c, i)].powi(2)).sum::<f64>().sqrt();
             if weight > 0.01 && !involved.contains(&c) {
                 involved.push(c);
             }

@@ -266,7 +266,7 @@ fn fold(
     for (mut c, n) in ak.column_iter_mut().zip(&norms) {
         c /= *n;
     }
-    let svd = ak.clone().svd(true, true);
+    let svd = crate::svd::svd(&ak);
     let eps = 1e-13 * svd.singular_values.max();
     let mut dependent = Vec::with_capacity(rest.len());
     for &c in rest {
@@ -275,7 +275,7 @@ fn fold(
             dependent.push((c, Vec::new()));
             continue;
         }
-        let gamma = svd.solve(&col, eps).unwrap_or_else(|_| DVector::zeros(kept.len()));
+        let gamma = svd.solve(&col, eps);
         if (&ak * &gamma - &col).norm() > 1e-9 * col.norm() {
             return (dependent, Some(c));
         }
