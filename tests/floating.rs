@@ -85,7 +85,8 @@ where
             );
             close(&format!("{file} ∂τ/∂q"), &flat(&exact.dq), &flat(&approx.dq), 1e-6);
             close(&format!("{file} ∂τ/∂qd"), &flat(&exact.dqd), &flat(&approx.dqd), 1e-6);
-            // HyQ's is composed of the crate's own functions (past the unrolled size).
+            // HyQ's is composed (past the unrolled size): ∂τ and M⁻¹ in one program, then
+            // the products by loops.
             let (f, f_fd) = (
                 model.forward_derivatives(&q, &qd, &tau),
                 differences.forward_derivatives(&q, &qd, &tau),

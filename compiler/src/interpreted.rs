@@ -134,9 +134,19 @@ pub struct Interpreted<const N: usize, const NQ: usize = N> {
     forward_dynamics: Tape,
     /// `M⁻¹` row-major, from the same factors.
     inverse_inertia: Tape,
-    /// `∂q̈/∂q`, `∂q̈/∂q̇`, then `M⁻¹`, row-major; `None` past the size the crate unrolls,
-    /// where it is composed as the crate composes it.
-    forward_derivatives: Option<Tape>,
+    /// `∂q̈/∂q`, `∂q̈/∂q̇`, then `M⁻¹`, as the crate computes them.
+    forward_derivatives: ForwardDerivativesTape,
+}
+
+/// `forward_derivatives` unrolled, or composed as the crate composes it past the size it
+/// unrolls.
+#[derive(Debug, Clone)]
+enum ForwardDerivativesTape {
+    /// `∂q̈/∂q`, `∂q̈/∂q̇`, then `M⁻¹`, row-major.
+    Unrolled(Tape),
+    /// `∂τ/∂q` and `∂τ/∂q̇` at forward dynamics' accelerations, then `M⁻¹`, row-major: the
+    /// products `−M⁻¹ ∂τ` are formed by loops.
+    Composed(Tape),
 }
 
 impl<const N: usize, const NQ: usize> Interpreted<N, NQ> {
@@ -205,8 +215,11 @@ impl<const N: usize, const NQ: usize> Interpreted<N, NQ> {
             coriolis_matrix: tape("coriolis_matrix"),
             forward_dynamics: tape("forward_dynamics"),
             inverse_inertia: tape("inverse_inertia"),
-            forward_derivatives: (!crate::emit::composes_forward_derivatives(compiled))
-                .then(|| tape("forward_derivatives")),
+            forward_derivatives: if crate::emit::composes_forward_derivatives(compiled) {
+                ForwardDerivativesTape::Composed(tape("forward_derivatives_parts"))
+            } else {
+                ForwardDerivativesTape::Unrolled(tape("forward_derivatives"))
+            },
         }
     }
 
@@ -352,35 +365,38 @@ impl<const N: usize, const NQ: usize> symdyn_runtime::Derivatives<N, NQ> for Int
     }
 
     /// The forward-dynamics program's `−M⁻¹ ∂τ/∂q`, `−M⁻¹ ∂τ/∂qd` and `M⁻¹` (one tape, the
-    /// crate's nodes); past the size the crate unrolls, as the crate composes them:
-    /// `forward_dynamics`, `torque_derivatives` there and `inverse_inertia`, then the two
-    /// products in the crate's order (the same bits).
+    /// crate's nodes); past the size the crate unrolls, as the crate composes them: one
+    /// tape for `∂τ` at the accelerations and `M⁻¹`, then the two products in the crate's
+    /// order (the same bits).
     fn forward_derivatives(
         &self,
         q: &[f64; NQ],
         qd: &[f64; N],
         tau: &[f64; N],
     ) -> symdyn_runtime::ForwardDerivatives<N> {
-        let Some(tape) = &self.forward_derivatives else {
-            let qdd = self.forward_dynamics(q, qd, tau);
-            let d = self.torque_derivatives(q, qd, &qdd);
-            let minv = self.inverse_inertia(q);
-            let product = |x: &[[f64; N]; N]| {
-                minv.map(|row| {
-                    let mut out = [0.0; N];
-                    for (m, xk) in row.iter().zip(x) {
-                        for (o, v) in out.iter_mut().zip(xk) {
-                            *o -= m * v;
-                        }
-                    }
-                    out
-                })
-            };
-            let (dq, dqd) = (product(&d.dq), product(&d.dqd));
-            return symdyn_runtime::ForwardDerivatives { dq, dqd, inverse_inertia: minv };
-        };
         let mut out = [[[0.0; N]; N]; 3];
-        self.run_forward(tape, q, qd, tau, out.as_flattened_mut().as_flattened_mut());
+        let flat = out.as_flattened_mut().as_flattened_mut();
+        let tape = match &self.forward_derivatives {
+            ForwardDerivativesTape::Unrolled(tape) => tape,
+            ForwardDerivativesTape::Composed(parts) => {
+                self.run_forward(parts, q, qd, tau, flat);
+                let [dq, dqd, minv] = out;
+                let product = |x: &[[f64; N]; N]| {
+                    minv.map(|row| {
+                        let mut out = [0.0; N];
+                        for (m, xk) in row.iter().zip(x) {
+                            for (o, v) in out.iter_mut().zip(xk) {
+                                *o -= m * v;
+                            }
+                        }
+                        out
+                    })
+                };
+                let (dq, dqd) = (product(&dq), product(&dqd));
+                return symdyn_runtime::ForwardDerivatives { dq, dqd, inverse_inertia: minv };
+            }
+        };
+        self.run_forward(tape, q, qd, tau, flat);
         let [dq, dqd, inverse_inertia] = out;
         symdyn_runtime::ForwardDerivatives { dq, dqd, inverse_inertia }
     }

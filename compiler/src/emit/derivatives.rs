@@ -7,11 +7,13 @@
 //! model gives) makes its reciprocal NaN, so the results are NaN — never a trap or a panic.
 //!
 //! `forward_derivatives` is unrolled up to [`UNROLLED_FORWARD_DERIVATIVES`] operations
-//! (the fixed-base HyQ: 2.8 k); past it (the floating HyQ: 31 k; a humanoid's 38 velocities: 183 k, 8 MB of
-//! source that takes many minutes to build) it is written as what it is — `forward_dynamics`,
-//! `torque_derivatives` there and `inverse_inertia` of the crate, and the two products
-//! `−M⁻¹ ∂τ` as loops over arrays — the same values in `2 N³` more operations than the
-//! unrolled DAG shares, and a few lines of source.
+//! (the fixed-base HyQ: 2.8 k); past it (the floating HyQ: 40 k; a humanoid's 36
+//! velocities: 265 k, megabytes of source that take many minutes to build) it is one
+//! program for `∂τ` at the accelerations and `M⁻¹` (the trigonometry, `M` and its factors
+//! shared), and the two products `−M⁻¹ ∂τ` as loops over arrays: `2 n³` operations, a few
+//! lines of source. (A solve through the sparse factors instead, `2 nnz(L) + n` row
+//! operations, halves the Atlas's operations there but ran 10–20 % slower: short rows of
+//! dependent updates against the dense product's streaming multiply-adds.)
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -88,22 +90,29 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
             let mut emitted = function::emit(&d.arena, f, Dims::of(d), &d.angles, style);
             let k = f.cost.unwrap_or_default();
             if f.name == "forward_derivatives" && composes_forward_derivatives(c) {
-                let parts = ["forward_dynamics", "torque_derivatives", "inverse_inertia"]
-                    .map(|name| count_ops(&d.arena, &c.roots(name)));
+                let roots = c.roots("forward_derivatives_parts");
+                let parts = count_ops(&d.arena, &roots);
                 let n = d.dof();
                 let products = 2 * n * n * n;
-                let total = OpCount {
-                    mul: parts.iter().map(|p| p.mul).sum::<usize>() + products,
-                    add: parts.iter().map(|p| p.add).sum::<usize>() + products,
-                    div: parts.iter().map(|p| p.div).sum(),
-                    trig: parts.iter().map(|p| p.trig).sum(),
-                };
+                let total =
+                    OpCount { mul: parts.mul + products, add: parts.add + products, ..parts };
                 emitted.doc = format!(
-                    "`(∂qdd/∂q, ∂qdd/∂qd, ∂qdd/∂tau = M⁻¹)` of `forward_dynamics` at `(q, qd, tau)`:\n`−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives. Unrolled it would be\n{} operations, past symdyn's {UNROLLED_FORWARD_DERIVATIVES}: it calls `forward_dynamics`, `torque_derivatives`\nand `inverse_inertia` and forms the two products by loops.\n\nCost: {}.",
+                    "`(∂qdd/∂q, ∂qdd/∂qd, ∂qdd/∂tau = M⁻¹)` of `forward_dynamics` at `(q, qd, tau)`:\n`−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives. Unrolled it would be\n{} operations, past symdyn's {UNROLLED_FORWARD_DERIVATIVES}: one program gives `∂τ/∂q` and `∂τ/∂qd` at\nthe accelerations and `M⁻¹` (the trigonometry, `M` and its factors shared), and loops\nform the two products.\n\nCost: {}.",
                     k.mul + k.add,
                     cost(total)
                 );
-                emitted.body = composed(style);
+                let spec = Spec {
+                    name: f.name,
+                    doc: String::new(),
+                    inputs: f.inputs,
+                    roots,
+                    shape: f.shape,
+                    extra: Extra::default(),
+                    family: f.family,
+                    cost: None,
+                };
+                let program = function::emit(&d.arena, &spec, Dims::of(d), &d.angles, style);
+                emitted.body = composed(program.body, style);
                 emitted.cost = Some(total);
             }
             Item::Function(emitted)
@@ -118,23 +127,12 @@ pub(crate) fn composes_forward_derivatives(c: &Compiled) -> bool {
     k.mul + k.add > UNROLLED_FORWARD_DERIVATIVES
 }
 
-/// `forward_derivatives` from the crate's own functions and two loop products (no indexing:
-/// rows and columns are zipped).
-fn composed(style: Style) -> TokenStream {
-    let call = |name: &str| {
-        let id = super::item::ident(name);
-        match style {
-            Style::Crate => quote!(#id),
-            Style::Derive => quote!(Self::#id),
-        }
-    };
-    let (fd, td, minv) =
-        (call("forward_dynamics"), call("torque_derivatives"), call("inverse_inertia"));
+/// `forward_derivatives` from `program` (`(∂τ/∂q, ∂τ/∂qd)` at the accelerations, and
+/// `M⁻¹`) and two loop products (no indexing: rows and columns are zipped).
+fn composed(program: TokenStream, style: Style) -> TokenStream {
     let dof = super::item::Len::Dof.tokens(style);
     quote! {
-        let qdd = #fd(q, qd, tau);
-        let (dq, dqd) = #td(q, qd, &qdd);
-        let minv = #minv(q);
+        let (dq, dqd, minv) = { #program };
         // −M⁻¹ x, row by row: out_i = −Σ_k minv_ik x_k.
         let product = |x: &[[f64; #dof]; #dof]| {
             minv.map(|row| {

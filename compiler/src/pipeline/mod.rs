@@ -158,6 +158,9 @@ impl Compiled {
             "forward_dynamics" => fwd.forward_dynamics.clone(),
             "inverse_inertia" => flat(&fwd.inverse_inertia),
             "forward_derivatives" => fwd.forward_derivatives.iter().flat_map(|m| flat(m)).collect(),
+            "forward_derivatives_parts" => {
+                fwd.forward_derivatives_parts.iter().flat_map(|m| flat(m)).collect()
+            }
             "floating_torque" => self.floating_torque.clone().unwrap_or_default(),
             _ => Vec::new(),
         }

@@ -164,6 +164,11 @@ pub struct ForwardProgram {
     /// `(∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)` at `(q, q̇, τ)`: `−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂q̇` at the
     /// accelerations forward dynamics gives, and the inverse from the same factors.
     pub forward_derivatives: [Vec<Vec<ExprId>>; 3],
+    /// `forward_derivatives` before its two products: `(∂τ/∂q, ∂τ/∂q̇)` at the
+    /// accelerations forward dynamics gives, and `M⁻¹` — one program sharing the
+    /// trigonometry, `M` and its factors, for a model too large to unroll the products
+    /// (`2 n³` operations), which it forms by loops.
+    pub forward_derivatives_parts: [Vec<Vec<ExprId>>; 3],
 }
 
 impl ForwardProgram {
@@ -225,11 +230,13 @@ impl ForwardProgram {
                 })
                 .collect()
         };
+        let parts = [dq.clone(), torque_dqd.to_vec(), inverse_inertia.clone()];
         let dq = product(ar, &dq);
         let dqd = product(ar, torque_dqd);
         ForwardProgram {
             forward_dynamics,
             forward_derivatives: [dq, dqd, inverse_inertia.clone()],
+            forward_derivatives_parts: parts,
             inverse_inertia,
         }
     }
