@@ -466,3 +466,22 @@ fn a_floating_bases_friction_columns_are_the_motors_friction() {
     assert!(moving > 400, "the motors' friction was exercised: {moving}");
     assert_eq!((FloatingPuma::NQ, FloatingPuma::DOF), (13, 12));
 }
+
+/// The runtime's adapters give a floating base Pinocchio's Coriolis matrix, as the emitted
+/// one is (from `∂τ/∂qd` and `M` by `coriolis_matrix_from`): `FiniteDifferences` from
+/// differences of `coriolis`, `WithParameters` from `torque_with_derivatives` — not
+/// `½ ∂(C qd)/∂qd`, which misses `½ M[:, 0..6] (v_b×)` by the size of the base's rates.
+#[test]
+fn the_adapters_give_a_floating_base_the_emitted_coriolis_matrix() {
+    let robot = robot("external/hyq.urdf");
+    let differences = FiniteDifferences::new(Hyq);
+    let with = symdyn_runtime::WithParameters::new(Hyq, Hyq::BASE_VALUES);
+    let flat = |m: &[[f64; 18]]| m.iter().flatten().copied().collect::<Vec<_>>();
+    let mut rng = ChaCha8Rng::seed_from_u64(31);
+    for _ in 0..50 {
+        let (q, qd, _) = state::<18, 19>(&robot, &mut rng);
+        let c = flat(&Hyq.coriolis_matrix(&q, &qd));
+        close("FiniteDifferences C", &flat(&differences.coriolis_matrix(&q, &qd)), &c, 1e-6);
+        close("WithParameters C", &flat(&with.coriolis_matrix(&q, &qd)), &c, 1e-10);
+    }
+}

@@ -7,9 +7,8 @@ use super::{Derivatives, Dynamics, ForwardDerivatives, Kinematics, TorqueDerivat
 /// `1e-6·max(1, |x|)`: about 1e-8 relative, not exact): `torque_derivatives` differences
 /// `torque` (in `q` along the model's `integrate`: the tangent space of a floating base),
 /// `coriolis_matrix` differences `inertia` (the Christoffel sums of `∂M/∂q`; on a floating
-/// base `½ ∂(C qd)/∂qd`, differences of `coriolis`: `C qd` right, but not the
-/// skew-symmetric `Ṁ − 2C` of a generated model's, which needs the bodies), and `forward_derivatives` is `−M⁻¹`
-/// times those at the forward dynamics' accelerations.
+/// base differences of `coriolis` in `qd`, made Pinocchio's by [`coriolis_matrix_from`]),
+/// and `forward_derivatives` is `−M⁻¹` times those at the forward dynamics' accelerations.
 ///
 /// Every [`Dynamics`] and [`Kinematics`] function is the wrapped model's own. Nothing
 /// allocates and nothing panics.
@@ -148,7 +147,8 @@ impl<const N: usize, const NQ: usize, M: Dynamics<N, NQ>> Derivatives<N, NQ>
     fn coriolis_matrix(&self, q: &[f64; NQ], qd: &[f64; N]) -> [[f64; N]; N] {
         let mut c = [[0.0; N]; N];
         if NQ != N {
-            // A floating base's velocity is a quasi-velocity: C = ½ ∂(C qd)/∂qd.
+            // A floating base's velocity is a quasi-velocity: from ∂(C qd)/∂qd and M.
+            let mut dqd = [[0.0; N]; N];
             for j in 0..N {
                 let h = step(qd[j]);
                 let (mut a, mut b) = (*qd, *qd);
@@ -156,10 +156,10 @@ impl<const N: usize, const NQ: usize, M: Dynamics<N, NQ>> Derivatives<N, NQ>
                 b[j] -= h;
                 let (ca, cb) = (self.model.coriolis(q, &a), self.model.coriolis(q, &b));
                 for i in 0..N {
-                    c[i][j] = 0.5 * (ca[i] - cb[i]) / (2.0 * h);
+                    dqd[i][j] = (ca[i] - cb[i]) / (2.0 * h);
                 }
             }
-            return c;
+            return super::coriolis_matrix_from::<N, NQ>(&dqd, || self.model.inertia(q), qd);
         }
         let mut dm = [[[0.0; N]; N]; N];
         for (k, d) in dm.iter_mut().enumerate() {

@@ -13,7 +13,7 @@ mod generated;
 mod kinematics;
 mod parameters;
 
-pub use derivatives::{Derivatives, ForwardDerivatives, TorqueDerivatives};
+pub use derivatives::{Derivatives, ForwardDerivatives, TorqueDerivatives, coriolis_matrix_from};
 pub use dynamics::Dynamics;
 pub use finite_differences::FiniteDifferences;
 pub use kinematics::Kinematics;

@@ -47,9 +47,9 @@ pub trait Parameterised<const N: usize, const P: usize, const NQ: usize = N> {
 ///
 /// and `torque_derivatives` one call of `torque_with_derivatives`, `coriolis_matrix` one
 /// (`C = ½ ∂τ/∂qd`, exact: the torque's velocity part is a quadratic form whose
-/// Christoffel symbols are symmetric; on a floating base `C qd` is right but `Ṁ − 2C` is
-/// not skew-symmetric, as it is for the generated model's), `forward_derivatives` one plus the forward dynamics
-/// and `M⁻¹`.
+/// Christoffel symbols are symmetric; on a floating base plus `inertia` for Pinocchio's
+/// form, [`coriolis_matrix_from`](crate::coriolis_matrix_from)), `forward_derivatives` one
+/// plus the forward dynamics and `M⁻¹`.
 ///
 /// `jacobian0` and `fkine` are the wrapped model's: kinematics do not depend on inertial
 /// parameters. Nothing allocates and nothing panics.
@@ -158,10 +158,11 @@ where
         self.model.torque_with_derivatives(&self.rigid(), q, qd, qdd)
     }
 
-    /// `½ ∂τ/∂qd` (at any acceleration: `τ` is affine in it).
+    /// From `∂τ/∂qd` (at any acceleration: `τ` is affine in it), and on a floating base
+    /// `inertia` ([`coriolis_matrix_from`](crate::coriolis_matrix_from)).
     fn coriolis_matrix(&self, q: &[f64; NQ], qd: &[f64; N]) -> [[f64; N]; N] {
         let d = self.model.torque_with_derivatives(&self.rigid(), q, qd, &[0.0; N]);
-        d.dqd.map(|row| row.map(|x| 0.5 * x))
+        super::coriolis_matrix_from::<N, NQ>(&d.dqd, || self.inertia(q), qd)
     }
 
     fn forward_derivatives(
