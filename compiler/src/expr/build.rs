@@ -175,12 +175,19 @@ impl Arena {
     }
 }
 
-/// `(sin x, cos x)`, exact (0, ±1) when `x` is a multiple of 90° to within 1e-9 rad (URDF
-/// files write π/2 as `1.57079632679`, 4.9e-12 rad short).
+/// How far (rad) an angle may be from a multiple of 90° and still count as one: URDF files
+/// write π/2 as `1.57079632679` (4.9e-12 rad short), which is meant as a right angle; a
+/// nine-digit `3.141592654` (4.1e-10 rad long, the bravo7's) is not snapped, since its
+/// rounding would move the torques by 2e-9 relative from what the file says (and from
+/// Pinocchio, which takes it literally).
+pub(crate) const RIGHT_ANGLE_TOLERANCE: f64 = 1e-10;
+
+/// `(sin x, cos x)`, exact (0, ±1) when `x` is a multiple of 90° to within
+/// [`RIGHT_ANGLE_TOLERANCE`].
 pub(crate) fn exact_sin_cos(x: f64) -> (f64, f64) {
     let k = x / std::f64::consts::FRAC_PI_2;
     let r = k.round();
-    if (k - r).abs() < 1e-9 / std::f64::consts::FRAC_PI_2 {
+    if (k - r).abs() < RIGHT_ANGLE_TOLERANCE / std::f64::consts::FRAC_PI_2 {
         match (r as i64).rem_euclid(4) {
             0 => (0.0, 1.0),
             1 => (1.0, 0.0),
@@ -306,5 +313,18 @@ mod tests {
         }
         assert!(a.check().is_err());
         assert!(a.len() <= 10);
+    }
+
+    /// The right angles URDF files write to ten or eleven digits are right angles; nine
+    /// digits are taken as written.
+    #[test]
+    #[allow(clippy::approx_constant)] // the digits model files write, on purpose
+    fn right_angles_are_exact_to_their_tolerance() {
+        assert_eq!(super::exact_sin_cos(1.57079632679), (1.0, 0.0));
+        assert_eq!(super::exact_sin_cos(-4.71238898038), (1.0, 0.0));
+        assert_eq!(super::exact_sin_cos(-1.53106e-11), (0.0, 1.0));
+        for x in [3.141592654, -1.570796327, 1.5707963259] {
+            assert_eq!(super::exact_sin_cos(x), x.sin_cos(), "{x}");
+        }
     }
 }

@@ -1,14 +1,14 @@
 //! Elementary transforms shared by the front ends, with exact trigonometry at right angles.
 //!
 //! `cos(pi/2)` in floating point is 6e-17, not 0. Model files write `"90 deg"` and mean a
-//! right angle, so rotations by a multiple of 90° (to 1e-9 rad) are built from exact 0/±1:
+//! right angle, so rotations by a multiple of 90° (to 1e-10 rad) are built from exact 0/±1:
 //! structural zeros stay zeros all the way into the symbolic engine.
 
 use nalgebra::{Matrix3, Rotation3, Translation3, Vector3};
 
 use crate::model::Pose;
 
-/// `(sin x, cos x)`, exact when `x` is a multiple of 90° to within 1e-9 rad.
+/// `(sin x, cos x)`, exact when `x` is a multiple of 90° to within 1e-10 rad.
 pub(crate) use crate::expr::exact_sin_cos as sin_cos;
 
 fn rot(m: Matrix3<f64>) -> Pose {
