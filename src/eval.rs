@@ -82,15 +82,20 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
             "a \"tau\" (or --tau) asks for forward dynamics, which only --json prints: add --json",
         ));
     }
+    // The family and the mass distribution are in the JSON only.
     let evaluate = |q: &[f64], qd: &[f64], qdd: &[f64], tau: Option<&[f64]>| match &symbolic {
         Some(s) => Ok((
             s.evaluate(q, qd, qdd)?,
-            if args.json { Some(s.family(q, qd, qdd, tau)?) } else { None },
+            if args.json { Some((s.family(q, qd, qdd, tau)?, s.mass(q, qd)?)) } else { None },
             s.floating_torque(q, qd, qdd)?,
         )),
         None => Ok((
             numeric.evaluate(q, qd, qdd)?,
-            if args.json { Some(numeric.family(q, qd, qdd, tau)?) } else { None },
+            if args.json {
+                Some((numeric.family(q, qd, qdd, tau)?, numeric.mass(q, qd)?))
+            } else {
+                None
+            },
             numeric.floating_torque(q, qd, qdd)?,
         )),
     };
@@ -118,7 +123,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         let json: Vec<EvaluationRecord> = results
             .iter()
             .filter_map(|(e, f, id)| {
-                f.as_ref().map(|f| EvaluationRecord::new(&robot, e, f, id.as_ref()))
+                f.as_ref().map(|(f, m)| EvaluationRecord::new(&robot, e, f, id.as_ref(), m))
             })
             .collect();
         serde_json::to_writer(&mut out, &json).map_err(std::io::Error::from)?;

@@ -104,6 +104,10 @@ def check_engine(label, path, tool, engine, extra, floating=True):
         pin.updateFramePlacements(model, data)
         T = data.oMf[fid].homogeneous.copy()
         J = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)[:, p]
+        com = pin.centerOfMass(model, data, q).copy()
+        Jcom = pin.jacobianCenterOfMass(model, data, q)[:, p]
+        kinetic = pin.computeKineticEnergy(model, data, q, v)
+        potential = pin.computePotentialEnergy(model, data, q)
         # A massless base link with one joint on it (rbd-benchmarks' iiwa, floating: its
         # "world" link) makes the base's rotation and that joint's one motion of one body:
         # M is singular and forward dynamics, M⁻¹ and their derivatives do not exist.
@@ -126,10 +130,16 @@ def check_engine(label, path, tool, engine, extra, floating=True):
             ("coriolis_matrix", mat(cm), r["coriolis_matrix"], 1e-6),
             ("fkine", T, r["fkine"], 1e-9),
             ("jacobian0", J, r["jacobian0"], 1e-9),
+            ("com", com, r["com"], 1e-9),
+            ("com_jacobian", Jcom, r["com_jacobian"], 1e-9),
+            ("kinetic_energy", kinetic, r["kinetic_energy"], 1e-9),
+            ("potential_energy", potential, r["potential_energy"], 1e-9),
         ]:
             if name in skip:
                 continue
             x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float).reshape(np.shape(x))
+            if x.ndim == 0:
+                x, y = x.reshape(1), y.reshape(1)
             err = np.max(np.abs(x - y)) / max(1.0, np.max(np.abs(x)))
             if err > tol and "-v" in sys.argv:
                 print(f"{label} {name}: {err:.2e}\n{x}\n{y}")

@@ -277,7 +277,7 @@ fn concrete_ty(ty: &Ty, sizes: Sizes) -> TokenStream {
             let m = m.iter().map(|t| concrete_ty(t, sizes));
             quote!((#(#m),*))
         }
-        Ty::Named(_) => ty.tokens(Style::Crate),
+        Ty::Named(_) | Ty::Scalar => ty.tokens(Style::Crate),
     }
 }
 

@@ -62,7 +62,7 @@ pub use model::{
     Angle, Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits,
     Mimic, Motor, Pose, Robot,
 };
-pub use numeric::{Evaluation, Family, Forward, NumericEngine, StateError};
+pub use numeric::{Evaluation, Family, Forward, MassProperties, NumericEngine, StateError};
 pub use package_dir::{Target, target, valid_package_name, write_crate};
 pub use pipeline::{CompileError, CompileOptions, Compiled, Dags, FAMILY};
 pub use record::EvaluationRecord;

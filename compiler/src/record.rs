@@ -4,7 +4,7 @@
 use nalgebra::DMatrix;
 use serde::Serialize;
 
-use crate::{Evaluation, Family, Robot};
+use crate::{Evaluation, Family, MassProperties, Robot};
 
 /// One state's results as rows of numbers: every dynamic quantity, the derivative family,
 /// and forward dynamics where a torque was given (`None` otherwise, left out of the JSON).
@@ -54,6 +54,14 @@ pub struct EvaluationRecord {
     /// of `qdd` (RobCoGen's `id`); floating models only.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub floating_torque: Option<Vec<f64>>,
+    /// The centre of mass of the moving bodies in the world.
+    pub com: Vec<f64>,
+    /// Its Jacobian, 3 rows (`com_velocity = J q̇`).
+    pub com_jacobian: Vec<Vec<f64>>,
+    /// `½ q̇ᵀ M q̇`, armature included.
+    pub kinetic_energy: f64,
+    /// `−m gᵀ com`.
+    pub potential_energy: f64,
 }
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
@@ -67,6 +75,7 @@ impl EvaluationRecord {
         e: &Evaluation,
         f: &Family,
         floating_torque: Option<&nalgebra::DVector<f64>>,
+        mass: &MassProperties,
     ) -> EvaluationRecord {
         let name = |i: usize| robot.joints[i].name.clone();
         EvaluationRecord {
@@ -93,6 +102,10 @@ impl EvaluationRecord {
             jacobian0: rows(&e.jacobian0),
             fkine: e.fkine.row_iter().map(|r| r.iter().copied().collect()).collect(),
             floating_torque: floating_torque.map(|t| t.iter().copied().collect()),
+            com: mass.com.iter().copied().collect(),
+            com_jacobian: rows(&mass.com_jacobian),
+            kinetic_energy: mass.kinetic_energy,
+            potential_energy: mass.potential_energy,
         }
     }
 }

@@ -256,6 +256,198 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     ]
 }
 
+/// The total mass of the moving bodies (a floating base's own included), kg.
+#[rustfmt::skip]
+pub const TOTAL_MASS: f64 = 14.0;
+
+/// The centre of mass of the moving bodies (a floating base's own included) in the
+/// world, m (Pinocchio's `centerOfMass`).
+///
+/// Cost: 24 multiplications, 25 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn com(q: &[f64; DOF]) -> [f64; 3] {
+    let [q1, q2, q3] = *q;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = 0.2 + q2;
+    let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+    let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+    let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+    let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+    let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+    let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+    [
+        fma(
+            0.14285714285714285,
+            fma(-0.25, x1, fma(q3, x1, x4)),
+            fma(
+                0.2857142857142857,
+                x4 + fma(-0.1, x1, -0.0030680319998503225),
+                0.051883373714542304,
+            ),
+        ),
+        fma(
+            0.14285714285714285,
+            fma(-0.25, x2, fma(q3, x2, x5)),
+            fma(
+                0.2857142857142857,
+                x5 + fma(-0.1, x2, -0.00465687778422597),
+                -0.12226893334438739,
+            ),
+        ),
+        fma(
+            0.14285714285714285,
+            fma(-0.25, x3, fma(q3, x3, x6)),
+            fma(
+                0.2857142857142857,
+                x6 + fma(-0.1, x3, 0.049688033458275216),
+                0.3708937716427575,
+            ),
+        ),
+    ]
+}
+
+/// The centre of mass's Jacobian, 3 × `DOF`: `com_velocity(q, qd) = J qd` (Pinocchio's
+/// `jacobianCenterOfMass`; a floating base's columns along `integrate`).
+///
+/// Cost: 27 multiplications, 12 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn com_jacobian(q: &[f64; DOF]) -> [[f64; DOF]; 3] {
+    let [q1, _, q3] = *q;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = fma(0.8616988840021007, s1, 0.5036962429566972 * c1);
+    let x1 = fma(-0.49750208263901285, s1, 0.862448301923633 * c1);
+    let x2 = fma(-0.09983341664682815, s1, 0.04972948160146045 * c1);
+    [
+        [
+            fma(0.02857142857142857, x0, 0.14285714285714285 * fma(-q3, x0, 0.25 * x0)),
+            -0.026297417141574186,
+            0.14285714285714285 * fma(0.8616988840021007, c1, -(0.5036962429566972 * s1)),
+        ],
+        [
+            fma(
+                -0.02857142857142857,
+                x1,
+                0.14285714285714285 * fma(q3, x1, -(0.25 * x1)),
+            ),
+            -0.039916095293365456,
+            0.14285714285714285 * fma(0.49750208263901285, c1, 0.862448301923633 * s1),
+        ],
+        [
+            fma(
+                -0.02857142857142857,
+                x2,
+                0.14285714285714285 * fma(q3, x2, -(0.25 * x2)),
+            ),
+            0.425897429642359,
+            0.14285714285714285 * fma(0.09983341664682815, c1, 0.04972948160146045 * s1),
+        ],
+    ]
+}
+
+/// The centre of mass's velocity in the world, m/s.
+///
+/// Cost: 36 multiplications, 18 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn com_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 3] {
+    let [q1, _, q3] = *q;
+    let [qd1, qd2, qd3] = *qd;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = fma(0.8616988840021007, s1, 0.5036962429566972 * c1);
+    let x1 = fma(-0.49750208263901285, s1, 0.862448301923633 * c1);
+    let x2 = fma(-0.09983341664682815, s1, 0.04972948160146045 * c1);
+    [
+        fma(
+            qd3,
+            0.14285714285714285
+                * fma(0.8616988840021007, c1, -(0.5036962429566972 * s1)),
+            fma(
+                qd1,
+                fma(
+                    0.02857142857142857,
+                    x0,
+                    0.14285714285714285 * fma(-q3, x0, 0.25 * x0),
+                ),
+                -(0.026297417141574186 * qd2),
+            ),
+        ),
+        fma(
+            qd3,
+            0.14285714285714285 * fma(0.49750208263901285, c1, 0.862448301923633 * s1),
+            fma(
+                qd1,
+                fma(
+                    -0.02857142857142857,
+                    x1,
+                    0.14285714285714285 * fma(q3, x1, -(0.25 * x1)),
+                ),
+                -(0.039916095293365456 * qd2),
+            ),
+        ),
+        fma(
+            qd3,
+            0.14285714285714285 * fma(0.09983341664682815, c1, 0.04972948160146045 * s1),
+            fma(
+                qd1,
+                fma(
+                    -0.02857142857142857,
+                    x2,
+                    0.14285714285714285 * fma(q3, x2, -(0.25 * x2)),
+                ),
+                0.425897429642359 * qd2,
+            ),
+        ),
+    ]
+}
+
+/// The kinetic energy `½ qdᵀ M(q) qd`, J, the motors' rotors (armature) included.
+///
+/// Cost: 9 multiplications, 7 additions, 0 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
+    let [_, _, q3] = *q;
+    let [qd1, qd2, qd3] = *qd;
+    0.5
+        * fma(
+            qd3,
+            8.4 * qd3,
+            fma(
+                qd1,
+                qd1
+                    * (0.96
+                        + (0.04
+                            + (0.08000000000000002 + (fma(2.0, q3 * q3, 0.165) - q3)))),
+                qd2 * (34.8 * qd2),
+            ),
+        )
+}
+
+/// The potential energy `−m gᵀ com(q)`, J (zero with the centre of mass at the
+/// world's origin; Pinocchio's `computePotentialEnergy`).
+///
+/// Cost: 9 multiplications, 9 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn potential_energy(q: &[f64; DOF]) -> f64 {
+    let [q1, q2, q3] = *q;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+    let x1 = fma(0.9937606691655043, 0.2 + q2, 0.7981282007496513);
+    137.34
+        * fma(
+            0.14285714285714285,
+            fma(-0.25, x0, fma(q3, x0, x1)),
+            fma(
+                0.2857142857142857,
+                x1 + fma(-0.1, x0, 0.049688033458275216),
+                0.3708937716427575,
+            ),
+        )
+}
+
 /// `a + b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
@@ -342,11 +534,11 @@ pub fn torque_lanes<const L: usize>(
     let t158 = lane_mul([28.8; L], qdd2);
     let t159 = lane_fma([6.0; L], t61, t158);
     let t161 = lane_fma([6.4; L], qdd3, t120);
-    let t370 = lane_mul([1.245; L], qdd1);
-    let t371 = lane_fma(lane_neg([0.4; L]), t43, t370);
-    let t372 = lane_fma(lane_neg([0.5; L]), t109, t133);
-    let t373 = lane_add(t371, t372);
-    [t373, t159, t161]
+    let t498 = lane_mul([1.245; L], qdd1);
+    let t499 = lane_fma(lane_neg([0.4; L]), t43, t498);
+    let t500 = lane_fma(lane_neg([0.5; L]), t109, t133);
+    let t501 = lane_add(t499, t500);
+    [t501, t159, t161]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -1058,6 +1250,44 @@ pub mod na {
     pub fn fkine(q: &SVector<f64, DOF>) -> SMatrix<f64, 4, 4> {
         let r = super::fkine(&(*q).into());
         SMatrix::<f64, 4, 4>::from(r).transpose()
+    }
+
+    /// [`com`](super::com) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn com(q: &SVector<f64, DOF>) -> SVector<f64, 3> {
+        let r = super::com(&(*q).into());
+        SVector::from(r)
+    }
+
+    /// [`com_jacobian`](super::com_jacobian) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn com_jacobian(q: &SVector<f64, DOF>) -> SMatrix<f64, 3, DOF> {
+        let r = super::com_jacobian(&(*q).into());
+        SMatrix::<f64, DOF, 3>::from(r).transpose()
+    }
+
+    /// [`com_velocity`](super::com_velocity) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn com_velocity(q: &SVector<f64, DOF>, qd: &SVector<f64, DOF>) -> SVector<f64, 3> {
+        let r = super::com_velocity(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+
+    /// [`kinetic_energy`](super::kinetic_energy) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn kinetic_energy(q: &SVector<f64, DOF>, qd: &SVector<f64, DOF>) -> f64 {
+        super::kinetic_energy(&(*q).into(), &(*qd).into())
+    }
+
+    /// [`potential_energy`](super::potential_energy) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn potential_energy(q: &SVector<f64, DOF>) -> f64 {
+        super::potential_energy(&(*q).into())
     }
 
     /// [`regressor`](super::regressor) with nalgebra types.

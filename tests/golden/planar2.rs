@@ -189,6 +189,119 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     ]
 }
 
+/// The total mass of the moving bodies (a floating base's own included), kg.
+#[rustfmt::skip]
+pub const TOTAL_MASS: f64 = 3.0;
+
+/// The centre of mass of the moving bodies (a floating base's own included) in the
+/// world, m (Pinocchio's `centerOfMass`).
+///
+/// Cost: 10 multiplications, 6 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn com(q: &[f64; DOF]) -> [f64; 3] {
+    let [q1, q2] = *q;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    [
+        fma(
+            0.3333333333333333,
+            c1,
+            0.3333333333333333 * fma(0.5, fma(c1, c2, -(s1 * s2)), c1),
+        ),
+        fma(
+            0.3333333333333333,
+            s1,
+            0.3333333333333333 * fma(0.5, fma(c1, s2, s1 * c2), s1),
+        ),
+        0.0,
+    ]
+}
+
+/// The centre of mass's Jacobian, 3 × `DOF`: `com_velocity(q, qd) = J qd` (Pinocchio's
+/// `jacobianCenterOfMass`; a floating base's columns along `integrate`).
+///
+/// Cost: 12 multiplications, 6 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn com_jacobian(q: &[f64; DOF]) -> [[f64; DOF]; 3] {
+    let [q1, q2] = *q;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = fma(c1, c2, -(s1 * s2));
+    let x1 = fma(c1, s2, s1 * c2);
+    [
+        [
+            -fma(0.3333333333333333, s1, 0.3333333333333333 * fma(0.5, x1, s1)),
+            -(0.16666666666666666 * x1),
+        ],
+        [
+            fma(0.3333333333333333, c1, 0.3333333333333333 * fma(0.5, x0, c1)),
+            0.16666666666666666 * x0,
+        ],
+        [0.0, 0.0],
+    ]
+}
+
+/// The centre of mass's velocity in the world, m/s.
+///
+/// Cost: 16 multiplications, 8 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn com_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 3] {
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = fma(c1, c2, -(s1 * s2));
+    let x1 = fma(c1, s2, s1 * c2);
+    [
+        -fma(
+            qd1,
+            fma(0.3333333333333333, s1, 0.3333333333333333 * fma(0.5, x1, s1)),
+            qd2 * (0.16666666666666666 * x1),
+        ),
+        fma(
+            qd1,
+            fma(0.3333333333333333, c1, 0.3333333333333333 * fma(0.5, x0, c1)),
+            qd2 * (0.16666666666666666 * x0),
+        ),
+        0.0,
+    ]
+}
+
+/// The kinetic energy `½ qdᵀ M(q) qd`, J, the motors' rotors (armature) included.
+///
+/// Cost: 8 multiplications, 6 additions, 1 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
+    let [_, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let ([_], [c2]) = trig::sin_cos_array([q2]);
+    let x0 = fma(0.5, c2, 0.3333333333333333);
+    0.5
+        * fma(
+            qd1,
+            fma(qd1, 0.6666666666666666 + (1.3333333333333333 + c2), qd2 * x0),
+            qd2 * fma(qd1, x0, 0.3333333333333333 * qd2),
+        )
+}
+
+/// The potential energy `−m gᵀ com(q)`, J (zero with the centre of mass at the
+/// world's origin; Pinocchio's `computePotentialEnergy`).
+///
+/// Cost: 6 multiplications, 3 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn potential_energy(q: &[f64; DOF]) -> f64 {
+    let [q1, q2] = *q;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    29.43
+        * fma(
+            0.3333333333333333,
+            s1,
+            0.3333333333333333 * fma(0.5, fma(c1, s2, s1 * c2), s1),
+        )
+}
+
 /// `a + b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
@@ -267,13 +380,13 @@ pub fn torque_lanes<const L: usize>(
     let t47 = lane_mul([0.5; L], t34);
     let t52 = lane_mul([0.5; L], t41);
     let t53 = lane_fma([0.3333333333333333; L], t34, t52);
-    let t161 = lane_mul([1.6666666666666665; L], qdd1);
-    let t162 = lane_fma([19.62; L], c1, t161);
-    let t165 = lane_mul(c2, t47);
-    let t166 = lane_fma(lane_neg(s2), t45, t165);
-    let t167 = lane_add(t53, t166);
-    let t168 = lane_add(t162, t167);
-    [t168, t53]
+    let t208 = lane_mul([1.6666666666666665; L], qdd1);
+    let t209 = lane_fma([19.62; L], c1, t208);
+    let t212 = lane_mul(c2, t47);
+    let t213 = lane_fma(lane_neg(s2), t45, t212);
+    let t214 = lane_add(t53, t213);
+    let t215 = lane_add(t209, t214);
+    [t215, t53]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -289,8 +402,8 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t70 = lane_mul(c2, t19);
     let t71 = lane_fma(lane_neg(s2), t18, t70);
     let t72 = lane_mul([0.5; L], t71);
-    let t169 = lane_fma([19.62; L], c1, t72);
-    [t169, t72]
+    let t216 = lane_fma([19.62; L], c1, t72);
+    [t216, t72]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -894,6 +1007,44 @@ pub mod na {
     pub fn fkine(q: &SVector<f64, DOF>) -> SMatrix<f64, 4, 4> {
         let r = super::fkine(&(*q).into());
         SMatrix::<f64, 4, 4>::from(r).transpose()
+    }
+
+    /// [`com`](super::com) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn com(q: &SVector<f64, DOF>) -> SVector<f64, 3> {
+        let r = super::com(&(*q).into());
+        SVector::from(r)
+    }
+
+    /// [`com_jacobian`](super::com_jacobian) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn com_jacobian(q: &SVector<f64, DOF>) -> SMatrix<f64, 3, DOF> {
+        let r = super::com_jacobian(&(*q).into());
+        SMatrix::<f64, DOF, 3>::from(r).transpose()
+    }
+
+    /// [`com_velocity`](super::com_velocity) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn com_velocity(q: &SVector<f64, DOF>, qd: &SVector<f64, DOF>) -> SVector<f64, 3> {
+        let r = super::com_velocity(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+
+    /// [`kinetic_energy`](super::kinetic_energy) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn kinetic_energy(q: &SVector<f64, DOF>, qd: &SVector<f64, DOF>) -> f64 {
+        super::kinetic_energy(&(*q).into(), &(*qd).into())
+    }
+
+    /// [`potential_energy`](super::potential_energy) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn potential_energy(q: &SVector<f64, DOF>) -> f64 {
+        super::potential_energy(&(*q).into())
     }
 
     /// [`regressor`](super::regressor) with nalgebra types.

@@ -27,6 +27,12 @@ pub(crate) enum Shape {
     Regressor(usize),
     /// A tuple of `k` matrices `[[f64; DOF]; DOF]`, the roots of each in turn.
     Squares(usize),
+    /// `[f64; 3]`, a point or a linear velocity.
+    Point,
+    /// `[[f64; DOF]; 3]`, a point's Jacobian.
+    PointJacobian,
+    /// `f64`.
+    Scalar,
 }
 
 impl Shape {
@@ -39,6 +45,9 @@ impl Shape {
             Shape::Flat(len) => (len, 1),
             Shape::Regressor(params) => (dof, params),
             Shape::Squares(k) => (k * dof, dof),
+            Shape::Point => (3, 1),
+            Shape::PointJacobian => (3, dof),
+            Shape::Scalar => (1, 1),
         }
     }
 
@@ -52,6 +61,9 @@ impl Shape {
             Shape::Flat(len) => Ty::Vector(Len::Fixed(len)),
             Shape::Regressor(_) => Ty::Matrix { rows: Len::Dof, cols: Len::BaseCount },
             Shape::Squares(k) => Ty::Tuple(vec![Ty::SQUARE; k]),
+            Shape::Point => Ty::Vector(Len::Fixed(3)),
+            Shape::PointJacobian => Ty::Matrix { rows: Len::Fixed(3), cols: Len::Dof },
+            Shape::Scalar => Ty::Scalar,
         }
     }
 }
@@ -496,7 +508,8 @@ pub(crate) fn emit(
         quote!([#(#rows),*])
     };
     let result = match f.shape {
-        Shape::Vector | Shape::Flat(_) => {
+        Shape::Scalar => wrapped(0, f.roots[0]),
+        Shape::Vector | Shape::Flat(_) | Shape::Point => {
             let items = f.roots.iter().enumerate().map(|(k, &r)| wrapped(k, r));
             quote!([#(#items),*])
         }

@@ -73,6 +73,8 @@ pub(crate) enum Ty {
         /// The inner length.
         cols: Len,
     },
+    /// `f64`.
+    Scalar,
     /// A tuple of the types.
     Tuple(Vec<Ty>),
     /// A type of the crate root by name (`Coefficients`).
@@ -102,6 +104,7 @@ impl Ty {
                 let id = format_ident!("{name}");
                 quote!(#id)
             }
+            Ty::Scalar => quote!(f64),
         }
     }
 }
@@ -128,6 +131,9 @@ pub(crate) enum Family {
     Dynamics,
     /// `jacobian0`, `fkine`.
     Kinematics,
+    /// `TOTAL_MASS`, `com`, `com_jacobian`, `com_velocity`, `kinetic_energy`,
+    /// `potential_energy`.
+    Mass,
     /// `torque_derivatives`, `coriolis_matrix`.
     Derivatives,
     /// `forward_dynamics`, `inverse_inertia`, `forward_derivatives`.
@@ -146,10 +152,11 @@ pub(crate) enum Family {
 
 impl Family {
     /// Every family in the README's order, with its heading.
-    pub(crate) const ALL: [(Family, &'static str); 10] = [
+    pub(crate) const ALL: [(Family, &'static str); 11] = [
         (Family::Model, "The model"),
         (Family::Dynamics, "Dynamics"),
         (Family::Kinematics, "Kinematics"),
+        (Family::Mass, "Centre of mass and energy"),
         (Family::Derivatives, "Derivatives"),
         (Family::Forward, "Forward dynamics"),
         (Family::Configuration, "Configuration space (and a floating base's inverse dynamics)"),

@@ -88,11 +88,11 @@ fn format_item(item: &syn::Item) -> String {
     }
 }
 
-/// The contract functions in `style`: the six, and `bias`.
+/// The contract functions in `style`: the six, `bias`, and the mass family.
 pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
     let flat = |m: &Vec<Vec<crate::expr::ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
     let all = |qd, qdd| Inputs { qd, qdd, tau: false, params: None };
-    let (dynamics_, kinematics) = (Family::Dynamics, Family::Kinematics);
+    let (dynamics_, kinematics, mass) = (Family::Dynamics, Family::Kinematics, Family::Mass);
     let list = [
         (
             "torque",
@@ -150,33 +150,84 @@ pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
             Shape::Homogeneous,
             kinematics,
         ),
+        (
+            "com",
+            "The centre of mass of the moving bodies (a floating base's own included) in the\nworld, m (Pinocchio's `centerOfMass`).",
+            all(false, false),
+            dynamics.mass.com.clone(),
+            Shape::Point,
+            mass,
+        ),
+        (
+            "com_jacobian",
+            "The centre of mass's Jacobian, 3 × `DOF`: `com_velocity(q, qd) = J qd` (Pinocchio's\n`jacobianCenterOfMass`; a floating base's columns along `integrate`).",
+            all(false, false),
+            flat(&dynamics.mass.com_jacobian),
+            Shape::PointJacobian,
+            mass,
+        ),
+        (
+            "com_velocity",
+            "The centre of mass's velocity in the world, m/s.",
+            all(true, false),
+            dynamics.mass.com_velocity.clone(),
+            Shape::Point,
+            mass,
+        ),
+        (
+            "kinetic_energy",
+            "The kinetic energy `½ qdᵀ M(q) qd`, J, the motors' rotors (armature) included.",
+            all(true, false),
+            vec![dynamics.mass.kinetic_energy],
+            Shape::Scalar,
+            mass,
+        ),
+        (
+            "potential_energy",
+            "The potential energy `−m gᵀ com(q)`, J (zero with the centre of mass at the\nworld's origin; Pinocchio's `computePotentialEnergy`).",
+            all(false, false),
+            vec![dynamics.mass.potential_energy],
+            Shape::Scalar,
+            mass,
+        ),
     ];
-    list.into_iter()
-        .map(|(name, doc, inputs, roots, shape, family)| {
-            let c = dynamics.ops(name);
-            let doc = format!(
-                "{doc}\n\nCost: {} multiplications, {} additions, {} sin/cos.",
-                c.mul, c.add, c.trig
-            );
-            let spec = Spec {
-                name,
-                doc,
-                inputs,
-                roots,
-                shape,
-                extra: Extra::default(),
-                family,
-                cost: Some(c),
-            };
-            Item::Function(function::emit(
-                &dynamics.arena,
-                &spec,
-                Dims::of(dynamics),
-                &dynamics.angles,
-                style,
-            ))
-        })
-        .collect()
+    let total = dynamics.mass.total;
+    let total_mass = Item::constant(
+        "TOTAL_MASS",
+        "The total mass of the moving bodies (a floating base's own included), kg.",
+        quote::quote!(f64),
+        item::float(total),
+        mass,
+    );
+    let functions = list.into_iter().map(|(name, doc, inputs, roots, shape, family)| {
+        let c = dynamics.ops(name);
+        let doc = format!(
+            "{doc}\n\nCost: {} multiplications, {} additions, {} sin/cos.",
+            c.mul, c.add, c.trig
+        );
+        let spec = Spec {
+            name,
+            doc,
+            inputs,
+            roots,
+            shape,
+            extra: Extra::default(),
+            family,
+            cost: Some(c),
+        };
+        Item::Function(function::emit(
+            &dynamics.arena,
+            &spec,
+            Dims::of(dynamics),
+            &dynamics.angles,
+            style,
+        ))
+    });
+    let mut items: Vec<Item> = functions.collect();
+    // After the kinematics, before the mass family's functions.
+    let at = items.len() - 5;
+    items.insert(at, total_mass);
+    items
 }
 
 /// The operation counts `symdyn ops` lists, in the table's order: every function of the

@@ -56,7 +56,7 @@ fn nalgebra(ty: &Ty) -> TokenStream {
             let m = m.iter().map(nalgebra);
             quote!((#(#m),*))
         }
-        Ty::Named(_) => ty.tokens(style),
+        Ty::Named(_) | Ty::Scalar => ty.tokens(style),
     }
 }
 
@@ -68,7 +68,7 @@ fn convert_result(ty: &Ty, value: &Ident) -> TokenStream {
             let (r, c) = (rows.tokens(Style::Crate), cols.tokens(Style::Crate));
             quote!(SMatrix::<f64, #c, #r>::from(#value).transpose())
         }
-        Ty::Tuple(_) | Ty::Named(_) => quote!(#value),
+        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => quote!(#value),
     }
 }
 
@@ -77,7 +77,7 @@ fn array_argument(name: &Ident, ty: &Ty) -> TokenStream {
     match ty {
         Ty::Vector(_) => quote!(&(*#name).into()),
         Ty::Matrix { .. } => quote!(&#name.transpose().into()),
-        Ty::Tuple(_) | Ty::Named(_) => quote!(#name),
+        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => quote!(#name),
     }
 }
 
@@ -119,7 +119,7 @@ impl<'a> Wrappers<'a> {
                     Ty::Named(t) => {
                         roots.insert(*t);
                     }
-                    Ty::Tuple(_) => {}
+                    Ty::Tuple(_) | Ty::Scalar => {}
                 }
             }
         }
@@ -197,7 +197,7 @@ impl<'a> Wrappers<'a> {
                 na_args.push(match &a.ty {
                     Ty::Vector(_) => quote!(&vector(&#id)),
                     Ty::Matrix { .. } => quote!(&matrix(&#id)),
-                    Ty::Tuple(_) | Ty::Named(_) => quote!(&#id),
+                    Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => quote!(&#id),
                 });
             }
             let ret = members(&f.ret);
@@ -218,7 +218,7 @@ impl<'a> Wrappers<'a> {
                 match ty {
                     Ty::Vector(_) => quote!(same_vector(#what, k, &#g, &#w);),
                     Ty::Matrix { .. } => quote!(same_matrix(#what, k, &#g, &#w);),
-                    Ty::Tuple(_) | Ty::Named(_) => {
+                    Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => {
                         let message = format!("{what}, state {{k}}");
                         quote!(assert_eq!(#g, #w, #message);)
                     }
@@ -261,7 +261,7 @@ fn wrapper(f: &Function) -> TokenStream {
                 (#(#out),*)
             }
         }
-        Ty::Named(_) => call,
+        Ty::Named(_) | Ty::Scalar => call,
         ty => {
             let r = ident("r");
             let out = convert_result(ty, &r);
@@ -302,6 +302,7 @@ fn test_value(krate: &Ident, name: &str, ty: &Ty) -> Option<TokenStream> {
             quote!(core::array::from_fn(|r| core::array::from_fn(|j| { let i = r * #cols + j; #filler })))
         }
         Ty::Named("Coefficients") => quote!(#krate::coefficients(&Q[k])),
+        Ty::Scalar => quote!(0.5 + 0.25 * k as f64),
         Ty::Named(_) | Ty::Tuple(_) => return None,
     })
 }

@@ -136,6 +136,10 @@ fn data(
             (e, f)
         })
         .collect();
+    let masses: Vec<_> = states
+        .iter()
+        .map(|(q, qd, _)| engine.mass(q, qd).expect("generated states have the robot's length"))
+        .collect();
     let rows =
         |m: &nalgebra::DMatrix<f64>| matrix(m.row_iter().map(|r| r.iter().copied().collect()));
     let per_state = |name: &str, ty: TokenStream, value: &dyn Fn(usize) -> TokenStream| {
@@ -177,7 +181,14 @@ fn data(
         }),
         per_state("TORQUE_DQ", square.clone(), &|k| rows(&evals[k].1.torque_dq)),
         per_state("TORQUE_DQD", square, &|k| rows(&evals[k].1.torque_dqd)),
+        per_state("COM", quote!([f64; 3]), &|k| array(masses[k].com.as_slice())),
+        per_state("KINETIC_ENERGY", quote!(f64), &|k| float(masses[k].kinetic_energy)),
+        per_state("POTENTIAL_ENERGY", quote!(f64), &|k| float(masses[k].potential_energy)),
     ];
+    let total = float(masses.first().map_or(0.0, |m| m.total_mass));
+    items.push(quote! {
+        pub const MASS: f64 = #total;
+    });
     if identification {
         // Friction as the motors feel it (`Gᵀ τ_f(G qd)`), for the friction columns.
         items.push(per_state("FRICTION", vector.clone(), &|k| {

@@ -43,6 +43,24 @@ pub struct Evaluation {
     pub fkine: Matrix4<f64>,
 }
 
+/// The mass distribution at one state (`symdyn eval`'s `com`, `com_jacobian`,
+/// `kinetic_energy`, `potential_energy`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MassProperties {
+    /// The moving bodies' total mass (a floating base's own included), kg.
+    pub total_mass: f64,
+    /// Their centre of mass in the world, m.
+    pub com: Vector3<f64>,
+    /// 3×nv: `com_velocity = J qd`.
+    pub com_jacobian: DMatrix<f64>,
+    /// `J qd`, m/s.
+    pub com_velocity: Vector3<f64>,
+    /// `½ qdᵀ M qd`, armature included, J.
+    pub kinetic_energy: f64,
+    /// `−m gᵀ com`, J.
+    pub potential_energy: f64,
+}
+
 /// The reference engine for one robot.
 #[derive(Debug, Clone)]
 pub struct NumericEngine<'r> {
@@ -237,6 +255,73 @@ impl<'r> NumericEngine<'r> {
             }
             None => tau,
         }
+    }
+
+    /// The mass distribution at `(q, qd)`: the centre of mass body by body, its Jacobian
+    /// from each body's point velocities, the energies from `M` and the bodies' heights.
+    pub fn mass(&self, q: &[f64], qd: &[f64]) -> Result<MassProperties, StateError> {
+        let (total_mass, com) = self.com(q)?;
+        let com_jacobian = self.com_jacobian(q)?;
+        let com_velocity = &com_jacobian * DVector::from_column_slice(qd);
+        Ok(MassProperties {
+            total_mass,
+            com,
+            com_velocity: Vector3::new(com_velocity[0], com_velocity[1], com_velocity[2]),
+            com_jacobian,
+            kinetic_energy: self.kinetic_energy(q, qd)?,
+            potential_energy: self.potential_energy(q)?,
+        })
+    }
+
+    /// The total mass of the moving bodies and their centre of mass in the world.
+    fn com(&self, q: &[f64]) -> Result<(f64, Vector3<f64>), StateError> {
+        self.check("q", q)?;
+        let (base, joints) = self.base_pose(q);
+        let poses =
+            kinematics::body_poses(self.robot, &base, &self.robot.chain_coordinates(joints));
+        Ok(kinematics::com(self.robot, &base, &poses))
+    }
+
+    /// 3×nv: the centre of mass's velocity for unit rates, body by body (a floating
+    /// base's columns: `R e_k`, and `R e_k × (com − p_base)` for its rotations).
+    fn com_jacobian(&self, q: &[f64]) -> Result<DMatrix<f64>, StateError> {
+        self.check("q", q)?;
+        let (base, joints) = self.base_pose(q);
+        let poses =
+            kinematics::body_poses(self.robot, &base, &self.robot.chain_coordinates(joints));
+        let j = kinematics::com_jacobian(self.robot, &base, &poses);
+        let j = match &self.selection {
+            Some(s) => j * s,
+            None => j,
+        };
+        if self.robot.floating.is_none() {
+            return Ok(j);
+        }
+        let (_, c) = kinematics::com(self.robot, &base, &poses);
+        let r = *base.rotation.matrix();
+        let d = c - base.translation.vector;
+        let mut out = DMatrix::zeros(3, self.robot.nv());
+        for k in 0..3 {
+            let axis = r.column(k).into_owned();
+            out.fixed_view_mut::<3, 1>(0, k).copy_from(&axis);
+            out.fixed_view_mut::<3, 1>(0, 3 + k).copy_from(&axis.cross(&d));
+        }
+        out.view_mut((0, 6), (3, self.robot.dof())).copy_from(&j);
+        Ok(out)
+    }
+
+    /// `½ qdᵀ M(q) qd`, armature included.
+    fn kinetic_energy(&self, q: &[f64], qd: &[f64]) -> Result<f64, StateError> {
+        self.check("qd", qd)?;
+        let m = self.inertia(q)?;
+        let v = DVector::from_column_slice(qd);
+        Ok(0.5 * v.dot(&(m * &v)))
+    }
+
+    /// `−Σ mᵢ gᵀ cᵢ` over the moving bodies.
+    fn potential_energy(&self, q: &[f64]) -> Result<f64, StateError> {
+        let (total, c) = self.com(q)?;
+        Ok(-total * self.robot.gravity.dot(&c))
     }
 
     /// All six quantities at one state.

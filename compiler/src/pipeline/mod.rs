@@ -148,6 +148,9 @@ impl Compiled {
             "coriolis" => d.coriolis.clone(),
             "inertia" => flat(&d.inertia),
             "jacobian0" => flat(&d.jacobian0),
+            "com" | "com_jacobian" | "com_velocity" | "kinetic_energy" | "potential_energy" => {
+                d.roots(function)
+            }
             "fkine" => flat(&d.fkine),
             "torque_derivatives" => {
                 let mut r = flat(&der.torque_dq);

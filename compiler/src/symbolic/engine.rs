@@ -1,12 +1,12 @@
 //! `--engine symbolic`: the pipeline's general DAGs run by an interpreter, with the numeric
 //! engine's API.
 
-use nalgebra::{DMatrix, DVector, Matrix4};
+use nalgebra::{DMatrix, DVector, Matrix4, Vector3};
 
 use super::SymbolicDynamics;
 use crate::expr::{Tape, TapeState};
 use crate::model::{JointKind, Robot};
-use crate::numeric::{Evaluation, Family, Forward, StateError};
+use crate::numeric::{Evaluation, Family, Forward, MassProperties, StateError};
 use crate::pipeline::{CompileOptions, Compiled, Dags};
 
 /// Evaluates a robot's symbolic DAGs: [`Compiled`] with [`Dags::General`], every function
@@ -22,6 +22,8 @@ pub struct SymbolicEngine {
     forward: Tape,
     /// A floating base's `[a_base, τ_joints]` (empty on a fixed base).
     floating_torque: Tape,
+    /// The centre of mass, its Jacobian and velocity, the kinetic and potential energies.
+    mass: Tape,
     kinds: Vec<JointKind>,
     /// `nq` and `nv` (equal on a fixed base).
     sizes: (usize, usize),
@@ -48,8 +50,13 @@ impl SymbolicEngine {
             &roots(&["forward_dynamics", "forward_derivatives"]),
         );
         let floating_torque = Tape::new(&compiled.dynamics.arena, &roots(&["floating_torque"]));
+        let mass = Tape::new(
+            &compiled.dynamics.arena,
+            &roots(&["com", "com_jacobian", "com_velocity", "kinetic_energy", "potential_energy"]),
+        );
         Ok(SymbolicEngine {
             tape,
+            mass,
             family,
             forward,
             floating_torque,
@@ -122,6 +129,24 @@ impl SymbolicEngine {
             return Ok(None);
         }
         Ok(Some(DVector::from_vec(self.run(&self.floating_torque, q, qd, qdd, &[]))))
+    }
+
+    /// The mass distribution at `(q, qd)`, from its DAGs.
+    pub fn mass(&self, q: &[f64], qd: &[f64]) -> Result<MassProperties, StateError> {
+        let n = self.sizes.1;
+        check(self.sizes.0, &[("q", q)])?;
+        check(n, &[("qd", qd)])?;
+        let out = self.run(&self.mass, q, qd, &vec![0.0; n], &[]);
+        let (com, rest) = out.split_at(3);
+        let (jac, rest) = rest.split_at(3 * n);
+        Ok(MassProperties {
+            total_mass: self.compiled.dynamics.mass.total,
+            com: Vector3::from_column_slice(com),
+            com_jacobian: DMatrix::from_row_slice(3, n, jac),
+            com_velocity: Vector3::from_column_slice(&rest[..3]),
+            kinetic_energy: rest[3],
+            potential_energy: rest[4],
+        })
     }
 
     /// All six quantities at one state.

@@ -8,6 +8,7 @@ mod engine;
 pub(crate) mod inertials;
 mod kinematics;
 pub(crate) mod ldlt;
+mod mass;
 pub(crate) mod mimic;
 pub(crate) mod rne;
 pub(crate) mod vector;
@@ -16,6 +17,7 @@ use std::time::Instant;
 
 pub use engine::SymbolicEngine;
 pub use ldlt::{Elimination, ForwardProgram};
+pub use mass::MassDistribution;
 
 use crate::expr::{Arena, ExprId, NodeLimit, OpCount, count_ops};
 use crate::model::Robot;
@@ -42,6 +44,8 @@ pub struct SymbolicDynamics {
     pub jacobian0: Vec<Vec<ExprId>>,
     /// 4×4 world → tool.
     pub fkine: Vec<Vec<ExprId>>,
+    /// The centre of mass, its Jacobian and velocity, and the energies.
+    pub mass: MassDistribution,
     /// The angles `Var::Sin(k)`/`Var::Cos(k)` are of ([`Robot::angles`]): `S_k = sin(q_k +
     /// offset_k)` for the independent joints, then the mimic joints' own angles.
     pub angles: Vec<crate::model::Angle>,
@@ -86,6 +90,7 @@ impl SymbolicDynamics {
                 b
             })
             .collect();
+        let mass = mass::mass_distribution(&mut ar, robot, &joints, &inertia);
         ar.check()?;
         Ok(SymbolicDynamics {
             arena: ar,
@@ -96,6 +101,7 @@ impl SymbolicDynamics {
             inertia,
             jacobian0,
             fkine,
+            mass,
             angles: robot.angles(),
             nq: robot.nq(),
             build_seconds: start.elapsed().as_secs_f64(),
@@ -125,6 +131,11 @@ impl SymbolicDynamics {
             }
             "jacobian0" => flat(&self.jacobian0),
             "fkine" => flat(&self.fkine),
+            "com" => self.mass.com.clone(),
+            "com_jacobian" => flat(&self.mass.com_jacobian),
+            "com_velocity" => self.mass.com_velocity.clone(),
+            "kinetic_energy" => vec![self.mass.kinetic_energy],
+            "potential_energy" => vec![self.mass.potential_energy],
             _ => Vec::new(),
         }
     }

@@ -880,6 +880,764 @@ pub fn fkine(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     ]
 }
 
+/// The total mass of the moving bodies (a floating base's own included), kg.
+#[rustfmt::skip]
+pub const TOTAL_MASS: f64 = 23.45;
+
+/// The centre of mass of the moving bodies (a floating base's own included) in the
+/// world, m (Pinocchio's `centerOfMass`).
+///
+/// Cost: 72 multiplications, 47 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn com(q: &[f64; DOF]) -> [f64; 3] {
+    let [q1, q2, q3, q4, q5, _] = *q;
+    let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+    ]);
+    let x0 = c1 * c2;
+    let x1 = c1 * s2;
+    let x2 = s1 * c2;
+    let x3 = s1 * s2;
+    let x4 = fma(0.4318, x0, 0.15005 * s1);
+    let x5 = fma(0.4318, x2, -(0.15005 * c1));
+    let x6 = 0.4318 * s2;
+    let x7 = fma(c3, x0, -(s3 * x1));
+    let x8 = fma(s3, x0, c3 * x1);
+    let x9 = fma(c3, x2, -(s3 * x3));
+    let x10 = fma(s3, x2, c3 * x3);
+    let x11 = fma(s2, c3, c2 * s3);
+    let x12 = fma(-s2, s3, c2 * c3);
+    let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+    let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+    let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+    [
+        fma(
+            0.003837953091684435,
+            fma(-0.032, fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8), x13),
+            fma(
+                0.014498933901918977,
+                x13,
+                fma(
+                    0.034968017057569294,
+                    fma(-0.019, x8, x13),
+                    fma(
+                        0.742004264392324,
+                        fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1))),
+                        0.2046908315565032 * (x4 + fma(-0.07, x8, 0.0141 * s1)),
+                    ),
+                ),
+            ),
+        ),
+        fma(
+            0.003837953091684435,
+            fma(-0.032, fma(s5, fma(c4, x9, c1 * s4), c5 * x10), x14),
+            fma(
+                0.014498933901918977,
+                x14,
+                fma(
+                    0.034968017057569294,
+                    fma(-0.019, x10, x14),
+                    fma(
+                        0.742004264392324,
+                        fma(-0.2275, c1, fma(0.068, x2, -(0.006 * x3))),
+                        0.2046908315565032 * (x5 - fma(0.07, x10, 0.0141 * c1)),
+                    ),
+                ),
+            ),
+        ),
+        fma(
+            0.003837953091684435,
+            fma(0.032, fma(-s5, c4 * x11, c5 * x12), x15),
+            fma(
+                0.014498933901918977,
+                x15,
+                fma(
+                    0.034968017057569294,
+                    fma(0.019, x12, x15),
+                    fma(
+                        0.742004264392324,
+                        fma(0.068, s2, 0.006 * c2),
+                        0.2046908315565032 * fma(0.07, x12, x6),
+                    ),
+                ),
+            ),
+        ),
+    ]
+}
+
+/// The centre of mass's Jacobian, 3 × `DOF`: `com_velocity(q, qd) = J qd` (Pinocchio's
+/// `jacobianCenterOfMass`; a floating base's columns along `integrate`).
+///
+/// Cost: 138 multiplications, 91 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn com_jacobian(q: &[f64; DOF]) -> [[f64; DOF]; 3] {
+    let [q1, q2, q3, q4, q5, _] = *q;
+    let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+    ]);
+    let x0 = c1 * c2;
+    let x1 = c1 * s2;
+    let x2 = s1 * c2;
+    let x3 = s1 * s2;
+    let x4 = fma(0.4318, x0, 0.15005 * s1);
+    let x5 = fma(c3, x0, -(s3 * x1));
+    let x6 = fma(s3, x0, c3 * x1);
+    let x7 = c3 * x2;
+    let x8 = s3 * x3;
+    let x9 = x7 - x8;
+    let x10 = fma(s3, x2, c3 * x3);
+    let x11 = fma(s2, c3, c2 * s3);
+    let x12 = fma(-s2, s3, c2 * c3);
+    let x13 = x4 + fma(0.0203, x5, -(0.4318 * x6));
+    let x14 = fma(c4, x5, -(s1 * s4));
+    let x15 = c1 * s4;
+    let x16 = fma(0.15005, c1, -(0.4318 * x2));
+    let x17 = x8 - x7;
+    let x18 = x16 + fma(0.4318, x10, 0.0203 * x17);
+    let x19 = 0.4318 * x1;
+    let x20 = 0.4318 * x3;
+    let x21 = 0.4318 * c2;
+    let x22 = fma(0.0203, x6, 0.4318 * x5);
+    let x23 = fma(0.0203, x10, 0.4318 * x9);
+    let x24 = fma(0.0203, x12, -(0.4318 * x11));
+    let x25 = x19 + x22;
+    let x26 = x20 + x23;
+    let x27 = x21 + x24;
+    let x28 = 0.019 * x5;
+    let x29 = 0.019 * x9;
+    let x30 = -(0.019 * x11);
+    let x31 = 0.032 * fma(-s5, c4 * x6, c5 * x5);
+    let x32 = 0.032 * fma(-s5, c4 * x10, c5 * x9);
+    let x33 = -(0.032 * fma(s5, c4 * x12, c5 * x11));
+    [
+        [
+            fma(
+                0.003837953091684435,
+                fma(-0.032, fma(-c5, x10, s5 * fma(c4, x17, -x15)), x18),
+                fma(
+                    0.014498933901918977,
+                    x18,
+                    fma(
+                        0.034968017057569294,
+                        fma(0.019, x10, x18),
+                        fma(
+                            0.742004264392324,
+                            fma(0.2275, c1, fma(0.006, x3, -(0.068 * x2))),
+                            0.2046908315565032 * (fma(0.07, x10, 0.0141 * c1) + x16),
+                        ),
+                    ),
+                ),
+            ),
+            -fma(
+                0.003837953091684435,
+                x25 + x31,
+                fma(
+                    0.014498933901918977,
+                    x25,
+                    fma(
+                        0.034968017057569294,
+                        x25 + x28,
+                        fma(
+                            0.742004264392324,
+                            fma(0.068, x1, 0.006 * x0),
+                            0.2046908315565032 * fma(0.07, x5, x19),
+                        ),
+                    ),
+                ),
+            ),
+            -fma(
+                0.003837953091684435,
+                x22 + x31,
+                fma(
+                    0.014498933901918977,
+                    x22,
+                    fma(0.014328358208955226, x5, 0.034968017057569294 * (x22 + x28)),
+                ),
+            ),
+            0.00012281449893390193 * (s5 * fma(s4, x5, s1 * c4)),
+            -(0.00012281449893390193 * fma(c5, x14, -(s5 * x6))),
+            0.0,
+        ],
+        [
+            fma(
+                0.003837953091684435,
+                fma(-0.032, fma(s5, x14, c5 * x6), x13),
+                fma(
+                    0.014498933901918977,
+                    x13,
+                    fma(
+                        0.034968017057569294,
+                        fma(-0.019, x6, x13),
+                        fma(
+                            0.742004264392324,
+                            fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1))),
+                            0.2046908315565032 * (x4 - fma(0.07, x6, -(0.0141 * s1))),
+                        ),
+                    ),
+                ),
+            ),
+            -fma(
+                0.003837953091684435,
+                x26 + x32,
+                fma(
+                    0.014498933901918977,
+                    x26,
+                    fma(
+                        0.034968017057569294,
+                        x26 + x29,
+                        fma(
+                            0.742004264392324,
+                            fma(0.068, x3, 0.006 * x2),
+                            0.2046908315565032 * fma(0.07, x9, x20),
+                        ),
+                    ),
+                ),
+            ),
+            -fma(
+                0.003837953091684435,
+                x23 + x32,
+                fma(
+                    0.014498933901918977,
+                    x23,
+                    fma(0.014328358208955226, x9, 0.034968017057569294 * (x23 + x29)),
+                ),
+            ),
+            -(0.00012281449893390193 * (s5 * fma(-s4, x9, c1 * c4))),
+            -(0.00012281449893390193 * fma(c5, fma(c4, x9, x15), -(s5 * x10))),
+            0.0,
+        ],
+        [
+            0.0,
+            fma(
+                0.003837953091684435,
+                x27 + x33,
+                fma(
+                    0.014498933901918977,
+                    x27,
+                    fma(
+                        0.034968017057569294,
+                        x27 + x30,
+                        fma(
+                            0.742004264392324,
+                            fma(0.068, c2, -(0.006 * s2)),
+                            0.2046908315565032 * fma(-0.07, x11, x21),
+                        ),
+                    ),
+                ),
+            ),
+            fma(
+                0.003837953091684435,
+                x24 + x33,
+                fma(
+                    0.014498933901918977,
+                    x24,
+                    fma(-0.014328358208955226, x11, 0.034968017057569294 * (x24 + x30)),
+                ),
+            ),
+            0.00012281449893390193 * (s5 * (s4 * x11)),
+            -(0.00012281449893390193 * fma(c5, c4 * x11, s5 * x12)),
+            0.0,
+        ],
+    ]
+}
+
+/// The centre of mass's velocity in the world, m/s.
+///
+/// Cost: 152 multiplications, 102 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn com_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 3] {
+    let [q1, q2, q3, q4, q5, _] = *q;
+    let [qd1, qd2, qd3, qd4, qd5, _] = *qd;
+    let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+    ]);
+    let x0 = c1 * c2;
+    let x1 = c1 * s2;
+    let x2 = s1 * c2;
+    let x3 = s1 * s2;
+    let x4 = fma(0.4318, x0, 0.15005 * s1);
+    let x5 = fma(c3, x0, -(s3 * x1));
+    let x6 = fma(s3, x0, c3 * x1);
+    let x7 = c3 * x2;
+    let x8 = s3 * x3;
+    let x9 = x7 - x8;
+    let x10 = fma(s3, x2, c3 * x3);
+    let x11 = fma(s2, c3, c2 * s3);
+    let x12 = fma(-s2, s3, c2 * c3);
+    let x13 = x4 + fma(0.0203, x5, -(0.4318 * x6));
+    let x14 = fma(c4, x5, -(s1 * s4));
+    let x15 = c1 * s4;
+    let x16 = fma(0.15005, c1, -(0.4318 * x2));
+    let x17 = x8 - x7;
+    let x18 = x16 + fma(0.4318, x10, 0.0203 * x17);
+    let x19 = 0.4318 * x1;
+    let x20 = 0.4318 * x3;
+    let x21 = 0.4318 * c2;
+    let x22 = fma(0.0203, x6, 0.4318 * x5);
+    let x23 = fma(0.0203, x10, 0.4318 * x9);
+    let x24 = fma(0.0203, x12, -(0.4318 * x11));
+    let x25 = x19 + x22;
+    let x26 = x20 + x23;
+    let x27 = x21 + x24;
+    let x28 = 0.019 * x5;
+    let x29 = 0.019 * x9;
+    let x30 = -(0.019 * x11);
+    let x31 = 0.032 * fma(-s5, c4 * x6, c5 * x5);
+    let x32 = 0.032 * fma(-s5, c4 * x10, c5 * x9);
+    let x33 = -(0.032 * fma(s5, c4 * x12, c5 * x11));
+    [
+        fma(
+            -qd5,
+            0.00012281449893390193 * fma(c5, x14, -(s5 * x6)),
+            fma(
+                qd4,
+                0.00012281449893390193 * (s5 * fma(s4, x5, s1 * c4)),
+                fma(
+                    -qd3,
+                    fma(
+                        0.003837953091684435,
+                        x22 + x31,
+                        fma(
+                            0.014498933901918977,
+                            x22,
+                            fma(
+                                0.014328358208955226,
+                                x5,
+                                0.034968017057569294 * (x22 + x28),
+                            ),
+                        ),
+                    ),
+                    fma(
+                        qd1,
+                        fma(
+                            0.003837953091684435,
+                            fma(-0.032, fma(-c5, x10, s5 * fma(c4, x17, -x15)), x18),
+                            fma(
+                                0.014498933901918977,
+                                x18,
+                                fma(
+                                    0.034968017057569294,
+                                    fma(0.019, x10, x18),
+                                    fma(
+                                        0.742004264392324,
+                                        fma(0.2275, c1, fma(0.006, x3, -(0.068 * x2))),
+                                        0.2046908315565032 * (fma(0.07, x10, 0.0141 * c1) + x16),
+                                    ),
+                                ),
+                            ),
+                        ),
+                        -(qd2
+                            * fma(
+                                0.003837953091684435,
+                                x25 + x31,
+                                fma(
+                                    0.014498933901918977,
+                                    x25,
+                                    fma(
+                                        0.034968017057569294,
+                                        x25 + x28,
+                                        fma(
+                                            0.742004264392324,
+                                            fma(0.068, x1, 0.006 * x0),
+                                            0.2046908315565032 * fma(0.07, x5, x19),
+                                        ),
+                                    ),
+                                ),
+                            )),
+                    ),
+                ),
+            ),
+        ),
+        fma(
+            -qd5,
+            0.00012281449893390193 * fma(c5, fma(c4, x9, x15), -(s5 * x10)),
+            fma(
+                -qd4,
+                0.00012281449893390193 * (s5 * fma(-s4, x9, c1 * c4)),
+                fma(
+                    -qd3,
+                    fma(
+                        0.003837953091684435,
+                        x23 + x32,
+                        fma(
+                            0.014498933901918977,
+                            x23,
+                            fma(
+                                0.014328358208955226,
+                                x9,
+                                0.034968017057569294 * (x23 + x29),
+                            ),
+                        ),
+                    ),
+                    fma(
+                        qd1,
+                        fma(
+                            0.003837953091684435,
+                            fma(-0.032, fma(s5, x14, c5 * x6), x13),
+                            fma(
+                                0.014498933901918977,
+                                x13,
+                                fma(
+                                    0.034968017057569294,
+                                    fma(-0.019, x6, x13),
+                                    fma(
+                                        0.742004264392324,
+                                        fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1))),
+                                        0.2046908315565032 * (x4 - fma(0.07, x6, -(0.0141 * s1))),
+                                    ),
+                                ),
+                            ),
+                        ),
+                        -(qd2
+                            * fma(
+                                0.003837953091684435,
+                                x26 + x32,
+                                fma(
+                                    0.014498933901918977,
+                                    x26,
+                                    fma(
+                                        0.034968017057569294,
+                                        x26 + x29,
+                                        fma(
+                                            0.742004264392324,
+                                            fma(0.068, x3, 0.006 * x2),
+                                            0.2046908315565032 * fma(0.07, x9, x20),
+                                        ),
+                                    ),
+                                ),
+                            )),
+                    ),
+                ),
+            ),
+        ),
+        fma(
+            -qd5,
+            0.00012281449893390193 * fma(c5, c4 * x11, s5 * x12),
+            fma(
+                qd4,
+                0.00012281449893390193 * (s5 * (s4 * x11)),
+                fma(
+                    qd2,
+                    fma(
+                        0.003837953091684435,
+                        x27 + x33,
+                        fma(
+                            0.014498933901918977,
+                            x27,
+                            fma(
+                                0.034968017057569294,
+                                x27 + x30,
+                                fma(
+                                    0.742004264392324,
+                                    fma(0.068, c2, -(0.006 * s2)),
+                                    0.2046908315565032 * fma(-0.07, x11, x21),
+                                ),
+                            ),
+                        ),
+                    ),
+                    qd3
+                        * fma(
+                            0.003837953091684435,
+                            x24 + x33,
+                            fma(
+                                0.014498933901918977,
+                                x24,
+                                fma(
+                                    -0.014328358208955226,
+                                    x11,
+                                    0.034968017057569294 * (x24 + x30),
+                                ),
+                            ),
+                        ),
+                ),
+            ),
+        ),
+    ]
+}
+
+/// The kinetic energy `½ qdᵀ M(q) qd`, J, the motors' rotors (armature) included.
+///
+/// Cost: 166 multiplications, 154 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
+    let [_, q2, q3, q4, q5, q6] = *q;
+    let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
+    let x0 = 0.00024216 * c6;
+    let x1 = 0.00024216 * s6;
+    let x2 = fma(c6, x0, s6 * x1);
+    let x3 = fma(s6, x0, -(c6 * x1));
+    let x4 = 0.0003 + x2;
+    let x5 = 0.0004 + x2;
+    let x6 = 0.0028799999999999997 * s5;
+    let x7 = 0.0028799999999999997 * c5;
+    let x8 = c5 * x4;
+    let x9 = 0.00033999999999999997 * s5;
+    let x10 = c5 * x3;
+    let x11 = s5 * x3;
+    let x12 = fma(s5, x8, -(c5 * x9));
+    let x13 = 0.015579999999999998 + x7;
+    let x14 = 0.00209602 + fma(c5, x8, s5 * x9);
+    let x15 = 0.00209602 + x5;
+    let x16 = 0.0013 + fma(s5, s5 * x4, c5 * (0.00033999999999999997 * c5));
+    let x17 = c4 * x6;
+    let x18 = s4 * x6;
+    let x19 = s4 * x10;
+    let x20 = fma(c4, x14, -x19);
+    let x21 = c4 * x10;
+    let x22 = fma(-s4, x15, x21);
+    let x23 = fma(c4, x12, -(s4 * x11));
+    let x24 = 0.0203 * x17;
+    let x25 = -x24;
+    let x26 = 0.4318 * x13;
+    let x27 = 2.0 * (x25 + x26);
+    let x28 = fma(0.0203, x18, fma(s4, x20, c4 * x22));
+    let x29 = 0.4318 * x17;
+    let x30 = -x29;
+    let x31 = -0.010956925000000001 + x23 - fma(0.0203, x13, x30);
+    let x32 = fma(0.4318, x18, fma(s4, x12, c4 * x11));
+    let x33 = -x26;
+    let x34 = 0.025374999999999998 - x17;
+    let x35 = -x32;
+    let x36 = 0.336 + (0.5397500000000001 + x13);
+    let x37 = 0.06767999999999999 + x18;
+    let x38 = 0.090474288
+        + (0.23306405000000002 + fma(c4, x20, -(s4 * x22)) + (x24 + (x24 + x27)));
+    let x39 = 0.013454288 + (0.0005151125000000048 + x16 + (x33 + (x27 + x33)));
+    let x40 = -0.0047376 + x35;
+    let x41 = 0.10951999999999999
+        + (x27
+            + (0.23357916250000002
+                + fma(s4, fma(s4, x14, x21), c4 * fma(c4, x15, x19))));
+    let x42 = fma(c3, x34, -(s3 * x36));
+    let x43 = fma(s3, x34, c3 * x36);
+    let x44 = s3 * x31;
+    let x45 = fma(c3, x38, -x44);
+    let x46 = c3 * x31;
+    let x47 = fma(-s3, x39, x46);
+    let x48 = fma(c3, x28, s3 * x40);
+    let x49 = 0.4318 * x42;
+    let x50 = 0.15005 * x37;
+    let x51 = 2.0 * (x49 + x50);
+    let x52 = -x49;
+    let x53 = 0.15005 * x42;
+    let x54 = fma(-0.15005, x43, fma(-s3, x28, c3 * x40));
+    let x55 = -x50;
+    let x56 = -0.0070992 + fma(-0.4318, x43, fma(s3, x45, c3 * x47));
+    let x57 = fma(
+        s2,
+        -0.269178 + (-0.3919891195 - x48 - fma(0.4318, x37, x53)),
+        c2 * (-0.023751 + x54),
+    );
+    let x58 = x41 + x49;
+    let x59 = fma(-s2, x48 + x53, c2 * x54);
+    let x60 = x23 + x29;
+    let x61 = x16 + x25;
+    let x62 = s3 * x18;
+    let x63 = fma(0.4318, x62, x35);
+    let x64 = fma(
+        s2,
+        fma(-0.15005, x62, fma(c3, x60, -(s3 * x61))),
+        c2 * (fma(s3, x60, c3 * x61) + fma(0.15005, c3 * x18, x30)),
+    );
+    let x65 = c4 * x7;
+    let x66 = s4 * x7;
+    let x67 = 0.4318 * x66;
+    let x68 = fma(s4, x5, -x21) + x67;
+    let x69 = fma(-0.4318, x65, 5.846399999999999e-5 * s5) - fma(c4, x5, x19);
+    let x70 = fma(0.0203, x66, x11);
+    let x71 = fma(s3, x65, c3 * x6);
+    let x72 = fma(0.4318, x71, x69);
+    let x73 = fma(
+        s2,
+        fma(0.15005, x71, fma(c3, x68, s3 * x70)),
+        c2 * (fma(s3, x68, -(c3 * x70)) + fma(0.15005, fma(-c3, x65, s3 * x6), -x67)),
+    );
+    let x74 = 4e-5 * s5;
+    let x75 = 4e-5 * c5;
+    let x76 = c4 * x74;
+    let x77 = s4 * x74;
+    let x78 = fma(-s2, fma(c3, x76, s3 * x75), c2 * fma(-s3, x76, c3 * x75));
+    let x79 = 0.0003674504679345463 - x11;
+    let x80 = -0.00203573666445732 + x75;
+    let x81 = qd6 * x77;
+    0.5
+        * fma(
+            qd6,
+            fma(
+                0.19410450566800005,
+                qd6,
+                fma(
+                    -0.035028643273074006,
+                    qd5,
+                    fma(qd4, x80, fma(qd3, x77, fma(qd1, x78, qd2 * x77))),
+                ),
+            ),
+            fma(
+                qd5,
+                fma(
+                    -0.035028643273074006,
+                    qd6,
+                    fma(
+                        qd5,
+                        0.17702896176778987 + x5,
+                        fma(qd4, x79, fma(-qd3, x69, fma(qd1, x73, -(qd2 * x72)))),
+                    ),
+                ),
+                fma(
+                    qd4,
+                    fma(
+                        qd6,
+                        x80,
+                        fma(
+                            qd5,
+                            x79,
+                            fma(
+                                qd4,
+                                0.19081198100129015 + x16,
+                                fma(-qd3, x32, fma(qd1, x64, qd2 * x63)),
+                            ),
+                        ),
+                    ),
+                    fma(
+                        qd3,
+                        x81
+                            + fma(
+                                -qd5,
+                                x69,
+                                fma(
+                                    -qd4,
+                                    x32,
+                                    fma(qd3, 0.576873331938 + x41, fma(qd1, x59, qd2 * x58)),
+                                ),
+                            ),
+                        fma(
+                            qd1,
+                            fma(
+                                qd6,
+                                x78,
+                                fma(
+                                    qd5,
+                                    x73,
+                                    fma(
+                                        qd4,
+                                        x64,
+                                        fma(
+                                            qd3,
+                                            x59,
+                                            fma(
+                                                qd1,
+                                                0.784029968642
+                                                    + (0.35
+                                                        + fma(
+                                                            s2,
+                                                            fma(
+                                                                c2,
+                                                                x56,
+                                                                s2
+                                                                    * (1.0311851499999998
+                                                                        + (0.13621576512499994 + fma(c3, x45, -(s3 * x47))
+                                                                            + (x52 + (x51 + x52)))),
+                                                            ),
+                                                            c2
+                                                                * fma(
+                                                                    s2,
+                                                                    x56,
+                                                                    c2
+                                                                        * (1.50501635
+                                                                            + (x51
+                                                                                + (1.264245767125
+                                                                                    + fma(s3, fma(s3, x38, x46), c3 * fma(c3, x39, x44))))),
+                                                                ),
+                                                        )),
+                                                qd2 * x57,
+                                            ),
+                                        ),
+                                    ),
+                                ),
+                            ),
+                            qd2
+                                * (fma(
+                                    -qd5,
+                                    x72,
+                                    fma(
+                                        qd4,
+                                        x63,
+                                        fma(
+                                            qd3,
+                                            x58,
+                                            fma(
+                                                qd1,
+                                                x57,
+                                                qd2
+                                                    * (2.324814845
+                                                        + (0.620084 + (1.128030002 + x41 + (x55 + (x51 + x55))))),
+                                            ),
+                                        ),
+                                    ),
+                                ) + x81),
+                        ),
+                    ),
+                ),
+            ),
+        )
+}
+
+/// The potential energy `−m gᵀ com(q)`, J (zero with the centre of mass at the
+/// world's origin; Pinocchio's `computePotentialEnergy`).
+///
+/// Cost: 21 multiplications, 13 additions, 7 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn potential_energy(q: &[f64; DOF]) -> f64 {
+    let [_, q2, q3, q4, q5, _] = *q;
+    let ([s2, s3, _, s5], [c2, c3, c4, c5]) = trig::sin_cos_array([q2, q3, q4, q5]);
+    let x0 = 0.4318 * s2;
+    let x1 = fma(s2, c3, c2 * s3);
+    let x2 = fma(-s2, s3, c2 * c3);
+    let x3 = x0 + fma(0.0203, x1, 0.4318 * x2);
+    230.0445
+        * fma(
+            0.003837953091684435,
+            fma(0.032, fma(-s5, c4 * x1, c5 * x2), x3),
+            fma(
+                0.014498933901918977,
+                x3,
+                fma(
+                    0.034968017057569294,
+                    fma(0.019, x2, x3),
+                    fma(
+                        0.742004264392324,
+                        fma(0.068, s2, 0.006 * c2),
+                        0.2046908315565032 * fma(0.07, x2, x0),
+                    ),
+                ),
+            ),
+        )
+}
+
 /// `a + b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
@@ -1087,130 +1845,130 @@ pub fn torque_lanes<const L: usize>(
     let t699 = lane_neg(t698);
     let t700 = lane_add(qdd6, t699);
     let t710 = lane_fma([0.19406450566800004; L], t700, t564);
-    let t2001 = lane_mul([1.6018612020000003; L], t84);
-    let t2002 = lane_neg(t2001);
-    let t2007 = lane_fma([0.0070992; L], t108, t2002);
-    let t2008 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t2007);
-    let t2009 = lane_fma(lane_neg([0.023751; L]), t130, t2008);
-    let t2010 = lane_fma([4.072928846999999; L], t81, t2009);
-    let t2018 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
-    let t2019 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t2018);
-    let t2020 = lane_fma(lane_neg([5.674790048999999; L]), t82, t2019);
-    let t2021 = lane_mul([0.6903913435000001; L], t106);
-    let t2026 = lane_fma(lane_neg([0.023751; L]), t103, t2021);
-    let t2027 = lane_fma([4.072928846999999; L], qdd2, t2026);
-    let t2028 = lane_fma(lane_neg([0.0070992; L]), t167, t2027);
-    let t2029 = lane_fma([1.6018612020000003; L], t94, t2028);
-    let t2031 = lane_mul([37.234737900000006; L], c2);
-    let t2032 = lane_fma(lane_neg([1.024164; L]), s2, t2031);
-    let t2033 = lane_add(t2029, t2032);
-    let t2036 = lane_mul([0.8913300000000001; L], t253);
-    let t2037 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t2036);
-    let t2039 = lane_mul([0.8913300000000001; L], t248);
-    let t2040 = lane_neg(t2039);
-    let t2041 = lane_fma([0.025374999999999998; L], t255, t2040);
-    let t2043 = lane_mul([0.8913300000000001; L], t260);
-    let t2044 = lane_fma([0.025374999999999998; L], t259, t2043);
-    let t2047 = lane_mul([0.011273199000000001; L], t259);
-    let t2050 = lane_fma([0.3251198455; L], t228, t2047);
-    let t2051 = lane_fma(lane_neg([0.0047376; L]), t275, t2050);
-    let t2052 = lane_fma([0.35865007050000003; L], t245, t2051);
-    let t2055 = lane_mul([0.011273199000000001; L], t260);
-    let t2056 = lane_neg(t2055);
-    let t2060 = lane_fma([0.0047376; L], t253, t2056);
-    let t2061 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t2060);
-    let t2062 = lane_mul([0.35865007050000003; L], t227);
-    let t2067 = lane_fma(lane_neg([0.0047376; L]), t254, t2062);
-    let t2068 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t2067);
-    let t2069 = lane_fma(lane_neg([0.3251198455; L]), t243, t2068);
-    let t2074 = lane_mul([0.8913300000000001; L], t232);
-    let t2075 = lane_neg(t2074);
-    let t2076 = lane_fma([0.025374999999999998; L], t236, t2075);
-    let t2077 = lane_fma([0.8913300000000001; L], t206, t2052);
-    let t2078 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t2061);
-    let t2079 = lane_add(t2069, t2076);
-    let t2081 = lane_mul([0.0015999999999999999; L], t386);
-    let t2082 = lane_neg(t2081);
-    let t2083 = lane_fma([0.0003; L], t362, t2082);
-    let t2088 = lane_mul([0.0003; L], t383);
-    let t2089 = lane_fma([0.0015999999999999999; L], t361, t2088);
-    let t2090 = lane_mul([0.0028799999999999997; L], t479);
-    let t2091 = lane_mul([0.0028799999999999997; L], t486);
-    let t2093 = lane_mul([0.00064216; L], t471);
-    let t2094 = lane_fma([0.00024216; L], t454, t2093);
-    let t2099 = lane_mul([0.00024216; L], t469);
-    let t2100 = lane_neg(t2099);
-    let t2101 = lane_fma([0.00064216; L], t453, t2100);
-    let t2103 = lane_fma([0.0028799999999999997; L], t373, t2094);
-    let t2104 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t2101);
-    let t2109 = lane_fma(lane_neg([4e-5; L]), t523, t2103);
-    let t2110 = lane_fma(lane_neg([0.0004; L]), t470, t564);
-    let t2111 = lane_fma([4e-5; L], t522, t2104);
-    let t2113 = lane_mul(s5, t542);
-    let t2115 = lane_fma(c5, t2090, t2113);
-    let t2117 = lane_mul(c5, t542);
-    let t2118 = lane_neg(t2117);
-    let t2119 = lane_fma(s5, t2090, t2118);
-    let t2121 = lane_mul(s5, t2110);
-    let t2122 = lane_neg(t2121);
-    let t2123 = lane_fma(c5, t2109, t2122);
-    let t2125 = lane_mul(c5, t2110);
-    let t2126 = lane_fma(s5, t2109, t2125);
-    let t2129 = lane_add(t2083, t2123);
-    let t2130 = lane_fma([0.0013; L], t385, t2111);
-    let t2132 = lane_add(t2089, t2126);
-    let t2134 = lane_mul(s4, t2091);
-    let t2136 = lane_fma(c4, t2115, t2134);
-    let t2138 = lane_mul(c4, t2091);
-    let t2139 = lane_neg(t2138);
-    let t2140 = lane_fma(s4, t2115, t2139);
-    let t2142 = lane_mul(s4, t2130);
-    let t2144 = lane_fma(c4, t2129, t2142);
-    let t2146 = lane_mul(c4, t2130);
-    let t2147 = lane_neg(t2146);
-    let t2148 = lane_fma(s4, t2129, t2147);
-    let t2152 = lane_mul([0.0203; L], t2119);
-    let t2153 = lane_neg(t2152);
-    let t2154 = lane_fma([0.4318; L], t2136, t2153);
-    let t2156 = lane_fma(lane_neg([0.4318; L]), t2140, t2144);
-    let t2157 = lane_add(t2148, t2154);
-    let t2158 = lane_fma([0.0203; L], t2140, t2132);
-    let t2159 = lane_neg(t2140);
-    let t2160 = lane_neg(t2157);
-    let t2161 = lane_add(t2037, t2136);
-    let t2162 = lane_add(t2041, t2119);
-    let t2163 = lane_add(t2044, t2159);
-    let t2164 = lane_add(t2077, t2156);
-    let t2165 = lane_add(t2078, t2158);
-    let t2166 = lane_add(t2079, t2160);
-    let t2168 = lane_mul(s3, t2162);
-    let t2169 = lane_neg(t2168);
-    let t2170 = lane_fma(c3, t2161, t2169);
-    let t2172 = lane_mul(c3, t2162);
-    let t2173 = lane_fma(s3, t2161, t2172);
-    let t2175 = lane_mul(s3, t2165);
-    let t2176 = lane_neg(t2175);
-    let t2177 = lane_fma(c3, t2164, t2176);
-    let t2179 = lane_mul(c3, t2165);
-    let t2180 = lane_fma(s3, t2164, t2179);
-    let t2184 = lane_mul([0.4318; L], t2163);
-    let t2185 = lane_neg(t2184);
-    let t2186 = lane_fma([0.15005; L], t2170, t2185);
-    let t2188 = lane_fma(lane_neg([0.15005; L]), t2173, t2177);
-    let t2189 = lane_add(t2180, t2186);
-    let t2190 = lane_fma([0.4318; L], t2173, t2166);
-    let t2191 = lane_add(t2010, t2188);
-    let t2192 = lane_add(t2020, t2189);
-    let t2193 = lane_add(t2033, t2190);
-    let t2195 = lane_mul(c2, t2192);
-    let t2196 = lane_fma(s2, t2191, t2195);
-    let t2197 = lane_fma([3.937572254267; L], qdd1, t2196);
-    let t2198 = lane_fma([0.576873331938; L], qdd3, t2166);
-    let t2199 = lane_fma([0.19079062612368; L], qdd4, t2132);
-    let t2200 = lane_fma([0.17070629165700002; L], qdd5, t2111);
-    let t2201 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t2199);
-    let t2202 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t2200);
-    [t2197, t2193, t2198, t2201, t2202, t710]
+    let t2472 = lane_mul([1.6018612020000003; L], t84);
+    let t2473 = lane_neg(t2472);
+    let t2478 = lane_fma([0.0070992; L], t108, t2473);
+    let t2479 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t2478);
+    let t2480 = lane_fma(lane_neg([0.023751; L]), t130, t2479);
+    let t2481 = lane_fma([4.072928846999999; L], t81, t2480);
+    let t2489 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
+    let t2490 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t2489);
+    let t2491 = lane_fma(lane_neg([5.674790048999999; L]), t82, t2490);
+    let t2492 = lane_mul([0.6903913435000001; L], t106);
+    let t2497 = lane_fma(lane_neg([0.023751; L]), t103, t2492);
+    let t2498 = lane_fma([4.072928846999999; L], qdd2, t2497);
+    let t2499 = lane_fma(lane_neg([0.0070992; L]), t167, t2498);
+    let t2500 = lane_fma([1.6018612020000003; L], t94, t2499);
+    let t2502 = lane_mul([37.234737900000006; L], c2);
+    let t2503 = lane_fma(lane_neg([1.024164; L]), s2, t2502);
+    let t2504 = lane_add(t2500, t2503);
+    let t2507 = lane_mul([0.8913300000000001; L], t253);
+    let t2508 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t2507);
+    let t2510 = lane_mul([0.8913300000000001; L], t248);
+    let t2511 = lane_neg(t2510);
+    let t2512 = lane_fma([0.025374999999999998; L], t255, t2511);
+    let t2514 = lane_mul([0.8913300000000001; L], t260);
+    let t2515 = lane_fma([0.025374999999999998; L], t259, t2514);
+    let t2518 = lane_mul([0.011273199000000001; L], t259);
+    let t2521 = lane_fma([0.3251198455; L], t228, t2518);
+    let t2522 = lane_fma(lane_neg([0.0047376; L]), t275, t2521);
+    let t2523 = lane_fma([0.35865007050000003; L], t245, t2522);
+    let t2526 = lane_mul([0.011273199000000001; L], t260);
+    let t2527 = lane_neg(t2526);
+    let t2531 = lane_fma([0.0047376; L], t253, t2527);
+    let t2532 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t2531);
+    let t2533 = lane_mul([0.35865007050000003; L], t227);
+    let t2538 = lane_fma(lane_neg([0.0047376; L]), t254, t2533);
+    let t2539 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t2538);
+    let t2540 = lane_fma(lane_neg([0.3251198455; L]), t243, t2539);
+    let t2545 = lane_mul([0.8913300000000001; L], t232);
+    let t2546 = lane_neg(t2545);
+    let t2547 = lane_fma([0.025374999999999998; L], t236, t2546);
+    let t2548 = lane_fma([0.8913300000000001; L], t206, t2523);
+    let t2549 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t2532);
+    let t2550 = lane_add(t2540, t2547);
+    let t2552 = lane_mul([0.0015999999999999999; L], t386);
+    let t2553 = lane_neg(t2552);
+    let t2554 = lane_fma([0.0003; L], t362, t2553);
+    let t2559 = lane_mul([0.0003; L], t383);
+    let t2560 = lane_fma([0.0015999999999999999; L], t361, t2559);
+    let t2561 = lane_mul([0.0028799999999999997; L], t479);
+    let t2562 = lane_mul([0.0028799999999999997; L], t486);
+    let t2564 = lane_mul([0.00064216; L], t471);
+    let t2565 = lane_fma([0.00024216; L], t454, t2564);
+    let t2570 = lane_mul([0.00024216; L], t469);
+    let t2571 = lane_neg(t2570);
+    let t2572 = lane_fma([0.00064216; L], t453, t2571);
+    let t2574 = lane_fma([0.0028799999999999997; L], t373, t2565);
+    let t2575 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t2572);
+    let t2580 = lane_fma(lane_neg([4e-5; L]), t523, t2574);
+    let t2581 = lane_fma(lane_neg([0.0004; L]), t470, t564);
+    let t2582 = lane_fma([4e-5; L], t522, t2575);
+    let t2584 = lane_mul(s5, t542);
+    let t2586 = lane_fma(c5, t2561, t2584);
+    let t2588 = lane_mul(c5, t542);
+    let t2589 = lane_neg(t2588);
+    let t2590 = lane_fma(s5, t2561, t2589);
+    let t2592 = lane_mul(s5, t2581);
+    let t2593 = lane_neg(t2592);
+    let t2594 = lane_fma(c5, t2580, t2593);
+    let t2596 = lane_mul(c5, t2581);
+    let t2597 = lane_fma(s5, t2580, t2596);
+    let t2600 = lane_add(t2554, t2594);
+    let t2601 = lane_fma([0.0013; L], t385, t2582);
+    let t2603 = lane_add(t2560, t2597);
+    let t2605 = lane_mul(s4, t2562);
+    let t2607 = lane_fma(c4, t2586, t2605);
+    let t2609 = lane_mul(c4, t2562);
+    let t2610 = lane_neg(t2609);
+    let t2611 = lane_fma(s4, t2586, t2610);
+    let t2613 = lane_mul(s4, t2601);
+    let t2615 = lane_fma(c4, t2600, t2613);
+    let t2617 = lane_mul(c4, t2601);
+    let t2618 = lane_neg(t2617);
+    let t2619 = lane_fma(s4, t2600, t2618);
+    let t2623 = lane_mul([0.0203; L], t2590);
+    let t2624 = lane_neg(t2623);
+    let t2625 = lane_fma([0.4318; L], t2607, t2624);
+    let t2627 = lane_fma(lane_neg([0.4318; L]), t2611, t2615);
+    let t2628 = lane_add(t2619, t2625);
+    let t2629 = lane_fma([0.0203; L], t2611, t2603);
+    let t2630 = lane_neg(t2611);
+    let t2631 = lane_neg(t2628);
+    let t2632 = lane_add(t2508, t2607);
+    let t2633 = lane_add(t2512, t2590);
+    let t2634 = lane_add(t2515, t2630);
+    let t2635 = lane_add(t2548, t2627);
+    let t2636 = lane_add(t2549, t2629);
+    let t2637 = lane_add(t2550, t2631);
+    let t2639 = lane_mul(s3, t2633);
+    let t2640 = lane_neg(t2639);
+    let t2641 = lane_fma(c3, t2632, t2640);
+    let t2643 = lane_mul(c3, t2633);
+    let t2644 = lane_fma(s3, t2632, t2643);
+    let t2646 = lane_mul(s3, t2636);
+    let t2647 = lane_neg(t2646);
+    let t2648 = lane_fma(c3, t2635, t2647);
+    let t2650 = lane_mul(c3, t2636);
+    let t2651 = lane_fma(s3, t2635, t2650);
+    let t2655 = lane_mul([0.4318; L], t2634);
+    let t2656 = lane_neg(t2655);
+    let t2657 = lane_fma([0.15005; L], t2641, t2656);
+    let t2659 = lane_fma(lane_neg([0.15005; L]), t2644, t2648);
+    let t2660 = lane_add(t2651, t2657);
+    let t2661 = lane_fma([0.4318; L], t2644, t2637);
+    let t2662 = lane_add(t2481, t2659);
+    let t2663 = lane_add(t2491, t2660);
+    let t2664 = lane_add(t2504, t2661);
+    let t2666 = lane_mul(c2, t2663);
+    let t2667 = lane_fma(s2, t2662, t2666);
+    let t2668 = lane_fma([3.937572254267; L], qdd1, t2667);
+    let t2669 = lane_fma([0.576873331938; L], qdd3, t2637);
+    let t2670 = lane_fma([0.19079062612368; L], qdd4, t2603);
+    let t2671 = lane_fma([0.17070629165700002; L], qdd5, t2582);
+    let t2672 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t2670);
+    let t2673 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t2671);
+    [t2668, t2664, t2669, t2672, t2673, t710]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -1238,27 +1996,27 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t752 = lane_neg(t751);
     let t764 = lane_mul(c5, t749);
     let t765 = lane_mul(s5, t749);
-    let t2031 = lane_mul([37.234737900000006; L], c2);
-    let t2032 = lane_fma(lane_neg([1.024164; L]), s2, t2031);
-    let t2204 = lane_mul([0.8913300000000001; L], t713);
-    let t2205 = lane_neg(t2204);
-    let t2206 = lane_fma([0.025374999999999998; L], t717, t2205);
-    let t2208 = lane_mul(s4, t751);
-    let t2209 = lane_neg(t2208);
-    let t2210 = lane_fma(c4, t764, t2209);
-    let t2212 = lane_mul(c4, t751);
-    let t2214 = lane_fma(s4, t764, t2212);
-    let t2215 = lane_neg(t2214);
-    let t2216 = lane_add(t2206, t2215);
-    let t2218 = lane_mul(s3, t765);
-    let t2219 = lane_neg(t2218);
-    let t2220 = lane_fma(c3, t2210, t2219);
-    let t2222 = lane_mul(c3, t765);
-    let t2223 = lane_fma(s3, t2210, t2222);
-    let t2224 = lane_add(t2032, t2216);
-    let t2226 = lane_mul(c2, t2223);
-    let t2227 = lane_fma(s2, t2220, t2226);
-    [t2227, t2224, t2216, t765, t752, [0.0; L]]
+    let t2502 = lane_mul([37.234737900000006; L], c2);
+    let t2503 = lane_fma(lane_neg([1.024164; L]), s2, t2502);
+    let t2675 = lane_mul([0.8913300000000001; L], t713);
+    let t2676 = lane_neg(t2675);
+    let t2677 = lane_fma([0.025374999999999998; L], t717, t2676);
+    let t2679 = lane_mul(s4, t751);
+    let t2680 = lane_neg(t2679);
+    let t2681 = lane_fma(c4, t764, t2680);
+    let t2683 = lane_mul(c4, t751);
+    let t2685 = lane_fma(s4, t764, t2683);
+    let t2686 = lane_neg(t2685);
+    let t2687 = lane_add(t2677, t2686);
+    let t2689 = lane_mul(s3, t765);
+    let t2690 = lane_neg(t2689);
+    let t2691 = lane_fma(c3, t2681, t2690);
+    let t2693 = lane_mul(c3, t765);
+    let t2694 = lane_fma(s3, t2681, t2693);
+    let t2695 = lane_add(t2503, t2687);
+    let t2697 = lane_mul(c2, t2694);
+    let t2698 = lane_fma(s2, t2691, t2697);
+    [t2698, t2695, t2687, t765, t752, [0.0; L]]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -8468,6 +9226,44 @@ pub mod na {
     pub fn fkine(q: &SVector<f64, DOF>) -> SMatrix<f64, 4, 4> {
         let r = super::fkine(&(*q).into());
         SMatrix::<f64, 4, 4>::from(r).transpose()
+    }
+
+    /// [`com`](super::com) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn com(q: &SVector<f64, DOF>) -> SVector<f64, 3> {
+        let r = super::com(&(*q).into());
+        SVector::from(r)
+    }
+
+    /// [`com_jacobian`](super::com_jacobian) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn com_jacobian(q: &SVector<f64, DOF>) -> SMatrix<f64, 3, DOF> {
+        let r = super::com_jacobian(&(*q).into());
+        SMatrix::<f64, DOF, 3>::from(r).transpose()
+    }
+
+    /// [`com_velocity`](super::com_velocity) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn com_velocity(q: &SVector<f64, DOF>, qd: &SVector<f64, DOF>) -> SVector<f64, 3> {
+        let r = super::com_velocity(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+
+    /// [`kinetic_energy`](super::kinetic_energy) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn kinetic_energy(q: &SVector<f64, DOF>, qd: &SVector<f64, DOF>) -> f64 {
+        super::kinetic_energy(&(*q).into(), &(*qd).into())
+    }
+
+    /// [`potential_energy`](super::potential_energy) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn potential_energy(q: &SVector<f64, DOF>) -> f64 {
+        super::potential_energy(&(*q).into())
     }
 
     /// [`regressor`](super::regressor) with nalgebra types.

@@ -232,6 +232,48 @@ fn the_configuration_space_matches_the_reference() {
     assert_close("neutral", 0, &neutral(), &NEUTRAL);
 }
 
+/// The centre of mass and the energies against the reference's (the centre body by body,
+/// `½ qdᵀ M qd` of its inertia); `com_jacobian` against central differences of `com` along
+/// `integrate`, `com_velocity` as `J qd`, `TOTAL_MASS` the reference's.
+#[test]
+#[rustfmt::skip]
+fn the_centre_of_mass_and_the_energies_match_the_reference() {
+    assert_close("TOTAL_MASS", 0, &[TOTAL_MASS], &[MASS]);
+    for k in 0..Q.len() {
+        assert_close("com", k, &com(&Q[k]), &COM[k]);
+        let t = kinetic_energy(&Q[k], &QD[k]);
+        assert_close("kinetic_energy", k, &[t], &[KINETIC_ENERGY[k]]);
+        assert_close(
+            "potential_energy",
+            k,
+            &[potential_energy(&Q[k])],
+            &[POTENTIAL_ENERGY[k]],
+        );
+        let j = com_jacobian(&Q[k]);
+        let v: [f64; 3] = core::array::from_fn(|r| {
+            (0..DOF).map(|c| j[r][c] * QD[k][c]).sum()
+        });
+        assert_close("com_velocity", k, &com_velocity(&Q[k], &QD[k]), &v);
+        for c in 0..DOF {
+            let h = 1e-6;
+            let at = |e: f64| {
+                let step: [f64; DOF] = core::array::from_fn(|i| {
+                    if i == c { e } else { 0.0 }
+                });
+                com(&integrate(&Q[k], &step, 1.0))
+            };
+            let (a, b) = (at(h), at(-h));
+            for r in 0..3 {
+                let w = (a[r] - b[r]) / (2.0 * h);
+                assert!(
+                    (j[r] [c] - w).abs() <= 1e-6 * w.abs().max(1.0),
+                    "state {k}: dcom{r}/dq{c}"
+                );
+            }
+        }
+    }
+}
+
 /// `regressor · BASE_VALUES` and `torque_with(&BASE_VALUES, ..)` are the torque (plus the
 /// motors' friction when built with `--friction`).
 #[test]
@@ -438,6 +480,58 @@ mod nalgebra_wrappers {
             let want = puma560::fkine(&q);
             let got = puma560::na::fkine(&vector(&q));
             same_matrix("fkine", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn com() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::com(&q);
+            let got = puma560::na::com(&vector(&q));
+            same_vector("com", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn com_jacobian() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::com_jacobian(&q);
+            let got = puma560::na::com_jacobian(&vector(&q));
+            same_matrix("com_jacobian", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn com_velocity() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let want = puma560::com_velocity(&q, &qd);
+            let got = puma560::na::com_velocity(&vector(&q), &vector(&qd));
+            same_vector("com_velocity", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn kinetic_energy() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let want = puma560::kinetic_energy(&q, &qd);
+            let got = puma560::na::kinetic_energy(&vector(&q), &vector(&qd));
+            assert_eq!(got, want, "kinetic_energy, state {k}");
+        }
+    }
+
+    #[test]
+    fn potential_energy() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::potential_energy(&q);
+            let got = puma560::na::potential_energy(&vector(&q));
+            assert_eq!(got, want, "potential_energy, state {k}");
         }
     }
 
