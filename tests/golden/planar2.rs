@@ -220,51 +220,33 @@ pub fn com(q: &[f64; DOF]) -> [f64; 3] {
 /// The centre of mass's Jacobian, 3 × `DOF`: `com_velocity(q, qd) = J qd` (Pinocchio's
 /// `jacobianCenterOfMass`; a floating base's columns along `integrate`).
 ///
-/// Cost: 12 multiplications, 6 additions, 4 sin/cos.
+/// Cost: 10 multiplications, 8 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn com_jacobian(q: &[f64; DOF]) -> [[f64; DOF]; 3] {
     let [q1, q2] = *q;
     let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
-    let x0 = fma(c1, c2, -(s1 * s2));
-    let x1 = fma(c1, s2, s1 * c2);
-    [
-        [
-            -fma(0.3333333333333333, s1, 0.3333333333333333 * fma(0.5, x1, s1)),
-            -(0.16666666666666666 * x1),
-        ],
-        [
-            fma(0.3333333333333333, c1, 0.3333333333333333 * fma(0.5, x0, c1)),
-            0.16666666666666666 * x0,
-        ],
-        [0.0, 0.0],
-    ]
+    let x0 = 0.3333333333333333 * c1;
+    let x1 = 0.3333333333333333 * s1;
+    let x2 = 0.3333333333333333 * fma(0.5, fma(c1, c2, -(s1 * s2)), c1);
+    let x3 = 0.3333333333333333 * fma(0.5, fma(c1, s2, s1 * c2), s1);
+    [[-(x1 + x3), -(x3 - x1)], [x0 + x2, x2 - x0], [0.0, 0.0]]
 }
 
 /// The centre of mass's velocity in the world, m/s.
 ///
-/// Cost: 16 multiplications, 8 additions, 4 sin/cos.
+/// Cost: 14 multiplications, 10 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn com_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 3] {
     let [q1, q2] = *q;
     let [qd1, qd2] = *qd;
     let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
-    let x0 = fma(c1, c2, -(s1 * s2));
-    let x1 = fma(c1, s2, s1 * c2);
-    [
-        -fma(
-            qd1,
-            fma(0.3333333333333333, s1, 0.3333333333333333 * fma(0.5, x1, s1)),
-            qd2 * (0.16666666666666666 * x1),
-        ),
-        fma(
-            qd1,
-            fma(0.3333333333333333, c1, 0.3333333333333333 * fma(0.5, x0, c1)),
-            qd2 * (0.16666666666666666 * x0),
-        ),
-        0.0,
-    ]
+    let x0 = 0.3333333333333333 * c1;
+    let x1 = 0.3333333333333333 * s1;
+    let x2 = 0.3333333333333333 * fma(0.5, fma(c1, c2, -(s1 * s2)), c1);
+    let x3 = 0.3333333333333333 * fma(0.5, fma(c1, s2, s1 * c2), s1);
+    [-fma(qd1, x1 + x3, qd2 * (x3 - x1)), fma(qd1, x0 + x2, qd2 * (x2 - x0)), 0.0]
 }
 
 /// The kinetic energy `½ qdᵀ M(q) qd`, J, the motors' rotors (armature) included.
@@ -380,13 +362,13 @@ pub fn torque_lanes<const L: usize>(
     let t47 = lane_mul([0.5; L], t34);
     let t52 = lane_mul([0.5; L], t41);
     let t53 = lane_fma([0.3333333333333333; L], t34, t52);
-    let t208 = lane_mul([1.6666666666666665; L], qdd1);
-    let t209 = lane_fma([19.62; L], c1, t208);
-    let t212 = lane_mul(c2, t47);
-    let t213 = lane_fma(lane_neg(s2), t45, t212);
-    let t214 = lane_add(t53, t213);
-    let t215 = lane_add(t209, t214);
-    [t215, t53]
+    let t205 = lane_mul([1.6666666666666665; L], qdd1);
+    let t206 = lane_fma([19.62; L], c1, t205);
+    let t209 = lane_mul(c2, t47);
+    let t210 = lane_fma(lane_neg(s2), t45, t209);
+    let t211 = lane_add(t53, t210);
+    let t212 = lane_add(t206, t211);
+    [t212, t53]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -402,8 +384,8 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t70 = lane_mul(c2, t19);
     let t71 = lane_fma(lane_neg(s2), t18, t70);
     let t72 = lane_mul([0.5; L], t71);
-    let t216 = lane_fma([19.62; L], c1, t72);
-    [t216, t72]
+    let t213 = lane_fma([19.62; L], c1, t72);
+    [t213, t72]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame

@@ -4,14 +4,17 @@
 //!
 //! The centre of mass is `Σᵢ (mᵢ/m) (pᵢ + Rᵢ cᵢ)` over the moving bodies (on a floating
 //! base its own body too; on a fixed one the ground, which does not move, is not counted,
-//! as Pinocchio leaves out its universe). Its Jacobian is the centre's tangent along each
-//! velocity coordinate (the joints' angles, a floating base's `integrate` directions), so
-//! `J v` is its velocity. The potential energy is `−m gᵀ c`, the kinetic `½ vᵀ M v` with the
+//! as Pinocchio leaves out its universe). Its Jacobian is one cross product per joint:
+//! joint `j` moves its subtree's centre, `z_j × (Σ_sub (mᵢ/m) xᵢ − (m_sub/m) o_j)` (or
+//! `(m_sub/m) z_j` sliding), the subtree sums built once from the leaves; a floating base's
+//! columns `R e_k` and `R e_k × (c − p_base)`. So `J v` is the centre's velocity (the tests
+//! hold it to central differences of `com` along `integrate`); on HyQ 795 operations,
+//! where the centre's tangent along each coordinate took 2 563. The potential energy is `−m gᵀ c`, the kinetic `½ vᵀ M v` with the
 //! armature's rotors in `M` (what a simulation conserves with `dE/dt = vᵀ τ`).
 
 use super::chain::SymJoint;
 use super::vector::{self, M3, V3};
-use crate::expr::{Arena, ExprId, Var, tangent};
+use crate::expr::{Arena, ExprId, Var};
 use crate::model::{JointKind, Robot};
 
 /// The robot's mass distribution, as nodes.
@@ -31,22 +34,24 @@ pub struct MassDistribution {
     pub potential_energy: ExprId,
 }
 
-/// World ← body for every body (joint order), from the base frame and the parents.
+/// World ← body for every body (joint order), from the base frame and the parents, and
+/// each joint's axis in the world (it passes through the body frame's origin).
 pub(crate) fn body_frames(
     ar: &mut Arena,
     robot: &Robot,
     joints: &[SymJoint],
     base: (M3, V3),
-) -> Vec<(M3, V3)> {
-    let mut frames: Vec<(M3, V3)> = Vec::with_capacity(joints.len());
+) -> Vec<(M3, V3, V3)> {
+    let mut frames: Vec<(M3, V3, V3)> = Vec::with_capacity(joints.len());
     for (i, j) in joints.iter().enumerate() {
-        let (r, p) = robot.joints[i].parent.map_or(base, |k| frames[k]);
+        let (r, p) = robot.joints[i].parent.map_or(base, |k| (frames[k].0, frames[k].1));
         let rf = vector::cmat(ar, &j.rf);
         let a = vector::mat_mat(ar, &r, &rf); // world ← joint frame
         let offset = vector::mat_vec(ar, &a, j.p);
         let p = vector::add(ar, p, offset);
+        let z = vector::mat_vec(ar, &a, j.k);
         let r = vector::mat_mat(ar, &a, &j.rm);
-        frames.push((r, p));
+        frames.push((r, p, z));
     }
     frames
 }
@@ -58,7 +63,6 @@ pub(crate) fn mass_distribution(
     joints: &[SymJoint],
     inertia: &[Vec<ExprId>],
 ) -> MassDistribution {
-    let angles = robot.angles();
     let floating = super::base::floating(ar, robot, false, false);
     let base = match &floating {
         None => (
@@ -68,42 +72,90 @@ pub(crate) fn mass_distribution(
         Some(b) => (b.rotation, b.position),
     };
     let frames = body_frames(ar, robot, joints, base);
-    let mut bodies: Vec<(&crate::model::Inertial, (M3, V3))> =
-        robot.joints.iter().map(|j| &j.body).zip(frames).collect();
-    if let Some(b) = &robot.floating {
-        bodies.insert(0, (b, base));
-    }
-    let total: f64 = bodies.iter().map(|(b, _)| b.mass).sum();
-    let mut com = vector::zero(ar);
-    for (body, (r, p)) in bodies {
+    let total: f64 =
+        robot.floating.iter().chain(robot.joints.iter().map(|j| &j.body)).map(|b| b.mass).sum();
+    // Per body `(mᵢ/m)(pᵢ + Rᵢ cᵢ)` (none for a massless one).
+    let weighted = |ar: &mut Arena, body: &crate::model::Inertial, r: &M3, p: V3| {
         if body.mass == 0.0 || total == 0.0 {
-            continue;
+            return None;
         }
         let c = vector::constant(ar, &body.com);
-        let rc = vector::mat_vec(ar, &r, c);
+        let rc = vector::mat_vec(ar, r, c);
         let at = vector::add(ar, p, rc);
         let w = ar.constant(body.mass / total);
-        for (acc, x) in com.iter_mut().zip(at) {
-            let t = ar.mul(w, x);
-            *acc = ar.add(*acc, t);
+        Some(at.map(|x| ar.mul(w, x)))
+    };
+    let own: Vec<Option<V3>> = robot
+        .joints
+        .iter()
+        .zip(&frames)
+        .map(|(j, (r, p, _))| weighted(ar, &j.body, r, *p))
+        .collect();
+    // Each subtree's share `Σ (mᵢ/m) xᵢ` and mass, leaves first (children after parents).
+    let n = robot.joints.len();
+    let mut share: Vec<V3> = own.iter().map(|o| o.unwrap_or_else(|| vector::zero(ar))).collect();
+    let mut mass: Vec<f64> = robot.joints.iter().map(|j| j.body.mass).collect();
+    for i in (0..n).rev() {
+        if let Some(p) = robot.joints[i].parent {
+            share[p] = vector::add(ar, share[p], share[i]);
+            mass[p] += mass[i];
         }
+    }
+    let mut com = vector::zero(ar);
+    if let Some(b) = &robot.floating {
+        if let Some(x) = weighted(ar, b, &base.0, base.1) {
+            com = x;
+        }
+    }
+    for i in (0..n).filter(|&i| robot.joints[i].parent.is_none()) {
+        com = vector::add(ar, com, share[i]);
     }
     let g = vector::constant(ar, &robot.gravity);
     let gc = vector::dot(ar, g, com);
     let minus_m = ar.constant(-total);
     let potential_energy = ar.mul(minus_m, gc);
 
-    let nv = robot.nv();
-    let first_v = robot.velocity_offset();
-    let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
-    let columns: Vec<Vec<ExprId>> = (0..nv)
-        .map(|k| {
-            let seeds = crate::derivatives::tangent_seeds(ar, &angles, &kinds, first_v, k);
-            tangent(ar, &com, &seeds)
+    // Column of joint j: the subtree's centre moving about (or along) the joint's axis,
+    // `z × (Σ (mᵢ/m) xᵢ − (m_sub/m) o)` or `(m_sub/m) z`, then the followers onto their
+    // leaders (`J S`) and a floating base's six in front.
+    let chain: Vec<V3> = (0..n)
+        .map(|j| {
+            let (_, o, z) = frames[j];
+            let w = if total == 0.0 { 0.0 } else { mass[j] / total };
+            let w = ar.constant(w);
+            match robot.joints[j].kind {
+                JointKind::Revolute => {
+                    let wo = o.map(|x| ar.mul(w, x));
+                    let no = wo.map(|x| ar.neg(x));
+                    let d = vector::add(ar, share[j], no);
+                    vector::cross(ar, z, d)
+                }
+                JointKind::Prismatic => z.map(|x| ar.mul(w, x)),
+            }
         })
         .collect();
-    let com_jacobian: Vec<Vec<ExprId>> =
-        (0..3).map(|r| (0..nv).map(|k| columns[k][r]).collect()).collect();
+    let rows: Vec<Vec<ExprId>> = (0..3).map(|r| chain.iter().map(|c| c[r]).collect()).collect();
+    let rows = super::mimic::Selection::new(robot).jacobian(ar, rows);
+    let nv = robot.nv();
+    let com_jacobian: Vec<Vec<ExprId>> = if robot.floating.is_some() {
+        // v = R v_b + (R ω_b) × (com − p_b) for the whole body: columns R e_k, R e_k × d.
+        let (r, p) = base;
+        let np = p.map(|x| ar.neg(x));
+        let d = vector::add(ar, com, np);
+        let mut out = vec![vec![ar.zero(); nv]; 3];
+        for k in 0..3 {
+            let axis = [r[0][k], r[1][k], r[2][k]];
+            let turn = vector::cross(ar, axis, d);
+            for row in 0..3 {
+                out[row][k] = axis[row];
+                out[row][3 + k] = turn[row];
+                out[row][6..].copy_from_slice(&rows[row]);
+            }
+        }
+        out
+    } else {
+        rows
+    };
     let rates: Vec<ExprId> = (0..nv).map(|k| ar.var(Var::Qd(k as u8))).collect();
     let com_velocity = com_jacobian.iter().map(|row| vector_dot(ar, row, &rates)).collect();
     let mv: Vec<ExprId> = inertia.iter().map(|row| vector_dot(ar, row, &rates)).collect();

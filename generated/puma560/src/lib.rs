@@ -917,52 +917,55 @@ pub fn com(q: &[f64; DOF]) -> [f64; 3] {
     let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
     [
         fma(
-            0.003837953091684435,
-            fma(-0.032, fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8), x13),
+            0.742004264392324,
+            fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1))),
             fma(
-                0.014498933901918977,
-                x13,
+                0.2046908315565032,
+                x4 + fma(-0.07, x8, 0.0141 * s1),
                 fma(
                     0.034968017057569294,
                     fma(-0.019, x8, x13),
                     fma(
-                        0.742004264392324,
-                        fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1))),
-                        0.2046908315565032 * (x4 + fma(-0.07, x8, 0.0141 * s1)),
+                        0.014498933901918977,
+                        x13,
+                        0.003837953091684435
+                            * fma(-0.032, fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8), x13),
                     ),
                 ),
             ),
         ),
         fma(
-            0.003837953091684435,
-            fma(-0.032, fma(s5, fma(c4, x9, c1 * s4), c5 * x10), x14),
+            0.742004264392324,
+            fma(-0.2275, c1, fma(0.068, x2, -(0.006 * x3))),
             fma(
-                0.014498933901918977,
-                x14,
+                0.2046908315565032,
+                x5 - fma(0.07, x10, 0.0141 * c1),
                 fma(
                     0.034968017057569294,
                     fma(-0.019, x10, x14),
                     fma(
-                        0.742004264392324,
-                        fma(-0.2275, c1, fma(0.068, x2, -(0.006 * x3))),
-                        0.2046908315565032 * (x5 - fma(0.07, x10, 0.0141 * c1)),
+                        0.014498933901918977,
+                        x14,
+                        0.003837953091684435
+                            * fma(-0.032, fma(s5, fma(c4, x9, c1 * s4), c5 * x10), x14),
                     ),
                 ),
             ),
         ),
         fma(
-            0.003837953091684435,
-            fma(0.032, fma(-s5, c4 * x11, c5 * x12), x15),
+            0.742004264392324,
+            fma(0.068, s2, 0.006 * c2),
             fma(
-                0.014498933901918977,
-                x15,
+                0.2046908315565032,
+                fma(0.07, x12, x6),
                 fma(
                     0.034968017057569294,
                     fma(0.019, x12, x15),
                     fma(
-                        0.742004264392324,
-                        fma(0.068, s2, 0.006 * c2),
-                        0.2046908315565032 * fma(0.07, x12, x6),
+                        0.014498933901918977,
+                        x15,
+                        0.003837953091684435
+                            * fma(0.032, fma(-s5, c4 * x11, c5 * x12), x15),
                     ),
                 ),
             ),
@@ -973,7 +976,7 @@ pub fn com(q: &[f64; DOF]) -> [f64; 3] {
 /// The centre of mass's Jacobian, 3 × `DOF`: `com_velocity(q, qd) = J qd` (Pinocchio's
 /// `jacobianCenterOfMass`; a floating base's columns along `integrate`).
 ///
-/// Cost: 138 multiplications, 91 additions, 10 sin/cos.
+/// Cost: 115 multiplications, 72 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn com_jacobian(q: &[f64; DOF]) -> [[f64; DOF]; 3] {
@@ -990,175 +993,96 @@ pub fn com_jacobian(q: &[f64; DOF]) -> [[f64; DOF]; 3] {
     let x2 = s1 * c2;
     let x3 = s1 * s2;
     let x4 = fma(0.4318, x0, 0.15005 * s1);
-    let x5 = fma(c3, x0, -(s3 * x1));
-    let x6 = fma(s3, x0, c3 * x1);
-    let x7 = c3 * x2;
-    let x8 = s3 * x3;
-    let x9 = x7 - x8;
+    let x5 = fma(0.4318, x2, -(0.15005 * c1));
+    let x6 = 0.4318 * s2;
+    let x7 = fma(c3, x0, -(s3 * x1));
+    let x8 = fma(s3, x0, c3 * x1);
+    let x9 = fma(c3, x2, -(s3 * x3));
     let x10 = fma(s3, x2, c3 * x3);
     let x11 = fma(s2, c3, c2 * s3);
     let x12 = fma(-s2, s3, c2 * c3);
-    let x13 = x4 + fma(0.0203, x5, -(0.4318 * x6));
-    let x14 = fma(c4, x5, -(s1 * s4));
-    let x15 = c1 * s4;
-    let x16 = fma(0.15005, c1, -(0.4318 * x2));
-    let x17 = x8 - x7;
-    let x18 = x16 + fma(0.4318, x10, 0.0203 * x17);
-    let x19 = 0.4318 * x1;
-    let x20 = 0.4318 * x3;
-    let x21 = 0.4318 * c2;
-    let x22 = fma(0.0203, x6, 0.4318 * x5);
-    let x23 = fma(0.0203, x10, 0.4318 * x9);
-    let x24 = fma(0.0203, x12, -(0.4318 * x11));
-    let x25 = x19 + x22;
-    let x26 = x20 + x23;
-    let x27 = x21 + x24;
-    let x28 = 0.019 * x5;
-    let x29 = 0.019 * x9;
-    let x30 = -(0.019 * x11);
-    let x31 = 0.032 * fma(-s5, c4 * x6, c5 * x5);
-    let x32 = 0.032 * fma(-s5, c4 * x10, c5 * x9);
-    let x33 = -(0.032 * fma(s5, c4 * x12, c5 * x11));
+    let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+    let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+    let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+    let x16 = fma(s4, x7, s1 * c4);
+    let x17 = fma(-s4, x9, c1 * c4);
+    let x18 = s4 * x11;
+    let x19 = fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+    let x20 = fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+    let x21 = fma(-s5, c4 * x11, c5 * x12);
+    let x22 = 0.003837953091684435 * fma(-0.032, x19, x13);
+    let x23 = 0.003837953091684435 * fma(-0.032, x20, x14);
+    let x24 = 0.003837953091684435 * fma(0.032, x21, x15);
+    let x25 = fma(0.014498933901918977, x13, x22);
+    let x26 = fma(0.014498933901918977, x14, x23);
+    let x27 = fma(0.014498933901918977, x15, x24);
+    let x28 = fma(0.034968017057569294, fma(-0.019, x8, x13), x25);
+    let x29 = fma(0.034968017057569294, fma(-0.019, x10, x14), x26);
+    let x30 = fma(0.034968017057569294, fma(0.019, x12, x15), x27);
+    let x31 = fma(0.2046908315565032, x4 + fma(-0.07, x8, 0.0141 * s1), x28);
+    let x32 = fma(0.2046908315565032, x5 - fma(0.07, x10, 0.0141 * c1), x29);
+    let x33 = fma(0.2046908315565032, fma(0.07, x12, x6), x30);
+    let x34 = fma(
+        0.742004264392324,
+        fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1))),
+        x31,
+    );
+    let x35 = fma(
+        0.742004264392324,
+        fma(-0.2275, c1, fma(0.068, x2, -(0.006 * x3))),
+        x32,
+    );
+    let x36 = fma(0.742004264392324, fma(0.068, s2, 0.006 * c2), x33);
+    let x37 = fma(-0.11140255863539446, s2, x33);
+    let x38 = fma(-0.05330490405117271, x13, x28);
+    let x39 = fma(-0.05330490405117271, x14, x29);
+    let x40 = fma(-0.05330490405117271, x15, x30);
+    let x41 = fma(-0.018336886993603415, x13, x25);
+    let x42 = fma(-0.018336886993603415, x14, x26);
+    let x43 = fma(-0.018336886993603415, x15, x27);
+    let x44 = fma(-0.003837953091684435, x13, x22);
+    let x45 = fma(-0.003837953091684435, x14, x23);
+    let x46 = fma(-0.003837953091684435, x15, x24);
     [
         [
-            fma(
-                0.003837953091684435,
-                fma(-0.032, fma(-c5, x10, s5 * fma(c4, x17, -x15)), x18),
-                fma(
-                    0.014498933901918977,
-                    x18,
-                    fma(
-                        0.034968017057569294,
-                        fma(0.019, x10, x18),
-                        fma(
-                            0.742004264392324,
-                            fma(0.2275, c1, fma(0.006, x3, -(0.068 * x2))),
-                            0.2046908315565032 * (fma(0.07, x10, 0.0141 * c1) + x16),
-                        ),
-                    ),
-                ),
-            ),
-            -fma(
-                0.003837953091684435,
-                x25 + x31,
-                fma(
-                    0.014498933901918977,
-                    x25,
-                    fma(
-                        0.034968017057569294,
-                        x25 + x28,
-                        fma(
-                            0.742004264392324,
-                            fma(0.068, x1, 0.006 * x0),
-                            0.2046908315565032 * fma(0.07, x5, x19),
-                        ),
-                    ),
-                ),
-            ),
-            -fma(
-                0.003837953091684435,
-                x22 + x31,
-                fma(
-                    0.014498933901918977,
-                    x22,
-                    fma(0.014328358208955226, x5, 0.034968017057569294 * (x22 + x28)),
-                ),
-            ),
-            0.00012281449893390193 * (s5 * fma(s4, x5, s1 * c4)),
-            -(0.00012281449893390193 * fma(c5, x14, -(s5 * x6))),
-            0.0,
+            -x35,
+            -(c1 * x36),
+            -(c1 * x37),
+            -fma(x10, x40, x12 * x39),
+            -fma(x17, x43, x18 * x42),
+            -fma(x20, x46, x21 * x45),
         ],
         [
-            fma(
-                0.003837953091684435,
-                fma(-0.032, fma(s5, x14, c5 * x6), x13),
-                fma(
-                    0.014498933901918977,
-                    x13,
-                    fma(
-                        0.034968017057569294,
-                        fma(-0.019, x6, x13),
-                        fma(
-                            0.742004264392324,
-                            fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1))),
-                            0.2046908315565032 * (x4 - fma(0.07, x6, -(0.0141 * s1))),
-                        ),
-                    ),
-                ),
-            ),
-            -fma(
-                0.003837953091684435,
-                x26 + x32,
-                fma(
-                    0.014498933901918977,
-                    x26,
-                    fma(
-                        0.034968017057569294,
-                        x26 + x29,
-                        fma(
-                            0.742004264392324,
-                            fma(0.068, x3, 0.006 * x2),
-                            0.2046908315565032 * fma(0.07, x9, x20),
-                        ),
-                    ),
-                ),
-            ),
-            -fma(
-                0.003837953091684435,
-                x23 + x32,
-                fma(
-                    0.014498933901918977,
-                    x23,
-                    fma(0.014328358208955226, x9, 0.034968017057569294 * (x23 + x29)),
-                ),
-            ),
-            -(0.00012281449893390193 * (s5 * fma(-s4, x9, c1 * c4))),
-            -(0.00012281449893390193 * fma(c5, fma(c4, x9, x15), -(s5 * x10))),
-            0.0,
+            x34,
+            -(s1 * x36),
+            -(s1 * x37),
+            fma(x12, x38, x8 * x40),
+            fma(x18, x41, -(x16 * x43)),
+            fma(x21, x44, x19 * x46),
         ],
         [
             0.0,
+            fma(s1, x35, c1 * x34),
             fma(
-                0.003837953091684435,
-                x27 + x33,
-                fma(
-                    0.014498933901918977,
-                    x27,
-                    fma(
-                        0.034968017057569294,
-                        x27 + x30,
-                        fma(
-                            0.742004264392324,
-                            fma(0.068, c2, -(0.006 * s2)),
-                            0.2046908315565032 * fma(-0.07, x11, x21),
-                        ),
-                    ),
-                ),
+                s1,
+                fma(-0.2579957356076759, x5, x32),
+                c1 * fma(-0.2579957356076759, x4, x31),
             ),
-            fma(
-                0.003837953091684435,
-                x24 + x33,
-                fma(
-                    0.014498933901918977,
-                    x24,
-                    fma(-0.014328358208955226, x11, 0.034968017057569294 * (x24 + x30)),
-                ),
-            ),
-            0.00012281449893390193 * (s5 * (s4 * x11)),
-            -(0.00012281449893390193 * fma(c5, c4 * x11, s5 * x12)),
-            0.0,
+            fma(-x8, x39, x10 * x38),
+            fma(x16, x42, x17 * x41),
+            fma(-x19, x45, x20 * x44),
         ],
     ]
 }
 
 /// The centre of mass's velocity in the world, m/s.
 ///
-/// Cost: 152 multiplications, 102 additions, 10 sin/cos.
+/// Cost: 132 multiplications, 86 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn com_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 3] {
     let [q1, q2, q3, q4, q5, _] = *q;
-    let [qd1, qd2, qd3, qd4, qd5, _] = *qd;
+    let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
     let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
         q1,
         q2,
@@ -1171,199 +1095,102 @@ pub fn com_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 3] {
     let x2 = s1 * c2;
     let x3 = s1 * s2;
     let x4 = fma(0.4318, x0, 0.15005 * s1);
-    let x5 = fma(c3, x0, -(s3 * x1));
-    let x6 = fma(s3, x0, c3 * x1);
-    let x7 = c3 * x2;
-    let x8 = s3 * x3;
-    let x9 = x7 - x8;
+    let x5 = fma(0.4318, x2, -(0.15005 * c1));
+    let x6 = 0.4318 * s2;
+    let x7 = fma(c3, x0, -(s3 * x1));
+    let x8 = fma(s3, x0, c3 * x1);
+    let x9 = fma(c3, x2, -(s3 * x3));
     let x10 = fma(s3, x2, c3 * x3);
     let x11 = fma(s2, c3, c2 * s3);
     let x12 = fma(-s2, s3, c2 * c3);
-    let x13 = x4 + fma(0.0203, x5, -(0.4318 * x6));
-    let x14 = fma(c4, x5, -(s1 * s4));
-    let x15 = c1 * s4;
-    let x16 = fma(0.15005, c1, -(0.4318 * x2));
-    let x17 = x8 - x7;
-    let x18 = x16 + fma(0.4318, x10, 0.0203 * x17);
-    let x19 = 0.4318 * x1;
-    let x20 = 0.4318 * x3;
-    let x21 = 0.4318 * c2;
-    let x22 = fma(0.0203, x6, 0.4318 * x5);
-    let x23 = fma(0.0203, x10, 0.4318 * x9);
-    let x24 = fma(0.0203, x12, -(0.4318 * x11));
-    let x25 = x19 + x22;
-    let x26 = x20 + x23;
-    let x27 = x21 + x24;
-    let x28 = 0.019 * x5;
-    let x29 = 0.019 * x9;
-    let x30 = -(0.019 * x11);
-    let x31 = 0.032 * fma(-s5, c4 * x6, c5 * x5);
-    let x32 = 0.032 * fma(-s5, c4 * x10, c5 * x9);
-    let x33 = -(0.032 * fma(s5, c4 * x12, c5 * x11));
+    let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+    let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+    let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+    let x16 = fma(s4, x7, s1 * c4);
+    let x17 = fma(-s4, x9, c1 * c4);
+    let x18 = s4 * x11;
+    let x19 = fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+    let x20 = fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+    let x21 = fma(-s5, c4 * x11, c5 * x12);
+    let x22 = 0.003837953091684435 * fma(-0.032, x19, x13);
+    let x23 = 0.003837953091684435 * fma(-0.032, x20, x14);
+    let x24 = 0.003837953091684435 * fma(0.032, x21, x15);
+    let x25 = fma(0.014498933901918977, x13, x22);
+    let x26 = fma(0.014498933901918977, x14, x23);
+    let x27 = fma(0.014498933901918977, x15, x24);
+    let x28 = fma(0.034968017057569294, fma(-0.019, x8, x13), x25);
+    let x29 = fma(0.034968017057569294, fma(-0.019, x10, x14), x26);
+    let x30 = fma(0.034968017057569294, fma(0.019, x12, x15), x27);
+    let x31 = fma(0.2046908315565032, x4 + fma(-0.07, x8, 0.0141 * s1), x28);
+    let x32 = fma(0.2046908315565032, x5 - fma(0.07, x10, 0.0141 * c1), x29);
+    let x33 = fma(0.2046908315565032, fma(0.07, x12, x6), x30);
+    let x34 = fma(
+        0.742004264392324,
+        fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1))),
+        x31,
+    );
+    let x35 = fma(
+        0.742004264392324,
+        fma(-0.2275, c1, fma(0.068, x2, -(0.006 * x3))),
+        x32,
+    );
+    let x36 = fma(0.742004264392324, fma(0.068, s2, 0.006 * c2), x33);
+    let x37 = fma(-0.11140255863539446, s2, x33);
+    let x38 = fma(-0.05330490405117271, x13, x28);
+    let x39 = fma(-0.05330490405117271, x14, x29);
+    let x40 = fma(-0.05330490405117271, x15, x30);
+    let x41 = fma(-0.018336886993603415, x13, x25);
+    let x42 = fma(-0.018336886993603415, x14, x26);
+    let x43 = fma(-0.018336886993603415, x15, x27);
+    let x44 = fma(-0.003837953091684435, x13, x22);
+    let x45 = fma(-0.003837953091684435, x14, x23);
+    let x46 = fma(-0.003837953091684435, x15, x24);
     [
-        fma(
-            -qd5,
-            0.00012281449893390193 * fma(c5, x14, -(s5 * x6)),
+        -fma(
+            qd6,
+            fma(x20, x46, x21 * x45),
             fma(
-                qd4,
-                0.00012281449893390193 * (s5 * fma(s4, x5, s1 * c4)),
+                qd5,
+                fma(x17, x43, x18 * x42),
                 fma(
-                    -qd3,
-                    fma(
-                        0.003837953091684435,
-                        x22 + x31,
-                        fma(
-                            0.014498933901918977,
-                            x22,
-                            fma(
-                                0.014328358208955226,
-                                x5,
-                                0.034968017057569294 * (x22 + x28),
-                            ),
-                        ),
-                    ),
-                    fma(
-                        qd1,
-                        fma(
-                            0.003837953091684435,
-                            fma(-0.032, fma(-c5, x10, s5 * fma(c4, x17, -x15)), x18),
-                            fma(
-                                0.014498933901918977,
-                                x18,
-                                fma(
-                                    0.034968017057569294,
-                                    fma(0.019, x10, x18),
-                                    fma(
-                                        0.742004264392324,
-                                        fma(0.2275, c1, fma(0.006, x3, -(0.068 * x2))),
-                                        0.2046908315565032 * (fma(0.07, x10, 0.0141 * c1) + x16),
-                                    ),
-                                ),
-                            ),
-                        ),
-                        -(qd2
-                            * fma(
-                                0.003837953091684435,
-                                x25 + x31,
-                                fma(
-                                    0.014498933901918977,
-                                    x25,
-                                    fma(
-                                        0.034968017057569294,
-                                        x25 + x28,
-                                        fma(
-                                            0.742004264392324,
-                                            fma(0.068, x1, 0.006 * x0),
-                                            0.2046908315565032 * fma(0.07, x5, x19),
-                                        ),
-                                    ),
-                                ),
-                            )),
-                    ),
+                    qd4,
+                    fma(x10, x40, x12 * x39),
+                    fma(qd3, c1 * x37, fma(qd1, x35, qd2 * (c1 * x36))),
                 ),
             ),
         ),
         fma(
-            -qd5,
-            0.00012281449893390193 * fma(c5, fma(c4, x9, x15), -(s5 * x10)),
+            qd6,
+            fma(x21, x44, x19 * x46),
             fma(
-                -qd4,
-                0.00012281449893390193 * (s5 * fma(-s4, x9, c1 * c4)),
+                qd5,
+                fma(x18, x41, -(x16 * x43)),
                 fma(
-                    -qd3,
-                    fma(
-                        0.003837953091684435,
-                        x23 + x32,
-                        fma(
-                            0.014498933901918977,
-                            x23,
-                            fma(
-                                0.014328358208955226,
-                                x9,
-                                0.034968017057569294 * (x23 + x29),
-                            ),
-                        ),
-                    ),
-                    fma(
-                        qd1,
-                        fma(
-                            0.003837953091684435,
-                            fma(-0.032, fma(s5, x14, c5 * x6), x13),
-                            fma(
-                                0.014498933901918977,
-                                x13,
-                                fma(
-                                    0.034968017057569294,
-                                    fma(-0.019, x6, x13),
-                                    fma(
-                                        0.742004264392324,
-                                        fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1))),
-                                        0.2046908315565032 * (x4 - fma(0.07, x6, -(0.0141 * s1))),
-                                    ),
-                                ),
-                            ),
-                        ),
-                        -(qd2
-                            * fma(
-                                0.003837953091684435,
-                                x26 + x32,
-                                fma(
-                                    0.014498933901918977,
-                                    x26,
-                                    fma(
-                                        0.034968017057569294,
-                                        x26 + x29,
-                                        fma(
-                                            0.742004264392324,
-                                            fma(0.068, x3, 0.006 * x2),
-                                            0.2046908315565032 * fma(0.07, x9, x20),
-                                        ),
-                                    ),
-                                ),
-                            )),
-                    ),
+                    qd4,
+                    fma(x12, x38, x8 * x40),
+                    fma(-qd3, s1 * x37, fma(qd1, x34, -(qd2 * (s1 * x36)))),
                 ),
             ),
         ),
         fma(
-            -qd5,
-            0.00012281449893390193 * fma(c5, c4 * x11, s5 * x12),
+            qd6,
+            fma(-x19, x45, x20 * x44),
             fma(
-                qd4,
-                0.00012281449893390193 * (s5 * (s4 * x11)),
+                qd5,
+                fma(x16, x42, x17 * x41),
                 fma(
-                    qd2,
+                    qd4,
+                    fma(-x8, x39, x10 * x38),
                     fma(
-                        0.003837953091684435,
-                        x27 + x33,
-                        fma(
-                            0.014498933901918977,
-                            x27,
-                            fma(
-                                0.034968017057569294,
-                                x27 + x30,
-                                fma(
-                                    0.742004264392324,
-                                    fma(0.068, c2, -(0.006 * s2)),
-                                    0.2046908315565032 * fma(-0.07, x11, x21),
-                                ),
+                        qd2,
+                        fma(s1, x35, c1 * x34),
+                        qd3
+                            * fma(
+                                s1,
+                                fma(-0.2579957356076759, x5, x32),
+                                c1 * fma(-0.2579957356076759, x4, x31),
                             ),
-                        ),
                     ),
-                    qd3
-                        * fma(
-                            0.003837953091684435,
-                            x24 + x33,
-                            fma(
-                                0.014498933901918977,
-                                x24,
-                                fma(
-                                    -0.014328358208955226,
-                                    x11,
-                                    0.034968017057569294 * (x24 + x30),
-                                ),
-                            ),
-                        ),
                 ),
             ),
         ),
@@ -1620,18 +1447,18 @@ pub fn potential_energy(q: &[f64; DOF]) -> f64 {
     let x3 = x0 + fma(0.0203, x1, 0.4318 * x2);
     230.0445
         * fma(
-            0.003837953091684435,
-            fma(0.032, fma(-s5, c4 * x1, c5 * x2), x3),
+            0.742004264392324,
+            fma(0.068, s2, 0.006 * c2),
             fma(
-                0.014498933901918977,
-                x3,
+                0.2046908315565032,
+                fma(0.07, x2, x0),
                 fma(
                     0.034968017057569294,
                     fma(0.019, x2, x3),
                     fma(
-                        0.742004264392324,
-                        fma(0.068, s2, 0.006 * c2),
-                        0.2046908315565032 * fma(0.07, x2, x0),
+                        0.014498933901918977,
+                        x3,
+                        0.003837953091684435 * fma(0.032, fma(-s5, c4 * x1, c5 * x2), x3),
                     ),
                 ),
             ),
@@ -1845,130 +1672,130 @@ pub fn torque_lanes<const L: usize>(
     let t699 = lane_neg(t698);
     let t700 = lane_add(qdd6, t699);
     let t710 = lane_fma([0.19406450566800004; L], t700, t564);
-    let t2472 = lane_mul([1.6018612020000003; L], t84);
-    let t2473 = lane_neg(t2472);
-    let t2478 = lane_fma([0.0070992; L], t108, t2473);
-    let t2479 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t2478);
-    let t2480 = lane_fma(lane_neg([0.023751; L]), t130, t2479);
-    let t2481 = lane_fma([4.072928846999999; L], t81, t2480);
-    let t2489 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
-    let t2490 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t2489);
-    let t2491 = lane_fma(lane_neg([5.674790048999999; L]), t82, t2490);
-    let t2492 = lane_mul([0.6903913435000001; L], t106);
-    let t2497 = lane_fma(lane_neg([0.023751; L]), t103, t2492);
-    let t2498 = lane_fma([4.072928846999999; L], qdd2, t2497);
-    let t2499 = lane_fma(lane_neg([0.0070992; L]), t167, t2498);
-    let t2500 = lane_fma([1.6018612020000003; L], t94, t2499);
-    let t2502 = lane_mul([37.234737900000006; L], c2);
-    let t2503 = lane_fma(lane_neg([1.024164; L]), s2, t2502);
-    let t2504 = lane_add(t2500, t2503);
-    let t2507 = lane_mul([0.8913300000000001; L], t253);
-    let t2508 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t2507);
-    let t2510 = lane_mul([0.8913300000000001; L], t248);
-    let t2511 = lane_neg(t2510);
-    let t2512 = lane_fma([0.025374999999999998; L], t255, t2511);
-    let t2514 = lane_mul([0.8913300000000001; L], t260);
-    let t2515 = lane_fma([0.025374999999999998; L], t259, t2514);
-    let t2518 = lane_mul([0.011273199000000001; L], t259);
-    let t2521 = lane_fma([0.3251198455; L], t228, t2518);
-    let t2522 = lane_fma(lane_neg([0.0047376; L]), t275, t2521);
-    let t2523 = lane_fma([0.35865007050000003; L], t245, t2522);
-    let t2526 = lane_mul([0.011273199000000001; L], t260);
-    let t2527 = lane_neg(t2526);
-    let t2531 = lane_fma([0.0047376; L], t253, t2527);
-    let t2532 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t2531);
-    let t2533 = lane_mul([0.35865007050000003; L], t227);
-    let t2538 = lane_fma(lane_neg([0.0047376; L]), t254, t2533);
-    let t2539 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t2538);
-    let t2540 = lane_fma(lane_neg([0.3251198455; L]), t243, t2539);
-    let t2545 = lane_mul([0.8913300000000001; L], t232);
-    let t2546 = lane_neg(t2545);
-    let t2547 = lane_fma([0.025374999999999998; L], t236, t2546);
-    let t2548 = lane_fma([0.8913300000000001; L], t206, t2523);
-    let t2549 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t2532);
-    let t2550 = lane_add(t2540, t2547);
-    let t2552 = lane_mul([0.0015999999999999999; L], t386);
-    let t2553 = lane_neg(t2552);
-    let t2554 = lane_fma([0.0003; L], t362, t2553);
-    let t2559 = lane_mul([0.0003; L], t383);
-    let t2560 = lane_fma([0.0015999999999999999; L], t361, t2559);
-    let t2561 = lane_mul([0.0028799999999999997; L], t479);
-    let t2562 = lane_mul([0.0028799999999999997; L], t486);
-    let t2564 = lane_mul([0.00064216; L], t471);
-    let t2565 = lane_fma([0.00024216; L], t454, t2564);
-    let t2570 = lane_mul([0.00024216; L], t469);
-    let t2571 = lane_neg(t2570);
-    let t2572 = lane_fma([0.00064216; L], t453, t2571);
-    let t2574 = lane_fma([0.0028799999999999997; L], t373, t2565);
-    let t2575 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t2572);
-    let t2580 = lane_fma(lane_neg([4e-5; L]), t523, t2574);
-    let t2581 = lane_fma(lane_neg([0.0004; L]), t470, t564);
-    let t2582 = lane_fma([4e-5; L], t522, t2575);
-    let t2584 = lane_mul(s5, t542);
-    let t2586 = lane_fma(c5, t2561, t2584);
-    let t2588 = lane_mul(c5, t542);
-    let t2589 = lane_neg(t2588);
-    let t2590 = lane_fma(s5, t2561, t2589);
-    let t2592 = lane_mul(s5, t2581);
-    let t2593 = lane_neg(t2592);
-    let t2594 = lane_fma(c5, t2580, t2593);
-    let t2596 = lane_mul(c5, t2581);
-    let t2597 = lane_fma(s5, t2580, t2596);
-    let t2600 = lane_add(t2554, t2594);
-    let t2601 = lane_fma([0.0013; L], t385, t2582);
-    let t2603 = lane_add(t2560, t2597);
-    let t2605 = lane_mul(s4, t2562);
-    let t2607 = lane_fma(c4, t2586, t2605);
-    let t2609 = lane_mul(c4, t2562);
-    let t2610 = lane_neg(t2609);
-    let t2611 = lane_fma(s4, t2586, t2610);
-    let t2613 = lane_mul(s4, t2601);
-    let t2615 = lane_fma(c4, t2600, t2613);
-    let t2617 = lane_mul(c4, t2601);
-    let t2618 = lane_neg(t2617);
-    let t2619 = lane_fma(s4, t2600, t2618);
-    let t2623 = lane_mul([0.0203; L], t2590);
-    let t2624 = lane_neg(t2623);
-    let t2625 = lane_fma([0.4318; L], t2607, t2624);
-    let t2627 = lane_fma(lane_neg([0.4318; L]), t2611, t2615);
-    let t2628 = lane_add(t2619, t2625);
-    let t2629 = lane_fma([0.0203; L], t2611, t2603);
-    let t2630 = lane_neg(t2611);
-    let t2631 = lane_neg(t2628);
-    let t2632 = lane_add(t2508, t2607);
-    let t2633 = lane_add(t2512, t2590);
-    let t2634 = lane_add(t2515, t2630);
-    let t2635 = lane_add(t2548, t2627);
-    let t2636 = lane_add(t2549, t2629);
-    let t2637 = lane_add(t2550, t2631);
-    let t2639 = lane_mul(s3, t2633);
-    let t2640 = lane_neg(t2639);
-    let t2641 = lane_fma(c3, t2632, t2640);
-    let t2643 = lane_mul(c3, t2633);
-    let t2644 = lane_fma(s3, t2632, t2643);
-    let t2646 = lane_mul(s3, t2636);
-    let t2647 = lane_neg(t2646);
-    let t2648 = lane_fma(c3, t2635, t2647);
-    let t2650 = lane_mul(c3, t2636);
-    let t2651 = lane_fma(s3, t2635, t2650);
-    let t2655 = lane_mul([0.4318; L], t2634);
-    let t2656 = lane_neg(t2655);
-    let t2657 = lane_fma([0.15005; L], t2641, t2656);
-    let t2659 = lane_fma(lane_neg([0.15005; L]), t2644, t2648);
-    let t2660 = lane_add(t2651, t2657);
-    let t2661 = lane_fma([0.4318; L], t2644, t2637);
-    let t2662 = lane_add(t2481, t2659);
-    let t2663 = lane_add(t2491, t2660);
-    let t2664 = lane_add(t2504, t2661);
-    let t2666 = lane_mul(c2, t2663);
-    let t2667 = lane_fma(s2, t2662, t2666);
-    let t2668 = lane_fma([3.937572254267; L], qdd1, t2667);
-    let t2669 = lane_fma([0.576873331938; L], qdd3, t2637);
-    let t2670 = lane_fma([0.19079062612368; L], qdd4, t2603);
-    let t2671 = lane_fma([0.17070629165700002; L], qdd5, t2582);
-    let t2672 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t2670);
-    let t2673 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t2671);
-    [t2668, t2664, t2669, t2672, t2673, t710]
+    let t2324 = lane_mul([1.6018612020000003; L], t84);
+    let t2325 = lane_neg(t2324);
+    let t2330 = lane_fma([0.0070992; L], t108, t2325);
+    let t2331 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t2330);
+    let t2332 = lane_fma(lane_neg([0.023751; L]), t130, t2331);
+    let t2333 = lane_fma([4.072928846999999; L], t81, t2332);
+    let t2341 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
+    let t2342 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t2341);
+    let t2343 = lane_fma(lane_neg([5.674790048999999; L]), t82, t2342);
+    let t2344 = lane_mul([0.6903913435000001; L], t106);
+    let t2349 = lane_fma(lane_neg([0.023751; L]), t103, t2344);
+    let t2350 = lane_fma([4.072928846999999; L], qdd2, t2349);
+    let t2351 = lane_fma(lane_neg([0.0070992; L]), t167, t2350);
+    let t2352 = lane_fma([1.6018612020000003; L], t94, t2351);
+    let t2354 = lane_mul([37.234737900000006; L], c2);
+    let t2355 = lane_fma(lane_neg([1.024164; L]), s2, t2354);
+    let t2356 = lane_add(t2352, t2355);
+    let t2359 = lane_mul([0.8913300000000001; L], t253);
+    let t2360 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t2359);
+    let t2362 = lane_mul([0.8913300000000001; L], t248);
+    let t2363 = lane_neg(t2362);
+    let t2364 = lane_fma([0.025374999999999998; L], t255, t2363);
+    let t2366 = lane_mul([0.8913300000000001; L], t260);
+    let t2367 = lane_fma([0.025374999999999998; L], t259, t2366);
+    let t2370 = lane_mul([0.011273199000000001; L], t259);
+    let t2373 = lane_fma([0.3251198455; L], t228, t2370);
+    let t2374 = lane_fma(lane_neg([0.0047376; L]), t275, t2373);
+    let t2375 = lane_fma([0.35865007050000003; L], t245, t2374);
+    let t2378 = lane_mul([0.011273199000000001; L], t260);
+    let t2379 = lane_neg(t2378);
+    let t2383 = lane_fma([0.0047376; L], t253, t2379);
+    let t2384 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t2383);
+    let t2385 = lane_mul([0.35865007050000003; L], t227);
+    let t2390 = lane_fma(lane_neg([0.0047376; L]), t254, t2385);
+    let t2391 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t2390);
+    let t2392 = lane_fma(lane_neg([0.3251198455; L]), t243, t2391);
+    let t2397 = lane_mul([0.8913300000000001; L], t232);
+    let t2398 = lane_neg(t2397);
+    let t2399 = lane_fma([0.025374999999999998; L], t236, t2398);
+    let t2400 = lane_fma([0.8913300000000001; L], t206, t2375);
+    let t2401 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t2384);
+    let t2402 = lane_add(t2392, t2399);
+    let t2404 = lane_mul([0.0015999999999999999; L], t386);
+    let t2405 = lane_neg(t2404);
+    let t2406 = lane_fma([0.0003; L], t362, t2405);
+    let t2411 = lane_mul([0.0003; L], t383);
+    let t2412 = lane_fma([0.0015999999999999999; L], t361, t2411);
+    let t2413 = lane_mul([0.0028799999999999997; L], t479);
+    let t2414 = lane_mul([0.0028799999999999997; L], t486);
+    let t2416 = lane_mul([0.00064216; L], t471);
+    let t2417 = lane_fma([0.00024216; L], t454, t2416);
+    let t2422 = lane_mul([0.00024216; L], t469);
+    let t2423 = lane_neg(t2422);
+    let t2424 = lane_fma([0.00064216; L], t453, t2423);
+    let t2426 = lane_fma([0.0028799999999999997; L], t373, t2417);
+    let t2427 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t2424);
+    let t2432 = lane_fma(lane_neg([4e-5; L]), t523, t2426);
+    let t2433 = lane_fma(lane_neg([0.0004; L]), t470, t564);
+    let t2434 = lane_fma([4e-5; L], t522, t2427);
+    let t2436 = lane_mul(s5, t542);
+    let t2438 = lane_fma(c5, t2413, t2436);
+    let t2440 = lane_mul(c5, t542);
+    let t2441 = lane_neg(t2440);
+    let t2442 = lane_fma(s5, t2413, t2441);
+    let t2444 = lane_mul(s5, t2433);
+    let t2445 = lane_neg(t2444);
+    let t2446 = lane_fma(c5, t2432, t2445);
+    let t2448 = lane_mul(c5, t2433);
+    let t2449 = lane_fma(s5, t2432, t2448);
+    let t2452 = lane_add(t2406, t2446);
+    let t2453 = lane_fma([0.0013; L], t385, t2434);
+    let t2455 = lane_add(t2412, t2449);
+    let t2457 = lane_mul(s4, t2414);
+    let t2459 = lane_fma(c4, t2438, t2457);
+    let t2461 = lane_mul(c4, t2414);
+    let t2462 = lane_neg(t2461);
+    let t2463 = lane_fma(s4, t2438, t2462);
+    let t2465 = lane_mul(s4, t2453);
+    let t2467 = lane_fma(c4, t2452, t2465);
+    let t2469 = lane_mul(c4, t2453);
+    let t2470 = lane_neg(t2469);
+    let t2471 = lane_fma(s4, t2452, t2470);
+    let t2475 = lane_mul([0.0203; L], t2442);
+    let t2476 = lane_neg(t2475);
+    let t2477 = lane_fma([0.4318; L], t2459, t2476);
+    let t2479 = lane_fma(lane_neg([0.4318; L]), t2463, t2467);
+    let t2480 = lane_add(t2471, t2477);
+    let t2481 = lane_fma([0.0203; L], t2463, t2455);
+    let t2482 = lane_neg(t2463);
+    let t2483 = lane_neg(t2480);
+    let t2484 = lane_add(t2360, t2459);
+    let t2485 = lane_add(t2364, t2442);
+    let t2486 = lane_add(t2367, t2482);
+    let t2487 = lane_add(t2400, t2479);
+    let t2488 = lane_add(t2401, t2481);
+    let t2489 = lane_add(t2402, t2483);
+    let t2491 = lane_mul(s3, t2485);
+    let t2492 = lane_neg(t2491);
+    let t2493 = lane_fma(c3, t2484, t2492);
+    let t2495 = lane_mul(c3, t2485);
+    let t2496 = lane_fma(s3, t2484, t2495);
+    let t2498 = lane_mul(s3, t2488);
+    let t2499 = lane_neg(t2498);
+    let t2500 = lane_fma(c3, t2487, t2499);
+    let t2502 = lane_mul(c3, t2488);
+    let t2503 = lane_fma(s3, t2487, t2502);
+    let t2507 = lane_mul([0.4318; L], t2486);
+    let t2508 = lane_neg(t2507);
+    let t2509 = lane_fma([0.15005; L], t2493, t2508);
+    let t2511 = lane_fma(lane_neg([0.15005; L]), t2496, t2500);
+    let t2512 = lane_add(t2503, t2509);
+    let t2513 = lane_fma([0.4318; L], t2496, t2489);
+    let t2514 = lane_add(t2333, t2511);
+    let t2515 = lane_add(t2343, t2512);
+    let t2516 = lane_add(t2356, t2513);
+    let t2518 = lane_mul(c2, t2515);
+    let t2519 = lane_fma(s2, t2514, t2518);
+    let t2520 = lane_fma([3.937572254267; L], qdd1, t2519);
+    let t2521 = lane_fma([0.576873331938; L], qdd3, t2489);
+    let t2522 = lane_fma([0.19079062612368; L], qdd4, t2455);
+    let t2523 = lane_fma([0.17070629165700002; L], qdd5, t2434);
+    let t2524 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t2522);
+    let t2525 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t2523);
+    [t2520, t2516, t2521, t2524, t2525, t710]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -1996,27 +1823,27 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t752 = lane_neg(t751);
     let t764 = lane_mul(c5, t749);
     let t765 = lane_mul(s5, t749);
-    let t2502 = lane_mul([37.234737900000006; L], c2);
-    let t2503 = lane_fma(lane_neg([1.024164; L]), s2, t2502);
-    let t2675 = lane_mul([0.8913300000000001; L], t713);
-    let t2676 = lane_neg(t2675);
-    let t2677 = lane_fma([0.025374999999999998; L], t717, t2676);
-    let t2679 = lane_mul(s4, t751);
-    let t2680 = lane_neg(t2679);
-    let t2681 = lane_fma(c4, t764, t2680);
-    let t2683 = lane_mul(c4, t751);
-    let t2685 = lane_fma(s4, t764, t2683);
-    let t2686 = lane_neg(t2685);
-    let t2687 = lane_add(t2677, t2686);
-    let t2689 = lane_mul(s3, t765);
-    let t2690 = lane_neg(t2689);
-    let t2691 = lane_fma(c3, t2681, t2690);
-    let t2693 = lane_mul(c3, t765);
-    let t2694 = lane_fma(s3, t2681, t2693);
-    let t2695 = lane_add(t2503, t2687);
-    let t2697 = lane_mul(c2, t2694);
-    let t2698 = lane_fma(s2, t2691, t2697);
-    [t2698, t2695, t2687, t765, t752, [0.0; L]]
+    let t2354 = lane_mul([37.234737900000006; L], c2);
+    let t2355 = lane_fma(lane_neg([1.024164; L]), s2, t2354);
+    let t2527 = lane_mul([0.8913300000000001; L], t713);
+    let t2528 = lane_neg(t2527);
+    let t2529 = lane_fma([0.025374999999999998; L], t717, t2528);
+    let t2531 = lane_mul(s4, t751);
+    let t2532 = lane_neg(t2531);
+    let t2533 = lane_fma(c4, t764, t2532);
+    let t2535 = lane_mul(c4, t751);
+    let t2537 = lane_fma(s4, t764, t2535);
+    let t2538 = lane_neg(t2537);
+    let t2539 = lane_add(t2529, t2538);
+    let t2541 = lane_mul(s3, t765);
+    let t2542 = lane_neg(t2541);
+    let t2543 = lane_fma(c3, t2533, t2542);
+    let t2545 = lane_mul(c3, t765);
+    let t2546 = lane_fma(s3, t2533, t2545);
+    let t2547 = lane_add(t2355, t2539);
+    let t2549 = lane_mul(c2, t2546);
+    let t2550 = lane_fma(s2, t2543, t2549);
+    [t2550, t2547, t2539, t765, t752, [0.0; L]]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
