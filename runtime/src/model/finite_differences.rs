@@ -7,7 +7,7 @@ use super::{Derivatives, Dynamics, ForwardDerivatives, Kinematics, TorqueDerivat
 /// `1e-6·max(1, |x|)`: about 1e-8 relative, not exact): `torque_derivatives` differences
 /// `torque` (in `q` along the model's `integrate`: the tangent space of a floating base),
 /// `coriolis_matrix` differences `inertia` (the Christoffel sums of `∂M/∂q`; on a floating
-/// base differences of `coriolis` in `qd`, made Pinocchio's by [`coriolis_matrix_from`]),
+/// base differences of `coriolis` in `qd`, made Pinocchio's by [`coriolis_matrix_from`](crate::coriolis_matrix_from)),
 /// and `forward_derivatives` is `−M⁻¹` times those at the forward dynamics' accelerations.
 ///
 /// Every [`Dynamics`] and [`Kinematics`] function is the wrapped model's own. Nothing
