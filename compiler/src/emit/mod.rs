@@ -224,8 +224,8 @@ pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
         ))
     });
     let mut items: Vec<Item> = functions.collect();
-    // After the kinematics, before the mass family's functions.
-    let at = items.len() - 5;
+    // The mass family's constant before its functions.
+    let at = items.iter().position(|i| i.entry().is_some_and(|e| e.3 == mass)).unwrap_or(0);
     items.insert(at, total_mass);
     items
 }

@@ -8,7 +8,7 @@ mod rne;
 
 pub use family::{Family, Forward};
 
-use nalgebra::{DMatrix, DVector, Matrix4, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3x6, Matrix4, Vector3};
 
 use crate::model::{Pose, Robot};
 
@@ -196,19 +196,12 @@ impl<'r> NumericEngine<'r> {
         if self.robot.floating.is_none() {
             return Ok(j);
         }
-        // v_tool = R v_b + (R ω_b) × (p_tool − p_b), ω_tool = R ω_b.
+        // ω_tool = R ω_b, and the tool origin's velocity from the base's.
         let r = *base.rotation.matrix();
-        let d = kinematics::fkine(self.robot, &base, &self.robot.chain_coordinates(joints))
-            .translation
-            .vector
-            - base.translation.vector;
+        let at = kinematics::fkine(self.robot, &base, &self.robot.chain_coordinates(joints));
         let mut out = DMatrix::zeros(6, self.robot.nv());
-        for k in 0..3 {
-            let axis = r.column(k).into_owned();
-            out.fixed_view_mut::<3, 1>(0, k).copy_from(&axis);
-            out.fixed_view_mut::<3, 1>(0, 3 + k).copy_from(&axis.cross(&d));
-            out.fixed_view_mut::<3, 1>(3, 3 + k).copy_from(&axis);
-        }
+        out.fixed_view_mut::<3, 6>(0, 0).copy_from(&base_columns(&base, &at.translation.vector));
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
         out.view_mut((0, 6), (6, self.robot.dof())).copy_from(&j);
         Ok(out)
     }
@@ -298,14 +291,8 @@ impl<'r> NumericEngine<'r> {
             return Ok(j);
         }
         let (_, c) = kinematics::com(self.robot, &base, &poses);
-        let r = *base.rotation.matrix();
-        let d = c - base.translation.vector;
         let mut out = DMatrix::zeros(3, self.robot.nv());
-        for k in 0..3 {
-            let axis = r.column(k).into_owned();
-            out.fixed_view_mut::<3, 1>(0, k).copy_from(&axis);
-            out.fixed_view_mut::<3, 1>(0, 3 + k).copy_from(&axis.cross(&d));
-        }
+        out.fixed_view_mut::<3, 6>(0, 0).copy_from(&base_columns(&base, &c));
         out.view_mut((0, 6), (3, self.robot.dof())).copy_from(&j);
         Ok(out)
     }
@@ -335,4 +322,19 @@ impl<'r> NumericEngine<'r> {
             fkine: self.fkine(q)?,
         })
     }
+}
+
+/// The velocity in the world of a point `x` on a floating base at pose `base`, per unit base
+/// velocity coordinate: `v = R v_b + (R ω_b) × (x − p_b)`, columns `R e_k` then
+/// `R e_k × (x − p_b)`.
+fn base_columns(base: &Pose, x: &Vector3<f64>) -> Matrix3x6<f64> {
+    let r = base.rotation.matrix();
+    let d = x - base.translation.vector;
+    let mut out = Matrix3x6::zeros();
+    for k in 0..3 {
+        let axis = r.column(k).into_owned();
+        out.fixed_view_mut::<3, 1>(0, k).copy_from(&axis);
+        out.fixed_view_mut::<3, 1>(0, 3 + k).copy_from(&axis.cross(&d));
+    }
+    out
 }

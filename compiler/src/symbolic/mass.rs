@@ -34,28 +34,6 @@ pub struct MassDistribution {
     pub potential_energy: ExprId,
 }
 
-/// World ← body for every body (joint order), from the base frame and the parents, and
-/// each joint's axis in the world (it passes through the body frame's origin).
-pub(crate) fn body_frames(
-    ar: &mut Arena,
-    robot: &Robot,
-    joints: &[SymJoint],
-    base: (M3, V3),
-) -> Vec<(M3, V3, V3)> {
-    let mut frames: Vec<(M3, V3, V3)> = Vec::with_capacity(joints.len());
-    for (i, j) in joints.iter().enumerate() {
-        let (r, p) = robot.joints[i].parent.map_or(base, |k| (frames[k].0, frames[k].1));
-        let rf = vector::cmat(ar, &j.rf);
-        let a = vector::mat_mat(ar, &r, &rf); // world ← joint frame
-        let offset = vector::mat_vec(ar, &a, j.p);
-        let p = vector::add(ar, p, offset);
-        let z = vector::mat_vec(ar, &a, j.k);
-        let r = vector::mat_mat(ar, &a, &j.rm);
-        frames.push((r, p, z));
-    }
-    frames
-}
-
 /// The mass distribution of `robot` (its joints `joints`, its inertia matrix `inertia`).
 pub(crate) fn mass_distribution(
     ar: &mut Arena,
@@ -63,15 +41,8 @@ pub(crate) fn mass_distribution(
     joints: &[SymJoint],
     inertia: &[Vec<ExprId>],
 ) -> MassDistribution {
-    let floating = super::base::floating(ar, robot, false, false);
-    let base = match &floating {
-        None => (
-            vector::cmat(ar, robot.base.rotation.matrix()),
-            vector::constant(ar, &robot.base.translation.vector),
-        ),
-        Some(b) => (b.rotation, b.position),
-    };
-    let frames = body_frames(ar, robot, joints, base);
+    let base = super::kinematics::base_frame(ar, robot);
+    let frames = super::kinematics::body_frames(ar, robot, joints, base);
     let total: f64 =
         robot.floating.iter().chain(robot.joints.iter().map(|j| &j.body)).map(|b| b.mass).sum();
     // Per body `(mᵢ/m)(pᵢ + Rᵢ cᵢ)` (none for a massless one).
