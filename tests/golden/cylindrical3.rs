@@ -424,7 +424,7 @@ pub fn com_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 3] {
 
 /// The kinetic energy `½ qdᵀ M(q) qd`, J, the motors' rotors (armature) included.
 ///
-/// Cost: 9 multiplications, 7 additions, 0 sin/cos.
+/// Cost: 9 multiplications, 4 additions, 0 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
@@ -434,14 +434,7 @@ pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
         * fma(
             qd3,
             8.4 * qd3,
-            fma(
-                qd1,
-                qd1
-                    * (0.96
-                        + (0.04
-                            + (0.08000000000000002 + (fma(2.0, q3 * q3, 0.165) - q3)))),
-                qd2 * (34.8 * qd2),
-            ),
+            fma(qd2, 34.8 * qd2, qd1 * (qd1 * (1.245 + fma(2.0, q3 * q3, -q3)))),
         )
 }
 

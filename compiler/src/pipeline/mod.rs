@@ -100,6 +100,9 @@ impl Compiled {
             Dags::Grouped => {
                 let regressor = Regressor::new(robot, options.friction)?;
                 group::group(&mut dynamics, robot, &regressor);
+                // The kinetic energy on the grouped `M` too (its general one stays unread).
+                dynamics.mass.kinetic_energy =
+                    crate::symbolic::kinetic_energy(&mut dynamics.arena, &dynamics.inertia);
                 Some(regressor)
             }
         };

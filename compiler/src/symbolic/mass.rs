@@ -129,10 +129,7 @@ pub(crate) fn mass_distribution(
     };
     let rates: Vec<ExprId> = (0..nv).map(|k| ar.var(Var::Qd(k as u8))).collect();
     let com_velocity = com_jacobian.iter().map(|row| vector_dot(ar, row, &rates)).collect();
-    let mv: Vec<ExprId> = inertia.iter().map(|row| vector_dot(ar, row, &rates)).collect();
-    let vmv = vector_dot(ar, &rates, &mv);
-    let half = ar.constant(0.5);
-    let kinetic_energy = ar.mul(half, vmv);
+    let kinetic_energy = kinetic_energy(ar, inertia);
     MassDistribution {
         total,
         com: com.to_vec(),
@@ -141,6 +138,15 @@ pub(crate) fn mass_distribution(
         kinetic_energy,
         potential_energy,
     }
+}
+
+/// `½ qdᵀ M qd` for the inertia matrix `inertia`.
+pub(crate) fn kinetic_energy(ar: &mut Arena, inertia: &[Vec<ExprId>]) -> ExprId {
+    let rates: Vec<ExprId> = (0..inertia.len()).map(|k| ar.var(Var::Qd(k as u8))).collect();
+    let mv: Vec<ExprId> = inertia.iter().map(|row| vector_dot(ar, row, &rates)).collect();
+    let vmv = vector_dot(ar, &rates, &mv);
+    let half = ar.constant(0.5);
+    ar.mul(half, vmv)
 }
 
 /// `Σ aᵢ bᵢ`, left to right.

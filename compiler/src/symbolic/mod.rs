@@ -18,6 +18,7 @@ use std::time::Instant;
 pub use engine::SymbolicEngine;
 pub use ldlt::{Elimination, ForwardProgram};
 pub use mass::MassDistribution;
+pub(crate) use mass::kinetic_energy;
 
 use crate::expr::{Arena, ExprId, NodeLimit, OpCount, count_ops};
 use crate::model::Robot;

@@ -1199,117 +1199,89 @@ pub fn com_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 3] {
 
 /// The kinetic energy `½ qdᵀ M(q) qd`, J, the motors' rotors (armature) included.
 ///
-/// Cost: 166 multiplications, 154 additions, 10 sin/cos.
+/// Cost: 149 multiplications, 124 additions, 8 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
-    let [_, q2, q3, q4, q5, q6] = *q;
+    let [_, q2, q3, q4, q5, _] = *q;
     let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
-    let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
-        q2,
-        q3,
-        q4,
-        q5,
-        q6,
-    ]);
-    let x0 = 0.00024216 * c6;
-    let x1 = 0.00024216 * s6;
-    let x2 = fma(c6, x0, s6 * x1);
-    let x3 = fma(s6, x0, -(c6 * x1));
-    let x4 = 0.0003 + x2;
-    let x5 = 0.0004 + x2;
-    let x6 = 0.0028799999999999997 * s5;
-    let x7 = 0.0028799999999999997 * c5;
-    let x8 = c5 * x4;
-    let x9 = 0.00033999999999999997 * s5;
-    let x10 = c5 * x3;
-    let x11 = s5 * x3;
-    let x12 = fma(s5, x8, -(c5 * x9));
-    let x13 = 0.015579999999999998 + x7;
-    let x14 = 0.00209602 + fma(c5, x8, s5 * x9);
-    let x15 = 0.00209602 + x5;
-    let x16 = 0.0013 + fma(s5, s5 * x4, c5 * (0.00033999999999999997 * c5));
-    let x17 = c4 * x6;
-    let x18 = s4 * x6;
-    let x19 = s4 * x10;
-    let x20 = fma(c4, x14, -x19);
-    let x21 = c4 * x10;
-    let x22 = fma(-s4, x15, x21);
-    let x23 = fma(c4, x12, -(s4 * x11));
-    let x24 = 0.0203 * x17;
-    let x25 = -x24;
-    let x26 = 0.4318 * x13;
-    let x27 = 2.0 * (x25 + x26);
-    let x28 = fma(0.0203, x18, fma(s4, x20, c4 * x22));
-    let x29 = 0.4318 * x17;
-    let x30 = -x29;
-    let x31 = -0.010956925000000001 + x23 - fma(0.0203, x13, x30);
-    let x32 = fma(0.4318, x18, fma(s4, x12, c4 * x11));
-    let x33 = -x26;
-    let x34 = 0.025374999999999998 - x17;
-    let x35 = -x32;
-    let x36 = 0.336 + (0.5397500000000001 + x13);
-    let x37 = 0.06767999999999999 + x18;
-    let x38 = 0.090474288
-        + (0.23306405000000002 + fma(c4, x20, -(s4 * x22)) + (x24 + (x24 + x27)));
-    let x39 = 0.013454288 + (0.0005151125000000048 + x16 + (x33 + (x27 + x33)));
-    let x40 = -0.0047376 + x35;
-    let x41 = 0.10951999999999999
-        + (x27
-            + (0.23357916250000002
-                + fma(s4, fma(s4, x14, x21), c4 * fma(c4, x15, x19))));
-    let x42 = fma(c3, x34, -(s3 * x36));
-    let x43 = fma(s3, x34, c3 * x36);
-    let x44 = s3 * x31;
+    let ([s2, s3, s4, s5], [c2, c3, c4, c5]) = trig::sin_cos_array([q2, q3, q4, q5]);
+    let x0 = 0.0028799999999999997 * s5;
+    let x1 = 0.0028799999999999997 * c5;
+    let x2 = c4 * x0;
+    let x3 = s4 * x0;
+    let x4 = 0.0203 * x2;
+    let x5 = -x4;
+    let x6 = 0.4318 * x2;
+    let x7 = -x6;
+    let x8 = 0.4318 * x3;
+    let x9 = 0.025374999999999998 - x2;
+    let x10 = s3 * x3;
+    let x11 = c4 * x1;
+    let x12 = s4 * x1;
+    let x13 = 0.4318 * x12;
+    let x14 = 0.0203 * x12;
+    let x15 = fma(s3, x11, c3 * x0);
+    let x16 = 4e-5 * s5;
+    let x17 = 4e-5 * c5;
+    let x18 = c4 * x16;
+    let x19 = s4 * x16;
+    let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
+    let x21 = -0.00203573666445732 + x17;
+    let x22 = qd6 * x19;
+    let x23 = 0.00024216 * c5;
+    let x24 = fma(s5, x23, -(c5 * x16));
+    let x25 = 0.0003 + fma(c5, x23, s5 * x16);
+    let x26 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
+    let x27 = c4 * x25;
+    let x28 = 0.00064216 * s4;
+    let x29 = c4 * x24;
+    let x30 = 0.00064216 * c4;
+    let x31 = 0.0012435839999999998 * c5;
+    let x32 = 2.0 * (x5 + x31);
+    let x33 = fma(0.0203, x3, fma(s4, x27, -(c4 * x28)));
+    let x34 = fma(s4, x24, x8);
+    let x35 = -x31;
+    let x36 = x26 + (x35 + (x32 + x35));
+    let x37 = 0.8913300000000001 + x1;
+    let x38 = 0.3251198455 + (fma(c4, x27, s4 * x28) + (x4 + (x4 + x32)));
+    let x39 = -0.011273199000000001 + (x29 - fma(5.846399999999999e-5, c5, x7));
+    let x40 = -0.0047376 - x34;
+    let x41 = 0.35865007050000003 + (fma(s4, s4 * x25, c4 * x30) + x32);
+    let x42 = fma(c3, x9, -(s3 * x37));
+    let x43 = fma(s3, x9, c3 * x37);
+    let x44 = s3 * x39;
     let x45 = fma(c3, x38, -x44);
-    let x46 = c3 * x31;
-    let x47 = fma(-s3, x39, x46);
-    let x48 = fma(c3, x28, s3 * x40);
+    let x46 = c3 * x39;
+    let x47 = fma(-s3, x36, x46);
+    let x48 = fma(c3, x33, s3 * x40);
     let x49 = 0.4318 * x42;
-    let x50 = 0.15005 * x37;
-    let x51 = 2.0 * (x49 + x50);
-    let x52 = -x49;
-    let x53 = 0.15005 * x42;
-    let x54 = fma(-0.15005, x43, fma(-s3, x28, c3 * x40));
-    let x55 = -x50;
+    let x50 = 0.15005 * x3;
+    let x51 = -x50;
+    let x52 = 2.0 * (x49 + x50);
+    let x53 = -x49;
+    let x54 = 0.15005 * x42;
+    let x55 = fma(-0.15005, x43, fma(-s3, x33, c3 * x40));
     let x56 = -0.0070992 + fma(-0.4318, x43, fma(s3, x45, c3 * x47));
-    let x57 = fma(
-        s2,
-        -0.269178 + (-0.3919891195 - x48 - fma(0.4318, x37, x53)),
-        c2 * (-0.023751 + x54),
-    );
+    let x57 = fma(s2, -0.6903913435000001 - (x48 + (x8 + x54)), c2 * (-0.023751 + x55));
     let x58 = x41 + x49;
-    let x59 = fma(-s2, x48 + x53, c2 * x54);
-    let x60 = x23 + x29;
-    let x61 = x16 + x25;
-    let x62 = s3 * x18;
-    let x63 = fma(0.4318, x62, x35);
-    let x64 = fma(
+    let x59 = fma(-s2, x48 + x54, c2 * x55);
+    let x60 = x6 + x29;
+    let x61 = x5 + x26;
+    let x62 = fma(-0.4318, x10, x34);
+    let x63 = fma(
         s2,
-        fma(-0.15005, x62, fma(c3, x60, -(s3 * x61))),
-        c2 * (fma(s3, x60, c3 * x61) + fma(0.15005, c3 * x18, x30)),
+        fma(-0.15005, x10, fma(c3, x60, -(s3 * x61))),
+        c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x60, c3 * x61)),
     );
-    let x65 = c4 * x7;
-    let x66 = s4 * x7;
-    let x67 = 0.4318 * x66;
-    let x68 = fma(s4, x5, -x21) + x67;
-    let x69 = fma(-0.4318, x65, 5.846399999999999e-5 * s5) - fma(c4, x5, x19);
-    let x70 = fma(0.0203, x66, x11);
-    let x71 = fma(s3, x65, c3 * x6);
-    let x72 = fma(0.4318, x71, x69);
-    let x73 = fma(
+    let x64 = x13 + x28;
+    let x65 = x30 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
+    let x66 = fma(-0.4318, x15, x65);
+    let x67 = fma(
         s2,
-        fma(0.15005, x71, fma(c3, x68, s3 * x70)),
-        c2 * (fma(s3, x68, -(c3 * x70)) + fma(0.15005, fma(-c3, x65, s3 * x6), -x67)),
+        fma(0.15005, x15, fma(c3, x64, s3 * x14)),
+        c2 * (fma(s3, x64, -(c3 * x14)) - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
     );
-    let x74 = 4e-5 * s5;
-    let x75 = 4e-5 * c5;
-    let x76 = c4 * x74;
-    let x77 = s4 * x74;
-    let x78 = fma(-s2, fma(c3, x76, s3 * x75), c2 * fma(-s3, x76, c3 * x75));
-    let x79 = 0.0003674504679345463 - x11;
-    let x80 = -0.00203573666445732 + x75;
-    let x81 = qd6 * x77;
     0.5
         * fma(
             qd6,
@@ -1319,7 +1291,7 @@ pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
                 fma(
                     -0.035028643273074006,
                     qd5,
-                    fma(qd4, x80, fma(qd3, x77, fma(qd1, x78, qd2 * x77))),
+                    fma(qd4, x21, fma(qd3, x19, fma(qd1, x20, qd2 * x19))),
                 ),
             ),
             fma(
@@ -1328,35 +1300,39 @@ pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
                     -0.035028643273074006,
                     qd6,
                     fma(
+                        0.17767112176778987,
                         qd5,
-                        0.17702896176778987 + x5,
-                        fma(qd4, x79, fma(-qd3, x69, fma(qd1, x73, -(qd2 * x72)))),
+                        fma(
+                            0.0003674504679345463,
+                            qd4,
+                            fma(qd3, x65, fma(qd1, x67, qd2 * x66)),
+                        ),
                     ),
                 ),
                 fma(
                     qd4,
                     fma(
                         qd6,
-                        x80,
+                        x21,
                         fma(
+                            0.0003674504679345463,
                             qd5,
-                            x79,
                             fma(
                                 qd4,
-                                0.19081198100129015 + x16,
-                                fma(-qd3, x32, fma(qd1, x64, qd2 * x63)),
+                                0.19081198100129015 + x26,
+                                fma(-qd3, x34, fma(qd1, x63, -(qd2 * x62))),
                             ),
                         ),
                     ),
                     fma(
                         qd3,
-                        x81
+                        x22
                             + fma(
-                                -qd5,
-                                x69,
+                                qd5,
+                                x65,
                                 fma(
                                     -qd4,
-                                    x32,
+                                    x34,
                                     fma(qd3, 0.576873331938 + x41, fma(qd1, x59, qd2 * x58)),
                                 ),
                             ),
@@ -1364,41 +1340,36 @@ pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
                             qd1,
                             fma(
                                 qd6,
-                                x78,
+                                x20,
                                 fma(
                                     qd5,
-                                    x73,
+                                    x67,
                                     fma(
                                         qd4,
-                                        x64,
+                                        x63,
                                         fma(
                                             qd3,
                                             x59,
                                             fma(
                                                 qd1,
-                                                0.784029968642
-                                                    + (0.35
-                                                        + fma(
-                                                            s2,
-                                                            fma(
-                                                                c2,
+                                                3.937572254267
+                                                    + fma(
+                                                        s2,
+                                                        fma(
+                                                            c2,
+                                                            x56,
+                                                            s2
+                                                                * (-1.6018612020000003
+                                                                    + (fma(c3, x45, -(s3 * x47)) + (x53 + (x52 + x53)))),
+                                                        ),
+                                                        c2
+                                                            * fma(
+                                                                s2,
                                                                 x56,
-                                                                s2
-                                                                    * (1.0311851499999998
-                                                                        + (0.13621576512499994 + fma(c3, x45, -(s3 * x47))
-                                                                            + (x52 + (x51 + x52)))),
+                                                                c2
+                                                                    * (fma(s3, fma(s3, x38, x46), c3 * fma(c3, x36, x44)) + x52),
                                                             ),
-                                                            c2
-                                                                * fma(
-                                                                    s2,
-                                                                    x56,
-                                                                    c2
-                                                                        * (1.50501635
-                                                                            + (x51
-                                                                                + (1.264245767125
-                                                                                    + fma(s3, fma(s3, x38, x46), c3 * fma(c3, x39, x44))))),
-                                                                ),
-                                                        )),
+                                                    ),
                                                 qd2 * x57,
                                             ),
                                         ),
@@ -1406,25 +1377,24 @@ pub fn kinetic_energy(q: &[f64; DOF], qd: &[f64; DOF]) -> f64 {
                                 ),
                             ),
                             qd2
-                                * (fma(
-                                    -qd5,
-                                    x72,
-                                    fma(
-                                        qd4,
-                                        x63,
+                                * (x22
+                                    + fma(
+                                        qd5,
+                                        x66,
                                         fma(
-                                            qd3,
-                                            x58,
+                                            -qd4,
+                                            x62,
                                             fma(
-                                                qd1,
-                                                x57,
-                                                qd2
-                                                    * (2.324814845
-                                                        + (0.620084 + (1.128030002 + x41 + (x55 + (x51 + x55))))),
+                                                qd3,
+                                                x58,
+                                                fma(
+                                                    qd1,
+                                                    x57,
+                                                    qd2 * (4.072928846999999 + (x41 + (x51 + (x51 + x52)))),
+                                                ),
                                             ),
                                         ),
-                                    ),
-                                ) + x81),
+                                    )),
                         ),
                     ),
                 ),
