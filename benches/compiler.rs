@@ -63,7 +63,8 @@ fn package(c: &mut Criterion) {
                 let culling = Peaks::from_limits(&robot)
                     .ok()
                     .and_then(|peaks| Some((peaks, thresholds(&robot, None, &[]).ok()?)));
-                let options = CompileOptions { dags: Dags::Grouped, friction: false };
+                let options =
+                    CompileOptions { dags: Dags::Grouped, friction: false, ..Default::default() };
                 let compiled = Compiled::new(&robot, &options).expect("fits the node limit");
                 let opts = PackageOptions {
                     source: file.into(),

@@ -70,7 +70,8 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if args.friction {
         command += " --friction";
     }
-    let options = CompileOptions { dags: Dags::Grouped, friction: args.friction };
+    let options =
+        CompileOptions { dags: Dags::Grouped, friction: args.friction, ..Default::default() };
     let compiled = Compiled::new(&robot, &options)
         .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
     let opts =

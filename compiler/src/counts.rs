@@ -26,8 +26,11 @@ pub struct FunctionCounts {
 /// DAGs). An error if the model cannot be compiled.
 pub fn function_counts(robot: &Robot) -> Result<FunctionCounts, String> {
     let start = std::time::Instant::now();
-    let compiled = Compiled::new(robot, &CompileOptions { dags: Dags::Grouped, friction: false })
-        .map_err(|e| e.to_string())?;
+    let compiled = Compiled::new(
+        robot,
+        &CompileOptions { dags: Dags::Grouped, friction: false, ..Default::default() },
+    )
+    .map_err(|e| e.to_string())?;
     let build_seconds = start.elapsed().as_secs_f64();
     Ok(counts_of(&compiled, build_seconds))
 }

@@ -107,7 +107,8 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         let shown = crate::ModelError { file: PathBuf::from(&relative), ..e };
         syn::Error::new(attr.model.span(), shown.to_string())
     })?;
-    let options = CompileOptions { dags: Dags::Grouped, friction: attr.friction };
+    let options =
+        CompileOptions { dags: Dags::Grouped, friction: attr.friction, ..Default::default() };
     let compiled = Compiled::new(&robot, &options)
         .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
     let regressor = compiled.regressor.as_ref();
@@ -326,7 +327,7 @@ mod tests {
         let out = expand_derive(&input, &root()).unwrap().to_string();
         let robot = load(&root().join("robots/planar2.yaml"), &ChainSelection::default()).unwrap();
         // What it emits: the customised recursion (base parameters folded in).
-        let options = CompileOptions { dags: Dags::Grouped, friction: false };
+        let options = CompileOptions { dags: Dags::Grouped, friction: false, ..Default::default() };
         let compiled = Compiled::new(&robot, &options).unwrap();
         let regressor = compiled.regressor.as_ref().unwrap();
         let items =

@@ -40,6 +40,9 @@ pub enum InterpretedError {
     /// The regressor the grouped DAGs are built through refused the robot.
     #[error(transparent)]
     Regressor(#[from] crate::regressor::RegressorError),
+    /// A frame asked for that the model does not have.
+    #[error(transparent)]
+    Frame(#[from] crate::model::UnknownFrame),
     /// [`dispatch`] was given a floating base: it picks one length, a fixed base's.
     #[error(
         "`{robot}` has a floating base, which `dispatch` (`servo --model`, `fixate --robot`) does not take: their experiments are on fixed bases"
@@ -72,6 +75,7 @@ impl From<crate::pipeline::CompileError> for InterpretedError {
         match e {
             crate::pipeline::CompileError::NodeLimit(limit) => InterpretedError::NodeLimit(limit),
             crate::pipeline::CompileError::Regressor(e) => InterpretedError::Regressor(e),
+            crate::pipeline::CompileError::Frame(e) => InterpretedError::Frame(e),
         }
     }
 }
@@ -183,7 +187,8 @@ impl<const N: usize, const NQ: usize> Interpreted<N, NQ> {
                 found: robot.dof(),
             });
         }
-        let compiled = Compiled::new(robot, &CompileOptions { dags, friction: false })?;
+        let compiled =
+            Compiled::new(robot, &CompileOptions { dags, friction: false, ..Default::default() })?;
         Ok(Interpreted::of(&compiled, dags))
     }
 

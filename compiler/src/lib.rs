@@ -59,10 +59,12 @@ pub use interpreted::{
     Interpreted, InterpretedError, MAX_DISPATCH_DOF, WithDof, dispatch, dispatch_with,
 };
 pub use model::{
-    Angle, Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits,
-    Mimic, Motor, Pose, Robot,
+    Angle, Convention, Coupling, Cull, Directional, Frame, FrameSelection, Friction, Inertial,
+    Joint, JointKind, Limits, Mimic, Motor, Pose, Reference, Robot, UnknownFrame,
 };
-pub use numeric::{Evaluation, Family, Forward, MassProperties, NumericEngine, StateError};
+pub use numeric::{
+    Evaluation, Family, Forward, FrameKinematics, MassProperties, NumericEngine, StateError,
+};
 pub use package_dir::{Target, target, valid_package_name, write_crate};
 pub use pipeline::{CompileError, CompileOptions, Compiled, Dags, FAMILY};
 pub use record::EvaluationRecord;
@@ -71,4 +73,6 @@ pub use significance::{
     kept, monte_carlo, rank, report_thresholds, states, thresholds,
 };
 pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
-pub use symbolic::{Elimination, FUNCTIONS, ForwardProgram, SymbolicDynamics, SymbolicEngine};
+pub use symbolic::{
+    Elimination, FUNCTIONS, ForwardProgram, FrameDags, SymbolicDynamics, SymbolicEngine,
+};

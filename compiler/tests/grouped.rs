@@ -30,7 +30,10 @@ fn family(c: &Compiled) -> (Tape, usize, usize) {
 }
 
 fn check(name: &str, robot: &Robot) {
-    let compile = |dags| Compiled::new(robot, &CompileOptions { dags, friction: false }).unwrap();
+    let compile = |dags| {
+        Compiled::new(robot, &CompileOptions { dags, friction: false, ..Default::default() })
+            .unwrap()
+    };
     let (a, ops_a, dq_a) = family(&compile(Dags::General));
     let (b, ops_b, dq_b) = family(&compile(Dags::Grouped));
     assert!(ops_b <= ops_a, "{name}: grouped torque + gravity {ops_b} > general {ops_a}");

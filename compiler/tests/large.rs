@@ -9,7 +9,7 @@ use symdyn_compiler::{CompileOptions, Compiled, Dags, PackageOptions, package};
 #[test]
 fn a_twelve_joint_chain_is_written_without_its_sum_of_products_functions() {
     let robot = common::chain(12);
-    let options = CompileOptions { dags: Dags::Grouped, friction: false };
+    let options = CompileOptions { dags: Dags::Grouped, friction: false, ..Default::default() };
     let compiled = Compiled::new(&robot, &options).unwrap();
     let opts = PackageOptions {
         source: "chain.yaml".into(),

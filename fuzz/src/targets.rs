@@ -166,7 +166,7 @@ fn whole(robot: &Robot, file: &str) -> usize {
     }
     // The pipeline `build` runs: the regressor, its grouping, the derivative family and the
     // forward-dynamics program.
-    let options = CompileOptions { dags: Dags::Grouped, friction: true };
+    let options = CompileOptions { dags: Dags::Grouped, friction: true, ..Default::default() };
     let compiled = match Compiled::new(robot, &options) {
         Ok(c) => c,
         Err(CompileError::NodeLimit(_)) => return n,

@@ -289,8 +289,11 @@ mod tests {
             &crate::frontend::ChainSelection::default(),
         )
         .unwrap();
-        let compiled =
-            Compiled::new(&robot, &CompileOptions { dags: Dags::Grouped, friction: true }).unwrap();
+        let compiled = Compiled::new(
+            &robot,
+            &CompileOptions { dags: Dags::Grouped, friction: true, ..Default::default() },
+        )
+        .unwrap();
         for item in crate::emit::items(&compiled, Style::Crate) {
             if let Some((name, "fn", _, _)) = item.entry() {
                 assert!(

@@ -30,8 +30,8 @@ use super::bounds::{
 use super::pose::{rx, rz, tx, tz, xyz_rpy};
 use crate::error::ModelError;
 use crate::model::{
-    Convention, Coupling, Cull, Directional, Friction, Inertial, Joint, JointKind, Limits, Motor,
-    Pose, Robot,
+    Convention, Coupling, Cull, Directional, Frame, Friction, Inertial, Joint, JointKind, Limits,
+    Motor, Pose, Robot,
 };
 use crate::yaml::{self, Cursor, NodeKind};
 
@@ -165,7 +165,8 @@ pub(crate) fn load(
     let coupling = f.get("coupling").map(|c| coupling(&c, &links)).transpose()?;
     let cull = f.get("cull").map(|c| cull(&c, n)).transpose()?;
 
-    let (joints, tool) = lower(convention, links, payload, tool);
+    let (joints, tool, constant) = lower(convention, links, payload, tool);
+    let frames = frames(&joints, &constant, &tool);
     Ok(Robot {
         name,
         description,
@@ -176,9 +177,36 @@ pub(crate) fn load(
         floating,
         tool,
         joints,
+        frames,
         coupling,
         cull,
     })
+}
+
+/// `base`, each link's DH frame (its body's frame then `C_i`, the constant part of standard
+/// DH), and `tool` on the last link; a name a link already has gets `_frame` after it.
+fn frames(joints: &[Joint], constant: &[Pose], tool: &Pose) -> Vec<Frame> {
+    let taken = |name: &str| joints.iter().any(|j| j.name == name);
+    let name = |n: &str| if taken(n) { format!("{n}_frame") } else { n.to_string() };
+    let mut frames =
+        vec![Frame { name: name("base"), body: None, placement: Pose::identity(), parent: None }];
+    for (i, (j, c)) in joints.iter().zip(constant).enumerate() {
+        frames.push(Frame {
+            name: j.name.clone(),
+            body: Some(i),
+            placement: *c,
+            parent: Some(j.parent.map_or(0, |p| p + 1)),
+        });
+    }
+    if let Some(last) = joints.len().checked_sub(1) {
+        frames.push(Frame {
+            name: name("tool"),
+            body: Some(last),
+            placement: *tool,
+            parent: Some(last + 1),
+        });
+    }
+    frames
 }
 
 fn lower(
@@ -186,7 +214,7 @@ fn lower(
     links: Vec<DhLink>,
     payload: Option<Inertial>,
     tool: Pose,
-) -> (Vec<Joint>, Pose) {
+) -> (Vec<Joint>, Pose, Vec<Pose>) {
     let n = links.len();
     let mut joints = Vec::with_capacity(n);
     // C_i of every link so far, for standard DH (the identity for modified DH): the constant
@@ -245,7 +273,7 @@ fn lower(
     }
     // The tip is the last link: its C_n joins the tool.
     let last = constant.last().copied().unwrap_or_else(Pose::identity);
-    (joints, last * tool)
+    (joints, last * tool, constant)
 }
 
 fn offset(l: &DhLink) -> f64 {

@@ -14,11 +14,13 @@
 mod configuration;
 pub(crate) use configuration::pose as floating_pose;
 mod drive;
+mod frame;
 mod inertial;
 
 use nalgebra::{DMatrix, IsometryMatrix3, Rotation3, Translation3, Unit, Vector3};
 
 pub use drive::{Coupling, Cull, Directional, Friction, Limits, Motor};
+pub use frame::{Frame, FrameSelection, Reference, UnknownFrame};
 pub use inertial::Inertial;
 
 /// A rigid transform (rotation matrix + translation): `a_T_b` maps frame-`b` coordinates to `a`.
@@ -179,6 +181,8 @@ pub struct Robot {
     pub tool: Pose,
     /// The joints, each after its parent (a chain: base to tip).
     pub joints: Vec<Joint>,
+    /// The named frames (every link of the model file, the DH tool), each after its parent.
+    pub frames: Vec<Frame>,
     /// Wrist gear cross-coupling (book eq. 2.39), if any.
     pub coupling: Option<Coupling>,
     /// Significance thresholds for term culling, if given.

@@ -3,10 +3,12 @@
 
 mod coriolis;
 mod family;
+mod frames;
 mod kinematics;
 mod rne;
 
 pub use family::{Family, Forward};
+pub use frames::FrameKinematics;
 
 use nalgebra::{DMatrix, DVector, Matrix3x6, Matrix4, Vector3};
 

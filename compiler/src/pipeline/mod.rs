@@ -17,7 +17,7 @@ mod group;
 
 use crate::derivatives::Derivatives;
 use crate::expr::{ExprId, NodeLimit, OpCount, count_ops};
-use crate::model::Robot;
+use crate::model::{FrameSelection, Robot, UnknownFrame};
 use crate::regressor::{Regressor, RegressorError};
 use crate::symbolic::{Elimination, ForwardProgram, SymbolicDynamics};
 
@@ -38,12 +38,14 @@ pub enum Dags {
 }
 
 /// What to build beyond the robot.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct CompileOptions {
     /// The DAGs of the dynamics.
     pub dags: Dags,
     /// Friction columns in the regressor and `torque_with` (`symdyn build --friction`).
     pub friction: bool,
+    /// The frames whose functions are built (`symdyn build --frames`).
+    pub frames: FrameSelection,
 }
 
 /// Why a robot could not be compiled.
@@ -55,6 +57,9 @@ pub enum CompileError {
     /// The regressor (of [`Dags::Grouped`]) refused the robot: a value that is not finite.
     #[error(transparent)]
     Regressor(RegressorError),
+    /// A frame asked for that the model does not have.
+    #[error(transparent)]
+    Frame(#[from] UnknownFrame),
 }
 
 impl From<RegressorError> for CompileError {
@@ -93,6 +98,7 @@ impl Compiled {
     /// when the regressor finds values that are not finite (a `Robot` built in code with
     /// magnitudes the front ends refuse).
     pub fn new(robot: &Robot, options: &CompileOptions) -> Result<Compiled, CompileError> {
+        let frames = options.frames.resolve(robot)?;
         let general = SymbolicDynamics::new(robot)?;
         let mut dynamics = general.clone();
         let regressor = match options.dags {
@@ -115,6 +121,7 @@ impl Compiled {
             &derivatives.torque_dq,
             &derivatives.torque_dqd,
         );
+        dynamics.add_frames(robot, &frames)?;
         let floating_torque = robot.floating.is_some().then(|| {
             let (torque, inertia) = (dynamics.torque.clone(), dynamics.inertia.clone());
             crate::symbolic::base::floating_torque(&mut dynamics.arena, &torque, &inertia)

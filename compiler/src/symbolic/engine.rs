@@ -1,12 +1,12 @@
 //! `--engine symbolic`: the pipeline's general DAGs run by an interpreter, with the numeric
 //! engine's API.
 
-use nalgebra::{DMatrix, DVector, Matrix4, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix4, Vector3, Vector6};
 
 use super::SymbolicDynamics;
 use crate::expr::{Tape, TapeState};
-use crate::model::{JointKind, Robot};
-use crate::numeric::{Evaluation, Family, Forward, MassProperties, StateError};
+use crate::model::{FrameSelection, JointKind, Reference, Robot};
+use crate::numeric::{Evaluation, Family, Forward, FrameKinematics, MassProperties, StateError};
 use crate::pipeline::{CompileOptions, Compiled, Dags};
 
 /// Evaluates a robot's symbolic DAGs: [`Compiled`] with [`Dags::General`], every function
@@ -24,16 +24,28 @@ pub struct SymbolicEngine {
     floating_torque: Tape,
     /// The centre of mass, its Jacobian and velocity, the kinetic and potential energies.
     mass: Tape,
+    /// Per frame built: its index in `Robot::frames`, and the pose then per reference the
+    /// Jacobian, velocity, acceleration, classical acceleration and `J̇ q̇`.
+    frames: Vec<(usize, Tape)>,
     kinds: Vec<JointKind>,
     /// `nq` and `nv` (equal on a fixed base).
     sizes: (usize, usize),
 }
 
 impl SymbolicEngine {
-    /// Compiles `robot` (the general recursion) and its functions into tapes.
+    /// Compiles `robot` (the general recursion) and its functions into tapes, no frames.
     pub fn new(robot: &Robot) -> Result<SymbolicEngine, crate::pipeline::CompileError> {
-        let compiled =
-            Compiled::new(robot, &CompileOptions { dags: Dags::General, friction: false })?;
+        SymbolicEngine::with_frames(robot, &FrameSelection::Named(Vec::new()))
+    }
+
+    /// [`SymbolicEngine::new`] with the functions of the frames `frames` too.
+    pub fn with_frames(
+        robot: &Robot,
+        frames: &FrameSelection,
+    ) -> Result<SymbolicEngine, crate::pipeline::CompileError> {
+        let options =
+            CompileOptions { dags: Dags::General, frames: frames.clone(), ..Default::default() };
+        let compiled = Compiled::new(robot, &options)?;
         let roots = |names: &[&str]| -> Vec<_> {
             names.iter().flat_map(|name| compiled.roots(name)).collect()
         };
@@ -54,9 +66,25 @@ impl SymbolicEngine {
             &compiled.dynamics.arena,
             &roots(&["com", "com_jacobian", "com_velocity", "kinetic_energy", "potential_energy"]),
         );
+        let frames = compiled
+            .dynamics
+            .frames
+            .iter()
+            .map(|f| {
+                let mut roots: Vec<_> = f.pose.iter().flatten().copied().collect();
+                for k in 0..3 {
+                    roots.extend(f.jacobian[k].iter().flatten());
+                    for v in [&f.velocity, &f.acceleration, &f.classical_acceleration, &f.jdot_qd] {
+                        roots.extend(&v[k]);
+                    }
+                }
+                (f.frame, Tape::new(&compiled.dynamics.arena, &roots))
+            })
+            .collect();
         Ok(SymbolicEngine {
             tape,
             mass,
+            frames,
             family,
             forward,
             floating_torque,
@@ -147,6 +175,34 @@ impl SymbolicEngine {
             kinetic_energy: rest[3],
             potential_energy: rest[4],
         })
+    }
+
+    /// Frame `f` (an index into [`Robot::frames`]) at `(q, qd, qdd)` in `reference`, from
+    /// its DAGs; `None` for a frame the engine was not built with.
+    pub fn frame(
+        &self,
+        f: usize,
+        reference: Reference,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> Result<Option<FrameKinematics>, StateError> {
+        let n = self.sizes.1;
+        check(self.sizes.0, &[("q", q)])?;
+        check(n, &[("qd", qd), ("qdd", qdd)])?;
+        let Some((_, tape)) = self.frames.iter().find(|(i, _)| *i == f) else { return Ok(None) };
+        let out = self.run(tape, q, qd, qdd, &[]);
+        let per = 6 * n + 24;
+        let at = 16 + per * reference.index();
+        let v = |k: usize| Vector6::from_column_slice(&out[at + 6 * n + 6 * k..][..6]);
+        Ok(Some(FrameKinematics {
+            pose: Matrix4::from_row_slice(&out[..16]),
+            jacobian: DMatrix::from_row_slice(6, n, &out[at..at + 6 * n]),
+            velocity: v(0),
+            acceleration: v(1),
+            classical_acceleration: v(2),
+            jdot_qd: v(3),
+        }))
     }
 
     /// All six quantities at one state.

@@ -1,9 +1,10 @@
-//! Forward kinematics and the world-frame Jacobian in symbols.
+//! Body frames in the world, and the Jacobian of a point fixed to a body, in symbols: what
+//! `fkine`/`jacobian0`, the named frames and the mass family share.
 
 use super::chain::SymJoint;
 use super::vector::{self, M3, V3};
 use crate::expr::{Arena, ExprId};
-use crate::model::{JointKind, Robot};
+use crate::model::{JointKind, Pose, Robot};
 
 /// World ← frame 0: the fixed base's pose, or a floating base's from `q`.
 pub(crate) fn base_frame(ar: &mut Arena, robot: &Robot) -> (M3, V3) {
@@ -39,68 +40,111 @@ pub(crate) fn body_frames(
     frames
 }
 
-/// World → tool as a 4×4 homogeneous matrix (row-major), and the 6×n Jacobian of the tool
+/// The bodies' frames in the world and frame 0's, built once for every point asked of them.
+pub(crate) struct World {
+    pub base: (M3, V3),
+    pub bodies: Vec<(M3, V3, V3)>,
+}
+
+impl World {
+    pub(crate) fn new(ar: &mut Arena, robot: &Robot, joints: &[SymJoint]) -> World {
+        let base = base_frame(ar, robot);
+        let bodies = body_frames(ar, robot, joints, base);
+        World { base, bodies }
+    }
+
+    /// World ← the body `body` (`None`: frame 0).
+    pub(crate) fn body(&self, body: Option<usize>) -> (M3, V3) {
+        body.map_or(self.base, |b| (self.bodies[b].0, self.bodies[b].1))
+    }
+
+    /// World ← the frame at `placement` on `body`.
+    pub(crate) fn frame(&self, ar: &mut Arena, body: Option<usize>, placement: &Pose) -> (M3, V3) {
+        let (r, p) = self.body(body);
+        let rp = vector::cmat(ar, placement.rotation.matrix());
+        let r_frame = vector::mat_mat(ar, &r, &rp);
+        let t = vector::constant(ar, &placement.translation.vector);
+        let off = vector::mat_vec(ar, &r, t);
+        (r_frame, vector::add(ar, p, off))
+    }
+
+    /// 6 × nv, rows vx vy vz wx wy wz: the velocity of the point `x` (world) fixed to `body`
+    /// and the body's angular velocity, in world axes, per unit velocity coordinate — a
+    /// floating base's six (`R e_k`, `R e_k × (x − p_base)`, in its axes) first, then the
+    /// independent joints (a follower's column onto its leader's, `J S`); zero for a joint
+    /// that does not support the body.
+    pub(crate) fn point_jacobian(
+        &self,
+        ar: &mut Arena,
+        robot: &Robot,
+        joints: &[SymJoint],
+        body: Option<usize>,
+        x: V3,
+    ) -> Vec<Vec<ExprId>> {
+        let n = joints.len();
+        let mut chain = vec![vec![ar.zero(); n]; 6];
+        let path = std::iter::successors(body, |&i| robot.joints[i].parent);
+        for i in path {
+            let (_, o, z) = self.bodies[i];
+            let (v, w) = match joints[i].kind {
+                JointKind::Revolute => {
+                    let no = o.map(|c| ar.neg(c));
+                    let d = vector::add(ar, x, no);
+                    (vector::cross(ar, z, d), z)
+                }
+                JointKind::Prismatic => (z, vector::zero(ar)),
+            };
+            for row in 0..3 {
+                chain[row][i] = v[row];
+                chain[row + 3][i] = w[row];
+            }
+        }
+        let chain = super::mimic::Selection::new(robot).jacobian(ar, chain);
+        if robot.floating.is_none() {
+            return chain;
+        }
+        // The base's velocity in its axes: v = R v_b + (R ω_b) × (x − p_base).
+        let (r, p) = self.base;
+        let np = p.map(|c| ar.neg(c));
+        let d = vector::add(ar, x, np);
+        let mut out = vec![vec![ar.zero(); 6 + chain[0].len()]; 6];
+        for c in 0..3 {
+            let axis = [r[0][c], r[1][c], r[2][c]];
+            let turn = vector::cross(ar, axis, d);
+            for row in 0..3 {
+                out[row][c] = axis[row];
+                out[row][3 + c] = turn[row];
+                out[3 + row][3 + c] = axis[row];
+            }
+        }
+        for (o, c) in out.iter_mut().zip(chain) {
+            o[6..].copy_from_slice(&c);
+        }
+        out
+    }
+}
+
+/// A pose `(R, p)` as a 4×4 homogeneous matrix (row-major).
+pub(crate) fn homogeneous(ar: &Arena, (r, p): (M3, V3)) -> Vec<Vec<ExprId>> {
+    let mut m = vec![vec![ar.zero(); 4]; 4];
+    for i in 0..3 {
+        m[i][..3].copy_from_slice(&r[i]);
+        m[i][3] = p[i];
+    }
+    m[3][3] = ar.one();
+    m
+}
+
+/// World → tool as a 4×4 homogeneous matrix (row-major), and the 6 × nv Jacobian of the tool
 /// origin in world axes (rows vx vy vz wx wy wz): the tool on the tip's body
-/// ([`Robot::tip`]), the columns of joints that do not support it zero.
+/// ([`Robot::tip`]).
 pub(crate) fn kinematics(
     ar: &mut Arena,
     robot: &Robot,
     joints: &[SymJoint],
+    world: &World,
 ) -> (Vec<Vec<ExprId>>, Vec<Vec<ExprId>>) {
-    let floating = robot.floating.is_some();
-    let (r_base, p_base) = base_frame(ar, robot);
-    let frames = body_frames(ar, robot, joints, (r_base, p_base));
-    // The joints from the base to the tip.
-    let mut path: Vec<usize> =
-        std::iter::successors(robot.tip(), |&i| robot.joints[i].parent).collect();
-    path.reverse();
-    let axes: Vec<_> =
-        path.iter().map(|&i| (i, frames[i].2, frames[i].1, joints[i].kind)).collect();
-    let (r, p) = robot.tip().map_or((r_base, p_base), |t| (frames[t].0, frames[t].1));
-    let rt = vector::cmat(ar, robot.tool.rotation.matrix());
-    let r_tool = vector::mat_mat(ar, &r, &rt);
-    let pt = vector::constant(ar, &robot.tool.translation.vector);
-    let off = vector::mat_vec(ar, &r, pt);
-    let p_tool = vector::add(ar, p, off);
-
-    let mut fkine = vec![vec![ar.zero(); 4]; 4];
-    for i in 0..3 {
-        fkine[i][..3].copy_from_slice(&r_tool[i]);
-        fkine[i][3] = p_tool[i];
-    }
-    fkine[3][3] = ar.one();
-
-    let n = joints.len();
-    let k = if floating { 6 } else { 0 };
-    let mut jac = vec![vec![ar.zero(); n + k]; 6];
-    if floating {
-        // The base's velocity in its axes: v_tool = R v + (R ω) × (p_tool − p_base).
-        let no = [ar.neg(p_base[0]), ar.neg(p_base[1]), ar.neg(p_base[2])];
-        let d = vector::add(ar, p_tool, no);
-        for c in 0..3 {
-            let axis = [r_base[0][c], r_base[1][c], r_base[2][c]];
-            let v = vector::cross(ar, axis, d);
-            for row in 0..3 {
-                jac[row][c] = axis[row];
-                jac[row][3 + c] = v[row];
-                jac[3 + row][3 + c] = axis[row];
-            }
-        }
-    }
-    for (col, z, o, kind) in axes {
-        let col = col + k;
-        let (v, w) = match kind {
-            JointKind::Revolute => {
-                let no = [ar.neg(o[0]), ar.neg(o[1]), ar.neg(o[2])];
-                let d = vector::add(ar, p_tool, no);
-                (vector::cross(ar, z, d), z)
-            }
-            JointKind::Prismatic => (z, vector::zero(ar)),
-        };
-        for row in 0..3 {
-            jac[row][col] = v[row];
-            jac[row + 3][col] = w[row];
-        }
-    }
-    (fkine, jac)
+    let tool = world.frame(ar, robot.tip(), &robot.tool);
+    let jacobian = world.point_jacobian(ar, robot, joints, robot.tip(), tool.1);
+    (homogeneous(ar, tool), jacobian)
 }

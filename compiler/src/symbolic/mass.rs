@@ -12,7 +12,6 @@
 //! where the centre's tangent along each coordinate took 2 563. The potential energy is `−m gᵀ c`, the kinetic `½ vᵀ M v` with the
 //! armature's rotors in `M` (what a simulation conserves with `dE/dt = vᵀ τ`).
 
-use super::chain::SymJoint;
 use super::vector::{self, M3, V3};
 use crate::expr::{Arena, ExprId, Var};
 use crate::model::{JointKind, Robot};
@@ -34,15 +33,15 @@ pub struct MassDistribution {
     pub potential_energy: ExprId,
 }
 
-/// The mass distribution of `robot` (its joints `joints`, its inertia matrix `inertia`).
+/// The mass distribution of `robot` (its bodies placed in `world`, its inertia matrix
+/// `inertia`).
 pub(crate) fn mass_distribution(
     ar: &mut Arena,
     robot: &Robot,
-    joints: &[SymJoint],
+    world: &super::kinematics::World,
     inertia: &[Vec<ExprId>],
 ) -> MassDistribution {
-    let base = super::kinematics::base_frame(ar, robot);
-    let frames = super::kinematics::body_frames(ar, robot, joints, base);
+    let (base, frames) = (world.base, &world.bodies);
     let total: f64 =
         robot.floating.iter().chain(robot.joints.iter().map(|j| &j.body)).map(|b| b.mass).sum();
     // Per body `(mᵢ/m)(pᵢ + Rᵢ cᵢ)` (none for a massless one).
@@ -59,7 +58,7 @@ pub(crate) fn mass_distribution(
     let own: Vec<Option<V3>> = robot
         .joints
         .iter()
-        .zip(&frames)
+        .zip(frames)
         .map(|(j, (r, p, _))| weighted(ar, &j.body, r, *p))
         .collect();
     // Each subtree's share `Σ (mᵢ/m) xᵢ` and mass, leaves first (children after parents).

@@ -5,6 +5,7 @@ pub(crate) mod base;
 pub(crate) mod chain;
 pub(crate) mod crba;
 mod engine;
+mod frames;
 pub(crate) mod inertials;
 mod kinematics;
 pub(crate) mod ldlt;
@@ -16,6 +17,7 @@ pub(crate) mod vector;
 use std::time::Instant;
 
 pub use engine::SymbolicEngine;
+pub use frames::FrameDags;
 pub use ldlt::{Elimination, ForwardProgram};
 pub use mass::MassDistribution;
 pub(crate) use mass::kinetic_energy;
@@ -47,6 +49,9 @@ pub struct SymbolicDynamics {
     pub fkine: Vec<Vec<ExprId>>,
     /// The centre of mass, its Jacobian and velocity, and the energies.
     pub mass: MassDistribution,
+    /// The named frames' functions, for the frames [`SymbolicDynamics::add_frames`] was
+    /// given (none from [`SymbolicDynamics::new`]).
+    pub frames: Vec<FrameDags>,
     /// The angles `Var::Sin(k)`/`Var::Cos(k)` are of ([`Robot::angles`]): `S_k = sin(q_k +
     /// offset_k)` for the independent joints, then the mimic joints' own angles.
     pub angles: Vec<crate::model::Angle>,
@@ -77,21 +82,9 @@ impl SymbolicDynamics {
         let coriolis = run(&mut ar, Inputs::CORIOLIS);
         let bias = run(&mut ar, Inputs::BIAS);
         let inertia = crba::inertia(&mut ar, robot, &joints, &model);
-        let s = mimic::Selection::new(robot);
-        let (fkine, jacobian0) = kinematics::kinematics(&mut ar, robot, &joints);
-        // The selection maps the joints' columns (after a floating base's six).
-        let k = robot.velocity_offset();
-        let (base, chain): (Vec<Vec<ExprId>>, Vec<Vec<ExprId>>) =
-            jacobian0.into_iter().map(|row| (row[..k].to_vec(), row[k..].to_vec())).unzip();
-        let jacobian0 = base
-            .into_iter()
-            .zip(s.jacobian(&mut ar, chain))
-            .map(|(mut b, j)| {
-                b.extend(j);
-                b
-            })
-            .collect();
-        let mass = mass::mass_distribution(&mut ar, robot, &joints, &inertia);
+        let world = kinematics::World::new(&mut ar, robot, &joints);
+        let (fkine, jacobian0) = kinematics::kinematics(&mut ar, robot, &joints, &world);
+        let mass = mass::mass_distribution(&mut ar, robot, &world, &inertia);
         ar.check()?;
         Ok(SymbolicDynamics {
             arena: ar,
@@ -103,10 +96,23 @@ impl SymbolicDynamics {
             jacobian0,
             fkine,
             mass,
+            frames: Vec::new(),
             angles: robot.angles(),
             nq: robot.nq(),
             build_seconds: start.elapsed().as_secs_f64(),
         })
+    }
+
+    /// Builds the functions of `robot`'s frames `frames` (indices into [`Robot::frames`])
+    /// into this arena, after those built before.
+    pub fn add_frames(&mut self, robot: &Robot, frames: &[usize]) -> Result<(), NodeLimit> {
+        let ar = &mut self.arena;
+        let joints = chain::chain(ar, robot);
+        let world = kinematics::World::new(ar, robot, &joints);
+        for &f in frames {
+            self.frames.push(frames::frame(ar, robot, &joints, &world, f));
+        }
+        ar.check()
     }
 
     /// The length of the torque: the independent joints, and a floating base's six.

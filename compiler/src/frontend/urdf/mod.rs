@@ -47,7 +47,7 @@ use nalgebra::{Unit, Vector3};
 
 use super::pose::xyz_rpy;
 use crate::error::ModelError;
-use crate::model::{Convention, Inertial, Joint, JointKind, Limits, Mimic, Pose, Robot};
+use crate::model::{Convention, Frame, Inertial, Joint, JointKind, Limits, Mimic, Pose, Robot};
 use xml::{Document, JointType, Origin};
 
 struct Tree<'a> {
@@ -136,6 +136,7 @@ pub(crate) fn load(
     };
     let tool = tool_link.map_or_else(Pose::identity, |p| p.pose);
     tree.mimics(&mut joints, &leaders)?;
+    let frames = tree.frames(base, &placed);
     let robot = Robot {
         name: crate_name(&doc.name),
         description: None,
@@ -147,6 +148,7 @@ pub(crate) fn load(
         floating: sel.floating.then_some(ground),
         tool,
         joints,
+        frames,
         coupling: None,
         cull: None,
     };
@@ -507,6 +509,38 @@ impl<'a> Tree<'a> {
             push(&mut stack, child, Some(index), Pose::identity());
         }
         Ok(Built { joints, leaders, placed, ground })
+    }
+
+    /// One frame per link below `base`, depth first in file order: where `placed` put it,
+    /// or (a link left out of the model's joints: a fixed branch merged whole, a locked
+    /// subtree) on the body of the link it hangs from, its joints at zero.
+    fn frames(&self, base: usize, placed: &[Placed]) -> Vec<Frame> {
+        let doc = self.doc;
+        let at = |l: usize| placed.iter().find(|p| p.link == l).map(|p| (p.body, p.pose));
+        let mut frames = vec![Frame {
+            name: doc.links[base].name.clone(),
+            body: None,
+            placement: Pose::identity(),
+            parent: None,
+        }];
+        let mut stack: Vec<(usize, usize)> =
+            self.child_joints[base].iter().rev().map(|&j| (j, 0)).collect();
+        while let Some((j, parent)) = stack.pop() {
+            let child = self.child_link(j);
+            let (body, placement) = at(child).unwrap_or_else(|| {
+                let up = &frames[parent];
+                (up.body, up.placement * pose(&doc.joints[j].origin))
+            });
+            frames.push(Frame {
+                name: doc.links[child].name.clone(),
+                body,
+                placement,
+                parent: Some(parent),
+            });
+            let me = frames.len() - 1;
+            stack.extend(self.child_joints[child].iter().rev().map(|&k| (k, me)));
+        }
+        frames
     }
 
     /// The inertial of `link` with everything attached to it by joints not kept (moving

@@ -1,0 +1,151 @@
+//! The named frames three ways: the symbolic DAGs (world-axes point velocities carried
+//! outward, `symbolic/frames.rs`) against the numeric engine (spatial motion vectors body by
+//! body, `numeric/frames.rs`) in all three references on every robot; the velocities and
+//! accelerations against central differences of the numeric pose along a trajectory; and
+//! `J̇ q̇` against differences of `J(q(t)) q̇`. The tool frame is `fkine` and `jacobian0`.
+
+mod common;
+
+use common::close;
+use nalgebra::{Matrix3, Vector3};
+use symdyn_compiler::{FrameSelection, NumericEngine, Reference, Robot, SymbolicEngine};
+
+fn every_robot() -> Vec<(String, Robot)> {
+    let mut all = common::robots();
+    all.extend(common::floating());
+    all
+}
+
+#[test]
+fn every_frame_is_the_numeric_engines_in_every_reference() {
+    for (name, robot) in every_robot() {
+        assert!(!robot.frames.is_empty(), "{name}: no frames");
+        let symbolic = SymbolicEngine::with_frames(&robot, &FrameSelection::All).unwrap();
+        let numeric = NumericEngine::new(&robot);
+        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(7);
+        for _ in 0..30 {
+            let (q, qd, qdd) = common::random_state(&robot, &mut rng);
+            for f in 0..robot.frames.len() {
+                for reference in Reference::ALL {
+                    let what = format!("{name} {} {reference:?}", robot.frames[f].name);
+                    let s = symbolic.frame(f, reference, &q, &qd, &qdd).unwrap().unwrap();
+                    let n = numeric.frame(f, reference, &q, &qd, &qdd).unwrap();
+                    close(&format!("{what} pose"), s.pose.as_slice(), n.pose.as_slice(), 1e-12);
+                    let (sj, nj) = (s.jacobian.transpose(), n.jacobian.transpose());
+                    close(&format!("{what} jacobian"), sj.as_slice(), nj.as_slice(), 1e-12);
+                    for (label, a, b) in [
+                        ("velocity", s.velocity, n.velocity),
+                        ("acceleration", s.acceleration, n.acceleration),
+                        ("classical", s.classical_acceleration, n.classical_acceleration),
+                        ("jdot_qd", s.jdot_qd, n.jdot_qd),
+                    ] {
+                        close(&format!("{what} {label}"), a.as_slice(), b.as_slice(), 1e-11);
+                    }
+                    let jv = &n.jacobian * nalgebra::DVector::from_column_slice(&qd);
+                    close(&format!("{what} J qd"), jv.as_slice(), n.velocity.as_slice(), 1e-11);
+                }
+            }
+        }
+    }
+}
+
+/// The DH tool and a URDF's tool link are `fkine` and `jacobian0` (world-aligned).
+#[test]
+fn the_tool_frame_is_fkine_and_jacobian0() {
+    for (name, robot) in every_robot() {
+        let Some(tool) = robot.frames.iter().position(|f| {
+            f.body == robot.tip()
+                && (f.placement.to_homogeneous() - robot.tool.to_homogeneous()).norm() < 1e-15
+        }) else {
+            panic!("{name}: no frame at the tool")
+        };
+        let numeric = NumericEngine::new(&robot);
+        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(8);
+        for _ in 0..20 {
+            let (q, qd, qdd) = common::random_state(&robot, &mut rng);
+            let f = numeric.frame(tool, Reference::LocalWorldAligned, &q, &qd, &qdd).unwrap();
+            let fk = numeric.fkine(&q).unwrap();
+            close(&format!("{name} fkine"), f.pose.as_slice(), fk.as_slice(), 1e-12);
+            let j0 = numeric.jacobian0(&q).unwrap();
+            close(&format!("{name} jacobian0"), f.jacobian.as_slice(), j0.as_slice(), 1e-12);
+        }
+    }
+}
+
+/// The rotation `R₁ R₀ᵀ ≈ exp([ω h]×)`'s vector over `h`, from its skew part (exact to
+/// `O(h²)` for the small angles of a difference, where the angle's arccosine is not).
+fn rate(r0: &Matrix3<f64>, r1: &Matrix3<f64>, h: f64) -> Vector3<f64> {
+    let d = r1 * r0.transpose();
+    Vector3::new(d[(2, 1)] - d[(1, 2)], d[(0, 2)] - d[(2, 0)], d[(1, 0)] - d[(0, 1)]) / (2.0 * h)
+}
+
+/// Along `q(t) = integrate(q, qd t + ½ qdd t²)` (a fixed base; on a floating base constant
+/// body velocity, `qdd = 0` for its six), the frame origin's world velocity and
+/// acceleration and the angular velocity are central differences of the numeric pose; and
+/// `J̇ q̇` (world-aligned) is the rate of `J(q(t)) q̇` at `q̈ = 0`.
+#[test]
+fn velocities_and_accelerations_are_the_poses_rates() {
+    for (name, robot) in every_robot() {
+        let numeric = NumericEngine::new(&robot);
+        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(9);
+        let lwa = Reference::LocalWorldAligned;
+        for _ in 0..5 {
+            let (q, qd, mut qdd) = common::random_state(&robot, &mut rng);
+            let k = robot.velocity_offset();
+            qdd[..k].iter_mut().for_each(|x| *x = 0.0);
+            let at = |t: f64| -> Vec<f64> {
+                let mut step: Vec<f64> = qd.iter().map(|v| v * t).collect();
+                for (s, a) in step.iter_mut().zip(&qdd).skip(k) {
+                    *s += 0.5 * a * t * t;
+                }
+                robot.integrate(&q, &step).unwrap()
+            };
+            let rates = |t: f64| -> Vec<f64> {
+                qd.iter()
+                    .zip(&qdd)
+                    .enumerate()
+                    .map(|(i, (v, a))| if i < k { *v } else { v + a * t })
+                    .collect()
+            };
+            for f in 0..robot.frames.len() {
+                let what = format!("{name} {}", robot.frames[f].name);
+                let now = numeric.frame(f, lwa, &q, &qd, &qdd).unwrap();
+                let pose = |t: f64| numeric.frame(f, lwa, &at(t), &rates(t), &qdd).unwrap();
+                let h = 1e-5;
+                let (a, b) = (pose(-h), pose(h));
+                let p = |m: &nalgebra::Matrix4<f64>| Vector3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]);
+                let r = |m: &nalgebra::Matrix4<f64>| m.fixed_view::<3, 3>(0, 0).into_owned();
+                let v = (p(&b.pose) - p(&a.pose)) / (2.0 * h);
+                close(&format!("{what} ṗ"), v.as_slice(), &now.velocity.as_slice()[..3], 1e-6);
+                let w = rate(&r(&a.pose), &r(&b.pose), 2.0 * h);
+                close(&format!("{what} ω"), w.as_slice(), &now.velocity.as_slice()[3..], 1e-6);
+                let acc = (b.velocity - a.velocity) / (2.0 * h);
+                let c = now.classical_acceleration;
+                close(&format!("{what} p̈, ω̇"), acc.as_slice(), c.as_slice(), 1e-6);
+                // J̇ q̇: the rate of J(q(t)) q̇ with q̇ held.
+                let drift = |t: f64| {
+                    let q =
+                        robot.integrate(&q, &qd.iter().map(|v| v * t).collect::<Vec<_>>()).unwrap();
+                    let j = numeric.frame(f, lwa, &q, &qd, &qdd).unwrap().jacobian;
+                    j * nalgebra::DVector::from_column_slice(&qd)
+                };
+                let jd = (drift(h) - drift(-h)) / (2.0 * h);
+                close(&format!("{what} J̇ q̇"), jd.as_slice(), now.jdot_qd.as_slice(), 1e-6);
+            }
+        }
+    }
+}
+
+#[test]
+fn dh_models_name_their_links_base_and_tool() {
+    let robot = common::robot("puma560.yaml");
+    let names: Vec<&str> = robot.frames.iter().map(|f| f.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["base", "waist", "shoulder", "elbow", "wrist_roll", "wrist_pitch", "wrist_yaw", "tool"]
+    );
+    assert_eq!(robot.tip_frames(), [7]);
+    assert_eq!(FrameSelection::parse("elbow, tool").resolve(&robot).unwrap(), [3, 7]);
+    let e = FrameSelection::parse("elbow,hand").resolve(&robot).unwrap_err();
+    assert!(e.to_string().contains("no frame \"hand\""), "{e}");
+}
