@@ -4,8 +4,8 @@ use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
 use symdyn_compiler::{
-    Evaluation, EvaluationRecord, JointState as State, NumericEngine, Robot, SymbolicEngine,
-    parse_csv, read_states,
+    Evaluation, EvaluationRecord, FrameKinematics, FrameRecord, FrameSelection,
+    JointState as State, NumericEngine, Reference, Robot, SymbolicEngine, parse_csv, read_states,
 };
 
 use crate::Error;
@@ -44,6 +44,34 @@ pub(crate) struct Args {
     /// Print a JSON array, one object per state.
     #[arg(long)]
     json: bool,
+    /// A named frame (a link of the model file, a DH model's `base`, link names and `tool`):
+    /// adds its pose, Jacobian, velocity, accelerations and J̇q̇ (`qdd` is its acceleration).
+    #[arg(long)]
+    frame: Option<String>,
+    /// What the frame's Jacobian, velocity and accelerations are expressed in (Pinocchio's
+    /// ReferenceFrame).
+    #[arg(long, value_enum, default_value_t = ReferenceArg::LocalWorldAligned, requires = "frame")]
+    reference: ReferenceArg,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum ReferenceArg {
+    /// The frame's own axes, at its origin.
+    Local,
+    /// The world's axes, at the world's origin (the spatial twist).
+    World,
+    /// The world's axes, at the frame's origin (what jacobian0 is of the tool).
+    LocalWorldAligned,
+}
+
+impl From<ReferenceArg> for Reference {
+    fn from(r: ReferenceArg) -> Reference {
+        match r {
+            ReferenceArg::Local => Reference::Local,
+            ReferenceArg::World => Reference::World,
+            ReferenceArg::LocalWorldAligned => Reference::LocalWorldAligned,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -68,13 +96,38 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         (None, Some(file)) => read_states(file)?,
         (None, None) => return Err(Error::msg("give the state with --q or --states FILE")),
     };
+    let frame = match &args.frame {
+        None => None,
+        Some(name) => Some(robot.frame(name).ok_or_else(|| {
+            let known: Vec<&str> = robot.frames.iter().map(|f| f.name.as_str()).collect();
+            Error::msg(format!(
+                "--frame {name:?}: `{}` has no such frame; its frames are: {}",
+                robot.name,
+                known.join(", ")
+            ))
+        })?),
+    };
+    let reference = Reference::from(args.reference);
     let numeric = NumericEngine::new(&robot);
     let symbolic = match args.engine {
         Engine::Numeric => None,
-        Engine::Symbolic => Some(
-            SymbolicEngine::new(&robot)
-                .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?,
-        ),
+        Engine::Symbolic => {
+            let names = frame.map(|f| robot.frames[f].name.clone()).into_iter().collect();
+            Some(
+                SymbolicEngine::with_frames(&robot, &FrameSelection::Named(names))
+                    .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?,
+            )
+        }
+    };
+    let frame_at = |q: &[f64],
+                    qd: &[f64],
+                    qdd: &[f64]|
+     -> Result<Option<FrameKinematics>, symdyn_compiler::StateError> {
+        let Some(f) = frame else { return Ok(None) };
+        match &symbolic {
+            Some(s) => s.frame(f, reference, q, qd, qdd),
+            None => numeric.frame(f, reference, q, qd, qdd).map(Some),
+        }
     };
     // The derivative family is in the JSON only: the table does not compute it.
     if !args.json && states.iter().any(|s| s.tau.is_some()) {
@@ -101,6 +154,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     };
     let single = args.q.is_some();
     let mut results = Vec::with_capacity(states.len());
+    let mut frames = Vec::with_capacity(states.len());
     for (i, s) in states.iter().enumerate() {
         let which =
             || if single { "the state".to_string() } else { format!("state {i} (0-based)") };
@@ -108,32 +162,73 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         let zeros = vec![0.0; n];
         let qd = s.qd.as_deref().unwrap_or(&zeros);
         let qdd = s.qdd.as_deref().unwrap_or(&zeros);
-        let e = evaluate(&s.q, qd, qdd, s.tau.as_deref()).map_err(
-            |e: symdyn_compiler::StateError| {
-                let which =
-                    if single { "the state".to_string() } else { format!("state {i} (0-based)") };
-                Error::msg(format!("{which}: {e} for `{}`", robot.name))
-            },
-        )?;
+        let fail = |e: symdyn_compiler::StateError| {
+            let which =
+                if single { "the state".to_string() } else { format!("state {i} (0-based)") };
+            Error::msg(format!("{which}: {e} for `{}`", robot.name))
+        };
+        let e = evaluate(&s.q, qd, qdd, s.tau.as_deref()).map_err(fail)?;
         results.push(e);
+        frames.push(frame_at(&s.q, qd, qdd).map_err(fail)?);
     }
     let stdout = std::io::stdout();
     let mut out = BufWriter::new(stdout.lock());
     if args.json {
         let json: Vec<EvaluationRecord> = results
             .iter()
-            .filter_map(|(e, f, id)| {
-                f.as_ref().map(|(f, m)| EvaluationRecord::new(&robot, e, f, id.as_ref(), m))
+            .zip(&frames)
+            .filter_map(|((e, f, id), k)| {
+                f.as_ref().map(|(f, m)| {
+                    let mut record = EvaluationRecord::new(&robot, e, f, id.as_ref(), m);
+                    record.frame = frame
+                        .zip(k.as_ref())
+                        .map(|(f, k)| FrameRecord::new(&robot, f, reference, k));
+                    record
+                })
             })
             .collect();
         serde_json::to_writer(&mut out, &json).map_err(std::io::Error::from)?;
         writeln!(out)?;
     } else {
-        for (s, (e, _, _)) in states.iter().zip(&results) {
+        for ((s, (e, _, _)), k) in states.iter().zip(&results).zip(&frames) {
             table(&mut out, &robot, s, e, args.engine)?;
+            if let (Some(f), Some(k)) = (frame, k) {
+                frame_table(&mut out, &robot, f, reference, k)?;
+            }
         }
     }
     out.flush()?;
+    Ok(())
+}
+
+/// A frame's kinematics after the state's table.
+fn frame_table(
+    out: &mut impl Write,
+    robot: &Robot,
+    f: usize,
+    reference: Reference,
+    k: &FrameKinematics,
+) -> std::io::Result<()> {
+    const W: usize = 12;
+    let name = &robot.frames[f].name;
+    writeln!(out, "frame `{name}` (vectors linear then angular, {}):", reference.name())?;
+    writeln!(out, "pose (world -> frame):")?;
+    for r in k.pose.row_iter() {
+        writeln!(out, "  {}", row(r.iter().map(|&v| num(v)), W))?;
+    }
+    writeln!(out, "jacobian:")?;
+    for r in k.jacobian.row_iter() {
+        writeln!(out, "  {}", row(r.iter().map(|&v| num(v)), W))?;
+    }
+    for (label, v) in [
+        ("velocity", &k.velocity),
+        ("acceleration (spatial)", &k.acceleration),
+        ("acceleration (classical)", &k.classical_acceleration),
+        ("jdot_qd (classical, qdd = 0)", &k.jdot_qd),
+    ] {
+        writeln!(out, "{label}:\n  {}", row(v.iter().map(|&x| num(x)), W))?;
+    }
+    writeln!(out)?;
     Ok(())
 }
 

@@ -67,7 +67,7 @@ pub use numeric::{
 };
 pub use package_dir::{Target, target, valid_package_name, write_crate};
 pub use pipeline::{CompileError, CompileOptions, Compiled, Dags, FAMILY};
-pub use record::EvaluationRecord;
+pub use record::{EvaluationRecord, FrameRecord};
 pub use significance::{
     CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, SignificanceReport, culled, horner,
     kept, monte_carlo, rank, report_thresholds, states, thresholds,

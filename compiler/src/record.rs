@@ -4,7 +4,7 @@
 use nalgebra::DMatrix;
 use serde::Serialize;
 
-use crate::{Evaluation, Family, MassProperties, Robot};
+use crate::{Evaluation, Family, FrameKinematics, MassProperties, Reference, Robot};
 
 /// One state's results as rows of numbers: every dynamic quantity, the derivative family,
 /// and forward dynamics where a torque was given (`None` otherwise, left out of the JSON).
@@ -62,6 +62,47 @@ pub struct EvaluationRecord {
     pub kinetic_energy: f64,
     /// `−m gᵀ com`.
     pub potential_energy: f64,
+    /// One named frame's kinematics (`symdyn eval --frame`), its keys beside the others.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub frame: Option<FrameRecord>,
+}
+
+/// A frame's kinematics at one state, in one reference.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrameRecord {
+    /// The frame's name.
+    pub frame: String,
+    /// `local`, `world` or `local_world_aligned`: what every vector below is in.
+    pub reference: String,
+    /// World ← frame, 4×4 by rows.
+    pub pose: Vec<Vec<f64>>,
+    /// 6 × nv by rows, linear then angular.
+    pub jacobian: Vec<Vec<f64>>,
+    /// `J q̇`, linear then angular.
+    pub velocity: Vec<f64>,
+    /// The spatial acceleration `J q̈ + J̇ q̇`.
+    pub acceleration: Vec<f64>,
+    /// The spatial acceleration's linear part plus `ω × v`.
+    pub classical_acceleration: Vec<f64>,
+    /// The classical acceleration at `q̈ = 0`.
+    pub jdot_qd: Vec<f64>,
+}
+
+impl FrameRecord {
+    /// The record of frame `f` of `robot` in `reference`.
+    pub fn new(robot: &Robot, f: usize, reference: Reference, k: &FrameKinematics) -> FrameRecord {
+        let v = |x: &nalgebra::Vector6<f64>| x.iter().copied().collect();
+        FrameRecord {
+            frame: robot.frames[f].name.clone(),
+            reference: reference.name().to_string(),
+            pose: k.pose.row_iter().map(|r| r.iter().copied().collect()).collect(),
+            jacobian: rows(&k.jacobian),
+            velocity: v(&k.velocity),
+            acceleration: v(&k.acceleration),
+            classical_acceleration: v(&k.classical_acceleration),
+            jdot_qd: v(&k.jdot_qd),
+        }
+    }
 }
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
@@ -106,6 +147,7 @@ impl EvaluationRecord {
             com_jacobian: rows(&mass.com_jacobian),
             kinetic_energy: mass.kinetic_energy,
             potential_energy: mass.potential_energy,
+            frame: None,
         }
     }
 }
