@@ -4,7 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use symdyn_compiler::{CompileOptions, Compiled, Dags, MARKER, PackageOptions};
+use symdyn_compiler::{CompileOptions, Compiled, Dags, FrameSelection, MARKER, PackageOptions};
 
 use crate::Error;
 
@@ -25,6 +25,10 @@ pub(crate) struct Args {
     /// Friction columns (viscous and Coulomb per motor) in `regressor` and `torque_with`.
     #[arg(long)]
     friction: bool,
+    /// The frames that get `pose_F`, `jacobian_F` and the rest: `tips` (the frames nothing
+    /// hangs from: the DH tool, a URDF's end links), `all`, or names, comma-separated.
+    #[arg(long, default_value = "tips")]
+    frames: String,
     #[command(flatten)]
     culling: crate::significance::Culling,
 }
@@ -70,8 +74,11 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if args.friction {
         command += " --friction";
     }
-    let options =
-        CompileOptions { dags: Dags::Grouped, friction: args.friction, ..Default::default() };
+    let frames = FrameSelection::parse(&args.frames);
+    if frames != FrameSelection::Tips {
+        command += &format!(" --frames {}", args.frames.trim());
+    }
+    let options = CompileOptions { dags: Dags::Grouped, friction: args.friction, frames };
     let compiled = Compiled::new(&robot, &options)
         .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
     let opts =

@@ -20,6 +20,12 @@ struct Puma;
 #[dynamics(model = "robots/puma560_mdh.yaml")]
 struct PumaMdh;
 
+/// Named frames chosen in the attribute (the elbow's DH frame and the tool), and HyQ's feet
+/// (its tips, the default) on a floating base.
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "robots/puma560.yaml", frames = ["elbow", "tool"])]
+struct PumaFrames;
+
 #[derive(Debug, Clone, Copy, Dynamics)]
 #[dynamics(model = "robots/puma560.urdf", allow_nonphysical = true)]
 struct PumaUrdf;
@@ -371,4 +377,74 @@ fn the_derived_trait_forwards_the_derivative_family() {
         ForwardDerivatives { dq, dqd, inverse_inertia }
     );
     close("forward_dynamics", &PumaFriction.forward_dynamics(&q, &qd, &tau), &qdd, 1e-12);
+}
+
+/// `frames = [...]` gives the frames' functions, each reference its arm, equal to the
+/// numeric engine's spatial motion vectors; the tool's pose is `fkine`.
+#[test]
+fn the_derived_frames_are_the_numeric_engines() {
+    use symdyn_runtime::ReferenceFrame;
+    let robot =
+        load(&common::root().join("robots/puma560.yaml"), &ChainSelection::default()).unwrap();
+    let engine = NumericEngine::new(&robot);
+    assert_eq!(PumaFrames::FRAMES, ["elbow", "tool"]);
+    let (elbow, tool) = (robot.frame("elbow").unwrap(), robot.frame("tool").unwrap());
+    let mut rng = ChaCha8Rng::seed_from_u64(15);
+    let pairs = [
+        (ReferenceFrame::Local, symdyn_compiler::Reference::Local),
+        (ReferenceFrame::World, symdyn_compiler::Reference::World),
+        (ReferenceFrame::LocalWorldAligned, symdyn_compiler::Reference::LocalWorldAligned),
+    ];
+    for _ in 0..1000 {
+        let q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-PI..PI));
+        let qd: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let qdd: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        close(
+            "pose_tool",
+            PumaFrames::pose_tool(&q).as_flattened(),
+            Puma::fkine(&q).as_flattened(),
+            1e-12,
+        );
+        for (r, reference) in pairs {
+            for (f, pose, jacobian, velocity, acceleration, classical, jdot) in [
+                (
+                    elbow,
+                    PumaFrames::pose_elbow(&q),
+                    PumaFrames::jacobian_elbow(&q, r),
+                    PumaFrames::velocity_elbow(&q, &qd, r),
+                    PumaFrames::acceleration_elbow(&q, &qd, &qdd, r),
+                    PumaFrames::classical_acceleration_elbow(&q, &qd, &qdd, r),
+                    PumaFrames::jdot_qd_elbow(&q, &qd, r),
+                ),
+                (
+                    tool,
+                    PumaFrames::pose_tool(&q),
+                    PumaFrames::jacobian_tool(&q, r),
+                    PumaFrames::velocity_tool(&q, &qd, r),
+                    PumaFrames::acceleration_tool(&q, &qd, &qdd, r),
+                    PumaFrames::classical_acceleration_tool(&q, &qd, &qdd, r),
+                    PumaFrames::jdot_qd_tool(&q, &qd, r),
+                ),
+            ] {
+                let want = engine.frame(f, reference, &q, &qd, &qdd).unwrap();
+                let what = |w: &str| format!("{} {w} {r:?}", robot.frames[f].name);
+                close(&what("pose"), pose.as_flattened(), want.pose.transpose().as_slice(), 1e-12);
+                close(
+                    &what("jacobian"),
+                    jacobian.as_flattened(),
+                    want.jacobian.transpose().as_slice(),
+                    1e-12,
+                );
+                close(&what("velocity"), &velocity, want.velocity.as_slice(), 1e-12);
+                close(&what("acceleration"), &acceleration, want.acceleration.as_slice(), 1e-12);
+                close(
+                    &what("classical"),
+                    &classical,
+                    want.classical_acceleration.as_slice(),
+                    1e-12,
+                );
+                close(&what("jdot_qd"), &jdot, want.jdot_qd.as_slice(), 1e-12);
+            }
+        }
+    }
 }

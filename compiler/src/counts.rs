@@ -10,7 +10,7 @@ pub struct FunctionCounts {
     /// Per function, in the order `symdyn ops` lists them: the contract functions, the
     /// identification family (rigid-body parts) and the derivative family (divisions in
     /// [`OpCount::div`]).
-    pub counts: Vec<(&'static str, OpCount)>,
+    pub counts: Vec<(String, OpCount)>,
     /// The general recursion's torque, gravity, coriolis and the general composite-body
     /// inertia, before the base parameters fold in.
     pub general: [(&'static str, OpCount); 4],

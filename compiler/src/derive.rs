@@ -6,7 +6,8 @@
 //!                                       // (tip = "a", tip = "b" as --tip a --tip b),
 //!                                       // allow_nonphysical = true as --allow-nonphysical,
 //!                                       // friction = true as build --friction,
-//!                                       // floating = true as --floating (URDF)
+//!                                       // floating = true as --floating (URDF),
+//!                                       // frames = ["a", "b"] (or "all") as --frames
 //! struct Puma;
 //! ```
 //! expands to an inherent `impl Puma` with `DOF`, the six functions and the identification
@@ -32,6 +33,7 @@ struct Attr {
     allow_nonphysical: bool,
     friction: bool,
     floating: bool,
+    frames: crate::model::FrameSelection,
 }
 
 fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
@@ -42,6 +44,7 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
         }
         let (mut model, mut base, mut tips) = (None, None, Vec::new());
         let (mut allow_nonphysical, mut friction, mut floating) = (false, false, false);
+        let mut frames = crate::model::FrameSelection::Tips;
         attr.parse_nested_meta(|meta| {
             let value = || -> syn::Result<syn::LitStr> { meta.value()?.parse() };
             if meta.path.is_ident("model") {
@@ -60,9 +63,22 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
             } else if meta.path.is_ident("floating") {
                 let flag: syn::LitBool = meta.value()?.parse()?;
                 floating = flag.value;
+            } else if meta.path.is_ident("frames") {
+                // `frames = ["a", "b"]`, or `frames = "all"` / `"tips"` as --frames.
+                let value = meta.value()?;
+                frames = if value.peek(syn::LitStr) {
+                    crate::model::FrameSelection::parse(&value.parse::<syn::LitStr>()?.value())
+                } else {
+                    let list: syn::ExprArray = value.parse()?;
+                    let names = list.elems.iter().map(|e| match e {
+                        syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => Ok(s.value()),
+                        other => Err(syn::Error::new_spanned(other, "expected a frame name, a string")),
+                    });
+                    crate::model::FrameSelection::Named(names.collect::<syn::Result<_>>()?)
+                };
             } else {
                 return Err(meta.error(
-                    "expected `model`, `base`, `tip`, `allow_nonphysical`, `friction` or `floating`",
+                    "expected `model`, `base`, `tip`, `allow_nonphysical`, `friction`, `floating` or `frames`",
                 ));
             }
             Ok(())
@@ -73,7 +89,7 @@ fn attribute(input: &syn::DeriveInput) -> syn::Result<Attr> {
                 "expected `model = \"path/to/robot.yaml\"` (relative to the crate's Cargo.toml)",
             )
         })?;
-        found = Some(Attr { model, base, tips, allow_nonphysical, friction, floating });
+        found = Some(Attr { model, base, tips, allow_nonphysical, friction, floating, frames });
     }
     found.ok_or_else(|| {
         syn::Error::new_spanned(
@@ -107,8 +123,11 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         let shown = crate::ModelError { file: PathBuf::from(&relative), ..e };
         syn::Error::new(attr.model.span(), shown.to_string())
     })?;
-    let options =
-        CompileOptions { dags: Dags::Grouped, friction: attr.friction, ..Default::default() };
+    let options = CompileOptions {
+        dags: Dags::Grouped,
+        friction: attr.friction,
+        frames: attr.frames.clone(),
+    };
     let compiled = Compiled::new(&robot, &options)
         .map_err(|e| syn::Error::new(attr.model.span(), e.to_string()))?;
     let regressor = compiled.regressor.as_ref();
@@ -279,6 +298,7 @@ fn concrete_ty(ty: &Ty, sizes: Sizes) -> TokenStream {
             quote!((#(#m),*))
         }
         Ty::Named(_) | Ty::Scalar => ty.tokens(Style::Crate),
+        Ty::Reference => ty.tokens(Style::Derive),
     }
 }
 

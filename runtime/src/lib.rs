@@ -77,7 +77,7 @@ mod vision;
 pub use linalg::{Complex, clamp, roots, solve_spd};
 pub use model::{
     Derivatives, Dynamics, FiniteDifferences, ForwardDerivatives, Kinematics, Parameterised,
-    TorqueDerivatives, WithParameters, configuration, coriolis_matrix_from,
+    ReferenceFrame, TorqueDerivatives, WithParameters, configuration, coriolis_matrix_from,
 };
 pub use plant::{Arm, ArmState, Axis, Directional, Drive, Friction, TwoInertia};
 pub use servo::{

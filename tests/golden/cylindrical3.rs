@@ -458,6 +458,1401 @@ pub fn potential_energy(q: &[f64; DOF]) -> f64 {
             ))
 }
 
+/// The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:
+/// Pinocchio's `ReferenceFrame`, with its meanings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ReferenceFrame {
+    /// The frame's own axes, at its origin (the body twist).
+    Local,
+    /// The world's axes, at the world's origin (the spatial twist: the velocity of the body
+    /// point passing through the world's origin).
+    World,
+    /// The world's axes, at the frame's origin: the linear part is the origin's velocity in
+    /// the world (what `jacobian0` gives of the tool).
+    LocalWorldAligned,
+}
+
+/// The frames with functions here, as the model file names them (`pose_F` and the others
+/// spell each as an identifier: lower case, `_` for any other character).
+#[rustfmt::skip]
+pub const FRAMES: [&str; 1] = ["tool"];
+
+/// The world → `tool` transform, homogeneous (Pinocchio's `oMf` after
+/// `updateFramePlacements`).
+///
+/// Cost: 21 multiplications, 16 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn pose_tool(q: &[f64; DOF]) -> [[f64; 4]; 4] {
+    let [q1, q2, q3] = *q;
+    let ([s1], [c1]) = trig::sin_cos_array([q1]);
+    let x0 = 0.2 + q2;
+    let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+    let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+    let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+    [
+        [
+            -fma(0.8616988840021007, s1, 0.5036962429566972 * c1),
+            -0.061360639997006444,
+            x1,
+            fma(
+                0.1,
+                x1,
+                fma(q3, x1, fma(-0.061360639997006444, x0, 0.08159180800089808)),
+            ),
+        ],
+        [
+            fma(-0.49750208263901285, s1, 0.862448301923633 * c1),
+            -0.0931375556845194,
+            x2,
+            fma(0.1, x2, fma(q3, x2, fma(-0.0931375556845194, x0, -0.22794126670535583))),
+        ],
+        [
+            fma(-0.09983341664682815, s1, 0.04972948160146045 * c1),
+            0.9937606691655043,
+            x3,
+            fma(0.1, x3, fma(q3, x3, fma(0.9937606691655043, x0, 0.7981282007496513))),
+        ],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+/// The Jacobian of `tool`, 6 × `DOF`: `velocity_tool(q, qd, r) = J(q, r) qd` (Pinocchio's
+/// `getFrameJacobian`).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 48 multiplications, 36 additions, 2 sin/cos; `World` 27 multiplications, 25 additions, 2 sin/cos; `LocalWorldAligned` 21 multiplications, 19 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn jacobian_tool(q: &[f64; DOF], reference: ReferenceFrame) -> [[f64; DOF]; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3] = *q;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.8616988840021007, s1, 0.5036962429566972 * c1);
+            let x3 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x4 = fma(-0.49750208263901285, s1, 0.862448301923633 * c1);
+            let x5 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x6 = fma(-0.09983341664682815, s1, 0.04972948160146045 * c1);
+            let x7 = -0.08159180800089808
+                + fma(
+                    0.1,
+                    x1,
+                    fma(q3, x1, fma(-0.061360639997006444, x0, 0.08159180800089808)),
+                );
+            let x8 = 0.22794126670535583
+                + fma(
+                    0.1,
+                    x3,
+                    fma(q3, x3, fma(-0.0931375556845194, x0, -0.22794126670535583)),
+                );
+            let x9 = -0.7981282007496513
+                + fma(
+                    0.1,
+                    x5,
+                    fma(q3, x5, fma(0.9937606691655043, x0, 0.7981282007496513)),
+                );
+            let x10 = fma(0.0931375556845194, x9, 0.9937606691655043 * x8);
+            let x11 = fma(0.9937606691655043, x7, 0.061360639997006444 * x9);
+            let x12 = fma(-0.061360639997006444, x8, 0.0931375556845194 * x7);
+            let x13 = fma(
+                0.9937606691655043,
+                x6,
+                fma(0.061360639997006444, x2, -(0.0931375556845194 * x4)),
+            );
+            let x14 = fma(
+                0.9937606691655043,
+                x5,
+                -fma(0.061360639997006444, x1, 0.0931375556845194 * x3),
+            );
+            [
+                [
+                    fma(x6, x12, fma(x2, x10, x4 * x11)),
+                    x13,
+                    fma(x5, x6, fma(-x1, x2, x3 * x4)),
+                ],
+                [
+                    fma(
+                        0.9937606691655043,
+                        x12,
+                        fma(0.061360639997006444, x10, -(0.0931375556845194 * x11)),
+                    ),
+                    1.0,
+                    x14,
+                ],
+                [
+                    fma(x5, x12, fma(-x1, x10, x3 * x11)),
+                    x14,
+                    fma(x5, x5, fma(x1, x1, x3 * x3)),
+                ],
+                [x13, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [x14, 0.0, 0.0],
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3] = *q;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(
+                0.1,
+                x1,
+                fma(q3, x1, fma(-0.061360639997006444, x0, 0.08159180800089808)),
+            );
+            let x5 = fma(
+                0.1,
+                x2,
+                fma(q3, x2, fma(-0.0931375556845194, x0, -0.22794126670535583)),
+            );
+            let x6 = fma(
+                0.1,
+                x3,
+                fma(q3, x3, fma(0.9937606691655043, x0, 0.7981282007496513)),
+            );
+            let x7 = -0.08159180800089808 + x4;
+            let x8 = 0.22794126670535583 + x5;
+            let x9 = -0.7981282007496513 + x6;
+            [
+                [
+                    fma(0.9937606691655043, x5, 0.0931375556845194 * x6)
+                        - fma(0.0931375556845194, x9, 0.9937606691655043 * x8),
+                    -0.061360639997006444,
+                    x1,
+                ],
+                [
+                    fma(0.9937606691655043, x7, 0.061360639997006444 * x9)
+                        - fma(0.061360639997006444, x6, 0.9937606691655043 * x4),
+                    -0.0931375556845194,
+                    x2,
+                ],
+                [
+                    fma(-0.061360639997006444, x8, 0.0931375556845194 * x7)
+                        + fma(-0.0931375556845194, x4, 0.061360639997006444 * x5),
+                    0.9937606691655043,
+                    x3,
+                ],
+                [-0.061360639997006444, 0.0, 0.0],
+                [-0.0931375556845194, 0.0, 0.0],
+                [0.9937606691655043, 0.0, 0.0],
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3] = *q;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = -0.08159180800089808
+                + fma(
+                    0.1,
+                    x1,
+                    fma(q3, x1, fma(-0.061360639997006444, x0, 0.08159180800089808)),
+                );
+            let x5 = 0.22794126670535583
+                + fma(
+                    0.1,
+                    x2,
+                    fma(q3, x2, fma(-0.0931375556845194, x0, -0.22794126670535583)),
+                );
+            let x6 = -0.7981282007496513
+                + fma(
+                    0.1,
+                    x3,
+                    fma(q3, x3, fma(0.9937606691655043, x0, 0.7981282007496513)),
+                );
+            [
+                [
+                    -fma(0.0931375556845194, x6, 0.9937606691655043 * x5),
+                    -0.061360639997006444,
+                    x1,
+                ],
+                [
+                    fma(0.9937606691655043, x4, 0.061360639997006444 * x6),
+                    -0.0931375556845194,
+                    x2,
+                ],
+                [
+                    fma(-0.061360639997006444, x5, 0.0931375556845194 * x4),
+                    0.9937606691655043,
+                    x3,
+                ],
+                [-0.061360639997006444, 0.0, 0.0],
+                [-0.0931375556845194, 0.0, 0.0],
+                [0.9937606691655043, 0.0, 0.0],
+            ]
+        }
+    }
+}
+
+/// The spatial velocity (twist) of `tool`, `J qd` (Pinocchio's `getFrameVelocity`).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 63 multiplications, 56 additions, 2 sin/cos; `World` 48 multiplications, 49 additions, 2 sin/cos; `LocalWorldAligned` 42 multiplications, 43 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn velocity_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.8616988840021007, s1, 0.5036962429566972 * c1);
+            let x3 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x4 = fma(-0.49750208263901285, s1, 0.862448301923633 * c1);
+            let x5 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x6 = fma(-0.09983341664682815, s1, 0.04972948160146045 * c1);
+            let x7 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x8 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x9 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x10 = fma(q3, x1, x7);
+            let x11 = fma(q3, x3, x8);
+            let x12 = fma(q3, x5, x9);
+            let x13 = 0.061360639997006444 * qd1;
+            let x14 = 0.0931375556845194 * qd1;
+            let x15 = 0.9937606691655043 * qd1;
+            let x16 = -0.08159180800089808 + x7;
+            let x17 = 0.22794126670535583 + x8;
+            let x18 = -0.7981282007496513 + x9;
+            let x19 = x10 - x7;
+            let x20 = x11 - x8;
+            let x21 = x12 - x9;
+            let x22 = fma(0.1, x1, x10) - x10;
+            let x23 = fma(0.1, x3, x11) - x11;
+            let x24 = fma(0.1, x5, x12) - x12;
+            let x25 = fma(
+                qd3,
+                x1,
+                -(fma(0.061360639997006444, qd2, fma(x14, x18, x15 * x17))
+                    + fma(x14, x21, x15 * x20)),
+            ) - fma(x14, x24, x15 * x23);
+            let x26 = fma(
+                qd3,
+                x3,
+                fma(-0.0931375556845194, qd2, fma(x15, x16, x13 * x18))
+                    + fma(x15, x19, x13 * x21),
+            ) + fma(x15, x22, x13 * x24);
+            let x27 = fma(
+                qd3,
+                x5,
+                fma(0.9937606691655043, qd2, fma(-x13, x17, x14 * x16))
+                    + fma(-x13, x20, x14 * x19),
+            ) + fma(-x13, x23, x14 * x22);
+            [
+                fma(x6, x27, fma(-x2, x25, x4 * x26)),
+                fma(
+                    0.9937606691655043,
+                    x27,
+                    -fma(0.061360639997006444, x25, 0.0931375556845194 * x26),
+                ),
+                fma(x5, x27, fma(x1, x25, x3 * x26)),
+                fma(x6, x15, fma(x2, x13, -(x4 * x14))),
+                qd1,
+                fma(x5, x15, -fma(x1, x13, x3 * x14)),
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x7 = fma(q3, x1, x4);
+            let x8 = fma(q3, x2, x5);
+            let x9 = fma(q3, x3, x6);
+            let x10 = fma(0.1, x1, x7);
+            let x11 = fma(0.1, x2, x8);
+            let x12 = fma(0.1, x3, x9);
+            let x13 = 0.061360639997006444 * qd1;
+            let x14 = 0.0931375556845194 * qd1;
+            let x15 = 0.9937606691655043 * qd1;
+            let x16 = -0.08159180800089808 + x4;
+            let x17 = 0.22794126670535583 + x5;
+            let x18 = -0.7981282007496513 + x6;
+            let x19 = x7 - x4;
+            let x20 = x8 - x5;
+            let x21 = x9 - x6;
+            let x22 = x10 - x7;
+            let x23 = x11 - x8;
+            let x24 = x12 - x9;
+            [
+                fma(
+                    qd3,
+                    x1,
+                    -(fma(0.061360639997006444, qd2, fma(x14, x18, x15 * x17))
+                        + fma(x14, x21, x15 * x20)),
+                ) - fma(x14, x24, x15 * x23) + fma(x11, x15, x12 * x14),
+                fma(
+                    qd3,
+                    x2,
+                    fma(-0.0931375556845194, qd2, fma(x15, x16, x13 * x18))
+                        + fma(x15, x19, x13 * x21),
+                ) + fma(x15, x22, x13 * x24) - fma(x12, x13, x10 * x15),
+                fma(
+                    qd3,
+                    x3,
+                    fma(0.9937606691655043, qd2, fma(-x13, x17, x14 * x16))
+                        + fma(-x13, x20, x14 * x19),
+                ) + fma(-x13, x23, x14 * x22) + fma(-x10, x14, x11 * x13),
+                -x13,
+                -x14,
+                x15,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x7 = fma(q3, x1, x4);
+            let x8 = fma(q3, x2, x5);
+            let x9 = fma(q3, x3, x6);
+            let x10 = 0.061360639997006444 * qd1;
+            let x11 = 0.0931375556845194 * qd1;
+            let x12 = 0.9937606691655043 * qd1;
+            let x13 = -0.08159180800089808 + x4;
+            let x14 = 0.22794126670535583 + x5;
+            let x15 = -0.7981282007496513 + x6;
+            let x16 = x7 - x4;
+            let x17 = x8 - x5;
+            let x18 = x9 - x6;
+            let x19 = fma(0.1, x1, x7) - x7;
+            let x20 = fma(0.1, x2, x8) - x8;
+            let x21 = fma(0.1, x3, x9) - x9;
+            [
+                fma(
+                    qd3,
+                    x1,
+                    -(fma(0.061360639997006444, qd2, fma(x11, x15, x12 * x14))
+                        + fma(x11, x18, x12 * x17)),
+                ) - fma(x11, x21, x12 * x20),
+                fma(
+                    qd3,
+                    x2,
+                    fma(-0.0931375556845194, qd2, fma(x12, x13, x10 * x15))
+                        + fma(x12, x16, x10 * x18),
+                ) + fma(x12, x19, x10 * x21),
+                fma(
+                    qd3,
+                    x3,
+                    fma(0.9937606691655043, qd2, fma(-x10, x14, x11 * x13))
+                        + fma(-x10, x17, x11 * x16),
+                ) + fma(-x10, x20, x11 * x19),
+                -x10,
+                -x11,
+                x12,
+            ]
+        }
+    }
+}
+
+/// The spatial acceleration of `tool`, `J qdd + J̇ qd` (Pinocchio's `getFrameAcceleration`):
+/// the rate of the twist in a fixed frame, not the origin's second derivative (for that, see
+/// `classical_acceleration_tool`).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 132 multiplications, 113 additions, 2 sin/cos; `World` 117 multiplications, 106 additions, 2 sin/cos; `LocalWorldAligned` 111 multiplications, 100 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn acceleration_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let [qdd1, qdd2, qdd3] = *qdd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.8616988840021007, s1, 0.5036962429566972 * c1);
+            let x3 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x4 = fma(-0.49750208263901285, s1, 0.862448301923633 * c1);
+            let x5 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x6 = fma(-0.09983341664682815, s1, 0.04972948160146045 * c1);
+            let x7 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x8 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x9 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x10 = fma(q3, x1, x7);
+            let x11 = fma(q3, x3, x8);
+            let x12 = fma(q3, x5, x9);
+            let x13 = 0.061360639997006444 * qd1;
+            let x14 = 0.0931375556845194 * qd1;
+            let x15 = 0.9937606691655043 * qd1;
+            let x16 = 0.061360639997006444 * qdd1;
+            let x17 = 0.0931375556845194 * qdd1;
+            let x18 = 0.9937606691655043 * qdd1;
+            let x19 = -0.08159180800089808 + x7;
+            let x20 = 0.22794126670535583 + x8;
+            let x21 = -0.7981282007496513 + x9;
+            let x22 = fma(x14, x21, x15 * x20);
+            let x23 = fma(x15, x19, x13 * x21);
+            let x24 = fma(-x13, x20, x14 * x19);
+            let x25 = 0.061360639997006444 * qd2;
+            let x26 = 0.0931375556845194 * qd2;
+            let x27 = 0.9937606691655043 * qd2;
+            let x28 = x10 - x7;
+            let x29 = x11 - x8;
+            let x30 = x12 - x9;
+            let x31 = fma(x14, x30, x15 * x29);
+            let x32 = fma(x15, x28, x13 * x30);
+            let x33 = fma(-x13, x29, x14 * x28);
+            let x34 = qd3 * x1;
+            let x35 = qd3 * x3;
+            let x36 = qd3 * x5;
+            let x37 = fma(0.1, x1, x10) - x10;
+            let x38 = fma(0.1, x3, x11) - x11;
+            let x39 = fma(0.1, x5, x12) - x12;
+            let x40 = fma(x14, x39, x15 * x38);
+            let x41 = fma(x15, x37, x13 * x39);
+            let x42 = fma(-x13, x38, x14 * x37);
+            let x43 = x34 - (x22 + x25 + x31) - x40;
+            let x44 = x23 - x26 + x32 + x35 + x41;
+            let x45 = x24 + x27 + x33 + x36 + x42;
+            let x46 = fma(
+                qdd3,
+                x1,
+                fma(
+                    -2.0,
+                    fma(x14, x36, x15 * x35),
+                    fma(
+                        -0.061360639997006444,
+                        qdd2,
+                        fma(
+                            2.0,
+                            fma(-x14, x27, x15 * x26),
+                            -(fma(x17, x21, x18 * x20) + fma(x14, x24, x15 * x23)),
+                        ),
+                    ) - fma(x17, x30, x18 * x29) - fma(x14, x33, x15 * x32),
+                ),
+            ) - fma(x17, x39, x18 * x38) - fma(x14, x42, x15 * x41)
+                + fma(x14, x45, x15 * x44);
+            let x47 = fma(-x15, x40, x13 * x42)
+                + (fma(
+                    qdd3,
+                    x3,
+                    fma(
+                        2.0,
+                        fma(x15, x34, x13 * x36),
+                        fma(-x15, x31, x13 * x33)
+                            + (fma(
+                                -0.0931375556845194,
+                                qdd2,
+                                fma(
+                                    2.0,
+                                    fma(-x15, x25, x13 * x27),
+                                    fma(x18, x19, x16 * x21) + fma(-x15, x22, x13 * x24),
+                                ),
+                            ) + fma(x18, x28, x16 * x30)),
+                    ),
+                ) + fma(x18, x37, x16 * x39)) - fma(x15, x43, x13 * x45);
+            let x48 = fma(
+                qdd3,
+                x5,
+                fma(
+                    2.0,
+                    fma(-x13, x35, x14 * x34),
+                    fma(
+                        0.9937606691655043,
+                        qdd2,
+                        fma(
+                            2.0,
+                            fma(x13, x26, -(x14 * x25)),
+                            fma(-x16, x20, x17 * x19) - fma(x13, x23, x14 * x22),
+                        ),
+                    ) + fma(-x16, x29, x17 * x28) - fma(x13, x32, x14 * x31),
+                ),
+            ) + fma(-x16, x38, x17 * x37) - fma(x13, x41, x14 * x40)
+                - fma(-x13, x44, x14 * x43);
+            [
+                fma(x6, x48, fma(-x2, x46, x4 * x47)),
+                fma(
+                    0.9937606691655043,
+                    x48,
+                    -fma(0.061360639997006444, x46, 0.0931375556845194 * x47),
+                ),
+                fma(x5, x48, fma(x1, x46, x3 * x47)),
+                fma(x6, x18, fma(x2, x16, -(x4 * x17))),
+                qdd1,
+                fma(x5, x18, -fma(x1, x16, x3 * x17)),
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let [qdd1, qdd2, qdd3] = *qdd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x7 = fma(q3, x1, x4);
+            let x8 = fma(q3, x2, x5);
+            let x9 = fma(q3, x3, x6);
+            let x10 = fma(0.1, x1, x7);
+            let x11 = fma(0.1, x2, x8);
+            let x12 = fma(0.1, x3, x9);
+            let x13 = 0.061360639997006444 * qd1;
+            let x14 = 0.0931375556845194 * qd1;
+            let x15 = 0.9937606691655043 * qd1;
+            let x16 = 0.061360639997006444 * qdd1;
+            let x17 = 0.0931375556845194 * qdd1;
+            let x18 = 0.9937606691655043 * qdd1;
+            let x19 = -0.08159180800089808 + x4;
+            let x20 = 0.22794126670535583 + x5;
+            let x21 = -0.7981282007496513 + x6;
+            let x22 = fma(x14, x21, x15 * x20);
+            let x23 = fma(x15, x19, x13 * x21);
+            let x24 = fma(-x13, x20, x14 * x19);
+            let x25 = 0.061360639997006444 * qd2;
+            let x26 = 0.0931375556845194 * qd2;
+            let x27 = 0.9937606691655043 * qd2;
+            let x28 = x7 - x4;
+            let x29 = x8 - x5;
+            let x30 = x9 - x6;
+            let x31 = fma(x14, x30, x15 * x29);
+            let x32 = fma(x15, x28, x13 * x30);
+            let x33 = fma(-x13, x29, x14 * x28);
+            let x34 = qd3 * x1;
+            let x35 = qd3 * x2;
+            let x36 = qd3 * x3;
+            let x37 = x10 - x7;
+            let x38 = x11 - x8;
+            let x39 = x12 - x9;
+            let x40 = fma(x14, x39, x15 * x38);
+            let x41 = fma(x15, x37, x13 * x39);
+            let x42 = fma(-x13, x38, x14 * x37);
+            let x43 = x34 - (x22 + x25 + x31) - x40;
+            let x44 = x23 - x26 + x32 + x35 + x41;
+            let x45 = x24 + x27 + x33 + x36 + x42;
+            [
+                fma(
+                    qdd3,
+                    x1,
+                    fma(
+                        -2.0,
+                        fma(x14, x36, x15 * x35),
+                        fma(
+                            -0.061360639997006444,
+                            qdd2,
+                            fma(
+                                2.0,
+                                fma(-x14, x27, x15 * x26),
+                                -(fma(x17, x21, x18 * x20) + fma(x14, x24, x15 * x23)),
+                            ),
+                        ) - fma(x17, x30, x18 * x29) - fma(x14, x33, x15 * x32),
+                    ),
+                ) - fma(x17, x39, x18 * x38) - fma(x14, x42, x15 * x41)
+                    + fma(x14, x45, x15 * x44) + fma(x11, x18, x12 * x17),
+                fma(-x15, x40, x13 * x42)
+                    + (fma(
+                        qdd3,
+                        x2,
+                        fma(
+                            2.0,
+                            fma(x15, x34, x13 * x36),
+                            fma(-x15, x31, x13 * x33)
+                                + (fma(
+                                    -0.0931375556845194,
+                                    qdd2,
+                                    fma(
+                                        2.0,
+                                        fma(-x15, x25, x13 * x27),
+                                        fma(x18, x19, x16 * x21) + fma(-x15, x22, x13 * x24),
+                                    ),
+                                ) + fma(x18, x28, x16 * x30)),
+                        ),
+                    ) + fma(x18, x37, x16 * x39)) - fma(x15, x43, x13 * x45)
+                    - fma(x12, x16, x10 * x18),
+                fma(
+                    qdd3,
+                    x3,
+                    fma(
+                        2.0,
+                        fma(-x13, x35, x14 * x34),
+                        fma(
+                            0.9937606691655043,
+                            qdd2,
+                            fma(
+                                2.0,
+                                fma(x13, x26, -(x14 * x25)),
+                                fma(-x16, x20, x17 * x19) - fma(x13, x23, x14 * x22),
+                            ),
+                        ) + fma(-x16, x29, x17 * x28) - fma(x13, x32, x14 * x31),
+                    ),
+                ) + fma(-x16, x38, x17 * x37) - fma(x13, x41, x14 * x40)
+                    - fma(-x13, x44, x14 * x43) + fma(-x10, x17, x11 * x16),
+                -x16,
+                -x17,
+                x18,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let [qdd1, qdd2, qdd3] = *qdd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x7 = fma(q3, x1, x4);
+            let x8 = fma(q3, x2, x5);
+            let x9 = fma(q3, x3, x6);
+            let x10 = 0.061360639997006444 * qd1;
+            let x11 = 0.0931375556845194 * qd1;
+            let x12 = 0.9937606691655043 * qd1;
+            let x13 = 0.061360639997006444 * qdd1;
+            let x14 = 0.0931375556845194 * qdd1;
+            let x15 = 0.9937606691655043 * qdd1;
+            let x16 = -0.08159180800089808 + x4;
+            let x17 = 0.22794126670535583 + x5;
+            let x18 = -0.7981282007496513 + x6;
+            let x19 = fma(x11, x18, x12 * x17);
+            let x20 = fma(x12, x16, x10 * x18);
+            let x21 = fma(-x10, x17, x11 * x16);
+            let x22 = 0.061360639997006444 * qd2;
+            let x23 = 0.0931375556845194 * qd2;
+            let x24 = 0.9937606691655043 * qd2;
+            let x25 = x7 - x4;
+            let x26 = x8 - x5;
+            let x27 = x9 - x6;
+            let x28 = fma(x11, x27, x12 * x26);
+            let x29 = fma(x12, x25, x10 * x27);
+            let x30 = fma(-x10, x26, x11 * x25);
+            let x31 = qd3 * x1;
+            let x32 = qd3 * x2;
+            let x33 = qd3 * x3;
+            let x34 = fma(0.1, x1, x7) - x7;
+            let x35 = fma(0.1, x2, x8) - x8;
+            let x36 = fma(0.1, x3, x9) - x9;
+            let x37 = fma(x11, x36, x12 * x35);
+            let x38 = fma(x12, x34, x10 * x36);
+            let x39 = fma(-x10, x35, x11 * x34);
+            let x40 = x31 - (x19 + x22 + x28) - x37;
+            let x41 = x20 - x23 + x29 + x32 + x38;
+            let x42 = x21 + x24 + x30 + x33 + x39;
+            [
+                fma(
+                    qdd3,
+                    x1,
+                    fma(
+                        -2.0,
+                        fma(x11, x33, x12 * x32),
+                        fma(
+                            -0.061360639997006444,
+                            qdd2,
+                            fma(
+                                2.0,
+                                fma(-x11, x24, x12 * x23),
+                                -(fma(x14, x18, x15 * x17) + fma(x11, x21, x12 * x20)),
+                            ),
+                        ) - fma(x14, x27, x15 * x26) - fma(x11, x30, x12 * x29),
+                    ),
+                ) - fma(x14, x36, x15 * x35) - fma(x11, x39, x12 * x38)
+                    + fma(x11, x42, x12 * x41),
+                fma(-x12, x37, x10 * x39)
+                    + (fma(
+                        qdd3,
+                        x2,
+                        fma(
+                            2.0,
+                            fma(x12, x31, x10 * x33),
+                            fma(-x12, x28, x10 * x30)
+                                + (fma(
+                                    -0.0931375556845194,
+                                    qdd2,
+                                    fma(
+                                        2.0,
+                                        fma(-x12, x22, x10 * x24),
+                                        fma(x15, x16, x13 * x18) + fma(-x12, x19, x10 * x21),
+                                    ),
+                                ) + fma(x15, x25, x13 * x27)),
+                        ),
+                    ) + fma(x15, x34, x13 * x36)) - fma(x12, x40, x10 * x42),
+                fma(
+                    qdd3,
+                    x3,
+                    fma(
+                        2.0,
+                        fma(-x10, x32, x11 * x31),
+                        fma(
+                            0.9937606691655043,
+                            qdd2,
+                            fma(
+                                2.0,
+                                fma(x10, x23, -(x11 * x22)),
+                                fma(-x13, x17, x14 * x16) - fma(x10, x20, x11 * x19),
+                            ),
+                        ) + fma(-x13, x26, x14 * x25) - fma(x10, x29, x11 * x28),
+                    ),
+                ) + fma(-x13, x35, x14 * x34) - fma(x10, x38, x11 * x37)
+                    - fma(-x10, x41, x11 * x40),
+                -x13,
+                -x14,
+                x15,
+            ]
+        }
+    }
+}
+
+/// The classical acceleration of `tool` (Pinocchio's `getFrameClassicalAcceleration`):
+/// the spatial acceleration's linear part plus `ω × v` (in `LocalWorldAligned` the second derivative of
+/// the origin's position, `p̈`; what a point-tracking controller wants), the angular part the
+/// spatial one's.
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 126 multiplications, 95 additions, 2 sin/cos; `World` 129 multiplications, 118 additions, 2 sin/cos; `LocalWorldAligned` 105 multiplications, 82 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn classical_acceleration_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let [qdd1, qdd2, qdd3] = *qdd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.8616988840021007, s1, 0.5036962429566972 * c1);
+            let x3 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x4 = fma(-0.49750208263901285, s1, 0.862448301923633 * c1);
+            let x5 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x6 = fma(-0.09983341664682815, s1, 0.04972948160146045 * c1);
+            let x7 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x8 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x9 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x10 = fma(q3, x1, x7);
+            let x11 = fma(q3, x3, x8);
+            let x12 = fma(q3, x5, x9);
+            let x13 = 0.061360639997006444 * qd1;
+            let x14 = 0.0931375556845194 * qd1;
+            let x15 = 0.9937606691655043 * qd1;
+            let x16 = 0.061360639997006444 * qdd1;
+            let x17 = 0.0931375556845194 * qdd1;
+            let x18 = 0.9937606691655043 * qdd1;
+            let x19 = -0.08159180800089808 + x7;
+            let x20 = 0.22794126670535583 + x8;
+            let x21 = -0.7981282007496513 + x9;
+            let x22 = fma(x14, x21, x15 * x20);
+            let x23 = fma(x15, x19, x13 * x21);
+            let x24 = fma(-x13, x20, x14 * x19);
+            let x25 = 0.061360639997006444 * qd2;
+            let x26 = 0.0931375556845194 * qd2;
+            let x27 = 0.9937606691655043 * qd2;
+            let x28 = x10 - x7;
+            let x29 = x11 - x8;
+            let x30 = x12 - x9;
+            let x31 = fma(x14, x30, x15 * x29);
+            let x32 = fma(x15, x28, x13 * x30);
+            let x33 = fma(-x13, x29, x14 * x28);
+            let x34 = qd3 * x1;
+            let x35 = qd3 * x3;
+            let x36 = qd3 * x5;
+            let x37 = fma(0.1, x1, x10) - x10;
+            let x38 = fma(0.1, x3, x11) - x11;
+            let x39 = fma(0.1, x5, x12) - x12;
+            let x40 = fma(x14, x39, x15 * x38);
+            let x41 = fma(x15, x37, x13 * x39);
+            let x42 = fma(-x13, x38, x14 * x37);
+            let x43 = fma(
+                qdd3,
+                x1,
+                fma(
+                    -2.0,
+                    fma(x14, x36, x15 * x35),
+                    fma(
+                        -0.061360639997006444,
+                        qdd2,
+                        fma(
+                            2.0,
+                            fma(-x14, x27, x15 * x26),
+                            -(fma(x17, x21, x18 * x20) + fma(x14, x24, x15 * x23)),
+                        ),
+                    ) - fma(x17, x30, x18 * x29) - fma(x14, x33, x15 * x32),
+                ),
+            ) - fma(x17, x39, x18 * x38) - fma(x14, x42, x15 * x41);
+            let x44 = fma(-x15, x40, x13 * x42)
+                + (fma(
+                    qdd3,
+                    x3,
+                    fma(
+                        2.0,
+                        fma(x15, x34, x13 * x36),
+                        fma(-x15, x31, x13 * x33)
+                            + (fma(
+                                -0.0931375556845194,
+                                qdd2,
+                                fma(
+                                    2.0,
+                                    fma(-x15, x25, x13 * x27),
+                                    fma(x18, x19, x16 * x21) + fma(-x15, x22, x13 * x24),
+                                ),
+                            ) + fma(x18, x28, x16 * x30)),
+                    ),
+                ) + fma(x18, x37, x16 * x39));
+            let x45 = fma(
+                qdd3,
+                x5,
+                fma(
+                    2.0,
+                    fma(-x13, x35, x14 * x34),
+                    fma(
+                        0.9937606691655043,
+                        qdd2,
+                        fma(
+                            2.0,
+                            fma(x13, x26, -(x14 * x25)),
+                            fma(-x16, x20, x17 * x19) - fma(x13, x23, x14 * x22),
+                        ),
+                    ) + fma(-x16, x29, x17 * x28) - fma(x13, x32, x14 * x31),
+                ),
+            ) + fma(-x16, x38, x17 * x37) - fma(x13, x41, x14 * x40);
+            [
+                fma(x6, x45, fma(-x2, x43, x4 * x44)),
+                fma(
+                    0.9937606691655043,
+                    x45,
+                    -fma(0.061360639997006444, x43, 0.0931375556845194 * x44),
+                ),
+                fma(x5, x45, fma(x1, x43, x3 * x44)),
+                fma(x6, x18, fma(x2, x16, -(x4 * x17))),
+                qdd1,
+                fma(x5, x18, -fma(x1, x16, x3 * x17)),
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let [qdd1, qdd2, qdd3] = *qdd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x7 = fma(q3, x1, x4);
+            let x8 = fma(q3, x2, x5);
+            let x9 = fma(q3, x3, x6);
+            let x10 = fma(0.1, x1, x7);
+            let x11 = fma(0.1, x2, x8);
+            let x12 = fma(0.1, x3, x9);
+            let x13 = 0.061360639997006444 * qd1;
+            let x14 = 0.0931375556845194 * qd1;
+            let x15 = 0.9937606691655043 * qd1;
+            let x16 = 0.061360639997006444 * qdd1;
+            let x17 = 0.0931375556845194 * qdd1;
+            let x18 = 0.9937606691655043 * qdd1;
+            let x19 = -0.08159180800089808 + x4;
+            let x20 = 0.22794126670535583 + x5;
+            let x21 = -0.7981282007496513 + x6;
+            let x22 = fma(x14, x21, x15 * x20);
+            let x23 = fma(x15, x19, x13 * x21);
+            let x24 = fma(-x13, x20, x14 * x19);
+            let x25 = 0.061360639997006444 * qd2;
+            let x26 = 0.0931375556845194 * qd2;
+            let x27 = 0.9937606691655043 * qd2;
+            let x28 = x7 - x4;
+            let x29 = x8 - x5;
+            let x30 = x9 - x6;
+            let x31 = fma(x14, x30, x15 * x29);
+            let x32 = fma(x15, x28, x13 * x30);
+            let x33 = fma(-x13, x29, x14 * x28);
+            let x34 = qd3 * x1;
+            let x35 = qd3 * x2;
+            let x36 = qd3 * x3;
+            let x37 = x10 - x7;
+            let x38 = x11 - x8;
+            let x39 = x12 - x9;
+            let x40 = fma(x14, x39, x15 * x38);
+            let x41 = fma(x15, x37, x13 * x39);
+            let x42 = fma(-x13, x38, x14 * x37);
+            let x43 = x34 - (x22 + x25 + x31) - x40;
+            let x44 = x23 - x26 + x32 + x35 + x41;
+            let x45 = x24 + x27 + x33 + x36 + x42;
+            let x46 = x43 + fma(x11, x15, x12 * x14);
+            let x47 = x44 - fma(x12, x13, x10 * x15);
+            let x48 = x45 + fma(-x10, x14, x11 * x13);
+            [
+                fma(
+                    qdd3,
+                    x1,
+                    fma(
+                        -2.0,
+                        fma(x14, x36, x15 * x35),
+                        fma(
+                            -0.061360639997006444,
+                            qdd2,
+                            fma(
+                                2.0,
+                                fma(-x14, x27, x15 * x26),
+                                -(fma(x17, x21, x18 * x20) + fma(x14, x24, x15 * x23)),
+                            ),
+                        ) - fma(x17, x30, x18 * x29) - fma(x14, x33, x15 * x32),
+                    ),
+                ) - fma(x17, x39, x18 * x38) - fma(x14, x42, x15 * x41)
+                    + fma(x14, x45, x15 * x44) + fma(x11, x18, x12 * x17)
+                    - fma(x14, x48, x15 * x47),
+                fma(-x15, x40, x13 * x42)
+                    + (fma(
+                        qdd3,
+                        x2,
+                        fma(
+                            2.0,
+                            fma(x15, x34, x13 * x36),
+                            fma(-x15, x31, x13 * x33)
+                                + (fma(
+                                    -0.0931375556845194,
+                                    qdd2,
+                                    fma(
+                                        2.0,
+                                        fma(-x15, x25, x13 * x27),
+                                        fma(x18, x19, x16 * x21) + fma(-x15, x22, x13 * x24),
+                                    ),
+                                ) + fma(x18, x28, x16 * x30)),
+                        ),
+                    ) + fma(x18, x37, x16 * x39)) - fma(x15, x43, x13 * x45)
+                    - fma(x12, x16, x10 * x18) + fma(x15, x46, x13 * x48),
+                fma(
+                    qdd3,
+                    x3,
+                    fma(
+                        2.0,
+                        fma(-x13, x35, x14 * x34),
+                        fma(
+                            0.9937606691655043,
+                            qdd2,
+                            fma(
+                                2.0,
+                                fma(x13, x26, -(x14 * x25)),
+                                fma(-x16, x20, x17 * x19) - fma(x13, x23, x14 * x22),
+                            ),
+                        ) + fma(-x16, x29, x17 * x28) - fma(x13, x32, x14 * x31),
+                    ),
+                ) + fma(-x16, x38, x17 * x37) - fma(x13, x41, x14 * x40)
+                    - fma(-x13, x44, x14 * x43) + fma(-x10, x17, x11 * x16)
+                    + fma(-x13, x47, x14 * x46),
+                -x16,
+                -x17,
+                x18,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let [qdd1, qdd2, qdd3] = *qdd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x7 = fma(q3, x1, x4);
+            let x8 = fma(q3, x2, x5);
+            let x9 = fma(q3, x3, x6);
+            let x10 = 0.061360639997006444 * qd1;
+            let x11 = 0.0931375556845194 * qd1;
+            let x12 = 0.9937606691655043 * qd1;
+            let x13 = 0.061360639997006444 * qdd1;
+            let x14 = 0.0931375556845194 * qdd1;
+            let x15 = 0.9937606691655043 * qdd1;
+            let x16 = -0.08159180800089808 + x4;
+            let x17 = 0.22794126670535583 + x5;
+            let x18 = -0.7981282007496513 + x6;
+            let x19 = fma(x11, x18, x12 * x17);
+            let x20 = fma(x12, x16, x10 * x18);
+            let x21 = fma(-x10, x17, x11 * x16);
+            let x22 = 0.061360639997006444 * qd2;
+            let x23 = 0.0931375556845194 * qd2;
+            let x24 = 0.9937606691655043 * qd2;
+            let x25 = x7 - x4;
+            let x26 = x8 - x5;
+            let x27 = x9 - x6;
+            let x28 = fma(x11, x27, x12 * x26);
+            let x29 = fma(x12, x25, x10 * x27);
+            let x30 = fma(-x10, x26, x11 * x25);
+            let x31 = qd3 * x1;
+            let x32 = qd3 * x2;
+            let x33 = qd3 * x3;
+            let x34 = fma(0.1, x1, x7) - x7;
+            let x35 = fma(0.1, x2, x8) - x8;
+            let x36 = fma(0.1, x3, x9) - x9;
+            let x37 = fma(x11, x36, x12 * x35);
+            let x38 = fma(x12, x34, x10 * x36);
+            let x39 = fma(-x10, x35, x11 * x34);
+            [
+                fma(
+                    qdd3,
+                    x1,
+                    fma(
+                        -2.0,
+                        fma(x11, x33, x12 * x32),
+                        fma(
+                            -0.061360639997006444,
+                            qdd2,
+                            fma(
+                                2.0,
+                                fma(-x11, x24, x12 * x23),
+                                -(fma(x14, x18, x15 * x17) + fma(x11, x21, x12 * x20)),
+                            ),
+                        ) - fma(x14, x27, x15 * x26) - fma(x11, x30, x12 * x29),
+                    ),
+                ) - fma(x14, x36, x15 * x35) - fma(x11, x39, x12 * x38),
+                fma(-x12, x37, x10 * x39)
+                    + (fma(
+                        qdd3,
+                        x2,
+                        fma(
+                            2.0,
+                            fma(x12, x31, x10 * x33),
+                            fma(-x12, x28, x10 * x30)
+                                + (fma(
+                                    -0.0931375556845194,
+                                    qdd2,
+                                    fma(
+                                        2.0,
+                                        fma(-x12, x22, x10 * x24),
+                                        fma(x15, x16, x13 * x18) + fma(-x12, x19, x10 * x21),
+                                    ),
+                                ) + fma(x15, x25, x13 * x27)),
+                        ),
+                    ) + fma(x15, x34, x13 * x36)),
+                fma(
+                    qdd3,
+                    x3,
+                    fma(
+                        2.0,
+                        fma(-x10, x32, x11 * x31),
+                        fma(
+                            0.9937606691655043,
+                            qdd2,
+                            fma(
+                                2.0,
+                                fma(x10, x23, -(x11 * x22)),
+                                fma(-x13, x17, x14 * x16) - fma(x10, x20, x11 * x19),
+                            ),
+                        ) + fma(-x13, x26, x14 * x25) - fma(x10, x29, x11 * x28),
+                    ),
+                ) + fma(-x13, x35, x14 * x34) - fma(x10, x38, x11 * x37),
+                -x13,
+                -x14,
+                x15,
+            ]
+        }
+    }
+}
+
+/// The drift `J̇ qd` of `tool`: `classical_acceleration_tool` at `qdd = 0`, so that the
+/// frame's classical acceleration is `J qdd + jdot_qd` (in `LocalWorldAligned` Pinocchio's
+/// `getFrameJacobianTimeVariation(…) · v`; in `Local` and `World` that is the spatial drift
+/// instead).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 93 multiplications, 67 additions, 2 sin/cos; `World` 96 multiplications, 88 additions, 2 sin/cos; `LocalWorldAligned` 78 multiplications, 58 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn jdot_qd_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x7 = fma(q3, x1, x4);
+            let x8 = fma(q3, x2, x5);
+            let x9 = fma(q3, x3, x6);
+            let x10 = 0.061360639997006444 * qd1;
+            let x11 = 0.0931375556845194 * qd1;
+            let x12 = 0.9937606691655043 * qd1;
+            let x13 = -0.08159180800089808 + x4;
+            let x14 = 0.22794126670535583 + x5;
+            let x15 = -0.7981282007496513 + x6;
+            let x16 = fma(x11, x15, x12 * x14);
+            let x17 = fma(x12, x13, x10 * x15);
+            let x18 = fma(-x10, x14, x11 * x13);
+            let x19 = 0.061360639997006444 * qd2;
+            let x20 = 0.0931375556845194 * qd2;
+            let x21 = 0.9937606691655043 * qd2;
+            let x22 = x7 - x4;
+            let x23 = x8 - x5;
+            let x24 = x9 - x6;
+            let x25 = fma(x11, x24, x12 * x23);
+            let x26 = fma(x12, x22, x10 * x24);
+            let x27 = fma(-x10, x23, x11 * x22);
+            let x28 = qd3 * x1;
+            let x29 = qd3 * x2;
+            let x30 = qd3 * x3;
+            let x31 = fma(0.1, x1, x7) - x7;
+            let x32 = fma(0.1, x2, x8) - x8;
+            let x33 = fma(0.1, x3, x9) - x9;
+            let x34 = fma(x11, x33, x12 * x32);
+            let x35 = fma(x12, x31, x10 * x33);
+            let x36 = fma(-x10, x32, x11 * x31);
+            let x37 = fma(
+                -2.0,
+                fma(x11, x30, x12 * x29),
+                fma(2.0, fma(-x11, x21, x12 * x20), -fma(x11, x18, x12 * x17))
+                    - fma(x11, x27, x12 * x26),
+            ) - fma(x11, x36, x12 * x35);
+            let x38 = fma(-x12, x34, x10 * x36)
+                + fma(
+                    2.0,
+                    fma(x12, x28, x10 * x30),
+                    fma(-x12, x25, x10 * x27)
+                        + fma(2.0, fma(-x12, x19, x10 * x21), fma(-x12, x16, x10 * x18)),
+                );
+            let x39 = fma(
+                2.0,
+                fma(-x10, x29, x11 * x28),
+                fma(2.0, fma(x10, x20, -(x11 * x19)), -fma(x10, x17, x11 * x16))
+                    - fma(x10, x26, x11 * x25),
+            ) - fma(x10, x35, x11 * x34);
+            [
+                fma(
+                    fma(-0.09983341664682815, s1, 0.04972948160146045 * c1),
+                    x39,
+                    fma(
+                        -fma(0.8616988840021007, s1, 0.5036962429566972 * c1),
+                        x37,
+                        fma(-0.49750208263901285, s1, 0.862448301923633 * c1) * x38,
+                    ),
+                ),
+                fma(
+                    0.9937606691655043,
+                    x39,
+                    -fma(0.061360639997006444, x37, 0.0931375556845194 * x38),
+                ),
+                fma(x3, x39, fma(x1, x37, x2 * x38)),
+                0.0,
+                0.0,
+                0.0,
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x7 = fma(q3, x1, x4);
+            let x8 = fma(q3, x2, x5);
+            let x9 = fma(q3, x3, x6);
+            let x10 = fma(0.1, x1, x7);
+            let x11 = fma(0.1, x2, x8);
+            let x12 = fma(0.1, x3, x9);
+            let x13 = 0.061360639997006444 * qd1;
+            let x14 = 0.0931375556845194 * qd1;
+            let x15 = 0.9937606691655043 * qd1;
+            let x16 = -0.08159180800089808 + x4;
+            let x17 = 0.22794126670535583 + x5;
+            let x18 = -0.7981282007496513 + x6;
+            let x19 = fma(x14, x18, x15 * x17);
+            let x20 = fma(x15, x16, x13 * x18);
+            let x21 = fma(-x13, x17, x14 * x16);
+            let x22 = 0.061360639997006444 * qd2;
+            let x23 = 0.0931375556845194 * qd2;
+            let x24 = 0.9937606691655043 * qd2;
+            let x25 = x7 - x4;
+            let x26 = x8 - x5;
+            let x27 = x9 - x6;
+            let x28 = fma(x14, x27, x15 * x26);
+            let x29 = fma(x15, x25, x13 * x27);
+            let x30 = fma(-x13, x26, x14 * x25);
+            let x31 = qd3 * x1;
+            let x32 = qd3 * x2;
+            let x33 = qd3 * x3;
+            let x34 = x10 - x7;
+            let x35 = x11 - x8;
+            let x36 = x12 - x9;
+            let x37 = fma(x14, x36, x15 * x35);
+            let x38 = fma(x15, x34, x13 * x36);
+            let x39 = fma(-x13, x35, x14 * x34);
+            let x40 = x31 - (x19 + x22 + x28) - x37;
+            let x41 = x20 - x23 + x29 + x32 + x38;
+            let x42 = x21 + x24 + x30 + x33 + x39;
+            let x43 = x40 + fma(x11, x15, x12 * x14);
+            let x44 = x41 - fma(x12, x13, x10 * x15);
+            let x45 = x42 + fma(-x10, x14, x11 * x13);
+            [
+                fma(
+                    -2.0,
+                    fma(x14, x33, x15 * x32),
+                    fma(2.0, fma(-x14, x24, x15 * x23), -fma(x14, x21, x15 * x20))
+                        - fma(x14, x30, x15 * x29),
+                ) - fma(x14, x39, x15 * x38) + fma(x14, x42, x15 * x41)
+                    - fma(x14, x45, x15 * x44),
+                fma(x15, x43, x13 * x45)
+                    + (fma(-x15, x37, x13 * x39)
+                        + fma(
+                            2.0,
+                            fma(x15, x31, x13 * x33),
+                            fma(-x15, x28, x13 * x30)
+                                + fma(
+                                    2.0,
+                                    fma(-x15, x22, x13 * x24),
+                                    fma(-x15, x19, x13 * x21),
+                                ),
+                        ) - fma(x15, x40, x13 * x42)),
+                fma(-x13, x44, x14 * x43)
+                    + (fma(
+                        2.0,
+                        fma(-x13, x32, x14 * x31),
+                        fma(2.0, fma(x13, x23, -(x14 * x22)), -fma(x13, x20, x14 * x19))
+                            - fma(x13, x29, x14 * x28),
+                    ) - fma(x13, x38, x14 * x37) - fma(-x13, x41, x14 * x40)),
+                0.0,
+                0.0,
+                0.0,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3] = *q;
+            let [qd1, qd2, qd3] = *qd;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(-0.061360639997006444, x0, 0.08159180800089808);
+            let x5 = fma(-0.0931375556845194, x0, -0.22794126670535583);
+            let x6 = fma(0.9937606691655043, x0, 0.7981282007496513);
+            let x7 = fma(q3, x1, x4);
+            let x8 = fma(q3, x2, x5);
+            let x9 = fma(q3, x3, x6);
+            let x10 = 0.061360639997006444 * qd1;
+            let x11 = 0.0931375556845194 * qd1;
+            let x12 = 0.9937606691655043 * qd1;
+            let x13 = -0.08159180800089808 + x4;
+            let x14 = 0.22794126670535583 + x5;
+            let x15 = -0.7981282007496513 + x6;
+            let x16 = fma(x11, x15, x12 * x14);
+            let x17 = fma(x12, x13, x10 * x15);
+            let x18 = fma(-x10, x14, x11 * x13);
+            let x19 = 0.061360639997006444 * qd2;
+            let x20 = 0.0931375556845194 * qd2;
+            let x21 = 0.9937606691655043 * qd2;
+            let x22 = x7 - x4;
+            let x23 = x8 - x5;
+            let x24 = x9 - x6;
+            let x25 = fma(x11, x24, x12 * x23);
+            let x26 = fma(x12, x22, x10 * x24);
+            let x27 = fma(-x10, x23, x11 * x22);
+            let x28 = qd3 * x1;
+            let x29 = qd3 * x2;
+            let x30 = qd3 * x3;
+            let x31 = fma(0.1, x1, x7) - x7;
+            let x32 = fma(0.1, x2, x8) - x8;
+            let x33 = fma(0.1, x3, x9) - x9;
+            let x34 = fma(x11, x33, x12 * x32);
+            let x35 = fma(x12, x31, x10 * x33);
+            let x36 = fma(-x10, x32, x11 * x31);
+            [
+                fma(
+                    -2.0,
+                    fma(x11, x30, x12 * x29),
+                    fma(2.0, fma(-x11, x21, x12 * x20), -fma(x11, x18, x12 * x17))
+                        - fma(x11, x27, x12 * x26),
+                ) - fma(x11, x36, x12 * x35),
+                fma(-x12, x34, x10 * x36)
+                    + fma(
+                        2.0,
+                        fma(x12, x28, x10 * x30),
+                        fma(-x12, x25, x10 * x27)
+                            + fma(
+                                2.0,
+                                fma(-x12, x19, x10 * x21),
+                                fma(-x12, x16, x10 * x18),
+                            ),
+                    ),
+                fma(
+                    2.0,
+                    fma(-x10, x29, x11 * x28),
+                    fma(2.0, fma(x10, x20, -(x11 * x19)), -fma(x10, x17, x11 * x16))
+                        - fma(x10, x26, x11 * x25),
+                ) - fma(x10, x35, x11 * x34),
+                0.0,
+                0.0,
+                0.0,
+            ]
+        }
+    }
+}
+
 /// `a + b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
@@ -1200,7 +2595,7 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
 #[rustfmt::skip]
 pub mod na {
     use nalgebra::{SMatrix, SVector};
-    use super::{BASE_COUNT, Coefficients, DOF, STANDARD_COUNT};
+    use super::{BASE_COUNT, Coefficients, DOF, ReferenceFrame, STANDARD_COUNT};
 
     /// [`torque`](super::torque) with nalgebra types.
     #[inline]
@@ -1298,6 +2693,85 @@ pub mod na {
     #[must_use]
     pub fn potential_energy(q: &SVector<f64, DOF>) -> f64 {
         super::potential_energy(&(*q).into())
+    }
+
+    /// [`pose_tool`](super::pose_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn pose_tool(q: &SVector<f64, DOF>) -> SMatrix<f64, 4, 4> {
+        let r = super::pose_tool(&(*q).into());
+        SMatrix::<f64, 4, 4>::from(r).transpose()
+    }
+
+    /// [`jacobian_tool`](super::jacobian_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn jacobian_tool(
+        q: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SMatrix<f64, 6, DOF> {
+        let r = super::jacobian_tool(&(*q).into(), reference);
+        SMatrix::<f64, DOF, 6>::from(r).transpose()
+    }
+
+    /// [`velocity_tool`](super::velocity_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn velocity_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::velocity_tool(&(*q).into(), &(*qd).into(), reference);
+        SVector::from(r)
+    }
+
+    /// [`acceleration_tool`](super::acceleration_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn acceleration_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::acceleration_tool(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+            reference,
+        );
+        SVector::from(r)
+    }
+
+    /// [`classical_acceleration_tool`](super::classical_acceleration_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn classical_acceleration_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::classical_acceleration_tool(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+            reference,
+        );
+        SVector::from(r)
+    }
+
+    /// [`jdot_qd_tool`](super::jdot_qd_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn jdot_qd_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::jdot_qd_tool(&(*q).into(), &(*qd).into(), reference);
+        SVector::from(r)
     }
 
     /// [`regressor`](super::regressor) with nalgebra types.

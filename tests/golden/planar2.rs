@@ -284,6 +284,444 @@ pub fn potential_energy(q: &[f64; DOF]) -> f64 {
         )
 }
 
+/// The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:
+/// Pinocchio's `ReferenceFrame`, with its meanings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ReferenceFrame {
+    /// The frame's own axes, at its origin (the body twist).
+    Local,
+    /// The world's axes, at the world's origin (the spatial twist: the velocity of the body
+    /// point passing through the world's origin).
+    World,
+    /// The world's axes, at the frame's origin: the linear part is the origin's velocity in
+    /// the world (what `jacobian0` gives of the tool).
+    LocalWorldAligned,
+}
+
+/// The frames with functions here, as the model file names them (`pose_F` and the others
+/// spell each as an identifier: lower case, `_` for any other character).
+#[rustfmt::skip]
+pub const FRAMES: [&str; 1] = ["tool"];
+
+/// The world → `tool` transform, homogeneous (Pinocchio's `oMf` after
+/// `updateFramePlacements`).
+///
+/// Cost: 4 multiplications, 4 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn pose_tool(q: &[f64; DOF]) -> [[f64; 4]; 4] {
+    let [q1, q2] = *q;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = fma(c1, c2, -(s1 * s2));
+    let x1 = fma(c1, s2, s1 * c2);
+    [
+        [x0, -x1, 0.0, c1 + x0],
+        [x1, x0, 0.0, s1 + x1],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+/// The Jacobian of `tool`, 6 × `DOF`: `velocity_tool(q, qd, r) = J(q, r) qd` (Pinocchio's
+/// `getFrameJacobian`).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 12 multiplications, 10 additions, 4 sin/cos; `World` 4 multiplications, 8 additions, 4 sin/cos; `LocalWorldAligned` 4 multiplications, 6 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn jacobian_tool(q: &[f64; DOF], reference: ReferenceFrame) -> [[f64; DOF]; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2] = *q;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = fma(c1, c2, -(s1 * s2));
+            let x1 = fma(c1, s2, s1 * c2);
+            let x2 = c1 + x0;
+            let x3 = s1 + x1;
+            let x4 = x2 - c1;
+            let x5 = x3 - s1;
+            [
+                [fma(-x0, x3, x1 * x2), fma(-x0, x5, x1 * x4)],
+                [fma(x1, x3, x0 * x2), fma(x1, x5, x0 * x4)],
+                [0.0, 0.0],
+                [0.0, 0.0],
+                [0.0, 0.0],
+                [1.0, 1.0],
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2] = *q;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = c1 + fma(c1, c2, -(s1 * s2));
+            let x1 = s1 + fma(c1, s2, s1 * c2);
+            [
+                [0.0, x1 - (x1 - s1)],
+                [0.0, x0 - c1 - x0],
+                [0.0, 0.0],
+                [0.0, 0.0],
+                [0.0, 0.0],
+                [1.0, 1.0],
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2] = *q;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = c1 + fma(c1, c2, -(s1 * s2));
+            let x1 = s1 + fma(c1, s2, s1 * c2);
+            [
+                [-x1, -(x1 - s1)],
+                [x0, x0 - c1],
+                [0.0, 0.0],
+                [0.0, 0.0],
+                [0.0, 0.0],
+                [1.0, 1.0],
+            ]
+        }
+    }
+}
+
+/// The spatial velocity (twist) of `tool`, `J qd` (Pinocchio's `getFrameVelocity`).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 12 multiplications, 11 additions, 4 sin/cos; `World` 10 multiplications, 11 additions, 4 sin/cos; `LocalWorldAligned` 8 multiplications, 9 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn velocity_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = fma(c1, c2, -(s1 * s2));
+            let x2 = fma(c1, s2, s1 * c2);
+            let x3 = fma(s1, qd1, x0 * (s1 + x2 - s1));
+            let x4 = fma(c1, qd1, x0 * (c1 + x1 - c1));
+            [fma(-x1, x3, x2 * x4), fma(x2, x3, x1 * x4), 0.0, 0.0, 0.0, x0]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = c1 + fma(c1, c2, -(s1 * s2));
+            let x2 = s1 + fma(c1, s2, s1 * c2);
+            [
+                fma(x0, x2, -fma(s1, qd1, x0 * (x2 - s1))),
+                fma(-x0, x1, fma(c1, qd1, x0 * (x1 - c1))),
+                0.0,
+                0.0,
+                0.0,
+                x0,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            [
+                -fma(s1, qd1, x0 * (s1 + fma(c1, s2, s1 * c2) - s1)),
+                fma(c1, qd1, x0 * (c1 + fma(c1, c2, -(s1 * s2)) - c1)),
+                0.0,
+                0.0,
+                0.0,
+                x0,
+            ]
+        }
+    }
+}
+
+/// The spatial acceleration of `tool`, `J qdd + J̇ qd` (Pinocchio's `getFrameAcceleration`):
+/// the rate of the twist in a fixed frame, not the origin's second derivative (for that, see
+/// `classical_acceleration_tool`).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 22 multiplications, 20 additions, 4 sin/cos; `World` 20 multiplications, 20 additions, 4 sin/cos; `LocalWorldAligned` 18 multiplications, 18 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn acceleration_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let [qdd1, qdd2] = *qdd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = qdd1 + qdd2;
+            let x2 = fma(c1, c2, -(s1 * s2));
+            let x3 = fma(c1, s2, s1 * c2);
+            let x4 = c1 + x2 - c1;
+            let x5 = s1 + x3 - s1;
+            let x6 = s1 * qd1;
+            let x7 = c1 * qd1;
+            let x8 = x0 * x5;
+            let x9 = x0 * x4;
+            let x10 = fma(
+                x0,
+                x7 + x9,
+                -fma(x0, x9, fma(x1, x5, fma(s1, qdd1, qd1 * x7))),
+            );
+            let x11 = fma(
+                x0,
+                x6 + x8,
+                fma(-x0, x8, fma(x1, x4, fma(c1, qdd1, -(qd1 * x6)))),
+            );
+            [fma(x2, x10, x3 * x11), fma(-x3, x10, x2 * x11), 0.0, 0.0, 0.0, x1]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let [qdd1, qdd2] = *qdd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = qdd1 + qdd2;
+            let x2 = c1 + fma(c1, c2, -(s1 * s2));
+            let x3 = s1 + fma(c1, s2, s1 * c2);
+            let x4 = x2 - c1;
+            let x5 = x3 - s1;
+            let x6 = s1 * qd1;
+            let x7 = c1 * qd1;
+            let x8 = x0 * x5;
+            let x9 = x0 * x4;
+            [
+                fma(
+                    x1,
+                    x3,
+                    fma(x0, x7 + x9, -fma(x0, x9, fma(x1, x5, fma(s1, qdd1, qd1 * x7)))),
+                ),
+                fma(
+                    -x1,
+                    x2,
+                    fma(
+                        x0,
+                        x6 + x8,
+                        fma(-x0, x8, fma(x1, x4, fma(c1, qdd1, -(qd1 * x6)))),
+                    ),
+                ),
+                0.0,
+                0.0,
+                0.0,
+                x1,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let [qdd1, qdd2] = *qdd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = qdd1 + qdd2;
+            let x2 = c1 + fma(c1, c2, -(s1 * s2)) - c1;
+            let x3 = s1 + fma(c1, s2, s1 * c2) - s1;
+            let x4 = s1 * qd1;
+            let x5 = c1 * qd1;
+            let x6 = x0 * x3;
+            let x7 = x0 * x2;
+            [
+                fma(x0, x5 + x7, -fma(x0, x7, fma(x1, x3, fma(s1, qdd1, qd1 * x5)))),
+                fma(x0, x4 + x6, fma(-x0, x6, fma(x1, x2, fma(c1, qdd1, -(qd1 * x4))))),
+                0.0,
+                0.0,
+                0.0,
+                x1,
+            ]
+        }
+    }
+}
+
+/// The classical acceleration of `tool` (Pinocchio's `getFrameClassicalAcceleration`):
+/// the spatial acceleration's linear part plus `ω × v` (in `LocalWorldAligned` the second derivative of
+/// the origin's position, `p̈`; what a point-tracking controller wants), the angular part the
+/// spatial one's.
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 20 multiplications, 16 additions, 4 sin/cos; `World` 24 multiplications, 24 additions, 4 sin/cos; `LocalWorldAligned` 16 multiplications, 14 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn classical_acceleration_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let [qdd1, qdd2] = *qdd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = qdd1 + qdd2;
+            let x2 = fma(c1, c2, -(s1 * s2));
+            let x3 = fma(c1, s2, s1 * c2);
+            let x4 = c1 + x2 - c1;
+            let x5 = s1 + x3 - s1;
+            let x6 = fma(x0, x0 * x4, fma(x1, x5, fma(s1, qdd1, qd1 * (c1 * qd1))));
+            let x7 = fma(-x0, x0 * x5, fma(x1, x4, fma(c1, qdd1, -(qd1 * (s1 * qd1)))));
+            [fma(-x2, x6, x3 * x7), fma(x3, x6, x2 * x7), 0.0, 0.0, 0.0, x1]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let [qdd1, qdd2] = *qdd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = qdd1 + qdd2;
+            let x2 = c1 + fma(c1, c2, -(s1 * s2));
+            let x3 = s1 + fma(c1, s2, s1 * c2);
+            let x4 = x2 - c1;
+            let x5 = x3 - s1;
+            let x6 = s1 * qd1;
+            let x7 = c1 * qd1;
+            let x8 = x0 * x5;
+            let x9 = x0 * x4;
+            let x10 = x6 + x8;
+            let x11 = x7 + x9;
+            [
+                fma(
+                    -x0,
+                    fma(-x0, x2, x11),
+                    fma(
+                        x1,
+                        x3,
+                        fma(x0, x11, -fma(x0, x9, fma(x1, x5, fma(s1, qdd1, qd1 * x7)))),
+                    ),
+                ),
+                fma(
+                    x0,
+                    fma(x0, x3, -x10),
+                    fma(
+                        -x1,
+                        x2,
+                        fma(
+                            x0,
+                            x10,
+                            fma(-x0, x8, fma(x1, x4, fma(c1, qdd1, -(qd1 * x6)))),
+                        ),
+                    ),
+                ),
+                0.0,
+                0.0,
+                0.0,
+                x1,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let [qdd1, qdd2] = *qdd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = qdd1 + qdd2;
+            let x2 = c1 + fma(c1, c2, -(s1 * s2)) - c1;
+            let x3 = s1 + fma(c1, s2, s1 * c2) - s1;
+            [
+                -fma(x0, x0 * x2, fma(x1, x3, fma(s1, qdd1, qd1 * (c1 * qd1)))),
+                fma(-x0, x0 * x3, fma(x1, x2, fma(c1, qdd1, -(qd1 * (s1 * qd1))))),
+                0.0,
+                0.0,
+                0.0,
+                x1,
+            ]
+        }
+    }
+}
+
+/// The drift `J̇ qd` of `tool`: `classical_acceleration_tool` at `qdd = 0`, so that the
+/// frame's classical acceleration is `J qdd + jdot_qd` (in `LocalWorldAligned` Pinocchio's
+/// `getFrameJacobianTimeVariation(…) · v`; in `Local` and `World` that is the spatial drift
+/// instead).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 16 multiplications, 11 additions, 4 sin/cos; `World` 18 multiplications, 17 additions, 4 sin/cos; `LocalWorldAligned` 12 multiplications, 9 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn jdot_qd_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = fma(c1, c2, -(s1 * s2));
+            let x2 = fma(c1, s2, s1 * c2);
+            let x3 = fma(qd1, c1 * qd1, x0 * (x0 * (c1 + x1 - c1)));
+            let x4 = fma(qd1, s1 * qd1, x0 * (x0 * (s1 + x2 - s1)));
+            [-fma(x1, x3, x2 * x4), fma(x2, x3, -(x1 * x4)), 0.0, 0.0, 0.0, 0.0]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            let x1 = c1 + fma(c1, c2, -(s1 * s2));
+            let x2 = s1 + fma(c1, s2, s1 * c2);
+            let x3 = s1 * qd1;
+            let x4 = c1 * qd1;
+            let x5 = x0 * (x2 - s1);
+            let x6 = x0 * (x1 - c1);
+            let x7 = x3 + x5;
+            let x8 = x4 + x6;
+            [
+                fma(-x0, fma(-x0, x1, x8), fma(x0, x8, -fma(qd1, x4, x0 * x6))),
+                fma(x0, fma(x0, x2, -x7), fma(x0, x7, -fma(qd1, x3, x0 * x5))),
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2] = *q;
+            let [qd1, qd2] = *qd;
+            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+            let x0 = qd1 + qd2;
+            [
+                -fma(qd1, c1 * qd1, x0 * (x0 * (c1 + fma(c1, c2, -(s1 * s2)) - c1))),
+                -fma(qd1, s1 * qd1, x0 * (x0 * (s1 + fma(c1, s2, s1 * c2) - s1))),
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            ]
+        }
+    }
+}
+
 /// `a + b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
@@ -929,7 +1367,7 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
 #[rustfmt::skip]
 pub mod na {
     use nalgebra::{SMatrix, SVector};
-    use super::{BASE_COUNT, Coefficients, DOF, STANDARD_COUNT};
+    use super::{BASE_COUNT, Coefficients, DOF, ReferenceFrame, STANDARD_COUNT};
 
     /// [`torque`](super::torque) with nalgebra types.
     #[inline]
@@ -1027,6 +1465,85 @@ pub mod na {
     #[must_use]
     pub fn potential_energy(q: &SVector<f64, DOF>) -> f64 {
         super::potential_energy(&(*q).into())
+    }
+
+    /// [`pose_tool`](super::pose_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn pose_tool(q: &SVector<f64, DOF>) -> SMatrix<f64, 4, 4> {
+        let r = super::pose_tool(&(*q).into());
+        SMatrix::<f64, 4, 4>::from(r).transpose()
+    }
+
+    /// [`jacobian_tool`](super::jacobian_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn jacobian_tool(
+        q: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SMatrix<f64, 6, DOF> {
+        let r = super::jacobian_tool(&(*q).into(), reference);
+        SMatrix::<f64, DOF, 6>::from(r).transpose()
+    }
+
+    /// [`velocity_tool`](super::velocity_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn velocity_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::velocity_tool(&(*q).into(), &(*qd).into(), reference);
+        SVector::from(r)
+    }
+
+    /// [`acceleration_tool`](super::acceleration_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn acceleration_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::acceleration_tool(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+            reference,
+        );
+        SVector::from(r)
+    }
+
+    /// [`classical_acceleration_tool`](super::classical_acceleration_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn classical_acceleration_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::classical_acceleration_tool(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+            reference,
+        );
+        SVector::from(r)
+    }
+
+    /// [`jdot_qd_tool`](super::jdot_qd_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn jdot_qd_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::jdot_qd_tool(&(*q).into(), &(*qd).into(), reference);
+        SVector::from(r)
     }
 
     /// [`regressor`](super::regressor) with nalgebra types.

@@ -89,7 +89,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
             k.mul, k.add, k.div, k.trig
         );
         let spec = Spec {
-            name: "floating_torque",
+            name: "floating_torque".into(),
             doc,
             inputs: Inputs { qd: true, qdd: true, tau: false, params: None },
             roots: roots.clone(),

@@ -42,7 +42,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
         };
         let k = count_ops(&d.arena, &roots);
         Spec {
-            name,
+            name: name.into(),
             doc: format!("{doc}\n\nCost: {}.", cost(k)),
             inputs,
             cost: Some(k),
@@ -102,7 +102,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
                     cost(total)
                 );
                 let spec = Spec {
-                    name: f.name,
+                    name: f.name.clone(),
                     doc: String::new(),
                     inputs: f.inputs,
                     roots,

@@ -71,7 +71,7 @@ pub(crate) fn torque_culled(
         ops.mul, ops.add, ops.trig
     );
     let f = Spec {
-        name: "torque_culled",
+        name: "torque_culled".into(),
         doc,
         inputs: Inputs { qd: true, qdd: true, tau: false, params: None },
         roots,
@@ -139,7 +139,7 @@ pub(crate) fn split_form(
     }
     let len = roots.len();
     let flat = Spec {
-        name: "coefficients_flat",
+        name: "coefficients_flat".into(),
         doc: "The coefficients, flat: M's upper triangle, G, then the velocity pairs per joint."
             .into(),
         inputs: Inputs { qd: false, qdd: false, tau: false, params: None },
@@ -223,7 +223,7 @@ pub(crate) fn split_form(
     });
     let dof = || Ty::Vector(Len::Dof);
     items.push(Item::Function(Function {
-        name: "coefficients",
+        name: "coefficients".into(),
         doc: "The q-dependent coefficients at `q`: refresh at a lower rate than [`torque_from`] runs."
             .into(),
         args: vec![Arg::new("q", dof())],
@@ -287,7 +287,7 @@ pub(crate) fn split_form(
         + (0..n).map(|i| nonzero[i].iter().filter(|x| **x).count()).sum::<usize>()
         + used.iter().filter(|x| **x).count();
     items.push(Item::Function(Function {
-        name: "torque_from",
+        name: "torque_from".into(),
         doc: format!(
             "The torque from precomputed [`Coefficients`]: equals [`torque`] at the `q` they were\n\
              computed for (to rounding). Cost: {mults} multiplications."

@@ -161,7 +161,7 @@ impl Style {
 
 /// A function to emit from DAG roots.
 pub(crate) struct Spec {
-    pub name: &'static str,
+    pub name: String,
     pub doc: String,
     pub inputs: Inputs,
     pub roots: Vec<ExprId>,
@@ -525,7 +525,7 @@ pub(crate) fn emit(
     body.extend(result);
 
     item::Function {
-        name: f.name,
+        name: f.name.clone(),
         doc: f.doc.clone(),
         args: f.inputs.args(dims),
         ret: f.shape.ty(),

@@ -79,6 +79,9 @@ pub(crate) enum Ty {
     Tuple(Vec<Ty>),
     /// A type of the crate root by name (`Coefficients`).
     Named(&'static str),
+    /// `ReferenceFrame`, the axes a frame's functions answer in (the crate's own enum, the
+    /// runtime's in the derive), taken by value.
+    Reference,
 }
 
 impl Ty {
@@ -105,11 +108,20 @@ impl Ty {
                 quote!(#id)
             }
             Ty::Scalar => quote!(f64),
+            Ty::Reference => match style {
+                Style::Crate => quote!(ReferenceFrame),
+                Style::Derive => quote!(::symdyn_runtime::ReferenceFrame),
+            },
         }
+    }
+
+    /// An argument of this type is taken by value (a `Copy` enum), not by reference.
+    pub(crate) fn by_value(&self) -> bool {
+        matches!(self, Ty::Reference)
     }
 }
 
-/// One argument, always taken by reference: `name: &ty`.
+/// One argument: `name: &ty`, or `name: ty` for a type taken by value ([`Ty::by_value`]).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub(crate) struct Arg {
     pub name: &'static str,
@@ -131,6 +143,8 @@ pub(crate) enum Family {
     Dynamics,
     /// `jacobian0`, `fkine`.
     Kinematics,
+    /// `ReferenceFrame`, `FRAMES` and each named frame's `pose_F`, `jacobian_F`, … .
+    Frames,
     /// `TOTAL_MASS`, `com`, `com_jacobian`, `com_velocity`, `kinetic_energy`,
     /// `potential_energy`.
     Mass,
@@ -152,10 +166,11 @@ pub(crate) enum Family {
 
 impl Family {
     /// Every family in the README's order, with its heading.
-    pub(crate) const ALL: [(Family, &'static str); 11] = [
+    pub(crate) const ALL: [(Family, &'static str); 12] = [
         (Family::Model, "The model"),
         (Family::Dynamics, "Dynamics"),
         (Family::Kinematics, "Kinematics"),
+        (Family::Frames, "Frames (Pinocchio's frame Jacobians, velocities and accelerations)"),
         (Family::Mass, "Centre of mass and energy"),
         (Family::Derivatives, "Derivatives"),
         (Family::Forward, "Forward dynamics"),
@@ -173,7 +188,7 @@ impl Family {
 /// One emitted function.
 #[derive(Debug, Clone)]
 pub(crate) struct Function {
-    pub name: &'static str,
+    pub name: String,
     /// Its documentation, lines separated by `\n`.
     pub doc: String,
     pub args: Vec<Arg>,
@@ -198,7 +213,7 @@ impl Function {
         let generics = if self.lanes { quote!(<const L: usize>) } else { quote!() };
         let args = self.args.iter().map(|a| {
             let (n, t) = (format_ident!("{}", a.name), a.ty.tokens(style));
-            quote!(#n: &#t)
+            if a.ty.by_value() { quote!(#n: #t) } else { quote!(#n: &#t) }
         });
         let ret = self.ret.tokens(style);
         let allow = self.allow();
@@ -275,7 +290,7 @@ impl Item {
     /// `(name, kind, doc, family)` of a listed item.
     pub(crate) fn entry(&self) -> Option<(&str, &'static str, &str, Family)> {
         match self {
-            Item::Function(f) if f.public => Some((f.name, "fn", &f.doc, f.family)),
+            Item::Function(f) if f.public => Some((&f.name, "fn", &f.doc, f.family)),
             Item::Other { entry: Some(e), .. } => Some((&e.name, e.kind, &e.doc, e.family)),
             _ => None,
         }
@@ -366,7 +381,7 @@ mod tests {
     #[test]
     fn a_function_renders_its_signature_in_both_styles() {
         let f = Function {
-            name: "pair",
+            name: "pair".into(),
             doc: "Two.\n\nMore.".into(),
             args: vec![
                 Arg::new("p", Ty::Vector(Len::BaseCount)),

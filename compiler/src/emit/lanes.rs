@@ -237,7 +237,7 @@ fn function(
         args.push(Arg::new("qdd", lanes.clone()));
     }
     Function {
-        name,
+        name: name.into(),
         doc: doc.into(),
         args,
         ret: lanes,

@@ -7,6 +7,7 @@
 mod configuration;
 mod derivatives;
 mod extras;
+mod frames;
 mod friction;
 mod function;
 mod item;
@@ -206,7 +207,7 @@ pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
             c.mul, c.add, c.trig
         );
         let spec = Spec {
-            name,
+            name: name.into(),
             doc,
             inputs,
             roots,
@@ -233,9 +234,9 @@ pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
 /// The operation counts `symdyn ops` lists, in the table's order: every function of the
 /// derive's table (the crate's without the lanes, the sum-of-products forms and `na`) that
 /// has one.
-pub(crate) fn costs(compiled: &Compiled) -> Vec<(&'static str, crate::expr::OpCount)> {
+pub(crate) fn costs(compiled: &Compiled) -> Vec<(String, crate::expr::OpCount)> {
     items(compiled, Style::Derive)
-        .iter()
+        .into_iter()
         .filter_map(|i| match i {
             Item::Function(f) => Some((f.name, f.cost?)),
             Item::Other { .. } => None,
@@ -249,6 +250,7 @@ pub(crate) fn costs(compiled: &Compiled) -> Vec<(&'static str, crate::expr::OpCo
 /// [`Dags::Grouped`](crate::Dags::Grouped).)
 pub(crate) fn items(compiled: &Compiled, style: Style) -> Vec<Item> {
     let mut items = contract(&compiled.dynamics, style);
+    items.extend(frames::items(compiled, style));
     if style == Style::Crate {
         items.extend(lanes::items(&compiled.dynamics, style));
     }

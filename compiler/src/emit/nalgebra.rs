@@ -56,7 +56,7 @@ fn nalgebra(ty: &Ty) -> TokenStream {
             let m = m.iter().map(nalgebra);
             quote!((#(#m),*))
         }
-        Ty::Named(_) | Ty::Scalar => ty.tokens(style),
+        Ty::Named(_) | Ty::Scalar | Ty::Reference => ty.tokens(style),
     }
 }
 
@@ -68,7 +68,7 @@ fn convert_result(ty: &Ty, value: &Ident) -> TokenStream {
             let (r, c) = (rows.tokens(Style::Crate), cols.tokens(Style::Crate));
             quote!(SMatrix::<f64, #c, #r>::from(#value).transpose())
         }
-        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => quote!(#value),
+        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar | Ty::Reference => quote!(#value),
     }
 }
 
@@ -77,7 +77,7 @@ fn array_argument(name: &Ident, ty: &Ty) -> TokenStream {
     match ty {
         Ty::Vector(_) => quote!(&(*#name).into()),
         Ty::Matrix { .. } => quote!(&#name.transpose().into()),
-        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => quote!(#name),
+        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar | Ty::Reference => quote!(#name),
     }
 }
 
@@ -118,6 +118,9 @@ impl<'a> Wrappers<'a> {
                     }
                     Ty::Named(t) => {
                         roots.insert(*t);
+                    }
+                    Ty::Reference => {
+                        roots.insert("ReferenceFrame");
                     }
                     Ty::Tuple(_) | Ty::Scalar => {}
                 }
@@ -179,7 +182,7 @@ impl<'a> Wrappers<'a> {
         let module = ident(MODULE);
         let mut tests = Vec::new();
         for f in &self.functions {
-            let name = ident(f.name);
+            let name = ident(&f.name);
             let mut lets = Vec::new();
             let (mut array_args, mut na_args) = (Vec::new(), Vec::new());
             for a in &f.args {
@@ -193,10 +196,11 @@ impl<'a> Wrappers<'a> {
                 })?;
                 let (id, ty) = (ident(a.name), a.ty.tokens(Style::Crate));
                 lets.push(quote!(let #id: #ty = #value;));
-                array_args.push(quote!(&#id));
+                array_args.push(if a.ty.by_value() { quote!(#id) } else { quote!(&#id) });
                 na_args.push(match &a.ty {
                     Ty::Vector(_) => quote!(&vector(&#id)),
                     Ty::Matrix { .. } => quote!(&matrix(&#id)),
+                    Ty::Reference => quote!(#id),
                     Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => quote!(&#id),
                 });
             }
@@ -218,7 +222,7 @@ impl<'a> Wrappers<'a> {
                 match ty {
                     Ty::Vector(_) => quote!(same_vector(#what, k, &#g, &#w);),
                     Ty::Matrix { .. } => quote!(same_matrix(#what, k, &#g, &#w);),
-                    Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => {
+                    Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar | Ty::Reference => {
                         let message = format!("{what}, state {{k}}");
                         quote!(assert_eq!(#g, #w, #message);)
                     }
@@ -242,12 +246,12 @@ impl<'a> Wrappers<'a> {
 
 /// One wrapper: `[`name`](super::name) with nalgebra types`.
 fn wrapper(f: &Function) -> TokenStream {
-    let name = ident(f.name);
+    let name = ident(&f.name);
     let doc = format!(" [`{0}`](super::{0}) with nalgebra types.", f.name);
     let allow = f.allow();
     let args = f.args.iter().map(|a| {
         let (id, ty) = (ident(a.name), nalgebra(&a.ty));
-        quote!(#id: &#ty)
+        if a.ty.by_value() { quote!(#id: #ty) } else { quote!(#id: &#ty) }
     });
     let ret = nalgebra(&f.ret);
     let call_args = f.args.iter().map(|a| array_argument(&ident(a.name), &a.ty));
@@ -261,7 +265,7 @@ fn wrapper(f: &Function) -> TokenStream {
                 (#(#out),*)
             }
         }
-        Ty::Named(_) | Ty::Scalar => call,
+        Ty::Named(_) | Ty::Scalar | Ty::Reference => call,
         ty => {
             let r = ident("r");
             let out = convert_result(ty, &r);
@@ -303,6 +307,11 @@ fn test_value(krate: &Ident, name: &str, ty: &Ty) -> Option<TokenStream> {
         }
         Ty::Named("Coefficients") => quote!(#krate::coefficients(&Q[k])),
         Ty::Scalar => quote!(0.5 + 0.25 * k as f64),
+        // Each of the three in turn.
+        Ty::Reference => quote!(
+            [ReferenceFrame::Local, ReferenceFrame::World, ReferenceFrame::LocalWorldAligned,]
+                [k % 3]
+        ),
         Ty::Named(_) | Ty::Tuple(_) => return None,
     })
 }
@@ -314,7 +323,7 @@ mod tests {
 
     fn function(name: &'static str, args: Vec<Arg>, ret: Ty) -> Item {
         Item::Function(Function {
-            name,
+            name: name.into(),
             doc: "Doc.".into(),
             args,
             ret,
@@ -353,7 +362,7 @@ mod tests {
     fn every_public_function_gets_a_wrapper_and_only_those() {
         let items = table();
         let w = Wrappers::of(&items).unwrap();
-        let names: Vec<&str> = w.functions.iter().map(|f| f.name).collect();
+        let names: Vec<&str> = w.functions.iter().map(|f| f.name.as_str()).collect();
         assert_eq!(names, ["torque", "jacobian0", "triple", "torque_from"]);
         let Item::Other { tokens, .. } = w.module("robot") else { unreachable!() };
         let module = crate::emit::format_file(&crate::emit::item::file(tokens).unwrap());

@@ -275,8 +275,9 @@ pub(crate) fn contract_counts(table: &[Item]) -> Vec<(&'static str, crate::expr:
     table
         .iter()
         .filter_map(|i| match i {
-            Item::Function(f) if crate::symbolic::FUNCTIONS.contains(&f.name) => {
-                Some((f.name, f.cost?))
+            Item::Function(f) => {
+                let name = crate::symbolic::FUNCTIONS.iter().find(|n| **n == f.name)?;
+                Some((*name, f.cost?))
             }
             _ => None,
         })

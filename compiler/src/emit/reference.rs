@@ -62,6 +62,7 @@ pub(crate) fn files(
     for t in templates {
         tests.extend(template(t)?);
     }
+    tests.extend(frame_tests(compiled));
     let helpers = template(NALGEBRA)?;
     let reference = quote! {
         #doc
@@ -80,9 +81,61 @@ pub(crate) fn files(
             #na_tests
         }
     };
-    let data = data(robot, opts, header, culled, compiled.regressor.is_some());
+    let frames: Vec<usize> = compiled.dynamics.frames.iter().map(|f| f.frame).collect();
+    let data = data(robot, opts, header, culled, compiled.regressor.is_some(), &frames);
     let format = |t| Ok::<_, String>(super::format_file(&super::item::file(t)?));
     Ok((format(reference)?, format(data)?))
+}
+
+/// Per frame with functions, one test of its six against the reference's values in every
+/// reference (written here, not in a template: its names are the frame's).
+fn frame_tests(compiled: &Compiled) -> TokenStream {
+    let ids = compiled.robot.frame_identifiers();
+    let id = |s: String| super::item::ident(&s);
+    compiled
+        .dynamics
+        .frames
+        .iter()
+        .map(|f| {
+            let (name, up) = (&ids[f.frame], ids[f.frame].to_uppercase());
+            let test = id(format!("frame_{name}_matches_the_reference"));
+            let [pose, jacobian, velocity, acceleration, classical, jdot_qd] =
+                ["pose", "jacobian", "velocity", "acceleration", "classical_acceleration", "jdot_qd"]
+                    .map(|k| format!("{k}_{name}"));
+            let [pose_s, jacobian_s, velocity_s, acceleration_s, classical_s, jdot_qd_s] =
+                [&pose, &jacobian, &velocity, &acceleration, &classical, &jdot_qd]
+                    .map(|s| s.clone());
+            let [pose, jacobian, velocity, acceleration, classical, jdot_qd] =
+                [pose, jacobian, velocity, acceleration, classical, jdot_qd].map(id);
+            let [pose_data, jacobian_data, motion] =
+                ["POSE", "JACOBIAN", "MOTION"].map(|k| id(format!("{k}_{up}")));
+            let doc = format!(
+                " `pose_{name}`, and in each reference the frame's Jacobian, velocity, accelerations\n and `J̇ qd`, against the reference engine's spatial motion vectors."
+            );
+            quote! {
+                #[doc = #doc]
+                #[test]
+                #[rustfmt::skip]
+                fn #test() {
+                    let references =
+                        [ReferenceFrame::Local, ReferenceFrame::World, ReferenceFrame::LocalWorldAligned];
+                    for k in 0..Q.len() {
+                        assert_close(#pose_s, k, #pose(&Q[k]).as_flattened(), #pose_data[k].as_flattened());
+                        for (r, reference) in references.into_iter().enumerate() {
+                            let j = #jacobian(&Q[k], reference);
+                            assert_close(#jacobian_s, k, j.as_flattened(), #jacobian_data[k][r].as_flattened());
+                            assert_close(#velocity_s, k, &#velocity(&Q[k], &QD[k], reference), &#motion[k][r][0]);
+                            let a = #acceleration(&Q[k], &QD[k], &QDD[k], reference);
+                            assert_close(#acceleration_s, k, &a, &#motion[k][r][1]);
+                            let a = #classical(&Q[k], &QD[k], &QDD[k], reference);
+                            assert_close(#classical_s, k, &a, &#motion[k][r][2]);
+                            assert_close(#jdot_qd_s, k, &#jdot_qd(&Q[k], &QD[k], reference), &#motion[k][r][3]);
+                        }
+                    }
+                }
+            }
+        })
+        .collect()
 }
 
 /// A template's items, each marked `#[rustfmt::skip]` (the generated crate keeps
@@ -123,6 +176,7 @@ fn data(
     header: &str,
     culled: Option<&Culled>,
     identification: bool,
+    frames: &[usize],
 ) -> TokenStream {
     let n = robot.nv();
     let engine = NumericEngine::new(robot);
@@ -204,6 +258,34 @@ fn data(
             })
             .collect();
         items.push(per_state("FLOATING_TORQUE", vector.clone(), &|k| array(&values[k])));
+    }
+    let ids = robot.frame_identifiers();
+    for &f in frames {
+        let up = ids[f].to_uppercase();
+        let at: Vec<Vec<crate::numeric::FrameKinematics>> = states
+            .iter()
+            .map(|(q, qd, qdd)| {
+                crate::model::Reference::ALL
+                    .iter()
+                    .map(|&r| engine.frame(f, r, q, qd, qdd).expect("generated states fit"))
+                    .collect()
+            })
+            .collect();
+        items.push(per_state(&format!("POSE_{up}"), quote!([[f64; 4]; 4]), &|k| {
+            matrix(at[k][0].pose.row_iter().map(|r| r.iter().copied().collect()))
+        }));
+        items.push(per_state(&format!("JACOBIAN_{up}"), quote!([[[f64; DOF]; 6]; 3]), &|k| {
+            let per = at[k].iter().map(|x| rows(&x.jacobian));
+            quote!([#(#per),*])
+        }));
+        items.push(per_state(&format!("MOTION_{up}"), quote!([[[f64; 6]; 4]; 3]), &|k| {
+            let per = at[k].iter().map(|x| {
+                let v = [x.velocity, x.acceleration, x.classical_acceleration, x.jdot_qd];
+                let v = v.iter().map(|v| array(v.as_slice()));
+                quote!([#(#v),*])
+            });
+            quote!([#(#per),*])
+        }));
     }
     if let Some(c) = culled {
         // The culled sum of products evaluated term by term here, independent of the
@@ -295,7 +377,10 @@ mod tests {
         )
         .unwrap();
         for item in crate::emit::items(&compiled, Style::Crate) {
-            if let Some((name, "fn", _, _)) = item.entry() {
+            // The frames' tests are written per frame (`frame_tests`).
+            if let Some((name, "fn", _, family)) = item.entry()
+                && family != crate::emit::Family::Frames
+            {
                 assert!(
                     calls(CORE, name) || calls(IDENTIFICATION, name),
                     "no template calls {name}"

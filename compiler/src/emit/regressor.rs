@@ -98,7 +98,7 @@ pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
     let (c, with_count) = reg.ops();
     let (motors, extra) = friction_code(reg, false);
     let regressor = Spec {
-        name: "regressor",
+        name: "regressor".into(),
         doc: format!(
             "The base regressor `Y(q, qd, qdd)`: `torque_with(p, ..) = Y p`, row = {}, column =\nbase parameter (`BASE_NAMES`).\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
             if reg.velocity_offset() > 0 {
@@ -120,7 +120,7 @@ pub(crate) fn items(reg: &Regressor, style: Style) -> Vec<Item> {
     let c = with_count;
     let (motors, extra) = friction_code(reg, true);
     let torque_with = Spec {
-        name: "torque_with",
+        name: "torque_with".into(),
         doc: format!(
             "Joint torques for base parameters `p` (`BASE_VALUES` gives `torque`{}): the recursion of\n`torque` with the parameters as inputs.\n\nCost: {} multiplications, {} additions, {} sin/cos{motors}.",
             if friction { " plus friction" } else { "" },
@@ -180,7 +180,7 @@ fn base_parameters(reg: &Regressor) -> Function {
         e
     });
     Function {
-        name: "base_parameters",
+        name: "base_parameters".into(),
         doc: "The base parameters of standard parameters (`STANDARD_NAMES` order): a payload or a\nchanged link enters here, then `torque_with`.".into(),
         args: vec![Arg::new("standard", Ty::Vector(Len::StandardCount))],
         ret: Ty::Vector(Len::BaseCount),
@@ -227,7 +227,7 @@ fn torque_with_derivatives(reg: &Regressor, p: usize, style: Style) -> Item {
         .collect();
     let c = crate::expr::count_ops(&ar, &roots);
     let f = Spec {
-        name: "torque_with_derivatives",
+        name: "torque_with_derivatives".into(),
         doc: format!(
             "`(∂τ/∂q, ∂τ/∂qd)` of `torque_with` at base parameters `p`, friction terms left out\n(exact for `p` without friction: the derivatives of the rigid-body torque `p` gives),\nrow i = joint torque i, column j = variable j. Differentiated symbolically (forward\nmode), then factored.\n\nCost: {} multiplications, {} additions, {} sin/cos.",
             c.mul, c.add, c.trig

@@ -1435,6 +1435,1572 @@ pub fn potential_energy(q: &[f64; DOF]) -> f64 {
         )
 }
 
+/// The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:
+/// Pinocchio's `ReferenceFrame`, with its meanings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ReferenceFrame {
+    /// The frame's own axes, at its origin (the body twist).
+    Local,
+    /// The world's axes, at the world's origin (the spatial twist: the velocity of the body
+    /// point passing through the world's origin).
+    World,
+    /// The world's axes, at the frame's origin: the linear part is the origin's velocity in
+    /// the world (what `jacobian0` gives of the tool).
+    LocalWorldAligned,
+}
+
+/// The frames with functions here, as the model file names them (`pose_F` and the others
+/// spell each as an identifier: lower case, `_` for any other character).
+#[rustfmt::skip]
+pub const FRAMES: [&str; 1] = ["tool"];
+
+/// The world → `tool` transform, homogeneous (Pinocchio's `oMf` after
+/// `updateFramePlacements`).
+///
+/// Cost: 61 multiplications, 30 additions, 12 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn pose_tool(q: &[f64; DOF]) -> [[f64; 4]; 4] {
+    let [q1, q2, q3, q4, q5, q6] = *q;
+    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
+    let x0 = c1 * c2;
+    let x1 = c1 * s2;
+    let x2 = s1 * c2;
+    let x3 = s1 * s2;
+    let x4 = fma(c3, x0, -(s3 * x1));
+    let x5 = fma(s3, x0, c3 * x1);
+    let x6 = fma(c3, x2, -(s3 * x3));
+    let x7 = fma(s3, x2, c3 * x3);
+    let x8 = fma(s2, c3, c2 * s3);
+    let x9 = fma(-s2, s3, c2 * c3);
+    let x10 = fma(c4, x4, -(s1 * s4));
+    let x11 = fma(s4, x4, s1 * c4);
+    let x12 = fma(c4, x6, c1 * s4);
+    let x13 = fma(-s4, x6, c1 * c4);
+    let x14 = c4 * x8;
+    let x15 = s4 * x8;
+    let x16 = fma(c5, x10, -(s5 * x5));
+    let x17 = fma(c5, x12, -(s5 * x7));
+    let x18 = fma(c5, x14, s5 * x9);
+    [
+        [
+            fma(c6, x16, -(s6 * x11)),
+            -fma(s6, x16, c6 * x11),
+            -fma(s5, x10, c5 * x5),
+            fma(0.4318, x0, 0.15005 * s1) + fma(0.0203, x4, -(0.4318 * x5)),
+        ],
+        [
+            fma(c6, x17, s6 * x13),
+            fma(-s6, x17, c6 * x13),
+            -fma(s5, x12, c5 * x7),
+            fma(0.4318, x2, -(0.15005 * c1)) + fma(0.0203, x6, -(0.4318 * x7)),
+        ],
+        [
+            fma(c6, x18, -(s6 * x15)),
+            -fma(s6, x18, c6 * x15),
+            fma(-s5, x14, c5 * x9),
+            fma(0.4318, s2, fma(0.0203, x8, 0.4318 * x9)),
+        ],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+/// The Jacobian of `tool`, 6 × `DOF`: `velocity_tool(q, qd, r) = J(q, r) qd` (Pinocchio's
+/// `getFrameJacobian`).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 126 multiplications, 71 additions, 12 sin/cos; `World` 69 multiplications, 38 additions, 10 sin/cos; `LocalWorldAligned` 51 multiplications, 26 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn jacobian_tool(q: &[f64; DOF], reference: ReferenceFrame) -> [[f64; DOF]; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3, q4, q5, q6] = *q;
+            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+                q6,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+            let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+            let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+            let x16 = fma(c4, x7, -(s1 * s4));
+            let x17 = fma(s4, x7, s1 * c4);
+            let x18 = fma(c4, x9, c1 * s4);
+            let x19 = fma(-s4, x9, c1 * c4);
+            let x20 = c4 * x11;
+            let x21 = s4 * x11;
+            let x22 = fma(c5, x16, -(s5 * x8));
+            let x23 = fma(s5, x16, c5 * x8);
+            let x24 = fma(c5, x18, -(s5 * x10));
+            let x25 = fma(s5, x18, c5 * x10);
+            let x26 = fma(c5, x20, s5 * x12);
+            let x27 = fma(-s5, x20, c5 * x12);
+            let x28 = fma(c6, x22, -(s6 * x17));
+            let x29 = fma(s6, x22, c6 * x17);
+            let x30 = fma(c6, x24, s6 * x19);
+            let x31 = fma(-s6, x24, c6 * x19);
+            let x32 = fma(c6, x26, -(s6 * x21));
+            let x33 = fma(s6, x26, c6 * x21);
+            let x34 = x15 - x6;
+            let x35 = c1 * x34;
+            let x36 = s1 * x34;
+            let x37 = fma(s1, x14 - x5, c1 * (x13 - x4));
+            let x38 = c1 * x15;
+            let x39 = s1 * x15;
+            let x40 = fma(s1, x14, c1 * x13);
+            let x41 = fma(s1, x28, -(c1 * x30));
+            let x42 = -fma(s1, x29, c1 * x31);
+            let x43 = fma(-s1, x23, c1 * x25);
+            [
+                [
+                    fma(-x14, x28, x13 * x30),
+                    fma(x32, x40, -fma(x28, x38, x30 * x39)),
+                    fma(x32, x37, -fma(x28, x35, x30 * x36)),
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    fma(x14, x29, x13 * x31),
+                    fma(-x33, x40, fma(x29, x38, -(x31 * x39))),
+                    fma(-x33, x37, fma(x29, x35, -(x31 * x36))),
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    fma(x14, x23, -(x13 * x25)),
+                    fma(x27, x40, fma(x23, x38, x25 * x39)),
+                    fma(x27, x37, fma(x23, x35, x25 * x36)),
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    x32,
+                    x41,
+                    x41,
+                    fma(x12, x32, -fma(x8, x28, x10 * x30)),
+                    fma(x21, x32, fma(x17, x28, -(x19 * x30))),
+                    fma(x27, x32, -fma(x23, x28, x25 * x30)),
+                ],
+                [
+                    -x33,
+                    x42,
+                    x42,
+                    fma(-x12, x33, fma(x8, x29, -(x10 * x31))),
+                    -fma(x21, x33, fma(x17, x29, x19 * x31)),
+                    fma(-x27, x33, fma(x23, x29, -(x25 * x31))),
+                ],
+                [
+                    x27,
+                    x43,
+                    x43,
+                    fma(x12, x27, fma(x8, x23, x10 * x25)),
+                    fma(x21, x27, fma(-x17, x23, x19 * x25)),
+                    fma(x27, x27, fma(x23, x23, x25 * x25)),
+                ],
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = -c1;
+            let x1 = c1 * c2;
+            let x2 = c1 * s2;
+            let x3 = s1 * c2;
+            let x4 = s1 * s2;
+            let x5 = fma(0.4318, x1, 0.15005 * s1);
+            let x6 = fma(0.4318, x3, -(0.15005 * c1));
+            let x7 = 0.4318 * s2;
+            let x8 = fma(c3, x1, -(s3 * x2));
+            let x9 = fma(s3, x1, c3 * x2);
+            let x10 = fma(c3, x3, -(s3 * x4));
+            let x11 = fma(s3, x3, c3 * x4);
+            let x12 = fma(s2, c3, c2 * s3);
+            let x13 = fma(-s2, s3, c2 * c3);
+            let x14 = x5 + fma(0.0203, x8, -(0.4318 * x9));
+            let x15 = x6 + fma(0.0203, x10, -(0.4318 * x11));
+            let x16 = x7 + fma(0.0203, x12, 0.4318 * x13);
+            let x17 = fma(s4, x8, s1 * c4);
+            let x18 = fma(-s4, x10, c1 * c4);
+            let x19 = s4 * x12;
+            let x20 = fma(s5, fma(c4, x8, -(s1 * s4)), c5 * x9);
+            let x21 = fma(s5, fma(c4, x10, c1 * s4), c5 * x11);
+            let x22 = fma(-s5, c4 * x12, c5 * x13);
+            let x23 = x16 - x7;
+            [
+                [
+                    0.0,
+                    0.0,
+                    fma(-c1, x23, c1 * x16),
+                    fma(x13, x15, x11 * x16),
+                    fma(x15, x19, x16 * x18),
+                    fma(x15, x22, x16 * x21),
+                ],
+                [
+                    0.0,
+                    0.0,
+                    fma(-s1, x23, s1 * x16),
+                    -fma(x9, x16, x13 * x14),
+                    fma(x16, x17, -(x14 * x19)),
+                    -fma(x16, x20, x14 * x22),
+                ],
+                [
+                    0.0,
+                    0.0,
+                    fma(s1, x15 - x6, c1 * (x14 - x5)) - fma(s1, x15, c1 * x14),
+                    fma(-x11, x14, x9 * x15),
+                    -fma(x14, x18, x15 * x17),
+                    fma(x15, x20, -(x14 * x21)),
+                ],
+                [0.0, s1, s1, -x9, x17, -x20],
+                [0.0, x0, x0, -x11, -x18, -x21],
+                [1.0, 0.0, 0.0, x13, x19, x22],
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = -c1;
+            let x1 = c1 * c2;
+            let x2 = c1 * s2;
+            let x3 = s1 * c2;
+            let x4 = s1 * s2;
+            let x5 = fma(0.4318, x1, 0.15005 * s1);
+            let x6 = fma(0.4318, x3, -(0.15005 * c1));
+            let x7 = 0.4318 * s2;
+            let x8 = fma(c3, x1, -(s3 * x2));
+            let x9 = fma(s3, x1, c3 * x2);
+            let x10 = fma(c3, x3, -(s3 * x4));
+            let x11 = fma(s3, x3, c3 * x4);
+            let x12 = fma(s2, c3, c2 * s3);
+            let x13 = fma(-s2, s3, c2 * c3);
+            let x14 = x5 + fma(0.0203, x8, -(0.4318 * x9));
+            let x15 = x6 + fma(0.0203, x10, -(0.4318 * x11));
+            let x16 = x7 + fma(0.0203, x12, 0.4318 * x13);
+            let x17 = x16 - x7;
+            [
+                [-x15, -(c1 * x16), -(c1 * x17), 0.0, 0.0, 0.0],
+                [x14, -(s1 * x16), -(s1 * x17), 0.0, 0.0, 0.0],
+                [
+                    0.0,
+                    fma(s1, x15, c1 * x14),
+                    fma(s1, x15 - x6, c1 * (x14 - x5)),
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    0.0,
+                    s1,
+                    s1,
+                    -x9,
+                    fma(s4, x8, s1 * c4),
+                    -fma(s5, fma(c4, x8, -(s1 * s4)), c5 * x9),
+                ],
+                [
+                    0.0,
+                    x0,
+                    x0,
+                    -x11,
+                    -fma(-s4, x10, c1 * c4),
+                    -fma(s5, fma(c4, x10, c1 * s4), c5 * x11),
+                ],
+                [1.0, 0.0, 0.0, x13, s4 * x12, fma(-s5, c4 * x12, c5 * x13)],
+            ]
+        }
+    }
+}
+
+/// The spatial velocity (twist) of `tool`, `J qd` (Pinocchio's `getFrameVelocity`).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 104 multiplications, 65 additions, 12 sin/cos; `World` 74 multiplications, 50 additions, 10 sin/cos; `LocalWorldAligned` 68 multiplications, 44 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn velocity_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3, q4, q5, q6] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+                q6,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = fma(c4, x7, -(s1 * s4));
+            let x14 = fma(s4, x7, s1 * c4);
+            let x15 = fma(c4, x9, c1 * s4);
+            let x16 = fma(-s4, x9, c1 * c4);
+            let x17 = c4 * x11;
+            let x18 = s4 * x11;
+            let x19 = fma(c5, x13, -(s5 * x8));
+            let x20 = fma(s5, x13, c5 * x8);
+            let x21 = fma(c5, x15, -(s5 * x10));
+            let x22 = fma(s5, x15, c5 * x10);
+            let x23 = fma(c5, x17, s5 * x12);
+            let x24 = fma(-s5, x17, c5 * x12);
+            let x25 = fma(c6, x19, -(s6 * x14));
+            let x26 = fma(s6, x19, c6 * x14);
+            let x27 = fma(c6, x21, s6 * x16);
+            let x28 = fma(-s6, x21, c6 * x16);
+            let x29 = fma(c6, x23, -(s6 * x18));
+            let x30 = fma(s6, x23, c6 * x18);
+            let x31 = x4 + fma(0.0203, x7, -(0.4318 * x8)) - x4;
+            let x32 = x5 + fma(0.0203, x9, -(0.4318 * x10)) - x5;
+            let x33 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
+            let x34 = s1 * qd2;
+            let x35 = c1 * qd2;
+            let x36 = fma(s1, qd3, x34);
+            let x37 = fma(c1, qd3, x35);
+            let x38 = fma(x6, x35, qd1 * x5) + fma(x33, x37, qd1 * x32);
+            let x39 = fma(qd1, x4, -(x6 * x34)) + fma(qd1, x31, -(x33 * x36));
+            let x40 = fma(x5, x34, x4 * x35) + fma(x32, x36, x31 * x37);
+            let x41 = fma(-qd6, x20, fma(qd5, x14, fma(-qd4, x8, x36)));
+            let x42 = fma(qd6, x22, fma(qd5, x16, fma(qd4, x10, x37)));
+            let x43 = fma(qd6, x24, fma(qd5, x18, fma(qd4, x12, qd1)));
+            [
+                fma(x29, x40, fma(-x25, x38, x27 * x39)),
+                fma(-x30, x40, fma(x26, x38, x28 * x39)),
+                fma(x24, x40, fma(x20, x38, -(x22 * x39))),
+                fma(x29, x43, fma(x25, x41, -(x27 * x42))),
+                -fma(x30, x43, fma(x26, x41, x28 * x42)),
+                fma(x24, x43, fma(-x20, x41, x22 * x42)),
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+            let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+            let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+            let x16 = x13 - x4;
+            let x17 = x14 - x5;
+            let x18 = x15 - x6;
+            let x19 = s1 * qd2;
+            let x20 = c1 * qd2;
+            let x21 = fma(s1, qd3, x19);
+            let x22 = fma(c1, qd3, x20);
+            let x23 = fma(
+                -qd6,
+                fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8),
+                fma(qd5, fma(s4, x7, s1 * c4), fma(-qd4, x8, x21)),
+            );
+            let x24 = fma(
+                qd6,
+                fma(s5, fma(c4, x9, c1 * s4), c5 * x10),
+                fma(qd5, fma(-s4, x9, c1 * c4), fma(qd4, x10, x22)),
+            );
+            let x25 = fma(
+                qd6,
+                fma(-s5, c4 * x11, c5 * x12),
+                fma(qd5, s4 * x11, fma(qd4, x12, qd1)),
+            );
+            [
+                fma(x14, x25, x15 * x24)
+                    - (fma(x6, x20, qd1 * x5) + fma(x18, x22, qd1 * x17)),
+                fma(qd1, x4, -(x6 * x19)) + fma(qd1, x16, -(x18 * x21))
+                    + fma(x15, x23, -(x13 * x25)),
+                fma(x5, x19, x4 * x20) + fma(x17, x21, x16 * x22)
+                    - fma(x13, x24, x14 * x23),
+                x23,
+                -x24,
+                x25,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8)) - x4;
+            let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10)) - x5;
+            let x15 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
+            let x16 = s1 * qd2;
+            let x17 = c1 * qd2;
+            let x18 = fma(s1, qd3, x16);
+            let x19 = fma(c1, qd3, x17);
+            [
+                -(fma(x6, x17, qd1 * x5) + fma(x15, x19, qd1 * x14)),
+                fma(qd1, x4, -(x6 * x16)) + fma(qd1, x13, -(x15 * x18)),
+                fma(x5, x16, x4 * x17) + fma(x14, x18, x13 * x19),
+                fma(
+                    -qd6,
+                    fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8),
+                    fma(qd5, fma(s4, x7, s1 * c4), fma(-qd4, x8, x18)),
+                ),
+                -fma(
+                    qd6,
+                    fma(s5, fma(c4, x9, c1 * s4), c5 * x10),
+                    fma(qd5, fma(-s4, x9, c1 * c4), fma(qd4, x10, x19)),
+                ),
+                fma(
+                    qd6,
+                    fma(-s5, c4 * x11, c5 * x12),
+                    fma(qd5, s4 * x11, fma(qd4, x12, qd1)),
+                ),
+            ]
+        }
+    }
+}
+
+/// The spatial acceleration of `tool`, `J qdd + J̇ qd` (Pinocchio's `getFrameAcceleration`):
+/// the rate of the twist in a fixed frame, not the origin's second derivative (for that, see
+/// `classical_acceleration_tool`).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 171 multiplications, 127 additions, 12 sin/cos; `World` 141 multiplications, 112 additions, 10 sin/cos; `LocalWorldAligned` 135 multiplications, 106 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn acceleration_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3, q4, q5, q6] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+                q6,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = fma(c4, x7, -(s1 * s4));
+            let x14 = fma(s4, x7, s1 * c4);
+            let x15 = fma(c4, x9, c1 * s4);
+            let x16 = fma(-s4, x9, c1 * c4);
+            let x17 = c4 * x11;
+            let x18 = s4 * x11;
+            let x19 = fma(c5, x13, -(s5 * x8));
+            let x20 = fma(s5, x13, c5 * x8);
+            let x21 = fma(c5, x15, -(s5 * x10));
+            let x22 = fma(s5, x15, c5 * x10);
+            let x23 = fma(c5, x17, s5 * x12);
+            let x24 = fma(-s5, x17, c5 * x12);
+            let x25 = fma(c6, x19, -(s6 * x14));
+            let x26 = fma(s6, x19, c6 * x14);
+            let x27 = fma(c6, x21, s6 * x16);
+            let x28 = fma(-s6, x21, c6 * x16);
+            let x29 = fma(c6, x23, -(s6 * x18));
+            let x30 = fma(s6, x23, c6 * x18);
+            let x31 = x4 + fma(0.0203, x7, -(0.4318 * x8)) - x4;
+            let x32 = x5 + fma(0.0203, x9, -(0.4318 * x10)) - x5;
+            let x33 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
+            let x34 = s1 * qd2;
+            let x35 = c1 * qd2;
+            let x36 = fma(s1, qdd2, qd1 * x35);
+            let x37 = fma(-c1, qdd2, qd1 * x34);
+            let x38 = fma(x6, x35, qd1 * x5);
+            let x39 = fma(qd1, x4, -(x6 * x34));
+            let x40 = fma(x5, x34, x4 * x35);
+            let x41 = s1 * qd3;
+            let x42 = c1 * qd3;
+            let x43 = qdd1 + fma(-x34, x42, x35 * x41);
+            let x44 = x34 + x41;
+            let x45 = x35 + x42;
+            let x46 = fma(s1, qdd3, fma(qd1, x42, x36));
+            let x47 = fma(-c1, qdd3, fma(qd1, x41, x37));
+            let x48 = fma(x33, x45, qd1 * x32);
+            let x49 = fma(qd1, x31, -(x33 * x44));
+            let x50 = fma(x32, x44, x31 * x45);
+            let x51 = x38 + x48;
+            let x52 = x39 + x49;
+            let x53 = x40 + x50;
+            let x54 = qd4 * x8;
+            let x55 = qd4 * x10;
+            let x56 = qd4 * x12;
+            let x57 = x44 - x54;
+            let x58 = x45 + x55;
+            let x59 = qd1 + x56;
+            let x60 = qd5 * x14;
+            let x61 = qd5 * x16;
+            let x62 = qd5 * x18;
+            let x63 = x57 + x60;
+            let x64 = x58 + x61;
+            let x65 = x59 + x62;
+            let x66 = qd6 * x20;
+            let x67 = qd6 * x22;
+            let x68 = qd6 * x24;
+            let x69 = x63 - x66;
+            let x70 = x64 + x67;
+            let x71 = x65 + x68;
+            let x72 = fma(
+                -qdd6,
+                x20,
+                fma(
+                    qdd5,
+                    x14,
+                    fma(-qdd4, x8, x46 + fma(-x45, x56, qd1 * x55))
+                        + fma(-x58, x62, x59 * x61),
+                ) + fma(-x64, x68, x65 * x67),
+            );
+            let x73 = fma(
+                -qdd6,
+                x22,
+                fma(
+                    -qdd5,
+                    x16,
+                    fma(-qdd4, x10, x47 - fma(qd1, x54, x44 * x56))
+                        + fma(x59, x60, -(x57 * x62)),
+                ) - fma(x65, x66, x63 * x68),
+            );
+            let x74 = fma(
+                qdd6,
+                x24,
+                fma(
+                    qdd5,
+                    x18,
+                    fma(qdd4, x12, x43 - fma(x44, x55, x45 * x54))
+                        + fma(-x57, x61, x58 * x60),
+                ) - fma(x63, x67, x64 * x66),
+            );
+            let x75 = fma(x6, x37, -(qdd1 * x5)) - fma(x35, x40, qd1 * x39)
+                + fma(x33, x47, -(x32 * x43)) - fma(x45, x50, qd1 * x49)
+                + fma(x53, x70, x52 * x71);
+            let x76 = fma(qdd1, x4, -(x6 * x36)) - fma(qd1, x38, x34 * x40)
+                + fma(x31, x43, -(x33 * x46)) - fma(qd1, x48, x44 * x50)
+                + fma(x51, x71, x53 * x69);
+            let x77 = fma(x44, x49, -(x45 * x48))
+                + (fma(x5, x36, -(x4 * x37)) + fma(x34, x39, -(x35 * x38))
+                    + fma(x32, x46, -(x31 * x47))) - fma(x52, x69, -(x51 * x70));
+            [
+                fma(x29, x77, fma(x25, x75, x27 * x76)),
+                fma(-x30, x77, fma(-x26, x75, x28 * x76)),
+                fma(x24, x77, -fma(x20, x75, x22 * x76)),
+                fma(x29, x74, fma(x25, x72, x27 * x73)),
+                fma(-x30, x74, fma(-x26, x72, x28 * x73)),
+                fma(x24, x74, -fma(x20, x72, x22 * x73)),
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+            let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+            let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+            let x16 = fma(s4, x7, s1 * c4);
+            let x17 = fma(-s4, x9, c1 * c4);
+            let x18 = s4 * x11;
+            let x19 = fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+            let x20 = fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+            let x21 = fma(-s5, c4 * x11, c5 * x12);
+            let x22 = x13 - x4;
+            let x23 = x14 - x5;
+            let x24 = x15 - x6;
+            let x25 = s1 * qd2;
+            let x26 = c1 * qd2;
+            let x27 = fma(s1, qdd2, qd1 * x26);
+            let x28 = fma(-c1, qdd2, qd1 * x25);
+            let x29 = fma(x6, x26, qd1 * x5);
+            let x30 = fma(qd1, x4, -(x6 * x25));
+            let x31 = fma(x5, x25, x4 * x26);
+            let x32 = s1 * qd3;
+            let x33 = c1 * qd3;
+            let x34 = qdd1 + fma(-x25, x33, x26 * x32);
+            let x35 = x25 + x32;
+            let x36 = x26 + x33;
+            let x37 = fma(s1, qdd3, fma(qd1, x33, x27));
+            let x38 = fma(-c1, qdd3, fma(qd1, x32, x28));
+            let x39 = fma(x24, x36, qd1 * x23);
+            let x40 = fma(qd1, x22, -(x24 * x35));
+            let x41 = fma(x23, x35, x22 * x36);
+            let x42 = x29 + x39;
+            let x43 = x30 + x40;
+            let x44 = x31 + x41;
+            let x45 = qd4 * x8;
+            let x46 = qd4 * x10;
+            let x47 = qd4 * x12;
+            let x48 = x35 - x45;
+            let x49 = x36 + x46;
+            let x50 = qd1 + x47;
+            let x51 = qd5 * x16;
+            let x52 = qd5 * x17;
+            let x53 = qd5 * x18;
+            let x54 = x48 + x51;
+            let x55 = x49 + x52;
+            let x56 = x50 + x53;
+            let x57 = qd6 * x19;
+            let x58 = qd6 * x20;
+            let x59 = qd6 * x21;
+            let x60 = x54 - x57;
+            let x61 = x55 + x58;
+            let x62 = x56 + x59;
+            let x63 = fma(
+                -qdd6,
+                x19,
+                fma(
+                    qdd5,
+                    x16,
+                    fma(-qdd4, x8, x37 + fma(-x36, x47, qd1 * x46))
+                        + fma(-x49, x53, x50 * x52),
+                ) + fma(-x55, x59, x56 * x58),
+            );
+            let x64 = fma(
+                -qdd6,
+                x20,
+                fma(
+                    -qdd5,
+                    x17,
+                    fma(-qdd4, x10, x38 - fma(qd1, x45, x35 * x47))
+                        + fma(x50, x51, -(x48 * x53)),
+                ) - fma(x56, x57, x54 * x59),
+            );
+            let x65 = fma(
+                qdd6,
+                x21,
+                fma(
+                    qdd5,
+                    x18,
+                    fma(qdd4, x12, x34 - fma(x35, x46, x36 * x45))
+                        + fma(-x48, x52, x49 * x51),
+                ) - fma(x54, x58, x55 * x57),
+            );
+            [
+                fma(x6, x28, -(qdd1 * x5)) - fma(x26, x31, qd1 * x30)
+                    + fma(x24, x38, -(x23 * x34)) - fma(x36, x41, qd1 * x40)
+                    + fma(x44, x61, x43 * x62) + fma(x14, x65, -(x15 * x64)),
+                fma(qdd1, x4, -(x6 * x27)) - fma(qd1, x29, x25 * x31)
+                    + fma(x22, x34, -(x24 * x37)) - fma(qd1, x39, x35 * x41)
+                    + fma(x42, x62, x44 * x60) + fma(x15, x63, -(x13 * x65)),
+                fma(x35, x40, -(x36 * x39))
+                    + (fma(x5, x27, -(x4 * x28)) + fma(x25, x30, -(x26 * x29))
+                        + fma(x23, x37, -(x22 * x38))) - fma(x43, x60, -(x42 * x61))
+                    + fma(x13, x64, -(x14 * x63)),
+                x63,
+                x64,
+                x65,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = fma(s4, x7, s1 * c4);
+            let x14 = fma(-s4, x9, c1 * c4);
+            let x15 = s4 * x11;
+            let x16 = fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+            let x17 = fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+            let x18 = fma(-s5, c4 * x11, c5 * x12);
+            let x19 = x4 + fma(0.0203, x7, -(0.4318 * x8)) - x4;
+            let x20 = x5 + fma(0.0203, x9, -(0.4318 * x10)) - x5;
+            let x21 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
+            let x22 = s1 * qd2;
+            let x23 = c1 * qd2;
+            let x24 = fma(s1, qdd2, qd1 * x23);
+            let x25 = fma(-c1, qdd2, qd1 * x22);
+            let x26 = fma(x6, x23, qd1 * x5);
+            let x27 = fma(qd1, x4, -(x6 * x22));
+            let x28 = fma(x5, x22, x4 * x23);
+            let x29 = s1 * qd3;
+            let x30 = c1 * qd3;
+            let x31 = qdd1 + fma(-x22, x30, x23 * x29);
+            let x32 = x22 + x29;
+            let x33 = x23 + x30;
+            let x34 = fma(s1, qdd3, fma(qd1, x30, x24));
+            let x35 = fma(-c1, qdd3, fma(qd1, x29, x25));
+            let x36 = fma(x21, x33, qd1 * x20);
+            let x37 = fma(qd1, x19, -(x21 * x32));
+            let x38 = fma(x20, x32, x19 * x33);
+            let x39 = x26 + x36;
+            let x40 = x27 + x37;
+            let x41 = x28 + x38;
+            let x42 = qd4 * x8;
+            let x43 = qd4 * x10;
+            let x44 = qd4 * x12;
+            let x45 = x32 - x42;
+            let x46 = x33 + x43;
+            let x47 = qd1 + x44;
+            let x48 = qd5 * x13;
+            let x49 = qd5 * x14;
+            let x50 = qd5 * x15;
+            let x51 = x45 + x48;
+            let x52 = x46 + x49;
+            let x53 = x47 + x50;
+            let x54 = qd6 * x16;
+            let x55 = qd6 * x17;
+            let x56 = qd6 * x18;
+            let x57 = x51 - x54;
+            let x58 = x52 + x55;
+            let x59 = x53 + x56;
+            [
+                fma(x6, x25, -(qdd1 * x5)) - fma(x23, x28, qd1 * x27)
+                    + fma(x21, x35, -(x20 * x31)) - fma(x33, x38, qd1 * x37)
+                    + fma(x41, x58, x40 * x59),
+                fma(qdd1, x4, -(x6 * x24)) - fma(qd1, x26, x22 * x28)
+                    + fma(x19, x31, -(x21 * x34)) - fma(qd1, x36, x32 * x38)
+                    + fma(x39, x59, x41 * x57),
+                fma(x32, x37, -(x33 * x36))
+                    + (fma(x5, x24, -(x4 * x25)) + fma(x22, x27, -(x23 * x26))
+                        + fma(x20, x34, -(x19 * x35))) - fma(x40, x57, -(x39 * x58)),
+                fma(
+                    -qdd6,
+                    x16,
+                    fma(
+                        qdd5,
+                        x13,
+                        fma(-qdd4, x8, x34 + fma(-x33, x44, qd1 * x43))
+                            + fma(-x46, x50, x47 * x49),
+                    ) + fma(-x52, x56, x53 * x55),
+                ),
+                fma(
+                    -qdd6,
+                    x17,
+                    fma(
+                        -qdd5,
+                        x14,
+                        fma(-qdd4, x10, x35 - fma(qd1, x42, x32 * x44))
+                            + fma(x47, x48, -(x45 * x50)),
+                    ) - fma(x53, x54, x51 * x56),
+                ),
+                fma(
+                    qdd6,
+                    x18,
+                    fma(
+                        qdd5,
+                        x15,
+                        fma(qdd4, x12, x31 - fma(x32, x43, x33 * x42))
+                            + fma(-x45, x49, x46 * x48),
+                    ) - fma(x51, x55, x52 * x54),
+                ),
+            ]
+        }
+    }
+}
+
+/// The classical acceleration of `tool` (Pinocchio's `getFrameClassicalAcceleration`):
+/// the spatial acceleration's linear part plus `ω × v` (in `LocalWorldAligned` the second derivative of
+/// the origin's position, `p̈`; what a point-tracking controller wants), the angular part the
+/// spatial one's.
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 165 multiplications, 115 additions, 12 sin/cos; `World` 153 multiplications, 124 additions, 10 sin/cos; `LocalWorldAligned` 129 multiplications, 94 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn classical_acceleration_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3, q4, q5, q6] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+                q6,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = fma(c4, x7, -(s1 * s4));
+            let x14 = fma(s4, x7, s1 * c4);
+            let x15 = fma(c4, x9, c1 * s4);
+            let x16 = fma(-s4, x9, c1 * c4);
+            let x17 = c4 * x11;
+            let x18 = s4 * x11;
+            let x19 = fma(c5, x13, -(s5 * x8));
+            let x20 = fma(s5, x13, c5 * x8);
+            let x21 = fma(c5, x15, -(s5 * x10));
+            let x22 = fma(s5, x15, c5 * x10);
+            let x23 = fma(c5, x17, s5 * x12);
+            let x24 = fma(-s5, x17, c5 * x12);
+            let x25 = fma(c6, x19, -(s6 * x14));
+            let x26 = fma(s6, x19, c6 * x14);
+            let x27 = fma(c6, x21, s6 * x16);
+            let x28 = fma(-s6, x21, c6 * x16);
+            let x29 = fma(c6, x23, -(s6 * x18));
+            let x30 = fma(s6, x23, c6 * x18);
+            let x31 = x4 + fma(0.0203, x7, -(0.4318 * x8)) - x4;
+            let x32 = x5 + fma(0.0203, x9, -(0.4318 * x10)) - x5;
+            let x33 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
+            let x34 = s1 * qd2;
+            let x35 = c1 * qd2;
+            let x36 = fma(s1, qdd2, qd1 * x35);
+            let x37 = fma(-c1, qdd2, qd1 * x34);
+            let x38 = fma(x6, x35, qd1 * x5);
+            let x39 = fma(qd1, x4, -(x6 * x34));
+            let x40 = fma(x5, x34, x4 * x35);
+            let x41 = s1 * qd3;
+            let x42 = c1 * qd3;
+            let x43 = qdd1 + fma(-x34, x42, x35 * x41);
+            let x44 = x34 + x41;
+            let x45 = x35 + x42;
+            let x46 = fma(s1, qdd3, fma(qd1, x42, x36));
+            let x47 = fma(-c1, qdd3, fma(qd1, x41, x37));
+            let x48 = fma(x33, x45, qd1 * x32);
+            let x49 = fma(qd1, x31, -(x33 * x44));
+            let x50 = fma(x32, x44, x31 * x45);
+            let x51 = fma(x6, x37, -(qdd1 * x5)) - fma(x35, x40, qd1 * x39)
+                + fma(x33, x47, -(x32 * x43)) - fma(x45, x50, qd1 * x49);
+            let x52 = fma(qdd1, x4, -(x6 * x36)) - fma(qd1, x38, x34 * x40)
+                + fma(x31, x43, -(x33 * x46)) - fma(qd1, x48, x44 * x50);
+            let x53 = fma(x44, x49, -(x45 * x48))
+                + (fma(x5, x36, -(x4 * x37)) + fma(x34, x39, -(x35 * x38))
+                    + fma(x32, x46, -(x31 * x47)));
+            let x54 = qd4 * x8;
+            let x55 = qd4 * x10;
+            let x56 = qd4 * x12;
+            let x57 = x44 - x54;
+            let x58 = x45 + x55;
+            let x59 = qd1 + x56;
+            let x60 = qd5 * x14;
+            let x61 = qd5 * x16;
+            let x62 = qd5 * x18;
+            let x63 = x57 + x60;
+            let x64 = x58 + x61;
+            let x65 = x59 + x62;
+            let x66 = qd6 * x20;
+            let x67 = qd6 * x22;
+            let x68 = qd6 * x24;
+            let x69 = fma(
+                -qdd6,
+                x20,
+                fma(
+                    qdd5,
+                    x14,
+                    fma(-qdd4, x8, x46 + fma(-x45, x56, qd1 * x55))
+                        + fma(-x58, x62, x59 * x61),
+                ) + fma(-x64, x68, x65 * x67),
+            );
+            let x70 = fma(
+                -qdd6,
+                x22,
+                fma(
+                    -qdd5,
+                    x16,
+                    fma(-qdd4, x10, x47 - fma(qd1, x54, x44 * x56))
+                        + fma(x59, x60, -(x57 * x62)),
+                ) - fma(x65, x66, x63 * x68),
+            );
+            let x71 = fma(
+                qdd6,
+                x24,
+                fma(
+                    qdd5,
+                    x18,
+                    fma(qdd4, x12, x43 - fma(x44, x55, x45 * x54))
+                        + fma(-x57, x61, x58 * x60),
+                ) - fma(x63, x67, x64 * x66),
+            );
+            [
+                fma(x29, x53, fma(x25, x51, x27 * x52)),
+                fma(-x30, x53, fma(-x26, x51, x28 * x52)),
+                fma(x24, x53, -fma(x20, x51, x22 * x52)),
+                fma(x29, x71, fma(x25, x69, x27 * x70)),
+                fma(-x30, x71, fma(-x26, x69, x28 * x70)),
+                fma(x24, x71, -fma(x20, x69, x22 * x70)),
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+            let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+            let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+            let x16 = fma(s4, x7, s1 * c4);
+            let x17 = fma(-s4, x9, c1 * c4);
+            let x18 = s4 * x11;
+            let x19 = fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+            let x20 = fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+            let x21 = fma(-s5, c4 * x11, c5 * x12);
+            let x22 = x13 - x4;
+            let x23 = x14 - x5;
+            let x24 = x15 - x6;
+            let x25 = s1 * qd2;
+            let x26 = c1 * qd2;
+            let x27 = fma(s1, qdd2, qd1 * x26);
+            let x28 = fma(-c1, qdd2, qd1 * x25);
+            let x29 = fma(x6, x26, qd1 * x5);
+            let x30 = fma(qd1, x4, -(x6 * x25));
+            let x31 = fma(x5, x25, x4 * x26);
+            let x32 = s1 * qd3;
+            let x33 = c1 * qd3;
+            let x34 = qdd1 + fma(-x25, x33, x26 * x32);
+            let x35 = x25 + x32;
+            let x36 = x26 + x33;
+            let x37 = fma(s1, qdd3, fma(qd1, x33, x27));
+            let x38 = fma(-c1, qdd3, fma(qd1, x32, x28));
+            let x39 = fma(x24, x36, qd1 * x23);
+            let x40 = fma(qd1, x22, -(x24 * x35));
+            let x41 = fma(x23, x35, x22 * x36);
+            let x42 = x29 + x39;
+            let x43 = x30 + x40;
+            let x44 = x31 + x41;
+            let x45 = qd4 * x8;
+            let x46 = qd4 * x10;
+            let x47 = qd4 * x12;
+            let x48 = x35 - x45;
+            let x49 = x36 + x46;
+            let x50 = qd1 + x47;
+            let x51 = qd5 * x16;
+            let x52 = qd5 * x17;
+            let x53 = qd5 * x18;
+            let x54 = x48 + x51;
+            let x55 = x49 + x52;
+            let x56 = x50 + x53;
+            let x57 = qd6 * x19;
+            let x58 = qd6 * x20;
+            let x59 = qd6 * x21;
+            let x60 = x54 - x57;
+            let x61 = x55 + x58;
+            let x62 = x56 + x59;
+            let x63 = fma(
+                -qdd6,
+                x19,
+                fma(
+                    qdd5,
+                    x16,
+                    fma(-qdd4, x8, x37 + fma(-x36, x47, qd1 * x46))
+                        + fma(-x49, x53, x50 * x52),
+                ) + fma(-x55, x59, x56 * x58),
+            );
+            let x64 = fma(
+                -qdd6,
+                x20,
+                fma(
+                    -qdd5,
+                    x17,
+                    fma(-qdd4, x10, x38 - fma(qd1, x45, x35 * x47))
+                        + fma(x50, x51, -(x48 * x53)),
+                ) - fma(x56, x57, x54 * x59),
+            );
+            let x65 = fma(
+                qdd6,
+                x21,
+                fma(
+                    qdd5,
+                    x18,
+                    fma(qdd4, x12, x34 - fma(x35, x46, x36 * x45))
+                        + fma(-x48, x52, x49 * x51),
+                ) - fma(x54, x58, x55 * x57),
+            );
+            let x66 = fma(x14, x62, x15 * x61) - x42;
+            let x67 = x43 + fma(x15, x60, -(x13 * x62));
+            let x68 = x44 - fma(x13, x61, x14 * x60);
+            [
+                fma(x6, x28, -(qdd1 * x5)) - fma(x26, x31, qd1 * x30)
+                    + fma(x24, x38, -(x23 * x34)) - fma(x36, x41, qd1 * x40)
+                    + fma(x44, x61, x43 * x62) + fma(x14, x65, -(x15 * x64))
+                    - fma(x61, x68, x62 * x67),
+                fma(qdd1, x4, -(x6 * x27)) - fma(qd1, x29, x25 * x31)
+                    + fma(x22, x34, -(x24 * x37)) - fma(qd1, x39, x35 * x41)
+                    + fma(x42, x62, x44 * x60) + fma(x15, x63, -(x13 * x65))
+                    + fma(x62, x66, -(x60 * x68)),
+                fma(x35, x40, -(x36 * x39))
+                    + (fma(x5, x27, -(x4 * x28)) + fma(x25, x30, -(x26 * x29))
+                        + fma(x23, x37, -(x22 * x38))) - fma(x43, x60, -(x42 * x61))
+                    + fma(x13, x64, -(x14 * x63)) + fma(x60, x67, x61 * x66),
+                x63,
+                x64,
+                x65,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let [qdd1, qdd2, qdd3, qdd4, qdd5, qdd6] = *qdd;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = fma(s4, x7, s1 * c4);
+            let x14 = fma(-s4, x9, c1 * c4);
+            let x15 = s4 * x11;
+            let x16 = fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+            let x17 = fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+            let x18 = fma(-s5, c4 * x11, c5 * x12);
+            let x19 = x4 + fma(0.0203, x7, -(0.4318 * x8)) - x4;
+            let x20 = x5 + fma(0.0203, x9, -(0.4318 * x10)) - x5;
+            let x21 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
+            let x22 = s1 * qd2;
+            let x23 = c1 * qd2;
+            let x24 = fma(s1, qdd2, qd1 * x23);
+            let x25 = fma(-c1, qdd2, qd1 * x22);
+            let x26 = fma(x6, x23, qd1 * x5);
+            let x27 = fma(qd1, x4, -(x6 * x22));
+            let x28 = fma(x5, x22, x4 * x23);
+            let x29 = s1 * qd3;
+            let x30 = c1 * qd3;
+            let x31 = qdd1 + fma(-x22, x30, x23 * x29);
+            let x32 = x22 + x29;
+            let x33 = x23 + x30;
+            let x34 = fma(s1, qdd3, fma(qd1, x30, x24));
+            let x35 = fma(-c1, qdd3, fma(qd1, x29, x25));
+            let x36 = fma(x21, x33, qd1 * x20);
+            let x37 = fma(qd1, x19, -(x21 * x32));
+            let x38 = fma(x20, x32, x19 * x33);
+            let x39 = qd4 * x8;
+            let x40 = qd4 * x10;
+            let x41 = qd4 * x12;
+            let x42 = x32 - x39;
+            let x43 = x33 + x40;
+            let x44 = qd1 + x41;
+            let x45 = qd5 * x13;
+            let x46 = qd5 * x14;
+            let x47 = qd5 * x15;
+            let x48 = x42 + x45;
+            let x49 = x43 + x46;
+            let x50 = x44 + x47;
+            let x51 = qd6 * x16;
+            let x52 = qd6 * x17;
+            let x53 = qd6 * x18;
+            [
+                fma(x6, x25, -(qdd1 * x5)) - fma(x23, x28, qd1 * x27)
+                    + fma(x21, x35, -(x20 * x31)) - fma(x33, x38, qd1 * x37),
+                fma(qdd1, x4, -(x6 * x24)) - fma(qd1, x26, x22 * x28)
+                    + fma(x19, x31, -(x21 * x34)) - fma(qd1, x36, x32 * x38),
+                fma(x32, x37, -(x33 * x36))
+                    + (fma(x5, x24, -(x4 * x25)) + fma(x22, x27, -(x23 * x26))
+                        + fma(x20, x34, -(x19 * x35))),
+                fma(
+                    -qdd6,
+                    x16,
+                    fma(
+                        qdd5,
+                        x13,
+                        fma(-qdd4, x8, x34 + fma(-x33, x41, qd1 * x40))
+                            + fma(-x43, x47, x44 * x46),
+                    ) + fma(-x49, x53, x50 * x52),
+                ),
+                fma(
+                    -qdd6,
+                    x17,
+                    fma(
+                        -qdd5,
+                        x14,
+                        fma(-qdd4, x10, x35 - fma(qd1, x39, x32 * x41))
+                            + fma(x44, x45, -(x42 * x47)),
+                    ) - fma(x50, x51, x48 * x53),
+                ),
+                fma(
+                    qdd6,
+                    x18,
+                    fma(
+                        qdd5,
+                        x15,
+                        fma(qdd4, x12, x31 - fma(x32, x40, x33 * x39))
+                            + fma(-x42, x46, x43 * x45),
+                    ) - fma(x48, x52, x49 * x51),
+                ),
+            ]
+        }
+    }
+}
+
+/// The drift `J̇ qd` of `tool`: `classical_acceleration_tool` at `qdd = 0`, so that the
+/// frame's classical acceleration is `J qdd + jdot_qd` (in `LocalWorldAligned` Pinocchio's
+/// `getFrameJacobianTimeVariation(…) · v`; in `Local` and `World` that is the spatial drift
+/// instead).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 150 multiplications, 99 additions, 12 sin/cos; `World` 138 multiplications, 108 additions, 10 sin/cos; `LocalWorldAligned` 114 multiplications, 78 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn jdot_qd_tool(
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3, q4, q5, q6] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+                q6,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = fma(c4, x7, -(s1 * s4));
+            let x14 = fma(s4, x7, s1 * c4);
+            let x15 = fma(c4, x9, c1 * s4);
+            let x16 = fma(-s4, x9, c1 * c4);
+            let x17 = c4 * x11;
+            let x18 = s4 * x11;
+            let x19 = fma(c5, x13, -(s5 * x8));
+            let x20 = fma(s5, x13, c5 * x8);
+            let x21 = fma(c5, x15, -(s5 * x10));
+            let x22 = fma(s5, x15, c5 * x10);
+            let x23 = fma(c5, x17, s5 * x12);
+            let x24 = fma(-s5, x17, c5 * x12);
+            let x25 = fma(c6, x19, -(s6 * x14));
+            let x26 = fma(s6, x19, c6 * x14);
+            let x27 = fma(c6, x21, s6 * x16);
+            let x28 = fma(-s6, x21, c6 * x16);
+            let x29 = fma(c6, x23, -(s6 * x18));
+            let x30 = fma(s6, x23, c6 * x18);
+            let x31 = x4 + fma(0.0203, x7, -(0.4318 * x8)) - x4;
+            let x32 = x5 + fma(0.0203, x9, -(0.4318 * x10)) - x5;
+            let x33 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
+            let x34 = s1 * qd2;
+            let x35 = c1 * qd2;
+            let x36 = qd1 * x35;
+            let x37 = qd1 * x34;
+            let x38 = fma(x6, x35, qd1 * x5);
+            let x39 = fma(qd1, x4, -(x6 * x34));
+            let x40 = fma(x5, x34, x4 * x35);
+            let x41 = s1 * qd3;
+            let x42 = c1 * qd3;
+            let x43 = fma(-x34, x42, x35 * x41);
+            let x44 = x34 + x41;
+            let x45 = x35 + x42;
+            let x46 = fma(x33, x45, qd1 * x32);
+            let x47 = fma(qd1, x31, -(x33 * x44));
+            let x48 = fma(x32, x44, x31 * x45);
+            let x49 = qd4 * x8;
+            let x50 = qd4 * x10;
+            let x51 = qd4 * x12;
+            let x52 = x44 - x49;
+            let x53 = x45 + x50;
+            let x54 = qd1 + x51;
+            let x55 = qd5 * x14;
+            let x56 = qd5 * x16;
+            let x57 = qd5 * x18;
+            let x58 = x52 + x55;
+            let x59 = x53 + x56;
+            let x60 = x54 + x57;
+            let x61 = qd6 * x20;
+            let x62 = qd6 * x22;
+            let x63 = qd6 * x24;
+            let x64 = fma(qd1, x42, x36);
+            let x65 = fma(qd1, x41, x37);
+            let x66 = fma(x6, x37, -fma(x35, x40, qd1 * x39))
+                + fma(x33, x65, -(x32 * x43)) - fma(x45, x48, qd1 * x47);
+            let x67 = fma(x31, x43, -(x33 * x64))
+                - fma(x6, x36, fma(qd1, x38, x34 * x40)) - fma(qd1, x46, x44 * x48);
+            let x68 = fma(x44, x47, -(x45 * x46))
+                + (fma(x34, x39, -(x35 * x38)) + fma(x5, x36, -(x4 * x37))
+                    + fma(x32, x64, -(x31 * x65)));
+            let x69 = fma(-x59, x63, x60 * x62)
+                + (fma(-x53, x57, x54 * x56) + (fma(-x45, x51, qd1 * x50) + x64));
+            let x70 = fma(x54, x55, -(x52 * x57)) + (x65 - fma(qd1, x49, x44 * x51))
+                - fma(x60, x61, x58 * x63);
+            let x71 = fma(-x52, x56, x53 * x55) + (x43 - fma(x44, x50, x45 * x49))
+                - fma(x58, x62, x59 * x61);
+            [
+                fma(x29, x68, fma(x25, x66, x27 * x67)),
+                fma(-x30, x68, fma(-x26, x66, x28 * x67)),
+                fma(x24, x68, -fma(x20, x66, x22 * x67)),
+                fma(x29, x71, fma(x25, x69, x27 * x70)),
+                fma(-x30, x71, fma(-x26, x69, x28 * x70)),
+                fma(x24, x71, -fma(x20, x69, x22 * x70)),
+            ]
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+            let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+            let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+            let x16 = x13 - x4;
+            let x17 = x14 - x5;
+            let x18 = x15 - x6;
+            let x19 = s1 * qd2;
+            let x20 = c1 * qd2;
+            let x21 = qd1 * x20;
+            let x22 = qd1 * x19;
+            let x23 = fma(x6, x20, qd1 * x5);
+            let x24 = fma(qd1, x4, -(x6 * x19));
+            let x25 = fma(x5, x19, x4 * x20);
+            let x26 = s1 * qd3;
+            let x27 = c1 * qd3;
+            let x28 = fma(-x19, x27, x20 * x26);
+            let x29 = x19 + x26;
+            let x30 = x20 + x27;
+            let x31 = fma(x18, x30, qd1 * x17);
+            let x32 = fma(qd1, x16, -(x18 * x29));
+            let x33 = fma(x17, x29, x16 * x30);
+            let x34 = x23 + x31;
+            let x35 = x24 + x32;
+            let x36 = x25 + x33;
+            let x37 = qd4 * x8;
+            let x38 = qd4 * x10;
+            let x39 = qd4 * x12;
+            let x40 = x29 - x37;
+            let x41 = x30 + x38;
+            let x42 = qd1 + x39;
+            let x43 = qd5 * fma(s4, x7, s1 * c4);
+            let x44 = qd5 * fma(-s4, x9, c1 * c4);
+            let x45 = qd5 * (s4 * x11);
+            let x46 = x40 + x43;
+            let x47 = x41 + x44;
+            let x48 = x42 + x45;
+            let x49 = qd6 * fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+            let x50 = qd6 * fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+            let x51 = qd6 * fma(-s5, c4 * x11, c5 * x12);
+            let x52 = x46 - x49;
+            let x53 = x47 + x50;
+            let x54 = x48 + x51;
+            let x55 = fma(qd1, x27, x21);
+            let x56 = fma(qd1, x26, x22);
+            let x57 = fma(-x47, x51, x48 * x50)
+                + (fma(-x41, x45, x42 * x44) + (fma(-x30, x39, qd1 * x38) + x55));
+            let x58 = fma(x42, x43, -(x40 * x45)) + (x56 - fma(qd1, x37, x29 * x39))
+                - fma(x48, x49, x46 * x51);
+            let x59 = fma(-x40, x44, x41 * x43) + (x28 - fma(x29, x38, x30 * x37))
+                - fma(x46, x50, x47 * x49);
+            let x60 = fma(x14, x54, x15 * x53) - x34;
+            let x61 = x35 + fma(x15, x52, -(x13 * x54));
+            let x62 = x36 - fma(x13, x53, x14 * x52);
+            [
+                fma(x6, x22, -fma(x20, x25, qd1 * x24)) + fma(x18, x56, -(x17 * x28))
+                    - fma(x30, x33, qd1 * x32) + fma(x36, x53, x35 * x54)
+                    + fma(x14, x59, -(x15 * x58)) - fma(x53, x62, x54 * x61),
+                fma(x54, x60, -(x52 * x62))
+                    + (fma(x16, x28, -(x18 * x55))
+                        - fma(x6, x21, fma(qd1, x23, x19 * x25))
+                        - fma(qd1, x31, x29 * x33) + fma(x34, x54, x36 * x52)
+                        + fma(x15, x57, -(x13 * x59))),
+                fma(x52, x61, x53 * x60)
+                    + (fma(x29, x32, -(x30 * x31))
+                        + (fma(x19, x24, -(x20 * x23)) + fma(x5, x21, -(x4 * x22))
+                            + fma(x17, x55, -(x16 * x56))) - fma(x35, x52, -(x34 * x53))
+                        + fma(x13, x58, -(x14 * x57))),
+                x57,
+                x58,
+                x59,
+            ]
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = c1 * c2;
+            let x1 = c1 * s2;
+            let x2 = s1 * c2;
+            let x3 = s1 * s2;
+            let x4 = fma(0.4318, x0, 0.15005 * s1);
+            let x5 = fma(0.4318, x2, -(0.15005 * c1));
+            let x6 = 0.4318 * s2;
+            let x7 = fma(c3, x0, -(s3 * x1));
+            let x8 = fma(s3, x0, c3 * x1);
+            let x9 = fma(c3, x2, -(s3 * x3));
+            let x10 = fma(s3, x2, c3 * x3);
+            let x11 = fma(s2, c3, c2 * s3);
+            let x12 = fma(-s2, s3, c2 * c3);
+            let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8)) - x4;
+            let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10)) - x5;
+            let x15 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
+            let x16 = s1 * qd2;
+            let x17 = c1 * qd2;
+            let x18 = qd1 * x17;
+            let x19 = qd1 * x16;
+            let x20 = fma(x6, x17, qd1 * x5);
+            let x21 = fma(qd1, x4, -(x6 * x16));
+            let x22 = fma(x5, x16, x4 * x17);
+            let x23 = s1 * qd3;
+            let x24 = c1 * qd3;
+            let x25 = fma(-x16, x24, x17 * x23);
+            let x26 = x16 + x23;
+            let x27 = x17 + x24;
+            let x28 = fma(x15, x27, qd1 * x14);
+            let x29 = fma(qd1, x13, -(x15 * x26));
+            let x30 = fma(x14, x26, x13 * x27);
+            let x31 = qd4 * x8;
+            let x32 = qd4 * x10;
+            let x33 = qd4 * x12;
+            let x34 = x26 - x31;
+            let x35 = x27 + x32;
+            let x36 = qd1 + x33;
+            let x37 = qd5 * fma(s4, x7, s1 * c4);
+            let x38 = qd5 * fma(-s4, x9, c1 * c4);
+            let x39 = qd5 * (s4 * x11);
+            let x40 = x34 + x37;
+            let x41 = x35 + x38;
+            let x42 = x36 + x39;
+            let x43 = qd6 * fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+            let x44 = qd6 * fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+            let x45 = qd6 * fma(-s5, c4 * x11, c5 * x12);
+            let x46 = fma(qd1, x24, x18);
+            let x47 = fma(qd1, x23, x19);
+            [
+                fma(x6, x19, -fma(x17, x22, qd1 * x21)) + fma(x15, x47, -(x14 * x25))
+                    - fma(x27, x30, qd1 * x29),
+                fma(x13, x25, -(x15 * x46)) - fma(x6, x18, fma(qd1, x20, x16 * x22))
+                    - fma(qd1, x28, x26 * x30),
+                fma(x26, x29, -(x27 * x28))
+                    + (fma(x16, x21, -(x17 * x20)) + fma(x5, x18, -(x4 * x19))
+                        + fma(x14, x46, -(x13 * x47))),
+                fma(-x41, x45, x42 * x44)
+                    + (fma(-x35, x39, x36 * x38) + (fma(-x27, x33, qd1 * x32) + x46)),
+                fma(x36, x37, -(x34 * x39)) + (x47 - fma(qd1, x31, x26 * x33))
+                    - fma(x42, x43, x40 * x45),
+                fma(-x34, x38, x35 * x37) + (x25 - fma(x26, x32, x27 * x31))
+                    - fma(x40, x44, x41 * x43),
+            ]
+        }
+    }
+}
+
 /// `a + b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
@@ -8963,7 +10529,7 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
 #[rustfmt::skip]
 pub mod na {
     use nalgebra::{SMatrix, SVector};
-    use super::{BASE_COUNT, Coefficients, DOF, STANDARD_COUNT};
+    use super::{BASE_COUNT, Coefficients, DOF, ReferenceFrame, STANDARD_COUNT};
 
     /// [`torque`](super::torque) with nalgebra types.
     #[inline]
@@ -9061,6 +10627,85 @@ pub mod na {
     #[must_use]
     pub fn potential_energy(q: &SVector<f64, DOF>) -> f64 {
         super::potential_energy(&(*q).into())
+    }
+
+    /// [`pose_tool`](super::pose_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn pose_tool(q: &SVector<f64, DOF>) -> SMatrix<f64, 4, 4> {
+        let r = super::pose_tool(&(*q).into());
+        SMatrix::<f64, 4, 4>::from(r).transpose()
+    }
+
+    /// [`jacobian_tool`](super::jacobian_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn jacobian_tool(
+        q: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SMatrix<f64, 6, DOF> {
+        let r = super::jacobian_tool(&(*q).into(), reference);
+        SMatrix::<f64, DOF, 6>::from(r).transpose()
+    }
+
+    /// [`velocity_tool`](super::velocity_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn velocity_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::velocity_tool(&(*q).into(), &(*qd).into(), reference);
+        SVector::from(r)
+    }
+
+    /// [`acceleration_tool`](super::acceleration_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn acceleration_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::acceleration_tool(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+            reference,
+        );
+        SVector::from(r)
+    }
+
+    /// [`classical_acceleration_tool`](super::classical_acceleration_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn classical_acceleration_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        qdd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::classical_acceleration_tool(
+            &(*q).into(),
+            &(*qd).into(),
+            &(*qdd).into(),
+            reference,
+        );
+        SVector::from(r)
+    }
+
+    /// [`jdot_qd_tool`](super::jdot_qd_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn jdot_qd_tool(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::jdot_qd_tool(&(*q).into(), &(*qd).into(), reference);
+        SVector::from(r)
     }
 
     /// [`regressor`](super::regressor) with nalgebra types.

@@ -356,6 +356,51 @@ fn torque_from_coefficients_is_the_torque() {
     }
 }
 
+/** `pose_tool`, and in each reference the frame's Jacobian, velocity, accelerations
+ and `J̇ qd`, against the reference engine's spatial motion vectors.*/
+#[test]
+#[rustfmt::skip]
+fn frame_tool_matches_the_reference() {
+    let references = [
+        ReferenceFrame::Local,
+        ReferenceFrame::World,
+        ReferenceFrame::LocalWorldAligned,
+    ];
+    for k in 0..Q.len() {
+        assert_close(
+            "pose_tool",
+            k,
+            pose_tool(&Q[k]).as_flattened(),
+            POSE_TOOL[k].as_flattened(),
+        );
+        for (r, reference) in references.into_iter().enumerate() {
+            let j = jacobian_tool(&Q[k], reference);
+            assert_close(
+                "jacobian_tool",
+                k,
+                j.as_flattened(),
+                JACOBIAN_TOOL[k][r].as_flattened(),
+            );
+            assert_close(
+                "velocity_tool",
+                k,
+                &velocity_tool(&Q[k], &QD[k], reference),
+                &MOTION_TOOL[k][r][0],
+            );
+            let a = acceleration_tool(&Q[k], &QD[k], &QDD[k], reference);
+            assert_close("acceleration_tool", k, &a, &MOTION_TOOL[k][r][1]);
+            let a = classical_acceleration_tool(&Q[k], &QD[k], &QDD[k], reference);
+            assert_close("classical_acceleration_tool", k, &a, &MOTION_TOOL[k][r][2]);
+            assert_close(
+                "jdot_qd_tool",
+                k,
+                &jdot_qd_tool(&Q[k], &QD[k], reference),
+                &MOTION_TOOL[k][r][3],
+            );
+        }
+    }
+}
+
 /// The `nalgebra` wrappers against the array functions, entry by entry.
 #[cfg(feature = "nalgebra")]
 #[rustfmt::skip]
@@ -532,6 +577,107 @@ mod nalgebra_wrappers {
             let want = puma560::potential_energy(&q);
             let got = puma560::na::potential_energy(&vector(&q));
             assert_eq!(got, want, "potential_energy, state {k}");
+        }
+    }
+
+    #[test]
+    fn pose_tool() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::pose_tool(&q);
+            let got = puma560::na::pose_tool(&vector(&q));
+            same_matrix("pose_tool", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn jacobian_tool() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let reference: ReferenceFrame = [
+                ReferenceFrame::Local,
+                ReferenceFrame::World,
+                ReferenceFrame::LocalWorldAligned,
+            ][k % 3];
+            let want = puma560::jacobian_tool(&q, reference);
+            let got = puma560::na::jacobian_tool(&vector(&q), reference);
+            same_matrix("jacobian_tool", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn velocity_tool() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let reference: ReferenceFrame = [
+                ReferenceFrame::Local,
+                ReferenceFrame::World,
+                ReferenceFrame::LocalWorldAligned,
+            ][k % 3];
+            let want = puma560::velocity_tool(&q, &qd, reference);
+            let got = puma560::na::velocity_tool(&vector(&q), &vector(&qd), reference);
+            same_vector("velocity_tool", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn acceleration_tool() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let qdd: [f64; DOF] = QDD[k];
+            let reference: ReferenceFrame = [
+                ReferenceFrame::Local,
+                ReferenceFrame::World,
+                ReferenceFrame::LocalWorldAligned,
+            ][k % 3];
+            let want = puma560::acceleration_tool(&q, &qd, &qdd, reference);
+            let got = puma560::na::acceleration_tool(
+                &vector(&q),
+                &vector(&qd),
+                &vector(&qdd),
+                reference,
+            );
+            same_vector("acceleration_tool", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn classical_acceleration_tool() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let qdd: [f64; DOF] = QDD[k];
+            let reference: ReferenceFrame = [
+                ReferenceFrame::Local,
+                ReferenceFrame::World,
+                ReferenceFrame::LocalWorldAligned,
+            ][k % 3];
+            let want = puma560::classical_acceleration_tool(&q, &qd, &qdd, reference);
+            let got = puma560::na::classical_acceleration_tool(
+                &vector(&q),
+                &vector(&qd),
+                &vector(&qdd),
+                reference,
+            );
+            same_vector("classical_acceleration_tool", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn jdot_qd_tool() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let reference: ReferenceFrame = [
+                ReferenceFrame::Local,
+                ReferenceFrame::World,
+                ReferenceFrame::LocalWorldAligned,
+            ][k % 3];
+            let want = puma560::jdot_qd_tool(&q, &qd, reference);
+            let got = puma560::na::jdot_qd_tool(&vector(&q), &vector(&qd), reference);
+            same_vector("jdot_qd_tool", k, &got, &want);
         }
     }
 

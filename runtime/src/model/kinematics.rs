@@ -10,3 +10,19 @@ pub trait Kinematics<const N: usize, const NQ: usize = N> {
     /// Forward kinematics, world → tool, as a homogeneous matrix.
     fn fkine(&self, q: &[f64; NQ]) -> [[f64; 4]; 4];
 }
+
+/// The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:
+/// Pinocchio's `ReferenceFrame`, with its meanings. The frame functions of a crate from
+/// `symdyn build` take its own copy of this enum; the derive's take this one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum ReferenceFrame {
+    /// The frame's own axes, at its origin (the body twist).
+    Local,
+    /// The world's axes, at the world's origin (the spatial twist: the velocity of the body
+    /// point passing through the world's origin).
+    World,
+    /// The world's axes, at the frame's origin: the linear part is the origin's velocity in
+    /// the world (what `jacobian0` gives of the tool).
+    #[default]
+    LocalWorldAligned,
+}

@@ -1,0 +1,193 @@
+//! The named frames' items: the enum `ReferenceFrame` (a crate's own; the derive takes the
+//! runtime's), `FRAMES`, and per frame `F` chosen (`symdyn build --frames`) `pose_F`,
+//! `jacobian_F`, `velocity_F`, `acceleration_F`, `classical_acceleration_F` and `jdot_qd_F`
+//! — Pinocchio's `updateFramePlacements`, `getFrameJacobian`, `getFrameVelocity`,
+//! `getFrameAcceleration`, `getFrameClassicalAcceleration`.
+//!
+//! Every function but the pose takes the reference by value; its body is a `match` with
+//! one arm per reference, each arm that reference's DAG printed as every function is
+//! (`symbolic/frames.rs` builds the three), so no arm pays for a change of axes at run time.
+
+use quote::quote;
+
+use super::function::{self, Dims, Extra, Inputs, Shape, Spec};
+use super::item::{Arg, Entry, Function, Ty, doc_attrs};
+use super::{Family, Item, Style};
+use crate::expr::{ExprId, count_ops};
+use crate::model::Reference;
+use crate::pipeline::Compiled;
+use crate::symbolic::FrameDags;
+
+const REFERENCE: &str = "The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:\nPinocchio's `ReferenceFrame`, with its meanings.";
+
+/// What the references mean, in every frame function's documentation.
+const REFERENCES: &str = "`reference`: `Local` — the frame's own axes at its origin (the body twist);\n`LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the\norigin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's\naxes at the world's origin (the spatial twist). Vectors are linear then angular.";
+
+/// The frame items of `c` in `style` (none without frames).
+pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
+    let d = &c.dynamics;
+    if d.frames.is_empty() {
+        return Vec::new();
+    }
+    let ids = c.robot.frame_identifiers();
+    let mut items = Vec::new();
+    if style == Style::Crate {
+        let attrs = doc_attrs(REFERENCE);
+        let variants = Reference::ALL.map(|r| {
+            let doc = doc_attrs(match r {
+                Reference::Local => "The frame's own axes, at its origin (the body twist).",
+                Reference::World => "The world's axes, at the world's origin (the spatial twist: the velocity of the body\npoint passing through the world's origin).",
+                Reference::LocalWorldAligned => "The world's axes, at the frame's origin: the linear part is the origin's velocity in\nthe world (what `jacobian0` gives of the tool).",
+            });
+            let id = super::item::ident(r.variant());
+            quote!(#doc #id)
+        });
+        items.push(Item::Other {
+            tokens: quote! {
+                #attrs
+                #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+                pub enum ReferenceFrame { #(#variants),* }
+            },
+            entry: Some(Entry {
+                name: "ReferenceFrame".into(),
+                kind: "enum",
+                doc: REFERENCE.into(),
+                family: Family::Frames,
+            }),
+        });
+    }
+    let names: Vec<&str> = d.frames.iter().map(|f| c.robot.frames[f.frame].name.as_str()).collect();
+    let count = proc_macro2::Literal::usize_unsuffixed(names.len());
+    items.push(Item::constant(
+        "FRAMES",
+        "The frames with functions here, as the model file names them (`pose_F` and the others\nspell each as an identifier: lower case, `_` for any other character).",
+        match style {
+            Style::Crate => quote!([&str; #count]),
+            Style::Derive => quote!([&'static str; #count]),
+        },
+        quote!([#(#names),*]),
+        Family::Frames,
+    ));
+    for f in &d.frames {
+        items.extend(frame(c, f, &ids[f.frame], style));
+    }
+    items
+}
+
+/// One frame's six functions.
+fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
+    let d = &c.dynamics;
+    let name = &c.robot.frames[f.frame].name;
+    let dims = Dims::of(d);
+    let flat = |m: &Vec<Vec<ExprId>>| m.iter().flatten().copied().collect::<Vec<_>>();
+    let inputs = |qd, qdd| Inputs { qd, qdd, tau: false, params: None };
+    let spec = |function: String, doc: String, inputs, roots: Vec<ExprId>, shape| Spec {
+        name: function,
+        doc,
+        inputs,
+        cost: Some(count_ops(&d.arena, &roots)),
+        roots,
+        shape,
+        extra: Extra::default(),
+        family: Family::Frames,
+    };
+    let emit = |s: &Spec| function::emit(&d.arena, s, dims, &d.angles, style);
+    let cost = |c: crate::expr::OpCount| {
+        format!("{} multiplications, {} additions, {} sin/cos", c.mul, c.add, c.trig)
+    };
+    let pose = spec(
+        format!("pose_{id}"),
+        String::new(),
+        inputs(false, false),
+        flat(&f.pose),
+        Shape::Homogeneous,
+    );
+    let pose_doc = format!(
+        "The world → `{name}` transform, homogeneous (Pinocchio's `oMf` after\n`updateFramePlacements`).\n\nCost: {}.",
+        cost(pose.cost.unwrap_or_default())
+    );
+    let mut out = vec![Item::Function(Function { doc: pose_doc, ..emit(&pose) })];
+    let classical = "the spatial acceleration's linear part plus `ω × v` (in `LocalWorldAligned` the second derivative of\nthe origin's position, `p̈`; what a point-tracking controller wants), the angular part the\nspatial one's";
+    let kinds: [(&str, String, bool, bool, [Vec<ExprId>; 3], Shape); 5] = [
+        (
+            "jacobian",
+            format!(
+                "The Jacobian of `{name}`, 6 × `DOF`: `velocity_{id}(q, qd, r) = J(q, r) qd` (Pinocchio's\n`getFrameJacobian`)."
+            ),
+            false,
+            false,
+            f.jacobian.clone().map(|m| flat(&m)),
+            Shape::Jacobian,
+        ),
+        (
+            "velocity",
+            format!(
+                "The spatial velocity (twist) of `{name}`, `J qd` (Pinocchio's `getFrameVelocity`)."
+            ),
+            true,
+            false,
+            f.velocity.clone(),
+            Shape::Flat(6),
+        ),
+        (
+            "acceleration",
+            format!(
+                "The spatial acceleration of `{name}`, `J qdd + J̇ qd` (Pinocchio's `getFrameAcceleration`):\nthe rate of the twist in a fixed frame, not the origin's second derivative (for that, see\n`classical_acceleration_{id}`)."
+            ),
+            true,
+            true,
+            f.acceleration.clone(),
+            Shape::Flat(6),
+        ),
+        (
+            "classical_acceleration",
+            format!(
+                "The classical acceleration of `{name}` (Pinocchio's `getFrameClassicalAcceleration`):\n{classical}."
+            ),
+            true,
+            true,
+            f.classical_acceleration.clone(),
+            Shape::Flat(6),
+        ),
+        (
+            "jdot_qd",
+            format!(
+                "The drift `J̇ qd` of `{name}`: `classical_acceleration_{id}` at `qdd = 0`, so that the\nframe's classical acceleration is `J qdd + jdot_qd` (in `LocalWorldAligned` Pinocchio's\n`getFrameJacobianTimeVariation(…) · v`; in `Local` and `World` that is the spatial drift\ninstead)."
+            ),
+            true,
+            false,
+            f.jdot_qd.clone(),
+            Shape::Flat(6),
+        ),
+    ];
+    for (kind, doc, qd, qdd, roots, shape) in kinds {
+        let function = format!("{kind}_{id}");
+        let arms: Vec<Function> = roots
+            .into_iter()
+            .map(|r| emit(&spec(function.clone(), String::new(), inputs(qd, qdd), r, shape)))
+            .collect();
+        let costs: Vec<String> = Reference::ALL
+            .iter()
+            .zip(&arms)
+            .map(|(r, a)| format!("`{}` {}", r.variant(), cost(a.cost.unwrap_or_default())))
+            .collect();
+        let doc = format!("{doc}\n\n{REFERENCES}\n\nCost: {}.", costs.join("; "));
+        let enum_path = Ty::Reference.tokens(style);
+        let bodies = arms.iter().zip(Reference::ALL).map(|(a, r)| {
+            let (variant, body) = (super::item::ident(r.variant()), &a.body);
+            quote!(#enum_path::#variant => { #body })
+        });
+        let mut args = arms[0].args.clone();
+        args.push(Arg::new("reference", Ty::Reference));
+        out.push(Item::Function(Function {
+            name: function,
+            doc,
+            args,
+            body: quote!(match reference { #(#bodies)* }),
+            cost: arms[Reference::LocalWorldAligned.index()].cost,
+            public: true,
+            ..arms[0].clone()
+        }));
+    }
+    out
+}
