@@ -126,7 +126,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         let Some(f) = frame else { return Ok(None) };
         match &symbolic {
             Some(s) => s.frame(f, reference, q, qd, qdd),
-            None => numeric.frame(f, reference, q, qd, qdd).map(Some),
+            None => numeric.frame(f, reference, q, qd, qdd, true).map(Some),
         }
     };
     // The derivative family is in the JSON only: the table does not compute it.

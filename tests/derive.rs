@@ -426,7 +426,7 @@ fn the_derived_frames_are_the_numeric_engines() {
                     PumaFrames::jdot_qd_tool(&q, &qd, r),
                 ),
             ] {
-                let want = engine.frame(f, reference, &q, &qd, &qdd).unwrap();
+                let want = engine.frame(f, reference, &q, &qd, &qdd, false).unwrap();
                 let what = |w: &str| format!("{} {w} {r:?}", robot.frames[f].name);
                 close(&what("pose"), pose.as_flattened(), want.pose.transpose().as_slice(), 1e-12);
                 close(

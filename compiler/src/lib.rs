@@ -63,11 +63,12 @@ pub use model::{
     Joint, JointKind, Limits, Mimic, Motor, Pose, Reference, Robot, UnknownFrame,
 };
 pub use numeric::{
-    Evaluation, Family, Forward, FrameKinematics, MassProperties, NumericEngine, StateError,
+    Evaluation, Family, Forward, FrameKinematics, MassProperties, NumericEngine,
+    OperationalInertia, StateError,
 };
 pub use package_dir::{Target, target, valid_package_name, write_crate};
 pub use pipeline::{CompileError, CompileOptions, Compiled, Dags, FAMILY};
-pub use record::{EvaluationRecord, FrameRecord};
+pub use record::{EvaluationRecord, FrameRecord, TaskRecord};
 pub use significance::{
     CullStats, MissingLimits, MonteCarlo, Peaks, RankedTerm, SignificanceReport, culled, horner,
     kept, monte_carlo, rank, report_thresholds, states, thresholds,
@@ -75,4 +76,5 @@ pub use significance::{
 pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
 pub use symbolic::{
     Elimination, FUNCTIONS, ForwardProgram, FrameDags, SymbolicDynamics, SymbolicEngine,
+    TaskInertia,
 };

@@ -86,6 +86,22 @@ pub struct FrameRecord {
     pub classical_acceleration: Vec<f64>,
     /// The classical acceleration at `q̈ = 0`.
     pub jdot_qd: Vec<f64>,
+    /// The task-space inertia of `jacobian` (NaN where the task is singular).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub operational_inertia: Option<TaskRecord>,
+}
+
+/// `Λ = (J M⁻¹ Jᵀ)⁻¹` and `J̄ = M⁻¹ Jᵀ Λ`, of the 6-D task and the 3-D linear one, by rows.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TaskRecord {
+    /// `Λ`, 6 × 6.
+    pub inertia: Vec<Vec<f64>>,
+    /// `J̄`, nv × 6.
+    pub inverse: Vec<Vec<f64>>,
+    /// `Λ` of the linear rows, 3 × 3.
+    pub linear_inertia: Vec<Vec<f64>>,
+    /// `J̄` of the linear rows, nv × 3.
+    pub linear_inverse: Vec<Vec<f64>>,
 }
 
 impl FrameRecord {
@@ -101,6 +117,12 @@ impl FrameRecord {
             acceleration: v(&k.acceleration),
             classical_acceleration: v(&k.classical_acceleration),
             jdot_qd: v(&k.jdot_qd),
+            operational_inertia: k.operational_inertia.as_ref().map(|t| TaskRecord {
+                inertia: rows(&t.inertia),
+                inverse: rows(&t.inverse),
+                linear_inertia: rows(&t.linear_inertia),
+                linear_inverse: rows(&t.linear_inverse),
+            }),
         }
     }
 }

@@ -6,7 +6,9 @@
 
 use puma560::*;
 
+// The frames' data is read by the tests written per frame (the crate's), not a template.
 #[path = "../../generated/puma560/tests/reference/data.rs"]
+#[allow(dead_code)]
 mod data;
 
 use data::*;

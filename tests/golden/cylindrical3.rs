@@ -1853,6 +1853,325 @@ pub fn jdot_qd_tool(
     }
 }
 
+/// `operational_inertia_tool` of the 3-D linear task (the Jacobian's first three rows):
+/// `Λ` 3 × 3 and `J̄` `DOF` × 3; where the task is singular (fewer than its rows of independent motion, or `M` not
+/// positive definite) `Λ`'s entries in the directions whose `L D Lᵀ` pivots are not
+/// positive are NaN (check any entry).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 119 multiplications, 77 additions, 2 sin/cos; `World` 93 multiplications, 66 additions, 2 sin/cos; `LocalWorldAligned` 87 multiplications, 60 additions, 2 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn linear_operational_inertia_tool(
+    q: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> ([[f64; 3]; 3], [[f64; 3]; DOF]) {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3] = *q;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.8616988840021007, s1, 0.5036962429566972 * c1);
+            let x3 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x4 = fma(-0.49750208263901285, s1, 0.862448301923633 * c1);
+            let x5 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x6 = fma(-0.09983341664682815, s1, 0.04972948160146045 * c1);
+            let x7 = -0.08159180800089808
+                + fma(
+                    0.1,
+                    x1,
+                    fma(q3, x1, fma(-0.061360639997006444, x0, 0.08159180800089808)),
+                );
+            let x8 = 0.22794126670535583
+                + fma(
+                    0.1,
+                    x3,
+                    fma(q3, x3, fma(-0.0931375556845194, x0, -0.22794126670535583)),
+                );
+            let x9 = -0.7981282007496513
+                + fma(
+                    0.1,
+                    x5,
+                    fma(q3, x5, fma(0.9937606691655043, x0, 0.7981282007496513)),
+                );
+            let x10 = fma(0.0931375556845194, x9, 0.9937606691655043 * x8);
+            let x11 = fma(0.9937606691655043, x7, 0.061360639997006444 * x9);
+            let x12 = fma(-0.061360639997006444, x8, 0.0931375556845194 * x7);
+            let x13 = recip(1.245 + fma(2.0, q3 * q3, -q3));
+            let x14 = fma(x6, x12, fma(x2, x10, x4 * x11));
+            let x15 = fma(
+                0.9937606691655043,
+                x12,
+                fma(0.061360639997006444, x10, -(0.0931375556845194 * x11)),
+            );
+            let x16 = fma(x5, x12, fma(-x1, x10, x3 * x11));
+            let x17 = fma(
+                0.9937606691655043,
+                x6,
+                fma(0.061360639997006444, x2, -(0.0931375556845194 * x4)),
+            );
+            let x18 = fma(
+                0.9937606691655043,
+                x5,
+                -fma(0.061360639997006444, x1, 0.0931375556845194 * x3),
+            );
+            let x19 = fma(x5, x6, fma(-x1, x2, x3 * x4));
+            let x20 = fma(x5, x5, fma(x1, x1, x3 * x3));
+            let x21 = x13 * x14;
+            let x22 = x13 * x15;
+            let x23 = x13 * x16;
+            let x24 = 0.02873563218390805 * x17;
+            let x25 = 0.02873563218390805 * x18;
+            let x26 = 0.11904761904761904 * x19;
+            let x27 = 0.11904761904761904 * x18;
+            let x28 = 0.11904761904761904 * x20;
+            let x29 = fma(x19, x27, fma(x14, x22, x24));
+            let x30 = fma(x19, x28, fma(x14, x23, x17 * x25));
+            let x31 = recip(fma(x19, x26, fma(x14, x21, x17 * x24)));
+            let x32 = x29 * x31;
+            let x33 = recip(
+                fma(-x29, x32, fma(x18, x27, fma(x15, x22, 0.02873563218390805))),
+            );
+            let x34 = x30 * x31;
+            let x35 = fma(-x30, x32, fma(x18, x28, fma(x15, x23, x25)));
+            let x36 = x33 * x35;
+            let x37 = recip(
+                fma(-x35, x36, fma(-x30, x34, fma(x20, x28, fma(x16, x23, x18 * x25)))),
+            );
+            let x38 = fma(x32, x36, -x34);
+            let x39 = fma(x37, x38 * x38, fma(x33, x32 * x32, x31));
+            let x40 = fma(x32, x33, x37 * (x36 * x38));
+            let x41 = -x40;
+            let x42 = x37 * x38;
+            let x43 = fma(x37, x36 * x36, x33);
+            let x44 = x36 * x37;
+            let x45 = -x44;
+            (
+                [[x39, x41, x42], [x41, x43, x45], [x42, x45, x37]],
+                [
+                    [
+                        fma(x23, x42, fma(x21, x39, -(x22 * x40))),
+                        fma(-x23, x44, fma(-x21, x40, x22 * x43)),
+                        fma(x23, x37, fma(x21, x42, -(x22 * x44))),
+                    ],
+                    [
+                        fma(x25, x42, fma(x24, x39, -(0.02873563218390805 * x40))),
+                        fma(-x25, x44, fma(-x24, x40, 0.02873563218390805 * x43)),
+                        fma(x25, x37, fma(x24, x42, -(0.02873563218390805 * x44))),
+                    ],
+                    [
+                        fma(x28, x42, fma(x26, x39, -(x27 * x40))),
+                        fma(-x28, x44, fma(-x26, x40, x27 * x43)),
+                        fma(x28, x37, fma(x26, x42, -(x27 * x44))),
+                    ],
+                ],
+            )
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3] = *q;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = fma(
+                0.1,
+                x1,
+                fma(q3, x1, fma(-0.061360639997006444, x0, 0.08159180800089808)),
+            );
+            let x5 = fma(
+                0.1,
+                x2,
+                fma(q3, x2, fma(-0.0931375556845194, x0, -0.22794126670535583)),
+            );
+            let x6 = fma(
+                0.1,
+                x3,
+                fma(q3, x3, fma(0.9937606691655043, x0, 0.7981282007496513)),
+            );
+            let x7 = -0.08159180800089808 + x4;
+            let x8 = 0.22794126670535583 + x5;
+            let x9 = -0.7981282007496513 + x6;
+            let x10 = recip(1.245 + fma(2.0, q3 * q3, -q3));
+            let x11 = fma(0.9937606691655043, x5, 0.0931375556845194 * x6)
+                - fma(0.0931375556845194, x9, 0.9937606691655043 * x8);
+            let x12 = fma(0.9937606691655043, x7, 0.061360639997006444 * x9)
+                - fma(0.061360639997006444, x6, 0.9937606691655043 * x4);
+            let x13 = fma(-0.061360639997006444, x8, 0.0931375556845194 * x7)
+                + fma(-0.0931375556845194, x4, 0.061360639997006444 * x5);
+            let x14 = x10 * x11;
+            let x15 = x10 * x12;
+            let x16 = x10 * x13;
+            let x17 = 0.11904761904761904 * x1;
+            let x18 = 0.11904761904761904 * x2;
+            let x19 = 0.11904761904761904 * x3;
+            let x20 = fma(x1, x18, fma(x11, x15, 0.00016422356392410738));
+            let x21 = fma(x1, x19, fma(x11, x16, -0.0017522353639036993));
+            let x22 = recip(fma(x1, x17, fma(x11, x14, 0.00010819333738052379)));
+            let x23 = x20 * x22;
+            let x24 = recip(
+                fma(-x20, x23, fma(x2, x18, fma(x12, x15, 0.00024927023789905034))),
+            );
+            let x25 = x21 * x22;
+            let x26 = fma(-x21, x23, fma(x2, x19, fma(x12, x16, -0.002659667806364581)));
+            let x27 = x24 * x26;
+            let x28 = recip(
+                fma(
+                    -x26,
+                    x27,
+                    fma(-x21, x25, fma(x3, x19, fma(x13, x16, 0.028378168608628476))),
+                ),
+            );
+            let x29 = fma(x23, x27, -x25);
+            let x30 = fma(x28, x29 * x29, fma(x24, x23 * x23, x22));
+            let x31 = fma(x23, x24, x28 * (x27 * x29));
+            let x32 = -x31;
+            let x33 = x28 * x29;
+            let x34 = fma(x28, x27 * x27, x24);
+            let x35 = x27 * x28;
+            let x36 = -x35;
+            (
+                [[x30, x32, x33], [x32, x34, x36], [x33, x36, x28]],
+                [
+                    [
+                        fma(x16, x33, fma(x14, x30, -(x15 * x31))),
+                        fma(-x16, x35, fma(-x14, x31, x15 * x34)),
+                        fma(x16, x28, fma(x14, x33, -(x15 * x35))),
+                    ],
+                    [
+                        fma(
+                            0.028556341067974264,
+                            x33,
+                            fma(-0.001763236781523174, x30, 0.0026763665426586037 * x31),
+                        ),
+                        fma(
+                            -0.028556341067974264,
+                            x35,
+                            fma(
+                                0.001763236781523174,
+                                x31,
+                                -(0.0026763665426586037 * x34),
+                            ),
+                        ),
+                        fma(
+                            0.028556341067974264,
+                            x28,
+                            fma(-0.001763236781523174, x33, 0.0026763665426586037 * x35),
+                        ),
+                    ],
+                    [
+                        fma(x19, x33, fma(x17, x30, -(x18 * x31))),
+                        fma(-x19, x35, fma(-x17, x31, x18 * x34)),
+                        fma(x19, x28, fma(x17, x33, -(x18 * x35))),
+                    ],
+                ],
+            )
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3] = *q;
+            let ([s1], [c1]) = trig::sin_cos_array([q1]);
+            let x0 = 0.2 + q2;
+            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
+            let x2 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
+            let x3 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
+            let x4 = -0.08159180800089808
+                + fma(
+                    0.1,
+                    x1,
+                    fma(q3, x1, fma(-0.061360639997006444, x0, 0.08159180800089808)),
+                );
+            let x5 = 0.22794126670535583
+                + fma(
+                    0.1,
+                    x2,
+                    fma(q3, x2, fma(-0.0931375556845194, x0, -0.22794126670535583)),
+                );
+            let x6 = -0.7981282007496513
+                + fma(
+                    0.1,
+                    x3,
+                    fma(q3, x3, fma(0.9937606691655043, x0, 0.7981282007496513)),
+                );
+            let x7 = fma(0.0931375556845194, x6, 0.9937606691655043 * x5);
+            let x8 = fma(0.9937606691655043, x4, 0.061360639997006444 * x6);
+            let x9 = fma(-0.061360639997006444, x5, 0.0931375556845194 * x4);
+            let x10 = recip(1.245 + fma(2.0, q3 * q3, -q3));
+            let x11 = 0.11904761904761904 * x1;
+            let x12 = 0.11904761904761904 * x2;
+            let x13 = 0.11904761904761904 * x3;
+            let x14 = x7 * x10;
+            let x15 = x8 * x10;
+            let x16 = x9 * x10;
+            let x17 = fma(x1, x12, fma(-x7, x15, 0.00016422356392410738));
+            let x18 = fma(x1, x13, fma(-x7, x16, -0.0017522353639036993));
+            let x19 = recip(fma(x1, x11, fma(x7, x14, 0.00010819333738052379)));
+            let x20 = x17 * x19;
+            let x21 = recip(
+                fma(-x17, x20, fma(x2, x12, fma(x8, x15, 0.00024927023789905034))),
+            );
+            let x22 = x18 * x19;
+            let x23 = fma(-x18, x20, fma(x2, x13, fma(x8, x16, -0.002659667806364581)));
+            let x24 = x21 * x23;
+            let x25 = recip(
+                fma(
+                    -x23,
+                    x24,
+                    fma(-x18, x22, fma(x3, x13, fma(x9, x16, 0.028378168608628476))),
+                ),
+            );
+            let x26 = fma(x20, x24, -x22);
+            let x27 = fma(x25, x26 * x26, fma(x21, x20 * x20, x19));
+            let x28 = fma(x20, x21, x25 * (x24 * x26));
+            let x29 = -x28;
+            let x30 = x25 * x26;
+            let x31 = fma(x25, x24 * x24, x21);
+            let x32 = x24 * x25;
+            let x33 = -x32;
+            (
+                [[x27, x29, x30], [x29, x31, x33], [x30, x33, x25]],
+                [
+                    [
+                        fma(x16, x30, -fma(x14, x27, x15 * x28)),
+                        fma(-x16, x32, fma(x14, x28, x15 * x31)),
+                        fma(x16, x25, -fma(x14, x30, x15 * x32)),
+                    ],
+                    [
+                        fma(
+                            0.028556341067974264,
+                            x30,
+                            fma(-0.001763236781523174, x27, 0.0026763665426586037 * x28),
+                        ),
+                        fma(
+                            -0.028556341067974264,
+                            x32,
+                            fma(
+                                0.001763236781523174,
+                                x28,
+                                -(0.0026763665426586037 * x31),
+                            ),
+                        ),
+                        fma(
+                            0.028556341067974264,
+                            x25,
+                            fma(-0.001763236781523174, x30, 0.0026763665426586037 * x32),
+                        ),
+                    ],
+                    [
+                        fma(x13, x30, fma(x11, x27, -(x12 * x28))),
+                        fma(-x13, x32, fma(-x11, x28, x12 * x31)),
+                        fma(x13, x25, fma(x11, x30, -(x12 * x32))),
+                    ],
+                ],
+            )
+        }
+    }
+}
+
 /// `a + b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
@@ -2772,6 +3091,20 @@ pub mod na {
     ) -> SVector<f64, 6> {
         let r = super::jdot_qd_tool(&(*q).into(), &(*qd).into(), reference);
         SVector::from(r)
+    }
+
+    /// [`linear_operational_inertia_tool`](super::linear_operational_inertia_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn linear_operational_inertia_tool(
+        q: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> (SMatrix<f64, 3, 3>, SMatrix<f64, DOF, 3>) {
+        let (r0, r1) = super::linear_operational_inertia_tool(&(*q).into(), reference);
+        (
+            SMatrix::<f64, 3, 3>::from(r0).transpose(),
+            SMatrix::<f64, 3, DOF>::from(r1).transpose(),
+        )
     }
 
     /// [`regressor`](super::regressor) with nalgebra types.

@@ -108,7 +108,22 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
     );
     let mut out = vec![Item::Function(Function { doc: pose_doc, ..emit(&pose) })];
     let classical = "the spatial acceleration's linear part plus `ω × v` (in `LocalWorldAligned` the second derivative of\nthe origin's position, `p̈`; what a point-tracking controller wants), the angular part the\nspatial one's";
-    let kinds: [(&str, String, bool, bool, [Vec<ExprId>; 3], Shape); 5] = [
+    let task = |k: usize| -> Option<[Vec<ExprId>; 3]> {
+        let per: Vec<Vec<ExprId>> = f
+            .operational_inertia
+            .iter()
+            .map(|t| {
+                let (l, b) = if k == 6 {
+                    (&t.inertia, &t.inverse)
+                } else {
+                    (&t.linear_inertia, &t.linear_inverse)
+                };
+                l.iter().chain(b).flatten().copied().collect()
+            })
+            .collect();
+        per.try_into().ok()
+    };
+    let mut kinds: Vec<(&str, String, bool, bool, [Vec<ExprId>; 3], Shape)> = vec![
         (
             "jacobian",
             format!(
@@ -127,7 +142,7 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
             true,
             false,
             f.velocity.clone(),
-            Shape::Flat(6),
+            Shape::Twist,
         ),
         (
             "acceleration",
@@ -137,7 +152,7 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
             true,
             true,
             f.acceleration.clone(),
-            Shape::Flat(6),
+            Shape::Twist,
         ),
         (
             "classical_acceleration",
@@ -147,7 +162,7 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
             true,
             true,
             f.classical_acceleration.clone(),
-            Shape::Flat(6),
+            Shape::Twist,
         ),
         (
             "jdot_qd",
@@ -157,9 +172,32 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
             true,
             false,
             f.jdot_qd.clone(),
-            Shape::Flat(6),
+            Shape::Twist,
         ),
     ];
+    let singular = "where the task is singular (fewer than its rows of independent motion, or `M` not\npositive definite) `Λ`'s entries in the directions whose `L D Lᵀ` pivots are not\npositive are NaN (check any entry).";
+    // A task of more rows than velocity coordinates is always singular: not emitted.
+    let nv = dims.nv;
+    if let Some(six) = task(6).filter(|_| nv >= 6) {
+        kinds.push((
+            "operational_inertia",
+            format!("The task-space inertia of `{name}`'s 6-D task, `Λ = (J M⁻¹ Jᵀ)⁻¹` (Khatib), and the\ndynamically consistent inverse `J̄ = M⁻¹ Jᵀ Λ` (`DOF` × 6), of `jacobian_{id}(q, reference)`;\n{singular}"),
+            false,
+            false,
+            six,
+            Shape::Task(6),
+        ));
+    }
+    if let Some(three) = task(3).filter(|_| nv >= 3) {
+        kinds.push((
+            "linear_operational_inertia",
+            format!("`operational_inertia_{id}` of the 3-D linear task (the Jacobian's first three rows):\n`Λ` 3 × 3 and `J̄` `DOF` × 3; {singular}"),
+            false,
+            false,
+            three,
+            Shape::Task(3),
+        ));
+    }
     for (kind, doc, qd, qdd, roots, shape) in kinds {
         let function = format!("{kind}_{id}");
         let arms: Vec<Function> = roots

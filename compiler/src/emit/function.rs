@@ -33,6 +33,10 @@ pub(crate) enum Shape {
     PointJacobian,
     /// `f64`.
     Scalar,
+    /// `[f64; 6]`, a twist or spatial acceleration (linear then angular).
+    Twist,
+    /// `([[f64; k]; k], [[f64; k]; DOF])`: a task's `Λ`, then `J̄` (row-major, in turn).
+    Task(usize),
 }
 
 impl Shape {
@@ -48,6 +52,8 @@ impl Shape {
             Shape::Point => (3, 1),
             Shape::PointJacobian => (3, dof),
             Shape::Scalar => (1, 1),
+            Shape::Twist => (6, 1),
+            Shape::Task(k) => (k + dof, k),
         }
     }
 
@@ -64,6 +70,11 @@ impl Shape {
             Shape::Point => Ty::Vector(Len::Fixed(3)),
             Shape::PointJacobian => Ty::Matrix { rows: Len::Fixed(3), cols: Len::Dof },
             Shape::Scalar => Ty::Scalar,
+            Shape::Twist => Ty::Vector(Len::Fixed(6)),
+            Shape::Task(k) => Ty::Tuple(vec![
+                Ty::Matrix { rows: Len::Fixed(k), cols: Len::Fixed(k) },
+                Ty::Matrix { rows: Len::Dof, cols: Len::Fixed(k) },
+            ]),
         }
     }
 }
@@ -509,13 +520,17 @@ pub(crate) fn emit(
     };
     let result = match f.shape {
         Shape::Scalar => wrapped(0, f.roots[0]),
-        Shape::Vector | Shape::Flat(_) | Shape::Point => {
+        Shape::Vector | Shape::Flat(_) | Shape::Point | Shape::Twist => {
             let items = f.roots.iter().enumerate().map(|(k, &r)| wrapped(k, r));
             quote!([#(#items),*])
         }
         Shape::Squares(k) => {
             let squares = (0..k).map(|m| matrix(m * dof * dof, dof, dof));
             quote!((#(#squares),*))
+        }
+        Shape::Task(k) => {
+            let (lambda, bar) = (matrix(0, k, k), matrix(k * k, dof, k));
+            quote!((#lambda, #bar))
         }
         shape => {
             let (rows, cols) = shape.rows_cols(dof);

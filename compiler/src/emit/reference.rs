@@ -110,8 +110,25 @@ fn frame_tests(compiled: &Compiled) -> TokenStream {
             let [pose_data, jacobian_data, motion] =
                 ["POSE", "JACOBIAN", "MOTION"].map(|k| id(format!("{k}_{up}")));
             let doc = format!(
-                " `pose_{name}`, and in each reference the frame's Jacobian, velocity, accelerations\n and `J̇ qd`, against the reference engine's spatial motion vectors."
+                " `pose_{name}`, and in each reference the frame's Jacobian, velocity, accelerations,\n `J̇ qd` and task-space inertia, against the reference engine's (spatial motion vectors,\n `Λ` by Cholesky factorisations)."
             );
+            let n = compiled.dof();
+            let tasks: Vec<TokenStream> = [("operational_inertia", "TASK", 6usize), ("linear_operational_inertia", "LINEAR_TASK", 3)]
+                .into_iter()
+                .filter(|&(_, _, k)| n >= k)
+                .map(|(function, data, _)| {
+                    let what = format!("{function}_{name}");
+                    let (function, data) = (id(what.clone()), id(format!("{data}_{up}")));
+                    quote! {
+                        let want = &#data[k][r];
+                        if !want[0].is_nan() {
+                            let (lambda, bar) = #function(&Q[k], reference);
+                            let got: Vec<f64> = lambda.as_flattened().iter().chain(bar.as_flattened()).copied().collect();
+                            assert_close(#what, k, &got, want);
+                        }
+                    }
+                })
+                .collect();
             quote! {
                 #[doc = #doc]
                 #[test]
@@ -130,6 +147,7 @@ fn frame_tests(compiled: &Compiled) -> TokenStream {
                             let a = #classical(&Q[k], &QD[k], &QDD[k], reference);
                             assert_close(#classical_s, k, &a, &#motion[k][r][2]);
                             assert_close(#jdot_qd_s, k, &#jdot_qd(&Q[k], &QD[k], reference), &#motion[k][r][3]);
+                            #(#tasks)*
                         }
                     }
                 }
@@ -267,7 +285,7 @@ fn data(
             .map(|(q, qd, qdd)| {
                 crate::model::Reference::ALL
                     .iter()
-                    .map(|&r| engine.frame(f, r, q, qd, qdd).expect("generated states fit"))
+                    .map(|&r| engine.frame(f, r, q, qd, qdd, true).expect("generated states fit"))
                     .collect()
             })
             .collect();
@@ -278,6 +296,34 @@ fn data(
             let per = at[k].iter().map(|x| rows(&x.jacobian));
             quote!([#(#per),*])
         }));
+        // Λ and J̄ of the 6-D and 3-D tasks where they are well conditioned, NaN (not
+        // compared) elsewhere.
+        let task = |x: &crate::numeric::FrameKinematics, six: bool| -> Vec<f64> {
+            let Some(t) = &x.operational_inertia else { return Vec::new() };
+            let (l, b) =
+                if six { (&t.inertia, &t.inverse) } else { (&t.linear_inertia, &t.linear_inverse) };
+            // (Finite first: nalgebra's SVD does not return on NaN.)
+            let ok = l.iter().chain(b.iter()).all(|v| v.is_finite()) && {
+                let s = crate::svd::svd(l).singular_values;
+                s.max() < 1e8 * s.min()
+            };
+            let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<f64> {
+                m.row_iter().flat_map(|r| r.iter().copied().collect::<Vec<_>>()).collect()
+            };
+            let mut v = rows(l);
+            v.extend(rows(b));
+            if ok { v } else { vec![f64::NAN; v.len()] }
+        };
+        for (label, six, dim) in [("TASK", true, 6usize), ("LINEAR_TASK", false, 3)] {
+            if n < dim {
+                continue;
+            }
+            let lit = proc_macro2::Literal::usize_unsuffixed((dim + n) * dim);
+            items.push(per_state(&format!("{label}_{up}"), quote!([[f64; #lit]; 3]), &|k| {
+                let per = at[k].iter().map(|x| array(&task(x, six)));
+                quote!([#(#per),*])
+            }));
+        }
         items.push(per_state(&format!("MOTION_{up}"), quote!([[[f64; 6]; 4]; 3]), &|k| {
             let per = at[k].iter().map(|x| {
                 let v = [x.velocity, x.acceleration, x.classical_acceleration, x.jdot_qd];

@@ -33,6 +33,35 @@ pub struct FrameKinematics {
     pub classical_acceleration: Vector6<f64>,
     /// The classical acceleration at `q̈ = 0`.
     pub jdot_qd: Vector6<f64>,
+    /// The task-space inertia of `jacobian` (`None` where not asked for).
+    pub operational_inertia: Option<OperationalInertia>,
+}
+
+/// `Λ = (J M⁻¹ Jᵀ)⁻¹` and `J̄ = M⁻¹ Jᵀ Λ` of a frame's 6-D task and of its linear 3-D one;
+/// NaN where `M` or the task is singular.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OperationalInertia {
+    /// `Λ`, 6 × 6.
+    pub inertia: DMatrix<f64>,
+    /// `J̄`, nv × 6.
+    pub inverse: DMatrix<f64>,
+    /// `Λ` of the linear rows, 3 × 3.
+    pub linear_inertia: DMatrix<f64>,
+    /// `J̄` of the linear rows, nv × 3.
+    pub linear_inverse: DMatrix<f64>,
+}
+
+/// `(Λ, J̄)` of the task `j` with `M = m`, by Cholesky factorisations (nalgebra's).
+fn task(m: &DMatrix<f64>, j: &DMatrix<f64>) -> (DMatrix<f64>, DMatrix<f64>) {
+    let nan = |r, c| DMatrix::from_element(r, c, f64::NAN);
+    let (k, n) = j.shape();
+    let Some(mc) = m.clone().cholesky() else { return (nan(k, k), nan(n, k)) };
+    let b = mc.solve(&j.transpose());
+    let a = j * &b;
+    let Some(ac) = a.cholesky() else { return (nan(k, k), nan(n, k)) };
+    let lambda = ac.inverse();
+    let bar = b * &lambda;
+    (lambda, bar)
 }
 
 /// A twist (or spatial acceleration) `(linear, angular)`.
@@ -70,7 +99,8 @@ fn six((v, w): Twist) -> Vector6<f64> {
 
 impl NumericEngine<'_> {
     /// Frame `f` (an index into [`Robot::frames`](crate::Robot::frames)) at `(q, qd, qdd)`,
-    /// in `reference`.
+    /// in `reference`; with `task`, its operational-space inertia too (from `M`, one RNE per
+    /// column).
     pub fn frame(
         &self,
         f: usize,
@@ -78,6 +108,7 @@ impl NumericEngine<'_> {
         q: &[f64],
         qd: &[f64],
         qdd: &[f64],
+        with_task: bool,
     ) -> Result<FrameKinematics, StateError> {
         self.check("q", q)?;
         self.check("qd", qd)?;
@@ -138,7 +169,14 @@ impl NumericEngine<'_> {
             jacobian.set_column(c, &six(express(local(&e, &zero).0)));
             e[c] = 0.0;
         }
+        let operational_inertia = with_task.then(|| -> Result<_, StateError> {
+            let m = self.inertia(q)?;
+            let (inertia, inverse) = task(&m, &jacobian);
+            let (linear_inertia, linear_inverse) = task(&m, &jacobian.rows(0, 3).into_owned());
+            Ok(OperationalInertia { inertia, inverse, linear_inertia, linear_inverse })
+        });
         Ok(FrameKinematics {
+            operational_inertia: operational_inertia.transpose()?,
             pose: pose.to_homogeneous(),
             jacobian,
             velocity: six(express(v)),

@@ -8,7 +8,7 @@ mod kinematics;
 mod rne;
 
 pub use family::{Family, Forward};
-pub use frames::FrameKinematics;
+pub use frames::{FrameKinematics, OperationalInertia};
 
 use nalgebra::{DMatrix, DVector, Matrix3x6, Matrix4, Vector3};
 

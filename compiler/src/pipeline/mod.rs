@@ -122,6 +122,7 @@ impl Compiled {
             &derivatives.torque_dqd,
         );
         dynamics.add_frames(robot, &frames)?;
+        dynamics.add_operational_inertia(&forward.inverse_inertia)?;
         let floating_torque = robot.floating.is_some().then(|| {
             let (torque, inertia) = (dynamics.torque.clone(), dynamics.inertia.clone());
             crate::symbolic::base::floating_torque(&mut dynamics.arena, &torque, &inertia)

@@ -6,7 +6,9 @@ use nalgebra::{DMatrix, DVector, Matrix4, Vector3, Vector6};
 use super::SymbolicDynamics;
 use crate::expr::{Tape, TapeState};
 use crate::model::{FrameSelection, JointKind, Reference, Robot};
-use crate::numeric::{Evaluation, Family, Forward, FrameKinematics, MassProperties, StateError};
+use crate::numeric::{
+    Evaluation, Family, Forward, FrameKinematics, MassProperties, OperationalInertia, StateError,
+};
 use crate::pipeline::{CompileOptions, Compiled, Dags};
 
 /// Evaluates a robot's symbolic DAGs: [`Compiled`] with [`Dags::General`], every function
@@ -76,6 +78,10 @@ impl SymbolicEngine {
                     roots.extend(f.jacobian[k].iter().flatten());
                     for v in [&f.velocity, &f.acceleration, &f.classical_acceleration, &f.jdot_qd] {
                         roots.extend(&v[k]);
+                    }
+                    let t = &f.operational_inertia[k];
+                    for m in [&t.inertia, &t.inverse, &t.linear_inertia, &t.linear_inverse] {
+                        roots.extend(m.iter().flatten());
                     }
                 }
                 (f.frame, Tape::new(&compiled.dynamics.arena, &roots))
@@ -192,9 +198,13 @@ impl SymbolicEngine {
         check(n, &[("qd", qd), ("qdd", qdd)])?;
         let Some((_, tape)) = self.frames.iter().find(|(i, _)| *i == f) else { return Ok(None) };
         let out = self.run(tape, q, qd, qdd, &[]);
-        let per = 6 * n + 24;
+        let per = 6 * n + 24 + 36 + 6 * n + 9 + 3 * n;
         let at = 16 + per * reference.index();
         let v = |k: usize| Vector6::from_column_slice(&out[at + 6 * n + 6 * k..][..6]);
+        let task = at + 6 * n + 24;
+        let m = |from: usize, r: usize, c: usize| {
+            DMatrix::from_row_slice(r, c, &out[from..from + r * c])
+        };
         Ok(Some(FrameKinematics {
             pose: Matrix4::from_row_slice(&out[..16]),
             jacobian: DMatrix::from_row_slice(6, n, &out[at..at + 6 * n]),
@@ -202,6 +212,12 @@ impl SymbolicEngine {
             acceleration: v(1),
             classical_acceleration: v(2),
             jdot_qd: v(3),
+            operational_inertia: Some(OperationalInertia {
+                inertia: m(task, 6, 6),
+                inverse: m(task + 36, n, 6),
+                linear_inertia: m(task + 36 + 6 * n, 3, 3),
+                linear_inverse: m(task + 45 + 6 * n, n, 3),
+            }),
         }))
     }
 

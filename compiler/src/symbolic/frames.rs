@@ -53,6 +53,22 @@ pub struct FrameDags {
     /// The classical acceleration at `q̈ = 0`: the drift `J̇ q̇` a task-space controller
     /// subtracts.
     pub jdot_qd: [Vec<ExprId>; 3],
+    /// The task-space inertia of the frame's Jacobian in each reference (empty until
+    /// [`SymbolicDynamics::add_operational_inertia`](super::SymbolicDynamics::add_operational_inertia)).
+    pub operational_inertia: Vec<TaskInertia>,
+}
+
+/// `Λ = (J M⁻¹ Jᵀ)⁻¹` and `J̄ = M⁻¹ Jᵀ Λ` of a frame's 6-D task and of its 3-D linear one.
+#[derive(Debug, Clone)]
+pub struct TaskInertia {
+    /// `Λ`, 6 × 6.
+    pub inertia: Vec<Vec<ExprId>>,
+    /// `J̄`, nv × 6.
+    pub inverse: Vec<Vec<ExprId>>,
+    /// `Λ` of the linear rows, 3 × 3.
+    pub linear_inertia: Vec<Vec<ExprId>>,
+    /// `J̄` of the linear rows, nv × 3.
+    pub linear_inverse: Vec<Vec<ExprId>>,
 }
 
 /// The world-axes motion of a point: `(ω, ṗ, ω̇, p̈)`.
@@ -127,6 +143,7 @@ pub(crate) fn frame(
         acceleration,
         classical_acceleration,
         jdot_qd,
+        operational_inertia: Vec::new(),
     }
 }
 

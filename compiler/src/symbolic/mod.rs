@@ -12,12 +12,13 @@ pub(crate) mod ldlt;
 mod mass;
 pub(crate) mod mimic;
 pub(crate) mod rne;
+pub(crate) mod task;
 pub(crate) mod vector;
 
 use std::time::Instant;
 
 pub use engine::SymbolicEngine;
-pub use frames::FrameDags;
+pub use frames::{FrameDags, TaskInertia};
 pub use ldlt::{Elimination, ForwardProgram};
 pub use mass::MassDistribution;
 pub(crate) use mass::kinetic_energy;
@@ -111,6 +112,28 @@ impl SymbolicDynamics {
         let world = kinematics::World::new(ar, robot, &joints);
         for &f in frames {
             self.frames.push(frames::frame(ar, robot, &joints, &world, f));
+        }
+        ar.check()
+    }
+
+    /// The task-space inertia of every frame built, from `M⁻¹` (`inverse_inertia`, nodes of
+    /// this arena).
+    pub fn add_operational_inertia(
+        &mut self,
+        inverse_inertia: &[Vec<ExprId>],
+    ) -> Result<(), NodeLimit> {
+        let ar = &mut self.arena;
+        for f in &mut self.frames {
+            f.operational_inertia = f
+                .jacobian
+                .iter()
+                .map(|j| {
+                    let (inertia, inverse) = task::operational_inertia(ar, j, inverse_inertia);
+                    let (linear_inertia, linear_inverse) =
+                        task::operational_inertia(ar, &j[..3], inverse_inertia);
+                    TaskInertia { inertia, inverse, linear_inertia, linear_inverse }
+                })
+                .collect();
         }
         ar.check()
     }

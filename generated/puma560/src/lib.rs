@@ -3001,6 +3001,4694 @@ pub fn jdot_qd_tool(
     }
 }
 
+/// The task-space inertia of `tool`'s 6-D task, `Λ = (J M⁻¹ Jᵀ)⁻¹` (Khatib), and the
+/// dynamically consistent inverse `J̄ = M⁻¹ Jᵀ Λ` (`DOF` × 6), of `jacobian_tool(q, reference)`;
+/// where the task is singular (fewer than its rows of independent motion, or `M` not
+/// positive definite) `Λ`'s entries in the directions whose `L D Lᵀ` pivots are not
+/// positive are NaN (check any entry).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 999 multiplications, 706 additions, 12 sin/cos; `World` 938 multiplications, 675 additions, 10 sin/cos; `LocalWorldAligned` 877 multiplications, 620 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn operational_inertia_tool(
+    q: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> ([[f64; 6]; 6], [[f64; 6]; DOF]) {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3, q4, q5, q6] = *q;
+            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+                q6,
+            ]);
+            let x0 = 0.0028799999999999997 * s5;
+            let x1 = 0.0028799999999999997 * c5;
+            let x2 = c4 * x0;
+            let x3 = s4 * x0;
+            let x4 = 0.0203 * x2;
+            let x5 = -x4;
+            let x6 = 0.4318 * x2;
+            let x7 = -x6;
+            let x8 = 0.4318 * x3;
+            let x9 = 0.025374999999999998 - x2;
+            let x10 = s3 * x3;
+            let x11 = c4 * x1;
+            let x12 = s4 * x1;
+            let x13 = 0.4318 * x12;
+            let x14 = 0.0203 * x12;
+            let x15 = fma(s3, x11, c3 * x0);
+            let x16 = 4e-5 * s5;
+            let x17 = 4e-5 * c5;
+            let x18 = c4 * x16;
+            let x19 = s4 * x16;
+            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
+            let x21 = c1 * c2;
+            let x22 = c1 * s2;
+            let x23 = s1 * c2;
+            let x24 = s1 * s2;
+            let x25 = fma(0.4318, x21, 0.15005 * s1);
+            let x26 = fma(0.4318, x23, -(0.15005 * c1));
+            let x27 = 0.4318 * s2;
+            let x28 = fma(c3, x21, -(s3 * x22));
+            let x29 = fma(s3, x21, c3 * x22);
+            let x30 = fma(c3, x23, -(s3 * x24));
+            let x31 = fma(s3, x23, c3 * x24);
+            let x32 = fma(s2, c3, c2 * s3);
+            let x33 = fma(-s2, s3, c2 * c3);
+            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
+            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
+            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
+            let x37 = fma(c4, x28, -(s1 * s4));
+            let x38 = fma(s4, x28, s1 * c4);
+            let x39 = fma(c4, x30, c1 * s4);
+            let x40 = fma(-s4, x30, c1 * c4);
+            let x41 = c4 * x32;
+            let x42 = s4 * x32;
+            let x43 = fma(c5, x37, -(s5 * x29));
+            let x44 = fma(s5, x37, c5 * x29);
+            let x45 = fma(c5, x39, -(s5 * x31));
+            let x46 = fma(s5, x39, c5 * x31);
+            let x47 = fma(c5, x41, s5 * x33);
+            let x48 = fma(-s5, x41, c5 * x33);
+            let x49 = fma(c6, x43, -(s6 * x38));
+            let x50 = fma(s6, x43, c6 * x38);
+            let x51 = fma(c6, x45, s6 * x40);
+            let x52 = fma(-s6, x45, c6 * x40);
+            let x53 = fma(c6, x47, -(s6 * x42));
+            let x54 = fma(s6, x47, c6 * x42);
+            let x55 = x36 - x27;
+            let x56 = c1 * x55;
+            let x57 = s1 * x55;
+            let x58 = fma(s1, x35 - x26, c1 * (x34 - x25));
+            let x59 = c1 * x36;
+            let x60 = s1 * x36;
+            let x61 = fma(s1, x35, c1 * x34);
+            let x62 = 0.00024216 * c5;
+            let x63 = fma(s5, x62, -(c5 * x16));
+            let x64 = 0.0003 + fma(c5, x62, s5 * x16);
+            let x65 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
+            let x66 = c4 * x64;
+            let x67 = 0.00064216 * s4;
+            let x68 = c4 * x63;
+            let x69 = 0.00064216 * c4;
+            let x70 = 0.0012435839999999998 * c5;
+            let x71 = 2.0 * (x5 + x70);
+            let x72 = fma(0.0203, x3, fma(s4, x66, -(c4 * x67)));
+            let x73 = fma(s4, x63, x8);
+            let x74 = -x70;
+            let x75 = x65 + (x74 + (x71 + x74));
+            let x76 = 0.8913300000000001 + x1;
+            let x77 = 0.3251198455 + (fma(c4, x66, s4 * x67) + (x4 + (x4 + x71)));
+            let x78 = -0.011273199000000001 + (x68 - fma(5.846399999999999e-5, c5, x7));
+            let x79 = -0.0047376 - x73;
+            let x80 = 0.35865007050000003 + (fma(s4, s4 * x64, c4 * x69) + x71);
+            let x81 = fma(c3, x9, -(s3 * x76));
+            let x82 = fma(s3, x9, c3 * x76);
+            let x83 = s3 * x78;
+            let x84 = fma(c3, x77, -x83);
+            let x85 = c3 * x78;
+            let x86 = fma(-s3, x75, x85);
+            let x87 = fma(c3, x72, s3 * x79);
+            let x88 = 0.4318 * x81;
+            let x89 = 0.15005 * x3;
+            let x90 = -x89;
+            let x91 = 2.0 * (x88 + x89);
+            let x92 = -x88;
+            let x93 = 0.15005 * x81;
+            let x94 = fma(-0.15005, x82, fma(-s3, x72, c3 * x79));
+            let x95 = -0.0070992 + fma(-0.4318, x82, fma(s3, x84, c3 * x86));
+            let x96 = fma(
+                s2,
+                -0.6903913435000001 - (x87 + (x8 + x93)),
+                c2 * (-0.023751 + x94),
+            );
+            let x97 = fma(-s2, x87 + x93, c2 * x94);
+            let x98 = x6 + x68;
+            let x99 = x5 + x65;
+            let x100 = fma(
+                s2,
+                fma(-0.15005, x10, fma(c3, x98, -(s3 * x99))),
+                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x98, c3 * x99)),
+            );
+            let x101 = x13 + x67;
+            let x102 = x69 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
+            let x103 = fma(
+                s2,
+                fma(0.15005, x15, fma(c3, x101, s3 * x14)),
+                c2
+                    * (fma(s3, x101, -(c3 * x14))
+                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
+            );
+            let x104 = recip(
+                3.937572254267
+                    + fma(
+                        s2,
+                        fma(
+                            c2,
+                            x95,
+                            s2
+                                * (-1.6018612020000003
+                                    + (fma(c3, x84, -(s3 * x86)) + (x92 + (x91 + x92)))),
+                        ),
+                        c2
+                            * fma(
+                                s2,
+                                x95,
+                                c2
+                                    * (fma(s3, fma(s3, x77, x85), c3 * fma(c3, x75, x83)) + x91),
+                            ),
+                    ),
+            );
+            let x105 = x96 * x104;
+            let x106 = recip(
+                fma(-x96, x105, 4.072928846999999 + (x80 + (x90 + (x90 + x91)))),
+            );
+            let x107 = x97 * x104;
+            let x108 = fma(-x97, x105, x80 + x88);
+            let x109 = x106 * x108;
+            let x110 = recip(fma(-x108, x109, fma(-x97, x107, 0.576873331938 + x80)));
+            let x111 = x100 * x104;
+            let x112 = fma(x100, x105, fma(-0.4318, x10, x73));
+            let x113 = x106 * x112;
+            let x114 = fma(x109, x112, -fma(x100, x107, x73));
+            let x115 = x110 * x114;
+            let x116 = recip(
+                fma(
+                    -x114,
+                    x115,
+                    fma(-x112, x113, fma(-x100, x111, 0.19081198100129015 + x65)),
+                ),
+            );
+            let x117 = x103 * x104;
+            let x118 = fma(-x103, x105, fma(-0.4318, x15, x102));
+            let x119 = x106 * x118;
+            let x120 = fma(-x109, x118, fma(-x103, x107, x102));
+            let x121 = x110 * x120;
+            let x122 = fma(
+                -x115,
+                x120,
+                fma(x113, x118, fma(-x103, x111, 0.0003674504679345463)),
+            );
+            let x123 = x116 * x122;
+            let x124 = recip(
+                fma(
+                    -x122,
+                    x123,
+                    fma(
+                        -x120,
+                        x121,
+                        fma(-x118, x119, fma(-x103, x117, 0.17767112176778987)),
+                    ),
+                ),
+            );
+            let x125 = x20 * x104;
+            let x126 = fma(-x20, x105, x19);
+            let x127 = x106 * x126;
+            let x128 = fma(-x109, x126, fma(-x20, x107, x19));
+            let x129 = x110 * x128;
+            let x130 = fma(
+                -x115,
+                x128,
+                fma(x113, x126, fma(-x20, x111, -0.00203573666445732 + x17)),
+            );
+            let x131 = x116 * x130;
+            let x132 = fma(
+                -x123,
+                x130,
+                fma(
+                    -x121,
+                    x128,
+                    fma(-x119, x126, fma(-x20, x117, -0.035028643273074006)),
+                ),
+            );
+            let x133 = x124 * x132;
+            let x134 = recip(
+                fma(
+                    -x132,
+                    x133,
+                    fma(
+                        -x130,
+                        x131,
+                        fma(
+                            -x128,
+                            x129,
+                            fma(-x126, x127, fma(-x20, x125, 0.19410450566800005)),
+                        ),
+                    ),
+                ),
+            );
+            let x135 = fma(x105, x109, -x107);
+            let x136 = fma(x115, x135, fma(x105, x113, x111));
+            let x137 = fma(x123, x136, fma(-x121, x135, fma(x105, x119, -x117)));
+            let x138 = fma(
+                -x133,
+                x137,
+                fma(x131, x136, fma(-x129, x135, fma(x105, x127, -x125))),
+            );
+            let x139 = fma(x109, x115, x113);
+            let x140 = fma(-x123, x139, fma(x109, x121, -x119));
+            let x141 = fma(-x133, x140, fma(-x131, x139, fma(x109, x129, -x127)));
+            let x142 = fma(x115, x123, -x121);
+            let x143 = fma(-x133, x142, fma(x115, x131, -x129));
+            let x144 = fma(x123, x133, -x131);
+            let x145 = fma(
+                x134,
+                x138 * x138,
+                fma(
+                    x124,
+                    x137 * x137,
+                    fma(
+                        x116,
+                        x136 * x136,
+                        fma(x110, x135 * x135, fma(x106, x105 * x105, x104)),
+                    ),
+                ),
+            );
+            let x146 = fma(
+                x134,
+                x138 * x141,
+                fma(
+                    x124,
+                    x137 * x140,
+                    -fma(x116, x136 * x139, fma(x105, x106, x110 * (x109 * x135))),
+                ),
+            );
+            let x147 = fma(
+                x134,
+                x138 * x143,
+                fma(x124, x137 * x142, fma(x110, x135, x116 * (x115 * x136))),
+            );
+            let x148 = fma(x134, x138 * x144, -fma(x116, x136, x124 * (x123 * x137)));
+            let x149 = fma(x124, x137, -(x134 * (x133 * x138)));
+            let x150 = x134 * x138;
+            let x151 = fma(
+                x134,
+                x141 * x141,
+                fma(
+                    x124,
+                    x140 * x140,
+                    fma(x116, x139 * x139, fma(x110, x109 * x109, x106)),
+                ),
+            );
+            let x152 = fma(
+                x134,
+                x141 * x143,
+                fma(x124, x140 * x142, -fma(x109, x110, x116 * (x115 * x139))),
+            );
+            let x153 = fma(x134, x141 * x144, fma(x116, x139, -(x124 * (x123 * x140))));
+            let x154 = fma(x124, x140, -(x134 * (x133 * x141)));
+            let x155 = x134 * x141;
+            let x156 = fma(
+                x134,
+                x143 * x143,
+                fma(x124, x142 * x142, fma(x116, x115 * x115, x110)),
+            );
+            let x157 = fma(x134, x143 * x144, -fma(x115, x116, x124 * (x123 * x142)));
+            let x158 = fma(x124, x142, -(x134 * (x133 * x143)));
+            let x159 = x134 * x143;
+            let x160 = fma(x134, x144 * x144, fma(x124, x123 * x123, x116));
+            let x161 = fma(x123, x124, x134 * (x133 * x144));
+            let x162 = x134 * x144;
+            let x163 = fma(x134, x133 * x133, x124);
+            let x164 = x133 * x134;
+            let x165 = fma(-x35, x49, x34 * x51);
+            let x166 = fma(x35, x50, x34 * x52);
+            let x167 = fma(x35, x44, -(x34 * x46));
+            let x168 = fma(x53, x61, -fma(x49, x59, x51 * x60));
+            let x169 = fma(-x54, x61, fma(x50, x59, -(x52 * x60)));
+            let x170 = fma(x48, x61, fma(x44, x59, x46 * x60));
+            let x171 = fma(s1, x49, -(c1 * x51));
+            let x172 = fma(s1, x50, c1 * x52);
+            let x173 = fma(-s1, x44, c1 * x46);
+            let x174 = fma(x53, x58, -fma(x49, x56, x51 * x57));
+            let x175 = fma(-x54, x58, fma(x50, x56, -(x52 * x57)));
+            let x176 = fma(x48, x58, fma(x44, x56, x46 * x57));
+            let x177 = fma(x33, x53, -fma(x29, x49, x31 * x51));
+            let x178 = fma(-x33, x54, fma(x29, x50, -(x31 * x52)));
+            let x179 = fma(x33, x48, fma(x29, x44, x31 * x46));
+            let x180 = fma(x42, x53, fma(x38, x49, -(x40 * x51)));
+            let x181 = fma(x42, x54, fma(x38, x50, x40 * x52));
+            let x182 = fma(x42, x48, fma(-x38, x44, x40 * x46));
+            let x183 = fma(x48, x53, -fma(x44, x49, x46 * x51));
+            let x184 = fma(-x48, x54, fma(x44, x50, -(x46 * x52)));
+            let x185 = fma(x48, x48, fma(x44, x44, x46 * x46));
+            let x186 = fma(x147, x174, fma(x145, x165, x146 * x168));
+            let x187 = fma(x147, x175, fma(x145, x166, x146 * x169));
+            let x188 = fma(x147, x176, fma(x145, x167, x146 * x170));
+            let x189 = fma(
+                x150,
+                x183,
+                fma(
+                    x149,
+                    x180,
+                    fma(x148, x177, fma(x147, x171, fma(x53, x145, x146 * x171))),
+                ),
+            );
+            let x190 = fma(
+                x150,
+                x184,
+                fma(
+                    -x149,
+                    x181,
+                    fma(x148, x178, -fma(x147, x172, fma(x54, x145, x146 * x172))),
+                ),
+            );
+            let x191 = fma(
+                x150,
+                x185,
+                fma(
+                    x149,
+                    x182,
+                    fma(x148, x179, fma(x147, x173, fma(x48, x145, x146 * x173))),
+                ),
+            );
+            let x192 = fma(x152, x174, fma(x146, x165, x151 * x168));
+            let x193 = fma(x152, x175, fma(x146, x166, x151 * x169));
+            let x194 = fma(x152, x176, fma(x146, x167, x151 * x170));
+            let x195 = x152 * x171;
+            let x196 = fma(
+                x155,
+                x183,
+                fma(x154, x180, fma(x153, x177, fma(x53, x146, x151 * x171) + x195)),
+            );
+            let x197 = x152 * x172;
+            let x198 = fma(
+                x155,
+                x184,
+                fma(-x154, x181, fma(x153, x178, -(fma(x54, x146, x151 * x172) + x197))),
+            );
+            let x199 = x152 * x173;
+            let x200 = fma(
+                x155,
+                x185,
+                fma(x154, x182, fma(x153, x179, fma(x48, x146, x151 * x173) + x199)),
+            );
+            let x201 = fma(x156, x174, fma(x147, x165, x152 * x168));
+            let x202 = fma(x156, x175, fma(x147, x166, x152 * x169));
+            let x203 = fma(x156, x176, fma(x147, x167, x152 * x170));
+            let x204 = fma(
+                x159,
+                x183,
+                fma(x158, x180, fma(x157, x177, fma(x156, x171, fma(x53, x147, x195)))),
+            );
+            let x205 = fma(
+                x159,
+                x184,
+                fma(-x158, x181, fma(x157, x178, -fma(x156, x172, fma(x54, x147, x197)))),
+            );
+            let x206 = fma(
+                x159,
+                x185,
+                fma(x158, x182, fma(x157, x179, fma(x156, x173, fma(x48, x147, x199)))),
+            );
+            let x207 = fma(x157, x174, fma(x148, x165, x153 * x168));
+            let x208 = fma(x157, x175, fma(x148, x166, x153 * x169));
+            let x209 = fma(x157, x176, fma(x148, x167, x153 * x170));
+            let x210 = fma(
+                x162,
+                x183,
+                fma(
+                    -x161,
+                    x180,
+                    fma(x160, x177, fma(x157, x171, fma(x53, x148, x153 * x171))),
+                ),
+            );
+            let x211 = fma(
+                x162,
+                x184,
+                fma(
+                    x161,
+                    x181,
+                    fma(x160, x178, -fma(x157, x172, fma(x54, x148, x153 * x172))),
+                ),
+            );
+            let x212 = fma(
+                x162,
+                x185,
+                fma(
+                    -x161,
+                    x182,
+                    fma(x160, x179, fma(x157, x173, fma(x48, x148, x153 * x173))),
+                ),
+            );
+            let x213 = fma(x158, x174, fma(x149, x165, x154 * x168));
+            let x214 = fma(x158, x175, fma(x149, x166, x154 * x169));
+            let x215 = fma(x158, x176, fma(x149, x167, x154 * x170));
+            let x216 = fma(
+                -x164,
+                x183,
+                fma(
+                    x163,
+                    x180,
+                    fma(-x161, x177, fma(x158, x171, fma(x53, x149, x154 * x171))),
+                ),
+            );
+            let x217 = fma(
+                x164,
+                x184,
+                fma(
+                    x163,
+                    x181,
+                    fma(x161, x178, fma(x158, x172, fma(x54, x149, x154 * x172))),
+                ),
+            );
+            let x218 = fma(
+                -x164,
+                x185,
+                fma(
+                    x163,
+                    x182,
+                    fma(-x161, x179, fma(x158, x173, fma(x48, x149, x154 * x173))),
+                ),
+            );
+            let x219 = fma(x159, x174, fma(x150, x165, x155 * x168));
+            let x220 = fma(x159, x175, fma(x150, x166, x155 * x169));
+            let x221 = fma(x159, x176, fma(x150, x167, x155 * x170));
+            let x222 = fma(
+                x134,
+                x183,
+                fma(
+                    -x164,
+                    x180,
+                    fma(x162, x177, fma(x159, x171, fma(x53, x150, x155 * x171))),
+                ),
+            );
+            let x223 = fma(
+                x134,
+                x184,
+                fma(
+                    x164,
+                    x181,
+                    fma(x162, x178, -fma(x159, x172, fma(x54, x150, x155 * x172))),
+                ),
+            );
+            let x224 = fma(
+                x134,
+                x185,
+                fma(
+                    -x164,
+                    x182,
+                    fma(x162, x179, fma(x159, x173, fma(x48, x150, x155 * x173))),
+                ),
+            );
+            let x225 = fma(x174, x202, fma(x165, x187, x168 * x193));
+            let x226 = fma(x174, x203, fma(x165, x188, x168 * x194));
+            let x227 = fma(x174, x204, fma(x165, x189, x168 * x196));
+            let x228 = fma(x174, x205, fma(x165, x190, x168 * x198));
+            let x229 = fma(x174, x206, fma(x165, x191, x168 * x200));
+            let x230 = recip(fma(x174, x201, fma(x165, x186, x168 * x192)));
+            let x231 = x225 * x230;
+            let x232 = recip(
+                fma(-x225, x231, fma(x175, x202, fma(x166, x187, x169 * x193))),
+            );
+            let x233 = x226 * x230;
+            let x234 = fma(-x226, x231, fma(x175, x203, fma(x166, x188, x169 * x194)));
+            let x235 = x232 * x234;
+            let x236 = recip(
+                fma(
+                    -x234,
+                    x235,
+                    fma(-x226, x233, fma(x176, x203, fma(x167, x188, x170 * x194))),
+                ),
+            );
+            let x237 = x227 * x230;
+            let x238 = fma(-x227, x231, fma(x175, x204, fma(x166, x189, x169 * x196)));
+            let x239 = x232 * x238;
+            let x240 = fma(
+                -x235,
+                x238,
+                fma(-x227, x233, fma(x176, x204, fma(x167, x189, x170 * x196))),
+            );
+            let x241 = x236 * x240;
+            let x242 = recip(
+                fma(
+                    -x240,
+                    x241,
+                    fma(
+                        -x238,
+                        x239,
+                        fma(
+                            -x227,
+                            x237,
+                            fma(
+                                x183,
+                                x222,
+                                fma(
+                                    x180,
+                                    x216,
+                                    fma(
+                                        x177,
+                                        x210,
+                                        fma(x171, x204, fma(x53, x189, x171 * x196)),
+                                    ),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x243 = x228 * x230;
+            let x244 = fma(-x228, x231, fma(x175, x205, fma(x166, x190, x169 * x198)));
+            let x245 = x232 * x244;
+            let x246 = fma(
+                -x235,
+                x244,
+                fma(-x228, x233, fma(x176, x205, fma(x167, x190, x170 * x198))),
+            );
+            let x247 = x236 * x246;
+            let x248 = fma(
+                -x241,
+                x246,
+                fma(
+                    -x239,
+                    x244,
+                    fma(
+                        -x228,
+                        x237,
+                        fma(
+                            x183,
+                            x223,
+                            fma(
+                                -x180,
+                                x217,
+                                fma(
+                                    x177,
+                                    x211,
+                                    fma(x171, x205, fma(x53, x190, x171 * x198)),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x249 = x242 * x248;
+            let x250 = recip(
+                fma(
+                    -x248,
+                    x249,
+                    fma(
+                        -x246,
+                        x247,
+                        fma(
+                            -x244,
+                            x245,
+                            fma(
+                                -x228,
+                                x243,
+                                fma(
+                                    x184,
+                                    x223,
+                                    fma(
+                                        x181,
+                                        x217,
+                                        fma(
+                                            x178,
+                                            x211,
+                                            -fma(x172, x205, fma(x54, x190, x172 * x198)),
+                                        ),
+                                    ),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x251 = x229 * x230;
+            let x252 = fma(-x229, x231, fma(x175, x206, fma(x166, x191, x169 * x200)));
+            let x253 = x232 * x252;
+            let x254 = fma(
+                -x235,
+                x252,
+                fma(-x229, x233, fma(x176, x206, fma(x167, x191, x170 * x200))),
+            );
+            let x255 = x236 * x254;
+            let x256 = fma(
+                -x241,
+                x254,
+                fma(
+                    -x239,
+                    x252,
+                    fma(
+                        -x229,
+                        x237,
+                        fma(
+                            x183,
+                            x224,
+                            fma(
+                                x180,
+                                x218,
+                                fma(
+                                    x177,
+                                    x212,
+                                    fma(x171, x206, fma(x53, x191, x171 * x200)),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x257 = x242 * x256;
+            let x258 = fma(
+                -x249,
+                x256,
+                fma(
+                    -x247,
+                    x254,
+                    fma(
+                        -x245,
+                        x252,
+                        fma(
+                            -x229,
+                            x243,
+                            fma(
+                                x184,
+                                x224,
+                                fma(
+                                    -x181,
+                                    x218,
+                                    fma(
+                                        x178,
+                                        x212,
+                                        -fma(x172, x206, fma(x54, x191, x172 * x200)),
+                                    ),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x259 = x250 * x258;
+            let x260 = recip(
+                fma(
+                    -x258,
+                    x259,
+                    fma(
+                        -x256,
+                        x257,
+                        fma(
+                            -x254,
+                            x255,
+                            fma(
+                                -x252,
+                                x253,
+                                fma(
+                                    -x229,
+                                    x251,
+                                    fma(
+                                        x185,
+                                        x224,
+                                        fma(
+                                            x182,
+                                            x218,
+                                            fma(
+                                                x179,
+                                                x212,
+                                                fma(x173, x206, fma(x48, x191, x173 * x200)),
+                                            ),
+                                        ),
+                                    ),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x261 = fma(x231, x235, -x233);
+            let x262 = fma(-x241, x261, fma(x231, x239, -x237));
+            let x263 = fma(-x249, x262, fma(-x247, x261, fma(x231, x245, -x243)));
+            let x264 = fma(
+                -x259,
+                x263,
+                fma(-x257, x262, fma(-x255, x261, fma(x231, x253, -x251))),
+            );
+            let x265 = fma(x235, x241, -x239);
+            let x266 = fma(-x249, x265, fma(x235, x247, -x245));
+            let x267 = fma(-x259, x266, fma(-x257, x265, fma(x235, x255, -x253)));
+            let x268 = fma(x241, x249, -x247);
+            let x269 = fma(-x259, x268, fma(x241, x257, -x255));
+            let x270 = fma(x249, x259, -x257);
+            let x271 = fma(
+                x260,
+                x264 * x264,
+                fma(
+                    x250,
+                    x263 * x263,
+                    fma(
+                        x242,
+                        x262 * x262,
+                        fma(x236, x261 * x261, fma(x232, x231 * x231, x230)),
+                    ),
+                ),
+            );
+            let x272 = fma(
+                x260,
+                x264 * x267,
+                fma(
+                    x250,
+                    x263 * x266,
+                    fma(x242, x262 * x265, -fma(x231, x232, x236 * (x235 * x261))),
+                ),
+            );
+            let x273 = fma(
+                x260,
+                x264 * x269,
+                fma(x250, x263 * x268, fma(x236, x261, -(x242 * (x241 * x262)))),
+            );
+            let x274 = fma(x260, x264 * x270, fma(x242, x262, -(x250 * (x249 * x263))));
+            let x275 = fma(x250, x263, -(x260 * (x259 * x264)));
+            let x276 = x260 * x264;
+            let x277 = fma(
+                x260,
+                x267 * x267,
+                fma(
+                    x250,
+                    x266 * x266,
+                    fma(x242, x265 * x265, fma(x236, x235 * x235, x232)),
+                ),
+            );
+            let x278 = fma(
+                x260,
+                x267 * x269,
+                fma(x250, x266 * x268, -fma(x235, x236, x242 * (x241 * x265))),
+            );
+            let x279 = fma(x260, x267 * x270, fma(x242, x265, -(x250 * (x249 * x266))));
+            let x280 = fma(x250, x266, -(x260 * (x259 * x267)));
+            let x281 = x260 * x267;
+            let x282 = fma(
+                x260,
+                x269 * x269,
+                fma(x250, x268 * x268, fma(x242, x241 * x241, x236)),
+            );
+            let x283 = fma(x260, x269 * x270, -fma(x241, x242, x250 * (x249 * x268)));
+            let x284 = fma(x250, x268, -(x260 * (x259 * x269)));
+            let x285 = x260 * x269;
+            let x286 = fma(x260, x270 * x270, fma(x250, x249 * x249, x242));
+            let x287 = fma(x249, x250, x260 * (x259 * x270));
+            let x288 = -x287;
+            let x289 = x260 * x270;
+            let x290 = fma(x260, x259 * x259, x250);
+            let x291 = x259 * x260;
+            let x292 = -x291;
+            (
+                [
+                    [x271, x272, x273, x274, x275, x276],
+                    [x272, x277, x278, x279, x280, x281],
+                    [x273, x278, x282, x283, x284, x285],
+                    [x274, x279, x283, x286, x288, x289],
+                    [x275, x280, x284, x288, x290, x292],
+                    [x276, x281, x285, x289, x292, x260],
+                ],
+                [
+                    [
+                        fma(
+                            x191,
+                            x276,
+                            fma(
+                                x190,
+                                x275,
+                                fma(
+                                    x189,
+                                    x274,
+                                    fma(x188, x273, fma(x186, x271, x187 * x272)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x191,
+                            x281,
+                            fma(
+                                x190,
+                                x280,
+                                fma(
+                                    x189,
+                                    x279,
+                                    fma(x188, x278, fma(x186, x272, x187 * x277)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x191,
+                            x285,
+                            fma(
+                                x190,
+                                x284,
+                                fma(
+                                    x189,
+                                    x283,
+                                    fma(x188, x282, fma(x186, x273, x187 * x278)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x191,
+                            x289,
+                            fma(
+                                -x190,
+                                x287,
+                                fma(
+                                    x189,
+                                    x286,
+                                    fma(x188, x283, fma(x186, x274, x187 * x279)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x191,
+                            x291,
+                            fma(
+                                x190,
+                                x290,
+                                fma(
+                                    -x189,
+                                    x287,
+                                    fma(x188, x284, fma(x186, x275, x187 * x280)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x191,
+                            x260,
+                            fma(
+                                -x190,
+                                x291,
+                                fma(
+                                    x189,
+                                    x289,
+                                    fma(x188, x285, fma(x186, x276, x187 * x281)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x200,
+                            x276,
+                            fma(
+                                x198,
+                                x275,
+                                fma(
+                                    x196,
+                                    x274,
+                                    fma(x194, x273, fma(x192, x271, x193 * x272)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x200,
+                            x281,
+                            fma(
+                                x198,
+                                x280,
+                                fma(
+                                    x196,
+                                    x279,
+                                    fma(x194, x278, fma(x192, x272, x193 * x277)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x200,
+                            x285,
+                            fma(
+                                x198,
+                                x284,
+                                fma(
+                                    x196,
+                                    x283,
+                                    fma(x194, x282, fma(x192, x273, x193 * x278)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x200,
+                            x289,
+                            fma(
+                                -x198,
+                                x287,
+                                fma(
+                                    x196,
+                                    x286,
+                                    fma(x194, x283, fma(x192, x274, x193 * x279)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x200,
+                            x291,
+                            fma(
+                                x198,
+                                x290,
+                                fma(
+                                    -x196,
+                                    x287,
+                                    fma(x194, x284, fma(x192, x275, x193 * x280)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x200,
+                            x260,
+                            fma(
+                                -x198,
+                                x291,
+                                fma(
+                                    x196,
+                                    x289,
+                                    fma(x194, x285, fma(x192, x276, x193 * x281)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x206,
+                            x276,
+                            fma(
+                                x205,
+                                x275,
+                                fma(
+                                    x204,
+                                    x274,
+                                    fma(x203, x273, fma(x201, x271, x202 * x272)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x206,
+                            x281,
+                            fma(
+                                x205,
+                                x280,
+                                fma(
+                                    x204,
+                                    x279,
+                                    fma(x203, x278, fma(x201, x272, x202 * x277)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x206,
+                            x285,
+                            fma(
+                                x205,
+                                x284,
+                                fma(
+                                    x204,
+                                    x283,
+                                    fma(x203, x282, fma(x201, x273, x202 * x278)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x206,
+                            x289,
+                            fma(
+                                -x205,
+                                x287,
+                                fma(
+                                    x204,
+                                    x286,
+                                    fma(x203, x283, fma(x201, x274, x202 * x279)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x206,
+                            x291,
+                            fma(
+                                x205,
+                                x290,
+                                fma(
+                                    -x204,
+                                    x287,
+                                    fma(x203, x284, fma(x201, x275, x202 * x280)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x206,
+                            x260,
+                            fma(
+                                -x205,
+                                x291,
+                                fma(
+                                    x204,
+                                    x289,
+                                    fma(x203, x285, fma(x201, x276, x202 * x281)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x212,
+                            x276,
+                            fma(
+                                x211,
+                                x275,
+                                fma(
+                                    x210,
+                                    x274,
+                                    fma(x209, x273, fma(x207, x271, x208 * x272)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x212,
+                            x281,
+                            fma(
+                                x211,
+                                x280,
+                                fma(
+                                    x210,
+                                    x279,
+                                    fma(x209, x278, fma(x207, x272, x208 * x277)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x212,
+                            x285,
+                            fma(
+                                x211,
+                                x284,
+                                fma(
+                                    x210,
+                                    x283,
+                                    fma(x209, x282, fma(x207, x273, x208 * x278)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x212,
+                            x289,
+                            fma(
+                                -x211,
+                                x287,
+                                fma(
+                                    x210,
+                                    x286,
+                                    fma(x209, x283, fma(x207, x274, x208 * x279)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x212,
+                            x291,
+                            fma(
+                                x211,
+                                x290,
+                                fma(
+                                    -x210,
+                                    x287,
+                                    fma(x209, x284, fma(x207, x275, x208 * x280)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x212,
+                            x260,
+                            fma(
+                                -x211,
+                                x291,
+                                fma(
+                                    x210,
+                                    x289,
+                                    fma(x209, x285, fma(x207, x276, x208 * x281)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x218,
+                            x276,
+                            fma(
+                                -x217,
+                                x275,
+                                fma(
+                                    x216,
+                                    x274,
+                                    fma(x215, x273, fma(x213, x271, x214 * x272)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x218,
+                            x281,
+                            fma(
+                                -x217,
+                                x280,
+                                fma(
+                                    x216,
+                                    x279,
+                                    fma(x215, x278, fma(x213, x272, x214 * x277)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x218,
+                            x285,
+                            fma(
+                                -x217,
+                                x284,
+                                fma(
+                                    x216,
+                                    x283,
+                                    fma(x215, x282, fma(x213, x273, x214 * x278)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x218,
+                            x289,
+                            fma(
+                                x217,
+                                x287,
+                                fma(
+                                    x216,
+                                    x286,
+                                    fma(x215, x283, fma(x213, x274, x214 * x279)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x218,
+                            x291,
+                            fma(
+                                -x217,
+                                x290,
+                                fma(
+                                    -x216,
+                                    x287,
+                                    fma(x215, x284, fma(x213, x275, x214 * x280)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x218,
+                            x260,
+                            fma(
+                                x217,
+                                x291,
+                                fma(
+                                    x216,
+                                    x289,
+                                    fma(x215, x285, fma(x213, x276, x214 * x281)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x224,
+                            x276,
+                            fma(
+                                x223,
+                                x275,
+                                fma(
+                                    x222,
+                                    x274,
+                                    fma(x221, x273, fma(x219, x271, x220 * x272)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x224,
+                            x281,
+                            fma(
+                                x223,
+                                x280,
+                                fma(
+                                    x222,
+                                    x279,
+                                    fma(x221, x278, fma(x219, x272, x220 * x277)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x224,
+                            x285,
+                            fma(
+                                x223,
+                                x284,
+                                fma(
+                                    x222,
+                                    x283,
+                                    fma(x221, x282, fma(x219, x273, x220 * x278)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x224,
+                            x289,
+                            fma(
+                                -x223,
+                                x287,
+                                fma(
+                                    x222,
+                                    x286,
+                                    fma(x221, x283, fma(x219, x274, x220 * x279)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x224,
+                            x291,
+                            fma(
+                                x223,
+                                x290,
+                                fma(
+                                    -x222,
+                                    x287,
+                                    fma(x221, x284, fma(x219, x275, x220 * x280)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x224,
+                            x260,
+                            fma(
+                                -x223,
+                                x291,
+                                fma(
+                                    x222,
+                                    x289,
+                                    fma(x221, x285, fma(x219, x276, x220 * x281)),
+                                ),
+                            ),
+                        ),
+                    ],
+                ],
+            )
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = 0.0028799999999999997 * s5;
+            let x1 = 0.0028799999999999997 * c5;
+            let x2 = c4 * x0;
+            let x3 = s4 * x0;
+            let x4 = 0.0203 * x2;
+            let x5 = -x4;
+            let x6 = 0.4318 * x2;
+            let x7 = -x6;
+            let x8 = 0.4318 * x3;
+            let x9 = 0.025374999999999998 - x2;
+            let x10 = s3 * x3;
+            let x11 = c4 * x1;
+            let x12 = s4 * x1;
+            let x13 = 0.4318 * x12;
+            let x14 = 0.0203 * x12;
+            let x15 = fma(s3, x11, c3 * x0);
+            let x16 = 4e-5 * s5;
+            let x17 = 4e-5 * c5;
+            let x18 = c4 * x16;
+            let x19 = s4 * x16;
+            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
+            let x21 = c1 * c2;
+            let x22 = c1 * s2;
+            let x23 = s1 * c2;
+            let x24 = s1 * s2;
+            let x25 = fma(0.4318, x21, 0.15005 * s1);
+            let x26 = fma(0.4318, x23, -(0.15005 * c1));
+            let x27 = 0.4318 * s2;
+            let x28 = fma(c3, x21, -(s3 * x22));
+            let x29 = fma(s3, x21, c3 * x22);
+            let x30 = fma(c3, x23, -(s3 * x24));
+            let x31 = fma(s3, x23, c3 * x24);
+            let x32 = fma(s2, c3, c2 * s3);
+            let x33 = fma(-s2, s3, c2 * c3);
+            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
+            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
+            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
+            let x37 = fma(s4, x28, s1 * c4);
+            let x38 = fma(-s4, x30, c1 * c4);
+            let x39 = s4 * x32;
+            let x40 = fma(s5, fma(c4, x28, -(s1 * s4)), c5 * x29);
+            let x41 = fma(s5, fma(c4, x30, c1 * s4), c5 * x31);
+            let x42 = fma(-s5, c4 * x32, c5 * x33);
+            let x43 = x36 - x27;
+            let x44 = 0.00024216 * c5;
+            let x45 = fma(s5, x44, -(c5 * x16));
+            let x46 = 0.0003 + fma(c5, x44, s5 * x16);
+            let x47 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
+            let x48 = c4 * x46;
+            let x49 = 0.00064216 * s4;
+            let x50 = c4 * x45;
+            let x51 = 0.00064216 * c4;
+            let x52 = 0.0012435839999999998 * c5;
+            let x53 = 2.0 * (x5 + x52);
+            let x54 = fma(0.0203, x3, fma(s4, x48, -(c4 * x49)));
+            let x55 = fma(s4, x45, x8);
+            let x56 = -x52;
+            let x57 = x47 + (x56 + (x53 + x56));
+            let x58 = 0.8913300000000001 + x1;
+            let x59 = 0.3251198455 + (fma(c4, x48, s4 * x49) + (x4 + (x4 + x53)));
+            let x60 = -0.011273199000000001 + (x50 - fma(5.846399999999999e-5, c5, x7));
+            let x61 = -0.0047376 - x55;
+            let x62 = 0.35865007050000003 + (fma(s4, s4 * x46, c4 * x51) + x53);
+            let x63 = fma(c3, x9, -(s3 * x58));
+            let x64 = fma(s3, x9, c3 * x58);
+            let x65 = s3 * x60;
+            let x66 = fma(c3, x59, -x65);
+            let x67 = c3 * x60;
+            let x68 = fma(-s3, x57, x67);
+            let x69 = fma(c3, x54, s3 * x61);
+            let x70 = 0.4318 * x63;
+            let x71 = 0.15005 * x3;
+            let x72 = -x71;
+            let x73 = 2.0 * (x70 + x71);
+            let x74 = -x70;
+            let x75 = 0.15005 * x63;
+            let x76 = fma(-0.15005, x64, fma(-s3, x54, c3 * x61));
+            let x77 = -0.0070992 + fma(-0.4318, x64, fma(s3, x66, c3 * x68));
+            let x78 = fma(
+                s2,
+                -0.6903913435000001 - (x69 + (x8 + x75)),
+                c2 * (-0.023751 + x76),
+            );
+            let x79 = fma(-s2, x69 + x75, c2 * x76);
+            let x80 = x6 + x50;
+            let x81 = x5 + x47;
+            let x82 = fma(
+                s2,
+                fma(-0.15005, x10, fma(c3, x80, -(s3 * x81))),
+                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x80, c3 * x81)),
+            );
+            let x83 = x13 + x49;
+            let x84 = x51 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
+            let x85 = fma(
+                s2,
+                fma(0.15005, x15, fma(c3, x83, s3 * x14)),
+                c2
+                    * (fma(s3, x83, -(c3 * x14))
+                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
+            );
+            let x86 = recip(
+                3.937572254267
+                    + fma(
+                        s2,
+                        fma(
+                            c2,
+                            x77,
+                            s2
+                                * (-1.6018612020000003
+                                    + (fma(c3, x66, -(s3 * x68)) + (x74 + (x73 + x74)))),
+                        ),
+                        c2
+                            * fma(
+                                s2,
+                                x77,
+                                c2
+                                    * (fma(s3, fma(s3, x59, x67), c3 * fma(c3, x57, x65)) + x73),
+                            ),
+                    ),
+            );
+            let x87 = x78 * x86;
+            let x88 = recip(
+                fma(-x78, x87, 4.072928846999999 + (x62 + (x72 + (x72 + x73)))),
+            );
+            let x89 = x79 * x86;
+            let x90 = fma(-x79, x87, x62 + x70);
+            let x91 = x88 * x90;
+            let x92 = recip(fma(-x90, x91, fma(-x79, x89, 0.576873331938 + x62)));
+            let x93 = x82 * x86;
+            let x94 = fma(x82, x87, fma(-0.4318, x10, x55));
+            let x95 = x88 * x94;
+            let x96 = fma(x91, x94, -fma(x82, x89, x55));
+            let x97 = x92 * x96;
+            let x98 = recip(
+                fma(-x96, x97, fma(-x94, x95, fma(-x82, x93, 0.19081198100129015 + x47))),
+            );
+            let x99 = x85 * x86;
+            let x100 = fma(-x85, x87, fma(-0.4318, x15, x84));
+            let x101 = x88 * x100;
+            let x102 = fma(-x91, x100, fma(-x85, x89, x84));
+            let x103 = x92 * x102;
+            let x104 = fma(
+                -x97,
+                x102,
+                fma(x95, x100, fma(-x85, x93, 0.0003674504679345463)),
+            );
+            let x105 = x98 * x104;
+            let x106 = recip(
+                fma(
+                    -x104,
+                    x105,
+                    fma(
+                        -x102,
+                        x103,
+                        fma(-x100, x101, fma(-x85, x99, 0.17767112176778987)),
+                    ),
+                ),
+            );
+            let x107 = x20 * x86;
+            let x108 = fma(-x20, x87, x19);
+            let x109 = x88 * x108;
+            let x110 = fma(-x91, x108, fma(-x20, x89, x19));
+            let x111 = x92 * x110;
+            let x112 = fma(
+                -x97,
+                x110,
+                fma(x95, x108, fma(-x20, x93, -0.00203573666445732 + x17)),
+            );
+            let x113 = x98 * x112;
+            let x114 = fma(
+                -x105,
+                x112,
+                fma(-x103, x110, fma(-x101, x108, fma(-x20, x99, -0.035028643273074006))),
+            );
+            let x115 = x106 * x114;
+            let x116 = recip(
+                fma(
+                    -x114,
+                    x115,
+                    fma(
+                        -x112,
+                        x113,
+                        fma(
+                            -x110,
+                            x111,
+                            fma(-x108, x109, fma(-x20, x107, 0.19410450566800005)),
+                        ),
+                    ),
+                ),
+            );
+            let x117 = fma(x87, x91, -x89);
+            let x118 = fma(x97, x117, fma(x87, x95, x93));
+            let x119 = fma(x105, x118, fma(-x103, x117, fma(x87, x101, -x99)));
+            let x120 = fma(
+                -x115,
+                x119,
+                fma(x113, x118, fma(-x111, x117, fma(x87, x109, -x107))),
+            );
+            let x121 = fma(x91, x97, x95);
+            let x122 = fma(-x105, x121, fma(x91, x103, -x101));
+            let x123 = fma(-x115, x122, fma(-x113, x121, fma(x91, x111, -x109)));
+            let x124 = fma(x97, x105, -x103);
+            let x125 = fma(-x115, x124, fma(x97, x113, -x111));
+            let x126 = fma(x105, x115, -x113);
+            let x127 = fma(
+                x116,
+                x120 * x123,
+                fma(
+                    x106,
+                    x119 * x122,
+                    -fma(x98, x118 * x121, fma(x87, x88, x92 * (x91 * x117))),
+                ),
+            );
+            let x128 = fma(
+                x116,
+                x120 * x125,
+                fma(x106, x119 * x124, fma(x92, x117, x98 * (x97 * x118))),
+            );
+            let x129 = fma(x116, x120 * x126, -fma(x98, x118, x106 * (x105 * x119)));
+            let x130 = fma(x106, x119, -(x116 * (x115 * x120)));
+            let x131 = x116 * x120;
+            let x132 = fma(
+                x116,
+                x123 * x123,
+                fma(x106, x122 * x122, fma(x98, x121 * x121, fma(x92, x91 * x91, x88))),
+            );
+            let x133 = fma(
+                x116,
+                x123 * x125,
+                fma(x106, x122 * x124, -fma(x91, x92, x98 * (x97 * x121))),
+            );
+            let x134 = fma(x116, x123 * x126, fma(x98, x121, -(x106 * (x105 * x122))));
+            let x135 = fma(x106, x122, -(x116 * (x115 * x123)));
+            let x136 = x116 * x123;
+            let x137 = fma(
+                x116,
+                x125 * x125,
+                fma(x106, x124 * x124, fma(x98, x97 * x97, x92)),
+            );
+            let x138 = fma(x116, x125 * x126, -fma(x97, x98, x106 * (x105 * x124)));
+            let x139 = fma(x106, x124, -(x116 * (x115 * x125)));
+            let x140 = x116 * x125;
+            let x141 = fma(x116, x126 * x126, fma(x106, x105 * x105, x98));
+            let x142 = fma(x105, x106, x116 * (x115 * x126));
+            let x143 = x116 * x126;
+            let x144 = fma(x116, x115 * x115, x106);
+            let x145 = x115 * x116;
+            let x146 = fma(x35, x40, -(x34 * x41));
+            let x147 = fma(-c1, x43, c1 * x36);
+            let x148 = fma(-s1, x43, s1 * x36);
+            let x149 = fma(s1, x35 - x26, c1 * (x34 - x25)) - fma(s1, x35, c1 * x34);
+            let x150 = fma(x33, x35, x31 * x36);
+            let x151 = fma(x29, x36, x33 * x34);
+            let x152 = fma(-x31, x34, x29 * x35);
+            let x153 = fma(x35, x39, x36 * x38);
+            let x154 = fma(x36, x37, -(x34 * x39));
+            let x155 = fma(x34, x38, x35 * x37);
+            let x156 = fma(x35, x42, x36 * x41);
+            let x157 = fma(x36, x40, x34 * x42);
+            let x158 = fma(x131, x156, fma(x130, x153, fma(x128, x147, x129 * x150)));
+            let x159 = fma(
+                -x131,
+                x157,
+                fma(x130, x154, fma(x128, x148, -(x129 * x151))),
+            );
+            let x160 = fma(x131, x146, fma(-x130, x155, fma(x128, x149, x129 * x152)));
+            let x161 = fma(
+                -x40,
+                x131,
+                fma(x37, x130, fma(-x29, x129, fma(s1, x127, s1 * x128))),
+            );
+            let x162 = fma(
+                x41,
+                x131,
+                fma(x38, x130, fma(x31, x129, fma(c1, x127, c1 * x128))),
+            );
+            let x163 = fma(
+                x42,
+                x131,
+                fma(
+                    x39,
+                    x130,
+                    fma(
+                        x33,
+                        x129,
+                        fma(
+                            x116,
+                            x120 * x120,
+                            fma(
+                                x106,
+                                x119 * x119,
+                                fma(
+                                    x98,
+                                    x118 * x118,
+                                    fma(x92, x117 * x117, fma(x88, x87 * x87, x86)),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x164 = fma(x136, x156, fma(x135, x153, fma(x133, x147, x134 * x150)));
+            let x165 = fma(
+                -x136,
+                x157,
+                fma(x135, x154, fma(x133, x148, -(x134 * x151))),
+            );
+            let x166 = fma(x136, x146, fma(-x135, x155, fma(x133, x149, x134 * x152)));
+            let x167 = s1 * x133;
+            let x168 = fma(
+                -x40,
+                x136,
+                fma(x37, x135, fma(-x29, x134, fma(s1, x132, x167))),
+            );
+            let x169 = c1 * x133;
+            let x170 = fma(
+                x41,
+                x136,
+                fma(x38, x135, fma(x31, x134, fma(c1, x132, x169))),
+            );
+            let x171 = fma(x42, x136, fma(x39, x135, fma(x33, x134, x127)));
+            let x172 = fma(x140, x156, fma(x139, x153, fma(x137, x147, x138 * x150)));
+            let x173 = fma(
+                -x140,
+                x157,
+                fma(x139, x154, fma(x137, x148, -(x138 * x151))),
+            );
+            let x174 = fma(x140, x146, fma(-x139, x155, fma(x137, x149, x138 * x152)));
+            let x175 = fma(
+                -x40,
+                x140,
+                fma(x37, x139, fma(-x29, x138, fma(s1, x137, x167))),
+            );
+            let x176 = fma(
+                x41,
+                x140,
+                fma(x38, x139, fma(x31, x138, fma(c1, x137, x169))),
+            );
+            let x177 = fma(x42, x140, fma(x39, x139, fma(x33, x138, x128)));
+            let x178 = fma(x143, x156, fma(-x142, x153, fma(x138, x147, x141 * x150)));
+            let x179 = fma(
+                -x143,
+                x157,
+                fma(-x142, x154, fma(x138, x148, -(x141 * x151))),
+            );
+            let x180 = fma(x143, x146, fma(x142, x155, fma(x138, x149, x141 * x152)));
+            let x181 = fma(
+                -x40,
+                x143,
+                fma(-x37, x142, fma(-x29, x141, fma(s1, x134, s1 * x138))),
+            );
+            let x182 = fma(
+                -x41,
+                x143,
+                fma(x38, x142, -fma(x31, x141, fma(c1, x134, c1 * x138))),
+            );
+            let x183 = fma(x42, x143, fma(-x39, x142, fma(x33, x141, x129)));
+            let x184 = fma(
+                -x145,
+                x156,
+                fma(x144, x153, fma(x139, x147, -(x142 * x150))),
+            );
+            let x185 = fma(x145, x157, fma(x144, x154, fma(x139, x148, x142 * x151)));
+            let x186 = fma(
+                -x145,
+                x146,
+                fma(-x144, x155, fma(x139, x149, -(x142 * x152))),
+            );
+            let x187 = fma(
+                x40,
+                x145,
+                fma(x37, x144, fma(x29, x142, fma(s1, x135, s1 * x139))),
+            );
+            let x188 = fma(
+                x41,
+                x145,
+                fma(-x38, x144, fma(x31, x142, -fma(c1, x135, c1 * x139))),
+            );
+            let x189 = fma(-x42, x145, fma(x39, x144, fma(-x33, x142, x130)));
+            let x190 = fma(x116, x156, fma(-x145, x153, fma(x140, x147, x143 * x150)));
+            let x191 = fma(
+                -x116,
+                x157,
+                fma(-x145, x154, fma(x140, x148, -(x143 * x151))),
+            );
+            let x192 = fma(x116, x146, fma(x145, x155, fma(x140, x149, x143 * x152)));
+            let x193 = fma(
+                -x40,
+                x116,
+                fma(-x37, x145, fma(-x29, x143, fma(s1, x136, s1 * x140))),
+            );
+            let x194 = fma(
+                -x41,
+                x116,
+                fma(x38, x145, -fma(x31, x143, fma(c1, x136, c1 * x140))),
+            );
+            let x195 = fma(x42, x116, fma(-x39, x145, fma(x33, x143, x131)));
+            let x196 = fma(x156, x191, fma(x153, x185, fma(x147, x173, x150 * x179)));
+            let x197 = fma(x156, x192, fma(x153, x186, fma(x147, x174, x150 * x180)));
+            let x198 = fma(x156, x193, fma(x153, x187, fma(x147, x175, x150 * x181)));
+            let x199 = fma(x156, x194, fma(x153, x188, fma(-x147, x176, x150 * x182)));
+            let x200 = fma(x156, x195, fma(x153, x189, fma(x147, x177, x150 * x183)));
+            let x201 = recip(
+                fma(x156, x190, fma(x153, x184, fma(x147, x172, x150 * x178))),
+            );
+            let x202 = x196 * x201;
+            let x203 = recip(
+                fma(
+                    -x196,
+                    x202,
+                    fma(-x157, x191, fma(x154, x185, fma(x148, x173, -(x151 * x179)))),
+                ),
+            );
+            let x204 = x197 * x201;
+            let x205 = fma(
+                -x197,
+                x202,
+                fma(-x157, x192, fma(x154, x186, fma(x148, x174, -(x151 * x180)))),
+            );
+            let x206 = x203 * x205;
+            let x207 = recip(
+                fma(
+                    -x205,
+                    x206,
+                    fma(
+                        -x197,
+                        x204,
+                        fma(x146, x192, fma(-x155, x186, fma(x149, x174, x152 * x180))),
+                    ),
+                ),
+            );
+            let x208 = x198 * x201;
+            let x209 = fma(
+                -x198,
+                x202,
+                fma(-x157, x193, fma(x154, x187, fma(x148, x175, -(x151 * x181)))),
+            );
+            let x210 = x203 * x209;
+            let x211 = fma(
+                -x206,
+                x209,
+                fma(
+                    -x198,
+                    x204,
+                    fma(x146, x193, fma(-x155, x187, fma(x149, x175, x152 * x181))),
+                ),
+            );
+            let x212 = x207 * x211;
+            let x213 = recip(
+                fma(
+                    -x211,
+                    x212,
+                    fma(
+                        -x209,
+                        x210,
+                        fma(
+                            -x198,
+                            x208,
+                            fma(
+                                -x40,
+                                x193,
+                                fma(x37, x187, fma(-x29, x181, fma(s1, x168, s1 * x175))),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x214 = x199 * x201;
+            let x215 = fma(
+                -x199,
+                x202,
+                fma(-x157, x194, fma(x154, x188, -fma(x148, x176, x151 * x182))),
+            );
+            let x216 = x203 * x215;
+            let x217 = fma(
+                -x206,
+                x215,
+                fma(
+                    -x199,
+                    x204,
+                    fma(x146, x194, fma(-x155, x188, fma(-x149, x176, x152 * x182))),
+                ),
+            );
+            let x218 = x207 * x217;
+            let x219 = fma(
+                -x212,
+                x217,
+                fma(
+                    -x210,
+                    x215,
+                    fma(
+                        -x199,
+                        x208,
+                        fma(
+                            -x40,
+                            x194,
+                            fma(x37, x188, -fma(x29, x182, fma(s1, x170, s1 * x176))),
+                        ),
+                    ),
+                ),
+            );
+            let x220 = x213 * x219;
+            let x221 = recip(
+                fma(
+                    -x219,
+                    x220,
+                    fma(
+                        -x217,
+                        x218,
+                        fma(
+                            -x215,
+                            x216,
+                            fma(
+                                -x199,
+                                x214,
+                                fma(
+                                    -x41,
+                                    x194,
+                                    fma(-x38, x188, fma(-x31, x182, fma(c1, x170, c1 * x176))),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x222 = x200 * x201;
+            let x223 = fma(
+                -x200,
+                x202,
+                fma(-x157, x195, fma(x154, x189, fma(x148, x177, -(x151 * x183)))),
+            );
+            let x224 = x203 * x223;
+            let x225 = fma(
+                -x206,
+                x223,
+                fma(
+                    -x200,
+                    x204,
+                    fma(x146, x195, fma(-x155, x189, fma(x149, x177, x152 * x183))),
+                ),
+            );
+            let x226 = x207 * x225;
+            let x227 = fma(
+                -x212,
+                x225,
+                fma(
+                    -x210,
+                    x223,
+                    fma(
+                        -x200,
+                        x208,
+                        fma(
+                            -x40,
+                            x195,
+                            fma(x37, x189, fma(-x29, x183, fma(s1, x171, s1 * x177))),
+                        ),
+                    ),
+                ),
+            );
+            let x228 = x213 * x227;
+            let x229 = fma(
+                x220,
+                x227,
+                fma(
+                    x218,
+                    x225,
+                    fma(
+                        x216,
+                        x223,
+                        fma(
+                            x200,
+                            x214,
+                            fma(
+                                x41,
+                                x195,
+                                fma(x38, x189, fma(x31, x183, fma(c1, x171, c1 * x177))),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x230 = x221 * x229;
+            let x231 = recip(
+                fma(
+                    -x229,
+                    x230,
+                    fma(
+                        -x227,
+                        x228,
+                        fma(
+                            -x225,
+                            x226,
+                            fma(
+                                -x223,
+                                x224,
+                                fma(
+                                    -x200,
+                                    x222,
+                                    fma(x42, x195, fma(x39, x189, fma(x33, x183, x163))),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x232 = fma(x202, x206, -x204);
+            let x233 = fma(-x212, x232, fma(x202, x210, -x208));
+            let x234 = fma(-x220, x233, fma(-x218, x232, fma(x202, x216, -x214)));
+            let x235 = fma(
+                x230,
+                x234,
+                fma(-x228, x233, fma(-x226, x232, fma(x202, x224, -x222))),
+            );
+            let x236 = fma(x206, x212, -x210);
+            let x237 = fma(-x220, x236, fma(x206, x218, -x216));
+            let x238 = fma(x230, x237, fma(-x228, x236, fma(x206, x226, -x224)));
+            let x239 = fma(x212, x220, -x218);
+            let x240 = fma(x230, x239, fma(x212, x228, -x226));
+            let x241 = fma(x220, x230, x228);
+            let x242 = fma(
+                x231,
+                x235 * x235,
+                fma(
+                    x221,
+                    x234 * x234,
+                    fma(
+                        x213,
+                        x233 * x233,
+                        fma(x207, x232 * x232, fma(x203, x202 * x202, x201)),
+                    ),
+                ),
+            );
+            let x243 = fma(
+                x231,
+                x235 * x238,
+                fma(
+                    x221,
+                    x234 * x237,
+                    fma(x213, x233 * x236, -fma(x202, x203, x207 * (x206 * x232))),
+                ),
+            );
+            let x244 = fma(
+                x231,
+                x235 * x240,
+                fma(x221, x234 * x239, fma(x207, x232, -(x213 * (x212 * x233)))),
+            );
+            let x245 = fma(-x231, x235 * x241, fma(x213, x233, -(x221 * (x220 * x234))));
+            let x246 = fma(x221, x234, x231 * (x230 * x235));
+            let x247 = x231 * x235;
+            let x248 = fma(
+                x231,
+                x238 * x238,
+                fma(
+                    x221,
+                    x237 * x237,
+                    fma(x213, x236 * x236, fma(x207, x206 * x206, x203)),
+                ),
+            );
+            let x249 = fma(
+                x231,
+                x238 * x240,
+                fma(x221, x237 * x239, -fma(x206, x207, x213 * (x212 * x236))),
+            );
+            let x250 = fma(-x231, x238 * x241, fma(x213, x236, -(x221 * (x220 * x237))));
+            let x251 = fma(x221, x237, x231 * (x230 * x238));
+            let x252 = x231 * x238;
+            let x253 = fma(
+                x231,
+                x240 * x240,
+                fma(x221, x239 * x239, fma(x213, x212 * x212, x207)),
+            );
+            let x254 = fma(x231, x240 * x241, fma(x212, x213, x221 * (x220 * x239)));
+            let x255 = -x254;
+            let x256 = fma(x221, x239, x231 * (x230 * x240));
+            let x257 = x231 * x240;
+            let x258 = fma(x231, x241 * x241, fma(x221, x220 * x220, x213));
+            let x259 = fma(x220, x221, x231 * (x230 * x241));
+            let x260 = -x259;
+            let x261 = x231 * x241;
+            let x262 = -x261;
+            let x263 = fma(x231, x230 * x230, x221);
+            let x264 = x230 * x231;
+            (
+                [
+                    [x242, x243, x244, x245, x246, x247],
+                    [x243, x248, x249, x250, x251, x252],
+                    [x244, x249, x253, x255, x256, x257],
+                    [x245, x250, x255, x258, x260, x262],
+                    [x246, x251, x256, x260, x263, x264],
+                    [x247, x252, x257, x262, x264, x231],
+                ],
+                [
+                    [
+                        fma(
+                            x163,
+                            x247,
+                            fma(
+                                -x162,
+                                x246,
+                                fma(
+                                    x161,
+                                    x245,
+                                    fma(x160, x244, fma(x158, x242, x159 * x243)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x163,
+                            x252,
+                            fma(
+                                -x162,
+                                x251,
+                                fma(
+                                    x161,
+                                    x250,
+                                    fma(x160, x249, fma(x158, x243, x159 * x248)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x163,
+                            x257,
+                            fma(
+                                -x162,
+                                x256,
+                                fma(
+                                    -x161,
+                                    x254,
+                                    fma(x160, x253, fma(x158, x244, x159 * x249)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x163,
+                            x261,
+                            fma(
+                                x162,
+                                x259,
+                                fma(
+                                    x161,
+                                    x258,
+                                    fma(-x160, x254, fma(x158, x245, x159 * x250)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x163,
+                            x264,
+                            fma(
+                                -x162,
+                                x263,
+                                fma(
+                                    -x161,
+                                    x259,
+                                    fma(x160, x256, fma(x158, x246, x159 * x251)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x163,
+                            x231,
+                            fma(
+                                -x162,
+                                x264,
+                                fma(
+                                    -x161,
+                                    x261,
+                                    fma(x160, x257, fma(x158, x247, x159 * x252)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x171,
+                            x247,
+                            fma(
+                                -x170,
+                                x246,
+                                fma(
+                                    x168,
+                                    x245,
+                                    fma(x166, x244, fma(x164, x242, x165 * x243)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x171,
+                            x252,
+                            fma(
+                                -x170,
+                                x251,
+                                fma(
+                                    x168,
+                                    x250,
+                                    fma(x166, x249, fma(x164, x243, x165 * x248)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x171,
+                            x257,
+                            fma(
+                                -x170,
+                                x256,
+                                fma(
+                                    -x168,
+                                    x254,
+                                    fma(x166, x253, fma(x164, x244, x165 * x249)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x171,
+                            x261,
+                            fma(
+                                x170,
+                                x259,
+                                fma(
+                                    x168,
+                                    x258,
+                                    fma(-x166, x254, fma(x164, x245, x165 * x250)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x171,
+                            x264,
+                            fma(
+                                -x170,
+                                x263,
+                                fma(
+                                    -x168,
+                                    x259,
+                                    fma(x166, x256, fma(x164, x246, x165 * x251)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x171,
+                            x231,
+                            fma(
+                                -x170,
+                                x264,
+                                fma(
+                                    -x168,
+                                    x261,
+                                    fma(x166, x257, fma(x164, x247, x165 * x252)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x177,
+                            x247,
+                            fma(
+                                -x176,
+                                x246,
+                                fma(
+                                    x175,
+                                    x245,
+                                    fma(x174, x244, fma(x172, x242, x173 * x243)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x177,
+                            x252,
+                            fma(
+                                -x176,
+                                x251,
+                                fma(
+                                    x175,
+                                    x250,
+                                    fma(x174, x249, fma(x172, x243, x173 * x248)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x177,
+                            x257,
+                            fma(
+                                -x176,
+                                x256,
+                                fma(
+                                    -x175,
+                                    x254,
+                                    fma(x174, x253, fma(x172, x244, x173 * x249)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x177,
+                            x261,
+                            fma(
+                                x176,
+                                x259,
+                                fma(
+                                    x175,
+                                    x258,
+                                    fma(-x174, x254, fma(x172, x245, x173 * x250)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x177,
+                            x264,
+                            fma(
+                                -x176,
+                                x263,
+                                fma(
+                                    -x175,
+                                    x259,
+                                    fma(x174, x256, fma(x172, x246, x173 * x251)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x177,
+                            x231,
+                            fma(
+                                -x176,
+                                x264,
+                                fma(
+                                    -x175,
+                                    x261,
+                                    fma(x174, x257, fma(x172, x247, x173 * x252)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x183,
+                            x247,
+                            fma(
+                                x182,
+                                x246,
+                                fma(
+                                    x181,
+                                    x245,
+                                    fma(x180, x244, fma(x178, x242, x179 * x243)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x183,
+                            x252,
+                            fma(
+                                x182,
+                                x251,
+                                fma(
+                                    x181,
+                                    x250,
+                                    fma(x180, x249, fma(x178, x243, x179 * x248)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x183,
+                            x257,
+                            fma(
+                                x182,
+                                x256,
+                                fma(
+                                    -x181,
+                                    x254,
+                                    fma(x180, x253, fma(x178, x244, x179 * x249)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x183,
+                            x261,
+                            fma(
+                                -x182,
+                                x259,
+                                fma(
+                                    x181,
+                                    x258,
+                                    fma(-x180, x254, fma(x178, x245, x179 * x250)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x183,
+                            x264,
+                            fma(
+                                x182,
+                                x263,
+                                fma(
+                                    -x181,
+                                    x259,
+                                    fma(x180, x256, fma(x178, x246, x179 * x251)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x183,
+                            x231,
+                            fma(
+                                x182,
+                                x264,
+                                fma(
+                                    -x181,
+                                    x261,
+                                    fma(x180, x257, fma(x178, x247, x179 * x252)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x189,
+                            x247,
+                            fma(
+                                x188,
+                                x246,
+                                fma(
+                                    x187,
+                                    x245,
+                                    fma(x186, x244, fma(x184, x242, x185 * x243)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x189,
+                            x252,
+                            fma(
+                                x188,
+                                x251,
+                                fma(
+                                    x187,
+                                    x250,
+                                    fma(x186, x249, fma(x184, x243, x185 * x248)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x189,
+                            x257,
+                            fma(
+                                x188,
+                                x256,
+                                fma(
+                                    -x187,
+                                    x254,
+                                    fma(x186, x253, fma(x184, x244, x185 * x249)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x189,
+                            x261,
+                            fma(
+                                -x188,
+                                x259,
+                                fma(
+                                    x187,
+                                    x258,
+                                    fma(-x186, x254, fma(x184, x245, x185 * x250)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x189,
+                            x264,
+                            fma(
+                                x188,
+                                x263,
+                                fma(
+                                    -x187,
+                                    x259,
+                                    fma(x186, x256, fma(x184, x246, x185 * x251)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x189,
+                            x231,
+                            fma(
+                                x188,
+                                x264,
+                                fma(
+                                    -x187,
+                                    x261,
+                                    fma(x186, x257, fma(x184, x247, x185 * x252)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x195,
+                            x247,
+                            fma(
+                                x194,
+                                x246,
+                                fma(
+                                    x193,
+                                    x245,
+                                    fma(x192, x244, fma(x190, x242, x191 * x243)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x195,
+                            x252,
+                            fma(
+                                x194,
+                                x251,
+                                fma(
+                                    x193,
+                                    x250,
+                                    fma(x192, x249, fma(x190, x243, x191 * x248)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x195,
+                            x257,
+                            fma(
+                                x194,
+                                x256,
+                                fma(
+                                    -x193,
+                                    x254,
+                                    fma(x192, x253, fma(x190, x244, x191 * x249)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x195,
+                            x261,
+                            fma(
+                                -x194,
+                                x259,
+                                fma(
+                                    x193,
+                                    x258,
+                                    fma(-x192, x254, fma(x190, x245, x191 * x250)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x195,
+                            x264,
+                            fma(
+                                x194,
+                                x263,
+                                fma(
+                                    -x193,
+                                    x259,
+                                    fma(x192, x256, fma(x190, x246, x191 * x251)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x195,
+                            x231,
+                            fma(
+                                x194,
+                                x264,
+                                fma(
+                                    -x193,
+                                    x261,
+                                    fma(x192, x257, fma(x190, x247, x191 * x252)),
+                                ),
+                            ),
+                        ),
+                    ],
+                ],
+            )
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = 0.0028799999999999997 * s5;
+            let x1 = 0.0028799999999999997 * c5;
+            let x2 = c4 * x0;
+            let x3 = s4 * x0;
+            let x4 = 0.0203 * x2;
+            let x5 = -x4;
+            let x6 = 0.4318 * x2;
+            let x7 = -x6;
+            let x8 = 0.4318 * x3;
+            let x9 = 0.025374999999999998 - x2;
+            let x10 = s3 * x3;
+            let x11 = c4 * x1;
+            let x12 = s4 * x1;
+            let x13 = 0.4318 * x12;
+            let x14 = 0.0203 * x12;
+            let x15 = fma(s3, x11, c3 * x0);
+            let x16 = 4e-5 * s5;
+            let x17 = 4e-5 * c5;
+            let x18 = c4 * x16;
+            let x19 = s4 * x16;
+            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
+            let x21 = c1 * c2;
+            let x22 = c1 * s2;
+            let x23 = s1 * c2;
+            let x24 = s1 * s2;
+            let x25 = fma(0.4318, x21, 0.15005 * s1);
+            let x26 = fma(0.4318, x23, -(0.15005 * c1));
+            let x27 = 0.4318 * s2;
+            let x28 = fma(c3, x21, -(s3 * x22));
+            let x29 = fma(s3, x21, c3 * x22);
+            let x30 = fma(c3, x23, -(s3 * x24));
+            let x31 = fma(s3, x23, c3 * x24);
+            let x32 = fma(s2, c3, c2 * s3);
+            let x33 = fma(-s2, s3, c2 * c3);
+            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
+            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
+            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
+            let x37 = fma(s4, x28, s1 * c4);
+            let x38 = fma(-s4, x30, c1 * c4);
+            let x39 = s4 * x32;
+            let x40 = fma(s5, fma(c4, x28, -(s1 * s4)), c5 * x29);
+            let x41 = fma(s5, fma(c4, x30, c1 * s4), c5 * x31);
+            let x42 = fma(-s5, c4 * x32, c5 * x33);
+            let x43 = x36 - x27;
+            let x44 = c1 * x43;
+            let x45 = s1 * x43;
+            let x46 = fma(s1, x35 - x26, c1 * (x34 - x25));
+            let x47 = c1 * x36;
+            let x48 = s1 * x36;
+            let x49 = fma(s1, x35, c1 * x34);
+            let x50 = 0.00024216 * c5;
+            let x51 = fma(s5, x50, -(c5 * x16));
+            let x52 = 0.0003 + fma(c5, x50, s5 * x16);
+            let x53 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
+            let x54 = c4 * x52;
+            let x55 = 0.00064216 * s4;
+            let x56 = c4 * x51;
+            let x57 = 0.00064216 * c4;
+            let x58 = 0.0012435839999999998 * c5;
+            let x59 = 2.0 * (x5 + x58);
+            let x60 = fma(0.0203, x3, fma(s4, x54, -(c4 * x55)));
+            let x61 = fma(s4, x51, x8);
+            let x62 = -x58;
+            let x63 = x53 + (x62 + (x59 + x62));
+            let x64 = 0.8913300000000001 + x1;
+            let x65 = 0.3251198455 + (fma(c4, x54, s4 * x55) + (x4 + (x4 + x59)));
+            let x66 = -0.011273199000000001 + (x56 - fma(5.846399999999999e-5, c5, x7));
+            let x67 = -0.0047376 - x61;
+            let x68 = 0.35865007050000003 + (fma(s4, s4 * x52, c4 * x57) + x59);
+            let x69 = fma(c3, x9, -(s3 * x64));
+            let x70 = fma(s3, x9, c3 * x64);
+            let x71 = s3 * x66;
+            let x72 = fma(c3, x65, -x71);
+            let x73 = c3 * x66;
+            let x74 = fma(-s3, x63, x73);
+            let x75 = fma(c3, x60, s3 * x67);
+            let x76 = 0.4318 * x69;
+            let x77 = 0.15005 * x3;
+            let x78 = -x77;
+            let x79 = 2.0 * (x76 + x77);
+            let x80 = -x76;
+            let x81 = 0.15005 * x69;
+            let x82 = fma(-0.15005, x70, fma(-s3, x60, c3 * x67));
+            let x83 = -0.0070992 + fma(-0.4318, x70, fma(s3, x72, c3 * x74));
+            let x84 = fma(
+                s2,
+                -0.6903913435000001 - (x75 + (x8 + x81)),
+                c2 * (-0.023751 + x82),
+            );
+            let x85 = fma(-s2, x75 + x81, c2 * x82);
+            let x86 = x6 + x56;
+            let x87 = x5 + x53;
+            let x88 = fma(
+                s2,
+                fma(-0.15005, x10, fma(c3, x86, -(s3 * x87))),
+                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x86, c3 * x87)),
+            );
+            let x89 = x13 + x55;
+            let x90 = x57 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
+            let x91 = fma(
+                s2,
+                fma(0.15005, x15, fma(c3, x89, s3 * x14)),
+                c2
+                    * (fma(s3, x89, -(c3 * x14))
+                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
+            );
+            let x92 = recip(
+                3.937572254267
+                    + fma(
+                        s2,
+                        fma(
+                            c2,
+                            x83,
+                            s2
+                                * (-1.6018612020000003
+                                    + (fma(c3, x72, -(s3 * x74)) + (x80 + (x79 + x80)))),
+                        ),
+                        c2
+                            * fma(
+                                s2,
+                                x83,
+                                c2
+                                    * (fma(s3, fma(s3, x65, x73), c3 * fma(c3, x63, x71)) + x79),
+                            ),
+                    ),
+            );
+            let x93 = x84 * x92;
+            let x94 = recip(
+                fma(-x84, x93, 4.072928846999999 + (x68 + (x78 + (x78 + x79)))),
+            );
+            let x95 = x85 * x92;
+            let x96 = fma(-x85, x93, x68 + x76);
+            let x97 = x94 * x96;
+            let x98 = recip(fma(-x96, x97, fma(-x85, x95, 0.576873331938 + x68)));
+            let x99 = x88 * x92;
+            let x100 = fma(x88, x93, fma(-0.4318, x10, x61));
+            let x101 = x94 * x100;
+            let x102 = fma(x97, x100, -fma(x88, x95, x61));
+            let x103 = x98 * x102;
+            let x104 = recip(
+                fma(
+                    -x102,
+                    x103,
+                    fma(-x100, x101, fma(-x88, x99, 0.19081198100129015 + x53)),
+                ),
+            );
+            let x105 = x91 * x92;
+            let x106 = fma(-x91, x93, fma(-0.4318, x15, x90));
+            let x107 = x94 * x106;
+            let x108 = fma(-x97, x106, fma(-x91, x95, x90));
+            let x109 = x98 * x108;
+            let x110 = fma(
+                -x103,
+                x108,
+                fma(x101, x106, fma(-x91, x99, 0.0003674504679345463)),
+            );
+            let x111 = x104 * x110;
+            let x112 = recip(
+                fma(
+                    -x110,
+                    x111,
+                    fma(
+                        -x108,
+                        x109,
+                        fma(-x106, x107, fma(-x91, x105, 0.17767112176778987)),
+                    ),
+                ),
+            );
+            let x113 = x20 * x92;
+            let x114 = fma(-x20, x93, x19);
+            let x115 = x94 * x114;
+            let x116 = fma(-x97, x114, fma(-x20, x95, x19));
+            let x117 = x98 * x116;
+            let x118 = fma(
+                -x103,
+                x116,
+                fma(x101, x114, fma(-x20, x99, -0.00203573666445732 + x17)),
+            );
+            let x119 = x104 * x118;
+            let x120 = fma(
+                -x111,
+                x118,
+                fma(
+                    -x109,
+                    x116,
+                    fma(-x107, x114, fma(-x20, x105, -0.035028643273074006)),
+                ),
+            );
+            let x121 = x112 * x120;
+            let x122 = recip(
+                fma(
+                    -x120,
+                    x121,
+                    fma(
+                        -x118,
+                        x119,
+                        fma(
+                            -x116,
+                            x117,
+                            fma(-x114, x115, fma(-x20, x113, 0.19410450566800005)),
+                        ),
+                    ),
+                ),
+            );
+            let x123 = fma(x93, x97, -x95);
+            let x124 = fma(x103, x123, fma(x93, x101, x99));
+            let x125 = fma(x111, x124, fma(-x109, x123, fma(x93, x107, -x105)));
+            let x126 = fma(
+                -x121,
+                x125,
+                fma(x119, x124, fma(-x117, x123, fma(x93, x115, -x113))),
+            );
+            let x127 = fma(x97, x103, x101);
+            let x128 = fma(-x111, x127, fma(x97, x109, -x107));
+            let x129 = fma(-x121, x128, fma(-x119, x127, fma(x97, x117, -x115)));
+            let x130 = fma(x103, x111, -x109);
+            let x131 = fma(-x121, x130, fma(x103, x119, -x117));
+            let x132 = fma(x111, x121, -x119);
+            let x133 = fma(
+                x122,
+                x126 * x126,
+                fma(
+                    x112,
+                    x125 * x125,
+                    fma(
+                        x104,
+                        x124 * x124,
+                        fma(x98, x123 * x123, fma(x94, x93 * x93, x92)),
+                    ),
+                ),
+            );
+            let x134 = fma(
+                x122,
+                x126 * x129,
+                fma(
+                    x112,
+                    x125 * x128,
+                    -fma(x104, x124 * x127, fma(x93, x94, x98 * (x97 * x123))),
+                ),
+            );
+            let x135 = fma(
+                x122,
+                x126 * x131,
+                fma(x112, x125 * x130, fma(x98, x123, x104 * (x103 * x124))),
+            );
+            let x136 = fma(x122, x126 * x132, -fma(x104, x124, x112 * (x111 * x125)));
+            let x137 = fma(x112, x125, -(x122 * (x121 * x126)));
+            let x138 = x122 * x126;
+            let x139 = fma(
+                x122,
+                x129 * x129,
+                fma(x112, x128 * x128, fma(x104, x127 * x127, fma(x98, x97 * x97, x94))),
+            );
+            let x140 = fma(
+                x122,
+                x129 * x131,
+                fma(x112, x128 * x130, -fma(x97, x98, x104 * (x103 * x127))),
+            );
+            let x141 = fma(x122, x129 * x132, fma(x104, x127, -(x112 * (x111 * x128))));
+            let x142 = fma(x112, x128, -(x122 * (x121 * x129)));
+            let x143 = x122 * x129;
+            let x144 = fma(
+                x122,
+                x131 * x131,
+                fma(x112, x130 * x130, fma(x104, x103 * x103, x98)),
+            );
+            let x145 = fma(x122, x131 * x132, -fma(x103, x104, x112 * (x111 * x130)));
+            let x146 = fma(x112, x130, -(x122 * (x121 * x131)));
+            let x147 = x122 * x131;
+            let x148 = fma(x122, x132 * x132, fma(x112, x111 * x111, x104));
+            let x149 = fma(x111, x112, x122 * (x121 * x132));
+            let x150 = x122 * x132;
+            let x151 = fma(x122, x121 * x121, x112);
+            let x152 = x121 * x122;
+            let x153 = fma(
+                -x40,
+                x138,
+                fma(x37, x137, fma(-x29, x136, fma(s1, x134, s1 * x135))),
+            );
+            let x154 = fma(
+                x41,
+                x138,
+                fma(x38, x137, fma(x31, x136, fma(c1, x134, c1 * x135))),
+            );
+            let x155 = fma(x42, x138, fma(x39, x137, fma(x33, x136, x133)));
+            let x156 = s1 * x140;
+            let x157 = fma(
+                -x40,
+                x143,
+                fma(x37, x142, fma(-x29, x141, fma(s1, x139, x156))),
+            );
+            let x158 = c1 * x140;
+            let x159 = fma(
+                x41,
+                x143,
+                fma(x38, x142, fma(x31, x141, fma(c1, x139, x158))),
+            );
+            let x160 = fma(x42, x143, fma(x39, x142, fma(x33, x141, x134)));
+            let x161 = fma(
+                -x40,
+                x147,
+                fma(x37, x146, fma(-x29, x145, fma(s1, x144, x156))),
+            );
+            let x162 = fma(
+                x41,
+                x147,
+                fma(x38, x146, fma(x31, x145, fma(c1, x144, x158))),
+            );
+            let x163 = fma(x42, x147, fma(x39, x146, fma(x33, x145, x135)));
+            let x164 = fma(
+                -x40,
+                x150,
+                fma(-x37, x149, fma(-x29, x148, fma(s1, x141, s1 * x145))),
+            );
+            let x165 = fma(
+                -x41,
+                x150,
+                fma(x38, x149, -fma(x31, x148, fma(c1, x141, c1 * x145))),
+            );
+            let x166 = fma(x42, x150, fma(-x39, x149, fma(x33, x148, x136)));
+            let x167 = fma(
+                x40,
+                x152,
+                fma(x37, x151, fma(x29, x149, fma(s1, x142, s1 * x146))),
+            );
+            let x168 = fma(
+                x41,
+                x152,
+                fma(-x38, x151, fma(x31, x149, -fma(c1, x142, c1 * x146))),
+            );
+            let x169 = fma(-x42, x152, fma(x39, x151, fma(-x33, x149, x137)));
+            let x170 = fma(
+                -x40,
+                x122,
+                fma(-x37, x152, fma(-x29, x150, fma(s1, x143, s1 * x147))),
+            );
+            let x171 = fma(
+                -x41,
+                x122,
+                fma(x38, x152, -fma(x31, x150, fma(c1, x143, c1 * x147))),
+            );
+            let x172 = fma(x42, x122, fma(-x39, x152, fma(x33, x150, x138)));
+            let x173 = fma(x44, x135, fma(x35, x133, x47 * x134));
+            let x174 = fma(-x45, x135, fma(x34, x133, -(x48 * x134)));
+            let x175 = fma(x49, x134, x46 * x135);
+            let x176 = fma(x44, x140, fma(x35, x134, x47 * x139));
+            let x177 = fma(-x45, x140, fma(x34, x134, -(x48 * x139)));
+            let x178 = fma(x49, x139, x46 * x140);
+            let x179 = fma(x44, x144, fma(x35, x135, x47 * x140));
+            let x180 = fma(-x45, x144, fma(x34, x135, -(x48 * x140)));
+            let x181 = fma(x49, x140, x46 * x144);
+            let x182 = fma(x44, x145, fma(x35, x136, x47 * x141));
+            let x183 = fma(-x45, x145, fma(x34, x136, -(x48 * x141)));
+            let x184 = fma(x49, x141, x46 * x145);
+            let x185 = fma(x44, x146, fma(x35, x137, x47 * x142));
+            let x186 = fma(-x45, x146, fma(x34, x137, -(x48 * x142)));
+            let x187 = fma(x49, x142, x46 * x146);
+            let x188 = fma(x44, x147, fma(x35, x138, x47 * x143));
+            let x189 = fma(-x45, x147, fma(x34, x138, -(x48 * x143)));
+            let x190 = fma(x49, x143, x46 * x147);
+            let x191 = fma(x44, x180, fma(x35, x174, x47 * x177));
+            let x192 = fma(x44, x181, fma(x35, x175, x47 * x178));
+            let x193 = fma(x44, x161, fma(x35, x153, x47 * x157));
+            let x194 = fma(x44, x162, fma(x35, x154, x47 * x159));
+            let x195 = fma(x44, x163, fma(x35, x155, x47 * x160));
+            let x196 = recip(fma(x44, x179, fma(x35, x173, x47 * x176)));
+            let x197 = x191 * x196;
+            let x198 = recip(
+                fma(-x191, x197, fma(-x45, x180, fma(x34, x174, -(x48 * x177)))),
+            );
+            let x199 = x192 * x196;
+            let x200 = fma(-x192, x197, fma(-x45, x181, fma(x34, x175, -(x48 * x178))));
+            let x201 = x198 * x200;
+            let x202 = recip(
+                fma(-x200, x201, fma(-x192, x199, fma(x49, x178, x46 * x181))),
+            );
+            let x203 = x193 * x196;
+            let x204 = fma(-x193, x197, fma(-x45, x161, fma(x34, x153, -(x48 * x157))));
+            let x205 = x198 * x204;
+            let x206 = fma(-x201, x204, fma(-x193, x199, fma(x49, x157, x46 * x161)));
+            let x207 = x202 * x206;
+            let x208 = recip(
+                fma(
+                    -x206,
+                    x207,
+                    fma(
+                        -x204,
+                        x205,
+                        fma(
+                            -x193,
+                            x203,
+                            fma(
+                                -x40,
+                                x170,
+                                fma(x37, x167, fma(-x29, x164, fma(s1, x157, s1 * x161))),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x209 = x194 * x196;
+            let x210 = fma(x194, x197, fma(x45, x162, fma(-x34, x154, x48 * x159)));
+            let x211 = x198 * x210;
+            let x212 = fma(-x201, x210, fma(x194, x199, -fma(x49, x159, x46 * x162)));
+            let x213 = x202 * x212;
+            let x214 = fma(
+                -x207,
+                x212,
+                fma(
+                    -x205,
+                    x210,
+                    fma(
+                        x194,
+                        x203,
+                        fma(
+                            -x40,
+                            x171,
+                            fma(x37, x168, -fma(x29, x165, fma(s1, x159, s1 * x162))),
+                        ),
+                    ),
+                ),
+            );
+            let x215 = x208 * x214;
+            let x216 = recip(
+                fma(
+                    -x214,
+                    x215,
+                    fma(
+                        -x212,
+                        x213,
+                        fma(
+                            -x210,
+                            x211,
+                            fma(
+                                -x194,
+                                x209,
+                                fma(
+                                    -x41,
+                                    x171,
+                                    fma(-x38, x168, fma(-x31, x165, fma(c1, x159, c1 * x162))),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x217 = x195 * x196;
+            let x218 = fma(-x195, x197, fma(-x45, x163, fma(x34, x155, -(x48 * x160))));
+            let x219 = x198 * x218;
+            let x220 = fma(-x201, x218, fma(-x195, x199, fma(x49, x160, x46 * x163)));
+            let x221 = x202 * x220;
+            let x222 = fma(
+                -x207,
+                x220,
+                fma(
+                    -x205,
+                    x218,
+                    fma(
+                        -x195,
+                        x203,
+                        fma(
+                            -x40,
+                            x172,
+                            fma(x37, x169, fma(-x29, x166, fma(s1, x160, s1 * x163))),
+                        ),
+                    ),
+                ),
+            );
+            let x223 = x208 * x222;
+            let x224 = fma(
+                -x215,
+                x222,
+                fma(
+                    -x213,
+                    x220,
+                    fma(
+                        -x211,
+                        x218,
+                        fma(
+                            x195,
+                            x209,
+                            -fma(
+                                x41,
+                                x172,
+                                fma(x38, x169, fma(x31, x166, fma(c1, x160, c1 * x163))),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x225 = x216 * x224;
+            let x226 = recip(
+                fma(
+                    -x224,
+                    x225,
+                    fma(
+                        -x222,
+                        x223,
+                        fma(
+                            -x220,
+                            x221,
+                            fma(
+                                -x218,
+                                x219,
+                                fma(
+                                    -x195,
+                                    x217,
+                                    fma(x42, x172, fma(x39, x169, fma(x33, x166, x155))),
+                                ),
+                            ),
+                        ),
+                    ),
+                ),
+            );
+            let x227 = fma(-x197, x201, x199);
+            let x228 = fma(-x207, x227, fma(-x197, x205, x203));
+            let x229 = fma(x215, x228, fma(x213, x227, fma(x197, x211, x209)));
+            let x230 = fma(
+                x225,
+                x229,
+                fma(-x223, x228, fma(-x221, x227, fma(-x197, x219, x217))),
+            );
+            let x231 = fma(x201, x207, -x205);
+            let x232 = fma(-x215, x231, fma(x201, x213, -x211));
+            let x233 = fma(-x225, x232, fma(-x223, x231, fma(x201, x221, -x219)));
+            let x234 = fma(x207, x215, -x213);
+            let x235 = fma(-x225, x234, fma(x207, x223, -x221));
+            let x236 = fma(x215, x225, -x223);
+            let x237 = fma(
+                x226,
+                x230 * x230,
+                fma(
+                    x216,
+                    x229 * x229,
+                    fma(
+                        x208,
+                        x228 * x228,
+                        fma(x202, x227 * x227, fma(x198, x197 * x197, x196)),
+                    ),
+                ),
+            );
+            let x238 = fma(
+                x226,
+                x230 * x233,
+                fma(
+                    -x216,
+                    x229 * x232,
+                    fma(x208, x228 * x231, fma(x197, x198, -(x202 * (x201 * x227)))),
+                ),
+            );
+            let x239 = fma(
+                x226,
+                x230 * x235,
+                fma(-x216, x229 * x234, fma(x202, x227, -(x208 * (x207 * x228)))),
+            );
+            let x240 = fma(x226, x230 * x236, fma(x208, x228, x216 * (x215 * x229)));
+            let x241 = fma(x216, x229, x226 * (x225 * x230));
+            let x242 = -x241;
+            let x243 = x226 * x230;
+            let x244 = fma(
+                x226,
+                x233 * x233,
+                fma(
+                    x216,
+                    x232 * x232,
+                    fma(x208, x231 * x231, fma(x202, x201 * x201, x198)),
+                ),
+            );
+            let x245 = fma(
+                x226,
+                x233 * x235,
+                fma(x216, x232 * x234, -fma(x201, x202, x208 * (x207 * x231))),
+            );
+            let x246 = fma(x226, x233 * x236, fma(x208, x231, -(x216 * (x215 * x232))));
+            let x247 = fma(x216, x232, -(x226 * (x225 * x233)));
+            let x248 = x226 * x233;
+            let x249 = fma(
+                x226,
+                x235 * x235,
+                fma(x216, x234 * x234, fma(x208, x207 * x207, x202)),
+            );
+            let x250 = fma(x226, x235 * x236, -fma(x207, x208, x216 * (x215 * x234)));
+            let x251 = fma(x216, x234, -(x226 * (x225 * x235)));
+            let x252 = x226 * x235;
+            let x253 = fma(x226, x236 * x236, fma(x216, x215 * x215, x208));
+            let x254 = fma(x215, x216, x226 * (x225 * x236));
+            let x255 = -x254;
+            let x256 = x226 * x236;
+            let x257 = fma(x226, x225 * x225, x216);
+            let x258 = x225 * x226;
+            let x259 = -x258;
+            (
+                [
+                    [x237, x238, x239, x240, x242, x243],
+                    [x238, x244, x245, x246, x247, x248],
+                    [x239, x245, x249, x250, x251, x252],
+                    [x240, x246, x250, x253, x255, x256],
+                    [x242, x247, x251, x255, x257, x259],
+                    [x243, x248, x252, x256, x259, x226],
+                ],
+                [
+                    [
+                        fma(
+                            x155,
+                            x243,
+                            fma(
+                                x154,
+                                x241,
+                                fma(
+                                    x153,
+                                    x240,
+                                    fma(x175, x239, fma(-x173, x237, x174 * x238)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x155,
+                            x248,
+                            fma(
+                                -x154,
+                                x247,
+                                fma(
+                                    x153,
+                                    x246,
+                                    fma(x175, x245, fma(-x173, x238, x174 * x244)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x155,
+                            x252,
+                            fma(
+                                -x154,
+                                x251,
+                                fma(
+                                    x153,
+                                    x250,
+                                    fma(x175, x249, fma(-x173, x239, x174 * x245)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x155,
+                            x256,
+                            fma(
+                                x154,
+                                x254,
+                                fma(
+                                    x153,
+                                    x253,
+                                    fma(x175, x250, fma(-x173, x240, x174 * x246)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x155,
+                            x258,
+                            fma(
+                                -x154,
+                                x257,
+                                fma(
+                                    -x153,
+                                    x254,
+                                    fma(x175, x251, fma(x173, x241, x174 * x247)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x155,
+                            x226,
+                            fma(
+                                x154,
+                                x258,
+                                fma(
+                                    x153,
+                                    x256,
+                                    fma(x175, x252, fma(-x173, x243, x174 * x248)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x160,
+                            x243,
+                            fma(
+                                x159,
+                                x241,
+                                fma(
+                                    x157,
+                                    x240,
+                                    fma(x178, x239, fma(-x176, x237, x177 * x238)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x160,
+                            x248,
+                            fma(
+                                -x159,
+                                x247,
+                                fma(
+                                    x157,
+                                    x246,
+                                    fma(x178, x245, fma(-x176, x238, x177 * x244)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x160,
+                            x252,
+                            fma(
+                                -x159,
+                                x251,
+                                fma(
+                                    x157,
+                                    x250,
+                                    fma(x178, x249, fma(-x176, x239, x177 * x245)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x160,
+                            x256,
+                            fma(
+                                x159,
+                                x254,
+                                fma(
+                                    x157,
+                                    x253,
+                                    fma(x178, x250, fma(-x176, x240, x177 * x246)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x160,
+                            x258,
+                            fma(
+                                -x159,
+                                x257,
+                                fma(
+                                    -x157,
+                                    x254,
+                                    fma(x178, x251, fma(x176, x241, x177 * x247)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x160,
+                            x226,
+                            fma(
+                                x159,
+                                x258,
+                                fma(
+                                    x157,
+                                    x256,
+                                    fma(x178, x252, fma(-x176, x243, x177 * x248)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x163,
+                            x243,
+                            fma(
+                                x162,
+                                x241,
+                                fma(
+                                    x161,
+                                    x240,
+                                    fma(x181, x239, fma(-x179, x237, x180 * x238)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x163,
+                            x248,
+                            fma(
+                                -x162,
+                                x247,
+                                fma(
+                                    x161,
+                                    x246,
+                                    fma(x181, x245, fma(-x179, x238, x180 * x244)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x163,
+                            x252,
+                            fma(
+                                -x162,
+                                x251,
+                                fma(
+                                    x161,
+                                    x250,
+                                    fma(x181, x249, fma(-x179, x239, x180 * x245)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x163,
+                            x256,
+                            fma(
+                                x162,
+                                x254,
+                                fma(
+                                    x161,
+                                    x253,
+                                    fma(x181, x250, fma(-x179, x240, x180 * x246)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x163,
+                            x258,
+                            fma(
+                                -x162,
+                                x257,
+                                fma(
+                                    -x161,
+                                    x254,
+                                    fma(x181, x251, fma(x179, x241, x180 * x247)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x163,
+                            x226,
+                            fma(
+                                x162,
+                                x258,
+                                fma(
+                                    x161,
+                                    x256,
+                                    fma(x181, x252, fma(-x179, x243, x180 * x248)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x166,
+                            x243,
+                            fma(
+                                -x165,
+                                x241,
+                                fma(
+                                    x164,
+                                    x240,
+                                    fma(x184, x239, fma(-x182, x237, x183 * x238)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x166,
+                            x248,
+                            fma(
+                                x165,
+                                x247,
+                                fma(
+                                    x164,
+                                    x246,
+                                    fma(x184, x245, fma(-x182, x238, x183 * x244)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x166,
+                            x252,
+                            fma(
+                                x165,
+                                x251,
+                                fma(
+                                    x164,
+                                    x250,
+                                    fma(x184, x249, fma(-x182, x239, x183 * x245)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x166,
+                            x256,
+                            fma(
+                                -x165,
+                                x254,
+                                fma(
+                                    x164,
+                                    x253,
+                                    fma(x184, x250, fma(-x182, x240, x183 * x246)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x166,
+                            x258,
+                            fma(
+                                x165,
+                                x257,
+                                fma(
+                                    -x164,
+                                    x254,
+                                    fma(x184, x251, fma(x182, x241, x183 * x247)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x166,
+                            x226,
+                            fma(
+                                -x165,
+                                x258,
+                                fma(
+                                    x164,
+                                    x256,
+                                    fma(x184, x252, fma(-x182, x243, x183 * x248)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x169,
+                            x243,
+                            fma(
+                                -x168,
+                                x241,
+                                fma(
+                                    x167,
+                                    x240,
+                                    fma(x187, x239, fma(-x185, x237, x186 * x238)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x169,
+                            x248,
+                            fma(
+                                x168,
+                                x247,
+                                fma(
+                                    x167,
+                                    x246,
+                                    fma(x187, x245, fma(-x185, x238, x186 * x244)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x169,
+                            x252,
+                            fma(
+                                x168,
+                                x251,
+                                fma(
+                                    x167,
+                                    x250,
+                                    fma(x187, x249, fma(-x185, x239, x186 * x245)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x169,
+                            x256,
+                            fma(
+                                -x168,
+                                x254,
+                                fma(
+                                    x167,
+                                    x253,
+                                    fma(x187, x250, fma(-x185, x240, x186 * x246)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x169,
+                            x258,
+                            fma(
+                                x168,
+                                x257,
+                                fma(
+                                    -x167,
+                                    x254,
+                                    fma(x187, x251, fma(x185, x241, x186 * x247)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x169,
+                            x226,
+                            fma(
+                                -x168,
+                                x258,
+                                fma(
+                                    x167,
+                                    x256,
+                                    fma(x187, x252, fma(-x185, x243, x186 * x248)),
+                                ),
+                            ),
+                        ),
+                    ],
+                    [
+                        fma(
+                            x172,
+                            x243,
+                            fma(
+                                -x171,
+                                x241,
+                                fma(
+                                    x170,
+                                    x240,
+                                    fma(x190, x239, fma(-x188, x237, x189 * x238)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x172,
+                            x248,
+                            fma(
+                                x171,
+                                x247,
+                                fma(
+                                    x170,
+                                    x246,
+                                    fma(x190, x245, fma(-x188, x238, x189 * x244)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x172,
+                            x252,
+                            fma(
+                                x171,
+                                x251,
+                                fma(
+                                    x170,
+                                    x250,
+                                    fma(x190, x249, fma(-x188, x239, x189 * x245)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x172,
+                            x256,
+                            fma(
+                                -x171,
+                                x254,
+                                fma(
+                                    x170,
+                                    x253,
+                                    fma(x190, x250, fma(-x188, x240, x189 * x246)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            -x172,
+                            x258,
+                            fma(
+                                x171,
+                                x257,
+                                fma(
+                                    -x170,
+                                    x254,
+                                    fma(x190, x251, fma(x188, x241, x189 * x247)),
+                                ),
+                            ),
+                        ),
+                        fma(
+                            x172,
+                            x226,
+                            fma(
+                                -x171,
+                                x258,
+                                fma(
+                                    x170,
+                                    x256,
+                                    fma(x190, x252, fma(-x188, x243, x189 * x248)),
+                                ),
+                            ),
+                        ),
+                    ],
+                ],
+            )
+        }
+    }
+}
+
+/// `operational_inertia_tool` of the 3-D linear task (the Jacobian's first three rows):
+/// `Λ` 3 × 3 and `J̄` `DOF` × 3; where the task is singular (fewer than its rows of independent motion, or `M` not
+/// positive definite) `Λ`'s entries in the directions whose `L D Lᵀ` pivots are not
+/// positive are NaN (check any entry).
+///
+/// `reference`: `Local` — the frame's own axes at its origin (the body twist);
+/// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
+/// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
+/// axes at the world's origin (the spatial twist). Vectors are linear then angular.
+///
+/// Cost: `Local` 489 multiplications, 318 additions, 12 sin/cos; `World` 473 multiplications, 321 additions, 10 sin/cos; `LocalWorldAligned` 424 multiplications, 280 additions, 10 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn linear_operational_inertia_tool(
+    q: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> ([[f64; 3]; 3], [[f64; 3]; DOF]) {
+    match reference {
+        ReferenceFrame::Local => {
+            let [q1, q2, q3, q4, q5, q6] = *q;
+            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+                q6,
+            ]);
+            let x0 = 0.0028799999999999997 * s5;
+            let x1 = 0.0028799999999999997 * c5;
+            let x2 = c4 * x0;
+            let x3 = s4 * x0;
+            let x4 = 0.0203 * x2;
+            let x5 = -x4;
+            let x6 = 0.4318 * x2;
+            let x7 = -x6;
+            let x8 = 0.4318 * x3;
+            let x9 = 0.025374999999999998 - x2;
+            let x10 = s3 * x3;
+            let x11 = c4 * x1;
+            let x12 = s4 * x1;
+            let x13 = 0.4318 * x12;
+            let x14 = 0.0203 * x12;
+            let x15 = fma(s3, x11, c3 * x0);
+            let x16 = 4e-5 * s5;
+            let x17 = 4e-5 * c5;
+            let x18 = c4 * x16;
+            let x19 = s4 * x16;
+            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
+            let x21 = c1 * c2;
+            let x22 = c1 * s2;
+            let x23 = s1 * c2;
+            let x24 = s1 * s2;
+            let x25 = fma(0.4318, x21, 0.15005 * s1);
+            let x26 = fma(0.4318, x23, -(0.15005 * c1));
+            let x27 = 0.4318 * s2;
+            let x28 = fma(c3, x21, -(s3 * x22));
+            let x29 = fma(s3, x21, c3 * x22);
+            let x30 = fma(c3, x23, -(s3 * x24));
+            let x31 = fma(s3, x23, c3 * x24);
+            let x32 = fma(s2, c3, c2 * s3);
+            let x33 = fma(-s2, s3, c2 * c3);
+            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
+            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
+            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
+            let x37 = fma(c4, x28, -(s1 * s4));
+            let x38 = fma(s4, x28, s1 * c4);
+            let x39 = fma(c4, x30, c1 * s4);
+            let x40 = fma(-s4, x30, c1 * c4);
+            let x41 = c4 * x32;
+            let x42 = s4 * x32;
+            let x43 = fma(c5, x37, -(s5 * x29));
+            let x44 = fma(s5, x37, c5 * x29);
+            let x45 = fma(c5, x39, -(s5 * x31));
+            let x46 = fma(s5, x39, c5 * x31);
+            let x47 = fma(c5, x41, s5 * x33);
+            let x48 = fma(-s5, x41, c5 * x33);
+            let x49 = fma(c6, x43, -(s6 * x38));
+            let x50 = fma(s6, x43, c6 * x38);
+            let x51 = fma(c6, x45, s6 * x40);
+            let x52 = fma(-s6, x45, c6 * x40);
+            let x53 = fma(c6, x47, -(s6 * x42));
+            let x54 = fma(s6, x47, c6 * x42);
+            let x55 = x36 - x27;
+            let x56 = c1 * x55;
+            let x57 = s1 * x55;
+            let x58 = fma(s1, x35 - x26, c1 * (x34 - x25));
+            let x59 = c1 * x36;
+            let x60 = s1 * x36;
+            let x61 = fma(s1, x35, c1 * x34);
+            let x62 = 0.00024216 * c5;
+            let x63 = fma(s5, x62, -(c5 * x16));
+            let x64 = 0.0003 + fma(c5, x62, s5 * x16);
+            let x65 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
+            let x66 = c4 * x64;
+            let x67 = 0.00064216 * s4;
+            let x68 = c4 * x63;
+            let x69 = 0.00064216 * c4;
+            let x70 = 0.0012435839999999998 * c5;
+            let x71 = 2.0 * (x5 + x70);
+            let x72 = fma(0.0203, x3, fma(s4, x66, -(c4 * x67)));
+            let x73 = fma(s4, x63, x8);
+            let x74 = -x70;
+            let x75 = x65 + (x74 + (x71 + x74));
+            let x76 = 0.8913300000000001 + x1;
+            let x77 = 0.3251198455 + (fma(c4, x66, s4 * x67) + (x4 + (x4 + x71)));
+            let x78 = -0.011273199000000001 + (x68 - fma(5.846399999999999e-5, c5, x7));
+            let x79 = -0.0047376 - x73;
+            let x80 = 0.35865007050000003 + (fma(s4, s4 * x64, c4 * x69) + x71);
+            let x81 = fma(c3, x9, -(s3 * x76));
+            let x82 = fma(s3, x9, c3 * x76);
+            let x83 = s3 * x78;
+            let x84 = fma(c3, x77, -x83);
+            let x85 = c3 * x78;
+            let x86 = fma(-s3, x75, x85);
+            let x87 = fma(c3, x72, s3 * x79);
+            let x88 = 0.4318 * x81;
+            let x89 = 0.15005 * x3;
+            let x90 = -x89;
+            let x91 = 2.0 * (x88 + x89);
+            let x92 = -x88;
+            let x93 = 0.15005 * x81;
+            let x94 = fma(-0.15005, x82, fma(-s3, x72, c3 * x79));
+            let x95 = -0.0070992 + fma(-0.4318, x82, fma(s3, x84, c3 * x86));
+            let x96 = fma(
+                s2,
+                -0.6903913435000001 - (x87 + (x8 + x93)),
+                c2 * (-0.023751 + x94),
+            );
+            let x97 = fma(-s2, x87 + x93, c2 * x94);
+            let x98 = x6 + x68;
+            let x99 = x5 + x65;
+            let x100 = fma(
+                s2,
+                fma(-0.15005, x10, fma(c3, x98, -(s3 * x99))),
+                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x98, c3 * x99)),
+            );
+            let x101 = x13 + x67;
+            let x102 = x69 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
+            let x103 = fma(
+                s2,
+                fma(0.15005, x15, fma(c3, x101, s3 * x14)),
+                c2
+                    * (fma(s3, x101, -(c3 * x14))
+                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
+            );
+            let x104 = recip(
+                3.937572254267
+                    + fma(
+                        s2,
+                        fma(
+                            c2,
+                            x95,
+                            s2
+                                * (-1.6018612020000003
+                                    + (fma(c3, x84, -(s3 * x86)) + (x92 + (x91 + x92)))),
+                        ),
+                        c2
+                            * fma(
+                                s2,
+                                x95,
+                                c2
+                                    * (fma(s3, fma(s3, x77, x85), c3 * fma(c3, x75, x83)) + x91),
+                            ),
+                    ),
+            );
+            let x105 = x96 * x104;
+            let x106 = recip(
+                fma(-x96, x105, 4.072928846999999 + (x80 + (x90 + (x90 + x91)))),
+            );
+            let x107 = x97 * x104;
+            let x108 = fma(-x97, x105, x80 + x88);
+            let x109 = x106 * x108;
+            let x110 = recip(fma(-x108, x109, fma(-x97, x107, 0.576873331938 + x80)));
+            let x111 = x100 * x104;
+            let x112 = fma(x100, x105, fma(-0.4318, x10, x73));
+            let x113 = x106 * x112;
+            let x114 = fma(x109, x112, -fma(x100, x107, x73));
+            let x115 = x110 * x114;
+            let x116 = recip(
+                fma(
+                    -x114,
+                    x115,
+                    fma(-x112, x113, fma(-x100, x111, 0.19081198100129015 + x65)),
+                ),
+            );
+            let x117 = x103 * x104;
+            let x118 = fma(-x103, x105, fma(-0.4318, x15, x102));
+            let x119 = x106 * x118;
+            let x120 = fma(-x109, x118, fma(-x103, x107, x102));
+            let x121 = x110 * x120;
+            let x122 = fma(
+                -x115,
+                x120,
+                fma(x113, x118, fma(-x103, x111, 0.0003674504679345463)),
+            );
+            let x123 = x116 * x122;
+            let x124 = recip(
+                fma(
+                    -x122,
+                    x123,
+                    fma(
+                        -x120,
+                        x121,
+                        fma(-x118, x119, fma(-x103, x117, 0.17767112176778987)),
+                    ),
+                ),
+            );
+            let x125 = x20 * x104;
+            let x126 = fma(-x20, x105, x19);
+            let x127 = x106 * x126;
+            let x128 = fma(-x109, x126, fma(-x20, x107, x19));
+            let x129 = x110 * x128;
+            let x130 = fma(
+                -x115,
+                x128,
+                fma(x113, x126, fma(-x20, x111, -0.00203573666445732 + x17)),
+            );
+            let x131 = x116 * x130;
+            let x132 = fma(
+                -x123,
+                x130,
+                fma(
+                    -x121,
+                    x128,
+                    fma(-x119, x126, fma(-x20, x117, -0.035028643273074006)),
+                ),
+            );
+            let x133 = x124 * x132;
+            let x134 = recip(
+                fma(
+                    -x132,
+                    x133,
+                    fma(
+                        -x130,
+                        x131,
+                        fma(
+                            -x128,
+                            x129,
+                            fma(-x126, x127, fma(-x20, x125, 0.19410450566800005)),
+                        ),
+                    ),
+                ),
+            );
+            let x135 = fma(x105, x109, -x107);
+            let x136 = fma(x115, x135, fma(x105, x113, x111));
+            let x137 = fma(x123, x136, fma(-x121, x135, fma(x105, x119, -x117)));
+            let x138 = fma(
+                -x133,
+                x137,
+                fma(x131, x136, fma(-x129, x135, fma(x105, x127, -x125))),
+            );
+            let x139 = fma(x109, x115, x113);
+            let x140 = fma(-x123, x139, fma(x109, x121, -x119));
+            let x141 = fma(-x133, x140, fma(-x131, x139, fma(x109, x129, -x127)));
+            let x142 = fma(x115, x123, -x121);
+            let x143 = fma(-x133, x142, fma(x115, x131, -x129));
+            let x144 = fma(x123, x133, -x131);
+            let x145 = fma(
+                x134,
+                x138 * x138,
+                fma(
+                    x124,
+                    x137 * x137,
+                    fma(
+                        x116,
+                        x136 * x136,
+                        fma(x110, x135 * x135, fma(x106, x105 * x105, x104)),
+                    ),
+                ),
+            );
+            let x146 = fma(
+                x134,
+                x138 * x141,
+                fma(
+                    x124,
+                    x137 * x140,
+                    -fma(x116, x136 * x139, fma(x105, x106, x110 * (x109 * x135))),
+                ),
+            );
+            let x147 = fma(
+                x134,
+                x138 * x143,
+                fma(x124, x137 * x142, fma(x110, x135, x116 * (x115 * x136))),
+            );
+            let x148 = fma(x134, x138 * x144, -fma(x116, x136, x124 * (x123 * x137)));
+            let x149 = fma(x124, x137, -(x134 * (x133 * x138)));
+            let x150 = x134 * x138;
+            let x151 = fma(
+                x134,
+                x141 * x141,
+                fma(
+                    x124,
+                    x140 * x140,
+                    fma(x116, x139 * x139, fma(x110, x109 * x109, x106)),
+                ),
+            );
+            let x152 = fma(
+                x134,
+                x141 * x143,
+                fma(x124, x140 * x142, -fma(x109, x110, x116 * (x115 * x139))),
+            );
+            let x153 = fma(x134, x141 * x144, fma(x116, x139, -(x124 * (x123 * x140))));
+            let x154 = fma(x124, x140, -(x134 * (x133 * x141)));
+            let x155 = x134 * x141;
+            let x156 = fma(
+                x134,
+                x143 * x143,
+                fma(x124, x142 * x142, fma(x116, x115 * x115, x110)),
+            );
+            let x157 = fma(x134, x143 * x144, -fma(x115, x116, x124 * (x123 * x142)));
+            let x158 = fma(x124, x142, -(x134 * (x133 * x143)));
+            let x159 = x134 * x143;
+            let x160 = fma(-x35, x49, x34 * x51);
+            let x161 = fma(x35, x50, x34 * x52);
+            let x162 = fma(x35, x44, -(x34 * x46));
+            let x163 = fma(x53, x61, -fma(x49, x59, x51 * x60));
+            let x164 = fma(-x54, x61, fma(x50, x59, -(x52 * x60)));
+            let x165 = fma(x48, x61, fma(x44, x59, x46 * x60));
+            let x166 = fma(x53, x58, -fma(x49, x56, x51 * x57));
+            let x167 = fma(-x54, x58, fma(x50, x56, -(x52 * x57)));
+            let x168 = fma(x48, x58, fma(x44, x56, x46 * x57));
+            let x169 = fma(x147, x166, fma(x145, x160, x146 * x163));
+            let x170 = fma(x147, x167, fma(x145, x161, x146 * x164));
+            let x171 = fma(x147, x168, fma(x145, x162, x146 * x165));
+            let x172 = fma(x152, x166, fma(x146, x160, x151 * x163));
+            let x173 = fma(x152, x167, fma(x146, x161, x151 * x164));
+            let x174 = fma(x152, x168, fma(x146, x162, x151 * x165));
+            let x175 = fma(x156, x166, fma(x147, x160, x152 * x163));
+            let x176 = fma(x156, x167, fma(x147, x161, x152 * x164));
+            let x177 = fma(x156, x168, fma(x147, x162, x152 * x165));
+            let x178 = fma(x157, x166, fma(x148, x160, x153 * x163));
+            let x179 = fma(x157, x167, fma(x148, x161, x153 * x164));
+            let x180 = fma(x157, x168, fma(x148, x162, x153 * x165));
+            let x181 = fma(x158, x166, fma(x149, x160, x154 * x163));
+            let x182 = fma(x158, x167, fma(x149, x161, x154 * x164));
+            let x183 = fma(x158, x168, fma(x149, x162, x154 * x165));
+            let x184 = fma(x159, x166, fma(x150, x160, x155 * x163));
+            let x185 = fma(x159, x167, fma(x150, x161, x155 * x164));
+            let x186 = fma(x159, x168, fma(x150, x162, x155 * x165));
+            let x187 = fma(x166, x176, fma(x160, x170, x163 * x173));
+            let x188 = fma(x166, x177, fma(x160, x171, x163 * x174));
+            let x189 = recip(fma(x166, x175, fma(x160, x169, x163 * x172)));
+            let x190 = x187 * x189;
+            let x191 = recip(
+                fma(-x187, x190, fma(x167, x176, fma(x161, x170, x164 * x173))),
+            );
+            let x192 = x188 * x189;
+            let x193 = fma(-x188, x190, fma(x167, x177, fma(x161, x171, x164 * x174)));
+            let x194 = x191 * x193;
+            let x195 = recip(
+                fma(
+                    -x193,
+                    x194,
+                    fma(-x188, x192, fma(x168, x177, fma(x162, x171, x165 * x174))),
+                ),
+            );
+            let x196 = fma(x190, x194, -x192);
+            let x197 = fma(x195, x196 * x196, fma(x191, x190 * x190, x189));
+            let x198 = fma(x190, x191, x195 * (x194 * x196));
+            let x199 = -x198;
+            let x200 = x195 * x196;
+            let x201 = fma(x195, x194 * x194, x191);
+            let x202 = x194 * x195;
+            let x203 = -x202;
+            (
+                [[x197, x199, x200], [x199, x201, x203], [x200, x203, x195]],
+                [
+                    [
+                        fma(x171, x200, fma(x169, x197, -(x170 * x198))),
+                        fma(-x171, x202, fma(-x169, x198, x170 * x201)),
+                        fma(x171, x195, fma(x169, x200, -(x170 * x202))),
+                    ],
+                    [
+                        fma(x174, x200, fma(x172, x197, -(x173 * x198))),
+                        fma(-x174, x202, fma(-x172, x198, x173 * x201)),
+                        fma(x174, x195, fma(x172, x200, -(x173 * x202))),
+                    ],
+                    [
+                        fma(x177, x200, fma(x175, x197, -(x176 * x198))),
+                        fma(-x177, x202, fma(-x175, x198, x176 * x201)),
+                        fma(x177, x195, fma(x175, x200, -(x176 * x202))),
+                    ],
+                    [
+                        fma(x180, x200, fma(x178, x197, -(x179 * x198))),
+                        fma(-x180, x202, fma(-x178, x198, x179 * x201)),
+                        fma(x180, x195, fma(x178, x200, -(x179 * x202))),
+                    ],
+                    [
+                        fma(x183, x200, fma(x181, x197, -(x182 * x198))),
+                        fma(-x183, x202, fma(-x181, x198, x182 * x201)),
+                        fma(x183, x195, fma(x181, x200, -(x182 * x202))),
+                    ],
+                    [
+                        fma(x186, x200, fma(x184, x197, -(x185 * x198))),
+                        fma(-x186, x202, fma(-x184, x198, x185 * x201)),
+                        fma(x186, x195, fma(x184, x200, -(x185 * x202))),
+                    ],
+                ],
+            )
+        }
+        ReferenceFrame::World => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = 0.0028799999999999997 * s5;
+            let x1 = 0.0028799999999999997 * c5;
+            let x2 = c4 * x0;
+            let x3 = s4 * x0;
+            let x4 = 0.0203 * x2;
+            let x5 = -x4;
+            let x6 = 0.4318 * x2;
+            let x7 = -x6;
+            let x8 = 0.4318 * x3;
+            let x9 = 0.025374999999999998 - x2;
+            let x10 = s3 * x3;
+            let x11 = c4 * x1;
+            let x12 = s4 * x1;
+            let x13 = 0.4318 * x12;
+            let x14 = 0.0203 * x12;
+            let x15 = fma(s3, x11, c3 * x0);
+            let x16 = 4e-5 * s5;
+            let x17 = 4e-5 * c5;
+            let x18 = c4 * x16;
+            let x19 = s4 * x16;
+            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
+            let x21 = c1 * c2;
+            let x22 = c1 * s2;
+            let x23 = s1 * c2;
+            let x24 = s1 * s2;
+            let x25 = fma(0.4318, x21, 0.15005 * s1);
+            let x26 = fma(0.4318, x23, -(0.15005 * c1));
+            let x27 = 0.4318 * s2;
+            let x28 = fma(c3, x21, -(s3 * x22));
+            let x29 = fma(s3, x21, c3 * x22);
+            let x30 = fma(c3, x23, -(s3 * x24));
+            let x31 = fma(s3, x23, c3 * x24);
+            let x32 = fma(s2, c3, c2 * s3);
+            let x33 = fma(-s2, s3, c2 * c3);
+            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
+            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
+            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
+            let x37 = fma(s4, x28, s1 * c4);
+            let x38 = fma(-s4, x30, c1 * c4);
+            let x39 = s4 * x32;
+            let x40 = fma(s5, fma(c4, x28, -(s1 * s4)), c5 * x29);
+            let x41 = fma(s5, fma(c4, x30, c1 * s4), c5 * x31);
+            let x42 = fma(-s5, c4 * x32, c5 * x33);
+            let x43 = x36 - x27;
+            let x44 = 0.00024216 * c5;
+            let x45 = fma(s5, x44, -(c5 * x16));
+            let x46 = 0.0003 + fma(c5, x44, s5 * x16);
+            let x47 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
+            let x48 = c4 * x46;
+            let x49 = 0.00064216 * s4;
+            let x50 = c4 * x45;
+            let x51 = 0.00064216 * c4;
+            let x52 = 0.0012435839999999998 * c5;
+            let x53 = 2.0 * (x5 + x52);
+            let x54 = fma(0.0203, x3, fma(s4, x48, -(c4 * x49)));
+            let x55 = fma(s4, x45, x8);
+            let x56 = -x52;
+            let x57 = x47 + (x56 + (x53 + x56));
+            let x58 = 0.8913300000000001 + x1;
+            let x59 = 0.3251198455 + (fma(c4, x48, s4 * x49) + (x4 + (x4 + x53)));
+            let x60 = -0.011273199000000001 + (x50 - fma(5.846399999999999e-5, c5, x7));
+            let x61 = -0.0047376 - x55;
+            let x62 = 0.35865007050000003 + (fma(s4, s4 * x46, c4 * x51) + x53);
+            let x63 = fma(c3, x9, -(s3 * x58));
+            let x64 = fma(s3, x9, c3 * x58);
+            let x65 = s3 * x60;
+            let x66 = fma(c3, x59, -x65);
+            let x67 = c3 * x60;
+            let x68 = fma(-s3, x57, x67);
+            let x69 = fma(c3, x54, s3 * x61);
+            let x70 = 0.4318 * x63;
+            let x71 = 0.15005 * x3;
+            let x72 = -x71;
+            let x73 = 2.0 * (x70 + x71);
+            let x74 = -x70;
+            let x75 = 0.15005 * x63;
+            let x76 = fma(-0.15005, x64, fma(-s3, x54, c3 * x61));
+            let x77 = -0.0070992 + fma(-0.4318, x64, fma(s3, x66, c3 * x68));
+            let x78 = fma(
+                s2,
+                -0.6903913435000001 - (x69 + (x8 + x75)),
+                c2 * (-0.023751 + x76),
+            );
+            let x79 = fma(-s2, x69 + x75, c2 * x76);
+            let x80 = x6 + x50;
+            let x81 = x5 + x47;
+            let x82 = fma(
+                s2,
+                fma(-0.15005, x10, fma(c3, x80, -(s3 * x81))),
+                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x80, c3 * x81)),
+            );
+            let x83 = x13 + x49;
+            let x84 = x51 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
+            let x85 = fma(
+                s2,
+                fma(0.15005, x15, fma(c3, x83, s3 * x14)),
+                c2
+                    * (fma(s3, x83, -(c3 * x14))
+                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
+            );
+            let x86 = recip(
+                3.937572254267
+                    + fma(
+                        s2,
+                        fma(
+                            c2,
+                            x77,
+                            s2
+                                * (-1.6018612020000003
+                                    + (fma(c3, x66, -(s3 * x68)) + (x74 + (x73 + x74)))),
+                        ),
+                        c2
+                            * fma(
+                                s2,
+                                x77,
+                                c2
+                                    * (fma(s3, fma(s3, x59, x67), c3 * fma(c3, x57, x65)) + x73),
+                            ),
+                    ),
+            );
+            let x87 = x78 * x86;
+            let x88 = recip(
+                fma(-x78, x87, 4.072928846999999 + (x62 + (x72 + (x72 + x73)))),
+            );
+            let x89 = x79 * x86;
+            let x90 = fma(-x79, x87, x62 + x70);
+            let x91 = x88 * x90;
+            let x92 = recip(fma(-x90, x91, fma(-x79, x89, 0.576873331938 + x62)));
+            let x93 = x82 * x86;
+            let x94 = fma(x82, x87, fma(-0.4318, x10, x55));
+            let x95 = x88 * x94;
+            let x96 = fma(x91, x94, -fma(x82, x89, x55));
+            let x97 = x92 * x96;
+            let x98 = recip(
+                fma(-x96, x97, fma(-x94, x95, fma(-x82, x93, 0.19081198100129015 + x47))),
+            );
+            let x99 = x85 * x86;
+            let x100 = fma(-x85, x87, fma(-0.4318, x15, x84));
+            let x101 = x88 * x100;
+            let x102 = fma(-x91, x100, fma(-x85, x89, x84));
+            let x103 = x92 * x102;
+            let x104 = fma(
+                -x97,
+                x102,
+                fma(x95, x100, fma(-x85, x93, 0.0003674504679345463)),
+            );
+            let x105 = x98 * x104;
+            let x106 = recip(
+                fma(
+                    -x104,
+                    x105,
+                    fma(
+                        -x102,
+                        x103,
+                        fma(-x100, x101, fma(-x85, x99, 0.17767112176778987)),
+                    ),
+                ),
+            );
+            let x107 = x20 * x86;
+            let x108 = fma(-x20, x87, x19);
+            let x109 = x88 * x108;
+            let x110 = fma(-x91, x108, fma(-x20, x89, x19));
+            let x111 = x92 * x110;
+            let x112 = fma(
+                -x97,
+                x110,
+                fma(x95, x108, fma(-x20, x93, -0.00203573666445732 + x17)),
+            );
+            let x113 = x98 * x112;
+            let x114 = fma(
+                -x105,
+                x112,
+                fma(-x103, x110, fma(-x101, x108, fma(-x20, x99, -0.035028643273074006))),
+            );
+            let x115 = x106 * x114;
+            let x116 = recip(
+                fma(
+                    -x114,
+                    x115,
+                    fma(
+                        -x112,
+                        x113,
+                        fma(
+                            -x110,
+                            x111,
+                            fma(-x108, x109, fma(-x20, x107, 0.19410450566800005)),
+                        ),
+                    ),
+                ),
+            );
+            let x117 = fma(x87, x91, -x89);
+            let x118 = fma(x97, x117, fma(x87, x95, x93));
+            let x119 = fma(x105, x118, fma(-x103, x117, fma(x87, x101, -x99)));
+            let x120 = fma(
+                -x115,
+                x119,
+                fma(x113, x118, fma(-x111, x117, fma(x87, x109, -x107))),
+            );
+            let x121 = fma(x91, x97, x95);
+            let x122 = fma(-x105, x121, fma(x91, x103, -x101));
+            let x123 = fma(-x115, x122, fma(-x113, x121, fma(x91, x111, -x109)));
+            let x124 = fma(x97, x105, -x103);
+            let x125 = fma(-x115, x124, fma(x97, x113, -x111));
+            let x126 = fma(x105, x115, -x113);
+            let x127 = fma(
+                x116,
+                x120 * x125,
+                fma(x106, x119 * x124, fma(x92, x117, x98 * (x97 * x118))),
+            );
+            let x128 = fma(x116, x120 * x126, -fma(x98, x118, x106 * (x105 * x119)));
+            let x129 = fma(x106, x119, -(x116 * (x115 * x120)));
+            let x130 = x116 * x120;
+            let x131 = fma(
+                x116,
+                x123 * x125,
+                fma(x106, x122 * x124, -fma(x91, x92, x98 * (x97 * x121))),
+            );
+            let x132 = fma(x116, x123 * x126, fma(x98, x121, -(x106 * (x105 * x122))));
+            let x133 = fma(x106, x122, -(x116 * (x115 * x123)));
+            let x134 = x116 * x123;
+            let x135 = fma(
+                x116,
+                x125 * x125,
+                fma(x106, x124 * x124, fma(x98, x97 * x97, x92)),
+            );
+            let x136 = fma(x116, x125 * x126, -fma(x97, x98, x106 * (x105 * x124)));
+            let x137 = fma(x106, x124, -(x116 * (x115 * x125)));
+            let x138 = x116 * x125;
+            let x139 = fma(x116, x126 * x126, fma(x106, x105 * x105, x98));
+            let x140 = fma(x105, x106, x116 * (x115 * x126));
+            let x141 = x116 * x126;
+            let x142 = fma(x116, x115 * x115, x106);
+            let x143 = x115 * x116;
+            let x144 = fma(x35, x40, -(x34 * x41));
+            let x145 = fma(-c1, x43, c1 * x36);
+            let x146 = fma(-s1, x43, s1 * x36);
+            let x147 = fma(s1, x35 - x26, c1 * (x34 - x25)) - fma(s1, x35, c1 * x34);
+            let x148 = fma(x33, x35, x31 * x36);
+            let x149 = fma(x29, x36, x33 * x34);
+            let x150 = fma(-x31, x34, x29 * x35);
+            let x151 = fma(x35, x39, x36 * x38);
+            let x152 = fma(x36, x37, -(x34 * x39));
+            let x153 = fma(x34, x38, x35 * x37);
+            let x154 = fma(x35, x42, x36 * x41);
+            let x155 = fma(x36, x40, x34 * x42);
+            let x156 = fma(x130, x154, fma(x129, x151, fma(x127, x145, x128 * x148)));
+            let x157 = fma(
+                -x130,
+                x155,
+                fma(x129, x152, fma(x127, x146, -(x128 * x149))),
+            );
+            let x158 = fma(x130, x144, fma(-x129, x153, fma(x127, x147, x128 * x150)));
+            let x159 = fma(x134, x154, fma(x133, x151, fma(x131, x145, x132 * x148)));
+            let x160 = fma(
+                -x134,
+                x155,
+                fma(x133, x152, fma(x131, x146, -(x132 * x149))),
+            );
+            let x161 = fma(x134, x144, fma(-x133, x153, fma(x131, x147, x132 * x150)));
+            let x162 = fma(x138, x154, fma(x137, x151, fma(x135, x145, x136 * x148)));
+            let x163 = fma(
+                -x138,
+                x155,
+                fma(x137, x152, fma(x135, x146, -(x136 * x149))),
+            );
+            let x164 = fma(x138, x144, fma(-x137, x153, fma(x135, x147, x136 * x150)));
+            let x165 = fma(x141, x154, fma(-x140, x151, fma(x136, x145, x139 * x148)));
+            let x166 = fma(
+                -x141,
+                x155,
+                fma(-x140, x152, fma(x136, x146, -(x139 * x149))),
+            );
+            let x167 = fma(x141, x144, fma(x140, x153, fma(x136, x147, x139 * x150)));
+            let x168 = fma(
+                -x143,
+                x154,
+                fma(x142, x151, fma(x137, x145, -(x140 * x148))),
+            );
+            let x169 = fma(x143, x155, fma(x142, x152, fma(x137, x146, x140 * x149)));
+            let x170 = fma(
+                -x143,
+                x144,
+                fma(-x142, x153, fma(x137, x147, -(x140 * x150))),
+            );
+            let x171 = fma(x116, x154, fma(-x143, x151, fma(x138, x145, x141 * x148)));
+            let x172 = fma(
+                -x116,
+                x155,
+                fma(-x143, x152, fma(x138, x146, -(x141 * x149))),
+            );
+            let x173 = fma(x116, x144, fma(x143, x153, fma(x138, x147, x141 * x150)));
+            let x174 = fma(x154, x172, fma(x151, x169, fma(x145, x163, x148 * x166)));
+            let x175 = fma(x154, x173, fma(x151, x170, fma(x145, x164, x148 * x167)));
+            let x176 = recip(
+                fma(x154, x171, fma(x151, x168, fma(x145, x162, x148 * x165))),
+            );
+            let x177 = x174 * x176;
+            let x178 = recip(
+                fma(
+                    -x174,
+                    x177,
+                    fma(-x155, x172, fma(x152, x169, fma(x146, x163, -(x149 * x166)))),
+                ),
+            );
+            let x179 = x175 * x176;
+            let x180 = fma(
+                -x175,
+                x177,
+                fma(-x155, x173, fma(x152, x170, fma(x146, x164, -(x149 * x167)))),
+            );
+            let x181 = x178 * x180;
+            let x182 = recip(
+                fma(
+                    -x180,
+                    x181,
+                    fma(
+                        -x175,
+                        x179,
+                        fma(x144, x173, fma(-x153, x170, fma(x147, x164, x150 * x167))),
+                    ),
+                ),
+            );
+            let x183 = fma(x177, x181, -x179);
+            let x184 = fma(x182, x183 * x183, fma(x178, x177 * x177, x176));
+            let x185 = fma(x177, x178, x182 * (x181 * x183));
+            let x186 = -x185;
+            let x187 = x182 * x183;
+            let x188 = fma(x182, x181 * x181, x178);
+            let x189 = x181 * x182;
+            let x190 = -x189;
+            (
+                [[x184, x186, x187], [x186, x188, x190], [x187, x190, x182]],
+                [
+                    [
+                        fma(x158, x187, fma(x156, x184, -(x157 * x185))),
+                        fma(-x158, x189, fma(-x156, x185, x157 * x188)),
+                        fma(x158, x182, fma(x156, x187, -(x157 * x189))),
+                    ],
+                    [
+                        fma(x161, x187, fma(x159, x184, -(x160 * x185))),
+                        fma(-x161, x189, fma(-x159, x185, x160 * x188)),
+                        fma(x161, x182, fma(x159, x187, -(x160 * x189))),
+                    ],
+                    [
+                        fma(x164, x187, fma(x162, x184, -(x163 * x185))),
+                        fma(-x164, x189, fma(-x162, x185, x163 * x188)),
+                        fma(x164, x182, fma(x162, x187, -(x163 * x189))),
+                    ],
+                    [
+                        fma(x167, x187, fma(x165, x184, -(x166 * x185))),
+                        fma(-x167, x189, fma(-x165, x185, x166 * x188)),
+                        fma(x167, x182, fma(x165, x187, -(x166 * x189))),
+                    ],
+                    [
+                        fma(x170, x187, fma(x168, x184, -(x169 * x185))),
+                        fma(-x170, x189, fma(-x168, x185, x169 * x188)),
+                        fma(x170, x182, fma(x168, x187, -(x169 * x189))),
+                    ],
+                    [
+                        fma(x173, x187, fma(x171, x184, -(x172 * x185))),
+                        fma(-x173, x189, fma(-x171, x185, x172 * x188)),
+                        fma(x173, x182, fma(x171, x187, -(x172 * x189))),
+                    ],
+                ],
+            )
+        }
+        ReferenceFrame::LocalWorldAligned => {
+            let [q1, q2, q3, q4, q5, _] = *q;
+            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
+                q1,
+                q2,
+                q3,
+                q4,
+                q5,
+            ]);
+            let x0 = 0.0028799999999999997 * s5;
+            let x1 = 0.0028799999999999997 * c5;
+            let x2 = c4 * x0;
+            let x3 = s4 * x0;
+            let x4 = 0.0203 * x2;
+            let x5 = -x4;
+            let x6 = 0.4318 * x2;
+            let x7 = -x6;
+            let x8 = 0.4318 * x3;
+            let x9 = 0.025374999999999998 - x2;
+            let x10 = s3 * x3;
+            let x11 = c4 * x1;
+            let x12 = s4 * x1;
+            let x13 = 0.4318 * x12;
+            let x14 = 0.0203 * x12;
+            let x15 = fma(s3, x11, c3 * x0);
+            let x16 = 4e-5 * s5;
+            let x17 = 4e-5 * c5;
+            let x18 = c4 * x16;
+            let x19 = s4 * x16;
+            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
+            let x21 = c1 * c2;
+            let x22 = c1 * s2;
+            let x23 = s1 * c2;
+            let x24 = s1 * s2;
+            let x25 = fma(0.4318, x21, 0.15005 * s1);
+            let x26 = fma(0.4318, x23, -(0.15005 * c1));
+            let x27 = 0.4318 * s2;
+            let x28 = x25
+                + fma(
+                    0.0203,
+                    fma(c3, x21, -(s3 * x22)),
+                    -(0.4318 * fma(s3, x21, c3 * x22)),
+                );
+            let x29 = x26
+                + fma(
+                    0.0203,
+                    fma(c3, x23, -(s3 * x24)),
+                    -(0.4318 * fma(s3, x23, c3 * x24)),
+                );
+            let x30 = x27
+                + fma(0.0203, fma(s2, c3, c2 * s3), 0.4318 * fma(-s2, s3, c2 * c3));
+            let x31 = x30 - x27;
+            let x32 = c1 * x31;
+            let x33 = s1 * x31;
+            let x34 = fma(s1, x29 - x26, c1 * (x28 - x25));
+            let x35 = c1 * x30;
+            let x36 = s1 * x30;
+            let x37 = fma(s1, x29, c1 * x28);
+            let x38 = 0.00024216 * c5;
+            let x39 = fma(s5, x38, -(c5 * x16));
+            let x40 = 0.0003 + fma(c5, x38, s5 * x16);
+            let x41 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
+            let x42 = c4 * x40;
+            let x43 = 0.00064216 * s4;
+            let x44 = c4 * x39;
+            let x45 = 0.00064216 * c4;
+            let x46 = 0.0012435839999999998 * c5;
+            let x47 = 2.0 * (x5 + x46);
+            let x48 = fma(0.0203, x3, fma(s4, x42, -(c4 * x43)));
+            let x49 = fma(s4, x39, x8);
+            let x50 = -x46;
+            let x51 = x41 + (x50 + (x47 + x50));
+            let x52 = 0.8913300000000001 + x1;
+            let x53 = 0.3251198455 + (fma(c4, x42, s4 * x43) + (x4 + (x4 + x47)));
+            let x54 = -0.011273199000000001 + (x44 - fma(5.846399999999999e-5, c5, x7));
+            let x55 = -0.0047376 - x49;
+            let x56 = 0.35865007050000003 + (fma(s4, s4 * x40, c4 * x45) + x47);
+            let x57 = fma(c3, x9, -(s3 * x52));
+            let x58 = fma(s3, x9, c3 * x52);
+            let x59 = s3 * x54;
+            let x60 = fma(c3, x53, -x59);
+            let x61 = c3 * x54;
+            let x62 = fma(-s3, x51, x61);
+            let x63 = fma(c3, x48, s3 * x55);
+            let x64 = 0.4318 * x57;
+            let x65 = 0.15005 * x3;
+            let x66 = -x65;
+            let x67 = 2.0 * (x64 + x65);
+            let x68 = -x64;
+            let x69 = 0.15005 * x57;
+            let x70 = fma(-0.15005, x58, fma(-s3, x48, c3 * x55));
+            let x71 = -0.0070992 + fma(-0.4318, x58, fma(s3, x60, c3 * x62));
+            let x72 = fma(
+                s2,
+                -0.6903913435000001 - (x63 + (x8 + x69)),
+                c2 * (-0.023751 + x70),
+            );
+            let x73 = fma(-s2, x63 + x69, c2 * x70);
+            let x74 = x6 + x44;
+            let x75 = x5 + x41;
+            let x76 = fma(
+                s2,
+                fma(-0.15005, x10, fma(c3, x74, -(s3 * x75))),
+                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x74, c3 * x75)),
+            );
+            let x77 = x13 + x43;
+            let x78 = x45 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
+            let x79 = fma(
+                s2,
+                fma(0.15005, x15, fma(c3, x77, s3 * x14)),
+                c2
+                    * (fma(s3, x77, -(c3 * x14))
+                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
+            );
+            let x80 = recip(
+                3.937572254267
+                    + fma(
+                        s2,
+                        fma(
+                            c2,
+                            x71,
+                            s2
+                                * (-1.6018612020000003
+                                    + (fma(c3, x60, -(s3 * x62)) + (x68 + (x67 + x68)))),
+                        ),
+                        c2
+                            * fma(
+                                s2,
+                                x71,
+                                c2
+                                    * (fma(s3, fma(s3, x53, x61), c3 * fma(c3, x51, x59)) + x67),
+                            ),
+                    ),
+            );
+            let x81 = x72 * x80;
+            let x82 = recip(
+                fma(-x72, x81, 4.072928846999999 + (x56 + (x66 + (x66 + x67)))),
+            );
+            let x83 = x73 * x80;
+            let x84 = fma(-x73, x81, x56 + x64);
+            let x85 = x82 * x84;
+            let x86 = recip(fma(-x84, x85, fma(-x73, x83, 0.576873331938 + x56)));
+            let x87 = x76 * x80;
+            let x88 = fma(x76, x81, fma(-0.4318, x10, x49));
+            let x89 = x82 * x88;
+            let x90 = fma(x85, x88, -fma(x76, x83, x49));
+            let x91 = x86 * x90;
+            let x92 = recip(
+                fma(-x90, x91, fma(-x88, x89, fma(-x76, x87, 0.19081198100129015 + x41))),
+            );
+            let x93 = x79 * x80;
+            let x94 = fma(-x79, x81, fma(-0.4318, x15, x78));
+            let x95 = x82 * x94;
+            let x96 = fma(-x85, x94, fma(-x79, x83, x78));
+            let x97 = x86 * x96;
+            let x98 = fma(
+                -x91,
+                x96,
+                fma(x89, x94, fma(-x79, x87, 0.0003674504679345463)),
+            );
+            let x99 = x92 * x98;
+            let x100 = recip(
+                fma(
+                    -x98,
+                    x99,
+                    fma(-x96, x97, fma(-x94, x95, fma(-x79, x93, 0.17767112176778987))),
+                ),
+            );
+            let x101 = x20 * x80;
+            let x102 = fma(-x20, x81, x19);
+            let x103 = x82 * x102;
+            let x104 = fma(-x85, x102, fma(-x20, x83, x19));
+            let x105 = x86 * x104;
+            let x106 = fma(
+                -x91,
+                x104,
+                fma(x89, x102, fma(-x20, x87, -0.00203573666445732 + x17)),
+            );
+            let x107 = x92 * x106;
+            let x108 = fma(
+                -x99,
+                x106,
+                fma(-x97, x104, fma(-x95, x102, fma(-x20, x93, -0.035028643273074006))),
+            );
+            let x109 = x100 * x108;
+            let x110 = recip(
+                fma(
+                    -x108,
+                    x109,
+                    fma(
+                        -x106,
+                        x107,
+                        fma(
+                            -x104,
+                            x105,
+                            fma(-x102, x103, fma(-x20, x101, 0.19410450566800005)),
+                        ),
+                    ),
+                ),
+            );
+            let x111 = fma(x81, x85, -x83);
+            let x112 = fma(x91, x111, fma(x81, x89, x87));
+            let x113 = fma(x99, x112, fma(-x97, x111, fma(x81, x95, -x93)));
+            let x114 = fma(
+                -x109,
+                x113,
+                fma(x107, x112, fma(-x105, x111, fma(x81, x103, -x101))),
+            );
+            let x115 = fma(x85, x91, x89);
+            let x116 = fma(-x99, x115, fma(x85, x97, -x95));
+            let x117 = fma(-x109, x116, fma(-x107, x115, fma(x85, x105, -x103)));
+            let x118 = fma(x91, x99, -x97);
+            let x119 = fma(-x109, x118, fma(x91, x107, -x105));
+            let x120 = fma(x99, x109, -x107);
+            let x121 = fma(
+                x110,
+                x114 * x114,
+                fma(
+                    x100,
+                    x113 * x113,
+                    fma(
+                        x92,
+                        x112 * x112,
+                        fma(x86, x111 * x111, fma(x82, x81 * x81, x80)),
+                    ),
+                ),
+            );
+            let x122 = fma(
+                x110,
+                x114 * x117,
+                fma(
+                    x100,
+                    x113 * x116,
+                    -fma(x92, x112 * x115, fma(x81, x82, x86 * (x85 * x111))),
+                ),
+            );
+            let x123 = fma(
+                x110,
+                x114 * x119,
+                fma(x100, x113 * x118, fma(x86, x111, x92 * (x91 * x112))),
+            );
+            let x124 = fma(x110, x114 * x120, -fma(x92, x112, x100 * (x99 * x113)));
+            let x125 = fma(x100, x113, -(x110 * (x109 * x114)));
+            let x126 = x110 * x114;
+            let x127 = fma(
+                x110,
+                x117 * x117,
+                fma(x100, x116 * x116, fma(x92, x115 * x115, fma(x86, x85 * x85, x82))),
+            );
+            let x128 = fma(
+                x110,
+                x117 * x119,
+                fma(x100, x116 * x118, -fma(x85, x86, x92 * (x91 * x115))),
+            );
+            let x129 = fma(x110, x117 * x120, fma(x92, x115, -(x100 * (x99 * x116))));
+            let x130 = fma(x100, x116, -(x110 * (x109 * x117)));
+            let x131 = x110 * x117;
+            let x132 = fma(
+                x110,
+                x119 * x119,
+                fma(x100, x118 * x118, fma(x92, x91 * x91, x86)),
+            );
+            let x133 = fma(x110, x119 * x120, -fma(x91, x92, x100 * (x99 * x118)));
+            let x134 = fma(x100, x118, -(x110 * (x109 * x119)));
+            let x135 = x110 * x119;
+            let x136 = fma(x32, x123, fma(x29, x121, x35 * x122));
+            let x137 = fma(-x33, x123, fma(x28, x121, -(x36 * x122)));
+            let x138 = fma(x37, x122, x34 * x123);
+            let x139 = fma(x32, x128, fma(x29, x122, x35 * x127));
+            let x140 = fma(-x33, x128, fma(x28, x122, -(x36 * x127)));
+            let x141 = fma(x37, x127, x34 * x128);
+            let x142 = fma(x32, x132, fma(x29, x123, x35 * x128));
+            let x143 = fma(-x33, x132, fma(x28, x123, -(x36 * x128)));
+            let x144 = fma(x37, x128, x34 * x132);
+            let x145 = fma(x32, x133, fma(x29, x124, x35 * x129));
+            let x146 = fma(-x33, x133, fma(x28, x124, -(x36 * x129)));
+            let x147 = fma(x37, x129, x34 * x133);
+            let x148 = fma(x32, x134, fma(x29, x125, x35 * x130));
+            let x149 = fma(-x33, x134, fma(x28, x125, -(x36 * x130)));
+            let x150 = fma(x37, x130, x34 * x134);
+            let x151 = fma(x32, x135, fma(x29, x126, x35 * x131));
+            let x152 = fma(-x33, x135, fma(x28, x126, -(x36 * x131)));
+            let x153 = fma(x37, x131, x34 * x135);
+            let x154 = fma(x32, x143, fma(x29, x137, x35 * x140));
+            let x155 = fma(x32, x144, fma(x29, x138, x35 * x141));
+            let x156 = recip(fma(x32, x142, fma(x29, x136, x35 * x139)));
+            let x157 = x154 * x156;
+            let x158 = recip(
+                fma(-x154, x157, fma(-x33, x143, fma(x28, x137, -(x36 * x140)))),
+            );
+            let x159 = x155 * x156;
+            let x160 = fma(-x155, x157, fma(-x33, x144, fma(x28, x138, -(x36 * x141))));
+            let x161 = x158 * x160;
+            let x162 = recip(
+                fma(-x160, x161, fma(-x155, x159, fma(x37, x141, x34 * x144))),
+            );
+            let x163 = fma(-x157, x161, x159);
+            let x164 = fma(x162, x163 * x163, fma(x158, x157 * x157, x156));
+            let x165 = fma(x157, x158, -(x162 * (x161 * x163)));
+            let x166 = x162 * x163;
+            let x167 = fma(x162, x161 * x161, x158);
+            let x168 = x161 * x162;
+            let x169 = -x168;
+            (
+                [[x164, x165, x166], [x165, x167, x169], [x166, x169, x162]],
+                [
+                    [
+                        fma(x138, x166, fma(-x136, x164, x137 * x165)),
+                        fma(-x138, x168, fma(-x136, x165, x137 * x167)),
+                        fma(x138, x162, -fma(x136, x166, x137 * x168)),
+                    ],
+                    [
+                        fma(x141, x166, fma(-x139, x164, x140 * x165)),
+                        fma(-x141, x168, fma(-x139, x165, x140 * x167)),
+                        fma(x141, x162, -fma(x139, x166, x140 * x168)),
+                    ],
+                    [
+                        fma(x144, x166, fma(-x142, x164, x143 * x165)),
+                        fma(-x144, x168, fma(-x142, x165, x143 * x167)),
+                        fma(x144, x162, -fma(x142, x166, x143 * x168)),
+                    ],
+                    [
+                        fma(x147, x166, fma(-x145, x164, x146 * x165)),
+                        fma(-x147, x168, fma(-x145, x165, x146 * x167)),
+                        fma(x147, x162, -fma(x145, x166, x146 * x168)),
+                    ],
+                    [
+                        fma(x150, x166, fma(-x148, x164, x149 * x165)),
+                        fma(-x150, x168, fma(-x148, x165, x149 * x167)),
+                        fma(x150, x162, -fma(x148, x166, x149 * x168)),
+                    ],
+                    [
+                        fma(x153, x166, fma(-x151, x164, x152 * x165)),
+                        fma(-x153, x168, fma(-x151, x165, x152 * x167)),
+                        fma(x153, x162, -fma(x151, x166, x152 * x168)),
+                    ],
+                ],
+            )
+        }
+    }
+}
+
 /// `a + b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
@@ -10706,6 +15394,34 @@ pub mod na {
     ) -> SVector<f64, 6> {
         let r = super::jdot_qd_tool(&(*q).into(), &(*qd).into(), reference);
         SVector::from(r)
+    }
+
+    /// [`operational_inertia_tool`](super::operational_inertia_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn operational_inertia_tool(
+        q: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> (SMatrix<f64, 6, 6>, SMatrix<f64, DOF, 6>) {
+        let (r0, r1) = super::operational_inertia_tool(&(*q).into(), reference);
+        (
+            SMatrix::<f64, 6, 6>::from(r0).transpose(),
+            SMatrix::<f64, 6, DOF>::from(r1).transpose(),
+        )
+    }
+
+    /// [`linear_operational_inertia_tool`](super::linear_operational_inertia_tool) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn linear_operational_inertia_tool(
+        q: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> (SMatrix<f64, 3, 3>, SMatrix<f64, DOF, 3>) {
+        let (r0, r1) = super::linear_operational_inertia_tool(&(*q).into(), reference);
+        (
+            SMatrix::<f64, 3, 3>::from(r0).transpose(),
+            SMatrix::<f64, 3, DOF>::from(r1).transpose(),
+        )
     }
 
     /// [`regressor`](super::regressor) with nalgebra types.

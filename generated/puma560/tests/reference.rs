@@ -356,8 +356,9 @@ fn torque_from_coefficients_is_the_torque() {
     }
 }
 
-/** `pose_tool`, and in each reference the frame's Jacobian, velocity, accelerations
- and `J̇ qd`, against the reference engine's spatial motion vectors.*/
+/** `pose_tool`, and in each reference the frame's Jacobian, velocity, accelerations,
+ `J̇ qd` and task-space inertia, against the reference engine's (spatial motion vectors,
+ `Λ` by Cholesky factorisations).*/
 #[test]
 #[rustfmt::skip]
 fn frame_tool_matches_the_reference() {
@@ -397,6 +398,28 @@ fn frame_tool_matches_the_reference() {
                 &jdot_qd_tool(&Q[k], &QD[k], reference),
                 &MOTION_TOOL[k][r][3],
             );
+            let want = &TASK_TOOL[k][r];
+            if !want[0].is_nan() {
+                let (lambda, bar) = operational_inertia_tool(&Q[k], reference);
+                let got: Vec<f64> = lambda
+                    .as_flattened()
+                    .iter()
+                    .chain(bar.as_flattened())
+                    .copied()
+                    .collect();
+                assert_close("operational_inertia_tool", k, &got, want);
+            }
+            let want = &LINEAR_TASK_TOOL[k][r];
+            if !want[0].is_nan() {
+                let (lambda, bar) = linear_operational_inertia_tool(&Q[k], reference);
+                let got: Vec<f64> = lambda
+                    .as_flattened()
+                    .iter()
+                    .chain(bar.as_flattened())
+                    .copied()
+                    .collect();
+                assert_close("linear_operational_inertia_tool", k, &got, want);
+            }
         }
     }
 }
@@ -678,6 +701,41 @@ mod nalgebra_wrappers {
             let want = puma560::jdot_qd_tool(&q, &qd, reference);
             let got = puma560::na::jdot_qd_tool(&vector(&q), &vector(&qd), reference);
             same_vector("jdot_qd_tool", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn operational_inertia_tool() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let reference: ReferenceFrame = [
+                ReferenceFrame::Local,
+                ReferenceFrame::World,
+                ReferenceFrame::LocalWorldAligned,
+            ][k % 3];
+            let (want0, want1) = puma560::operational_inertia_tool(&q, reference);
+            let (got0, got1) = puma560::na::operational_inertia_tool(&vector(&q), reference);
+            same_matrix("operational_inertia_tool.0", k, &got0, &want0);
+            same_matrix("operational_inertia_tool.1", k, &got1, &want1);
+        }
+    }
+
+    #[test]
+    fn linear_operational_inertia_tool() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let reference: ReferenceFrame = [
+                ReferenceFrame::Local,
+                ReferenceFrame::World,
+                ReferenceFrame::LocalWorldAligned,
+            ][k % 3];
+            let (want0, want1) = puma560::linear_operational_inertia_tool(&q, reference);
+            let (got0, got1) = puma560::na::linear_operational_inertia_tool(
+                &vector(&q),
+                reference,
+            );
+            same_matrix("linear_operational_inertia_tool.0", k, &got0, &want0);
+            same_matrix("linear_operational_inertia_tool.1", k, &got1, &want1);
         }
     }
 
