@@ -74,7 +74,11 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
     items
 }
 
-/// One frame's six functions.
+/// One function of a frame: its name's stem, documentation, whether it reads `qd` and
+/// `qdd`, its roots per reference and its shape.
+type Kind = (&'static str, String, bool, bool, [Vec<ExprId>; 3], Shape);
+
+/// One frame's functions.
 fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
     let d = &c.dynamics;
     let name = &c.robot.frames[f.frame].name;
@@ -123,7 +127,7 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
             .collect();
         per.try_into().ok()
     };
-    let mut kinds: Vec<(&str, String, bool, bool, [Vec<ExprId>; 3], Shape)> = vec![
+    let mut kinds: Vec<Kind> = vec![
         (
             "jacobian",
             format!(
