@@ -7,7 +7,9 @@ frame, joint rates...], the base's generalised force the wrench on it in its fra
 matched by name (symdyn's "joints" begin with "root_joint"). Compared: rnea, gravity, crba,
 nonLinearEffects, aba, computeMinverse, computeRNEADerivatives and computeABADerivatives (in
 the tangent space; symdyn's numeric engine by central differences there, about 1e-8),
-computeCoriolisMatrix (the matrix, and C·v), the tip's placement and LOCAL_WORLD_ALIGNED frame Jacobian.
+computeCoriolisMatrix (the matrix, and C·v), the tip's placement and LOCAL_WORLD_ALIGNED frame Jacobian,
+centerOfMass, jacobianCenterOfMass, the energies, computeCentroidalMap,
+computeCentroidalMapTimeVariation (dAg·v) and ccrba's Ig.
 
     cargo build --release && python3 checks/external/floating_pinocchio.py [-v] [--erd]
 
@@ -108,6 +110,11 @@ def check_engine(label, path, tool, engine, extra, floating=True):
         Jcom = pin.jacobianCenterOfMass(model, data, q)[:, p]
         kinetic = pin.computeKineticEnergy(model, data, q, v)
         potential = pin.computePotentialEnergy(model, data, q)
+        Ag = pin.computeCentroidalMap(model, data, q)[:, p].copy()
+        dAg = pin.computeCentroidalMapTimeVariation(model, data, q, v)
+        dAgv = dAg @ v
+        pin.ccrba(model, data, q, v)
+        Ig = data.Ig.matrix().copy()
         # A massless base link with one joint on it (rbd-benchmarks' iiwa, floating: its
         # "world" link) makes the base's rotation and that joint's one motion of one body:
         # M is singular and forward dynamics, M⁻¹ and their derivatives do not exist.
@@ -134,6 +141,9 @@ def check_engine(label, path, tool, engine, extra, floating=True):
             ("com_jacobian", Jcom, r["com_jacobian"], 1e-9),
             ("kinetic_energy", kinetic, r["kinetic_energy"], 1e-9),
             ("potential_energy", potential, r["potential_energy"], 1e-9),
+            ("centroidal_map", Ag, r["centroidal_map"], 1e-9),
+            ("centroidal_bias", dAgv, r["centroidal_bias"], 1e-9),
+            ("centroidal_inertia", Ig, r["centroidal_inertia"], 1e-9),
         ]:
             if name in skip:
                 continue

@@ -63,8 +63,8 @@ pub use model::{
     Joint, JointKind, Limits, Mimic, Motor, Pose, Reference, Robot, UnknownFrame,
 };
 pub use numeric::{
-    Evaluation, Family, Forward, FrameKinematics, MassProperties, NumericEngine,
-    OperationalInertia, StateError,
+    CentroidalMomentum, Evaluation, Family, Forward, FrameKinematics, MassProperties,
+    NumericEngine, OperationalInertia, StateError,
 };
 pub use package_dir::{Target, target, valid_package_name, write_crate};
 pub use pipeline::{CompileError, CompileOptions, Compiled, Dags, FAMILY};
@@ -75,6 +75,6 @@ pub use significance::{
 };
 pub use sop::{ExpandError, MAX_JOINTS, Monomial, Poly, Split, expand, split};
 pub use symbolic::{
-    Elimination, FUNCTIONS, ForwardProgram, FrameDags, SymbolicDynamics, SymbolicEngine,
-    TaskInertia,
+    Centroidal, Elimination, FUNCTIONS, ForwardProgram, FrameDags, SymbolicDynamics,
+    SymbolicEngine, TaskInertia,
 };

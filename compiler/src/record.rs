@@ -62,6 +62,12 @@ pub struct EvaluationRecord {
     pub kinetic_energy: f64,
     /// `−m gᵀ com`.
     pub potential_energy: f64,
+    /// `A_G`, 6 × nv: linear, then angular momentum about the centre of mass (world axes).
+    pub centroidal_map: Vec<Vec<f64>>,
+    /// `Ȧ_G q̇`.
+    pub centroidal_bias: Vec<f64>,
+    /// The composite inertia at the centre of mass, 6 × 6.
+    pub centroidal_inertia: Vec<Vec<f64>>,
     /// One named frame's kinematics (`symdyn eval --frame`), its keys beside the others.
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub frame: Option<FrameRecord>,
@@ -169,6 +175,14 @@ impl EvaluationRecord {
             com_jacobian: rows(&mass.com_jacobian),
             kinetic_energy: mass.kinetic_energy,
             potential_energy: mass.potential_energy,
+            centroidal_map: rows(&mass.centroidal.map),
+            centroidal_bias: mass.centroidal.bias.iter().copied().collect(),
+            centroidal_inertia: mass
+                .centroidal
+                .inertia
+                .row_iter()
+                .map(|r| r.iter().copied().collect())
+                .collect(),
             frame: None,
         }
     }

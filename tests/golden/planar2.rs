@@ -284,6 +284,139 @@ pub fn potential_energy(q: &[f64; DOF]) -> f64 {
         )
 }
 
+/// The centroidal momentum matrix `A_G`, 6 × `DOF` (Pinocchio's `computeCentroidalMap`):
+/// `A_G qd` is the robot's linear momentum, then its angular momentum about the centre of
+/// mass, in world axes (the motors' rotors are not bodies here).
+///
+/// Cost: 23 multiplications, 21 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
+    let [q1, q2] = *q;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = 0.5 * c1;
+    let x1 = 0.5 * s1;
+    let x2 = fma(0.5, fma(c1, c2, -(s1 * s2)), c1);
+    let x3 = fma(0.5, fma(c1, s2, s1 * c2), s1);
+    let x4 = fma(0.3333333333333333, c1, 0.3333333333333333 * x2);
+    let x5 = fma(0.3333333333333333, s1, 0.3333333333333333 * x3);
+    let x6 = 0.08333333333333333 + fma(x2, x2, x3 * x3);
+    let x7 = c1 + x2;
+    let x8 = s1 + x3;
+    let x9 = s1 - x3;
+    let x10 = x2 - c1;
+    [
+        [-x8, x9],
+        [x7, x10],
+        [0.0, 0.0],
+        [0.0, 0.0],
+        [0.0, 0.0],
+        [
+            fma(2.0, fma(x0, x0, x1 * x1), 0.16666666666666666) + x6
+                - fma(x4, x7, x5 * x8),
+            x6 - fma(c1, x2, s1 * x3) - fma(x4, x10, -(x5 * x9)),
+        ],
+    ]
+}
+
+/// `Ȧ_G qd`, the rate of the centroidal momentum at `qdd = 0` (Pinocchio's
+/// `computeCentroidalMapTimeVariation` times `v`): `ḣ_G = A_G qdd + centroidal_bias`.
+///
+/// Cost: 32 multiplications, 18 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
+    let [q1, q2] = *q;
+    let [qd1, qd2] = *qd;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = qd1 + qd2;
+    let x1 = 0.5 * c1;
+    let x2 = 0.5 * s1;
+    let x3 = fma(0.5, fma(c1, c2, -(s1 * s2)), c1);
+    let x4 = fma(0.5, fma(c1, s2, s1 * c2), s1);
+    let x5 = 2.0 * (qd1 * (qd1 * x1));
+    let x6 = 2.0 * (qd1 * (qd1 * x2));
+    let x7 = fma(qd1, c1 * qd1, x0 * (x0 * (x3 - c1)));
+    let x8 = fma(qd1, s1 * qd1, x0 * (x0 * (x4 - s1)));
+    let x9 = x5 + x7;
+    let x10 = x6 + x8;
+    [
+        -x9,
+        -x10,
+        0.0,
+        0.0,
+        0.0,
+        fma(-x1, x6, x2 * x5) + fma(-x3, x8, x4 * x7)
+            - fma(
+                -fma(0.3333333333333333, c1, 0.3333333333333333 * x3),
+                x10,
+                fma(0.3333333333333333, s1, 0.3333333333333333 * x4) * x9,
+            ),
+    ]
+}
+
+/// The composite rigid-body inertia at the centre of mass in world axes, 6 × 6,
+/// `[m 1, 0; 0, I_G]` (Pinocchio's `data.Ig` after `ccrba`).
+///
+/// Cost: 43 multiplications, 35 additions, 4 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
+    let [q1, q2] = *q;
+    let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
+    let x0 = fma(c1, c2, -(s1 * s2));
+    let x1 = fma(c1, s2, s1 * c2);
+    let x2 = 0.5 * c1;
+    let x3 = 0.5 * s1;
+    let x4 = fma(0.5, x0, c1);
+    let x5 = fma(0.5, x1, s1);
+    let x6 = fma(0.3333333333333333, c1, 0.3333333333333333 * x4);
+    let x7 = fma(0.3333333333333333, s1, 0.3333333333333333 * x5);
+    let x8 = 0.16666666666666666 * s1;
+    let x9 = 0.16666666666666666 * c1;
+    let x10 = 2.0 * fma(x2, x2, x3 * x3);
+    let x11 = 0.08333333333333333 * x1;
+    let x12 = 0.08333333333333333 * x0;
+    let x13 = x4 * x4;
+    let x14 = x5 * x5;
+    let x15 = x13 + x14;
+    let x16 = x4 * x5;
+    let x17 = 3.0 * x6;
+    let x18 = 3.0 * fma(x6, x6, x7 * x7);
+    let x19 = 3.0 * x7;
+    [
+        [3.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 3.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 3.0, 0.0, 0.0, 0.0],
+        [
+            0.0,
+            0.0,
+            0.0,
+            fma(s1, x8, fma(-c1, x2, x10)) + fma(x1, x11, x15 - x13)
+                - fma(-x6, x17, x18),
+            fma(x6, x19, -(fma(c1, x8, c1 * x3) + fma(x0, x11, x16))),
+            0.0,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            fma(x7, x17, -(fma(s1, x9, s1 * x2) + fma(x1, x12, x16))),
+            fma(c1, x9, fma(-s1, x3, x10)) + fma(x0, x12, x15 - x14)
+                - fma(-x7, x19, x18),
+            0.0,
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.16666666666666666 + x10 + (0.08333333333333333 + x15) - x18,
+        ],
+    ]
+}
+
 /// The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:
 /// Pinocchio's `ReferenceFrame`, with its meanings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -481,12 +614,12 @@ pub fn acceleration_tool(
             let x10 = fma(
                 x0,
                 x7 + x9,
-                -fma(x0, x9, fma(x1, x5, fma(s1, qdd1, qd1 * x7))),
+                -fma(x0, x9, fma(x1, x5, fma(qd1, x7, s1 * qdd1))),
             );
             let x11 = fma(
                 x0,
                 x6 + x8,
-                fma(-x0, x8, fma(x1, x4, fma(c1, qdd1, -(qd1 * x6)))),
+                fma(-x0, x8, fma(x1, x4, fma(-qd1, x6, c1 * qdd1))),
             );
             [fma(x2, x10, x3 * x11), fma(-x3, x10, x2 * x11), 0.0, 0.0, 0.0, x1]
         }
@@ -509,16 +642,12 @@ pub fn acceleration_tool(
                 fma(
                     x1,
                     x3,
-                    fma(x0, x7 + x9, -fma(x0, x9, fma(x1, x5, fma(s1, qdd1, qd1 * x7)))),
+                    fma(x0, x7 + x9, -fma(x0, x9, fma(x1, x5, fma(qd1, x7, s1 * qdd1)))),
                 ),
                 fma(
                     -x1,
                     x2,
-                    fma(
-                        x0,
-                        x6 + x8,
-                        fma(-x0, x8, fma(x1, x4, fma(c1, qdd1, -(qd1 * x6)))),
-                    ),
+                    fma(x0, x6 + x8, fma(-x0, x8, fma(x1, x4, fma(-qd1, x6, c1 * qdd1)))),
                 ),
                 0.0,
                 0.0,
@@ -540,8 +669,8 @@ pub fn acceleration_tool(
             let x6 = x0 * x3;
             let x7 = x0 * x2;
             [
-                fma(x0, x5 + x7, -fma(x0, x7, fma(x1, x3, fma(s1, qdd1, qd1 * x5)))),
-                fma(x0, x4 + x6, fma(-x0, x6, fma(x1, x2, fma(c1, qdd1, -(qd1 * x4))))),
+                fma(x0, x5 + x7, -fma(x0, x7, fma(x1, x3, fma(qd1, x5, s1 * qdd1)))),
+                fma(x0, x4 + x6, fma(-x0, x6, fma(x1, x2, fma(-qd1, x4, c1 * qdd1)))),
                 0.0,
                 0.0,
                 0.0,
@@ -582,8 +711,8 @@ pub fn classical_acceleration_tool(
             let x3 = fma(c1, s2, s1 * c2);
             let x4 = c1 + x2 - c1;
             let x5 = s1 + x3 - s1;
-            let x6 = fma(x0, x0 * x4, fma(x1, x5, fma(s1, qdd1, qd1 * (c1 * qd1))));
-            let x7 = fma(-x0, x0 * x5, fma(x1, x4, fma(c1, qdd1, -(qd1 * (s1 * qd1)))));
+            let x6 = fma(x0, x0 * x4, fma(x1, x5, fma(qd1, c1 * qd1, s1 * qdd1)));
+            let x7 = fma(-x0, x0 * x5, fma(x1, x4, fma(-qd1, s1 * qd1, c1 * qdd1)));
             [fma(-x2, x6, x3 * x7), fma(x3, x6, x2 * x7), 0.0, 0.0, 0.0, x1]
         }
         ReferenceFrame::World => {
@@ -610,7 +739,7 @@ pub fn classical_acceleration_tool(
                     fma(
                         x1,
                         x3,
-                        fma(x0, x11, -fma(x0, x9, fma(x1, x5, fma(s1, qdd1, qd1 * x7)))),
+                        fma(x0, x11, -fma(x0, x9, fma(x1, x5, fma(qd1, x7, s1 * qdd1)))),
                     ),
                 ),
                 fma(
@@ -619,11 +748,7 @@ pub fn classical_acceleration_tool(
                     fma(
                         -x1,
                         x2,
-                        fma(
-                            x0,
-                            x10,
-                            fma(-x0, x8, fma(x1, x4, fma(c1, qdd1, -(qd1 * x6)))),
-                        ),
+                        fma(x0, x10, fma(-x0, x8, fma(x1, x4, fma(-qd1, x6, c1 * qdd1)))),
                     ),
                 ),
                 0.0,
@@ -642,8 +767,8 @@ pub fn classical_acceleration_tool(
             let x2 = c1 + fma(c1, c2, -(s1 * s2)) - c1;
             let x3 = s1 + fma(c1, s2, s1 * c2) - s1;
             [
-                -fma(x0, x0 * x2, fma(x1, x3, fma(s1, qdd1, qd1 * (c1 * qd1)))),
-                fma(-x0, x0 * x3, fma(x1, x2, fma(c1, qdd1, -(qd1 * (s1 * qd1))))),
+                -fma(x0, x0 * x2, fma(x1, x3, fma(qd1, c1 * qd1, s1 * qdd1))),
+                fma(-x0, x0 * x3, fma(x1, x2, fma(-qd1, s1 * qd1, c1 * qdd1))),
                 0.0,
                 0.0,
                 0.0,
@@ -800,13 +925,13 @@ pub fn torque_lanes<const L: usize>(
     let t47 = lane_mul([0.5; L], t34);
     let t52 = lane_mul([0.5; L], t41);
     let t53 = lane_fma([0.3333333333333333; L], t34, t52);
-    let t205 = lane_mul([1.6666666666666665; L], qdd1);
-    let t206 = lane_fma([19.62; L], c1, t205);
-    let t209 = lane_mul(c2, t47);
-    let t210 = lane_fma(lane_neg(s2), t45, t209);
-    let t211 = lane_add(t53, t210);
-    let t212 = lane_add(t206, t211);
-    [t212, t53]
+    let t377 = lane_mul([1.6666666666666665; L], qdd1);
+    let t378 = lane_fma([19.62; L], c1, t377);
+    let t381 = lane_mul(c2, t47);
+    let t382 = lane_fma(lane_neg(s2), t45, t381);
+    let t383 = lane_add(t53, t382);
+    let t384 = lane_add(t378, t383);
+    [t384, t53]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -822,8 +947,8 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t70 = lane_mul(c2, t19);
     let t71 = lane_fma(lane_neg(s2), t18, t70);
     let t72 = lane_mul([0.5; L], t71);
-    let t213 = lane_fma([19.62; L], c1, t72);
-    [t213, t72]
+    let t385 = lane_fma([19.62; L], c1, t72);
+    [t385, t72]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -1465,6 +1590,33 @@ pub mod na {
     #[must_use]
     pub fn potential_energy(q: &SVector<f64, DOF>) -> f64 {
         super::potential_energy(&(*q).into())
+    }
+
+    /// [`centroidal_map`](super::centroidal_map) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn centroidal_map(q: &SVector<f64, DOF>) -> SMatrix<f64, 6, DOF> {
+        let r = super::centroidal_map(&(*q).into());
+        SMatrix::<f64, DOF, 6>::from(r).transpose()
+    }
+
+    /// [`centroidal_bias`](super::centroidal_bias) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn centroidal_bias(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+    ) -> SVector<f64, 6> {
+        let r = super::centroidal_bias(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+
+    /// [`centroidal_inertia`](super::centroidal_inertia) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn centroidal_inertia(q: &SVector<f64, DOF>) -> SMatrix<f64, 6, 6> {
+        let r = super::centroidal_inertia(&(*q).into());
+        SMatrix::<f64, 6, 6>::from(r).transpose()
     }
 
     /// [`pose_tool`](super::pose_tool) with nalgebra types.

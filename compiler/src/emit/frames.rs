@@ -71,6 +71,9 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
     for f in &d.frames {
         items.extend(frame(c, f, &ids[f.frame], style));
     }
+    if d.dof() >= 3 {
+        items.push(task_inertia(style));
+    }
     items
 }
 
@@ -112,22 +115,7 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
     );
     let mut out = vec![Item::Function(Function { doc: pose_doc, ..emit(&pose) })];
     let classical = "the spatial acceleration's linear part plus `ω × v` (in `LocalWorldAligned` the second derivative of\nthe origin's position, `p̈`; what a point-tracking controller wants), the angular part the\nspatial one's";
-    let task = |k: usize| -> Option<[Vec<ExprId>; 3]> {
-        let per: Vec<Vec<ExprId>> = f
-            .operational_inertia
-            .iter()
-            .map(|t| {
-                let (l, b) = if k == 6 {
-                    (&t.inertia, &t.inverse)
-                } else {
-                    (&t.linear_inertia, &t.linear_inverse)
-                };
-                l.iter().chain(b).flatten().copied().collect()
-            })
-            .collect();
-        per.try_into().ok()
-    };
-    let mut kinds: Vec<Kind> = vec![
+    let kinds: Vec<Kind> = vec![
         (
             "jacobian",
             format!(
@@ -179,29 +167,6 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
             Shape::Twist,
         ),
     ];
-    let singular = "where the task is singular (fewer than its rows of independent motion, or `M` not\npositive definite) `Λ`'s entries in the directions whose `L D Lᵀ` pivots are not\npositive are NaN (check any entry).";
-    // A task of more rows than velocity coordinates is always singular: not emitted.
-    let nv = dims.nv;
-    if let Some(six) = task(6).filter(|_| nv >= 6) {
-        kinds.push((
-            "operational_inertia",
-            format!("The task-space inertia of `{name}`'s 6-D task, `Λ = (J M⁻¹ Jᵀ)⁻¹` (Khatib), and the\ndynamically consistent inverse `J̄ = M⁻¹ Jᵀ Λ` (`DOF` × 6), of `jacobian_{id}(q, reference)`;\n{singular}"),
-            false,
-            false,
-            six,
-            Shape::Task(6),
-        ));
-    }
-    if let Some(three) = task(3).filter(|_| nv >= 3) {
-        kinds.push((
-            "linear_operational_inertia",
-            format!("`operational_inertia_{id}` of the 3-D linear task (the Jacobian's first three rows):\n`Λ` 3 × 3 and `J̄` `DOF` × 3; {singular}"),
-            false,
-            false,
-            three,
-            Shape::Task(3),
-        ));
-    }
     for (kind, doc, qd, qdd, roots, shape) in kinds {
         let function = format!("{kind}_{id}");
         let arms: Vec<Function> = roots
@@ -231,5 +196,156 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
             ..arms[0].clone()
         }));
     }
+    // Λ and J̄ from `inverse_inertia` and the Jacobian by `task_inertia`'s loops (as DAGs
+    // they would print `M⁻¹` once per reference and task).
+    let nv = dims.nv;
+    let singular = "where the task is singular (fewer than its rows of independent motion, or `M` not\npositive definite) `Λ`'s entries in the directions whose `L D Lᵀ` pivots are not\npositive are NaN, and `J̄`'s that depend on them (check any entry).";
+    let call = |name: &str| match style {
+        Style::Crate => {
+            let f = super::item::ident(name);
+            quote!(#f)
+        }
+        Style::Derive => {
+            let f = super::item::ident(name);
+            quote!(Self::#f)
+        }
+    };
+    let (minv, task) = (call("inverse_inertia"), call("task_inertia"));
+    let jac = call(&format!("jacobian_{id}"));
+    for (function, k, doc) in [
+        (
+            format!("operational_inertia_{id}"),
+            6usize,
+            format!(
+                "The task-space inertia of `{name}`'s 6-D task, `Λ = (J M⁻¹ Jᵀ)⁻¹` (Khatib), and the\ndynamically consistent inverse `J̄ = M⁻¹ Jᵀ Λ` (`DOF` × 6), of `jacobian_{id}(q, reference)`;\n{singular}"
+            ),
+        ),
+        (
+            format!("linear_operational_inertia_{id}"),
+            3,
+            format!(
+                "`operational_inertia_{id}` of the 3-D linear task (the Jacobian's first three rows):\n`Λ` 3 × 3 and `J̄` `DOF` × 3; {singular}"
+            ),
+        ),
+    ] {
+        // A task of more rows than velocity coordinates is always singular: not emitted.
+        if nv < k {
+            continue;
+        }
+        let rows = if k == 6 { quote!(j) } else { quote!([j[0], j[1], j[2]]) };
+        let products = k * nv * nv + k * (k + 1) / 2 * nv + nv * k * k + k * k * k;
+        let doc = format!(
+            "{doc}\n\n{REFERENCES}\n\nCost: `inverse_inertia`'s and `jacobian_{id}`'s, then about {products} multiplications\n(`task_inertia`)."
+        );
+        let q = dims.q();
+        let (kk, cols) = (super::item::Len::Fixed(k), super::item::Len::Dof);
+        out.push(Item::Function(Function {
+            name: function,
+            doc,
+            args: vec![Arg::new("q", q), Arg::new("reference", Ty::Reference)],
+            ret: Ty::Tuple(vec![
+                Ty::Matrix { rows: kk, cols: kk },
+                Ty::Matrix { rows: cols, cols: kk },
+            ]),
+            body: quote! {
+                let j = #jac(q, reference);
+                #task(&#rows, &#minv(q))
+            },
+            public: true,
+            lanes: false,
+            family: Family::Frames,
+            cost: None,
+        }));
+    }
     out
+}
+
+/// `task_inertia`, private: `(Λ, J̄)` of a task's Jacobian rows `j` and `M⁻¹`, by loops —
+/// `B = M⁻¹ Jᵀ`, `A = J B`, `A = L D Lᵀ` (Banachiewicz, `recip` of each pivot: NaN unless
+/// positive), `Λ = A⁻¹` column by column, `J̄ = B Λ`.
+fn task_inertia(style: Style) -> Item {
+    let dof = super::item::Len::Dof.tokens(style);
+    let recip = style.recip();
+    let vis = quote!();
+    let tokens = quote! {
+        /// `(Λ, J̄)` of the task with Jacobian rows `j`, for `M⁻¹ = minv`: `Λ = (J M⁻¹ Jᵀ)⁻¹`
+        /// by `L D Lᵀ` (NaN where a pivot is not positive), `J̄ = M⁻¹ Jᵀ Λ`.
+        #[must_use]
+        #[allow(clippy::needless_range_loop)]
+        #vis fn task_inertia<const K: usize>(
+            j: &[[f64; #dof]; K],
+            minv: &[[f64; #dof]; #dof],
+        ) -> ([[f64; K]; K], [[f64; K]; #dof]) {
+            let mut b = [[0.0; K]; #dof];
+            for i in 0..#dof {
+                for c in 0..K {
+                    let mut acc = 0.0;
+                    for m in 0..#dof {
+                        acc += minv[i][m] * j[c][m];
+                    }
+                    b[i][c] = acc;
+                }
+            }
+            let mut a = [[0.0; K]; K];
+            for r in 0..K {
+                for c in r..K {
+                    let mut acc = 0.0;
+                    for m in 0..#dof {
+                        acc += j[r][m] * b[m][c];
+                    }
+                    a[r][c] = acc;
+                    a[c][r] = acc;
+                }
+            }
+            // A = L D Lᵀ: l below the diagonal, r[i] = 1 / d_i.
+            let mut l = [[0.0; K]; K];
+            let mut e = [[0.0; K]; K];
+            let mut r = [0.0; K];
+            for i in 0..K {
+                for c in 0..i {
+                    let mut acc = a[c][i];
+                    for m in 0..c {
+                        acc -= e[i][m] * l[c][m];
+                    }
+                    e[i][c] = acc;
+                    l[i][c] = acc * r[c];
+                }
+                let mut d = a[i][i];
+                for m in 0..i {
+                    d -= e[i][m] * l[i][m];
+                }
+                r[i] = #recip(d);
+            }
+            let mut lambda = [[0.0; K]; K];
+            for c in 0..K {
+                let mut y = [0.0; K];
+                for i in 0..K {
+                    let mut acc = if i == c { 1.0 } else { 0.0 };
+                    for m in 0..i {
+                        acc -= l[i][m] * y[m];
+                    }
+                    y[i] = acc;
+                }
+                for i in (0..K).rev() {
+                    let mut acc = y[i] * r[i];
+                    for m in i + 1..K {
+                        acc -= l[m][i] * lambda[m][c];
+                    }
+                    lambda[i][c] = acc;
+                }
+            }
+            let mut bar = [[0.0; K]; #dof];
+            for i in 0..#dof {
+                for c in 0..K {
+                    let mut acc = 0.0;
+                    for m in 0..K {
+                        acc += b[i][m] * lambda[m][c];
+                    }
+                    bar[i][c] = acc;
+                }
+            }
+            (lambda, bar)
+        }
+    };
+    Item::Other { tokens, entry: None }
 }

@@ -35,8 +35,8 @@ pub(crate) enum Shape {
     Scalar,
     /// `[f64; 6]`, a twist or spatial acceleration (linear then angular).
     Twist,
-    /// `([[f64; k]; k], [[f64; k]; DOF])`: a task's `Λ`, then `J̄` (row-major, in turn).
-    Task(usize),
+    /// `[[f64; 6]; 6]`, a spatial inertia.
+    Spatial,
 }
 
 impl Shape {
@@ -53,7 +53,7 @@ impl Shape {
             Shape::PointJacobian => (3, dof),
             Shape::Scalar => (1, 1),
             Shape::Twist => (6, 1),
-            Shape::Task(k) => (k + dof, k),
+            Shape::Spatial => (6, 6),
         }
     }
 
@@ -71,10 +71,7 @@ impl Shape {
             Shape::PointJacobian => Ty::Matrix { rows: Len::Fixed(3), cols: Len::Dof },
             Shape::Scalar => Ty::Scalar,
             Shape::Twist => Ty::Vector(Len::Fixed(6)),
-            Shape::Task(k) => Ty::Tuple(vec![
-                Ty::Matrix { rows: Len::Fixed(k), cols: Len::Fixed(k) },
-                Ty::Matrix { rows: Len::Dof, cols: Len::Fixed(k) },
-            ]),
+            Shape::Spatial => Ty::Matrix { rows: Len::Fixed(6), cols: Len::Fixed(6) },
         }
     }
 }
@@ -527,10 +524,6 @@ pub(crate) fn emit(
         Shape::Squares(k) => {
             let squares = (0..k).map(|m| matrix(m * dof * dof, dof, dof));
             quote!((#(#squares),*))
-        }
-        Shape::Task(k) => {
-            let (lambda, bar) = (matrix(0, k, k), matrix(k * k, dof, k));
-            quote!((#lambda, #bar))
         }
         shape => {
             let (rows, cols) = shape.rows_cols(dof);

@@ -171,7 +171,7 @@ impl Family {
         (Family::Dynamics, "Dynamics"),
         (Family::Kinematics, "Kinematics"),
         (Family::Frames, "Frames (Pinocchio's frame Jacobians, velocities and accelerations)"),
-        (Family::Mass, "Centre of mass and energy"),
+        (Family::Mass, "Centre of mass, centroidal momentum and energy"),
         (Family::Derivatives, "Derivatives"),
         (Family::Forward, "Forward dynamics"),
         (Family::Configuration, "Configuration space (and a floating base's inverse dynamics)"),

@@ -191,6 +191,30 @@ pub(crate) fn contract(dynamics: &SymbolicDynamics, style: Style) -> Vec<Item> {
             Shape::Scalar,
             mass,
         ),
+        (
+            "centroidal_map",
+            "The centroidal momentum matrix `A_G`, 6 × `DOF` (Pinocchio's `computeCentroidalMap`):\n`A_G qd` is the robot's linear momentum, then its angular momentum about the centre of\nmass, in world axes (the motors' rotors are not bodies here).",
+            all(false, false),
+            flat(&dynamics.centroidal.map),
+            Shape::Jacobian,
+            mass,
+        ),
+        (
+            "centroidal_bias",
+            "`Ȧ_G qd`, the rate of the centroidal momentum at `qdd = 0` (Pinocchio's\n`computeCentroidalMapTimeVariation` times `v`): `ḣ_G = A_G qdd + centroidal_bias`.",
+            all(true, false),
+            dynamics.centroidal.bias.clone(),
+            Shape::Twist,
+            mass,
+        ),
+        (
+            "centroidal_inertia",
+            "The composite rigid-body inertia at the centre of mass in world axes, 6 × 6,\n`[m 1, 0; 0, I_G]` (Pinocchio's `data.Ig` after `ccrba`).",
+            all(false, false),
+            flat(&dynamics.centroidal.inertia),
+            Shape::Spatial,
+            mass,
+        ),
     ];
     let total = dynamics.mass.total;
     let total_mass = Item::constant(

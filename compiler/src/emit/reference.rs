@@ -256,6 +256,13 @@ fn data(
         per_state("COM", quote!([f64; 3]), &|k| array(masses[k].com.as_slice())),
         per_state("KINETIC_ENERGY", quote!(f64), &|k| float(masses[k].kinetic_energy)),
         per_state("POTENTIAL_ENERGY", quote!(f64), &|k| float(masses[k].potential_energy)),
+        per_state("CENTROIDAL_MAP", quote!([[f64; DOF]; 6]), &|k| rows(&masses[k].centroidal.map)),
+        per_state("CENTROIDAL_BIAS", quote!([f64; 6]), &|k| {
+            array(masses[k].centroidal.bias.as_slice())
+        }),
+        per_state("CENTROIDAL_INERTIA", quote!([[f64; 6]; 6]), &|k| {
+            matrix(masses[k].centroidal.inertia.row_iter().map(|r| r.iter().copied().collect()))
+        }),
     ];
     let total = float(masses.first().map_or(0.0, |m| m.total_mass));
     items.push(quote! {

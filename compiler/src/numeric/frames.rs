@@ -65,7 +65,7 @@ fn task(m: &DMatrix<f64>, j: &DMatrix<f64>) -> (DMatrix<f64>, DMatrix<f64>) {
 }
 
 /// A twist (or spatial acceleration) `(linear, angular)`.
-type Twist = (Vector3<f64>, Vector3<f64>);
+pub(super) type Twist = (Vector3<f64>, Vector3<f64>);
 
 /// `m` (given in frame `b`'s axes at its origin) in frame `a`'s, where `a_T_b` is `t`.
 fn into(t: &Pose, (v, w): Twist) -> Twist {
@@ -97,6 +97,40 @@ fn six((v, w): Twist) -> Vector6<f64> {
     Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
 }
 
+/// Frame 0's and every body's twist and spatial acceleration in its own axes at its origin,
+/// at the chain coordinates `coordinates` and the velocity `qd`, acceleration `qdd` (a
+/// floating base's six first).
+pub(super) fn body_motions(
+    r: &crate::model::Robot,
+    coordinates: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+) -> ((Twist, Twist), Vec<(Twist, Twist)>) {
+    let k = r.velocity_offset();
+    let zero = Vector3::zeros();
+    let start = if r.floating.is_some() {
+        let part = |x: &[f64], at: usize| Vector3::new(x[at], x[at + 1], x[at + 2]);
+        ((part(qd, 0), part(qd, 3)), (part(qdd, 0), part(qdd, 3)))
+    } else {
+        ((zero, zero), (zero, zero))
+    };
+    let (rates, accelerations) = (r.chain_rates(&qd[k..]), r.chain_rates(&qdd[k..]));
+    let mut out: Vec<(Twist, Twist)> = Vec::with_capacity(r.joints.len());
+    for (i, j) in r.joints.iter().enumerate() {
+        let (vp, ap) = j.parent.map_or(start, |p| out[p]);
+        let t = j.transform(coordinates[i]);
+        let axis = j.axis.into_inner();
+        let s = match j.kind {
+            JointKind::Revolute => (zero, axis),
+            JointKind::Prismatic => (axis, zero),
+        };
+        let vi = add(onto(&t, vp), scale(rates[i], s));
+        let ai = add(add(onto(&t, ap), scale(accelerations[i], s)), cross(vi, scale(rates[i], s)));
+        out.push((vi, ai));
+    }
+    (start, out)
+}
+
 impl NumericEngine<'_> {
     /// Frame `f` (an index into [`Robot::frames`](crate::Robot::frames)) at `(q, qd, qdd)`,
     /// in `reference`; with `task`, its operational-space inertia too (from `M`, one RNE per
@@ -125,34 +159,9 @@ impl NumericEngine<'_> {
         };
         // The frame's local twist and spatial acceleration.
         let local = |qd: &[f64], qdd: &[f64]| -> (Twist, Twist) {
-            let k = r.velocity_offset();
-            let zero = Vector3::zeros();
-            let (mut v, mut a): (Vec<Twist>, Vec<Twist>) = (Vec::new(), Vec::new());
-            let start = if r.floating.is_some() {
-                let part = |x: &[f64], at: usize| Vector3::new(x[at], x[at + 1], x[at + 2]);
-                ((part(qd, 0), part(qd, 3)), (part(qdd, 0), part(qdd, 3)))
-            } else {
-                ((zero, zero), (zero, zero))
-            };
-            let (rates, accelerations) = (r.chain_rates(&qd[k..]), r.chain_rates(&qdd[k..]));
-            for (i, j) in r.joints.iter().enumerate() {
-                let (vp, ap) = j.parent.map_or(start, |p| (v[p], a[p]));
-                let t = j.transform(coordinates[i]);
-                let axis = j.axis.into_inner();
-                let s = match j.kind {
-                    JointKind::Revolute => (zero, axis),
-                    JointKind::Prismatic => (axis, zero),
-                };
-                let vi = add(onto(&t, vp), scale(rates[i], s));
-                let ai = add(
-                    add(onto(&t, ap), scale(accelerations[i], s)),
-                    cross(vi, scale(rates[i], s)),
-                );
-                v.push(vi);
-                a.push(ai);
-            }
+            let (start, bodies) = body_motions(r, &coordinates, qd, qdd);
             let frame = &r.frames[f];
-            let (vb, ab) = frame.body.map_or(start, |b| (v[b], a[b]));
+            let (vb, ab) = frame.body.map_or(start, |b| bodies[b]);
             (onto(&frame.placement, vb), onto(&frame.placement, ab))
         };
         let classical = |(v, a): (Twist, Twist)| {

@@ -1,12 +1,14 @@
 //! The numeric reference engine: plain recursive Newton–Euler and kinematics in `f64`,
 //! written for trust rather than speed. Everything symbolic is checked against it.
 
+mod centroidal;
 mod coriolis;
 mod family;
 mod frames;
 mod kinematics;
 mod rne;
 
+pub use centroidal::CentroidalMomentum;
 pub use family::{Family, Forward};
 pub use frames::{FrameKinematics, OperationalInertia};
 
@@ -61,6 +63,8 @@ pub struct MassProperties {
     pub kinetic_energy: f64,
     /// `−m gᵀ com`, J.
     pub potential_energy: f64,
+    /// The centroidal momentum map, the momentum, its bias and the composite inertia.
+    pub centroidal: CentroidalMomentum,
 }
 
 /// The reference engine for one robot.
@@ -265,6 +269,7 @@ impl<'r> NumericEngine<'r> {
             com_jacobian,
             kinetic_energy: self.kinetic_energy(q, qd)?,
             potential_energy: self.potential_energy(q)?,
+            centroidal: self.centroidal(q, qd)?,
         })
     }
 

@@ -122,7 +122,6 @@ impl Compiled {
             &derivatives.torque_dqd,
         );
         dynamics.add_frames(robot, &frames)?;
-        dynamics.add_operational_inertia(&forward.inverse_inertia)?;
         let floating_torque = robot.floating.is_some().then(|| {
             let (torque, inertia) = (dynamics.torque.clone(), dynamics.inertia.clone());
             crate::symbolic::base::floating_torque(&mut dynamics.arena, &torque, &inertia)
@@ -159,9 +158,8 @@ impl Compiled {
             "coriolis" => d.coriolis.clone(),
             "inertia" => flat(&d.inertia),
             "jacobian0" => flat(&d.jacobian0),
-            "com" | "com_jacobian" | "com_velocity" | "kinetic_energy" | "potential_energy" => {
-                d.roots(function)
-            }
+            "com" | "com_jacobian" | "com_velocity" | "kinetic_energy" | "potential_energy"
+            | "centroidal_map" | "centroidal_bias" | "centroidal_inertia" => d.roots(function),
             "fkine" => flat(&d.fkine),
             "torque_derivatives" => {
                 let mut r = flat(&der.torque_dq);

@@ -7,7 +7,8 @@ use super::SymbolicDynamics;
 use crate::expr::{Tape, TapeState};
 use crate::model::{FrameSelection, JointKind, Reference, Robot};
 use crate::numeric::{
-    Evaluation, Family, Forward, FrameKinematics, MassProperties, OperationalInertia, StateError,
+    CentroidalMomentum, Evaluation, Family, Forward, FrameKinematics, MassProperties,
+    OperationalInertia, StateError,
 };
 use crate::pipeline::{CompileOptions, Compiled, Dags};
 
@@ -26,6 +27,8 @@ pub struct SymbolicEngine {
     floating_torque: Tape,
     /// The centre of mass, its Jacobian and velocity, the kinetic and potential energies.
     mass: Tape,
+    /// The centroidal map, its bias and the composite inertia.
+    centroidal: Tape,
     /// Per frame built: its index in `Robot::frames`, and the pose then per reference the
     /// Jacobian, velocity, acceleration, classical acceleration and `J̇ q̇`.
     frames: Vec<(usize, Tape)>,
@@ -47,7 +50,10 @@ impl SymbolicEngine {
     ) -> Result<SymbolicEngine, crate::pipeline::CompileError> {
         let options =
             CompileOptions { dags: Dags::General, frames: frames.clone(), ..Default::default() };
-        let compiled = Compiled::new(robot, &options)?;
+        let mut compiled = Compiled::new(robot, &options)?;
+        // The frames' task-space inertia as DAGs (emitted crates form it by loops).
+        let inverse_inertia = compiled.forward.inverse_inertia.clone();
+        compiled.dynamics.add_operational_inertia(&inverse_inertia)?;
         let roots = |names: &[&str]| -> Vec<_> {
             names.iter().flat_map(|name| compiled.roots(name)).collect()
         };
@@ -87,9 +93,14 @@ impl SymbolicEngine {
                 (f.frame, Tape::new(&compiled.dynamics.arena, &roots))
             })
             .collect();
+        let centroidal = Tape::new(
+            &compiled.dynamics.arena,
+            &roots(&["centroidal_map", "centroidal_bias", "centroidal_inertia"]),
+        );
         Ok(SymbolicEngine {
             tape,
             mass,
+            centroidal,
             frames,
             family,
             forward,
@@ -180,6 +191,23 @@ impl SymbolicEngine {
             com_velocity: Vector3::from_column_slice(&rest[..3]),
             kinetic_energy: rest[3],
             potential_energy: rest[4],
+            centroidal: self.centroidal(q, qd)?,
+        })
+    }
+
+    /// The centroidal momentum at `(q, qd)`, from its DAGs.
+    pub fn centroidal(&self, q: &[f64], qd: &[f64]) -> Result<CentroidalMomentum, StateError> {
+        let n = self.sizes.1;
+        check(self.sizes.0, &[("q", q)])?;
+        check(n, &[("qd", qd)])?;
+        let out = self.run(&self.centroidal, q, qd, &vec![0.0; n], &[]);
+        let map = DMatrix::from_row_slice(6, n, &out[..6 * n]);
+        let momentum = &map * DVector::from_column_slice(qd);
+        Ok(CentroidalMomentum {
+            momentum: Vector6::from_column_slice(momentum.as_slice()),
+            bias: Vector6::from_column_slice(&out[6 * n..6 * n + 6]),
+            inertia: nalgebra::Matrix6::from_row_slice(&out[6 * n + 6..6 * n + 42]),
+            map,
         })
     }
 

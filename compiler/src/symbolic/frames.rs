@@ -166,7 +166,7 @@ fn concat(a: V3, b: V3) -> Vec<ExprId> {
 
 /// `(ω, ṗ, ω̇, p̈)` of the point `x` (world) fixed to `body`, in world axes, by the outward
 /// recursion from the base; `accelerations` false sets `q̈ = 0` (the drift).
-fn motion(
+pub(crate) fn motion(
     ar: &mut Arena,
     robot: &Robot,
     joints: &[SymJoint],

@@ -2,6 +2,7 @@
 //! provides, in one hash-consed arena so that they share what they can.
 
 pub(crate) mod base;
+mod centroidal;
 pub(crate) mod chain;
 pub(crate) mod crba;
 mod engine;
@@ -17,6 +18,7 @@ pub(crate) mod vector;
 
 use std::time::Instant;
 
+pub use centroidal::Centroidal;
 pub use engine::SymbolicEngine;
 pub use frames::{FrameDags, TaskInertia};
 pub use ldlt::{Elimination, ForwardProgram};
@@ -50,6 +52,8 @@ pub struct SymbolicDynamics {
     pub fkine: Vec<Vec<ExprId>>,
     /// The centre of mass, its Jacobian and velocity, and the energies.
     pub mass: MassDistribution,
+    /// The centroidal momentum map, its bias and the composite inertia at the centre of mass.
+    pub centroidal: Centroidal,
     /// The named frames' functions, for the frames [`SymbolicDynamics::add_frames`] was
     /// given (none from [`SymbolicDynamics::new`]).
     pub frames: Vec<FrameDags>,
@@ -86,6 +90,8 @@ impl SymbolicDynamics {
         let world = kinematics::World::new(&mut ar, robot, &joints);
         let (fkine, jacobian0) = kinematics::kinematics(&mut ar, robot, &joints, &world);
         let mass = mass::mass_distribution(&mut ar, robot, &world, &inertia);
+        let com = [mass.com[0], mass.com[1], mass.com[2]];
+        let centroidal = centroidal::centroidal(&mut ar, robot, &joints, &world, com, mass.total);
         ar.check()?;
         Ok(SymbolicDynamics {
             arena: ar,
@@ -97,6 +103,7 @@ impl SymbolicDynamics {
             jacobian0,
             fkine,
             mass,
+            centroidal,
             frames: Vec::new(),
             angles: robot.angles(),
             nq: robot.nq(),
@@ -166,6 +173,9 @@ impl SymbolicDynamics {
             "com_velocity" => self.mass.com_velocity.clone(),
             "kinetic_energy" => vec![self.mass.kinetic_energy],
             "potential_energy" => vec![self.mass.potential_energy],
+            "centroidal_map" => flat(&self.centroidal.map),
+            "centroidal_bias" => self.centroidal.bias.clone(),
+            "centroidal_inertia" => flat(&self.centroidal.inertia),
             _ => Vec::new(),
         }
     }

@@ -200,3 +200,16 @@ fn the_centre_of_mass_and_the_energies_match_the_reference() {
         }
     }
 }
+
+/// The centroidal momentum map, its bias and the composite inertia at the centre of mass
+/// against the reference's (each body's momentum about the centre, summed).
+#[test]
+fn the_centroidal_momentum_matches_the_reference() {
+    for k in 0..Q.len() {
+        let a = centroidal_map(&Q[k]);
+        assert_close("centroidal_map", k, a.as_flattened(), CENTROIDAL_MAP[k].as_flattened());
+        assert_close("centroidal_bias", k, &centroidal_bias(&Q[k], &QD[k]), &CENTROIDAL_BIAS[k]);
+        let i = centroidal_inertia(&Q[k]);
+        assert_close("centroidal_inertia", k, i.as_flattened(), CENTROIDAL_INERTIA[k].as_flattened());
+    }
+}

@@ -1435,6 +1435,967 @@ pub fn potential_energy(q: &[f64; DOF]) -> f64 {
         )
 }
 
+/// The centroidal momentum matrix `A_G`, 6 × `DOF` (Pinocchio's `computeCentroidalMap`):
+/// `A_G qd` is the robot's linear momentum, then its angular momentum about the centre of
+/// mass, in world axes (the motors' rotors are not bodies here).
+///
+/// Cost: 500 multiplications, 372 additions, 12 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
+    let [q1, q2, q3, q4, q5, q6] = *q;
+    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
+    let x0 = c1 * c2;
+    let x1 = c1 * s2;
+    let x2 = s1 * c2;
+    let x3 = s1 * s2;
+    let x4 = fma(0.4318, x0, 0.15005 * s1);
+    let x5 = fma(0.4318, x2, -(0.15005 * c1));
+    let x6 = 0.4318 * s2;
+    let x7 = fma(c3, x0, -(s3 * x1));
+    let x8 = fma(s3, x0, c3 * x1);
+    let x9 = fma(c3, x2, -(s3 * x3));
+    let x10 = fma(s3, x2, c3 * x3);
+    let x11 = fma(s2, c3, c2 * s3);
+    let x12 = fma(-s2, s3, c2 * c3);
+    let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+    let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+    let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+    let x16 = fma(c4, x7, -(s1 * s4));
+    let x17 = fma(s4, x7, s1 * c4);
+    let x18 = fma(c4, x9, c1 * s4);
+    let x19 = fma(-s4, x9, c1 * c4);
+    let x20 = c4 * x11;
+    let x21 = s4 * x11;
+    let x22 = fma(c5, x16, -(s5 * x8));
+    let x23 = fma(s5, x16, c5 * x8);
+    let x24 = fma(c5, x18, -(s5 * x10));
+    let x25 = fma(s5, x18, c5 * x10);
+    let x26 = fma(c5, x20, s5 * x12);
+    let x27 = fma(-s5, x20, c5 * x12);
+    let x28 = fma(c6, x22, -(s6 * x17));
+    let x29 = fma(s6, x22, c6 * x17);
+    let x30 = fma(c6, x24, s6 * x19);
+    let x31 = fma(-s6, x24, c6 * x19);
+    let x32 = fma(c6, x26, -(s6 * x21));
+    let x33 = fma(s6, x26, c6 * x21);
+    let x34 = fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1)));
+    let x35 = fma(-0.2275, c1, fma(0.068, x2, -(0.006 * x3)));
+    let x36 = fma(0.068, s2, 0.006 * c2);
+    let x37 = x4 + fma(-0.07, x8, 0.0141 * s1);
+    let x38 = x5 - fma(0.07, x10, 0.0141 * c1);
+    let x39 = fma(0.07, x12, x6);
+    let x40 = fma(-0.019, x8, x13);
+    let x41 = fma(-0.019, x10, x14);
+    let x42 = fma(0.019, x12, x15);
+    let x43 = fma(-0.032, x23, x13);
+    let x44 = fma(-0.032, x25, x14);
+    let x45 = fma(0.032, x27, x15);
+    let x46 = fma(
+        0.742004264392324,
+        x34,
+        fma(
+            0.2046908315565032,
+            x37,
+            fma(
+                0.034968017057569294,
+                x40,
+                fma(0.014498933901918977, x13, 0.003837953091684435 * x43),
+            ),
+        ),
+    );
+    let x47 = fma(
+        0.742004264392324,
+        x35,
+        fma(
+            0.2046908315565032,
+            x38,
+            fma(
+                0.034968017057569294,
+                x41,
+                fma(0.014498933901918977, x14, 0.003837953091684435 * x44),
+            ),
+        ),
+    );
+    let x48 = fma(
+        0.742004264392324,
+        x36,
+        fma(
+            0.2046908315565032,
+            x39,
+            fma(
+                0.034968017057569294,
+                x42,
+                fma(0.014498933901918977, x15, 0.003837953091684435 * x45),
+            ),
+        ),
+    );
+    let x49 = 0.13 * x0;
+    let x50 = 0.524 * x1;
+    let x51 = 0.539 * s1;
+    let x52 = 0.13 * x2;
+    let x53 = 0.524 * x3;
+    let x54 = 0.539 * c1;
+    let x55 = 0.13 * s2;
+    let x56 = 0.524 * c2;
+    let x57 = 17.4 * x34;
+    let x58 = 17.4 * x35;
+    let x59 = 17.4 * x36;
+    let x60 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
+    let x61 = 0.066 * x7;
+    let x62 = 0.0125 * x8;
+    let x63 = 0.086 * s1;
+    let x64 = 0.066 * x9;
+    let x65 = 0.0125 * x10;
+    let x66 = 0.086 * c1;
+    let x67 = 0.066 * x11;
+    let x68 = 0.0125 * x12;
+    let x69 = 4.8 * x37;
+    let x70 = 4.8 * x38;
+    let x71 = 4.8 * x39;
+    let x72 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
+    let x73 = 0.0018 * x16;
+    let x74 = 0.0018 * x17;
+    let x75 = 0.0013 * x8;
+    let x76 = 0.0018 * x18;
+    let x77 = 0.0018 * x19;
+    let x78 = 0.0013 * x10;
+    let x79 = 0.0018 * x20;
+    let x80 = 0.0018 * x21;
+    let x81 = 0.0013 * x12;
+    let x82 = 0.82 * x40;
+    let x83 = 0.82 * x41;
+    let x84 = 0.82 * x42;
+    let x85 = 0.82 * fma(x42, x42, fma(x40, x40, x41 * x41));
+    let x86 = 0.0003 * x22;
+    let x87 = 0.0003 * x23;
+    let x88 = 0.0004 * x17;
+    let x89 = 0.0003 * x24;
+    let x90 = 0.0003 * x25;
+    let x91 = 0.0004 * x19;
+    let x92 = 0.0003 * x26;
+    let x93 = 0.0003 * x27;
+    let x94 = 0.0004 * x21;
+    let x95 = 0.34 * x13;
+    let x96 = 0.34 * x14;
+    let x97 = 0.34 * x15;
+    let x98 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
+    let x99 = 0.00015 * x28;
+    let x100 = 0.00015 * x29;
+    let x101 = 4e-5 * x23;
+    let x102 = 0.00015 * x30;
+    let x103 = 0.00015 * x31;
+    let x104 = 4e-5 * x25;
+    let x105 = 0.00015 * x32;
+    let x106 = 0.00015 * x33;
+    let x107 = 4e-5 * x27;
+    let x108 = 0.09 * x43;
+    let x109 = 0.09 * x44;
+    let x110 = 0.09 * x45;
+    let x111 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
+    let x112 = fma(x23, x101, fma(x28, x99, x29 * x100)) + fma(-x43, x108, x111);
+    let x113 = fma(-x44, x108, fma(x25, x101, fma(x30, x99, -(x31 * x100))));
+    let x114 = fma(-x45, x108, fma(-x27, x101, fma(x32, x99, x33 * x100)));
+    let x115 = fma(-x43, x109, fma(x23, x104, fma(x28, x102, -(x29 * x103))));
+    let x116 = fma(x25, x104, fma(x30, x102, x31 * x103)) + fma(-x44, x109, x111);
+    let x117 = fma(-x45, x109, fma(-x27, x104, fma(x32, x102, -(x33 * x103))));
+    let x118 = fma(-x43, x110, fma(-x23, x107, fma(x28, x105, x29 * x106)));
+    let x119 = fma(-x44, x110, fma(-x25, x107, fma(x30, x105, -(x31 * x106))));
+    let x120 = fma(x27, x107, fma(x32, x105, x33 * x106)) + fma(-x45, x110, x111);
+    let x121 = fma(x17, x88, fma(x22, x86, x23 * x87)) + fma(-x13, x95, x98) + x112;
+    let x122 = fma(-x14, x95, fma(-x19, x88, fma(x24, x86, x25 * x87))) + x113;
+    let x123 = fma(-x15, x95, fma(x21, x88, fma(x26, x86, -(x27 * x87)))) + x114;
+    let x124 = fma(-x13, x96, fma(-x17, x91, fma(x22, x89, x23 * x90))) + x115;
+    let x125 = fma(x19, x91, fma(x24, x89, x25 * x90)) + fma(-x14, x96, x98) + x116;
+    let x126 = fma(-x15, x96, fma(-x21, x91, fma(x26, x89, -(x27 * x90)))) + x117;
+    let x127 = fma(-x13, x97, fma(x17, x94, fma(x22, x92, -(x23 * x93)))) + x118;
+    let x128 = fma(-x14, x97, fma(-x19, x94, fma(x24, x92, -(x25 * x93)))) + x119;
+    let x129 = fma(x21, x94, fma(x26, x92, x27 * x93)) + fma(-x15, x97, x98) + x120;
+    let x130 = x95 + x108;
+    let x131 = x96 + x109;
+    let x132 = x97 + x110;
+    let x133 = fma(x8, x75, fma(x16, x73, x17 * x74)) + fma(-x40, x82, x85) + x121;
+    let x134 = fma(-x41, x82, fma(x10, x75, fma(x18, x73, -(x19 * x74)))) + x122;
+    let x135 = fma(-x42, x82, fma(-x12, x75, fma(x20, x73, x21 * x74))) + x123;
+    let x136 = fma(-x40, x83, fma(x8, x78, fma(x16, x76, -(x17 * x77)))) + x124;
+    let x137 = fma(x10, x78, fma(x18, x76, x19 * x77)) + fma(-x41, x83, x85) + x125;
+    let x138 = fma(-x42, x83, fma(-x12, x78, fma(x20, x76, -(x21 * x77)))) + x126;
+    let x139 = fma(-x40, x84, fma(-x8, x81, fma(x16, x79, x17 * x80))) + x127;
+    let x140 = fma(-x41, x84, fma(-x10, x81, fma(x18, x79, -(x19 * x80)))) + x128;
+    let x141 = fma(x12, x81, fma(x20, x79, x21 * x80)) + fma(-x42, x84, x85) + x129;
+    let x142 = x82 + x130;
+    let x143 = x83 + x131;
+    let x144 = x84 + x132;
+    let x145 = fma(s1, x63, fma(x7, x61, x8 * x62)) + fma(-x37, x69, x72) + x133;
+    let x146 = fma(-x38, x69, fma(-c1, x63, fma(x9, x61, x10 * x62))) + x134;
+    let x147 = fma(-x37, x70, fma(-s1, x66, fma(x7, x64, x8 * x65))) + x136;
+    let x148 = fma(c1, x66, fma(x9, x64, x10 * x65)) + fma(-x38, x70, x72) + x137;
+    let x149 = fma(-x37, x71, fma(x7, x67, -(x8 * x68))) + x139;
+    let x150 = fma(-x38, x71, fma(x9, x67, -(x10 * x68))) + x140;
+    let x151 = x69 + x142;
+    let x152 = x70 + x143;
+    let x153 = x71 + x144;
+    let x154 = x57 + x151;
+    let x155 = x58 + x152;
+    let x156 = x59 + x153;
+    let x157 = c1 * x156;
+    let x158 = s1 * x156;
+    let x159 = fma(s1, x155, c1 * x154);
+    let x160 = c1 * x6;
+    let x161 = s1 * x6;
+    let x162 = fma(c1, x4, s1 * x5);
+    let x163 = fma(6.05, x160, -(c1 * x153));
+    let x164 = fma(6.05, x161, -(s1 * x153));
+    let x165 = fma(-6.05, x162, fma(s1, x152, c1 * x151));
+    let x166 = fma(x12, x14, x10 * x15);
+    let x167 = fma(x8, x15, x12 * x13);
+    let x168 = fma(-x10, x13, x8 * x14);
+    let x169 = fma(1.25, x166, -fma(x10, x144, x12 * x143));
+    let x170 = fma(-1.25, x167, fma(x12, x142, x8 * x144));
+    let x171 = fma(1.25, x168, fma(-x8, x143, x10 * x142));
+    let x172 = fma(x14, x21, x15 * x19);
+    let x173 = fma(x15, x17, -(x13 * x21));
+    let x174 = fma(x13, x19, x14 * x17);
+    let x175 = fma(0.43000000000000005, x172, -fma(x19, x132, x21 * x131));
+    let x176 = fma(0.43000000000000005, x173, fma(x21, x130, -(x17 * x132)));
+    let x177 = fma(-0.43000000000000005, x174, fma(x17, x131, x19 * x130));
+    let x178 = fma(x14, x27, x15 * x25);
+    let x179 = fma(x15, x23, x13 * x27);
+    let x180 = fma(-x13, x25, x14 * x23);
+    let x181 = fma(0.09, x178, -fma(x25, x110, x27 * x109));
+    let x182 = fma(-0.09, x179, fma(x27, x108, x23 * x110));
+    let x183 = fma(0.09, x180, fma(-x23, x109, x25 * x108));
+    [
+        [-x155, -x157, x163, x169, x175, x181],
+        [x154, -x158, x164, x170, x176, x182],
+        [0.0, x159, x165, x171, x177, x183],
+        [
+            fma(
+                x48,
+                x154,
+                fma(-x36, x57, fma(s2, x49, -(c2 * x50)))
+                    + (fma(-x39, x69, fma(x11, x61, -(x12 * x62))) + x135),
+            ),
+            fma(
+                s1,
+                fma(s1, x51, fma(x0, x49, x1 * x50)) + fma(-x34, x57, x60) + x145,
+                -(c1 * (fma(-x35, x57, fma(-c1, x51, fma(x2, x49, x3 * x50))) + x146)),
+            ) - fma(x47, x159, x48 * x158),
+            fma(s1, x145, -(c1 * x146)) - fma(x152, x162, x153 * x161)
+                - fma(x47, x165, -(x48 * x164)),
+            fma(x12, x135, -fma(x8, x133, x10 * x134)) + fma(x143, x168, x144 * x167)
+                - fma(x47, x171, -(x48 * x170)),
+            fma(x21, x123, fma(x17, x121, -(x19 * x122))) - fma(x131, x174, x132 * x173)
+                - fma(x47, x177, -(x48 * x176)),
+            fma(x27, x114, -fma(x23, x112, x25 * x113)) + fma(x109, x180, x110 * x179)
+                - fma(x47, x183, -(x48 * x182)),
+        ],
+        [
+            fma(
+                x48,
+                x155,
+                fma(-x36, x58, fma(s2, x52, -(c2 * x53)))
+                    + (fma(-x39, x70, fma(x11, x64, -(x12 * x65))) + x138),
+            ),
+            fma(
+                s1,
+                fma(-x34, x58, fma(-s1, x54, fma(x0, x52, x1 * x53))) + x147,
+                -(c1
+                    * (fma(c1, x54, fma(x2, x52, x3 * x53)) + fma(-x35, x58, x60)
+                        + x148)),
+            ) + fma(x48, x157, x46 * x159),
+            fma(s1, x147, -(c1 * x148)) + fma(x153, x160, x151 * x162)
+                - fma(x48, x163, -(x46 * x165)),
+            fma(x12, x138, -fma(x8, x136, x10 * x137)) + fma(x144, x166, -(x142 * x168))
+                - fma(x48, x169, -(x46 * x171)),
+            fma(x21, x126, fma(x17, x124, -(x19 * x125))) + fma(x132, x172, x130 * x174)
+                - fma(x48, x175, -(x46 * x177)),
+            fma(x27, x117, -fma(x23, x115, x25 * x116)) + fma(x110, x178, -(x108 * x180))
+                - fma(x48, x181, -(x46 * x183)),
+        ],
+        [
+            0.35
+                + (fma(s2, x55, c2 * x56) + fma(-x36, x59, x60)
+                    + (fma(x11, x67, x12 * x68) + fma(-x39, x71, x72) + x141))
+                - fma(x46, x154, x47 * x155),
+            fma(
+                s1,
+                fma(-x34, x59, fma(x0, x55, -(x1 * x56))) + x149,
+                -(c1 * (fma(-x35, x59, fma(x2, x55, -(x3 * x56))) + x150)),
+            ) - fma(-x46, x158, x47 * x157),
+            fma(s1, x149, -(c1 * x150)) + fma(x151, x161, -(x152 * x160))
+                - fma(x46, x164, -(x47 * x163)),
+            fma(x12, x141, -fma(x8, x139, x10 * x140)) - fma(x142, x167, x143 * x166)
+                - fma(x46, x170, -(x47 * x169)),
+            fma(x21, x129, fma(x17, x127, -(x19 * x128)))
+                + fma(x130, x173, -(x131 * x172)) - fma(x46, x176, -(x47 * x175)),
+            fma(x27, x120, -fma(x23, x118, x25 * x119)) - fma(x108, x179, x109 * x178)
+                - fma(x46, x182, -(x47 * x181)),
+        ],
+    ]
+}
+
+/// `Ȧ_G qd`, the rate of the centroidal momentum at `qdd = 0` (Pinocchio's
+/// `computeCentroidalMapTimeVariation` times `v`): `ḣ_G = A_G qdd + centroidal_bias`.
+///
+/// Cost: 572 multiplications, 409 additions, 12 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
+    let [q1, q2, q3, q4, q5, q6] = *q;
+    let [qd1, qd2, qd3, qd4, qd5, qd6] = *qd;
+    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
+    let x0 = c1 * c2;
+    let x1 = c1 * s2;
+    let x2 = s1 * c2;
+    let x3 = s1 * s2;
+    let x4 = fma(0.4318, x0, 0.15005 * s1);
+    let x5 = fma(0.4318, x2, -(0.15005 * c1));
+    let x6 = 0.4318 * s2;
+    let x7 = fma(c3, x0, -(s3 * x1));
+    let x8 = fma(s3, x0, c3 * x1);
+    let x9 = fma(c3, x2, -(s3 * x3));
+    let x10 = fma(s3, x2, c3 * x3);
+    let x11 = fma(s2, c3, c2 * s3);
+    let x12 = fma(-s2, s3, c2 * c3);
+    let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+    let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+    let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+    let x16 = fma(c4, x7, -(s1 * s4));
+    let x17 = fma(s4, x7, s1 * c4);
+    let x18 = fma(c4, x9, c1 * s4);
+    let x19 = fma(-s4, x9, c1 * c4);
+    let x20 = c4 * x11;
+    let x21 = s4 * x11;
+    let x22 = fma(c5, x16, -(s5 * x8));
+    let x23 = fma(s5, x16, c5 * x8);
+    let x24 = fma(c5, x18, -(s5 * x10));
+    let x25 = fma(s5, x18, c5 * x10);
+    let x26 = fma(c5, x20, s5 * x12);
+    let x27 = fma(-s5, x20, c5 * x12);
+    let x28 = fma(c6, x22, -(s6 * x17));
+    let x29 = fma(s6, x22, c6 * x17);
+    let x30 = fma(c6, x24, s6 * x19);
+    let x31 = fma(-s6, x24, c6 * x19);
+    let x32 = fma(c6, x26, -(s6 * x21));
+    let x33 = fma(s6, x26, c6 * x21);
+    let x34 = -x13;
+    let x35 = -x14;
+    let x36 = -x15;
+    let x37 = -x4;
+    let x38 = -x5;
+    let x39 = -x6;
+    let x40 = x13 + x37;
+    let x41 = x14 + x38;
+    let x42 = x15 + x39;
+    let x43 = fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1)));
+    let x44 = fma(-0.2275, c1, fma(0.068, x2, -(0.006 * x3)));
+    let x45 = fma(0.068, s2, 0.006 * c2);
+    let x46 = x4 + fma(-0.07, x8, 0.0141 * s1);
+    let x47 = x5 - fma(0.07, x10, 0.0141 * c1);
+    let x48 = fma(0.07, x12, x6);
+    let x49 = fma(-0.019, x8, x13);
+    let x50 = fma(-0.019, x10, x14);
+    let x51 = fma(0.019, x12, x15);
+    let x52 = fma(-0.032, x23, x13);
+    let x53 = fma(-0.032, x25, x14);
+    let x54 = fma(0.032, x27, x15);
+    let x55 = fma(
+        0.742004264392324,
+        x43,
+        fma(
+            0.2046908315565032,
+            x46,
+            fma(
+                0.034968017057569294,
+                x49,
+                fma(0.014498933901918977, x13, 0.003837953091684435 * x52),
+            ),
+        ),
+    );
+    let x56 = fma(
+        0.742004264392324,
+        x44,
+        fma(
+            0.2046908315565032,
+            x47,
+            fma(
+                0.034968017057569294,
+                x50,
+                fma(0.014498933901918977, x14, 0.003837953091684435 * x53),
+            ),
+        ),
+    );
+    let x57 = fma(
+        0.742004264392324,
+        x45,
+        fma(
+            0.2046908315565032,
+            x48,
+            fma(
+                0.034968017057569294,
+                x51,
+                fma(0.014498933901918977, x15, 0.003837953091684435 * x54),
+            ),
+        ),
+    );
+    let x58 = 0.13 * x0;
+    let x59 = 0.524 * x1;
+    let x60 = 0.539 * s1;
+    let x61 = 0.13 * x2;
+    let x62 = 0.524 * x3;
+    let x63 = 0.539 * c1;
+    let x64 = 0.13 * s2;
+    let x65 = 0.524 * c2;
+    let x66 = fma(s1, x60, fma(x0, x58, x1 * x59));
+    let x67 = fma(-c1, x60, fma(x2, x58, x3 * x59));
+    let x68 = fma(-s1, x63, fma(x0, x61, x1 * x62));
+    let x69 = fma(c1, x63, fma(x2, x61, x3 * x62));
+    let x70 = fma(x0, x64, -(x1 * x65));
+    let x71 = fma(x2, x64, -(x3 * x65));
+    let x72 = 0.066 * x7;
+    let x73 = 0.0125 * x8;
+    let x74 = 0.086 * s1;
+    let x75 = 0.066 * x9;
+    let x76 = 0.0125 * x10;
+    let x77 = 0.086 * c1;
+    let x78 = 0.066 * x11;
+    let x79 = 0.0125 * x12;
+    let x80 = fma(s1, x74, fma(x7, x72, x8 * x73));
+    let x81 = fma(-c1, x74, fma(x9, x72, x10 * x73));
+    let x82 = fma(x11, x72, -(x12 * x73));
+    let x83 = fma(-s1, x77, fma(x7, x75, x8 * x76));
+    let x84 = fma(c1, x77, fma(x9, x75, x10 * x76));
+    let x85 = fma(x11, x75, -(x12 * x76));
+    let x86 = fma(x7, x78, -(x8 * x79));
+    let x87 = fma(x9, x78, -(x10 * x79));
+    let x88 = fma(x11, x78, x12 * x79);
+    let x89 = 0.0018 * x16;
+    let x90 = 0.0018 * x17;
+    let x91 = 0.0013 * x8;
+    let x92 = 0.0018 * x18;
+    let x93 = 0.0018 * x19;
+    let x94 = 0.0013 * x10;
+    let x95 = 0.0018 * x20;
+    let x96 = 0.0018 * x21;
+    let x97 = 0.0013 * x12;
+    let x98 = fma(x8, x91, fma(x16, x89, x17 * x90));
+    let x99 = fma(x10, x91, fma(x18, x89, -(x19 * x90)));
+    let x100 = fma(-x12, x91, fma(x20, x89, x21 * x90));
+    let x101 = fma(x8, x94, fma(x16, x92, -(x17 * x93)));
+    let x102 = fma(x10, x94, fma(x18, x92, x19 * x93));
+    let x103 = fma(-x12, x94, fma(x20, x92, -(x21 * x93)));
+    let x104 = fma(-x8, x97, fma(x16, x95, x17 * x96));
+    let x105 = fma(-x10, x97, fma(x18, x95, -(x19 * x96)));
+    let x106 = fma(x12, x97, fma(x20, x95, x21 * x96));
+    let x107 = 0.0003 * x22;
+    let x108 = 0.0003 * x23;
+    let x109 = 0.0004 * x17;
+    let x110 = 0.0003 * x24;
+    let x111 = 0.0003 * x25;
+    let x112 = 0.0004 * x19;
+    let x113 = 0.0003 * x26;
+    let x114 = 0.0003 * x27;
+    let x115 = 0.0004 * x21;
+    let x116 = fma(x17, x109, fma(x22, x107, x23 * x108));
+    let x117 = fma(-x19, x109, fma(x24, x107, x25 * x108));
+    let x118 = fma(x21, x109, fma(x26, x107, -(x27 * x108)));
+    let x119 = fma(-x17, x112, fma(x22, x110, x23 * x111));
+    let x120 = fma(x19, x112, fma(x24, x110, x25 * x111));
+    let x121 = fma(-x21, x112, fma(x26, x110, -(x27 * x111)));
+    let x122 = fma(x17, x115, fma(x22, x113, -(x23 * x114)));
+    let x123 = fma(-x19, x115, fma(x24, x113, -(x25 * x114)));
+    let x124 = fma(x21, x115, fma(x26, x113, x27 * x114));
+    let x125 = 0.00015 * x28;
+    let x126 = 0.00015 * x29;
+    let x127 = 4e-5 * x23;
+    let x128 = 0.00015 * x30;
+    let x129 = 0.00015 * x31;
+    let x130 = 4e-5 * x25;
+    let x131 = 0.00015 * x32;
+    let x132 = 0.00015 * x33;
+    let x133 = 4e-5 * x27;
+    let x134 = fma(x23, x127, fma(x28, x125, x29 * x126));
+    let x135 = fma(x25, x127, fma(x30, x125, -(x31 * x126)));
+    let x136 = fma(-x27, x127, fma(x32, x125, x33 * x126));
+    let x137 = fma(x23, x130, fma(x28, x128, -(x29 * x129)));
+    let x138 = fma(x25, x130, fma(x30, x128, x31 * x129));
+    let x139 = fma(-x27, x130, fma(x32, x128, -(x33 * x129)));
+    let x140 = fma(-x23, x133, fma(x28, x131, x29 * x132));
+    let x141 = fma(-x25, x133, fma(x30, x131, -(x31 * x132)));
+    let x142 = fma(x27, x133, fma(x32, x131, x33 * x132));
+    let x143 = s1 * qd2;
+    let x144 = c1 * qd2;
+    let x145 = qd1 * x144;
+    let x146 = qd1 * x143;
+    let x147 = fma(x45, x144, qd1 * x44);
+    let x148 = fma(qd1, x43, -(x45 * x143));
+    let x149 = fma(x44, x143, x43 * x144);
+    let x150 = 17.4 * fma(x45, x146, -fma(x144, x149, qd1 * x148));
+    let x151 = 17.4 * fma(x45, x145, fma(qd1, x147, x143 * x149));
+    let x152 = 17.4 * (fma(x44, x145, -(x43 * x146)) + fma(x143, x148, -(x144 * x147)));
+    let x153 = fma(qd1, fma(s2, x58, -(c2 * x59)), fma(x66, x143, -(x67 * x144)));
+    let x154 = fma(qd1, fma(s2, x61, -(c2 * x62)), fma(x68, x143, -(x69 * x144)));
+    let x155 = fma(qd1, fma(s2, x64, c2 * x65), fma(x70, x143, -(x71 * x144)));
+    let x156 = fma(x6, x144, qd1 * x5);
+    let x157 = fma(qd1, x4, -(x6 * x143));
+    let x158 = fma(x5, x143, x4 * x144);
+    let x159 = fma(x6, x146, -fma(x144, x158, qd1 * x157));
+    let x160 = -fma(x6, x145, fma(qd1, x156, x143 * x158));
+    let x161 = fma(x5, x145, -(x4 * x146)) + fma(x143, x157, -(x144 * x156));
+    let x162 = s1 * qd3;
+    let x163 = c1 * qd3;
+    let x164 = fma(-x143, x163, x144 * x162);
+    let x165 = fma(qd1, x163, x145);
+    let x166 = fma(qd1, x162, x146);
+    let x167 = x143 + x162;
+    let x168 = x144 + x163;
+    let x169 = x37 + x46;
+    let x170 = x38 + x47;
+    let x171 = x39 + x48;
+    let x172 = fma(x168, x171, qd1 * x170);
+    let x173 = fma(qd1, x169, -(x167 * x171));
+    let x174 = fma(x167, x170, x168 * x169);
+    let x175 = 4.8
+        * (x159 + fma(x166, x171, -(x164 * x170)) - fma(x168, x174, qd1 * x173));
+    let x176 = 4.8
+        * (x160 + fma(x164, x169, -(x165 * x171)) - fma(qd1, x172, x167 * x174));
+    let x177 = 4.8
+        * (fma(x167, x173, -(x168 * x172)) + (x161 + fma(x165, x170, -(x166 * x169))));
+    let x178 = fma(qd1, x82, fma(x80, x167, -(x81 * x168)));
+    let x179 = fma(qd1, x85, fma(x83, x167, -(x84 * x168)));
+    let x180 = fma(qd1, x88, fma(x86, x167, -(x87 * x168)));
+    let x181 = fma(x42, x168, qd1 * x41);
+    let x182 = fma(qd1, x40, -(x42 * x167));
+    let x183 = fma(x41, x167, x40 * x168);
+    let x184 = x159 + fma(x42, x166, -(x41 * x164)) - fma(x168, x183, qd1 * x182);
+    let x185 = x160 + fma(x40, x164, -(x42 * x165)) - fma(qd1, x181, x167 * x183);
+    let x186 = fma(x167, x182, -(x168 * x181)) + (x161 + fma(x41, x165, -(x40 * x166)));
+    let x187 = qd4 * x8;
+    let x188 = qd4 * x10;
+    let x189 = qd4 * x12;
+    let x190 = x165 + fma(-x168, x189, qd1 * x188);
+    let x191 = x166 - fma(qd1, x187, x167 * x189);
+    let x192 = x164 - fma(x167, x188, x168 * x187);
+    let x193 = x167 - x187;
+    let x194 = x168 + x188;
+    let x195 = qd1 + x189;
+    let x196 = x34 + x49;
+    let x197 = x35 + x50;
+    let x198 = x36 + x51;
+    let x199 = fma(x194, x198, x195 * x197);
+    let x200 = fma(x195, x196, -(x193 * x198));
+    let x201 = fma(x193, x197, x194 * x196);
+    let x202 = 0.82
+        * (x184 + fma(x191, x198, -(x192 * x197)) - fma(x194, x201, x195 * x200));
+    let x203 = 0.82
+        * (x185 + fma(x192, x196, -(x190 * x198)) - fma(x195, x199, x193 * x201));
+    let x204 = 0.82
+        * (fma(x193, x200, -(x194 * x199)) + (x186 + fma(x190, x197, -(x191 * x196))));
+    let x205 = fma(x100, x195, fma(x98, x193, -(x99 * x194)));
+    let x206 = fma(x103, x195, fma(x101, x193, -(x102 * x194)));
+    let x207 = fma(x106, x195, fma(x104, x193, -(x105 * x194)));
+    let x208 = qd5 * x17;
+    let x209 = qd5 * x19;
+    let x210 = qd5 * x21;
+    let x211 = x190 + fma(-x194, x210, x195 * x209);
+    let x212 = x191 + fma(x195, x208, -(x193 * x210));
+    let x213 = x192 + fma(-x193, x209, x194 * x208);
+    let x214 = x193 + x208;
+    let x215 = x194 + x209;
+    let x216 = x195 + x210;
+    let x217 = 0.34 * x184;
+    let x218 = 0.34 * x185;
+    let x219 = 0.34 * x186;
+    let x220 = fma(x118, x216, fma(x116, x214, -(x117 * x215)));
+    let x221 = fma(x121, x216, fma(x119, x214, -(x120 * x215)));
+    let x222 = fma(x124, x216, fma(x122, x214, -(x123 * x215)));
+    let x223 = qd6 * x23;
+    let x224 = qd6 * x25;
+    let x225 = qd6 * x27;
+    let x226 = x211 + fma(-x215, x225, x216 * x224);
+    let x227 = x212 - fma(x216, x223, x214 * x225);
+    let x228 = x213 - fma(x214, x224, x215 * x223);
+    let x229 = x214 - x223;
+    let x230 = x215 + x224;
+    let x231 = x216 + x225;
+    let x232 = x34 + x52;
+    let x233 = x35 + x53;
+    let x234 = x36 + x54;
+    let x235 = fma(x230, x234, x231 * x233);
+    let x236 = fma(x231, x232, -(x229 * x234));
+    let x237 = fma(x229, x233, x230 * x232);
+    let x238 = 0.09
+        * (x184 + fma(x227, x234, -(x228 * x233)) - fma(x230, x237, x231 * x236));
+    let x239 = 0.09
+        * (x185 + fma(x228, x232, -(x226 * x234)) - fma(x231, x235, x229 * x237));
+    let x240 = 0.09
+        * (fma(x229, x236, -(x230 * x235)) + (x186 + fma(x226, x233, -(x227 * x232))));
+    let x241 = fma(x136, x231, fma(x134, x229, -(x135 * x230)));
+    let x242 = fma(x139, x231, fma(x137, x229, -(x138 * x230)));
+    let x243 = fma(x142, x231, fma(x140, x229, -(x141 * x230)));
+    let x244 = x150 + x175 + x202 + x217 + x238;
+    let x245 = x176 - x151 + x203 + x218 + x239;
+    let x246 = x152 + x177 + x204 + x219 + x240;
+    [
+        x244,
+        x245,
+        x246,
+        fma(x44, x152, x45 * x151)
+            + (fma(x66, x145, x67 * x146) - fma(x144, x155, qd1 * x154))
+            + (fma(x47, x177, -(x48 * x176))
+                + (fma(x82, x164, fma(x80, x165, x81 * x166))
+                    - fma(x168, x180, qd1 * x179)))
+            + (fma(x50, x204, -(x51 * x203))
+                + (fma(x100, x192, fma(x98, x190, x99 * x191))
+                    - fma(x194, x207, x195 * x206)))
+            + (fma(x14, x219, -(x15 * x218))
+                + (fma(x118, x213, fma(x116, x211, x117 * x212))
+                    - fma(x215, x222, x216 * x221)))
+            + (fma(x53, x240, -(x54 * x239))
+                + (fma(x136, x228, fma(x134, x226, x135 * x227))
+                    - fma(x230, x243, x231 * x242))) - fma(x56, x246, -(x57 * x245)),
+        fma(x45, x150, -(x43 * x152))
+            + (fma(x68, x145, x69 * x146) + fma(qd1, x153, -(x143 * x155)))
+            + (fma(x48, x175, -(x46 * x177))
+                + (fma(x85, x164, fma(x83, x165, x84 * x166))
+                    + fma(qd1, x178, -(x167 * x180))))
+            + (fma(x51, x202, -(x49 * x204))
+                + (fma(x103, x192, fma(x101, x190, x102 * x191))
+                    + fma(x195, x205, -(x193 * x207))))
+            + (fma(x15, x217, -(x13 * x219))
+                + (fma(x121, x213, fma(x119, x211, x120 * x212))
+                    + fma(x216, x220, -(x214 * x222))))
+            + (fma(x54, x238, -(x52 * x240))
+                + (fma(x139, x228, fma(x137, x226, x138 * x227))
+                    + fma(x231, x241, -(x229 * x243)))) - fma(x57, x244, -(x55 * x246)),
+        fma(x70, x145, x71 * x146) + fma(x143, x154, x144 * x153)
+            - fma(x43, x151, x44 * x150)
+            + (fma(x46, x176, -(x47 * x175))
+                + (fma(x88, x164, fma(x86, x165, x87 * x166))
+                    + fma(x167, x179, x168 * x178)))
+            + (fma(x49, x203, -(x50 * x202))
+                + (fma(x106, x192, fma(x104, x190, x105 * x191))
+                    + fma(x193, x206, x194 * x205)))
+            + (fma(x13, x218, -(x14 * x217))
+                + (fma(x124, x213, fma(x122, x211, x123 * x212))
+                    + fma(x214, x221, x215 * x220)))
+            + (fma(x52, x239, -(x53 * x238))
+                + (fma(x142, x228, fma(x140, x226, x141 * x227))
+                    + fma(x229, x242, x230 * x241))) - fma(x55, x245, -(x56 * x244)),
+    ]
+}
+
+/// The composite rigid-body inertia at the centre of mass in world axes, 6 × 6,
+/// `[m 1, 0; 0, I_G]` (Pinocchio's `data.Ig` after `ccrba`).
+///
+/// Cost: 359 multiplications, 259 additions, 12 sin/cos.
+#[must_use]
+#[rustfmt::skip]
+pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
+    let [q1, q2, q3, q4, q5, q6] = *q;
+    let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
+        q1,
+        q2,
+        q3,
+        q4,
+        q5,
+        q6,
+    ]);
+    let x0 = c1 * c2;
+    let x1 = c1 * s2;
+    let x2 = s1 * c2;
+    let x3 = s1 * s2;
+    let x4 = fma(0.4318, x0, 0.15005 * s1);
+    let x5 = fma(0.4318, x2, -(0.15005 * c1));
+    let x6 = 0.4318 * s2;
+    let x7 = fma(c3, x0, -(s3 * x1));
+    let x8 = fma(s3, x0, c3 * x1);
+    let x9 = fma(c3, x2, -(s3 * x3));
+    let x10 = fma(s3, x2, c3 * x3);
+    let x11 = fma(s2, c3, c2 * s3);
+    let x12 = fma(-s2, s3, c2 * c3);
+    let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
+    let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
+    let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
+    let x16 = fma(c4, x7, -(s1 * s4));
+    let x17 = fma(s4, x7, s1 * c4);
+    let x18 = fma(c4, x9, c1 * s4);
+    let x19 = fma(-s4, x9, c1 * c4);
+    let x20 = c4 * x11;
+    let x21 = s4 * x11;
+    let x22 = fma(c5, x16, -(s5 * x8));
+    let x23 = fma(s5, x16, c5 * x8);
+    let x24 = fma(c5, x18, -(s5 * x10));
+    let x25 = fma(s5, x18, c5 * x10);
+    let x26 = fma(c5, x20, s5 * x12);
+    let x27 = fma(-s5, x20, c5 * x12);
+    let x28 = fma(c6, x22, -(s6 * x17));
+    let x29 = fma(s6, x22, c6 * x17);
+    let x30 = fma(c6, x24, s6 * x19);
+    let x31 = fma(-s6, x24, c6 * x19);
+    let x32 = fma(c6, x26, -(s6 * x21));
+    let x33 = fma(s6, x26, c6 * x21);
+    let x34 = fma(0.2275, s1, fma(0.068, x0, -(0.006 * x1)));
+    let x35 = fma(-0.2275, c1, fma(0.068, x2, -(0.006 * x3)));
+    let x36 = fma(0.068, s2, 0.006 * c2);
+    let x37 = x4 + fma(-0.07, x8, 0.0141 * s1);
+    let x38 = x5 - fma(0.07, x10, 0.0141 * c1);
+    let x39 = fma(0.07, x12, x6);
+    let x40 = fma(-0.019, x8, x13);
+    let x41 = fma(-0.019, x10, x14);
+    let x42 = fma(0.019, x12, x15);
+    let x43 = fma(-0.032, x23, x13);
+    let x44 = fma(-0.032, x25, x14);
+    let x45 = fma(0.032, x27, x15);
+    let x46 = fma(
+        0.742004264392324,
+        x34,
+        fma(
+            0.2046908315565032,
+            x37,
+            fma(
+                0.034968017057569294,
+                x40,
+                fma(0.014498933901918977, x13, 0.003837953091684435 * x43),
+            ),
+        ),
+    );
+    let x47 = fma(
+        0.742004264392324,
+        x35,
+        fma(
+            0.2046908315565032,
+            x38,
+            fma(
+                0.034968017057569294,
+                x41,
+                fma(0.014498933901918977, x14, 0.003837953091684435 * x44),
+            ),
+        ),
+    );
+    let x48 = fma(
+        0.742004264392324,
+        x36,
+        fma(
+            0.2046908315565032,
+            x39,
+            fma(
+                0.034968017057569294,
+                x42,
+                fma(0.014498933901918977, x15, 0.003837953091684435 * x45),
+            ),
+        ),
+    );
+    let x49 = 0.13 * x0;
+    let x50 = 0.524 * x1;
+    let x51 = 0.539 * s1;
+    let x52 = 0.13 * x2;
+    let x53 = 0.524 * x3;
+    let x54 = 0.539 * c1;
+    let x55 = 0.13 * s2;
+    let x56 = 0.524 * c2;
+    let x57 = 17.4 * x34;
+    let x58 = 17.4 * x35;
+    let x59 = 17.4 * x36;
+    let x60 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
+    let x61 = 0.066 * x7;
+    let x62 = 0.0125 * x8;
+    let x63 = 0.086 * s1;
+    let x64 = 0.066 * x9;
+    let x65 = 0.0125 * x10;
+    let x66 = 0.086 * c1;
+    let x67 = 0.066 * x11;
+    let x68 = 0.0125 * x12;
+    let x69 = 4.8 * x37;
+    let x70 = 4.8 * x38;
+    let x71 = 4.8 * x39;
+    let x72 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
+    let x73 = 0.0018 * x16;
+    let x74 = 0.0018 * x17;
+    let x75 = 0.0013 * x8;
+    let x76 = 0.0018 * x18;
+    let x77 = 0.0018 * x19;
+    let x78 = 0.0013 * x10;
+    let x79 = 0.0018 * x20;
+    let x80 = 0.0018 * x21;
+    let x81 = 0.0013 * x12;
+    let x82 = 0.82 * x40;
+    let x83 = 0.82 * x41;
+    let x84 = 0.82 * x42;
+    let x85 = 0.82 * fma(x42, x42, fma(x40, x40, x41 * x41));
+    let x86 = 0.0003 * x22;
+    let x87 = 0.0003 * x23;
+    let x88 = 0.0004 * x17;
+    let x89 = 0.0003 * x24;
+    let x90 = 0.0003 * x25;
+    let x91 = 0.0004 * x19;
+    let x92 = 0.0003 * x26;
+    let x93 = 0.0003 * x27;
+    let x94 = 0.0004 * x21;
+    let x95 = 0.34 * x13;
+    let x96 = 0.34 * x14;
+    let x97 = 0.34 * x15;
+    let x98 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
+    let x99 = 0.00015 * x28;
+    let x100 = 0.00015 * x29;
+    let x101 = 4e-5 * x23;
+    let x102 = 0.00015 * x30;
+    let x103 = 0.00015 * x31;
+    let x104 = 4e-5 * x25;
+    let x105 = 0.00015 * x32;
+    let x106 = 0.00015 * x33;
+    let x107 = 4e-5 * x27;
+    let x108 = 0.09 * x43;
+    let x109 = 0.09 * x44;
+    let x110 = 0.09 * x45;
+    let x111 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
+    let x112 = 23.45 * x46;
+    let x113 = 23.45 * fma(x48, x48, fma(x46, x46, x47 * x47));
+    let x114 = 23.45 * x47;
+    let x115 = 23.45 * x48;
+    [
+        [23.45, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 23.45, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 23.45, 0.0, 0.0, 0.0],
+        [
+            0.0,
+            0.0,
+            0.0,
+            fma(s1, x51, fma(x0, x49, x1 * x50)) + fma(-x34, x57, x60)
+                + (fma(s1, x63, fma(x7, x61, x8 * x62)) + fma(-x37, x69, x72)
+                    + (fma(x8, x75, fma(x16, x73, x17 * x74)) + fma(-x40, x82, x85)
+                        + (fma(x17, x88, fma(x22, x86, x23 * x87)) + fma(-x13, x95, x98)
+                            + (fma(x23, x101, fma(x28, x99, x29 * x100))
+                                + fma(-x43, x108, x111))))) - fma(-x46, x112, x113),
+            fma(
+                x46,
+                x114,
+                fma(-x35, x57, fma(-c1, x51, fma(x2, x49, x3 * x50)))
+                    + (fma(-x38, x69, fma(-c1, x63, fma(x9, x61, x10 * x62)))
+                        + (fma(-x41, x82, fma(x10, x75, fma(x18, x73, -(x19 * x74))))
+                            + (fma(-x14, x95, fma(-x19, x88, fma(x24, x86, x25 * x87)))
+                                + fma(
+                                    -x44,
+                                    x108,
+                                    fma(x25, x101, fma(x30, x99, -(x31 * x100))),
+                                )))),
+            ),
+            fma(
+                x46,
+                x115,
+                fma(-x36, x57, fma(s2, x49, -(c2 * x50)))
+                    + (fma(-x39, x69, fma(x11, x61, -(x12 * x62)))
+                        + (fma(-x42, x82, fma(-x12, x75, fma(x20, x73, x21 * x74)))
+                            + (fma(-x15, x95, fma(x21, x88, fma(x26, x86, -(x27 * x87))))
+                                + fma(
+                                    -x45,
+                                    x108,
+                                    fma(-x27, x101, fma(x32, x99, x33 * x100)),
+                                )))),
+            ),
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            fma(
+                x47,
+                x112,
+                fma(-x34, x58, fma(-s1, x54, fma(x0, x52, x1 * x53)))
+                    + (fma(-x37, x70, fma(-s1, x66, fma(x7, x64, x8 * x65)))
+                        + (fma(-x40, x83, fma(x8, x78, fma(x16, x76, -(x17 * x77))))
+                            + (fma(-x13, x96, fma(-x17, x91, fma(x22, x89, x23 * x90)))
+                                + fma(
+                                    -x43,
+                                    x109,
+                                    fma(x23, x104, fma(x28, x102, -(x29 * x103))),
+                                )))),
+            ),
+            fma(c1, x54, fma(x2, x52, x3 * x53)) + fma(-x35, x58, x60)
+                + (fma(c1, x66, fma(x9, x64, x10 * x65)) + fma(-x38, x70, x72)
+                    + (fma(x10, x78, fma(x18, x76, x19 * x77)) + fma(-x41, x83, x85)
+                        + (fma(x19, x91, fma(x24, x89, x25 * x90)) + fma(-x14, x96, x98)
+                            + (fma(x25, x104, fma(x30, x102, x31 * x103))
+                                + fma(-x44, x109, x111))))) - fma(-x47, x114, x113),
+            fma(
+                x47,
+                x115,
+                fma(-x36, x58, fma(s2, x52, -(c2 * x53)))
+                    + (fma(-x39, x70, fma(x11, x64, -(x12 * x65)))
+                        + (fma(-x42, x83, fma(-x12, x78, fma(x20, x76, -(x21 * x77))))
+                            + (fma(
+                                -x15,
+                                x96,
+                                fma(-x21, x91, fma(x26, x89, -(x27 * x90))),
+                            )
+                                + fma(
+                                    -x45,
+                                    x109,
+                                    fma(-x27, x104, fma(x32, x102, -(x33 * x103))),
+                                )))),
+            ),
+        ],
+        [
+            0.0,
+            0.0,
+            0.0,
+            fma(
+                x48,
+                x112,
+                fma(-x34, x59, fma(x0, x55, -(x1 * x56)))
+                    + (fma(-x37, x71, fma(x7, x67, -(x8 * x68)))
+                        + (fma(-x40, x84, fma(-x8, x81, fma(x16, x79, x17 * x80)))
+                            + (fma(-x13, x97, fma(x17, x94, fma(x22, x92, -(x23 * x93))))
+                                + fma(
+                                    -x43,
+                                    x110,
+                                    fma(-x23, x107, fma(x28, x105, x29 * x106)),
+                                )))),
+            ),
+            fma(
+                x48,
+                x114,
+                fma(-x35, x59, fma(x2, x55, -(x3 * x56)))
+                    + (fma(-x38, x71, fma(x9, x67, -(x10 * x68)))
+                        + (fma(-x41, x84, fma(-x10, x81, fma(x18, x79, -(x19 * x80))))
+                            + (fma(
+                                -x14,
+                                x97,
+                                fma(-x19, x94, fma(x24, x92, -(x25 * x93))),
+                            )
+                                + fma(
+                                    -x44,
+                                    x110,
+                                    fma(-x25, x107, fma(x30, x105, -(x31 * x106))),
+                                )))),
+            ),
+            0.35
+                + (fma(s2, x55, c2 * x56) + fma(-x36, x59, x60)
+                    + (fma(x11, x67, x12 * x68) + fma(-x39, x71, x72)
+                        + (fma(x12, x81, fma(x20, x79, x21 * x80)) + fma(-x42, x84, x85)
+                            + (fma(x21, x94, fma(x26, x92, x27 * x93))
+                                + fma(-x15, x97, x98)
+                                + (fma(x27, x107, fma(x32, x105, x33 * x106))
+                                    + fma(-x45, x110, x111)))))) - fma(-x48, x115, x113),
+        ],
+    ]
+}
+
 /// The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:
 /// Pinocchio's `ReferenceFrame`, with its meanings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -1597,7 +2558,7 @@ pub fn jacobian_tool(q: &[f64; DOF], reference: ReferenceFrame) -> [[f64; DOF]; 
                     0.0,
                 ],
                 [
-                    fma(x14, x23, -(x13 * x25)),
+                    fma(-x13, x25, x14 * x23),
                     fma(x27, x40, fma(x23, x38, x25 * x39)),
                     fma(x27, x37, fma(x23, x35, x25 * x36)),
                     0.0,
@@ -1686,7 +2647,7 @@ pub fn jacobian_tool(q: &[f64; DOF], reference: ReferenceFrame) -> [[f64; DOF]; 
                     fma(s1, x15 - x6, c1 * (x14 - x5)) - fma(s1, x15, c1 * x14),
                     fma(-x11, x14, x9 * x15),
                     -fma(x14, x18, x15 * x17),
-                    fma(x15, x20, -(x14 * x21)),
+                    fma(-x14, x21, x15 * x20),
                 ],
                 [0.0, s1, s1, -x9, x17, -x20],
                 [0.0, x0, x0, -x11, -x18, -x21],
@@ -2014,51 +2975,52 @@ pub fn acceleration_tool(
             let x33 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
             let x34 = s1 * qd2;
             let x35 = c1 * qd2;
-            let x36 = fma(s1, qdd2, qd1 * x35);
-            let x37 = fma(-c1, qdd2, qd1 * x34);
-            let x38 = fma(x6, x35, qd1 * x5);
-            let x39 = fma(qd1, x4, -(x6 * x34));
-            let x40 = fma(x5, x34, x4 * x35);
-            let x41 = s1 * qd3;
-            let x42 = c1 * qd3;
-            let x43 = qdd1 + fma(-x34, x42, x35 * x41);
-            let x44 = x34 + x41;
-            let x45 = x35 + x42;
-            let x46 = fma(s1, qdd3, fma(qd1, x42, x36));
-            let x47 = fma(-c1, qdd3, fma(qd1, x41, x37));
-            let x48 = fma(x33, x45, qd1 * x32);
-            let x49 = fma(qd1, x31, -(x33 * x44));
-            let x50 = fma(x32, x44, x31 * x45);
-            let x51 = x38 + x48;
-            let x52 = x39 + x49;
-            let x53 = x40 + x50;
-            let x54 = qd4 * x8;
-            let x55 = qd4 * x10;
-            let x56 = qd4 * x12;
-            let x57 = x44 - x54;
-            let x58 = x45 + x55;
-            let x59 = qd1 + x56;
-            let x60 = qd5 * x14;
-            let x61 = qd5 * x16;
-            let x62 = qd5 * x18;
-            let x63 = x57 + x60;
-            let x64 = x58 + x61;
+            let x36 = fma(x6, x35, qd1 * x5);
+            let x37 = fma(qd1, x4, -(x6 * x34));
+            let x38 = fma(x5, x34, x4 * x35);
+            let x39 = s1 * qd3;
+            let x40 = c1 * qd3;
+            let x41 = x34 + x39;
+            let x42 = x35 + x40;
+            let x43 = fma(x33, x42, qd1 * x32);
+            let x44 = fma(qd1, x31, -(x33 * x41));
+            let x45 = fma(x32, x41, x31 * x42);
+            let x46 = x36 + x43;
+            let x47 = x37 + x44;
+            let x48 = x38 + x45;
+            let x49 = qd4 * x8;
+            let x50 = qd4 * x10;
+            let x51 = qd4 * x12;
+            let x52 = x41 - x49;
+            let x53 = x42 + x50;
+            let x54 = qd1 + x51;
+            let x55 = qd5 * x14;
+            let x56 = qd5 * x16;
+            let x57 = qd5 * x18;
+            let x58 = x52 + x55;
+            let x59 = x53 + x56;
+            let x60 = x54 + x57;
+            let x61 = qd6 * x20;
+            let x62 = qd6 * x22;
+            let x63 = qd6 * x24;
+            let x64 = x58 - x61;
             let x65 = x59 + x62;
-            let x66 = qd6 * x20;
-            let x67 = qd6 * x22;
-            let x68 = qd6 * x24;
-            let x69 = x63 - x66;
-            let x70 = x64 + x67;
-            let x71 = x65 + x68;
+            let x66 = x60 + x63;
+            let x67 = fma(qd1, x35, s1 * qdd2);
+            let x68 = fma(qd1, x34, -(c1 * qdd2));
+            let x69 = qdd1 + fma(-x34, x40, x35 * x39);
+            let x70 = fma(s1, qdd3, fma(qd1, x40, x67));
+            let x71 = fma(-c1, qdd3, fma(qd1, x39, x68));
             let x72 = fma(
                 -qdd6,
                 x20,
-                fma(
-                    qdd5,
-                    x14,
-                    fma(-qdd4, x8, x46 + fma(-x45, x56, qd1 * x55))
-                        + fma(-x58, x62, x59 * x61),
-                ) + fma(-x64, x68, x65 * x67),
+                fma(-x59, x63, x60 * x62)
+                    + fma(
+                        qdd5,
+                        x14,
+                        fma(-x53, x57, x54 * x56)
+                            + fma(-qdd4, x8, fma(-x42, x51, qd1 * x50) + x70),
+                    ),
             );
             let x73 = fma(
                 -qdd6,
@@ -2066,9 +3028,9 @@ pub fn acceleration_tool(
                 fma(
                     -qdd5,
                     x16,
-                    fma(-qdd4, x10, x47 - fma(qd1, x54, x44 * x56))
-                        + fma(x59, x60, -(x57 * x62)),
-                ) - fma(x65, x66, x63 * x68),
+                    fma(x54, x55, -(x52 * x57))
+                        + fma(-qdd4, x10, x71 - fma(qd1, x49, x41 * x51)),
+                ) - fma(x60, x61, x58 * x63),
             );
             let x74 = fma(
                 qdd6,
@@ -2076,19 +3038,19 @@ pub fn acceleration_tool(
                 fma(
                     qdd5,
                     x18,
-                    fma(qdd4, x12, x43 - fma(x44, x55, x45 * x54))
-                        + fma(-x57, x61, x58 * x60),
-                ) - fma(x63, x67, x64 * x66),
+                    fma(-x52, x56, x53 * x55)
+                        + fma(qdd4, x12, x69 - fma(x41, x50, x42 * x49)),
+                ) - fma(x58, x62, x59 * x61),
             );
-            let x75 = fma(x6, x37, -(qdd1 * x5)) - fma(x35, x40, qd1 * x39)
-                + fma(x33, x47, -(x32 * x43)) - fma(x45, x50, qd1 * x49)
-                + fma(x53, x70, x52 * x71);
-            let x76 = fma(qdd1, x4, -(x6 * x36)) - fma(qd1, x38, x34 * x40)
-                + fma(x31, x43, -(x33 * x46)) - fma(qd1, x48, x44 * x50)
-                + fma(x51, x71, x53 * x69);
-            let x77 = fma(x44, x49, -(x45 * x48))
-                + (fma(x5, x36, -(x4 * x37)) + fma(x34, x39, -(x35 * x38))
-                    + fma(x32, x46, -(x31 * x47))) - fma(x52, x69, -(x51 * x70));
+            let x75 = fma(x6, x68, -(qdd1 * x5)) - fma(x35, x38, qd1 * x37)
+                + fma(x33, x71, -(x32 * x69)) - fma(x42, x45, qd1 * x44)
+                + fma(x48, x65, x47 * x66);
+            let x76 = fma(qdd1, x4, -(x6 * x67)) - fma(qd1, x36, x34 * x38)
+                + fma(x31, x69, -(x33 * x70)) - fma(qd1, x43, x41 * x45)
+                + fma(x46, x66, x48 * x64);
+            let x77 = fma(x41, x44, -(x42 * x43))
+                + (fma(x34, x37, -(x35 * x36)) + fma(x5, x67, -(x4 * x68))
+                    + fma(x32, x70, -(x31 * x71))) - fma(x47, x64, -(x46 * x65));
             [
                 fma(x29, x77, fma(x25, x75, x27 * x76)),
                 fma(-x30, x77, fma(-x26, x75, x28 * x76)),
@@ -2136,51 +3098,52 @@ pub fn acceleration_tool(
             let x24 = x15 - x6;
             let x25 = s1 * qd2;
             let x26 = c1 * qd2;
-            let x27 = fma(s1, qdd2, qd1 * x26);
-            let x28 = fma(-c1, qdd2, qd1 * x25);
-            let x29 = fma(x6, x26, qd1 * x5);
-            let x30 = fma(qd1, x4, -(x6 * x25));
-            let x31 = fma(x5, x25, x4 * x26);
-            let x32 = s1 * qd3;
-            let x33 = c1 * qd3;
-            let x34 = qdd1 + fma(-x25, x33, x26 * x32);
-            let x35 = x25 + x32;
-            let x36 = x26 + x33;
-            let x37 = fma(s1, qdd3, fma(qd1, x33, x27));
-            let x38 = fma(-c1, qdd3, fma(qd1, x32, x28));
-            let x39 = fma(x24, x36, qd1 * x23);
-            let x40 = fma(qd1, x22, -(x24 * x35));
-            let x41 = fma(x23, x35, x22 * x36);
-            let x42 = x29 + x39;
-            let x43 = x30 + x40;
-            let x44 = x31 + x41;
-            let x45 = qd4 * x8;
-            let x46 = qd4 * x10;
-            let x47 = qd4 * x12;
-            let x48 = x35 - x45;
-            let x49 = x36 + x46;
-            let x50 = qd1 + x47;
-            let x51 = qd5 * x16;
-            let x52 = qd5 * x17;
-            let x53 = qd5 * x18;
-            let x54 = x48 + x51;
-            let x55 = x49 + x52;
+            let x27 = fma(x6, x26, qd1 * x5);
+            let x28 = fma(qd1, x4, -(x6 * x25));
+            let x29 = fma(x5, x25, x4 * x26);
+            let x30 = s1 * qd3;
+            let x31 = c1 * qd3;
+            let x32 = x25 + x30;
+            let x33 = x26 + x31;
+            let x34 = fma(x24, x33, qd1 * x23);
+            let x35 = fma(qd1, x22, -(x24 * x32));
+            let x36 = fma(x23, x32, x22 * x33);
+            let x37 = x27 + x34;
+            let x38 = x28 + x35;
+            let x39 = x29 + x36;
+            let x40 = qd4 * x8;
+            let x41 = qd4 * x10;
+            let x42 = qd4 * x12;
+            let x43 = x32 - x40;
+            let x44 = x33 + x41;
+            let x45 = qd1 + x42;
+            let x46 = qd5 * x16;
+            let x47 = qd5 * x17;
+            let x48 = qd5 * x18;
+            let x49 = x43 + x46;
+            let x50 = x44 + x47;
+            let x51 = x45 + x48;
+            let x52 = qd6 * x19;
+            let x53 = qd6 * x20;
+            let x54 = qd6 * x21;
+            let x55 = x49 - x52;
             let x56 = x50 + x53;
-            let x57 = qd6 * x19;
-            let x58 = qd6 * x20;
-            let x59 = qd6 * x21;
-            let x60 = x54 - x57;
-            let x61 = x55 + x58;
-            let x62 = x56 + x59;
+            let x57 = x51 + x54;
+            let x58 = fma(qd1, x26, s1 * qdd2);
+            let x59 = fma(qd1, x25, -(c1 * qdd2));
+            let x60 = qdd1 + fma(-x25, x31, x26 * x30);
+            let x61 = fma(s1, qdd3, fma(qd1, x31, x58));
+            let x62 = fma(-c1, qdd3, fma(qd1, x30, x59));
             let x63 = fma(
                 -qdd6,
                 x19,
-                fma(
-                    qdd5,
-                    x16,
-                    fma(-qdd4, x8, x37 + fma(-x36, x47, qd1 * x46))
-                        + fma(-x49, x53, x50 * x52),
-                ) + fma(-x55, x59, x56 * x58),
+                fma(-x50, x54, x51 * x53)
+                    + fma(
+                        qdd5,
+                        x16,
+                        fma(-x44, x48, x45 * x47)
+                            + fma(-qdd4, x8, fma(-x33, x42, qd1 * x41) + x61),
+                    ),
             );
             let x64 = fma(
                 -qdd6,
@@ -2188,9 +3151,9 @@ pub fn acceleration_tool(
                 fma(
                     -qdd5,
                     x17,
-                    fma(-qdd4, x10, x38 - fma(qd1, x45, x35 * x47))
-                        + fma(x50, x51, -(x48 * x53)),
-                ) - fma(x56, x57, x54 * x59),
+                    fma(x45, x46, -(x43 * x48))
+                        + fma(-qdd4, x10, x62 - fma(qd1, x40, x32 * x42)),
+                ) - fma(x51, x52, x49 * x54),
             );
             let x65 = fma(
                 qdd6,
@@ -2198,20 +3161,20 @@ pub fn acceleration_tool(
                 fma(
                     qdd5,
                     x18,
-                    fma(qdd4, x12, x34 - fma(x35, x46, x36 * x45))
-                        + fma(-x48, x52, x49 * x51),
-                ) - fma(x54, x58, x55 * x57),
+                    fma(-x43, x47, x44 * x46)
+                        + fma(qdd4, x12, x60 - fma(x32, x41, x33 * x40)),
+                ) - fma(x49, x53, x50 * x52),
             );
             [
-                fma(x6, x28, -(qdd1 * x5)) - fma(x26, x31, qd1 * x30)
-                    + fma(x24, x38, -(x23 * x34)) - fma(x36, x41, qd1 * x40)
-                    + fma(x44, x61, x43 * x62) + fma(x14, x65, -(x15 * x64)),
-                fma(qdd1, x4, -(x6 * x27)) - fma(qd1, x29, x25 * x31)
-                    + fma(x22, x34, -(x24 * x37)) - fma(qd1, x39, x35 * x41)
-                    + fma(x42, x62, x44 * x60) + fma(x15, x63, -(x13 * x65)),
-                fma(x35, x40, -(x36 * x39))
-                    + (fma(x5, x27, -(x4 * x28)) + fma(x25, x30, -(x26 * x29))
-                        + fma(x23, x37, -(x22 * x38))) - fma(x43, x60, -(x42 * x61))
+                fma(x6, x59, -(qdd1 * x5)) - fma(x26, x29, qd1 * x28)
+                    + fma(x24, x62, -(x23 * x60)) - fma(x33, x36, qd1 * x35)
+                    + fma(x39, x56, x38 * x57) + fma(x14, x65, -(x15 * x64)),
+                fma(qdd1, x4, -(x6 * x58)) - fma(qd1, x27, x25 * x29)
+                    + fma(x22, x60, -(x24 * x61)) - fma(qd1, x34, x32 * x36)
+                    + fma(x37, x57, x39 * x55) + fma(x15, x63, -(x13 * x65)),
+                fma(x32, x35, -(x33 * x34))
+                    + (fma(x25, x28, -(x26 * x27)) + fma(x5, x58, -(x4 * x59))
+                        + fma(x23, x61, -(x22 * x62))) - fma(x38, x55, -(x37 * x56))
                     + fma(x13, x64, -(x14 * x63)),
                 x63,
                 x64,
@@ -2253,61 +3216,62 @@ pub fn acceleration_tool(
             let x21 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
             let x22 = s1 * qd2;
             let x23 = c1 * qd2;
-            let x24 = fma(s1, qdd2, qd1 * x23);
-            let x25 = fma(-c1, qdd2, qd1 * x22);
-            let x26 = fma(x6, x23, qd1 * x5);
-            let x27 = fma(qd1, x4, -(x6 * x22));
-            let x28 = fma(x5, x22, x4 * x23);
-            let x29 = s1 * qd3;
-            let x30 = c1 * qd3;
-            let x31 = qdd1 + fma(-x22, x30, x23 * x29);
-            let x32 = x22 + x29;
-            let x33 = x23 + x30;
-            let x34 = fma(s1, qdd3, fma(qd1, x30, x24));
-            let x35 = fma(-c1, qdd3, fma(qd1, x29, x25));
-            let x36 = fma(x21, x33, qd1 * x20);
-            let x37 = fma(qd1, x19, -(x21 * x32));
-            let x38 = fma(x20, x32, x19 * x33);
-            let x39 = x26 + x36;
-            let x40 = x27 + x37;
-            let x41 = x28 + x38;
-            let x42 = qd4 * x8;
-            let x43 = qd4 * x10;
-            let x44 = qd4 * x12;
-            let x45 = x32 - x42;
-            let x46 = x33 + x43;
-            let x47 = qd1 + x44;
-            let x48 = qd5 * x13;
-            let x49 = qd5 * x14;
-            let x50 = qd5 * x15;
-            let x51 = x45 + x48;
-            let x52 = x46 + x49;
+            let x24 = fma(x6, x23, qd1 * x5);
+            let x25 = fma(qd1, x4, -(x6 * x22));
+            let x26 = fma(x5, x22, x4 * x23);
+            let x27 = s1 * qd3;
+            let x28 = c1 * qd3;
+            let x29 = x22 + x27;
+            let x30 = x23 + x28;
+            let x31 = fma(x21, x30, qd1 * x20);
+            let x32 = fma(qd1, x19, -(x21 * x29));
+            let x33 = fma(x20, x29, x19 * x30);
+            let x34 = x24 + x31;
+            let x35 = x25 + x32;
+            let x36 = x26 + x33;
+            let x37 = qd4 * x8;
+            let x38 = qd4 * x10;
+            let x39 = qd4 * x12;
+            let x40 = x29 - x37;
+            let x41 = x30 + x38;
+            let x42 = qd1 + x39;
+            let x43 = qd5 * x13;
+            let x44 = qd5 * x14;
+            let x45 = qd5 * x15;
+            let x46 = x40 + x43;
+            let x47 = x41 + x44;
+            let x48 = x42 + x45;
+            let x49 = qd6 * x16;
+            let x50 = qd6 * x17;
+            let x51 = qd6 * x18;
+            let x52 = x46 - x49;
             let x53 = x47 + x50;
-            let x54 = qd6 * x16;
-            let x55 = qd6 * x17;
-            let x56 = qd6 * x18;
-            let x57 = x51 - x54;
-            let x58 = x52 + x55;
-            let x59 = x53 + x56;
+            let x54 = x48 + x51;
+            let x55 = fma(qd1, x23, s1 * qdd2);
+            let x56 = fma(qd1, x22, -(c1 * qdd2));
+            let x57 = qdd1 + fma(-x22, x28, x23 * x27);
+            let x58 = fma(s1, qdd3, fma(qd1, x28, x55));
+            let x59 = fma(-c1, qdd3, fma(qd1, x27, x56));
             [
-                fma(x6, x25, -(qdd1 * x5)) - fma(x23, x28, qd1 * x27)
-                    + fma(x21, x35, -(x20 * x31)) - fma(x33, x38, qd1 * x37)
-                    + fma(x41, x58, x40 * x59),
-                fma(qdd1, x4, -(x6 * x24)) - fma(qd1, x26, x22 * x28)
-                    + fma(x19, x31, -(x21 * x34)) - fma(qd1, x36, x32 * x38)
-                    + fma(x39, x59, x41 * x57),
-                fma(x32, x37, -(x33 * x36))
-                    + (fma(x5, x24, -(x4 * x25)) + fma(x22, x27, -(x23 * x26))
-                        + fma(x20, x34, -(x19 * x35))) - fma(x40, x57, -(x39 * x58)),
+                fma(x6, x56, -(qdd1 * x5)) - fma(x23, x26, qd1 * x25)
+                    + fma(x21, x59, -(x20 * x57)) - fma(x30, x33, qd1 * x32)
+                    + fma(x36, x53, x35 * x54),
+                fma(qdd1, x4, -(x6 * x55)) - fma(qd1, x24, x22 * x26)
+                    + fma(x19, x57, -(x21 * x58)) - fma(qd1, x31, x29 * x33)
+                    + fma(x34, x54, x36 * x52),
+                fma(x29, x32, -(x30 * x31))
+                    + (fma(x22, x25, -(x23 * x24)) + fma(x5, x55, -(x4 * x56))
+                        + fma(x20, x58, -(x19 * x59))) - fma(x35, x52, -(x34 * x53)),
                 fma(
                     -qdd6,
                     x16,
-                    fma(
-                        qdd5,
-                        x13,
-                        fma(-qdd4, x8, x34 + fma(-x33, x44, qd1 * x43))
-                            + fma(-x46, x50, x47 * x49),
-                    ) + fma(-x52, x56, x53 * x55),
+                    fma(-x47, x51, x48 * x50)
+                        + fma(
+                            qdd5,
+                            x13,
+                            fma(-x41, x45, x42 * x44)
+                                + fma(-qdd4, x8, fma(-x30, x39, qd1 * x38) + x58),
+                        ),
                 ),
                 fma(
                     -qdd6,
@@ -2315,9 +3279,9 @@ pub fn acceleration_tool(
                     fma(
                         -qdd5,
                         x14,
-                        fma(-qdd4, x10, x35 - fma(qd1, x42, x32 * x44))
-                            + fma(x47, x48, -(x45 * x50)),
-                    ) - fma(x53, x54, x51 * x56),
+                        fma(x42, x43, -(x40 * x45))
+                            + fma(-qdd4, x10, x59 - fma(qd1, x37, x29 * x39)),
+                    ) - fma(x48, x49, x46 * x51),
                 ),
                 fma(
                     qdd6,
@@ -2325,9 +3289,9 @@ pub fn acceleration_tool(
                     fma(
                         qdd5,
                         x15,
-                        fma(qdd4, x12, x31 - fma(x32, x43, x33 * x42))
-                            + fma(-x45, x49, x46 * x48),
-                    ) - fma(x51, x55, x52 * x54),
+                        fma(-x40, x44, x41 * x43)
+                            + fma(qdd4, x12, x57 - fma(x29, x38, x30 * x37)),
+                    ) - fma(x46, x50, x47 * x49),
                 ),
             ]
         }
@@ -2402,52 +3366,53 @@ pub fn classical_acceleration_tool(
             let x33 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
             let x34 = s1 * qd2;
             let x35 = c1 * qd2;
-            let x36 = fma(s1, qdd2, qd1 * x35);
-            let x37 = fma(-c1, qdd2, qd1 * x34);
-            let x38 = fma(x6, x35, qd1 * x5);
-            let x39 = fma(qd1, x4, -(x6 * x34));
-            let x40 = fma(x5, x34, x4 * x35);
-            let x41 = s1 * qd3;
-            let x42 = c1 * qd3;
-            let x43 = qdd1 + fma(-x34, x42, x35 * x41);
-            let x44 = x34 + x41;
-            let x45 = x35 + x42;
-            let x46 = fma(s1, qdd3, fma(qd1, x42, x36));
-            let x47 = fma(-c1, qdd3, fma(qd1, x41, x37));
-            let x48 = fma(x33, x45, qd1 * x32);
-            let x49 = fma(qd1, x31, -(x33 * x44));
-            let x50 = fma(x32, x44, x31 * x45);
-            let x51 = fma(x6, x37, -(qdd1 * x5)) - fma(x35, x40, qd1 * x39)
-                + fma(x33, x47, -(x32 * x43)) - fma(x45, x50, qd1 * x49);
-            let x52 = fma(qdd1, x4, -(x6 * x36)) - fma(qd1, x38, x34 * x40)
-                + fma(x31, x43, -(x33 * x46)) - fma(qd1, x48, x44 * x50);
-            let x53 = fma(x44, x49, -(x45 * x48))
-                + (fma(x5, x36, -(x4 * x37)) + fma(x34, x39, -(x35 * x38))
-                    + fma(x32, x46, -(x31 * x47)));
-            let x54 = qd4 * x8;
-            let x55 = qd4 * x10;
-            let x56 = qd4 * x12;
-            let x57 = x44 - x54;
-            let x58 = x45 + x55;
-            let x59 = qd1 + x56;
-            let x60 = qd5 * x14;
-            let x61 = qd5 * x16;
-            let x62 = qd5 * x18;
-            let x63 = x57 + x60;
-            let x64 = x58 + x61;
-            let x65 = x59 + x62;
-            let x66 = qd6 * x20;
-            let x67 = qd6 * x22;
-            let x68 = qd6 * x24;
+            let x36 = fma(x6, x35, qd1 * x5);
+            let x37 = fma(qd1, x4, -(x6 * x34));
+            let x38 = fma(x5, x34, x4 * x35);
+            let x39 = s1 * qd3;
+            let x40 = c1 * qd3;
+            let x41 = x34 + x39;
+            let x42 = x35 + x40;
+            let x43 = fma(x33, x42, qd1 * x32);
+            let x44 = fma(qd1, x31, -(x33 * x41));
+            let x45 = fma(x32, x41, x31 * x42);
+            let x46 = qd4 * x8;
+            let x47 = qd4 * x10;
+            let x48 = qd4 * x12;
+            let x49 = x41 - x46;
+            let x50 = x42 + x47;
+            let x51 = qd1 + x48;
+            let x52 = qd5 * x14;
+            let x53 = qd5 * x16;
+            let x54 = qd5 * x18;
+            let x55 = x49 + x52;
+            let x56 = x50 + x53;
+            let x57 = x51 + x54;
+            let x58 = qd6 * x20;
+            let x59 = qd6 * x22;
+            let x60 = qd6 * x24;
+            let x61 = fma(qd1, x35, s1 * qdd2);
+            let x62 = fma(qd1, x34, -(c1 * qdd2));
+            let x63 = qdd1 + fma(-x34, x40, x35 * x39);
+            let x64 = fma(s1, qdd3, fma(qd1, x40, x61));
+            let x65 = fma(-c1, qdd3, fma(qd1, x39, x62));
+            let x66 = fma(x6, x62, -(qdd1 * x5)) - fma(x35, x38, qd1 * x37)
+                + fma(x33, x65, -(x32 * x63)) - fma(x42, x45, qd1 * x44);
+            let x67 = fma(qdd1, x4, -(x6 * x61)) - fma(qd1, x36, x34 * x38)
+                + fma(x31, x63, -(x33 * x64)) - fma(qd1, x43, x41 * x45);
+            let x68 = fma(x41, x44, -(x42 * x43))
+                + (fma(x34, x37, -(x35 * x36)) + fma(x5, x61, -(x4 * x62))
+                    + fma(x32, x64, -(x31 * x65)));
             let x69 = fma(
                 -qdd6,
                 x20,
-                fma(
-                    qdd5,
-                    x14,
-                    fma(-qdd4, x8, x46 + fma(-x45, x56, qd1 * x55))
-                        + fma(-x58, x62, x59 * x61),
-                ) + fma(-x64, x68, x65 * x67),
+                fma(-x56, x60, x57 * x59)
+                    + fma(
+                        qdd5,
+                        x14,
+                        fma(-x50, x54, x51 * x53)
+                            + fma(-qdd4, x8, fma(-x42, x48, qd1 * x47) + x64),
+                    ),
             );
             let x70 = fma(
                 -qdd6,
@@ -2455,9 +3420,9 @@ pub fn classical_acceleration_tool(
                 fma(
                     -qdd5,
                     x16,
-                    fma(-qdd4, x10, x47 - fma(qd1, x54, x44 * x56))
-                        + fma(x59, x60, -(x57 * x62)),
-                ) - fma(x65, x66, x63 * x68),
+                    fma(x51, x52, -(x49 * x54))
+                        + fma(-qdd4, x10, x65 - fma(qd1, x46, x41 * x48)),
+                ) - fma(x57, x58, x55 * x60),
             );
             let x71 = fma(
                 qdd6,
@@ -2465,14 +3430,14 @@ pub fn classical_acceleration_tool(
                 fma(
                     qdd5,
                     x18,
-                    fma(qdd4, x12, x43 - fma(x44, x55, x45 * x54))
-                        + fma(-x57, x61, x58 * x60),
-                ) - fma(x63, x67, x64 * x66),
+                    fma(-x49, x53, x50 * x52)
+                        + fma(qdd4, x12, x63 - fma(x41, x47, x42 * x46)),
+                ) - fma(x55, x59, x56 * x58),
             );
             [
-                fma(x29, x53, fma(x25, x51, x27 * x52)),
-                fma(-x30, x53, fma(-x26, x51, x28 * x52)),
-                fma(x24, x53, -fma(x20, x51, x22 * x52)),
+                fma(x29, x68, fma(x25, x66, x27 * x67)),
+                fma(-x30, x68, fma(-x26, x66, x28 * x67)),
+                fma(x24, x68, -fma(x20, x66, x22 * x67)),
                 fma(x29, x71, fma(x25, x69, x27 * x70)),
                 fma(-x30, x71, fma(-x26, x69, x28 * x70)),
                 fma(x24, x71, -fma(x20, x69, x22 * x70)),
@@ -2516,51 +3481,52 @@ pub fn classical_acceleration_tool(
             let x24 = x15 - x6;
             let x25 = s1 * qd2;
             let x26 = c1 * qd2;
-            let x27 = fma(s1, qdd2, qd1 * x26);
-            let x28 = fma(-c1, qdd2, qd1 * x25);
-            let x29 = fma(x6, x26, qd1 * x5);
-            let x30 = fma(qd1, x4, -(x6 * x25));
-            let x31 = fma(x5, x25, x4 * x26);
-            let x32 = s1 * qd3;
-            let x33 = c1 * qd3;
-            let x34 = qdd1 + fma(-x25, x33, x26 * x32);
-            let x35 = x25 + x32;
-            let x36 = x26 + x33;
-            let x37 = fma(s1, qdd3, fma(qd1, x33, x27));
-            let x38 = fma(-c1, qdd3, fma(qd1, x32, x28));
-            let x39 = fma(x24, x36, qd1 * x23);
-            let x40 = fma(qd1, x22, -(x24 * x35));
-            let x41 = fma(x23, x35, x22 * x36);
-            let x42 = x29 + x39;
-            let x43 = x30 + x40;
-            let x44 = x31 + x41;
-            let x45 = qd4 * x8;
-            let x46 = qd4 * x10;
-            let x47 = qd4 * x12;
-            let x48 = x35 - x45;
-            let x49 = x36 + x46;
-            let x50 = qd1 + x47;
-            let x51 = qd5 * x16;
-            let x52 = qd5 * x17;
-            let x53 = qd5 * x18;
-            let x54 = x48 + x51;
-            let x55 = x49 + x52;
+            let x27 = fma(x6, x26, qd1 * x5);
+            let x28 = fma(qd1, x4, -(x6 * x25));
+            let x29 = fma(x5, x25, x4 * x26);
+            let x30 = s1 * qd3;
+            let x31 = c1 * qd3;
+            let x32 = x25 + x30;
+            let x33 = x26 + x31;
+            let x34 = fma(x24, x33, qd1 * x23);
+            let x35 = fma(qd1, x22, -(x24 * x32));
+            let x36 = fma(x23, x32, x22 * x33);
+            let x37 = x27 + x34;
+            let x38 = x28 + x35;
+            let x39 = x29 + x36;
+            let x40 = qd4 * x8;
+            let x41 = qd4 * x10;
+            let x42 = qd4 * x12;
+            let x43 = x32 - x40;
+            let x44 = x33 + x41;
+            let x45 = qd1 + x42;
+            let x46 = qd5 * x16;
+            let x47 = qd5 * x17;
+            let x48 = qd5 * x18;
+            let x49 = x43 + x46;
+            let x50 = x44 + x47;
+            let x51 = x45 + x48;
+            let x52 = qd6 * x19;
+            let x53 = qd6 * x20;
+            let x54 = qd6 * x21;
+            let x55 = x49 - x52;
             let x56 = x50 + x53;
-            let x57 = qd6 * x19;
-            let x58 = qd6 * x20;
-            let x59 = qd6 * x21;
-            let x60 = x54 - x57;
-            let x61 = x55 + x58;
-            let x62 = x56 + x59;
+            let x57 = x51 + x54;
+            let x58 = fma(qd1, x26, s1 * qdd2);
+            let x59 = fma(qd1, x25, -(c1 * qdd2));
+            let x60 = qdd1 + fma(-x25, x31, x26 * x30);
+            let x61 = fma(s1, qdd3, fma(qd1, x31, x58));
+            let x62 = fma(-c1, qdd3, fma(qd1, x30, x59));
             let x63 = fma(
                 -qdd6,
                 x19,
-                fma(
-                    qdd5,
-                    x16,
-                    fma(-qdd4, x8, x37 + fma(-x36, x47, qd1 * x46))
-                        + fma(-x49, x53, x50 * x52),
-                ) + fma(-x55, x59, x56 * x58),
+                fma(-x50, x54, x51 * x53)
+                    + fma(
+                        qdd5,
+                        x16,
+                        fma(-x44, x48, x45 * x47)
+                            + fma(-qdd4, x8, fma(-x33, x42, qd1 * x41) + x61),
+                    ),
             );
             let x64 = fma(
                 -qdd6,
@@ -2568,9 +3534,9 @@ pub fn classical_acceleration_tool(
                 fma(
                     -qdd5,
                     x17,
-                    fma(-qdd4, x10, x38 - fma(qd1, x45, x35 * x47))
-                        + fma(x50, x51, -(x48 * x53)),
-                ) - fma(x56, x57, x54 * x59),
+                    fma(x45, x46, -(x43 * x48))
+                        + fma(-qdd4, x10, x62 - fma(qd1, x40, x32 * x42)),
+                ) - fma(x51, x52, x49 * x54),
             );
             let x65 = fma(
                 qdd6,
@@ -2578,26 +3544,26 @@ pub fn classical_acceleration_tool(
                 fma(
                     qdd5,
                     x18,
-                    fma(qdd4, x12, x34 - fma(x35, x46, x36 * x45))
-                        + fma(-x48, x52, x49 * x51),
-                ) - fma(x54, x58, x55 * x57),
+                    fma(-x43, x47, x44 * x46)
+                        + fma(qdd4, x12, x60 - fma(x32, x41, x33 * x40)),
+                ) - fma(x49, x53, x50 * x52),
             );
-            let x66 = fma(x14, x62, x15 * x61) - x42;
-            let x67 = x43 + fma(x15, x60, -(x13 * x62));
-            let x68 = x44 - fma(x13, x61, x14 * x60);
+            let x66 = fma(x14, x57, x15 * x56) - x37;
+            let x67 = x38 + fma(x15, x55, -(x13 * x57));
+            let x68 = x39 - fma(x13, x56, x14 * x55);
             [
-                fma(x6, x28, -(qdd1 * x5)) - fma(x26, x31, qd1 * x30)
-                    + fma(x24, x38, -(x23 * x34)) - fma(x36, x41, qd1 * x40)
-                    + fma(x44, x61, x43 * x62) + fma(x14, x65, -(x15 * x64))
-                    - fma(x61, x68, x62 * x67),
-                fma(qdd1, x4, -(x6 * x27)) - fma(qd1, x29, x25 * x31)
-                    + fma(x22, x34, -(x24 * x37)) - fma(qd1, x39, x35 * x41)
-                    + fma(x42, x62, x44 * x60) + fma(x15, x63, -(x13 * x65))
-                    + fma(x62, x66, -(x60 * x68)),
-                fma(x35, x40, -(x36 * x39))
-                    + (fma(x5, x27, -(x4 * x28)) + fma(x25, x30, -(x26 * x29))
-                        + fma(x23, x37, -(x22 * x38))) - fma(x43, x60, -(x42 * x61))
-                    + fma(x13, x64, -(x14 * x63)) + fma(x60, x67, x61 * x66),
+                fma(x6, x59, -(qdd1 * x5)) - fma(x26, x29, qd1 * x28)
+                    + fma(x24, x62, -(x23 * x60)) - fma(x33, x36, qd1 * x35)
+                    + fma(x39, x56, x38 * x57) + fma(x14, x65, -(x15 * x64))
+                    - fma(x56, x68, x57 * x67),
+                fma(qdd1, x4, -(x6 * x58)) - fma(qd1, x27, x25 * x29)
+                    + fma(x22, x60, -(x24 * x61)) - fma(qd1, x34, x32 * x36)
+                    + fma(x37, x57, x39 * x55) + fma(x15, x63, -(x13 * x65))
+                    + fma(x57, x66, -(x55 * x68)),
+                fma(x32, x35, -(x33 * x34))
+                    + (fma(x25, x28, -(x26 * x27)) + fma(x5, x58, -(x4 * x59))
+                        + fma(x23, x61, -(x22 * x62))) - fma(x38, x55, -(x37 * x56))
+                    + fma(x13, x64, -(x14 * x63)) + fma(x55, x67, x56 * x66),
                 x63,
                 x64,
                 x65,
@@ -2638,53 +3604,54 @@ pub fn classical_acceleration_tool(
             let x21 = x6 + fma(0.0203, x11, 0.4318 * x12) - x6;
             let x22 = s1 * qd2;
             let x23 = c1 * qd2;
-            let x24 = fma(s1, qdd2, qd1 * x23);
-            let x25 = fma(-c1, qdd2, qd1 * x22);
-            let x26 = fma(x6, x23, qd1 * x5);
-            let x27 = fma(qd1, x4, -(x6 * x22));
-            let x28 = fma(x5, x22, x4 * x23);
-            let x29 = s1 * qd3;
-            let x30 = c1 * qd3;
-            let x31 = qdd1 + fma(-x22, x30, x23 * x29);
-            let x32 = x22 + x29;
-            let x33 = x23 + x30;
-            let x34 = fma(s1, qdd3, fma(qd1, x30, x24));
-            let x35 = fma(-c1, qdd3, fma(qd1, x29, x25));
-            let x36 = fma(x21, x33, qd1 * x20);
-            let x37 = fma(qd1, x19, -(x21 * x32));
-            let x38 = fma(x20, x32, x19 * x33);
-            let x39 = qd4 * x8;
-            let x40 = qd4 * x10;
-            let x41 = qd4 * x12;
-            let x42 = x32 - x39;
-            let x43 = x33 + x40;
-            let x44 = qd1 + x41;
-            let x45 = qd5 * x13;
-            let x46 = qd5 * x14;
-            let x47 = qd5 * x15;
-            let x48 = x42 + x45;
-            let x49 = x43 + x46;
-            let x50 = x44 + x47;
-            let x51 = qd6 * x16;
-            let x52 = qd6 * x17;
-            let x53 = qd6 * x18;
+            let x24 = fma(x6, x23, qd1 * x5);
+            let x25 = fma(qd1, x4, -(x6 * x22));
+            let x26 = fma(x5, x22, x4 * x23);
+            let x27 = s1 * qd3;
+            let x28 = c1 * qd3;
+            let x29 = x22 + x27;
+            let x30 = x23 + x28;
+            let x31 = fma(x21, x30, qd1 * x20);
+            let x32 = fma(qd1, x19, -(x21 * x29));
+            let x33 = fma(x20, x29, x19 * x30);
+            let x34 = qd4 * x8;
+            let x35 = qd4 * x10;
+            let x36 = qd4 * x12;
+            let x37 = x29 - x34;
+            let x38 = x30 + x35;
+            let x39 = qd1 + x36;
+            let x40 = qd5 * x13;
+            let x41 = qd5 * x14;
+            let x42 = qd5 * x15;
+            let x43 = x37 + x40;
+            let x44 = x38 + x41;
+            let x45 = x39 + x42;
+            let x46 = qd6 * x16;
+            let x47 = qd6 * x17;
+            let x48 = qd6 * x18;
+            let x49 = fma(qd1, x23, s1 * qdd2);
+            let x50 = fma(qd1, x22, -(c1 * qdd2));
+            let x51 = qdd1 + fma(-x22, x28, x23 * x27);
+            let x52 = fma(s1, qdd3, fma(qd1, x28, x49));
+            let x53 = fma(-c1, qdd3, fma(qd1, x27, x50));
             [
-                fma(x6, x25, -(qdd1 * x5)) - fma(x23, x28, qd1 * x27)
-                    + fma(x21, x35, -(x20 * x31)) - fma(x33, x38, qd1 * x37),
-                fma(qdd1, x4, -(x6 * x24)) - fma(qd1, x26, x22 * x28)
-                    + fma(x19, x31, -(x21 * x34)) - fma(qd1, x36, x32 * x38),
-                fma(x32, x37, -(x33 * x36))
-                    + (fma(x5, x24, -(x4 * x25)) + fma(x22, x27, -(x23 * x26))
-                        + fma(x20, x34, -(x19 * x35))),
+                fma(x6, x50, -(qdd1 * x5)) - fma(x23, x26, qd1 * x25)
+                    + fma(x21, x53, -(x20 * x51)) - fma(x30, x33, qd1 * x32),
+                fma(qdd1, x4, -(x6 * x49)) - fma(qd1, x24, x22 * x26)
+                    + fma(x19, x51, -(x21 * x52)) - fma(qd1, x31, x29 * x33),
+                fma(x29, x32, -(x30 * x31))
+                    + (fma(x22, x25, -(x23 * x24)) + fma(x5, x49, -(x4 * x50))
+                        + fma(x20, x52, -(x19 * x53))),
                 fma(
                     -qdd6,
                     x16,
-                    fma(
-                        qdd5,
-                        x13,
-                        fma(-qdd4, x8, x34 + fma(-x33, x41, qd1 * x40))
-                            + fma(-x43, x47, x44 * x46),
-                    ) + fma(-x49, x53, x50 * x52),
+                    fma(-x44, x48, x45 * x47)
+                        + fma(
+                            qdd5,
+                            x13,
+                            fma(-x38, x42, x39 * x41)
+                                + fma(-qdd4, x8, fma(-x30, x36, qd1 * x35) + x52),
+                        ),
                 ),
                 fma(
                     -qdd6,
@@ -2692,9 +3659,9 @@ pub fn classical_acceleration_tool(
                     fma(
                         -qdd5,
                         x14,
-                        fma(-qdd4, x10, x35 - fma(qd1, x39, x32 * x41))
-                            + fma(x44, x45, -(x42 * x47)),
-                    ) - fma(x50, x51, x48 * x53),
+                        fma(x39, x40, -(x37 * x42))
+                            + fma(-qdd4, x10, x53 - fma(qd1, x34, x29 * x36)),
+                    ) - fma(x45, x46, x43 * x48),
                 ),
                 fma(
                     qdd6,
@@ -2702,9 +3669,9 @@ pub fn classical_acceleration_tool(
                     fma(
                         qdd5,
                         x15,
-                        fma(qdd4, x12, x31 - fma(x32, x40, x33 * x39))
-                            + fma(-x42, x46, x43 * x45),
-                    ) - fma(x48, x52, x49 * x51),
+                        fma(-x37, x41, x38 * x40)
+                            + fma(qdd4, x12, x51 - fma(x29, x35, x30 * x34)),
+                    ) - fma(x43, x47, x44 * x46),
                 ),
             ]
         }
@@ -2785,45 +3752,45 @@ pub fn jdot_qd_tool(
             let x41 = s1 * qd3;
             let x42 = c1 * qd3;
             let x43 = fma(-x34, x42, x35 * x41);
-            let x44 = x34 + x41;
-            let x45 = x35 + x42;
-            let x46 = fma(x33, x45, qd1 * x32);
-            let x47 = fma(qd1, x31, -(x33 * x44));
-            let x48 = fma(x32, x44, x31 * x45);
-            let x49 = qd4 * x8;
-            let x50 = qd4 * x10;
-            let x51 = qd4 * x12;
-            let x52 = x44 - x49;
-            let x53 = x45 + x50;
-            let x54 = qd1 + x51;
-            let x55 = qd5 * x14;
-            let x56 = qd5 * x16;
-            let x57 = qd5 * x18;
-            let x58 = x52 + x55;
-            let x59 = x53 + x56;
-            let x60 = x54 + x57;
-            let x61 = qd6 * x20;
-            let x62 = qd6 * x22;
-            let x63 = qd6 * x24;
-            let x64 = fma(qd1, x42, x36);
-            let x65 = fma(qd1, x41, x37);
-            let x66 = fma(x6, x37, -fma(x35, x40, qd1 * x39))
-                + fma(x33, x65, -(x32 * x43)) - fma(x45, x48, qd1 * x47);
-            let x67 = fma(x31, x43, -(x33 * x64))
-                - fma(x6, x36, fma(qd1, x38, x34 * x40)) - fma(qd1, x46, x44 * x48);
-            let x68 = fma(x44, x47, -(x45 * x46))
-                + (fma(x34, x39, -(x35 * x38)) + fma(x5, x36, -(x4 * x37))
-                    + fma(x32, x64, -(x31 * x65)));
-            let x69 = fma(-x59, x63, x60 * x62)
-                + (fma(-x53, x57, x54 * x56) + (fma(-x45, x51, qd1 * x50) + x64));
-            let x70 = fma(x54, x55, -(x52 * x57)) + (x65 - fma(qd1, x49, x44 * x51))
-                - fma(x60, x61, x58 * x63);
-            let x71 = fma(-x52, x56, x53 * x55) + (x43 - fma(x44, x50, x45 * x49))
-                - fma(x58, x62, x59 * x61);
+            let x44 = fma(qd1, x42, x36);
+            let x45 = fma(qd1, x41, x37);
+            let x46 = x34 + x41;
+            let x47 = x35 + x42;
+            let x48 = fma(x33, x47, qd1 * x32);
+            let x49 = fma(qd1, x31, -(x33 * x46));
+            let x50 = fma(x32, x46, x31 * x47);
+            let x51 = fma(x6, x37, -fma(x35, x40, qd1 * x39))
+                + fma(x33, x45, -(x32 * x43)) - fma(x47, x50, qd1 * x49);
+            let x52 = fma(x31, x43, -(x33 * x44))
+                - fma(x6, x36, fma(qd1, x38, x34 * x40)) - fma(qd1, x48, x46 * x50);
+            let x53 = fma(x46, x49, -(x47 * x48))
+                + (fma(x5, x36, -(x4 * x37)) + fma(x34, x39, -(x35 * x38))
+                    + fma(x32, x44, -(x31 * x45)));
+            let x54 = qd4 * x8;
+            let x55 = qd4 * x10;
+            let x56 = qd4 * x12;
+            let x57 = x46 - x54;
+            let x58 = x47 + x55;
+            let x59 = qd1 + x56;
+            let x60 = qd5 * x14;
+            let x61 = qd5 * x16;
+            let x62 = qd5 * x18;
+            let x63 = x57 + x60;
+            let x64 = x58 + x61;
+            let x65 = x59 + x62;
+            let x66 = qd6 * x20;
+            let x67 = qd6 * x22;
+            let x68 = qd6 * x24;
+            let x69 = x44 + fma(-x47, x56, qd1 * x55) + fma(-x58, x62, x59 * x61)
+                + fma(-x64, x68, x65 * x67);
+            let x70 = x45 - fma(qd1, x54, x46 * x56) + fma(x59, x60, -(x57 * x62))
+                - fma(x65, x66, x63 * x68);
+            let x71 = x43 - fma(x46, x55, x47 * x54) + fma(-x57, x61, x58 * x60)
+                - fma(x63, x67, x64 * x66);
             [
-                fma(x29, x68, fma(x25, x66, x27 * x67)),
-                fma(-x30, x68, fma(-x26, x66, x28 * x67)),
-                fma(x24, x68, -fma(x20, x66, x22 * x67)),
+                fma(x29, x53, fma(x25, x51, x27 * x52)),
+                fma(-x30, x53, fma(-x26, x51, x28 * x52)),
+                fma(x24, x53, -fma(x20, x51, x22 * x52)),
                 fma(x29, x71, fma(x25, x69, x27 * x70)),
                 fma(-x30, x71, fma(-x26, x69, x28 * x70)),
                 fma(x24, x71, -fma(x20, x69, x22 * x70)),
@@ -2868,60 +3835,60 @@ pub fn jdot_qd_tool(
             let x26 = s1 * qd3;
             let x27 = c1 * qd3;
             let x28 = fma(-x19, x27, x20 * x26);
-            let x29 = x19 + x26;
-            let x30 = x20 + x27;
-            let x31 = fma(x18, x30, qd1 * x17);
-            let x32 = fma(qd1, x16, -(x18 * x29));
-            let x33 = fma(x17, x29, x16 * x30);
-            let x34 = x23 + x31;
-            let x35 = x24 + x32;
-            let x36 = x25 + x33;
-            let x37 = qd4 * x8;
-            let x38 = qd4 * x10;
-            let x39 = qd4 * x12;
-            let x40 = x29 - x37;
-            let x41 = x30 + x38;
-            let x42 = qd1 + x39;
-            let x43 = qd5 * fma(s4, x7, s1 * c4);
-            let x44 = qd5 * fma(-s4, x9, c1 * c4);
-            let x45 = qd5 * (s4 * x11);
-            let x46 = x40 + x43;
-            let x47 = x41 + x44;
+            let x29 = fma(qd1, x27, x21);
+            let x30 = fma(qd1, x26, x22);
+            let x31 = x19 + x26;
+            let x32 = x20 + x27;
+            let x33 = fma(x18, x32, qd1 * x17);
+            let x34 = fma(qd1, x16, -(x18 * x31));
+            let x35 = fma(x17, x31, x16 * x32);
+            let x36 = x23 + x33;
+            let x37 = x24 + x34;
+            let x38 = x25 + x35;
+            let x39 = qd4 * x8;
+            let x40 = qd4 * x10;
+            let x41 = qd4 * x12;
+            let x42 = x31 - x39;
+            let x43 = x32 + x40;
+            let x44 = qd1 + x41;
+            let x45 = qd5 * fma(s4, x7, s1 * c4);
+            let x46 = qd5 * fma(-s4, x9, c1 * c4);
+            let x47 = qd5 * (s4 * x11);
             let x48 = x42 + x45;
-            let x49 = qd6 * fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
-            let x50 = qd6 * fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
-            let x51 = qd6 * fma(-s5, c4 * x11, c5 * x12);
-            let x52 = x46 - x49;
-            let x53 = x47 + x50;
-            let x54 = x48 + x51;
-            let x55 = fma(qd1, x27, x21);
-            let x56 = fma(qd1, x26, x22);
-            let x57 = fma(-x47, x51, x48 * x50)
-                + (fma(-x41, x45, x42 * x44) + (fma(-x30, x39, qd1 * x38) + x55));
-            let x58 = fma(x42, x43, -(x40 * x45)) + (x56 - fma(qd1, x37, x29 * x39))
-                - fma(x48, x49, x46 * x51);
-            let x59 = fma(-x40, x44, x41 * x43) + (x28 - fma(x29, x38, x30 * x37))
-                - fma(x46, x50, x47 * x49);
-            let x60 = fma(x14, x54, x15 * x53) - x34;
-            let x61 = x35 + fma(x15, x52, -(x13 * x54));
-            let x62 = x36 - fma(x13, x53, x14 * x52);
+            let x49 = x43 + x46;
+            let x50 = x44 + x47;
+            let x51 = qd6 * fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+            let x52 = qd6 * fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+            let x53 = qd6 * fma(-s5, c4 * x11, c5 * x12);
+            let x54 = x29 + fma(-x32, x41, qd1 * x40) + fma(-x43, x47, x44 * x46)
+                + fma(-x49, x53, x50 * x52);
+            let x55 = x30 - fma(qd1, x39, x31 * x41) + fma(x44, x45, -(x42 * x47))
+                - fma(x50, x51, x48 * x53);
+            let x56 = x28 - fma(x31, x40, x32 * x39) + fma(-x42, x46, x43 * x45)
+                - fma(x48, x52, x49 * x51);
+            let x57 = x48 - x51;
+            let x58 = x49 + x52;
+            let x59 = x50 + x53;
+            let x60 = fma(x14, x59, x15 * x58) - x36;
+            let x61 = x37 + fma(x15, x57, -(x13 * x59));
+            let x62 = x38 - fma(x13, x58, x14 * x57);
             [
-                fma(x6, x22, -fma(x20, x25, qd1 * x24)) + fma(x18, x56, -(x17 * x28))
-                    - fma(x30, x33, qd1 * x32) + fma(x36, x53, x35 * x54)
-                    + fma(x14, x59, -(x15 * x58)) - fma(x53, x62, x54 * x61),
-                fma(x54, x60, -(x52 * x62))
-                    + (fma(x16, x28, -(x18 * x55))
+                fma(x6, x22, -fma(x20, x25, qd1 * x24)) + fma(x18, x30, -(x17 * x28))
+                    - fma(x32, x35, qd1 * x34) + fma(x38, x58, x37 * x59)
+                    + fma(x14, x56, -(x15 * x55)) - fma(x58, x62, x59 * x61),
+                fma(x59, x60, -(x57 * x62))
+                    + (fma(x16, x28, -(x18 * x29))
                         - fma(x6, x21, fma(qd1, x23, x19 * x25))
-                        - fma(qd1, x31, x29 * x33) + fma(x34, x54, x36 * x52)
-                        + fma(x15, x57, -(x13 * x59))),
-                fma(x52, x61, x53 * x60)
-                    + (fma(x29, x32, -(x30 * x31))
-                        + (fma(x19, x24, -(x20 * x23)) + fma(x5, x21, -(x4 * x22))
-                            + fma(x17, x55, -(x16 * x56))) - fma(x35, x52, -(x34 * x53))
-                        + fma(x13, x58, -(x14 * x57))),
-                x57,
-                x58,
-                x59,
+                        - fma(qd1, x33, x31 * x35) + fma(x36, x59, x38 * x57)
+                        + fma(x15, x54, -(x13 * x56))),
+                fma(x57, x61, x58 * x60)
+                    + (fma(x31, x34, -(x32 * x33))
+                        + (fma(x5, x21, -(x4 * x22)) + fma(x19, x24, -(x20 * x23))
+                            + fma(x17, x29, -(x16 * x30))) - fma(x37, x57, -(x36 * x58))
+                        + fma(x13, x55, -(x14 * x54))),
+                x54,
+                x55,
+                x56,
             ]
         }
         ReferenceFrame::LocalWorldAligned => {
@@ -2960,42 +3927,42 @@ pub fn jdot_qd_tool(
             let x23 = s1 * qd3;
             let x24 = c1 * qd3;
             let x25 = fma(-x16, x24, x17 * x23);
-            let x26 = x16 + x23;
-            let x27 = x17 + x24;
-            let x28 = fma(x15, x27, qd1 * x14);
-            let x29 = fma(qd1, x13, -(x15 * x26));
-            let x30 = fma(x14, x26, x13 * x27);
-            let x31 = qd4 * x8;
-            let x32 = qd4 * x10;
-            let x33 = qd4 * x12;
-            let x34 = x26 - x31;
-            let x35 = x27 + x32;
-            let x36 = qd1 + x33;
-            let x37 = qd5 * fma(s4, x7, s1 * c4);
-            let x38 = qd5 * fma(-s4, x9, c1 * c4);
-            let x39 = qd5 * (s4 * x11);
-            let x40 = x34 + x37;
-            let x41 = x35 + x38;
+            let x26 = fma(qd1, x24, x18);
+            let x27 = fma(qd1, x23, x19);
+            let x28 = x16 + x23;
+            let x29 = x17 + x24;
+            let x30 = fma(x15, x29, qd1 * x14);
+            let x31 = fma(qd1, x13, -(x15 * x28));
+            let x32 = fma(x14, x28, x13 * x29);
+            let x33 = qd4 * x8;
+            let x34 = qd4 * x10;
+            let x35 = qd4 * x12;
+            let x36 = x28 - x33;
+            let x37 = x29 + x34;
+            let x38 = qd1 + x35;
+            let x39 = qd5 * fma(s4, x7, s1 * c4);
+            let x40 = qd5 * fma(-s4, x9, c1 * c4);
+            let x41 = qd5 * (s4 * x11);
             let x42 = x36 + x39;
-            let x43 = qd6 * fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
-            let x44 = qd6 * fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
-            let x45 = qd6 * fma(-s5, c4 * x11, c5 * x12);
-            let x46 = fma(qd1, x24, x18);
-            let x47 = fma(qd1, x23, x19);
+            let x43 = x37 + x40;
+            let x44 = x38 + x41;
+            let x45 = qd6 * fma(s5, fma(c4, x7, -(s1 * s4)), c5 * x8);
+            let x46 = qd6 * fma(s5, fma(c4, x9, c1 * s4), c5 * x10);
+            let x47 = qd6 * fma(-s5, c4 * x11, c5 * x12);
             [
-                fma(x6, x19, -fma(x17, x22, qd1 * x21)) + fma(x15, x47, -(x14 * x25))
-                    - fma(x27, x30, qd1 * x29),
-                fma(x13, x25, -(x15 * x46)) - fma(x6, x18, fma(qd1, x20, x16 * x22))
-                    - fma(qd1, x28, x26 * x30),
-                fma(x26, x29, -(x27 * x28))
-                    + (fma(x16, x21, -(x17 * x20)) + fma(x5, x18, -(x4 * x19))
-                        + fma(x14, x46, -(x13 * x47))),
-                fma(-x41, x45, x42 * x44)
-                    + (fma(-x35, x39, x36 * x38) + (fma(-x27, x33, qd1 * x32) + x46)),
-                fma(x36, x37, -(x34 * x39)) + (x47 - fma(qd1, x31, x26 * x33))
-                    - fma(x42, x43, x40 * x45),
-                fma(-x34, x38, x35 * x37) + (x25 - fma(x26, x32, x27 * x31))
-                    - fma(x40, x44, x41 * x43),
+                fma(x6, x19, -fma(x17, x22, qd1 * x21)) + fma(x15, x27, -(x14 * x25))
+                    - fma(x29, x32, qd1 * x31),
+                fma(x13, x25, -(x15 * x26)) - fma(x6, x18, fma(qd1, x20, x16 * x22))
+                    - fma(qd1, x30, x28 * x32),
+                fma(x28, x31, -(x29 * x30))
+                    + (fma(x5, x18, -(x4 * x19)) + fma(x16, x21, -(x17 * x20))
+                        + fma(x14, x26, -(x13 * x27))),
+                x26 + fma(-x29, x35, qd1 * x34) + fma(-x37, x41, x38 * x40)
+                    + fma(-x43, x47, x44 * x46),
+                x27 - fma(qd1, x33, x28 * x35) + fma(x38, x39, -(x36 * x41))
+                    - fma(x44, x45, x42 * x47),
+                x25 - fma(x28, x34, x29 * x33) + fma(-x36, x40, x37 * x39)
+                    - fma(x42, x46, x43 * x45),
             ]
         }
     }
@@ -3005,4688 +3972,123 @@ pub fn jdot_qd_tool(
 /// dynamically consistent inverse `J̄ = M⁻¹ Jᵀ Λ` (`DOF` × 6), of `jacobian_tool(q, reference)`;
 /// where the task is singular (fewer than its rows of independent motion, or `M` not
 /// positive definite) `Λ`'s entries in the directions whose `L D Lᵀ` pivots are not
-/// positive are NaN (check any entry).
+/// positive are NaN, and `J̄`'s that depend on them (check any entry).
 ///
 /// `reference`: `Local` — the frame's own axes at its origin (the body twist);
 /// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
 /// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
 /// axes at the world's origin (the spatial twist). Vectors are linear then angular.
 ///
-/// Cost: `Local` 999 multiplications, 706 additions, 12 sin/cos; `World` 938 multiplications, 675 additions, 10 sin/cos; `LocalWorldAligned` 877 multiplications, 620 additions, 10 sin/cos.
+/// Cost: `inverse_inertia`'s and `jacobian_tool`'s, then about 774 multiplications
+/// (`task_inertia`).
 #[must_use]
 #[rustfmt::skip]
 pub fn operational_inertia_tool(
     q: &[f64; DOF],
     reference: ReferenceFrame,
 ) -> ([[f64; 6]; 6], [[f64; 6]; DOF]) {
-    match reference {
-        ReferenceFrame::Local => {
-            let [q1, q2, q3, q4, q5, q6] = *q;
-            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
-                q1,
-                q2,
-                q3,
-                q4,
-                q5,
-                q6,
-            ]);
-            let x0 = 0.0028799999999999997 * s5;
-            let x1 = 0.0028799999999999997 * c5;
-            let x2 = c4 * x0;
-            let x3 = s4 * x0;
-            let x4 = 0.0203 * x2;
-            let x5 = -x4;
-            let x6 = 0.4318 * x2;
-            let x7 = -x6;
-            let x8 = 0.4318 * x3;
-            let x9 = 0.025374999999999998 - x2;
-            let x10 = s3 * x3;
-            let x11 = c4 * x1;
-            let x12 = s4 * x1;
-            let x13 = 0.4318 * x12;
-            let x14 = 0.0203 * x12;
-            let x15 = fma(s3, x11, c3 * x0);
-            let x16 = 4e-5 * s5;
-            let x17 = 4e-5 * c5;
-            let x18 = c4 * x16;
-            let x19 = s4 * x16;
-            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
-            let x21 = c1 * c2;
-            let x22 = c1 * s2;
-            let x23 = s1 * c2;
-            let x24 = s1 * s2;
-            let x25 = fma(0.4318, x21, 0.15005 * s1);
-            let x26 = fma(0.4318, x23, -(0.15005 * c1));
-            let x27 = 0.4318 * s2;
-            let x28 = fma(c3, x21, -(s3 * x22));
-            let x29 = fma(s3, x21, c3 * x22);
-            let x30 = fma(c3, x23, -(s3 * x24));
-            let x31 = fma(s3, x23, c3 * x24);
-            let x32 = fma(s2, c3, c2 * s3);
-            let x33 = fma(-s2, s3, c2 * c3);
-            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
-            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
-            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
-            let x37 = fma(c4, x28, -(s1 * s4));
-            let x38 = fma(s4, x28, s1 * c4);
-            let x39 = fma(c4, x30, c1 * s4);
-            let x40 = fma(-s4, x30, c1 * c4);
-            let x41 = c4 * x32;
-            let x42 = s4 * x32;
-            let x43 = fma(c5, x37, -(s5 * x29));
-            let x44 = fma(s5, x37, c5 * x29);
-            let x45 = fma(c5, x39, -(s5 * x31));
-            let x46 = fma(s5, x39, c5 * x31);
-            let x47 = fma(c5, x41, s5 * x33);
-            let x48 = fma(-s5, x41, c5 * x33);
-            let x49 = fma(c6, x43, -(s6 * x38));
-            let x50 = fma(s6, x43, c6 * x38);
-            let x51 = fma(c6, x45, s6 * x40);
-            let x52 = fma(-s6, x45, c6 * x40);
-            let x53 = fma(c6, x47, -(s6 * x42));
-            let x54 = fma(s6, x47, c6 * x42);
-            let x55 = x36 - x27;
-            let x56 = c1 * x55;
-            let x57 = s1 * x55;
-            let x58 = fma(s1, x35 - x26, c1 * (x34 - x25));
-            let x59 = c1 * x36;
-            let x60 = s1 * x36;
-            let x61 = fma(s1, x35, c1 * x34);
-            let x62 = 0.00024216 * c5;
-            let x63 = fma(s5, x62, -(c5 * x16));
-            let x64 = 0.0003 + fma(c5, x62, s5 * x16);
-            let x65 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
-            let x66 = c4 * x64;
-            let x67 = 0.00064216 * s4;
-            let x68 = c4 * x63;
-            let x69 = 0.00064216 * c4;
-            let x70 = 0.0012435839999999998 * c5;
-            let x71 = 2.0 * (x5 + x70);
-            let x72 = fma(0.0203, x3, fma(s4, x66, -(c4 * x67)));
-            let x73 = fma(s4, x63, x8);
-            let x74 = -x70;
-            let x75 = x65 + (x74 + (x71 + x74));
-            let x76 = 0.8913300000000001 + x1;
-            let x77 = 0.3251198455 + (fma(c4, x66, s4 * x67) + (x4 + (x4 + x71)));
-            let x78 = -0.011273199000000001 + (x68 - fma(5.846399999999999e-5, c5, x7));
-            let x79 = -0.0047376 - x73;
-            let x80 = 0.35865007050000003 + (fma(s4, s4 * x64, c4 * x69) + x71);
-            let x81 = fma(c3, x9, -(s3 * x76));
-            let x82 = fma(s3, x9, c3 * x76);
-            let x83 = s3 * x78;
-            let x84 = fma(c3, x77, -x83);
-            let x85 = c3 * x78;
-            let x86 = fma(-s3, x75, x85);
-            let x87 = fma(c3, x72, s3 * x79);
-            let x88 = 0.4318 * x81;
-            let x89 = 0.15005 * x3;
-            let x90 = -x89;
-            let x91 = 2.0 * (x88 + x89);
-            let x92 = -x88;
-            let x93 = 0.15005 * x81;
-            let x94 = fma(-0.15005, x82, fma(-s3, x72, c3 * x79));
-            let x95 = -0.0070992 + fma(-0.4318, x82, fma(s3, x84, c3 * x86));
-            let x96 = fma(
-                s2,
-                -0.6903913435000001 - (x87 + (x8 + x93)),
-                c2 * (-0.023751 + x94),
-            );
-            let x97 = fma(-s2, x87 + x93, c2 * x94);
-            let x98 = x6 + x68;
-            let x99 = x5 + x65;
-            let x100 = fma(
-                s2,
-                fma(-0.15005, x10, fma(c3, x98, -(s3 * x99))),
-                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x98, c3 * x99)),
-            );
-            let x101 = x13 + x67;
-            let x102 = x69 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
-            let x103 = fma(
-                s2,
-                fma(0.15005, x15, fma(c3, x101, s3 * x14)),
-                c2
-                    * (fma(s3, x101, -(c3 * x14))
-                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
-            );
-            let x104 = recip(
-                3.937572254267
-                    + fma(
-                        s2,
-                        fma(
-                            c2,
-                            x95,
-                            s2
-                                * (-1.6018612020000003
-                                    + (fma(c3, x84, -(s3 * x86)) + (x92 + (x91 + x92)))),
-                        ),
-                        c2
-                            * fma(
-                                s2,
-                                x95,
-                                c2
-                                    * (fma(s3, fma(s3, x77, x85), c3 * fma(c3, x75, x83)) + x91),
-                            ),
-                    ),
-            );
-            let x105 = x96 * x104;
-            let x106 = recip(
-                fma(-x96, x105, 4.072928846999999 + (x80 + (x90 + (x90 + x91)))),
-            );
-            let x107 = x97 * x104;
-            let x108 = fma(-x97, x105, x80 + x88);
-            let x109 = x106 * x108;
-            let x110 = recip(fma(-x108, x109, fma(-x97, x107, 0.576873331938 + x80)));
-            let x111 = x100 * x104;
-            let x112 = fma(x100, x105, fma(-0.4318, x10, x73));
-            let x113 = x106 * x112;
-            let x114 = fma(x109, x112, -fma(x100, x107, x73));
-            let x115 = x110 * x114;
-            let x116 = recip(
-                fma(
-                    -x114,
-                    x115,
-                    fma(-x112, x113, fma(-x100, x111, 0.19081198100129015 + x65)),
-                ),
-            );
-            let x117 = x103 * x104;
-            let x118 = fma(-x103, x105, fma(-0.4318, x15, x102));
-            let x119 = x106 * x118;
-            let x120 = fma(-x109, x118, fma(-x103, x107, x102));
-            let x121 = x110 * x120;
-            let x122 = fma(
-                -x115,
-                x120,
-                fma(x113, x118, fma(-x103, x111, 0.0003674504679345463)),
-            );
-            let x123 = x116 * x122;
-            let x124 = recip(
-                fma(
-                    -x122,
-                    x123,
-                    fma(
-                        -x120,
-                        x121,
-                        fma(-x118, x119, fma(-x103, x117, 0.17767112176778987)),
-                    ),
-                ),
-            );
-            let x125 = x20 * x104;
-            let x126 = fma(-x20, x105, x19);
-            let x127 = x106 * x126;
-            let x128 = fma(-x109, x126, fma(-x20, x107, x19));
-            let x129 = x110 * x128;
-            let x130 = fma(
-                -x115,
-                x128,
-                fma(x113, x126, fma(-x20, x111, -0.00203573666445732 + x17)),
-            );
-            let x131 = x116 * x130;
-            let x132 = fma(
-                -x123,
-                x130,
-                fma(
-                    -x121,
-                    x128,
-                    fma(-x119, x126, fma(-x20, x117, -0.035028643273074006)),
-                ),
-            );
-            let x133 = x124 * x132;
-            let x134 = recip(
-                fma(
-                    -x132,
-                    x133,
-                    fma(
-                        -x130,
-                        x131,
-                        fma(
-                            -x128,
-                            x129,
-                            fma(-x126, x127, fma(-x20, x125, 0.19410450566800005)),
-                        ),
-                    ),
-                ),
-            );
-            let x135 = fma(x105, x109, -x107);
-            let x136 = fma(x115, x135, fma(x105, x113, x111));
-            let x137 = fma(x123, x136, fma(-x121, x135, fma(x105, x119, -x117)));
-            let x138 = fma(
-                -x133,
-                x137,
-                fma(x131, x136, fma(-x129, x135, fma(x105, x127, -x125))),
-            );
-            let x139 = fma(x109, x115, x113);
-            let x140 = fma(-x123, x139, fma(x109, x121, -x119));
-            let x141 = fma(-x133, x140, fma(-x131, x139, fma(x109, x129, -x127)));
-            let x142 = fma(x115, x123, -x121);
-            let x143 = fma(-x133, x142, fma(x115, x131, -x129));
-            let x144 = fma(x123, x133, -x131);
-            let x145 = fma(
-                x134,
-                x138 * x138,
-                fma(
-                    x124,
-                    x137 * x137,
-                    fma(
-                        x116,
-                        x136 * x136,
-                        fma(x110, x135 * x135, fma(x106, x105 * x105, x104)),
-                    ),
-                ),
-            );
-            let x146 = fma(
-                x134,
-                x138 * x141,
-                fma(
-                    x124,
-                    x137 * x140,
-                    -fma(x116, x136 * x139, fma(x105, x106, x110 * (x109 * x135))),
-                ),
-            );
-            let x147 = fma(
-                x134,
-                x138 * x143,
-                fma(x124, x137 * x142, fma(x110, x135, x116 * (x115 * x136))),
-            );
-            let x148 = fma(x134, x138 * x144, -fma(x116, x136, x124 * (x123 * x137)));
-            let x149 = fma(x124, x137, -(x134 * (x133 * x138)));
-            let x150 = x134 * x138;
-            let x151 = fma(
-                x134,
-                x141 * x141,
-                fma(
-                    x124,
-                    x140 * x140,
-                    fma(x116, x139 * x139, fma(x110, x109 * x109, x106)),
-                ),
-            );
-            let x152 = fma(
-                x134,
-                x141 * x143,
-                fma(x124, x140 * x142, -fma(x109, x110, x116 * (x115 * x139))),
-            );
-            let x153 = fma(x134, x141 * x144, fma(x116, x139, -(x124 * (x123 * x140))));
-            let x154 = fma(x124, x140, -(x134 * (x133 * x141)));
-            let x155 = x134 * x141;
-            let x156 = fma(
-                x134,
-                x143 * x143,
-                fma(x124, x142 * x142, fma(x116, x115 * x115, x110)),
-            );
-            let x157 = fma(x134, x143 * x144, -fma(x115, x116, x124 * (x123 * x142)));
-            let x158 = fma(x124, x142, -(x134 * (x133 * x143)));
-            let x159 = x134 * x143;
-            let x160 = fma(x134, x144 * x144, fma(x124, x123 * x123, x116));
-            let x161 = fma(x123, x124, x134 * (x133 * x144));
-            let x162 = x134 * x144;
-            let x163 = fma(x134, x133 * x133, x124);
-            let x164 = x133 * x134;
-            let x165 = fma(-x35, x49, x34 * x51);
-            let x166 = fma(x35, x50, x34 * x52);
-            let x167 = fma(x35, x44, -(x34 * x46));
-            let x168 = fma(x53, x61, -fma(x49, x59, x51 * x60));
-            let x169 = fma(-x54, x61, fma(x50, x59, -(x52 * x60)));
-            let x170 = fma(x48, x61, fma(x44, x59, x46 * x60));
-            let x171 = fma(s1, x49, -(c1 * x51));
-            let x172 = fma(s1, x50, c1 * x52);
-            let x173 = fma(-s1, x44, c1 * x46);
-            let x174 = fma(x53, x58, -fma(x49, x56, x51 * x57));
-            let x175 = fma(-x54, x58, fma(x50, x56, -(x52 * x57)));
-            let x176 = fma(x48, x58, fma(x44, x56, x46 * x57));
-            let x177 = fma(x33, x53, -fma(x29, x49, x31 * x51));
-            let x178 = fma(-x33, x54, fma(x29, x50, -(x31 * x52)));
-            let x179 = fma(x33, x48, fma(x29, x44, x31 * x46));
-            let x180 = fma(x42, x53, fma(x38, x49, -(x40 * x51)));
-            let x181 = fma(x42, x54, fma(x38, x50, x40 * x52));
-            let x182 = fma(x42, x48, fma(-x38, x44, x40 * x46));
-            let x183 = fma(x48, x53, -fma(x44, x49, x46 * x51));
-            let x184 = fma(-x48, x54, fma(x44, x50, -(x46 * x52)));
-            let x185 = fma(x48, x48, fma(x44, x44, x46 * x46));
-            let x186 = fma(x147, x174, fma(x145, x165, x146 * x168));
-            let x187 = fma(x147, x175, fma(x145, x166, x146 * x169));
-            let x188 = fma(x147, x176, fma(x145, x167, x146 * x170));
-            let x189 = fma(
-                x150,
-                x183,
-                fma(
-                    x149,
-                    x180,
-                    fma(x148, x177, fma(x147, x171, fma(x53, x145, x146 * x171))),
-                ),
-            );
-            let x190 = fma(
-                x150,
-                x184,
-                fma(
-                    -x149,
-                    x181,
-                    fma(x148, x178, -fma(x147, x172, fma(x54, x145, x146 * x172))),
-                ),
-            );
-            let x191 = fma(
-                x150,
-                x185,
-                fma(
-                    x149,
-                    x182,
-                    fma(x148, x179, fma(x147, x173, fma(x48, x145, x146 * x173))),
-                ),
-            );
-            let x192 = fma(x152, x174, fma(x146, x165, x151 * x168));
-            let x193 = fma(x152, x175, fma(x146, x166, x151 * x169));
-            let x194 = fma(x152, x176, fma(x146, x167, x151 * x170));
-            let x195 = x152 * x171;
-            let x196 = fma(
-                x155,
-                x183,
-                fma(x154, x180, fma(x153, x177, fma(x53, x146, x151 * x171) + x195)),
-            );
-            let x197 = x152 * x172;
-            let x198 = fma(
-                x155,
-                x184,
-                fma(-x154, x181, fma(x153, x178, -(fma(x54, x146, x151 * x172) + x197))),
-            );
-            let x199 = x152 * x173;
-            let x200 = fma(
-                x155,
-                x185,
-                fma(x154, x182, fma(x153, x179, fma(x48, x146, x151 * x173) + x199)),
-            );
-            let x201 = fma(x156, x174, fma(x147, x165, x152 * x168));
-            let x202 = fma(x156, x175, fma(x147, x166, x152 * x169));
-            let x203 = fma(x156, x176, fma(x147, x167, x152 * x170));
-            let x204 = fma(
-                x159,
-                x183,
-                fma(x158, x180, fma(x157, x177, fma(x156, x171, fma(x53, x147, x195)))),
-            );
-            let x205 = fma(
-                x159,
-                x184,
-                fma(-x158, x181, fma(x157, x178, -fma(x156, x172, fma(x54, x147, x197)))),
-            );
-            let x206 = fma(
-                x159,
-                x185,
-                fma(x158, x182, fma(x157, x179, fma(x156, x173, fma(x48, x147, x199)))),
-            );
-            let x207 = fma(x157, x174, fma(x148, x165, x153 * x168));
-            let x208 = fma(x157, x175, fma(x148, x166, x153 * x169));
-            let x209 = fma(x157, x176, fma(x148, x167, x153 * x170));
-            let x210 = fma(
-                x162,
-                x183,
-                fma(
-                    -x161,
-                    x180,
-                    fma(x160, x177, fma(x157, x171, fma(x53, x148, x153 * x171))),
-                ),
-            );
-            let x211 = fma(
-                x162,
-                x184,
-                fma(
-                    x161,
-                    x181,
-                    fma(x160, x178, -fma(x157, x172, fma(x54, x148, x153 * x172))),
-                ),
-            );
-            let x212 = fma(
-                x162,
-                x185,
-                fma(
-                    -x161,
-                    x182,
-                    fma(x160, x179, fma(x157, x173, fma(x48, x148, x153 * x173))),
-                ),
-            );
-            let x213 = fma(x158, x174, fma(x149, x165, x154 * x168));
-            let x214 = fma(x158, x175, fma(x149, x166, x154 * x169));
-            let x215 = fma(x158, x176, fma(x149, x167, x154 * x170));
-            let x216 = fma(
-                -x164,
-                x183,
-                fma(
-                    x163,
-                    x180,
-                    fma(-x161, x177, fma(x158, x171, fma(x53, x149, x154 * x171))),
-                ),
-            );
-            let x217 = fma(
-                x164,
-                x184,
-                fma(
-                    x163,
-                    x181,
-                    fma(x161, x178, fma(x158, x172, fma(x54, x149, x154 * x172))),
-                ),
-            );
-            let x218 = fma(
-                -x164,
-                x185,
-                fma(
-                    x163,
-                    x182,
-                    fma(-x161, x179, fma(x158, x173, fma(x48, x149, x154 * x173))),
-                ),
-            );
-            let x219 = fma(x159, x174, fma(x150, x165, x155 * x168));
-            let x220 = fma(x159, x175, fma(x150, x166, x155 * x169));
-            let x221 = fma(x159, x176, fma(x150, x167, x155 * x170));
-            let x222 = fma(
-                x134,
-                x183,
-                fma(
-                    -x164,
-                    x180,
-                    fma(x162, x177, fma(x159, x171, fma(x53, x150, x155 * x171))),
-                ),
-            );
-            let x223 = fma(
-                x134,
-                x184,
-                fma(
-                    x164,
-                    x181,
-                    fma(x162, x178, -fma(x159, x172, fma(x54, x150, x155 * x172))),
-                ),
-            );
-            let x224 = fma(
-                x134,
-                x185,
-                fma(
-                    -x164,
-                    x182,
-                    fma(x162, x179, fma(x159, x173, fma(x48, x150, x155 * x173))),
-                ),
-            );
-            let x225 = fma(x174, x202, fma(x165, x187, x168 * x193));
-            let x226 = fma(x174, x203, fma(x165, x188, x168 * x194));
-            let x227 = fma(x174, x204, fma(x165, x189, x168 * x196));
-            let x228 = fma(x174, x205, fma(x165, x190, x168 * x198));
-            let x229 = fma(x174, x206, fma(x165, x191, x168 * x200));
-            let x230 = recip(fma(x174, x201, fma(x165, x186, x168 * x192)));
-            let x231 = x225 * x230;
-            let x232 = recip(
-                fma(-x225, x231, fma(x175, x202, fma(x166, x187, x169 * x193))),
-            );
-            let x233 = x226 * x230;
-            let x234 = fma(-x226, x231, fma(x175, x203, fma(x166, x188, x169 * x194)));
-            let x235 = x232 * x234;
-            let x236 = recip(
-                fma(
-                    -x234,
-                    x235,
-                    fma(-x226, x233, fma(x176, x203, fma(x167, x188, x170 * x194))),
-                ),
-            );
-            let x237 = x227 * x230;
-            let x238 = fma(-x227, x231, fma(x175, x204, fma(x166, x189, x169 * x196)));
-            let x239 = x232 * x238;
-            let x240 = fma(
-                -x235,
-                x238,
-                fma(-x227, x233, fma(x176, x204, fma(x167, x189, x170 * x196))),
-            );
-            let x241 = x236 * x240;
-            let x242 = recip(
-                fma(
-                    -x240,
-                    x241,
-                    fma(
-                        -x238,
-                        x239,
-                        fma(
-                            -x227,
-                            x237,
-                            fma(
-                                x183,
-                                x222,
-                                fma(
-                                    x180,
-                                    x216,
-                                    fma(
-                                        x177,
-                                        x210,
-                                        fma(x171, x204, fma(x53, x189, x171 * x196)),
-                                    ),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x243 = x228 * x230;
-            let x244 = fma(-x228, x231, fma(x175, x205, fma(x166, x190, x169 * x198)));
-            let x245 = x232 * x244;
-            let x246 = fma(
-                -x235,
-                x244,
-                fma(-x228, x233, fma(x176, x205, fma(x167, x190, x170 * x198))),
-            );
-            let x247 = x236 * x246;
-            let x248 = fma(
-                -x241,
-                x246,
-                fma(
-                    -x239,
-                    x244,
-                    fma(
-                        -x228,
-                        x237,
-                        fma(
-                            x183,
-                            x223,
-                            fma(
-                                -x180,
-                                x217,
-                                fma(
-                                    x177,
-                                    x211,
-                                    fma(x171, x205, fma(x53, x190, x171 * x198)),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x249 = x242 * x248;
-            let x250 = recip(
-                fma(
-                    -x248,
-                    x249,
-                    fma(
-                        -x246,
-                        x247,
-                        fma(
-                            -x244,
-                            x245,
-                            fma(
-                                -x228,
-                                x243,
-                                fma(
-                                    x184,
-                                    x223,
-                                    fma(
-                                        x181,
-                                        x217,
-                                        fma(
-                                            x178,
-                                            x211,
-                                            -fma(x172, x205, fma(x54, x190, x172 * x198)),
-                                        ),
-                                    ),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x251 = x229 * x230;
-            let x252 = fma(-x229, x231, fma(x175, x206, fma(x166, x191, x169 * x200)));
-            let x253 = x232 * x252;
-            let x254 = fma(
-                -x235,
-                x252,
-                fma(-x229, x233, fma(x176, x206, fma(x167, x191, x170 * x200))),
-            );
-            let x255 = x236 * x254;
-            let x256 = fma(
-                -x241,
-                x254,
-                fma(
-                    -x239,
-                    x252,
-                    fma(
-                        -x229,
-                        x237,
-                        fma(
-                            x183,
-                            x224,
-                            fma(
-                                x180,
-                                x218,
-                                fma(
-                                    x177,
-                                    x212,
-                                    fma(x171, x206, fma(x53, x191, x171 * x200)),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x257 = x242 * x256;
-            let x258 = fma(
-                -x249,
-                x256,
-                fma(
-                    -x247,
-                    x254,
-                    fma(
-                        -x245,
-                        x252,
-                        fma(
-                            -x229,
-                            x243,
-                            fma(
-                                x184,
-                                x224,
-                                fma(
-                                    -x181,
-                                    x218,
-                                    fma(
-                                        x178,
-                                        x212,
-                                        -fma(x172, x206, fma(x54, x191, x172 * x200)),
-                                    ),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x259 = x250 * x258;
-            let x260 = recip(
-                fma(
-                    -x258,
-                    x259,
-                    fma(
-                        -x256,
-                        x257,
-                        fma(
-                            -x254,
-                            x255,
-                            fma(
-                                -x252,
-                                x253,
-                                fma(
-                                    -x229,
-                                    x251,
-                                    fma(
-                                        x185,
-                                        x224,
-                                        fma(
-                                            x182,
-                                            x218,
-                                            fma(
-                                                x179,
-                                                x212,
-                                                fma(x173, x206, fma(x48, x191, x173 * x200)),
-                                            ),
-                                        ),
-                                    ),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x261 = fma(x231, x235, -x233);
-            let x262 = fma(-x241, x261, fma(x231, x239, -x237));
-            let x263 = fma(-x249, x262, fma(-x247, x261, fma(x231, x245, -x243)));
-            let x264 = fma(
-                -x259,
-                x263,
-                fma(-x257, x262, fma(-x255, x261, fma(x231, x253, -x251))),
-            );
-            let x265 = fma(x235, x241, -x239);
-            let x266 = fma(-x249, x265, fma(x235, x247, -x245));
-            let x267 = fma(-x259, x266, fma(-x257, x265, fma(x235, x255, -x253)));
-            let x268 = fma(x241, x249, -x247);
-            let x269 = fma(-x259, x268, fma(x241, x257, -x255));
-            let x270 = fma(x249, x259, -x257);
-            let x271 = fma(
-                x260,
-                x264 * x264,
-                fma(
-                    x250,
-                    x263 * x263,
-                    fma(
-                        x242,
-                        x262 * x262,
-                        fma(x236, x261 * x261, fma(x232, x231 * x231, x230)),
-                    ),
-                ),
-            );
-            let x272 = fma(
-                x260,
-                x264 * x267,
-                fma(
-                    x250,
-                    x263 * x266,
-                    fma(x242, x262 * x265, -fma(x231, x232, x236 * (x235 * x261))),
-                ),
-            );
-            let x273 = fma(
-                x260,
-                x264 * x269,
-                fma(x250, x263 * x268, fma(x236, x261, -(x242 * (x241 * x262)))),
-            );
-            let x274 = fma(x260, x264 * x270, fma(x242, x262, -(x250 * (x249 * x263))));
-            let x275 = fma(x250, x263, -(x260 * (x259 * x264)));
-            let x276 = x260 * x264;
-            let x277 = fma(
-                x260,
-                x267 * x267,
-                fma(
-                    x250,
-                    x266 * x266,
-                    fma(x242, x265 * x265, fma(x236, x235 * x235, x232)),
-                ),
-            );
-            let x278 = fma(
-                x260,
-                x267 * x269,
-                fma(x250, x266 * x268, -fma(x235, x236, x242 * (x241 * x265))),
-            );
-            let x279 = fma(x260, x267 * x270, fma(x242, x265, -(x250 * (x249 * x266))));
-            let x280 = fma(x250, x266, -(x260 * (x259 * x267)));
-            let x281 = x260 * x267;
-            let x282 = fma(
-                x260,
-                x269 * x269,
-                fma(x250, x268 * x268, fma(x242, x241 * x241, x236)),
-            );
-            let x283 = fma(x260, x269 * x270, -fma(x241, x242, x250 * (x249 * x268)));
-            let x284 = fma(x250, x268, -(x260 * (x259 * x269)));
-            let x285 = x260 * x269;
-            let x286 = fma(x260, x270 * x270, fma(x250, x249 * x249, x242));
-            let x287 = fma(x249, x250, x260 * (x259 * x270));
-            let x288 = -x287;
-            let x289 = x260 * x270;
-            let x290 = fma(x260, x259 * x259, x250);
-            let x291 = x259 * x260;
-            let x292 = -x291;
-            (
-                [
-                    [x271, x272, x273, x274, x275, x276],
-                    [x272, x277, x278, x279, x280, x281],
-                    [x273, x278, x282, x283, x284, x285],
-                    [x274, x279, x283, x286, x288, x289],
-                    [x275, x280, x284, x288, x290, x292],
-                    [x276, x281, x285, x289, x292, x260],
-                ],
-                [
-                    [
-                        fma(
-                            x191,
-                            x276,
-                            fma(
-                                x190,
-                                x275,
-                                fma(
-                                    x189,
-                                    x274,
-                                    fma(x188, x273, fma(x186, x271, x187 * x272)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x191,
-                            x281,
-                            fma(
-                                x190,
-                                x280,
-                                fma(
-                                    x189,
-                                    x279,
-                                    fma(x188, x278, fma(x186, x272, x187 * x277)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x191,
-                            x285,
-                            fma(
-                                x190,
-                                x284,
-                                fma(
-                                    x189,
-                                    x283,
-                                    fma(x188, x282, fma(x186, x273, x187 * x278)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x191,
-                            x289,
-                            fma(
-                                -x190,
-                                x287,
-                                fma(
-                                    x189,
-                                    x286,
-                                    fma(x188, x283, fma(x186, x274, x187 * x279)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x191,
-                            x291,
-                            fma(
-                                x190,
-                                x290,
-                                fma(
-                                    -x189,
-                                    x287,
-                                    fma(x188, x284, fma(x186, x275, x187 * x280)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x191,
-                            x260,
-                            fma(
-                                -x190,
-                                x291,
-                                fma(
-                                    x189,
-                                    x289,
-                                    fma(x188, x285, fma(x186, x276, x187 * x281)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x200,
-                            x276,
-                            fma(
-                                x198,
-                                x275,
-                                fma(
-                                    x196,
-                                    x274,
-                                    fma(x194, x273, fma(x192, x271, x193 * x272)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x200,
-                            x281,
-                            fma(
-                                x198,
-                                x280,
-                                fma(
-                                    x196,
-                                    x279,
-                                    fma(x194, x278, fma(x192, x272, x193 * x277)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x200,
-                            x285,
-                            fma(
-                                x198,
-                                x284,
-                                fma(
-                                    x196,
-                                    x283,
-                                    fma(x194, x282, fma(x192, x273, x193 * x278)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x200,
-                            x289,
-                            fma(
-                                -x198,
-                                x287,
-                                fma(
-                                    x196,
-                                    x286,
-                                    fma(x194, x283, fma(x192, x274, x193 * x279)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x200,
-                            x291,
-                            fma(
-                                x198,
-                                x290,
-                                fma(
-                                    -x196,
-                                    x287,
-                                    fma(x194, x284, fma(x192, x275, x193 * x280)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x200,
-                            x260,
-                            fma(
-                                -x198,
-                                x291,
-                                fma(
-                                    x196,
-                                    x289,
-                                    fma(x194, x285, fma(x192, x276, x193 * x281)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x206,
-                            x276,
-                            fma(
-                                x205,
-                                x275,
-                                fma(
-                                    x204,
-                                    x274,
-                                    fma(x203, x273, fma(x201, x271, x202 * x272)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x206,
-                            x281,
-                            fma(
-                                x205,
-                                x280,
-                                fma(
-                                    x204,
-                                    x279,
-                                    fma(x203, x278, fma(x201, x272, x202 * x277)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x206,
-                            x285,
-                            fma(
-                                x205,
-                                x284,
-                                fma(
-                                    x204,
-                                    x283,
-                                    fma(x203, x282, fma(x201, x273, x202 * x278)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x206,
-                            x289,
-                            fma(
-                                -x205,
-                                x287,
-                                fma(
-                                    x204,
-                                    x286,
-                                    fma(x203, x283, fma(x201, x274, x202 * x279)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x206,
-                            x291,
-                            fma(
-                                x205,
-                                x290,
-                                fma(
-                                    -x204,
-                                    x287,
-                                    fma(x203, x284, fma(x201, x275, x202 * x280)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x206,
-                            x260,
-                            fma(
-                                -x205,
-                                x291,
-                                fma(
-                                    x204,
-                                    x289,
-                                    fma(x203, x285, fma(x201, x276, x202 * x281)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x212,
-                            x276,
-                            fma(
-                                x211,
-                                x275,
-                                fma(
-                                    x210,
-                                    x274,
-                                    fma(x209, x273, fma(x207, x271, x208 * x272)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x212,
-                            x281,
-                            fma(
-                                x211,
-                                x280,
-                                fma(
-                                    x210,
-                                    x279,
-                                    fma(x209, x278, fma(x207, x272, x208 * x277)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x212,
-                            x285,
-                            fma(
-                                x211,
-                                x284,
-                                fma(
-                                    x210,
-                                    x283,
-                                    fma(x209, x282, fma(x207, x273, x208 * x278)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x212,
-                            x289,
-                            fma(
-                                -x211,
-                                x287,
-                                fma(
-                                    x210,
-                                    x286,
-                                    fma(x209, x283, fma(x207, x274, x208 * x279)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x212,
-                            x291,
-                            fma(
-                                x211,
-                                x290,
-                                fma(
-                                    -x210,
-                                    x287,
-                                    fma(x209, x284, fma(x207, x275, x208 * x280)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x212,
-                            x260,
-                            fma(
-                                -x211,
-                                x291,
-                                fma(
-                                    x210,
-                                    x289,
-                                    fma(x209, x285, fma(x207, x276, x208 * x281)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x218,
-                            x276,
-                            fma(
-                                -x217,
-                                x275,
-                                fma(
-                                    x216,
-                                    x274,
-                                    fma(x215, x273, fma(x213, x271, x214 * x272)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x218,
-                            x281,
-                            fma(
-                                -x217,
-                                x280,
-                                fma(
-                                    x216,
-                                    x279,
-                                    fma(x215, x278, fma(x213, x272, x214 * x277)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x218,
-                            x285,
-                            fma(
-                                -x217,
-                                x284,
-                                fma(
-                                    x216,
-                                    x283,
-                                    fma(x215, x282, fma(x213, x273, x214 * x278)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x218,
-                            x289,
-                            fma(
-                                x217,
-                                x287,
-                                fma(
-                                    x216,
-                                    x286,
-                                    fma(x215, x283, fma(x213, x274, x214 * x279)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x218,
-                            x291,
-                            fma(
-                                -x217,
-                                x290,
-                                fma(
-                                    -x216,
-                                    x287,
-                                    fma(x215, x284, fma(x213, x275, x214 * x280)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x218,
-                            x260,
-                            fma(
-                                x217,
-                                x291,
-                                fma(
-                                    x216,
-                                    x289,
-                                    fma(x215, x285, fma(x213, x276, x214 * x281)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x224,
-                            x276,
-                            fma(
-                                x223,
-                                x275,
-                                fma(
-                                    x222,
-                                    x274,
-                                    fma(x221, x273, fma(x219, x271, x220 * x272)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x224,
-                            x281,
-                            fma(
-                                x223,
-                                x280,
-                                fma(
-                                    x222,
-                                    x279,
-                                    fma(x221, x278, fma(x219, x272, x220 * x277)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x224,
-                            x285,
-                            fma(
-                                x223,
-                                x284,
-                                fma(
-                                    x222,
-                                    x283,
-                                    fma(x221, x282, fma(x219, x273, x220 * x278)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x224,
-                            x289,
-                            fma(
-                                -x223,
-                                x287,
-                                fma(
-                                    x222,
-                                    x286,
-                                    fma(x221, x283, fma(x219, x274, x220 * x279)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x224,
-                            x291,
-                            fma(
-                                x223,
-                                x290,
-                                fma(
-                                    -x222,
-                                    x287,
-                                    fma(x221, x284, fma(x219, x275, x220 * x280)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x224,
-                            x260,
-                            fma(
-                                -x223,
-                                x291,
-                                fma(
-                                    x222,
-                                    x289,
-                                    fma(x221, x285, fma(x219, x276, x220 * x281)),
-                                ),
-                            ),
-                        ),
-                    ],
-                ],
-            )
-        }
-        ReferenceFrame::World => {
-            let [q1, q2, q3, q4, q5, _] = *q;
-            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
-                q1,
-                q2,
-                q3,
-                q4,
-                q5,
-            ]);
-            let x0 = 0.0028799999999999997 * s5;
-            let x1 = 0.0028799999999999997 * c5;
-            let x2 = c4 * x0;
-            let x3 = s4 * x0;
-            let x4 = 0.0203 * x2;
-            let x5 = -x4;
-            let x6 = 0.4318 * x2;
-            let x7 = -x6;
-            let x8 = 0.4318 * x3;
-            let x9 = 0.025374999999999998 - x2;
-            let x10 = s3 * x3;
-            let x11 = c4 * x1;
-            let x12 = s4 * x1;
-            let x13 = 0.4318 * x12;
-            let x14 = 0.0203 * x12;
-            let x15 = fma(s3, x11, c3 * x0);
-            let x16 = 4e-5 * s5;
-            let x17 = 4e-5 * c5;
-            let x18 = c4 * x16;
-            let x19 = s4 * x16;
-            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
-            let x21 = c1 * c2;
-            let x22 = c1 * s2;
-            let x23 = s1 * c2;
-            let x24 = s1 * s2;
-            let x25 = fma(0.4318, x21, 0.15005 * s1);
-            let x26 = fma(0.4318, x23, -(0.15005 * c1));
-            let x27 = 0.4318 * s2;
-            let x28 = fma(c3, x21, -(s3 * x22));
-            let x29 = fma(s3, x21, c3 * x22);
-            let x30 = fma(c3, x23, -(s3 * x24));
-            let x31 = fma(s3, x23, c3 * x24);
-            let x32 = fma(s2, c3, c2 * s3);
-            let x33 = fma(-s2, s3, c2 * c3);
-            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
-            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
-            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
-            let x37 = fma(s4, x28, s1 * c4);
-            let x38 = fma(-s4, x30, c1 * c4);
-            let x39 = s4 * x32;
-            let x40 = fma(s5, fma(c4, x28, -(s1 * s4)), c5 * x29);
-            let x41 = fma(s5, fma(c4, x30, c1 * s4), c5 * x31);
-            let x42 = fma(-s5, c4 * x32, c5 * x33);
-            let x43 = x36 - x27;
-            let x44 = 0.00024216 * c5;
-            let x45 = fma(s5, x44, -(c5 * x16));
-            let x46 = 0.0003 + fma(c5, x44, s5 * x16);
-            let x47 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
-            let x48 = c4 * x46;
-            let x49 = 0.00064216 * s4;
-            let x50 = c4 * x45;
-            let x51 = 0.00064216 * c4;
-            let x52 = 0.0012435839999999998 * c5;
-            let x53 = 2.0 * (x5 + x52);
-            let x54 = fma(0.0203, x3, fma(s4, x48, -(c4 * x49)));
-            let x55 = fma(s4, x45, x8);
-            let x56 = -x52;
-            let x57 = x47 + (x56 + (x53 + x56));
-            let x58 = 0.8913300000000001 + x1;
-            let x59 = 0.3251198455 + (fma(c4, x48, s4 * x49) + (x4 + (x4 + x53)));
-            let x60 = -0.011273199000000001 + (x50 - fma(5.846399999999999e-5, c5, x7));
-            let x61 = -0.0047376 - x55;
-            let x62 = 0.35865007050000003 + (fma(s4, s4 * x46, c4 * x51) + x53);
-            let x63 = fma(c3, x9, -(s3 * x58));
-            let x64 = fma(s3, x9, c3 * x58);
-            let x65 = s3 * x60;
-            let x66 = fma(c3, x59, -x65);
-            let x67 = c3 * x60;
-            let x68 = fma(-s3, x57, x67);
-            let x69 = fma(c3, x54, s3 * x61);
-            let x70 = 0.4318 * x63;
-            let x71 = 0.15005 * x3;
-            let x72 = -x71;
-            let x73 = 2.0 * (x70 + x71);
-            let x74 = -x70;
-            let x75 = 0.15005 * x63;
-            let x76 = fma(-0.15005, x64, fma(-s3, x54, c3 * x61));
-            let x77 = -0.0070992 + fma(-0.4318, x64, fma(s3, x66, c3 * x68));
-            let x78 = fma(
-                s2,
-                -0.6903913435000001 - (x69 + (x8 + x75)),
-                c2 * (-0.023751 + x76),
-            );
-            let x79 = fma(-s2, x69 + x75, c2 * x76);
-            let x80 = x6 + x50;
-            let x81 = x5 + x47;
-            let x82 = fma(
-                s2,
-                fma(-0.15005, x10, fma(c3, x80, -(s3 * x81))),
-                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x80, c3 * x81)),
-            );
-            let x83 = x13 + x49;
-            let x84 = x51 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
-            let x85 = fma(
-                s2,
-                fma(0.15005, x15, fma(c3, x83, s3 * x14)),
-                c2
-                    * (fma(s3, x83, -(c3 * x14))
-                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
-            );
-            let x86 = recip(
-                3.937572254267
-                    + fma(
-                        s2,
-                        fma(
-                            c2,
-                            x77,
-                            s2
-                                * (-1.6018612020000003
-                                    + (fma(c3, x66, -(s3 * x68)) + (x74 + (x73 + x74)))),
-                        ),
-                        c2
-                            * fma(
-                                s2,
-                                x77,
-                                c2
-                                    * (fma(s3, fma(s3, x59, x67), c3 * fma(c3, x57, x65)) + x73),
-                            ),
-                    ),
-            );
-            let x87 = x78 * x86;
-            let x88 = recip(
-                fma(-x78, x87, 4.072928846999999 + (x62 + (x72 + (x72 + x73)))),
-            );
-            let x89 = x79 * x86;
-            let x90 = fma(-x79, x87, x62 + x70);
-            let x91 = x88 * x90;
-            let x92 = recip(fma(-x90, x91, fma(-x79, x89, 0.576873331938 + x62)));
-            let x93 = x82 * x86;
-            let x94 = fma(x82, x87, fma(-0.4318, x10, x55));
-            let x95 = x88 * x94;
-            let x96 = fma(x91, x94, -fma(x82, x89, x55));
-            let x97 = x92 * x96;
-            let x98 = recip(
-                fma(-x96, x97, fma(-x94, x95, fma(-x82, x93, 0.19081198100129015 + x47))),
-            );
-            let x99 = x85 * x86;
-            let x100 = fma(-x85, x87, fma(-0.4318, x15, x84));
-            let x101 = x88 * x100;
-            let x102 = fma(-x91, x100, fma(-x85, x89, x84));
-            let x103 = x92 * x102;
-            let x104 = fma(
-                -x97,
-                x102,
-                fma(x95, x100, fma(-x85, x93, 0.0003674504679345463)),
-            );
-            let x105 = x98 * x104;
-            let x106 = recip(
-                fma(
-                    -x104,
-                    x105,
-                    fma(
-                        -x102,
-                        x103,
-                        fma(-x100, x101, fma(-x85, x99, 0.17767112176778987)),
-                    ),
-                ),
-            );
-            let x107 = x20 * x86;
-            let x108 = fma(-x20, x87, x19);
-            let x109 = x88 * x108;
-            let x110 = fma(-x91, x108, fma(-x20, x89, x19));
-            let x111 = x92 * x110;
-            let x112 = fma(
-                -x97,
-                x110,
-                fma(x95, x108, fma(-x20, x93, -0.00203573666445732 + x17)),
-            );
-            let x113 = x98 * x112;
-            let x114 = fma(
-                -x105,
-                x112,
-                fma(-x103, x110, fma(-x101, x108, fma(-x20, x99, -0.035028643273074006))),
-            );
-            let x115 = x106 * x114;
-            let x116 = recip(
-                fma(
-                    -x114,
-                    x115,
-                    fma(
-                        -x112,
-                        x113,
-                        fma(
-                            -x110,
-                            x111,
-                            fma(-x108, x109, fma(-x20, x107, 0.19410450566800005)),
-                        ),
-                    ),
-                ),
-            );
-            let x117 = fma(x87, x91, -x89);
-            let x118 = fma(x97, x117, fma(x87, x95, x93));
-            let x119 = fma(x105, x118, fma(-x103, x117, fma(x87, x101, -x99)));
-            let x120 = fma(
-                -x115,
-                x119,
-                fma(x113, x118, fma(-x111, x117, fma(x87, x109, -x107))),
-            );
-            let x121 = fma(x91, x97, x95);
-            let x122 = fma(-x105, x121, fma(x91, x103, -x101));
-            let x123 = fma(-x115, x122, fma(-x113, x121, fma(x91, x111, -x109)));
-            let x124 = fma(x97, x105, -x103);
-            let x125 = fma(-x115, x124, fma(x97, x113, -x111));
-            let x126 = fma(x105, x115, -x113);
-            let x127 = fma(
-                x116,
-                x120 * x123,
-                fma(
-                    x106,
-                    x119 * x122,
-                    -fma(x98, x118 * x121, fma(x87, x88, x92 * (x91 * x117))),
-                ),
-            );
-            let x128 = fma(
-                x116,
-                x120 * x125,
-                fma(x106, x119 * x124, fma(x92, x117, x98 * (x97 * x118))),
-            );
-            let x129 = fma(x116, x120 * x126, -fma(x98, x118, x106 * (x105 * x119)));
-            let x130 = fma(x106, x119, -(x116 * (x115 * x120)));
-            let x131 = x116 * x120;
-            let x132 = fma(
-                x116,
-                x123 * x123,
-                fma(x106, x122 * x122, fma(x98, x121 * x121, fma(x92, x91 * x91, x88))),
-            );
-            let x133 = fma(
-                x116,
-                x123 * x125,
-                fma(x106, x122 * x124, -fma(x91, x92, x98 * (x97 * x121))),
-            );
-            let x134 = fma(x116, x123 * x126, fma(x98, x121, -(x106 * (x105 * x122))));
-            let x135 = fma(x106, x122, -(x116 * (x115 * x123)));
-            let x136 = x116 * x123;
-            let x137 = fma(
-                x116,
-                x125 * x125,
-                fma(x106, x124 * x124, fma(x98, x97 * x97, x92)),
-            );
-            let x138 = fma(x116, x125 * x126, -fma(x97, x98, x106 * (x105 * x124)));
-            let x139 = fma(x106, x124, -(x116 * (x115 * x125)));
-            let x140 = x116 * x125;
-            let x141 = fma(x116, x126 * x126, fma(x106, x105 * x105, x98));
-            let x142 = fma(x105, x106, x116 * (x115 * x126));
-            let x143 = x116 * x126;
-            let x144 = fma(x116, x115 * x115, x106);
-            let x145 = x115 * x116;
-            let x146 = fma(x35, x40, -(x34 * x41));
-            let x147 = fma(-c1, x43, c1 * x36);
-            let x148 = fma(-s1, x43, s1 * x36);
-            let x149 = fma(s1, x35 - x26, c1 * (x34 - x25)) - fma(s1, x35, c1 * x34);
-            let x150 = fma(x33, x35, x31 * x36);
-            let x151 = fma(x29, x36, x33 * x34);
-            let x152 = fma(-x31, x34, x29 * x35);
-            let x153 = fma(x35, x39, x36 * x38);
-            let x154 = fma(x36, x37, -(x34 * x39));
-            let x155 = fma(x34, x38, x35 * x37);
-            let x156 = fma(x35, x42, x36 * x41);
-            let x157 = fma(x36, x40, x34 * x42);
-            let x158 = fma(x131, x156, fma(x130, x153, fma(x128, x147, x129 * x150)));
-            let x159 = fma(
-                -x131,
-                x157,
-                fma(x130, x154, fma(x128, x148, -(x129 * x151))),
-            );
-            let x160 = fma(x131, x146, fma(-x130, x155, fma(x128, x149, x129 * x152)));
-            let x161 = fma(
-                -x40,
-                x131,
-                fma(x37, x130, fma(-x29, x129, fma(s1, x127, s1 * x128))),
-            );
-            let x162 = fma(
-                x41,
-                x131,
-                fma(x38, x130, fma(x31, x129, fma(c1, x127, c1 * x128))),
-            );
-            let x163 = fma(
-                x42,
-                x131,
-                fma(
-                    x39,
-                    x130,
-                    fma(
-                        x33,
-                        x129,
-                        fma(
-                            x116,
-                            x120 * x120,
-                            fma(
-                                x106,
-                                x119 * x119,
-                                fma(
-                                    x98,
-                                    x118 * x118,
-                                    fma(x92, x117 * x117, fma(x88, x87 * x87, x86)),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x164 = fma(x136, x156, fma(x135, x153, fma(x133, x147, x134 * x150)));
-            let x165 = fma(
-                -x136,
-                x157,
-                fma(x135, x154, fma(x133, x148, -(x134 * x151))),
-            );
-            let x166 = fma(x136, x146, fma(-x135, x155, fma(x133, x149, x134 * x152)));
-            let x167 = s1 * x133;
-            let x168 = fma(
-                -x40,
-                x136,
-                fma(x37, x135, fma(-x29, x134, fma(s1, x132, x167))),
-            );
-            let x169 = c1 * x133;
-            let x170 = fma(
-                x41,
-                x136,
-                fma(x38, x135, fma(x31, x134, fma(c1, x132, x169))),
-            );
-            let x171 = fma(x42, x136, fma(x39, x135, fma(x33, x134, x127)));
-            let x172 = fma(x140, x156, fma(x139, x153, fma(x137, x147, x138 * x150)));
-            let x173 = fma(
-                -x140,
-                x157,
-                fma(x139, x154, fma(x137, x148, -(x138 * x151))),
-            );
-            let x174 = fma(x140, x146, fma(-x139, x155, fma(x137, x149, x138 * x152)));
-            let x175 = fma(
-                -x40,
-                x140,
-                fma(x37, x139, fma(-x29, x138, fma(s1, x137, x167))),
-            );
-            let x176 = fma(
-                x41,
-                x140,
-                fma(x38, x139, fma(x31, x138, fma(c1, x137, x169))),
-            );
-            let x177 = fma(x42, x140, fma(x39, x139, fma(x33, x138, x128)));
-            let x178 = fma(x143, x156, fma(-x142, x153, fma(x138, x147, x141 * x150)));
-            let x179 = fma(
-                -x143,
-                x157,
-                fma(-x142, x154, fma(x138, x148, -(x141 * x151))),
-            );
-            let x180 = fma(x143, x146, fma(x142, x155, fma(x138, x149, x141 * x152)));
-            let x181 = fma(
-                -x40,
-                x143,
-                fma(-x37, x142, fma(-x29, x141, fma(s1, x134, s1 * x138))),
-            );
-            let x182 = fma(
-                -x41,
-                x143,
-                fma(x38, x142, -fma(x31, x141, fma(c1, x134, c1 * x138))),
-            );
-            let x183 = fma(x42, x143, fma(-x39, x142, fma(x33, x141, x129)));
-            let x184 = fma(
-                -x145,
-                x156,
-                fma(x144, x153, fma(x139, x147, -(x142 * x150))),
-            );
-            let x185 = fma(x145, x157, fma(x144, x154, fma(x139, x148, x142 * x151)));
-            let x186 = fma(
-                -x145,
-                x146,
-                fma(-x144, x155, fma(x139, x149, -(x142 * x152))),
-            );
-            let x187 = fma(
-                x40,
-                x145,
-                fma(x37, x144, fma(x29, x142, fma(s1, x135, s1 * x139))),
-            );
-            let x188 = fma(
-                x41,
-                x145,
-                fma(-x38, x144, fma(x31, x142, -fma(c1, x135, c1 * x139))),
-            );
-            let x189 = fma(-x42, x145, fma(x39, x144, fma(-x33, x142, x130)));
-            let x190 = fma(x116, x156, fma(-x145, x153, fma(x140, x147, x143 * x150)));
-            let x191 = fma(
-                -x116,
-                x157,
-                fma(-x145, x154, fma(x140, x148, -(x143 * x151))),
-            );
-            let x192 = fma(x116, x146, fma(x145, x155, fma(x140, x149, x143 * x152)));
-            let x193 = fma(
-                -x40,
-                x116,
-                fma(-x37, x145, fma(-x29, x143, fma(s1, x136, s1 * x140))),
-            );
-            let x194 = fma(
-                -x41,
-                x116,
-                fma(x38, x145, -fma(x31, x143, fma(c1, x136, c1 * x140))),
-            );
-            let x195 = fma(x42, x116, fma(-x39, x145, fma(x33, x143, x131)));
-            let x196 = fma(x156, x191, fma(x153, x185, fma(x147, x173, x150 * x179)));
-            let x197 = fma(x156, x192, fma(x153, x186, fma(x147, x174, x150 * x180)));
-            let x198 = fma(x156, x193, fma(x153, x187, fma(x147, x175, x150 * x181)));
-            let x199 = fma(x156, x194, fma(x153, x188, fma(-x147, x176, x150 * x182)));
-            let x200 = fma(x156, x195, fma(x153, x189, fma(x147, x177, x150 * x183)));
-            let x201 = recip(
-                fma(x156, x190, fma(x153, x184, fma(x147, x172, x150 * x178))),
-            );
-            let x202 = x196 * x201;
-            let x203 = recip(
-                fma(
-                    -x196,
-                    x202,
-                    fma(-x157, x191, fma(x154, x185, fma(x148, x173, -(x151 * x179)))),
-                ),
-            );
-            let x204 = x197 * x201;
-            let x205 = fma(
-                -x197,
-                x202,
-                fma(-x157, x192, fma(x154, x186, fma(x148, x174, -(x151 * x180)))),
-            );
-            let x206 = x203 * x205;
-            let x207 = recip(
-                fma(
-                    -x205,
-                    x206,
-                    fma(
-                        -x197,
-                        x204,
-                        fma(x146, x192, fma(-x155, x186, fma(x149, x174, x152 * x180))),
-                    ),
-                ),
-            );
-            let x208 = x198 * x201;
-            let x209 = fma(
-                -x198,
-                x202,
-                fma(-x157, x193, fma(x154, x187, fma(x148, x175, -(x151 * x181)))),
-            );
-            let x210 = x203 * x209;
-            let x211 = fma(
-                -x206,
-                x209,
-                fma(
-                    -x198,
-                    x204,
-                    fma(x146, x193, fma(-x155, x187, fma(x149, x175, x152 * x181))),
-                ),
-            );
-            let x212 = x207 * x211;
-            let x213 = recip(
-                fma(
-                    -x211,
-                    x212,
-                    fma(
-                        -x209,
-                        x210,
-                        fma(
-                            -x198,
-                            x208,
-                            fma(
-                                -x40,
-                                x193,
-                                fma(x37, x187, fma(-x29, x181, fma(s1, x168, s1 * x175))),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x214 = x199 * x201;
-            let x215 = fma(
-                -x199,
-                x202,
-                fma(-x157, x194, fma(x154, x188, -fma(x148, x176, x151 * x182))),
-            );
-            let x216 = x203 * x215;
-            let x217 = fma(
-                -x206,
-                x215,
-                fma(
-                    -x199,
-                    x204,
-                    fma(x146, x194, fma(-x155, x188, fma(-x149, x176, x152 * x182))),
-                ),
-            );
-            let x218 = x207 * x217;
-            let x219 = fma(
-                -x212,
-                x217,
-                fma(
-                    -x210,
-                    x215,
-                    fma(
-                        -x199,
-                        x208,
-                        fma(
-                            -x40,
-                            x194,
-                            fma(x37, x188, -fma(x29, x182, fma(s1, x170, s1 * x176))),
-                        ),
-                    ),
-                ),
-            );
-            let x220 = x213 * x219;
-            let x221 = recip(
-                fma(
-                    -x219,
-                    x220,
-                    fma(
-                        -x217,
-                        x218,
-                        fma(
-                            -x215,
-                            x216,
-                            fma(
-                                -x199,
-                                x214,
-                                fma(
-                                    -x41,
-                                    x194,
-                                    fma(-x38, x188, fma(-x31, x182, fma(c1, x170, c1 * x176))),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x222 = x200 * x201;
-            let x223 = fma(
-                -x200,
-                x202,
-                fma(-x157, x195, fma(x154, x189, fma(x148, x177, -(x151 * x183)))),
-            );
-            let x224 = x203 * x223;
-            let x225 = fma(
-                -x206,
-                x223,
-                fma(
-                    -x200,
-                    x204,
-                    fma(x146, x195, fma(-x155, x189, fma(x149, x177, x152 * x183))),
-                ),
-            );
-            let x226 = x207 * x225;
-            let x227 = fma(
-                -x212,
-                x225,
-                fma(
-                    -x210,
-                    x223,
-                    fma(
-                        -x200,
-                        x208,
-                        fma(
-                            -x40,
-                            x195,
-                            fma(x37, x189, fma(-x29, x183, fma(s1, x171, s1 * x177))),
-                        ),
-                    ),
-                ),
-            );
-            let x228 = x213 * x227;
-            let x229 = fma(
-                x220,
-                x227,
-                fma(
-                    x218,
-                    x225,
-                    fma(
-                        x216,
-                        x223,
-                        fma(
-                            x200,
-                            x214,
-                            fma(
-                                x41,
-                                x195,
-                                fma(x38, x189, fma(x31, x183, fma(c1, x171, c1 * x177))),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x230 = x221 * x229;
-            let x231 = recip(
-                fma(
-                    -x229,
-                    x230,
-                    fma(
-                        -x227,
-                        x228,
-                        fma(
-                            -x225,
-                            x226,
-                            fma(
-                                -x223,
-                                x224,
-                                fma(
-                                    -x200,
-                                    x222,
-                                    fma(x42, x195, fma(x39, x189, fma(x33, x183, x163))),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x232 = fma(x202, x206, -x204);
-            let x233 = fma(-x212, x232, fma(x202, x210, -x208));
-            let x234 = fma(-x220, x233, fma(-x218, x232, fma(x202, x216, -x214)));
-            let x235 = fma(
-                x230,
-                x234,
-                fma(-x228, x233, fma(-x226, x232, fma(x202, x224, -x222))),
-            );
-            let x236 = fma(x206, x212, -x210);
-            let x237 = fma(-x220, x236, fma(x206, x218, -x216));
-            let x238 = fma(x230, x237, fma(-x228, x236, fma(x206, x226, -x224)));
-            let x239 = fma(x212, x220, -x218);
-            let x240 = fma(x230, x239, fma(x212, x228, -x226));
-            let x241 = fma(x220, x230, x228);
-            let x242 = fma(
-                x231,
-                x235 * x235,
-                fma(
-                    x221,
-                    x234 * x234,
-                    fma(
-                        x213,
-                        x233 * x233,
-                        fma(x207, x232 * x232, fma(x203, x202 * x202, x201)),
-                    ),
-                ),
-            );
-            let x243 = fma(
-                x231,
-                x235 * x238,
-                fma(
-                    x221,
-                    x234 * x237,
-                    fma(x213, x233 * x236, -fma(x202, x203, x207 * (x206 * x232))),
-                ),
-            );
-            let x244 = fma(
-                x231,
-                x235 * x240,
-                fma(x221, x234 * x239, fma(x207, x232, -(x213 * (x212 * x233)))),
-            );
-            let x245 = fma(-x231, x235 * x241, fma(x213, x233, -(x221 * (x220 * x234))));
-            let x246 = fma(x221, x234, x231 * (x230 * x235));
-            let x247 = x231 * x235;
-            let x248 = fma(
-                x231,
-                x238 * x238,
-                fma(
-                    x221,
-                    x237 * x237,
-                    fma(x213, x236 * x236, fma(x207, x206 * x206, x203)),
-                ),
-            );
-            let x249 = fma(
-                x231,
-                x238 * x240,
-                fma(x221, x237 * x239, -fma(x206, x207, x213 * (x212 * x236))),
-            );
-            let x250 = fma(-x231, x238 * x241, fma(x213, x236, -(x221 * (x220 * x237))));
-            let x251 = fma(x221, x237, x231 * (x230 * x238));
-            let x252 = x231 * x238;
-            let x253 = fma(
-                x231,
-                x240 * x240,
-                fma(x221, x239 * x239, fma(x213, x212 * x212, x207)),
-            );
-            let x254 = fma(x231, x240 * x241, fma(x212, x213, x221 * (x220 * x239)));
-            let x255 = -x254;
-            let x256 = fma(x221, x239, x231 * (x230 * x240));
-            let x257 = x231 * x240;
-            let x258 = fma(x231, x241 * x241, fma(x221, x220 * x220, x213));
-            let x259 = fma(x220, x221, x231 * (x230 * x241));
-            let x260 = -x259;
-            let x261 = x231 * x241;
-            let x262 = -x261;
-            let x263 = fma(x231, x230 * x230, x221);
-            let x264 = x230 * x231;
-            (
-                [
-                    [x242, x243, x244, x245, x246, x247],
-                    [x243, x248, x249, x250, x251, x252],
-                    [x244, x249, x253, x255, x256, x257],
-                    [x245, x250, x255, x258, x260, x262],
-                    [x246, x251, x256, x260, x263, x264],
-                    [x247, x252, x257, x262, x264, x231],
-                ],
-                [
-                    [
-                        fma(
-                            x163,
-                            x247,
-                            fma(
-                                -x162,
-                                x246,
-                                fma(
-                                    x161,
-                                    x245,
-                                    fma(x160, x244, fma(x158, x242, x159 * x243)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x163,
-                            x252,
-                            fma(
-                                -x162,
-                                x251,
-                                fma(
-                                    x161,
-                                    x250,
-                                    fma(x160, x249, fma(x158, x243, x159 * x248)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x163,
-                            x257,
-                            fma(
-                                -x162,
-                                x256,
-                                fma(
-                                    -x161,
-                                    x254,
-                                    fma(x160, x253, fma(x158, x244, x159 * x249)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x163,
-                            x261,
-                            fma(
-                                x162,
-                                x259,
-                                fma(
-                                    x161,
-                                    x258,
-                                    fma(-x160, x254, fma(x158, x245, x159 * x250)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x163,
-                            x264,
-                            fma(
-                                -x162,
-                                x263,
-                                fma(
-                                    -x161,
-                                    x259,
-                                    fma(x160, x256, fma(x158, x246, x159 * x251)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x163,
-                            x231,
-                            fma(
-                                -x162,
-                                x264,
-                                fma(
-                                    -x161,
-                                    x261,
-                                    fma(x160, x257, fma(x158, x247, x159 * x252)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x171,
-                            x247,
-                            fma(
-                                -x170,
-                                x246,
-                                fma(
-                                    x168,
-                                    x245,
-                                    fma(x166, x244, fma(x164, x242, x165 * x243)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x171,
-                            x252,
-                            fma(
-                                -x170,
-                                x251,
-                                fma(
-                                    x168,
-                                    x250,
-                                    fma(x166, x249, fma(x164, x243, x165 * x248)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x171,
-                            x257,
-                            fma(
-                                -x170,
-                                x256,
-                                fma(
-                                    -x168,
-                                    x254,
-                                    fma(x166, x253, fma(x164, x244, x165 * x249)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x171,
-                            x261,
-                            fma(
-                                x170,
-                                x259,
-                                fma(
-                                    x168,
-                                    x258,
-                                    fma(-x166, x254, fma(x164, x245, x165 * x250)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x171,
-                            x264,
-                            fma(
-                                -x170,
-                                x263,
-                                fma(
-                                    -x168,
-                                    x259,
-                                    fma(x166, x256, fma(x164, x246, x165 * x251)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x171,
-                            x231,
-                            fma(
-                                -x170,
-                                x264,
-                                fma(
-                                    -x168,
-                                    x261,
-                                    fma(x166, x257, fma(x164, x247, x165 * x252)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x177,
-                            x247,
-                            fma(
-                                -x176,
-                                x246,
-                                fma(
-                                    x175,
-                                    x245,
-                                    fma(x174, x244, fma(x172, x242, x173 * x243)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x177,
-                            x252,
-                            fma(
-                                -x176,
-                                x251,
-                                fma(
-                                    x175,
-                                    x250,
-                                    fma(x174, x249, fma(x172, x243, x173 * x248)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x177,
-                            x257,
-                            fma(
-                                -x176,
-                                x256,
-                                fma(
-                                    -x175,
-                                    x254,
-                                    fma(x174, x253, fma(x172, x244, x173 * x249)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x177,
-                            x261,
-                            fma(
-                                x176,
-                                x259,
-                                fma(
-                                    x175,
-                                    x258,
-                                    fma(-x174, x254, fma(x172, x245, x173 * x250)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x177,
-                            x264,
-                            fma(
-                                -x176,
-                                x263,
-                                fma(
-                                    -x175,
-                                    x259,
-                                    fma(x174, x256, fma(x172, x246, x173 * x251)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x177,
-                            x231,
-                            fma(
-                                -x176,
-                                x264,
-                                fma(
-                                    -x175,
-                                    x261,
-                                    fma(x174, x257, fma(x172, x247, x173 * x252)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x183,
-                            x247,
-                            fma(
-                                x182,
-                                x246,
-                                fma(
-                                    x181,
-                                    x245,
-                                    fma(x180, x244, fma(x178, x242, x179 * x243)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x183,
-                            x252,
-                            fma(
-                                x182,
-                                x251,
-                                fma(
-                                    x181,
-                                    x250,
-                                    fma(x180, x249, fma(x178, x243, x179 * x248)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x183,
-                            x257,
-                            fma(
-                                x182,
-                                x256,
-                                fma(
-                                    -x181,
-                                    x254,
-                                    fma(x180, x253, fma(x178, x244, x179 * x249)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x183,
-                            x261,
-                            fma(
-                                -x182,
-                                x259,
-                                fma(
-                                    x181,
-                                    x258,
-                                    fma(-x180, x254, fma(x178, x245, x179 * x250)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x183,
-                            x264,
-                            fma(
-                                x182,
-                                x263,
-                                fma(
-                                    -x181,
-                                    x259,
-                                    fma(x180, x256, fma(x178, x246, x179 * x251)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x183,
-                            x231,
-                            fma(
-                                x182,
-                                x264,
-                                fma(
-                                    -x181,
-                                    x261,
-                                    fma(x180, x257, fma(x178, x247, x179 * x252)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x189,
-                            x247,
-                            fma(
-                                x188,
-                                x246,
-                                fma(
-                                    x187,
-                                    x245,
-                                    fma(x186, x244, fma(x184, x242, x185 * x243)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x189,
-                            x252,
-                            fma(
-                                x188,
-                                x251,
-                                fma(
-                                    x187,
-                                    x250,
-                                    fma(x186, x249, fma(x184, x243, x185 * x248)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x189,
-                            x257,
-                            fma(
-                                x188,
-                                x256,
-                                fma(
-                                    -x187,
-                                    x254,
-                                    fma(x186, x253, fma(x184, x244, x185 * x249)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x189,
-                            x261,
-                            fma(
-                                -x188,
-                                x259,
-                                fma(
-                                    x187,
-                                    x258,
-                                    fma(-x186, x254, fma(x184, x245, x185 * x250)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x189,
-                            x264,
-                            fma(
-                                x188,
-                                x263,
-                                fma(
-                                    -x187,
-                                    x259,
-                                    fma(x186, x256, fma(x184, x246, x185 * x251)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x189,
-                            x231,
-                            fma(
-                                x188,
-                                x264,
-                                fma(
-                                    -x187,
-                                    x261,
-                                    fma(x186, x257, fma(x184, x247, x185 * x252)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x195,
-                            x247,
-                            fma(
-                                x194,
-                                x246,
-                                fma(
-                                    x193,
-                                    x245,
-                                    fma(x192, x244, fma(x190, x242, x191 * x243)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x195,
-                            x252,
-                            fma(
-                                x194,
-                                x251,
-                                fma(
-                                    x193,
-                                    x250,
-                                    fma(x192, x249, fma(x190, x243, x191 * x248)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x195,
-                            x257,
-                            fma(
-                                x194,
-                                x256,
-                                fma(
-                                    -x193,
-                                    x254,
-                                    fma(x192, x253, fma(x190, x244, x191 * x249)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x195,
-                            x261,
-                            fma(
-                                -x194,
-                                x259,
-                                fma(
-                                    x193,
-                                    x258,
-                                    fma(-x192, x254, fma(x190, x245, x191 * x250)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x195,
-                            x264,
-                            fma(
-                                x194,
-                                x263,
-                                fma(
-                                    -x193,
-                                    x259,
-                                    fma(x192, x256, fma(x190, x246, x191 * x251)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x195,
-                            x231,
-                            fma(
-                                x194,
-                                x264,
-                                fma(
-                                    -x193,
-                                    x261,
-                                    fma(x192, x257, fma(x190, x247, x191 * x252)),
-                                ),
-                            ),
-                        ),
-                    ],
-                ],
-            )
-        }
-        ReferenceFrame::LocalWorldAligned => {
-            let [q1, q2, q3, q4, q5, _] = *q;
-            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
-                q1,
-                q2,
-                q3,
-                q4,
-                q5,
-            ]);
-            let x0 = 0.0028799999999999997 * s5;
-            let x1 = 0.0028799999999999997 * c5;
-            let x2 = c4 * x0;
-            let x3 = s4 * x0;
-            let x4 = 0.0203 * x2;
-            let x5 = -x4;
-            let x6 = 0.4318 * x2;
-            let x7 = -x6;
-            let x8 = 0.4318 * x3;
-            let x9 = 0.025374999999999998 - x2;
-            let x10 = s3 * x3;
-            let x11 = c4 * x1;
-            let x12 = s4 * x1;
-            let x13 = 0.4318 * x12;
-            let x14 = 0.0203 * x12;
-            let x15 = fma(s3, x11, c3 * x0);
-            let x16 = 4e-5 * s5;
-            let x17 = 4e-5 * c5;
-            let x18 = c4 * x16;
-            let x19 = s4 * x16;
-            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
-            let x21 = c1 * c2;
-            let x22 = c1 * s2;
-            let x23 = s1 * c2;
-            let x24 = s1 * s2;
-            let x25 = fma(0.4318, x21, 0.15005 * s1);
-            let x26 = fma(0.4318, x23, -(0.15005 * c1));
-            let x27 = 0.4318 * s2;
-            let x28 = fma(c3, x21, -(s3 * x22));
-            let x29 = fma(s3, x21, c3 * x22);
-            let x30 = fma(c3, x23, -(s3 * x24));
-            let x31 = fma(s3, x23, c3 * x24);
-            let x32 = fma(s2, c3, c2 * s3);
-            let x33 = fma(-s2, s3, c2 * c3);
-            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
-            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
-            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
-            let x37 = fma(s4, x28, s1 * c4);
-            let x38 = fma(-s4, x30, c1 * c4);
-            let x39 = s4 * x32;
-            let x40 = fma(s5, fma(c4, x28, -(s1 * s4)), c5 * x29);
-            let x41 = fma(s5, fma(c4, x30, c1 * s4), c5 * x31);
-            let x42 = fma(-s5, c4 * x32, c5 * x33);
-            let x43 = x36 - x27;
-            let x44 = c1 * x43;
-            let x45 = s1 * x43;
-            let x46 = fma(s1, x35 - x26, c1 * (x34 - x25));
-            let x47 = c1 * x36;
-            let x48 = s1 * x36;
-            let x49 = fma(s1, x35, c1 * x34);
-            let x50 = 0.00024216 * c5;
-            let x51 = fma(s5, x50, -(c5 * x16));
-            let x52 = 0.0003 + fma(c5, x50, s5 * x16);
-            let x53 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
-            let x54 = c4 * x52;
-            let x55 = 0.00064216 * s4;
-            let x56 = c4 * x51;
-            let x57 = 0.00064216 * c4;
-            let x58 = 0.0012435839999999998 * c5;
-            let x59 = 2.0 * (x5 + x58);
-            let x60 = fma(0.0203, x3, fma(s4, x54, -(c4 * x55)));
-            let x61 = fma(s4, x51, x8);
-            let x62 = -x58;
-            let x63 = x53 + (x62 + (x59 + x62));
-            let x64 = 0.8913300000000001 + x1;
-            let x65 = 0.3251198455 + (fma(c4, x54, s4 * x55) + (x4 + (x4 + x59)));
-            let x66 = -0.011273199000000001 + (x56 - fma(5.846399999999999e-5, c5, x7));
-            let x67 = -0.0047376 - x61;
-            let x68 = 0.35865007050000003 + (fma(s4, s4 * x52, c4 * x57) + x59);
-            let x69 = fma(c3, x9, -(s3 * x64));
-            let x70 = fma(s3, x9, c3 * x64);
-            let x71 = s3 * x66;
-            let x72 = fma(c3, x65, -x71);
-            let x73 = c3 * x66;
-            let x74 = fma(-s3, x63, x73);
-            let x75 = fma(c3, x60, s3 * x67);
-            let x76 = 0.4318 * x69;
-            let x77 = 0.15005 * x3;
-            let x78 = -x77;
-            let x79 = 2.0 * (x76 + x77);
-            let x80 = -x76;
-            let x81 = 0.15005 * x69;
-            let x82 = fma(-0.15005, x70, fma(-s3, x60, c3 * x67));
-            let x83 = -0.0070992 + fma(-0.4318, x70, fma(s3, x72, c3 * x74));
-            let x84 = fma(
-                s2,
-                -0.6903913435000001 - (x75 + (x8 + x81)),
-                c2 * (-0.023751 + x82),
-            );
-            let x85 = fma(-s2, x75 + x81, c2 * x82);
-            let x86 = x6 + x56;
-            let x87 = x5 + x53;
-            let x88 = fma(
-                s2,
-                fma(-0.15005, x10, fma(c3, x86, -(s3 * x87))),
-                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x86, c3 * x87)),
-            );
-            let x89 = x13 + x55;
-            let x90 = x57 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
-            let x91 = fma(
-                s2,
-                fma(0.15005, x15, fma(c3, x89, s3 * x14)),
-                c2
-                    * (fma(s3, x89, -(c3 * x14))
-                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
-            );
-            let x92 = recip(
-                3.937572254267
-                    + fma(
-                        s2,
-                        fma(
-                            c2,
-                            x83,
-                            s2
-                                * (-1.6018612020000003
-                                    + (fma(c3, x72, -(s3 * x74)) + (x80 + (x79 + x80)))),
-                        ),
-                        c2
-                            * fma(
-                                s2,
-                                x83,
-                                c2
-                                    * (fma(s3, fma(s3, x65, x73), c3 * fma(c3, x63, x71)) + x79),
-                            ),
-                    ),
-            );
-            let x93 = x84 * x92;
-            let x94 = recip(
-                fma(-x84, x93, 4.072928846999999 + (x68 + (x78 + (x78 + x79)))),
-            );
-            let x95 = x85 * x92;
-            let x96 = fma(-x85, x93, x68 + x76);
-            let x97 = x94 * x96;
-            let x98 = recip(fma(-x96, x97, fma(-x85, x95, 0.576873331938 + x68)));
-            let x99 = x88 * x92;
-            let x100 = fma(x88, x93, fma(-0.4318, x10, x61));
-            let x101 = x94 * x100;
-            let x102 = fma(x97, x100, -fma(x88, x95, x61));
-            let x103 = x98 * x102;
-            let x104 = recip(
-                fma(
-                    -x102,
-                    x103,
-                    fma(-x100, x101, fma(-x88, x99, 0.19081198100129015 + x53)),
-                ),
-            );
-            let x105 = x91 * x92;
-            let x106 = fma(-x91, x93, fma(-0.4318, x15, x90));
-            let x107 = x94 * x106;
-            let x108 = fma(-x97, x106, fma(-x91, x95, x90));
-            let x109 = x98 * x108;
-            let x110 = fma(
-                -x103,
-                x108,
-                fma(x101, x106, fma(-x91, x99, 0.0003674504679345463)),
-            );
-            let x111 = x104 * x110;
-            let x112 = recip(
-                fma(
-                    -x110,
-                    x111,
-                    fma(
-                        -x108,
-                        x109,
-                        fma(-x106, x107, fma(-x91, x105, 0.17767112176778987)),
-                    ),
-                ),
-            );
-            let x113 = x20 * x92;
-            let x114 = fma(-x20, x93, x19);
-            let x115 = x94 * x114;
-            let x116 = fma(-x97, x114, fma(-x20, x95, x19));
-            let x117 = x98 * x116;
-            let x118 = fma(
-                -x103,
-                x116,
-                fma(x101, x114, fma(-x20, x99, -0.00203573666445732 + x17)),
-            );
-            let x119 = x104 * x118;
-            let x120 = fma(
-                -x111,
-                x118,
-                fma(
-                    -x109,
-                    x116,
-                    fma(-x107, x114, fma(-x20, x105, -0.035028643273074006)),
-                ),
-            );
-            let x121 = x112 * x120;
-            let x122 = recip(
-                fma(
-                    -x120,
-                    x121,
-                    fma(
-                        -x118,
-                        x119,
-                        fma(
-                            -x116,
-                            x117,
-                            fma(-x114, x115, fma(-x20, x113, 0.19410450566800005)),
-                        ),
-                    ),
-                ),
-            );
-            let x123 = fma(x93, x97, -x95);
-            let x124 = fma(x103, x123, fma(x93, x101, x99));
-            let x125 = fma(x111, x124, fma(-x109, x123, fma(x93, x107, -x105)));
-            let x126 = fma(
-                -x121,
-                x125,
-                fma(x119, x124, fma(-x117, x123, fma(x93, x115, -x113))),
-            );
-            let x127 = fma(x97, x103, x101);
-            let x128 = fma(-x111, x127, fma(x97, x109, -x107));
-            let x129 = fma(-x121, x128, fma(-x119, x127, fma(x97, x117, -x115)));
-            let x130 = fma(x103, x111, -x109);
-            let x131 = fma(-x121, x130, fma(x103, x119, -x117));
-            let x132 = fma(x111, x121, -x119);
-            let x133 = fma(
-                x122,
-                x126 * x126,
-                fma(
-                    x112,
-                    x125 * x125,
-                    fma(
-                        x104,
-                        x124 * x124,
-                        fma(x98, x123 * x123, fma(x94, x93 * x93, x92)),
-                    ),
-                ),
-            );
-            let x134 = fma(
-                x122,
-                x126 * x129,
-                fma(
-                    x112,
-                    x125 * x128,
-                    -fma(x104, x124 * x127, fma(x93, x94, x98 * (x97 * x123))),
-                ),
-            );
-            let x135 = fma(
-                x122,
-                x126 * x131,
-                fma(x112, x125 * x130, fma(x98, x123, x104 * (x103 * x124))),
-            );
-            let x136 = fma(x122, x126 * x132, -fma(x104, x124, x112 * (x111 * x125)));
-            let x137 = fma(x112, x125, -(x122 * (x121 * x126)));
-            let x138 = x122 * x126;
-            let x139 = fma(
-                x122,
-                x129 * x129,
-                fma(x112, x128 * x128, fma(x104, x127 * x127, fma(x98, x97 * x97, x94))),
-            );
-            let x140 = fma(
-                x122,
-                x129 * x131,
-                fma(x112, x128 * x130, -fma(x97, x98, x104 * (x103 * x127))),
-            );
-            let x141 = fma(x122, x129 * x132, fma(x104, x127, -(x112 * (x111 * x128))));
-            let x142 = fma(x112, x128, -(x122 * (x121 * x129)));
-            let x143 = x122 * x129;
-            let x144 = fma(
-                x122,
-                x131 * x131,
-                fma(x112, x130 * x130, fma(x104, x103 * x103, x98)),
-            );
-            let x145 = fma(x122, x131 * x132, -fma(x103, x104, x112 * (x111 * x130)));
-            let x146 = fma(x112, x130, -(x122 * (x121 * x131)));
-            let x147 = x122 * x131;
-            let x148 = fma(x122, x132 * x132, fma(x112, x111 * x111, x104));
-            let x149 = fma(x111, x112, x122 * (x121 * x132));
-            let x150 = x122 * x132;
-            let x151 = fma(x122, x121 * x121, x112);
-            let x152 = x121 * x122;
-            let x153 = fma(
-                -x40,
-                x138,
-                fma(x37, x137, fma(-x29, x136, fma(s1, x134, s1 * x135))),
-            );
-            let x154 = fma(
-                x41,
-                x138,
-                fma(x38, x137, fma(x31, x136, fma(c1, x134, c1 * x135))),
-            );
-            let x155 = fma(x42, x138, fma(x39, x137, fma(x33, x136, x133)));
-            let x156 = s1 * x140;
-            let x157 = fma(
-                -x40,
-                x143,
-                fma(x37, x142, fma(-x29, x141, fma(s1, x139, x156))),
-            );
-            let x158 = c1 * x140;
-            let x159 = fma(
-                x41,
-                x143,
-                fma(x38, x142, fma(x31, x141, fma(c1, x139, x158))),
-            );
-            let x160 = fma(x42, x143, fma(x39, x142, fma(x33, x141, x134)));
-            let x161 = fma(
-                -x40,
-                x147,
-                fma(x37, x146, fma(-x29, x145, fma(s1, x144, x156))),
-            );
-            let x162 = fma(
-                x41,
-                x147,
-                fma(x38, x146, fma(x31, x145, fma(c1, x144, x158))),
-            );
-            let x163 = fma(x42, x147, fma(x39, x146, fma(x33, x145, x135)));
-            let x164 = fma(
-                -x40,
-                x150,
-                fma(-x37, x149, fma(-x29, x148, fma(s1, x141, s1 * x145))),
-            );
-            let x165 = fma(
-                -x41,
-                x150,
-                fma(x38, x149, -fma(x31, x148, fma(c1, x141, c1 * x145))),
-            );
-            let x166 = fma(x42, x150, fma(-x39, x149, fma(x33, x148, x136)));
-            let x167 = fma(
-                x40,
-                x152,
-                fma(x37, x151, fma(x29, x149, fma(s1, x142, s1 * x146))),
-            );
-            let x168 = fma(
-                x41,
-                x152,
-                fma(-x38, x151, fma(x31, x149, -fma(c1, x142, c1 * x146))),
-            );
-            let x169 = fma(-x42, x152, fma(x39, x151, fma(-x33, x149, x137)));
-            let x170 = fma(
-                -x40,
-                x122,
-                fma(-x37, x152, fma(-x29, x150, fma(s1, x143, s1 * x147))),
-            );
-            let x171 = fma(
-                -x41,
-                x122,
-                fma(x38, x152, -fma(x31, x150, fma(c1, x143, c1 * x147))),
-            );
-            let x172 = fma(x42, x122, fma(-x39, x152, fma(x33, x150, x138)));
-            let x173 = fma(x44, x135, fma(x35, x133, x47 * x134));
-            let x174 = fma(-x45, x135, fma(x34, x133, -(x48 * x134)));
-            let x175 = fma(x49, x134, x46 * x135);
-            let x176 = fma(x44, x140, fma(x35, x134, x47 * x139));
-            let x177 = fma(-x45, x140, fma(x34, x134, -(x48 * x139)));
-            let x178 = fma(x49, x139, x46 * x140);
-            let x179 = fma(x44, x144, fma(x35, x135, x47 * x140));
-            let x180 = fma(-x45, x144, fma(x34, x135, -(x48 * x140)));
-            let x181 = fma(x49, x140, x46 * x144);
-            let x182 = fma(x44, x145, fma(x35, x136, x47 * x141));
-            let x183 = fma(-x45, x145, fma(x34, x136, -(x48 * x141)));
-            let x184 = fma(x49, x141, x46 * x145);
-            let x185 = fma(x44, x146, fma(x35, x137, x47 * x142));
-            let x186 = fma(-x45, x146, fma(x34, x137, -(x48 * x142)));
-            let x187 = fma(x49, x142, x46 * x146);
-            let x188 = fma(x44, x147, fma(x35, x138, x47 * x143));
-            let x189 = fma(-x45, x147, fma(x34, x138, -(x48 * x143)));
-            let x190 = fma(x49, x143, x46 * x147);
-            let x191 = fma(x44, x180, fma(x35, x174, x47 * x177));
-            let x192 = fma(x44, x181, fma(x35, x175, x47 * x178));
-            let x193 = fma(x44, x161, fma(x35, x153, x47 * x157));
-            let x194 = fma(x44, x162, fma(x35, x154, x47 * x159));
-            let x195 = fma(x44, x163, fma(x35, x155, x47 * x160));
-            let x196 = recip(fma(x44, x179, fma(x35, x173, x47 * x176)));
-            let x197 = x191 * x196;
-            let x198 = recip(
-                fma(-x191, x197, fma(-x45, x180, fma(x34, x174, -(x48 * x177)))),
-            );
-            let x199 = x192 * x196;
-            let x200 = fma(-x192, x197, fma(-x45, x181, fma(x34, x175, -(x48 * x178))));
-            let x201 = x198 * x200;
-            let x202 = recip(
-                fma(-x200, x201, fma(-x192, x199, fma(x49, x178, x46 * x181))),
-            );
-            let x203 = x193 * x196;
-            let x204 = fma(-x193, x197, fma(-x45, x161, fma(x34, x153, -(x48 * x157))));
-            let x205 = x198 * x204;
-            let x206 = fma(-x201, x204, fma(-x193, x199, fma(x49, x157, x46 * x161)));
-            let x207 = x202 * x206;
-            let x208 = recip(
-                fma(
-                    -x206,
-                    x207,
-                    fma(
-                        -x204,
-                        x205,
-                        fma(
-                            -x193,
-                            x203,
-                            fma(
-                                -x40,
-                                x170,
-                                fma(x37, x167, fma(-x29, x164, fma(s1, x157, s1 * x161))),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x209 = x194 * x196;
-            let x210 = fma(x194, x197, fma(x45, x162, fma(-x34, x154, x48 * x159)));
-            let x211 = x198 * x210;
-            let x212 = fma(-x201, x210, fma(x194, x199, -fma(x49, x159, x46 * x162)));
-            let x213 = x202 * x212;
-            let x214 = fma(
-                -x207,
-                x212,
-                fma(
-                    -x205,
-                    x210,
-                    fma(
-                        x194,
-                        x203,
-                        fma(
-                            -x40,
-                            x171,
-                            fma(x37, x168, -fma(x29, x165, fma(s1, x159, s1 * x162))),
-                        ),
-                    ),
-                ),
-            );
-            let x215 = x208 * x214;
-            let x216 = recip(
-                fma(
-                    -x214,
-                    x215,
-                    fma(
-                        -x212,
-                        x213,
-                        fma(
-                            -x210,
-                            x211,
-                            fma(
-                                -x194,
-                                x209,
-                                fma(
-                                    -x41,
-                                    x171,
-                                    fma(-x38, x168, fma(-x31, x165, fma(c1, x159, c1 * x162))),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x217 = x195 * x196;
-            let x218 = fma(-x195, x197, fma(-x45, x163, fma(x34, x155, -(x48 * x160))));
-            let x219 = x198 * x218;
-            let x220 = fma(-x201, x218, fma(-x195, x199, fma(x49, x160, x46 * x163)));
-            let x221 = x202 * x220;
-            let x222 = fma(
-                -x207,
-                x220,
-                fma(
-                    -x205,
-                    x218,
-                    fma(
-                        -x195,
-                        x203,
-                        fma(
-                            -x40,
-                            x172,
-                            fma(x37, x169, fma(-x29, x166, fma(s1, x160, s1 * x163))),
-                        ),
-                    ),
-                ),
-            );
-            let x223 = x208 * x222;
-            let x224 = fma(
-                -x215,
-                x222,
-                fma(
-                    -x213,
-                    x220,
-                    fma(
-                        -x211,
-                        x218,
-                        fma(
-                            x195,
-                            x209,
-                            -fma(
-                                x41,
-                                x172,
-                                fma(x38, x169, fma(x31, x166, fma(c1, x160, c1 * x163))),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x225 = x216 * x224;
-            let x226 = recip(
-                fma(
-                    -x224,
-                    x225,
-                    fma(
-                        -x222,
-                        x223,
-                        fma(
-                            -x220,
-                            x221,
-                            fma(
-                                -x218,
-                                x219,
-                                fma(
-                                    -x195,
-                                    x217,
-                                    fma(x42, x172, fma(x39, x169, fma(x33, x166, x155))),
-                                ),
-                            ),
-                        ),
-                    ),
-                ),
-            );
-            let x227 = fma(-x197, x201, x199);
-            let x228 = fma(-x207, x227, fma(-x197, x205, x203));
-            let x229 = fma(x215, x228, fma(x213, x227, fma(x197, x211, x209)));
-            let x230 = fma(
-                x225,
-                x229,
-                fma(-x223, x228, fma(-x221, x227, fma(-x197, x219, x217))),
-            );
-            let x231 = fma(x201, x207, -x205);
-            let x232 = fma(-x215, x231, fma(x201, x213, -x211));
-            let x233 = fma(-x225, x232, fma(-x223, x231, fma(x201, x221, -x219)));
-            let x234 = fma(x207, x215, -x213);
-            let x235 = fma(-x225, x234, fma(x207, x223, -x221));
-            let x236 = fma(x215, x225, -x223);
-            let x237 = fma(
-                x226,
-                x230 * x230,
-                fma(
-                    x216,
-                    x229 * x229,
-                    fma(
-                        x208,
-                        x228 * x228,
-                        fma(x202, x227 * x227, fma(x198, x197 * x197, x196)),
-                    ),
-                ),
-            );
-            let x238 = fma(
-                x226,
-                x230 * x233,
-                fma(
-                    -x216,
-                    x229 * x232,
-                    fma(x208, x228 * x231, fma(x197, x198, -(x202 * (x201 * x227)))),
-                ),
-            );
-            let x239 = fma(
-                x226,
-                x230 * x235,
-                fma(-x216, x229 * x234, fma(x202, x227, -(x208 * (x207 * x228)))),
-            );
-            let x240 = fma(x226, x230 * x236, fma(x208, x228, x216 * (x215 * x229)));
-            let x241 = fma(x216, x229, x226 * (x225 * x230));
-            let x242 = -x241;
-            let x243 = x226 * x230;
-            let x244 = fma(
-                x226,
-                x233 * x233,
-                fma(
-                    x216,
-                    x232 * x232,
-                    fma(x208, x231 * x231, fma(x202, x201 * x201, x198)),
-                ),
-            );
-            let x245 = fma(
-                x226,
-                x233 * x235,
-                fma(x216, x232 * x234, -fma(x201, x202, x208 * (x207 * x231))),
-            );
-            let x246 = fma(x226, x233 * x236, fma(x208, x231, -(x216 * (x215 * x232))));
-            let x247 = fma(x216, x232, -(x226 * (x225 * x233)));
-            let x248 = x226 * x233;
-            let x249 = fma(
-                x226,
-                x235 * x235,
-                fma(x216, x234 * x234, fma(x208, x207 * x207, x202)),
-            );
-            let x250 = fma(x226, x235 * x236, -fma(x207, x208, x216 * (x215 * x234)));
-            let x251 = fma(x216, x234, -(x226 * (x225 * x235)));
-            let x252 = x226 * x235;
-            let x253 = fma(x226, x236 * x236, fma(x216, x215 * x215, x208));
-            let x254 = fma(x215, x216, x226 * (x225 * x236));
-            let x255 = -x254;
-            let x256 = x226 * x236;
-            let x257 = fma(x226, x225 * x225, x216);
-            let x258 = x225 * x226;
-            let x259 = -x258;
-            (
-                [
-                    [x237, x238, x239, x240, x242, x243],
-                    [x238, x244, x245, x246, x247, x248],
-                    [x239, x245, x249, x250, x251, x252],
-                    [x240, x246, x250, x253, x255, x256],
-                    [x242, x247, x251, x255, x257, x259],
-                    [x243, x248, x252, x256, x259, x226],
-                ],
-                [
-                    [
-                        fma(
-                            x155,
-                            x243,
-                            fma(
-                                x154,
-                                x241,
-                                fma(
-                                    x153,
-                                    x240,
-                                    fma(x175, x239, fma(-x173, x237, x174 * x238)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x155,
-                            x248,
-                            fma(
-                                -x154,
-                                x247,
-                                fma(
-                                    x153,
-                                    x246,
-                                    fma(x175, x245, fma(-x173, x238, x174 * x244)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x155,
-                            x252,
-                            fma(
-                                -x154,
-                                x251,
-                                fma(
-                                    x153,
-                                    x250,
-                                    fma(x175, x249, fma(-x173, x239, x174 * x245)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x155,
-                            x256,
-                            fma(
-                                x154,
-                                x254,
-                                fma(
-                                    x153,
-                                    x253,
-                                    fma(x175, x250, fma(-x173, x240, x174 * x246)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x155,
-                            x258,
-                            fma(
-                                -x154,
-                                x257,
-                                fma(
-                                    -x153,
-                                    x254,
-                                    fma(x175, x251, fma(x173, x241, x174 * x247)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x155,
-                            x226,
-                            fma(
-                                x154,
-                                x258,
-                                fma(
-                                    x153,
-                                    x256,
-                                    fma(x175, x252, fma(-x173, x243, x174 * x248)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x160,
-                            x243,
-                            fma(
-                                x159,
-                                x241,
-                                fma(
-                                    x157,
-                                    x240,
-                                    fma(x178, x239, fma(-x176, x237, x177 * x238)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x160,
-                            x248,
-                            fma(
-                                -x159,
-                                x247,
-                                fma(
-                                    x157,
-                                    x246,
-                                    fma(x178, x245, fma(-x176, x238, x177 * x244)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x160,
-                            x252,
-                            fma(
-                                -x159,
-                                x251,
-                                fma(
-                                    x157,
-                                    x250,
-                                    fma(x178, x249, fma(-x176, x239, x177 * x245)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x160,
-                            x256,
-                            fma(
-                                x159,
-                                x254,
-                                fma(
-                                    x157,
-                                    x253,
-                                    fma(x178, x250, fma(-x176, x240, x177 * x246)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x160,
-                            x258,
-                            fma(
-                                -x159,
-                                x257,
-                                fma(
-                                    -x157,
-                                    x254,
-                                    fma(x178, x251, fma(x176, x241, x177 * x247)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x160,
-                            x226,
-                            fma(
-                                x159,
-                                x258,
-                                fma(
-                                    x157,
-                                    x256,
-                                    fma(x178, x252, fma(-x176, x243, x177 * x248)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x163,
-                            x243,
-                            fma(
-                                x162,
-                                x241,
-                                fma(
-                                    x161,
-                                    x240,
-                                    fma(x181, x239, fma(-x179, x237, x180 * x238)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x163,
-                            x248,
-                            fma(
-                                -x162,
-                                x247,
-                                fma(
-                                    x161,
-                                    x246,
-                                    fma(x181, x245, fma(-x179, x238, x180 * x244)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x163,
-                            x252,
-                            fma(
-                                -x162,
-                                x251,
-                                fma(
-                                    x161,
-                                    x250,
-                                    fma(x181, x249, fma(-x179, x239, x180 * x245)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x163,
-                            x256,
-                            fma(
-                                x162,
-                                x254,
-                                fma(
-                                    x161,
-                                    x253,
-                                    fma(x181, x250, fma(-x179, x240, x180 * x246)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x163,
-                            x258,
-                            fma(
-                                -x162,
-                                x257,
-                                fma(
-                                    -x161,
-                                    x254,
-                                    fma(x181, x251, fma(x179, x241, x180 * x247)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x163,
-                            x226,
-                            fma(
-                                x162,
-                                x258,
-                                fma(
-                                    x161,
-                                    x256,
-                                    fma(x181, x252, fma(-x179, x243, x180 * x248)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x166,
-                            x243,
-                            fma(
-                                -x165,
-                                x241,
-                                fma(
-                                    x164,
-                                    x240,
-                                    fma(x184, x239, fma(-x182, x237, x183 * x238)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x166,
-                            x248,
-                            fma(
-                                x165,
-                                x247,
-                                fma(
-                                    x164,
-                                    x246,
-                                    fma(x184, x245, fma(-x182, x238, x183 * x244)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x166,
-                            x252,
-                            fma(
-                                x165,
-                                x251,
-                                fma(
-                                    x164,
-                                    x250,
-                                    fma(x184, x249, fma(-x182, x239, x183 * x245)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x166,
-                            x256,
-                            fma(
-                                -x165,
-                                x254,
-                                fma(
-                                    x164,
-                                    x253,
-                                    fma(x184, x250, fma(-x182, x240, x183 * x246)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x166,
-                            x258,
-                            fma(
-                                x165,
-                                x257,
-                                fma(
-                                    -x164,
-                                    x254,
-                                    fma(x184, x251, fma(x182, x241, x183 * x247)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x166,
-                            x226,
-                            fma(
-                                -x165,
-                                x258,
-                                fma(
-                                    x164,
-                                    x256,
-                                    fma(x184, x252, fma(-x182, x243, x183 * x248)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x169,
-                            x243,
-                            fma(
-                                -x168,
-                                x241,
-                                fma(
-                                    x167,
-                                    x240,
-                                    fma(x187, x239, fma(-x185, x237, x186 * x238)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x169,
-                            x248,
-                            fma(
-                                x168,
-                                x247,
-                                fma(
-                                    x167,
-                                    x246,
-                                    fma(x187, x245, fma(-x185, x238, x186 * x244)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x169,
-                            x252,
-                            fma(
-                                x168,
-                                x251,
-                                fma(
-                                    x167,
-                                    x250,
-                                    fma(x187, x249, fma(-x185, x239, x186 * x245)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x169,
-                            x256,
-                            fma(
-                                -x168,
-                                x254,
-                                fma(
-                                    x167,
-                                    x253,
-                                    fma(x187, x250, fma(-x185, x240, x186 * x246)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x169,
-                            x258,
-                            fma(
-                                x168,
-                                x257,
-                                fma(
-                                    -x167,
-                                    x254,
-                                    fma(x187, x251, fma(x185, x241, x186 * x247)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x169,
-                            x226,
-                            fma(
-                                -x168,
-                                x258,
-                                fma(
-                                    x167,
-                                    x256,
-                                    fma(x187, x252, fma(-x185, x243, x186 * x248)),
-                                ),
-                            ),
-                        ),
-                    ],
-                    [
-                        fma(
-                            x172,
-                            x243,
-                            fma(
-                                -x171,
-                                x241,
-                                fma(
-                                    x170,
-                                    x240,
-                                    fma(x190, x239, fma(-x188, x237, x189 * x238)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x172,
-                            x248,
-                            fma(
-                                x171,
-                                x247,
-                                fma(
-                                    x170,
-                                    x246,
-                                    fma(x190, x245, fma(-x188, x238, x189 * x244)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x172,
-                            x252,
-                            fma(
-                                x171,
-                                x251,
-                                fma(
-                                    x170,
-                                    x250,
-                                    fma(x190, x249, fma(-x188, x239, x189 * x245)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x172,
-                            x256,
-                            fma(
-                                -x171,
-                                x254,
-                                fma(
-                                    x170,
-                                    x253,
-                                    fma(x190, x250, fma(-x188, x240, x189 * x246)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            -x172,
-                            x258,
-                            fma(
-                                x171,
-                                x257,
-                                fma(
-                                    -x170,
-                                    x254,
-                                    fma(x190, x251, fma(x188, x241, x189 * x247)),
-                                ),
-                            ),
-                        ),
-                        fma(
-                            x172,
-                            x226,
-                            fma(
-                                -x171,
-                                x258,
-                                fma(
-                                    x170,
-                                    x256,
-                                    fma(x190, x252, fma(-x188, x243, x189 * x248)),
-                                ),
-                            ),
-                        ),
-                    ],
-                ],
-            )
-        }
-    }
+    let j = jacobian_tool(q, reference);
+    task_inertia(&j, &inverse_inertia(q))
 }
 
 /// `operational_inertia_tool` of the 3-D linear task (the Jacobian's first three rows):
 /// `Λ` 3 × 3 and `J̄` `DOF` × 3; where the task is singular (fewer than its rows of independent motion, or `M` not
 /// positive definite) `Λ`'s entries in the directions whose `L D Lᵀ` pivots are not
-/// positive are NaN (check any entry).
+/// positive are NaN, and `J̄`'s that depend on them (check any entry).
 ///
 /// `reference`: `Local` — the frame's own axes at its origin (the body twist);
 /// `LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the
 /// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
 /// axes at the world's origin (the spatial twist). Vectors are linear then angular.
 ///
-/// Cost: `Local` 489 multiplications, 318 additions, 12 sin/cos; `World` 473 multiplications, 321 additions, 10 sin/cos; `LocalWorldAligned` 424 multiplications, 280 additions, 10 sin/cos.
+/// Cost: `inverse_inertia`'s and `jacobian_tool`'s, then about 225 multiplications
+/// (`task_inertia`).
 #[must_use]
 #[rustfmt::skip]
 pub fn linear_operational_inertia_tool(
     q: &[f64; DOF],
     reference: ReferenceFrame,
 ) -> ([[f64; 3]; 3], [[f64; 3]; DOF]) {
-    match reference {
-        ReferenceFrame::Local => {
-            let [q1, q2, q3, q4, q5, q6] = *q;
-            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
-                q1,
-                q2,
-                q3,
-                q4,
-                q5,
-                q6,
-            ]);
-            let x0 = 0.0028799999999999997 * s5;
-            let x1 = 0.0028799999999999997 * c5;
-            let x2 = c4 * x0;
-            let x3 = s4 * x0;
-            let x4 = 0.0203 * x2;
-            let x5 = -x4;
-            let x6 = 0.4318 * x2;
-            let x7 = -x6;
-            let x8 = 0.4318 * x3;
-            let x9 = 0.025374999999999998 - x2;
-            let x10 = s3 * x3;
-            let x11 = c4 * x1;
-            let x12 = s4 * x1;
-            let x13 = 0.4318 * x12;
-            let x14 = 0.0203 * x12;
-            let x15 = fma(s3, x11, c3 * x0);
-            let x16 = 4e-5 * s5;
-            let x17 = 4e-5 * c5;
-            let x18 = c4 * x16;
-            let x19 = s4 * x16;
-            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
-            let x21 = c1 * c2;
-            let x22 = c1 * s2;
-            let x23 = s1 * c2;
-            let x24 = s1 * s2;
-            let x25 = fma(0.4318, x21, 0.15005 * s1);
-            let x26 = fma(0.4318, x23, -(0.15005 * c1));
-            let x27 = 0.4318 * s2;
-            let x28 = fma(c3, x21, -(s3 * x22));
-            let x29 = fma(s3, x21, c3 * x22);
-            let x30 = fma(c3, x23, -(s3 * x24));
-            let x31 = fma(s3, x23, c3 * x24);
-            let x32 = fma(s2, c3, c2 * s3);
-            let x33 = fma(-s2, s3, c2 * c3);
-            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
-            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
-            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
-            let x37 = fma(c4, x28, -(s1 * s4));
-            let x38 = fma(s4, x28, s1 * c4);
-            let x39 = fma(c4, x30, c1 * s4);
-            let x40 = fma(-s4, x30, c1 * c4);
-            let x41 = c4 * x32;
-            let x42 = s4 * x32;
-            let x43 = fma(c5, x37, -(s5 * x29));
-            let x44 = fma(s5, x37, c5 * x29);
-            let x45 = fma(c5, x39, -(s5 * x31));
-            let x46 = fma(s5, x39, c5 * x31);
-            let x47 = fma(c5, x41, s5 * x33);
-            let x48 = fma(-s5, x41, c5 * x33);
-            let x49 = fma(c6, x43, -(s6 * x38));
-            let x50 = fma(s6, x43, c6 * x38);
-            let x51 = fma(c6, x45, s6 * x40);
-            let x52 = fma(-s6, x45, c6 * x40);
-            let x53 = fma(c6, x47, -(s6 * x42));
-            let x54 = fma(s6, x47, c6 * x42);
-            let x55 = x36 - x27;
-            let x56 = c1 * x55;
-            let x57 = s1 * x55;
-            let x58 = fma(s1, x35 - x26, c1 * (x34 - x25));
-            let x59 = c1 * x36;
-            let x60 = s1 * x36;
-            let x61 = fma(s1, x35, c1 * x34);
-            let x62 = 0.00024216 * c5;
-            let x63 = fma(s5, x62, -(c5 * x16));
-            let x64 = 0.0003 + fma(c5, x62, s5 * x16);
-            let x65 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
-            let x66 = c4 * x64;
-            let x67 = 0.00064216 * s4;
-            let x68 = c4 * x63;
-            let x69 = 0.00064216 * c4;
-            let x70 = 0.0012435839999999998 * c5;
-            let x71 = 2.0 * (x5 + x70);
-            let x72 = fma(0.0203, x3, fma(s4, x66, -(c4 * x67)));
-            let x73 = fma(s4, x63, x8);
-            let x74 = -x70;
-            let x75 = x65 + (x74 + (x71 + x74));
-            let x76 = 0.8913300000000001 + x1;
-            let x77 = 0.3251198455 + (fma(c4, x66, s4 * x67) + (x4 + (x4 + x71)));
-            let x78 = -0.011273199000000001 + (x68 - fma(5.846399999999999e-5, c5, x7));
-            let x79 = -0.0047376 - x73;
-            let x80 = 0.35865007050000003 + (fma(s4, s4 * x64, c4 * x69) + x71);
-            let x81 = fma(c3, x9, -(s3 * x76));
-            let x82 = fma(s3, x9, c3 * x76);
-            let x83 = s3 * x78;
-            let x84 = fma(c3, x77, -x83);
-            let x85 = c3 * x78;
-            let x86 = fma(-s3, x75, x85);
-            let x87 = fma(c3, x72, s3 * x79);
-            let x88 = 0.4318 * x81;
-            let x89 = 0.15005 * x3;
-            let x90 = -x89;
-            let x91 = 2.0 * (x88 + x89);
-            let x92 = -x88;
-            let x93 = 0.15005 * x81;
-            let x94 = fma(-0.15005, x82, fma(-s3, x72, c3 * x79));
-            let x95 = -0.0070992 + fma(-0.4318, x82, fma(s3, x84, c3 * x86));
-            let x96 = fma(
-                s2,
-                -0.6903913435000001 - (x87 + (x8 + x93)),
-                c2 * (-0.023751 + x94),
-            );
-            let x97 = fma(-s2, x87 + x93, c2 * x94);
-            let x98 = x6 + x68;
-            let x99 = x5 + x65;
-            let x100 = fma(
-                s2,
-                fma(-0.15005, x10, fma(c3, x98, -(s3 * x99))),
-                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x98, c3 * x99)),
-            );
-            let x101 = x13 + x67;
-            let x102 = x69 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
-            let x103 = fma(
-                s2,
-                fma(0.15005, x15, fma(c3, x101, s3 * x14)),
-                c2
-                    * (fma(s3, x101, -(c3 * x14))
-                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
-            );
-            let x104 = recip(
-                3.937572254267
-                    + fma(
-                        s2,
-                        fma(
-                            c2,
-                            x95,
-                            s2
-                                * (-1.6018612020000003
-                                    + (fma(c3, x84, -(s3 * x86)) + (x92 + (x91 + x92)))),
-                        ),
-                        c2
-                            * fma(
-                                s2,
-                                x95,
-                                c2
-                                    * (fma(s3, fma(s3, x77, x85), c3 * fma(c3, x75, x83)) + x91),
-                            ),
-                    ),
-            );
-            let x105 = x96 * x104;
-            let x106 = recip(
-                fma(-x96, x105, 4.072928846999999 + (x80 + (x90 + (x90 + x91)))),
-            );
-            let x107 = x97 * x104;
-            let x108 = fma(-x97, x105, x80 + x88);
-            let x109 = x106 * x108;
-            let x110 = recip(fma(-x108, x109, fma(-x97, x107, 0.576873331938 + x80)));
-            let x111 = x100 * x104;
-            let x112 = fma(x100, x105, fma(-0.4318, x10, x73));
-            let x113 = x106 * x112;
-            let x114 = fma(x109, x112, -fma(x100, x107, x73));
-            let x115 = x110 * x114;
-            let x116 = recip(
-                fma(
-                    -x114,
-                    x115,
-                    fma(-x112, x113, fma(-x100, x111, 0.19081198100129015 + x65)),
-                ),
-            );
-            let x117 = x103 * x104;
-            let x118 = fma(-x103, x105, fma(-0.4318, x15, x102));
-            let x119 = x106 * x118;
-            let x120 = fma(-x109, x118, fma(-x103, x107, x102));
-            let x121 = x110 * x120;
-            let x122 = fma(
-                -x115,
-                x120,
-                fma(x113, x118, fma(-x103, x111, 0.0003674504679345463)),
-            );
-            let x123 = x116 * x122;
-            let x124 = recip(
-                fma(
-                    -x122,
-                    x123,
-                    fma(
-                        -x120,
-                        x121,
-                        fma(-x118, x119, fma(-x103, x117, 0.17767112176778987)),
-                    ),
-                ),
-            );
-            let x125 = x20 * x104;
-            let x126 = fma(-x20, x105, x19);
-            let x127 = x106 * x126;
-            let x128 = fma(-x109, x126, fma(-x20, x107, x19));
-            let x129 = x110 * x128;
-            let x130 = fma(
-                -x115,
-                x128,
-                fma(x113, x126, fma(-x20, x111, -0.00203573666445732 + x17)),
-            );
-            let x131 = x116 * x130;
-            let x132 = fma(
-                -x123,
-                x130,
-                fma(
-                    -x121,
-                    x128,
-                    fma(-x119, x126, fma(-x20, x117, -0.035028643273074006)),
-                ),
-            );
-            let x133 = x124 * x132;
-            let x134 = recip(
-                fma(
-                    -x132,
-                    x133,
-                    fma(
-                        -x130,
-                        x131,
-                        fma(
-                            -x128,
-                            x129,
-                            fma(-x126, x127, fma(-x20, x125, 0.19410450566800005)),
-                        ),
-                    ),
-                ),
-            );
-            let x135 = fma(x105, x109, -x107);
-            let x136 = fma(x115, x135, fma(x105, x113, x111));
-            let x137 = fma(x123, x136, fma(-x121, x135, fma(x105, x119, -x117)));
-            let x138 = fma(
-                -x133,
-                x137,
-                fma(x131, x136, fma(-x129, x135, fma(x105, x127, -x125))),
-            );
-            let x139 = fma(x109, x115, x113);
-            let x140 = fma(-x123, x139, fma(x109, x121, -x119));
-            let x141 = fma(-x133, x140, fma(-x131, x139, fma(x109, x129, -x127)));
-            let x142 = fma(x115, x123, -x121);
-            let x143 = fma(-x133, x142, fma(x115, x131, -x129));
-            let x144 = fma(x123, x133, -x131);
-            let x145 = fma(
-                x134,
-                x138 * x138,
-                fma(
-                    x124,
-                    x137 * x137,
-                    fma(
-                        x116,
-                        x136 * x136,
-                        fma(x110, x135 * x135, fma(x106, x105 * x105, x104)),
-                    ),
-                ),
-            );
-            let x146 = fma(
-                x134,
-                x138 * x141,
-                fma(
-                    x124,
-                    x137 * x140,
-                    -fma(x116, x136 * x139, fma(x105, x106, x110 * (x109 * x135))),
-                ),
-            );
-            let x147 = fma(
-                x134,
-                x138 * x143,
-                fma(x124, x137 * x142, fma(x110, x135, x116 * (x115 * x136))),
-            );
-            let x148 = fma(x134, x138 * x144, -fma(x116, x136, x124 * (x123 * x137)));
-            let x149 = fma(x124, x137, -(x134 * (x133 * x138)));
-            let x150 = x134 * x138;
-            let x151 = fma(
-                x134,
-                x141 * x141,
-                fma(
-                    x124,
-                    x140 * x140,
-                    fma(x116, x139 * x139, fma(x110, x109 * x109, x106)),
-                ),
-            );
-            let x152 = fma(
-                x134,
-                x141 * x143,
-                fma(x124, x140 * x142, -fma(x109, x110, x116 * (x115 * x139))),
-            );
-            let x153 = fma(x134, x141 * x144, fma(x116, x139, -(x124 * (x123 * x140))));
-            let x154 = fma(x124, x140, -(x134 * (x133 * x141)));
-            let x155 = x134 * x141;
-            let x156 = fma(
-                x134,
-                x143 * x143,
-                fma(x124, x142 * x142, fma(x116, x115 * x115, x110)),
-            );
-            let x157 = fma(x134, x143 * x144, -fma(x115, x116, x124 * (x123 * x142)));
-            let x158 = fma(x124, x142, -(x134 * (x133 * x143)));
-            let x159 = x134 * x143;
-            let x160 = fma(-x35, x49, x34 * x51);
-            let x161 = fma(x35, x50, x34 * x52);
-            let x162 = fma(x35, x44, -(x34 * x46));
-            let x163 = fma(x53, x61, -fma(x49, x59, x51 * x60));
-            let x164 = fma(-x54, x61, fma(x50, x59, -(x52 * x60)));
-            let x165 = fma(x48, x61, fma(x44, x59, x46 * x60));
-            let x166 = fma(x53, x58, -fma(x49, x56, x51 * x57));
-            let x167 = fma(-x54, x58, fma(x50, x56, -(x52 * x57)));
-            let x168 = fma(x48, x58, fma(x44, x56, x46 * x57));
-            let x169 = fma(x147, x166, fma(x145, x160, x146 * x163));
-            let x170 = fma(x147, x167, fma(x145, x161, x146 * x164));
-            let x171 = fma(x147, x168, fma(x145, x162, x146 * x165));
-            let x172 = fma(x152, x166, fma(x146, x160, x151 * x163));
-            let x173 = fma(x152, x167, fma(x146, x161, x151 * x164));
-            let x174 = fma(x152, x168, fma(x146, x162, x151 * x165));
-            let x175 = fma(x156, x166, fma(x147, x160, x152 * x163));
-            let x176 = fma(x156, x167, fma(x147, x161, x152 * x164));
-            let x177 = fma(x156, x168, fma(x147, x162, x152 * x165));
-            let x178 = fma(x157, x166, fma(x148, x160, x153 * x163));
-            let x179 = fma(x157, x167, fma(x148, x161, x153 * x164));
-            let x180 = fma(x157, x168, fma(x148, x162, x153 * x165));
-            let x181 = fma(x158, x166, fma(x149, x160, x154 * x163));
-            let x182 = fma(x158, x167, fma(x149, x161, x154 * x164));
-            let x183 = fma(x158, x168, fma(x149, x162, x154 * x165));
-            let x184 = fma(x159, x166, fma(x150, x160, x155 * x163));
-            let x185 = fma(x159, x167, fma(x150, x161, x155 * x164));
-            let x186 = fma(x159, x168, fma(x150, x162, x155 * x165));
-            let x187 = fma(x166, x176, fma(x160, x170, x163 * x173));
-            let x188 = fma(x166, x177, fma(x160, x171, x163 * x174));
-            let x189 = recip(fma(x166, x175, fma(x160, x169, x163 * x172)));
-            let x190 = x187 * x189;
-            let x191 = recip(
-                fma(-x187, x190, fma(x167, x176, fma(x161, x170, x164 * x173))),
-            );
-            let x192 = x188 * x189;
-            let x193 = fma(-x188, x190, fma(x167, x177, fma(x161, x171, x164 * x174)));
-            let x194 = x191 * x193;
-            let x195 = recip(
-                fma(
-                    -x193,
-                    x194,
-                    fma(-x188, x192, fma(x168, x177, fma(x162, x171, x165 * x174))),
-                ),
-            );
-            let x196 = fma(x190, x194, -x192);
-            let x197 = fma(x195, x196 * x196, fma(x191, x190 * x190, x189));
-            let x198 = fma(x190, x191, x195 * (x194 * x196));
-            let x199 = -x198;
-            let x200 = x195 * x196;
-            let x201 = fma(x195, x194 * x194, x191);
-            let x202 = x194 * x195;
-            let x203 = -x202;
-            (
-                [[x197, x199, x200], [x199, x201, x203], [x200, x203, x195]],
-                [
-                    [
-                        fma(x171, x200, fma(x169, x197, -(x170 * x198))),
-                        fma(-x171, x202, fma(-x169, x198, x170 * x201)),
-                        fma(x171, x195, fma(x169, x200, -(x170 * x202))),
-                    ],
-                    [
-                        fma(x174, x200, fma(x172, x197, -(x173 * x198))),
-                        fma(-x174, x202, fma(-x172, x198, x173 * x201)),
-                        fma(x174, x195, fma(x172, x200, -(x173 * x202))),
-                    ],
-                    [
-                        fma(x177, x200, fma(x175, x197, -(x176 * x198))),
-                        fma(-x177, x202, fma(-x175, x198, x176 * x201)),
-                        fma(x177, x195, fma(x175, x200, -(x176 * x202))),
-                    ],
-                    [
-                        fma(x180, x200, fma(x178, x197, -(x179 * x198))),
-                        fma(-x180, x202, fma(-x178, x198, x179 * x201)),
-                        fma(x180, x195, fma(x178, x200, -(x179 * x202))),
-                    ],
-                    [
-                        fma(x183, x200, fma(x181, x197, -(x182 * x198))),
-                        fma(-x183, x202, fma(-x181, x198, x182 * x201)),
-                        fma(x183, x195, fma(x181, x200, -(x182 * x202))),
-                    ],
-                    [
-                        fma(x186, x200, fma(x184, x197, -(x185 * x198))),
-                        fma(-x186, x202, fma(-x184, x198, x185 * x201)),
-                        fma(x186, x195, fma(x184, x200, -(x185 * x202))),
-                    ],
-                ],
-            )
-        }
-        ReferenceFrame::World => {
-            let [q1, q2, q3, q4, q5, _] = *q;
-            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
-                q1,
-                q2,
-                q3,
-                q4,
-                q5,
-            ]);
-            let x0 = 0.0028799999999999997 * s5;
-            let x1 = 0.0028799999999999997 * c5;
-            let x2 = c4 * x0;
-            let x3 = s4 * x0;
-            let x4 = 0.0203 * x2;
-            let x5 = -x4;
-            let x6 = 0.4318 * x2;
-            let x7 = -x6;
-            let x8 = 0.4318 * x3;
-            let x9 = 0.025374999999999998 - x2;
-            let x10 = s3 * x3;
-            let x11 = c4 * x1;
-            let x12 = s4 * x1;
-            let x13 = 0.4318 * x12;
-            let x14 = 0.0203 * x12;
-            let x15 = fma(s3, x11, c3 * x0);
-            let x16 = 4e-5 * s5;
-            let x17 = 4e-5 * c5;
-            let x18 = c4 * x16;
-            let x19 = s4 * x16;
-            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
-            let x21 = c1 * c2;
-            let x22 = c1 * s2;
-            let x23 = s1 * c2;
-            let x24 = s1 * s2;
-            let x25 = fma(0.4318, x21, 0.15005 * s1);
-            let x26 = fma(0.4318, x23, -(0.15005 * c1));
-            let x27 = 0.4318 * s2;
-            let x28 = fma(c3, x21, -(s3 * x22));
-            let x29 = fma(s3, x21, c3 * x22);
-            let x30 = fma(c3, x23, -(s3 * x24));
-            let x31 = fma(s3, x23, c3 * x24);
-            let x32 = fma(s2, c3, c2 * s3);
-            let x33 = fma(-s2, s3, c2 * c3);
-            let x34 = x25 + fma(0.0203, x28, -(0.4318 * x29));
-            let x35 = x26 + fma(0.0203, x30, -(0.4318 * x31));
-            let x36 = x27 + fma(0.0203, x32, 0.4318 * x33);
-            let x37 = fma(s4, x28, s1 * c4);
-            let x38 = fma(-s4, x30, c1 * c4);
-            let x39 = s4 * x32;
-            let x40 = fma(s5, fma(c4, x28, -(s1 * s4)), c5 * x29);
-            let x41 = fma(s5, fma(c4, x30, c1 * s4), c5 * x31);
-            let x42 = fma(-s5, c4 * x32, c5 * x33);
-            let x43 = x36 - x27;
-            let x44 = 0.00024216 * c5;
-            let x45 = fma(s5, x44, -(c5 * x16));
-            let x46 = 0.0003 + fma(c5, x44, s5 * x16);
-            let x47 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
-            let x48 = c4 * x46;
-            let x49 = 0.00064216 * s4;
-            let x50 = c4 * x45;
-            let x51 = 0.00064216 * c4;
-            let x52 = 0.0012435839999999998 * c5;
-            let x53 = 2.0 * (x5 + x52);
-            let x54 = fma(0.0203, x3, fma(s4, x48, -(c4 * x49)));
-            let x55 = fma(s4, x45, x8);
-            let x56 = -x52;
-            let x57 = x47 + (x56 + (x53 + x56));
-            let x58 = 0.8913300000000001 + x1;
-            let x59 = 0.3251198455 + (fma(c4, x48, s4 * x49) + (x4 + (x4 + x53)));
-            let x60 = -0.011273199000000001 + (x50 - fma(5.846399999999999e-5, c5, x7));
-            let x61 = -0.0047376 - x55;
-            let x62 = 0.35865007050000003 + (fma(s4, s4 * x46, c4 * x51) + x53);
-            let x63 = fma(c3, x9, -(s3 * x58));
-            let x64 = fma(s3, x9, c3 * x58);
-            let x65 = s3 * x60;
-            let x66 = fma(c3, x59, -x65);
-            let x67 = c3 * x60;
-            let x68 = fma(-s3, x57, x67);
-            let x69 = fma(c3, x54, s3 * x61);
-            let x70 = 0.4318 * x63;
-            let x71 = 0.15005 * x3;
-            let x72 = -x71;
-            let x73 = 2.0 * (x70 + x71);
-            let x74 = -x70;
-            let x75 = 0.15005 * x63;
-            let x76 = fma(-0.15005, x64, fma(-s3, x54, c3 * x61));
-            let x77 = -0.0070992 + fma(-0.4318, x64, fma(s3, x66, c3 * x68));
-            let x78 = fma(
-                s2,
-                -0.6903913435000001 - (x69 + (x8 + x75)),
-                c2 * (-0.023751 + x76),
-            );
-            let x79 = fma(-s2, x69 + x75, c2 * x76);
-            let x80 = x6 + x50;
-            let x81 = x5 + x47;
-            let x82 = fma(
-                s2,
-                fma(-0.15005, x10, fma(c3, x80, -(s3 * x81))),
-                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x80, c3 * x81)),
-            );
-            let x83 = x13 + x49;
-            let x84 = x51 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
-            let x85 = fma(
-                s2,
-                fma(0.15005, x15, fma(c3, x83, s3 * x14)),
-                c2
-                    * (fma(s3, x83, -(c3 * x14))
-                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
-            );
-            let x86 = recip(
-                3.937572254267
-                    + fma(
-                        s2,
-                        fma(
-                            c2,
-                            x77,
-                            s2
-                                * (-1.6018612020000003
-                                    + (fma(c3, x66, -(s3 * x68)) + (x74 + (x73 + x74)))),
-                        ),
-                        c2
-                            * fma(
-                                s2,
-                                x77,
-                                c2
-                                    * (fma(s3, fma(s3, x59, x67), c3 * fma(c3, x57, x65)) + x73),
-                            ),
-                    ),
-            );
-            let x87 = x78 * x86;
-            let x88 = recip(
-                fma(-x78, x87, 4.072928846999999 + (x62 + (x72 + (x72 + x73)))),
-            );
-            let x89 = x79 * x86;
-            let x90 = fma(-x79, x87, x62 + x70);
-            let x91 = x88 * x90;
-            let x92 = recip(fma(-x90, x91, fma(-x79, x89, 0.576873331938 + x62)));
-            let x93 = x82 * x86;
-            let x94 = fma(x82, x87, fma(-0.4318, x10, x55));
-            let x95 = x88 * x94;
-            let x96 = fma(x91, x94, -fma(x82, x89, x55));
-            let x97 = x92 * x96;
-            let x98 = recip(
-                fma(-x96, x97, fma(-x94, x95, fma(-x82, x93, 0.19081198100129015 + x47))),
-            );
-            let x99 = x85 * x86;
-            let x100 = fma(-x85, x87, fma(-0.4318, x15, x84));
-            let x101 = x88 * x100;
-            let x102 = fma(-x91, x100, fma(-x85, x89, x84));
-            let x103 = x92 * x102;
-            let x104 = fma(
-                -x97,
-                x102,
-                fma(x95, x100, fma(-x85, x93, 0.0003674504679345463)),
-            );
-            let x105 = x98 * x104;
-            let x106 = recip(
-                fma(
-                    -x104,
-                    x105,
-                    fma(
-                        -x102,
-                        x103,
-                        fma(-x100, x101, fma(-x85, x99, 0.17767112176778987)),
-                    ),
-                ),
-            );
-            let x107 = x20 * x86;
-            let x108 = fma(-x20, x87, x19);
-            let x109 = x88 * x108;
-            let x110 = fma(-x91, x108, fma(-x20, x89, x19));
-            let x111 = x92 * x110;
-            let x112 = fma(
-                -x97,
-                x110,
-                fma(x95, x108, fma(-x20, x93, -0.00203573666445732 + x17)),
-            );
-            let x113 = x98 * x112;
-            let x114 = fma(
-                -x105,
-                x112,
-                fma(-x103, x110, fma(-x101, x108, fma(-x20, x99, -0.035028643273074006))),
-            );
-            let x115 = x106 * x114;
-            let x116 = recip(
-                fma(
-                    -x114,
-                    x115,
-                    fma(
-                        -x112,
-                        x113,
-                        fma(
-                            -x110,
-                            x111,
-                            fma(-x108, x109, fma(-x20, x107, 0.19410450566800005)),
-                        ),
-                    ),
-                ),
-            );
-            let x117 = fma(x87, x91, -x89);
-            let x118 = fma(x97, x117, fma(x87, x95, x93));
-            let x119 = fma(x105, x118, fma(-x103, x117, fma(x87, x101, -x99)));
-            let x120 = fma(
-                -x115,
-                x119,
-                fma(x113, x118, fma(-x111, x117, fma(x87, x109, -x107))),
-            );
-            let x121 = fma(x91, x97, x95);
-            let x122 = fma(-x105, x121, fma(x91, x103, -x101));
-            let x123 = fma(-x115, x122, fma(-x113, x121, fma(x91, x111, -x109)));
-            let x124 = fma(x97, x105, -x103);
-            let x125 = fma(-x115, x124, fma(x97, x113, -x111));
-            let x126 = fma(x105, x115, -x113);
-            let x127 = fma(
-                x116,
-                x120 * x125,
-                fma(x106, x119 * x124, fma(x92, x117, x98 * (x97 * x118))),
-            );
-            let x128 = fma(x116, x120 * x126, -fma(x98, x118, x106 * (x105 * x119)));
-            let x129 = fma(x106, x119, -(x116 * (x115 * x120)));
-            let x130 = x116 * x120;
-            let x131 = fma(
-                x116,
-                x123 * x125,
-                fma(x106, x122 * x124, -fma(x91, x92, x98 * (x97 * x121))),
-            );
-            let x132 = fma(x116, x123 * x126, fma(x98, x121, -(x106 * (x105 * x122))));
-            let x133 = fma(x106, x122, -(x116 * (x115 * x123)));
-            let x134 = x116 * x123;
-            let x135 = fma(
-                x116,
-                x125 * x125,
-                fma(x106, x124 * x124, fma(x98, x97 * x97, x92)),
-            );
-            let x136 = fma(x116, x125 * x126, -fma(x97, x98, x106 * (x105 * x124)));
-            let x137 = fma(x106, x124, -(x116 * (x115 * x125)));
-            let x138 = x116 * x125;
-            let x139 = fma(x116, x126 * x126, fma(x106, x105 * x105, x98));
-            let x140 = fma(x105, x106, x116 * (x115 * x126));
-            let x141 = x116 * x126;
-            let x142 = fma(x116, x115 * x115, x106);
-            let x143 = x115 * x116;
-            let x144 = fma(x35, x40, -(x34 * x41));
-            let x145 = fma(-c1, x43, c1 * x36);
-            let x146 = fma(-s1, x43, s1 * x36);
-            let x147 = fma(s1, x35 - x26, c1 * (x34 - x25)) - fma(s1, x35, c1 * x34);
-            let x148 = fma(x33, x35, x31 * x36);
-            let x149 = fma(x29, x36, x33 * x34);
-            let x150 = fma(-x31, x34, x29 * x35);
-            let x151 = fma(x35, x39, x36 * x38);
-            let x152 = fma(x36, x37, -(x34 * x39));
-            let x153 = fma(x34, x38, x35 * x37);
-            let x154 = fma(x35, x42, x36 * x41);
-            let x155 = fma(x36, x40, x34 * x42);
-            let x156 = fma(x130, x154, fma(x129, x151, fma(x127, x145, x128 * x148)));
-            let x157 = fma(
-                -x130,
-                x155,
-                fma(x129, x152, fma(x127, x146, -(x128 * x149))),
-            );
-            let x158 = fma(x130, x144, fma(-x129, x153, fma(x127, x147, x128 * x150)));
-            let x159 = fma(x134, x154, fma(x133, x151, fma(x131, x145, x132 * x148)));
-            let x160 = fma(
-                -x134,
-                x155,
-                fma(x133, x152, fma(x131, x146, -(x132 * x149))),
-            );
-            let x161 = fma(x134, x144, fma(-x133, x153, fma(x131, x147, x132 * x150)));
-            let x162 = fma(x138, x154, fma(x137, x151, fma(x135, x145, x136 * x148)));
-            let x163 = fma(
-                -x138,
-                x155,
-                fma(x137, x152, fma(x135, x146, -(x136 * x149))),
-            );
-            let x164 = fma(x138, x144, fma(-x137, x153, fma(x135, x147, x136 * x150)));
-            let x165 = fma(x141, x154, fma(-x140, x151, fma(x136, x145, x139 * x148)));
-            let x166 = fma(
-                -x141,
-                x155,
-                fma(-x140, x152, fma(x136, x146, -(x139 * x149))),
-            );
-            let x167 = fma(x141, x144, fma(x140, x153, fma(x136, x147, x139 * x150)));
-            let x168 = fma(
-                -x143,
-                x154,
-                fma(x142, x151, fma(x137, x145, -(x140 * x148))),
-            );
-            let x169 = fma(x143, x155, fma(x142, x152, fma(x137, x146, x140 * x149)));
-            let x170 = fma(
-                -x143,
-                x144,
-                fma(-x142, x153, fma(x137, x147, -(x140 * x150))),
-            );
-            let x171 = fma(x116, x154, fma(-x143, x151, fma(x138, x145, x141 * x148)));
-            let x172 = fma(
-                -x116,
-                x155,
-                fma(-x143, x152, fma(x138, x146, -(x141 * x149))),
-            );
-            let x173 = fma(x116, x144, fma(x143, x153, fma(x138, x147, x141 * x150)));
-            let x174 = fma(x154, x172, fma(x151, x169, fma(x145, x163, x148 * x166)));
-            let x175 = fma(x154, x173, fma(x151, x170, fma(x145, x164, x148 * x167)));
-            let x176 = recip(
-                fma(x154, x171, fma(x151, x168, fma(x145, x162, x148 * x165))),
-            );
-            let x177 = x174 * x176;
-            let x178 = recip(
-                fma(
-                    -x174,
-                    x177,
-                    fma(-x155, x172, fma(x152, x169, fma(x146, x163, -(x149 * x166)))),
-                ),
-            );
-            let x179 = x175 * x176;
-            let x180 = fma(
-                -x175,
-                x177,
-                fma(-x155, x173, fma(x152, x170, fma(x146, x164, -(x149 * x167)))),
-            );
-            let x181 = x178 * x180;
-            let x182 = recip(
-                fma(
-                    -x180,
-                    x181,
-                    fma(
-                        -x175,
-                        x179,
-                        fma(x144, x173, fma(-x153, x170, fma(x147, x164, x150 * x167))),
-                    ),
-                ),
-            );
-            let x183 = fma(x177, x181, -x179);
-            let x184 = fma(x182, x183 * x183, fma(x178, x177 * x177, x176));
-            let x185 = fma(x177, x178, x182 * (x181 * x183));
-            let x186 = -x185;
-            let x187 = x182 * x183;
-            let x188 = fma(x182, x181 * x181, x178);
-            let x189 = x181 * x182;
-            let x190 = -x189;
-            (
-                [[x184, x186, x187], [x186, x188, x190], [x187, x190, x182]],
-                [
-                    [
-                        fma(x158, x187, fma(x156, x184, -(x157 * x185))),
-                        fma(-x158, x189, fma(-x156, x185, x157 * x188)),
-                        fma(x158, x182, fma(x156, x187, -(x157 * x189))),
-                    ],
-                    [
-                        fma(x161, x187, fma(x159, x184, -(x160 * x185))),
-                        fma(-x161, x189, fma(-x159, x185, x160 * x188)),
-                        fma(x161, x182, fma(x159, x187, -(x160 * x189))),
-                    ],
-                    [
-                        fma(x164, x187, fma(x162, x184, -(x163 * x185))),
-                        fma(-x164, x189, fma(-x162, x185, x163 * x188)),
-                        fma(x164, x182, fma(x162, x187, -(x163 * x189))),
-                    ],
-                    [
-                        fma(x167, x187, fma(x165, x184, -(x166 * x185))),
-                        fma(-x167, x189, fma(-x165, x185, x166 * x188)),
-                        fma(x167, x182, fma(x165, x187, -(x166 * x189))),
-                    ],
-                    [
-                        fma(x170, x187, fma(x168, x184, -(x169 * x185))),
-                        fma(-x170, x189, fma(-x168, x185, x169 * x188)),
-                        fma(x170, x182, fma(x168, x187, -(x169 * x189))),
-                    ],
-                    [
-                        fma(x173, x187, fma(x171, x184, -(x172 * x185))),
-                        fma(-x173, x189, fma(-x171, x185, x172 * x188)),
-                        fma(x173, x182, fma(x171, x187, -(x172 * x189))),
-                    ],
-                ],
-            )
-        }
-        ReferenceFrame::LocalWorldAligned => {
-            let [q1, q2, q3, q4, q5, _] = *q;
-            let ([s1, s2, s3, s4, s5], [c1, c2, c3, c4, c5]) = trig::sin_cos_array([
-                q1,
-                q2,
-                q3,
-                q4,
-                q5,
-            ]);
-            let x0 = 0.0028799999999999997 * s5;
-            let x1 = 0.0028799999999999997 * c5;
-            let x2 = c4 * x0;
-            let x3 = s4 * x0;
-            let x4 = 0.0203 * x2;
-            let x5 = -x4;
-            let x6 = 0.4318 * x2;
-            let x7 = -x6;
-            let x8 = 0.4318 * x3;
-            let x9 = 0.025374999999999998 - x2;
-            let x10 = s3 * x3;
-            let x11 = c4 * x1;
-            let x12 = s4 * x1;
-            let x13 = 0.4318 * x12;
-            let x14 = 0.0203 * x12;
-            let x15 = fma(s3, x11, c3 * x0);
-            let x16 = 4e-5 * s5;
-            let x17 = 4e-5 * c5;
-            let x18 = c4 * x16;
-            let x19 = s4 * x16;
-            let x20 = fma(-s2, fma(c3, x18, s3 * x17), c2 * fma(-s3, x18, c3 * x17));
-            let x21 = c1 * c2;
-            let x22 = c1 * s2;
-            let x23 = s1 * c2;
-            let x24 = s1 * s2;
-            let x25 = fma(0.4318, x21, 0.15005 * s1);
-            let x26 = fma(0.4318, x23, -(0.15005 * c1));
-            let x27 = 0.4318 * s2;
-            let x28 = x25
-                + fma(
-                    0.0203,
-                    fma(c3, x21, -(s3 * x22)),
-                    -(0.4318 * fma(s3, x21, c3 * x22)),
-                );
-            let x29 = x26
-                + fma(
-                    0.0203,
-                    fma(c3, x23, -(s3 * x24)),
-                    -(0.4318 * fma(s3, x23, c3 * x24)),
-                );
-            let x30 = x27
-                + fma(0.0203, fma(s2, c3, c2 * s3), 0.4318 * fma(-s2, s3, c2 * c3));
-            let x31 = x30 - x27;
-            let x32 = c1 * x31;
-            let x33 = s1 * x31;
-            let x34 = fma(s1, x29 - x26, c1 * (x28 - x25));
-            let x35 = c1 * x30;
-            let x36 = s1 * x30;
-            let x37 = fma(s1, x29, c1 * x28);
-            let x38 = 0.00024216 * c5;
-            let x39 = fma(s5, x38, -(c5 * x16));
-            let x40 = 0.0003 + fma(c5, x38, s5 * x16);
-            let x41 = 0.0015999999999999999 + fma(s5, 0.00024216 * s5, c5 * x17);
-            let x42 = c4 * x40;
-            let x43 = 0.00064216 * s4;
-            let x44 = c4 * x39;
-            let x45 = 0.00064216 * c4;
-            let x46 = 0.0012435839999999998 * c5;
-            let x47 = 2.0 * (x5 + x46);
-            let x48 = fma(0.0203, x3, fma(s4, x42, -(c4 * x43)));
-            let x49 = fma(s4, x39, x8);
-            let x50 = -x46;
-            let x51 = x41 + (x50 + (x47 + x50));
-            let x52 = 0.8913300000000001 + x1;
-            let x53 = 0.3251198455 + (fma(c4, x42, s4 * x43) + (x4 + (x4 + x47)));
-            let x54 = -0.011273199000000001 + (x44 - fma(5.846399999999999e-5, c5, x7));
-            let x55 = -0.0047376 - x49;
-            let x56 = 0.35865007050000003 + (fma(s4, s4 * x40, c4 * x45) + x47);
-            let x57 = fma(c3, x9, -(s3 * x52));
-            let x58 = fma(s3, x9, c3 * x52);
-            let x59 = s3 * x54;
-            let x60 = fma(c3, x53, -x59);
-            let x61 = c3 * x54;
-            let x62 = fma(-s3, x51, x61);
-            let x63 = fma(c3, x48, s3 * x55);
-            let x64 = 0.4318 * x57;
-            let x65 = 0.15005 * x3;
-            let x66 = -x65;
-            let x67 = 2.0 * (x64 + x65);
-            let x68 = -x64;
-            let x69 = 0.15005 * x57;
-            let x70 = fma(-0.15005, x58, fma(-s3, x48, c3 * x55));
-            let x71 = -0.0070992 + fma(-0.4318, x58, fma(s3, x60, c3 * x62));
-            let x72 = fma(
-                s2,
-                -0.6903913435000001 - (x63 + (x8 + x69)),
-                c2 * (-0.023751 + x70),
-            );
-            let x73 = fma(-s2, x63 + x69, c2 * x70);
-            let x74 = x6 + x44;
-            let x75 = x5 + x41;
-            let x76 = fma(
-                s2,
-                fma(-0.15005, x10, fma(c3, x74, -(s3 * x75))),
-                c2 * (fma(0.15005, c3 * x3, x7) + fma(s3, x74, c3 * x75)),
-            );
-            let x77 = x13 + x43;
-            let x78 = x45 + fma(0.4318, x11, -(5.846399999999999e-5 * s5));
-            let x79 = fma(
-                s2,
-                fma(0.15005, x15, fma(c3, x77, s3 * x14)),
-                c2
-                    * (fma(s3, x77, -(c3 * x14))
-                        - fma(0.15005, fma(c3, x11, -(s3 * x0)), x13)),
-            );
-            let x80 = recip(
-                3.937572254267
-                    + fma(
-                        s2,
-                        fma(
-                            c2,
-                            x71,
-                            s2
-                                * (-1.6018612020000003
-                                    + (fma(c3, x60, -(s3 * x62)) + (x68 + (x67 + x68)))),
-                        ),
-                        c2
-                            * fma(
-                                s2,
-                                x71,
-                                c2
-                                    * (fma(s3, fma(s3, x53, x61), c3 * fma(c3, x51, x59)) + x67),
-                            ),
-                    ),
-            );
-            let x81 = x72 * x80;
-            let x82 = recip(
-                fma(-x72, x81, 4.072928846999999 + (x56 + (x66 + (x66 + x67)))),
-            );
-            let x83 = x73 * x80;
-            let x84 = fma(-x73, x81, x56 + x64);
-            let x85 = x82 * x84;
-            let x86 = recip(fma(-x84, x85, fma(-x73, x83, 0.576873331938 + x56)));
-            let x87 = x76 * x80;
-            let x88 = fma(x76, x81, fma(-0.4318, x10, x49));
-            let x89 = x82 * x88;
-            let x90 = fma(x85, x88, -fma(x76, x83, x49));
-            let x91 = x86 * x90;
-            let x92 = recip(
-                fma(-x90, x91, fma(-x88, x89, fma(-x76, x87, 0.19081198100129015 + x41))),
-            );
-            let x93 = x79 * x80;
-            let x94 = fma(-x79, x81, fma(-0.4318, x15, x78));
-            let x95 = x82 * x94;
-            let x96 = fma(-x85, x94, fma(-x79, x83, x78));
-            let x97 = x86 * x96;
-            let x98 = fma(
-                -x91,
-                x96,
-                fma(x89, x94, fma(-x79, x87, 0.0003674504679345463)),
-            );
-            let x99 = x92 * x98;
-            let x100 = recip(
-                fma(
-                    -x98,
-                    x99,
-                    fma(-x96, x97, fma(-x94, x95, fma(-x79, x93, 0.17767112176778987))),
-                ),
-            );
-            let x101 = x20 * x80;
-            let x102 = fma(-x20, x81, x19);
-            let x103 = x82 * x102;
-            let x104 = fma(-x85, x102, fma(-x20, x83, x19));
-            let x105 = x86 * x104;
-            let x106 = fma(
-                -x91,
-                x104,
-                fma(x89, x102, fma(-x20, x87, -0.00203573666445732 + x17)),
-            );
-            let x107 = x92 * x106;
-            let x108 = fma(
-                -x99,
-                x106,
-                fma(-x97, x104, fma(-x95, x102, fma(-x20, x93, -0.035028643273074006))),
-            );
-            let x109 = x100 * x108;
-            let x110 = recip(
-                fma(
-                    -x108,
-                    x109,
-                    fma(
-                        -x106,
-                        x107,
-                        fma(
-                            -x104,
-                            x105,
-                            fma(-x102, x103, fma(-x20, x101, 0.19410450566800005)),
-                        ),
-                    ),
-                ),
-            );
-            let x111 = fma(x81, x85, -x83);
-            let x112 = fma(x91, x111, fma(x81, x89, x87));
-            let x113 = fma(x99, x112, fma(-x97, x111, fma(x81, x95, -x93)));
-            let x114 = fma(
-                -x109,
-                x113,
-                fma(x107, x112, fma(-x105, x111, fma(x81, x103, -x101))),
-            );
-            let x115 = fma(x85, x91, x89);
-            let x116 = fma(-x99, x115, fma(x85, x97, -x95));
-            let x117 = fma(-x109, x116, fma(-x107, x115, fma(x85, x105, -x103)));
-            let x118 = fma(x91, x99, -x97);
-            let x119 = fma(-x109, x118, fma(x91, x107, -x105));
-            let x120 = fma(x99, x109, -x107);
-            let x121 = fma(
-                x110,
-                x114 * x114,
-                fma(
-                    x100,
-                    x113 * x113,
-                    fma(
-                        x92,
-                        x112 * x112,
-                        fma(x86, x111 * x111, fma(x82, x81 * x81, x80)),
-                    ),
-                ),
-            );
-            let x122 = fma(
-                x110,
-                x114 * x117,
-                fma(
-                    x100,
-                    x113 * x116,
-                    -fma(x92, x112 * x115, fma(x81, x82, x86 * (x85 * x111))),
-                ),
-            );
-            let x123 = fma(
-                x110,
-                x114 * x119,
-                fma(x100, x113 * x118, fma(x86, x111, x92 * (x91 * x112))),
-            );
-            let x124 = fma(x110, x114 * x120, -fma(x92, x112, x100 * (x99 * x113)));
-            let x125 = fma(x100, x113, -(x110 * (x109 * x114)));
-            let x126 = x110 * x114;
-            let x127 = fma(
-                x110,
-                x117 * x117,
-                fma(x100, x116 * x116, fma(x92, x115 * x115, fma(x86, x85 * x85, x82))),
-            );
-            let x128 = fma(
-                x110,
-                x117 * x119,
-                fma(x100, x116 * x118, -fma(x85, x86, x92 * (x91 * x115))),
-            );
-            let x129 = fma(x110, x117 * x120, fma(x92, x115, -(x100 * (x99 * x116))));
-            let x130 = fma(x100, x116, -(x110 * (x109 * x117)));
-            let x131 = x110 * x117;
-            let x132 = fma(
-                x110,
-                x119 * x119,
-                fma(x100, x118 * x118, fma(x92, x91 * x91, x86)),
-            );
-            let x133 = fma(x110, x119 * x120, -fma(x91, x92, x100 * (x99 * x118)));
-            let x134 = fma(x100, x118, -(x110 * (x109 * x119)));
-            let x135 = x110 * x119;
-            let x136 = fma(x32, x123, fma(x29, x121, x35 * x122));
-            let x137 = fma(-x33, x123, fma(x28, x121, -(x36 * x122)));
-            let x138 = fma(x37, x122, x34 * x123);
-            let x139 = fma(x32, x128, fma(x29, x122, x35 * x127));
-            let x140 = fma(-x33, x128, fma(x28, x122, -(x36 * x127)));
-            let x141 = fma(x37, x127, x34 * x128);
-            let x142 = fma(x32, x132, fma(x29, x123, x35 * x128));
-            let x143 = fma(-x33, x132, fma(x28, x123, -(x36 * x128)));
-            let x144 = fma(x37, x128, x34 * x132);
-            let x145 = fma(x32, x133, fma(x29, x124, x35 * x129));
-            let x146 = fma(-x33, x133, fma(x28, x124, -(x36 * x129)));
-            let x147 = fma(x37, x129, x34 * x133);
-            let x148 = fma(x32, x134, fma(x29, x125, x35 * x130));
-            let x149 = fma(-x33, x134, fma(x28, x125, -(x36 * x130)));
-            let x150 = fma(x37, x130, x34 * x134);
-            let x151 = fma(x32, x135, fma(x29, x126, x35 * x131));
-            let x152 = fma(-x33, x135, fma(x28, x126, -(x36 * x131)));
-            let x153 = fma(x37, x131, x34 * x135);
-            let x154 = fma(x32, x143, fma(x29, x137, x35 * x140));
-            let x155 = fma(x32, x144, fma(x29, x138, x35 * x141));
-            let x156 = recip(fma(x32, x142, fma(x29, x136, x35 * x139)));
-            let x157 = x154 * x156;
-            let x158 = recip(
-                fma(-x154, x157, fma(-x33, x143, fma(x28, x137, -(x36 * x140)))),
-            );
-            let x159 = x155 * x156;
-            let x160 = fma(-x155, x157, fma(-x33, x144, fma(x28, x138, -(x36 * x141))));
-            let x161 = x158 * x160;
-            let x162 = recip(
-                fma(-x160, x161, fma(-x155, x159, fma(x37, x141, x34 * x144))),
-            );
-            let x163 = fma(-x157, x161, x159);
-            let x164 = fma(x162, x163 * x163, fma(x158, x157 * x157, x156));
-            let x165 = fma(x157, x158, -(x162 * (x161 * x163)));
-            let x166 = x162 * x163;
-            let x167 = fma(x162, x161 * x161, x158);
-            let x168 = x161 * x162;
-            let x169 = -x168;
-            (
-                [[x164, x165, x166], [x165, x167, x169], [x166, x169, x162]],
-                [
-                    [
-                        fma(x138, x166, fma(-x136, x164, x137 * x165)),
-                        fma(-x138, x168, fma(-x136, x165, x137 * x167)),
-                        fma(x138, x162, -fma(x136, x166, x137 * x168)),
-                    ],
-                    [
-                        fma(x141, x166, fma(-x139, x164, x140 * x165)),
-                        fma(-x141, x168, fma(-x139, x165, x140 * x167)),
-                        fma(x141, x162, -fma(x139, x166, x140 * x168)),
-                    ],
-                    [
-                        fma(x144, x166, fma(-x142, x164, x143 * x165)),
-                        fma(-x144, x168, fma(-x142, x165, x143 * x167)),
-                        fma(x144, x162, -fma(x142, x166, x143 * x168)),
-                    ],
-                    [
-                        fma(x147, x166, fma(-x145, x164, x146 * x165)),
-                        fma(-x147, x168, fma(-x145, x165, x146 * x167)),
-                        fma(x147, x162, -fma(x145, x166, x146 * x168)),
-                    ],
-                    [
-                        fma(x150, x166, fma(-x148, x164, x149 * x165)),
-                        fma(-x150, x168, fma(-x148, x165, x149 * x167)),
-                        fma(x150, x162, -fma(x148, x166, x149 * x168)),
-                    ],
-                    [
-                        fma(x153, x166, fma(-x151, x164, x152 * x165)),
-                        fma(-x153, x168, fma(-x151, x165, x152 * x167)),
-                        fma(x153, x162, -fma(x151, x166, x152 * x168)),
-                    ],
-                ],
-            )
+    let j = jacobian_tool(q, reference);
+    task_inertia(&[j[0], j[1], j[2]], &inverse_inertia(q))
+}
+
+/// `(Λ, J̄)` of the task with Jacobian rows `j`, for `M⁻¹ = minv`: `Λ = (J M⁻¹ Jᵀ)⁻¹`
+/// by `L D Lᵀ` (NaN where a pivot is not positive), `J̄ = M⁻¹ Jᵀ Λ`.
+#[must_use]
+#[allow(clippy::needless_range_loop)]
+fn task_inertia<const K: usize>(
+    j: &[[f64; DOF]; K],
+    minv: &[[f64; DOF]; DOF],
+) -> ([[f64; K]; K], [[f64; K]; DOF]) {
+    let mut b = [[0.0; K]; DOF];
+    for i in 0..DOF {
+        for c in 0..K {
+            let mut acc = 0.0;
+            for m in 0..DOF {
+                acc += minv[i][m] * j[c][m];
+            }
+            b[i][c] = acc;
         }
     }
+    let mut a = [[0.0; K]; K];
+    for r in 0..K {
+        for c in r..K {
+            let mut acc = 0.0;
+            for m in 0..DOF {
+                acc += j[r][m] * b[m][c];
+            }
+            a[r][c] = acc;
+            a[c][r] = acc;
+        }
+    }
+    let mut l = [[0.0; K]; K];
+    let mut e = [[0.0; K]; K];
+    let mut r = [0.0; K];
+    for i in 0..K {
+        for c in 0..i {
+            let mut acc = a[c][i];
+            for m in 0..c {
+                acc -= e[i][m] * l[c][m];
+            }
+            e[i][c] = acc;
+            l[i][c] = acc * r[c];
+        }
+        let mut d = a[i][i];
+        for m in 0..i {
+            d -= e[i][m] * l[i][m];
+        }
+        r[i] = recip(d);
+    }
+    let mut lambda = [[0.0; K]; K];
+    for c in 0..K {
+        let mut y = [0.0; K];
+        for i in 0..K {
+            let mut acc = if i == c { 1.0 } else { 0.0 };
+            for m in 0..i {
+                acc -= l[i][m] * y[m];
+            }
+            y[i] = acc;
+        }
+        for i in (0..K).rev() {
+            let mut acc = y[i] * r[i];
+            for m in i + 1..K {
+                acc -= l[m][i] * lambda[m][c];
+            }
+            lambda[i][c] = acc;
+        }
+    }
+    let mut bar = [[0.0; K]; DOF];
+    for i in 0..DOF {
+        for c in 0..K {
+            let mut acc = 0.0;
+            for m in 0..K {
+                acc += b[i][m] * lambda[m][c];
+            }
+            bar[i][c] = acc;
+        }
+    }
+    (lambda, bar)
 }
 
 /// `a + b` lane by lane.
@@ -7896,130 +4298,130 @@ pub fn torque_lanes<const L: usize>(
     let t699 = lane_neg(t698);
     let t700 = lane_add(qdd6, t699);
     let t710 = lane_fma([0.19406450566800004; L], t700, t564);
-    let t2324 = lane_mul([1.6018612020000003; L], t84);
-    let t2325 = lane_neg(t2324);
-    let t2330 = lane_fma([0.0070992; L], t108, t2325);
-    let t2331 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t2330);
-    let t2332 = lane_fma(lane_neg([0.023751; L]), t130, t2331);
-    let t2333 = lane_fma([4.072928846999999; L], t81, t2332);
-    let t2341 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
-    let t2342 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t2341);
-    let t2343 = lane_fma(lane_neg([5.674790048999999; L]), t82, t2342);
-    let t2344 = lane_mul([0.6903913435000001; L], t106);
-    let t2349 = lane_fma(lane_neg([0.023751; L]), t103, t2344);
-    let t2350 = lane_fma([4.072928846999999; L], qdd2, t2349);
-    let t2351 = lane_fma(lane_neg([0.0070992; L]), t167, t2350);
-    let t2352 = lane_fma([1.6018612020000003; L], t94, t2351);
-    let t2354 = lane_mul([37.234737900000006; L], c2);
-    let t2355 = lane_fma(lane_neg([1.024164; L]), s2, t2354);
-    let t2356 = lane_add(t2352, t2355);
-    let t2359 = lane_mul([0.8913300000000001; L], t253);
-    let t2360 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t2359);
-    let t2362 = lane_mul([0.8913300000000001; L], t248);
-    let t2363 = lane_neg(t2362);
-    let t2364 = lane_fma([0.025374999999999998; L], t255, t2363);
-    let t2366 = lane_mul([0.8913300000000001; L], t260);
-    let t2367 = lane_fma([0.025374999999999998; L], t259, t2366);
-    let t2370 = lane_mul([0.011273199000000001; L], t259);
-    let t2373 = lane_fma([0.3251198455; L], t228, t2370);
-    let t2374 = lane_fma(lane_neg([0.0047376; L]), t275, t2373);
-    let t2375 = lane_fma([0.35865007050000003; L], t245, t2374);
-    let t2378 = lane_mul([0.011273199000000001; L], t260);
-    let t2379 = lane_neg(t2378);
-    let t2383 = lane_fma([0.0047376; L], t253, t2379);
-    let t2384 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t2383);
-    let t2385 = lane_mul([0.35865007050000003; L], t227);
-    let t2390 = lane_fma(lane_neg([0.0047376; L]), t254, t2385);
-    let t2391 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t2390);
-    let t2392 = lane_fma(lane_neg([0.3251198455; L]), t243, t2391);
-    let t2397 = lane_mul([0.8913300000000001; L], t232);
-    let t2398 = lane_neg(t2397);
-    let t2399 = lane_fma([0.025374999999999998; L], t236, t2398);
-    let t2400 = lane_fma([0.8913300000000001; L], t206, t2375);
-    let t2401 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t2384);
-    let t2402 = lane_add(t2392, t2399);
-    let t2404 = lane_mul([0.0015999999999999999; L], t386);
-    let t2405 = lane_neg(t2404);
-    let t2406 = lane_fma([0.0003; L], t362, t2405);
-    let t2411 = lane_mul([0.0003; L], t383);
-    let t2412 = lane_fma([0.0015999999999999999; L], t361, t2411);
-    let t2413 = lane_mul([0.0028799999999999997; L], t479);
-    let t2414 = lane_mul([0.0028799999999999997; L], t486);
-    let t2416 = lane_mul([0.00064216; L], t471);
-    let t2417 = lane_fma([0.00024216; L], t454, t2416);
-    let t2422 = lane_mul([0.00024216; L], t469);
-    let t2423 = lane_neg(t2422);
-    let t2424 = lane_fma([0.00064216; L], t453, t2423);
-    let t2426 = lane_fma([0.0028799999999999997; L], t373, t2417);
-    let t2427 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t2424);
-    let t2432 = lane_fma(lane_neg([4e-5; L]), t523, t2426);
-    let t2433 = lane_fma(lane_neg([0.0004; L]), t470, t564);
-    let t2434 = lane_fma([4e-5; L], t522, t2427);
-    let t2436 = lane_mul(s5, t542);
-    let t2438 = lane_fma(c5, t2413, t2436);
-    let t2440 = lane_mul(c5, t542);
-    let t2441 = lane_neg(t2440);
-    let t2442 = lane_fma(s5, t2413, t2441);
-    let t2444 = lane_mul(s5, t2433);
-    let t2445 = lane_neg(t2444);
-    let t2446 = lane_fma(c5, t2432, t2445);
-    let t2448 = lane_mul(c5, t2433);
-    let t2449 = lane_fma(s5, t2432, t2448);
-    let t2452 = lane_add(t2406, t2446);
-    let t2453 = lane_fma([0.0013; L], t385, t2434);
-    let t2455 = lane_add(t2412, t2449);
-    let t2457 = lane_mul(s4, t2414);
-    let t2459 = lane_fma(c4, t2438, t2457);
-    let t2461 = lane_mul(c4, t2414);
-    let t2462 = lane_neg(t2461);
-    let t2463 = lane_fma(s4, t2438, t2462);
-    let t2465 = lane_mul(s4, t2453);
-    let t2467 = lane_fma(c4, t2452, t2465);
-    let t2469 = lane_mul(c4, t2453);
-    let t2470 = lane_neg(t2469);
-    let t2471 = lane_fma(s4, t2452, t2470);
-    let t2475 = lane_mul([0.0203; L], t2442);
-    let t2476 = lane_neg(t2475);
-    let t2477 = lane_fma([0.4318; L], t2459, t2476);
-    let t2479 = lane_fma(lane_neg([0.4318; L]), t2463, t2467);
-    let t2480 = lane_add(t2471, t2477);
-    let t2481 = lane_fma([0.0203; L], t2463, t2455);
-    let t2482 = lane_neg(t2463);
-    let t2483 = lane_neg(t2480);
-    let t2484 = lane_add(t2360, t2459);
-    let t2485 = lane_add(t2364, t2442);
-    let t2486 = lane_add(t2367, t2482);
-    let t2487 = lane_add(t2400, t2479);
-    let t2488 = lane_add(t2401, t2481);
-    let t2489 = lane_add(t2402, t2483);
-    let t2491 = lane_mul(s3, t2485);
-    let t2492 = lane_neg(t2491);
-    let t2493 = lane_fma(c3, t2484, t2492);
-    let t2495 = lane_mul(c3, t2485);
-    let t2496 = lane_fma(s3, t2484, t2495);
-    let t2498 = lane_mul(s3, t2488);
-    let t2499 = lane_neg(t2498);
-    let t2500 = lane_fma(c3, t2487, t2499);
-    let t2502 = lane_mul(c3, t2488);
-    let t2503 = lane_fma(s3, t2487, t2502);
-    let t2507 = lane_mul([0.4318; L], t2486);
-    let t2508 = lane_neg(t2507);
-    let t2509 = lane_fma([0.15005; L], t2493, t2508);
-    let t2511 = lane_fma(lane_neg([0.15005; L]), t2496, t2500);
-    let t2512 = lane_add(t2503, t2509);
-    let t2513 = lane_fma([0.4318; L], t2496, t2489);
-    let t2514 = lane_add(t2333, t2511);
-    let t2515 = lane_add(t2343, t2512);
-    let t2516 = lane_add(t2356, t2513);
-    let t2518 = lane_mul(c2, t2515);
-    let t2519 = lane_fma(s2, t2514, t2518);
-    let t2520 = lane_fma([3.937572254267; L], qdd1, t2519);
-    let t2521 = lane_fma([0.576873331938; L], qdd3, t2489);
-    let t2522 = lane_fma([0.19079062612368; L], qdd4, t2455);
-    let t2523 = lane_fma([0.17070629165700002; L], qdd5, t2434);
-    let t2524 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t2522);
-    let t2525 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t2523);
-    [t2520, t2516, t2521, t2524, t2525, t710]
+    let t4138 = lane_mul([1.6018612020000003; L], t84);
+    let t4139 = lane_neg(t4138);
+    let t4144 = lane_fma([0.0070992; L], t108, t4139);
+    let t4145 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t4144);
+    let t4146 = lane_fma(lane_neg([0.023751; L]), t130, t4145);
+    let t4147 = lane_fma([4.072928846999999; L], t81, t4146);
+    let t4155 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
+    let t4156 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t4155);
+    let t4157 = lane_fma(lane_neg([5.674790048999999; L]), t82, t4156);
+    let t4158 = lane_mul([0.6903913435000001; L], t106);
+    let t4163 = lane_fma(lane_neg([0.023751; L]), t103, t4158);
+    let t4164 = lane_fma([4.072928846999999; L], qdd2, t4163);
+    let t4165 = lane_fma(lane_neg([0.0070992; L]), t167, t4164);
+    let t4166 = lane_fma([1.6018612020000003; L], t94, t4165);
+    let t4168 = lane_mul([37.234737900000006; L], c2);
+    let t4169 = lane_fma(lane_neg([1.024164; L]), s2, t4168);
+    let t4170 = lane_add(t4166, t4169);
+    let t4173 = lane_mul([0.8913300000000001; L], t253);
+    let t4174 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t4173);
+    let t4176 = lane_mul([0.8913300000000001; L], t248);
+    let t4177 = lane_neg(t4176);
+    let t4178 = lane_fma([0.025374999999999998; L], t255, t4177);
+    let t4180 = lane_mul([0.8913300000000001; L], t260);
+    let t4181 = lane_fma([0.025374999999999998; L], t259, t4180);
+    let t4184 = lane_mul([0.011273199000000001; L], t259);
+    let t4187 = lane_fma([0.3251198455; L], t228, t4184);
+    let t4188 = lane_fma(lane_neg([0.0047376; L]), t275, t4187);
+    let t4189 = lane_fma([0.35865007050000003; L], t245, t4188);
+    let t4192 = lane_mul([0.011273199000000001; L], t260);
+    let t4193 = lane_neg(t4192);
+    let t4197 = lane_fma([0.0047376; L], t253, t4193);
+    let t4198 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t4197);
+    let t4199 = lane_mul([0.35865007050000003; L], t227);
+    let t4204 = lane_fma(lane_neg([0.0047376; L]), t254, t4199);
+    let t4205 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t4204);
+    let t4206 = lane_fma(lane_neg([0.3251198455; L]), t243, t4205);
+    let t4211 = lane_mul([0.8913300000000001; L], t232);
+    let t4212 = lane_neg(t4211);
+    let t4213 = lane_fma([0.025374999999999998; L], t236, t4212);
+    let t4214 = lane_fma([0.8913300000000001; L], t206, t4189);
+    let t4215 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t4198);
+    let t4216 = lane_add(t4206, t4213);
+    let t4218 = lane_mul([0.0015999999999999999; L], t386);
+    let t4219 = lane_neg(t4218);
+    let t4220 = lane_fma([0.0003; L], t362, t4219);
+    let t4225 = lane_mul([0.0003; L], t383);
+    let t4226 = lane_fma([0.0015999999999999999; L], t361, t4225);
+    let t4227 = lane_mul([0.0028799999999999997; L], t479);
+    let t4228 = lane_mul([0.0028799999999999997; L], t486);
+    let t4230 = lane_mul([0.00064216; L], t471);
+    let t4231 = lane_fma([0.00024216; L], t454, t4230);
+    let t4236 = lane_mul([0.00024216; L], t469);
+    let t4237 = lane_neg(t4236);
+    let t4238 = lane_fma([0.00064216; L], t453, t4237);
+    let t4240 = lane_fma([0.0028799999999999997; L], t373, t4231);
+    let t4241 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t4238);
+    let t4246 = lane_fma(lane_neg([4e-5; L]), t523, t4240);
+    let t4247 = lane_fma(lane_neg([0.0004; L]), t470, t564);
+    let t4248 = lane_fma([4e-5; L], t522, t4241);
+    let t4250 = lane_mul(s5, t542);
+    let t4252 = lane_fma(c5, t4227, t4250);
+    let t4254 = lane_mul(c5, t542);
+    let t4255 = lane_neg(t4254);
+    let t4256 = lane_fma(s5, t4227, t4255);
+    let t4258 = lane_mul(s5, t4247);
+    let t4259 = lane_neg(t4258);
+    let t4260 = lane_fma(c5, t4246, t4259);
+    let t4262 = lane_mul(c5, t4247);
+    let t4263 = lane_fma(s5, t4246, t4262);
+    let t4266 = lane_add(t4220, t4260);
+    let t4267 = lane_fma([0.0013; L], t385, t4248);
+    let t4269 = lane_add(t4226, t4263);
+    let t4271 = lane_mul(s4, t4228);
+    let t4273 = lane_fma(c4, t4252, t4271);
+    let t4275 = lane_mul(c4, t4228);
+    let t4276 = lane_neg(t4275);
+    let t4277 = lane_fma(s4, t4252, t4276);
+    let t4279 = lane_mul(s4, t4267);
+    let t4281 = lane_fma(c4, t4266, t4279);
+    let t4283 = lane_mul(c4, t4267);
+    let t4284 = lane_neg(t4283);
+    let t4285 = lane_fma(s4, t4266, t4284);
+    let t4289 = lane_mul([0.0203; L], t4256);
+    let t4290 = lane_neg(t4289);
+    let t4291 = lane_fma([0.4318; L], t4273, t4290);
+    let t4293 = lane_fma(lane_neg([0.4318; L]), t4277, t4281);
+    let t4294 = lane_add(t4285, t4291);
+    let t4295 = lane_fma([0.0203; L], t4277, t4269);
+    let t4296 = lane_neg(t4277);
+    let t4297 = lane_neg(t4294);
+    let t4298 = lane_add(t4174, t4273);
+    let t4299 = lane_add(t4178, t4256);
+    let t4300 = lane_add(t4181, t4296);
+    let t4301 = lane_add(t4214, t4293);
+    let t4302 = lane_add(t4215, t4295);
+    let t4303 = lane_add(t4216, t4297);
+    let t4305 = lane_mul(s3, t4299);
+    let t4306 = lane_neg(t4305);
+    let t4307 = lane_fma(c3, t4298, t4306);
+    let t4309 = lane_mul(c3, t4299);
+    let t4310 = lane_fma(s3, t4298, t4309);
+    let t4312 = lane_mul(s3, t4302);
+    let t4313 = lane_neg(t4312);
+    let t4314 = lane_fma(c3, t4301, t4313);
+    let t4316 = lane_mul(c3, t4302);
+    let t4317 = lane_fma(s3, t4301, t4316);
+    let t4321 = lane_mul([0.4318; L], t4300);
+    let t4322 = lane_neg(t4321);
+    let t4323 = lane_fma([0.15005; L], t4307, t4322);
+    let t4325 = lane_fma(lane_neg([0.15005; L]), t4310, t4314);
+    let t4326 = lane_add(t4317, t4323);
+    let t4327 = lane_fma([0.4318; L], t4310, t4303);
+    let t4328 = lane_add(t4147, t4325);
+    let t4329 = lane_add(t4157, t4326);
+    let t4330 = lane_add(t4170, t4327);
+    let t4332 = lane_mul(c2, t4329);
+    let t4333 = lane_fma(s2, t4328, t4332);
+    let t4334 = lane_fma([3.937572254267; L], qdd1, t4333);
+    let t4335 = lane_fma([0.576873331938; L], qdd3, t4303);
+    let t4336 = lane_fma([0.19079062612368; L], qdd4, t4269);
+    let t4337 = lane_fma([0.17070629165700002; L], qdd5, t4248);
+    let t4338 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t4336);
+    let t4339 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t4337);
+    [t4334, t4330, t4335, t4338, t4339, t710]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -8047,27 +4449,27 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t752 = lane_neg(t751);
     let t764 = lane_mul(c5, t749);
     let t765 = lane_mul(s5, t749);
-    let t2354 = lane_mul([37.234737900000006; L], c2);
-    let t2355 = lane_fma(lane_neg([1.024164; L]), s2, t2354);
-    let t2527 = lane_mul([0.8913300000000001; L], t713);
-    let t2528 = lane_neg(t2527);
-    let t2529 = lane_fma([0.025374999999999998; L], t717, t2528);
-    let t2531 = lane_mul(s4, t751);
-    let t2532 = lane_neg(t2531);
-    let t2533 = lane_fma(c4, t764, t2532);
-    let t2535 = lane_mul(c4, t751);
-    let t2537 = lane_fma(s4, t764, t2535);
-    let t2538 = lane_neg(t2537);
-    let t2539 = lane_add(t2529, t2538);
-    let t2541 = lane_mul(s3, t765);
-    let t2542 = lane_neg(t2541);
-    let t2543 = lane_fma(c3, t2533, t2542);
-    let t2545 = lane_mul(c3, t765);
-    let t2546 = lane_fma(s3, t2533, t2545);
-    let t2547 = lane_add(t2355, t2539);
-    let t2549 = lane_mul(c2, t2546);
-    let t2550 = lane_fma(s2, t2543, t2549);
-    [t2550, t2547, t2539, t765, t752, [0.0; L]]
+    let t4168 = lane_mul([37.234737900000006; L], c2);
+    let t4169 = lane_fma(lane_neg([1.024164; L]), s2, t4168);
+    let t4341 = lane_mul([0.8913300000000001; L], t713);
+    let t4342 = lane_neg(t4341);
+    let t4343 = lane_fma([0.025374999999999998; L], t717, t4342);
+    let t4345 = lane_mul(s4, t751);
+    let t4346 = lane_neg(t4345);
+    let t4347 = lane_fma(c4, t764, t4346);
+    let t4349 = lane_mul(c4, t751);
+    let t4351 = lane_fma(s4, t764, t4349);
+    let t4352 = lane_neg(t4351);
+    let t4353 = lane_add(t4343, t4352);
+    let t4355 = lane_mul(s3, t765);
+    let t4356 = lane_neg(t4355);
+    let t4357 = lane_fma(c3, t4347, t4356);
+    let t4359 = lane_mul(c3, t765);
+    let t4360 = lane_fma(s3, t4347, t4359);
+    let t4361 = lane_add(t4169, t4353);
+    let t4363 = lane_mul(c2, t4360);
+    let t4364 = lane_fma(s2, t4357, t4363);
+    [t4364, t4361, t4353, t765, t752, [0.0; L]]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
@@ -15315,6 +11717,33 @@ pub mod na {
     #[must_use]
     pub fn potential_energy(q: &SVector<f64, DOF>) -> f64 {
         super::potential_energy(&(*q).into())
+    }
+
+    /// [`centroidal_map`](super::centroidal_map) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn centroidal_map(q: &SVector<f64, DOF>) -> SMatrix<f64, 6, DOF> {
+        let r = super::centroidal_map(&(*q).into());
+        SMatrix::<f64, DOF, 6>::from(r).transpose()
+    }
+
+    /// [`centroidal_bias`](super::centroidal_bias) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn centroidal_bias(
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+    ) -> SVector<f64, 6> {
+        let r = super::centroidal_bias(&(*q).into(), &(*qd).into());
+        SVector::from(r)
+    }
+
+    /// [`centroidal_inertia`](super::centroidal_inertia) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn centroidal_inertia(q: &SVector<f64, DOF>) -> SMatrix<f64, 6, 6> {
+        let r = super::centroidal_inertia(&(*q).into());
+        SMatrix::<f64, 6, 6>::from(r).transpose()
     }
 
     /// [`pose_tool`](super::pose_tool) with nalgebra types.

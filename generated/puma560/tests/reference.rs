@@ -274,6 +274,35 @@ fn the_centre_of_mass_and_the_energies_match_the_reference() {
     }
 }
 
+/// The centroidal momentum map, its bias and the composite inertia at the centre of mass
+/// against the reference's (each body's momentum about the centre, summed).
+#[test]
+#[rustfmt::skip]
+fn the_centroidal_momentum_matches_the_reference() {
+    for k in 0..Q.len() {
+        let a = centroidal_map(&Q[k]);
+        assert_close(
+            "centroidal_map",
+            k,
+            a.as_flattened(),
+            CENTROIDAL_MAP[k].as_flattened(),
+        );
+        assert_close(
+            "centroidal_bias",
+            k,
+            &centroidal_bias(&Q[k], &QD[k]),
+            &CENTROIDAL_BIAS[k],
+        );
+        let i = centroidal_inertia(&Q[k]);
+        assert_close(
+            "centroidal_inertia",
+            k,
+            i.as_flattened(),
+            CENTROIDAL_INERTIA[k].as_flattened(),
+        );
+    }
+}
+
 /// `regressor · BASE_VALUES` and `torque_with(&BASE_VALUES, ..)` are the torque (plus the
 /// motors' friction when built with `--friction`).
 #[test]
@@ -600,6 +629,37 @@ mod nalgebra_wrappers {
             let want = puma560::potential_energy(&q);
             let got = puma560::na::potential_energy(&vector(&q));
             assert_eq!(got, want, "potential_energy, state {k}");
+        }
+    }
+
+    #[test]
+    fn centroidal_map() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::centroidal_map(&q);
+            let got = puma560::na::centroidal_map(&vector(&q));
+            same_matrix("centroidal_map", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn centroidal_bias() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let want = puma560::centroidal_bias(&q, &qd);
+            let got = puma560::na::centroidal_bias(&vector(&q), &vector(&qd));
+            same_vector("centroidal_bias", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn centroidal_inertia() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::centroidal_inertia(&q);
+            let got = puma560::na::centroidal_inertia(&vector(&q));
+            same_matrix("centroidal_inertia", k, &got, &want);
         }
     }
 
