@@ -207,8 +207,8 @@ pub(crate) fn centroidal(
     // [m 1, 0; 0, I_G] with I_G = I_O − m (|c|² 1 − c cᵀ).
     let mut inertia = vec![vec![ar.zero(); 6]; 6];
     let m = ar.constant(total);
-    for d in 0..3 {
-        inertia[d][d] = m;
+    for (d, row) in inertia.iter_mut().take(3).enumerate() {
+        row[d] = m;
     }
     let cc = vector::dot(ar, com, com);
     for a in 0..3 {
