@@ -9,13 +9,9 @@ mod common;
 
 use common::close;
 use nalgebra::DVector;
-use symdyn_compiler::{NumericEngine, Robot, SymbolicEngine};
+use symdyn_compiler::{NumericEngine, SymbolicEngine};
 
-fn every_robot() -> Vec<(String, Robot)> {
-    let mut all = common::robots();
-    all.extend(common::floating());
-    all
-}
+use common::every_robot;
 
 #[test]
 fn the_centroidal_momentum_is_the_bodies_summed() {

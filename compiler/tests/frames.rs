@@ -8,13 +8,9 @@ mod common;
 
 use common::close;
 use nalgebra::{Matrix3, Vector3};
-use symdyn_compiler::{FrameSelection, NumericEngine, Reference, Robot, SymbolicEngine};
+use symdyn_compiler::{FrameSelection, NumericEngine, Reference, SymbolicEngine};
 
-fn every_robot() -> Vec<(String, Robot)> {
-    let mut all = common::robots();
-    all.extend(common::floating());
-    all
-}
+use common::every_robot;
 
 #[test]
 fn every_frame_is_the_numeric_engines_in_every_reference() {

@@ -9,12 +9,7 @@ mod common;
 use common::close;
 use symdyn_compiler::{NumericEngine, SymbolicEngine};
 
-/// Every robot of `robots/`, the trees, and the floating bases.
-fn every_robot() -> Vec<(String, symdyn_compiler::Robot)> {
-    let mut all = common::robots();
-    all.extend(common::floating());
-    all
-}
+use common::every_robot;
 
 #[test]
 fn the_mass_family_is_the_numeric_engines_on_every_robot() {

@@ -103,11 +103,21 @@ impl World {
         if robot.floating.is_none() {
             return chain;
         }
-        // The base's velocity in its axes: v = R v_b + (R ω_b) × (x − p_base).
+        let mut out = self.base_columns(ar, x);
+        for (o, c) in out.iter_mut().zip(chain) {
+            o.extend(c);
+        }
+        out
+    }
+
+    /// 6 × 6: a floating base's columns of [`World::point_jacobian`] at the point `x` — its
+    /// velocity in its own axes moves `x` by `v = R v_b + (R ω_b) × (x − p_base)` and turns
+    /// the body at `R ω_b`.
+    pub(crate) fn base_columns(&self, ar: &mut Arena, x: V3) -> Vec<Vec<ExprId>> {
         let (r, p) = self.base;
         let np = p.map(|c| ar.neg(c));
         let d = vector::add(ar, x, np);
-        let mut out = vec![vec![ar.zero(); 6 + chain[0].len()]; 6];
+        let mut out = vec![vec![ar.zero(); 6]; 6];
         for c in 0..3 {
             let axis = [r[0][c], r[1][c], r[2][c]];
             let turn = vector::cross(ar, axis, d);
@@ -116,9 +126,6 @@ impl World {
                 out[row][3 + c] = turn[row];
                 out[3 + row][3 + c] = axis[row];
             }
-        }
-        for (o, c) in out.iter_mut().zip(chain) {
-            o[6..].copy_from_slice(&c);
         }
         out
     }

@@ -108,19 +108,11 @@ pub(crate) fn mass_distribution(
     let rows = super::mimic::Selection::new(robot).jacobian(ar, rows);
     let nv = robot.nv();
     let com_jacobian: Vec<Vec<ExprId>> = if robot.floating.is_some() {
-        // v = R v_b + (R ω_b) × (com − p_b) for the whole body: columns R e_k, R e_k × d.
-        let (r, p) = base;
-        let np = p.map(|x| ar.neg(x));
-        let d = vector::add(ar, com, np);
-        let mut out = vec![vec![ar.zero(); nv]; 3];
-        for k in 0..3 {
-            let axis = [r[0][k], r[1][k], r[2][k]];
-            let turn = vector::cross(ar, axis, d);
-            for row in 0..3 {
-                out[row][k] = axis[row];
-                out[row][3 + k] = turn[row];
-                out[row][6..].copy_from_slice(&rows[row]);
-            }
+        // The whole robot moves with the base: its linear columns at the centre.
+        let mut out = world.base_columns(ar, com);
+        out.truncate(3);
+        for (o, r) in out.iter_mut().zip(rows) {
+            o.extend(r);
         }
         out
     } else {

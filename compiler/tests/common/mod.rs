@@ -69,6 +69,13 @@ pub fn robots() -> Vec<(String, Robot)> {
     all
 }
 
+/// Every robot of `robots/`, the trees, and the floating bases.
+pub fn every_robot() -> Vec<(String, Robot)> {
+    let mut all = robots();
+    all.extend(floating());
+    all
+}
+
 /// Kinematic trees made from committed chains by hanging some of their joints from other
 /// parents (each joint keeps its origin, now relative to the new parent's body): revolute
 /// and prismatic joints, standard and modified DH, URDF, and mimic joints whose leaders sit
