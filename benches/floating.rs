@@ -30,6 +30,17 @@ fn bench(c: &mut Criterion) {
     let qdd: [f64; 18] = std::array::from_fn(|i| 0.7 * ((3 * i) as f64).sin());
 
     let mut g = c.benchmark_group("hyq_floating");
+    let lwa = symdyn_runtime::ReferenceFrame::LocalWorldAligned;
+    g.bench_function("jacobian_rh_foot/generated", |b| {
+        b.iter(|| Hyq::jacobian_rh_foot(black_box(&q), lwa))
+    });
+    g.bench_function("jdot_qd_rh_foot/generated", |b| {
+        b.iter(|| Hyq::jdot_qd_rh_foot(black_box(&q), black_box(&qd), lwa))
+    });
+    g.bench_function("centroidal_map/generated", |b| b.iter(|| Hyq::centroidal_map(black_box(&q))));
+    g.bench_function("centroidal_bias/generated", |b| {
+        b.iter(|| Hyq::centroidal_bias(black_box(&q), black_box(&qd)))
+    });
     g.bench_function("torque/generated", |b| {
         b.iter(|| Hyq::torque(black_box(&q), black_box(&qd), black_box(&qdd)))
     });

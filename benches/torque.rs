@@ -71,6 +71,27 @@ fn bench(c: &mut Criterion) {
     g.bench_function("coriolis_matrix/generated", |b| {
         b.iter(|| puma560::coriolis_matrix(black_box(&q), black_box(&qd)))
     });
+    // The tool frame (issue 24) in the world-aligned reference, and the centroidal family.
+    let lwa = puma560::ReferenceFrame::LocalWorldAligned;
+    g.bench_function("pose_tool/generated", |b| b.iter(|| puma560::pose_tool(black_box(&q))));
+    g.bench_function("jacobian_tool/generated", |b| {
+        b.iter(|| puma560::jacobian_tool(black_box(&q), lwa))
+    });
+    g.bench_function("jdot_qd_tool/generated", |b| {
+        b.iter(|| puma560::jdot_qd_tool(black_box(&q), black_box(&qd), lwa))
+    });
+    g.bench_function("classical_acceleration_tool/generated", |b| {
+        b.iter(|| puma560::classical_acceleration_tool(black_box(&q), black_box(&qd), &qdd, lwa))
+    });
+    g.bench_function("operational_inertia_tool/generated", |b| {
+        b.iter(|| puma560::operational_inertia_tool(black_box(&q), lwa))
+    });
+    g.bench_function("centroidal_map/generated", |b| {
+        b.iter(|| puma560::centroidal_map(black_box(&q)))
+    });
+    g.bench_function("centroidal_bias/generated", |b| {
+        b.iter(|| puma560::centroidal_bias(black_box(&q), black_box(&qd)))
+    });
     // L states: the Puma's state shifted per lane (structure of arrays).
     fn lanes<const L: usize>(x: &[f64; 6]) -> [[f64; L]; 6] {
         core::array::from_fn(|j| core::array::from_fn(|k| x[j] + 0.01 * k as f64))
