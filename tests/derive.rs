@@ -20,6 +20,12 @@ struct Puma;
 #[dynamics(model = "robots/puma560_mdh.yaml")]
 struct PumaMdh;
 
+/// A kinematics-only model (the Puma's URDF without `<inertial>`): no forward family, no
+/// `Derivatives` impl; the `Dynamics` impl's forward dynamics is the trait's own (NaN).
+#[derive(Debug, Clone, Copy, Dynamics)]
+#[dynamics(model = "compiler/tests/models/puma560_kinematic.urdf")]
+struct PumaKinematic;
+
 /// Named frames chosen in the attribute (the elbow's DH frame and the tool), and HyQ's feet
 /// (its tips, the default) on a floating base.
 #[derive(Debug, Clone, Copy, Dynamics)]
@@ -446,5 +452,28 @@ fn the_derived_frames_are_the_numeric_engines() {
                 close(&what("jdot_qd"), &jdot, want.jdot_qd.as_slice(), 1e-12);
             }
         }
+    }
+}
+
+/// The kinematics-only derive: the full model's kinematics, zero torques, NaN forward
+/// dynamics from the trait's default (its `M` is singular).
+#[test]
+fn a_kinematics_only_model_derives_its_kinematics() {
+    use symdyn_runtime::{Dynamics, Kinematics};
+    let mut rng = ChaCha8Rng::seed_from_u64(16);
+    for _ in 0..1000 {
+        let q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-PI..PI));
+        let qd: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.0..3.0));
+        let j = Kinematics::jacobian0(&PumaKinematic, &q);
+        close("jacobian0", j.as_flattened(), PumaUrdf::jacobian0(&q).as_flattened(), 1e-12);
+        close(
+            "fkine",
+            PumaKinematic::fkine(&q).as_flattened(),
+            PumaUrdf::fkine(&q).as_flattened(),
+            1e-12,
+        );
+        assert_eq!(Dynamics::torque(&PumaKinematic, &q, &qd, &qd), [0.0; 6]);
+        let qdd = Dynamics::forward_dynamics(&PumaKinematic, &q, &qd, &[1.0; 6]);
+        assert!(qdd.iter().all(|x| x.is_nan()), "{qdd:?}");
     }
 }

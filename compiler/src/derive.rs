@@ -153,9 +153,13 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         joint_names.insert(0, "root_joint".into());
     }
     let names = joint_names.len();
+    // A kinematics-only model's table has no `forward_dynamics` or `inverse_inertia`: the
+    // trait's own (NaN for its singular `M`) stand in, and there is no `Derivatives` impl.
+    let invertible = compiled.has_inverse_inertia();
     let methods = |names: &[(&str, Returns)]| -> syn::Result<TokenStream> {
         names
             .iter()
+            .filter(|(name, _)| invertible || !crate::emit::NEEDS_INVERSE.contains(name))
             .map(|&(name, result)| {
                 let f = table
                     .iter()
@@ -178,6 +182,15 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     let (dynamics, kinematics, derivatives) = (dynamics?, kinematics?, derivatives?);
     // The trait parameters: `<N>` on a fixed base, `<N, NQ>` on a floating one.
     let shape = if floating { quote!(#n, #nq) } else { quote!(#n) };
+    let derivatives = if invertible {
+        quote! {
+            impl #impl_generics ::symdyn_runtime::Derivatives<#shape> for #ident #ty_generics #where_clause {
+                #derivatives
+            }
+        }
+    } else {
+        quote!()
+    };
     let parameters = if floating { quote!(#n, #params, #nq) } else { quote!(#n, #params) };
     let parameterised = match regressor {
         Some(_) => {
@@ -218,9 +231,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         impl #impl_generics ::symdyn_runtime::Kinematics<#shape> for #ident #ty_generics #where_clause {
             #kinematics
         }
-        impl #impl_generics ::symdyn_runtime::Derivatives<#shape> for #ident #ty_generics #where_clause {
-            #derivatives
-        }
+        #derivatives
         #parameterised
         // Rebuild when the model file changes.
         const _: &[u8] = include_bytes!(#absolute);

@@ -1654,8 +1654,9 @@ fn urdf_elements_the_dynamics_do_not_read_never_stop_a_file() {
 }
 
 #[test]
-fn urdf_a_joint_that_carries_nothing_is_an_error_naming_it() {
-    // l2 has no <inertial>: massless; j2 would have a zero row in the inertia matrix.
+fn urdf_a_joint_that_carries_nothing_loads_kinematics_only_with_a_warning_naming_it() {
+    // l2 has no <inertial>: massless; j2 has a zero row in the inertia matrix, so the model
+    // loads as kinematics only, with one warning placed at j2.
     let text = urdf(&[
         ulink("base"),
         ulink("l1"),
@@ -1663,10 +1664,16 @@ fn urdf_a_joint_that_carries_nothing_is_an_error_naming_it() {
         ujoint("j1", "revolute", "base", "l1", ""),
         ujoint("j2", "revolute", "l1", "l2", ""),
     ]);
-    let e = urdf_fails(&text, &ChainSelection::default());
+    let path = std::env::temp_dir().join(format!("symdyn-massless-{}.urdf", std::process::id()));
+    std::fs::write(&path, &text).unwrap();
+    let (r, warnings) =
+        symdyn_compiler::load_with_warnings(&path, &ChainSelection::default()).expect("loads");
+    std::fs::remove_file(&path).ok();
+    assert_eq!(r.massless_joints(), [1]);
+    let [e] = warnings.as_slice() else { panic!("one warning: {warnings:?}") };
     assert_eq!(e.path, r#"robot/joint[@name="j2"]"#, "{e}");
     assert!(e.span.is_some(), "{e}");
-    words(&e, &["singular"], &["no mass"]);
+    words(e, &["singular"], &["no mass", "\"j2\"", "kinematics-only"]);
     // A DH table may be kinematics only (every mass defaults to 0): it loads.
     let dh = "name: r\nconvention: standard\nlinks:\n  - {joint: revolute, a: 1, mass: 1}\n  - {joint: revolute, a: 1}\n";
     parses(dh);
@@ -1772,7 +1779,7 @@ fn urdf_limits_urdf_ignores_are_not_read() {
 #[test]
 fn urdf_a_leader_moving_only_a_follower_on_another_branch_is_not_unmoved() {
     // j1's own link is massless, but j2 (on another branch) follows it carrying mass: j1's
-    // row of M is m² M_22, not zero, so the model loads; without the follower it is refused.
+    // row of M is m² M_22, not zero; without the follower the model is kinematics only.
     let massless = r#"<link name="a"/>"#.to_string();
     let parts = |mimic: &str| {
         urdf(&[
@@ -1794,6 +1801,6 @@ fn urdf_a_leader_moving_only_a_follower_on_another_branch_is_not_unmoved() {
     assert_eq!(r.dof(), 1);
     let m = symdyn_compiler::NumericEngine::new(&r).inertia(&[0.3]).unwrap();
     assert!(m[(0, 0)] > 0.0, "{m}");
-    let e = urdf_fails(&parts(""), &ChainSelection::default());
-    assert!(e.path.contains("j1"), "{e}");
+    let r = load_urdf_str(&parts(""), "r.urdf", &ChainSelection::default()).unwrap();
+    assert_eq!(r.massless_joints(), [0], "without the follower j1 moves nothing");
 }

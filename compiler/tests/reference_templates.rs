@@ -14,6 +14,7 @@ mod data;
 use data::*;
 
 include!("../templates/reference/core.rs");
+include!("../templates/reference/forward.rs");
 include!("../templates/reference/identification.rs");
 include!("../templates/reference/culled.rs");
 include!("../templates/reference/split.rs");

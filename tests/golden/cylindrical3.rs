@@ -72,9 +72,11 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
 }
 
 /// `1 / d` for a positive pivot `d`, NaN otherwise: the one division, in the `LDLᵀ` of
-/// forward dynamics and `M⁻¹` (a matrix that is not positive definite gives NaN).
+/// forward dynamics and `M⁻¹` (a matrix that is not positive definite gives NaN); a
+/// kinematics-only model's crate has neither.
 #[inline(always)]
 #[rustfmt::skip]
+#[allow(dead_code)]
 fn recip(d: f64) -> f64 {
     if d > 0.0 { 1.0 / d } else { f64::NAN }
 }
@@ -2566,6 +2568,7 @@ fn task_inertia<const K: usize>(
 /// `a + b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
+#[allow(dead_code)]
 fn lane_add<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
     let mut out = a;
     for (x, y) in out.iter_mut().zip(b) {
@@ -2577,6 +2580,7 @@ fn lane_add<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
 /// `a * b` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
+#[allow(dead_code)]
 fn lane_mul<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
     let mut out = a;
     for (x, y) in out.iter_mut().zip(b) {
@@ -2588,6 +2592,7 @@ fn lane_mul<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
 /// `-a` lane by lane.
 #[inline(always)]
 #[rustfmt::skip]
+#[allow(dead_code)]
 fn lane_neg<const L: usize>(a: [f64; L]) -> [f64; L] {
     let mut out = a;
     for x in out.iter_mut() {
@@ -2599,6 +2604,7 @@ fn lane_neg<const L: usize>(a: [f64; L]) -> [f64; L] {
 /// `a * b + c` lane by lane, fused as the scalar functions fuse it.
 #[inline(always)]
 #[rustfmt::skip]
+#[allow(dead_code)]
 fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
     let mut out = c;
     for ((x, y), z) in out.iter_mut().zip(a).zip(b) {
@@ -2610,6 +2616,7 @@ fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
 /// `(sin, cos)` of each lane: the crate's kernel, elementwise, over the lanes.
 #[inline(always)]
 #[rustfmt::skip]
+#[allow(dead_code)]
 fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
     trig::sin_cos_array(a)
 }

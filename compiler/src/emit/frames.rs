@@ -71,7 +71,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
     for f in &d.frames {
         items.extend(frame(c, f, &ids[f.frame], style));
     }
-    if d.dof() >= 3 {
+    if d.dof() >= 3 && c.has_inverse_inertia() {
         items.push(task_inertia(style));
     }
     items
@@ -212,6 +212,8 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
     };
     let (minv, task) = (call("inverse_inertia"), call("task_inertia"));
     let jac = call(&format!("jacobian_{id}"));
+    // A kinematics-only model has no `M⁻¹`: no task inertia.
+    let tasks = if c.has_inverse_inertia() { 2 } else { 0 };
     for (function, k, doc) in [
         (
             format!("operational_inertia_{id}"),
@@ -227,7 +229,10 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
                 "`operational_inertia_{id}` of the 3-D linear task (the Jacobian's first three rows):\n`Λ` 3 × 3 and `J̄` `DOF` × 3; {singular}"
             ),
         ),
-    ] {
+    ]
+    .into_iter()
+    .take(tasks)
+    {
         // A task of more rows than velocity coordinates is always singular: not emitted.
         if nv < k {
             continue;

@@ -48,6 +48,7 @@ fn helpers(style: Style) -> TokenStream {
         /// `a + b` lane by lane.
         #[inline(always)]
         #[rustfmt::skip]
+        #[allow(dead_code)]
         fn lane_add<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
             let mut out = a;
             for (x, y) in out.iter_mut().zip(b) {
@@ -59,6 +60,7 @@ fn helpers(style: Style) -> TokenStream {
         /// `a * b` lane by lane.
         #[inline(always)]
         #[rustfmt::skip]
+        #[allow(dead_code)]
         fn lane_mul<const L: usize>(a: [f64; L], b: [f64; L]) -> [f64; L] {
             let mut out = a;
             for (x, y) in out.iter_mut().zip(b) {
@@ -70,6 +72,7 @@ fn helpers(style: Style) -> TokenStream {
         /// `-a` lane by lane.
         #[inline(always)]
         #[rustfmt::skip]
+        #[allow(dead_code)]
         fn lane_neg<const L: usize>(a: [f64; L]) -> [f64; L] {
             let mut out = a;
             for x in out.iter_mut() {
@@ -81,6 +84,7 @@ fn helpers(style: Style) -> TokenStream {
         /// `a * b + c` lane by lane, fused as the scalar functions fuse it.
         #[inline(always)]
         #[rustfmt::skip]
+        #[allow(dead_code)]
         fn lane_fma<const L: usize>(a: [f64; L], b: [f64; L], c: [f64; L]) -> [f64; L] {
             let mut out = c;
             for ((x, y), z) in out.iter_mut().zip(a).zip(b) {
@@ -92,6 +96,7 @@ fn helpers(style: Style) -> TokenStream {
         /// `(sin, cos)` of each lane: the crate's kernel, elementwise, over the lanes.
         #[inline(always)]
         #[rustfmt::skip]
+        #[allow(dead_code)]
         fn lane_sin_cos<const L: usize>(a: [f64; L]) -> ([f64; L], [f64; L]) {
             #sin_cos(a)
         }

@@ -316,9 +316,11 @@ fn helpers(floating: bool) -> TokenStream {
         }
 
         /// `1 / d` for a positive pivot `d`, NaN otherwise: the one division, in the `LDLᵀ` of
-        /// forward dynamics and `M⁻¹` (a matrix that is not positive definite gives NaN).
+        /// forward dynamics and `M⁻¹` (a matrix that is not positive definite gives NaN); a
+        /// kinematics-only model's crate has neither.
         #[inline(always)]
         #[rustfmt::skip]
+        #[allow(dead_code)]
         fn recip(d: f64) -> f64 {
             if d > 0.0 { 1.0 / d } else { f64::NAN }
         }
@@ -381,7 +383,11 @@ fn lib_rs(robot: &Robot, opts: &PackageOptions, header: &str, items: &[Item]) ->
     let _ = writeln!(doc);
     let _ = writeln!(doc, "Package `{}`; regenerate with `{}`.", opts.name, opts.command);
     let _ = writeln!(doc, "\n```");
-    doc.push_str(&super::readme::example(&opts.name, robot.floating.is_some()));
+    doc.push_str(&super::readme::example(
+        &opts.name,
+        robot.floating.is_some(),
+        robot.massless_joints().is_empty(),
+    ));
     let _ = writeln!(doc, "```");
     let doc = super::item::inner_doc_attrs(&doc);
     let items = super::item::render(items, Style::Crate);

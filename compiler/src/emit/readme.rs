@@ -14,7 +14,7 @@ use super::package::PackageOptions;
 /// Rust lines calling `torque`, `forward_dynamics`, `torque_derivatives` and
 /// `torque_lanes` of the crate `krate`, checking what each promises (on a floating base
 /// from a configuration `integrate` gives).
-pub(crate) fn example(krate: &str, floating: bool) -> String {
+pub(crate) fn example(krate: &str, floating: bool, invertible: bool) -> String {
     let (uses, q, configuration) = if floating {
         (
             "DOF, NQ, forward_dynamics, integrate, neutral, torque, torque_derivatives, torque_lanes",
@@ -28,16 +28,21 @@ pub(crate) fn example(krate: &str, floating: bool) -> String {
             "let many = torque_lanes::<4>(&lanes(q), &lanes(qd), &lanes(qdd));",
         )
     };
+    // A kinematics-only model has no forward dynamics to show.
+    let (uses, forward) = if invertible {
+        (
+            uses.to_string(),
+            "// Forward dynamics inverts it.\nlet back = forward_dynamics(&q, &qd, &tau);\nlet scale = qdd.iter().fold(1.0_f64, |m, x| m.max(x.abs()));\nassert!(back.iter().zip(&qdd).all(|(a, b)| (a - b).abs() <= 1e-6 * scale));\n",
+        )
+    } else {
+        (uses.replace("forward_dynamics, ", ""), "")
+    };
     format!(
         "use {krate}::{{{uses}}};
 
 {q}
 let tau = torque(&q, &qd, &qdd); // M(q) qdd + C(q, qd) qd + G(q)
-// Forward dynamics inverts it.
-let back = forward_dynamics(&q, &qd, &tau);
-let scale = qdd.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
-assert!(back.iter().zip(&qdd).all(|(a, b)| (a - b).abs() <= 1e-6 * scale));
-// ∂τ/∂q and ∂τ/∂qd, row = torque, column = variable.
+{forward}// ∂τ/∂q and ∂τ/∂qd, row = torque, column = variable.
 let (dq, dqd) = torque_derivatives(&q, &qd, &qdd);
 assert_eq!((dq.len(), dqd[0].len()), (DOF, DOF));
 // Four states at once: lane 0 is the state above, bit for bit.
@@ -83,7 +88,21 @@ pub(crate) fn readme(
          bits with or without the default feature `std`. Units are SI; joint coordinates in\n\
          radians (revolute) or metres (prismatic); matrices are row-major arrays.\n"
     );
-    let _ = writeln!(s, "```rust\n{}```\n", example(&opts.name, robot.floating.is_some()));
+    let invertible = compiled.has_inverse_inertia();
+    let _ =
+        writeln!(s, "```rust\n{}```\n", example(&opts.name, robot.floating.is_some(), invertible));
+    if !invertible {
+        let names: Vec<String> = robot
+            .massless_joints()
+            .iter()
+            .map(|&k| format!("`{}`", robot.joints[k].name))
+            .collect();
+        let _ = writeln!(
+            s,
+            "A kinematics-only model: nothing with mass or inertia lies beyond {}, so `M` is\nsingular. Every kinematic function is here, and the torques (zero where nothing has\nmass); `forward_dynamics`, `inverse_inertia`, `forward_derivatives`, `floating_torque` and\nthe frames' operational inertia, which need `M⁻¹`, are left out.\n",
+            names.join(", ")
+        );
+    }
     for (family, title) in Family::ALL {
         let members: Vec<_> = entries.iter().filter(|e| e.3 == family).collect();
         if members.is_empty() {

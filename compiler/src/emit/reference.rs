@@ -24,6 +24,7 @@ const SEED: u64 = 0x5eed;
 /// The templates, in the order they are written; the optional ones only for a crate with
 /// the functions they test.
 const CORE: &str = include_str!("../../templates/reference/core.rs");
+const FORWARD: &str = include_str!("../../templates/reference/forward.rs");
 const IDENTIFICATION: &str = include_str!("../../templates/reference/identification.rs");
 const FLOATING: &str = include_str!("../../templates/reference/floating.rs");
 const CULLED: &str = include_str!("../../templates/reference/culled.rs");
@@ -46,6 +47,9 @@ pub(crate) fn files(
     let robot = &compiled.robot;
     let krate = super::item::ident(&opts.name);
     let mut templates = vec![CORE];
+    if compiled.has_inverse_inertia() {
+        templates.push(FORWARD);
+    }
     if compiled.regressor.is_some() {
         templates.push(IDENTIFICATION);
     }
@@ -82,7 +86,15 @@ pub(crate) fn files(
         }
     };
     let frames: Vec<usize> = compiled.dynamics.frames.iter().map(|f| f.frame).collect();
-    let data = data(robot, opts, header, culled, compiled.regressor.is_some(), &frames);
+    let data = data(
+        robot,
+        opts,
+        header,
+        culled,
+        compiled.regressor.is_some(),
+        &frames,
+        compiled.has_inverse_inertia(),
+    );
     let format = |t| Ok::<_, String>(super::format_file(&super::item::file(t)?));
     Ok((format(reference)?, format(data)?))
 }
@@ -113,9 +125,10 @@ fn frame_tests(compiled: &Compiled) -> TokenStream {
                 " `pose_{name}`, and in each reference the frame's Jacobian, velocity, accelerations,\n `J̇ qd` and task-space inertia, against the reference engine's (spatial motion vectors,\n `Λ` by Cholesky factorisations)."
             );
             let n = compiled.dof();
+            let invertible = compiled.has_inverse_inertia();
             let tasks: Vec<TokenStream> = [("operational_inertia", "TASK", 6usize), ("linear_operational_inertia", "LINEAR_TASK", 3)]
                 .into_iter()
-                .filter(|&(_, _, k)| n >= k)
+                .filter(|&(_, _, k)| n >= k && invertible)
                 .map(|(function, data, _)| {
                     let what = format!("{function}_{name}");
                     let (function, data) = (id(what.clone()), id(format!("{data}_{up}")));
@@ -195,6 +208,7 @@ fn data(
     culled: Option<&Culled>,
     identification: bool,
     frames: &[usize],
+    invertible: bool,
 ) -> TokenStream {
     let n = robot.nv();
     let engine = NumericEngine::new(robot);
@@ -322,7 +336,7 @@ fn data(
             if ok { v } else { vec![f64::NAN; v.len()] }
         };
         for (label, six, dim) in [("TASK", true, 6usize), ("LINEAR_TASK", false, 3)] {
-            if n < dim {
+            if n < dim || !invertible {
                 continue;
             }
             let lit = proc_macro2::Literal::usize_unsuffixed((dim + n) * dim);
@@ -435,7 +449,7 @@ mod tests {
                 && family != crate::emit::Family::Frames
             {
                 assert!(
-                    calls(CORE, name) || calls(IDENTIFICATION, name),
+                    calls(CORE, name) || calls(FORWARD, name) || calls(IDENTIFICATION, name),
                     "no template calls {name}"
                 );
             }

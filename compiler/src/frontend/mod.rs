@@ -48,7 +48,8 @@ pub fn load_with_warnings(
     let is_urdf = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
         || text.trim_start().starts_with('<');
     if is_urdf {
-        return urdf::load(&text, path, selection).map(|r| (r, Vec::new()));
+        let mut warnings = Vec::new();
+        return urdf::load(&text, path, selection, &mut warnings).map(|r| (r, warnings));
     }
     if selection.base.is_some() || !selection.tips.is_empty() {
         return Err(ModelError::new(
@@ -82,7 +83,7 @@ pub fn load_urdf_str(
     file: impl AsRef<Path>,
     selection: &ChainSelection,
 ) -> Result<Robot, ModelError> {
-    urdf::load(text, file.as_ref(), selection)
+    urdf::load(text, file.as_ref(), selection, &mut Vec::new())
 }
 
 /// The principal moments `(a, b, c)` with `a + b < c` beyond rounding, if any: no rigid
@@ -95,36 +96,6 @@ fn triangle_violation(moments: &nalgebra::Vector3<f64>) -> Option<(f64, f64, f64
     // products of 1e-20 whose eigenvalues are ±1e-20.
     let tolerance = 1e-6 * (a.abs() + b.abs() + c.abs()) + 1e-15;
     (a + b < c - tolerance).then_some((a, b, c))
-}
-
-/// The first independent joint whose subtree (itself and every joint it supports) carries
-/// no mass, no rotational inertia and no motor armature: its row of the inertia matrix is
-/// zero.
-fn unmoved_joint(robot: &Robot) -> Option<usize> {
-    let carries = |j: &crate::model::Joint| {
-        j.body.mass > 0.0
-            || j.body.inertia.iter().any(|v| *v != 0.0)
-            || j.motor.as_ref().is_some_and(|m| m.jm != 0.0 && m.gear != 0.0)
-    };
-    // Whether anything in each joint's subtree carries: children come after their parents,
-    // so one backward pass folds every subtree into its root.
-    let mut loaded: Vec<bool> = robot.joints.iter().map(carries).collect();
-    let fold = |loaded: &mut Vec<bool>| {
-        for i in (0..robot.joints.len()).rev() {
-            if let Some(p) = robot.joints[i].parent {
-                loaded[p] |= loaded[i];
-            }
-        }
-    };
-    fold(&mut loaded);
-    // A leader moves its followers' loads too, wherever they hang (then up its own parents).
-    for (i, j) in robot.joints.iter().enumerate() {
-        if let Some(m) = j.mimic {
-            loaded[m.leader] |= loaded[i];
-        }
-    }
-    fold(&mut loaded);
-    (0..robot.joints.len()).find(|&i| robot.joints[i].mimic.is_none() && !loaded[i])
 }
 
 /// A number for a message: four significant digits.

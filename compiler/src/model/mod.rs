@@ -211,6 +211,38 @@ impl Robot {
         false
     }
 
+    /// The independent joints whose subtree (itself and every joint it supports, its
+    /// followers included) carries no mass, no rotational inertia and no motor armature:
+    /// their rows of the inertia matrix are zero, so `M` is singular. Empty for a model with
+    /// dynamics; a kinematics-only model (a URDF without `<inertial>`) lists them.
+    pub fn massless_joints(&self) -> Vec<usize> {
+        let robot = self;
+        let carries = |j: &Joint| {
+            j.body.mass > 0.0
+                || j.body.inertia.iter().any(|v| *v != 0.0)
+                || j.motor.as_ref().is_some_and(|m| m.jm != 0.0 && m.gear != 0.0)
+        };
+        // Whether anything in each joint's subtree carries: children come after their parents,
+        // so one backward pass folds every subtree into its root.
+        let mut loaded: Vec<bool> = robot.joints.iter().map(carries).collect();
+        let fold = |loaded: &mut Vec<bool>| {
+            for i in (0..robot.joints.len()).rev() {
+                if let Some(p) = robot.joints[i].parent {
+                    loaded[p] |= loaded[i];
+                }
+            }
+        };
+        fold(&mut loaded);
+        // A leader moves its followers' loads too, wherever they hang (then up its own parents).
+        for (i, j) in robot.joints.iter().enumerate() {
+            if let Some(m) = j.mimic {
+                loaded[m.leader] |= loaded[i];
+            }
+        }
+        fold(&mut loaded);
+        (0..robot.joints.len()).filter(|&i| robot.joints[i].mimic.is_none() && !loaded[i]).collect()
+    }
+
     /// The joints whose parent is none of the joints: the tree's leaves, in index order.
     pub fn leaves(&self) -> Vec<usize> {
         let mut has_child = vec![false; self.joints.len()];

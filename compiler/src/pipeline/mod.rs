@@ -145,6 +145,13 @@ impl Compiled {
         self.dynamics.dof()
     }
 
+    /// Whether `M` can be inverted: no independent joint moves nothing
+    /// ([`Robot::massless_joints`]). A kinematics-only model's crate leaves out what needs
+    /// `M⁻¹` (its DAGs here are NaN).
+    pub fn has_inverse_inertia(&self) -> bool {
+        self.robot.massless_joints().is_empty()
+    }
+
     /// The roots of one emitted function by name, one of [`FAMILY`]
     /// (matrices row-major; `inertia` and `inverse_inertia` whole); empty for another name.
     pub fn roots(&self, function: &str) -> Vec<ExprId> {

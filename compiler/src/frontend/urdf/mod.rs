@@ -93,6 +93,7 @@ pub(crate) fn load(
     text: &str,
     file: &Path,
     sel: &super::ChainSelection,
+    warnings: &mut Vec<ModelError>,
 ) -> Result<Robot, ModelError> {
     let doc = xml::read(text, file)?;
     let err =
@@ -152,14 +153,23 @@ pub(crate) fn load(
         coupling: None,
         cull: None,
     };
-    if let Some(i) = super::unmoved_joint(&robot) {
+    // A kinematics-only model (no `<inertial>` beyond some joints) loads: its kinematics
+    // are whole, its torques well defined; what needs `M⁻¹` is left out where it is emitted.
+    let massless = robot.massless_joints();
+    if let Some(&i) = massless.first() {
+        let names: Vec<String> =
+            massless.iter().map(|&k| format!("{:?}", robot.joints[k].name)).collect();
         let uj = doc.joints.iter().find(|j| j.name == robot.joints[i].name).map(|j| &j.at);
         let e = err(
             format!("robot/joint[@name={:?}]", robot.joints[i].name),
             "a moving joint that carries mass or inertia (else the inertia matrix is singular)",
-            "no mass and no inertia anywhere beyond it".into(),
+            format!(
+                "no mass and no inertia anywhere beyond joint{} {}: a kinematics-only model (forward dynamics, inverse_inertia, forward_derivatives and the operational inertia are left out)",
+                if names.len() > 1 { "s" } else { "" },
+                names.join(", ")
+            ),
         );
-        return Err(match uj {
+        warnings.push(match uj {
             Some(at) => e.at(at.span),
             None => e,
         });
