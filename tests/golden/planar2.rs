@@ -360,7 +360,7 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
 /// The composite rigid-body inertia at the centre of mass in world axes, 6 × 6,
 /// `[m 1, 0; 0, I_G]` (Pinocchio's `data.Ig` after `ccrba`).
 ///
-/// Cost: 43 multiplications, 35 additions, 4 sin/cos.
+/// Cost: 39 multiplications, 31 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
@@ -375,17 +375,14 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
     let x6 = fma(0.3333333333333333, c1, 0.3333333333333333 * x4);
     let x7 = fma(0.3333333333333333, s1, 0.3333333333333333 * x5);
     let x8 = 0.16666666666666666 * s1;
-    let x9 = 0.16666666666666666 * c1;
-    let x10 = 2.0 * fma(x2, x2, x3 * x3);
-    let x11 = 0.08333333333333333 * x1;
-    let x12 = 0.08333333333333333 * x0;
-    let x13 = x4 * x4;
-    let x14 = x5 * x5;
-    let x15 = x13 + x14;
-    let x16 = x4 * x5;
-    let x17 = 3.0 * x6;
-    let x18 = 3.0 * fma(x6, x6, x7 * x7);
-    let x19 = 3.0 * x7;
+    let x9 = 2.0 * fma(x2, x2, x3 * x3);
+    let x10 = 0.08333333333333333 * x1;
+    let x11 = x4 * x4;
+    let x12 = x5 * x5;
+    let x13 = x11 + x12;
+    let x14 = 3.0 * fma(x6, x6, x7 * x7);
+    let x15 = 3.0 * x7;
+    let x16 = fma(x6, x15, -(fma(c1, x8, c1 * x3) + fma(x0, x10, x4 * x5)));
     [
         [3.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         [0.0, 3.0, 0.0, 0.0, 0.0, 0.0],
@@ -394,18 +391,18 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
             0.0,
             0.0,
             0.0,
-            fma(s1, x8, fma(-c1, x2, x10)) + fma(x1, x11, x15 - x13)
-                - fma(-x6, x17, x18),
-            fma(x6, x19, -(fma(c1, x8, c1 * x3) + fma(x0, x11, x16))),
+            fma(s1, x8, fma(-c1, x2, x9)) + fma(x1, x10, x13 - x11)
+                - fma(-x6, 3.0 * x6, x14),
+            x16,
             0.0,
         ],
         [
             0.0,
             0.0,
             0.0,
-            fma(x7, x17, -(fma(s1, x9, s1 * x2) + fma(x1, x12, x16))),
-            fma(c1, x9, fma(-s1, x3, x10)) + fma(x0, x12, x15 - x14)
-                - fma(-x7, x19, x18),
+            x16,
+            fma(c1, 0.16666666666666666 * c1, fma(-s1, x3, x9))
+                + fma(x0, 0.08333333333333333 * x0, x13 - x12) - fma(-x7, x15, x14),
             0.0,
         ],
         [
@@ -414,7 +411,7 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
             0.0,
             0.0,
             0.0,
-            0.16666666666666666 + x10 + (0.08333333333333333 + x15) - x18,
+            0.16666666666666666 + x9 + (0.08333333333333333 + x13) - x14,
         ],
     ]
 }
@@ -932,13 +929,13 @@ pub fn torque_lanes<const L: usize>(
     let t47 = lane_mul([0.5; L], t34);
     let t52 = lane_mul([0.5; L], t41);
     let t53 = lane_fma([0.3333333333333333; L], t34, t52);
-    let t377 = lane_mul([1.6666666666666665; L], qdd1);
-    let t378 = lane_fma([19.62; L], c1, t377);
-    let t381 = lane_mul(c2, t47);
-    let t382 = lane_fma(lane_neg(s2), t45, t381);
-    let t383 = lane_add(t53, t382);
-    let t384 = lane_add(t378, t383);
-    [t384, t53]
+    let t362 = lane_mul([1.6666666666666665; L], qdd1);
+    let t363 = lane_fma([19.62; L], c1, t362);
+    let t366 = lane_mul(c2, t47);
+    let t367 = lane_fma(lane_neg(s2), t45, t366);
+    let t368 = lane_add(t53, t367);
+    let t369 = lane_add(t363, t368);
+    [t369, t53]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -954,8 +951,8 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t70 = lane_mul(c2, t19);
     let t71 = lane_fma(lane_neg(s2), t18, t70);
     let t72 = lane_mul([0.5; L], t71);
-    let t385 = lane_fma([19.62; L], c1, t72);
-    [t385, t72]
+    let t370 = lane_fma([19.62; L], c1, t72);
+    [t370, t72]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame

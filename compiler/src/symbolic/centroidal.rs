@@ -54,11 +54,13 @@ fn add(ar: &mut Arena, a: Spatial, b: Spatial) -> Spatial {
 fn rotated(ar: &mut Arena, r: &M3, inertia: &nalgebra::Matrix3<f64>) -> M3 {
     let constant = vector::cmat(ar, inertia);
     let ri = vector::mat_mat(ar, r, &constant);
+    // Symmetric: the upper triangle, mirrored (one node for `[a][b]` and `[b][a]`).
     let mut out = [[ar.zero(); 3]; 3];
-    for (a, row) in out.iter_mut().enumerate() {
-        for (b, x) in row.iter_mut().enumerate() {
-            let col = [r[b][0], r[b][1], r[b][2]];
-            *x = vector::dot(ar, ri[a], col);
+    for a in 0..3 {
+        for b in a..3 {
+            let x = vector::dot(ar, ri[a], r[b]);
+            out[a][b] = x;
+            out[b][a] = x;
         }
     }
     out
@@ -76,8 +78,8 @@ fn body(ar: &mut Arena, b: &Inertial, r: &M3, p: V3) -> (V3, M3, Spatial) {
     // m (|c|² 1 − c cᵀ) = [h]× [c]×ᵀ, entry by entry.
     let cc = vector::dot(ar, c, c);
     let mut i = ic;
-    for (a, row) in i.iter_mut().enumerate() {
-        for (k, x) in row.iter_mut().enumerate() {
+    for a in 0..3 {
+        for k in a..3 {
             let outer = ar.mul(h[a], c[k]);
             let shift = if a == k {
                 let mcc = ar.mul(m, cc);
@@ -85,7 +87,9 @@ fn body(ar: &mut Arena, b: &Inertial, r: &M3, p: V3) -> (V3, M3, Spatial) {
             } else {
                 ar.neg(outer)
             };
-            *x = ar.add(*x, shift);
+            let x = ar.add(ic[a][k], shift);
+            i[a][k] = x;
+            i[k][a] = x;
         }
     }
     (c, ic, Spatial { m: b.mass, h, i })
@@ -212,7 +216,7 @@ pub(crate) fn centroidal(
     }
     let cc = vector::dot(ar, com, com);
     for a in 0..3 {
-        for b in 0..3 {
+        for b in a..3 {
             let mc = ar.mul(m, com[b]);
             let outer = ar.mul(mc, com[a]);
             let shift = if a == b {
@@ -221,7 +225,9 @@ pub(crate) fn centroidal(
             } else {
                 ar.neg(outer)
             };
-            inertia[3 + a][3 + b] = ar.sub(all.i[a][b], shift);
+            let x = ar.sub(all.i[a][b], shift);
+            inertia[3 + a][3 + b] = x;
+            inertia[3 + b][3 + a] = x;
         }
     }
     Centroidal { map, bias, inertia }

@@ -1441,7 +1441,7 @@ pub fn potential_energy(q: &[f64; DOF]) -> f64 {
 /// `A_G qd` is the robot's linear momentum, then its angular momentum about the centre of
 /// mass, in world axes (the motors' rotors are not bodies here).
 ///
-/// Cost: 500 multiplications, 372 additions, 12 sin/cos.
+/// Cost: 444 multiplications, 319 additions, 12 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
@@ -1544,202 +1544,169 @@ pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let x51 = 0.539 * s1;
     let x52 = 0.13 * x2;
     let x53 = 0.524 * x3;
-    let x54 = 0.539 * c1;
-    let x55 = 0.13 * s2;
-    let x56 = 0.524 * c2;
-    let x57 = 17.4 * x34;
-    let x58 = 17.4 * x35;
-    let x59 = 17.4 * x36;
-    let x60 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
-    let x61 = 0.066 * x7;
-    let x62 = 0.0125 * x8;
-    let x63 = 0.086 * s1;
-    let x64 = 0.066 * x9;
-    let x65 = 0.0125 * x10;
-    let x66 = 0.086 * c1;
-    let x67 = 0.066 * x11;
-    let x68 = 0.0125 * x12;
-    let x69 = 4.8 * x37;
-    let x70 = 4.8 * x38;
-    let x71 = 4.8 * x39;
-    let x72 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
-    let x73 = 0.0018 * x16;
-    let x74 = 0.0018 * x17;
-    let x75 = 0.0013 * x8;
-    let x76 = 0.0018 * x18;
-    let x77 = 0.0018 * x19;
-    let x78 = 0.0013 * x10;
-    let x79 = 0.0018 * x20;
-    let x80 = 0.0018 * x21;
-    let x81 = 0.0013 * x12;
-    let x82 = 0.82 * x40;
-    let x83 = 0.82 * x41;
-    let x84 = 0.82 * x42;
-    let x85 = 0.82 * fma(x42, x42, fma(x40, x40, x41 * x41));
-    let x86 = 0.0003 * x22;
-    let x87 = 0.0003 * x23;
-    let x88 = 0.0004 * x17;
-    let x89 = 0.0003 * x24;
-    let x90 = 0.0003 * x25;
-    let x91 = 0.0004 * x19;
-    let x92 = 0.0003 * x26;
-    let x93 = 0.0003 * x27;
-    let x94 = 0.0004 * x21;
-    let x95 = 0.34 * x13;
-    let x96 = 0.34 * x14;
-    let x97 = 0.34 * x15;
-    let x98 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
-    let x99 = 0.00015 * x28;
-    let x100 = 0.00015 * x29;
-    let x101 = 4e-5 * x23;
-    let x102 = 0.00015 * x30;
-    let x103 = 0.00015 * x31;
-    let x104 = 4e-5 * x25;
-    let x105 = 0.00015 * x32;
-    let x106 = 0.00015 * x33;
-    let x107 = 4e-5 * x27;
-    let x108 = 0.09 * x43;
-    let x109 = 0.09 * x44;
-    let x110 = 0.09 * x45;
-    let x111 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
-    let x112 = fma(x23, x101, fma(x28, x99, x29 * x100)) + fma(-x43, x108, x111);
-    let x113 = fma(-x44, x108, fma(x25, x101, fma(x30, x99, -(x31 * x100))));
-    let x114 = fma(-x45, x108, fma(-x27, x101, fma(x32, x99, x33 * x100)));
-    let x115 = fma(-x43, x109, fma(x23, x104, fma(x28, x102, -(x29 * x103))));
-    let x116 = fma(x25, x104, fma(x30, x102, x31 * x103)) + fma(-x44, x109, x111);
-    let x117 = fma(-x45, x109, fma(-x27, x104, fma(x32, x102, -(x33 * x103))));
-    let x118 = fma(-x43, x110, fma(-x23, x107, fma(x28, x105, x29 * x106)));
-    let x119 = fma(-x44, x110, fma(-x25, x107, fma(x30, x105, -(x31 * x106))));
-    let x120 = fma(x27, x107, fma(x32, x105, x33 * x106)) + fma(-x45, x110, x111);
-    let x121 = fma(x17, x88, fma(x22, x86, x23 * x87)) + fma(-x13, x95, x98) + x112;
-    let x122 = fma(-x14, x95, fma(-x19, x88, fma(x24, x86, x25 * x87))) + x113;
-    let x123 = fma(-x15, x95, fma(x21, x88, fma(x26, x86, -(x27 * x87)))) + x114;
-    let x124 = fma(-x13, x96, fma(-x17, x91, fma(x22, x89, x23 * x90))) + x115;
-    let x125 = fma(x19, x91, fma(x24, x89, x25 * x90)) + fma(-x14, x96, x98) + x116;
-    let x126 = fma(-x15, x96, fma(-x21, x91, fma(x26, x89, -(x27 * x90)))) + x117;
-    let x127 = fma(-x13, x97, fma(x17, x94, fma(x22, x92, -(x23 * x93)))) + x118;
-    let x128 = fma(-x14, x97, fma(-x19, x94, fma(x24, x92, -(x25 * x93)))) + x119;
-    let x129 = fma(x21, x94, fma(x26, x92, x27 * x93)) + fma(-x15, x97, x98) + x120;
-    let x130 = x95 + x108;
-    let x131 = x96 + x109;
-    let x132 = x97 + x110;
-    let x133 = fma(x8, x75, fma(x16, x73, x17 * x74)) + fma(-x40, x82, x85) + x121;
-    let x134 = fma(-x41, x82, fma(x10, x75, fma(x18, x73, -(x19 * x74)))) + x122;
-    let x135 = fma(-x42, x82, fma(-x12, x75, fma(x20, x73, x21 * x74))) + x123;
-    let x136 = fma(-x40, x83, fma(x8, x78, fma(x16, x76, -(x17 * x77)))) + x124;
-    let x137 = fma(x10, x78, fma(x18, x76, x19 * x77)) + fma(-x41, x83, x85) + x125;
-    let x138 = fma(-x42, x83, fma(-x12, x78, fma(x20, x76, -(x21 * x77)))) + x126;
-    let x139 = fma(-x40, x84, fma(-x8, x81, fma(x16, x79, x17 * x80))) + x127;
-    let x140 = fma(-x41, x84, fma(-x10, x81, fma(x18, x79, -(x19 * x80)))) + x128;
-    let x141 = fma(x12, x81, fma(x20, x79, x21 * x80)) + fma(-x42, x84, x85) + x129;
-    let x142 = x82 + x130;
-    let x143 = x83 + x131;
-    let x144 = x84 + x132;
-    let x145 = fma(s1, x63, fma(x7, x61, x8 * x62)) + fma(-x37, x69, x72) + x133;
-    let x146 = fma(-x38, x69, fma(-c1, x63, fma(x9, x61, x10 * x62))) + x134;
-    let x147 = fma(-x37, x70, fma(-s1, x66, fma(x7, x64, x8 * x65))) + x136;
-    let x148 = fma(c1, x66, fma(x9, x64, x10 * x65)) + fma(-x38, x70, x72) + x137;
-    let x149 = fma(-x37, x71, fma(x7, x67, -(x8 * x68))) + x139;
-    let x150 = fma(-x38, x71, fma(x9, x67, -(x10 * x68))) + x140;
-    let x151 = x69 + x142;
-    let x152 = x70 + x143;
-    let x153 = x71 + x144;
-    let x154 = x57 + x151;
-    let x155 = x58 + x152;
-    let x156 = x59 + x153;
-    let x157 = c1 * x156;
-    let x158 = s1 * x156;
-    let x159 = fma(s1, x155, c1 * x154);
-    let x160 = c1 * x6;
-    let x161 = s1 * x6;
-    let x162 = fma(c1, x4, s1 * x5);
-    let x163 = fma(6.05, x160, -(c1 * x153));
-    let x164 = fma(6.05, x161, -(s1 * x153));
-    let x165 = fma(-6.05, x162, fma(s1, x152, c1 * x151));
-    let x166 = fma(x12, x14, x10 * x15);
-    let x167 = fma(x8, x15, x12 * x13);
-    let x168 = fma(-x10, x13, x8 * x14);
-    let x169 = fma(1.25, x166, -fma(x10, x144, x12 * x143));
-    let x170 = fma(-1.25, x167, fma(x12, x142, x8 * x144));
-    let x171 = fma(1.25, x168, fma(-x8, x143, x10 * x142));
-    let x172 = fma(x14, x21, x15 * x19);
-    let x173 = fma(x15, x17, -(x13 * x21));
-    let x174 = fma(x13, x19, x14 * x17);
-    let x175 = fma(0.43000000000000005, x172, -fma(x19, x132, x21 * x131));
-    let x176 = fma(0.43000000000000005, x173, fma(x21, x130, -(x17 * x132)));
-    let x177 = fma(-0.43000000000000005, x174, fma(x17, x131, x19 * x130));
-    let x178 = fma(x14, x27, x15 * x25);
-    let x179 = fma(x15, x23, x13 * x27);
-    let x180 = fma(-x13, x25, x14 * x23);
-    let x181 = fma(0.09, x178, -fma(x25, x110, x27 * x109));
-    let x182 = fma(-0.09, x179, fma(x27, x108, x23 * x110));
-    let x183 = fma(0.09, x180, fma(-x23, x109, x25 * x108));
+    let x54 = 17.4 * x34;
+    let x55 = 17.4 * x35;
+    let x56 = 17.4 * x36;
+    let x57 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
+    let x58 = 0.066 * x7;
+    let x59 = 0.0125 * x8;
+    let x60 = 0.086 * s1;
+    let x61 = 0.066 * x9;
+    let x62 = 0.0125 * x10;
+    let x63 = 4.8 * x37;
+    let x64 = 4.8 * x38;
+    let x65 = 4.8 * x39;
+    let x66 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
+    let x67 = 0.0018 * x16;
+    let x68 = 0.0018 * x17;
+    let x69 = 0.0013 * x8;
+    let x70 = 0.0018 * x18;
+    let x71 = 0.0018 * x19;
+    let x72 = 0.0013 * x10;
+    let x73 = 0.82 * x40;
+    let x74 = 0.82 * x41;
+    let x75 = 0.82 * x42;
+    let x76 = 0.82 * fma(x42, x42, fma(x40, x40, x41 * x41));
+    let x77 = 0.0003 * x22;
+    let x78 = 0.0003 * x23;
+    let x79 = 0.0004 * x17;
+    let x80 = 0.0003 * x24;
+    let x81 = 0.0003 * x25;
+    let x82 = 0.0004 * x19;
+    let x83 = 0.34 * x13;
+    let x84 = 0.34 * x14;
+    let x85 = 0.34 * x15;
+    let x86 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
+    let x87 = 0.00015 * x28;
+    let x88 = 0.00015 * x29;
+    let x89 = 4e-5 * x23;
+    let x90 = 0.00015 * x30;
+    let x91 = 0.00015 * x31;
+    let x92 = 4e-5 * x25;
+    let x93 = 0.09 * x43;
+    let x94 = 0.09 * x44;
+    let x95 = 0.09 * x45;
+    let x96 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
+    let x97 = fma(x23, x89, fma(x28, x87, x29 * x88)) + fma(-x43, x93, x96);
+    let x98 = fma(-x44, x93, fma(x25, x89, fma(x30, x87, -(x31 * x88))));
+    let x99 = fma(-x45, x93, fma(-x27, x89, fma(x32, x87, x33 * x88)));
+    let x100 = fma(x25, x92, fma(x30, x90, x31 * x91)) + fma(-x44, x94, x96);
+    let x101 = fma(-x45, x94, fma(-x27, x92, fma(x32, x90, -(x33 * x91))));
+    let x102 = fma(x27, 4e-5 * x27, fma(x32, 0.00015 * x32, x33 * (0.00015 * x33)))
+        + fma(-x45, x95, x96);
+    let x103 = fma(x17, x79, fma(x22, x77, x23 * x78)) + fma(-x13, x83, x86) + x97;
+    let x104 = fma(-x14, x83, fma(-x19, x79, fma(x24, x77, x25 * x78))) + x98;
+    let x105 = fma(-x15, x83, fma(x21, x79, fma(x26, x77, -(x27 * x78)))) + x99;
+    let x106 = fma(x19, x82, fma(x24, x80, x25 * x81)) + fma(-x14, x84, x86) + x100;
+    let x107 = fma(-x15, x84, fma(-x21, x82, fma(x26, x80, -(x27 * x81)))) + x101;
+    let x108 = fma(x21, 0.0004 * x21, fma(x26, 0.0003 * x26, x27 * (0.0003 * x27)))
+        + fma(-x15, x85, x86) + x102;
+    let x109 = x83 + x93;
+    let x110 = x84 + x94;
+    let x111 = x85 + x95;
+    let x112 = fma(x8, x69, fma(x16, x67, x17 * x68)) + fma(-x40, x73, x76) + x103;
+    let x113 = fma(-x41, x73, fma(x10, x69, fma(x18, x67, -(x19 * x68)))) + x104;
+    let x114 = fma(-x42, x73, fma(-x12, x69, fma(x20, x67, x21 * x68))) + x105;
+    let x115 = fma(x10, x72, fma(x18, x70, x19 * x71)) + fma(-x41, x74, x76) + x106;
+    let x116 = fma(-x42, x74, fma(-x12, x72, fma(x20, x70, -(x21 * x71)))) + x107;
+    let x117 = fma(x12, 0.0013 * x12, fma(x20, 0.0018 * x20, x21 * (0.0018 * x21)))
+        + fma(-x42, x75, x76) + x108;
+    let x118 = x73 + x109;
+    let x119 = x74 + x110;
+    let x120 = x75 + x111;
+    let x121 = fma(s1, x60, fma(x7, x58, x8 * x59)) + fma(-x37, x63, x66) + x112;
+    let x122 = fma(-x38, x63, fma(-c1, x60, fma(x9, x58, x10 * x59))) + x113;
+    let x123 = fma(-x39, x63, fma(x11, x58, -(x12 * x59))) + x114;
+    let x124 = fma(c1, 0.086 * c1, fma(x9, x61, x10 * x62)) + fma(-x38, x64, x66) + x115;
+    let x125 = fma(-x39, x64, fma(x11, x61, -(x12 * x62))) + x116;
+    let x126 = x63 + x118;
+    let x127 = x64 + x119;
+    let x128 = x65 + x120;
+    let x129 = fma(-x35, x54, fma(-c1, x51, fma(x2, x49, x3 * x50))) + x122;
+    let x130 = fma(-x36, x54, fma(s2, x49, -(c2 * x50))) + x123;
+    let x131 = fma(-x36, x55, fma(s2, x52, -(c2 * x53))) + x125;
+    let x132 = x54 + x126;
+    let x133 = x55 + x127;
+    let x134 = x56 + x128;
+    let x135 = c1 * x134;
+    let x136 = s1 * x134;
+    let x137 = fma(s1, x133, c1 * x132);
+    let x138 = c1 * x6;
+    let x139 = s1 * x6;
+    let x140 = fma(c1, x4, s1 * x5);
+    let x141 = fma(6.05, x138, -(c1 * x128));
+    let x142 = fma(6.05, x139, -(s1 * x128));
+    let x143 = fma(-6.05, x140, fma(s1, x127, c1 * x126));
+    let x144 = fma(x12, x14, x10 * x15);
+    let x145 = fma(x8, x15, x12 * x13);
+    let x146 = fma(-x10, x13, x8 * x14);
+    let x147 = fma(1.25, x144, -fma(x10, x120, x12 * x119));
+    let x148 = fma(-1.25, x145, fma(x12, x118, x8 * x120));
+    let x149 = fma(1.25, x146, fma(-x8, x119, x10 * x118));
+    let x150 = fma(x14, x21, x15 * x19);
+    let x151 = fma(x15, x17, -(x13 * x21));
+    let x152 = fma(x13, x19, x14 * x17);
+    let x153 = fma(0.43000000000000005, x150, -fma(x19, x111, x21 * x110));
+    let x154 = fma(0.43000000000000005, x151, fma(x21, x109, -(x17 * x111)));
+    let x155 = fma(-0.43000000000000005, x152, fma(x17, x110, x19 * x109));
+    let x156 = fma(x14, x27, x15 * x25);
+    let x157 = fma(x15, x23, x13 * x27);
+    let x158 = fma(-x13, x25, x14 * x23);
+    let x159 = fma(0.09, x156, -fma(x25, x95, x27 * x94));
+    let x160 = fma(-0.09, x157, fma(x27, x93, x23 * x95));
+    let x161 = fma(0.09, x158, fma(-x23, x94, x25 * x93));
     [
-        [-x155, -x157, x163, x169, x175, x181],
-        [x154, -x158, x164, x170, x176, x182],
-        [0.0, x159, x165, x171, x177, x183],
+        [-x133, -x135, x141, x147, x153, x159],
+        [x132, -x136, x142, x148, x154, x160],
+        [0.0, x137, x143, x149, x155, x161],
         [
-            fma(
-                x48,
-                x154,
-                fma(-x36, x57, fma(s2, x49, -(c2 * x50)))
-                    + (fma(-x39, x69, fma(x11, x61, -(x12 * x62))) + x135),
-            ),
+            fma(x48, x132, x130),
             fma(
                 s1,
-                fma(s1, x51, fma(x0, x49, x1 * x50)) + fma(-x34, x57, x60) + x145,
-                -(c1 * (fma(-x35, x57, fma(-c1, x51, fma(x2, x49, x3 * x50))) + x146)),
-            ) - fma(x47, x159, x48 * x158),
-            fma(s1, x145, -(c1 * x146)) - fma(x152, x162, x153 * x161)
-                - fma(x47, x165, -(x48 * x164)),
-            fma(x12, x135, -fma(x8, x133, x10 * x134)) + fma(x143, x168, x144 * x167)
-                - fma(x47, x171, -(x48 * x170)),
-            fma(x21, x123, fma(x17, x121, -(x19 * x122))) - fma(x131, x174, x132 * x173)
-                - fma(x47, x177, -(x48 * x176)),
-            fma(x27, x114, -fma(x23, x112, x25 * x113)) + fma(x109, x180, x110 * x179)
-                - fma(x47, x183, -(x48 * x182)),
+                fma(s1, x51, fma(x0, x49, x1 * x50)) + fma(-x34, x54, x57) + x121,
+                -(c1 * x129),
+            ) - fma(x47, x137, x48 * x136),
+            fma(s1, x121, -(c1 * x122)) - fma(x127, x140, x128 * x139)
+                - fma(x47, x143, -(x48 * x142)),
+            fma(x12, x114, -fma(x8, x112, x10 * x113)) + fma(x119, x146, x120 * x145)
+                - fma(x47, x149, -(x48 * x148)),
+            fma(x21, x105, fma(x17, x103, -(x19 * x104))) - fma(x110, x152, x111 * x151)
+                - fma(x47, x155, -(x48 * x154)),
+            fma(x27, x99, -fma(x23, x97, x25 * x98)) + fma(x94, x158, x95 * x157)
+                - fma(x47, x161, -(x48 * x160)),
         ],
         [
-            fma(
-                x48,
-                x155,
-                fma(-x36, x58, fma(s2, x52, -(c2 * x53)))
-                    + (fma(-x39, x70, fma(x11, x64, -(x12 * x65))) + x138),
-            ),
+            fma(x48, x133, x131),
             fma(
                 s1,
-                fma(-x34, x58, fma(-s1, x54, fma(x0, x52, x1 * x53))) + x147,
+                x129,
                 -(c1
-                    * (fma(c1, x54, fma(x2, x52, x3 * x53)) + fma(-x35, x58, x60)
-                        + x148)),
-            ) + fma(x48, x157, x46 * x159),
-            fma(s1, x147, -(c1 * x148)) + fma(x153, x160, x151 * x162)
-                - fma(x48, x163, -(x46 * x165)),
-            fma(x12, x138, -fma(x8, x136, x10 * x137)) + fma(x144, x166, -(x142 * x168))
-                - fma(x48, x169, -(x46 * x171)),
-            fma(x21, x126, fma(x17, x124, -(x19 * x125))) + fma(x132, x172, x130 * x174)
-                - fma(x48, x175, -(x46 * x177)),
-            fma(x27, x117, -fma(x23, x115, x25 * x116)) + fma(x110, x178, -(x108 * x180))
-                - fma(x48, x181, -(x46 * x183)),
+                    * (fma(c1, 0.539 * c1, fma(x2, x52, x3 * x53)) + fma(-x35, x55, x57)
+                        + x124)),
+            ) + fma(x48, x135, x46 * x137),
+            fma(s1, x122, -(c1 * x124)) + fma(x128, x138, x126 * x140)
+                - fma(x48, x141, -(x46 * x143)),
+            fma(x12, x116, -fma(x8, x113, x10 * x115)) + fma(x120, x144, -(x118 * x146))
+                - fma(x48, x147, -(x46 * x149)),
+            fma(x21, x107, fma(x17, x104, -(x19 * x106))) + fma(x111, x150, x109 * x152)
+                - fma(x48, x153, -(x46 * x155)),
+            fma(x27, x101, -fma(x23, x98, x25 * x100)) + fma(x95, x156, -(x93 * x158))
+                - fma(x48, x159, -(x46 * x161)),
         ],
         [
             0.35
-                + (fma(s2, x55, c2 * x56) + fma(-x36, x59, x60)
-                    + (fma(x11, x67, x12 * x68) + fma(-x39, x71, x72) + x141))
-                - fma(x46, x154, x47 * x155),
-            fma(
-                s1,
-                fma(-x34, x59, fma(x0, x55, -(x1 * x56))) + x149,
-                -(c1 * (fma(-x35, x59, fma(x2, x55, -(x3 * x56))) + x150)),
-            ) - fma(-x46, x158, x47 * x157),
-            fma(s1, x149, -(c1 * x150)) + fma(x151, x161, -(x152 * x160))
-                - fma(x46, x164, -(x47 * x163)),
-            fma(x12, x141, -fma(x8, x139, x10 * x140)) - fma(x142, x167, x143 * x166)
-                - fma(x46, x170, -(x47 * x169)),
-            fma(x21, x129, fma(x17, x127, -(x19 * x128)))
-                + fma(x130, x173, -(x131 * x172)) - fma(x46, x176, -(x47 * x175)),
-            fma(x27, x120, -fma(x23, x118, x25 * x119)) - fma(x108, x179, x109 * x178)
-                - fma(x46, x182, -(x47 * x181)),
+                + (fma(s2, 0.13 * s2, c2 * (0.524 * c2)) + fma(-x36, x56, x57)
+                    + (fma(x11, 0.066 * x11, x12 * (0.0125 * x12)) + fma(-x39, x65, x66)
+                        + x117)) - fma(x46, x132, x47 * x133),
+            fma(s1, x130, -(c1 * x131)) - fma(-x46, x136, x47 * x135),
+            fma(s1, x123, -(c1 * x125)) + fma(x126, x139, -(x127 * x138))
+                - fma(x46, x142, -(x47 * x141)),
+            fma(x12, x117, -fma(x8, x114, x10 * x116)) - fma(x118, x145, x119 * x144)
+                - fma(x46, x148, -(x47 * x147)),
+            fma(x21, x108, fma(x17, x105, -(x19 * x107)))
+                + fma(x109, x151, -(x110 * x150)) - fma(x46, x154, -(x47 * x153)),
+            fma(x27, x102, -fma(x23, x99, x25 * x101)) - fma(x93, x157, x94 * x156)
+                - fma(x46, x160, -(x47 * x159)),
         ],
     ]
 }
@@ -1747,7 +1714,7 @@ pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 /// `Ȧ_G qd`, the rate of the centroidal momentum at `qdd = 0` (Pinocchio's
 /// `computeCentroidalMapTimeVariation` times `v`): `ḣ_G = A_G qdd + centroidal_bias`.
 ///
-/// Cost: 572 multiplications, 409 additions, 12 sin/cos.
+/// Cost: 531 multiplications, 383 additions, 12 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
@@ -1860,252 +1827,228 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
     let x60 = 0.539 * s1;
     let x61 = 0.13 * x2;
     let x62 = 0.524 * x3;
-    let x63 = 0.539 * c1;
-    let x64 = 0.13 * s2;
-    let x65 = 0.524 * c2;
-    let x66 = fma(s1, x60, fma(x0, x58, x1 * x59));
-    let x67 = fma(-c1, x60, fma(x2, x58, x3 * x59));
-    let x68 = fma(-s1, x63, fma(x0, x61, x1 * x62));
-    let x69 = fma(c1, x63, fma(x2, x61, x3 * x62));
-    let x70 = fma(x0, x64, -(x1 * x65));
-    let x71 = fma(x2, x64, -(x3 * x65));
-    let x72 = 0.066 * x7;
-    let x73 = 0.0125 * x8;
-    let x74 = 0.086 * s1;
-    let x75 = 0.066 * x9;
-    let x76 = 0.0125 * x10;
-    let x77 = 0.086 * c1;
-    let x78 = 0.066 * x11;
-    let x79 = 0.0125 * x12;
-    let x80 = fma(s1, x74, fma(x7, x72, x8 * x73));
-    let x81 = fma(-c1, x74, fma(x9, x72, x10 * x73));
-    let x82 = fma(x11, x72, -(x12 * x73));
-    let x83 = fma(-s1, x77, fma(x7, x75, x8 * x76));
-    let x84 = fma(c1, x77, fma(x9, x75, x10 * x76));
-    let x85 = fma(x11, x75, -(x12 * x76));
-    let x86 = fma(x7, x78, -(x8 * x79));
-    let x87 = fma(x9, x78, -(x10 * x79));
-    let x88 = fma(x11, x78, x12 * x79);
-    let x89 = 0.0018 * x16;
-    let x90 = 0.0018 * x17;
-    let x91 = 0.0013 * x8;
-    let x92 = 0.0018 * x18;
-    let x93 = 0.0018 * x19;
-    let x94 = 0.0013 * x10;
-    let x95 = 0.0018 * x20;
-    let x96 = 0.0018 * x21;
-    let x97 = 0.0013 * x12;
-    let x98 = fma(x8, x91, fma(x16, x89, x17 * x90));
-    let x99 = fma(x10, x91, fma(x18, x89, -(x19 * x90)));
-    let x100 = fma(-x12, x91, fma(x20, x89, x21 * x90));
-    let x101 = fma(x8, x94, fma(x16, x92, -(x17 * x93)));
-    let x102 = fma(x10, x94, fma(x18, x92, x19 * x93));
-    let x103 = fma(-x12, x94, fma(x20, x92, -(x21 * x93)));
-    let x104 = fma(-x8, x97, fma(x16, x95, x17 * x96));
-    let x105 = fma(-x10, x97, fma(x18, x95, -(x19 * x96)));
-    let x106 = fma(x12, x97, fma(x20, x95, x21 * x96));
-    let x107 = 0.0003 * x22;
-    let x108 = 0.0003 * x23;
-    let x109 = 0.0004 * x17;
-    let x110 = 0.0003 * x24;
-    let x111 = 0.0003 * x25;
-    let x112 = 0.0004 * x19;
-    let x113 = 0.0003 * x26;
-    let x114 = 0.0003 * x27;
-    let x115 = 0.0004 * x21;
-    let x116 = fma(x17, x109, fma(x22, x107, x23 * x108));
-    let x117 = fma(-x19, x109, fma(x24, x107, x25 * x108));
-    let x118 = fma(x21, x109, fma(x26, x107, -(x27 * x108)));
-    let x119 = fma(-x17, x112, fma(x22, x110, x23 * x111));
-    let x120 = fma(x19, x112, fma(x24, x110, x25 * x111));
-    let x121 = fma(-x21, x112, fma(x26, x110, -(x27 * x111)));
-    let x122 = fma(x17, x115, fma(x22, x113, -(x23 * x114)));
-    let x123 = fma(-x19, x115, fma(x24, x113, -(x25 * x114)));
-    let x124 = fma(x21, x115, fma(x26, x113, x27 * x114));
-    let x125 = 0.00015 * x28;
-    let x126 = 0.00015 * x29;
-    let x127 = 4e-5 * x23;
-    let x128 = 0.00015 * x30;
-    let x129 = 0.00015 * x31;
-    let x130 = 4e-5 * x25;
-    let x131 = 0.00015 * x32;
-    let x132 = 0.00015 * x33;
-    let x133 = 4e-5 * x27;
-    let x134 = fma(x23, x127, fma(x28, x125, x29 * x126));
-    let x135 = fma(x25, x127, fma(x30, x125, -(x31 * x126)));
-    let x136 = fma(-x27, x127, fma(x32, x125, x33 * x126));
-    let x137 = fma(x23, x130, fma(x28, x128, -(x29 * x129)));
-    let x138 = fma(x25, x130, fma(x30, x128, x31 * x129));
-    let x139 = fma(-x27, x130, fma(x32, x128, -(x33 * x129)));
-    let x140 = fma(-x23, x133, fma(x28, x131, x29 * x132));
-    let x141 = fma(-x25, x133, fma(x30, x131, -(x31 * x132)));
-    let x142 = fma(x27, x133, fma(x32, x131, x33 * x132));
-    let x143 = s1 * qd2;
-    let x144 = c1 * qd2;
-    let x145 = qd1 * x144;
-    let x146 = qd1 * x143;
-    let x147 = fma(x45, x144, qd1 * x44);
-    let x148 = fma(qd1, x43, -(x45 * x143));
-    let x149 = fma(x44, x143, x43 * x144);
-    let x150 = 17.4 * fma(x45, x146, -fma(x144, x149, qd1 * x148));
-    let x151 = 17.4 * fma(x45, x145, fma(qd1, x147, x143 * x149));
-    let x152 = 17.4 * (fma(x44, x145, -(x43 * x146)) + fma(x143, x148, -(x144 * x147)));
-    let x153 = fma(qd1, fma(s2, x58, -(c2 * x59)), fma(x66, x143, -(x67 * x144)));
-    let x154 = fma(qd1, fma(s2, x61, -(c2 * x62)), fma(x68, x143, -(x69 * x144)));
-    let x155 = fma(qd1, fma(s2, x64, c2 * x65), fma(x70, x143, -(x71 * x144)));
-    let x156 = fma(x6, x144, qd1 * x5);
-    let x157 = fma(qd1, x4, -(x6 * x143));
-    let x158 = fma(x5, x143, x4 * x144);
-    let x159 = fma(x6, x146, -fma(x144, x158, qd1 * x157));
-    let x160 = -fma(x6, x145, fma(qd1, x156, x143 * x158));
-    let x161 = fma(x5, x145, -(x4 * x146)) + fma(x143, x157, -(x144 * x156));
-    let x162 = s1 * qd3;
-    let x163 = c1 * qd3;
-    let x164 = fma(-x143, x163, x144 * x162);
-    let x165 = fma(qd1, x163, x145);
-    let x166 = fma(qd1, x162, x146);
-    let x167 = x143 + x162;
-    let x168 = x144 + x163;
-    let x169 = x37 + x46;
-    let x170 = x38 + x47;
-    let x171 = x39 + x48;
-    let x172 = fma(x168, x171, qd1 * x170);
-    let x173 = fma(qd1, x169, -(x167 * x171));
-    let x174 = fma(x167, x170, x168 * x169);
-    let x175 = 4.8
-        * (x159 + fma(x166, x171, -(x164 * x170)) - fma(x168, x174, qd1 * x173));
-    let x176 = 4.8
-        * (x160 + fma(x164, x169, -(x165 * x171)) - fma(qd1, x172, x167 * x174));
-    let x177 = 4.8
-        * (fma(x167, x173, -(x168 * x172)) + (x161 + fma(x165, x170, -(x166 * x169))));
-    let x178 = fma(qd1, x82, fma(x80, x167, -(x81 * x168)));
-    let x179 = fma(qd1, x85, fma(x83, x167, -(x84 * x168)));
-    let x180 = fma(qd1, x88, fma(x86, x167, -(x87 * x168)));
-    let x181 = fma(x42, x168, qd1 * x41);
-    let x182 = fma(qd1, x40, -(x42 * x167));
-    let x183 = fma(x41, x167, x40 * x168);
-    let x184 = x159 + fma(x42, x166, -(x41 * x164)) - fma(x168, x183, qd1 * x182);
-    let x185 = x160 + fma(x40, x164, -(x42 * x165)) - fma(qd1, x181, x167 * x183);
-    let x186 = fma(x167, x182, -(x168 * x181)) + (x161 + fma(x41, x165, -(x40 * x166)));
-    let x187 = qd4 * x8;
-    let x188 = qd4 * x10;
-    let x189 = qd4 * x12;
-    let x190 = x165 + fma(-x168, x189, qd1 * x188);
-    let x191 = x166 - fma(qd1, x187, x167 * x189);
-    let x192 = x164 - fma(x167, x188, x168 * x187);
-    let x193 = x167 - x187;
-    let x194 = x168 + x188;
-    let x195 = qd1 + x189;
-    let x196 = x34 + x49;
-    let x197 = x35 + x50;
-    let x198 = x36 + x51;
-    let x199 = fma(x194, x198, x195 * x197);
-    let x200 = fma(x195, x196, -(x193 * x198));
-    let x201 = fma(x193, x197, x194 * x196);
-    let x202 = 0.82
-        * (x184 + fma(x191, x198, -(x192 * x197)) - fma(x194, x201, x195 * x200));
-    let x203 = 0.82
-        * (x185 + fma(x192, x196, -(x190 * x198)) - fma(x195, x199, x193 * x201));
-    let x204 = 0.82
-        * (fma(x193, x200, -(x194 * x199)) + (x186 + fma(x190, x197, -(x191 * x196))));
-    let x205 = fma(x100, x195, fma(x98, x193, -(x99 * x194)));
-    let x206 = fma(x103, x195, fma(x101, x193, -(x102 * x194)));
-    let x207 = fma(x106, x195, fma(x104, x193, -(x105 * x194)));
-    let x208 = qd5 * x17;
-    let x209 = qd5 * x19;
-    let x210 = qd5 * x21;
-    let x211 = x190 + fma(-x194, x210, x195 * x209);
-    let x212 = x191 + fma(x195, x208, -(x193 * x210));
-    let x213 = x192 + fma(-x193, x209, x194 * x208);
-    let x214 = x193 + x208;
-    let x215 = x194 + x209;
-    let x216 = x195 + x210;
-    let x217 = 0.34 * x184;
-    let x218 = 0.34 * x185;
-    let x219 = 0.34 * x186;
-    let x220 = fma(x118, x216, fma(x116, x214, -(x117 * x215)));
-    let x221 = fma(x121, x216, fma(x119, x214, -(x120 * x215)));
-    let x222 = fma(x124, x216, fma(x122, x214, -(x123 * x215)));
-    let x223 = qd6 * x23;
-    let x224 = qd6 * x25;
-    let x225 = qd6 * x27;
-    let x226 = x211 + fma(-x215, x225, x216 * x224);
-    let x227 = x212 - fma(x216, x223, x214 * x225);
-    let x228 = x213 - fma(x214, x224, x215 * x223);
-    let x229 = x214 - x223;
-    let x230 = x215 + x224;
-    let x231 = x216 + x225;
-    let x232 = x34 + x52;
-    let x233 = x35 + x53;
-    let x234 = x36 + x54;
-    let x235 = fma(x230, x234, x231 * x233);
-    let x236 = fma(x231, x232, -(x229 * x234));
-    let x237 = fma(x229, x233, x230 * x232);
-    let x238 = 0.09
-        * (x184 + fma(x227, x234, -(x228 * x233)) - fma(x230, x237, x231 * x236));
-    let x239 = 0.09
-        * (x185 + fma(x228, x232, -(x226 * x234)) - fma(x231, x235, x229 * x237));
-    let x240 = 0.09
-        * (fma(x229, x236, -(x230 * x235)) + (x186 + fma(x226, x233, -(x227 * x232))));
-    let x241 = fma(x136, x231, fma(x134, x229, -(x135 * x230)));
-    let x242 = fma(x139, x231, fma(x137, x229, -(x138 * x230)));
-    let x243 = fma(x142, x231, fma(x140, x229, -(x141 * x230)));
-    let x244 = x150 + x175 + x202 + x217 + x238;
-    let x245 = x176 - x151 + x203 + x218 + x239;
-    let x246 = x152 + x177 + x204 + x219 + x240;
+    let x63 = fma(s1, x60, fma(x0, x58, x1 * x59));
+    let x64 = fma(-c1, x60, fma(x2, x58, x3 * x59));
+    let x65 = fma(s2, x58, -(c2 * x59));
+    let x66 = fma(c1, 0.539 * c1, fma(x2, x61, x3 * x62));
+    let x67 = fma(s2, x61, -(c2 * x62));
+    let x68 = 0.066 * x7;
+    let x69 = 0.0125 * x8;
+    let x70 = 0.086 * s1;
+    let x71 = 0.066 * x9;
+    let x72 = 0.0125 * x10;
+    let x73 = fma(s1, x70, fma(x7, x68, x8 * x69));
+    let x74 = fma(-c1, x70, fma(x9, x68, x10 * x69));
+    let x75 = fma(x11, x68, -(x12 * x69));
+    let x76 = fma(c1, 0.086 * c1, fma(x9, x71, x10 * x72));
+    let x77 = fma(x11, x71, -(x12 * x72));
+    let x78 = fma(x11, 0.066 * x11, x12 * (0.0125 * x12));
+    let x79 = 0.0018 * x16;
+    let x80 = 0.0018 * x17;
+    let x81 = 0.0013 * x8;
+    let x82 = 0.0018 * x18;
+    let x83 = 0.0018 * x19;
+    let x84 = 0.0013 * x10;
+    let x85 = fma(x8, x81, fma(x16, x79, x17 * x80));
+    let x86 = fma(x10, x81, fma(x18, x79, -(x19 * x80)));
+    let x87 = fma(-x12, x81, fma(x20, x79, x21 * x80));
+    let x88 = fma(x10, x84, fma(x18, x82, x19 * x83));
+    let x89 = fma(-x12, x84, fma(x20, x82, -(x21 * x83)));
+    let x90 = fma(x12, 0.0013 * x12, fma(x20, 0.0018 * x20, x21 * (0.0018 * x21)));
+    let x91 = 0.0003 * x22;
+    let x92 = 0.0003 * x23;
+    let x93 = 0.0004 * x17;
+    let x94 = 0.0003 * x24;
+    let x95 = 0.0003 * x25;
+    let x96 = 0.0004 * x19;
+    let x97 = fma(x17, x93, fma(x22, x91, x23 * x92));
+    let x98 = fma(-x19, x93, fma(x24, x91, x25 * x92));
+    let x99 = fma(x21, x93, fma(x26, x91, -(x27 * x92)));
+    let x100 = fma(x19, x96, fma(x24, x94, x25 * x95));
+    let x101 = fma(-x21, x96, fma(x26, x94, -(x27 * x95)));
+    let x102 = fma(x21, 0.0004 * x21, fma(x26, 0.0003 * x26, x27 * (0.0003 * x27)));
+    let x103 = 0.00015 * x28;
+    let x104 = 0.00015 * x29;
+    let x105 = 4e-5 * x23;
+    let x106 = 0.00015 * x30;
+    let x107 = 0.00015 * x31;
+    let x108 = 4e-5 * x25;
+    let x109 = fma(x23, x105, fma(x28, x103, x29 * x104));
+    let x110 = fma(x25, x105, fma(x30, x103, -(x31 * x104)));
+    let x111 = fma(-x27, x105, fma(x32, x103, x33 * x104));
+    let x112 = fma(x25, x108, fma(x30, x106, x31 * x107));
+    let x113 = fma(-x27, x108, fma(x32, x106, -(x33 * x107)));
+    let x114 = fma(x27, 4e-5 * x27, fma(x32, 0.00015 * x32, x33 * (0.00015 * x33)));
+    let x115 = s1 * qd2;
+    let x116 = c1 * qd2;
+    let x117 = qd1 * x116;
+    let x118 = qd1 * x115;
+    let x119 = fma(x45, x116, qd1 * x44);
+    let x120 = fma(qd1, x43, -(x45 * x115));
+    let x121 = fma(x44, x115, x43 * x116);
+    let x122 = 17.4 * fma(x45, x118, -fma(x116, x121, qd1 * x120));
+    let x123 = 17.4 * fma(x45, x117, fma(qd1, x119, x115 * x121));
+    let x124 = 17.4 * (fma(x44, x117, -(x43 * x118)) + fma(x115, x120, -(x116 * x119)));
+    let x125 = fma(qd1, x65, fma(x63, x115, -(x64 * x116)));
+    let x126 = fma(qd1, x67, fma(x64, x115, -(x66 * x116)));
+    let x127 = fma(
+        qd1,
+        fma(s2, 0.13 * s2, c2 * (0.524 * c2)),
+        fma(x65, x115, -(x67 * x116)),
+    );
+    let x128 = fma(x6, x116, qd1 * x5);
+    let x129 = fma(qd1, x4, -(x6 * x115));
+    let x130 = fma(x5, x115, x4 * x116);
+    let x131 = fma(x6, x118, -fma(x116, x130, qd1 * x129));
+    let x132 = -fma(x6, x117, fma(qd1, x128, x115 * x130));
+    let x133 = fma(x5, x117, -(x4 * x118)) + fma(x115, x129, -(x116 * x128));
+    let x134 = s1 * qd3;
+    let x135 = c1 * qd3;
+    let x136 = fma(-x115, x135, x116 * x134);
+    let x137 = fma(qd1, x135, x117);
+    let x138 = fma(qd1, x134, x118);
+    let x139 = x115 + x134;
+    let x140 = x116 + x135;
+    let x141 = x37 + x46;
+    let x142 = x38 + x47;
+    let x143 = x39 + x48;
+    let x144 = fma(x140, x143, qd1 * x142);
+    let x145 = fma(qd1, x141, -(x139 * x143));
+    let x146 = fma(x139, x142, x140 * x141);
+    let x147 = 4.8
+        * (x131 + fma(x138, x143, -(x136 * x142)) - fma(x140, x146, qd1 * x145));
+    let x148 = 4.8
+        * (x132 + fma(x136, x141, -(x137 * x143)) - fma(qd1, x144, x139 * x146));
+    let x149 = 4.8
+        * (fma(x139, x145, -(x140 * x144)) + (x133 + fma(x137, x142, -(x138 * x141))));
+    let x150 = fma(qd1, x75, fma(x73, x139, -(x74 * x140)));
+    let x151 = fma(qd1, x77, fma(x74, x139, -(x76 * x140)));
+    let x152 = fma(qd1, x78, fma(x75, x139, -(x77 * x140)));
+    let x153 = fma(x42, x140, qd1 * x41);
+    let x154 = fma(qd1, x40, -(x42 * x139));
+    let x155 = fma(x41, x139, x40 * x140);
+    let x156 = x131 + fma(x42, x138, -(x41 * x136)) - fma(x140, x155, qd1 * x154);
+    let x157 = x132 + fma(x40, x136, -(x42 * x137)) - fma(qd1, x153, x139 * x155);
+    let x158 = fma(x139, x154, -(x140 * x153)) + (x133 + fma(x41, x137, -(x40 * x138)));
+    let x159 = qd4 * x8;
+    let x160 = qd4 * x10;
+    let x161 = qd4 * x12;
+    let x162 = x137 + fma(-x140, x161, qd1 * x160);
+    let x163 = x138 - fma(qd1, x159, x139 * x161);
+    let x164 = x136 - fma(x139, x160, x140 * x159);
+    let x165 = x139 - x159;
+    let x166 = x140 + x160;
+    let x167 = qd1 + x161;
+    let x168 = x34 + x49;
+    let x169 = x35 + x50;
+    let x170 = x36 + x51;
+    let x171 = fma(x166, x170, x167 * x169);
+    let x172 = fma(x167, x168, -(x165 * x170));
+    let x173 = fma(x165, x169, x166 * x168);
+    let x174 = 0.82
+        * (x156 + fma(x163, x170, -(x164 * x169)) - fma(x166, x173, x167 * x172));
+    let x175 = 0.82
+        * (x157 + fma(x164, x168, -(x162 * x170)) - fma(x167, x171, x165 * x173));
+    let x176 = 0.82
+        * (fma(x165, x172, -(x166 * x171)) + (x158 + fma(x162, x169, -(x163 * x168))));
+    let x177 = fma(x87, x167, fma(x85, x165, -(x86 * x166)));
+    let x178 = fma(x89, x167, fma(x86, x165, -(x88 * x166)));
+    let x179 = fma(x90, x167, fma(x87, x165, -(x89 * x166)));
+    let x180 = qd5 * x17;
+    let x181 = qd5 * x19;
+    let x182 = qd5 * x21;
+    let x183 = x162 + fma(-x166, x182, x167 * x181);
+    let x184 = x163 + fma(x167, x180, -(x165 * x182));
+    let x185 = x164 + fma(-x165, x181, x166 * x180);
+    let x186 = x165 + x180;
+    let x187 = x166 + x181;
+    let x188 = x167 + x182;
+    let x189 = 0.34 * x156;
+    let x190 = 0.34 * x157;
+    let x191 = 0.34 * x158;
+    let x192 = fma(x99, x188, fma(x97, x186, -(x98 * x187)));
+    let x193 = fma(x101, x188, fma(x98, x186, -(x100 * x187)));
+    let x194 = fma(x102, x188, fma(x99, x186, -(x101 * x187)));
+    let x195 = qd6 * x23;
+    let x196 = qd6 * x25;
+    let x197 = qd6 * x27;
+    let x198 = x183 + fma(-x187, x197, x188 * x196);
+    let x199 = x184 - fma(x188, x195, x186 * x197);
+    let x200 = x185 - fma(x186, x196, x187 * x195);
+    let x201 = x186 - x195;
+    let x202 = x187 + x196;
+    let x203 = x188 + x197;
+    let x204 = x34 + x52;
+    let x205 = x35 + x53;
+    let x206 = x36 + x54;
+    let x207 = fma(x202, x206, x203 * x205);
+    let x208 = fma(x203, x204, -(x201 * x206));
+    let x209 = fma(x201, x205, x202 * x204);
+    let x210 = 0.09
+        * (x156 + fma(x199, x206, -(x200 * x205)) - fma(x202, x209, x203 * x208));
+    let x211 = 0.09
+        * (x157 + fma(x200, x204, -(x198 * x206)) - fma(x203, x207, x201 * x209));
+    let x212 = 0.09
+        * (fma(x201, x208, -(x202 * x207)) + (x158 + fma(x198, x205, -(x199 * x204))));
+    let x213 = fma(x111, x203, fma(x109, x201, -(x110 * x202)));
+    let x214 = fma(x113, x203, fma(x110, x201, -(x112 * x202)));
+    let x215 = fma(x114, x203, fma(x111, x201, -(x113 * x202)));
+    let x216 = x122 + x147 + x174 + x189 + x210;
+    let x217 = x148 - x123 + x175 + x190 + x211;
+    let x218 = x124 + x149 + x176 + x191 + x212;
     [
-        x244,
-        x245,
-        x246,
-        fma(x44, x152, x45 * x151)
-            + (fma(x66, x145, x67 * x146) - fma(x144, x155, qd1 * x154))
-            + (fma(x47, x177, -(x48 * x176))
-                + (fma(x82, x164, fma(x80, x165, x81 * x166))
-                    - fma(x168, x180, qd1 * x179)))
-            + (fma(x50, x204, -(x51 * x203))
-                + (fma(x100, x192, fma(x98, x190, x99 * x191))
-                    - fma(x194, x207, x195 * x206)))
-            + (fma(x14, x219, -(x15 * x218))
-                + (fma(x118, x213, fma(x116, x211, x117 * x212))
-                    - fma(x215, x222, x216 * x221)))
-            + (fma(x53, x240, -(x54 * x239))
-                + (fma(x136, x228, fma(x134, x226, x135 * x227))
-                    - fma(x230, x243, x231 * x242))) - fma(x56, x246, -(x57 * x245)),
-        fma(x45, x150, -(x43 * x152))
-            + (fma(x68, x145, x69 * x146) + fma(qd1, x153, -(x143 * x155)))
-            + (fma(x48, x175, -(x46 * x177))
-                + (fma(x85, x164, fma(x83, x165, x84 * x166))
-                    + fma(qd1, x178, -(x167 * x180))))
-            + (fma(x51, x202, -(x49 * x204))
-                + (fma(x103, x192, fma(x101, x190, x102 * x191))
-                    + fma(x195, x205, -(x193 * x207))))
-            + (fma(x15, x217, -(x13 * x219))
-                + (fma(x121, x213, fma(x119, x211, x120 * x212))
-                    + fma(x216, x220, -(x214 * x222))))
-            + (fma(x54, x238, -(x52 * x240))
-                + (fma(x139, x228, fma(x137, x226, x138 * x227))
-                    + fma(x231, x241, -(x229 * x243)))) - fma(x57, x244, -(x55 * x246)),
-        fma(x70, x145, x71 * x146) + fma(x143, x154, x144 * x153)
-            - fma(x43, x151, x44 * x150)
-            + (fma(x46, x176, -(x47 * x175))
-                + (fma(x88, x164, fma(x86, x165, x87 * x166))
-                    + fma(x167, x179, x168 * x178)))
-            + (fma(x49, x203, -(x50 * x202))
-                + (fma(x106, x192, fma(x104, x190, x105 * x191))
-                    + fma(x193, x206, x194 * x205)))
-            + (fma(x13, x218, -(x14 * x217))
-                + (fma(x124, x213, fma(x122, x211, x123 * x212))
-                    + fma(x214, x221, x215 * x220)))
-            + (fma(x52, x239, -(x53 * x238))
-                + (fma(x142, x228, fma(x140, x226, x141 * x227))
-                    + fma(x229, x242, x230 * x241))) - fma(x55, x245, -(x56 * x244)),
+        x216,
+        x217,
+        x218,
+        fma(x44, x124, x45 * x123)
+            + (fma(x63, x117, x64 * x118) - fma(x116, x127, qd1 * x126))
+            + (fma(x47, x149, -(x48 * x148))
+                + (fma(x75, x136, fma(x73, x137, x74 * x138))
+                    - fma(x140, x152, qd1 * x151)))
+            + (fma(x50, x176, -(x51 * x175))
+                + (fma(x87, x164, fma(x85, x162, x86 * x163))
+                    - fma(x166, x179, x167 * x178)))
+            + (fma(x14, x191, -(x15 * x190))
+                + (fma(x99, x185, fma(x97, x183, x98 * x184))
+                    - fma(x187, x194, x188 * x193)))
+            + (fma(x53, x212, -(x54 * x211))
+                + (fma(x111, x200, fma(x109, x198, x110 * x199))
+                    - fma(x202, x215, x203 * x214))) - fma(x56, x218, -(x57 * x217)),
+        fma(x45, x122, -(x43 * x124))
+            + (fma(x64, x117, x66 * x118) + fma(qd1, x125, -(x115 * x127)))
+            + (fma(x48, x147, -(x46 * x149))
+                + (fma(x77, x136, fma(x74, x137, x76 * x138))
+                    + fma(qd1, x150, -(x139 * x152))))
+            + (fma(x51, x174, -(x49 * x176))
+                + (fma(x89, x164, fma(x86, x162, x88 * x163))
+                    + fma(x167, x177, -(x165 * x179))))
+            + (fma(x15, x189, -(x13 * x191))
+                + (fma(x101, x185, fma(x98, x183, x100 * x184))
+                    + fma(x188, x192, -(x186 * x194))))
+            + (fma(x54, x210, -(x52 * x212))
+                + (fma(x113, x200, fma(x110, x198, x112 * x199))
+                    + fma(x203, x213, -(x201 * x215)))) - fma(x57, x216, -(x55 * x218)),
+        fma(x65, x117, x67 * x118) + fma(x115, x126, x116 * x125)
+            - fma(x43, x123, x44 * x122)
+            + (fma(x46, x148, -(x47 * x147))
+                + (fma(x78, x136, fma(x75, x137, x77 * x138))
+                    + fma(x139, x151, x140 * x150)))
+            + (fma(x49, x175, -(x50 * x174))
+                + (fma(x90, x164, fma(x87, x162, x89 * x163))
+                    + fma(x165, x178, x166 * x177)))
+            + (fma(x13, x190, -(x14 * x189))
+                + (fma(x102, x185, fma(x99, x183, x101 * x184))
+                    + fma(x186, x193, x187 * x192)))
+            + (fma(x52, x211, -(x53 * x210))
+                + (fma(x114, x200, fma(x111, x198, x113 * x199))
+                    + fma(x201, x214, x202 * x213))) - fma(x55, x217, -(x56 * x216)),
     ]
 }
 
 /// The composite rigid-body inertia at the centre of mass in world axes, 6 × 6,
 /// `[m 1, 0; 0, I_G]` (Pinocchio's `data.Ig` after `ccrba`).
 ///
-/// Cost: 359 multiplications, 259 additions, 12 sin/cos.
+/// Cost: 300 multiplications, 203 additions, 12 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
@@ -2208,68 +2151,74 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
     let x51 = 0.539 * s1;
     let x52 = 0.13 * x2;
     let x53 = 0.524 * x3;
-    let x54 = 0.539 * c1;
-    let x55 = 0.13 * s2;
-    let x56 = 0.524 * c2;
-    let x57 = 17.4 * x34;
-    let x58 = 17.4 * x35;
-    let x59 = 17.4 * x36;
-    let x60 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
-    let x61 = 0.066 * x7;
-    let x62 = 0.0125 * x8;
-    let x63 = 0.086 * s1;
-    let x64 = 0.066 * x9;
-    let x65 = 0.0125 * x10;
-    let x66 = 0.086 * c1;
-    let x67 = 0.066 * x11;
-    let x68 = 0.0125 * x12;
-    let x69 = 4.8 * x37;
-    let x70 = 4.8 * x38;
-    let x71 = 4.8 * x39;
-    let x72 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
-    let x73 = 0.0018 * x16;
-    let x74 = 0.0018 * x17;
-    let x75 = 0.0013 * x8;
-    let x76 = 0.0018 * x18;
-    let x77 = 0.0018 * x19;
-    let x78 = 0.0013 * x10;
-    let x79 = 0.0018 * x20;
-    let x80 = 0.0018 * x21;
-    let x81 = 0.0013 * x12;
-    let x82 = 0.82 * x40;
-    let x83 = 0.82 * x41;
-    let x84 = 0.82 * x42;
-    let x85 = 0.82 * fma(x42, x42, fma(x40, x40, x41 * x41));
-    let x86 = 0.0003 * x22;
-    let x87 = 0.0003 * x23;
-    let x88 = 0.0004 * x17;
-    let x89 = 0.0003 * x24;
-    let x90 = 0.0003 * x25;
-    let x91 = 0.0004 * x19;
-    let x92 = 0.0003 * x26;
-    let x93 = 0.0003 * x27;
-    let x94 = 0.0004 * x21;
-    let x95 = 0.34 * x13;
-    let x96 = 0.34 * x14;
-    let x97 = 0.34 * x15;
-    let x98 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
-    let x99 = 0.00015 * x28;
-    let x100 = 0.00015 * x29;
-    let x101 = 4e-5 * x23;
-    let x102 = 0.00015 * x30;
-    let x103 = 0.00015 * x31;
-    let x104 = 4e-5 * x25;
-    let x105 = 0.00015 * x32;
-    let x106 = 0.00015 * x33;
-    let x107 = 4e-5 * x27;
-    let x108 = 0.09 * x43;
-    let x109 = 0.09 * x44;
-    let x110 = 0.09 * x45;
-    let x111 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
-    let x112 = 23.45 * x46;
-    let x113 = 23.45 * fma(x48, x48, fma(x46, x46, x47 * x47));
-    let x114 = 23.45 * x47;
-    let x115 = 23.45 * x48;
+    let x54 = 17.4 * x34;
+    let x55 = 17.4 * x35;
+    let x56 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
+    let x57 = 0.066 * x7;
+    let x58 = 0.0125 * x8;
+    let x59 = 0.086 * s1;
+    let x60 = 0.066 * x9;
+    let x61 = 0.0125 * x10;
+    let x62 = 4.8 * x37;
+    let x63 = 4.8 * x38;
+    let x64 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
+    let x65 = 0.0018 * x16;
+    let x66 = 0.0018 * x17;
+    let x67 = 0.0013 * x8;
+    let x68 = 0.0018 * x18;
+    let x69 = 0.0018 * x19;
+    let x70 = 0.0013 * x10;
+    let x71 = 0.82 * x40;
+    let x72 = 0.82 * x41;
+    let x73 = 0.82 * fma(x42, x42, fma(x40, x40, x41 * x41));
+    let x74 = 0.0003 * x22;
+    let x75 = 0.0003 * x23;
+    let x76 = 0.0004 * x17;
+    let x77 = 0.0003 * x24;
+    let x78 = 0.0003 * x25;
+    let x79 = 0.0004 * x19;
+    let x80 = 0.34 * x13;
+    let x81 = 0.34 * x14;
+    let x82 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
+    let x83 = 0.00015 * x28;
+    let x84 = 0.00015 * x29;
+    let x85 = 4e-5 * x23;
+    let x86 = 0.00015 * x30;
+    let x87 = 0.00015 * x31;
+    let x88 = 4e-5 * x25;
+    let x89 = 0.09 * x43;
+    let x90 = 0.09 * x44;
+    let x91 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
+    let x92 = 23.45 * fma(x48, x48, fma(x46, x46, x47 * x47));
+    let x93 = 23.45 * x47;
+    let x94 = fma(
+        x46,
+        x93,
+        fma(-x35, x54, fma(-c1, x51, fma(x2, x49, x3 * x50)))
+            + (fma(-x38, x62, fma(-c1, x59, fma(x9, x57, x10 * x58)))
+                + (fma(-x41, x71, fma(x10, x67, fma(x18, x65, -(x19 * x66))))
+                    + (fma(-x14, x80, fma(-x19, x76, fma(x24, x74, x25 * x75)))
+                        + fma(-x44, x89, fma(x25, x85, fma(x30, x83, -(x31 * x84))))))),
+    );
+    let x95 = 23.45 * x48;
+    let x96 = fma(
+        x46,
+        x95,
+        fma(-x36, x54, fma(s2, x49, -(c2 * x50)))
+            + (fma(-x39, x62, fma(x11, x57, -(x12 * x58)))
+                + (fma(-x42, x71, fma(-x12, x67, fma(x20, x65, x21 * x66)))
+                    + (fma(-x15, x80, fma(x21, x76, fma(x26, x74, -(x27 * x75))))
+                        + fma(-x45, x89, fma(-x27, x85, fma(x32, x83, x33 * x84)))))),
+    );
+    let x97 = fma(
+        x47,
+        x95,
+        fma(-x36, x55, fma(s2, x52, -(c2 * x53)))
+            + (fma(-x39, x63, fma(x11, x60, -(x12 * x61)))
+                + (fma(-x42, x72, fma(-x12, x70, fma(x20, x68, -(x21 * x69))))
+                    + (fma(-x15, x81, fma(-x21, x79, fma(x26, x77, -(x27 * x78))))
+                        + fma(-x45, x90, fma(-x27, x88, fma(x32, x86, -(x33 * x87))))))),
+    );
     [
         [23.45, 0.0, 0.0, 0.0, 0.0, 0.0],
         [0.0, 23.45, 0.0, 0.0, 0.0, 0.0],
@@ -2278,122 +2227,53 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
             0.0,
             0.0,
             0.0,
-            fma(s1, x51, fma(x0, x49, x1 * x50)) + fma(-x34, x57, x60)
-                + (fma(s1, x63, fma(x7, x61, x8 * x62)) + fma(-x37, x69, x72)
-                    + (fma(x8, x75, fma(x16, x73, x17 * x74)) + fma(-x40, x82, x85)
-                        + (fma(x17, x88, fma(x22, x86, x23 * x87)) + fma(-x13, x95, x98)
-                            + (fma(x23, x101, fma(x28, x99, x29 * x100))
-                                + fma(-x43, x108, x111))))) - fma(-x46, x112, x113),
-            fma(
-                x46,
-                x114,
-                fma(-x35, x57, fma(-c1, x51, fma(x2, x49, x3 * x50)))
-                    + (fma(-x38, x69, fma(-c1, x63, fma(x9, x61, x10 * x62)))
-                        + (fma(-x41, x82, fma(x10, x75, fma(x18, x73, -(x19 * x74))))
-                            + (fma(-x14, x95, fma(-x19, x88, fma(x24, x86, x25 * x87)))
-                                + fma(
-                                    -x44,
-                                    x108,
-                                    fma(x25, x101, fma(x30, x99, -(x31 * x100))),
-                                )))),
-            ),
-            fma(
-                x46,
-                x115,
-                fma(-x36, x57, fma(s2, x49, -(c2 * x50)))
-                    + (fma(-x39, x69, fma(x11, x61, -(x12 * x62)))
-                        + (fma(-x42, x82, fma(-x12, x75, fma(x20, x73, x21 * x74)))
-                            + (fma(-x15, x95, fma(x21, x88, fma(x26, x86, -(x27 * x87))))
-                                + fma(
-                                    -x45,
-                                    x108,
-                                    fma(-x27, x101, fma(x32, x99, x33 * x100)),
-                                )))),
-            ),
+            fma(s1, x51, fma(x0, x49, x1 * x50)) + fma(-x34, x54, x56)
+                + (fma(s1, x59, fma(x7, x57, x8 * x58)) + fma(-x37, x62, x64)
+                    + (fma(x8, x67, fma(x16, x65, x17 * x66)) + fma(-x40, x71, x73)
+                        + (fma(x17, x76, fma(x22, x74, x23 * x75)) + fma(-x13, x80, x82)
+                            + (fma(x23, x85, fma(x28, x83, x29 * x84))
+                                + fma(-x43, x89, x91))))) - fma(-x46, 23.45 * x46, x92),
+            x94,
+            x96,
         ],
         [
             0.0,
             0.0,
             0.0,
-            fma(
-                x47,
-                x112,
-                fma(-x34, x58, fma(-s1, x54, fma(x0, x52, x1 * x53)))
-                    + (fma(-x37, x70, fma(-s1, x66, fma(x7, x64, x8 * x65)))
-                        + (fma(-x40, x83, fma(x8, x78, fma(x16, x76, -(x17 * x77))))
-                            + (fma(-x13, x96, fma(-x17, x91, fma(x22, x89, x23 * x90)))
-                                + fma(
-                                    -x43,
-                                    x109,
-                                    fma(x23, x104, fma(x28, x102, -(x29 * x103))),
-                                )))),
-            ),
-            fma(c1, x54, fma(x2, x52, x3 * x53)) + fma(-x35, x58, x60)
-                + (fma(c1, x66, fma(x9, x64, x10 * x65)) + fma(-x38, x70, x72)
-                    + (fma(x10, x78, fma(x18, x76, x19 * x77)) + fma(-x41, x83, x85)
-                        + (fma(x19, x91, fma(x24, x89, x25 * x90)) + fma(-x14, x96, x98)
-                            + (fma(x25, x104, fma(x30, x102, x31 * x103))
-                                + fma(-x44, x109, x111))))) - fma(-x47, x114, x113),
-            fma(
-                x47,
-                x115,
-                fma(-x36, x58, fma(s2, x52, -(c2 * x53)))
-                    + (fma(-x39, x70, fma(x11, x64, -(x12 * x65)))
-                        + (fma(-x42, x83, fma(-x12, x78, fma(x20, x76, -(x21 * x77))))
-                            + (fma(
-                                -x15,
-                                x96,
-                                fma(-x21, x91, fma(x26, x89, -(x27 * x90))),
-                            )
-                                + fma(
-                                    -x45,
-                                    x109,
-                                    fma(-x27, x104, fma(x32, x102, -(x33 * x103))),
-                                )))),
-            ),
+            x94,
+            fma(c1, 0.539 * c1, fma(x2, x52, x3 * x53)) + fma(-x35, x55, x56)
+                + (fma(c1, 0.086 * c1, fma(x9, x60, x10 * x61)) + fma(-x38, x63, x64)
+                    + (fma(x10, x70, fma(x18, x68, x19 * x69)) + fma(-x41, x72, x73)
+                        + (fma(x19, x79, fma(x24, x77, x25 * x78)) + fma(-x14, x81, x82)
+                            + (fma(x25, x88, fma(x30, x86, x31 * x87))
+                                + fma(-x44, x90, x91))))) - fma(-x47, x93, x92),
+            x97,
         ],
         [
             0.0,
             0.0,
             0.0,
-            fma(
-                x48,
-                x112,
-                fma(-x34, x59, fma(x0, x55, -(x1 * x56)))
-                    + (fma(-x37, x71, fma(x7, x67, -(x8 * x68)))
-                        + (fma(-x40, x84, fma(-x8, x81, fma(x16, x79, x17 * x80)))
-                            + (fma(-x13, x97, fma(x17, x94, fma(x22, x92, -(x23 * x93))))
-                                + fma(
-                                    -x43,
-                                    x110,
-                                    fma(-x23, x107, fma(x28, x105, x29 * x106)),
-                                )))),
-            ),
-            fma(
-                x48,
-                x114,
-                fma(-x35, x59, fma(x2, x55, -(x3 * x56)))
-                    + (fma(-x38, x71, fma(x9, x67, -(x10 * x68)))
-                        + (fma(-x41, x84, fma(-x10, x81, fma(x18, x79, -(x19 * x80))))
-                            + (fma(
-                                -x14,
-                                x97,
-                                fma(-x19, x94, fma(x24, x92, -(x25 * x93))),
-                            )
-                                + fma(
-                                    -x44,
-                                    x110,
-                                    fma(-x25, x107, fma(x30, x105, -(x31 * x106))),
-                                )))),
-            ),
+            x96,
+            x97,
             0.35
-                + (fma(s2, x55, c2 * x56) + fma(-x36, x59, x60)
-                    + (fma(x11, x67, x12 * x68) + fma(-x39, x71, x72)
-                        + (fma(x12, x81, fma(x20, x79, x21 * x80)) + fma(-x42, x84, x85)
-                            + (fma(x21, x94, fma(x26, x92, x27 * x93))
-                                + fma(-x15, x97, x98)
-                                + (fma(x27, x107, fma(x32, x105, x33 * x106))
-                                    + fma(-x45, x110, x111)))))) - fma(-x48, x115, x113),
+                + (fma(s2, 0.13 * s2, c2 * (0.524 * c2)) + fma(-x36, 17.4 * x36, x56)
+                    + (fma(x11, 0.066 * x11, x12 * (0.0125 * x12))
+                        + fma(-x39, 4.8 * x39, x64)
+                        + (fma(
+                            x12,
+                            0.0013 * x12,
+                            fma(x20, 0.0018 * x20, x21 * (0.0018 * x21)),
+                        ) + fma(-x42, 0.82 * x42, x73)
+                            + (fma(
+                                x21,
+                                0.0004 * x21,
+                                fma(x26, 0.0003 * x26, x27 * (0.0003 * x27)),
+                            ) + fma(-x15, 0.34 * x15, x82)
+                                + (fma(
+                                    x27,
+                                    4e-5 * x27,
+                                    fma(x32, 0.00015 * x32, x33 * (0.00015 * x33)),
+                                ) + fma(-x45, 0.09 * x45, x91)))))) - fma(-x48, x95, x92),
         ],
     ]
 }
@@ -4305,130 +4185,130 @@ pub fn torque_lanes<const L: usize>(
     let t699 = lane_neg(t698);
     let t700 = lane_add(qdd6, t699);
     let t710 = lane_fma([0.19406450566800004; L], t700, t564);
-    let t4138 = lane_mul([1.6018612020000003; L], t84);
-    let t4139 = lane_neg(t4138);
-    let t4144 = lane_fma([0.0070992; L], t108, t4139);
-    let t4145 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t4144);
-    let t4146 = lane_fma(lane_neg([0.023751; L]), t130, t4145);
-    let t4147 = lane_fma([4.072928846999999; L], t81, t4146);
-    let t4155 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
-    let t4156 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t4155);
-    let t4157 = lane_fma(lane_neg([5.674790048999999; L]), t82, t4156);
-    let t4158 = lane_mul([0.6903913435000001; L], t106);
-    let t4163 = lane_fma(lane_neg([0.023751; L]), t103, t4158);
-    let t4164 = lane_fma([4.072928846999999; L], qdd2, t4163);
-    let t4165 = lane_fma(lane_neg([0.0070992; L]), t167, t4164);
-    let t4166 = lane_fma([1.6018612020000003; L], t94, t4165);
-    let t4168 = lane_mul([37.234737900000006; L], c2);
-    let t4169 = lane_fma(lane_neg([1.024164; L]), s2, t4168);
-    let t4170 = lane_add(t4166, t4169);
-    let t4173 = lane_mul([0.8913300000000001; L], t253);
-    let t4174 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t4173);
-    let t4176 = lane_mul([0.8913300000000001; L], t248);
-    let t4177 = lane_neg(t4176);
-    let t4178 = lane_fma([0.025374999999999998; L], t255, t4177);
-    let t4180 = lane_mul([0.8913300000000001; L], t260);
-    let t4181 = lane_fma([0.025374999999999998; L], t259, t4180);
-    let t4184 = lane_mul([0.011273199000000001; L], t259);
-    let t4187 = lane_fma([0.3251198455; L], t228, t4184);
-    let t4188 = lane_fma(lane_neg([0.0047376; L]), t275, t4187);
-    let t4189 = lane_fma([0.35865007050000003; L], t245, t4188);
-    let t4192 = lane_mul([0.011273199000000001; L], t260);
-    let t4193 = lane_neg(t4192);
-    let t4197 = lane_fma([0.0047376; L], t253, t4193);
-    let t4198 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t4197);
-    let t4199 = lane_mul([0.35865007050000003; L], t227);
-    let t4204 = lane_fma(lane_neg([0.0047376; L]), t254, t4199);
-    let t4205 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t4204);
-    let t4206 = lane_fma(lane_neg([0.3251198455; L]), t243, t4205);
-    let t4211 = lane_mul([0.8913300000000001; L], t232);
-    let t4212 = lane_neg(t4211);
-    let t4213 = lane_fma([0.025374999999999998; L], t236, t4212);
-    let t4214 = lane_fma([0.8913300000000001; L], t206, t4189);
-    let t4215 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t4198);
-    let t4216 = lane_add(t4206, t4213);
-    let t4218 = lane_mul([0.0015999999999999999; L], t386);
-    let t4219 = lane_neg(t4218);
-    let t4220 = lane_fma([0.0003; L], t362, t4219);
-    let t4225 = lane_mul([0.0003; L], t383);
-    let t4226 = lane_fma([0.0015999999999999999; L], t361, t4225);
-    let t4227 = lane_mul([0.0028799999999999997; L], t479);
-    let t4228 = lane_mul([0.0028799999999999997; L], t486);
-    let t4230 = lane_mul([0.00064216; L], t471);
-    let t4231 = lane_fma([0.00024216; L], t454, t4230);
-    let t4236 = lane_mul([0.00024216; L], t469);
-    let t4237 = lane_neg(t4236);
-    let t4238 = lane_fma([0.00064216; L], t453, t4237);
-    let t4240 = lane_fma([0.0028799999999999997; L], t373, t4231);
-    let t4241 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t4238);
-    let t4246 = lane_fma(lane_neg([4e-5; L]), t523, t4240);
-    let t4247 = lane_fma(lane_neg([0.0004; L]), t470, t564);
-    let t4248 = lane_fma([4e-5; L], t522, t4241);
-    let t4250 = lane_mul(s5, t542);
-    let t4252 = lane_fma(c5, t4227, t4250);
-    let t4254 = lane_mul(c5, t542);
-    let t4255 = lane_neg(t4254);
-    let t4256 = lane_fma(s5, t4227, t4255);
-    let t4258 = lane_mul(s5, t4247);
-    let t4259 = lane_neg(t4258);
-    let t4260 = lane_fma(c5, t4246, t4259);
-    let t4262 = lane_mul(c5, t4247);
-    let t4263 = lane_fma(s5, t4246, t4262);
-    let t4266 = lane_add(t4220, t4260);
-    let t4267 = lane_fma([0.0013; L], t385, t4248);
-    let t4269 = lane_add(t4226, t4263);
-    let t4271 = lane_mul(s4, t4228);
-    let t4273 = lane_fma(c4, t4252, t4271);
-    let t4275 = lane_mul(c4, t4228);
-    let t4276 = lane_neg(t4275);
-    let t4277 = lane_fma(s4, t4252, t4276);
-    let t4279 = lane_mul(s4, t4267);
-    let t4281 = lane_fma(c4, t4266, t4279);
-    let t4283 = lane_mul(c4, t4267);
-    let t4284 = lane_neg(t4283);
-    let t4285 = lane_fma(s4, t4266, t4284);
-    let t4289 = lane_mul([0.0203; L], t4256);
-    let t4290 = lane_neg(t4289);
-    let t4291 = lane_fma([0.4318; L], t4273, t4290);
-    let t4293 = lane_fma(lane_neg([0.4318; L]), t4277, t4281);
-    let t4294 = lane_add(t4285, t4291);
-    let t4295 = lane_fma([0.0203; L], t4277, t4269);
-    let t4296 = lane_neg(t4277);
-    let t4297 = lane_neg(t4294);
-    let t4298 = lane_add(t4174, t4273);
-    let t4299 = lane_add(t4178, t4256);
-    let t4300 = lane_add(t4181, t4296);
-    let t4301 = lane_add(t4214, t4293);
-    let t4302 = lane_add(t4215, t4295);
-    let t4303 = lane_add(t4216, t4297);
-    let t4305 = lane_mul(s3, t4299);
-    let t4306 = lane_neg(t4305);
-    let t4307 = lane_fma(c3, t4298, t4306);
-    let t4309 = lane_mul(c3, t4299);
-    let t4310 = lane_fma(s3, t4298, t4309);
-    let t4312 = lane_mul(s3, t4302);
-    let t4313 = lane_neg(t4312);
-    let t4314 = lane_fma(c3, t4301, t4313);
-    let t4316 = lane_mul(c3, t4302);
-    let t4317 = lane_fma(s3, t4301, t4316);
-    let t4321 = lane_mul([0.4318; L], t4300);
-    let t4322 = lane_neg(t4321);
-    let t4323 = lane_fma([0.15005; L], t4307, t4322);
-    let t4325 = lane_fma(lane_neg([0.15005; L]), t4310, t4314);
-    let t4326 = lane_add(t4317, t4323);
-    let t4327 = lane_fma([0.4318; L], t4310, t4303);
-    let t4328 = lane_add(t4147, t4325);
-    let t4329 = lane_add(t4157, t4326);
-    let t4330 = lane_add(t4170, t4327);
-    let t4332 = lane_mul(c2, t4329);
-    let t4333 = lane_fma(s2, t4328, t4332);
-    let t4334 = lane_fma([3.937572254267; L], qdd1, t4333);
-    let t4335 = lane_fma([0.576873331938; L], qdd3, t4303);
-    let t4336 = lane_fma([0.19079062612368; L], qdd4, t4269);
-    let t4337 = lane_fma([0.17070629165700002; L], qdd5, t4248);
-    let t4338 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t4336);
-    let t4339 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t4337);
-    [t4334, t4330, t4335, t4338, t4339, t710]
+    let t3980 = lane_mul([1.6018612020000003; L], t84);
+    let t3981 = lane_neg(t3980);
+    let t3986 = lane_fma([0.0070992; L], t108, t3981);
+    let t3987 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t3986);
+    let t3988 = lane_fma(lane_neg([0.023751; L]), t130, t3987);
+    let t3989 = lane_fma([4.072928846999999; L], t81, t3988);
+    let t3997 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
+    let t3998 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t3997);
+    let t3999 = lane_fma(lane_neg([5.674790048999999; L]), t82, t3998);
+    let t4000 = lane_mul([0.6903913435000001; L], t106);
+    let t4005 = lane_fma(lane_neg([0.023751; L]), t103, t4000);
+    let t4006 = lane_fma([4.072928846999999; L], qdd2, t4005);
+    let t4007 = lane_fma(lane_neg([0.0070992; L]), t167, t4006);
+    let t4008 = lane_fma([1.6018612020000003; L], t94, t4007);
+    let t4010 = lane_mul([37.234737900000006; L], c2);
+    let t4011 = lane_fma(lane_neg([1.024164; L]), s2, t4010);
+    let t4012 = lane_add(t4008, t4011);
+    let t4015 = lane_mul([0.8913300000000001; L], t253);
+    let t4016 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t4015);
+    let t4018 = lane_mul([0.8913300000000001; L], t248);
+    let t4019 = lane_neg(t4018);
+    let t4020 = lane_fma([0.025374999999999998; L], t255, t4019);
+    let t4022 = lane_mul([0.8913300000000001; L], t260);
+    let t4023 = lane_fma([0.025374999999999998; L], t259, t4022);
+    let t4026 = lane_mul([0.011273199000000001; L], t259);
+    let t4029 = lane_fma([0.3251198455; L], t228, t4026);
+    let t4030 = lane_fma(lane_neg([0.0047376; L]), t275, t4029);
+    let t4031 = lane_fma([0.35865007050000003; L], t245, t4030);
+    let t4034 = lane_mul([0.011273199000000001; L], t260);
+    let t4035 = lane_neg(t4034);
+    let t4039 = lane_fma([0.0047376; L], t253, t4035);
+    let t4040 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t4039);
+    let t4041 = lane_mul([0.35865007050000003; L], t227);
+    let t4046 = lane_fma(lane_neg([0.0047376; L]), t254, t4041);
+    let t4047 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t4046);
+    let t4048 = lane_fma(lane_neg([0.3251198455; L]), t243, t4047);
+    let t4053 = lane_mul([0.8913300000000001; L], t232);
+    let t4054 = lane_neg(t4053);
+    let t4055 = lane_fma([0.025374999999999998; L], t236, t4054);
+    let t4056 = lane_fma([0.8913300000000001; L], t206, t4031);
+    let t4057 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t4040);
+    let t4058 = lane_add(t4048, t4055);
+    let t4060 = lane_mul([0.0015999999999999999; L], t386);
+    let t4061 = lane_neg(t4060);
+    let t4062 = lane_fma([0.0003; L], t362, t4061);
+    let t4067 = lane_mul([0.0003; L], t383);
+    let t4068 = lane_fma([0.0015999999999999999; L], t361, t4067);
+    let t4069 = lane_mul([0.0028799999999999997; L], t479);
+    let t4070 = lane_mul([0.0028799999999999997; L], t486);
+    let t4072 = lane_mul([0.00064216; L], t471);
+    let t4073 = lane_fma([0.00024216; L], t454, t4072);
+    let t4078 = lane_mul([0.00024216; L], t469);
+    let t4079 = lane_neg(t4078);
+    let t4080 = lane_fma([0.00064216; L], t453, t4079);
+    let t4082 = lane_fma([0.0028799999999999997; L], t373, t4073);
+    let t4083 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t4080);
+    let t4088 = lane_fma(lane_neg([4e-5; L]), t523, t4082);
+    let t4089 = lane_fma(lane_neg([0.0004; L]), t470, t564);
+    let t4090 = lane_fma([4e-5; L], t522, t4083);
+    let t4092 = lane_mul(s5, t542);
+    let t4094 = lane_fma(c5, t4069, t4092);
+    let t4096 = lane_mul(c5, t542);
+    let t4097 = lane_neg(t4096);
+    let t4098 = lane_fma(s5, t4069, t4097);
+    let t4100 = lane_mul(s5, t4089);
+    let t4101 = lane_neg(t4100);
+    let t4102 = lane_fma(c5, t4088, t4101);
+    let t4104 = lane_mul(c5, t4089);
+    let t4105 = lane_fma(s5, t4088, t4104);
+    let t4108 = lane_add(t4062, t4102);
+    let t4109 = lane_fma([0.0013; L], t385, t4090);
+    let t4111 = lane_add(t4068, t4105);
+    let t4113 = lane_mul(s4, t4070);
+    let t4115 = lane_fma(c4, t4094, t4113);
+    let t4117 = lane_mul(c4, t4070);
+    let t4118 = lane_neg(t4117);
+    let t4119 = lane_fma(s4, t4094, t4118);
+    let t4121 = lane_mul(s4, t4109);
+    let t4123 = lane_fma(c4, t4108, t4121);
+    let t4125 = lane_mul(c4, t4109);
+    let t4126 = lane_neg(t4125);
+    let t4127 = lane_fma(s4, t4108, t4126);
+    let t4131 = lane_mul([0.0203; L], t4098);
+    let t4132 = lane_neg(t4131);
+    let t4133 = lane_fma([0.4318; L], t4115, t4132);
+    let t4135 = lane_fma(lane_neg([0.4318; L]), t4119, t4123);
+    let t4136 = lane_add(t4127, t4133);
+    let t4137 = lane_fma([0.0203; L], t4119, t4111);
+    let t4138 = lane_neg(t4119);
+    let t4139 = lane_neg(t4136);
+    let t4140 = lane_add(t4016, t4115);
+    let t4141 = lane_add(t4020, t4098);
+    let t4142 = lane_add(t4023, t4138);
+    let t4143 = lane_add(t4056, t4135);
+    let t4144 = lane_add(t4057, t4137);
+    let t4145 = lane_add(t4058, t4139);
+    let t4147 = lane_mul(s3, t4141);
+    let t4148 = lane_neg(t4147);
+    let t4149 = lane_fma(c3, t4140, t4148);
+    let t4151 = lane_mul(c3, t4141);
+    let t4152 = lane_fma(s3, t4140, t4151);
+    let t4154 = lane_mul(s3, t4144);
+    let t4155 = lane_neg(t4154);
+    let t4156 = lane_fma(c3, t4143, t4155);
+    let t4158 = lane_mul(c3, t4144);
+    let t4159 = lane_fma(s3, t4143, t4158);
+    let t4163 = lane_mul([0.4318; L], t4142);
+    let t4164 = lane_neg(t4163);
+    let t4165 = lane_fma([0.15005; L], t4149, t4164);
+    let t4167 = lane_fma(lane_neg([0.15005; L]), t4152, t4156);
+    let t4168 = lane_add(t4159, t4165);
+    let t4169 = lane_fma([0.4318; L], t4152, t4145);
+    let t4170 = lane_add(t3989, t4167);
+    let t4171 = lane_add(t3999, t4168);
+    let t4172 = lane_add(t4012, t4169);
+    let t4174 = lane_mul(c2, t4171);
+    let t4175 = lane_fma(s2, t4170, t4174);
+    let t4176 = lane_fma([3.937572254267; L], qdd1, t4175);
+    let t4177 = lane_fma([0.576873331938; L], qdd3, t4145);
+    let t4178 = lane_fma([0.19079062612368; L], qdd4, t4111);
+    let t4179 = lane_fma([0.17070629165700002; L], qdd5, t4090);
+    let t4180 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t4178);
+    let t4181 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t4179);
+    [t4176, t4172, t4177, t4180, t4181, t710]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -4456,27 +4336,27 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t752 = lane_neg(t751);
     let t764 = lane_mul(c5, t749);
     let t765 = lane_mul(s5, t749);
-    let t4168 = lane_mul([37.234737900000006; L], c2);
-    let t4169 = lane_fma(lane_neg([1.024164; L]), s2, t4168);
-    let t4341 = lane_mul([0.8913300000000001; L], t713);
-    let t4342 = lane_neg(t4341);
-    let t4343 = lane_fma([0.025374999999999998; L], t717, t4342);
-    let t4345 = lane_mul(s4, t751);
-    let t4346 = lane_neg(t4345);
-    let t4347 = lane_fma(c4, t764, t4346);
-    let t4349 = lane_mul(c4, t751);
-    let t4351 = lane_fma(s4, t764, t4349);
-    let t4352 = lane_neg(t4351);
-    let t4353 = lane_add(t4343, t4352);
-    let t4355 = lane_mul(s3, t765);
-    let t4356 = lane_neg(t4355);
-    let t4357 = lane_fma(c3, t4347, t4356);
-    let t4359 = lane_mul(c3, t765);
-    let t4360 = lane_fma(s3, t4347, t4359);
-    let t4361 = lane_add(t4169, t4353);
-    let t4363 = lane_mul(c2, t4360);
-    let t4364 = lane_fma(s2, t4357, t4363);
-    [t4364, t4361, t4353, t765, t752, [0.0; L]]
+    let t4010 = lane_mul([37.234737900000006; L], c2);
+    let t4011 = lane_fma(lane_neg([1.024164; L]), s2, t4010);
+    let t4183 = lane_mul([0.8913300000000001; L], t713);
+    let t4184 = lane_neg(t4183);
+    let t4185 = lane_fma([0.025374999999999998; L], t717, t4184);
+    let t4187 = lane_mul(s4, t751);
+    let t4188 = lane_neg(t4187);
+    let t4189 = lane_fma(c4, t764, t4188);
+    let t4191 = lane_mul(c4, t751);
+    let t4193 = lane_fma(s4, t764, t4191);
+    let t4194 = lane_neg(t4193);
+    let t4195 = lane_add(t4185, t4194);
+    let t4197 = lane_mul(s3, t765);
+    let t4198 = lane_neg(t4197);
+    let t4199 = lane_fma(c3, t4189, t4198);
+    let t4201 = lane_mul(c3, t765);
+    let t4202 = lane_fma(s3, t4189, t4201);
+    let t4203 = lane_add(t4011, t4195);
+    let t4205 = lane_mul(c2, t4202);
+    let t4206 = lane_fma(s2, t4199, t4205);
+    [t4206, t4203, t4195, t765, t752, [0.0; L]]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
