@@ -60,8 +60,14 @@ pub(crate) struct Args {
     /// prismatic joint): one per joint, or one with a single --joint. Without it the Puma
     /// swings by --amplitude from qn, and a --model's joints go to the middle of their
     /// `limits.q` (halfway to the upper limit for a joint that starts there).
+    /// Operational space: the frame origin's target `x,y,z` in metres, world axes (default:
+    /// where the frame is with every joint at computed torque's default target).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     to: Vec<f64>,
+    /// Operational space: the frame whose origin moves, as the model file names it
+    /// (default: the first tip frame, a DH table's `tool`).
+    #[arg(long)]
+    frame: Option<String>,
     /// Simulated time, s.
     #[arg(long)]
     duration: Option<f64>,
@@ -109,6 +115,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         joint: args.joint,
         amplitude: args.amplitude,
         to: args.to.clone(),
+        frame: args.frame.clone(),
         duration: args.duration,
         interpreted: args.model.is_some(),
     };

@@ -303,3 +303,71 @@ fn computed_torque_moves_every_joint_or_one_to_its_target() {
         );
     }
 }
+
+#[test]
+fn operational_space_moves_a_frame_to_a_cartesian_target() {
+    // The committed Puma's tool to a point, with CSV and SVG; the Panda's hand, interpreted,
+    // to another. The CSV's last row has where the origin ended (the library's tests check
+    // the controller's law itself).
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, svg) = (dir.path().join("o.csv"), dir.path().join("o.svg"));
+    let v = json(&[
+        "servo",
+        "--loop",
+        "operational-space",
+        "--to",
+        "0.3,-0.3,0.6",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(v["summary"]["final_error"].as_f64().unwrap() < 1e-3, "{}", v["summary"]);
+    assert!(v["summary"]["peak_torque6"].is_number());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap();
+    assert!(
+        header.starts_with("t_s,x_demand_m,y_demand_m,z_demand_m,x_m,y_m,z_m,error_m,torque1_Nm")
+    );
+    let last: Vec<f64> = lines.last().unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+    for (got, want) in last[4..7].iter().zip([0.3, -0.3, 0.6]) {
+        assert!((got - want).abs() < 1e-3, "{got} vs {want}");
+    }
+    assert!(std::fs::read_to_string(svg).unwrap().starts_with("<svg"));
+    let panda = json(&[
+        "servo",
+        "--loop",
+        "operational-space",
+        "--model",
+        "robots/external/panda.urdf",
+        "--tip",
+        "panda_hand_tcp",
+        "--frame",
+        "panda_hand_tcp",
+        "--to",
+        "0.4,0.3,0.4",
+        "--json",
+    ]);
+    let s = &panda["summary"];
+    assert!(s["final_error"].as_f64().unwrap() < 1e-3, "{s}");
+    assert!(s["distance"].as_f64().unwrap() > 0.2, "{s}");
+    assert_eq!(panda["columns"].as_array().unwrap().len(), 1 + 7 + 7);
+    let fails = |args: &[&str], says: &str| {
+        let out = symdyn(args);
+        assert!(!out.status.success(), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(says) && !err.contains("panicked"), "{args:?}: {err}");
+    };
+    let osc = ["servo", "--loop", "operational-space"];
+    fails(&[&osc[..], &["--to", "1,2"]].concat(), "--to: expected the target's x, y, z");
+    fails(&[&osc[..], &["--frame", "elbow"]].concat(), "built with the frames tool only");
+    fails(&[&osc[..], &["--amplitude", "3"]].concat(), "--amplitude");
+    fails(
+        &[&osc[..], &["--model", "robots/puma560.yaml", "--frame", "nope"]].concat(),
+        "no frame `nope`",
+    );
+    fails(&[&osc[..], &["--model", "robots/planar2.yaml"]].concat(), "singular");
+    fails(&["servo", "--loop", "computed-torque", "--frame", "tool"], "--frame");
+}

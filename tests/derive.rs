@@ -450,9 +450,19 @@ fn the_derived_frames_are_the_numeric_engines() {
                     1e-12,
                 );
                 close(&what("jdot_qd"), &jdot, want.jdot_qd.as_slice(), 1e-12);
+                // The runtime's `Frames`, by index, is each frame's own functions.
+                use symdyn_runtime::Frames;
+                let i = PumaFrames.frame_index(&robot.frames[f].name).unwrap();
+                assert_eq!(PumaFrames.frame_pose(i, &q), pose);
+                assert_eq!(PumaFrames.frame_jacobian(i, &q, r), jacobian);
+                assert_eq!(PumaFrames.frame_jdot_qd(i, &q, &qd, r), jdot);
             }
         }
     }
+    use symdyn_runtime::Frames;
+    assert_eq!((PumaFrames.frame_count(), PumaFrames.frame_name(1)), (2, Some("tool")));
+    let past = PumaFrames.frame_jacobian(2, &[0.0; 6], ReferenceFrame::World);
+    assert!(past.as_flattened().iter().all(|x| x.is_nan()));
 }
 
 /// The kinematics-only derive: the full model's kinematics, zero torques, NaN forward

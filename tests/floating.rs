@@ -233,6 +233,22 @@ mod hyq_crate {
     pub fn fkine(q: &[f64; NQ]) -> [[f64; 4]; 4] {
         Hyq::fkine(q)
     }
+    pub use symdyn_runtime::ReferenceFrame;
+    pub const FRAMES: [&str; Hyq::FRAMES.len()] = Hyq::FRAMES;
+    pub fn frame_pose(frame: usize, q: &[f64; NQ]) -> [[f64; 4]; 4] {
+        Hyq::frame_pose(frame, q)
+    }
+    pub fn frame_jacobian(frame: usize, q: &[f64; NQ], r: ReferenceFrame) -> [[f64; DOF]; 6] {
+        Hyq::frame_jacobian(frame, q, r)
+    }
+    pub fn frame_jdot_qd(
+        frame: usize,
+        q: &[f64; NQ],
+        qd: &[f64; DOF],
+        r: ReferenceFrame,
+    ) -> [f64; 6] {
+        Hyq::frame_jdot_qd(frame, q, qd, r)
+    }
     pub fn torque_derivatives(
         q: &[f64; NQ],
         qd: &[f64; DOF],

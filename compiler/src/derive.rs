@@ -182,6 +182,22 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     let (dynamics, kinematics, derivatives) = (dynamics?, kinematics?, derivatives?);
     // The trait parameters: `<N>` on a fixed base, `<N, NQ>` on a floating one.
     let shape = if floating { quote!(#n, #nq) } else { quote!(#n) };
+    let frames = if compiled.dynamics.frames.is_empty() {
+        quote!()
+    } else {
+        let methods = methods(&FRAMES)?;
+        quote! {
+            impl #impl_generics ::symdyn_runtime::Frames<#shape> for #ident #ty_generics #where_clause {
+                fn frame_count(&self) -> usize {
+                    <Self>::FRAMES.len()
+                }
+                fn frame_name(&self, frame: usize) -> Option<&str> {
+                    <Self>::FRAMES.get(frame).copied()
+                }
+                #methods
+            }
+        }
+    };
     let derivatives = if invertible {
         quote! {
             impl #impl_generics ::symdyn_runtime::Derivatives<#shape> for #ident #ty_generics #where_clause {
@@ -231,6 +247,7 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
         impl #impl_generics ::symdyn_runtime::Kinematics<#shape> for #ident #ty_generics #where_clause {
             #kinematics
         }
+        #frames
         #derivatives
         #parameterised
         // Rebuild when the model file changes.
@@ -266,6 +283,11 @@ const DERIVATIVES: [(&str, Returns); 3] = [
         "forward_derivatives",
         Returns::Named("ForwardDerivatives", &["dq", "dqd", "inverse_inertia"]),
     ),
+];
+const FRAMES: [(&str, Returns); 3] = [
+    ("frame_pose", Returns::Same),
+    ("frame_jacobian", Returns::Same),
+    ("frame_jdot_qd", Returns::Same),
 ];
 const PARAMETERISED: [(&str, Returns); 3] = [
     ("torque_with", Returns::Same),
@@ -308,7 +330,7 @@ fn concrete_ty(ty: &Ty, sizes: Sizes) -> TokenStream {
             let m = m.iter().map(|t| concrete_ty(t, sizes));
             quote!((#(#m),*))
         }
-        Ty::Named(_) | Ty::Scalar => ty.tokens(Style::Crate),
+        Ty::Named(_) | Ty::Scalar | Ty::Index => ty.tokens(Style::Crate),
         Ty::Reference => ty.tokens(Style::Derive),
     }
 }
@@ -318,7 +340,10 @@ fn method(f: &Function, result: Returns, sizes: Sizes) -> TokenStream {
     let n = sizes.n;
     let name = quote::format_ident!("{}", f.name);
     let args: Vec<_> = f.args.iter().map(|a| quote::format_ident!("{}", a.name)).collect();
-    let types = f.args.iter().map(|a| concrete_ty(&a.ty, sizes));
+    let types = f.args.iter().map(|a| {
+        let ty = concrete_ty(&a.ty, sizes);
+        if a.ty.by_value() { ty } else { quote!(&#ty) }
+    });
     let call = quote!(<Self>::#name(#(#args),*));
     let (ret, body) = match result {
         Returns::Same => (concrete_ty(&f.ret, sizes), call),
@@ -337,7 +362,7 @@ fn method(f: &Function, result: Returns, sizes: Sizes) -> TokenStream {
         }
     };
     quote! {
-        fn #name(&self, #(#args: &#types),*) -> #ret {
+        fn #name(&self, #(#args: #types),*) -> #ret {
             #body
         }
     }

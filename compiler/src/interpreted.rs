@@ -5,7 +5,7 @@
 
 use symdyn_runtime::Dynamics;
 
-use crate::expr::{NodeLimit, Tape, TapeState};
+use crate::expr::{ExprId, NodeLimit, Tape, TapeState};
 use crate::model::{JointKind, Robot};
 use crate::pipeline::{CompileOptions, Compiled, Dags};
 
@@ -140,6 +140,19 @@ pub struct Interpreted<const N: usize, const NQ: usize = N> {
     inverse_inertia: Tape,
     /// `∂q̈/∂q`, `∂q̈/∂q̇`, then `M⁻¹`, as the crate computes them.
     forward_derivatives: ForwardDerivativesTape,
+    /// The frames with functions ([`CompileOptions::frames`]), in the crate's `FRAMES` order.
+    frames: Vec<FrameTapes>,
+}
+
+/// One frame's tapes: what [`Frames`](symdyn_runtime::Frames) asks of it.
+#[derive(Debug, Clone)]
+struct FrameTapes {
+    name: String,
+    /// World ← frame, row-major.
+    pose: Tape,
+    /// Per reference, in [`Reference::ALL`](crate::model::Reference::ALL)'s order.
+    jacobian: [Tape; 3],
+    jdot_qd: [Tape; 3],
 }
 
 /// `forward_derivatives` unrolled, or composed as the crate composes it past the size it
@@ -166,6 +179,17 @@ impl<const N: usize, const NQ: usize> Interpreted<N, NQ> {
 
     /// [`Interpreted::new`] with the DAGs `dags` chooses.
     pub fn with_dags(robot: &Robot, dags: Dags) -> Result<Interpreted<N, NQ>, InterpretedError> {
+        Interpreted::with_options(robot, &CompileOptions { dags, ..Default::default() })
+    }
+
+    /// [`Interpreted::new`] with the DAGs and the frames (those of
+    /// [`Frames`](symdyn_runtime::Frames), by default the tips) `options` chooses; its
+    /// friction columns do not matter here. An unknown frame is an error.
+    pub fn with_options(
+        robot: &Robot,
+        options: &CompileOptions,
+    ) -> Result<Interpreted<N, NQ>, InterpretedError> {
+        let dags = options.dags;
         let angles = robot.angles().len();
         if angles > N_ANGLES || N > N_ANGLES {
             return Err(InterpretedError::Unsupported { found: angles.max(N) });
@@ -187,8 +211,8 @@ impl<const N: usize, const NQ: usize> Interpreted<N, NQ> {
                 found: robot.dof(),
             });
         }
-        let compiled =
-            Compiled::new(robot, &CompileOptions { dags, friction: false, ..Default::default() })?;
+        let options = CompileOptions { friction: false, ..options.clone() };
+        let compiled = Compiled::new(robot, &options)?;
         Ok(Interpreted::of(&compiled, dags))
     }
 
@@ -225,6 +249,21 @@ impl<const N: usize, const NQ: usize> Interpreted<N, NQ> {
             } else {
                 ForwardDerivativesTape::Unrolled(tape("forward_derivatives"))
             },
+            frames: compiled
+                .dynamics
+                .frames
+                .iter()
+                .map(|f| {
+                    let arena = &compiled.dynamics.arena;
+                    let flat = |m: &[Vec<ExprId>]| m.iter().flatten().copied().collect::<Vec<_>>();
+                    FrameTapes {
+                        name: compiled.robot.frames[f.frame].name.clone(),
+                        pose: Tape::new(arena, &flat(&f.pose)),
+                        jacobian: core::array::from_fn(|r| Tape::new(arena, &flat(&f.jacobian[r]))),
+                        jdot_qd: core::array::from_fn(|r| Tape::new(arena, &f.jdot_qd[r])),
+                    }
+                })
+                .collect(),
         }
     }
 
@@ -350,6 +389,65 @@ impl<const N: usize, const NQ: usize> symdyn_runtime::Kinematics<N, NQ> for Inte
     }
 }
 
+/// Where the three references' tapes are.
+fn reference_index(reference: symdyn_runtime::ReferenceFrame) -> usize {
+    use crate::model::Reference;
+    match reference {
+        symdyn_runtime::ReferenceFrame::Local => Reference::Local,
+        symdyn_runtime::ReferenceFrame::World => Reference::World,
+        symdyn_runtime::ReferenceFrame::LocalWorldAligned => Reference::LocalWorldAligned,
+    }
+    .index()
+}
+
+/// The frames of [`CompileOptions::frames`] (the tips unless
+/// [`Interpreted::with_options`] chose others), each function its DAG's tape.
+impl<const N: usize, const NQ: usize> symdyn_runtime::Frames<N, NQ> for Interpreted<N, NQ> {
+    fn frame_count(&self) -> usize {
+        self.frames.len()
+    }
+
+    fn frame_name(&self, frame: usize) -> Option<&str> {
+        self.frames.get(frame).map(|f| f.name.as_str())
+    }
+
+    fn frame_pose(&self, frame: usize, q: &[f64; NQ]) -> [[f64; 4]; 4] {
+        let mut out = [[f64::NAN; 4]; 4];
+        if let Some(f) = self.frames.get(frame) {
+            self.run(&f.pose, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
+        }
+        out
+    }
+
+    fn frame_jacobian(
+        &self,
+        frame: usize,
+        q: &[f64; NQ],
+        reference: symdyn_runtime::ReferenceFrame,
+    ) -> [[f64; N]; 6] {
+        let mut out = [[f64::NAN; N]; 6];
+        if let Some(f) = self.frames.get(frame) {
+            let tape = &f.jacobian[reference_index(reference)];
+            self.run(tape, q, &[0.0; N], &[0.0; N], out.as_flattened_mut());
+        }
+        out
+    }
+
+    fn frame_jdot_qd(
+        &self,
+        frame: usize,
+        q: &[f64; NQ],
+        qd: &[f64; N],
+        reference: symdyn_runtime::ReferenceFrame,
+    ) -> [f64; 6] {
+        let mut out = [f64::NAN; 6];
+        if let Some(f) = self.frames.get(frame) {
+            self.run(&f.jdot_qd[reference_index(reference)], q, qd, &[0.0; N], &mut out);
+        }
+        out
+    }
+}
+
 impl<const N: usize, const NQ: usize> symdyn_runtime::Derivatives<N, NQ> for Interpreted<N, NQ> {
     fn torque_derivatives(
         &self,
@@ -448,58 +546,58 @@ pub trait WithDof {
 /// `visitor` on it. Fails for no joints or more than [`MAX_DISPATCH_DOF`] ("expected 1 to
 /// 32 joints, found 33"), or if the DAGs grow past the node limit.
 pub fn dispatch<V: WithDof>(robot: &Robot, visitor: V) -> Result<V::Output, InterpretedError> {
-    dispatch_with(robot, Dags::General, visitor)
+    dispatch_with(robot, &CompileOptions::default(), visitor)
 }
 
-/// [`dispatch`] with the DAGs `dags` chooses.
+/// [`dispatch`] with the DAGs and frames `options` chooses ([`Interpreted::with_options`]).
 pub fn dispatch_with<V: WithDof>(
     robot: &Robot,
-    dags: Dags,
+    options: &CompileOptions,
     visitor: V,
 ) -> Result<V::Output, InterpretedError> {
     fn go<const N: usize, V: WithDof>(
         robot: &Robot,
-        dags: Dags,
+        options: &CompileOptions,
         visitor: V,
     ) -> Result<V::Output, InterpretedError> {
-        Ok(visitor.run(Interpreted::<N>::with_dags(robot, dags)?))
+        Ok(visitor.run(Interpreted::<N>::with_options(robot, options)?))
     }
     if robot.floating.is_some() {
         return Err(InterpretedError::FloatingDispatch { robot: robot.name.clone() });
     }
     match robot.dof() {
-        1 => go::<1, V>(robot, dags, visitor),
-        2 => go::<2, V>(robot, dags, visitor),
-        3 => go::<3, V>(robot, dags, visitor),
-        4 => go::<4, V>(robot, dags, visitor),
-        5 => go::<5, V>(robot, dags, visitor),
-        6 => go::<6, V>(robot, dags, visitor),
-        7 => go::<7, V>(robot, dags, visitor),
-        8 => go::<8, V>(robot, dags, visitor),
-        9 => go::<9, V>(robot, dags, visitor),
-        10 => go::<10, V>(robot, dags, visitor),
-        11 => go::<11, V>(robot, dags, visitor),
-        12 => go::<12, V>(robot, dags, visitor),
-        13 => go::<13, V>(robot, dags, visitor),
-        14 => go::<14, V>(robot, dags, visitor),
-        15 => go::<15, V>(robot, dags, visitor),
-        16 => go::<16, V>(robot, dags, visitor),
-        17 => go::<17, V>(robot, dags, visitor),
-        18 => go::<18, V>(robot, dags, visitor),
-        19 => go::<19, V>(robot, dags, visitor),
-        20 => go::<20, V>(robot, dags, visitor),
-        21 => go::<21, V>(robot, dags, visitor),
-        22 => go::<22, V>(robot, dags, visitor),
-        23 => go::<23, V>(robot, dags, visitor),
-        24 => go::<24, V>(robot, dags, visitor),
-        25 => go::<25, V>(robot, dags, visitor),
-        26 => go::<26, V>(robot, dags, visitor),
-        27 => go::<27, V>(robot, dags, visitor),
-        28 => go::<28, V>(robot, dags, visitor),
-        29 => go::<29, V>(robot, dags, visitor),
-        30 => go::<30, V>(robot, dags, visitor),
-        31 => go::<31, V>(robot, dags, visitor),
-        32 => go::<32, V>(robot, dags, visitor),
+        1 => go::<1, V>(robot, options, visitor),
+        2 => go::<2, V>(robot, options, visitor),
+        3 => go::<3, V>(robot, options, visitor),
+        4 => go::<4, V>(robot, options, visitor),
+        5 => go::<5, V>(robot, options, visitor),
+        6 => go::<6, V>(robot, options, visitor),
+        7 => go::<7, V>(robot, options, visitor),
+        8 => go::<8, V>(robot, options, visitor),
+        9 => go::<9, V>(robot, options, visitor),
+        10 => go::<10, V>(robot, options, visitor),
+        11 => go::<11, V>(robot, options, visitor),
+        12 => go::<12, V>(robot, options, visitor),
+        13 => go::<13, V>(robot, options, visitor),
+        14 => go::<14, V>(robot, options, visitor),
+        15 => go::<15, V>(robot, options, visitor),
+        16 => go::<16, V>(robot, options, visitor),
+        17 => go::<17, V>(robot, options, visitor),
+        18 => go::<18, V>(robot, options, visitor),
+        19 => go::<19, V>(robot, options, visitor),
+        20 => go::<20, V>(robot, options, visitor),
+        21 => go::<21, V>(robot, options, visitor),
+        22 => go::<22, V>(robot, options, visitor),
+        23 => go::<23, V>(robot, options, visitor),
+        24 => go::<24, V>(robot, options, visitor),
+        25 => go::<25, V>(robot, options, visitor),
+        26 => go::<26, V>(robot, options, visitor),
+        27 => go::<27, V>(robot, options, visitor),
+        28 => go::<28, V>(robot, options, visitor),
+        29 => go::<29, V>(robot, options, visitor),
+        30 => go::<30, V>(robot, options, visitor),
+        31 => go::<31, V>(robot, options, visitor),
+        32 => go::<32, V>(robot, options, visitor),
         found => Err(InterpretedError::Unsupported { found }),
     }
 }

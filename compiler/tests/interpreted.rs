@@ -11,8 +11,8 @@ use nalgebra::{DMatrix, DVector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use symdyn_compiler::{
-    Dags, Interpreted, InterpretedError, JointKind, NumericEngine, Robot, WithDof, dispatch,
-    dispatch_with,
+    CompileOptions, Dags, Interpreted, InterpretedError, JointKind, NumericEngine, Robot, WithDof,
+    dispatch, dispatch_with,
 };
 use symdyn_runtime::{Arm, Derivatives, Dynamics, Friction, Kinematics};
 
@@ -130,7 +130,9 @@ fn the_six_functions_match_the_numeric_engine_on_every_robot() {
             for dags in [Dags::General, Dags::Grouped] {
                 let title = format!("{name} ({how}, {} joints, {dags:?})", r.dof());
                 let visitor = AgainstNumeric { name: &title, robot: r, states: 1000, seed };
-                let worst = dispatch_with(r, dags, visitor).unwrap();
+                let worst =
+                    dispatch_with(r, &CompileOptions { dags, ..Default::default() }, visitor)
+                        .unwrap();
                 worst.report(&title);
                 all.merge(worst);
             }
@@ -222,7 +224,9 @@ fn the_derivatives_match_differences_of_the_numeric_engine_on_every_robot() {
             let title = format!("{name} ({} joints, offsets, {dags:?})", robot.dof());
             let visitor =
                 DerivativesAgainstDifferences { name: &title, robot: &robot, states: 1000 };
-            let worst = dispatch_with(&robot, dags, visitor).unwrap();
+            let worst =
+                dispatch_with(&robot, &CompileOptions { dags, ..Default::default() }, visitor)
+                    .unwrap();
             worst.report(&title);
             all.merge(worst);
         }
@@ -317,7 +321,12 @@ fn dispatch_picks_the_number_of_joints() {
         dispatch(&common::robot("puma560.yaml"), Which).unwrap(),
         (6, 6, "puma560".to_string())
     );
-    let grouped = dispatch_with(&common::robot("puma560.yaml"), Dags::Grouped, Which).unwrap();
+    let grouped = dispatch_with(
+        &common::robot("puma560.yaml"),
+        &CompileOptions { dags: Dags::Grouped, ..Default::default() },
+        Which,
+    )
+    .unwrap();
     assert_eq!(grouped, (6, 6, "puma560".to_string()));
     let arm7 = common::robot("arm7.urdf");
     assert_eq!(dispatch(&arm7, Which).unwrap().0, 7);

@@ -76,13 +76,14 @@ mod vision;
 
 pub use linalg::{Complex, clamp, roots, solve_spd};
 pub use model::{
-    Derivatives, Dynamics, FiniteDifferences, ForwardDerivatives, Kinematics, Parameterised,
-    ReferenceFrame, TorqueDerivatives, WithParameters, configuration, coriolis_matrix_from,
+    Derivatives, Dynamics, FiniteDifferences, ForwardDerivatives, Frames, Kinematics,
+    Parameterised, ReferenceFrame, TorqueDerivatives, WithParameters, configuration,
+    coriolis_matrix_from,
 };
 pub use plant::{Arm, ArmState, Axis, Directional, Drive, Friction, TwoInertia};
 pub use servo::{
-    ComputedTorque, DigitalVelocityLoop, PositionLoop, Quintic, T_SERVO, VelocityLoop,
-    dvl_gain_for_real_pole, dvl_poles, dvl_response,
+    ComputedTorque, DigitalVelocityLoop, OperationalSpace, PositionLoop, Quintic, T_SERVO,
+    VelocityLoop, dvl_gain_for_real_pole, dvl_poles, dvl_response,
 };
 pub use sim::{Block, Plant, Report, run};
 pub use vision::{

@@ -3,7 +3,8 @@
 //! it would change these marker values).
 
 use symdyn_runtime::{
-    Derivatives, Dynamics, ForwardDerivatives, Kinematics, Parameterised, TorqueDerivatives,
+    Derivatives, Dynamics, ForwardDerivatives, Frames, Kinematics, Parameterised, ReferenceFrame,
+    TorqueDerivatives,
 };
 
 /// Every method overridden to return its own marker value.
@@ -53,6 +54,27 @@ impl Kinematics<1> for Marked {
     }
 }
 
+impl Frames<1> for Marked {
+    fn frame_count(&self) -> usize {
+        24
+    }
+    fn frame_name(&self, _: usize) -> Option<&str> {
+        Some("25")
+    }
+    fn frame_index(&self, _: &str) -> Option<usize> {
+        Some(26)
+    }
+    fn frame_pose(&self, _: usize, _: &[f64; 1]) -> [[f64; 4]; 4] {
+        [[27.0; 4]; 4]
+    }
+    fn frame_jacobian(&self, _: usize, _: &[f64; 1], _: ReferenceFrame) -> [[f64; 1]; 6] {
+        [[28.0]; 6]
+    }
+    fn frame_jdot_qd(&self, _: usize, _: &[f64; 1], _: &[f64; 1], _: ReferenceFrame) -> [f64; 6] {
+        [29.0; 6]
+    }
+}
+
 impl Derivatives<1> for Marked {
     fn torque_derivatives(&self, _: &[f64; 1], _: &[f64; 1], _: &[f64; 1]) -> TorqueDerivatives<1> {
         TorqueDerivatives { dq: [[9.0]], dqd: [[10.0]] }
@@ -91,7 +113,7 @@ impl Parameterised<1, 1> for Marked {
 }
 
 /// Every method of `m`, in the order of their markers.
-fn all<D: Derivatives<1> + Kinematics<1> + Parameterised<1, 1>>(m: D) -> Vec<f64> {
+fn all<D: Derivatives<1> + Kinematics<1> + Frames<1> + Parameterised<1, 1>>(m: D) -> Vec<f64> {
     let x = [0.5];
     let t = m.torque_derivatives(&x, &x, &x);
     let f = m.forward_derivatives(&x, &x, &x);
@@ -120,12 +142,18 @@ fn all<D: Derivatives<1> + Kinematics<1> + Parameterised<1, 1>>(m: D) -> Vec<f64
         w.dq[0][0],
         w.dqd[0][0],
         m.regressor(&x, &x, &x)[0][0],
+        m.frame_count() as f64,
+        m.frame_name(0).and_then(|n| n.parse().ok()).unwrap_or(0.0),
+        m.frame_index("any").unwrap_or(0) as f64,
+        m.frame_pose(0, &x)[0][0],
+        m.frame_jacobian(0, &x, ReferenceFrame::World)[0][0],
+        m.frame_jdot_qd(0, &x, &x, ReferenceFrame::Local)[0],
     ]
 }
 
 #[test]
 fn a_borrowed_model_is_the_model_itself_in_every_method() {
-    let want: Vec<f64> = (1..=23).map(f64::from).collect();
+    let want: Vec<f64> = (1..=29).map(f64::from).collect();
     assert_eq!(all(Marked), want);
     assert_eq!(all(&Marked), want);
     assert_eq!(<&Marked as Parameterised<1, 1>>::BASE_IS_FRICTION, [true]);

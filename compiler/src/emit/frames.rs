@@ -8,6 +8,7 @@
 //! one arm per reference, each arm that reference's DAG printed as every function is
 //! (`symbolic/frames.rs` builds the three), so no arm pays for a change of axes at run time.
 
+use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::function::{self, Dims, Extra, Inputs, Shape, Spec};
@@ -71,6 +72,8 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
     for f in &d.frames {
         items.extend(frame(c, f, &ids[f.frame], style));
     }
+    let chosen: Vec<&str> = d.frames.iter().map(|f| ids[f.frame].as_str()).collect();
+    items.extend(by_index(&chosen, Dims::of(d), style));
     if d.dof() >= 3 && c.has_inverse_inertia() {
         items.push(task_inertia(style));
     }
@@ -263,6 +266,91 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
         }));
     }
     out
+}
+
+/// `frame_pose`, `frame_jacobian` and `frame_jdot_qd`: the functions of frame `FRAMES[i]`
+/// by its index `i` (what the runtime's `Frames` trait calls, and a task-space controller
+/// that picks its frame at run time), NaN past the last.
+fn by_index(ids: &[&str], dims: Dims, style: Style) -> Vec<Item> {
+    let call = |name: String| {
+        let f = super::item::ident(&name);
+        match style {
+            Style::Crate => quote!(#f),
+            Style::Derive => quote!(Self::#f),
+        }
+    };
+    let q = dims.q();
+    let twist = Ty::Vector(super::item::Len::Fixed(6));
+    let jacobian = Ty::Matrix { rows: super::item::Len::Fixed(6), cols: super::item::Len::Dof };
+    let pose = Ty::Matrix { rows: super::item::Len::Fixed(4), cols: super::item::Len::Fixed(4) };
+    let nan_matrix = |ty: &Ty| match ty {
+        Ty::Matrix { rows, cols } => {
+            let (r, c) = (rows.tokens(style), cols.tokens(style));
+            quote!([[f64::NAN; #c]; #r])
+        }
+        _ => quote!(),
+    };
+    let functions: [(&str, &str, Vec<Arg>, Ty, TokenStream); 3] = [
+        (
+            "pose",
+            "`pose_F(q)` of the frame `FRAMES[frame]`",
+            vec![Arg::new("frame", Ty::Index), Arg::new("q", q.clone())],
+            pose.clone(),
+            nan_matrix(&pose),
+        ),
+        (
+            "jacobian",
+            "`jacobian_F(q, reference)` of the frame `FRAMES[frame]`",
+            vec![
+                Arg::new("frame", Ty::Index),
+                Arg::new("q", q.clone()),
+                Arg::new("reference", Ty::Reference),
+            ],
+            jacobian.clone(),
+            nan_matrix(&jacobian),
+        ),
+        (
+            "jdot_qd",
+            "`jdot_qd_F(q, qd, reference)` of the frame `FRAMES[frame]`",
+            vec![
+                Arg::new("frame", Ty::Index),
+                Arg::new("q", q),
+                Arg::new("qd", Ty::Vector(super::item::Len::Dof)),
+                Arg::new("reference", Ty::Reference),
+            ],
+            twist,
+            quote!([f64::NAN; 6]),
+        ),
+    ];
+    functions
+        .into_iter()
+        .map(|(stem, what, args, ret, nan)| {
+            let names: Vec<TokenStream> = args[1..]
+                .iter()
+                .map(|a| {
+                    let id = super::item::ident(a.name);
+                    quote!(#id)
+                })
+                .collect();
+            let arms = ids.iter().enumerate().map(|(i, id)| {
+                let (i, f) = (proc_macro2::Literal::usize_unsuffixed(i), call(format!("{stem}_{id}")));
+                quote!(#i => #f(#(#names),*),)
+            });
+            Item::Function(Function {
+                name: format!("frame_{stem}"),
+                doc: format!(
+                    "{what}, chosen at run time by its index in\n`FRAMES` (NaN everywhere past the last)."
+                ),
+                args,
+                ret,
+                body: quote!(match frame { #(#arms)* _ => #nan }),
+                public: true,
+                lanes: false,
+                family: Family::Frames,
+                cost: None,
+            })
+        })
+        .collect()
 }
 
 /// `task_inertia`, private: `(Λ, J̄)` of a task's Jacobian rows `j` and `M⁻¹`, by loops —

@@ -82,6 +82,8 @@ pub(crate) enum Ty {
     /// `ReferenceFrame`, the axes a frame's functions answer in (the crate's own enum, the
     /// runtime's in the derive), taken by value.
     Reference,
+    /// `usize`, an index (of `FRAMES`), taken by value.
+    Index,
 }
 
 impl Ty {
@@ -108,6 +110,7 @@ impl Ty {
                 quote!(#id)
             }
             Ty::Scalar => quote!(f64),
+            Ty::Index => quote!(usize),
             Ty::Reference => match style {
                 Style::Crate => quote!(ReferenceFrame),
                 Style::Derive => quote!(::symdyn_runtime::ReferenceFrame),
@@ -115,9 +118,10 @@ impl Ty {
         }
     }
 
-    /// An argument of this type is taken by value (a `Copy` enum), not by reference.
+    /// An argument of this type is taken by value (a `Copy` enum, an index), not by
+    /// reference.
     pub(crate) fn by_value(&self) -> bool {
-        matches!(self, Ty::Reference)
+        matches!(self, Ty::Reference | Ty::Index)
     }
 }
 

@@ -56,7 +56,7 @@ fn nalgebra(ty: &Ty) -> TokenStream {
             let m = m.iter().map(nalgebra);
             quote!((#(#m),*))
         }
-        Ty::Named(_) | Ty::Scalar | Ty::Reference => ty.tokens(style),
+        Ty::Named(_) | Ty::Scalar | Ty::Reference | Ty::Index => ty.tokens(style),
     }
 }
 
@@ -68,7 +68,7 @@ fn convert_result(ty: &Ty, value: &Ident) -> TokenStream {
             let (r, c) = (rows.tokens(Style::Crate), cols.tokens(Style::Crate));
             quote!(SMatrix::<f64, #c, #r>::from(#value).transpose())
         }
-        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar | Ty::Reference => quote!(#value),
+        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar | Ty::Reference | Ty::Index => quote!(#value),
     }
 }
 
@@ -77,7 +77,7 @@ fn array_argument(name: &Ident, ty: &Ty) -> TokenStream {
     match ty {
         Ty::Vector(_) => quote!(&(*#name).into()),
         Ty::Matrix { .. } => quote!(&#name.transpose().into()),
-        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar | Ty::Reference => quote!(#name),
+        Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar | Ty::Reference | Ty::Index => quote!(#name),
     }
 }
 
@@ -122,7 +122,7 @@ impl<'a> Wrappers<'a> {
                     Ty::Reference => {
                         roots.insert("ReferenceFrame");
                     }
-                    Ty::Tuple(_) | Ty::Scalar => {}
+                    Ty::Tuple(_) | Ty::Scalar | Ty::Index => {}
                 }
             }
         }
@@ -200,7 +200,7 @@ impl<'a> Wrappers<'a> {
                 na_args.push(match &a.ty {
                     Ty::Vector(_) => quote!(&vector(&#id)),
                     Ty::Matrix { .. } => quote!(&matrix(&#id)),
-                    Ty::Reference => quote!(#id),
+                    Ty::Reference | Ty::Index => quote!(#id),
                     Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => quote!(&#id),
                 });
             }
@@ -222,7 +222,7 @@ impl<'a> Wrappers<'a> {
                 match ty {
                     Ty::Vector(_) => quote!(same_vector(#what, k, &#g, &#w);),
                     Ty::Matrix { .. } => quote!(same_matrix(#what, k, &#g, &#w);),
-                    Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar | Ty::Reference => {
+                    Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar | Ty::Reference | Ty::Index => {
                         let message = format!("{what}, state {{k}}");
                         quote!(assert_eq!(#g, #w, #message);)
                     }
@@ -265,7 +265,7 @@ fn wrapper(f: &Function) -> TokenStream {
                 (#(#out),*)
             }
         }
-        Ty::Named(_) | Ty::Scalar | Ty::Reference => call,
+        Ty::Named(_) | Ty::Scalar | Ty::Reference | Ty::Index => call,
         ty => {
             let r = ident("r");
             let out = convert_result(ty, &r);
@@ -307,6 +307,8 @@ fn test_value(krate: &Ident, name: &str, ty: &Ty) -> Option<TokenStream> {
         }
         Ty::Named("Coefficients") => quote!(#krate::coefficients(&Q[k])),
         Ty::Scalar => quote!(0.5 + 0.25 * k as f64),
+        // Every frame in turn, and one past the last (NaN).
+        Ty::Index => quote!(k % (#krate::FRAMES.len() + 1)),
         // Each of the three in turn.
         Ty::Reference => quote!(
             [ReferenceFrame::Local, ReferenceFrame::World, ReferenceFrame::LocalWorldAligned,]

@@ -312,19 +312,7 @@ pub fn track(
         Some(t) => {
             return Err(Error::field("to", format!("expected {n} targets, found {}", t.len())));
         }
-        None => robot
-            .independent()
-            .iter()
-            .zip(&start)
-            .map(|(j, &s)| match (j.limits.q, j.kind) {
-                (Some((lo, hi)), _) if (0.5 * (lo + hi) - s).abs() > 0.01 * (hi - lo) => {
-                    0.5 * (lo + hi)
-                }
-                (Some((_, hi)), _) => 0.5 * (s + hi),
-                (None, symdyn_compiler::JointKind::Revolute) => s + 0.5,
-                (None, symdyn_compiler::JointKind::Prismatic) => s + 0.1,
-            })
-            .collect(),
+        None => default_targets(robot, &start),
     };
     let mut move_time: f64 = 0.5;
     for (i, j) in robot.independent().iter().enumerate() {
@@ -343,6 +331,25 @@ pub fn track(
     let duration = duration.unwrap_or(move_time + 0.3);
     let run = Track { robot, joints, start, to, move_time, duration };
     symdyn_compiler::dispatch(robot, run).map_err(|e| Error::setup(e.to_string()))?
+}
+
+/// [`track`]'s default targets from `start`: each joint to the middle of its `limits.q`, or
+/// halfway to its upper limit if it starts there; without limits 0.5 rad (revolute) or
+/// 0.1 m (prismatic) on.
+pub(crate) fn default_targets(robot: &Robot, start: &[f64]) -> Vec<f64> {
+    robot
+        .independent()
+        .iter()
+        .zip(start)
+        .map(|(j, &s)| match (j.limits.q, j.kind) {
+            (Some((lo, hi)), _) if (0.5 * (lo + hi) - s).abs() > 0.01 * (hi - lo) => {
+                0.5 * (lo + hi)
+            }
+            (Some((_, hi)), _) => 0.5 * (s + hi),
+            (None, symdyn_compiler::JointKind::Revolute) => s + 0.5,
+            (None, symdyn_compiler::JointKind::Prismatic) => s + 0.1,
+        })
+        .collect()
 }
 
 /// [`track`] once `N` is known.

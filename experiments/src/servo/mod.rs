@@ -1,11 +1,13 @@
 //! The servo experiments of chapters 2, 7 and 8: a joint's analog velocity loop, current
 //! mode, the Unimate position loop, the 50 Hz digital axis-velocity loop, computed torque
-//! on the whole arm and hybrid visual control of joint 1.
+//! on the whole arm and hybrid visual control of joint 1; and operational-space control of
+//! a frame.
 
 mod computed_torque;
 mod digital;
 mod frequency;
 mod hybrid;
+mod operational_space;
 mod position;
 mod request;
 mod velocity;
@@ -19,6 +21,9 @@ pub use digital::{
     dvl_gain,
 };
 pub use hybrid::{HybridRun, HybridSetup, hybrid, hybrid_gains, hybrid_spectral_radius};
+pub use operational_space::{
+    OperationalSpaceSetup, TaskTracking, operational_space, puma_reach, reach,
+};
 pub use position::{
     PositionFrequencySetup, UnimateMove, UnimateMoveSetup, position_frequency, position_move,
     unimate_move,

@@ -27,6 +27,9 @@ pub enum Loop {
     /// Hybrid visual control of joint 1 (§8.1.6): the computed-torque swing until the
     /// target is in view, then a 20 ms visual PD law over the computed-torque velocity loop.
     Hybrid,
+    /// Operational-space control (beyond the book): a frame's origin along a straight line
+    /// to a Cartesian target, the null space holding the start pose.
+    OperationalSpace,
 }
 
 /// What excites the loop.
@@ -50,7 +53,7 @@ impl Loop {
             Loop::Velocity | Loop::DigitalVelocity => &[Step, Frequency],
             Loop::Position => &[Step, Frequency, Swing],
             Loop::Current => &[Step],
-            Loop::ComputedTorque | Loop::Hybrid => &[Step, Swing],
+            Loop::ComputedTorque | Loop::Hybrid | Loop::OperationalSpace => &[Step, Swing],
         }
     }
 }
@@ -73,13 +76,19 @@ pub struct Request {
     pub amplitude: Option<f64>,
     /// Computed torque's targets, absolute, in degrees (metres for a prismatic joint): one
     /// per joint, or one for a single joint; the others hold their start
-    /// ([`nominal_pose`](crate::nominal_pose)).
+    /// ([`nominal_pose`](crate::nominal_pose)). Operational-space control's target of the
+    /// frame's origin: `x, y, z` in metres, world axes.
     pub to: Vec<f64>,
+    /// Operational-space control's frame, by the model file's name (default: its first tip
+    /// frame, the DH `tool`).
+    pub frame: Option<String>,
     /// Simulated time, s (not for a frequency response, whose every frequency runs whole
     /// periods).
     pub duration: Option<f64>,
-    /// Computed torque on the robot's interpreted model ([`track`](super::track), any
-    /// model) rather than the committed generated Puma 560 ([`puma_swing`](super::puma_swing)).
+    /// Computed torque and operational-space control on the robot's interpreted model
+    /// ([`track`](super::track), [`reach`](super::reach): any model) rather than the
+    /// committed generated Puma 560 ([`puma_swing`](super::puma_swing),
+    /// [`puma_reach`](super::puma_reach)).
     pub interpreted: bool,
 }
 
@@ -92,6 +101,7 @@ impl Default for Request {
             joint: Joints::One(6),
             amplitude: None,
             to: Vec::new(),
+            frame: None,
             duration: None,
             interpreted: false,
         }
@@ -106,6 +116,28 @@ pub fn run(robot: &Robot, request: &Request) -> Result<Series, Error> {
     use super as exp;
     let Request { servo, response, joint: joints, amplitude, duration, .. } = *request;
     check(request)?;
+    if servo == Loop::OperationalSpace {
+        let to = match request.to[..] {
+            [] => None,
+            [x, y, z] => Some([x, y, z]),
+            _ => {
+                return Err(Error::field(
+                    "to",
+                    format!(
+                        "expected the target's x, y, z in metres (world axes), found {} values",
+                        request.to.len()
+                    ),
+                ));
+            }
+        };
+        let frame = request.frame.as_deref();
+        let run = if request.interpreted {
+            exp::reach(robot, frame, to, duration)?
+        } else {
+            exp::puma_reach(robot, frame, to, duration)?
+        };
+        return Ok(run.series);
+    }
     let joint = match joints {
         Joints::One(j) => crate::plant::joint_index(robot, j)? + 1,
         Joints::All if servo == Loop::ComputedTorque => 1,
@@ -222,8 +254,24 @@ pub fn run(robot: &Robot, request: &Request) -> Result<Series, Error> {
 /// The request's values on their own: ranges, and fields the run would ignore.
 fn check(request: &Request) -> Result<(), Error> {
     let Request { servo, response, amplitude, duration, .. } = *request;
-    if !request.to.is_empty() && servo != Loop::ComputedTorque {
-        return Err(Error::field("to", "sets computed torque's targets only"));
+    let (given, osc) = (!request.to.is_empty(), servo == Loop::OperationalSpace);
+    if given && !(servo == Loop::ComputedTorque || osc) {
+        return Err(Error::field(
+            "to",
+            "sets computed torque's and operational-space control's targets only",
+        ));
+    }
+    if request.frame.is_some() && !osc {
+        return Err(Error::field("frame", "chooses operational-space control's frame only"));
+    }
+    if osc && amplitude.is_some() {
+        return Err(Error::field(
+            "amplitude",
+            "does not apply to operational-space control: give the target (`to`, x, y, z in metres)",
+        ));
+    }
+    if osc && request.to.iter().any(|x| !(x.is_finite() && x.abs() <= 1e3)) {
+        return Err(Error::field("to", "expected finite coordinates of at most 1000 m in size"));
     }
     if !request.to.is_empty() && amplitude.is_some() && !request.interpreted {
         return Err(Error::field(

@@ -3895,6 +3895,48 @@ pub fn linear_operational_inertia_tool(
     task_inertia(&[j[0], j[1], j[2]], &inverse_inertia(q))
 }
 
+/// `pose_F(q)` of the frame `FRAMES[frame]`, chosen at run time by its index in
+/// `FRAMES` (NaN everywhere past the last).
+#[must_use]
+#[rustfmt::skip]
+pub fn frame_pose(frame: usize, q: &[f64; DOF]) -> [[f64; 4]; 4] {
+    match frame {
+        0 => pose_tool(q),
+        _ => [[f64::NAN; 4]; 4],
+    }
+}
+
+/// `jacobian_F(q, reference)` of the frame `FRAMES[frame]`, chosen at run time by its index in
+/// `FRAMES` (NaN everywhere past the last).
+#[must_use]
+#[rustfmt::skip]
+pub fn frame_jacobian(
+    frame: usize,
+    q: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [[f64; DOF]; 6] {
+    match frame {
+        0 => jacobian_tool(q, reference),
+        _ => [[f64::NAN; DOF]; 6],
+    }
+}
+
+/// `jdot_qd_F(q, qd, reference)` of the frame `FRAMES[frame]`, chosen at run time by its index in
+/// `FRAMES` (NaN everywhere past the last).
+#[must_use]
+#[rustfmt::skip]
+pub fn frame_jdot_qd(
+    frame: usize,
+    q: &[f64; DOF],
+    qd: &[f64; DOF],
+    reference: ReferenceFrame,
+) -> [f64; 6] {
+    match frame {
+        0 => jdot_qd_tool(q, qd, reference),
+        _ => [f64::NAN; 6],
+    }
+}
+
 /// `(Λ, J̄)` of the task with Jacobian rows `j`, for `M⁻¹ = minv`: `Λ = (J M⁻¹ Jᵀ)⁻¹`
 /// by `L D Lᵀ` (NaN where a pivot is not positive), `J̄ = M⁻¹ Jᵀ Λ`.
 #[must_use]
@@ -11738,6 +11780,39 @@ pub mod na {
             SMatrix::<f64, 3, 3>::from(r0).transpose(),
             SMatrix::<f64, 3, DOF>::from(r1).transpose(),
         )
+    }
+
+    /// [`frame_pose`](super::frame_pose) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn frame_pose(frame: usize, q: &SVector<f64, DOF>) -> SMatrix<f64, 4, 4> {
+        let r = super::frame_pose(frame, &(*q).into());
+        SMatrix::<f64, 4, 4>::from(r).transpose()
+    }
+
+    /// [`frame_jacobian`](super::frame_jacobian) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn frame_jacobian(
+        frame: usize,
+        q: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SMatrix<f64, 6, DOF> {
+        let r = super::frame_jacobian(frame, &(*q).into(), reference);
+        SMatrix::<f64, DOF, 6>::from(r).transpose()
+    }
+
+    /// [`frame_jdot_qd`](super::frame_jdot_qd) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn frame_jdot_qd(
+        frame: usize,
+        q: &SVector<f64, DOF>,
+        qd: &SVector<f64, DOF>,
+        reference: ReferenceFrame,
+    ) -> SVector<f64, 6> {
+        let r = super::frame_jdot_qd(frame, &(*q).into(), &(*qd).into(), reference);
+        SVector::from(r)
     }
 
     /// [`regressor`](super::regressor) with nalgebra types.

@@ -800,6 +800,55 @@ mod nalgebra_wrappers {
     }
 
     #[test]
+    fn frame_pose() {
+        for k in 0..Q.len() {
+            let frame: usize = k % (puma560::FRAMES.len() + 1);
+            let q: [f64; DOF] = Q[k];
+            let want = puma560::frame_pose(frame, &q);
+            let got = puma560::na::frame_pose(frame, &vector(&q));
+            same_matrix("frame_pose", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn frame_jacobian() {
+        for k in 0..Q.len() {
+            let frame: usize = k % (puma560::FRAMES.len() + 1);
+            let q: [f64; DOF] = Q[k];
+            let reference: ReferenceFrame = [
+                ReferenceFrame::Local,
+                ReferenceFrame::World,
+                ReferenceFrame::LocalWorldAligned,
+            ][k % 3];
+            let want = puma560::frame_jacobian(frame, &q, reference);
+            let got = puma560::na::frame_jacobian(frame, &vector(&q), reference);
+            same_matrix("frame_jacobian", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn frame_jdot_qd() {
+        for k in 0..Q.len() {
+            let frame: usize = k % (puma560::FRAMES.len() + 1);
+            let q: [f64; DOF] = Q[k];
+            let qd: [f64; DOF] = QD[k];
+            let reference: ReferenceFrame = [
+                ReferenceFrame::Local,
+                ReferenceFrame::World,
+                ReferenceFrame::LocalWorldAligned,
+            ][k % 3];
+            let want = puma560::frame_jdot_qd(frame, &q, &qd, reference);
+            let got = puma560::na::frame_jdot_qd(
+                frame,
+                &vector(&q),
+                &vector(&qd),
+                reference,
+            );
+            same_vector("frame_jdot_qd", k, &got, &want);
+        }
+    }
+
+    #[test]
     fn regressor() {
         for k in 0..Q.len() {
             let q: [f64; DOF] = Q[k];

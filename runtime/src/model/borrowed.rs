@@ -4,7 +4,8 @@
 //! are exact), and the derivative family has no defaults to fall back to.
 
 use super::{
-    Derivatives, Dynamics, ForwardDerivatives, Kinematics, Parameterised, TorqueDerivatives,
+    Derivatives, Dynamics, ForwardDerivatives, Frames, Kinematics, Parameterised, ReferenceFrame,
+    TorqueDerivatives,
 };
 
 impl<const N: usize, const NQ: usize, D: Dynamics<N, NQ> + ?Sized> Dynamics<N, NQ> for &D {
@@ -55,6 +56,38 @@ impl<const N: usize, const NQ: usize, D: Kinematics<N, NQ> + ?Sized> Kinematics<
     }
     fn fkine(&self, q: &[f64; NQ]) -> [[f64; 4]; 4] {
         (**self).fkine(q)
+    }
+}
+
+impl<const N: usize, const NQ: usize, D: Frames<N, NQ> + ?Sized> Frames<N, NQ> for &D {
+    fn frame_count(&self) -> usize {
+        (**self).frame_count()
+    }
+    fn frame_name(&self, frame: usize) -> Option<&str> {
+        (**self).frame_name(frame)
+    }
+    fn frame_index(&self, name: &str) -> Option<usize> {
+        (**self).frame_index(name)
+    }
+    fn frame_pose(&self, frame: usize, q: &[f64; NQ]) -> [[f64; 4]; 4] {
+        (**self).frame_pose(frame, q)
+    }
+    fn frame_jacobian(
+        &self,
+        frame: usize,
+        q: &[f64; NQ],
+        reference: ReferenceFrame,
+    ) -> [[f64; N]; 6] {
+        (**self).frame_jacobian(frame, q, reference)
+    }
+    fn frame_jdot_qd(
+        &self,
+        frame: usize,
+        q: &[f64; NQ],
+        qd: &[f64; N],
+        reference: ReferenceFrame,
+    ) -> [f64; 6] {
+        (**self).frame_jdot_qd(frame, q, qd, reference)
     }
 }
 

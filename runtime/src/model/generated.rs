@@ -3,7 +3,8 @@
 //! traits return named structs).
 
 /// Implements [`Dynamics`](crate::Dynamics), [`Kinematics`](crate::Kinematics),
-/// [`Derivatives`](crate::Derivatives) and [`Parameterised`](crate::Parameterised) for `$ty`
+/// [`Frames`](crate::Frames) (the crate's `FRAMES`, `frame_pose`, `frame_jacobian` and
+/// `frame_jdot_qd`), [`Derivatives`](crate::Derivatives) and [`Parameterised`](crate::Parameterised) for `$ty`
 /// (a zero-sized type, whose methods ignore `self`) by calling the free functions of a
 /// crate written by `symdyn build` (named `$krate`), so the generated crate needs no
 /// dependency on this one. Every function is the generated crate's own.
@@ -70,6 +71,34 @@ macro_rules! impl_dynamics {
                 $krate::fkine(q)
             }
         }
+        impl $crate::Frames<{ $krate::DOF }, { $krate::NQ }> for $ty {
+            fn frame_count(&self) -> usize {
+                $krate::FRAMES.len()
+            }
+            fn frame_name(&self, frame: usize) -> Option<&str> {
+                $krate::FRAMES.get(frame).copied()
+            }
+            fn frame_pose(&self, frame: usize, q: &[f64; $krate::NQ]) -> [[f64; 4]; 4] {
+                $krate::frame_pose(frame, q)
+            }
+            fn frame_jacobian(
+                &self,
+                frame: usize,
+                q: &[f64; $krate::NQ],
+                reference: $crate::ReferenceFrame,
+            ) -> [[f64; $krate::DOF]; 6] {
+                $krate::frame_jacobian(frame, q, $crate::impl_dynamics!(@reference $krate, reference))
+            }
+            fn frame_jdot_qd(
+                &self,
+                frame: usize,
+                q: &[f64; $krate::NQ],
+                qd: &[f64; $krate::DOF],
+                reference: $crate::ReferenceFrame,
+            ) -> [f64; 6] {
+                $krate::frame_jdot_qd(frame, q, qd, $crate::impl_dynamics!(@reference $krate, reference))
+            }
+        }
         impl $crate::Derivatives<{ $krate::DOF }, { $krate::NQ }> for $ty {
             fn torque_derivatives(
                 &self,
@@ -96,6 +125,13 @@ macro_rules! impl_dynamics {
                 let (dq, dqd, inverse_inertia) = $krate::forward_derivatives(q, qd, tau);
                 $crate::ForwardDerivatives { dq, dqd, inverse_inertia }
             }
+        }
+    };
+    (@reference $krate:ident, $reference:ident) => {
+        match $reference {
+            $crate::ReferenceFrame::Local => $krate::ReferenceFrame::Local,
+            $crate::ReferenceFrame::World => $krate::ReferenceFrame::World,
+            $crate::ReferenceFrame::LocalWorldAligned => $krate::ReferenceFrame::LocalWorldAligned,
         }
     };
     (@parameterised $ty:ty, $krate:ident) => {

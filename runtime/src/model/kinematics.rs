@@ -26,3 +26,46 @@ pub enum ReferenceFrame {
     #[default]
     LocalWorldAligned,
 }
+
+/// A robot's named frames (the ones a crate was built with, `symdyn build --frames`), by
+/// index: what a task-space controller needs of the frame it moves. No defaults: every
+/// function is the model's own. They do not depend on inertial parameters, so
+/// [`WithParameters`](crate::WithParameters) passes them through.
+///
+/// A frame index at or past [`frame_count`](Frames::frame_count) gives NaN everywhere,
+/// never a panic.
+pub trait Frames<const N: usize, const NQ: usize = N> {
+    /// How many frames have functions.
+    fn frame_count(&self) -> usize;
+
+    /// Frame `frame`'s name, as the model file gives it (`None` past the last).
+    fn frame_name(&self, frame: usize) -> Option<&str>;
+
+    /// The index of the frame named `name`, if it has functions.
+    fn frame_index(&self, name: &str) -> Option<usize> {
+        (0..self.frame_count()).find(|&f| self.frame_name(f) == Some(name))
+    }
+
+    /// The world → frame transform, homogeneous.
+    fn frame_pose(&self, frame: usize, q: &[f64; NQ]) -> [[f64; 4]; 4];
+
+    /// The frame's Jacobian in `reference`, rows linear then angular: its spatial velocity
+    /// is `J q̇`.
+    fn frame_jacobian(
+        &self,
+        frame: usize,
+        q: &[f64; NQ],
+        reference: ReferenceFrame,
+    ) -> [[f64; N]; 6];
+
+    /// The drift `J̇ q̇`: the frame's classical acceleration at `q̈ = 0` (in
+    /// [`LocalWorldAligned`](ReferenceFrame::LocalWorldAligned) its linear part is the
+    /// origin's `p̈ − J q̈`), linear then angular.
+    fn frame_jdot_qd(
+        &self,
+        frame: usize,
+        q: &[f64; NQ],
+        qd: &[f64; N],
+        reference: ReferenceFrame,
+    ) -> [f64; 6];
+}

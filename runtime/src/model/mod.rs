@@ -16,5 +16,5 @@ mod parameters;
 pub use derivatives::{Derivatives, ForwardDerivatives, TorqueDerivatives, coriolis_matrix_from};
 pub use dynamics::Dynamics;
 pub use finite_differences::FiniteDifferences;
-pub use kinematics::{Kinematics, ReferenceFrame};
+pub use kinematics::{Frames, Kinematics, ReferenceFrame};
 pub use parameters::{Parameterised, WithParameters};

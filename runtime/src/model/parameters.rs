@@ -1,7 +1,10 @@
 //! Models linear in their base parameters, and [`WithParameters`]: such a model with
 //! parameters chosen at run time (identified ones, a payload) as a model.
 
-use super::{Derivatives, Dynamics, ForwardDerivatives, Kinematics, TorqueDerivatives};
+use super::{
+    Derivatives, Dynamics, ForwardDerivatives, Frames, Kinematics, ReferenceFrame,
+    TorqueDerivatives,
+};
 
 /// A model whose torque is linear in base parameters: what `symdyn build` crates and the
 /// derive provide. `N` velocity coordinates, `P` base parameters, `NQ` configuration
@@ -142,6 +145,46 @@ where
 
     fn fkine(&self, q: &[f64; NQ]) -> [[f64; 4]; 4] {
         self.model.fkine(q)
+    }
+}
+
+impl<const N: usize, const P: usize, const NQ: usize, M> Frames<N, NQ> for WithParameters<M, P>
+where
+    M: Frames<N, NQ>,
+{
+    fn frame_count(&self) -> usize {
+        self.model.frame_count()
+    }
+
+    fn frame_name(&self, frame: usize) -> Option<&str> {
+        self.model.frame_name(frame)
+    }
+
+    fn frame_index(&self, name: &str) -> Option<usize> {
+        self.model.frame_index(name)
+    }
+
+    fn frame_pose(&self, frame: usize, q: &[f64; NQ]) -> [[f64; 4]; 4] {
+        self.model.frame_pose(frame, q)
+    }
+
+    fn frame_jacobian(
+        &self,
+        frame: usize,
+        q: &[f64; NQ],
+        reference: ReferenceFrame,
+    ) -> [[f64; N]; 6] {
+        self.model.frame_jacobian(frame, q, reference)
+    }
+
+    fn frame_jdot_qd(
+        &self,
+        frame: usize,
+        q: &[f64; NQ],
+        qd: &[f64; N],
+        reference: ReferenceFrame,
+    ) -> [f64; 6] {
+        self.model.frame_jdot_qd(frame, q, qd, reference)
     }
 }
 

@@ -7,6 +7,7 @@ use crate::model::Dynamics;
 use crate::plant::Arm;
 use crate::plant::Friction;
 use crate::servo::Quintic;
+use crate::servo::measurement::{VelocityFilter, quantised};
 use crate::sim::Block;
 
 /// The controller for an `N`-joint arm following one quintic per joint.
@@ -40,8 +41,7 @@ pub struct ComputedTorque<const N: usize> {
     /// position error and trajectory acceleration are dropped and it is driven as a
     /// velocity loop, `M Kv (θ̇d − θ̇̂) + …` (eq. 8.39, the hybrid visual control of §8.1.6).
     pub velocity_demand: [Option<f64>; N],
-    last: Option<[f64; N]>,
-    velocity: [f64; N],
+    filter: VelocityFilter<N>,
 }
 
 impl<const N: usize> ComputedTorque<N> {
@@ -67,29 +67,19 @@ impl<const N: usize> ComputedTorque<N> {
             limit,
             model_at_demand: false,
             velocity_demand: [None; N],
-            last: None,
-            velocity: [0.0; N],
+            filter: VelocityFilter::new(),
         }
     }
 
     /// The filtered velocity estimate.
     pub fn velocity(&self) -> [f64; N] {
-        self.velocity
+        self.filter.velocity()
     }
 
     /// One control sample at time `t` from measured angles, with `model` as the controller's
     /// model of the arm.
     pub fn control<D: Dynamics<N>>(&mut self, model: &D, t: f64, measured: &[f64; N]) -> [f64; N] {
-        match self.last {
-            Some(last) => {
-                for i in 0..N {
-                    let raw = (measured[i] - last[i]) / self.period;
-                    self.velocity[i] = self.lambda * self.velocity[i] + (1.0 - self.lambda) * raw;
-                }
-            }
-            None => self.velocity = [0.0; N],
-        }
-        self.last = Some(*measured);
+        let velocity = self.filter.update(measured, self.period, self.lambda);
         let mut acc = [0.0; N];
         let mut demand_v = [0.0; N];
         let mut demand_q = [0.0; N];
@@ -97,16 +87,16 @@ impl<const N: usize> ComputedTorque<N> {
             let (qd, vd, ad) = self.trajectory[i].at(t);
             demand_q[i] = qd;
             demand_v[i] = vd;
-            acc[i] = ad + self.kp[i] * (qd - measured[i]) + self.kv[i] * (vd - self.velocity[i]);
+            acc[i] = ad + self.kp[i] * (qd - measured[i]) + self.kv[i] * (vd - velocity[i]);
             if let Some(v) = self.velocity_demand[i] {
                 let v = if v.is_finite() { v } else { 0.0 };
                 demand_q[i] = measured[i];
                 demand_v[i] = v;
-                acc[i] = self.kv[i] * (v - self.velocity[i]);
+                acc[i] = self.kv[i] * (v - velocity[i]);
             }
         }
         let (mq, mv) =
-            if self.model_at_demand { (&demand_q, &demand_v) } else { (measured, &self.velocity) };
+            if self.model_at_demand { (&demand_q, &demand_v) } else { (measured, &velocity) };
         let m = model.inertia(mq);
         let h = model.torque(mq, mv, &[0.0; N]);
         let mut tau = [0.0; N];
@@ -115,11 +105,8 @@ impl<const N: usize> ComputedTorque<N> {
             for j in 0..N {
                 s += m[i][j] * acc[j];
             }
-            let v = if libm::fabs(self.velocity[i]) < self.min_speed[i] {
-                demand_v[i]
-            } else {
-                self.velocity[i]
-            };
+            let v =
+                if libm::fabs(velocity[i]) < self.min_speed[i] { demand_v[i] } else { velocity[i] };
             let (g, f) = self.friction[i];
             s += self.friction_scale * g * f.moving(g * v);
             tau[i] = crate::linalg::clamp(s, -self.limit[i], self.limit[i]);
@@ -134,11 +121,7 @@ impl<const N: usize, D: Dynamics<N>> Block<Arm<N, D>> for ComputedTorque<N> {
     }
 
     fn update(&mut self, t: f64, plant: &Arm<N, D>, input: &mut [f64; N]) {
-        let measured: [f64; N] = core::array::from_fn(|i| {
-            let r = self.resolution[i];
-            let q = plant.state.q[i];
-            if r > 0.0 { libm::floor(q / r) * r } else { q }
-        });
+        let measured = quantised(&plant.state.q, &self.resolution);
         *input = self.control(&plant.model, t, &measured);
     }
 }
