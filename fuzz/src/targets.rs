@@ -194,10 +194,11 @@ fn whole(robot: &Robot, file: &str) -> usize {
             let lib = krate.files.iter().find(|(path, _)| path == "src/lib.rs");
             let (_, lib) = lib.expect("a src/lib.rs");
             // A constant that overflowed would be written `f64::INFINITY` or `f64::NAN` (the
-            // one legitimate NaN is `recip`'s answer to a pivot that is not positive).
+            // legitimate NaNs are `recip`'s answer to a pivot that is not positive and the
+            // `frame_*` functions' answer past the last frame, their match's `_` arm).
             for line in lib.lines().filter(|l| !l.trim_start().starts_with("//")) {
                 let mut tokens = line.split(|c: char| !c.is_alphanumeric() && c != '_');
-                let recip = line.contains("1.0 / d");
+                let recip = line.contains("1.0 / d") || line.trim_start().starts_with("_ => [");
                 assert!(
                     !tokens.any(|t| t == "INFINITY" || (t == "NAN" && !recip)),
                     "{file}: a non-finite constant in the emitted crate: {line}"
