@@ -982,75 +982,20 @@ pub fn pose_tool(q: &[f64; DOF]) -> [[f64; 4]; 4] {
 /// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
 /// axes at the world's origin (the spatial twist). Vectors are linear then angular.
 ///
-/// Cost: `Local` 48 multiplications, 36 additions, 2 sin/cos; `World` 27 multiplications, 25 additions, 2 sin/cos; `LocalWorldAligned` 21 multiplications, 19 additions, 2 sin/cos.
+/// Cost: `Local` 0 multiplications, 1 additions, 0 sin/cos; `World` 27 multiplications, 25 additions, 2 sin/cos; `LocalWorldAligned` 21 multiplications, 19 additions, 2 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn jacobian_tool(q: &[f64; DOF], reference: ReferenceFrame) -> [[f64; DOF]; 6] {
     match reference {
         ReferenceFrame::Local => {
-            let [q1, q2, q3] = *q;
-            let ([s1], [c1]) = trig::sin_cos_array([q1]);
-            let x0 = 0.2 + q2;
-            let x1 = fma(0.8616988840021007, c1, -(0.5036962429566972 * s1));
-            let x2 = fma(0.8616988840021007, s1, 0.5036962429566972 * c1);
-            let x3 = fma(0.49750208263901285, c1, 0.862448301923633 * s1);
-            let x4 = fma(-0.49750208263901285, s1, 0.862448301923633 * c1);
-            let x5 = fma(0.09983341664682815, c1, 0.04972948160146045 * s1);
-            let x6 = fma(-0.09983341664682815, s1, 0.04972948160146045 * c1);
-            let x7 = -0.08159180800089808
-                + fma(
-                    0.1,
-                    x1,
-                    fma(q3, x1, fma(-0.061360639997006444, x0, 0.08159180800089808)),
-                );
-            let x8 = 0.22794126670535583
-                + fma(
-                    0.1,
-                    x3,
-                    fma(q3, x3, fma(-0.0931375556845194, x0, -0.22794126670535583)),
-                );
-            let x9 = -0.7981282007496513
-                + fma(
-                    0.1,
-                    x5,
-                    fma(q3, x5, fma(0.9937606691655043, x0, 0.7981282007496513)),
-                );
-            let x10 = fma(0.0931375556845194, x9, 0.9937606691655043 * x8);
-            let x11 = fma(0.9937606691655043, x7, 0.061360639997006444 * x9);
-            let x12 = fma(-0.061360639997006444, x8, 0.0931375556845194 * x7);
-            let x13 = fma(
-                0.9937606691655043,
-                x6,
-                fma(0.061360639997006444, x2, -(0.0931375556845194 * x4)),
-            );
-            let x14 = fma(
-                0.9937606691655043,
-                x5,
-                -fma(0.061360639997006444, x1, 0.0931375556845194 * x3),
-            );
+            let [_, _, q3] = *q;
             [
-                [
-                    fma(x6, x12, fma(x2, x10, x4 * x11)),
-                    x13,
-                    fma(x5, x6, fma(-x1, x2, x3 * x4)),
-                ],
-                [
-                    fma(
-                        0.9937606691655043,
-                        x12,
-                        fma(0.061360639997006444, x10, -(0.0931375556845194 * x11)),
-                    ),
-                    1.0,
-                    x14,
-                ],
-                [
-                    fma(x5, x12, fma(-x1, x10, x3 * x11)),
-                    x14,
-                    fma(x5, x5, fma(x1, x1, x3 * x3)),
-                ],
-                [x13, 0.0, 0.0],
+                [-(-0.1 - q3), 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 0.0, 1.0],
+                [0.0, 0.0, 0.0],
                 [1.0, 0.0, 0.0],
-                [x14, 0.0, 0.0],
+                [0.0, 0.0, 0.0],
             ]
         }
         ReferenceFrame::World => {

@@ -462,23 +462,17 @@ pub fn pose_tool(q: &[f64; DOF]) -> [[f64; 4]; 4] {
 /// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
 /// axes at the world's origin (the spatial twist). Vectors are linear then angular.
 ///
-/// Cost: `Local` 12 multiplications, 10 additions, 4 sin/cos; `World` 4 multiplications, 8 additions, 4 sin/cos; `LocalWorldAligned` 4 multiplications, 6 additions, 4 sin/cos.
+/// Cost: `Local` 0 multiplications, 1 additions, 2 sin/cos; `World` 4 multiplications, 8 additions, 4 sin/cos; `LocalWorldAligned` 4 multiplications, 6 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn jacobian_tool(q: &[f64; DOF], reference: ReferenceFrame) -> [[f64; DOF]; 6] {
     match reference {
         ReferenceFrame::Local => {
-            let [q1, q2] = *q;
-            let ([s1, s2], [c1, c2]) = trig::sin_cos_array([q1, q2]);
-            let x0 = fma(c1, c2, -(s1 * s2));
-            let x1 = fma(c1, s2, s1 * c2);
-            let x2 = c1 + x0;
-            let x3 = s1 + x1;
-            let x4 = x2 - c1;
-            let x5 = x3 - s1;
+            let [_, q2] = *q;
+            let ([s2], [c2]) = trig::sin_cos_array([q2]);
             [
-                [fma(-x0, x3, x1 * x2), fma(-x0, x5, x1 * x4)],
-                [fma(x1, x3, x0 * x2), fma(x1, x5, x0 * x4)],
+                [s2, 0.0],
+                [-(-1.0 - c2), 1.0],
                 [0.0, 0.0],
                 [0.0, 0.0],
                 [0.0, 0.0],

@@ -27,7 +27,10 @@
 //!
 //! the classical acceleration's angular part being the spatial one's. `jdot_qd` is the
 //! classical acceleration at `q̈ = 0`. The Jacobian is [`World::point_jacobian`] at `p`,
-//! turned the same way as the velocity.
+//! turned the same way as the velocity, in `LocalWorldAligned` and `World`; the `Local` one
+//! is built in the frame's own axes by a backward recursion over the supporting joints
+//! (`local_jacobian`), which never forms the world pose (a floating foot's: 35
+//! multiplications against 202 through the world).
 
 use super::chain::SymJoint;
 use super::kinematics::{World, homogeneous};
@@ -86,6 +89,9 @@ pub(crate) fn frame(
     let (r, p) = world.frame(ar, at.body, &at.placement);
     let lwa = world.point_jacobian(ar, robot, joints, at.body, p);
     let jacobian = Reference::ALL.map(|reference| {
+        if reference == Reference::Local {
+            return local_jacobian(ar, robot, joints, at);
+        }
         let columns = lwa[0].len();
         let mut out = vec![vec![ar.zero(); columns]; 6];
         for c in 0..columns {
@@ -145,6 +151,66 @@ pub(crate) fn frame(
         jdot_qd,
         operational_inertia: Vec::new(),
     }
+}
+
+/// The frame's Jacobian in its own axes (`Local`), by the backward recursion from the frame
+/// to the root: `(R, p)`, the body of each supporting joint in the frame's axes (its
+/// rotation and origin), starts at the placement's inverse and steps to the parent by
+/// `R ← R R_mᵀ R_fᵀ`, `p ← p − R R_f p_j`; a revolute joint's column is `(p × R k, R k)`, a
+/// prismatic one's `(R k, 0)`, a floating base's as a revolute joint per axis at its
+/// origin and a prismatic one. Nothing of the world enters: the base's pose does not.
+fn local_jacobian(
+    ar: &mut Arena,
+    robot: &Robot,
+    joints: &[SymJoint],
+    at: &crate::model::Frame,
+) -> Vec<Vec<ExprId>> {
+    let n = joints.len();
+    let mut chain = vec![vec![ar.zero(); n]; 6];
+    let placement_t = at.placement.rotation.matrix().transpose();
+    let mut r = vector::cmat(ar, &placement_t);
+    let mut p = vector::constant(ar, &(-(placement_t * at.placement.translation.vector)));
+    let mut body = at.body;
+    while let Some(i) = body {
+        let j = &joints[i];
+        let axis = vector::mat_vec(ar, &r, j.k);
+        let (v, w) = match j.kind {
+            JointKind::Revolute => (vector::cross(ar, p, axis), axis),
+            JointKind::Prismatic => (axis, vector::zero(ar)),
+        };
+        for row in 0..3 {
+            chain[row][i] = v[row];
+            chain[row + 3][i] = w[row];
+        }
+        // The parent's body in the frame's axes: its frame ← body `R_f R_m`, origin `R_f p_j`.
+        let rm_t: M3 = core::array::from_fn(|a| core::array::from_fn(|b| j.rm[b][a]));
+        let turned = vector::mat_mat(ar, &r, &rm_t);
+        let rf_t = vector::cmat(ar, &j.rf.transpose());
+        r = vector::mat_mat(ar, &turned, &rf_t);
+        let offset = vector::cmat_vec(ar, &j.rf, j.p);
+        let offset = vector::mat_vec(ar, &r, offset);
+        let back = offset.map(|c| ar.neg(c));
+        p = vector::add(ar, p, back);
+        body = robot.joints[i].parent;
+    }
+    let chain = super::mimic::Selection::new(robot).jacobian(ar, chain);
+    if robot.floating.is_none() {
+        return chain;
+    }
+    let mut out = vec![vec![ar.zero(); 6]; 6];
+    for c in 0..3 {
+        let axis = [r[0][c], r[1][c], r[2][c]];
+        let turn = vector::cross(ar, p, axis);
+        for row in 0..3 {
+            out[row][c] = axis[row];
+            out[row][3 + c] = turn[row];
+            out[3 + row][3 + c] = axis[row];
+        }
+    }
+    for (o, c) in out.iter_mut().zip(chain) {
+        o.extend(c);
+    }
+    out
 }
 
 /// A twist `(v, ω)` given in world axes at the frame's origin `p` (LWA), in `reference`:

@@ -2363,114 +2363,72 @@ pub fn pose_tool(q: &[f64; DOF]) -> [[f64; 4]; 4] {
 /// origin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's
 /// axes at the world's origin (the spatial twist). Vectors are linear then angular.
 ///
-/// Cost: `Local` 126 multiplications, 71 additions, 12 sin/cos; `World` 69 multiplications, 38 additions, 10 sin/cos; `LocalWorldAligned` 51 multiplications, 26 additions, 10 sin/cos.
+/// Cost: `Local` 62 multiplications, 31 additions, 10 sin/cos; `World` 69 multiplications, 38 additions, 10 sin/cos; `LocalWorldAligned` 51 multiplications, 26 additions, 10 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn jacobian_tool(q: &[f64; DOF], reference: ReferenceFrame) -> [[f64; DOF]; 6] {
     match reference {
         ReferenceFrame::Local => {
-            let [q1, q2, q3, q4, q5, q6] = *q;
-            let ([s1, s2, s3, s4, s5, s6], [c1, c2, c3, c4, c5, c6]) = trig::sin_cos_array([
-                q1,
+            let [_, q2, q3, q4, q5, q6] = *q;
+            let ([s2, s3, s4, s5, s6], [c2, c3, c4, c5, c6]) = trig::sin_cos_array([
                 q2,
                 q3,
                 q4,
                 q5,
                 q6,
             ]);
-            let x0 = c1 * c2;
-            let x1 = c1 * s2;
-            let x2 = s1 * c2;
-            let x3 = s1 * s2;
-            let x4 = fma(0.4318, x0, 0.15005 * s1);
-            let x5 = fma(0.4318, x2, -(0.15005 * c1));
-            let x6 = 0.4318 * s2;
-            let x7 = fma(c3, x0, -(s3 * x1));
-            let x8 = fma(s3, x0, c3 * x1);
-            let x9 = fma(c3, x2, -(s3 * x3));
-            let x10 = fma(s3, x2, c3 * x3);
-            let x11 = fma(s2, c3, c2 * s3);
-            let x12 = fma(-s2, s3, c2 * c3);
-            let x13 = x4 + fma(0.0203, x7, -(0.4318 * x8));
-            let x14 = x5 + fma(0.0203, x9, -(0.4318 * x10));
-            let x15 = x6 + fma(0.0203, x11, 0.4318 * x12);
-            let x16 = fma(c4, x7, -(s1 * s4));
-            let x17 = fma(s4, x7, s1 * c4);
-            let x18 = fma(c4, x9, c1 * s4);
-            let x19 = fma(-s4, x9, c1 * c4);
-            let x20 = c4 * x11;
-            let x21 = s4 * x11;
-            let x22 = fma(c5, x16, -(s5 * x8));
-            let x23 = fma(s5, x16, c5 * x8);
-            let x24 = fma(c5, x18, -(s5 * x10));
-            let x25 = fma(s5, x18, c5 * x10);
-            let x26 = fma(c5, x20, s5 * x12);
-            let x27 = fma(-s5, x20, c5 * x12);
-            let x28 = fma(c6, x22, -(s6 * x17));
-            let x29 = fma(s6, x22, c6 * x17);
-            let x30 = fma(c6, x24, s6 * x19);
-            let x31 = fma(-s6, x24, c6 * x19);
-            let x32 = fma(c6, x26, -(s6 * x21));
-            let x33 = fma(s6, x26, c6 * x21);
-            let x34 = x15 - x6;
-            let x35 = c1 * x34;
-            let x36 = s1 * x34;
-            let x37 = fma(s1, x14 - x5, c1 * (x13 - x4));
-            let x38 = c1 * x15;
-            let x39 = s1 * x15;
-            let x40 = fma(s1, x14, c1 * x13);
-            let x41 = fma(s1, x28, -(c1 * x30));
-            let x42 = -fma(s1, x29, c1 * x31);
-            let x43 = fma(-s1, x23, c1 * x25);
+            let x0 = c5 * c6;
+            let x1 = s5 * c6;
+            let x2 = c5 * s6;
+            let x3 = s5 * s6;
+            let x4 = fma(c4, x0, -(s4 * s6));
+            let x5 = fma(s4, x0, c4 * s6);
+            let x6 = fma(c4, x2, s4 * c6);
+            let x7 = fma(-s4, x2, c4 * c6);
+            let x8 = c4 * s5;
+            let x9 = s4 * s5;
+            let x10 = -x5;
+            let x11 = -x7;
+            let x12 = fma(0.0203, x4, 0.4318 * x1);
+            let x13 = fma(0.0203, x6, 0.4318 * x3);
+            let x14 = fma(-0.0203, x8, 0.4318 * c5);
+            let x15 = fma(c3, x4, -(s3 * x1));
+            let x16 = fma(-c3, x6, s3 * x3);
+            let x17 = fma(c3, x8, s3 * c5);
+            let x18 = x12 + fma(0.4318, x15, -(0.15005 * x5));
+            let x19 = x13 - fma(0.4318, x16, -(0.15005 * x7));
+            let x20 = x14 + fma(-0.4318, x17, 0.15005 * x9);
+            let x21 = fma(s2, x15, c2 * fma(s3, x4, c3 * x1));
+            let x22 = fma(s2, x16, -(c2 * fma(s3, x6, c3 * x3)));
+            let x23 = fma(-s2, x17, c2 * fma(-s3, x8, c3 * c5));
             [
                 [
-                    fma(-x14, x28, x13 * x30),
-                    fma(x32, x40, -fma(x28, x38, x30 * x39)),
-                    fma(x32, x37, -fma(x28, x35, x30 * x36)),
+                    fma(x19, x23, x20 * x22),
+                    fma(x9, x19, -(x7 * x20)),
+                    fma(x9, x13, -(x7 * x14)),
                     0.0,
                     0.0,
                     0.0,
                 ],
                 [
-                    fma(x14, x29, x13 * x31),
-                    fma(-x33, x40, fma(x29, x38, -(x31 * x39))),
-                    fma(-x33, x37, fma(x29, x35, -(x31 * x36))),
+                    fma(-x20, x21, x18 * x23),
+                    fma(x5, x20, x9 * x18),
+                    fma(x5, x14, x9 * x12),
                     0.0,
                     0.0,
                     0.0,
                 ],
                 [
-                    fma(-x13, x25, x14 * x23),
-                    fma(x27, x40, fma(x23, x38, x25 * x39)),
-                    fma(x27, x37, fma(x23, x35, x25 * x36)),
+                    -fma(x18, x22, x19 * x21),
+                    fma(x7, x18, x5 * x19),
+                    fma(x7, x12, x5 * x13),
                     0.0,
                     0.0,
                     0.0,
                 ],
-                [
-                    x32,
-                    x41,
-                    x41,
-                    fma(x12, x32, -fma(x8, x28, x10 * x30)),
-                    fma(x21, x32, fma(x17, x28, -(x19 * x30))),
-                    fma(x27, x32, -fma(x23, x28, x25 * x30)),
-                ],
-                [
-                    -x33,
-                    x42,
-                    x42,
-                    fma(-x12, x33, fma(x8, x29, -(x10 * x31))),
-                    -fma(x21, x33, fma(x17, x29, x19 * x31)),
-                    fma(-x27, x33, fma(x23, x29, -(x25 * x31))),
-                ],
-                [
-                    x27,
-                    x43,
-                    x43,
-                    fma(x12, x27, fma(x8, x23, x10 * x25)),
-                    fma(x21, x27, fma(-x17, x23, x19 * x25)),
-                    fma(x27, x27, fma(x23, x23, x25 * x25)),
-                ],
+                [x21, x10, x10, x1, -s6, 0.0],
+                [x22, x11, x11, -x3, -c6, 0.0],
+                [x23, x9, x9, c5, 0.0, 1.0],
             ]
         }
         ReferenceFrame::World => {
