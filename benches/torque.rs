@@ -5,7 +5,8 @@
 //! the identification family: the base regressor and `torque_with` (run-time parameters)
 //! beside `torque`; and the derivative family (torque derivatives, forward dynamics and its
 //! derivatives, the inverse inertia, the Coriolis matrix); and the lane-parallel torque and
-//! gravity, per call of `L` states (divide by `L` for the time per state).
+//! gravity, per call of `L` states (divide by `L` for the time per state); and one sample of
+//! the operational-space controller.
 //!
 //! The figures in the README are with `RUSTFLAGS="-C target-cpu=native"` (the peers' C is
 //! built with `-march=native`), which gives the emitted `fma` and the trig kernel AVX2/FMA.
@@ -91,6 +92,16 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("centroidal_bias/generated", |b| {
         b.iter(|| puma560::centroidal_bias(black_box(&q), black_box(&qd)))
+    });
+    // One sample of the operational-space controller on the generated Puma (its tool along
+    // a line): the frame functions, M, M⁻¹, the bias and the 3 × 3 task inertia.
+    let path =
+        [0.4, 0.1, 0.5].map(|x| symdyn_runtime::Quintic { start: x, end: x + 0.1, duration: 0.5 });
+    let none = (1.0, symdyn_runtime::Friction::NONE);
+    let mut osc =
+        symdyn_runtime::OperationalSpace::new(0, path, q, [none; 6], [0.0; 6], [f64::INFINITY; 6]);
+    g.bench_function("operational_space_control/generated", |b| {
+        b.iter(|| osc.control(&symdyn_experiments::Puma, 0.2, black_box(&q)))
     });
     // L states: the Puma's state shifted per lane (structure of arrays).
     fn lanes<const L: usize>(x: &[f64; 6]) -> [[f64; L]; 6] {
