@@ -487,3 +487,89 @@ fn a_kinematics_only_model_derives_its_kinematics() {
         assert!(qdd.iter().all(|x| x.is_nan()), "{qdd:?}");
     }
 }
+
+/// A kinematics-only crate as `symdyn build` writes it (no `forward_dynamics`,
+/// `inverse_inertia` or `forward_derivatives`), here the kinematics-only derive's functions
+/// under a crate's names.
+mod kinematic_crate {
+    use super::PumaKinematic as P;
+    pub use symdyn_runtime::ReferenceFrame;
+    pub const DOF: usize = P::DOF;
+    pub const NQ: usize = P::NQ;
+    pub const BASE_COUNT: usize = P::BASE_VALUES.len();
+    pub const BASE_VALUES: [f64; BASE_COUNT] = P::BASE_VALUES;
+    pub const BASE_IS_FRICTION: [bool; BASE_COUNT] = P::BASE_IS_FRICTION;
+    pub const FRAMES: [&str; P::FRAMES.len()] = P::FRAMES;
+    pub fn torque(q: &[f64; NQ], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64; DOF] {
+        P::torque(q, qd, qdd)
+    }
+    pub fn inertia(q: &[f64; NQ]) -> [[f64; DOF]; DOF] {
+        P::inertia(q)
+    }
+    pub fn gravity(q: &[f64; NQ]) -> [f64; DOF] {
+        P::gravity(q)
+    }
+    pub fn coriolis(q: &[f64; NQ], qd: &[f64; DOF]) -> [f64; DOF] {
+        P::coriolis(q, qd)
+    }
+    pub fn bias(q: &[f64; NQ], qd: &[f64; DOF]) -> [f64; DOF] {
+        P::bias(q, qd)
+    }
+    pub fn jacobian0(q: &[f64; NQ]) -> [[f64; DOF]; 6] {
+        P::jacobian0(q)
+    }
+    pub fn fkine(q: &[f64; NQ]) -> [[f64; 4]; 4] {
+        P::fkine(q)
+    }
+    pub fn frame_pose(frame: usize, q: &[f64; NQ]) -> [[f64; 4]; 4] {
+        P::frame_pose(frame, q)
+    }
+    pub fn frame_jacobian(frame: usize, q: &[f64; NQ], r: ReferenceFrame) -> [[f64; DOF]; 6] {
+        P::frame_jacobian(frame, q, r)
+    }
+    pub fn frame_jdot_qd(
+        frame: usize,
+        q: &[f64; NQ],
+        qd: &[f64; DOF],
+        r: ReferenceFrame,
+    ) -> [f64; 6] {
+        P::frame_jdot_qd(frame, q, qd, r)
+    }
+    pub fn torque_with(
+        p: &[f64; BASE_COUNT],
+        q: &[f64; NQ],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> [f64; DOF] {
+        P::torque_with(p, q, qd, qdd)
+    }
+    pub fn torque_with_derivatives(
+        p: &[f64; BASE_COUNT],
+        q: &[f64; NQ],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+        P::torque_with_derivatives(p, q, qd, qdd)
+    }
+    pub fn regressor(q: &[f64; NQ], qd: &[f64; DOF], qdd: &[f64; DOF]) -> [[f64; BASE_COUNT]; DOF] {
+        P::regressor(q, qd, qdd)
+    }
+}
+
+struct KinematicCrate;
+symdyn_runtime::impl_dynamics!(KinematicCrate, kinematic_crate, kinematics_only);
+
+#[test]
+fn impl_dynamics_takes_a_kinematics_only_crate() {
+    use symdyn_runtime::{Dynamics, Frames, Kinematics};
+    let q = [0.3, -0.2, 0.5, 0.1, -0.4, 0.7];
+    // Its kinematics are the full model's; nothing has mass, so no torque and no M⁻¹.
+    let full = PumaUrdf::jacobian0(&q);
+    close("jacobian0", KinematicCrate.jacobian0(&q).as_flattened(), full.as_flattened(), 1e-12);
+    let tool = KinematicCrate.frame_index(kinematic_crate::FRAMES[0]).unwrap();
+    let pose = KinematicCrate.frame_pose(tool, &q);
+    assert_eq!(pose, PumaKinematic::frame_pose(tool, &q));
+    assert_eq!(KinematicCrate.gravity(&q), [0.0; 6]);
+    assert!(KinematicCrate.forward_dynamics(&q, &[0.0; 6], &[1.0; 6]).iter().all(|x| x.is_nan()));
+    assert!(KinematicCrate.inverse_inertia(&q).as_flattened().iter().all(|x| x.is_nan()));
+}

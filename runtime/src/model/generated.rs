@@ -11,7 +11,10 @@
 ///
 /// The traits are `Dynamics<DOF, NQ>` and the rest, so a floating-base crate (`symdyn build
 /// --floating`, whose `q` is one longer than its velocities) takes the same call:
-/// `impl_dynamics!(Hyq, hyq)`.
+/// `impl_dynamics!(Hyq, hyq)`. A kinematics-only crate (a model whose `M` has no inverse:
+/// no `forward_dynamics`, `inverse_inertia` or `forward_derivatives`) takes
+/// `impl_dynamics!(Irb140, irb140, kinematics_only)`: no `Derivatives`, and `Dynamics`'
+/// own forward dynamics and `M⁻¹` (NaN for its singular `M`).
 ///
 /// ```ignore
 /// struct Puma;
@@ -22,10 +25,27 @@
 #[macro_export]
 macro_rules! impl_dynamics {
     ($ty:ty, $krate:ident) => {
-        $crate::impl_dynamics!(@model $ty, $krate);
+        $crate::impl_dynamics!(@model $ty, $krate, {
+            fn forward_dynamics(
+                &self,
+                q: &[f64; $krate::NQ],
+                qd: &[f64; $krate::DOF],
+                tau: &[f64; $krate::DOF],
+            ) -> [f64; $krate::DOF] {
+                $krate::forward_dynamics(q, qd, tau)
+            }
+            fn inverse_inertia(&self, q: &[f64; $krate::NQ]) -> [[f64; $krate::DOF]; $krate::DOF] {
+                $krate::inverse_inertia(q)
+            }
+        });
+        $crate::impl_dynamics!(@derivatives $ty, $krate);
         $crate::impl_dynamics!(@parameterised $ty, $krate);
     };
-    (@model $ty:ty, $krate:ident) => {
+    ($ty:ty, $krate:ident, kinematics_only) => {
+        $crate::impl_dynamics!(@model $ty, $krate, {});
+        $crate::impl_dynamics!(@parameterised $ty, $krate);
+    };
+    (@model $ty:ty, $krate:ident, { $($forward:tt)* }) => {
         impl $crate::Dynamics<{ $krate::DOF }, { $krate::NQ }> for $ty {
             fn torque(
                 &self,
@@ -51,17 +71,7 @@ macro_rules! impl_dynamics {
             fn bias(&self, q: &[f64; $krate::NQ], qd: &[f64; $krate::DOF]) -> [f64; $krate::DOF] {
                 $krate::bias(q, qd)
             }
-            fn forward_dynamics(
-                &self,
-                q: &[f64; $krate::NQ],
-                qd: &[f64; $krate::DOF],
-                tau: &[f64; $krate::DOF],
-            ) -> [f64; $krate::DOF] {
-                $krate::forward_dynamics(q, qd, tau)
-            }
-            fn inverse_inertia(&self, q: &[f64; $krate::NQ]) -> [[f64; $krate::DOF]; $krate::DOF] {
-                $krate::inverse_inertia(q)
-            }
+            $($forward)*
         }
         impl $crate::Kinematics<{ $krate::DOF }, { $krate::NQ }> for $ty {
             fn jacobian0(&self, q: &[f64; $krate::NQ]) -> [[f64; $krate::DOF]; 6] {
@@ -99,6 +109,8 @@ macro_rules! impl_dynamics {
                 $krate::frame_jdot_qd(frame, q, qd, $crate::impl_dynamics!(@reference $krate, reference))
             }
         }
+    };
+    (@derivatives $ty:ty, $krate:ident) => {
         impl $crate::Derivatives<{ $krate::DOF }, { $krate::NQ }> for $ty {
             fn torque_derivatives(
                 &self,
