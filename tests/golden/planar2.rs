@@ -290,7 +290,7 @@ pub fn potential_energy(q: &[f64; DOF]) -> f64 {
 /// `A_G qd` is the robot's linear momentum, then its angular momentum about the centre of
 /// mass, in world axes (the motors' rotors are not bodies here).
 ///
-/// Cost: 23 multiplications, 21 additions, 4 sin/cos.
+/// Cost: 21 multiplications, 19 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
@@ -300,23 +300,23 @@ pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let x1 = 0.5 * s1;
     let x2 = fma(0.5, fma(c1, c2, -(s1 * s2)), c1);
     let x3 = fma(0.5, fma(c1, s2, s1 * c2), s1);
-    let x4 = fma(0.3333333333333333, c1, 0.3333333333333333 * x2);
-    let x5 = fma(0.3333333333333333, s1, 0.3333333333333333 * x3);
-    let x6 = 0.08333333333333333 + fma(x2, x2, x3 * x3);
-    let x7 = c1 + x2;
-    let x8 = s1 + x3;
+    let x4 = 0.08333333333333333 + fma(x2, x2, x3 * x3);
+    let x5 = c1 + x2;
+    let x6 = s1 + x3;
+    let x7 = 0.3333333333333333 * x5;
+    let x8 = 0.3333333333333333 * x6;
     let x9 = s1 - x3;
     let x10 = x2 - c1;
     [
-        [-x8, x9],
-        [x7, x10],
+        [-x6, x9],
+        [x5, x10],
         [0.0, 0.0],
         [0.0, 0.0],
         [0.0, 0.0],
         [
-            fma(2.0, fma(x0, x0, x1 * x1), 0.16666666666666666) + x6
-                - fma(x4, x7, x5 * x8),
-            x6 - fma(c1, x2, s1 * x3) - fma(x4, x10, -(x5 * x9)),
+            fma(2.0, fma(x0, x0, x1 * x1), 0.16666666666666666) + x4
+                - fma(x5, x7, x6 * x8),
+            x4 - fma(c1, x2, s1 * x3) - fma(x7, x10, -(x8 * x9)),
         ],
     ]
 }
@@ -324,7 +324,7 @@ pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 /// `Ȧ_G qd`, the rate of the centroidal momentum at `qdd = 0` (Pinocchio's
 /// `computeCentroidalMapTimeVariation` times `v`): `ḣ_G = A_G qdd + centroidal_bias`.
 ///
-/// Cost: 32 multiplications, 18 additions, 4 sin/cos.
+/// Cost: 30 multiplications, 18 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
@@ -350,9 +350,9 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
         0.0,
         fma(-x1, x6, x2 * x5) + fma(-x3, x8, x4 * x7)
             - fma(
-                -fma(0.3333333333333333, c1, 0.3333333333333333 * x3),
+                -(0.3333333333333333 * (c1 + x3)),
                 x10,
-                fma(0.3333333333333333, s1, 0.3333333333333333 * x4) * x9,
+                0.3333333333333333 * (s1 + x4) * x9,
             ),
     ]
 }
@@ -360,7 +360,7 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
 /// The composite rigid-body inertia at the centre of mass in world axes, 6 × 6,
 /// `[m 1, 0; 0, I_G]` (Pinocchio's `data.Ig` after `ccrba`).
 ///
-/// Cost: 39 multiplications, 31 additions, 4 sin/cos.
+/// Cost: 35 multiplications, 31 additions, 4 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
@@ -372,17 +372,18 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
     let x3 = 0.5 * s1;
     let x4 = fma(0.5, x0, c1);
     let x5 = fma(0.5, x1, s1);
-    let x6 = fma(0.3333333333333333, c1, 0.3333333333333333 * x4);
-    let x7 = fma(0.3333333333333333, s1, 0.3333333333333333 * x5);
-    let x8 = 0.16666666666666666 * s1;
-    let x9 = 2.0 * fma(x2, x2, x3 * x3);
-    let x10 = 0.08333333333333333 * x1;
-    let x11 = x4 * x4;
-    let x12 = x5 * x5;
-    let x13 = x11 + x12;
-    let x14 = 3.0 * fma(x6, x6, x7 * x7);
-    let x15 = 3.0 * x7;
-    let x16 = fma(x6, x15, -(fma(c1, x8, c1 * x3) + fma(x0, x10, x4 * x5)));
+    let x6 = 0.16666666666666666 * s1;
+    let x7 = 2.0 * fma(x2, x2, x3 * x3);
+    let x8 = 0.08333333333333333 * x1;
+    let x9 = x4 * x4;
+    let x10 = x5 * x5;
+    let x11 = x9 + x10;
+    let x12 = c1 + x4;
+    let x13 = s1 + x5;
+    let x14 = 0.3333333333333333 * x12;
+    let x15 = 0.3333333333333333 * x13;
+    let x16 = 3.0 * fma(x14, x14, x15 * x15);
+    let x17 = fma(x13, x14, -(fma(c1, x6, c1 * x3) + fma(x0, x8, x4 * x5)));
     [
         [3.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         [0.0, 3.0, 0.0, 0.0, 0.0, 0.0],
@@ -391,18 +392,17 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
             0.0,
             0.0,
             0.0,
-            fma(s1, x8, fma(-c1, x2, x9)) + fma(x1, x10, x13 - x11)
-                - fma(-x6, 3.0 * x6, x14),
-            x16,
+            fma(s1, x6, fma(-c1, x2, x7)) + fma(x1, x8, x11 - x9) - fma(-x12, x14, x16),
+            x17,
             0.0,
         ],
         [
             0.0,
             0.0,
             0.0,
-            x16,
-            fma(c1, 0.16666666666666666 * c1, fma(-s1, x3, x9))
-                + fma(x0, 0.08333333333333333 * x0, x13 - x12) - fma(-x7, x15, x14),
+            x17,
+            fma(c1, 0.16666666666666666 * c1, fma(-s1, x3, x7))
+                + fma(x0, 0.08333333333333333 * x0, x11 - x10) - fma(-x13, x15, x16),
             0.0,
         ],
         [
@@ -411,7 +411,7 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
             0.0,
             0.0,
             0.0,
-            0.16666666666666666 + x9 + (0.08333333333333333 + x13) - x14,
+            0.16666666666666666 + x7 + (0.08333333333333333 + x11) - x16,
         ],
     ]
 }
@@ -965,13 +965,13 @@ pub fn torque_lanes<const L: usize>(
     let t47 = lane_mul([0.5; L], t34);
     let t52 = lane_mul([0.5; L], t41);
     let t53 = lane_fma([0.3333333333333333; L], t34, t52);
-    let t362 = lane_mul([1.6666666666666665; L], qdd1);
-    let t363 = lane_fma([19.62; L], c1, t362);
-    let t366 = lane_mul(c2, t47);
-    let t367 = lane_fma(lane_neg(s2), t45, t366);
-    let t368 = lane_add(t53, t367);
-    let t369 = lane_add(t363, t368);
-    [t369, t53]
+    let t359 = lane_mul([1.6666666666666665; L], qdd1);
+    let t360 = lane_fma([19.62; L], c1, t359);
+    let t363 = lane_mul(c2, t47);
+    let t364 = lane_fma(lane_neg(s2), t45, t363);
+    let t365 = lane_add(t53, t364);
+    let t366 = lane_add(t360, t365);
+    [t366, t53]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -987,8 +987,8 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t70 = lane_mul(c2, t19);
     let t71 = lane_fma(lane_neg(s2), t18, t70);
     let t72 = lane_mul([0.5; L], t71);
-    let t370 = lane_fma([19.62; L], c1, t72);
-    [t370, t72]
+    let t367 = lane_fma([19.62; L], c1, t72);
+    [t367, t72]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame

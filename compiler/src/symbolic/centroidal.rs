@@ -105,15 +105,27 @@ fn momentum(ar: &mut Arena, s: &Spatial, v: V3, w: V3) -> (V3, V3) {
     (vector::add(ar, mv, wh), vector::add(ar, iw, hv))
 }
 
-/// The centroidal quantities of `robot`, its centre of mass `com` (of total mass `total`).
+/// The centroidal quantities of `robot` (of total mass `total`).
+///
+/// On a floating base none of them depends on where the base is, and they turn with it (the
+/// equations are the same in any axes): they are built in the base's frame — every body's
+/// pose relative to the base, the base's coordinates and quaternion in no node — and turned
+/// into the world's axes at the end by the base's `R` (`A_G` and `Ȧ_G v` per column, `I_G`
+/// as `R I_G Rᵀ`); HyQ's map 1616 → 1256 multiplications, its bias 1855 → 1442.
 pub(crate) fn centroidal(
     ar: &mut Arena,
     robot: &Robot,
     joints: &[SymJoint],
     world: &World,
-    com: V3,
     total: f64,
 ) -> Centroidal {
+    let moved;
+    let (world, turn) = if robot.floating.is_some() {
+        moved = World::in_base_frame(ar, robot, joints);
+        (&moved, Some(world.base.0))
+    } else {
+        (world, None)
+    };
     let n = robot.joints.len();
     let bodies: Vec<(V3, M3, Spatial)> = robot
         .joints
@@ -135,6 +147,8 @@ pub(crate) fn centroidal(
     for i in (0..n).filter(|&i| robot.joints[i].parent.is_none()) {
         all = add(ar, all, composite[i]);
     }
+    // The centre of mass in these frames, `h / m` (the origin where nothing has mass).
+    let com = if total > 0.0 { vector::scale_const(ar, 1.0 / total, all.h) } else { zero };
     let column = |ar: &mut Arena, s: &Spatial, v: V3, w: V3| -> [ExprId; 6] {
         let (p, k) = momentum(ar, s, v, w);
         let cp = vector::cross(ar, com, p);
@@ -230,5 +244,31 @@ pub(crate) fn centroidal(
             inertia[3 + b][3 + a] = x;
         }
     }
-    Centroidal { map, bias, inertia }
+    let Some(r) = turn else {
+        return Centroidal { map, bias, inertia };
+    };
+    let turned = |ar: &mut Arena, x: [ExprId; 6]| {
+        let lin = vector::mat_vec(ar, &r, [x[0], x[1], x[2]]);
+        let ang = vector::mat_vec(ar, &r, [x[3], x[4], x[5]]);
+        [lin[0], lin[1], lin[2], ang[0], ang[1], ang[2]]
+    };
+    let mut world_map = map.clone();
+    for c in 0..map[0].len() {
+        let column = turned(ar, core::array::from_fn(|k| map[k][c]));
+        for (k, x) in column.into_iter().enumerate() {
+            world_map[k][c] = x;
+        }
+    }
+    let bias = turned(ar, core::array::from_fn(|k| bias[k])).to_vec();
+    // R I_G Rᵀ, symmetric: the upper triangle mirrored.
+    let ig: M3 = core::array::from_fn(|a| core::array::from_fn(|b| inertia[3 + a][3 + b]));
+    let ri = vector::mat_mat(ar, &r, &ig);
+    for a in 0..3 {
+        for b in a..3 {
+            let x = vector::dot(ar, ri[a], r[b]);
+            inertia[3 + a][3 + b] = x;
+            inertia[3 + b][3 + a] = x;
+        }
+    }
+    Centroidal { map: world_map, bias, inertia }
 }

@@ -53,6 +53,14 @@ impl World {
         World { base, bodies }
     }
 
+    /// The bodies' frames relative to a floating base's (frame 0 at the identity): where
+    /// what is built does not depend on the base's pose, or turns with it, nothing of the
+    /// base's coordinates enters.
+    pub(crate) fn in_base_frame(ar: &mut Arena, robot: &Robot, joints: &[SymJoint]) -> World {
+        let base = (vector::cmat(ar, &nalgebra::Matrix3::identity()), vector::zero(ar));
+        World { base, bodies: body_frames(ar, robot, joints, base) }
+    }
+
     /// World ← the body `body` (`None`: frame 0).
     pub(crate) fn body(&self, body: Option<usize>) -> (M3, V3) {
         body.map_or(self.base, |b| (self.bodies[b].0, self.bodies[b].1))

@@ -89,9 +89,8 @@ impl SymbolicDynamics {
         let inertia = crba::inertia(&mut ar, robot, &joints, &model);
         let world = kinematics::World::new(&mut ar, robot, &joints);
         let (fkine, jacobian0) = kinematics::kinematics(&mut ar, robot, &joints, &world);
-        let mass = mass::mass_distribution(&mut ar, robot, &world, &inertia);
-        let com = [mass.com[0], mass.com[1], mass.com[2]];
-        let centroidal = centroidal::centroidal(&mut ar, robot, &joints, &world, com, mass.total);
+        let mass = mass::mass_distribution(&mut ar, robot, &joints, &world, &inertia);
+        let centroidal = centroidal::centroidal(&mut ar, robot, &joints, &world, mass.total);
         ar.check()?;
         Ok(SymbolicDynamics {
             arena: ar,

@@ -1441,7 +1441,7 @@ pub fn potential_energy(q: &[f64; DOF]) -> f64 {
 /// `A_G qd` is the robot's linear momentum, then its angular momentum about the centre of
 /// mass, in world axes (the motors' rotors are not bodies here).
 ///
-/// Cost: 444 multiplications, 319 additions, 12 sin/cos.
+/// Cost: 432 multiplications, 307 additions, 12 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
@@ -1500,213 +1500,177 @@ pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let x43 = fma(-0.032, x23, x13);
     let x44 = fma(-0.032, x25, x14);
     let x45 = fma(0.032, x27, x15);
-    let x46 = fma(
-        0.742004264392324,
-        x34,
-        fma(
-            0.2046908315565032,
-            x37,
-            fma(
-                0.034968017057569294,
-                x40,
-                fma(0.014498933901918977, x13, 0.003837953091684435 * x43),
-            ),
-        ),
-    );
-    let x47 = fma(
-        0.742004264392324,
-        x35,
-        fma(
-            0.2046908315565032,
-            x38,
-            fma(
-                0.034968017057569294,
-                x41,
-                fma(0.014498933901918977, x14, 0.003837953091684435 * x44),
-            ),
-        ),
-    );
-    let x48 = fma(
-        0.742004264392324,
-        x36,
-        fma(
-            0.2046908315565032,
-            x39,
-            fma(
-                0.034968017057569294,
-                x42,
-                fma(0.014498933901918977, x15, 0.003837953091684435 * x45),
-            ),
-        ),
-    );
-    let x49 = 0.13 * x0;
-    let x50 = 0.524 * x1;
-    let x51 = 0.539 * s1;
-    let x52 = 0.13 * x2;
-    let x53 = 0.524 * x3;
-    let x54 = 17.4 * x34;
-    let x55 = 17.4 * x35;
-    let x56 = 17.4 * x36;
-    let x57 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
-    let x58 = 0.066 * x7;
-    let x59 = 0.0125 * x8;
-    let x60 = 0.086 * s1;
-    let x61 = 0.066 * x9;
-    let x62 = 0.0125 * x10;
-    let x63 = 4.8 * x37;
-    let x64 = 4.8 * x38;
-    let x65 = 4.8 * x39;
-    let x66 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
-    let x67 = 0.0018 * x16;
-    let x68 = 0.0018 * x17;
-    let x69 = 0.0013 * x8;
-    let x70 = 0.0018 * x18;
-    let x71 = 0.0018 * x19;
-    let x72 = 0.0013 * x10;
-    let x73 = 0.82 * x40;
-    let x74 = 0.82 * x41;
-    let x75 = 0.82 * x42;
-    let x76 = 0.82 * fma(x42, x42, fma(x40, x40, x41 * x41));
-    let x77 = 0.0003 * x22;
-    let x78 = 0.0003 * x23;
-    let x79 = 0.0004 * x17;
-    let x80 = 0.0003 * x24;
-    let x81 = 0.0003 * x25;
-    let x82 = 0.0004 * x19;
-    let x83 = 0.34 * x13;
-    let x84 = 0.34 * x14;
-    let x85 = 0.34 * x15;
-    let x86 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
-    let x87 = 0.00015 * x28;
-    let x88 = 0.00015 * x29;
-    let x89 = 4e-5 * x23;
-    let x90 = 0.00015 * x30;
-    let x91 = 0.00015 * x31;
-    let x92 = 4e-5 * x25;
-    let x93 = 0.09 * x43;
-    let x94 = 0.09 * x44;
-    let x95 = 0.09 * x45;
-    let x96 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
-    let x97 = fma(x23, x89, fma(x28, x87, x29 * x88)) + fma(-x43, x93, x96);
-    let x98 = fma(-x44, x93, fma(x25, x89, fma(x30, x87, -(x31 * x88))));
-    let x99 = fma(-x45, x93, fma(-x27, x89, fma(x32, x87, x33 * x88)));
-    let x100 = fma(x25, x92, fma(x30, x90, x31 * x91)) + fma(-x44, x94, x96);
-    let x101 = fma(-x45, x94, fma(-x27, x92, fma(x32, x90, -(x33 * x91))));
-    let x102 = fma(x27, 4e-5 * x27, fma(x32, 0.00015 * x32, x33 * (0.00015 * x33)))
-        + fma(-x45, x95, x96);
-    let x103 = fma(x17, x79, fma(x22, x77, x23 * x78)) + fma(-x13, x83, x86) + x97;
-    let x104 = fma(-x14, x83, fma(-x19, x79, fma(x24, x77, x25 * x78))) + x98;
-    let x105 = fma(-x15, x83, fma(x21, x79, fma(x26, x77, -(x27 * x78)))) + x99;
-    let x106 = fma(x19, x82, fma(x24, x80, x25 * x81)) + fma(-x14, x84, x86) + x100;
-    let x107 = fma(-x15, x84, fma(-x21, x82, fma(x26, x80, -(x27 * x81)))) + x101;
-    let x108 = fma(x21, 0.0004 * x21, fma(x26, 0.0003 * x26, x27 * (0.0003 * x27)))
-        + fma(-x15, x85, x86) + x102;
-    let x109 = x83 + x93;
-    let x110 = x84 + x94;
-    let x111 = x85 + x95;
-    let x112 = fma(x8, x69, fma(x16, x67, x17 * x68)) + fma(-x40, x73, x76) + x103;
-    let x113 = fma(-x41, x73, fma(x10, x69, fma(x18, x67, -(x19 * x68)))) + x104;
-    let x114 = fma(-x42, x73, fma(-x12, x69, fma(x20, x67, x21 * x68))) + x105;
-    let x115 = fma(x10, x72, fma(x18, x70, x19 * x71)) + fma(-x41, x74, x76) + x106;
-    let x116 = fma(-x42, x74, fma(-x12, x72, fma(x20, x70, -(x21 * x71)))) + x107;
-    let x117 = fma(x12, 0.0013 * x12, fma(x20, 0.0018 * x20, x21 * (0.0018 * x21)))
-        + fma(-x42, x75, x76) + x108;
-    let x118 = x73 + x109;
-    let x119 = x74 + x110;
-    let x120 = x75 + x111;
-    let x121 = fma(s1, x60, fma(x7, x58, x8 * x59)) + fma(-x37, x63, x66) + x112;
-    let x122 = fma(-x38, x63, fma(-c1, x60, fma(x9, x58, x10 * x59))) + x113;
-    let x123 = fma(-x39, x63, fma(x11, x58, -(x12 * x59))) + x114;
-    let x124 = fma(c1, 0.086 * c1, fma(x9, x61, x10 * x62)) + fma(-x38, x64, x66) + x115;
-    let x125 = fma(-x39, x64, fma(x11, x61, -(x12 * x62))) + x116;
-    let x126 = x63 + x118;
-    let x127 = x64 + x119;
-    let x128 = x65 + x120;
-    let x129 = fma(-x35, x54, fma(-c1, x51, fma(x2, x49, x3 * x50))) + x122;
-    let x130 = fma(-x36, x54, fma(s2, x49, -(c2 * x50))) + x123;
-    let x131 = fma(-x36, x55, fma(s2, x52, -(c2 * x53))) + x125;
-    let x132 = x54 + x126;
-    let x133 = x55 + x127;
-    let x134 = x56 + x128;
-    let x135 = c1 * x134;
-    let x136 = s1 * x134;
-    let x137 = fma(s1, x133, c1 * x132);
+    let x46 = 0.13 * x0;
+    let x47 = 0.524 * x1;
+    let x48 = 0.539 * s1;
+    let x49 = 0.13 * x2;
+    let x50 = 0.524 * x3;
+    let x51 = 17.4 * x34;
+    let x52 = 17.4 * x35;
+    let x53 = 17.4 * x36;
+    let x54 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
+    let x55 = 0.066 * x7;
+    let x56 = 0.0125 * x8;
+    let x57 = 0.086 * s1;
+    let x58 = 0.066 * x9;
+    let x59 = 0.0125 * x10;
+    let x60 = 4.8 * x37;
+    let x61 = 4.8 * x38;
+    let x62 = 4.8 * x39;
+    let x63 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
+    let x64 = 0.0018 * x16;
+    let x65 = 0.0018 * x17;
+    let x66 = 0.0013 * x8;
+    let x67 = 0.0018 * x18;
+    let x68 = 0.0018 * x19;
+    let x69 = 0.0013 * x10;
+    let x70 = 0.82 * x40;
+    let x71 = 0.82 * x41;
+    let x72 = 0.82 * x42;
+    let x73 = 0.82 * fma(x42, x42, fma(x40, x40, x41 * x41));
+    let x74 = 0.0003 * x22;
+    let x75 = 0.0003 * x23;
+    let x76 = 0.0004 * x17;
+    let x77 = 0.0003 * x24;
+    let x78 = 0.0003 * x25;
+    let x79 = 0.0004 * x19;
+    let x80 = 0.34 * x13;
+    let x81 = 0.34 * x14;
+    let x82 = 0.34 * x15;
+    let x83 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
+    let x84 = 0.00015 * x28;
+    let x85 = 0.00015 * x29;
+    let x86 = 4e-5 * x23;
+    let x87 = 0.00015 * x30;
+    let x88 = 0.00015 * x31;
+    let x89 = 4e-5 * x25;
+    let x90 = 0.09 * x43;
+    let x91 = 0.09 * x44;
+    let x92 = 0.09 * x45;
+    let x93 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
+    let x94 = fma(x23, x86, fma(x28, x84, x29 * x85)) + fma(-x43, x90, x93);
+    let x95 = fma(-x44, x90, fma(x25, x86, fma(x30, x84, -(x31 * x85))));
+    let x96 = fma(-x45, x90, fma(-x27, x86, fma(x32, x84, x33 * x85)));
+    let x97 = fma(x25, x89, fma(x30, x87, x31 * x88)) + fma(-x44, x91, x93);
+    let x98 = fma(-x45, x91, fma(-x27, x89, fma(x32, x87, -(x33 * x88))));
+    let x99 = fma(x27, 4e-5 * x27, fma(x32, 0.00015 * x32, x33 * (0.00015 * x33)))
+        + fma(-x45, x92, x93);
+    let x100 = fma(x17, x76, fma(x22, x74, x23 * x75)) + fma(-x13, x80, x83) + x94;
+    let x101 = fma(-x14, x80, fma(-x19, x76, fma(x24, x74, x25 * x75))) + x95;
+    let x102 = fma(-x15, x80, fma(x21, x76, fma(x26, x74, -(x27 * x75)))) + x96;
+    let x103 = fma(x19, x79, fma(x24, x77, x25 * x78)) + fma(-x14, x81, x83) + x97;
+    let x104 = fma(-x15, x81, fma(-x21, x79, fma(x26, x77, -(x27 * x78)))) + x98;
+    let x105 = fma(x21, 0.0004 * x21, fma(x26, 0.0003 * x26, x27 * (0.0003 * x27)))
+        + fma(-x15, x82, x83) + x99;
+    let x106 = x80 + x90;
+    let x107 = x81 + x91;
+    let x108 = x82 + x92;
+    let x109 = fma(x8, x66, fma(x16, x64, x17 * x65)) + fma(-x40, x70, x73) + x100;
+    let x110 = fma(-x41, x70, fma(x10, x66, fma(x18, x64, -(x19 * x65)))) + x101;
+    let x111 = fma(-x42, x70, fma(-x12, x66, fma(x20, x64, x21 * x65))) + x102;
+    let x112 = fma(x10, x69, fma(x18, x67, x19 * x68)) + fma(-x41, x71, x73) + x103;
+    let x113 = fma(-x42, x71, fma(-x12, x69, fma(x20, x67, -(x21 * x68)))) + x104;
+    let x114 = fma(x12, 0.0013 * x12, fma(x20, 0.0018 * x20, x21 * (0.0018 * x21)))
+        + fma(-x42, x72, x73) + x105;
+    let x115 = x70 + x106;
+    let x116 = x71 + x107;
+    let x117 = x72 + x108;
+    let x118 = fma(s1, x57, fma(x7, x55, x8 * x56)) + fma(-x37, x60, x63) + x109;
+    let x119 = fma(-x38, x60, fma(-c1, x57, fma(x9, x55, x10 * x56))) + x110;
+    let x120 = fma(-x39, x60, fma(x11, x55, -(x12 * x56))) + x111;
+    let x121 = fma(c1, 0.086 * c1, fma(x9, x58, x10 * x59)) + fma(-x38, x61, x63) + x112;
+    let x122 = fma(-x39, x61, fma(x11, x58, -(x12 * x59))) + x113;
+    let x123 = x60 + x115;
+    let x124 = x61 + x116;
+    let x125 = x62 + x117;
+    let x126 = fma(-x35, x51, fma(-c1, x48, fma(x2, x46, x3 * x47))) + x119;
+    let x127 = fma(-x36, x51, fma(s2, x46, -(c2 * x47))) + x120;
+    let x128 = fma(-x36, x52, fma(s2, x49, -(c2 * x50))) + x122;
+    let x129 = x51 + x123;
+    let x130 = x52 + x124;
+    let x131 = x53 + x125;
+    let x132 = 0.042643923240938165 * x129;
+    let x133 = 0.042643923240938165 * x130;
+    let x134 = 0.042643923240938165 * x131;
+    let x135 = c1 * x131;
+    let x136 = s1 * x131;
+    let x137 = fma(s1, x130, c1 * x129);
     let x138 = c1 * x6;
     let x139 = s1 * x6;
     let x140 = fma(c1, x4, s1 * x5);
-    let x141 = fma(6.05, x138, -(c1 * x128));
-    let x142 = fma(6.05, x139, -(s1 * x128));
-    let x143 = fma(-6.05, x140, fma(s1, x127, c1 * x126));
+    let x141 = fma(6.05, x138, -(c1 * x125));
+    let x142 = fma(6.05, x139, -(s1 * x125));
+    let x143 = fma(-6.05, x140, fma(s1, x124, c1 * x123));
     let x144 = fma(x12, x14, x10 * x15);
     let x145 = fma(x8, x15, x12 * x13);
     let x146 = fma(-x10, x13, x8 * x14);
-    let x147 = fma(1.25, x144, -fma(x10, x120, x12 * x119));
-    let x148 = fma(-1.25, x145, fma(x12, x118, x8 * x120));
-    let x149 = fma(1.25, x146, fma(-x8, x119, x10 * x118));
+    let x147 = fma(1.25, x144, -fma(x10, x117, x12 * x116));
+    let x148 = fma(-1.25, x145, fma(x12, x115, x8 * x117));
+    let x149 = fma(1.25, x146, fma(-x8, x116, x10 * x115));
     let x150 = fma(x14, x21, x15 * x19);
     let x151 = fma(x15, x17, -(x13 * x21));
     let x152 = fma(x13, x19, x14 * x17);
-    let x153 = fma(0.43000000000000005, x150, -fma(x19, x111, x21 * x110));
-    let x154 = fma(0.43000000000000005, x151, fma(x21, x109, -(x17 * x111)));
-    let x155 = fma(-0.43000000000000005, x152, fma(x17, x110, x19 * x109));
+    let x153 = fma(0.43000000000000005, x150, -fma(x19, x108, x21 * x107));
+    let x154 = fma(0.43000000000000005, x151, fma(x21, x106, -(x17 * x108)));
+    let x155 = fma(-0.43000000000000005, x152, fma(x17, x107, x19 * x106));
     let x156 = fma(x14, x27, x15 * x25);
     let x157 = fma(x15, x23, x13 * x27);
     let x158 = fma(-x13, x25, x14 * x23);
-    let x159 = fma(0.09, x156, -fma(x25, x95, x27 * x94));
-    let x160 = fma(-0.09, x157, fma(x27, x93, x23 * x95));
-    let x161 = fma(0.09, x158, fma(-x23, x94, x25 * x93));
+    let x159 = fma(0.09, x156, -fma(x25, x92, x27 * x91));
+    let x160 = fma(-0.09, x157, fma(x27, x90, x23 * x92));
+    let x161 = fma(0.09, x158, fma(-x23, x91, x25 * x90));
     [
-        [-x133, -x135, x141, x147, x153, x159],
-        [x132, -x136, x142, x148, x154, x160],
+        [-x130, -x135, x141, x147, x153, x159],
+        [x129, -x136, x142, x148, x154, x160],
         [0.0, x137, x143, x149, x155, x161],
         [
-            fma(x48, x132, x130),
+            fma(x129, x134, x127),
             fma(
                 s1,
-                fma(s1, x51, fma(x0, x49, x1 * x50)) + fma(-x34, x54, x57) + x121,
-                -(c1 * x129),
-            ) - fma(x47, x137, x48 * x136),
-            fma(s1, x121, -(c1 * x122)) - fma(x127, x140, x128 * x139)
-                - fma(x47, x143, -(x48 * x142)),
-            fma(x12, x114, -fma(x8, x112, x10 * x113)) + fma(x119, x146, x120 * x145)
-                - fma(x47, x149, -(x48 * x148)),
-            fma(x21, x105, fma(x17, x103, -(x19 * x104))) - fma(x110, x152, x111 * x151)
-                - fma(x47, x155, -(x48 * x154)),
-            fma(x27, x99, -fma(x23, x97, x25 * x98)) + fma(x94, x158, x95 * x157)
-                - fma(x47, x161, -(x48 * x160)),
+                fma(s1, x48, fma(x0, x46, x1 * x47)) + fma(-x34, x51, x54) + x118,
+                -(c1 * x126),
+            ) - fma(x133, x137, x134 * x136),
+            fma(s1, x118, -(c1 * x119)) - fma(x124, x140, x125 * x139)
+                - fma(x133, x143, -(x134 * x142)),
+            fma(x12, x111, -fma(x8, x109, x10 * x110)) + fma(x116, x146, x117 * x145)
+                - fma(x133, x149, -(x134 * x148)),
+            fma(x21, x102, fma(x17, x100, -(x19 * x101))) - fma(x107, x152, x108 * x151)
+                - fma(x133, x155, -(x134 * x154)),
+            fma(x27, x96, -fma(x23, x94, x25 * x95)) + fma(x91, x158, x92 * x157)
+                - fma(x133, x161, -(x134 * x160)),
         ],
         [
-            fma(x48, x133, x131),
+            fma(x130, x134, x128),
             fma(
                 s1,
-                x129,
+                x126,
                 -(c1
-                    * (fma(c1, 0.539 * c1, fma(x2, x52, x3 * x53)) + fma(-x35, x55, x57)
-                        + x124)),
-            ) + fma(x48, x135, x46 * x137),
-            fma(s1, x122, -(c1 * x124)) + fma(x128, x138, x126 * x140)
-                - fma(x48, x141, -(x46 * x143)),
-            fma(x12, x116, -fma(x8, x113, x10 * x115)) + fma(x120, x144, -(x118 * x146))
-                - fma(x48, x147, -(x46 * x149)),
-            fma(x21, x107, fma(x17, x104, -(x19 * x106))) + fma(x111, x150, x109 * x152)
-                - fma(x48, x153, -(x46 * x155)),
-            fma(x27, x101, -fma(x23, x98, x25 * x100)) + fma(x95, x156, -(x93 * x158))
-                - fma(x48, x159, -(x46 * x161)),
+                    * (fma(c1, 0.539 * c1, fma(x2, x49, x3 * x50)) + fma(-x35, x52, x54)
+                        + x121)),
+            ) + fma(x134, x135, x132 * x137),
+            fma(s1, x119, -(c1 * x121)) + fma(x125, x138, x123 * x140)
+                - fma(x134, x141, -(x132 * x143)),
+            fma(x12, x113, -fma(x8, x110, x10 * x112)) + fma(x117, x144, -(x115 * x146))
+                - fma(x134, x147, -(x132 * x149)),
+            fma(x21, x104, fma(x17, x101, -(x19 * x103))) + fma(x108, x150, x106 * x152)
+                - fma(x134, x153, -(x132 * x155)),
+            fma(x27, x98, -fma(x23, x95, x25 * x97)) + fma(x92, x156, -(x90 * x158))
+                - fma(x134, x159, -(x132 * x161)),
         ],
         [
             0.35
-                + (fma(s2, 0.13 * s2, c2 * (0.524 * c2)) + fma(-x36, x56, x57)
-                    + (fma(x11, 0.066 * x11, x12 * (0.0125 * x12)) + fma(-x39, x65, x66)
-                        + x117)) - fma(x46, x132, x47 * x133),
-            fma(s1, x130, -(c1 * x131)) - fma(-x46, x136, x47 * x135),
-            fma(s1, x123, -(c1 * x125)) + fma(x126, x139, -(x127 * x138))
-                - fma(x46, x142, -(x47 * x141)),
-            fma(x12, x117, -fma(x8, x114, x10 * x116)) - fma(x118, x145, x119 * x144)
-                - fma(x46, x148, -(x47 * x147)),
-            fma(x21, x108, fma(x17, x105, -(x19 * x107)))
-                + fma(x109, x151, -(x110 * x150)) - fma(x46, x154, -(x47 * x153)),
-            fma(x27, x102, -fma(x23, x99, x25 * x101)) - fma(x93, x157, x94 * x156)
-                - fma(x46, x160, -(x47 * x159)),
+                + (fma(s2, 0.13 * s2, c2 * (0.524 * c2)) + fma(-x36, x53, x54)
+                    + (fma(x11, 0.066 * x11, x12 * (0.0125 * x12)) + fma(-x39, x62, x63)
+                        + x114)) - fma(x129, x132, x130 * x133),
+            fma(s1, x127, -(c1 * x128)) - fma(-x132, x136, x133 * x135),
+            fma(s1, x120, -(c1 * x122)) + fma(x123, x139, -(x124 * x138))
+                - fma(x132, x142, -(x133 * x141)),
+            fma(x12, x114, -fma(x8, x111, x10 * x113)) - fma(x115, x145, x116 * x144)
+                - fma(x132, x148, -(x133 * x147)),
+            fma(x21, x105, fma(x17, x102, -(x19 * x104)))
+                + fma(x106, x151, -(x107 * x150)) - fma(x132, x154, -(x133 * x153)),
+            fma(x27, x99, -fma(x23, x96, x25 * x98)) - fma(x90, x157, x91 * x156)
+                - fma(x132, x160, -(x133 * x159)),
         ],
     ]
 }
@@ -1714,7 +1678,7 @@ pub fn centroidal_map(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
 /// `Ȧ_G qd`, the rate of the centroidal momentum at `qdd = 0` (Pinocchio's
 /// `computeCentroidalMapTimeVariation` times `v`): `ḣ_G = A_G qdd + centroidal_bias`.
 ///
-/// Cost: 531 multiplications, 383 additions, 12 sin/cos.
+/// Cost: 534 multiplications, 383 additions, 12 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
@@ -1783,102 +1747,69 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
     let x52 = fma(-0.032, x23, x13);
     let x53 = fma(-0.032, x25, x14);
     let x54 = fma(0.032, x27, x15);
-    let x55 = fma(
-        0.742004264392324,
-        x43,
-        fma(
-            0.2046908315565032,
-            x46,
-            fma(
-                0.034968017057569294,
-                x49,
-                fma(0.014498933901918977, x13, 0.003837953091684435 * x52),
-            ),
-        ),
-    );
-    let x56 = fma(
-        0.742004264392324,
-        x44,
-        fma(
-            0.2046908315565032,
-            x47,
-            fma(
-                0.034968017057569294,
-                x50,
-                fma(0.014498933901918977, x14, 0.003837953091684435 * x53),
-            ),
-        ),
-    );
-    let x57 = fma(
-        0.742004264392324,
-        x45,
-        fma(
-            0.2046908315565032,
-            x48,
-            fma(
-                0.034968017057569294,
-                x51,
-                fma(0.014498933901918977, x15, 0.003837953091684435 * x54),
-            ),
-        ),
-    );
-    let x58 = 0.13 * x0;
-    let x59 = 0.524 * x1;
-    let x60 = 0.539 * s1;
-    let x61 = 0.13 * x2;
-    let x62 = 0.524 * x3;
-    let x63 = fma(s1, x60, fma(x0, x58, x1 * x59));
-    let x64 = fma(-c1, x60, fma(x2, x58, x3 * x59));
-    let x65 = fma(s2, x58, -(c2 * x59));
-    let x66 = fma(c1, 0.539 * c1, fma(x2, x61, x3 * x62));
-    let x67 = fma(s2, x61, -(c2 * x62));
-    let x68 = 0.066 * x7;
-    let x69 = 0.0125 * x8;
-    let x70 = 0.086 * s1;
-    let x71 = 0.066 * x9;
-    let x72 = 0.0125 * x10;
-    let x73 = fma(s1, x70, fma(x7, x68, x8 * x69));
-    let x74 = fma(-c1, x70, fma(x9, x68, x10 * x69));
-    let x75 = fma(x11, x68, -(x12 * x69));
-    let x76 = fma(c1, 0.086 * c1, fma(x9, x71, x10 * x72));
-    let x77 = fma(x11, x71, -(x12 * x72));
-    let x78 = fma(x11, 0.066 * x11, x12 * (0.0125 * x12));
-    let x79 = 0.0018 * x16;
-    let x80 = 0.0018 * x17;
-    let x81 = 0.0013 * x8;
-    let x82 = 0.0018 * x18;
-    let x83 = 0.0018 * x19;
-    let x84 = 0.0013 * x10;
-    let x85 = fma(x8, x81, fma(x16, x79, x17 * x80));
-    let x86 = fma(x10, x81, fma(x18, x79, -(x19 * x80)));
-    let x87 = fma(-x12, x81, fma(x20, x79, x21 * x80));
-    let x88 = fma(x10, x84, fma(x18, x82, x19 * x83));
-    let x89 = fma(-x12, x84, fma(x20, x82, -(x21 * x83)));
-    let x90 = fma(x12, 0.0013 * x12, fma(x20, 0.0018 * x20, x21 * (0.0018 * x21)));
-    let x91 = 0.0003 * x22;
-    let x92 = 0.0003 * x23;
-    let x93 = 0.0004 * x17;
-    let x94 = 0.0003 * x24;
-    let x95 = 0.0003 * x25;
-    let x96 = 0.0004 * x19;
-    let x97 = fma(x17, x93, fma(x22, x91, x23 * x92));
-    let x98 = fma(-x19, x93, fma(x24, x91, x25 * x92));
-    let x99 = fma(x21, x93, fma(x26, x91, -(x27 * x92)));
-    let x100 = fma(x19, x96, fma(x24, x94, x25 * x95));
-    let x101 = fma(-x21, x96, fma(x26, x94, -(x27 * x95)));
-    let x102 = fma(x21, 0.0004 * x21, fma(x26, 0.0003 * x26, x27 * (0.0003 * x27)));
-    let x103 = 0.00015 * x28;
-    let x104 = 0.00015 * x29;
-    let x105 = 4e-5 * x23;
-    let x106 = 0.00015 * x30;
-    let x107 = 0.00015 * x31;
-    let x108 = 4e-5 * x25;
-    let x109 = fma(x23, x105, fma(x28, x103, x29 * x104));
-    let x110 = fma(x25, x105, fma(x30, x103, -(x31 * x104)));
-    let x111 = fma(-x27, x105, fma(x32, x103, x33 * x104));
-    let x112 = fma(x25, x108, fma(x30, x106, x31 * x107));
-    let x113 = fma(-x27, x108, fma(x32, x106, -(x33 * x107)));
-    let x114 = fma(x27, 4e-5 * x27, fma(x32, 0.00015 * x32, x33 * (0.00015 * x33)));
+    let x55 = 0.13 * x0;
+    let x56 = 0.524 * x1;
+    let x57 = 0.539 * s1;
+    let x58 = 0.13 * x2;
+    let x59 = 0.524 * x3;
+    let x60 = fma(s1, x57, fma(x0, x55, x1 * x56));
+    let x61 = fma(-c1, x57, fma(x2, x55, x3 * x56));
+    let x62 = fma(s2, x55, -(c2 * x56));
+    let x63 = fma(c1, 0.539 * c1, fma(x2, x58, x3 * x59));
+    let x64 = fma(s2, x58, -(c2 * x59));
+    let x65 = 0.066 * x7;
+    let x66 = 0.0125 * x8;
+    let x67 = 0.086 * s1;
+    let x68 = 0.066 * x9;
+    let x69 = 0.0125 * x10;
+    let x70 = fma(s1, x67, fma(x7, x65, x8 * x66));
+    let x71 = fma(-c1, x67, fma(x9, x65, x10 * x66));
+    let x72 = fma(x11, x65, -(x12 * x66));
+    let x73 = fma(c1, 0.086 * c1, fma(x9, x68, x10 * x69));
+    let x74 = fma(x11, x68, -(x12 * x69));
+    let x75 = fma(x11, 0.066 * x11, x12 * (0.0125 * x12));
+    let x76 = 0.0018 * x16;
+    let x77 = 0.0018 * x17;
+    let x78 = 0.0013 * x8;
+    let x79 = 0.0018 * x18;
+    let x80 = 0.0018 * x19;
+    let x81 = 0.0013 * x10;
+    let x82 = fma(x8, x78, fma(x16, x76, x17 * x77));
+    let x83 = fma(x10, x78, fma(x18, x76, -(x19 * x77)));
+    let x84 = fma(-x12, x78, fma(x20, x76, x21 * x77));
+    let x85 = fma(x10, x81, fma(x18, x79, x19 * x80));
+    let x86 = fma(-x12, x81, fma(x20, x79, -(x21 * x80)));
+    let x87 = fma(x12, 0.0013 * x12, fma(x20, 0.0018 * x20, x21 * (0.0018 * x21)));
+    let x88 = 0.0003 * x22;
+    let x89 = 0.0003 * x23;
+    let x90 = 0.0004 * x17;
+    let x91 = 0.0003 * x24;
+    let x92 = 0.0003 * x25;
+    let x93 = 0.0004 * x19;
+    let x94 = fma(x17, x90, fma(x22, x88, x23 * x89));
+    let x95 = fma(-x19, x90, fma(x24, x88, x25 * x89));
+    let x96 = fma(x21, x90, fma(x26, x88, -(x27 * x89)));
+    let x97 = fma(x19, x93, fma(x24, x91, x25 * x92));
+    let x98 = fma(-x21, x93, fma(x26, x91, -(x27 * x92)));
+    let x99 = fma(x21, 0.0004 * x21, fma(x26, 0.0003 * x26, x27 * (0.0003 * x27)));
+    let x100 = 0.00015 * x28;
+    let x101 = 0.00015 * x29;
+    let x102 = 4e-5 * x23;
+    let x103 = 0.00015 * x30;
+    let x104 = 0.00015 * x31;
+    let x105 = 4e-5 * x25;
+    let x106 = fma(x23, x102, fma(x28, x100, x29 * x101));
+    let x107 = fma(x25, x102, fma(x30, x100, -(x31 * x101)));
+    let x108 = fma(-x27, x102, fma(x32, x100, x33 * x101));
+    let x109 = fma(x25, x105, fma(x30, x103, x31 * x104));
+    let x110 = fma(-x27, x105, fma(x32, x103, -(x33 * x104)));
+    let x111 = fma(x27, 4e-5 * x27, fma(x32, 0.00015 * x32, x33 * (0.00015 * x33)));
+    let x112 = 0.042643923240938165
+        * fma(17.4, x43, fma(4.8, x46, fma(0.82, x49, fma(0.34, x13, 0.09 * x52))));
+    let x113 = 0.042643923240938165
+        * fma(17.4, x44, fma(4.8, x47, fma(0.82, x50, fma(0.34, x14, 0.09 * x53))));
+    let x114 = 0.042643923240938165
+        * fma(17.4, x45, fma(4.8, x48, fma(0.82, x51, fma(0.34, x15, 0.09 * x54))));
     let x115 = s1 * qd2;
     let x116 = c1 * qd2;
     let x117 = qd1 * x116;
@@ -1889,12 +1820,12 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
     let x122 = 17.4 * fma(x45, x118, -fma(x116, x121, qd1 * x120));
     let x123 = 17.4 * fma(x45, x117, fma(qd1, x119, x115 * x121));
     let x124 = 17.4 * (fma(x44, x117, -(x43 * x118)) + fma(x115, x120, -(x116 * x119)));
-    let x125 = fma(qd1, x65, fma(x63, x115, -(x64 * x116)));
-    let x126 = fma(qd1, x67, fma(x64, x115, -(x66 * x116)));
+    let x125 = fma(qd1, x62, fma(x60, x115, -(x61 * x116)));
+    let x126 = fma(qd1, x64, fma(x61, x115, -(x63 * x116)));
     let x127 = fma(
         qd1,
         fma(s2, 0.13 * s2, c2 * (0.524 * c2)),
-        fma(x65, x115, -(x67 * x116)),
+        fma(x62, x115, -(x64 * x116)),
     );
     let x128 = fma(x6, x116, qd1 * x5);
     let x129 = fma(qd1, x4, -(x6 * x115));
@@ -1921,9 +1852,9 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
         * (x132 + fma(x136, x141, -(x137 * x143)) - fma(qd1, x144, x139 * x146));
     let x149 = 4.8
         * (fma(x139, x145, -(x140 * x144)) + (x133 + fma(x137, x142, -(x138 * x141))));
-    let x150 = fma(qd1, x75, fma(x73, x139, -(x74 * x140)));
-    let x151 = fma(qd1, x77, fma(x74, x139, -(x76 * x140)));
-    let x152 = fma(qd1, x78, fma(x75, x139, -(x77 * x140)));
+    let x150 = fma(qd1, x72, fma(x70, x139, -(x71 * x140)));
+    let x151 = fma(qd1, x74, fma(x71, x139, -(x73 * x140)));
+    let x152 = fma(qd1, x75, fma(x72, x139, -(x74 * x140)));
     let x153 = fma(x42, x140, qd1 * x41);
     let x154 = fma(qd1, x40, -(x42 * x139));
     let x155 = fma(x41, x139, x40 * x140);
@@ -1951,9 +1882,9 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
         * (x157 + fma(x164, x168, -(x162 * x170)) - fma(x167, x171, x165 * x173));
     let x176 = 0.82
         * (fma(x165, x172, -(x166 * x171)) + (x158 + fma(x162, x169, -(x163 * x168))));
-    let x177 = fma(x87, x167, fma(x85, x165, -(x86 * x166)));
-    let x178 = fma(x89, x167, fma(x86, x165, -(x88 * x166)));
-    let x179 = fma(x90, x167, fma(x87, x165, -(x89 * x166)));
+    let x177 = fma(x84, x167, fma(x82, x165, -(x83 * x166)));
+    let x178 = fma(x86, x167, fma(x83, x165, -(x85 * x166)));
+    let x179 = fma(x87, x167, fma(x84, x165, -(x86 * x166)));
     let x180 = qd5 * x17;
     let x181 = qd5 * x19;
     let x182 = qd5 * x21;
@@ -1966,9 +1897,9 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
     let x189 = 0.34 * x156;
     let x190 = 0.34 * x157;
     let x191 = 0.34 * x158;
-    let x192 = fma(x99, x188, fma(x97, x186, -(x98 * x187)));
-    let x193 = fma(x101, x188, fma(x98, x186, -(x100 * x187)));
-    let x194 = fma(x102, x188, fma(x99, x186, -(x101 * x187)));
+    let x192 = fma(x96, x188, fma(x94, x186, -(x95 * x187)));
+    let x193 = fma(x98, x188, fma(x95, x186, -(x97 * x187)));
+    let x194 = fma(x99, x188, fma(x96, x186, -(x98 * x187)));
     let x195 = qd6 * x23;
     let x196 = qd6 * x25;
     let x197 = qd6 * x27;
@@ -1990,9 +1921,9 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
         * (x157 + fma(x200, x204, -(x198 * x206)) - fma(x203, x207, x201 * x209));
     let x212 = 0.09
         * (fma(x201, x208, -(x202 * x207)) + (x158 + fma(x198, x205, -(x199 * x204))));
-    let x213 = fma(x111, x203, fma(x109, x201, -(x110 * x202)));
-    let x214 = fma(x113, x203, fma(x110, x201, -(x112 * x202)));
-    let x215 = fma(x114, x203, fma(x111, x201, -(x113 * x202)));
+    let x213 = fma(x108, x203, fma(x106, x201, -(x107 * x202)));
+    let x214 = fma(x110, x203, fma(x107, x201, -(x109 * x202)));
+    let x215 = fma(x111, x203, fma(x108, x201, -(x110 * x202)));
     let x216 = x122 + x147 + x174 + x189 + x210;
     let x217 = x148 - x123 + x175 + x190 + x211;
     let x218 = x124 + x149 + x176 + x191 + x212;
@@ -2001,54 +1932,55 @@ pub fn centroidal_bias(q: &[f64; DOF], qd: &[f64; DOF]) -> [f64; 6] {
         x217,
         x218,
         fma(x44, x124, x45 * x123)
-            + (fma(x63, x117, x64 * x118) - fma(x116, x127, qd1 * x126))
+            + (fma(x60, x117, x61 * x118) - fma(x116, x127, qd1 * x126))
             + (fma(x47, x149, -(x48 * x148))
-                + (fma(x75, x136, fma(x73, x137, x74 * x138))
+                + (fma(x72, x136, fma(x70, x137, x71 * x138))
                     - fma(x140, x152, qd1 * x151)))
             + (fma(x50, x176, -(x51 * x175))
-                + (fma(x87, x164, fma(x85, x162, x86 * x163))
+                + (fma(x84, x164, fma(x82, x162, x83 * x163))
                     - fma(x166, x179, x167 * x178)))
             + (fma(x14, x191, -(x15 * x190))
-                + (fma(x99, x185, fma(x97, x183, x98 * x184))
+                + (fma(x96, x185, fma(x94, x183, x95 * x184))
                     - fma(x187, x194, x188 * x193)))
             + (fma(x53, x212, -(x54 * x211))
-                + (fma(x111, x200, fma(x109, x198, x110 * x199))
-                    - fma(x202, x215, x203 * x214))) - fma(x56, x218, -(x57 * x217)),
+                + (fma(x108, x200, fma(x106, x198, x107 * x199))
+                    - fma(x202, x215, x203 * x214))) - fma(x113, x218, -(x114 * x217)),
         fma(x45, x122, -(x43 * x124))
-            + (fma(x64, x117, x66 * x118) + fma(qd1, x125, -(x115 * x127)))
+            + (fma(x61, x117, x63 * x118) + fma(qd1, x125, -(x115 * x127)))
             + (fma(x48, x147, -(x46 * x149))
-                + (fma(x77, x136, fma(x74, x137, x76 * x138))
+                + (fma(x74, x136, fma(x71, x137, x73 * x138))
                     + fma(qd1, x150, -(x139 * x152))))
             + (fma(x51, x174, -(x49 * x176))
-                + (fma(x89, x164, fma(x86, x162, x88 * x163))
+                + (fma(x86, x164, fma(x83, x162, x85 * x163))
                     + fma(x167, x177, -(x165 * x179))))
             + (fma(x15, x189, -(x13 * x191))
-                + (fma(x101, x185, fma(x98, x183, x100 * x184))
+                + (fma(x98, x185, fma(x95, x183, x97 * x184))
                     + fma(x188, x192, -(x186 * x194))))
             + (fma(x54, x210, -(x52 * x212))
-                + (fma(x113, x200, fma(x110, x198, x112 * x199))
-                    + fma(x203, x213, -(x201 * x215)))) - fma(x57, x216, -(x55 * x218)),
-        fma(x65, x117, x67 * x118) + fma(x115, x126, x116 * x125)
+                + (fma(x110, x200, fma(x107, x198, x109 * x199))
+                    + fma(x203, x213, -(x201 * x215))))
+            - fma(x114, x216, -(x112 * x218)),
+        fma(x62, x117, x64 * x118) + fma(x115, x126, x116 * x125)
             - fma(x43, x123, x44 * x122)
             + (fma(x46, x148, -(x47 * x147))
-                + (fma(x78, x136, fma(x75, x137, x77 * x138))
+                + (fma(x75, x136, fma(x72, x137, x74 * x138))
                     + fma(x139, x151, x140 * x150)))
             + (fma(x49, x175, -(x50 * x174))
-                + (fma(x90, x164, fma(x87, x162, x89 * x163))
+                + (fma(x87, x164, fma(x84, x162, x86 * x163))
                     + fma(x165, x178, x166 * x177)))
             + (fma(x13, x190, -(x14 * x189))
-                + (fma(x102, x185, fma(x99, x183, x101 * x184))
+                + (fma(x99, x185, fma(x96, x183, x98 * x184))
                     + fma(x186, x193, x187 * x192)))
             + (fma(x52, x211, -(x53 * x210))
-                + (fma(x114, x200, fma(x111, x198, x113 * x199))
-                    + fma(x201, x214, x202 * x213))) - fma(x55, x217, -(x56 * x216)),
+                + (fma(x111, x200, fma(x108, x198, x110 * x199))
+                    + fma(x201, x214, x202 * x213))) - fma(x112, x217, -(x113 * x216)),
     ]
 }
 
 /// The composite rigid-body inertia at the centre of mass in world axes, 6 × 6,
 /// `[m 1, 0; 0, I_G]` (Pinocchio's `data.Ig` after `ccrba`).
 ///
-/// Cost: 300 multiplications, 203 additions, 12 sin/cos.
+/// Cost: 285 multiplications, 203 additions, 12 sin/cos.
 #[must_use]
 #[rustfmt::skip]
 pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
@@ -2107,69 +2039,33 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
     let x43 = fma(-0.032, x23, x13);
     let x44 = fma(-0.032, x25, x14);
     let x45 = fma(0.032, x27, x15);
-    let x46 = fma(
-        0.742004264392324,
-        x34,
-        fma(
-            0.2046908315565032,
-            x37,
-            fma(
-                0.034968017057569294,
-                x40,
-                fma(0.014498933901918977, x13, 0.003837953091684435 * x43),
-            ),
-        ),
-    );
-    let x47 = fma(
-        0.742004264392324,
-        x35,
-        fma(
-            0.2046908315565032,
-            x38,
-            fma(
-                0.034968017057569294,
-                x41,
-                fma(0.014498933901918977, x14, 0.003837953091684435 * x44),
-            ),
-        ),
-    );
-    let x48 = fma(
-        0.742004264392324,
-        x36,
-        fma(
-            0.2046908315565032,
-            x39,
-            fma(
-                0.034968017057569294,
-                x42,
-                fma(0.014498933901918977, x15, 0.003837953091684435 * x45),
-            ),
-        ),
-    );
-    let x49 = 0.13 * x0;
-    let x50 = 0.524 * x1;
-    let x51 = 0.539 * s1;
-    let x52 = 0.13 * x2;
-    let x53 = 0.524 * x3;
-    let x54 = 17.4 * x34;
-    let x55 = 17.4 * x35;
-    let x56 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
-    let x57 = 0.066 * x7;
-    let x58 = 0.0125 * x8;
-    let x59 = 0.086 * s1;
-    let x60 = 0.066 * x9;
-    let x61 = 0.0125 * x10;
-    let x62 = 4.8 * x37;
-    let x63 = 4.8 * x38;
-    let x64 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
-    let x65 = 0.0018 * x16;
-    let x66 = 0.0018 * x17;
-    let x67 = 0.0013 * x8;
-    let x68 = 0.0018 * x18;
-    let x69 = 0.0018 * x19;
-    let x70 = 0.0013 * x10;
-    let x71 = 0.82 * x40;
-    let x72 = 0.82 * x41;
+    let x46 = 0.13 * x0;
+    let x47 = 0.524 * x1;
+    let x48 = 0.539 * s1;
+    let x49 = 0.13 * x2;
+    let x50 = 0.524 * x3;
+    let x51 = 17.4 * x34;
+    let x52 = 17.4 * x35;
+    let x53 = 17.4 * x36;
+    let x54 = 17.4 * fma(x36, x36, fma(x34, x34, x35 * x35));
+    let x55 = 0.066 * x7;
+    let x56 = 0.0125 * x8;
+    let x57 = 0.086 * s1;
+    let x58 = 0.066 * x9;
+    let x59 = 0.0125 * x10;
+    let x60 = 4.8 * x37;
+    let x61 = 4.8 * x38;
+    let x62 = 4.8 * x39;
+    let x63 = 4.8 * fma(x39, x39, fma(x37, x37, x38 * x38));
+    let x64 = 0.0018 * x16;
+    let x65 = 0.0018 * x17;
+    let x66 = 0.0013 * x8;
+    let x67 = 0.0018 * x18;
+    let x68 = 0.0018 * x19;
+    let x69 = 0.0013 * x10;
+    let x70 = 0.82 * x40;
+    let x71 = 0.82 * x41;
+    let x72 = 0.82 * x42;
     let x73 = 0.82 * fma(x42, x42, fma(x40, x40, x41 * x41));
     let x74 = 0.0003 * x22;
     let x75 = 0.0003 * x23;
@@ -2179,45 +2075,51 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
     let x79 = 0.0004 * x19;
     let x80 = 0.34 * x13;
     let x81 = 0.34 * x14;
-    let x82 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
-    let x83 = 0.00015 * x28;
-    let x84 = 0.00015 * x29;
-    let x85 = 4e-5 * x23;
-    let x86 = 0.00015 * x30;
-    let x87 = 0.00015 * x31;
-    let x88 = 4e-5 * x25;
-    let x89 = 0.09 * x43;
-    let x90 = 0.09 * x44;
-    let x91 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
-    let x92 = 23.45 * fma(x48, x48, fma(x46, x46, x47 * x47));
-    let x93 = 23.45 * x47;
-    let x94 = fma(
-        x46,
-        x93,
-        fma(-x35, x54, fma(-c1, x51, fma(x2, x49, x3 * x50)))
-            + (fma(-x38, x62, fma(-c1, x59, fma(x9, x57, x10 * x58)))
-                + (fma(-x41, x71, fma(x10, x67, fma(x18, x65, -(x19 * x66))))
+    let x82 = 0.34 * x15;
+    let x83 = 0.34 * fma(x15, x15, fma(x13, x13, x14 * x14));
+    let x84 = 0.00015 * x28;
+    let x85 = 0.00015 * x29;
+    let x86 = 4e-5 * x23;
+    let x87 = 0.00015 * x30;
+    let x88 = 0.00015 * x31;
+    let x89 = 4e-5 * x25;
+    let x90 = 0.09 * x43;
+    let x91 = 0.09 * x44;
+    let x92 = 0.09 * x45;
+    let x93 = 0.09 * fma(x45, x45, fma(x43, x43, x44 * x44));
+    let x94 = x51 + (x60 + (x70 + (x80 + x90)));
+    let x95 = x52 + (x61 + (x71 + (x81 + x91)));
+    let x96 = x53 + (x62 + (x72 + (x82 + x92)));
+    let x97 = 0.042643923240938165 * x94;
+    let x98 = 0.042643923240938165 * x95;
+    let x99 = 0.042643923240938165 * x96;
+    let x100 = 23.45 * fma(x99, x99, fma(x97, x97, x98 * x98));
+    let x101 = fma(
+        x95,
+        x97,
+        fma(-x35, x51, fma(-c1, x48, fma(x2, x46, x3 * x47)))
+            + (fma(-x38, x60, fma(-c1, x57, fma(x9, x55, x10 * x56)))
+                + (fma(-x41, x70, fma(x10, x66, fma(x18, x64, -(x19 * x65))))
                     + (fma(-x14, x80, fma(-x19, x76, fma(x24, x74, x25 * x75)))
-                        + fma(-x44, x89, fma(x25, x85, fma(x30, x83, -(x31 * x84))))))),
+                        + fma(-x44, x90, fma(x25, x86, fma(x30, x84, -(x31 * x85))))))),
     );
-    let x95 = 23.45 * x48;
-    let x96 = fma(
-        x46,
-        x95,
-        fma(-x36, x54, fma(s2, x49, -(c2 * x50)))
-            + (fma(-x39, x62, fma(x11, x57, -(x12 * x58)))
-                + (fma(-x42, x71, fma(-x12, x67, fma(x20, x65, x21 * x66)))
+    let x102 = fma(
+        x96,
+        x97,
+        fma(-x36, x51, fma(s2, x46, -(c2 * x47)))
+            + (fma(-x39, x60, fma(x11, x55, -(x12 * x56)))
+                + (fma(-x42, x70, fma(-x12, x66, fma(x20, x64, x21 * x65)))
                     + (fma(-x15, x80, fma(x21, x76, fma(x26, x74, -(x27 * x75))))
-                        + fma(-x45, x89, fma(-x27, x85, fma(x32, x83, x33 * x84)))))),
+                        + fma(-x45, x90, fma(-x27, x86, fma(x32, x84, x33 * x85)))))),
     );
-    let x97 = fma(
-        x47,
-        x95,
-        fma(-x36, x55, fma(s2, x52, -(c2 * x53)))
-            + (fma(-x39, x63, fma(x11, x60, -(x12 * x61)))
-                + (fma(-x42, x72, fma(-x12, x70, fma(x20, x68, -(x21 * x69))))
+    let x103 = fma(
+        x96,
+        x98,
+        fma(-x36, x52, fma(s2, x49, -(c2 * x50)))
+            + (fma(-x39, x61, fma(x11, x58, -(x12 * x59)))
+                + (fma(-x42, x71, fma(-x12, x69, fma(x20, x67, -(x21 * x68))))
                     + (fma(-x15, x81, fma(-x21, x79, fma(x26, x77, -(x27 * x78))))
-                        + fma(-x45, x90, fma(-x27, x88, fma(x32, x86, -(x33 * x87))))))),
+                        + fma(-x45, x91, fma(-x27, x89, fma(x32, x87, -(x33 * x88))))))),
     );
     [
         [23.45, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -2227,53 +2129,52 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
             0.0,
             0.0,
             0.0,
-            fma(s1, x51, fma(x0, x49, x1 * x50)) + fma(-x34, x54, x56)
-                + (fma(s1, x59, fma(x7, x57, x8 * x58)) + fma(-x37, x62, x64)
-                    + (fma(x8, x67, fma(x16, x65, x17 * x66)) + fma(-x40, x71, x73)
-                        + (fma(x17, x76, fma(x22, x74, x23 * x75)) + fma(-x13, x80, x82)
-                            + (fma(x23, x85, fma(x28, x83, x29 * x84))
-                                + fma(-x43, x89, x91))))) - fma(-x46, 23.45 * x46, x92),
-            x94,
-            x96,
+            fma(s1, x48, fma(x0, x46, x1 * x47)) + fma(-x34, x51, x54)
+                + (fma(s1, x57, fma(x7, x55, x8 * x56)) + fma(-x37, x60, x63)
+                    + (fma(x8, x66, fma(x16, x64, x17 * x65)) + fma(-x40, x70, x73)
+                        + (fma(x17, x76, fma(x22, x74, x23 * x75)) + fma(-x13, x80, x83)
+                            + (fma(x23, x86, fma(x28, x84, x29 * x85))
+                                + fma(-x43, x90, x93))))) - fma(-x94, x97, x100),
+            x101,
+            x102,
         ],
         [
             0.0,
             0.0,
             0.0,
-            x94,
-            fma(c1, 0.539 * c1, fma(x2, x52, x3 * x53)) + fma(-x35, x55, x56)
-                + (fma(c1, 0.086 * c1, fma(x9, x60, x10 * x61)) + fma(-x38, x63, x64)
-                    + (fma(x10, x70, fma(x18, x68, x19 * x69)) + fma(-x41, x72, x73)
-                        + (fma(x19, x79, fma(x24, x77, x25 * x78)) + fma(-x14, x81, x82)
-                            + (fma(x25, x88, fma(x30, x86, x31 * x87))
-                                + fma(-x44, x90, x91))))) - fma(-x47, x93, x92),
-            x97,
+            x101,
+            fma(c1, 0.539 * c1, fma(x2, x49, x3 * x50)) + fma(-x35, x52, x54)
+                + (fma(c1, 0.086 * c1, fma(x9, x58, x10 * x59)) + fma(-x38, x61, x63)
+                    + (fma(x10, x69, fma(x18, x67, x19 * x68)) + fma(-x41, x71, x73)
+                        + (fma(x19, x79, fma(x24, x77, x25 * x78)) + fma(-x14, x81, x83)
+                            + (fma(x25, x89, fma(x30, x87, x31 * x88))
+                                + fma(-x44, x91, x93))))) - fma(-x95, x98, x100),
+            x103,
         ],
         [
             0.0,
             0.0,
             0.0,
-            x96,
-            x97,
+            x102,
+            x103,
             0.35
-                + (fma(s2, 0.13 * s2, c2 * (0.524 * c2)) + fma(-x36, 17.4 * x36, x56)
-                    + (fma(x11, 0.066 * x11, x12 * (0.0125 * x12))
-                        + fma(-x39, 4.8 * x39, x64)
+                + (fma(s2, 0.13 * s2, c2 * (0.524 * c2)) + fma(-x36, x53, x54)
+                    + (fma(x11, 0.066 * x11, x12 * (0.0125 * x12)) + fma(-x39, x62, x63)
                         + (fma(
                             x12,
                             0.0013 * x12,
                             fma(x20, 0.0018 * x20, x21 * (0.0018 * x21)),
-                        ) + fma(-x42, 0.82 * x42, x73)
+                        ) + fma(-x42, x72, x73)
                             + (fma(
                                 x21,
                                 0.0004 * x21,
                                 fma(x26, 0.0003 * x26, x27 * (0.0003 * x27)),
-                            ) + fma(-x15, 0.34 * x15, x82)
+                            ) + fma(-x15, x82, x83)
                                 + (fma(
                                     x27,
                                     4e-5 * x27,
                                     fma(x32, 0.00015 * x32, x33 * (0.00015 * x33)),
-                                ) + fma(-x45, 0.09 * x45, x91)))))) - fma(-x48, x95, x92),
+                                ) + fma(-x45, x92, x93)))))) - fma(-x96, x99, x100),
         ],
     ]
 }
@@ -4185,130 +4086,130 @@ pub fn torque_lanes<const L: usize>(
     let t699 = lane_neg(t698);
     let t700 = lane_add(qdd6, t699);
     let t710 = lane_fma([0.19406450566800004; L], t700, t564);
-    let t3980 = lane_mul([1.6018612020000003; L], t84);
-    let t3981 = lane_neg(t3980);
-    let t3986 = lane_fma([0.0070992; L], t108, t3981);
-    let t3987 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t3986);
-    let t3988 = lane_fma(lane_neg([0.023751; L]), t130, t3987);
-    let t3989 = lane_fma([4.072928846999999; L], t81, t3988);
-    let t3997 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
-    let t3998 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t3997);
-    let t3999 = lane_fma(lane_neg([5.674790048999999; L]), t82, t3998);
-    let t4000 = lane_mul([0.6903913435000001; L], t106);
-    let t4005 = lane_fma(lane_neg([0.023751; L]), t103, t4000);
-    let t4006 = lane_fma([4.072928846999999; L], qdd2, t4005);
-    let t4007 = lane_fma(lane_neg([0.0070992; L]), t167, t4006);
-    let t4008 = lane_fma([1.6018612020000003; L], t94, t4007);
-    let t4010 = lane_mul([37.234737900000006; L], c2);
-    let t4011 = lane_fma(lane_neg([1.024164; L]), s2, t4010);
-    let t4012 = lane_add(t4008, t4011);
-    let t4015 = lane_mul([0.8913300000000001; L], t253);
-    let t4016 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t4015);
-    let t4018 = lane_mul([0.8913300000000001; L], t248);
-    let t4019 = lane_neg(t4018);
-    let t4020 = lane_fma([0.025374999999999998; L], t255, t4019);
-    let t4022 = lane_mul([0.8913300000000001; L], t260);
-    let t4023 = lane_fma([0.025374999999999998; L], t259, t4022);
-    let t4026 = lane_mul([0.011273199000000001; L], t259);
-    let t4029 = lane_fma([0.3251198455; L], t228, t4026);
-    let t4030 = lane_fma(lane_neg([0.0047376; L]), t275, t4029);
-    let t4031 = lane_fma([0.35865007050000003; L], t245, t4030);
-    let t4034 = lane_mul([0.011273199000000001; L], t260);
-    let t4035 = lane_neg(t4034);
-    let t4039 = lane_fma([0.0047376; L], t253, t4035);
-    let t4040 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t4039);
-    let t4041 = lane_mul([0.35865007050000003; L], t227);
-    let t4046 = lane_fma(lane_neg([0.0047376; L]), t254, t4041);
-    let t4047 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t4046);
-    let t4048 = lane_fma(lane_neg([0.3251198455; L]), t243, t4047);
-    let t4053 = lane_mul([0.8913300000000001; L], t232);
-    let t4054 = lane_neg(t4053);
-    let t4055 = lane_fma([0.025374999999999998; L], t236, t4054);
-    let t4056 = lane_fma([0.8913300000000001; L], t206, t4031);
-    let t4057 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t4040);
-    let t4058 = lane_add(t4048, t4055);
-    let t4060 = lane_mul([0.0015999999999999999; L], t386);
-    let t4061 = lane_neg(t4060);
-    let t4062 = lane_fma([0.0003; L], t362, t4061);
-    let t4067 = lane_mul([0.0003; L], t383);
-    let t4068 = lane_fma([0.0015999999999999999; L], t361, t4067);
-    let t4069 = lane_mul([0.0028799999999999997; L], t479);
-    let t4070 = lane_mul([0.0028799999999999997; L], t486);
-    let t4072 = lane_mul([0.00064216; L], t471);
-    let t4073 = lane_fma([0.00024216; L], t454, t4072);
-    let t4078 = lane_mul([0.00024216; L], t469);
-    let t4079 = lane_neg(t4078);
-    let t4080 = lane_fma([0.00064216; L], t453, t4079);
-    let t4082 = lane_fma([0.0028799999999999997; L], t373, t4073);
-    let t4083 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t4080);
-    let t4088 = lane_fma(lane_neg([4e-5; L]), t523, t4082);
-    let t4089 = lane_fma(lane_neg([0.0004; L]), t470, t564);
-    let t4090 = lane_fma([4e-5; L], t522, t4083);
-    let t4092 = lane_mul(s5, t542);
-    let t4094 = lane_fma(c5, t4069, t4092);
-    let t4096 = lane_mul(c5, t542);
-    let t4097 = lane_neg(t4096);
-    let t4098 = lane_fma(s5, t4069, t4097);
-    let t4100 = lane_mul(s5, t4089);
-    let t4101 = lane_neg(t4100);
-    let t4102 = lane_fma(c5, t4088, t4101);
-    let t4104 = lane_mul(c5, t4089);
-    let t4105 = lane_fma(s5, t4088, t4104);
-    let t4108 = lane_add(t4062, t4102);
-    let t4109 = lane_fma([0.0013; L], t385, t4090);
-    let t4111 = lane_add(t4068, t4105);
-    let t4113 = lane_mul(s4, t4070);
-    let t4115 = lane_fma(c4, t4094, t4113);
-    let t4117 = lane_mul(c4, t4070);
-    let t4118 = lane_neg(t4117);
-    let t4119 = lane_fma(s4, t4094, t4118);
-    let t4121 = lane_mul(s4, t4109);
-    let t4123 = lane_fma(c4, t4108, t4121);
-    let t4125 = lane_mul(c4, t4109);
-    let t4126 = lane_neg(t4125);
-    let t4127 = lane_fma(s4, t4108, t4126);
-    let t4131 = lane_mul([0.0203; L], t4098);
-    let t4132 = lane_neg(t4131);
-    let t4133 = lane_fma([0.4318; L], t4115, t4132);
-    let t4135 = lane_fma(lane_neg([0.4318; L]), t4119, t4123);
-    let t4136 = lane_add(t4127, t4133);
-    let t4137 = lane_fma([0.0203; L], t4119, t4111);
-    let t4138 = lane_neg(t4119);
-    let t4139 = lane_neg(t4136);
-    let t4140 = lane_add(t4016, t4115);
-    let t4141 = lane_add(t4020, t4098);
-    let t4142 = lane_add(t4023, t4138);
-    let t4143 = lane_add(t4056, t4135);
-    let t4144 = lane_add(t4057, t4137);
-    let t4145 = lane_add(t4058, t4139);
-    let t4147 = lane_mul(s3, t4141);
-    let t4148 = lane_neg(t4147);
-    let t4149 = lane_fma(c3, t4140, t4148);
-    let t4151 = lane_mul(c3, t4141);
-    let t4152 = lane_fma(s3, t4140, t4151);
-    let t4154 = lane_mul(s3, t4144);
-    let t4155 = lane_neg(t4154);
-    let t4156 = lane_fma(c3, t4143, t4155);
-    let t4158 = lane_mul(c3, t4144);
-    let t4159 = lane_fma(s3, t4143, t4158);
-    let t4163 = lane_mul([0.4318; L], t4142);
-    let t4164 = lane_neg(t4163);
-    let t4165 = lane_fma([0.15005; L], t4149, t4164);
-    let t4167 = lane_fma(lane_neg([0.15005; L]), t4152, t4156);
-    let t4168 = lane_add(t4159, t4165);
-    let t4169 = lane_fma([0.4318; L], t4152, t4145);
-    let t4170 = lane_add(t3989, t4167);
-    let t4171 = lane_add(t3999, t4168);
-    let t4172 = lane_add(t4012, t4169);
-    let t4174 = lane_mul(c2, t4171);
-    let t4175 = lane_fma(s2, t4170, t4174);
-    let t4176 = lane_fma([3.937572254267; L], qdd1, t4175);
-    let t4177 = lane_fma([0.576873331938; L], qdd3, t4145);
-    let t4178 = lane_fma([0.19079062612368; L], qdd4, t4111);
-    let t4179 = lane_fma([0.17070629165700002; L], qdd5, t4090);
-    let t4180 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t4178);
-    let t4181 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t4179);
-    [t4176, t4172, t4177, t4180, t4181, t710]
+    let t3978 = lane_mul([1.6018612020000003; L], t84);
+    let t3979 = lane_neg(t3978);
+    let t3984 = lane_fma([0.0070992; L], t108, t3979);
+    let t3985 = lane_fma(lane_neg([0.6903913435000001; L]), t104, t3984);
+    let t3986 = lane_fma(lane_neg([0.023751; L]), t130, t3985);
+    let t3987 = lane_fma([4.072928846999999; L], t81, t3986);
+    let t3995 = lane_fma(lane_neg([0.0070992; L]), t109, t158);
+    let t3996 = lane_fma(lane_neg([0.6903913435000001; L]), t151, t3995);
+    let t3997 = lane_fma(lane_neg([5.674790048999999; L]), t82, t3996);
+    let t3998 = lane_mul([0.6903913435000001; L], t106);
+    let t4003 = lane_fma(lane_neg([0.023751; L]), t103, t3998);
+    let t4004 = lane_fma([4.072928846999999; L], qdd2, t4003);
+    let t4005 = lane_fma(lane_neg([0.0070992; L]), t167, t4004);
+    let t4006 = lane_fma([1.6018612020000003; L], t94, t4005);
+    let t4008 = lane_mul([37.234737900000006; L], c2);
+    let t4009 = lane_fma(lane_neg([1.024164; L]), s2, t4008);
+    let t4010 = lane_add(t4006, t4009);
+    let t4013 = lane_mul([0.8913300000000001; L], t253);
+    let t4014 = lane_fma(lane_neg([0.025374999999999998; L]), t246, t4013);
+    let t4016 = lane_mul([0.8913300000000001; L], t248);
+    let t4017 = lane_neg(t4016);
+    let t4018 = lane_fma([0.025374999999999998; L], t255, t4017);
+    let t4020 = lane_mul([0.8913300000000001; L], t260);
+    let t4021 = lane_fma([0.025374999999999998; L], t259, t4020);
+    let t4024 = lane_mul([0.011273199000000001; L], t259);
+    let t4027 = lane_fma([0.3251198455; L], t228, t4024);
+    let t4028 = lane_fma(lane_neg([0.0047376; L]), t275, t4027);
+    let t4029 = lane_fma([0.35865007050000003; L], t245, t4028);
+    let t4032 = lane_mul([0.011273199000000001; L], t260);
+    let t4033 = lane_neg(t4032);
+    let t4037 = lane_fma([0.0047376; L], t253, t4033);
+    let t4038 = lane_fma(lane_neg([0.033530225000000025; L]), t244, t4037);
+    let t4039 = lane_mul([0.35865007050000003; L], t227);
+    let t4044 = lane_fma(lane_neg([0.0047376; L]), t254, t4039);
+    let t4045 = lane_fma(lane_neg([0.011273199000000001; L]), t298, t4044);
+    let t4046 = lane_fma(lane_neg([0.3251198455; L]), t243, t4045);
+    let t4051 = lane_mul([0.8913300000000001; L], t232);
+    let t4052 = lane_neg(t4051);
+    let t4053 = lane_fma([0.025374999999999998; L], t236, t4052);
+    let t4054 = lane_fma([0.8913300000000001; L], t206, t4029);
+    let t4055 = lane_fma(lane_neg([0.025374999999999998; L]), t206, t4038);
+    let t4056 = lane_add(t4046, t4053);
+    let t4058 = lane_mul([0.0015999999999999999; L], t386);
+    let t4059 = lane_neg(t4058);
+    let t4060 = lane_fma([0.0003; L], t362, t4059);
+    let t4065 = lane_mul([0.0003; L], t383);
+    let t4066 = lane_fma([0.0015999999999999999; L], t361, t4065);
+    let t4067 = lane_mul([0.0028799999999999997; L], t479);
+    let t4068 = lane_mul([0.0028799999999999997; L], t486);
+    let t4070 = lane_mul([0.00064216; L], t471);
+    let t4071 = lane_fma([0.00024216; L], t454, t4070);
+    let t4076 = lane_mul([0.00024216; L], t469);
+    let t4077 = lane_neg(t4076);
+    let t4078 = lane_fma([0.00064216; L], t453, t4077);
+    let t4080 = lane_fma([0.0028799999999999997; L], t373, t4071);
+    let t4081 = lane_fma(lane_neg([0.0028799999999999997; L]), t458, t4078);
+    let t4086 = lane_fma(lane_neg([4e-5; L]), t523, t4080);
+    let t4087 = lane_fma(lane_neg([0.0004; L]), t470, t564);
+    let t4088 = lane_fma([4e-5; L], t522, t4081);
+    let t4090 = lane_mul(s5, t542);
+    let t4092 = lane_fma(c5, t4067, t4090);
+    let t4094 = lane_mul(c5, t542);
+    let t4095 = lane_neg(t4094);
+    let t4096 = lane_fma(s5, t4067, t4095);
+    let t4098 = lane_mul(s5, t4087);
+    let t4099 = lane_neg(t4098);
+    let t4100 = lane_fma(c5, t4086, t4099);
+    let t4102 = lane_mul(c5, t4087);
+    let t4103 = lane_fma(s5, t4086, t4102);
+    let t4106 = lane_add(t4060, t4100);
+    let t4107 = lane_fma([0.0013; L], t385, t4088);
+    let t4109 = lane_add(t4066, t4103);
+    let t4111 = lane_mul(s4, t4068);
+    let t4113 = lane_fma(c4, t4092, t4111);
+    let t4115 = lane_mul(c4, t4068);
+    let t4116 = lane_neg(t4115);
+    let t4117 = lane_fma(s4, t4092, t4116);
+    let t4119 = lane_mul(s4, t4107);
+    let t4121 = lane_fma(c4, t4106, t4119);
+    let t4123 = lane_mul(c4, t4107);
+    let t4124 = lane_neg(t4123);
+    let t4125 = lane_fma(s4, t4106, t4124);
+    let t4129 = lane_mul([0.0203; L], t4096);
+    let t4130 = lane_neg(t4129);
+    let t4131 = lane_fma([0.4318; L], t4113, t4130);
+    let t4133 = lane_fma(lane_neg([0.4318; L]), t4117, t4121);
+    let t4134 = lane_add(t4125, t4131);
+    let t4135 = lane_fma([0.0203; L], t4117, t4109);
+    let t4136 = lane_neg(t4117);
+    let t4137 = lane_neg(t4134);
+    let t4138 = lane_add(t4014, t4113);
+    let t4139 = lane_add(t4018, t4096);
+    let t4140 = lane_add(t4021, t4136);
+    let t4141 = lane_add(t4054, t4133);
+    let t4142 = lane_add(t4055, t4135);
+    let t4143 = lane_add(t4056, t4137);
+    let t4145 = lane_mul(s3, t4139);
+    let t4146 = lane_neg(t4145);
+    let t4147 = lane_fma(c3, t4138, t4146);
+    let t4149 = lane_mul(c3, t4139);
+    let t4150 = lane_fma(s3, t4138, t4149);
+    let t4152 = lane_mul(s3, t4142);
+    let t4153 = lane_neg(t4152);
+    let t4154 = lane_fma(c3, t4141, t4153);
+    let t4156 = lane_mul(c3, t4142);
+    let t4157 = lane_fma(s3, t4141, t4156);
+    let t4161 = lane_mul([0.4318; L], t4140);
+    let t4162 = lane_neg(t4161);
+    let t4163 = lane_fma([0.15005; L], t4147, t4162);
+    let t4165 = lane_fma(lane_neg([0.15005; L]), t4150, t4154);
+    let t4166 = lane_add(t4157, t4163);
+    let t4167 = lane_fma([0.4318; L], t4150, t4143);
+    let t4168 = lane_add(t3987, t4165);
+    let t4169 = lane_add(t3997, t4166);
+    let t4170 = lane_add(t4010, t4167);
+    let t4172 = lane_mul(c2, t4169);
+    let t4173 = lane_fma(s2, t4168, t4172);
+    let t4174 = lane_fma([3.937572254267; L], qdd1, t4173);
+    let t4175 = lane_fma([0.576873331938; L], qdd3, t4143);
+    let t4176 = lane_fma([0.19079062612368; L], qdd4, t4109);
+    let t4177 = lane_fma([0.17070629165700002; L], qdd5, t4088);
+    let t4178 = lane_fma(lane_neg([0.00203573666445732; L]), t700, t4176);
+    let t4179 = lane_fma(lane_neg([0.035028643273074006; L]), t700, t4177);
+    [t4174, t4170, t4175, t4178, t4179, t710]
 }
 
 /// `gravity` of `L` states at once (structure of arrays); lane `k` is bit for bit
@@ -4336,27 +4237,27 @@ pub fn gravity_lanes<const L: usize>(q: &[[f64; L]; DOF]) -> [[f64; L]; DOF] {
     let t752 = lane_neg(t751);
     let t764 = lane_mul(c5, t749);
     let t765 = lane_mul(s5, t749);
-    let t4010 = lane_mul([37.234737900000006; L], c2);
-    let t4011 = lane_fma(lane_neg([1.024164; L]), s2, t4010);
-    let t4183 = lane_mul([0.8913300000000001; L], t713);
-    let t4184 = lane_neg(t4183);
-    let t4185 = lane_fma([0.025374999999999998; L], t717, t4184);
-    let t4187 = lane_mul(s4, t751);
-    let t4188 = lane_neg(t4187);
-    let t4189 = lane_fma(c4, t764, t4188);
-    let t4191 = lane_mul(c4, t751);
-    let t4193 = lane_fma(s4, t764, t4191);
-    let t4194 = lane_neg(t4193);
-    let t4195 = lane_add(t4185, t4194);
-    let t4197 = lane_mul(s3, t765);
-    let t4198 = lane_neg(t4197);
-    let t4199 = lane_fma(c3, t4189, t4198);
-    let t4201 = lane_mul(c3, t765);
-    let t4202 = lane_fma(s3, t4189, t4201);
-    let t4203 = lane_add(t4011, t4195);
-    let t4205 = lane_mul(c2, t4202);
-    let t4206 = lane_fma(s2, t4199, t4205);
-    [t4206, t4203, t4195, t765, t752, [0.0; L]]
+    let t4008 = lane_mul([37.234737900000006; L], c2);
+    let t4009 = lane_fma(lane_neg([1.024164; L]), s2, t4008);
+    let t4181 = lane_mul([0.8913300000000001; L], t713);
+    let t4182 = lane_neg(t4181);
+    let t4183 = lane_fma([0.025374999999999998; L], t717, t4182);
+    let t4185 = lane_mul(s4, t751);
+    let t4186 = lane_neg(t4185);
+    let t4187 = lane_fma(c4, t764, t4186);
+    let t4189 = lane_mul(c4, t751);
+    let t4191 = lane_fma(s4, t764, t4189);
+    let t4192 = lane_neg(t4191);
+    let t4193 = lane_add(t4183, t4192);
+    let t4195 = lane_mul(s3, t765);
+    let t4196 = lane_neg(t4195);
+    let t4197 = lane_fma(c3, t4187, t4196);
+    let t4199 = lane_mul(c3, t765);
+    let t4200 = lane_fma(s3, t4187, t4199);
+    let t4201 = lane_add(t4009, t4193);
+    let t4203 = lane_mul(c2, t4200);
+    let t4204 = lane_fma(s2, t4197, t4203);
+    [t4204, t4201, t4193, t765, t752, [0.0; L]]
 }
 
 /// Number of standard parameters: per link `XX XY XZ YY YZ ZZ MX MY MZ M` about its frame
