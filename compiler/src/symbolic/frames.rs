@@ -197,16 +197,9 @@ fn local_jacobian(
     if robot.floating.is_none() {
         return chain;
     }
-    let mut out = vec![vec![ar.zero(); 6]; 6];
-    for c in 0..3 {
-        let axis = [r[0][c], r[1][c], r[2][c]];
-        let turn = vector::cross(ar, p, axis);
-        for row in 0..3 {
-            out[row][c] = axis[row];
-            out[row][3 + c] = turn[row];
-            out[3 + row][3 + c] = axis[row];
-        }
-    }
+    // The frame's origin is its own axes' zero.
+    let origin = vector::zero(ar);
+    let mut out = super::kinematics::base_columns(ar, (r, p), origin);
     for (o, c) in out.iter_mut().zip(chain) {
         o.extend(c);
     }

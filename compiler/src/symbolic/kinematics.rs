@@ -122,21 +122,28 @@ impl World {
     /// velocity in its own axes moves `x` by `v = R v_b + (R ω_b) × (x − p_base)` and turns
     /// the body at `R ω_b`.
     pub(crate) fn base_columns(&self, ar: &mut Arena, x: V3) -> Vec<Vec<ExprId>> {
-        let (r, p) = self.base;
-        let np = p.map(|c| ar.neg(c));
-        let d = vector::add(ar, x, np);
-        let mut out = vec![vec![ar.zero(); 6]; 6];
-        for c in 0..3 {
-            let axis = [r[0][c], r[1][c], r[2][c]];
-            let turn = vector::cross(ar, axis, d);
-            for row in 0..3 {
-                out[row][c] = axis[row];
-                out[row][3 + c] = turn[row];
-                out[3 + row][3 + c] = axis[row];
-            }
-        }
-        out
+        base_columns(ar, self.base, x)
     }
+}
+
+/// 6 × 6: the motion of the point `x` and the turn of a body fixed to a floating base at
+/// `(R, p)` per unit of the base's velocity in its own axes — `(R e_k, 0)` and
+/// `(R e_k × (x − p), R e_k)` — in the axes `R`, `p` and `x` are given in (the world's, or
+/// any frame's).
+pub(crate) fn base_columns(ar: &mut Arena, (r, p): (M3, V3), x: V3) -> Vec<Vec<ExprId>> {
+    let np = p.map(|c| ar.neg(c));
+    let d = vector::add(ar, x, np);
+    let mut out = vec![vec![ar.zero(); 6]; 6];
+    for c in 0..3 {
+        let axis = [r[0][c], r[1][c], r[2][c]];
+        let turn = vector::cross(ar, axis, d);
+        for row in 0..3 {
+            out[row][c] = axis[row];
+            out[row][3 + c] = turn[row];
+            out[3 + row][3 + c] = axis[row];
+        }
+    }
+    out
 }
 
 /// A pose `(R, p)` as a 4×4 homogeneous matrix (row-major).

@@ -129,14 +129,11 @@ pub(crate) fn mass_distribution(
         // column turned by `R`.
         Some(rc) => {
             let r = placed.0;
-            let mut out = vec![vec![ar.zero(); nv]; 3];
-            for k in 0..3 {
-                let axis = [r[0][k], r[1][k], r[2][k]];
-                let turn = vector::cross(ar, axis, rc);
-                for row in 0..3 {
-                    out[row][k] = axis[row];
-                    out[row][3 + k] = turn[row];
-                }
+            let origin = vector::zero(ar);
+            let mut out = super::kinematics::base_columns(ar, (r, origin), rc);
+            out.truncate(3);
+            for row in &mut out {
+                row.resize(nv, ar.zero());
             }
             for c in 0..nv - 6 {
                 let column = vector::mat_vec(ar, &r, [rows[0][c], rows[1][c], rows[2][c]]);
