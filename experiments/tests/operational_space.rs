@@ -103,6 +103,9 @@ fn the_committed_pumas_frame_functions_are_the_interpreted_models() {
             (Puma.frame_jacobian(0, &q, ReferenceFrame::LocalWorldAligned), Puma.jacobian0(&q));
         assert!(close(j.as_flattened(), j0.as_flattened()));
     }
+    // The crate's own `ReferenceFrame` defaults as the runtime's does.
+    assert_eq!(puma560::ReferenceFrame::default(), puma560::ReferenceFrame::LocalWorldAligned);
+    assert_eq!(ReferenceFrame::default(), ReferenceFrame::LocalWorldAligned);
     // Past the last frame: NaN, no panic.
     assert!(Puma.frame_pose(1, &QN).as_flattened().iter().all(|x| x.is_nan()));
     assert!(

@@ -19,7 +19,7 @@ use crate::model::Reference;
 use crate::pipeline::Compiled;
 use crate::symbolic::FrameDags;
 
-const REFERENCE: &str = "The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:\nPinocchio's `ReferenceFrame`, with its meanings.";
+const REFERENCE: &str = "The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:\nPinocchio's `ReferenceFrame`, with its meanings (by default `LocalWorldAligned`, what\n`jacobian0` means, as the runtime's).";
 
 /// What the references mean, in every frame function's documentation.
 const REFERENCES: &str = "`reference`: `Local` — the frame's own axes at its origin (the body twist);\n`LocalWorldAligned` — the world's axes at the frame's origin (the linear part is the\norigin's velocity in the world, as `jacobian0` gives the tool's); `World` — the world's\naxes at the world's origin (the spatial twist). Vectors are linear then angular.";
@@ -41,12 +41,14 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
                 Reference::LocalWorldAligned => "The world's axes, at the frame's origin: the linear part is the origin's velocity in\nthe world (what `jacobian0` gives of the tool).",
             });
             let id = super::item::ident(r.variant());
-            quote!(#doc #id)
+            // The default, as the runtime's: what `jacobian0` means.
+            let default = (r == Reference::LocalWorldAligned).then(|| quote!(#[default]));
+            quote!(#doc #default #id)
         });
         items.push(Item::Other {
             tokens: quote! {
                 #attrs
-                #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+                #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
                 pub enum ReferenceFrame { #(#variants),* }
             },
             entry: Some(Entry {

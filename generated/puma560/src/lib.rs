@@ -2180,8 +2180,9 @@ pub fn centroidal_inertia(q: &[f64; DOF]) -> [[f64; 6]; 6] {
 }
 
 /// The axes (and the point) a frame's Jacobian, velocity and acceleration are expressed in:
-/// Pinocchio's `ReferenceFrame`, with its meanings.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+/// Pinocchio's `ReferenceFrame`, with its meanings (by default `LocalWorldAligned`, what
+/// `jacobian0` means, as the runtime's).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum ReferenceFrame {
     /// The frame's own axes, at its origin (the body twist).
     Local,
@@ -2190,6 +2191,7 @@ pub enum ReferenceFrame {
     World,
     /// The world's axes, at the frame's origin: the linear part is the origin's velocity in
     /// the world (what `jacobian0` gives of the tool).
+    #[default]
     LocalWorldAligned,
 }
 
