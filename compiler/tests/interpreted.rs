@@ -438,3 +438,42 @@ fn an_arm_under_gravity_compensation_stays_at_rest() {
     let (dq, _, _) = hold(model, q0, false);
     assert!(dq > 1e-3, "uncompensated arm moved only {dq:e}");
 }
+
+#[test]
+fn the_interpreted_frames_are_the_ones_asked_for_in_the_models_order() {
+    use symdyn_compiler::FrameSelection;
+    use symdyn_runtime::{Frames, ReferenceFrame};
+    let robot = common::robot("puma560.yaml");
+    let frames = FrameSelection::Named(vec!["tool".into(), "elbow".into()]);
+    let options = CompileOptions { frames, ..Default::default() };
+    let model = Interpreted::<6>::with_options(&robot, &options).unwrap();
+    // The model's order (`FrameSelection::resolve`'s, as a crate's `FRAMES`), not the list's.
+    assert_eq!(model.frame_count(), 2);
+    assert_eq!(
+        (model.frame_name(0), model.frame_name(1), model.frame_name(2)),
+        (Some("elbow"), Some("tool"), None)
+    );
+    assert_eq!(model.frame_index("tool"), Some(1));
+    // Each index is that frame, against the numeric engine.
+    let engine = NumericEngine::new(&robot);
+    let mut rng = ChaCha8Rng::seed_from_u64(24);
+    let q = array::<6>(&common::random_q(&robot, &mut rng));
+    for (i, name) in ["elbow", "tool"].into_iter().enumerate() {
+        let f = robot.frame(name).unwrap();
+        let want = engine
+            .frame(f, symdyn_compiler::Reference::World, &q, &[0.0; 6], &[0.0; 6], false)
+            .unwrap();
+        let got = model.frame_jacobian(i, &q, ReferenceFrame::World);
+        for (r, row) in got.iter().enumerate() {
+            for (c, x) in row.iter().enumerate() {
+                assert!((x - want.jacobian[(r, c)]).abs() < 1e-12, "{name} ({r}, {c})");
+            }
+        }
+    }
+    // Past the last: NaN. An unknown frame: the error names it.
+    assert!(model.frame_pose(2, &q).as_flattened().iter().all(|x| x.is_nan()));
+    let nope =
+        CompileOptions { frames: FrameSelection::Named(vec!["nope".into()]), ..Default::default() };
+    let err = Interpreted::<6>::with_options(&robot, &nope).unwrap_err();
+    assert!(matches!(err, InterpretedError::Frame(_)) && err.to_string().contains("nope"), "{err}");
+}

@@ -11,10 +11,10 @@ use symdyn_runtime::{
 const MASS: [f64; 4] = [2.0, 3.0, 5.0, 7.0];
 const WEIGHT: f64 = 5.0 * 9.81;
 
-/// The point on four prismatic joints; `singular` drops `z` from the frame (its origin
-/// cannot move in three directions).
+/// The point on four prismatic joints, its `z` scaled by `z` in the frame: 0 makes the
+/// task singular (the origin cannot move in three directions), 1e-6 nearly so.
 struct Point {
-    singular: bool,
+    z: f64,
 }
 
 impl Dynamics<4> for Point {
@@ -36,7 +36,7 @@ impl Frames<4> for Point {
         (frame == 0).then_some("point")
     }
     fn frame_pose(&self, _: usize, q: &[f64; 4]) -> [[f64; 4]; 4] {
-        let z = if self.singular { 0.0 } else { q[2] };
+        let z = self.z * q[2];
         [
             [1.0, 0.0, 0.0, q[0] + q[3]],
             [0.0, 1.0, 0.0, q[1]],
@@ -45,7 +45,7 @@ impl Frames<4> for Point {
         ]
     }
     fn frame_jacobian(&self, _: usize, _: &[f64; 4], _: ReferenceFrame) -> [[f64; 4]; 6] {
-        let z = if self.singular { 0.0 } else { 1.0 };
+        let z = self.z;
         let mut j = [[0.0; 4]; 6];
         (j[0][0], j[0][3], j[1][1], j[2][2]) = (1.0, 1.0, 1.0, z);
         j
@@ -69,7 +69,7 @@ fn controller(target: [f64; 3], posture: [f64; 4]) -> OperationalSpace<4> {
 
 #[test]
 fn the_frame_accelerates_as_the_task_law_demands_whatever_the_posture() {
-    let model = Point { singular: false };
+    let model = Point { z: 1.0 };
     let (q, v) = ([0.1, -0.2, 0.3, 0.05], [0.4, -0.1, 0.2, -0.3]);
     let t = 0.2;
     for posture in [[0.0; 4], [1.0, -2.0, 0.5, 3.0]] {
@@ -99,7 +99,7 @@ fn the_frame_accelerates_as_the_task_law_demands_whatever_the_posture() {
 
 #[test]
 fn the_move_ends_on_target_with_the_posture_held_in_the_null_space() {
-    let model = Point { singular: false };
+    let model = Point { z: 1.0 };
     let (target, posture) = ([0.3, 0.2, -0.1], [0.5, 0.0, 0.0, -0.2]);
     let mut c = controller(target, posture);
     let mut arm = Arm::new(&model, [0.0; 4], [(1.0, Friction::NONE); 4]);
@@ -120,18 +120,38 @@ fn the_move_ends_on_target_with_the_posture_held_in_the_null_space() {
 }
 
 #[test]
-fn a_singular_task_falls_back_to_the_posture_law_and_nothing_is_nan() {
-    let model = Point { singular: true };
-    let mut c = controller([0.3, 0.2, -0.1], [0.1; 4]);
-    c.lambda = 0.0;
-    let q = [0.0, 0.0, 0.0, 0.0];
-    c.control(&model, 0.0, &q);
-    let tau = c.control(&model, 0.1, &q);
-    // The posture law M Kp₀ (q* − q) and gravity, nothing of the task.
-    for i in 0..4 {
-        let want = MASS[i] * c.null_kp * 0.1 + if i == 2 { WEIGHT } else { 0.0 };
-        assert!((tau[i] - want).abs() < 1e-12, "{i}: {} vs {want}", tau[i]);
+fn the_task_inertia_is_the_hand_solved_one() {
+    let c = controller([0.3, 0.2, -0.1], [0.0; 4]);
+    let lambda = c.task_inertia(&Point { z: 1.0 }, &[0.1, 0.2, 0.3, 0.4]).unwrap();
+    let want = [1.0 / (1.0 / MASS[0] + 1.0 / MASS[3]), MASS[1], MASS[2]];
+    for (r, row) in lambda.iter().enumerate() {
+        for (k, x) in row.iter().enumerate() {
+            let w = if r == k { want[r] } else { 0.0 };
+            assert!((x - w).abs() < 1e-12, "Λ[{r}][{k}] = {x}, want {w}");
+        }
     }
+}
+
+#[test]
+fn a_singular_task_falls_back_to_the_posture_law_and_nothing_is_nan() {
+    // Exactly singular, and nearly (the z row 1e-6: J M⁻¹ Jᵀ's determinant 1e-12 of its
+    // scale, where Λ would be 10¹² times the others).
+    for z in [0.0, 1e-6] {
+        let model = Point { z };
+        let mut c = controller([0.3, 0.2, -0.1], [0.1; 4]);
+        assert_eq!(c.task_inertia(&model, &[0.0; 4]), None, "z {z}");
+        c.lambda = 0.0;
+        let q = [0.0, 0.0, 0.0, 0.0];
+        c.control(&model, 0.0, &q);
+        let tau = c.control(&model, 0.1, &q);
+        // The posture law M Kp₀ (q* − q) and gravity, nothing of the task.
+        for i in 0..4 {
+            let want = MASS[i] * c.null_kp * 0.1 + if i == 2 { WEIGHT } else { 0.0 };
+            assert!((tau[i] - want).abs() < 1e-12, "z {z}, {i}: {} vs {want}", tau[i]);
+        }
+    }
+    let model = Point { z: 0.0 };
+    let mut c = controller([0.3, 0.2, -0.1], [0.1; 4]);
     // A state that is not finite gives no panic.
     let bad = c.control(&model, 0.2, &[f64::NAN; 4]);
     assert_eq!(bad.len(), 4);

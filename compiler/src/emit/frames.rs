@@ -8,7 +8,6 @@
 //! one arm per reference, each arm that reference's DAG printed as every function is
 //! (`symbolic/frames.rs` builds the three), so no arm pays for a change of axes at run time.
 
-use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::function::{self, Dims, Extra, Inputs, Shape, Spec};
@@ -205,18 +204,8 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
     // they would print `M⁻¹` once per reference and task).
     let nv = dims.nv;
     let singular = "where the task is singular (fewer than its rows of independent motion, or `M` not\npositive definite) `Λ`'s entries in the directions whose `L D Lᵀ` pivots are not\npositive are NaN, and `J̄`'s that depend on them (check any entry).";
-    let call = |name: &str| match style {
-        Style::Crate => {
-            let f = super::item::ident(name);
-            quote!(#f)
-        }
-        Style::Derive => {
-            let f = super::item::ident(name);
-            quote!(Self::#f)
-        }
-    };
-    let (minv, task) = (call("inverse_inertia"), call("task_inertia"));
-    let jac = call(&format!("jacobian_{id}"));
+    let (minv, task) = (style.call("inverse_inertia"), style.call("task_inertia"));
+    let jac = style.call(&format!("jacobian_{id}"));
     // A kinematics-only model has no `M⁻¹`: no task inertia.
     let tasks = if c.has_inverse_inertia() { 2 } else { 0 };
     for (function, k, doc) in [
@@ -274,74 +263,50 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
 /// by its index `i` (what the runtime's `Frames` trait calls, and a task-space controller
 /// that picks its frame at run time), NaN past the last.
 fn by_index(ids: &[&str], dims: Dims, style: Style) -> Vec<Item> {
-    let call = |name: String| {
-        let f = super::item::ident(&name);
-        match style {
-            Style::Crate => quote!(#f),
-            Style::Derive => quote!(Self::#f),
-        }
-    };
+    use super::item::Len;
     let q = dims.q();
-    let twist = Ty::Vector(super::item::Len::Fixed(6));
-    let jacobian = Ty::Matrix { rows: super::item::Len::Fixed(6), cols: super::item::Len::Dof };
-    let pose = Ty::Matrix { rows: super::item::Len::Fixed(4), cols: super::item::Len::Fixed(4) };
-    let nan_matrix = |ty: &Ty| match ty {
-        Ty::Matrix { rows, cols } => {
-            let (r, c) = (rows.tokens(style), cols.tokens(style));
-            quote!([[f64::NAN; #c]; #r])
-        }
-        _ => quote!(),
-    };
-    let functions: [(&str, &str, Vec<Arg>, Ty, TokenStream); 3] = [
-        (
-            "pose",
-            "`pose_F(q)` of the frame `FRAMES[frame]`",
-            vec![Arg::new("frame", Ty::Index), Arg::new("q", q.clone())],
-            pose.clone(),
-            nan_matrix(&pose),
-        ),
+    let (frame, reference) = (Arg::new("frame", Ty::Index), Arg::new("reference", Ty::Reference));
+    let functions = [
+        ("pose", "`pose_F(q)`", vec![frame.clone(), Arg::new("q", q.clone())], Shape::Homogeneous),
         (
             "jacobian",
-            "`jacobian_F(q, reference)` of the frame `FRAMES[frame]`",
-            vec![
-                Arg::new("frame", Ty::Index),
-                Arg::new("q", q.clone()),
-                Arg::new("reference", Ty::Reference),
-            ],
-            jacobian.clone(),
-            nan_matrix(&jacobian),
+            "`jacobian_F(q, reference)`",
+            vec![frame.clone(), Arg::new("q", q.clone()), reference.clone()],
+            Shape::Jacobian,
         ),
         (
             "jdot_qd",
-            "`jdot_qd_F(q, qd, reference)` of the frame `FRAMES[frame]`",
-            vec![
-                Arg::new("frame", Ty::Index),
-                Arg::new("q", q),
-                Arg::new("qd", Ty::Vector(super::item::Len::Dof)),
-                Arg::new("reference", Ty::Reference),
-            ],
-            twist,
-            quote!([f64::NAN; 6]),
+            "`jdot_qd_F(q, qd, reference)`",
+            vec![frame, Arg::new("q", q), Arg::new("qd", Ty::Vector(Len::Dof)), reference],
+            Shape::Twist,
         ),
     ];
     functions
         .into_iter()
-        .map(|(stem, what, args, ret, nan)| {
-            let names: Vec<TokenStream> = args[1..]
-                .iter()
-                .map(|a| {
-                    let id = super::item::ident(a.name);
-                    quote!(#id)
-                })
-                .collect();
+        .map(|(stem, what, args, shape)| {
+            let ret = shape.ty();
+            // NaN of the result's type, past the last frame.
+            let nan = match &ret {
+                Ty::Vector(n) => {
+                    let n = n.tokens(style);
+                    quote!([f64::NAN; #n])
+                }
+                Ty::Matrix { rows, cols } => {
+                    let (r, c) = (rows.tokens(style), cols.tokens(style));
+                    quote!([[f64::NAN; #c]; #r])
+                }
+                other => unreachable!("a frame function returns an array, not {other:?}"),
+            };
+            let names = args[1..].iter().map(|a| super::item::ident(a.name));
+            let names: Vec<_> = names.collect();
             let arms = ids.iter().enumerate().map(|(i, id)| {
-                let (i, f) = (proc_macro2::Literal::usize_unsuffixed(i), call(format!("{stem}_{id}")));
+                let (i, f) = (proc_macro2::Literal::usize_unsuffixed(i), style.call(&format!("{stem}_{id}")));
                 quote!(#i => #f(#(#names),*),)
             });
             Item::Function(Function {
                 name: format!("frame_{stem}"),
                 doc: format!(
-                    "{what}, chosen at run time by its index in\n`FRAMES` (NaN everywhere past the last)."
+                    "{what} of the frame `FRAMES[frame]`, chosen at run time by its index in\n`FRAMES` (NaN everywhere past the last)."
                 ),
                 args,
                 ret,

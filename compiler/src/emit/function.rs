@@ -58,7 +58,7 @@ impl Shape {
     }
 
     /// The result type.
-    fn ty(self) -> Ty {
+    pub(crate) fn ty(self) -> Ty {
         match self {
             Shape::Vector => Ty::Vector(Len::Dof),
             Shape::Square => Ty::SQUARE,
@@ -155,6 +155,16 @@ impl Style {
         match self {
             Style::Crate => quote!(fma),
             Style::Derive => quote!(::symdyn_runtime::__private::fma),
+        }
+    }
+
+    /// A call's path to the emitted function `name`: the crate's free function, or the
+    /// derive's associated one (`Self::name`).
+    pub(crate) fn call(self, name: &str) -> TokenStream {
+        let f = quote::format_ident!("{name}");
+        match self {
+            Style::Crate => quote!(#f),
+            Style::Derive => quote!(Self::#f),
         }
     }
 

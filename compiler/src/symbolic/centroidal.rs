@@ -50,10 +50,9 @@ fn add(ar: &mut Arena, a: Spatial, b: Spatial) -> Spatial {
     Spatial { m: a.m + b.m, h: vector::add(ar, a.h, b.h), i }
 }
 
-/// `R I Rᵀ` with a constant `I`.
-fn rotated(ar: &mut Arena, r: &M3, inertia: &nalgebra::Matrix3<f64>) -> M3 {
-    let constant = vector::cmat(ar, inertia);
-    let ri = vector::mat_mat(ar, r, &constant);
+/// `R I Rᵀ` of a symmetric `I`.
+fn rotated(ar: &mut Arena, r: &M3, inertia: &M3) -> M3 {
+    let ri = vector::mat_mat(ar, r, inertia);
     // Symmetric: the upper triangle, mirrored (one node for `[a][b]` and `[b][a]`).
     let mut out = [[ar.zero(); 3]; 3];
     for a in 0..3 {
@@ -72,7 +71,8 @@ fn body(ar: &mut Arena, b: &Inertial, r: &M3, p: V3) -> (V3, M3, Spatial) {
     let local = vector::constant(ar, &b.com);
     let rc = vector::mat_vec(ar, r, local);
     let c = vector::add(ar, p, rc);
-    let ic = rotated(ar, r, &b.inertia);
+    let constant = vector::cmat(ar, &b.inertia);
+    let ic = rotated(ar, r, &constant);
     let m = ar.constant(b.mass);
     let h = vector::scale(ar, m, c);
     // m (|c|² 1 − c cᵀ) = [h]× [c]×ᵀ, entry by entry.
@@ -260,15 +260,10 @@ pub(crate) fn centroidal(
         }
     }
     let bias = turned(ar, core::array::from_fn(|k| bias[k])).to_vec();
-    // R I_G Rᵀ, symmetric: the upper triangle mirrored.
     let ig: M3 = core::array::from_fn(|a| core::array::from_fn(|b| inertia[3 + a][3 + b]));
-    let ri = vector::mat_mat(ar, &r, &ig);
-    for a in 0..3 {
-        for b in a..3 {
-            let x = vector::dot(ar, ri[a], r[b]);
-            inertia[3 + a][3 + b] = x;
-            inertia[3 + b][3 + a] = x;
-        }
+    let ig = rotated(ar, &r, &ig);
+    for (row, turned) in inertia[3..].iter_mut().zip(ig) {
+        row[3..].copy_from_slice(&turned);
     }
     Centroidal { map: world_map, bias, inertia }
 }

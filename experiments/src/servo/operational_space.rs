@@ -4,7 +4,7 @@
 //! model.
 
 use symdyn_compiler::{CompileOptions, FrameSelection, Robot};
-use symdyn_runtime::{Arm, Dynamics, Frames, OperationalSpace, Quintic, ReferenceFrame};
+use symdyn_runtime::{Arm, Dynamics, Frames, OperationalSpace, Quintic};
 
 use super::check_duration;
 use crate::plant::ArmDrives;
@@ -149,12 +149,12 @@ pub fn operational_space<const N: usize, D: Dynamics<N> + Frames<N>>(
             "operational space: the move time and period must be positive, λ in [0, 1)",
         ));
     }
-    if !task_is_regular(model, setup.frame, &setup.start) {
+    let mut osc = setup.controller(model);
+    if osc.task_inertia(model, &setup.start).is_none() {
         return Err(Error::setup(format!(
             "operational space: `{frame}`'s position task is singular at the start pose (J M⁻¹ Jᵀ is not positive definite: its origin cannot move in three independent directions)"
         )));
     }
-    let mut osc = setup.controller(model);
     let path = osc.path;
     let d = &setup.drives;
     let mut arm = Arm::new(model, setup.start, d.friction);
@@ -227,30 +227,6 @@ pub fn operational_space<const N: usize, D: Dynamics<N> + Frames<N>>(
         final_error,
         final_position,
     })
-}
-
-/// Whether frame `frame`'s position task is regular at `q`: `J M⁻¹ Jᵀ` positive definite
-/// (and not nearly singular: its determinant over its largest entry cubed above 1e-9).
-fn task_is_regular<const N: usize, D: Dynamics<N> + Frames<N>>(
-    model: &D,
-    frame: usize,
-    q: &[f64; N],
-) -> bool {
-    let j = model.frame_jacobian(frame, q, ReferenceFrame::LocalWorldAligned);
-    let minv = model.inverse_inertia(q);
-    let a: [[f64; 3]; 3] = core::array::from_fn(|r| {
-        core::array::from_fn(|c| {
-            (0..N).map(|m| (0..N).map(|n| j[r][m] * minv[m][n] * j[c][n]).sum::<f64>()).sum()
-        })
-    });
-    // Relative to its largest entry, so a unit change does not make a task regular; `A` is
-    // positive semi-definite by construction, so a positive determinant makes it definite.
-    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    let s = a.map(|row| row.map(|x| x / scale));
-    let det = s[0][0] * (s[1][1] * s[2][2] - s[1][2] * s[2][1])
-        - s[0][1] * (s[1][0] * s[2][2] - s[1][2] * s[2][0])
-        + s[0][2] * (s[1][0] * s[2][1] - s[1][1] * s[2][0]);
-    scale > 0.0 && det > 1e-9
 }
 
 /// Operational-space control on any model file, interpreted

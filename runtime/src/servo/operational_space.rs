@@ -27,8 +27,9 @@ use crate::servo::measurement::{VelocityFilter, quantised};
 use crate::sim::Block;
 
 /// The controller for an `N`-joint arm moving one frame's origin along a quintic straight
-/// line. A singular task (`J M⁻¹ Jᵀ` not positive definite, or anything not finite) drops
-/// the task for that sample: the torque is the posture law's and the bias alone.
+/// line. A singular task ([`task_inertia`](OperationalSpace::task_inertia) `None`: `J M⁻¹
+/// Jᵀ` not positive definite or nearly singular, or anything not finite) drops the task
+/// for that sample: the torque is the posture law's and the bias alone.
 #[derive(Debug, Clone, Copy)]
 pub struct OperationalSpace<const N: usize> {
     /// Sample period, s (2 ms, as computed torque's §8.1.5).
@@ -124,31 +125,15 @@ impl<const N: usize> OperationalSpace<N> {
         let j6 = model.frame_jacobian(self.frame, q, lwa);
         let drift = model.frame_jdot_qd(self.frame, q, &v, lwa);
         let j = [j6[0], j6[1], j6[2]];
-        let m = model.inertia(q);
-        let minv = model.inverse_inertia(q);
         let mut tau = model.bias(q, &v);
         // The posture law.
-        let mut tau0 = [0.0; N];
-        for (r, row) in m.iter().enumerate() {
-            for c in 0..N {
-                let a = self.null_kp * (self.posture[c] - q[c]) - self.null_kd * v[c];
-                tau0[r] += row[c] * a;
-            }
-        }
+        let a0: [f64; N] =
+            core::array::from_fn(|c| self.null_kp * (self.posture[c] - q[c]) - self.null_kd * v[c]);
+        let tau0 = model.inertia_times(q, &a0);
         let (xd, vd, ad) = self.demand(t);
-        // B = M⁻¹ Jᵀ (N × 3), A = J B, Λ = A⁻¹, J̄ = B Λ.
-        let mut b = [[0.0; 3]; N];
-        for (i, bi) in b.iter_mut().enumerate() {
-            for (k, bik) in bi.iter_mut().enumerate() {
-                *bik = (0..N).map(|m| minv[i][m] * j[k][m]).sum();
-            }
-        }
-        let a: [[f64; 3]; 3] = core::array::from_fn(|r| {
-            core::array::from_fn(|c| (0..N).map(|m| j[r][m] * b[m][c]).sum())
-        });
-        let lambda = inverse_spd(&a);
         let mut demand_v = [0.0; N];
-        if all_finite(&lambda) && all_finite(&[drift]) && all_finite(&b) {
+        let task = task_inertia(&j, &model.inverse_inertia(q));
+        if let Some((b, lambda)) = task.filter(|_| all_finite(&[drift])) {
             let jbar: [[f64; 3]; N] = core::array::from_fn(|i| {
                 core::array::from_fn(|c| (0..3).map(|k| b[i][k] * lambda[k][c]).sum())
             });
@@ -182,6 +167,50 @@ impl<const N: usize> OperationalSpace<N> {
         }
         tau
     }
+}
+
+impl<const N: usize> OperationalSpace<N> {
+    /// The task-space inertia `Λ` (3 × 3) of the frame's position at `q` (`J` the linear
+    /// rows of its `LocalWorldAligned` Jacobian), or `None` where the task is singular —
+    /// `J M⁻¹ Jᵀ` not positive definite, or nearly singular (its determinant over its
+    /// largest entry cubed at most 1e-9): what [`control`](OperationalSpace::control) runs
+    /// on, and where it drops the task.
+    pub fn task_inertia<D: Dynamics<N> + Frames<N>>(
+        &self,
+        model: &D,
+        q: &[f64; N],
+    ) -> Option<[[f64; 3]; 3]> {
+        let j6 = model.frame_jacobian(self.frame, q, ReferenceFrame::LocalWorldAligned);
+        task_inertia(&[j6[0], j6[1], j6[2]], &model.inverse_inertia(q)).map(|(_, lambda)| lambda)
+    }
+}
+
+/// `N` × 3, a task's `M⁻¹ Jᵀ` or `J̄`.
+type Columns<const N: usize> = [[f64; 3]; N];
+
+/// `(B, Λ)` of the task with Jacobian rows `j` and `M⁻¹ = minv`: `B = M⁻¹ Jᵀ`, `A = J B`,
+/// `Λ = A⁻¹`; `None` unless `A` is positive definite with its determinant over its largest
+/// entry cubed above 1e-9 (`A` is positive semi-definite by construction, so that is its
+/// conditioning) and everything is finite.
+fn task_inertia<const N: usize>(
+    j: &[[f64; N]; 3],
+    minv: &[[f64; N]; N],
+) -> Option<(Columns<N>, [[f64; 3]; 3])> {
+    let b: [[f64; 3]; N] = core::array::from_fn(|i| {
+        core::array::from_fn(|k| (0..N).map(|c| minv[i][c] * j[k][c]).sum())
+    });
+    let a: [[f64; 3]; 3] =
+        core::array::from_fn(|r| core::array::from_fn(|c| (0..N).map(|m| j[r][m] * b[m][c]).sum()));
+    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+    let s = a.map(|row| row.map(|x| x / scale));
+    let det = s[0][0] * (s[1][1] * s[2][2] - s[1][2] * s[2][1])
+        - s[0][1] * (s[1][0] * s[2][2] - s[1][2] * s[2][0])
+        + s[0][2] * (s[1][0] * s[2][1] - s[1][1] * s[2][0]);
+    if !(scale > 0.0 && scale.is_finite() && det > 1e-9 && all_finite(&b)) {
+        return None;
+    }
+    let lambda = inverse_spd(&a);
+    all_finite(&lambda).then_some((b, lambda))
 }
 
 impl<const N: usize, D: Dynamics<N> + Frames<N>> Block<Arm<N, D>> for OperationalSpace<N> {
