@@ -72,6 +72,7 @@ fn package(c: &mut Criterion) {
                     command: format!("symdyn build {file}"),
                     culling,
                     friction: false,
+                    c: false,
                 };
                 symdyn_compiler::package(&compiled, &opts).expect("emits")
             })

@@ -29,6 +29,11 @@ pub(crate) struct Args {
     /// hangs from: the DH tool, a URDF's end links), `all`, or names, comma-separated.
     #[arg(long, default_value = "tips")]
     frames: String,
+    /// The C interface too: the feature `capi`, `include/<name>.h`, and the package `capi/`
+    /// that builds the static and shared libraries (`cargo build --release --manifest-path
+    /// <out>/capi/Cargo.toml`), with a C test program.
+    #[arg(long)]
+    c: bool,
     #[command(flatten)]
     culling: crate::significance::Culling,
 }
@@ -74,6 +79,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if args.friction {
         command += " --friction";
     }
+    if args.c {
+        command += " --c";
+    }
     let frames = FrameSelection::parse(&args.frames);
     if frames != FrameSelection::Tips {
         command += &format!(" --frames {}", args.frames.trim());
@@ -81,8 +89,14 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     let options = CompileOptions { dags: Dags::Grouped, friction: args.friction, frames };
     let compiled = Compiled::new(&robot, &options)
         .map_err(|e| Error::msg(format!("{}: {e}", args.file.model.display())))?;
-    let opts =
-        PackageOptions { source, name: name.clone(), command, culling, friction: args.friction };
+    let opts = PackageOptions {
+        source,
+        name: name.clone(),
+        command,
+        culling,
+        friction: args.friction,
+        c: args.c,
+    };
     let krate = symdyn_compiler::package(&compiled, &opts).map_err(Error::msg)?;
     write_atomically(&out, &krate.files)?;
     let seconds = start.elapsed().as_secs_f64();

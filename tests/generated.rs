@@ -102,6 +102,70 @@ fn the_build_summary_names_the_counts_and_the_place() {
     assert!(lib[..torque].ends_with(&format!("{doc}\n#[must_use]\n#[rustfmt::skip]\n")), "{row}");
 }
 
+/// `--c`: the feature, the header declaring every function of the table that C can spell (in
+/// the crate's order, inputs then outputs, a named result's fields by name), and the package
+/// of the libraries with its tests; without `--c` none of it. (`.ci/run` builds the libraries
+/// and runs those tests, the C program among them.)
+#[test]
+fn the_c_interface_is_declared_from_the_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("p");
+    let run = symdyn(&["build", "robots/puma560.yaml", "--c", "--out", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let read = |p: &str| std::fs::read_to_string(out.join(p)).unwrap();
+    let header = read("include/puma560.h");
+    let lib = read("src/lib.rs");
+    let mut at = 0;
+    for want in [
+        "#define PUMA560_DOF 6",
+        "#define PUMA560_FRAME_TOOL 0",
+        "void puma560_torque(const double *q, const double *qd, const double *qdd, double *tau);",
+        "void puma560_inertia(const double *q, double *out);",
+        "void puma560_kinetic_energy(const double *q, const double *qd, double *out);",
+        "void puma560_jacobian_tool(const double *q, int reference, double *out);",
+        "void puma560_operational_inertia_tool(const double *q, int reference, double *lambda, double *bar);",
+        "void puma560_frame_pose(size_t frame, const double *q, double *out);",
+        "void puma560_torque_derivatives(const double *q, const double *qd, const double *qdd, double *dq, double *dqd);",
+        "void puma560_forward_dynamics(const double *q, const double *qd, const double *tau, double *qdd);",
+        "void puma560_forward_derivatives(const double *q, const double *qd, const double *tau, double *dq, double *dqd, double *inverse_inertia);",
+        "void puma560_integrate(const double *q, const double *v, double dt, double *out);",
+        "Rust only (generic over lanes, or taking a Rust type): torque_lanes, gravity_lanes, coefficients, torque_from.",
+    ] {
+        let found = header[at..]
+            .find(want)
+            .unwrap_or_else(|| panic!("{want} missing (or out of order) in\n{header}"));
+        at += found + want.len();
+    }
+    // Every public function but the four has its C function, and nothing else does.
+    let rust: Vec<&str> = lib
+        .lines()
+        .filter_map(|l| l.strip_prefix("pub fn ")?.split(['(', '<']).next())
+        .filter(|n| !["torque_lanes", "gravity_lanes", "coefficients", "torque_from"].contains(n))
+        .collect();
+    let c: Vec<&str> =
+        header.lines().filter_map(|l| l.strip_prefix("void puma560_")?.split('(').next()).collect();
+    assert_eq!(c, rust);
+    assert!(lib.contains("#[cfg(feature = \"capi\")]") && lib.contains("pub mod capi {"));
+    assert!(read("Cargo.toml").contains("\ncapi = []\n"));
+    let capi = read("capi/Cargo.toml");
+    assert!(capi.contains("crate-type = [\"staticlib\", \"cdylib\", \"rlib\"]"), "{capi}");
+    for f in
+        ["capi/src/lib.rs", "capi/tests/functions.rs", "capi/tests/c.rs", "capi/tests/reference.c"]
+    {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    assert!(read("README.md").contains("`capi` (mod)"));
+    // Without the flag: none of it.
+    let plain = dir.path().join("plain");
+    assert!(
+        symdyn(&["build", "robots/puma560.yaml", "--out", plain.to_str().unwrap()])
+            .status
+            .success()
+    );
+    assert!(!plain.join("include").exists() && !plain.join("capi").exists());
+    assert!(!std::fs::read_to_string(plain.join("src/lib.rs")).unwrap().contains("mod capi"));
+}
+
 /// `--floating`: the crate's shape (`q` of `NQ`), its configuration space on `libm`, its
 /// identification family (the base's ten parameters first), with `--friction` the friction
 /// columns on the joints' rates (after the base's six). Its values are checked where it is

@@ -327,7 +327,7 @@ fn concrete_ty(ty: &Ty, sizes: Sizes) -> TokenStream {
             quote!([[f64; #c]; #r])
         }
         Ty::Tuple(m) => {
-            let m = m.iter().map(|t| concrete_ty(t, sizes));
+            let m = m.iter().map(|(_, t)| concrete_ty(t, sizes));
             quote!((#(#m),*))
         }
         Ty::Named(_) | Ty::Scalar | Ty::Index => ty.tokens(Style::Crate),

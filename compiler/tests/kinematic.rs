@@ -69,6 +69,7 @@ fn its_crate_leaves_out_what_needs_the_inverse_inertia() {
         command: "symdyn build puma560_kinematic.urdf".into(),
         culling: None,
         friction: false,
+        c: false,
     };
     let krate = package(&compiled, &opts).unwrap();
     let file = |name: &str| krate.files.iter().find(|(p, _)| p == name).map(|(_, s)| s.clone());

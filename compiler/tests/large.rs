@@ -17,6 +17,7 @@ fn a_twelve_joint_chain_is_written_without_its_sum_of_products_functions() {
         command: "symdyn build chain.yaml".into(),
         culling: None,
         friction: false,
+        c: false,
     };
     let krate = package(&compiled, &opts).unwrap();
     let file = |name: &str| {

@@ -188,6 +188,7 @@ fn whole(robot: &Robot, file: &str) -> usize {
         command: format!("symdyn build {file}"),
         culling,
         friction: true,
+        c: true,
     };
     match package(&compiled, &opts) {
         Ok(krate) => {
@@ -195,8 +196,14 @@ fn whole(robot: &Robot, file: &str) -> usize {
             let (_, lib) = lib.expect("a src/lib.rs");
             // A constant that overflowed would be written `f64::INFINITY` or `f64::NAN` (the
             // legitimate NaNs are `recip`'s answer to a pivot that is not positive and the
-            // `frame_*` functions' answer past the last frame, their match's `_` arm).
+            // `frame_*` functions' answer past the last frame, their match's `_` arm, and the
+            // C functions' answer to an unknown reference: the module `capi` is skipped).
+            let mut in_capi = false;
             for line in lib.lines().filter(|l| !l.trim_start().starts_with("//")) {
+                in_capi = (in_capi && line != "}") || line == "pub mod capi {";
+                if in_capi {
+                    continue;
+                }
                 let mut tokens = line.split(|c: char| !c.is_alphanumeric() && c != '_');
                 let recip = line.contains("1.0 / d") || line.trim_start().starts_with("_ => [");
                 assert!(

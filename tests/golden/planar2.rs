@@ -1516,11 +1516,10 @@ pub fn torque_from(c: &Coefficients, qd: &[f64; DOF], qdd: &[f64; DOF]) -> [f64;
     ]
 }
 
-/// Every public function of this crate computed from the model's DAGs on nalgebra's
-/// statically sized types (feature `nalgebra`; the configuration space's `neutral`,
-/// `integrate` and `difference` take arrays only): same names and values, `[f64; N]`
-/// as `SVector<f64, N>` and the row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with
-/// `m[(i, j)]` the array's `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`).
+/// Every public function of this crate but the lanes on nalgebra's statically sized
+/// types (feature `nalgebra`): same names and values, `[f64; N]` as `SVector<f64, N>`
+/// and the row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with `m[(i, j)]`
+/// the array's `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`).
 /// Each wrapper copies its arguments into the array function's and its result out;
 /// nothing can panic.
 ///
@@ -1903,6 +1902,34 @@ pub mod na {
             SMatrix::<f64, DOF, DOF>::from(r1).transpose(),
             SMatrix::<f64, DOF, DOF>::from(r2).transpose(),
         )
+    }
+
+    /// [`neutral`](super::neutral) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn neutral() -> SVector<f64, DOF> {
+        let r = super::neutral();
+        SVector::from(r)
+    }
+
+    /// [`integrate`](super::integrate) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn integrate(
+        q: &SVector<f64, DOF>,
+        v: &SVector<f64, DOF>,
+        dt: f64,
+    ) -> SVector<f64, DOF> {
+        let r = super::integrate(&(*q).into(), &(*v).into(), dt);
+        SVector::from(r)
+    }
+
+    /// [`difference`](super::difference) with nalgebra types.
+    #[inline]
+    #[must_use]
+    pub fn difference(q0: &SVector<f64, DOF>, q1: &SVector<f64, DOF>) -> SVector<f64, DOF> {
+        let r = super::difference(&(*q0).into(), &(*q1).into());
+        SVector::from(r)
     }
 
     /// [`torque_culled`](super::torque_culled) with nalgebra types.

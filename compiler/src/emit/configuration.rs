@@ -11,7 +11,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::function::{self, Dims, Extra, Inputs, Shape, Spec};
-use super::item::{Entry, doc_attrs};
+use super::item::{Arg, Function, Len, Ty};
 use super::{Family, Item, Style};
 use crate::expr::count_ops;
 use crate::pipeline::Compiled;
@@ -25,8 +25,6 @@ const DIFFERENCE: &str = "The velocity that takes `q0` to `q1` in unit time (Pin
 pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
     let d = &c.dynamics;
     let dims = Dims::of(d);
-    let q = dims.q().tokens(style);
-    let v = super::item::Ty::Vector(super::item::Len::Dof).tokens(style);
     let floating = dims.nq != dims.nv;
     // The bodies: written out on a fixed base in a crate, else the runtime's file.
     let path = match style {
@@ -52,34 +50,35 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
             quote!(#path::difference(q0, q1)),
         )
     };
-    let item = |name: &str, doc: &str, tokens: TokenStream| {
-        let attrs = doc_attrs(doc);
-        Item::Other {
-            tokens: quote! {
-                #attrs
-                #[must_use]
-                #[rustfmt::skip]
-                #tokens
-            },
-            entry: Some(Entry {
-                name: name.into(),
-                kind: "fn",
-                doc: doc.into(),
-                family: Family::Configuration,
-            }),
-        }
+    let function = |name: &str, doc: &str, args: Vec<Arg>, ret: Ty, body: TokenStream| {
+        Item::Function(Function {
+            name: name.into(),
+            doc: doc.into(),
+            args,
+            ret,
+            body,
+            public: true,
+            lanes: false,
+            family: Family::Configuration,
+            cost: None,
+        })
     };
+    let (q, v) = (dims.q(), Ty::Vector(Len::Dof));
     let mut items = vec![
-        item("neutral", NEUTRAL, quote!(pub fn neutral() -> #q { #neutral })),
-        item(
+        function("neutral", NEUTRAL, Vec::new(), q.clone(), neutral),
+        function(
             "integrate",
             INTEGRATE,
-            quote!(pub fn integrate(q: &#q, v: &#v, dt: f64) -> #q { #integrate }),
+            vec![Arg::new("q", q.clone()), Arg::new("v", v.clone()), Arg::new("dt", Ty::Scalar)],
+            q.clone(),
+            integrate,
         ),
-        item(
+        function(
             "difference",
             DIFFERENCE,
-            quote!(pub fn difference(q0: &#q, q1: &#q) -> #v { #difference }),
+            vec![Arg::new("q0", q.clone()), Arg::new("q1", q)],
+            v,
+            difference,
         ),
     ];
     if let Some(roots) = &c.floating_torque {

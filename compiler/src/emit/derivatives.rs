@@ -63,7 +63,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
             "torque_derivatives",
             "`(∂τ/∂q, ∂τ/∂qd)` of `torque` (∂τ/∂qdd is `inertia`): row i = joint torque i,\ncolumn j = variable j. Differentiated symbolically (forward mode), then factored.",
             inputs(true, true, false),
-            Shape::Squares(2),
+            Shape::Squares(&["dq", "dqd"]),
         ),
         function("coriolis_matrix", coriolis_doc, inputs(true, false, false), Shape::Square),
         function(
@@ -82,7 +82,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
             "forward_derivatives",
             "`(∂qdd/∂q, ∂qdd/∂qd, ∂qdd/∂tau = M⁻¹)` of `forward_dynamics` at `(q, qd, tau)`:\n`−M⁻¹ ∂τ/∂q` and `−M⁻¹ ∂τ/∂qd` at the accelerations it gives, from the same factors.",
             inputs(true, false, true),
-            Shape::Squares(3),
+            Shape::Squares(&["dq", "dqd", "inverse_inertia"]),
         ),
     ];
     list.iter()

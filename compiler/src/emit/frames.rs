@@ -243,8 +243,8 @@ fn frame(c: &Compiled, f: &FrameDags, id: &str, style: Style) -> Vec<Item> {
             doc,
             args: vec![Arg::new("q", q), Arg::new("reference", Ty::Reference)],
             ret: Ty::Tuple(vec![
-                Ty::Matrix { rows: kk, cols: kk },
-                Ty::Matrix { rows: cols, cols: kk },
+                ("lambda", Ty::Matrix { rows: kk, cols: kk }),
+                ("bar", Ty::Matrix { rows: cols, cols: kk }),
             ]),
             body: quote! {
                 let j = #jac(q, reference);

@@ -25,8 +25,8 @@ pub(crate) enum Shape {
     Flat(usize),
     /// `[[f64; BASE_COUNT]; DOF]` with `BASE_COUNT` = the given count (the regressor).
     Regressor(usize),
-    /// A tuple of `k` matrices `[[f64; DOF]; DOF]`, the roots of each in turn.
-    Squares(usize),
+    /// A tuple of matrices `[[f64; DOF]; DOF]`, one per name, the roots of each in turn.
+    Squares(&'static [&'static str]),
     /// `[f64; 3]`, a point or a linear velocity.
     Point,
     /// `[[f64; DOF]; 3]`, a point's Jacobian.
@@ -48,7 +48,7 @@ impl Shape {
             Shape::Homogeneous => (4, 4),
             Shape::Flat(len) => (len, 1),
             Shape::Regressor(params) => (dof, params),
-            Shape::Squares(k) => (k * dof, dof),
+            Shape::Squares(names) => (names.len() * dof, dof),
             Shape::Point => (3, 1),
             Shape::PointJacobian => (3, dof),
             Shape::Scalar => (1, 1),
@@ -66,7 +66,7 @@ impl Shape {
             Shape::Homogeneous => Ty::Matrix { rows: Len::Fixed(4), cols: Len::Fixed(4) },
             Shape::Flat(len) => Ty::Vector(Len::Fixed(len)),
             Shape::Regressor(_) => Ty::Matrix { rows: Len::Dof, cols: Len::BaseCount },
-            Shape::Squares(k) => Ty::Tuple(vec![Ty::SQUARE; k]),
+            Shape::Squares(names) => Ty::Tuple(names.iter().map(|n| (*n, Ty::SQUARE)).collect()),
             Shape::Point => Ty::Vector(Len::Fixed(3)),
             Shape::PointJacobian => Ty::Matrix { rows: Len::Fixed(3), cols: Len::Dof },
             Shape::Scalar => Ty::Scalar,
@@ -531,8 +531,8 @@ pub(crate) fn emit(
             let items = f.roots.iter().enumerate().map(|(k, &r)| wrapped(k, r));
             quote!([#(#items),*])
         }
-        Shape::Squares(k) => {
-            let squares = (0..k).map(|m| matrix(m * dof * dof, dof, dof));
+        Shape::Squares(names) => {
+            let squares = (0..names.len()).map(|m| matrix(m * dof * dof, dof, dof));
             quote!((#(#squares),*))
         }
         shape => {

@@ -75,8 +75,9 @@ pub(crate) enum Ty {
     },
     /// `f64`.
     Scalar,
-    /// A tuple of the types.
-    Tuple(Vec<Ty>),
+    /// A tuple of the types, each member named as the runtime's named result names its field
+    /// (`dq`, `dqd`, …): what the C functions call their outputs and Python documents.
+    Tuple(Vec<(&'static str, Ty)>),
     /// A type of the crate root by name (`Coefficients`).
     Named(&'static str),
     /// `ReferenceFrame`, the axes a frame's functions answer in (the crate's own enum, the
@@ -102,7 +103,7 @@ impl Ty {
                 quote!([[f64; #c]; #r])
             }
             Ty::Tuple(members) => {
-                let m = members.iter().map(|t| t.tokens(style));
+                let m = members.iter().map(|(_, t)| t.tokens(style));
                 quote!((#(#m),*))
             }
             Ty::Named(name) => {
@@ -118,10 +119,10 @@ impl Ty {
         }
     }
 
-    /// An argument of this type is taken by value (a `Copy` enum, an index), not by
-    /// reference.
+    /// An argument of this type is taken by value (a number, a `Copy` enum, an index), not
+    /// by reference.
     pub(crate) fn by_value(&self) -> bool {
-        matches!(self, Ty::Reference | Ty::Index)
+        matches!(self, Ty::Scalar | Ty::Reference | Ty::Index)
     }
 }
 
@@ -166,11 +167,13 @@ pub(crate) enum Family {
     Sums,
     /// The module `na`.
     Nalgebra,
+    /// The module `capi` (`symdyn build --c`).
+    C,
 }
 
 impl Family {
     /// Every family in the README's order, with its heading.
-    pub(crate) const ALL: [(Family, &'static str); 12] = [
+    pub(crate) const ALL: [(Family, &'static str); 13] = [
         (Family::Model, "The model"),
         (Family::Dynamics, "Dynamics"),
         (Family::Kinematics, "Kinematics"),
@@ -186,6 +189,7 @@ impl Family {
         (Family::Identification, "Identification (the torque linear in the base parameters)"),
         (Family::Sums, "Culled torque and split form (from the torque's sum of products)"),
         (Family::Nalgebra, "nalgebra"),
+        (Family::C, "C (feature `capi`; `include/<name>.h`, the libraries from `capi/`)"),
     ];
 }
 
@@ -392,9 +396,9 @@ mod tests {
                 Arg::new("q", Ty::Vector(Len::Dof)),
             ],
             ret: Ty::Tuple(vec![
-                Ty::SQUARE,
-                Ty::SQUARE,
-                Ty::Matrix { rows: Len::Fixed(6), cols: Len::Dof },
+                ("a", Ty::SQUARE),
+                ("b", Ty::SQUARE),
+                ("c", Ty::Matrix { rows: Len::Fixed(6), cols: Len::Dof }),
             ]),
             body: quote!(todo!()),
             public: true,

@@ -4,6 +4,7 @@
 //! Emission is deterministic: it walks the arena in index order and formats with
 //! `prettyplease`, so the same model gives byte-identical source.
 
+mod capi;
 mod configuration;
 mod derivatives;
 mod extras;

@@ -35,7 +35,7 @@ pub(crate) struct Wrappers<'a> {
 /// A member of a result: one type, or each of a tuple's.
 fn members(ty: &Ty) -> Vec<&Ty> {
     match ty {
-        Ty::Tuple(m) => m.iter().collect(),
+        Ty::Tuple(m) => m.iter().map(|(_, t)| t).collect(),
         other => vec![other],
     }
 }
@@ -53,7 +53,7 @@ fn nalgebra(ty: &Ty) -> TokenStream {
             quote!(SMatrix<f64, #r, #c>)
         }
         Ty::Tuple(m) => {
-            let m = m.iter().map(nalgebra);
+            let m = m.iter().map(|(_, t)| nalgebra(t));
             quote!((#(#m),*))
         }
         Ty::Named(_) | Ty::Scalar | Ty::Reference | Ty::Index => ty.tokens(style),
@@ -129,11 +129,10 @@ impl<'a> Wrappers<'a> {
         // A floating base's `q` is `NQ` long.
         let q = if roots.contains("NQ") { "NQ" } else { "DOF" };
         let doc = format!(
-            "Every public function of this crate computed from the model's DAGs on nalgebra's\n\
-             statically sized types (feature `nalgebra`; the configuration space's `neutral`,\n\
-             `integrate` and `difference` take arrays only): same names and values, `[f64; N]`\n\
-             as `SVector<f64, N>` and the row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with\n\
-             `m[(i, j)]` the array's `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`).\n\
+            "Every public function of this crate but the lanes on nalgebra's statically sized\n\
+             types (feature `nalgebra`): same names and values, `[f64; N]` as `SVector<f64, N>`\n\
+             and the row-major `[[f64; C]; R]` as `SMatrix<f64, R, C>` with `m[(i, j)]`\n\
+             the array's `[i][j]` (`jacobian0` is 6 × `DOF`, `fkine` a `Matrix4`).\n\
              Each wrapper copies its arguments into the array function's and its result out;\n\
              nothing can panic.\n\
              \n\
@@ -200,8 +199,8 @@ impl<'a> Wrappers<'a> {
                 na_args.push(match &a.ty {
                     Ty::Vector(_) => quote!(&vector(&#id)),
                     Ty::Matrix { .. } => quote!(&matrix(&#id)),
-                    Ty::Reference | Ty::Index => quote!(#id),
-                    Ty::Tuple(_) | Ty::Named(_) | Ty::Scalar => quote!(&#id),
+                    Ty::Reference | Ty::Index | Ty::Scalar => quote!(#id),
+                    Ty::Tuple(_) | Ty::Named(_) => quote!(&#id),
                 });
             }
             let ret = members(&f.ret);
@@ -259,7 +258,7 @@ fn wrapper(f: &Function) -> TokenStream {
     let body = match &f.ret {
         Ty::Tuple(m) => {
             let parts: Vec<Ident> = (0..m.len()).map(|i| ident(&format!("r{i}"))).collect();
-            let out = m.iter().zip(&parts).map(|(t, p)| convert_result(t, p));
+            let out = m.iter().zip(&parts).map(|((_, t), p)| convert_result(t, p));
             quote! {
                 let (#(#parts),*) = #call;
                 (#(#out),*)
@@ -288,7 +287,7 @@ fn wrapper(f: &Function) -> TokenStream {
 
 /// The value an argument gets in the tests at state `k`: the test states by the argument's
 /// name and type, the split form's coefficients at `Q[k]`, deterministic filler otherwise.
-fn test_value(krate: &Ident, name: &str, ty: &Ty) -> Option<TokenStream> {
+pub(crate) fn test_value(krate: &Ident, name: &str, ty: &Ty) -> Option<TokenStream> {
     use super::item::Len;
     let filler = quote!(0.25 + 0.125 * (i + k) as f64);
     Some(match ty {
@@ -349,7 +348,7 @@ mod tests {
             function(
                 "triple",
                 vec![Arg::new("q", v())],
-                Ty::Tuple(vec![Ty::SQUARE, Ty::SQUARE, v()]),
+                Ty::Tuple(vec![("a", Ty::SQUARE), ("b", Ty::SQUARE), ("c", v())]),
             ),
             function(
                 "torque_from",

@@ -27,6 +27,9 @@ pub struct PackageOptions {
     pub culling: Option<(Peaks, Vec<f64>)>,
     /// Friction columns in the regressor and `torque_with` (`symdyn build --friction`).
     pub friction: bool,
+    /// The C interface (`symdyn build --c`): the feature `capi`, `include/<name>.h` and the
+    /// package `capi/` of the static and shared libraries, with their tests.
+    pub c: bool,
 }
 
 /// Most terms the torque's sum-of-products expansion may hold at once for the culled torque
@@ -106,7 +109,26 @@ pub fn package(compiled: &Compiled, opts: &PackageOptions) -> Result<GeneratedCr
     let wrappers = super::nalgebra::Wrappers::of(&table)?;
     let na = wrappers.module(&opts.name);
     let na_tests = wrappers.tests(&opts.name)?;
+    let c_files = if opts.c {
+        let capi = super::capi::Capi::of(&table, &opts.name);
+        let sizes = super::capi::Sizes {
+            dof: robot.nv(),
+            nq: robot.nq(),
+            params: compiled.regressor.as_ref().map(|r| (r.base.len(), r.standard.len())),
+        };
+        let ids = robot.frame_identifiers();
+        let frames: Vec<String> =
+            compiled.dynamics.frames.iter().map(|f| ids[f.frame].clone()).collect();
+        let files = capi.files(&header, sizes, &frames, compiled.has_inverse_inertia())?;
+        Some((capi.module(), files))
+    } else {
+        None
+    };
     table.push(na);
+    let c_files = c_files.map(|(module, files)| {
+        table.push(module);
+        files
+    });
     let lib = super::format_file(&super::item::file(lib_rs(robot, opts, &header, &table))?);
     let split = table.iter().any(|i| matches!(i, Item::Function(f) if f.name == "coefficients"));
     let (tests, data) =
@@ -125,6 +147,7 @@ pub fn package(compiled: &Compiled, opts: &PackageOptions) -> Result<GeneratedCr
     if floating {
         files.insert(4, ("src/configuration.rs".to_string(), CONFIGURATION.to_string()));
     }
+    files.extend(c_files.into_iter().flatten());
     let counts = contract_counts(&table);
     Ok(GeneratedCrate { files, counts })
 }
@@ -165,7 +188,12 @@ default = ["std"]
 std = []
 # The module `na`: every function on nalgebra's `SVector`/`SMatrix` (no_std too).
 nalgebra = ["dep:nalgebra"]
-"#,
+{capi}"#,
+        capi = if opts.c {
+            "# The module `capi`: every function as `extern \"C\"` over `double` arrays (include/*.h;\n# the package capi/ links them into a static and a shared library).\ncapi = []\n"
+        } else {
+            ""
+        },
         name = opts.name,
         source = opts.source.replace('\\', "/"),
     )

@@ -234,7 +234,7 @@ fn torque_with_derivatives(reg: &Regressor, p: usize, style: Style) -> Item {
         ),
         inputs: Inputs { qd: true, qdd: true, tau: false, params: Some(p) },
         roots,
-        shape: Shape::Squares(2),
+        shape: Shape::Squares(&["dq", "dqd"]),
         extra: Extra::default(),
         family: Family::Identification,
         cost: Some(c),

@@ -980,6 +980,38 @@ mod nalgebra_wrappers {
     }
 
     #[test]
+    fn neutral() {
+        for k in 0..Q.len() {
+            let want = puma560::neutral();
+            let got = puma560::na::neutral();
+            same_vector("neutral", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn integrate() {
+        for k in 0..Q.len() {
+            let q: [f64; DOF] = Q[k];
+            let v: [f64; DOF] = core::array::from_fn(|i| 0.25 + 0.125 * (i + k) as f64);
+            let dt: f64 = 0.5 + 0.25 * k as f64;
+            let want = puma560::integrate(&q, &v, dt);
+            let got = puma560::na::integrate(&vector(&q), &vector(&v), dt);
+            same_vector("integrate", k, &got, &want);
+        }
+    }
+
+    #[test]
+    fn difference() {
+        for k in 0..Q.len() {
+            let q0: [f64; DOF] = core::array::from_fn(|i| 0.25 + 0.125 * (i + k) as f64);
+            let q1: [f64; DOF] = core::array::from_fn(|i| 0.25 + 0.125 * (i + k) as f64);
+            let want = puma560::difference(&q0, &q1);
+            let got = puma560::na::difference(&vector(&q0), &vector(&q1));
+            same_vector("difference", k, &got, &want);
+        }
+    }
+
+    #[test]
     fn torque_culled() {
         for k in 0..Q.len() {
             let q: [f64; DOF] = Q[k];
