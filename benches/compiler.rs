@@ -73,6 +73,7 @@ fn package(c: &mut Criterion) {
                     culling,
                     friction: false,
                     c: false,
+                    python: false,
                 };
                 symdyn_compiler::package(&compiled, &opts).expect("emits")
             })

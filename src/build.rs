@@ -34,6 +34,11 @@ pub(crate) struct Args {
     /// <out>/capi/Cargo.toml`), with a C test program.
     #[arg(long)]
     c: bool,
+    /// A Python package too: the feature `python` (PyO3 bindings on numpy arrays, batches
+    /// across threads), `pyproject.toml` for maturin (`pip install <out>`), the type stubs
+    /// and `tests/python/`.
+    #[arg(long)]
+    python: bool,
     #[command(flatten)]
     culling: crate::significance::Culling,
 }
@@ -82,6 +87,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
     if args.c {
         command += " --c";
     }
+    if args.python {
+        command += " --python";
+    }
     let frames = FrameSelection::parse(&args.frames);
     if frames != FrameSelection::Tips {
         command += &format!(" --frames {}", args.frames.trim());
@@ -96,6 +104,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
         culling,
         friction: args.friction,
         c: args.c,
+        python: args.python,
     };
     let krate = symdyn_compiler::package(&compiled, &opts).map_err(Error::msg)?;
     write_atomically(&out, &krate.files)?;

@@ -166,6 +166,73 @@ fn the_c_interface_is_declared_from_the_table() {
     assert!(!std::fs::read_to_string(plain.join("src/lib.rs")).unwrap().contains("mod capi"));
 }
 
+/// `--python`: the feature and its dependencies, `pyproject.toml` for maturin, the module
+/// (one `#[pyfunction]` per function of the table but the lanes and the split form, the
+/// constants as attributes), its stubs and its test script. (`.ci/run` installs the package
+/// with pip in a fresh virtual environment and runs the script.)
+#[test]
+fn the_python_package_is_written_from_the_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("p");
+    let run = symdyn(&["build", "robots/puma560.yaml", "--python", "--out", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let read = |p: &str| std::fs::read_to_string(out.join(p)).unwrap();
+    let cargo = read("Cargo.toml");
+    assert!(
+        cargo.contains("python = [\"std\", \"dep:pyo3\", \"dep:numpy\", \"dep:rayon\"]"),
+        "{cargo}"
+    );
+    assert!(cargo.contains("abi3-py39"), "{cargo}");
+    let pyproject = read("pyproject.toml");
+    assert!(
+        pyproject.contains("build-backend = \"maturin\"")
+            && pyproject.contains("features = [\"python\"]")
+    );
+    let module = read("src/python.rs");
+    let lib = read("src/lib.rs");
+    let stubs = read("puma560.pyi");
+    let rust: Vec<&str> = lib
+        .lines()
+        .filter_map(|l| l.strip_prefix("pub fn ")?.split(['(', '<']).next())
+        .filter(|n| !["torque_lanes", "gravity_lanes", "coefficients", "torque_from"].contains(n))
+        .collect();
+    let python: Vec<&str> = module
+        .lines()
+        .filter_map(|l| {
+            l.trim().strip_prefix("m.add_function(wrap_pyfunction!(")?.split(',').next()
+        })
+        .collect();
+    assert_eq!(python, rust);
+    let stubbed: Vec<&str> =
+        stubs.lines().filter_map(|l| l.strip_prefix("def ")?.split('(').next()).collect();
+    assert_eq!(stubbed, rust);
+    for want in [
+        "def torque(q: Array, qd: Array, qdd: Array) -> Array:",
+        "def torque_derivatives(q: Array, qd: Array, qdd: Array) -> tuple[Array, Array]:",
+        "def kinetic_energy(q: Array, qd: Array) -> float | Array:",
+        "def jacobian_tool(q: Array, reference: str = \"local_world_aligned\") -> Array:",
+        "DOF: int",
+        "JOINT_NAMES: tuple[str, ...]",
+        "BASE_VALUES: Array",
+    ] {
+        assert!(stubs.contains(want), "{want} missing from the stubs");
+    }
+    for want in [
+        "Constant::add(&super::BASE_VALUES, m, \"BASE_VALUES\")?;",
+        "fn torque_lanes_avx2<",
+        "#[target_feature(enable = \"avx2,fma\")]",
+        "py.detach(",
+    ] {
+        assert!(module.contains(want), "{want} missing from src/python.rs");
+    }
+    assert!(lib.contains("#[cfg(feature = \"python\")]\nmod python;"));
+    assert!(
+        read("tests/python/test_puma560.py")
+            .contains("check_batch(\"torque\", m.torque, [q, qd, qdd])")
+    );
+    assert!(read("README.md").contains("`python` (mod)"));
+}
+
 /// `--floating`: the crate's shape (`q` of `NQ`), its configuration space on `libm`, its
 /// identification family (the base's ten parameters first), with `--friction` the friction
 /// columns on the joints' rates (after the base's six). Its values are checked where it is

@@ -70,6 +70,7 @@ fn its_crate_leaves_out_what_needs_the_inverse_inertia() {
         culling: None,
         friction: false,
         c: false,
+        python: false,
     };
     let krate = package(&compiled, &opts).unwrap();
     let file = |name: &str| krate.files.iter().find(|(p, _)| p == name).map(|(_, s)| s.clone());

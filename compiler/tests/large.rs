@@ -18,6 +18,7 @@ fn a_twelve_joint_chain_is_written_without_its_sum_of_products_functions() {
         culling: None,
         friction: false,
         c: false,
+        python: false,
     };
     let krate = package(&compiled, &opts).unwrap();
     let file = |name: &str| {

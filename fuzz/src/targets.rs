@@ -189,6 +189,7 @@ fn whole(robot: &Robot, file: &str) -> usize {
         culling,
         friction: true,
         c: true,
+        python: true,
     };
     match package(&compiled, &opts) {
         Ok(krate) => {

@@ -186,7 +186,13 @@ impl<'a> Capi<'a> {
         };
         Item::Other {
             tokens,
-            entry: Some(Entry { name: MODULE.into(), kind: "mod", doc, family: Family::C }),
+            entry: Some(Entry {
+                name: MODULE.into(),
+                kind: "mod",
+                doc,
+                family: Family::C,
+                ty: None,
+            }),
         }
     }
 

@@ -163,6 +163,7 @@ pub(crate) fn split_form(
             kind: "const",
             doc: pairs_doc.into(),
             family: Family::Sums,
+            ty: Some("usize".into()),
         }),
     });
     let pair_list: Vec<String> =
@@ -192,6 +193,7 @@ pub(crate) fn split_form(
             kind: "struct",
             doc,
             family: Family::Sums,
+            ty: None,
         }),
     });
     items.push(Item::Function(function::emit(

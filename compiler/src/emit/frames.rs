@@ -55,6 +55,7 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
                 kind: "enum",
                 doc: REFERENCE.into(),
                 family: Family::Frames,
+                ty: None,
             }),
         });
     }

@@ -169,11 +169,13 @@ pub(crate) enum Family {
     Nalgebra,
     /// The module `capi` (`symdyn build --c`).
     C,
+    /// The Python module (`symdyn build --python`).
+    Python,
 }
 
 impl Family {
     /// Every family in the README's order, with its heading.
-    pub(crate) const ALL: [(Family, &'static str); 13] = [
+    pub(crate) const ALL: [(Family, &'static str); 14] = [
         (Family::Model, "The model"),
         (Family::Dynamics, "Dynamics"),
         (Family::Kinematics, "Kinematics"),
@@ -190,6 +192,7 @@ impl Family {
         (Family::Sums, "Culled torque and split form (from the torque's sum of products)"),
         (Family::Nalgebra, "nalgebra"),
         (Family::C, "C (feature `capi`; `include/<name>.h`, the libraries from `capi/`)"),
+        (Family::Python, "Python (feature `python`; `pip install .` builds it with maturin)"),
     ];
 }
 
@@ -254,6 +257,8 @@ pub(crate) struct Entry {
     pub kind: &'static str,
     pub doc: String,
     pub family: Family,
+    /// A constant's Rust type (`usize`, `[f64; 40]`), what the Python stubs translate.
+    pub ty: Option<String>,
 }
 
 /// One item of the emitted code.
@@ -283,7 +288,13 @@ impl Item {
                 #[rustfmt::skip]
                 pub const #id: #ty = #value;
             },
-            entry: Some(Entry { name: name.into(), kind: "const", doc: doc.into(), family }),
+            entry: Some(Entry {
+                name: name.into(),
+                kind: "const",
+                doc: doc.into(),
+                family,
+                ty: Some(ty.to_string().replace(' ', "")),
+            }),
         }
     }
 

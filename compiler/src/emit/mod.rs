@@ -15,6 +15,7 @@ mod item;
 mod lanes;
 mod nalgebra;
 mod package;
+mod python;
 mod readme;
 mod reference;
 mod regressor;

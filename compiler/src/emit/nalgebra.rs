@@ -166,7 +166,13 @@ impl<'a> Wrappers<'a> {
         };
         Item::Other {
             tokens,
-            entry: Some(Entry { name: MODULE.into(), kind: "mod", doc, family: Family::Nalgebra }),
+            entry: Some(Entry {
+                name: MODULE.into(),
+                kind: "mod",
+                doc,
+                family: Family::Nalgebra,
+                ty: None,
+            }),
         }
     }
 
