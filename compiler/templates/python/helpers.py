@@ -102,9 +102,9 @@ def check_errors(m):
     raises("a matrix for a vector", lambda: m.gravity(np.zeros((2, 3, nq))), ["q", "shape"])
     frames = [f for f in dir(m) if f.startswith("jacobian_")]
     if frames:
-        jacobian = getattr(m, frames[0])
-        raises("an unknown reference", lambda: jacobian(np.zeros(nq), "body"), ["reference", "local"])
-        close("the default reference", 0, jacobian(np.zeros(nq)), jacobian(np.zeros(nq), "local_world_aligned"), 0)
+        jacobian, q0 = getattr(m, frames[0]), m.neutral()
+        raises("an unknown reference", lambda: jacobian(q0, "body"), ["reference", "local"])
+        close("the default reference", 0, jacobian(q0), jacobian(q0, "local_world_aligned"), 0)
     empty = m.gravity(np.zeros((0, nq)))
     if empty.shape != (0, dof):
         fail(f"an empty batch gives shape {empty.shape}")
