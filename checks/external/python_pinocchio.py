@@ -16,7 +16,8 @@ computeKineticEnergy, computePotentialEnergy; relative to max(1, |Pinocchio|).
 
 With --speed: one `torque` call from Python (the package's and `pin.rnea`'s), and 10⁶
 states: the package's batch, a Python loop over `pin.rnea` (timed on 10⁴, scaled), and
-`jax.vmap` over adam-robotics' JAX `rnea` (jit-compiled, CPU) when jax is installed.
+`jax.vmap` over adam-robotics' JAX `M(q) [0; a] + h(q, v)` (it has no rnea with
+accelerations; jit-compiled, CPU) when jax is installed.
 """
 import importlib
 import os
@@ -159,15 +160,22 @@ def speed():
         print(f"JAX: not installed ({e})")
         return
     jax.config.update("jax_enable_x64", True)
-    joints = list(m.JOINT_NAMES)
-    kd = KinDynComputations(os.path.join(ROOT, "robots/puma560.urdf"), joints, "base_link")
-    eye = jnp.eye(4)
-    f = jax.jit(jax.vmap(lambda q, v, a: kd.rnea(eye, q, jnp.zeros(6), v, a)))
-    f(Q[:8], V[:8], A[:8]).block_until_ready()
+    import xml.etree.ElementTree as ET
+    root = ET.parse(os.path.join(ROOT, "robots/puma560.urdf")).getroot()
+    children = {j.find("child").get("link") for j in root.iter("joint")}
+    base = next(link.get("name") for link in root.iter("link") if link.get("name") not in children)
+    kd = KinDynComputations(os.path.join(ROOT, "robots/puma560.urdf"), list(m.JOINT_NAMES), root_link=base)
+    eye, zero = jnp.eye(4), jnp.zeros(6)
+    # adam has no rnea with accelerations: what a user calls is M(q) [0; a] + h(q, v).
+    def torque(q, v, a):
+        return (kd.mass_matrix(eye, q) @ jnp.concatenate([zero, a]) + kd.bias_force(eye, q, zero, v))[6:]
+    f = jax.jit(jax.vmap(torque))
+    got = np.asarray(f(jnp.asarray(Q[:8]), jnp.asarray(V[:8]), jnp.asarray(A[:8])))
+    print(f"adam-robotics agrees with the package to {np.max(np.abs(got - m.torque(Q[:8], V[:8], A[:8]))):.0e} N·m")
     Qj, Vj, Aj = jnp.asarray(Q), jnp.asarray(V), jnp.asarray(A)
     f(Qj, Vj, Aj).block_until_ready()
     t = best(lambda: f(Qj, Vj, Aj).block_until_ready(), 1, 3)
-    print(f"10^6 torques: jax.vmap over adam-robotics' rnea (jit, CPU) {1e3 * t:.0f} ms ({n / t / 1e6:.2f} M states/s)")
+    print(f"10^6 torques: jax.vmap over adam-robotics' M a + h (jit, CPU) {1e3 * t:.0f} ms ({n / t / 1e6:.2f} M states/s)")
 
 
 def main():

@@ -235,7 +235,7 @@ impl<'a> Python<'a> {
                 let t0 = &types[0];
                 quote! {
                     let avx2 = avx2();
-                    groups::<#l>(b, o0, <#t0 as Plain>::LEN, |start, count, out| {
+                    groups::<#l>(o0, <#t0 as Plain>::LEN, |start, count, out| {
                         #(#gathers)*
                         #[cfg(target_arch = "x86_64")]
                         let r = if avx2 {
@@ -637,8 +637,7 @@ impl<'a> Python<'a> {
             /// `f(start, count, outputs)` for groups of `L` states (the last may be shorter),
             /// across threads.
             #[allow(dead_code)]
-            fn groups<const L: usize>(n: usize, out: &mut [f64], len: usize, f: impl Fn(usize, usize, &mut [f64]) + Sync) {
-                let _ = n;
+            fn groups<const L: usize>(out: &mut [f64], len: usize, f: impl Fn(usize, usize, &mut [f64]) + Sync) {
                 out.par_chunks_mut(CHUNK * len.max(1)).enumerate().for_each(|(c, o)| {
                     for (g, group) in o.chunks_mut(L * len.max(1)).enumerate() {
                         f(c * CHUNK + g * L, group.len() / len.max(1), group);
