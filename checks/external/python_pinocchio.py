@@ -160,11 +160,8 @@ def speed():
         print(f"JAX: not installed ({e})")
         return
     jax.config.update("jax_enable_x64", True)
-    import xml.etree.ElementTree as ET
-    root = ET.parse(os.path.join(ROOT, "robots/puma560.urdf")).getroot()
-    children = {j.find("child").get("link") for j in root.iter("joint")}
-    base = next(link.get("name") for link in root.iter("link") if link.get("name") not in children)
-    kd = KinDynComputations(os.path.join(ROOT, "robots/puma560.urdf"), list(m.JOINT_NAMES), root_link=base)
+    kd = KinDynComputations(os.path.join(ROOT, "robots/puma560.urdf"), list(m.JOINT_NAMES),
+                            gravity=jnp.array([0.0, 0.0, -9.81, 0.0, 0.0, 0.0]))
     eye, zero = jnp.eye(4), jnp.zeros(6)
     # adam has no rnea with accelerations: what a user calls is M(q) [0; a] + h(q, v).
     def torque(q, v, a):

@@ -10,10 +10,12 @@ FAILURES = []
 CHECKS = [0]
 
 
-def reference_data():
-    """The constants of tests/reference/data.rs as float64 arrays, by name."""
+def reference_data(path=None):
+    """The constants of tests/reference/data.rs (beside this script's folder, or `path`) as
+    float64 arrays, by name."""
     here = os.path.dirname(os.path.abspath(__file__))
-    with open(os.path.join(here, "..", "reference", "data.rs"), encoding="utf-8") as f:
+    path = path or os.path.join(here, "..", "reference", "data.rs")
+    with open(path, encoding="utf-8") as f:
         text = re.sub(r"//[^\n]*", "", f.read())
     out = {}
     for name, body in re.findall(r"pub const (\w+):[^=]*=(.*?);", text, re.S):
