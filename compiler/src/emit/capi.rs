@@ -639,22 +639,8 @@ impl<'a> Capi<'a> {
             mod data;
             use data::*;
 
-            /// Every entry of an array, in memory order.
-            trait Flat {
-                fn flat(&self, out: &mut Vec<f64>);
-            }
-            impl Flat for f64 {
-                fn flat(&self, out: &mut Vec<f64>) {
-                    out.push(*self);
-                }
-            }
-            impl<T: Flat, const N: usize> Flat for [T; N] {
-                fn flat(&self, out: &mut Vec<f64>) {
-                    for x in self {
-                        x.flat(out);
-                    }
-                }
-            }
+            mod common;
+            use common::Flat;
             /// The bits of every entry.
             fn bits<T: Flat>(x: &T) -> Vec<u64> {
                 let mut out = Vec::new();
@@ -712,22 +698,8 @@ impl<'a> Capi<'a> {
             #[allow(dead_code)]
             mod data;
 
-            /// Every entry of an array, in memory order.
-            trait Flat {
-                fn flat(&self, out: &mut Vec<f64>);
-            }
-            impl Flat for f64 {
-                fn flat(&self, out: &mut Vec<f64>) {
-                    out.push(*self);
-                }
-            }
-            impl<T: Flat, const N: usize> Flat for [T; N] {
-                fn flat(&self, out: &mut Vec<f64>) {
-                    for x in self {
-                        x.flat(out);
-                    }
-                }
-            }
+            mod common;
+            use common::Flat;
 
             /// `const double NAME[states][n] = {…};`, each value exact (`{:e}` round-trips).
             fn table<T: Flat, const S: usize>(name: &str, per_state: &[T; S]) -> String {
@@ -799,6 +771,26 @@ impl<'a> Capi<'a> {
                 );
             }
         };
+        let common = quote! {
+            #![doc = " What both test files read the reference data with."]
+            /// Every entry of an array, in memory order.
+            pub trait Flat {
+                /// The entries, appended to `out`.
+                fn flat(&self, out: &mut Vec<f64>);
+            }
+            impl Flat for f64 {
+                fn flat(&self, out: &mut Vec<f64>) {
+                    out.push(*self);
+                }
+            }
+            impl<T: Flat, const N: usize> Flat for [T; N] {
+                fn flat(&self, out: &mut Vec<f64>) {
+                    for x in self {
+                        x.flat(out);
+                    }
+                }
+            }
+        };
         let rust = |t: TokenStream| -> Result<String, String> {
             Ok(super::format_file(&super::item::file(t)?))
         };
@@ -806,6 +798,7 @@ impl<'a> Capi<'a> {
             (format!("include/{k}.h"), self.header(banner, sizes, frames)),
             ("capi/Cargo.toml".into(), cargo),
             ("capi/src/lib.rs".into(), rust(lib)?),
+            ("capi/tests/common/mod.rs".into(), rust(common)?),
             ("capi/tests/functions.rs".into(), rust(functions)?),
             ("capi/tests/c.rs".into(), rust(harness)?),
             ("capi/tests/reference.c".into(), self.program(frames, invertible)),
