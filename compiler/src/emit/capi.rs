@@ -24,6 +24,7 @@ use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote};
 
 use super::item::{Entry, Function, Len, Ty, doc_attrs, ident};
+use super::reference::{CHECKS, FRAME_MOTIONS, Given, Want, checked_data};
 use super::{Family, Item, Style};
 
 /// The module's name in the generated crate: `puma560::capi::puma560_torque`.
@@ -409,9 +410,7 @@ impl<'a> Capi<'a> {
                 quote!(#(assert_eq!(bits(&#g[0]), bits(&#fills), "{}: a null pointer wrote", #what);)*)
             };
             let mut checks = Vec::new();
-            if let Some(first) =
-                f.args.iter().position(|a| !(a.ty.by_value() || a.ty == Ty::Scalar))
-            {
+            if let Some(first) = f.args.iter().position(|a| !a.ty.by_value()) {
                 let args = c_args
                     .iter()
                     .enumerate()
@@ -462,7 +461,7 @@ impl<'a> Capi<'a> {
 
     /// `capi/tests/reference.c`: the C program the harness compiles against the static
     /// library, checking the functions the reference data covers at every state.
-    pub(crate) fn program(&self, frames: &[String], invertible: bool) -> String {
+    pub(crate) fn program(&self, frames: &[String]) -> String {
         let (k, up) = (&self.krate, self.krate.to_uppercase());
         let has = |n: &str| self.functions.iter().any(|f| f.name == n);
         let mut s = String::new();
@@ -485,67 +484,51 @@ impl<'a> Capi<'a> {
         let _ = writeln!(s, "int main(void) {{\n    for (int k = 0; k < STATES; k++) {{");
         let _ = writeln!(
             s,
-            "        double v[6 * {up}_DOF > 36 ? 6 * {up}_DOF : 36], w[6 * {up}_DOF > 36 ? 6 * {up}_DOF : 36];\n        double x[{up}_DOF * {up}_DOF], y[{up}_DOF * {up}_DOF];"
+            "        double v[6 * {up}_DOF > 36 ? 6 * {up}_DOF : 36], w[6 * {up}_DOF > 36 ? 6 * {up}_DOF : 36];"
         );
-        let line =
-            |s: &mut String, call: String, what: &str, data: String, n: String, tol: &str| {
-                let _ = writeln!(
-                    s,
-                    "        {call};\n        check(\"{what}\", k, v, {data}, {n}, {tol});"
-                );
-            };
         let dof = format!("{up}_DOF");
-        for (f, args, data, n) in [
-            ("torque", "Q[k], QD[k], QDD[k]", "TORQUE[k]", dof.clone()),
-            ("gravity", "Q[k]", "GRAVITY[k]", dof.clone()),
-            ("coriolis", "Q[k], QD[k]", "CORIOLIS[k]", dof.clone()),
-            ("inertia", "Q[k]", "INERTIA[k]", format!("{dof} * {dof}")),
-            ("jacobian0", "Q[k]", "JACOBIAN0[k]", format!("6 * {dof}")),
-            ("fkine", "Q[k]", "FKINE[k]", "16".into()),
-            ("com", "Q[k]", "COM[k]", "3".into()),
-            ("kinetic_energy", "Q[k], QD[k]", "KINETIC_ENERGY[k]", "1".into()),
-            ("potential_energy", "Q[k]", "POTENTIAL_ENERGY[k]", "1".into()),
-            ("centroidal_map", "Q[k]", "CENTROIDAL_MAP[k]", format!("6 * {dof}")),
-            ("centroidal_bias", "Q[k], QD[k]", "CENTROIDAL_BIAS[k]", "6".into()),
-            ("centroidal_inertia", "Q[k]", "CENTROIDAL_INERTIA[k]", "36".into()),
-            ("integrate", "Q[k], QD[k], 0.1", "INTEGRATED[k]", format!("{up}_NQ")),
-        ] {
-            if has(f) {
-                line(&mut s, format!("{k}_{f}({args}, v)"), f, data.into(), n, "1e-9");
+        let given = |g: &Given| match g {
+            Given::Data(d) => format!("{d}[k]"),
+            Given::Number(n) => (*n).to_string(),
+        };
+        for c in &CHECKS {
+            let Some(f) = self.functions.iter().find(|f| f.name == c.function) else { continue };
+            let outs = outputs(f);
+            let _ = writeln!(s, "        {{");
+            for (i, (_, ty)) in outs.iter().enumerate() {
+                let _ = writeln!(s, "            double o{i}[{}];", c_length(ty, &up));
             }
-        }
-        if has("bias") {
-            let _ = writeln!(
-                s,
-                "        for (int i = 0; i < {dof}; i++) w[i] = CORIOLIS[k][i] + GRAVITY[k][i];\n        {k}_bias(Q[k], QD[k], v);\n        check(\"bias\", k, v, w, {dof}, 1e-9);"
-            );
-        }
-        if has("torque_derivatives") {
-            let _ = writeln!(
-                s,
-                "        {k}_torque_derivatives(Q[k], QD[k], QDD[k], x, y);\n        check(\"torque_derivatives.dq\", k, x, TORQUE_DQ[k], {dof} * {dof}, 1e-6);\n        check(\"torque_derivatives.dqd\", k, y, TORQUE_DQD[k], {dof} * {dof}, 1e-6);"
-            );
-        }
-        if invertible && has("forward_dynamics") {
-            line(
-                &mut s,
-                format!("{k}_forward_dynamics(Q[k], QD[k], TORQUE[k], v)"),
-                "forward_dynamics",
-                "QDD[k]".into(),
-                dof.clone(),
-                "1e-9",
-            );
+            let mut args: Vec<String> = c.args.iter().map(given).collect();
+            args.extend((0..outs.len()).map(|i| format!("o{i}")));
+            let _ = writeln!(s, "            {k}_{}({});", c.function, args.join(", "));
+            for (i, ((name, ty), want)) in outs.iter().zip(c.want).enumerate() {
+                let n = c_length(ty, &up);
+                let what = if outs.len() > 1 {
+                    format!("{}.{name}", c.function)
+                } else {
+                    c.function.to_string()
+                };
+                let data = match want {
+                    Want::Data(d) => format!("{d}[k]"),
+                    Want::Sum(a, b) => {
+                        let _ = writeln!(
+                            s,
+                            "            for (size_t i = 0; i < {n}; i++) w[i] = {a}[k][i] + {b}[k][i];"
+                        );
+                        "w".into()
+                    }
+                };
+                let _ =
+                    writeln!(s, "            check(\"{what}\", k, o{i}, {data}, {n}, {});", c.tol);
+            }
+            let _ = writeln!(s, "        }}");
         }
         for f in frames {
             let big = f.to_uppercase();
             if has(&format!("pose_{f}")) {
-                line(
-                    &mut s,
-                    format!("{k}_pose_{f}(Q[k], v)"),
-                    &format!("pose_{f}"),
-                    format!("POSE_{big}[k]"),
-                    "16".into(),
-                    "1e-9",
+                let _ = writeln!(
+                    s,
+                    "        {k}_pose_{f}(Q[k], v);\n        check(\"pose_{f}\", k, v, POSE_{big}[k], 16, 1e-9);"
                 );
             }
             let _ = writeln!(s, "        for (int r = 0; r < 3; r++) {{");
@@ -553,18 +536,12 @@ impl<'a> Capi<'a> {
                 s,
                 "            {k}_jacobian_{f}(Q[k], r, v);\n            check(\"jacobian_{f}\", k, v, JACOBIAN_{big}[k] + r * 6 * {dof}, 6 * {dof}, 1e-9);"
             );
-            for (m, (g, args)) in [
-                ("velocity", "Q[k], QD[k]"),
-                ("acceleration", "Q[k], QD[k], QDD[k]"),
-                ("classical_acceleration", "Q[k], QD[k], QDD[k]"),
-                ("jdot_qd", "Q[k], QD[k]"),
-            ]
-            .iter()
-            .enumerate()
-            {
+            for (m, (g, args)) in FRAME_MOTIONS.iter().enumerate() {
+                let args: Vec<String> = args.iter().map(given).collect();
                 let _ = writeln!(
                     s,
-                    "            {k}_{g}_{f}({args}, r, v);\n            check(\"{g}_{f}\", k, v, MOTION_{big}[k] + (r * 4 + {m}) * 6, 6, 1e-9);"
+                    "            {k}_{g}_{f}({}, r, v);\n            check(\"{g}_{f}\", k, v, MOTION_{big}[k] + (r * 4 + {m}) * 6, 6, 1e-9);",
+                    args.join(", ")
                 );
             }
             let _ = writeln!(s, "        }}");
@@ -593,7 +570,6 @@ impl<'a> Capi<'a> {
         banner: &str,
         sizes: Sizes,
         frames: &[String],
-        invertible: bool,
     ) -> Result<Vec<(String, String)>, String> {
         let k = &self.krate;
         let cargo = format!(
@@ -658,29 +634,7 @@ impl<'a> Capi<'a> {
             }
             #tests
         };
-        let mut tables = vec![
-            "Q",
-            "QD",
-            "QDD",
-            "INTEGRATED",
-            "TORQUE",
-            "GRAVITY",
-            "CORIOLIS",
-            "INERTIA",
-            "JACOBIAN0",
-            "FKINE",
-            "TORQUE_DQ",
-            "TORQUE_DQD",
-            "COM",
-            "KINETIC_ENERGY",
-            "POTENTIAL_ENERGY",
-            "CENTROIDAL_MAP",
-            "CENTROIDAL_BIAS",
-            "CENTROIDAL_INERTIA",
-        ]
-        .into_iter()
-        .map(String::from)
-        .collect::<Vec<_>>();
+        let mut tables: Vec<String> = checked_data().into_iter().map(String::from).collect();
         for f in frames {
             let up = f.to_uppercase();
             tables.extend(["POSE", "JACOBIAN", "MOTION"].map(|t| format!("{t}_{up}")));
@@ -801,7 +755,7 @@ impl<'a> Capi<'a> {
             ("capi/tests/common/mod.rs".into(), rust(common)?),
             ("capi/tests/functions.rs".into(), rust(functions)?),
             ("capi/tests/c.rs".into(), rust(harness)?),
-            ("capi/tests/reference.c".into(), self.program(frames, invertible)),
+            ("capi/tests/reference.c".into(), self.program(frames)),
         ])
     }
 }

@@ -123,7 +123,7 @@ pub fn package(compiled: &Compiled, opts: &PackageOptions) -> Result<GeneratedCr
             let ids = robot.frame_identifiers();
             compiled.dynamics.frames.iter().map(|f| ids[f.frame].clone()).collect()
         };
-        let files = capi.files(&header, sizes, &frames, compiled.has_inverse_inertia())?;
+        let files = capi.files(&header, sizes, &frames)?;
         Some((capi.module(), files))
     } else {
         None
@@ -140,10 +140,7 @@ pub fn package(compiled: &Compiled, opts: &PackageOptions) -> Result<GeneratedCr
             ("pyproject.toml".to_string(), py.pyproject(&header, &description)),
             (format!("{}.pyi", opts.name), py.stubs(&header)),
             ("src/python.rs".to_string(), module),
-            (
-                format!("tests/python/test_{}.py", opts.name),
-                py.test_script(&header, &frames, compiled.has_inverse_inertia()),
-            ),
+            (format!("tests/python/test_{}.py", opts.name), py.test_script(&header, &frames)),
         ])
     } else {
         None

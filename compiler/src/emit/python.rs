@@ -22,6 +22,7 @@ use quote::{format_ident, quote};
 
 use super::Style;
 use super::item::{Function, Item, Len, Ty, doc_attrs, ident};
+use super::reference::{CHECKS, FRAME_MOTIONS, Given, Want};
 
 /// The lane count of the batch path of functions with lanes.
 const LANES: usize = 4;
@@ -266,14 +267,8 @@ impl<'a> Python<'a> {
             quote!(Ok(a0.into_any()))
         };
         let sig = quote!(#(#signature),*);
-        let no_batch = batches.is_empty().then(|| {
-            quote! {
-                let _ = py;
-            }
-        });
         let body = if batches.is_empty() {
             quote! {
-                #no_batch
                 let #pattern = super::#name(#(#one),*);
                 #single
             }
@@ -299,7 +294,6 @@ impl<'a> Python<'a> {
             #doc
             #[pyfunction]
             #[pyo3(signature = (#sig))]
-            #[allow(unused_variables)]
             fn #name<'py>(py: Python<'py>, #(#params),*) -> PyResult<Bound<'py, PyAny>> {
                 #(#reads)*
                 #body
@@ -809,7 +803,7 @@ impl Python<'_> {
     /// `tests/python/test_<name>.py`: the functions the reference data covers, one state
     /// and batched, against it; every function's batch bit for bit its states one by one;
     /// and the errors.
-    pub(crate) fn test_script(&self, banner: &str, frames: &[String], invertible: bool) -> String {
+    pub(crate) fn test_script(&self, banner: &str, frames: &[String]) -> String {
         let k = &self.krate;
         let has = |n: &str| self.functions.iter().any(|f| f.name == n);
         let mut s = String::new();
@@ -822,53 +816,29 @@ impl Python<'_> {
             s,
             "\n\ndef main():\n    import {k} as m\n\n    d = reference_data()\n    n = len(d[\"Q\"])"
         );
-        let state = |args: &str| {
-            args.split(", ")
-                .map(|a| match a {
-                    "q" => "d['Q'][k]".to_string(),
-                    "qd" => "d['QD'][k]".to_string(),
-                    "qdd" => "d['QDD'][k]".to_string(),
-                    "tau" => "d['TORQUE'][k]".to_string(),
-                    other => other.to_string(),
-                })
-                .collect::<Vec<_>>()
-                .join(", ")
+        let given = |g: &Given| match g {
+            Given::Data(d) => format!("d['{d}'][k]"),
+            Given::Number(n) => (*n).to_string(),
         };
-        let mut checks: Vec<(String, String, String, &str)> = Vec::new();
-        for (f, args, data) in [
-            ("torque", "q, qd, qdd", "d['TORQUE'][k]"),
-            ("gravity", "q", "d['GRAVITY'][k]"),
-            ("coriolis", "q, qd", "d['CORIOLIS'][k]"),
-            ("bias", "q, qd", "d['CORIOLIS'][k] + d['GRAVITY'][k]"),
-            ("inertia", "q", "d['INERTIA'][k]"),
-            ("jacobian0", "q", "d['JACOBIAN0'][k]"),
-            ("fkine", "q", "d['FKINE'][k]"),
-            ("com", "q", "d['COM'][k]"),
-            ("kinetic_energy", "q, qd", "d['KINETIC_ENERGY'][k]"),
-            ("potential_energy", "q", "d['POTENTIAL_ENERGY'][k]"),
-            ("centroidal_map", "q", "d['CENTROIDAL_MAP'][k]"),
-            ("centroidal_bias", "q, qd", "d['CENTROIDAL_BIAS'][k]"),
-            ("centroidal_inertia", "q", "d['CENTROIDAL_INERTIA'][k]"),
-            ("integrate", "q, qd, 0.1", "d['INTEGRATED'][k]"),
-            ("torque_derivatives", "q, qd, qdd", "(d['TORQUE_DQ'][k], d['TORQUE_DQD'][k])"),
-        ] {
-            if has(f) {
-                let tol = if f == "torque_derivatives" { "1e-6" } else { "1e-9" };
-                checks.push((f.to_string(), state(args), data.to_string(), tol));
-            }
-        }
-        if invertible && has("forward_dynamics") {
-            checks.push((
-                "forward_dynamics".into(),
-                state("q, qd, tau"),
-                "d['QDD'][k]".into(),
-                "1e-9",
-            ));
-        }
-        for (f, args, data, tol) in &checks {
+        let args =
+            |given_args: &[Given]| given_args.iter().map(given).collect::<Vec<_>>().join(", ");
+        for c in CHECKS.iter().filter(|c| has(c.function)) {
+            let wants: Vec<String> = c
+                .want
+                .iter()
+                .map(|w| match w {
+                    Want::Data(d) => format!("d['{d}'][k]"),
+                    Want::Sum(a, b) => format!("d['{a}'][k] + d['{b}'][k]"),
+                })
+                .collect();
+            let want =
+                if wants.len() > 1 { format!("({})", wants.join(", ")) } else { wants.concat() };
             let _ = writeln!(
                 s,
-                "    check_reference(\"{f}\", lambda k: m.{f}({args}), lambda k: {data}, n, {tol})"
+                "    check_reference(\"{0}\", lambda k: m.{0}({1}), lambda k: {want}, n, {2})",
+                c.function,
+                args(c.args),
+                c.tol
             );
         }
         for f in frames {
@@ -884,19 +854,11 @@ impl Python<'_> {
                 s,
                 "        check_reference(\"jacobian_{f}\", lambda k: m.jacobian_{f}(d['Q'][k], reference), lambda k: d['JACOBIAN_{up}'][k][r], n, 1e-9)"
             );
-            for (i, (g, args)) in [
-                ("velocity", "q, qd"),
-                ("acceleration", "q, qd, qdd"),
-                ("classical_acceleration", "q, qd, qdd"),
-                ("jdot_qd", "q, qd"),
-            ]
-            .iter()
-            .enumerate()
-            {
+            for (i, (g, given_args)) in FRAME_MOTIONS.iter().enumerate() {
                 let _ = writeln!(
                     s,
                     "        check_reference(\"{g}_{f}\", lambda k: m.{g}_{f}({}, reference), lambda k: d['MOTION_{up}'][k][r][{i}], n, 1e-9)",
-                    state(args)
+                    args(given_args)
                 );
             }
         }

@@ -31,6 +31,131 @@ const CULLED: &str = include_str!("../../templates/reference/culled.rs");
 const SPLIT: &str = include_str!("../../templates/reference/split.rs");
 const NALGEBRA: &str = include_str!("../../templates/reference/nalgebra.rs");
 
+/// An argument of a reference check: a data constant at the state, or a number.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Given {
+    Data(&'static str),
+    Number(&'static str),
+}
+
+/// What one output of a reference check is compared with: a data constant, or two added.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Want {
+    Data(&'static str),
+    Sum(&'static str, &'static str),
+}
+
+/// One check of a crate's function against the reference data: `function(args…)`, each
+/// output against its `want`, within `tol` relative to max(1, |want|).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Check {
+    pub function: &'static str,
+    pub args: &'static [Given],
+    pub want: &'static [Want],
+    pub tol: &'static str,
+}
+
+const Q: Given = Given::Data("Q");
+const QD: Given = Given::Data("QD");
+const QDD: Given = Given::Data("QDD");
+
+/// The checks of the data the C program and the Python script render (the Rust templates
+/// check these and more); a crate without the function skips its check.
+pub(crate) const CHECKS: [Check; 16] = [
+    Check { function: "torque", args: &[Q, QD, QDD], want: &[Want::Data("TORQUE")], tol: "1e-9" },
+    Check { function: "gravity", args: &[Q], want: &[Want::Data("GRAVITY")], tol: "1e-9" },
+    Check { function: "coriolis", args: &[Q, QD], want: &[Want::Data("CORIOLIS")], tol: "1e-9" },
+    Check {
+        function: "bias",
+        args: &[Q, QD],
+        want: &[Want::Sum("CORIOLIS", "GRAVITY")],
+        tol: "1e-9",
+    },
+    Check { function: "inertia", args: &[Q], want: &[Want::Data("INERTIA")], tol: "1e-9" },
+    Check { function: "jacobian0", args: &[Q], want: &[Want::Data("JACOBIAN0")], tol: "1e-9" },
+    Check { function: "fkine", args: &[Q], want: &[Want::Data("FKINE")], tol: "1e-9" },
+    Check { function: "com", args: &[Q], want: &[Want::Data("COM")], tol: "1e-9" },
+    Check {
+        function: "kinetic_energy",
+        args: &[Q, QD],
+        want: &[Want::Data("KINETIC_ENERGY")],
+        tol: "1e-9",
+    },
+    Check {
+        function: "potential_energy",
+        args: &[Q],
+        want: &[Want::Data("POTENTIAL_ENERGY")],
+        tol: "1e-9",
+    },
+    Check {
+        function: "centroidal_map",
+        args: &[Q],
+        want: &[Want::Data("CENTROIDAL_MAP")],
+        tol: "1e-9",
+    },
+    Check {
+        function: "centroidal_bias",
+        args: &[Q, QD],
+        want: &[Want::Data("CENTROIDAL_BIAS")],
+        tol: "1e-9",
+    },
+    Check {
+        function: "centroidal_inertia",
+        args: &[Q],
+        want: &[Want::Data("CENTROIDAL_INERTIA")],
+        tol: "1e-9",
+    },
+    Check {
+        function: "integrate",
+        args: &[Q, QD, Given::Number("0.1")],
+        want: &[Want::Data("INTEGRATED")],
+        tol: "1e-9",
+    },
+    // The reference's derivatives are central differences.
+    Check {
+        function: "torque_derivatives",
+        args: &[Q, QD, QDD],
+        want: &[Want::Data("TORQUE_DQ"), Want::Data("TORQUE_DQD")],
+        tol: "1e-6",
+    },
+    Check {
+        function: "forward_dynamics",
+        args: &[Q, QD, Given::Data("TORQUE")],
+        want: &[Want::Data("QDD")],
+        tol: "1e-9",
+    },
+];
+
+/// A frame's motion functions in the order of `MOTION_<F>`'s entries, with their state
+/// arguments (then the reference): what `data` writes and both renderers read.
+pub(crate) const FRAME_MOTIONS: [(&str, &[Given]); 4] = [
+    ("velocity", &[Q, QD]),
+    ("acceleration", &[Q, QD, QDD]),
+    ("classical_acceleration", &[Q, QD, QDD]),
+    ("jdot_qd", &[Q, QD]),
+];
+
+/// Every data constant `CHECKS` reads, in order, each once.
+pub(crate) fn checked_data() -> Vec<&'static str> {
+    let mut out: Vec<&'static str> = Vec::new();
+    for c in &CHECKS {
+        let args = c.args.iter().filter_map(|g| match g {
+            Given::Data(d) => Some(*d),
+            Given::Number(_) => None,
+        });
+        let wants = c.want.iter().flat_map(|w| match w {
+            Want::Data(d) => vec![*d],
+            Want::Sum(a, b) => vec![*a, *b],
+        });
+        for d in args.chain(wants) {
+            if !out.contains(&d) {
+                out.push(d);
+            }
+        }
+    }
+    out
+}
+
 /// `tests/reference.rs` and `tests/reference/data.rs`, formatted. `na_tests`: the `nalgebra`
 /// wrappers' tests (one per wrapper, from the crate's table).
 pub(crate) fn files(
@@ -347,6 +472,7 @@ fn data(
         }
         items.push(per_state(&format!("MOTION_{up}"), quote!([[[f64; 6]; 4]; 3]), &|k| {
             let per = at[k].iter().map(|x| {
+                // FRAME_MOTIONS' order.
                 let v = [x.velocity, x.acceleration, x.classical_acceleration, x.jdot_qd];
                 let v = v.iter().map(|v| array(v.as_slice()));
                 quote!([#(#v),*])
@@ -459,6 +585,39 @@ mod tests {
         assert!(calls(SPLIT, "coefficients") && calls(SPLIT, "torque_from"));
         // A name inside another (`inertia` in `inverse_inertia`) is not a call of it.
         assert!(!calls("inverse_inertia(q)", "inertia") && calls("x = inertia(q)", "inertia"));
+    }
+
+    /// The checks the C program and the Python script render name functions of a crate's
+    /// table and constants the data module writes (a renamed one would silently drop its
+    /// check from both).
+    #[test]
+    fn the_rendered_checks_name_real_functions_and_data() {
+        let robot = crate::frontend::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/planar2.yaml"),
+            &crate::frontend::ChainSelection::default(),
+        )
+        .unwrap();
+        let compiled = Compiled::new(&robot, &CompileOptions::default()).unwrap();
+        let names: Vec<String> = crate::emit::items(&compiled, Style::Crate)
+            .iter()
+            .filter_map(|i| i.entry().map(|e| e.0.to_string()))
+            .collect();
+        for c in &CHECKS {
+            assert!(names.iter().any(|n| n == c.function), "no function {}", c.function);
+        }
+        let opts = PackageOptions {
+            source: "planar2.yaml".into(),
+            name: "planar2".into(),
+            command: String::new(),
+            culling: None,
+            friction: false,
+            c: false,
+            python: false,
+        };
+        let text = data(&robot, &opts, "", None, false, &[], true).to_string();
+        for d in checked_data() {
+            assert!(text.contains(&format!("pub const {d} :")), "no data constant {d}");
+        }
     }
 
     /// Whether `source` calls `name(`, the name standing alone (not the end of a longer one).
