@@ -9,21 +9,25 @@
 // Method, for each angle x:
 // - k = round(x · 2/π) by the 1.5 · 2⁵² shifter (core has no `round`); the quadrant is the
 //   low two bits of the shifted value;
-// - r = x − k · π/2 in double-double: π/2 = P1 + P2 + P3 + P4, P1..P3 with 33 significant
-//   bits so that k · Pi is exact for |k| < 2²⁰, P4 the next 53 bits (≈ 152 bits in all);
-//   x − k·P1 is exact (Sterbenz), then two error-free sums and a renormalisation;
-// - sin r = r + r³ S(r²) and cos r = 1 − r²/2 + r⁴ C(r²), S and C of degree 5: weighted
-//   least-squares fits of the relative error on |r| ≤ 0.7854 (iteratively reweighted towards
-//   minimax, 60-digit arithmetic, then rounded to f64; relative error of the polynomials with
-//   the rounded coefficients 1.2e-17 for sin, 1.1e-18 for cos), plus the first-order terms of
-//   the low part of r. S and C are evaluated by Estrin's scheme (z, z², z⁴ and three pairs):
-//   the kernel is latency-bound, and Horner's chain of ten dependent steps is its longest part;
-// - swap and negate by the quadrant with integer masks.
+// - r = x − k · π/2 as h + l: π/2 = P1 + P2 + P3 + P4, P1..P3 with 33 significant bits so
+//   that k · Pi is exact for |k| < 2²⁰, P4 the next 53 bits (≈ 152 bits in all); x − k·P1 is
+//   exact (Sterbenz), then two error-free sums give the head h and their errors with k·P4
+//   the low part l (not renormalised: |l| is far below |h| and only enters at first order);
+// - sin r = h + h³ S(h²) + l (1 − h²/2) and cos r = 1 − h²/2 + h⁴ C(h²) − h l, S and C of
+//   degree 5 (fdlibm's kernels with a tail): weighted least-squares fits of the relative error
+//   on |r| ≤ 0.7854 (iteratively reweighted towards minimax, 60-digit arithmetic, then
+//   rounded to f64; relative error of the polynomials with the rounded coefficients 1.2e-17
+//   for sin, 1.1e-18 for cos). S and C are evaluated by Estrin's scheme (z, z², z⁴ and three
+//   pairs) on the head as soon as it is known: the kernel is latency-bound, and Horner's
+//   chain of ten dependent steps, or waiting for the low part, would be its longest part;
+// - swap and negate by the quadrant with integer masks (one shared `sin ^ cos` for the swap);
+// - beyond the range, 0 or NaN is added to l (an exact no-op or a NaN), off the longest path.
 //
 // The angles go through in blocks of four (the last one padded with zeros): a fixed trip
 // count LLVM unrolls and vectorises, two lanes at a time on the default x86-64 target, four
-// with AVX. On the Puma's five angles this took `torque` from 139 to 105 ns on the default
-// target (80 to 76 ns native), `gravity` from 45 to 41 ns (30 to 27 native).
+// with AVX. Four angles take 20 ns here on the default target (24 ns from input to result
+// when one call waits for the last), 14 ns native (20 ns); before the head-first polynomials
+// and the shared masks (2026-12-22) they took 28 (30) and 16 (26) ns.
 //
 // Accuracy (runtime/tests/trig.rs, against a double-double reference): at most 1 ulp from
 // the exact value for |x| ≤ 2²⁰ · π/2 ≈ 1.6e6 (tested over 10⁷ angles in |x| ≤ 10⁴ and
@@ -40,6 +44,8 @@ const P1: f64 = 1.5707963267341256;
 const P2: f64 = 6.077100506303966e-11;
 const P3: f64 = 2.0222662487111665e-21;
 const P4: f64 = 8.4784276603689e-32;
+/// The sign bit.
+const SIGN: u64 = 1 << 63;
 /// The largest |x| computed; beyond (and for NaN) the results are NaN.
 const LIMIT: f64 = 1125899906842624.0; // 2⁵⁰
 /// sin r = r + r³ (S0 + S1 z + … + S5 z⁵), z = r².
@@ -103,35 +109,33 @@ fn sin_cos_one(x: f64) -> (f64, f64) {
     // Quadrant.
     let t = x * FRAC_2_PI + SHIFTER;
     let k = t - SHIFTER;
-    let quadrant = t.to_bits() & 3;
+    let quadrant = t.to_bits();
 
-    // r + rl = x − k π/2.
+    // h + l = x − k π/2.
     let a = x - k * P1;
     let (h, e1) = two_sum(a, -(k * P2));
     let (h, e2) = two_sum(h, -(k * P3));
-    let l = (e1 + e2) - k * P4;
-    let r = h + l;
-    let rl = l - (r - h);
+    // NaN beyond the range and for non-finite x (the comparison is false for NaN): 0 or NaN
+    // added to the low part, which both results take in (x + 0 is x; off the longest path).
+    let out = ((f64::from_bits(x.to_bits() & !SIGN) <= LIMIT) as u64).wrapping_sub(1);
+    let l = ((e1 + e2) - k * P4) + f64::from_bits(out & f64::NAN.to_bits());
 
-    // The polynomials on |r| ≤ π/4.
-    let z = r * r;
+    // The polynomials on |h| ≤ π/4, and l to first order.
+    let z = h * h;
     let z2 = z * z;
     let z4 = z2 * z2;
     let ps = (S0 + z * S1) + z2 * (S2 + z * S3) + z4 * (S4 + z * S5);
     let pc = (C0 + z * C1) + z2 * (C2 + z * C3) + z4 * (C4 + z * C5);
-    let sin = r + ((r * z) * ps + rl * (1.0 - 0.5 * z));
+    let sin = h + ((h * z) * ps + l * (1.0 - 0.5 * z));
     let hz = 0.5 * z;
     let w = 1.0 - hz;
-    let cos = w + (((1.0 - w) - hz) + (z2 * pc - r * rl));
+    let cos = w + (((1.0 - w) - hz) + (z2 * pc - h * l));
 
-    // Quadrant 0: (s, c); 1: (c, −s); 2: (−s, −c); 3: (−c, s).
-    let swap = (quadrant & 1).wrapping_neg();
+    // Quadrant 0: (s, c); 1: (c, −s); 2: (−s, −c); 3: (−c, s). Bit 0 of the quadrant swaps,
+    // bit 1 of the quadrant (of the quadrant + 1) negates the sine (the cosine).
     let (sb, cb) = (sin.to_bits(), cos.to_bits());
-    let so = ((sb & !swap) | (cb & swap)) ^ ((quadrant & 2) << 62);
-    let co = ((cb & !swap) | (sb & swap)) ^ (((quadrant + 1) & 2) << 62);
-
-    // NaN outside the range (the comparison is false for NaN).
-    let ok = ((f64::from_bits(x.to_bits() & !(1 << 63)) <= LIMIT) as u64).wrapping_neg();
-    let nan = f64::NAN.to_bits();
-    (f64::from_bits((so & ok) | (nan & !ok)), f64::from_bits((co & ok) | (nan & !ok)))
+    let swapped = (sb ^ cb) & (quadrant & 1).wrapping_neg();
+    let so = (sb ^ swapped) ^ ((quadrant << 62) & SIGN);
+    let co = (cb ^ swapped) ^ ((quadrant.wrapping_add(1) << 62) & SIGN);
+    (f64::from_bits(so), f64::from_bits(co))
 }
