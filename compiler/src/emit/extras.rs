@@ -11,7 +11,9 @@ use quote::quote;
 use super::function::{self, Dims, Extra, Inputs, Shape, Spec, pattern, unpack};
 use super::item::{Arg, Entry, Function, Len, Ty, doc_attrs, ident};
 use super::{Family, Item, Style};
+use crate::derivatives::angle_seeds;
 use crate::expr::{Arena, ExprId, Var};
+use crate::model::JointKind;
 use crate::significance::{MonteCarlo, horner};
 use crate::sop::{Monomial, Poly, split};
 use crate::symbolic::SymbolicDynamics;
@@ -109,6 +111,44 @@ fn velocity_coefficient(coriolis: &Poly, j: usize, k: usize) -> Vec<(Monomial, f
         .collect()
 }
 
+/// Per joint `i`, the coefficient of each velocity pair `(j, k)` from the Christoffel symbols
+/// of `M` (`τ`'s velocity part is `Σ_jk Γ_ijk q̇_j q̇_k`, `Γ_ijk = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j −
+/// ∂M_jk/∂q_i)`, symmetric in `j`, `k`): `2 Γ_ijk` for `j < k`, `Γ_ijj` for `j = k`.
+fn christoffel(
+    arena: &mut Arena,
+    dynamics: &SymbolicDynamics,
+    kinds: &[JointKind],
+    pairs: &[(usize, usize)],
+) -> Vec<Vec<ExprId>> {
+    let n = dynamics.dof();
+    let m = |i: usize, j: usize| dynamics.inertia[i.min(j)][i.max(j)];
+    let flat: Vec<ExprId> = (0..n).flat_map(|i| (0..n).map(move |j| m(i, j))).collect();
+    // dm[k][i n + j] = ∂M_ij/∂q_k.
+    let dm: Vec<Vec<ExprId>> = (0..n)
+        .map(|k| {
+            let seeds = angle_seeds(arena, &dynamics.angles, kinds[k], k);
+            crate::expr::tangent(arena, &flat, &seeds)
+        })
+        .collect();
+    let half = arena.constant(0.5);
+    (0..n)
+        .map(|i| {
+            pairs
+                .iter()
+                .map(|&(j, k)| {
+                    if j == k {
+                        let h = arena.mul(half, dm[i][j * n + j]);
+                        arena.sub(dm[j][i * n + j], h)
+                    } else {
+                        let a = arena.add(dm[k][i * n + j], dm[j][i * n + k]);
+                        arena.sub(a, dm[i][j * n + k])
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
 /// `PAIRS`, `Coefficients`, `coefficients_flat`, `coefficients` and `torque_from` (crate
 /// style only); `None` when the torque does not split (it always does for a correct
 /// expansion).
@@ -116,6 +156,7 @@ fn velocity_coefficient(coriolis: &Poly, j: usize, k: usize) -> Vec<(Monomial, f
 pub(crate) fn split_form(
     arena: &mut Arena,
     dynamics: &SymbolicDynamics,
+    kinds: &[JointKind],
     expansion: &[Poly],
 ) -> Option<Vec<Item>> {
     let n = dynamics.dof();
@@ -128,15 +169,30 @@ pub(crate) fn split_form(
         }
     }
     roots.extend(&dynamics.gravity);
-    let mut nonzero = vec![vec![false; pairs.len()]; n];
-    for (i, torque) in expansion.iter().enumerate() {
+    // The velocity pairs two ways: Horner on the expansion's terms, and the Christoffel
+    // symbols of `M`'s DAG. The cheaper is printed (the expansion's on the book's arms,
+    // whose terms are few; the symbols where generic geometry makes them many).
+    let mut expanded = Vec::new();
+    for torque in expansion {
         let parts = split(torque, n)?;
-        for (p, &(j, k)) in pairs.iter().enumerate() {
-            let terms = velocity_coefficient(&parts.coriolis, j, k);
-            nonzero[i][p] = !terms.is_empty();
-            roots.push(horner(arena, &terms));
-        }
+        let row: Vec<ExprId> = pairs
+            .iter()
+            .map(|&(j, k)| horner(arena, &velocity_coefficient(&parts.coriolis, j, k)))
+            .collect();
+        expanded.push(row);
     }
+    let symbols = christoffel(arena, dynamics, kinds, &pairs);
+    let cost = |arena: &Arena, velocity: &[Vec<ExprId>]| {
+        let mut all = roots.clone();
+        all.extend(velocity.iter().flatten());
+        let c = crate::expr::count_ops(arena, &all);
+        c.mul + c.add
+    };
+    let velocity = if cost(arena, &symbols) < cost(arena, &expanded) { symbols } else { expanded };
+    let zero = arena.zero();
+    let nonzero: Vec<Vec<bool>> =
+        velocity.iter().map(|row| row.iter().map(|&c| c != zero).collect()).collect();
+    roots.extend(velocity.iter().flatten());
     let len = roots.len();
     let flat = Spec {
         name: "coefficients_flat".into(),
@@ -307,4 +363,70 @@ pub(crate) fn split_form(
         cost: None,
     }));
     Some(items)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::{Tape, TapeState};
+
+    /// The two formulations of the velocity pairs' coefficients, independent of each other
+    /// (the sum of products of the Newton–Euler torque against the Christoffel symbols of
+    /// the composite-body `M`), agree at random states on revolute, prismatic, modified-DH,
+    /// URDF and mimic-joint models.
+    #[test]
+    fn the_christoffel_symbols_are_the_expansions_velocity_coefficients() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
+        for file in
+            ["puma560.yaml", "stanford.yaml", "puma560_mdh.yaml", "gripper_mimic.urdf", "arm7.urdf"]
+        {
+            let selection = crate::ChainSelection {
+                tips: if file == "arm7.urdf" { vec!["tool0".into()] } else { Vec::new() },
+                allow_nonphysical: true,
+                ..Default::default()
+            };
+            let robot = crate::frontend::load(&dir.join(file), &selection).expect("loads");
+            let d = SymbolicDynamics::new(&robot).expect("fits");
+            let mut ar = d.arena.clone();
+            let n = d.dof();
+            let expansion = crate::sop::expand(&d.arena, &d.torque, n).expect("expands");
+            let kinds: Vec<JointKind> = robot.independent().iter().map(|j| j.kind).collect();
+            let pairs = pairs(n);
+            let symbols = christoffel(&mut ar, &d, &kinds, &pairs);
+            let expanded: Vec<ExprId> = expansion
+                .iter()
+                .flat_map(|t| {
+                    let parts = split(t, n).expect("splits");
+                    pairs
+                        .iter()
+                        .map(|&(j, k)| velocity_coefficient(&parts.coriolis, j, k))
+                        .collect::<Vec<_>>()
+                })
+                .map(|terms| horner(&mut ar, &terms))
+                .collect();
+            let (a, b) = (Tape::new(&ar, &symbols.concat()), Tape::new(&ar, &expanded));
+            let mut worst = 0.0f64;
+            for (q, qd, qdd) in crate::regressor::random_states(&robot, 200, 3) {
+                let (sin, cos): (Vec<f64>, Vec<f64>) =
+                    d.angles.iter().map(|angle| angle.at(&q).sin_cos()).unzip();
+                let st = TapeState {
+                    sin: &sin,
+                    cos: &cos,
+                    q: &q,
+                    qd: &qd,
+                    qdd: &qdd,
+                    tau: &[],
+                    params: &[],
+                };
+                let (mut x, mut y) = (vec![0.0; a.outputs()], vec![0.0; b.outputs()]);
+                a.eval(&st, &mut Vec::new(), &mut x);
+                b.eval(&st, &mut Vec::new(), &mut y);
+                let scale = y.iter().fold(1e-3f64, |m, v| m.max(v.abs()));
+                for (x, y) in x.iter().zip(&y) {
+                    worst = worst.max((x - y).abs() / scale);
+                }
+            }
+            assert!(worst < 1e-10, "{file}: {worst:e}");
+        }
+    }
 }

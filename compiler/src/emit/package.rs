@@ -340,11 +340,12 @@ fn crate_items(
     // The general recursion feeds the sum-of-products forms.
     let dynamics = &compiled.general;
     let mut arena = dynamics.arena.clone();
+    let kinds: Vec<_> = robot.independent().iter().map(|j| j.kind).collect();
     if let (Ok(_), Some(c)) = (expansion, culled) {
         items.push(extras::torque_culled(&mut arena, dynamics, c, style));
     }
     if let Ok(expansion) = expansion
-        && let Some(split) = extras::split_form(&mut arena, dynamics, expansion)
+        && let Some(split) = extras::split_form(&mut arena, dynamics, &kinds, expansion)
     {
         items.extend(split);
     }

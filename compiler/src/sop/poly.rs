@@ -9,9 +9,15 @@ use crate::expr::Var;
 pub const MAX_JOINTS: usize = 12;
 const SLOTS: usize = 5 * MAX_JOINTS;
 
-/// A product of variables: one exponent per variable slot (`5 j + kind`).
+/// Machine words of a [`Monomial`]: eight exponents (bytes) each.
+const WORDS: usize = SLOTS.div_ceil(8);
+
+/// A product of variables: one exponent (a byte) per variable slot (`5 j + kind`), slot `s`
+/// in byte `7 − s mod 8` of word `s / 8`. Words compare as integers, so the order is the
+/// slots' lexicographic one (the terms' order, which the sums' order follows), and a
+/// product is eight word additions instead of sixty byte ones.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct Monomial([u8; SLOTS]);
+pub struct Monomial([u64; WORDS]);
 
 fn slot(v: Var) -> usize {
     let kind = match v {
@@ -38,20 +44,40 @@ fn var_of(slot: usize) -> Var {
     }
 }
 
+/// The word and the bit shift of a slot's byte.
+fn place(slot: usize) -> (usize, u32) {
+    (slot / 8, 8 * (7 - (slot % 8) as u32))
+}
+
+/// Bytes 0xFE in every sine slot: a sine's exponent is 2 or more where a word meets it.
+const SINES_SQUARED: [u64; WORDS] = {
+    let mut m = [0u64; WORDS];
+    let mut j = 0;
+    while j < MAX_JOINTS {
+        let s = 5 * j;
+        m[s / 8] |= 0xFE << (8 * (7 - (s % 8)));
+        j += 1;
+    }
+    m
+};
+
 impl Monomial {
     /// The empty product, 1.
-    pub const ONE: Monomial = Monomial([0; SLOTS]);
+    pub const ONE: Monomial = Monomial([0; WORDS]);
 
     /// A single variable.
     pub fn var(v: Var) -> Monomial {
-        let mut m = Monomial::ONE;
-        m.0[slot(v)] = 1;
-        m
+        Monomial::ONE.with(v, 1)
+    }
+
+    fn get(&self, slot: usize) -> u8 {
+        let (w, shift) = place(slot);
+        (self.0[w] >> shift) as u8
     }
 
     /// The exponent of `v`.
     pub fn exponent(&self, v: Var) -> u8 {
-        self.0[slot(v)]
+        self.get(slot(v))
     }
 
     /// The variables with their exponents in the book's order: sines, cosines, prismatic
@@ -59,30 +85,38 @@ impl Monomial {
     pub fn factors(&self) -> impl Iterator<Item = (Var, u8)> + '_ {
         (0..5)
             .flat_map(|kind| (0..MAX_JOINTS).map(move |j| 5 * j + kind))
-            .filter(|&s| self.0[s] > 0)
-            .map(|s| (var_of(s), self.0[s]))
+            .filter(|&s| self.get(s) > 0)
+            .map(|s| (var_of(s), self.get(s)))
     }
 
-    /// The same monomial with `v`'s exponent changed by `delta`.
+    /// The same monomial with `v`'s exponent set to `exponent`.
     pub fn with(mut self, v: Var, exponent: u8) -> Monomial {
-        self.0[slot(v)] = exponent;
+        let (w, shift) = place(slot(v));
+        self.0[w] = (self.0[w] & !(0xFF << shift)) | (u64::from(exponent) << shift);
         self
     }
 
+    /// The product: bytewise sums without carries between them, `None` if one overflows.
     fn times(&self, other: &Monomial) -> Option<Monomial> {
-        let mut out = [0u8; SLOTS];
-        let mut overflow = false;
-        for (o, (a, b)) in out.iter_mut().zip(self.0.iter().zip(&other.0)) {
-            let (sum, carry) = a.overflowing_add(*b);
+        const HIGH: u64 = 0x8080_8080_8080_8080;
+        let mut out = [0u64; WORDS];
+        let mut carries = 0;
+        for (o, (&a, &b)) in out.iter_mut().zip(self.0.iter().zip(&other.0)) {
+            let sum = ((a & !HIGH) + (b & !HIGH)) ^ ((a ^ b) & HIGH);
+            carries |= ((a & b) | ((a | b) & !sum)) & HIGH;
             *o = sum;
-            overflow |= carry;
         }
-        (!overflow).then_some(Monomial(out))
+        (carries == 0).then_some(Monomial(out))
+    }
+
+    /// True when some sine is squared (or more).
+    fn has_sine_squared(&self) -> bool {
+        self.0.iter().zip(&SINES_SQUARED).any(|(w, m)| w & m != 0)
     }
 
     /// The non-zero exponents by variable slot (`5 j + kind`, kind 0..5 = S, C, q, qd, qdd).
     pub(crate) fn slots(&self) -> impl Iterator<Item = (usize, u8)> + '_ {
-        self.0.iter().enumerate().filter(|(_, e)| **e > 0).map(|(s, e)| (s, *e))
+        (0..SLOTS).map(|s| (s, self.get(s))).filter(|(_, e)| *e > 0)
     }
 
     /// The variable of a slot.
@@ -98,17 +132,17 @@ impl Monomial {
 
     /// True for the empty product.
     pub fn is_one(&self) -> bool {
-        self.0.iter().all(|e| *e == 0)
+        self.0.iter().all(|w| *w == 0)
     }
 
     /// Total degree in the rates `qd`.
     pub fn qd_degree(&self) -> u32 {
-        (0..MAX_JOINTS).map(|j| self.0[5 * j + 3] as u32).sum()
+        (0..MAX_JOINTS).map(|j| u32::from(self.get(5 * j + 3))).sum()
     }
 
     /// Total degree in the accelerations `qdd`.
     pub fn qdd_degree(&self) -> u32 {
-        (0..MAX_JOINTS).map(|j| self.0[5 * j + 4] as u32).sum()
+        (0..MAX_JOINTS).map(|j| u32::from(self.get(5 * j + 4))).sum()
     }
 
     /// The value at a state.
@@ -160,6 +194,12 @@ impl Accumulator {
         }
         // Reduce the first S_j² found; the parts are canonical after at most one step per
         // joint because the factors were.
+        if !m.has_sine_squared() {
+            let e = self.map.entry(m).or_insert((0.0, 0.0));
+            e.0 += c;
+            e.1 += c.abs();
+            return;
+        }
         for j in 0..MAX_JOINTS {
             let s = Var::Sin(j as u8);
             let e = m.exponent(s);
@@ -291,6 +331,46 @@ mod tests {
         let m = Monomial::var(Var::Cos(1)).with(Var::Cos(1), 2).with(Var::Qdd(0), 1);
         assert_eq!(m.to_string(), "C2^2*qdd1");
         assert_eq!(Monomial::ONE.to_string(), "1");
+    }
+
+    /// The packed words order, multiply and overflow as the slots' bytes would.
+    #[test]
+    fn packed_monomials_order_and_multiply_as_their_exponent_arrays() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let random = |next: &mut dyn FnMut() -> u64| {
+            let mut bytes = [0u8; SLOTS];
+            let mut m = Monomial::ONE;
+            for (s, b) in bytes.iter_mut().enumerate() {
+                let r = next();
+                // Mostly zeros, some small exponents, a few near the byte's limit.
+                *b = match r % 16 {
+                    0..=9 => 0,
+                    10..=14 => (r >> 8) as u8 % 4,
+                    _ => 120 + (r >> 8) as u8 % 136,
+                };
+                m = m.with(var_of(s), *b);
+            }
+            (bytes, m)
+        };
+        for _ in 0..20_000 {
+            let ((a, ma), (b, mb)) = (random(&mut next), random(&mut next));
+            assert_eq!(a.cmp(&b), ma.cmp(&mb));
+            assert!((0..SLOTS).all(|s| ma.get(s) == a[s]));
+            let sums: Option<Vec<u8>> = a.iter().zip(&b).map(|(x, y)| x.checked_add(*y)).collect();
+            match (sums, ma.times(&mb)) {
+                (Some(sums), Some(p)) => assert!((0..SLOTS).all(|s| p.get(s) == sums[s])),
+                (None, None) => {}
+                (sums, p) => panic!("{a:?} × {b:?}: {sums:?} against {p:?}"),
+            }
+            let squared = (0..MAX_JOINTS).any(|j| a[5 * j] >= 2);
+            assert_eq!(ma.has_sine_squared(), squared);
+        }
     }
 
     #[test]
