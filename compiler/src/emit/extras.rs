@@ -377,9 +377,17 @@ mod tests {
     #[test]
     fn the_christoffel_symbols_are_the_expansions_velocity_coefficients() {
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
-        for file in
-            ["puma560.yaml", "stanford.yaml", "puma560_mdh.yaml", "gripper_mimic.urdf", "arm7.urdf"]
-        {
+        for file in [
+            "puma560.yaml",
+            "stanford.yaml",
+            "puma560_mdh.yaml",
+            "cylindrical3.yaml",
+            "planar2.yaml",
+            "gripper_mimic.urdf",
+            "arm7.urdf",
+            "puma560.urdf",
+            "workcell.urdf",
+        ] {
             let selection = crate::ChainSelection {
                 tips: if file == "arm7.urdf" { vec!["tool0".into()] } else { Vec::new() },
                 allow_nonphysical: true,
@@ -426,6 +434,16 @@ mod tests {
                     worst = worst.max((x - y).abs() / scale);
                 }
             }
+            let ops = |roots: &[ExprId]| {
+                let c = crate::expr::count_ops(&ar, roots);
+                c.mul + c.add
+            };
+            println!(
+                "{file}: velocity pairs {} operations as Christoffel symbols, {} by Horner on the \
+                 expansion; largest difference {worst:.1e}",
+                ops(&symbols.concat()),
+                ops(&expanded)
+            );
             assert!(worst < 1e-10, "{file}: {worst:e}");
         }
     }
