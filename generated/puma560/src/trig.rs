@@ -12,7 +12,9 @@
 // - r = x − k · π/2 as h + l: π/2 = P1 + P2 + P3 + P4, P1..P3 with 33 significant bits so
 //   that k · Pi is exact for |k| < 2²⁰, P4 the next 53 bits (≈ 152 bits in all); x − k·P1 is
 //   exact (Sterbenz), then two error-free sums give the head h and their errors with k·P4
-//   the low part l (not renormalised: |l| is far below |h| and only enters at first order);
+//   the low part l (not renormalised: |l| is far below |h| and only enters at first order;
+//   where h + l rounds to h, nearly everywhere, the bits are those of the renormalised form
+//   this kernel had until 2026-12-22: all of 10⁷ angles in |x| ≤ 3.2, all but 7 in |x| ≤ 100);
 // - sin r = h + h³ S(h²) + l (1 − h²/2) and cos r = 1 − h²/2 + h⁴ C(h²) − h l, S and C of
 //   degree 5 (fdlibm's kernels with a tail): weighted least-squares fits of the relative error
 //   on |r| ≤ 0.7854 (iteratively reweighted towards minimax, 60-digit arithmetic, then
