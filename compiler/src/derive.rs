@@ -159,7 +159,10 @@ pub fn expand_derive(input: &syn::DeriveInput, manifest_dir: &Path) -> syn::Resu
     let methods = |names: &[(&str, Returns)]| -> syn::Result<TokenStream> {
         names
             .iter()
-            .filter(|(name, _)| invertible || !crate::emit::NEEDS_INVERSE.contains(name))
+            .filter(|(name, _)| {
+                invertible
+                    || table.iter().any(|i| matches!(i, Item::Function(f) if f.name == *name))
+            })
             .map(|&(name, result)| {
                 let f = table
                     .iter()

@@ -88,3 +88,35 @@ fn its_crate_leaves_out_what_needs_the_inverse_inertia() {
     let tests = file("tests/reference.rs").unwrap();
     assert!(!tests.contains("forward_dynamics("), "the forward template is left out");
 }
+
+/// On a floating base too: `floating_torque` solves for the base's acceleration through
+/// `M`, so it is left out with the rest, and the engine has none.
+#[test]
+fn on_a_floating_base_it_leaves_out_the_floating_torque_too() {
+    let path = common::workspace().join("compiler/tests/models/puma560_kinematic.urdf");
+    let selection = ChainSelection { floating: true, ..Default::default() };
+    let (robot, _) = load_with_warnings(&path, &selection).unwrap();
+    let options = CompileOptions { dags: Dags::Grouped, ..Default::default() };
+    let compiled = Compiled::new(&robot, &options).unwrap();
+    assert!(!compiled.has_inverse_inertia() && compiled.floating_torque.is_none());
+    let opts = PackageOptions {
+        source: "puma560_kinematic.urdf".into(),
+        name: "puma560_kinematic".into(),
+        command: "symdyn build puma560_kinematic.urdf --floating".into(),
+        culling: None,
+        friction: false,
+        c: false,
+        python: false,
+    };
+    let krate = package(&compiled, &opts).unwrap();
+    let lib = krate.files.iter().find(|(p, _)| p == "src/lib.rs").map(|(_, s)| s.clone()).unwrap();
+    for f in ["forward_dynamics", "inverse_inertia", "forward_derivatives", "floating_torque"] {
+        assert!(!lib.contains(&format!("pub fn {f}(")), "{f} written");
+    }
+    for f in ["torque", "integrate", "neutral", "jacobian0"] {
+        assert!(lib.contains(&format!("pub fn {f}(")), "{f} missing");
+    }
+    let engine = SymbolicEngine::new(&robot).unwrap();
+    let (q, qd) = (robot.neutral(), vec![0.1; robot.nv()]);
+    assert!(engine.floating_torque(&q, &qd, &qd).unwrap().is_none());
+}

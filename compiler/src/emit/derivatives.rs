@@ -85,7 +85,10 @@ pub(crate) fn items(c: &Compiled, style: Style) -> Vec<Item> {
             Shape::Squares(&["dq", "dqd", "inverse_inertia"]),
         ),
     ];
+    // A kinematics-only model has no M⁻¹: the forward family (Family::Forward) is left out.
+    let invertible = c.has_inverse_inertia();
     list.iter()
+        .filter(|f| invertible || f.family != Family::Forward)
         .map(|f| {
             let mut emitted = function::emit(&d.arena, f, Dims::of(d), &d.angles, style);
             let k = f.cost.unwrap_or_default();

@@ -285,16 +285,8 @@ pub(crate) fn items(compiled: &Compiled, style: Style) -> Vec<Item> {
     }
     items.extend(derivatives::items(compiled, style));
     items.extend(configuration::items(compiled, style));
-    if !compiled.has_inverse_inertia() {
-        items.retain(|i| !i.entry().is_some_and(|e| NEEDS_INVERSE.contains(&e.0)));
-    }
     items
 }
-
-/// What a kinematics-only model's crate leaves out: the functions that need `M⁻¹` (the
-/// frames' operational inertia leaves itself out, `frames.rs`).
-pub(crate) const NEEDS_INVERSE: [&str; 4] =
-    ["forward_dynamics", "inverse_inertia", "forward_derivatives", "floating_torque"];
 
 #[cfg(test)]
 mod tests {

@@ -122,7 +122,9 @@ impl Compiled {
             &derivatives.torque_dqd,
         );
         dynamics.add_frames(robot, &frames)?;
-        let floating_torque = robot.floating.is_some().then(|| {
+        // It solves for the base's acceleration through M: none where M is singular.
+        let invertible = robot.massless_joints().is_empty();
+        let floating_torque = (robot.floating.is_some() && invertible).then(|| {
             let (torque, inertia) = (dynamics.torque.clone(), dynamics.inertia.clone());
             crate::symbolic::base::floating_torque(&mut dynamics.arena, &torque, &inertia)
         });
