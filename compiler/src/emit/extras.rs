@@ -170,8 +170,9 @@ pub(crate) fn split_form(
     }
     roots.extend(&dynamics.gravity);
     // The velocity pairs two ways: Horner on the expansion's terms, and the Christoffel
-    // symbols of `M`'s DAG. The cheaper is printed (the expansion's on the book's arms,
-    // whose terms are few; the symbols where generic geometry makes them many).
+    // symbols of `M`'s DAG. The cheaper is printed: the symbols on the Puma, the Stanford
+    // arm and arm7, whose expansions are long; Horner where they are short (the mimic
+    // gripper, the workcell). A tie keeps Horner.
     let mut expanded = Vec::new();
     for torque in expansion {
         let parts = split(torque, n)?;

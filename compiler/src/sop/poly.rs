@@ -192,24 +192,20 @@ impl Accumulator {
         if c == 0.0 {
             return;
         }
-        // Reduce the first S_j² found; the parts are canonical after at most one step per
-        // joint because the factors were.
-        if !m.has_sine_squared() {
-            let e = self.map.entry(m).or_insert((0.0, 0.0));
-            e.0 += c;
-            e.1 += c.abs();
-            return;
-        }
-        for j in 0..MAX_JOINTS {
-            let s = Var::Sin(j as u8);
-            let e = m.exponent(s);
-            if e >= 2 {
-                let base = m.with(s, e - 2);
-                self.push(base, c);
-                let cos = Var::Cos(j as u8);
-                let ce = base.exponent(cos);
-                self.push(base.with(cos, ce + 2), -c);
-                return;
+        // Reduce the first S_j² found (one mask test per word says whether there is one);
+        // the parts are canonical after at most one step per joint because the factors were.
+        if m.has_sine_squared() {
+            for j in 0..MAX_JOINTS {
+                let s = Var::Sin(j as u8);
+                let e = m.exponent(s);
+                if e >= 2 {
+                    let base = m.with(s, e - 2);
+                    self.push(base, c);
+                    let cos = Var::Cos(j as u8);
+                    let ce = base.exponent(cos);
+                    self.push(base.with(cos, ce + 2), -c);
+                    return;
+                }
             }
         }
         let e = self.map.entry(m).or_insert((0.0, 0.0));
