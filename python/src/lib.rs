@@ -15,8 +15,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyTuple};
 use rayon::prelude::*;
 use symdyn_compiler::{
-    ChainSelection, CompileOptions, Compiled, Dags, FrameSelection, PackageOptions, Robot,
-    SymbolicEngine,
+    ChainSelection, CompileOptions, Compiled, Dags, FrameKinematics, FrameSelection,
+    PackageOptions, Reference, Robot, SymbolicEngine,
 };
 
 fn error(e: impl std::fmt::Display) -> PyErr {
@@ -28,6 +28,30 @@ fn error(e: impl std::fmt::Display) -> PyErr {
 struct Model {
     robot: Robot,
     engine: SymbolicEngine,
+    /// The frames the engine was built with (indices into `robot.frames`, in its order).
+    frames: Vec<usize>,
+}
+
+/// `'local'`, `'world'` or `'local_world_aligned'` (the generated packages' spelling).
+fn reference(name: &str) -> PyResult<Reference> {
+    Reference::ALL.into_iter().find(|r| r.name() == name).ok_or_else(|| {
+        error(format!(
+            "reference: expected 'local', 'world' or 'local_world_aligned', found {name:?}"
+        ))
+    })
+}
+
+/// `load`'s `frames`: `None` (the tips), `'tips'`, `'all'`, a comma-separated string or a
+/// list of names.
+fn frame_selection(frames: Option<&Bound<'_, PyAny>>) -> PyResult<FrameSelection> {
+    let Some(frames) = frames else { return Ok(FrameSelection::Tips) };
+    if let Ok(text) = frames.extract::<String>() {
+        return Ok(FrameSelection::parse(&text));
+    }
+    let names: Vec<String> = frames.extract().map_err(|_| {
+        error("frames: expected 'tips', 'all', a comma-separated string or a list of names")
+    })?;
+    Ok(FrameSelection::Named(names))
 }
 
 /// One array argument: its entries in C order and its batch size (`None`: one state).
@@ -95,6 +119,55 @@ fn batch(args: &[(&str, &Input)]) -> PyResult<Option<usize>> {
 type Outputs = Vec<Vec<f64>>;
 
 impl Model {
+    /// A frame argument: its name, or its index in `FRAMES`.
+    fn frame_index(&self, frame: &Bound<'_, PyAny>) -> PyResult<usize> {
+        let names = || self.frame_names().join(", ");
+        if let Ok(name) = frame.extract::<String>() {
+            return self.robot.frame(&name).filter(|f| self.frames.contains(f)).ok_or_else(|| {
+                error(format!("no frame {name:?} among this model's FRAMES ({}); `symdyn.load(…, frames=…)` chooses them", names()))
+            });
+        }
+        let i: usize = frame.extract().map_err(|_| {
+            error("frame: expected a frame's name (str) or its index in FRAMES (int)")
+        })?;
+        self.frames.get(i).copied().ok_or_else(|| {
+            error(format!("frame {i}: the model has {} FRAMES ({})", self.frames.len(), names()))
+        })
+    }
+
+    fn frame_names(&self) -> Vec<String> {
+        self.frames.iter().map(|&f| self.robot.frames[f].name.clone()).collect()
+    }
+
+    /// One of a frame's quantities (`pick` of its `FrameKinematics`, of `shape`) at every
+    /// state; `qd` and `qdd` zero where not given.
+    #[allow(clippy::too_many_arguments)]
+    fn frame_run<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &Bound<'py, PyAny>,
+        reference_name: &str,
+        q: &Bound<'py, PyAny>,
+        qd: Option<&Bound<'py, PyAny>>,
+        qdd: Option<&Bound<'py, PyAny>>,
+        shape: Vec<usize>,
+        pick: fn(&FrameKinematics) -> Vec<f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (f, r) = (self.frame_index(frame)?, reference(reference_name)?);
+        let (nq, n) = (self.nq(), self.nv());
+        let mut inputs = vec![("q", q, vec![nq])];
+        inputs.extend(qd.map(|qd| ("qd", qd, vec![n])));
+        inputs.extend(qdd.map(|qdd| ("qdd", qdd, vec![n])));
+        let (has_qd, has_qdd) = (qd.is_some(), qdd.is_some());
+        self.run(py, &inputs, &[shape], move |m, a| {
+            let z = vec![0.0; n];
+            let qd = if has_qd { a[1] } else { &z };
+            let qdd = if has_qdd { a[2] } else { &z };
+            let k = m.engine.frame(f, r, a[0], qd, qdd).map_err(|e| e.to_string())?;
+            Ok(vec![pick(&k.ok_or("the engine was built without this frame")?)])
+        })
+    }
+
     /// Evaluates `f` at every state of the inputs (`lens`: each input's length per state)
     /// and returns arrays of `shapes` (a tuple when there are several; a float for a scalar
     /// of one state).
@@ -196,6 +269,12 @@ impl Model {
             names.insert(0, "root_joint".into());
         }
         names
+    }
+
+    /// The frames this model has functions for, in the model's order (`load`'s `frames`).
+    #[getter(FRAMES)]
+    fn frames_(&self) -> Vec<String> {
+        self.frame_names()
     }
 
     fn __repr__(&self) -> String {
@@ -351,6 +430,133 @@ impl Model {
         })
     }
 
+    /// The centre of mass's Jacobian in the world: (3, DOF) or (B, 3, DOF).
+    fn com_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (nq, n) = (self.nq(), self.nv());
+        self.run(py, &[("q", q, vec![nq])], &[vec![3, n]], |m, a| {
+            let p = m.engine.mass(a[0], &vec![0.0; n]).map_err(|e| e.to_string())?;
+            Ok(vec![rows(&p.com_jacobian)])
+        })
+    }
+
+    /// The centroidal momentum matrix `A_G` (linear then angular momentum about the centre
+    /// of mass, world axes; Pinocchio's `computeCentroidalMap`): (6, DOF) or (B, 6, DOF).
+    fn centroidal_map<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (nq, n) = (self.nq(), self.nv());
+        self.run(py, &[("q", q, vec![nq])], &[vec![6, n]], |m, a| {
+            let c = m.engine.centroidal(a[0], &vec![0.0; n]).map_err(|e| e.to_string())?;
+            Ok(vec![rows(&c.map)])
+        })
+    }
+
+    /// `Ȧ_G qd`, the centroidal momentum's rate at zero accelerations: (6,) or (B, 6).
+    fn centroidal_bias<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (nq, n) = (self.nq(), self.nv());
+        self.run(py, &[("q", q, vec![nq]), ("qd", qd, vec![n])], &[vec![6]], |m, a| {
+            let c = m.engine.centroidal(a[0], a[1]).map_err(|e| e.to_string())?;
+            Ok(vec![c.bias.as_slice().to_vec()])
+        })
+    }
+
+    /// A frame's pose in the world (`frame`: a name or an index in `FRAMES`): (4, 4) or
+    /// (B, 4, 4).
+    fn frame_pose<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let pose = |k: &FrameKinematics| k.pose.transpose().as_slice().to_vec();
+        self.frame_run(py, frame, "local", q, None, None, vec![4, 4], pose)
+    }
+
+    /// A frame's Jacobian in `reference` (`'local'`, `'world'`, `'local_world_aligned'`:
+    /// Pinocchio's meanings), rows vx vy vz wx wy wz: (6, DOF) or (B, 6, DOF).
+    #[pyo3(signature = (frame, q, reference = "local_world_aligned"))]
+    fn frame_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        reference: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let n = self.nv();
+        self.frame_run(py, frame, reference, q, None, None, vec![6, n], |k| rows(&k.jacobian))
+    }
+
+    /// A frame's spatial velocity `J qd` in `reference`: (6,) or (B, 6).
+    #[pyo3(signature = (frame, q, qd, reference = "local_world_aligned"))]
+    fn frame_velocity<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        reference: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let v = |k: &FrameKinematics| k.velocity.as_slice().to_vec();
+        self.frame_run(py, frame, reference, q, Some(qd), None, vec![6], v)
+    }
+
+    /// A frame's spatial acceleration `J qdd + J̇ qd` in `reference`: (6,) or (B, 6).
+    #[pyo3(signature = (frame, q, qd, qdd, reference = "local_world_aligned"))]
+    fn frame_acceleration<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        reference: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let a = |k: &FrameKinematics| k.acceleration.as_slice().to_vec();
+        self.frame_run(py, frame, reference, q, Some(qd), Some(qdd), vec![6], a)
+    }
+
+    /// A frame's classical acceleration (its origin's acceleration, and the angular one) in
+    /// `reference`: (6,) or (B, 6).
+    #[pyo3(signature = (frame, q, qd, qdd, reference = "local_world_aligned"))]
+    fn frame_classical_acceleration<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        reference: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let a = |k: &FrameKinematics| k.classical_acceleration.as_slice().to_vec();
+        self.frame_run(py, frame, reference, q, Some(qd), Some(qdd), vec![6], a)
+    }
+
+    /// The classical drift `J̇ qd` (the classical acceleration at zero `qdd`) in
+    /// `reference`: (6,) or (B, 6).
+    #[pyo3(signature = (frame, q, qd, reference = "local_world_aligned"))]
+    fn frame_jdot_qd<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        reference: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let d = |k: &FrameKinematics| k.jdot_qd.as_slice().to_vec();
+        self.frame_run(py, frame, reference, q, Some(qd), None, vec![6], d)
+    }
+
     /// The kinetic energy `½ qdᵀ M qd`, J: a float, or (B,).
     fn kinetic_energy<'py>(
         &self,
@@ -389,9 +595,10 @@ fn selection(
 }
 
 /// Loads a model file (DH/MDH YAML or URDF; `base`, `tip` links and `floating` as the CLI's
-/// `--base`, `--tip`, `--floating`) as a `Model` evaluated by the interpreted engine.
+/// `--base`, `--tip`, `--floating`; `frames` as `--frames`: `'tips'` by default, `'all'`, or
+/// names) as a `Model` evaluated by the interpreted engine.
 #[pyfunction]
-#[pyo3(signature = (path, base = None, tip = None, floating = false, allow_nonphysical = false))]
+#[pyo3(signature = (path, base = None, tip = None, floating = false, allow_nonphysical = false, frames = None))]
 fn load(
     py: Python<'_>,
     path: PathBuf,
@@ -399,12 +606,16 @@ fn load(
     tip: Option<Vec<String>>,
     floating: bool,
     allow_nonphysical: bool,
+    frames: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Model> {
     let chosen = selection(base, tip, floating, allow_nonphysical);
+    let frames = frame_selection(frames)?;
     py.detach(|| {
         let robot = symdyn_compiler::load(&path, &chosen).map_err(|e| e.to_string())?;
-        let engine = SymbolicEngine::new(&robot).map_err(|e| format!("{}: {e}", path.display()))?;
-        Ok::<_, String>(Model { robot, engine })
+        let indices = frames.resolve(&robot).map_err(|e| format!("{}: {e}", path.display()))?;
+        let engine = SymbolicEngine::with_frames(&robot, &frames)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok::<_, String>(Model { robot, engine, frames: indices })
     })
     .map_err(error)
 }

@@ -3,6 +3,7 @@
 against the reference data the build wrote (symdyn's numeric engine, an independent
 recursion); bad input raises ValueError. Run: python python/tests/test_symdyn.py"""
 import os
+import re
 import sys
 import tempfile
 
@@ -43,6 +44,35 @@ def robot(path, **selection):
                        ("torque_derivatives", [q, qd, qdd]), ("forward_dynamics", [q, qd, qdd]),
                        ("inverse_inertia", [q])]:
         check_batch(name, getattr(m, name), args)
+    check_reference("centroidal_map", lambda k: m.centroidal_map(d["Q"][k]), lambda k: d["CENTROIDAL_MAP"][k], n, 1e-9)
+    check_reference("centroidal_bias", lambda k: m.centroidal_bias(d["Q"][k], d["QD"][k]), lambda k: d["CENTROIDAL_BIAS"][k], n, 1e-9)
+    # Each tip frame (the build's default and load's) against the data, in the three references.
+    if not m.FRAMES:
+        helpers.fail(f"{m!r}: no FRAMES")
+    for f in m.FRAMES:
+        key = re.sub(r"[^a-z0-9]", "_", f.lower()).upper()
+        key = "F_" + key if key[0].isdigit() else key
+        check_reference(f"frame_pose {f}", lambda k: m.frame_pose(f, d["Q"][k]), lambda k: d["POSE_" + key][k], n, 1e-9)
+        for r, ref in enumerate(["local", "world", "local_world_aligned"]):
+            def motion(i):
+                return lambda k: d["MOTION_" + key][k][r][i]
+            check_reference(f"frame_jacobian {f} {ref}", lambda k: m.frame_jacobian(f, d["Q"][k], ref), lambda k: d["JACOBIAN_" + key][k][r], n, 1e-9)
+            check_reference(f"frame_velocity {f} {ref}", lambda k: m.frame_velocity(f, d["Q"][k], d["QD"][k], ref), motion(0), n, 1e-9)
+            check_reference(f"frame_acceleration {f} {ref}", lambda k: m.frame_acceleration(f, *s(k), ref), motion(1), n, 1e-9)
+            check_reference(f"frame_classical_acceleration {f} {ref}", lambda k: m.frame_classical_acceleration(f, *s(k), ref), motion(2), n, 1e-9)
+            check_reference(f"frame_jdot_qd {f} {ref}", lambda k: m.frame_jdot_qd(f, d["Q"][k], d["QD"][k], ref), motion(3), n, 1e-9)
+    check_batch("frame_jacobian", lambda *a: m.frame_jacobian(0, *a), [q])
+    check_batch("frame_jdot_qd", lambda *a: m.frame_jdot_qd(m.FRAMES[-1], *a, "local"), [q, qd])
+    check_batch("centroidal_map", m.centroidal_map, [q])
+    if not m.FLOATING:
+        # The centre of mass's Jacobian against central differences of com.
+        h = 1e-6
+        for k in range(n):
+            fd = np.stack([(m.com(q[k] + h * e) - m.com(q[k] - h * e)) / (2 * h) for e in np.eye(m.NQ)], axis=1)
+            helpers.close("com_jacobian (differences)", k, m.com_jacobian(q[k]), fd, 1e-6)
+    raises("an unknown frame", lambda: m.frame_pose("no_such_frame", q[0]), ["no_such_frame", m.FRAMES[0]])
+    raises("a frame index past FRAMES", lambda: m.frame_pose(len(m.FRAMES), q[0]), [f"{len(m.FRAMES)} FRAMES"])
+    raises("an unknown reference", lambda: m.frame_jacobian(0, q[0], "global"), ["reference", "global"])
     raises("a wrong length", lambda: m.gravity(np.zeros(m.NQ + 1)), ["q", f"({m.NQ},)"])
     raises("a list", lambda: m.torque([0.0] * m.NQ, np.zeros(m.DOF), np.zeros(m.DOF)), ["q", "list"])
     raises("mixed batches", lambda: m.coriolis(q, qd[0]), ["qd", "batch"])
@@ -60,6 +90,18 @@ def main():
         f.write("name: bad\njoints:\n  - {a: 1, alpha: 0, d: 0, theta: 0, sigma: 7}\n")
     raises("a bad model file", lambda: symdyn.load(bad), ["bad.yaml"])
     raises("a missing file", lambda: symdyn.load(os.path.join(ROOT, "no-such.urdf")), ["no-such.urdf"])
+    # frames='all' gives every frame, in the model's order; a name it lacks is an error.
+    puma = os.path.join(ROOT, "robots", "puma560.yaml")
+    every = symdyn.load(puma, frames="all")
+    if every.FRAMES[0] != "base" or every.FRAMES[-1] != "tool" or len(every.FRAMES) != 8:
+        helpers.fail(f"frames='all': {every.FRAMES}")
+    named = symdyn.load(puma, frames=["elbow"])
+    if named.FRAMES != ["elbow"]:
+        helpers.fail(f"frames=['elbow']: {named.FRAMES}")
+    helpers.close("elbow alone and among all", 0, named.frame_pose("elbow", np.full(6, 0.3)),
+                  every.frame_pose("elbow", np.full(6, 0.3)), 1e-15)
+    raises("a frame the model lacks", lambda: symdyn.load(puma, frames="no_such_frame"), ["no_such_frame", "tool"])
+    raises("frames of the wrong type", lambda: symdyn.load(puma, frames=3), ["frames"])
     report()
 
 
