@@ -125,7 +125,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Error> {
      -> Result<Option<FrameKinematics>, symdyn_compiler::StateError> {
         let Some(f) = frame else { return Ok(None) };
         match &symbolic {
-            Some(s) => s.frame(f, reference, q, qd, qdd),
+            Some(s) => s.frame(f, reference, q, qd, qdd, true),
             None => numeric.frame(f, reference, q, qd, qdd, true).map(Some),
         }
     };

@@ -24,7 +24,21 @@ fn every_frame_is_the_numeric_engines_in_every_reference() {
             for f in 0..robot.frames.len() {
                 for reference in Reference::ALL {
                     let what = format!("{name} {} {reference:?}", robot.frames[f].name);
-                    let s = symbolic.frame(f, reference, &q, &qd, &qdd).unwrap().unwrap();
+                    let s = symbolic.frame(f, reference, &q, &qd, &qdd, true).unwrap().unwrap();
+                    // Without the task: the same kinematics, bit for bit, and no Λ.
+                    let bare = symbolic.frame(f, reference, &q, &qd, &qdd, false).unwrap().unwrap();
+                    assert!(bare.operational_inertia.is_none(), "{what}");
+                    assert_eq!((bare.pose, &bare.jacobian), (s.pose, &s.jacobian), "{what}");
+                    assert_eq!(
+                        [
+                            bare.velocity,
+                            bare.acceleration,
+                            bare.classical_acceleration,
+                            bare.jdot_qd
+                        ],
+                        [s.velocity, s.acceleration, s.classical_acceleration, s.jdot_qd],
+                        "{what}"
+                    );
                     let n = numeric.frame(f, reference, &q, &qd, &qdd, true).unwrap();
                     close(&format!("{what} pose"), s.pose.as_slice(), n.pose.as_slice(), 1e-12);
                     let (sj, nj) = (s.jacobian.transpose(), n.jacobian.transpose());
@@ -87,7 +101,7 @@ fn the_operational_inertia_inverts_the_tasks_mobility() {
             let minv = m.clone().try_inverse().unwrap();
             for f in robot.tip_frames() {
                 for reference in Reference::ALL {
-                    let k = symbolic.frame(f, reference, &q, &qd, &qdd).unwrap().unwrap();
+                    let k = symbolic.frame(f, reference, &q, &qd, &qdd, true).unwrap().unwrap();
                     let t = k.operational_inertia.unwrap();
                     let what = format!("{name} {} {reference:?}", robot.frames[f].name);
                     for (j, lambda, bar) in [
@@ -229,7 +243,8 @@ fn a_singular_task_is_nan() {
     let robot = common::robot("planar2.yaml");
     let symbolic = SymbolicEngine::with_frames(&robot, &FrameSelection::Tips).unwrap();
     let f = robot.tip_frames()[0];
-    let k = symbolic.frame(f, Reference::LocalWorldAligned, &[0.3, 0.4], &[0.0; 2], &[0.0; 2]);
+    let k =
+        symbolic.frame(f, Reference::LocalWorldAligned, &[0.3, 0.4], &[0.0; 2], &[0.0; 2], true);
     let t = k.unwrap().unwrap().operational_inertia.unwrap();
     // The pivot of the direction it cannot move in is zero: its row and column are NaN.
     for m in [&t.linear_inertia, &t.inertia] {

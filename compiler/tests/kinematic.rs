@@ -40,7 +40,7 @@ fn its_kinematics_are_the_full_models_and_its_torques_zero() {
         for f in 0..robot.frames.len() {
             for r in Reference::ALL {
                 let want = reference.frame(f, r, &q, &qd, &qdd, false).unwrap();
-                let got = symbolic.frame(f, r, &q, &qd, &qdd).unwrap().unwrap();
+                let got = symbolic.frame(f, r, &q, &qd, &qdd, false).unwrap().unwrap();
                 let what = format!("{} {r:?}", robot.frames[f].name);
                 close(&what, got.pose.as_slice(), want.pose.as_slice(), 1e-12);
                 close(&what, got.jacobian.as_slice(), want.jacobian.as_slice(), 1e-12);

@@ -163,7 +163,7 @@ impl Model {
             let z = vec![0.0; n];
             let qd = if has_qd { a[1] } else { &z };
             let qdd = if has_qdd { a[2] } else { &z };
-            let k = m.engine.frame(f, r, a[0], qd, qdd).map_err(|e| e.to_string())?;
+            let k = m.engine.frame(f, r, a[0], qd, qdd, false).map_err(|e| e.to_string())?;
             Ok(vec![pick(&k.ok_or("the engine was built without this frame")?)])
         })
     }

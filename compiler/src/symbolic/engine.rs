@@ -29,12 +29,24 @@ pub struct SymbolicEngine {
     mass: Tape,
     /// The centroidal map, its bias and the composite inertia.
     centroidal: Tape,
-    /// Per frame built: its index in `Robot::frames`, and the pose then per reference the
-    /// Jacobian, velocity, acceleration, classical acceleration and `J̇ q̇`.
-    frames: Vec<(usize, Tape)>,
+    /// Per frame built, its tapes.
+    frames: Vec<FrameTapes>,
     kinds: Vec<JointKind>,
     /// `nq` and `nv` (equal on a fixed base).
     sizes: (usize, usize),
+}
+
+/// One frame's tapes, each asked for alone: a call in one reference does not run the other
+/// two, nor the task-space inertia (which holds `M⁻¹`) unless it is wanted.
+#[derive(Debug, Clone)]
+struct FrameTapes {
+    /// Its index in `Robot::frames`.
+    frame: usize,
+    /// Per reference ([`Reference::ALL`]'s order): the pose, the Jacobian, then the
+    /// velocity, acceleration, classical acceleration and `J̇ q̇`.
+    kinematics: [Tape; 3],
+    /// Per reference: `Λ`, `J̄`, then the linear task's two.
+    task: [Tape; 3],
 }
 
 impl SymbolicEngine {
@@ -79,18 +91,25 @@ impl SymbolicEngine {
             .frames
             .iter()
             .map(|f| {
-                let mut roots: Vec<_> = f.pose.iter().flatten().copied().collect();
-                for k in 0..3 {
+                let arena = &compiled.dynamics.arena;
+                let kinematics = core::array::from_fn(|k| {
+                    let mut roots: Vec<_> = f.pose.iter().flatten().copied().collect();
                     roots.extend(f.jacobian[k].iter().flatten());
                     for v in [&f.velocity, &f.acceleration, &f.classical_acceleration, &f.jdot_qd] {
                         roots.extend(&v[k]);
                     }
+                    Tape::new(arena, &roots)
+                });
+                let task = core::array::from_fn(|k| {
                     let t = &f.operational_inertia[k];
-                    for m in [&t.inertia, &t.inverse, &t.linear_inertia, &t.linear_inverse] {
-                        roots.extend(m.iter().flatten());
-                    }
-                }
-                (f.frame, Tape::new(&compiled.dynamics.arena, &roots))
+                    let roots: Vec<_> =
+                        [&t.inertia, &t.inverse, &t.linear_inertia, &t.linear_inverse]
+                            .into_iter()
+                            .flat_map(|m| m.iter().flatten().copied())
+                            .collect();
+                    Tape::new(arena, &roots)
+                });
+                FrameTapes { frame: f.frame, kinematics, task }
             })
             .collect();
         let centroidal = Tape::new(
@@ -212,7 +231,9 @@ impl SymbolicEngine {
     }
 
     /// Frame `f` (an index into [`Robot::frames`]) at `(q, qd, qdd)` in `reference`, from
-    /// its DAGs; `None` for a frame the engine was not built with.
+    /// its DAGs; with `task`, its operational-space inertia too (as
+    /// [`NumericEngine::frame`](crate::NumericEngine::frame)). `None` for a frame the engine
+    /// was not built with.
     pub fn frame(
         &self,
         f: usize,
@@ -220,32 +241,35 @@ impl SymbolicEngine {
         q: &[f64],
         qd: &[f64],
         qdd: &[f64],
+        task: bool,
     ) -> Result<Option<FrameKinematics>, StateError> {
         let n = self.sizes.1;
         check(self.sizes.0, &[("q", q)])?;
         check(n, &[("qd", qd), ("qdd", qdd)])?;
-        let Some((_, tape)) = self.frames.iter().find(|(i, _)| *i == f) else { return Ok(None) };
-        let out = self.run(tape, q, qd, qdd, &[]);
-        let per = 6 * n + 24 + 36 + 6 * n + 9 + 3 * n;
-        let at = 16 + per * reference.index();
-        let v = |k: usize| Vector6::from_column_slice(&out[at + 6 * n + 6 * k..][..6]);
-        let task = at + 6 * n + 24;
-        let m = |from: usize, r: usize, c: usize| {
-            DMatrix::from_row_slice(r, c, &out[from..from + r * c])
-        };
+        let Some(tapes) = self.frames.iter().find(|t| t.frame == f) else { return Ok(None) };
+        let k = reference.index();
+        let out = self.run(&tapes.kinematics[k], q, qd, qdd, &[]);
+        let v = |i: usize| Vector6::from_column_slice(&out[16 + 6 * n + 6 * i..][..6]);
+        let operational_inertia = task.then(|| {
+            let t = self.run(&tapes.task[k], q, qd, qdd, &[]);
+            let m = |from: usize, r: usize, c: usize| {
+                DMatrix::from_row_slice(r, c, &t[from..from + r * c])
+            };
+            OperationalInertia {
+                inertia: m(0, 6, 6),
+                inverse: m(36, n, 6),
+                linear_inertia: m(36 + 6 * n, 3, 3),
+                linear_inverse: m(45 + 6 * n, n, 3),
+            }
+        });
         Ok(Some(FrameKinematics {
             pose: Matrix4::from_row_slice(&out[..16]),
-            jacobian: DMatrix::from_row_slice(6, n, &out[at..at + 6 * n]),
+            jacobian: DMatrix::from_row_slice(6, n, &out[16..16 + 6 * n]),
             velocity: v(0),
             acceleration: v(1),
             classical_acceleration: v(2),
             jdot_qd: v(3),
-            operational_inertia: Some(OperationalInertia {
-                inertia: m(task, 6, 6),
-                inverse: m(task + 36, n, 6),
-                linear_inertia: m(task + 36 + 6 * n, 3, 3),
-                linear_inverse: m(task + 45 + 6 * n, n, 3),
-            }),
+            operational_inertia,
         }))
     }
 
