@@ -25,9 +25,9 @@
 // - swap and negate by the quadrant with integer masks (one shared `sin ^ cos` for the swap);
 // - beyond the range, 0 or NaN is added to l (an exact no-op or a NaN), off the longest path.
 //
-// The angles go through in blocks of four (the last one padded with zeros): a fixed trip
-// count LLVM unrolls and vectorises, two lanes at a time on the default x86-64 target, four
-// with AVX. Four angles take 20 ns here on the default target (24 ns from input to result
+// The angles go through in blocks of four (the last one padded with zeros), written out one
+// after the other for the first 64 angles: LLVM vectorises each block, two lanes at a time on
+// the default x86-64 target, four with AVX, and the blocks overlap. Four angles take 20 ns here on the default target (24 ns from input to result
 // when one call waits for the last), 14 ns native (20 ns); before the head-first polynomials
 // and the shared masks (2026-12-22) they took 28 (30) and 16 (26) ns.
 //
@@ -72,14 +72,36 @@ const C5: f64 = -1.1358534915237177e-11;
 pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
-    for ((x, s), c) in x.chunks(LANES).zip(sin.chunks_mut(LANES)).zip(cos.chunks_mut(LANES)) {
-        let mut b = [0.0; LANES];
-        b[..x.len()].copy_from_slice(x);
-        let (bs, bc) = block(b);
-        s.copy_from_slice(&bs[..s.len()]);
-        c.copy_from_slice(&bc[..c.len()]);
+    // Straight-line blocks for the first 64 angles (`N` is a constant: each `if` folds away).
+    // LLVM keeps a loop of three or more blocks rolled, and its blocks then wait for one
+    // another; unrolled, they overlap (HyQ's 12 angles: its torque 162 -> 151 ns, native).
+    macro_rules! blocks {
+        ($($start:literal)*) => { $(if N > $start { one_block(&x, &mut sin, &mut cos, $start); })* };
+    }
+    blocks!(0 4 8 12 16 20 24 28 32 36 40 44 48 52 56 60);
+    let mut start = 64;
+    while start < N {
+        one_block(&x, &mut sin, &mut cos, start);
+        start += LANES;
     }
     (sin, cos)
+}
+
+/// The block of `x` from `start` (padded with zeros past the end) into `sin` and `cos`.
+#[inline(always)]
+fn one_block<const N: usize>(x: &[f64; N], sin: &mut [f64; N], cos: &mut [f64; N], start: usize) {
+    let mut b = [0.0; LANES];
+    for (l, b) in b.iter_mut().enumerate() {
+        if let Some(&x) = x.get(start + l) {
+            *b = x;
+        }
+    }
+    let (bs, bc) = block(b);
+    for l in 0..LANES {
+        if let (Some(s), Some(c)) = (sin.get_mut(start + l), cos.get_mut(start + l)) {
+            (*s, *c) = (bs[l], bc[l]);
+        }
+    }
 }
 
 /// The block length.

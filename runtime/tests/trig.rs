@@ -241,3 +241,25 @@ fn special_values() {
     assert!(s.is_finite() && c.is_finite());
     assert_eq!(sin_cos_array::<0>([]), ([], []));
 }
+
+/// Every element of a call of length `N` has the bits of the one-angle call (the blocks
+/// written out up to 64 angles and the loop beyond them place each angle, and only it).
+fn same_bits_as_one_at_a_time<const N: usize>(rng: &mut Rng) {
+    let x: [f64; N] = core::array::from_fn(|_| 20.0 * (rng.next() - 0.5));
+    let (s, c) = sin_cos_array(x);
+    for i in 0..N {
+        let ([s1], [c1]) = sin_cos_array([x[i]]);
+        assert_eq!(
+            (s[i].to_bits(), c[i].to_bits()),
+            (s1.to_bits(), c1.to_bits()),
+            "N = {N}, angle {i}"
+        );
+    }
+}
+
+#[test]
+fn every_length_gives_each_angle_its_own_bits() {
+    let mut rng = Rng(17);
+    macro_rules! lengths { ($($n:literal)*) => { $(same_bits_as_one_at_a_time::<$n>(&mut rng);)* } }
+    lengths!(1 2 3 4 5 6 7 8 9 11 12 13 15 16 17 24 30 31 36 59 60 61 63 64 65 66 67 68 69 70 71 72 100 129);
+}
