@@ -168,6 +168,46 @@ impl Model {
         })
     }
 
+    /// Function `name` of the engine ([`SymbolicEngine::function`], its own tape) at every
+    /// state, its flat outputs cut into arrays of `shapes`; `qd`, `qdd` and `tau` zero where
+    /// not given.
+    fn function_run<'py>(
+        &self,
+        py: Python<'py>,
+        name: &'static str,
+        inputs: [(&'static str, Option<&Bound<'py, PyAny>>); 4],
+        shapes: &[Vec<usize>],
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (nq, n) = (self.nq(), self.nv());
+        let given: Vec<usize> = (0..4).filter(|&k| inputs[k].1.is_some()).collect();
+        let read: Vec<_> = given
+            .iter()
+            .map(|&k| (inputs[k].0, inputs[k].1.expect("given"), vec![if k == 0 { nq } else { n }]))
+            .collect();
+        let sizes: Vec<usize> = shapes.iter().map(|s| s.iter().product()).collect();
+        self.run(py, &read, shapes, move |m, a| {
+            let z = vec![0.0; n];
+            let mut state: [&[f64]; 4] = [&z, &z, &z, &z];
+            for (slot, value) in given.iter().zip(a) {
+                state[*slot] = value;
+            }
+            let [q, qd, qdd, tau] = state;
+            let out =
+                m.engine.function(name, q, qd, qdd, tau).map_err(|e| e.to_string())?.ok_or_else(
+                    || format!("{name} needs M⁻¹, which a kinematics-only model has not"),
+                )?;
+            let mut rest = &out[..];
+            Ok(sizes
+                .iter()
+                .map(|&k| {
+                    let (head, tail) = rest.split_at(k);
+                    rest = tail;
+                    head.to_vec()
+                })
+                .collect())
+        })
+    }
+
     /// Evaluates `f` at every state of the inputs (`lens`: each input's length per state)
     /// and returns arrays of `shapes` (a tuple when there are several; a float for a scalar
     /// of one state).
@@ -290,26 +330,24 @@ impl Model {
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(
+        let n = self.nv();
+        self.function_run(
             py,
-            &[("q", q, vec![nq]), ("qd", qd, vec![n]), ("qdd", qdd, vec![n])],
+            "torque",
+            [("q", Some(q)), ("qd", Some(qd)), ("qdd", Some(qdd)), ("tau", None)],
             &[vec![n]],
-            |m, a| {
-                let e = m.engine.evaluate(a[0], a[1], a[2]).map_err(|e| e.to_string())?;
-                Ok(vec![e.torque.as_slice().to_vec()])
-            },
         )
     }
 
     /// Gravity torques `G(q)`: (DOF,) or (B, DOF).
     fn gravity<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq])], &[vec![n]], |m, a| {
-            let z = vec![0.0; n];
-            let e = m.engine.evaluate(a[0], &z, &z).map_err(|e| e.to_string())?;
-            Ok(vec![e.gravity.as_slice().to_vec()])
-        })
+        let n = self.nv();
+        self.function_run(
+            py,
+            "gravity",
+            [("q", Some(q)), ("qd", None), ("qdd", None), ("tau", None)],
+            &[vec![n]],
+        )
     }
 
     /// Coriolis and centripetal torques `C(q, qd) qd`: (DOF,) or (B, DOF).
@@ -319,21 +357,24 @@ impl Model {
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq]), ("qd", qd, vec![n])], &[vec![n]], |m, a| {
-            let e = m.engine.evaluate(a[0], a[1], &vec![0.0; n]).map_err(|e| e.to_string())?;
-            Ok(vec![e.coriolis.as_slice().to_vec()])
-        })
+        let n = self.nv();
+        self.function_run(
+            py,
+            "coriolis",
+            [("q", Some(q)), ("qd", Some(qd)), ("qdd", None), ("tau", None)],
+            &[vec![n]],
+        )
     }
 
     /// The joint-space inertia matrix `M(q)`: (DOF, DOF) or (B, DOF, DOF).
     fn inertia<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq])], &[vec![n, n]], |m, a| {
-            let z = vec![0.0; n];
-            let e = m.engine.evaluate(a[0], &z, &z).map_err(|e| e.to_string())?;
-            Ok(vec![rows(&e.inertia)])
-        })
+        let n = self.nv();
+        self.function_run(
+            py,
+            "inertia",
+            [("q", Some(q)), ("qd", None), ("qdd", None), ("tau", None)],
+            &[vec![n, n]],
+        )
     }
 
     /// The tool frame's Jacobian in world axes, rows vx vy vz wx wy wz: (6, DOF) or (B, 6, DOF).
@@ -342,22 +383,23 @@ impl Model {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq])], &[vec![6, n]], |m, a| {
-            let z = vec![0.0; n];
-            let e = m.engine.evaluate(a[0], &z, &z).map_err(|e| e.to_string())?;
-            Ok(vec![rows(&e.jacobian0)])
-        })
+        let n = self.nv();
+        self.function_run(
+            py,
+            "jacobian0",
+            [("q", Some(q)), ("qd", None), ("qdd", None), ("tau", None)],
+            &[vec![6, n]],
+        )
     }
 
     /// The world → tool transform: (4, 4) or (B, 4, 4).
     fn fkine<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq])], &[vec![4, 4]], |m, a| {
-            let z = vec![0.0; n];
-            let e = m.engine.evaluate(a[0], &z, &z).map_err(|e| e.to_string())?;
-            Ok(vec![e.fkine.transpose().as_slice().to_vec()])
-        })
+        self.function_run(
+            py,
+            "fkine",
+            [("q", Some(q)), ("qd", None), ("qdd", None), ("tau", None)],
+            &[vec![4, 4]],
+        )
     }
 
     /// `(∂τ/∂q, ∂τ/∂qd)` of `torque`, row = torque, column = variable (in the tangent space
@@ -369,15 +411,12 @@ impl Model {
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(
+        let n = self.nv();
+        self.function_run(
             py,
-            &[("q", q, vec![nq]), ("qd", qd, vec![n]), ("qdd", qdd, vec![n])],
+            "torque_derivatives",
+            [("q", Some(q)), ("qd", Some(qd)), ("qdd", Some(qdd)), ("tau", None)],
             &[vec![n, n], vec![n, n]],
-            |m, a| {
-                let f = m.engine.family(a[0], a[1], a[2], None).map_err(|e| e.to_string())?;
-                Ok(vec![rows(&f.torque_dq), rows(&f.torque_dqd)])
-            },
         )
     }
 
@@ -389,21 +428,12 @@ impl Model {
         qd: &Bound<'py, PyAny>,
         tau: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(
+        let n = self.nv();
+        self.function_run(
             py,
-            &[("q", q, vec![nq]), ("qd", qd, vec![n]), ("tau", tau, vec![n])],
+            "forward_dynamics",
+            [("q", Some(q)), ("qd", Some(qd)), ("qdd", None), ("tau", Some(tau))],
             &[vec![n]],
-            |m, a| {
-                let f = m
-                    .engine
-                    .family(a[0], a[1], &vec![0.0; n], Some(a[2]))
-                    .map_err(|e| e.to_string())?;
-                let forward = f
-                    .forward
-                    .ok_or("forward dynamics needs M⁻¹, which a kinematics-only model has not")?;
-                Ok(vec![forward.qdd.as_slice().to_vec()])
-            },
         )
     }
 
@@ -413,21 +443,23 @@ impl Model {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq])], &[vec![n, n]], |m, a| {
-            let z = vec![0.0; n];
-            let f = m.engine.family(a[0], &z, &z, None).map_err(|e| e.to_string())?;
-            Ok(vec![rows(&f.inverse_inertia)])
-        })
+        let n = self.nv();
+        self.function_run(
+            py,
+            "inverse_inertia",
+            [("q", Some(q)), ("qd", None), ("qdd", None), ("tau", None)],
+            &[vec![n, n]],
+        )
     }
 
     /// The centre of mass in the world: (3,) or (B, 3).
     fn com<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq])], &[vec![3]], |m, a| {
-            let p = m.engine.mass(a[0], &vec![0.0; n]).map_err(|e| e.to_string())?;
-            Ok(vec![p.com.as_slice().to_vec()])
-        })
+        self.function_run(
+            py,
+            "com",
+            [("q", Some(q)), ("qd", None), ("qdd", None), ("tau", None)],
+            &[vec![3]],
+        )
     }
 
     /// The centre of mass's Jacobian in the world: (3, DOF) or (B, 3, DOF).
@@ -436,11 +468,13 @@ impl Model {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq])], &[vec![3, n]], |m, a| {
-            let p = m.engine.mass(a[0], &vec![0.0; n]).map_err(|e| e.to_string())?;
-            Ok(vec![rows(&p.com_jacobian)])
-        })
+        let n = self.nv();
+        self.function_run(
+            py,
+            "com_jacobian",
+            [("q", Some(q)), ("qd", None), ("qdd", None), ("tau", None)],
+            &[vec![3, n]],
+        )
     }
 
     /// The centroidal momentum matrix `A_G` (linear then angular momentum about the centre
@@ -450,11 +484,13 @@ impl Model {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq])], &[vec![6, n]], |m, a| {
-            let c = m.engine.centroidal(a[0], &vec![0.0; n]).map_err(|e| e.to_string())?;
-            Ok(vec![rows(&c.map)])
-        })
+        let n = self.nv();
+        self.function_run(
+            py,
+            "centroidal_map",
+            [("q", Some(q)), ("qd", None), ("qdd", None), ("tau", None)],
+            &[vec![6, n]],
+        )
     }
 
     /// `Ȧ_G qd`, the centroidal momentum's rate at zero accelerations: (6,) or (B, 6).
@@ -464,11 +500,12 @@ impl Model {
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq]), ("qd", qd, vec![n])], &[vec![6]], |m, a| {
-            let c = m.engine.centroidal(a[0], a[1]).map_err(|e| e.to_string())?;
-            Ok(vec![c.bias.as_slice().to_vec()])
-        })
+        self.function_run(
+            py,
+            "centroidal_bias",
+            [("q", Some(q)), ("qd", Some(qd)), ("qdd", None), ("tau", None)],
+            &[vec![6]],
+        )
     }
 
     /// A frame's pose in the world (`frame`: a name or an index in `FRAMES`): (4, 4) or
@@ -564,11 +601,12 @@ impl Model {
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq]), ("qd", qd, vec![n])], &[vec![]], |m, a| {
-            let p = m.engine.mass(a[0], a[1]).map_err(|e| e.to_string())?;
-            Ok(vec![vec![p.kinetic_energy]])
-        })
+        self.function_run(
+            py,
+            "kinetic_energy",
+            [("q", Some(q)), ("qd", Some(qd)), ("qdd", None), ("tau", None)],
+            &[vec![]],
+        )
     }
 
     /// The potential energy `−m gᵀ com`, J: a float, or (B,).
@@ -577,11 +615,12 @@ impl Model {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (nq, n) = (self.nq(), self.nv());
-        self.run(py, &[("q", q, vec![nq])], &[vec![]], |m, a| {
-            let p = m.engine.mass(a[0], &vec![0.0; n]).map_err(|e| e.to_string())?;
-            Ok(vec![vec![p.potential_energy]])
-        })
+        self.function_run(
+            py,
+            "potential_energy",
+            [("q", Some(q)), ("qd", None), ("qdd", None), ("tau", None)],
+            &[vec![]],
+        )
     }
 }
 

@@ -1,6 +1,8 @@
 //! `--engine symbolic`: the pipeline's general DAGs run by an interpreter, with the numeric
 //! engine's API.
 
+use std::sync::OnceLock;
+
 use nalgebra::{DMatrix, DVector, Matrix4, Vector3, Vector6};
 
 use super::SymbolicDynamics;
@@ -31,6 +33,8 @@ pub struct SymbolicEngine {
     centroidal: Tape,
     /// Per frame built, its tapes.
     frames: Vec<FrameTapes>,
+    /// Per name of [`SymbolicEngine::FUNCTIONS`], that function's own tape, built on its first call.
+    single: [OnceLock<Tape>; SymbolicEngine::FUNCTIONS.len()],
     kinds: Vec<JointKind>,
     /// `nq` and `nv` (equal on a fixed base).
     sizes: (usize, usize),
@@ -50,6 +54,28 @@ struct FrameTapes {
 }
 
 impl SymbolicEngine {
+    /// The functions [`SymbolicEngine::function`] runs one at a time.
+    pub const FUNCTIONS: [&str; 18] = [
+        "torque",
+        "gravity",
+        "bias",
+        "coriolis",
+        "inertia",
+        "jacobian0",
+        "fkine",
+        "torque_derivatives",
+        "coriolis_matrix",
+        "inverse_inertia",
+        "forward_dynamics",
+        "com",
+        "com_jacobian",
+        "com_velocity",
+        "kinetic_energy",
+        "potential_energy",
+        "centroidal_map",
+        "centroidal_bias",
+    ];
+
     /// Compiles `robot` (the general recursion) and its functions into tapes, no frames.
     pub fn new(robot: &Robot) -> Result<SymbolicEngine, crate::pipeline::CompileError> {
         SymbolicEngine::with_frames(robot, &FrameSelection::Named(Vec::new()))
@@ -124,6 +150,7 @@ impl SymbolicEngine {
             family,
             forward,
             floating_torque,
+            single: core::array::from_fn(|_| OnceLock::new()),
             kinds: robot.independent().into_iter().map(|j| j.kind).collect(),
             sizes: (robot.nq(), robot.nv()),
             compiled,
@@ -166,6 +193,30 @@ impl SymbolicEngine {
             inverse_inertia: m(3),
             forward,
         })
+    }
+
+    /// One function of [`SymbolicEngine::FUNCTIONS`] by name at one state, from a tape of that function alone
+    /// (built on its first call): its outputs flat, matrices row-major as
+    /// [`Compiled::roots`] orders them (`torque_derivatives`: `∂τ/∂q` then `∂τ/∂q̇`). The
+    /// state is `(q, q̇, q̈)`, and `τ` for `forward_dynamics` (which reads no `q̈`); what a
+    /// function does not read may be zeros. `None` for another name, or for a function the
+    /// model has none of (`M⁻¹` and forward dynamics of a kinematics-only model).
+    pub fn function(
+        &self,
+        name: &str,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        tau: &[f64],
+    ) -> Result<Option<Vec<f64>>, StateError> {
+        check(self.sizes.0, &[("q", q)])?;
+        check(self.sizes.1, &[("qd", qd), ("qdd", qdd), ("tau", tau)])?;
+        let Some(i) = SymbolicEngine::FUNCTIONS.iter().position(|s| *s == name) else {
+            return Ok(None);
+        };
+        let tape = self.single[i]
+            .get_or_init(|| Tape::new(&self.compiled.dynamics.arena, &self.compiled.roots(name)));
+        Ok((tape.outputs() > 0).then(|| self.run(tape, q, qd, qdd, tau)))
     }
 
     /// One tape at one state.
