@@ -119,4 +119,11 @@ fn on_a_floating_base_it_leaves_out_the_floating_torque_too() {
     let engine = SymbolicEngine::new(&robot).unwrap();
     let (q, qd) = (robot.neutral(), vec![0.1; robot.nv()]);
     assert!(engine.floating_torque(&q, &qd, &qd).unwrap().is_none());
+    // Alone, what needs M⁻¹ is absent too; the rest is there.
+    assert!(!engine.has_inverse_inertia());
+    for f in ["inverse_inertia", "forward_dynamics"] {
+        assert_eq!(engine.function(f, &q, &qd, &qd, &qd).unwrap(), None, "{f}");
+    }
+    let g = engine.function("gravity", &q, &qd, &qd, &qd).unwrap().expect("gravity");
+    assert_eq!(g.len(), robot.nv());
 }

@@ -150,8 +150,9 @@ impl Model {
         q: &Bound<'py, PyAny>,
         qd: Option<&Bound<'py, PyAny>>,
         qdd: Option<&Bound<'py, PyAny>>,
-        shape: Vec<usize>,
-        pick: fn(&FrameKinematics) -> Vec<f64>,
+        shapes: &[Vec<usize>],
+        task: bool,
+        pick: fn(&FrameKinematics) -> Outputs,
     ) -> PyResult<Bound<'py, PyAny>> {
         let (f, r) = (self.frame_index(frame)?, reference(reference_name)?);
         let (nq, n) = (self.nq(), self.nv());
@@ -159,12 +160,17 @@ impl Model {
         inputs.extend(qd.map(|qd| ("qd", qd, vec![n])));
         inputs.extend(qdd.map(|qdd| ("qdd", qdd, vec![n])));
         let (has_qd, has_qdd) = (qd.is_some(), qdd.is_some());
-        self.run(py, &inputs, &[shape], move |m, a| {
+        if task && !self.engine.has_inverse_inertia() {
+            return Err(error(
+                "the task-space inertia needs M⁻¹, which a kinematics-only model has not",
+            ));
+        }
+        self.run(py, &inputs, shapes, move |m, a| {
             let z = vec![0.0; n];
             let qd = if has_qd { a[1] } else { &z };
             let qdd = if has_qdd { a[2] } else { &z };
-            let k = m.engine.frame(f, r, a[0], qd, qdd, false).map_err(|e| e.to_string())?;
-            Ok(vec![pick(&k.ok_or("the engine was built without this frame")?)])
+            let k = m.engine.frame(f, r, a[0], qd, qdd, task).map_err(|e| e.to_string())?;
+            Ok(pick(&k.ok_or("the engine was built without this frame")?))
         })
     }
 
@@ -516,8 +522,8 @@ impl Model {
         frame: &Bound<'py, PyAny>,
         q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let pose = |k: &FrameKinematics| k.pose.transpose().as_slice().to_vec();
-        self.frame_run(py, frame, "local", q, None, None, vec![4, 4], pose)
+        let pose = |k: &FrameKinematics| vec![k.pose.transpose().as_slice().to_vec()];
+        self.frame_run(py, frame, "local", q, None, None, &[vec![4, 4]], false, pose)
     }
 
     /// A frame's Jacobian in `reference` (`'local'`, `'world'`, `'local_world_aligned'`:
@@ -531,7 +537,9 @@ impl Model {
         reference: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let n = self.nv();
-        self.frame_run(py, frame, reference, q, None, None, vec![6, n], |k| rows(&k.jacobian))
+        self.frame_run(py, frame, reference, q, None, None, &[vec![6, n]], false, |k| {
+            vec![rows(&k.jacobian)]
+        })
     }
 
     /// A frame's spatial velocity `J qd` in `reference`: (6,) or (B, 6).
@@ -544,8 +552,8 @@ impl Model {
         qd: &Bound<'py, PyAny>,
         reference: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let v = |k: &FrameKinematics| k.velocity.as_slice().to_vec();
-        self.frame_run(py, frame, reference, q, Some(qd), None, vec![6], v)
+        let v = |k: &FrameKinematics| vec![k.velocity.as_slice().to_vec()];
+        self.frame_run(py, frame, reference, q, Some(qd), None, &[vec![6]], false, v)
     }
 
     /// A frame's spatial acceleration `J qdd + J̇ qd` in `reference`: (6,) or (B, 6).
@@ -559,8 +567,8 @@ impl Model {
         qdd: &Bound<'py, PyAny>,
         reference: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let a = |k: &FrameKinematics| k.acceleration.as_slice().to_vec();
-        self.frame_run(py, frame, reference, q, Some(qd), Some(qdd), vec![6], a)
+        let a = |k: &FrameKinematics| vec![k.acceleration.as_slice().to_vec()];
+        self.frame_run(py, frame, reference, q, Some(qd), Some(qdd), &[vec![6]], false, a)
     }
 
     /// A frame's classical acceleration (its origin's acceleration, and the angular one) in
@@ -575,8 +583,8 @@ impl Model {
         qdd: &Bound<'py, PyAny>,
         reference: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let a = |k: &FrameKinematics| k.classical_acceleration.as_slice().to_vec();
-        self.frame_run(py, frame, reference, q, Some(qd), Some(qdd), vec![6], a)
+        let a = |k: &FrameKinematics| vec![k.classical_acceleration.as_slice().to_vec()];
+        self.frame_run(py, frame, reference, q, Some(qd), Some(qdd), &[vec![6]], false, a)
     }
 
     /// The classical drift `J̇ qd` (the classical acceleration at zero `qdd`) in
@@ -590,8 +598,39 @@ impl Model {
         qd: &Bound<'py, PyAny>,
         reference: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let d = |k: &FrameKinematics| k.jdot_qd.as_slice().to_vec();
-        self.frame_run(py, frame, reference, q, Some(qd), None, vec![6], d)
+        let d = |k: &FrameKinematics| vec![k.jdot_qd.as_slice().to_vec()];
+        self.frame_run(py, frame, reference, q, Some(qd), None, &[vec![6]], false, d)
+    }
+
+    /// A frame's task-space (operational-space) inertia in `reference`: `(Λ, J̄)`, with
+    /// `Λ = (J M⁻¹ Jᵀ)⁻¹` (6, 6) and the dynamically consistent inverse `J̄ = M⁻¹ Jᵀ Λ`
+    /// (DOF, 6); with `linear=True`, of the Jacobian's three linear rows: (3, 3) and (DOF, 3).
+    /// NaN where the task is singular; a ValueError for a kinematics-only model. Batches:
+    /// (B, …).
+    #[pyo3(signature = (frame, q, reference = "local_world_aligned", linear = false))]
+    fn frame_operational_inertia<'py>(
+        &self,
+        py: Python<'py>,
+        frame: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        reference: &str,
+        linear: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let n = self.nv();
+        let task = |k: &FrameKinematics| {
+            let t = k.operational_inertia.as_ref().expect("asked for");
+            vec![rows(&t.inertia), rows(&t.inverse)]
+        };
+        let linear_task = |k: &FrameKinematics| {
+            let t = k.operational_inertia.as_ref().expect("asked for");
+            vec![rows(&t.linear_inertia), rows(&t.linear_inverse)]
+        };
+        let (shapes, pick): (_, fn(&FrameKinematics) -> Outputs) = if linear {
+            ([vec![3, 3], vec![n, 3]], linear_task)
+        } else {
+            ([vec![6, 6], vec![n, 6]], task)
+        };
+        self.frame_run(py, frame, reference, q, None, None, &shapes, true, pick)
     }
 
     /// The kinetic energy `½ qdᵀ M qd`, J: a float, or (B,).

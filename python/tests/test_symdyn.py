@@ -61,6 +61,27 @@ def robot(path, **selection):
             check_reference(f"frame_acceleration {f} {ref}", lambda k: m.frame_acceleration(f, *s(k), ref), motion(1), n, 1e-9)
             check_reference(f"frame_classical_acceleration {f} {ref}", lambda k: m.frame_classical_acceleration(f, *s(k), ref), motion(2), n, 1e-9)
             check_reference(f"frame_jdot_qd {f} {ref}", lambda k: m.frame_jdot_qd(f, d["Q"][k], d["QD"][k], ref), motion(3), n, 1e-9)
+        # The task-space inertia against the data (NaN where the reference found the task
+        # singular), and against its definition through frame_jacobian and inverse_inertia.
+        for r, ref in enumerate(["local", "world", "local_world_aligned"]):
+            for label, linear, dim in [("TASK_", False, 6), ("LINEAR_TASK_", True, 3)]:
+                if label + key not in d:
+                    continue
+                for k in range(n):
+                    lam, bar = m.frame_operational_inertia(f, d["Q"][k], ref, linear)
+                    got = np.concatenate([lam.ravel(), bar.ravel()])
+                    want = np.asarray(d[label + key][k][r])
+                    name = f"frame_operational_inertia {f} {ref} linear={linear}"
+                    if np.isnan(want[0]):
+                        if not np.isnan(got).all():
+                            helpers.fail(f"{name}: state {k}: finite where the reference is singular")
+                        continue
+                    helpers.close(name, k, got, want, 1e-9)
+                    j = m.frame_jacobian(f, d["Q"][k], ref)[:dim]
+                    minv = m.inverse_inertia(d["Q"][k])
+                    helpers.close(name + " (J M⁻¹ Jᵀ)", k, np.linalg.inv(lam), j @ minv @ j.T, 1e-8)
+                    helpers.close(name + " (M⁻¹ Jᵀ Λ)", k, bar, minv @ j.T @ lam, 1e-8)
+    check_batch("frame_operational_inertia", lambda *a: m.frame_operational_inertia(m.FRAMES[0], *a), [q])
     check_batch("frame_jacobian", lambda *a: m.frame_jacobian(0, *a), [q])
     check_batch("frame_jdot_qd", lambda *a: m.frame_jdot_qd(m.FRAMES[-1], *a, "local"), [q, qd])
     check_batch("centroidal_map", m.centroidal_map, [q])
@@ -101,6 +122,20 @@ def main():
     helpers.close("elbow alone and among all", 0, named.frame_pose("elbow", np.full(6, 0.3)),
                   every.frame_pose("elbow", np.full(6, 0.3)), 1e-15)
     raises("a frame the model lacks", lambda: symdyn.load(puma, frames="no_such_frame"), ["no_such_frame", "tool"])
+    # A kinematics-only model (the Puma URDF without its inertials): what needs M⁻¹ is an
+    # error, the rest works.
+    kinematic = os.path.join(tempfile.mkdtemp(), "kinematic.urdf")
+    with open(os.path.join(ROOT, "robots", "puma560.urdf")) as f:
+        text = re.sub(r"<inertial>.*?</inertial>", "", f.read(), flags=re.S)
+    with open(kinematic, "w") as f:
+        f.write(text)
+    k = symdyn.load(kinematic)
+    z = np.zeros(6)
+    for name, call in [("forward_dynamics", lambda: k.forward_dynamics(z, z, z)), ("inverse_inertia", lambda: k.inverse_inertia(z)),
+                       ("frame_operational_inertia", lambda: k.frame_operational_inertia(0, z))]:
+        raises(f"{name} of a kinematics-only model", call, ["M⁻¹", "kinematics-only"])
+    helpers.close("a kinematics-only model's gravity", 0, k.gravity(z), z, 0.0)
+    helpers.close("a kinematics-only model's pose", 0, k.frame_pose(0, z), symdyn.load(os.path.join(ROOT, "robots", "puma560.urdf"), allow_nonphysical=True).frame_pose(0, z), 1e-15)
     raises("frames of the wrong type", lambda: symdyn.load(puma, frames=3), ["frames"])
     report()
 

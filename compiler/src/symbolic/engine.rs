@@ -214,9 +214,18 @@ impl SymbolicEngine {
         let Some(i) = SymbolicEngine::FUNCTIONS.iter().position(|s| *s == name) else {
             return Ok(None);
         };
+        if matches!(name, "inverse_inertia" | "forward_dynamics") && !self.has_inverse_inertia() {
+            return Ok(None);
+        }
         let tape = self.single[i]
             .get_or_init(|| Tape::new(&self.compiled.dynamics.arena, &self.compiled.roots(name)));
         Ok((tape.outputs() > 0).then(|| self.run(tape, q, qd, qdd, tau)))
+    }
+
+    /// Whether the model has `M⁻¹` (not a kinematics-only model): what `inverse_inertia`,
+    /// forward dynamics and the task-space inertia need.
+    pub fn has_inverse_inertia(&self) -> bool {
+        self.compiled.has_inverse_inertia()
     }
 
     /// One tape at one state.
