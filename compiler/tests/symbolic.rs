@@ -74,11 +74,9 @@ fn each_function_alone_is_the_numeric_engines() {
             ];
             assert_eq!(cases.each_ref().map(|c| c.0), SymbolicEngine::FUNCTIONS);
             for (function, want, tol) in cases {
-                let (a, b) = match function {
-                    "forward_dynamics" => (&z[..], &tau[..]),
-                    _ => (&qdd[..], &z[..]),
-                };
-                let got = sym.function(function, &q, &qd, a, b).unwrap().expect(function);
+                // What a function does not read is not zeros here: the random state's qdd
+                // for forward dynamics, a torque for the others.
+                let got = sym.function(function, &q, &qd, &qdd, &tau).unwrap().expect(function);
                 let tag = format!("{name} {function}");
                 if tol == 0.0 {
                     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();

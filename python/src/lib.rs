@@ -139,8 +139,9 @@ impl Model {
         self.frames.iter().map(|&f| self.robot.frames[f].name.clone()).collect()
     }
 
-    /// One of a frame's quantities (`pick` of its `FrameKinematics`, of `shape`) at every
-    /// state; `qd` and `qdd` zero where not given.
+    /// A frame's quantities (`pick` of its `FrameKinematics`: one flat array per entry of
+    /// `shapes`) at every state; `qd` and `qdd` zero where not given; with `task`, the
+    /// task-space inertia computed too (an error for a kinematics-only model).
     #[allow(clippy::too_many_arguments)]
     fn frame_run<'py>(
         &self,
@@ -191,6 +192,11 @@ impl Model {
             .map(|&k| (inputs[k].0, inputs[k].1.expect("given"), vec![if k == 0 { nq } else { n }]))
             .collect();
         let sizes: Vec<usize> = shapes.iter().map(|s| s.iter().product()).collect();
+        if matches!(name, "inverse_inertia" | "forward_dynamics")
+            && !self.engine.has_inverse_inertia()
+        {
+            return Err(error(format!("{name} needs M⁻¹, which a kinematics-only model has not")));
+        }
         self.run(py, &read, shapes, move |m, a| {
             let z = vec![0.0; n];
             let mut state: [&[f64]; 4] = [&z, &z, &z, &z];
@@ -200,7 +206,7 @@ impl Model {
             let [q, qd, qdd, tau] = state;
             let out =
                 m.engine.function(name, q, qd, qdd, tau).map_err(|e| e.to_string())?.ok_or_else(
-                    || format!("{name} needs M⁻¹, which a kinematics-only model has not"),
+                    || format!("internal error: the engine has no function {name:?}"),
                 )?;
             let mut rest = &out[..];
             Ok(sizes
@@ -605,8 +611,10 @@ impl Model {
     /// A frame's task-space (operational-space) inertia in `reference`: `(Λ, J̄)`, with
     /// `Λ = (J M⁻¹ Jᵀ)⁻¹` (6, 6) and the dynamically consistent inverse `J̄ = M⁻¹ Jᵀ Λ`
     /// (DOF, 6); with `linear=True`, of the Jacobian's three linear rows: (3, 3) and (DOF, 3).
-    /// NaN where the task is singular; a ValueError for a kinematics-only model. Batches:
-    /// (B, …).
+    /// Where the task is singular (fewer than its rows of independent motion), `Λ`'s entries
+    /// in the directions whose `L D Lᵀ` pivots are not positive are NaN, and `J̄`'s that
+    /// depend on them (check any entry), as in a generated crate; a ValueError for a
+    /// kinematics-only model. Batches: (B, …).
     #[pyo3(signature = (frame, q, reference = "local_world_aligned", linear = false))]
     fn frame_operational_inertia<'py>(
         &self,

@@ -27,9 +27,10 @@
 //
 // The angles go through in blocks of four (the last one padded with zeros), written out one
 // after the other for the first 64 angles: LLVM vectorises each block, two lanes at a time on
-// the default x86-64 target, four with AVX, and the blocks overlap. Four angles take 20 ns here on the default target (24 ns from input to result
-// when one call waits for the last), 14 ns native (20 ns); before the head-first polynomials
-// and the shared masks (2026-12-22) they took 28 (30) and 16 (26) ns.
+// the default x86-64 target, four with AVX, and the blocks overlap. Four angles take 20 ns
+// here on the default target (24 ns from input to result when one call waits for the last),
+// 14 ns native (20 ns); before the head-first polynomials and the shared masks (2026-12-22)
+// they took 28 (30) and 16 (26) ns.
 //
 // Accuracy (runtime/tests/trig.rs, against a double-double reference): at most 1 ulp from
 // the exact value for |x| ≤ 2²⁰ · π/2 ≈ 1.6e6 (tested over 10⁷ angles in |x| ≤ 10⁴ and
@@ -74,7 +75,7 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut cos = [0.0; N];
     // Straight-line blocks for the first 64 angles (`N` is a constant: each `if` folds away).
     // LLVM keeps a loop of three or more blocks rolled, and its blocks then wait for one
-    // another; unrolled, they overlap (HyQ's 12 angles: its torque 162 -> 151 ns, native).
+    // another; unrolled, they overlap (HyQ's 12 angles: its torque 161 -> 151 ns, native).
     macro_rules! blocks {
         ($($start:literal)*) => { $(if N > $start { one_block(&x, &mut sin, &mut cos, $start); })* };
     }

@@ -243,7 +243,8 @@ fn special_values() {
 }
 
 /// Every element of a call of length `N` has the bits of the one-angle call (the blocks
-/// written out up to 64 angles and the loop beyond them place each angle, and only it).
+/// written out up to 64 angles and the loop beyond them place each angle, and only it):
+/// every length from 1 to 72, then 100 and 129.
 fn same_bits_as_one_at_a_time<const N: usize>(rng: &mut Rng) {
     let x: [f64; N] = core::array::from_fn(|_| 20.0 * (rng.next() - 0.5));
     let (s, c) = sin_cos_array(x);
@@ -261,5 +262,5 @@ fn same_bits_as_one_at_a_time<const N: usize>(rng: &mut Rng) {
 fn every_length_gives_each_angle_its_own_bits() {
     let mut rng = Rng(17);
     macro_rules! lengths { ($($n:literal)*) => { $(same_bits_as_one_at_a_time::<$n>(&mut rng);)* } }
-    lengths!(1 2 3 4 5 6 7 8 9 11 12 13 15 16 17 24 30 31 36 59 60 61 63 64 65 66 67 68 69 70 71 72 100 129);
+    lengths!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 100 129);
 }

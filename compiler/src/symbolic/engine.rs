@@ -195,12 +195,13 @@ impl SymbolicEngine {
         })
     }
 
-    /// One function of [`SymbolicEngine::FUNCTIONS`] by name at one state, from a tape of that function alone
-    /// (built on its first call): its outputs flat, matrices row-major as
+    /// One function of [`SymbolicEngine::FUNCTIONS`] by name at one state, from a tape of
+    /// that function alone (built on its first call): its outputs flat, matrices row-major as
     /// [`Compiled::roots`] orders them (`torque_derivatives`: `∂τ/∂q` then `∂τ/∂q̇`). The
     /// state is `(q, q̇, q̈)`, and `τ` for `forward_dynamics` (which reads no `q̈`); what a
-    /// function does not read may be zeros. `None` for another name, or for a function the
-    /// model has none of (`M⁻¹` and forward dynamics of a kinematics-only model).
+    /// function does not read makes no difference (zeros will do). `None` for another name,
+    /// or for what needs `M⁻¹` on a kinematics-only model (`inverse_inertia`,
+    /// `forward_dynamics`).
     pub fn function(
         &self,
         name: &str,
@@ -219,7 +220,7 @@ impl SymbolicEngine {
         }
         let tape = self.single[i]
             .get_or_init(|| Tape::new(&self.compiled.dynamics.arena, &self.compiled.roots(name)));
-        Ok((tape.outputs() > 0).then(|| self.run(tape, q, qd, qdd, tau)))
+        Ok(Some(self.run(tape, q, qd, qdd, tau)))
     }
 
     /// Whether the model has `M⁻¹` (not a kinematics-only model): what `inverse_inertia`,
