@@ -368,7 +368,7 @@ fn urdf_two_tips_keep_exactly_the_joints_that_support_them() {
                 };
                 let tool = [b, a].into_iter().find(|t| in_last(t));
                 assert!(tool.is_some(), "{file} --tip {a} --tip {b}: no tip in the last body");
-                if loaded % 7 == 0 {
+                if loaded.is_multiple_of(7) {
                     frames_match(&u, &r, tool.copied(), loaded);
                 }
             }

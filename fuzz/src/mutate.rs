@@ -820,10 +820,11 @@ fn yaml(s: &mut Vec<u8>, rng: &mut Rng) {
             // with the next, or break a flow mapping at a comma.
             if rng.one_in(2) {
                 let ls = lines(s);
-                if let Some(&(_, b)) = rng.pick(&ls) {
-                    if b > 0 && s.get(b - 1) == Some(&b'\n') {
-                        splice(s, b - 1..b, b" ");
-                    }
+                if let Some(&(_, b)) = rng.pick(&ls)
+                    && b > 0
+                    && s.get(b - 1) == Some(&b'\n')
+                {
+                    splice(s, b - 1..b, b" ");
                 }
             } else {
                 let commas: Vec<usize> = (0..s.len()).filter(|&i| s[i] == b',').collect();

@@ -403,10 +403,10 @@ fn exercise(robot: &Robot) -> usize {
     let zeros = vec![0.0; n];
     let e = engine.evaluate(&zeros, &zeros, &zeros).expect("the zero state has the robot's length");
     assert_eq!((e.torque.len(), e.inertia.nrows(), e.jacobian0.ncols()), (n, n, n));
-    if robot.joints.len() <= SYMBOLIC_MAX_JOINTS {
-        if let Ok(s) = SymbolicDynamics::new(robot) {
-            assert_eq!(s.dof(), n);
-        }
+    if robot.joints.len() <= SYMBOLIC_MAX_JOINTS
+        && let Ok(s) = SymbolicDynamics::new(robot)
+    {
+        assert_eq!(s.dof(), n);
     }
     n
 }

@@ -116,9 +116,10 @@ pub mod __private {
         a * b + c
     }
 
-    /// `1 / d` for a positive pivot `d`, NaN otherwise (the `LDLᵀ` of forward dynamics).
+    /// `1 / d` for a positive pivot `d`, NaN otherwise (the `LDLᵀ` of forward dynamics):
+    /// branch-free, as a generated crate's `recip`.
     #[inline(always)]
     pub fn recip(d: f64) -> f64 {
-        if d > 0.0 { 1.0 / d } else { f64::NAN }
+        core::hint::select_unpredictable(d > 0.0, 1.0 / d, f64::NAN)
     }
 }

@@ -111,10 +111,10 @@ fn errors(lp: &mut SingleRate, xt: impl Fn(f64) -> f64, seconds: f64, from: f64)
     let mut out = Vec::new();
     for k in 0..fields {
         let t = k as f64 * lp.period;
-        if let Some(e) = lp.field(xt(t)) {
-            if t >= from - 1e-9 {
-                out.push(e);
-            }
+        if let Some(e) = lp.field(xt(t))
+            && t >= from - 1e-9
+        {
+            out.push(e);
         }
     }
     out

@@ -32,10 +32,10 @@ fn tilting_alone_leaves_pan_still_only_when_the_coupling_is_corrected() {
         let mut worst_pan = 0.0f64;
         for k in 0..200 {
             let t = k as f64 * 0.02;
-            if let Some((x, _)) = w.field((0.0, 0.1 * (4.2 * t).sin())) {
-                if t > 1.0 {
-                    worst_pan = worst_pan.max(x.abs());
-                }
+            if let Some((x, _)) = w.field((0.0, 0.1 * (4.2 * t).sin()))
+                && t > 1.0
+            {
+                worst_pan = worst_pan.max(x.abs());
             }
         }
         (worst_pan, w.joints())

@@ -72,13 +72,15 @@ fn fma(a: f64, b: f64, c: f64) -> f64 {
 }
 
 /// `1 / d` for a positive pivot `d`, NaN otherwise: the one division, in the `LDLᵀ` of
-/// forward dynamics and `M⁻¹` (a matrix that is not positive definite gives NaN); a
-/// kinematics-only model's crate has neither.
+/// forward dynamics and `M⁻¹` (a matrix that is not positive definite gives NaN) and
+/// a floating base's quaternion norm. Branch-free (`select_unpredictable`): as an
+/// `if`, LLVM made it a branch around the division, which split the function into
+/// blocks it schedules apart (HyQ's `forward_dynamics` 540 -> 360 ns, `torque` 152 ->
+/// 149, native).
 #[inline(always)]
-#[rustfmt::skip]
 #[allow(dead_code)]
 fn recip(d: f64) -> f64 {
-    if d > 0.0 { 1.0 / d } else { f64::NAN }
+    core::hint::select_unpredictable(d > 0.0, 1.0 / d, f64::NAN)
 }
 
 /// Joint torques `M(q) qdd + C(q, qd) qd + G(q)` by recursive Newton–Euler, the

@@ -221,7 +221,7 @@ fn function(
                 let a = local(a);
                 quote!(core::array::from_fn(|k| {
                     let d = #a[k];
-                    if d > 0.0 { 1.0 / d } else { f64::NAN }
+                    core::hint::select_unpredictable(d > 0.0, 1.0 / d, f64::NAN)
                 }))
             }
             (Node::Const(_) | Node::Var(_), _) => continue,

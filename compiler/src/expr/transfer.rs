@@ -48,10 +48,10 @@ pub fn substitute(
         }
         let node = ar.nodes()[i];
         if node.children().all(|c| map[c.index()] == c) {
-            if let Node::Var(v) = node {
-                if let Some(e) = leaf(ar, v) {
-                    map[i] = e;
-                }
+            if let Node::Var(v) = node
+                && let Some(e) = leaf(ar, v)
+            {
+                map[i] = e;
             }
             continue;
         }

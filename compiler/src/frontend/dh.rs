@@ -157,10 +157,10 @@ pub(crate) fn load(
     let n = links.len();
 
     let payload = f.get("payload").map(|c| inertial_block(&c)).transpose()?;
-    if let (Some(p), Some(c)) = (&payload, f.get("payload")) {
-        if let Some(c) = c.fields(&["mass", "com", "inertia"])?.get("inertia") {
-            warnings.extend(nonphysical(&c, &p.inertia, None));
-        }
+    if let (Some(p), Some(c)) = (&payload, f.get("payload"))
+        && let Some(c) = c.fields(&["mass", "com", "inertia"])?.get("inertia")
+    {
+        warnings.extend(nonphysical(&c, &p.inertia, None));
     }
     let coupling = f.get("coupling").map(|c| coupling(&c, &links)).transpose()?;
     let cull = f.get("cull").map(|c| cull(&c, n)).transpose()?;

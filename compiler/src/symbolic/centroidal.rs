@@ -203,11 +203,11 @@ pub(crate) fn centroidal(
         force = vector::add(ar, force, f);
         moment = vector::add(ar, moment, t);
     };
-    if let (Some(b), Some((c, ic, _))) = (&robot.floating, &base) {
-        if b.mass != 0.0 || b.inertia != nalgebra::Matrix3::zeros() {
-            let m = super::frames::motion(ar, robot, joints, world, None, *c, false);
-            rate(ar, b.mass, *c, ic, m);
-        }
+    if let (Some(b), Some((c, ic, _))) = (&robot.floating, &base)
+        && (b.mass != 0.0 || b.inertia != nalgebra::Matrix3::zeros())
+    {
+        let m = super::frames::motion(ar, robot, joints, world, None, *c, false);
+        rate(ar, b.mass, *c, ic, m);
     }
     for (i, (c, ic, _)) in bodies.iter().enumerate() {
         let b = &robot.joints[i].body;

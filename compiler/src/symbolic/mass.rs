@@ -85,10 +85,10 @@ pub(crate) fn mass_distribution(
         }
     }
     let mut com = vector::zero(ar);
-    if let Some(b) = &robot.floating {
-        if let Some(x) = weighted(ar, b, &base.0, base.1) {
-            com = x;
-        }
+    if let Some(b) = &robot.floating
+        && let Some(x) = weighted(ar, b, &base.0, base.1)
+    {
+        com = x;
     }
     for i in (0..n).filter(|&i| robot.joints[i].parent.is_none()) {
         com = vector::add(ar, com, share[i]);

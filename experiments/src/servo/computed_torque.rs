@@ -127,10 +127,10 @@ pub fn computed_torque<const N: usize, D: Dynamics<N>>(
     setup: &ComputedTorqueSetup<N>,
 ) -> Result<Tracking, Error> {
     check_duration(setup.duration)?;
-    if let Joints::One(j) = setup.joints {
-        if j == 0 || j > N {
-            return Err(Error::field("joint", format!("expected 1 to {N}, found {j}")));
-        }
+    if let Joints::One(j) = setup.joints
+        && (j == 0 || j > N)
+    {
+        return Err(Error::field("joint", format!("expected 1 to {N}, found {j}")));
     }
     let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
     if !(finite(&setup.start) && finite(&setup.to) && finite(&setup.kp) && finite(&setup.kv)) {

@@ -108,7 +108,7 @@ impl PositionLoop {
         while self.clock >= T_SERVO {
             self.clock -= T_SERVO;
             let every = u64::from(self.setpoint_every);
-            if self.ticks % every == 0 {
+            if self.ticks.is_multiple_of(every) {
                 self.setpoint_prev = self.setpoint_next;
                 let s = setpoint(self.ticks / every);
                 if s.is_finite() {
