@@ -121,6 +121,7 @@ fn on_a_floating_base_it_leaves_out_the_floating_torque_too() {
     assert!(engine.floating_torque(&q, &qd, &qd).unwrap().is_none());
     // Alone, what needs M⁻¹ is absent too; the rest is there.
     assert!(!engine.has_inverse_inertia());
+    assert!(!engine.provides("inverse_inertia") && engine.provides("gravity"));
     for f in ["inverse_inertia", "forward_dynamics"] {
         assert_eq!(engine.function(f, &q, &qd, &qd, &qd).unwrap(), None, "{f}");
     }

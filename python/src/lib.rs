@@ -192,10 +192,12 @@ impl Model {
             .map(|&k| (inputs[k].0, inputs[k].1.expect("given"), vec![if k == 0 { nq } else { n }]))
             .collect();
         let sizes: Vec<usize> = shapes.iter().map(|s| s.iter().product()).collect();
-        if matches!(name, "inverse_inertia" | "forward_dynamics")
-            && !self.engine.has_inverse_inertia()
-        {
-            return Err(error(format!("{name} needs M⁻¹, which a kinematics-only model has not")));
+        if !self.engine.provides(name) {
+            return Err(error(if self.engine.has_inverse_inertia() {
+                format!("internal error: the engine has no function {name:?}")
+            } else {
+                format!("{name} needs M⁻¹, which a kinematics-only model has not")
+            }));
         }
         self.run(py, &read, shapes, move |m, a| {
             let z = vec![0.0; n];

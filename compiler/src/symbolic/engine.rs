@@ -35,7 +35,10 @@ pub struct SymbolicEngine {
     frames: Vec<FrameTapes>,
     /// Per name of [`SymbolicEngine::FUNCTIONS`], that function's own tape, built on its first call.
     single: [OnceLock<Tape>; SymbolicEngine::FUNCTIONS.len()],
-    kinds: Vec<JointKind>,
+    /// Per independent joint, whether it is revolute (its angle goes through the kernel).
+    revolute: Vec<bool>,
+    /// [`Compiled::has_inverse_inertia`], once (it walks the tree).
+    invertible: bool,
     /// `nq` and `nv` (equal on a fixed base).
     sizes: (usize, usize),
 }
@@ -151,7 +154,8 @@ impl SymbolicEngine {
             forward,
             floating_torque,
             single: core::array::from_fn(|_| OnceLock::new()),
-            kinds: robot.independent().into_iter().map(|j| j.kind).collect(),
+            revolute: robot.independent().iter().map(|j| j.kind == JointKind::Revolute).collect(),
+            invertible: compiled.has_inverse_inertia(),
             sizes: (robot.nq(), robot.nv()),
             compiled,
         })
@@ -212,12 +216,12 @@ impl SymbolicEngine {
     ) -> Result<Option<Vec<f64>>, StateError> {
         check(self.sizes.0, &[("q", q)])?;
         check(self.sizes.1, &[("qd", qd), ("qdd", qdd), ("tau", tau)])?;
+        if !self.provides(name) {
+            return Ok(None);
+        }
         let Some(i) = SymbolicEngine::FUNCTIONS.iter().position(|s| *s == name) else {
             return Ok(None);
         };
-        if matches!(name, "inverse_inertia" | "forward_dynamics") && !self.has_inverse_inertia() {
-            return Ok(None);
-        }
         let tape = self.single[i]
             .get_or_init(|| Tape::new(&self.compiled.dynamics.arena, &self.compiled.roots(name)));
         Ok(Some(self.run(tape, q, qd, qdd, tau)))
@@ -226,13 +230,21 @@ impl SymbolicEngine {
     /// Whether the model has `M⁻¹` (not a kinematics-only model): what `inverse_inertia`,
     /// forward dynamics and the task-space inertia need.
     pub fn has_inverse_inertia(&self) -> bool {
-        self.compiled.has_inverse_inertia()
+        self.invertible
+    }
+
+    /// Whether [`SymbolicEngine::function`] computes `name` for this model: one of
+    /// [`SymbolicEngine::FUNCTIONS`], and for `inverse_inertia` and `forward_dynamics` a
+    /// model with `M⁻¹`. The one place that says so (Python asks it before any state).
+    pub fn provides(&self, name: &str) -> bool {
+        SymbolicEngine::FUNCTIONS.contains(&name)
+            && (self.has_inverse_inertia()
+                || !matches!(name, "inverse_inertia" | "forward_dynamics"))
     }
 
     /// One tape at one state.
     fn run(&self, tape: &Tape, q: &[f64], qd: &[f64], qdd: &[f64], tau: &[f64]) -> Vec<f64> {
-        let revolute: Vec<bool> = self.kinds.iter().map(|k| *k == JointKind::Revolute).collect();
-        let (sin, cos) = crate::model::trig(&self.compiled.dynamics.angles, &revolute, q);
+        let (sin, cos) = crate::model::trig(&self.compiled.dynamics.angles, &self.revolute, q);
         let state = TapeState { sin: &sin, cos: &cos, q, qd, qdd, tau, params: &[] };
         let mut out = vec![0.0; tape.outputs()];
         tape.eval(&state, &mut Vec::new(), &mut out);
